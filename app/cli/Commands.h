@@ -1,0 +1,14 @@
+#pragma once
+// The flowlens-cli subcommands. Each returns the process exit code and throws UsageError,
+// InputError or CancelledError, which main() maps to exit codes (docs/cli.md).
+
+#include <string>
+#include <vector>
+
+namespace flowlens::cli {
+
+int runPhantom(const std::vector<std::string>& args);
+int runInfo(const std::vector<std::string>& args);
+int runImport(const std::vector<std::string>& args);
+
+}  // namespace flowlens::cli

@@ -1,0 +1,30 @@
+// flowlens-cli import: DICOM -> .pvd/.vti study (velocity cm/s along LPS) plus study.json.
+
+#include <iostream>
+
+#include "Commands.h"
+#include "ImportOptionsFromArgs.h"
+#include "ProgressLine.h"
+#include "flowlens/io/StudyExport.h"
+
+namespace flowlens::cli {
+
+int runImport(const std::vector<std::string>& argv) {
+  auto valueOptions = kImportValueOptions;
+  valueOptions.insert("out");
+  const CliArgs args(argv, valueOptions, {"quiet"});
+  if (args.positional().size() != 1) throw UsageError("import needs one input directory");
+  if (!args.has("out")) throw UsageError("import needs --out DIR");
+  const auto options = importOptionsFromArgs(args);
+  const Progress progress = makeProgressLine(args.has("quiet"));
+  const FlowSeries series = dicom::importFlowStudy(args.positional()[0], options, progress);
+  io::exportStudy(series, args.text("out", ""), progress);
+  const auto& g = series.geometry;
+  std::cout << "imported " << g.size[0] << "x" << g.size[1] << "x" << g.size[2] << " voxels x "
+            << series.frameCount() << " frames (" << series.provenance.vendorStyle << " conventions, "
+            << series.provenance.fileCount << " files) to " << args.text("out", "") << "/study.pvd\n";
+  for (const auto& n : series.provenance.notes) std::cout << "note: " << n << "\n";
+  return 0;
+}
+
+}  // namespace flowlens::cli

@@ -1,0 +1,126 @@
+// flowlens-cli info: what was found below a directory and what it was recognised as.
+
+#include <iomanip>
+#include <iostream>
+
+#include "Commands.h"
+#include "ImportOptionsFromArgs.h"
+#include "ProgressLine.h"
+#include "flowlens/core/Error.h"
+#include "flowlens/io/StudyJson.h"
+
+namespace flowlens::cli {
+
+dicom::ImportOptions importOptionsFromArgs(const CliArgs& args) {
+  dicom::ImportOptions options;
+  if (args.has("venc")) {
+    options.vencOverrideCmS = args.numbers("venc", 3, true);
+    for (double v : options.vencOverrideCmS) {
+      if (!(v > 0)) throw UsageError("--venc must be positive (cm/s)");
+    }
+  }
+  if (args.has("flip")) {
+    std::string list = args.text("flip", "");
+    for (char c : list) {
+      if (c == ',') continue;
+      const std::string axes = "LPS";
+      const auto pos = axes.find(static_cast<char>(std::toupper(static_cast<unsigned char>(c))));
+      if (pos == std::string::npos) throw UsageError("--flip takes L, P and/or S, e.g. --flip L,S");
+      options.flip[pos] = true;
+    }
+  }
+  options.studyInstanceUid = args.text("study", "");
+  return options;
+}
+
+namespace {
+
+nlohmann::json seriesJson(const dicom::SeriesSummary& s, bool used) {
+  return {{"series_number", s.seriesNumber}, {"description", s.description},
+          {"series_instance_uid", s.seriesInstanceUid}, {"study_instance_uid", s.studyInstanceUid},
+          {"modality", s.modality}, {"manufacturer", s.manufacturer},
+          {"vendor_style", s.vendorStyle}, {"files", s.fileCount},
+          {"magnitude_images", s.magnitudeImages}, {"velocity_images", s.velocityImages},
+          {"used", used}, {"ignored_reason", s.ignoredReason}, {"venc_source", s.vencSource}};
+}
+
+}  // namespace
+
+int runInfo(const std::vector<std::string>& argv) {
+  auto valueOptions = kImportValueOptions;
+  const CliArgs args(argv, valueOptions, {"json", "quiet"});
+  if (args.positional().size() != 1) throw UsageError("info needs one input directory");
+  const auto options = importOptionsFromArgs(args);
+  dicom::ScanResult scan = dicom::scanDirectory(args.positional()[0], makeProgressLine(true));
+  std::string error;
+  dicom::ImportPlan plan;
+  try {
+    plan = dicom::planImport(scan, options);
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  std::set<std::size_t> used;
+  if (error.empty()) {
+    used = {plan.magnitudeSeries, plan.velocitySeries[0], plan.velocitySeries[1], plan.velocitySeries[2]};
+  }
+
+  if (args.has("json")) {
+    nlohmann::json j = {{"input", scan.root.string()}, {"files_seen", scan.filesSeen},
+                        {"warnings", scan.warnings}, {"series", nlohmann::json::array()}};
+    for (std::size_t s = 0; s < scan.series.size(); ++s) {
+      j["series"].push_back(seriesJson(scan.series[s], used.count(s) > 0));
+    }
+    if (error.empty()) {
+      FlowSeries summary;
+      summary.geometry = plan.geometry;
+      summary.triggerTimesMs = plan.triggerTimesMs;
+      summary.encoding = plan.encoding;
+      summary.patient = scan.patient;
+      j["flow_study"] = io::studyToJson(summary);
+      j["flow_study"]["vendor_style"] = plan.vendorStyle;
+      j["flow_study"]["notes"] = plan.notes;
+    } else {
+      j["error"] = error;
+    }
+    std::cout << j.dump(2) << "\n";
+    return error.empty() ? 0 : 1;
+  }
+
+  std::cout << "Input: " << scan.root.string() << " (" << scan.filesSeen << " files)\n";
+  for (const auto& w : scan.warnings) std::cout << "warning: " << w << "\n";
+  std::cout << "Series:\n";
+  for (std::size_t s = 0; s < scan.series.size(); ++s) {
+    const auto& x = scan.series[s];
+    std::cout << "  " << (used.count(s) ? "[used]    " : "[ignored] ") << x.label() << ", "
+              << x.fileCount << " files";
+    if (!x.vendorStyle.empty()) std::cout << ", " << x.vendorStyle << " conventions";
+    if (x.magnitudeImages) std::cout << ", " << x.magnitudeImages << " magnitude images";
+    if (x.velocityImages) std::cout << ", " << x.velocityImages << " velocity images";
+    if (!x.ignoredReason.empty() && !used.count(s)) std::cout << "\n      reason: " << x.ignoredReason;
+    std::cout << "\n";
+  }
+  if (!error.empty()) {
+    std::cout << "No 4D flow study could be assembled:\n" << error << "\n";
+    return 1;
+  }
+  const auto& g = plan.geometry;
+  std::cout << std::fixed << std::setprecision(3);
+  std::cout << "4D flow study (" << plan.vendorStyle << " conventions):\n"
+            << "  grid: " << g.size[0] << " x " << g.size[1] << " x " << g.size[2] << " voxels, "
+            << plan.triggerTimesMs.size() << " frames\n"
+            << "  spacing (mm): " << g.spacingMm.transpose() << "\n"
+            << "  origin (mm, LPS): " << g.originLps.transpose() << "\n"
+            << "  voxel axes (LPS): i " << g.direction.col(0).transpose() << " | j "
+            << g.direction.col(1).transpose() << " | k " << g.direction.col(2).transpose() << "\n"
+            << "  trigger times (ms): " << plan.triggerTimesMs.front() << " to "
+            << plan.triggerTimesMs.back() << "\n";
+  for (int e = 0; e < 3; ++e) {
+    std::cout << "  encoding " << e + 1 << ": direction (LPS) " << plan.encoding[e].directionLps.transpose()
+              << ", VENC " << plan.encoding[e].vencCmS << " cm/s\n";
+  }
+  std::cout << "  patient: " << scan.patient.name << " (" << scan.patient.id << ")\n";
+  for (const auto& n : plan.notes) std::cout << "  note: " << n << "\n";
+  return 0;
+}
+
+}  // namespace flowlens::cli

@@ -1,0 +1,57 @@
+// flowlens-cli: the headless FlowLens product. Exit codes: 0 success, 1 bad or incomplete input,
+// 2 bad command line, 3 internal error, 130 cancelled.
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "CliArgs.h"
+#include "Commands.h"
+#include "flowlens/core/Error.h"
+
+namespace {
+
+const char* kUsage = R"(usage: flowlens-cli <command> [options]
+
+commands:
+  phantom --out DIR [--style siemens|ge|philips|enhanced] [--shape aorta|aneurysm|torus]
+          [--size 192x144x26] [--spacing 1.7x1.7x2.2 (mm)] [--frames 20]
+          [--orientation sagittal|coronal|axial] [--tilt-deg 0,0,0 (about L,P,S)]
+          [--venc 150 (cm/s)] [--peak-velocity 120 (cm/s)] [--snr 15 (0: noiseless)]
+          [--eddy-order -1..3] [--eddy-amplitude 2 (cm/s)] [--seed 1] [--rr-interval 1000 (ms)]
+      writes DIR/dicom (the study), DIR/truth (ground truth .vti) and DIR/phantom.json
+  info DIR [--json] [--venc V | VL,VP,VS (cm/s)] [--flip L,P,S] [--study UID]
+      lists the series found below DIR and the 4D flow study they form
+  import DIR --out OUT [--venc ...] [--flip ...] [--study UID]
+      writes OUT/study.pvd, OUT/frames/frame_NNN.vti (velocity cm/s along LPS, magnitude) and
+      OUT/study.json
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    std::cout << kUsage;
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  try {
+    if (command == "phantom") return flowlens::cli::runPhantom(args);
+    if (command == "info") return flowlens::cli::runInfo(args);
+    if (command == "import") return flowlens::cli::runImport(args);
+    throw flowlens::cli::UsageError("unknown command '" + command + "'");
+  } catch (const flowlens::cli::UsageError& e) {
+    std::cerr << "flowlens-cli: " << e.what() << "\n\n" << kUsage;
+    return 2;
+  } catch (const flowlens::InputError& e) {
+    std::cerr << "flowlens-cli: error: " << e.what() << "\n";
+    return 1;
+  } catch (const flowlens::CancelledError& e) {
+    std::cerr << "flowlens-cli: " << e.what() << "\n";
+    return 130;
+  } catch (const std::exception& e) {
+    std::cerr << "flowlens-cli: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

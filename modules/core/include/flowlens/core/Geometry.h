@@ -1,0 +1,38 @@
+#pragma once
+// Voxel grid geometry in DICOM patient coordinates (LPS, millimetres).
+
+#include <Eigen/Dense>
+#include <array>
+#include <cstddef>
+
+namespace flowlens {
+
+// A regular grid: origin is the centre of voxel (0,0,0); the columns of `direction` are the unit
+// vectors of the i, j and k voxel axes in LPS; spacing is in mm along i, j, k.
+struct VolumeGeometry {
+  std::array<int, 3> size{0, 0, 0};
+  Eigen::Vector3d spacingMm{1.0, 1.0, 1.0};
+  Eigen::Vector3d originLps{0.0, 0.0, 0.0};
+  Eigen::Matrix3d direction = Eigen::Matrix3d::Identity();
+
+  std::size_t voxelCount() const {
+    return static_cast<std::size_t>(size[0]) * size[1] * size[2];
+  }
+  // Linear index with i fastest (the order of .vti files and of DICOM rows within a slice).
+  std::size_t linearIndex(int i, int j, int k) const {
+    return static_cast<std::size_t>(i) +
+           static_cast<std::size_t>(size[0]) * (static_cast<std::size_t>(j) +
+                                                static_cast<std::size_t>(size[1]) * k);
+  }
+  // Position (mm, LPS) of a continuous voxel index.
+  Eigen::Vector3d lpsFromIjk(const Eigen::Vector3d& ijk) const;
+  // Continuous voxel index of a position (mm, LPS).
+  Eigen::Vector3d ijkFromLps(const Eigen::Vector3d& lps) const;
+  // Unit normal of the i-j planes (the k axis): direction.col(2).
+  Eigen::Vector3d sliceNormal() const { return direction.col(2); }
+};
+
+// A rotation from Euler angles in degrees about the L, P and S axes (applied in that order).
+Eigen::Matrix3d rotationFromLpsAnglesDeg(double aboutL, double aboutP, double aboutS);
+
+}  // namespace flowlens

@@ -1,0 +1,31 @@
+#pragma once
+// Progress reporting and cooperative cancellation for long operations.
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string_view>
+
+namespace flowlens {
+
+// Handed to long operations. `report` forwards (stage, fraction in [0,1]) to the callback, if any;
+// `throwIfCancelled` throws CancelledError once `requestCancel` was called (from any thread).
+// Copies share the cancellation flag. Call report() from the thread that runs the operation.
+class Progress {
+ public:
+  using Callback = std::function<void(std::string_view stage, double fraction)>;
+
+  Progress() = default;
+  explicit Progress(Callback callback) : callback_(std::move(callback)) {}
+
+  void report(std::string_view stage, double fraction) const;
+  void requestCancel() const { cancelled_->store(true); }
+  bool cancelRequested() const { return cancelled_->load(); }
+  void throwIfCancelled() const;
+
+ private:
+  Callback callback_;
+  std::shared_ptr<std::atomic<bool>> cancelled_ = std::make_shared<std::atomic<bool>>(false);
+};
+
+}  // namespace flowlens

@@ -1,0 +1,52 @@
+#pragma once
+// Assembling a FlowSeries (velocity in cm/s along LPS) from scanned PC-MRI images.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flowlens/core/FlowSeries.h"
+#include "flowlens/dicom/StudyScanner.h"
+
+namespace flowlens::dicom {
+
+struct ImportOptions {
+  // VENC in cm/s for every encoding axis (one value) or per axis in L, P, S order; replaces
+  // the headers' value (which anonymisers may have removed).
+  std::vector<double> vencOverrideCmS;
+  // Negate the L, P or S velocity component after conversion to LPS.
+  std::array<bool, 3> flip{false, false, false};
+  // Which study to use when the input holds several PC-MRI studies (empty: the only one).
+  std::string studyInstanceUid;
+};
+
+// How the images map onto the 4D grid: found before any pixel is decoded.
+struct ImportPlan {
+  VolumeGeometry geometry;
+  std::vector<double> triggerTimesMs;  // per frame: mean over the magnitude slices
+  std::array<EncodingAxis, 3> encoding;
+  std::string vendorStyle;
+  std::size_t magnitudeSeries = 0;     // index into ScanResult::series
+  std::array<std::size_t, 3> velocitySeries{};
+  // placement[component][frame * slices + slice] = index into ScanResult::images;
+  // component 0 is magnitude, 1..3 the velocity axes in `encoding` order.
+  std::array<std::vector<std::size_t>, 4> placement;
+  std::vector<std::string> notes;      // overrides applied, series not used and why
+};
+
+// Finds the one PC-MRI series set in `scan` and lays it out. Throws InputError listing every
+// problem: missing or duplicated slices or frames (which series, slice position and frame),
+// inconsistent geometry between series, unknown VENC (suggesting the override), no or several
+// PC-MRI sets. Series not used are added to the scan's summaries with their reason.
+ImportPlan planImport(ScanResult& scan, const ImportOptions& options);
+
+// Decodes the planned images and converts them to cm/s along L, P, S.
+FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan, const ImportOptions& options,
+                        const Progress& progress = {});
+
+// scanDirectory + planImport + decodeImport.
+FlowSeries importFlowStudy(const std::filesystem::path& root, const ImportOptions& options,
+                           const Progress& progress = {});
+
+}  // namespace flowlens::dicom

@@ -1,0 +1,33 @@
+#include "DcmtkCodecs.h"
+
+#include <dcmtk/dcmdata/dcrledrg.h>
+#include <dcmtk/dcmjpeg/djdecode.h>
+#include <dcmtk/dcmjpls/djdecode.h>
+
+#include <mutex>
+
+namespace flowlens::dicom::detail {
+
+void registerDcmtkCodecs() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    DJDecoderRegistration::registerCodecs();
+    DJLSDecoderRegistration::registerCodecs();
+    DcmRLEDecoderRegistration::registerCodecs();
+  });
+}
+
+bool canDecode(E_TransferSyntax xfer) {
+  const DcmXfer x(xfer);
+  if (!x.isEncapsulated()) return true;
+  switch (xfer) {
+    case EXS_JPEGProcess1: case EXS_JPEGProcess2_4: case EXS_JPEGProcess14:
+    case EXS_JPEGProcess14SV1: case EXS_JPEGLSLossless: case EXS_JPEGLSLossy:
+    case EXS_RLELossless:
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace flowlens::dicom::detail

@@ -1,0 +1,128 @@
+#include "DicomAttributes.h"
+
+#include <cstdio>
+#include <cstring>
+#include <strings.h>
+
+#include "flowlens/core/Error.h"
+
+namespace flowlens::dicom::detail {
+
+std::string formatDs(double value) {
+  if (value == 0.0) return "0";
+  for (int digits = 12; digits > 0; --digits) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, value);
+    if (std::strlen(buf) <= 16) return buf;
+  }
+  return "0";
+}
+
+std::string formatDs(const std::vector<double>& values) {
+  std::string out;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) out += '\\';
+    out += formatDs(values[i]);
+  }
+  return out;
+}
+
+void putString(DcmItem& item, const DcmTagKey& key, const std::string& value) {
+  const OFCondition status = item.putAndInsertString(key, value.c_str());
+  if (status.bad()) {
+    throw InputError("DICOM writer: cannot set " + std::string(DcmTag(key).getTagName()) + ": " +
+                     status.text());
+  }
+}
+
+void putUint16(DcmItem& item, const DcmTagKey& key, Uint16 value) {
+  const OFCondition status = item.putAndInsertUint16(key, value);
+  if (status.bad()) {
+    throw InputError("DICOM writer: cannot set " + std::string(DcmTag(key).getTagName()) + ": " +
+                     status.text());
+  }
+}
+
+DcmTag reservePrivateTag(DcmItem& item, Uint16 group, const char* creator, Uint8 elementLow,
+                         DcmEVR vr) {
+  for (Uint16 block = 0x10; block <= 0xFF; ++block) {
+    const DcmTagKey creatorKey(group, block);
+    OFString existing;
+    if (item.findAndGetOFString(creatorKey, existing).good()) {
+      if (strcasecmp(existing.c_str(), creator) != 0) continue;
+    } else {
+      putString(item, creatorKey, creator);
+    }
+    DcmTag tag(group, static_cast<Uint16>((block << 8) | elementLow), creator);
+    tag.setVR(DcmVR(vr));
+    return tag;
+  }
+  throw InputError("DICOM writer: no free private block in group " + std::to_string(group));
+}
+
+DcmElement* findPrivate(DcmItem& item, Uint16 group, const char* creator, Uint8 elementLow) {
+  for (Uint16 block = 0x10; block <= 0xFF; ++block) {
+    OFString existing;
+    if (item.findAndGetOFString(DcmTagKey(group, block), existing).bad()) continue;
+    if (strcasecmp(existing.c_str(), creator) != 0) continue;
+    DcmElement* element = nullptr;
+    if (item.findAndGetElement(DcmTagKey(group, static_cast<Uint16>((block << 8) | elementLow)),
+                               element).good()) {
+      return element;
+    }
+  }
+  return nullptr;
+}
+
+std::optional<double> numberOf(DcmElement* element, unsigned long pos) {
+  if (element == nullptr || element->getLength() == 0) return std::nullopt;
+  switch (element->ident()) {
+    case EVR_DS: case EVR_IS: case EVR_LO: case EVR_SH: case EVR_ST: case EVR_LT: {
+      OFString s;
+      if (element->getOFString(s, pos).bad()) return std::nullopt;
+      try {
+        return std::stod(s.c_str());
+      } catch (...) {
+        return std::nullopt;
+      }
+    }
+    case EVR_FD: { Float64 v; if (element->getFloat64(v, pos).good()) return v; break; }
+    case EVR_FL: { Float32 v; if (element->getFloat32(v, pos).good()) return v; break; }
+    case EVR_SS: { Sint16 v; if (element->getSint16(v, pos).good()) return v; break; }
+    case EVR_US: { Uint16 v; if (element->getUint16(v, pos).good()) return v; break; }
+    case EVR_SL: { Sint32 v; if (element->getSint32(v, pos).good()) return v; break; }
+    case EVR_UL: { Uint32 v; if (element->getUint32(v, pos).good()) return v; break; }
+    default: break;
+  }
+  return std::nullopt;
+}
+
+std::optional<double> number(DcmItem& item, const DcmTagKey& key, unsigned long pos) {
+  DcmElement* element = nullptr;
+  if (item.findAndGetElement(key, element).bad()) return std::nullopt;
+  return numberOf(element, pos);
+}
+
+std::string text(DcmItem& item, const DcmTagKey& key, long pos) {
+  OFString value;
+  const OFCondition status = pos < 0 ? item.findAndGetOFStringArray(key, value)
+                                     : item.findAndGetOFString(key, value, static_cast<unsigned long>(pos));
+  return status.good() ? std::string(value.c_str()) : std::string();
+}
+
+std::optional<Eigen::Vector3d> vector3(DcmItem& item, const DcmTagKey& key, unsigned long first) {
+  Eigen::Vector3d v;
+  for (unsigned long i = 0; i < 3; ++i) {
+    const auto x = number(item, key, first + i);
+    if (!x) return std::nullopt;
+    v[static_cast<int>(i)] = *x;
+  }
+  return v;
+}
+
+DcmItem* firstItem(DcmItem& item, const DcmTagKey& sequence) {
+  DcmItem* out = nullptr;
+  return item.findAndGetSequenceItem(sequence, out, 0).good() ? out : nullptr;
+}
+
+}  // namespace flowlens::dicom::detail

@@ -1,0 +1,38 @@
+#pragma once
+// Small helpers over DCMTK items shared by the writer and the reader (internal to the module).
+
+#include <dcmtk/dcmdata/dctk.h>
+
+#include <Eigen/Dense>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace flowlens::dicom::detail {
+
+// A DS value of at most 16 characters with as many significant digits as fit.
+std::string formatDs(double value);
+std::string formatDs(const std::vector<double>& values);  // backslash-separated
+
+// Throws InputError when DCMTK refuses to store a value (an internal writer bug, not bad input).
+void putString(DcmItem& item, const DcmTagKey& key, const std::string& value);
+void putUint16(DcmItem& item, const DcmTagKey& key, Uint16 value);
+
+// Private tags: reserves a block for `creator` in `group` (0x10 first) and returns the full tag
+// (group, block << 8 | elementLow) with the given VR.
+DcmTag reservePrivateTag(DcmItem& item, Uint16 group, const char* creator, Uint8 elementLow,
+                         DcmEVR vr);
+// The element of a private tag whose block belongs to `creator` (case-insensitive), or nullptr.
+DcmElement* findPrivate(DcmItem& item, Uint16 group, const char* creator, Uint8 elementLow);
+
+// Numeric value `pos` of an element whatever its VR (DS, IS, FL, FD, SS, US, SL, UL; UN read as
+// the VR the caller expects is not guessed: returns nullopt).
+std::optional<double> numberOf(DcmElement* element, unsigned long pos = 0);
+std::optional<double> number(DcmItem& item, const DcmTagKey& key, unsigned long pos = 0);
+std::string text(DcmItem& item, const DcmTagKey& key, long pos = -1);  // -1: whole value
+std::optional<Eigen::Vector3d> vector3(DcmItem& item, const DcmTagKey& key, unsigned long first = 0);
+
+// The first item of a sequence attribute, or nullptr.
+DcmItem* firstItem(DcmItem& item, const DcmTagKey& sequence);
+
+}  // namespace flowlens::dicom::detail

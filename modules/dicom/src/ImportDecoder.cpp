@@ -1,0 +1,200 @@
+// Decodes the planned images into a FlowSeries: stored values -> cm/s along the encoding axes
+// -> cm/s along L, P, S.
+
+#include <dcmtk/dcmdata/dctk.h>
+
+#include <algorithm>
+#include <map>
+
+#include "DcmtkCodecs.h"
+#include "flowlens/core/Error.h"
+#include "flowlens/core/ParallelFor.h"
+#include "flowlens/dicom/FlowImporter.h"
+
+namespace fs = std::filesystem;
+
+namespace flowlens::dicom {
+namespace {
+
+// Where one image goes: the destination plane and the linear map stored -> physical value.
+struct PlaneTarget {
+  std::size_t image;
+  float* destination;
+  double scale;
+  double offset;
+};
+
+// physical = scale * stored + offset, folding rescale and unit conversion into one map.
+std::pair<double, double> linearMap(const ImageRecord& r, double vencCmS) {
+  const PixelMapping& m = r.mapping;
+  switch (m.unit) {
+    case PixelMapping::Unit::AsIs:
+    case PixelMapping::Unit::CmPerS:
+      return {m.slope, m.intercept};
+    case PixelMapping::Unit::MmPerS:
+      return {m.slope / (10.0 * m.mmScale), m.intercept / (10.0 * m.mmScale)};
+    case PixelMapping::Unit::FractionOfVenc:
+      return {m.slope * vencCmS / m.halfRange, (m.intercept - m.centre) * vencCmS / m.halfRange};
+  }
+  return {1.0, 0.0};
+}
+
+template <typename Raw>
+void decodePlane(const Raw* raw, const ImageRecord& r, const PlaneTarget& t, std::size_t count) {
+  const int bits = std::clamp(r.bitsStored, 1, static_cast<int>(8 * sizeof(Raw)));
+  const std::uint32_t mask = bits >= 32 ? 0xFFFFFFFFu : ((1u << bits) - 1u);
+  const bool isSigned = r.pixelRepresentation == 1;
+  const int shift = 32 - bits;
+  for (std::size_t p = 0; p < count; ++p) {
+    const std::uint32_t u = static_cast<std::uint32_t>(raw[p]) & mask;
+    const std::int32_t s = isSigned ? static_cast<std::int32_t>(u << shift) >> shift
+                                    : static_cast<std::int32_t>(u);
+    t.destination[p] = static_cast<float>(t.scale * s + t.offset);
+  }
+}
+
+void decodeFile(const fs::path& file, const std::vector<PlaneTarget>& targets,
+                const ScanResult& scan) {
+  DcmFileFormat format;
+  OFCondition status = format.loadFile(file.c_str());
+  if (status.bad()) {
+    throw InputError("cannot read " + file.string() + " while decoding pixels: " + status.text());
+  }
+  DcmDataset& ds = *format.getDataset();
+  if (DcmXfer(ds.getOriginalXfer()).isEncapsulated()) {
+    status = ds.chooseRepresentation(EXS_LittleEndianExplicit, nullptr);
+    if (status.bad()) {
+      throw InputError("cannot decompress " + file.string() + ": " + status.text());
+    }
+  }
+  DcmElement* pixels = nullptr;
+  if (ds.findAndGetElement(DCM_PixelData, pixels).bad()) {
+    throw InputError("no pixel data in " + file.string());
+  }
+  const ImageRecord& first = scan.images[targets[0].image];
+  const std::size_t planeSize = static_cast<std::size_t>(first.rows) * first.columns;
+  const std::size_t bytesPerPixel = static_cast<std::size_t>(first.bitsAllocated / 8);
+  const std::size_t available = pixels->getLength() / bytesPerPixel;
+  const void* data = nullptr;
+  if (bytesPerPixel == 2) {
+    Uint16* words = nullptr;
+    status = pixels->getUint16Array(words);
+    data = words;
+  } else {
+    Uint8* bytes = nullptr;
+    status = pixels->getUint8Array(bytes);
+    data = bytes;
+  }
+  if (status.bad() || data == nullptr) {
+    throw InputError("cannot read pixel data of " + file.string() + ": " + status.text());
+  }
+  for (const PlaneTarget& t : targets) {
+    const ImageRecord& r = scan.images[t.image];
+    const std::size_t frame = r.frameInFile < 0 ? 0 : static_cast<std::size_t>(r.frameInFile);
+    if ((frame + 1) * planeSize > available) {
+      throw InputError(file.string() + ": pixel data ends before frame " + std::to_string(frame + 1) +
+                       " (truncated file)");
+    }
+    if (bytesPerPixel == 2) {
+      decodePlane(static_cast<const Uint16*>(data) + frame * planeSize, r, t, planeSize);
+    } else {
+      decodePlane(static_cast<const Uint8*>(data) + frame * planeSize, r, t, planeSize);
+    }
+  }
+}
+
+// v_lps = D^-1 v_enc, where the rows of D are the encoding directions.
+void convertToLps(FlowSeries& series) {
+  Eigen::Matrix3d d;
+  for (int e = 0; e < 3; ++e) d.row(e) = series.encoding[e].directionLps.transpose();
+  if ((d - Eigen::Matrix3d::Identity()).norm() < 1e-9) return;
+  const Eigen::Matrix3f inverse = d.inverse().cast<float>();
+  const std::size_t n = series.geometry.voxelCount();
+  for (auto& frame : series.velocityCmS) {
+    parallelFor(0, n, [&](std::size_t v) {
+      const Eigen::Vector3f encoded(frame[0][v], frame[1][v], frame[2][v]);
+      const Eigen::Vector3f lps = inverse * encoded;
+      for (int c = 0; c < 3; ++c) frame[c][v] = lps[c];
+    });
+  }
+}
+
+}  // namespace
+
+FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan, const ImportOptions& options,
+                        const Progress& progress) {
+  detail::registerDcmtkCodecs();
+  FlowSeries out;
+  const std::size_t frames = plan.triggerTimesMs.size();
+  out.allocate(plan.geometry, frames);
+  out.triggerTimesMs = plan.triggerTimesMs;
+  out.encoding = plan.encoding;
+  const std::size_t nz = static_cast<std::size_t>(plan.geometry.size[2]);
+  const std::size_t planeSize = static_cast<std::size_t>(plan.geometry.size[0]) * plan.geometry.size[1];
+
+  std::map<fs::path, std::vector<PlaneTarget>> byFile;
+  for (int c = 0; c < 4; ++c) {
+    for (std::size_t f = 0; f < frames; ++f) {
+      for (std::size_t k = 0; k < nz; ++k) {
+        const std::size_t image = plan.placement[c][f * nz + k];
+        const ImageRecord& r = scan.images[image];
+        float* destination = (c == 0 ? out.magnitude[f].data() : out.velocityCmS[f][c - 1].data()) +
+                             k * planeSize;
+        const auto [scale, offset] = linearMap(r, c == 0 ? 0.0 : plan.encoding[c - 1].vencCmS);
+        byFile[r.file].push_back({image, destination, scale, offset});
+      }
+    }
+  }
+  std::vector<const std::pair<const fs::path, std::vector<PlaneTarget>>*> jobs;
+  for (const auto& job : byFile) jobs.push_back(&job);
+  // Chunks keep progress reports and cancellation on the calling thread.
+  const std::size_t chunk = std::max<std::size_t>(16, jobs.size() / 50);
+  for (std::size_t begin = 0; begin < jobs.size(); begin += chunk) {
+    progress.throwIfCancelled();
+    progress.report("decoding pixels", static_cast<double>(begin) / jobs.size());
+    const std::size_t end = std::min(jobs.size(), begin + chunk);
+    parallelFor(begin, end, [&](std::size_t j) { decodeFile(jobs[j]->first, jobs[j]->second, scan); });
+  }
+  progress.report("decoding pixels", 1.0);
+  convertToLps(out);
+  for (int c = 0; c < 3; ++c) {
+    if (!options.flip[c]) continue;
+    for (auto& frame : out.velocityCmS) {
+      for (float& v : frame[c]) v = -v;
+    }
+  }
+
+  out.patient = scan.patient;
+  const std::string& studyUid = scan.series[plan.velocitySeries[0]].studyInstanceUid;
+  for (const auto& s : scan.studies) {
+    if (s.studyInstanceUid == studyUid) out.study = s;
+  }
+  out.provenance.source = fs::absolute(scan.root).string();
+  out.provenance.vendorStyle = plan.vendorStyle;
+  std::vector<std::size_t> used = {plan.magnitudeSeries, plan.velocitySeries[0],
+                                   plan.velocitySeries[1], plan.velocitySeries[2]};
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  for (std::size_t s : used) {
+    out.provenance.seriesInstanceUids.push_back(scan.series[s].seriesInstanceUid);
+    out.provenance.seriesDescriptions.push_back(scan.series[s].description);
+    out.provenance.fileCount += scan.series[s].fileCount;
+  }
+  out.provenance.software = "FlowLens " FLOWLENS_VERSION;
+  out.provenance.notes = plan.notes;
+  static const char* kAxis[3] = {"L", "P", "S"};
+  for (int c = 0; c < 3; ++c) {
+    if (options.flip[c]) out.provenance.notes.push_back(std::string("velocity component ") + kAxis[c] + " flipped by the user");
+  }
+  for (const auto& w : scan.warnings) out.provenance.notes.push_back("warning: " + w);
+  return out;
+}
+
+FlowSeries importFlowStudy(const fs::path& root, const ImportOptions& options,
+                           const Progress& progress) {
+  ScanResult scan = scanDirectory(root, progress);
+  const ImportPlan plan = planImport(scan, options);
+  return decodeImport(scan, plan, options, progress);
+}
+
+}  // namespace flowlens::dicom

@@ -1,0 +1,397 @@
+// Lays scanned PC-MRI images out on the 4D grid and reports everything that does not fit.
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "flowlens/core/Error.h"
+#include "flowlens/dicom/FlowImporter.h"
+
+namespace flowlens::dicom {
+namespace {
+
+std::string mm(double v) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(2);
+  s << v;
+  return s.str();
+}
+
+std::string vecText(const Eigen::Vector3d& v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << "(" << v[0] << ", " << v[1] << ", " << v[2] << ")";
+  return s.str();
+}
+
+// Collects every problem so one run reports them all; throws at the end.
+class Problems {
+ public:
+  void add(std::string line) {
+    if (seen_.insert(line).second) lines_.push_back(std::move(line));
+  }
+  bool empty() const { return lines_.empty(); }
+  void throwIfAny(const std::string& heading) const {
+    if (lines_.empty()) return;
+    std::string message = heading;
+    constexpr std::size_t kMaxLines = 25;
+    for (std::size_t i = 0; i < lines_.size() && i < kMaxLines; ++i) message += "\n  - " + lines_[i];
+    if (lines_.size() > kMaxLines) {
+      message += "\n  ... and " + std::to_string(lines_.size() - kMaxLines) + " more";
+    }
+    throw InputError(message);
+  }
+
+ private:
+  std::vector<std::string> lines_;
+  std::set<std::string> seen_;
+};
+
+// What differs between the in-plane geometry of two images ("" when they agree).
+std::string geometryDifference(const ImageRecord& a, const ImageRecord& b) {
+  if (a.rows != b.rows || a.columns != b.columns) {
+    return "matrix " + std::to_string(a.columns) + "x" + std::to_string(a.rows) + " vs " +
+           std::to_string(b.columns) + "x" + std::to_string(b.rows);
+  }
+  if (std::abs(a.rowSpacingMm - b.rowSpacingMm) > 1e-4 ||
+      std::abs(a.columnSpacingMm - b.columnSpacingMm) > 1e-4) {
+    return "PixelSpacing " + mm(a.rowSpacingMm) + "\\" + mm(a.columnSpacingMm) + " vs " +
+           mm(b.rowSpacingMm) + "\\" + mm(b.columnSpacingMm) + " mm";
+  }
+  if ((a.rowDirection - b.rowDirection).norm() > 1e-4 ||
+      (a.columnDirection - b.columnDirection).norm() > 1e-4) {
+    return "ImageOrientationPatient " + vecText(a.rowDirection) + vecText(a.columnDirection) +
+           " vs " + vecText(b.rowDirection) + vecText(b.columnDirection);
+  }
+  return "";
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// Orders three encoding directions so that the first is closest to L, the second to P, the
+// third to S (greedy on the largest component).
+std::vector<std::size_t> orderLikeLps(const std::vector<Eigen::Vector3d>& dirs) {
+  std::vector<std::size_t> order;
+  std::vector<bool> used(dirs.size(), false);
+  for (int axis = 0; axis < 3; ++axis) {
+    std::size_t best = 0;
+    double bestValue = -1.0;
+    for (std::size_t d = 0; d < dirs.size(); ++d) {
+      if (!used[d] && std::abs(dirs[d][axis]) > bestValue) {
+        bestValue = std::abs(dirs[d][axis]);
+        best = d;
+      }
+    }
+    used[best] = true;
+    order.push_back(best);
+  }
+  return order;
+}
+
+struct Component {
+  std::vector<std::size_t> images;
+  std::set<std::size_t> series;
+};
+
+}  // namespace
+
+ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
+  const auto seriesLabel = [&](std::size_t image) {
+    return scan.series[scan.images[image].seriesIndex].label();
+  };
+  // 1. The study: the one holding velocity images (or the one asked for).
+  std::set<std::string> studies;
+  for (const auto& r : scan.images) {
+    const auto& study = scan.series[r.seriesIndex].studyInstanceUid;
+    if (r.role == ImageRole::Velocity &&
+        (options.studyInstanceUid.empty() || study == options.studyInstanceUid)) {
+      studies.insert(study);
+    }
+  }
+  if (studies.empty()) {
+    std::string message = "no phase-contrast velocity images found in " + scan.root.string();
+    if (!options.studyInstanceUid.empty()) message += " for study " + options.studyInstanceUid;
+    for (const auto& s : scan.series) {
+      if (!s.ignoredReason.empty()) message += "\n  - ignored " + s.label() + ": " + s.ignoredReason;
+    }
+    for (const auto& w : scan.warnings) message += "\n  - " + w;
+    throw InputError(message);
+  }
+  if (studies.size() > 1) {
+    std::string message = "several PC-MRI studies in " + scan.root.string() +
+                          "; choose one with --study:";
+    for (const auto& s : studies) message += "\n  - " + s;
+    throw InputError(message);
+  }
+  const std::string studyUid = *studies.begin();
+
+  // 2. Velocity images by encoding direction.
+  Problems problems;
+  std::vector<Eigen::Vector3d> directions;
+  std::vector<Component> velocity;
+  std::map<std::size_t, std::vector<std::size_t>> magnitudeBySeries;
+  for (std::size_t i = 0; i < scan.images.size(); ++i) {
+    const ImageRecord& r = scan.images[i];
+    if (scan.series[r.seriesIndex].studyInstanceUid != studyUid) continue;
+    if (r.role == ImageRole::Magnitude) {
+      magnitudeBySeries[r.seriesIndex].push_back(i);
+      continue;
+    }
+    std::size_t d = 0;
+    while (d < directions.size() && (directions[d] - r.encodingDirectionLps).norm() > 1e-3) ++d;
+    if (d == directions.size()) {
+      directions.push_back(r.encodingDirectionLps);
+      velocity.emplace_back();
+    }
+    velocity[d].images.push_back(i);
+    velocity[d].series.insert(r.seriesIndex);
+  }
+  if (directions.size() != 3) {
+    std::string message = "expected 3 velocity-encoding directions in study " + studyUid +
+                          ", found " + std::to_string(directions.size()) + ":";
+    for (std::size_t d = 0; d < directions.size(); ++d) {
+      message += "\n  - " + vecText(directions[d]) + " in " + seriesLabel(velocity[d].images[0]);
+    }
+    throw InputError(message);
+  }
+  const Eigen::Matrix3d encodingMatrix = [&] {
+    Eigen::Matrix3d m;
+    for (int d = 0; d < 3; ++d) m.row(d) = directions[d].transpose();
+    return m;
+  }();
+  if (std::abs(encodingMatrix.determinant()) < 0.1) {
+    throw InputError("the three velocity-encoding directions are not independent");
+  }
+  const auto order = orderLikeLps(directions);
+
+  // 3. In-plane geometry must agree across the velocity series.
+  const std::size_t referenceImage = velocity[order[0]].images[0];
+  const ImageRecord& ref = scan.images[referenceImage];
+  for (const auto& component : velocity) {
+    for (std::size_t i : component.images) {
+      const std::string diff = geometryDifference(ref, scan.images[i]);
+      if (!diff.empty()) {
+        problems.add("inconsistent geometry between " + seriesLabel(referenceImage) + " and " +
+                     seriesLabel(i) + ": " + diff + " (e.g. " + scan.images[i].file.string() + ")");
+      }
+    }
+  }
+  problems.throwIfAny("cannot assemble the 4D flow study from " + scan.root.string() + ":");
+
+  // 4. The magnitude series: one whose geometry matches the velocity series.
+  ImportPlan plan;
+  std::vector<std::size_t> matching;
+  for (const auto& [series, images] : magnitudeBySeries) {
+    const std::string diff = geometryDifference(ref, scan.images[images[0]]);
+    if (diff.empty()) {
+      matching.push_back(series);
+    } else {
+      scan.series[series].ignoredReason = "magnitude images whose geometry differs from the "
+                                          "velocity series (" + diff + ")";
+      plan.notes.push_back("not used: " + scan.series[series].label() + ": " +
+                           scan.series[series].ignoredReason);
+    }
+  }
+  const std::size_t imagesPerDirection = velocity[order[0]].images.size();
+  if (matching.size() > 1) {
+    // Prefer the series with as many images as one velocity component.
+    std::vector<std::size_t> sameCount;
+    for (std::size_t s : matching) {
+      if (magnitudeBySeries[s].size() == imagesPerDirection) sameCount.push_back(s);
+    }
+    if (sameCount.size() == 1) matching = sameCount;
+  }
+  if (matching.empty()) {
+    throw InputError("no magnitude series matches the geometry of " + seriesLabel(referenceImage) +
+                     " in " + scan.root.string());
+  }
+  if (matching.size() > 1) {
+    std::string message = "several magnitude series fit the velocity series; remove all but one:";
+    for (std::size_t s : matching) message += "\n  - " + scan.series[s].label();
+    throw InputError(message);
+  }
+  std::array<Component, 4> components;
+  components[0].images = magnitudeBySeries[matching[0]];
+  components[0].series = {matching[0]};
+  for (int e = 0; e < 3; ++e) components[e + 1] = velocity[order[e]];
+
+  // 5. Slices: positions along the slice normal, uniformly spaced, aligned in-plane.
+  const Eigen::Vector3d normal = ref.rowDirection.cross(ref.columnDirection).normalized();
+  std::vector<double> positions;
+  for (const auto& c : components) {
+    for (std::size_t i : c.images) positions.push_back(scan.images[i].positionLps.dot(normal));
+  }
+  std::sort(positions.begin(), positions.end());
+  std::vector<double> slices;
+  const double clusterTolerance = 0.01 * std::min(ref.rowSpacingMm, ref.columnSpacingMm);
+  for (double p : positions) {
+    if (slices.empty() || p - slices.back() > clusterTolerance) slices.push_back(p);
+  }
+  std::vector<double> gaps;
+  for (std::size_t k = 1; k < slices.size(); ++k) gaps.push_back(slices[k] - slices[k - 1]);
+  const double sliceSpacing = gaps.empty() ? ref.rowSpacingMm : median(gaps);
+  for (std::size_t k = 0; k < gaps.size(); ++k) {
+    const double ratio = gaps[k] / sliceSpacing;
+    if (std::abs(ratio - 1.0) <= 0.05) continue;
+    const long missing = std::lround(ratio) - 1;
+    if (missing >= 1 && std::abs(ratio - std::round(ratio)) < 0.05) {
+      problems.add("missing slice: " + std::to_string(missing) + " slice(s) absent in every series "
+                   "between positions " + mm(slices[k]) + " and " + mm(slices[k + 1]) +
+                   " mm along the slice normal " + vecText(normal));
+    } else {
+      problems.add("irregular slice spacing: " + mm(gaps[k]) + " mm between positions " +
+                   mm(slices[k]) + " and " + mm(slices[k + 1]) + " mm (expected " +
+                   mm(sliceSpacing) + " mm)");
+    }
+  }
+  const auto sliceIndex = [&](double p) {
+    return static_cast<std::size_t>(
+        std::lower_bound(slices.begin(), slices.end(), p - clusterTolerance) - slices.begin());
+  };
+  const Eigen::Vector3d inPlaneRef = ref.positionLps - ref.positionLps.dot(normal) * normal;
+  for (const auto& c : components) {
+    for (std::size_t i : c.images) {
+      const ImageRecord& r = scan.images[i];
+      const Eigen::Vector3d inPlane = r.positionLps - r.positionLps.dot(normal) * normal;
+      if ((inPlane - inPlaneRef).norm() > clusterTolerance * 10) {
+        problems.add("slice at " + mm(r.positionLps.dot(normal)) + " mm in " + seriesLabel(i) +
+                     " is shifted in-plane by " + mm((inPlane - inPlaneRef).norm()) + " mm (" +
+                     r.file.string() + ")");
+      }
+    }
+  }
+  problems.throwIfAny("cannot assemble the 4D flow study from " + scan.root.string() + ":");
+
+  // 6. Frames: per component and slice, images ordered by trigger time and matched to the
+  // reference trigger times; duplicates and gaps are reported precisely.
+  const std::size_t nz = slices.size();
+  std::array<std::vector<std::vector<std::size_t>>, 4> bySlice;
+  std::map<std::size_t, int> countFrequency;
+  for (int c = 0; c < 4; ++c) {
+    bySlice[c].assign(nz, {});
+    for (std::size_t i : components[c].images) {
+      bySlice[c][sliceIndex(scan.images[i].positionLps.dot(normal))].push_back(i);
+    }
+    for (auto& list : bySlice[c]) {
+      std::stable_sort(list.begin(), list.end(), [&](std::size_t a, std::size_t b) {
+        return scan.images[a].triggerTimeMs.value_or(0.0) < scan.images[b].triggerTimeMs.value_or(0.0);
+      });
+      ++countFrequency[list.size()];
+      for (std::size_t i : list) {
+        if (list.size() > 1 && !scan.images[i].triggerTimeMs) {
+          problems.add("no TriggerTime (0018,1060) in " + seriesLabel(i) + " (" +
+                       scan.images[i].file.string() + "): frames cannot be ordered");
+        }
+      }
+    }
+  }
+  problems.throwIfAny("cannot assemble the 4D flow study from " + scan.root.string() + ":");
+  const std::size_t frames = std::max_element(countFrequency.begin(), countFrequency.end(),
+                                              [](const auto& a, const auto& b) {
+                                                return a.second < b.second ||
+                                                       (a.second == b.second && a.first < b.first);
+                                              })->first;
+  std::vector<double> reference(frames, 0.0);
+  for (std::size_t f = 0; f < frames; ++f) {
+    std::vector<double> times;
+    for (int c = 0; c < 4; ++c) {
+      for (const auto& list : bySlice[c]) {
+        if (list.size() == frames) times.push_back(scan.images[list[f]].triggerTimeMs.value_or(0.0));
+      }
+    }
+    reference[f] = median(times);
+  }
+  double tolerance = 1e300;
+  for (std::size_t f = 1; f < frames; ++f) tolerance = std::min(tolerance, 0.5 * (reference[f] - reference[f - 1]));
+  static const char* kComponentName[4] = {"magnitude", "velocity 1", "velocity 2", "velocity 3"};
+  for (int c = 0; c < 4; ++c) {
+    plan.placement[c].assign(frames * nz, SIZE_MAX);
+    for (std::size_t k = 0; k < nz; ++k) {
+      const std::string where = "slice " + std::to_string(k) + " (position " + mm(slices[k]) + " mm)";
+      for (std::size_t i : bySlice[c][k]) {
+        const double t = scan.images[i].triggerTimeMs.value_or(0.0);
+        std::size_t best = 0;
+        for (std::size_t f = 1; f < frames; ++f) {
+          if (std::abs(t - reference[f]) < std::abs(t - reference[best])) best = f;
+        }
+        if (frames > 1 && std::abs(t - reference[best]) >= tolerance) {
+          problems.add("unexpected frame in " + seriesLabel(i) + ", " + where + ": trigger time " +
+                       mm(t) + " ms matches no cardiac phase (" + scan.images[i].file.string() + ")");
+          continue;
+        }
+        std::size_t& slot = plan.placement[c][best * nz + k];
+        if (slot != SIZE_MAX) {
+          problems.add("duplicated frame in " + seriesLabel(i) + ", " + where + ", frame " +
+                       std::to_string(best) + " (trigger time " + mm(t) + " ms): " +
+                       scan.images[slot].file.string() + " and " + scan.images[i].file.string());
+          continue;
+        }
+        slot = i;
+      }
+      for (std::size_t f = 0; f < frames; ++f) {
+        if (plan.placement[c][f * nz + k] == SIZE_MAX) {
+          const std::size_t anyImage = components[c].images[0];
+          problems.add("missing frame in " + seriesLabel(anyImage) + " (" + kComponentName[c] +
+                       "), " + where + ", frame " + std::to_string(f) + " (trigger time about " +
+                       mm(reference[f]) + " ms)");
+        }
+      }
+    }
+  }
+
+  // 7. VENC per axis: header value or the override.
+  for (int e = 0; e < 3; ++e) {
+    EncodingAxis& axis = plan.encoding[e];
+    axis.directionLps = directions[order[e]];
+    const ImageRecord& first = scan.images[components[e + 1].images[0]];
+    if (!options.vencOverrideCmS.empty()) {
+      const double v = options.vencOverrideCmS.size() == 1 ? options.vencOverrideCmS[0]
+                                                           : options.vencOverrideCmS.at(e);
+      if (first.vencCmS && std::abs(*first.vencCmS - v) > 1e-6) {
+        plan.notes.push_back("VENC of axis " + std::to_string(e + 1) + " overridden: headers say " +
+                             mm(*first.vencCmS) + " cm/s, using " + mm(v) + " cm/s");
+      }
+      axis.vencCmS = v;
+    } else if (first.vencCmS) {
+      axis.vencCmS = *first.vencCmS;
+    } else {
+      problems.add("VENC unknown for " + seriesLabel(components[e + 1].images[0]) +
+                   " (no vendor VENC tag found; anonymisers often strip them): give it with "
+                   "--venc <cm/s>");
+    }
+  }
+  problems.throwIfAny("cannot assemble the 4D flow study from " + scan.root.string() + ":");
+
+  // 8. Geometry and time.
+  plan.geometry.size = {ref.columns, ref.rows, static_cast<int>(nz)};
+  plan.geometry.spacingMm = Eigen::Vector3d(ref.columnSpacingMm, ref.rowSpacingMm, sliceSpacing);
+  plan.geometry.direction.col(0) = ref.rowDirection;
+  plan.geometry.direction.col(1) = ref.columnDirection;
+  plan.geometry.direction.col(2) = normal;
+  plan.geometry.originLps = scan.images[plan.placement[0][0]].positionLps;
+  plan.triggerTimesMs.assign(frames, 0.0);
+  for (std::size_t f = 0; f < frames; ++f) {
+    for (std::size_t k = 0; k < nz; ++k) {
+      plan.triggerTimesMs[f] += scan.images[plan.placement[0][f * nz + k]].triggerTimeMs.value_or(0.0);
+    }
+    plan.triggerTimesMs[f] /= static_cast<double>(nz);
+  }
+  plan.magnitudeSeries = matching[0];
+  for (int e = 0; e < 3; ++e) plan.velocitySeries[e] = *components[e + 1].series.begin();
+  plan.vendorStyle = scan.series[plan.velocitySeries[0]].vendorStyle;
+  for (std::size_t s = 0; s < scan.series.size(); ++s) {
+    const auto& summary = scan.series[s];
+    if (summary.imageCount == 0 && !summary.ignoredReason.empty()) {
+      plan.notes.push_back("ignored " + summary.label() + ": " + summary.ignoredReason);
+    }
+  }
+  return plan;
+}
+
+}  // namespace flowlens::dicom

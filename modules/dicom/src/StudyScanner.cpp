@@ -1,0 +1,262 @@
+#include "flowlens/dicom/StudyScanner.h"
+
+#include <dcmtk/dcmdata/dcxfer.h>
+
+#include <algorithm>
+#include <map>
+#include <mutex>
+#include <set>
+
+#include "DcmtkCodecs.h"
+#include "DicomAttributes.h"
+#include "VendorRecognition.h"
+#include "flowlens/core/Error.h"
+#include "flowlens/core/ParallelFor.h"
+
+namespace fs = std::filesystem;
+
+namespace flowlens::dicom {
+
+std::string SeriesSummary::label() const {
+  return "series " + std::to_string(seriesNumber) + " '" + description + "' (" +
+         seriesInstanceUid + ")";
+}
+
+namespace {
+
+using namespace detail;
+
+// Values DCMTK keeps on disk instead of in memory while headers are read: the pixel data.
+constexpr Uint32 kMaxHeaderValueLength = 4096;
+
+struct ParsedFile {
+  bool isDicom = false;
+  std::string warning;
+  std::vector<fs::path> referencedFiles;  // from a DICOMDIR
+  SeriesSummary series;
+  StudyInfo study;
+  PatientInfo patient;
+  FileRecognition recognition;
+};
+
+// Files a DICOMDIR lists, as paths below its folder.
+std::vector<fs::path> referencedFiles(DcmDataset& ds, const fs::path& dicomdir) {
+  std::vector<fs::path> files;
+  DcmSequenceOfItems* records = nullptr;
+  if (ds.findAndGetSequence(DCM_DirectoryRecordSequence, records).bad() || records == nullptr) {
+    return files;
+  }
+  for (unsigned long i = 0; i < records->card(); ++i) {
+    OFString parts;
+    if (records->getItem(i)->findAndGetOFStringArray(DCM_ReferencedFileID, parts).good()) {
+      fs::path p = dicomdir.parent_path();
+      std::string part;
+      for (char c : std::string(parts.c_str()) + "\\") {
+        if (c == '\\') {
+          if (!part.empty()) p /= part;
+          part.clear();
+        } else {
+          part += c;
+        }
+      }
+      files.push_back(p);
+    }
+  }
+  return files;
+}
+
+// Expected bytes of native pixel data; 0 when compressed (encapsulated).
+std::size_t nativePixelBytes(DcmDataset& ds, const ImageRecord& r, long frames) {
+  if (DcmXfer(ds.getOriginalXfer()).isEncapsulated()) return 0;
+  return static_cast<std::size_t>(r.rows) * r.columns * frames * (r.bitsAllocated / 8);
+}
+
+ParsedFile parseFile(const fs::path& file) {
+  ParsedFile out;
+  DcmFileFormat format;
+  const OFCondition status = format.loadFile(file.c_str(), EXS_Unknown, EGL_noChange,
+                                             kMaxHeaderValueLength, ERM_autoDetect);
+  DcmDataset& ds = *format.getDataset();
+  const std::string sopClass = text(ds, DCM_SOPClassUID);
+  if (status.bad() || sopClass.empty()) {
+    const bool looksDicom = status.good() || ds.card() > 3;
+    out.warning = (looksDicom ? "unreadable or truncated DICOM file " : "not a DICOM file ") +
+                  file.string() + " (" + (status.bad() ? status.text() : "no SOP Class UID") +
+                  "): skipped";
+    return out;
+  }
+  out.isDicom = true;
+  if (sopClass == UID_MediaStorageDirectoryStorage) {
+    out.referencedFiles = referencedFiles(ds, file);
+    return out;
+  }
+  SeriesSummary& s = out.series;
+  s.studyInstanceUid = text(ds, DCM_StudyInstanceUID);
+  s.seriesInstanceUid = text(ds, DCM_SeriesInstanceUID);
+  s.frameOfReferenceUid = text(ds, DCM_FrameOfReferenceUID);
+  s.seriesNumber = static_cast<int>(number(ds, DCM_SeriesNumber).value_or(0.0));
+  s.description = text(ds, DCM_SeriesDescription);
+  s.modality = text(ds, DCM_Modality);
+  s.manufacturer = text(ds, DCM_Manufacturer);
+  out.patient = {text(ds, DCM_PatientName), text(ds, DCM_PatientID), text(ds, DCM_PatientBirthDate),
+                 text(ds, DCM_PatientSex)};
+  out.study.studyInstanceUid = s.studyInstanceUid;
+  out.study.studyDate = text(ds, DCM_StudyDate);
+  out.study.studyDescription = text(ds, DCM_StudyDescription);
+  out.study.frameOfReferenceUid = s.frameOfReferenceUid;
+  out.study.manufacturer = s.manufacturer;
+  out.study.modelName = text(ds, DCM_ManufacturerModelName);
+  out.study.fieldStrengthT = number(ds, DCM_MagneticFieldStrength).value_or(0.0);
+
+  if (s.modality != "MR") {
+    out.recognition.ignoredReason = "modality " + (s.modality.empty() ? "missing" : s.modality) +
+                                    ", not MR";
+    return out;
+  }
+  ImageRecord base;
+  base.file = file;
+  base.rows = static_cast<int>(number(ds, DCM_Rows).value_or(0.0));
+  base.columns = static_cast<int>(number(ds, DCM_Columns).value_or(0.0));
+  base.bitsAllocated = static_cast<int>(number(ds, DCM_BitsAllocated).value_or(16.0));
+  base.bitsStored = static_cast<int>(number(ds, DCM_BitsStored).value_or(base.bitsAllocated));
+  base.pixelRepresentation = static_cast<int>(number(ds, DCM_PixelRepresentation).value_or(0.0));
+  DcmElement* pixels = nullptr;
+  if (ds.findAndGetElement(DCM_PixelData, pixels).bad() || base.rows <= 0 || base.columns <= 0) {
+    out.recognition.ignoredReason = "no image pixel data";
+    return out;
+  }
+  if (base.bitsAllocated != 8 && base.bitsAllocated != 16) {
+    out.recognition.ignoredReason = "Bits Allocated " + std::to_string(base.bitsAllocated) +
+                                    " not supported (8 or 16)";
+    return out;
+  }
+  const E_TransferSyntax xfer = ds.getOriginalXfer();
+  if (!canDecode(xfer)) {
+    out.warning = file.string() + ": transfer syntax " + DcmXfer(xfer).getXferName() +
+                  " cannot be decoded by this build's DCMTK (transcode it, e.g. gdcmconv --raw): "
+                  "skipped";
+    out.isDicom = false;
+    return out;
+  }
+  const long frames = static_cast<long>(number(ds, DCM_NumberOfFrames).value_or(1.0));
+  const std::size_t expected = nativePixelBytes(ds, base, frames);
+  if (expected > 0 && (pixels->getLength() < expected || fs::file_size(file) < expected)) {
+    out.warning = "truncated DICOM file " + file.string() + " (pixel data shorter than " +
+                  std::to_string(expected) + " bytes): skipped";
+    out.isDicom = false;
+    return out;
+  }
+
+  if (sopClass == UID_EnhancedMRImageStorage) {
+    out.recognition = recogniseEnhanced(ds, base);
+    return out;
+  }
+  const auto ipp = vector3(ds, DCM_ImagePositionPatient);
+  const auto row = vector3(ds, DCM_ImageOrientationPatient, 0);
+  const auto col = vector3(ds, DCM_ImageOrientationPatient, 3);
+  const auto spacingRow = number(ds, DCM_PixelSpacing, 0);
+  const auto spacingCol = number(ds, DCM_PixelSpacing, 1);
+  if (!ipp || !row || !col || !spacingRow || !spacingCol) {
+    out.recognition.ignoredReason = "no ImagePositionPatient / ImageOrientationPatient / "
+                                    "PixelSpacing";
+    return out;
+  }
+  base.positionLps = *ipp;
+  base.rowDirection = row->normalized();
+  base.columnDirection = col->normalized();
+  base.rowSpacingMm = *spacingRow;
+  base.columnSpacingMm = *spacingCol;
+  base.triggerTimeMs = number(ds, DCM_TriggerTime);
+  out.recognition = recogniseClassic(ds, base);
+  return out;
+}
+
+// Every regular file below root, in a stable order.
+std::vector<fs::path> listFiles(const fs::path& root) {
+  std::vector<fs::path> files;
+  if (fs::is_regular_file(root)) {
+    files.push_back(root);
+    return files;
+  }
+  for (const auto& entry : fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied)) {
+    if (entry.is_regular_file()) files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
+ScanResult scanDirectory(const fs::path& root, const Progress& progress) {
+  if (!fs::exists(root)) {
+    throw InputError("input not found: " + root.string());
+  }
+  registerDcmtkCodecs();
+  ScanResult result;
+  result.root = root;
+  std::vector<fs::path> files = listFiles(root);
+  std::set<fs::path> known;
+  for (const auto& f : files) known.insert(fs::weakly_canonical(f));
+
+  std::vector<ParsedFile> parsed(files.size());
+  std::size_t begin = 0;
+  // Parse in passes: a DICOMDIR may add files that were not below root.
+  while (begin < files.size()) {
+    const std::size_t end = files.size();
+    parsed.resize(end);
+    parallelFor(begin, end, [&](std::size_t i) {
+      if (!progress.cancelRequested()) parsed[i] = parseFile(files[i]);
+    });
+    progress.throwIfCancelled();
+    progress.report("reading DICOM headers", 1.0);
+    for (std::size_t i = begin; i < end; ++i) {
+      for (const auto& ref : parsed[i].referencedFiles) {
+        if (fs::is_regular_file(ref) && known.insert(fs::weakly_canonical(ref)).second) {
+          files.push_back(ref);
+        } else if (!fs::is_regular_file(ref)) {
+          result.warnings.push_back("DICOMDIR " + files[i].string() + " lists missing file " +
+                                    ref.string());
+        }
+      }
+    }
+    begin = end;
+  }
+
+  result.filesSeen = files.size();
+  std::map<std::string, std::size_t> seriesIndex;
+  std::set<std::string> studiesSeen;
+  bool havePatient = false;
+  for (std::size_t i = 0; i < parsed.size(); ++i) {
+    ParsedFile& p = parsed[i];
+    if (!p.warning.empty()) result.warnings.push_back(p.warning);
+    if (!p.isDicom || !p.referencedFiles.empty() || p.series.seriesInstanceUid.empty()) continue;
+    auto [it, inserted] = seriesIndex.try_emplace(p.series.seriesInstanceUid, result.series.size());
+    if (inserted) result.series.push_back(p.series);
+    SeriesSummary& s = result.series[it->second];
+    ++s.fileCount;
+    if (s.vendorStyle.empty()) s.vendorStyle = p.recognition.vendorStyle;
+    if (s.vencSource.empty()) s.vencSource = p.recognition.vencSource;
+    if (!p.recognition.ignoredReason.empty()) {
+      if (s.ignoredReason.empty()) s.ignoredReason = p.recognition.ignoredReason;
+      continue;
+    }
+    for (ImageRecord& r : p.recognition.images) {
+      r.seriesIndex = it->second;
+      ++s.imageCount;
+      ++(r.role == ImageRole::Magnitude ? s.magnitudeImages : s.velocityImages);
+      result.images.push_back(std::move(r));
+    }
+    if (!havePatient && !p.recognition.images.empty()) {
+      result.patient = p.patient;
+      havePatient = true;
+    }
+    if (studiesSeen.insert(p.study.studyInstanceUid).second) result.studies.push_back(p.study);
+  }
+  // A series with some usable images is not ignored as a whole.
+  for (auto& s : result.series) {
+    if (s.imageCount > 0) s.ignoredReason.clear();
+  }
+  return result;
+}
+
+}  // namespace flowlens::dicom

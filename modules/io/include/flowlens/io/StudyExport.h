@@ -1,0 +1,20 @@
+#pragma once
+// Writes a FlowSeries as a ParaView-readable study: study.pvd listing frames/frame_NNN.vti (point
+// arrays `velocity`, cm/s along LPS, and `magnitude`), and study.json with metadata and
+// provenance. The directory appears complete or not at all (StagedDirectory).
+
+#include <filesystem>
+
+#include "flowlens/core/FlowSeries.h"
+#include "flowlens/core/Progress.h"
+
+namespace flowlens::io {
+
+void exportStudy(const FlowSeries& series, const std::filesystem::path& outputDirectory,
+                 const Progress& progress = {});
+
+// Reads a study written by exportStudy back into memory (pixel data and geometry; metadata is
+// in study.json). Throws InputError naming the file at fault.
+FlowSeries importExportedStudy(const std::filesystem::path& directory);
+
+}  // namespace flowlens::io

@@ -1,0 +1,69 @@
+#include "flowlens/io/StudyExport.h"
+
+#include <cstdio>
+#include <fstream>
+
+#include "flowlens/core/AtomicOutput.h"
+#include "flowlens/core/Error.h"
+#include "flowlens/io/PvdFile.h"
+#include "flowlens/io/StudyJson.h"
+#include "flowlens/io/VtiFile.h"
+
+namespace fs = std::filesystem;
+
+namespace flowlens::io {
+
+void exportStudy(const FlowSeries& series, const fs::path& outputDirectory,
+                 const Progress& progress) {
+  series.checkConsistent();
+  StagedDirectory out(outputDirectory);
+  fs::create_directories(out.path() / "frames");
+  std::vector<PvdEntry> entries;
+  for (std::size_t f = 0; f < series.frameCount(); ++f) {
+    progress.throwIfCancelled();
+    progress.report("writing frames", static_cast<double>(f) / series.frameCount());
+    char name[32];
+    std::snprintf(name, sizeof name, "frames/frame_%03zu.vti", f);
+    const auto& v = series.velocityCmS[f];
+    writeVti(out.path() / name, series.geometry,
+             {{"velocity", {v[0], v[1], v[2]}, {}}, {"magnitude", {series.magnitude[f]}, {}}});
+    entries.push_back({series.triggerTimesMs[f], name});
+  }
+  writePvd(out.path() / "study.pvd", entries);
+  writeTextFileAtomically(out.path() / "study.json", studyToJson(series).dump(2) + "\n");
+  out.commit();
+  progress.report("writing frames", 1.0);
+}
+
+FlowSeries importExportedStudy(const fs::path& directory) {
+  const auto entries = readPvd(directory / "study.pvd");
+  if (entries.empty()) {
+    throw InputError("no frames listed in " + (directory / "study.pvd").string());
+  }
+  FlowSeries s;
+  for (std::size_t f = 0; f < entries.size(); ++f) {
+    VtiContents vti = readVti(directory / entries[f].relativeFile);
+    if (f == 0) {
+      s.allocate(vti.geometry, entries.size());
+    }
+    auto velocity = vti.array("velocity");
+    if (velocity.size() != 3 || velocity[0].size() != s.geometry.voxelCount()) {
+      throw InputError("velocity in " + entries[f].relativeFile + " does not match frame 0");
+    }
+    for (int c = 0; c < 3; ++c) s.velocityCmS[f][c] = std::move(velocity[c]);
+    s.magnitude[f] = vti.array("magnitude").at(0);
+    s.triggerTimesMs[f] = entries[f].time;
+  }
+  std::ifstream json(directory / "study.json");
+  if (json) {
+    const auto j = nlohmann::json::parse(json);
+    for (int e = 0; e < 3; ++e) {
+      const auto& axis = j.at("encoding").at(e);
+      s.encoding[e].vencCmS = axis.at("venc_cm_per_s").get<double>();
+      for (int c = 0; c < 3; ++c) s.encoding[e].directionLps[c] = axis.at("direction_lps").at(c);
+    }
+  }
+  return s;
+}
+
+}  // namespace flowlens::io

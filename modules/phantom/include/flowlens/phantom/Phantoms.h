@@ -1,0 +1,96 @@
+#pragma once
+// The built-in phantoms. All dimensions in mm, speeds in cm/s.
+
+#include <vector>
+
+#include "flowlens/phantom/FlowPhantom.h"
+
+namespace flowlens::phantom {
+
+// A curved tube like an aortic arch: an ascending leg (anterior, flow towards S), a half-circle
+// arch over the top in the P-S plane, and a descending leg (posterior, flow towards I).
+// Axial flow is Poiseuille with the systolic waveform; a helical secondary flow swirls about the
+// centreline with peak speed helixRatio * axial peak.
+struct AorticArchParams {
+  double archRadiusMm = 35.0;
+  double tubeRadiusMm = 11.0;
+  double legLengthMm = 80.0;
+  double peakAxialCmS = 120.0;
+  double helixRatio = 0.15;
+};
+
+class AorticArchPhantom final : public FlowPhantom {
+ public:
+  explicit AorticArchPhantom(AorticArchParams p = {}) : p_(p) {}
+  std::string name() const override { return "aorta"; }
+  Eigen::Vector3d velocityCmS(const Eigen::Vector3d& lps, double phase) const override;
+  bool insideLumen(const Eigen::Vector3d& lps) const override;
+  double peakSpeedCmS() const override;
+  const AorticArchParams& params() const { return p_; }
+
+  // Closest centreline point to a position: its distance (mm) and the unit flow direction there.
+  struct CentrelinePoint {
+    double distanceMm;
+    Eigen::Vector3d point;
+    Eigen::Vector3d tangent;
+  };
+  CentrelinePoint closestCentrelinePoint(const Eigen::Vector3d& lps) const;
+
+ private:
+  AorticArchParams p_;
+};
+
+// A straight vessel along S with a saccular (spherical) aneurysm on its P side. The vessel has
+// Poiseuille flow towards S; the sac holds a divergence-free recirculating vortex whose rotation
+// axis is L, turning so that it moves with the parent flow at the neck.
+struct AneurysmParams {
+  double vesselRadiusMm = 6.0;
+  double vesselLengthMm = 120.0;
+  double sacRadiusMm = 12.0;
+  double neckOffsetMm = 14.0;  // distance from the vessel axis to the sac centre
+  double peakAxialCmS = 80.0;
+  double vortexPeakRatio = 0.4;  // peak vortex speed / peak axial speed
+};
+
+class AneurysmPhantom final : public FlowPhantom {
+ public:
+  explicit AneurysmPhantom(AneurysmParams p = {}) : p_(p) {}
+  std::string name() const override { return "aneurysm"; }
+  Eigen::Vector3d velocityCmS(const Eigen::Vector3d& lps, double phase) const override;
+  bool insideLumen(const Eigen::Vector3d& lps) const override;
+  double peakSpeedCmS() const override { return p_.peakAxialCmS; }
+  bool insideSac(const Eigen::Vector3d& lps) const;
+  bool insideVessel(const Eigen::Vector3d& lps) const;
+
+ private:
+  AneurysmParams p_;
+};
+
+// A torus in the L-P plane with circular flow about the S axis whose time dependence is a single
+// scalar factor: v(x, t) = s(t) u(x), so the mean-free field has exactly one POD mode.
+struct TorusParams {
+  double majorRadiusMm = 40.0;
+  double minorRadiusMm = 10.0;
+  double peakCmS = 60.0;
+};
+
+class TorusPhantom final : public FlowPhantom {
+ public:
+  explicit TorusPhantom(TorusParams p = {}) : p_(p) {}
+  std::string name() const override { return "torus"; }
+  Eigen::Vector3d velocityCmS(const Eigen::Vector3d& lps, double phase) const override;
+  bool insideLumen(const Eigen::Vector3d& lps) const override;
+  double peakSpeedCmS() const override { return p_.peakCmS; }
+  // The scalar time factor s(phase), in [0.2, 1].
+  static double timeFactor(double phase);
+
+ private:
+  TorusParams p_;
+};
+
+// Creates a phantom by name ("aorta", "aneurysm", "torus") scaled so that its peak speed is
+// `peakSpeedCmS`; throws InputError for an unknown name.
+std::unique_ptr<FlowPhantom> makePhantom(const std::string& name, double peakSpeedCmS);
+std::vector<std::string> phantomNames();
+
+}  // namespace flowlens::phantom

@@ -1,0 +1,81 @@
+#include <algorithm>
+#include <cmath>
+
+#include "flowlens/phantom/Phantoms.h"
+
+namespace flowlens::phantom {
+namespace {
+
+const Eigen::Vector3d kP = Eigen::Vector3d::UnitY();
+const Eigen::Vector3d kS = Eigen::Vector3d::UnitZ();
+
+// Speed of the swirl relative to its peak at radius fraction x in [0, 1]: 4x(1-x), peak 1 at 1/2.
+double swirlProfile(double x) { return 4.0 * x * (1.0 - x); }
+
+}  // namespace
+
+AorticArchPhantom::CentrelinePoint AorticArchPhantom::closestCentrelinePoint(
+    const Eigen::Vector3d& lps) const {
+  // The arch centre sits so that the whole shape is centred along S on the phantom centre.
+  const Eigen::Vector3d q = local(lps);
+  const double archCentreS = 0.5 * (p_.legLengthMm - p_.archRadiusMm);
+  const Eigen::Vector3d archCentre = archCentreS * kS;
+  const double R = p_.archRadiusMm;
+
+  CentrelinePoint best{1e300, {}, {}};
+  auto consider = [&](const Eigen::Vector3d& point, const Eigen::Vector3d& tangent) {
+    const double d = (q - point).norm();
+    if (d < best.distanceMm) {
+      best = {d, point, tangent};
+    }
+  };
+  // Legs: ascending at P = -R (flow +S), descending at P = +R (flow -S).
+  const double sTop = archCentreS;
+  const double sBottom = archCentreS - p_.legLengthMm;
+  const double s = std::clamp(q.z(), sBottom, sTop);
+  consider(Eigen::Vector3d(0.0, -R, s), kS);
+  consider(Eigen::Vector3d(0.0, R, s), -kS);
+  // Arch: points archCentre + R(-cos t P + sin t S), t in [0, pi], flow towards increasing t.
+  const Eigen::Vector3d r = q - archCentre;
+  if (r.z() >= 0.0) {
+    const double t = std::atan2(r.z(), -r.y());
+    const Eigen::Vector3d point = archCentre + R * (-std::cos(t) * kP + std::sin(t) * kS);
+    const Eigen::Vector3d tangent = std::sin(t) * kP + std::cos(t) * kS;
+    consider(point, tangent);
+  }
+  best.point += centreLps();
+  return best;
+}
+
+bool AorticArchPhantom::insideLumen(const Eigen::Vector3d& lps) const {
+  return closestCentrelinePoint(lps).distanceMm <= p_.tubeRadiusMm;
+}
+
+Eigen::Vector3d AorticArchPhantom::velocityCmS(const Eigen::Vector3d& lps, double phase) const {
+  const CentrelinePoint c = closestCentrelinePoint(lps);
+  if (c.distanceMm > p_.tubeRadiusMm) {
+    return Eigen::Vector3d::Zero();
+  }
+  const double w = systolicWaveform(phase);
+  const double x = c.distanceMm / p_.tubeRadiusMm;
+  Eigen::Vector3d v = p_.peakAxialCmS * w * (1.0 - x * x) * c.tangent;
+  if (c.distanceMm > 1e-9) {
+    const Eigen::Vector3d radial = (lps - c.point) / c.distanceMm;
+    const Eigen::Vector3d azimuthal = c.tangent.cross(radial);
+    v += p_.helixRatio * p_.peakAxialCmS * w * swirlProfile(x) * azimuthal;
+  }
+  return v;
+}
+
+double AorticArchPhantom::peakSpeedCmS() const {
+  double peak = 0.0;
+  for (int n = 0; n <= 1000; ++n) {
+    const double x = n / 1000.0;
+    const double axial = 1.0 - x * x;
+    const double swirl = p_.helixRatio * swirlProfile(x);
+    peak = std::max(peak, std::hypot(axial, swirl));
+  }
+  return peak * p_.peakAxialCmS;  // the waveform peaks at 1
+}
+
+}  // namespace flowlens::phantom

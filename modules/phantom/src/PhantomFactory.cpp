@@ -1,0 +1,32 @@
+#include "flowlens/core/Error.h"
+#include "flowlens/phantom/Phantoms.h"
+
+namespace flowlens::phantom {
+
+std::vector<std::string> phantomNames() { return {"aorta", "aneurysm", "torus"}; }
+
+std::unique_ptr<FlowPhantom> makePhantom(const std::string& name, double peakSpeedCmS) {
+  if (!(peakSpeedCmS > 0.0)) {
+    throw InputError("phantom peak speed must be positive (cm/s), got " +
+                     std::to_string(peakSpeedCmS));
+  }
+  if (name == "aorta") {
+    AorticArchParams p;
+    const double unitPeak = AorticArchPhantom(p).peakSpeedCmS() / p.peakAxialCmS;
+    p.peakAxialCmS = peakSpeedCmS / unitPeak;
+    return std::make_unique<AorticArchPhantom>(p);
+  }
+  if (name == "aneurysm") {
+    AneurysmParams p;
+    p.peakAxialCmS = peakSpeedCmS;
+    return std::make_unique<AneurysmPhantom>(p);
+  }
+  if (name == "torus") {
+    TorusParams p;
+    p.peakCmS = peakSpeedCmS;
+    return std::make_unique<TorusPhantom>(p);
+  }
+  throw InputError("unknown phantom '" + name + "' (known: aorta, aneurysm, torus)");
+}
+
+}  // namespace flowlens::phantom
