@@ -1,1 +1,34 @@
-# tests added below
+find_package(GTest REQUIRED)
+find_package(DCMTK REQUIRED CONFIG)  # the bad-input tests edit DICOM copies
+include(GoogleTest)
+
+add_library(flowlens_test_support STATIC support/TestSupport.cpp)
+target_include_directories(flowlens_test_support PUBLIC support)
+target_link_libraries(flowlens_test_support PUBLIC FlowLens::core FlowLens::phantom FlowLens::dicom
+                      FlowLens::io GTest::gtest)
+target_compile_definitions(flowlens_test_support PUBLIC
+  FLOWLENS_CLI="$<TARGET_FILE:flowlens-cli>" FLOWLENS_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/integration")
+
+flowlens_add_gtest(core_tests
+  SOURCES unit/core/GeometryTest.cpp unit/core/AtomicOutputTest.cpp unit/core/ParallelForTest.cpp
+          unit/core/Polynomial3Test.cpp
+  DEPS FlowLens::core flowlens_test_support)
+flowlens_add_gtest(phantom_tests
+  SOURCES unit/phantom/PhantomFieldTest.cpp unit/phantom/ForwardModelTest.cpp
+  DEPS FlowLens::phantom flowlens_test_support)
+flowlens_add_gtest(io_tests
+  SOURCES unit/io/VtiRoundTripTest.cpp
+  DEPS FlowLens::io flowlens_test_support)
+flowlens_add_gtest(dicom_tests
+  SOURCES unit/dicom/RoundTripTest.cpp unit/dicom/BadInputTest.cpp
+  DEPS FlowLens::dicom flowlens_test_support DCMTK::dcmdata)
+flowlens_add_gtest(peer_tests
+  SOURCES integration/PeerToolsTest.cpp
+  DEPS FlowLens::dicom flowlens_test_support
+  LABEL peers)
+flowlens_add_gtest(cli_tests
+  SOURCES integration/CliTest.cpp
+  DEPS flowlens_test_support
+  LABEL integration)
+add_dependencies(cli_tests flowlens-cli)
+add_dependencies(peer_tests flowlens-cli)

@@ -24,10 +24,9 @@ DcmItem* newItem(DcmItem& parent, const DcmTagKey& sequence) {
 }
 
 void putFloat64s(DcmItem& item, const DcmTagKey& key, const Eigen::Vector3d& v) {
-  for (unsigned long i = 0; i < 3; ++i) {
-    if (item.putAndInsertFloat64(key, v[static_cast<int>(i)], i).bad()) {
-      throw InputError("DICOM writer: cannot set " + std::string(DcmTag(key).getTagName()));
-    }
+  const Float64 values[3] = {v[0], v[1], v[2]};
+  if (item.putAndInsertFloat64Array(key, values, 3).bad()) {
+    throw InputError("DICOM writer: cannot set " + std::string(DcmTag(key).getTagName()));
   }
 }
 
@@ -68,8 +67,12 @@ void writeSharedGroups(DcmItem& shared, const StudyContext& ctx, int role) {
   putString(*timing, DCM_GradientEchoTrainLength, "1");
   putString(*timing, DCM_GradientOutputType, "DB_DT");
   putString(*timing, DCM_GradientOutput, "50");
-  timing->insertEmptyElement(DCM_SpecificAbsorptionRateSequence);
-  timing->insertEmptyElement(DCM_OperatingModeSequence);
+  DcmItem* sar = newItem(*timing, DCM_SpecificAbsorptionRateSequence);
+  putString(*sar, DCM_SpecificAbsorptionRateDefinition, "IEC_WHOLE_BODY");
+  sar->putAndInsertFloat64(DCM_SpecificAbsorptionRateValue, 0.4);
+  DcmItem* mode = newItem(*timing, DCM_OperatingModeSequence);
+  putString(*mode, DCM_OperatingModeType, "GRADIENT");
+  putString(*mode, DCM_OperatingMode, "IEC_NORMAL");
 
   DcmItem* fov = newItem(shared, DCM_MRFOVGeometrySequence);
   putString(*fov, DCM_InPlanePhaseEncodingDirection, "COLUMN");
@@ -105,6 +108,16 @@ void writeSharedGroups(DcmItem& shared, const StudyContext& ctx, int role) {
   putString(*transmit, DCM_TransmitCoilType, "BODY");
   putString(*newItem(shared, DCM_MRAveragesSequence), DCM_NumberOfAverages, "1");
 
+  if (!phase) {
+    // The magnitude comes from the same phase-contrast acquisition, so the IOD wants the
+    // MR Velocity Encoding macro here too: one item per encoding direction.
+    for (const auto& axis : acq.encoding) {
+      DcmItem* encoding = newItem(shared, DCM_MRVelocityEncodingSequence);
+      putFloat64s(*encoding, DCM_VelocityEncodingDirection, axis.directionLps);
+      encoding->putAndInsertFloat64(DCM_VelocityEncodingMinimumValue, -axis.vencCmS);
+      encoding->putAndInsertFloat64(DCM_VelocityEncodingMaximumValue, axis.vencCmS);
+    }
+  }
   DcmItem* anatomy = newItem(shared, DCM_FrameAnatomySequence);
   putCode(*newItem(*anatomy, DCM_AnatomicRegionSequence), "43799004", "SCT", "Thorax");
   putString(*anatomy, DCM_FrameLaterality, "U");
@@ -140,8 +153,8 @@ void writeFrame(DcmItem& frame, const StudyContext& ctx, int role, std::size_t f
   putString(*content, DCM_StackID, "1");
   content->putAndInsertUint32(DCM_InStackPositionNumber, static_cast<Uint32>(k + 1));
   content->putAndInsertUint32(DCM_TemporalPositionIndex, static_cast<Uint32>(f + 1));
-  content->putAndInsertUint32(DCM_DimensionIndexValues, static_cast<Uint32>(k + 1), 0);
-  content->putAndInsertUint32(DCM_DimensionIndexValues, static_cast<Uint32>(f + 1), 1);
+  const Uint32 indexValues[2] = {static_cast<Uint32>(k + 1), static_cast<Uint32>(f + 1)};
+  content->putAndInsertUint32Array(DCM_DimensionIndexValues, indexValues, 2);
 
   const Eigen::Vector3d position = g.lpsFromIjk(Eigen::Vector3d(0.0, 0.0, k));
   putString(*newItem(frame, DCM_PlanePositionSequence), DCM_ImagePositionPatient,
@@ -149,6 +162,7 @@ void writeFrame(DcmItem& frame, const StudyContext& ctx, int role, std::size_t f
   DcmItem* cardiac = newItem(frame, DCM_CardiacSynchronizationSequence);
   cardiac->putAndInsertFloat64(DCM_NominalCardiacTriggerDelayTime, acq.triggerTimesMs[f]);
   cardiac->putAndInsertFloat64(DCM_ActualCardiacTriggerDelayTime, acq.triggerTimesMs[f]);
+  cardiac->putAndInsertFloat64(DCM_RRIntervalTimeNominal, ctx.options.rrIntervalMs);
   DcmItem* type = newItem(frame, DCM_MRImageFrameTypeSequence);
   putString(*type, DCM_FrameType,
             phase ? "ORIGINAL\\PRIMARY\\FLOW_ENCODED\\VELOCITY" : "ORIGINAL\\PRIMARY\\FLOW_ENCODED\\NONE");
@@ -184,7 +198,7 @@ void writeEnhancedObject(const StudyContext& ctx, int role, const fs::path& file
   putString(ds, DCM_ResonantNucleus, "1H");
   putString(ds, DCM_KSpaceFiltering, "NONE");
   putString(ds, DCM_MagneticFieldStrength, "3");
-  putString(ds, DCM_ImagingFrequency, "123.25");
+  putString(ds, DCM_ApplicableSafetyStandardAgency, "IEC");
   putString(ds, DCM_BurnedInAnnotation, "NO");
   putString(ds, DCM_LossyImageCompression, "00");
   putString(ds, DCM_PresentationLUTShape, "IDENTITY");
@@ -193,7 +207,6 @@ void writeEnhancedObject(const StudyContext& ctx, int role, const fs::path& file
   putString(ds, DCM_PulseSequenceName, "FL3D_PC");
   putString(ds, DCM_MRAcquisitionType, "3D");
   putString(ds, DCM_EchoPulseSequence, "GRADIENT");
-  putString(ds, DCM_MultipleSpinEcho, "NO");
   putString(ds, DCM_MultiPlanarExcitation, "NO");
   putString(ds, DCM_PhaseContrast, "YES");
   for (const auto& axis : acq.encoding) {

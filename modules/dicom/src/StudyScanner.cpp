@@ -65,9 +65,11 @@ std::vector<fs::path> referencedFiles(DcmDataset& ds, const fs::path& dicomdir) 
   return files;
 }
 
-// Expected bytes of native pixel data; 0 when compressed (encapsulated).
+// Expected bytes of native pixel data; 0 when compressed (encapsulated or deflated), where the
+// file size says nothing about the pixel data's.
 std::size_t nativePixelBytes(DcmDataset& ds, const ImageRecord& r, long frames) {
-  if (DcmXfer(ds.getOriginalXfer()).isEncapsulated()) return 0;
+  const DcmXfer xfer(ds.getOriginalXfer());
+  if (xfer.isEncapsulated() || xfer.getStreamCompression() != ESC_none) return 0;
   return static_cast<std::size_t>(r.rows) * r.columns * frames * (r.bitsAllocated / 8);
 }
 

@@ -1,0 +1,92 @@
+#include "TestSupport.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <random>
+
+#include "flowlens/phantom/Phantoms.h"
+
+namespace fs = std::filesystem;
+
+namespace flowlens::test {
+
+TempDir::TempDir(const std::string& tag) {
+  static int counter = 0;
+  path_ = fs::temp_directory_path() /
+          ("flowlens-test-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  fs::remove_all(path_);
+  fs::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ignored;
+  fs::remove_all(path_, ignored);
+}
+
+phantom::SimulatedAcquisition simulateSmallStudy(const SmallStudySpec& spec) {
+  Eigen::Matrix3d sagittal;
+  sagittal << 0, 0, -1, 1, 0, 0, 0, -1, 0;
+  const Eigen::Matrix3d direction =
+      rotationFromLpsAnglesDeg(spec.tiltDeg[0], spec.tiltDeg[1], spec.tiltDeg[2]) * sagittal;
+  const Eigen::Vector3d centre(4.0, -12.0, 20.0);
+  phantom::AcquisitionParams params;
+  params.geometry = phantom::centredGrid(spec.size, spec.spacingMm, direction, centre);
+  params.frames = spec.frames;
+  params.snr = spec.snr;
+  params.seed = spec.seed;
+  params.encoding = dicom::encodingAxesFor(spec.style, params.geometry, spec.vencCmS);
+  if (spec.eddyOrder >= 0) {
+    params.background = phantom::EddyCurrentField::random(spec.eddyOrder, spec.eddyAmplitudeCmS,
+                                                          params.geometry, spec.seed);
+  }
+  auto flow = phantom::makePhantom(spec.shape, spec.peakCmS);
+  flow->setCentre(centre);
+  flow->setBodySemiAxes(phantom::bodySemiAxesFor(params.geometry));
+  return phantom::simulateAcquisition(*flow, params);
+}
+
+phantom::SimulatedAcquisition writeSmallStudy(const SmallStudySpec& spec, const fs::path& directory) {
+  auto acquisition = simulateSmallStudy(spec);
+  dicom::StudyWriteOptions options;
+  options.style = spec.style;
+  dicom::writePhantomStudy(acquisition, options, directory);
+  return acquisition;
+}
+
+void copyShuffledRenamed(const fs::path& from, const fs::path& to, unsigned seed) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(from)) {
+    if (e.is_regular_file()) files.push_back(e.path());
+  }
+  std::mt19937 rng(seed);
+  std::shuffle(files.begin(), files.end(), rng);
+  fs::create_directories(to / "sub" / "deeper");
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%08x", static_cast<unsigned>(rng()));
+    // Spread the files over nested folders, as PACS exports do.
+    const fs::path folder = i % 3 == 0 ? to : (i % 3 == 1 ? to / "sub" : to / "sub" / "deeper");
+    fs::copy_file(files[i], folder / name);
+  }
+}
+
+int runCommand(const std::string& command, std::string* output) {
+  std::string captured;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return -1;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) captured += buffer.data();
+  const int status = ::pclose(pipe);
+  if (output) *output = captured;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+bool toolAvailable(const std::string& tool) {
+  return runCommand("command -v " + tool + " >/dev/null") == 0;
+}
+
+}  // namespace flowlens::test

@@ -1,0 +1,53 @@
+#pragma once
+// Shared helpers for FlowLens tests: temporary directories, small phantom studies, commands.
+
+#include <filesystem>
+#include <string>
+
+#include "flowlens/dicom/PhantomStudyWriter.h"
+#include "flowlens/phantom/MrForwardModel.h"
+
+namespace flowlens::test {
+
+// A fresh directory under the system temp dir, removed when the object goes away.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& tag);
+  ~TempDir();
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+struct SmallStudySpec {
+  dicom::VendorStyle style = dicom::VendorStyle::Siemens;
+  std::string shape = "aorta";
+  std::array<int, 3> size{36, 30, 8};
+  Eigen::Vector3d spacingMm{4.2, 3.8, 5.5};  // anisotropic on purpose
+  Eigen::Vector3d tiltDeg{0.0, 0.0, 0.0};    // about L, P, S, applied to a sagittal grid
+  int frames = 4;
+  double vencCmS = 150.0;
+  double peakCmS = 120.0;
+  double snr = 0.0;  // noiseless: the round trip then only loses quantisation
+  int eddyOrder = -1;
+  double eddyAmplitudeCmS = 2.0;
+  std::uint64_t seed = 7;
+};
+
+// The acquisition (with ground truth) for a spec; the encoding axes follow the style.
+phantom::SimulatedAcquisition simulateSmallStudy(const SmallStudySpec& spec);
+// Simulates and writes the DICOM files into `directory`; returns the acquisition.
+phantom::SimulatedAcquisition writeSmallStudy(const SmallStudySpec& spec,
+                                              const std::filesystem::path& directory);
+
+// Copies every file of `from` into `to` under meaningless names in a shuffled order of creation.
+void copyShuffledRenamed(const std::filesystem::path& from, const std::filesystem::path& to,
+                         unsigned seed);
+
+// Runs a shell command; returns its exit status and puts stdout+stderr into `output`.
+int runCommand(const std::string& command, std::string* output = nullptr);
+bool toolAvailable(const std::string& tool);
+
+}  // namespace flowlens::test

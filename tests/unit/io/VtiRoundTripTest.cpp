@@ -1,0 +1,73 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "TestSupport.h"
+#include "flowlens/io/PvdFile.h"
+#include "flowlens/io/StudyExport.h"
+#include "flowlens/io/VtiFile.h"
+
+using namespace flowlens;
+
+TEST(Vti, GeometryIncludingDirectionAndArraysSurviveARoundTrip) {
+  test::TempDir dir("vti");
+  VolumeGeometry g;
+  g.size = {5, 4, 3};
+  g.spacingMm = {1.7, 1.9, 2.2};
+  g.originLps = {-12.5, 30.25, 7.0};
+  g.direction = rotationFromLpsAnglesDeg(15, -40, 70);
+  std::vector<float> a(g.voxelCount()), b(g.voxelCount()), c(g.voxelCount());
+  std::vector<std::uint8_t> mask(g.voxelCount());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    a[i] = 0.5f * i;
+    b[i] = -1.0f * i;
+    c[i] = 3.0f;
+    mask[i] = i % 2;
+  }
+  io::writeVti(dir / "x.vti", g, {{"velocity", {a, b, c}, {}}, {"mask", {}, mask}});
+  const auto back = io::readVti(dir / "x.vti");
+  EXPECT_EQ(back.geometry.size, g.size);
+  EXPECT_LT((back.geometry.spacingMm - g.spacingMm).norm(), 1e-12);
+  EXPECT_LT((back.geometry.originLps - g.originLps).norm(), 1e-12);
+  EXPECT_LT((back.geometry.direction - g.direction).norm(), 1e-12);
+  const auto& v = back.array("velocity");
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[0], a);
+  EXPECT_EQ(v[1], b);
+  EXPECT_EQ(v[2], c);
+  EXPECT_EQ(back.array("mask")[0][3], 1.0f);
+  // The file itself carries the direction (ParaView 5.10+ reads it).
+  std::ifstream in(dir / "x.vti");
+  std::string head(400, '\0');
+  in.read(head.data(), 400);
+  EXPECT_NE(head.find("Direction="), std::string::npos);
+}
+
+TEST(Pvd, ListsFramesWithTheirTimes) {
+  test::TempDir dir("pvd");
+  io::writePvd(dir / "s.pvd", {{0.0, "frames/frame_000.vti"}, {52.5, "frames/frame_001.vti"}});
+  const auto entries = io::readPvd(dir / "s.pvd");
+  ASSERT_EQ(entries.size(), 2u);
+  EXPECT_EQ(entries[1].time, 52.5);
+  EXPECT_EQ(entries[1].relativeFile, "frames/frame_001.vti");
+}
+
+TEST(StudyExport, WritesAndReadsBackAStudy) {
+  test::TempDir dir("export");
+  FlowSeries s;
+  VolumeGeometry g;
+  g.size = {3, 2, 2};
+  s.allocate(g, 2);
+  s.triggerTimesMs = {0.0, 40.0};
+  s.velocityCmS[1][2][5] = -33.5f;
+  s.magnitude[0][1] = 7.0f;
+  s.encoding[1].vencCmS = 200.0;
+  io::exportStudy(s, dir / "out");
+  const FlowSeries back = io::importExportedStudy(dir / "out");
+  EXPECT_EQ(back.frameCount(), 2u);
+  EXPECT_EQ(back.triggerTimesMs[1], 40.0);
+  EXPECT_EQ(back.velocityCmS[1][2][5], -33.5f);
+  EXPECT_EQ(back.magnitude[0][1], 7.0f);
+  EXPECT_EQ(back.encoding[1].vencCmS, 200.0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "study.json"));
+}

@@ -1,0 +1,113 @@
+// The analytic phantoms against their defining formulas.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "flowlens/core/Error.h"
+#include "flowlens/phantom/Phantoms.h"
+
+using namespace flowlens::phantom;
+
+namespace {
+
+// Central-difference divergence of a phantom's field, 1/s-like units (cm/s per mm).
+double divergence(const FlowPhantom& p, const Eigen::Vector3d& x, double phase) {
+  const double h = 1e-3;
+  double div = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(a);
+    div += (p.velocityCmS(x + e, phase)[a] - p.velocityCmS(x - e, phase)[a]) / (2 * h);
+  }
+  return div;
+}
+
+}  // namespace
+
+TEST(AorticArch, FlowGoesUpTheAscendingLegOverTheArchAndDownTheDescendingLeg) {
+  AorticArchPhantom aorta;
+  const auto& p = aorta.params();
+  const double phase = 0.2;  // systolic peak: waveform 1
+  const double archCentreS = 0.5 * (p.legLengthMm - p.archRadiusMm);
+  const Eigen::Vector3d ascending(0.0, -p.archRadiusMm, archCentreS - 20.0);
+  const Eigen::Vector3d top(0.0, 0.0, archCentreS + p.archRadiusMm);
+  const Eigen::Vector3d descending(0.0, p.archRadiusMm, archCentreS - 20.0);
+  // On the centreline the swirl vanishes and the axial speed is the Poiseuille peak.
+  EXPECT_LT((aorta.velocityCmS(ascending, phase) - Eigen::Vector3d(0, 0, p.peakAxialCmS)).norm(), 1e-9);
+  EXPECT_LT((aorta.velocityCmS(top, phase) - Eigen::Vector3d(0, p.peakAxialCmS, 0)).norm(), 1e-9);
+  EXPECT_LT((aorta.velocityCmS(descending, phase) - Eigen::Vector3d(0, 0, -p.peakAxialCmS)).norm(), 1e-9);
+  // Outside the tube: no flow and not lumen.
+  const Eigen::Vector3d outside = ascending + Eigen::Vector3d(p.tubeRadiusMm + 0.5, 0, 0);
+  EXPECT_FALSE(aorta.insideLumen(outside));
+  EXPECT_EQ(aorta.velocityCmS(outside, phase).norm(), 0.0);
+}
+
+TEST(AorticArch, HelicalSwirlHasTheRequestedPeakAtHalfRadius) {
+  AorticArchPhantom aorta;
+  const auto& p = aorta.params();
+  const double archCentreS = 0.5 * (p.legLengthMm - p.archRadiusMm);
+  // Half a radius towards +L from the ascending centreline: swirl is tangent x radial = S x L = P.
+  const Eigen::Vector3d x(0.5 * p.tubeRadiusMm, -p.archRadiusMm, archCentreS - 20.0);
+  const Eigen::Vector3d v = aorta.velocityCmS(x, 0.2);
+  EXPECT_NEAR(v.z(), 0.75 * p.peakAxialCmS, 1e-9);              // 1 - (1/2)^2
+  EXPECT_NEAR(v.y(), p.helixRatio * p.peakAxialCmS, 1e-9);      // 4 * 1/2 * 1/2 = 1
+  EXPECT_NEAR(v.x(), 0.0, 1e-9);
+}
+
+TEST(AorticArch, FactoryScalesToTheRequestedPeakSpeed) {
+  const auto aorta = makePhantom("aorta", 180.0);
+  EXPECT_NEAR(aorta->peakSpeedCmS(), 180.0, 1e-6);
+  // Sampled maximum over a cross-section at the systolic peak approaches it from below.
+  double sampled = 0.0;
+  auto* arch = dynamic_cast<AorticArchPhantom*>(aorta.get());
+  const auto& p = arch->params();
+  const double s = 0.5 * (p.legLengthMm - p.archRadiusMm) - 20.0;
+  for (double dx = -p.tubeRadiusMm; dx <= p.tubeRadiusMm; dx += 0.05) {
+    sampled = std::max(sampled, aorta->velocityCmS({dx, -p.archRadiusMm, s}, 0.2).norm());
+  }
+  EXPECT_LE(sampled, 180.0 + 1e-9);
+  EXPECT_GT(sampled, 0.999 * 180.0);
+  EXPECT_THROW(makePhantom("cube", 100.0), flowlens::InputError);
+}
+
+TEST(Aneurysm, SacVortexIsDivergenceFreeAndMovesWithTheParentFlowAtTheNeck) {
+  AneurysmPhantom an;
+  AneurysmParams p;
+  const Eigen::Vector3d sacCentre(0.0, p.neckOffsetMm, 0.0);
+  for (const Eigen::Vector3d& offset : {Eigen::Vector3d(3, 2, -4), Eigen::Vector3d(-5, 4, 6),
+                                        Eigen::Vector3d(1, 7, 2)}) {
+    const Eigen::Vector3d x = sacCentre + offset;
+    ASSERT_TRUE(an.insideSac(x) && !an.insideVessel(x));
+    EXPECT_NEAR(divergence(an, x, 0.3), 0.0, 1e-6);
+  }
+  // Just inside the sac on the vessel side, beyond the vessel wall: velocity along +S.
+  const Eigen::Vector3d neck(0.0, p.vesselRadiusMm + 0.5, 0.0);
+  ASSERT_TRUE(an.insideSac(neck) && !an.insideVessel(neck));
+  const Eigen::Vector3d v = an.velocityCmS(neck, 0.2);
+  EXPECT_GT(v.z(), 0.0);
+  EXPECT_NEAR(v.x(), 0.0, 1e-12);
+  // Peak vortex speed (at r = R / sqrt 3 from the sac centre) is vortexPeakRatio * peak.
+  const Eigen::Vector3d atPeak = sacCentre + Eigen::Vector3d(0, 0, p.sacRadiusMm / std::sqrt(3.0));
+  EXPECT_NEAR(an.velocityCmS(atPeak, 0.2).norm(), p.vortexPeakRatio * p.peakAxialCmS, 1e-9);
+}
+
+TEST(Torus, TimeDependenceIsOneScalarFactor) {
+  TorusPhantom torus;
+  TorusParams p;
+  const Eigen::Vector3d x(p.majorRadiusMm + 3.0, 4.0, -2.0);
+  const Eigen::Vector3d shape = torus.velocityCmS(x, 0.0) / TorusPhantom::timeFactor(0.0);
+  for (double phase : {0.1, 0.37, 0.5, 0.81}) {
+    const Eigen::Vector3d v = torus.velocityCmS(x, phase);
+    EXPECT_LT((v - TorusPhantom::timeFactor(phase) * shape).norm(), 1e-9 * shape.norm());
+  }
+  EXPECT_NEAR(divergence(torus, x, 0.4), 0.0, 1e-6);
+  // Flow circulates about S: counter-clockwise seen from S, v along +P on the +L side.
+  EXPECT_GT(torus.velocityCmS({p.majorRadiusMm, 0.0, 0.0}, 0.5).y(), 0.0);
+  EXPECT_NEAR(torus.velocityCmS({p.majorRadiusMm, 0.0, 0.0}, 0.5).norm(), p.peakCmS, 1e-9);
+}
+
+TEST(Waveform, PeaksAtSystoleAndIsPeriodic) {
+  EXPECT_NEAR(systolicWaveform(0.2), 1.0, 1e-12);
+  EXPECT_NEAR(systolicWaveform(0.7), 0.05, 1e-3);
+  EXPECT_NEAR(systolicWaveform(0.05), systolicWaveform(1.05), 1e-12);
+}
