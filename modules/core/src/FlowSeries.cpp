@@ -4,15 +4,19 @@
 
 namespace flowlens {
 
-void FlowSeries::allocate(const VolumeGeometry& grid, std::size_t frames) {
+void FlowSeries::allocate(const VolumeGeometry& grid, std::size_t frames, bool zeroed) {
   geometry = grid;
   const std::size_t n = grid.voxelCount();
   triggerTimesMs.assign(frames, 0.0);
-  magnitude.assign(frames, std::vector<float>(n, 0.0f));
+  magnitude.assign(frames, {});
   velocityCmS.assign(frames, {});
-  for (auto& frame : velocityCmS) {
-    for (auto& component : frame) {
-      component.assign(n, 0.0f);
+  for (std::size_t f = 0; f < frames; ++f) {
+    for (FloatVolume* volume : {&magnitude[f], &velocityCmS[f][0], &velocityCmS[f][1], &velocityCmS[f][2]}) {
+      if (zeroed) {
+        volume->assign(n, 0.0f);
+      } else {
+        volume->resize(n);
+      }
     }
   }
 }

@@ -61,14 +61,25 @@ DcmTag reservePrivateTag(DcmItem& item, Uint16 group, const char* creator, Uint8
 }
 
 DcmElement* findPrivate(DcmItem& item, Uint16 group, const char* creator, Uint8 elementLow) {
-  for (Uint16 block = 0x10; block <= 0xFF; ++block) {
+  // Elements are kept sorted by tag: walk the creator slots (group, 0010-00FF) once instead of
+  // looking up all 240 possible ones (each lookup is a linear search).
+  for (DcmObject* object = item.nextInContainer(nullptr); object != nullptr;
+       object = item.nextInContainer(object)) {
+    const DcmTagKey key = object->getTag();
+    if (key.getGroup() < group) continue;
+    if (key.getGroup() > group || key.getElement() > 0x00FF) break;
+    if (key.getElement() < 0x0010) continue;
     OFString existing;
-    if (item.findAndGetOFString(DcmTagKey(group, block), existing).bad()) continue;
-    if (strcasecmp(existing.c_str(), creator) != 0) continue;
-    DcmElement* element = nullptr;
+    auto* element = dynamic_cast<DcmElement*>(object);
+    if (element == nullptr || element->getOFString(existing, 0).bad() ||
+        strcasecmp(existing.c_str(), creator) != 0) {
+      continue;
+    }
+    DcmElement* value = nullptr;
+    const Uint16 block = key.getElement();
     if (item.findAndGetElement(DcmTagKey(group, static_cast<Uint16>((block << 8) | elementLow)),
-                               element).good()) {
-      return element;
+                               value).good()) {
+      return value;
     }
   }
   return nullptr;

@@ -39,17 +39,25 @@ std::pair<double, double> linearMap(const ImageRecord& r, double vencCmS) {
   return {1.0, 0.0};
 }
 
+// Stored values to physical ones. The sign handling is chosen once per plane so the loop
+// vectorises; float arithmetic keeps the error far below one quantisation step.
 template <typename Raw>
 void decodePlane(const Raw* raw, const ImageRecord& r, const PlaneTarget& t, std::size_t count) {
   const int bits = std::clamp(r.bitsStored, 1, static_cast<int>(8 * sizeof(Raw)));
-  const std::uint32_t mask = bits >= 32 ? 0xFFFFFFFFu : ((1u << bits) - 1u);
-  const bool isSigned = r.pixelRepresentation == 1;
-  const int shift = 32 - bits;
-  for (std::size_t p = 0; p < count; ++p) {
-    const std::uint32_t u = static_cast<std::uint32_t>(raw[p]) & mask;
-    const std::int32_t s = isSigned ? static_cast<std::int32_t>(u << shift) >> shift
-                                    : static_cast<std::int32_t>(u);
-    t.destination[p] = static_cast<float>(t.scale * s + t.offset);
+  const std::uint32_t mask = (1u << bits) - 1u;
+  const auto scale = static_cast<float>(t.scale);
+  const auto offset = static_cast<float>(t.offset);
+  float* out = t.destination;
+  if (r.pixelRepresentation == 1) {
+    const int shift = 32 - bits;  // sign-extend from bit (bits - 1)
+    for (std::size_t p = 0; p < count; ++p) {
+      const auto u = static_cast<std::uint32_t>(raw[p]) & mask;
+      out[p] = scale * static_cast<float>(static_cast<std::int32_t>(u << shift) >> shift) + offset;
+    }
+  } else {
+    for (std::size_t p = 0; p < count; ++p) {
+      out[p] = scale * static_cast<float>(static_cast<std::int32_t>(raw[p] & mask)) + offset;
+    }
   }
 }
 
@@ -126,7 +134,8 @@ FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan, const Im
   detail::registerDcmtkCodecs();
   FlowSeries out;
   const std::size_t frames = plan.triggerTimesMs.size();
-  out.allocate(plan.geometry, frames);
+  // The plan fills every plane of every frame: no need to zero the memory first.
+  out.allocate(plan.geometry, frames, false);
   out.triggerTimesMs = plan.triggerTimesMs;
   out.encoding = plan.encoding;
   const std::size_t nz = static_cast<std::size_t>(plan.geometry.size[2]);
@@ -151,7 +160,7 @@ FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan, const Im
   const std::size_t chunk = std::max<std::size_t>(16, jobs.size() / 50);
   for (std::size_t begin = 0; begin < jobs.size(); begin += chunk) {
     progress.throwIfCancelled();
-    progress.report("decoding pixels", static_cast<double>(begin) / jobs.size());
+    progress.report("decoding pixels", static_cast<double>(begin) / static_cast<double>(jobs.size()));
     const std::size_t end = std::min(jobs.size(), begin + chunk);
     parallelFor(begin, end, [&](std::size_t j) { decodeFile(jobs[j]->first, jobs[j]->second, scan); });
   }

@@ -1,10 +1,12 @@
 #include "flowlens/io/StudyExport.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/core/ParallelFor.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/StudyJson.h"
 #include "flowlens/io/VtiFile.h"
@@ -18,16 +20,23 @@ void exportStudy(const FlowSeries& series, const fs::path& outputDirectory,
   series.checkConsistent();
   StagedDirectory out(outputDirectory);
   fs::create_directories(out.path() / "frames");
-  std::vector<PvdEntry> entries;
-  for (std::size_t f = 0; f < series.frameCount(); ++f) {
-    progress.throwIfCancelled();
-    progress.report("writing frames", static_cast<double>(f) / series.frameCount());
+  const std::size_t frames = series.frameCount();
+  std::vector<PvdEntry> entries(frames);
+  for (std::size_t f = 0; f < frames; ++f) {
     char name[32];
     std::snprintf(name, sizeof name, "frames/frame_%03zu.vti", f);
-    const auto& v = series.velocityCmS[f];
-    writeVti(out.path() / name, series.geometry,
-             {{"velocity", {v[0], v[1], v[2]}, {}}, {"magnitude", {series.magnitude[f]}, {}}});
-    entries.push_back({series.triggerTimesMs[f], name});
+    entries[f] = {series.triggerTimesMs[f], name};
+  }
+  // Frames are independent files: write a few at a time in parallel, reporting in between.
+  const std::size_t batch = 2 * defaultThreadCount();
+  for (std::size_t begin = 0; begin < frames; begin += batch) {
+    progress.throwIfCancelled();
+    progress.report("writing frames", static_cast<double>(begin) / static_cast<double>(frames));
+    parallelFor(begin, std::min(frames, begin + batch), [&](std::size_t f) {
+      const auto& v = series.velocityCmS[f];
+      writeVti(out.path() / entries[f].relativeFile, series.geometry,
+               {{"velocity", {v[0], v[1], v[2]}, {}}, {"magnitude", {series.magnitude[f]}, {}}});
+    });
   }
   writePvd(out.path() / "study.pvd", entries);
   writeTextFileAtomically(out.path() / "study.json", studyToJson(series).dump(2) + "\n");
@@ -50,8 +59,9 @@ FlowSeries importExportedStudy(const fs::path& directory) {
     if (velocity.size() != 3 || velocity[0].size() != s.geometry.voxelCount()) {
       throw InputError("velocity in " + entries[f].relativeFile + " does not match frame 0");
     }
-    for (int c = 0; c < 3; ++c) s.velocityCmS[f][c] = std::move(velocity[c]);
-    s.magnitude[f] = vti.array("magnitude").at(0);
+    for (int c = 0; c < 3; ++c) s.velocityCmS[f][c].assign(velocity[c].begin(), velocity[c].end());
+    const auto& magnitude = vti.array("magnitude").at(0);
+    s.magnitude[f].assign(magnitude.begin(), magnitude.end());
     s.triggerTimesMs[f] = entries[f].time;
   }
   std::ifstream json(directory / "study.json");

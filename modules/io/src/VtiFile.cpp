@@ -39,21 +39,34 @@ void writeVti(const std::filesystem::path& file, const VolumeGeometry& geometry,
   }
   image->SetDirectionMatrix(direction);
   const std::size_t n = geometry.voxelCount();
-  for (const VolumeArray& a : arrays) {
+  // Scratch for interleaving vector arrays, kept per thread and reused across files: fresh
+  // buffers of this size come from mmap and cost a page fault per 4 KiB on every call.
+  thread_local std::vector<std::vector<float>> scratch;
+  if (scratch.size() < arrays.size()) scratch.resize(arrays.size());
+  for (std::size_t index = 0; index < arrays.size(); ++index) {
+    const VolumeArray& a = arrays[index];
     if (!a.floatComponents.empty()) {
       vtkNew<vtkFloatArray> data;
       data->SetName(a.name.c_str());
       const int components = static_cast<int>(a.floatComponents.size());
       data->SetNumberOfComponents(components);
-      data->SetNumberOfTuples(static_cast<vtkIdType>(n));
-      float* out = data->GetPointer(0);
-      for (int c = 0; c < components; ++c) {
-        if (a.floatComponents[c].size() != n) {
+      for (const auto& component : a.floatComponents) {
+        if (component.size() != n) {
           throw std::logic_error("writeVti: array " + a.name + " has the wrong size");
         }
-        for (std::size_t v = 0; v < n; ++v) {
-          out[v * components + c] = a.floatComponents[c][v];
+      }
+      if (components == 1) {
+        // VTK only reads it: hand over the caller's memory without a copy (save = 1: not ours
+        // to free).
+        data->SetArray(const_cast<float*>(a.floatComponents[0].data()), static_cast<vtkIdType>(n), 1);
+      } else {
+        std::vector<float>& buffer = scratch[index];
+        buffer.resize(n * components);
+        for (int c = 0; c < components; ++c) {
+          const float* in = a.floatComponents[c].data();
+          for (std::size_t v = 0; v < n; ++v) buffer[v * components + c] = in[v];
         }
+        data->SetArray(buffer.data(), static_cast<vtkIdType>(n * components), 1);
       }
       image->GetPointData()->AddArray(data);
     } else {
@@ -62,8 +75,7 @@ void writeVti(const std::filesystem::path& file, const VolumeGeometry& geometry,
       }
       vtkNew<vtkUnsignedCharArray> data;
       data->SetName(a.name.c_str());
-      data->SetNumberOfTuples(static_cast<vtkIdType>(n));
-      std::copy(a.byteValues.begin(), a.byteValues.end(), data->GetPointer(0));
+      data->SetArray(const_cast<std::uint8_t*>(a.byteValues.data()), static_cast<vtkIdType>(n), 1);
       image->GetPointData()->AddArray(data);
     }
   }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "flowlens/core/Geometry.h"
+#include "flowlens/core/VoxelArray.h"
 
 namespace flowlens {
 
@@ -54,15 +55,16 @@ struct FlowSeries {
   VolumeGeometry geometry;
   std::vector<double> triggerTimesMs;
   std::array<EncodingAxis, 3> encoding;
-  std::vector<std::vector<float>> magnitude;                   // [frame][voxel]
-  std::vector<std::array<std::vector<float>, 3>> velocityCmS;  // [frame][L,P,S][voxel]
+  std::vector<FloatVolume> magnitude;                   // [frame][voxel]
+  std::vector<std::array<FloatVolume, 3>> velocityCmS;  // [frame][L,P,S][voxel]
   PatientInfo patient;
   StudyInfo study;
   Provenance provenance;
 
   std::size_t frameCount() const { return triggerTimesMs.size(); }
-  // Allocates zeroed magnitude and velocity volumes for `frames` frames of `geometry`.
-  void allocate(const VolumeGeometry& grid, std::size_t frames);
+  // Allocates magnitude and velocity volumes for `frames` frames of `grid`, zero-filled unless
+  // `zeroed` is false (for a caller that writes every voxel itself).
+  void allocate(const VolumeGeometry& grid, std::size_t frames, bool zeroed = true);
   // Throws std::logic_error when array sizes disagree with the geometry and frame count.
   void checkConsistent() const;
 };
