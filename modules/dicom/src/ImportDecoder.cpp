@@ -4,6 +4,8 @@
 #include <dcmtk/dcmdata/dctk.h>
 
 #include <algorithm>
+#include <bit>
+#include <fstream>
 #include <map>
 
 #include "DcmtkCodecs.h"
@@ -61,8 +63,56 @@ void decodePlane(const Raw* raw, const ImageRecord& r, const PlaneTarget& t, std
   }
 }
 
+void decodeTargets(const void* data, std::size_t available, const fs::path& file,
+                   const std::vector<PlaneTarget>& targets, const ScanResult& scan) {
+  const ImageRecord& first = scan.images[targets[0].image];
+  const std::size_t planeSize = static_cast<std::size_t>(first.rows) * first.columns;
+  for (const PlaneTarget& t : targets) {
+    const ImageRecord& r = scan.images[t.image];
+    const std::size_t frame = r.frameInFile < 0 ? 0 : static_cast<std::size_t>(r.frameInFile);
+    if ((frame + 1) * planeSize > available) {
+      throw InputError(file.string() + ": pixel data ends before frame " + std::to_string(frame + 1) +
+                       " (truncated file)");
+    }
+    if (r.bitsAllocated == 16) {
+      decodePlane(static_cast<const Uint16*>(data) + frame * planeSize, r, t, planeSize);
+    } else {
+      decodePlane(static_cast<const Uint8*>(data) + frame * planeSize, r, t, planeSize);
+    }
+  }
+}
+
+// Reads native pixel data straight from the file at the offset the scan noted, after checking
+// that the bytes before it are the Pixel Data element header with the expected length. Returns
+// false (nothing decoded) when they are not, so the caller falls back to DCMTK.
+bool decodeDirect(const fs::path& file, const std::vector<PlaneTarget>& targets,
+                  const ScanResult& scan) {
+  if constexpr (std::endian::native != std::endian::little) return false;
+  const ImageRecord& first = scan.images[targets[0].image];
+  if (first.pixelDataOffset == 0 || (first.bitsAllocated != 16 && first.bitsAllocated != 8)) return false;
+  const std::size_t header = first.explicitVr ? 12 : 8;
+  if (first.pixelDataOffset < header) return false;
+  std::ifstream in(file, std::ios::binary);
+  const std::uint64_t length = fs::file_size(file) - first.pixelDataOffset;
+  thread_local std::vector<char> buffer;
+  buffer.resize(header + length + 1);
+  in.seekg(static_cast<std::streamoff>(first.pixelDataOffset - header));
+  in.read(buffer.data(), static_cast<std::streamsize>(header + length));
+  if (!in) return false;
+  const auto* h = reinterpret_cast<const unsigned char*>(buffer.data());
+  const bool tagMatches = h[0] == 0xE0 && h[1] == 0x7F && h[2] == 0x10 && h[3] == 0x00;
+  const bool vrMatches = !first.explicitVr || (h[4] == 'O' && (h[5] == 'W' || h[5] == 'B'));
+  const unsigned char* len = h + header - 4;
+  const std::uint64_t stored = len[0] | (len[1] << 8) | (len[2] << 16) | (std::uint64_t{len[3]} << 24);
+  if (!tagMatches || !vrMatches || stored != length) return false;
+  // Little-endian words on a little-endian host: the bytes are the values.
+  decodeTargets(buffer.data() + header, length / (first.bitsAllocated / 8), file, targets, scan);
+  return true;
+}
+
 void decodeFile(const fs::path& file, const std::vector<PlaneTarget>& targets,
                 const ScanResult& scan) {
+  if (decodeDirect(file, targets, scan)) return;
   DcmFileFormat format;
   OFCondition status = format.loadFile(file.c_str());
   if (status.bad()) {
@@ -80,9 +130,7 @@ void decodeFile(const fs::path& file, const std::vector<PlaneTarget>& targets,
     throw InputError("no pixel data in " + file.string());
   }
   const ImageRecord& first = scan.images[targets[0].image];
-  const std::size_t planeSize = static_cast<std::size_t>(first.rows) * first.columns;
   const std::size_t bytesPerPixel = static_cast<std::size_t>(first.bitsAllocated / 8);
-  const std::size_t available = pixels->getLength() / bytesPerPixel;
   const void* data = nullptr;
   if (bytesPerPixel == 2) {
     Uint16* words = nullptr;
@@ -96,19 +144,7 @@ void decodeFile(const fs::path& file, const std::vector<PlaneTarget>& targets,
   if (status.bad() || data == nullptr) {
     throw InputError("cannot read pixel data of " + file.string() + ": " + status.text());
   }
-  for (const PlaneTarget& t : targets) {
-    const ImageRecord& r = scan.images[t.image];
-    const std::size_t frame = r.frameInFile < 0 ? 0 : static_cast<std::size_t>(r.frameInFile);
-    if ((frame + 1) * planeSize > available) {
-      throw InputError(file.string() + ": pixel data ends before frame " + std::to_string(frame + 1) +
-                       " (truncated file)");
-    }
-    if (bytesPerPixel == 2) {
-      decodePlane(static_cast<const Uint16*>(data) + frame * planeSize, r, t, planeSize);
-    } else {
-      decodePlane(static_cast<const Uint8*>(data) + frame * planeSize, r, t, planeSize);
-    }
-  }
+  decodeTargets(data, pixels->getLength() / bytesPerPixel, file, targets, scan);
 }
 
 // v_lps = D^-1 v_enc, where the rows of D are the encoding directions.

@@ -153,6 +153,11 @@ void writeVendorTags(DcmDataset& ds, const StudyContext& ctx, const ClassicImage
         pcVelocity += (e ? "\\" : "") + formatDs((!phase || e == axis) ? venc : 0.0);
       }
       ds.putAndInsertString(pcv, pcVelocity.c_str());
+      // Philips numbers cardiac phases and slices from 1 in private tags.
+      ds.putAndInsertString(reservePrivateTag(ds, 0x2001, "Philips Imaging DD 001", 0x08, EVR_IS),
+                            std::to_string(im.frame + 1).c_str());
+      ds.putAndInsertString(reservePrivateTag(ds, 0x2001, "Philips Imaging DD 001", 0x0A, EVR_IS),
+                            std::to_string(im.slice + 1).c_str());
       // Philips rescales each image on its own: the range varies slightly from image to image.
       const double range = (phase ? venc : 2.0) * (1.0 + 0.01 * static_cast<double>(
                                                              (im.frame + im.slice) % 5));
@@ -275,7 +280,7 @@ std::size_t writePhantomStudy(const phantom::SimulatedAcquisition& acquisition,
   // Work is split by (role, frame) so each task writes a whole frame's slices.
   for (std::size_t role = 0; role < 4; ++role) {
     progress.throwIfCancelled();
-    progress.report("writing DICOM", static_cast<double>(done.load()) / total);
+    progress.report("writing DICOM", static_cast<double>(done.load()) / static_cast<double>(total));
     parallelFor(0, frames, [&](std::size_t f) {
       for (int k = 0; k < g.size[2]; ++k) {
         char name[64];

@@ -73,6 +73,19 @@ std::size_t nativePixelBytes(DcmDataset& ds, const ImageRecord& r, long frames) 
   return static_cast<std::size_t>(r.rows) * r.columns * frames * (r.bitsAllocated / 8);
 }
 
+// For native little-endian files whose last element is the pixel data, its byte offset: the
+// decoder then reads the pixels directly (after checking the element header there) instead of
+// parsing the file a second time.
+void notePixelOffset(DcmDataset& ds, DcmElement* pixels, const fs::path& file, ImageRecord& r) {
+  const E_TransferSyntax xfer = ds.getOriginalXfer();
+  if (xfer != EXS_LittleEndianExplicit && xfer != EXS_LittleEndianImplicit) return;
+  if (ds.card() == 0 || ds.getElement(ds.card() - 1) != pixels) return;
+  const std::uint64_t size = fs::file_size(file);
+  if (size < pixels->getLength()) return;
+  r.pixelDataOffset = size - pixels->getLength();
+  r.explicitVr = xfer == EXS_LittleEndianExplicit;
+}
+
 ParsedFile parseFile(const fs::path& file) {
   ParsedFile out;
   DcmFileFormat format;
@@ -149,6 +162,7 @@ ParsedFile parseFile(const fs::path& file) {
     return out;
   }
 
+  notePixelOffset(ds, pixels, file, base);
   if (sopClass == UID_EnhancedMRImageStorage) {
     out.recognition = recogniseEnhanced(ds, base);
     return out;

@@ -23,7 +23,7 @@ void exportStudy(const FlowSeries& series, const fs::path& outputDirectory,
   const std::size_t frames = series.frameCount();
   std::vector<PvdEntry> entries(frames);
   for (std::size_t f = 0; f < frames; ++f) {
-    char name[32];
+    char name[48];
     std::snprintf(name, sizeof name, "frames/frame_%03zu.vti", f);
     entries[f] = {series.triggerTimesMs[f], name};
   }

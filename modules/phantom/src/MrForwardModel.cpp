@@ -100,8 +100,8 @@ SimulatedAcquisition simulateAcquisition(const FlowPhantom& phantom, const Acqui
   const std::size_t slices = static_cast<std::size_t>(g.size[2]);
   for (std::size_t f = 0; f < frames; ++f) {
     progress.throwIfCancelled();
-    progress.report("simulating MR acquisition", static_cast<double>(f) / frames);
-    const double phase = static_cast<double>(f) / frames;
+    progress.report("simulating MR acquisition", static_cast<double>(f) / static_cast<double>(frames));
+    const double phase = static_cast<double>(f) / static_cast<double>(frames);
     out.triggerTimesMs[f] = phase * params.rrIntervalMs;
     // One random stream per (frame, slice): results do not depend on the thread count.
     parallelFor(0, slices, [&](std::size_t k) {

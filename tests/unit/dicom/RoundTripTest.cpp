@@ -100,7 +100,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{VendorStyle::Philips, {25, 10, -40}, "philips_oblique"},
                       Case{VendorStyle::Enhanced, {0, 0, 0}, "enhanced"},
                       Case{VendorStyle::Enhanced, {-30, 15, 22}, "enhanced_oblique"}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& testInfo) { return std::string(testInfo.param.name); });
 
 TEST(RoundTripWrapped, AliasedVelocityImportsAsTheWrappedValue) {
   test::TempDir dir("wrapped");

@@ -19,8 +19,8 @@ TEST(Vti, GeometryIncludingDirectionAndArraysSurviveARoundTrip) {
   std::vector<float> a(g.voxelCount()), b(g.voxelCount()), c(g.voxelCount());
   std::vector<std::uint8_t> mask(g.voxelCount());
   for (std::size_t i = 0; i < a.size(); ++i) {
-    a[i] = 0.5f * i;
-    b[i] = -1.0f * i;
+    a[i] = 0.5f * static_cast<float>(i);
+    b[i] = -1.0f * static_cast<float>(i);
     c[i] = 3.0f;
     mask[i] = i % 2;
   }

@@ -73,7 +73,7 @@ TEST(ForwardModel, PhaseNoiseMatchesSqrt2VencOverPiSnr) {
     }
   }
   ASSERT_GT(n, 5000u);
-  const double measured = std::sqrt(sum / n / 2.0);
+  const double measured = std::sqrt(sum / static_cast<double>(n) / 2.0);
   const double expected = std::sqrt(2.0) * spec.vencCmS / (std::numbers::pi * spec.snr);
   // Sampling error of a standard deviation from n samples is about 1/sqrt(2n) < 1 %; the
   // arg() nonlinearity adds well under 1 % at SNR 20. 4 % leaves room for both.
@@ -97,7 +97,7 @@ TEST(ForwardModel, AirMagnitudeIsRician) {
   ASSERT_GT(n, 1000u);
   // |n| for complex Gaussian noise with per-channel sigma has mean sigma sqrt(pi/2).
   const double sigma = 1.0 / spec.snr;
-  EXPECT_NEAR(sum / n, sigma * std::sqrt(std::numbers::pi / 2.0), 0.05 * sigma);
+  EXPECT_NEAR(sum / static_cast<double>(n), sigma * std::sqrt(std::numbers::pi / 2.0), 0.05 * sigma);
 }
 
 TEST(ForwardModel, EddyBackgroundAddsToStaticTissueAtTheRequestedAmplitude) {

@@ -43,6 +43,9 @@ struct ImageRecord {
   std::optional<double> vencCmS;
   std::string encodingLabel;  // as the headers name it: "rl", "vas_collapse 3", "M", ...
   PixelMapping mapping;
+  // Where native little-endian pixel data starts in the file (0: unknown, decode with DCMTK).
+  std::uint64_t pixelDataOffset = 0;
+  bool explicitVr = true;  // how the element header before pixelDataOffset is encoded
 };
 
 // A series as found on disk, used or not.
