@@ -96,6 +96,7 @@ int runInfo(const std::vector<std::string>& argv) {
     if (!x.vendorStyle.empty()) std::cout << ", " << x.vendorStyle << " conventions";
     if (x.magnitudeImages) std::cout << ", " << x.magnitudeImages << " magnitude images";
     if (x.velocityImages) std::cout << ", " << x.velocityImages << " velocity images";
+    if (x.velocityImages && !x.vencSource.empty()) std::cout << ", VENC from " << x.vencSource;
     if (!x.ignoredReason.empty() && !used.count(s)) std::cout << "\n      reason: " << x.ignoredReason;
     std::cout << "\n";
   }

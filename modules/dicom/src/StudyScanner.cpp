@@ -92,7 +92,11 @@ ParsedFile parseFile(const fs::path& file) {
   const OFCondition status = format.loadFile(file.c_str(), EXS_Unknown, EGL_noChange,
                                              kMaxHeaderValueLength, ERM_autoDetect);
   DcmDataset& ds = *format.getDataset();
-  const std::string sopClass = text(ds, DCM_SOPClassUID);
+  std::string sopClass = text(ds, DCM_SOPClassUID);
+  if (sopClass.empty() && status.good()) {
+    // A DICOMDIR names its SOP class only in the file meta information.
+    sopClass = text(*format.getMetaInfo(), DCM_MediaStorageSOPClassUID);
+  }
   if (status.bad() || sopClass.empty()) {
     const bool looksDicom = status.good() || ds.card() > 3;
     out.warning = (looksDicom ? "unreadable or truncated DICOM file " : "not a DICOM file ") +

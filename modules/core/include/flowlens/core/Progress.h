@@ -22,6 +22,8 @@ class Progress {
   void requestCancel() const { cancelled_->store(true); }
   bool cancelRequested() const { return cancelled_->load(); }
   void throwIfCancelled() const;
+  // The shared flag itself, for a signal handler (a lock-free atomic store is signal-safe).
+  const std::shared_ptr<std::atomic<bool>>& cancelFlag() const { return cancelled_; }
 
  private:
   Callback callback_;

@@ -1,0 +1,55 @@
+// Cancellation stops an import and leaves no output; a DICOMDIR given as the input is followed.
+
+#include <gtest/gtest.h>
+
+#include "TestSupport.h"
+#include "flowlens/core/Error.h"
+#include "flowlens/dicom/FlowImporter.h"
+#include "flowlens/io/StudyExport.h"
+
+using namespace flowlens;
+namespace fs = std::filesystem;
+
+TEST(Cancellation, ImportStopsAtTheNextCheckAndExportLeavesNothing) {
+  test::TempDir dir("cancel");
+  test::SmallStudySpec spec;
+  test::writeSmallStudy(spec, dir / "dicom");
+  int reports = 0;
+  Progress progress([&](std::string_view stage, double) {
+    ++reports;
+    if (stage == "decoding pixels") progress.requestCancel();
+  });
+  EXPECT_THROW(dicom::importFlowStudy(dir / "dicom", {}, progress), CancelledError);
+  EXPECT_GT(reports, 0);
+
+  const FlowSeries series = dicom::importFlowStudy(dir / "dicom", {});
+  Progress cancelled;
+  cancelled.requestCancel();
+  EXPECT_THROW(io::exportStudy(series, dir / "out", cancelled), CancelledError);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  for (const auto& e : fs::directory_iterator(dir.path())) {
+    EXPECT_EQ(e.path().filename().string().find("partial"), std::string::npos) << e.path();
+  }
+}
+
+TEST(Dicomdir, ImportingTheDicomdirFileReadsTheFilesItLists) {
+  if (!test::toolAvailable("dcmmkdir")) GTEST_SKIP() << "dcmmkdir (dcmtk) is not installed";
+  test::TempDir dir("dicomdir");
+  test::SmallStudySpec spec;
+  spec.frames = 2;
+  test::writeSmallStudy(spec, dir / "written");
+  // Media file IDs: upper case, at most 8 characters per component.
+  fs::create_directories(dir / "media" / "IMAGES");
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(dir / "written")) {
+    char name[16];
+    std::snprintf(name, sizeof name, "IM%06d", n++);
+    fs::copy_file(e.path(), dir / "media" / "IMAGES" / name);
+  }
+  std::string log;
+  ASSERT_EQ(test::runCommand("cd " + (dir / "media").string() + " && dcmmkdir --recurse IMAGES", &log), 0) << log;
+  ASSERT_TRUE(fs::exists(dir / "media" / "DICOMDIR"));
+  const FlowSeries s = dicom::importFlowStudy(dir / "media" / "DICOMDIR", {});
+  EXPECT_EQ(s.frameCount(), 2u);
+  EXPECT_EQ(s.provenance.fileCount, static_cast<std::size_t>(n));
+}
