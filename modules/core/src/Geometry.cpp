@@ -14,6 +14,19 @@ Eigen::Vector3d VolumeGeometry::ijkFromLps(const Eigen::Vector3d& lps) const {
   return (direction.inverse() * (lps - originLps)).cwiseQuotient(spacingMm);
 }
 
+std::pair<Eigen::Vector3d, Eigen::Vector3d> VolumeGeometry::boundingBoxLps() const {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300);
+  Eigen::Vector3d hi = Eigen::Vector3d::Constant(-1e300);
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d ijk((corner & 1) ? size[0] - 1 : 0, (corner & 2) ? size[1] - 1 : 0,
+                              (corner & 4) ? size[2] - 1 : 0);
+    const Eigen::Vector3d p = lpsFromIjk(ijk);
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return {lo, hi};
+}
+
 Eigen::Matrix3d rotationFromLpsAnglesDeg(double aboutL, double aboutP, double aboutS) {
   const double toRad = std::numbers::pi / 180.0;
   const Eigen::Matrix3d rl = Eigen::AngleAxisd(aboutL * toRad, Eigen::Vector3d::UnitX()).matrix();

@@ -11,16 +11,7 @@ namespace {
 
 // Bounding box (in LPS) of the voxel centres of a grid.
 NormalisedFrame boundingFrame(const VolumeGeometry& grid) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300);
-  Eigen::Vector3d hi = Eigen::Vector3d::Constant(-1e300);
-  for (int corner = 0; corner < 8; ++corner) {
-    const Eigen::Vector3d ijk((corner & 1) ? grid.size[0] - 1 : 0,
-                              (corner & 2) ? grid.size[1] - 1 : 0,
-                              (corner & 4) ? grid.size[2] - 1 : 0);
-    const Eigen::Vector3d p = grid.lpsFromIjk(ijk);
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
+  const auto [lo, hi] = grid.boundingBoxLps();
   NormalisedFrame f;
   f.centreLps = 0.5 * (lo + hi);
   f.halfExtentMm = (0.5 * (hi - lo)).cwiseMax(Eigen::Vector3d::Constant(1.0));

@@ -48,14 +48,7 @@ VolumeGeometry centredGrid(const std::array<int, 3>& size, const Eigen::Vector3d
 }
 
 Eigen::Vector3d bodySemiAxesFor(const VolumeGeometry& grid) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for (int corner = 0; corner < 8; ++corner) {
-    const Eigen::Vector3d ijk((corner & 1) ? grid.size[0] - 1 : 0,
-                              (corner & 2) ? grid.size[1] - 1 : 0,
-                              (corner & 4) ? grid.size[2] - 1 : 0);
-    lo = lo.cwiseMin(grid.lpsFromIjk(ijk));
-    hi = hi.cwiseMax(grid.lpsFromIjk(ijk));
-  }
+  const auto [lo, hi] = grid.boundingBoxLps();
   return (0.45 * (hi - lo)).cwiseMax(Eigen::Vector3d::Constant(1.0));
 }
 

@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <array>
 #include <cstddef>
+#include <utility>
 
 namespace flowlens {
 
@@ -28,6 +29,8 @@ struct VolumeGeometry {
   Eigen::Vector3d lpsFromIjk(const Eigen::Vector3d& ijk) const;
   // Continuous voxel index of a position (mm, LPS).
   Eigen::Vector3d ijkFromLps(const Eigen::Vector3d& lps) const;
+  // Axis-aligned bounding box in LPS of the voxel centres: {lowest corner, highest corner}.
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> boundingBoxLps() const;
   // Unit normal of the i-j planes (the k axis): direction.col(2).
   Eigen::Vector3d sliceNormal() const { return direction.col(2); }
 };
