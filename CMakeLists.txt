@@ -29,6 +29,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(modules/core)
 add_subdirectory(modules/phantom)
 add_subdirectory(modules/io)
+add_subdirectory(modules/preprocess)
 add_subdirectory(modules/dicom)
 add_subdirectory(app/cli)
 

@@ -33,3 +33,6 @@ flowlens_add_gtest(cli_tests
   LABEL integration)
 add_dependencies(cli_tests flowlens-cli)
 add_dependencies(peer_tests flowlens-cli)
+flowlens_add_gtest(preprocess_tests
+  SOURCES unit/preprocess/UnwrapTest.cpp unit/preprocess/EddyCurrentTest.cpp
+  DEPS FlowLens::preprocess flowlens_test_support)

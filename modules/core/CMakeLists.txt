@@ -1,3 +1,4 @@
 flowlens_add_module(core
   SOURCES src/Geometry.cpp src/FlowSeries.cpp src/Polynomial3.cpp src/AtomicOutput.cpp src/Progress.cpp src/VoxelArray.cpp
+          src/EncodingTransform.cpp
   PUBLIC_DEPS Eigen3::Eigen Threads::Threads)

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "DcmtkCodecs.h"
+#include "flowlens/core/EncodingTransform.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/ParallelFor.h"
 #include "flowlens/dicom/FlowImporter.h"
@@ -147,22 +148,6 @@ void decodeFile(const fs::path& file, const std::vector<PlaneTarget>& targets,
   decodeTargets(data, pixels->getLength() / bytesPerPixel, file, targets, scan);
 }
 
-// v_lps = D^-1 v_enc, where the rows of D are the encoding directions.
-void convertToLps(FlowSeries& series) {
-  Eigen::Matrix3d d;
-  for (int e = 0; e < 3; ++e) d.row(e) = series.encoding[e].directionLps.transpose();
-  if ((d - Eigen::Matrix3d::Identity()).norm() < 1e-9) return;
-  const Eigen::Matrix3f inverse = d.inverse().cast<float>();
-  const std::size_t n = series.geometry.voxelCount();
-  for (auto& frame : series.velocityCmS) {
-    parallelFor(0, n, [&](std::size_t v) {
-      const Eigen::Vector3f encoded(frame[0][v], frame[1][v], frame[2][v]);
-      const Eigen::Vector3f lps = inverse * encoded;
-      for (int c = 0; c < 3; ++c) frame[c][v] = lps[c];
-    });
-  }
-}
-
 }  // namespace
 
 FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan, const ImportOptions& options,
@@ -201,7 +186,7 @@ FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan, const Im
     parallelFor(begin, end, [&](std::size_t j) { decodeFile(jobs[j]->first, jobs[j]->second, scan); });
   }
   progress.report("decoding pixels", 1.0);
-  convertToLps(out);
+  convertEncodedToLps(out);
   for (int c = 0; c < 3; ++c) {
     if (!options.flip[c]) continue;
     for (auto& frame : out.velocityCmS) {

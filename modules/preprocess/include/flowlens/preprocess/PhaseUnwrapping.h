@@ -1,0 +1,62 @@
+#pragma once
+// Phase-wrap (aliasing) correction of a 4D flow study. Works on the components along the
+// encoding directions (where wrapping happens): phase phi = pi v / VENC.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "flowlens/core/FlowSeries.h"
+#include "flowlens/core/Progress.h"
+
+namespace flowlens::preprocess {
+
+enum class UnwrapMethod { None, Temporal, Laplacian4D, Auto };
+
+std::string methodName(UnwrapMethod method);
+UnwrapMethod parseUnwrapMethod(const std::string& name);  // throws InputError
+
+struct UnwrapOptions {
+  UnwrapMethod method = UnwrapMethod::Auto;
+  // Laplacian: weight of the time axis relative to one spatial axis (Loecher's ts).
+  double temporalWeight = 2.0;
+  // Temporal: a frame-to-frame change beyond this many VENC is taken as a wrap (0.75 * 2 VENC).
+  double temporalJumpVenc = 1.5;
+  // Auto: voxels whose time-averaged magnitude is below this fraction of the 99th percentile
+  // are noise and are never changed.
+  double signalFraction = 0.15;
+  // Auto: passes of the spatial consistency clean-up.
+  int spatialPasses = 2;
+};
+
+// The integer wrap count n per voxel: corrected phase = measured + 2 pi n.
+struct UnwrapResult {
+  UnwrapMethod method = UnwrapMethod::None;
+  std::vector<std::array<std::vector<std::int8_t>, 3>> wrapCount;  // [frame][encoding axis][voxel]
+  std::vector<std::size_t> changedPerFrame;  // voxel components with n != 0, per frame
+  std::size_t signalVoxels = 0;              // auto: voxels in the signal mask
+};
+
+// Unwraps `series` in place (velocity stays in cm/s along L, P, S on return) and returns the
+// wrap counts. Throws InputError on bad options.
+UnwrapResult unwrapPhase(FlowSeries& series, const UnwrapOptions& options,
+                         const Progress& progress = {});
+
+namespace detail {
+// The building blocks work on one encoding component as a contiguous 4D array in units of VENC
+// (p = v / VENC in [-1, 1), index t * voxels + voxel) and add their wrap counts to `n` (same
+// layout): corrected p = p + 2 n. `mask` (per voxel, optional) limits where counts may change.
+struct Component4D {
+  const VolumeGeometry* grid;
+  std::size_t frames;
+  const std::vector<float>* p;
+  std::vector<std::int8_t>* n;
+};
+void temporalUnwrap(const Component4D& c, double jumpVenc, const std::vector<std::uint8_t>* mask);
+void laplacianUnwrap(const Component4D& c, double temporalWeight);
+void removeTemporalSpikes(const Component4D& c, const std::vector<std::uint8_t>& mask);
+void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& mask);
+}  // namespace detail
+
+}  // namespace flowlens::preprocess

@@ -1,0 +1,73 @@
+// Clean-up passes of the auto mode: single-frame spikes in time and voxels that disagree with
+// their spatial neighbours by more than one VENC. Both only touch voxels in the signal mask and
+// compare against values from before the pass, so results do not depend on the thread count.
+
+#include <algorithm>
+#include <cmath>
+
+#include "flowlens/core/ParallelFor.h"
+#include "flowlens/preprocess/PhaseUnwrapping.h"
+
+namespace flowlens::preprocess::detail {
+
+void removeTemporalSpikes(const Component4D& c, const std::vector<std::uint8_t>& mask) {
+  const std::size_t voxels = c.grid->voxelCount();
+  const std::size_t frames = c.frames;
+  if (frames < 3) return;
+  const auto& p = *c.p;
+  auto& n = *c.n;
+  parallelFor(0, voxels, [&](std::size_t v) {
+    if (!mask[v]) return;
+    std::vector<double> u(frames);
+    for (std::size_t t = 0; t < frames; ++t) u[t] = p[t * voxels + v] + 2.0 * n[t * voxels + v];
+    for (std::size_t t = 0; t < frames; ++t) {
+      const double before = u[(t + frames - 1) % frames], after = u[(t + 1) % frames];
+      const double up = std::min(u[t] - before, u[t] - after);
+      const double down = std::max(u[t] - before, u[t] - after);
+      // A frame that sticks out from both neighbours, the same way, by more than one VENC.
+      if (up > 1.0 || down < -1.0) {
+        const auto k = static_cast<int>(std::lround((u[t] - 0.5 * (before + after)) / 2.0));
+        n[t * voxels + v] = static_cast<std::int8_t>(n[t * voxels + v] - k);
+      }
+    }
+  });
+}
+
+void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& mask) {
+  const auto& g = *c.grid;
+  const std::size_t voxels = g.voxelCount();
+  const auto& p = *c.p;
+  auto& n = *c.n;
+  std::vector<std::int8_t> delta(n.size(), 0);
+  parallelFor(0, c.frames * static_cast<std::size_t>(g.size[2]), [&](std::size_t tz) {
+    const std::size_t t = tz / g.size[2];
+    const int z = static_cast<int>(tz % g.size[2]);
+    const std::size_t base = t * voxels;
+    auto value = [&](std::size_t v) { return p[base + v] + 2.0 * n[base + v]; };
+    for (int y = 0; y < g.size[1]; ++y) {
+      for (int x = 0; x < g.size[0]; ++x) {
+        const std::size_t v = g.linearIndex(x, y, z);
+        if (!mask[v]) continue;
+        double neighbours[6];
+        int count = 0;
+        const int offsets[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+        for (const auto& o : offsets) {
+          const int xi = x + o[0], yi = y + o[1], zi = z + o[2];
+          if (xi < 0 || yi < 0 || zi < 0 || xi >= g.size[0] || yi >= g.size[1] || zi >= g.size[2]) continue;
+          const std::size_t w = g.linearIndex(xi, yi, zi);
+          if (mask[w]) neighbours[count++] = value(w);
+        }
+        if (count < 3) continue;
+        std::nth_element(neighbours, neighbours + count / 2, neighbours + count);
+        const double median = neighbours[count / 2];
+        const double difference = value(v) - median;
+        if (std::abs(difference) > 1.0) {
+          delta[base + v] = static_cast<std::int8_t>(-std::lround(difference / 2.0));
+        }
+      }
+    }
+  });
+  parallelFor(0, n.size(), [&](std::size_t i) { n[i] = static_cast<std::int8_t>(n[i] + delta[i]); });
+}
+
+}  // namespace flowlens::preprocess::detail

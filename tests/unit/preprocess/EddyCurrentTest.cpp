@@ -1,0 +1,157 @@
+// Eddy-current correction against the phantom's true background.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "UnwrapTestSupport.h"
+#include "flowlens/core/Error.h"
+#include "flowlens/preprocess/CorrectionPipeline.h"
+
+using namespace flowlens;
+
+namespace {
+
+// RMS over the lumen (all voxels of the vessel) of true minus estimated background, cm/s,
+// taking every component.
+double lumenBackgroundRms(const phantom::SimulatedAcquisition& acq, const preprocess::EddyFit& fit) {
+  const auto& g = acq.geometry;
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (int k = 0; k < g.size[2]; ++k) {
+    for (int j = 0; j < g.size[1]; ++j) {
+      for (int i = 0; i < g.size[0]; ++i) {
+        const std::size_t v = g.linearIndex(i, j, k);
+        if (acq.tissueClass[v] != static_cast<std::uint8_t>(phantom::TissueClass::Blood)) continue;
+        const Eigen::Vector3d estimated = fit.backgroundAt(g.lpsFromIjk(Eigen::Vector3d(i, j, k)));
+        for (int c = 0; c < 3; ++c) {
+          const double d = acq.backgroundVelocityCmS[c][v] - estimated[c];
+          sum += d * d;
+          ++n;
+        }
+      }
+    }
+  }
+  return std::sqrt(sum / static_cast<double>(n));
+}
+
+// A clinical field of view (326 x 245 x 57 mm, 20 frames) at coarse voxels: the fit's noise
+// depends on how much static tissue surrounds the vessel, which a small test grid lacks
+// (on 52 x 72 x 14 voxels of 2 mm an order-3 fit leaves 0.29 cm/s; here 0.03).
+test::SmallStudySpec eddySpec(int order, double amplitude) {
+  auto spec = test::unwrapSpec("aorta", 100.0 / 150.0, 15.0);  // VENC 150, peak 100: no wrap
+  spec.size = {96, 72, 26};
+  spec.spacingMm = {3.4, 3.4, 2.2};
+  spec.frames = 20;
+  spec.eddyOrder = order;
+  spec.eddyAmplitudeCmS = amplitude;
+  return spec;
+}
+
+struct EddyCase {
+  int order;
+  double amplitude;
+};
+
+class EddyGoal : public ::testing::TestWithParam<EddyCase> {};
+
+}  // namespace
+
+// The goal: background error in the vessel RMS <= 0.2 cm/s at VENC 150, SNR 15, for
+// orders 1 to 3 and 0.5 to 5 cm/s (clinical acceptability: 0.6 cm/s).
+TEST_P(EddyGoal, BackgroundInTheVesselIsRecovered) {
+  const auto c = GetParam();
+  const auto acq = test::simulateSmallStudy(eddySpec(c.order, c.amplitude));
+  FlowSeries s = test::toFlowSeries(acq);
+  preprocess::EddyOptions options;
+  options.order = c.order;
+  const auto fit = preprocess::fitEddyCurrents(s, options);
+  const double rms = lumenBackgroundRms(acq, fit);
+  std::cout << "[ score    ] order " << c.order << ", amplitude " << c.amplitude << " cm/s: lumen RMS "
+            << rms << " cm/s, static " << 100 * fit.staticFraction << " % of the FOV\n";
+  EXPECT_LE(rms, 0.2);
+  // The static mask holds (almost) no blood.
+  std::size_t bloodInMask = 0;
+  for (std::size_t v = 0; v < fit.staticMask.size(); ++v) {
+    bloodInMask += fit.staticMask[v] && acq.tissueClass[v] == static_cast<std::uint8_t>(phantom::TissueClass::Blood);
+  }
+  EXPECT_LT(bloodInMask, fit.staticVoxels / 100);
+}
+
+INSTANTIATE_TEST_SUITE_P(OrdersAndAmplitudes, EddyGoal,
+                         ::testing::Values(EddyCase{1, 0.5}, EddyCase{1, 5.0}, EddyCase{2, 0.5},
+                                           EddyCase{2, 5.0}, EddyCase{3, 0.5}, EddyCase{3, 5.0}),
+                         [](const auto& testInfo) {
+                           return "order" + std::to_string(testInfo.param.order) + "_" +
+                                  std::to_string(static_cast<int>(testInfo.param.amplitude * 10)) + "tenths";
+                         });
+
+TEST(EddyCurrents, NoiselessBackgroundIsRecoveredExactlyAndSubtracted) {
+  auto spec = eddySpec(2, 3.0);
+  spec.snr = 0.0;
+  const auto acq = test::simulateSmallStudy(spec);
+  FlowSeries s = test::toFlowSeries(acq);
+  preprocess::EddyOptions options;
+  options.order = 2;
+  options.mask.stdFraction = 0.01;  // noiseless static tissue has zero temporal deviation
+  const auto fit = preprocess::fitEddyCurrents(s, options);
+  EXPECT_LT(lumenBackgroundRms(acq, fit), 1e-4);
+  EXPECT_LT(fit.residualRmsCmS[0], 1e-4);
+  preprocess::subtractEddyCurrents(s, fit);
+  for (std::size_t v = 0; v < acq.geometry.voxelCount(); ++v) {
+    if (acq.tissueClass[v] == static_cast<std::uint8_t>(phantom::TissueClass::Air)) continue;  // no signal
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(s.velocityCmS[3][c][v], acq.trueVelocityCmS[3][c][v], 1e-3);
+  }
+}
+
+TEST(EddyCurrents, RefusesAFitTheStaticTissueCannotSupport) {
+  const auto acq = test::simulateSmallStudy(eddySpec(3, 2.0));
+  FlowSeries s = test::toFlowSeries(acq);
+  preprocess::EddyOptions options;
+  options.order = 3;
+  options.mask.magnitudeFraction = 0.9;  // only the brightest voxels: almost no static tissue
+  try {
+    preprocess::fitEddyCurrents(s, options);
+    FAIL() << "fit accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("refused"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("% of the field of view"), std::string::npos) << e.what();
+  }
+  options.order = 4;
+  EXPECT_THROW(preprocess::fitEddyCurrents(s, options), InputError);
+}
+
+// The pipeline unwraps first, then fits: a study with both wrap and eddy currents meets both
+// goals at once.
+TEST(CorrectionPipeline, HandlesAStudyWithBothWrapAndEddyCurrents) {
+  auto spec = test::unwrapSpec("aorta", 1.5, 15.0);
+  spec.eddyOrder = 2;
+  spec.eddyAmplitudeCmS = 4.0;
+  const auto acq = test::simulateSmallStudy(spec);
+  FlowSeries s = test::toFlowSeries(acq);
+  preprocess::CorrectionOptions options;
+  options.eddy = preprocess::EddyOptions{};
+  options.eddy->order = 2;
+  const auto report = preprocess::correctStudy(s, options);
+  ASSERT_TRUE(report.eddy.has_value());
+  const auto score = test::scoreUnwrap(acq, report.unwrap);
+  EXPECT_GE(score.correctedFraction(), 0.999);
+  EXPECT_EQ(score.madeWrong, 0u);
+  EXPECT_LE(lumenBackgroundRms(acq, *report.eddy), 0.2);
+  // And the corrected velocity in the vessel is the truth plus noise only.
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t f = 0; f < s.frameCount(); ++f) {
+    for (std::size_t v = 0; v < acq.geometry.voxelCount(); ++v) {
+      if (acq.tissueClass[v] != static_cast<std::uint8_t>(phantom::TissueClass::Blood)) continue;
+      for (int c = 0; c < 3; ++c) {
+        const double d = s.velocityCmS[f][c][v] - acq.trueVelocityCmS[f][c][v];
+        sum += d * d;
+        ++n;
+      }
+    }
+  }
+  const double sigma = std::sqrt(2.0) * spec.vencCmS / (3.14159265358979 * spec.snr);
+  EXPECT_LT(std::sqrt(sum / static_cast<double>(n)), 1.2 * sigma);
+}

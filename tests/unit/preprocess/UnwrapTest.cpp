@@ -1,0 +1,163 @@
+// Phase unwrapping against phantom ground truth: the goals, the building blocks on
+// analytic fields, and no change where nothing is wrapped.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <numbers>
+
+#include "UnwrapTestSupport.h"
+#include "flowlens/core/Error.h"
+
+using namespace flowlens;
+using preprocess::UnwrapMethod;
+
+namespace {
+
+test::UnwrapScore unwrapAndScore(const test::SmallStudySpec& spec, UnwrapMethod method) {
+  const auto acq = test::simulateSmallStudy(spec);
+  FlowSeries s = test::toFlowSeries(acq);
+  preprocess::UnwrapOptions options;
+  options.method = method;
+  const auto result = preprocess::unwrapPhase(s, options);
+  const auto score = test::scoreUnwrap(acq, result);
+  std::cout << "[ score    ] " << spec.shape << " v_peak/VENC " << spec.peakCmS / spec.vencCmS << " SNR "
+            << spec.snr << " " << preprocess::methodName(method) << ": " << score.wrappedInLumen
+            << " wrapped in lumen, " << 100.0 * score.correctedFraction() << " % corrected, "
+            << score.madeWrong << " made wrong\n";
+  return score;
+}
+
+struct GoalCase {
+  const char* shape;
+  double ratio;
+  double snr;
+};
+
+class UnwrapGoal : public ::testing::TestWithParam<GoalCase> {};
+
+}  // namespace
+
+// The goal: at v_peak/VENC <= 1.5 and SNR >= 10, at least 99.9 % of the wrapped voxels
+// in the vessel corrected and none made wrong anywhere. At 2.0 the auto mode reaches the same
+// on these phantoms, so the test asserts it there too.
+TEST_P(UnwrapGoal, AutoCorrectsWrappedVesselVoxelsAndBreaksNothing) {
+  const auto c = GetParam();
+  const auto score = unwrapAndScore(test::unwrapSpec(c.shape, c.ratio, c.snr), UnwrapMethod::Auto);
+  ASSERT_GT(score.wrappedInLumen, 100u);
+  EXPECT_GE(score.correctedFraction(), 0.999);
+  EXPECT_EQ(score.madeWrong, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Phantoms, UnwrapGoal,
+    ::testing::Values(GoalCase{"aorta", 1.2, 10}, GoalCase{"aorta", 1.5, 10}, GoalCase{"aorta", 1.5, 30},
+                      GoalCase{"aorta", 2.0, 10}, GoalCase{"aneurysm", 1.2, 10},
+                      GoalCase{"aneurysm", 1.5, 10}, GoalCase{"aneurysm", 1.5, 30},
+                      GoalCase{"aneurysm", 2.0, 10}),
+    [](const auto& testInfo) {
+      return std::string(testInfo.param.shape) + "_" + std::to_string(static_cast<int>(testInfo.param.ratio * 10)) +
+             "_snr" + std::to_string(static_cast<int>(testInfo.param.snr));
+    });
+
+TEST(Unwrap, NothingChangesWithoutAliasing) {
+  for (double snr : {10.0, 30.0}) {
+    for (const char* shape : {"aorta", "aneurysm"}) {
+      const auto acq = test::simulateSmallStudy(test::unwrapSpec(shape, 0.8, snr));
+      const FlowSeries before = test::toFlowSeries(acq);
+      FlowSeries s = before;
+      const auto result = preprocess::unwrapPhase(s, {});
+      for (std::size_t f = 0; f < s.frameCount(); ++f) {
+        EXPECT_EQ(result.changedPerFrame[f], 0u) << shape << " SNR " << snr << " frame " << f;
+        for (int c = 0; c < 3; ++c) EXPECT_TRUE(s.velocityCmS[f][c] == before.velocityCmS[f][c]);
+      }
+    }
+  }
+}
+
+TEST(Unwrap, ObliqueEncodingAxesAreUnwrappedAlongTheirOwnDirections) {
+  auto spec = test::unwrapSpec("aorta", 1.5, 30);
+  spec.style = dicom::VendorStyle::Enhanced;  // encoding along the tilted image axes
+  spec.tiltDeg = {12, -8, 20};
+  const auto score = unwrapAndScore(spec, UnwrapMethod::Auto);
+  EXPECT_GE(score.correctedFraction(), 0.999);
+  EXPECT_EQ(score.madeWrong, 0u);
+}
+
+TEST(Unwrap, CorrectedVelocityMatchesTheTruthInTheVessel) {
+  const auto spec = test::unwrapSpec("aorta", 1.5, 30);
+  const auto acq = test::simulateSmallStudy(spec);
+  FlowSeries s = test::toFlowSeries(acq);
+  preprocess::unwrapPhase(s, {});
+  // After unwrapping only noise remains: sigma_v = sqrt(2) VENC / (pi SNR) = 2.25 cm/s; no
+  // voxel component may be off by anything near 2 VENC = 300 cm/s.
+  double worst = 0.0;
+  for (std::size_t f = 0; f < s.frameCount(); ++f) {
+    for (std::size_t v = 0; v < acq.geometry.voxelCount(); ++v) {
+      if (acq.tissueClass[v] != static_cast<std::uint8_t>(phantom::TissueClass::Blood)) continue;
+      for (int c = 0; c < 3; ++c) {
+        worst = std::max(worst, std::abs(double(s.velocityCmS[f][c][v]) - acq.trueVelocityCmS[f][c][v]));
+      }
+    }
+  }
+  EXPECT_LT(worst, 8 * 2.25);
+}
+
+TEST(LaplacianUnwrap, RecoversASmoothAnalyticPhaseExactly) {
+  // A smooth 4D phase reaching +-2.6 pi (at most 2.1 rad between neighbours in space and
+  // time, below the pi the method needs), wrapped: n must equal the true count everywhere (up to
+  // one constant, which the zero mode leaves free; here it comes out 0).
+  VolumeGeometry g;
+  g.size = {24, 20, 12};
+  const std::size_t frames = 24, voxels = g.voxelCount();
+  std::vector<float> p(voxels * frames);
+  std::vector<int> truth(p.size());
+  for (std::size_t t = 0; t < frames; ++t) {
+    for (int z = 0; z < g.size[2]; ++z) {
+      for (int y = 0; y < g.size[1]; ++y) {
+        for (int x = 0; x < g.size[0]; ++x) {
+          const double phase = 2.6 * std::sin(2 * std::numbers::pi * t / frames) *
+                               std::exp(-((x - 12.0) * (x - 12.0) + (y - 10.0) * (y - 10.0)) / 60.0) *
+                               std::cos(0.1 * z);  // in units of pi
+          const double wrapped = phase - 2.0 * std::floor((phase + 1.0) / 2.0);
+          const std::size_t i = t * voxels + g.linearIndex(x, y, z);
+          p[i] = static_cast<float>(wrapped);
+          truth[i] = static_cast<int>(std::lround((phase - wrapped) / 2.0));
+        }
+      }
+    }
+  }
+  std::vector<std::int8_t> n(p.size(), 0);
+  preprocess::detail::laplacianUnwrap({&g, frames, &p, &n}, 2.0);
+  std::size_t wrong = 0, wrapped = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    wrong += n[i] != truth[i];
+    wrapped += truth[i] != 0;
+  }
+  EXPECT_GT(wrapped, 1000u);
+  EXPECT_EQ(wrong, 0u);
+}
+
+TEST(TemporalUnwrap, UndoesASystolicWrapInOneVoxel) {
+  VolumeGeometry g;
+  g.size = {1, 1, 1};
+  const std::vector<double> truth = {0.1, 0.4, 0.9, 1.3, 1.6, 1.2, 0.7, 0.3};  // in VENC
+  std::vector<float> p;
+  for (double v : truth) p.push_back(static_cast<float>(v - 2.0 * std::floor((v + 1.0) / 2.0)));
+  std::vector<std::int8_t> n(p.size(), 0);
+  preprocess::detail::temporalUnwrap({&g, truth.size(), &p, &n}, 1.5, nullptr);
+  for (std::size_t t = 0; t < truth.size(); ++t) EXPECT_NEAR(p[t] + 2.0 * n[t], truth[t], 1e-6) << t;
+}
+
+TEST(Unwrap, RejectsBadOptionsAndNames) {
+  FlowSeries s;
+  VolumeGeometry g;
+  g.size = {2, 2, 2};
+  s.allocate(g, 2);
+  preprocess::UnwrapOptions o;
+  o.temporalJumpVenc = 2.5;
+  EXPECT_THROW(preprocess::unwrapPhase(s, o), InputError);
+  EXPECT_THROW(preprocess::parseUnwrapMethod("magic"), InputError);
+  EXPECT_EQ(preprocess::parseUnwrapMethod("laplacian4d"), UnwrapMethod::Laplacian4D);
+}
