@@ -10,5 +10,6 @@ namespace flowlens::cli {
 int runPhantom(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 int runImport(const std::vector<std::string>& args);
+int runProcess(const std::vector<std::string>& args);
 
 }  // namespace flowlens::cli

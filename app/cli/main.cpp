@@ -25,6 +25,11 @@ commands:
   import DIR --out OUT [--venc ...] [--flip ...] [--study UID]
       writes OUT/study.pvd, OUT/frames/frame_NNN.vti (velocity cm/s along LPS, magnitude) and
       OUT/study.json
+  process INPUT --out OUT [--unwrap auto|laplacian4d|temporal|none] [--eddy-order -1..3 (1)]
+          [--temporal-weight 2] [--signal-fraction 0.15] [--no-robust] [--venc ...] [--flip ...]
+      INPUT is a DICOM directory or an imported study; unwraps, then removes the eddy-current
+      background; writes the corrected study (with wrap_count per frame), OUT/static_mask.vti
+      (static_mask, background_velocity cm/s) and OUT/correction.json
 )";
 
 }  // namespace
@@ -40,6 +45,7 @@ int main(int argc, char** argv) {
     if (command == "phantom") return flowlens::cli::runPhantom(args);
     if (command == "info") return flowlens::cli::runInfo(args);
     if (command == "import") return flowlens::cli::runImport(args);
+    if (command == "process") return flowlens::cli::runProcess(args);
     throw flowlens::cli::UsageError("unknown command '" + command + "'");
   } catch (const flowlens::cli::UsageError& e) {
     std::cerr << "flowlens-cli: " << e.what() << "\n\n" << kUsage;

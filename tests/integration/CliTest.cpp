@@ -96,3 +96,69 @@ TEST(Cli, FailedImportLeavesNoOutputBehind) {
     EXPECT_EQ(e.path().filename().string().find("partial"), std::string::npos) << e.path();
   }
 }
+
+TEST(Cli, ProcessCorrectsWrapAndEddyCurrentsAndReportsIt) {
+  test::TempDir dir("cli-process");
+  std::string log;
+  // VENC 100 with a 150 cm/s peak: aliasing; an order-2 background of 4 cm/s.
+  ASSERT_EQ(cli("phantom --out " + (dir / "case").string() +
+                    " --size 96x72x26 --spacing 3.4x3.4x2.2 --frames 12 --venc 100 --peak-velocity 150"
+                    " --snr 15 --eddy-order 2 --eddy-amplitude 4 --quiet",
+                &log), 0) << log;
+  ASSERT_EQ(cli("process " + (dir / "case" / "dicom").string() + " --out " + (dir / "out").string() +
+                    " --eddy-order 2 --quiet", &log), 0) << log;
+  const auto report = nlohmann::json::parse(readAll(dir / "out" / "correction.json"));
+  EXPECT_EQ(report["unwrap"]["method"], "auto");
+  EXPECT_EQ(report["eddy"]["order"], 2);
+  EXPECT_EQ(report["eddy"]["exponents_abc"].size(), 10u);
+  std::size_t changed = 0;
+  for (const auto& c : report["unwrap"]["changed_voxel_components_per_frame"]) changed += c.get<std::size_t>();
+  EXPECT_GT(changed, 100u);
+
+  // The corrected velocity and the fitted background against the ground truth, in the vessel.
+  const auto truthStatic = io::readVti(dir / "case" / "truth" / "static.vti");
+  const auto& lumen = truthStatic.array("lumen_mask")[0];
+  const auto& trueBackground = truthStatic.array("background_velocity");
+  const auto fitted = io::readVti(dir / "out" / "static_mask.vti").array("background_velocity");
+  double backgroundError = 0.0, velocityError = 0.0;
+  std::size_t nBackground = 0, nVelocity = 0, wrapCounts = 0;
+  for (std::size_t v = 0; v < lumen.size(); ++v) {
+    if (lumen[v] == 0.0f) continue;
+    for (int c = 0; c < 3; ++c) {
+      const double d = trueBackground[c][v] - fitted[c][v];
+      backgroundError += d * d;
+      ++nBackground;
+    }
+  }
+  const auto entries = io::readPvd(dir / "out" / "study.pvd");
+  for (std::size_t f = 0; f < entries.size(); f += 3) {
+    char name[40];
+    std::snprintf(name, sizeof name, "frames/frame_%03zu.vti", f);
+    const auto corrected = io::readVti(dir / "out" / entries[f].relativeFile);
+    const auto truth = io::readVti(dir / "case" / "truth" / name).array("velocity_true");
+    const auto& velocity = corrected.array("velocity");
+    const auto& counts = corrected.array("wrap_count");
+    for (std::size_t v = 0; v < lumen.size(); ++v) {
+      for (int c = 0; c < 3; ++c) wrapCounts += counts[c][v] != 0.0f;
+      if (lumen[v] == 0.0f) continue;
+      for (int c = 0; c < 3; ++c) {
+        const double d = velocity[c][v] - truth[c][v];
+        velocityError += d * d;
+        ++nVelocity;
+      }
+    }
+  }
+  EXPECT_LE(std::sqrt(backgroundError / static_cast<double>(nBackground)), 0.2);
+  // Only noise remains: sigma_v = sqrt(2) 100 / (pi 15) = 3.0 cm/s (plus 0.02 quantisation).
+  EXPECT_LT(std::sqrt(velocityError / static_cast<double>(nVelocity)), 1.2 * 3.0);
+  EXPECT_GT(wrapCounts, 0u);
+
+  // An imported study is accepted as input too, and a bad method name is a usage error.
+  ASSERT_EQ(cli("import " + (dir / "case" / "dicom").string() + " --out " + (dir / "imported").string() + " --quiet",
+                &log), 0) << log;
+  EXPECT_EQ(cli("process " + (dir / "imported").string() + " --out " + (dir / "again").string() +
+                    " --eddy-order -1 --quiet", &log), 0) << log;
+  EXPECT_TRUE(fs::exists(dir / "again" / "correction.json"));
+  EXPECT_FALSE(fs::exists(dir / "again" / "static_mask.vti"));
+  EXPECT_EQ(cli("process " + (dir / "imported").string() + " --out x --unwrap magic", &log), 2);
+}

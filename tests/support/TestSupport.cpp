@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <random>
 
-#include "flowlens/core/EncodingTransform.h"
 #include "flowlens/phantom/Phantoms.h"
 
 namespace fs = std::filesystem;
@@ -56,21 +55,6 @@ phantom::SimulatedAcquisition writeSmallStudy(const SmallStudySpec& spec, const 
   options.style = spec.style;
   dicom::writePhantomStudy(acquisition, options, directory);
   return acquisition;
-}
-
-FlowSeries toFlowSeries(const phantom::SimulatedAcquisition& acq) {
-  FlowSeries s;
-  s.allocate(acq.geometry, acq.triggerTimesMs.size());
-  s.triggerTimesMs = acq.triggerTimesMs;
-  s.encoding = acq.encoding;
-  for (std::size_t f = 0; f < acq.triggerTimesMs.size(); ++f) {
-    s.magnitude[f].assign(acq.magnitude[f].begin(), acq.magnitude[f].end());
-    for (int e = 0; e < 3; ++e) {
-      s.velocityCmS[f][e].assign(acq.encodedVelocityCmS[f][e].begin(), acq.encodedVelocityCmS[f][e].end());
-    }
-  }
-  convertEncodedToLps(s);
-  return s;
 }
 
 void copyShuffledRenamed(const fs::path& from, const fs::path& to, unsigned seed) {

@@ -42,10 +42,6 @@ phantom::SimulatedAcquisition simulateSmallStudy(const SmallStudySpec& spec);
 phantom::SimulatedAcquisition writeSmallStudy(const SmallStudySpec& spec,
                                               const std::filesystem::path& directory);
 
-// The study a perfect importer would return for an acquisition: measured magnitude and
-// velocity (cm/s along LPS), no DICOM quantisation.
-FlowSeries toFlowSeries(const phantom::SimulatedAcquisition& acquisition);
-
 // Copies every file of `from` into `to` under meaningless names in a shuffled order of creation.
 void copyShuffledRenamed(const std::filesystem::path& from, const std::filesystem::path& to,
                          unsigned seed);

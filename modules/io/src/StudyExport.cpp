@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 namespace flowlens::io {
 
 void exportStudy(const FlowSeries& series, const fs::path& outputDirectory,
-                 const Progress& progress) {
+                 const Progress& progress, const ExportExtras& extras) {
   series.checkConsistent();
   StagedDirectory out(outputDirectory);
   fs::create_directories(out.path() / "frames");
@@ -34,12 +34,17 @@ void exportStudy(const FlowSeries& series, const fs::path& outputDirectory,
     progress.report("writing frames", static_cast<double>(begin) / static_cast<double>(frames));
     parallelFor(begin, std::min(frames, begin + batch), [&](std::size_t f) {
       const auto& v = series.velocityCmS[f];
-      writeVti(out.path() / entries[f].relativeFile, series.geometry,
-               {{"velocity", {v[0], v[1], v[2]}, {}}, {"magnitude", {series.magnitude[f]}, {}}});
+      std::vector<VolumeArray> arrays = {{"velocity", {v[0], v[1], v[2]}, {}, {}},
+                                         {"magnitude", {series.magnitude[f]}, {}, {}}};
+      if (extras.frameArrays) {
+        for (auto& a : extras.frameArrays(f)) arrays.push_back(std::move(a));
+      }
+      writeVti(out.path() / entries[f].relativeFile, series.geometry, arrays);
     });
   }
   writePvd(out.path() / "study.pvd", entries);
   writeTextFileAtomically(out.path() / "study.json", studyToJson(series).dump(2) + "\n");
+  if (extras.writeFiles) extras.writeFiles(out.path());
   out.commit();
   progress.report("writing frames", 1.0);
 }

@@ -6,6 +6,7 @@
 #include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkSignedCharArray.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
@@ -67,6 +68,20 @@ void writeVti(const std::filesystem::path& file, const VolumeGeometry& geometry,
           for (std::size_t v = 0; v < n; ++v) buffer[v * components + c] = in[v];
         }
         data->SetArray(buffer.data(), static_cast<vtkIdType>(n * components), 1);
+      }
+      image->GetPointData()->AddArray(data);
+    } else if (!a.int8Components.empty()) {
+      const int components = static_cast<int>(a.int8Components.size());
+      vtkNew<vtkSignedCharArray> data;
+      data->SetName(a.name.c_str());
+      data->SetNumberOfComponents(components);
+      data->SetNumberOfTuples(static_cast<vtkIdType>(n));
+      signed char* out = data->GetPointer(0);
+      for (int c = 0; c < components; ++c) {
+        if (a.int8Components[c].size() != n) {
+          throw std::logic_error("writeVti: array " + a.name + " has the wrong size");
+        }
+        for (std::size_t v = 0; v < n; ++v) out[v * components + c] = a.int8Components[c][v];
       }
       image->GetPointData()->AddArray(data);
     } else {

@@ -32,7 +32,7 @@ void initialiseFftwThreads() {
 
 }  // namespace
 
-void laplacianUnwrap(const Component4D& c, double temporalWeight) {
+void laplacianUnwrap(const Component4D& c, double temporalWeight, LaplacianWorkspace& w) {
   const auto& g = *c.grid;
   const int nx = g.size[0], ny = g.size[1], nz = g.size[2];
   const auto nt = static_cast<int>(c.frames);
@@ -41,11 +41,17 @@ void laplacianUnwrap(const Component4D& c, double temporalWeight) {
   const auto& p = *c.p;
   constexpr double kPi = std::numbers::pi;
 
-  std::vector<float> sine(total), cosine(total), rhs(total);
+  // Every element is written before it is read: resize without zero-filling.
+  w.sine.resize(total);
+  w.cosine.resize(total);
+  w.rhs.resize(total);
+  auto& sine = w.sine;
+  auto& cosine = w.cosine;
+  auto& rhs = w.rhs;
   parallelFor(0, total, [&](std::size_t i) {
-    const double phi = kPi * p[i];
-    sine[i] = static_cast<float>(std::sin(phi));
-    cosine[i] = static_cast<float>(std::cos(phi));
+    const float phi = static_cast<float>(kPi) * p[i];
+    sine[i] = std::sin(phi);  // float precision is ample: n is rounded from multiples of 2 pi
+    cosine[i] = std::cos(phi);
   });
   // rhs = cos L(sin) - sin L(cos) - L(phi_w), one (t, z) plane per task.
   const double halfWeight = 0.5 * temporalWeight;
@@ -76,8 +82,6 @@ void laplacianUnwrap(const Component4D& c, double temporalWeight) {
       }
     }
   });
-  sine = {};
-  cosine = {};
 
   initialiseFftwThreads();
   const int dims[4] = {nt, nz, ny, nx};

@@ -63,7 +63,8 @@ UnwrapResult unwrapPhase(FlowSeries& series, const UnwrapOptions& options, const
   }
   const Eigen::Matrix3d d = encodingMatrix(series.encoding);
   const Eigen::Matrix3d toLps = d.inverse();
-  std::vector<float> p(voxels * frames);
+  FloatVolume p(voxels * frames);
+  detail::LaplacianWorkspace workspace;
   std::vector<std::int8_t> n(voxels * frames);
   for (int e = 0; e < 3; ++e) {
     progress.throwIfCancelled();
@@ -84,10 +85,10 @@ UnwrapResult unwrapPhase(FlowSeries& series, const UnwrapOptions& options, const
         detail::temporalUnwrap(component, options.temporalJumpVenc, nullptr);
         break;
       case UnwrapMethod::Laplacian4D:
-        detail::laplacianUnwrap(component, options.temporalWeight);
+        detail::laplacianUnwrap(component, options.temporalWeight, workspace);
         break;
       case UnwrapMethod::Auto:
-        detail::laplacianUnwrap(component, options.temporalWeight);
+        detail::laplacianUnwrap(component, options.temporalWeight, workspace);
         for (std::size_t t = 0; t < frames; ++t) {
           for (std::size_t v = 0; v < voxels; ++v) {
             if (!mask[v]) n[t * voxels + v] = 0;  // noise: leave as measured

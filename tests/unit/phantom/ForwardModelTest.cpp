@@ -7,6 +7,7 @@
 
 #include "TestSupport.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/phantom/GroundTruth.h"
 #include "flowlens/phantom/Phantoms.h"
 
 using namespace flowlens;
@@ -132,4 +133,25 @@ TEST(ForwardModel, RejectsBadParameters) {
   params.frames = 2;
   params.encoding[1].vencCmS = -5.0;
   EXPECT_THROW(phantom::simulateAcquisition(torus, params), InputError);
+}
+
+TEST(GroundTruth, ScoringRewardsTheTrueCountsOnly) {
+  SmallStudySpec spec;
+  spec.peakCmS = 1.6 * spec.vencCmS;
+  spec.snr = 20.0;
+  const auto acq = test::simulateSmallStudy(spec);
+  const auto truth = phantom::trueWrapCounts(acq);
+  const auto perfect = phantom::scoreUnwrap(acq, truth);
+  EXPECT_GT(perfect.wrappedInLumen, 10u);
+  EXPECT_EQ(perfect.correctedInLumen, perfect.wrappedInLumen);
+  EXPECT_EQ(perfect.madeWrong, 0u);
+  auto nothing = truth;
+  for (auto& f : nothing) for (auto& c : f) std::fill(c.begin(), c.end(), std::int8_t{0});
+  EXPECT_EQ(phantom::scoreUnwrap(acq, nothing).correctedInLumen, 0u);
+  auto everything = truth;
+  for (auto& f : everything) for (auto& c : f) for (auto& n : c) n = static_cast<std::int8_t>(n + 1);
+  EXPECT_GT(phantom::scoreUnwrap(acq, everything).madeWrong, 1000u);
+  // The measured series holds the encoded measurement converted to LPS.
+  const FlowSeries s = phantom::measuredSeries(acq);
+  EXPECT_NEAR(s.velocityCmS[2][0][100], acq.encodedVelocityCmS[2][0][100], 1e-6);  // Siemens axes
 }

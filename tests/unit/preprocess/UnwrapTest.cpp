@@ -111,7 +111,7 @@ TEST(LaplacianUnwrap, RecoversASmoothAnalyticPhaseExactly) {
   VolumeGeometry g;
   g.size = {24, 20, 12};
   const std::size_t frames = 24, voxels = g.voxelCount();
-  std::vector<float> p(voxels * frames);
+  FloatVolume p(voxels * frames);
   std::vector<int> truth(p.size());
   for (std::size_t t = 0; t < frames; ++t) {
     for (int z = 0; z < g.size[2]; ++z) {
@@ -129,7 +129,8 @@ TEST(LaplacianUnwrap, RecoversASmoothAnalyticPhaseExactly) {
     }
   }
   std::vector<std::int8_t> n(p.size(), 0);
-  preprocess::detail::laplacianUnwrap({&g, frames, &p, &n}, 2.0);
+  preprocess::detail::LaplacianWorkspace workspace;
+  preprocess::detail::laplacianUnwrap({&g, frames, &p, &n}, 2.0, workspace);
   std::size_t wrong = 0, wrapped = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     wrong += n[i] != truth[i];
@@ -143,7 +144,7 @@ TEST(TemporalUnwrap, UndoesASystolicWrapInOneVoxel) {
   VolumeGeometry g;
   g.size = {1, 1, 1};
   const std::vector<double> truth = {0.1, 0.4, 0.9, 1.3, 1.6, 1.2, 0.7, 0.3};  // in VENC
-  std::vector<float> p;
+  FloatVolume p;
   for (double v : truth) p.push_back(static_cast<float>(v - 2.0 * std::floor((v + 1.0) / 2.0)));
   std::vector<std::int8_t> n(p.size(), 0);
   preprocess::detail::temporalUnwrap({&g, truth.size(), &p, &n}, 1.5, nullptr);

@@ -1,10 +1,10 @@
 #pragma once
 // Scoring phase unwrapping against a phantom's ground truth.
 
-#include <cmath>
 #include <string>
 
 #include "TestSupport.h"
+#include "flowlens/phantom/GroundTruth.h"
 #include "flowlens/preprocess/PhaseUnwrapping.h"
 
 namespace flowlens::test {
@@ -23,40 +23,12 @@ inline SmallStudySpec unwrapSpec(const std::string& shape, double ratio, double 
   return spec;
 }
 
-struct UnwrapScore {
-  std::size_t wrappedInLumen = 0;    // voxel components whose true wrap count is not 0
-  std::size_t correctedInLumen = 0;  // ... and whose estimated count equals it
-  std::size_t madeWrong = 0;         // anywhere: true count 0, estimated count not 0
-  double correctedFraction() const {
-    return wrappedInLumen ? static_cast<double>(correctedInLumen) / static_cast<double>(wrappedInLumen) : 1.0;
-  }
-};
+using phantom::UnwrapScore;
 
-// True wrap count per voxel component: the measured phase plus 2 pi n is nearest to the
-// noiseless encoded phase.
-inline UnwrapScore scoreUnwrap(const phantom::SimulatedAcquisition& acq,
-                               const preprocess::UnwrapResult& result) {
-  UnwrapScore score;
-  for (std::size_t f = 0; f < acq.triggerTimesMs.size(); ++f) {
-    for (int e = 0; e < 3; ++e) {
-      const auto& axis = acq.encoding[e];
-      for (std::size_t v = 0; v < acq.geometry.voxelCount(); ++v) {
-        const Eigen::Vector3d truth(acq.trueVelocityCmS[f][0][v] + acq.backgroundVelocityCmS[0][v],
-                                    acq.trueVelocityCmS[f][1][v] + acq.backgroundVelocityCmS[1][v],
-                                    acq.trueVelocityCmS[f][2][v] + acq.backgroundVelocityCmS[2][v]);
-        const double measured = acq.encodedVelocityCmS[f][e][v] / axis.vencCmS;
-        const long trueCount = std::lround((axis.directionLps.dot(truth) / axis.vencCmS - measured) / 2.0);
-        const long estimated = result.wrapCount[f][e][v];
-        const bool lumen = acq.tissueClass[v] == static_cast<std::uint8_t>(phantom::TissueClass::Blood);
-        if (trueCount != 0 && lumen) {
-          ++score.wrappedInLumen;
-          score.correctedInLumen += estimated == trueCount;
-        }
-        score.madeWrong += trueCount == 0 && estimated != 0;
-      }
-    }
-  }
-  return score;
+inline UnwrapScore scoreUnwrap(const phantom::SimulatedAcquisition& acq, const preprocess::UnwrapResult& result) {
+  return phantom::scoreUnwrap(acq, result.wrapCount);
 }
+
+inline FlowSeries toFlowSeries(const phantom::SimulatedAcquisition& acq) { return phantom::measuredSeries(acq); }
 
 }  // namespace flowlens::test

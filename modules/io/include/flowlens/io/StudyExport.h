@@ -4,14 +4,24 @@
 // provenance. The directory appears complete or not at all (StagedDirectory).
 
 #include <filesystem>
+#include <functional>
+#include <vector>
 
 #include "flowlens/core/FlowSeries.h"
 #include "flowlens/core/Progress.h"
+#include "flowlens/io/VtiFile.h"
 
 namespace flowlens::io {
 
+// What a stage adds to an exported study: more point arrays per frame, and more files written
+// into the (staging) directory before it is committed.
+struct ExportExtras {
+  std::function<std::vector<VolumeArray>(std::size_t frame)> frameArrays;
+  std::function<void(const std::filesystem::path& directory)> writeFiles;
+};
+
 void exportStudy(const FlowSeries& series, const std::filesystem::path& outputDirectory,
-                 const Progress& progress = {});
+                 const Progress& progress = {}, const ExportExtras& extras = {});
 
 // Reads a study written by exportStudy back into memory (pixel data and geometry; metadata is
 // in study.json). Throws InputError naming the file at fault.

@@ -11,12 +11,13 @@
 
 namespace flowlens::io {
 
-// One point-data array: 1 or 3 components given as separate planes (structure of arrays);
-// written interleaved as VTK expects. Only one of the two spans kinds is used per array.
+// One point-data array, given as separate planes per component (structure of arrays) and
+// written interleaved as VTK expects. Exactly one of the three kinds is filled per array.
 struct VolumeArray {
   std::string name;
   std::vector<std::span<const float>> floatComponents;
-  std::span<const std::uint8_t> byteValues;
+  std::span<const std::uint8_t> byteValues;                  // one component
+  std::vector<std::span<const std::int8_t>> int8Components;  // small signed counts
 };
 
 // Writes a .vti atomically (temporary name, then rename). Throws InputError when it cannot.

@@ -50,11 +50,15 @@ namespace detail {
 struct Component4D {
   const VolumeGeometry* grid;
   std::size_t frames;
-  const std::vector<float>* p;
+  const FloatVolume* p;
   std::vector<std::int8_t>* n;
 };
 void temporalUnwrap(const Component4D& c, double jumpVenc, const std::vector<std::uint8_t>* mask);
-void laplacianUnwrap(const Component4D& c, double temporalWeight);
+// Work arrays of the Laplacian method, reused across components (3 x 4 bytes per sample).
+struct LaplacianWorkspace {
+  FloatVolume sine, cosine, rhs;
+};
+void laplacianUnwrap(const Component4D& c, double temporalWeight, LaplacianWorkspace& workspace);
 void removeTemporalSpikes(const Component4D& c, const std::vector<std::uint8_t>& mask);
 void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& mask);
 }  // namespace detail
