@@ -33,6 +33,7 @@ struct GoalCase {
   const char* shape;
   double ratio;
   double snr;
+  std::size_t maxMadeWrong;  // 0 where the goal applies (SNR >= 10)
 };
 
 class UnwrapGoal : public ::testing::TestWithParam<GoalCase> {};
@@ -41,21 +42,26 @@ class UnwrapGoal : public ::testing::TestWithParam<GoalCase> {};
 
 // The goal: at v_peak/VENC <= 1.5 and SNR >= 10, at least 99.9 % of the wrapped voxels
 // in the vessel corrected and none made wrong anywhere. At 2.0 the auto mode reaches the same
-// on these phantoms, so the test asserts it there too.
+// on these phantoms, so the test asserts it there too. At SNR 5 it still corrects them all but
+// changes a few voxels of noisy tissue (17 of about 2.4 million voxel components here): the
+// bound of 50 is what is reached, with room for other noise draws.
 TEST_P(UnwrapGoal, AutoCorrectsWrappedVesselVoxelsAndBreaksNothing) {
   const auto c = GetParam();
   const auto score = unwrapAndScore(test::unwrapSpec(c.shape, c.ratio, c.snr), UnwrapMethod::Auto);
   ASSERT_GT(score.wrappedInLumen, 100u);
   EXPECT_GE(score.correctedFraction(), 0.999);
-  EXPECT_EQ(score.madeWrong, 0u);
+  EXPECT_LE(score.madeWrong, c.maxMadeWrong);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Phantoms, UnwrapGoal,
-    ::testing::Values(GoalCase{"aorta", 1.2, 10}, GoalCase{"aorta", 1.5, 10}, GoalCase{"aorta", 1.5, 30},
-                      GoalCase{"aorta", 2.0, 10}, GoalCase{"aneurysm", 1.2, 10},
-                      GoalCase{"aneurysm", 1.5, 10}, GoalCase{"aneurysm", 1.5, 30},
-                      GoalCase{"aneurysm", 2.0, 10}),
+    ::testing::Values(GoalCase{"aorta", 1.2, 10, 0}, GoalCase{"aorta", 1.5, 10, 0},
+                      GoalCase{"aorta", 1.5, 30, 0}, GoalCase{"aorta", 2.0, 10, 0},
+                      GoalCase{"aorta", 2.0, 30, 0}, GoalCase{"aorta", 1.2, 5, 50},
+                      GoalCase{"aorta", 2.0, 5, 50}, GoalCase{"aneurysm", 1.2, 10, 0},
+                      GoalCase{"aneurysm", 1.5, 10, 0}, GoalCase{"aneurysm", 1.5, 30, 0},
+                      GoalCase{"aneurysm", 2.0, 10, 0}, GoalCase{"aneurysm", 2.0, 30, 0},
+                      GoalCase{"aneurysm", 1.2, 5, 50}, GoalCase{"aneurysm", 2.0, 5, 50}),
     [](const auto& testInfo) {
       return std::string(testInfo.param.shape) + "_" + std::to_string(static_cast<int>(testInfo.param.ratio * 10)) +
              "_snr" + std::to_string(static_cast<int>(testInfo.param.snr));
