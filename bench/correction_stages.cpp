@@ -22,10 +22,13 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 void writeRaw(const std::filesystem::path& file, const void* data, std::size_t bytes) {
-  std::ofstream(file, std::ios::binary).write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
+  std::ofstream(file, std::ios::binary)
+      .write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
 }
 
 }  // namespace
@@ -48,10 +51,13 @@ int main(int argc, char** argv) {
   aorta->setBodySemiAxes(phantom::bodySemiAxesFor(params.geometry));
   auto t = Clock::now();
   const auto acq = phantom::simulateAcquisition(*aorta, params);
-  std::printf("study: 192x144x26 voxels x 20 frames, v_peak/VENC %.2f, SNR %.0f, eddy order 2 (3 cm/s); simulated in %.2f s\n",
-              ratio, snr, since(t));
+  std::printf(
+      "study: 192x144x26 voxels x 20 frames, v_peak/VENC %.2f, SNR %.0f, eddy order 2 (3 cm/s); "
+      "simulated in %.2f s\n",
+      ratio, snr, since(t));
 
-  std::printf("%-14s %10s %12s %14s %12s\n", "unwrap", "time (s)", "wrapped", "corrected (%)", "made wrong");
+  std::printf("%-14s %10s %12s %14s %12s\n", "unwrap", "time (s)", "wrapped", "corrected (%)",
+              "made wrong");
   for (auto method : {preprocess::UnwrapMethod::Temporal, preprocess::UnwrapMethod::Laplacian4D,
                       preprocess::UnwrapMethod::Auto}) {
     FlowSeries s = phantom::measuredSeries(acq);
@@ -61,8 +67,8 @@ int main(int argc, char** argv) {
     const auto result = preprocess::unwrapPhase(s, options);
     const double seconds = since(t);
     const auto score = phantom::scoreUnwrap(acq, result.wrapCount);
-    std::printf("%-14s %10.2f %12zu %14.3f %12zu\n", preprocess::methodName(method).c_str(), seconds,
-                score.wrappedInLumen, 100.0 * score.correctedFraction(), score.madeWrong);
+    std::printf("%-14s %10.2f %12zu %14.3f %12zu\n", preprocess::methodName(method).c_str(),
+                seconds, score.wrappedInLumen, 100.0 * score.correctedFraction(), score.madeWrong);
   }
 
   FlowSeries s = phantom::measuredSeries(acq);
@@ -89,10 +95,12 @@ int main(int argc, char** argv) {
       }
     }
   }
-  std::printf("whole correction (auto unwrap + order-2 eddy fit and subtraction): %.2f s "
-              "(unwrap %.2f s, eddy %.2f s); background RMS in the vessel %.3f cm/s; static %.1f %% of the FOV\n",
-              total, report.unwrapSeconds, report.eddySeconds, std::sqrt(sum / static_cast<double>(n)),
-              100.0 * report.eddy->staticFraction);
+  std::printf(
+      "whole correction (auto unwrap + order-2 eddy fit and subtraction): %.2f s "
+      "(unwrap %.2f s, eddy %.2f s); background RMS in the vessel %.3f cm/s; static %.1f %% of the "
+      "FOV\n",
+      total, report.unwrapSeconds, report.eddySeconds, std::sqrt(sum / static_cast<double>(n)),
+      100.0 * report.eddy->staticFraction);
 
   if (argc > 3) {
     // For scikit-image: wrapped phase in radians, [component][frame][k][j][i] float32; true
@@ -105,7 +113,8 @@ int main(int argc, char** argv) {
     for (int e = 0; e < 3; ++e) {
       for (std::size_t f = 0; f < acq.triggerTimesMs.size(); ++f) {
         for (std::size_t v = 0; v < g.voxelCount(); ++v) {
-          phase.push_back(static_cast<float>(std::numbers::pi * acq.encodedVelocityCmS[f][e][v] / venc));
+          phase.push_back(
+              static_cast<float>(std::numbers::pi * acq.encodedVelocityCmS[f][e][v] / venc));
           counts.push_back(truth[f][e][v]);
         }
       }

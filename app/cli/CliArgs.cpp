@@ -51,7 +51,8 @@ int CliArgs::integer(const std::string& name, int fallback) const {
   return static_cast<int>(v);
 }
 
-std::vector<double> CliArgs::numbers(const std::string& name, std::size_t count, bool allowOne) const {
+std::vector<double> CliArgs::numbers(const std::string& name, std::size_t count,
+                                     bool allowOne) const {
   std::string list = text(name, "");
   for (char& c : list) {
     if (c == 'x') c = ',';  // "192x144x26" and "192,144,26" mean the same

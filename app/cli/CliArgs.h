@@ -26,7 +26,8 @@ class CliArgs {
   double number(const std::string& name, double fallback) const;
   int integer(const std::string& name, int fallback) const;
   // "a,b,c" or "axbxc" as numbers; `count` values expected (or 1 when allowOne).
-  std::vector<double> numbers(const std::string& name, std::size_t count, bool allowOne = false) const;
+  std::vector<double> numbers(const std::string& name, std::size_t count,
+                              bool allowOne = false) const;
 
  private:
   std::vector<std::string> positional_;

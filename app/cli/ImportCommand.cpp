@@ -21,8 +21,9 @@ int runImport(const std::vector<std::string>& argv) {
   io::exportStudy(series, args.text("out", ""), progress);
   const auto& g = series.geometry;
   std::cout << "imported " << g.size[0] << "x" << g.size[1] << "x" << g.size[2] << " voxels x "
-            << series.frameCount() << " frames (" << series.provenance.vendorStyle << " conventions, "
-            << series.provenance.fileCount << " files) to " << args.text("out", "") << "/study.pvd\n";
+            << series.frameCount() << " frames (" << series.provenance.vendorStyle
+            << " conventions, " << series.provenance.fileCount << " files) to "
+            << args.text("out", "") << "/study.pvd\n";
   for (const auto& n : series.provenance.notes) std::cout << "note: " << n << "\n";
   return 0;
 }

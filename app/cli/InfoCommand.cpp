@@ -36,12 +36,19 @@ dicom::ImportOptions importOptionsFromArgs(const CliArgs& args) {
 namespace {
 
 nlohmann::json seriesJson(const dicom::SeriesSummary& s, bool used) {
-  return {{"series_number", s.seriesNumber}, {"description", s.description},
-          {"series_instance_uid", s.seriesInstanceUid}, {"study_instance_uid", s.studyInstanceUid},
-          {"modality", s.modality}, {"manufacturer", s.manufacturer},
-          {"vendor_style", s.vendorStyle}, {"files", s.fileCount},
-          {"magnitude_images", s.magnitudeImages}, {"velocity_images", s.velocityImages},
-          {"used", used}, {"ignored_reason", s.ignoredReason}, {"venc_source", s.vencSource}};
+  return {{"series_number", s.seriesNumber},
+          {"description", s.description},
+          {"series_instance_uid", s.seriesInstanceUid},
+          {"study_instance_uid", s.studyInstanceUid},
+          {"modality", s.modality},
+          {"manufacturer", s.manufacturer},
+          {"vendor_style", s.vendorStyle},
+          {"files", s.fileCount},
+          {"magnitude_images", s.magnitudeImages},
+          {"velocity_images", s.velocityImages},
+          {"used", used},
+          {"ignored_reason", s.ignoredReason},
+          {"venc_source", s.vencSource}};
 }
 
 }  // namespace
@@ -61,12 +68,15 @@ int runInfo(const std::vector<std::string>& argv) {
   }
   std::set<std::size_t> used;
   if (error.empty()) {
-    used = {plan.magnitudeSeries, plan.velocitySeries[0], plan.velocitySeries[1], plan.velocitySeries[2]};
+    used = {plan.magnitudeSeries, plan.velocitySeries[0], plan.velocitySeries[1],
+            plan.velocitySeries[2]};
   }
 
   if (args.has("json")) {
-    nlohmann::json j = {{"input", scan.root.string()}, {"files_seen", scan.filesSeen},
-                        {"warnings", scan.warnings}, {"series", nlohmann::json::array()}};
+    nlohmann::json j = {{"input", scan.root.string()},
+                        {"files_seen", scan.filesSeen},
+                        {"warnings", scan.warnings},
+                        {"series", nlohmann::json::array()}};
     for (std::size_t s = 0; s < scan.series.size(); ++s) {
       j["series"].push_back(seriesJson(scan.series[s], used.count(s) > 0));
     }
@@ -97,7 +107,8 @@ int runInfo(const std::vector<std::string>& argv) {
     if (x.magnitudeImages) std::cout << ", " << x.magnitudeImages << " magnitude images";
     if (x.velocityImages) std::cout << ", " << x.velocityImages << " velocity images";
     if (x.velocityImages && !x.vencSource.empty()) std::cout << ", VENC from " << x.vencSource;
-    if (!x.ignoredReason.empty() && !used.count(s)) std::cout << "\n      reason: " << x.ignoredReason;
+    if (!x.ignoredReason.empty() && !used.count(s))
+      std::cout << "\n      reason: " << x.ignoredReason;
     std::cout << "\n";
   }
   if (!error.empty()) {
@@ -116,8 +127,9 @@ int runInfo(const std::vector<std::string>& argv) {
             << "  trigger times (ms): " << plan.triggerTimesMs.front() << " to "
             << plan.triggerTimesMs.back() << "\n";
   for (int e = 0; e < 3; ++e) {
-    std::cout << "  encoding " << e + 1 << ": direction (LPS) " << plan.encoding[e].directionLps.transpose()
-              << ", VENC " << plan.encoding[e].vencCmS << " cm/s\n";
+    std::cout << "  encoding " << e + 1 << ": direction (LPS) "
+              << plan.encoding[e].directionLps.transpose() << ", VENC " << plan.encoding[e].vencCmS
+              << " cm/s\n";
   }
   std::cout << "  patient: " << scan.patient.name << " (" << scan.patient.id << ")\n";
   for (const auto& n : plan.notes) std::cout << "  note: " << n << "\n";

@@ -45,7 +45,8 @@ void writeGroundTruth(const phantom::SimulatedAcquisition& acq, const fs::path& 
   }
   const auto& b = acq.backgroundVelocityCmS;
   io::writeVti(dir / "static.vti", acq.geometry,
-               {{"tissue_class", {}, acq.tissueClass}, {"lumen_mask", {}, lumen},
+               {{"tissue_class", {}, acq.tissueClass},
+                {"lumen_mask", {}, lumen},
                 {"background_velocity", {b[0], b[1], b[2]}, {}}});
   std::vector<io::PvdEntry> entries;
   for (std::size_t f = 0; f < acq.triggerTimesMs.size(); ++f) {
@@ -61,25 +62,28 @@ void writeGroundTruth(const phantom::SimulatedAcquisition& acq, const fs::path& 
 }  // namespace
 
 int runPhantom(const std::vector<std::string>& argv) {
-  const CliArgs args(argv,
-                     {"out", "style", "shape", "size", "spacing", "frames", "orientation",
-                      "tilt-deg", "venc", "peak-velocity", "snr", "eddy-order", "eddy-amplitude",
-                      "seed", "rr-interval"},
-                     {"quiet"});
+  const CliArgs args(
+      argv,
+      {"out", "style", "shape", "size", "spacing", "frames", "orientation", "tilt-deg", "venc",
+       "peak-velocity", "snr", "eddy-order", "eddy-amplitude", "seed", "rr-interval"},
+      {"quiet"});
   if (!args.has("out")) throw UsageError("phantom needs --out DIR");
   const fs::path out = args.text("out", "");
   const auto style = dicom::parseStyle(args.text("style", "siemens"));
   const std::string shape = args.text("shape", "aorta");
   const auto size = args.has("size") ? args.numbers("size", 3) : std::vector<double>{192, 144, 26};
-  const auto spacing = args.has("spacing") ? args.numbers("spacing", 3) : std::vector<double>{1.7, 1.7, 2.2};
-  const auto tilt = args.has("tilt-deg") ? args.numbers("tilt-deg", 3) : std::vector<double>{0, 0, 0};
+  const auto spacing =
+      args.has("spacing") ? args.numbers("spacing", 3) : std::vector<double>{1.7, 1.7, 2.2};
+  const auto tilt =
+      args.has("tilt-deg") ? args.numbers("tilt-deg", 3) : std::vector<double>{0, 0, 0};
   const double venc = args.number("venc", 150.0);
   const double peak = args.number("peak-velocity", 120.0);
   const int eddyOrder = args.integer("eddy-order", -1);
   const double eddyAmplitude = args.number("eddy-amplitude", 2.0);
   const auto seed = static_cast<std::uint64_t>(args.integer("seed", 1));
   for (int a = 0; a < 3; ++a) {
-    if (size[a] < 1 || size[a] != std::floor(size[a])) throw UsageError("--size needs whole positive numbers");
+    if (size[a] < 1 || size[a] != std::floor(size[a]))
+      throw UsageError("--size needs whole positive numbers");
     if (!(spacing[a] > 0)) throw UsageError("--spacing needs positive values (mm)");
   }
 
@@ -87,17 +91,17 @@ int runPhantom(const std::vector<std::string>& argv) {
   const Eigen::Matrix3d direction = rotationFromLpsAnglesDeg(tilt[0], tilt[1], tilt[2]) *
                                     orientationAxes(args.text("orientation", "sagittal"));
   const Eigen::Vector3d centre(4.0, -12.0, 20.0);  // off the origin, as in a real scan
-  params.geometry = phantom::centredGrid({static_cast<int>(size[0]), static_cast<int>(size[1]),
-                                          static_cast<int>(size[2])},
-                                         Eigen::Vector3d(spacing[0], spacing[1], spacing[2]),
-                                         direction, centre);
+  params.geometry = phantom::centredGrid(
+      {static_cast<int>(size[0]), static_cast<int>(size[1]), static_cast<int>(size[2])},
+      Eigen::Vector3d(spacing[0], spacing[1], spacing[2]), direction, centre);
   params.frames = args.integer("frames", 20);
   params.rrIntervalMs = args.number("rr-interval", 1000.0);
   params.snr = args.number("snr", 15.0);
   params.seed = seed;
   params.encoding = dicom::encodingAxesFor(style, params.geometry, venc);
   if (eddyOrder >= 0) {
-    params.background = phantom::EddyCurrentField::random(eddyOrder, eddyAmplitude, params.geometry, seed);
+    params.background =
+        phantom::EddyCurrentField::random(eddyOrder, eddyAmplitude, params.geometry, seed);
   }
   auto flow = phantom::makePhantom(shape, peak);
   flow->setCentre(centre);
@@ -110,15 +114,18 @@ int runPhantom(const std::vector<std::string>& argv) {
   writeOptions.style = style;
   writeOptions.rrIntervalMs = params.rrIntervalMs;
   writeOptions.studyDescription = "FlowLens " + shape + " phantom";
-  const std::size_t files = dicom::writePhantomStudy(acquisition, writeOptions, staged.path() / "dicom", progress);
+  const std::size_t files =
+      dicom::writePhantomStudy(acquisition, writeOptions, staged.path() / "dicom", progress);
   writeGroundTruth(acquisition, staged.path() / "truth");
 
   nlohmann::json encoding = nlohmann::json::array();
   for (const auto& axis : params.encoding) {
-    encoding.push_back({{"direction_lps", {axis.directionLps[0], axis.directionLps[1], axis.directionLps[2]}},
-                        {"venc_cm_per_s", axis.vencCmS}});
+    encoding.push_back(
+        {{"direction_lps", {axis.directionLps[0], axis.directionLps[1], axis.directionLps[2]}},
+         {"venc_cm_per_s", axis.vencCmS}});
   }
-  const double sigmaV = params.snr > 0 ? std::sqrt(2.0) * venc / (std::numbers::pi * params.snr) : 0.0;
+  const double sigmaV =
+      params.snr > 0 ? std::sqrt(2.0) * venc / (std::numbers::pi * params.snr) : 0.0;
   const nlohmann::json description = {
       {"format", "FlowLens phantom"},
       {"shape", shape},
@@ -135,14 +142,16 @@ int runPhantom(const std::vector<std::string>& argv) {
       {"eddy_order", eddyOrder},
       {"eddy_amplitude_cm_per_s", eddyOrder >= 0 ? eddyAmplitude : 0.0},
       {"seed", seed},
-      {"truth", {{"frames", "truth/truth.pvd (velocity_true, cm/s along LPS)"},
-                 {"static", "truth/static.vti (tissue_class 0 air / 1 static / 2 blood, lumen_mask, "
-                            "background_velocity cm/s along LPS)"}}}};
+      {"truth",
+       {{"frames", "truth/truth.pvd (velocity_true, cm/s along LPS)"},
+        {"static",
+         "truth/static.vti (tissue_class 0 air / 1 static / 2 blood, lumen_mask, "
+         "background_velocity cm/s along LPS)"}}}};
   writeTextFileAtomically(staged.path() / "phantom.json", description.dump(2) + "\n");
   staged.commit();
-  std::cout << "wrote " << files << " DICOM files (" << dicom::styleName(style) << " style, " << shape
-            << " phantom, " << params.geometry.size[0] << "x" << params.geometry.size[1] << "x"
-            << params.geometry.size[2] << " voxels, " << params.frames << " frames) to "
+  std::cout << "wrote " << files << " DICOM files (" << dicom::styleName(style) << " style, "
+            << shape << " phantom, " << params.geometry.size[0] << "x" << params.geometry.size[1]
+            << "x" << params.geometry.size[2] << " voxels, " << params.frames << " frames) to "
             << (out / "dicom").string() << "\nground truth in " << (out / "truth").string() << "\n";
   return 0;
 }

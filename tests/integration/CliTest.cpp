@@ -33,7 +33,9 @@ TEST(Cli, PhantomInfoImportProduceAConsistentStudy) {
   ASSERT_EQ(cli("phantom --out " + (dir / "case").string() +
                     " --style philips --size 32x28x6 --spacing 4x4x5 --frames 3 --tilt-deg 5,10,15 "
                     "--venc 120 --peak-velocity 100 --snr 20 --eddy-order 1",
-                &log), 0) << log;
+                &log),
+            0)
+      << log;
   for (const char* p : {"dicom", "truth/truth.pvd", "truth/static.vti", "phantom.json"}) {
     EXPECT_TRUE(fs::exists(dir / "case" / p)) << p;
   }
@@ -49,8 +51,11 @@ TEST(Cli, PhantomInfoImportProduceAConsistentStudy) {
 
   const std::string before = readAll(dir / "case" / "dicom" / "S11_F001_Z002.dcm");
   const auto mtime = fs::last_write_time(dir / "case" / "dicom" / "S11_F001_Z002.dcm");
-  ASSERT_EQ(cli("import " + (dir / "case" / "dicom").string() + " --out " + (dir / "imported").string(),
-                &log), 0) << log;
+  ASSERT_EQ(
+      cli("import " + (dir / "case" / "dicom").string() + " --out " + (dir / "imported").string(),
+          &log),
+      0)
+      << log;
   EXPECT_NE(log.find("decoding pixels: 100%"), std::string::npos) << "no progress line:\n" << log;
   // Input files are never modified.
   EXPECT_EQ(readAll(dir / "case" / "dicom" / "S11_F001_Z002.dcm"), before);
@@ -77,7 +82,8 @@ TEST(Cli, ExitCodesAndMessages) {
   EXPECT_NE(log.find("unknown command"), std::string::npos);
   EXPECT_EQ(cli("phantom --out x --snr abc", &log), 2);
   EXPECT_NE(log.find("--snr expects a number"), std::string::npos) << log;
-  EXPECT_EQ(cli("import " + (dir / "nowhere").string() + " --out " + (dir / "o").string(), &log), 1);
+  EXPECT_EQ(cli("import " + (dir / "nowhere").string() + " --out " + (dir / "o").string(), &log),
+            1);
   EXPECT_NE(log.find("input not found"), std::string::npos) << log;
 }
 
@@ -87,7 +93,8 @@ TEST(Cli, FailedImportLeavesNoOutputBehind) {
   test::writeSmallStudy(spec, dir / "dicom");
   fs::remove(dir / "dicom" / "S10_F000_Z000.dcm");
   std::string log;
-  EXPECT_EQ(cli("import " + (dir / "dicom").string() + " --out " + (dir / "out").string(), &log), 1);
+  EXPECT_EQ(cli("import " + (dir / "dicom").string() + " --out " + (dir / "out").string(), &log),
+            1);
   EXPECT_NE(log.find("missing frame in series 10"), std::string::npos) << log;
   EXPECT_EQ(cli("info " + (dir / "dicom").string(), &log), 1);
   EXPECT_NE(log.find("No 4D flow study could be assembled"), std::string::npos) << log;
@@ -101,18 +108,25 @@ TEST(Cli, ProcessCorrectsWrapAndEddyCurrentsAndReportsIt) {
   test::TempDir dir("cli-process");
   std::string log;
   // VENC 100 with a 150 cm/s peak: aliasing; an order-2 background of 4 cm/s.
-  ASSERT_EQ(cli("phantom --out " + (dir / "case").string() +
-                    " --size 96x72x26 --spacing 3.4x3.4x2.2 --frames 12 --venc 100 --peak-velocity 150"
-                    " --snr 15 --eddy-order 2 --eddy-amplitude 4 --quiet",
-                &log), 0) << log;
-  ASSERT_EQ(cli("process " + (dir / "case" / "dicom").string() + " --out " + (dir / "out").string() +
-                    " --eddy-order 2 --quiet", &log), 0) << log;
+  ASSERT_EQ(
+      cli("phantom --out " + (dir / "case").string() +
+              " --size 96x72x26 --spacing 3.4x3.4x2.2 --frames 12 --venc 100 --peak-velocity 150"
+              " --snr 15 --eddy-order 2 --eddy-amplitude 4 --quiet",
+          &log),
+      0)
+      << log;
+  ASSERT_EQ(cli("process " + (dir / "case" / "dicom").string() + " --out " +
+                    (dir / "out").string() + " --eddy-order 2 --quiet",
+                &log),
+            0)
+      << log;
   const auto report = nlohmann::json::parse(readAll(dir / "out" / "correction.json"));
   EXPECT_EQ(report["unwrap"]["method"], "auto");
   EXPECT_EQ(report["eddy"]["order"], 2);
   EXPECT_EQ(report["eddy"]["exponents_abc"].size(), 10u);
   std::size_t changed = 0;
-  for (const auto& c : report["unwrap"]["changed_voxel_components_per_frame"]) changed += c.get<std::size_t>();
+  for (const auto& c : report["unwrap"]["changed_voxel_components_per_frame"])
+    changed += c.get<std::size_t>();
   EXPECT_GT(changed, 100u);
 
   // The corrected velocity and the fitted background against the ground truth, in the vessel.
@@ -154,10 +168,16 @@ TEST(Cli, ProcessCorrectsWrapAndEddyCurrentsAndReportsIt) {
   EXPECT_GT(wrapCounts, 0u);
 
   // An imported study is accepted as input too, and a bad method name is a usage error.
-  ASSERT_EQ(cli("import " + (dir / "case" / "dicom").string() + " --out " + (dir / "imported").string() + " --quiet",
-                &log), 0) << log;
+  ASSERT_EQ(cli("import " + (dir / "case" / "dicom").string() + " --out " +
+                    (dir / "imported").string() + " --quiet",
+                &log),
+            0)
+      << log;
   EXPECT_EQ(cli("process " + (dir / "imported").string() + " --out " + (dir / "again").string() +
-                    " --eddy-order -1 --quiet", &log), 0) << log;
+                    " --eddy-order -1 --quiet",
+                &log),
+            0)
+      << log;
   EXPECT_TRUE(fs::exists(dir / "again" / "correction.json"));
   EXPECT_FALSE(fs::exists(dir / "again" / "static_mask.vti"));
   EXPECT_EQ(cli("process " + (dir / "imported").string() + " --out x --unwrap magic", &log), 2);

@@ -26,8 +26,9 @@ test::SmallStudySpec obliqueSpec(VendorStyle style) {
 }
 
 // The 8 corner voxel centres of a grid, in LPS.
-std::vector<Eigen::Vector3d> corners(const std::array<int, 3>& size,
-                                     const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& toLps) {
+std::vector<Eigen::Vector3d> corners(
+    const std::array<int, 3>& size,
+    const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& toLps) {
   std::vector<Eigen::Vector3d> out;
   for (int c = 0; c < 8; ++c) {
     out.push_back(toLps(Eigen::Vector3d((c & 1) ? size[0] - 1 : 0, (c & 2) ? size[1] - 1 : 0,
@@ -72,7 +73,8 @@ Nifti readNiftiHeader(const fs::path& file) {
 }  // namespace
 
 TEST(Dcm2niix, ConvertsEveryStyleAndAgreesOnGeometry) {
-  if (!test::toolAvailable("dcm2niix")) GTEST_SKIP() << "dcm2niix is not installed: geometry not compared";
+  if (!test::toolAvailable("dcm2niix"))
+    GTEST_SKIP() << "dcm2niix is not installed: geometry not compared";
   for (VendorStyle style : kStyles) {
     SCOPED_TRACE(dicom::styleName(style));
     test::TempDir dir("dcm2niix");
@@ -80,7 +82,8 @@ TEST(Dcm2niix, ConvertsEveryStyleAndAgreesOnGeometry) {
     fs::create_directories(dir / "nii");
     std::string log;
     const int rc = test::runCommand("dcm2niix -z n -b n -f fl_%s_%z -o " + (dir / "nii").string() +
-                                        " " + (dir / "dicom").string(), &log);
+                                        " " + (dir / "dicom").string(),
+                                    &log);
     ASSERT_EQ(rc, 0) << log;
     EXPECT_EQ(log.find("Error"), std::string::npos) << log;
     const auto ours = corners(acq.geometry.size, [&](const Eigen::Vector3d& ijk) {
@@ -115,7 +118,10 @@ TEST(Pydicom, ReadsEveryFileOfEveryStyle) {
     test::writeSmallStudy(obliqueSpec(style), dir.path());
     std::string log;
     EXPECT_EQ(test::runCommand("/usr/bin/python3 " FLOWLENS_TEST_SCRIPTS "/read_with_pydicom.py " +
-                                   dir.path().string(), &log), 0) << log;
+                                   dir.path().string(),
+                               &log),
+              0)
+        << log;
   }
 }
 
@@ -164,8 +170,12 @@ TEST(TransferSyntaxes, ReEncodedStudiesImportToIdenticalValues) {
       fs::create_directories(out);
       for (const auto& e : fs::directory_iterator(dir / "native")) {
         std::string log;
-        ASSERT_EQ(test::runCommand(std::string(t.tool) + " " + t.arguments + " " + e.path().string() +
-                                       " " + (out / e.path().filename()).string(), &log), 0) << log;
+        ASSERT_EQ(
+            test::runCommand(std::string(t.tool) + " " + t.arguments + " " + e.path().string() +
+                                 " " + (out / e.path().filename()).string(),
+                             &log),
+            0)
+            << log;
       }
       const FlowSeries s = dicom::importFlowStudy(out, {});
       ASSERT_EQ(s.frameCount(), reference.frameCount());

@@ -16,8 +16,8 @@ namespace flowlens::test {
 
 TempDir::TempDir(const std::string& tag) {
   static int counter = 0;
-  path_ = fs::temp_directory_path() /
-          ("flowlens-test-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  path_ = fs::temp_directory_path() / ("flowlens-test-" + tag + "-" + std::to_string(::getpid()) +
+                                       "-" + std::to_string(counter++));
   fs::remove_all(path_);
   fs::create_directories(path_);
 }
@@ -49,7 +49,8 @@ phantom::SimulatedAcquisition simulateSmallStudy(const SmallStudySpec& spec) {
   return phantom::simulateAcquisition(*flow, params);
 }
 
-phantom::SimulatedAcquisition writeSmallStudy(const SmallStudySpec& spec, const fs::path& directory) {
+phantom::SimulatedAcquisition writeSmallStudy(const SmallStudySpec& spec,
+                                              const fs::path& directory) {
   auto acquisition = simulateSmallStudy(spec);
   dicom::StudyWriteOptions options;
   options.style = spec.style;

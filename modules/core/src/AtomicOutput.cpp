@@ -20,7 +20,8 @@ std::string temporarySuffix() {
 
 }  // namespace
 
-void writeFileAtomically(const fs::path& target, const std::function<void(const fs::path&)>& write) {
+void writeFileAtomically(const fs::path& target,
+                         const std::function<void(const fs::path&)>& write) {
   const fs::path temp = target.string() + temporarySuffix();
   try {
     write(temp);

@@ -11,7 +11,8 @@ void FlowSeries::allocate(const VolumeGeometry& grid, std::size_t frames, bool z
   magnitude.assign(frames, {});
   velocityCmS.assign(frames, {});
   for (std::size_t f = 0; f < frames; ++f) {
-    for (FloatVolume* volume : {&magnitude[f], &velocityCmS[f][0], &velocityCmS[f][1], &velocityCmS[f][2]}) {
+    for (FloatVolume* volume :
+         {&magnitude[f], &velocityCmS[f][0], &velocityCmS[f][1], &velocityCmS[f][2]}) {
       if (zeroed) {
         volume->assign(n, 0.0f);
       } else {
@@ -28,7 +29,8 @@ void FlowSeries::checkConsistent() const {
   }
   for (std::size_t f = 0; f < frameCount(); ++f) {
     if (magnitude[f].size() != n) {
-      throw std::logic_error("FlowSeries: magnitude frame " + std::to_string(f) + " has wrong size");
+      throw std::logic_error("FlowSeries: magnitude frame " + std::to_string(f) +
+                             " has wrong size");
     }
     for (const auto& component : velocityCmS[f]) {
       if (component.size() != n) {

@@ -21,8 +21,12 @@ bool canDecode(E_TransferSyntax xfer) {
   const DcmXfer x(xfer);
   if (!x.isEncapsulated()) return true;
   switch (xfer) {
-    case EXS_JPEGProcess1: case EXS_JPEGProcess2_4: case EXS_JPEGProcess14:
-    case EXS_JPEGProcess14SV1: case EXS_JPEGLSLossless: case EXS_JPEGLSLossy:
+    case EXS_JPEGProcess1:
+    case EXS_JPEGProcess2_4:
+    case EXS_JPEGProcess14:
+    case EXS_JPEGProcess14SV1:
+    case EXS_JPEGLSLossless:
+    case EXS_JPEGLSLossy:
     case EXS_RLELossless:
       return true;
     default:

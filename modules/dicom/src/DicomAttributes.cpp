@@ -1,8 +1,9 @@
 #include "DicomAttributes.h"
 
+#include <strings.h>
+
 #include <cstdio>
 #include <cstring>
-#include <strings.h>
 
 #include "flowlens/core/Error.h"
 
@@ -78,7 +79,8 @@ DcmElement* findPrivate(DcmItem& item, Uint16 group, const char* creator, Uint8 
     DcmElement* value = nullptr;
     const Uint16 block = key.getElement();
     if (item.findAndGetElement(DcmTagKey(group, static_cast<Uint16>((block << 8) | elementLow)),
-                               value).good()) {
+                               value)
+            .good()) {
       return value;
     }
   }
@@ -88,7 +90,12 @@ DcmElement* findPrivate(DcmItem& item, Uint16 group, const char* creator, Uint8 
 std::optional<double> numberOf(DcmElement* element, unsigned long pos) {
   if (element == nullptr || element->getLength() == 0) return std::nullopt;
   switch (element->ident()) {
-    case EVR_DS: case EVR_IS: case EVR_LO: case EVR_SH: case EVR_ST: case EVR_LT: {
+    case EVR_DS:
+    case EVR_IS:
+    case EVR_LO:
+    case EVR_SH:
+    case EVR_ST:
+    case EVR_LT: {
       OFString s;
       if (element->getOFString(s, pos).bad()) return std::nullopt;
       try {
@@ -97,13 +104,38 @@ std::optional<double> numberOf(DcmElement* element, unsigned long pos) {
         return std::nullopt;
       }
     }
-    case EVR_FD: { Float64 v; if (element->getFloat64(v, pos).good()) return v; break; }
-    case EVR_FL: { Float32 v; if (element->getFloat32(v, pos).good()) return v; break; }
-    case EVR_SS: { Sint16 v; if (element->getSint16(v, pos).good()) return v; break; }
-    case EVR_US: { Uint16 v; if (element->getUint16(v, pos).good()) return v; break; }
-    case EVR_SL: { Sint32 v; if (element->getSint32(v, pos).good()) return v; break; }
-    case EVR_UL: { Uint32 v; if (element->getUint32(v, pos).good()) return v; break; }
-    default: break;
+    case EVR_FD: {
+      Float64 v;
+      if (element->getFloat64(v, pos).good()) return v;
+      break;
+    }
+    case EVR_FL: {
+      Float32 v;
+      if (element->getFloat32(v, pos).good()) return v;
+      break;
+    }
+    case EVR_SS: {
+      Sint16 v;
+      if (element->getSint16(v, pos).good()) return v;
+      break;
+    }
+    case EVR_US: {
+      Uint16 v;
+      if (element->getUint16(v, pos).good()) return v;
+      break;
+    }
+    case EVR_SL: {
+      Sint32 v;
+      if (element->getSint32(v, pos).good()) return v;
+      break;
+    }
+    case EVR_UL: {
+      Uint32 v;
+      if (element->getUint32(v, pos).good()) return v;
+      break;
+    }
+    default:
+      break;
   }
   return std::nullopt;
 }
@@ -116,8 +148,9 @@ std::optional<double> number(DcmItem& item, const DcmTagKey& key, unsigned long 
 
 std::string text(DcmItem& item, const DcmTagKey& key, long pos) {
   OFString value;
-  const OFCondition status = pos < 0 ? item.findAndGetOFStringArray(key, value)
-                                     : item.findAndGetOFString(key, value, static_cast<unsigned long>(pos));
+  const OFCondition status =
+      pos < 0 ? item.findAndGetOFStringArray(key, value)
+              : item.findAndGetOFString(key, value, static_cast<unsigned long>(pos));
   return status.good() ? std::string(value.c_str()) : std::string();
 }
 

@@ -30,7 +30,8 @@ DcmElement* findPrivate(DcmItem& item, Uint16 group, const char* creator, Uint8 
 std::optional<double> numberOf(DcmElement* element, unsigned long pos = 0);
 std::optional<double> number(DcmItem& item, const DcmTagKey& key, unsigned long pos = 0);
 std::string text(DcmItem& item, const DcmTagKey& key, long pos = -1);  // -1: whole value
-std::optional<Eigen::Vector3d> vector3(DcmItem& item, const DcmTagKey& key, unsigned long first = 0);
+std::optional<Eigen::Vector3d> vector3(DcmItem& item, const DcmTagKey& key,
+                                       unsigned long first = 0);
 
 // The first item of a sequence attribute, or nullptr.
 DcmItem* firstItem(DcmItem& item, const DcmTagKey& sequence);

@@ -138,7 +138,8 @@ void writeSharedGroups(DcmItem& shared, const StudyContext& ctx, int role) {
     rwv->putAndInsertFloat64(DCM_RealWorldValueSlope, slope);
     putString(*rwv, DCM_LUTExplanation, "velocity along the encoding direction");
     putString(*rwv, DCM_LUTLabel, "VELOCITY");
-    putCode(*newItem(*rwv, DCM_MeasurementUnitsCodeSequence), "cm/s", "UCUM", "centimeter per second");
+    putCode(*newItem(*rwv, DCM_MeasurementUnitsCodeSequence), "cm/s", "UCUM",
+            "centimeter per second");
   }
 }
 
@@ -165,7 +166,8 @@ void writeFrame(DcmItem& frame, const StudyContext& ctx, int role, std::size_t f
   cardiac->putAndInsertFloat64(DCM_RRIntervalTimeNominal, ctx.options.rrIntervalMs);
   DcmItem* type = newItem(frame, DCM_MRImageFrameTypeSequence);
   putString(*type, DCM_FrameType,
-            phase ? "ORIGINAL\\PRIMARY\\FLOW_ENCODED\\VELOCITY" : "ORIGINAL\\PRIMARY\\FLOW_ENCODED\\NONE");
+            phase ? "ORIGINAL\\PRIMARY\\FLOW_ENCODED\\VELOCITY"
+                  : "ORIGINAL\\PRIMARY\\FLOW_ENCODED\\NONE");
   putImageDescription(*type, phase);
   if (phase) {
     const auto& axis = acq.encoding[role - 1];
@@ -189,7 +191,8 @@ void writeEnhancedObject(const StudyContext& ctx, int role, const fs::path& file
   writeCommonModules(ds, ctx, 0, 20, "4D flow enhanced MR", UID_EnhancedMRImageStorage);
   putString(ds, DCM_InstanceNumber, std::to_string(role + 1));
   putString(ds, DCM_ImageType,
-            phase ? "ORIGINAL\\PRIMARY\\FLOW_ENCODED\\VELOCITY" : "ORIGINAL\\PRIMARY\\FLOW_ENCODED\\NONE");
+            phase ? "ORIGINAL\\PRIMARY\\FLOW_ENCODED\\VELOCITY"
+                  : "ORIGINAL\\PRIMARY\\FLOW_ENCODED\\NONE");
   putImageDescription(ds, phase);
   putString(ds, DCM_AcquisitionNumber, "1");
   putString(ds, DCM_AcquisitionDateTime, ctx.date + ctx.time);
@@ -261,7 +264,8 @@ void writeEnhancedObject(const StudyContext& ctx, int role, const fs::path& file
       if (phase) {
         const double venc = acq.encoding[role - 1].vencCmS;
         const float* v = acq.encodedVelocityCmS[f][role - 1].data() + offset;
-        for (std::size_t p = 0; p < planeSize; ++p) out[p] = clampStored(2048.0 * (v[p] / venc + 1.0), 12);
+        for (std::size_t p = 0; p < planeSize; ++p)
+          out[p] = clampStored(2048.0 * (v[p] / venc + 1.0), 12);
       } else {
         const float* m = acq.magnitude[f].data() + offset;
         for (std::size_t p = 0; p < planeSize; ++p) out[p] = magnitudeStored(m[p]);

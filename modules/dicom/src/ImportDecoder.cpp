@@ -72,8 +72,8 @@ void decodeTargets(const void* data, std::size_t available, const fs::path& file
     const ImageRecord& r = scan.images[t.image];
     const std::size_t frame = r.frameInFile < 0 ? 0 : static_cast<std::size_t>(r.frameInFile);
     if ((frame + 1) * planeSize > available) {
-      throw InputError(file.string() + ": pixel data ends before frame " + std::to_string(frame + 1) +
-                       " (truncated file)");
+      throw InputError(file.string() + ": pixel data ends before frame " +
+                       std::to_string(frame + 1) + " (truncated file)");
     }
     if (r.bitsAllocated == 16) {
       decodePlane(static_cast<const Uint16*>(data) + frame * planeSize, r, t, planeSize);
@@ -90,7 +90,8 @@ bool decodeDirect(const fs::path& file, const std::vector<PlaneTarget>& targets,
                   const ScanResult& scan) {
   if constexpr (std::endian::native != std::endian::little) return false;
   const ImageRecord& first = scan.images[targets[0].image];
-  if (first.pixelDataOffset == 0 || (first.bitsAllocated != 16 && first.bitsAllocated != 8)) return false;
+  if (first.pixelDataOffset == 0 || (first.bitsAllocated != 16 && first.bitsAllocated != 8))
+    return false;
   const std::size_t header = first.explicitVr ? 12 : 8;
   if (first.pixelDataOffset < header) return false;
   std::ifstream in(file, std::ios::binary);
@@ -104,7 +105,8 @@ bool decodeDirect(const fs::path& file, const std::vector<PlaneTarget>& targets,
   const bool tagMatches = h[0] == 0xE0 && h[1] == 0x7F && h[2] == 0x10 && h[3] == 0x00;
   const bool vrMatches = !first.explicitVr || (h[4] == 'O' && (h[5] == 'W' || h[5] == 'B'));
   const unsigned char* len = h + header - 4;
-  const std::uint64_t stored = len[0] | (len[1] << 8) | (len[2] << 16) | (std::uint64_t{len[3]} << 24);
+  const std::uint64_t stored =
+      len[0] | (len[1] << 8) | (len[2] << 16) | (std::uint64_t{len[3]} << 24);
   if (!tagMatches || !vrMatches || stored != length) return false;
   // Little-endian words on a little-endian host: the bytes are the values.
   decodeTargets(buffer.data() + header, length / (first.bitsAllocated / 8), file, targets, scan);
@@ -150,8 +152,8 @@ void decodeFile(const fs::path& file, const std::vector<PlaneTarget>& targets,
 
 }  // namespace
 
-FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan, const ImportOptions& options,
-                        const Progress& progress) {
+FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan,
+                        const ImportOptions& options, const Progress& progress) {
   detail::registerDcmtkCodecs();
   FlowSeries out;
   const std::size_t frames = plan.triggerTimesMs.size();
@@ -160,7 +162,8 @@ FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan, const Im
   out.triggerTimesMs = plan.triggerTimesMs;
   out.encoding = plan.encoding;
   const std::size_t nz = static_cast<std::size_t>(plan.geometry.size[2]);
-  const std::size_t planeSize = static_cast<std::size_t>(plan.geometry.size[0]) * plan.geometry.size[1];
+  const std::size_t planeSize =
+      static_cast<std::size_t>(plan.geometry.size[0]) * plan.geometry.size[1];
 
   std::map<fs::path, std::vector<PlaneTarget>> byFile;
   for (int c = 0; c < 4; ++c) {
@@ -168,8 +171,8 @@ FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan, const Im
       for (std::size_t k = 0; k < nz; ++k) {
         const std::size_t image = plan.placement[c][f * nz + k];
         const ImageRecord& r = scan.images[image];
-        float* destination = (c == 0 ? out.magnitude[f].data() : out.velocityCmS[f][c - 1].data()) +
-                             k * planeSize;
+        float* destination =
+            (c == 0 ? out.magnitude[f].data() : out.velocityCmS[f][c - 1].data()) + k * planeSize;
         const auto [scale, offset] = linearMap(r, c == 0 ? 0.0 : plan.encoding[c - 1].vencCmS);
         byFile[r.file].push_back({image, destination, scale, offset});
       }
@@ -181,9 +184,11 @@ FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan, const Im
   const std::size_t chunk = std::max<std::size_t>(16, jobs.size() / 50);
   for (std::size_t begin = 0; begin < jobs.size(); begin += chunk) {
     progress.throwIfCancelled();
-    progress.report("decoding pixels", static_cast<double>(begin) / static_cast<double>(jobs.size()));
+    progress.report("decoding pixels",
+                    static_cast<double>(begin) / static_cast<double>(jobs.size()));
     const std::size_t end = std::min(jobs.size(), begin + chunk);
-    parallelFor(begin, end, [&](std::size_t j) { decodeFile(jobs[j]->first, jobs[j]->second, scan); });
+    parallelFor(begin, end,
+                [&](std::size_t j) { decodeFile(jobs[j]->first, jobs[j]->second, scan); });
   }
   progress.report("decoding pixels", 1.0);
   convertEncodedToLps(out);
@@ -214,7 +219,9 @@ FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan, const Im
   out.provenance.notes = plan.notes;
   static const char* kAxis[3] = {"L", "P", "S"};
   for (int c = 0; c < 3; ++c) {
-    if (options.flip[c]) out.provenance.notes.push_back(std::string("velocity component ") + kAxis[c] + " flipped by the user");
+    if (options.flip[c])
+      out.provenance.notes.push_back(std::string("velocity component ") + kAxis[c] +
+                                     " flipped by the user");
   }
   for (const auto& w : scan.warnings) out.provenance.notes.push_back("warning: " + w);
   return out;

@@ -38,7 +38,8 @@ class Problems {
     if (lines_.empty()) return;
     std::string message = heading;
     constexpr std::size_t kMaxLines = 25;
-    for (std::size_t i = 0; i < lines_.size() && i < kMaxLines; ++i) message += "\n  - " + lines_[i];
+    for (std::size_t i = 0; i < lines_.size() && i < kMaxLines; ++i)
+      message += "\n  - " + lines_[i];
     if (lines_.size() > kMaxLines) {
       message += "\n  ... and " + std::to_string(lines_.size() - kMaxLines) + " more";
     }
@@ -118,14 +119,15 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
     std::string message = "no phase-contrast velocity images found in " + scan.root.string();
     if (!options.studyInstanceUid.empty()) message += " for study " + options.studyInstanceUid;
     for (const auto& s : scan.series) {
-      if (!s.ignoredReason.empty()) message += "\n  - ignored " + s.label() + ": " + s.ignoredReason;
+      if (!s.ignoredReason.empty())
+        message += "\n  - ignored " + s.label() + ": " + s.ignoredReason;
     }
     for (const auto& w : scan.warnings) message += "\n  - " + w;
     throw InputError(message);
   }
   if (studies.size() > 1) {
-    std::string message = "several PC-MRI studies in " + scan.root.string() +
-                          "; choose one with --study:";
+    std::string message =
+        "several PC-MRI studies in " + scan.root.string() + "; choose one with --study:";
     for (const auto& s : studies) message += "\n  - " + s;
     throw InputError(message);
   }
@@ -192,8 +194,10 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
     if (diff.empty()) {
       matching.push_back(series);
     } else {
-      scan.series[series].ignoredReason = "magnitude images whose geometry differs from the "
-                                          "velocity series (" + diff + ")";
+      scan.series[series].ignoredReason =
+          "magnitude images whose geometry differs from the "
+          "velocity series (" +
+          diff + ")";
       plan.notes.push_back("not used: " + scan.series[series].label() + ": " +
                            scan.series[series].ignoredReason);
     }
@@ -241,9 +245,11 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
     if (std::abs(ratio - 1.0) <= 0.05) continue;
     const long missing = std::lround(ratio) - 1;
     if (missing >= 1 && std::abs(ratio - std::round(ratio)) < 0.05) {
-      problems.add("missing slice: " + std::to_string(missing) + " slice(s) absent in every series "
-                   "between positions " + mm(slices[k]) + " and " + mm(slices[k + 1]) +
-                   " mm along the slice normal " + vecText(normal));
+      problems.add("missing slice: " + std::to_string(missing) +
+                   " slice(s) absent in every series "
+                   "between positions " +
+                   mm(slices[k]) + " and " + mm(slices[k + 1]) + " mm along the slice normal " +
+                   vecText(normal));
     } else {
       problems.add("irregular slice spacing: " + mm(gaps[k]) + " mm between positions " +
                    mm(slices[k]) + " and " + mm(slices[k + 1]) + " mm (expected " +
@@ -280,7 +286,8 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
     }
     for (auto& list : bySlice[c]) {
       std::stable_sort(list.begin(), list.end(), [&](std::size_t a, std::size_t b) {
-        return scan.images[a].triggerTimeMs.value_or(0.0) < scan.images[b].triggerTimeMs.value_or(0.0);
+        return scan.images[a].triggerTimeMs.value_or(0.0) <
+               scan.images[b].triggerTimeMs.value_or(0.0);
       });
       ++countFrequency[list.size()];
       for (std::size_t i : list) {
@@ -292,28 +299,32 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
     }
   }
   problems.throwIfAny("cannot assemble the 4D flow study from " + scan.root.string() + ":");
-  const std::size_t frames = std::max_element(countFrequency.begin(), countFrequency.end(),
-                                              [](const auto& a, const auto& b) {
-                                                return a.second < b.second ||
-                                                       (a.second == b.second && a.first < b.first);
-                                              })->first;
+  const std::size_t frames =
+      std::max_element(countFrequency.begin(), countFrequency.end(),
+                       [](const auto& a, const auto& b) {
+                         return a.second < b.second || (a.second == b.second && a.first < b.first);
+                       })
+          ->first;
   std::vector<double> reference(frames, 0.0);
   for (std::size_t f = 0; f < frames; ++f) {
     std::vector<double> times;
     for (int c = 0; c < 4; ++c) {
       for (const auto& list : bySlice[c]) {
-        if (list.size() == frames) times.push_back(scan.images[list[f]].triggerTimeMs.value_or(0.0));
+        if (list.size() == frames)
+          times.push_back(scan.images[list[f]].triggerTimeMs.value_or(0.0));
       }
     }
     reference[f] = median(times);
   }
   double tolerance = 1e300;
-  for (std::size_t f = 1; f < frames; ++f) tolerance = std::min(tolerance, 0.5 * (reference[f] - reference[f - 1]));
+  for (std::size_t f = 1; f < frames; ++f)
+    tolerance = std::min(tolerance, 0.5 * (reference[f] - reference[f - 1]));
   static const char* kComponentName[4] = {"magnitude", "velocity 1", "velocity 2", "velocity 3"};
   for (int c = 0; c < 4; ++c) {
     plan.placement[c].assign(frames * nz, SIZE_MAX);
     for (std::size_t k = 0; k < nz; ++k) {
-      const std::string where = "slice " + std::to_string(k) + " (position " + mm(slices[k]) + " mm)";
+      const std::string where =
+          "slice " + std::to_string(k) + " (position " + mm(slices[k]) + " mm)";
       for (std::size_t i : bySlice[c][k]) {
         const double t = scan.images[i].triggerTimeMs.value_or(0.0);
         std::size_t best = 0;
@@ -322,7 +333,8 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
         }
         if (frames > 1 && std::abs(t - reference[best]) >= tolerance) {
           problems.add("unexpected frame in " + seriesLabel(i) + ", " + where + ": trigger time " +
-                       mm(t) + " ms matches no cardiac phase (" + scan.images[i].file.string() + ")");
+                       mm(t) + " ms matches no cardiac phase (" + scan.images[i].file.string() +
+                       ")");
           continue;
         }
         std::size_t& slot = plan.placement[c][best * nz + k];
@@ -378,7 +390,8 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
   plan.triggerTimesMs.assign(frames, 0.0);
   for (std::size_t f = 0; f < frames; ++f) {
     for (std::size_t k = 0; k < nz; ++k) {
-      plan.triggerTimesMs[f] += scan.images[plan.placement[0][f * nz + k]].triggerTimeMs.value_or(0.0);
+      plan.triggerTimesMs[f] +=
+          scan.images[plan.placement[0][f * nz + k]].triggerTimeMs.value_or(0.0);
     }
     plan.triggerTimesMs[f] /= static_cast<double>(nz);
   }

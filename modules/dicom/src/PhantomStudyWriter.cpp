@@ -145,8 +145,9 @@ void writeVendorTags(DcmDataset& ds, const StudyContext& ctx, const ClassicImage
       break;
     }
     case VendorStyle::Philips: {
-      putString(ds, DCM_ImageType, phase ? "ORIGINAL\\PRIMARY\\PHASE CONTRAST M\\P\\PCA"
-                                         : "ORIGINAL\\PRIMARY\\M_PCA\\M\\PCA");
+      putString(ds, DCM_ImageType,
+                phase ? "ORIGINAL\\PRIMARY\\PHASE CONTRAST M\\P\\PCA"
+                      : "ORIGINAL\\PRIMARY\\M_PCA\\M\\PCA");
       DcmTag pcv = reservePrivateTag(ds, 0x2001, "Philips Imaging DD 001", 0x1A, EVR_FL);
       std::string pcVelocity;
       for (int e = 0; e < 3; ++e) {
@@ -159,8 +160,8 @@ void writeVendorTags(DcmDataset& ds, const StudyContext& ctx, const ClassicImage
       ds.putAndInsertString(reservePrivateTag(ds, 0x2001, "Philips Imaging DD 001", 0x0A, EVR_IS),
                             std::to_string(im.slice + 1).c_str());
       // Philips rescales each image on its own: the range varies slightly from image to image.
-      const double range = (phase ? venc : 2.0) * (1.0 + 0.01 * static_cast<double>(
-                                                             (im.frame + im.slice) % 5));
+      const double range =
+          (phase ? venc : 2.0) * (1.0 + 0.01 * static_cast<double>((im.frame + im.slice) % 5));
       const double slope = 2.0 * range / 4095.0;
       const double intercept = phase ? -range : 0.0;
       putString(ds, DCM_RescaleIntercept, formatDs(intercept));
@@ -174,7 +175,8 @@ void writeVendorTags(DcmDataset& ds, const StudyContext& ctx, const ClassicImage
       }
       return;
     }
-    case VendorStyle::Enhanced: break;
+    case VendorStyle::Enhanced:
+      break;
   }
   for (std::size_t p = 0; p < planeSize; ++p) {
     stored[p] = magnitudeStored(values[p]);
@@ -242,10 +244,14 @@ void writeClassicImage(const StudyContext& ctx, const ClassicImage& im, const fs
 
 const char* manufacturerOf(VendorStyle style) {
   switch (style) {
-    case VendorStyle::Siemens: return "SIEMENS";
-    case VendorStyle::GE: return "GE MEDICAL SYSTEMS";
-    case VendorStyle::Philips: return "Philips Medical Systems";
-    case VendorStyle::Enhanced: return "FlowLens";
+    case VendorStyle::Siemens:
+      return "SIEMENS";
+    case VendorStyle::GE:
+      return "GE MEDICAL SYSTEMS";
+    case VendorStyle::Philips:
+      return "Philips Medical Systems";
+    case VendorStyle::Enhanced:
+      return "FlowLens";
   }
   return "";
 }

@@ -18,8 +18,8 @@ namespace fs = std::filesystem;
 namespace flowlens::dicom {
 
 std::string SeriesSummary::label() const {
-  return "series " + std::to_string(seriesNumber) + " '" + description + "' (" +
-         seriesInstanceUid + ")";
+  return "series " + std::to_string(seriesNumber) + " '" + description + "' (" + seriesInstanceUid +
+         ")";
 }
 
 namespace {
@@ -128,8 +128,8 @@ ParsedFile parseFile(const fs::path& file) {
   out.study.fieldStrengthT = number(ds, DCM_MagneticFieldStrength).value_or(0.0);
 
   if (s.modality != "MR") {
-    out.recognition.ignoredReason = "modality " + (s.modality.empty() ? "missing" : s.modality) +
-                                    ", not MR";
+    out.recognition.ignoredReason =
+        "modality " + (s.modality.empty() ? "missing" : s.modality) + ", not MR";
     return out;
   }
   ImageRecord base;
@@ -145,8 +145,8 @@ ParsedFile parseFile(const fs::path& file) {
     return out;
   }
   if (base.bitsAllocated != 8 && base.bitsAllocated != 16) {
-    out.recognition.ignoredReason = "Bits Allocated " + std::to_string(base.bitsAllocated) +
-                                    " not supported (8 or 16)";
+    out.recognition.ignoredReason =
+        "Bits Allocated " + std::to_string(base.bitsAllocated) + " not supported (8 or 16)";
     return out;
   }
   const E_TransferSyntax xfer = ds.getOriginalXfer();
@@ -177,8 +177,9 @@ ParsedFile parseFile(const fs::path& file) {
   const auto spacingRow = number(ds, DCM_PixelSpacing, 0);
   const auto spacingCol = number(ds, DCM_PixelSpacing, 1);
   if (!ipp || !row || !col || !spacingRow || !spacingCol) {
-    out.recognition.ignoredReason = "no ImagePositionPatient / ImageOrientationPatient / "
-                                    "PixelSpacing";
+    out.recognition.ignoredReason =
+        "no ImagePositionPatient / ImageOrientationPatient / "
+        "PixelSpacing";
     return out;
   }
   base.positionLps = *ipp;
@@ -198,7 +199,8 @@ std::vector<fs::path> listFiles(const fs::path& root) {
     files.push_back(root);
     return files;
   }
-  for (const auto& entry : fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied)) {
+  for (const auto& entry :
+       fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied)) {
     if (entry.is_regular_file()) files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());

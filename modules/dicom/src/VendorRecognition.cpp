@@ -73,7 +73,8 @@ FileRecognition recogniseSiemens(DcmDataset& ds, const ImageRecord& base,
   readRescale(ds, r.mapping);
   if (!velocity) {
     if (flavour != "M") {
-      out.ignoredReason = "ImageType " + text(ds, DCM_ImageType) + " marks neither magnitude (M) "
+      out.ignoredReason = "ImageType " + text(ds, DCM_ImageType) +
+                          " marks neither magnitude (M) "
                           "nor phase (P)";
       return out;
     }
@@ -123,15 +124,27 @@ FileRecognition recogniseGe(DcmDataset& ds, const ImageRecord& base, int vasColl
   readRescale(ds, r.mapping);
   r.encodingLabel = "vas_collapse " + std::to_string(vasCollapse);
   switch (vasCollapse) {
-    case 2: case 8:
+    case 2:
+    case 8:
       r.role = ImageRole::Magnitude;
       out.images.push_back(r);
       return out;
-    case 3: case 9: r.encodingDirectionLps = Eigen::Vector3d::UnitX(); break;
-    case 4: case 10: r.encodingDirectionLps = Eigen::Vector3d::UnitY(); break;
-    case 5: case 11: r.encodingDirectionLps = Eigen::Vector3d::UnitZ(); break;
-    case 1: case 13:
-      out.ignoredReason = "GE complex-difference image (vas_collapse " + std::to_string(vasCollapse) + ")";
+    case 3:
+    case 9:
+      r.encodingDirectionLps = Eigen::Vector3d::UnitX();
+      break;
+    case 4:
+    case 10:
+      r.encodingDirectionLps = Eigen::Vector3d::UnitY();
+      break;
+    case 5:
+    case 11:
+      r.encodingDirectionLps = Eigen::Vector3d::UnitZ();
+      break;
+    case 1:
+    case 13:
+      out.ignoredReason =
+          "GE complex-difference image (vas_collapse " + std::to_string(vasCollapse) + ")";
       return out;
     default:
       out.ignoredReason = "GE speed or other derived image (vas_collapse " +
@@ -140,7 +153,8 @@ FileRecognition recogniseGe(DcmDataset& ds, const ImageRecord& base, int vasColl
   }
   r.role = ImageRole::Velocity;
   r.mapping.unit = PixelMapping::Unit::MmPerS;
-  if (const auto scale = numberOf(findPrivate(ds, 0x0019, "GEMS_ACQU_01", 0xE2)); scale && *scale > 0) {
+  if (const auto scale = numberOf(findPrivate(ds, 0x0019, "GEMS_ACQU_01", 0xE2));
+      scale && *scale > 0) {
     r.mapping.mmScale = *scale;
   }
   if (const auto v = numberOf(findPrivate(ds, 0x0019, "GEMS_ACQU_01", 0xCC)); v && *v > 0) {
@@ -213,8 +227,9 @@ FileRecognition recogniseClassic(DcmDataset& ds, const ImageRecord& base) {
     return recogniseSiemens(ds, base, imageType);
   }
   FileRecognition out;
-  out.ignoredReason = "no phase-contrast markers (no Siemens ImageType M/P with sequence name, "
-                      "no GE vas_collapse, no Philips PCVelocity)";
+  out.ignoredReason =
+      "no phase-contrast markers (no Siemens ImageType M/P with sequence name, "
+      "no GE vas_collapse, no Philips PCVelocity)";
   return out;
 }
 
@@ -258,8 +273,8 @@ FileRecognition recogniseEnhanced(DcmDataset& ds, const ImageRecord& base) {
       r.triggerTimeMs = number(*cardiac, DCM_NominalCardiacTriggerDelayTime);
     }
     DcmItem* type = macro(frame, shared, DCM_MRImageFrameTypeSequence);
-    const std::string component = type ? text(*type, DCM_ComplexImageComponent)
-                                       : text(ds, DCM_ComplexImageComponent);
+    const std::string component =
+        type ? text(*type, DCM_ComplexImageComponent) : text(ds, DCM_ComplexImageComponent);
     if (DcmItem* pvt = macro(frame, shared, DCM_PixelValueTransformationSequence)) {
       readRescale(*pvt, r.mapping);
     }
@@ -270,14 +285,17 @@ FileRecognition recogniseEnhanced(DcmDataset& ds, const ImageRecord& base) {
       continue;
     }
     if (component != "PHASE") {
-      out.ignoredReason = "Complex Image Component '" + component + "' is neither MAGNITUDE nor PHASE";
+      out.ignoredReason =
+          "Complex Image Component '" + component + "' is neither MAGNITUDE nor PHASE";
       out.images.clear();
       return out;
     }
     DcmItem* encoding = macro(frame, shared, DCM_MRVelocityEncodingSequence);
-    const auto direction = encoding ? vector3(*encoding, DCM_VelocityEncodingDirection) : std::nullopt;
+    const auto direction =
+        encoding ? vector3(*encoding, DCM_VelocityEncodingDirection) : std::nullopt;
     if (!direction || direction->norm() < 1e-6) {
-      out.ignoredReason = "phase frames without MR Velocity Encoding Sequence (0018,9197) direction";
+      out.ignoredReason =
+          "phase frames without MR Velocity Encoding Sequence (0018,9197) direction";
       out.images.clear();
       return out;
     }
@@ -298,9 +316,10 @@ FileRecognition recogniseEnhanced(DcmDataset& ds, const ImageRecord& base) {
     // Real World Value Mapping in cm/s wins; else a rescale typed as cm/s; else fraction of VENC.
     DcmItem* rwv = macro(frame, shared, DCM_RealWorldValueMappingSequence);
     DcmItem* units = rwv ? firstItem(*rwv, DCM_MeasurementUnitsCodeSequence) : nullptr;
-    const std::string rescaleType = lower(macro(frame, shared, DCM_PixelValueTransformationSequence)
-                                              ? text(*macro(frame, shared, DCM_PixelValueTransformationSequence), DCM_RescaleType)
-                                              : "");
+    const std::string rescaleType = lower(
+        macro(frame, shared, DCM_PixelValueTransformationSequence)
+            ? text(*macro(frame, shared, DCM_PixelValueTransformationSequence), DCM_RescaleType)
+            : "");
     if (units && lower(text(*units, DCM_CodeValue)) == "cm/s") {
       r.mapping.slope = number(*rwv, DCM_RealWorldValueSlope).value_or(1.0);
       r.mapping.intercept = number(*rwv, DCM_RealWorldValueIntercept).value_or(0.0);

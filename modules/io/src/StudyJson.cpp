@@ -22,31 +22,40 @@ nlohmann::json geometryToJson(const VolumeGeometry& g) {
 nlohmann::json studyToJson(const FlowSeries& s) {
   nlohmann::json encoding = nlohmann::json::array();
   for (const auto& axis : s.encoding) {
-    encoding.push_back({{"direction_lps", vec(axis.directionLps)}, {"venc_cm_per_s", axis.vencCmS}});
+    encoding.push_back(
+        {{"direction_lps", vec(axis.directionLps)}, {"venc_cm_per_s", axis.vencCmS}});
   }
-  return {
-      {"format", "FlowLens study"},
-      {"units", {{"velocity", "cm/s along patient L, P, S"}, {"length", "mm"}, {"time", "ms"},
-                 {"magnitude", "scanner units"}}},
-      {"geometry", geometryToJson(s.geometry)},
-      {"frame_count", s.frameCount()},
-      {"trigger_times_ms", s.triggerTimesMs},
-      {"encoding", encoding},
-      {"patient",
-       {{"name", s.patient.name}, {"id", s.patient.id}, {"birth_date", s.patient.birthDate},
-        {"sex", s.patient.sex}}},
-      {"study",
-       {{"study_instance_uid", s.study.studyInstanceUid}, {"study_date", s.study.studyDate},
-        {"description", s.study.studyDescription},
-        {"frame_of_reference_uid", s.study.frameOfReferenceUid},
-        {"manufacturer", s.study.manufacturer}, {"model", s.study.modelName},
-        {"field_strength_t", s.study.fieldStrengthT}}},
-      {"provenance",
-       {{"source", s.provenance.source}, {"vendor_style", s.provenance.vendorStyle},
-        {"series_instance_uids", s.provenance.seriesInstanceUids},
-        {"series_descriptions", s.provenance.seriesDescriptions},
-        {"file_count", s.provenance.fileCount}, {"software", s.provenance.software},
-        {"notes", s.provenance.notes}}}};
+  return {{"format", "FlowLens study"},
+          {"units",
+           {{"velocity", "cm/s along patient L, P, S"},
+            {"length", "mm"},
+            {"time", "ms"},
+            {"magnitude", "scanner units"}}},
+          {"geometry", geometryToJson(s.geometry)},
+          {"frame_count", s.frameCount()},
+          {"trigger_times_ms", s.triggerTimesMs},
+          {"encoding", encoding},
+          {"patient",
+           {{"name", s.patient.name},
+            {"id", s.patient.id},
+            {"birth_date", s.patient.birthDate},
+            {"sex", s.patient.sex}}},
+          {"study",
+           {{"study_instance_uid", s.study.studyInstanceUid},
+            {"study_date", s.study.studyDate},
+            {"description", s.study.studyDescription},
+            {"frame_of_reference_uid", s.study.frameOfReferenceUid},
+            {"manufacturer", s.study.manufacturer},
+            {"model", s.study.modelName},
+            {"field_strength_t", s.study.fieldStrengthT}}},
+          {"provenance",
+           {{"source", s.provenance.source},
+            {"vendor_style", s.provenance.vendorStyle},
+            {"series_instance_uids", s.provenance.seriesInstanceUids},
+            {"series_descriptions", s.provenance.seriesDescriptions},
+            {"file_count", s.provenance.fileCount},
+            {"software", s.provenance.software},
+            {"notes", s.provenance.notes}}}};
 }
 
 }  // namespace flowlens::io

@@ -59,7 +59,8 @@ void writeVti(const std::filesystem::path& file, const VolumeGeometry& geometry,
       if (components == 1) {
         // VTK only reads it: hand over the caller's memory without a copy (save = 1: not ours
         // to free).
-        data->SetArray(const_cast<float*>(a.floatComponents[0].data()), static_cast<vtkIdType>(n), 1);
+        data->SetArray(const_cast<float*>(a.floatComponents[0].data()), static_cast<vtkIdType>(n),
+                       1);
       } else {
         std::vector<float>& buffer = scratch[index];
         buffer.resize(n * components);

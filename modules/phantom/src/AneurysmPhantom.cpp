@@ -12,7 +12,8 @@ constexpr double kVortexProfilePeak = 0.38490017945975;
 
 bool AneurysmPhantom::insideVessel(const Eigen::Vector3d& lps) const {
   const Eigen::Vector3d q = local(lps);
-  return std::hypot(q.x(), q.y()) <= p_.vesselRadiusMm && std::abs(q.z()) <= 0.5 * p_.vesselLengthMm;
+  return std::hypot(q.x(), q.y()) <= p_.vesselRadiusMm &&
+         std::abs(q.z()) <= 0.5 * p_.vesselLengthMm;
 }
 
 bool AneurysmPhantom::insideSac(const Eigen::Vector3d& lps) const {

@@ -58,7 +58,8 @@ EddyCurrentField EddyCurrentField::random(int order, double amplitudeCmS,
     for (int b = 0; b < 9; ++b) {
       for (int c = 0; c < 9; ++c) {
         const Eigen::Vector3d x(a / 4.0 - 1.0, b / 4.0 - 1.0, c / 4.0 - 1.0);
-        const Eigen::Vector3d lps = field.frame.centreLps + x.cwiseProduct(field.frame.halfExtentMm);
+        const Eigen::Vector3d lps =
+            field.frame.centreLps + x.cwiseProduct(field.frame.halfExtentMm);
         peak = peak.cwiseMax(field.atLps(lps).cwiseAbs());
       }
     }

@@ -14,7 +14,8 @@ FlowSeries measuredSeries(const SimulatedAcquisition& acq) {
   for (std::size_t f = 0; f < acq.triggerTimesMs.size(); ++f) {
     s.magnitude[f].assign(acq.magnitude[f].begin(), acq.magnitude[f].end());
     for (int e = 0; e < 3; ++e) {
-      s.velocityCmS[f][e].assign(acq.encodedVelocityCmS[f][e].begin(), acq.encodedVelocityCmS[f][e].end());
+      s.velocityCmS[f][e].assign(acq.encodedVelocityCmS[f][e].begin(),
+                                 acq.encodedVelocityCmS[f][e].end());
     }
   }
   convertEncodedToLps(s);
@@ -22,7 +23,8 @@ FlowSeries measuredSeries(const SimulatedAcquisition& acq) {
   return s;
 }
 
-std::vector<std::array<std::vector<std::int8_t>, 3>> trueWrapCounts(const SimulatedAcquisition& acq) {
+std::vector<std::array<std::vector<std::int8_t>, 3>> trueWrapCounts(
+    const SimulatedAcquisition& acq) {
   const std::size_t voxels = acq.geometry.voxelCount();
   std::vector<std::array<std::vector<std::int8_t>, 3>> counts(acq.triggerTimesMs.size());
   for (std::size_t f = 0; f < counts.size(); ++f) {
@@ -31,9 +33,11 @@ std::vector<std::array<std::vector<std::int8_t>, 3>> trueWrapCounts(const Simula
       counts[f][e].resize(voxels);
       for (std::size_t v = 0; v < voxels; ++v) {
         Eigen::Vector3d truth;
-        for (int c = 0; c < 3; ++c) truth[c] = acq.trueVelocityCmS[f][c][v] + acq.backgroundVelocityCmS[c][v];
+        for (int c = 0; c < 3; ++c)
+          truth[c] = acq.trueVelocityCmS[f][c][v] + acq.backgroundVelocityCmS[c][v];
         const double measured = acq.encodedVelocityCmS[f][e][v] / axis.vencCmS;
-        counts[f][e][v] = static_cast<std::int8_t>(std::lround((axis.directionLps.dot(truth) / axis.vencCmS - measured) / 2.0));
+        counts[f][e][v] = static_cast<std::int8_t>(
+            std::lround((axis.directionLps.dot(truth) / axis.vencCmS - measured) / 2.0));
       }
     }
   }

@@ -52,7 +52,8 @@ Eigen::Vector3d bodySemiAxesFor(const VolumeGeometry& grid) {
   return (0.45 * (hi - lo)).cwiseMax(Eigen::Vector3d::Constant(1.0));
 }
 
-SimulatedAcquisition simulateAcquisition(const FlowPhantom& phantom, const AcquisitionParams& params,
+SimulatedAcquisition simulateAcquisition(const FlowPhantom& phantom,
+                                         const AcquisitionParams& params,
                                          const Progress& progress) {
   validate(params);
   const VolumeGeometry& g = params.geometry;
@@ -93,7 +94,8 @@ SimulatedAcquisition simulateAcquisition(const FlowPhantom& phantom, const Acqui
   const std::size_t slices = static_cast<std::size_t>(g.size[2]);
   for (std::size_t f = 0; f < frames; ++f) {
     progress.throwIfCancelled();
-    progress.report("simulating MR acquisition", static_cast<double>(f) / static_cast<double>(frames));
+    progress.report("simulating MR acquisition",
+                    static_cast<double>(f) / static_cast<double>(frames));
     const double phase = static_cast<double>(f) / static_cast<double>(frames);
     out.triggerTimesMs[f] = phase * params.rrIntervalMs;
     // One random stream per (frame, slice): results do not depend on the thread count.
@@ -123,7 +125,8 @@ SimulatedAcquisition simulateAcquisition(const FlowPhantom& phantom, const Acqui
           const double phi = kPi * axis.directionLps.dot(v + b) / axis.vencCmS;
           const std::complex<double> encoded = std::polar(m, phi) + noise();
           const std::complex<double> difference = encoded * std::conj(reference);
-          const double measured = std::abs(difference) > 0.0 ? wrapPhase(std::arg(difference)) : 0.0;
+          const double measured =
+              std::abs(difference) > 0.0 ? wrapPhase(std::arg(difference)) : 0.0;
           out.encodedVelocityCmS[f][e][idx] = static_cast<float>(axis.vencCmS * measured / kPi);
         }
       }

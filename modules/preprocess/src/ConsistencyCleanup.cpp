@@ -50,10 +50,12 @@ void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& m
         if (!mask[v]) continue;
         double neighbours[6];
         int count = 0;
-        const int offsets[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+        const int offsets[6][3] = {{-1, 0, 0}, {1, 0, 0},  {0, -1, 0},
+                                   {0, 1, 0},  {0, 0, -1}, {0, 0, 1}};
         for (const auto& o : offsets) {
           const int xi = x + o[0], yi = y + o[1], zi = z + o[2];
-          if (xi < 0 || yi < 0 || zi < 0 || xi >= g.size[0] || yi >= g.size[1] || zi >= g.size[2]) continue;
+          if (xi < 0 || yi < 0 || zi < 0 || xi >= g.size[0] || yi >= g.size[1] || zi >= g.size[2])
+            continue;
           const std::size_t w = g.linearIndex(xi, yi, zi);
           if (mask[w]) neighbours[count++] = value(w);
         }
@@ -67,7 +69,8 @@ void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& m
       }
     }
   });
-  parallelFor(0, n.size(), [&](std::size_t i) { n[i] = static_cast<std::int8_t>(n[i] + delta[i]); });
+  parallelFor(0, n.size(),
+              [&](std::size_t i) { n[i] = static_cast<std::int8_t>(n[i] + delta[i]); });
 }
 
 }  // namespace flowlens::preprocess::detail

@@ -30,7 +30,8 @@ double medianOf(std::vector<double> v) {
 }
 
 // Weighted least squares through the normal equations (A^T W A) c = A^T W b, solved by LDLT.
-Eigen::VectorXd solveWeighted(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& w) {
+Eigen::VectorXd solveWeighted(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
+                              const Eigen::VectorXd& w) {
   const Eigen::MatrixXd gram = a.transpose() * w.asDiagonal() * a;
   return gram.ldlt().solve(a.transpose() * w.cwiseProduct(b));
 }
@@ -70,10 +71,14 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
   percent.precision(1);
   percent << std::fixed << 100.0 * fit.staticFraction;
   if (voxels.size() < kVoxelsPerCoefficient * terms) {
-    throw InputError("eddy-current fit of order " + std::to_string(o.order) + " refused: the static "
-                     "tissue mask has " + std::to_string(voxels.size()) + " voxels (" + percent.str() +
-                     " % of the field of view), fewer than " + std::to_string(kVoxelsPerCoefficient) +
-                     " per coefficient (" + std::to_string(terms) + " coefficients); use a lower "
+    throw InputError("eddy-current fit of order " + std::to_string(o.order) +
+                     " refused: the static "
+                     "tissue mask has " +
+                     std::to_string(voxels.size()) + " voxels (" + percent.str() +
+                     " % of the field of view), fewer than " +
+                     std::to_string(kVoxelsPerCoefficient) + " per coefficient (" +
+                     std::to_string(terms) +
+                     " coefficients); use a lower "
                      "--eddy-order or relax the static-tissue thresholds");
   }
 
@@ -88,8 +93,10 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
     const int j = static_cast<int>((v / g.size[0]) % g.size[1]);
     const int k = static_cast<int>(v / (static_cast<std::size_t>(g.size[0]) * g.size[1]));
     std::array<double, 20> m{};
-    evaluateMonomials(fit.exponents, fit.frame.normalise(g.lpsFromIjk(Eigen::Vector3d(i, j, k))), m.data());
-    for (std::size_t t = 0; t < terms; ++t) a(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) = m[t];
+    evaluateMonomials(fit.exponents, fit.frame.normalise(g.lpsFromIjk(Eigen::Vector3d(i, j, k))),
+                      m.data());
+    for (std::size_t t = 0; t < terms; ++t)
+      a(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) = m[t];
     for (int c = 0; c < 3; ++c) {
       double sum = 0.0;
       for (std::size_t f = 0; f < s.frameCount(); ++f) sum += s.velocityCmS[f][c][v];
@@ -97,11 +104,16 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
     }
   });
   const Eigen::VectorXd eigenvalues =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a.transpose() * a, Eigen::EigenvaluesOnly).eigenvalues();
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a.transpose() * a, Eigen::EigenvaluesOnly)
+          .eigenvalues();
   if (eigenvalues.minCoeff() <= eigenvalues.maxCoeff() / kMaxCondition) {
-    throw InputError("eddy-current fit of order " + std::to_string(o.order) + " refused: the static "
-                     "tissue (" + percent.str() + " % of the field of view) does not spread far enough "
-                     "to determine all " + std::to_string(terms) + " coefficients; use a lower --eddy-order");
+    throw InputError("eddy-current fit of order " + std::to_string(o.order) +
+                     " refused: the static "
+                     "tissue (" +
+                     percent.str() +
+                     " % of the field of view) does not spread far enough "
+                     "to determine all " +
+                     std::to_string(terms) + " coefficients; use a lower --eddy-order");
   }
 
   for (int c = 0; c < 3; ++c) {
@@ -122,7 +134,8 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
       coefficients = solveWeighted(a, b.col(c), w);
     }
     fit.coefficientsCmS[c].assign(coefficients.data(), coefficients.data() + coefficients.size());
-    fit.residualRmsCmS[c] = std::sqrt((b.col(c) - a * coefficients).squaredNorm() / static_cast<double>(n));
+    fit.residualRmsCmS[c] =
+        std::sqrt((b.col(c) - a * coefficients).squaredNorm() / static_cast<double>(n));
   }
   progress.report("fitting eddy currents", 1.0);
   return fit;
@@ -137,7 +150,8 @@ void subtractEddyCurrents(FlowSeries& s, const EddyFit& fit) {
     for (int j = 0; j < g.size[1]; ++j) {
       for (int i = 0; i < g.size[0]; ++i) {
         const std::size_t v = g.linearIndex(i, j, static_cast<int>(k));
-        const Eigen::Vector3d b = fit.backgroundAt(g.lpsFromIjk(Eigen::Vector3d(i, j, static_cast<double>(k))));
+        const Eigen::Vector3d b =
+            fit.backgroundAt(g.lpsFromIjk(Eigen::Vector3d(i, j, static_cast<double>(k))));
         for (int c = 0; c < 3; ++c) background[c][v] = static_cast<float>(b[c]);
       }
     }

@@ -63,12 +63,10 @@ void laplacianUnwrap(const Component4D& c, double temporalWeight, LaplacianWorks
     for (int y = 0; y < ny; ++y) {
       for (int x = 0; x < nx; ++x) {
         const std::size_t v = g.linearIndex(x, y, z);
-        const std::size_t nb[6] = {g.linearIndex(x > 0 ? x - 1 : 0, y, z),
-                                   g.linearIndex(x < nx - 1 ? x + 1 : x, y, z),
-                                   g.linearIndex(x, y > 0 ? y - 1 : 0, z),
-                                   g.linearIndex(x, y < ny - 1 ? y + 1 : y, z),
-                                   g.linearIndex(x, y, z > 0 ? z - 1 : 0),
-                                   g.linearIndex(x, y, z < nz - 1 ? z + 1 : z)};
+        const std::size_t nb[6] = {
+            g.linearIndex(x > 0 ? x - 1 : 0, y, z), g.linearIndex(x < nx - 1 ? x + 1 : x, y, z),
+            g.linearIndex(x, y > 0 ? y - 1 : 0, z), g.linearIndex(x, y < ny - 1 ? y + 1 : y, z),
+            g.linearIndex(x, y, z > 0 ? z - 1 : 0), g.linearIndex(x, y, z < nz - 1 ? z + 1 : z)};
         auto laplacian = [&](const auto& f, double scale) {
           double sum = 0.0;
           for (std::size_t k : nb) sum += f[base + k];
@@ -77,8 +75,8 @@ void laplacianUnwrap(const Component4D& c, double temporalWeight, LaplacianWorks
           return scale * sum;
         };
         const std::size_t i = base + v;
-        rhs[i] = static_cast<float>(cosine[i] * laplacian(sine, 1.0) - sine[i] * laplacian(cosine, 1.0) -
-                                    laplacian(p, kPi));
+        rhs[i] = static_cast<float>(cosine[i] * laplacian(sine, 1.0) -
+                                    sine[i] * laplacian(cosine, 1.0) - laplacian(p, kPi));
       }
     }
   });

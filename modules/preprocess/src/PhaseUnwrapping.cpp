@@ -25,22 +25,29 @@ std::vector<std::uint8_t> signalMask(const FlowSeries& s, double fraction) {
 
 std::string methodName(UnwrapMethod method) {
   switch (method) {
-    case UnwrapMethod::None: return "none";
-    case UnwrapMethod::Temporal: return "temporal";
-    case UnwrapMethod::Laplacian4D: return "laplacian4d";
-    case UnwrapMethod::Auto: return "auto";
+    case UnwrapMethod::None:
+      return "none";
+    case UnwrapMethod::Temporal:
+      return "temporal";
+    case UnwrapMethod::Laplacian4D:
+      return "laplacian4d";
+    case UnwrapMethod::Auto:
+      return "auto";
   }
   return "";
 }
 
 UnwrapMethod parseUnwrapMethod(const std::string& name) {
-  for (auto m : {UnwrapMethod::None, UnwrapMethod::Temporal, UnwrapMethod::Laplacian4D, UnwrapMethod::Auto}) {
+  for (auto m : {UnwrapMethod::None, UnwrapMethod::Temporal, UnwrapMethod::Laplacian4D,
+                 UnwrapMethod::Auto}) {
     if (methodName(m) == name) return m;
   }
-  throw InputError("unknown unwrap method '" + name + "' (known: none, temporal, laplacian4d, auto)");
+  throw InputError("unknown unwrap method '" + name +
+                   "' (known: none, temporal, laplacian4d, auto)");
 }
 
-UnwrapResult unwrapPhase(FlowSeries& series, const UnwrapOptions& options, const Progress& progress) {
+UnwrapResult unwrapPhase(FlowSeries& series, const UnwrapOptions& options,
+                         const Progress& progress) {
   series.checkConsistent();
   if (!(options.temporalJumpVenc > 1.0 && options.temporalJumpVenc < 2.0)) {
     throw InputError("temporal jump threshold must be between 1 and 2 VENC");
@@ -75,7 +82,8 @@ UnwrapResult unwrapPhase(FlowSeries& series, const UnwrapOptions& options, const
     parallelFor(0, frames, [&](std::size_t t) {
       const auto& v = series.velocityCmS[t];
       for (std::size_t i = 0; i < voxels; ++i) {
-        p[t * voxels + i] = static_cast<float>((axis[0] * v[0][i] + axis[1] * v[1][i] + axis[2] * v[2][i]) / venc);
+        p[t * voxels + i] =
+            static_cast<float>((axis[0] * v[0][i] + axis[1] * v[1][i] + axis[2] * v[2][i]) / venc);
       }
     });
     std::fill(n.begin(), n.end(), std::int8_t{0});
@@ -95,9 +103,11 @@ UnwrapResult unwrapPhase(FlowSeries& series, const UnwrapOptions& options, const
           }
         }
         detail::removeTemporalSpikes(component, mask);
-        for (int pass = 0; pass < options.spatialPasses; ++pass) detail::spatialConsistency(component, mask);
+        for (int pass = 0; pass < options.spatialPasses; ++pass)
+          detail::spatialConsistency(component, mask);
         break;
-      case UnwrapMethod::None: break;
+      case UnwrapMethod::None:
+        break;
     }
     // Add 2 n VENC along this axis, in LPS; voxels with n = 0 keep their exact values.
     const Eigen::Vector3d step = toLps.col(e) * (2.0 * venc);

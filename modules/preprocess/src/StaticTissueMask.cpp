@@ -12,7 +12,8 @@ namespace flowlens::preprocess {
 namespace {
 
 // Grows a mask by `steps` voxels (6-neighbourhood).
-std::vector<std::uint8_t> dilate(std::vector<std::uint8_t> mask, const VolumeGeometry& g, int steps) {
+std::vector<std::uint8_t> dilate(std::vector<std::uint8_t> mask, const VolumeGeometry& g,
+                                 int steps) {
   for (int step = 0; step < steps; ++step) {
     std::vector<std::uint8_t> grown = mask;
     parallelFor(0, static_cast<std::size_t>(g.size[2]), [&](std::size_t kk) {
@@ -66,9 +67,10 @@ std::vector<std::uint8_t> staticTissueMask(const FlowSeries& s, const StaticMask
     // The temporal deviation pure phase noise would give this voxel: sqrt(2) VENC / (pi SNR)
     // with its own SNR = mean magnitude / noise sigma; without a noise estimate, a fixed
     // fraction of VENC.
-    const double allowed = m.noiseSigma > 0.0 && m.mean[v] > 0.0f
-                               ? o.noiseFactor * std::sqrt(2.0) * venc * m.noiseSigma / (std::numbers::pi * m.mean[v])
-                               : o.stdFraction * venc;
+    const double allowed =
+        m.noiseSigma > 0.0 && m.mean[v] > 0.0f
+            ? o.noiseFactor * std::sqrt(2.0) * venc * m.noiseSigma / (std::numbers::pi * m.mean[v])
+            : o.stdFraction * venc;
     bool quiet = true;
     for (int c = 0; c < 3; ++c) {
       const double mean = sum[c] / frames;
@@ -81,7 +83,8 @@ std::vector<std::uint8_t> staticTissueMask(const FlowSeries& s, const StaticMask
   std::nth_element(sorted.begin(), p99, sorted.end());
   const double pcmraThreshold = o.pcmraFraction * *p99;
   if (o.pcmraFraction > 0.0) {
-    for (std::size_t v = 0; v < n; ++v) moving[v] = moving[v] || (signal[v] && pcmra[v] >= pcmraThreshold);
+    for (std::size_t v = 0; v < n; ++v)
+      moving[v] = moving[v] || (signal[v] && pcmra[v] >= pcmraThreshold);
   }
   // Slow blood at the vessel wall can look quiet: keep a margin around everything that flows.
   const auto nearFlow = dilate(std::move(moving), g, o.flowMarginVoxels);

@@ -19,7 +19,8 @@ void temporalUnwrap(const Component4D& c, double jumpVenc, const std::vector<std
   double calmest = 1e300;
   for (std::size_t t = 0; t < frames; ++t) {
     double sum = 0.0;
-    for (std::size_t v = 0; v < voxels; ++v) sum += std::abs(p[t * voxels + v] + 2.0 * n[t * voxels + v]);
+    for (std::size_t v = 0; v < voxels; ++v)
+      sum += std::abs(p[t * voxels + v] + 2.0 * n[t * voxels + v]);
     if (sum < calmest) {
       calmest = sum;
       anchor = t;

@@ -4,22 +4,24 @@
 #include <stdexcept>
 #include <vector>
 
+#include "flowlens/core/Error.h"
 #include "flowlens/core/ParallelFor.h"
 #include "flowlens/core/Progress.h"
-#include "flowlens/core/Error.h"
 
 TEST(ParallelFor, VisitsEveryIndexExactlyOnce) {
   std::vector<std::atomic<int>> visits(1003);
-  flowlens::parallelFor(0, visits.size(), [&](std::size_t i) { ++visits[i]; }, 4);
+  flowlens::parallelFor(
+      0, visits.size(), [&](std::size_t i) { ++visits[i]; }, 4);
   for (const auto& v : visits) EXPECT_EQ(v.load(), 1);
 }
 
 TEST(ParallelFor, RethrowsAWorkerException) {
-  EXPECT_THROW(flowlens::parallelFor(0, 100,
-                                     [](std::size_t i) {
-                                       if (i == 57) throw std::runtime_error("bad voxel");
-                                     },
-                                     3),
+  EXPECT_THROW(flowlens::parallelFor(
+                   0, 100,
+                   [](std::size_t i) {
+                     if (i == 57) throw std::runtime_error("bad voxel");
+                   },
+                   3),
                std::runtime_error);
 }
 

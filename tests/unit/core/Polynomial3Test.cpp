@@ -21,7 +21,8 @@ TEST(Polynomial3, EvaluatesMonomials) {
   std::vector<double> values(e.size());
   flowlens::evaluateMonomials(e, {2.0, -3.0, 0.5}, values.data());
   for (std::size_t n = 0; n < e.size(); ++n) {
-    const double expected = std::pow(2.0, e[n][0]) * std::pow(-3.0, e[n][1]) * std::pow(0.5, e[n][2]);
+    const double expected =
+        std::pow(2.0, e[n][0]) * std::pow(-3.0, e[n][1]) * std::pow(0.5, e[n][2]);
     EXPECT_DOUBLE_EQ(values[n], expected);
   }
 }

@@ -84,7 +84,8 @@ TEST_F(BadInput, TruncatedFilesAreSkippedWithAWarningThatNamesThem) {
 TEST_F(BadInput, NonPhaseContrastSeriesAreIgnoredWithTheirReason) {
   write();
   // Three foreign series built from copies of magnitude images.
-  const auto addSeries = [&](const std::string& name, const std::function<void(DcmDataset&)>& edit) {
+  const auto addSeries = [&](const std::string& name,
+                             const std::function<void(DcmDataset&)>& edit) {
     fs::copy_file(dir / "S10_F000_Z000.dcm", dir / (name + ".dcm"));
     editFiles(dir.path(), name, [&](DcmDataset& ds) {
       char uid[100];
@@ -94,8 +95,11 @@ TEST_F(BadInput, NonPhaseContrastSeriesAreIgnoredWithTheirReason) {
       edit(ds);
     });
   };
-  addSeries("localizer", [](DcmDataset& ds) { ds.putAndInsertString(DCM_PixelSpacing, "1.1\\1.1"); });
-  addSeries("derived", [](DcmDataset& ds) { ds.putAndInsertString(DCM_ImageType, "DERIVED\\SECONDARY\\OTHER"); });
+  addSeries("localizer",
+            [](DcmDataset& ds) { ds.putAndInsertString(DCM_PixelSpacing, "1.1\\1.1"); });
+  addSeries("derived", [](DcmDataset& ds) {
+    ds.putAndInsertString(DCM_ImageType, "DERIVED\\SECONDARY\\OTHER");
+  });
   addSeries("ctscan", [](DcmDataset& ds) { ds.putAndInsertString(DCM_Modality, "CT"); });
   std::ofstream(dir / "README.txt") << "not an image";
 
@@ -113,7 +117,8 @@ TEST_F(BadInput, NonPhaseContrastSeriesAreIgnoredWithTheirReason) {
 
 TEST_F(BadInput, MismatchedGeometryNamesBothSeries) {
   write();
-  editFiles(dir.path(), "S13_", [](DcmDataset& ds) { ds.putAndInsertString(DCM_PixelSpacing, "3.7\\4.2"); });
+  editFiles(dir.path(), "S13_",
+            [](DcmDataset& ds) { ds.putAndInsertString(DCM_PixelSpacing, "3.7\\4.2"); });
   const std::string message = importError(dir.path());
   EXPECT_TRUE(contains(message, "inconsistent geometry between series 11")) << message;
   EXPECT_TRUE(contains(message, "and series 13")) << message;
@@ -158,7 +163,7 @@ TEST_F(BadInput, SliceMissingFromEverySeriesIsAGap) {
 
 TEST_F(BadInput, NothingToImport) {
   std::ofstream(dir / "notes.txt") << "hello";
-  EXPECT_TRUE(contains(importError(dir.path()), "no phase-contrast velocity images")) ;
+  EXPECT_TRUE(contains(importError(dir.path()), "no phase-contrast velocity images"));
   EXPECT_THROW(dicom::scanDirectory(dir / "does-not-exist"), InputError);
 }
 

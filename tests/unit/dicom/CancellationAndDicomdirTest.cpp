@@ -47,7 +47,9 @@ TEST(Dicomdir, ImportingTheDicomdirFileReadsTheFilesItLists) {
     fs::copy_file(e.path(), dir / "media" / "IMAGES" / name);
   }
   std::string log;
-  ASSERT_EQ(test::runCommand("cd " + (dir / "media").string() + " && dcmmkdir --recurse IMAGES", &log), 0) << log;
+  ASSERT_EQ(
+      test::runCommand("cd " + (dir / "media").string() + " && dcmmkdir --recurse IMAGES", &log), 0)
+      << log;
   ASSERT_TRUE(fs::exists(dir / "media" / "DICOMDIR"));
   const FlowSeries s = dicom::importFlowStudy(dir / "media" / "DICOMDIR", {});
   EXPECT_EQ(s.frameCount(), 2u);

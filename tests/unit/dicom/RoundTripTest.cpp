@@ -17,9 +17,12 @@ namespace {
 double velocityQuantisation(VendorStyle style, double venc) {
   switch (style) {
     case VendorStyle::Siemens:
-    case VendorStyle::Enhanced: return 0.5 * venc / 2048.0;
-    case VendorStyle::GE: return 0.05;  // stored in whole mm/s
-    case VendorStyle::Philips: return 0.5 * 2.0 * venc * 1.04 / 4095.0;  // widest per-image rescale
+    case VendorStyle::Enhanced:
+      return 0.5 * venc / 2048.0;
+    case VendorStyle::GE:
+      return 0.05;  // stored in whole mm/s
+    case VendorStyle::Philips:
+      return 0.5 * 2.0 * venc * 1.04 / 4095.0;  // widest per-image rescale
   }
   return 0.0;
 }
@@ -30,7 +33,9 @@ std::pair<double, double> magnitudeScale(VendorStyle style) {
   return {1000.0, 0.5};
 }
 
-double wrapToVenc(double v, double venc) { return v - 2.0 * venc * std::floor((v + venc) / (2.0 * venc)); }
+double wrapToVenc(double v, double venc) {
+  return v - 2.0 * venc * std::floor((v + venc) / (2.0 * venc));
+}
 
 struct Case {
   VendorStyle style;
@@ -79,9 +84,11 @@ TEST_P(RoundTrip, ReproducesTrueVelocityAndGeometry) {
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
     for (std::size_t v = 0; v < g.voxelCount(); ++v) {
       for (int a = 0; a < 3; ++a) {
-        worst = std::max(worst, std::abs(double(s.velocityCmS[f][a][v]) - acq.trueVelocityCmS[f][a][v]));
+        worst = std::max(worst,
+                         std::abs(double(s.velocityCmS[f][a][v]) - acq.trueVelocityCmS[f][a][v]));
       }
-      worstMagnitude = std::max(worstMagnitude, std::abs(s.magnitude[f][v] - magScale * acq.magnitude[f][v]));
+      worstMagnitude =
+          std::max(worstMagnitude, std::abs(s.magnitude[f][v] - magScale * acq.magnitude[f][v]));
     }
   }
   EXPECT_LE(worst, tolerance) << "largest velocity error (cm/s)";
@@ -116,7 +123,8 @@ TEST(RoundTripWrapped, AliasedVelocityImportsAsTheWrappedValue) {
         const double truth = acq.trueVelocityCmS[f][a][v];
         aliased += std::abs(truth) >= spec.vencCmS;
         const double d = s.velocityCmS[f][a][v] - wrapToVenc(truth, spec.vencCmS);
-        const double residual = std::min({std::abs(d), std::abs(d - 2 * spec.vencCmS), std::abs(d + 2 * spec.vencCmS)});
+        const double residual =
+            std::min({std::abs(d), std::abs(d - 2 * spec.vencCmS), std::abs(d + 2 * spec.vencCmS)});
         ASSERT_LE(residual, tolerance) << "frame " << f << " voxel " << v << " component " << a;
       }
     }

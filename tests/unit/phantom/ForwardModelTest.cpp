@@ -40,8 +40,8 @@ TEST(ForwardModel, NoiselessEncodingIsTheProjectedVelocityWrappedIntoVenc) {
         const double expected = acq.tissueClass[v] == 0 ? 0.0 : wrapToVenc(projected, spec.vencCmS);
         // At exactly +-VENC either side of the wrap is right: compare modulo 2 VENC.
         const double d = acq.encodedVelocityCmS[f][e][v] - expected;
-        const double residual = std::min({std::abs(d), std::abs(d - 2 * spec.vencCmS),
-                                          std::abs(d + 2 * spec.vencCmS)});
+        const double residual =
+            std::min({std::abs(d), std::abs(d - 2 * spec.vencCmS), std::abs(d + 2 * spec.vencCmS)});
         ASSERT_LT(residual, 1e-3) << "frame " << f << " voxel " << v;
         wrapped += std::abs(projected) >= spec.vencCmS;
       }
@@ -98,7 +98,8 @@ TEST(ForwardModel, AirMagnitudeIsRician) {
   ASSERT_GT(n, 1000u);
   // |n| for complex Gaussian noise with per-channel sigma has mean sigma sqrt(pi/2).
   const double sigma = 1.0 / spec.snr;
-  EXPECT_NEAR(sum / static_cast<double>(n), sigma * std::sqrt(std::numbers::pi / 2.0), 0.05 * sigma);
+  EXPECT_NEAR(sum / static_cast<double>(n), sigma * std::sqrt(std::numbers::pi / 2.0),
+              0.05 * sigma);
 }
 
 TEST(ForwardModel, EddyBackgroundAddsToStaticTissueAtTheRequestedAmplitude) {
@@ -109,8 +110,10 @@ TEST(ForwardModel, EddyBackgroundAddsToStaticTissueAtTheRequestedAmplitude) {
   double peak = 0.0;
   std::size_t checked = 0;
   for (std::size_t v = 0; v < acq.geometry.voxelCount(); ++v) {
-    for (int c = 0; c < 3; ++c) peak = std::max(peak, std::abs(double(acq.backgroundVelocityCmS[c][v])));
-    if (acq.tissueClass[v] != static_cast<std::uint8_t>(phantom::TissueClass::StaticTissue)) continue;
+    for (int c = 0; c < 3; ++c)
+      peak = std::max(peak, std::abs(double(acq.backgroundVelocityCmS[c][v])));
+    if (acq.tissueClass[v] != static_cast<std::uint8_t>(phantom::TissueClass::StaticTissue))
+      continue;
     ++checked;
     for (int e = 0; e < 3; ++e) {
       // Siemens style: encoding axes are L, P, S, so each component sees its own background.
@@ -146,10 +149,13 @@ TEST(GroundTruth, ScoringRewardsTheTrueCountsOnly) {
   EXPECT_EQ(perfect.correctedInLumen, perfect.wrappedInLumen);
   EXPECT_EQ(perfect.madeWrong, 0u);
   auto nothing = truth;
-  for (auto& f : nothing) for (auto& c : f) std::fill(c.begin(), c.end(), std::int8_t{0});
+  for (auto& f : nothing)
+    for (auto& c : f) std::fill(c.begin(), c.end(), std::int8_t{0});
   EXPECT_EQ(phantom::scoreUnwrap(acq, nothing).correctedInLumen, 0u);
   auto everything = truth;
-  for (auto& f : everything) for (auto& c : f) for (auto& n : c) n = static_cast<std::int8_t>(n + 1);
+  for (auto& f : everything)
+    for (auto& c : f)
+      for (auto& n : c) n = static_cast<std::int8_t>(n + 1);
   EXPECT_GT(phantom::scoreUnwrap(acq, everything).madeWrong, 1000u);
   // The measured series holds the encoded measurement converted to LPS.
   const FlowSeries s = phantom::measuredSeries(acq);

@@ -33,9 +33,11 @@ TEST(AorticArch, FlowGoesUpTheAscendingLegOverTheArchAndDownTheDescendingLeg) {
   const Eigen::Vector3d top(0.0, 0.0, archCentreS + p.archRadiusMm);
   const Eigen::Vector3d descending(0.0, p.archRadiusMm, archCentreS - 20.0);
   // On the centreline the swirl vanishes and the axial speed is the Poiseuille peak.
-  EXPECT_LT((aorta.velocityCmS(ascending, phase) - Eigen::Vector3d(0, 0, p.peakAxialCmS)).norm(), 1e-9);
+  EXPECT_LT((aorta.velocityCmS(ascending, phase) - Eigen::Vector3d(0, 0, p.peakAxialCmS)).norm(),
+            1e-9);
   EXPECT_LT((aorta.velocityCmS(top, phase) - Eigen::Vector3d(0, p.peakAxialCmS, 0)).norm(), 1e-9);
-  EXPECT_LT((aorta.velocityCmS(descending, phase) - Eigen::Vector3d(0, 0, -p.peakAxialCmS)).norm(), 1e-9);
+  EXPECT_LT((aorta.velocityCmS(descending, phase) - Eigen::Vector3d(0, 0, -p.peakAxialCmS)).norm(),
+            1e-9);
   // Outside the tube: no flow and not lumen.
   const Eigen::Vector3d outside = ascending + Eigen::Vector3d(p.tubeRadiusMm + 0.5, 0, 0);
   EXPECT_FALSE(aorta.insideLumen(outside));
@@ -49,8 +51,8 @@ TEST(AorticArch, HelicalSwirlHasTheRequestedPeakAtHalfRadius) {
   // Half a radius towards +L from the ascending centreline: swirl is tangent x radial = S x L = P.
   const Eigen::Vector3d x(0.5 * p.tubeRadiusMm, -p.archRadiusMm, archCentreS - 20.0);
   const Eigen::Vector3d v = aorta.velocityCmS(x, 0.2);
-  EXPECT_NEAR(v.z(), 0.75 * p.peakAxialCmS, 1e-9);              // 1 - (1/2)^2
-  EXPECT_NEAR(v.y(), p.helixRatio * p.peakAxialCmS, 1e-9);      // 4 * 1/2 * 1/2 = 1
+  EXPECT_NEAR(v.z(), 0.75 * p.peakAxialCmS, 1e-9);          // 1 - (1/2)^2
+  EXPECT_NEAR(v.y(), p.helixRatio * p.peakAxialCmS, 1e-9);  // 4 * 1/2 * 1/2 = 1
   EXPECT_NEAR(v.x(), 0.0, 1e-9);
 }
 
@@ -74,8 +76,8 @@ TEST(Aneurysm, SacVortexIsDivergenceFreeAndMovesWithTheParentFlowAtTheNeck) {
   AneurysmPhantom an;
   AneurysmParams p;
   const Eigen::Vector3d sacCentre(0.0, p.neckOffsetMm, 0.0);
-  for (const Eigen::Vector3d& offset : {Eigen::Vector3d(3, 2, -4), Eigen::Vector3d(-5, 4, 6),
-                                        Eigen::Vector3d(1, 7, 2)}) {
+  for (const Eigen::Vector3d& offset :
+       {Eigen::Vector3d(3, 2, -4), Eigen::Vector3d(-5, 4, 6), Eigen::Vector3d(1, 7, 2)}) {
     const Eigen::Vector3d x = sacCentre + offset;
     ASSERT_TRUE(an.insideSac(x) && !an.insideVessel(x));
     EXPECT_NEAR(divergence(an, x, 0.3), 0.0, 1e-6);

@@ -15,7 +15,8 @@ namespace {
 
 // RMS over the lumen (all voxels of the vessel) of true minus estimated background, cm/s,
 // taking every component.
-double lumenBackgroundRms(const phantom::SimulatedAcquisition& acq, const preprocess::EddyFit& fit) {
+double lumenBackgroundRms(const phantom::SimulatedAcquisition& acq,
+                          const preprocess::EddyFit& fit) {
   const auto& g = acq.geometry;
   double sum = 0.0;
   std::size_t n = 0;
@@ -68,13 +69,15 @@ TEST_P(EddyGoal, BackgroundInTheVesselIsRecovered) {
   options.order = c.order;
   const auto fit = preprocess::fitEddyCurrents(s, options);
   const double rms = lumenBackgroundRms(acq, fit);
-  std::cout << "[ score    ] order " << c.order << ", amplitude " << c.amplitude << " cm/s: lumen RMS "
-            << rms << " cm/s, static " << 100 * fit.staticFraction << " % of the FOV\n";
+  std::cout << "[ score    ] order " << c.order << ", amplitude " << c.amplitude
+            << " cm/s: lumen RMS " << rms << " cm/s, static " << 100 * fit.staticFraction
+            << " % of the FOV\n";
   EXPECT_LE(rms, 0.2);
   // The static mask holds (almost) no blood.
   std::size_t bloodInMask = 0;
   for (std::size_t v = 0; v < fit.staticMask.size(); ++v) {
-    bloodInMask += fit.staticMask[v] && acq.tissueClass[v] == static_cast<std::uint8_t>(phantom::TissueClass::Blood);
+    bloodInMask += fit.staticMask[v] &&
+                   acq.tissueClass[v] == static_cast<std::uint8_t>(phantom::TissueClass::Blood);
   }
   EXPECT_LT(bloodInMask, fit.staticVoxels / 100);
 }
@@ -84,7 +87,8 @@ INSTANTIATE_TEST_SUITE_P(OrdersAndAmplitudes, EddyGoal,
                                            EddyCase{2, 5.0}, EddyCase{3, 0.5}, EddyCase{3, 5.0}),
                          [](const auto& testInfo) {
                            return "order" + std::to_string(testInfo.param.order) + "_" +
-                                  std::to_string(static_cast<int>(testInfo.param.amplitude * 10)) + "tenths";
+                                  std::to_string(static_cast<int>(testInfo.param.amplitude * 10)) +
+                                  "tenths";
                          });
 
 TEST(EddyCurrents, NoiselessBackgroundIsRecoveredExactlyAndSubtracted) {
@@ -100,8 +104,10 @@ TEST(EddyCurrents, NoiselessBackgroundIsRecoveredExactlyAndSubtracted) {
   EXPECT_LT(fit.residualRmsCmS[0], 1e-4);
   preprocess::subtractEddyCurrents(s, fit);
   for (std::size_t v = 0; v < acq.geometry.voxelCount(); ++v) {
-    if (acq.tissueClass[v] == static_cast<std::uint8_t>(phantom::TissueClass::Air)) continue;  // no signal
-    for (int c = 0; c < 3; ++c) ASSERT_NEAR(s.velocityCmS[3][c][v], acq.trueVelocityCmS[3][c][v], 1e-3);
+    if (acq.tissueClass[v] == static_cast<std::uint8_t>(phantom::TissueClass::Air))
+      continue;  // no signal
+    for (int c = 0; c < 3; ++c)
+      ASSERT_NEAR(s.velocityCmS[3][c][v], acq.trueVelocityCmS[3][c][v], 1e-3);
   }
 }
 

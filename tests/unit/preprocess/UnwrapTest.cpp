@@ -22,10 +22,10 @@ test::UnwrapScore unwrapAndScore(const test::SmallStudySpec& spec, UnwrapMethod 
   options.method = method;
   const auto result = preprocess::unwrapPhase(s, options);
   const auto score = test::scoreUnwrap(acq, result);
-  std::cout << "[ score    ] " << spec.shape << " v_peak/VENC " << spec.peakCmS / spec.vencCmS << " SNR "
-            << spec.snr << " " << preprocess::methodName(method) << ": " << score.wrappedInLumen
-            << " wrapped in lumen, " << 100.0 * score.correctedFraction() << " % corrected, "
-            << score.madeWrong << " made wrong\n";
+  std::cout << "[ score    ] " << spec.shape << " v_peak/VENC " << spec.peakCmS / spec.vencCmS
+            << " SNR " << spec.snr << " " << preprocess::methodName(method) << ": "
+            << score.wrappedInLumen << " wrapped in lumen, " << 100.0 * score.correctedFraction()
+            << " % corrected, " << score.madeWrong << " made wrong\n";
   return score;
 }
 
@@ -63,8 +63,9 @@ INSTANTIATE_TEST_SUITE_P(
                       GoalCase{"aneurysm", 2.0, 10, 0}, GoalCase{"aneurysm", 2.0, 30, 0},
                       GoalCase{"aneurysm", 1.2, 5, 50}, GoalCase{"aneurysm", 2.0, 5, 50}),
     [](const auto& testInfo) {
-      return std::string(testInfo.param.shape) + "_" + std::to_string(static_cast<int>(testInfo.param.ratio * 10)) +
-             "_snr" + std::to_string(static_cast<int>(testInfo.param.snr));
+      return std::string(testInfo.param.shape) + "_" +
+             std::to_string(static_cast<int>(testInfo.param.ratio * 10)) + "_snr" +
+             std::to_string(static_cast<int>(testInfo.param.snr));
     });
 
 TEST(Unwrap, NothingChangesWithoutAliasing) {
@@ -103,7 +104,8 @@ TEST(Unwrap, CorrectedVelocityMatchesTheTruthInTheVessel) {
     for (std::size_t v = 0; v < acq.geometry.voxelCount(); ++v) {
       if (acq.tissueClass[v] != static_cast<std::uint8_t>(phantom::TissueClass::Blood)) continue;
       for (int c = 0; c < 3; ++c) {
-        worst = std::max(worst, std::abs(double(s.velocityCmS[f][c][v]) - acq.trueVelocityCmS[f][c][v]));
+        worst = std::max(worst,
+                         std::abs(double(s.velocityCmS[f][c][v]) - acq.trueVelocityCmS[f][c][v]));
       }
     }
   }
@@ -123,9 +125,12 @@ TEST(LaplacianUnwrap, RecoversASmoothAnalyticPhaseExactly) {
     for (int z = 0; z < g.size[2]; ++z) {
       for (int y = 0; y < g.size[1]; ++y) {
         for (int x = 0; x < g.size[0]; ++x) {
-          const double phase = 2.6 * std::sin(2 * std::numbers::pi * t / frames) *
-                               std::exp(-((x - 12.0) * (x - 12.0) + (y - 10.0) * (y - 10.0)) / 60.0) *
-                               std::cos(0.1 * z);  // in units of pi
+          const double phase =
+              2.6 *
+              std::sin(2 * std::numbers::pi * static_cast<double>(t) /
+                       static_cast<double>(frames)) *
+              std::exp(-((x - 12.0) * (x - 12.0) + (y - 10.0) * (y - 10.0)) / 60.0) *
+              std::cos(0.1 * z);  // in units of pi
           const double wrapped = phase - 2.0 * std::floor((phase + 1.0) / 2.0);
           const std::size_t i = t * voxels + g.linearIndex(x, y, z);
           p[i] = static_cast<float>(wrapped);
@@ -154,7 +159,8 @@ TEST(TemporalUnwrap, UndoesASystolicWrapInOneVoxel) {
   for (double v : truth) p.push_back(static_cast<float>(v - 2.0 * std::floor((v + 1.0) / 2.0)));
   std::vector<std::int8_t> n(p.size(), 0);
   preprocess::detail::temporalUnwrap({&g, truth.size(), &p, &n}, 1.5, nullptr);
-  for (std::size_t t = 0; t < truth.size(); ++t) EXPECT_NEAR(p[t] + 2.0 * n[t], truth[t], 1e-6) << t;
+  for (std::size_t t = 0; t < truth.size(); ++t)
+    EXPECT_NEAR(p[t] + 2.0 * n[t], truth[t], 1e-6) << t;
 }
 
 TEST(Unwrap, RejectsBadOptionsAndNames) {

@@ -25,10 +25,13 @@ inline SmallStudySpec unwrapSpec(const std::string& shape, double ratio, double 
 
 using phantom::UnwrapScore;
 
-inline UnwrapScore scoreUnwrap(const phantom::SimulatedAcquisition& acq, const preprocess::UnwrapResult& result) {
+inline UnwrapScore scoreUnwrap(const phantom::SimulatedAcquisition& acq,
+                               const preprocess::UnwrapResult& result) {
   return phantom::scoreUnwrap(acq, result.wrapCount);
 }
 
-inline FlowSeries toFlowSeries(const phantom::SimulatedAcquisition& acq) { return phantom::measuredSeries(acq); }
+inline FlowSeries toFlowSeries(const phantom::SimulatedAcquisition& acq) {
+  return phantom::measuredSeries(acq);
+}
 
 }  // namespace flowlens::test

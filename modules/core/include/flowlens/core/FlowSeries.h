@@ -38,12 +38,12 @@ struct EncodingAxis {
 
 // Where the data came from and how it was read, so every result can say how it was made.
 struct Provenance {
-  std::string source;        // directory or file the study was read from
-  std::string vendorStyle;   // "siemens", "ge", "philips", "enhanced", "phantom"
+  std::string source;       // directory or file the study was read from
+  std::string vendorStyle;  // "siemens", "ge", "philips", "enhanced", "phantom"
   std::vector<std::string> seriesInstanceUids;
   std::vector<std::string> seriesDescriptions;
   std::size_t fileCount = 0;
-  std::string software;      // "FlowLens <version>"
+  std::string software;            // "FlowLens <version>"
   std::vector<std::string> notes;  // overrides applied, conventions assumed, warnings
 };
 

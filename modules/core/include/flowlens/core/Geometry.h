@@ -16,14 +16,12 @@ struct VolumeGeometry {
   Eigen::Vector3d originLps{0.0, 0.0, 0.0};
   Eigen::Matrix3d direction = Eigen::Matrix3d::Identity();
 
-  std::size_t voxelCount() const {
-    return static_cast<std::size_t>(size[0]) * size[1] * size[2];
-  }
+  std::size_t voxelCount() const { return static_cast<std::size_t>(size[0]) * size[1] * size[2]; }
   // Linear index with i fastest (the order of .vti files and of DICOM rows within a slice).
   std::size_t linearIndex(int i, int j, int k) const {
     return static_cast<std::size_t>(i) +
-           static_cast<std::size_t>(size[0]) * (static_cast<std::size_t>(j) +
-                                                static_cast<std::size_t>(size[1]) * k);
+           static_cast<std::size_t>(size[0]) *
+               (static_cast<std::size_t>(j) + static_cast<std::size_t>(size[1]) * k);
   }
   // Position (mm, LPS) of a continuous voxel index.
   Eigen::Vector3d lpsFromIjk(const Eigen::Vector3d& ijk) const;

@@ -11,9 +11,7 @@
 namespace flowlens {
 
 // Number of worker threads used by parallelFor: the hardware concurrency, at least 1.
-inline unsigned defaultThreadCount() {
-  return std::max(1u, std::thread::hardware_concurrency());
-}
+inline unsigned defaultThreadCount() { return std::max(1u, std::thread::hardware_concurrency()); }
 
 // Calls body(index) for every index in [begin, end), split into contiguous chunks over
 // `threads` threads (0: defaultThreadCount()). The first exception thrown by a body is rethrown

@@ -27,12 +27,12 @@ struct ImportPlan {
   std::vector<double> triggerTimesMs;  // per frame: mean over the magnitude slices
   std::array<EncodingAxis, 3> encoding;
   std::string vendorStyle;
-  std::size_t magnitudeSeries = 0;     // index into ScanResult::series
+  std::size_t magnitudeSeries = 0;  // index into ScanResult::series
   std::array<std::size_t, 3> velocitySeries{};
   // placement[component][frame * slices + slice] = index into ScanResult::images;
   // component 0 is magnitude, 1..3 the velocity axes in `encoding` order.
   std::array<std::vector<std::size_t>, 4> placement;
-  std::vector<std::string> notes;      // overrides applied, series not used and why
+  std::vector<std::string> notes;  // overrides applied, series not used and why
 };
 
 // Finds the one PC-MRI series set in `scan` and lays it out. Throws InputError listing every
@@ -42,8 +42,8 @@ struct ImportPlan {
 ImportPlan planImport(ScanResult& scan, const ImportOptions& options);
 
 // Decodes the planned images and converts them to cm/s along L, P, S.
-FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan, const ImportOptions& options,
-                        const Progress& progress = {});
+FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan,
+                        const ImportOptions& options, const Progress& progress = {});
 
 // scanDirectory + planImport + decodeImport.
 FlowSeries importFlowStudy(const std::filesystem::path& root, const ImportOptions& options,

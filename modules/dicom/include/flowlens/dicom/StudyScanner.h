@@ -20,15 +20,15 @@ struct PixelMapping {
   double slope = 1.0;
   double intercept = 0.0;
   Unit unit = Unit::AsIs;
-  double centre = 0.0;     // FractionOfVenc: v = (value - centre) / halfRange * VENC
+  double centre = 0.0;  // FractionOfVenc: v = (value - centre) / halfRange * VENC
   double halfRange = 1.0;
-  double mmScale = 1.0;    // MmPerS: v [cm/s] = value / mmScale / 10
+  double mmScale = 1.0;  // MmPerS: v [cm/s] = value / mmScale / 10
 };
 
 // One 2D image: a single-frame file, or one frame of a multi-frame file.
 struct ImageRecord {
   std::filesystem::path file;
-  int frameInFile = -1;  // -1: single-frame file
+  int frameInFile = -1;         // -1: single-frame file
   std::size_t seriesIndex = 0;  // into ScanResult::series
   ImageRole role = ImageRole::Magnitude;
   int rows = 0, columns = 0;
@@ -36,8 +36,8 @@ struct ImageRecord {
   Eigen::Vector3d rowDirection = Eigen::Vector3d::UnitX();     // LPS
   Eigen::Vector3d columnDirection = Eigen::Vector3d::UnitY();  // LPS
   Eigen::Vector3d positionLps = Eigen::Vector3d::Zero();       // centre of the first pixel, mm
-  double rowSpacingMm = 1.0;     // PixelSpacing[0]: between rows
-  double columnSpacingMm = 1.0;  // PixelSpacing[1]: between columns
+  double rowSpacingMm = 1.0;                                   // PixelSpacing[0]: between rows
+  double columnSpacingMm = 1.0;                                // PixelSpacing[1]: between columns
   std::optional<double> triggerTimeMs;
   Eigen::Vector3d encodingDirectionLps = Eigen::Vector3d::Zero();  // velocity only
   std::optional<double> vencCmS;

@@ -21,6 +21,6 @@ VendorStyle parseStyle(const std::string& name);
 // normal); the Enhanced MR writer encodes along the image axes too, so that oblique encoding
 // vectors are exercised.
 std::array<EncodingAxis, 3> encodingAxesFor(VendorStyle style, const VolumeGeometry& grid,
-                                           double vencCmS);
+                                            double vencCmS);
 
 }  // namespace flowlens::dicom

@@ -8,7 +8,7 @@
 namespace flowlens::io {
 
 struct PvdEntry {
-  double time = 0.0;       // in the unit the caller documents (FlowLens: trigger time in ms)
+  double time = 0.0;         // in the unit the caller documents (FlowLens: trigger time in ms)
   std::string relativeFile;  // relative to the .pvd's directory
 };
 

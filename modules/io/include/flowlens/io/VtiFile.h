@@ -15,9 +15,9 @@ namespace flowlens::io {
 // written interleaved as VTK expects. Exactly one of the three kinds is filled per array.
 struct VolumeArray {
   std::string name;
-  std::vector<std::span<const float>> floatComponents;
-  std::span<const std::uint8_t> byteValues;                  // one component
-  std::vector<std::span<const std::int8_t>> int8Components;  // small signed counts
+  std::vector<std::span<const float>> floatComponents = {};
+  std::span<const std::uint8_t> byteValues = {};                  // one component
+  std::vector<std::span<const std::int8_t>> int8Components = {};  // small signed counts
 };
 
 // Writes a .vti atomically (temporary name, then rename). Throws InputError when it cannot.

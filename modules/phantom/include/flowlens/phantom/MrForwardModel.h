@@ -16,9 +16,9 @@ struct AcquisitionParams {
   int frames = 20;
   double rrIntervalMs = 1000.0;
   // Encoding directions (unit, LPS) and VENC (cm/s); default: along L, P, S at 150 cm/s.
-  std::array<EncodingAxis, 3> encoding{
-      EncodingAxis{Eigen::Vector3d::UnitX(), 150.0}, EncodingAxis{Eigen::Vector3d::UnitY(), 150.0},
-      EncodingAxis{Eigen::Vector3d::UnitZ(), 150.0}};
+  std::array<EncodingAxis, 3> encoding{EncodingAxis{Eigen::Vector3d::UnitX(), 150.0},
+                                       EncodingAxis{Eigen::Vector3d::UnitY(), 150.0},
+                                       EncodingAxis{Eigen::Vector3d::UnitZ(), 150.0}};
   // Blood signal / noise standard deviation of each complex image; <= 0 means noiseless.
   double snr = 15.0;
   std::uint64_t seed = 1;
@@ -34,12 +34,12 @@ struct SimulatedAcquisition {
   std::array<EncodingAxis, 3> encoding;
   // Measured: magnitude (blood about 1, Rician in air) and the phase-difference velocity per
   // encoding axis, v_e = VENC phi_e / pi with phi_e wrapped to [-pi, pi).
-  std::vector<std::vector<float>> magnitude;                         // [frame][voxel]
+  std::vector<std::vector<float>> magnitude;                          // [frame][voxel]
   std::vector<std::array<std::vector<float>, 3>> encodedVelocityCmS;  // [frame][axis][voxel]
   // Ground truth.
   std::vector<std::array<std::vector<float>, 3>> trueVelocityCmS;  // [frame][L,P,S][voxel]
-  std::array<std::vector<float>, 3> backgroundVelocityCmS;        // [L,P,S][voxel]
-  std::vector<std::uint8_t> tissueClass;                          // TissueClass per voxel
+  std::array<std::vector<float>, 3> backgroundVelocityCmS;         // [L,P,S][voxel]
+  std::vector<std::uint8_t> tissueClass;                           // TissueClass per voxel
 };
 
 // Simulates the acquisition. Per voxel and frame: true velocity v (voxel centre, phase f/frames),
@@ -47,7 +47,8 @@ struct SimulatedAcquisition {
 // E_e = m exp(i phi_e) + n_e with n ~ CN(0, 2 sigma^2), sigma = bloodSignal / snr; the measured
 // phase is arg(E_e conj(R)) (so sigma_v = sqrt(2) VENC / (pi SNR) in blood) and the magnitude |R|.
 // Deterministic for a given seed whatever the thread count. Throws InputError on bad parameters.
-SimulatedAcquisition simulateAcquisition(const FlowPhantom& phantom, const AcquisitionParams& params,
+SimulatedAcquisition simulateAcquisition(const FlowPhantom& phantom,
+                                         const AcquisitionParams& params,
                                          const Progress& progress = {});
 
 // The imaging grid of `size` voxels and `spacingMm`, with voxel axes `direction` (columns, LPS),

@@ -33,11 +33,12 @@ struct StaticMaskOptions {
 };
 
 // The static-tissue mask (1 = static) per the options.
-std::vector<std::uint8_t> staticTissueMask(const FlowSeries& series, const StaticMaskOptions& options);
+std::vector<std::uint8_t> staticTissueMask(const FlowSeries& series,
+                                           const StaticMaskOptions& options);
 
 struct EddyOptions {
-  int order = 1;        // 0 to 3
-  bool robust = true;   // iteratively reweighted refit (Tukey bisquare), 5 passes
+  int order = 1;       // 0 to 3
+  bool robust = true;  // iteratively reweighted refit (Tukey bisquare), 5 passes
   StaticMaskOptions mask;
 };
 
@@ -50,15 +51,16 @@ struct EddyFit {
   std::array<std::vector<double>, 3> coefficientsCmS;
   std::vector<std::uint8_t> staticMask;
   std::size_t staticVoxels = 0;
-  double staticFraction = 0.0;               // of all voxels of the field of view
-  std::array<double, 3> residualRmsCmS{};    // time-averaged static velocity minus the fit
+  double staticFraction = 0.0;             // of all voxels of the field of view
+  std::array<double, 3> residualRmsCmS{};  // time-averaged static velocity minus the fit
   Eigen::Vector3d backgroundAt(const Eigen::Vector3d& lps) const;
 };
 
 // Fits the background. Throws InputError when the static mask is too small or too badly spread
 // for the order (fewer than 50 voxels per coefficient, or an ill-conditioned fit), saying how
 // much of the field of view is static and suggesting a lower order.
-EddyFit fitEddyCurrents(const FlowSeries& series, const EddyOptions& options, const Progress& progress = {});
+EddyFit fitEddyCurrents(const FlowSeries& series, const EddyOptions& options,
+                        const Progress& progress = {});
 // Subtracts the fitted background from every frame.
 void subtractEddyCurrents(FlowSeries& series, const EddyFit& fit);
 
