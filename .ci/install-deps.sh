@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  build-essential cmake ninja-build ccache pkg-config git
+  build-essential cmake ninja-build ccache pkg-config git clang-format
   # libraries the modules link
   libdcmtk-dev libcharls-dev libopenjp2-7-dev libeigen3-dev libglm-dev libfftw3-dev
   nlohmann-json3-dev libvtk9-dev libinsighttoolkit5-dev libgdcm-tools

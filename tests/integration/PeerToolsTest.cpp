@@ -187,3 +187,21 @@ TEST(TransferSyntaxes, ReEncodedStudiesImportToIdenticalValues) {
     }
   }
 }
+
+TEST(TransferSyntaxes, Jpeg2000FilesAreSkippedWithAWarningThatSuggestsTranscoding) {
+  if (!test::toolAvailable("gdcmconv")) GTEST_SKIP() << "gdcmconv (libgdcm-tools) is not installed";
+  test::TempDir dir("j2k");
+  auto spec = obliqueSpec(VendorStyle::Siemens);
+  spec.frames = 2;
+  test::writeSmallStudy(spec, dir.path());
+  const fs::path file = dir / "S12_F001_Z003.dcm";
+  std::string log;
+  ASSERT_EQ(
+      test::runCommand("gdcmconv --j2k " + file.string() + " " + file.string() + ".j2k", &log), 0)
+      << log;
+  fs::rename(file.string() + ".j2k", file);
+  const auto scan = dicom::scanDirectory(dir.path());
+  ASSERT_EQ(scan.warnings.size(), 1u);
+  EXPECT_NE(scan.warnings[0].find("S12_F001_Z003.dcm"), std::string::npos) << scan.warnings[0];
+  EXPECT_NE(scan.warnings[0].find("transcode"), std::string::npos) << scan.warnings[0];
+}

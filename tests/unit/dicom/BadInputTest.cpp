@@ -180,3 +180,19 @@ TEST_F(BadInput, AsymmetricEnhancedVelocityEncodingIsRejectedWithFileAndFrame) {
   EXPECT_TRUE(contains(message, "EMR_velocity2.dcm frame 4")) << message;
   EXPECT_TRUE(contains(message, "asymmetric")) << message;
 }
+
+TEST_F(BadInput, SeveralStudiesNeedAChoice) {
+  test::SmallStudySpec spec;
+  test::writeSmallStudy(spec, dir / "first");
+  spec.style = dicom::VendorStyle::GE;
+  test::writeSmallStudy(spec, dir / "second");
+  const std::string message = importError(dir.path());
+  EXPECT_TRUE(contains(message, "several PC-MRI studies")) << message;
+  EXPECT_TRUE(contains(message, "--study")) << message;
+  // Choosing one by its Study Instance UID imports it.
+  const auto scan = dicom::scanDirectory(dir / "second");
+  dicom::ImportOptions options;
+  options.studyInstanceUid = scan.series[0].studyInstanceUid;
+  const FlowSeries s = dicom::importFlowStudy(dir.path(), options);
+  EXPECT_EQ(s.provenance.vendorStyle, "ge");
+}
