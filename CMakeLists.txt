@@ -30,6 +30,7 @@ add_subdirectory(modules/core)
 add_subdirectory(modules/phantom)
 add_subdirectory(modules/io)
 add_subdirectory(modules/preprocess)
+add_subdirectory(modules/analysis)
 add_subdirectory(modules/dicom)
 add_subdirectory(app/cli)
 

@@ -23,6 +23,13 @@ flowlens_add_gtest(dicom_tests
   SOURCES unit/dicom/RoundTripTest.cpp unit/dicom/BadInputTest.cpp
           unit/dicom/CancellationAndDicomdirTest.cpp
   DEPS FlowLens::dicom flowlens_test_support DCMTK::dcmdata)
+flowlens_add_gtest(analysis_tests
+  SOURCES unit/analysis/VortexCriteriaTest.cpp
+  DEPS FlowLens::analysis)
+flowlens_add_gtest(residual_vorticity_tests
+  SOURCES unit/analysis/ResidualVorticityAgreementTest.cpp
+  DEPS FlowLens::analysis
+  LABEL slow)
 flowlens_add_gtest(peer_tests
   SOURCES integration/PeerToolsTest.cpp
   DEPS FlowLens::dicom flowlens_test_support

@@ -1,0 +1,3 @@
+flowlens_add_module(analysis
+  SOURCES src/VelocityGradient.cpp src/VortexCriteria.cpp src/ResidualVorticity.cpp
+  PUBLIC_DEPS core)

@@ -1,0 +1,141 @@
+#include "flowlens/analysis/VelocityGradient.h"
+
+#include <cmath>
+
+#include "flowlens/core/Error.h"
+#include "flowlens/core/ParallelFor.h"
+
+namespace flowlens::analysis {
+namespace {
+
+// cm/s per mm is 10 per second.
+constexpr double kPerSecondFromCmSPerMm = 10.0;
+
+// Derivative of one scalar volume along voxel axis `axis` by central differences (per voxel step),
+// one-sided at the border of the grid or of the mask.
+void centralDifference(const VolumeGeometry& g, const FloatVolume& f, int axis,
+                       const std::vector<std::uint8_t>* mask, FloatVolume& out) {
+  const std::array<std::size_t, 3> stride = {1, static_cast<std::size_t>(g.size[0]),
+                                             static_cast<std::size_t>(g.size[0]) * g.size[1]};
+  parallelFor(0, static_cast<std::size_t>(g.size[2]), [&](std::size_t kk) {
+    const int k = static_cast<int>(kk);
+    for (int j = 0; j < g.size[1]; ++j) {
+      for (int i = 0; i < g.size[0]; ++i) {
+        const int idx[3] = {i, j, k};
+        const std::size_t v = g.linearIndex(i, j, k);
+        const bool hasLow = idx[axis] > 0 && (!mask || (*mask)[v - stride[axis]]);
+        const bool hasHigh = idx[axis] + 1 < g.size[axis] && (!mask || (*mask)[v + stride[axis]]);
+        if (hasLow && hasHigh) {
+          out[v] = 0.5f * (f[v + stride[axis]] - f[v - stride[axis]]);
+        } else if (hasHigh) {
+          out[v] = f[v + stride[axis]] - f[v];
+        } else if (hasLow) {
+          out[v] = f[v] - f[v - stride[axis]];
+        } else {
+          out[v] = 0.0f;
+        }
+      }
+    }
+  });
+}
+
+// 1D convolution along `axis` with a kernel of half-width r (index offset -r..r), clamped borders.
+void convolve(const VolumeGeometry& g, const FloatVolume& in, int axis,
+              const std::vector<double>& kernel, FloatVolume& out) {
+  const int r = static_cast<int>(kernel.size() / 2);
+  parallelFor(0, static_cast<std::size_t>(g.size[2]), [&](std::size_t kk) {
+    const int k = static_cast<int>(kk);
+    for (int j = 0; j < g.size[1]; ++j) {
+      for (int i = 0; i < g.size[0]; ++i) {
+        int idx[3] = {i, j, k};
+        const int centre = idx[axis];
+        double sum = 0.0;
+        for (int o = -r; o <= r; ++o) {
+          idx[axis] = std::clamp(centre + o, 0, g.size[axis] - 1);
+          sum +=
+              kernel[static_cast<std::size_t>(o + r)] * in[g.linearIndex(idx[0], idx[1], idx[2])];
+        }
+        out[g.linearIndex(i, j, k)] = static_cast<float>(sum);
+      }
+    }
+  });
+}
+
+// Gaussian and Gaussian-derivative kernels, normalised so that they reproduce constants and
+// linear functions exactly: sum g = 1 and, for the derivative kernel d, sum o d(o) = 1, so that
+// the correlation sum_o d(o) f(c + o) gives f'(c) for linear f.
+std::pair<std::vector<double>, std::vector<double>> gaussianKernels(double sigma) {
+  const int r = static_cast<int>(std::ceil(3.0 * sigma));
+  std::vector<double> g(2 * r + 1), d(2 * r + 1);
+  double sum = 0.0, moment = 0.0;
+  for (int x = -r; x <= r; ++x) {
+    const double w = std::exp(-0.5 * x * x / (sigma * sigma));
+    g[x + r] = w;
+    d[x + r] = -x * w;  // derivative of the Gaussian, up to a constant
+    sum += w;
+  }
+  for (int x = -r; x <= r; ++x) moment += x * d[x + r];
+  for (auto& w : g) w /= sum;
+  for (int x = -r; x <= r; ++x) d[x + r] /= moment;
+  return {g, d};
+}
+
+}  // namespace
+
+Eigen::Matrix3d GradientField::at(std::size_t voxel) const {
+  Eigen::Matrix3d j;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) j(r, c) = components[3 * r + c][voxel];
+  }
+  return j;
+}
+
+GradientField velocityGradient(const VolumeGeometry& g, const std::array<FloatVolume, 3>& velocity,
+                               const GradientOptions& options,
+                               const std::vector<std::uint8_t>* mask) {
+  const bool gaussian = options.method == DerivativeMethod::GaussianDerivative;
+  if (gaussian && !(options.sigmaVoxels >= 0.3 && options.sigmaVoxels <= 10.0)) {
+    throw InputError("Gaussian derivative sigma must be 0.3 to 10 voxels");
+  }
+  const std::size_t n = g.voxelCount();
+  // Derivatives per voxel step along the voxel axes: voxelDerivative[c][a].
+  std::array<std::array<FloatVolume, 3>, 3> voxelDerivative;
+  FloatVolume tmpA(n), tmpB(n);
+  const auto kernels = gaussian ? gaussianKernels(options.sigmaVoxels)
+                                : std::pair<std::vector<double>, std::vector<double>>{};
+  for (int c = 0; c < 3; ++c) {
+    for (int a = 0; a < 3; ++a) {
+      FloatVolume& out = voxelDerivative[c][a];
+      out.resize(n);
+      if (!gaussian) {
+        centralDifference(g, velocity[c], a, mask, out);
+        continue;
+      }
+      // Derivative along a, smoothing along the other two axes.
+      const int b = (a + 1) % 3, d = (a + 2) % 3;
+      convolve(g, velocity[c], a, kernels.second, tmpA);
+      convolve(g, tmpA, b, kernels.first, tmpB);
+      convolve(g, tmpB, d, kernels.first, out);
+    }
+  }
+  // Patient axes: the derivative along voxel axis a (per step) is J d_a spacing_a, so
+  // J = G (D diag(spacing))^-1 with G's columns the per-step derivatives.
+  const Eigen::Matrix3d toPatient =
+      (g.direction * g.spacingMm.asDiagonal()).inverse() * kPerSecondFromCmSPerMm;
+  GradientField field;
+  for (auto& component : field.components) component.resize(n);
+  parallelFor(0, n, [&](std::size_t v) {
+    Eigen::Matrix3d perStep;
+    for (int c = 0; c < 3; ++c) {
+      for (int a = 0; a < 3; ++a) perStep(c, a) = voxelDerivative[c][a][v];
+    }
+    const Eigen::Matrix3d j = perStep * toPatient;
+    for (int r = 0; r < 3; ++r) {
+      for (int col = 0; col < 3; ++col)
+        field.components[3 * r + col][v] = static_cast<float>(j(r, col));
+    }
+  });
+  return field;
+}
+
+}  // namespace flowlens::analysis
