@@ -24,8 +24,8 @@ flowlens_add_gtest(dicom_tests
           unit/dicom/CancellationAndDicomdirTest.cpp
   DEPS FlowLens::dicom flowlens_test_support DCMTK::dcmdata)
 flowlens_add_gtest(analysis_tests
-  SOURCES unit/analysis/VortexCriteriaTest.cpp
-  DEPS FlowLens::analysis)
+  SOURCES unit/analysis/VortexCriteriaTest.cpp unit/analysis/PodTest.cpp
+  DEPS FlowLens::analysis flowlens_test_support)
 flowlens_add_gtest(residual_vorticity_tests
   SOURCES unit/analysis/ResidualVorticityAgreementTest.cpp
   DEPS FlowLens::analysis

@@ -1,3 +1,4 @@
 flowlens_add_module(analysis
   SOURCES src/VelocityGradient.cpp src/VortexCriteria.cpp src/ResidualVorticity.cpp
+          src/ProperOrthogonalDecomposition.cpp
   PUBLIC_DEPS core)
