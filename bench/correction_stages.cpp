@@ -12,7 +12,7 @@
 #include <numbers>
 #include <string>
 
-#include "flowlens/dicom/VendorStyle.h"
+#include "DemoStudy.h"
 #include "flowlens/phantom/GroundTruth.h"
 #include "flowlens/phantom/Phantoms.h"
 #include "flowlens/preprocess/CorrectionPipeline.h"
@@ -37,20 +37,8 @@ int main(int argc, char** argv) {
   const double ratio = argc > 1 ? std::stod(argv[1]) : 1.5;
   const double snr = argc > 2 ? std::stod(argv[2]) : 15.0;
   const double venc = 100.0;
-  Eigen::Matrix3d sagittal;
-  sagittal << 0, 0, -1, 1, 0, 0, 0, -1, 0;
-  phantom::AcquisitionParams params;
-  const Eigen::Vector3d centre(4.0, -12.0, 20.0);
-  params.geometry = phantom::centredGrid({192, 144, 26}, {1.7, 1.7, 2.2}, sagittal, centre);
-  params.frames = 20;
-  params.snr = snr;
-  params.encoding = dicom::encodingAxesFor(dicom::VendorStyle::Siemens, params.geometry, venc);
-  params.background = phantom::EddyCurrentField::random(2, 3.0, params.geometry, 5);
-  auto aorta = phantom::makePhantom("aorta", ratio * venc);
-  aorta->setCentre(centre);
-  aorta->setBodySemiAxes(phantom::bodySemiAxesFor(params.geometry));
   auto t = Clock::now();
-  const auto acq = phantom::simulateAcquisition(*aorta, params);
+  const auto acq = bench::demoAorta(20, venc, ratio * venc, snr, 2, 3.0);
   std::printf(
       "study: 192x144x26 voxels x 20 frames, v_peak/VENC %.2f, SNR %.0f, eddy order 2 (3 cm/s); "
       "simulated in %.2f s\n",

@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <fstream>
 
+#include "DemoStudy.h"
 #include "flowlens/analysis/VortexCriteria.h"
-#include "flowlens/dicom/VendorStyle.h"
 #include "flowlens/phantom/GroundTruth.h"
 #include "flowlens/phantom/Phantoms.h"
 
@@ -24,18 +24,7 @@ double since(Clock::time_point t) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Eigen::Matrix3d sagittal;
-  sagittal << 0, 0, -1, 1, 0, 0, 0, -1, 0;
-  phantom::AcquisitionParams params;
-  const Eigen::Vector3d centre(4.0, -12.0, 20.0);
-  params.geometry = phantom::centredGrid({192, 144, 26}, {1.7, 1.7, 2.2}, sagittal, centre);
-  params.frames = 1;
-  params.snr = 15.0;
-  params.encoding = dicom::encodingAxesFor(dicom::VendorStyle::Siemens, params.geometry, 150.0);
-  auto aorta = phantom::makePhantom("aorta", 120.0);
-  aorta->setCentre(centre);
-  aorta->setBodySemiAxes(phantom::bodySemiAxesFor(params.geometry));
-  const auto acq = phantom::simulateAcquisition(*aorta, params);
+  const auto acq = bench::demoAorta(1, 150.0, 120.0, 15.0);
   const FlowSeries s = phantom::measuredSeries(acq);
   const std::size_t n = s.geometry.voxelCount();
   std::printf("one frame of 192x144x26 = %zu voxels\n", n);

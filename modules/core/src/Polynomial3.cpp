@@ -34,4 +34,12 @@ void evaluateMonomials(const std::vector<std::array<int, 3>>& exponents, const E
   }
 }
 
+NormalisedFrame normalisedFrameOf(const VolumeGeometry& grid) {
+  const auto [lo, hi] = grid.boundingBoxLps();
+  NormalisedFrame f;
+  f.centreLps = 0.5 * (lo + hi);
+  f.halfExtentMm = (0.5 * (hi - lo)).cwiseMax(Eigen::Vector3d::Constant(1.0));
+  return f;
+}
+
 }  // namespace flowlens

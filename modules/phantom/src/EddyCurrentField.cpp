@@ -7,18 +7,6 @@
 #include "flowlens/core/Error.h"
 
 namespace flowlens::phantom {
-namespace {
-
-// Bounding box (in LPS) of the voxel centres of a grid.
-NormalisedFrame boundingFrame(const VolumeGeometry& grid) {
-  const auto [lo, hi] = grid.boundingBoxLps();
-  NormalisedFrame f;
-  f.centreLps = 0.5 * (lo + hi);
-  f.halfExtentMm = (0.5 * (hi - lo)).cwiseMax(Eigen::Vector3d::Constant(1.0));
-  return f;
-}
-
-}  // namespace
 
 Eigen::Vector3d EddyCurrentField::atLps(const Eigen::Vector3d& lps) const {
   if (!enabled()) {
@@ -42,7 +30,7 @@ EddyCurrentField EddyCurrentField::random(int order, double amplitudeCmS,
   }
   EddyCurrentField field;
   field.order = order;
-  field.frame = boundingFrame(grid);
+  field.frame = normalisedFrameOf(grid);
   field.exponents = monomialExponents(order);
   std::mt19937_64 rng(seed ^ 0xEDD1C0FFEEull);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);

@@ -14,14 +14,6 @@ constexpr std::size_t kVoxelsPerCoefficient = 50;
 constexpr double kMaxCondition = 1e10;  // of the Gram matrix; double precision keeps ~6 digits
 constexpr int kRobustPasses = 5;
 
-NormalisedFrame frameOf(const VolumeGeometry& g) {
-  const auto [lo, hi] = g.boundingBoxLps();
-  NormalisedFrame f;
-  f.centreLps = 0.5 * (lo + hi);
-  f.halfExtentMm = (0.5 * (hi - lo)).cwiseMax(Eigen::Vector3d::Constant(1.0));
-  return f;
-}
-
 double medianOf(std::vector<double> v) {
   if (v.empty()) return 0.0;
   auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
@@ -56,7 +48,7 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
   const auto& g = s.geometry;
   EddyFit fit;
   fit.order = o.order;
-  fit.frame = frameOf(g);
+  fit.frame = normalisedFrameOf(g);
   fit.exponents = monomialExponents(o.order);
   fit.staticMask = staticTissueMask(s, o.mask);
   const std::size_t terms = fit.exponents.size();

@@ -5,6 +5,8 @@
 #include <array>
 #include <vector>
 
+#include "flowlens/core/Geometry.h"
+
 namespace flowlens {
 
 // Exponents (a, b, c) of every monomial of total degree <= order, in a fixed order (by degree,
@@ -23,5 +25,8 @@ struct NormalisedFrame {
     return (lps - centreLps).cwiseQuotient(halfExtentMm);
   }
 };
+
+// The frame of a grid's LPS bounding box (half extents at least 1 mm, so flat grids work).
+NormalisedFrame normalisedFrameOf(const VolumeGeometry& grid);
 
 }  // namespace flowlens
