@@ -25,6 +25,7 @@ flowlens_add_gtest(dicom_tests
   DEPS FlowLens::dicom flowlens_test_support DCMTK::dcmdata)
 flowlens_add_gtest(analysis_tests
   SOURCES unit/analysis/VortexCriteriaTest.cpp unit/analysis/PodTest.cpp
+          unit/analysis/FlowQuantificationTest.cpp
   DEPS FlowLens::analysis flowlens_test_support)
 flowlens_add_gtest(residual_vorticity_tests
   SOURCES unit/analysis/ResidualVorticityAgreementTest.cpp

@@ -1,4 +1,4 @@
 flowlens_add_module(analysis
   SOURCES src/VelocityGradient.cpp src/VortexCriteria.cpp src/ResidualVorticity.cpp
-          src/ProperOrthogonalDecomposition.cpp
+          src/ProperOrthogonalDecomposition.cpp src/FlowQuantification.cpp
   PUBLIC_DEPS core)

@@ -1,0 +1,108 @@
+// Flow rate and stroke volume through planes of the aorta phantom against the analytic flow.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <numbers>
+
+#include "TestSupport.h"
+#include "flowlens/analysis/FlowQuantification.h"
+#include "flowlens/core/Error.h"
+#include "flowlens/phantom/GroundTruth.h"
+#include "flowlens/phantom/Phantoms.h"
+
+using namespace flowlens;
+
+namespace {
+
+struct Case {
+  double snr;
+};
+
+class AortaFlow : public ::testing::TestWithParam<Case> {};
+
+}  // namespace
+
+// Poiseuille flow through a tube of radius R: Q = v_peak w(t) pi R^2 / 2 (the swirl carries no
+// net flux). Planes across the ascending leg, the arch top and the descending leg must see it,
+// within 5 % (conservation along the vessel) and the stroke volume within 5 % of the truth.
+TEST_P(AortaFlow, ConservedAlongTheVesselAndMatchesTheAnalyticStrokeVolume) {
+  test::SmallStudySpec spec;
+  spec.size = {60, 80, 14};
+  spec.spacingMm = {2.0, 2.0, 2.2};
+  spec.frames = 16;
+  spec.snr = GetParam().snr;
+  spec.peakCmS = 120.0;
+  const auto acq = test::simulateSmallStudy(spec);
+  const FlowSeries s = phantom::measuredSeries(acq);
+  const auto flow = phantom::makePhantom("aorta", spec.peakCmS);
+  const auto& p = dynamic_cast<const phantom::AorticArchPhantom&>(*flow).params();
+  const Eigen::Vector3d centre(4.0, -12.0, 20.0);  // the test studies' phantom centre
+  const double archCentreS = 0.5 * (p.legLengthMm - p.archRadiusMm);
+
+  std::vector<std::uint8_t> lumen(acq.tissueClass.size());
+  for (std::size_t v = 0; v < lumen.size(); ++v) {
+    lumen[v] = acq.tissueClass[v] == static_cast<std::uint8_t>(phantom::TissueClass::Blood);
+  }
+  const double rr = 1000.0;
+  std::vector<double> truth;
+  double trueStroke = 0.0;
+  for (std::size_t f = 0; f < s.frameCount(); ++f) {
+    const double phase = static_cast<double>(f) / static_cast<double>(s.frameCount());
+    truth.push_back(0.5 * p.peakAxialCmS * phantom::systolicWaveform(phase) * std::numbers::pi *
+                    p.tubeRadiusMm * p.tubeRadiusMm * 0.01);
+    trueStroke += truth.back() * rr / static_cast<double>(s.frameCount()) / 1000.0;
+  }
+  const struct {
+    const char* name;
+    Eigen::Vector3d point, normal;
+  } planes[] = {
+      {"ascending", Eigen::Vector3d(0, -p.archRadiusMm, archCentreS - 25),
+       Eigen::Vector3d::UnitZ()},
+      {"arch top", Eigen::Vector3d(0, 0, archCentreS + p.archRadiusMm), Eigen::Vector3d::UnitY()},
+      {"descending", Eigen::Vector3d(0, p.archRadiusMm, archCentreS - 25),
+       -Eigen::Vector3d::UnitZ()},
+  };
+  const std::size_t systole = 3;  // phase 0.1875, near the peak at 0.2
+  for (const auto& plane : planes) {
+    analysis::MeasurementPlane m;
+    m.centreLps = centre + plane.point;
+    m.normalLps = plane.normal;
+    m.radiusMm = 1.5 * p.tubeRadiusMm;
+    m.mask = &lumen;
+    const auto result = analysis::flowThroughPlane(s, m, rr);
+    std::cout << "[ score    ] SNR " << spec.snr << " " << plane.name << ": systolic flow "
+              << result.flowRateMlS[systole] << " ml/s (truth " << truth[systole]
+              << "), stroke volume " << result.strokeVolumeMl << " ml (truth " << trueStroke
+              << ")\n";
+    EXPECT_NEAR(result.flowRateMlS[systole], truth[systole], 0.05 * truth[systole]) << plane.name;
+    EXPECT_NEAR(result.strokeVolumeMl, trueStroke, 0.05 * trueStroke) << plane.name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(NoiselessAndNoisy, AortaFlow, ::testing::Values(Case{0.0}, Case{15.0}),
+                         [](const auto& testInfo) {
+                           return "snr" + std::to_string(static_cast<int>(testInfo.param.snr));
+                         });
+
+TEST(FlowThroughPlane, UniformFlowThroughADiskIsVelocityTimesArea) {
+  VolumeGeometry g;
+  g.size = {30, 30, 30};
+  g.spacingMm = {1.0, 1.5, 2.0};
+  g.originLps = {-15, -22, -29};
+  FlowSeries s;
+  s.allocate(g, 2);
+  s.triggerTimesMs = {0.0, 400.0};
+  for (auto& frame : s.velocityCmS) {
+    std::fill(frame[0].begin(), frame[0].end(), 10.0f);  // 10 cm/s along L everywhere
+  }
+  analysis::MeasurementPlane m;
+  m.normalLps = Eigen::Vector3d(1, 1, 0);  // 45 degrees to the flow: cos 45 of it crosses
+  m.radiusMm = 8.0;
+  const auto r = analysis::flowThroughPlane(s, m, 800.0);
+  const double expected = 10.0 * std::cos(std::numbers::pi / 4) * std::numbers::pi * 64.0 * 0.01;
+  EXPECT_NEAR(r.flowRateMlS[0], expected, 0.01 * expected);  // disk area on a 0.25 mm grid: 1 %
+  EXPECT_NEAR(r.strokeVolumeMl, expected * 0.8, 0.01 * expected);
+  EXPECT_THROW(analysis::flowThroughPlane(s, m, 300.0), InputError);
+}
