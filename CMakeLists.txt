@@ -31,6 +31,7 @@ add_subdirectory(modules/phantom)
 add_subdirectory(modules/io)
 add_subdirectory(modules/preprocess)
 add_subdirectory(modules/analysis)
+add_subdirectory(modules/segment)
 add_subdirectory(modules/dicom)
 add_subdirectory(app/cli)
 

@@ -27,6 +27,9 @@ flowlens_add_gtest(analysis_tests
   SOURCES unit/analysis/VortexCriteriaTest.cpp unit/analysis/PodTest.cpp
           unit/analysis/FlowQuantificationTest.cpp
   DEPS FlowLens::analysis flowlens_test_support)
+flowlens_add_gtest(segment_tests
+  SOURCES unit/segment/SegmentationTest.cpp
+  DEPS FlowLens::segment flowlens_test_support)
 flowlens_add_gtest(residual_vorticity_tests
   SOURCES unit/analysis/ResidualVorticityAgreementTest.cpp
   DEPS FlowLens::analysis
