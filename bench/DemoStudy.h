@@ -11,11 +11,10 @@ namespace flowlens::bench {
 inline phantom::SimulatedAcquisition demoAorta(int frames, double vencCmS, double peakCmS,
                                                double snr, int eddyOrder = -1,
                                                double eddyAmplitudeCmS = 0.0) {
-  Eigen::Matrix3d sagittal;
-  sagittal << 0, 0, -1, 1, 0, 0, 0, -1, 0;
   const Eigen::Vector3d centre(4.0, -12.0, 20.0);
   phantom::AcquisitionParams params;
-  params.geometry = phantom::centredGrid({192, 144, 26}, {1.7, 1.7, 2.2}, sagittal, centre);
+  params.geometry = phantom::centredGrid({192, 144, 26}, {1.7, 1.7, 2.2},
+                                         phantom::standardOrientation("sagittal"), centre);
   params.frames = frames;
   params.snr = snr;
   params.encoding = dicom::encodingAxesFor(dicom::VendorStyle::Siemens, params.geometry, vencCmS);

@@ -21,19 +21,12 @@ namespace fs = std::filesystem;
 namespace flowlens::cli {
 namespace {
 
-// Voxel axes (columns, LPS) of the standard slice orientations, right-handed.
 Eigen::Matrix3d orientationAxes(const std::string& name) {
-  Eigen::Matrix3d m;
-  if (name == "axial") {
-    m << 1, 0, 0, 0, 1, 0, 0, 0, 1;  // rows along L, columns along P, slices towards S
-  } else if (name == "coronal") {
-    m << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // rows along L, columns towards I, slices towards P
-  } else if (name == "sagittal") {
-    m << 0, 0, -1, 1, 0, 0, 0, -1, 0;  // rows along P, columns towards I, slices towards R
-  } else {
-    throw UsageError("--orientation must be axial, coronal or sagittal, got '" + name + "'");
+  try {
+    return phantom::standardOrientation(name);
+  } catch (const InputError& e) {
+    throw UsageError(std::string("--") + e.what());
   }
-  return m;
 }
 
 void writeGroundTruth(const phantom::SimulatedAcquisition& acq, const fs::path& dir) {

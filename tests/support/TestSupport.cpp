@@ -28,10 +28,9 @@ TempDir::~TempDir() {
 }
 
 phantom::SimulatedAcquisition simulateSmallStudy(const SmallStudySpec& spec) {
-  Eigen::Matrix3d sagittal;
-  sagittal << 0, 0, -1, 1, 0, 0, 0, -1, 0;
   const Eigen::Matrix3d direction =
-      rotationFromLpsAnglesDeg(spec.tiltDeg[0], spec.tiltDeg[1], spec.tiltDeg[2]) * sagittal;
+      rotationFromLpsAnglesDeg(spec.tiltDeg[0], spec.tiltDeg[1], spec.tiltDeg[2]) *
+      phantom::standardOrientation("sagittal");
   const Eigen::Vector3d centre(4.0, -12.0, 20.0);
   phantom::AcquisitionParams params;
   params.geometry = phantom::centredGrid(spec.size, spec.spacingMm, direction, centre);

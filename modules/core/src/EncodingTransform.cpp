@@ -30,10 +30,6 @@ Eigen::Matrix3d encodingMatrix(const std::array<EncodingAxis, 3>& encoding) {
   return d;
 }
 
-void convertLpsToEncoded(FlowSeries& series) {
-  transformComponents(series, encodingMatrix(series.encoding));
-}
-
 void convertEncodedToLps(FlowSeries& series) {
   const Eigen::Matrix3d d = encodingMatrix(series.encoding);
   if (std::abs(d.determinant()) < 0.1) {

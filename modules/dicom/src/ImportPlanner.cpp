@@ -33,7 +33,6 @@ class Problems {
   void add(std::string line) {
     if (seen_.insert(line).second) lines_.push_back(std::move(line));
   }
-  bool empty() const { return lines_.empty(); }
   void throwIfAny(const std::string& heading) const {
     if (lines_.empty()) return;
     std::string message = heading;

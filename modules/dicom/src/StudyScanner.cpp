@@ -226,10 +226,15 @@ ScanResult scanDirectory(const fs::path& root, const Progress& progress) {
   while (begin < files.size()) {
     const std::size_t end = files.size();
     parsed.resize(end);
-    parallelFor(begin, end, [&](std::size_t i) {
-      if (!progress.cancelRequested()) parsed[i] = parseFile(files[i]);
-    });
-    progress.throwIfCancelled();
+    // Chunks keep progress reports and cancellation on the calling thread.
+    const std::size_t chunk = std::max<std::size_t>(64, (end - begin) / 50);
+    for (std::size_t from = begin; from < end; from += chunk) {
+      progress.throwIfCancelled();
+      progress.report("reading DICOM headers",
+                      static_cast<double>(from) / static_cast<double>(end));
+      parallelFor(from, std::min(end, from + chunk),
+                  [&](std::size_t i) { parsed[i] = parseFile(files[i]); });
+    }
     progress.report("reading DICOM headers", 1.0);
     for (std::size_t i = begin; i < end; ++i) {
       for (const auto& ref : parsed[i].referencedFiles) {

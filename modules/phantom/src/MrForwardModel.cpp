@@ -47,6 +47,20 @@ VolumeGeometry centredGrid(const std::array<int, 3>& size, const Eigen::Vector3d
   return g;
 }
 
+Eigen::Matrix3d standardOrientation(const std::string& name) {
+  Eigen::Matrix3d m;
+  if (name == "axial") {
+    m << 1, 0, 0, 0, 1, 0, 0, 0, 1;
+  } else if (name == "coronal") {
+    m << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+  } else if (name == "sagittal") {
+    m << 0, 0, -1, 1, 0, 0, 0, -1, 0;
+  } else {
+    throw InputError("orientation must be axial, coronal or sagittal, got '" + name + "'");
+  }
+  return m;
+}
+
 Eigen::Vector3d bodySemiAxesFor(const VolumeGeometry& grid) {
   const auto [lo, hi] = grid.boundingBoxLps();
   return (0.45 * (hi - lo)).cwiseMax(Eigen::Vector3d::Constant(1.0));

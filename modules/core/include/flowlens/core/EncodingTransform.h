@@ -9,9 +9,8 @@ namespace flowlens {
 // Rows: the unit encoding directions (LPS). Encoded components are D v.
 Eigen::Matrix3d encodingMatrix(const std::array<EncodingAxis, 3>& encoding);
 
-// velocityCmS[f] holds L, P, S components -> holds the components along encoding[0..2] (cm/s).
-void convertLpsToEncoded(FlowSeries& series);
-// The inverse: v = D^-1 (v1, v2, v3). Throws InputError when the directions are not independent.
+// velocityCmS[f] holds the components along encoding[0..2] (cm/s) -> holds L, P, S components:
+// v = D^-1 (v1, v2, v3). Throws InputError when the directions are not independent.
 void convertEncodedToLps(FlowSeries& series);
 
 }  // namespace flowlens

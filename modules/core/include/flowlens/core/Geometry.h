@@ -29,8 +29,6 @@ struct VolumeGeometry {
   Eigen::Vector3d ijkFromLps(const Eigen::Vector3d& lps) const;
   // Axis-aligned bounding box in LPS of the voxel centres: {lowest corner, highest corner}.
   std::pair<Eigen::Vector3d, Eigen::Vector3d> boundingBoxLps() const;
-  // Unit normal of the i-j planes (the k axis): direction.col(2).
-  Eigen::Vector3d sliceNormal() const { return direction.col(2); }
 };
 
 // A rotation from Euler angles in degrees about the L, P and S axes (applied in that order).

@@ -3,6 +3,7 @@
 // scan would measure, with noise, phase wrapping and an eddy-current background.
 
 #include <cstdint>
+#include <string>
 
 #include "flowlens/core/FlowSeries.h"
 #include "flowlens/core/Progress.h"
@@ -55,6 +56,11 @@ SimulatedAcquisition simulateAcquisition(const FlowPhantom& phantom,
 // whose centre lies at `centreLps`.
 VolumeGeometry centredGrid(const std::array<int, 3>& size, const Eigen::Vector3d& spacingMm,
                            const Eigen::Matrix3d& direction, const Eigen::Vector3d& centreLps);
+
+// Voxel axes (columns, LPS, right-handed) of the standard slice orientations: "axial" (rows
+// along L, columns along P, slices towards S), "coronal" (L, towards I, towards P) and
+// "sagittal" (P, towards I, towards R). Throws InputError for another name.
+Eigen::Matrix3d standardOrientation(const std::string& name);
 
 // The ellipsoid that fills 90 % of a grid's LPS bounding box, used as the static body.
 Eigen::Vector3d bodySemiAxesFor(const VolumeGeometry& grid);
