@@ -25,7 +25,8 @@ flowlens_add_gtest(dicom_tests
   DEPS FlowLens::dicom flowlens_test_support DCMTK::dcmdata)
 flowlens_add_gtest(analysis_tests
   SOURCES unit/analysis/VortexCriteriaTest.cpp unit/analysis/PodTest.cpp
-          unit/analysis/FlowQuantificationTest.cpp
+          unit/analysis/FlowQuantificationTest.cpp unit/analysis/VortexRegionsTest.cpp
+          unit/analysis/PodVersusGaussianTest.cpp
   DEPS FlowLens::analysis flowlens_test_support)
 flowlens_add_gtest(segment_tests
   SOURCES unit/segment/SegmentationTest.cpp

@@ -121,12 +121,14 @@ FlowSeries reconstruct(const FlowSeries& s, const Pod& pod, std::size_t modes) {
   return out;
 }
 
-std::vector<double> changePerFrame(const FlowSeries& original, const FlowSeries& filtered) {
+std::vector<double> changePerFrame(const FlowSeries& original, const FlowSeries& filtered,
+                                   const std::vector<std::uint8_t>* mask) {
   std::vector<double> change(original.frameCount(), 0.0);
   for (std::size_t f = 0; f < change.size(); ++f) {
     double sum = 0.0;
     for (int c = 0; c < 3; ++c) {
       for (std::size_t v = 0; v < original.geometry.voxelCount(); ++v) {
+        if (mask && !(*mask)[v]) continue;
         const double d = filtered.velocityCmS[f][c][v] - original.velocityCmS[f][c][v];
         sum += d * d;
       }

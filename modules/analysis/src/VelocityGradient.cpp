@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "SeparableFilter.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/ParallelFor.h"
 
@@ -39,47 +40,6 @@ void centralDifference(const VolumeGeometry& g, const FloatVolume& f, int axis,
   });
 }
 
-// 1D convolution along `axis` with a kernel of half-width r (index offset -r..r), clamped borders.
-void convolve(const VolumeGeometry& g, const FloatVolume& in, int axis,
-              const std::vector<double>& kernel, FloatVolume& out) {
-  const int r = static_cast<int>(kernel.size() / 2);
-  parallelFor(0, static_cast<std::size_t>(g.size[2]), [&](std::size_t kk) {
-    const int k = static_cast<int>(kk);
-    for (int j = 0; j < g.size[1]; ++j) {
-      for (int i = 0; i < g.size[0]; ++i) {
-        int idx[3] = {i, j, k};
-        const int centre = idx[axis];
-        double sum = 0.0;
-        for (int o = -r; o <= r; ++o) {
-          idx[axis] = std::clamp(centre + o, 0, g.size[axis] - 1);
-          sum +=
-              kernel[static_cast<std::size_t>(o + r)] * in[g.linearIndex(idx[0], idx[1], idx[2])];
-        }
-        out[g.linearIndex(i, j, k)] = static_cast<float>(sum);
-      }
-    }
-  });
-}
-
-// Gaussian and Gaussian-derivative kernels, normalised so that they reproduce constants and
-// linear functions exactly: sum g = 1 and, for the derivative kernel d, sum o d(o) = 1, so that
-// the correlation sum_o d(o) f(c + o) gives f'(c) for linear f.
-std::pair<std::vector<double>, std::vector<double>> gaussianKernels(double sigma) {
-  const int r = static_cast<int>(std::ceil(3.0 * sigma));
-  std::vector<double> g(2 * r + 1), d(2 * r + 1);
-  double sum = 0.0, moment = 0.0;
-  for (int x = -r; x <= r; ++x) {
-    const double w = std::exp(-0.5 * x * x / (sigma * sigma));
-    g[x + r] = w;
-    d[x + r] = -x * w;  // derivative of the Gaussian, up to a constant
-    sum += w;
-  }
-  for (int x = -r; x <= r; ++x) moment += x * d[x + r];
-  for (auto& w : g) w /= sum;
-  for (int x = -r; x <= r; ++x) d[x + r] /= moment;
-  return {g, d};
-}
-
 }  // namespace
 
 Eigen::Matrix3d GradientField::at(std::size_t voxel) const {
@@ -101,7 +61,7 @@ GradientField velocityGradient(const VolumeGeometry& g, const std::array<FloatVo
   // Derivatives per voxel step along the voxel axes: voxelDerivative[c][a].
   std::array<std::array<FloatVolume, 3>, 3> voxelDerivative;
   FloatVolume tmpA(n), tmpB(n);
-  const auto kernels = gaussian ? gaussianKernels(options.sigmaVoxels)
+  const auto kernels = gaussian ? detail::gaussianKernels(options.sigmaVoxels)
                                 : std::pair<std::vector<double>, std::vector<double>>{};
   for (int c = 0; c < 3; ++c) {
     for (int a = 0; a < 3; ++a) {
@@ -113,9 +73,9 @@ GradientField velocityGradient(const VolumeGeometry& g, const std::array<FloatVo
       }
       // Derivative along a, smoothing along the other two axes.
       const int b = (a + 1) % 3, d = (a + 2) % 3;
-      convolve(g, velocity[c], a, kernels.second, tmpA);
-      convolve(g, tmpA, b, kernels.first, tmpB);
-      convolve(g, tmpB, d, kernels.first, out);
+      detail::convolveAlongAxis(g, velocity[c], a, kernels.second, tmpA);
+      detail::convolveAlongAxis(g, tmpA, b, kernels.first, tmpB);
+      detail::convolveAlongAxis(g, tmpB, d, kernels.first, out);
     }
   }
   // Patient axes: the derivative along voxel axis a (per step) is J d_a spacing_a, so

@@ -42,7 +42,9 @@ std::size_t modesForNoise(const Pod& pod, double noiseSigmaCmS);
 // the decomposition keep their values.
 FlowSeries reconstruct(const FlowSeries& series, const Pod& pod, std::size_t modes);
 
-// change(t) of Eq. 11: per frame, sqrt(sum over voxels of |filtered - original|^2), cm/s.
-std::vector<double> changePerFrame(const FlowSeries& original, const FlowSeries& filtered);
+// change(t) of Eq. 11: per frame, sqrt(sum over voxels of |filtered - original|^2), cm/s, over
+// the voxels of `mask` (null: all).
+std::vector<double> changePerFrame(const FlowSeries& original, const FlowSeries& filtered,
+                                   const std::vector<std::uint8_t>* mask = nullptr);
 
 }  // namespace flowlens::analysis

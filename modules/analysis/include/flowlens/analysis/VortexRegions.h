@@ -1,0 +1,59 @@
+#pragma once
+// Vortex regions: the connected voxel sets where a vortex criterion passes a level, within the
+// vessel mask, per frame; their volume and strength, and their persistence over the cycle.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "flowlens/core/FlowSeries.h"
+
+namespace flowlens::analysis {
+
+// Which side of the level is a vortex: lambda2 below a negative level, residual vorticity (or Q,
+// vorticity magnitude) above a positive one.
+enum class VortexSide { Below, Above };
+
+// A robust scale of a criterion inside the mask, over all given frames: 1.4826 times the median
+// of |value| over the mask voxels where value is on the vortex side of 0 (lambda2 < 0, residual
+// vorticity > 0). For Gaussian values this is their standard deviation; the median ignores
+// the few strong vortex voxels. 0 when no voxel is on that side.
+double robustScale(const std::vector<const FloatVolume*>& frames,
+                   const std::vector<std::uint8_t>& mask, VortexSide side);
+
+struct VortexRegion {
+  int label = 0;  // 1-based within its frame; the label volume holds it
+  int track = 0;  // 1-based over the study: regions linked by overlap in consecutive frames
+  std::size_t voxels = 0;
+  double volumeMl = 0.0;
+  double meanValue = 0.0;     // mean criterion in the region (1/s^2 for lambda2, 1/s for RV)
+  double extremeValue = 0.0;  // the strongest (lowest for Below, highest for Above)
+  Eigen::Vector3d centroidLps = Eigen::Vector3d::Zero();  // mm
+};
+
+struct FrameVortexRegions {
+  std::vector<std::int32_t> labels;   // per voxel, 0 = no vortex
+  std::vector<VortexRegion> regions;  // by decreasing volume
+  double vortexVolumeMl = 0.0;        // all regions together
+};
+
+// The voxels of `mask` where `values` is on `side` of `level`, split into 26-connected regions;
+// regions smaller than `minVoxels` are dropped. Throws InputError on mismatched sizes.
+FrameVortexRegions vortexRegions(const VolumeGeometry& grid, const FloatVolume& values,
+                                 const std::vector<std::uint8_t>& mask, double level,
+                                 VortexSide side, std::size_t minVoxels = 1);
+
+struct VortexTrack {
+  int track = 0;
+  std::vector<int> frames;  // the frames the track appears in, ascending
+  double maxVolumeMl = 0.0;
+};
+
+// Links regions of consecutive frames (and the last with the first: the cardiac cycle is
+// periodic) that share at least one voxel; a track is a connected group of linked regions, so a
+// split or a merge keeps one track. Sets VortexRegion::track and returns the tracks by
+// decreasing persistence (number of frames), then volume.
+std::vector<VortexTrack> trackVortexRegions(std::vector<FrameVortexRegions>& frames,
+                                            bool periodic = true);
+
+}  // namespace flowlens::analysis

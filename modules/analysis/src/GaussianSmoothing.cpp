@@ -1,0 +1,68 @@
+#include "flowlens/analysis/GaussianSmoothing.h"
+
+#include <cmath>
+#include <string>
+
+#include "SeparableFilter.h"
+#include "flowlens/analysis/ProperOrthogonalDecomposition.h"
+#include "flowlens/core/Error.h"
+
+namespace flowlens::analysis {
+
+FlowSeries gaussianSmooth(const FlowSeries& series, double sigmaVoxels) {
+  if (!(sigmaVoxels > 0.0 && sigmaVoxels <= 10.0))
+    throw InputError("Gaussian smoothing sigma must be in (0, 10] voxels");
+  const auto& g = series.geometry;
+  const auto kernel = detail::gaussianKernels(sigmaVoxels).first;
+  FlowSeries out = series;
+  FloatVolume tmp(g.voxelCount());
+  for (auto& frame : out.velocityCmS) {
+    for (auto& component : frame) {
+      // x into tmp, y back into the component, z into tmp, then swap.
+      detail::convolveAlongAxis(g, component, 0, kernel, tmp);
+      detail::convolveAlongAxis(g, tmp, 1, kernel, component);
+      detail::convolveAlongAxis(g, component, 2, kernel, tmp);
+      component.swap(tmp);
+    }
+  }
+  out.provenance.notes.push_back("Gaussian smoothing, sigma " + std::to_string(sigmaVoxels) +
+                                 " voxels");
+  return out;
+}
+
+double totalChange(const std::vector<double>& changePerFrame) {
+  double sum = 0.0;
+  for (double c : changePerFrame) sum += c * c;
+  return std::sqrt(sum);
+}
+
+MatchedSmoothing gaussianSmoothMatchedTo(const FlowSeries& series, double target,
+                                         const std::vector<std::uint8_t>* mask) {
+  if (!(target > 0.0)) throw InputError("the change to match must be positive");
+  MatchedSmoothing best;
+  auto attempt = [&](double sigma) {
+    MatchedSmoothing m;
+    m.sigmaVoxels = sigma;
+    m.smoothed = gaussianSmooth(series, sigma);
+    m.totalChangeCmS = totalChange(changePerFrame(series, m.smoothed, mask));
+    return m;
+  };
+  double low = 0.0, high = 10.0;
+  best = attempt(high);
+  if (best.totalChangeCmS < target) {
+    throw InputError("Gaussian smoothing with sigma 10 voxels changes the data by " +
+                     std::to_string(best.totalChangeCmS) + " cm/s, less than the " +
+                     std::to_string(target) + " cm/s to match");
+  }
+  for (int iteration = 0; iteration < 40; ++iteration) {
+    if (std::abs(best.totalChangeCmS - target) <= 0.005 * target) break;
+    const double sigma = 0.5 * (low + high);
+    MatchedSmoothing m = attempt(sigma);
+    (m.totalChangeCmS < target ? low : high) = sigma;
+    if (std::abs(m.totalChangeCmS - target) < std::abs(best.totalChangeCmS - target))
+      best = std::move(m);
+  }
+  return best;
+}
+
+}  // namespace flowlens::analysis
