@@ -29,7 +29,7 @@ flowlens_add_gtest(analysis_tests
           unit/analysis/PodVersusGaussianTest.cpp
   DEPS FlowLens::analysis flowlens_test_support)
 flowlens_add_gtest(segment_tests
-  SOURCES unit/segment/SegmentationTest.cpp
+  SOURCES unit/segment/SegmentationTest.cpp unit/segment/IsosurfaceTest.cpp
   DEPS FlowLens::segment flowlens_test_support)
 flowlens_add_gtest(residual_vorticity_tests
   SOURCES unit/analysis/ResidualVorticityAgreementTest.cpp

@@ -3,9 +3,11 @@
 #include <fstream>
 
 #include "TestSupport.h"
+#include "flowlens/core/Error.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/StudyExport.h"
 #include "flowlens/io/VtiFile.h"
+#include "flowlens/io/VtpFile.h"
 
 using namespace flowlens;
 
@@ -70,4 +72,31 @@ TEST(StudyExport, WritesAndReadsBackAStudy) {
   EXPECT_EQ(back.magnitude[0][1], 7.0f);
   EXPECT_EQ(back.encoding[1].vencCmS, 200.0);
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "study.json"));
+}
+
+TEST(Vtp, TrianglesNormalsAndPointScalarsSurviveARoundTripAndBadFilesAreRefused) {
+  test::TempDir dir("vtp");
+  TriangleMesh mesh;
+  mesh.pointsLps = {{0, 0, 0}, {10.5f, 0, 0}, {0, -7.25f, 3}, {1, 2, 3}};
+  mesh.normals = {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}, {0, 0, -1}};
+  mesh.triangles = {{0, 1, 2}, {1, 3, 2}};
+  io::writeVtp(dir / "m.vtp", mesh, {{"track", {1, 1, 2, 5}}});
+  const auto back = io::readVtp(dir / "m.vtp");
+  ASSERT_EQ(back.mesh.pointsLps.size(), 4u);
+  for (std::size_t p = 0; p < 4; ++p) {
+    EXPECT_EQ(back.mesh.pointsLps[p], mesh.pointsLps[p]);
+    EXPECT_EQ(back.mesh.normals[p], mesh.normals[p]);
+  }
+  EXPECT_EQ(back.mesh.triangles, mesh.triangles);
+  ASSERT_EQ(back.pointScalars.size(), 1u);
+  EXPECT_EQ(back.pointScalars[0].name, "track");
+  EXPECT_EQ(back.pointScalars[0].values, (std::vector<float>{1, 1, 2, 5}));
+  // An empty mesh is a valid file; a wrong-length array and a missing file are refused.
+  io::writeVtp(dir / "empty.vtp", TriangleMesh{});
+  EXPECT_TRUE(io::readVtp(dir / "empty.vtp").mesh.triangles.empty());
+  EXPECT_THROW(io::writeVtp(dir / "bad.vtp", mesh, {{"x", {1}}}), std::logic_error);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad.vtp"));
+  EXPECT_THROW(io::readVtp(dir / "none.vtp"), InputError);
+  std::ofstream(dir / "text.vtp") << "not xml";
+  EXPECT_THROW(io::readVtp(dir / "text.vtp"), InputError);
 }

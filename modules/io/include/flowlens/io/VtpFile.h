@@ -1,0 +1,33 @@
+#pragma once
+// VTK XML poly data (.vtp) files for triangle meshes in LPS mm (vessel and vortex surfaces).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "flowlens/core/TriangleMesh.h"
+
+namespace flowlens::io {
+
+// A scalar attribute per mesh point (for example the region or track a vortex surface belongs
+// to), or per triangle.
+struct MeshScalars {
+  std::string name;
+  std::vector<float> values;
+};
+
+// Writes points (LPS mm), triangles, normals ("Normals") and the point scalars atomically.
+// An empty mesh gives a valid file with no points. Throws InputError when it cannot write and
+// std::logic_error when a scalar array has the wrong length.
+void writeVtp(const std::filesystem::path& file, const TriangleMesh& mesh,
+              const std::vector<MeshScalars>& pointScalars = {});
+
+struct VtpContents {
+  TriangleMesh mesh;
+  std::vector<MeshScalars> pointScalars;
+};
+
+// Reads a .vtp with triangles (other polygons and lines are refused); throws InputError.
+VtpContents readVtp(const std::filesystem::path& file);
+
+}  // namespace flowlens::io

@@ -1,0 +1,119 @@
+#include "flowlens/io/VtpFile.h"
+
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include "flowlens/core/AtomicOutput.h"
+#include "flowlens/core/Error.h"
+
+namespace flowlens::io {
+
+void writeVtp(const std::filesystem::path& file, const TriangleMesh& mesh,
+              const std::vector<MeshScalars>& pointScalars) {
+  const auto n = static_cast<vtkIdType>(mesh.pointsLps.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType p = 0; p < n; ++p) {
+    const auto& x = mesh.pointsLps[static_cast<std::size_t>(p)];
+    points->SetPoint(p, x[0], x[1], x[2]);
+  }
+  vtkNew<vtkCellArray> triangles;
+  for (const auto& t : mesh.triangles) {
+    const vtkIdType ids[3] = {t[0], t[1], t[2]};
+    triangles->InsertNextCell(3, ids);
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(points);
+  poly->SetPolys(triangles);
+  if (mesh.normals.size() == mesh.pointsLps.size() && n > 0) {
+    vtkNew<vtkFloatArray> normals;
+    normals->SetName("Normals");
+    normals->SetNumberOfComponents(3);
+    normals->SetNumberOfTuples(n);
+    for (vtkIdType p = 0; p < n; ++p) {
+      const auto& v = mesh.normals[static_cast<std::size_t>(p)];
+      normals->SetTuple3(p, v[0], v[1], v[2]);
+    }
+    poly->GetPointData()->SetNormals(normals);
+  }
+  for (const auto& s : pointScalars) {
+    if (s.values.size() != mesh.pointsLps.size())
+      throw std::logic_error("writeVtp: point array " + s.name + " has the wrong length");
+    vtkNew<vtkFloatArray> data;
+    data->SetName(s.name.c_str());
+    data->SetNumberOfTuples(n);
+    for (vtkIdType p = 0; p < n; ++p) data->SetValue(p, s.values[static_cast<std::size_t>(p)]);
+    poly->GetPointData()->AddArray(data);
+  }
+  writeFileAtomically(file, [&](const std::filesystem::path& temp) {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(temp.c_str());
+    writer->SetInputData(poly);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    if (writer->Write() != 1) throw InputError("cannot write " + file.string());
+  });
+}
+
+VtpContents readVtp(const std::filesystem::path& file) {
+  if (!std::filesystem::is_regular_file(file))
+    throw InputError("no such .vtp file: " + file.string());
+  vtkNew<vtkXMLPolyDataReader> reader;
+  if (!reader->CanReadFile(file.c_str()))
+    throw InputError(file.string() + " is not a VTK XML poly data file");
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkPolyData* poly = reader->GetOutput();
+  if (reader->GetErrorCode() != 0 || poly == nullptr)
+    throw InputError("cannot read .vtp file " + file.string());
+  VtpContents out;
+  for (vtkIdType p = 0; p < poly->GetNumberOfPoints(); ++p) {
+    double x[3];
+    poly->GetPoint(p, x);
+    out.mesh.pointsLps.emplace_back(static_cast<float>(x[0]), static_cast<float>(x[1]),
+                                    static_cast<float>(x[2]));
+  }
+  if (poly->GetNumberOfLines() + poly->GetNumberOfStrips() + poly->GetNumberOfVerts() > 0)
+    throw InputError(file.string() +
+                     ": only triangle meshes are supported (it has lines, "
+                     "strips or vertices)");
+  vtkCellArray* polys = poly->GetPolys();
+  polys->InitTraversal();
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  while (polys->GetNextCell(count, ids)) {
+    if (count != 3)
+      throw InputError(file.string() + ": a polygon with " + std::to_string(count) +
+                       " corners (only triangles are supported)");
+    out.mesh.triangles.push_back({static_cast<std::uint32_t>(ids[0]),
+                                  static_cast<std::uint32_t>(ids[1]),
+                                  static_cast<std::uint32_t>(ids[2])});
+  }
+  vtkPointData* pd = poly->GetPointData();
+  if (vtkDataArray* normals = pd->GetNormals(); normals && normals->GetNumberOfComponents() == 3) {
+    for (vtkIdType p = 0; p < normals->GetNumberOfTuples(); ++p) {
+      double v[3];
+      normals->GetTuple(p, v);
+      out.mesh.normals.emplace_back(static_cast<float>(v[0]), static_cast<float>(v[1]),
+                                    static_cast<float>(v[2]));
+    }
+  }
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a) {
+    vtkDataArray* data = pd->GetArray(a);
+    if (!data || data == pd->GetNormals() || data->GetNumberOfComponents() != 1) continue;
+    MeshScalars s{data->GetName() ? data->GetName() : "", {}};
+    for (vtkIdType p = 0; p < data->GetNumberOfTuples(); ++p)
+      s.values.push_back(static_cast<float>(data->GetComponent(p, 0)));
+    out.pointScalars.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace flowlens::io
