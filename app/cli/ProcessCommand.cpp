@@ -1,165 +1,165 @@
-// flowlens-cli process: import (DICOM or an exported study), correct phase wraps and eddy
-// currents, and write the corrected study with the wrap counts, static mask, fitted background
-// and a JSON report of what was corrected.
+// flowlens-cli process: the whole analysis of one case (pipeline::processCase). Parameters come
+// from --params FILE (the parameters.json of an earlier run, or a preset), then the options
+// given on the command line; all of them are written to OUT/parameters.json.
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "Commands.h"
 #include "ImportOptionsFromArgs.h"
 #include "ProgressLine.h"
-#include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
-#include "flowlens/io/StudyExport.h"
-#include "flowlens/io/StudyJson.h"
-#include "flowlens/preprocess/CorrectionPipeline.h"
+#include "flowlens/pipeline/ProcessCase.h"
 
 namespace fs = std::filesystem;
 
 namespace flowlens::cli {
 namespace {
 
-FlowSeries loadStudy(const fs::path& input, const dicom::ImportOptions& options,
-                     const Progress& progress) {
-  if (fs::exists(input / "study.pvd")) {
-    FlowSeries s = io::importExportedStudy(input);
-    s.provenance.source = fs::absolute(input).string();
-    return s;
+nlohmann::json readParameterFile(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError("cannot read parameter file " + file);
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file + " is not valid JSON: " + e.what());
   }
-  return dicom::importFlowStudy(input, options, progress);
 }
 
-nlohmann::json reportJson(const preprocess::CorrectionOptions& options,
-                          const preprocess::CorrectionReport& report, const FlowSeries& series) {
-  const auto& u = options.unwrap;
-  nlohmann::json j = {{"format", "FlowLens correction report"},
-                      {"units", {{"velocity", "cm/s along patient L, P, S"}, {"time", "s"}}},
-                      {"input", series.provenance.source},
-                      {"order_of_stages", {"phase unwrapping", "eddy-current correction"}},
-                      {"unwrap",
-                       {{"method", preprocess::methodName(u.method)},
-                        {"parameters",
-                         {{"temporal_weight", u.temporalWeight},
-                          {"temporal_jump_venc", u.temporalJumpVenc},
-                          {"signal_fraction", u.signalFraction},
-                          {"spatial_passes", u.spatialPasses}}},
-                        {"signal_voxels", report.unwrap.signalVoxels},
-                        {"changed_voxel_components_per_frame", report.unwrap.changedPerFrame},
-                        {"seconds", report.unwrapSeconds}}}};
-  if (report.eddy) {
-    const auto& fit = *report.eddy;
-    const auto& m = options.eddy->mask;
-    nlohmann::json exponents = nlohmann::json::array();
-    for (const auto& e : fit.exponents) exponents.push_back({e[0], e[1], e[2]});
-    j["eddy"] = {
-        {"order", fit.order},
-        {"model", "v_b = sum_n c_n x^a y^b z^c, x = (p - centre) / half_extent per LPS axis"},
-        {"normalisation",
-         {{"centre_lps_mm",
-           {fit.frame.centreLps[0], fit.frame.centreLps[1], fit.frame.centreLps[2]}},
-          {"half_extent_mm",
-           {fit.frame.halfExtentMm[0], fit.frame.halfExtentMm[1], fit.frame.halfExtentMm[2]}}}},
-        {"exponents_abc", exponents},
-        {"coefficients_cm_per_s",
-         {{"L", fit.coefficientsCmS[0]},
-          {"P", fit.coefficientsCmS[1]},
-          {"S", fit.coefficientsCmS[2]}}},
-        {"robust", options.eddy->robust},
-        {"static_mask",
-         {{"voxels", fit.staticVoxels},
-          {"fraction_of_fov", fit.staticFraction},
-          {"magnitude_fraction", m.magnitudeFraction},
-          {"noise_factor", m.noiseFactor},
-          {"std_fraction_of_venc", m.stdFraction},
-          {"pcmra_fraction", m.pcmraFraction},
-          {"flow_margin_voxels", m.flowMarginVoxels}}},
-        {"residual_rms_cm_per_s",
-         {{"L", fit.residualRmsCmS[0]},
-          {"P", fit.residualRmsCmS[1]},
-          {"S", fit.residualRmsCmS[2]}}},
-        {"seconds", report.eddySeconds}};
-  } else {
-    j["eddy"] = nullptr;
+// The command-line options as changes to the parameter JSON, so that one validation covers both.
+void applyOptions(const CliArgs& args, nlohmann::json& j) {
+  auto& unwrap = j["correction"]["unwrap"];
+  if (args.has("unwrap")) unwrap["method"] = args.text("unwrap", "");
+  if (args.has("temporal-weight")) unwrap["temporal_weight"] = args.number("temporal-weight", 0);
+  if (args.has("signal-fraction")) unwrap["signal_fraction"] = args.number("signal-fraction", 0);
+  if (args.has("eddy-order")) {
+    const int order = args.integer("eddy-order", 1);
+    if (order < -1 || order > 3) throw UsageError("--eddy-order must be -1 (none) or 0 to 3");
+    if (order < 0) {
+      j["correction"]["eddy"] = nullptr;
+    } else {
+      j["correction"]["eddy"]["order"] = order;
+    }
   }
-  return j;
+  if (args.has("no-robust") && !j["correction"]["eddy"].is_null())
+    j["correction"]["eddy"]["robust"] = false;
+  if (args.has("threshold")) j["segmentation"]["threshold"] = args.text("threshold", "");
+  if (args.has("threshold-parameter"))
+    j["segmentation"]["threshold_parameter"] = args.number("threshold-parameter", 0);
+  if (args.has("filter")) j["filter"]["method"] = args.text("filter", "");
+  if (args.has("pod-modes")) {
+    const std::string rule = args.text("pod-modes", "");
+    if (rule == "noise" || rule == "energy") {
+      j["filter"]["pod_modes"] = rule;
+    } else {
+      j["filter"]["pod_modes"] = "count";
+      j["filter"]["pod_mode_count"] = args.integer("pod-modes", 1);
+    }
+  }
+  if (args.has("pod-energy")) {
+    j["filter"]["pod_modes"] = "energy";
+    j["filter"]["pod_energy_fraction"] = args.number("pod-energy", 0);
+  }
+  if (args.has("gaussian-sigma"))
+    j["filter"]["gaussian_sigma_voxels"] = args.number("gaussian-sigma", 0);
+  if (args.has("derivatives"))
+    j["derivatives"]["method"] = args.text("derivatives", "") == "gaussian" ? "gaussian-derivative"
+                                 : args.text("derivatives", "") == "central"
+                                     ? "central-difference"
+                                     : args.text("derivatives", "");
+  if (args.has("derivative-sigma"))
+    j["derivatives"]["sigma_voxels"] = args.number("derivative-sigma", 0);
+  if (args.has("lambda2-level"))
+    j["vortices"]["lambda2_level_1_per_s2"] = args.number("lambda2-level", 0);
+  if (args.has("lambda2-relative"))
+    j["vortices"]["lambda2_relative_level"] = args.number("lambda2-relative", 0);
+  if (args.has("no-residual-vorticity")) j["vortices"]["residual_vorticity"] = false;
+  if (args.has("rr-interval"))
+    j["quantification"]["rr_interval_ms"] = args.number("rr-interval", 0);
+  if (args.has("plane")) {
+    const auto v = args.numbers("plane", 7);
+    j["quantification"]["planes"] = nlohmann::json::array({{{"name", "plane1"},
+                                                            {"centre_lps_mm", {v[0], v[1], v[2]}},
+                                                            {"normal_lps", {v[3], v[4], v[5]}},
+                                                            {"radius_mm", v[6]}}});
+  }
+  if (args.has("last-stage")) j["last_stage"] = args.text("last-stage", "");
 }
 
 }  // namespace
 
 int runProcess(const std::vector<std::string>& argv) {
   auto valueOptions = kImportValueOptions;
-  valueOptions.insert({"out", "unwrap", "eddy-order", "temporal-weight", "signal-fraction"});
-  const CliArgs args(argv, valueOptions, {"quiet", "no-robust"});
+  valueOptions.insert({"out",
+                       "params",
+                       "cache",
+                       "unwrap",
+                       "eddy-order",
+                       "temporal-weight",
+                       "signal-fraction",
+                       "threshold",
+                       "threshold-parameter",
+                       "filter",
+                       "pod-modes",
+                       "pod-energy",
+                       "gaussian-sigma",
+                       "derivatives",
+                       "derivative-sigma",
+                       "lambda2-level",
+                       "lambda2-relative",
+                       "rr-interval",
+                       "plane",
+                       "last-stage"});
+  const CliArgs args(argv, valueOptions,
+                     {"quiet", "no-robust", "no-cache", "no-residual-vorticity"});
   if (args.positional().size() != 1)
     throw UsageError("process needs one input (DICOM directory or imported study)");
   if (!args.has("out")) throw UsageError("process needs --out DIR");
-  preprocess::CorrectionOptions options;
+  nlohmann::json j =
+      args.has("params") ? readParameterFile(args.text("params", "")) : nlohmann::json::object();
+  applyOptions(args, j);
+  pipeline::CaseParameters parameters;
   try {
-    options.unwrap.method = preprocess::parseUnwrapMethod(args.text("unwrap", "auto"));
+    parameters = pipeline::parametersFromJson(
+        j, args.has("params") ? args.text("params", "") : "command line");
   } catch (const InputError& e) {
-    throw UsageError(e.what());
+    if (args.has("params")) throw;
+    throw UsageError(e.what());  // only options were given: it is the command line's fault
   }
-  options.unwrap.temporalWeight = args.number("temporal-weight", options.unwrap.temporalWeight);
-  options.unwrap.signalFraction = args.number("signal-fraction", options.unwrap.signalFraction);
-  const int order = args.integer("eddy-order", 1);
-  if (order < -1 || order > 3) throw UsageError("--eddy-order must be -1 (none) or 0 to 3");
-  if (order >= 0) {
-    options.eddy = preprocess::EddyOptions{};
-    options.eddy->order = order;
-    options.eddy->robust = !args.has("no-robust");
-  }
+  const auto importOptions = importOptionsFromArgs(args);
+  if (args.has("venc")) parameters.import.vencOverrideCmS = importOptions.vencOverrideCmS;
+  if (args.has("flip")) parameters.import.flip = importOptions.flip;
+  if (args.has("study")) parameters.import.studyInstanceUid = importOptions.studyInstanceUid;
+
+  std::optional<fs::path> cacheDirectory;
+  if (!args.has("no-cache"))
+    cacheDirectory = args.has("cache") ? std::optional<fs::path>(args.text("cache", ""))
+                                       : pipeline::defaultCacheDirectory();
+  const pipeline::StageCache cache(cacheDirectory);
   const Progress progress = makeProgressLine(args.has("quiet"));
-  FlowSeries series = loadStudy(args.positional()[0], importOptionsFromArgs(args), progress);
-  const auto report = preprocess::correctStudy(series, options, progress);
-  series.provenance.notes.push_back("corrected: unwrap " +
-                                    preprocess::methodName(options.unwrap.method) +
-                                    (report.eddy ? ", eddy currents order " + std::to_string(order)
-                                                 : ", no eddy-current correction"));
+  const fs::path out = args.text("out", "");
+  const auto result = pipeline::processCase(args.positional()[0], out, parameters, cache, progress);
 
-  io::ExportExtras extras;
-  extras.frameArrays = [&](std::size_t f) {
-    const auto& n = report.unwrap.wrapCount[f];
-    return std::vector<io::VolumeArray>{{"wrap_count", {}, {}, {n[0], n[1], n[2]}}};
-  };
-  extras.writeFiles = [&](const fs::path& dir) {
-    if (report.eddy) {
-      const auto& g = series.geometry;
-      std::array<std::vector<float>, 3> background;
-      for (auto& b : background) b.resize(g.voxelCount());
-      for (int k = 0; k < g.size[2]; ++k) {
-        for (int j = 0; j < g.size[1]; ++j) {
-          for (int i = 0; i < g.size[0]; ++i) {
-            const Eigen::Vector3d b =
-                report.eddy->backgroundAt(g.lpsFromIjk(Eigen::Vector3d(i, j, k)));
-            for (int c = 0; c < 3; ++c)
-              background[c][g.linearIndex(i, j, k)] = static_cast<float>(b[c]);
-          }
-        }
-      }
-      io::writeVti(
-          dir / "static_mask.vti", g,
-          {{"static_mask", {}, report.eddy->staticMask, {}},
-           {"background_velocity", {background[0], background[1], background[2]}, {}, {}}});
-    }
-    writeTextFileAtomically(dir / "correction.json",
-                            reportJson(options, report, series).dump(2) + "\n");
-  };
-  io::exportStudy(series, args.text("out", ""), progress, extras);
-
-  std::size_t changed = 0;
-  for (std::size_t c : report.unwrap.changedPerFrame) changed += c;
-  std::cout << "unwrap (" << preprocess::methodName(options.unwrap.method) << "): " << changed
-            << " voxel components changed over " << series.frameCount() << " frames, "
-            << report.unwrapSeconds << " s\n";
-  if (report.eddy) {
-    std::cout << "eddy currents (order " << order << "): static tissue "
-              << 100.0 * report.eddy->staticFraction << " % of the field of view, residual RMS "
-              << report.eddy->residualRmsCmS[0] << " / " << report.eddy->residualRmsCmS[1] << " / "
-              << report.eddy->residualRmsCmS[2] << " cm/s (L/P/S), " << report.eddySeconds
+  for (const auto& w : result.warnings) std::cerr << "flowlens-cli: warning: " << w << "\n";
+  for (const auto& s : result.stages) {
+    std::cout << s.name << ": " << (s.fromCache ? "from cache" : "computed") << ", " << s.seconds
               << " s\n";
   }
-  std::cout << "corrected study: " << (fs::path(args.text("out", "")) / "study.pvd").string()
-            << "\n";
+  const auto& m = result.metrics;
+  if (m.contains("vessel")) {
+    std::cout << "vessel: " << m["vessel"]["vessel_volume_ml"].get<double>() << " ml\n";
+  }
+  if (m.contains("vortices")) {
+    for (const auto& [name, v] : m["vortices"].items()) {
+      double largest = 0.0;
+      for (double x : v["vortex_volume_ml_per_frame"]) largest = std::max(largest, x);
+      std::cout << name << " vortices: level " << v["level"].get<double>() << " "
+                << v["unit"].get<std::string>() << ", " << v["tracks"].size()
+                << " tracks, largest vortex volume " << largest << " ml\n";
+    }
+  }
+  std::cout << "results: " << out.string() << " (metrics.json, parameters.json)\n";
   return 0;
 }
 

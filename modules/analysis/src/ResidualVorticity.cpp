@@ -80,7 +80,8 @@ ResidualVorticity residualVorticityBruteForce(const Eigen::Matrix3d& j) {
   ResidualVorticity best;
   best.value = -1e300;
   for (std::size_t k = 0; k < table.normals.size(); ++k) {
-    const double spread = std::hypot(table.a[k].dot(s6), 2.0 * table.b[k].dot(s6));
+    const double d = table.a[k].dot(s6), o = 2.0 * table.b[k].dot(s6);
+    const double spread = std::sqrt(d * d + o * o);  // no overflow risk at 1/s scales: not hypot
     const double value = std::abs(table.normals[k].dot(w)) - spread;
     if (value > best.value) {
       best.value = value;
@@ -94,20 +95,52 @@ ResidualVorticity residualVorticityBruteForce(const Eigen::Matrix3d& j) {
 
 namespace {
 
+// The 2D residual vorticity as a function of the plane normal only, without an in-plane basis:
+// for symmetric S restricted to the plane n-perp, trace = tr S - n'Sn and determinant =
+// n' adj(S) n, so the eigenvalue spread is sqrt(trace^2 - 4 det).
+class PlaneObjective {
+ public:
+  explicit PlaneObjective(const Eigen::Matrix3d& j)
+      : s_(0.5 * (j + j.transpose())), w_(vorticity(j)), trace_(s_.trace()) {
+    // adj(S) of a symmetric matrix: the cofactor matrix.
+    adj_(0, 0) = s_(1, 1) * s_(2, 2) - s_(1, 2) * s_(1, 2);
+    adj_(1, 1) = s_(0, 0) * s_(2, 2) - s_(0, 2) * s_(0, 2);
+    adj_(2, 2) = s_(0, 0) * s_(1, 1) - s_(0, 1) * s_(0, 1);
+    adj_(0, 1) = adj_(1, 0) = s_(0, 2) * s_(1, 2) - s_(0, 1) * s_(2, 2);
+    adj_(0, 2) = adj_(2, 0) = s_(0, 1) * s_(1, 2) - s_(0, 2) * s_(1, 1);
+    adj_(1, 2) = adj_(2, 1) = s_(0, 1) * s_(0, 2) - s_(0, 0) * s_(1, 2);
+  }
+  double operator()(const Eigen::Vector3d& n) const {
+    const double t = trace_ - n.dot(s_ * n);
+    const double spread2 = t * t - 4.0 * n.dot(adj_ * n);
+    return std::abs(n.dot(w_)) - std::sqrt(std::max(spread2, 0.0));
+  }
+
+ private:
+  Eigen::Matrix3d s_, adj_;
+  Eigen::Vector3d w_;
+  double trace_;
+};
+
+// The 8 tangent directions of the pattern search, as (cos, sin) of multiples of 45 degrees.
+constexpr double kHalfSqrt2 = 0.70710678118654752440;
+constexpr double kCompass[8][2] = {
+    {1, 0},  {kHalfSqrt2, kHalfSqrt2},   {0, 1},  {-kHalfSqrt2, kHalfSqrt2},
+    {-1, 0}, {-kHalfSqrt2, -kHalfSqrt2}, {0, -1}, {kHalfSqrt2, -kHalfSqrt2}};
+
 // Pattern search on the sphere: from n, try 8 tangent directions at `step` radians; move to the
 // first that improves, else halve the step, until it is below `finalStep`.
-double refine(const Eigen::Matrix3d& j, Eigen::Vector3d& n, double value, int& evaluations) {
+double refine(const PlaneObjective& objective, Eigen::Vector3d& n, double value, int& evaluations) {
   constexpr double kFinalStep = 1e-4;  // radians; the value changes by less than 1e-4 |J| within it
   double step = 0.15;                  // about half the spacing of the start directions
   while (step > kFinalStep) {
     const auto [t1, t2] = planeBasis(n);
+    const double c = std::cos(step), sn = std::sin(step);
     bool improved = false;
     for (int d = 0; d < 8 && !improved; ++d) {
-      const double angle = d * std::numbers::pi / 4.0;
-      const Eigen::Vector3d direction = std::cos(angle) * t1 + std::sin(angle) * t2;
-      const Eigen::Vector3d candidate =
-          (n * std::cos(step) + direction * std::sin(step)).normalized();
-      const double v = residualVorticityInPlane(j, candidate);
+      const Eigen::Vector3d direction = kCompass[d][0] * t1 + kCompass[d][1] * t2;
+      const Eigen::Vector3d candidate = (n * c + direction * sn).normalized();
+      const double v = objective(candidate);
       ++evaluations;
       if (v > value) {
         value = v;
@@ -118,6 +151,23 @@ double refine(const Eigen::Matrix3d& j, Eigen::Vector3d& n, double value, int& e
     if (!improved) step *= 0.5;
   }
   return value;
+}
+
+// 64 directions spread evenly over the hemisphere (a Fibonacci lattice; normals n and -n are the
+// same plane).
+const std::vector<Eigen::Vector3d>& latticeStarts() {
+  static const std::vector<Eigen::Vector3d> starts = [] {
+    constexpr int kLattice = 64;
+    const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+    std::vector<Eigen::Vector3d> out;
+    for (int k = 0; k < kLattice; ++k) {
+      const double z = (k + 0.5) / kLattice;
+      const double r = std::sqrt(1.0 - z * z);
+      out.emplace_back(r * std::cos(golden * k), r * std::sin(golden * k), z);
+    }
+    return out;
+  }();
+  return starts;
 }
 
 }  // namespace
@@ -136,19 +186,16 @@ ResidualVorticity residualVorticityFast(const Eigen::Matrix3d& j) {
       if (r.norm() > 0.0) starts.push_back(r.normalized());
     }
   }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> strain(0.5 * (j + j.transpose()));
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> strain;
+  strain.computeDirect(0.5 * (j + j.transpose()));
   for (int k = 0; k < 3; ++k) starts.push_back(strain.eigenvectors().col(k));
-  constexpr int kLattice = 64;
-  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
-  for (int k = 0; k < kLattice; ++k) {
-    const double z = (k + 0.5) / kLattice;  // hemisphere: normals n and -n are the same plane
-    const double r = std::sqrt(1.0 - z * z);
-    starts.emplace_back(r * std::cos(golden * k), r * std::sin(golden * k), z);
-  }
+  const auto& lattice = latticeStarts();
+  starts.insert(starts.end(), lattice.begin(), lattice.end());
+  const PlaneObjective objective(j);
   ResidualVorticity best;
   std::vector<std::pair<double, std::size_t>> ranked;
   for (std::size_t k = 0; k < starts.size(); ++k) {
-    ranked.emplace_back(residualVorticityInPlane(j, starts[k]), k);
+    ranked.emplace_back(objective(starts[k]), k);
     ++best.evaluations;
   }
   std::sort(ranked.begin(), ranked.end(),
@@ -157,7 +204,7 @@ ResidualVorticity residualVorticityFast(const Eigen::Matrix3d& j) {
   constexpr std::size_t kRefined = 3;
   for (std::size_t r = 0; r < kRefined && r < ranked.size(); ++r) {
     Eigen::Vector3d n = starts[ranked[r].second];
-    const double value = refine(j, n, ranked[r].first, best.evaluations);
+    const double value = refine(objective, n, ranked[r].first, best.evaluations);
     if (value > best.value) {
       best.value = value;
       best.normal = n;

@@ -1,17 +1,31 @@
 #include "flowlens/analysis/VortexCriteria.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "flowlens/core/Error.h"
 #include "flowlens/core/ParallelFor.h"
 
 namespace flowlens::analysis {
 namespace {
 
+// f(J) per voxel of the mask (0 outside it). The loop runs over the list of masked voxels, so the
+// threads share the work evenly however the vessel lies in the grid.
 template <typename F>
-FloatVolume perVoxel(const GradientField& field, F&& f) {
+FloatVolume perVoxel(const GradientField& field, const std::vector<std::uint8_t>* mask, F&& f) {
   const std::size_t n = field.components[0].size();
+  if (mask && mask->size() != n) throw InputError("vortex criterion: mask and field sizes differ");
   FloatVolume out(n);
-  parallelFor(0, n, [&](std::size_t v) { out[v] = static_cast<float>(f(field.at(v))); });
+  if (!mask) {
+    parallelFor(0, n, [&](std::size_t v) { out[v] = static_cast<float>(f(field.at(v))); });
+    return out;
+  }
+  std::fill(out.begin(), out.end(), 0.0f);
+  std::vector<std::size_t> voxels;
+  for (std::size_t v = 0; v < n; ++v)
+    if ((*mask)[v]) voxels.push_back(v);
+  parallelFor(0, voxels.size(),
+              [&](std::size_t k) { out[voxels[k]] = static_cast<float>(f(field.at(voxels[k]))); });
   return out;
 }
 
@@ -41,13 +55,20 @@ Eigen::Vector3d vorticity(const Eigen::Matrix3d& j) {
   return {j(2, 1) - j(1, 2), j(0, 2) - j(2, 0), j(1, 0) - j(0, 1)};
 }
 
-FloatVolume lambda2Field(const GradientField& field) { return perVoxel(field, lambda2); }
-FloatVolume qField(const GradientField& field) { return perVoxel(field, qCriterion); }
-FloatVolume vorticityMagnitudeField(const GradientField& field) {
-  return perVoxel(field, [](const Eigen::Matrix3d& j) { return vorticity(j).norm(); });
+FloatVolume lambda2Field(const GradientField& field, const std::vector<std::uint8_t>* mask) {
+  return perVoxel(field, mask, lambda2);
 }
-FloatVolume residualVorticityField(const GradientField& field) {
-  return perVoxel(field, [](const Eigen::Matrix3d& j) { return residualVorticityFast(j).value; });
+FloatVolume qField(const GradientField& field, const std::vector<std::uint8_t>* mask) {
+  return perVoxel(field, mask, qCriterion);
+}
+FloatVolume vorticityMagnitudeField(const GradientField& field,
+                                    const std::vector<std::uint8_t>* mask) {
+  return perVoxel(field, mask, [](const Eigen::Matrix3d& j) { return vorticity(j).norm(); });
+}
+FloatVolume residualVorticityField(const GradientField& field,
+                                   const std::vector<std::uint8_t>* mask) {
+  return perVoxel(field, mask,
+                  [](const Eigen::Matrix3d& j) { return residualVorticityFast(j).value; });
 }
 
 }  // namespace flowlens::analysis

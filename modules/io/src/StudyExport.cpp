@@ -6,7 +6,7 @@
 
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
-#include "flowlens/core/ParallelFor.h"
+#include "flowlens/io/FrameCollection.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/StudyJson.h"
 #include "flowlens/io/VtiFile.h"
@@ -15,38 +15,31 @@ namespace fs = std::filesystem;
 
 namespace flowlens::io {
 
+void writeStudyFiles(const FlowSeries& series, const fs::path& directory, const Progress& progress,
+                     const ExportExtras& extras) {
+  series.checkConsistent();
+  writeFrameCollection(
+      directory, "study.pvd", "frames", series.geometry, series.triggerTimesMs,
+      [&](std::size_t f) {
+        const auto& v = series.velocityCmS[f];
+        std::vector<VolumeArray> arrays = {{"velocity", {v[0], v[1], v[2]}, {}, {}},
+                                           {"magnitude", {series.magnitude[f]}, {}, {}}};
+        if (extras.frameArrays) {
+          for (auto& a : extras.frameArrays(f)) arrays.push_back(std::move(a));
+        }
+        return arrays;
+      },
+      progress, "writing frames");
+  writeTextFileAtomically(directory / "study.json", studyToJson(series).dump(2) + "\n");
+  if (extras.writeFiles) extras.writeFiles(directory);
+}
+
 void exportStudy(const FlowSeries& series, const fs::path& outputDirectory,
                  const Progress& progress, const ExportExtras& extras) {
   series.checkConsistent();
   StagedDirectory out(outputDirectory);
-  fs::create_directories(out.path() / "frames");
-  const std::size_t frames = series.frameCount();
-  std::vector<PvdEntry> entries(frames);
-  for (std::size_t f = 0; f < frames; ++f) {
-    char name[48];
-    std::snprintf(name, sizeof name, "frames/frame_%03zu.vti", f);
-    entries[f] = {series.triggerTimesMs[f], name};
-  }
-  // Frames are independent files: write a few at a time in parallel, reporting in between.
-  const std::size_t batch = 2 * defaultThreadCount();
-  for (std::size_t begin = 0; begin < frames; begin += batch) {
-    progress.throwIfCancelled();
-    progress.report("writing frames", static_cast<double>(begin) / static_cast<double>(frames));
-    parallelFor(begin, std::min(frames, begin + batch), [&](std::size_t f) {
-      const auto& v = series.velocityCmS[f];
-      std::vector<VolumeArray> arrays = {{"velocity", {v[0], v[1], v[2]}, {}, {}},
-                                         {"magnitude", {series.magnitude[f]}, {}, {}}};
-      if (extras.frameArrays) {
-        for (auto& a : extras.frameArrays(f)) arrays.push_back(std::move(a));
-      }
-      writeVti(out.path() / entries[f].relativeFile, series.geometry, arrays);
-    });
-  }
-  writePvd(out.path() / "study.pvd", entries);
-  writeTextFileAtomically(out.path() / "study.json", studyToJson(series).dump(2) + "\n");
-  if (extras.writeFiles) extras.writeFiles(out.path());
+  writeStudyFiles(series, out.path(), progress, extras);
   out.commit();
-  progress.report("writing frames", 1.0);
 }
 
 FlowSeries importExportedStudy(const fs::path& directory) {

@@ -35,10 +35,14 @@ ResidualVorticity residualVorticityBruteForce(const Eigen::Matrix3d& j);
 // about 520 2D evaluations per gradient. Exactly 0 when no plane has a positive 2D value.
 ResidualVorticity residualVorticityFast(const Eigen::Matrix3d& j);
 
-// Criteria over a gradient field (one value per voxel).
-FloatVolume lambda2Field(const GradientField& field);
-FloatVolume qField(const GradientField& field);
-FloatVolume vorticityMagnitudeField(const GradientField& field);
-FloatVolume residualVorticityField(const GradientField& field);
+// Criteria over a gradient field (one value per voxel); with a mask, only its voxels are computed
+// and the others are 0. Throws InputError when the mask's size differs.
+FloatVolume lambda2Field(const GradientField& field,
+                         const std::vector<std::uint8_t>* mask = nullptr);
+FloatVolume qField(const GradientField& field, const std::vector<std::uint8_t>* mask = nullptr);
+FloatVolume vorticityMagnitudeField(const GradientField& field,
+                                    const std::vector<std::uint8_t>* mask = nullptr);
+FloatVolume residualVorticityField(const GradientField& field,
+                                   const std::vector<std::uint8_t>* mask = nullptr);
 
 }  // namespace flowlens::analysis

@@ -22,6 +22,9 @@ struct ExportExtras {
 
 void exportStudy(const FlowSeries& series, const std::filesystem::path& outputDirectory,
                  const Progress& progress = {}, const ExportExtras& extras = {});
+// The same files written into an existing directory (the caller stages it).
+void writeStudyFiles(const FlowSeries& series, const std::filesystem::path& directory,
+                     const Progress& progress = {}, const ExportExtras& extras = {});
 
 // Reads a study written by exportStudy back into memory (pixel data and geometry; metadata is
 // in study.json). Throws InputError naming the file at fault.

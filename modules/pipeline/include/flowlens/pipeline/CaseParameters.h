@@ -1,0 +1,94 @@
+#pragma once
+// Every parameter of a `process` run, with its default, and its JSON form (parameters.json). The
+// JSON is written next to the results, and a run can be repeated from it (--params).
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flowlens/analysis/VelocityGradient.h"
+#include "flowlens/dicom/FlowImporter.h"
+#include "flowlens/preprocess/CorrectionPipeline.h"
+#include "flowlens/segment/VesselSegmentation.h"
+#include "flowlens/segment/VesselSurface.h"
+
+namespace flowlens::pipeline {
+
+enum class FilterMethod { Pod, Gaussian, None };
+enum class PodModeRule { Noise, Energy, Count };
+
+struct FilterParameters {
+  FilterMethod method = FilterMethod::Pod;
+  bool podInVesselOnly = true;  // decompose the vessel mask's voxels (else the whole grid)
+  // Noise: Gavish-Donoho threshold for the velocity noise estimated from the magnitude (falls
+  // back to Energy when the field of view has no air to measure it); Energy: fewest modes
+  // reaching energyFraction; Count: podModeCount modes.
+  PodModeRule podModes = PodModeRule::Noise;
+  double podEnergyFraction = 0.9;
+  int podModeCount = 3;
+  // Gaussian: sigma in voxels; unset = matched to the change(t) a POD with the settings above
+  // would make (thesis 4.3).
+  std::optional<double> gaussianSigmaVoxels;
+};
+
+struct VortexParameters {
+  // lambda2 vortex: lambda2 < level, 1/s^2. The level is absolute when set, otherwise
+  // -relativeLevel times the robust scale of lambda2 in the vessel over the cycle.
+  std::optional<double> lambda2Level1PerS2;
+  double lambda2RelativeLevel = 3.0;
+  bool residualVorticity = true;  // compute the 3D residual vorticity field (fast method)
+  // Residual vorticity regions: RV > level, 1/s (absolute when set, else relativeLevel times
+  // its robust scale).
+  std::optional<double> residualVorticityLevel1PerS;
+  double residualVorticityRelativeLevel = 3.0;
+  int minRegionVoxels = 4;  // smaller connected regions are dropped as noise
+};
+
+struct MeasurementPlaneParameters {
+  std::string name;
+  Eigen::Vector3d centreLpsMm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normalLps = Eigen::Vector3d::UnitZ();
+  double radiusMm = 20.0;
+};
+
+struct QuantificationParameters {
+  // RR interval for stroke volumes; unset = last trigger time plus one mean frame step.
+  std::optional<double> rrIntervalMs;
+  std::vector<MeasurementPlaneParameters> planes;
+};
+
+enum class LastStage { Correction, Segmentation, All };
+
+struct CaseParameters {
+  dicom::ImportOptions import;
+  preprocess::CorrectionOptions correction = defaultCorrection();
+  segment::SegmentationOptions segmentation;
+  segment::SurfaceOptions surface;
+  FilterParameters filter;
+  analysis::GradientOptions derivatives;
+  VortexParameters vortices;
+  QuantificationParameters quantification;
+  LastStage lastStage = LastStage::All;
+
+  static preprocess::CorrectionOptions defaultCorrection() {
+    preprocess::CorrectionOptions c;
+    c.eddy = preprocess::EddyOptions{};
+    return c;
+  }
+};
+
+// The JSON form, with every value spelled out (units in the key names).
+nlohmann::json toJson(const CaseParameters& parameters);
+// Parameters from JSON: keys not given keep their defaults; an unknown key, a wrong type or an
+// out-of-range value throws InputError naming the key (`source` names the file).
+CaseParameters parametersFromJson(const nlohmann::json& json, const std::string& source);
+// The same JSON of one section, for cache keys.
+nlohmann::json sectionJson(const CaseParameters& parameters, const std::string& section);
+
+std::string filterMethodName(FilterMethod method);
+std::string lastStageName(LastStage stage);
+LastStage parseLastStage(const std::string& name);        // throws InputError
+FilterMethod parseFilterMethod(const std::string& name);  // throws InputError
+
+}  // namespace flowlens::pipeline

@@ -1,0 +1,50 @@
+#pragma once
+// A cache of stage results on disk, so that changing a late parameter does not redo the early
+// stages. An entry is a directory named after a key that hashes everything the stage's result
+// depends on: the input files (path, size, modification time), the parameters of the stage and
+// of every stage before it, and the cache format version.
+
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+namespace flowlens::pipeline {
+
+// A 64-bit FNV-1a hash of the input's regular files (relative path, size, modification time),
+// in path order, as 16 hex digits. Throws InputError when the input does not exist.
+std::string inputFingerprint(const std::filesystem::path& input);
+
+// The key of a stage: a hash of its name, the previous stage's key and its parameters.
+std::string stageKey(const std::string& stage, const std::string& previousKey,
+                     const nlohmann::json& parameters);
+
+class StageCache {
+ public:
+  // No directory: a disabled cache (lookups miss, stores do nothing).
+  explicit StageCache(std::optional<std::filesystem::path> directory);
+  bool enabled() const { return directory_.has_value(); }
+
+  // The entry's directory when it exists and is complete.
+  std::optional<std::filesystem::path> find(const std::string& stage, const std::string& key) const;
+  // Copies `files` (paths relative to `from`, directories copied recursively) into a new entry,
+  // atomically (a staged directory). A failure to store is not an error of the run: it returns
+  // false and the caller warns.
+  bool store(const std::string& stage, const std::string& key, const std::filesystem::path& from,
+             const std::vector<std::string>& files) const;
+
+ private:
+  std::filesystem::path entry(const std::string& stage, const std::string& key) const;
+  std::optional<std::filesystem::path> directory_;
+};
+
+// The default cache directory: $XDG_CACHE_HOME/flowlens, else $HOME/.cache/flowlens; nullopt
+// when neither is set.
+std::optional<std::filesystem::path> defaultCacheDirectory();
+
+// Copies the listed files (relative to `from`) into `to`, creating directories.
+void copyStageFiles(const std::filesystem::path& from, const std::filesystem::path& to,
+                    const std::vector<std::string>& files);
+
+}  // namespace flowlens::pipeline

@@ -1,0 +1,202 @@
+#include <cmath>
+#include <cstdio>
+
+#include "CsvTable.h"
+#include "FlowFilter.h"
+#include "Stages.h"
+#include "VortexDetection.h"
+#include "flowlens/analysis/FlowMetrics.h"
+#include "flowlens/analysis/FlowQuantification.h"
+#include "flowlens/io/FrameCollection.h"
+#include "flowlens/io/PvdFile.h"
+#include "flowlens/io/VtpFile.h"
+#include "flowlens/segment/Isosurface.h"
+
+namespace fs = std::filesystem;
+
+namespace flowlens::pipeline::detail {
+namespace {
+
+std::string frameFile(const std::string& folder, const std::string& stem, std::size_t f,
+                      const char* extension) {
+  char name[64];
+  std::snprintf(name, sizeof name, "/%s_frame_%03zu.%s", stem.c_str(), f, extension);
+  return folder + name;
+}
+
+// The track of each surface point: the region label at the nearest voxel, or at the closest
+// labelled voxel of its 3x3x3 neighbourhood (points lie between voxels in and out of a region).
+std::vector<float> trackPerPoint(const VolumeGeometry& g, const TriangleMesh& mesh,
+                                 const analysis::FrameVortexRegions& regions) {
+  std::vector<float> out(mesh.pointsLps.size(), 0.0f);
+  for (std::size_t p = 0; p < out.size(); ++p) {
+    const Eigen::Vector3d x = g.ijkFromLps(mesh.pointsLps[p].cast<double>());
+    double best = 1e9;
+    for (int dk = -1; dk <= 1; ++dk)
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const long i = std::lround(x[0]) + di, j = std::lround(x[1]) + dj,
+                     k = std::lround(x[2]) + dk;
+          if (i < 0 || j < 0 || k < 0 || i >= g.size[0] || j >= g.size[1] || k >= g.size[2])
+            continue;
+          const int label = regions.labels[g.linearIndex(static_cast<int>(i), static_cast<int>(j),
+                                                         static_cast<int>(k))];
+          const double d = (Eigen::Vector3d(double(i), double(j), double(k)) - x).squaredNorm();
+          if (label > 0 && d < best) {
+            best = d;
+            out[p] = static_cast<float>(regions.regions[static_cast<std::size_t>(label - 1)].track);
+          }
+        }
+  }
+  return out;
+}
+
+void writeVortexSurfaces(const FlowSeries& s, const std::vector<std::uint8_t>& vessel,
+                         const CriterionResult& c, const fs::path& out, const Progress& progress) {
+  fs::create_directories(out / "vortices");
+  std::vector<io::PvdEntry> entries;
+  for (std::size_t f = 0; f < s.frameCount(); ++f) {
+    progress.throwIfCancelled();
+    progress.report("vortex surfaces",
+                    static_cast<double>(f) / static_cast<double>(s.frameCount()));
+    TriangleMesh mesh;
+    if (!c.regions[f].regions.empty())
+      mesh = segment::isosurface(s.geometry, c.field[f], c.level,
+                                 c.side == analysis::VortexSide::Below, &vessel);
+    const std::string file = frameFile("vortices", c.name, f, "vtp");
+    io::writeVtp(out / file, mesh, {{"track", trackPerPoint(s.geometry, mesh, c.regions[f])}});
+    entries.push_back({s.triggerTimesMs[f], file});
+  }
+  io::writePvd(out / ("vortices_" + c.name + ".pvd"), entries);
+}
+
+void writeSpectrum(const analysis::Pod& pod, std::size_t kept, const fs::path& file) {
+  CsvTable t(
+      {"mode", "singular_value_cm_per_s", "energy_fraction", "cumulative_energy_fraction", "kept"});
+  double cumulative = 0.0;
+  for (std::size_t m = 0; m < pod.singularValues.size(); ++m) {
+    cumulative += pod.energyFraction[m];
+    t.newRow();
+    t.add(static_cast<long long>(m + 1));
+    t.add(pod.singularValues[m]);
+    t.add(pod.energyFraction[m]);
+    t.add(cumulative);
+    t.add(static_cast<long long>(m < kept));
+  }
+  t.write(file);
+}
+
+void writeRegionTable(const FlowSeries& s, const std::vector<CriterionResult>& criteria,
+                      const fs::path& file) {
+  CsvTable t({"criterion", "frame", "trigger_time_ms", "region", "track", "voxels", "volume_ml",
+              "mean_value", "extreme_value", "centroid_L_mm", "centroid_P_mm", "centroid_S_mm"});
+  for (const auto& c : criteria) {
+    for (std::size_t f = 0; f < c.regions.size(); ++f) {
+      for (const auto& r : c.regions[f].regions) {
+        t.newRow();
+        t.add(c.name);
+        t.add(static_cast<long long>(f));
+        t.add(s.triggerTimesMs[f]);
+        t.add(static_cast<long long>(r.label));
+        t.add(static_cast<long long>(r.track));
+        t.add(static_cast<long long>(r.voxels));
+        t.add(r.volumeMl);
+        t.add(r.meanValue);
+        t.add(r.extremeValue);
+        for (int a = 0; a < 3; ++a) t.add(r.centroidLps[a]);
+      }
+    }
+  }
+  t.write(file);
+}
+
+double rrIntervalMs(const FlowSeries& s, const QuantificationParameters& q) {
+  if (q.rrIntervalMs) return *q.rrIntervalMs;
+  const auto& t = s.triggerTimesMs;
+  const double step =
+      t.size() > 1 ? (t.back() - t.front()) / static_cast<double>(t.size() - 1) : 1000.0;
+  return t.back() + step;
+}
+
+}  // namespace
+
+nlohmann::json analysisStage(const FlowSeries& corrected, const std::vector<std::uint8_t>& vessel,
+                             const CaseParameters& p, const fs::path& out,
+                             const Progress& progress) {
+  nlohmann::json metrics;
+  const auto filter = filterFlow(corrected, vessel, p.filter, progress);
+  metrics["filter"] = filter.report;
+  if (filter.pod) writeSpectrum(*filter.pod, filter.modesKept, out / "pod_spectrum.csv");
+
+  const auto criteria = detectVortices(filter.filtered, vessel, p, progress);
+  for (const auto& c : criteria) {
+    metrics["vortices"][c.name] = c.summary();
+    writeVortexSurfaces(filter.filtered, vessel, c, out, progress);
+  }
+  writeRegionTable(corrected, criteria, out / "vortex_regions.csv");
+
+  io::writeFrameCollection(
+      out, "analysis.pvd", "analysis", corrected.geometry, corrected.triggerTimesMs,
+      [&](std::size_t f) {
+        const auto& v = filter.filtered.velocityCmS[f];
+        std::vector<io::VolumeArray> arrays = {{"velocity_filtered", {v[0], v[1], v[2]}, {}, {}}};
+        for (const auto& c : criteria) arrays.push_back({c.name, {c.field[f]}, {}, {}});
+        return arrays;
+      },
+      progress, "writing analysis frames");
+
+  // Flow metrics and plane flow on the corrected (unfiltered) velocity: the filter is for the
+  // derivatives, and flow and energy should not depend on it.
+  const auto flow = analysis::flowMetricsPerFrame(corrected, &vessel);
+  const double rr = rrIntervalMs(corrected, p.quantification);
+  std::vector<analysis::FlowThroughPlane> planes;
+  nlohmann::json planesJson = nlohmann::json::array();
+  for (const auto& plane : p.quantification.planes) {
+    analysis::MeasurementPlane m{plane.centreLpsMm, plane.normalLps, plane.radiusMm, &vessel};
+    planes.push_back(analysis::flowThroughPlane(corrected, m, rr));
+    planesJson.push_back({{"name", plane.name},
+                          {"stroke_volume_ml", planes.back().strokeVolumeMl},
+                          {"peak_flow_rate_ml_per_s", planes.back().peakFlowRateMlS},
+                          {"flow_rate_ml_per_s", planes.back().flowRateMlS}});
+  }
+  std::vector<std::string> header = {"frame",
+                                     "trigger_time_ms",
+                                     "kinetic_energy_mJ",
+                                     "peak_speed_cm_per_s",
+                                     "speed_p99_cm_per_s",
+                                     "mean_speed_cm_per_s",
+                                     "filter_change_cm_per_s"};
+  for (const auto& c : criteria) {
+    header.push_back(c.name + "_vortex_volume_ml");
+    header.push_back(c.name + "_regions");
+  }
+  for (const auto& plane : p.quantification.planes)
+    header.push_back(plane.name + "_flow_rate_ml_per_s");
+  CsvTable curves(header);
+  std::vector<double> energy, peak;
+  for (std::size_t f = 0; f < corrected.frameCount(); ++f) {
+    curves.newRow();
+    curves.add(static_cast<long long>(f));
+    curves.add(corrected.triggerTimesMs[f]);
+    curves.add(flow[f].kineticEnergyMilliJ);
+    curves.add(flow[f].peakSpeedCmS);
+    curves.add(flow[f].speedPercentile99CmS);
+    curves.add(flow[f].meanSpeedCmS);
+    curves.add(filter.changePerFrameCmS[f]);
+    for (const auto& c : criteria) {
+      curves.add(c.regions[f].vortexVolumeMl);
+      curves.add(static_cast<long long>(c.regions[f].regions.size()));
+    }
+    for (const auto& plane : planes) curves.add(plane.flowRateMlS[f]);
+    energy.push_back(flow[f].kineticEnergyMilliJ);
+    peak.push_back(flow[f].peakSpeedCmS);
+  }
+  curves.write(out / "curves.csv");
+  metrics["flow"] = {{"kinetic_energy_mJ_per_frame", energy},
+                     {"peak_speed_cm_per_s_per_frame", peak},
+                     {"rr_interval_ms", rr},
+                     {"planes", planesJson}};
+  return metrics;
+}
+
+}  // namespace flowlens::pipeline::detail

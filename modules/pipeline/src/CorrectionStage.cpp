@@ -1,0 +1,124 @@
+#include <chrono>
+#include <fstream>
+
+#include "Stages.h"
+#include "flowlens/core/AtomicOutput.h"
+#include "flowlens/io/StudyExport.h"
+#include "flowlens/io/VtiFile.h"
+
+namespace fs = std::filesystem;
+
+namespace flowlens::pipeline::detail {
+namespace {
+
+FlowSeries loadInput(const fs::path& input, const dicom::ImportOptions& options,
+                     const Progress& progress) {
+  if (fs::exists(input / "study.pvd")) {
+    FlowSeries s = io::importExportedStudy(input);
+    s.provenance.source = fs::absolute(input).string();
+    return s;
+  }
+  return dicom::importFlowStudy(input, options, progress);
+}
+
+nlohmann::json correctionReport(const CaseParameters& p, const preprocess::CorrectionReport& report,
+                                const FlowSeries& series) {
+  const auto& options = p.correction;
+  nlohmann::json j = {{"format", "FlowLens correction report"},
+                      {"units", {{"velocity", "cm/s along patient L, P, S"}, {"time", "s"}}},
+                      {"input", series.provenance.source},
+                      {"order_of_stages", {"phase unwrapping", "eddy-current correction"}},
+                      {"parameters", sectionJson(p, "correction")},
+                      {"unwrap",
+                       {{"method", preprocess::methodName(options.unwrap.method)},
+                        {"signal_voxels", report.unwrap.signalVoxels},
+                        {"changed_voxel_components_per_frame", report.unwrap.changedPerFrame},
+                        {"seconds", report.unwrapSeconds}}}};
+  if (!report.eddy) {
+    j["eddy"] = nullptr;
+    return j;
+  }
+  const auto& fit = *report.eddy;
+  nlohmann::json exponents = nlohmann::json::array();
+  for (const auto& e : fit.exponents) exponents.push_back({e[0], e[1], e[2]});
+  const auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json{v[0], v[1], v[2]}; };
+  j["eddy"] = {
+      {"order", fit.order},
+      {"model", "v_b = sum_n c_n x^a y^b z^c, x = (p - centre) / half_extent per LPS axis"},
+      {"normalisation",
+       {{"centre_lps_mm", vec(fit.frame.centreLps)},
+        {"half_extent_mm", vec(fit.frame.halfExtentMm)}}},
+      {"exponents_abc", exponents},
+      {"coefficients_cm_per_s",
+       {{"L", fit.coefficientsCmS[0]},
+        {"P", fit.coefficientsCmS[1]},
+        {"S", fit.coefficientsCmS[2]}}},
+      {"static_mask", {{"voxels", fit.staticVoxels}, {"fraction_of_fov", fit.staticFraction}}},
+      {"residual_rms_cm_per_s",
+       {{"L", fit.residualRmsCmS[0]}, {"P", fit.residualRmsCmS[1]}, {"S", fit.residualRmsCmS[2]}}},
+      {"seconds", report.eddySeconds}};
+  return j;
+}
+
+void writeStaticMask(const fs::path& file, const FlowSeries& series,
+                     const preprocess::EddyFit& fit) {
+  const auto& g = series.geometry;
+  std::array<std::vector<float>, 3> background;
+  for (auto& b : background) b.resize(g.voxelCount());
+  for (int k = 0; k < g.size[2]; ++k) {
+    for (int j = 0; j < g.size[1]; ++j) {
+      for (int i = 0; i < g.size[0]; ++i) {
+        const Eigen::Vector3d b = fit.backgroundAt(g.lpsFromIjk(Eigen::Vector3d(i, j, k)));
+        for (int c = 0; c < 3; ++c)
+          background[c][g.linearIndex(i, j, k)] = static_cast<float>(b[c]);
+      }
+    }
+  }
+  io::writeVti(file, g,
+               {{"static_mask", {}, fit.staticMask, {}},
+                {"background_velocity", {background[0], background[1], background[2]}, {}, {}}});
+}
+
+}  // namespace
+
+CorrectedStudy correctionStage(const fs::path& input, const CaseParameters& p,
+                               const StageCache& cache, const fs::path& out,
+                               const Progress& progress) {
+  const std::string key = stageKey("correction", inputFingerprint(input),
+                                   {sectionJson(p, "import"), sectionJson(p, "correction")});
+  CorrectedStudy result;
+  bool computed = false;
+  result.run = cachedStage(
+      "correction", key, cache, out,
+      {"study.pvd", "study.json", "frames", "correction.json", "static_mask.vti"}, [&] {
+        computed = true;
+        FlowSeries series = loadInput(input, p.import, progress);
+        const auto report = preprocess::correctStudy(series, p.correction, progress);
+        series.provenance.notes.push_back(
+            "corrected: unwrap " + preprocess::methodName(p.correction.unwrap.method) +
+            (report.eddy ? ", eddy currents order " + std::to_string(report.eddy->order)
+                         : ", no eddy-current correction"));
+        io::ExportExtras extras;
+        extras.frameArrays = [&](std::size_t f) {
+          const auto& n = report.unwrap.wrapCount[f];
+          return std::vector<io::VolumeArray>{{"wrap_count", {}, {}, {n[0], n[1], n[2]}}};
+        };
+        io::writeStudyFiles(series, out, progress, extras);
+        if (report.eddy) writeStaticMask(out / "static_mask.vti", series, *report.eddy);
+        result.report = correctionReport(p, report, series);
+        writeTextFileAtomically(out / "correction.json", result.report.dump(2) + "\n");
+        result.series = std::move(series);
+      });
+  if (!computed) {
+    const auto start = std::chrono::steady_clock::now();
+    result.series = io::importExportedStudy(out);
+    std::ifstream report(out / "correction.json");
+    result.report = nlohmann::json::parse(report);
+    result.series.provenance.source = result.report.value("input", std::string());
+    result.run.seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return result;
+}
+
+}  // namespace flowlens::pipeline::detail

@@ -1,0 +1,85 @@
+#include "FlowFilter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "flowlens/analysis/GaussianSmoothing.h"
+#include "flowlens/preprocess/NoiseEstimate.h"
+
+namespace flowlens::pipeline::detail {
+
+double vesselVelocityNoiseCmS(const FlowSeries& s, const std::vector<std::uint8_t>& vessel) {
+  const auto stats = preprocess::magnitudeStatistics(s);
+  if (stats.noiseSigma <= 0.0) return 0.0;
+  std::vector<float> magnitude;
+  for (std::size_t v = 0; v < vessel.size(); ++v)
+    if (vessel[v]) magnitude.push_back(stats.mean[v]);
+  if (magnitude.empty()) return 0.0;
+  const auto middle = magnitude.begin() + static_cast<std::ptrdiff_t>(magnitude.size() / 2);
+  std::nth_element(magnitude.begin(), middle, magnitude.end());
+  double venc2 = 0.0;
+  for (const auto& e : s.encoding) venc2 += e.vencCmS * e.vencCmS / 3.0;
+  return std::sqrt(2.0) * std::sqrt(venc2) * stats.noiseSigma / (std::numbers::pi * *middle);
+}
+
+FilterOutcome filterFlow(const FlowSeries& s, const std::vector<std::uint8_t>& vessel,
+                         const FilterParameters& f, const Progress& progress) {
+  FilterOutcome out;
+  out.report = {{"method", filterMethodName(f.method)}};
+  progress.report("filtering", 0.0);
+  if (f.method == FilterMethod::None) {
+    out.filtered = s;
+    out.changePerFrameCmS.assign(s.frameCount(), 0.0);
+    return out;
+  }
+  const bool needPod = f.method == FilterMethod::Pod || !f.gaussianSigmaVoxels;
+  FlowSeries podFiltered;
+  if (needPod) {
+    analysis::PodOptions options;
+    options.mask = f.podInVesselOnly ? &vessel : nullptr;
+    out.pod = analysis::computePod(s, options);
+    std::string rule = f.podModes == PodModeRule::Count    ? "count"
+                       : f.podModes == PodModeRule::Energy ? "energy"
+                                                           : "noise";
+    const double sigma = vesselVelocityNoiseCmS(s, vessel);
+    if (f.podModes == PodModeRule::Noise && sigma <= 0.0) rule = "energy (no air to measure noise)";
+    if (rule == "noise") {
+      out.modesKept = std::max<std::size_t>(1, analysis::modesForNoise(*out.pod, sigma));
+      out.report["velocity_noise_cm_per_s"] = sigma;
+    } else if (f.podModes == PodModeRule::Count) {
+      out.modesKept =
+          std::min<std::size_t>(static_cast<std::size_t>(f.podModeCount), s.frameCount());
+    } else {
+      out.modesKept = analysis::modesForEnergy(*out.pod, f.podEnergyFraction);
+    }
+    double kept = 0.0;
+    for (std::size_t m = 0; m < out.modesKept; ++m) kept += out.pod->energyFraction[m];
+    out.report["pod"] = {{"mode_rule", rule},
+                         {"modes_kept", out.modesKept},
+                         {"energy_kept_fraction", kept},
+                         {"in_vessel_only", f.podInVesselOnly},
+                         {"decomposed_voxels", out.pod->voxels.size()}};
+    podFiltered = analysis::reconstruct(s, *out.pod, out.modesKept);
+    progress.throwIfCancelled();
+  }
+  progress.report("filtering", 0.5);
+  if (f.method == FilterMethod::Pod) {
+    out.filtered = std::move(podFiltered);
+  } else if (f.gaussianSigmaVoxels) {
+    out.filtered = analysis::gaussianSmooth(s, *f.gaussianSigmaVoxels);
+    out.report["gaussian_sigma_voxels"] = *f.gaussianSigmaVoxels;
+  } else {
+    const double target = analysis::totalChange(analysis::changePerFrame(s, podFiltered, &vessel));
+    auto matched = analysis::gaussianSmoothMatchedTo(s, target, &vessel);
+    out.filtered = std::move(matched.smoothed);
+    out.report["gaussian_sigma_voxels"] = matched.sigmaVoxels;
+    out.report["gaussian_matched_to_pod_change_cm_per_s"] = target;
+  }
+  out.changePerFrameCmS = analysis::changePerFrame(s, out.filtered, &vessel);
+  out.report["total_change_cm_per_s"] = analysis::totalChange(out.changePerFrameCmS);
+  progress.report("filtering", 1.0);
+  return out;
+}
+
+}  // namespace flowlens::pipeline::detail

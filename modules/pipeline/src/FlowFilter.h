@@ -1,0 +1,31 @@
+#pragma once
+// Internal: the noise filter before derivatives: POD (thesis 4.3), Gaussian smoothing (sigma
+// given, or matched to POD's change(t)), or none.
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
+
+#include "flowlens/analysis/ProperOrthogonalDecomposition.h"
+#include "flowlens/core/Progress.h"
+#include "flowlens/pipeline/CaseParameters.h"
+
+namespace flowlens::pipeline::detail {
+
+struct FilterOutcome {
+  FlowSeries filtered;
+  std::vector<double> changePerFrameCmS;  // Eq. 11 over the vessel mask
+  std::optional<analysis::Pod> pod;       // when a POD was computed
+  std::size_t modesKept = 0;
+  nlohmann::json report;
+};
+
+// The velocity noise (cm/s per component) in the vessel: sqrt(2) VENC sigma / (pi m), VENC the
+// RMS over the encoding axes, sigma the complex noise from the air, m the median time-averaged
+// magnitude in the vessel. 0 when the field of view has too little air to measure sigma.
+double vesselVelocityNoiseCmS(const FlowSeries& series, const std::vector<std::uint8_t>& vessel);
+
+FilterOutcome filterFlow(const FlowSeries& corrected, const std::vector<std::uint8_t>& vessel,
+                         const FilterParameters& parameters, const Progress& progress);
+
+}  // namespace flowlens::pipeline::detail

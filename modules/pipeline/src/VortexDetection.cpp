@@ -1,0 +1,89 @@
+#include "VortexDetection.h"
+
+#include "flowlens/analysis/VortexCriteria.h"
+
+namespace flowlens::pipeline::detail {
+namespace {
+
+void findRegions(CriterionResult& c, const VolumeGeometry& g,
+                 const std::vector<std::uint8_t>& vessel, std::optional<double> absolute,
+                 double relative, int minVoxels) {
+  std::vector<const FloatVolume*> frames;
+  for (const auto& f : c.field) frames.push_back(&f);
+  c.robustScale = analysis::robustScale(frames, vessel, c.side);
+  const double sign = c.side == analysis::VortexSide::Below ? -1.0 : 1.0;
+  c.levelRule = absolute ? "absolute" : "relative";
+  c.level = absolute ? *absolute : sign * relative * c.robustScale;
+  c.regions.clear();
+  for (const auto& f : c.field) {
+    if (!absolute && c.robustScale <= 0.0) {
+      // Nothing on the vortex side of 0 anywhere: no level, no region.
+      c.regions.push_back({std::vector<std::int32_t>(f.size(), 0), {}, 0.0});
+      continue;
+    }
+    c.regions.push_back(analysis::vortexRegions(g, f, vessel, c.level, c.side,
+                                                static_cast<std::size_t>(minVoxels)));
+  }
+  c.tracks = analysis::trackVortexRegions(c.regions, true);
+}
+
+}  // namespace
+
+nlohmann::json CriterionResult::summary() const {
+  nlohmann::json tracksJson = nlohmann::json::array();
+  for (const auto& t : tracks) {
+    tracksJson.push_back({{"track", t.track},
+                          {"frames", t.frames},
+                          {"persistence_fraction", static_cast<double>(t.frames.size()) /
+                                                       static_cast<double>(field.size())},
+                          {"max_volume_ml", t.maxVolumeMl}});
+  }
+  std::vector<double> volume;
+  std::vector<std::size_t> count;
+  for (const auto& r : regions) {
+    volume.push_back(r.vortexVolumeMl);
+    count.push_back(r.regions.size());
+  }
+  return {{"unit", unit},
+          {"vortex_side", side == analysis::VortexSide::Below ? "below level" : "above level"},
+          {"robust_scale", robustScale},
+          {"level", level},
+          {"level_rule", levelRule},
+          {"vortex_volume_ml_per_frame", volume},
+          {"regions_per_frame", count},
+          {"tracks", tracksJson}};
+}
+
+std::vector<CriterionResult> detectVortices(const FlowSeries& s,
+                                            const std::vector<std::uint8_t>& vessel,
+                                            const CaseParameters& p, const Progress& progress) {
+  const auto& v = p.vortices;
+  std::vector<CriterionResult> out(v.residualVorticity ? 2 : 1);
+  out[0].name = "lambda2";
+  out[0].unit = "1/s^2";
+  out[0].side = analysis::VortexSide::Below;
+  if (v.residualVorticity) {
+    out[1].name = "residual_vorticity";
+    out[1].unit = "1/s";
+    out[1].side = analysis::VortexSide::Above;
+  }
+  for (std::size_t f = 0; f < s.frameCount(); ++f) {
+    progress.throwIfCancelled();
+    progress.report("vortex criteria",
+                    static_cast<double>(f) / static_cast<double>(s.frameCount()));
+    const auto gradient =
+        analysis::velocityGradient(s.geometry, s.velocityCmS[f], p.derivatives, &vessel);
+    out[0].field.push_back(analysis::lambda2Field(gradient, &vessel));
+    if (v.residualVorticity)
+      out[1].field.push_back(analysis::residualVorticityField(gradient, &vessel));
+  }
+  progress.report("vortex criteria", 1.0);
+  findRegions(out[0], s.geometry, vessel, v.lambda2Level1PerS2, v.lambda2RelativeLevel,
+              v.minRegionVoxels);
+  if (v.residualVorticity)
+    findRegions(out[1], s.geometry, vessel, v.residualVorticityLevel1PerS,
+                v.residualVorticityRelativeLevel, v.minRegionVoxels);
+  return out;
+}
+
+}  // namespace flowlens::pipeline::detail
