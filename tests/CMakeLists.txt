@@ -40,11 +40,14 @@ flowlens_add_gtest(peer_tests
   DEPS FlowLens::dicom flowlens_test_support
   LABEL peers)
 flowlens_add_gtest(cli_tests
-  SOURCES integration/CliTest.cpp
-  DEPS flowlens_test_support
+  SOURCES integration/CliTest.cpp integration/ProcessPipelineTest.cpp
+  DEPS flowlens_test_support FlowLens::analysis FlowLens::io
   LABEL integration)
 add_dependencies(cli_tests flowlens-cli)
 add_dependencies(peer_tests flowlens-cli)
 flowlens_add_gtest(preprocess_tests
   SOURCES unit/preprocess/UnwrapTest.cpp unit/preprocess/EddyCurrentTest.cpp
   DEPS FlowLens::preprocess flowlens_test_support)
+flowlens_add_gtest(pipeline_tests
+  SOURCES unit/pipeline/CaseParametersTest.cpp
+  DEPS FlowLens::pipeline flowlens_test_support)

@@ -136,7 +136,10 @@ int runProcess(const std::vector<std::string>& argv) {
   if (!args.has("no-cache"))
     cacheDirectory = args.has("cache") ? std::optional<fs::path>(args.text("cache", ""))
                                        : pipeline::defaultCacheDirectory();
-  const pipeline::StageCache cache(cacheDirectory);
+  const double maxGb = args.number("cache-max-gb", 8.0);
+  if (!(maxGb >= 0.0)) throw UsageError("--cache-max-gb must be 0 or more");
+  const pipeline::StageCache cache(cacheDirectory,
+                                   static_cast<std::uintmax_t>(maxGb * 1024 * 1024 * 1024));
   const Progress progress = makeProgressLine(args.has("quiet"));
   const fs::path out = args.text("out", "");
   const auto result = pipeline::processCase(args.positional()[0], out, parameters, cache, progress);

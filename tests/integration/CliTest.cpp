@@ -116,7 +116,7 @@ TEST(Cli, ProcessCorrectsWrapAndEddyCurrentsAndReportsIt) {
       0)
       << log;
   ASSERT_EQ(cli("process " + (dir / "case" / "dicom").string() + " --out " +
-                    (dir / "out").string() + " --eddy-order 2 --quiet",
+                    (dir / "out").string() + " --eddy-order 2 --no-cache --quiet",
                 &log),
             0)
       << log;
@@ -174,7 +174,7 @@ TEST(Cli, ProcessCorrectsWrapAndEddyCurrentsAndReportsIt) {
             0)
       << log;
   EXPECT_EQ(cli("process " + (dir / "imported").string() + " --out " + (dir / "again").string() +
-                    " --eddy-order -1 --quiet",
+                    " --eddy-order -1 --no-cache --quiet",
                 &log),
             0)
       << log;

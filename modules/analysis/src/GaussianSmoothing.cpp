@@ -1,5 +1,6 @@
 #include "flowlens/analysis/GaussianSmoothing.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -39,7 +40,6 @@ double totalChange(const std::vector<double>& changePerFrame) {
 MatchedSmoothing gaussianSmoothMatchedTo(const FlowSeries& series, double target,
                                          const std::vector<std::uint8_t>* mask) {
   if (!(target > 0.0)) throw InputError("the change to match must be positive");
-  MatchedSmoothing best;
   auto attempt = [&](double sigma) {
     MatchedSmoothing m;
     m.sigmaVoxels = sigma;
@@ -47,18 +47,39 @@ MatchedSmoothing gaussianSmoothMatchedTo(const FlowSeries& series, double target
     m.totalChangeCmS = totalChange(changePerFrame(series, m.smoothed, mask));
     return m;
   };
-  double low = 0.0, high = 10.0;
-  best = attempt(high);
-  if (best.totalChangeCmS < target) {
-    throw InputError("Gaussian smoothing with sigma 10 voxels changes the data by " +
-                     std::to_string(best.totalChangeCmS) + " cm/s, less than the " +
-                     std::to_string(target) + " cm/s to match");
+  // Bracket by doubling from 0.5 voxels (small kernels first: they are cheap), then regula falsi
+  // with the Illinois modification, which converges in a few steps on this smooth, monotone
+  // function.
+  double lowSigma = 0.0, lowChange = 0.0;
+  MatchedSmoothing best = attempt(0.5);
+  while (best.totalChangeCmS < target) {
+    if (best.sigmaVoxels >= 10.0) {
+      throw InputError("Gaussian smoothing with sigma 10 voxels changes the data by " +
+                       std::to_string(best.totalChangeCmS) + " cm/s, less than the " +
+                       std::to_string(target) + " cm/s to match");
+    }
+    lowSigma = best.sigmaVoxels;
+    lowChange = best.totalChangeCmS;
+    best = attempt(std::min(10.0, 2.0 * best.sigmaVoxels));
   }
-  for (int iteration = 0; iteration < 40; ++iteration) {
+  double highSigma = best.sigmaVoxels, highChange = best.totalChangeCmS;
+  int side = 0;  // which end was kept last (Illinois: halve its weight when it repeats)
+  for (int iteration = 0; iteration < 30; ++iteration) {
     if (std::abs(best.totalChangeCmS - target) <= 0.005 * target) break;
-    const double sigma = 0.5 * (low + high);
-    MatchedSmoothing m = attempt(sigma);
-    (m.totalChangeCmS < target ? low : high) = sigma;
+    const double sigma =
+        lowSigma + (target - lowChange) * (highSigma - lowSigma) / (highChange - lowChange);
+    MatchedSmoothing m = attempt(std::clamp(sigma, 1e-3, 10.0));
+    if (m.totalChangeCmS < target) {
+      lowSigma = m.sigmaVoxels;
+      lowChange = m.totalChangeCmS;
+      if (side == -1) highChange = target + 0.5 * (highChange - target);
+      side = -1;
+    } else {
+      highSigma = m.sigmaVoxels;
+      highChange = m.totalChangeCmS;
+      if (side == 1) lowChange = target - 0.5 * (target - lowChange);
+      side = 1;
+    }
     if (std::abs(m.totalChangeCmS - target) < std::abs(best.totalChangeCmS - target))
       best = std::move(m);
   }

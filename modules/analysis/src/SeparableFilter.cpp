@@ -1,6 +1,7 @@
 #include "SeparableFilter.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "flowlens/core/ParallelFor.h"
@@ -10,19 +11,25 @@ namespace flowlens::analysis::detail {
 void convolveAlongAxis(const VolumeGeometry& g, const FloatVolume& in, int axis,
                        const std::vector<double>& kernel, FloatVolume& out) {
   const int r = static_cast<int>(kernel.size() / 2);
-  parallelFor(0, static_cast<std::size_t>(g.size[2]), [&](std::size_t kk) {
-    const int k = static_cast<int>(kk);
-    for (int j = 0; j < g.size[1]; ++j) {
-      for (int i = 0; i < g.size[0]; ++i) {
-        int idx[3] = {i, j, k};
-        const int centre = idx[axis];
-        double sum = 0.0;
-        for (int o = -r; o <= r; ++o) {
-          idx[axis] = std::clamp(centre + o, 0, g.size[axis] - 1);
-          sum +=
-              kernel[static_cast<std::size_t>(o + r)] * in[g.linearIndex(idx[0], idx[1], idx[2])];
-        }
-        out[g.linearIndex(i, j, k)] = static_cast<float>(sum);
+  const int n = g.size[axis];
+  const std::array<std::size_t, 3> stride = {1, static_cast<std::size_t>(g.size[0]),
+                                             static_cast<std::size_t>(g.size[0]) * g.size[1]};
+  const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+  const std::vector<float> taps(kernel.begin(), kernel.end());
+  // Line by line: gather the line once with its clamped border into a contiguous buffer, then
+  // run the kernel over it (one strided read per voxel instead of one per tap).
+  parallelFor(0, static_cast<std::size_t>(g.size[c]), [&](std::size_t cc) {
+    std::vector<float> line(static_cast<std::size_t>(n + 2 * r));
+    for (int bb = 0; bb < g.size[b]; ++bb) {
+      const std::size_t base = static_cast<std::size_t>(bb) * stride[b] + cc * stride[c];
+      for (int t = -r; t < n + r; ++t)
+        line[static_cast<std::size_t>(t + r)] =
+            in[base + static_cast<std::size_t>(std::clamp(t, 0, n - 1)) * stride[axis]];
+      for (int t = 0; t < n; ++t) {
+        const float* window = line.data() + t;
+        float sum = 0.0f;
+        for (std::size_t o = 0; o < taps.size(); ++o) sum += taps[o] * window[o];
+        out[base + static_cast<std::size_t>(t) * stride[axis]] = sum;
       }
     }
   });

@@ -6,6 +6,7 @@
 
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/core/ParallelFor.h"
 #include "flowlens/io/FrameCollection.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/StudyJson.h"
@@ -48,20 +49,26 @@ FlowSeries importExportedStudy(const fs::path& directory) {
     throw InputError("no frames listed in " + (directory / "study.pvd").string());
   }
   FlowSeries s;
-  for (std::size_t f = 0; f < entries.size(); ++f) {
+  {
+    const VtiContents first = readVti(directory / entries[0].relativeFile);
+    s.allocate(first.geometry, entries.size(), false);
+  }
+  // Frames are independent files: read them in parallel (one VTK reader per frame).
+  parallelFor(0, entries.size(), [&](std::size_t f) {
     VtiContents vti = readVti(directory / entries[f].relativeFile);
-    if (f == 0) {
-      s.allocate(vti.geometry, entries.size());
-    }
-    auto velocity = vti.array("velocity");
-    if (velocity.size() != 3 || velocity[0].size() != s.geometry.voxelCount()) {
+    const auto& velocity = vti.array("velocity");
+    if (vti.geometry.size != s.geometry.size || velocity.size() != 3 ||
+        velocity[0].size() != s.geometry.voxelCount()) {
       throw InputError("velocity in " + entries[f].relativeFile + " does not match frame 0");
     }
-    for (int c = 0; c < 3; ++c) s.velocityCmS[f][c].assign(velocity[c].begin(), velocity[c].end());
+    for (int c = 0; c < 3; ++c)
+      std::copy(velocity[c].begin(), velocity[c].end(), s.velocityCmS[f][c].begin());
     const auto& magnitude = vti.array("magnitude").at(0);
-    s.magnitude[f].assign(magnitude.begin(), magnitude.end());
+    if (magnitude.size() != s.geometry.voxelCount())
+      throw InputError("magnitude in " + entries[f].relativeFile + " does not match frame 0");
+    std::copy(magnitude.begin(), magnitude.end(), s.magnitude[f].begin());
     s.triggerTimesMs[f] = entries[f].time;
-  }
+  });
   std::ifstream json(directory / "study.json");
   if (json) {
     const auto j = nlohmann::json::parse(json);

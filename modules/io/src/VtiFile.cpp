@@ -140,9 +140,17 @@ VtiContents readVti(const std::filesystem::path& file) {
     const int components = data->GetNumberOfComponents();
     const vtkIdType tuples = data->GetNumberOfTuples();
     std::vector<std::vector<float>> planes(components, std::vector<float>(tuples));
-    for (vtkIdType t = 0; t < tuples; ++t) {
-      for (int c = 0; c < components; ++c) {
-        planes[c][t] = static_cast<float>(data->GetComponent(t, c));
+    if (auto* floats = vtkFloatArray::SafeDownCast(data)) {
+      // The common case, without a virtual call per value.
+      const float* in = floats->GetPointer(0);
+      for (vtkIdType t = 0; t < tuples; ++t) {
+        for (int c = 0; c < components; ++c) planes[c][t] = in[t * components + c];
+      }
+    } else {
+      for (vtkIdType t = 0; t < tuples; ++t) {
+        for (int c = 0; c < components; ++c) {
+          planes[c][t] = static_cast<float>(data->GetComponent(t, c));
+        }
       }
     }
     out.names.emplace_back(data->GetName() ? data->GetName() : "");

@@ -51,18 +51,22 @@ std::vector<float> trackPerPoint(const VolumeGeometry& g, const TriangleMesh& me
   return out;
 }
 
-void writeVortexSurfaces(const FlowSeries& s, const std::vector<std::uint8_t>& vessel,
-                         const CriterionResult& c, const fs::path& out, const Progress& progress) {
+void writeVortexSurfaces(const FlowSeries& s, const CriterionResult& c, const fs::path& out,
+                         const Progress& progress) {
   fs::create_directories(out / "vortices");
   std::vector<io::PvdEntry> entries;
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
     progress.throwIfCancelled();
     progress.report("vortex surfaces",
                     static_cast<double>(f) / static_cast<double>(s.frameCount()));
+    // Surfaces around the kept regions only (not the ones below the size limit).
     TriangleMesh mesh;
-    if (!c.regions[f].regions.empty())
+    if (!c.regions[f].regions.empty()) {
+      std::vector<std::uint8_t> kept(c.regions[f].labels.size());
+      for (std::size_t v = 0; v < kept.size(); ++v) kept[v] = c.regions[f].labels[v] > 0;
       mesh = segment::isosurface(s.geometry, c.field[f], c.level,
-                                 c.side == analysis::VortexSide::Below, &vessel);
+                                 c.side == analysis::VortexSide::Below, &kept);
+    }
     const std::string file = frameFile("vortices", c.name, f, "vtp");
     io::writeVtp(out / file, mesh, {{"track", trackPerPoint(s.geometry, mesh, c.regions[f])}});
     entries.push_back({s.triggerTimesMs[f], file});
@@ -131,7 +135,7 @@ nlohmann::json analysisStage(const FlowSeries& corrected, const std::vector<std:
   const auto criteria = detectVortices(filter.filtered, vessel, p, progress);
   for (const auto& c : criteria) {
     metrics["vortices"][c.name] = c.summary();
-    writeVortexSurfaces(filter.filtered, vessel, c, out, progress);
+    writeVortexSurfaces(filter.filtered, c, out, progress);
   }
   writeRegionTable(corrected, criteria, out / "vortex_regions.csv");
 

@@ -75,7 +75,8 @@ std::string stageKey(const std::string& stage, const std::string& previousKey,
   return hash.hex();
 }
 
-StageCache::StageCache(std::optional<fs::path> directory) : directory_(std::move(directory)) {}
+StageCache::StageCache(std::optional<fs::path> directory, std::uintmax_t maxBytes)
+    : directory_(std::move(directory)), maxBytes_(maxBytes) {}
 
 fs::path StageCache::entry(const std::string& stage, const std::string& key) const {
   return *directory_ / (stage + "-" + key);
@@ -86,8 +87,9 @@ std::optional<fs::path> StageCache::find(const std::string& stage, const std::st
   const fs::path e = entry(stage, key);
   std::error_code ec;
   // Entries appear by rename of a complete staging directory, so existence means complete.
-  if (fs::is_directory(e, ec)) return e;
-  return std::nullopt;
+  if (!fs::is_directory(e, ec)) return std::nullopt;
+  fs::last_write_time(e, fs::file_time_type::clock::now(), ec);  // recency for eviction
+  return e;
 }
 
 void copyStageFiles(const fs::path& from, const fs::path& to,
@@ -95,7 +97,16 @@ void copyStageFiles(const fs::path& from, const fs::path& to,
   for (const auto& f : files) {
     const fs::path target = to / f;
     fs::create_directories(target.parent_path());
-    fs::copy(from / f, target, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    // Hard links where the file system allows (no copy of hundreds of MB): FlowLens never writes
+    // a file in place (always a new file renamed over it), so sharing the inode is safe.
+    std::error_code linkError;
+    fs::copy(from / f, target,
+             fs::copy_options::recursive | fs::copy_options::overwrite_existing |
+                 fs::copy_options::create_hard_links,
+             linkError);
+    if (linkError)
+      fs::copy(from / f, target,
+               fs::copy_options::recursive | fs::copy_options::overwrite_existing);
   }
 }
 
@@ -107,9 +118,39 @@ bool StageCache::store(const std::string& stage, const std::string& key, const f
     StagedDirectory staged(entry(stage, key));
     copyStageFiles(from, staged.path(), files);
     staged.commit();
+    evict(entry(stage, key));
     return true;
   } catch (const std::exception&) {
     return false;
+  }
+}
+
+void StageCache::evict(const fs::path& keep) const {
+  struct Entry {
+    fs::path path;
+    fs::file_time_type used;
+    std::uintmax_t bytes = 0;
+  };
+  std::vector<Entry> entries;
+  std::uintmax_t total = 0;
+  std::error_code ec;
+  for (const auto& d : fs::directory_iterator(*directory_, ec)) {
+    // Only complete entries ("stage-key"); staging directories carry a ".partial" suffix.
+    if (!d.is_directory(ec) || d.path().filename().string().find(".partial") != std::string::npos)
+      continue;
+    Entry e{d.path(), fs::last_write_time(d.path(), ec)};
+    for (const auto& f : fs::recursive_directory_iterator(d.path(), ec))
+      if (f.is_regular_file(ec)) e.bytes += f.file_size(ec);
+    total += e.bytes;
+    entries.push_back(std::move(e));
+  }
+  std::sort(entries.begin(), entries.end(),
+            [](const Entry& a, const Entry& b) { return a.used < b.used; });
+  for (const auto& e : entries) {
+    if (total <= maxBytes_) break;
+    if (e.path == keep) continue;
+    fs::remove_all(e.path, ec);
+    if (!ec) total -= e.bytes;
   }
 }
 

@@ -21,9 +21,9 @@ struct MatchedSmoothing {
 };
 
 // The Gaussian smoothing whose total change sqrt(sum_t change(t)^2), measured over `mask`
-// (null: all voxels), equals `targetTotalChangeCmS` within 0.5 %, found by bisection on sigma
-// in (0, 10] voxels (the change grows monotonically with sigma). Throws InputError when even
-// sigma = 10 changes the data less than the target.
+// (null: all voxels), equals `targetTotalChangeCmS` within 0.5 %, found on sigma in (0, 10]
+// voxels by doubling from 0.5 and then regula falsi (the change grows monotonically with
+// sigma). Throws InputError when even sigma = 10 changes the data less than the target.
 MatchedSmoothing gaussianSmoothMatchedTo(const FlowSeries& series, double targetTotalChangeCmS,
                                          const std::vector<std::uint8_t>* mask = nullptr);
 

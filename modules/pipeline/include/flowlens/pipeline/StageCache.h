@@ -22,11 +22,15 @@ std::string stageKey(const std::string& stage, const std::string& previousKey,
 
 class StageCache {
  public:
-  // No directory: a disabled cache (lookups miss, stores do nothing).
-  explicit StageCache(std::optional<std::filesystem::path> directory);
+  static constexpr std::uintmax_t kDefaultMaxBytes = 8ull << 30;  // 8 GiB
+
+  // No directory: a disabled cache (lookups miss, stores do nothing). After each store the
+  // least recently used entries are removed until the cache holds at most `maxBytes`.
+  explicit StageCache(std::optional<std::filesystem::path> directory,
+                      std::uintmax_t maxBytes = kDefaultMaxBytes);
   bool enabled() const { return directory_.has_value(); }
 
-  // The entry's directory when it exists and is complete.
+  // The entry's directory when it exists and is complete; marks it as just used.
   std::optional<std::filesystem::path> find(const std::string& stage, const std::string& key) const;
   // Copies `files` (paths relative to `from`, directories copied recursively) into a new entry,
   // atomically (a staged directory). A failure to store is not an error of the run: it returns
@@ -36,14 +40,17 @@ class StageCache {
 
  private:
   std::filesystem::path entry(const std::string& stage, const std::string& key) const;
+  void evict(const std::filesystem::path& keep) const;
   std::optional<std::filesystem::path> directory_;
+  std::uintmax_t maxBytes_;
 };
 
 // The default cache directory: $XDG_CACHE_HOME/flowlens, else $HOME/.cache/flowlens; nullopt
 // when neither is set.
 std::optional<std::filesystem::path> defaultCacheDirectory();
 
-// Copies the listed files (relative to `from`) into `to`, creating directories.
+// Copies the listed files (relative to `from`) into `to`, creating directories: as hard links
+// where the file system allows, else as copies.
 void copyStageFiles(const std::filesystem::path& from, const std::filesystem::path& to,
                     const std::vector<std::string>& files);
 

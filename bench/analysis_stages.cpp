@@ -1,0 +1,103 @@
+// Segmentation, POD and the vortex stage on the demo-size aorta (192 x 144 x 26, 20 frames,
+// SNR 15). Writes the vessel's snapshot matrix (3L x N, float64, column-major) for the numpy
+// SVD comparison in pod_vs_numpy.sh.
+// Usage: analysis_stages [snapshots.f64]
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "DemoStudy.h"
+#include "flowlens/analysis/GaussianSmoothing.h"
+#include "flowlens/analysis/ProperOrthogonalDecomposition.h"
+#include "flowlens/analysis/VortexCriteria.h"
+#include "flowlens/core/ParallelFor.h"
+#include "flowlens/phantom/GroundTruth.h"
+#include "flowlens/segment/VesselSegmentation.h"
+#include "flowlens/segment/VesselSurface.h"
+
+using namespace flowlens;
+
+namespace {
+
+template <typename F>
+double seconds(F&& f) {
+  const auto start = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void row(const char* stage, double s, const std::string& note = "") {
+  std::printf("%-46s %8.3f  %s\n", stage, s, note.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int frames = 20;
+  const FlowSeries s = phantom::measuredSeries(bench::demoAorta(frames, 150.0, 120.0, 15.0));
+  std::printf("demo study 192x144x26 voxels, %d frames, SNR 15, %u threads\n", frames,
+              defaultThreadCount());
+  std::printf("%-46s %8s\n", "stage", "time (s)");
+  // (Each time is taken before its note is built: argument order is unspecified.)
+  segment::Segmentation seg;
+  double t = seconds([&] { seg = segment::segmentVessels(s); });
+  row("segmentation (PCMRA, threshold, ITK morphology)", t,
+      std::to_string(seg.voxels) + " vessel voxels");
+  TriangleMesh surface;
+  t = seconds([&] { surface = segment::vesselSurface(s.geometry, seg.mask); });
+  row("vessel surface (flying edges, smoothing, decim.)", t,
+      std::to_string(surface.triangles.size()) + " triangles");
+  analysis::Pod pod;
+  analysis::PodOptions inVessel;
+  inVessel.mask = &seg.mask;
+  t = seconds([&] { pod = analysis::computePod(s, inVessel); });
+  row("POD, vessel voxels (Gram in double + eigen)", t,
+      "3L = " + std::to_string(3 * pod.voxels.size()) + ", N = " + std::to_string(frames));
+  analysis::Pod whole;
+  t = seconds([&] { whole = analysis::computePod(s); });
+  row("POD, whole grid", t, "3L = " + std::to_string(3 * whole.voxels.size()));
+  FlowSeries filtered;
+  row("POD reconstruction, 3 modes", seconds([&] { filtered = analysis::reconstruct(s, pod, 3); }));
+  analysis::MatchedSmoothing matched;
+  const double change = analysis::totalChange(analysis::changePerFrame(s, filtered, &seg.mask));
+  t = seconds([&] { matched = analysis::gaussianSmoothMatchedTo(s, change, &seg.mask); });
+  row("Gaussian smoothing matched to that change(t)", t,
+      "sigma " + std::to_string(matched.sigmaVoxels) + " voxels");
+  double gradientTime = 0.0, lambda2Time = 0.0, rvTime = 0.0;
+  for (int f = 0; f < frames; ++f) {
+    analysis::GradientField g;
+    gradientTime += seconds([&] {
+      g = analysis::velocityGradient(s.geometry, filtered.velocityCmS[f], {}, &seg.mask);
+    });
+    lambda2Time += seconds([&] { analysis::lambda2Field(g, &seg.mask); });
+    rvTime += seconds([&] { analysis::residualVorticityField(g, &seg.mask); });
+  }
+  const double vesselVoxels = static_cast<double>(seg.voxels) * frames;
+  const double allVoxels = static_cast<double>(s.geometry.voxelCount()) * frames;
+  row("gradients, all frames", gradientTime,
+      std::to_string(allVoxels / gradientTime) + " voxels/s");
+  row("lambda2 in the vessel, all frames", lambda2Time,
+      std::to_string(vesselVoxels / lambda2Time) + " voxels/s");
+  row("residual vorticity (fast) in the vessel", rvTime,
+      std::to_string(vesselVoxels / rvTime) + " voxels/s");
+  std::printf("POD singular values (cm/s): %.6g %.6g %.6g %.6g (first 4, vessel)\n",
+              pod.singularValues[0], pod.singularValues[1], pod.singularValues[2],
+              pod.singularValues[3]);
+  if (argc > 1) {
+    // The same matrix POD decomposed: mean-subtracted snapshots of the vessel voxels.
+    std::ofstream out(argv[1], std::ios::binary);
+    const std::size_t l = pod.voxels.size();
+    std::vector<double> column(3 * l);
+    for (int f = 0; f < frames; ++f) {
+      for (int c = 0; c < 3; ++c)
+        for (std::size_t k = 0; k < l; ++k)
+          column[c * l + k] = double(s.velocityCmS[f][c][pod.voxels[k]]) - pod.mean[c][k];
+      out.write(reinterpret_cast<const char*>(column.data()),
+                static_cast<std::streamsize>(column.size() * sizeof(double)));
+    }
+    std::printf("snapshot matrix %zu x %d written to %s\n", 3 * l, frames, argv[1]);
+  }
+  return 0;
+}

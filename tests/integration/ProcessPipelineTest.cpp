@@ -1,0 +1,277 @@
+// flowlens-cli process end to end on the aortic arch phantom: every result file, its agreement
+// with the ground truth, reproducibility from parameters.json, and the stage cache.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "TestSupport.h"
+#include "flowlens/analysis/FlowQuantification.h"
+#include "flowlens/io/PvdFile.h"
+#include "flowlens/io/VtiFile.h"
+#include "flowlens/io/VtpFile.h"
+
+using namespace flowlens;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kCli = FLOWLENS_CLI;
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(readAll(p)); }
+
+int cli(const std::string& arguments, std::string* output = nullptr) {
+  return test::runCommand(kCli + " " + arguments, output);
+}
+
+std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(readAll(p));
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream cellStream(line);
+    for (std::string cell; std::getline(cellStream, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+// The ascending leg of the arch phantom: the CLI centres it at (4, -12, 20) LPS; the leg runs
+// along S at P = centre - 35 mm (docs/phantoms.md), tube radius 11 mm.
+const char* kAscendingPlane = "4,-47,20,0,0,1,14";
+
+// One phantom case shared by the tests (sagittal 64 x 80 x 16 at 2 mm, 12 frames, SNR 15).
+class ProcessPipeline : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new test::TempDir("pipeline");
+    std::string log;
+    ASSERT_EQ(cli("phantom --out " + (*dir_ / "case").string() +
+                      " --size 64x80x16 --spacing 2x2x2 --frames 12 --venc 150"
+                      " --peak-velocity 120 --snr 15 --eddy-order 1 --quiet",
+                  &log),
+              0)
+        << log;
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  static fs::path casePath() { return *dir_ / "case" / "dicom"; }
+  static test::TempDir* dir_;
+};
+test::TempDir* ProcessPipeline::dir_ = nullptr;
+
+}  // namespace
+
+TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
+  const fs::path out = *dir_ / "full";
+  std::string log;
+  ASSERT_EQ(cli("process " + casePath().string() + " --out " + out.string() + " --plane " +
+                    kAscendingPlane + " --no-cache --quiet",
+                &log),
+            0)
+      << log;
+  for (const char* f :
+       {"parameters.json", "metrics.json", "study.pvd", "correction.json", "static_mask.vti",
+        "segmentation.vti", "segmentation.json", "vessel_surface.vtp", "analysis.pvd",
+        "vortices_lambda2.pvd", "vortices_residual_vorticity.pvd", "pod_spectrum.csv", "curves.csv",
+        "vortex_regions.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const auto metrics = readJson(out / "metrics.json");
+
+  // The vessel mask against the true lumen: the issue's Dice goal, and the volume. PCMRA
+  // misses part of the slow flow at the wall (Poiseuille speed goes to 0 there), so the volume
+  // comes out low: up to 15 % at this 2 mm resolution.
+  const auto truthStatic = io::readVti(*dir_ / "case" / "truth" / "static.vti");
+  const auto& lumen = truthStatic.array("lumen_mask")[0];
+  const auto segmentation = io::readVti(out / "segmentation.vti");
+  const auto& vessel = segmentation.array("vessel_mask")[0];
+  const double voxelMl = 8.0 / 1000.0;
+  std::size_t lumenVoxels = 0, both = 0, vesselVoxels = 0;
+  for (std::size_t n = 0; n < lumen.size(); ++n) {
+    lumenVoxels += lumen[n] != 0.0f;
+    vesselVoxels += vessel[n] != 0.0f;
+    both += lumen[n] != 0.0f && vessel[n] != 0.0f;
+  }
+  const double dice =
+      2.0 * static_cast<double>(both) / static_cast<double>(lumenVoxels + vesselVoxels);
+  std::cout << "Dice " << dice << ", vessel " << metrics["vessel"]["vessel_volume_ml"]
+            << " ml, true lumen " << static_cast<double>(lumenVoxels) * voxelMl << " ml\n";
+  EXPECT_GE(dice, 0.90);
+  const double trueVolume = static_cast<double>(lumenVoxels) * voxelMl;
+  EXPECT_NEAR(metrics["vessel"]["vessel_volume_ml"].get<double>(), trueVolume, 0.15 * trueVolume);
+
+  // Kinetic energy summed over the cycle, and stroke volume through the ascending plane,
+  // against the same quantities computed here from the true velocity in the true lumen.
+  // Noise adds 3 sigma_v^2 = 61 cm^2/s^2 per voxel to |v|^2 (about 3 % of the cycle's energy at
+  // these speeds) and the segmentation's volume error adds up to 10 %: tolerance 12 %.
+  FlowSeries truth;
+  const auto entries = io::readPvd(*dir_ / "case" / "truth" / "truth.pvd");
+  double trueEnergy = 0.0;
+  for (std::size_t f = 0; f < entries.size(); ++f) {
+    const auto vti = io::readVti(*dir_ / "case" / "truth" / entries[f].relativeFile);
+    if (f == 0) truth.allocate(vti.geometry, entries.size());
+    truth.triggerTimesMs[f] = entries[f].time;
+    const auto& v = vti.array("velocity_true");
+    for (int c = 0; c < 3; ++c) truth.velocityCmS[f][c].assign(v[c].begin(), v[c].end());
+    for (std::size_t n = 0; n < lumen.size(); ++n) {
+      if (lumen[n] == 0.0f) continue;
+      trueEnergy +=
+          0.5 * 1.06 * (v[0][n] * v[0][n] + v[1][n] * v[1][n] + v[2][n] * v[2][n]) * voxelMl * 1e-4;
+    }
+  }
+  double energy = 0.0;
+  for (double e : metrics["flow"]["kinetic_energy_mJ_per_frame"]) energy += e;
+  EXPECT_NEAR(energy, trueEnergy, 0.12 * trueEnergy);
+  std::vector<std::uint8_t> lumenMask(lumen.size());
+  for (std::size_t n = 0; n < lumen.size(); ++n) lumenMask[n] = lumen[n] != 0.0f;
+  const auto trueFlow = analysis::flowThroughPlane(
+      truth, {Eigen::Vector3d(4, -47, 20), Eigen::Vector3d::UnitZ(), 14.0, &lumenMask}, 1000.0);
+  const double strokeVolume = metrics["flow"]["planes"][0]["stroke_volume_ml"].get<double>();
+  EXPECT_GT(trueFlow.strokeVolumeMl, 10.0);  // the plane does cut the ascending leg
+  EXPECT_NEAR(strokeVolume, trueFlow.strokeVolumeMl, 0.05 * trueFlow.strokeVolumeMl);
+
+  // curves.csv: one row per frame, and its vortex volume is the sum of vortex_regions.csv.
+  const auto curves = readCsv(out / "curves.csv");
+  ASSERT_EQ(curves.size(), 13u);
+  const auto& header = curves[0];
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  ASSERT_LT(column("lambda2_vortex_volume_ml"), header.size());
+  ASSERT_LT(column("plane1_flow_rate_ml_per_s"), header.size());
+  std::vector<double> regionVolume(12, 0.0);
+  for (const auto& row : readCsv(out / "vortex_regions.csv")) {
+    if (row[0] == "lambda2") regionVolume[std::stoul(row[1])] += std::stod(row[6]);
+  }
+  double largestVortex = 0.0;
+  std::size_t largestFrame = 0;
+  for (std::size_t f = 0; f < 12; ++f) {
+    const double v = std::stod(curves[f + 1][column("lambda2_vortex_volume_ml")]);
+    EXPECT_NEAR(v, regionVolume[f], 1e-9 + 1e-9 * v);
+    if (v > largestVortex) largestVortex = v, largestFrame = f;
+  }
+  // The helical swirl is a vortex in systole: found, and within the vessel.
+  ASSERT_GT(largestVortex, 0.5);
+  const auto level = metrics["vortices"]["lambda2"]["level"].get<double>();
+  EXPECT_LT(level, 0.0);
+  char name[64];
+  std::snprintf(name, sizeof name, "vortices/lambda2_frame_%03zu.vtp", largestFrame);
+  const auto surface = io::readVtp(out / name);
+  ASSERT_FALSE(surface.mesh.triangles.empty());
+  const auto& g = segmentation.geometry;
+  std::size_t outside = 0;
+  for (const auto& p : surface.mesh.pointsLps) {
+    // A surface point lies between a vortex voxel (in the vessel) and its neighbour.
+    const Eigen::Vector3d ijk = g.ijkFromLps(p.cast<double>());
+    bool near = false;
+    for (int dk = -1; dk <= 1 && !near; ++dk)
+      for (int dj = -1; dj <= 1 && !near; ++dj)
+        for (int di = -1; di <= 1 && !near; ++di) {
+          const long i = std::lround(ijk[0]) + di, j = std::lround(ijk[1]) + dj,
+                     k = std::lround(ijk[2]) + dk;
+          near = i >= 0 && j >= 0 && k >= 0 && i < g.size[0] && j < g.size[1] && k < g.size[2] &&
+                 vessel[g.linearIndex(int(i), int(j), int(k))] != 0.0f;
+        }
+    outside += !near;
+  }
+  EXPECT_EQ(outside, 0u);
+  // Every surface point carries the track of its region.
+  ASSERT_EQ(surface.pointScalars.size(), 1u);
+  for (float t : surface.pointScalars[0].values) EXPECT_GE(t, 1.0f);
+
+  // parameters.json reproduces the run: the same vortices and flow from --params alone.
+  const fs::path again = *dir_ / "again";
+  ASSERT_EQ(cli("process " + casePath().string() + " --out " + again.string() + " --params " +
+                    (out / "parameters.json").string() + " --no-cache --quiet",
+                &log),
+            0)
+      << log;
+  const auto metricsAgain = readJson(again / "metrics.json");
+  EXPECT_EQ(metricsAgain["vortices"], metrics["vortices"]);
+  EXPECT_EQ(metricsAgain["flow"], metrics["flow"]);
+  EXPECT_EQ(readAll(again / "parameters.json"), readAll(out / "parameters.json"));
+}
+
+TEST_F(ProcessPipeline, TheCacheSkipsUnchangedEarlyStagesAndRedoesChangedOnes) {
+  const fs::path cache = *dir_ / "cache";
+  const std::string base = "process " + casePath().string() + " --cache " + cache.string() +
+                           " --no-residual-vorticity --quiet --out ";
+  std::string first, log;
+  ASSERT_EQ(cli(base + (*dir_ / "c1").string(), &first), 0) << first;
+  EXPECT_NE(first.find("correction: computed"), std::string::npos) << first;
+  // A late parameter: both early stages come from the cache, with identical files.
+  ASSERT_EQ(cli(base + (*dir_ / "c2").string() + " --lambda2-relative 6", &log), 0) << log;
+  EXPECT_NE(log.find("correction: from cache"), std::string::npos) << log;
+  EXPECT_NE(log.find("segmentation: from cache"), std::string::npos) << log;
+  for (const char* f : {"correction.json", "frames/frame_003.vti", "segmentation.vti"})
+    EXPECT_EQ(readAll(*dir_ / "c1" / f), readAll(*dir_ / "c2" / f)) << f;
+  const auto m1 = readJson(*dir_ / "c1" / "metrics.json");
+  const auto m2 = readJson(*dir_ / "c2" / "metrics.json");
+  EXPECT_NE(m1["vortices"]["lambda2"]["level"], m2["vortices"]["lambda2"]["level"]);
+  EXPECT_EQ(m1["vessel"], m2["vessel"]);
+  // A segmentation parameter: correction cached, segmentation redone.
+  ASSERT_EQ(cli(base + (*dir_ / "c3").string() + " --threshold otsu", &log), 0) << log;
+  EXPECT_NE(log.find("correction: from cache"), std::string::npos) << log;
+  EXPECT_NE(log.find("segmentation: computed"), std::string::npos) << log;
+  // A correction parameter redoes everything.
+  ASSERT_EQ(cli(base + (*dir_ / "c4").string() + " --eddy-order 2", &log), 0) << log;
+  EXPECT_NE(log.find("correction: computed"), std::string::npos) << log;
+  EXPECT_NE(log.find("segmentation: computed"), std::string::npos) << log;
+  // So does a changed input file (touched: its modification time is part of the key).
+  fs::path anyFile;
+  for (const auto& e : fs::recursive_directory_iterator(casePath()))
+    if (e.is_regular_file()) anyFile = e.path();
+  const fs::path copy = *dir_ / "case-copy";
+  fs::copy(casePath(), copy, fs::copy_options::recursive);
+  ASSERT_EQ(cli("process " + copy.string() + " --cache " + cache.string() +
+                    " --no-residual-vorticity --quiet --out " + (*dir_ / "c5").string(),
+                &log),
+            0);
+  EXPECT_NE(log.find("correction: computed"), std::string::npos) << log;
+  ASSERT_EQ(cli("process " + copy.string() + " --cache " + cache.string() +
+                    " --no-residual-vorticity --quiet --out " + (*dir_ / "c6").string(),
+                &log),
+            0);
+  EXPECT_NE(log.find("correction: from cache"), std::string::npos) << log;
+  const fs::path touched = copy / fs::relative(anyFile, casePath());
+  fs::last_write_time(touched, fs::last_write_time(touched) + std::chrono::seconds(3));
+  ASSERT_EQ(cli("process " + copy.string() + " --cache " + cache.string() +
+                    " --no-residual-vorticity --quiet --out " + (*dir_ / "c7").string(),
+                &log),
+            0);
+  EXPECT_NE(log.find("correction: computed"), std::string::npos) << log;
+}
+
+TEST_F(ProcessPipeline, BadParametersFailCleanlyAndTheLastStageOptionStopsEarly) {
+  std::string log;
+  std::ofstream(*dir_ / "bad.json") << R"({"vortices": {"lambda2_level_1_per_s2": 20}})";
+  EXPECT_EQ(cli("process " + casePath().string() + " --out " + (*dir_ / "bad").string() +
+                    " --params " + (*dir_ / "bad.json").string() + " --no-cache --quiet",
+                &log),
+            1);
+  EXPECT_NE(log.find("vortices.lambda2_level_1_per_s2"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(*dir_ / "bad"));
+  EXPECT_EQ(cli("process " + casePath().string() + " --out x --filter magic --no-cache", &log), 2);
+  EXPECT_NE(log.find("filter.method"), std::string::npos) << log;
+
+  ASSERT_EQ(cli("process " + casePath().string() + " --out " + (*dir_ / "early").string() +
+                    " --last-stage correction --no-cache --quiet",
+                &log),
+            0)
+      << log;
+  EXPECT_TRUE(fs::exists(*dir_ / "early" / "study.pvd"));
+  EXPECT_FALSE(fs::exists(*dir_ / "early" / "segmentation.vti"));
+  const auto metrics = readJson(*dir_ / "early" / "metrics.json");
+  EXPECT_FALSE(metrics.contains("vortices"));
+  EXPECT_EQ(readJson(*dir_ / "early" / "parameters.json")["last_stage"], "correction");
+}

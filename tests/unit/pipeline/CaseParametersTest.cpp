@@ -1,0 +1,122 @@
+// Parameters: the JSON round trip, and bad values named by their key.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <thread>
+
+#include "TestSupport.h"
+#include "flowlens/core/Error.h"
+#include "flowlens/pipeline/CaseParameters.h"
+#include "flowlens/pipeline/StageCache.h"
+
+using namespace flowlens;
+using namespace flowlens::pipeline;
+
+namespace {
+
+std::string errorOf(const nlohmann::json& j) {
+  try {
+    parametersFromJson(j, "p.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(CaseParameters, EveryValueSurvivesTheJsonRoundTrip) {
+  CaseParameters p;
+  p.import.vencOverrideCmS = {150.0};
+  p.import.flip = {true, false, true};
+  p.correction.unwrap.method = preprocess::UnwrapMethod::Temporal;
+  p.correction.eddy->order = 3;
+  p.correction.eddy->mask.noiseFactor = 2.5;
+  p.segmentation.method = segment::ThresholdMethod::Percentile;
+  p.segmentation.parameter = 97.0;
+  p.surface.decimation = 0.3;
+  p.filter.method = FilterMethod::Gaussian;
+  p.filter.podModes = PodModeRule::Count;
+  p.filter.podModeCount = 4;
+  p.derivatives.method = analysis::DerivativeMethod::GaussianDerivative;
+  p.vortices.lambda2Level1PerS2 = -250.0;
+  p.vortices.residualVorticity = false;
+  p.quantification.rrIntervalMs = 900.0;
+  p.quantification.planes.push_back({"ascending", {1, 2, 3}, {0, 0, 1}, 15.0});
+  p.lastStage = LastStage::Segmentation;
+  const nlohmann::json j = toJson(p);
+  const CaseParameters back = parametersFromJson(j, "test");
+  EXPECT_EQ(toJson(back), j);
+  EXPECT_EQ(back.filter.podModeCount, 4);
+  EXPECT_EQ(back.quantification.planes.at(0).name, "ascending");
+  // No eddy correction is spelled null, and survives too.
+  p.correction.eddy.reset();
+  EXPECT_FALSE(parametersFromJson(toJson(p), "test").correction.eddy.has_value());
+  // An empty object is the defaults.
+  EXPECT_EQ(toJson(parametersFromJson(nlohmann::json::object(), "test")), toJson(CaseParameters{}));
+}
+
+TEST(CaseParameters, UnknownKeysWrongTypesAndOutOfRangeValuesNameTheKey) {
+  EXPECT_NE(errorOf({{"vortices", {{"lambda2_levle", -3}}}}).find("'vortices.lambda2_levle'"),
+            std::string::npos);
+  EXPECT_NE(errorOf({{"filter", {{"pod_mode_count", "three"}}}}).find("'filter.pod_mode_count'"),
+            std::string::npos);
+  EXPECT_NE(errorOf({{"correction", {{"eddy", {{"order", 4}}}}}}).find("correction.eddy.order"),
+            std::string::npos);
+  EXPECT_NE(errorOf({{"vortices", {{"lambda2_level_1_per_s2", 5.0}}}}).find("must be negative"),
+            std::string::npos);
+  EXPECT_NE(errorOf({{"segmentation", {{"threshold", "magic"}}}}).find("segmentation.threshold"),
+            std::string::npos);
+  EXPECT_NE(errorOf({{"quantification", {{"planes", {{{"normal_lps", {0, 0, 0}}}}}}}})
+                .find("quantification.planes[0].normal_lps"),
+            std::string::npos);
+  EXPECT_NE(errorOf({{"version", 2}}).find("p.json"), std::string::npos);
+  EXPECT_NE(errorOf({{"filter", 3}}).find("'filter' must be an object"), std::string::npos);
+}
+
+TEST(StageCache, KeysFollowInputsAndParameters) {
+  test::TempDir dir("stage-cache");
+  std::filesystem::create_directories(dir / "in" / "sub");
+  std::ofstream(dir / "in" / "sub" / "a.dcm") << "abc";
+  const std::string before = inputFingerprint(dir / "in");
+  EXPECT_EQ(inputFingerprint(dir / "in"), before);
+  std::ofstream(dir / "in" / "sub" / "a.dcm") << "abcd";  // size changes
+  EXPECT_NE(inputFingerprint(dir / "in"), before);
+  const std::string sized = inputFingerprint(dir / "in");
+  std::filesystem::last_write_time(
+      dir / "in" / "sub" / "a.dcm",
+      std::filesystem::last_write_time(dir / "in" / "sub" / "a.dcm") + std::chrono::seconds(5));
+  EXPECT_NE(inputFingerprint(dir / "in"), sized);  // same size, touched
+  EXPECT_THROW(inputFingerprint(dir / "none"), InputError);
+
+  const auto k1 = stageKey("segmentation", "abc", {{"threshold", "otsu"}});
+  EXPECT_EQ(stageKey("segmentation", "abc", {{"threshold", "otsu"}}), k1);
+  EXPECT_NE(stageKey("segmentation", "abd", {{"threshold", "otsu"}}), k1);
+  EXPECT_NE(stageKey("segmentation", "abc", {{"threshold", "percentile"}}), k1);
+  EXPECT_NE(stageKey("correction", "abc", {{"threshold", "otsu"}}), k1);
+}
+
+TEST(StageCache, StoresFindsAndEvictsTheLeastRecentlyUsed) {
+  test::TempDir dir("stage-cache-evict");
+  std::filesystem::create_directories(dir / "work" / "frames");
+  std::ofstream(dir / "work" / "frames" / "f.vti") << std::string(1000, 'x');
+  std::ofstream(dir / "work" / "r.json") << "{}";
+  const StageCache cache(dir / "cache", 2500);  // room for two entries of 1002 bytes
+  EXPECT_FALSE(cache.find("s", "1"));
+  ASSERT_TRUE(cache.store("s", "1", dir / "work", {"frames", "r.json"}));
+  ASSERT_TRUE(cache.find("s", "1"));
+  EXPECT_TRUE(std::filesystem::exists(*cache.find("s", "1") / "frames" / "f.vti"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(cache.store("s", "2", dir / "work", {"frames", "r.json"}));
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(cache.find("s", "1"));  // now 1 is the most recently used
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(cache.store("s", "3", dir / "work", {"frames", "r.json"}));
+  EXPECT_TRUE(cache.find("s", "1"));
+  EXPECT_FALSE(cache.find("s", "2"));  // evicted
+  EXPECT_TRUE(cache.find("s", "3"));
+  const StageCache disabled(std::nullopt);
+  EXPECT_FALSE(disabled.store("s", "1", dir / "work", {"r.json"}));
+  EXPECT_FALSE(disabled.find("s", "1"));
+}
