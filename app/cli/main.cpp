@@ -25,11 +25,18 @@ commands:
   import DIR --out OUT [--venc ...] [--flip ...] [--study UID]
       writes OUT/study.pvd, OUT/frames/frame_NNN.vti (velocity cm/s along LPS, magnitude) and
       OUT/study.json
-  process INPUT --out OUT [--unwrap auto|laplacian4d|temporal|none] [--eddy-order -1..3 (1)]
-          [--temporal-weight 2] [--signal-fraction 0.15] [--no-robust] [--venc ...] [--flip ...]
-      INPUT is a DICOM directory or an imported study; unwraps, then removes the eddy-current
-      background; writes the corrected study (with wrap_count per frame), OUT/static_mask.vti
-      (static_mask, background_velocity cm/s) and OUT/correction.json
+  process INPUT --out OUT [--params FILE] [--cache DIR | --no-cache] [--cache-max-gb 8]
+          [--unwrap auto|laplacian4d|temporal|none] [--eddy-order -1..3 (1)]
+          [--temporal-weight 2] [--signal-fraction 0.15] [--no-robust]
+          [--threshold above-noise|otsu|fraction-of-max|percentile] [--threshold-parameter 1.4]
+          [--filter pod|gaussian|none] [--pod-modes noise|energy|N] [--pod-energy 0.9]
+          [--gaussian-sigma VOXELS] [--derivatives central|gaussian] [--derivative-sigma 1]
+          [--lambda2-level L (1/s^2)] [--lambda2-relative 3] [--no-residual-vorticity]
+          [--plane L,P,S,nL,nP,nS,RADIUS (mm)] [--rr-interval MS]
+          [--last-stage correction|segmentation|all] [--venc ...] [--flip ...] [--study UID]
+      INPUT is a DICOM directory or an imported study: correction, segmentation, POD filter,
+      lambda2 / residual vorticity, vortex regions and surfaces, kinetic energy, plane flow;
+      writes OUT/parameters.json, OUT/metrics.json and the files in docs/outputs.md
 )";
 
 }  // namespace
