@@ -33,6 +33,7 @@ add_subdirectory(modules/preprocess)
 add_subdirectory(modules/analysis)
 add_subdirectory(modules/segment)
 add_subdirectory(modules/dicom)
+add_subdirectory(modules/render)
 add_subdirectory(modules/pipeline)
 add_subdirectory(app/cli)
 

@@ -10,7 +10,7 @@ packages=(
   libdcmtk-dev libcharls-dev libopenjp2-7-dev libeigen3-dev libglm-dev libfftw3-dev
   nlohmann-json3-dev libvtk9-dev libinsighttoolkit5-dev libgdcm-tools
   # rendering and the workstation (later stages)
-  libegl-dev libosmesa6-dev libgl-dev qt6-base-dev libqt6opengl6-dev qt6-charts-dev
+  libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev libgl-dev qt6-base-dev libqt6opengl6-dev qt6-charts-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   dcmtk dcm2niix dicom3tools python3-pydicom python3-numpy python3-skimage

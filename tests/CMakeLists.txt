@@ -51,3 +51,6 @@ flowlens_add_gtest(preprocess_tests
 flowlens_add_gtest(pipeline_tests
   SOURCES unit/pipeline/CaseParametersTest.cpp
   DEPS FlowLens::pipeline flowlens_test_support)
+flowlens_add_gtest(render_tests
+  SOURCES render/RendererTest.cpp render/RenderTestSupport.cpp
+  DEPS FlowLens::render)

@@ -1,0 +1,33 @@
+#pragma once
+// What the renderer draws: triangle meshes in LPS mm with a colour each, and the RGBA image it
+// returns.
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+#include "flowlens/core/TriangleMesh.h"
+
+namespace flowlens::render {
+
+struct SceneMesh {
+  std::string name;                    // for messages ("vessel", "lambda2 vortices")
+  TriangleMesh mesh;                   // LPS mm, per-vertex unit normals
+  glm::vec3 colour{0.8f, 0.8f, 0.8f};  // linear RGB 0..1
+};
+
+struct Scene {
+  std::vector<SceneMesh> meshes;
+  // Bounding box of every point (LPS mm); a unit box at the origin when empty.
+  std::pair<glm::vec3, glm::vec3> bounds() const;
+};
+
+// 8-bit RGBA, row 0 at the top of the image.
+struct RgbaImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> pixels;  // width * height * 4
+  const std::uint8_t* at(int x, int y) const { return &pixels[4 * (std::size_t(y) * width + x)]; }
+};
+
+}  // namespace flowlens::render

@@ -1,0 +1,72 @@
+#include "flowlens/render/Camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "flowlens/render/GlContext.h"
+
+namespace flowlens::render {
+
+ViewPreset parseViewPreset(const std::string& name) {
+  if (name == "anterior") return ViewPreset::Anterior;
+  if (name == "posterior") return ViewPreset::Posterior;
+  if (name == "left") return ViewPreset::Left;
+  if (name == "right") return ViewPreset::Right;
+  if (name == "superior") return ViewPreset::Superior;
+  if (name == "inferior") return ViewPreset::Inferior;
+  throw RenderError("unknown view '" + name +
+                    "' (known: anterior, posterior, left, right, superior, inferior)");
+}
+
+Camera Camera::fit(ViewPreset preset, const glm::vec3& low, const glm::vec3& high) {
+  Camera c;
+  const glm::vec3 L(1, 0, 0), P(0, 1, 0), S(0, 0, 1);
+  switch (preset) {
+    case ViewPreset::Anterior:
+      c.eyeDirection = -P, c.up = S;
+      break;
+    case ViewPreset::Posterior:
+      c.eyeDirection = P, c.up = S;
+      break;
+    case ViewPreset::Left:
+      c.eyeDirection = L, c.up = S;
+      break;
+    case ViewPreset::Right:
+      c.eyeDirection = -L, c.up = S;
+      break;
+    case ViewPreset::Superior:
+      c.eyeDirection = S, c.up = -P;
+      break;
+    case ViewPreset::Inferior:
+      c.eyeDirection = -S, c.up = -P;
+      break;
+  }
+  c.targetLps = 0.5f * (low + high);
+  const float radius = std::max(0.5f * glm::length(high - low), 1.0f);
+  c.distanceMm = 1.05f * radius / std::sin(glm::radians(0.5f * c.fieldOfViewDeg));
+  return c;
+}
+
+void Camera::orbit(float azimuthDeg, float elevationDeg) {
+  const glm::mat4 yaw = glm::rotate(glm::mat4(1.0f), glm::radians(azimuthDeg), up);
+  eyeDirection = glm::normalize(glm::vec3(yaw * glm::vec4(eyeDirection, 0.0f)));
+  const glm::vec3 right = glm::normalize(glm::cross(up, eyeDirection));
+  const glm::mat4 pitch = glm::rotate(glm::mat4(1.0f), glm::radians(elevationDeg), right);
+  eyeDirection = glm::normalize(glm::vec3(pitch * glm::vec4(eyeDirection, 0.0f)));
+  up = glm::normalize(glm::vec3(pitch * glm::vec4(up, 0.0f)));
+}
+
+void Camera::zoom(float factor) {
+  if (factor > 0.0f) distanceMm /= factor;
+}
+
+glm::mat4 Camera::view() const { return glm::lookAt(eyeLps(), targetLps, up); }
+
+glm::mat4 Camera::projection(float aspect, float sceneRadiusMm) const {
+  const float nearPlane = std::max(0.01f * distanceMm, distanceMm - 1.5f * sceneRadiusMm);
+  const float farPlane = distanceMm + 1.5f * sceneRadiusMm;
+  return glm::perspective(glm::radians(fieldOfViewDeg), aspect, nearPlane, farPlane);
+}
+
+}  // namespace flowlens::render

@@ -1,0 +1,79 @@
+#include "ShaderProgram.h"
+
+#include <glm/gtc/type_ptr.hpp>
+#include <sstream>
+
+#include "flowlens/render/GlContext.h"
+
+namespace flowlens::render::detail {
+namespace {
+
+std::string withIncludes(std::string_view name) {
+  std::istringstream in{std::string(embeddedShader(name))};
+  std::string out, line;
+  while (std::getline(in, line)) {
+    const auto at = line.find("#include \"");
+    if (at == 0) {
+      const auto end = line.find('"', 10);
+      out += std::string(embeddedShader(line.substr(10, end - 10))) + "\n";
+    } else {
+      out += line + "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+ShaderProgram::ShaderProgram(const GlFunctions& gl,
+                             const std::vector<std::pair<GLenum, std::string>>& stages)
+    : gl_(gl), program_(gl.CreateProgram()) {
+  std::vector<GLuint> shaders;
+  for (const auto& [stage, file] : stages) {
+    const std::string source = withIncludes(file);
+    const char* text = source.c_str();
+    const GLuint shader = gl.CreateShader(stage);
+    gl.ShaderSource(shader, 1, &text, nullptr);
+    gl.CompileShader(shader);
+    GLint ok = 0;
+    gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char log[4096];
+      gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
+      gl.DeleteShader(shader);
+      throw RenderError("shader " + file + " does not compile: " + log);
+    }
+    gl.AttachShader(program_, shader);
+    shaders.push_back(shader);
+  }
+  gl.LinkProgram(program_);
+  for (GLuint s : shaders) gl.DeleteShader(s);
+  GLint ok = 0;
+  gl.GetProgramiv(program_, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    gl.GetProgramInfoLog(program_, sizeof log, nullptr, log);
+    throw RenderError("shader program (" + stages.front().second + ", ...) does not link: " + log);
+  }
+}
+
+ShaderProgram::~ShaderProgram() { gl_.DeleteProgram(program_); }
+
+GLint ShaderProgram::location(const char* name) const {
+  return gl_.GetUniformLocation(program_, name);
+}
+void ShaderProgram::set(const char* name, int value) const { gl_.Uniform1i(location(name), value); }
+void ShaderProgram::set(const char* name, unsigned value) const {
+  gl_.Uniform1ui(location(name), value);
+}
+void ShaderProgram::set(const char* name, float value) const {
+  gl_.Uniform1f(location(name), value);
+}
+void ShaderProgram::set(const char* name, const glm::vec3& v) const {
+  gl_.Uniform3f(location(name), v.x, v.y, v.z);
+}
+void ShaderProgram::set(const char* name, const glm::mat4& m) const {
+  gl_.UniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(m));
+}
+
+}  // namespace flowlens::render::detail

@@ -1,0 +1,16 @@
+#version 450 core
+// Triangle meshes in patient space (LPS mm) to view space; the view matrix is rigid, so its
+// upper 3x3 transforms normals too.
+layout(location = 0) in vec3 positionLps;
+layout(location = 1) in vec3 normalLps;
+uniform mat4 viewMatrix;
+uniform mat4 projectionMatrix;
+out vec3 viewPosition;
+out vec3 viewNormal;
+
+void main() {
+  vec4 v = viewMatrix * vec4(positionLps, 1.0);
+  viewPosition = v.xyz;
+  viewNormal = mat3(viewMatrix) * normalLps;
+  gl_Position = projectionMatrix * v;
+}
