@@ -5,6 +5,7 @@
 #include "fragment_layout.glsl"
 in vec3 viewPosition;
 in vec3 viewNormal;
+flat in uint component;
 uniform uint meshId;
 uniform int imageWidth;
 uniform int imageHeight;
@@ -14,13 +15,20 @@ layout(std430, binding = 1) buffer Heads { uint heads[]; };
 layout(std430, binding = 2) buffer Fragments { Fragment fragments[]; };
 
 void main() {
+  // Derivatives first: every invocation of the quad must reach them.
+  float depth = -viewPosition.z;
+  vec2 gradient = vec2(dFdx(depth), -dFdy(depth));  // rows run down, GL's y up
   uint index = atomicAdd(fragmentCount, 1u);
   if (index >= capacity) return;
   int x = int(gl_FragCoord.x);
   int y = imageHeight - 1 - int(gl_FragCoord.y);  // row 0 at the top, as in the images
   uint pixel = uint(y * imageWidth + x);
-  fragments[index].normalDepth = vec4(normalize(viewNormal), -viewPosition.z);
+  vec3 n = normalize(viewNormal);
+  fragments[index].normalDepth = vec4(n, depth);
+  fragments[index].depthGradient = gradient;
+  fragments[index].facing = abs(dot(n, normalize(-viewPosition)));
   fragments[index].mesh = meshId;
+  fragments[index].component = component;
   fragments[index].primitive = uint(gl_PrimitiveID);
   fragments[index].unused = 0u;
   fragments[index].next = atomicExchange(heads[pixel], index);

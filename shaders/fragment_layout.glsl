@@ -1,11 +1,13 @@
 // Shared by the illustration-buffer passes (included by text): one stored surface fragment,
-// 32 bytes in std430. normalDepth.xyz is the unit view-space normal, .w the view-space depth in
-// mm (positive in front of the eye).
+// 48 bytes in std430.
 struct Fragment {
-  vec4 normalDepth;
-  uint mesh;
-  uint next;       // fill: the next fragment of the pixel's list; END when it is the last
-  uint primitive;  // the triangle, for deterministic ordering of equal depths
+  vec4 normalDepth;    // xyz: unit view-space normal as interpolated; w: view-space depth, mm
+  vec2 depthGradient;  // d depth / d column and d depth / d row (rows run down), mm per pixel
+  float facing;        // |n . v|, v the unit direction to the eye
+  uint mesh;           // index into the scene's meshes
+  uint component;      // connected component over all meshes (links never cross them)
+  uint primitive;      // the triangle, for a deterministic order of equal depths
+  uint next;           // fill: the next fragment of the pixel's list; END for the last
   uint unused;
 };
 const uint END = 0xFFFFFFFFu;

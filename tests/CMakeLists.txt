@@ -52,5 +52,5 @@ flowlens_add_gtest(pipeline_tests
   SOURCES unit/pipeline/CaseParametersTest.cpp
   DEPS FlowLens::pipeline flowlens_test_support)
 flowlens_add_gtest(render_tests
-  SOURCES render/RendererTest.cpp render/RenderTestSupport.cpp
+  SOURCES render/RendererTest.cpp render/TransparencyTest.cpp render/RenderTestSupport.cpp
   DEPS FlowLens::render)

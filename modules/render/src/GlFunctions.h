@@ -50,6 +50,7 @@ namespace flowlens::render::detail {
   X(PFNGLENABLEVERTEXARRAYATTRIBPROC, EnableVertexArrayAttrib)           \
   X(PFNGLVERTEXARRAYATTRIBFORMATPROC, VertexArrayAttribFormat)           \
   X(PFNGLVERTEXARRAYATTRIBBINDINGPROC, VertexArrayAttribBinding)         \
+  X(PFNGLVERTEXARRAYATTRIBIFORMATPROC, VertexArrayAttribIFormat)         \
   X(PFNGLCREATESHADERPROC, CreateShader)                                 \
   X(PFNGLSHADERSOURCEPROC, ShaderSource)                                 \
   X(PFNGLCOMPILESHADERPROC, CompileShader)                               \

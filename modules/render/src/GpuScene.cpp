@@ -1,12 +1,45 @@
 #include "GpuScene.h"
 
+#include <algorithm>
 #include <cstring>
+#include <numeric>
 
 #include "flowlens/render/GlContext.h"
 
 namespace flowlens::render::detail {
 
+namespace {
+
+// Connected components of a mesh's vertices through its triangles, numbered from `first`.
+std::vector<std::uint32_t> componentOfVertex(const TriangleMesh& mesh, std::uint32_t first,
+                                             std::uint32_t& count) {
+  std::vector<std::uint32_t> parent(mesh.pointsLps.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  const auto find = [&](std::uint32_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (const auto& t : mesh.triangles) {
+    for (int k = 1; k < 3; ++k) {
+      const auto a = find(t[0]), b = find(t[k]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  std::vector<std::uint32_t> id(parent.size());
+  std::vector<std::uint32_t> numberOfRoot(parent.size(), 0xFFFFFFFFu);
+  count = 0;
+  for (std::uint32_t v = 0; v < parent.size(); ++v) {
+    const auto root = find(v);
+    if (numberOfRoot[root] == 0xFFFFFFFFu) numberOfRoot[root] = count++;
+    id[v] = first + numberOfRoot[root];
+  }
+  return id;
+}
+
+}  // namespace
+
 GpuScene::GpuScene(const GlFunctions& gl, const Scene& scene) : gl_(gl) {
+  std::uint32_t nextComponent = 0;
   for (const auto& m : scene.meshes) {
     const auto& mesh = m.mesh;
     if (mesh.normals.size() != mesh.pointsLps.size())
@@ -26,8 +59,15 @@ GpuScene::GpuScene(const GlFunctions& gl, const Scene& scene) : gl_(gl) {
         indices.push_back(i);
       }
     }
+    std::uint32_t components = 0;
+    const auto component = componentOfVertex(mesh, nextComponent, components);
+    nextComponent += components;
     Mesh g;
     g.indexCount = static_cast<GLsizei>(indices.size());
+    gl.CreateBuffers(1, &g.components);
+    gl.NamedBufferData(g.components,
+                       static_cast<GLsizeiptr>(std::max<std::size_t>(component.size(), 1) * 4),
+                       component.empty() ? nullptr : component.data(), GL_STATIC_DRAW);
     gl.CreateBuffers(1, &g.vertices);
     gl.NamedBufferData(g.vertices, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
                        interleaved.data(), GL_STATIC_DRAW);
@@ -43,6 +83,10 @@ GpuScene::GpuScene(const GlFunctions& gl, const Scene& scene) : gl_(gl) {
                                  attribute * 3 * sizeof(float));
       gl.VertexArrayAttribBinding(g.vertexArray, attribute, 0);
     }
+    gl.VertexArrayVertexBuffer(g.vertexArray, 1, g.components, 0, sizeof(std::uint32_t));
+    gl.EnableVertexArrayAttrib(g.vertexArray, 2);
+    gl.VertexArrayAttribIFormat(g.vertexArray, 2, 1, GL_UNSIGNED_INT, 0);
+    gl.VertexArrayAttribBinding(g.vertexArray, 2, 1);
     meshes_.push_back(g);
   }
 }
@@ -52,6 +96,7 @@ GpuScene::~GpuScene() {
     gl_.DeleteVertexArrays(1, &m.vertexArray);
     gl_.DeleteBuffers(1, &m.vertices);
     gl_.DeleteBuffers(1, &m.indices);
+    gl_.DeleteBuffers(1, &m.components);
   }
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Internal: a scene's meshes in GPU buffers (interleaved LPS position and normal, 32-bit
-// indices), and an offscreen RGBA8 + depth framebuffer of a given size.
+// indices, and per vertex the number of its connected component, counted over all meshes), and
+// an offscreen RGBA8 + depth framebuffer of a given size.
 
 #include <vector>
 
@@ -20,7 +21,7 @@ class GpuScene {
 
  private:
   struct Mesh {
-    GLuint vertexArray = 0, vertices = 0, indices = 0;
+    GLuint vertexArray = 0, vertices = 0, indices = 0, components = 0;
     GLsizei indexCount = 0;
   };
   const GlFunctions& gl_;

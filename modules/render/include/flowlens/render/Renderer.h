@@ -1,6 +1,7 @@
 #pragma once
-// The FlowLens renderer on one OpenGL 4.5 core context: opaque shading, and the illustration
-// buffer of thesis chapter 7 (every surface fragment of every pixel, sorted by depth).
+// The FlowLens renderer on one OpenGL 4.5 core context: opaque shading, the illustration buffer
+// of thesis chapter 7 (every surface fragment of every pixel, sorted, linked to its surface
+// neighbours) and the transparency styles of chapter 8 on it.
 
 #include <cstdint>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "flowlens/render/Camera.h"
 #include "flowlens/render/GlContext.h"
 #include "flowlens/render/Scene.h"
+#include "flowlens/render/Transparency.h"
 
 namespace flowlens::render {
 
@@ -17,10 +19,13 @@ enum class OpaqueStyle { Phong, Gooch };
 
 // One surface fragment as the illustration buffer holds it.
 struct Fragment {
-  float depthMm = 0.0f;         // view-space depth (distance along the view axis), mm
-  glm::vec3 normalView{0.0f};   // unit normal in view space (as interpolated, not flipped)
-  std::uint32_t mesh = 0;       // index into Scene::meshes
-  std::uint32_t primitive = 0;  // triangle index within the mesh
+  float depthMm = 0.0f;           // view-space depth (distance along the view axis), mm
+  glm::vec3 normalView{0.0f};     // unit normal in view space (as interpolated, not flipped)
+  glm::vec2 depthGradient{0.0f};  // d depth / d column, d depth / d row (rows down), mm/pixel
+  float facing = 0.0f;            // |n . v|, v the unit direction to the eye
+  std::uint32_t mesh = 0;         // index into Scene::meshes
+  std::uint32_t component = 0;    // connected component, numbered over all meshes
+  std::uint32_t primitive = 0;    // triangle index within the mesh
 };
 
 // The sorted illustration buffer read back: the fragments of pixel p = y * width + x (row 0 at
@@ -33,10 +38,24 @@ struct FragmentLayers {
   std::size_t capacityUsed = 0;  // fragments the buffer had room for in the last pass
 };
 
+// A transparent rendering: the image, its colours before 8-bit rounding, and, when asked for,
+// the buffer behind it (fragments, links, and alpha, beta, gamma after the diffusion).
+struct TransparentRendering {
+  RgbaImage image;
+  std::vector<glm::vec3> colour;  // per pixel, linear 0..1
+  FragmentLayers layers;
+  std::vector<NeighbourLinks> neighbours;  // per fragment of `layers`
+  std::vector<glm::vec3> fields;           // per fragment: alpha, beta, gamma (before profile)
+  PassTimes times;
+};
+
+// The radius r of the scene's bounding sphere (mm), which normalises eps_z (Eq. 12).
+float boundingRadius(const Scene& scene);
+
 class Renderer {
  public:
-  // Loads the GL functions through `context` (which must stay alive and current) and builds the
-  // shaders. Throws RenderError.
+  // Loads the GL functions through `context` (which must stay alive) and builds the shaders.
+  // Throws RenderError.
   explicit Renderer(GlContext& context);
   ~Renderer();
   Renderer(const Renderer&) = delete;
@@ -54,6 +73,14 @@ class Renderer {
   // more than 128 layers or the fragments exceed the storage-block limit.
   FragmentLayers captureFragments(const Scene& scene, const Camera& camera, int width, int height,
                                   std::size_t initialCapacity = 0);
+
+  // Fill, sort, connect, initialise, diffuse and compose (thesis chapters 7 and 8) with the
+  // style and parameters given. `readBack` also returns the buffer (for tests and the CPU
+  // reference). Throws RenderError as captureFragments does.
+  TransparentRendering renderTransparent(const Scene& scene, const Camera& camera, int width,
+                                         int height, const TransparencyParameters& parameters,
+                                         const glm::vec3& background = glm::vec3(1.0f),
+                                         bool readBack = false);
 
  private:
   struct Impl;

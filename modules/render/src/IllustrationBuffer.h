@@ -1,0 +1,56 @@
+#pragma once
+// Internal: the GPU side of one illustration-buffer frame: its storage buffers and the passes
+// fill, sort, connect, initialise, solve and compose (shaders/*.comp.glsl, fill.frag.glsl).
+
+#include <vector>
+
+#include "GlFunctions.h"
+#include "GpuScene.h"
+#include "ShaderProgram.h"
+#include "flowlens/render/Renderer.h"
+
+namespace flowlens::render::detail {
+
+struct IllustrationPrograms {
+  explicit IllustrationPrograms(const GlFunctions& gl);
+  ShaderProgram fill, sort, connect, initialise, solve, compose;
+};
+
+class IllustrationBuffer {
+ public:
+  IllustrationBuffer(const GlFunctions& gl, const IllustrationPrograms& programs, int width,
+                     int height, std::size_t storageLimitBytes);
+  ~IllustrationBuffer();
+  IllustrationBuffer(const IllustrationBuffer&) = delete;
+  IllustrationBuffer& operator=(const IllustrationBuffer&) = delete;
+
+  // Fill and sort; `times` gets clear, fill and sort. Returns the number of fill passes.
+  int build(const Scene& scene, const GpuScene& meshes, const Camera& camera,
+            std::size_t initialCapacity, PassTimes& times);
+  void connect(float sceneRadius, const TransparencyParameters& p, PassTimes& times);
+  void initialiseAndSolve(const TransparencyParameters& p, PassTimes& times);
+  std::vector<glm::vec3> compose(const TransparencyParameters& p,
+                                 const std::vector<glm::vec3>& meshColours,
+                                 const glm::vec3& background, PassTimes& times);
+
+  FragmentLayers readLayers() const;
+  std::vector<NeighbourLinks> readNeighbours() const;
+  std::vector<glm::vec3> readFields() const;
+  std::size_t fragmentCount() const { return total_; }
+  std::size_t capacity() const { return capacity_; }
+
+ private:
+  GLuint makeBuffer(std::size_t bytes);
+  void bindCommon() const;
+  const GlFunctions& gl_;
+  const IllustrationPrograms& programs_;
+  int width_, height_;
+  std::size_t limitFragments_;
+  std::size_t total_ = 0, capacity_ = 0;
+  GLuint counters_ = 0, heads_ = 0, unsorted_ = 0, sorted_ = 0, first_ = 0, count_ = 0;
+  GLuint neighbours_ = 0, fields_[2] = {0, 0}, flags_ = 0, meshColours_ = 0, colours_ = 0;
+  int currentFields_ = 0;  // which of fields_ holds the latest values
+  std::vector<GLuint> owned_;
+};
+
+}  // namespace flowlens::render::detail
