@@ -52,7 +52,7 @@ std::vector<glm::vec2> projectedOutline(const Camera& camera, float radius, floa
   std::vector<glm::vec2> out;
   for (const auto& p : points) {
     const glm::vec4 c = m * glm::vec4(p, 1.0f);
-    out.push_back({(c.x / c.w * 0.5f + 0.5f) * w, (0.5f - c.y / c.w * 0.5f) * h});
+    out.push_back({(c.x / c.w * 0.5f + 0.5f) * float(w), (0.5f - c.y / c.w * 0.5f) * float(h)});
   }
   return out;
 }
