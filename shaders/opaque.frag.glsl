@@ -4,6 +4,7 @@ in vec3 viewPosition;
 in vec3 viewNormal;
 uniform vec3 baseColour;
 uniform int style;
+uniform float opacity;  // 1 for opaque rendering; below 1 for plain (unsorted) alpha blending
 out vec4 colour;
 
 void main() {
@@ -14,7 +15,7 @@ void main() {
   float specular = pow(max(dot(n, h), 0.0), 40.0);
   if (style == 0) {
     float diffuse = max(dot(n, v), 0.0);
-    colour = vec4(baseColour * (0.15 + 0.85 * diffuse) + vec3(0.25 * specular), 1.0);
+    colour = vec4(baseColour * (0.15 + 0.85 * diffuse) + vec3(0.25 * specular), opacity);
   } else {
     // Gooch et al. 1998: blend from a cool to a warm tone by the facing towards a light above
     // and to the left of the viewer; silhouettes stay readable without dark shadows.
@@ -22,6 +23,6 @@ void main() {
     vec3 warm = vec3(0.45, 0.45, 0.0) + 0.6 * baseColour;
     vec3 light = normalize(vec3(-0.4, 0.6, 0.7));
     float t = 0.5 * (1.0 + dot(n, light));
-    colour = vec4(mix(cool, warm, t) + vec3(0.2 * specular), 1.0);
+    colour = vec4(mix(cool, warm, t) + vec3(0.2 * specular), opacity);
   }
 }

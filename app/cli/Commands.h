@@ -11,5 +11,6 @@ int runPhantom(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 int runImport(const std::vector<std::string>& args);
 int runProcess(const std::vector<std::string>& args);
+int runRender(const std::vector<std::string>& args);
 
 }  // namespace flowlens::cli

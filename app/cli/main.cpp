@@ -37,6 +37,14 @@ commands:
       INPUT is a DICOM directory or an imported study: correction, segmentation, POD filter,
       lambda2 / residual vorticity, vortex regions and surfaces, kinetic energy, plane flow;
       writes OUT/parameters.json, OUT/metrics.json and the files in docs/outputs.md
+  render INPUT... --out FILE.png [--style smart|constant|angle|normal-variation|blended|phong|gooch]
+          [--view anterior|posterior|left|right|superior|inferior] [--azimuth 0] [--elevation 0]
+          (degrees) [--zoom 1] [--size 800x600] [--frame N] [--no-vortices] [--context egl|osmesa]
+          [--s 0.5] [--iterations 20] [--lambda-alpha 1] [--lambda-beta 0.05] [--lambda-gamma 0.1]
+          [--profile none|exponential|power] [--p 1] [--alpha-init adaptive|constant]
+          [--opacity 0.4 (blended)]
+      INPUT is a processed case (its vessel surface and the lambda2 vortex surfaces of frame N,
+      default the frame with the largest vortex volume) or .vtp files; writes a PNG
 )";
 
 }  // namespace
@@ -53,6 +61,7 @@ int main(int argc, char** argv) {
     if (command == "info") return flowlens::cli::runInfo(args);
     if (command == "import") return flowlens::cli::runImport(args);
     if (command == "process") return flowlens::cli::runProcess(args);
+    if (command == "render") return flowlens::cli::runRender(args);
     throw flowlens::cli::UsageError("unknown command '" + command + "'");
   } catch (const flowlens::cli::UsageError& e) {
     std::cerr << "flowlens-cli: " << e.what() << "\n\n" << kUsage;

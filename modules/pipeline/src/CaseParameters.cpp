@@ -205,7 +205,7 @@ json vorticesJson(const VortexParameters& v) {
           {"residual_vorticity", v.residualVorticity},
           {"residual_vorticity_level_1_per_s", optionalJson(v.residualVorticityLevel1PerS)},
           {"residual_vorticity_relative_level", v.residualVorticityRelativeLevel},
-          {"min_region_voxels", v.minRegionVoxels}};
+          {"min_region_volume_ml", v.minRegionVolumeMl}};
 }
 
 json quantificationJson(const QuantificationParameters& q) {
@@ -304,7 +304,7 @@ void readVortices(Section s, VortexParameters& v) {
   s.get("residual_vorticity", v.residualVorticity);
   s.get("residual_vorticity_level_1_per_s", v.residualVorticityLevel1PerS);
   s.get("residual_vorticity_relative_level", v.residualVorticityRelativeLevel);
-  s.get("min_region_voxels", v.minRegionVoxels);
+  s.get("min_region_volume_ml", v.minRegionVolumeMl);
   s.require(!v.lambda2Level1PerS2 || *v.lambda2Level1PerS2 < 0.0, "lambda2_level_1_per_s2",
             "must be negative (null: relative)");
   s.require(v.lambda2RelativeLevel > 0.0, "lambda2_relative_level", "must be positive");
@@ -312,7 +312,7 @@ void readVortices(Section s, VortexParameters& v) {
             "residual_vorticity_level_1_per_s", "must be positive (null: relative)");
   s.require(v.residualVorticityRelativeLevel > 0.0, "residual_vorticity_relative_level",
             "must be positive");
-  s.require(v.minRegionVoxels >= 1, "min_region_voxels", "must be 1 or more");
+  s.require(v.minRegionVolumeMl >= 0.0, "min_region_volume_ml", "must be 0 or more");
   s.finish();
 }
 

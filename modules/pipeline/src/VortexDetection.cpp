@@ -1,5 +1,8 @@
 #include "VortexDetection.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "flowlens/analysis/VortexCriteria.h"
 
 namespace flowlens::pipeline::detail {
@@ -7,7 +10,9 @@ namespace {
 
 void findRegions(CriterionResult& c, const VolumeGeometry& g,
                  const std::vector<std::uint8_t>& vessel, std::optional<double> absolute,
-                 double relative, int minVoxels) {
+                 double relative, double minVolumeMl) {
+  const auto minVoxels =
+      static_cast<std::size_t>(std::max(1.0, std::ceil(minVolumeMl * 1000.0 / g.spacingMm.prod())));
   std::vector<const FloatVolume*> frames;
   for (const auto& f : c.field) frames.push_back(&f);
   c.robustScale = analysis::robustScale(frames, vessel, c.side);
@@ -21,8 +26,7 @@ void findRegions(CriterionResult& c, const VolumeGeometry& g,
       c.regions.push_back({std::vector<std::int32_t>(f.size(), 0), {}, 0.0});
       continue;
     }
-    c.regions.push_back(analysis::vortexRegions(g, f, vessel, c.level, c.side,
-                                                static_cast<std::size_t>(minVoxels)));
+    c.regions.push_back(analysis::vortexRegions(g, f, vessel, c.level, c.side, minVoxels));
   }
   c.tracks = analysis::trackVortexRegions(c.regions, true);
 }
@@ -79,10 +83,10 @@ std::vector<CriterionResult> detectVortices(const FlowSeries& s,
   }
   progress.report("vortex criteria", 1.0);
   findRegions(out[0], s.geometry, vessel, v.lambda2Level1PerS2, v.lambda2RelativeLevel,
-              v.minRegionVoxels);
+              v.minRegionVolumeMl);
   if (v.residualVorticity)
     findRegions(out[1], s.geometry, vessel, v.residualVorticityLevel1PerS,
-                v.residualVorticityRelativeLevel, v.minRegionVoxels);
+                v.residualVorticityRelativeLevel, v.minRegionVolumeMl);
   return out;
 }
 

@@ -17,6 +17,8 @@ struct Renderer::Impl {
         opaque(gl,
                {{GL_VERTEX_SHADER, "mesh.vert.glsl"}, {GL_FRAGMENT_SHADER, "opaque.frag.glsl"}}),
         illustration(gl) {}
+  RgbaImage drawShaded(const Scene& scene, const Camera& camera, int width, int height,
+                       OpaqueStyle style, const glm::vec3& background, float opacity);
   GlContext& context;
   detail::GlFunctions gl;
   detail::ShaderProgram opaque;
@@ -70,29 +72,49 @@ std::size_t Renderer::maxStorageBlockBytes() const {
 
 RgbaImage Renderer::renderOpaque(const Scene& scene, const Camera& camera, int width, int height,
                                  OpaqueStyle style, const glm::vec3& background) {
-  auto& gl = impl_->gl;
-  impl_->context.makeCurrent();
+  return impl_->drawShaded(scene, camera, width, height, style, background, 1.0f);
+}
+
+RgbaImage Renderer::renderAlphaBlended(const Scene& scene, const Camera& camera, int width,
+                                       int height, float opacity, const glm::vec3& background) {
+  if (!(opacity > 0.0f && opacity <= 1.0f)) throw RenderError("opacity must be in (0, 1]");
+  return impl_->drawShaded(scene, camera, width, height, OpaqueStyle::Phong, background, opacity);
+}
+
+RgbaImage Renderer::Impl::drawShaded(const Scene& scene, const Camera& camera, int width,
+                                     int height, OpaqueStyle style, const glm::vec3& background,
+                                     float opacity) {
+  context.makeCurrent();
   detail::OffscreenTarget target(gl, width, height);
   const detail::GpuScene meshes(gl, scene);
   target.bind();
-  gl.Enable(GL_DEPTH_TEST);
+  const bool blended = opacity < 1.0f;
+  if (blended) {
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Enable(GL_BLEND);
+    gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  } else {
+    gl.Enable(GL_DEPTH_TEST);
+    gl.Disable(GL_BLEND);
+  }
   gl.DepthFunc(GL_LESS);
   gl.DepthMask(GL_TRUE);
   gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   gl.ClearColor(background.r, background.g, background.b, 1.0f);
   gl.ClearDepth(1.0);
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const auto& p = impl_->opaque;
-  p.use();
-  p.set("viewMatrix", camera.view());
-  p.set("projectionMatrix",
-        camera.projection(float(width) / float(height), sceneRadiusAround(scene, camera)));
-  p.set("style", style == OpaqueStyle::Phong ? 0 : 1);
+  opaque.use();
+  opaque.set("viewMatrix", camera.view());
+  opaque.set("projectionMatrix",
+             camera.projection(float(width) / float(height), sceneRadiusAround(scene, camera)));
+  opaque.set("style", style == OpaqueStyle::Phong ? 0 : 1);
+  opaque.set("opacity", opacity);
   for (std::size_t m = 0; m < meshes.size(); ++m) {
-    p.set("baseColour", scene.meshes[m].colour);
+    opaque.set("baseColour", scene.meshes[m].colour);
     meshes.draw(m);
   }
   gl.Finish();
+  gl.Disable(GL_BLEND);
   return target.read();
 }
 

@@ -4,6 +4,7 @@
 
 #include "TestSupport.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/io/PngFile.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/StudyExport.h"
 #include "flowlens/io/VtiFile.h"
@@ -99,4 +100,17 @@ TEST(Vtp, TrianglesNormalsAndPointScalarsSurviveARoundTripAndBadFilesAreRefused)
   EXPECT_THROW(io::readVtp(dir / "none.vtp"), InputError);
   std::ofstream(dir / "text.vtp") << "not xml";
   EXPECT_THROW(io::readVtp(dir / "text.vtp"), InputError);
+}
+
+TEST(Png, PixelsSurviveARoundTripTopRowFirst) {
+  test::TempDir dir("png");
+  io::PngImage image{3, 2, {}};
+  for (int i = 0; i < 24; ++i) image.rgba.push_back(static_cast<std::uint8_t>(10 * i));
+  io::writePng(dir / "a.png", image);
+  const auto back = io::readPng(dir / "a.png");
+  EXPECT_EQ(back.width, 3);
+  EXPECT_EQ(back.height, 2);
+  EXPECT_EQ(back.rgba, image.rgba);
+  EXPECT_THROW(io::writePng(dir / "b.png", {3, 3, image.rgba}), std::logic_error);
+  EXPECT_THROW(io::readPng(dir / "none.png"), InputError);
 }

@@ -42,7 +42,9 @@ struct VortexParameters {
   // its robust scale).
   std::optional<double> residualVorticityLevel1PerS;
   double residualVorticityRelativeLevel = 3.0;
-  int minRegionVoxels = 4;  // smaller connected regions are dropped as noise
+  // Connected regions smaller than this are dropped as noise (ml, so that the rule does not
+  // depend on the voxel size; at least one voxel is always kept).
+  double minRegionVolumeMl = 0.1;
 };
 
 struct MeasurementPlaneParameters {
@@ -66,7 +68,9 @@ struct CaseParameters {
   segment::SegmentationOptions segmentation;
   segment::SurfaceOptions surface;
   FilterParameters filter;
-  analysis::GradientOptions derivatives;
+  // Gaussian derivatives (sigma 1 voxel) by default: at clinical SNR central differences leave
+  // lambda2 speckled (docs/methods/vortex-regions.md).
+  analysis::GradientOptions derivatives = {analysis::DerivativeMethod::GaussianDerivative, 1.0};
   VortexParameters vortices;
   QuantificationParameters quantification;
   LastStage lastStage = LastStage::All;

@@ -67,6 +67,11 @@ class Renderer {
   RgbaImage renderOpaque(const Scene& scene, const Camera& camera, int width, int height,
                          OpaqueStyle style, const glm::vec3& background = glm::vec3(1.0f));
 
+  // Plain alpha blending in drawing order (no sorting, no depth test), every surface with the
+  // same opacity: the classic constant-alpha transparency, for comparisons and benchmarks.
+  RgbaImage renderAlphaBlended(const Scene& scene, const Camera& camera, int width, int height,
+                               float opacity, const glm::vec3& background = glm::vec3(1.0f));
+
   // Fill (linked lists with an atomic counter and head exchange) and sort/compaction. The fill
   // starts with room for `initialCapacity` fragments (0: 4 per pixel); when the counter shows
   // more, the buffer is resized and the frame filled again. Throws RenderError when a pixel has

@@ -1,0 +1,192 @@
+// flowlens-cli render: a processed case (vessel surface and the lambda2 vortex surfaces of one
+// frame) or any .vtp surfaces to a PNG, headless, in one of the transparency styles.
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "CliArgs.h"
+#include "Commands.h"
+#include "flowlens/core/Error.h"
+#include "flowlens/io/PngFile.h"
+#include "flowlens/io/PvdFile.h"
+#include "flowlens/io/VtpFile.h"
+#include "flowlens/render/Renderer.h"
+
+namespace fs = std::filesystem;
+
+namespace flowlens::cli {
+namespace {
+
+// Colours of vortex tracks, one per track id (cycled): warm, saturated, apart from the vessel.
+const glm::vec3 kTrackColours[] = {{0.90f, 0.30f, 0.15f}, {0.95f, 0.65f, 0.10f},
+                                   {0.75f, 0.15f, 0.45f}, {0.55f, 0.75f, 0.15f},
+                                   {0.95f, 0.45f, 0.55f}, {0.60f, 0.35f, 0.10f}};
+const glm::vec3 kVesselColour{0.62f, 0.72f, 0.86f};
+
+// The frame whose lambda2 vortex volume is largest (metrics.json), 0 without it.
+std::size_t frameOfLargestVortex(const fs::path& caseDir) {
+  std::ifstream in(caseDir / "metrics.json");
+  if (!in) return 0;
+  const auto m = nlohmann::json::parse(in, nullptr, false);
+  if (m.is_discarded() || !m.contains("vortices")) return 0;
+  const auto& volume = m["vortices"]["lambda2"]["vortex_volume_ml_per_frame"];
+  std::size_t best = 0;
+  for (std::size_t f = 0; f < volume.size(); ++f)
+    if (volume[f].get<double>() > volume[best].get<double>()) best = f;
+  return best;
+}
+
+// Splits a vortex surface into one mesh per track (the point array "track").
+std::vector<render::SceneMesh> meshesByTrack(const io::VtpContents& vtp, const std::string& name) {
+  const io::MeshScalars* track = nullptr;
+  for (const auto& s : vtp.pointScalars)
+    if (s.name == "track") track = &s;
+  std::map<int, TriangleMesh> byTrack;
+  for (const auto& t : vtp.mesh.triangles) {
+    const int id = track ? static_cast<int>(track->values[t[0]]) : 1;
+    auto& m = byTrack[id];
+    if (m.pointsLps.empty()) {
+      m.pointsLps = vtp.mesh.pointsLps;  // shared points; unused ones are harmless
+      m.normals = vtp.mesh.normals;
+    }
+    m.triangles.push_back(t);
+  }
+  std::vector<render::SceneMesh> out;
+  for (auto& [id, mesh] : byTrack) {
+    const auto colour = kTrackColours[static_cast<std::size_t>(std::max(id - 1, 0)) % 6];
+    out.push_back({name + " track " + std::to_string(id), std::move(mesh), colour});
+  }
+  return out;
+}
+
+render::Scene loadScene(const CliArgs& args, std::string& described) {
+  render::Scene scene;
+  for (const auto& input : args.positional()) {
+    const fs::path path(input);
+    if (fs::is_directory(path) && fs::exists(path / "vessel_surface.vtp")) {
+      auto vessel = io::readVtp(path / "vessel_surface.vtp");
+      scene.meshes.push_back({"vessel", std::move(vessel.mesh), kVesselColour});
+      if (args.has("no-vortices") || !fs::exists(path / "vortices_lambda2.pvd")) continue;
+      const auto entries = io::readPvd(path / "vortices_lambda2.pvd");
+      const std::size_t frame = args.has("frame")
+                                    ? static_cast<std::size_t>(args.integer("frame", 0))
+                                    : frameOfLargestVortex(path);
+      if (frame >= entries.size())
+        throw UsageError("--frame " + std::to_string(frame) + ": the case has " +
+                         std::to_string(entries.size()) + " frames");
+      for (auto& m : meshesByTrack(io::readVtp(path / entries[frame].relativeFile), "lambda2"))
+        scene.meshes.push_back(std::move(m));
+      described += path.string() + " (vessel and lambda2 vortices of frame " +
+                   std::to_string(frame) + ", " + std::to_string(entries[frame].time) + " ms) ";
+    } else if (path.extension() == ".vtp") {
+      auto vtp = io::readVtp(path);
+      const auto colour =
+          scene.meshes.empty() ? kVesselColour : kTrackColours[scene.meshes.size() % 6];
+      scene.meshes.push_back({path.filename().string(), std::move(vtp.mesh), colour});
+      described += path.string() + " ";
+    } else {
+      throw InputError(input +
+                       " is neither a processed case (with vessel_surface.vtp) nor a .vtp file");
+    }
+  }
+  for (const auto& m : scene.meshes) {
+    if (m.mesh.normals.size() != m.mesh.pointsLps.size())
+      throw InputError("surface '" + m.name + "' has no per-point normals");
+  }
+  return scene;
+}
+
+render::TransparencyParameters transparencyFromArgs(const CliArgs& args, const std::string& style) {
+  render::TransparencyParameters p;
+  try {
+    p.style = render::parseTransparencyStyle(style);
+  } catch (const render::RenderError& e) {
+    throw UsageError(e.what());
+  }
+  p.s = static_cast<float>(args.number("s", p.s));
+  p.iterations = args.integer("iterations", p.iterations);
+  p.lambdaAlpha = static_cast<float>(args.number("lambda-alpha", p.lambdaAlpha));
+  p.lambdaBeta = static_cast<float>(args.number("lambda-beta", p.lambdaBeta));
+  p.lambdaGamma = static_cast<float>(args.number("lambda-gamma", p.lambdaGamma));
+  p.p = static_cast<float>(args.number("p", p.p));
+  const std::string profile = args.text("profile", "none");
+  if (profile == "none")
+    p.profile = render::ProfileFunction::None;
+  else if (profile == "exponential")
+    p.profile = render::ProfileFunction::Exponential;
+  else if (profile == "power")
+    p.profile = render::ProfileFunction::Power;
+  else
+    throw UsageError("--profile must be none, exponential or power");
+  const std::string init = args.text("alpha-init", "adaptive");
+  if (init == "adaptive")
+    p.alphaInitialisation = render::AlphaInitialisation::LayerAdaptive;
+  else if (init == "constant")
+    p.alphaInitialisation = render::AlphaInitialisation::Constant;
+  else
+    throw UsageError("--alpha-init must be adaptive (Eq. 17) or constant (Eq. 16)");
+  if (!(p.s >= 0 && p.s <= 1) || p.iterations < 0 || !(p.lambdaAlpha >= 0 && p.lambdaAlpha <= 1) ||
+      !(p.p > 0))
+    throw UsageError("--s must be in [0, 1], --iterations >= 0, --lambda-alpha in [0, 1], --p > 0");
+  return p;
+}
+
+}  // namespace
+
+int runRender(const std::vector<std::string>& argv) {
+  const CliArgs args(argv,
+                     {"out", "style", "view", "azimuth", "elevation", "zoom", "size", "frame",
+                      "context", "s", "iterations", "lambda-alpha", "lambda-beta", "lambda-gamma",
+                      "profile", "p", "alpha-init", "opacity"},
+                     {"no-vortices", "quiet"});
+  if (args.positional().empty()) throw UsageError("render needs a processed case or .vtp files");
+  if (!args.has("out")) throw UsageError("render needs --out FILE.png");
+  const auto size = args.numbers("size", 2);
+  const int width = static_cast<int>(size[0]), height = static_cast<int>(size[1]);
+  if (width < 16 || height < 16 || width > 4096 || height > 4096)
+    throw UsageError("--size must be 16 to 4096 pixels per side");
+  const std::string style = args.text("style", "smart");
+  render::ViewPreset view;
+  render::ContextKind kind;
+  try {
+    view = render::parseViewPreset(args.text("view", "anterior"));
+    kind = render::parseContextKind(args.text("context", "egl"));
+  } catch (const render::RenderError& e) {
+    throw UsageError(e.what());
+  }
+  std::string described;
+  const render::Scene scene = loadScene(args, described);
+  const auto [low, high] = scene.bounds();
+  render::Camera camera = render::Camera::fit(view, low, high);
+  camera.orbit(static_cast<float>(args.number("azimuth", 0.0)),
+               static_cast<float>(args.number("elevation", 0.0)));
+  camera.zoom(static_cast<float>(args.number("zoom", 1.0)));
+
+  auto context = render::createHeadlessContext(kind);
+  render::Renderer renderer(*context);
+  render::RgbaImage image;
+  if (style == "phong" || style == "gooch") {
+    image = renderer.renderOpaque(
+        scene, camera, width, height,
+        style == "phong" ? render::OpaqueStyle::Phong : render::OpaqueStyle::Gooch);
+  } else if (style == "blended") {
+    image = renderer.renderAlphaBlended(scene, camera, width, height,
+                                        static_cast<float>(args.number("opacity", 0.4)));
+  } else {
+    image =
+        renderer.renderTransparent(scene, camera, width, height, transparencyFromArgs(args, style))
+            .image;
+  }
+  io::writePng(args.text("out", ""), {image.width, image.height, image.pixels});
+  if (!args.has("quiet")) {
+    std::cout << "rendered " << described << "(" << scene.meshes.size() << " surfaces) with "
+              << style << " on " << renderer.glDescription() << "\nwrote " << args.text("out", "")
+              << " (" << width << "x" << height << ")\n";
+  }
+  return 0;
+}
+
+}  // namespace flowlens::cli
