@@ -54,3 +54,11 @@ flowlens_add_gtest(pipeline_tests
 flowlens_add_gtest(render_tests
   SOURCES render/RendererTest.cpp render/TransparencyTest.cpp render/RenderTestSupport.cpp
   DEPS FlowLens::render)
+flowlens_add_gtest(render_regression_tests
+  SOURCES render/RenderRegressionTest.cpp render/ImageComparison.cpp render/RenderTestSupport.cpp
+  DEPS FlowLens::render FlowLens::io flowlens_test_support
+  LABEL integration)
+target_compile_definitions(render_regression_tests PRIVATE
+  FLOWLENS_RENDER_BASELINES="${CMAKE_CURRENT_SOURCE_DIR}/render/baselines"
+  FLOWLENS_RENDER_FAILURES="${CMAKE_BINARY_DIR}/render-failures")
+add_dependencies(render_regression_tests flowlens-cli)

@@ -31,6 +31,28 @@ void findRegions(CriterionResult& c, const VolumeGeometry& g,
   c.tracks = analysis::trackVortexRegions(c.regions, true);
 }
 
+// The vessel without its outermost voxel layer (6-neighbour erosion): vortex regions stay at
+// least half a voxel inside the wall, where the smoothed vessel surface lies, and the one-sided
+// wall derivatives do not seed them.
+std::vector<std::uint8_t> interiorOf(const VolumeGeometry& g, const std::vector<std::uint8_t>& m) {
+  std::vector<std::uint8_t> out(m.size(), 0);
+  for (int k = 0; k < g.size[2]; ++k) {
+    for (int j = 0; j < g.size[1]; ++j) {
+      for (int i = 0; i < g.size[0]; ++i) {
+        const auto v = g.linearIndex(i, j, k);
+        if (!m[v]) continue;
+        const auto inside = [&](int a, int b, int c) {
+          return a >= 0 && b >= 0 && c >= 0 && a < g.size[0] && b < g.size[1] && c < g.size[2] &&
+                 m[g.linearIndex(a, b, c)];
+        };
+        out[v] = inside(i - 1, j, k) && inside(i + 1, j, k) && inside(i, j - 1, k) &&
+                 inside(i, j + 1, k) && inside(i, j, k - 1) && inside(i, j, k + 1);
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json CriterionResult::summary() const {
@@ -82,10 +104,11 @@ std::vector<CriterionResult> detectVortices(const FlowSeries& s,
       out[1].field.push_back(analysis::residualVorticityField(gradient, &vessel));
   }
   progress.report("vortex criteria", 1.0);
-  findRegions(out[0], s.geometry, vessel, v.lambda2Level1PerS2, v.lambda2RelativeLevel,
+  const auto interior = interiorOf(s.geometry, vessel);
+  findRegions(out[0], s.geometry, interior, v.lambda2Level1PerS2, v.lambda2RelativeLevel,
               v.minRegionVolumeMl);
   if (v.residualVorticity)
-    findRegions(out[1], s.geometry, vessel, v.residualVorticityLevel1PerS,
+    findRegions(out[1], s.geometry, interior, v.residualVorticityLevel1PerS,
                 v.residualVorticityRelativeLevel, v.minRegionVolumeMl);
   return out;
 }
