@@ -12,3 +12,6 @@ add_executable(analysis_stages analysis_stages.cpp)
 target_compile_options(analysis_stages PRIVATE ${FLOWLENS_WARNINGS})
 target_link_libraries(analysis_stages PRIVATE FlowLens::analysis FlowLens::segment FlowLens::phantom
                       FlowLens::dicom)
+add_executable(render_passes render_passes.cpp)
+target_compile_options(render_passes PRIVATE ${FLOWLENS_WARNINGS})
+target_link_libraries(render_passes PRIVATE FlowLens::render FlowLens::io)

@@ -41,7 +41,7 @@ flowlens_add_gtest(peer_tests
   LABEL peers)
 flowlens_add_gtest(cli_tests
   SOURCES integration/CliTest.cpp integration/ProcessPipelineTest.cpp
-  DEPS flowlens_test_support FlowLens::analysis FlowLens::io
+  DEPS flowlens_test_support FlowLens::analysis FlowLens::io FlowLens::render
   LABEL integration)
 add_dependencies(cli_tests flowlens-cli)
 add_dependencies(peer_tests flowlens-cli)

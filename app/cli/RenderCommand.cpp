@@ -144,7 +144,7 @@ int runRender(const std::vector<std::string>& argv) {
                      {"no-vortices", "quiet"});
   if (args.positional().empty()) throw UsageError("render needs a processed case or .vtp files");
   if (!args.has("out")) throw UsageError("render needs --out FILE.png");
-  const auto size = args.numbers("size", 2);
+  const auto size = args.has("size") ? args.numbers("size", 2) : std::vector<double>{800, 600};
   const int width = static_cast<int>(size[0]), height = static_cast<int>(size[1]);
   if (width < 16 || height < 16 || width > 4096 || height > 4096)
     throw UsageError("--size must be 16 to 4096 pixels per side");

@@ -6,8 +6,11 @@
 #include <nlohmann/json.hpp>
 
 #include "TestSupport.h"
+#include "flowlens/io/PngFile.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/VtiFile.h"
+#include "flowlens/io/VtpFile.h"
+#include "flowlens/render/Shapes.h"
 
 using namespace flowlens;
 namespace fs = std::filesystem;
@@ -181,4 +184,34 @@ TEST(Cli, ProcessCorrectsWrapAndEddyCurrentsAndReportsIt) {
   EXPECT_TRUE(fs::exists(dir / "again" / "correction.json"));
   EXPECT_FALSE(fs::exists(dir / "again" / "static_mask.vti"));
   EXPECT_EQ(cli("process " + (dir / "imported").string() + " --out x --unwrap magic", &log), 2);
+}
+
+TEST(Cli, RenderWritesAPngOfAnySurfaceAndRefusesBadInput) {
+  test::TempDir dir("cli-render");
+  io::writeVtp(dir / "ball.vtp", render::sphere({10, 20, 30}, 25.0f));
+  std::string log;
+  for (const char* context : {"egl", "osmesa"}) {
+    const auto png = dir / (std::string(context) + ".png");
+    ASSERT_EQ(cli("render " + (dir / "ball.vtp").string() + " --out " + png.string() +
+                      " --size 64x48 --style smart --context " + context,
+                  &log),
+              0)
+        << log;
+    const auto image = io::readPng(png);
+    EXPECT_EQ(image.width, 64);
+    EXPECT_EQ(image.height, 48);
+    // The ball is in the middle, the corners are background (white).
+    EXPECT_NE(image.rgba[4 * (24 * 64 + 32)], 255);
+    EXPECT_EQ(image.rgba[0], 255);
+  }
+  EXPECT_EQ(cli("render " + (dir / "ball.vtp").string() + " --out x.png --style magic", &log), 2);
+  EXPECT_NE(log.find("magic"), std::string::npos) << log;
+  EXPECT_EQ(cli("render " + (dir / "ball.vtp").string() + " --out x.png --view sideways", &log), 2);
+  EXPECT_EQ(
+      cli("render " + (dir / "none.vtp").string() + " --out " + (dir / "n.png").string(), &log), 1);
+  EXPECT_FALSE(fs::exists(dir / "n.png"));
+  std::ofstream(dir / "text.vtp") << "not a surface";
+  EXPECT_EQ(
+      cli("render " + (dir / "text.vtp").string() + " --out " + (dir / "t.png").string(), &log), 1);
+  EXPECT_NE(log.find("text.vtp"), std::string::npos) << log;
 }

@@ -19,7 +19,8 @@ ImageDifference compareImages(const RgbaImage& a, const RgbaImage& b) {
   double sum = 0.0;
   for (std::size_t i = 0; i < pixels; ++i) {
     int d = 0;
-    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a.pixels[4 * i + c]) - int(b.pixels[4 * i + c])));
+    for (int c = 0; c < 3; ++c)
+      d = std::max(d, std::abs(int(a.pixels[4 * i + c]) - int(b.pixels[4 * i + c])));
     over += d > 24;
     sum += d;
   }
@@ -31,7 +32,8 @@ ImageDifference compareImages(const RgbaImage& a, const RgbaImage& b) {
 std::string checkAgainstBaseline(const std::string& name, const RgbaImage& produced) {
   const fs::path baseline = fs::path(FLOWLENS_RENDER_BASELINES) / (name + ".png");
   const io::PngImage png{produced.width, produced.height, produced.pixels};
-  if (const char* update = std::getenv("FLOWLENS_UPDATE_BASELINES"); update && std::string(update) == "1") {
+  if (const char* update = std::getenv("FLOWLENS_UPDATE_BASELINES");
+      update && std::string(update) == "1") {
     io::writePng(baseline, png);
     return "";
   }
@@ -54,9 +56,11 @@ std::string checkAgainstBaseline(const std::string& name, const RgbaImage& produ
   }
   io::writePng(failures / (name + ".diff.png"), diff);
   std::ostringstream why;
-  why << name << ": " << 100.0 * d.fractionOver << " % of pixels differ by more than 24 (limit 0.5 %),"
+  why << name << ": " << 100.0 * d.fractionOver
+      << " % of pixels differ by more than 24 (limit 0.5 %),"
       << " mean difference " << d.meanDifference << " (limit 2); produced "
-      << (failures / (name + ".png")).string() << ", difference " << (failures / (name + ".diff.png")).string();
+      << (failures / (name + ".png")).string() << ", difference "
+      << (failures / (name + ".diff.png")).string();
   return why.str();
 }
 

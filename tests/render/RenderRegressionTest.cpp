@@ -16,10 +16,10 @@ namespace {
 
 Scene cylinderScene() {
   Scene s;
-  s.meshes.push_back({"inner", openCylinder({0, 0, 0}, {0, 0, 1}, 20.0f, 100.0f, 96, 4),
-                      {0.9f, 0.35f, 0.2f}});
-  s.meshes.push_back({"outer", openCylinder({0, 0, 0}, {0, 0, 1}, 35.0f, 100.0f, 96, 4),
-                      {0.6f, 0.7f, 0.9f}});
+  s.meshes.push_back(
+      {"inner", openCylinder({0, 0, 0}, {0, 0, 1}, 20.0f, 100.0f, 96, 4), {0.9f, 0.35f, 0.2f}});
+  s.meshes.push_back(
+      {"outer", openCylinder({0, 0, 0}, {0, 0, 1}, 35.0f, 100.0f, 96, 4), {0.6f, 0.7f, 0.9f}});
   return s;
 }
 
@@ -44,8 +44,8 @@ TEST(RenderRegression, CylinderSceneInEveryStyle) {
   Camera camera = Camera::fit(ViewPreset::Anterior, low, high);
   camera.orbit(20.0f, 25.0f);
   for (const char* style : kStyles) {
-    const std::string failure =
-        render::test::checkAgainstBaseline(std::string("cylinders_") + style, renderStyle(scene, camera, style));
+    const std::string failure = render::test::checkAgainstBaseline(
+        std::string("cylinders_") + style, renderStyle(scene, camera, style));
     EXPECT_TRUE(failure.empty()) << failure;
   }
 }

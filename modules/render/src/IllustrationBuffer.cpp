@@ -45,25 +45,14 @@ IllustrationPrograms::IllustrationPrograms(const GlFunctions& gl)
       compose(gl, {{GL_COMPUTE_SHADER, "compose.comp.glsl"}}) {}
 
 IllustrationBuffer::IllustrationBuffer(const GlFunctions& gl, const IllustrationPrograms& programs,
-                                       int width, int height, std::size_t storageLimitBytes)
+                                       BufferPool& pool, int width, int height,
+                                       std::size_t storageLimitBytes)
     : gl_(gl),
       programs_(programs),
+      pool_(pool),
       width_(width),
       height_(height),
       limitFragments_(storageLimitBytes / sizeof(GpuFragment)) {}
-
-IllustrationBuffer::~IllustrationBuffer() {
-  for (GLuint b : owned_) gl_.DeleteBuffers(1, &b);
-}
-
-GLuint IllustrationBuffer::makeBuffer(std::size_t bytes) {
-  GLuint b = 0;
-  gl_.CreateBuffers(1, &b);
-  gl_.NamedBufferData(b, static_cast<GLsizeiptr>(std::max<std::size_t>(bytes, 16)), nullptr,
-                      GL_DYNAMIC_COPY);
-  owned_.push_back(b);
-  return b;
-}
 
 void IllustrationBuffer::bindCommon() const {
   gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counters_);
@@ -77,11 +66,14 @@ void IllustrationBuffer::bindCommon() const {
 int IllustrationBuffer::build(const Scene& scene, const GpuScene& meshes, const Camera& camera,
                               std::size_t initialCapacity, PassTimes& times) {
   const std::size_t pixels = std::size_t(width_) * height_;
-  capacity_ = std::min(initialCapacity ? initialCapacity : 4 * pixels, limitFragments_);
-  counters_ = makeBuffer(3 * sizeof(std::uint32_t));
-  heads_ = makeBuffer(pixels * sizeof(std::uint32_t));
-  first_ = makeBuffer(pixels * sizeof(std::uint32_t));
-  count_ = makeBuffer(pixels * sizeof(std::uint32_t));
+  // By default room for 4 layers per pixel, or what the last frame's buffer had.
+  capacity_ = initialCapacity ? initialCapacity
+                              : std::max(4 * pixels, pool_.size("unsorted") / sizeof(GpuFragment));
+  capacity_ = std::min(capacity_, limitFragments_);
+  counters_ = makeBuffer("counters", 3 * sizeof(std::uint32_t));
+  heads_ = makeBuffer("heads", pixels * sizeof(std::uint32_t));
+  first_ = makeBuffer("first", pixels * sizeof(std::uint32_t));
+  count_ = makeBuffer("count", pixels * sizeof(std::uint32_t));
   std::uint32_t counts[3] = {0, 0, 0};
   int passes = 0;
   const auto& fill = programs_.fill;
@@ -89,11 +81,7 @@ int IllustrationBuffer::build(const Scene& scene, const GpuScene& meshes, const 
     ++passes;
     {
       PassTimer timer(gl_, times.clear);
-      if (unsorted_) {
-        gl_.DeleteBuffers(1, &unsorted_);
-        owned_.erase(std::find(owned_.begin(), owned_.end(), unsorted_));
-      }
-      unsorted_ = makeBuffer(capacity_ * sizeof(GpuFragment));
+      unsorted_ = makeBuffer("unsorted", capacity_ * sizeof(GpuFragment));
       const std::uint32_t zero = 0, end = kEnd;
       gl_.ClearNamedBufferData(counters_, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
       gl_.ClearNamedBufferData(heads_, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &end);
@@ -130,7 +118,7 @@ int IllustrationBuffer::build(const Scene& scene, const GpuScene& meshes, const 
   }
   total_ = counts[0];
   PassTimer timer(gl_, times.sort);
-  sorted_ = makeBuffer(total_ * sizeof(GpuFragment));
+  sorted_ = makeBuffer("sorted", total_ * sizeof(GpuFragment));
   const auto& sort = programs_.sort;
   sort.use();
   sort.set("imageWidth", width_);
@@ -149,7 +137,7 @@ int IllustrationBuffer::build(const Scene& scene, const GpuScene& meshes, const 
 void IllustrationBuffer::connect(float sceneRadius, const TransparencyParameters& p,
                                  PassTimes& times) {
   PassTimer timer(gl_, times.connect);
-  neighbours_ = makeBuffer(total_ * 4 * sizeof(std::uint32_t));
+  neighbours_ = makeBuffer("neighbours", total_ * 4 * sizeof(std::uint32_t));
   const auto& c = programs_.connect;
   c.use();
   c.set("imageWidth", width_);
@@ -166,9 +154,9 @@ void IllustrationBuffer::connect(float sceneRadius, const TransparencyParameters
 void IllustrationBuffer::initialiseAndSolve(const TransparencyParameters& p, PassTimes& times) {
   {
     PassTimer timer(gl_, times.connect);  // the thesis counts initial and boundary conditions here
-    fields_[0] = makeBuffer(total_ * 4 * sizeof(float));
-    fields_[1] = makeBuffer(total_ * 4 * sizeof(float));
-    flags_ = makeBuffer(total_ * sizeof(std::uint32_t));
+    fields_[0] = makeBuffer("fields0", total_ * 4 * sizeof(float));
+    fields_[1] = makeBuffer("fields1", total_ * 4 * sizeof(float));
+    flags_ = makeBuffer("flags", total_ * sizeof(std::uint32_t));
     const auto& init = programs_.initialise;
     init.use();
     init.set("imageWidth", width_);
@@ -211,10 +199,10 @@ std::vector<glm::vec3> IllustrationBuffer::compose(const TransparencyParameters&
   const std::size_t pixels = std::size_t(width_) * height_;
   std::vector<glm::vec4> colours(std::max<std::size_t>(meshColours.size(), 1), glm::vec4(1.0f));
   for (std::size_t m = 0; m < meshColours.size(); ++m) colours[m] = glm::vec4(meshColours[m], 1);
-  meshColours_ = makeBuffer(colours.size() * sizeof(glm::vec4));
+  meshColours_ = makeBuffer("meshColours", colours.size() * sizeof(glm::vec4));
   gl_.NamedBufferSubData(
       meshColours_, 0, static_cast<GLsizeiptr>(colours.size() * sizeof(glm::vec4)), colours.data());
-  colours_ = makeBuffer(pixels * sizeof(glm::vec4));
+  colours_ = makeBuffer("colours", pixels * sizeof(glm::vec4));
   const auto& c = programs_.compose;
   c.use();
   c.set("imageWidth", width_);

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "BufferPool.h"
 #include "GlFunctions.h"
 #include "GpuScene.h"
 #include "ShaderProgram.h"
@@ -18,11 +19,8 @@ struct IllustrationPrograms {
 
 class IllustrationBuffer {
  public:
-  IllustrationBuffer(const GlFunctions& gl, const IllustrationPrograms& programs, int width,
-                     int height, std::size_t storageLimitBytes);
-  ~IllustrationBuffer();
-  IllustrationBuffer(const IllustrationBuffer&) = delete;
-  IllustrationBuffer& operator=(const IllustrationBuffer&) = delete;
+  IllustrationBuffer(const GlFunctions& gl, const IllustrationPrograms& programs, BufferPool& pool,
+                     int width, int height, std::size_t storageLimitBytes);
 
   // Fill and sort; `times` gets clear, fill and sort. Returns the number of fill passes.
   int build(const Scene& scene, const GpuScene& meshes, const Camera& camera,
@@ -40,17 +38,17 @@ class IllustrationBuffer {
   std::size_t capacity() const { return capacity_; }
 
  private:
-  GLuint makeBuffer(std::size_t bytes);
+  GLuint makeBuffer(const std::string& role, std::size_t bytes) { return pool_.get(role, bytes); }
   void bindCommon() const;
   const GlFunctions& gl_;
   const IllustrationPrograms& programs_;
+  BufferPool& pool_;
   int width_, height_;
   std::size_t limitFragments_;
   std::size_t total_ = 0, capacity_ = 0;
   GLuint counters_ = 0, heads_ = 0, unsorted_ = 0, sorted_ = 0, first_ = 0, count_ = 0;
   GLuint neighbours_ = 0, fields_[2] = {0, 0}, flags_ = 0, meshColours_ = 0, colours_ = 0;
   int currentFields_ = 0;  // which of fields_ holds the latest values
-  std::vector<GLuint> owned_;
 };
 
 }  // namespace flowlens::render::detail

@@ -16,13 +16,19 @@ struct Renderer::Impl {
         gl([&c](const char* name) { return c.procAddress(name); }),
         opaque(gl,
                {{GL_VERTEX_SHADER, "mesh.vert.glsl"}, {GL_FRAGMENT_SHADER, "opaque.frag.glsl"}}),
-        illustration(gl) {}
+        illustration(gl),
+        pool(gl, [this] {
+          GLint64 bytes = 0;
+          gl.GetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &bytes);
+          return static_cast<std::size_t>(bytes);
+        }()) {}
   RgbaImage drawShaded(const Scene& scene, const Camera& camera, int width, int height,
                        OpaqueStyle style, const glm::vec3& background, float opacity);
   GlContext& context;
   detail::GlFunctions gl;
   detail::ShaderProgram opaque;
   detail::IllustrationPrograms illustration;
+  detail::BufferPool pool;  // storage reused between frames
 };
 
 namespace {
@@ -123,7 +129,7 @@ FragmentLayers Renderer::captureFragments(const Scene& scene, const Camera& came
   impl_->context.makeCurrent();
   detail::OffscreenTarget target(impl_->gl, width, height);
   const detail::GpuScene meshes(impl_->gl, scene);
-  detail::IllustrationBuffer buffer(impl_->gl, impl_->illustration, width, height,
+  detail::IllustrationBuffer buffer(impl_->gl, impl_->illustration, impl_->pool, width, height,
                                     maxStorageBlockBytes());
   target.bind();
   PassTimes times;
@@ -145,7 +151,7 @@ TransparentRendering Renderer::renderTransparent(const Scene& scene, const Camer
   impl_->context.makeCurrent();
   detail::OffscreenTarget target(impl_->gl, width, height);
   const detail::GpuScene meshes(impl_->gl, scene);
-  detail::IllustrationBuffer buffer(impl_->gl, impl_->illustration, width, height,
+  detail::IllustrationBuffer buffer(impl_->gl, impl_->illustration, impl_->pool, width, height,
                                     maxStorageBlockBytes());
   target.bind();
   TransparentRendering out;
@@ -156,6 +162,7 @@ TransparentRendering Renderer::renderTransparent(const Scene& scene, const Camer
   for (const auto& m : scene.meshes) meshColours.push_back(m.colour);
   out.colour = buffer.compose(parameters, meshColours, background, out.times);
   out.image = toImage(out.colour, width, height);
+  out.fragmentCount = buffer.fragmentCount();
   if (readBack) {
     out.layers = buffer.readLayers();
     out.layers.fillPasses = passes;

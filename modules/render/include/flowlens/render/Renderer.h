@@ -46,6 +46,7 @@ struct TransparentRendering {
   FragmentLayers layers;
   std::vector<NeighbourLinks> neighbours;  // per fragment of `layers`
   std::vector<glm::vec3> fields;           // per fragment: alpha, beta, gamma (before profile)
+  std::size_t fragmentCount = 0;
   PassTimes times;
 };
 
