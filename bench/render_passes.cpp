@@ -20,11 +20,7 @@ using namespace flowlens::render;
 namespace {
 
 Scene testScene() {
-  Scene s;
-  s.meshes.push_back(
-      {"inner", openCylinder({0, 0, 0}, {0, 0, 1}, 20.0f, 100.0f, 96, 8), {0.9f, 0.35f, 0.2f}});
-  s.meshes.push_back(
-      {"outer", openCylinder({0, 0, 0}, {0, 0, 1}, 35.0f, 100.0f, 96, 8), {0.6f, 0.7f, 0.9f}});
+  Scene s = concentricCylinders(96, 8);
   s.meshes.push_back({"sphere", sphere({0, 0, 10}, 12.0f), {0.2f, 0.6f, 0.3f}});
   return s;
 }

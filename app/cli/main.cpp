@@ -1,5 +1,5 @@
 // flowlens-cli: the headless FlowLens product. Exit codes: 0 success, 1 bad or incomplete input,
-// 2 bad command line, 3 internal error, 130 cancelled.
+// 2 bad command line, 3 internal error or no OpenGL 4.5 context, 130 cancelled.
 
 #include <iostream>
 #include <string>
@@ -8,6 +8,7 @@
 #include "CliArgs.h"
 #include "Commands.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/render/GlContext.h"
 
 namespace {
 
@@ -72,6 +73,9 @@ int main(int argc, char** argv) {
   } catch (const flowlens::CancelledError& e) {
     std::cerr << "flowlens-cli: " << e.what() << "\n";
     return 130;
+  } catch (const flowlens::render::RenderError& e) {
+    std::cerr << "flowlens-cli: rendering failed: " << e.what() << "\n";
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << "flowlens-cli: internal error: " << e.what() << "\n";
     return 3;

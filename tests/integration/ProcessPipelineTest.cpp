@@ -19,17 +19,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kCli = FLOWLENS_CLI;
-
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
+std::string readAll(const fs::path& p) { return test::readFile(p); }
 
 nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(readAll(p)); }
 
 int cli(const std::string& arguments, std::string* output = nullptr) {
-  return test::runCommand(kCli + " " + arguments, output);
+  return test::runCli(arguments, output);
 }
 
 std::vector<std::vector<std::string>> readCsv(const fs::path& p) {

@@ -14,15 +14,6 @@ using namespace flowlens::render;
 
 namespace {
 
-Scene cylinderScene() {
-  Scene s;
-  s.meshes.push_back(
-      {"inner", openCylinder({0, 0, 0}, {0, 0, 1}, 20.0f, 100.0f, 96, 4), {0.9f, 0.35f, 0.2f}});
-  s.meshes.push_back(
-      {"outer", openCylinder({0, 0, 0}, {0, 0, 1}, 35.0f, 100.0f, 96, 4), {0.6f, 0.7f, 0.9f}});
-  return s;
-}
-
 const char* kStyles[] = {"phong", "gooch", "blended", "constant", "angle", "normal-variation",
                          "smart"};
 
@@ -39,7 +30,7 @@ RgbaImage renderStyle(const Scene& scene, const Camera& camera, const std::strin
 }  // namespace
 
 TEST(RenderRegression, CylinderSceneInEveryStyle) {
-  const Scene scene = cylinderScene();
+  const Scene scene = concentricCylinders();
   const auto [low, high] = scene.bounds();
   Camera camera = Camera::fit(ViewPreset::Anterior, low, high);
   camera.orbit(20.0f, 25.0f);

@@ -26,16 +26,6 @@ Scene sphereScene(const Eigen::Vector3f& centre, float radius) {
   return s;
 }
 
-// Two open concentric cylinders along S (radii 20 and 35 mm, 100 mm long) at the origin.
-Scene cylinders() {
-  Scene s;
-  s.meshes.push_back(
-      {"inner", openCylinder({0, 0, 0}, {0, 0, 1}, 20.0f, 100.0f, 96, 4), {0.9f, 0.4f, 0.2f}});
-  s.meshes.push_back(
-      {"outer", openCylinder({0, 0, 0}, {0, 0, 1}, 35.0f, 100.0f, 96, 4), {0.6f, 0.7f, 0.9f}});
-  return s;
-}
-
 }  // namespace
 
 TEST(Renderer, EglAndOsMesaContextsGiveTheSameImage) {
@@ -142,7 +132,7 @@ TEST(Renderer, ViewPresetsShowThePatientAsNamed) {
 }
 
 TEST(IllustrationBuffer, ConcentricCylindersHoldExactlyTheLayersARayCastFinds) {
-  const Scene scene = cylinders();
+  const Scene scene = concentricCylinders();
   const auto [low, high] = scene.bounds();
   const Camera camera = Camera::fit(ViewPreset::Anterior, low, high);
   const int w = 120, h = 100;
@@ -189,7 +179,7 @@ TEST(IllustrationBuffer, ConcentricCylindersHoldExactlyTheLayersARayCastFinds) {
 }
 
 TEST(IllustrationBuffer, OverflowRepeatsTheFillWithRoomForEveryFragment) {
-  const Scene scene = cylinders();
+  const Scene scene = concentricCylinders();
   const auto [low, high] = scene.bounds();
   const Camera camera = Camera::fit(ViewPreset::Anterior, low, high);
   const FragmentLayers ample = test::sharedRenderer().captureFragments(scene, camera, 64, 48);

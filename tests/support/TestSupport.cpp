@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <random>
 
 #include "flowlens/phantom/Phantoms.h"
@@ -83,6 +84,15 @@ int runCommand(const std::string& command, std::string* output) {
   const int status = ::pclose(pipe);
   if (output) *output = captured;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string readFile(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+int runCli(const std::string& arguments, std::string* output) {
+  return runCommand(std::string(FLOWLENS_CLI) + " " + arguments, output);
 }
 
 bool toolAvailable(const std::string& tool) {

@@ -46,6 +46,11 @@ phantom::SimulatedAcquisition writeSmallStudy(const SmallStudySpec& spec,
 void copyShuffledRenamed(const std::filesystem::path& from, const std::filesystem::path& to,
                          unsigned seed);
 
+// The whole content of a file (empty when it cannot be read).
+std::string readFile(const std::filesystem::path& file);
+// Runs flowlens-cli (FLOWLENS_CLI) with the arguments; exit status, and its output in `output`.
+int runCli(const std::string& arguments, std::string* output = nullptr);
+
 // Runs a shell command; returns its exit status and puts stdout+stderr into `output`.
 int runCommand(const std::string& command, std::string* output = nullptr);
 bool toolAvailable(const std::string& tool);

@@ -124,17 +124,28 @@ RgbaImage Renderer::Impl::drawShaded(const Scene& scene, const Camera& camera, i
   return target.read();
 }
 
+// What one illustration-buffer frame needs on the GPU, in order: the context made current, the
+// target, the meshes and the buffer.
+struct Renderer::Frame {
+  Frame(Impl& impl, const Scene& scene, int width, int height, std::size_t storageLimit)
+      : current((impl.context.makeCurrent(), true)),
+        target(impl.gl, width, height),
+        meshes(impl.gl, scene),
+        buffer(impl.gl, impl.illustration, impl.pool, width, height, storageLimit) {
+    target.bind();
+  }
+  bool current;
+  detail::OffscreenTarget target;
+  detail::GpuScene meshes;
+  detail::IllustrationBuffer buffer;
+};
+
 FragmentLayers Renderer::captureFragments(const Scene& scene, const Camera& camera, int width,
                                           int height, std::size_t initialCapacity) {
-  impl_->context.makeCurrent();
-  detail::OffscreenTarget target(impl_->gl, width, height);
-  const detail::GpuScene meshes(impl_->gl, scene);
-  detail::IllustrationBuffer buffer(impl_->gl, impl_->illustration, impl_->pool, width, height,
-                                    maxStorageBlockBytes());
-  target.bind();
+  Frame frame(*impl_, scene, width, height, maxStorageBlockBytes());
   PassTimes times;
-  const int passes = buffer.build(scene, meshes, camera, initialCapacity, times);
-  FragmentLayers layers = buffer.readLayers();
+  const int passes = frame.buffer.build(scene, frame.meshes, camera, initialCapacity, times);
+  FragmentLayers layers = frame.buffer.readLayers();
   layers.fillPasses = passes;
   return layers;
 }
@@ -148,14 +159,10 @@ TransparentRendering Renderer::renderTransparent(const Scene& scene, const Camer
     throw RenderError(
         "transparency parameters out of range (s in [0, 1], iterations >= 0, "
         "lambda_alpha in [0, 1], p > 0)");
-  impl_->context.makeCurrent();
-  detail::OffscreenTarget target(impl_->gl, width, height);
-  const detail::GpuScene meshes(impl_->gl, scene);
-  detail::IllustrationBuffer buffer(impl_->gl, impl_->illustration, impl_->pool, width, height,
-                                    maxStorageBlockBytes());
-  target.bind();
+  Frame frame(*impl_, scene, width, height, maxStorageBlockBytes());
+  auto& buffer = frame.buffer;
   TransparentRendering out;
-  const int passes = buffer.build(scene, meshes, camera, 0, out.times);
+  const int passes = buffer.build(scene, frame.meshes, camera, 0, out.times);
   buffer.connect(boundingRadius(scene), parameters, out.times);
   buffer.initialiseAndSolve(parameters, out.times);
   std::vector<glm::vec3> meshColours;

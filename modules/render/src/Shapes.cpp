@@ -48,6 +48,17 @@ TriangleMesh openCylinder(const Eigen::Vector3f& centre, const Eigen::Vector3f& 
   return m;
 }
 
+Scene concentricCylinders(int segments, int rings) {
+  Scene s;
+  s.meshes.push_back({"inner",
+                      openCylinder({0, 0, 0}, {0, 0, 1}, 20.0f, 100.0f, segments, rings),
+                      {0.9f, 0.35f, 0.2f}});
+  s.meshes.push_back({"outer",
+                      openCylinder({0, 0, 0}, {0, 0, 1}, 35.0f, 100.0f, segments, rings),
+                      {0.6f, 0.7f, 0.9f}});
+  return s;
+}
+
 TriangleMesh sphere(const Eigen::Vector3f& centre, float radius, int segments, int rings) {
   TriangleMesh m;
   for (int r = 0; r <= rings; ++r) {

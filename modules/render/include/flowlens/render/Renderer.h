@@ -90,6 +90,7 @@ class Renderer {
 
  private:
   struct Impl;
+  struct Frame;
   std::unique_ptr<Impl> impl_;
 };
 
