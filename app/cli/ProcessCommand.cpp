@@ -75,6 +75,7 @@ void applyOptions(const CliArgs& args, nlohmann::json& j) {
   if (args.has("lambda2-relative"))
     j["vortices"]["lambda2_relative_level"] = args.number("lambda2-relative", 0);
   if (args.has("no-residual-vorticity")) j["vortices"]["residual_vorticity"] = false;
+  if (args.has("core-lines")) j["vortices"]["core_lines"] = true;
   if (args.has("rr-interval"))
     j["quantification"]["rr_interval_ms"] = args.number("rr-interval", 0);
   if (args.has("plane")) {
@@ -112,7 +113,7 @@ int runProcess(const std::vector<std::string>& argv) {
                        "plane",
                        "last-stage"});
   const CliArgs args(argv, valueOptions,
-                     {"quiet", "no-robust", "no-cache", "no-residual-vorticity"});
+                     {"quiet", "no-robust", "no-cache", "no-residual-vorticity", "core-lines"});
   if (args.positional().size() != 1)
     throw UsageError("process needs one input (DICOM directory or imported study)");
   if (!args.has("out")) throw UsageError("process needs --out DIR");
@@ -155,6 +156,7 @@ int runProcess(const std::vector<std::string>& argv) {
   }
   if (m.contains("vortices")) {
     for (const auto& [name, v] : m["vortices"].items()) {
+      if (!v.contains("level")) continue;  // core lines have no level
       double largest = 0.0;
       for (double x : v["vortex_volume_ml_per_frame"]) largest = std::max(largest, x);
       std::cout << name << " vortices: level " << v["level"].get<double>() << " "

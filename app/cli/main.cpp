@@ -33,6 +33,7 @@ commands:
           [--filter pod|gaussian|none] [--pod-modes noise|energy|N] [--pod-energy 0.9]
           [--gaussian-sigma VOXELS] [--derivatives central|gaussian] [--derivative-sigma 1]
           [--lambda2-level L (1/s^2)] [--lambda2-relative 3] [--no-residual-vorticity]
+          [--core-lines]
           [--plane L,P,S,nL,nP,nS,RADIUS (mm)] [--rr-interval MS]
           [--last-stage correction|segmentation|all] [--venc ...] [--flip ...] [--study UID]
       INPUT is a DICOM directory or an imported study: correction, segmentation, POD filter,

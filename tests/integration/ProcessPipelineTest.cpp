@@ -13,6 +13,7 @@
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/VtiFile.h"
 #include "flowlens/io/VtpFile.h"
+#include "flowlens/phantom/Phantoms.h"
 
 using namespace flowlens;
 namespace fs = std::filesystem;
@@ -71,7 +72,7 @@ TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
   const fs::path out = *dir_ / "full";
   std::string log;
   ASSERT_EQ(cli("process " + casePath().string() + " --out " + out.string() + " --plane " +
-                    kAscendingPlane + " --no-cache --quiet",
+                    kAscendingPlane + " --core-lines --no-cache --quiet",
                 &log),
             0)
       << log;
@@ -183,6 +184,29 @@ TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
   // Every surface point carries the track of its region.
   ASSERT_EQ(surface.pointScalars.size(), 1u);
   for (float t : surface.pointScalars[0].values) EXPECT_GE(t, 1.0f);
+
+  // Vortex core lines: the helical swirl turns about the phantom's centreline. The flow does not
+  // change along the tube, so on the axis J v -> 0 and "v parallel to J v" is ill-conditioned
+  // there: noise places the points. They must still cluster on the centreline: median within
+  // one voxel (2 mm), 90 % within two.
+  auto aorta = phantom::makePhantom("aorta", 120.0);
+  aorta->setCentre(Eigen::Vector3d(4, -12, 20));
+  const auto& arch = dynamic_cast<const phantom::AorticArchPhantom&>(*aorta);
+  const auto coreEntries = io::readPvd(out / "vortices_core_lines.pvd");
+  ASSERT_EQ(coreEntries.size(), 12u);
+  std::vector<double> coreDistances;
+  for (const auto& e : coreEntries) {
+    for (const auto& p : io::readPolylinesVtp(out / e.relativeFile).pointsLps)
+      coreDistances.push_back(arch.closestCentrelinePoint(p.cast<double>()).distanceMm);
+  }
+  ASSERT_GT(coreDistances.size(), 50u);
+  std::sort(coreDistances.begin(), coreDistances.end());
+  const double median = coreDistances[coreDistances.size() / 2];
+  const double p90 = coreDistances[coreDistances.size() * 9 / 10];
+  std::cout << coreDistances.size() << " core line points; distance to the centreline: median "
+            << median << " mm, 90th percentile " << p90 << " mm\n";
+  EXPECT_LT(median, 2.0);
+  EXPECT_LT(p90, 4.0);
 
   // parameters.json reproduces the run: the same vortices and flow from --params alone.
   const fs::path again = *dir_ / "again";

@@ -9,6 +9,8 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <vector>
+
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
 
@@ -60,6 +62,49 @@ void writeVtp(const std::filesystem::path& file, const TriangleMesh& mesh,
     writer->EncodeAppendedDataOff();
     if (writer->Write() != 1) throw InputError("cannot write " + file.string());
   });
+}
+
+void writePolylinesVtp(const std::filesystem::path& file, const PolylineSet& set) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  for (const auto& p : set.pointsLps) points->InsertNextPoint(p[0], p[1], p[2]);
+  vtkNew<vtkCellArray> lines;
+  for (const auto& line : set.lines) {
+    std::vector<vtkIdType> ids(line.begin(), line.end());
+    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(points);
+  poly->SetLines(lines);
+  writeFileAtomically(file, [&](const std::filesystem::path& temp) {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(temp.c_str());
+    writer->SetInputData(poly);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    if (writer->Write() != 1) throw InputError("cannot write " + file.string());
+  });
+}
+
+PolylineSet readPolylinesVtp(const std::filesystem::path& file) {
+  vtkNew<vtkXMLPolyDataReader> reader;
+  if (!std::filesystem::is_regular_file(file) || !reader->CanReadFile(file.c_str()))
+    throw InputError(file.string() + " is not a VTK XML poly data file");
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkPolyData* poly = reader->GetOutput();
+  PolylineSet out;
+  for (vtkIdType p = 0; p < poly->GetNumberOfPoints(); ++p) {
+    double x[3];
+    poly->GetPoint(p, x);
+    out.pointsLps.emplace_back(float(x[0]), float(x[1]), float(x[2]));
+  }
+  vtkCellArray* lines = poly->GetLines();
+  lines->InitTraversal();
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  while (lines->GetNextCell(count, ids)) out.lines.emplace_back(ids, ids + count);
+  return out;
 }
 
 VtpContents readVtp(const std::filesystem::path& file) {

@@ -74,6 +74,30 @@ void writeVortexSurfaces(const FlowSeries& s, const CriterionResult& c, const fs
   io::writePvd(out / ("vortices_" + c.name + ".pvd"), entries);
 }
 
+// vortices/core_lines_frame_NNN.vtp and their .pvd; returns the line count and length per frame.
+nlohmann::json writeCoreLines(const FlowSeries& s, const std::vector<PolylineSet>& lines,
+                              const fs::path& out) {
+  fs::create_directories(out / "vortices");
+  std::vector<io::PvdEntry> entries;
+  std::vector<std::size_t> count;
+  std::vector<double> length;
+  for (std::size_t f = 0; f < lines.size(); ++f) {
+    const std::string file = frameFile("vortices", "core_lines", f, "vtp");
+    io::writePolylinesVtp(out / file, lines[f]);
+    entries.push_back({s.triggerTimesMs[f], file});
+    double mm = 0.0;
+    for (const auto& line : lines[f].lines)
+      for (std::size_t k = 1; k < line.size(); ++k)
+        mm += (lines[f].pointsLps[line[k]] - lines[f].pointsLps[line[k - 1]]).norm();
+    count.push_back(lines[f].lines.size());
+    length.push_back(mm);
+  }
+  io::writePvd(out / "vortices_core_lines.pvd", entries);
+  return {{"method", "parallel vectors, v parallel to J v where J has complex eigenvalues"},
+          {"lines_per_frame", count},
+          {"length_mm_per_frame", length}};
+}
+
 void writeSpectrum(const analysis::Pod& pod, std::size_t kept, const fs::path& file) {
   CsvTable t(
       {"mode", "singular_value_cm_per_s", "energy_fraction", "cumulative_energy_fraction", "kept"});
@@ -132,7 +156,10 @@ nlohmann::json analysisStage(const FlowSeries& corrected, const std::vector<std:
   metrics["filter"] = filter.report;
   if (filter.pod) writeSpectrum(*filter.pod, filter.modesKept, out / "pod_spectrum.csv");
 
-  const auto criteria = detectVortices(filter.filtered, vessel, p, progress);
+  const auto detection = detectVortices(filter.filtered, vessel, p, progress);
+  const auto& criteria = detection.criteria;
+  if (!detection.coreLines.empty())
+    metrics["vortices"]["core_lines"] = writeCoreLines(corrected, detection.coreLines, out);
   for (const auto& c : criteria) {
     metrics["vortices"][c.name] = c.summary();
     writeVortexSurfaces(filter.filtered, c, out, progress);

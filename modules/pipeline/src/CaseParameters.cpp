@@ -203,6 +203,7 @@ json vorticesJson(const VortexParameters& v) {
   return {{"lambda2_level_1_per_s2", optionalJson(v.lambda2Level1PerS2)},
           {"lambda2_relative_level", v.lambda2RelativeLevel},
           {"residual_vorticity", v.residualVorticity},
+          {"core_lines", v.coreLines},
           {"residual_vorticity_level_1_per_s", optionalJson(v.residualVorticityLevel1PerS)},
           {"residual_vorticity_relative_level", v.residualVorticityRelativeLevel},
           {"min_region_volume_ml", v.minRegionVolumeMl}};
@@ -302,6 +303,7 @@ void readVortices(Section s, VortexParameters& v) {
   s.get("lambda2_level_1_per_s2", v.lambda2Level1PerS2);
   s.get("lambda2_relative_level", v.lambda2RelativeLevel);
   s.get("residual_vorticity", v.residualVorticity);
+  s.get("core_lines", v.coreLines);
   s.get("residual_vorticity_level_1_per_s", v.residualVorticityLevel1PerS);
   s.get("residual_vorticity_relative_level", v.residualVorticityRelativeLevel);
   s.get("min_region_volume_ml", v.minRegionVolumeMl);

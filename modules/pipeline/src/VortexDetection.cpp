@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "flowlens/analysis/VortexCoreLines.h"
 #include "flowlens/analysis/VortexCriteria.h"
 
 namespace flowlens::pipeline::detail {
@@ -80,11 +81,12 @@ nlohmann::json CriterionResult::summary() const {
           {"tracks", tracksJson}};
 }
 
-std::vector<CriterionResult> detectVortices(const FlowSeries& s,
-                                            const std::vector<std::uint8_t>& vessel,
-                                            const CaseParameters& p, const Progress& progress) {
+VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8_t>& vessel,
+                               const CaseParameters& p, const Progress& progress) {
   const auto& v = p.vortices;
-  std::vector<CriterionResult> out(v.residualVorticity ? 2 : 1);
+  VortexDetection result;
+  auto& out = result.criteria;
+  out.resize(v.residualVorticity ? 2 : 1);
   out[0].name = "lambda2";
   out[0].unit = "1/s^2";
   out[0].side = analysis::VortexSide::Below;
@@ -93,6 +95,7 @@ std::vector<CriterionResult> detectVortices(const FlowSeries& s,
     out[1].unit = "1/s";
     out[1].side = analysis::VortexSide::Above;
   }
+  const auto interior = interiorOf(s.geometry, vessel);
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
     progress.throwIfCancelled();
     progress.report("vortex criteria",
@@ -104,13 +107,26 @@ std::vector<CriterionResult> detectVortices(const FlowSeries& s,
       out[1].field.push_back(analysis::residualVorticityField(gradient, &vessel));
   }
   progress.report("vortex criteria", 1.0);
-  const auto interior = interiorOf(s.geometry, vessel);
   findRegions(out[0], s.geometry, interior, v.lambda2Level1PerS2, v.lambda2RelativeLevel,
               v.minRegionVolumeMl);
   if (v.residualVorticity)
     findRegions(out[1], s.geometry, interior, v.residualVorticityLevel1PerS,
                 v.residualVorticityRelativeLevel, v.minRegionVolumeMl);
-  return out;
+  // Core lines inside the lambda2 vortex regions only: in slow diastolic flow the swirl test
+  // alone passes on noise almost everywhere. The gradient is recomputed (keeping all frames'
+  // gradients would cost 36 bytes per voxel and frame).
+  for (std::size_t f = 0; v.coreLines && f < s.frameCount(); ++f) {
+    progress.throwIfCancelled();
+    progress.report("vortex core lines",
+                    static_cast<double>(f) / static_cast<double>(s.frameCount()));
+    std::vector<std::uint8_t> inVortex(vessel.size());
+    for (std::size_t n = 0; n < inVortex.size(); ++n) inVortex[n] = out[0].regions[f].labels[n] > 0;
+    const auto gradient =
+        analysis::velocityGradient(s.geometry, s.velocityCmS[f], p.derivatives, &vessel);
+    result.coreLines.push_back(
+        analysis::vortexCoreLines(s.geometry, s.velocityCmS[f], gradient, &inVortex));
+  }
+  return result;
 }
 
 }  // namespace flowlens::pipeline::detail

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "flowlens/analysis/VortexRegions.h"
+#include "flowlens/core/Polylines.h"
 #include "flowlens/core/Progress.h"
 #include "flowlens/pipeline/CaseParameters.h"
 
@@ -24,9 +25,14 @@ struct CriterionResult {
   nlohmann::json summary() const;
 };
 
-// lambda2 always, residual vorticity when asked, on the filtered velocity inside the vessel.
-std::vector<CriterionResult> detectVortices(const FlowSeries& filtered,
-                                            const std::vector<std::uint8_t>& vessel,
-                                            const CaseParameters& p, const Progress& progress);
+struct VortexDetection {
+  std::vector<CriterionResult> criteria;  // lambda2, then residual vorticity when asked
+  std::vector<PolylineSet> coreLines;     // per frame, when asked (else empty)
+};
+
+// lambda2 always, residual vorticity and core lines when asked, on the filtered velocity inside
+// the vessel.
+VortexDetection detectVortices(const FlowSeries& filtered, const std::vector<std::uint8_t>& vessel,
+                               const CaseParameters& p, const Progress& progress);
 
 }  // namespace flowlens::pipeline::detail

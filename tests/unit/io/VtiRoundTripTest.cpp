@@ -102,6 +102,19 @@ TEST(Vtp, TrianglesNormalsAndPointScalarsSurviveARoundTripAndBadFilesAreRefused)
   EXPECT_THROW(io::readVtp(dir / "text.vtp"), InputError);
 }
 
+TEST(Vtp, PolylinesSurviveARoundTrip) {
+  test::TempDir dir("vtp-lines");
+  PolylineSet lines;
+  lines.pointsLps = {{0, 0, 0}, {1, 2, 3}, {4, 5, 6}, {-1, -2, -3.5f}, {7, 8, 9}};
+  lines.lines = {{0, 1, 2}, {3, 4}};
+  io::writePolylinesVtp(dir / "l.vtp", lines);
+  const auto back = io::readPolylinesVtp(dir / "l.vtp");
+  EXPECT_EQ(back.pointsLps, lines.pointsLps);
+  EXPECT_EQ(back.lines, lines.lines);
+  io::writePolylinesVtp(dir / "empty.vtp", PolylineSet{});
+  EXPECT_TRUE(io::readPolylinesVtp(dir / "empty.vtp").lines.empty());
+}
+
 TEST(Png, PixelsSurviveARoundTripTopRowFirst) {
   test::TempDir dir("png");
   io::PngImage image{3, 2, {}};

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "flowlens/core/Polylines.h"
 #include "flowlens/core/TriangleMesh.h"
 
 namespace flowlens::io {
@@ -21,6 +22,12 @@ struct MeshScalars {
 // std::logic_error when a scalar array has the wrong length.
 void writeVtp(const std::filesystem::path& file, const TriangleMesh& mesh,
               const std::vector<MeshScalars>& pointScalars = {});
+
+// Writes polylines (LPS mm) as VTK lines, atomically; an empty set gives a valid file.
+void writePolylinesVtp(const std::filesystem::path& file, const PolylineSet& lines);
+
+// Reads the lines of a .vtp (as written by writePolylinesVtp); throws InputError.
+PolylineSet readPolylinesVtp(const std::filesystem::path& file);
 
 struct VtpContents {
   TriangleMesh mesh;

@@ -38,6 +38,7 @@ struct VortexParameters {
   std::optional<double> lambda2Level1PerS2;
   double lambda2RelativeLevel = 3.0;
   bool residualVorticity = true;  // compute the 3D residual vorticity field (fast method)
+  bool coreLines = false;         // vortex core lines (parallel vectors), per frame
   // Residual vorticity regions: RV > level, 1/s (absolute when set, else relativeLevel times
   // its robust scale).
   std::optional<double> residualVorticityLevel1PerS;
