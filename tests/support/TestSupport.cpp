@@ -86,6 +86,16 @@ int runCommand(const std::string& command, std::string* output) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+VolumeGeometry obliqueTestGrid() {
+  VolumeGeometry g;
+  g.size = {40, 36, 30};
+  g.spacingMm = {1.2, 1.5, 1.8};
+  g.direction = rotationFromLpsAnglesDeg(15, -25, 40);
+  g.originLps = Eigen::Vector3d(-20, 10, 5) -
+                g.direction * g.spacingMm.cwiseProduct(Eigen::Vector3d(39, 35, 29)) / 2;
+  return g;
+}
+
 std::string readFile(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), {});

@@ -46,6 +46,10 @@ phantom::SimulatedAcquisition writeSmallStudy(const SmallStudySpec& spec,
 void copyShuffledRenamed(const std::filesystem::path& from, const std::filesystem::path& to,
                          unsigned seed);
 
+// An oblique, anisotropic grid of 40 x 36 x 30 voxels (1.2 x 1.5 x 1.8 mm) centred at LPS
+// (-20, 10, 5) mm, for tests of geometry-aware algorithms.
+VolumeGeometry obliqueTestGrid();
+
 // The whole content of a file (empty when it cannot be read).
 std::string readFile(const std::filesystem::path& file);
 // Runs flowlens-cli (FLOWLENS_CLI) with the arguments; exit status, and its output in `output`.

@@ -15,6 +15,21 @@
 #include "flowlens/core/Error.h"
 
 namespace flowlens::io {
+namespace {
+
+// Raw appended binary (fast, and ParaView reads it), written atomically.
+void writePolyData(const std::filesystem::path& file, vtkPolyData* poly) {
+  writeFileAtomically(file, [&](const std::filesystem::path& temp) {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(temp.c_str());
+    writer->SetInputData(poly);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    if (writer->Write() != 1) throw InputError("cannot write " + file.string());
+  });
+}
+
+}  // namespace
 
 void writeVtp(const std::filesystem::path& file, const TriangleMesh& mesh,
               const std::vector<MeshScalars>& pointScalars) {
@@ -54,14 +69,7 @@ void writeVtp(const std::filesystem::path& file, const TriangleMesh& mesh,
     for (vtkIdType p = 0; p < n; ++p) data->SetValue(p, s.values[static_cast<std::size_t>(p)]);
     poly->GetPointData()->AddArray(data);
   }
-  writeFileAtomically(file, [&](const std::filesystem::path& temp) {
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(temp.c_str());
-    writer->SetInputData(poly);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    if (writer->Write() != 1) throw InputError("cannot write " + file.string());
-  });
+  writePolyData(file, poly);
 }
 
 void writePolylinesVtp(const std::filesystem::path& file, const PolylineSet& set) {
@@ -76,14 +84,7 @@ void writePolylinesVtp(const std::filesystem::path& file, const PolylineSet& set
   vtkNew<vtkPolyData> poly;
   poly->SetPoints(points);
   poly->SetLines(lines);
-  writeFileAtomically(file, [&](const std::filesystem::path& temp) {
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(temp.c_str());
-    writer->SetInputData(poly);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    if (writer->Write() != 1) throw InputError("cannot write " + file.string());
-  });
+  writePolyData(file, poly);
 }
 
 PolylineSet readPolylinesVtp(const std::filesystem::path& file) {

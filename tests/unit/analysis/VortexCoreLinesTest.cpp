@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "TestSupport.h"
 #include "flowlens/analysis/VortexCoreLines.h"
 
 using namespace flowlens;
@@ -12,15 +13,7 @@ using namespace flowlens::analysis;
 
 namespace {
 
-VolumeGeometry obliqueGrid() {
-  VolumeGeometry g;
-  g.size = {40, 36, 30};
-  g.spacingMm = {1.2, 1.5, 1.8};
-  g.direction = rotationFromLpsAnglesDeg(15, -25, 40);
-  g.originLps = Eigen::Vector3d(-20, 10, 5) -
-                g.direction * g.spacingMm.cwiseProduct(Eigen::Vector3d(39, 35, 29)) / 2;
-  return g;
-}
+VolumeGeometry obliqueGrid() { return test::obliqueTestGrid(); }
 
 // Burgers vortex about `axis` through `c`: radial inflow -a r, axial stretching 2 a (z + 40)
 // (the stagnation point lies outside the grid, so v and J v never vanish inside), and a

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "TestSupport.h"
 #include "flowlens/core/Geometry.h"
 #include "flowlens/segment/Isosurface.h"
 
@@ -12,15 +13,7 @@ using namespace flowlens::segment;
 
 namespace {
 
-VolumeGeometry obliqueGrid() {
-  VolumeGeometry g;
-  g.size = {40, 36, 30};
-  g.spacingMm = {1.2, 1.5, 1.8};
-  g.direction = rotationFromLpsAnglesDeg(15, -25, 40);
-  g.originLps = Eigen::Vector3d(-20, 10, 5) -
-                g.direction * g.spacingMm.cwiseProduct(Eigen::Vector3d(39, 35, 29)) / 2;
-  return g;
-}
+VolumeGeometry obliqueGrid() { return test::obliqueTestGrid(); }
 
 Eigen::Vector3d gridCentre(const VolumeGeometry& g) {
   return g.lpsFromIjk(Eigen::Vector3d(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) / 2);
