@@ -22,7 +22,7 @@ enum class ProfileFunction { None, Exponential /* Eq. 22 */, Power /* Eq. 23 */ 
 struct TransparencyParameters {
   TransparencyStyle style = TransparencyStyle::Smart;
   AlphaInitialisation alphaInitialisation = AlphaInitialisation::LayerAdaptive;
-  float s = 0.5f;            // the initial transparency parameter, [0, 1]
+  float s = 0.5f;            // the initial transparency parameter, [0, 1] (our default)
   int iterations = 20;       // diffusion iterations n (thesis: 10 to 50)
   float lambdaAlpha = 1.0f;  // Eq. 20 (with the mean-over-neighbours Laplacian, stable <= 1)
   float lambdaBeta = 0.05f;  // Eq. 21 fall-off of the silhouette highlight per fragment step
