@@ -1,5 +1,5 @@
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage)
 flowlens_add_module(io
-  SOURCES src/VtiFile.cpp src/VtpFile.cpp src/PngFile.cpp src/PvdFile.cpp src/FrameCollection.cpp src/StudyJson.cpp src/StudyExport.cpp
+  SOURCES src/VtiFile.cpp src/RawAppendedVti.cpp src/VtpFile.cpp src/PngFile.cpp src/PvdFile.cpp src/FrameCollection.cpp src/StudyJson.cpp src/StudyExport.cpp
   PUBLIC_DEPS core nlohmann_json::nlohmann_json
   PRIVATE_DEPS ${VTK_LIBRARIES})

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 
+#include "RawAppendedVti.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
 
@@ -112,6 +113,7 @@ VtiContents readVti(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file)) {
     throw InputError("no such .vti file: " + file.string());
   }
+  if (auto ours = detail::readRawAppendedVti(file)) return std::move(*ours);
   vtkNew<vtkXMLImageDataReader> reader;
   reader->SetFileName(file.c_str());
   reader->Update();

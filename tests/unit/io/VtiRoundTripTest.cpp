@@ -127,3 +127,30 @@ TEST(Png, PixelsSurviveARoundTripTopRowFirst) {
   EXPECT_THROW(io::writePng(dir / "b.png", {3, 3, image.rgba}), std::logic_error);
   EXPECT_THROW(io::readPng(dir / "none.png"), InputError);
 }
+
+TEST(Vti, OtherFlavoursGoThroughVtkAndTruncatedFilesAreRefused) {
+  test::TempDir dir("vti-flavours");
+  // An ASCII .vti (as other tools write them): not our raw appended layout, read through VTK.
+  std::ofstream(dir / "ascii.vti") << R"(<?xml version="1.0"?>
+<VTKFile type="ImageData" version="0.1" byte_order="LittleEndian">
+  <ImageData WholeExtent="0 1 0 1 0 0" Origin="1 2 3" Spacing="0.5 0.5 1">
+    <Piece Extent="0 1 0 1 0 0">
+      <PointData>
+        <DataArray type="Float32" Name="speed" format="ascii">1.5 2.5 3.5 4.5</DataArray>
+      </PointData>
+    </Piece>
+  </ImageData>
+</VTKFile>
+)";
+  const auto ascii = io::readVti(dir / "ascii.vti");
+  EXPECT_EQ(ascii.geometry.size, (std::array<int, 3>{2, 2, 1}));
+  EXPECT_EQ(ascii.array("speed")[0], (std::vector<float>{1.5f, 2.5f, 3.5f, 4.5f}));
+  // Our own file cut short: the array block no longer matches the grid.
+  VolumeGeometry g;
+  g.size = {8, 8, 8};
+  std::vector<float> values(g.voxelCount(), 1.0f);
+  io::writeVti(dir / "full.vti", g, {{"v", {values}, {}, {}}});
+  const auto text = test::readFile(dir / "full.vti");
+  std::ofstream(dir / "cut.vti", std::ios::binary) << text.substr(0, text.size() - 100);
+  EXPECT_THROW(io::readVti(dir / "cut.vti"), InputError);
+}
