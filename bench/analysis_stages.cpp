@@ -35,6 +35,12 @@ void row(const char* stage, double s, const std::string& note = "") {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && argv[1][0] == '-') {
+    std::fprintf(stderr,
+                 "usage: %s [output-file]  (writes the benchmark's data there for the peer)\n",
+                 argv[0]);
+    return 2;
+  }
   const int frames = 20;
   const FlowSeries s = phantom::measuredSeries(bench::demoAorta(frames, 150.0, 120.0, 15.0));
   std::printf("demo study 192x144x26 voxels, %d frames, SNR 15, %u threads\n", frames,

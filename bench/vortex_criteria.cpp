@@ -24,6 +24,12 @@ double since(Clock::time_point t) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && argv[1][0] == '-') {
+    std::fprintf(stderr,
+                 "usage: %s [output-file]  (writes the benchmark's data there for the peer)\n",
+                 argv[0]);
+    return 2;
+  }
   const auto acq = bench::demoAorta(1, 150.0, 120.0, 15.0);
   const FlowSeries s = phantom::measuredSeries(acq);
   const std::size_t n = s.geometry.voxelCount();

@@ -17,7 +17,7 @@ flowlens_add_gtest(phantom_tests
   SOURCES unit/phantom/PhantomFieldTest.cpp unit/phantom/ForwardModelTest.cpp
   DEPS FlowLens::phantom flowlens_test_support)
 flowlens_add_gtest(io_tests
-  SOURCES unit/io/VtiRoundTripTest.cpp
+  SOURCES unit/io/FileFormatsTest.cpp
   DEPS FlowLens::io flowlens_test_support)
 flowlens_add_gtest(dicom_tests
   SOURCES unit/dicom/RoundTripTest.cpp unit/dicom/BadInputTest.cpp

@@ -12,9 +12,7 @@ Renderer& sharedRenderer() {
 }
 
 RayHits castRay(const Scene& scene, const Camera& camera, int width, int height, int x, int y) {
-  const auto [low, high] = scene.bounds();
-  const glm::vec3 centre = 0.5f * (low + high);
-  const float radius = 0.5f * glm::length(high - low) + glm::length(centre - camera.targetLps);
+  const float radius = scene.radiusAround(camera.targetLps);
   const glm::mat4 view = camera.view();
   const glm::mat4 inverse =
       glm::inverse(camera.projection(float(width) / float(height), radius) * view);

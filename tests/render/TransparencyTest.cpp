@@ -92,7 +92,7 @@ TEST(SmartTransparency, CylinderLinksAreSymmetricStayOnTheirSurfaceAndFindTheSil
   // Fragments with fewer than four links (beta fixed at 1) lie on the analytic silhouettes or
   // rims of their own cylinder: within 1.5 pixels (rasterisation puts a fragment up to 0.71
   // pixel from the curve, the tessellation into 96 sides moves the silhouette by 0.1 pixel).
-  const float radius = boundingRadius(scene) + glm::length(0.5f * (low + high) - camera.targetLps);
+  const float radius = scene.radiusAround(camera.targetLps);
   const auto innerOutline = projectedOutline(camera, kInner, radius, w, h, true);
   const auto outerOutline = projectedOutline(camera, kOuter, radius, w, h, true);
   const auto innerSilhouette = projectedOutline(camera, kInner, radius, w, h, false);

@@ -3,6 +3,7 @@
 // directory; the cached stages take them from the stage cache when their key matches.
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>

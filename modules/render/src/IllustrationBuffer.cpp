@@ -92,11 +92,9 @@ int IllustrationBuffer::build(const Scene& scene, const GpuScene& meshes, const 
     gl_.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     gl_.DepthMask(GL_FALSE);
     fill.use();
-    const auto [low, high] = scene.bounds();
-    const float radius =
-        0.5f * glm::length(high - low) + glm::length(0.5f * (low + high) - camera.targetLps);
     fill.set("viewMatrix", camera.view());
-    fill.set("projectionMatrix", camera.projection(float(width_) / float(height_), radius));
+    fill.set("projectionMatrix", camera.projection(float(width_) / float(height_),
+                                                   scene.radiusAround(camera.targetLps)));
     fill.set("imageWidth", width_);
     fill.set("imageHeight", height_);
     fill.set("capacity", static_cast<unsigned>(capacity_));

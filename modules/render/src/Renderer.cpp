@@ -33,11 +33,6 @@ struct Renderer::Impl {
 
 namespace {
 
-float sceneRadiusAround(const Scene& scene, const Camera& camera) {
-  const auto [low, high] = scene.bounds();
-  return 0.5f * glm::length(high - low) + glm::length(0.5f * (low + high) - camera.targetLps);
-}
-
 RgbaImage toImage(const std::vector<glm::vec3>& colour, int width, int height) {
   RgbaImage image;
   image.width = width;
@@ -53,11 +48,6 @@ RgbaImage toImage(const std::vector<glm::vec3>& colour, int width, int height) {
 }
 
 }  // namespace
-
-float boundingRadius(const Scene& scene) {
-  const auto [low, high] = scene.bounds();
-  return std::max(0.5f * glm::length(high - low), 1e-3f);
-}
 
 Renderer::Renderer(GlContext& context) : impl_(std::make_unique<Impl>(context)) {}
 Renderer::~Renderer() = default;
@@ -112,7 +102,7 @@ RgbaImage Renderer::Impl::drawShaded(const Scene& scene, const Camera& camera, i
   opaque.use();
   opaque.set("viewMatrix", camera.view());
   opaque.set("projectionMatrix",
-             camera.projection(float(width) / float(height), sceneRadiusAround(scene, camera)));
+             camera.projection(float(width) / float(height), scene.radiusAround(camera.targetLps)));
   opaque.set("style", style == OpaqueStyle::Phong ? 0 : 1);
   opaque.set("opacity", opacity);
   for (std::size_t m = 0; m < meshes.size(); ++m) {
@@ -177,30 +167,6 @@ TransparentRendering Renderer::renderTransparent(const Scene& scene, const Camer
     out.fields = buffer.readFields();
   }
   return out;
-}
-
-std::pair<glm::vec3, glm::vec3> Scene::bounds() const {
-  bool any = false;
-  glm::vec3 low(0.0f), high(0.0f);
-  for (const auto& m : meshes) {
-    for (const auto& p : m.mesh.pointsLps) {
-      const glm::vec3 v(p[0], p[1], p[2]);
-      low = any ? glm::min(low, v) : v;
-      high = any ? glm::max(high, v) : v;
-      any = true;
-    }
-  }
-  if (!any) return {glm::vec3(-0.5f), glm::vec3(0.5f)};
-  return {low, high};
-}
-
-TransparencyStyle parseTransparencyStyle(const std::string& name) {
-  if (name == "constant") return TransparencyStyle::ConstantAlpha;
-  if (name == "angle") return TransparencyStyle::AngleBased;
-  if (name == "normal-variation") return TransparencyStyle::NormalVariation;
-  if (name == "smart") return TransparencyStyle::Smart;
-  throw RenderError("unknown transparency style '" + name +
-                    "' (known: constant, angle, normal-variation, smart)");
 }
 
 }  // namespace flowlens::render

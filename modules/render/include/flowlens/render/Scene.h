@@ -21,6 +21,9 @@ struct Scene {
   std::vector<SceneMesh> meshes;
   // Bounding box of every point (LPS mm); a unit box at the origin when empty.
   std::pair<glm::vec3, glm::vec3> bounds() const;
+  // The radius of a sphere about `point` that holds the whole scene (the camera's near and far
+  // planes enclose it), mm.
+  float radiusAround(const glm::vec3& point) const;
 };
 
 // 8-bit RGBA, row 0 at the top of the image.

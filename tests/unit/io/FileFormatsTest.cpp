@@ -1,3 +1,6 @@
+// The file formats of modules/io: .vti (ours and other flavours), .pvd, study export, .vtp
+// (meshes and polylines) and PNG, each written and read back.
+
 #include <gtest/gtest.h>
 
 #include <fstream>
