@@ -115,6 +115,10 @@ TEST(SmartTransparency, CylinderLinksAreSymmetricStayOnTheirSurfaceAndFindTheSil
         if (r.fields[a].z == 1.0f && linked == 4) {
           ++halos;
           EXPECT_FALSE(inner);
+          // ... on the near side of that silhouette: the pixel sees only the outer cylinder, and
+          // the seed is its back wall (layer 1), whose neighbour inside the silhouette is layer 3.
+          EXPECT_EQ(r.layers.count[p], 2u) << "halo seed at " << x << ", " << y;
+          EXPECT_EQ(a - r.layers.first[p], 1u);
           EXPECT_LT(distanceTo(innerSilhouette, cx, cy), 1.5f) << "halo seed at " << x << ", " << y;
         }
       }
