@@ -11,7 +11,7 @@ target_compile_definitions(flowlens_test_support PUBLIC
 
 flowlens_add_gtest(core_tests
   SOURCES unit/core/GeometryTest.cpp unit/core/AtomicOutputTest.cpp unit/core/ParallelForTest.cpp
-          unit/core/Polynomial3Test.cpp
+          unit/core/Polynomial3Test.cpp unit/core/InputSafetyTest.cpp
   DEPS FlowLens::core flowlens_test_support)
 flowlens_add_gtest(phantom_tests
   SOURCES unit/phantom/PhantomFieldTest.cpp unit/phantom/ForwardModelTest.cpp
@@ -41,8 +41,11 @@ flowlens_add_gtest(peer_tests
   LABEL peers)
 flowlens_add_gtest(cli_tests
   SOURCES integration/CliTest.cpp integration/ProcessPipelineTest.cpp
+          integration/SafetyTest.cpp integration/CliDocsTest.cpp
   DEPS flowlens_test_support FlowLens::analysis FlowLens::io FlowLens::render
   LABEL integration)
+target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/app/cli)
+target_compile_definitions(cli_tests PRIVATE FLOWLENS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_tests flowlens-cli)
 add_dependencies(peer_tests flowlens-cli)
 flowlens_add_gtest(preprocess_tests

@@ -1,4 +1,5 @@
 flowlens_add_module(core
-  SOURCES src/Geometry.cpp src/FlowSeries.cpp src/Polynomial3.cpp src/AtomicOutput.cpp src/Progress.cpp src/VoxelArray.cpp
+  SOURCES src/Geometry.cpp src/FlowSeries.cpp src/Polynomial3.cpp src/AtomicOutput.cpp src/OutputSafety.cpp src/InputFiles.cpp
+          src/ContentHash.cpp src/Progress.cpp src/VoxelArray.cpp
           src/EncodingTransform.cpp
   PUBLIC_DEPS Eigen3::Eigen Threads::Threads)

@@ -36,9 +36,10 @@ void writeStudyFiles(const FlowSeries& series, const fs::path& directory, const 
 }
 
 void exportStudy(const FlowSeries& series, const fs::path& outputDirectory,
-                 const Progress& progress, const ExportExtras& extras) {
+                 const Progress& progress, const ExportExtras& extras,
+                 const std::vector<ProtectedPath>& protectedPaths) {
   series.checkConsistent();
-  StagedDirectory out(outputDirectory);
+  StagedDirectory out(outputDirectory, protectedPaths);
   writeStudyFiles(series, out.path(), progress, extras);
   out.commit();
 }

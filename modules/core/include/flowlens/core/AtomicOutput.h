@@ -4,6 +4,9 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
+
+#include "flowlens/core/OutputSafety.h"
 
 namespace flowlens {
 
@@ -18,10 +21,15 @@ void writeTextFileAtomically(const std::filesystem::path& target, const std::str
 
 // A directory that is filled under a temporary name and renamed onto its final name by commit().
 // If the object is destroyed without commit() (a failed run), the staging directory is deleted,
-// so no half-written result ever carries the final name. commit() replaces an existing target.
+// so no half-written result ever carries the final name. The constructor checks the target with
+// checkResultDirectory (InputError when it may not be written), removes the staging directories
+// of earlier runs whose process is gone (restoring a previous result that such a run had moved
+// aside but not replaced), and writes kResultMarkerFile into the new directory. commit()
+// replaces an existing target, which the constructor has checked to be an earlier result.
 class StagedDirectory {
  public:
-  explicit StagedDirectory(std::filesystem::path target);
+  explicit StagedDirectory(std::filesystem::path target,
+                           const std::vector<ProtectedPath>& protectedPaths = {});
   ~StagedDirectory();
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "flowlens/core/FlowSeries.h"
+#include "flowlens/core/OutputSafety.h"
 #include "flowlens/core/Progress.h"
 #include "flowlens/io/VtiFile.h"
 
@@ -20,8 +21,10 @@ struct ExportExtras {
   std::function<void(const std::filesystem::path& directory)> writeFiles;
 };
 
+// `protectedPaths` (the input, ...) must not overlap the output (checkResultDirectory).
 void exportStudy(const FlowSeries& series, const std::filesystem::path& outputDirectory,
-                 const Progress& progress = {}, const ExportExtras& extras = {});
+                 const Progress& progress = {}, const ExportExtras& extras = {},
+                 const std::vector<ProtectedPath>& protectedPaths = {});
 // The same files written into an existing directory (the caller stages it).
 void writeStudyFiles(const FlowSeries& series, const std::filesystem::path& directory,
                      const Progress& progress = {}, const ExportExtras& extras = {});
