@@ -13,10 +13,12 @@ StageRun cachedStage(const std::string& stage, const std::string& key, const Sta
   StageRun run;
   run.key = key;
   std::vector<std::string> present;
-  if (const auto entry = cache.find(stage, key)) {
+  const CacheLookup lookup = cache.find(stage, key);
+  run.cacheWarning = lookup.warning;
+  if (lookup.entry) {
     for (const auto& f : files)
-      if (fs::exists(*entry / f)) present.push_back(f);
-    copyStageFiles(*entry, out, present);
+      if (fs::exists(*lookup.entry / f)) present.push_back(f);
+    copyStageFiles(*lookup.entry, out, present);
     run.fromCache = true;
   } else {
     compute();

@@ -19,7 +19,12 @@ nlohmann::json stageJson(const detail::StageRun& run) {
 CaseResult processCase(const fs::path& input, const fs::path& outputDirectory,
                        const CaseParameters& p, const StageCache& cache, const Progress& progress) {
   CaseResult result;
-  StagedDirectory out(outputDirectory);
+  std::vector<ProtectedPath> keep = {{input, "input"}};
+  if (cache.directory()) {
+    requireApart({*cache.directory(), "cache directory"}, {input, "input"});
+    keep.push_back({*cache.directory(), "cache directory"});
+  }
+  StagedDirectory out(outputDirectory, keep);
   const fs::path dir = out.path();
   writeTextFileAtomically(dir / "parameters.json", toJson(p).dump(2) + "\n");
   nlohmann::json& m = result.metrics;
@@ -36,6 +41,7 @@ CaseResult processCase(const fs::path& input, const fs::path& outputDirectory,
   auto note = [&](const std::string& name, const detail::StageRun& run) {
     result.stages.push_back({name, run.fromCache, run.seconds});
     m["stages"][name] = stageJson(run);
+    if (!run.cacheWarning.empty()) result.warnings.push_back(run.cacheWarning);
     if (run.cacheStoreFailed)
       result.warnings.push_back("could not store the " + name + " stage in the cache");
   };

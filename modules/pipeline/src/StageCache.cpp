@@ -4,74 +4,103 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <vector>
 
 #include "flowlens/core/AtomicOutput.h"
+#include "flowlens/core/ContentHash.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/core/InputFiles.h"
 
 namespace fs = std::filesystem;
 
 namespace flowlens::pipeline {
 namespace {
 
-// Bump when the files a stage stores change meaning.
-constexpr int kCacheFormat = 1;
+// Bump when the files a stage stores change meaning. 2: entries carry a manifest.
+constexpr int kCacheFormat = 2;
+constexpr const char* kManifestFile = "manifest.json";
 
-class Fnv1a {
- public:
-  void add(const std::string& text) {
-    for (unsigned char c : text) {
-      hash_ ^= c;
-      hash_ *= 1099511628211ull;
+// Entry names are "<stage>-<16 hex digits>"; nothing else in the cache directory is touched.
+bool isEntryName(const std::string& name) {
+  const auto dash = name.rfind('-');
+  return dash != std::string::npos && dash > 0 && name.size() == dash + 17 &&
+         name.find_first_not_of("0123456789abcdef", dash + 1) == std::string::npos;
+}
+
+// Every regular file of an entry except its bookkeeping, relative to the entry.
+std::vector<std::string> entryFiles(const fs::path& entry) {
+  std::vector<std::string> files;
+  for (const auto& f : listInputFiles(entry).files) {
+    const std::string relative = fs::relative(f, entry).string();
+    if (relative != kManifestFile && relative != kResultMarkerFile) files.push_back(relative);
+  }
+  return files;
+}
+
+nlohmann::json manifestOf(const fs::path& entry) {
+  nlohmann::json files = nlohmann::json::array();
+  for (const auto& f : entryFiles(entry))
+    files.push_back({{"path", f},
+                     {"bytes", fs::file_size(entry / f)},
+                     {"content_hash", fileContentHash(entry / f)}});
+  return {{"format", kCacheFormat}, {"files", files}};
+}
+
+// Why the entry cannot be trusted, or an empty string when every file is as it was stored.
+std::string entryDamage(const fs::path& entry) {
+  std::ifstream in(entry / kManifestFile);
+  const auto manifest = nlohmann::json::parse(in, nullptr, false);
+  if (manifest.is_discarded() || !manifest.is_object() ||
+      manifest.value("format", 0) != kCacheFormat)
+    return "its manifest is missing or unreadable";
+  try {
+    std::vector<std::string> listed;
+    for (const auto& f : manifest.at("files")) {
+      const fs::path file = entry / f.at("path").get<std::string>();
+      listed.push_back(f.at("path").get<std::string>());
+      std::error_code ec;
+      if (!fs::is_regular_file(file, ec)) return file.string() + " is missing";
+      if (fs::file_size(file, ec) != f.at("bytes").get<std::uintmax_t>())
+        return file.string() + " changed size";
+      if (fileContentHash(file) != f.at("content_hash").get<std::string>())
+        return file.string() + " changed content";
     }
-    add0();
+    std::sort(listed.begin(), listed.end());
+    if (listed != entryFiles(entry)) return "it holds files its manifest does not list";
+  } catch (const std::exception& e) {
+    return std::string("its manifest cannot be checked (") + e.what() + ")";
   }
-  std::string hex() const {
-    char out[17];
-    std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(hash_));
-    return out;
-  }
-
- private:
-  void add0() { hash_ = (hash_ ^ 0xffu) * 1099511628211ull; }  // separator between fields
-  std::uint64_t hash_ = 14695981039346656037ull;
-};
+  return {};
+}
 
 }  // namespace
 
 std::string inputFingerprint(const fs::path& input) {
-  std::error_code ec;
-  if (!fs::exists(input, ec)) throw InputError("no such input: " + input.string());
   std::vector<std::string> records;
-  auto record = [&](const fs::path& file, const std::string& relative) {
+  std::error_code ec;
+  const auto list = listInputFiles(input);
+  for (const auto& file : list.files) {
     const auto size = fs::file_size(file, ec);
     const auto time = fs::last_write_time(file, ec).time_since_epoch().count();
+    const std::string relative =
+        file == input ? input.filename().string() : fs::relative(file, input).string();
     records.push_back(relative + "|" + std::to_string(size) + "|" + std::to_string(time));
-  };
-  if (fs::is_regular_file(input)) {
-    record(input, input.filename().string());
-  } else {
-    for (auto it = fs::recursive_directory_iterator(
-             input, fs::directory_options::skip_permission_denied, ec);
-         it != fs::recursive_directory_iterator(); it.increment(ec)) {
-      if (ec) break;
-      if (it->is_regular_file(ec)) record(it->path(), fs::relative(it->path(), input).string());
-    }
   }
   std::sort(records.begin(), records.end());
-  Fnv1a hash;
-  hash.add(fs::absolute(input).lexically_normal().string());
-  for (const auto& r : records) hash.add(r);
+  ContentHash hash;
+  hash.addField(fs::absolute(input).lexically_normal().string());
+  for (const auto& r : records) hash.addField(r);
   return hash.hex();
 }
 
 std::string stageKey(const std::string& stage, const std::string& previousKey,
                      const nlohmann::json& parameters) {
-  Fnv1a hash;
-  hash.add(std::to_string(kCacheFormat));
-  hash.add(stage);
-  hash.add(previousKey);
-  hash.add(parameters.dump());
+  ContentHash hash;
+  hash.addField(std::to_string(kCacheFormat));
+  hash.addField(stage);
+  hash.addField(previousKey);
+  hash.addField(parameters.dump());
   return hash.hex();
 }
 
@@ -82,14 +111,23 @@ fs::path StageCache::entry(const std::string& stage, const std::string& key) con
   return *directory_ / (stage + "-" + key);
 }
 
-std::optional<fs::path> StageCache::find(const std::string& stage, const std::string& key) const {
-  if (!directory_) return std::nullopt;
+CacheLookup StageCache::find(const std::string& stage, const std::string& key) const {
+  CacheLookup lookup;
+  if (!directory_) return lookup;
   const fs::path e = entry(stage, key);
   std::error_code ec;
-  // Entries appear by rename of a complete staging directory, so existence means complete.
-  if (!fs::is_directory(e, ec)) return std::nullopt;
+  // Entries appear by rename of a complete staging directory, so existence means complete; the
+  // manifest says whether anything changed since.
+  if (!fs::is_directory(e, ec)) return lookup;
+  if (const std::string damage = entryDamage(e); !damage.empty()) {
+    fs::remove_all(e, ec);
+    lookup.warning = "the cached " + stage + " result " + e.string() + " was damaged (" + damage +
+                     "): discarded and computed again";
+    return lookup;
+  }
   fs::last_write_time(e, fs::file_time_type::clock::now(), ec);  // recency for eviction
-  return e;
+  lookup.entry = e;
+  return lookup;
 }
 
 void copyStageFiles(const fs::path& from, const fs::path& to,
@@ -117,6 +155,7 @@ bool StageCache::store(const std::string& stage, const std::string& key, const f
     fs::create_directories(*directory_);
     StagedDirectory staged(entry(stage, key));
     copyStageFiles(from, staged.path(), files);
+    writeTextFileAtomically(staged.path() / kManifestFile, manifestOf(staged.path()).dump(1));
     staged.commit();
     evict(entry(stage, key));
     return true;
@@ -135,8 +174,9 @@ void StageCache::evict(const fs::path& keep) const {
   std::uintmax_t total = 0;
   std::error_code ec;
   for (const auto& d : fs::directory_iterator(*directory_, ec)) {
-    // Only complete entries ("stage-key"); staging directories carry a ".partial" suffix.
-    if (!d.is_directory(ec) || d.path().filename().string().find(".partial") != std::string::npos)
+    // Only complete entries ("stage-key"); staging directories carry a ".partial" suffix, and
+    // anything else a user put here is not ours to remove.
+    if (!d.is_directory(ec) || d.is_symlink(ec) || !isEntryName(d.path().filename().string()))
       continue;
     Entry e{d.path(), fs::last_write_time(d.path(), ec)};
     for (const auto& f : fs::recursive_directory_iterator(d.path(), ec))

@@ -20,6 +20,7 @@ struct StageRun {
   bool fromCache = false;
   double seconds = 0.0;
   bool cacheStoreFailed = false;
+  std::string cacheWarning;  // a damaged cache entry was discarded
 };
 
 struct CorrectedStudy {

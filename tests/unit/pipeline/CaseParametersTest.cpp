@@ -102,21 +102,23 @@ TEST(StageCache, StoresFindsAndEvictsTheLeastRecentlyUsed) {
   std::filesystem::create_directories(dir / "work" / "frames");
   std::ofstream(dir / "work" / "frames" / "f.vti") << std::string(1000, 'x');
   std::ofstream(dir / "work" / "r.json") << "{}";
-  const StageCache cache(dir / "cache", 2500);  // room for two entries of 1002 bytes
-  EXPECT_FALSE(cache.find("s", "1"));
-  ASSERT_TRUE(cache.store("s", "1", dir / "work", {"frames", "r.json"}));
-  ASSERT_TRUE(cache.find("s", "1"));
-  EXPECT_TRUE(std::filesystem::exists(*cache.find("s", "1") / "frames" / "f.vti"));
+  // Room for two entries of 1002 bytes plus their marker and manifest (about 1.4 kB), not three.
+  const StageCache cache(dir / "cache", 3500);
+  EXPECT_FALSE(cache.find("s", "0000000000000001").entry);
+  ASSERT_TRUE(cache.store("s", "0000000000000001", dir / "work", {"frames", "r.json"}));
+  ASSERT_TRUE(cache.find("s", "0000000000000001").entry);
+  EXPECT_TRUE(
+      std::filesystem::exists(*cache.find("s", "0000000000000001").entry / "frames" / "f.vti"));
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ASSERT_TRUE(cache.store("s", "2", dir / "work", {"frames", "r.json"}));
+  ASSERT_TRUE(cache.store("s", "0000000000000002", dir / "work", {"frames", "r.json"}));
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ASSERT_TRUE(cache.find("s", "1"));  // now 1 is the most recently used
+  ASSERT_TRUE(cache.find("s", "0000000000000001").entry);  // now 1 is the most recently used
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ASSERT_TRUE(cache.store("s", "3", dir / "work", {"frames", "r.json"}));
-  EXPECT_TRUE(cache.find("s", "1"));
-  EXPECT_FALSE(cache.find("s", "2"));  // evicted
-  EXPECT_TRUE(cache.find("s", "3"));
+  ASSERT_TRUE(cache.store("s", "0000000000000003", dir / "work", {"frames", "r.json"}));
+  EXPECT_TRUE(cache.find("s", "0000000000000001").entry);
+  EXPECT_FALSE(cache.find("s", "0000000000000002").entry);  // evicted
+  EXPECT_TRUE(cache.find("s", "0000000000000003").entry);
   const StageCache disabled(std::nullopt);
   EXPECT_FALSE(disabled.store("s", "1", dir / "work", {"r.json"}));
-  EXPECT_FALSE(disabled.find("s", "1"));
+  EXPECT_FALSE(disabled.find("s", "0000000000000001").entry);
 }
