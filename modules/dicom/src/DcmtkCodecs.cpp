@@ -3,6 +3,7 @@
 #include <dcmtk/dcmdata/dcrledrg.h>
 #include <dcmtk/dcmjpeg/djdecode.h>
 #include <dcmtk/dcmjpls/djdecode.h>
+#include <dcmtk/oflog/oflog.h>
 
 #include <mutex>
 
@@ -11,6 +12,9 @@ namespace flowlens::dicom::detail {
 void registerDcmtkCodecs() {
   static std::once_flag once;
   std::call_once(once, [] {
+    // FlowLens reports every file it skips, and why, itself; DCMTK's own log would print a line
+    // for each damaged element, without bound.
+    OFLog::getLogger("dcmtk").setLogLevel(OFLogger::OFF_LOG_LEVEL);
     DJDecoderRegistration::registerCodecs();
     DJLSDecoderRegistration::registerCodecs();
     DcmRLEDecoderRegistration::registerCodecs();

@@ -2,6 +2,7 @@
 
 #include <strings.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -87,7 +88,9 @@ DcmElement* findPrivate(DcmItem& item, Uint16 group, const char* creator, Uint8 
   return nullptr;
 }
 
-std::optional<double> numberOf(DcmElement* element, unsigned long pos) {
+namespace {
+
+std::optional<double> anyNumberOf(DcmElement* element, unsigned long pos) {
   if (element == nullptr || element->getLength() == 0) return std::nullopt;
   switch (element->ident()) {
     case EVR_DS:
@@ -138,6 +141,14 @@ std::optional<double> numberOf(DcmElement* element, unsigned long pos) {
       break;
   }
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<double> numberOf(DcmElement* element, unsigned long pos) {
+  // "NaN" and "Inf" parse as numbers, but no header value of ours may be one.
+  const auto v = anyNumberOf(element, pos);
+  return v && std::isfinite(*v) ? v : std::nullopt;
 }
 
 std::optional<double> number(DcmItem& item, const DcmTagKey& key, unsigned long pos) {

@@ -50,6 +50,29 @@ class Problems {
   std::set<std::string> seen_;
 };
 
+// Why an image's geometry cannot be that of a real acquisition ("" when it can).
+std::string implausibleGeometry(const ImageRecord& r) {
+  if (!(r.rowSpacingMm > 0 && r.columnSpacingMm > 0 && std::isfinite(r.rowSpacingMm) &&
+        std::isfinite(r.columnSpacingMm)))
+    return "PixelSpacing " + mm(r.rowSpacingMm) + "\\" + mm(r.columnSpacingMm) +
+           " mm is not a positive spacing";
+  if (!r.positionLps.allFinite()) return "ImagePositionPatient is not finite";
+  if (!r.rowDirection.allFinite() || !r.columnDirection.allFinite() ||
+      std::abs(r.rowDirection.dot(r.columnDirection)) > 1e-3)
+    return "ImageOrientationPatient " + vecText(r.rowDirection) + vecText(r.columnDirection) +
+           " does not give two perpendicular unit directions";
+  return "";
+}
+
+// Refuses the study when any of the images has an implausible geometry, naming the files.
+void requirePlausibleGeometry(const ScanResult& scan, const std::vector<std::size_t>& images) {
+  Problems problems;
+  for (std::size_t i : images)
+    if (const std::string bad = implausibleGeometry(scan.images[i]); !bad.empty())
+      problems.add(scan.images[i].file.string() + ": " + bad);
+  problems.throwIfAny("implausible image geometry in " + scan.root.string() + ":");
+}
+
 // What differs between the in-plane geometry of two images ("" when they agree).
 std::string geometryDifference(const ImageRecord& a, const ImageRecord& b) {
   if (a.rows != b.rows || a.columns != b.columns) {
@@ -171,7 +194,8 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
   }
   const auto order = orderLikeLps(directions);
 
-  // 3. In-plane geometry must agree across the velocity series.
+  // 3. In-plane geometry must be plausible and agree across the velocity series.
+  for (const auto& component : velocity) requirePlausibleGeometry(scan, component.images);
   const std::size_t referenceImage = velocity[order[0]].images[0];
   const ImageRecord& ref = scan.images[referenceImage];
   for (const auto& component : velocity) {
@@ -221,6 +245,7 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
   }
   std::array<Component, 4> components;
   components[0].images = magnitudeBySeries[matching[0]];
+  requirePlausibleGeometry(scan, components[0].images);
   components[0].series = {matching[0]};
   for (int e = 0; e < 3; ++e) components[e + 1] = velocity[order[e]];
 
@@ -239,6 +264,12 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
   std::vector<double> gaps;
   for (std::size_t k = 1; k < slices.size(); ++k) gaps.push_back(slices[k] - slices[k - 1]);
   const double sliceSpacing = gaps.empty() ? ref.rowSpacingMm : median(gaps);
+  if (ref.spacingBetweenSlicesMm && !gaps.empty() &&
+      !(std::abs(*ref.spacingBetweenSlicesMm - sliceSpacing) <= 0.05 * sliceSpacing))
+    plan.notes.push_back("SpacingBetweenSlices " + mm(*ref.spacingBetweenSlicesMm) + " mm in " +
+                         ref.file.string() + " disagrees with the " + mm(sliceSpacing) +
+                         " mm between the ImagePositionPatient of adjacent slices: the "
+                         "positions are used");
   for (std::size_t k = 0; k < gaps.size(); ++k) {
     const double ratio = gaps[k] / sliceSpacing;
     if (std::abs(ratio - 1.0) <= 0.05) continue;

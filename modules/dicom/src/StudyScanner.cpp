@@ -9,8 +9,10 @@
 
 #include "DcmtkCodecs.h"
 #include "DicomAttributes.h"
+#include "DicomPreScan.h"
 #include "VendorRecognition.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/core/InputFiles.h"
 #include "flowlens/core/ParallelFor.h"
 
 namespace fs = std::filesystem;
@@ -88,6 +90,12 @@ void notePixelOffset(DcmDataset& ds, DcmElement* pixels, const fs::path& file, I
 
 ParsedFile parseFile(const fs::path& file) {
   ParsedFile out;
+  if (const PreScanResult check = preScanDicomFile(file); !check.problem.empty()) {
+    out.warning = check.hasPreamble ? "unreadable or truncated DICOM file " + file.string() + " (" +
+                                          check.problem + "): skipped"
+                                    : "not a DICOM file " + file.string() + ": skipped";
+    return out;
+  }
   DcmFileFormat format;
   const OFCondition status = format.loadFile(file.c_str(), EXS_Unknown, EGL_noChange,
                                              kMaxHeaderValueLength, ERM_autoDetect);
@@ -187,36 +195,21 @@ ParsedFile parseFile(const fs::path& file) {
   base.columnDirection = col->normalized();
   base.rowSpacingMm = *spacingRow;
   base.columnSpacingMm = *spacingCol;
+  base.spacingBetweenSlicesMm = number(ds, DCM_SpacingBetweenSlices);
   base.triggerTimeMs = number(ds, DCM_TriggerTime);
   out.recognition = recogniseClassic(ds, base);
   return out;
 }
 
-// Every regular file below root, in a stable order.
-std::vector<fs::path> listFiles(const fs::path& root) {
-  std::vector<fs::path> files;
-  if (fs::is_regular_file(root)) {
-    files.push_back(root);
-    return files;
-  }
-  for (const auto& entry :
-       fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied)) {
-    if (entry.is_regular_file()) files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 }  // namespace
 
 ScanResult scanDirectory(const fs::path& root, const Progress& progress) {
-  if (!fs::exists(root)) {
-    throw InputError("input not found: " + root.string());
-  }
+  InputFileList list = listInputFiles(root);
   registerDcmtkCodecs();
   ScanResult result;
   result.root = root;
-  std::vector<fs::path> files = listFiles(root);
+  result.warnings = std::move(list.warnings);
+  std::vector<fs::path> files = std::move(list.files);
   std::set<fs::path> known;
   for (const auto& f : files) known.insert(fs::weakly_canonical(f));
 

@@ -269,6 +269,7 @@ FileRecognition recogniseEnhanced(DcmDataset& ds, const ImageRecord& base) {
     r.columnDirection = col->normalized();
     r.rowSpacingMm = *spacingRow;
     r.columnSpacingMm = *spacingCol;
+    r.spacingBetweenSlicesMm = number(*measures, DCM_SpacingBetweenSlices);
     if (DcmItem* cardiac = macro(frame, shared, DCM_CardiacSynchronizationSequence)) {
       r.triggerTimeMs = number(*cardiac, DCM_NominalCardiacTriggerDelayTime);
     }

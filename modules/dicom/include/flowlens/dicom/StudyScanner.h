@@ -38,6 +38,7 @@ struct ImageRecord {
   Eigen::Vector3d positionLps = Eigen::Vector3d::Zero();       // centre of the first pixel, mm
   double rowSpacingMm = 1.0;                                   // PixelSpacing[0]: between rows
   double columnSpacingMm = 1.0;                                // PixelSpacing[1]: between columns
+  std::optional<double> spacingBetweenSlicesMm;  // as the header says; positions decide
   std::optional<double> triggerTimeMs;
   Eigen::Vector3d encodingDirectionLps = Eigen::Vector3d::Zero();  // velocity only
   std::optional<double> vencCmS;

@@ -1,0 +1,320 @@
+#include "DicomPreScan.h"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <vector>
+
+namespace flowlens::dicom::detail {
+namespace {
+
+constexpr std::uint32_t kUndefinedLength = 0xFFFFFFFFu;
+constexpr std::uint16_t kItemGroup = 0xFFFE;
+constexpr std::uint16_t kItem = 0xE000, kItemEnd = 0xE00D, kSequenceEnd = 0xE0DD;
+
+// A read-only mapping of a whole file, unmapped on destruction.
+class MappedFile {
+ public:
+  explicit MappedFile(const std::filesystem::path& file) {
+    fd_ = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+    struct stat st {};
+    if (fd_ < 0 || ::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) return;
+    size_ = static_cast<std::size_t>(st.st_size);
+    if (size_ == 0) return;
+    void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd_, 0);
+    if (p != MAP_FAILED) data_ = static_cast<const unsigned char*>(p);
+  }
+  ~MappedFile() {
+    if (data_) ::munmap(const_cast<unsigned char*>(data_), size_);
+    if (fd_ >= 0) ::close(fd_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  const unsigned char* data() const { return data_; }
+  std::size_t size() const { return size_; }
+  bool opened() const { return fd_ >= 0; }
+
+ private:
+  int fd_ = -1;
+  const unsigned char* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+enum class Encoding { ExplicitLittle, ImplicitLittle, ExplicitBig };
+
+std::string tagText(std::uint16_t group, std::uint16_t element) {
+  char out[16];
+  std::snprintf(out, sizeof out, "(%04X,%04X)", group, element);
+  return out;
+}
+
+bool isUpper(unsigned char c) { return c >= 'A' && c <= 'Z'; }
+
+// Value representations whose explicit-VR header has a 4-byte length (PS3.5 7.1.2).
+bool hasLongLength(const unsigned char* vr) {
+  static const char* kLong[] = {"OB", "OD", "OF", "OL", "OV", "OW", "SQ",
+                                "SV", "UC", "UN", "UR", "UT", "UV"};
+  for (const char* v : kLong)
+    if (vr[0] == v[0] && vr[1] == v[1]) return true;
+  return false;
+}
+
+struct Container {
+  std::uint64_t end;  // byte offset, or UINT64_MAX for undefined length
+  bool sequence;      // a sequence (holding items) rather than an item (holding elements)
+  bool fragments;     // encapsulated pixel data: its items hold bytes, not elements
+  Encoding encoding;  // of the elements inside
+};
+constexpr std::uint64_t kOpenEnd = UINT64_MAX;
+
+class Walker {
+ public:
+  Walker(const MappedFile& f, const PreScanLimits& limits) : f_(f), limits_(limits) {}
+
+  PreScanResult run() {
+    PreScanResult result;
+    const std::size_t size = f_.size();
+    std::uint64_t pos = 0;
+    result.hasPreamble = size >= 132 && std::equal(f_.data() + 128, f_.data() + 132, "DICM");
+    if (result.hasPreamble) pos = 132;
+    std::string transferSyntax;
+    if (auto p = readMeta(pos, transferSyntax)) {
+      result.problem = *p;
+      return result;
+    }
+    Encoding encoding = Encoding::ExplicitLittle;
+    native_ = true;
+    if (transferSyntax == "1.2.840.10008.1.2") {
+      encoding = Encoding::ImplicitLittle;
+    } else if (transferSyntax == "1.2.840.10008.1.2.2") {
+      encoding = Encoding::ExplicitBig;
+    } else if (transferSyntax == "1.2.840.10008.1.2.1.99") {
+      return result;  // deflated: see the header
+    } else if (transferSyntax.empty()) {
+      // No meta information: guess as DCMTK does, from whether a VR follows the first tag.
+      const bool explicitVr =
+          pos + 6 <= size && isUpper(f_.data()[pos + 4]) && isUpper(f_.data()[pos + 5]);
+      encoding = explicitVr ? Encoding::ExplicitLittle : Encoding::ImplicitLittle;
+    } else {
+      native_ = transferSyntax == "1.2.840.10008.1.2.1";
+    }
+    if (auto p = walk(pos, encoding)) result.problem = *p;
+    return result;
+  }
+
+ private:
+  std::uint16_t u16(std::uint64_t at, Encoding e) const {
+    const unsigned char* b = f_.data() + at;
+    return e == Encoding::ExplicitBig ? static_cast<std::uint16_t>(b[0] << 8 | b[1])
+                                      : static_cast<std::uint16_t>(b[1] << 8 | b[0]);
+  }
+  std::uint32_t u32(std::uint64_t at, Encoding e) const {
+    const unsigned char* b = f_.data() + at;
+    return e == Encoding::ExplicitBig
+               ? std::uint32_t{b[0]} << 24 | std::uint32_t{b[1]} << 16 | b[2] << 8 | b[3]
+               : std::uint32_t{b[3]} << 24 | std::uint32_t{b[2]} << 16 | b[1] << 8 | b[0];
+  }
+
+  // The file meta group (explicit VR little endian, group 0002): its transfer syntax.
+  std::optional<std::string> readMeta(std::uint64_t& pos, std::string& transferSyntax) const {
+    const std::size_t size = f_.size();
+    while (pos + 8 <= size && u16(pos, Encoding::ExplicitLittle) == 0x0002) {
+      const std::uint16_t element = u16(pos + 2, Encoding::ExplicitLittle);
+      const unsigned char* vr = f_.data() + pos + 4;
+      if (!isUpper(vr[0]) || !isUpper(vr[1]))
+        return "malformed file meta element " + tagText(2, element) + " at byte " +
+               std::to_string(pos);
+      std::uint64_t header = 8, length = u16(pos + 6, Encoding::ExplicitLittle);
+      if (hasLongLength(vr)) {
+        if (pos + 12 > size) break;
+        header = 12;
+        length = u32(pos + 8, Encoding::ExplicitLittle);
+      }
+      if (length == kUndefinedLength || pos + header + length > size)
+        return "truncated file meta element " + tagText(2, element) + " at byte " +
+               std::to_string(pos);
+      if (element == 0x0010) {
+        transferSyntax.assign(reinterpret_cast<const char*>(f_.data() + pos + header),
+                              static_cast<std::size_t>(length));
+        while (!transferSyntax.empty() &&
+               (transferSyntax.back() == '\0' || transferSyntax.back() == ' '))
+          transferSyntax.pop_back();
+      }
+      pos += header + length;
+    }
+    return std::nullopt;
+  }
+
+  std::optional<std::string> walk(std::uint64_t pos, Encoding topEncoding) {
+    const std::uint64_t size = f_.size();
+    std::vector<Container> stack;
+    int sequenceDepth = 0;
+    std::size_t elements = 0;
+    auto pop = [&] {
+      if (stack.back().sequence) --sequenceDepth;
+      stack.pop_back();
+    };
+    while (true) {
+      while (!stack.empty() && stack.back().end != kOpenEnd && pos >= stack.back().end) {
+        if (pos > stack.back().end)
+          return "an element overruns its enclosing " +
+                 std::string(stack.back().sequence ? "sequence" : "item") + " at byte " +
+                 std::to_string(pos);
+        pop();
+      }
+      // Fewer bytes than an element header: trailing padding, which DCMTK tolerates.
+      if (pos + 8 > size) return std::nullopt;
+      const Encoding e = stack.empty() ? topEncoding : stack.back().encoding;
+      const std::uint16_t group = u16(pos, e), element = u16(pos + 2, e);
+      if (++elements > limits_.maxElements)
+        return "more than " + std::to_string(limits_.maxElements) + " elements (at byte " +
+               std::to_string(pos) + ")";
+      if (group == kItemGroup) {
+        const std::uint32_t length = u32(pos + 4, e);
+        pos += 8;
+        if (element == kItem) {
+          if (stack.empty() || !stack.back().sequence)
+            return "an item outside a sequence at byte " + std::to_string(pos - 8);
+          if (stack.back().fragments) {
+            if (length == kUndefinedLength || pos + length > size)
+              return "truncated: a pixel data fragment at byte " + std::to_string(pos - 8) +
+                     " runs past the end of the file";
+            pos += length;
+            continue;
+          }
+          const std::uint64_t end = length == kUndefinedLength ? kOpenEnd : pos + length;
+          if (end != kOpenEnd && end > size)
+            return "truncated: an item at byte " + std::to_string(pos - 8) + " declares " +
+                   std::to_string(length) + " bytes, past the end of the file (" +
+                   std::to_string(size) + " bytes)";
+          stack.push_back({end, false, false, stack.back().encoding});
+        } else if (element == kItemEnd) {
+          if (!stack.empty() && !stack.back().sequence) pop();
+        } else if (element == kSequenceEnd) {
+          if (!stack.empty() && !stack.back().sequence) pop();  // an item left open
+          if (!stack.empty() && stack.back().sequence) pop();
+        } else {
+          pos += length == kUndefinedLength ? 0 : length;
+        }
+        continue;
+      }
+      std::uint64_t header = 8, length = 0;
+      bool sequence = false, implicitInside = e == Encoding::ImplicitLittle;
+      if (e == Encoding::ImplicitLittle) {
+        length = u32(pos + 4, e);
+        // Without VRs a sequence shows itself by an undefined length or by an item tag first.
+        sequence = length == kUndefinedLength ||
+                   (length >= 8 && pos + 12 <= size && u16(pos + 8, e) == kItemGroup &&
+                    u16(pos + 10, e) == kItem);
+      } else {
+        const unsigned char* vr = f_.data() + pos + 4;
+        if (!isUpper(vr[0]) || !isUpper(vr[1]))
+          return "malformed element " + tagText(group, element) + " at byte " +
+                 std::to_string(pos) + " (no value representation)";
+        if (hasLongLength(vr)) {
+          if (pos + 12 > size) return std::nullopt;
+          header = 12;
+          length = u32(pos + 8, e);
+        } else {
+          length = u16(pos + 6, e);
+        }
+        const bool un = vr[0] == 'U' && vr[1] == 'N';
+        sequence = (vr[0] == 'S' && vr[1] == 'Q') || (un && length == kUndefinedLength);
+        implicitInside = un;  // an undefined-length UN holds implicit VR little endian items
+        const bool bytes = vr[0] == 'O' && (vr[1] == 'B' || vr[1] == 'W');
+        if (length == kUndefinedLength && !sequence && !bytes)
+          return "element " + tagText(group, element) + " at byte " + std::to_string(pos) +
+                 " has an undefined length";
+      }
+      const bool pixelData = group == 0x7FE0 && element == 0x0010 && stack.empty();
+      const std::uint64_t valueStart = pos + header;
+      if (length == kUndefinedLength) {
+        // A sequence, or encapsulated pixel data (fragments until the sequence delimiter).
+        if (pixelData || !sequence) {
+          stack.push_back({kOpenEnd, true, true, e});
+          ++sequenceDepth;
+          pos = valueStart;
+          continue;
+        }
+      } else if (valueStart + length >
+                 (stack.empty() || stack.back().end == kOpenEnd ? size : stack.back().end)) {
+        return "truncated: element " + tagText(group, element) + " at byte " + std::to_string(pos) +
+               " declares " + std::to_string(length) + " bytes, past the end of " +
+               (stack.empty() ? "the file (" + std::to_string(size) + " bytes)"
+                              : std::string("its enclosing item"));
+      }
+      if (stack.empty()) noteImageAttribute(group, element, valueStart, length, e);
+      if (pixelData) {
+        if (auto p = checkPixelLength(length, pos)) return p;
+      }
+      if (sequence && !pixelData) {
+        if (++sequenceDepth > limits_.maxSequenceDepth)
+          return "sequences nested more than " + std::to_string(limits_.maxSequenceDepth) +
+                 " levels deep (at byte " + std::to_string(pos) + ")";
+        const Encoding inside = implicitInside ? Encoding::ImplicitLittle : e;
+        stack.push_back(
+            {length == kUndefinedLength ? kOpenEnd : valueStart + length, true, false, inside});
+        pos = valueStart;
+        continue;
+      }
+      pos = valueStart + length;
+    }
+  }
+
+  // Rows, Columns, Samples per Pixel, Bits Allocated and Number of Frames, for the pixel data
+  // length check.
+  void noteImageAttribute(std::uint16_t group, std::uint16_t element, std::uint64_t at,
+                          std::uint64_t length, Encoding e) {
+    if (group != 0x0028) return;
+    if (element == 0x0008) {  // Number of Frames, an integer string
+      std::uint64_t frames = 0;
+      for (std::uint64_t i = 0; i < length && i < 12; ++i) {
+        const unsigned char c = f_.data()[at + i];
+        if (c >= '0' && c <= '9') frames = frames * 10 + (c - '0');
+      }
+      frames_ = frames;
+      return;
+    }
+    if (length != 2) return;
+    const std::uint16_t v = u16(at, e);
+    if (element == 0x0010) rows_ = v;
+    if (element == 0x0011) columns_ = v;
+    if (element == 0x0002) samples_ = v;
+    if (element == 0x0100) bitsAllocated_ = v;
+  }
+
+  std::optional<std::string> checkPixelLength(std::uint64_t length, std::uint64_t at) const {
+    if (!native_ || rows_ == 0 || columns_ == 0 || bitsAllocated_ % 8 != 0 || bitsAllocated_ == 0)
+      return std::nullopt;
+    const std::uint64_t frames = frames_ > 0 ? frames_ : 1;
+    const std::uint64_t expected =
+        std::uint64_t{rows_} * columns_ * (samples_ ? samples_ : 1) * frames * (bitsAllocated_ / 8);
+    if (length <= expected + 1) return std::nullopt;  // +1: padding to an even length
+    return "Pixel Data at byte " + std::to_string(at) + " declares " + std::to_string(length) +
+           " bytes where Rows x Columns x Samples x Frames x Bits Allocated give " +
+           std::to_string(expected);
+  }
+
+  const MappedFile& f_;
+  PreScanLimits limits_;
+  bool native_ = true;
+  std::uint16_t rows_ = 0, columns_ = 0, samples_ = 0, bitsAllocated_ = 0;
+  std::uint64_t frames_ = 0;
+};
+
+}  // namespace
+
+PreScanResult preScanDicomFile(const std::filesystem::path& file, const PreScanLimits& limits) {
+  const MappedFile mapped(file);
+  if (!mapped.opened()) return {"cannot be opened for reading", false};
+  if (mapped.size() == 0) return {"empty file", false};
+  if (mapped.data() == nullptr) return {"cannot be mapped into memory", false};
+  return Walker(mapped, limits).run();
+}
+
+}  // namespace flowlens::dicom::detail
