@@ -1,11 +1,41 @@
 #include "CliArgs.h"
 
+#include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace flowlens::cli {
+namespace {
 
-CliArgs::CliArgs(const std::vector<std::string>& args, const std::set<std::string>& valueOptions,
-                 const std::set<std::string>& flags) {
+// A whole string as a finite number, or nullopt.
+std::optional<double> parseNumber(const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used != text.size() || !std::isfinite(v)) return std::nullopt;
+    return v;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::string shortest(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+void requireRange(const std::string& name, double v, double low, double high) {
+  if (v < low || v > high)
+    throw UsageError("--" + name + " must be from " + shortest(low) + " to " + shortest(high) +
+                     ", got " + shortest(v));
+}
+
+}  // namespace
+
+CliArgs::CliArgs(const std::vector<std::string>& args, const CommandOptions& options) {
+  const auto& valueOptions = options.values;
+  const auto& flags = options.flags;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a.rfind("--", 0) != 0) {
@@ -35,20 +65,27 @@ std::string CliArgs::text(const std::string& name, const std::string& fallback) 
 double CliArgs::number(const std::string& name, double fallback) const {
   const auto it = values_.find(name);
   if (it == values_.end()) return fallback;
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(it->second, &used);
-    if (used != it->second.size()) throw std::invalid_argument("trailing characters");
-    return v;
-  } catch (const std::exception&) {
-    throw UsageError("--" + name + " expects a number, got '" + it->second + "'");
-  }
+  if (const auto v = parseNumber(it->second)) return *v;
+  throw UsageError("--" + name + " expects a finite number, got '" + it->second + "'");
+}
+
+double CliArgs::number(const std::string& name, double fallback, double low, double high) const {
+  const double v = number(name, fallback);
+  requireRange(name, v, low, high);
+  return v;
 }
 
 int CliArgs::integer(const std::string& name, int fallback) const {
   const double v = number(name, fallback);
-  if (v != static_cast<int>(v)) throw UsageError("--" + name + " expects a whole number");
+  if (std::abs(v) > 2e9 || v != std::floor(v))
+    throw UsageError("--" + name + " expects a whole number, got '" + text(name, "") + "'");
   return static_cast<int>(v);
+}
+
+int CliArgs::integer(const std::string& name, int fallback, int low, int high) const {
+  const int v = integer(name, fallback);
+  requireRange(name, v, low, high);
+  return v;
 }
 
 std::vector<double> CliArgs::numbers(const std::string& name, std::size_t count,
@@ -61,16 +98,21 @@ std::vector<double> CliArgs::numbers(const std::string& name, std::size_t count,
   std::stringstream in(list);
   std::string part;
   while (std::getline(in, part, ',')) {
-    try {
-      out.push_back(std::stod(part));
-    } catch (const std::exception&) {
-      throw UsageError("--" + name + ": '" + part + "' is not a number");
-    }
+    const auto v = parseNumber(part);
+    if (!v) throw UsageError("--" + name + ": '" + part + "' is not a finite number");
+    out.push_back(*v);
   }
   if (out.size() != count && !(allowOne && out.size() == 1)) {
     throw UsageError("--" + name + " expects " + std::to_string(count) + " values" +
                      (allowOne ? " (or one)" : "") + ", got '" + text(name, "") + "'");
   }
+  return out;
+}
+
+std::vector<double> CliArgs::numbers(const std::string& name, std::size_t count, double low,
+                                     double high, bool allowOne) const {
+  auto out = numbers(name, count, allowOne);
+  for (double v : out) requireRange(name, v, low, high);
   return out;
 }
 

@@ -1,24 +1,28 @@
 // flowlens-cli import: DICOM -> .pvd/.vti study (velocity cm/s along LPS) plus study.json.
 
+#include <filesystem>
 #include <iostream>
 
 #include "Commands.h"
 #include "ImportOptionsFromArgs.h"
 #include "ProgressLine.h"
+#include "flowlens/core/OutputSafety.h"
 #include "flowlens/io/StudyExport.h"
+
+namespace fs = std::filesystem;
 
 namespace flowlens::cli {
 
 int runImport(const std::vector<std::string>& argv) {
-  auto valueOptions = kImportValueOptions;
-  valueOptions.insert("out");
-  const CliArgs args(argv, valueOptions, {"quiet"});
+  const CliArgs args(argv, commandOptions().at("import"));
   if (args.positional().size() != 1) throw UsageError("import needs one input directory");
   if (!args.has("out")) throw UsageError("import needs --out DIR");
   const auto options = importOptionsFromArgs(args);
+  const fs::path input = args.positional()[0], out = args.text("out", "");
+  checkResultDirectory(out, {{input, "input"}});  // before the import, not after it
   const Progress progress = makeProgressLine(args.has("quiet"));
-  const FlowSeries series = dicom::importFlowStudy(args.positional()[0], options, progress);
-  io::exportStudy(series, args.text("out", ""), progress);
+  const FlowSeries series = dicom::importFlowStudy(input, options, progress);
+  io::exportStudy(series, out, progress, {}, {{input, "input"}});
   const auto& g = series.geometry;
   std::cout << "imported " << g.size[0] << "x" << g.size[1] << "x" << g.size[2] << " voxels x "
             << series.frameCount() << " frames (" << series.provenance.vendorStyle

@@ -14,10 +14,7 @@ namespace flowlens::cli {
 dicom::ImportOptions importOptionsFromArgs(const CliArgs& args) {
   dicom::ImportOptions options;
   if (args.has("venc")) {
-    options.vencOverrideCmS = args.numbers("venc", 3, true);
-    for (double v : options.vencOverrideCmS) {
-      if (!(v > 0)) throw UsageError("--venc must be positive (cm/s)");
-    }
+    options.vencOverrideCmS = args.numbers("venc", 3, 0.1, 10000, true);
   }
   if (args.has("flip")) {
     std::string list = args.text("flip", "");
@@ -54,8 +51,7 @@ nlohmann::json seriesJson(const dicom::SeriesSummary& s, bool used) {
 }  // namespace
 
 int runInfo(const std::vector<std::string>& argv) {
-  auto valueOptions = kImportValueOptions;
-  const CliArgs args(argv, valueOptions, {"json", "quiet"});
+  const CliArgs args(argv, commandOptions().at("info"));
   if (args.positional().size() != 1) throw UsageError("info needs one input directory");
   const auto options = importOptionsFromArgs(args);
   dicom::ScanResult scan = dicom::scanDirectory(args.positional()[0], makeProgressLine(true));

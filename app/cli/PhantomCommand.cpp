@@ -10,6 +10,7 @@
 #include "ProgressLine.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/core/OutputSafety.h"
 #include "flowlens/dicom/PhantomStudyWriter.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/StudyJson.h"
@@ -55,29 +56,25 @@ void writeGroundTruth(const phantom::SimulatedAcquisition& acq, const fs::path& 
 }  // namespace
 
 int runPhantom(const std::vector<std::string>& argv) {
-  const CliArgs args(
-      argv,
-      {"out", "style", "shape", "size", "spacing", "frames", "orientation", "tilt-deg", "venc",
-       "peak-velocity", "snr", "eddy-order", "eddy-amplitude", "seed", "rr-interval"},
-      {"quiet"});
+  const CliArgs args(argv, commandOptions().at("phantom"));
   if (!args.has("out")) throw UsageError("phantom needs --out DIR");
   const fs::path out = args.text("out", "");
+  checkResultDirectory(out, {});  // before the simulation, not after it
   const auto style = dicom::parseStyle(args.text("style", "siemens"));
   const std::string shape = args.text("shape", "aorta");
-  const auto size = args.has("size") ? args.numbers("size", 3) : std::vector<double>{192, 144, 26};
-  const auto spacing =
-      args.has("spacing") ? args.numbers("spacing", 3) : std::vector<double>{1.7, 1.7, 2.2};
+  const auto size =
+      args.has("size") ? args.numbers("size", 3, 1, 1024) : std::vector<double>{192, 144, 26};
+  const auto spacing = args.has("spacing") ? args.numbers("spacing", 3, 0.01, 100)
+                                           : std::vector<double>{1.7, 1.7, 2.2};
   const auto tilt =
-      args.has("tilt-deg") ? args.numbers("tilt-deg", 3) : std::vector<double>{0, 0, 0};
-  const double venc = args.number("venc", 150.0);
-  const double peak = args.number("peak-velocity", 120.0);
-  const int eddyOrder = args.integer("eddy-order", -1);
-  const double eddyAmplitude = args.number("eddy-amplitude", 2.0);
-  const auto seed = static_cast<std::uint64_t>(args.integer("seed", 1));
+      args.has("tilt-deg") ? args.numbers("tilt-deg", 3, -360, 360) : std::vector<double>{0, 0, 0};
+  const double venc = args.number("venc", 150.0, 0.1, 10000);
+  const double peak = args.number("peak-velocity", 120.0, 0, 10000);
+  const int eddyOrder = args.integer("eddy-order", -1, -1, 3);
+  const double eddyAmplitude = args.number("eddy-amplitude", 2.0, 0, 1000);
+  const auto seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, 2000000000));
   for (int a = 0; a < 3; ++a) {
-    if (size[a] < 1 || size[a] != std::floor(size[a]))
-      throw UsageError("--size needs whole positive numbers");
-    if (!(spacing[a] > 0)) throw UsageError("--spacing needs positive values (mm)");
+    if (size[a] != std::floor(size[a])) throw UsageError("--size needs whole positive numbers");
   }
 
   phantom::AcquisitionParams params;
@@ -87,9 +84,9 @@ int runPhantom(const std::vector<std::string>& argv) {
   params.geometry = phantom::centredGrid(
       {static_cast<int>(size[0]), static_cast<int>(size[1]), static_cast<int>(size[2])},
       Eigen::Vector3d(spacing[0], spacing[1], spacing[2]), direction, centre);
-  params.frames = args.integer("frames", 20);
-  params.rrIntervalMs = args.number("rr-interval", 1000.0);
-  params.snr = args.number("snr", 15.0);
+  params.frames = args.integer("frames", 20, 1, 500);
+  params.rrIntervalMs = args.number("rr-interval", 1000.0, 1, 100000);
+  params.snr = args.number("snr", 15.0, 0, 1e6);
   params.seed = seed;
   params.encoding = dicom::encodingAxesFor(style, params.geometry, venc);
   if (eddyOrder >= 0) {

@@ -18,13 +18,23 @@ namespace flowlens::cli {
 namespace {
 
 nlohmann::json readParameterFile(const std::string& file) {
+  std::error_code ec;
+  // A FIFO or device would block the read or never end it.
+  if (!fs::is_regular_file(file, ec))
+    throw InputError("parameter file " + file +
+                     (fs::exists(file, ec) ? " is not a regular file" : " does not exist"));
   std::ifstream in(file);
   if (!in) throw InputError("cannot read parameter file " + file);
+  nlohmann::json j;
   try {
-    return nlohmann::json::parse(in);
+    j = nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file + " is not valid JSON: " + e.what());
   }
+  if (!j.is_object())
+    throw InputError("parameter file " + file + " must hold a JSON object, not " +
+                     std::string(j.type_name()));
+  return j;
 }
 
 // The command-line options as changes to the parameter JSON, so that one validation covers both.
@@ -34,8 +44,7 @@ void applyOptions(const CliArgs& args, nlohmann::json& j) {
   if (args.has("temporal-weight")) unwrap["temporal_weight"] = args.number("temporal-weight", 0);
   if (args.has("signal-fraction")) unwrap["signal_fraction"] = args.number("signal-fraction", 0);
   if (args.has("eddy-order")) {
-    const int order = args.integer("eddy-order", 1);
-    if (order < -1 || order > 3) throw UsageError("--eddy-order must be -1 (none) or 0 to 3");
+    const int order = args.integer("eddy-order", 1, -1, 3);
     if (order < 0) {
       j["correction"]["eddy"] = nullptr;
     } else {
@@ -91,29 +100,7 @@ void applyOptions(const CliArgs& args, nlohmann::json& j) {
 }  // namespace
 
 int runProcess(const std::vector<std::string>& argv) {
-  auto valueOptions = kImportValueOptions;
-  valueOptions.insert({"out",
-                       "params",
-                       "cache",
-                       "unwrap",
-                       "eddy-order",
-                       "temporal-weight",
-                       "signal-fraction",
-                       "threshold",
-                       "threshold-parameter",
-                       "filter",
-                       "pod-modes",
-                       "pod-energy",
-                       "gaussian-sigma",
-                       "derivatives",
-                       "derivative-sigma",
-                       "lambda2-level",
-                       "lambda2-relative",
-                       "rr-interval",
-                       "plane",
-                       "last-stage"});
-  const CliArgs args(argv, valueOptions,
-                     {"quiet", "no-robust", "no-cache", "no-residual-vorticity", "core-lines"});
+  const CliArgs args(argv, commandOptions().at("process"));
   if (args.positional().size() != 1)
     throw UsageError("process needs one input (DICOM directory or imported study)");
   if (!args.has("out")) throw UsageError("process needs --out DIR");
@@ -137,8 +124,7 @@ int runProcess(const std::vector<std::string>& argv) {
   if (!args.has("no-cache"))
     cacheDirectory = args.has("cache") ? std::optional<fs::path>(args.text("cache", ""))
                                        : pipeline::defaultCacheDirectory();
-  const double maxGb = args.number("cache-max-gb", 8.0);
-  if (!(maxGb >= 0.0)) throw UsageError("--cache-max-gb must be 0 or more");
+  const double maxGb = args.number("cache-max-gb", 8.0, 0.0, 1e6);
   const pipeline::StageCache cache(cacheDirectory,
                                    static_cast<std::uintmax_t>(maxGb * 1024 * 1024 * 1024));
   const Progress progress = makeProgressLine(args.has("quiet"));

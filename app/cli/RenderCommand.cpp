@@ -10,6 +10,7 @@
 #include "CliArgs.h"
 #include "Commands.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/core/OutputSafety.h"
 #include "flowlens/io/PngFile.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/VtpFile.h"
@@ -72,7 +73,7 @@ render::Scene loadScene(const CliArgs& args, std::string& described) {
       if (args.has("no-vortices") || !fs::exists(path / "vortices_lambda2.pvd")) continue;
       const auto entries = io::readPvd(path / "vortices_lambda2.pvd");
       const std::size_t frame = args.has("frame")
-                                    ? static_cast<std::size_t>(args.integer("frame", 0))
+                                    ? static_cast<std::size_t>(args.integer("frame", 0, 0, 100000))
                                     : frameOfLargestVortex(path);
       if (frame >= entries.size())
         throw UsageError("--frame " + std::to_string(frame) + ": the case has " +
@@ -99,19 +100,29 @@ render::Scene loadScene(const CliArgs& args, std::string& described) {
   return scene;
 }
 
+bool isUntransparentStyle(const std::string& style) {
+  return style == "phong" || style == "gooch" || style == "blended";
+}
+
+// A bound on the smoothing iterations of Algorithm 3: far beyond where the result stops changing
+// (docs/rendering.md), and a render that still ends.
+constexpr int kMaxIterations = 1000;
+
+// The transparency parameters; for the styles that do not use them, only their ranges are
+// checked.
 render::TransparencyParameters transparencyFromArgs(const CliArgs& args, const std::string& style) {
   render::TransparencyParameters p;
   try {
-    p.style = render::parseTransparencyStyle(style);
+    if (!isUntransparentStyle(style)) p.style = render::parseTransparencyStyle(style);
   } catch (const render::RenderError& e) {
     throw UsageError(e.what());
   }
-  p.s = static_cast<float>(args.number("s", p.s));
-  p.iterations = args.integer("iterations", p.iterations);
-  p.lambdaAlpha = static_cast<float>(args.number("lambda-alpha", p.lambdaAlpha));
-  p.lambdaBeta = static_cast<float>(args.number("lambda-beta", p.lambdaBeta));
-  p.lambdaGamma = static_cast<float>(args.number("lambda-gamma", p.lambdaGamma));
-  p.p = static_cast<float>(args.number("p", p.p));
+  p.s = static_cast<float>(args.number("s", p.s, 0, 1));
+  p.iterations = args.integer("iterations", p.iterations, 0, kMaxIterations);
+  p.lambdaAlpha = static_cast<float>(args.number("lambda-alpha", p.lambdaAlpha, 0, 1));
+  p.lambdaBeta = static_cast<float>(args.number("lambda-beta", p.lambdaBeta, 0, 1));
+  p.lambdaGamma = static_cast<float>(args.number("lambda-gamma", p.lambdaGamma, 0, 1));
+  p.p = static_cast<float>(args.number("p", p.p, 0.01, 100));
   const std::string profile = args.text("profile", "none");
   if (profile == "none")
     p.profile = render::ProfileFunction::None;
@@ -128,27 +139,28 @@ render::TransparencyParameters transparencyFromArgs(const CliArgs& args, const s
     p.alphaInitialisation = render::AlphaInitialisation::Constant;
   else
     throw UsageError("--alpha-init must be adaptive (Eq. 17) or constant (Eq. 16)");
-  if (!(p.s >= 0 && p.s <= 1) || p.iterations < 0 || !(p.lambdaAlpha >= 0 && p.lambdaAlpha <= 1) ||
-      !(p.p > 0))
-    throw UsageError("--s must be in [0, 1], --iterations >= 0, --lambda-alpha in [0, 1], --p > 0");
   return p;
 }
 
 }  // namespace
 
 int runRender(const std::vector<std::string>& argv) {
-  const CliArgs args(argv,
-                     {"out", "style", "view", "azimuth", "elevation", "zoom", "size", "frame",
-                      "context", "s", "iterations", "lambda-alpha", "lambda-beta", "lambda-gamma",
-                      "profile", "p", "alpha-init", "opacity"},
-                     {"no-vortices", "quiet"});
+  const CliArgs args(argv, commandOptions().at("render"));
   if (args.positional().empty()) throw UsageError("render needs a processed case or .vtp files");
   if (!args.has("out")) throw UsageError("render needs --out FILE.png");
-  const auto size = args.has("size") ? args.numbers("size", 2) : std::vector<double>{800, 600};
-  const int width = static_cast<int>(size[0]), height = static_cast<int>(size[1]);
-  if (width < 16 || height < 16 || width > 4096 || height > 4096)
-    throw UsageError("--size must be 16 to 4096 pixels per side");
   const std::string style = args.text("style", "smart");
+  const auto size =
+      args.has("size") ? args.numbers("size", 2, 16, 4096) : std::vector<double>{800, 600};
+  const int width = static_cast<int>(size[0]), height = static_cast<int>(size[1]);
+  const auto azimuth = static_cast<float>(args.number("azimuth", 0.0, -360, 360));
+  const auto elevation = static_cast<float>(args.number("elevation", 0.0, -90, 90));
+  const auto zoom = static_cast<float>(args.number("zoom", 1.0, 0.01, 100));
+  const auto opacity = static_cast<float>(args.number("opacity", 0.4, 0, 1));
+  args.integer("frame", 0, 0, 100000);  // checked before any work; used by loadScene
+  const render::TransparencyParameters transparency = transparencyFromArgs(args, style);
+  std::vector<ProtectedPath> inputs;
+  for (const auto& p : args.positional()) inputs.push_back({p, "input"});
+  checkResultFile(args.text("out", ""), inputs, io::kPngSignature);
   render::ViewPreset view;
   render::ContextKind kind;
   try {
@@ -161,9 +173,8 @@ int runRender(const std::vector<std::string>& argv) {
   const render::Scene scene = loadScene(args, described);
   const auto [low, high] = scene.bounds();
   render::Camera camera = render::Camera::fit(view, low, high);
-  camera.orbit(static_cast<float>(args.number("azimuth", 0.0)),
-               static_cast<float>(args.number("elevation", 0.0)));
-  camera.zoom(static_cast<float>(args.number("zoom", 1.0)));
+  camera.orbit(azimuth, elevation);
+  camera.zoom(zoom);
 
   auto context = render::createHeadlessContext(kind);
   render::Renderer renderer(*context);
@@ -173,12 +184,9 @@ int runRender(const std::vector<std::string>& argv) {
         scene, camera, width, height,
         style == "phong" ? render::OpaqueStyle::Phong : render::OpaqueStyle::Gooch);
   } else if (style == "blended") {
-    image = renderer.renderAlphaBlended(scene, camera, width, height,
-                                        static_cast<float>(args.number("opacity", 0.4)));
+    image = renderer.renderAlphaBlended(scene, camera, width, height, opacity);
   } else {
-    image =
-        renderer.renderTransparent(scene, camera, width, height, transparencyFromArgs(args, style))
-            .image;
+    image = renderer.renderTransparent(scene, camera, width, height, transparency).image;
   }
   io::writePng(args.text("out", ""), {image.width, image.height, image.pixels});
   if (!args.has("quiet")) {

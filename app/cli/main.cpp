@@ -1,7 +1,10 @@
-// flowlens-cli: the headless FlowLens product. Exit codes: 0 success, 1 bad or incomplete input,
-// 2 bad command line, 3 internal error or no OpenGL 4.5 context, 130 cancelled.
+// flowlens-cli: the headless FlowLens product. Exit codes: 0 success, 1 bad or incomplete input
+// (or an output location that cannot be used), 2 bad command line, 3 internal error or no
+// OpenGL 4.5 context, 130 cancelled.
 
+#include <filesystem>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -20,13 +23,14 @@ commands:
           [--orientation sagittal|coronal|axial] [--tilt-deg 0,0,0 (about L,P,S)]
           [--venc 150 (cm/s)] [--peak-velocity 120 (cm/s)] [--snr 15 (0: noiseless)]
           [--eddy-order -1..3] [--eddy-amplitude 2 (cm/s)] [--seed 1] [--rr-interval 1000 (ms)]
+          [--quiet]
       writes DIR/dicom (the study), DIR/truth (ground truth .vti) and DIR/phantom.json
-  info DIR [--json] [--venc V | VL,VP,VS (cm/s)] [--flip L,P,S] [--study UID]
+  info DIR [--json] [--quiet] [--venc V | VL,VP,VS (cm/s)] [--flip L,P,S] [--study UID]
       lists the series found below DIR and the 4D flow study they form
-  import DIR --out OUT [--venc ...] [--flip ...] [--study UID]
+  import DIR --out OUT [--quiet] [--venc ...] [--flip ...] [--study UID]
       writes OUT/study.pvd, OUT/frames/frame_NNN.vti (velocity cm/s along LPS, magnitude) and
       OUT/study.json
-  process INPUT --out OUT [--params FILE] [--cache DIR | --no-cache] [--cache-max-gb 8]
+  process INPUT --out OUT [--quiet] [--params FILE] [--cache DIR | --no-cache] [--cache-max-gb 8]
           [--unwrap auto|laplacian4d|temporal|none] [--eddy-order -1..3 (1)]
           [--temporal-weight 2] [--signal-fraction 0.15] [--no-robust]
           [--threshold above-noise|otsu|fraction-of-max|percentile] [--threshold-parameter 1.4]
@@ -44,7 +48,7 @@ commands:
           (degrees) [--zoom 1] [--size 800x600] [--frame N] [--no-vortices] [--context egl|osmesa]
           [--s 0.5] [--iterations 20] [--lambda-alpha 1] [--lambda-beta 0.05] [--lambda-gamma 0.1]
           [--profile none|exponential|power] [--p 1] [--alpha-init adaptive|constant]
-          [--opacity 0.4 (blended)]
+          [--opacity 0.4 (blended)] [--quiet]
       INPUT is a processed case (its vessel surface and the lambda2 vortex surfaces of frame N,
       default the frame with the largest vortex volume) or .vtp files; writes a PNG
 )";
@@ -74,6 +78,13 @@ int main(int argc, char** argv) {
   } catch (const flowlens::CancelledError& e) {
     std::cerr << "flowlens-cli: " << e.what() << "\n";
     return 130;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A file or directory the run needed could not be read or written; what() names it.
+    std::cerr << "flowlens-cli: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "flowlens-cli: error: the input needs more memory than this machine has\n";
+    return 1;
   } catch (const flowlens::render::RenderError& e) {
     std::cerr << "flowlens-cli: rendering failed: " << e.what() << "\n";
     return 3;

@@ -79,7 +79,7 @@ TEST(Cli, ExitCodesAndMessages) {
   EXPECT_EQ(cli("frobnicate", &log), 2);
   EXPECT_NE(log.find("unknown command"), std::string::npos);
   EXPECT_EQ(cli("phantom --out x --snr abc", &log), 2);
-  EXPECT_NE(log.find("--snr expects a number"), std::string::npos) << log;
+  EXPECT_NE(log.find("--snr expects a finite number"), std::string::npos) << log;
   EXPECT_EQ(cli("import " + (dir / "nowhere").string() + " --out " + (dir / "o").string(), &log),
             1);
   EXPECT_NE(log.find("input not found"), std::string::npos) << log;

@@ -1,5 +1,6 @@
 #include "flowlens/io/VtpFile.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkNew.h>
@@ -9,6 +10,9 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <fstream>
+#include <new>
+#include <regex>
 #include <vector>
 
 #include "flowlens/core/AtomicOutput.h"
@@ -27,6 +31,89 @@ void writePolyData(const std::filesystem::path& file, vtkPolyData* poly) {
     writer->EncodeAppendedDataOff();
     if (writer->Write() != 1) throw InputError("cannot write " + file.string());
   });
+}
+
+// Files larger than this many times their size once decompressed are taken to lie about their
+// counts (zlib cannot exceed about 1032:1; LZMA on constant data gets near this).
+constexpr double kMaxCompressionRatio = 10000.0;
+
+// Refuses counts in the XML header that the file cannot hold (a lying NumberOfPoints would make
+// the reader allocate gigabytes): every point needs at least 6 bytes (ASCII "0 0 0 ").
+void checkDeclaredCounts(const std::filesystem::path& file) {
+  const auto size = static_cast<double>(std::filesystem::file_size(file));
+  std::ifstream in(file, std::ios::binary);
+  std::string header(1 << 16, '\0');
+  in.read(header.data(), static_cast<std::streamsize>(header.size()));
+  header.resize(static_cast<std::size_t>(in.gcount()));
+  if (const auto appended = header.find("<AppendedData"); appended != std::string::npos)
+    header.resize(appended);
+  const bool compressed = header.find("compressor=") != std::string::npos;
+  const double capacity = compressed ? size * kMaxCompressionRatio : size;
+  static const std::regex count(R"re(NumberOf(Points|Verts|Lines|Strips|Polys)="([^"]*)")re");
+  for (std::sregex_iterator it(header.begin(), header.end(), count), end; it != end; ++it) {
+    const std::string value = (*it)[2];
+    const bool digits =
+        !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
+    if (!digits || value.size() > 15 || std::stod(value) * 6.0 > capacity)
+      throw InputError(file.string() + " declares NumberOf" + std::string((*it)[1]) + "=\"" +
+                       value + "\", more than its " + std::to_string(static_cast<long long>(size)) +
+                       " bytes can hold");
+  }
+}
+
+// VTK reports reading errors (truncated data, bad XML) through events, not return values.
+struct VtkErrors {
+  std::string first;
+  static void collect(vtkObject*, unsigned long, void* self, void* message) {
+    auto& errors = *static_cast<VtkErrors*>(self);
+    if (errors.first.empty() && message) errors.first = static_cast<const char*>(message);
+  }
+};
+
+// The poly data of a VTK XML file, checked: InputError names the file for anything wrong.
+vtkSmartPointer<vtkPolyData> readPolyData(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw InputError("no such .vtp file: " + file.string());
+  vtkNew<vtkXMLPolyDataReader> reader;
+  if (!reader->CanReadFile(file.c_str()))
+    throw InputError(file.string() + " is not a VTK XML poly data file");
+  checkDeclaredCounts(file);
+  VtkErrors errors;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetCallback(&VtkErrors::collect);
+  observer->SetClientData(&errors);
+  reader->AddObserver(vtkCommand::ErrorEvent, observer);
+  reader->SetFileName(file.c_str());
+  try {
+    reader->Update();
+  } catch (const std::bad_alloc&) {
+    throw InputError(file.string() + " declares more data than fits in memory");
+  } catch (const std::length_error&) {
+    throw InputError(file.string() + " declares more data than fits in memory");
+  }
+  vtkSmartPointer<vtkPolyData> poly = reader->GetOutput();
+  if (!errors.first.empty() || reader->GetErrorCode() != 0 || poly == nullptr)
+    throw InputError("cannot read .vtp file " + file.string() +
+                     (errors.first.empty() ? "" : ": " + errors.first));
+  return poly;
+}
+
+// Cell point ids must name existing points.
+void checkCellIds(const std::filesystem::path& file, const vtkIdType* ids, vtkIdType count,
+                  vtkIdType points) {
+  for (vtkIdType i = 0; i < count; ++i)
+    if (ids[i] < 0 || ids[i] >= points)
+      throw InputError(file.string() + ": a cell refers to point " + std::to_string(ids[i]) +
+                       " of " + std::to_string(points));
+}
+
+// A point array must have one tuple per point.
+void checkPointArray(const std::filesystem::path& file, vtkDataArray* data, vtkIdType points) {
+  if (data->GetNumberOfTuples() != points)
+    throw InputError(file.string() + ": point array '" + (data->GetName() ? data->GetName() : "") +
+                     "' has " + std::to_string(data->GetNumberOfTuples()) + " values for " +
+                     std::to_string(points) + " points");
 }
 
 }  // namespace
@@ -88,12 +175,7 @@ void writePolylinesVtp(const std::filesystem::path& file, const PolylineSet& set
 }
 
 PolylineSet readPolylinesVtp(const std::filesystem::path& file) {
-  vtkNew<vtkXMLPolyDataReader> reader;
-  if (!std::filesystem::is_regular_file(file) || !reader->CanReadFile(file.c_str()))
-    throw InputError(file.string() + " is not a VTK XML poly data file");
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  vtkPolyData* poly = reader->GetOutput();
+  const auto poly = readPolyData(file);
   PolylineSet out;
   for (vtkIdType p = 0; p < poly->GetNumberOfPoints(); ++p) {
     double x[3];
@@ -104,21 +186,16 @@ PolylineSet readPolylinesVtp(const std::filesystem::path& file) {
   lines->InitTraversal();
   vtkIdType count = 0;
   const vtkIdType* ids = nullptr;
-  while (lines->GetNextCell(count, ids)) out.lines.emplace_back(ids, ids + count);
+  while (lines->GetNextCell(count, ids)) {
+    checkCellIds(file, ids, count, poly->GetNumberOfPoints());
+    out.lines.emplace_back(ids, ids + count);
+  }
   return out;
 }
 
 VtpContents readVtp(const std::filesystem::path& file) {
-  if (!std::filesystem::is_regular_file(file))
-    throw InputError("no such .vtp file: " + file.string());
-  vtkNew<vtkXMLPolyDataReader> reader;
-  if (!reader->CanReadFile(file.c_str()))
-    throw InputError(file.string() + " is not a VTK XML poly data file");
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  vtkPolyData* poly = reader->GetOutput();
-  if (reader->GetErrorCode() != 0 || poly == nullptr)
-    throw InputError("cannot read .vtp file " + file.string());
+  const auto poly = readPolyData(file);
+  const vtkIdType points = poly->GetNumberOfPoints();
   VtpContents out;
   for (vtkIdType p = 0; p < poly->GetNumberOfPoints(); ++p) {
     double x[3];
@@ -138,12 +215,14 @@ VtpContents readVtp(const std::filesystem::path& file) {
     if (count != 3)
       throw InputError(file.string() + ": a polygon with " + std::to_string(count) +
                        " corners (only triangles are supported)");
+    checkCellIds(file, ids, count, points);
     out.mesh.triangles.push_back({static_cast<std::uint32_t>(ids[0]),
                                   static_cast<std::uint32_t>(ids[1]),
                                   static_cast<std::uint32_t>(ids[2])});
   }
   vtkPointData* pd = poly->GetPointData();
   if (vtkDataArray* normals = pd->GetNormals(); normals && normals->GetNumberOfComponents() == 3) {
+    checkPointArray(file, normals, points);
     for (vtkIdType p = 0; p < normals->GetNumberOfTuples(); ++p) {
       double v[3];
       normals->GetTuple(p, v);
@@ -154,6 +233,7 @@ VtpContents readVtp(const std::filesystem::path& file) {
   for (int a = 0; a < pd->GetNumberOfArrays(); ++a) {
     vtkDataArray* data = pd->GetArray(a);
     if (!data || data == pd->GetNormals() || data->GetNumberOfComponents() != 1) continue;
+    checkPointArray(file, data, points);
     MeshScalars s{data->GetName() ? data->GetName() : "", {}};
     for (vtkIdType p = 0; p < data->GetNumberOfTuples(); ++p)
       s.values.push_back(static_cast<float>(data->GetComponent(p, 0)));

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace flowlens::io {
@@ -11,6 +12,9 @@ struct PngImage {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba;  // width * height * 4, row 0 at the top
 };
+
+// The first 8 bytes of every PNG file.
+inline const std::string kPngSignature = "\x89PNG\r\n\x1a\n";
 
 // Writes atomically; throws InputError when it cannot, std::logic_error on a size mismatch.
 void writePng(const std::filesystem::path& file, const PngImage& image);
