@@ -36,7 +36,7 @@ flowlens_add_gtest(residual_vorticity_tests
   DEPS FlowLens::analysis
   LABEL slow)
 flowlens_add_gtest(peer_tests
-  SOURCES integration/PeerToolsTest.cpp
+  SOURCES integration/PeerToolsTest.cpp integration/VendorConventionsTest.cpp
   DEPS FlowLens::dicom flowlens_test_support
   LABEL peers)
 flowlens_add_gtest(cli_tests

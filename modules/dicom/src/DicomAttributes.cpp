@@ -74,7 +74,7 @@ DcmElement* findPrivate(DcmItem& item, Uint16 group, const char* creator, Uint8 
     OFString existing;
     auto* element = dynamic_cast<DcmElement*>(object);
     if (element == nullptr || element->getOFString(existing, 0).bad() ||
-        strcasecmp(existing.c_str(), creator) != 0) {
+        strncasecmp(existing.c_str(), creator, std::strlen(creator)) != 0) {
       continue;
     }
     DcmElement* value = nullptr;

@@ -22,7 +22,9 @@ void putUint16(DcmItem& item, const DcmTagKey& key, Uint16 value);
 // (group, block << 8 | elementLow) with the given VR.
 DcmTag reservePrivateTag(DcmItem& item, Uint16 group, const char* creator, Uint8 elementLow,
                          DcmEVR vr);
-// The element of a private tag whose block belongs to `creator` (case-insensitive), or nullptr.
+// The element of a private tag whose block belongs to a creator that starts with `creator`
+// (case-insensitive: "SIEMENS MR SD" finds both "SIEMENS MR SDS 01" and "SIEMENS MR SDI 02"),
+// or nullptr.
 DcmElement* findPrivate(DcmItem& item, Uint16 group, const char* creator, Uint8 elementLow);
 
 // Numeric value `pos` of an element whatever its VR (DS, IS, FL, FD, SS, US, SL, UL; UN read as

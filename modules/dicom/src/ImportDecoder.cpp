@@ -35,7 +35,7 @@ std::pair<double, double> linearMap(const ImageRecord& r, double vencCmS) {
     case PixelMapping::Unit::CmPerS:
       return {m.slope, m.intercept};
     case PixelMapping::Unit::MmPerS:
-      return {m.slope / (10.0 * m.mmScale), m.intercept / (10.0 * m.mmScale)};
+      return {m.slope / 10.0, m.intercept / 10.0};
     case PixelMapping::Unit::FractionOfVenc:
       return {m.slope * vencCmS / m.halfRange, (m.intercept - m.centre) * vencCmS / m.halfRange};
   }

@@ -428,6 +428,10 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
   plan.magnitudeSeries = matching[0];
   for (int e = 0; e < 3; ++e) plan.velocitySeries[e] = *components[e + 1].series.begin();
   plan.vendorStyle = scan.series[plan.velocitySeries[0]].vendorStyle;
+  for (std::size_t s : std::set<std::size_t>{plan.magnitudeSeries, plan.velocitySeries[0],
+                                             plan.velocitySeries[1], plan.velocitySeries[2]})
+    for (const auto& n : scan.series[s].notes)
+      plan.notes.push_back(scan.series[s].label() + ": " + n);
   for (std::size_t s = 0; s < scan.series.size(); ++s) {
     const auto& summary = scan.series[s];
     if (summary.imageCount == 0 && !summary.ignoredReason.empty()) {

@@ -5,11 +5,13 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "DicomAttributes.h"
 #include "WriterCommon.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/ParallelFor.h"
+#include "flowlens/dicom/SiemensEncoding.h"
 
 namespace fs = std::filesystem;
 
@@ -82,7 +84,6 @@ namespace {
 
 using namespace detail;
 
-const char* kSiemensDirection[3] = {"rl", "ap", "fh"};
 const char* kAxisName[3] = {"L", "P", "S"};
 
 // Writes the tags that tell each vendor's importer what the image is, and returns the stored
@@ -111,8 +112,9 @@ void writeVendorTags(DcmDataset& ds, const StudyContext& ctx, const ClassicImage
   switch (ctx.options.style) {
     case VendorStyle::Siemens: {
       putString(ds, DCM_ImageType, phase ? "ORIGINAL\\PRIMARY\\P\\ND" : "ORIGINAL\\PRIMARY\\M\\ND");
+      const auto codes = siemensCodesFor(g.direction.col(0), g.direction.col(1));
       putString(ds, DCM_SequenceName,
-                phase ? "*fl3d1_v" + std::to_string(vencInt) + kSiemensDirection[axis] : "*fl3d1");
+                phase ? "*fl3d1_v" + std::to_string(vencInt) + codes[axis] : "*fl3d1r3");
       if (phase) {
         // v = (2 s - 4096) / 4096 VENC, i.e. s = 2048 (v / VENC + 1), 12 bits.
         putString(ds, DCM_RescaleIntercept, "-4096");
@@ -131,8 +133,9 @@ void writeVendorTags(DcmDataset& ds, const StudyContext& ctx, const ClassicImage
       ds.putAndInsertSint16(vas, static_cast<Sint16>(phase ? 3 + axis : 2));
       DcmTag vencTag = reservePrivateTag(ds, 0x0019, "GEMS_ACQU_01", 0xCC, EVR_SS);
       ds.putAndInsertSint16(vencTag, static_cast<Sint16>(std::lround(venc * 10.0)));  // mm/s
+      // Velocity Encode Scale = VENC / pi: the stored phase x scale is the velocity in mm/s.
       DcmTag scale = reservePrivateTag(ds, 0x0019, "GEMS_ACQU_01", 0xE2, EVR_DS);
-      ds.putAndInsertString(scale, "1");
+      ds.putAndInsertString(scale, formatDs(venc * 10.0 / std::numbers::pi).c_str());
       if (phase) {
         // Signed velocity in mm/s.
         pixelRepresentation = 1;
@@ -145,15 +148,31 @@ void writeVendorTags(DcmDataset& ds, const StudyContext& ctx, const ClassicImage
       break;
     }
     case VendorStyle::Philips: {
-      putString(ds, DCM_ImageType,
-                phase ? "ORIGINAL\\PRIMARY\\PHASE CONTRAST M\\P\\PCA"
-                      : "ORIGINAL\\PRIMARY\\M_PCA\\M\\PCA");
-      DcmTag pcv = reservePrivateTag(ds, 0x2001, "Philips Imaging DD 001", 0x1A, EVR_FL);
-      std::string pcVelocity;
-      for (int e = 0; e < 3; ++e) {
-        pcVelocity += (e ? "\\" : "") + formatDs((!phase || e == axis) ? venc : 0.0);
+      putString(
+          ds, DCM_ImageType,
+          phase ? "ORIGINAL\\PRIMARY\\VELOCITY MAP\\P\\PCA" : "ORIGINAL\\PRIMARY\\M_PCA\\M\\PCA");
+      ds.putAndInsertString(
+          reservePrivateTag(ds, 0x2005, "Philips MR Imaging DD 001", 0x11, EVR_CS),
+          phase ? "P" : "M");
+      ds.putAndInsertString(reservePrivateTag(ds, 0x2001, "Philips Imaging DD 001", 0x16, EVR_SS),
+                            "3");
+      // PC Velocity: VENC on the encoded patient axis, 0 on the others (all three: magnitude).
+      const Eigen::Vector3d direction =
+          phase ? acq.encoding[axis].directionLps : Eigen::Vector3d::Ones();
+      std::vector<double> pcVelocity(3);
+      for (int c = 0; c < 3; ++c) pcVelocity[c] = std::abs(direction[c]) > 0.5 ? venc : 0.0;
+      ds.putAndInsertString(reservePrivateTag(ds, 0x2001, "Philips Imaging DD 001", 0x1A, EVR_FL),
+                            formatDs(pcVelocity).c_str());
+      if (phase) {
+        // The encoded direction in patient coordinates, inside the private per-frame sequence.
+        DcmItem* item = new DcmItem();
+        putString(*item, DCM_VelocityEncodingDirection,
+                  formatDs({direction[0], direction[1], direction[2]}));
+        auto* sequence = new DcmSequenceOfItems(
+            reservePrivateTag(ds, 0x2005, "Philips MR Imaging DD 005", 0x0F, EVR_SQ));
+        sequence->insert(item);
+        ds.insert(sequence, OFTrue);
       }
-      ds.putAndInsertString(pcv, pcVelocity.c_str());
       // Philips numbers cardiac phases and slices from 1 in private tags.
       ds.putAndInsertString(reservePrivateTag(ds, 0x2001, "Philips Imaging DD 001", 0x08, EVR_IS),
                             std::to_string(im.frame + 1).c_str());

@@ -256,6 +256,9 @@ ScanResult scanDirectory(const fs::path& root, const Progress& progress) {
     ++s.fileCount;
     if (s.vendorStyle.empty()) s.vendorStyle = p.recognition.vendorStyle;
     if (s.vencSource.empty()) s.vencSource = p.recognition.vencSource;
+    if (const std::string& n = p.recognition.note;
+        !n.empty() && std::find(s.notes.begin(), s.notes.end(), n) == s.notes.end())
+      s.notes.push_back(n);
     if (!p.recognition.ignoredReason.empty()) {
       if (s.ignoredReason.empty()) s.ignoredReason = p.recognition.ignoredReason;
       continue;

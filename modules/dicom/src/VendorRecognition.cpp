@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <numbers>
 #include <regex>
 
 #include "DicomAttributes.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/dicom/SiemensEncoding.h"
 
 namespace flowlens::dicom::detail {
 namespace {
@@ -52,14 +54,19 @@ void siemensPhaseMapping(PixelMapping& m, int bitsStored) {
   }
 }
 
-// Direction named by a Siemens sequence-name suffix: patient axes or the slice normal.
-std::optional<Eigen::Vector3d> siemensDirection(const std::string& token, const ImageRecord& r) {
-  const std::string t = lower(token);
-  if (t == "rl") return Eigen::Vector3d::UnitX();
-  if (t == "ap") return Eigen::Vector3d::UnitY();
-  if (t == "fh") return Eigen::Vector3d::UnitZ();
-  if (t == "in" || t == "through") return r.rowDirection.cross(r.columnDirection).normalized();
-  return std::nullopt;
+// A Siemens flow code as SequenceName ("*fl3d1_v150in", "fl3d1_v150fh") or the private
+// strings of (0051,xx14) and (0021,xx29) ("v150_through", "v150_inplane_ap") write it.
+struct SiemensFlowCode {
+  double vencCmS = 0.0;
+  std::string code;  // in, through, rl, ap, fh
+};
+
+std::optional<SiemensFlowCode> parseSiemensFlowCode(const std::string& text) {
+  static const std::regex pattern(
+      R"((?:^|[_*])v(\d+(?:\.\d+)?)_?(?:inplane_)?(through|in|rl|ap|fh))", std::regex::icase);
+  std::smatch match;
+  if (!std::regex_search(text, match, pattern)) return std::nullopt;
+  return SiemensFlowCode{std::stod(match[1]), lower(match[2])};
 }
 
 FileRecognition recogniseSiemens(DcmDataset& ds, const ImageRecord& base,
@@ -85,34 +92,30 @@ FileRecognition recogniseSiemens(DcmDataset& ds, const ImageRecord& base,
   }
   r.role = ImageRole::Velocity;
   siemensPhaseMapping(r.mapping, r.bitsStored);
-  static const std::regex sequencePattern(R"(_v(\d+(?:\.\d+)?)([A-Za-z]+))");
-  static const std::regex headerPattern(R"(v(\d+(?:\.\d+)?)_?([A-Za-z]+))");
-  std::smatch match;
   const std::string sequenceName = text(ds, DCM_SequenceName);
-  std::string venc, token;
-  if (std::regex_search(sequenceName, match, sequencePattern)) {
-    venc = match[1];
-    token = match[2];
-    out.vencSource = "SequenceName (0018,0024)";
-  } else if (DcmElement* e = findPrivate(ds, 0x0051, "SIEMENS MR HEADER", 0x14)) {
+  std::optional<SiemensFlowCode> flow = parseSiemensFlowCode(sequenceName);
+  if (flow) out.vencSource = "SequenceName (0018,0024)";
+  // Avanto: (0051,xx14); Avanto Fit and XA: (0021,xx29).
+  const std::pair<Uint16, const char*> privateStrings[] = {{0x0051, "SIEMENS MR HEADER"},
+                                                           {0x0021, "SIEMENS MR SD"}};
+  for (const auto& [group, creator] : privateStrings) {
+    if (flow) break;
+    DcmElement* e = findPrivate(ds, group, creator, group == 0x0051 ? 0x14 : 0x29);
     OFString value;
-    e->getOFString(value, 0);
-    const std::string s = value.c_str();
-    if (std::regex_search(s, match, headerPattern)) {
-      venc = match[1];
-      token = match[2];
-      out.vencSource = "Siemens (0051,1014)";
-    }
+    if (e && e->getOFString(value, 0).good()) flow = parseSiemensFlowCode(value.c_str());
+    if (flow) out.vencSource = group == 0x0051 ? "Siemens (0051,xx14)" : "Siemens (0021,xx29)";
   }
-  if (!venc.empty()) r.vencCmS = std::stod(venc);
-  r.encodingLabel = token.empty() ? "unknown direction" : lower(token);
-  if (const auto d = siemensDirection(token, r)) {
-    r.encodingDirectionLps = *d;
-  } else {
+  const auto direction =
+      flow ? siemensEncodingDirection(flow->code, r.rowDirection, r.columnDirection) : std::nullopt;
+  if (!direction) {
     out.ignoredReason = "phase image without a known encoding direction (SequenceName '" +
-                        sequenceName + "' has no _v<VENC><rl|ap|fh|in|through> suffix)";
+                        sequenceName +
+                        "' has no _v<VENC><in|rl|ap|fh> code, nor (0051,xx14) or (0021,xx29))";
     return out;
   }
+  r.vencCmS = flow->vencCmS;
+  r.encodingLabel = flow->code;
+  r.encodingDirectionLps = *direction;
   out.images.push_back(r);
   return out;
 }
@@ -123,6 +126,11 @@ FileRecognition recogniseGe(DcmDataset& ds, const ImageRecord& base, int vasColl
   ImageRecord r = base;
   readRescale(ds, r.mapping);
   r.encodingLabel = "vas_collapse " + std::to_string(vasCollapse);
+  // 8-11 are 2-5 for "oblique" acquisitions; what they mean is not verified on real data.
+  if (vasCollapse >= 8 && vasCollapse <= 11)
+    out.note = "GE vas_collapse " + std::to_string(vasCollapse) + " (oblique) read as " +
+               std::to_string(vasCollapse - 6) +
+               ": unverified convention, check the encoding-direction report";
   switch (vasCollapse) {
     case 2:
     case 8:
@@ -141,10 +149,8 @@ FileRecognition recogniseGe(DcmDataset& ds, const ImageRecord& base, int vasColl
     case 11:
       r.encodingDirectionLps = Eigen::Vector3d::UnitZ();
       break;
-    case 1:
-    case 13:
-      out.ignoredReason =
-          "GE complex-difference image (vas_collapse " + std::to_string(vasCollapse) + ")";
+    case 7:
+      out.ignoredReason = "GE complex-difference image (vas_collapse 7): an extra image, not used";
       return out;
     default:
       out.ignoredReason = "GE speed or other derived image (vas_collapse " +
@@ -152,52 +158,114 @@ FileRecognition recogniseGe(DcmDataset& ds, const ImageRecord& base, int vasColl
       return out;
   }
   r.role = ImageRole::Velocity;
+  // The stored value is phase x Velocity Encode Scale, and the scale is VENC / pi: the pixel is
+  // the velocity in mm/s already.
   r.mapping.unit = PixelMapping::Unit::MmPerS;
-  if (const auto scale = numberOf(findPrivate(ds, 0x0019, "GEMS_ACQU_01", 0xE2));
-      scale && *scale > 0) {
-    r.mapping.mmScale = *scale;
+  const auto vencMmS = numberOf(findPrivate(ds, 0x0019, "GEMS_ACQU_01", 0xCC));
+  if (vencMmS && *vencMmS > 0) {
+    r.vencCmS = *vencMmS / 10.0;
+    out.vencSource = "GE VelocityEncoding (0019,xxCC), mm/s";
   }
-  if (const auto v = numberOf(findPrivate(ds, 0x0019, "GEMS_ACQU_01", 0xCC)); v && *v > 0) {
-    r.vencCmS = *v / 10.0;  // stored in mm/s
-    out.vencSource = "GE VelocityEncoding (0019,10CC), mm/s";
-  }
+  const auto scale = numberOf(findPrivate(ds, 0x0019, "GEMS_ACQU_01", 0xE2));
+  if (scale && vencMmS && *vencMmS > 0 &&
+      std::abs(*scale * std::numbers::pi - *vencMmS) > 0.01 * *vencMmS)
+    out.note = "GE Velocity Encode Scale (0019,xxE2) " + std::to_string(*scale) +
+               " x pi = " + std::to_string(*scale * std::numbers::pi) +
+               " mm/s disagrees with the VENC " + std::to_string(*vencMmS) +
+               " mm/s of (0019,xxCC); pixels read as mm/s";
   out.images.push_back(r);
   return out;
 }
 
-FileRecognition recognisePhilips(DcmDataset& ds, const ImageRecord& base, DcmElement* pcVelocity) {
+// Philips classic: which image this is, from ImageType and the private image-type flag.
+enum class PhilipsRole { Velocity, Magnitude, Other };
+
+PhilipsRole philipsRole(DcmDataset& ds, const std::vector<std::string>& imageType,
+                        const double (&pcVelocity)[3]) {
+  DcmElement* typeFlag = findPrivate(ds, 0x2005, "Philips MR Imaging DD 001", 0x11);
+  OFString value;
+  const std::string mr = typeFlag && typeFlag->getOFString(value, 0).good() ? value.c_str() : "";
+  const bool velocityMap =
+      std::find(imageType.begin(), imageType.end(), "VELOCITY MAP") != imageType.end();
+  if (velocityMap || mr == "P") return PhilipsRole::Velocity;
+  const auto directions = numberOf(findPrivate(ds, 0x2001, "Philips Imaging DD 001", 0x16));
+  if (mr == "M" && directions && *directions == 3) return PhilipsRole::Magnitude;
+  const int nonzero = (pcVelocity[0] != 0) + (pcVelocity[1] != 0) + (pcVelocity[2] != 0);
+  if (nonzero == 3) return PhilipsRole::Magnitude;
+  if (nonzero == 1) return PhilipsRole::Velocity;
+  return PhilipsRole::Other;
+}
+
+FileRecognition recognisePhilips(DcmDataset& ds, const ImageRecord& base,
+                                 const std::vector<std::string>& imageType) {
   FileRecognition out;
   out.vendorStyle = "philips";
   double v[3] = {0, 0, 0};
+  DcmElement* pcVelocity = findPrivate(ds, 0x2001, "Philips Imaging DD 001", 0x1A);
   for (unsigned long i = 0; i < 3; ++i) v[i] = numberOf(pcVelocity, i).value_or(0.0);
   ImageRecord r = base;
   readRescale(ds, r.mapping);
-  const int nonzero = (v[0] != 0) + (v[1] != 0) + (v[2] != 0);
-  if (nonzero == 3 && v[0] > 0 && v[1] > 0 && v[2] > 0) {
+  const PhilipsRole role = philipsRole(ds, imageType, v);
+  if (role == PhilipsRole::Magnitude) {
     r.role = ImageRole::Magnitude;
-    r.encodingLabel = "PCVelocity all axes";
+    r.encodingLabel = "M";
     out.images.push_back(r);
     return out;
   }
-  if (nonzero != 1) {
-    out.ignoredReason = "Philips PCVelocity (2001,101A) does not name one encoding axis";
+  if (role == PhilipsRole::Other) {
+    out.ignoredReason =
+        "Philips image that is neither a velocity map nor the phase-contrast magnitude";
     return out;
   }
+  // The encoded direction along the patient axes: the Velocity Encoding Direction in the private
+  // per-frame sequence (2005,xx0F), else the one non-zero element of PC Velocity (0 R/L, 1 A/P,
+  // 2 F/H, signed), else the series description.
+  static const char* kAxisCodes[3] = {"RL", "AP", "FH"};
+  DcmElement* vector = nullptr;
+  ds.findAndGetElement(DCM_VelocityEncodingDirection, vector, OFTrue);
+  const int nonzero = (v[0] != 0) + (v[1] != 0) + (v[2] != 0);
   const int axis = v[0] != 0 ? 0 : (v[1] != 0 ? 1 : 2);
-  // Philips encodes along its measurement axes M, P, S: P is the in-plane phase-encoding
-  // direction, M the other in-plane axis, S the slice normal.
-  const bool phaseAlongRows = lower(text(ds, DCM_InPlanePhaseEncodingDirection)) == "row";
-  const Eigen::Vector3d p = phaseAlongRows ? r.rowDirection : r.columnDirection;
-  const Eigen::Vector3d m = phaseAlongRows ? r.columnDirection : r.rowDirection;
-  const Eigen::Vector3d s = r.rowDirection.cross(r.columnDirection).normalized();
-  const Eigen::Vector3d axes[3] = {m, p, s};
-  static const char* kNames[3] = {"M", "P", "S"};
+  if (vector) {
+    Eigen::Vector3d d;
+    bool complete = true;
+    for (unsigned long i = 0; i < 3; ++i) {
+      const auto x = numberOf(vector, i);
+      complete = complete && x.has_value();
+      d[static_cast<int>(i)] = x.value_or(0.0);
+    }
+    if (!complete || d.norm() < 1e-6) {
+      out.ignoredReason = "Philips Velocity Encoding Direction (0018,9090) is not a direction";
+      return out;
+    }
+    r.encodingDirectionLps = d.normalized();
+    r.encodingLabel = "(0018,9090)";
+  } else if (nonzero == 1) {
+    r.encodingDirectionLps = Eigen::Vector3d::Unit(axis) * (v[axis] > 0 ? 1.0 : -1.0);
+    r.encodingLabel = std::string(v[axis] > 0 ? "" : "-") + kAxisCodes[axis];
+    out.note = "encoding direction from PC Velocity (2001,xx1A) (no (0018,9090))";
+  } else {
+    const std::string description = text(ds, DCM_SeriesDescription);
+    static const std::regex suffix(R"((?:^|[_ \-])(RL|AP|FH)$)", std::regex::icase);
+    std::smatch m;
+    if (!std::regex_search(description, m, suffix)) {
+      out.ignoredReason =
+          "Philips velocity image without an encoding direction ((0018,9090), PC Velocity or a "
+          "series description ending in RL, AP or FH)";
+      return out;
+    }
+    const std::string code = m[1];
+    const int a = lower(code) == "rl" ? 0 : (lower(code) == "ap" ? 1 : 2);
+    r.encodingDirectionLps = Eigen::Vector3d::Unit(a);
+    r.encodingLabel = kAxisCodes[a];
+    out.note = "encoding direction from the series description '" + description + "'";
+  }
   r.role = ImageRole::Velocity;
-  r.encodingDirectionLps = axes[axis] * (v[axis] > 0 ? 1.0 : -1.0);
-  r.vencCmS = std::abs(v[axis]);
-  r.encodingLabel = kNames[axis];
+  const double venc = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
+  if (venc > 0) {
+    r.vencCmS = venc;
+    out.vencSource = "Philips PCVelocity (2001,xx1A)";
+  }
   r.mapping.unit = PixelMapping::Unit::CmPerS;
-  out.vencSource = "Philips PCVelocity (2001,101A)";
   out.images.push_back(r);
   return out;
 }
@@ -210,17 +278,44 @@ DcmItem* macro(DcmItem* perFrame, DcmItem* shared, const DcmTagKey& sequence) {
   return shared ? firstItem(*shared, sequence) : nullptr;
 }
 
+// Siemens XA (Numaris X) enhanced objects without a standard MR Velocity Encoding Sequence: the
+// per-frame private sequence (0021,xxFE) "SIEMENS MR SDI 02" holds the flow code string
+// (0021,xx29), as in classic images ("v150_through"), and FlowVENC (0021,xx34) in cm/s. The
+// stored values are a fraction of VENC as in classic Siemens phase images.
+bool siemensXaEncoding(DcmItem* frame, ImageRecord& r) {
+  if (frame == nullptr) return false;
+  auto* sequence =
+      dynamic_cast<DcmSequenceOfItems*>(findPrivate(*frame, 0x0021, "SIEMENS MR SDI", 0xFE));
+  if (sequence == nullptr || sequence->card() == 0) return false;
+  DcmItem& item = *sequence->getItem(0);
+  OFString value;
+  DcmElement* code = findPrivate(item, 0x0021, "SIEMENS MR SDI", 0x29);
+  if (code == nullptr || code->getOFString(value, 0).bad()) return false;
+  const auto flow = parseSiemensFlowCode(value.c_str());
+  const auto direction =
+      flow ? siemensEncodingDirection(flow->code, r.rowDirection, r.columnDirection) : std::nullopt;
+  if (!direction) return false;
+  r.encodingDirectionLps = *direction;
+  r.encodingLabel = flow->code;
+  r.vencCmS = numberOf(findPrivate(item, 0x0021, "SIEMENS MR SDI", 0x34)).value_or(flow->vencCmS);
+  siemensPhaseMapping(r.mapping, r.bitsStored);
+  return true;
+}
+
 }  // namespace
 
 FileRecognition recogniseClassic(DcmDataset& ds, const ImageRecord& base) {
   if (DcmElement* vas = findPrivate(ds, 0x0043, "GEMS_PARM_01", 0x30)) {
     if (const auto v = numberOf(vas)) return recogniseGe(ds, base, static_cast<int>(*v));
   }
-  if (DcmElement* pcv = findPrivate(ds, 0x2001, "Philips Imaging DD 001", 0x1A)) {
-    return recognisePhilips(ds, base, pcv);
-  }
   const auto imageType = splitValues(text(ds, DCM_ImageType));
   const std::string manufacturer = lower(text(ds, DCM_Manufacturer));
+  if (findPrivate(ds, 0x2001, "Philips Imaging DD 001", 0x1A) ||
+      findPrivate(ds, 0x2005, "Philips MR Imaging DD 001", 0x11) ||
+      (manufacturer.find("philips") != std::string::npos &&
+       std::find(imageType.begin(), imageType.end(), "VELOCITY MAP") != imageType.end())) {
+    return recognisePhilips(ds, base, imageType);
+  }
   const std::string sequenceName = text(ds, DCM_SequenceName);
   if (manufacturer.find("siemens") != std::string::npos ||
       std::regex_search(sequenceName, std::regex(R"(_v\d+)"))) {
@@ -294,13 +389,21 @@ FileRecognition recogniseEnhanced(DcmDataset& ds, const ImageRecord& base) {
     DcmItem* encoding = macro(frame, shared, DCM_MRVelocityEncodingSequence);
     const auto direction =
         encoding ? vector3(*encoding, DCM_VelocityEncodingDirection) : std::nullopt;
-    if (!direction || direction->norm() < 1e-6) {
-      out.ignoredReason =
-          "phase frames without MR Velocity Encoding Sequence (0018,9197) direction";
-      out.images.clear();
-      return out;
-    }
     r.role = ImageRole::Velocity;
+    if (!direction || direction->norm() < 1e-6) {
+      // Siemens XA: the flow encoding only in the private per-frame sequence.
+      if (!siemensXaEncoding(frame, r)) {
+        out.ignoredReason =
+            "phase frames without MR Velocity Encoding Sequence (0018,9197) direction, nor "
+            "Siemens (0021,xxFE) flow encoding";
+        out.images.clear();
+        return out;
+      }
+      out.vendorStyle = "siemens-xa-enhanced";
+      out.vencSource = "Siemens (0021,xxFE) FlowVENC";
+      out.images.push_back(r);
+      continue;
+    }
     r.encodingDirectionLps = direction->normalized();
     r.encodingLabel = "MR Velocity Encoding";
     const auto vmin = number(*encoding, DCM_VelocityEncodingMinimumValue);

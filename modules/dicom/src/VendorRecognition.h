@@ -16,6 +16,7 @@ struct FileRecognition {
   std::vector<ImageRecord> images;
   std::string ignoredReason;  // non-empty: nothing in the file is used
   std::string vencSource;
+  std::string note;  // an assumption or a doubt about the file's conventions, for the provenance
 };
 
 // Classic single-frame MR images (Siemens, GE, Philips conventions).

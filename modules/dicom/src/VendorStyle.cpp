@@ -1,6 +1,7 @@
 #include "flowlens/dicom/VendorStyle.h"
 
 #include "flowlens/core/Error.h"
+#include "flowlens/dicom/SiemensEncoding.h"
 
 namespace flowlens::dicom {
 
@@ -29,11 +30,22 @@ VendorStyle parseStyle(const std::string& name) {
 std::array<EncodingAxis, 3> encodingAxesFor(VendorStyle style, const VolumeGeometry& grid,
                                             double vencCmS) {
   std::array<EncodingAxis, 3> axes;
+  const Eigen::Vector3d row = grid.direction.col(0), column = grid.direction.col(1);
+  const auto siemensCodes = siemensCodesFor(row, column);
   for (int e = 0; e < 3; ++e) {
     axes[e].vencCmS = vencCmS;
-    axes[e].directionLps = (style == VendorStyle::Siemens || style == VendorStyle::GE)
-                               ? Eigen::Vector3d::Unit(e)
-                               : Eigen::Vector3d(grid.direction.col(e));
+    switch (style) {
+      case VendorStyle::Siemens:
+        axes[e].directionLps = *siemensEncodingDirection(siemensCodes[e], row, column);
+        break;
+      case VendorStyle::GE:
+      case VendorStyle::Philips:
+        axes[e].directionLps = Eigen::Vector3d::Unit(e);
+        break;
+      case VendorStyle::Enhanced:
+        axes[e].directionLps = grid.direction.col(e);
+        break;
+    }
   }
   return axes;
 }

@@ -16,13 +16,13 @@ enum class ImageRole { Magnitude, Velocity };
 // How stored pixel values become physical values: value = stored * slope + intercept, then
 // velocity in cm/s by `unit`.
 struct PixelMapping {
+  // MmPerS: v [cm/s] = value / 10 (GE: the pixel is phase x VENC / pi, i.e. mm/s).
   enum class Unit { AsIs, CmPerS, MmPerS, FractionOfVenc };
   double slope = 1.0;
   double intercept = 0.0;
   Unit unit = Unit::AsIs;
   double centre = 0.0;  // FractionOfVenc: v = (value - centre) / halfRange * VENC
   double halfRange = 1.0;
-  double mmScale = 1.0;  // MmPerS: v [cm/s] = value / mmScale / 10
 };
 
 // One 2D image: a single-frame file, or one frame of a multi-frame file.
@@ -58,14 +58,16 @@ struct SeriesSummary {
   std::string description;
   std::string modality;
   std::string manufacturer;
-  std::string vendorStyle;  // "siemens", "ge", "philips", "enhanced", or "" when not PC-MRI
+  std::string vendorStyle;  // "siemens", "ge", "philips", "enhanced", "siemens-xa-enhanced", or ""
+                            // when not PC-MRI
   std::size_t fileCount = 0;
   std::size_t imageCount = 0;
   std::size_t magnitudeImages = 0;
   std::size_t velocityImages = 0;
-  std::string ignoredReason;  // non-empty when no image of the series is used
-  std::string vencSource;     // which header gave VENC
-  std::string label() const;  // "series 12 '4D flow velocity L' (1.2.3...)"
+  std::string ignoredReason;       // non-empty when no image of the series is used
+  std::string vencSource;          // which header gave VENC
+  std::vector<std::string> notes;  // what recognition had to assume or found doubtful, once each
+  std::string label() const;       // "series 12 '4D flow velocity L' (1.2.3...)"
 };
 
 struct ScanResult {

@@ -16,10 +16,10 @@ std::string styleName(VendorStyle style);  // "siemens", "ge", "philips", "enhan
 VendorStyle parseStyle(const std::string& name);
 
 // The velocity-encoding axes (unit vectors, LPS) that a scanner of this style uses for images on
-// `grid`: Siemens and GE encode along the patient axes L, P, S; Philips along its measurement
-// axes M (image rows), P (image columns, the phase-encoding direction we write) and S (slice
-// normal); the Enhanced MR writer encodes along the image axes too, so that oblique encoding
-// vectors are exercised.
+// `grid`: GE and Philips encode along the patient axes L, P, S; Siemens along the image axes its
+// codes name (SiemensEncoding.h: the slice normal and the in-plane axes nearest to P and S on a
+// sagittal slab, signed as verified on clinical data); the Enhanced MR writer encodes along the
+// image axes too, so that oblique encoding vectors are exercised.
 std::array<EncodingAxis, 3> encodingAxesFor(VendorStyle style, const VolumeGeometry& grid,
                                             double vencCmS);
 
