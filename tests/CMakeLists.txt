@@ -41,7 +41,7 @@ flowlens_add_gtest(peer_tests
   LABEL peers)
 flowlens_add_gtest(cli_tests
   SOURCES integration/CliTest.cpp integration/ProcessPipelineTest.cpp
-          integration/SafetyTest.cpp integration/CliDocsTest.cpp
+          integration/SafetyTest.cpp integration/CliDocsTest.cpp integration/EncodingCheckTest.cpp
   DEPS flowlens_test_support FlowLens::analysis FlowLens::io FlowLens::render
   LABEL integration)
 target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/app/cli)

@@ -14,7 +14,7 @@ struct CommandOptions {
 };
 
 inline const std::map<std::string, CommandOptions>& commandOptions() {
-  static const std::set<std::string> importValues = {"venc", "flip", "study"};
+  static const std::set<std::string> importValues = {"venc", "flip", "permute", "study"};
   auto with = [](std::set<std::string> base, std::initializer_list<std::string> more) {
     base.insert(more);
     return base;
@@ -24,8 +24,8 @@ inline const std::map<std::string, CommandOptions>& commandOptions() {
        {{"out", "style", "shape", "size", "spacing", "frames", "orientation", "tilt-deg", "venc",
          "peak-velocity", "snr", "eddy-order", "eddy-amplitude", "seed", "rr-interval"},
         {"quiet"}}},
-      {"info", {importValues, {"json", "quiet"}}},
-      {"import", {with(importValues, {"out"}), {"quiet"}}},
+      {"info", {importValues, {"json", "quiet", "strict-encoding"}}},
+      {"import", {with(importValues, {"out"}), {"quiet", "strict-encoding"}}},
       {"process",
        {with(importValues, {"out",
                             "params",
@@ -48,7 +48,8 @@ inline const std::map<std::string, CommandOptions>& commandOptions() {
                             "rr-interval",
                             "plane",
                             "last-stage"}),
-        {"quiet", "no-robust", "no-cache", "no-residual-vorticity", "core-lines"}}},
+        {"quiet", "no-robust", "no-cache", "no-residual-vorticity", "core-lines",
+         "strict-encoding"}}},
       {"render",
        {{"out", "style", "view", "azimuth", "elevation", "zoom", "size", "frame", "context", "s",
          "iterations", "lambda-alpha", "lambda-beta", "lambda-gamma", "profile", "p", "alpha-init",

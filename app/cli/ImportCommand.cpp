@@ -6,6 +6,8 @@
 #include "Commands.h"
 #include "ImportOptionsFromArgs.h"
 #include "ProgressLine.h"
+#include "flowlens/analysis/EncodingCheck.h"
+#include "flowlens/core/Error.h"
 #include "flowlens/core/OutputSafety.h"
 #include "flowlens/io/StudyExport.h"
 
@@ -21,7 +23,11 @@ int runImport(const std::vector<std::string>& argv) {
   const fs::path input = args.positional()[0], out = args.text("out", "");
   checkResultDirectory(out, {{input, "input"}});  // before the import, not after it
   const Progress progress = makeProgressLine(args.has("quiet"));
-  const FlowSeries series = dicom::importFlowStudy(input, options, progress);
+  FlowSeries series = dicom::importFlowStudy(input, options, progress);
+  const analysis::EncodingCheck check = analysis::checkEncoding(series);
+  series.provenance.notes.push_back(check.summary());
+  if (check.anotherIsBetter && args.has("strict-encoding"))
+    throw InputError(check.summary() + " (--strict-encoding)");
   io::exportStudy(series, out, progress, {}, {{input, "input"}});
   const auto& g = series.geometry;
   std::cout << "imported " << g.size[0] << "x" << g.size[1] << "x" << g.size[2] << " voxels x "

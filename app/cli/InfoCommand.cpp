@@ -1,11 +1,14 @@
 // flowlens-cli info: what was found below a directory and what it was recognised as.
 
+#include <algorithm>
+#include <cctype>
 #include <iomanip>
 #include <iostream>
 
 #include "Commands.h"
 #include "ImportOptionsFromArgs.h"
 #include "ProgressLine.h"
+#include "flowlens/analysis/EncodingCheck.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/io/StudyJson.h"
 
@@ -25,6 +28,16 @@ dicom::ImportOptions importOptionsFromArgs(const CliArgs& args) {
       if (pos == std::string::npos) throw UsageError("--flip takes L, P and/or S, e.g. --flip L,S");
       options.flip[pos] = true;
     }
+  }
+  if (args.has("permute")) {
+    std::string list = args.text("permute", "");
+    std::string letters;
+    for (char c : list)
+      if (c != ',') letters += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    const std::string axes = "LPS";
+    if (letters.size() != 3 || !std::is_permutation(letters.begin(), letters.end(), axes.begin()))
+      throw UsageError("--permute takes L, P and S in a new order, e.g. --permute S,P,L");
+    for (int a = 0; a < 3; ++a) options.permute[a] = static_cast<int>(axes.find(letters[a]));
   }
   options.studyInstanceUid = args.text("study", "");
   return options;
@@ -63,10 +76,19 @@ int runInfo(const std::vector<std::string>& argv) {
     error = e.what();
   }
   std::set<std::size_t> used;
+  analysis::EncodingCheck check;
   if (error.empty()) {
     used = {plan.magnitudeSeries, plan.velocitySeries[0], plan.velocitySeries[1],
             plan.velocitySeries[2]};
+    // The encoding-direction check needs the velocities: decode them.
+    try {
+      check =
+          analysis::checkEncoding(dicom::decodeImport(scan, plan, options, makeProgressLine(true)));
+    } catch (const InputError& e) {
+      error = e.what();
+    }
   }
+  const bool refused = error.empty() && check.anotherIsBetter && args.has("strict-encoding");
 
   if (args.has("json")) {
     nlohmann::json j = {{"input", scan.root.string()},
@@ -85,11 +107,12 @@ int runInfo(const std::vector<std::string>& argv) {
       j["flow_study"] = io::studyToJson(summary);
       j["flow_study"]["vendor_style"] = plan.vendorStyle;
       j["flow_study"]["notes"] = plan.notes;
+      j["flow_study"]["encoding_check"] = check.toJson();
     } else {
       j["error"] = error;
     }
     std::cout << j.dump(2) << "\n";
-    return error.empty() ? 0 : 1;
+    return error.empty() && !refused ? 0 : 1;
   }
 
   std::cout << "Input: " << scan.root.string() << " (" << scan.filesSeen << " files)\n";
@@ -129,6 +152,12 @@ int runInfo(const std::vector<std::string>& argv) {
   }
   std::cout << "  patient: " << scan.patient.name << " (" << scan.patient.id << ")\n";
   for (const auto& n : plan.notes) std::cout << "  note: " << n << "\n";
+  std::cout << "  " << check.summary() << "\n";
+  if (refused) {
+    std::cerr << "flowlens-cli: error: another encoding mapping fits the data clearly better "
+                 "(--strict-encoding)\n";
+    return 1;
+  }
   return 0;
 }
 

@@ -85,6 +85,7 @@ void applyOptions(const CliArgs& args, nlohmann::json& j) {
     j["vortices"]["lambda2_relative_level"] = args.number("lambda2-relative", 0);
   if (args.has("no-residual-vorticity")) j["vortices"]["residual_vorticity"] = false;
   if (args.has("core-lines")) j["vortices"]["core_lines"] = true;
+  if (args.has("strict-encoding")) j["import"]["strict_encoding_check"] = true;
   if (args.has("rr-interval"))
     j["quantification"]["rr_interval_ms"] = args.number("rr-interval", 0);
   if (args.has("plane")) {
@@ -118,6 +119,7 @@ int runProcess(const std::vector<std::string>& argv) {
   const auto importOptions = importOptionsFromArgs(args);
   if (args.has("venc")) parameters.import.vencOverrideCmS = importOptions.vencOverrideCmS;
   if (args.has("flip")) parameters.import.flip = importOptions.flip;
+  if (args.has("permute")) parameters.import.permute = importOptions.permute;
   if (args.has("study")) parameters.import.studyInstanceUid = importOptions.studyInstanceUid;
 
   std::optional<fs::path> cacheDirectory;

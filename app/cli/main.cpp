@@ -25,9 +25,12 @@ commands:
           [--eddy-order -1..3] [--eddy-amplitude 2 (cm/s)] [--seed 1] [--rr-interval 1000 (ms)]
           [--quiet]
       writes DIR/dicom (the study), DIR/truth (ground truth .vti) and DIR/phantom.json
-  info DIR [--json] [--quiet] [--venc V | VL,VP,VS (cm/s)] [--flip L,P,S] [--study UID]
-      lists the series found below DIR and the 4D flow study they form
-  import DIR --out OUT [--quiet] [--venc ...] [--flip ...] [--study UID]
+  info DIR [--json] [--quiet] [--venc V | VL,VP,VS (cm/s)] [--permute S,P,L] [--flip L,P,S]
+          [--study UID] [--strict-encoding]
+      lists the series found below DIR and the 4D flow study they form, and checks the
+      encoding directions on the data
+  import DIR --out OUT [--quiet] [--venc ...] [--permute ...] [--flip ...] [--study UID]
+          [--strict-encoding]
       writes OUT/study.pvd, OUT/frames/frame_NNN.vti (velocity cm/s along LPS, magnitude) and
       OUT/study.json
   process INPUT --out OUT [--quiet] [--params FILE] [--cache DIR | --no-cache] [--cache-max-gb 8]
@@ -37,9 +40,10 @@ commands:
           [--filter pod|gaussian|none] [--pod-modes noise|energy|N] [--pod-energy 0.9]
           [--gaussian-sigma VOXELS] [--derivatives central|gaussian] [--derivative-sigma 1]
           [--lambda2-level L (1/s^2)] [--lambda2-relative 3] [--no-residual-vorticity]
-          [--core-lines]
+          [--core-lines] [--strict-encoding]
           [--plane L,P,S,nL,nP,nS,RADIUS (mm)] [--rr-interval MS]
-          [--last-stage correction|segmentation|all] [--venc ...] [--flip ...] [--study UID]
+          [--last-stage correction|segmentation|all] [--venc ...] [--permute ...] [--flip ...]
+          [--study UID]
       INPUT is a DICOM directory or an imported study: correction, segmentation, POD filter,
       lambda2 / residual vorticity, vortex regions and surfaces, kinetic energy, plane flow;
       writes OUT/parameters.json, OUT/metrics.json and the files in docs/outputs.md

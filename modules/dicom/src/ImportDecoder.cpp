@@ -192,6 +192,11 @@ FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan,
   }
   progress.report("decoding pixels", 1.0);
   convertEncodedToLps(out);
+  for (auto& frame : out.velocityCmS) {
+    std::array<FloatVolume, 3> reordered;
+    for (int c = 0; c < 3; ++c) reordered[c] = std::move(frame[options.permute[c]]);
+    frame = std::move(reordered);
+  }
   for (int c = 0; c < 3; ++c) {
     if (!options.flip[c]) continue;
     for (auto& frame : out.velocityCmS) {
@@ -219,6 +224,10 @@ FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan,
   out.provenance.notes = plan.notes;
   static const char* kAxis[3] = {"L", "P", "S"};
   for (int c = 0; c < 3; ++c) {
+    if (options.permute[c] != c)
+      out.provenance.notes.push_back(std::string("velocity component ") + kAxis[c] +
+                                     " taken from the converted component " +
+                                     kAxis[options.permute[c]] + " by the user (--permute)");
     if (options.flip[c])
       out.provenance.notes.push_back(std::string("velocity component ") + kAxis[c] +
                                      " flipped by the user");

@@ -143,8 +143,16 @@ class Section {
   std::set<std::string> seen_;
 };
 
-json importJson(const dicom::ImportOptions& o) {
+const char* kAxisNames[3] = {"L", "P", "S"};
+
+std::vector<std::string> permuteNames(const std::array<int, 3>& permute) {
+  return {kAxisNames[permute[0]], kAxisNames[permute[1]], kAxisNames[permute[2]]};
+}
+
+json importJson(const dicom::ImportOptions& o, bool strictEncodingCheck) {
   return {{"venc_override_cm_s", o.vencOverrideCmS},
+          {"strict_encoding_check", strictEncodingCheck},
+          {"permute_lps", permuteNames(o.permute)},
           {"flip_lps", {o.flip[0], o.flip[1], o.flip[2]}},
           {"study_instance_uid", o.studyInstanceUid}};
 }
@@ -355,7 +363,7 @@ FilterMethod parseFilterMethod(const std::string& name) {
 }
 
 nlohmann::json sectionJson(const CaseParameters& p, const std::string& section) {
-  if (section == "import") return importJson(p.import);
+  if (section == "import") return importJson(p.import, p.strictEncodingCheck);
   if (section == "correction") return correctionJson(p.correction);
   if (section == "segmentation") return segmentationJson(p);
   if (section == "filter") return filterJson(p.filter);
@@ -391,7 +399,16 @@ CaseParameters parametersFromJson(const nlohmann::json& j, const std::string& so
     s.get("flip_lps", flip);
     s.require(flip.size() == 3, "flip_lps", "needs 3 booleans (L, P, S)");
     for (int c = 0; c < 3; ++c) p.import.flip[c] = flip[c];
+    std::vector<std::string> permute = permuteNames(p.import.permute);
+    s.get("permute_lps", permute);
+    std::set<std::string> distinct(permute.begin(), permute.end());
+    const bool valid = permute.size() == 3 && distinct == std::set<std::string>{"L", "P", "S"};
+    s.require(valid, "permute_lps", "needs L, P and S, each once");
+    if (valid)
+      for (int c = 0; c < 3; ++c)
+        p.import.permute[c] = permute[c] == "L" ? 0 : (permute[c] == "P" ? 1 : 2);
     s.get("study_instance_uid", p.import.studyInstanceUid);
+    s.get("strict_encoding_check", p.strictEncodingCheck);
     s.require(p.import.vencOverrideCmS.size() <= 3 && p.import.vencOverrideCmS.size() != 2,
               "venc_override_cm_s", "needs 0, 1 or 3 values");
     s.finish();

@@ -3,7 +3,9 @@
 #include <chrono>
 
 #include "Stages.h"
+#include "flowlens/analysis/EncodingCheck.h"
 #include "flowlens/core/AtomicOutput.h"
+#include "flowlens/core/Error.h"
 
 namespace fs = std::filesystem;
 
@@ -50,6 +52,13 @@ CaseResult processCase(const fs::path& input, const fs::path& outputDirectory,
   note("correction", corrected.run);
   m["correction"] = {{"unwrap", corrected.report.at("unwrap")},
                      {"eddy", corrected.report.at("eddy")}};
+  // On the corrected velocity: aliasing no longer adds divergence of its own.
+  const analysis::EncodingCheck encoding = analysis::checkEncoding(corrected.series);
+  m["encoding_check"] = encoding.toJson();
+  if (encoding.anotherIsBetter) {
+    if (p.strictEncodingCheck) throw InputError(encoding.summary() + " (strict_encoding_check)");
+    result.warnings.push_back(encoding.summary());
+  }
   if (p.lastStage != LastStage::Correction) {
     progress.throwIfCancelled();
     const auto vessel =

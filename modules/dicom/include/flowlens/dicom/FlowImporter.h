@@ -15,7 +15,10 @@ struct ImportOptions {
   // VENC in cm/s for every encoding axis (one value) or per axis in L, P, S order; replaces
   // the headers' value (which anonymisers may have removed).
   std::vector<double> vencOverrideCmS;
-  // Negate the L, P or S velocity component after conversion to LPS.
+  // Reorder the components after conversion to LPS: new component a (L, P, S) is the converted
+  // component permute[a] (the encoding-direction check names the one the data prefers).
+  std::array<int, 3> permute{0, 1, 2};
+  // Negate the L, P or S velocity component after conversion to LPS (and after permute).
   std::array<bool, 3> flip{false, false, false};
   // Which study to use when the input holds several PC-MRI studies (empty: the only one).
   std::string studyInstanceUid;

@@ -65,6 +65,9 @@ enum class LastStage { Correction, Segmentation, All };
 
 struct CaseParameters {
   dicom::ImportOptions import;
+  // Refuse the case (exit 1) when the encoding-direction check finds another mapping clearly
+  // better (QA use); otherwise it is a warning.
+  bool strictEncodingCheck = false;
   preprocess::CorrectionOptions correction = defaultCorrection();
   segment::SegmentationOptions segmentation;
   segment::SurfaceOptions surface;
