@@ -1,5 +1,6 @@
 #include "flowlens/pipeline/CaseParameters.h"
 
+#include <cmath>
 #include <set>
 
 #include "flowlens/core/Error.h"
@@ -344,7 +345,9 @@ void readQuantification(Section s, QuantificationParameters& q) {
       ps.require(plane.normalLps.norm() > 1e-9, "normal_lps", "must not be zero");
       ps.require(plane.radiusMm > 0.0, "radius_mm", "must be positive");
       ps.finish();
-      plane.normalLps.normalize();
+      // A normal that is already unit length is kept to the bit, so that parameters.json read
+      // back gives the same file (normalising again can change the last digit).
+      if (std::abs(plane.normalLps.norm() - 1.0) > 1e-12) plane.normalLps.normalize();
       q.planes.push_back(plane);
     }
   }

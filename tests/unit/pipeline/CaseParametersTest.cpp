@@ -122,3 +122,14 @@ TEST(StageCache, StoresFindsAndEvictsTheLeastRecentlyUsed) {
   EXPECT_FALSE(disabled.store("s", "1", dir / "work", {"r.json"}));
   EXPECT_FALSE(disabled.find("s", "0000000000000001").entry);
 }
+
+TEST(CaseParameters, WrittenParametersReadBackToTheSameFile) {
+  // Found by fuzz/FuzzParameters.cpp: a unit normal normalised again changed its last digit.
+  CaseParameters p;
+  p.quantification.planes.push_back({"oblique", {1, 2, 3}, {0, 2, 1}, 15.0});
+  const auto first = toJson(parametersFromJson(toJson(p), "test"));
+  const auto second = toJson(parametersFromJson(first, "test"));
+  EXPECT_EQ(first.dump(), second.dump());
+  const auto& n = first["quantification"]["planes"][0]["normal_lps"];
+  EXPECT_NEAR(n[1].get<double>(), 2 / std::sqrt(5.0), 1e-15);
+}
