@@ -14,7 +14,8 @@ struct CommandOptions {
 };
 
 inline const std::map<std::string, CommandOptions>& commandOptions() {
-  static const std::set<std::string> importValues = {"venc", "flip", "permute", "study"};
+  static const std::set<std::string> importValues = {"venc", "flip", "permute", "study",
+                                                     "magnitude-series"};
   auto with = [](std::set<std::string> base, std::initializer_list<std::string> more) {
     base.insert(more);
     return base;

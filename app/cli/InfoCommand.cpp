@@ -40,6 +40,7 @@ dicom::ImportOptions importOptionsFromArgs(const CliArgs& args) {
     for (int a = 0; a < 3; ++a) options.permute[a] = static_cast<int>(axes.find(letters[a]));
   }
   options.studyInstanceUid = args.text("study", "");
+  options.magnitudeSeriesNumber = args.integer("magnitude-series", 0, 0, 1000000);
   return options;
 }
 

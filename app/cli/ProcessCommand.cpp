@@ -120,6 +120,8 @@ int runProcess(const std::vector<std::string>& argv) {
   if (args.has("venc")) parameters.import.vencOverrideCmS = importOptions.vencOverrideCmS;
   if (args.has("flip")) parameters.import.flip = importOptions.flip;
   if (args.has("permute")) parameters.import.permute = importOptions.permute;
+  if (args.has("magnitude-series"))
+    parameters.import.magnitudeSeriesNumber = importOptions.magnitudeSeriesNumber;
   if (args.has("study")) parameters.import.studyInstanceUid = importOptions.studyInstanceUid;
 
   std::optional<fs::path> cacheDirectory;

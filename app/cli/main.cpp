@@ -26,11 +26,11 @@ commands:
           [--quiet]
       writes DIR/dicom (the study), DIR/truth (ground truth .vti) and DIR/phantom.json
   info DIR [--json] [--quiet] [--venc V | VL,VP,VS (cm/s)] [--permute S,P,L] [--flip L,P,S]
-          [--study UID] [--strict-encoding]
+          [--study UID] [--magnitude-series N] [--strict-encoding]
       lists the series found below DIR and the 4D flow study they form, and checks the
       encoding directions on the data
   import DIR --out OUT [--quiet] [--venc ...] [--permute ...] [--flip ...] [--study UID]
-          [--strict-encoding]
+          [--magnitude-series N] [--strict-encoding]
       writes OUT/study.pvd, OUT/frames/frame_NNN.vti (velocity cm/s along LPS, magnitude) and
       OUT/study.json
   process INPUT --out OUT [--quiet] [--params FILE] [--cache DIR | --no-cache] [--cache-max-gb 8]
@@ -43,7 +43,7 @@ commands:
           [--core-lines] [--strict-encoding]
           [--plane L,P,S,nL,nP,nS,RADIUS (mm)] [--rr-interval MS]
           [--last-stage correction|segmentation|all] [--venc ...] [--permute ...] [--flip ...]
-          [--study UID]
+          [--study UID] [--magnitude-series N]
       INPUT is a DICOM directory or an imported study: correction, segmentation, POD filter,
       lambda2 / residual vorticity, vortex regions and surfaces, kinetic energy, plane flow;
       writes OUT/parameters.json, OUT/metrics.json and the files in docs/outputs.md

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -122,6 +123,76 @@ struct Component {
   std::set<std::size_t> series;
 };
 
+// The magnitude series among `candidates` (all match the velocity geometry): the one the user
+// named, else the only one, else the one of the velocity series' own acquisition (the velocity
+// series itself, then the same AcquisitionNumber and SeriesTime, then either), else the one with
+// as many images as a velocity component. Refuses, listing the candidates, when that leaves
+// more than one. The choice is noted when there was one to make.
+std::size_t chooseMagnitudeSeries(const ScanResult& scan,
+                                  const std::vector<std::size_t>& candidates,
+                                  std::map<std::size_t, std::vector<std::size_t>>& imagesBySeries,
+                                  const Component& velocity, const ImportOptions& options,
+                                  std::vector<std::string>& notes) {
+  auto label = [&](std::size_t s) {
+    const auto& x = scan.series[s];
+    return x.label() + " (AcquisitionNumber '" + x.acquisitionNumber + "', SeriesTime '" +
+           x.seriesTime + "', " + std::to_string(imagesBySeries[s].size()) + " images)";
+  };
+  if (options.magnitudeSeriesNumber != 0) {
+    for (std::size_t s : candidates)
+      if (scan.series[s].seriesNumber == options.magnitudeSeriesNumber) {
+        notes.push_back("magnitude from " + scan.series[s].label() +
+                        ", as asked (--magnitude-series)");
+        return s;
+      }
+    std::string message = "--magnitude-series " + std::to_string(options.magnitudeSeriesNumber) +
+                          " is not a magnitude series that fits the velocity series; candidates:";
+    for (std::size_t s : candidates) message += "\n  - " + label(s);
+    throw InputError(message);
+  }
+  if (candidates.size() <= 1) return candidates.empty() ? 0 : candidates[0];
+  const SeriesSummary& v = scan.series[*velocity.series.begin()];
+  using Rule = std::pair<const char*, std::function<bool(std::size_t)>>;
+  const std::vector<Rule> rules = {
+      {"it is the velocity series itself",
+       [&](std::size_t m) { return scan.series[m].seriesInstanceUid == v.seriesInstanceUid; }},
+      {"same AcquisitionNumber and SeriesTime as the velocity series",
+       [&](std::size_t m) {
+         return scan.series[m].acquisitionNumber == v.acquisitionNumber &&
+                scan.series[m].seriesTime == v.seriesTime;
+       }},
+      {"same SeriesTime as the velocity series",
+       [&](std::size_t m) {
+         return !v.seriesTime.empty() && scan.series[m].seriesTime == v.seriesTime;
+       }},
+      {"same AcquisitionNumber as the velocity series",
+       [&](std::size_t m) {
+         return !v.acquisitionNumber.empty() &&
+                scan.series[m].acquisitionNumber == v.acquisitionNumber;
+       }},
+      {"as many images as one velocity component",
+       [&](std::size_t m) { return imagesBySeries[m].size() == velocity.images.size(); }},
+  };
+  for (const auto& [why, fits] : rules) {
+    std::vector<std::size_t> chosen;
+    for (std::size_t c : candidates)
+      if (fits(c)) chosen.push_back(c);
+    if (chosen.size() != 1) continue;
+    std::string note = "magnitude from " + scan.series[chosen[0]].label() + " (" + why +
+                       "); also fitting, not used:";
+    for (std::size_t c : candidates)
+      if (c != chosen[0]) note += " " + scan.series[c].label() + ";";
+    note.pop_back();
+    notes.push_back(note + " (choose another with --magnitude-series N)");
+    return chosen[0];
+  }
+  std::string message =
+      "several magnitude series fit the velocity series and nothing tells which belongs to it; "
+      "choose one with --magnitude-series N (its series number):";
+  for (std::size_t s : candidates) message += "\n  - " + label(s);
+  throw InputError(message);
+}
+
 }  // namespace
 
 ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
@@ -225,24 +296,13 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
                            scan.series[series].ignoredReason);
     }
   }
-  const std::size_t imagesPerDirection = velocity[order[0]].images.size();
-  if (matching.size() > 1) {
-    // Prefer the series with as many images as one velocity component.
-    std::vector<std::size_t> sameCount;
-    for (std::size_t s : matching) {
-      if (magnitudeBySeries[s].size() == imagesPerDirection) sameCount.push_back(s);
-    }
-    if (sameCount.size() == 1) matching = sameCount;
-  }
+  const std::size_t chosen = chooseMagnitudeSeries(scan, matching, magnitudeBySeries,
+                                                   velocity[order[0]], options, plan.notes);
   if (matching.empty()) {
     throw InputError("no magnitude series matches the geometry of " + seriesLabel(referenceImage) +
                      " in " + scan.root.string());
   }
-  if (matching.size() > 1) {
-    std::string message = "several magnitude series fit the velocity series; remove all but one:";
-    for (std::size_t s : matching) message += "\n  - " + scan.series[s].label();
-    throw InputError(message);
-  }
+  matching = {chosen};
   std::array<Component, 4> components;
   components[0].images = magnitudeBySeries[matching[0]];
   requirePlausibleGeometry(scan, components[0].images);

@@ -125,6 +125,8 @@ ParsedFile parseFile(const fs::path& file) {
   s.description = text(ds, DCM_SeriesDescription);
   s.modality = text(ds, DCM_Modality);
   s.manufacturer = text(ds, DCM_Manufacturer);
+  s.acquisitionNumber = text(ds, DCM_AcquisitionNumber);
+  s.seriesTime = text(ds, DCM_SeriesTime);
   out.patient = {text(ds, DCM_PatientName), text(ds, DCM_PatientID), text(ds, DCM_PatientBirthDate),
                  text(ds, DCM_PatientSex)};
   out.study.studyInstanceUid = s.studyInstanceUid;

@@ -153,6 +153,7 @@ std::vector<std::string> permuteNames(const std::array<int, 3>& permute) {
 json importJson(const dicom::ImportOptions& o, bool strictEncodingCheck) {
   return {{"venc_override_cm_s", o.vencOverrideCmS},
           {"strict_encoding_check", strictEncodingCheck},
+          {"magnitude_series_number", o.magnitudeSeriesNumber},
           {"permute_lps", permuteNames(o.permute)},
           {"flip_lps", {o.flip[0], o.flip[1], o.flip[2]}},
           {"study_instance_uid", o.studyInstanceUid}};
@@ -412,6 +413,9 @@ CaseParameters parametersFromJson(const nlohmann::json& j, const std::string& so
         p.import.permute[c] = permute[c] == "L" ? 0 : (permute[c] == "P" ? 1 : 2);
     s.get("study_instance_uid", p.import.studyInstanceUid);
     s.get("strict_encoding_check", p.strictEncodingCheck);
+    s.get("magnitude_series_number", p.import.magnitudeSeriesNumber);
+    s.require(p.import.magnitudeSeriesNumber >= 0, "magnitude_series_number",
+              "must be a series number, or 0 for the automatic choice");
     s.require(p.import.vencOverrideCmS.size() <= 3 && p.import.vencOverrideCmS.size() != 2,
               "venc_override_cm_s", "needs 0, 1 or 3 values");
     s.finish();

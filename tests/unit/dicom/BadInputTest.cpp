@@ -196,3 +196,45 @@ TEST_F(BadInput, SeveralStudiesNeedAChoice) {
   const FlowSeries s = dicom::importFlowStudy(dir.path(), options);
   EXPECT_EQ(s.provenance.vendorStyle, "ge");
 }
+
+TEST_F(BadInput, SecondMagnitudeSeriesIsResolvedByItsAcquisitionOrByTheUser) {
+  write();
+  // A complete second magnitude series (another reconstruction): same geometry and image count.
+  char seriesUid[100];
+  dcmGenerateUniqueIdentifier(seriesUid);
+  for (const auto& e : std::vector<fs::directory_entry>(fs::directory_iterator(dir.path()), {}))
+    if (e.path().filename().string().rfind("S10_", 0) == 0)
+      fs::copy_file(e.path(), dir / ("M20_" + e.path().filename().string()));
+  auto copyTo = [&](const char* acquisition) {
+    editFiles(dir.path(), "M20_", [&](DcmDataset& ds) {
+      char uid[100];
+      ds.putAndInsertString(DCM_SeriesInstanceUID, seriesUid);
+      ds.putAndInsertString(DCM_SOPInstanceUID, dcmGenerateUniqueIdentifier(uid));
+      ds.putAndInsertString(DCM_SeriesNumber, "20");
+      ds.putAndInsertString(DCM_AcquisitionNumber, acquisition);
+    });
+  };
+  copyTo("2");  // another acquisition: the importer takes series 10, and says so
+  auto scan = dicom::scanDirectory(dir.path());
+  auto plan = dicom::planImport(scan, {});
+  std::string notes;
+  for (const auto& n : plan.notes) notes += n + "\n";
+  EXPECT_EQ(scan.series[plan.magnitudeSeries].seriesNumber, 10);
+  EXPECT_TRUE(contains(notes, "magnitude from series 10") &&
+              contains(notes, "same AcquisitionNumber and SeriesTime") &&
+              contains(notes, "also fitting, not used: series 20"))
+      << notes;
+
+  copyTo("1");  // the same acquisition, time and size: nothing tells them apart
+  const std::string message = importError(dir.path());
+  EXPECT_TRUE(contains(message, "choose one with --magnitude-series N") &&
+              contains(message, "series 10") && contains(message, "series 20"))
+      << message;
+  dicom::ImportOptions options;
+  options.magnitudeSeriesNumber = 20;
+  scan = dicom::scanDirectory(dir.path());
+  plan = dicom::planImport(scan, options);
+  EXPECT_EQ(scan.series[plan.magnitudeSeries].seriesNumber, 20);
+  options.magnitudeSeriesNumber = 12;  // a velocity series
+  EXPECT_TRUE(contains(importError(dir.path(), options), "--magnitude-series 12 is not"));
+}

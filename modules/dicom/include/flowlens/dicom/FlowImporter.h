@@ -22,6 +22,8 @@ struct ImportOptions {
   std::array<bool, 3> flip{false, false, false};
   // Which study to use when the input holds several PC-MRI studies (empty: the only one).
   std::string studyInstanceUid;
+  // Which magnitude series to use (its SeriesNumber) when several fit; 0: chosen automatically.
+  int magnitudeSeriesNumber = 0;
 };
 
 // How the images map onto the 4D grid: found before any pixel is decoded.

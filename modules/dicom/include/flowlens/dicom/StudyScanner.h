@@ -58,6 +58,10 @@ struct SeriesSummary {
   std::string description;
   std::string modality;
   std::string manufacturer;
+  // What ties the series of one acquisition together: AcquisitionNumber (Siemens, Philips) and
+  // SeriesTime (GE writes each component as its own series at one SeriesTime).
+  std::string acquisitionNumber;
+  std::string seriesTime;
   std::string vendorStyle;  // "siemens", "ge", "philips", "enhanced", "siemens-xa-enhanced", or ""
                             // when not PC-MRI
   std::size_t fileCount = 0;
