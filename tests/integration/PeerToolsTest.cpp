@@ -162,10 +162,8 @@ TEST(TransferSyntaxes, ReEncodedStudiesImportToIdenticalValues) {
     const FlowSeries reference = dicom::importFlowStudy(dir / "native", {});
     for (const auto& t : transcoders) {
       SCOPED_TRACE(dicom::styleName(style) + " / " + t.name);
-      if (!test::toolAvailable(t.tool)) {
-        std::cout << "[ SKIPPED  ] " << t.tool << " not installed: " << t.name << " not tested\n";
-        continue;
-      }
+      // DCMTK's tools come with .ci/install-deps.sh: a missing one is a broken install.
+      ASSERT_TRUE(test::toolAvailable(t.tool)) << t.tool << " is not installed";
       const fs::path out = dir / (std::string(t.tool) + t.arguments);
       fs::create_directories(out);
       for (const auto& e : fs::directory_iterator(dir / "native")) {
@@ -188,20 +186,71 @@ TEST(TransferSyntaxes, ReEncodedStudiesImportToIdenticalValues) {
   }
 }
 
-TEST(TransferSyntaxes, Jpeg2000FilesAreSkippedWithAWarningThatSuggestsTranscoding) {
-  if (!test::toolAvailable("gdcmconv")) GTEST_SKIP() << "gdcmconv (libgdcm-tools) is not installed";
-  test::TempDir dir("j2k");
-  auto spec = obliqueSpec(VendorStyle::Siemens);
-  spec.frames = 2;
-  test::writeSmallStudy(spec, dir.path());
-  const fs::path file = dir / "S12_F001_Z003.dcm";
-  std::string log;
-  ASSERT_EQ(
-      test::runCommand("gdcmconv --j2k " + file.string() + " " + file.string() + ".j2k", &log), 0)
-      << log;
-  fs::rename(file.string() + ".j2k", file);
-  const auto scan = dicom::scanDirectory(dir.path());
-  ASSERT_EQ(scan.warnings.size(), 1u);
-  EXPECT_NE(scan.warnings[0].find("S12_F001_Z003.dcm"), std::string::npos) << scan.warnings[0];
-  EXPECT_NE(scan.warnings[0].find("transcode"), std::string::npos) << scan.warnings[0];
+namespace {
+
+// Every file of `from` through `command FILE OUT` into `to`.
+void transcodeAll(const fs::path& from, const fs::path& to, const std::string& command) {
+  fs::create_directories(to);
+  for (const auto& e : fs::directory_iterator(from)) {
+    std::string log;
+    ASSERT_EQ(
+        test::runCommand(
+            command + " " + e.path().string() + " " + (to / e.path().filename()).string(), &log),
+        0)
+        << log;
+  }
+}
+
+double largestVelocityDifference(const FlowSeries& a, const FlowSeries& b) {
+  double worst = 0.0;
+  for (std::size_t f = 0; f < a.frameCount(); ++f)
+    for (int c = 0; c < 3; ++c)
+      for (std::size_t v = 0; v < a.velocityCmS[f][c].size(); ++v)
+        worst = std::max(worst, double(std::abs(a.velocityCmS[f][c][v] - b.velocityCmS[f][c][v])));
+  return worst;
+}
+
+}  // namespace
+
+// JPEG 2000 through OpenJPEG: lossless files give the original values exactly; lossy ones give
+// exactly what GDCM's own decoder makes of them, and stay within the codec's error of the original.
+TEST(TransferSyntaxes, Jpeg2000DecodesLikeGdcm) {
+  ASSERT_TRUE(test::toolAvailable("gdcmconv")) << "gdcmconv (libgdcm-tools, .ci/install-deps.sh)";
+  for (VendorStyle style : {VendorStyle::Siemens, VendorStyle::Enhanced}) {
+    SCOPED_TRACE(dicom::styleName(style));
+    test::TempDir dir("j2k");
+    auto spec = obliqueSpec(style);
+    spec.frames = 2;
+    spec.size[2] = 4;
+    spec.snr = 15;  // noise, as in real images: noiseless phantoms compress without loss
+    test::writeSmallStudy(spec, dir / "native");
+    const FlowSeries reference = dicom::importFlowStudy(dir / "native", {});
+
+    transcodeAll(dir / "native", dir / "lossless", "gdcmconv --j2k");
+    const FlowSeries lossless = dicom::importFlowStudy(dir / "lossless", {});
+    for (std::size_t f = 0; f < reference.frameCount(); ++f) {
+      EXPECT_EQ(lossless.magnitude[f], reference.magnitude[f]);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_EQ(lossless.velocityCmS[f][c], reference.velocityCmS[f][c]);
+    }
+
+    // Compression ratio 2: GDCM's lossy coder at a rate a PACS might choose. Its values overshoot
+    // Bits Stored by a few steps near the ends of the range: GDCM's decoder keeps them, ours
+    // clamps them to the range the header declares, so the two agree within that overshoot.
+    transcodeAll(dir / "native", dir / "lossy", "gdcmconv --j2k --lossy -r 2 --quiet");
+    transcodeAll(dir / "lossy", dir / "lossy-by-gdcm", "gdcmconv --raw");
+    const FlowSeries lossy = dicom::importFlowStudy(dir / "lossy", {});
+    const FlowSeries byGdcm = dicom::importFlowStudy(dir / "lossy-by-gdcm", {});
+    const double perStep = spec.vencCmS / 2048.0;  // Siemens and Enhanced: 12 bits over 2 VENC
+    const double lossyError = largestVelocityDifference(lossy, reference);
+    const double fromGdcm = largestVelocityDifference(lossy, byGdcm);
+    std::cout << dicom::styleName(style) << ": JPEG 2000 at ratio 2 moves velocity by at most "
+              << lossyError << " cm/s; GDCM's decoding differs from ours by at most " << fromGdcm
+              << " cm/s\n";
+    // The codec's error: measured 1.79 cm/s (about 8 stored steps in each of the three encoded
+    // components an LPS component mixes); the bound allows 12 steps each.
+    EXPECT_LE(lossyError, 3 * 12 * perStep);
+    EXPECT_LE(fromGdcm, 3 * 12 * perStep);
+    EXPECT_GT(lossyError, 0.0) << "the lossy coder changed nothing";
+  }
 }

@@ -32,6 +32,8 @@ bool canDecode(E_TransferSyntax xfer) {
     case EXS_JPEGLSLossless:
     case EXS_JPEGLSLossy:
     case EXS_RLELossless:
+    case EXS_JPEG2000LosslessOnly:  // through OpenJPEG (Jpeg2000.h)
+    case EXS_JPEG2000:
       return true;
     default:
       return false;

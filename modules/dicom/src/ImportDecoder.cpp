@@ -9,6 +9,8 @@
 #include <map>
 
 #include "DcmtkCodecs.h"
+#include "DicomAttributes.h"
+#include "Jpeg2000.h"
 #include "flowlens/core/EncodingTransform.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/ParallelFor.h"
@@ -122,6 +124,17 @@ void decodeFile(const fs::path& file, const std::vector<PlaneTarget>& targets,
     throw InputError("cannot read " + file.string() + " while decoding pixels: " + status.text());
   }
   DcmDataset& ds = *format.getDataset();
+  const ImageRecord& firstImage = scan.images[targets[0].image];
+  if (detail::isJpeg2000(ds.getOriginalXfer())) {
+    const long frames = static_cast<long>(detail::number(ds, DCM_NumberOfFrames).value_or(1.0));
+    const auto words =
+        detail::decodeJpeg2000Frames(ds, file, firstImage.rows, firstImage.columns, frames,
+                                     {firstImage.bitsStored, firstImage.pixelRepresentation == 1});
+    if (firstImage.bitsAllocated != 16)
+      throw InputError(file.string() + ": 8-bit JPEG 2000 pixel data is not supported");
+    decodeTargets(words.data(), words.size(), file, targets, scan);
+    return;
+  }
   if (DcmXfer(ds.getOriginalXfer()).isEncapsulated()) {
     status = ds.chooseRepresentation(EXS_LittleEndianExplicit, nullptr);
     if (status.bad()) {
