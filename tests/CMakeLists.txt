@@ -21,7 +21,7 @@ flowlens_add_gtest(io_tests
   DEPS FlowLens::io flowlens_test_support)
 flowlens_add_gtest(dicom_tests
   SOURCES unit/dicom/RoundTripTest.cpp unit/dicom/BadInputTest.cpp
-          unit/dicom/CancellationAndDicomdirTest.cpp
+          unit/dicom/CancellationAndDicomdirTest.cpp unit/dicom/HeaderFieldsTest.cpp
   DEPS FlowLens::dicom flowlens_test_support DCMTK::dcmdata)
 flowlens_add_gtest(analysis_tests
   SOURCES unit/analysis/VortexCriteriaTest.cpp unit/analysis/PodTest.cpp

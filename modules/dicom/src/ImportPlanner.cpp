@@ -253,6 +253,11 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
     for (std::size_t d = 0; d < directions.size(); ++d) {
       message += "\n  - " + vecText(directions[d]) + " in " + seriesLabel(velocity[d].images[0]);
     }
+    // The series that would have been the missing component are usually among these.
+    for (const auto& series : scan.series)
+      if (series.studyInstanceUid == studyUid && series.imageCount == 0 &&
+          !series.ignoredReason.empty())
+        message += "\n  - not used: " + series.label() + ": " + series.ignoredReason;
     throw InputError(message);
   }
   const Eigen::Matrix3d encodingMatrix = [&] {

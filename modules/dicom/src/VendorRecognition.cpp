@@ -260,6 +260,13 @@ FileRecognition recognisePhilips(DcmDataset& ds, const ImageRecord& base,
     out.note = "encoding direction from the series description '" + description + "'";
   }
   r.role = ImageRole::Velocity;
+  // Philips velocity pixels are counts that only Rescale Slope/Intercept turn into cm/s.
+  if (!number(ds, DCM_RescaleSlope)) {
+    out.ignoredReason =
+        "Philips velocity image without Rescale Slope (0028,1053): its stored "
+        "values cannot be converted to cm/s";
+    return out;
+  }
   const double venc = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
   if (venc > 0) {
     r.vencCmS = venc;
@@ -432,6 +439,9 @@ FileRecognition recogniseEnhanced(DcmDataset& ds, const ImageRecord& base) {
       r.mapping.unit = PixelMapping::Unit::CmPerS;
     } else {
       siemensPhaseMapping(r.mapping, r.bitsStored);
+      out.note =
+          "phase frames without a Real World Value Mapping or Rescale Type in cm/s: stored "
+          "values read as a fraction of VENC, as Siemens writes them";
     }
     out.images.push_back(r);
   }
