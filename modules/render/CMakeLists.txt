@@ -1,10 +1,12 @@
 find_package(OpenGL REQUIRED COMPONENTS EGL)
-find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+# OSMesa is opened at run time (GlContext.cpp); only its header is needed here.
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 flowlens_add_module(render
   SOURCES src/GlContext.cpp src/GlFunctions.cpp src/ShaderProgram.cpp src/GpuScene.cpp
           src/Camera.cpp src/Renderer.cpp src/Shapes.cpp src/Scene.cpp src/Transparency.cpp src/IllustrationBuffer.cpp
           src/TransparencyReference.cpp
   PUBLIC_DEPS core
-  PRIVATE_DEPS OpenGL::EGL ${OSMESA_LIBRARY})
+  PRIVATE_DEPS OpenGL::EGL ${CMAKE_DL_LIBS})
+target_include_directories(flowlens_render PRIVATE ${OSMESA_INCLUDE_DIR})
 include(EmbedShaders)
 flowlens_embed_shaders(flowlens_render ${PROJECT_SOURCE_DIR}/shaders)

@@ -3,7 +3,9 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
+#include <string>
 #include <vector>
 
 namespace flowlens::render {
@@ -68,9 +70,37 @@ class EglContext final : public GlContext {
   EGLContext context_ = EGL_NO_CONTEXT;
 };
 
+// OSMesa is opened when a context is asked for, not linked: the library pulls in LLVM, and
+// loading it at start-up costs every command about 50 MB of memory, rendering or not.
+struct OsMesaApi {
+  decltype(&OSMesaCreateContextAttribs) createContextAttribs;
+  decltype(&OSMesaDestroyContext) destroyContext;
+  decltype(&OSMesaMakeCurrent) makeCurrent;
+  decltype(&OSMesaGetProcAddress) getProcAddress;
+
+  static const OsMesaApi& get() {
+    static const OsMesaApi api = [] {
+      void* library = ::dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
+      if (!library) throw RenderError(std::string("OSMesa is not installed: ") + ::dlerror());
+      auto symbol = [&](const char* name) {
+        void* p = ::dlsym(library, name);
+        if (!p) throw RenderError(std::string("libOSMesa.so.8 lacks ") + name);
+        return p;
+      };
+      return OsMesaApi{
+          reinterpret_cast<decltype(&OSMesaCreateContextAttribs)>(
+              symbol("OSMesaCreateContextAttribs")),
+          reinterpret_cast<decltype(&OSMesaDestroyContext)>(symbol("OSMesaDestroyContext")),
+          reinterpret_cast<decltype(&OSMesaMakeCurrent)>(symbol("OSMesaMakeCurrent")),
+          reinterpret_cast<decltype(&OSMesaGetProcAddress)>(symbol("OSMesaGetProcAddress"))};
+    }();
+    return api;
+  }
+};
+
 class OsMesaContext final : public GlContext {
  public:
-  OsMesaContext() {
+  OsMesaContext() : api_(OsMesaApi::get()) {
     const int attributes[] = {OSMESA_FORMAT,
                               OSMESA_RGBA,
                               OSMESA_DEPTH_BITS,
@@ -82,21 +112,22 @@ class OsMesaContext final : public GlContext {
                               OSMESA_CONTEXT_MINOR_VERSION,
                               5,
                               0};
-    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    context_ = api_.createContextAttribs(attributes, nullptr);
     if (!context_) throw RenderError("OSMesa cannot create an OpenGL 4.5 core context");
     makeCurrent();
   }
-  ~OsMesaContext() override { OSMesaDestroyContext(context_); }
+  ~OsMesaContext() override { api_.destroyContext(context_); }
   void makeCurrent() override {
     // OSMesa needs a colour buffer to become current; the renderer draws into its own FBO.
-    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1))
+    if (!api_.makeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1))
       throw RenderError("OSMesaMakeCurrent failed");
   }
   void* procAddress(const char* name) const override {
-    return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+    return reinterpret_cast<void*>(api_.getProcAddress(name));
   }
 
  private:
+  const OsMesaApi& api_;
   OSMesaContext context_ = nullptr;
   std::vector<unsigned char> buffer_ = std::vector<unsigned char>(4);
 };
