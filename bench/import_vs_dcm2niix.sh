@@ -2,11 +2,15 @@
 # Import benchmark: a 192 x 144 x 26 voxel, 20-frame phantom study (4 x 520 = 2080 files) read by
 # flowlens-cli import and by dcm2niix on the same files, warm page cache, median of N runs.
 # Prints wall time and peak memory side by side, and our peak memory against the decoded data.
-# Usage: bash bench/import_vs_dcm2niix.sh [build-dir] [style] [runs]
+# Usage: bash bench/import_vs_dcm2niix.sh [build-dir] [style|all] [runs]   (default: all, 5)
 set -euo pipefail
 build="${1:-build}"
-style="${2:-siemens}"
+style="${2:-all}"
 runs="${3:-5}"
+if [ "$style" = all ]; then
+  for s in siemens ge philips enhanced; do bash "$0" "$build" "$s" "$runs"; echo; done
+  exit 0
+fi
 cli="$build/app/cli/flowlens-cli"
 work="$(mktemp -d /tmp/flowlens-bench.XXXXXX)"
 trap 'rm -rf "$work"' EXIT
