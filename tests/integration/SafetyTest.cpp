@@ -419,3 +419,30 @@ TEST(Safety, DamagedCacheEntriesAreDiscardedAndRecomputed) {
   ASSERT_EQ(cli(base + q(dir / "fourth") + " --cache-max-gb 0").code, 0);
   EXPECT_TRUE(fs::exists(dir / "cache" / "my-notes" / "a.txt"));
 }
+
+// Inputs the fuzz targets found (fuzz/regressions/): each is refused, quickly, with its name.
+TEST(Safety, InputsFoundByFuzzingAreRefused) {
+  const fs::path regressions = fs::path(FLOWLENS_SOURCE_DIR) / "fuzz" / "regressions";
+  test::TempDir dir("safety-fuzz");
+  int checked = 0;
+  for (const auto& e : fs::directory_iterator(regressions)) {
+    const std::string ext = e.path().extension().string();
+    std::string command;
+    if (ext == ".dcm") command = "info " + q(e.path());
+    if (ext == ".vtp") command = "render " + q(e.path()) + " --quiet --out " + q(dir / "x.png");
+    if (ext == ".json")
+      command = "process " + q(dir.path()) + " --quiet --no-cache --params " + q(e.path()) +
+                " --out " + q(dir / "out");
+    ASSERT_FALSE(command.empty()) << "no replay for " << e.path();
+    std::string log;
+    const int code =
+        test::runCommand("timeout 60 " + std::string(FLOWLENS_CLI) + " " + command, &log);
+    // The parameters file is valid (its finding was a round trip): the run fails on the input.
+    EXPECT_EQ(code, 1) << command << "\n" << log;
+    if (ext != ".json") {
+      EXPECT_NE(log.find(e.path().filename().string()), std::string::npos) << log;
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);
+}

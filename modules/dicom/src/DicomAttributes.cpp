@@ -158,6 +158,30 @@ std::optional<double> number(DcmItem& item, const DcmTagKey& key, unsigned long 
 }
 
 std::string text(DcmItem& item, const DcmTagKey& key, long pos) {
+  if (pos < 0) {
+    // The whole value as stored: DCMTK's getOFStringArray assembles it value by value, each found
+    // by a scan from the start, which takes minutes on a crafted element of 100,000 values.
+    DcmElement* element = nullptr;
+    char* raw = nullptr;
+    if (item.findAndGetElement(key, element).good() && element != nullptr && element->isaString() &&
+        element->getString(raw).good() && raw != nullptr) {
+      // Each value without its padding (spaces, and the NUL of UIDs), as DCMTK normalises them.
+      const std::string stored(raw, strnlen(raw, element->getLength()));
+      std::string value;
+      std::size_t start = 0;
+      while (true) {
+        const std::size_t end = std::min(stored.find('\\', start), stored.size());
+        const std::size_t first = stored.find_first_not_of(' ', start);
+        const std::size_t last = stored.find_last_not_of(' ', end == 0 ? 0 : end - 1);
+        if (first < end && last != std::string::npos && last >= first)
+          value.append(stored, first, last - first + 1);
+        if (end == stored.size()) break;
+        value += '\\';
+        start = end + 1;
+      }
+      return value;
+    }
+  }
   OFString value;
   const OFCondition status =
       pos < 0 ? item.findAndGetOFStringArray(key, value)

@@ -4,6 +4,7 @@
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cstdint>
 #include <cstdio>
@@ -47,6 +48,43 @@ class MappedFile {
 
 enum class Encoding { ExplicitLittle, ImplicitLittle, ExplicitBig };
 
+// The bytes a walk reads: the mapped file, or a deflated data set inflated into memory.
+struct Bytes {
+  const unsigned char* bytes;
+  std::size_t length;
+  const unsigned char* data() const { return bytes; }
+  std::size_t size() const { return length; }
+};
+
+// A deflated data set (raw deflate after the meta group) inflated, or nullopt when it is not
+// valid deflate data or inflates to more than `limit` bytes (a deflate bomb: 1 KB of input can
+// stand for megabytes of zeros).
+std::optional<std::vector<unsigned char>> inflateDataSet(const unsigned char* data,
+                                                         std::size_t size, std::size_t limit) {
+  z_stream z{};
+  if (inflateInit2(&z, -MAX_WBITS) != Z_OK) return std::nullopt;
+  std::vector<unsigned char> out(
+      std::min<std::size_t>(limit, std::max<std::size_t>(4 * size, 1 << 16)));
+  z.next_in = const_cast<unsigned char*>(data);
+  z.avail_in = static_cast<uInt>(std::min<std::size_t>(size, UINT32_MAX));
+  int status = Z_OK;
+  while (status == Z_OK) {
+    if (z.total_out == out.size()) {
+      if (out.size() >= limit) break;
+      out.resize(std::min(limit, 2 * out.size()));
+    }
+    z.next_out = out.data() + z.total_out;
+    z.avail_out = static_cast<uInt>(out.size() - z.total_out);
+    status = inflate(&z, Z_NO_FLUSH);
+  }
+  const bool complete = status == Z_STREAM_END || (status == Z_BUF_ERROR && z.avail_in == 0);
+  const std::size_t produced = z.total_out;
+  inflateEnd(&z);
+  if (!complete) return std::nullopt;
+  out.resize(produced);
+  return out;
+}
+
 std::string tagText(std::uint16_t group, std::uint16_t element) {
   char out[16];
   std::snprintf(out, sizeof out, "(%04X,%04X)", group, element);
@@ -74,7 +112,7 @@ constexpr std::uint64_t kOpenEnd = UINT64_MAX;
 
 class Walker {
  public:
-  Walker(const MappedFile& f, const PreScanLimits& limits) : f_(f), limits_(limits) {}
+  Walker(Bytes f, const PreScanLimits& limits) : f_(f), limits_(limits) {}
 
   PreScanResult run() {
     PreScanResult result;
@@ -94,7 +132,21 @@ class Walker {
     } else if (transferSyntax == "1.2.840.10008.1.2.2") {
       encoding = Encoding::ExplicitBig;
     } else if (transferSyntax == "1.2.840.10008.1.2.1.99") {
-      return result;  // deflated: see the header
+      // Image data deflates by a few times; only a crafted stream by a thousand.
+      const std::size_t compressed = size - pos;
+      const std::size_t limit =
+          std::min(limits_.maxInflatedBytes, limits_.maxInflationRatio * compressed + (1u << 20));
+      const auto inflated = inflateDataSet(f_.data() + pos, compressed, limit);
+      if (!inflated) {
+        result.problem =
+            "its deflated data set is not valid deflate data, or inflates to more "
+            "than " +
+            std::to_string(limit) + " bytes from " + std::to_string(compressed);
+        return result;
+      }
+      Walker inner(Bytes{inflated->data(), inflated->size()}, limits_);
+      if (auto p = inner.walk(0, Encoding::ExplicitLittle)) result.problem = "deflated: " + *p;
+      return result;
     } else if (transferSyntax.empty()) {
       // No meta information: guess as DCMTK does, from whether a VR follows the first tag.
       const bool explicitVr =
@@ -300,7 +352,7 @@ class Walker {
            std::to_string(expected);
   }
 
-  const MappedFile& f_;
+  Bytes f_;
   PreScanLimits limits_;
   bool native_ = true;
   std::uint16_t rows_ = 0, columns_ = 0, samples_ = 0, bitsAllocated_ = 0;
@@ -314,7 +366,7 @@ PreScanResult preScanDicomFile(const std::filesystem::path& file, const PreScanL
   if (!mapped.opened()) return {"cannot be opened for reading", false};
   if (mapped.size() == 0) return {"empty file", false};
   if (mapped.data() == nullptr) return {"cannot be mapped into memory", false};
-  return Walker(mapped, limits).run();
+  return Walker(Bytes{mapped.data(), mapped.size()}, limits).run();
 }
 
 }  // namespace flowlens::dicom::detail
