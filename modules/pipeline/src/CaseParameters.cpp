@@ -1,7 +1,9 @@
 #include "flowlens/pipeline/CaseParameters.h"
 
 #include <cmath>
+#include <limits>
 #include <set>
+#include <type_traits>
 
 #include "flowlens/core/Error.h"
 #include "flowlens/preprocess/PhaseUnwrapping.h"
@@ -85,10 +87,21 @@ class Section {
   template <typename T>
   void get(const std::string& key, T& value) {
     if (!has(key)) return;
-    try {
-      value = object_.at(key).get<T>();
-    } catch (const json::exception&) {
-      fail(key, "has the wrong type");
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+      // nlohmann converts any number with a cast: 2.7 would become 2, and 1e300 is undefined.
+      const json& j = object_.at(key);
+      const double d = j.is_number() ? j.get<double>() : NAN;
+      if (!j.is_number() || d != std::floor(d) ||
+          d < static_cast<double>(std::numeric_limits<T>::min()) ||
+          d > static_cast<double>(std::numeric_limits<T>::max()))
+        fail(key, "must be a whole number");
+      value = static_cast<T>(d);
+    } else {
+      try {
+        value = object_.at(key).get<T>();
+      } catch (const json::exception&) {
+        fail(key, "has the wrong type");
+      }
     }
   }
   template <typename T>

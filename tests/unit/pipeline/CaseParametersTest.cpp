@@ -133,3 +133,22 @@ TEST(CaseParameters, WrittenParametersReadBackToTheSameFile) {
   const auto& n = first["quantification"]["planes"][0]["normal_lps"];
   EXPECT_NEAR(n[1].get<double>(), 2 / std::sqrt(5.0), 1e-15);
 }
+
+TEST(CaseParameters, WholeNumbersMustBeWholeAndInRange) {
+  // Found by fuzz/FuzzParameters.cpp: 1e300 for an int was converted with undefined behaviour.
+  for (const char* value : {"2.5", "1e300", "-1e300", "\"3\""}) {
+    auto j = toJson(CaseParameters{});
+    j["filter"]["pod_modes"] = "count";
+    j["filter"]["pod_mode_count"] = nlohmann::json::parse(value);
+    try {
+      parametersFromJson(j, "test");
+      ADD_FAILURE() << value << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("pod_mode_count"), std::string::npos) << e.what();
+    }
+  }
+  auto j = toJson(CaseParameters{});
+  j["filter"]["pod_modes"] = "count";
+  j["filter"]["pod_mode_count"] = 3.0;  // a whole number written as a float is fine
+  EXPECT_EQ(parametersFromJson(j, "test").filter.podModeCount, 3);
+}
