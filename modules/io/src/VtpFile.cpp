@@ -49,12 +49,16 @@ void checkDeclaredCounts(const std::filesystem::path& file) {
     header.resize(appended);
   const bool compressed = header.find("compressor=") != std::string::npos;
   const double capacity = compressed ? size * kMaxCompressionRatio : size;
-  // Points hold three components: VTK's reader leaks its arrays when they do not.
-  static const std::regex points(R"re(<Points>\s*<DataArray[^>]*NumberOfComponents="([^"]*)")re");
+  // Points hold three components (VTK's default when the attribute is absent is one): VTK's
+  // reader leaks its arrays when they do not.
+  static const std::regex points(R"re(<Points>\s*<DataArray([^>]*)>)re");
+  static const std::regex three(R"re(\bNumberOfComponents="3")re");
   std::smatch pointArray;
-  if (std::regex_search(header, pointArray, points) && pointArray[1] != "3")
-    throw InputError(file.string() + ": its Points have " + std::string(pointArray[1]) +
-                     " components, not 3");
+  if (std::regex_search(header, pointArray, points)) {
+    const std::string attributes = pointArray[1];
+    if (!std::regex_search(attributes, three))
+      throw InputError(file.string() + ": its Points do not have NumberOfComponents=\"3\"");
+  }
   static const std::regex count(R"re(NumberOf(Points|Verts|Lines|Strips|Polys)="([^"]*)")re");
   for (std::sregex_iterator it(header.begin(), header.end(), count), end; it != end; ++it) {
     const std::string value = (*it)[2];
