@@ -32,15 +32,6 @@ void alter(const fs::path& dicom, const std::string& how) {
       << log;
 }
 
-double largestDifference(const FlowSeries& a, const FlowSeries& b) {
-  double worst = 0.0;
-  for (std::size_t f = 0; f < a.frameCount(); ++f)
-    for (int c = 0; c < 3; ++c)
-      for (std::size_t v = 0; v < a.velocityCmS[f][c].size(); ++v)
-        worst = std::max(worst, double(std::abs(a.velocityCmS[f][c][v] - b.velocityCmS[f][c][v])));
-  return worst;
-}
-
 }  // namespace
 
 TEST(EncodingCheck, TheTrueMappingIsConfirmedAndAlteredOnesAreUndone) {
@@ -86,7 +77,8 @@ TEST(EncodingCheck, TheTrueMappingIsConfirmedAndAlteredOnesAreUndone) {
               0)
         << log;
     EXPECT_NE(log.find("the imported mapping is consistent"), std::string::npos) << log;
-    EXPECT_LE(largestDifference(io::importExportedStudy(dir / (a.name + "-fixed")), original),
+    EXPECT_LE(test::largestVelocityDifference(io::importExportedStudy(dir / (a.name + "-fixed")),
+                                              original),
               2 * 150.0 / 2048)
         << a.name;
   }

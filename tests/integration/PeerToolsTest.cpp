@@ -201,15 +201,6 @@ void transcodeAll(const fs::path& from, const fs::path& to, const std::string& c
   }
 }
 
-double largestVelocityDifference(const FlowSeries& a, const FlowSeries& b) {
-  double worst = 0.0;
-  for (std::size_t f = 0; f < a.frameCount(); ++f)
-    for (int c = 0; c < 3; ++c)
-      for (std::size_t v = 0; v < a.velocityCmS[f][c].size(); ++v)
-        worst = std::max(worst, double(std::abs(a.velocityCmS[f][c][v] - b.velocityCmS[f][c][v])));
-  return worst;
-}
-
 }  // namespace
 
 // JPEG 2000 through OpenJPEG: lossless files give the original values exactly; lossy ones give
@@ -242,8 +233,8 @@ TEST(TransferSyntaxes, Jpeg2000DecodesLikeGdcm) {
     const FlowSeries lossy = dicom::importFlowStudy(dir / "lossy", {});
     const FlowSeries byGdcm = dicom::importFlowStudy(dir / "lossy-by-gdcm", {});
     const double perStep = spec.vencCmS / 2048.0;  // Siemens and Enhanced: 12 bits over 2 VENC
-    const double lossyError = largestVelocityDifference(lossy, reference);
-    const double fromGdcm = largestVelocityDifference(lossy, byGdcm);
+    const double lossyError = test::largestVelocityDifference(lossy, reference);
+    const double fromGdcm = test::largestVelocityDifference(lossy, byGdcm);
     std::cout << dicom::styleName(style) << ": JPEG 2000 at ratio 2 moves velocity by at most "
               << lossyError << " cm/s; GDCM's decoding differs from ours by at most " << fromGdcm
               << " cm/s\n";

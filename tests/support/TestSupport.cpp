@@ -75,6 +75,15 @@ void copyShuffledRenamed(const fs::path& from, const fs::path& to, unsigned seed
   }
 }
 
+double largestVelocityDifference(const FlowSeries& a, const FlowSeries& b) {
+  double worst = 0.0;
+  for (std::size_t f = 0; f < a.frameCount(); ++f)
+    for (int c = 0; c < 3; ++c)
+      for (std::size_t v = 0; v < a.velocityCmS[f][c].size(); ++v)
+        worst = std::max(worst, double(std::abs(a.velocityCmS[f][c][v] - b.velocityCmS[f][c][v])));
+  return worst;
+}
+
 int runCommand(const std::string& command, std::string* output) {
   std::string captured;
   FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <string>
 
+#include "flowlens/core/FlowSeries.h"
 #include "flowlens/dicom/PhantomStudyWriter.h"
 #include "flowlens/phantom/MrForwardModel.h"
 
@@ -49,6 +50,9 @@ void copyShuffledRenamed(const std::filesystem::path& from, const std::filesyste
 // An oblique, anisotropic grid of 40 x 36 x 30 voxels (1.2 x 1.5 x 1.8 mm) centred at LPS
 // (-20, 10, 5) mm, for tests of geometry-aware algorithms.
 VolumeGeometry obliqueTestGrid();
+
+// The largest |difference| of any velocity component at any voxel and frame, cm/s (same grid).
+double largestVelocityDifference(const FlowSeries& a, const FlowSeries& b);
 
 // The whole content of a file (empty when it cannot be read).
 std::string readFile(const std::filesystem::path& file);
