@@ -37,6 +37,54 @@ void writePolyData(const std::filesystem::path& file, vtkPolyData* poly) {
 // counts (zlib cannot exceed about 1032:1; LZMA on constant data gets near this).
 constexpr double kMaxCompressionRatio = 10000.0;
 
+// Raw appended data: each array's block starts with its byte count (or, compressed, a block
+// table); VTK allocates whatever that says before reading. Every block must fit in the file, and
+// compressed ones may not inflate beyond kMaxCompressionRatio.
+void checkAppendedBlocks(const std::filesystem::path& file, const std::string& header,
+                         std::uint64_t fileSize, bool compressed) {
+  std::ifstream in(file, std::ios::binary);
+  std::string head(1 << 16, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  const auto tag = head.find("<AppendedData");
+  if (tag == std::string::npos || head.find("encoding=\"raw\"", tag) == std::string::npos) return;
+  const auto underscore = head.find('_', head.find('>', tag));
+  if (underscore == std::string::npos) throw InputError(file.string() + ": no appended data");
+  const std::uint64_t start = underscore + 1;
+  const bool wide = header.find("header_type=\"UInt64\"") != std::string::npos;
+  const bool big = header.find("byte_order=\"BigEndian\"") != std::string::npos;
+  const std::size_t word = wide ? 8 : 4;
+  auto readWord = [&](std::uint64_t at) -> std::uint64_t {
+    unsigned char b[8] = {};
+    if (at + word > fileSize) throw InputError(file.string() + ": appended data is truncated");
+    in.clear();
+    in.seekg(static_cast<std::streamoff>(at));
+    in.read(reinterpret_cast<char*>(b), static_cast<std::streamsize>(word));
+    std::uint64_t v = 0;
+    for (std::size_t i = 0; i < word; ++i) v |= std::uint64_t{b[big ? word - 1 - i : i]} << (8 * i);
+    return v;
+  };
+  static const std::regex appended(R"re(format="appended"[^>]*offset="([0-9]{1,15})")re");
+  for (std::sregex_iterator it(header.begin(), header.end(), appended), end; it != end; ++it) {
+    const std::uint64_t at = start + std::stoull((*it)[1]);
+    std::uint64_t stored = 0, decoded = 0, headerBytes = word;
+    if (!compressed) {
+      stored = decoded = readWord(at);
+    } else {
+      const std::uint64_t blocks = readWord(at);
+      if (blocks > fileSize / word) throw InputError(file.string() + ": appended block table lies");
+      const std::uint64_t blockSize = readWord(at + word), lastSize = readWord(at + 2 * word);
+      headerBytes = (3 + blocks) * word;
+      for (std::uint64_t b = 0; b < blocks; ++b) stored += readWord(at + (3 + b) * word);
+      decoded = blocks == 0 ? 0 : (blocks - 1) * blockSize + (lastSize ? lastSize : blockSize);
+    }
+    if (at + headerBytes + stored > fileSize ||
+        static_cast<double>(decoded) > kMaxCompressionRatio * static_cast<double>(fileSize))
+      throw InputError(file.string() + ": an appended array declares " + std::to_string(decoded) +
+                       " bytes, more than its " + std::to_string(fileSize) + " bytes can hold");
+  }
+}
+
 // Refuses counts in the XML header that the file cannot hold (a lying NumberOfPoints would make
 // the reader allocate gigabytes): every point needs at least 6 bytes (ASCII "0 0 0 ").
 void checkDeclaredCounts(const std::filesystem::path& file) {
@@ -69,6 +117,7 @@ void checkDeclaredCounts(const std::filesystem::path& file) {
                        value + "\", more than its " + std::to_string(static_cast<long long>(size)) +
                        " bytes can hold");
   }
+  checkAppendedBlocks(file, header, static_cast<std::uint64_t>(size), compressed);
 }
 
 // VTK reports reading errors (truncated data, bad XML) through events, not return values.
