@@ -41,8 +41,11 @@ struct ParsedFile {
   FileRecognition recognition;
 };
 
-// Files a DICOMDIR lists, as paths below its folder.
-std::vector<fs::path> referencedFiles(DcmDataset& ds, const fs::path& dicomdir) {
+// Files a DICOMDIR lists, as paths below its folder. A ReferencedFileID that would leave the
+// folder (a "..", "." or absolute component) is skipped with a warning: a DICOMDIR must not make
+// the scan read files elsewhere on the system.
+std::vector<fs::path> referencedFiles(DcmDataset& ds, const fs::path& dicomdir,
+                                      std::string& warning) {
   std::vector<fs::path> files;
   DcmSequenceOfItems* records = nullptr;
   if (ds.findAndGetSequence(DCM_DirectoryRecordSequence, records).bad() || records == nullptr) {
@@ -53,15 +56,22 @@ std::vector<fs::path> referencedFiles(DcmDataset& ds, const fs::path& dicomdir) 
     if (records->getItem(i)->findAndGetOFStringArray(DCM_ReferencedFileID, parts).good()) {
       fs::path p = dicomdir.parent_path();
       std::string part;
+      bool inside = true;
       for (char c : std::string(parts.c_str()) + "\\") {
         if (c == '\\') {
+          inside = inside && part != ".." && part != "." && part.find('/') == std::string::npos;
           if (!part.empty()) p /= part;
           part.clear();
         } else {
           part += c;
         }
       }
-      files.push_back(p);
+      if (inside) {
+        files.push_back(p);
+      } else {
+        warning = "DICOMDIR " + dicomdir.string() + " lists '" + parts.c_str() +
+                  "', outside its folder: skipped";
+      }
     }
   }
   return files;
@@ -114,7 +124,7 @@ ParsedFile parseFile(const fs::path& file) {
   }
   out.isDicom = true;
   if (sopClass == UID_MediaStorageDirectoryStorage) {
-    out.referencedFiles = referencedFiles(ds, file);
+    out.referencedFiles = referencedFiles(ds, file, out.warning);
     return out;
   }
   SeriesSummary& s = out.series;

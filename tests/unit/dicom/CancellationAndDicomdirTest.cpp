@@ -55,3 +55,37 @@ TEST(Dicomdir, ImportingTheDicomdirFileReadsTheFilesItLists) {
   EXPECT_EQ(s.frameCount(), 2u);
   EXPECT_EQ(s.provenance.fileCount, static_cast<std::size_t>(n));
 }
+
+TEST(Dicomdir, ReferencesOutsideItsFolderAreNotRead) {
+  if (!test::toolAvailable("dcmmkdir")) GTEST_SKIP() << "dcmmkdir (dcmtk) is not installed";
+  test::TempDir dir("dicomdir-outside");
+  test::SmallStudySpec spec;
+  spec.frames = 2;
+  test::writeSmallStudy(spec, dir / "written");
+  fs::create_directories(dir / "media" / "IMAGES");
+  const fs::path first = *fs::directory_iterator(dir / "written");
+  fs::copy_file(first, dir / "media" / "IMAGES" / "IM000001");
+  fs::copy_file(first, dir / "SECRET");  // beside the media folder, not in it
+  std::string log;
+  ASSERT_EQ(
+      test::runCommand("cd " + (dir / "media").string() + " && dcmmkdir --recurse IMAGES", &log), 0)
+      << log;
+  // A crafted DICOMDIR (pydicom): its one image record points up and out of the media folder.
+  ASSERT_EQ(
+      test::runCommand("/usr/bin/python3 -W ignore -c \"import pydicom; d = pydicom.dcmread('" +
+                           (dir / "media" / "DICOMDIR").string() +
+                           "'); [setattr(r, 'ReferencedFileID', ['..', 'SECRET']) for r in "
+                           "d.DirectoryRecordSequence if 'ReferencedFileID' in r]; "
+                           "d.save_as('" +
+                           (dir / "media" / "DICOMDIR").string() + "')\"",
+                       &log),
+      0)
+      << log;
+  const auto scan = dicom::scanDirectory(dir / "media" / "DICOMDIR");
+  std::string warnings;
+  for (const auto& w : scan.warnings) warnings += w + "\n";
+  EXPECT_NE(warnings.find("outside its folder: skipped"), std::string::npos)
+      << warnings << scan.filesSeen << " files, " << scan.images.size() << " images";
+  EXPECT_EQ(scan.filesSeen, 1u);  // the DICOMDIR itself, not SECRET
+  EXPECT_TRUE(scan.images.empty());
+}
