@@ -9,8 +9,10 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
+#include <zlib.h>
 
 #include <fstream>
+#include <map>
 #include <new>
 #include <regex>
 #include <vector>
@@ -37,6 +39,72 @@ void writePolyData(const std::filesystem::path& file, vtkPolyData* poly) {
 // counts (zlib cannot exceed about 1032:1; LZMA on constant data gets near this).
 constexpr double kMaxCompressionRatio = 10000.0;
 
+// The bytes an array must hold at least, from the piece's counts: NumberOfPoints x components for
+// point data and points, the cell count (one entry per cell at least) for cell arrays and data.
+std::uint64_t minimumArrayBytes(const std::string& header, std::size_t position,
+                                const std::string& attributes) {
+  auto attribute = [](const std::string& text, const std::string& name) -> std::string {
+    const std::regex r("\\b" + name + "=\"([^\"]*)\"");
+    std::smatch m;
+    return std::regex_search(text, m, r) ? std::string(m[1]) : std::string();
+  };
+  auto count = [&](const std::string& name) -> std::uint64_t {
+    const std::string v = attribute(header, name);
+    return v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 15
+               ? 0
+               : std::stoull(v);
+  };
+  static const std::map<std::string, std::uint64_t> kTypeBytes = {
+      {"Int8", 1},   {"UInt8", 1},   {"Int16", 2}, {"UInt16", 2}, {"Int32", 4},
+      {"UInt32", 4}, {"Float32", 4}, {"Int64", 8}, {"UInt64", 8}, {"Float64", 8}};
+  const auto type = kTypeBytes.find(attribute(attributes, "type"));
+  if (type == kTypeBytes.end()) return 0;
+  const std::string components = attribute(attributes, "NumberOfComponents");
+  const std::uint64_t perTuple =
+      type->second * (components.empty() || components.size() > 3 ? 1 : std::stoull(components));
+  // The section this array sits in: the nearest section tag before it.
+  std::string section;
+  std::size_t best = 0;
+  for (const char* tag :
+       {"<Points", "<PointData", "<CellData", "<Verts", "<Lines", "<Strips", "<Polys"}) {
+    const auto at = header.rfind(tag, position);
+    if (at != std::string::npos && at >= best) {
+      best = at;
+      section = tag + 1;
+    }
+  }
+  const std::uint64_t cells = count("NumberOfVerts") + count("NumberOfLines") +
+                              count("NumberOfStrips") + count("NumberOfPolys");
+  if (section == "Points" || section == "PointData") return count("NumberOfPoints") * perTuple;
+  if (section == "CellData") return cells * perTuple;
+  if (!section.empty()) return count("NumberOf" + section) * type->second;
+  return 0;
+}
+
+// VTK dereferences a null buffer when a zlib block does not inflate (a damaged file): every
+// block is inflated once here first, to the size the block table promises.
+void checkZlibBlocks(const std::filesystem::path& file, std::ifstream& in, std::uint64_t at,
+                     const std::vector<std::uint64_t>& sizes, std::uint64_t blockSize,
+                     std::uint64_t lastSize) {
+  std::vector<unsigned char> packed, unpacked;
+  for (std::size_t b = 0; b < sizes.size(); ++b) {
+    const std::uint64_t expected = b + 1 == sizes.size() && lastSize ? lastSize : blockSize;
+    packed.resize(sizes[b]);
+    unpacked.resize(expected);
+    in.clear();
+    in.seekg(static_cast<std::streamoff>(at));
+    in.read(reinterpret_cast<char*>(packed.data()), static_cast<std::streamsize>(packed.size()));
+    uLongf produced = static_cast<uLongf>(expected);
+    if (!in ||
+        uncompress(unpacked.data(), &produced, packed.data(), static_cast<uLong>(packed.size())) !=
+            Z_OK ||
+        produced != expected)
+      throw InputError(file.string() + ": compressed block " + std::to_string(b + 1) + " of " +
+                       std::to_string(sizes.size()) + " is damaged");
+    at += sizes[b];
+  }
+}
+
 // Raw appended data: each array's block starts with its byte count (or, compressed, a block
 // table); VTK allocates whatever that says before reading. Every block must fit in the file, and
 // compressed ones may not inflate beyond kMaxCompressionRatio.
@@ -52,6 +120,8 @@ void checkAppendedBlocks(const std::filesystem::path& file, const std::string& h
   if (underscore == std::string::npos) throw InputError(file.string() + ": no appended data");
   const std::uint64_t start = underscore + 1;
   const bool wide = header.find("header_type=\"UInt64\"") != std::string::npos;
+  // Other compressors (LZ4, LZMA) are left to VTK.
+  const bool zlib = header.find("compressor=\"vtkZLibDataCompressor\"") != std::string::npos;
   const bool big = header.find("byte_order=\"BigEndian\"") != std::string::npos;
   const std::size_t word = wide ? 8 : 4;
   auto readWord = [&](std::uint64_t at) -> std::uint64_t {
@@ -64,9 +134,12 @@ void checkAppendedBlocks(const std::filesystem::path& file, const std::string& h
     for (std::size_t i = 0; i < word; ++i) v |= std::uint64_t{b[big ? word - 1 - i : i]} << (8 * i);
     return v;
   };
-  static const std::regex appended(R"re(format="appended"[^>]*offset="([0-9]{1,15})")re");
+  static const std::regex appended(
+      R"re(<DataArray([^>]*format="appended"[^>]*offset="([0-9]{1,15})"[^>]*)>)re");
   for (std::sregex_iterator it(header.begin(), header.end(), appended), end; it != end; ++it) {
-    const std::uint64_t at = start + std::stoull((*it)[1]);
+    const std::uint64_t at = start + std::stoull((*it)[2]);
+    const std::uint64_t needed =
+        minimumArrayBytes(header, static_cast<std::size_t>(it->position()), (*it)[1]);
     std::uint64_t stored = 0, decoded = 0, headerBytes = word;
     if (!compressed) {
       stored = decoded = readWord(at);
@@ -75,13 +148,22 @@ void checkAppendedBlocks(const std::filesystem::path& file, const std::string& h
       if (blocks > fileSize / word) throw InputError(file.string() + ": appended block table lies");
       const std::uint64_t blockSize = readWord(at + word), lastSize = readWord(at + 2 * word);
       headerBytes = (3 + blocks) * word;
-      for (std::uint64_t b = 0; b < blocks; ++b) stored += readWord(at + (3 + b) * word);
+      std::vector<std::uint64_t> sizes(blocks);
+      for (std::uint64_t b = 0; b < blocks; ++b) stored += sizes[b] = readWord(at + (3 + b) * word);
       decoded = blocks == 0 ? 0 : (blocks - 1) * blockSize + (lastSize ? lastSize : blockSize);
+      if (at + headerBytes + stored <= fileSize &&
+          static_cast<double>(decoded) <= kMaxCompressionRatio * static_cast<double>(fileSize) &&
+          zlib)
+        checkZlibBlocks(file, in, at + headerBytes, sizes, blockSize, lastSize);
     }
     if (at + headerBytes + stored > fileSize ||
         static_cast<double>(decoded) > kMaxCompressionRatio * static_cast<double>(fileSize))
       throw InputError(file.string() + ": an appended array declares " + std::to_string(decoded) +
                        " bytes, more than its " + std::to_string(fileSize) + " bytes can hold");
+    // VTK reads past the end of a short array (a null block when compressed).
+    if (decoded < needed)
+      throw InputError(file.string() + ": an appended array holds " + std::to_string(decoded) +
+                       " bytes where the piece's counts need at least " + std::to_string(needed));
   }
 }
 
@@ -99,7 +181,7 @@ void checkDeclaredCounts(const std::filesystem::path& file) {
   const double capacity = compressed ? size * kMaxCompressionRatio : size;
   // Points hold three components (VTK's default when the attribute is absent is one): VTK's
   // reader leaks its arrays when they do not.
-  static const std::regex points(R"re(<Points>\s*<DataArray([^>]*)>)re");
+  static const std::regex points(R"re(<Points>[^<]*<DataArray([^>]*)>)re");
   static const std::regex three(R"re(\bNumberOfComponents="3")re");
   std::smatch pointArray;
   if (std::regex_search(header, pointArray, points)) {
