@@ -18,6 +18,18 @@ endif()
 
 option(FLOWLENS_BUILD_TESTS "Build the tests" ON)
 option(FLOWLENS_BUILD_BENCH "Build the benchmarks" ON)
+option(FLOWLENS_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+if(FLOWLENS_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FLOWLENS_BUILD_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++), not "
+                        "${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # Instrument every library for coverage and sanitizers; fuzz/ links libFuzzer's main.
+  set(FLOWLENS_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined
+                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:${FLOWLENS_FUZZ_FLAGS}>")
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FlowLensModule)
@@ -45,4 +57,7 @@ if(FLOWLENS_BUILD_TESTS)
 endif()
 if(FLOWLENS_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(FLOWLENS_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
