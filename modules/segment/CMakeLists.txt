@@ -7,3 +7,8 @@ flowlens_add_module(segment
           src/VesselSurface.cpp src/ContourMesh.cpp src/Isosurface.cpp
   PUBLIC_DEPS core preprocess
   PRIVATE_DEPS ${ITK_LIBRARIES} ${VTK_LIBRARIES})
+# Extra compile flags for the one module that instantiates ITK's templates; .ci/sanitize uses it
+# to make UBSan's pointer-overflow check recoverable here only (see .ci/ubsan.supp).
+set(FLOWLENS_ITK_SANITIZE_FLAGS "" CACHE STRING "Extra compile flags for modules/segment (ITK)")
+separate_arguments(itk_sanitize_flags UNIX_COMMAND "${FLOWLENS_ITK_SANITIZE_FLAGS}")
+target_compile_options(flowlens_segment PRIVATE ${itk_sanitize_flags})
