@@ -170,12 +170,15 @@ TEST(Safety, UnwritableLocationsFailCleanlyWithTheOldResultIntact) {
   test::TempDir dir("safety-perm");
   const fs::path input = writeStudy(dir);
   std::string asUser;
+  const std::string cliPath = FLOWLENS_CLI;
   if (::geteuid() == 0) {
     if (!test::toolAvailable("setpriv")) GTEST_SKIP() << "setpriv missing";
     asUser = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+    // A checkout below a private home directory is out of nobody's reach.
+    if (test::runCommand(asUser + "test -x " + cliPath) != 0)
+      GTEST_SKIP() << "user nobody cannot run " << cliPath << " (a folder above it is private)";
     ::chmod(dir.path().c_str(), 0777);
   }
-  const std::string cliPath = FLOWLENS_CLI;
   auto run = [&](const std::string& args) {
     Outcome o;
     o.code = test::runCommand(asUser + cliPath + " " + args, &o.output);
