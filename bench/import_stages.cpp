@@ -1,10 +1,12 @@
-// Times each stage of a DICOM import (scan headers, plan, decode pixels, export .vti) on a study
-// directory. Used by bench/import_vs_dcm2niix.sh; prints one line per stage, in seconds.
+// Times each stage of a DICOM import (scan headers, plan, decode pixels, encoding-direction
+// check, export .vti) on a study directory, as flowlens-cli import runs them. Used by
+// bench/import_vs_dcm2niix.sh; prints one line per stage, in seconds.
 
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 
+#include "flowlens/analysis/EncodingCheck.h"
 #include "flowlens/dicom/FlowImporter.h"
 #include "flowlens/io/StudyExport.h"
 
@@ -24,13 +26,16 @@ int main(int argc, char** argv) {
   const auto t2 = Clock::now();
   const auto series = flowlens::dicom::decodeImport(scan, plan, {});
   const auto t3 = Clock::now();
+  flowlens::analysis::checkEncoding(series);
+  const auto t4 = Clock::now();
   std::cout << "files            " << scan.filesSeen << "\n"
             << "scan headers  s  " << seconds(t0, t1) << "\n"
             << "plan          s  " << seconds(t1, t2) << "\n"
-            << "decode pixels s  " << seconds(t2, t3) << "\n";
+            << "decode pixels s  " << seconds(t2, t3) << "\n"
+            << "encoding check s " << seconds(t3, t4) << "\n";
   if (argc > 2) {
     flowlens::io::exportStudy(series, argv[2]);
-    std::cout << "export .vti    s  " << seconds(t3, Clock::now()) << "\n";
+    std::cout << "export .vti    s  " << seconds(t4, Clock::now()) << "\n";
   }
   std::cout << "total         s  " << seconds(t0, Clock::now()) << "\n";
   return 0;

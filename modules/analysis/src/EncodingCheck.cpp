@@ -6,6 +6,7 @@
 
 #include "flowlens/analysis/GaussianSmoothing.h"
 #include "flowlens/analysis/VelocityGradient.h"
+#include "flowlens/core/ParallelFor.h"
 
 namespace flowlens::analysis {
 namespace {
@@ -26,13 +27,17 @@ double median(std::vector<double> values) {
 // The brightest PCMRA voxels of the whole grid.
 std::vector<std::uint8_t> brightVoxels(const FlowSeries& s) {
   const std::size_t n = s.geometry.voxelCount();
+  const std::size_t plane = static_cast<std::size_t>(s.geometry.size[0]) * s.geometry.size[1];
   std::vector<float> pcmra(n, 0.0f);
-  for (std::size_t f = 0; f < s.frameCount(); ++f) {
-    const auto& u = s.velocityCmS[f];
-    for (std::size_t v = 0; v < n; ++v)
-      pcmra[v] +=
-          std::sqrt(u[0][v] * u[0][v] + u[1][v] * u[1][v] + u[2][v] * u[2][v]) * s.magnitude[f][v];
-  }
+  // One slice per task and the frames streamed through it: the pass reads the whole study.
+  parallelFor(0, static_cast<std::size_t>(s.geometry.size[2]), [&](std::size_t k) {
+    for (std::size_t f = 0; f < s.frameCount(); ++f) {
+      const auto& u = s.velocityCmS[f];
+      for (std::size_t v = k * plane; v < (k + 1) * plane; ++v)
+        pcmra[v] += std::sqrt(u[0][v] * u[0][v] + u[1][v] * u[1][v] + u[2][v] * u[2][v]) *
+                    s.magnitude[f][v];
+    }
+  });
   std::vector<float> sorted = pcmra;
   const auto cut =
       sorted.begin() + static_cast<std::ptrdiff_t>((1.0 - kLumenFraction) * static_cast<double>(n));
@@ -42,19 +47,19 @@ std::vector<std::uint8_t> brightVoxels(const FlowSeries& s) {
   return bright;
 }
 
-// The box of voxels [low, high) that holds every bright voxel and `margin` more on each side,
+// The box of voxels [low, high) that holds every voxel of `mask` and `margin` more on each side,
 // within the grid.
 struct Box {
   std::array<int, 3> low{0, 0, 0}, high{0, 0, 0};
   int size(int a) const { return high[a] - low[a]; }
 };
 
-Box boxAround(const VolumeGeometry& g, const std::vector<std::uint8_t>& bright, int margin) {
+Box boxAround(const VolumeGeometry& g, const std::vector<std::uint8_t>& mask, int margin) {
   Box box{{g.size[0], g.size[1], g.size[2]}, {0, 0, 0}};
   for (int k = 0; k < g.size[2]; ++k)
     for (int j = 0; j < g.size[1]; ++j)
       for (int i = 0; i < g.size[0]; ++i) {
-        if (!bright[g.linearIndex(i, j, k)]) continue;
+        if (!mask[g.linearIndex(i, j, k)]) continue;
         const int idx[3] = {i, j, k};
         for (int a = 0; a < 3; ++a) {
           box.low[a] = std::min(box.low[a], idx[a]);
@@ -79,38 +84,49 @@ FlowSeries meanVelocityIn(const FlowSeries& s, const Box& box) {
   FlowSeries mean;
   mean.allocate(crop, 1);
   const auto frames = static_cast<float>(s.frameCount());
-  for (int k = 0; k < crop.size[2]; ++k)
+  parallelFor(0, static_cast<std::size_t>(crop.size[2]), [&](std::size_t kk) {
+    const int k = static_cast<int>(kk);
     for (int j = 0; j < crop.size[1]; ++j)
-      for (int i = 0; i < crop.size[0]; ++i) {
-        const std::size_t from = g.linearIndex(i + box.low[0], j + box.low[1], k + box.low[2]);
-        const std::size_t to = crop.linearIndex(i, j, k);
-        for (int c = 0; c < 3; ++c) {
-          float sum = 0.0f;
-          for (std::size_t f = 0; f < s.frameCount(); ++f) sum += s.velocityCmS[f][c][from];
-          mean.velocityCmS[0][c][to] = sum / frames;
+      for (int c = 0; c < 3; ++c) {
+        float* to = &mean.velocityCmS[0][c][crop.linearIndex(0, j, k)];
+        const std::size_t from = g.linearIndex(box.low[0], j + box.low[1], k + box.low[2]);
+        for (std::size_t f = 0; f < s.frameCount(); ++f) {
+          const float* row = &s.velocityCmS[f][c][from];
+          for (int i = 0; i < crop.size[0]; ++i) to[i] += row[i];
         }
+        for (int i = 0; i < crop.size[0]; ++i) to[i] /= frames;
       }
+  });
   return mean;
 }
 
-// Voxels of the box deep inside the bright region: every voxel within kErosionVoxels along each
+// The bright voxels deep inside the bright region: every voxel within kErosionVoxels along each
 // axis is bright too, so that the smoothed derivatives do not reach across the vessel wall.
-std::vector<std::size_t> lumenVoxels(const VolumeGeometry& g,
-                                     const std::vector<std::uint8_t>& bright, const Box& box,
-                                     const VolumeGeometry& crop) {
-  std::vector<std::size_t> inside;
+std::vector<std::uint8_t> deepVoxels(const VolumeGeometry& g,
+                                     const std::vector<std::uint8_t>& bright) {
+  std::vector<std::uint8_t> deep(bright.size(), 0);
   const int r = kErosionVoxels;
-  for (int k = std::max(r, box.low[2]); k + r < std::min(g.size[2], box.high[2] + r); ++k)
-    for (int j = std::max(r, box.low[1]); j + r < std::min(g.size[1], box.high[1] + r); ++j)
-      for (int i = std::max(r, box.low[0]); i + r < std::min(g.size[0], box.high[0] + r); ++i) {
-        if (i >= box.high[0] || j >= box.high[1] || k >= box.high[2]) continue;
-        bool deep = true;
-        for (int d = -r; d <= r && deep; ++d)
-          deep = bright[g.linearIndex(i + d, j, k)] && bright[g.linearIndex(i, j + d, k)] &&
-                 bright[g.linearIndex(i, j, k + d)];
-        if (deep)
-          inside.push_back(crop.linearIndex(i - box.low[0], j - box.low[1], k - box.low[2]));
+  for (int k = r; k + r < g.size[2]; ++k)
+    for (int j = r; j + r < g.size[1]; ++j)
+      for (int i = r; i + r < g.size[0]; ++i) {
+        bool all = true;
+        for (int d = -r; d <= r && all; ++d)
+          all = bright[g.linearIndex(i + d, j, k)] && bright[g.linearIndex(i, j + d, k)] &&
+                bright[g.linearIndex(i, j, k + d)];
+        deep[g.linearIndex(i, j, k)] = all;
       }
+  return deep;
+}
+
+// The voxels of `mask` as indices into the box's own grid.
+std::vector<std::size_t> voxelsInBox(const VolumeGeometry& g, const std::vector<std::uint8_t>& mask,
+                                     const Box& box, const VolumeGeometry& crop) {
+  std::vector<std::size_t> inside;
+  for (int k = box.low[2]; k < box.high[2]; ++k)
+    for (int j = box.low[1]; j < box.high[1]; ++j)
+      for (int i = box.low[0]; i < box.high[0]; ++i)
+        if (mask[g.linearIndex(i, j, k)])
+          inside.push_back(crop.linearIndex(i - box.low[0], j - box.low[1], k - box.low[2]));
   return inside;
 }
 
@@ -151,13 +167,15 @@ std::string EncodingMapping::options() const {
 
 EncodingCheck checkEncoding(const FlowSeries& s) {
   EncodingCheck check;
-  // Everything after the lumen mask works on the box around it: the whole grid would cost a
-  // third of the study's memory again for an answer that only the lumen gives.
-  const std::vector<std::uint8_t> bright = brightVoxels(s);
+  // Everything after the lumen mask works on the box around it (with room for the smoothing):
+  // the whole grid would cost a third of the study's memory and time again for an answer that
+  // only the lumen gives. The box is the deep voxels' since stray bright noise voxels would
+  // stretch it over the whole grid.
+  const std::vector<std::uint8_t> deep = deepVoxels(s.geometry, brightVoxels(s));
   const Box box = boxAround(
-      s.geometry, bright, static_cast<int>(std::ceil(3 * kSmoothingSigmaVoxels)) + kErosionVoxels);
+      s.geometry, deep, static_cast<int>(std::ceil(3 * kSmoothingSigmaVoxels)) + kErosionVoxels);
   const FlowSeries mean = meanVelocityIn(s, box);
-  const auto inside = lumenVoxels(s.geometry, bright, box, mean.geometry);
+  const auto inside = voxelsInBox(s.geometry, deep, box, mean.geometry);
   check.lumenVoxels = inside.size();
   check.decidable = inside.size() >= kMinLumenVoxels;
   if (!check.decidable) return check;

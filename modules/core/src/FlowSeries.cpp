@@ -1,6 +1,9 @@
 #include "flowlens/core/FlowSeries.h"
 
+#include <algorithm>
 #include <stdexcept>
+
+#include "flowlens/core/ParallelFor.h"
 
 namespace flowlens {
 
@@ -10,16 +13,23 @@ void FlowSeries::allocate(const VolumeGeometry& grid, std::size_t frames, bool z
   triggerTimesMs.assign(frames, 0.0);
   magnitude.assign(frames, {});
   velocityCmS.assign(frames, {});
+  std::vector<FloatVolume*> volumes;
   for (std::size_t f = 0; f < frames; ++f) {
     for (FloatVolume* volume :
          {&magnitude[f], &velocityCmS[f][0], &velocityCmS[f][1], &velocityCmS[f][2]}) {
-      if (zeroed) {
-        volume->assign(n, 0.0f);
-      } else {
-        volume->resize(n);
-      }
+      volume->resize(n);  // default-initialised: nothing touched yet
+      volumes.push_back(volume);
     }
   }
+  // The first touch, in parallel: hundreds of MB for a whole study.
+  parallelFor(0, volumes.size(), [&](std::size_t i) {
+    FloatVolume& v = *volumes[i];
+    if (zeroed) {
+      std::fill(v.begin(), v.end(), 0.0f);
+    } else {
+      prefaultVoxelMemory(v.data(), v.size() * sizeof(float));
+    }
+  });
 }
 
 void FlowSeries::checkConsistent() const {

@@ -18,37 +18,9 @@ constexpr std::uint32_t kUndefinedLength = 0xFFFFFFFFu;
 constexpr std::uint16_t kItemGroup = 0xFFFE;
 constexpr std::uint16_t kItem = 0xE000, kItemEnd = 0xE00D, kSequenceEnd = 0xE0DD;
 
-// A read-only mapping of a whole file, unmapped on destruction.
-class MappedFile {
- public:
-  explicit MappedFile(const std::filesystem::path& file) {
-    fd_ = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
-    struct stat st {};
-    if (fd_ < 0 || ::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) return;
-    size_ = static_cast<std::size_t>(st.st_size);
-    if (size_ == 0) return;
-    void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd_, 0);
-    if (p != MAP_FAILED) data_ = static_cast<const unsigned char*>(p);
-  }
-  ~MappedFile() {
-    if (data_) ::munmap(const_cast<unsigned char*>(data_), size_);
-    if (fd_ >= 0) ::close(fd_);
-  }
-  MappedFile(const MappedFile&) = delete;
-  MappedFile& operator=(const MappedFile&) = delete;
-  const unsigned char* data() const { return data_; }
-  std::size_t size() const { return size_; }
-  bool opened() const { return fd_ >= 0; }
-
- private:
-  int fd_ = -1;
-  const unsigned char* data_ = nullptr;
-  std::size_t size_ = 0;
-};
-
 enum class Encoding { ExplicitLittle, ImplicitLittle, ExplicitBig };
 
-// The bytes a walk reads: the mapped file, or a deflated data set inflated into memory.
+// The bytes a walk reads: the file's, or a deflated data set inflated into memory.
 struct Bytes {
   const unsigned char* bytes;
   std::size_t length;
@@ -361,12 +333,50 @@ class Walker {
 
 }  // namespace
 
+FileBytes::FileBytes(const std::filesystem::path& file) {
+  fd_ = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  struct stat st {};
+  if (fd_ < 0 || ::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) return;
+  size_ = static_cast<std::size_t>(st.st_size);
+  if (size_ == 0) return;
+  if (size_ <= kReadLimit) {
+    // Unmapping costs a TLB flush on every core, which for a study of thousands of small files
+    // costs more than the copy.
+    thread_local std::vector<unsigned char> buffer;
+    buffer.resize(size_);
+    if (readAll(buffer.data())) data_ = buffer.data();
+    return;
+  }
+  void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd_, 0);
+  if (p != MAP_FAILED) {
+    data_ = static_cast<const unsigned char*>(p);
+    mapped_ = true;
+  }
+}
+
+FileBytes::~FileBytes() {
+  if (mapped_) ::munmap(const_cast<unsigned char*>(data_), size_);
+  if (fd_ >= 0) ::close(fd_);
+}
+
+bool FileBytes::readAll(unsigned char* to) const {
+  for (std::size_t done = 0; done < size_;) {
+    const ssize_t n = ::read(fd_, to + done, size_ - done);
+    if (n <= 0) return false;  // an error, or the file shrank under us
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+PreScanResult preScanDicomBytes(const FileBytes& bytes, const PreScanLimits& limits) {
+  if (!bytes.opened()) return {"cannot be opened for reading", false};
+  if (bytes.size() == 0) return {"empty file", false};
+  if (bytes.data() == nullptr) return {"cannot be read into memory", false};
+  return Walker(Bytes{bytes.data(), bytes.size()}, limits).run();
+}
+
 PreScanResult preScanDicomFile(const std::filesystem::path& file, const PreScanLimits& limits) {
-  const MappedFile mapped(file);
-  if (!mapped.opened()) return {"cannot be opened for reading", false};
-  if (mapped.size() == 0) return {"empty file", false};
-  if (mapped.data() == nullptr) return {"cannot be mapped into memory", false};
-  return Walker(Bytes{mapped.data(), mapped.size()}, limits).run();
+  return preScanDicomBytes(FileBytes(file), limits);
 }
 
 }  // namespace flowlens::dicom::detail

@@ -1,5 +1,6 @@
 #include "flowlens/dicom/StudyScanner.h"
 
+#include <dcmtk/dcmdata/dcistrmb.h>
 #include <dcmtk/dcmdata/dcxfer.h>
 
 #include <algorithm>
@@ -98,17 +99,35 @@ void notePixelOffset(DcmDataset& ds, DcmElement* pixels, const fs::path& file, I
   r.explicitVr = xfer == EXS_LittleEndianExplicit;
 }
 
+// DCMTK parses a file the pre-scan has read into memory from that memory: opening and reading it
+// again costs as much as the parse. Mapped (large, multi-frame) files are read by DCMTK from
+// disk, so that their pixel data stays there (values past kMaxHeaderValueLength are loaded only
+// on demand from a file, never from a buffer).
+OFCondition loadHeaders(DcmFileFormat& format, const fs::path& file, const FileBytes& bytes) {
+  if (bytes.mapped() || bytes.data() == nullptr || bytes.size() % 2 != 0)
+    return format.loadFile(file.c_str(), EXS_Unknown, EGL_noChange, kMaxHeaderValueLength,
+                           ERM_autoDetect);
+  DcmInputBufferStream stream;
+  stream.setBuffer(bytes.data(), static_cast<offile_off_t>(bytes.size()));
+  stream.setEos();
+  format.transferInit();  // as DcmFileFormat::loadFile does around its read
+  const OFCondition status = format.read(stream, EXS_Unknown, EGL_noChange, kMaxHeaderValueLength);
+  format.transferEnd();
+  stream.releaseBuffer();
+  return status;
+}
+
 ParsedFile parseFile(const fs::path& file) {
   ParsedFile out;
-  if (const PreScanResult check = preScanDicomFile(file); !check.problem.empty()) {
+  const FileBytes bytes(file);
+  if (const PreScanResult check = preScanDicomBytes(bytes); !check.problem.empty()) {
     out.warning = check.hasPreamble ? "unreadable or truncated DICOM file " + file.string() + " (" +
                                           check.problem + "): skipped"
                                     : "not a DICOM file " + file.string() + ": skipped";
     return out;
   }
   DcmFileFormat format;
-  const OFCondition status = format.loadFile(file.c_str(), EXS_Unknown, EGL_noChange,
-                                             kMaxHeaderValueLength, ERM_autoDetect);
+  const OFCondition status = loadHeaders(format, file, bytes);
   DcmDataset& ds = *format.getDataset();
   std::string sopClass = text(ds, DCM_SOPClassUID);
   if (sopClass.empty() && status.good()) {
@@ -222,8 +241,9 @@ ScanResult scanDirectory(const fs::path& root, const Progress& progress) {
   result.root = root;
   result.warnings = std::move(list.warnings);
   std::vector<fs::path> files = std::move(list.files);
+  // The files already listed, by real path: filled only when a DICOMDIR names files, since
+  // resolving thousands of paths costs more than reading their headers in parallel.
   std::set<fs::path> known;
-  for (const auto& f : files) known.insert(fs::weakly_canonical(f));
 
   std::vector<ParsedFile> parsed(files.size());
   std::size_t begin = 0;
@@ -242,6 +262,8 @@ ScanResult scanDirectory(const fs::path& root, const Progress& progress) {
     }
     progress.report("reading DICOM headers", 1.0);
     for (std::size_t i = begin; i < end; ++i) {
+      if (!parsed[i].referencedFiles.empty() && known.empty())
+        for (const auto& f : files) known.insert(fs::weakly_canonical(f));
       for (const auto& ref : parsed[i].referencedFiles) {
         if (fs::is_regular_file(ref) && known.insert(fs::weakly_canonical(ref)).second) {
           files.push_back(ref);

@@ -7,10 +7,15 @@
 
 namespace flowlens {
 
-// Memory for voxel arrays: large blocks are 2 MiB aligned and marked for transparent huge pages
-// (where the kernel offers them), which cuts the page faults of first touch several-fold.
+// Memory for voxel arrays: blocks of 2 MiB or more are 2 MiB aligned and their whole huge pages
+// marked for transparent huge pages (where the kernel offers them), which cuts the page faults of
+// first touch several-fold. Release with the same byte count.
 void* allocateVoxelMemory(std::size_t bytes);
-void releaseVoxelMemory(void* p) noexcept;
+void releaseVoxelMemory(void* p, std::size_t bytes) noexcept;
+// Maps in a block's pages in one call instead of one page fault each on first touch (a fault is
+// costly in a virtual machine). Zero-filled pages, as the kernel gives them; run it in the worker
+// threads that will fill the blocks, so that the kernel's zeroing runs in parallel too.
+void prefaultVoxelMemory(void* p, std::size_t bytes) noexcept;
 
 // An allocator whose value-less construct() default-initialises: resize() of a float vector then
 // leaves the memory untouched, so the first write (often from parallel loops) is also the
@@ -26,7 +31,7 @@ struct DefaultInitAllocator : std::allocator<T> {
   template <typename U>
   DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
   T* allocate(std::size_t n) { return static_cast<T*>(allocateVoxelMemory(n * sizeof(T))); }
-  void deallocate(T* p, std::size_t) noexcept { releaseVoxelMemory(p); }
+  void deallocate(T* p, std::size_t n) noexcept { releaseVoxelMemory(p, n * sizeof(T)); }
   template <typename U>
   void construct(U* p) noexcept {
     ::new (static_cast<void*>(p)) U;
