@@ -22,8 +22,8 @@ inline const std::map<std::string, CommandOptions>& commandOptions() {
   };
   static const std::map<std::string, CommandOptions> table = {
       {"phantom",
-       {{"out", "style", "shape", "size", "spacing", "frames", "orientation", "tilt-deg", "venc",
-         "peak-velocity", "snr", "eddy-order", "eddy-amplitude", "seed", "rr-interval"},
+       {{"out", "style", "variant", "shape", "size", "spacing", "frames", "orientation", "tilt-deg",
+         "venc", "peak-velocity", "snr", "eddy-order", "eddy-amplitude", "seed", "rr-interval"},
         {"quiet"}}},
       {"info", {importValues, {"json", "quiet", "strict-encoding"}}},
       {"import", {with(importValues, {"out"}), {"quiet", "strict-encoding"}}},

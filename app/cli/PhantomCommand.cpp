@@ -61,6 +61,7 @@ int runPhantom(const std::vector<std::string>& argv) {
   const fs::path out = args.text("out", "");
   checkResultDirectory(out, {});  // before the simulation, not after it
   const auto style = dicom::parseStyle(args.text("style", "siemens"));
+  const auto variant = dicom::parseVariant(args.text("variant", "usual"), style);
   const std::string shape = args.text("shape", "aorta");
   const auto size =
       args.has("size") ? args.numbers("size", 3, 1, 1024) : std::vector<double>{192, 144, 26};
@@ -102,6 +103,7 @@ int runPhantom(const std::vector<std::string>& argv) {
   StagedDirectory staged(out);
   dicom::StudyWriteOptions writeOptions;
   writeOptions.style = style;
+  writeOptions.variant = variant;
   writeOptions.rrIntervalMs = params.rrIntervalMs;
   writeOptions.studyDescription = "FlowLens " + shape + " phantom";
   const std::size_t files =
@@ -120,6 +122,7 @@ int runPhantom(const std::vector<std::string>& argv) {
       {"format", "FlowLens phantom"},
       {"shape", shape},
       {"dicom_style", dicom::styleName(style)},
+      {"dicom_variant", dicom::variantName(variant)},
       {"dicom_files", files},
       {"geometry", io::geometryToJson(params.geometry)},
       {"frames", params.frames},

@@ -54,6 +54,7 @@ phantom::SimulatedAcquisition writeSmallStudy(const SmallStudySpec& spec,
   auto acquisition = simulateSmallStudy(spec);
   dicom::StudyWriteOptions options;
   options.style = spec.style;
+  options.variant = spec.variant;
   dicom::writePhantomStudy(acquisition, options, directory);
   return acquisition;
 }

@@ -24,6 +24,7 @@ class TempDir {
 
 struct SmallStudySpec {
   dicom::VendorStyle style = dicom::VendorStyle::Siemens;
+  dicom::StudyVariant variant = dicom::StudyVariant::Usual;  // for the writer
   std::string shape = "aorta";
   std::array<int, 3> size{36, 30, 8};
   Eigen::Vector3d spacingMm{4.2, 3.8, 5.5};  // anisotropic on purpose

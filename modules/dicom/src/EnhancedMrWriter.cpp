@@ -1,5 +1,5 @@
 // Enhanced MR Image (multi-frame) objects: one per series member (magnitude and three velocity
-// components), with the MR functional groups the IOD requires.
+// components), with the MR functional groups the IOD requires; or as Siemens XA writes them.
 
 #include <atomic>
 #include <cmath>
@@ -8,6 +8,7 @@
 #include "WriterCommon.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/ParallelFor.h"
+#include "flowlens/dicom/SiemensEncoding.h"
 
 namespace fs = std::filesystem;
 
@@ -44,6 +45,29 @@ void putImageDescription(DcmItem& item, bool phase) {
   putString(item, DCM_VolumeBasedCalculationTechnique, "NONE");
   putString(item, DCM_ComplexImageComponent, phase ? "PHASE" : "MAGNITUDE");
   putString(item, DCM_AcquisitionContrast, "FLOW_ENCODED");
+}
+
+// Siemens XA (Numaris X) objects carry no standard MR Velocity Encoding macro: the flow code and
+// FlowVENC sit only in a private per-frame sequence, and phase values are stored as in classic
+// Siemens images (a fraction of VENC), not rescaled to cm/s.
+bool siemensXa(const StudyContext& ctx) {
+  return ctx.options.variant == StudyVariant::SiemensXaEnhanced;
+}
+
+void writeSiemensXaEncoding(DcmItem& frame, const StudyContext& ctx, int axis) {
+  const auto& acq = *ctx.acquisition;
+  const auto codes = siemensCodesFor(acq.geometry.direction.col(0), acq.geometry.direction.col(1));
+  const double venc = acq.encoding[axis].vencCmS;
+  auto* sequence =
+      new DcmSequenceOfItems(reservePrivateTag(frame, 0x0021, "SIEMENS MR SDI 02", 0xFE, EVR_SQ));
+  auto* item = new DcmItem();
+  item->putAndInsertString(
+      reservePrivateTag(*item, 0x0021, "SIEMENS MR SDI 02", 0x29, EVR_LO),
+      siemensPrivateFlowCode(codes[axis], static_cast<int>(std::lround(venc))).c_str());
+  item->putAndInsertFloat64(reservePrivateTag(*item, 0x0021, "SIEMENS MR SDI 02", 0x34, EVR_FD),
+                            venc);
+  sequence->insert(item);
+  frame.insert(sequence, OFTrue);
 }
 
 void writeSharedGroups(DcmItem& shared, const StudyContext& ctx, int role) {
@@ -108,7 +132,7 @@ void writeSharedGroups(DcmItem& shared, const StudyContext& ctx, int role) {
   putString(*transmit, DCM_TransmitCoilType, "BODY");
   putString(*newItem(shared, DCM_MRAveragesSequence), DCM_NumberOfAverages, "1");
 
-  if (!phase) {
+  if (!phase && !siemensXa(ctx)) {
     // The magnitude comes from the same phase-contrast acquisition, so the IOD wants the
     // MR Velocity Encoding macro here too: one item per encoding direction.
     for (const auto& axis : acq.encoding) {
@@ -122,6 +146,14 @@ void writeSharedGroups(DcmItem& shared, const StudyContext& ctx, int role) {
   putCode(*newItem(*anatomy, DCM_AnatomicRegionSequence), "43799004", "SCT", "Thorax");
   putString(*anatomy, DCM_FrameLaterality, "U");
 
+  if (phase && siemensXa(ctx)) {
+    // v = (2 s - 4096) / 4096 VENC, as in classic Siemens phase images.
+    DcmItem* transform = newItem(shared, DCM_PixelValueTransformationSequence);
+    putString(*transform, DCM_RescaleIntercept, "-4096");
+    putString(*transform, DCM_RescaleSlope, "2");
+    putString(*transform, DCM_RescaleType, "US");
+    return;
+  }
   // Stored values map to cm/s (velocity) or stay as they are (magnitude).
   const double venc = phase ? acq.encoding[role - 1].vencCmS : 0.0;
   const double slope = phase ? venc / 2048.0 : 1.0;
@@ -169,7 +201,9 @@ void writeFrame(DcmItem& frame, const StudyContext& ctx, int role, std::size_t f
             phase ? "ORIGINAL\\PRIMARY\\FLOW_ENCODED\\VELOCITY"
                   : "ORIGINAL\\PRIMARY\\FLOW_ENCODED\\NONE");
   putImageDescription(*type, phase);
-  if (phase) {
+  if (phase && siemensXa(ctx)) {
+    writeSiemensXaEncoding(frame, ctx, role - 1);
+  } else if (phase) {
     const auto& axis = acq.encoding[role - 1];
     DcmItem* encoding = newItem(frame, DCM_MRVelocityEncodingSequence);
     putFloat64s(*encoding, DCM_VelocityEncodingDirection, axis.directionLps);
@@ -212,9 +246,10 @@ void writeEnhancedObject(const StudyContext& ctx, int role, const fs::path& file
   putString(ds, DCM_EchoPulseSequence, "GRADIENT");
   putString(ds, DCM_MultiPlanarExcitation, "NO");
   putString(ds, DCM_PhaseContrast, "YES");
-  for (const auto& axis : acq.encoding) {
-    putFloat64s(*newItem(ds, DCM_VelocityEncodingAcquisitionSequence),
-                DCM_VelocityEncodingDirection, axis.directionLps);
+  if (!siemensXa(ctx)) {
+    for (const auto& axis : acq.encoding)
+      putFloat64s(*newItem(ds, DCM_VelocityEncodingAcquisitionSequence),
+                  DCM_VelocityEncodingDirection, axis.directionLps);
   }
   putString(ds, DCM_TimeOfFlightContrast, "NO");
   putString(ds, DCM_SteadyStatePulseSequence, "NONE");

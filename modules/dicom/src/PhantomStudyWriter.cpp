@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include "DicomAttributes.h"
 #include "WriterCommon.h"
@@ -86,10 +87,27 @@ using namespace detail;
 
 const char* kAxisName[3] = {"L", "P", "S"};
 
+struct VariantEntry {
+  StudyVariant variant;
+  const char* name;
+  std::optional<VendorStyle> style;  // none: every style
+};
+constexpr VariantEntry kVariants[] = {
+    {StudyVariant::Usual, "usual", std::nullopt},
+    {StudyVariant::SiemensPrivateFlowCode, "private-flow-code", VendorStyle::Siemens},
+    {StudyVariant::SiemensXaEnhanced, "xa-enhanced", VendorStyle::Siemens},
+    {StudyVariant::GeComplexDifference, "complex-difference", VendorStyle::GE},
+    {StudyVariant::GeScaleDisagrees, "scale-disagrees", VendorStyle::GE},
+    {StudyVariant::PhilipsPcVelocityOnly, "pc-velocity-only", VendorStyle::Philips},
+};
+
+// Role of the extra GE complex-difference images (after magnitude 0 and velocity 1..3).
+constexpr int kComplexDifferenceRole = 4;
+
 // Writes the tags that tell each vendor's importer what the image is, and returns the stored
 // pixel values of the plane.
 struct ClassicImage {
-  int role;  // 0 magnitude, 1..3 velocity along encoding axis role-1
+  int role;  // 0 magnitude, 1..3 velocity along encoding axis role-1, kComplexDifferenceRole
   std::size_t frame;
   int slice;
 };
@@ -102,8 +120,9 @@ void writeVendorTags(DcmDataset& ds, const StudyContext& ctx, const ClassicImage
   const std::size_t offset = planeSize * static_cast<std::size_t>(im.slice);
   stored.resize(planeSize);
   pixelRepresentation = 0;
-  const bool phase = im.role > 0;
-  const int axis = im.role - 1;
+  const bool phase = im.role >= 1 && im.role <= 3;
+  const int axis = phase ? im.role - 1 : 0;
+  const StudyVariant variant = ctx.options.variant;
   const double venc = phase ? acq.encoding[axis].vencCmS : acq.encoding[0].vencCmS;
   const int vencInt = static_cast<int>(std::lround(venc));
   const float* values = phase ? acq.encodedVelocityCmS[im.frame][axis].data() + offset
@@ -113,8 +132,18 @@ void writeVendorTags(DcmDataset& ds, const StudyContext& ctx, const ClassicImage
     case VendorStyle::Siemens: {
       putString(ds, DCM_ImageType, phase ? "ORIGINAL\\PRIMARY\\P\\ND" : "ORIGINAL\\PRIMARY\\M\\ND");
       const auto codes = siemensCodesFor(g.direction.col(0), g.direction.col(1));
-      putString(ds, DCM_SequenceName,
-                phase ? "*fl3d1_v" + std::to_string(vencInt) + codes[axis] : "*fl3d1r3");
+      std::string flowCode = "v";  // appended: GCC 12 warns falsely on "v" + ... (PR 105651)
+      flowCode += std::to_string(vencInt) + codes[axis];
+      if (variant == StudyVariant::SiemensPrivateFlowCode) {
+        // Avanto: SequenceName without the code, which sits in a private string instead.
+        putString(ds, DCM_SequenceName, phase ? "*fl3d1" : "*fl3d1r3");
+        if (phase)
+          ds.putAndInsertString(
+              reservePrivateTag(ds, 0x0051, "SIEMENS MR HEADER", 0x14, EVR_LO),
+              siemensPrivateFlowCode(codes[axis], vencInt).c_str());
+      } else {
+        putString(ds, DCM_SequenceName, phase ? "*fl3d1_" + flowCode : "*fl3d1r3");
+      }
       if (phase) {
         // v = (2 s - 4096) / 4096 VENC, i.e. s = 2048 (v / VENC + 1), 12 bits.
         putString(ds, DCM_RescaleIntercept, "-4096");
@@ -130,12 +159,14 @@ void writeVendorTags(DcmDataset& ds, const StudyContext& ctx, const ClassicImage
     case VendorStyle::GE: {
       putString(ds, DCM_ImageType, phase ? "ORIGINAL\\PRIMARY\\OTHER" : "ORIGINAL\\PRIMARY\\OTHER");
       DcmTag vas = reservePrivateTag(ds, 0x0043, "GEMS_PARM_01", 0x30, EVR_SS);
-      ds.putAndInsertSint16(vas, static_cast<Sint16>(phase ? 3 + axis : 2));
+      const int vasCollapse = phase ? 3 + axis : (im.role == kComplexDifferenceRole ? 7 : 2);
+      ds.putAndInsertSint16(vas, static_cast<Sint16>(vasCollapse));
       DcmTag vencTag = reservePrivateTag(ds, 0x0019, "GEMS_ACQU_01", 0xCC, EVR_SS);
       ds.putAndInsertSint16(vencTag, static_cast<Sint16>(std::lround(venc * 10.0)));  // mm/s
       // Velocity Encode Scale = VENC / pi: the stored phase x scale is the velocity in mm/s.
       DcmTag scale = reservePrivateTag(ds, 0x0019, "GEMS_ACQU_01", 0xE2, EVR_DS);
-      ds.putAndInsertString(scale, formatDs(venc * 10.0 / std::numbers::pi).c_str());
+      const double scaleError = variant == StudyVariant::GeScaleDisagrees ? 1.1 : 1.0;
+      ds.putAndInsertString(scale, formatDs(scaleError * venc * 10.0 / std::numbers::pi).c_str());
       if (phase) {
         // Signed velocity in mm/s.
         pixelRepresentation = 1;
@@ -163,7 +194,7 @@ void writeVendorTags(DcmDataset& ds, const StudyContext& ctx, const ClassicImage
       for (int c = 0; c < 3; ++c) pcVelocity[c] = std::abs(direction[c]) > 0.5 ? venc : 0.0;
       ds.putAndInsertString(reservePrivateTag(ds, 0x2001, "Philips Imaging DD 001", 0x1A, EVR_FL),
                             formatDs(pcVelocity).c_str());
-      if (phase) {
+      if (phase && variant != StudyVariant::PhilipsPcVelocityOnly) {
         // The encoded direction in patient coordinates, inside the private per-frame sequence.
         DcmItem* item = new DcmItem();
         putString(*item, DCM_VelocityEncodingDirection,
@@ -208,13 +239,17 @@ void writeClassicImage(const StudyContext& ctx, const ClassicImage& im, const fs
   DcmFileFormat format;
   DcmDataset& ds = *format.getDataset();
   static const char* kRoleDescription[4] = {"magnitude", "velocity 1", "velocity 2", "velocity 3"};
-  std::string description = std::string("4D flow ") + kRoleDescription[im.role];
-  if (im.role > 0 && ctx.options.style != VendorStyle::Philips) {
-    description = std::string("4D flow velocity ") + kAxisName[im.role - 1];
+  // GE's complex-difference images join the magnitude series.
+  const int seriesRole = im.role == kComplexDifferenceRole ? 0 : im.role;
+  std::string description = std::string("4D flow ") + kRoleDescription[seriesRole];
+  if (seriesRole > 0 && ctx.options.style != VendorStyle::Philips) {
+    description = std::string("4D flow velocity ") + kAxisName[seriesRole - 1];
   }
-  writeCommonModules(ds, ctx, im.role, 10 + im.role, description, UID_MRImageStorage);
+  writeCommonModules(ds, ctx, seriesRole, 10 + seriesRole, description, UID_MRImageStorage);
 
-  const int instance = static_cast<int>(im.frame) * g.size[2] + im.slice + 1;
+  const int imagesPerRole = static_cast<int>(acq.triggerTimesMs.size()) * g.size[2];
+  const int instance = static_cast<int>(im.frame) * g.size[2] + im.slice + 1 +
+                       (im.role == kComplexDifferenceRole ? imagesPerRole : 0);
   putString(ds, DCM_InstanceNumber, std::to_string(instance));
   putString(ds, DCM_AcquisitionNumber, "1");
   putString(ds, DCM_ScanningSequence, "GR");
@@ -277,6 +312,23 @@ const char* manufacturerOf(VendorStyle style) {
 
 }  // namespace
 
+std::string variantName(StudyVariant variant) {
+  for (const auto& v : kVariants)
+    if (v.variant == variant) return v.name;
+  return "usual";
+}
+
+StudyVariant parseVariant(const std::string& name, VendorStyle style) {
+  std::string known;
+  for (const auto& v : kVariants) {
+    if (v.style && *v.style != style) continue;
+    if (name == v.name) return v.variant;
+    known += std::string(known.empty() ? "" : ", ") + v.name;
+  }
+  throw InputError("unknown DICOM variant '" + name + "' for the " + styleName(style) +
+                   " style (known: " + known + ")");
+}
+
 std::size_t writePhantomStudy(const phantom::SimulatedAcquisition& acquisition,
                               const StudyWriteOptions& options, const fs::path& directory,
                               const Progress& progress) {
@@ -294,22 +346,28 @@ std::size_t writePhantomStudy(const phantom::SimulatedAcquisition& acquisition,
   ctx.dimensionOrganizationUid = newUid();
   ctx.manufacturer = manufacturerOf(options.style);
   ctx.model = "FlowLens " + styleName(options.style) + " phantom";
-  if (options.style == VendorStyle::Enhanced) {
+  parseVariant(variantName(options.variant), options.style);  // refuses another style's variant
+  if (options.style == VendorStyle::Enhanced ||
+      options.variant == StudyVariant::SiemensXaEnhanced) {
     return writeEnhancedStudy(ctx, directory, progress);
   }
 
   const std::size_t frames = acquisition.triggerTimesMs.size();
   const std::size_t perRole = frames * static_cast<std::size_t>(g.size[2]);
-  const std::size_t total = 4 * perRole;
+  const std::size_t roles = options.variant == StudyVariant::GeComplexDifference ? 5 : 4;
+  const std::size_t total = roles * perRole;
   std::atomic<std::size_t> done{0};
   // Work is split by (role, frame) so each task writes a whole frame's slices.
-  for (std::size_t role = 0; role < 4; ++role) {
+  for (std::size_t role = 0; role < roles; ++role) {
     progress.throwIfCancelled();
     progress.report("writing DICOM", static_cast<double>(done.load()) / static_cast<double>(total));
     parallelFor(0, frames, [&](std::size_t f) {
       for (int k = 0; k < g.size[2]; ++k) {
         char name[64];
-        std::snprintf(name, sizeof name, "S%02zu_F%03zu_Z%03d.dcm", 10 + role, f, k);
+        // The complex-difference images are named after the magnitude series they join.
+        const std::size_t series = 10 + (role == kComplexDifferenceRole ? 0 : role);
+        std::snprintf(name, sizeof name, "S%02zu_F%03zu_Z%03d%s.dcm", series, f, k,
+                      role == kComplexDifferenceRole ? "_cd" : "");
         writeClassicImage(ctx, {static_cast<int>(role), f, k}, directory / name);
         ++done;
       }

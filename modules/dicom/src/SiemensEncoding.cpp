@@ -51,4 +51,16 @@ std::array<std::string, 3> siemensCodesFor(const Eigen::Vector3d& rowDirection,
   return codes;
 }
 
+std::string siemensPrivateFlowCode(const std::string& code, int vencCmS) {
+  std::string out = "v";  // appended, not "v" + ...: GCC 12 warns falsely on that (PR 105651)
+  out += std::to_string(vencCmS);
+  if (code == "in" || code == "through") {
+    out += "_through";
+  } else {
+    out += "_inplane_";
+    out += code;
+  }
+  return out;
+}
+
 }  // namespace flowlens::dicom

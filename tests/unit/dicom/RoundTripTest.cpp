@@ -1,5 +1,7 @@
-// phantom -> DICOM (every vendor style, plain and oblique) -> shuffled, renamed copy -> import
-// must give back the true velocity (cm/s, LPS) within the quantisation of the stored pixels.
+// phantom -> DICOM (every vendor style and header variant, plain and oblique) -> shuffled, renamed
+// copy -> import must give back the true velocity (cm/s, LPS) within the quantisation of the
+// stored pixels. (Our writer and reader agreeing; the vendor conventions themselves are checked
+// against studies written independently with pydicom, in VendorConventionsTest.)
 
 #include <gtest/gtest.h>
 
@@ -7,6 +9,7 @@
 
 #include "TestSupport.h"
 #include "flowlens/dicom/FlowImporter.h"
+#include "flowlens/dicom/StudyScanner.h"
 
 using namespace flowlens;
 using dicom::VendorStyle;
@@ -41,6 +44,10 @@ struct Case {
   VendorStyle style;
   Eigen::Vector3d tiltDeg;
   const char* name;
+  dicom::StudyVariant variant = dicom::StudyVariant::Usual;
+  std::string importedStyle = "";  // empty: the style's name
+  std::string expectedNote = "";   // a note the import must make
+  std::string vencSource = "";     // where the velocity series' VENC must come from
 };
 
 class RoundTrip : public ::testing::TestWithParam<Case> {};
@@ -53,6 +60,7 @@ TEST_P(RoundTrip, ReproducesTrueVelocityAndGeometry) {
   test::SmallStudySpec spec;
   spec.style = c.style;
   spec.tiltDeg = c.tiltDeg;
+  spec.variant = c.variant;
   const auto acq = test::writeSmallStudy(spec, dir / "written");
   test::copyShuffledRenamed(dir / "written", dir / "shuffled", 17);
 
@@ -94,7 +102,26 @@ TEST_P(RoundTrip, ReproducesTrueVelocityAndGeometry) {
   EXPECT_LE(worst, tolerance) << "largest velocity error (cm/s)";
   EXPECT_LE(worstMagnitude, magQ + 1e-3) << "largest magnitude error (scanner units)";
   EXPECT_EQ(s.patient.name, "PHANTOM^FLOWLENS");
-  EXPECT_EQ(s.provenance.vendorStyle, dicom::styleName(c.style));
+  EXPECT_EQ(s.provenance.vendorStyle,
+            c.importedStyle.empty() ? dicom::styleName(c.style) : c.importedStyle);
+  const dicom::ScanResult scan = dicom::scanDirectory(dir / "shuffled");
+  if (!c.vencSource.empty()) {
+    for (const auto& series : scan.series) {
+      if (series.velocityImages > 0) {
+        EXPECT_EQ(series.vencSource, c.vencSource);
+      }
+    }
+  }
+  if (c.variant == dicom::StudyVariant::GeComplexDifference) {
+    // One complex-difference file per magnitude image, read and left out.
+    EXPECT_EQ(scan.filesSeen, 5 * acq.triggerTimesMs.size() * g.size[2]);
+    EXPECT_EQ(scan.images.size(), 4 * acq.triggerTimesMs.size() * g.size[2]);
+  }
+  if (!c.expectedNote.empty()) {
+    bool noted = false;
+    for (const auto& n : s.provenance.notes) noted |= n.find(c.expectedNote) != std::string::npos;
+    EXPECT_TRUE(noted) << "no note containing '" << c.expectedNote << "'";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -106,7 +133,40 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{VendorStyle::Philips, {0, 0, 0}, "philips"},
                       Case{VendorStyle::Philips, {25, 10, -40}, "philips_oblique"},
                       Case{VendorStyle::Enhanced, {0, 0, 0}, "enhanced"},
-                      Case{VendorStyle::Enhanced, {-30, 15, 22}, "enhanced_oblique"}),
+                      Case{VendorStyle::Enhanced, {-30, 15, 22}, "enhanced_oblique"},
+                      Case{VendorStyle::Siemens,
+                           {14, -21, 9},
+                           "siemens_private_flow_code",
+                           dicom::StudyVariant::SiemensPrivateFlowCode,
+                           "",
+                           "",
+                           "Siemens (0051,xx14)"},
+                      Case{VendorStyle::Siemens,
+                           {-18, 12, 27},
+                           "siemens_xa_enhanced",
+                           dicom::StudyVariant::SiemensXaEnhanced,
+                           "siemens-xa-enhanced",
+                           "",
+                           "Siemens (0021,xxFE) FlowVENC"},
+                      Case{VendorStyle::GE,
+                           {9, 0, -15},
+                           "ge_complex_difference",
+                           dicom::StudyVariant::GeComplexDifference,
+                           "",
+                           "",
+                           "GE VelocityEncoding (0019,xxCC), mm/s"},
+                      Case{VendorStyle::GE,
+                           {0, 0, 0},
+                           "ge_scale_disagrees",
+                           dicom::StudyVariant::GeScaleDisagrees,
+                           "",
+                           "disagrees with the VENC"},
+                      Case{VendorStyle::Philips,
+                           {20, -10, 5},
+                           "philips_pc_velocity_only",
+                           dicom::StudyVariant::PhilipsPcVelocityOnly,
+                           "",
+                           "encoding direction from PC Velocity"}),
     [](const auto& testInfo) { return std::string(testInfo.param.name); });
 
 TEST(RoundTripWrapped, AliasedVelocityImportsAsTheWrappedValue) {

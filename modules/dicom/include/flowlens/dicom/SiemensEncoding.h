@@ -27,4 +27,8 @@ std::optional<Eigen::Vector3d> siemensEncodingDirection(const std::string& code,
 std::array<std::string, 3> siemensCodesFor(const Eigen::Vector3d& rowDirection,
                                            const Eigen::Vector3d& columnDirection);
 
+// The private-string form of a flow code, as (0051,xx14) and (0021,xx29) hold it:
+// "v150_through" for `in`, "v150_inplane_ap" for `ap`.
+std::string siemensPrivateFlowCode(const std::string& code, int vencCmS);
+
 }  // namespace flowlens::dicom
