@@ -138,9 +138,8 @@ void writeVendorTags(DcmDataset& ds, const StudyContext& ctx, const ClassicImage
         // Avanto: SequenceName without the code, which sits in a private string instead.
         putString(ds, DCM_SequenceName, phase ? "*fl3d1" : "*fl3d1r3");
         if (phase)
-          ds.putAndInsertString(
-              reservePrivateTag(ds, 0x0051, "SIEMENS MR HEADER", 0x14, EVR_LO),
-              siemensPrivateFlowCode(codes[axis], vencInt).c_str());
+          ds.putAndInsertString(reservePrivateTag(ds, 0x0051, "SIEMENS MR HEADER", 0x14, EVR_LO),
+                                siemensPrivateFlowCode(codes[axis], vencInt).c_str());
       } else {
         putString(ds, DCM_SequenceName, phase ? "*fl3d1_" + flowCode : "*fl3d1r3");
       }

@@ -42,8 +42,9 @@ struct StudyWriteOptions {
 
 // Writes every image of `acquisition` into `directory` (created if needed): for the classic
 // styles one file per image in four series (magnitude and one per encoding axis); for Enhanced
-// MR (and Siemens XA) one multi-frame object per series member. The acquisition's encoding axes must be those of
-// encodingAxesFor(style, ...). Returns the number of files written. Throws InputError.
+// MR (and Siemens XA) one multi-frame object per series member. The acquisition's encoding axes
+// must be those of encodingAxesFor(style, ...). Returns the number of files written. Throws
+// InputError.
 std::size_t writePhantomStudy(const phantom::SimulatedAcquisition& acquisition,
                               const StudyWriteOptions& options,
                               const std::filesystem::path& directory,
