@@ -12,6 +12,18 @@ const Eigen::Vector3d kS = Eigen::Vector3d::UnitZ();
 // Speed of the swirl relative to its peak at radius fraction x in [0, 1]: 4x(1-x), peak 1 at 1/2.
 double swirlProfile(double x) { return 4.0 * x * (1.0 - x); }
 
+double axialProfile(AxialProfile profile, double x) {
+  switch (profile) {
+    case AxialProfile::Parabolic:
+      return 1.0 - x * x;
+    case AxialProfile::Plug:
+      return 1.0;
+    case AxialProfile::Jet:
+      return std::exp(-(x / 0.3) * (x / 0.3));
+  }
+  return 0.0;
+}
+
 }  // namespace
 
 AorticArchPhantom::CentrelinePoint AorticArchPhantom::closestCentrelinePoint(
@@ -58,7 +70,7 @@ Eigen::Vector3d AorticArchPhantom::velocityCmS(const Eigen::Vector3d& lps, doubl
   }
   const double w = systolicWaveform(phase);
   const double x = c.distanceMm / p_.tubeRadiusMm;
-  Eigen::Vector3d v = p_.peakAxialCmS * w * (1.0 - x * x) * c.tangent;
+  Eigen::Vector3d v = p_.peakAxialCmS * w * axialProfile(p_.profile, x) * c.tangent;
   if (c.distanceMm > 1e-9) {
     const Eigen::Vector3d radial = (lps - c.point) / c.distanceMm;
     const Eigen::Vector3d azimuthal = c.tangent.cross(radial);
@@ -71,7 +83,7 @@ double AorticArchPhantom::peakSpeedCmS() const {
   double peak = 0.0;
   for (int n = 0; n <= 1000; ++n) {
     const double x = n / 1000.0;
-    const double axial = 1.0 - x * x;
+    const double axial = axialProfile(p_.profile, x);
     const double swirl = p_.helixRatio * swirlProfile(x);
     peak = std::max(peak, std::hypot(axial, swirl));
   }

@@ -3,15 +3,19 @@
 
 namespace flowlens::phantom {
 
-std::vector<std::string> phantomNames() { return {"aorta", "aneurysm", "torus"}; }
+std::vector<std::string> phantomNames() {
+  return {"aorta", "aorta-plug", "aorta-jet", "aneurysm", "torus"};
+}
 
 std::unique_ptr<FlowPhantom> makePhantom(const std::string& name, double peakSpeedCmS) {
   if (!(peakSpeedCmS > 0.0)) {
     throw InputError("phantom peak speed must be positive (cm/s), got " +
                      std::to_string(peakSpeedCmS));
   }
-  if (name == "aorta") {
+  if (name == "aorta" || name == "aorta-plug" || name == "aorta-jet") {
     AorticArchParams p;
+    if (name == "aorta-plug") p.profile = AxialProfile::Plug;
+    if (name == "aorta-jet") p.profile = AxialProfile::Jet;
     const double unitPeak = AorticArchPhantom(p).peakSpeedCmS() / p.peakAxialCmS;
     p.peakAxialCmS = peakSpeedCmS / unitPeak;
     return std::make_unique<AorticArchPhantom>(p);
@@ -26,7 +30,9 @@ std::unique_ptr<FlowPhantom> makePhantom(const std::string& name, double peakSpe
     p.peakCmS = peakSpeedCmS;
     return std::make_unique<TorusPhantom>(p);
   }
-  throw InputError("unknown phantom '" + name + "' (known: aorta, aneurysm, torus)");
+  std::string known;
+  for (const auto& n : phantomNames()) known += (known.empty() ? "" : ", ") + n;
+  throw InputError("unknown phantom '" + name + "' (known: " + known + ")");
 }
 
 }  // namespace flowlens::phantom

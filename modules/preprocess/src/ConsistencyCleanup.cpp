@@ -1,9 +1,12 @@
-// Clean-up passes of the auto mode: single-frame spikes in time and voxels that disagree with
-// their spatial neighbours by more than one VENC. Both only touch voxels in the signal mask and
-// compare against values from before the pass, so results do not depend on the thread count.
+// Clean-up passes of the auto mode: single-frame spikes in time, voxels that disagree with their
+// spatial neighbours by more than one VENC, and the undoing of such disagreements made by a pass.
+// Both only touch voxels in the signal mask and compare against values from before the pass, so
+// results do not depend on the thread count.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 
 #include "flowlens/core/ParallelFor.h"
 #include "flowlens/preprocess/PhaseUnwrapping.h"
@@ -33,6 +36,38 @@ void removeTemporalSpikes(const Component4D& c, const std::vector<std::uint8_t>&
   });
 }
 
+namespace {
+
+// The median of the in-mask 6-neighbours' values at one frame (nullopt with fewer than 3). With an
+// even count, of the two middle values the one nearer `own`: at a vessel wall half the
+// neighbours may be faster by more than one VENC (a plug profile), and the wall voxel must then
+// keep its value.
+template <typename Value>
+std::optional<double> neighbourMedian(const VolumeGeometry& g,
+                                      const std::vector<std::uint8_t>& mask, int x, int y, int z,
+                                      double own, const Value& value) {
+  std::array<double, 6> neighbours{};
+  std::size_t count = 0;
+  const int offsets[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+  for (const auto& o : offsets) {
+    const int xi = x + o[0], yi = y + o[1], zi = z + o[2];
+    if (xi < 0 || yi < 0 || zi < 0 || xi >= g.size[0] || yi >= g.size[1] || zi >= g.size[2])
+      continue;
+    const std::size_t w = g.linearIndex(xi, yi, zi);
+    if (mask[w]) neighbours[count++] = value(w);
+  }
+  if (count < 3) return std::nullopt;
+  for (std::size_t i = 1; i < count; ++i)  // insertion sort: at most six values
+    for (std::size_t j = i; j > 0 && neighbours[j - 1] > neighbours[j]; --j)
+      std::swap(neighbours[j - 1], neighbours[j]);
+  double median = neighbours[count / 2];
+  if (count % 2 == 0 && std::abs(neighbours[count / 2 - 1] - own) < std::abs(median - own))
+    median = neighbours[count / 2 - 1];
+  return median;
+}
+
+}  // namespace
+
 void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& mask) {
   const auto& g = *c.grid;
   const std::size_t voxels = g.voxelCount();
@@ -48,21 +83,10 @@ void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& m
       for (int x = 0; x < g.size[0]; ++x) {
         const std::size_t v = g.linearIndex(x, y, z);
         if (!mask[v]) continue;
-        double neighbours[6];
-        int count = 0;
-        const int offsets[6][3] = {{-1, 0, 0}, {1, 0, 0},  {0, -1, 0},
-                                   {0, 1, 0},  {0, 0, -1}, {0, 0, 1}};
-        for (const auto& o : offsets) {
-          const int xi = x + o[0], yi = y + o[1], zi = z + o[2];
-          if (xi < 0 || yi < 0 || zi < 0 || xi >= g.size[0] || yi >= g.size[1] || zi >= g.size[2])
-            continue;
-          const std::size_t w = g.linearIndex(xi, yi, zi);
-          if (mask[w]) neighbours[count++] = value(w);
-        }
-        if (count < 3) continue;
-        std::nth_element(neighbours, neighbours + count / 2, neighbours + count);
-        const double median = neighbours[count / 2];
-        const double difference = value(v) - median;
+        const double own = value(v);
+        const auto median = neighbourMedian(g, mask, x, y, z, own, value);
+        if (!median) continue;
+        const double difference = own - *median;
         if (std::abs(difference) > 1.0) {
           delta[base + v] = static_cast<std::int8_t>(-std::lround(difference / 2.0));
         }
@@ -71,6 +95,36 @@ void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& m
   });
   parallelFor(0, n.size(),
               [&](std::size_t i) { n[i] = static_cast<std::int8_t>(n[i] + delta[i]); });
+}
+
+void revertSpatialOutliers(const Component4D& c, const std::vector<std::int8_t>& before,
+                           const std::vector<std::uint8_t>& mask) {
+  const auto& g = *c.grid;
+  const std::size_t voxels = g.voxelCount();
+  const auto& p = *c.p;
+  auto& n = *c.n;
+  std::vector<std::uint8_t> revert(n.size(), 0);
+  parallelFor(0, c.frames * static_cast<std::size_t>(g.size[2]), [&](std::size_t tz) {
+    const std::size_t t = tz / g.size[2];
+    const int z = static_cast<int>(tz % g.size[2]);
+    const std::size_t base = t * voxels;
+    auto value = [&](std::size_t v) { return p[base + v] + 2.0 * n[base + v]; };
+    for (int y = 0; y < g.size[1]; ++y) {
+      for (int x = 0; x < g.size[0]; ++x) {
+        const std::size_t v = g.linearIndex(x, y, z);
+        if (!mask[v] || n[base + v] == before[base + v]) continue;
+        const double own = value(v);
+        const auto median = neighbourMedian(g, mask, x, y, z, own, value);
+        const double earlier = p[base + v] + 2.0 * before[base + v];
+        if (median && std::abs(own - *median) > 1.0 &&
+            std::abs(earlier - *median) < std::abs(own - *median))
+          revert[base + v] = 1;
+      }
+    }
+  });
+  parallelFor(0, n.size(), [&](std::size_t i) {
+    if (revert[i]) n[i] = before[i];
+  });
 }
 
 }  // namespace flowlens::preprocess::detail

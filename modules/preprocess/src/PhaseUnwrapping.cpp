@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "flowlens/core/EncodingTransform.h"
 #include "flowlens/core/Error.h"
@@ -11,14 +12,35 @@
 namespace flowlens::preprocess {
 namespace {
 
-// Voxels with signal: time-averaged magnitude above `fraction` of its 99th percentile and above
-// three times the noise floor (air stays out even at low SNR).
-std::vector<std::uint8_t> signalMask(const FlowSeries& s, double fraction) {
+// Where auto may change wrap counts, and where its temporal pass may follow a voxel through time.
+struct AutoMasks {
+  std::vector<std::uint8_t> signal;  // time-averaged magnitude above the signal threshold
+  std::vector<std::uint8_t> quiet;   // signal voxels whose phase noise is far below one VENC
+};
+
+// Signal: time-averaged magnitude above `fraction` of its 99th percentile and above three times
+// the noise floor (air stays out even at low SNR). Quiet: the frame-to-frame change of the
+// velocity phase has a noise sigma of 2 sigma / (pi m) VENC at magnitude m (two phase
+// differences, each sqrt(2) sigma / m): a temporal jump of one VENC must be kTemporalNoiseMargin
+// of those, or noise alone would make wraps and shift the rest of the cycle. Without air to
+// measure sigma, every signal voxel counts as quiet.
+constexpr double kTemporalNoiseMargin = 5.0;
+// Auto's temporal pass takes any frame-to-frame jump beyond one VENC (pi) as a wrap (Itoh's
+// condition): on the quiet voxels noise stays well below it.
+constexpr double kAutoTemporalJumpVenc = 1.0;
+
+AutoMasks autoMasks(const FlowSeries& s, double fraction) {
   const MagnitudeStatistics m = magnitudeStatistics(s);
   const double threshold = std::max(fraction * m.percentile99, 3.0 * m.noiseSigma);
-  std::vector<std::uint8_t> mask(m.mean.size());
-  for (std::size_t v = 0; v < mask.size(); ++v) mask[v] = m.mean[v] > threshold;
-  return mask;
+  const double quietMagnitude = kTemporalNoiseMargin * 2.0 * m.noiseSigma / std::numbers::pi;
+  AutoMasks masks;
+  masks.signal.resize(m.mean.size());
+  masks.quiet.resize(m.mean.size());
+  for (std::size_t v = 0; v < m.mean.size(); ++v) {
+    masks.signal[v] = m.mean[v] > threshold;
+    masks.quiet[v] = masks.signal[v] && m.mean[v] > quietMagnitude;
+  }
+  return masks;
 }
 
 }  // namespace
@@ -63,16 +85,18 @@ UnwrapResult unwrapPhase(FlowSeries& series, const UnwrapOptions& options,
   result.changedPerFrame.assign(frames, 0);
   if (options.method == UnwrapMethod::None) return result;
 
-  std::vector<std::uint8_t> mask;
+  AutoMasks masks;
   if (options.method == UnwrapMethod::Auto) {
-    mask = signalMask(series, options.signalFraction);
-    result.signalVoxels = static_cast<std::size_t>(std::count(mask.begin(), mask.end(), 1));
+    masks = autoMasks(series, options.signalFraction);
+    result.signalVoxels =
+        static_cast<std::size_t>(std::count(masks.signal.begin(), masks.signal.end(), 1));
   }
+  const std::vector<std::uint8_t>& mask = masks.signal;
   const Eigen::Matrix3d d = encodingMatrix(series.encoding);
   const Eigen::Matrix3d toLps = d.inverse();
   FloatVolume p(voxels * frames);
   detail::LaplacianWorkspace workspace;
-  std::vector<std::int8_t> n(voxels * frames);
+  std::vector<std::int8_t> n(voxels * frames), beforeTemporal;
   for (int e = 0; e < 3; ++e) {
     progress.throwIfCancelled();
     progress.report("unwrapping phase", e / 3.0);
@@ -105,6 +129,14 @@ UnwrapResult unwrapPhase(FlowSeries& series, const UnwrapOptions& options,
         detail::removeTemporalSpikes(component, mask);
         for (int pass = 0; pass < options.spatialPasses; ++pass)
           detail::spatialConsistency(component, mask);
+        // A plug profile or a jet can jump by more than one VENC from voxel to voxel, which the
+        // Laplacian takes the short way round; time, from the calmest frame, tells the truth
+        // wherever the change from frame to frame stays below one VENC.
+        // Its changes must agree with the neighbours: where frames change by about one VENC
+        // (a steep systolic upstroke), noise can tip a voxel the wrong way.
+        beforeTemporal = n;
+        detail::temporalUnwrap(component, kAutoTemporalJumpVenc, &masks.quiet);
+        detail::revertSpatialOutliers(component, beforeTemporal, mask);
         break;
       case UnwrapMethod::None:
         break;

@@ -18,7 +18,8 @@ inline SmallStudySpec unwrapSpec(const std::string& shape, double ratio, double 
   spec.snr = snr;
   spec.peakCmS = ratio * spec.vencCmS;
   spec.spacingMm = {2.0, 2.0, 2.2};
-  spec.size = shape == "aorta" ? std::array<int, 3>{52, 72, 14} : std::array<int, 3>{36, 64, 14};
+  const bool arch = shape.rfind("aorta", 0) == 0;  // aorta, aorta-plug, aorta-jet
+  spec.size = arch ? std::array<int, 3>{52, 72, 14} : std::array<int, 3>{36, 64, 14};
   spec.seed = 11;
   return spec;
 }

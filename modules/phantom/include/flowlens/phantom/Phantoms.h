@@ -7,11 +7,19 @@
 
 namespace flowlens::phantom {
 
+// The shape of the axial velocity across the tube, at radius fraction x in [0, 1].
+enum class AxialProfile {
+  Parabolic,  // Poiseuille, 1 - x^2
+  Plug,       // flat, 1 up to the wall: a jump from peak to 0 between two voxels
+  Jet,        // a narrow core, exp(-(x / 0.3)^2): about 1 VENC of change per 2 mm voxel at 2 VENC
+};
+
 // A curved tube like an aortic arch: an ascending leg (anterior, flow towards S), a half-circle
 // arch over the top in the P-S plane, and a descending leg (posterior, flow towards I).
-// Axial flow is Poiseuille with the systolic waveform; a helical secondary flow swirls about the
-// centreline with peak speed helixRatio * axial peak.
+// Axial flow follows `profile` with the systolic waveform; a helical secondary flow swirls about
+// the centreline with peak speed helixRatio * axial peak.
 struct AorticArchParams {
+  AxialProfile profile = AxialProfile::Parabolic;
   double archRadiusMm = 35.0;
   double tubeRadiusMm = 11.0;
   double legLengthMm = 80.0;
@@ -88,8 +96,8 @@ class TorusPhantom final : public FlowPhantom {
   TorusParams p_;
 };
 
-// Creates a phantom by name ("aorta", "aneurysm", "torus") scaled so that its peak speed is
-// `peakSpeedCmS`; throws InputError for an unknown name.
+// Creates a phantom by name ("aorta", "aorta-plug", "aorta-jet", "aneurysm", "torus") scaled so
+// that its peak speed is `peakSpeedCmS`; throws InputError for an unknown name.
 std::unique_ptr<FlowPhantom> makePhantom(const std::string& name, double peakSpeedCmS);
 std::vector<std::string> phantomNames();
 

@@ -61,6 +61,10 @@ struct LaplacianWorkspace {
 void laplacianUnwrap(const Component4D& c, double temporalWeight, LaplacianWorkspace& workspace);
 void removeTemporalSpikes(const Component4D& c, const std::vector<std::uint8_t>& mask);
 void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& mask);
+// Undoes the changes since `before` (earlier counts, same layout) that leave a voxel more than one
+// VENC from the median of its neighbours, where the earlier count agreed better.
+void revertSpatialOutliers(const Component4D& c, const std::vector<std::int8_t>& before,
+                           const std::vector<std::uint8_t>& mask);
 }  // namespace detail
 
 }  // namespace flowlens::preprocess
