@@ -66,32 +66,40 @@ std::optional<double> neighbourMedian(const VolumeGeometry& g,
   return median;
 }
 
-}  // namespace
-
-void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& mask) {
+// Calls visit(index, own value, median of the neighbours' values) for every masked voxel of every
+// frame with at least 3 masked neighbours, in parallel over (frame, slice). Values are p + 2 n.
+template <typename Visit>
+void forEachNeighbourMedian(const Component4D& c, const std::vector<std::uint8_t>& mask,
+                            const Visit& visit) {
   const auto& g = *c.grid;
   const std::size_t voxels = g.voxelCount();
   const auto& p = *c.p;
-  auto& n = *c.n;
-  std::vector<std::int8_t> delta(n.size(), 0);
+  const auto& n = *c.n;
   parallelFor(0, c.frames * static_cast<std::size_t>(g.size[2]), [&](std::size_t tz) {
-    const std::size_t t = tz / g.size[2];
+    const std::size_t base = (tz / g.size[2]) * voxels;
     const int z = static_cast<int>(tz % g.size[2]);
-    const std::size_t base = t * voxels;
     auto value = [&](std::size_t v) { return p[base + v] + 2.0 * n[base + v]; };
     for (int y = 0; y < g.size[1]; ++y) {
       for (int x = 0; x < g.size[0]; ++x) {
         const std::size_t v = g.linearIndex(x, y, z);
         if (!mask[v]) continue;
         const double own = value(v);
-        const auto median = neighbourMedian(g, mask, x, y, z, own, value);
-        if (!median) continue;
-        const double difference = own - *median;
-        if (std::abs(difference) > 1.0) {
-          delta[base + v] = static_cast<std::int8_t>(-std::lround(difference / 2.0));
-        }
+        if (const auto median = neighbourMedian(g, mask, x, y, z, own, value))
+          visit(base + v, own, *median);
       }
     }
+  });
+}
+
+}  // namespace
+
+void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& mask) {
+  auto& n = *c.n;
+  std::vector<std::int8_t> delta(n.size(), 0);
+  forEachNeighbourMedian(c, mask, [&](std::size_t i, double own, double median) {
+    const double difference = own - median;
+    if (std::abs(difference) > 1.0)
+      delta[i] = static_cast<std::int8_t>(-std::lround(difference / 2.0));
   });
   parallelFor(0, n.size(),
               [&](std::size_t i) { n[i] = static_cast<std::int8_t>(n[i] + delta[i]); });
@@ -99,28 +107,13 @@ void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& m
 
 void revertSpatialOutliers(const Component4D& c, const std::vector<std::int8_t>& before,
                            const std::vector<std::uint8_t>& mask) {
-  const auto& g = *c.grid;
-  const std::size_t voxels = g.voxelCount();
   const auto& p = *c.p;
   auto& n = *c.n;
   std::vector<std::uint8_t> revert(n.size(), 0);
-  parallelFor(0, c.frames * static_cast<std::size_t>(g.size[2]), [&](std::size_t tz) {
-    const std::size_t t = tz / g.size[2];
-    const int z = static_cast<int>(tz % g.size[2]);
-    const std::size_t base = t * voxels;
-    auto value = [&](std::size_t v) { return p[base + v] + 2.0 * n[base + v]; };
-    for (int y = 0; y < g.size[1]; ++y) {
-      for (int x = 0; x < g.size[0]; ++x) {
-        const std::size_t v = g.linearIndex(x, y, z);
-        if (!mask[v] || n[base + v] == before[base + v]) continue;
-        const double own = value(v);
-        const auto median = neighbourMedian(g, mask, x, y, z, own, value);
-        const double earlier = p[base + v] + 2.0 * before[base + v];
-        if (median && std::abs(own - *median) > 1.0 &&
-            std::abs(earlier - *median) < std::abs(own - *median))
-          revert[base + v] = 1;
-      }
-    }
+  forEachNeighbourMedian(c, mask, [&](std::size_t i, double own, double median) {
+    if (n[i] == before[i]) return;
+    const double earlier = p[i] + 2.0 * before[i];
+    revert[i] = std::abs(own - median) > 1.0 && std::abs(earlier - median) < std::abs(own - median);
   });
   parallelFor(0, n.size(), [&](std::size_t i) {
     if (revert[i]) n[i] = before[i];
