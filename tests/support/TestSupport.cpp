@@ -38,6 +38,7 @@ phantom::SimulatedAcquisition simulateSmallStudy(const SmallStudySpec& spec) {
   params.frames = spec.frames;
   params.snr = spec.snr;
   params.seed = spec.seed;
+  params.foldOverRows = spec.foldOverRows;
   params.encoding = dicom::encodingAxesFor(spec.style, params.geometry, spec.vencCmS);
   if (spec.eddyOrder >= 0) {
     params.background = phantom::EddyCurrentField::random(spec.eddyOrder, spec.eddyAmplitudeCmS,

@@ -35,6 +35,7 @@ struct SmallStudySpec {
   double snr = 0.0;  // noiseless: the round trip then only loses quantisation
   int eddyOrder = -1;
   double eddyAmplitudeCmS = 2.0;
+  int foldOverRows = 0;  // AcquisitionParams::foldOverRows
   std::uint64_t seed = 7;
 };
 

@@ -24,6 +24,10 @@ void validate(const AcquisitionParams& p) {
   if (p.frames < 1) {
     throw InputError("phantom needs at least one frame, got " + std::to_string(p.frames));
   }
+  if (p.foldOverRows < 0 || p.foldOverRows > s[1] / 2) {
+    throw InputError("fold-over rows must be 0 to half the rows (" + std::to_string(s[1] / 2) +
+                     "), got " + std::to_string(p.foldOverRows));
+  }
   if (!(p.rrIntervalMs > 0.0)) {
     throw InputError("RR interval must be positive (ms)");
   }
@@ -80,7 +84,10 @@ SimulatedAcquisition simulateAcquisition(const FlowPhantom& phantom,
   out.geometry = g;
   out.encoding = params.encoding;
   out.tissueClass.resize(n);
+  out.foldedOver.assign(n, 0);
   for (auto& b : out.backgroundVelocityCmS) b.assign(n, 0.0f);
+  // The encoded phase of the folded-over tissue, per encoding axis, where there is some.
+  std::vector<std::array<double, 3>> foldedPhase(n);
   std::vector<Eigen::Vector3d> positions(n);
   parallelFor(0, static_cast<std::size_t>(g.size[2]), [&](std::size_t k) {
     for (int j = 0; j < g.size[1]; ++j) {
@@ -90,6 +97,14 @@ SimulatedAcquisition simulateAcquisition(const FlowPhantom& phantom,
         out.tissueClass[idx] = static_cast<std::uint8_t>(phantom.classify(positions[idx]));
         const Eigen::Vector3d b = params.background.atLps(positions[idx]);
         for (int c = 0; c < 3; ++c) out.backgroundVelocityCmS[c][idx] = static_cast<float>(b[c]);
+        if (j < params.foldOverRows) {
+          out.foldedOver[idx] = 1;
+          const Eigen::Vector3d far = params.background.atLps(
+              g.lpsFromIjk(Eigen::Vector3d(i, j + g.size[1], static_cast<double>(k))));
+          for (int e = 0; e < 3; ++e)
+            foldedPhase[idx][e] =
+                kPi * params.encoding[e].directionLps.dot(far) / params.encoding[e].vencCmS;
+        }
       }
     }
   });
@@ -132,12 +147,14 @@ SimulatedAcquisition simulateAcquisition(const FlowPhantom& phantom,
           out.trueVelocityCmS[f][c][idx] = static_cast<float>(v[c]);
           b[c] = out.backgroundVelocityCmS[c][idx];
         }
-        const std::complex<double> reference = m + noise();
+        const double folded = out.foldedOver[idx] ? params.tissueSignal : 0.0;
+        const std::complex<double> reference = m + folded + noise();
         out.magnitude[f][idx] = static_cast<float>(std::abs(reference));
         for (int e = 0; e < 3; ++e) {
           const EncodingAxis& axis = params.encoding[e];
           const double phi = kPi * axis.directionLps.dot(v + b) / axis.vencCmS;
-          const std::complex<double> encoded = std::polar(m, phi) + noise();
+          const std::complex<double> encoded =
+              std::polar(m, phi) + std::polar(folded, foldedPhase[idx][e]) + noise();
           const std::complex<double> difference = encoded * std::conj(reference);
           const double measured =
               std::abs(difference) > 0.0 ? wrapPhase(std::arg(difference)) : 0.0;

@@ -53,7 +53,13 @@ nlohmann::json correctionReport(const CaseParameters& p, const preprocess::Corre
        {{"L", fit.coefficientsCmS[0]},
         {"P", fit.coefficientsCmS[1]},
         {"S", fit.coefficientsCmS[2]}}},
-      {"static_mask", {{"voxels", fit.staticVoxels}, {"fraction_of_fov", fit.staticFraction}}},
+      {"static_mask",
+       {{"voxels", fit.staticVoxels},
+        {"fraction_of_fov", fit.staticFraction},
+        {"rejected_by_robust_fit", fit.rejectedVoxels}}},
+      // Gatehouse et al. (JCMR 2005): background offsets up to 0.6 cm/s are acceptable for flow
+      // quantification; the residual here is the fit's noise, not its bias.
+      {"acceptable_offset_cm_per_s", 0.6},
       {"residual_rms_cm_per_s",
        {{"L", fit.residualRmsCmS[0]}, {"P", fit.residualRmsCmS[1]}, {"S", fit.residualRmsCmS[2]}}},
       {"seconds", report.eddySeconds}};

@@ -67,10 +67,11 @@ std::optional<double> neighbourMedian(const VolumeGeometry& g,
 }
 
 // Calls visit(index, own value, median of the neighbours' values) for every masked voxel of every
-// frame with at least 3 masked neighbours, in parallel over (frame, slice). Values are p + 2 n.
-template <typename Visit>
+// frame that `consider(index)` accepts and that has at least 3 masked neighbours, in parallel
+// over (frame, slice). Values are p + 2 n.
+template <typename Consider, typename Visit>
 void forEachNeighbourMedian(const Component4D& c, const std::vector<std::uint8_t>& mask,
-                            const Visit& visit) {
+                            const Consider& consider, const Visit& visit) {
   const auto& g = *c.grid;
   const std::size_t voxels = g.voxelCount();
   const auto& p = *c.p;
@@ -82,7 +83,7 @@ void forEachNeighbourMedian(const Component4D& c, const std::vector<std::uint8_t
     for (int y = 0; y < g.size[1]; ++y) {
       for (int x = 0; x < g.size[0]; ++x) {
         const std::size_t v = g.linearIndex(x, y, z);
-        if (!mask[v]) continue;
+        if (!mask[v] || !consider(base + v)) continue;
         const double own = value(v);
         if (const auto median = neighbourMedian(g, mask, x, y, z, own, value))
           visit(base + v, own, *median);
@@ -96,7 +97,8 @@ void forEachNeighbourMedian(const Component4D& c, const std::vector<std::uint8_t
 void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& mask) {
   auto& n = *c.n;
   std::vector<std::int8_t> delta(n.size(), 0);
-  forEachNeighbourMedian(c, mask, [&](std::size_t i, double own, double median) {
+  auto everyVoxel = [](std::size_t) { return true; };
+  forEachNeighbourMedian(c, mask, everyVoxel, [&](std::size_t i, double own, double median) {
     const double difference = own - median;
     if (std::abs(difference) > 1.0)
       delta[i] = static_cast<std::int8_t>(-std::lround(difference / 2.0));
@@ -110,8 +112,8 @@ void revertSpatialOutliers(const Component4D& c, const std::vector<std::int8_t>&
   const auto& p = *c.p;
   auto& n = *c.n;
   std::vector<std::uint8_t> revert(n.size(), 0);
-  forEachNeighbourMedian(c, mask, [&](std::size_t i, double own, double median) {
-    if (n[i] == before[i]) return;
+  auto changed = [&](std::size_t i) { return n[i] != before[i]; };
+  forEachNeighbourMedian(c, mask, changed, [&](std::size_t i, double own, double median) {
     const double earlier = p[i] + 2.0 * before[i];
     revert[i] = std::abs(own - median) > 1.0 && std::abs(earlier - median) < std::abs(own - median);
   });

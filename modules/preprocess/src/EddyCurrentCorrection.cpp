@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "RobustFit.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/ParallelFor.h"
 
@@ -12,20 +13,86 @@ namespace {
 
 constexpr std::size_t kVoxelsPerCoefficient = 50;
 constexpr double kMaxCondition = 1e10;  // of the Gram matrix; double precision keeps ~6 digits
-constexpr int kRobustPasses = 5;
 
-double medianOf(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
+// Static voxels that follow another background (a fold-over band: tissue from beyond the field
+// of view, with that place's background phase) can be a third of the mask, and each voxel's
+// time-averaged velocity is too noisy (about 2 cm/s at tissue SNR 7.5 and 20 frames) to tell
+// them from the rest one by one: their offset is spatially coherent, though. So the rows are
+// averaged over blocks of kBlockVoxels^3 voxels (noise / 8 for a full block), the blocks are
+// fitted robustly (src/RobustFit.h: trimmed squares, then bisquare weights), and every voxel of a
+// block the fit rejects is left out of the final least-squares fit. Returns 1 (kept) or 0 per row.
+constexpr int kBlockVoxels = 4;
+constexpr std::size_t kMinVoxelsPerBlock = 8;  // blocks with fewer are kept unjudged
+constexpr int kFringePasses = 2;
 
-// Weighted least squares through the normal equations (A^T W A) c = A^T W b, solved by LDLT.
-Eigen::VectorXd solveWeighted(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
-                              const Eigen::VectorXd& w) {
-  const Eigen::MatrixXd gram = a.transpose() * w.asDiagonal() * a;
-  return gram.ldlt().solve(a.transpose() * w.cwiseProduct(b));
+Eigen::VectorXd blocksThatAgree(const VolumeGeometry& g, const std::vector<std::size_t>& voxels,
+                                const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  const std::array<int, 3> blocks = {(g.size[0] + kBlockVoxels - 1) / kBlockVoxels,
+                                     (g.size[1] + kBlockVoxels - 1) / kBlockVoxels,
+                                     (g.size[2] + kBlockVoxels - 1) / kBlockVoxels};
+  auto blockOf = [&](std::size_t v) {
+    const auto i = static_cast<int>(v % g.size[0]);
+    const auto j = static_cast<int>((v / g.size[0]) % g.size[1]);
+    const auto k = static_cast<int>(v / (static_cast<std::size_t>(g.size[0]) * g.size[1]));
+    return static_cast<std::size_t>((k / kBlockVoxels * blocks[1] + j / kBlockVoxels) * blocks[0] +
+                                    i / kBlockVoxels);
+  };
+  const std::size_t blockCount = static_cast<std::size_t>(blocks[0]) * blocks[1] * blocks[2];
+  std::vector<std::size_t> members(blockCount, 0);
+  for (std::size_t v : voxels) ++members[blockOf(v)];
+  std::vector<Eigen::Index> row(blockCount, -1);  // block -> row of the block system
+  Eigen::Index rows = 0;
+  for (std::size_t q = 0; q < blockCount; ++q)
+    if (members[q] >= kMinVoxelsPerBlock) row[q] = rows++;
+  Eigen::VectorXd keep = Eigen::VectorXd::Ones(a.rows());
+  if (rows < 2 * a.cols()) return keep;  // too few blocks to judge: nothing is left out
+  Eigen::MatrixXd blockA = Eigen::MatrixXd::Zero(rows, a.cols());
+  Eigen::MatrixXd blockB = Eigen::MatrixXd::Zero(rows, b.cols());
+  for (std::size_t r = 0; r < voxels.size(); ++r) {
+    const std::size_t q = blockOf(voxels[r]);
+    if (row[q] < 0) continue;
+    const auto weight = 1.0 / static_cast<double>(members[q]);
+    blockA.row(row[q]) += weight * a.row(static_cast<Eigen::Index>(r));
+    blockB.row(row[q]) += weight * b.row(static_cast<Eigen::Index>(r));
+  }
+  // Scaled by sqrt(members): a block mean's noise falls with its size, and the robust fit needs
+  // rows of equal noise (else small blocks at the edges, which steer the fit most, go first).
+  for (std::size_t q = 0; q < blockCount; ++q) {
+    if (row[q] < 0) continue;
+    const double scale = std::sqrt(static_cast<double>(members[q]));
+    blockA.row(row[q]) *= scale;
+    blockB.row(row[q]) *= scale;
+  }
+  const detail::RobustFitResult robust = detail::robustLeastSquares(blockA, blockB);
+  std::vector<std::uint8_t> rejected(blockCount, 0);
+  for (std::size_t q = 0; q < blockCount; ++q)
+    rejected[q] = row[q] >= 0 && robust.weights[row[q]] == 0.0;
+  // A band's offset fades towards its inner edge, where single blocks pass the test: a judged
+  // block next to two or more rejected ones goes too (kFringePasses times). Isolated rejections
+  // (noise) spread no further.
+  for (int pass = 0; pass < kFringePasses; ++pass) {
+    std::vector<std::uint8_t> grown = rejected;
+    for (int k = 0; k < blocks[2]; ++k)
+      for (int j = 0; j < blocks[1]; ++j)
+        for (int i = 0; i < blocks[0]; ++i) {
+          const auto q = static_cast<std::size_t>((k * blocks[1] + j) * blocks[0] + i);
+          if (rejected[q] || row[q] < 0) continue;
+          int near = 0;
+          const int steps[6][3] = {{-1, 0, 0}, {1, 0, 0},  {0, -1, 0},
+                                   {0, 1, 0},  {0, 0, -1}, {0, 0, 1}};
+          for (const auto& d : steps) {
+            const int x = i + d[0], y = j + d[1], z = k + d[2];
+            if (x < 0 || y < 0 || z < 0 || x >= blocks[0] || y >= blocks[1] || z >= blocks[2])
+              continue;
+            near += rejected[static_cast<std::size_t>((z * blocks[1] + y) * blocks[0] + x)];
+          }
+          grown[q] = near >= 2;
+        }
+    rejected.swap(grown);
+  }
+  for (std::size_t r = 0; r < voxels.size(); ++r)
+    if (rejected[blockOf(voxels[r])]) keep[static_cast<Eigen::Index>(r)] = 0.0;
+  return keep;
 }
 
 }  // namespace
@@ -108,27 +175,26 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
                      std::to_string(terms) + " coefficients; use a lower --eddy-order");
   }
 
-  for (int c = 0; c < 3; ++c) {
-    progress.throwIfCancelled();
-    progress.report("fitting eddy currents", (c + 1) / 4.0);
-    Eigen::VectorXd w = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(n));
-    Eigen::VectorXd coefficients = solveWeighted(a, b.col(c), w);
-    for (int pass = 0; o.robust && pass < kRobustPasses; ++pass) {
-      // Tukey bisquare weights with the scale from the median absolute residual.
-      const Eigen::VectorXd residual = b.col(c) - a * coefficients;
-      std::vector<double> absolute(residual.data(), residual.data() + residual.size());
-      for (double& x : absolute) x = std::abs(x);
-      const double cutoff = 4.685 * 1.4826 * std::max(medianOf(absolute), 1e-9);
-      for (Eigen::Index r = 0; r < residual.size(); ++r) {
-        const double u = residual[r] / cutoff;
-        w[r] = std::abs(u) < 1.0 ? (1.0 - u * u) * (1.0 - u * u) : 0.0;
-      }
-      coefficients = solveWeighted(a, b.col(c), w);
-    }
-    fit.coefficientsCmS[c].assign(coefficients.data(), coefficients.data() + coefficients.size());
-    fit.residualRmsCmS[c] =
-        std::sqrt((b.col(c) - a * coefficients).squaredNorm() / static_cast<double>(n));
+  progress.throwIfCancelled();
+  progress.report("fitting eddy currents", 0.5);
+  Eigen::VectorXd keep = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(n));
+  if (o.robust) {
+    keep = blocksThatAgree(g, voxels, a, b);
+    fit.rejectedVoxels = static_cast<std::size_t>((keep.array() == 0.0).count());
   }
+  const Eigen::MatrixXd coefficients = detail::weightedLeastSquares(a, b, keep);
+  const double kept = std::max(keep.sum(), 1.0);
+  for (int c = 0; c < 3; ++c) {
+    const Eigen::VectorXd column = coefficients.col(c);
+    fit.coefficientsCmS[c].assign(column.data(), column.data() + column.size());
+    fit.residualRmsCmS[c] =
+        std::sqrt((b.col(c) - a * column).cwiseProduct(keep).squaredNorm() / kept);
+  }
+  // The mask says what the fit used.
+  for (std::size_t r = 0; r < n; ++r)
+    if (keep[static_cast<Eigen::Index>(r)] == 0.0) fit.staticMask[voxels[r]] = 0;
+  fit.staticVoxels -= fit.rejectedVoxels;
+  fit.staticFraction = static_cast<double>(fit.staticVoxels) / static_cast<double>(g.voxelCount());
   progress.report("fitting eddy currents", 1.0);
   return fit;
 }

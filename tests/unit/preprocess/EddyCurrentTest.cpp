@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -13,12 +14,15 @@ using namespace flowlens;
 
 namespace {
 
-// RMS over the lumen (all voxels of the vessel) of true minus estimated background, cm/s,
-// taking every component.
-double lumenBackgroundRms(const phantom::SimulatedAcquisition& acq,
-                          const preprocess::EddyFit& fit) {
+// RMS and largest |value| over the lumen (all voxels of the vessel) of true minus estimated
+// background, cm/s, taking every component.
+struct OffsetError {
+  double rms = 0.0, max = 0.0;
+};
+OffsetError lumenBackgroundError(const phantom::SimulatedAcquisition& acq,
+                                 const preprocess::EddyFit& fit) {
   const auto& g = acq.geometry;
-  double sum = 0.0;
+  double sum = 0.0, largest = 0.0;
   std::size_t n = 0;
   for (int k = 0; k < g.size[2]; ++k) {
     for (int j = 0; j < g.size[1]; ++j) {
@@ -29,50 +33,71 @@ double lumenBackgroundRms(const phantom::SimulatedAcquisition& acq,
         for (int c = 0; c < 3; ++c) {
           const double d = acq.backgroundVelocityCmS[c][v] - estimated[c];
           sum += d * d;
+          largest = std::max(largest, std::abs(d));
           ++n;
         }
       }
     }
   }
-  return std::sqrt(sum / static_cast<double>(n));
+  return {std::sqrt(sum / static_cast<double>(n)), largest};
+}
+
+double lumenBackgroundRms(const phantom::SimulatedAcquisition& acq,
+                          const preprocess::EddyFit& fit) {
+  return lumenBackgroundError(acq, fit).rms;
 }
 
 // A clinical field of view (326 x 245 x 57 mm, 20 frames) at coarse voxels: the fit's noise
 // depends on how much static tissue surrounds the vessel, which a small test grid lacks
 // (on 52 x 72 x 14 voxels of 2 mm an order-3 fit leaves 0.29 cm/s; here 0.03).
-test::SmallStudySpec eddySpec(int order, double amplitude) {
+test::SmallStudySpec eddySpec(int order, double amplitude, int foldOverRows = 0) {
   auto spec = test::unwrapSpec("aorta", 100.0 / 150.0, 15.0);  // VENC 150, peak 100: no wrap
   spec.size = {96, 72, 26};
   spec.spacingMm = {3.4, 3.4, 2.2};
   spec.frames = 20;
   spec.eddyOrder = order;
   spec.eddyAmplitudeCmS = amplitude;
+  spec.foldOverRows = foldOverRows;
   return spec;
 }
 
 struct EddyCase {
   int order;
   double amplitude;
+  int foldOverRows = 0;
 };
 
 class EddyGoal : public ::testing::TestWithParam<EddyCase> {};
 
 }  // namespace
 
-// The issue's goal: background error in the vessel RMS <= 0.2 cm/s at VENC 150, SNR 15, for
-// orders 1 to 3 and 0.5 to 5 cm/s (clinical acceptability: 0.6 cm/s).
+// The goal (issues 4 and 11): background error in the vessel RMS <= 0.05 cm/s at VENC 150,
+// SNR 15, for orders 1 to 3 and 0.5 to 5 cm/s, and with a fold-over band (12 of 72 rows of
+// tissue from beyond the field of view, with that place's background) largest error <= 0.15 cm/s
+// and the band left out of the fit (clinical acceptability: 0.6 cm/s, Gatehouse 2005).
 TEST_P(EddyGoal, BackgroundInTheVesselIsRecovered) {
   const auto c = GetParam();
-  const auto acq = test::simulateSmallStudy(eddySpec(c.order, c.amplitude));
+  const auto acq = test::simulateSmallStudy(eddySpec(c.order, c.amplitude, c.foldOverRows));
   FlowSeries s = test::toFlowSeries(acq);
   preprocess::EddyOptions options;
   options.order = c.order;
   const auto fit = preprocess::fitEddyCurrents(s, options);
-  const double rms = lumenBackgroundRms(acq, fit);
+  const auto error = lumenBackgroundError(acq, fit);
   std::cout << "[ score    ] order " << c.order << ", amplitude " << c.amplitude
-            << " cm/s: lumen RMS " << rms << " cm/s, static " << 100 * fit.staticFraction
-            << " % of the FOV\n";
-  EXPECT_LE(rms, 0.2);
+            << " cm/s, fold-over rows " << c.foldOverRows << ": lumen RMS " << error.rms << " max "
+            << error.max << " cm/s, static " << 100 * fit.staticFraction << " % of the FOV\n";
+  EXPECT_LE(error.rms, 0.05);
+  if (c.foldOverRows > 0) {
+    EXPECT_LE(error.max, 0.15);
+    // The band is what the robust fit leaves out.
+    std::size_t band = 0;
+    for (std::size_t v = 0; v < acq.foldedOver.size(); ++v) band += acq.foldedOver[v];
+    EXPECT_GE(fit.rejectedVoxels, band * 9 / 10);
+    std::size_t bandUsed = 0;
+    for (std::size_t v = 0; v < acq.foldedOver.size(); ++v)
+      bandUsed += fit.staticMask[v] && acq.foldedOver[v];
+    EXPECT_LT(bandUsed, band / 20);
+  }
   // The static mask holds (almost) no blood.
   std::size_t bloodInMask = 0;
   for (std::size_t v = 0; v < fit.staticMask.size(); ++v) {
@@ -84,11 +109,15 @@ TEST_P(EddyGoal, BackgroundInTheVesselIsRecovered) {
 
 INSTANTIATE_TEST_SUITE_P(OrdersAndAmplitudes, EddyGoal,
                          ::testing::Values(EddyCase{1, 0.5}, EddyCase{1, 5.0}, EddyCase{2, 0.5},
-                                           EddyCase{2, 5.0}, EddyCase{3, 0.5}, EddyCase{3, 5.0}),
+                                           EddyCase{2, 5.0}, EddyCase{3, 0.5}, EddyCase{3, 5.0},
+                                           EddyCase{2, 3.6, 12}, EddyCase{1, 3.6, 12}),
                          [](const auto& testInfo) {
                            return "order" + std::to_string(testInfo.param.order) + "_" +
                                   std::to_string(static_cast<int>(testInfo.param.amplitude * 10)) +
-                                  "tenths";
+                                  "tenths" +
+                                  (testInfo.param.foldOverRows
+                                       ? "_foldover" + std::to_string(testInfo.param.foldOverRows)
+                                       : "");
                          });
 
 TEST(EddyCurrents, NoiselessBackgroundIsRecoveredExactlyAndSubtracted) {

@@ -26,6 +26,10 @@ struct AcquisitionParams {
   EddyCurrentField background;  // added to the velocity before encoding; disabled by default
   double bloodSignal = 1.0;
   double tissueSignal = 0.5;
+  // Wrap-around (fold-over) in the phase-encoding direction j: the first foldOverRows rows also
+  // hold the signal of static tissue one field of view further along j (beyond the far edge),
+  // magnitude tissueSignal, with the background phase of where that tissue really is. 0: none.
+  int foldOverRows = 0;
 };
 
 // What the scanner measured plus the ground truth it was made from.
@@ -41,6 +45,7 @@ struct SimulatedAcquisition {
   std::vector<std::array<std::vector<float>, 3>> trueVelocityCmS;  // [frame][L,P,S][voxel]
   std::array<std::vector<float>, 3> backgroundVelocityCmS;         // [L,P,S][voxel]
   std::vector<std::uint8_t> tissueClass;                           // TissueClass per voxel
+  std::vector<std::uint8_t> foldedOver;  // 1 where folded-over signal was added (truth)
 };
 
 // Simulates the acquisition. Per voxel and frame: true velocity v (voxel centre, phase f/frames),

@@ -38,7 +38,9 @@ std::vector<std::uint8_t> staticTissueMask(const FlowSeries& series,
 
 struct EddyOptions {
   int order = 1;       // 0 to 3
-  bool robust = true;  // iteratively reweighted refit (Tukey bisquare), 5 passes
+  // Least trimmed squares, then Tukey bisquare reweighting (src/RobustFit.h): static voxels that
+  // follow another background (a fold-over band) get weight 0. false: plain least squares.
+  bool robust = true;
   StaticMaskOptions mask;
 };
 
@@ -49,10 +51,12 @@ struct EddyFit {
   NormalisedFrame frame;
   std::vector<std::array<int, 3>> exponents;
   std::array<std::vector<double>, 3> coefficientsCmS;
-  std::vector<std::uint8_t> staticMask;
-  std::size_t staticVoxels = 0;
+  std::vector<std::uint8_t> staticMask;  // the static voxels the fit used
+  std::size_t staticVoxels = 0;          // in staticMask
+  std::size_t rejectedVoxels = 0;        // static-tissue voxels the robust fit left out
   double staticFraction = 0.0;             // of all voxels of the field of view
-  std::array<double, 3> residualRmsCmS{};  // time-averaged static velocity minus the fit
+  std::array<double, 3> residualRmsCmS{};  // time-averaged static velocity minus the fit, over
+                                           // the voxels used
   Eigen::Vector3d backgroundAt(const Eigen::Vector3d& lps) const;
 };
 
