@@ -89,6 +89,7 @@ int runPhantom(const std::vector<std::string>& argv) {
   params.rrIntervalMs = args.number("rr-interval", 1000.0, 1, 100000);
   params.snr = args.number("snr", 15.0, 0, 1e6);
   params.seed = seed;
+  params.foldOverRows = args.integer("fold-over-rows", 0, 0, static_cast<int>(size[1]) / 2);
   params.encoding = dicom::encodingAxesFor(style, params.geometry, venc);
   if (eddyOrder >= 0) {
     params.background =
@@ -131,6 +132,7 @@ int runPhantom(const std::vector<std::string>& argv) {
       {"encoding", encoding},
       {"peak_speed_cm_per_s", peak},
       {"snr", params.snr},
+      {"fold_over_rows", params.foldOverRows},
       {"velocity_noise_sigma_cm_per_s", sigmaV},
       {"eddy_order", eddyOrder},
       {"eddy_amplitude_cm_per_s", eddyOrder >= 0 ? eddyAmplitude : 0.0},

@@ -23,7 +23,8 @@ commands:
           [--size 192x144x26] [--spacing 1.7x1.7x2.2 (mm)] [--frames 20]
           [--orientation sagittal|coronal|axial] [--tilt-deg 0,0,0 (about L,P,S)]
           [--venc 150 (cm/s)] [--peak-velocity 120 (cm/s)] [--snr 15 (0: noiseless)]
-          [--eddy-order -1..3] [--eddy-amplitude 2 (cm/s)] [--seed 1] [--rr-interval 1000 (ms)]
+          [--eddy-order -1..3] [--eddy-amplitude 2 (cm/s)] [--fold-over-rows 0] [--seed 1]
+          [--rr-interval 1000 (ms)]
           [--quiet]
       writes DIR/dicom (the study), DIR/truth (ground truth .vti) and DIR/phantom.json
   info DIR [--json] [--quiet] [--venc V | VL,VP,VS (cm/s)] [--permute S,P,L] [--flip L,P,S]

@@ -37,7 +37,7 @@ std::vector<std::uint8_t> staticTissueMask(const FlowSeries& series,
                                            const StaticMaskOptions& options);
 
 struct EddyOptions {
-  int order = 1;       // 0 to 3
+  int order = 1;  // 0 to 3
   // Least trimmed squares, then Tukey bisquare reweighting (src/RobustFit.h): static voxels that
   // follow another background (a fold-over band) get weight 0. false: plain least squares.
   bool robust = true;
@@ -51,9 +51,9 @@ struct EddyFit {
   NormalisedFrame frame;
   std::vector<std::array<int, 3>> exponents;
   std::array<std::vector<double>, 3> coefficientsCmS;
-  std::vector<std::uint8_t> staticMask;  // the static voxels the fit used
-  std::size_t staticVoxels = 0;          // in staticMask
-  std::size_t rejectedVoxels = 0;        // static-tissue voxels the robust fit left out
+  std::vector<std::uint8_t> staticMask;    // the static voxels the fit used
+  std::size_t staticVoxels = 0;            // in staticMask
+  std::size_t rejectedVoxels = 0;          // static-tissue voxels the robust fit left out
   double staticFraction = 0.0;             // of all voxels of the field of view
   std::array<double, 3> residualRmsCmS{};  // time-averaged static velocity minus the fit, over
                                            // the voxels used
