@@ -23,7 +23,8 @@ inline const std::map<std::string, CommandOptions>& commandOptions() {
   static const std::map<std::string, CommandOptions> table = {
       {"phantom",
        {{"out", "style", "variant", "shape", "size", "spacing", "frames", "orientation", "tilt-deg",
-         "venc", "peak-velocity", "snr", "eddy-order", "eddy-amplitude", "fold-over-rows", "seed", "rr-interval"},
+         "venc", "peak-velocity", "snr", "eddy-order", "eddy-amplitude", "fold-over-rows", "seed",
+         "rr-interval"},
         {"quiet"}}},
       {"info", {importValues, {"json", "quiet", "strict-encoding"}}},
       {"import", {with(importValues, {"out"}), {"quiet", "strict-encoding"}}},
