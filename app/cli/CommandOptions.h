@@ -25,7 +25,7 @@ inline const std::map<std::string, CommandOptions>& commandOptions() {
        {{"out", "style", "variant", "shape", "size", "spacing", "frames", "orientation", "tilt-deg",
          "venc", "peak-velocity", "snr", "eddy-order", "eddy-amplitude", "fold-over-rows", "seed",
          "rr-interval"},
-        {"quiet"}}},
+        {"quiet", "no-air"}}},
       {"info", {importValues, {"json", "quiet", "strict-encoding"}}},
       {"import", {with(importValues, {"out"}), {"quiet", "strict-encoding"}}},
       {"process",

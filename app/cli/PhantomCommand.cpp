@@ -97,7 +97,7 @@ int runPhantom(const std::vector<std::string>& argv) {
   }
   auto flow = phantom::makePhantom(shape, peak);
   flow->setCentre(centre);
-  flow->setBodySemiAxes(phantom::bodySemiAxesFor(params.geometry));
+  flow->setBodySemiAxes(phantom::bodySemiAxesFor(params.geometry, args.has("no-air")));
 
   const Progress progress = makeProgressLine(args.has("quiet"));
   const auto acquisition = phantom::simulateAcquisition(*flow, params, progress);
@@ -133,6 +133,7 @@ int runPhantom(const std::vector<std::string>& argv) {
       {"peak_speed_cm_per_s", peak},
       {"snr", params.snr},
       {"fold_over_rows", params.foldOverRows},
+      {"air_around_body", !args.has("no-air")},
       {"velocity_noise_sigma_cm_per_s", sigmaV},
       {"eddy_order", eddyOrder},
       {"eddy_amplitude_cm_per_s", eddyOrder >= 0 ? eddyAmplitude : 0.0},

@@ -24,7 +24,7 @@ commands:
           [--orientation sagittal|coronal|axial] [--tilt-deg 0,0,0 (about L,P,S)]
           [--venc 150 (cm/s)] [--peak-velocity 120 (cm/s)] [--snr 15 (0: noiseless)]
           [--eddy-order -1..3] [--eddy-amplitude 2 (cm/s)] [--fold-over-rows 0] [--seed 1]
-          [--rr-interval 1000 (ms)]
+          [--rr-interval 1000 (ms)] [--no-air]
           [--quiet]
       writes DIR/dicom (the study), DIR/truth (ground truth .vti) and DIR/phantom.json
   info DIR [--json] [--quiet] [--venc V | VL,VP,VS (cm/s)] [--permute S,P,L] [--flip L,P,S]

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -43,6 +44,27 @@ std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
 // The ascending leg of the arch phantom: the CLI centres it at (4, -12, 20) LPS; the leg runs
 // along S at P = centre - 35 mm (docs/phantoms.md), tube radius 11 mm.
 const char* kAscendingPlane = "4,-47,20,0,0,1,14";
+
+// The stroke volume (ml) through the ascending plane from a phantom case's true velocity in its
+// true lumen.
+double trueStrokeVolumeMl(const fs::path& caseDir) {
+  const auto lumen = io::readVti(caseDir / "truth" / "static.vti").array("lumen_mask")[0];
+  std::vector<std::uint8_t> lumenMask(lumen.size());
+  for (std::size_t n = 0; n < lumen.size(); ++n) lumenMask[n] = lumen[n] != 0.0f;
+  FlowSeries truth;
+  const auto entries = io::readPvd(caseDir / "truth" / "truth.pvd");
+  for (std::size_t f = 0; f < entries.size(); ++f) {
+    const auto vti = io::readVti(caseDir / "truth" / entries[f].relativeFile);
+    if (f == 0) truth.allocate(vti.geometry, entries.size());
+    truth.triggerTimesMs[f] = entries[f].time;
+    const auto& v = vti.array("velocity_true");
+    for (int c = 0; c < 3; ++c) truth.velocityCmS[f][c].assign(v[c].begin(), v[c].end());
+  }
+  return analysis::flowThroughPlane(
+             truth, {Eigen::Vector3d(4, -47, 20), Eigen::Vector3d::UnitZ(), 14.0, &lumenMask},
+             1000.0)
+      .strokeVolumeMl;
+}
 
 // One phantom case shared by the tests (sagittal 64 x 80 x 16 at 2 mm, 12 frames, SNR 15).
 class ProcessPipeline : public ::testing::Test {
@@ -128,13 +150,12 @@ TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
   double energy = 0.0;
   for (double e : metrics["flow"]["kinetic_energy_mJ_per_frame"]) energy += e;
   EXPECT_NEAR(energy, trueEnergy, 0.12 * trueEnergy);
-  std::vector<std::uint8_t> lumenMask(lumen.size());
-  for (std::size_t n = 0; n < lumen.size(); ++n) lumenMask[n] = lumen[n] != 0.0f;
-  const auto trueFlow = analysis::flowThroughPlane(
-      truth, {Eigen::Vector3d(4, -47, 20), Eigen::Vector3d::UnitZ(), 14.0, &lumenMask}, 1000.0);
+  const double trueStroke = trueStrokeVolumeMl(*dir_ / "case");
   const double strokeVolume = metrics["flow"]["planes"][0]["stroke_volume_ml"].get<double>();
-  EXPECT_GT(trueFlow.strokeVolumeMl, 10.0);  // the plane does cut the ascending leg
-  EXPECT_NEAR(strokeVolume, trueFlow.strokeVolumeMl, 0.05 * trueFlow.strokeVolumeMl);
+  EXPECT_GT(trueStroke, 10.0);  // the plane does cut the ascending leg
+  EXPECT_NEAR(strokeVolume, trueStroke, 0.05 * trueStroke);
+  const auto segmentationReport = readJson(out / "segmentation.json");
+  EXPECT_EQ(segmentationReport["noise_source"], "air");
 
   // curves.csv: one row per frame, and its vortex volume is the sum of vortex_regions.csv.
   const auto curves = readCsv(out / "curves.csv");
@@ -293,4 +314,37 @@ TEST_F(ProcessPipeline, BadParametersFailCleanlyAndTheLastStageOptionStopsEarly)
   const auto metrics = readJson(*dir_ / "early" / "metrics.json");
   EXPECT_FALSE(metrics.contains("vortices"));
   EXPECT_EQ(readJson(*dir_ / "early" / "parameters.json")["last_stage"], "correction");
+}
+
+// A field of view filled with tissue (no air): the noise is measured from the tissue's magnitude
+// over time, the noise-referenced PCMRA threshold still applies (it used to fall back to Otsu,
+// which cut the slow wall ring: 45.8 ml against the truth's 52 here), and the stroke volume
+// through the plane stays within 5 % of the truth.
+TEST(ProcessPipelineWithoutAir, SegmentationAndStrokeVolumeNeedNoAir) {
+  test::TempDir dir("no_air");
+  std::string log;
+  ASSERT_EQ(cli("phantom --out " + (dir / "case").string() +
+                    " --size 64x80x16 --spacing 2x2x2 --frames 12 --venc 150"
+                    " --peak-velocity 120 --snr 15 --eddy-order 1 --no-air --quiet",
+                &log),
+            0)
+      << log;
+  const auto lumen = io::readVti(dir / "case" / "truth" / "static.vti").array("tissue_class")[0];
+  ASSERT_EQ(std::count(lumen.begin(), lumen.end(), 0.0f), 0) << "the phantom still has air";
+  const fs::path out = dir / "out";
+  ASSERT_EQ(cli("process " + (dir / "case" / "dicom").string() + " --out " + out.string() +
+                    " --plane " + kAscendingPlane + " --no-cache --quiet",
+                &log),
+            0)
+      << log;
+  const auto segmentationReport = readJson(out / "segmentation.json");
+  EXPECT_EQ(segmentationReport["noise_source"], "tissue temporal spread");
+  EXPECT_EQ(segmentationReport["threshold_used"], "as asked");
+  // sigma of the complex images: blood 1000 scanner units at SNR 15.
+  EXPECT_NEAR(segmentationReport["noise_sigma_magnitude_units"].get<double>(), 1000.0 / 15.0,
+              0.08 * 1000.0 / 15.0);
+  const double trueStroke = trueStrokeVolumeMl(dir / "case");
+  const double strokeVolume =
+      readJson(out / "metrics.json")["flow"]["planes"][0]["stroke_volume_ml"].get<double>();
+  EXPECT_NEAR(strokeVolume, trueStroke, 0.05 * trueStroke);
 }

@@ -65,9 +65,9 @@ Eigen::Matrix3d standardOrientation(const std::string& name) {
   return m;
 }
 
-Eigen::Vector3d bodySemiAxesFor(const VolumeGeometry& grid) {
+Eigen::Vector3d bodySemiAxesFor(const VolumeGeometry& grid, bool fillFieldOfView) {
   const auto [lo, hi] = grid.boundingBoxLps();
-  return (0.45 * (hi - lo)).cwiseMax(Eigen::Vector3d::Constant(1.0));
+  return ((fillFieldOfView ? 1.0 : 0.45) * (hi - lo)).cwiseMax(Eigen::Vector3d::Constant(1.0));
 }
 
 SimulatedAcquisition simulateAcquisition(const FlowPhantom& phantom,

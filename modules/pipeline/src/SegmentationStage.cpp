@@ -34,7 +34,9 @@ VesselResult segmentationStage(const FlowSeries& corrected, const std::string& c
                          {"parameters", sectionJson(p, "segmentation")},
                          {"threshold_used", seg.methodUsed == p.segmentation.method
                                                 ? "as asked"
-                                                : "otsu (no air to measure noise)"},
+                                                : "otsu (noise could not be measured)"},
+                         {"noise_sigma_magnitude_units", seg.noiseSigma},
+                         {"noise_source", seg.noiseSource},
                          {"threshold_pcmra", seg.threshold},
                          {"vessel_voxels", seg.voxels},
                          {"vessel_volume_ml", static_cast<double>(seg.voxels) * voxelMl},

@@ -6,6 +6,30 @@
 #include "flowlens/core/ParallelFor.h"
 
 namespace flowlens::preprocess {
+namespace {
+
+constexpr std::size_t kMinVoxels = 1000;  // for either estimate
+constexpr double kSteadyRatio = 5.0;      // mean / sigma of the brighter half, without air
+
+double median(std::vector<float> values) {
+  auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
+
+}  // namespace
+
+const char* noiseSourceName(NoiseSource source) {
+  switch (source) {
+    case NoiseSource::Air:
+      return "air";
+    case NoiseSource::TissueTemporalSpread:
+      return "tissue temporal spread";
+    case NoiseSource::None:
+      return "none";
+  }
+  return "none";
+}
 
 MagnitudeStatistics magnitudeStatistics(const FlowSeries& s) {
   const std::size_t n = s.geometry.voxelCount();
@@ -36,10 +60,26 @@ MagnitudeStatistics magnitudeStatistics(const FlowSeries& s) {
       if (ratio > 1.5 && ratio < 2.4) noiseMeans.push_back(out.mean[v]);
     }
   }
-  if (noiseMeans.size() >= 1000) {
-    auto mid = noiseMeans.begin() + static_cast<std::ptrdiff_t>(noiseMeans.size() / 2);
-    std::nth_element(noiseMeans.begin(), mid, noiseMeans.end());
-    out.noiseSigma = *mid / 1.2533;
+  if (noiseMeans.size() >= kMinVoxels) {
+    out.noiseSigma = median(noiseMeans) / 1.2533;
+    out.noiseSource = NoiseSource::Air;
+    return out;
+  }
+  if (s.frameCount() < 2) return out;
+  // The brighter half of the voxels, chosen by their mean alone: choosing by mean / deviation
+  // would keep the voxels whose deviation came out low by chance and bias sigma down.
+  const double brightHalf = median(out.mean);
+  std::vector<float> deviations;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (out.mean[v] >= brightHalf && out.mean[v] > 0.0f) deviations.push_back(out.deviation[v]);
+  }
+  if (deviations.size() < kMinVoxels) return out;
+  // deviation is the population deviation over the frames: sqrt(N / (N - 1)) unbiases it.
+  const double sigma = median(deviations) * std::sqrt(frames / (frames - 1.0));
+  // Only where those voxels are well above the noise is their magnitude Gaussian with that sigma.
+  if (brightHalf > kSteadyRatio * sigma) {
+    out.noiseSigma = sigma;
+    out.noiseSource = NoiseSource::TissueTemporalSpread;
   }
   return out;
 }

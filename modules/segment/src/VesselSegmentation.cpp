@@ -15,6 +15,8 @@ Segmentation segmentVessels(const FlowSeries& s, const SegmentationOptions& o) {
   // Air has a random phase, so its PCMRA can rival blood's: only voxels with signal (above three
   // times the noise floor) take part in the threshold and can be vessel.
   const preprocess::MagnitudeStatistics m = preprocess::magnitudeStatistics(s);
+  out.noiseSigma = m.noiseSigma;
+  out.noiseSource = preprocess::noiseSourceName(m.noiseSource);
   const double signalFloor = 3.0 * m.noiseSigma;
   FloatVolume candidates;
   for (std::size_t v = 0; v < out.pcmra.size(); ++v) {

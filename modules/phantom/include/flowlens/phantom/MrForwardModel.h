@@ -67,7 +67,8 @@ VolumeGeometry centredGrid(const std::array<int, 3>& size, const Eigen::Vector3d
 // "sagittal" (P, towards I, towards R). Throws InputError for another name.
 Eigen::Matrix3d standardOrientation(const std::string& name);
 
-// The ellipsoid that fills 90 % of a grid's LPS bounding box, used as the static body.
-Eigen::Vector3d bodySemiAxesFor(const VolumeGeometry& grid);
+// The ellipsoid used as the static body: 90 % of the grid's LPS bounding box across (air around
+// it), or, with `fillFieldOfView`, twice the box (tissue everywhere: no air to measure noise in).
+Eigen::Vector3d bodySemiAxesFor(const VolumeGeometry& grid, bool fillFieldOfView = false);
 
 }  // namespace flowlens::phantom

@@ -8,15 +8,29 @@
 
 namespace flowlens::preprocess {
 
+// Where the noise level came from.
+enum class NoiseSource {
+  Air,                  // voxels whose magnitude over time is Rayleigh (noise only)
+  TissueTemporalSpread, // no air: the spread over time of the magnitude of the brighter voxels
+  None,                 // neither: too few voxels of either kind
+};
+const char* noiseSourceName(NoiseSource source);  // "air", "tissue temporal spread", "none"
+
 struct MagnitudeStatistics {
   std::vector<float> mean;       // over frames, per voxel
   std::vector<float> deviation;  // standard deviation over frames, per voxel
   double percentile99 = 0.0;     // of the mean
   // Noise standard deviation of each complex image's real (or imaginary) part, in magnitude
-  // units; 0 when the field of view holds too little air to tell (fewer than 1000 voxels).
-  // Noise-only voxels are Rayleigh: mean / deviation = sqrt(pi / (4 - pi)) = 1.91 and
-  // mean = 1.2533 sigma; sigma is the median mean of the voxels that look like that / 1.2533.
+  // units. From air when at least 1000 voxels look like it: noise-only voxels are Rayleigh,
+  // mean / deviation = sqrt(pi / (4 - pi)) = 1.91 and mean = 1.2533 sigma; sigma is the median
+  // mean of those voxels / 1.2533. Without air (a field of view filled with tissue), from the
+  // brighter half of the voxels (by mean): the median of their deviation over time, corrected for
+  // the number of frames, accepted when that half is well above it (median mean > 5 sigma, where
+  // the Rician magnitude is Gaussian with deviation sigma). Static tissue is most of them, so
+  // flow-related changes of the blood's magnitude do not move the median. 0 when neither holds
+  // 1000 voxels (or one frame only).
   double noiseSigma = 0.0;
+  NoiseSource noiseSource = NoiseSource::None;
 };
 
 MagnitudeStatistics magnitudeStatistics(const FlowSeries& series);

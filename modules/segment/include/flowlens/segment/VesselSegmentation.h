@@ -19,8 +19,9 @@ FloatVolume pcmra(const FlowSeries& series, PcmraVariant variant = PcmraVariant:
 enum class ThresholdMethod {
   AboveNoise,     // parameter (default 1.4) times the PCMRA that phase noise alone gives static
                   // tissue: sqrt(6) VENC sigma / pi for Eq. 5 (independent of the magnitude),
-                  // 1.128 sigma for the pseudo-complex difference; sigma from the air (Otsu when
-                  // the field of view has too little air to measure it)
+                  // 1.128 sigma for the pseudo-complex difference; sigma from the air, or
+                  // without air from the tissue's magnitude over time (preprocess/NoiseEstimate.h);
+                  // Otsu only when neither can measure it
   Otsu,           // Otsu over a 256-bin histogram of the voxels with signal
   FractionOfMax,  // parameter: fraction of the maximum (0..1)
   Percentile      // parameter: percentile (0..100)
@@ -42,7 +43,9 @@ struct Segmentation {
   FloatVolume pcmra;
   double threshold = 0.0;
   ThresholdMethod methodUsed = ThresholdMethod::AboveNoise;  // Otsu when AboveNoise had no noise
-  std::vector<std::uint8_t> mask;                            // 1 = vessel
+  double noiseSigma = 0.0;         // of the complex images, magnitude units; 0: not measured
+  std::string noiseSource;         // preprocess::noiseSourceName
+  std::vector<std::uint8_t> mask;  // 1 = vessel
   std::size_t voxels = 0;
 };
 
