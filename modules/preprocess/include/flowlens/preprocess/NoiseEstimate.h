@@ -10,9 +10,9 @@ namespace flowlens::preprocess {
 
 // Where the noise level came from.
 enum class NoiseSource {
-  Air,                  // voxels whose magnitude over time is Rayleigh (noise only)
-  TissueTemporalSpread, // no air: the spread over time of the magnitude of the brighter voxels
-  None,                 // neither: too few voxels of either kind
+  Air,                   // voxels whose magnitude over time is Rayleigh (noise only)
+  TissueTemporalSpread,  // no air: the spread over time of the magnitude of the brighter voxels
+  None,                  // neither: too few voxels of either kind
 };
 const char* noiseSourceName(NoiseSource source);  // "air", "tissue temporal spread", "none"
 
