@@ -15,3 +15,6 @@ target_link_libraries(analysis_stages PRIVATE FlowLens::analysis FlowLens::segme
 add_executable(render_passes render_passes.cpp)
 target_compile_options(render_passes PRIVATE ${FLOWLENS_WARNINGS})
 target_link_libraries(render_passes PRIVATE FlowLens::render FlowLens::io)
+add_executable(correction_table correction_table.cpp)
+target_compile_options(correction_table PRIVATE ${FLOWLENS_WARNINGS})
+target_link_libraries(correction_table PRIVATE FlowLens::preprocess FlowLens::phantom FlowLens::dicom)
