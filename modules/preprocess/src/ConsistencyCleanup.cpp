@@ -38,14 +38,20 @@ void removeTemporalSpikes(const Component4D& c, const std::vector<std::uint8_t>&
 
 namespace {
 
-// The median of the in-mask 6-neighbours' values at one frame (nullopt with fewer than 3). With an
-// even count, of the two middle values the one nearer `own`: at a vessel wall half the
-// neighbours may be faster by more than one VENC (a plug profile), and the wall voxel must then
-// keep its value.
+// The in-mask 6-neighbours' values at one frame: their median, the range they span and how many
+// there are (nullopt with fewer than 3). With an even count, the median is the middle value
+// nearer `own`: at a vessel wall half the neighbours may be faster by more than one VENC (a plug
+// profile), and the wall voxel must then keep its value.
+struct Neighbourhood {
+  double median;
+  double spread;
+  std::size_t count;
+};
+
 template <typename Value>
-std::optional<double> neighbourMedian(const VolumeGeometry& g,
-                                      const std::vector<std::uint8_t>& mask, int x, int y, int z,
-                                      double own, const Value& value) {
+std::optional<Neighbourhood> neighbourMedian(const VolumeGeometry& g,
+                                             const std::vector<std::uint8_t>& mask, int x, int y,
+                                             int z, double own, const Value& value) {
   std::array<double, 6> neighbours{};
   std::size_t count = 0;
   const int offsets[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
@@ -63,10 +69,10 @@ std::optional<double> neighbourMedian(const VolumeGeometry& g,
   double median = neighbours[count / 2];
   if (count % 2 == 0 && std::abs(neighbours[count / 2 - 1] - own) < std::abs(median - own))
     median = neighbours[count / 2 - 1];
-  return median;
+  return Neighbourhood{median, neighbours[count - 1] - neighbours[0], count};
 }
 
-// Calls visit(index, own value, median of the neighbours' values) for every masked voxel of every
+// Calls visit(index, own value, the neighbourhood) for every masked voxel of every
 // frame that `consider(index)` accepts and that has at least 3 masked neighbours, in parallel
 // over (frame, slice). Values are p + 2 n.
 template <typename Consider, typename Visit>
@@ -85,8 +91,8 @@ void forEachNeighbourMedian(const Component4D& c, const std::vector<std::uint8_t
         const std::size_t v = g.linearIndex(x, y, z);
         if (!mask[v] || !consider(base + v)) continue;
         const double own = value(v);
-        if (const auto median = neighbourMedian(g, mask, x, y, z, own, value))
-          visit(base + v, own, *median);
+        if (const auto around = neighbourMedian(g, mask, x, y, z, own, value))
+          visit(base + v, own, *around);
       }
     }
   });
@@ -94,15 +100,18 @@ void forEachNeighbourMedian(const Component4D& c, const std::vector<std::uint8_t
 
 }  // namespace
 
-void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& mask) {
+void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& mask,
+                        bool unanimousOnly) {
   auto& n = *c.n;
   std::vector<std::int8_t> delta(n.size(), 0);
   auto everyVoxel = [](std::size_t) { return true; };
-  forEachNeighbourMedian(c, mask, everyVoxel, [&](std::size_t i, double own, double median) {
-    const double difference = own - median;
-    if (std::abs(difference) > 1.0)
-      delta[i] = static_cast<std::int8_t>(-std::lround(difference / 2.0));
-  });
+  forEachNeighbourMedian(c, mask, everyVoxel,
+                         [&](std::size_t i, double own, const Neighbourhood& a) {
+                           if (unanimousOnly && (a.count < 6 || a.spread > 1.0)) return;
+                           const double difference = own - a.median;
+                           if (std::abs(difference) > 1.0)
+                             delta[i] = static_cast<std::int8_t>(-std::lround(difference / 2.0));
+                         });
   parallelFor(0, n.size(),
               [&](std::size_t i) { n[i] = static_cast<std::int8_t>(n[i] + delta[i]); });
 }
@@ -113,9 +122,10 @@ void revertSpatialOutliers(const Component4D& c, const std::vector<std::int8_t>&
   auto& n = *c.n;
   std::vector<std::uint8_t> revert(n.size(), 0);
   auto changed = [&](std::size_t i) { return n[i] != before[i]; };
-  forEachNeighbourMedian(c, mask, changed, [&](std::size_t i, double own, double median) {
+  forEachNeighbourMedian(c, mask, changed, [&](std::size_t i, double own, const Neighbourhood& a) {
     const double earlier = p[i] + 2.0 * before[i];
-    revert[i] = std::abs(own - median) > 1.0 && std::abs(earlier - median) < std::abs(own - median);
+    revert[i] =
+        std::abs(own - a.median) > 1.0 && std::abs(earlier - a.median) < std::abs(own - a.median);
   });
   parallelFor(0, n.size(), [&](std::size_t i) {
     if (revert[i]) n[i] = before[i];

@@ -137,6 +137,9 @@ UnwrapResult unwrapPhase(FlowSeries& series, const UnwrapOptions& options,
         beforeTemporal = n;
         detail::temporalUnwrap(component, kAutoTemporalJumpVenc, &masks.quiet);
         detail::revertSpatialOutliers(component, beforeTemporal, mask);
+        // Where the true change between two frames reached one VENC (a steep upstroke), time
+        // cannot tell either: a voxel whose whole neighbourhood agrees on another value follows it.
+        detail::spatialConsistency(component, mask, true);
         break;
       case UnwrapMethod::None:
         break;

@@ -60,7 +60,9 @@ struct LaplacianWorkspace {
 };
 void laplacianUnwrap(const Component4D& c, double temporalWeight, LaplacianWorkspace& workspace);
 void removeTemporalSpikes(const Component4D& c, const std::vector<std::uint8_t>& mask);
-void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& mask);
+// unanimousOnly: only voxels whose 6 neighbours are all in the mask and agree within one VENC.
+void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& mask,
+                        bool unanimousOnly = false);
 // Undoes the changes since `before` (earlier counts, same layout) that leave a voxel more than one
 // VENC from the median of its neighbours, where the earlier count agreed better.
 void revertSpatialOutliers(const Component4D& c, const std::vector<std::int8_t>& before,
