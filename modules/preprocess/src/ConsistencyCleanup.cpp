@@ -72,30 +72,47 @@ std::optional<Neighbourhood> neighbourMedian(const VolumeGeometry& g,
   return Neighbourhood{median, neighbours[count - 1] - neighbours[0], count};
 }
 
-// Calls visit(index, own value, the neighbourhood) for every masked voxel of every
-// frame that `consider(index)` accepts and that has at least 3 masked neighbours, in parallel
-// over (frame, slice). Values are p + 2 n.
+// Calls visit(index, own value, the neighbourhood) for every masked voxel of every frame that
+// `consider(index)` accepts, that has at least 3 masked neighbours and at least one of them more
+// than one VENC away (otherwise no pass can change it: the median lies within the neighbours'
+// range). Frame by frame, the values p + 2 n in a buffer of one frame, slices in parallel.
 template <typename Consider, typename Visit>
 void forEachNeighbourMedian(const Component4D& c, const std::vector<std::uint8_t>& mask,
                             const Consider& consider, const Visit& visit) {
   const auto& g = *c.grid;
   const std::size_t voxels = g.voxelCount();
+  const auto slices = static_cast<std::size_t>(g.size[2]);
+  const std::size_t plane = voxels / slices;
   const auto& p = *c.p;
   const auto& n = *c.n;
-  parallelFor(0, c.frames * static_cast<std::size_t>(g.size[2]), [&](std::size_t tz) {
-    const std::size_t base = (tz / g.size[2]) * voxels;
-    const int z = static_cast<int>(tz % g.size[2]);
-    auto value = [&](std::size_t v) { return p[base + v] + 2.0 * n[base + v]; };
-    for (int y = 0; y < g.size[1]; ++y) {
-      for (int x = 0; x < g.size[0]; ++x) {
-        const std::size_t v = g.linearIndex(x, y, z);
-        if (!mask[v] || !consider(base + v)) continue;
-        const double own = value(v);
-        if (const auto around = neighbourMedian(g, mask, x, y, z, own, value))
-          visit(base + v, own, *around);
+  std::vector<float> u(voxels);
+  auto value = [&](std::size_t v) { return static_cast<double>(u[v]); };
+  for (std::size_t t = 0; t < c.frames; ++t) {
+    const std::size_t base = t * voxels;
+    parallelFor(0, slices, [&](std::size_t z) {
+      for (std::size_t v = z * plane; v < (z + 1) * plane; ++v)
+        u[v] = p[base + v] + 2.0f * static_cast<float>(n[base + v]);
+    });
+    parallelFor(0, slices, [&](std::size_t zz) {
+      const int z = static_cast<int>(zz);
+      for (int y = 0; y < g.size[1]; ++y) {
+        for (int x = 0; x < g.size[0]; ++x) {
+          const std::size_t v = g.linearIndex(x, y, z);
+          if (!mask[v] || !consider(base + v)) continue;
+          const float own = u[v];
+          const bool edge = (x > 0 && std::abs(u[v - 1] - own) > 1.0f) ||
+                            (x + 1 < g.size[0] && std::abs(u[v + 1] - own) > 1.0f) ||
+                            (y > 0 && std::abs(u[v - g.size[0]] - own) > 1.0f) ||
+                            (y + 1 < g.size[1] && std::abs(u[v + g.size[0]] - own) > 1.0f) ||
+                            (z > 0 && std::abs(u[v - plane] - own) > 1.0f) ||
+                            (z + 1 < g.size[2] && std::abs(u[v + plane] - own) > 1.0f);
+          if (!edge) continue;
+          if (const auto around = neighbourMedian(g, mask, x, y, z, own, value))
+            visit(base + v, static_cast<double>(own), *around);
+        }
       }
-    }
-  });
+    });
+  }
 }
 
 }  // namespace
