@@ -24,6 +24,9 @@ double axialProfile(AxialProfile profile, double x) {
   return 0.0;
 }
 
+// The steady vein's axis: along S through local (L, P) = (18, 0) mm.
+constexpr double kVeinOffsetLMm = 18.0;
+
 }  // namespace
 
 AorticArchPhantom::CentrelinePoint AorticArchPhantom::closestCentrelinePoint(
@@ -59,11 +62,22 @@ AorticArchPhantom::CentrelinePoint AorticArchPhantom::closestCentrelinePoint(
   return best;
 }
 
+bool AorticArchPhantom::insideVein(const Eigen::Vector3d& lps) const {
+  if (!p_.steadyVein) return false;
+  const Eigen::Vector3d q = local(lps);
+  return std::hypot(q.x() - kVeinOffsetLMm, q.y()) <= p_.veinRadiusMm;
+}
+
 bool AorticArchPhantom::insideLumen(const Eigen::Vector3d& lps) const {
-  return closestCentrelinePoint(lps).distanceMm <= p_.tubeRadiusMm;
+  return insideVein(lps) || closestCentrelinePoint(lps).distanceMm <= p_.tubeRadiusMm;
 }
 
 Eigen::Vector3d AorticArchPhantom::velocityCmS(const Eigen::Vector3d& lps, double phase) const {
+  if (insideVein(lps)) {
+    const Eigen::Vector3d q = local(lps);
+    const double r = std::hypot(q.x() - kVeinOffsetLMm, q.y()) / p_.veinRadiusMm;
+    return -p_.veinSpeedCmS * (1.0 - r * r) * kS;
+  }
   const CentrelinePoint c = closestCentrelinePoint(lps);
   if (c.distanceMm > p_.tubeRadiusMm) {
     return Eigen::Vector3d::Zero();

@@ -4,7 +4,7 @@
 namespace flowlens::phantom {
 
 std::vector<std::string> phantomNames() {
-  return {"aorta", "aorta-plug", "aorta-jet", "aneurysm", "torus"};
+  return {"aorta", "aorta-plug", "aorta-jet", "aorta-vein", "aneurysm", "torus"};
 }
 
 std::unique_ptr<FlowPhantom> makePhantom(const std::string& name, double peakSpeedCmS) {
@@ -12,10 +12,11 @@ std::unique_ptr<FlowPhantom> makePhantom(const std::string& name, double peakSpe
     throw InputError("phantom peak speed must be positive (cm/s), got " +
                      std::to_string(peakSpeedCmS));
   }
-  if (name == "aorta" || name == "aorta-plug" || name == "aorta-jet") {
+  if (name == "aorta" || name == "aorta-plug" || name == "aorta-jet" || name == "aorta-vein") {
     AorticArchParams p;
     if (name == "aorta-plug") p.profile = AxialProfile::Plug;
     if (name == "aorta-jet") p.profile = AxialProfile::Jet;
+    p.steadyVein = name == "aorta-vein";
     const double unitPeak = AorticArchPhantom(p).peakSpeedCmS() / p.peakAxialCmS;
     p.peakAxialCmS = peakSpeedCmS / unitPeak;
     return std::make_unique<AorticArchPhantom>(p);

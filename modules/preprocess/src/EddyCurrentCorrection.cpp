@@ -24,6 +24,7 @@ constexpr double kMaxCondition = 1e10;  // of the Gram matrix; double precision 
 constexpr int kBlockVoxels = 4;
 constexpr std::size_t kMinVoxelsPerBlock = 8;  // blocks with fewer are kept unjudged
 constexpr int kFringePasses = 2;
+constexpr double kVoxelOutlierSigmas = 5.0;
 
 Eigen::VectorXd blocksThatAgree(const VolumeGeometry& g, const std::vector<std::size_t>& voxels,
                                 const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
@@ -178,11 +179,16 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
   progress.throwIfCancelled();
   progress.report("fitting eddy currents", 0.5);
   Eigen::VectorXd keep = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(n));
+  Eigen::MatrixXd coefficients;
   if (o.robust) {
     keep = blocksThatAgree(g, voxels, a, b);
+    // Then single voxels far off the fit (steady flow that the temporal test took for static
+    // tissue, at the edge of blocks the block test kept), at a cut-off no noise reaches.
+    coefficients = detail::rejectOutlierRows(a, b, keep, kVoxelOutlierSigmas);
     fit.rejectedVoxels = static_cast<std::size_t>((keep.array() == 0.0).count());
+  } else {
+    coefficients = detail::weightedLeastSquares(a, b, keep);
   }
-  const Eigen::MatrixXd coefficients = detail::weightedLeastSquares(a, b, keep);
   const double kept = std::max(keep.sum(), 1.0);
   for (int c = 0; c < 3; ++c) {
     const Eigen::VectorXd column = coefficients.col(c);

@@ -65,6 +65,22 @@ Eigen::MatrixXd weightedLeastSquares(const Eigen::MatrixXd& a, const Eigen::Matr
   return gram.ldlt().solve(a.transpose() * w.asDiagonal() * b);
 }
 
+Eigen::MatrixXd rejectOutlierRows(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                  Eigen::VectorXd& keep, double cutoff) {
+  const Eigen::MatrixXd first = weightedLeastSquares(a, b, keep);
+  const Eigen::VectorXd norms = squaredResiduals(a, b, first).cwiseSqrt();
+  std::vector<double> kept;
+  for (Eigen::Index r = 0; r < norms.size(); ++r)
+    if (keep[r] > 0.0) kept.push_back(norms[r]);
+  if (kept.empty()) return first;
+  const auto mid = kept.begin() + static_cast<std::ptrdiff_t>(kept.size() / 2);
+  std::nth_element(kept.begin(), mid, kept.end());
+  const double sigma = std::max(*mid, 1e-12) / chiMedian(b.cols());
+  for (Eigen::Index r = 0; r < norms.size(); ++r)
+    if (norms[r] > cutoff * sigma) keep[r] = 0.0;
+  return weightedLeastSquares(a, b, keep);
+}
+
 RobustFitResult robustLeastSquares(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int trials,
                                    std::uint64_t seed) {
   const Eigen::Index rows = a.rows(), terms = a.cols();

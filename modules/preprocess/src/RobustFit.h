@@ -12,6 +12,12 @@ namespace flowlens::preprocess::detail {
 Eigen::MatrixXd weightedLeastSquares(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                      const Eigen::VectorXd& w);
 
+// Rows of `keep` (1 kept, 0 not) whose residual norm from the fit on the kept rows exceeds
+// `cutoff` noise sigmas (sigma from the median norm of the kept rows) are set to 0; the fit on
+// the rows left is returned. For single strong outliers, such as steady flow in the static mask.
+Eigen::MatrixXd rejectOutlierRows(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                  Eigen::VectorXd& keep, double cutoff);
+
 struct RobustFitResult {
   Eigen::MatrixXd coefficients;  // terms x columns of b
   Eigen::VectorXd weights;       // per row, in [0, 1]; 0: rejected as an outlier

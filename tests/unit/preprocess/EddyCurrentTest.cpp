@@ -14,8 +14,9 @@ using namespace flowlens;
 
 namespace {
 
-// RMS and largest |value| over the lumen (all voxels of the vessel) of true minus estimated
-// background, cm/s, taking every component.
+// RMS and largest |value| over the lumen (all voxels of the vessels) of true minus estimated
+// background, cm/s, taking every component. A fold-over band's own voxels are left out: their
+// measured velocity is the phase of two signals, useless whatever the background.
 struct OffsetError {
   double rms = 0.0, max = 0.0;
 };
@@ -28,7 +29,9 @@ OffsetError lumenBackgroundError(const phantom::SimulatedAcquisition& acq,
     for (int j = 0; j < g.size[1]; ++j) {
       for (int i = 0; i < g.size[0]; ++i) {
         const std::size_t v = g.linearIndex(i, j, k);
-        if (acq.tissueClass[v] != static_cast<std::uint8_t>(phantom::TissueClass::Blood)) continue;
+        if (acq.tissueClass[v] != static_cast<std::uint8_t>(phantom::TissueClass::Blood) ||
+            acq.foldedOver[v])
+          continue;
         const Eigen::Vector3d estimated = fit.backgroundAt(g.lpsFromIjk(Eigen::Vector3d(i, j, k)));
         for (int c = 0; c < 3; ++c) {
           const double d = acq.backgroundVelocityCmS[c][v] - estimated[c];
@@ -50,8 +53,9 @@ double lumenBackgroundRms(const phantom::SimulatedAcquisition& acq,
 // A clinical field of view (326 x 245 x 57 mm, 20 frames) at coarse voxels: the fit's noise
 // depends on how much static tissue surrounds the vessel, which a small test grid lacks
 // (on 52 x 72 x 14 voxels of 2 mm an order-3 fit leaves 0.29 cm/s; here 0.03).
-test::SmallStudySpec eddySpec(int order, double amplitude, int foldOverRows = 0) {
-  auto spec = test::unwrapSpec("aorta", 100.0 / 150.0, 15.0);  // VENC 150, peak 100: no wrap
+test::SmallStudySpec eddySpec(int order, double amplitude, int foldOverRows = 0,
+                              const std::string& shape = "aorta") {
+  auto spec = test::unwrapSpec(shape, 100.0 / 150.0, 15.0);  // VENC 150, peak 100: no wrap
   spec.size = {96, 72, 26};
   spec.spacingMm = {3.4, 3.4, 2.2};
   spec.frames = 20;
@@ -65,6 +69,7 @@ struct EddyCase {
   int order;
   double amplitude;
   int foldOverRows = 0;
+  const char* shape = "aorta";  // aorta-vein: a steady vein the temporal test takes for tissue
 };
 
 class EddyGoal : public ::testing::TestWithParam<EddyCase> {};
@@ -74,18 +79,23 @@ class EddyGoal : public ::testing::TestWithParam<EddyCase> {};
 // The goal (issues 4 and 11): background error in the vessel RMS <= 0.05 cm/s at VENC 150,
 // SNR 15, for orders 1 to 3 and 0.5 to 5 cm/s, and with a fold-over band (12 of 72 rows of
 // tissue from beyond the field of view, with that place's background) largest error <= 0.15 cm/s
-// and the band left out of the fit (clinical acceptability: 0.6 cm/s, Gatehouse 2005).
+// and the band left out of the fit; and with a steady vein (20 cm/s, constant over the cycle,
+// which the temporal test takes for static tissue) the same. Not yet met, so not here: a vein
+// and a band together (RMS 0.066, max 0.46 cm/s). Clinical acceptability: 0.6 cm/s
+// (Gatehouse 2005).
 TEST_P(EddyGoal, BackgroundInTheVesselIsRecovered) {
   const auto c = GetParam();
-  const auto acq = test::simulateSmallStudy(eddySpec(c.order, c.amplitude, c.foldOverRows));
+  const auto acq =
+      test::simulateSmallStudy(eddySpec(c.order, c.amplitude, c.foldOverRows, c.shape));
   FlowSeries s = test::toFlowSeries(acq);
   preprocess::EddyOptions options;
   options.order = c.order;
   const auto fit = preprocess::fitEddyCurrents(s, options);
   const auto error = lumenBackgroundError(acq, fit);
   std::cout << "[ score    ] order " << c.order << ", amplitude " << c.amplitude
-            << " cm/s, fold-over rows " << c.foldOverRows << ": lumen RMS " << error.rms << " max "
-            << error.max << " cm/s, static " << 100 * fit.staticFraction << " % of the FOV\n";
+            << " cm/s, fold-over rows " << c.foldOverRows << ", " << c.shape << ": lumen RMS "
+            << error.rms << " max " << error.max << " cm/s, static " << 100 * fit.staticFraction
+            << " % of the FOV\n";
   EXPECT_LE(error.rms, 0.05);
   if (c.foldOverRows > 0) {
     EXPECT_LE(error.max, 0.15);
@@ -110,14 +120,16 @@ TEST_P(EddyGoal, BackgroundInTheVesselIsRecovered) {
 INSTANTIATE_TEST_SUITE_P(OrdersAndAmplitudes, EddyGoal,
                          ::testing::Values(EddyCase{1, 0.5}, EddyCase{1, 5.0}, EddyCase{2, 0.5},
                                            EddyCase{2, 5.0}, EddyCase{3, 0.5}, EddyCase{3, 5.0},
-                                           EddyCase{2, 3.6, 12}, EddyCase{1, 3.6, 12}),
+                                           EddyCase{2, 3.6, 12}, EddyCase{1, 3.6, 12},
+                                           EddyCase{2, 3.6, 0, "aorta-vein"}),
                          [](const auto& testInfo) {
                            return "order" + std::to_string(testInfo.param.order) + "_" +
                                   std::to_string(static_cast<int>(testInfo.param.amplitude * 10)) +
                                   "tenths" +
                                   (testInfo.param.foldOverRows
                                        ? "_foldover" + std::to_string(testInfo.param.foldOverRows)
-                                       : "");
+                                       : "") +
+                                  (std::string(testInfo.param.shape) == "aorta" ? "" : "_vein");
                          });
 
 TEST(EddyCurrents, NoiselessBackgroundIsRecoveredExactlyAndSubtracted) {

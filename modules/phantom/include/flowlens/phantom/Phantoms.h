@@ -20,6 +20,12 @@ enum class AxialProfile {
 // the centreline with peak speed helixRatio * axial peak.
 struct AorticArchParams {
   AxialProfile profile = AxialProfile::Parabolic;
+  // A steady vein beside the arch: a straight tube along S at L = +18 mm from the centre (radius
+  // 5 mm), Poiseuille flow towards I at veinSpeedCmS, the same in every frame. Its velocity does
+  // not change over the cycle, so a temporal test alone takes it for static tissue.
+  bool steadyVein = false;
+  double veinRadiusMm = 5.0;
+  double veinSpeedCmS = 20.0;
   double archRadiusMm = 35.0;
   double tubeRadiusMm = 11.0;
   double legLengthMm = 80.0;
@@ -43,6 +49,7 @@ class AorticArchPhantom final : public FlowPhantom {
     Eigen::Vector3d tangent;
   };
   CentrelinePoint closestCentrelinePoint(const Eigen::Vector3d& lps) const;
+  bool insideVein(const Eigen::Vector3d& lps) const;
 
  private:
   AorticArchParams p_;
@@ -96,7 +103,8 @@ class TorusPhantom final : public FlowPhantom {
   TorusParams p_;
 };
 
-// Creates a phantom by name ("aorta", "aorta-plug", "aorta-jet", "aneurysm", "torus") scaled so
+// Creates a phantom by name ("aorta", "aorta-plug", "aorta-jet", "aorta-vein", "aneurysm",
+// "torus") scaled so
 // that its peak speed is `peakSpeedCmS`; throws InputError for an unknown name.
 std::unique_ptr<FlowPhantom> makePhantom(const std::string& name, double peakSpeedCmS);
 std::vector<std::string> phantomNames();
