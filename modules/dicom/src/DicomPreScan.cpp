@@ -375,8 +375,4 @@ PreScanResult preScanDicomBytes(const FileBytes& bytes, const PreScanLimits& lim
   return Walker(Bytes{bytes.data(), bytes.size()}, limits).run();
 }
 
-PreScanResult preScanDicomFile(const std::filesystem::path& file, const PreScanLimits& limits) {
-  return preScanDicomBytes(FileBytes(file), limits);
-}
-
 }  // namespace flowlens::dicom::detail

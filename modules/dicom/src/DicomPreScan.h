@@ -2,8 +2,8 @@
 // Internal: a check of a file's DICOM element structure before DCMTK parses it. DCMTK reads
 // nested sequences by recursion and believes declared lengths, so a crafted file can overflow the
 // stack, or make it parse billions of empty elements or read gigabytes of pixel data. This walk
-// visits element headers only (values are skipped; a deflated data set
-// is inflated first), keeps its own stack, and stops at the first problem.
+// visits element headers only (values are skipped; a deflated data set is inflated first), keeps
+// its own stack, and stops at the first problem.
 
 #include <cstddef>
 #include <filesystem>
@@ -47,6 +47,5 @@ class FileBytes {
 
 // A deflated data set is inflated (up to maxInflatedBytes) and walked the same way.
 PreScanResult preScanDicomBytes(const FileBytes& bytes, const PreScanLimits& limits = {});
-PreScanResult preScanDicomFile(const std::filesystem::path& file, const PreScanLimits& limits = {});
 
 }  // namespace flowlens::dicom::detail

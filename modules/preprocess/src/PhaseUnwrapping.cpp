@@ -43,6 +43,34 @@ AutoMasks autoMasks(const FlowSeries& s, double fraction) {
   return masks;
 }
 
+// The auto method on one component: the Laplacian, then clean-up passes (docs/methods/
+// phase-unwrapping.md, `auto`).
+void autoUnwrap(const detail::Component4D& c, const AutoMasks& masks, const UnwrapOptions& options,
+                detail::LaplacianWorkspace& workspace) {
+  const std::vector<std::uint8_t>& mask = masks.signal;
+  auto& n = *c.n;
+  const std::size_t voxels = c.grid->voxelCount();
+  detail::laplacianUnwrap(c, options.temporalWeight, workspace);
+  for (std::size_t t = 0; t < c.frames; ++t) {
+    for (std::size_t v = 0; v < voxels; ++v) {
+      if (!mask[v]) n[t * voxels + v] = 0;  // noise: leave as measured
+    }
+  }
+  detail::removeTemporalSpikes(c, mask);
+  for (int pass = 0; pass < options.spatialPasses; ++pass) detail::spatialConsistency(c, mask);
+  // A plug profile or a jet can jump by more than one VENC from voxel to voxel, which the
+  // Laplacian takes the short way round; time, from the calmest frame, tells the truth wherever
+  // the change from frame to frame stays below one VENC. Its changes must agree with the
+  // neighbours: where frames change by about one VENC (a steep systolic upstroke), noise can tip
+  // a voxel the wrong way.
+  const std::vector<std::int8_t> beforeTemporal = n;
+  detail::temporalUnwrap(c, kAutoTemporalJumpVenc, &masks.quiet);
+  detail::revertSpatialOutliers(c, beforeTemporal, mask);
+  // Where the true change between two frames reached one VENC, time cannot tell either: a voxel
+  // whose whole neighbourhood agrees on another value follows it.
+  detail::spatialConsistency(c, mask, true);
+}
+
 }  // namespace
 
 std::string methodName(UnwrapMethod method) {
@@ -91,12 +119,11 @@ UnwrapResult unwrapPhase(FlowSeries& series, const UnwrapOptions& options,
     result.signalVoxels =
         static_cast<std::size_t>(std::count(masks.signal.begin(), masks.signal.end(), 1));
   }
-  const std::vector<std::uint8_t>& mask = masks.signal;
   const Eigen::Matrix3d d = encodingMatrix(series.encoding);
   const Eigen::Matrix3d toLps = d.inverse();
   FloatVolume p(voxels * frames);
   detail::LaplacianWorkspace workspace;
-  std::vector<std::int8_t> n(voxels * frames), beforeTemporal;
+  std::vector<std::int8_t> n(voxels * frames);
   for (int e = 0; e < 3; ++e) {
     progress.throwIfCancelled();
     progress.report("unwrapping phase", e / 3.0);
@@ -120,26 +147,7 @@ UnwrapResult unwrapPhase(FlowSeries& series, const UnwrapOptions& options,
         detail::laplacianUnwrap(component, options.temporalWeight, workspace);
         break;
       case UnwrapMethod::Auto:
-        detail::laplacianUnwrap(component, options.temporalWeight, workspace);
-        for (std::size_t t = 0; t < frames; ++t) {
-          for (std::size_t v = 0; v < voxels; ++v) {
-            if (!mask[v]) n[t * voxels + v] = 0;  // noise: leave as measured
-          }
-        }
-        detail::removeTemporalSpikes(component, mask);
-        for (int pass = 0; pass < options.spatialPasses; ++pass)
-          detail::spatialConsistency(component, mask);
-        // A plug profile or a jet can jump by more than one VENC from voxel to voxel, which the
-        // Laplacian takes the short way round; time, from the calmest frame, tells the truth
-        // wherever the change from frame to frame stays below one VENC.
-        // Its changes must agree with the neighbours: where frames change by about one VENC
-        // (a steep systolic upstroke), noise can tip a voxel the wrong way.
-        beforeTemporal = n;
-        detail::temporalUnwrap(component, kAutoTemporalJumpVenc, &masks.quiet);
-        detail::revertSpatialOutliers(component, beforeTemporal, mask);
-        // Where the true change between two frames reached one VENC (a steep upstroke), time
-        // cannot tell either: a voxel whose whole neighbourhood agrees on another value follows it.
-        detail::spatialConsistency(component, mask, true);
+        autoUnwrap(component, masks, options, workspace);
         break;
       case UnwrapMethod::None:
         break;

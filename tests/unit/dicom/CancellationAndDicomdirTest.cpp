@@ -32,24 +32,38 @@ TEST(Cancellation, ImportStopsAtTheNextCheckAndExportLeavesNothing) {
   }
 }
 
-TEST(Dicomdir, ImportingTheDicomdirFileReadsTheFilesItLists) {
-  if (!test::toolAvailable("dcmmkdir")) GTEST_SKIP() << "dcmmkdir (dcmtk) is not installed";
-  test::TempDir dir("dicomdir");
+namespace {
+
+// A small two-frame study in DIR/written (returned), and the empty media folder DIR/media/IMAGES
+// (media file IDs: upper case, at most 8 characters per component).
+fs::path writeTwoFrameStudy(const test::TempDir& dir) {
   test::SmallStudySpec spec;
   spec.frames = 2;
   test::writeSmallStudy(spec, dir / "written");
-  // Media file IDs: upper case, at most 8 characters per component.
   fs::create_directories(dir / "media" / "IMAGES");
-  int n = 0;
-  for (const auto& e : fs::directory_iterator(dir / "written")) {
-    char name[16];
-    std::snprintf(name, sizeof name, "IM%06d", n++);
-    fs::copy_file(e.path(), dir / "media" / "IMAGES" / name);
-  }
+  return dir / "written";
+}
+
+// DCMTK's dcmmkdir writes DIR/media/DICOMDIR for the files in DIR/media/IMAGES.
+void makeDicomdir(const test::TempDir& dir) {
   std::string log;
   ASSERT_EQ(
       test::runCommand("cd " + (dir / "media").string() + " && dcmmkdir --recurse IMAGES", &log), 0)
       << log;
+}
+
+}  // namespace
+
+TEST(Dicomdir, ImportingTheDicomdirFileReadsTheFilesItLists) {
+  if (!test::toolAvailable("dcmmkdir")) GTEST_SKIP() << "dcmmkdir (dcmtk) is not installed";
+  test::TempDir dir("dicomdir");
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(writeTwoFrameStudy(dir))) {
+    char name[16];
+    std::snprintf(name, sizeof name, "IM%06d", n++);
+    fs::copy_file(e.path(), dir / "media" / "IMAGES" / name);
+  }
+  ASSERT_NO_FATAL_FAILURE(makeDicomdir(dir));
   ASSERT_TRUE(fs::exists(dir / "media" / "DICOMDIR"));
   const FlowSeries s = dicom::importFlowStudy(dir / "media" / "DICOMDIR", {});
   EXPECT_EQ(s.frameCount(), 2u);
@@ -59,17 +73,11 @@ TEST(Dicomdir, ImportingTheDicomdirFileReadsTheFilesItLists) {
 TEST(Dicomdir, ReferencesOutsideItsFolderAreNotRead) {
   if (!test::toolAvailable("dcmmkdir")) GTEST_SKIP() << "dcmmkdir (dcmtk) is not installed";
   test::TempDir dir("dicomdir-outside");
-  test::SmallStudySpec spec;
-  spec.frames = 2;
-  test::writeSmallStudy(spec, dir / "written");
-  fs::create_directories(dir / "media" / "IMAGES");
-  const fs::path first = *fs::directory_iterator(dir / "written");
+  const fs::path first = *fs::directory_iterator(writeTwoFrameStudy(dir));
   fs::copy_file(first, dir / "media" / "IMAGES" / "IM000001");
   fs::copy_file(first, dir / "SECRET");  // beside the media folder, not in it
+  ASSERT_NO_FATAL_FAILURE(makeDicomdir(dir));
   std::string log;
-  ASSERT_EQ(
-      test::runCommand("cd " + (dir / "media").string() + " && dcmmkdir --recurse IMAGES", &log), 0)
-      << log;
   // A crafted DICOMDIR (pydicom): its one image record points up and out of the media folder.
   ASSERT_EQ(
       test::runCommand("/usr/bin/python3 -W ignore -c \"import pydicom; d = pydicom.dcmread('" +
