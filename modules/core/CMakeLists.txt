@@ -3,3 +3,5 @@ flowlens_add_module(core
           src/ContentHash.cpp src/Progress.cpp src/VoxelArray.cpp
           src/EncodingTransform.cpp
   PUBLIC_DEPS Eigen3::Eigen Threads::Threads)
+# The one place the software version reaches the code (provenance, cache keys).
+target_compile_definitions(flowlens_core PUBLIC FLOWLENS_VERSION="${PROJECT_VERSION}")

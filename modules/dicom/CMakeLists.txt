@@ -1,6 +1,6 @@
 find_package(DCMTK REQUIRED CONFIG)
-find_package(OpenJPEG REQUIRED CONFIG)
-find_package(ZLIB REQUIRED)  # to check deflated data sets before DCMTK inflates them  # JPEG 2000, which Debian's DCMTK cannot decode
+find_package(OpenJPEG REQUIRED CONFIG)  # JPEG 2000, which Debian's DCMTK cannot decode
+find_package(ZLIB REQUIRED)  # to check deflated data sets before DCMTK inflates them
 flowlens_add_module(dicom
   SOURCES src/VendorStyle.cpp src/DicomAttributes.cpp src/PhantomStudyWriter.cpp
           src/EnhancedMrWriter.cpp src/DcmtkCodecs.cpp src/VendorRecognition.cpp
@@ -8,4 +8,3 @@ flowlens_add_module(dicom
           src/DicomPreScan.cpp src/SiemensEncoding.cpp src/Jpeg2000.cpp
   PUBLIC_DEPS core phantom
   PRIVATE_DEPS DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls DCMTK::ofstd openjp2 ZLIB::ZLIB)
-target_compile_definitions(flowlens_dicom PRIVATE FLOWLENS_VERSION="${PROJECT_VERSION}")

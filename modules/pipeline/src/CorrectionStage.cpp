@@ -42,6 +42,12 @@ nlohmann::json correctionReport(const CaseParameters& p, const preprocess::Corre
   nlohmann::json exponents = nlohmann::json::array();
   for (const auto& e : fit.exponents) exponents.push_back({e[0], e[1], e[2]});
   const auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json{v[0], v[1], v[2]}; };
+  nlohmann::json bands = nlohmann::json::array();
+  for (const auto& b : fit.edgeBands)
+    bands.push_back({{"face", std::string(1, "ijk"[b.axis]) + (b.highEnd ? "+" : "-")},
+                     {"layers", b.layers},
+                     {"static_voxels", b.voxels},
+                     {"step_sigmas", b.stepSigmas}});
   j["eddy"] = {
       {"order", fit.order},
       {"model", "v_b = sum_n c_n x^a y^b z^c, x = (p - centre) / half_extent per LPS axis"},
@@ -56,7 +62,8 @@ nlohmann::json correctionReport(const CaseParameters& p, const preprocess::Corre
       {"static_mask",
        {{"voxels", fit.staticVoxels},
         {"fraction_of_fov", fit.staticFraction},
-        {"rejected_by_robust_fit", fit.rejectedVoxels}}},
+        {"rejected_by_robust_fit", fit.rejectedVoxels},
+        {"edge_bands", bands}}},
       // Gatehouse et al. (JCMR 2005): background offsets up to 0.6 cm/s are acceptable for flow
       // quantification; the residual here is the fit's noise, not its bias.
       {"acceptable_offset_cm_per_s", 0.6},

@@ -98,6 +98,7 @@ std::string stageKey(const std::string& stage, const std::string& previousKey,
                      const nlohmann::json& parameters) {
   ContentHash hash;
   hash.addField(std::to_string(kCacheFormat));
+  hash.addField(FLOWLENS_VERSION);  // another version may compute another result
   hash.addField(stage);
   hash.addField(previousKey);
   hash.addField(parameters.dump());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "EdgeBands.h"
 #include "RobustFit.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/ParallelFor.h"
@@ -15,19 +16,21 @@ constexpr std::size_t kVoxelsPerCoefficient = 50;
 constexpr double kMaxCondition = 1e10;  // of the Gram matrix; double precision keeps ~6 digits
 
 // Static voxels that follow another background (a fold-over band: tissue from beyond the field
-// of view, with that place's background phase) can be a third of the mask, and each voxel's
-// time-averaged velocity is too noisy (about 2 cm/s at tissue SNR 7.5 and 20 frames) to tell
-// them from the rest one by one: their offset is spatially coherent, though. So the rows are
-// averaged over blocks of kBlockVoxels^3 voxels (noise / 8 for a full block), the blocks are
-// fitted robustly (src/RobustFit.h: trimmed squares, then bisquare weights), and every voxel of a
-// block the fit rejects is left out of the final least-squares fit. Returns 1 (kept) or 0 per row.
+// of view, with that place's background phase; steady flow the temporal test let through) are
+// too noisy one by one (about 2 cm/s at tissue SNR 7.5 and 20 frames) to tell from the rest,
+// but their offset is spatially coherent. So after the edge bands are out (src/EdgeBands.h), the
+// rows are averaged over blocks of kBlockVoxels^3 voxels, the blocks are fitted robustly
+// (src/RobustFit.h: MSAC, then bisquare weights), and every voxel of a block the fit rejects is
+// left out of the final least-squares fit.
 constexpr int kBlockVoxels = 4;
 constexpr std::size_t kMinVoxelsPerBlock = 8;  // blocks with fewer are kept unjudged
 constexpr int kFringePasses = 2;
 constexpr double kVoxelOutlierSigmas = 5.0;
 
-Eigen::VectorXd blocksThatAgree(const VolumeGeometry& g, const std::vector<std::size_t>& voxels,
-                                const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+// Rows of `keep` already 0 (edge bands) take no part; the blocks' rejections are added to it.
+void rejectBlocksThatDisagree(const VolumeGeometry& g, const std::vector<std::size_t>& voxels,
+                              const std::vector<double>& meanVariance, const Eigen::MatrixXd& a,
+                              const Eigen::MatrixXd& b, Eigen::VectorXd& keep) {
   const std::array<int, 3> blocks = {(g.size[0] + kBlockVoxels - 1) / kBlockVoxels,
                                      (g.size[1] + kBlockVoxels - 1) / kBlockVoxels,
                                      (g.size[2] + kBlockVoxels - 1) / kBlockVoxels};
@@ -40,27 +43,33 @@ Eigen::VectorXd blocksThatAgree(const VolumeGeometry& g, const std::vector<std::
   };
   const std::size_t blockCount = static_cast<std::size_t>(blocks[0]) * blocks[1] * blocks[2];
   std::vector<std::size_t> members(blockCount, 0);
-  for (std::size_t v : voxels) ++members[blockOf(v)];
+  std::vector<double> summedVariance(blockCount, 0.0);
+  for (std::size_t r = 0; r < voxels.size(); ++r) {
+    if (keep[static_cast<Eigen::Index>(r)] == 0.0) continue;
+    ++members[blockOf(voxels[r])];
+    summedVariance[blockOf(voxels[r])] += meanVariance[r];
+  }
   std::vector<Eigen::Index> row(blockCount, -1);  // block -> row of the block system
   Eigen::Index rows = 0;
   for (std::size_t q = 0; q < blockCount; ++q)
     if (members[q] >= kMinVoxelsPerBlock) row[q] = rows++;
-  Eigen::VectorXd keep = Eigen::VectorXd::Ones(a.rows());
-  if (rows < 2 * a.cols()) return keep;  // too few blocks to judge: nothing is left out
+  if (rows < 2 * a.cols()) return;  // too few blocks to judge: nothing is left out
   Eigen::MatrixXd blockA = Eigen::MatrixXd::Zero(rows, a.cols());
   Eigen::MatrixXd blockB = Eigen::MatrixXd::Zero(rows, b.cols());
   for (std::size_t r = 0; r < voxels.size(); ++r) {
     const std::size_t q = blockOf(voxels[r]);
-    if (row[q] < 0) continue;
+    if (row[q] < 0 || keep[static_cast<Eigen::Index>(r)] == 0.0) continue;
     const auto weight = 1.0 / static_cast<double>(members[q]);
     blockA.row(row[q]) += weight * a.row(static_cast<Eigen::Index>(r));
     blockB.row(row[q]) += weight * b.row(static_cast<Eigen::Index>(r));
   }
-  // Scaled by sqrt(members): a block mean's noise falls with its size, and the robust fit needs
-  // rows of equal noise (else small blocks at the edges, which steer the fit most, go first).
+  // Scaled to unit noise: the robust fit's trimmed cost and cut-off assume rows of equal noise.
+  // Unscaled, it would favour the quiet rows: large blocks, bright tissue, and a band whose
+  // folded signal adds to the tissue's (half the phase noise), which then pulls the fit.
   for (std::size_t q = 0; q < blockCount; ++q) {
     if (row[q] < 0) continue;
-    const double scale = std::sqrt(static_cast<double>(members[q]));
+    const auto count = static_cast<double>(members[q]);
+    const double scale = count / std::sqrt(std::max(summedVariance[q], 1e-12));
     blockA.row(row[q]) *= scale;
     blockB.row(row[q]) *= scale;
   }
@@ -93,7 +102,26 @@ Eigen::VectorXd blocksThatAgree(const VolumeGeometry& g, const std::vector<std::
   }
   for (std::size_t r = 0; r < voxels.size(); ++r)
     if (rejected[blockOf(voxels[r])]) keep[static_cast<Eigen::Index>(r)] = 0.0;
-  return keep;
+}
+
+// Leaves out the edge bands' voxels (keep = 0) and lists the bands with their voxel counts.
+std::vector<EdgeBand> rejectEdgeBands(const VolumeGeometry& g,
+                                      const std::vector<std::size_t>& voxels,
+                                      const std::vector<double>& meanVariance,
+                                      const Eigen::MatrixXd& b, Eigen::VectorXd& keep) {
+  std::vector<EdgeBand> bands = detail::findEdgeBands(g, voxels, b, meanVariance);
+  for (std::size_t r = 0; r < voxels.size(); ++r) {
+    const std::size_t v = voxels[r];
+    const std::array<int, 3> ijk = {
+        static_cast<int>(v % g.size[0]), static_cast<int>((v / g.size[0]) % g.size[1]),
+        static_cast<int>(v / (static_cast<std::size_t>(g.size[0]) * g.size[1]))};
+    for (EdgeBand& band : bands) {
+      if (!detail::inBand(band, g.size, ijk)) continue;
+      ++band.voxels;
+      keep[static_cast<Eigen::Index>(r)] = 0.0;
+    }
+  }
+  return bands;
 }
 
 }  // namespace
@@ -146,6 +174,7 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
   const std::size_t n = voxels.size();
   Eigen::MatrixXd a(n, static_cast<Eigen::Index>(terms));
   Eigen::MatrixXd b(n, 3);
+  std::vector<double> meanVariance(n);  // noise variance of each row of b, cm^2/s^2
   const auto frames = static_cast<double>(s.frameCount());
   parallelFor(0, n, [&](std::size_t r) {
     const std::size_t v = voxels[r];
@@ -157,11 +186,20 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
                       m.data());
     for (std::size_t t = 0; t < terms; ++t)
       a(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) = m[t];
+    double spread = 0.0;
     for (int c = 0; c < 3; ++c) {
-      double sum = 0.0;
-      for (std::size_t f = 0; f < s.frameCount(); ++f) sum += s.velocityCmS[f][c][v];
-      b(static_cast<Eigen::Index>(r), c) = sum / frames;
+      double sum = 0.0, squares = 0.0;
+      for (std::size_t f = 0; f < s.frameCount(); ++f) {
+        const double x = s.velocityCmS[f][c][v];
+        sum += x;
+        squares += x * x;
+      }
+      const double mean = sum / frames;
+      b(static_cast<Eigen::Index>(r), c) = mean;
+      spread += std::max(squares / frames - mean * mean, 0.0);
     }
+    // Of the time average: the frame-to-frame variance / frames, averaged over the components.
+    meanVariance[r] = spread / 3.0 / std::max(frames - 1.0, 1.0);
   });
   const Eigen::VectorXd eigenvalues =
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a.transpose() * a, Eigen::EigenvaluesOnly)
@@ -181,7 +219,8 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
   Eigen::VectorXd keep = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(n));
   Eigen::MatrixXd coefficients;
   if (o.robust) {
-    keep = blocksThatAgree(g, voxels, a, b);
+    fit.edgeBands = rejectEdgeBands(g, voxels, meanVariance, b, keep);
+    rejectBlocksThatDisagree(g, voxels, meanVariance, a, b, keep);
     // Then single voxels far off the fit (steady flow that the temporal test took for static
     // tissue, at the edge of blocks the block test kept), at a cut-off no noise reaches.
     coefficients = detail::rejectOutlierRows(a, b, keep, kVoxelOutlierSigmas);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -12,50 +13,41 @@ constexpr int kConcentrationSteps = 4;  // on the whole set, after the search
 constexpr int kSearchSteps = 2;         // per candidate, on the evaluation sample
 constexpr Eigen::Index kEvaluationRows = 6000;
 constexpr int kTukeyPasses = 5;
-// Bisquare cut-off in noise sigmas. 3 rather than the usual 4.685: it also rejects the weak
-// fringe of a fold-over band (whose offset fades to 0), at the price of a few per cent of clean
-// rows (about 7 % of the static voxels of the eddy-current test grid).
+// Bisquare cut-off in noise sigmas: the usual 4.685 (95 % efficiency for Gaussian noise).
 constexpr double kTukeyCutoff = 4.685;
+constexpr double kInlierQuantileZ = 2.326;  // the inlier threshold: 99 % of unit-noise rows
 
 Eigen::VectorXd squaredResiduals(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                  const Eigen::MatrixXd& c) {
   return (b - a * c).rowwise().squaredNorm();
 }
 
-// The value below which `fraction` of `values` lie.
-double quantile(const Eigen::VectorXd& values, double fraction) {
-  std::vector<double> v(values.data(), values.data() + values.size());
-  const auto at =
-      v.begin() + static_cast<std::ptrdiff_t>(fraction * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), at, v.end());
-  return *at;
+// The chi-square quantile with k degrees of freedom at the standard normal quantile z, by the
+// Wilson-Hilferty approximation: k (1 - 2 / (9 k) + z sqrt(2 / (9 k)))^3.
+double chiSquareQuantile(Eigen::Index k, double z) {
+  const double h = 2.0 / (9.0 * static_cast<double>(k));
+  return static_cast<double>(k) * std::pow(1.0 - h + z * std::sqrt(h), 3.0);
 }
 
-// Weight 1 on the best-fitting half of the rows, 0 elsewhere.
-Eigen::VectorXd bestHalf(const Eigen::VectorXd& squared) {
-  const double cut = quantile(squared, 0.5);
-  return (squared.array() <= cut).cast<double>();
-}
-
-// Sum of the smaller half of the squared residuals: the trimmed cost.
-double trimmedCost(const Eigen::VectorXd& squared) {
-  const double cut = quantile(squared, 0.5);
-  return (squared.array() <= cut).select(squared.array(), 0.0).sum();
+// The MSAC cost: squared residual norms, each capped at the inlier threshold, summed. Unlike a
+// trimmed sum it rewards a fit for every row it explains, so a fit pulled half-way to an outlier
+// cluster (which still explains half the rows) costs more than the clean one.
+double msacCost(const Eigen::VectorXd& squared, double threshold) {
+  return squared.array().min(threshold).sum();
 }
 
 Eigen::MatrixXd concentrate(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Eigen::MatrixXd c,
-                            int steps) {
-  for (int s = 0; s < steps; ++s)
-    c = weightedLeastSquares(a, b, bestHalf(squaredResiduals(a, b, c)));
+                            double threshold, int steps) {
+  for (int s = 0; s < steps; ++s) {
+    const Eigen::VectorXd inliers = (squaredResiduals(a, b, c).array() <= threshold).cast<double>();
+    if (inliers.sum() < static_cast<double>(a.cols())) break;
+    c = weightedLeastSquares(a, b, inliers);
+  }
   return c;
 }
 
-// The median of a chi distribution with k degrees of freedom (|x| of k unit Gaussians),
-// by the Wilson-Hilferty approximation: sqrt(k (1 - 2 / (9 k))^3).
-double chiMedian(Eigen::Index k) {
-  const double d = static_cast<double>(k);
-  return std::sqrt(d * std::pow(1.0 - 2.0 / (9.0 * d), 3.0));
-}
+// The median of a chi distribution with k degrees of freedom (|x| of k unit Gaussians).
+double chiMedian(Eigen::Index k) { return std::sqrt(chiSquareQuantile(k, 0.0)); }
 
 }  // namespace
 
@@ -84,6 +76,7 @@ Eigen::MatrixXd rejectOutlierRows(const Eigen::MatrixXd& a, const Eigen::MatrixX
 RobustFitResult robustLeastSquares(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int trials,
                                    std::uint64_t seed) {
   const Eigen::Index rows = a.rows(), terms = a.cols();
+  const double threshold = chiSquareQuantile(b.cols(), kInlierQuantileZ);
   std::mt19937_64 rng(seed);
   // The search runs on an evenly spread sample of the rows; the result is refined on all.
   const Eigen::Index sampleSize = std::min(rows, kEvaluationRows);
@@ -96,34 +89,35 @@ RobustFitResult robustLeastSquares(const Eigen::MatrixXd& a, const Eigen::Matrix
     bs.row(r) = b.row(sample[static_cast<std::size_t>(r)]);
   }
 
-  Eigen::MatrixXd best = concentrate(
-      as, bs, weightedLeastSquares(as, bs, Eigen::VectorXd::Ones(sampleSize)), kSearchSteps);
-  double bestCost = trimmedCost(squaredResiduals(as, bs, best));
+  Eigen::MatrixXd best;
+  double bestCost = std::numeric_limits<double>::infinity();
+  auto tryStart = [&](const Eigen::VectorXd& w) {
+    const Eigen::MatrixXd gram = as.transpose() * w.asDiagonal() * as;
+    if (gram.ldlt().rcond() < 1e-12) return;  // a degenerate subset
+    const Eigen::MatrixXd c =
+        concentrate(as, bs, weightedLeastSquares(as, bs, w), threshold, kSearchSteps);
+    const double cost = msacCost(squaredResiduals(as, bs, c), threshold);
+    if (cost < bestCost) {
+      bestCost = cost;
+      best = c;
+    }
+  };
+  tryStart(Eigen::VectorXd::Ones(sampleSize));
   std::uniform_int_distribution<Eigen::Index> pick(0, sampleSize - 1);
   const Eigen::Index subsetSize = std::min(sampleSize, terms + 2);
   for (int t = 0; t < trials; ++t) {
     Eigen::VectorXd w = Eigen::VectorXd::Zero(sampleSize);
     for (Eigen::Index k = 0; k < subsetSize; ++k) w[pick(rng)] = 1.0;
-    const Eigen::MatrixXd gram = as.transpose() * w.asDiagonal() * as;
-    if (gram.ldlt().rcond() < 1e-12) continue;  // a degenerate subset
-    const Eigen::MatrixXd c = concentrate(as, bs, weightedLeastSquares(as, bs, w), kSearchSteps);
-    const double cost = trimmedCost(squaredResiduals(as, bs, c));
-    if (cost < bestCost) {
-      bestCost = cost;
-      best = c;
-    }
+    tryStart(w);
   }
 
   RobustFitResult out;
-  out.coefficients = concentrate(a, b, best, kConcentrationSteps);
+  out.coefficients = concentrate(a, b, best, threshold, kConcentrationSteps);
   out.weights = Eigen::VectorXd::Ones(rows);
   for (int pass = 0; pass < kTukeyPasses; ++pass) {
     const Eigen::VectorXd norms = squaredResiduals(a, b, out.coefficients).cwiseSqrt();
-    // The noise sigma per column from the median residual norm (of `columns` Gaussian
-    // components, a chi distribution: median 1.538 sigma for three columns, 0.674 for one).
-    const double scale = std::max(quantile(norms, 0.5), 1e-9) / chiMedian(b.cols());
     for (Eigen::Index r = 0; r < rows; ++r) {
-      const double u = norms[r] / (kTukeyCutoff * scale);
+      const double u = norms[r] / kTukeyCutoff;
       out.weights[r] = u < 1.0 ? (1.0 - u * u) * (1.0 - u * u) : 0.0;
     }
     out.coefficients = weightedLeastSquares(a, b, out.weights);

@@ -24,12 +24,16 @@ struct RobustFitResult {
 };
 
 // Fits b (rows x columns) ~ a (rows x terms) * coefficients, all columns sharing the rows' weights:
-// 1. least trimmed squares: the fit whose smallest half of squared residual norms sums least,
-//    searched from the plain least-squares fit and from `trials` fits on random subsets of
-//    3 x terms rows (a seeded generator: the same result every run), each improved by
-//    concentration steps (refit on the half that fits best);
-// 2. Tukey bisquare reweighting from there, the scale from the median absolute residual norm.
-// A minority of rows that follow another polynomial (up to about 45 %) then gets weight 0.
+// The rows must have unit noise per column (the caller scales them): the inlier threshold and the
+// bisquare scale are absolute, so a cluster of outliers cannot inflate them.
+// 1. MSAC: the fit with the least sum of squared residual norms each capped at the 99 % chi-square
+//    quantile (11.3 for three columns), searched from the plain least-squares fit and from
+//    `trials` fits on random subsets of terms + 2 rows (a seeded generator: the same result every
+//    run), each improved by concentration steps (refit on the rows under the cap);
+// 2. Tukey bisquare reweighting from there (cut-off 4.685).
+// Rows that follow another polynomial then get weight 0. Random subsets find a clean start only
+// while (1 - outlier fraction)^(terms + 2) x trials is well above 1: a large coherent cluster
+// (a band along a face, 30 % of the rows) must be taken out before (src/EdgeBands.h).
 RobustFitResult robustLeastSquares(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                    int trials = 300, std::uint64_t seed = 1);
 

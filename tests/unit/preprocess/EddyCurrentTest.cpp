@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <random>
 
 #include "UnwrapTestSupport.h"
 #include "flowlens/core/Error.h"
@@ -121,7 +122,8 @@ INSTANTIATE_TEST_SUITE_P(OrdersAndAmplitudes, EddyGoal,
                          ::testing::Values(EddyCase{1, 0.5}, EddyCase{1, 5.0}, EddyCase{2, 0.5},
                                            EddyCase{2, 5.0}, EddyCase{3, 0.5}, EddyCase{3, 5.0},
                                            EddyCase{2, 3.6, 12}, EddyCase{1, 3.6, 12},
-                                           EddyCase{2, 3.6, 0, "aorta-vein"}),
+                                           EddyCase{3, 3.6, 12}, EddyCase{2, 3.6, 0, "aorta-vein"},
+                                           EddyCase{2, 3.6, 12, "aorta-vein"}),
                          [](const auto& testInfo) {
                            return "order" + std::to_string(testInfo.param.order) + "_" +
                                   std::to_string(static_cast<int>(testInfo.param.amplitude * 10)) +
@@ -202,3 +204,105 @@ TEST(CorrectionPipeline, HandlesAStudyWithBothWrapAndEddyCurrents) {
   const double sigma = std::sqrt(2.0) * spec.vencCmS / (3.14159265358979 * spec.snr);
   EXPECT_LT(std::sqrt(sum / static_cast<double>(n)), 1.2 * sigma);
 }
+
+namespace {
+
+// A study written here, not by the phantom: uniform static tissue everywhere, an order-2
+// background, Gaussian noise of 1 cm/s per frame, and optionally a band of `bandLayers` layers
+// at one face whose offset follows another smooth field (as tissue folded in from beyond the
+// field of view would).
+struct BandCase {
+  int axis;
+  bool highEnd;
+  int bandLayers;
+};
+
+Eigen::Vector3d smoothBackground(const Eigen::Vector3d& x) {
+  return {0.8 + 0.5 * x[0] - 0.4 * x[1] * x[2], -0.6 + 0.7 * x[1] * x[1] + 0.3 * x[0],
+          0.4 - 0.5 * x[2] + 0.6 * x[0] * x[1]};
+}
+
+FlowSeries bandStudy(const BandCase& c, std::uint64_t seed) {
+  FlowSeries s;
+  VolumeGeometry g;
+  g.size = {40, 36, 30};
+  g.spacingMm = {3.0, 3.0, 3.0};
+  const std::size_t frames = 16;
+  s.allocate(g, frames);
+  for (std::size_t f = 0; f < frames; ++f) s.triggerTimesMs[f] = 50.0 * static_cast<double>(f);
+  for (int e = 0; e < 3; ++e) {
+    s.encoding[e].directionLps = Eigen::Vector3d::Unit(e);
+    s.encoding[e].vencCmS = 100.0;
+  }
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  for (int k = 0; k < g.size[2]; ++k)
+    for (int j = 0; j < g.size[1]; ++j)
+      for (int i = 0; i < g.size[0]; ++i) {
+        const std::size_t v = g.linearIndex(i, j, k);
+        const std::array<int, 3> ijk = {i, j, k};
+        const int at = ijk[c.axis];
+        const bool band = c.highEnd ? at >= g.size[c.axis] - c.bandLayers : at < c.bandLayers;
+        const Eigen::Vector3d x(2.0 * i / (g.size[0] - 1) - 1, 2.0 * j / (g.size[1] - 1) - 1,
+                                2.0 * k / (g.size[2] - 1) - 1);
+        // The folded tissue's background: the same field one field of view further on.
+        Eigen::Vector3d shifted = x;
+        shifted[c.axis] += c.highEnd ? -2.0 : 2.0;
+        const Eigen::Vector3d offset = band ? smoothBackground(shifted) : smoothBackground(x);
+        for (std::size_t f = 0; f < frames; ++f) {
+          s.magnitude[f][v] = 100.0f;
+          for (int e = 0; e < 3; ++e)
+            s.velocityCmS[f][e][v] = static_cast<float>(offset[e] + noise(rng));
+        }
+      }
+  return s;
+}
+
+class EdgeBandGoal : public ::testing::TestWithParam<BandCase> {};
+
+}  // namespace
+
+// A band at any face is found by its step, its width is right, and the background outside it
+// is what the fit recovers; without a band, none is found (seeds 1 to 3).
+TEST_P(EdgeBandGoal, BandAtAnyFaceIsFoundAndLeftOut) {
+  const BandCase c = GetParam();
+  for (std::uint64_t seed = 1; seed <= (c.bandLayers ? 1u : 3u); ++seed) {
+    FlowSeries s = bandStudy(c, seed);
+    preprocess::EddyOptions options;
+    options.order = 2;
+    const auto fit = preprocess::fitEddyCurrents(s, options);
+    const auto& g = s.geometry;
+    if (c.bandLayers == 0) {
+      EXPECT_TRUE(fit.edgeBands.empty())
+          << "seed " << seed << ": a band at face " << fit.edgeBands[0].axis << " of "
+          << fit.edgeBands[0].layers << " layers";
+    } else {
+      ASSERT_EQ(fit.edgeBands.size(), 1u);
+      EXPECT_EQ(fit.edgeBands[0].axis, c.axis);
+      EXPECT_EQ(fit.edgeBands[0].highEnd, c.highEnd);
+      EXPECT_EQ(fit.edgeBands[0].layers, c.bandLayers);
+    }
+    double largest = 0.0;
+    for (int k = 0; k < g.size[2]; ++k)
+      for (int j = 0; j < g.size[1]; ++j)
+        for (int i = 0; i < g.size[0]; ++i) {
+          const Eigen::Vector3d x(2.0 * i / (g.size[0] - 1) - 1, 2.0 * j / (g.size[1] - 1) - 1,
+                                  2.0 * k / (g.size[2] - 1) - 1);
+          const Eigen::Vector3d error =
+              fit.backgroundAt(g.lpsFromIjk(Eigen::Vector3d(i, j, k))) - smoothBackground(x);
+          largest = std::max(largest, error.cwiseAbs().maxCoeff());
+        }
+    EXPECT_LT(largest, 0.15) << "seed " << seed;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Faces, EdgeBandGoal,
+                         ::testing::Values(BandCase{0, true, 7}, BandCase{2, false, 5},
+                                           BandCase{1, true, 10}, BandCase{0, false, 0}),
+                         [](const auto& testInfo) {
+                           return testInfo.param.bandLayers == 0
+                                      ? std::string("none")
+                                      : std::string(1, "ijk"[testInfo.param.axis]) +
+                                            (testInfo.param.highEnd ? "_high_" : "_low_") +
+                                            std::to_string(testInfo.param.bandLayers);
+                         });

@@ -38,10 +38,21 @@ std::vector<std::uint8_t> staticTissueMask(const FlowSeries& series,
 
 struct EddyOptions {
   int order = 1;  // 0 to 3
-  // Least trimmed squares, then Tukey bisquare reweighting (src/RobustFit.h): static voxels that
-  // follow another background (a fold-over band) get weight 0. false: plain least squares.
+  // Bands at the faces of the field of view left out (src/EdgeBands.h), then a robust fit of
+  // block means (MSAC search, Tukey bisquare reweighting; src/RobustFit.h) and a voxel outlier
+  // pass: static voxels that follow another background get weight 0. false: least squares.
   bool robust = true;
   StaticMaskOptions mask;
+};
+
+// A band of static voxels along a face of the field of view whose offset steps at its inner edge
+// (fold-over or wrap-around: tissue from beyond the field of view); the robust fit leaves it out.
+struct EdgeBand {
+  int axis = 0;             // voxel index axis: 0 = i (columns), 1 = j (rows), 2 = k (slices)
+  bool highEnd = false;     // at the last layer of the axis rather than the first
+  int layers = 0;           // width, from the face to the step
+  double stepSigmas = 0.0;  // the largest step, in noise sigmas of the layers' mean difference
+  std::size_t voxels = 0;   // static voxels in it
 };
 
 // The fitted background: v_b(x) = sum_n c_n m_n(x) per L, P, S component, cm/s, with monomials
@@ -54,6 +65,7 @@ struct EddyFit {
   std::vector<std::uint8_t> staticMask;    // the static voxels the fit used
   std::size_t staticVoxels = 0;            // in staticMask
   std::size_t rejectedVoxels = 0;          // static-tissue voxels the robust fit left out
+  std::vector<EdgeBand> edgeBands;         // found by the robust fit (their voxels are rejected)
   double staticFraction = 0.0;             // of all voxels of the field of view
   std::array<double, 3> residualRmsCmS{};  // time-averaged static velocity minus the fit, over
                                            // the voxels used
