@@ -46,6 +46,14 @@ struct Neighbourhood {
   double median;
   double spread;
   std::size_t count;
+  std::array<double, 6> sorted;  // the first `count` are the values, ascending
+
+  // How many neighbours lie within one VENC of `value`.
+  std::size_t supporters(double value) const {
+    std::size_t near = 0;
+    for (std::size_t i = 0; i < count; ++i) near += std::abs(sorted[i] - value) <= 1.0;
+    return near;
+  }
 };
 
 template <typename Value>
@@ -69,7 +77,7 @@ std::optional<Neighbourhood> neighbourMedian(const VolumeGeometry& g,
   double median = neighbours[count / 2];
   if (count % 2 == 0 && std::abs(neighbours[count / 2 - 1] - own) < std::abs(median - own))
     median = neighbours[count / 2 - 1];
-  return Neighbourhood{median, neighbours[count - 1] - neighbours[0], count};
+  return Neighbourhood{median, neighbours[count - 1] - neighbours[0], count, neighbours};
 }
 
 // Calls visit(index, own value, the neighbourhood) for every masked voxel of every frame that
@@ -139,10 +147,13 @@ void revertSpatialOutliers(const Component4D& c, const std::vector<std::int8_t>&
   auto& n = *c.n;
   std::vector<std::uint8_t> revert(n.size(), 0);
   auto changed = [&](std::size_t i) { return n[i] != before[i]; };
+  // Reverted only where no neighbour supports the new value and one supports the old: at a plug
+  // profile's wall the lumen neighbours support the new value and the tissue the old, and time
+  // then has the last word.
   forEachNeighbourMedian(c, mask, changed, [&](std::size_t i, double own, const Neighbourhood& a) {
     const double earlier = p[i] + 2.0 * before[i];
-    revert[i] =
-        std::abs(own - a.median) > 1.0 && std::abs(earlier - a.median) < std::abs(own - a.median);
+    revert[i] = std::abs(own - a.median) > 1.0 &&
+                std::abs(earlier - a.median) < std::abs(own - a.median) && a.supporters(own) < 2;
   });
   parallelFor(0, n.size(), [&](std::size_t i) {
     if (revert[i]) n[i] = before[i];

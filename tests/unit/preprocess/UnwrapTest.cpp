@@ -34,7 +34,7 @@ struct GoalCase {
   const char* shape;
   double ratio;
   double snr;
-  std::size_t maxMadeWrong;  // 0 where the goal is met (SNR >= 10, not yet plug profiles)
+  std::size_t maxMadeWrong;  // 0 where the goal is met (SNR >= 10)
 };
 
 class UnwrapGoal : public ::testing::TestWithParam<GoalCase> {};
@@ -43,10 +43,10 @@ class UnwrapGoal : public ::testing::TestWithParam<GoalCase> {};
 
 // The goal (issues 3 and 11): at v_peak/VENC 1.5-2 and SNR 10-30, at least 99.9 % of the
 // wrapped voxels in the vessel corrected and none made wrong anywhere, for smooth (aorta,
-// aneurysm), plug and jet profiles. Plug profiles still leave 45-56 static-tissue voxel
-// components next to the vessel wall wrong (of about 2.4 million): the bound of 80 says so until
-// that is fixed. At SNR 5 every wrapped voxel is still corrected but about 165 components of
-// noisy tissue change (0.007 %; 17 before auto gained its temporal pass): bound 200.
+// aneurysm), plug and jet profiles (plug profiles made 45-56 static-tissue components next to the
+// wall wrong until the temporal pass's revert asked for two supporting neighbours). At SNR 5
+// every wrapped voxel is still corrected but about 165 components of noisy tissue change
+// (0.007 %; 17 before auto gained its temporal pass): bound 200.
 TEST_P(UnwrapGoal, AutoCorrectsWrappedVesselVoxelsAndBreaksNothing) {
   const auto c = GetParam();
   const auto score = unwrapAndScore(test::unwrapSpec(c.shape, c.ratio, c.snr), UnwrapMethod::Auto);
@@ -64,8 +64,8 @@ INSTANTIATE_TEST_SUITE_P(
                       GoalCase{"aneurysm", 1.5, 10, 0}, GoalCase{"aneurysm", 1.5, 30, 0},
                       GoalCase{"aneurysm", 2.0, 10, 0}, GoalCase{"aneurysm", 2.0, 30, 0},
                       GoalCase{"aneurysm", 1.2, 5, 200}, GoalCase{"aneurysm", 2.0, 5, 200},
-                      GoalCase{"aorta-plug", 1.5, 10, 80}, GoalCase{"aorta-plug", 1.5, 30, 80},
-                      GoalCase{"aorta-plug", 2.0, 10, 80}, GoalCase{"aorta-plug", 2.0, 30, 80},
+                      GoalCase{"aorta-plug", 1.5, 10, 0}, GoalCase{"aorta-plug", 1.5, 30, 0},
+                      GoalCase{"aorta-plug", 2.0, 10, 0}, GoalCase{"aorta-plug", 2.0, 30, 0},
                       GoalCase{"aorta-jet", 1.5, 10, 0}, GoalCase{"aorta-jet", 1.5, 30, 0},
                       GoalCase{"aorta-jet", 2.0, 10, 0}, GoalCase{"aorta-jet", 2.0, 30, 0}),
     [](const auto& testInfo) {

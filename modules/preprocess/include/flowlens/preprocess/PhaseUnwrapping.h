@@ -63,8 +63,8 @@ void removeTemporalSpikes(const Component4D& c, const std::vector<std::uint8_t>&
 // unanimousOnly: only voxels whose 6 neighbours are all in the mask and agree within one VENC.
 void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& mask,
                         bool unanimousOnly = false);
-// Undoes the changes since `before` (earlier counts, same layout) that leave a voxel more than one
-// VENC from the median of its neighbours, where the earlier count agreed better.
+// Undoes the changes since `before` (earlier counts, same layout) where no 6-neighbour lies within
+// one VENC of the new value and one lies within one VENC of the old.
 void revertSpatialOutliers(const Component4D& c, const std::vector<std::int8_t>& before,
                            const std::vector<std::uint8_t>& mask);
 }  // namespace detail
