@@ -4,7 +4,8 @@
 namespace flowlens::phantom {
 
 std::vector<std::string> phantomNames() {
-  return {"aorta", "aorta-plug", "aorta-jet", "aorta-vein", "aneurysm", "torus"};
+  return {"aorta",    "aorta-plug", "aorta-jet",      "aorta-vein",
+          "aneurysm", "torus",      "tube-womersley", "stenosis"};
 }
 
 std::unique_ptr<FlowPhantom> makePhantom(const std::string& name, double peakSpeedCmS) {
@@ -25,6 +26,16 @@ std::unique_ptr<FlowPhantom> makePhantom(const std::string& name, double peakSpe
     AneurysmParams p;
     p.peakAxialCmS = peakSpeedCmS;
     return std::make_unique<AneurysmPhantom>(p);
+  }
+  if (name == "tube-womersley") {
+    WomersleyParams p;
+    p.peakAxialCmS = peakSpeedCmS;
+    return std::make_unique<WomersleyTubePhantom>(p);
+  }
+  if (name == "stenosis") {
+    StenosisParams p;
+    p.peakAxialCmS = peakSpeedCmS;
+    return std::make_unique<StenosisPhantom>(p);
   }
   if (name == "torus") {
     TorusParams p;

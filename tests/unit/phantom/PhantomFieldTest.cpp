@@ -113,3 +113,68 @@ TEST(Waveform, PeaksAtSystoleAndIsPeriodic) {
   EXPECT_NEAR(systolicWaveform(0.7), 0.05, 1e-3);
   EXPECT_NEAR(systolicWaveform(0.05), systolicWaveform(1.05), 1e-12);
 }
+
+// Womersley's profile solves the axial Navier-Stokes equation in a rigid tube,
+// alpha^2 du/dtheta = u_xx + u_x / x + G(theta) (theta = 2 pi phase, x = r / R): the left side
+// minus the viscous term must be the same at every radius (the pressure gradient). Checked by
+// finite differences, not through the Bessel functions; and no slip at the wall.
+TEST(WomersleyTube, ProfileSolvesTheMomentumEquationWithNoSlip) {
+  WomersleyParams p;
+  const WomersleyTubePhantom tube(p);
+  const double alpha2 = p.womersleyNumber * p.womersleyNumber;
+  const double h = 1e-3, dt = 1e-5;
+  bool reverses = false;
+  for (double phase : {0.05, 0.3, 0.55, 0.8}) {
+    std::vector<double> gradient;
+    for (double x : {0.15, 0.35, 0.55, 0.75, 0.9}) {
+      const double u = tube.unitProfile(x, phase);
+      const double uxx =
+          (tube.unitProfile(x + h, phase) - 2 * u + tube.unitProfile(x - h, phase)) / (h * h);
+      const double ux = (tube.unitProfile(x + h, phase) - tube.unitProfile(x - h, phase)) / (2 * h);
+      const double dudtheta = (tube.unitProfile(x, phase + dt) - tube.unitProfile(x, phase - dt)) /
+                              (2 * dt * 2 * 3.14159265358979323846);
+      gradient.push_back(alpha2 * dudtheta - (uxx + ux / x));
+    }
+    for (double g : gradient) EXPECT_NEAR(g, gradient[0], 2e-3 * (1.0 + std::abs(gradient[0])));
+    EXPECT_NEAR(tube.unitProfile(1.0, phase), 0.0, 1e-9);
+    reverses =
+        reverses || (tube.unitProfile(0.95, phase) < 0.0 && tube.unitProfile(0.0, phase) > 0.0);
+  }
+  EXPECT_TRUE(reverses) << "no phase with reversed flow at the wall and forward flow in the core";
+  // The field: along S inside, zero outside, and the requested peak is reached and not exceeded.
+  EXPECT_EQ(tube.velocityCmS({0.0, 0.0, 5.0}, 0.2).head<2>().norm(), 0.0);
+  EXPECT_EQ(tube.velocityCmS({p.radiusMm + 0.1, 0.0, 0.0}, 0.2).norm(), 0.0);
+  double largest = 0.0;
+  for (int t = 0; t < 100; ++t)
+    largest = std::max(largest, std::abs(tube.velocityCmS({0.0, 0.0, 0.0}, t / 100.0).z()));
+  EXPECT_LE(largest, p.peakAxialCmS * (1 + 1e-9));
+  EXPECT_GT(largest, 0.9 * p.peakAxialCmS);
+}
+
+// The stenosis: divergence-free, the same flow rate through every cross-section (a midpoint sum
+// over the disc), no slip at the wall, and the requested speed at the throat in peak systole.
+TEST(Stenosis, FlowIsDivergenceFreeAndConservedThroughTheThroat) {
+  StenosisParams p;
+  const StenosisPhantom stenosis(p);
+  for (const Eigen::Vector3d& x : {Eigen::Vector3d(2.0, 1.0, -8.0), Eigen::Vector3d(-1.0, 3.0, 4.0),
+                                  Eigen::Vector3d(0.5, -0.5, 12.0)})
+    EXPECT_NEAR(divergence(stenosis, x, 0.2), 0.0, 1e-4);
+  auto flowRate = [&](double z) {
+    const double radius = stenosis.radiusAtMm(z);
+    const int n = 400;
+    double sum = 0.0;
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) {
+        const double x = (a + 0.5) / n * 2 * radius - radius,
+                     y = (b + 0.5) / n * 2 * radius - radius;
+        sum += stenosis.velocityCmS({x, y, z}, 0.2).z();
+      }
+    return sum * (2 * radius / n) * (2 * radius / n);
+  };
+  const double inflow = flowRate(-30.0);
+  EXPECT_NEAR(flowRate(0.0), inflow, 0.01 * inflow);
+  EXPECT_NEAR(flowRate(-7.0), inflow, 0.01 * inflow);
+  EXPECT_NEAR(stenosis.velocityCmS({0.0, 0.0, 0.0}, 0.2).z(), p.peakAxialCmS, 1e-9);
+  EXPECT_NEAR(stenosis.radiusAtMm(0.0), p.radiusMm * (1 - p.diameterReduction), 1e-12);
+  EXPECT_EQ(stenosis.velocityCmS({0.0, stenosis.radiusAtMm(3.0) + 0.01, 3.0}, 0.2).norm(), 0.0);
+}

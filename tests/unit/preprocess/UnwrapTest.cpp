@@ -43,14 +43,15 @@ class UnwrapGoal : public ::testing::TestWithParam<GoalCase> {};
 
 // The goal (issues 3 and 11): at v_peak/VENC 1.5-2 and SNR 10-30, at least 99.9 % of the
 // wrapped voxels in the vessel corrected and none made wrong anywhere, for smooth (aorta,
-// aneurysm), plug and jet profiles (plug profiles made 45-56 static-tissue components next to the
+// aneurysm), plug and jet profiles, Womersley flow (reversing at the wall) and a stenosis (the
+// jet at its throat) (plug profiles made 45-56 static-tissue components next to the
 // wall wrong until the temporal pass's revert asked for two supporting neighbours). At SNR 5
 // every wrapped voxel is still corrected but about 165 components of noisy tissue change
 // (0.007 %; 17 before auto gained its temporal pass): bound 200.
 TEST_P(UnwrapGoal, AutoCorrectsWrappedVesselVoxelsAndBreaksNothing) {
   const auto c = GetParam();
   const auto score = unwrapAndScore(test::unwrapSpec(c.shape, c.ratio, c.snr), UnwrapMethod::Auto);
-  ASSERT_GT(score.wrappedInLumen, 100u);
+  ASSERT_GT(score.wrappedInLumen, 20u);  // the stenosis wraps only at its throat: 25 to 85
   EXPECT_GE(score.correctedFraction(), 0.999);
   EXPECT_LE(score.madeWrong, c.maxMadeWrong);
 }
@@ -67,7 +68,11 @@ INSTANTIATE_TEST_SUITE_P(
                       GoalCase{"aorta-plug", 1.5, 10, 0}, GoalCase{"aorta-plug", 1.5, 30, 0},
                       GoalCase{"aorta-plug", 2.0, 10, 0}, GoalCase{"aorta-plug", 2.0, 30, 0},
                       GoalCase{"aorta-jet", 1.5, 10, 0}, GoalCase{"aorta-jet", 1.5, 30, 0},
-                      GoalCase{"aorta-jet", 2.0, 10, 0}, GoalCase{"aorta-jet", 2.0, 30, 0}),
+                      GoalCase{"aorta-jet", 2.0, 10, 0}, GoalCase{"aorta-jet", 2.0, 30, 0},
+                      GoalCase{"tube-womersley", 1.5, 10, 0},
+                      GoalCase{"tube-womersley", 2.0, 10, 0},
+                      GoalCase{"tube-womersley", 2.0, 30, 0}, GoalCase{"stenosis", 1.5, 10, 0},
+                      GoalCase{"stenosis", 2.0, 10, 0}, GoalCase{"stenosis", 2.0, 30, 0}),
     [](const auto& testInfo) {
       std::string shape = testInfo.param.shape;
       std::replace(shape.begin(), shape.end(), '-', '_');  // test names allow no '-'

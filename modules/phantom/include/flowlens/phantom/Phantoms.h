@@ -103,9 +103,59 @@ class TorusPhantom final : public FlowPhantom {
   TorusParams p_;
 };
 
-// Creates a phantom by name ("aorta", "aorta-plug", "aorta-jet", "aorta-vein", "aneurysm",
-// "torus") scaled so
-// that its peak speed is `peakSpeedCmS`; throws InputError for an unknown name.
+// A straight tube along S through the centre with Womersley flow: the exact solution of the
+// Navier-Stokes equations for a periodic pressure gradient in a rigid tube, a Poiseuille mean
+// plus harmonics n = 1..3 of shape 1 - J0(i^(3/2) a_n x) / J0(i^(3/2) a_n), a_n = alpha sqrt(n),
+// at radius fraction x. At alpha 10 (a large artery) the core is flat in systole and the flow
+// near the wall reverses while the core still moves forward.
+struct WomersleyParams {
+  double radiusMm = 10.0;
+  double womersleyNumber = 10.0;  // alpha = R sqrt(omega / nu)
+  double peakAxialCmS = 100.0;    // the largest speed over the cycle
+};
+
+class WomersleyTubePhantom final : public FlowPhantom {
+ public:
+  explicit WomersleyTubePhantom(WomersleyParams p = {});
+  std::string name() const override { return "tube-womersley"; }
+  Eigen::Vector3d velocityCmS(const Eigen::Vector3d& lps, double phase) const override;
+  bool insideLumen(const Eigen::Vector3d& lps) const override;
+  double peakSpeedCmS() const override { return p_.peakAxialCmS; }
+  // The axial speed at radius fraction x in [0, 1], before scaling to the peak.
+  double unitProfile(double x, double phase) const;
+
+ private:
+  WomersleyParams p_;
+  double scale_ = 1.0;  // unitProfile -> cm/s
+};
+
+// A straight tube along S through the centre with a smooth stenosis: the radius narrows as
+// R(z) = R0 (1 - s (1 + cos(pi z / L)) / 2) for |z| < L (s: diameter reduction). The flow is the
+// slowly-varying-tube Poiseuille solution from the stream function psi = Q(t) eta^2 (2 - eta^2),
+// eta = r / R(z): axial 4 Q (1 - eta^2) / R^2 and radial eta R'(z) times the axial, so it is
+// divergence-free and the throat's jet is (1 - s)^-2 times the inflow's speed.
+struct StenosisParams {
+  double radiusMm = 10.0;
+  double diameterReduction = 0.5;  // s: 0.5 halves the diameter (75 % of the area)
+  double halfLengthMm = 15.0;      // L
+  double peakAxialCmS = 200.0;     // at the throat's centre in peak systole
+};
+
+class StenosisPhantom final : public FlowPhantom {
+ public:
+  explicit StenosisPhantom(StenosisParams p = {}) : p_(p) {}
+  std::string name() const override { return "stenosis"; }
+  Eigen::Vector3d velocityCmS(const Eigen::Vector3d& lps, double phase) const override;
+  bool insideLumen(const Eigen::Vector3d& lps) const override;
+  double peakSpeedCmS() const override { return p_.peakAxialCmS; }
+  double radiusAtMm(double zMm) const;
+
+ private:
+  StenosisParams p_;
+};
+
+// Creates a phantom by name (phantomNames()) scaled so that its peak speed is `peakSpeedCmS`;
+// throws InputError for an unknown name.
 std::unique_ptr<FlowPhantom> makePhantom(const std::string& name, double peakSpeedCmS);
 std::vector<std::string> phantomNames();
 
