@@ -127,14 +127,28 @@ void forEachNeighbourMedian(const Component4D& c, const std::vector<std::uint8_t
 
 void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& mask,
                         bool unanimousOnly) {
+  const auto& p = *c.p;
   auto& n = *c.n;
+  const std::size_t voxels = c.grid->voxelCount();
+  const std::size_t frames = c.frames;
+  // Whether the voxel's course is smooth at sample i: both frames next to it within half a VENC.
+  // A slow voxel at the wall of a fast, flat core (Womersley) has a neighbourhood mostly of the
+  // core in systole; moving it by 2 VENC for those frames breaks a course time shows is right.
+  auto smoothInTime = [&](std::size_t i, double own) {
+    if (frames < 3) return false;
+    const std::size_t t = i / voxels, v = i % voxels;
+    const std::size_t before = ((t + frames - 1) % frames) * voxels + v;
+    const std::size_t after = ((t + 1) % frames) * voxels + v;
+    return std::abs(own - (p[before] + 2.0 * n[before])) < 0.5 &&
+           std::abs(own - (p[after] + 2.0 * n[after])) < 0.5;
+  };
   std::vector<std::int8_t> delta(n.size(), 0);
   auto everyVoxel = [](std::size_t) { return true; };
   forEachNeighbourMedian(c, mask, everyVoxel,
                          [&](std::size_t i, double own, const Neighbourhood& a) {
                            if (unanimousOnly && (a.count < 6 || a.spread > 1.0)) return;
                            const double difference = own - a.median;
-                           if (std::abs(difference) > 1.0)
+                           if (std::abs(difference) > 1.0 && !smoothInTime(i, own))
                              delta[i] = static_cast<std::int8_t>(-std::lround(difference / 2.0));
                          });
   parallelFor(0, n.size(),
@@ -147,13 +161,14 @@ void revertSpatialOutliers(const Component4D& c, const std::vector<std::int8_t>&
   auto& n = *c.n;
   std::vector<std::uint8_t> revert(n.size(), 0);
   auto changed = [&](std::size_t i) { return n[i] != before[i]; };
-  // Reverted only where no neighbour supports the new value and one supports the old: at a plug
-  // profile's wall the lumen neighbours support the new value and the tissue the old, and time
-  // then has the last word.
+  // Reverted only where fewer than two neighbours support the new value: at a plug profile's
+  // wall the lumen neighbours support the new value and the tissue the old, and time then has
+  // the last word.
   forEachNeighbourMedian(c, mask, changed, [&](std::size_t i, double own, const Neighbourhood& a) {
     const double earlier = p[i] + 2.0 * before[i];
     revert[i] = std::abs(own - a.median) > 1.0 &&
-                std::abs(earlier - a.median) < std::abs(own - a.median) && a.supporters(own) < 2;
+                std::abs(earlier - a.median) < std::abs(own - a.median) &&
+                a.supporters(own) < 2;
   });
   parallelFor(0, n.size(), [&](std::size_t i) {
     if (revert[i]) n[i] = before[i];

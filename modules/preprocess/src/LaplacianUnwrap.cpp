@@ -42,44 +42,64 @@ void laplacianUnwrap(const Component4D& c, double temporalWeight, LaplacianWorks
   constexpr double kPi = std::numbers::pi;
 
   // Every element is written before it is read: resize without zero-filling.
-  w.sine.resize(total);
-  w.cosine.resize(total);
   w.rhs.resize(total);
-  auto& sine = w.sine;
-  auto& cosine = w.cosine;
   auto& rhs = w.rhs;
-  parallelFor(0, total, [&](std::size_t i) {
-    const float phi = static_cast<float>(kPi) * p[i];
-    sine[i] = std::sin(phi);  // float precision is ample: n is rounded from multiples of 2 pi
-    cosine[i] = std::cos(phi);
-  });
-  // rhs = cos L(sin) - sin L(cos) - L(phi_w), one (t, z) plane per task.
+  // sin and cos of the phase for three frames at a time (t - 1, t, t + 1; periodic in t), in a
+  // ring of frame slots: 4D arrays of them would double the unwrap's memory.
+  const std::size_t slots = std::min<std::size_t>(3, c.frames);
+  w.sine.resize(slots * voxels);
+  w.cosine.resize(slots * voxels);
+  std::vector<int> slotFrame(slots, -1);
+  auto trigOf = [&](int t) {  // the slot holding frame t, filled on first use
+    const auto slot = static_cast<std::size_t>(t) % slots;
+    if (slotFrame[slot] != t) {
+      parallelFor(0, voxels, [&](std::size_t v) {
+        const float phi = static_cast<float>(kPi) * p[static_cast<std::size_t>(t) * voxels + v];
+        w.sine[slot * voxels + v] = std::sin(phi);  // float is ample: n is rounded from 2 pi
+        w.cosine[slot * voxels + v] = std::cos(phi);
+      });
+      slotFrame[slot] = t;
+    }
+    return slot * voxels;
+  };
+  // rhs = cos L(sin) - sin L(cos) - L(phi_w), frame by frame, one z plane per task.
   const double halfWeight = 0.5 * temporalWeight;
-  parallelFor(0, static_cast<std::size_t>(nt) * nz, [&](std::size_t tz) {
-    const int t = static_cast<int>(tz / nz), z = static_cast<int>(tz % nz);
+  for (int t = 0; t < nt; ++t) {
+    // Frame t + 1 replaces t - 2 in the ring; with fewer than 3 frames the neighbours coincide.
+    const std::size_t tPrevSlot = trigOf((t + nt - 1) % nt);
+    const std::size_t tSlot = trigOf(t);
+    const std::size_t tNextSlot = trigOf((t + 1) % nt);
     const std::size_t tPrev = static_cast<std::size_t>((t + nt - 1) % nt) * voxels;
     const std::size_t tNext = static_cast<std::size_t>((t + 1) % nt) * voxels;
     const std::size_t base = static_cast<std::size_t>(t) * voxels;
-    for (int y = 0; y < ny; ++y) {
-      for (int x = 0; x < nx; ++x) {
-        const std::size_t v = g.linearIndex(x, y, z);
-        const std::size_t nb[6] = {
-            g.linearIndex(x > 0 ? x - 1 : 0, y, z), g.linearIndex(x < nx - 1 ? x + 1 : x, y, z),
-            g.linearIndex(x, y > 0 ? y - 1 : 0, z), g.linearIndex(x, y < ny - 1 ? y + 1 : y, z),
-            g.linearIndex(x, y, z > 0 ? z - 1 : 0), g.linearIndex(x, y, z < nz - 1 ? z + 1 : z)};
-        auto laplacian = [&](const auto& f, double scale) {
-          double sum = 0.0;
-          for (std::size_t k : nb) sum += f[base + k];
-          sum -= 6.0 * f[base + v];
-          if (nt > 1) sum += halfWeight * (f[tPrev + v] + f[tNext + v] - 2.0 * f[base + v]);
-          return scale * sum;
-        };
-        const std::size_t i = base + v;
-        rhs[i] = static_cast<float>(cosine[i] * laplacian(sine, 1.0) -
-                                    sine[i] * laplacian(cosine, 1.0) - laplacian(p, kPi));
+    parallelFor(0, static_cast<std::size_t>(nz), [&](std::size_t zz) {
+      const int z = static_cast<int>(zz);
+      for (int y = 0; y < ny; ++y) {
+        for (int x = 0; x < nx; ++x) {
+          const std::size_t v = g.linearIndex(x, y, z);
+          const std::size_t nb[6] = {
+              g.linearIndex(x > 0 ? x - 1 : 0, y, z), g.linearIndex(x < nx - 1 ? x + 1 : x, y, z),
+              g.linearIndex(x, y > 0 ? y - 1 : 0, z), g.linearIndex(x, y < ny - 1 ? y + 1 : y, z),
+              g.linearIndex(x, y, z > 0 ? z - 1 : 0), g.linearIndex(x, y, z < nz - 1 ? z + 1 : z)};
+          // The discrete Laplacian of f at v; `now`, `before`, `after`: frame t, t - 1 and t + 1.
+          auto laplacian = [&](const float* f, std::size_t now, std::size_t before,
+                               std::size_t after) {
+            double sum = 0.0;
+            for (std::size_t k : nb) sum += f[now + k];
+            sum -= 6.0 * f[now + v];
+            if (nt > 1) sum += halfWeight * (f[before + v] + f[after + v] - 2.0 * f[now + v]);
+            return sum;
+          };
+          const float* sine = w.sine.data();
+          const float* cosine = w.cosine.data();
+          rhs[base + v] = static_cast<float>(
+              cosine[tSlot + v] * laplacian(sine, tSlot, tPrevSlot, tNextSlot) -
+              sine[tSlot + v] * laplacian(cosine, tSlot, tPrevSlot, tNextSlot) -
+              kPi * laplacian(p.data(), base, tPrev, tNext));
+        }
       }
-    }
-  });
+    });
+  }
 
   initialiseFftwThreads();
   const int dims[4] = {nt, nz, ny, nx};

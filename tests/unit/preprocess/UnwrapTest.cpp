@@ -35,6 +35,7 @@ struct GoalCase {
   double ratio;
   double snr;
   std::size_t maxMadeWrong;  // 0 where the goal is met (SNR >= 10)
+  bool tilted = false;       // the grid tilted by 10, 15, -5 degrees about L, P, S
 };
 
 class UnwrapGoal : public ::testing::TestWithParam<GoalCase> {};
@@ -50,7 +51,9 @@ class UnwrapGoal : public ::testing::TestWithParam<GoalCase> {};
 // (0.007 %; 17 before auto gained its temporal pass): bound 200.
 TEST_P(UnwrapGoal, AutoCorrectsWrappedVesselVoxelsAndBreaksNothing) {
   const auto c = GetParam();
-  const auto score = unwrapAndScore(test::unwrapSpec(c.shape, c.ratio, c.snr), UnwrapMethod::Auto);
+  auto spec = test::unwrapSpec(c.shape, c.ratio, c.snr);
+  if (c.tilted) spec.tiltDeg = {10.0, 15.0, -5.0};
+  const auto score = unwrapAndScore(spec, UnwrapMethod::Auto);
   ASSERT_GT(score.wrappedInLumen, 20u);  // the stenosis wraps only at its throat: 25 to 85
   EXPECT_GE(score.correctedFraction(), 0.999);
   EXPECT_LE(score.madeWrong, c.maxMadeWrong);
@@ -67,9 +70,13 @@ INSTANTIATE_TEST_SUITE_P(
                       GoalCase{"aneurysm", 1.2, 5, 200}, GoalCase{"aneurysm", 2.0, 5, 200},
                       GoalCase{"aorta-plug", 1.5, 10, 0}, GoalCase{"aorta-plug", 1.5, 30, 0},
                       GoalCase{"aorta-plug", 2.0, 10, 0}, GoalCase{"aorta-plug", 2.0, 30, 0},
-                      GoalCase{"aorta-jet", 1.5, 10, 0}, GoalCase{"aorta-jet", 1.5, 30, 0},
-                      GoalCase{"aorta-jet", 2.0, 10, 0}, GoalCase{"aorta-jet", 2.0, 30, 0},
-                      GoalCase{"tube-womersley", 1.5, 10, 0},
+                      GoalCase{"aorta-plug", 1.9, 20, 0, true},
+                      GoalCase{"aorta-plug", 1.5, 10, 0, true}, GoalCase{"aorta", 2.0, 10, 0, true},
+                      GoalCase{"aorta-jet", 2.0, 10, 0, true},
+                      GoalCase{"tube-womersley", 2.0, 10, 0, true},
+                      GoalCase{"stenosis", 2.0, 10, 0, true}, GoalCase{"aorta-jet", 1.5, 10, 0},
+                      GoalCase{"aorta-jet", 1.5, 30, 0}, GoalCase{"aorta-jet", 2.0, 10, 0},
+                      GoalCase{"aorta-jet", 2.0, 30, 0}, GoalCase{"tube-womersley", 1.5, 10, 0},
                       GoalCase{"tube-womersley", 2.0, 10, 0},
                       GoalCase{"tube-womersley", 2.0, 30, 0}, GoalCase{"stenosis", 1.5, 10, 0},
                       GoalCase{"stenosis", 2.0, 10, 0}, GoalCase{"stenosis", 2.0, 30, 0}),
@@ -77,7 +84,8 @@ INSTANTIATE_TEST_SUITE_P(
       std::string shape = testInfo.param.shape;
       std::replace(shape.begin(), shape.end(), '-', '_');  // test names allow no '-'
       return shape + "_" + std::to_string(static_cast<int>(testInfo.param.ratio * 10)) + "_snr" +
-             std::to_string(static_cast<int>(testInfo.param.snr));
+             std::to_string(static_cast<int>(testInfo.param.snr)) +
+             (testInfo.param.tilted ? "_tilted" : "");
     });
 
 TEST(Unwrap, NothingChangesWithoutAliasing) {

@@ -54,7 +54,8 @@ struct Component4D {
   std::vector<std::int8_t>* n;
 };
 void temporalUnwrap(const Component4D& c, double jumpVenc, const std::vector<std::uint8_t>* mask);
-// Work arrays of the Laplacian method, reused across components (3 x 4 bytes per sample).
+// Work arrays of the Laplacian method, reused across components: the right-hand side (4 bytes
+// per sample) and sin and cos of the phase for three frames.
 struct LaplacianWorkspace {
   FloatVolume sine, cosine, rhs;
 };
