@@ -167,8 +167,7 @@ void revertSpatialOutliers(const Component4D& c, const std::vector<std::int8_t>&
   forEachNeighbourMedian(c, mask, changed, [&](std::size_t i, double own, const Neighbourhood& a) {
     const double earlier = p[i] + 2.0 * before[i];
     revert[i] = std::abs(own - a.median) > 1.0 &&
-                std::abs(earlier - a.median) < std::abs(own - a.median) &&
-                a.supporters(own) < 2;
+                std::abs(earlier - a.median) < std::abs(own - a.median) && a.supporters(own) < 2;
   });
   parallelFor(0, n.size(), [&](std::size_t i) {
     if (revert[i]) n[i] = before[i];

@@ -50,9 +50,13 @@ void laplacianUnwrap(const Component4D& c, double temporalWeight, LaplacianWorks
   w.sine.resize(slots * voxels);
   w.cosine.resize(slots * voxels);
   std::vector<int> slotFrame(slots, -1);
-  auto trigOf = [&](int t) {  // the slot holding frame t, filled on first use
-    const auto slot = static_cast<std::size_t>(t) % slots;
-    if (slotFrame[slot] != t) {
+  // The slot holding frame t, filled on first use in a slot holding neither of `keep`.
+  auto trigOf = [&](int t, int keepA, int keepB) {
+    std::size_t slot = 0;
+    while (slot < slots && slotFrame[slot] != t) ++slot;
+    if (slot == slots) {
+      slot = 0;
+      while (slotFrame[slot] == keepA || slotFrame[slot] == keepB) ++slot;
       parallelFor(0, voxels, [&](std::size_t v) {
         const float phi = static_cast<float>(kPi) * p[static_cast<std::size_t>(t) * voxels + v];
         w.sine[slot * voxels + v] = std::sin(phi);  // float is ample: n is rounded from 2 pi
@@ -65,10 +69,11 @@ void laplacianUnwrap(const Component4D& c, double temporalWeight, LaplacianWorks
   // rhs = cos L(sin) - sin L(cos) - L(phi_w), frame by frame, one z plane per task.
   const double halfWeight = 0.5 * temporalWeight;
   for (int t = 0; t < nt; ++t) {
-    // Frame t + 1 replaces t - 2 in the ring; with fewer than 3 frames the neighbours coincide.
-    const std::size_t tPrevSlot = trigOf((t + nt - 1) % nt);
-    const std::size_t tSlot = trigOf(t);
-    const std::size_t tNextSlot = trigOf((t + 1) % nt);
+    // With fewer than 3 frames the neighbours coincide, and so do their slots.
+    const int previous = (t + nt - 1) % nt, next = (t + 1) % nt;
+    const std::size_t tPrevSlot = trigOf(previous, t, next);
+    const std::size_t tSlot = trigOf(t, previous, next);
+    const std::size_t tNextSlot = trigOf(next, previous, t);
     const std::size_t tPrev = static_cast<std::size_t>((t + nt - 1) % nt) * voxels;
     const std::size_t tNext = static_cast<std::size_t>((t + 1) % nt) * voxels;
     const std::size_t base = static_cast<std::size_t>(t) * voxels;
@@ -92,10 +97,10 @@ void laplacianUnwrap(const Component4D& c, double temporalWeight, LaplacianWorks
           };
           const float* sine = w.sine.data();
           const float* cosine = w.cosine.data();
-          rhs[base + v] = static_cast<float>(
-              cosine[tSlot + v] * laplacian(sine, tSlot, tPrevSlot, tNextSlot) -
-              sine[tSlot + v] * laplacian(cosine, tSlot, tPrevSlot, tNextSlot) -
-              kPi * laplacian(p.data(), base, tPrev, tNext));
+          rhs[base + v] =
+              static_cast<float>(cosine[tSlot + v] * laplacian(sine, tSlot, tPrevSlot, tNextSlot) -
+                                 sine[tSlot + v] * laplacian(cosine, tSlot, tPrevSlot, tNextSlot) -
+                                 kPi * laplacian(p.data(), base, tPrev, tNext));
         }
       }
     });

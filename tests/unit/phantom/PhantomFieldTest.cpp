@@ -157,7 +157,7 @@ TEST(Stenosis, FlowIsDivergenceFreeAndConservedThroughTheThroat) {
   StenosisParams p;
   const StenosisPhantom stenosis(p);
   for (const Eigen::Vector3d& x : {Eigen::Vector3d(2.0, 1.0, -8.0), Eigen::Vector3d(-1.0, 3.0, 4.0),
-                                  Eigen::Vector3d(0.5, -0.5, 12.0)})
+                                   Eigen::Vector3d(0.5, -0.5, 12.0)})
     EXPECT_NEAR(divergence(stenosis, x, 0.2), 0.0, 1e-4);
   auto flowRate = [&](double z) {
     const double radius = stenosis.radiusAtMm(z);

@@ -135,40 +135,43 @@ TEST(Unwrap, CorrectedVelocityMatchesTheTruthInTheVessel) {
 TEST(LaplacianUnwrap, RecoversASmoothAnalyticPhaseExactly) {
   // A smooth 4D phase reaching +-2.6 pi (at most 2.1 rad between neighbours in space and
   // time, below the pi the method needs), wrapped: n must equal the true count everywhere (up to
-  // one constant, which the zero mode leaves free; here it comes out 0).
-  VolumeGeometry g;
-  g.size = {24, 20, 12};
-  const std::size_t frames = 24, voxels = g.voxelCount();
-  FloatVolume p(voxels * frames);
-  std::vector<int> truth(p.size());
-  for (std::size_t t = 0; t < frames; ++t) {
-    for (int z = 0; z < g.size[2]; ++z) {
-      for (int y = 0; y < g.size[1]; ++y) {
-        for (int x = 0; x < g.size[0]; ++x) {
-          const double phase =
-              2.6 *
-              std::sin(2 * std::numbers::pi * static_cast<double>(t) /
-                       static_cast<double>(frames)) *
-              std::exp(-((x - 12.0) * (x - 12.0) + (y - 10.0) * (y - 10.0)) / 60.0) *
-              std::cos(0.1 * z);  // in units of pi
-          const double wrapped = phase - 2.0 * std::floor((phase + 1.0) / 2.0);
-          const std::size_t i = t * voxels + g.linearIndex(x, y, z);
-          p[i] = static_cast<float>(wrapped);
-          truth[i] = static_cast<int>(std::lround((phase - wrapped) / 2.0));
+  // one constant, which the zero mode leaves free; here it comes out 0). Frame counts that are
+  // not multiples of 3 too: the method keeps sin and cos of three frames at a time.
+  for (const std::size_t frames : {24u, 8u, 7u}) {
+    VolumeGeometry g;
+    g.size = {24, 20, 12};
+    const std::size_t voxels = g.voxelCount();
+    FloatVolume p(voxels * frames);
+    std::vector<int> truth(p.size());
+    for (std::size_t t = 0; t < frames; ++t) {
+      for (int z = 0; z < g.size[2]; ++z) {
+        for (int y = 0; y < g.size[1]; ++y) {
+          for (int x = 0; x < g.size[0]; ++x) {
+            const double cycle =
+                2 * std::numbers::pi * static_cast<double>(t) / static_cast<double>(frames);
+            const double phase =
+                2.6 * (0.75 + 0.25 * std::sin(cycle)) *
+                std::exp(-((x - 12.0) * (x - 12.0) + (y - 10.0) * (y - 10.0)) / 60.0) *
+                std::cos(0.1 * z);  // in units of pi
+            const double wrapped = phase - 2.0 * std::floor((phase + 1.0) / 2.0);
+            const std::size_t i = t * voxels + g.linearIndex(x, y, z);
+            p[i] = static_cast<float>(wrapped);
+            truth[i] = static_cast<int>(std::lround((phase - wrapped) / 2.0));
+          }
         }
       }
     }
+    std::vector<std::int8_t> n(p.size(), 0);
+    preprocess::detail::LaplacianWorkspace workspace;
+    preprocess::detail::laplacianUnwrap({&g, frames, &p, &n}, 2.0, workspace);
+    std::size_t wrong = 0, wrapped = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      wrong += n[i] != truth[i];
+      wrapped += truth[i] != 0;
+    }
+    EXPECT_GT(wrapped, 1000u) << frames << " frames";
+    EXPECT_EQ(wrong, 0u) << frames << " frames";
   }
-  std::vector<std::int8_t> n(p.size(), 0);
-  preprocess::detail::LaplacianWorkspace workspace;
-  preprocess::detail::laplacianUnwrap({&g, frames, &p, &n}, 2.0, workspace);
-  std::size_t wrong = 0, wrapped = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    wrong += n[i] != truth[i];
-    wrapped += truth[i] != 0;
-  }
-  EXPECT_GT(wrapped, 1000u);
-  EXPECT_EQ(wrong, 0u);
 }
 
 TEST(TemporalUnwrap, UndoesASystolicWrapInOneVoxel) {
