@@ -97,27 +97,50 @@ std::size_t modesForNoise(const Pod& pod, double noiseSigmaCmS) {
   return kept;
 }
 
-FlowSeries reconstruct(const FlowSeries& s, const Pod& pod, std::size_t modes) {
+std::vector<double> reconstructInPlace(FlowSeries& s, const Pod& pod, std::size_t modes,
+                                       const std::vector<std::uint8_t>* changeMask) {
   const std::size_t frames = s.frameCount();
   modes = std::min(modes, frames);
-  // X_hat = X V_M V_M^T: frame n of the result mixes the snapshots with weights P(m, n).
+  // X_hat = X V_M V_M^T: frame n of the result mixes the snapshots with weights P(m, n). Each
+  // voxel's course is read into a buffer before it is overwritten, so no copy of the study.
   const Eigen::MatrixXd vm = pod.rightVectors.leftCols(static_cast<Eigen::Index>(modes));
   const Eigen::MatrixXd p = vm * vm.transpose();
-  FlowSeries out = s;
-  for (int c = 0; c < 3; ++c) {
-    parallelFor(0, pod.voxels.size(), [&](std::size_t k) {
-      for (std::size_t f = 0; f < frames; ++f) {
-        double value = pod.meanSubtracted ? pod.mean[c][k] : 0.0;
-        for (std::size_t m = 0; m < frames; ++m) {
-          value += p(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(f)) *
-                   snapshot(s, pod, m, c, k);
+  const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(64, pod.voxels.size()));
+  std::vector<std::vector<double>> changeSquared(chunks, std::vector<double>(frames, 0.0));
+  parallelFor(0, chunks, [&](std::size_t chunk) {
+    std::vector<double> course(frames);
+    auto& change = changeSquared[chunk];
+    const std::size_t begin = chunk * pod.voxels.size() / chunks;
+    const std::size_t end = (chunk + 1) * pod.voxels.size() / chunks;
+    for (std::size_t k = begin; k < end; ++k) {
+      const bool counted = !changeMask || (*changeMask)[pod.voxels[k]];
+      for (int c = 0; c < 3; ++c) {
+        for (std::size_t f = 0; f < frames; ++f) course[f] = snapshot(s, pod, f, c, k);
+        for (std::size_t f = 0; f < frames; ++f) {
+          double value = pod.meanSubtracted ? pod.mean[c][k] : 0.0;
+          for (std::size_t m = 0; m < frames; ++m)
+            value += p(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(f)) * course[m];
+          float& stored = s.velocityCmS[f][c][pod.voxels[k]];
+          const double d = static_cast<float>(value) - stored;
+          if (counted) change[f] += d * d;
+          stored = static_cast<float>(value);
         }
-        out.velocityCmS[f][c][pod.voxels[k]] = static_cast<float>(value);
       }
-    });
+    }
+  });
+  s.provenance.notes.push_back("POD reconstruction from " + std::to_string(modes) + " modes" +
+                               (pod.meanSubtracted ? " and the temporal mean" : ""));
+  std::vector<double> change(frames, 0.0);
+  for (std::size_t f = 0; f < frames; ++f) {
+    for (const auto& part : changeSquared) change[f] += part[f];
+    change[f] = std::sqrt(change[f]);
   }
-  out.provenance.notes.push_back("POD reconstruction from " + std::to_string(modes) + " modes" +
-                                 (pod.meanSubtracted ? " and the temporal mean" : ""));
+  return change;
+}
+
+FlowSeries reconstruct(const FlowSeries& s, const Pod& pod, std::size_t modes) {
+  FlowSeries out = s;
+  reconstructInPlace(out, pod, modes);
   return out;
 }
 

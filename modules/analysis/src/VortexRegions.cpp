@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <stdexcept>
 
 #include "flowlens/core/Error.h"
 
@@ -49,6 +50,26 @@ double robustScale(const std::vector<const FloatVolume*>& frames,
   const auto middle = magnitudes.begin() + static_cast<std::ptrdiff_t>(magnitudes.size() / 2);
   std::nth_element(magnitudes.begin(), middle, magnitudes.end());
   return 1.4826 * static_cast<double>(*middle);
+}
+
+void RegionLabels::add(std::size_t voxel, std::int32_t label) {
+  if (!voxels_.empty() && voxel <= voxels_.back())
+    throw std::logic_error("RegionLabels: voxels must be added in ascending order");
+  voxels_.push_back(voxel);
+  labels_.push_back(label);
+}
+
+std::int32_t RegionLabels::at(std::size_t voxel) const {
+  const auto it = std::lower_bound(voxels_.begin(), voxels_.end(), voxel);
+  return it != voxels_.end() && *it == voxel
+             ? labels_[static_cast<std::size_t>(it - voxels_.begin())]
+             : 0;
+}
+
+std::vector<std::uint8_t> RegionLabels::mask(std::size_t voxelCount) const {
+  std::vector<std::uint8_t> out(voxelCount, 0);
+  for (std::size_t v : voxels_) out[v] = 1;
+  return out;
 }
 
 FrameVortexRegions vortexRegions(const VolumeGeometry& g, const FloatVolume& values,
@@ -125,11 +146,10 @@ FrameVortexRegions vortexRegions(const VolumeGeometry& g, const FloatVolume& val
     labelOfRoot[root] = r.label;
     out.regions.push_back(r);
   }
-  out.labels.assign(n, 0);
   for (std::size_t v = 0; v < n; ++v) {
     if (!candidate[v]) continue;
     const auto it = labelOfRoot.find(sets.find(v));
-    if (it != labelOfRoot.end()) out.labels[v] = it->second;
+    if (it != labelOfRoot.end()) out.labels.add(v, it->second);
   }
   return out;
 }
@@ -147,11 +167,11 @@ std::vector<VortexTrack> trackVortexRegions(std::vector<FrameVortexRegions>& fra
     const std::size_t g = (f + 1) % frames.size();
     const auto& a = frames[f].labels;
     const auto& b = frames[g].labels;
-    if (a.size() != b.size()) throw InputError("vortex tracking: frames of different sizes");
-    for (std::size_t v = 0; v < a.size(); ++v) {
-      if (a[v] > 0 && b[v] > 0)
-        sets.join(offset[f] + static_cast<std::size_t>(a[v] - 1),
-                  offset[g] + static_cast<std::size_t>(b[v] - 1));
+    for (std::size_t r = 0; r < a.voxels().size(); ++r) {
+      const std::int32_t other = b.at(a.voxels()[r]);
+      if (other > 0)
+        sets.join(offset[f] + static_cast<std::size_t>(a.labels()[r] - 1),
+                  offset[g] + static_cast<std::size_t>(other - 1));
     }
   }
   std::map<std::size_t, VortexTrack> byRoot;

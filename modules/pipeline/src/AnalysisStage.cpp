@@ -39,8 +39,8 @@ std::vector<float> trackPerPoint(const VolumeGeometry& g, const TriangleMesh& me
                      k = std::lround(x[2]) + dk;
           if (i < 0 || j < 0 || k < 0 || i >= g.size[0] || j >= g.size[1] || k >= g.size[2])
             continue;
-          const int label = regions.labels[g.linearIndex(static_cast<int>(i), static_cast<int>(j),
-                                                         static_cast<int>(k))];
+          const int label = regions.labels.at(
+              g.linearIndex(static_cast<int>(i), static_cast<int>(j), static_cast<int>(k)));
           const double d = (Eigen::Vector3d(double(i), double(j), double(k)) - x).squaredNorm();
           if (label > 0 && d < best) {
             best = d;
@@ -62,8 +62,7 @@ void writeVortexSurfaces(const FlowSeries& s, const CriterionResult& c, const fs
     // Surfaces around the kept regions only (not the ones below the size limit).
     TriangleMesh mesh;
     if (!c.regions[f].regions.empty()) {
-      std::vector<std::uint8_t> kept(c.regions[f].labels.size());
-      for (std::size_t v = 0; v < kept.size(); ++v) kept[v] = c.regions[f].labels[v] > 0;
+      const std::vector<std::uint8_t> kept = c.regions[f].labels.mask(s.geometry.voxelCount());
       mesh = segment::isosurface(s.geometry, c.field[f], c.level,
                                  c.side == analysis::VortexSide::Below, &kept);
     }
@@ -148,48 +147,51 @@ double rrIntervalMs(const FlowSeries& s, const QuantificationParameters& q) {
 
 }  // namespace
 
-nlohmann::json analysisStage(const FlowSeries& corrected, const std::vector<std::uint8_t>& vessel,
+nlohmann::json analysisStage(FlowSeries series, const std::vector<std::uint8_t>& vessel,
                              const CaseParameters& p, const fs::path& out,
                              const Progress& progress) {
   nlohmann::json metrics;
-  const auto filter = filterFlow(corrected, vessel, p.filter, progress);
+  // Flow metrics and plane flow on the corrected (unfiltered) velocity, before the filter
+  // overwrites it: the filter is for the derivatives, and flow and energy should not depend on
+  // it.
+  const auto flow = analysis::flowMetricsPerFrame(series, &vessel);
+  const double rr = rrIntervalMs(series, p.quantification);
+  std::vector<analysis::FlowThroughPlane> planes;
+  nlohmann::json planesJson = nlohmann::json::array();
+  for (const auto& plane : p.quantification.planes) {
+    analysis::MeasurementPlane m{plane.centreLpsMm, plane.normalLps, plane.radiusMm, &vessel};
+    planes.push_back(analysis::flowThroughPlane(series, m, rr));
+    planesJson.push_back({{"name", plane.name},
+                          {"stroke_volume_ml", planes.back().strokeVolumeMl},
+                          {"peak_flow_rate_ml_per_s", planes.back().peakFlowRateMlS},
+                          {"flow_rate_ml_per_s", planes.back().flowRateMlS}});
+  }
+
+  const auto filter = filterFlow(series, vessel, p.filter, progress);  // in place
+  const FlowSeries& filtered = series;
   metrics["filter"] = filter.report;
   if (filter.pod) writeSpectrum(*filter.pod, filter.modesKept, out / "pod_spectrum.csv");
 
-  const auto detection = detectVortices(filter.filtered, vessel, p, progress);
+  const auto detection = detectVortices(filtered, vessel, p, progress);
   const auto& criteria = detection.criteria;
   if (!detection.coreLines.empty())
-    metrics["vortices"]["core_lines"] = writeCoreLines(corrected, detection.coreLines, out);
+    metrics["vortices"]["core_lines"] = writeCoreLines(filtered, detection.coreLines, out);
   for (const auto& c : criteria) {
     metrics["vortices"][c.name] = c.summary();
-    writeVortexSurfaces(filter.filtered, c, out, progress);
+    writeVortexSurfaces(filtered, c, out, progress);
   }
-  writeRegionTable(corrected, criteria, out / "vortex_regions.csv");
+  writeRegionTable(filtered, criteria, out / "vortex_regions.csv");
 
   io::writeFrameCollection(
-      out, "analysis.pvd", "analysis", corrected.geometry, corrected.triggerTimesMs,
+      out, "analysis.pvd", "analysis", filtered.geometry, filtered.triggerTimesMs,
       [&](std::size_t f) {
-        const auto& v = filter.filtered.velocityCmS[f];
+        const auto& v = filtered.velocityCmS[f];
         std::vector<io::VolumeArray> arrays = {{"velocity_filtered", {v[0], v[1], v[2]}, {}, {}}};
         for (const auto& c : criteria) arrays.push_back({c.name, {c.field[f]}, {}, {}});
         return arrays;
       },
       progress, "writing analysis frames");
 
-  // Flow metrics and plane flow on the corrected (unfiltered) velocity: the filter is for the
-  // derivatives, and flow and energy should not depend on it.
-  const auto flow = analysis::flowMetricsPerFrame(corrected, &vessel);
-  const double rr = rrIntervalMs(corrected, p.quantification);
-  std::vector<analysis::FlowThroughPlane> planes;
-  nlohmann::json planesJson = nlohmann::json::array();
-  for (const auto& plane : p.quantification.planes) {
-    analysis::MeasurementPlane m{plane.centreLpsMm, plane.normalLps, plane.radiusMm, &vessel};
-    planes.push_back(analysis::flowThroughPlane(corrected, m, rr));
-    planesJson.push_back({{"name", plane.name},
-                          {"stroke_volume_ml", planes.back().strokeVolumeMl},
-                          {"peak_flow_rate_ml_per_s", planes.back().peakFlowRateMlS},
-                          {"flow_rate_ml_per_s", planes.back().flowRateMlS}});
-  }
   std::vector<std::string> header = {"frame",
                                      "trigger_time_ms",
                                      "kinetic_energy_mJ",
@@ -205,10 +207,10 @@ nlohmann::json analysisStage(const FlowSeries& corrected, const std::vector<std:
     header.push_back(plane.name + "_flow_rate_ml_per_s");
   CsvTable curves(header);
   std::vector<double> energy, peak;
-  for (std::size_t f = 0; f < corrected.frameCount(); ++f) {
+  for (std::size_t f = 0; f < filtered.frameCount(); ++f) {
     curves.newRow();
     curves.add(static_cast<long long>(f));
-    curves.add(corrected.triggerTimesMs[f]);
+    curves.add(filtered.triggerTimesMs[f]);
     curves.add(flow[f].kineticEnergyMilliJ);
     curves.add(flow[f].peakSpeedCmS);
     curves.add(flow[f].speedPercentile99CmS);

@@ -23,18 +23,16 @@ double vesselVelocityNoiseCmS(const FlowSeries& s, const std::vector<std::uint8_
   return std::sqrt(2.0) * std::sqrt(venc2) * stats.noiseSigma / (std::numbers::pi * *middle);
 }
 
-FilterOutcome filterFlow(const FlowSeries& s, const std::vector<std::uint8_t>& vessel,
+FilterOutcome filterFlow(FlowSeries& s, const std::vector<std::uint8_t>& vessel,
                          const FilterParameters& f, const Progress& progress) {
   FilterOutcome out;
   out.report = {{"method", filterMethodName(f.method)}};
   progress.report("filtering", 0.0);
   if (f.method == FilterMethod::None) {
-    out.filtered = s;
     out.changePerFrameCmS.assign(s.frameCount(), 0.0);
     return out;
   }
   const bool needPod = f.method == FilterMethod::Pod || !f.gaussianSigmaVoxels;
-  FlowSeries podFiltered;
   if (needPod) {
     analysis::PodOptions options;
     options.mask = f.podInVesselOnly ? &vessel : nullptr;
@@ -60,23 +58,28 @@ FilterOutcome filterFlow(const FlowSeries& s, const std::vector<std::uint8_t>& v
                          {"energy_kept_fraction", kept},
                          {"in_vessel_only", f.podInVesselOnly},
                          {"decomposed_voxels", out.pod->voxels.size()}};
-    podFiltered = analysis::reconstruct(s, *out.pod, out.modesKept);
     progress.throwIfCancelled();
   }
   progress.report("filtering", 0.5);
   if (f.method == FilterMethod::Pod) {
-    out.filtered = std::move(podFiltered);
-  } else if (f.gaussianSigmaVoxels) {
-    out.filtered = analysis::gaussianSmooth(s, *f.gaussianSigmaVoxels);
-    out.report["gaussian_sigma_voxels"] = *f.gaussianSigmaVoxels;
+    out.changePerFrameCmS = analysis::reconstructInPlace(s, *out.pod, out.modesKept, &vessel);
   } else {
-    const double target = analysis::totalChange(analysis::changePerFrame(s, podFiltered, &vessel));
-    auto matched = analysis::gaussianSmoothMatchedTo(s, target, &vessel);
-    out.filtered = std::move(matched.smoothed);
-    out.report["gaussian_sigma_voxels"] = matched.sigmaVoxels;
-    out.report["gaussian_matched_to_pod_change_cm_per_s"] = target;
+    FlowSeries smoothed;
+    if (f.gaussianSigmaVoxels) {
+      smoothed = analysis::gaussianSmooth(s, *f.gaussianSigmaVoxels);
+      out.report["gaussian_sigma_voxels"] = *f.gaussianSigmaVoxels;
+    } else {
+      const FlowSeries podFiltered = analysis::reconstruct(s, *out.pod, out.modesKept);
+      const double target =
+          analysis::totalChange(analysis::changePerFrame(s, podFiltered, &vessel));
+      auto matched = analysis::gaussianSmoothMatchedTo(s, target, &vessel);
+      smoothed = std::move(matched.smoothed);
+      out.report["gaussian_sigma_voxels"] = matched.sigmaVoxels;
+      out.report["gaussian_matched_to_pod_change_cm_per_s"] = target;
+    }
+    out.changePerFrameCmS = analysis::changePerFrame(s, smoothed, &vessel);
+    s = std::move(smoothed);
   }
-  out.changePerFrameCmS = analysis::changePerFrame(s, out.filtered, &vessel);
   out.report["total_change_cm_per_s"] = analysis::totalChange(out.changePerFrameCmS);
   progress.report("filtering", 1.0);
   return out;

@@ -13,7 +13,6 @@
 namespace flowlens::pipeline::detail {
 
 struct FilterOutcome {
-  FlowSeries filtered;
   std::vector<double> changePerFrameCmS;  // Eq. 11 over the vessel mask
   std::optional<analysis::Pod> pod;       // when a POD was computed
   std::size_t modesKept = 0;
@@ -25,7 +24,10 @@ struct FilterOutcome {
 // magnitude in the vessel. 0 when the field of view has too little air to measure sigma.
 double vesselVelocityNoiseCmS(const FlowSeries& series, const std::vector<std::uint8_t>& vessel);
 
-FilterOutcome filterFlow(const FlowSeries& corrected, const std::vector<std::uint8_t>& vessel,
+// Filters `series` in place. POD and no filter need no second copy of the study (the default
+// stays within twice the decoded data); Gaussian smoothing makes one, and matching it to POD's
+// change two.
+FilterOutcome filterFlow(FlowSeries& series, const std::vector<std::uint8_t>& vessel,
                          const FilterParameters& parameters, const Progress& progress);
 
 }  // namespace flowlens::pipeline::detail

@@ -68,7 +68,8 @@ CaseResult processCase(const fs::path& input, const fs::path& outputDirectory,
     if (p.lastStage == LastStage::All) {
       progress.throwIfCancelled();
       const auto start = std::chrono::steady_clock::now();
-      const auto analysis = detail::analysisStage(corrected.series, vessel.mask, p, dir, progress);
+      const auto analysis =
+          detail::analysisStage(std::move(corrected.series), vessel.mask, p, dir, progress);
       m.update(analysis);
       detail::StageRun run;
       run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

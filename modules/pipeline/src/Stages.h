@@ -50,8 +50,8 @@ VesselResult segmentationStage(const FlowSeries& corrected, const std::string& c
 // Filtering, derivatives, vortex regions and surfaces, quantification. Not cached (it is the
 // stage whose parameters change most). Files: analysis.pvd + analysis/, vortices_*.pvd +
 // vortices/, pod_spectrum.csv, curves.csv, vortex_regions.csv. Returns its part of
-// metrics.json.
-nlohmann::json analysisStage(const FlowSeries& corrected, const std::vector<std::uint8_t>& vessel,
+// metrics.json. Takes the corrected series by value (move it in): the filter works in place.
+nlohmann::json analysisStage(FlowSeries series, const std::vector<std::uint8_t>& vessel,
                              const CaseParameters& p, const std::filesystem::path& out,
                              const Progress& progress);
 

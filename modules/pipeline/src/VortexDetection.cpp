@@ -24,7 +24,7 @@ void findRegions(CriterionResult& c, const VolumeGeometry& g,
   for (const auto& f : c.field) {
     if (!absolute && c.robustScale <= 0.0) {
       // Nothing on the vortex side of 0 anywhere: no level, no region.
-      c.regions.push_back({std::vector<std::int32_t>(f.size(), 0), {}, 0.0});
+      c.regions.push_back({});
       continue;
     }
     c.regions.push_back(analysis::vortexRegions(g, f, vessel, c.level, c.side, minVoxels));
@@ -119,8 +119,7 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
     progress.throwIfCancelled();
     progress.report("vortex core lines",
                     static_cast<double>(f) / static_cast<double>(s.frameCount()));
-    std::vector<std::uint8_t> inVortex(vessel.size());
-    for (std::size_t n = 0; n < inVortex.size(); ++n) inVortex[n] = out[0].regions[f].labels[n] > 0;
+    const std::vector<std::uint8_t> inVortex = out[0].regions[f].labels.mask(vessel.size());
     const auto gradient =
         analysis::velocityGradient(s.geometry, s.velocityCmS[f], p.derivatives, &vessel);
     result.coreLines.push_back(

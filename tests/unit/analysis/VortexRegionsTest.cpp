@@ -57,9 +57,9 @@ TEST(VortexRegions, SeparateBoxesBecomeRegionsWithExactVolumeStrengthAndCentroid
   EXPECT_NEAR(r.vortexVolumeMl, 32 * voxelMl, 1e-12);
   const Eigen::Vector3d expected = g.lpsFromIjk(Eigen::Vector3d(3.5, 3.0, 2.5));
   EXPECT_LT((r.regions[0].centroidLps - expected).norm(), 1e-9);
-  EXPECT_EQ(r.labels[g.linearIndex(3, 3, 3)], 1);
-  EXPECT_EQ(r.labels[g.linearIndex(9, 3, 3)], 2);
-  EXPECT_EQ(r.labels[g.linearIndex(15, 12, 9)], 0);  // dropped: 1 voxel < 2
+  EXPECT_EQ(r.labels.at(g.linearIndex(3, 3, 3)), 1);
+  EXPECT_EQ(r.labels.at(g.linearIndex(9, 3, 3)), 2);
+  EXPECT_EQ(r.labels.at(g.linearIndex(15, 12, 9)), 0);  // dropped: 1 voxel < 2
 }
 
 TEST(VortexRegions, DiagonalNeighboursJoinAndTheMaskCuts) {

@@ -41,6 +41,10 @@ std::size_t modesForNoise(const Pod& pod, double noiseSigmaCmS);
 // The study rebuilt from the mean (if subtracted) and the first `modes` modes; voxels outside
 // the decomposition keep their values.
 FlowSeries reconstruct(const FlowSeries& series, const Pod& pod, std::size_t modes);
+// The same in `series` itself (no copy of the study); returns change(t) (below) over the voxels
+// of `changeMask` (null: all).
+std::vector<double> reconstructInPlace(FlowSeries& series, const Pod& pod, std::size_t modes,
+                                       const std::vector<std::uint8_t>* changeMask = nullptr);
 
 // change(t) of Eq. 11: per frame, sqrt(sum over voxels of |filtered - original|^2), cm/s, over
 // the voxels of `mask` (null: all).

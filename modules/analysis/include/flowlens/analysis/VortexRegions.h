@@ -31,8 +31,25 @@ struct VortexRegion {
   Eigen::Vector3d centroidLps = Eigen::Vector3d::Zero();  // mm
 };
 
+// The region label of each voxel in a region, the others 0. Sparse (the voxels of the regions,
+// ascending): a label per voxel and frame would cost as much memory as a velocity component.
+class RegionLabels {
+ public:
+  // Appends a voxel's label; voxels must come in ascending order.
+  void add(std::size_t voxel, std::int32_t label);
+  std::int32_t at(std::size_t voxel) const;  // 0: in no region
+  // 1 where a voxel is in a region, for a grid of `voxelCount` voxels.
+  std::vector<std::uint8_t> mask(std::size_t voxelCount) const;
+  const std::vector<std::size_t>& voxels() const { return voxels_; }
+  const std::vector<std::int32_t>& labels() const { return labels_; }
+
+ private:
+  std::vector<std::size_t> voxels_;
+  std::vector<std::int32_t> labels_;
+};
+
 struct FrameVortexRegions {
-  std::vector<std::int32_t> labels;   // per voxel, 0 = no vortex
+  RegionLabels labels;
   std::vector<VortexRegion> regions;  // by decreasing volume
   double vortexVolumeMl = 0.0;        // all regions together
 };
