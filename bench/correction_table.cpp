@@ -1,12 +1,11 @@
 // Correction scored the way issue 11 compares FlowLens with slicerheart_4dflow: on chest-like
 // phantoms (96 x 96 x 40 voxels of 2 mm, 20 frames, VENC 100 cm/s, an order-2 background of
 // 3.6 cm/s, aliasing at 1.6 VENC, optionally a fold-over band of 12 rows), for smooth, plug and
-// jet profiles, with and without noise. Per case: right wrap counts in the lumen (every lumen
-// voxel component of every frame), background offset error in the lumen (fitted minus true,
-// RMS and max), and the velocity error in the lumen after correction (RMS). The peer's figures
-// are quoted from the issue (its own phantoms, same scores): the peer is not run here, and its
-// code is not part of this project.
-// Usage: correction_table
+// jet profiles, Womersley flow and a stenosis, with and without noise. Per case: right wrap counts
+// in the lumen (every lumen voxel component of every frame), background offset error in the lumen
+// (fitted minus true, RMS and max), and the velocity error in the lumen after correction (RMS). The
+// peer's figures are quoted from the issue (its own phantoms, same scores): the peer is not run
+// here, and its code is not part of this project. Usage: correction_table
 
 #include <chrono>
 #include <cmath>
@@ -104,7 +103,11 @@ int main() {
       {"smooth, SNR 15", "aorta", 15.0, 12, "100 %, 0.019 / 0.07, 1.005"},
       {"plug, noiseless", "aorta-plug", 0.0, 12, "100 %, 0.016 / 0.09, 0.010"},
       {"plug, SNR 15", "aorta-plug", 15.0, 12, "(not given)"},
+      {"plug, SNR 10", "aorta-plug", 10.0, 12, "(not given)"},
+      {"plug, SNR 30", "aorta-plug", 30.0, 12, "(not given)"},
       {"jet, SNR 15", "aorta-jet", 15.0, 12, "(not given)"},
+      {"Womersley tube, SNR 15", "tube-womersley", 15.0, 12, "(not given)"},
+      {"stenosis, SNR 15", "stenosis", 15.0, 12, "(not given)"},
       {"smooth, SNR 15, no fold-over", "aorta", 15.0, 0, "(not given)"},
       {"plug, SNR 15, no fold-over", "aorta-plug", 15.0, 0, "(not given)"},
   };

@@ -63,7 +63,7 @@ void writeVortexSurfaces(const FlowSeries& s, const CriterionResult& c, const fs
     TriangleMesh mesh;
     if (!c.regions[f].regions.empty()) {
       const std::vector<std::uint8_t> kept = c.regions[f].labels.mask(s.geometry.voxelCount());
-      mesh = segment::isosurface(s.geometry, c.field[f], c.level,
+      mesh = segment::isosurface(s.geometry, c.field.dense(f), c.level,
                                  c.side == analysis::VortexSide::Below, &kept);
     }
     const std::string file = frameFile("vortices", c.name, f, "vtp");
@@ -187,7 +187,10 @@ nlohmann::json analysisStage(FlowSeries series, const std::vector<std::uint8_t>&
       [&](std::size_t f) {
         const auto& v = filtered.velocityCmS[f];
         std::vector<io::VolumeArray> arrays = {{"velocity_filtered", {v[0], v[1], v[2]}, {}, {}}};
-        for (const auto& c : criteria) arrays.push_back({c.name, {c.field[f]}, {}, {}});
+        for (const auto& c : criteria) {
+          auto dense = std::make_shared<const FloatVolume>(c.field.dense(f));
+          arrays.push_back({c.name, {*dense}, {}, {}, dense});
+        }
         return arrays;
       },
       progress, "writing analysis frames");

@@ -10,24 +10,26 @@ namespace flowlens::pipeline::detail {
 namespace {
 
 void findRegions(CriterionResult& c, const VolumeGeometry& g,
-                 const std::vector<std::uint8_t>& vessel, std::optional<double> absolute,
+                 const std::vector<std::uint8_t>& interior, std::optional<double> absolute,
                  double relative, double minVolumeMl) {
   const auto minVoxels =
       static_cast<std::size_t>(std::max(1.0, std::ceil(minVolumeMl * 1000.0 / g.spacingMm.prod())));
+  // The scale over the field's own voxels (the vessel), of those in `interior`.
   std::vector<const FloatVolume*> frames;
-  for (const auto& f : c.field) frames.push_back(&f);
-  c.robustScale = analysis::robustScale(frames, vessel, c.side);
+  for (std::size_t f = 0; f < c.field.frameCount(); ++f) frames.push_back(&c.field.values(f));
+  c.robustScale = analysis::robustScale(frames, c.field.atVoxels(interior), c.side);
   const double sign = c.side == analysis::VortexSide::Below ? -1.0 : 1.0;
   c.levelRule = absolute ? "absolute" : "relative";
   c.level = absolute ? *absolute : sign * relative * c.robustScale;
   c.regions.clear();
-  for (const auto& f : c.field) {
+  for (std::size_t f = 0; f < c.field.frameCount(); ++f) {
     if (!absolute && c.robustScale <= 0.0) {
       // Nothing on the vortex side of 0 anywhere: no level, no region.
       c.regions.push_back({});
       continue;
     }
-    c.regions.push_back(analysis::vortexRegions(g, f, vessel, c.level, c.side, minVoxels));
+    c.regions.push_back(
+        analysis::vortexRegions(g, c.field.dense(f), interior, c.level, c.side, minVoxels));
   }
   c.tracks = analysis::trackVortexRegions(c.regions, true);
 }
@@ -62,7 +64,7 @@ nlohmann::json CriterionResult::summary() const {
     tracksJson.push_back({{"track", t.track},
                           {"frames", t.frames},
                           {"persistence_fraction", static_cast<double>(t.frames.size()) /
-                                                       static_cast<double>(field.size())},
+                                                       static_cast<double>(field.frameCount())},
                           {"max_volume_ml", t.maxVolumeMl}});
   }
   std::vector<double> volume;
@@ -96,15 +98,16 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
     out[1].side = analysis::VortexSide::Above;
   }
   const auto interior = interiorOf(s.geometry, vessel);
+  for (auto& c : out) c.field = MaskedField(vessel);
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
     progress.throwIfCancelled();
     progress.report("vortex criteria",
                     static_cast<double>(f) / static_cast<double>(s.frameCount()));
     const auto gradient =
         analysis::velocityGradient(s.geometry, s.velocityCmS[f], p.derivatives, &vessel);
-    out[0].field.push_back(analysis::lambda2Field(gradient, &vessel));
+    out[0].field.addFrame(analysis::lambda2Field(gradient, &vessel));
     if (v.residualVorticity)
-      out[1].field.push_back(analysis::residualVorticityField(gradient, &vessel));
+      out[1].field.addFrame(analysis::residualVorticityField(gradient, &vessel));
   }
   progress.report("vortex criteria", 1.0);
   findRegions(out[0], s.geometry, interior, v.lambda2Level1PerS2, v.lambda2RelativeLevel,

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "MaskedField.h"
 #include "flowlens/analysis/VortexRegions.h"
 #include "flowlens/core/Polylines.h"
 #include "flowlens/core/Progress.h"
@@ -16,7 +17,7 @@ struct CriterionResult {
   std::string name;  // "lambda2" or "residual_vorticity"
   std::string unit;  // "1/s^2" or "1/s"
   analysis::VortexSide side = analysis::VortexSide::Below;
-  std::vector<FloatVolume> field;  // per frame, 0 outside the vessel
+  MaskedField field;  // per frame, 0 outside the vessel
   double robustScale = 0.0;
   double level = 0.0;
   std::string levelRule;                              // "absolute" or "relative"

@@ -32,7 +32,7 @@ void initialiseFftwThreads() {
 
 }  // namespace
 
-void laplacianUnwrap(const Component4D& c, double temporalWeight, LaplacianWorkspace& w) {
+void laplacianUnwrap(const Component4D& c, double temporalWeight) {
   const auto& g = *c.grid;
   const int nx = g.size[0], ny = g.size[1], nz = g.size[2];
   const auto nt = static_cast<int>(c.frames);
@@ -41,14 +41,12 @@ void laplacianUnwrap(const Component4D& c, double temporalWeight, LaplacianWorks
   const auto& p = *c.p;
   constexpr double kPi = std::numbers::pi;
 
-  // Every element is written before it is read: resize without zero-filling.
-  w.rhs.resize(total);
-  auto& rhs = w.rhs;
+  // Every element is written before it is read: FloatVolume does not zero-fill.
+  FloatVolume rhs(total);
   // sin and cos of the phase for three frames at a time (t - 1, t, t + 1; periodic in t), in a
   // ring of frame slots: 4D arrays of them would double the unwrap's memory.
   const std::size_t slots = std::min<std::size_t>(3, c.frames);
-  w.sine.resize(slots * voxels);
-  w.cosine.resize(slots * voxels);
+  FloatVolume sine(slots * voxels), cosine(slots * voxels);
   std::vector<int> slotFrame(slots, -1);
   // The slot holding frame t, filled on first use in a slot holding neither of `keep`.
   auto trigOf = [&](int t, int keepA, int keepB) {
@@ -59,8 +57,8 @@ void laplacianUnwrap(const Component4D& c, double temporalWeight, LaplacianWorks
       while (slotFrame[slot] == keepA || slotFrame[slot] == keepB) ++slot;
       parallelFor(0, voxels, [&](std::size_t v) {
         const float phi = static_cast<float>(kPi) * p[static_cast<std::size_t>(t) * voxels + v];
-        w.sine[slot * voxels + v] = std::sin(phi);  // float is ample: n is rounded from 2 pi
-        w.cosine[slot * voxels + v] = std::cos(phi);
+        sine[slot * voxels + v] = std::sin(phi);  // float is ample: n is rounded from 2 pi
+        cosine[slot * voxels + v] = std::cos(phi);
       });
       slotFrame[slot] = t;
     }
@@ -95,12 +93,10 @@ void laplacianUnwrap(const Component4D& c, double temporalWeight, LaplacianWorks
             if (nt > 1) sum += halfWeight * (f[before + v] + f[after + v] - 2.0 * f[now + v]);
             return sum;
           };
-          const float* sine = w.sine.data();
-          const float* cosine = w.cosine.data();
-          rhs[base + v] =
-              static_cast<float>(cosine[tSlot + v] * laplacian(sine, tSlot, tPrevSlot, tNextSlot) -
-                                 sine[tSlot + v] * laplacian(cosine, tSlot, tPrevSlot, tNextSlot) -
-                                 kPi * laplacian(p.data(), base, tPrev, tNext));
+          rhs[base + v] = static_cast<float>(
+              cosine[tSlot + v] * laplacian(sine.data(), tSlot, tPrevSlot, tNextSlot) -
+              sine[tSlot + v] * laplacian(cosine.data(), tSlot, tPrevSlot, tNextSlot) -
+              kPi * laplacian(p.data(), base, tPrev, tNext));
         }
       }
     });

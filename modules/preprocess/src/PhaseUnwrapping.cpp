@@ -45,12 +45,12 @@ AutoMasks autoMasks(const FlowSeries& s, double fraction) {
 
 // The auto method on one component: the Laplacian, then clean-up passes (docs/methods/
 // phase-unwrapping.md, `auto`).
-void autoUnwrap(const detail::Component4D& c, const AutoMasks& masks, const UnwrapOptions& options,
-                detail::LaplacianWorkspace& workspace) {
+void autoUnwrap(const detail::Component4D& c, const AutoMasks& masks,
+                const UnwrapOptions& options) {
   const std::vector<std::uint8_t>& mask = masks.signal;
   auto& n = *c.n;
   const std::size_t voxels = c.grid->voxelCount();
-  detail::laplacianUnwrap(c, options.temporalWeight, workspace);
+  detail::laplacianUnwrap(c, options.temporalWeight);
   for (std::size_t t = 0; t < c.frames; ++t) {
     for (std::size_t v = 0; v < voxels; ++v) {
       if (!mask[v]) n[t * voxels + v] = 0;  // noise: leave as measured
@@ -122,7 +122,6 @@ UnwrapResult unwrapPhase(FlowSeries& series, const UnwrapOptions& options,
   const Eigen::Matrix3d d = encodingMatrix(series.encoding);
   const Eigen::Matrix3d toLps = d.inverse();
   FloatVolume p(voxels * frames);
-  detail::LaplacianWorkspace workspace;
   std::vector<std::int8_t> n(voxels * frames);
   for (int e = 0; e < 3; ++e) {
     progress.throwIfCancelled();
@@ -144,10 +143,10 @@ UnwrapResult unwrapPhase(FlowSeries& series, const UnwrapOptions& options,
         detail::temporalUnwrap(component, options.temporalJumpVenc, nullptr);
         break;
       case UnwrapMethod::Laplacian4D:
-        detail::laplacianUnwrap(component, options.temporalWeight, workspace);
+        detail::laplacianUnwrap(component, options.temporalWeight);
         break;
       case UnwrapMethod::Auto:
-        autoUnwrap(component, masks, options, workspace);
+        autoUnwrap(component, masks, options);
         break;
       case UnwrapMethod::None:
         break;

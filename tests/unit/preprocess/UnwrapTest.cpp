@@ -162,8 +162,7 @@ TEST(LaplacianUnwrap, RecoversASmoothAnalyticPhaseExactly) {
       }
     }
     std::vector<std::int8_t> n(p.size(), 0);
-    preprocess::detail::LaplacianWorkspace workspace;
-    preprocess::detail::laplacianUnwrap({&g, frames, &p, &n}, 2.0, workspace);
+    preprocess::detail::laplacianUnwrap({&g, frames, &p, &n}, 2.0);
     std::size_t wrong = 0, wrapped = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
       wrong += n[i] != truth[i];

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@ struct VolumeArray {
   std::vector<std::span<const float>> floatComponents = {};
   std::span<const std::uint8_t> byteValues = {};                  // one component
   std::vector<std::span<const std::int8_t>> int8Components = {};  // small signed counts
+  std::shared_ptr<const void> owner = {};  // keeps the spans' data alive, when they own it
 };
 
 // Writes a .vti atomically (temporary name, then rename). Throws InputError when it cannot.

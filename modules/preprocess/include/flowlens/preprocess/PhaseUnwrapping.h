@@ -54,12 +54,9 @@ struct Component4D {
   std::vector<std::int8_t>* n;
 };
 void temporalUnwrap(const Component4D& c, double jumpVenc, const std::vector<std::uint8_t>* mask);
-// Work arrays of the Laplacian method, reused across components: the right-hand side (4 bytes
-// per sample) and sin and cos of the phase for three frames.
-struct LaplacianWorkspace {
-  FloatVolume sine, cosine, rhs;
-};
-void laplacianUnwrap(const Component4D& c, double temporalWeight, LaplacianWorkspace& workspace);
+// Its work arrays (the right-hand side, 4 bytes per sample, and sin and cos of the phase for
+// three frames) live only during the call: the clean-up passes after it need the memory.
+void laplacianUnwrap(const Component4D& c, double temporalWeight);
 void removeTemporalSpikes(const Component4D& c, const std::vector<std::uint8_t>& mask);
 // unanimousOnly: only voxels whose 6 neighbours are all in the mask and agree within one VENC.
 void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& mask,
