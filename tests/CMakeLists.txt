@@ -50,6 +50,7 @@ add_dependencies(cli_tests flowlens-cli)
 add_dependencies(peer_tests flowlens-cli)
 flowlens_add_gtest(preprocess_tests
   SOURCES unit/preprocess/UnwrapTest.cpp unit/preprocess/EddyCurrentTest.cpp
+          unit/preprocess/CorrectionGoalTest.cpp
   DEPS FlowLens::preprocess flowlens_test_support)
 flowlens_add_gtest(pipeline_tests
   SOURCES unit/pipeline/CaseParametersTest.cpp
