@@ -63,7 +63,8 @@ nlohmann::json correctionReport(const CaseParameters& p, const preprocess::Corre
        {{"voxels", fit.staticVoxels},
         {"fraction_of_fov", fit.staticFraction},
         {"rejected_by_robust_fit", fit.rejectedVoxels},
-        {"edge_bands", bands}}},
+        {"edge_bands", bands},
+        {"robust_fit_fell_back", fit.robustFitFellBack}}},
       // Gatehouse et al. (JCMR 2005): background offsets up to 0.6 cm/s are acceptable for flow
       // quantification; the residual here is the fit's noise, not its bias.
       {"acceptable_offset_cm_per_s", 0.6},

@@ -144,13 +144,15 @@ void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& m
   };
   std::vector<std::int8_t> delta(n.size(), 0);
   auto everyVoxel = [](std::size_t) { return true; };
-  forEachNeighbourMedian(c, mask, everyVoxel,
-                         [&](std::size_t i, double own, const Neighbourhood& a) {
-                           if (unanimousOnly && (a.count < 6 || a.spread > 1.0)) return;
-                           const double difference = own - a.median;
-                           if (std::abs(difference) > 1.0 && !smoothInTime(i, own))
-                             delta[i] = static_cast<std::int8_t>(-std::lround(difference / 2.0));
-                         });
+  forEachNeighbourMedian(
+      c, mask, everyVoxel, [&](std::size_t i, double own, const Neighbourhood& a) {
+        if (unanimousOnly && (a.count < 6 || a.spread > 1.0)) return;
+        const double difference = own - a.median;
+        // The unanimous pass trusts a neighbourhood that agrees over the course: a run of
+        // frames a wrap off together is smooth inside.
+        if (std::abs(difference) > 1.0 && (unanimousOnly || !smoothInTime(i, own)))
+          delta[i] = static_cast<std::int8_t>(-std::lround(difference / 2.0));
+      });
   parallelFor(0, n.size(),
               [&](std::size_t i) { n[i] = static_cast<std::int8_t>(n[i] + delta[i]); });
 }

@@ -27,6 +27,12 @@ constexpr std::size_t kMinVoxelsPerBlock = 8;  // blocks with fewer are kept unj
 constexpr int kFringePasses = 2;
 constexpr double kVoxelOutlierSigmas = 5.0;
 
+bool wellConditioned(const Eigen::MatrixXd& gram) {
+  const Eigen::VectorXd eigenvalues =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(gram, Eigen::EigenvaluesOnly).eigenvalues();
+  return eigenvalues.minCoeff() > eigenvalues.maxCoeff() / kMaxCondition;
+}
+
 // Rows of `keep` already 0 (edge bands) take no part; the blocks' rejections are added to it.
 void rejectBlocksThatDisagree(const VolumeGeometry& g, const std::vector<std::size_t>& voxels,
                               const std::vector<double>& meanVariance, const Eigen::MatrixXd& a,
@@ -63,7 +69,7 @@ void rejectBlocksThatDisagree(const VolumeGeometry& g, const std::vector<std::si
     blockA.row(row[q]) += weight * a.row(static_cast<Eigen::Index>(r));
     blockB.row(row[q]) += weight * b.row(static_cast<Eigen::Index>(r));
   }
-  // Scaled to unit noise: the robust fit's trimmed cost and cut-off assume rows of equal noise.
+  // Scaled to unit noise: the robust fit's MSAC cost and cut-off assume rows of equal noise.
   // Unscaled, it would favour the quiet rows: large blocks, bright tissue, and a band whose
   // folded signal adds to the tissue's (half the phase noise), which then pulls the fit.
   for (std::size_t q = 0; q < blockCount; ++q) {
@@ -73,6 +79,8 @@ void rejectBlocksThatDisagree(const VolumeGeometry& g, const std::vector<std::si
     blockA.row(row[q]) *= scale;
     blockB.row(row[q]) *= scale;
   }
+  // Blocks of a thin slab (one block deep) cannot tell the terms along it apart: not judged.
+  if (!wellConditioned(blockA.transpose() * blockA)) return;
   const detail::RobustFitResult robust = detail::robustLeastSquares(blockA, blockB);
   std::vector<std::uint8_t> rejected(blockCount, 0);
   for (std::size_t q = 0; q < blockCount; ++q)
@@ -115,13 +123,23 @@ std::vector<EdgeBand> rejectEdgeBands(const VolumeGeometry& g,
     const std::array<int, 3> ijk = {
         static_cast<int>(v % g.size[0]), static_cast<int>((v / g.size[0]) % g.size[1]),
         static_cast<int>(v / (static_cast<std::size_t>(g.size[0]) * g.size[1]))};
-    for (EdgeBand& band : bands) {
+    for (EdgeBand& band : bands) {  // a voxel in two bands (a corner) counts in the first
       if (!detail::inBand(band, g.size, ijk)) continue;
       ++band.voxels;
       keep[static_cast<Eigen::Index>(r)] = 0.0;
+      break;
     }
   }
   return bands;
+}
+
+// Whether the rows of `a` with weight 1 in `keep` determine every coefficient: at least
+// kVoxelsPerCoefficient per coefficient, and a Gram matrix with a condition number below
+// kMaxCondition.
+bool determines(const Eigen::MatrixXd& a, const Eigen::VectorXd& keep) {
+  if (keep.sum() < static_cast<double>(kVoxelsPerCoefficient * static_cast<std::size_t>(a.cols())))
+    return false;
+  return wellConditioned(a.transpose() * keep.asDiagonal() * a);
 }
 
 }  // namespace
@@ -175,7 +193,11 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
   Eigen::MatrixXd a(n, static_cast<Eigen::Index>(terms));
   Eigen::MatrixXd b(n, 3);
   std::vector<double> meanVariance(n);  // noise variance of each row of b, cm^2/s^2
+  double smallestVenc = 1e300;
+  for (const auto& axis : s.encoding) smallestVenc = std::min(smallestVenc, axis.vencCmS);
+  const double quantisationStep = smallestVenc / 2048.0;  // 2 VENC over 4096 stored values
   const auto frames = static_cast<double>(s.frameCount());
+  const double quantisationVariance = quantisationStep * quantisationStep / 12.0 / frames;
   parallelFor(0, n, [&](std::size_t r) {
     const std::size_t v = voxels[r];
     const int i = static_cast<int>(v % g.size[0]);
@@ -198,13 +220,11 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
       b(static_cast<Eigen::Index>(r), c) = mean;
       spread += std::max(squares / frames - mean * mean, 0.0);
     }
-    // Of the time average: the frame-to-frame variance / frames, averaged over the components.
-    meanVariance[r] = spread / 3.0 / std::max(frames - 1.0, 1.0);
+    // Of the time average: the frame-to-frame variance / frames, averaged over the components,
+    // and at least a 12-bit quantisation step's (noiseless or single-frame data).
+    meanVariance[r] = std::max(spread / 3.0 / std::max(frames - 1.0, 1.0), quantisationVariance);
   });
-  const Eigen::VectorXd eigenvalues =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a.transpose() * a, Eigen::EigenvaluesOnly)
-          .eigenvalues();
-  if (eigenvalues.minCoeff() <= eigenvalues.maxCoeff() / kMaxCondition) {
+  if (!determines(a, Eigen::VectorXd::Ones(static_cast<Eigen::Index>(n)))) {
     throw InputError("eddy-current fit of order " + std::to_string(o.order) +
                      " refused: the static "
                      "tissue (" +
@@ -225,6 +245,13 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
     // tissue, at the edge of blocks the block test kept), at a cut-off no noise reaches.
     coefficients = detail::rejectOutlierRows(a, b, keep, kVoxelOutlierSigmas);
     fit.rejectedVoxels = static_cast<std::size_t>((keep.array() == 0.0).count());
+    if (!determines(a, keep)) {  // what is left cannot carry the order: fit every static voxel
+      keep.setOnes();
+      fit.edgeBands.clear();
+      fit.rejectedVoxels = 0;
+      fit.robustFitFellBack = true;
+      coefficients = detail::weightedLeastSquares(a, b, keep);
+    }
   } else {
     coefficients = detail::weightedLeastSquares(a, b, keep);
   }

@@ -11,6 +11,9 @@ namespace {
 // A step counts at this many noise sigmas (of the layer pair's median difference against its
 // neighbours'): far beyond what noise reaches over the thousands of layers a study tests.
 constexpr double kStepSigmas = 8.0;
+// And at least this large, cm/s: a band whose offset steps by less pulls the fit by less than
+// the 0.15 cm/s it may err, and on (nearly) noiseless data sigma alone sees steps everywhere.
+constexpr double kMinStepCmS = 0.05;
 constexpr int kTrendReach = 3;             // neighbouring layer pairs on each side for the trend
 constexpr std::size_t kMinPairs = 50;      // layer pairs with fewer static pairs are not judged
 constexpr double kTrendNoiseFactor = 1.2;  // the trend's own noise, as an allowance on sigma
@@ -61,22 +64,35 @@ LayerSteps layerSteps(const VolumeGeometry& g, int axis, const std::vector<std::
   return s;
 }
 
-// How far pair p's median difference departs from the median of its neighbours', in sigmas.
-double stepSigmas(const LayerSteps& s, int p) {
-  if (s.pairs[static_cast<std::size_t>(p)] < kMinPairs) return 0.0;
+struct Step {
+  double sigmas = 0.0;  // in noise sigmas
+  double cmS = 0.0;     // its size
+};
+
+// How far pair p's median difference departs from the trend of its neighbours: the mean of the
+// medians of the judged pairs on each side (up to kTrendReach each; a linear trend cancels, and
+// one odd pair on a side does not move its median), or the one side's median at a face.
+Step stepAt(const LayerSteps& s, int p) {
+  if (s.pairs[static_cast<std::size_t>(p)] < kMinPairs) return {};
   Eigen::Vector3d trend;
   for (int c = 0; c < 3; ++c) {
-    std::vector<double> near;
-    for (int q = p - kTrendReach; q <= p + kTrendReach; ++q)
-      if (q != p && q >= 0 && q < static_cast<int>(s.pairs.size()) &&
-          s.pairs[static_cast<std::size_t>(q)] >= kMinPairs)
-        near.push_back(s.medianDifference[static_cast<std::size_t>(q)][c]);
-    if (near.empty()) return 0.0;
-    std::nth_element(near.begin(), near.begin() + near.size() / 2, near.end());
-    trend[c] = near[near.size() / 2];
+    std::vector<double> sides;
+    for (const int direction : {-1, 1}) {
+      std::vector<double> near;
+      for (int q = p + direction; std::abs(q - p) <= kTrendReach; q += direction)
+        if (q >= 0 && q < static_cast<int>(s.pairs.size()) &&
+            s.pairs[static_cast<std::size_t>(q)] >= kMinPairs)
+          near.push_back(s.medianDifference[static_cast<std::size_t>(q)][c]);
+      if (near.empty()) continue;
+      std::nth_element(near.begin(), near.begin() + near.size() / 2, near.end());
+      sides.push_back(near[near.size() / 2]);
+    }
+    if (sides.empty()) return {};
+    trend[c] = sides.size() == 2 ? 0.5 * (sides[0] + sides[1]) : sides[0];
   }
   const double sigma = kTrendNoiseFactor * std::sqrt(s.variance[static_cast<std::size_t>(p)]);
-  return (s.medianDifference[static_cast<std::size_t>(p)] - trend).norm() / std::max(sigma, 1e-12);
+  const double size = (s.medianDifference[static_cast<std::size_t>(p)] - trend).norm();
+  return {size / std::max(sigma, 1e-12), size};
 }
 
 }  // namespace
@@ -97,10 +113,10 @@ std::vector<EdgeBand> findEdgeBands(const VolumeGeometry& g, const std::vector<s
       EdgeBand band{axis, highEnd, 0, 0.0};
       for (int width = 1; width <= third; ++width) {
         const int p = highEnd ? g.size[axis] - 1 - width : width - 1;
-        const double z = stepSigmas(s, p);
-        if (z >= kStepSigmas) {
+        const Step step = stepAt(s, p);
+        if (step.sigmas >= kStepSigmas && step.cmS >= kMinStepCmS) {
           band.layers = width;
-          band.stepSigmas = std::max(band.stepSigmas, z);
+          band.stepSigmas = std::max(band.stepSigmas, step.sigmas);
         }
       }
       if (band.layers > 0) bands.push_back(band);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <random>
 #include <vector>
 
@@ -20,6 +19,15 @@ constexpr double kInlierQuantileZ = 2.326;  // the inlier threshold: 99 % of uni
 Eigen::VectorXd squaredResiduals(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                  const Eigen::MatrixXd& c) {
   return (b - a * c).rowwise().squaredNorm();
+}
+
+// The value below which `fraction` of `values` lie.
+double quantile(const Eigen::VectorXd& values, double fraction) {
+  std::vector<double> v(values.data(), values.data() + values.size());
+  const auto at =
+      v.begin() + static_cast<std::ptrdiff_t>(fraction * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), at, v.end());
+  return *at;
 }
 
 // The chi-square quantile with k degrees of freedom at the standard normal quantile z, by the
@@ -89,8 +97,12 @@ RobustFitResult robustLeastSquares(const Eigen::MatrixXd& a, const Eigen::Matrix
     bs.row(r) = b.row(sample[static_cast<std::size_t>(r)]);
   }
 
-  Eigen::MatrixXd best;
-  double bestCost = std::numeric_limits<double>::infinity();
+  // The plain fit is always a candidate (the caller has checked that it is determined), so the
+  // search never ends without one.
+  Eigen::MatrixXd best =
+      concentrate(as, bs, weightedLeastSquares(as, bs, Eigen::VectorXd::Ones(sampleSize)),
+                  threshold, kSearchSteps);
+  double bestCost = msacCost(squaredResiduals(as, bs, best), threshold);
   auto tryStart = [&](const Eigen::VectorXd& w) {
     const Eigen::MatrixXd gram = as.transpose() * w.asDiagonal() * as;
     if (gram.ldlt().rcond() < 1e-12) return;  // a degenerate subset
@@ -102,7 +114,6 @@ RobustFitResult robustLeastSquares(const Eigen::MatrixXd& a, const Eigen::Matrix
       best = c;
     }
   };
-  tryStart(Eigen::VectorXd::Ones(sampleSize));
   std::uniform_int_distribution<Eigen::Index> pick(0, sampleSize - 1);
   const Eigen::Index subsetSize = std::min(sampleSize, terms + 2);
   for (int t = 0; t < trials; ++t) {
@@ -116,8 +127,12 @@ RobustFitResult robustLeastSquares(const Eigen::MatrixXd& a, const Eigen::Matrix
   out.weights = Eigen::VectorXd::Ones(rows);
   for (int pass = 0; pass < kTukeyPasses; ++pass) {
     const Eigen::VectorXd norms = squaredResiduals(a, b, out.coefficients).cwiseSqrt();
+    // Unit noise, unless the median residual says more: where the model cannot follow the data
+    // (a background of higher order than fitted, or noise the caller underestimated) the
+    // misfit then widens the cut-off instead of rejecting most rows.
+    const double scale = std::max(1.0, quantile(norms, 0.5) / chiMedian(b.cols()));
     for (Eigen::Index r = 0; r < rows; ++r) {
-      const double u = norms[r] / kTukeyCutoff;
+      const double u = norms[r] / (kTukeyCutoff * scale);
       out.weights[r] = u < 1.0 ? (1.0 - u * u) * (1.0 - u * u) : 0.0;
     }
     out.coefficients = weightedLeastSquares(a, b, out.weights);

@@ -24,13 +24,14 @@ struct RobustFitResult {
 };
 
 // Fits b (rows x columns) ~ a (rows x terms) * coefficients, all columns sharing the rows' weights:
-// The rows must have unit noise per column (the caller scales them): the inlier threshold and the
-// bisquare scale are absolute, so a cluster of outliers cannot inflate them.
+// The rows must have unit noise per column (the caller scales them): the inlier threshold is
+// absolute, and the bisquare scale at least 1, so a cluster of outliers cannot inflate them.
 // 1. MSAC: the fit with the least sum of squared residual norms each capped at the 99 % chi-square
 //    quantile (11.3 for three columns), searched from the plain least-squares fit and from
 //    `trials` fits on random subsets of terms + 2 rows (a seeded generator: the same result every
 //    run), each improved by concentration steps (refit on the rows under the cap);
-// 2. Tukey bisquare reweighting from there (cut-off 4.685).
+// 2. Tukey bisquare reweighting from there (cut-off 4.685 times the larger of 1 and the median
+//    residual norm's sigma).
 // Rows that follow another polynomial then get weight 0. Random subsets find a clean start only
 // while (1 - outlier fraction)^(terms + 2) x trials is well above 1: a large coherent cluster
 // (a band along a face, 30 % of the rows) must be taken out before (src/EdgeBands.h).

@@ -96,6 +96,18 @@ TEST(Pod, TorusNoiseFallsFrom65Point9ToTheThesisFigureWithOneMode) {
   double sum = 0.0;
   for (double c : change) sum += c * c;
   EXPECT_NEAR(sum, differenceEnergy(noisy, withMean), 1e-6 * sum);
+
+  // In place: the same study, and the same change(t) as measured between the two copies, over
+  // a mask too (half the voxels).
+  std::vector<std::uint8_t> half(noisy.geometry.voxelCount(), 0);
+  for (std::size_t v = 0; v < half.size(); v += 2) half[v] = 1;
+  FlowSeries inPlace = noisy;
+  const auto inPlaceChange = analysis::reconstructInPlace(inPlace, pod, 1, &half);
+  EXPECT_EQ(differenceEnergy(inPlace, withMean), 0.0);
+  const auto maskedChange = analysis::changePerFrame(noisy, withMean, &half);
+  ASSERT_EQ(inPlaceChange.size(), maskedChange.size());
+  for (std::size_t f = 0; f < maskedChange.size(); ++f)
+    EXPECT_NEAR(inPlaceChange[f], maskedChange[f], 1e-9 * maskedChange[f] + 1e-12) << f;
 }
 
 TEST(Pod, NoiselessTorusIsExactlyOneModeAboutTheMean) {

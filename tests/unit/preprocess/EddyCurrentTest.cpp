@@ -80,10 +80,9 @@ class EddyGoal : public ::testing::TestWithParam<EddyCase> {};
 // The goal (issues 4 and 11): background error in the vessel RMS <= 0.05 cm/s at VENC 150,
 // SNR 15, for orders 1 to 3 and 0.5 to 5 cm/s, and with a fold-over band (12 of 72 rows of
 // tissue from beyond the field of view, with that place's background) largest error <= 0.15 cm/s
-// and the band left out of the fit; and with a steady vein (20 cm/s, constant over the cycle,
-// which the temporal test takes for static tissue) the same. Not yet met, so not here: a vein
-// and a band together (RMS 0.066, max 0.46 cm/s). Clinical acceptability: 0.6 cm/s
-// (Gatehouse 2005).
+// and the band left out of the fit; with a steady vein (20 cm/s, constant over the cycle, which
+// the temporal test takes for static tissue), alone and with the band, the same. Without a band
+// no edge band is found. Clinical acceptability: 0.6 cm/s (Gatehouse 2005).
 TEST_P(EddyGoal, BackgroundInTheVesselIsRecovered) {
   const auto c = GetParam();
   const auto acq =
@@ -98,6 +97,7 @@ TEST_P(EddyGoal, BackgroundInTheVesselIsRecovered) {
             << error.rms << " max " << error.max << " cm/s, static " << 100 * fit.staticFraction
             << " % of the FOV\n";
   EXPECT_LE(error.rms, 0.05);
+  if (c.foldOverRows == 0) EXPECT_TRUE(fit.edgeBands.empty());
   if (c.foldOverRows > 0) {
     EXPECT_LE(error.max, 0.15);
     // The band is what the robust fit leaves out.
@@ -145,6 +145,9 @@ TEST(EddyCurrents, NoiselessBackgroundIsRecoveredExactlyAndSubtracted) {
   const auto fit = preprocess::fitEddyCurrents(s, options);
   EXPECT_LT(lumenBackgroundRms(acq, fit), 1e-4);
   EXPECT_LT(fit.residualRmsCmS[0], 1e-4);
+  // Without noise the robust fit must not see bands or outliers in an exact polynomial.
+  EXPECT_TRUE(fit.edgeBands.empty());
+  EXPECT_LT(fit.rejectedVoxels, fit.staticVoxels / 100);
   preprocess::subtractEddyCurrents(s, fit);
   for (std::size_t v = 0; v < acq.geometry.voxelCount(); ++v) {
     if (acq.tissueClass[v] == static_cast<std::uint8_t>(phantom::TissueClass::Air))
@@ -152,6 +155,26 @@ TEST(EddyCurrents, NoiselessBackgroundIsRecoveredExactlyAndSubtracted) {
     for (int c = 0; c < 3; ++c)
       ASSERT_NEAR(s.velocityCmS[3][c][v], acq.trueVelocityCmS[3][c][v], 1e-3);
   }
+}
+
+// A background of higher order than the fit: the robust fit's cut-off must widen with the misfit
+// rather than reject most of the mask, so it stays as close as plain least squares.
+TEST(EddyCurrents, RobustFitOfTooLowAnOrderStaysNearThePlainFit) {
+  const auto acq = test::simulateSmallStudy(eddySpec(3, 12.0));
+  FlowSeries s = test::toFlowSeries(acq);
+  preprocess::EddyOptions options;
+  options.order = 2;
+  const auto robust = preprocess::fitEddyCurrents(s, options);
+  options.robust = false;
+  const auto plain = preprocess::fitEddyCurrents(s, options);
+  const auto robustError = lumenBackgroundError(acq, robust);
+  const auto plainError = lumenBackgroundError(acq, plain);
+  std::cout << "[ score    ] order-3 background fitted at order 2: robust RMS " << robustError.rms
+            << " max " << robustError.max << ", plain RMS " << plainError.rms << " max "
+            << plainError.max << " cm/s; rejected " << robust.rejectedVoxels << " of "
+            << plain.staticVoxels << "\n";
+  EXPECT_LE(robustError.rms, 1.25 * plainError.rms + 0.01);
+  EXPECT_LT(robust.rejectedVoxels, plain.staticVoxels / 4);
 }
 
 TEST(EddyCurrents, RefusesAFitTheStaticTissueCannotSupport) {

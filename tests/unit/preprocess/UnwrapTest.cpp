@@ -133,11 +133,12 @@ TEST(Unwrap, CorrectedVelocityMatchesTheTruthInTheVessel) {
 }
 
 TEST(LaplacianUnwrap, RecoversASmoothAnalyticPhaseExactly) {
-  // A smooth 4D phase reaching +-2.6 pi (at most 2.1 rad between neighbours in space and
-  // time, below the pi the method needs), wrapped: n must equal the true count everywhere (up to
-  // one constant, which the zero mode leaves free; here it comes out 0). Frame counts that are
-  // not multiples of 3 too: the method keeps sin and cos of three frames at a time.
-  for (const std::size_t frames : {24u, 8u, 7u}) {
+  // A smooth 4D phase reaching 2.6 pi (well below pi between neighbours in space and time, as
+  // the method needs), wrapped: n must equal the true count everywhere (up to one constant, which
+  // the zero mode leaves free; here it comes out 0, the mean count being below one half). Frame
+  // counts that are not multiples of 3, and 3 and 2: the method keeps sin and cos of three
+  // frames at a time.
+  for (const std::size_t frames : {24u, 8u, 7u, 3u, 2u}) {
     VolumeGeometry g;
     g.size = {24, 20, 12};
     const std::size_t voxels = g.voxelCount();

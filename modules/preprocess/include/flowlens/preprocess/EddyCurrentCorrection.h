@@ -51,7 +51,7 @@ struct EdgeBand {
   int axis = 0;             // voxel index axis: 0 = i (columns), 1 = j (rows), 2 = k (slices)
   bool highEnd = false;     // at the last layer of the axis rather than the first
   int layers = 0;           // width, from the face to the step
-  double stepSigmas = 0.0;  // the largest step, in noise sigmas of the layers' mean difference
+  double stepSigmas = 0.0;  // the largest step, in noise sigmas of the layers' median difference
   std::size_t voxels = 0;   // static voxels in it
 };
 
@@ -66,6 +66,8 @@ struct EddyFit {
   std::size_t staticVoxels = 0;            // in staticMask
   std::size_t rejectedVoxels = 0;          // static-tissue voxels the robust fit left out
   std::vector<EdgeBand> edgeBands;         // found by the robust fit (their voxels are rejected)
+  bool robustFitFellBack = false;          // what the robust fit kept could not carry the order,
+                                           // so every static voxel was fitted
   double staticFraction = 0.0;             // of all voxels of the field of view
   std::array<double, 3> residualRmsCmS{};  // time-averaged static velocity minus the fit, over
                                            // the voxels used

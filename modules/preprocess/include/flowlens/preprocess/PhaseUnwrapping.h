@@ -58,11 +58,15 @@ void temporalUnwrap(const Component4D& c, double jumpVenc, const std::vector<std
 // three frames) live only during the call: the clean-up passes after it need the memory.
 void laplacianUnwrap(const Component4D& c, double temporalWeight);
 void removeTemporalSpikes(const Component4D& c, const std::vector<std::uint8_t>& mask);
-// unanimousOnly: only voxels whose 6 neighbours are all in the mask and agree within one VENC.
+// Moves a voxel more than one VENC from its 6-neighbours' median by the nearest multiple of 2 VENC,
+// unless its course is smooth at that frame (both frames next to it within half a VENC).
+// unanimousOnly: only voxels whose 6 neighbours are all in the mask and agree within one VENC,
+// and then whatever the course.
 void spatialConsistency(const Component4D& c, const std::vector<std::uint8_t>& mask,
                         bool unanimousOnly = false);
-// Undoes the changes since `before` (earlier counts, same layout) where no 6-neighbour lies within
-// one VENC of the new value and one lies within one VENC of the old.
+// Undoes the changes since `before` (earlier counts, same layout) that leave a voxel more than one
+// VENC from its 6-neighbours' median where the earlier count was nearer it, unless two or more
+// neighbours lie within one VENC of the new value.
 void revertSpatialOutliers(const Component4D& c, const std::vector<std::int8_t>& before,
                            const std::vector<std::uint8_t>& mask);
 }  // namespace detail
