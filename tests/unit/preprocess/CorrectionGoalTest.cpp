@@ -41,10 +41,7 @@ TEST_P(CorrectionGoal, WrapCountsAndBackgroundAreRightWithAFoldOverBand) {
   spec.foldOverRows = 12;
   const auto acq = test::simulateSmallStudy(spec);
   FlowSeries s = test::toFlowSeries(acq);
-  preprocess::CorrectionOptions options;
-  options.eddy = preprocess::EddyOptions{};
-  options.eddy->order = 2;
-  const auto report = preprocess::correctStudy(s, options);
+  const auto report = test::correctWithDefaults(s, 2);
   ASSERT_TRUE(report.eddy.has_value());
 
   const auto truth = phantom::trueWrapCounts(acq);

@@ -202,10 +202,7 @@ TEST(CorrectionPipeline, HandlesAStudyWithBothWrapAndEddyCurrents) {
   spec.eddyAmplitudeCmS = 4.0;
   const auto acq = test::simulateSmallStudy(spec);
   FlowSeries s = test::toFlowSeries(acq);
-  preprocess::CorrectionOptions options;
-  options.eddy = preprocess::EddyOptions{};
-  options.eddy->order = 2;
-  const auto report = preprocess::correctStudy(s, options);
+  const auto report = test::correctWithDefaults(s, 2);
   ASSERT_TRUE(report.eddy.has_value());
   const auto score = test::scoreUnwrap(acq, report.unwrap);
   EXPECT_GE(score.correctedFraction(), 0.999);

@@ -5,6 +5,7 @@
 
 #include "TestSupport.h"
 #include "flowlens/phantom/GroundTruth.h"
+#include "flowlens/preprocess/CorrectionPipeline.h"
 #include "flowlens/preprocess/PhaseUnwrapping.h"
 
 namespace flowlens::test {
@@ -29,6 +30,15 @@ using phantom::UnwrapScore;
 inline UnwrapScore scoreUnwrap(const phantom::SimulatedAcquisition& acq,
                                const preprocess::UnwrapResult& result) {
   return phantom::scoreUnwrap(acq, result.wrapCount);
+}
+
+// The whole correction with the defaults (auto unwrap, robust fit) and an eddy-current fit of
+// `order`, in place.
+inline preprocess::CorrectionReport correctWithDefaults(FlowSeries& s, int order) {
+  preprocess::CorrectionOptions options;
+  options.eddy = preprocess::EddyOptions{};
+  options.eddy->order = order;
+  return preprocess::correctStudy(s, options);
 }
 
 inline FlowSeries toFlowSeries(const phantom::SimulatedAcquisition& acq) {
