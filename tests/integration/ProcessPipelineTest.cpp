@@ -7,10 +7,10 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 
 #include "TestSupport.h"
-#include "flowlens/analysis/FlowQuantification.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/VtiFile.h"
 #include "flowlens/io/VtpFile.h"
@@ -45,25 +45,21 @@ std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
 // along S at P = centre - 35 mm (docs/phantoms.md), tube radius 11 mm.
 const char* kAscendingPlane = "4,-47,20,0,0,1,14";
 
-// The stroke volume (ml) through the ascending plane from a phantom case's true velocity in its
-// true lumen.
-double trueStrokeVolumeMl(const fs::path& caseDir) {
-  const auto lumen = io::readVti(caseDir / "truth" / "static.vti").array("lumen_mask")[0];
-  std::vector<std::uint8_t> lumenMask(lumen.size());
-  for (std::size_t n = 0; n < lumen.size(); ++n) lumenMask[n] = lumen[n] != 0.0f;
-  FlowSeries truth;
-  const auto entries = io::readPvd(caseDir / "truth" / "truth.pvd");
-  for (std::size_t f = 0; f < entries.size(); ++f) {
-    const auto vti = io::readVti(caseDir / "truth" / entries[f].relativeFile);
-    if (f == 0) truth.allocate(vti.geometry, entries.size());
-    truth.triggerTimesMs[f] = entries[f].time;
-    const auto& v = vti.array("velocity_true");
-    for (int c = 0; c < 3; ++c) truth.velocityCmS[f][c].assign(v[c].begin(), v[c].end());
+// The stroke volume (ml) through a cross-section of the arch phantom the CLI writes with
+// `--peak-velocity peakCmS`, from its analytic flow (not our plane integration): Poiseuille,
+// Q(t) = v_axial w(t) pi R^2 / 2 (the swirl carries no net flux), summed over `frames` equal
+// frames of the RR interval as the plane flow is.
+double analyticArchStrokeVolumeMl(double peakCmS, std::size_t frames, double rrMs) {
+  const auto flow = phantom::makePhantom("aorta", peakCmS);
+  const auto& p = dynamic_cast<const phantom::AorticArchPhantom&>(*flow).params();
+  double stroke = 0.0;
+  for (std::size_t f = 0; f < frames; ++f) {
+    const double phase = static_cast<double>(f) / static_cast<double>(frames);
+    const double flowRateMlS = 0.5 * p.peakAxialCmS * phantom::systolicWaveform(phase) *
+                               std::numbers::pi * p.tubeRadiusMm * p.tubeRadiusMm * 0.01;
+    stroke += flowRateMlS * rrMs / static_cast<double>(frames) / 1000.0;
   }
-  return analysis::flowThroughPlane(
-             truth, {Eigen::Vector3d(4, -47, 20), Eigen::Vector3d::UnitZ(), 14.0, &lumenMask},
-             1000.0)
-      .strokeVolumeMl;
+  return stroke;
 }
 
 // One phantom case shared by the tests (sagittal 64 x 80 x 16 at 2 mm, 12 frames, SNR 15).
@@ -129,18 +125,15 @@ TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
   EXPECT_NEAR(metrics["vessel"]["vessel_volume_ml"].get<double>(), trueVolume, 0.15 * trueVolume);
 
   // Kinetic energy summed over the cycle, and stroke volume through the ascending plane,
-  // against the same quantities computed here from the true velocity in the true lumen.
+  // against the phantom's: its energy from the true velocity in the true lumen, its stroke volume
+  // from the analytic flow rate.
   // Noise adds 3 sigma_v^2 = 61 cm^2/s^2 per voxel to |v|^2 (about 3 % of the cycle's energy at
   // these speeds) and the segmentation's volume error adds up to 10 %: tolerance 12 %.
-  FlowSeries truth;
   const auto entries = io::readPvd(*dir_ / "case" / "truth" / "truth.pvd");
   double trueEnergy = 0.0;
   for (std::size_t f = 0; f < entries.size(); ++f) {
     const auto vti = io::readVti(*dir_ / "case" / "truth" / entries[f].relativeFile);
-    if (f == 0) truth.allocate(vti.geometry, entries.size());
-    truth.triggerTimesMs[f] = entries[f].time;
     const auto& v = vti.array("velocity_true");
-    for (int c = 0; c < 3; ++c) truth.velocityCmS[f][c].assign(v[c].begin(), v[c].end());
     for (std::size_t n = 0; n < lumen.size(); ++n) {
       if (lumen[n] == 0.0f) continue;
       trueEnergy +=
@@ -150,12 +143,17 @@ TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
   double energy = 0.0;
   for (double e : metrics["flow"]["kinetic_energy_mJ_per_frame"]) energy += e;
   EXPECT_NEAR(energy, trueEnergy, 0.12 * trueEnergy);
-  const double trueStroke = trueStrokeVolumeMl(*dir_ / "case");
+  const double trueStroke = analyticArchStrokeVolumeMl(120.0, 12, 1000.0);
   const double strokeVolume = metrics["flow"]["planes"][0]["stroke_volume_ml"].get<double>();
   EXPECT_GT(trueStroke, 10.0);  // the plane does cut the ascending leg
   EXPECT_NEAR(strokeVolume, trueStroke, 0.05 * trueStroke);
+  std::cout << "[ score    ] stroke volume " << strokeVolume << " ml, analytic " << trueStroke
+            << " ml\n";
   const auto segmentationReport = readJson(out / "segmentation.json");
   EXPECT_EQ(segmentationReport["noise_source"], "air");
+  // The arch's velocity is one spatial field times the waveform (axial flow and swirl alike), so
+  // about its temporal mean it is exactly one POD mode: the noise rule must keep that one.
+  EXPECT_EQ(metrics["filter"]["pod"]["modes_kept"].get<int>(), 1) << metrics["filter"];
 
   // curves.csv: one row per frame, and its vortex volume is the sum of vortex_regions.csv.
   const auto curves = readCsv(out / "curves.csv");
@@ -343,7 +341,7 @@ TEST(ProcessPipelineWithoutAir, SegmentationAndStrokeVolumeNeedNoAir) {
   // sigma of the complex images: blood 1000 scanner units at SNR 15.
   EXPECT_NEAR(segmentationReport["noise_sigma_magnitude_units"].get<double>(), 1000.0 / 15.0,
               0.08 * 1000.0 / 15.0);
-  const double trueStroke = trueStrokeVolumeMl(dir / "case");
+  const double trueStroke = analyticArchStrokeVolumeMl(120.0, 12, 1000.0);
   const double strokeVolume =
       readJson(out / "metrics.json")["flow"]["planes"][0]["stroke_volume_ml"].get<double>();
   EXPECT_NEAR(strokeVolume, trueStroke, 0.05 * trueStroke);

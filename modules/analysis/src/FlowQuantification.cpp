@@ -75,8 +75,12 @@ FlowThroughPlane flowThroughPlane(const FlowSeries& s, const MeasurementPlane& p
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
     const double next =
         f + 1 < s.frameCount() ? s.triggerTimesMs[f + 1] : rrIntervalMs + s.triggerTimesMs[0];
-    out.strokeVolumeMl += out.flowRateMlS[f] * (next - s.triggerTimesMs[f]) / 1000.0;
+    const double volume = out.flowRateMlS[f] * (next - s.triggerTimesMs[f]) / 1000.0;
+    out.strokeVolumeMl += volume;
+    (volume >= 0.0 ? out.forwardVolumeMl : out.backwardVolumeMl) += std::abs(volume);
   }
+  out.regurgitantFraction =
+      out.forwardVolumeMl > 0.0 ? out.backwardVolumeMl / out.forwardVolumeMl : 0.0;
   return out;
 }
 

@@ -201,9 +201,18 @@ ResidualVorticity residualVorticityFast(const Eigen::Matrix3d& j) {
   std::sort(ranked.begin(), ranked.end(),
             [](const auto& a, const auto& b) { return a.first > b.first; });
   best.value = -1e300;
+  // The best starts of distinct peaks: a start within kSamePeak of one refined already (as a
+  // plane, n and -n alike) most likely climbs the same peak.
   constexpr std::size_t kRefined = 3;
-  for (std::size_t r = 0; r < kRefined && r < ranked.size(); ++r) {
+  constexpr double kSamePeakCos = 0.94;  // 20 degrees
+  std::vector<Eigen::Vector3d> refined;
+  for (std::size_t r = 0; r < ranked.size() && refined.size() < kRefined; ++r) {
     Eigen::Vector3d n = starts[ranked[r].second];
+    const bool near = std::any_of(refined.begin(), refined.end(), [&](const Eigen::Vector3d& m) {
+      return std::abs(m.dot(n)) > kSamePeakCos;
+    });
+    if (near) continue;
+    refined.push_back(n);
     const double value = refine(objective, n, ranked[r].first, best.evaluations);
     if (value > best.value) {
       best.value = value;

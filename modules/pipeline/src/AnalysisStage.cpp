@@ -163,6 +163,9 @@ nlohmann::json analysisStage(FlowSeries series, const std::vector<std::uint8_t>&
     planes.push_back(analysis::flowThroughPlane(series, m, rr));
     planesJson.push_back({{"name", plane.name},
                           {"stroke_volume_ml", planes.back().strokeVolumeMl},
+                          {"forward_volume_ml", planes.back().forwardVolumeMl},
+                          {"backward_volume_ml", planes.back().backwardVolumeMl},
+                          {"regurgitant_fraction", planes.back().regurgitantFraction},
                           {"peak_flow_rate_ml_per_s", planes.back().peakFlowRateMlS},
                           {"flow_rate_ml_per_s", planes.back().flowRateMlS}});
   }

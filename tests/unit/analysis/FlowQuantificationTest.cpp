@@ -106,3 +106,57 @@ TEST(FlowThroughPlane, UniformFlowThroughADiskIsVelocityTimesArea) {
   EXPECT_NEAR(r.strokeVolumeMl, expected * 0.8, 0.01 * expected);
   EXPECT_THROW(analysis::flowThroughPlane(s, m, 300.0), InputError);
 }
+
+// Womersley flow reverses in part of the cycle: the plane's flow must keep its sign, frame by
+// frame, against the analytic flow rate Q(t) = 2 pi R^2 integral_0^1 u(x, t) x dx of the
+// phantom's profile (a midpoint sum, not our plane integration), and the forward and backward
+// volumes and the regurgitant fraction must follow.
+TEST(FlowThroughPlane, BackflowKeepsItsSignAndGivesTheRegurgitantFraction) {
+  test::SmallStudySpec spec;
+  spec.shape = "tube-womersley";
+  spec.size = {36, 64, 14};
+  spec.spacingMm = {2.0, 2.0, 2.2};
+  spec.frames = 20;
+  spec.vencCmS = 150.0;
+  spec.peakCmS = 100.0;
+  const auto acq = test::simulateSmallStudy(spec);
+  const FlowSeries s = phantom::measuredSeries(acq);
+  phantom::WomersleyParams params;
+  params.peakAxialCmS = spec.peakCmS;
+  const phantom::WomersleyTubePhantom tube(params);
+  const double rr = 1000.0;
+  std::vector<double> truth;
+  double forward = 0.0, backward = 0.0, peak = 0.0;
+  for (std::size_t f = 0; f < s.frameCount(); ++f) {
+    const double phase = static_cast<double>(f) / static_cast<double>(s.frameCount());
+    double integral = 0.0;  // of u x dx, cm/s, u at the centre of a ring of width 1/2000
+    for (int r = 0; r < 2000; ++r) {
+      const double x = (r + 0.5) / 2000.0;
+      integral += tube.velocityCmS({x * params.radiusMm, 0.0, 0.0}, phase).z() * x / 2000.0;
+    }
+    truth.push_back(2.0 * std::numbers::pi * params.radiusMm * params.radiusMm * integral * 0.01);
+    peak = std::max(peak, std::abs(truth.back()));
+    const double volume = truth.back() * rr / static_cast<double>(s.frameCount()) / 1000.0;
+    (volume >= 0.0 ? forward : backward) += std::abs(volume);
+  }
+  ASSERT_GT(backward, 0.05 * forward) << "the phantom has too little backflow to test";
+  std::vector<std::uint8_t> lumen(acq.tissueClass.size());
+  for (std::size_t v = 0; v < lumen.size(); ++v)
+    lumen[v] = acq.tissueClass[v] == static_cast<std::uint8_t>(phantom::TissueClass::Blood);
+  const auto& g = acq.geometry;
+  const Eigen::Vector3d centre = g.lpsFromIjk(
+      Eigen::Vector3d(0.5 * (g.size[0] - 1), 0.5 * (g.size[1] - 1), 0.5 * (g.size[2] - 1)));
+  const auto result = analysis::flowThroughPlane(
+      s, {centre, Eigen::Vector3d::UnitZ(), params.radiusMm + 3.0, &lumen}, rr);
+  for (std::size_t f = 0; f < truth.size(); ++f)
+    EXPECT_NEAR(result.flowRateMlS[f], truth[f], 0.04 * peak) << "frame " << f;
+  const double regurgitant = backward / forward;
+  std::cout << "[ score    ] Womersley tube: forward " << result.forwardVolumeMl << " ml (truth "
+            << forward << "), backward " << result.backwardVolumeMl << " ml (truth " << backward
+            << "), regurgitant fraction " << result.regurgitantFraction << " (truth " << regurgitant
+            << ")\n";
+  EXPECT_NEAR(result.forwardVolumeMl, forward, 0.05 * forward);
+  EXPECT_NEAR(result.backwardVolumeMl, backward, 0.05 * forward);
+  EXPECT_NEAR(result.regurgitantFraction, regurgitant, 0.02);
+  EXPECT_NEAR(result.strokeVolumeMl, forward - backward, 0.05 * forward);
+}

@@ -186,3 +186,33 @@ TEST(ResidualVorticity, ExactlyZeroWhereNoPlaneHasAVortex) {
     EXPECT_EQ(residualVorticityBruteForce(symmetric).value, 0.0);
   }
 }
+
+// The fast method's value is the 2D residual vorticity of the plane it reports, computed here
+// with an explicit in-plane basis (t1, t2, n right-handed): the 2D gradient G = T' J T, its
+// rotation g10 - g01 and its strain eigenvalue spread sqrt((g00 - g11)^2 + (g01 + g10)^2), so
+// |rotation| - spread. This pins every term of the method's plane objective (its cofactors
+// included), which the agreement with the brute force bounds only loosely.
+TEST(ResidualVorticity, FastValueIsThe2DValueOfItsOwnPlane) {
+  std::mt19937_64 rng(31);
+  std::normal_distribution<double> n;
+  int vortical = 0;
+  for (int t = 0; t < 2000; ++t) {
+    Eigen::Matrix3d j;
+    for (int k = 0; k < 9; ++k) j.data()[k] = n(rng);
+    const auto fast = residualVorticityFast(j);
+    if (fast.value <= 0.0) continue;
+    ++vortical;
+    const Eigen::Vector3d normal = fast.normal.normalized();
+    const Eigen::Vector3d helper =
+        std::abs(normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d t1 = normal.cross(helper).normalized();
+    const Eigen::Vector3d t2 = normal.cross(t1);  // t1 x t2 = n
+    Eigen::Matrix<double, 3, 2> basis;
+    basis << t1, t2;
+    const Eigen::Matrix2d g = basis.transpose() * j * basis;
+    const double rotation = g(1, 0) - g(0, 1);
+    const double spread = std::hypot(g(0, 0) - g(1, 1), g(0, 1) + g(1, 0));
+    EXPECT_NEAR(fast.value, std::abs(rotation) - spread, 1e-9 * j.norm()) << "gradient " << t;
+  }
+  EXPECT_GT(vortical, 1500);
+}

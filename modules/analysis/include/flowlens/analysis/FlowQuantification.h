@@ -18,9 +18,12 @@ struct MeasurementPlane {
 };
 
 struct FlowThroughPlane {
-  std::vector<double> flowRateMlS;  // per frame, ml/s
-  double strokeVolumeMl = 0.0;      // net volume over one RR interval, ml
-  double peakFlowRateMlS = 0.0;     // largest |flow rate|
+  std::vector<double> flowRateMlS;   // per frame, ml/s
+  double strokeVolumeMl = 0.0;       // net volume over one RR interval, ml
+  double forwardVolumeMl = 0.0;      // over the frames of positive flow, ml
+  double backwardVolumeMl = 0.0;     // over the frames of negative flow, ml (>= 0)
+  double regurgitantFraction = 0.0;  // backward / forward volume (0 without forward flow)
+  double peakFlowRateMlS = 0.0;      // largest |flow rate|
 };
 
 // Integrates v . n over the disk on a square grid of step min(spacing) / 4, with trilinear
