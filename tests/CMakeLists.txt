@@ -15,6 +15,7 @@ flowlens_add_gtest(core_tests
   DEPS FlowLens::core flowlens_test_support)
 flowlens_add_gtest(phantom_tests
   SOURCES unit/phantom/PhantomFieldTest.cpp unit/phantom/ForwardModelTest.cpp
+          unit/phantom/VortexTruthTest.cpp
   DEPS FlowLens::phantom flowlens_test_support)
 flowlens_add_gtest(io_tests
   SOURCES unit/io/FileFormatsTest.cpp

@@ -131,6 +131,7 @@ int runPhantom(const std::vector<std::string>& argv) {
       {"trigger_times_ms", acquisition.triggerTimesMs},
       {"encoding", encoding},
       {"peak_speed_cm_per_s", peak},
+      {"centre_lps_mm", {centre[0], centre[1], centre[2]}},  // where the phantom's field sits
       {"snr", params.snr},
       {"fold_over_rows", params.foldOverRows},
       {"air_around_body", !args.has("no-air")},

@@ -193,6 +193,10 @@ nlohmann::json analysisStage(FlowSeries series, const std::vector<std::uint8_t>&
         for (const auto& c : criteria) {
           auto dense = std::make_shared<const FloatVolume>(c.field.dense(f));
           arrays.push_back({c.name, {*dense}, {}, {}, dense});
+          // 1 in the frame's vortex regions (those kept: past the level, large enough).
+          auto regions = std::make_shared<const std::vector<std::uint8_t>>(
+              c.regions[f].labels.mask(filtered.geometry.voxelCount()));
+          arrays.push_back({c.name + "_vortex", {}, *regions, {}, regions});
         }
         return arrays;
       },

@@ -1,0 +1,110 @@
+// The vortex truth and the detection score against fields whose lambda2 is known by hand.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "flowlens/phantom/MrForwardModel.h"
+#include "flowlens/phantom/VortexTruth.h"
+
+using namespace flowlens;
+using namespace flowlens::phantom;
+
+namespace {
+
+// Inside a cylinder of radius 20 mm along S: solid-body rotation about S at `omega(phase)` 1/s
+// plus a simple shear of `shear` 1/s (v_L grows along P). lambda2 = -omega^2 for the rotation
+// alone and 0 for the shear alone (S^2 + W^2 vanishes in the shear plane).
+class HandField final : public FlowPhantom {
+ public:
+  HandField(double omega, double shear, bool transient)
+      : omega_(omega), shear_(shear), transient_(transient) {}
+  std::string name() const override { return "hand"; }
+  double omegaAt(double phase) const {
+    return transient_ ? omega_ * std::max(0.0, std::sin(2.0 * std::numbers::pi * phase)) : omega_;
+  }
+  Eigen::Vector3d velocityCmS(const Eigen::Vector3d& lps, double phase) const override {
+    if (!insideLumen(lps)) return Eigen::Vector3d::Zero();
+    const Eigen::Vector3d r = local(lps) / 10.0;  // cm
+    return omegaAt(phase) * Eigen::Vector3d(-r.y(), r.x(), 0.0) +
+           Eigen::Vector3d(shear_ * r.y(), 0.0, 0.0);
+  }
+  bool insideLumen(const Eigen::Vector3d& lps) const override {
+    return local(lps).head<2>().norm() <= 20.0;
+  }
+  double peakSpeedCmS() const override { return 2.0 * (omega_ + shear_); }
+
+ private:
+  double omega_, shear_;
+  bool transient_;
+};
+
+VolumeGeometry grid() {
+  return centredGrid({24, 24, 8}, {2.0, 2.0, 2.0}, Eigen::Matrix3d::Identity(),
+                     Eigen::Vector3d::Zero());
+}
+
+}  // namespace
+
+TEST(VortexTruth, Lambda2IsMinusOmegaSquaredForRotationAndZeroForShear) {
+  const auto g = grid();
+  const std::size_t centre = g.linearIndex(12, 12, 4);
+  EXPECT_NEAR(trueLambda2(HandField(30.0, 0.0, false), g, 0.3)[centre], -900.0, 1e-3);
+  EXPECT_NEAR(trueLambda2(HandField(0.0, 50.0, false), g, 0.3)[centre], 0.0, 1e-3);
+  // Outside the lumen: 0.
+  EXPECT_EQ(trueLambda2(HandField(30.0, 0.0, false), g, 0.3)[g.linearIndex(0, 0, 0)], 0.0f);
+  // The gradient itself: d v_P / d x_L = omega, d v_L / d x_P = shear - omega.
+  const Eigen::Matrix3d j =
+      trueVelocityGradient(HandField(30.0, 50.0, false), Eigen::Vector3d(1, 2, 0), 0.3);
+  EXPECT_NEAR(j(1, 0), 30.0, 1e-6);
+  EXPECT_NEAR(j(0, 1), 20.0, 1e-6);
+}
+
+TEST(VortexTruth, AVortexThatStopsLeavesItsFramesWithoutTruth) {
+  const auto g = grid();
+  const auto masks = trueVortexMasks(HandField(30.0, 0.0, true), g, 8, 0.2);
+  ASSERT_EQ(masks.size(), 8u);
+  auto count = [](const std::vector<std::uint8_t>& m) {
+    std::size_t n = 0;
+    for (auto x : m) n += x;
+    return n;
+  };
+  EXPECT_GT(count(masks[2]), 100u);  // phase 0.25: the vortex at its peak
+  EXPECT_EQ(count(masks[0]), 0u);    // phase 0: omega = 0
+  for (std::size_t f = 4; f < 8; ++f) EXPECT_EQ(count(masks[f]), 0u) << f;  // sin <= 0
+  // A pure shear has no vortex in any frame.
+  for (const auto& m : trueVortexMasks(HandField(0.0, 50.0, false), g, 4, 0.2))
+    EXPECT_EQ(count(m), 0u);
+}
+
+TEST(VortexTruth, ScoreCountsRecallPrecisionWithOneVoxelToleranceAndFalseRegions) {
+  const auto g = grid();
+  std::vector<std::uint8_t> truth(g.voxelCount(), 0);
+  for (int k = 2; k < 6; ++k)
+    for (int j = 8; j < 12; ++j)
+      for (int i = 8; i < 12; ++i) truth[g.linearIndex(i, j, k)] = 1;  // 64 voxels
+  const auto same = scoreVortexDetection(g, truth, truth);
+  EXPECT_EQ(same.trueVoxels, 64u);
+  EXPECT_DOUBLE_EQ(same.recall(), 1.0);
+  EXPECT_DOUBLE_EQ(same.precision(), 1.0);
+  EXPECT_EQ(same.falseRegions, 0u);
+  // Shifted by one voxel along i: every detected voxel is within one voxel of the truth, but a
+  // quarter of the truth is missed.
+  std::vector<std::uint8_t> shifted(g.voxelCount(), 0);
+  for (int k = 2; k < 6; ++k)
+    for (int j = 8; j < 12; ++j)
+      for (int i = 9; i < 13; ++i) shifted[g.linearIndex(i, j, k)] = 1;
+  const auto moved = scoreVortexDetection(g, truth, shifted);
+  EXPECT_DOUBLE_EQ(moved.precision(), 1.0);
+  EXPECT_DOUBLE_EQ(moved.recall(), 0.75);
+  // And a separate blob of 8 voxels far away: one false region, precision 64 / 72.
+  std::vector<std::uint8_t> extra = truth;
+  for (int k = 2; k < 4; ++k)
+    for (int j = 18; j < 20; ++j)
+      for (int i = 18; i < 20; ++i) extra[g.linearIndex(i, j, k)] = 1;
+  const auto blob = scoreVortexDetection(g, truth, extra);
+  EXPECT_EQ(blob.falseRegions, 1u);
+  EXPECT_DOUBLE_EQ(blob.precision(), 64.0 / 72.0);
+  EXPECT_DOUBLE_EQ(blob.recall(), 1.0);
+}
