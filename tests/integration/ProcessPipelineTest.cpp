@@ -165,8 +165,21 @@ TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
   ASSERT_LT(column("lambda2_vortex_volume_ml"), header.size());
   ASSERT_LT(column("plane1_flow_rate_ml_per_s"), header.size());
   std::vector<double> regionVolume(12, 0.0);
-  for (const auto& row : readCsv(out / "vortex_regions.csv")) {
-    if (row[0] == "lambda2") regionVolume[std::stoul(row[1])] += std::stod(row[6]);
+  const auto regionRows = readCsv(out / "vortex_regions.csv");
+  const auto& regionHeader = regionRows[0];
+  const auto regionColumn = [&](const std::string& name) {
+    const auto at = std::find(regionHeader.begin(), regionHeader.end(), name);
+    EXPECT_NE(at, regionHeader.end()) << name;
+    return static_cast<std::size_t>(at - regionHeader.begin());
+  };
+  for (std::size_t r = 1; r < regionRows.size(); ++r) {
+    const auto& row = regionRows[r];
+    if (row[0] != "lambda2") continue;
+    regionVolume[std::stoul(row[regionColumn("frame")])] +=
+        std::stod(row[regionColumn("volume_ml")]);
+    // Every region kept is past the level, by the rule metrics.json names.
+    EXPECT_EQ(row[regionColumn("level_rule")], metrics["vortices"]["lambda2"]["level_rule"]);
+    EXPECT_GE(std::stod(row[regionColumn("extreme_over_level")]), 1.0);
   }
   double largestVortex = 0.0;
   std::size_t largestFrame = 0;
@@ -200,6 +213,28 @@ TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
     outside += !near;
   }
   EXPECT_EQ(outside, 0u);
+
+  // The analysis frame of that systole: the vortex mask is where lambda2 passes the level, and
+  // Q and |vorticity| are consistent with each other (Q = (|W|^2 - |S|^2) / 2 <= |w|^2 / 4).
+  std::snprintf(name, sizeof name, "analysis/frame_%03zu.vti", largestFrame);
+  const auto frame = io::readVti(out / name);
+  const auto& lambda2 = frame.array("lambda2")[0];
+  const auto& mask = frame.array("lambda2_vortex")[0];
+  const auto& q = frame.array("q")[0];
+  const auto& omega = frame.array("vorticity_magnitude")[0];
+  std::size_t inVortex = 0;
+  for (std::size_t v = 0; v < lambda2.size(); ++v) {
+    if (mask[v] > 0.5f) {
+      ++inVortex;
+      EXPECT_LT(lambda2[v], level) << v;
+    }
+    EXPECT_GE(omega[v], 0.0f) << v;
+    EXPECT_LE(q[v], 0.25 * omega[v] * omega[v] * (1.0 + 1e-5) + 1e-6) << v;
+    if (vessel[v] == 0.0f) {
+      EXPECT_EQ(omega[v], 0.0f) << v;
+    }
+  }
+  EXPECT_GT(inVortex, 0u);
   // Every surface point carries the track of its region.
   ASSERT_EQ(surface.pointScalars.size(), 1u);
   for (float t : surface.pointScalars[0].values) EXPECT_GE(t, 1.0f);

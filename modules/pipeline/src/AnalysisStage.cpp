@@ -115,13 +115,16 @@ void writeSpectrum(const analysis::Pod& pod, std::size_t kept, const fs::path& f
 
 void writeRegionTable(const FlowSeries& s, const std::vector<CriterionResult>& criteria,
                       const fs::path& file) {
-  CsvTable t({"criterion", "frame", "trigger_time_ms", "region", "track", "voxels", "volume_ml",
-              "mean_value", "extreme_value", "centroid_L_mm", "centroid_P_mm", "centroid_S_mm"});
+  CsvTable t({"criterion", "level_rule", "level", "frame", "trigger_time_ms", "region", "track",
+              "voxels", "volume_ml", "mean_value", "extreme_value", "extreme_over_level",
+              "centroid_L_mm", "centroid_P_mm", "centroid_S_mm"});
   for (const auto& c : criteria) {
     for (std::size_t f = 0; f < c.regions.size(); ++f) {
       for (const auto& r : c.regions[f].regions) {
         t.newRow();
         t.add(c.name);
+        t.add(c.levelRule);
+        t.add(c.level);
         t.add(static_cast<long long>(f));
         t.add(s.triggerTimesMs[f]);
         t.add(static_cast<long long>(r.label));
@@ -130,6 +133,9 @@ void writeRegionTable(const FlowSeries& s, const std::vector<CriterionResult>& c
         t.add(r.volumeMl);
         t.add(r.meanValue);
         t.add(r.extremeValue);
+        // How far past the level the region's strongest voxel goes (1: just at it): a
+        // confidence relative to the level in use.
+        t.add(c.level != 0.0 ? r.extremeValue / c.level : 0.0);
         for (int a = 0; a < 3; ++a) t.add(r.centroidLps[a]);
       }
     }
@@ -197,6 +203,12 @@ nlohmann::json analysisStage(FlowSeries series, const std::vector<std::uint8_t>&
           auto regions = std::make_shared<const std::vector<std::uint8_t>>(
               c.regions[f].labels.mask(filtered.geometry.voxelCount()));
           arrays.push_back({c.name + "_vortex", {}, *regions, {}, regions});
+        }
+        const std::pair<const char*, const MaskedField*> others[] = {
+            {"q", &detection.q}, {"vorticity_magnitude", &detection.vorticityMagnitude}};
+        for (const auto& [name, field] : others) {
+          auto dense = std::make_shared<const FloatVolume>(field->dense(f));
+          arrays.push_back({name, {*dense}, {}, {}, dense});
         }
         return arrays;
       },

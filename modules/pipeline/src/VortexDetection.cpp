@@ -99,6 +99,8 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
   }
   const auto interior = interiorOf(s.geometry, vessel);
   for (auto& c : out) c.field = MaskedField(vessel);
+  result.q = MaskedField(vessel);
+  result.vorticityMagnitude = MaskedField(vessel);
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
     progress.throwIfCancelled();
     progress.report("vortex criteria",
@@ -106,6 +108,8 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
     const auto gradient =
         analysis::velocityGradient(s.geometry, s.velocityCmS[f], p.derivatives, &vessel);
     out[0].field.addFrame(analysis::lambda2Field(gradient, &vessel));
+    result.q.addFrame(analysis::qField(gradient, &vessel));
+    result.vorticityMagnitude.addFrame(analysis::vorticityMagnitudeField(gradient, &vessel));
     if (v.residualVorticity)
       out[1].field.addFrame(analysis::residualVorticityField(gradient, &vessel));
   }

@@ -29,6 +29,9 @@ struct CriterionResult {
 struct VortexDetection {
   std::vector<CriterionResult> criteria;  // lambda2, then residual vorticity when asked
   std::vector<PolylineSet> coreLines;     // per frame, when asked (else empty)
+  // Written beside the criteria, for the user to compare with: Q (1/s^2) and |vorticity| (1/s)
+  // per frame, 0 outside the vessel.
+  MaskedField q, vorticityMagnitude;
 };
 
 // lambda2 always, residual vorticity and core lines when asked, on the filtered velocity inside
