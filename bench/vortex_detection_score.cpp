@@ -48,13 +48,16 @@ int main(int argc, char** argv) {
       argc > 2 ? fs::path(argv[2]) : fs::temp_directory_path() / "flowlens-vortex-score";
   fs::remove_all(work);
   fs::create_directories(work);
-  const Case cases[] = {{"aneurysm", 10.0}, {"aneurysm", 20.0}, {"aneurysm", 0.0},
-                        {"aorta", 10.0},    {"aorta", 20.0},    {"tube-womersley", 20.0}};
+  const Case cases[] = {{"aneurysm", 10.0},      {"aneurysm", 20.0},
+                        {"aneurysm", 0.0},       {"aneurysm-transient", 10.0},
+                        {"tube-swirl", 10.0},    {"tube-swirl", 20.0},
+                        {"aorta", 10.0},         {"aorta", 20.0},
+                        {"tube-womersley", 20.0}};
   std::printf(
       "64x80x24 voxels of 2 mm, 16 frames, VENC 150, peak 100 cm/s; truth lambda2 < %.1f of "
       "the cycle's extreme; process defaults\n",
       kTruthFraction);
-  std::printf("%-16s %5s %-20s %8s %10s %14s %22s\n", "phantom", "SNR", "criterion", "recall",
+  std::printf("%-20s %5s %-20s %8s %10s %14s %22s\n", "phantom", "SNR", "criterion", "recall",
               "precision", "false/frame", "false in vortex-free");
   for (const auto& c : cases) {
     const fs::path dir = work / (std::string(c.shape) + "_snr" + std::to_string(int(c.snr)));
@@ -65,7 +68,7 @@ int main(int argc, char** argv) {
     if (run(cli + " phantom --out " + (dir / "case").string() + phantomArgs) != 0 ||
         run(cli + " process " + (dir / "case" / "dicom").string() + " --out " +
             (dir / "out").string() + " --no-cache --eddy-order 1 --quiet") != 0) {
-      std::printf("%-16s %5.0f  (phantom or process failed)\n", c.shape, c.snr);
+      std::printf("%-20s %5.0f  (phantom or process failed)\n", c.shape, c.snr);
       continue;
     }
     nlohmann::json description;
@@ -97,7 +100,7 @@ int main(int argc, char** argv) {
           falseInFree += s.falseRegions;
         }
       }
-      std::printf("%-16s %5.0f %-20s %8.3f %10.3f %14.2f %12zu in %2zu frames\n", c.shape, c.snr,
+      std::printf("%-20s %5.0f %-20s %8.3f %10.3f %14.2f %12zu in %2zu frames\n", c.shape, c.snr,
                   criterion.c_str(), total.recall(), total.precision(),
                   static_cast<double>(falseRegions) / static_cast<double>(frames.size()),
                   falseInFree, freeFrames);

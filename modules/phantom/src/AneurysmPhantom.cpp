@@ -1,4 +1,5 @@
 #include <cmath>
+#include <numbers>
 
 #include "flowlens/phantom/Phantoms.h"
 
@@ -37,7 +38,13 @@ Eigen::Vector3d AneurysmPhantom::velocityCmS(const Eigen::Vector3d& lps, double 
     // makes the sac side nearest the vessel move with the parent flow (+S).
     const Eigen::Vector3d r = q - Eigen::Vector3d(0.0, p_.neckOffsetMm, 0.0);
     const double R = p_.sacRadiusMm;
-    const double omega = p_.vortexPeakRatio * p_.peakAxialCmS * w / (kVortexProfilePeak * R);
+    double strength = w;
+    if (p_.transientVortex) {
+      const double span = p_.vortexOffPhase - p_.vortexOnPhase;
+      const double s = (phase - p_.vortexOnPhase) / span;
+      strength = s > 0.0 && s < 1.0 ? std::pow(std::sin(std::numbers::pi * s), 2) : 0.0;
+    }
+    const double omega = p_.vortexPeakRatio * p_.peakAxialCmS * strength / (kVortexProfilePeak * R);
     const Eigen::Vector3d axis = -Eigen::Vector3d::UnitX();
     return omega * (1.0 - r.squaredNorm() / (R * R)) * axis.cross(r);
   }

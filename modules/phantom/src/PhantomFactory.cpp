@@ -4,8 +4,8 @@
 namespace flowlens::phantom {
 
 std::vector<std::string> phantomNames() {
-  return {"aorta",    "aorta-plug", "aorta-jet",      "aorta-vein",
-          "aneurysm", "torus",      "tube-womersley", "stenosis"};
+  return {"aorta", "aorta-plug",     "aorta-jet", "aorta-vein", "aneurysm", "aneurysm-transient",
+          "torus", "tube-womersley", "stenosis",  "tube-swirl"};
 }
 
 std::unique_ptr<FlowPhantom> makePhantom(const std::string& name, double peakSpeedCmS) {
@@ -22,15 +22,21 @@ std::unique_ptr<FlowPhantom> makePhantom(const std::string& name, double peakSpe
     p.peakAxialCmS = peakSpeedCmS / unitPeak;
     return std::make_unique<AorticArchPhantom>(p);
   }
-  if (name == "aneurysm") {
+  if (name == "aneurysm" || name == "aneurysm-transient") {
     AneurysmParams p;
     p.peakAxialCmS = peakSpeedCmS;
+    p.transientVortex = name == "aneurysm-transient";
     return std::make_unique<AneurysmPhantom>(p);
   }
   if (name == "tube-womersley") {
     WomersleyParams p;
     p.peakAxialCmS = peakSpeedCmS;
     return std::make_unique<WomersleyTubePhantom>(p);
+  }
+  if (name == "tube-swirl") {
+    SwirlTubeParams p;
+    p.peakAxialCmS = peakSpeedCmS * p.peakAxialCmS / SwirlTubePhantom(p).peakSpeedCmS();
+    return std::make_unique<SwirlTubePhantom>(p);
   }
   if (name == "stenosis") {
     StenosisParams p;

@@ -1,5 +1,7 @@
-// Straight tubes along S with an analytic flow: Womersley's pulsatile profile, and a stenosis.
+// Straight tubes along S with an analytic flow: Womersley's pulsatile profile, a stenosis, and a
+// transient swirl segment.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
@@ -98,6 +100,49 @@ Eigen::Vector3d StenosisPhantom::velocityCmS(const Eigen::Vector3d& lps, double 
   const double radial = eta * slope * axial;  // outward, along (x, y) / r
   if (r < 1e-12) return {0.0, 0.0, axial};
   return {radial * q.x() / r, radial * q.y() / r, axial};
+}
+
+double SwirlTubePhantom::swirlStrength(double phase) const {
+  const double s = (phase - p_.swirlOnPhase) / (p_.swirlOffPhase - p_.swirlOnPhase);
+  return s > 0.0 && s < 1.0 ? std::pow(std::sin(kPi * s), 2) : 0.0;
+}
+
+double SwirlTubePhantom::swirlCentreMm(double phase) const {
+  const double s =
+      std::clamp((phase - p_.swirlOnPhase) / (p_.swirlOffPhase - p_.swirlOnPhase), 0.0, 1.0);
+  return p_.startMm + s * (p_.endMm - p_.startMm);
+}
+
+bool SwirlTubePhantom::insideLumen(const Eigen::Vector3d& lps) const {
+  return insideTube(local(lps), p_.radiusMm);
+}
+
+double SwirlTubePhantom::peakSpeedCmS() const {
+  // The swirl's profile 4 x (1 - x^2) peaks at 8 / (3 sqrt 3) = 1.54 at x = 1 / sqrt 3, where the
+  // axial flow is 2/3 of its peak; the largest speed is found by sampling the radius.
+  double largest = 0.0;
+  for (int r = 0; r <= 100; ++r) {
+    const double x = r / 100.0;
+    const double axial = p_.peakAxialCmS * (1.0 - x * x);
+    const double swirl = p_.swirlRatio * p_.peakAxialCmS * 4.0 * x * (1.0 - x * x);
+    largest = std::max(largest, std::hypot(axial, swirl));
+  }
+  return largest;
+}
+
+Eigen::Vector3d SwirlTubePhantom::velocityCmS(const Eigen::Vector3d& lps, double phase) const {
+  const Eigen::Vector3d q = local(lps);
+  if (!insideTube(q, p_.radiusMm)) return Eigen::Vector3d::Zero();
+  const double r = std::hypot(q.x(), q.y());
+  const double x = r / p_.radiusMm;
+  const double w = systolicWaveform(phase);
+  const double along = (q.z() - swirlCentreMm(phase)) / p_.envelopeMm;
+  const double swirl = p_.swirlRatio * p_.peakAxialCmS * swirlStrength(phase) *
+                       std::exp(-0.5 * along * along) * 4.0 * x * (1.0 - x * x);
+  // Azimuthal (-y, x) / r, counter-clockwise seen from S.
+  const Eigen::Vector3d azimuthal =
+      r > 1e-12 ? Eigen::Vector3d(-q.y() / r, q.x() / r, 0.0) : Eigen::Vector3d::Zero();
+  return swirl * azimuthal + Eigen::Vector3d(0.0, 0.0, p_.peakAxialCmS * w * (1.0 - x * x));
 }
 
 }  // namespace flowlens::phantom

@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "flowlens/core/Error.h"
+#include "flowlens/phantom/MrForwardModel.h"
 #include "flowlens/phantom/Phantoms.h"
+#include "flowlens/phantom/VortexTruth.h"
 
 using namespace flowlens::phantom;
 
@@ -177,4 +180,55 @@ TEST(Stenosis, FlowIsDivergenceFreeAndConservedThroughTheThroat) {
   EXPECT_NEAR(stenosis.velocityCmS({0.0, 0.0, 0.0}, 0.2).z(), p.peakAxialCmS, 1e-9);
   EXPECT_NEAR(stenosis.radiusAtMm(0.0), p.radiusMm * (1 - p.diameterReduction), 1e-12);
   EXPECT_EQ(stenosis.velocityCmS({0.0, stenosis.radiusAtMm(3.0) + 0.01, 3.0}, 0.2).norm(), 0.0);
+}
+
+// The swirl segment: divergence-free, absent outside its window (pure axial shear), moving along
+// the tube inside it, and a true vortex only while it lasts (phantom/VortexTruth.h).
+TEST(SwirlTube, SwirlExistsOnlyInItsWindowMovesAndIsTheOnlyVortex) {
+  const auto flow = makePhantom("tube-swirl", 120.0);
+  const auto& tube = dynamic_cast<const SwirlTubePhantom&>(*flow);
+  for (const Eigen::Vector3d& x :
+       {Eigen::Vector3d(3.0, 1.0, -8.0), Eigen::Vector3d(-2.0, 4.0, 5.0)})
+    EXPECT_NEAR(divergence(tube, x, 0.25), 0.0, 1e-6);
+  const Eigen::Vector3d offAxis(5.0, 0.0, 0.0);
+  EXPECT_EQ(tube.velocityCmS(offAxis, 0.05).head<2>().norm(), 0.0);  // before the window
+  EXPECT_EQ(tube.velocityCmS(offAxis, 0.7).head<2>().norm(), 0.0);   // after it
+  // Early in the window the swirl is near z = -20 mm, late near +20 mm.
+  const auto swirlAt = [&](double z, double phase) {
+    return tube.velocityCmS(Eigen::Vector3d(5.0, 0.0, z), phase).y();
+  };
+  EXPECT_GT(swirlAt(-15.0, 0.2), swirlAt(15.0, 0.2));
+  EXPECT_LT(swirlAt(-15.0, 0.35), swirlAt(15.0, 0.35));
+  double largest = 0.0;
+  for (int t = 0; t < 40; ++t)
+    for (int r = 0; r <= 20; ++r)
+      largest = std::max(
+          largest,
+          tube.velocityCmS(Eigen::Vector3d(0.5 * r, 0.0, tube.swirlCentreMm(t / 40.0)), t / 40.0)
+              .norm());
+  EXPECT_LE(largest, 120.0 * (1 + 1e-9));
+  EXPECT_GT(largest, 0.9 * 120.0);
+  const auto grid = centredGrid({16, 16, 40}, {1.5, 1.5, 1.5}, Eigen::Matrix3d::Identity(),
+                                Eigen::Vector3d::Zero());
+  const auto masks = trueVortexMasks(tube, grid, 20, 0.2);
+  for (std::size_t f = 0; f < masks.size(); ++f) {
+    std::size_t n = 0;
+    for (auto m : masks[f]) n += m;
+    const double phase = static_cast<double>(f) / 20.0;
+    if (tube.swirlStrength(phase) == 0.0) {
+      EXPECT_EQ(n, 0u) << "frame " << f;
+    } else if (tube.swirlStrength(phase) > 0.8) {
+      EXPECT_GT(n, 20u) << "frame " << f;
+    }
+  }
+}
+
+// The sac's recirculation that starts and stops: none outside its window, a true vortex inside.
+TEST(Aneurysm, TransientSacVortexStartsAndStops) {
+  const auto flow = makePhantom("aneurysm-transient", 80.0);
+  const Eigen::Vector3d inSac(0.0, 14.0, 6.0);  // above the sac centre (neck offset 14 mm)
+  EXPECT_EQ(flow->velocityCmS(inSac, 0.05).norm(), 0.0);
+  EXPECT_EQ(flow->velocityCmS(inSac, 0.7).norm(), 0.0);
+  EXPECT_GT(flow->velocityCmS(inSac, 0.3).norm(), 1.0);
+  EXPECT_NEAR(divergence(*flow, inSac, 0.3), 0.0, 1e-6);
 }

@@ -65,6 +65,11 @@ struct AneurysmParams {
   double neckOffsetMm = 14.0;  // distance from the vessel axis to the sac centre
   double peakAxialCmS = 80.0;
   double vortexPeakRatio = 0.4;  // peak vortex speed / peak axial speed
+  // The sac's recirculation only from phase vortexOnPhase to vortexOffPhase, rising and falling
+  // as sin^2 in between (0 outside): a vortex that starts and stops. Off: it follows the parent
+  // waveform all cycle.
+  bool transientVortex = false;
+  double vortexOnPhase = 0.1, vortexOffPhase = 0.5;
 };
 
 class AneurysmPhantom final : public FlowPhantom {
@@ -152,6 +157,36 @@ class StenosisPhantom final : public FlowPhantom {
 
  private:
   StenosisParams p_;
+};
+
+// A straight tube along S through the centre (radius 10 mm) with Poiseuille flow under the
+// systolic waveform, and a swirl segment that exists only in part of the cycle and moves with
+// the flow: azimuthal velocity swirlRatio v_axial 4 (r / R) (1 - r^2 / R^2) times a Gaussian
+// envelope (sigma envelopeMm) along the tube centred at z_c(t), rising and falling as sin^2 from
+// phase swirlOnPhase to swirlOffPhase while z_c moves from startMm to endMm. Azimuthal and
+// axisymmetric, so divergence-free. Outside that window the tube is a pure shear flow.
+struct SwirlTubeParams {
+  double radiusMm = 10.0;
+  double peakAxialCmS = 100.0;
+  double swirlRatio = 0.5;  // peak swirl speed / peak axial speed
+  double envelopeMm = 8.0;
+  double swirlOnPhase = 0.1, swirlOffPhase = 0.45;
+  double startMm = -20.0, endMm = 20.0;
+};
+
+class SwirlTubePhantom final : public FlowPhantom {
+ public:
+  explicit SwirlTubePhantom(SwirlTubeParams p = {}) : p_(p) {}
+  std::string name() const override { return "tube-swirl"; }
+  Eigen::Vector3d velocityCmS(const Eigen::Vector3d& lps, double phase) const override;
+  bool insideLumen(const Eigen::Vector3d& lps) const override;
+  double peakSpeedCmS() const override;
+  // The swirl's strength in [0, 1] and its centre along the tube (mm) at a phase.
+  double swirlStrength(double phase) const;
+  double swirlCentreMm(double phase) const;
+
+ private:
+  SwirlTubeParams p_;
 };
 
 // Creates a phantom by name (phantomNames()) scaled so that its peak speed is `peakSpeedCmS`;
