@@ -4,7 +4,7 @@
 // vortex (phantom/VortexTruth.h: lambda2 of the analytic gradient below 0.2 of the cycle's most
 // negative value, in the lumen). Prints voxel recall and precision (one-voxel tolerance) over
 // the cycle, false regions per frame, and false regions in the frames where the truth has none.
-// Usage: vortex_detection_score CLI [WORKDIR]
+// Usage: vortex_detection_score CLI [WORKDIR [PROCESS-OPTIONS...]]  (e.g. --filter none)
 
 #include <cstdio>
 #include <cstdlib>
@@ -40,12 +40,14 @@ int run(const std::string& command) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::cerr << "usage: vortex_detection_score CLI [WORKDIR]\n";
+    std::cerr << "usage: vortex_detection_score CLI [WORKDIR [PROCESS-OPTIONS...]]\n";
     return 2;
   }
   const std::string cli = argv[1];
   const fs::path work =
       argc > 2 ? fs::path(argv[2]) : fs::temp_directory_path() / "flowlens-vortex-score";
+  std::string setting;  // process options beyond the defaults
+  for (int a = 3; a < argc; ++a) setting += std::string(" ") + argv[a];
   fs::remove_all(work);
   fs::create_directories(work);
   const Case cases[] = {{"aneurysm", 10.0},      {"aneurysm", 20.0},
@@ -55,8 +57,8 @@ int main(int argc, char** argv) {
                         {"tube-womersley", 20.0}};
   std::printf(
       "64x80x24 voxels of 2 mm, 16 frames, VENC 150, peak 100 cm/s; truth lambda2 < %.1f of "
-      "the cycle's extreme; process defaults\n",
-      kTruthFraction);
+      "the cycle's extreme; process defaults%s%s\n",
+      kTruthFraction, setting.empty() ? "" : " with", setting.c_str());
   std::printf("%-20s %5s %-20s %8s %10s %14s %22s\n", "phantom", "SNR", "criterion", "recall",
               "precision", "false/frame", "false in vortex-free");
   for (const auto& c : cases) {
@@ -67,7 +69,7 @@ int main(int argc, char** argv) {
                                     std::to_string(c.snr) + " --eddy-order 1 --quiet";
     if (run(cli + " phantom --out " + (dir / "case").string() + phantomArgs) != 0 ||
         run(cli + " process " + (dir / "case" / "dicom").string() + " --out " +
-            (dir / "out").string() + " --no-cache --eddy-order 1 --quiet") != 0) {
+            (dir / "out").string() + " --no-cache --eddy-order 1 --quiet" + setting) != 0) {
       std::printf("%-20s %5.0f  (phantom or process failed)\n", c.shape, c.snr);
       continue;
     }
