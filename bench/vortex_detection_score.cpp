@@ -48,8 +48,16 @@ int main(int argc, char** argv) {
       argc > 2 ? fs::path(argv[2]) : fs::temp_directory_path() / "flowlens-vortex-score";
   std::string setting;  // process options beyond the defaults
   for (int a = 3; a < argc; ++a) setting += std::string(" ") + argv[a];
-  fs::remove_all(work);
+  // Only a folder this benchmark made (its marker file) or a new or empty one is used: it
+  // deletes what it wrote there before, never anything else.
+  const fs::path marker = work / ".vortex_detection_score";
+  if (fs::exists(work) && !fs::is_empty(work) && !fs::exists(marker)) {
+    std::cerr << "vortex_detection_score: " << work << " holds files it did not write; give a new "
+              << "or empty folder\n";
+    return 2;
+  }
   fs::create_directories(work);
+  std::ofstream(marker) << "written by bench/vortex_detection_score\n";
   const Case cases[] = {{"aneurysm", 10.0},      {"aneurysm", 20.0},
                         {"aneurysm", 0.0},       {"aneurysm-transient", 10.0},
                         {"tube-swirl", 10.0},    {"tube-swirl", 20.0},
@@ -63,6 +71,7 @@ int main(int argc, char** argv) {
               "precision", "false/frame", "false in vortex-free");
   for (const auto& c : cases) {
     const fs::path dir = work / (std::string(c.shape) + "_snr" + std::to_string(int(c.snr)));
+    fs::remove_all(dir);  // this case's earlier run
     const std::string phantomArgs = " --shape " + std::string(c.shape) +
                                     " --size 64x80x24 --spacing 2x2x2 --frames 16 --venc 150"
                                     " --peak-velocity 100 --snr " +

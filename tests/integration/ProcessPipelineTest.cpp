@@ -214,8 +214,9 @@ TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
   }
   EXPECT_EQ(outside, 0u);
 
-  // The analysis frame of that systole: the vortex mask is where lambda2 passes the level, and
-  // Q and |vorticity| are consistent with each other (Q = (|W|^2 - |S|^2) / 2 <= |w|^2 / 4).
+  // The analysis frame of that systole: the vortex mask lies where lambda2 passes the level; Q
+  // and |vorticity| are written, in the vessel only, and pass the sanity bound
+  // Q = (|W|^2 - |S|^2) / 2 <= |w|^2 / 4 (their values are checked in tests/unit/analysis).
   std::snprintf(name, sizeof name, "analysis/frame_%03zu.vti", largestFrame);
   const auto frame = io::readVti(out / name);
   const auto& lambda2 = frame.array("lambda2")[0];

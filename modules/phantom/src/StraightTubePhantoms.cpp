@@ -118,14 +118,18 @@ bool SwirlTubePhantom::insideLumen(const Eigen::Vector3d& lps) const {
 }
 
 double SwirlTubePhantom::peakSpeedCmS() const {
-  // The swirl's profile 4 x (1 - x^2) peaks at 8 / (3 sqrt 3) = 1.54 at x = 1 / sqrt 3, where the
-  // axial flow is 2/3 of its peak; the largest speed is found by sampling the radius.
+  // The largest speed over the cycle, sampled at the swirl's centre (envelope 1) over phase and
+  // radius: the axial waveform and the swirl's strength peak at different phases.
   double largest = 0.0;
-  for (int r = 0; r <= 100; ++r) {
-    const double x = r / 100.0;
-    const double axial = p_.peakAxialCmS * (1.0 - x * x);
-    const double swirl = p_.swirlRatio * p_.peakAxialCmS * 4.0 * x * (1.0 - x * x);
-    largest = std::max(largest, std::hypot(axial, swirl));
+  for (int t = 0; t < 400; ++t) {
+    const double phase = t / 400.0;
+    const double w = systolicWaveform(phase), strength = swirlStrength(phase);
+    for (int r = 0; r <= 200; ++r) {
+      const double x = r / 200.0;
+      const double axial = p_.peakAxialCmS * w * (1.0 - x * x);
+      const double swirl = p_.swirlRatio * p_.peakAxialCmS * strength * 4.0 * x * (1.0 - x * x);
+      largest = std::max(largest, std::hypot(axial, swirl));
+    }
   }
   return largest;
 }

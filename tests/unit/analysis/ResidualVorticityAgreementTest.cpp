@@ -50,7 +50,8 @@ TEST(ResidualVorticity, FastAgreesWithBruteForceOn100000RandomGradients) {
                "than 0.1 % of |J| in "
             << missed << " gradients\n";
   EXPECT_EQ(outside.load(), 0u);
-  // 3 today (20 before the refined starts had to lie on distinct peaks), up to 6 % of |J|.
+  // 3 today, the worst 3.1 % of |J| (20 and 6.2 % before the refined starts had to lie on
+  // distinct peaks).
   EXPECT_LE(missed, 10);
   EXPECT_GT(vortical.load(), kGradients / 4);
 }

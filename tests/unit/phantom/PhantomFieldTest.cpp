@@ -199,15 +199,18 @@ TEST(SwirlTube, SwirlExistsOnlyInItsWindowMovesAndIsTheOnlyVortex) {
   };
   EXPECT_GT(swirlAt(-15.0, 0.2), swirlAt(15.0, 0.2));
   EXPECT_LT(swirlAt(-15.0, 0.35), swirlAt(15.0, 0.35));
+  // The requested peak is the largest speed over the cycle: sampled finely over phase and radius
+  // at the swirl's centre (a coarser grid than the phantom's own would miss it by more).
   double largest = 0.0;
-  for (int t = 0; t < 40; ++t)
-    for (int r = 0; r <= 20; ++r)
+  for (int t = 0; t < 1000; ++t)
+    for (int r = 0; r <= 100; ++r) {
+      const double phase = t / 1000.0;
       largest = std::max(
           largest,
-          tube.velocityCmS(Eigen::Vector3d(0.5 * r, 0.0, tube.swirlCentreMm(t / 40.0)), t / 40.0)
-              .norm());
-  EXPECT_LE(largest, 120.0 * (1 + 1e-9));
-  EXPECT_GT(largest, 0.9 * 120.0);
+          tube.velocityCmS(Eigen::Vector3d(0.1 * r, 0.0, tube.swirlCentreMm(phase)), phase).norm());
+    }
+  EXPECT_LE(largest, 120.0 * (1 + 1e-3));
+  EXPECT_GT(largest, 0.995 * 120.0);
   const auto grid = centredGrid({16, 16, 40}, {1.5, 1.5, 1.5}, Eigen::Matrix3d::Identity(),
                                 Eigen::Vector3d::Zero());
   const auto masks = trueVortexMasks(tube, grid, 20, 0.2);

@@ -1,5 +1,6 @@
 #pragma once
-// Flow through a plane: flow rate (ml/s) per frame and stroke volume (ml) over the cycle.
+// Flow through a plane: flow rate (ml/s) per frame, stroke volume, forward and backward volume
+// (ml) and the regurgitant fraction over the cycle.
 
 #include <cstdint>
 #include <vector>

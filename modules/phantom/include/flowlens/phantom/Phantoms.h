@@ -160,11 +160,12 @@ class StenosisPhantom final : public FlowPhantom {
 };
 
 // A straight tube along S through the centre (radius 10 mm) with Poiseuille flow under the
-// systolic waveform, and a swirl segment that exists only in part of the cycle and moves with
-// the flow: azimuthal velocity swirlRatio v_axial 4 (r / R) (1 - r^2 / R^2) times a Gaussian
-// envelope (sigma envelopeMm) along the tube centred at z_c(t), rising and falling as sin^2 from
-// phase swirlOnPhase to swirlOffPhase while z_c moves from startMm to endMm. Azimuthal and
-// axisymmetric, so divergence-free. Outside that window the tube is a pure shear flow.
+// systolic waveform, and a swirl segment that exists only in part of the cycle and moves along
+// the tube (at about 11 cm/s, slower than the flow): azimuthal velocity swirlRatio v_axial 4 (r /
+// R) (1 - r^2 / R^2) times a Gaussian envelope (sigma envelopeMm) along the tube centred at z_c(t),
+// rising and falling as sin^2 from phase swirlOnPhase to swirlOffPhase while z_c moves from startMm
+// to endMm. Azimuthal and axisymmetric, so divergence-free. Outside that window the tube is a pure
+// shear flow.
 struct SwirlTubeParams {
   double radiusMm = 10.0;
   double peakAxialCmS = 100.0;
