@@ -45,19 +45,34 @@ std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
 // along S at P = centre - 35 mm (docs/phantoms.md), tube radius 11 mm.
 const char* kAscendingPlane = "4,-47,20,0,0,1,14";
 
-// The stroke volume (ml) through a cross-section of the arch phantom the CLI writes with
-// `--peak-velocity peakCmS`, from its analytic flow (not our plane integration): Poiseuille,
-// Q(t) = v_axial w(t) pi R^2 / 2 (the swirl carries no net flux), summed over `frames` equal
-// frames of the RR interval as the plane flow is.
-double analyticArchStrokeVolumeMl(double peakCmS, std::size_t frames, double rrMs) {
-  const auto flow = phantom::makePhantom("aorta", peakCmS);
+// The arch phantom case both suites process: 64 x 80 x 16 voxels of 2 mm, 12 frames, VENC 150,
+// peak 120 cm/s, SNR 15, order-1 eddy currents (`extra`: more phantom options).
+constexpr double kArchPeakCmS = 120.0;
+constexpr std::size_t kArchFrames = 12;
+constexpr double kArchRrMs = 1000.0;  // the phantom's default RR interval
+
+void writeArchCase(const fs::path& dir, const std::string& extra = "") {
+  std::string log;
+  ASSERT_EQ(cli("phantom --out " + dir.string() + " --size 64x80x16 --spacing 2x2x2 --frames " +
+                    std::to_string(kArchFrames) + " --venc 150 --peak-velocity " +
+                    std::to_string(kArchPeakCmS) + " --snr 15 --eddy-order 1 --quiet" + extra,
+                &log),
+            0)
+      << log;
+}
+
+// The stroke volume (ml) through a cross-section of that arch from its analytic flow (not our
+// plane integration): Poiseuille, Q(t) = v_axial w(t) pi R^2 / 2 (the swirl carries no net
+// flux), summed over the equal frames of the RR interval as the plane flow is.
+double analyticArchStrokeVolumeMl() {
+  const auto flow = phantom::makePhantom("aorta", kArchPeakCmS);
   const auto& p = dynamic_cast<const phantom::AorticArchPhantom&>(*flow).params();
   double stroke = 0.0;
-  for (std::size_t f = 0; f < frames; ++f) {
-    const double phase = static_cast<double>(f) / static_cast<double>(frames);
+  for (std::size_t f = 0; f < kArchFrames; ++f) {
+    const double phase = static_cast<double>(f) / static_cast<double>(kArchFrames);
     const double flowRateMlS = 0.5 * p.peakAxialCmS * phantom::systolicWaveform(phase) *
                                std::numbers::pi * p.tubeRadiusMm * p.tubeRadiusMm * 0.01;
-    stroke += flowRateMlS * rrMs / static_cast<double>(frames) / 1000.0;
+    stroke += flowRateMlS * kArchRrMs / static_cast<double>(kArchFrames) / 1000.0;
   }
   return stroke;
 }
@@ -67,13 +82,7 @@ class ProcessPipeline : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new test::TempDir("pipeline");
-    std::string log;
-    ASSERT_EQ(cli("phantom --out " + (*dir_ / "case").string() +
-                      " --size 64x80x16 --spacing 2x2x2 --frames 12 --venc 150"
-                      " --peak-velocity 120 --snr 15 --eddy-order 1 --quiet",
-                  &log),
-              0)
-        << log;
+    writeArchCase(*dir_ / "case");
   }
   static void TearDownTestSuite() {
     delete dir_;
@@ -143,7 +152,7 @@ TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
   double energy = 0.0;
   for (double e : metrics["flow"]["kinetic_energy_mJ_per_frame"]) energy += e;
   EXPECT_NEAR(energy, trueEnergy, 0.12 * trueEnergy);
-  const double trueStroke = analyticArchStrokeVolumeMl(120.0, 12, 1000.0);
+  const double trueStroke = analyticArchStrokeVolumeMl();
   const double strokeVolume = metrics["flow"]["planes"][0]["stroke_volume_ml"].get<double>();
   EXPECT_GT(trueStroke, 10.0);  // the plane does cut the ascending leg
   EXPECT_NEAR(strokeVolume, trueStroke, 0.05 * trueStroke);
@@ -357,12 +366,7 @@ TEST_F(ProcessPipeline, BadParametersFailCleanlyAndTheLastStageOptionStopsEarly)
 TEST(ProcessPipelineWithoutAir, SegmentationAndStrokeVolumeNeedNoAir) {
   test::TempDir dir("no_air");
   std::string log;
-  ASSERT_EQ(cli("phantom --out " + (dir / "case").string() +
-                    " --size 64x80x16 --spacing 2x2x2 --frames 12 --venc 150"
-                    " --peak-velocity 120 --snr 15 --eddy-order 1 --no-air --quiet",
-                &log),
-            0)
-      << log;
+  writeArchCase(dir / "case", " --no-air");
   const auto lumen = io::readVti(dir / "case" / "truth" / "static.vti").array("tissue_class")[0];
   ASSERT_EQ(std::count(lumen.begin(), lumen.end(), 0.0f), 0) << "the phantom still has air";
   const fs::path out = dir / "out";
@@ -377,7 +381,7 @@ TEST(ProcessPipelineWithoutAir, SegmentationAndStrokeVolumeNeedNoAir) {
   // sigma of the complex images: blood 1000 scanner units at SNR 15.
   EXPECT_NEAR(segmentationReport["noise_sigma_magnitude_units"].get<double>(), 1000.0 / 15.0,
               0.08 * 1000.0 / 15.0);
-  const double trueStroke = analyticArchStrokeVolumeMl(120.0, 12, 1000.0);
+  const double trueStroke = analyticArchStrokeVolumeMl();
   const double strokeVolume =
       readJson(out / "metrics.json")["flow"]["planes"][0]["stroke_volume_ml"].get<double>();
   EXPECT_NEAR(strokeVolume, trueStroke, 0.05 * trueStroke);

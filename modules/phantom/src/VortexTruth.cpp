@@ -15,9 +15,7 @@ constexpr double kPerMmToPerS = 10.0;  // (cm/s) / mm = 10 / s
 // The 26 offsets of a voxel's neighbourhood and the voxel itself, visited by `visit(index)`.
 template <typename Visit>
 void forNeighbourhood(const VolumeGeometry& g, std::size_t v, const Visit& visit) {
-  const int i = static_cast<int>(v % g.size[0]);
-  const int j = static_cast<int>((v / g.size[0]) % g.size[1]);
-  const int k = static_cast<int>(v / (static_cast<std::size_t>(g.size[0]) * g.size[1]));
+  const auto [i, j, k] = g.ijkOf(v);
   for (int dk = -1; dk <= 1; ++dk)
     for (int dj = -1; dj <= 1; ++dj)
       for (int di = -1; di <= 1; ++di) {

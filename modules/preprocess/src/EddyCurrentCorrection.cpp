@@ -41,9 +41,7 @@ void rejectBlocksThatDisagree(const VolumeGeometry& g, const std::vector<std::si
                                      (g.size[1] + kBlockVoxels - 1) / kBlockVoxels,
                                      (g.size[2] + kBlockVoxels - 1) / kBlockVoxels};
   auto blockOf = [&](std::size_t v) {
-    const auto i = static_cast<int>(v % g.size[0]);
-    const auto j = static_cast<int>((v / g.size[0]) % g.size[1]);
-    const auto k = static_cast<int>(v / (static_cast<std::size_t>(g.size[0]) * g.size[1]));
+    const auto [i, j, k] = g.ijkOf(v);
     return static_cast<std::size_t>((k / kBlockVoxels * blocks[1] + j / kBlockVoxels) * blocks[0] +
                                     i / kBlockVoxels);
   };
@@ -119,10 +117,7 @@ std::vector<EdgeBand> rejectEdgeBands(const VolumeGeometry& g,
                                       const Eigen::MatrixXd& b, Eigen::VectorXd& keep) {
   std::vector<EdgeBand> bands = detail::findEdgeBands(g, voxels, b, meanVariance);
   for (std::size_t r = 0; r < voxels.size(); ++r) {
-    const std::size_t v = voxels[r];
-    const std::array<int, 3> ijk = {
-        static_cast<int>(v % g.size[0]), static_cast<int>((v / g.size[0]) % g.size[1]),
-        static_cast<int>(v / (static_cast<std::size_t>(g.size[0]) * g.size[1]))};
+    const std::array<int, 3> ijk = g.ijkOf(voxels[r]);
     for (EdgeBand& band : bands) {  // a voxel in two bands (a corner) counts in the first
       if (!detail::inBand(band, g.size, ijk)) continue;
       ++band.voxels;
@@ -200,9 +195,7 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
   const double quantisationVariance = quantisationStep * quantisationStep / 12.0 / frames;
   parallelFor(0, n, [&](std::size_t r) {
     const std::size_t v = voxels[r];
-    const int i = static_cast<int>(v % g.size[0]);
-    const int j = static_cast<int>((v / g.size[0]) % g.size[1]);
-    const int k = static_cast<int>(v / (static_cast<std::size_t>(g.size[0]) * g.size[1]));
+    const auto [i, j, k] = g.ijkOf(v);
     std::array<double, 20> m{};
     evaluateMonomials(fit.exponents, fit.frame.normalise(g.lpsFromIjk(Eigen::Vector3d(i, j, k))),
                       m.data());

@@ -97,7 +97,9 @@ TEST_P(EddyGoal, BackgroundInTheVesselIsRecovered) {
             << error.rms << " max " << error.max << " cm/s, static " << 100 * fit.staticFraction
             << " % of the FOV\n";
   EXPECT_LE(error.rms, 0.05);
-  if (c.foldOverRows == 0) EXPECT_TRUE(fit.edgeBands.empty());
+  if (c.foldOverRows == 0) {
+    EXPECT_TRUE(fit.edgeBands.empty());
+  }
   if (c.foldOverRows > 0) {
     EXPECT_LE(error.max, 0.15);
     // The band is what the robust fit leaves out.

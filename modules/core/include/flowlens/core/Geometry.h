@@ -23,6 +23,12 @@ struct VolumeGeometry {
            static_cast<std::size_t>(size[0]) *
                (static_cast<std::size_t>(j) + static_cast<std::size_t>(size[1]) * k);
   }
+  // The voxel index (i, j, k) of a linear index: the inverse of linearIndex.
+  std::array<int, 3> ijkOf(std::size_t index) const {
+    const auto nx = static_cast<std::size_t>(size[0]), ny = static_cast<std::size_t>(size[1]);
+    return {static_cast<int>(index % nx), static_cast<int>((index / nx) % ny),
+            static_cast<int>(index / (nx * ny))};
+  }
   // Position (mm, LPS) of a continuous voxel index.
   Eigen::Vector3d lpsFromIjk(const Eigen::Vector3d& ijk) const;
   // Continuous voxel index of a position (mm, LPS).
