@@ -40,6 +40,19 @@ class HandField final : public FlowPhantom {
   bool transient_;
 };
 
+// A pure strain v = (20 x, 10 y, -30 z) 1/s (divergence-free): S^2 has eigenvalues 100, 400 and
+// 900 1/s^2, so lambda2, the middle one, is 400 (the smallest or largest would be wrong).
+class StrainField final : public FlowPhantom {
+ public:
+  std::string name() const override { return "strain"; }
+  Eigen::Vector3d velocityCmS(const Eigen::Vector3d& lps, double) const override {
+    const Eigen::Vector3d r = local(lps) / 10.0;  // cm
+    return {20.0 * r.x(), 10.0 * r.y(), -30.0 * r.z()};
+  }
+  bool insideLumen(const Eigen::Vector3d&) const override { return true; }
+  double peakSpeedCmS() const override { return 100.0; }
+};
+
 VolumeGeometry grid() {
   return centredGrid({24, 24, 8}, {2.0, 2.0, 2.0}, Eigen::Matrix3d::Identity(),
                      Eigen::Vector3d::Zero());
@@ -47,11 +60,12 @@ VolumeGeometry grid() {
 
 }  // namespace
 
-TEST(VortexTruth, Lambda2IsMinusOmegaSquaredForRotationAndZeroForShear) {
+TEST(VortexTruth, Lambda2OfRotationShearAndStrainIsKnownByHand) {
   const auto g = grid();
   const std::size_t centre = g.linearIndex(12, 12, 4);
   EXPECT_NEAR(trueLambda2(HandField(30.0, 0.0, false), g, 0.3)[centre], -900.0, 1e-3);
   EXPECT_NEAR(trueLambda2(HandField(0.0, 50.0, false), g, 0.3)[centre], 0.0, 1e-3);
+  EXPECT_NEAR(trueLambda2(StrainField(), g, 0.3)[centre], 400.0, 1e-3);
   // Outside the lumen: 0.
   EXPECT_EQ(trueLambda2(HandField(30.0, 0.0, false), g, 0.3)[g.linearIndex(0, 0, 0)], 0.0f);
   // The gradient itself: d v_P / d x_L = omega, d v_L / d x_P = shear - omega.
