@@ -67,8 +67,8 @@ int main(int argc, char** argv) {
       "64x80x24 voxels of 2 mm, 16 frames, VENC 150, peak 100 cm/s; truth lambda2 < %.1f of "
       "the cycle's extreme; process defaults%s%s\n",
       kTruthFraction, setting.empty() ? "" : " with", setting.c_str());
-  std::printf("%-20s %5s %-20s %8s %10s %14s %22s\n", "phantom", "SNR", "criterion", "recall",
-              "precision", "false/frame", "false in vortex-free");
+  std::printf("%-20s %5s %-20s %9s %8s %10s %14s %22s\n", "phantom", "SNR", "criterion",
+              "in vessel", "recall", "precision", "false/frame", "false in vortex-free");
   for (const auto& c : cases) {
     const fs::path dir = work / (std::string(c.shape) + "_snr" + std::to_string(int(c.snr)));
     fs::remove_all(dir);  // this case's earlier run
@@ -93,6 +93,20 @@ int main(int argc, char** argv) {
     for (const auto& e : entries) frames.push_back(io::readVti(dir / "out" / e.relativeFile));
     const auto& g = frames.front().geometry;
     const auto truth = phantom::trueVortexMasks(*flow, g, frames.size(), kTruthFraction);
+    // The truth beside the outputs, for a closer look (true_vortex_frame_NN, 1 = vortex).
+    std::vector<io::VolumeArray> truthArrays;
+    for (std::size_t f = 0; f < truth.size(); ++f)
+      truthArrays.push_back({"true_vortex_frame_" + std::to_string(f), {}, truth[f]});
+    io::writeVti(dir / "true_vortex.vti", g, truthArrays);
+    // How much of the true vortex the segmentation leaves to the analysis at all.
+    const auto segmentation = io::readVti(dir / "out" / "segmentation.vti");
+    const auto& vessel = segmentation.array("vessel_mask")[0];
+    std::size_t trueVoxels = 0, trueInVessel = 0;
+    for (const auto& frame : truth)
+      for (std::size_t v = 0; v < frame.size(); ++v) {
+        trueVoxels += frame[v];
+        trueInVessel += frame[v] && vessel[v] > 0.5f;
+      }
     for (const std::string criterion : {"lambda2", "residual_vorticity"}) {
       phantom::VortexDetectionScore total;
       std::size_t falseRegions = 0, falseInFree = 0, freeFrames = 0;
@@ -111,8 +125,11 @@ int main(int argc, char** argv) {
           falseInFree += s.falseRegions;
         }
       }
-      std::printf("%-20s %5.0f %-20s %8.3f %10.3f %14.2f %12zu in %2zu frames\n", c.shape, c.snr,
-                  criterion.c_str(), total.recall(), total.precision(),
+      std::printf("%-20s %5.0f %-20s %9.3f %8.3f %10.3f %14.2f %12zu in %2zu frames\n", c.shape,
+                  c.snr, criterion.c_str(),
+                  trueVoxels ? static_cast<double>(trueInVessel) / static_cast<double>(trueVoxels)
+                             : 1.0,
+                  total.recall(), total.precision(),
                   static_cast<double>(falseRegions) / static_cast<double>(frames.size()),
                   falseInFree, freeFrames);
     }

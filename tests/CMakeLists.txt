@@ -28,6 +28,7 @@ flowlens_add_gtest(analysis_tests
   SOURCES unit/analysis/VortexCriteriaTest.cpp unit/analysis/PodTest.cpp
           unit/analysis/FlowQuantificationTest.cpp unit/analysis/VortexRegionsTest.cpp
           unit/analysis/PodVersusGaussianTest.cpp unit/analysis/VortexCoreLinesTest.cpp
+          unit/analysis/CriterionNoiseTest.cpp
   DEPS FlowLens::analysis flowlens_test_support)
 flowlens_add_gtest(segment_tests
   SOURCES unit/segment/SegmentationTest.cpp unit/segment/IsosurfaceTest.cpp

@@ -81,8 +81,11 @@ void applyOptions(const CliArgs& args, nlohmann::json& j) {
     j["derivatives"]["sigma_voxels"] = args.number("derivative-sigma", 0);
   if (args.has("lambda2-level"))
     j["vortices"]["lambda2_level_1_per_s2"] = args.number("lambda2-level", 0);
-  if (args.has("lambda2-relative"))
-    j["vortices"]["lambda2_relative_level"] = args.number("lambda2-relative", 0);
+  if (args.has("seed-fraction")) j["vortices"]["seed_fraction"] = args.number("seed-fraction", 0);
+  if (args.has("extent-fraction"))
+    j["vortices"]["extent_fraction"] = args.number("extent-fraction", 0);
+  if (args.has("false-alarm-rate"))
+    j["vortices"]["false_alarm_rate"] = args.number("false-alarm-rate", 0);
   if (args.has("no-residual-vorticity")) j["vortices"]["residual_vorticity"] = false;
   if (args.has("core-lines")) j["vortices"]["core_lines"] = true;
   if (args.has("strict-encoding")) j["import"]["strict_encoding_check"] = true;

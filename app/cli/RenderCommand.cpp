@@ -1,5 +1,6 @@
-// flowlens-cli render: a processed case (vessel surface and the lambda2 vortex surfaces of one
-// frame) or any .vtp surfaces to a PNG, headless, in one of the transparency styles.
+// flowlens-cli render: a processed case (vessel surface and the vortex surfaces of one frame, of
+// the case's primary criterion unless --criterion says) or any .vtp surfaces to a PNG, headless,
+// in one of the transparency styles.
 
 #include <filesystem>
 #include <fstream>
@@ -27,13 +28,26 @@ const glm::vec3 kTrackColours[] = {{0.90f, 0.30f, 0.15f}, {0.95f, 0.65f, 0.10f},
                                    {0.95f, 0.45f, 0.55f}, {0.60f, 0.35f, 0.10f}};
 const glm::vec3 kVesselColour{0.62f, 0.72f, 0.86f};
 
-// The frame whose lambda2 vortex volume is largest (metrics.json), 0 without it.
-std::size_t frameOfLargestVortex(const fs::path& caseDir) {
+nlohmann::json readMetrics(const fs::path& caseDir) {
   std::ifstream in(caseDir / "metrics.json");
-  if (!in) return 0;
+  if (!in) return nlohmann::json::object();
   const auto m = nlohmann::json::parse(in, nullptr, false);
-  if (m.is_discarded() || !m.contains("vortices")) return 0;
-  const auto& volume = m["vortices"]["lambda2"]["vortex_volume_ml_per_frame"];
+  return m.is_discarded() || !m.is_object() ? nlohmann::json::object() : m;
+}
+
+// --criterion, else the case's primary criterion (metrics.json), else lambda2.
+std::string criterionToShow(const CliArgs& args, const nlohmann::json& metrics) {
+  if (args.has("criterion")) return args.text("criterion", "");
+  const auto v = metrics.find("vortices");
+  if (v != metrics.end() && v->contains("primary_criterion"))
+    return (*v)["primary_criterion"].get<std::string>();
+  return "lambda2";
+}
+
+// The frame whose vortex volume is largest (metrics.json), 0 without it.
+std::size_t frameOfLargestVortex(const nlohmann::json& m, const std::string& criterion) {
+  if (!m.contains("vortices") || !m["vortices"].contains(criterion)) return 0;
+  const auto& volume = m["vortices"][criterion]["vortex_volume_ml_per_frame"];
   std::size_t best = 0;
   for (std::size_t f = 0; f < volume.size(); ++f)
     if (volume[f].get<double>() > volume[best].get<double>()) best = f;
@@ -70,17 +84,26 @@ render::Scene loadScene(const CliArgs& args, std::string& described) {
     if (fs::is_directory(path) && fs::exists(path / "vessel_surface.vtp")) {
       auto vessel = io::readVtp(path / "vessel_surface.vtp");
       scene.meshes.push_back({"vessel", std::move(vessel.mesh), kVesselColour});
-      if (args.has("no-vortices") || !fs::exists(path / "vortices_lambda2.pvd")) continue;
-      const auto entries = io::readPvd(path / "vortices_lambda2.pvd");
+      const auto metrics = readMetrics(path);
+      const std::string criterion = criterionToShow(args, metrics);
+      const fs::path surfaces = path / ("vortices_" + criterion + ".pvd");
+      if (args.has("no-vortices")) continue;
+      if (!fs::exists(surfaces)) {
+        if (args.has("criterion"))
+          throw InputError(path.string() + " has no " + criterion + " vortex surfaces (" +
+                           surfaces.filename().string() + ")");
+        continue;
+      }
+      const auto entries = io::readPvd(surfaces);
       const std::size_t frame = args.has("frame")
                                     ? static_cast<std::size_t>(args.integer("frame", 0, 0, 100000))
-                                    : frameOfLargestVortex(path);
+                                    : frameOfLargestVortex(metrics, criterion);
       if (frame >= entries.size())
         throw UsageError("--frame " + std::to_string(frame) + ": the case has " +
                          std::to_string(entries.size()) + " frames");
-      for (auto& m : meshesByTrack(io::readVtp(path / entries[frame].relativeFile), "lambda2"))
+      for (auto& m : meshesByTrack(io::readVtp(path / entries[frame].relativeFile), criterion))
         scene.meshes.push_back(std::move(m));
-      described += path.string() + " (vessel and lambda2 vortices of frame " +
+      described += path.string() + " (vessel and " + criterion + " vortices of frame " +
                    std::to_string(frame) + ", " + std::to_string(entries[frame].time) + " ms) ";
     } else if (path.extension() == ".vtp") {
       auto vtp = io::readVtp(path);

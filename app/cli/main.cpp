@@ -42,7 +42,7 @@ commands:
           [--threshold above-noise|otsu|fraction-of-max|percentile] [--threshold-parameter 1.4]
           [--filter pod|gaussian|none] [--pod-modes noise|energy|N] [--pod-energy 0.9]
           [--gaussian-sigma VOXELS] [--derivatives central|gaussian] [--derivative-sigma 1]
-          [--lambda2-level L (1/s^2)] [--lambda2-relative 3] [--no-residual-vorticity]
+          [--lambda2-level L (1/s^2)] [--false-alarm-rate 1e-3] [--seed-fraction 0.25] [--extent-fraction 0.1] [--no-residual-vorticity]
           [--core-lines] [--strict-encoding]
           [--plane L,P,S,nL,nP,nS,RADIUS (mm)] [--rr-interval MS]
           [--last-stage correction|segmentation|all] [--venc ...] [--permute ...] [--flip ...]
@@ -52,11 +52,12 @@ commands:
       writes OUT/parameters.json, OUT/metrics.json and the files in docs/outputs.md
   render INPUT... --out FILE.png [--style smart|constant|angle|normal-variation|blended|phong|gooch]
           [--view anterior|posterior|left|right|superior|inferior] [--azimuth 0] [--elevation 0]
-          (degrees) [--zoom 1] [--size 800x600] [--frame N] [--no-vortices] [--context egl|osmesa]
+          (degrees) [--zoom 1] [--size 800x600] [--frame N] [--criterion residual_vorticity|lambda2] [--no-vortices] [--context egl|osmesa]
           [--s 0.5] [--iterations 20] [--lambda-alpha 1] [--lambda-beta 0.05] [--lambda-gamma 0.1]
           [--profile none|exponential|power] [--p 1] [--alpha-init adaptive|constant]
           [--opacity 0.4 (blended)] [--quiet]
-      INPUT is a processed case (its vessel surface and the lambda2 vortex surfaces of frame N,
+      INPUT is a processed case (its vessel surface and the vortex surfaces of frame N, of the
+      case's primary criterion (residual vorticity when computed) unless --criterion says,
       default the frame with the largest vortex volume) or .vtp files; writes a PNG
 )";
 

@@ -99,7 +99,7 @@ TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
   const fs::path out = *dir_ / "full";
   std::string log;
   ASSERT_EQ(cli("process " + casePath().string() + " --out " + out.string() + " --plane " +
-                    kAscendingPlane + " --core-lines --no-cache --quiet",
+                    kAscendingPlane + " --core-lines --filter pod --no-cache --quiet",
                 &log),
             0)
       << log;
@@ -161,7 +161,8 @@ TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
   const auto segmentationReport = readJson(out / "segmentation.json");
   EXPECT_EQ(segmentationReport["noise_source"], "air");
   // The arch's velocity is one spatial field times the waveform (axial flow and swirl alike), so
-  // about its temporal mean it is exactly one POD mode: the noise rule must keep that one.
+  // about its temporal mean it is exactly one POD mode: the noise rule must keep that one. (POD
+  // is asked for: the default is no filter.)
   EXPECT_EQ(metrics["filter"]["pod"]["modes_kept"].get<int>(), 1) << metrics["filter"];
 
   // curves.csv: one row per frame, and its vortex volume is the sum of vortex_regions.csv.
@@ -188,7 +189,7 @@ TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
         std::stod(row[regionColumn("volume_ml")]);
     // Every region kept is past the level, by the rule metrics.json names.
     EXPECT_EQ(row[regionColumn("level_rule")], metrics["vortices"]["lambda2"]["level_rule"]);
-    EXPECT_GE(std::stod(row[regionColumn("extreme_over_level")]), 1.0);
+    EXPECT_GE(std::stod(row[regionColumn("extreme_over_noise_level")]), 1.0);
   }
   double largestVortex = 0.0;
   std::size_t largestFrame = 0;
@@ -293,7 +294,7 @@ TEST_F(ProcessPipeline, TheCacheSkipsUnchangedEarlyStagesAndRedoesChangedOnes) {
   ASSERT_EQ(cli(base + (*dir_ / "c1").string(), &first), 0) << first;
   EXPECT_NE(first.find("correction: computed"), std::string::npos) << first;
   // A late parameter: both early stages come from the cache, with identical files.
-  ASSERT_EQ(cli(base + (*dir_ / "c2").string() + " --lambda2-relative 6", &log), 0) << log;
+  ASSERT_EQ(cli(base + (*dir_ / "c2").string() + " --extent-fraction 0.15", &log), 0) << log;
   EXPECT_NE(log.find("correction: from cache"), std::string::npos) << log;
   EXPECT_NE(log.find("segmentation: from cache"), std::string::npos) << log;
   for (const char* f : {"correction.json", "frames/frame_003.vti", "segmentation.vti"})

@@ -303,7 +303,7 @@ TEST(Safety, NumericOptionsRefuseNanInfAndValuesOutOfRange) {
       "phantom --out " + q(dir / "p") + " --spacing 0x1x1",
       "phantom --out " + q(dir / "p") + " --frames 0",
       "info " + q(dir.path()) + " --venc inf",
-      "process " + q(dir.path()) + " --out " + q(dir / "o") + " --lambda2-relative nan",
+      "process " + q(dir.path()) + " --out " + q(dir / "o") + " --false-alarm-rate nan",
       "process " + q(dir.path()) + " --out " + q(dir / "o") + " --cache-max-gb -1",
       "process " + q(dir.path()) + " --out " + q(dir / "o") + " --plane 0,0,0,0,0,1,inf",
   };

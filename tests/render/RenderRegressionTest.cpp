@@ -53,7 +53,7 @@ TEST(RenderRegression, ProcessedPhantomInEveryStyleThroughTheCli) {
       << log;
   ASSERT_EQ(flowlens::test::runCommand(cli + " process " + (dir / "case" / "dicom").string() +
                                            " --out " + (dir / "out").string() +
-                                           " --no-cache --no-residual-vorticity --quiet",
+                                           " --no-cache --quiet",
                                        &log),
             0)
       << log;

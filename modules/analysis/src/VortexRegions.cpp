@@ -37,21 +37,6 @@ class DisjointSets {
 
 }  // namespace
 
-double robustScale(const std::vector<const FloatVolume*>& frames,
-                   const std::vector<std::uint8_t>& mask, VortexSide side) {
-  std::vector<float> magnitudes;
-  for (const FloatVolume* f : frames) {
-    if (f->size() != mask.size()) throw InputError("robust scale: field and mask sizes differ");
-    for (std::size_t v = 0; v < mask.size(); ++v) {
-      if (mask[v] && onVortexSide((*f)[v], 0.0, side)) magnitudes.push_back(std::abs((*f)[v]));
-    }
-  }
-  if (magnitudes.empty()) return 0.0;
-  const auto middle = magnitudes.begin() + static_cast<std::ptrdiff_t>(magnitudes.size() / 2);
-  std::nth_element(magnitudes.begin(), middle, magnitudes.end());
-  return 1.4826 * static_cast<double>(*middle);
-}
-
 void RegionLabels::add(std::size_t voxel, std::int32_t label) {
   if (!voxels_.empty() && voxel <= voxels_.back())
     throw std::logic_error("RegionLabels: voxels must be added in ascending order");

@@ -32,6 +32,12 @@ void FlowSeries::allocate(const VolumeGeometry& grid, std::size_t frames, bool z
   });
 }
 
+double FlowSeries::phaseQuantisationStepCmS() const {
+  double smallestVenc = 1e300;
+  for (const auto& axis : encoding) smallestVenc = std::min(smallestVenc, axis.vencCmS);
+  return smallestVenc / 2048.0;
+}
+
 void FlowSeries::checkConsistent() const {
   const std::size_t n = geometry.voxelCount();
   if (magnitude.size() != frameCount() || velocityCmS.size() != frameCount()) {

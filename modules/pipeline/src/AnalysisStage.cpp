@@ -116,7 +116,7 @@ void writeSpectrum(const analysis::Pod& pod, std::size_t kept, const fs::path& f
 void writeRegionTable(const FlowSeries& s, const std::vector<CriterionResult>& criteria,
                       const fs::path& file) {
   CsvTable t({"criterion", "level_rule", "level", "frame", "trigger_time_ms", "region", "track",
-              "voxels", "volume_ml", "mean_value", "extreme_value", "extreme_over_level",
+              "voxels", "volume_ml", "mean_value", "extreme_value", "extreme_over_noise_level",
               "centroid_L_mm", "centroid_P_mm", "centroid_S_mm"});
   for (const auto& c : criteria) {
     for (std::size_t f = 0; f < c.regions.size(); ++f) {
@@ -133,9 +133,9 @@ void writeRegionTable(const FlowSeries& s, const std::vector<CriterionResult>& c
         t.add(r.volumeMl);
         t.add(r.meanValue);
         t.add(r.extremeValue);
-        // How far past the level the region's strongest voxel goes (1: just at it): a
-        // confidence relative to the level in use.
-        t.add(c.level != 0.0 ? r.extremeValue / c.level : 0.0);
+        // The region's confidence: how far past the noise level its strongest voxel goes (1:
+        // just at it), whichever level made the region.
+        t.add(c.noiseLevel != 0.0 ? r.extremeValue / c.noiseLevel : 0.0);
         for (int a = 0; a < 3; ++a) t.add(r.centroidLps[a]);
       }
     }
@@ -176,12 +176,22 @@ nlohmann::json analysisStage(FlowSeries series, const std::vector<std::uint8_t>&
                           {"flow_rate_ml_per_s", planes.back().flowRateMlS}});
   }
 
-  const auto filter = filterFlow(series, vessel, p.filter, progress);  // in place
+  VelocityNoise noise;
+  noise.measuredCmS = vesselVelocityNoiseCmS(series, vessel);
+  noise.floorCmS = series.phaseQuantisationStepCmS() / std::sqrt(12.0);
+  const auto filter =
+      filterFlow(series, vessel, noise.measuredCmS, p.filter, progress);  // in place
   const FlowSeries& filtered = series;
+  noise.fraction = filter.noiseFraction;
+  noise.smoothingSigmaVoxels = filter.smoothingSigmaVoxels;
   metrics["filter"] = filter.report;
+  metrics["velocity_noise"] = {{"measured_cm_per_s", noise.measuredCmS},
+                               {"floor_cm_per_s", noise.floorCmS},
+                               {"left_by_filter_fraction", noise.fraction},
+                               {"in_filtered_data_cm_per_s", noise.inDataCmS()}};
   if (filter.pod) writeSpectrum(*filter.pod, filter.modesKept, out / "pod_spectrum.csv");
 
-  const auto detection = detectVortices(filtered, vessel, p, progress);
+  const auto detection = detectVortices(filtered, vessel, noise, p, progress);
   const auto& criteria = detection.criteria;
   if (!detection.coreLines.empty())
     metrics["vortices"]["core_lines"] = writeCoreLines(filtered, detection.coreLines, out);
@@ -189,6 +199,9 @@ nlohmann::json analysisStage(FlowSeries series, const std::vector<std::uint8_t>&
     metrics["vortices"][c.name] = c.summary();
     writeVortexSurfaces(filtered, c, out, progress);
   }
+  // The criterion the defaults are chosen for and that views show first: residual vorticity
+  // (robust to shear) when computed (docs/methods/vortex-regions.md).
+  metrics["vortices"]["primary_criterion"] = criteria.back().name;
   writeRegionTable(filtered, criteria, out / "vortex_regions.csv");
 
   io::writeFrameCollection(

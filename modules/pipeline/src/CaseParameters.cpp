@@ -200,7 +200,9 @@ json segmentationJson(const CaseParameters& p) {
   return {{"pcmra", nameOf(kPcmraNames, s.variant)},
           {"threshold", nameOf(kThresholdNames, s.method)},
           {"threshold_parameter", s.parameter},
-          {"keep_components", s.keepComponents},
+          {"coherent_flow_factor", s.coherentFlowFactor},
+          {"min_vessel_volume_ml", s.minVesselVolumeMl},
+          {"slice_hole_max_area_mm2", s.sliceHoleMaxAreaMm2},
           {"fill_holes", s.fillHoles},
           {"closing_radius_voxels", s.closingRadiusVoxels},
           {"surface",
@@ -224,11 +226,12 @@ json derivativesJson(const analysis::GradientOptions& d) {
 
 json vorticesJson(const VortexParameters& v) {
   return {{"lambda2_level_1_per_s2", optionalJson(v.lambda2Level1PerS2)},
-          {"lambda2_relative_level", v.lambda2RelativeLevel},
+          {"false_alarm_rate", v.falseAlarmRate},
+          {"seed_fraction", v.seedFraction},
+          {"extent_fraction", v.extentFraction},
           {"residual_vorticity", v.residualVorticity},
           {"core_lines", v.coreLines},
           {"residual_vorticity_level_1_per_s", optionalJson(v.residualVorticityLevel1PerS)},
-          {"residual_vorticity_relative_level", v.residualVorticityRelativeLevel},
           {"min_region_volume_ml", v.minRegionVolumeMl}};
 }
 
@@ -287,10 +290,15 @@ void readSegmentation(Section s, CaseParameters& p) {
   s.getName("pcmra", kPcmraNames, o.variant);
   s.getName("threshold", kThresholdNames, o.method);
   s.get("threshold_parameter", o.parameter);
-  s.get("keep_components", o.keepComponents);
+  s.get("coherent_flow_factor", o.coherentFlowFactor);
+  s.get("min_vessel_volume_ml", o.minVesselVolumeMl);
+  s.get("slice_hole_max_area_mm2", o.sliceHoleMaxAreaMm2);
   s.get("fill_holes", o.fillHoles);
   s.get("closing_radius_voxels", o.closingRadiusVoxels);
-  s.require(o.keepComponents >= 0, "keep_components", "must be 0 (all) or more");
+  s.require(o.coherentFlowFactor == 0.0 || o.coherentFlowFactor >= 3.0, "coherent_flow_factor",
+            "must be 0 (off) or at least 3");
+  s.require(o.minVesselVolumeMl >= 0.0, "min_vessel_volume_ml", "must be 0 or more");
+  s.require(o.sliceHoleMaxAreaMm2 >= 0.0, "slice_hole_max_area_mm2", "must be 0 (off) or more");
   s.require(o.closingRadiusVoxels >= 0 && o.closingRadiusVoxels <= 5, "closing_radius_voxels",
             "must be 0 to 5");
   Section surface = s.child("surface");
@@ -324,19 +332,22 @@ void readFilter(Section s, FilterParameters& f) {
 
 void readVortices(Section s, VortexParameters& v) {
   s.get("lambda2_level_1_per_s2", v.lambda2Level1PerS2);
-  s.get("lambda2_relative_level", v.lambda2RelativeLevel);
+  s.get("false_alarm_rate", v.falseAlarmRate);
+  s.get("seed_fraction", v.seedFraction);
+  s.get("extent_fraction", v.extentFraction);
   s.get("residual_vorticity", v.residualVorticity);
   s.get("core_lines", v.coreLines);
   s.get("residual_vorticity_level_1_per_s", v.residualVorticityLevel1PerS);
-  s.get("residual_vorticity_relative_level", v.residualVorticityRelativeLevel);
   s.get("min_region_volume_ml", v.minRegionVolumeMl);
   s.require(!v.lambda2Level1PerS2 || *v.lambda2Level1PerS2 < 0.0, "lambda2_level_1_per_s2",
-            "must be negative (null: relative)");
-  s.require(v.lambda2RelativeLevel > 0.0, "lambda2_relative_level", "must be positive");
+            "must be negative (null: from the noise)");
+  s.require(v.falseAlarmRate >= 1e-4 && v.falseAlarmRate <= 0.01, "false_alarm_rate",
+            "must be in [1e-4, 0.01]");
+  s.require(v.seedFraction >= 0.0 && v.seedFraction < 1.0, "seed_fraction", "must be in [0, 1)");
+  s.require(v.extentFraction >= 0.0 && v.extentFraction <= v.seedFraction, "extent_fraction",
+            "must be in [0, seed_fraction]");
   s.require(!v.residualVorticityLevel1PerS || *v.residualVorticityLevel1PerS > 0.0,
-            "residual_vorticity_level_1_per_s", "must be positive (null: relative)");
-  s.require(v.residualVorticityRelativeLevel > 0.0, "residual_vorticity_relative_level",
-            "must be positive");
+            "residual_vorticity_level_1_per_s", "must be positive (null: from the noise)");
   s.require(v.minRegionVolumeMl >= 0.0, "min_region_volume_ml", "must be 0 or more");
   s.finish();
 }

@@ -65,9 +65,8 @@ nlohmann::json correctionReport(const CaseParameters& p, const preprocess::Corre
         {"rejected_by_robust_fit", fit.rejectedVoxels},
         {"edge_bands", bands},
         {"robust_fit_fell_back", fit.robustFitFellBack}}},
-      // Gatehouse et al. (JCMR 2005): background offsets up to 0.6 cm/s are acceptable for flow
-      // quantification; the residual here is the fit's noise, not its bias.
-      {"acceptable_offset_cm_per_s", 0.6},
+      // The residual here is the fit's noise, not its bias.
+      {"acceptable_offset_cm_per_s", preprocess::kAcceptableBackgroundOffsetCmS},
       {"residual_rms_cm_per_s",
        {{"L", fit.residualRmsCmS[0]}, {"P", fit.residualRmsCmS[1]}, {"S", fit.residualRmsCmS[2]}}},
       {"seconds", report.eddySeconds}};

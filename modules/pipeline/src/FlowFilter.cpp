@@ -18,12 +18,10 @@ double vesselVelocityNoiseCmS(const FlowSeries& s, const std::vector<std::uint8_
   if (magnitude.empty()) return 0.0;
   const auto middle = magnitude.begin() + static_cast<std::ptrdiff_t>(magnitude.size() / 2);
   std::nth_element(magnitude.begin(), middle, magnitude.end());
-  double venc2 = 0.0;
-  for (const auto& e : s.encoding) venc2 += e.vencCmS * e.vencCmS / 3.0;
-  return std::sqrt(2.0) * std::sqrt(venc2) * stats.noiseSigma / (std::numbers::pi * *middle);
+  return preprocess::velocityNoiseCmS(s, stats.noiseSigma, *middle);
 }
 
-FilterOutcome filterFlow(FlowSeries& s, const std::vector<std::uint8_t>& vessel,
+FilterOutcome filterFlow(FlowSeries& s, const std::vector<std::uint8_t>& vessel, double sigma,
                          const FilterParameters& f, const Progress& progress) {
   FilterOutcome out;
   out.report = {{"method", filterMethodName(f.method)}};
@@ -40,7 +38,6 @@ FilterOutcome filterFlow(FlowSeries& s, const std::vector<std::uint8_t>& vessel,
     std::string rule = f.podModes == PodModeRule::Count    ? "count"
                        : f.podModes == PodModeRule::Energy ? "energy"
                                                            : "noise";
-    const double sigma = vesselVelocityNoiseCmS(s, vessel);
     if (f.podModes == PodModeRule::Noise && sigma <= 0.0) rule = "energy (no air to measure noise)";
     if (rule == "noise") {
       out.modesKept = std::max<std::size_t>(1, analysis::modesForNoise(*out.pod, sigma));
@@ -63,10 +60,13 @@ FilterOutcome filterFlow(FlowSeries& s, const std::vector<std::uint8_t>& vessel,
   progress.report("filtering", 0.5);
   if (f.method == FilterMethod::Pod) {
     out.changePerFrameCmS = analysis::reconstructInPlace(s, *out.pod, out.modesKept, &vessel);
+    out.noiseFraction =
+        std::sqrt(static_cast<double>(out.modesKept + 1) / static_cast<double>(s.frameCount()));
   } else {
     FlowSeries smoothed;
     if (f.gaussianSigmaVoxels) {
       smoothed = analysis::gaussianSmooth(s, *f.gaussianSigmaVoxels);
+      out.smoothingSigmaVoxels = *f.gaussianSigmaVoxels;
       out.report["gaussian_sigma_voxels"] = *f.gaussianSigmaVoxels;
     } else {
       const FlowSeries podFiltered = analysis::reconstruct(s, *out.pod, out.modesKept);
@@ -74,6 +74,7 @@ FilterOutcome filterFlow(FlowSeries& s, const std::vector<std::uint8_t>& vessel,
           analysis::totalChange(analysis::changePerFrame(s, podFiltered, &vessel));
       auto matched = analysis::gaussianSmoothMatchedTo(s, target, &vessel);
       smoothed = std::move(matched.smoothed);
+      out.smoothingSigmaVoxels = matched.sigmaVoxels;
       out.report["gaussian_sigma_voxels"] = matched.sigmaVoxels;
       out.report["gaussian_matched_to_pod_change_cm_per_s"] = target;
     }

@@ -10,6 +10,19 @@
 namespace fs = std::filesystem;
 
 namespace flowlens::pipeline::detail {
+namespace {
+
+nlohmann::json vesselsJson(const std::vector<segment::Vessel>& vessels) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& v : vessels)
+    out.push_back({{"label", v.label},
+                   {"voxels", v.voxels},
+                   {"volume_ml", v.volumeMl},
+                   {"centroid_lps_mm", {v.centroidLps[0], v.centroidLps[1], v.centroidLps[2]}}});
+  return out;
+}
+
+}  // namespace
 
 VesselResult segmentationStage(const FlowSeries& corrected, const std::string& correctionKey,
                                const CaseParameters& p, const StageCache& cache,
@@ -26,8 +39,11 @@ VesselResult segmentationStage(const FlowSeries& corrected, const std::string& c
         progress.throwIfCancelled();
         progress.report("vessel surface", 0.5);
         const auto surface = segment::vesselSurface(corrected.geometry, seg.mask, p.surface);
+        FloatVolume labels(seg.labels.begin(), seg.labels.end());
         io::writeVti(out / "segmentation.vti", corrected.geometry,
-                     {{"pcmra", {seg.pcmra}, {}, {}}, {"vessel_mask", {}, seg.mask, {}}});
+                     {{"pcmra", {seg.pcmra}, {}, {}},
+                      {"vessel_mask", {}, seg.mask, {}},
+                      {"vessel_label", {labels}, {}, {}}});
         io::writeVtp(out / "vessel_surface.vtp", surface);
         const double voxelMl = corrected.geometry.spacingMm.prod() / 1000.0;
         result.report = {{"format", "FlowLens segmentation report"},
@@ -40,6 +56,8 @@ VesselResult segmentationStage(const FlowSeries& corrected, const std::string& c
                          {"threshold_pcmra", seg.threshold},
                          {"vessel_voxels", seg.voxels},
                          {"vessel_volume_ml", static_cast<double>(seg.voxels) * voxelMl},
+                         {"coherent_flow_only_voxels", seg.coherentFlowOnlyVoxels},
+                         {"vessels", vesselsJson(seg.vessels)},
                          {"surface_triangles", surface.triangles.size()},
                          {"surface_frame", "LPS mm"}};
         writeTextFileAtomically(out / "segmentation.json", result.report.dump(2) + "\n");

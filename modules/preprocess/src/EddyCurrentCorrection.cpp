@@ -188,9 +188,7 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
   Eigen::MatrixXd a(n, static_cast<Eigen::Index>(terms));
   Eigen::MatrixXd b(n, 3);
   std::vector<double> meanVariance(n);  // noise variance of each row of b, cm^2/s^2
-  double smallestVenc = 1e300;
-  for (const auto& axis : s.encoding) smallestVenc = std::min(smallestVenc, axis.vencCmS);
-  const double quantisationStep = smallestVenc / 2048.0;  // 2 VENC over 4096 stored values
+  const double quantisationStep = s.phaseQuantisationStepCmS();
   const auto frames = static_cast<double>(s.frameCount());
   const double quantisationVariance = quantisationStep * quantisationStep / 12.0 / frames;
   parallelFor(0, n, [&](std::size_t r) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "flowlens/core/ParallelFor.h"
 
@@ -29,6 +30,12 @@ const char* noiseSourceName(NoiseSource source) {
       return "none";
   }
   return "none";
+}
+
+double velocityNoiseCmS(const FlowSeries& s, double noiseSigma, double magnitude) {
+  double venc2 = 0.0;
+  for (const auto& e : s.encoding) venc2 += e.vencCmS * e.vencCmS / 3.0;
+  return std::sqrt(2.0) * std::sqrt(venc2) * noiseSigma / (std::numbers::pi * magnitude);
 }
 
 MagnitudeStatistics magnitudeStatistics(const FlowSeries& s) {

@@ -5,9 +5,81 @@
 #include <numbers>
 
 #include "flowlens/core/Error.h"
+#include "flowlens/core/ParallelFor.h"
+#include "flowlens/preprocess/EddyCurrentCorrection.h"
 #include "flowlens/preprocess/NoiseEstimate.h"
 
 namespace flowlens::segment {
+namespace {
+
+std::vector<std::uint8_t> coherentFlow(const FlowSeries& s,
+                                       const preprocess::MagnitudeStatistics& m, double factor) {
+  std::vector<std::uint8_t> out(s.geometry.voxelCount(), 0);
+  if (factor <= 0.0) return out;
+  const double frames = static_cast<double>(s.frameCount());
+  const double floorCmS = s.phaseQuantisationStepCmS() / std::sqrt(12.0);
+  const double offsetFloorCmS = 2.0 * preprocess::kAcceptableBackgroundOffsetCmS;
+  parallelFor(0, out.size(), [&](std::size_t v) {
+    if (m.mean[v] <= 0.0f) return;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (std::size_t t = 0; t < s.frameCount(); ++t)
+      for (int c = 0; c < 3; ++c) mean[c] += s.velocityCmS[t][c][v];
+    mean /= frames;
+    const double sigma =
+        std::max(preprocess::velocityNoiseCmS(s, m.noiseSigma, m.mean[v]), floorCmS) /
+        std::sqrt(frames);
+    out[v] = mean.norm() > std::max(factor * sigma, offsetFloorCmS);
+  });
+  return out;
+}
+
+void fillLabels(const VolumeGeometry& g, const std::vector<std::uint8_t>& filled,
+                std::vector<std::int32_t>& labels) {
+  // Holes are enclosed, so sweeping until no voxel changes reaches all of them.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int k = 0; k < g.size[2]; ++k)
+      for (int j = 0; j < g.size[1]; ++j)
+        for (int i = 0; i < g.size[0]; ++i) {
+          const auto v = g.linearIndex(i, j, k);
+          if (!filled[v] || labels[v] > 0) continue;
+          for (int a = 0; a < 3 && labels[v] == 0; ++a)
+            for (int d : {-1, 1}) {
+              std::array<int, 3> n = {i, j, k};
+              n[a] += d;
+              if (n[a] < 0 || n[a] >= g.size[a]) continue;
+              const auto w = labels[g.linearIndex(n[0], n[1], n[2])];
+              if (w > 0) {
+                labels[v] = w;
+                changed = true;
+                break;
+              }
+            }
+        }
+  }
+}
+
+std::vector<Vessel> describeVessels(const VolumeGeometry& g,
+                                    const std::vector<std::int32_t>& labels) {
+  std::vector<Vessel> out;
+  for (std::size_t v = 0; v < labels.size(); ++v) {
+    if (labels[v] <= 0) continue;
+    if (static_cast<std::size_t>(labels[v]) > out.size())
+      out.resize(static_cast<std::size_t>(labels[v]));
+    auto& vessel = out[static_cast<std::size_t>(labels[v] - 1)];
+    ++vessel.voxels;
+    const auto ijk = g.ijkOf(v);
+    vessel.centroidLps += g.lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2]));
+  }
+  for (std::size_t l = 0; l < out.size(); ++l) {
+    out[l].label = static_cast<int>(l + 1);
+    out[l].volumeMl = static_cast<double>(out[l].voxels) * g.spacingMm.prod() / 1000.0;
+    if (out[l].voxels) out[l].centroidLps /= static_cast<double>(out[l].voxels);
+  }
+  return out;
+}
+
+}  // namespace
 
 Segmentation segmentVessels(const FlowSeries& s, const SegmentationOptions& o) {
   Segmentation out;
@@ -36,17 +108,35 @@ Segmentation segmentVessels(const FlowSeries& s, const SegmentationOptions& o) {
     out.threshold = threshold(candidates, out.methodUsed, o.parameter);
   }
   out.mask.resize(out.pcmra.size());
+  const std::vector<std::uint8_t> coherent = coherentFlow(s, m, o.coherentFlowFactor);
   for (std::size_t v = 0; v < out.mask.size(); ++v) {
-    out.mask[v] = m.mean[v] > signalFloor && out.pcmra[v] > out.threshold;
+    const bool bright = out.pcmra[v] > out.threshold;
+    out.mask[v] = m.mean[v] > signalFloor && (bright || coherent[v]);
+    out.coherentFlowOnlyVoxels += out.mask[v] && !bright;
   }
   if (std::count(out.mask.begin(), out.mask.end(), 1) == 0) {
     throw InputError("the PCMRA threshold " + std::to_string(out.threshold) + " selects no voxel");
   }
   if (o.closingRadiusVoxels > 0)
     out.mask = detail::close(s.geometry, out.mask, o.closingRadiusVoxels);
-  if (o.keepComponents > 0)
-    out.mask = detail::keepLargestComponents(s.geometry, out.mask, o.keepComponents);
-  if (o.fillHoles) out.mask = detail::fillHoles(s.geometry, out.mask);
+  if (o.sliceHoleMaxAreaMm2 > 0.0)
+    out.mask = detail::fillSmallSliceHoles(s.geometry, out.mask, o.sliceHoleMaxAreaMm2);
+  const double voxelMl = s.geometry.spacingMm.prod() / 1000.0;
+  out.labels = detail::labelComponents(
+      s.geometry, out.mask,
+      static_cast<std::size_t>(std::max(1.0, std::ceil(o.minVesselVolumeMl / voxelMl))));
+  for (std::size_t v = 0; v < out.mask.size(); ++v) out.mask[v] = out.labels[v] > 0;
+  if (o.fillHoles) {
+    // A hole is filled with the label of the vessel around it (any labelled neighbour: the
+    // vessels do not touch).
+    const auto filled = detail::fillHoles(s.geometry, out.mask);
+    fillLabels(s.geometry, filled, out.labels);
+    out.mask = filled;
+  }
+  if (std::count(out.mask.begin(), out.mask.end(), 1) == 0)
+    throw InputError("no vessel reaches the minimum volume of " +
+                     std::to_string(o.minVesselVolumeMl) + " ml");
+  out.vessels = describeVessels(s.geometry, out.labels);
   out.voxels = static_cast<std::size_t>(std::count(out.mask.begin(), out.mask.end(), 1));
   return out;
 }

@@ -1,4 +1,4 @@
-// Vortex regions, their tracking over frames, the robust scale, and the flow metrics, on fields
+// Vortex regions, their tracking over frames, and the flow metrics, on fields
 // whose answers are known by construction.
 
 #include <gtest/gtest.h>
@@ -99,21 +99,6 @@ TEST(VortexRegions, TracksFollowOverlapAndCloseTheCardiacCycle) {
   // Without the wrap, B's appearances in frames 0 and 3 are two tracks.
   auto open = frames;
   EXPECT_EQ(trackVortexRegions(open, false).size(), 3u);
-}
-
-TEST(VortexRegions, RobustScaleIsTheStandardDeviationOfGaussianValuesDespiteOutliers) {
-  const auto g = grid({40, 40, 40}, {1, 1, 1});
-  std::mt19937 rng(3);
-  std::normal_distribution<float> normal(0.0f, 7.0f);
-  FloatVolume f(g.voxelCount());
-  for (auto& x : f) x = normal(rng);
-  for (std::size_t v = 0; v < f.size(); v += 100) f[v] = -1e6f;  // 1 % strong vortex voxels
-  const std::vector<std::uint8_t> mask(g.voxelCount(), 1);
-  // The median of |x| over one side of 0 is 0.6745 sigma. The outliers (1 % of the voxels, 2 %
-  // of the negative side) move it to the 51st percentile of the half-normal, 2.4 % higher. Over
-  // seeds the median of 32,000 values scatters by 0.9 %: the tolerance is 3 standard deviations.
-  EXPECT_NEAR(robustScale({&f}, mask, VortexSide::Below), 7.0 * 1.024, 0.2);
-  EXPECT_NEAR(robustScale({&f}, mask, VortexSide::Above), 7.0, 0.2);
 }
 
 TEST(FlowMetrics, KineticEnergyAndPeakSpeedOfAKnownField) {

@@ -87,17 +87,22 @@ TEST(Segmentation, ThresholdsAndMorphologyDoWhatTheySay) {
                InputError);
 
   VolumeGeometry g;
-  g.size = {10, 10, 10};
+  g.size = {14, 10, 10};
   std::vector<std::uint8_t> mask(g.voxelCount(), 0);
   for (int k = 2; k < 8; ++k)
     for (int j = 2; j < 8; ++j)
       for (int i = 2; i < 8; ++i) mask[g.linearIndex(i, j, k)] = 1;
   mask[g.linearIndex(4, 4, 4)] = 0;  // a hole inside the cube
   mask[g.linearIndex(0, 0, 0)] = 1;  // a speck far away
+  for (int k = 0; k < 2; ++k)          // a second, small vessel of 8 voxels
+    for (int j = 8; j < 10; ++j)
+      for (int i = 11; i < 13; ++i) mask[g.linearIndex(i, j, k)] = 1;
   const auto filled = segment::detail::fillHoles(g, mask);
   EXPECT_EQ(filled[g.linearIndex(4, 4, 4)], 1);
-  const auto largest = segment::detail::keepLargestComponents(g, mask, 1);
-  EXPECT_EQ(largest[g.linearIndex(0, 0, 0)], 0);
-  EXPECT_EQ(largest[g.linearIndex(3, 3, 3)], 1);
+  const auto labels = segment::detail::labelComponents(g, mask, 5);
+  EXPECT_EQ(labels[g.linearIndex(0, 0, 0)], 0);  // below 5 voxels
+  EXPECT_EQ(labels[g.linearIndex(3, 3, 3)], 1);  // the largest
+  EXPECT_EQ(labels[g.linearIndex(12, 9, 1)], 2);
+  EXPECT_EQ(labels[g.linearIndex(4, 4, 4)], 0);  // the hole
   EXPECT_EQ(segment::dice(mask, mask), 1.0);
 }

@@ -14,13 +14,6 @@ namespace flowlens::analysis {
 // vorticity magnitude) above a positive one.
 enum class VortexSide { Below, Above };
 
-// A robust scale of a criterion inside the mask, over all given frames: 1.4826 times the median
-// of |value| over the mask voxels where value is on the vortex side of 0 (lambda2 < 0, residual
-// vorticity > 0). For Gaussian values this is their standard deviation; the median ignores
-// the few strong vortex voxels. 0 when no voxel is on that side.
-double robustScale(const std::vector<const FloatVolume*>& frames,
-                   const std::vector<std::uint8_t>& mask, VortexSide side);
-
 struct VortexRegion {
   int label = 0;  // 1-based within its frame; the label volume holds it
   int track = 0;  // 1-based over the study: regions linked by overlap in consecutive frames

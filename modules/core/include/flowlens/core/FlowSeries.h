@@ -67,6 +67,10 @@ struct FlowSeries {
   void allocate(const VolumeGeometry& grid, std::size_t frames, bool zeroed = true);
   // Throws std::logic_error when array sizes disagree with the geometry and frame count.
   void checkConsistent() const;
+  // The velocity step of 12-bit phase images at the smallest VENC (2 VENC over 4096 stored
+  // values), cm/s: the least velocity uncertainty any study has, the noise floor of a noiseless
+  // one.
+  double phaseQuantisationStepCmS() const;
 };
 
 }  // namespace flowlens

@@ -19,7 +19,9 @@ enum class FilterMethod { Pod, Gaussian, None };
 enum class PodModeRule { Noise, Energy, Count };
 
 struct FilterParameters {
-  FilterMethod method = FilterMethod::Pod;
+  // None by default: on phantoms with transient vortices POD's temporal mean carries a vortex
+  // into frames that have none (issue 12; docs/methods/vortex-regions.md has the scores).
+  FilterMethod method = FilterMethod::None;
   bool podInVesselOnly = true;  // decompose the vessel mask's voxels (else the whole grid)
   // Noise: Gavish-Donoho threshold for the velocity noise estimated from the magnitude (falls
   // back to Energy when the field of view has no air to measure it); Energy: fewest modes
@@ -33,16 +35,22 @@ struct FilterParameters {
 };
 
 struct VortexParameters {
-  // lambda2 vortex: lambda2 < level, 1/s^2. The level is absolute when set, otherwise
-  // -relativeLevel times the robust scale of lambda2 in the vessel over the cycle.
+  // lambda2 vortex: lambda2 < level, 1/s^2, absolute when set. Otherwise each criterion's level
+  // is the one that velocity noise alone passes at `falseAlarmRate` per voxel
+  // (analysis/CriterionNoise.h): the noise measured in the air or tissue, through the filter and
+  // the derivative (docs/methods/vortex-regions.md).
   std::optional<double> lambda2Level1PerS2;
-  double lambda2RelativeLevel = 3.0;
+  double falseAlarmRate = 1e-3;
+  // ... raised, where that is higher, to fractions of the strongest region's extreme over the
+  // cycle, on lambda2's scale (residual vorticity: their square roots): a region must reach
+  // `seedFraction` somewhere (the phantoms' truth rule, phantom/VortexTruth.h) and extends down
+  // to `extentFraction` (hysteresis). 0 and 0: the noise level alone.
+  double seedFraction = 0.25;
+  double extentFraction = 0.1;
   bool residualVorticity = true;  // compute the 3D residual vorticity field (fast method)
   bool coreLines = false;         // vortex core lines (parallel vectors), per frame
-  // Residual vorticity regions: RV > level, 1/s (absolute when set, else relativeLevel times
-  // its robust scale).
+  // Residual vorticity regions: RV > level, 1/s (absolute when set, else from the noise).
   std::optional<double> residualVorticityLevel1PerS;
-  double residualVorticityRelativeLevel = 3.0;
   // Connected regions smaller than this are dropped as noise (ml, so that the rule does not
   // depend on the voxel size; at least one voxel is always kept).
   double minRegionVolumeMl = 0.1;

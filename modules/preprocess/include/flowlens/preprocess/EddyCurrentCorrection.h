@@ -14,6 +14,10 @@
 
 namespace flowlens::preprocess {
 
+// Gatehouse et al. (JCMR 2005): background offsets up to 0.6 cm/s are acceptable for flow
+// quantification, the accuracy a correction aims at.
+constexpr double kAcceptableBackgroundOffsetCmS = 0.6;
+
 struct StaticMaskOptions {
   // Signal: time-averaged magnitude above this fraction of its 99th percentile and above three
   // times the noise floor (excludes air).

@@ -35,4 +35,9 @@ struct MagnitudeStatistics {
 
 MagnitudeStatistics magnitudeStatistics(const FlowSeries& series);
 
+// The velocity noise (cm/s per component) where the magnitude is `magnitude`: sqrt(2) VENC sigma
+// / (pi magnitude), VENC the RMS over the encoding axes, sigma the complex images' noise (the
+// phase difference of two images, each with phase noise sigma / magnitude).
+double velocityNoiseCmS(const FlowSeries& series, double noiseSigma, double magnitude);
+
 }  // namespace flowlens::preprocess

@@ -34,32 +34,61 @@ struct SegmentationOptions {
   PcmraVariant variant = PcmraVariant::MagnitudeWeighted;
   ThresholdMethod method = ThresholdMethod::AboveNoise;
   double parameter = 1.4;  // AboveNoise: factor; FractionOfMax: fraction; Percentile: 0..100
-  int keepComponents = 1;  // largest connected components kept (26-connectivity)
+  // Coherent flow: a voxel with signal is vessel too where its time-averaged velocity vector is
+  // longer than this many of its own noise standard deviations (per component, sigma_v / sqrt
+  // of the frames, sigma_v from the magnitude noise and the voxel's magnitude, at least the phase
+  // quantisation's) and than twice the acceptable background offset (0.6 cm/s). Slow steady
+  // flow, a recirculating sac, that the PCMRA threshold misses. 0 = off.
+  double coherentFlowFactor = 4.0;
+  // Every connected vessel (26-connectivity) at least this large is kept, each with its own
+  // label; smaller pieces are dropped as noise.
+  double minVesselVolumeMl = 1.0;
+  // Holes in a vessel's cross-section up to this area (mm^2) are vessel: a vortex's slow core,
+  // which no angiogram shows, seen in the slices along each grid axis. 0 = off.
+  double sliceHoleMaxAreaMm2 = 40.0;
   bool fillHoles = true;
   int closingRadiusVoxels = 1;  // morphological closing with a ball; 0 = none
+};
+
+struct Vessel {
+  int label = 0;  // 1 = the largest
+  std::size_t voxels = 0;
+  double volumeMl = 0.0;
+  Eigen::Vector3d centroidLps = Eigen::Vector3d::Zero();  // mm
 };
 
 struct Segmentation {
   FloatVolume pcmra;
   double threshold = 0.0;
   ThresholdMethod methodUsed = ThresholdMethod::AboveNoise;  // Otsu when AboveNoise had no noise
-  double noiseSigma = 0.0;         // of the complex images, magnitude units; 0: not measured
-  std::string noiseSource;         // preprocess::noiseSourceName
-  std::vector<std::uint8_t> mask;  // 1 = vessel
+  double noiseSigma = 0.0;           // of the complex images, magnitude units; 0: not measured
+  std::string noiseSource;           // preprocess::noiseSourceName
+  std::vector<std::uint8_t> mask;    // 1 = vessel
+  std::vector<std::int32_t> labels;  // per voxel: its vessel's label, 0 outside
+  std::vector<Vessel> vessels;       // by decreasing size
   std::size_t voxels = 0;
+  std::size_t coherentFlowOnlyVoxels = 0;  // candidates the PCMRA threshold alone would miss
 };
 
-// Threshold, largest components, hole filling and closing (ITK). Throws InputError when the
-// threshold selects nothing.
+// PCMRA threshold or coherent flow, closing, the vessels above the size limit, hole filling
+// (ITK). Throws InputError when nothing is selected.
 Segmentation segmentVessels(const FlowSeries& series, const SegmentationOptions& options = {});
 
 // Dice coefficient 2 |A and B| / (|A| + |B|) of two masks of equal size.
 double dice(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b);
 
 namespace detail {
-std::vector<std::uint8_t> keepLargestComponents(const VolumeGeometry& g,
-                                                const std::vector<std::uint8_t>& mask, int count);
+// 26-connected components of at least `minVoxels`, labelled 1, 2, ... by decreasing size; 0
+// elsewhere.
+std::vector<std::int32_t> labelComponents(const VolumeGeometry& g,
+                                          const std::vector<std::uint8_t>& mask,
+                                          std::size_t minVoxels);
 std::vector<std::uint8_t> fillHoles(const VolumeGeometry& g, const std::vector<std::uint8_t>& mask);
+// Holes of at most `maxAreaMm2` in the 2D slices along each grid axis (background pieces,
+// 4-connected, that do not reach the slice's edge), filled.
+std::vector<std::uint8_t> fillSmallSliceHoles(const VolumeGeometry& g,
+                                              const std::vector<std::uint8_t>& mask,
+                                              double maxAreaMm2);
 std::vector<std::uint8_t> close(const VolumeGeometry& g, const std::vector<std::uint8_t>& mask,
                                 int radius);
 }  // namespace detail
