@@ -1,53 +1,69 @@
-// How well `process` with its defaults finds the true vortices (issue 12): for each phantom case
-// it runs `flowlens-cli phantom` and `flowlens-cli process`, reads each frame's vortex regions
-// (analysis/frame_NNN.vti, `<criterion>_vortex`), and scores them against the phantom's true
-// vortex (phantom/VortexTruth.h: lambda2 of the analytic gradient below 0.2 of the cycle's most
-// negative value, in the lumen). Prints voxel recall and precision (one-voxel tolerance) over
-// the cycle, false regions per frame, and false regions in the frames where the truth has none.
-// Usage: vortex_detection_score CLI [WORKDIR [PROCESS-OPTIONS...]]  (e.g. --filter none)
+// How well `process` finds the true vortices (issue 12): for each phantom case it runs
+// `flowlens-cli phantom` and `flowlens-cli process` (defaults plus any options given) and scores
+// each frame's vortex regions against the phantom's analytic truth (tests/support/
+// VortexCaseScore.h): voxel recall, precision (one-voxel tolerance), false regions per frame,
+// and false regions in the frames where the truth has none. The defaults were chosen on the
+// "tuning" cases only; "held-out" is every other case of the grid (docs/methods/vortex-regions.md).
+// Usage: vortex_detection_score CLI WORKDIR [tuning|held-out|all] [PROCESS-OPTIONS...]
 
+#include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
-#include "flowlens/io/PvdFile.h"
-#include "flowlens/io/VtiFile.h"
-#include "flowlens/phantom/Phantoms.h"
-#include "flowlens/phantom/VortexTruth.h"
+#include "VortexCaseScore.h"
 
 namespace fs = std::filesystem;
-using namespace flowlens;
+using flowlens::test::VortexCase;
 
 namespace {
 
-constexpr double kTruthFraction = 0.2;
+constexpr const char* kOblique = "20,0,10";
 
-struct Case {
-  const char* shape;
-  double snr;
-};
+std::vector<VortexCase> tuningCases() {
+  return {{"aneurysm", 10.0},      {"aneurysm", 20.0},
+          {"aneurysm", 0.0},       {"aneurysm-transient", 10.0},
+          {"tube-swirl", 10.0},    {"tube-swirl", 20.0},
+          {"aorta", 10.0},         {"aorta", 20.0},
+          {"tube-womersley", 20.0}};
+}
 
-int run(const std::string& command) {
-  std::cout << std::flush;
-  return std::system((command + " > /dev/null 2>&1").c_str());
+std::vector<VortexCase> heldOutCases() {
+  const auto tuning = tuningCases();
+  std::vector<VortexCase> out;
+  for (const char* shape : {"aneurysm", "aneurysm-transient", "tube-swirl", "tube-swirl-pair",
+                            "aorta", "torus", "tube-womersley", "stenosis"})
+    for (const double snr : {10.0, 20.0, 5.0, 30.0, 0.0})
+      for (const char* tilt : {"0,0,0", kOblique}) {
+        const VortexCase c{shape, snr, tilt};
+        if (std::none_of(tuning.begin(), tuning.end(), [&](const VortexCase& t) {
+              return t.shape == c.shape && t.snr == c.snr && t.tiltDeg == c.tiltDeg;
+            }))
+          out.push_back(c);
+      }
+  return out;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::cerr << "usage: vortex_detection_score CLI [WORKDIR [PROCESS-OPTIONS...]]\n";
+  if (argc < 3) {
+    std::cerr << "usage: vortex_detection_score CLI WORKDIR [tuning|held-out|all] "
+                 "[PROCESS-OPTIONS...]\n";
     return 2;
   }
   const std::string cli = argv[1];
-  const fs::path work =
-      argc > 2 ? fs::path(argv[2]) : fs::temp_directory_path() / "flowlens-vortex-score";
-  std::string setting;  // process options beyond the defaults
-  for (int a = 3; a < argc; ++a) setting += std::string(" ") + argv[a];
+  const fs::path work = argv[2];
+  const std::string set = argc > 3 ? argv[3] : "tuning";
+  if (set != "tuning" && set != "held-out" && set != "all") {
+    std::cerr << "vortex_detection_score: the set is tuning, held-out or all, not " << set << "\n";
+    return 2;
+  }
+  std::string options;  // process options beyond the defaults
+  for (int a = 4; a < argc; ++a) options += std::string(" ") + argv[a];
   // Only a folder this benchmark made (its marker file) or a new or empty one is used: it
   // deletes what it wrote there before, never anything else.
   const fs::path marker = work / ".vortex_detection_score";
@@ -58,81 +74,35 @@ int main(int argc, char** argv) {
   }
   fs::create_directories(work);
   std::ofstream(marker) << "written by bench/vortex_detection_score\n";
-  const Case cases[] = {{"aneurysm", 10.0},      {"aneurysm", 20.0},
-                        {"aneurysm", 0.0},       {"aneurysm-transient", 10.0},
-                        {"tube-swirl", 10.0},    {"tube-swirl", 20.0},
-                        {"aorta", 10.0},         {"aorta", 20.0},
-                        {"tube-womersley", 20.0}};
+  std::vector<VortexCase> cases;
+  if (set != "held-out") cases = tuningCases();
+  if (set != "tuning") {
+    const auto more = heldOutCases();
+    cases.insert(cases.end(), more.begin(), more.end());
+  }
   std::printf(
-      "64x80x24 voxels of 2 mm, 16 frames, VENC 150, peak 100 cm/s; truth lambda2 < %.1f of "
-      "the cycle's extreme; process defaults%s%s\n",
-      kTruthFraction, setting.empty() ? "" : " with", setting.c_str());
-  std::printf("%-20s %5s %-20s %9s %8s %10s %14s %22s\n", "phantom", "SNR", "criterion",
+      "%s cases: 64x80x24 voxels of 2 mm, 16 frames, VENC 150, peak 100 cm/s; oblique = tilt "
+      "%s deg; truth lambda2 < 0.2 of the cycle's extreme; process defaults%s%s\n",
+      set.c_str(), kOblique, options.empty() ? "" : " with", options.c_str());
+  std::printf("%-20s %5s %-8s %-19s %9s %7s %9s %11s %21s\n", "phantom", "SNR", "grid", "criterion",
               "in vessel", "recall", "precision", "false/frame", "false in vortex-free");
   for (const auto& c : cases) {
-    const fs::path dir = work / (std::string(c.shape) + "_snr" + std::to_string(int(c.snr)));
+    const fs::path dir = work / flowlens::test::vortexCaseName(c);
     fs::remove_all(dir);  // this case's earlier run
-    const std::string phantomArgs = " --shape " + std::string(c.shape) +
-                                    " --size 64x80x24 --spacing 2x2x2 --frames 16 --venc 150"
-                                    " --peak-velocity 100 --snr " +
-                                    std::to_string(c.snr) + " --eddy-order 1 --quiet";
-    if (run(cli + " phantom --out " + (dir / "case").string() + phantomArgs) != 0 ||
-        run(cli + " process " + (dir / "case" / "dicom").string() + " --out " +
-            (dir / "out").string() + " --no-cache --eddy-order 1 --quiet" + setting) != 0) {
-      std::printf("%-20s %5.0f  (phantom or process failed)\n", c.shape, c.snr);
+    const char* grid = c.tiltDeg == "0,0,0" ? "axial" : "oblique";
+    std::string log;
+    if (flowlens::test::runVortexCase(cli, c, dir, options, &log) != 0) {
+      std::printf("%-20s %5.0f %-8s (phantom or process failed: %s)\n", c.shape.c_str(), c.snr,
+                  grid, log.substr(0, 200).c_str());
       continue;
     }
-    nlohmann::json description;
-    std::ifstream(dir / "case" / "phantom.json") >> description;
-    auto flow = phantom::makePhantom(c.shape, description["peak_speed_cm_per_s"].get<double>());
-    const auto centre = description["centre_lps_mm"];
-    flow->setCentre(
-        Eigen::Vector3d(centre[0].get<double>(), centre[1].get<double>(), centre[2].get<double>()));
-    const auto entries = io::readPvd(dir / "out" / "analysis.pvd");
-    std::vector<io::VtiContents> frames;
-    for (const auto& e : entries) frames.push_back(io::readVti(dir / "out" / e.relativeFile));
-    const auto& g = frames.front().geometry;
-    const auto truth = phantom::trueVortexMasks(*flow, g, frames.size(), kTruthFraction);
-    // The truth beside the outputs, for a closer look (true_vortex_frame_NN, 1 = vortex).
-    std::vector<io::VolumeArray> truthArrays;
-    for (std::size_t f = 0; f < truth.size(); ++f)
-      truthArrays.push_back({"true_vortex_frame_" + std::to_string(f), {}, truth[f]});
-    io::writeVti(dir / "true_vortex.vti", g, truthArrays);
-    // How much of the true vortex the segmentation leaves to the analysis at all.
-    const auto segmentation = io::readVti(dir / "out" / "segmentation.vti");
-    const auto& vessel = segmentation.array("vessel_mask")[0];
-    std::size_t trueVoxels = 0, trueInVessel = 0;
-    for (const auto& frame : truth)
-      for (std::size_t v = 0; v < frame.size(); ++v) {
-        trueVoxels += frame[v];
-        trueInVessel += frame[v] && vessel[v] > 0.5f;
-      }
-    for (const std::string criterion : {"lambda2", "residual_vorticity"}) {
-      phantom::VortexDetectionScore total;
-      std::size_t falseRegions = 0, falseInFree = 0, freeFrames = 0;
-      for (std::size_t f = 0; f < frames.size(); ++f) {
-        const auto& values = frames[f].array(criterion + "_vortex")[0];
-        std::vector<std::uint8_t> detected(values.size());
-        for (std::size_t v = 0; v < values.size(); ++v) detected[v] = values[v] > 0.5f;
-        const auto s = phantom::scoreVortexDetection(g, truth[f], detected);
-        total.trueVoxels += s.trueVoxels;
-        total.detectedVoxels += s.detectedVoxels;
-        total.recalled += s.recalled;
-        total.confirmed += s.confirmed;
-        falseRegions += s.falseRegions;
-        if (s.trueVoxels == 0) {
-          ++freeFrames;
-          falseInFree += s.falseRegions;
-        }
-      }
-      std::printf("%-20s %5.0f %-20s %9.3f %8.3f %10.3f %14.2f %12zu in %2zu frames\n", c.shape,
-                  c.snr, criterion.c_str(),
-                  trueVoxels ? static_cast<double>(trueInVessel) / static_cast<double>(trueVoxels)
-                             : 1.0,
-                  total.recall(), total.precision(),
-                  static_cast<double>(falseRegions) / static_cast<double>(frames.size()),
-                  falseInFree, freeFrames);
-    }
+    const auto score = flowlens::test::scoreVortexCase(dir);
+    for (const auto& [criterion, s] : score.criteria)
+      std::printf("%-20s %5.0f %-8s %-19s %9.3f %7.3f %9.3f %11.2f %11zu in %2zu frames\n",
+                  c.shape.c_str(), c.snr, grid, criterion.c_str(), score.trueInVesselFraction,
+                  s.total.recall(), s.total.precision(), s.falseRegionsPerFrame(),
+                  s.falseRegionsInFreeFrames, s.freeFrames);
+    std::fflush(stdout);
   }
   return 0;
 }

@@ -8,6 +8,11 @@ target_link_libraries(flowlens_test_support PUBLIC FlowLens::core FlowLens::phan
                       FlowLens::io GTest::gtest)
 target_compile_definitions(flowlens_test_support PUBLIC
   FLOWLENS_CLI="$<TARGET_FILE:flowlens-cli>" FLOWLENS_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/integration")
+# Issue 12's vortex-detection score of a processed phantom case (also used by bench/).
+add_library(flowlens_vortex_case_score STATIC support/VortexCaseScore.cpp)
+target_include_directories(flowlens_vortex_case_score PUBLIC support)
+target_link_libraries(flowlens_vortex_case_score PUBLIC flowlens_test_support FlowLens::phantom
+                      FlowLens::io)
 
 flowlens_add_gtest(core_tests
   SOURCES unit/core/GeometryTest.cpp unit/core/AtomicOutputTest.cpp unit/core/ParallelForTest.cpp
@@ -54,6 +59,10 @@ flowlens_add_gtest(preprocess_tests
   SOURCES unit/preprocess/UnwrapTest.cpp unit/preprocess/EddyCurrentTest.cpp
           unit/preprocess/CorrectionGoalTest.cpp
   DEPS FlowLens::preprocess flowlens_test_support)
+flowlens_add_gtest(vortex_goal_tests
+  SOURCES integration/VortexDetectionGoalTest.cpp
+  DEPS flowlens_vortex_case_score
+  LABEL integration)
 flowlens_add_gtest(pipeline_tests
   SOURCES unit/pipeline/CaseParametersTest.cpp
   DEPS FlowLens::pipeline flowlens_test_support)

@@ -20,7 +20,8 @@ const char* kUsage = R"(usage: flowlens-cli <command> [options]
 commands:
   phantom --out DIR [--style siemens|ge|philips|enhanced] [--variant usual|NAME]
           [--shape aorta|aorta-plug|aorta-jet|aorta-vein|aneurysm|aneurysm-transient|torus|
-                   tube-womersley|stenosis|tube-swirl]
+                   tube-womersley|stenosis|tube-swirl|
+                   tube-swirl-pair]
           [--size 192x144x26] [--spacing 1.7x1.7x2.2 (mm)] [--frames 20]
           [--orientation sagittal|coronal|axial] [--tilt-deg 0,0,0 (about L,P,S)]
           [--venc 150 (cm/s)] [--peak-velocity 120 (cm/s)] [--snr 15 (0: noiseless)]
@@ -40,19 +41,20 @@ commands:
           [--unwrap auto|laplacian4d|temporal|none] [--eddy-order -1..3 (1)]
           [--temporal-weight 2] [--signal-fraction 0.15] [--no-robust]
           [--threshold above-noise|otsu|fraction-of-max|percentile] [--threshold-parameter 1.4]
-          [--filter pod|gaussian|none] [--pod-modes noise|energy|N] [--pod-energy 0.9]
+          [--filter none|pod|gaussian] [--pod-modes noise|energy|N] [--pod-energy 0.9]
           [--gaussian-sigma VOXELS] [--derivatives central|gaussian] [--derivative-sigma 1]
-          [--lambda2-level L (1/s^2)] [--false-alarm-rate 1e-3] [--seed-fraction 0.25] [--extent-fraction 0.1] [--no-residual-vorticity]
-          [--core-lines] [--strict-encoding]
+          [--lambda2-level L (1/s^2)] [--false-alarm-rate 1e-3] [--seed-fraction 0.25]
+          [--extent-fraction 0.1] [--no-residual-vorticity] [--core-lines] [--strict-encoding]
           [--plane L,P,S,nL,nP,nS,RADIUS (mm)] [--rr-interval MS]
           [--last-stage correction|segmentation|all] [--venc ...] [--permute ...] [--flip ...]
           [--study UID] [--magnitude-series N]
-      INPUT is a DICOM directory or an imported study: correction, segmentation, POD filter,
+      INPUT is a DICOM directory or an imported study: correction, segmentation, noise filter,
       lambda2 / residual vorticity, vortex regions and surfaces, kinetic energy, plane flow;
       writes OUT/parameters.json, OUT/metrics.json and the files in docs/outputs.md
   render INPUT... --out FILE.png [--style smart|constant|angle|normal-variation|blended|phong|gooch]
           [--view anterior|posterior|left|right|superior|inferior] [--azimuth 0] [--elevation 0]
-          (degrees) [--zoom 1] [--size 800x600] [--frame N] [--criterion residual_vorticity|lambda2] [--no-vortices] [--context egl|osmesa]
+          (degrees) [--zoom 1] [--size 800x600] [--frame N]
+          [--criterion residual_vorticity|lambda2] [--no-vortices] [--context egl|osmesa]
           [--s 0.5] [--iterations 20] [--lambda-alpha 1] [--lambda-beta 0.05] [--lambda-gamma 0.1]
           [--profile none|exponential|power] [--p 1] [--alpha-init adaptive|constant]
           [--opacity 0.4 (blended)] [--quiet]

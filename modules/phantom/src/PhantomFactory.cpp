@@ -4,8 +4,9 @@
 namespace flowlens::phantom {
 
 std::vector<std::string> phantomNames() {
-  return {"aorta", "aorta-plug",     "aorta-jet", "aorta-vein", "aneurysm", "aneurysm-transient",
-          "torus", "tube-womersley", "stenosis",  "tube-swirl"};
+  return {"aorta",    "aorta-plug",         "aorta-jet",      "aorta-vein",
+          "aneurysm", "aneurysm-transient", "torus",          "tube-womersley",
+          "stenosis", "tube-swirl",         "tube-swirl-pair"};
 }
 
 std::unique_ptr<FlowPhantom> makePhantom(const std::string& name, double peakSpeedCmS) {
@@ -33,10 +34,16 @@ std::unique_ptr<FlowPhantom> makePhantom(const std::string& name, double peakSpe
     p.peakAxialCmS = peakSpeedCmS;
     return std::make_unique<WomersleyTubePhantom>(p);
   }
-  if (name == "tube-swirl") {
+  if (name == "tube-swirl" || name == "tube-swirl-pair") {
     SwirlTubeParams p;
-    p.peakAxialCmS = peakSpeedCmS * p.peakAxialCmS / SwirlTubePhantom(p).peakSpeedCmS();
-    return std::make_unique<SwirlTubePhantom>(p);
+    if (name == "tube-swirl-pair") {
+      // Two swirls of opposite sense, overlapping in time, about 26 mm (3 envelopes) apart in
+      // mid-systole.
+      p.segments = {SwirlSegment{1.0, 0.1, 0.45, -28.0, -12.0},
+                    SwirlSegment{-1.0, 0.15, 0.5, 0.0, 16.0}};
+    }
+    p.peakAxialCmS = peakSpeedCmS * p.peakAxialCmS / SwirlTubePhantom(p, name).peakSpeedCmS();
+    return std::make_unique<SwirlTubePhantom>(p, name);
   }
   if (name == "stenosis") {
     StenosisParams p;

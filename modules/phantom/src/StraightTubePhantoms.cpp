@@ -102,15 +102,25 @@ Eigen::Vector3d StenosisPhantom::velocityCmS(const Eigen::Vector3d& lps, double 
   return {radial * q.x() / r, radial * q.y() / r, axial};
 }
 
-double SwirlTubePhantom::swirlStrength(double phase) const {
-  const double s = (phase - p_.swirlOnPhase) / (p_.swirlOffPhase - p_.swirlOnPhase);
+double SwirlTubePhantom::swirlStrength(std::size_t segment, double phase) const {
+  const auto& g = p_.segments.at(segment);
+  const double s = (phase - g.onPhase) / (g.offPhase - g.onPhase);
   return s > 0.0 && s < 1.0 ? std::pow(std::sin(kPi * s), 2) : 0.0;
 }
 
-double SwirlTubePhantom::swirlCentreMm(double phase) const {
-  const double s =
-      std::clamp((phase - p_.swirlOnPhase) / (p_.swirlOffPhase - p_.swirlOnPhase), 0.0, 1.0);
-  return p_.startMm + s * (p_.endMm - p_.startMm);
+double SwirlTubePhantom::swirlCentreMm(std::size_t segment, double phase) const {
+  const auto& g = p_.segments.at(segment);
+  const double s = std::clamp((phase - g.onPhase) / (g.offPhase - g.onPhase), 0.0, 1.0);
+  return g.startMm + s * (g.endMm - g.startMm);
+}
+
+double SwirlTubePhantom::swirlAt(double zMm, double phase) const {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < p_.segments.size(); ++i) {
+    const double along = (zMm - swirlCentreMm(i, phase)) / p_.envelopeMm;
+    sum += p_.segments[i].sense * swirlStrength(i, phase) * std::exp(-0.5 * along * along);
+  }
+  return sum;
 }
 
 bool SwirlTubePhantom::insideLumen(const Eigen::Vector3d& lps) const {
@@ -118,17 +128,20 @@ bool SwirlTubePhantom::insideLumen(const Eigen::Vector3d& lps) const {
 }
 
 double SwirlTubePhantom::peakSpeedCmS() const {
-  // The largest speed over the cycle, sampled at the swirl's centre (envelope 1) over phase and
-  // radius: the axial waveform and the swirl's strength peak at different phases.
+  // The largest speed over the cycle, sampled over phase and radius at each segment's centre
+  // (where its envelope is 1): the axial waveform and the swirls peak at different phases.
   double largest = 0.0;
   for (int t = 0; t < 400; ++t) {
     const double phase = t / 400.0;
-    const double w = systolicWaveform(phase), strength = swirlStrength(phase);
-    for (int r = 0; r <= 200; ++r) {
-      const double x = r / 200.0;
-      const double axial = p_.peakAxialCmS * w * (1.0 - x * x);
-      const double swirl = p_.swirlRatio * p_.peakAxialCmS * strength * 4.0 * x * (1.0 - x * x);
-      largest = std::max(largest, std::hypot(axial, swirl));
+    const double w = systolicWaveform(phase);
+    for (std::size_t i = 0; i < p_.segments.size(); ++i) {
+      const double envelope = std::abs(swirlAt(swirlCentreMm(i, phase), phase));
+      for (int r = 0; r <= 200; ++r) {
+        const double x = r / 200.0;
+        const double axial = p_.peakAxialCmS * w * (1.0 - x * x);
+        const double swirl = p_.swirlRatio * p_.peakAxialCmS * envelope * 4.0 * x * (1.0 - x * x);
+        largest = std::max(largest, std::hypot(axial, swirl));
+      }
     }
   }
   return largest;
@@ -140,9 +153,8 @@ Eigen::Vector3d SwirlTubePhantom::velocityCmS(const Eigen::Vector3d& lps, double
   const double r = std::hypot(q.x(), q.y());
   const double x = r / p_.radiusMm;
   const double w = systolicWaveform(phase);
-  const double along = (q.z() - swirlCentreMm(phase)) / p_.envelopeMm;
-  const double swirl = p_.swirlRatio * p_.peakAxialCmS * swirlStrength(phase) *
-                       std::exp(-0.5 * along * along) * 4.0 * x * (1.0 - x * x);
+  const double swirl =
+      p_.swirlRatio * p_.peakAxialCmS * swirlAt(q.z(), phase) * 4.0 * x * (1.0 - x * x);
   // Azimuthal (-y, x) / r, counter-clockwise seen from S.
   const Eigen::Vector3d azimuthal =
       r > 1e-12 ? Eigen::Vector3d(-q.y() / r, q.x() / r, 0.0) : Eigen::Vector3d::Zero();

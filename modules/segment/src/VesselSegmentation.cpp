@@ -12,25 +12,65 @@
 namespace flowlens::segment {
 namespace {
 
-std::vector<std::uint8_t> coherentFlow(const FlowSeries& s,
-                                       const preprocess::MagnitudeStatistics& m, double factor) {
-  std::vector<std::uint8_t> out(s.geometry.voxelCount(), 0);
-  if (factor <= 0.0) return out;
+// The time-averaged velocity of each voxel and its length in units of its own noise (sigma_v /
+// sqrt(frames), at least the phase quantisation's); 0 where the length is below twice the
+// acceptable background offset or the voxel has no signal.
+struct MeanFlow {
+  std::vector<Eigen::Vector3f> meanCmS;
+  std::vector<float> sigmas;
+};
+
+MeanFlow meanFlow(const FlowSeries& s, const preprocess::MagnitudeStatistics& m) {
+  MeanFlow out{std::vector<Eigen::Vector3f>(s.geometry.voxelCount(), Eigen::Vector3f::Zero()),
+               std::vector<float>(s.geometry.voxelCount(), 0.0f)};
   const double frames = static_cast<double>(s.frameCount());
   const double floorCmS = s.phaseQuantisationStepCmS() / std::sqrt(12.0);
   const double offsetFloorCmS = 2.0 * preprocess::kAcceptableBackgroundOffsetCmS;
-  parallelFor(0, out.size(), [&](std::size_t v) {
+  parallelFor(0, out.sigmas.size(), [&](std::size_t v) {
     if (m.mean[v] <= 0.0f) return;
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (std::size_t t = 0; t < s.frameCount(); ++t)
       for (int c = 0; c < 3; ++c) mean[c] += s.velocityCmS[t][c][v];
     mean /= frames;
+    out.meanCmS[v] = mean.cast<float>();
     const double sigma =
         std::max(preprocess::velocityNoiseCmS(s, m.noiseSigma, m.mean[v]), floorCmS) /
         std::sqrt(frames);
-    out[v] = mean.norm() > std::max(factor * sigma, offsetFloorCmS);
+    if (mean.norm() > offsetFloorCmS) out.sigmas[v] = static_cast<float>(mean.norm() / sigma);
   });
   return out;
+}
+
+// Grows `mask` into neighbouring voxels with signal whose mean flow passes `factor` sigmas and
+// points within 60 degrees of the mean flow of their neighbours already in the mask: a sac's
+// slow flow is smooth, noise points anywhere.
+void growAlongCoherentFlow(const VolumeGeometry& g, const MeanFlow& flow,
+                           const std::vector<std::uint8_t>& signal, double factor,
+                           std::vector<std::uint8_t>& mask) {
+  for (bool grew = true; grew;) {
+    grew = false;
+    std::vector<std::size_t> added;
+    for (int k = 0; k < g.size[2]; ++k)
+      for (int j = 0; j < g.size[1]; ++j)
+        for (int i = 0; i < g.size[0]; ++i) {
+          const auto v = g.linearIndex(i, j, k);
+          if (mask[v] || !signal[v] || flow.sigmas[v] <= factor) continue;
+          Eigen::Vector3f around = Eigen::Vector3f::Zero();
+          for (int dk = -1; dk <= 1; ++dk)
+            for (int dj = -1; dj <= 1; ++dj)
+              for (int di = -1; di <= 1; ++di) {
+                const int a = i + di, b = j + dj, c = k + dk;
+                if (a < 0 || b < 0 || c < 0 || a >= g.size[0] || b >= g.size[1] || c >= g.size[2])
+                  continue;
+                const auto w = g.linearIndex(a, b, c);
+                if (mask[w]) around += flow.meanCmS[w];
+              }
+          const Eigen::Vector3f& own = flow.meanCmS[v];
+          if (around.dot(own) > 0.5f * around.norm() * own.norm()) added.push_back(v);
+        }
+    for (const auto v : added) mask[v] = 1;
+    grew = !added.empty();
+  }
 }
 
 void fillLabels(const VolumeGeometry& g, const std::vector<std::uint8_t>& filled,
@@ -108,12 +148,18 @@ Segmentation segmentVessels(const FlowSeries& s, const SegmentationOptions& o) {
     out.threshold = threshold(candidates, out.methodUsed, o.parameter);
   }
   out.mask.resize(out.pcmra.size());
-  const std::vector<std::uint8_t> coherent = coherentFlow(s, m, o.coherentFlowFactor);
+  const MeanFlow flow = meanFlow(s, m);
+  std::vector<std::uint8_t> signal(out.mask.size()), bright(out.mask.size());
   for (std::size_t v = 0; v < out.mask.size(); ++v) {
-    const bool bright = out.pcmra[v] > out.threshold;
-    out.mask[v] = m.mean[v] > signalFloor && (bright || coherent[v]);
-    out.coherentFlowOnlyVoxels += out.mask[v] && !bright;
+    signal[v] = m.mean[v] > signalFloor;
+    bright[v] = out.pcmra[v] > out.threshold;
+    const bool coherent = o.coherentFlowFactor > 0.0 && flow.sigmas[v] > o.coherentFlowFactor;
+    out.mask[v] = signal[v] && (bright[v] || coherent);
   }
+  if (o.coherentFlowFactor > 0.0 && o.coherentFlowGrowthFactor > 0.0)
+    growAlongCoherentFlow(s.geometry, flow, signal, o.coherentFlowGrowthFactor, out.mask);
+  for (std::size_t v = 0; v < out.mask.size(); ++v)
+    out.coherentFlowOnlyVoxels += out.mask[v] && !bright[v];
   if (std::count(out.mask.begin(), out.mask.end(), 1) == 0) {
     throw InputError("the PCMRA threshold " + std::to_string(out.threshold) + " selects no voxel");
   }

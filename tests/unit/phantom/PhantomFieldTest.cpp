@@ -207,7 +207,8 @@ TEST(SwirlTube, SwirlExistsOnlyInItsWindowMovesAndIsTheOnlyVortex) {
       const double phase = t / 1000.0;
       largest = std::max(
           largest,
-          tube.velocityCmS(Eigen::Vector3d(0.1 * r, 0.0, tube.swirlCentreMm(phase)), phase).norm());
+          tube.velocityCmS(Eigen::Vector3d(0.1 * r, 0.0, tube.swirlCentreMm(0, phase)), phase)
+              .norm());
     }
   EXPECT_LE(largest, 120.0 * (1 + 1e-3));
   EXPECT_GT(largest, 0.995 * 120.0);
@@ -218,12 +219,40 @@ TEST(SwirlTube, SwirlExistsOnlyInItsWindowMovesAndIsTheOnlyVortex) {
     std::size_t n = 0;
     for (auto m : masks[f]) n += m;
     const double phase = static_cast<double>(f) / 20.0;
-    if (tube.swirlStrength(phase) == 0.0) {
+    if (tube.swirlStrength(0, phase) == 0.0) {
       EXPECT_EQ(n, 0u) << "frame " << f;
-    } else if (tube.swirlStrength(phase) > 0.8) {
+    } else if (tube.swirlStrength(0, phase) > 0.8) {
       EXPECT_GT(n, 20u) << "frame " << f;
     }
   }
+}
+
+// Two swirls of opposite sense, close together: divergence-free, rotating opposite ways at their
+// centres, and two separate true vortices along the tube in mid-systole.
+TEST(SwirlTube, APairOfOppositeSwirlsIsTwoTrueVorticesApart) {
+  const auto flow = makePhantom("tube-swirl-pair", 120.0);
+  const auto& tube = dynamic_cast<const SwirlTubePhantom&>(*flow);
+  EXPECT_NEAR(divergence(tube, Eigen::Vector3d(3.0, -2.0, -4.0), 0.3), 0.0, 1e-6);
+  const double phase = 0.3;
+  const double first = tube.swirlCentreMm(0, phase), second = tube.swirlCentreMm(1, phase);
+  EXPECT_GT(second - first, 20.0);
+  const auto azimuthalAt = [&](double z) {
+    return tube.velocityCmS(Eigen::Vector3d(5.0, 0.0, z), phase).y();
+  };
+  EXPECT_GT(azimuthalAt(first), 10.0);
+  EXPECT_LT(azimuthalAt(second), -10.0);
+  // The true vortex along the tube's axis at this phase: two runs of slices with a gap between.
+  const auto grid = centredGrid({16, 16, 60}, {1.5, 1.5, 1.5}, Eigen::Matrix3d::Identity(),
+                                Eigen::Vector3d::Zero());
+  const auto masks = trueVortexMasks(tube, grid, 10, 0.2);
+  const auto& frame = masks[3];  // phase 0.3
+  std::vector<bool> sliceHasVortex(60, false);
+  for (std::size_t v = 0; v < frame.size(); ++v)
+    if (frame[v]) sliceHasVortex[static_cast<std::size_t>(grid.ijkOf(v)[2])] = true;
+  int runs = 0;
+  for (std::size_t k = 0; k < sliceHasVortex.size(); ++k)
+    runs += sliceHasVortex[k] && (k == 0 || !sliceHasVortex[k - 1]);
+  EXPECT_EQ(runs, 2);
 }
 
 // The sac's recirculation that starts and stops: none outside its window, a true vortex inside.

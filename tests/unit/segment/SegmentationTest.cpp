@@ -94,7 +94,7 @@ TEST(Segmentation, ThresholdsAndMorphologyDoWhatTheySay) {
       for (int i = 2; i < 8; ++i) mask[g.linearIndex(i, j, k)] = 1;
   mask[g.linearIndex(4, 4, 4)] = 0;  // a hole inside the cube
   mask[g.linearIndex(0, 0, 0)] = 1;  // a speck far away
-  for (int k = 0; k < 2; ++k)          // a second, small vessel of 8 voxels
+  for (int k = 0; k < 2; ++k)        // a second, small vessel of 8 voxels
     for (int j = 8; j < 10; ++j)
       for (int i = 11; i < 13; ++i) mask[g.linearIndex(i, j, k)] = 1;
   const auto filled = segment::detail::fillHoles(g, mask);

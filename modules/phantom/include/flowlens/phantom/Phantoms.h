@@ -160,34 +160,42 @@ class StenosisPhantom final : public FlowPhantom {
 };
 
 // A straight tube along S through the centre (radius 10 mm) with Poiseuille flow under the
-// systolic waveform, and a swirl segment that exists only in part of the cycle and moves along
-// the tube (at about 11 cm/s, slower than the flow): azimuthal velocity swirlRatio v_axial 4 (r /
-// R) (1 - r^2 / R^2) times a Gaussian envelope (sigma envelopeMm) along the tube centred at z_c(t),
-// rising and falling as sin^2 from phase swirlOnPhase to swirlOffPhase while z_c moves from startMm
-// to endMm. Azimuthal and axisymmetric, so divergence-free. Outside that window the tube is a pure
+// systolic waveform, and swirl segments that exist only in part of the cycle and move along the
+// tube (at about 11 cm/s, slower than the flow): azimuthal velocity sense swirlRatio v_axial 4 (r
+// / R) (1 - r^2 / R^2) times a Gaussian envelope (sigma envelopeMm) along the tube centred at
+// z_c(t), rising and falling as sin^2 from phase onPhase to offPhase while z_c moves from startMm
+// to endMm. Azimuthal and axisymmetric, so divergence-free. Outside the windows the tube is a pure
 // shear flow.
+struct SwirlSegment {
+  double sense = 1.0;  // +1: counter-clockwise seen from S, -1: clockwise
+  double onPhase = 0.1, offPhase = 0.45;
+  double startMm = -20.0, endMm = 20.0;
+};
 struct SwirlTubeParams {
   double radiusMm = 10.0;
   double peakAxialCmS = 100.0;
   double swirlRatio = 0.5;  // peak swirl speed / peak axial speed
   double envelopeMm = 8.0;
-  double swirlOnPhase = 0.1, swirlOffPhase = 0.45;
-  double startMm = -20.0, endMm = 20.0;
+  std::vector<SwirlSegment> segments = {SwirlSegment{}};
 };
 
 class SwirlTubePhantom final : public FlowPhantom {
  public:
-  explicit SwirlTubePhantom(SwirlTubeParams p = {}) : p_(p) {}
-  std::string name() const override { return "tube-swirl"; }
+  explicit SwirlTubePhantom(SwirlTubeParams p = {}, std::string name = "tube-swirl")
+      : p_(std::move(p)), name_(std::move(name)) {}
+  std::string name() const override { return name_; }
   Eigen::Vector3d velocityCmS(const Eigen::Vector3d& lps, double phase) const override;
   bool insideLumen(const Eigen::Vector3d& lps) const override;
   double peakSpeedCmS() const override;
-  // The swirl's strength in [0, 1] and its centre along the tube (mm) at a phase.
-  double swirlStrength(double phase) const;
-  double swirlCentreMm(double phase) const;
+  // A segment's strength in [0, 1] and its centre along the tube (mm) at a phase.
+  double swirlStrength(std::size_t segment, double phase) const;
+  double swirlCentreMm(std::size_t segment, double phase) const;
 
  private:
+  // The signed swirl envelope sum_i sense_i strength_i exp(-(z - z_i)^2 / 2 envelope^2) at z (mm).
+  double swirlAt(double zMm, double phase) const;
   SwirlTubeParams p_;
+  std::string name_;
 };
 
 // Creates a phantom by name (phantomNames()) scaled so that its peak speed is `peakSpeedCmS`;

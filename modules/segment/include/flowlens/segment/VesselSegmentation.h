@@ -40,6 +40,9 @@ struct SegmentationOptions {
   // quantisation's) and than twice the acceptable background offset (0.6 cm/s). Slow steady
   // flow, a recirculating sac, that the PCMRA threshold misses. 0 = off.
   double coherentFlowFactor = 4.0;
+  // ... and grown from there into neighbours past this many sigmas whose mean flow points within
+  // 60 degrees of their vessel neighbours' (noise points anywhere). 0 = no growth.
+  double coherentFlowGrowthFactor = 3.0;
   // Every connected vessel (26-connectivity) at least this large is kept, each with its own
   // label; smaller pieces are dropped as noise.
   double minVesselVolumeMl = 1.0;

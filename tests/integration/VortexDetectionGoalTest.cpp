@@ -1,0 +1,59 @@
+// Issue 12's goals with the defaults of `process`, on a CI-sized subset of the vortex score's
+// held-out cases (none was used to choose the defaults; bench/vortex_detection_score prints the
+// full table): for the primary criterion, residual vorticity, recall and precision at least 0.8
+// at SNR 10 and 20 and no region in a frame where the truth has none; on noiseless data
+// precision at least 0.95. The truth is the phantom's analytic lambda2 (phantom/VortexTruth.h).
+
+#include <gtest/gtest.h>
+
+#include "TestSupport.h"
+#include "VortexCaseScore.h"
+
+using flowlens::test::VortexCase;
+
+namespace {
+
+constexpr const char* kOblique = "20,0,10";
+constexpr const char* kPrimary = "residual_vorticity";
+
+flowlens::test::CriterionScore scoreOf(const VortexCase& c) {
+  flowlens::test::TempDir dir("vortex-goal");
+  std::string log;
+  EXPECT_EQ(flowlens::test::runVortexCase(FLOWLENS_CLI, c, dir.path(), "", &log), 0) << log;
+  const auto score = flowlens::test::scoreVortexCase(dir.path());
+  const auto& s = score.criteria.at(kPrimary);
+  std::cout << "[ score    ] " << flowlens::test::vortexCaseName(c) << ": recall "
+            << s.total.recall() << ", precision " << s.total.precision() << ", false regions "
+            << s.falseRegions << " (" << s.falseRegionsInFreeFrames << " in " << s.freeFrames
+            << " vortex-free frames), true vortex in the vessel " << score.trueInVesselFraction
+            << "\n";
+  return s;
+}
+
+}  // namespace
+
+TEST(VortexDetectionGoal, TwoCloseOppositeSwirlsOnAnObliqueGridAtSnr10) {
+  const auto s = scoreOf({"tube-swirl-pair", 10.0, kOblique});
+  EXPECT_GE(s.total.recall(), 0.8);
+  EXPECT_GE(s.total.precision(), 0.8);
+  EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);
+}
+
+TEST(VortexDetectionGoal, TransientSacVortexOnAnObliqueGridAtSnr20) {
+  const auto s = scoreOf({"aneurysm-transient", 20.0, kOblique});
+  EXPECT_GE(s.total.recall(), 0.8);
+  EXPECT_GE(s.total.precision(), 0.8);
+  EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);
+}
+
+TEST(VortexDetectionGoal, ShearWithoutVortexGivesNoRegionAtSnr10) {
+  const auto s = scoreOf({"tube-womersley", 10.0, kOblique});
+  EXPECT_EQ(s.total.trueVoxels, 0u);  // the truth: no vortex at all
+  EXPECT_EQ(s.falseRegions, 0u);
+}
+
+TEST(VortexDetectionGoal, NoiselessArchIsPrecise) {
+  const auto s = scoreOf({"aorta", 0.0, kOblique});
+  EXPECT_GE(s.total.precision(), 0.95);
+  EXPECT_GE(s.total.recall(), 0.8);
+}
