@@ -15,4 +15,4 @@ echo "== cold (no cache)"
   --out "$work/out1" --eddy-order 2 --cache "$work/cache" --quiet
 echo "== changed vortex level (correction and segmentation from the cache)"
 /usr/bin/time -f "wall %e s, peak RSS %M KB" "$cli" process "$work/case/dicom" \
-  --out "$work/out2" --eddy-order 2 --cache "$work/cache" --lambda2-relative 4 --quiet
+  --out "$work/out2" --eddy-order 2 --cache "$work/cache" --extent-fraction 0.15 --quiet

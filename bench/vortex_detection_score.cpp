@@ -92,6 +92,7 @@ int main(int argc, char** argv) {
     const char* grid = c.tiltDeg == "0,0,0" ? "axial" : "oblique";
     std::string log;
     if (flowlens::test::runVortexCase(cli, c, dir, options, &log) != 0) {
+      std::replace(log.begin(), log.end(), '\n', ' ');
       std::printf("%-20s %5.0f %-8s (phantom or process failed: %s)\n", c.shape.c_str(), c.snr,
                   grid, log.substr(0, 200).c_str());
       continue;

@@ -58,9 +58,9 @@ commands:
           [--s 0.5] [--iterations 20] [--lambda-alpha 1] [--lambda-beta 0.05] [--lambda-gamma 0.1]
           [--profile none|exponential|power] [--p 1] [--alpha-init adaptive|constant]
           [--opacity 0.4 (blended)] [--quiet]
-      INPUT is a processed case (its vessel surface and the vortex surfaces of frame N, of the
-      case's primary criterion (residual vorticity when computed) unless --criterion says,
-      default the frame with the largest vortex volume) or .vtp files; writes a PNG
+      INPUT is a processed case (its vessel surface and the vortex surfaces of frame N, default
+      the frame with the largest vortex volume, of the case's primary criterion, lambda2
+      confirmed by residual vorticity, unless --criterion says) or .vtp files; writes a PNG
 )";
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Issue 12's goals with the defaults of `process`, on a CI-sized subset of the vortex score's
 // held-out cases (none was used to choose the defaults; bench/vortex_detection_score prints the
-// full table): for the primary criterion, residual vorticity, recall and precision at least 0.8
+// full table): for the primary criterion, lambda2 confirmed by residual vorticity, recall and
+// precision at least 0.8
 // at SNR 10 and 20 and no region in a frame where the truth has none; on noiseless data
 // precision at least 0.95. The truth is the phantom's analytic lambda2 (phantom/VortexTruth.h).
 
@@ -14,7 +15,7 @@ using flowlens::test::VortexCase;
 namespace {
 
 constexpr const char* kOblique = "20,0,10";
-constexpr const char* kPrimary = "residual_vorticity";
+constexpr const char* kPrimary = "lambda2";
 
 flowlens::test::CriterionScore scoreOf(const VortexCase& c) {
   flowlens::test::TempDir dir("vortex-goal");

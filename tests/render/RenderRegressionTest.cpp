@@ -51,11 +51,11 @@ TEST(RenderRegression, ProcessedPhantomInEveryStyleThroughTheCli) {
                                        &log),
             0)
       << log;
-  ASSERT_EQ(flowlens::test::runCommand(cli + " process " + (dir / "case" / "dicom").string() +
-                                           " --out " + (dir / "out").string() +
-                                           " --no-cache --quiet",
-                                       &log),
-            0)
+  ASSERT_EQ(
+      flowlens::test::runCommand(cli + " process " + (dir / "case" / "dicom").string() + " --out " +
+                                     (dir / "out").string() + " --no-cache --quiet",
+                                 &log),
+      0)
       << log;
   for (const char* style : kStyles) {
     const auto png = dir / (std::string(style) + ".png");

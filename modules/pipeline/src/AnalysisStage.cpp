@@ -199,9 +199,9 @@ nlohmann::json analysisStage(FlowSeries series, const std::vector<std::uint8_t>&
     metrics["vortices"][c.name] = c.summary();
     writeVortexSurfaces(filtered, c, out, progress);
   }
-  // The criterion the defaults are chosen for and that views show first: residual vorticity
-  // (robust to shear) when computed (docs/methods/vortex-regions.md).
-  metrics["vortices"]["primary_criterion"] = criteria.back().name;
+  // The criterion the defaults are chosen for and that views show first: lambda2, its regions
+  // confirmed by residual vorticity when that is computed (docs/methods/vortex-regions.md).
+  metrics["vortices"]["primary_criterion"] = criteria.front().name;
   writeRegionTable(filtered, criteria, out / "vortex_regions.csv");
 
   io::writeFrameCollection(

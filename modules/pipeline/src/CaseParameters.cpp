@@ -201,7 +201,6 @@ json segmentationJson(const CaseParameters& p) {
           {"threshold", nameOf(kThresholdNames, s.method)},
           {"threshold_parameter", s.parameter},
           {"coherent_flow_factor", s.coherentFlowFactor},
-          {"coherent_flow_growth_factor", s.coherentFlowGrowthFactor},
           {"min_vessel_volume_ml", s.minVesselVolumeMl},
           {"slice_hole_max_area_mm2", s.sliceHoleMaxAreaMm2},
           {"fill_holes", s.fillHoles},
@@ -292,17 +291,12 @@ void readSegmentation(Section s, CaseParameters& p) {
   s.getName("threshold", kThresholdNames, o.method);
   s.get("threshold_parameter", o.parameter);
   s.get("coherent_flow_factor", o.coherentFlowFactor);
-  s.get("coherent_flow_growth_factor", o.coherentFlowGrowthFactor);
   s.get("min_vessel_volume_ml", o.minVesselVolumeMl);
   s.get("slice_hole_max_area_mm2", o.sliceHoleMaxAreaMm2);
   s.get("fill_holes", o.fillHoles);
   s.get("closing_radius_voxels", o.closingRadiusVoxels);
-  s.require(o.coherentFlowFactor == 0.0 || o.coherentFlowFactor >= 3.0, "coherent_flow_factor",
-            "must be 0 (off) or at least 3");
-  s.require(
-      o.coherentFlowGrowthFactor == 0.0 ||
-          (o.coherentFlowGrowthFactor >= 2.0 && o.coherentFlowGrowthFactor <= o.coherentFlowFactor),
-      "coherent_flow_growth_factor", "must be 0 (off) or in [2, coherent_flow_factor]");
+  s.require(o.coherentFlowFactor == 0.0 || o.coherentFlowFactor >= 2.5, "coherent_flow_factor",
+            "must be 0 (off) or at least 2.5");
   s.require(o.minVesselVolumeMl >= 0.0, "min_vessel_volume_ml", "must be 0 or more");
   s.require(o.sliceHoleMaxAreaMm2 >= 0.0, "slice_hole_max_area_mm2", "must be 0 (off) or more");
   s.require(o.closingRadiusVoxels >= 0 && o.closingRadiusVoxels <= 5, "closing_radius_voxels",

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <functional>
 
 #include "flowlens/analysis/CriterionNoise.h"
 #include "flowlens/analysis/VortexCoreLines.h"
@@ -10,51 +12,74 @@
 namespace flowlens::pipeline::detail {
 namespace {
 
-// The regions past `level` in every frame; with a `seed` level, only those whose extreme
-// passes it too (hysteresis). Then their tracks.
+// Which regions of a frame to keep (frame index, the frame's regions, region index).
+using KeepRegion =
+    std::function<bool(std::size_t, const analysis::FrameVortexRegions&, std::size_t)>;
+
+// The regions past `level` in every frame, those that `keep` accepts (all without it), and
+// their tracks.
 void regionsAt(CriterionResult& c, const VolumeGeometry& g, const std::vector<std::uint8_t>& vessel,
-               double level, std::optional<double> seed, std::size_t minVoxels) {
-  const auto beyond = [&](double value, double limit) {
-    return c.side == analysis::VortexSide::Below ? value < limit : value > limit;
-  };
+               double level, std::size_t minVoxels, const KeepRegion& keep) {
   c.level = level;
-  c.seedLevel = seed.value_or(level);
   c.regions.clear();
   for (std::size_t f = 0; f < c.field.frameCount(); ++f) {
     const FloatVolume values = c.field.dense(f);
     auto frame = analysis::vortexRegions(g, values, vessel, level, c.side, minVoxels);
-    if (seed && std::any_of(frame.regions.begin(), frame.regions.end(),
-                            [&](const auto& r) { return !beyond(r.extremeValue, *seed); })) {
-      // Again inside the seeded regions only, so that labels and volumes stay consistent.
-      std::vector<std::uint8_t> seeded(vessel.size(), 0);
-      for (std::size_t k = 0; k < frame.labels.voxels().size(); ++k) {
-        const auto& r = frame.regions[static_cast<std::size_t>(frame.labels.labels()[k] - 1)];
-        seeded[frame.labels.voxels()[k]] = beyond(r.extremeValue, *seed);
-      }
-      frame = analysis::vortexRegions(g, values, seeded, level, c.side, minVoxels);
+    std::vector<bool> kept(frame.regions.size(), true);
+    for (std::size_t r = 0; keep && r < kept.size(); ++r) kept[r] = keep(f, frame, r);
+    if (std::find(kept.begin(), kept.end(), false) != kept.end()) {
+      // Again inside the kept regions only, so that labels and volumes stay consistent.
+      std::vector<std::uint8_t> inKept(vessel.size(), 0);
+      for (std::size_t k = 0; k < frame.labels.voxels().size(); ++k)
+        inKept[frame.labels.voxels()[k]] =
+            kept[static_cast<std::size_t>(frame.labels.labels()[k] - 1)];
+      frame = analysis::vortexRegions(g, values, inKept, level, c.side, minVoxels);
     }
     c.regions.push_back(std::move(frame));
   }
   c.tracks = analysis::trackVortexRegions(c.regions, true);
 }
 
+// Another criterion's regions (per frame), one of which a region must overlap to count.
+struct Confirmation {
+  std::string name;
+  const std::vector<analysis::FrameVortexRegions>* regions = nullptr;
+};
+
 // The level: an absolute one when given. Else the noise level, raised where that is higher to
 // fractions of the strongest region's extreme over the cycle (on lambda2's scale, 1/s^2; for
 // residual vorticity, linear in the gradient, their square roots): a region must reach
-// `seedFraction` of it somewhere and extends down to `extentFraction` of it.
+// `seedFraction` of it somewhere and extends down to `extentFraction` of it. With a
+// confirmation, only the regions it confirms count, the strongest among them.
 void findRegions(CriterionResult& c, const VolumeGeometry& g,
                  const std::vector<std::uint8_t>& vessel, std::optional<double> absolute,
-                 double noiseLevel, const VortexParameters& v) {
+                 double noiseLevel, const VortexParameters& v,
+                 const std::optional<Confirmation>& confirmation) {
   const auto minVoxels = static_cast<std::size_t>(
       std::max(1.0, std::ceil(v.minRegionVolumeMl * 1000.0 / g.spacingMm.prod())));
+  const auto beyond = [&](double value, double limit) {
+    return c.side == analysis::VortexSide::Below ? value < limit : value > limit;
+  };
+  const auto confirmed = [&](std::size_t f, const analysis::FrameVortexRegions& frame,
+                             std::size_t r) {
+    if (!confirmation) return true;
+    const auto label = static_cast<std::int32_t>(r + 1);
+    const auto& other = (*confirmation->regions)[f].labels;
+    for (std::size_t k = 0; k < frame.labels.voxels().size(); ++k)
+      if (frame.labels.labels()[k] == label && other.at(frame.labels.voxels()[k]) > 0) return true;
+    return false;
+  };
   c.noiseLevel = noiseLevel;
+  c.confirmedBy = confirmation ? "overlaps a " + confirmation->name + " region" : "";
   if (absolute) {
     c.levelRule = "absolute";
-    regionsAt(c, g, vessel, *absolute, std::nullopt, minVoxels);
+    c.seedLevel = *absolute;
+    regionsAt(c, g, vessel, *absolute, minVoxels, confirmed);
     return;
   }
   c.levelRule = "noise";
-  regionsAt(c, g, vessel, noiseLevel, std::nullopt, minVoxels);
+  c.seedLevel = noiseLevel;
+  regionsAt(c, g, vessel, noiseLevel, minVoxels, confirmed);
   for (const auto& frame : c.regions)
     for (const auto& r : frame.regions)
       c.strongest = c.side == analysis::VortexSide::Below ? std::min(c.strongest, r.extremeValue)
@@ -67,22 +92,83 @@ void findRegions(CriterionResult& c, const VolumeGeometry& g,
   const double extent = ofStrongest(v.extentFraction), seed = ofStrongest(v.seedFraction);
   if (extent != noiseLevel || seed != noiseLevel) {
     c.levelRule = "fractions of the strongest";
-    regionsAt(c, g, vessel, extent, seed, minVoxels);
+    c.seedLevel = seed;
+    regionsAt(c, g, vessel, extent, minVoxels,
+              [&](std::size_t f, const analysis::FrameVortexRegions& frame, std::size_t r) {
+                return beyond(frame.regions[r].extremeValue, seed) && confirmed(f, frame, r);
+              });
   }
 }
 
-// The velocity gradient of one frame with the velocity outside the vessel taken as 0, the
-// no-slip wall: the Gaussian derivative reaches a few voxels past the mask, and there air's
-// random phase (up to a VENC) or any other junk would enter the criteria.
-analysis::GradientField vesselGradient(const FlowSeries& s, std::size_t frame,
-                                       const std::vector<std::uint8_t>& vessel,
-                                       const analysis::GradientOptions& options) {
-  std::array<FloatVolume, 3> inside = s.velocityCmS[frame];
-  for (auto& component : inside)
-    for (std::size_t v = 0; v < vessel.size(); ++v)
-      if (!vessel[v]) component[v] = 0.0f;
-  return analysis::velocityGradient(s.geometry, inside, options, &vessel);
-}
+// The box around the vessel, widened by the derivative's reach, where the criteria are computed:
+// on the demo study a fifth of the grid. Velocity outside the vessel is taken as 0 (the no-slip
+// wall: the Gaussian derivative reaches a few voxels past the mask, and there air's random phase,
+// up to a VENC, or any other junk would enter the criteria), so the box's border changes nothing.
+class VesselBox {
+ public:
+  VesselBox(const VolumeGeometry& g, const std::vector<std::uint8_t>& vessel,
+            const analysis::GradientOptions& derivative)
+      : full_(g) {
+    const int reach = derivative.method == analysis::DerivativeMethod::GaussianDerivative
+                          ? static_cast<int>(std::ceil(3.0 * derivative.sigmaVoxels)) + 1
+                          : 1;
+    std::array<int, 3> lo = g.size, hi = {-1, -1, -1};
+    for (std::size_t v = 0; v < vessel.size(); ++v) {
+      if (!vessel[v]) continue;
+      const auto ijk = g.ijkOf(v);
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], ijk[a]);
+        hi[a] = std::max(hi[a], ijk[a]);
+      }
+    }
+    for (int a = 0; a < 3; ++a) {
+      lo_[a] = std::max(0, lo[a] - reach);
+      box_.size[a] = std::min(g.size[a] - 1, hi[a] + reach) - lo_[a] + 1;
+    }
+    box_.spacingMm = g.spacingMm;
+    box_.direction = g.direction;
+    box_.originLps = g.lpsFromIjk(Eigen::Vector3d(lo_[0], lo_[1], lo_[2]));
+    vessel_ = crop(vessel);
+  }
+  const VolumeGeometry& grid() const { return box_; }
+  const std::vector<std::uint8_t>& vessel() const { return vessel_; }
+
+  template <typename Volume>
+  Volume crop(const Volume& full) const {
+    Volume out(box_.voxelCount());
+    for (int k = 0; k < box_.size[2]; ++k)
+      for (int j = 0; j < box_.size[1]; ++j)
+        for (int i = 0; i < box_.size[0]; ++i)
+          out[box_.linearIndex(i, j, k)] =
+              full[full_.linearIndex(i + lo_[0], j + lo_[1], k + lo_[2])];
+    return out;
+  }
+  FloatVolume uncrop(const FloatVolume& inBox) const {
+    FloatVolume out(full_.voxelCount(), 0.0f);
+    for (int k = 0; k < box_.size[2]; ++k)
+      for (int j = 0; j < box_.size[1]; ++j)
+        for (int i = 0; i < box_.size[0]; ++i)
+          out[full_.linearIndex(i + lo_[0], j + lo_[1], k + lo_[2])] =
+              inBox[box_.linearIndex(i, j, k)];
+    return out;
+  }
+  // The velocity gradient of one frame in the box, 0 outside the vessel.
+  analysis::GradientField gradient(const std::array<FloatVolume, 3>& velocity,
+                                   const analysis::GradientOptions& options) const {
+    std::array<FloatVolume, 3> inside;
+    for (int c = 0; c < 3; ++c) {
+      inside[c] = crop(velocity[c]);
+      for (std::size_t v = 0; v < vessel_.size(); ++v)
+        if (!vessel_[v]) inside[c][v] = 0.0f;
+    }
+    return analysis::velocityGradient(box_, inside, options, &vessel_);
+  }
+
+ private:
+  VolumeGeometry full_, box_;
+  std::array<int, 3> lo_{};
+  std::vector<std::uint8_t> vessel_;
+};
 
 }  // namespace
 
@@ -107,6 +193,7 @@ nlohmann::json CriterionResult::summary() const {
           {"strongest_past_noise", strongest},
           {"level", level},
           {"seed_level", seedLevel},
+          {"confirmed_by", confirmedBy.empty() ? nlohmann::json() : nlohmann::json(confirmedBy)},
           {"level_rule", levelRule},
           {"vortex_volume_ml_per_frame", volume},
           {"regions_per_frame", count},
@@ -131,18 +218,6 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
   for (auto& c : out) c.field = MaskedField(vessel);
   result.q = MaskedField(vessel);
   result.vorticityMagnitude = MaskedField(vessel);
-  for (std::size_t f = 0; f < s.frameCount(); ++f) {
-    progress.throwIfCancelled();
-    progress.report("vortex criteria",
-                    static_cast<double>(f) / static_cast<double>(s.frameCount()));
-    const auto gradient = vesselGradient(s, f, vessel, p.derivatives);
-    out[0].field.addFrame(analysis::lambda2Field(gradient, &vessel));
-    result.q.addFrame(analysis::qField(gradient, &vessel));
-    result.vorticityMagnitude.addFrame(analysis::vorticityMagnitudeField(gradient, &vessel));
-    if (v.residualVorticity)
-      out[1].field.addFrame(analysis::residualVorticityField(gradient, &vessel));
-  }
-  progress.report("vortex criteria", 1.0);
   const double sigma = noise.inDataCmS();
   const auto null = analysis::criterionNullLevels(
       analysis::gradientNoisePerCmS(s.geometry.spacingMm, p.derivatives,
@@ -150,11 +225,40 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
       v.falseAlarmRate,
       // At least 20 draws beyond the level.
       std::max<std::size_t>(40000, static_cast<std::size_t>(std::ceil(20.0 / v.falseAlarmRate))));
+  const double rvNoiseLevel = null.residualVorticityPer1CmS * sigma;
+  const VesselBox box(s.geometry, vessel, p.derivatives);
+  const auto* inBox = &box.vessel();
+  for (std::size_t f = 0; f < s.frameCount(); ++f) {
+    progress.throwIfCancelled();
+    progress.report("vortex criteria",
+                    static_cast<double>(f) / static_cast<double>(s.frameCount()));
+    const auto gradient = box.gradient(s.velocityCmS[f], p.derivatives);
+    out[0].field.addFrame(box.uncrop(analysis::lambda2Field(gradient, inBox)));
+    result.q.addFrame(box.uncrop(analysis::qField(gradient, inBox)));
+    const FloatVolume vorticity = analysis::vorticityMagnitudeField(gradient, inBox);
+    if (v.residualVorticity) {
+      // Residual vorticity never exceeds |vorticity| (it is the largest |n . curl v| less a
+      // non-negative strain term), so where |vorticity| stays below RV's noise level it cannot
+      // reach any level: left at 0 there, which saves most of its cost in diastole.
+      std::vector<std::uint8_t> canPass(inBox->size());
+      for (std::size_t i = 0; i < canPass.size(); ++i)
+        canPass[i] = (*inBox)[i] && vorticity[i] > rvNoiseLevel;
+      out[1].field.addFrame(box.uncrop(analysis::residualVorticityField(gradient, &canPass)));
+    }
+    result.vorticityMagnitude.addFrame(box.uncrop(vorticity));
+  }
+  progress.report("vortex criteria", 1.0);
+  // lambda2's regions have the shape of the truth's own criterion, but lambda2 is not robust to
+  // shear (noise on a shear layer gives it false regions): where residual vorticity is computed,
+  // a lambda2 region counts only if it overlaps a residual-vorticity region.
+  std::optional<Confirmation> byResidualVorticity;
+  if (v.residualVorticity) {
+    findRegions(out[1], s.geometry, vessel, v.residualVorticityLevel1PerS, rvNoiseLevel, v,
+                std::nullopt);
+    byResidualVorticity = Confirmation{out[1].name, &out[1].regions};
+  }
   findRegions(out[0], s.geometry, vessel, v.lambda2Level1PerS2,
-              null.lambda2Per1CmS2 * sigma * sigma, v);
-  if (v.residualVorticity)
-    findRegions(out[1], s.geometry, vessel, v.residualVorticityLevel1PerS,
-                null.residualVorticityPer1CmS * sigma, v);
+              null.lambda2Per1CmS2 * sigma * sigma, v, byResidualVorticity);
   // Core lines inside the lambda2 vortex regions only: in slow diastolic flow the swirl test
   // alone passes on noise almost everywhere. The gradient is recomputed (keeping all frames'
   // gradients would cost 36 bytes per voxel and frame).
@@ -162,10 +266,12 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
     progress.throwIfCancelled();
     progress.report("vortex core lines",
                     static_cast<double>(f) / static_cast<double>(s.frameCount()));
-    const std::vector<std::uint8_t> inVortex = out[0].regions[f].labels.mask(vessel.size());
-    const auto gradient = vesselGradient(s, f, vessel, p.derivatives);
-    result.coreLines.push_back(
-        analysis::vortexCoreLines(s.geometry, s.velocityCmS[f], gradient, &inVortex));
+    const auto inVortex = box.crop(out[0].regions[f].labels.mask(vessel.size()));
+    std::array<FloatVolume, 3> velocity;
+    for (int c = 0; c < 3; ++c) velocity[c] = box.crop(s.velocityCmS[f][c]);
+    auto lines = analysis::vortexCoreLines(
+        box.grid(), velocity, box.gradient(s.velocityCmS[f], p.derivatives), &inVortex);
+    result.coreLines.push_back(std::move(lines));
   }
   return result;
 }

@@ -26,6 +26,7 @@ struct CriterionResult {
   double level = 0.0;      // a region's voxels pass it
   double seedLevel = 0.0;  // and its extreme passes this one
   std::string levelRule;   // "noise", "fractions of the strongest" or "absolute"
+  std::string confirmedBy;  // what else a region must pass ("" = nothing)
   std::vector<analysis::FrameVortexRegions> regions;  // per frame
   std::vector<analysis::VortexTrack> tracks;
   nlohmann::json summary() const;

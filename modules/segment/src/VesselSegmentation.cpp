@@ -41,14 +41,16 @@ MeanFlow meanFlow(const FlowSeries& s, const preprocess::MagnitudeStatistics& m)
   return out;
 }
 
-// Grows `mask` into neighbouring voxels with signal whose mean flow passes `factor` sigmas and
-// points within 60 degrees of the mean flow of their neighbours already in the mask: a sac's
-// slow flow is smooth, noise points anywhere.
+// Grows `mask` by up to three voxel layers into neighbouring voxels with signal whose mean flow
+// passes `factor` sigmas and points within 60 degrees of the mean flow of their neighbours already
+// in the mask: a sac's slow flow is smooth, noise points anywhere.
 void growAlongCoherentFlow(const VolumeGeometry& g, const MeanFlow& flow,
                            const std::vector<std::uint8_t>& signal, double factor,
                            std::vector<std::uint8_t>& mask) {
-  for (bool grew = true; grew;) {
-    grew = false;
+  // At most kGrowthLayers layers: a sac's slow rim or core is a few voxels thick, while chains of
+  // noise voxels that happen to agree could otherwise creep into tissue.
+  constexpr int kGrowthLayers = 3;
+  for (int layer = 0; layer < kGrowthLayers; ++layer) {
     std::vector<std::size_t> added;
     for (int k = 0; k < g.size[2]; ++k)
       for (int j = 0; j < g.size[1]; ++j)
@@ -69,7 +71,7 @@ void growAlongCoherentFlow(const VolumeGeometry& g, const MeanFlow& flow,
           if (around.dot(own) > 0.5f * around.norm() * own.norm()) added.push_back(v);
         }
     for (const auto v : added) mask[v] = 1;
-    grew = !added.empty();
+    if (added.empty()) break;
   }
 }
 
@@ -153,11 +155,10 @@ Segmentation segmentVessels(const FlowSeries& s, const SegmentationOptions& o) {
   for (std::size_t v = 0; v < out.mask.size(); ++v) {
     signal[v] = m.mean[v] > signalFloor;
     bright[v] = out.pcmra[v] > out.threshold;
-    const bool coherent = o.coherentFlowFactor > 0.0 && flow.sigmas[v] > o.coherentFlowFactor;
-    out.mask[v] = signal[v] && (bright[v] || coherent);
+    out.mask[v] = signal[v] && bright[v];
   }
-  if (o.coherentFlowFactor > 0.0 && o.coherentFlowGrowthFactor > 0.0)
-    growAlongCoherentFlow(s.geometry, flow, signal, o.coherentFlowGrowthFactor, out.mask);
+  if (o.coherentFlowFactor > 0.0)
+    growAlongCoherentFlow(s.geometry, flow, signal, o.coherentFlowFactor, out.mask);
   for (std::size_t v = 0; v < out.mask.size(); ++v)
     out.coherentFlowOnlyVoxels += out.mask[v] && !bright[v];
   if (std::count(out.mask.begin(), out.mask.end(), 1) == 0) {

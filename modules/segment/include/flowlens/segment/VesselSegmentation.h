@@ -34,15 +34,14 @@ struct SegmentationOptions {
   PcmraVariant variant = PcmraVariant::MagnitudeWeighted;
   ThresholdMethod method = ThresholdMethod::AboveNoise;
   double parameter = 1.4;  // AboveNoise: factor; FractionOfMax: fraction; Percentile: 0..100
-  // Coherent flow: a voxel with signal is vessel too where its time-averaged velocity vector is
-  // longer than this many of its own noise standard deviations (per component, sigma_v / sqrt
-  // of the frames, sigma_v from the magnitude noise and the voxel's magnitude, at least the phase
-  // quantisation's) and than twice the acceptable background offset (0.6 cm/s). Slow steady
-  // flow, a recirculating sac, that the PCMRA threshold misses. 0 = off.
-  double coherentFlowFactor = 4.0;
-  // ... and grown from there into neighbours past this many sigmas whose mean flow points within
-  // 60 degrees of their vessel neighbours' (noise points anywhere). 0 = no growth.
-  double coherentFlowGrowthFactor = 3.0;
+  // Coherent flow: the PCMRA vessel grows, by up to three voxel layers, into neighbours with
+  // signal whose time-averaged velocity vector is longer than this many of its own noise
+  // standard deviations (per component, sigma_v / sqrt of the frames, sigma_v from the magnitude
+  // noise and the voxel's magnitude, at least the phase quantisation's) and than twice the
+  // acceptable background offset (0.6 cm/s), and points within 60 degrees of the mean flow of
+  // its neighbours already in the vessel (noise points anywhere): slow flow that keeps its
+  // direction, a recirculating sac, which the PCMRA threshold misses. 0 = off.
+  double coherentFlowFactor = 3.5;
   // Every connected vessel (26-connectivity) at least this large is kept, each with its own
   // label; smaller pieces are dropped as noise.
   double minVesselVolumeMl = 1.0;
