@@ -22,10 +22,10 @@ struct CriterionResult {
   // The level velocity noise alone passes at the false-alarm rate; `level` is it unless an
   // absolute level was given.
   double noiseLevel = 0.0;
-  double strongest = 0.0;  // the strongest region's extreme at the noise level (0: none)
-  double level = 0.0;      // a region's voxels pass it
-  double seedLevel = 0.0;  // and its extreme passes this one
-  std::string levelRule;   // "noise", "fractions of the strongest" or "absolute"
+  double strongest = 0.0;   // the strongest region's extreme at the noise level (0: none)
+  double level = 0.0;       // a region's voxels pass it
+  double seedLevel = 0.0;   // and its extreme passes this one
+  std::string levelRule;    // "noise", "fractions of the strongest" or "absolute"
   std::string confirmedBy;  // what else a region must pass ("" = nothing)
   std::vector<analysis::FrameVortexRegions> regions;  // per frame
   std::vector<analysis::VortexTrack> tracks;
