@@ -60,8 +60,10 @@ FilterOutcome filterFlow(FlowSeries& s, const std::vector<std::uint8_t>& vessel,
   progress.report("filtering", 0.5);
   if (f.method == FilterMethod::Pod) {
     out.changePerFrameCmS = analysis::reconstructInPlace(s, *out.pod, out.modesKept, &vessel);
+    // The cycle's average: a mode concentrated in a few frames keeps more of their noise.
+    const auto frames = static_cast<double>(s.frameCount());
     out.noiseFraction =
-        std::sqrt(static_cast<double>(out.modesKept + 1) / static_cast<double>(s.frameCount()));
+        std::sqrt(std::min(static_cast<double>(out.modesKept + 1), frames) / frames);
   } else {
     FlowSeries smoothed;
     if (f.gaussianSigmaVoxels) {

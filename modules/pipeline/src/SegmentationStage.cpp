@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <fstream>
 
 #include "Stages.h"
@@ -39,7 +40,9 @@ VesselResult segmentationStage(const FlowSeries& corrected, const std::string& c
         progress.throwIfCancelled();
         progress.report("vessel surface", 0.5);
         const auto surface = segment::vesselSurface(corrected.geometry, seg.mask, p.surface);
-        FloatVolume labels(seg.labels.begin(), seg.labels.end());
+        FloatVolume labels(seg.labels.size());
+        std::transform(seg.labels.begin(), seg.labels.end(), labels.begin(),
+                       [](std::int32_t l) { return static_cast<float>(l); });
         io::writeVti(out / "segmentation.vti", corrected.geometry,
                      {{"pcmra", {seg.pcmra}, {}, {}},
                       {"vessel_mask", {}, seg.mask, {}},

@@ -8,6 +8,7 @@
 #include "flowlens/analysis/CriterionNoise.h"
 #include "flowlens/analysis/VortexCoreLines.h"
 #include "flowlens/analysis/VortexCriteria.h"
+#include "flowlens/core/Error.h"
 
 namespace flowlens::pipeline::detail {
 namespace {
@@ -121,6 +122,7 @@ class VesselBox {
         hi[a] = std::max(hi[a], ijk[a]);
       }
     }
+    if (hi[0] < 0) throw InputError("vortex detection: the vessel mask is empty");
     for (int a = 0; a < 3; ++a) {
       lo_[a] = std::max(0, lo[a] - reach);
       box_.size[a] = std::min(g.size[a] - 1, hi[a] + reach) - lo_[a] + 1;
@@ -226,6 +228,9 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
       // At least 20 draws beyond the level.
       std::max<std::size_t>(40000, static_cast<std::size_t>(std::ceil(20.0 / v.falseAlarmRate))));
   const double rvNoiseLevel = null.residualVorticityPer1CmS * sigma;
+  // The lowest level residual vorticity's regions can use (an absolute one may be lower).
+  const double rvLowestLevel =
+      std::min(rvNoiseLevel, v.residualVorticityLevel1PerS.value_or(rvNoiseLevel));
   const VesselBox box(s.geometry, vessel, p.derivatives);
   const auto* inBox = &box.vessel();
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
@@ -239,10 +244,10 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
     if (v.residualVorticity) {
       // Residual vorticity never exceeds |vorticity| (it is the largest |n . curl v| less a
       // non-negative strain term), so where |vorticity| stays below RV's noise level it cannot
-      // reach any level: left at 0 there, which saves most of its cost in diastole.
+      // reach the level: left at 0 there, which saves most of its cost in diastole.
       std::vector<std::uint8_t> canPass(inBox->size());
       for (std::size_t i = 0; i < canPass.size(); ++i)
-        canPass[i] = (*inBox)[i] && vorticity[i] > rvNoiseLevel;
+        canPass[i] = (*inBox)[i] && vorticity[i] > rvLowestLevel;
       out[1].field.addFrame(box.uncrop(analysis::residualVorticityField(gradient, &canPass)));
     }
     result.vorticityMagnitude.addFrame(box.uncrop(vorticity));

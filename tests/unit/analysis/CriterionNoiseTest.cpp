@@ -49,7 +49,8 @@ TEST(CriterionNoise, GaussianDerivativeNoiseMatchesTheContinuousKernel) {
 // Noise on a steady shear flow v_L = rate * y (the residual vorticity's null is drawn on a
 // shear; lambda2's on noise alone, which a shear would widen).
 TEST(CriterionNoise, WhiteNoiseFieldsPassTheLevelsAtTheFalseAlarmRate) {
-  for (const Eigen::Vector3d spacing : {Eigen::Vector3d(2, 2, 2), Eigen::Vector3d(1.8, 2.0, 2.6)}) {
+  for (const Eigen::Vector3d& spacing :
+       {Eigen::Vector3d(2, 2, 2), Eigen::Vector3d(1.8, 2.0, 2.6)}) {
     const bool isotropic = spacing[0] == spacing[2];
     VolumeGeometry g;
     g.size = {48, 44, 40};
@@ -85,10 +86,10 @@ TEST(CriterionNoise, WhiteNoiseFieldsPassTheLevelsAtTheFalseAlarmRate) {
       belowL2 += l2[v] < levels.lambda2Per1CmS2 * sigmaV * sigmaV;
       aboveRv += rv[v] > levels.residualVorticityPer1CmS * sigmaV;
     }
-    // 1 % of 51,200 voxels: 512. Neighbouring voxels are correlated (the kernel is 7 voxels wide),
-    // which widens the binomial spread by about the kernel's volume ratio; 20 % holds it.
-    // On the anisotropic grid the levels take the largest axis' noise for all: fewer false alarms,
-    // but not so few that the level would hide vortices.
+    // 1 % of the 46,080 inner voxels: 461. Neighbouring voxels are correlated (the kernel is 7
+    // voxels wide), which widens the binomial spread by about the kernel's volume ratio; 20 % holds
+    // it. On the anisotropic grid the levels take the largest axis' noise for all: fewer false
+    // alarms, but not so few that the level would hide vortices.
     const double expected = rate * static_cast<double>(count);
     for (const double found : {double(belowL2), double(aboveRv)}) {
       if (isotropic) {

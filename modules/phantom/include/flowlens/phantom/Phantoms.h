@@ -161,11 +161,11 @@ class StenosisPhantom final : public FlowPhantom {
 
 // A straight tube along S through the centre (radius 10 mm) with Poiseuille flow under the
 // systolic waveform, and swirl segments that exist only in part of the cycle and move along the
-// tube (at about 11 cm/s, slower than the flow): azimuthal velocity sense swirlRatio v_axial 4 (r
-// / R) (1 - r^2 / R^2) times a Gaussian envelope (sigma envelopeMm) along the tube centred at
-// z_c(t), rising and falling as sin^2 from phase onPhase to offPhase while z_c moves from startMm
-// to endMm. Azimuthal and axisymmetric, so divergence-free. Outside the windows the tube is a pure
-// shear flow.
+// tube (tube-swirl at about 11 cm/s, the pair's at 4.6, slower than the flow): azimuthal velocity
+// sense swirlRatio v_axial 4 (r / R) (1 - r^2 / R^2) times a Gaussian envelope (sigma envelopeMm)
+// along the tube centred at z_c(t), rising and falling as sin^2 from phase onPhase to offPhase
+// while z_c moves from startMm to endMm. Azimuthal and axisymmetric, so divergence-free. Outside
+// the windows the tube is a pure shear flow.
 struct SwirlSegment {
   double sense = 1.0;  // +1: counter-clockwise seen from S, -1: clockwise
   double onPhase = 0.1, offPhase = 0.45;
@@ -179,6 +179,7 @@ struct SwirlTubeParams {
   std::vector<SwirlSegment> segments = {SwirlSegment{}};
 };
 
+// peakSpeedCmS samples each segment's centre: right for segments apart or of opposite sense.
 class SwirlTubePhantom final : public FlowPhantom {
  public:
   explicit SwirlTubePhantom(SwirlTubeParams p = {}, std::string name = "tube-swirl")

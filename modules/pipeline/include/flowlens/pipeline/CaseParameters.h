@@ -43,8 +43,9 @@ struct VortexParameters {
   double falseAlarmRate = 1e-3;
   // ... raised, where that is higher, to fractions of the strongest region's extreme over the
   // cycle, on lambda2's scale (residual vorticity: their square roots): a region must reach
-  // `seedFraction` somewhere (the phantoms' truth rule, phantom/VortexTruth.h) and extends down
-  // to `extentFraction` (hysteresis). 0 and 0: the noise level alone.
+  // `seedFraction` somewhere (a little above the phantoms' truth rule of 0.2,
+  // phantom/VortexTruth.h: noise inflates measured maxima) and extends down to `extentFraction`
+  // (hysteresis). 0 and 0: the noise level alone.
   double seedFraction = 0.25;
   double extentFraction = 0.1;
   bool residualVorticity = true;  // compute the 3D residual vorticity field (fast method)
