@@ -14,10 +14,10 @@ namespace flowlens::analysis {
 std::array<double, 3> gradientNoisePerCmS(const Eigen::Vector3d& spacingMm,
                                           const GradientOptions& derivative,
                                           double smoothingSigmaVoxels) {
-  // A box wide enough for both kernels (each truncated at 3 sigma) plus the central difference.
-  const int half = static_cast<int>(std::ceil(3.0 * derivative.sigmaVoxels) +
-                                    std::ceil(3.0 * std::max(0.0, smoothingSigmaVoxels))) +
-                   2;
+  // A box wide enough for both kernels, with room to spare.
+  const int half =
+      gradientReachVoxels(derivative) +
+      (smoothingSigmaVoxels > 0.0 ? gaussianKernelRadiusVoxels(smoothingSigmaVoxels) : 0) + 2;
   FlowSeries impulse;
   VolumeGeometry& g = impulse.geometry;
   g.size = {2 * half + 1, 2 * half + 1, 2 * half + 1};

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "flowlens/analysis/VelocityGradient.h"
 #include "flowlens/core/ParallelFor.h"
 
 namespace flowlens::analysis::detail {
@@ -36,7 +37,7 @@ void convolveAlongAxis(const VolumeGeometry& g, const FloatVolume& in, int axis,
 }
 
 std::pair<std::vector<double>, std::vector<double>> gaussianKernels(double sigma) {
-  const int r = static_cast<int>(std::ceil(3.0 * sigma));
+  const int r = gaussianKernelRadiusVoxels(sigma);
   std::vector<double> g(2 * static_cast<std::size_t>(r) + 1), d(g.size());
   double sum = 0.0, moment = 0.0;
   for (int x = -r; x <= r; ++x) {

@@ -7,6 +7,16 @@
 #include "flowlens/core/ParallelFor.h"
 
 namespace flowlens::analysis {
+
+int gaussianKernelRadiusVoxels(double sigmaVoxels) {
+  return static_cast<int>(std::ceil(3.0 * sigmaVoxels));
+}
+
+int gradientReachVoxels(const GradientOptions& options) {
+  return options.method == DerivativeMethod::GaussianDerivative
+             ? gaussianKernelRadiusVoxels(options.sigmaVoxels)
+             : 1;
+}
 namespace {
 
 // cm/s per mm is 10 per second.

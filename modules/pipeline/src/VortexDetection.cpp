@@ -5,10 +5,10 @@
 #include <cstdint>
 #include <functional>
 
+#include "VesselBox.h"
 #include "flowlens/analysis/CriterionNoise.h"
 #include "flowlens/analysis/VortexCoreLines.h"
 #include "flowlens/analysis/VortexCriteria.h"
-#include "flowlens/core/Error.h"
 
 namespace flowlens::pipeline::detail {
 namespace {
@@ -100,77 +100,6 @@ void findRegions(CriterionResult& c, const VolumeGeometry& g,
               });
   }
 }
-
-// The box around the vessel, widened by the derivative's reach, where the criteria are computed:
-// on the demo study a fifth of the grid. Velocity outside the vessel is taken as 0 (the no-slip
-// wall: the Gaussian derivative reaches a few voxels past the mask, and there air's random phase,
-// up to a VENC, or any other junk would enter the criteria), so the box's border changes nothing.
-class VesselBox {
- public:
-  VesselBox(const VolumeGeometry& g, const std::vector<std::uint8_t>& vessel,
-            const analysis::GradientOptions& derivative)
-      : full_(g) {
-    const int reach = derivative.method == analysis::DerivativeMethod::GaussianDerivative
-                          ? static_cast<int>(std::ceil(3.0 * derivative.sigmaVoxels)) + 1
-                          : 1;
-    std::array<int, 3> lo = g.size, hi = {-1, -1, -1};
-    for (std::size_t v = 0; v < vessel.size(); ++v) {
-      if (!vessel[v]) continue;
-      const auto ijk = g.ijkOf(v);
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], ijk[a]);
-        hi[a] = std::max(hi[a], ijk[a]);
-      }
-    }
-    if (hi[0] < 0) throw InputError("vortex detection: the vessel mask is empty");
-    for (int a = 0; a < 3; ++a) {
-      lo_[a] = std::max(0, lo[a] - reach);
-      box_.size[a] = std::min(g.size[a] - 1, hi[a] + reach) - lo_[a] + 1;
-    }
-    box_.spacingMm = g.spacingMm;
-    box_.direction = g.direction;
-    box_.originLps = g.lpsFromIjk(Eigen::Vector3d(lo_[0], lo_[1], lo_[2]));
-    vessel_ = crop(vessel);
-  }
-  const VolumeGeometry& grid() const { return box_; }
-  const std::vector<std::uint8_t>& vessel() const { return vessel_; }
-
-  template <typename Volume>
-  Volume crop(const Volume& full) const {
-    Volume out(box_.voxelCount());
-    for (int k = 0; k < box_.size[2]; ++k)
-      for (int j = 0; j < box_.size[1]; ++j)
-        for (int i = 0; i < box_.size[0]; ++i)
-          out[box_.linearIndex(i, j, k)] =
-              full[full_.linearIndex(i + lo_[0], j + lo_[1], k + lo_[2])];
-    return out;
-  }
-  FloatVolume uncrop(const FloatVolume& inBox) const {
-    FloatVolume out(full_.voxelCount(), 0.0f);
-    for (int k = 0; k < box_.size[2]; ++k)
-      for (int j = 0; j < box_.size[1]; ++j)
-        for (int i = 0; i < box_.size[0]; ++i)
-          out[full_.linearIndex(i + lo_[0], j + lo_[1], k + lo_[2])] =
-              inBox[box_.linearIndex(i, j, k)];
-    return out;
-  }
-  // The velocity gradient of one frame in the box, 0 outside the vessel.
-  analysis::GradientField gradient(const std::array<FloatVolume, 3>& velocity,
-                                   const analysis::GradientOptions& options) const {
-    std::array<FloatVolume, 3> inside;
-    for (int c = 0; c < 3; ++c) {
-      inside[c] = crop(velocity[c]);
-      for (std::size_t v = 0; v < vessel_.size(); ++v)
-        if (!vessel_[v]) inside[c][v] = 0.0f;
-    }
-    return analysis::velocityGradient(box_, inside, options, &vessel_);
-  }
-
- private:
-  VolumeGeometry full_, box_;
-  std::array<int, 3> lo_{};
-  std::vector<std::uint8_t> vessel_;
-};
 
 }  // namespace
 

@@ -27,6 +27,12 @@ struct GradientField {
   Eigen::Matrix3d at(std::size_t voxel) const;
 };
 
+// The half-width of the Gaussian kernels of `sigmaVoxels` (truncated at 3 sigma), in voxels.
+int gaussianKernelRadiusVoxels(double sigmaVoxels);
+// How far the derivative reaches on each side, in voxels: 1 for central differences, the
+// Gaussian kernels' half-width otherwise.
+int gradientReachVoxels(const GradientOptions& options);
+
 // `velocity` holds the L, P, S components of one frame (cm/s). `mask` (optional, per voxel):
 // central differences never reach across its border. Throws InputError on a bad sigma.
 GradientField velocityGradient(const VolumeGeometry& grid,
