@@ -8,12 +8,13 @@
 #include <vector>
 
 #include "CommandOptions.h"
+#include "flowlens/core/Error.h"
 
 namespace flowlens::cli {
 
 // Thrown for a malformed command line; the CLI prints it with the usage and exits 2.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct UsageError : Error {
+  using Error::Error;
 };
 
 class CliArgs {

@@ -78,7 +78,7 @@ namespace flowlens::render::detail {
   X(PFNGLDISPATCHCOMPUTEPROC, DispatchCompute)                           \
   X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)
 
-// The loaded table; `gl.Clear(...)` etc. Throws std::runtime_error naming a missing function.
+// The loaded table; `gl.Clear(...)` etc. Throws RenderError naming a missing function.
 struct GlFunctions {
 #define FLOWLENS_GL_MEMBER(type, name) type name = nullptr;
   FLOWLENS_GL_FUNCTIONS(FLOWLENS_GL_MEMBER)

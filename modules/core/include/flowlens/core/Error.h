@@ -1,22 +1,29 @@
 #pragma once
-// Error types shared by all modules. Messages name the file, series, slice or frame at fault.
+// The project's error types. Every error FlowLens throws on purpose derives from flowlens::Error,
+// so that a caller (the CLI's exit codes, the GUI's error box) tells them from internal failures
+// (any other std::exception). Messages name the file, series, slice, frame or option at fault.
 
 #include <stdexcept>
 #include <string>
 
 namespace flowlens {
 
-// Input that cannot be used as it is (bad DICOM, inconsistent study, bad parameters).
-// The CLI maps it to exit code 1.
-class InputError : public std::runtime_error {
+class Error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-// Thrown from a long operation when its cancellation flag was raised.
-class CancelledError : public std::runtime_error {
+// Input that cannot be used as it is (bad DICOM, inconsistent study, bad parameters).
+// The CLI maps it to exit code 1.
+class InputError : public Error {
  public:
-  CancelledError() : std::runtime_error("cancelled by the user") {}
+  using Error::Error;
+};
+
+// Thrown from a long operation when its cancellation flag was raised.
+class CancelledError : public Error {
+ public:
+  CancelledError() : Error("cancelled by the user") {}
 };
 
 }  // namespace flowlens

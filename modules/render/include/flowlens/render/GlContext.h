@@ -5,14 +5,15 @@
 
 #include <functional>
 #include <memory>
-#include <stdexcept>
 #include <string>
+
+#include "flowlens/core/Error.h"
 
 namespace flowlens::render {
 
 // A context could not be created or lacks what the renderer needs.
-struct RenderError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct RenderError : Error {
+  using Error::Error;
 };
 
 enum class ContextKind { EglSurfaceless, OsMesa };
