@@ -49,7 +49,7 @@ flowlens_add_gtest(peer_tests
 flowlens_add_gtest(cli_tests
   SOURCES integration/CliTest.cpp integration/ProcessPipelineTest.cpp
           integration/SafetyTest.cpp integration/CliDocsTest.cpp integration/EncodingCheckTest.cpp
-  DEPS flowlens_test_support FlowLens::analysis FlowLens::io FlowLens::render
+  DEPS flowlens_test_support FlowLens::analysis FlowLens::io FlowLens::render FlowLens::pipeline
   LABEL integration)
 target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/app/cli)
 target_compile_definitions(cli_tests PRIVATE FLOWLENS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -64,7 +64,7 @@ flowlens_add_gtest(vortex_goal_tests
   DEPS flowlens_vortex_case_score
   LABEL integration)
 flowlens_add_gtest(pipeline_tests
-  SOURCES unit/pipeline/CaseParametersTest.cpp
+  SOURCES unit/pipeline/CaseParametersTest.cpp unit/pipeline/ParameterSchemaTest.cpp
   DEPS FlowLens::pipeline flowlens_test_support)
 flowlens_add_gtest(render_tests
   SOURCES render/RendererTest.cpp render/TransparencyTest.cpp render/RenderTestSupport.cpp

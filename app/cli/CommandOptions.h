@@ -1,10 +1,14 @@
 #pragma once
 // The options each flowlens-cli command accepts: the one list that the parser enforces and that
-// a test compares with the usage text and docs/cli.md.
+// a test compares with the usage text and docs/cli.md. process' parameters come from the
+// parameter schema (pipeline/ParameterSchema.h).
 
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
+
+#include "flowlens/pipeline/ParameterSchema.h"
 
 namespace flowlens::cli {
 
@@ -16,10 +20,13 @@ struct CommandOptions {
 inline const std::map<std::string, CommandOptions>& commandOptions() {
   static const std::set<std::string> importValues = {"venc", "flip", "permute", "study",
                                                      "magnitude-series"};
-  auto with = [](std::set<std::string> base, std::initializer_list<std::string> more) {
-    base.insert(more);
+  auto with = [](std::set<std::string> base, const std::vector<std::string>& more) {
+    base.insert(more.begin(), more.end());
     return base;
   };
+  // process: the options the parameter schema makes, besides the run's own.
+  const auto schemaValues = pipeline::cliValueOptions();
+  const auto schemaFlags = pipeline::cliFlagOptions();
   static const std::map<std::string, CommandOptions> table = {
       {"phantom",
        {{"out", "style", "variant", "shape", "size", "spacing", "frames", "orientation", "tilt-deg",
@@ -29,31 +36,9 @@ inline const std::map<std::string, CommandOptions>& commandOptions() {
       {"info", {importValues, {"json", "quiet", "strict-encoding"}}},
       {"import", {with(importValues, {"out"}), {"quiet", "strict-encoding"}}},
       {"process",
-       {with(importValues, {"out",
-                            "params",
-                            "cache",
-                            "cache-max-gb",
-                            "unwrap",
-                            "eddy-order",
-                            "temporal-weight",
-                            "signal-fraction",
-                            "threshold",
-                            "threshold-parameter",
-                            "filter",
-                            "pod-modes",
-                            "pod-energy",
-                            "gaussian-sigma",
-                            "derivatives",
-                            "derivative-sigma",
-                            "lambda2-level",
-                            "false-alarm-rate",
-                            "seed-fraction",
-                            "extent-fraction",
-                            "rr-interval",
-                            "plane",
-                            "last-stage"}),
-        {"quiet", "no-robust", "no-cache", "no-residual-vorticity", "core-lines",
-         "strict-encoding"}}},
+       {with(with(importValues, {"out", "params", "cache", "cache-max-gb"}), schemaValues),
+        with({"quiet", "no-cache"}, schemaFlags)}},
+      {"parameters", {{}, {"quiet"}}},
       {"render",
        {{"out", "style", "view", "azimuth", "elevation", "zoom", "size", "frame", "criterion",
          "context", "s", "iterations", "lambda-alpha", "lambda-beta", "lambda-gamma", "profile",

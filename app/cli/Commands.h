@@ -12,5 +12,6 @@ int runInfo(const std::vector<std::string>& args);
 int runImport(const std::vector<std::string>& args);
 int runProcess(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
+int runParameters(const std::vector<std::string>& args);
 
 }  // namespace flowlens::cli

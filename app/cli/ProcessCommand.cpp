@@ -10,6 +10,7 @@
 #include "ImportOptionsFromArgs.h"
 #include "ProgressLine.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/pipeline/ParameterSchema.h"
 #include "flowlens/pipeline/ProcessCase.h"
 
 namespace fs = std::filesystem;
@@ -37,68 +38,17 @@ nlohmann::json readParameterFile(const std::string& file) {
   return j;
 }
 
-// The command-line options as changes to the parameter JSON, so that one validation covers both.
+// The command-line options as changes to the parameter JSON, so that one validation covers both;
+// in the schema's order, so that e.g. --eddy-order -1 comes before --no-robust.
 void applyOptions(const CliArgs& args, nlohmann::json& j) {
-  auto& unwrap = j["correction"]["unwrap"];
-  if (args.has("unwrap")) unwrap["method"] = args.text("unwrap", "");
-  if (args.has("temporal-weight")) unwrap["temporal_weight"] = args.number("temporal-weight", 0);
-  if (args.has("signal-fraction")) unwrap["signal_fraction"] = args.number("signal-fraction", 0);
-  if (args.has("eddy-order")) {
-    const int order = args.integer("eddy-order", 1, -1, 3);
-    if (order < 0) {
-      j["correction"]["eddy"] = nullptr;
-    } else {
-      j["correction"]["eddy"]["order"] = order;
+  for (const auto& spec : pipeline::parameterSchema()) {
+    if (spec.cliOption.empty() || !args.has(spec.cliOption)) continue;
+    try {
+      pipeline::applyCliOption(spec.cliOption, args.text(spec.cliOption, ""), j);
+    } catch (const InputError& e) {
+      throw UsageError(e.what());
     }
   }
-  if (args.has("no-robust") && !j["correction"]["eddy"].is_null())
-    j["correction"]["eddy"]["robust"] = false;
-  if (args.has("threshold")) j["segmentation"]["threshold"] = args.text("threshold", "");
-  if (args.has("threshold-parameter"))
-    j["segmentation"]["threshold_parameter"] = args.number("threshold-parameter", 0);
-  if (args.has("filter")) j["filter"]["method"] = args.text("filter", "");
-  if (args.has("pod-modes")) {
-    const std::string rule = args.text("pod-modes", "");
-    if (rule == "noise" || rule == "energy") {
-      j["filter"]["pod_modes"] = rule;
-    } else {
-      j["filter"]["pod_modes"] = "count";
-      j["filter"]["pod_mode_count"] = args.integer("pod-modes", 1);
-    }
-  }
-  if (args.has("pod-energy")) {
-    j["filter"]["pod_modes"] = "energy";
-    j["filter"]["pod_energy_fraction"] = args.number("pod-energy", 0);
-  }
-  if (args.has("gaussian-sigma"))
-    j["filter"]["gaussian_sigma_voxels"] = args.number("gaussian-sigma", 0);
-  if (args.has("derivatives"))
-    j["derivatives"]["method"] = args.text("derivatives", "") == "gaussian" ? "gaussian-derivative"
-                                 : args.text("derivatives", "") == "central"
-                                     ? "central-difference"
-                                     : args.text("derivatives", "");
-  if (args.has("derivative-sigma"))
-    j["derivatives"]["sigma_voxels"] = args.number("derivative-sigma", 0);
-  if (args.has("lambda2-level"))
-    j["vortices"]["lambda2_level_1_per_s2"] = args.number("lambda2-level", 0);
-  if (args.has("seed-fraction")) j["vortices"]["seed_fraction"] = args.number("seed-fraction", 0);
-  if (args.has("extent-fraction"))
-    j["vortices"]["extent_fraction"] = args.number("extent-fraction", 0);
-  if (args.has("false-alarm-rate"))
-    j["vortices"]["false_alarm_rate"] = args.number("false-alarm-rate", 0);
-  if (args.has("no-residual-vorticity")) j["vortices"]["residual_vorticity"] = false;
-  if (args.has("core-lines")) j["vortices"]["core_lines"] = true;
-  if (args.has("strict-encoding")) j["import"]["strict_encoding_check"] = true;
-  if (args.has("rr-interval"))
-    j["quantification"]["rr_interval_ms"] = args.number("rr-interval", 0);
-  if (args.has("plane")) {
-    const auto v = args.numbers("plane", 7);
-    j["quantification"]["planes"] = nlohmann::json::array({{{"name", "plane1"},
-                                                            {"centre_lps_mm", {v[0], v[1], v[2]}},
-                                                            {"normal_lps", {v[3], v[4], v[5]}},
-                                                            {"radius_mm", v[6]}}});
-  }
-  if (args.has("last-stage")) j["last_stage"] = args.text("last-stage", "");
 }
 
 }  // namespace
@@ -158,6 +108,13 @@ int runProcess(const std::vector<std::string>& argv) {
     }
   }
   std::cout << "results: " << out.string() << " (metrics.json, parameters.json)\n";
+  return 0;
+}
+
+int runParameters(const std::vector<std::string>& argv) {
+  const CliArgs args(argv, commandOptions().at("parameters"));
+  if (!args.positional().empty()) throw UsageError("parameters takes no arguments");
+  std::cout << pipeline::parameterTableMarkdown();
   return 0;
 }
 

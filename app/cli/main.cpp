@@ -11,11 +11,13 @@
 #include "CliArgs.h"
 #include "Commands.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/pipeline/ParameterSchema.h"
 #include "flowlens/render/GlContext.h"
 
 namespace {
 
-const char* kUsage = R"(usage: flowlens-cli <command> [options]
+// %PARAMETERS%: process' parameter options, from the parameter schema.
+const char* kUsageTemplate = R"(usage: flowlens-cli <command> [options]
 
 commands:
   phantom --out DIR [--style siemens|ge|philips|enhanced] [--variant usual|NAME]
@@ -38,19 +40,15 @@ commands:
       writes OUT/study.pvd, OUT/frames/frame_NNN.vti (velocity cm/s along LPS, magnitude) and
       OUT/study.json
   process INPUT --out OUT [--quiet] [--params FILE] [--cache DIR | --no-cache] [--cache-max-gb 8]
-          [--unwrap auto|laplacian4d|temporal|none] [--eddy-order -1..3 (1)]
-          [--temporal-weight 2] [--signal-fraction 0.15] [--no-robust]
-          [--threshold above-noise|otsu|fraction-of-max|percentile] [--threshold-parameter 1.4]
-          [--filter none|pod|gaussian] [--pod-modes noise|energy|N] [--pod-energy 0.9]
-          [--gaussian-sigma VOXELS] [--derivatives central|gaussian] [--derivative-sigma 1]
-          [--lambda2-level L (1/s^2)] [--false-alarm-rate 1e-3] [--seed-fraction 0.25]
-          [--extent-fraction 0.1] [--no-residual-vorticity] [--core-lines] [--strict-encoding]
-          [--plane L,P,S,nL,nP,nS,RADIUS (mm)] [--rr-interval MS]
-          [--last-stage correction|segmentation|all] [--venc ...] [--permute ...] [--flip ...]
+          %PARAMETERS%
+          [--venc ...] [--permute ...] [--flip ...]
           [--study UID] [--magnitude-series N]
       INPUT is a DICOM directory or an imported study: correction, segmentation, noise filter,
       lambda2 / residual vorticity, vortex regions and surfaces, kinetic energy, plane flow;
       writes OUT/parameters.json, OUT/metrics.json and the files in docs/outputs.md
+  parameters [--quiet]
+      lists every process parameter: its key in parameters.json, type, unit, default, valid
+      values, the stage it reruns from and its option (docs/parameters.md)
   render INPUT... --out FILE.png [--style smart|constant|angle|normal-variation|blended|phong|gooch]
           [--view anterior|posterior|left|right|superior|inferior] [--azimuth 0] [--elevation 0]
           (degrees) [--zoom 1] [--size 800x600] [--frame N]
@@ -63,11 +61,18 @@ commands:
       confirmed by residual vorticity, unless --criterion says) or .vtp files; writes a PNG
 )";
 
+std::string usage() {
+  std::string text = kUsageTemplate;
+  const std::string mark = "%PARAMETERS%";
+  text.replace(text.find(mark), mark.size(), flowlens::pipeline::cliUsage(10, 98));
+  return text;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
-    std::cout << kUsage;
+    std::cout << usage();
     return argc < 2 ? 2 : 0;
   }
   const std::string command = argv[1];
@@ -78,9 +83,10 @@ int main(int argc, char** argv) {
     if (command == "import") return flowlens::cli::runImport(args);
     if (command == "process") return flowlens::cli::runProcess(args);
     if (command == "render") return flowlens::cli::runRender(args);
+    if (command == "parameters") return flowlens::cli::runParameters(args);
     throw flowlens::cli::UsageError("unknown command '" + command + "'");
   } catch (const flowlens::cli::UsageError& e) {
-    std::cerr << "flowlens-cli: " << e.what() << "\n\n" << kUsage;
+    std::cerr << "flowlens-cli: " << e.what() << "\n\n" << usage();
     return 2;
   } catch (const flowlens::InputError& e) {
     std::cerr << "flowlens-cli: error: " << e.what() << "\n";

@@ -1,5 +1,5 @@
 flowlens_add_module(pipeline
-  SOURCES src/CaseParameters.cpp src/StageCache.cpp src/CsvTable.cpp src/CachedStage.cpp
+  SOURCES src/CaseParameters.cpp src/ParameterSchema.cpp src/StageCache.cpp src/CsvTable.cpp src/CachedStage.cpp
           src/CorrectionStage.cpp src/SegmentationStage.cpp src/FlowFilter.cpp src/MaskedField.cpp
           src/VortexDetection.cpp src/VesselBox.cpp src/AnalysisStage.cpp src/ProcessCase.cpp
   PUBLIC_DEPS core dicom preprocess segment analysis nlohmann_json::nlohmann_json

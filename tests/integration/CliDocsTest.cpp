@@ -83,3 +83,16 @@ TEST(CliDocs, DocsAndUsageListExactlyTheAcceptedOptions) {
   EXPECT_EQ(sections.size(), flowlens::cli::commandOptions().size() + 1)
       << "docs/cli.md documents a command the CLI does not have";
 }
+
+TEST(CliDocs, ParametersDocIsTheSchemasTable) {
+  std::string table;
+  ASSERT_EQ(flowlens::test::runCli("parameters", &table), 0);
+  std::ifstream in(std::string(FLOWLENS_SOURCE_DIR) + "/docs/parameters.md");
+  std::stringstream doc;
+  doc << in.rdbuf();
+  const std::string text = doc.str();
+  ASSERT_GE(text.size(), table.size());
+  EXPECT_EQ(text.substr(text.size() - table.size()), table)
+      << "docs/parameters.md must end with the output of `flowlens-cli parameters`";
+  EXPECT_NE(table.find("`vortices.false_alarm_rate`"), std::string::npos);
+}

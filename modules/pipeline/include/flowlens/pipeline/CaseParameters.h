@@ -1,6 +1,8 @@
 #pragma once
 // Every parameter of a `process` run, with its default, and its JSON form (parameters.json). The
-// JSON is written next to the results, and a run can be repeated from it (--params).
+// JSON is written next to the results, and a run can be repeated from it (--params). Keys,
+// units, ranges and help are in the parameter schema (ParameterSchema.h), which the JSON form
+// and the command line are made from.
 
 #include <nlohmann/json.hpp>
 #include <optional>
