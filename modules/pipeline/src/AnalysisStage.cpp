@@ -73,25 +73,31 @@ void writeVortexSurfaces(const FlowSeries& s, const CriterionResult& c, const fs
   io::writePvd(out / ("vortices_" + c.name + ".pvd"), entries);
 }
 
-// vortices/core_lines_frame_NNN.vtp and their .pvd; returns the line count and length per frame.
-nlohmann::json writeCoreLines(const FlowSeries& s, const std::vector<PolylineSet>& lines,
-                              const fs::path& out) {
+// vortices/core_lines_frame_NNN.vtp and their .pvd.
+void writeCoreLines(const FlowSeries& s, const std::vector<PolylineSet>& lines,
+                    const fs::path& out) {
   fs::create_directories(out / "vortices");
   std::vector<io::PvdEntry> entries;
-  std::vector<std::size_t> count;
-  std::vector<double> length;
   for (std::size_t f = 0; f < lines.size(); ++f) {
     const std::string file = frameFile("vortices", "core_lines", f, "vtp");
     io::writePolylinesVtp(out / file, lines[f]);
     entries.push_back({s.triggerTimesMs[f], file});
-    double mm = 0.0;
-    for (const auto& line : lines[f].lines)
-      for (std::size_t k = 1; k < line.size(); ++k)
-        mm += (lines[f].pointsLps[line[k]] - lines[f].pointsLps[line[k - 1]]).norm();
-    count.push_back(lines[f].lines.size());
-    length.push_back(mm);
   }
   io::writePvd(out / "vortices_core_lines.pvd", entries);
+}
+
+// The line count and length per frame.
+nlohmann::json coreLinesSummary(const std::vector<PolylineSet>& lines) {
+  std::vector<std::size_t> count;
+  std::vector<double> length;
+  for (const auto& frame : lines) {
+    double mm = 0.0;
+    for (const auto& line : frame.lines)
+      for (std::size_t k = 1; k < line.size(); ++k)
+        mm += (frame.pointsLps[line[k]] - frame.pointsLps[line[k - 1]]).norm();
+    count.push_back(frame.lines.size());
+    length.push_back(mm);
+  }
   return {{"method", "parallel vectors, v parallel to J v where J has complex eigenvalues"},
           {"lines_per_frame", count},
           {"length_mm_per_frame", length}};
@@ -153,55 +159,76 @@ double rrIntervalMs(const FlowSeries& s, const QuantificationParameters& q) {
 
 }  // namespace
 
-nlohmann::json analysisStage(FlowSeries series, const std::vector<std::uint8_t>& vessel,
-                             const CaseParameters& p, const fs::path& out,
-                             const Progress& progress) {
-  nlohmann::json metrics;
-  // Flow metrics and plane flow on the corrected (unfiltered) velocity, before the filter
-  // overwrites it: the filter is for the derivatives, and flow and energy should not depend on
-  // it.
-  const auto flow = analysis::flowMetricsPerFrame(series, &vessel);
-  const double rr = rrIntervalMs(series, p.quantification);
-  std::vector<analysis::FlowThroughPlane> planes;
-  nlohmann::json planesJson = nlohmann::json::array();
+AnalysisResult computeAnalysis(const std::shared_ptr<const FlowSeries>& corrected,
+                               const std::vector<std::uint8_t>& vessel, const CaseParameters& p,
+                               const Progress& progress) {
+  AnalysisResult r;
+  const FlowSeries& series = *corrected;
+  r.flow = analysis::flowMetricsPerFrame(series, &vessel);
+  r.rrIntervalMs = rrIntervalMs(series, p.quantification);
   for (const auto& plane : p.quantification.planes) {
     analysis::MeasurementPlane m{plane.centreLpsMm, plane.normalLps, plane.radiusMm, &vessel};
-    planes.push_back(analysis::flowThroughPlane(series, m, rr));
-    planesJson.push_back({{"name", plane.name},
-                          {"stroke_volume_ml", planes.back().strokeVolumeMl},
-                          {"forward_volume_ml", planes.back().forwardVolumeMl},
-                          {"backward_volume_ml", planes.back().backwardVolumeMl},
-                          {"regurgitant_fraction", planes.back().regurgitantFraction},
-                          {"peak_flow_rate_ml_per_s", planes.back().peakFlowRateMlS},
-                          {"flow_rate_ml_per_s", planes.back().flowRateMlS}});
+    r.planeFlow.push_back(analysis::flowThroughPlane(series, m, r.rrIntervalMs));
   }
-
-  VelocityNoise noise;
-  noise.measuredCmS = vesselVelocityNoiseCmS(series, vessel);
-  noise.floorCmS = series.phaseQuantisationStepCmS() / std::sqrt(12.0);
-  const auto filter =
-      filterFlow(series, vessel, noise.measuredCmS, p.filter, progress);  // in place
-  const FlowSeries& filtered = series;
-  noise.fraction = filter.noiseFraction;
-  noise.smoothingSigmaVoxels = filter.smoothingSigmaVoxels;
-  metrics["filter"] = filter.report;
-  metrics["velocity_noise"] = {{"measured_cm_per_s", noise.measuredCmS},
-                               {"floor_cm_per_s", noise.floorCmS},
-                               {"left_by_filter_fraction", noise.fraction},
-                               {"in_filtered_data_cm_per_s", noise.inDataCmS()}};
-  if (filter.pod) writeSpectrum(*filter.pod, filter.modesKept, out / "pod_spectrum.csv");
-
-  const auto detection = detectVortices(filtered, vessel, noise, p, progress);
-  const auto& criteria = detection.criteria;
-  if (!detection.coreLines.empty())
-    metrics["vortices"]["core_lines"] = writeCoreLines(filtered, detection.coreLines, out);
-  for (const auto& c : criteria) {
-    metrics["vortices"][c.name] = c.summary();
-    writeVortexSurfaces(filtered, c, out, progress);
+  r.noise.measuredCmS = vesselVelocityNoiseCmS(series, vessel);
+  r.noise.floorCmS = series.phaseQuantisationStepCmS() / std::sqrt(12.0);
+  if (p.filter.method == FilterMethod::None) {
+    r.filtered = corrected;  // no copy of the study
+    r.filter = noFilter(series.frameCount());
+  } else {
+    auto filtered = std::make_shared<FlowSeries>(series);
+    r.filter = filterFlow(*filtered, vessel, r.noise.measuredCmS, p.filter, progress);
+    r.filtered = std::move(filtered);
   }
+  r.noise.fraction = r.filter.noiseFraction;
+  r.noise.smoothingSigmaVoxels = r.filter.smoothingSigmaVoxels;
+  r.vortices = detectVortices(*r.filtered, vessel, r.noise, p, progress);
+  return r;
+}
+
+nlohmann::json analysisMetrics(const AnalysisResult& r, const CaseParameters& p) {
+  nlohmann::json metrics;
+  metrics["filter"] = r.filter.report;
+  metrics["velocity_noise"] = {{"measured_cm_per_s", r.noise.measuredCmS},
+                               {"floor_cm_per_s", r.noise.floorCmS},
+                               {"left_by_filter_fraction", r.noise.fraction},
+                               {"in_filtered_data_cm_per_s", r.noise.inDataCmS()}};
+  if (!r.vortices.coreLines.empty())
+    metrics["vortices"]["core_lines"] = coreLinesSummary(r.vortices.coreLines);
+  for (const auto& c : r.vortices.criteria) metrics["vortices"][c.name] = c.summary();
   // The criterion the defaults are chosen for and that views show first: lambda2, its regions
   // confirmed by residual vorticity when that is computed (docs/methods/vortex-regions.md).
-  metrics["vortices"]["primary_criterion"] = criteria.front().name;
+  metrics["vortices"]["primary_criterion"] = r.vortices.criteria.front().name;
+  nlohmann::json planesJson = nlohmann::json::array();
+  for (std::size_t i = 0; i < r.planeFlow.size(); ++i) {
+    const auto& flow = r.planeFlow[i];
+    planesJson.push_back({{"name", p.quantification.planes[i].name},
+                          {"stroke_volume_ml", flow.strokeVolumeMl},
+                          {"forward_volume_ml", flow.forwardVolumeMl},
+                          {"backward_volume_ml", flow.backwardVolumeMl},
+                          {"regurgitant_fraction", flow.regurgitantFraction},
+                          {"peak_flow_rate_ml_per_s", flow.peakFlowRateMlS},
+                          {"flow_rate_ml_per_s", flow.flowRateMlS}});
+  }
+  std::vector<double> energy, peak;
+  for (const auto& f : r.flow) {
+    energy.push_back(f.kineticEnergyMilliJ);
+    peak.push_back(f.peakSpeedCmS);
+  }
+  metrics["flow"] = {{"kinetic_energy_mJ_per_frame", energy},
+                     {"peak_speed_cm_per_s_per_frame", peak},
+                     {"rr_interval_ms", r.rrIntervalMs},
+                     {"planes", planesJson}};
+  return metrics;
+}
+
+void writeAnalysisFiles(const AnalysisResult& r, const CaseParameters& p, const fs::path& out,
+                        const Progress& progress) {
+  const FlowSeries& filtered = *r.filtered;
+  const auto& criteria = r.vortices.criteria;
+  if (r.filter.pod) writeSpectrum(*r.filter.pod, r.filter.modesKept, out / "pod_spectrum.csv");
+  if (!r.vortices.coreLines.empty()) writeCoreLines(filtered, r.vortices.coreLines, out);
+  for (const auto& c : criteria) writeVortexSurfaces(filtered, c, out, progress);
   writeRegionTable(filtered, criteria, out / "vortex_regions.csv");
 
   io::writeFrameCollection(
@@ -218,7 +245,7 @@ nlohmann::json analysisStage(FlowSeries series, const std::vector<std::uint8_t>&
           arrays.push_back({c.name + "_vortex", {}, *regions, {}, regions});
         }
         const std::pair<const char*, const MaskedField*> others[] = {
-            {"q", &detection.q}, {"vorticity_magnitude", &detection.vorticityMagnitude}};
+            {"q", &r.vortices.q}, {"vorticity_magnitude", &r.vortices.vorticityMagnitude}};
         for (const auto& [name, field] : others) {
           auto dense = std::make_shared<const FloatVolume>(field->dense(f));
           arrays.push_back({name, {*dense}, {}, {}, dense});
@@ -241,30 +268,22 @@ nlohmann::json analysisStage(FlowSeries series, const std::vector<std::uint8_t>&
   for (const auto& plane : p.quantification.planes)
     header.push_back(plane.name + "_flow_rate_ml_per_s");
   CsvTable curves(header);
-  std::vector<double> energy, peak;
   for (std::size_t f = 0; f < filtered.frameCount(); ++f) {
     curves.newRow();
     curves.add(static_cast<long long>(f));
     curves.add(filtered.triggerTimesMs[f]);
-    curves.add(flow[f].kineticEnergyMilliJ);
-    curves.add(flow[f].peakSpeedCmS);
-    curves.add(flow[f].speedPercentile99CmS);
-    curves.add(flow[f].meanSpeedCmS);
-    curves.add(filter.changePerFrameCmS[f]);
+    curves.add(r.flow[f].kineticEnergyMilliJ);
+    curves.add(r.flow[f].peakSpeedCmS);
+    curves.add(r.flow[f].speedPercentile99CmS);
+    curves.add(r.flow[f].meanSpeedCmS);
+    curves.add(r.filter.changePerFrameCmS[f]);
     for (const auto& c : criteria) {
       curves.add(c.regions[f].vortexVolumeMl);
       curves.add(static_cast<long long>(c.regions[f].regions.size()));
     }
-    for (const auto& plane : planes) curves.add(plane.flowRateMlS[f]);
-    energy.push_back(flow[f].kineticEnergyMilliJ);
-    peak.push_back(flow[f].peakSpeedCmS);
+    for (const auto& plane : r.planeFlow) curves.add(plane.flowRateMlS[f]);
   }
   curves.write(out / "curves.csv");
-  metrics["flow"] = {{"kinetic_energy_mJ_per_frame", energy},
-                     {"peak_speed_cm_per_s_per_frame", peak},
-                     {"rr_interval_ms", rr},
-                     {"planes", planesJson}};
-  return metrics;
 }
 
 }  // namespace flowlens::pipeline::detail

@@ -18,25 +18,6 @@ using nlohmann::json;
 constexpr const char* kFormat = "FlowLens process parameters";
 constexpr int kVersion = 1;
 
-bool isWithin(const std::string& key, const std::string& group) {
-  return key.size() > group.size() && key.compare(0, group.size(), group) == 0 &&
-         key[group.size()] == '.';
-}
-
-// The Group holding this parameter, if any (e.g. correction.eddy for correction.eddy.order).
-const ParameterSpec* groupOf(const ParameterSpec& spec) {
-  const ParameterSpec* group = nullptr;
-  for (const auto& s : parameterSchema())
-    if (s.kind == ParameterKind::Group && isWithin(spec.key, s.key)) group = &s;
-  return group;
-}
-
-// A parameter whose Group is switched off (null) has no value.
-bool switchedOff(const ParameterSpec& spec, const CaseParameters& p) {
-  const ParameterSpec* group = groupOf(spec);
-  return group && group->get(p).is_null();
-}
-
 [[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& why) {
   throw InputError(source + ": parameter '" + key + "' " + why);
 }
@@ -52,7 +33,7 @@ void checkKnownKeys(const json& object, const std::string& prefix, const std::st
         isParameter = true;
         isGroup = s.kind == ParameterKind::Group;
       }
-      if (isWithin(s.key, key)) leadsToOne = true;
+      if (isWithinGroup(s.key, key)) leadsToOne = true;
     }
     if (isParameter && !(isGroup && value.is_object())) continue;
     if (!isParameter && !leadsToOne) fail(source, key, "is not a known parameter");
@@ -107,7 +88,7 @@ FilterMethod parseFilterMethod(const std::string& name) {
 nlohmann::json toJson(const CaseParameters& p) {
   json j = {{"format", kFormat}, {"version", kVersion}};
   for (const auto& s : parameterSchema()) {
-    if (switchedOff(s, p)) continue;
+    if (!hasValue(s, p)) continue;
     const json value = s.get(p);
     if (s.kind == ParameterKind::Group && !value.is_null()) continue;  // its members fill it
     j[pointerOf(s.key)] = value;
@@ -132,7 +113,7 @@ CaseParameters parametersFromJson(const nlohmann::json& j, const std::string& so
   CaseParameters p;
   for (const auto& s : parameterSchema()) {
     const auto pointer = pointerOf(s.key);
-    if (switchedOff(s, p) || !j.contains(pointer)) continue;
+    if (!hasValue(s, p) || !j.contains(pointer)) continue;
     const json& v = j.at(pointer);
     if (v.is_null() && s.nullMeaning.empty()) continue;  // null: the default
     if (!v.is_null()) {
@@ -159,7 +140,7 @@ CaseParameters parametersFromJson(const nlohmann::json& j, const std::string& so
     }
   }
   for (const auto& s : parameterSchema()) {
-    if (!s.check || switchedOff(s, p)) continue;
+    if (!s.check || !hasValue(s, p)) continue;
     const std::string problem = s.check(p);
     if (!problem.empty()) fail(source, s.key, problem);
   }

@@ -1,4 +1,3 @@
-#include <chrono>
 #include <fstream>
 
 #include "Stages.h"
@@ -94,43 +93,45 @@ void writeStaticMask(const fs::path& file, const FlowSeries& series,
 
 }  // namespace
 
-CorrectedStudy correctionStage(const fs::path& input, const CaseParameters& p,
-                               const StageCache& cache, const fs::path& out,
-                               const Progress& progress) {
-  const std::string key = stageKey("correction", inputFingerprint(input),
-                                   {sectionJson(p, "import"), sectionJson(p, "correction")});
-  CorrectedStudy result;
-  bool computed = false;
-  result.run = cachedStage(
-      "correction", key, cache, out,
-      {"study.pvd", "study.json", "frames", "correction.json", "static_mask.vti"}, [&] {
-        computed = true;
-        FlowSeries series = loadInput(input, p.import, progress);
-        const auto report = preprocess::correctStudy(series, p.correction, progress);
-        series.provenance.notes.push_back(
-            "corrected: unwrap " + preprocess::methodName(p.correction.unwrap.method) +
-            (report.eddy ? ", eddy currents order " + std::to_string(report.eddy->order)
-                         : ", no eddy-current correction"));
-        io::ExportExtras extras;
-        extras.frameArrays = [&](std::size_t f) {
-          const auto& n = report.unwrap.wrapCount[f];
-          return std::vector<io::VolumeArray>{{"wrap_count", {}, {}, {n[0], n[1], n[2]}}};
-        };
-        io::writeStudyFiles(series, out, progress, extras);
-        if (report.eddy) writeStaticMask(out / "static_mask.vti", series, *report.eddy);
-        result.report = correctionReport(p, report, series);
-        writeTextFileAtomically(out / "correction.json", result.report.dump(2) + "\n");
-        result.series = std::move(series);
-      });
-  if (!computed) {
-    const auto start = std::chrono::steady_clock::now();
-    result.series = io::importExportedStudy(out);
-    std::ifstream report(out / "correction.json");
-    result.report = nlohmann::json::parse(report);
-    result.series.provenance.source = result.report.value("input", std::string());
-    result.run.seconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
+const std::vector<std::string> kCorrectionFiles = {"study.pvd", "study.json", "frames",
+                                                   "correction.json", "static_mask.vti"};
+
+CorrectionResult computeCorrection(const fs::path& input, const CaseParameters& p,
+                                   const Progress& progress) {
+  FlowSeries series = loadInput(input, p.import, progress);
+  auto report = preprocess::correctStudy(series, p.correction, progress);
+  series.provenance.notes.push_back(
+      "corrected: unwrap " + preprocess::methodName(p.correction.unwrap.method) +
+      (report.eddy ? ", eddy currents order " + std::to_string(report.eddy->order)
+                   : ", no eddy-current correction"));
+  CorrectionResult result;
+  result.reportJson = correctionReport(p, report, series);
+  result.report = std::move(report);
+  result.series = std::make_shared<const FlowSeries>(std::move(series));
+  return result;
+}
+
+void writeCorrectionFiles(const CorrectionResult& result, const fs::path& dir,
+                          const Progress& progress) {
+  if (!result.report) throw std::logic_error("writeCorrectionFiles: the result was not computed");
+  const auto& report = *result.report;
+  io::ExportExtras extras;
+  extras.frameArrays = [&](std::size_t f) {
+    const auto& n = report.unwrap.wrapCount[f];
+    return std::vector<io::VolumeArray>{{"wrap_count", {}, {}, {n[0], n[1], n[2]}}};
+  };
+  io::writeStudyFiles(*result.series, dir, progress, extras);
+  if (report.eddy) writeStaticMask(dir / "static_mask.vti", *result.series, *report.eddy);
+  writeTextFileAtomically(dir / "correction.json", result.reportJson.dump(2) + "\n");
+}
+
+CorrectionResult loadCorrection(const fs::path& entry) {
+  CorrectionResult result;
+  FlowSeries series = io::importExportedStudy(entry);
+  std::ifstream report(entry / "correction.json");
+  result.reportJson = nlohmann::json::parse(report);
+  series.provenance.source = result.reportJson.value("input", std::string());
+  result.series = std::make_shared<const FlowSeries>(std::move(series));
   return result;
 }
 

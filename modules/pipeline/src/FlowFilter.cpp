@@ -21,15 +21,19 @@ double vesselVelocityNoiseCmS(const FlowSeries& s, const std::vector<std::uint8_
   return preprocess::velocityNoiseCmS(s, stats.noiseSigma, *middle);
 }
 
+FilterOutcome noFilter(std::size_t frames) {
+  FilterOutcome out;
+  out.report = {{"method", filterMethodName(FilterMethod::None)}};
+  out.changePerFrameCmS.assign(frames, 0.0);
+  return out;
+}
+
 FilterOutcome filterFlow(FlowSeries& s, const std::vector<std::uint8_t>& vessel, double sigma,
                          const FilterParameters& f, const Progress& progress) {
+  if (f.method == FilterMethod::None) return noFilter(s.frameCount());
   FilterOutcome out;
   out.report = {{"method", filterMethodName(f.method)}};
   progress.report("filtering", 0.0);
-  if (f.method == FilterMethod::None) {
-    out.changePerFrameCmS.assign(s.frameCount(), 0.0);
-    return out;
-  }
   const bool needPod = f.method == FilterMethod::Pod || !f.gaussianSigmaVoxels;
   if (needPod) {
     analysis::PodOptions options;

@@ -1,6 +1,6 @@
-#include "MaskedField.h"
+#include "flowlens/pipeline/MaskedField.h"
 
-namespace flowlens::pipeline::detail {
+namespace flowlens::pipeline {
 
 MaskedField::MaskedField(const std::vector<std::uint8_t>& mask) : gridVoxels_(mask.size()) {
   auto voxels = std::make_shared<std::vector<std::size_t>>();
@@ -28,4 +28,4 @@ std::vector<std::uint8_t> MaskedField::atVoxels(const std::vector<std::uint8_t>&
   return out;
 }
 
-}  // namespace flowlens::pipeline::detail
+}  // namespace flowlens::pipeline

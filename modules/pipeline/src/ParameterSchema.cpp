@@ -635,6 +635,17 @@ const std::vector<ParameterSpec>& parameterSchema() {
   return schema;
 }
 
+bool isWithinGroup(const std::string& key, const std::string& group) {
+  return key.size() > group.size() && key.compare(0, group.size(), group) == 0 &&
+         key[group.size()] == '.';
+}
+
+bool hasValue(const ParameterSpec& spec, const CaseParameters& p) {
+  for (const auto& s : parameterSchema())
+    if (s.kind == Kind::Group && isWithinGroup(spec.key, s.key) && s.get(p).is_null()) return false;
+  return true;
+}
+
 const ParameterSpec& parameterSpec(const std::string& key) {
   for (const auto& s : parameterSchema())
     if (s.key == key) return s;

@@ -1,64 +1,48 @@
 #pragma once
-// Internal: the stages of a `process` run. Each writes its result files into the (staged) output
-// directory; the cached stages take them from the stage cache when their key matches.
+// Internal: the stages of a case, each computed in memory (StageResults.h), written as the case
+// files into a directory (the export, and a stage cache entry), and read back from a cache
+// entry.
 
 #include <filesystem>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "flowlens/core/FlowSeries.h"
 #include "flowlens/core/Progress.h"
 #include "flowlens/pipeline/CaseParameters.h"
-#include "flowlens/pipeline/StageCache.h"
+#include "flowlens/pipeline/StageResults.h"
 
 namespace flowlens::pipeline::detail {
 
-struct StageRun {
-  std::string key;
-  bool fromCache = false;
-  double seconds = 0.0;
-  bool cacheStoreFailed = false;
-  std::string cacheWarning;  // a damaged cache entry was discarded
-};
+// Import (a DICOM directory or an exported study) and correction.
+CorrectionResult computeCorrection(const std::filesystem::path& input, const CaseParameters& p,
+                                   const Progress& progress);
+// study.pvd, study.json, frames/ (velocity, magnitude, wrap_count), correction.json,
+// static_mask.vti (with an eddy fit). Needs `report` (a computed result).
+void writeCorrectionFiles(const CorrectionResult& result, const std::filesystem::path& dir,
+                          const Progress& progress);
+CorrectionResult loadCorrection(const std::filesystem::path& entry);
+extern const std::vector<std::string> kCorrectionFiles;
 
-struct CorrectedStudy {
-  FlowSeries series;
-  nlohmann::json report;  // correction.json
-  StageRun run;
-};
+// PCMRA segmentation, the vessels and the vessel surface.
+SegmentationResult computeSegmentation(const FlowSeries& corrected, const CaseParameters& p,
+                                       const Progress& progress);
+// segmentation.vti (pcmra, vessel_mask, vessel_label), vessel_surface.vtp, segmentation.json.
+void writeSegmentationFiles(const SegmentationResult& result, const VolumeGeometry& grid,
+                            const std::filesystem::path& dir);
+SegmentationResult loadSegmentation(const std::filesystem::path& entry, const VolumeGeometry& grid);
+extern const std::vector<std::string> kSegmentationFiles;
 
-// Import (DICOM directory or exported study) and correction. Files: study.pvd, study.json,
-// frames/ (velocity, magnitude, wrap_count), correction.json, static_mask.vti (with eddy).
-CorrectedStudy correctionStage(const std::filesystem::path& input, const CaseParameters& p,
-                               const StageCache& cache, const std::filesystem::path& out,
+// Filter, derivatives, vortex regions, flow quantification. Not cached: it is the stage whose
+// parameters change most. `corrected` is shared with the result when no filter runs.
+AnalysisResult computeAnalysis(const std::shared_ptr<const FlowSeries>& corrected,
+                               const std::vector<std::uint8_t>& vessel, const CaseParameters& p,
                                const Progress& progress);
-
-struct VesselResult {
-  std::vector<std::uint8_t> mask;
-  nlohmann::json report;  // segmentation.json
-  StageRun run;
-};
-
-// PCMRA segmentation and the vessel surface. Files: segmentation.vti (pcmra, vessel_mask),
-// vessel_surface.vtp, segmentation.json.
-VesselResult segmentationStage(const FlowSeries& corrected, const std::string& correctionKey,
-                               const CaseParameters& p, const StageCache& cache,
-                               const std::filesystem::path& out, const Progress& progress);
-
-// Filtering, derivatives, vortex regions and surfaces, quantification. Not cached (it is the
-// stage whose parameters change most). Files: analysis.pvd + analysis/, vortices_*.pvd +
-// vortices/, pod_spectrum.csv, curves.csv, vortex_regions.csv. Returns its part of
-// metrics.json. Takes the corrected series by value (move it in): the filter works in place.
-nlohmann::json analysisStage(FlowSeries series, const std::vector<std::uint8_t>& vessel,
-                             const CaseParameters& p, const std::filesystem::path& out,
-                             const Progress& progress);
-
-// Runs `compute` into `out` unless the cache has the entry, in which case its files are copied;
-// stores a computed result. `files` lists what the stage writes (missing ones are skipped).
-StageRun cachedStage(const std::string& stage, const std::string& key, const StageCache& cache,
-                     const std::filesystem::path& out, const std::vector<std::string>& files,
-                     const std::function<void()>& compute);
+// analysis.pvd + analysis/, vortices_*.pvd + vortices/, pod_spectrum.csv, curves.csv,
+// vortex_regions.csv.
+void writeAnalysisFiles(const AnalysisResult& result, const CaseParameters& p,
+                        const std::filesystem::path& dir, const Progress& progress);
+// The analysis' part of metrics.json.
+nlohmann::json analysisMetrics(const AnalysisResult& result, const CaseParameters& p);
 
 }  // namespace flowlens::pipeline::detail

@@ -103,34 +103,6 @@ void findRegions(CriterionResult& c, const VolumeGeometry& g,
 
 }  // namespace
 
-nlohmann::json CriterionResult::summary() const {
-  nlohmann::json tracksJson = nlohmann::json::array();
-  for (const auto& t : tracks) {
-    tracksJson.push_back({{"track", t.track},
-                          {"frames", t.frames},
-                          {"persistence_fraction", static_cast<double>(t.frames.size()) /
-                                                       static_cast<double>(field.frameCount())},
-                          {"max_volume_ml", t.maxVolumeMl}});
-  }
-  std::vector<double> volume;
-  std::vector<std::size_t> count;
-  for (const auto& r : regions) {
-    volume.push_back(r.vortexVolumeMl);
-    count.push_back(r.regions.size());
-  }
-  return {{"unit", unit},
-          {"vortex_side", side == analysis::VortexSide::Below ? "below level" : "above level"},
-          {"noise_level", noiseLevel},
-          {"strongest_past_noise", strongest},
-          {"level", level},
-          {"seed_level", seedLevel},
-          {"confirmed_by", confirmedBy.empty() ? nlohmann::json() : nlohmann::json(confirmedBy)},
-          {"level_rule", levelRule},
-          {"vortex_volume_ml_per_frame", volume},
-          {"regions_per_frame", count},
-          {"tracks", tracksJson}};
-}
-
 VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8_t>& vessel,
                                const VelocityNoise& noise, const CaseParameters& p,
                                const Progress& progress) {
@@ -211,3 +183,35 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
 }
 
 }  // namespace flowlens::pipeline::detail
+
+namespace flowlens::pipeline {
+
+nlohmann::json CriterionResult::summary() const {
+  nlohmann::json tracksJson = nlohmann::json::array();
+  for (const auto& t : tracks) {
+    tracksJson.push_back({{"track", t.track},
+                          {"frames", t.frames},
+                          {"persistence_fraction", static_cast<double>(t.frames.size()) /
+                                                       static_cast<double>(field.frameCount())},
+                          {"max_volume_ml", t.maxVolumeMl}});
+  }
+  std::vector<double> volume;
+  std::vector<std::size_t> count;
+  for (const auto& r : regions) {
+    volume.push_back(r.vortexVolumeMl);
+    count.push_back(r.regions.size());
+  }
+  return {{"unit", unit},
+          {"vortex_side", side == analysis::VortexSide::Below ? "below level" : "above level"},
+          {"noise_level", noiseLevel},
+          {"strongest_past_noise", strongest},
+          {"level", level},
+          {"seed_level", seedLevel},
+          {"confirmed_by", confirmedBy.empty() ? nlohmann::json() : nlohmann::json(confirmedBy)},
+          {"level_rule", levelRule},
+          {"vortex_volume_ml_per_frame", volume},
+          {"regions_per_frame", count},
+          {"tracks", tracksJson}};
+}
+
+}  // namespace flowlens::pipeline

@@ -44,14 +44,19 @@ TEST(ParameterSchema, KeysAreUniqueAndDefaultsAreValid) {
   const CaseParameters defaults;
   for (const auto& s : parameterSchema()) {
     EXPECT_TRUE(keys.insert(s.key).second) << s.key << " twice";
-    if (!s.cliOption.empty()) EXPECT_TRUE(options.insert(s.cliOption).second) << s.cliOption;
+    if (!s.cliOption.empty()) {
+      EXPECT_TRUE(options.insert(s.cliOption).second) << s.cliOption;
+    }
     EXPECT_FALSE(s.help.empty()) << s.key;
     const json v = s.get(defaults);
-    if (s.range && !v.is_null()) EXPECT_TRUE(s.range->contains(v.get<double>())) << s.key;
-    if (s.kind == ParameterKind::Choice)
+    if (s.range && !v.is_null()) {
+      EXPECT_TRUE(s.range->contains(v.get<double>())) << s.key;
+    }
+    if (s.kind == ParameterKind::Choice) {
       EXPECT_NE(std::find(s.choices.begin(), s.choices.end(), v.get<std::string>()),
                 s.choices.end())
           << s.key;
+    }
   }
   EXPECT_EQ(errorWith("filter.method", "none"), "");
 }

@@ -66,6 +66,11 @@ const std::vector<ParameterSpec>& parameterSchema();
 // The parameter with that key; throws std::logic_error when there is none.
 const ParameterSpec& parameterSpec(const std::string& key);
 
+// Whether `key` lies within the object `group` ("a.b.c" within "a.b" or "a").
+bool isWithinGroup(const std::string& key, const std::string& group);
+// False for a member of a Group that is switched off (null) in `p`: it has no value then.
+bool hasValue(const ParameterSpec& spec, const CaseParameters& p);
+
 // The JSON pointer of a key: "vortices.seed_fraction" -> /vortices/seed_fraction.
 nlohmann::json::json_pointer pointerOf(const std::string& key);
 

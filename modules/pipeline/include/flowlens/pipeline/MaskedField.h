@@ -1,5 +1,5 @@
 #pragma once
-// Internal: a scalar field per frame that is 0 outside a mask, stored at the mask's voxels only.
+// A scalar field per frame that is 0 outside a mask, stored at the mask's voxels only.
 // A vortex criterion lives in the vessel, a few per cent of the field of view: dense, the two
 // criteria would cost half as much memory as the study's velocity.
 
@@ -9,7 +9,7 @@
 
 #include "flowlens/core/VoxelArray.h"
 
-namespace flowlens::pipeline::detail {
+namespace flowlens::pipeline {
 
 class MaskedField {
  public:
@@ -32,4 +32,4 @@ class MaskedField {
   std::vector<FloatVolume> values_;
 };
 
-}  // namespace flowlens::pipeline::detail
+}  // namespace flowlens::pipeline

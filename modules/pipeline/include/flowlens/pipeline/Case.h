@@ -1,0 +1,66 @@
+#pragma once
+// One case in memory: an input study, its parameters, and the typed result of each stage
+// (StageResults.h). run() brings the stages up to date with the parameters: a stage runs again
+// only when its parameters, its input or an earlier stage changed, and takes its result from the
+// stage cache when the cache has it. The CLI's `process` is a Case run and exported
+// (CaseExport.h); the workstation keeps one Case and reruns it as parameters change.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "flowlens/core/Progress.h"
+#include "flowlens/pipeline/CaseParameters.h"
+#include "flowlens/pipeline/ParameterSchema.h"
+#include "flowlens/pipeline/StageCache.h"
+#include "flowlens/pipeline/StageResults.h"
+
+namespace flowlens::pipeline {
+
+// The stage cache's key of each stage: a hash of the input's fingerprint (inputFingerprint) and
+// of the parameters of the stage and of every stage before it (each parameter's stage: the
+// parameter schema).
+struct StageKeys {
+  std::string correction, segmentation, analysis;
+};
+StageKeys stageKeys(const std::string& inputFingerprint, const CaseParameters& parameters);
+
+class Case {
+ public:
+  // `input`: a DICOM directory or a study exported by `import` / `process`.
+  explicit Case(std::filesystem::path input, CaseParameters parameters = {});
+
+  const std::filesystem::path& input() const { return input_; }
+  const CaseParameters& parameters() const { return parameters_; }
+  // Stages whose result no longer matches become out of date; results stay readable until a
+  // run replaces them.
+  void setParameters(CaseParameters parameters) { parameters_ = std::move(parameters); }
+
+  // Runs every stage up to parameters().lastStage that is out of date, in order. Throws
+  // InputError (bad input or parameters) or CancelledError; a stage that throws leaves its
+  // previous result (and the later ones) as they were, and the stages before it keep their new
+  // results. `warnings` gains what the user should know (encoding check, cache problems).
+  void run(const StageCache& cache, const Progress& progress = {});
+
+  // The latest results (null before the stage first ran).
+  const CorrectionResult* correction() const { return correction_.get(); }
+  const SegmentationResult* segmentation() const { return segmentation_.get(); }
+  const AnalysisResult* analysis() const { return analysis_.get(); }
+  // Whether a stage's result matches the current parameters and input.
+  bool upToDate(ParameterStage stage) const;
+
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+ private:
+  StageKeys keys() const;
+
+  std::filesystem::path input_;
+  CaseParameters parameters_;
+  std::shared_ptr<const CorrectionResult> correction_;
+  std::shared_ptr<const SegmentationResult> segmentation_;
+  std::shared_ptr<const AnalysisResult> analysis_;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace flowlens::pipeline

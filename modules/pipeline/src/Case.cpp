@@ -1,0 +1,157 @@
+#include "flowlens/pipeline/Case.h"
+
+#include <unistd.h>
+
+#include <chrono>
+
+#include "Stages.h"
+#include "flowlens/analysis/EncodingCheck.h"
+#include "flowlens/core/Error.h"
+
+namespace fs = std::filesystem;
+
+namespace flowlens::pipeline {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The values of the parameters of one stage, by key.
+nlohmann::json stageParameters(const CaseParameters& p, ParameterStage stage) {
+  nlohmann::json values = nlohmann::json::object();
+  for (const auto& s : parameterSchema()) {
+    // last_stage says which stages run, not what they compute.
+    if (s.stage != stage || s.key == "last_stage" || !hasValue(s, p)) continue;
+    values[s.key] = s.get(p);
+  }
+  return values;
+}
+
+// A cached stage: its result from the cache's entry when there is one, else computed and
+// stored (its files written to a scratch folder beside the entries, then moved in).
+template <typename Result>
+std::shared_ptr<Result> cachedStage(
+    const std::string& stage, const std::string& key, const StageCache& cache,
+    const std::vector<std::string>& files, const std::function<Result(const fs::path&)>& load,
+    const std::function<Result()>& compute,
+    const std::function<void(const Result&, const fs::path&)>& write) {
+  const auto start = std::chrono::steady_clock::now();
+  const CacheLookup lookup = cache.find(stage, key);
+  auto result = std::make_shared<Result>();
+  if (lookup.entry) {
+    *result = load(*lookup.entry);
+    result->cacheEntry = lookup.entry;
+    result->run.fromCache = true;
+  } else {
+    *result = compute();
+    if (cache.enabled()) {
+      const fs::path scratch =
+          *cache.directory() / (".writing-" + stage + "-" + key + "-" + std::to_string(::getpid()));
+      bool stored = false;
+      try {
+        fs::create_directories(scratch);
+        write(*result, scratch);
+        std::vector<std::string> present;
+        for (const auto& f : files)
+          if (fs::exists(scratch / f)) present.push_back(f);
+        stored = cache.store(stage, key, scratch, present);
+      } catch (const std::exception&) {
+        stored = false;  // a cache that cannot be written is not an error of the run
+      }
+      std::error_code ignored;
+      fs::remove_all(scratch, ignored);
+      if (stored) result->cacheEntry = cache.find(stage, key).entry;
+      result->run.cacheStoreFailed = !stored;
+    }
+  }
+  result->run.key = key;
+  result->run.cacheWarning = lookup.warning;
+  result->run.seconds = secondsSince(start);
+  return result;
+}
+
+}  // namespace
+
+StageKeys stageKeys(const std::string& inputFingerprint, const CaseParameters& p) {
+  StageKeys k;
+  k.correction =
+      stageKey("correction", inputFingerprint, stageParameters(p, ParameterStage::Correction));
+  k.segmentation =
+      stageKey("segmentation", k.correction, stageParameters(p, ParameterStage::Segmentation));
+  k.analysis = stageKey("analysis", k.segmentation, stageParameters(p, ParameterStage::Analysis));
+  return k;
+}
+
+Case::Case(fs::path input, CaseParameters parameters)
+    : input_(std::move(input)), parameters_(std::move(parameters)) {}
+
+StageKeys Case::keys() const { return stageKeys(inputFingerprint(input_), parameters_); }
+
+bool Case::upToDate(ParameterStage stage) const {
+  const StageKeys k = keys();
+  switch (stage) {
+    case ParameterStage::Correction:
+      return correction_ && correction_->run.key == k.correction;
+    case ParameterStage::Segmentation:
+      return segmentation_ && segmentation_->run.key == k.segmentation;
+    case ParameterStage::Analysis:
+      return analysis_ && analysis_->run.key == k.analysis;
+  }
+  return false;
+}
+
+void Case::run(const StageCache& cache, const Progress& progress) {
+  const CaseParameters p = parameters_;
+  const StageKeys k = keys();
+  warnings_.clear();
+  auto note = [&](const StageRun& run, const std::string& stage) {
+    if (!run.cacheWarning.empty()) warnings_.push_back(run.cacheWarning);
+    if (run.cacheStoreFailed)
+      warnings_.push_back("could not store the " + stage + " stage in the cache");
+  };
+  if (!correction_ || correction_->run.key != k.correction) {
+    auto result = cachedStage<CorrectionResult>(
+        "correction", k.correction, cache, detail::kCorrectionFiles,
+        [](const fs::path& entry) { return detail::loadCorrection(entry); },
+        [&] { return detail::computeCorrection(input_, p, progress); },
+        [&](const CorrectionResult& r, const fs::path& dir) {
+          detail::writeCorrectionFiles(r, dir, progress);
+        });
+    // On the corrected velocity: aliasing no longer adds divergence of its own.
+    result->encoding = analysis::checkEncoding(*result->series);
+    if (result->encoding.anotherIsBetter) {
+      if (p.strictEncodingCheck)
+        throw InputError(result->encoding.summary() + " (strict_encoding_check)");
+      warnings_.push_back(result->encoding.summary());
+    }
+    note(result->run, "correction");
+    correction_ = result;
+  }
+  if (p.lastStage == LastStage::Correction) return;
+  progress.throwIfCancelled();
+  if (!segmentation_ || segmentation_->run.key != k.segmentation) {
+    const VolumeGeometry grid = correction_->series->geometry;
+    auto result = cachedStage<SegmentationResult>(
+        "segmentation", k.segmentation, cache, detail::kSegmentationFiles,
+        [&](const fs::path& entry) { return detail::loadSegmentation(entry, grid); },
+        [&] { return detail::computeSegmentation(*correction_->series, p, progress); },
+        [&](const SegmentationResult& r, const fs::path& dir) {
+          detail::writeSegmentationFiles(r, grid, dir);
+        });
+    note(result->run, "segmentation");
+    segmentation_ = result;
+  }
+  if (p.lastStage == LastStage::Segmentation) return;
+  progress.throwIfCancelled();
+  if (!analysis_ || analysis_->run.key != k.analysis) {
+    const auto start = std::chrono::steady_clock::now();
+    auto result = std::make_shared<AnalysisResult>(detail::computeAnalysis(
+        correction_->series, segmentation_->segmentation.mask, p, progress));
+    result->run.key = k.analysis;
+    result->run.seconds = secondsSince(start);
+    analysis_ = result;
+  }
+}
+
+}  // namespace flowlens::pipeline

@@ -1,0 +1,87 @@
+#include "flowlens/pipeline/CaseExport.h"
+
+#include <stdexcept>
+
+#include "Stages.h"
+#include "flowlens/core/AtomicOutput.h"
+#include "flowlens/core/Error.h"
+
+namespace fs = std::filesystem;
+
+namespace flowlens::pipeline {
+namespace {
+
+nlohmann::json stageJson(const StageRun& run) {
+  return {{"from_cache", run.fromCache}, {"seconds", run.seconds}, {"cache_key", run.key}};
+}
+
+// The files of a stage that has a cache entry, linked from it; false when the entry is gone.
+bool linkFromCache(const std::optional<fs::path>& entry, const std::vector<std::string>& files,
+                   const fs::path& dir) {
+  if (!entry || !fs::is_directory(*entry)) return false;
+  std::vector<std::string> present;
+  for (const auto& f : files)
+    if (fs::exists(*entry / f)) present.push_back(f);
+  copyStageFiles(*entry, dir, present);
+  return true;
+}
+
+}  // namespace
+
+nlohmann::json writeCaseFiles(const Case& c, const fs::path& dir, const Progress& progress) {
+  const CaseParameters& p = c.parameters();
+  const std::vector<ParameterStage> ran =
+      p.lastStage == LastStage::Correction ? std::vector{ParameterStage::Correction}
+      : p.lastStage == LastStage::Segmentation
+          ? std::vector{ParameterStage::Correction, ParameterStage::Segmentation}
+          : std::vector{ParameterStage::Correction, ParameterStage::Segmentation,
+                        ParameterStage::Analysis};
+  for (const auto stage : ran)
+    if (!c.upToDate(stage))
+      throw std::logic_error("writeCaseFiles: the " + stageName(stage) + " stage is out of date");
+
+  writeTextFileAtomically(dir / "parameters.json", toJson(p).dump(2) + "\n");
+  nlohmann::json m = {{"format", "FlowLens case metrics"},
+                      {"input", fs::absolute(c.input()).string()},
+                      {"units",
+                       {{"velocity", "cm/s along patient L, P, S"},
+                        {"lambda2", "1/s^2"},
+                        {"residual_vorticity", "1/s"},
+                        {"volume", "ml"},
+                        {"kinetic_energy", "mJ"},
+                        {"time", "ms (trigger time), s (stage durations)"},
+                        {"positions", "LPS mm"}}}};
+
+  const CorrectionResult& corrected = *c.correction();
+  if (!linkFromCache(corrected.cacheEntry, detail::kCorrectionFiles, dir)) {
+    if (!corrected.report)
+      throw InputError(
+          "the correction's files were removed from the stage cache after the case "
+          "ran; run it again");
+    detail::writeCorrectionFiles(corrected, dir, progress);
+  }
+  m["stages"]["correction"] = stageJson(corrected.run);
+  m["correction"] = {{"unwrap", corrected.reportJson.at("unwrap")},
+                     {"eddy", corrected.reportJson.at("eddy")}};
+  m["encoding_check"] = corrected.encoding.toJson();
+
+  if (p.lastStage != LastStage::Correction) {
+    progress.throwIfCancelled();
+    const SegmentationResult& vessel = *c.segmentation();
+    if (!linkFromCache(vessel.cacheEntry, detail::kSegmentationFiles, dir))
+      detail::writeSegmentationFiles(vessel, corrected.series->geometry, dir);
+    m["stages"]["segmentation"] = stageJson(vessel.run);
+    m["vessel"] = vessel.reportJson;
+  }
+  if (p.lastStage == LastStage::All) {
+    progress.throwIfCancelled();
+    const AnalysisResult& analysis = *c.analysis();
+    detail::writeAnalysisFiles(analysis, p, dir, progress);
+    m.update(detail::analysisMetrics(analysis, p));
+    m["stages"]["analysis"] = {{"from_cache", false}, {"seconds", analysis.run.seconds}};
+  }
+  writeTextFileAtomically(dir / "metrics.json", m.dump(2) + "\n");
+  return m;
+}
+
+}  // namespace flowlens::pipeline
