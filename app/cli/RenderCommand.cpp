@@ -3,18 +3,16 @@
 // in one of the transparency styles.
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <map>
-#include <nlohmann/json.hpp>
 
 #include "CliArgs.h"
 #include "Commands.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/OutputSafety.h"
 #include "flowlens/io/PngFile.h"
-#include "flowlens/io/PvdFile.h"
 #include "flowlens/io/VtpFile.h"
+#include "flowlens/pipeline/CaseFiles.h"
+#include "flowlens/render/Palette.h"
 #include "flowlens/render/Renderer.h"
 
 namespace fs = std::filesystem;
@@ -22,93 +20,47 @@ namespace fs = std::filesystem;
 namespace flowlens::cli {
 namespace {
 
-// Colours of vortex tracks, one per track id (cycled): warm, saturated, apart from the vessel.
-const glm::vec3 kTrackColours[] = {{0.90f, 0.30f, 0.15f}, {0.95f, 0.65f, 0.10f},
-                                   {0.75f, 0.15f, 0.45f}, {0.55f, 0.75f, 0.15f},
-                                   {0.95f, 0.45f, 0.55f}, {0.60f, 0.35f, 0.10f}};
-const glm::vec3 kVesselColour{0.62f, 0.72f, 0.86f};
-
-nlohmann::json readMetrics(const fs::path& caseDir) {
-  std::ifstream in(caseDir / "metrics.json");
-  if (!in) return nlohmann::json::object();
-  const auto m = nlohmann::json::parse(in, nullptr, false);
-  return m.is_discarded() || !m.is_object() ? nlohmann::json::object() : m;
-}
-
-// --criterion, else the case's primary criterion (metrics.json), else lambda2.
-std::string criterionToShow(const CliArgs& args, const nlohmann::json& metrics) {
-  if (args.has("criterion")) return args.text("criterion", "");
-  const auto v = metrics.find("vortices");
-  if (v != metrics.end() && v->contains("primary_criterion"))
-    return (*v)["primary_criterion"].get<std::string>();
-  return "lambda2";
-}
-
-// The frame whose vortex volume is largest (metrics.json), 0 without it.
-std::size_t frameOfLargestVortex(const nlohmann::json& m, const std::string& criterion) {
-  if (!m.contains("vortices") || !m["vortices"].contains(criterion)) return 0;
-  const auto& volume = m["vortices"][criterion]["vortex_volume_ml_per_frame"];
-  std::size_t best = 0;
-  for (std::size_t f = 0; f < volume.size(); ++f)
-    if (volume[f].get<double>() > volume[best].get<double>()) best = f;
-  return best;
-}
-
-// Splits a vortex surface into one mesh per track (the point array "track").
-std::vector<render::SceneMesh> meshesByTrack(const io::VtpContents& vtp, const std::string& name) {
-  const io::MeshScalars* track = nullptr;
-  for (const auto& s : vtp.pointScalars)
-    if (s.name == "track") track = &s;
-  std::map<int, TriangleMesh> byTrack;
-  for (const auto& t : vtp.mesh.triangles) {
-    const int id = track ? static_cast<int>(track->values[t[0]]) : 1;
-    auto& m = byTrack[id];
-    if (m.pointsLps.empty()) {
-      m.pointsLps = vtp.mesh.pointsLps;  // shared points; unused ones are harmless
-      m.normals = vtp.mesh.normals;
-    }
-    m.triangles.push_back(t);
-  }
-  std::vector<render::SceneMesh> out;
-  for (auto& [id, mesh] : byTrack) {
-    const auto colour = kTrackColours[static_cast<std::size_t>(std::max(id - 1, 0)) % 6];
-    out.push_back({name + " track " + std::to_string(id), std::move(mesh), colour});
-  }
-  return out;
+// --criterion, else the case's primary criterion.
+std::string criterionToShow(const CliArgs& args, const pipeline::ProcessedCase& c) {
+  return args.has("criterion") ? args.text("criterion", "") : c.primaryCriterion();
 }
 
 render::Scene loadScene(const CliArgs& args, std::string& described) {
   render::Scene scene;
   for (const auto& input : args.positional()) {
     const fs::path path(input);
-    if (fs::is_directory(path) && fs::exists(path / "vessel_surface.vtp")) {
-      auto vessel = io::readVtp(path / "vessel_surface.vtp");
-      scene.meshes.push_back({"vessel", std::move(vessel.mesh), kVesselColour});
-      const auto metrics = readMetrics(path);
-      const std::string criterion = criterionToShow(args, metrics);
-      const fs::path surfaces = path / ("vortices_" + criterion + ".pvd");
+    if (pipeline::ProcessedCase::isCase(path)) {
+      const pipeline::ProcessedCase processed(path);
+      scene.meshes.push_back({"vessel", processed.vesselSurface(), render::kVesselColour});
+      const std::string criterion = criterionToShow(args, processed);
       if (args.has("no-vortices")) continue;
-      if (!fs::exists(surfaces)) {
+      if (!processed.hasVortexSurfaces(criterion)) {
         if (args.has("criterion"))
           throw InputError(path.string() + " has no " + criterion + " vortex surfaces (" +
-                           surfaces.filename().string() + ")");
+                           pipeline::case_files::vortexSeries(criterion) + ")");
         continue;
       }
-      const auto entries = io::readPvd(surfaces);
       const std::size_t frame = args.has("frame")
                                     ? static_cast<std::size_t>(args.integer("frame", 0, 0, 100000))
-                                    : frameOfLargestVortex(metrics, criterion);
-      if (frame >= entries.size())
-        throw UsageError("--frame " + std::to_string(frame) + ": the case has " +
-                         std::to_string(entries.size()) + " frames");
-      for (auto& m : meshesByTrack(io::readVtp(path / entries[frame].relativeFile), criterion))
-        scene.meshes.push_back(std::move(m));
+                                    : processed.frameOfLargestVortex(criterion);
+      pipeline::ProcessedCase::FrameSurfaces surfaces;
+      try {
+        surfaces = processed.vortexSurfaces(criterion, frame);
+      } catch (const InputError& e) {
+        if (!args.has("frame")) throw;
+        throw UsageError(std::string("--frame: ") + e.what());
+      }
+      for (auto& t : surfaces.tracks)
+        scene.meshes.push_back({criterion + " track " + std::to_string(t.track), std::move(t.mesh),
+                                render::trackColour(t.track)});
       described += path.string() + " (vessel and " + criterion + " vortices of frame " +
-                   std::to_string(frame) + ", " + std::to_string(entries[frame].time) + " ms) ";
+                   std::to_string(frame) + ", " + std::to_string(surfaces.triggerTimeMs) + " ms) ";
     } else if (path.extension() == ".vtp") {
       auto vtp = io::readVtp(path);
-      const auto colour =
-          scene.meshes.empty() ? kVesselColour : kTrackColours[scene.meshes.size() % 6];
+      // The first surface given is drawn as the vessel, the others as tracks.
+      const auto colour = scene.meshes.empty()
+                              ? render::kVesselColour
+                              : render::trackColour(static_cast<int>(scene.meshes.size()) + 1);
       scene.meshes.push_back({path.filename().string(), std::move(vtp.mesh), colour});
       described += path.string() + " ";
     } else {

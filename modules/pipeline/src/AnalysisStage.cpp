@@ -1,5 +1,4 @@
 #include <cmath>
-#include <cstdio>
 
 #include "CsvTable.h"
 #include "FlowFilter.h"
@@ -10,19 +9,13 @@
 #include "flowlens/io/FrameCollection.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/VtpFile.h"
+#include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/segment/Isosurface.h"
 
 namespace fs = std::filesystem;
 
 namespace flowlens::pipeline::detail {
 namespace {
-
-std::string frameFile(const std::string& folder, const std::string& stem, std::size_t f,
-                      const char* extension) {
-  char name[64];
-  std::snprintf(name, sizeof name, "/%s_frame_%03zu.%s", stem.c_str(), f, extension);
-  return folder + name;
-}
 
 // The track of each surface point: the region label at the nearest voxel, or at the closest
 // labelled voxel of its 3x3x3 neighbourhood (points lie between voxels in and out of a region).
@@ -53,7 +46,6 @@ std::vector<float> trackPerPoint(const VolumeGeometry& g, const TriangleMesh& me
 
 void writeVortexSurfaces(const FlowSeries& s, const CriterionResult& c, const fs::path& out,
                          const Progress& progress) {
-  fs::create_directories(out / "vortices");
   std::vector<io::PvdEntry> entries;
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
     progress.throwIfCancelled();
@@ -66,24 +58,25 @@ void writeVortexSurfaces(const FlowSeries& s, const CriterionResult& c, const fs
       mesh = segment::isosurface(s.geometry, c.field.dense(f), c.level,
                                  c.side == analysis::VortexSide::Below, &kept);
     }
-    const std::string file = frameFile("vortices", c.name, f, "vtp");
+    const std::string file = case_files::vortexFrameFile(c.name, f);
+    fs::create_directories((out / file).parent_path());
     io::writeVtp(out / file, mesh, {{"track", trackPerPoint(s.geometry, mesh, c.regions[f])}});
     entries.push_back({s.triggerTimesMs[f], file});
   }
-  io::writePvd(out / ("vortices_" + c.name + ".pvd"), entries);
+  io::writePvd(out / case_files::vortexSeries(c.name), entries);
 }
 
 // vortices/core_lines_frame_NNN.vtp and their .pvd.
 void writeCoreLines(const FlowSeries& s, const std::vector<PolylineSet>& lines,
                     const fs::path& out) {
-  fs::create_directories(out / "vortices");
   std::vector<io::PvdEntry> entries;
   for (std::size_t f = 0; f < lines.size(); ++f) {
-    const std::string file = frameFile("vortices", "core_lines", f, "vtp");
+    const std::string file = case_files::vortexFrameFile("core_lines", f);
+    fs::create_directories((out / file).parent_path());
     io::writePolylinesVtp(out / file, lines[f]);
     entries.push_back({s.triggerTimesMs[f], file});
   }
-  io::writePvd(out / "vortices_core_lines.pvd", entries);
+  io::writePvd(out / case_files::vortexSeries("core_lines"), entries);
 }
 
 // The line count and length per frame.

@@ -5,6 +5,7 @@
 #include "Stages.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/pipeline/CaseFiles.h"
 
 namespace fs = std::filesystem;
 
@@ -40,7 +41,7 @@ nlohmann::json writeCaseFiles(const Case& c, const fs::path& dir, const Progress
     if (!c.upToDate(stage))
       throw std::logic_error("writeCaseFiles: the " + stageName(stage) + " stage is out of date");
 
-  writeTextFileAtomically(dir / "parameters.json", toJson(p).dump(2) + "\n");
+  writeTextFileAtomically(dir / case_files::kParameters, toJson(p).dump(2) + "\n");
   nlohmann::json m = {{"format", "FlowLens case metrics"},
                       {"input", fs::absolute(c.input()).string()},
                       {"units",
@@ -80,7 +81,7 @@ nlohmann::json writeCaseFiles(const Case& c, const fs::path& dir, const Progress
     m.update(detail::analysisMetrics(analysis, p));
     m["stages"]["analysis"] = {{"from_cache", false}, {"seconds", analysis.run.seconds}};
   }
-  writeTextFileAtomically(dir / "metrics.json", m.dump(2) + "\n");
+  writeTextFileAtomically(dir / case_files::kMetrics, m.dump(2) + "\n");
   return m;
 }
 

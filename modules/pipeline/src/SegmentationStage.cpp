@@ -6,6 +6,7 @@
 #include "flowlens/core/Error.h"
 #include "flowlens/io/VtiFile.h"
 #include "flowlens/io/VtpFile.h"
+#include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/segment/VesselSurface.h"
 
 namespace fs = std::filesystem;
@@ -25,7 +26,7 @@ nlohmann::json vesselsJson(const std::vector<segment::Vessel>& vessels) {
 
 }  // namespace
 
-const std::vector<std::string> kSegmentationFiles = {"segmentation.vti", "vessel_surface.vtp",
+const std::vector<std::string> kSegmentationFiles = {"segmentation.vti", case_files::kVesselSurface,
                                                      "segmentation.json"};
 
 SegmentationResult computeSegmentation(const FlowSeries& corrected, const CaseParameters& p,
@@ -66,7 +67,7 @@ void writeSegmentationFiles(const SegmentationResult& result, const VolumeGeomet
                {{"pcmra", {seg.pcmra}, {}, {}},
                 {"vessel_mask", {}, seg.mask, {}},
                 {"vessel_label", {labels}, {}, {}}});
-  io::writeVtp(dir / "vessel_surface.vtp", result.surface);
+  io::writeVtp(dir / case_files::kVesselSurface, result.surface);
   writeTextFileAtomically(dir / "segmentation.json", result.reportJson.dump(2) + "\n");
 }
 
@@ -88,7 +89,7 @@ SegmentationResult loadSegmentation(const fs::path& entry, const VolumeGeometry&
     seg.labels[v] = static_cast<std::int32_t>(labels[v]);
   }
   seg.voxels = static_cast<std::size_t>(std::count(seg.mask.begin(), seg.mask.end(), 1));
-  result.surface = io::readVtp(entry / "vessel_surface.vtp").mesh;
+  result.surface = io::readVtp(entry / case_files::kVesselSurface).mesh;
   std::ifstream report(entry / "segmentation.json");
   result.reportJson = nlohmann::json::parse(report);
   return result;

@@ -1,0 +1,67 @@
+#pragma once
+// The layout of a processed case's directory (docs/outputs.md), in one place, and reading a case
+// back from it: what the CLI's `render`, the workstation and the tests open.
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "flowlens/core/TriangleMesh.h"
+
+namespace flowlens::pipeline {
+
+namespace case_files {
+inline constexpr const char* kParameters = "parameters.json";
+inline constexpr const char* kMetrics = "metrics.json";
+inline constexpr const char* kVesselSurface = "vessel_surface.vtp";
+// "vortices_<stem>.pvd": the series of a criterion's vortex surfaces (or "core_lines").
+std::string vortexSeries(const std::string& stem);
+// "vortices/<stem>_frame_NNN.vtp": one frame of it.
+std::string vortexFrameFile(const std::string& stem, std::size_t frame);
+}  // namespace case_files
+
+// The frame with the largest vortex volume; the first of equals, 0 when there is none.
+std::size_t frameOfLargestVortex(const std::vector<double>& volumePerFrameMl);
+
+// A vortex surface split by track: the point array "track" decides each triangle's (by its
+// first point); without it everything is track 1. The pieces share the points.
+struct TrackSurface {
+  int track = 1;
+  TriangleMesh mesh;
+};
+std::vector<TrackSurface> surfacesByTrack(const TriangleMesh& mesh,
+                                          const std::vector<float>* trackPerPoint);
+
+// A case directory written by `process`.
+class ProcessedCase {
+ public:
+  // Whether `dir` holds a processed case (its vessel surface).
+  static bool isCase(const std::filesystem::path& dir);
+  // Reads metrics.json; a case without it (or with a damaged one) has no metrics.
+  explicit ProcessedCase(std::filesystem::path dir);
+
+  const std::filesystem::path& directory() const { return dir_; }
+  const nlohmann::json& metrics() const { return metrics_; }
+  // metrics.json's vortices.primary_criterion, else "lambda2".
+  std::string primaryCriterion() const;
+  bool hasVortexSurfaces(const std::string& criterion) const;
+  // The frame whose vortex volume of `criterion` is largest (metrics.json; 0 without it).
+  std::size_t frameOfLargestVortex(const std::string& criterion) const;
+
+  TriangleMesh vesselSurface() const;  // throws InputError
+  struct FrameSurfaces {
+    std::size_t frames = 0;  // in the series
+    double triggerTimeMs = 0.0;
+    std::vector<TrackSurface> tracks;
+  };
+  // One frame's vortex surfaces of `criterion`; throws InputError naming the frame when the
+  // series has no such frame.
+  FrameSurfaces vortexSurfaces(const std::string& criterion, std::size_t frame) const;
+
+ private:
+  std::filesystem::path dir_;
+  nlohmann::json metrics_;
+};
+
+}  // namespace flowlens::pipeline

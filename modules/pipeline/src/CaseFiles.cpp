@@ -1,0 +1,99 @@
+#include "flowlens/pipeline/CaseFiles.h"
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+
+#include "flowlens/core/Error.h"
+#include "flowlens/io/PvdFile.h"
+#include "flowlens/io/VtpFile.h"
+
+namespace fs = std::filesystem;
+
+namespace flowlens::pipeline {
+
+std::string case_files::vortexSeries(const std::string& stem) {
+  return "vortices_" + stem + ".pvd";
+}
+
+std::string case_files::vortexFrameFile(const std::string& stem, std::size_t frame) {
+  char number[16];
+  std::snprintf(number, sizeof number, "%03zu", frame);
+  return "vortices/" + stem + "_frame_" + number + ".vtp";
+}
+
+std::size_t frameOfLargestVortex(const std::vector<double>& volume) {
+  std::size_t best = 0;
+  for (std::size_t f = 0; f < volume.size(); ++f)
+    if (volume[f] > volume[best]) best = f;
+  return best;
+}
+
+std::vector<TrackSurface> surfacesByTrack(const TriangleMesh& mesh,
+                                          const std::vector<float>* trackPerPoint) {
+  std::map<int, TriangleMesh> byTrack;
+  for (const auto& t : mesh.triangles) {
+    const int id = trackPerPoint ? static_cast<int>((*trackPerPoint)[t[0]]) : 1;
+    auto& m = byTrack[id];
+    if (m.pointsLps.empty()) {
+      m.pointsLps = mesh.pointsLps;  // shared points; unused ones are harmless
+      m.normals = mesh.normals;
+    }
+    m.triangles.push_back(t);
+  }
+  std::vector<TrackSurface> out;
+  for (auto& [id, m] : byTrack) out.push_back({id, std::move(m)});
+  return out;
+}
+
+bool ProcessedCase::isCase(const fs::path& dir) {
+  return fs::is_directory(dir) && fs::exists(dir / case_files::kVesselSurface);
+}
+
+ProcessedCase::ProcessedCase(fs::path dir)
+    : dir_(std::move(dir)), metrics_(nlohmann::json::object()) {
+  std::ifstream in(dir_ / case_files::kMetrics);
+  if (!in) return;
+  auto m = nlohmann::json::parse(in, nullptr, false);
+  if (!m.is_discarded() && m.is_object()) metrics_ = std::move(m);
+}
+
+std::string ProcessedCase::primaryCriterion() const {
+  const auto v = metrics_.find("vortices");
+  if (v != metrics_.end() && v->contains("primary_criterion") &&
+      (*v)["primary_criterion"].is_string())
+    return (*v)["primary_criterion"].get<std::string>();
+  return "lambda2";
+}
+
+bool ProcessedCase::hasVortexSurfaces(const std::string& criterion) const {
+  return fs::exists(dir_ / case_files::vortexSeries(criterion));
+}
+
+std::size_t ProcessedCase::frameOfLargestVortex(const std::string& criterion) const {
+  const auto v = metrics_.find("vortices");
+  if (v == metrics_.end() || !v->contains(criterion)) return 0;
+  const auto& volume = (*v)[criterion].value("vortex_volume_ml_per_frame", nlohmann::json::array());
+  std::vector<double> ml;
+  for (const auto& x : volume) ml.push_back(x.is_number() ? x.get<double>() : 0.0);
+  return pipeline::frameOfLargestVortex(ml);
+}
+
+TriangleMesh ProcessedCase::vesselSurface() const {
+  return io::readVtp(dir_ / case_files::kVesselSurface).mesh;
+}
+
+ProcessedCase::FrameSurfaces ProcessedCase::vortexSurfaces(const std::string& criterion,
+                                                           std::size_t frame) const {
+  const auto entries = io::readPvd(dir_ / case_files::vortexSeries(criterion));
+  if (frame >= entries.size())
+    throw InputError(dir_.string() + ": frame " + std::to_string(frame) + " does not exist (the " +
+                     criterion + " series has " + std::to_string(entries.size()) + " frames)");
+  const auto vtp = io::readVtp(dir_ / entries[frame].relativeFile);
+  const std::vector<float>* track = nullptr;
+  for (const auto& s : vtp.pointScalars)
+    if (s.name == "track") track = &s.values;
+  return {entries.size(), entries[frame].time, surfacesByTrack(vtp.mesh, track)};
+}
+
+}  // namespace flowlens::pipeline
