@@ -8,9 +8,8 @@
 #include "Commands.h"
 #include "ImportOptionsFromArgs.h"
 #include "ProgressLine.h"
-#include "flowlens/analysis/EncodingCheck.h"
 #include "flowlens/core/Error.h"
-#include "flowlens/io/StudyJson.h"
+#include "flowlens/pipeline/StudyScan.h"
 
 namespace flowlens::cli {
 
@@ -44,75 +43,19 @@ dicom::ImportOptions importOptionsFromArgs(const CliArgs& args) {
   return options;
 }
 
-namespace {
-
-nlohmann::json seriesJson(const dicom::SeriesSummary& s, bool used) {
-  return {{"series_number", s.seriesNumber},
-          {"description", s.description},
-          {"series_instance_uid", s.seriesInstanceUid},
-          {"study_instance_uid", s.studyInstanceUid},
-          {"modality", s.modality},
-          {"manufacturer", s.manufacturer},
-          {"vendor_style", s.vendorStyle},
-          {"files", s.fileCount},
-          {"magnitude_images", s.magnitudeImages},
-          {"velocity_images", s.velocityImages},
-          {"used", used},
-          {"ignored_reason", s.ignoredReason},
-          {"venc_source", s.vencSource}};
-}
-
-}  // namespace
-
 int runInfo(const std::vector<std::string>& argv) {
   const CliArgs args(argv, commandOptions().at("info"));
   if (args.positional().size() != 1) throw UsageError("info needs one input directory");
   const auto options = importOptionsFromArgs(args);
-  dicom::ScanResult scan = dicom::scanDirectory(args.positional()[0], makeProgressLine(true));
-  std::string error;
-  dicom::ImportPlan plan;
-  try {
-    plan = dicom::planImport(scan, options);
-  } catch (const InputError& e) {
-    error = e.what();
-  }
-  std::set<std::size_t> used;
-  analysis::EncodingCheck check;
-  if (error.empty()) {
-    used = {plan.magnitudeSeries, plan.velocitySeries[0], plan.velocitySeries[1],
-            plan.velocitySeries[2]};
-    // The encoding-direction check needs the velocities: decode them.
-    try {
-      check =
-          analysis::checkEncoding(dicom::decodeImport(scan, plan, options, makeProgressLine(true)));
-    } catch (const InputError& e) {
-      error = e.what();
-    }
-  }
+  const pipeline::StudyScanReport report =
+      pipeline::scanStudy(args.positional()[0], options, makeProgressLine(true));
+  const auto& scan = report.scan;
+  const auto& used = report.usedSeries;
+  const auto& error = report.error;
+  const auto& check = report.encoding;
   const bool refused = error.empty() && check.anotherIsBetter && args.has("strict-encoding");
-
   if (args.has("json")) {
-    nlohmann::json j = {{"input", scan.root.string()},
-                        {"files_seen", scan.filesSeen},
-                        {"warnings", scan.warnings},
-                        {"series", nlohmann::json::array()}};
-    for (std::size_t s = 0; s < scan.series.size(); ++s) {
-      j["series"].push_back(seriesJson(scan.series[s], used.count(s) > 0));
-    }
-    if (error.empty()) {
-      FlowSeries summary;
-      summary.geometry = plan.geometry;
-      summary.triggerTimesMs = plan.triggerTimesMs;
-      summary.encoding = plan.encoding;
-      summary.patient = scan.patient;
-      j["flow_study"] = io::studyToJson(summary);
-      j["flow_study"]["vendor_style"] = plan.vendorStyle;
-      j["flow_study"]["notes"] = plan.notes;
-      j["flow_study"]["encoding_check"] = check.toJson();
-    } else {
-      j["error"] = error;
-    }
-    std::cout << j.dump(2) << "\n";
+    std::cout << report.toJson().dump(2) << "\n";
     return error.empty() && !refused ? 0 : 1;
   }
 
@@ -135,6 +78,7 @@ int runInfo(const std::vector<std::string>& argv) {
     std::cout << "No 4D flow study could be assembled:\n" << error << "\n";
     return 1;
   }
+  const auto& plan = *report.plan;
   const auto& g = plan.geometry;
   std::cout << std::fixed << std::setprecision(3);
   std::cout << "4D flow study (" << plan.vendorStyle << " conventions):\n"
