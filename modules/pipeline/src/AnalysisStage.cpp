@@ -44,23 +44,30 @@ std::vector<float> trackPerPoint(const VolumeGeometry& g, const TriangleMesh& me
   return out;
 }
 
-void writeVortexSurfaces(const FlowSeries& s, const CriterionResult& c, const fs::path& out,
-                         const Progress& progress) {
-  std::vector<io::PvdEntry> entries;
+// Each frame's isosurface at the level around the kept regions only (not the ones below the
+// size limit), with the track of each point.
+std::vector<VortexSurface> vortexSurfaces(const FlowSeries& s, const CriterionResult& c,
+                                          const Progress& progress) {
+  std::vector<VortexSurface> out(s.frameCount());
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
     progress.throwIfCancelled();
     progress.report("vortex surfaces",
                     static_cast<double>(f) / static_cast<double>(s.frameCount()));
-    // Surfaces around the kept regions only (not the ones below the size limit).
-    TriangleMesh mesh;
-    if (!c.regions[f].regions.empty()) {
-      const std::vector<std::uint8_t> kept = c.regions[f].labels.mask(s.geometry.voxelCount());
-      mesh = segment::isosurface(s.geometry, c.field.dense(f), c.level,
-                                 c.side == analysis::VortexSide::Below, &kept);
-    }
+    if (c.regions[f].regions.empty()) continue;
+    const std::vector<std::uint8_t> kept = c.regions[f].labels.mask(s.geometry.voxelCount());
+    out[f].mesh = segment::isosurface(s.geometry, c.field.dense(f), c.level,
+                                      c.side == analysis::VortexSide::Below, &kept);
+    out[f].trackPerPoint = trackPerPoint(s.geometry, out[f].mesh, c.regions[f]);
+  }
+  return out;
+}
+
+void writeVortexSurfaces(const FlowSeries& s, const CriterionResult& c, const fs::path& out) {
+  std::vector<io::PvdEntry> entries;
+  for (std::size_t f = 0; f < s.frameCount(); ++f) {
     const std::string file = case_files::vortexFrameFile(c.name, f);
     fs::create_directories((out / file).parent_path());
-    io::writeVtp(out / file, mesh, {{"track", trackPerPoint(s.geometry, mesh, c.regions[f])}});
+    io::writeVtp(out / file, c.surfaces[f].mesh, {{"track", c.surfaces[f].trackPerPoint}});
     entries.push_back({s.triggerTimesMs[f], file});
   }
   io::writePvd(out / case_files::vortexSeries(c.name), entries);
@@ -176,6 +183,7 @@ AnalysisResult computeAnalysis(const std::shared_ptr<const FlowSeries>& correcte
   r.noise.fraction = r.filter.noiseFraction;
   r.noise.smoothingSigmaVoxels = r.filter.smoothingSigmaVoxels;
   r.vortices = detectVortices(*r.filtered, vessel, r.noise, p, progress);
+  for (auto& c : r.vortices.criteria) c.surfaces = vortexSurfaces(*r.filtered, c, progress);
   return r;
 }
 
@@ -221,7 +229,7 @@ void writeAnalysisFiles(const AnalysisResult& r, const CaseParameters& p, const 
   const auto& criteria = r.vortices.criteria;
   if (r.filter.pod) writeSpectrum(*r.filter.pod, r.filter.modesKept, out / "pod_spectrum.csv");
   if (!r.vortices.coreLines.empty()) writeCoreLines(filtered, r.vortices.coreLines, out);
-  for (const auto& c : criteria) writeVortexSurfaces(filtered, c, out, progress);
+  for (const auto& c : criteria) writeVortexSurfaces(filtered, c, out);
   writeRegionTable(filtered, criteria, out / "vortex_regions.csv");
 
   io::writeFrameCollection(

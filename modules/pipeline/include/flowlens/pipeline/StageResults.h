@@ -73,6 +73,13 @@ struct VelocityNoise {
   double inDataCmS() const { return std::max(measuredCmS, floorCmS) * fraction; }
 };
 
+// One frame's vortex surface: the isosurface at the level around the frame's kept regions (LPS
+// mm), and the track of each point (0 where none is near).
+struct VortexSurface {
+  TriangleMesh mesh;
+  std::vector<float> trackPerPoint;
+};
+
 struct CriterionResult {
   std::string name;  // "lambda2" or "residual_vorticity"
   std::string unit;  // "1/s^2" or "1/s"
@@ -88,7 +95,8 @@ struct CriterionResult {
   std::string confirmedBy;  // what else a region must pass ("" = nothing)
   std::vector<analysis::FrameVortexRegions> regions;  // per frame
   std::vector<analysis::VortexTrack> tracks;
-  nlohmann::json summary() const;  // its part of metrics.json
+  std::vector<VortexSurface> surfaces;  // per frame
+  nlohmann::json summary() const;       // its part of metrics.json
 };
 
 struct VortexDetection {
