@@ -24,6 +24,9 @@ struct Renderer::Impl {
         }()) {}
   RgbaImage drawShaded(const Scene& scene, const Camera& camera, int width, int height,
                        OpaqueStyle style, const glm::vec3& background, float opacity);
+  // Draws into the framebuffer bound now.
+  void drawBound(const Scene& scene, const Camera& camera, int width, int height, OpaqueStyle style,
+                 const glm::vec3& background, float opacity);
   GlContext& context;
   detail::GlFunctions gl;
   detail::ShaderProgram opaque;
@@ -82,8 +85,15 @@ RgbaImage Renderer::Impl::drawShaded(const Scene& scene, const Camera& camera, i
                                      float opacity) {
   context.makeCurrent();
   detail::OffscreenTarget target(gl, width, height);
-  const detail::GpuScene meshes(gl, scene);
   target.bind();
+  drawBound(scene, camera, width, height, style, background, opacity);
+  return target.read();
+}
+
+void Renderer::Impl::drawBound(const Scene& scene, const Camera& camera, int width, int height,
+                               OpaqueStyle style, const glm::vec3& background, float opacity) {
+  const detail::GpuScene meshes(gl, scene);
+  gl.Viewport(0, 0, width, height);
   const bool blended = opacity < 1.0f;
   if (blended) {
     gl.Disable(GL_DEPTH_TEST);
@@ -111,7 +121,14 @@ RgbaImage Renderer::Impl::drawShaded(const Scene& scene, const Camera& camera, i
   }
   gl.Finish();
   gl.Disable(GL_BLEND);
-  return target.read();
+}
+
+void Renderer::drawOpaqueInto(unsigned framebuffer, const Scene& scene, const Camera& camera,
+                              int width, int height, OpaqueStyle style,
+                              const glm::vec3& background) {
+  impl_->context.makeCurrent();
+  impl_->gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  impl_->drawBound(scene, camera, width, height, style, background, 1.0f);
 }
 
 // What one illustration-buffer frame needs on the GPU, in order: the context made current, the

@@ -67,6 +67,10 @@ class Renderer {
 
   RgbaImage renderOpaque(const Scene& scene, const Camera& camera, int width, int height,
                          OpaqueStyle style, const glm::vec3& background = glm::vec3(1.0f));
+  // The same, drawn straight into `framebuffer` (a GL framebuffer name of the context, e.g. a
+  // Qt widget's) with no read-back: the interactive 3D view.
+  void drawOpaqueInto(unsigned framebuffer, const Scene& scene, const Camera& camera, int width,
+                      int height, OpaqueStyle style, const glm::vec3& background = glm::vec3(1.0f));
 
   // Plain alpha blending in drawing order (no sorting, no depth test), every surface with the
   // same opacity: the classic constant-alpha transparency, for comparisons and benchmarks.
