@@ -48,6 +48,7 @@ add_subdirectory(modules/dicom)
 add_subdirectory(modules/render)
 add_subdirectory(modules/pipeline)
 add_subdirectory(app/cli)
+add_subdirectory(app/flowlens)
 
 flowlens_check_module_dependencies()
 

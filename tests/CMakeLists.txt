@@ -79,3 +79,16 @@ target_compile_definitions(render_regression_tests PRIVATE
   FLOWLENS_RENDER_BASELINES="${CMAKE_CURRENT_SOURCE_DIR}/render/baselines"
   FLOWLENS_RENDER_FAILURES="${CMAKE_BINARY_DIR}/render-failures")
 add_dependencies(render_regression_tests flowlens-cli)
+
+# The workstation under Xvfb (a GLX context of OpenGL 4.5 core on llvmpipe).
+find_package(Qt6 REQUIRED COMPONENTS Test)
+add_executable(gui_tests gui/WorkstationTest.cpp)
+set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(gui_tests PRIVATE flowlens_workstation Qt6::Test)
+target_compile_definitions(gui_tests PRIVATE FLOWLENS_CLI="$<TARGET_FILE:flowlens-cli>")
+add_dependencies(gui_tests flowlens-cli)
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME Workstation.Gui
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_tests>)
+set_tests_properties(Workstation.Gui PROPERTIES LABELS "gui;integration" TIMEOUT 600
+                     ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/gui-test-cache;XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/gui-test-config")

@@ -101,7 +101,11 @@ bool Case::upToDate(ParameterStage stage) const {
   return false;
 }
 
-void Case::run(const StageCache& cache, const Progress& progress) {
+void Case::run(const StageCache& cache, const Progress& progress,
+               const std::function<void(ParameterStage)>& stageDone) {
+  auto done = [&](ParameterStage stage) {
+    if (stageDone) stageDone(stage);
+  };
   const CaseParameters p = parameters_;
   const StageKeys k = keys();
   warnings_.clear();
@@ -127,6 +131,7 @@ void Case::run(const StageCache& cache, const Progress& progress) {
     }
     note(result->run, "correction");
     correction_ = result;
+    done(ParameterStage::Correction);
   }
   if (p.lastStage == LastStage::Correction) return;
   progress.throwIfCancelled();
@@ -141,6 +146,7 @@ void Case::run(const StageCache& cache, const Progress& progress) {
         });
     note(result->run, "segmentation");
     segmentation_ = result;
+    done(ParameterStage::Segmentation);
   }
   if (p.lastStage == LastStage::Segmentation) return;
   progress.throwIfCancelled();
@@ -151,6 +157,7 @@ void Case::run(const StageCache& cache, const Progress& progress) {
     result->run.key = k.analysis;
     result->run.seconds = secondsSince(start);
     analysis_ = result;
+    done(ParameterStage::Analysis);
   }
 }
 

@@ -60,7 +60,10 @@ TEST(Case, RunsInMemoryAndRerunsOnlyTheStagesThatChanged) {
   const auto input = archStudy(dir);
   Case c(input);
   const StageCache noCache(std::nullopt);
-  c.run(noCache);
+  std::vector<ParameterStage> done;
+  c.run(noCache, {}, [&](ParameterStage stage) { done.push_back(stage); });
+  EXPECT_EQ(done, (std::vector{ParameterStage::Correction, ParameterStage::Segmentation,
+                               ParameterStage::Analysis}));
   ASSERT_TRUE(c.correction() && c.segmentation() && c.analysis());
   EXPECT_EQ(c.correction()->series->frameCount(), 8u);
   EXPECT_GT(c.segmentation()->segmentation.voxels, 100u);
@@ -69,14 +72,14 @@ TEST(Case, RunsInMemoryAndRerunsOnlyTheStagesThatChanged) {
   ASSERT_FALSE(c.analysis()->vortices.criteria.empty());
   EXPECT_EQ(c.analysis()->vortices.criteria.front().name, "lambda2");
   // No filter: the derivatives were taken of the corrected study itself, not of a copy.
-  EXPECT_EQ(c.analysis()->filtered.get(), c.correction()->series.get());
+  EXPECT_EQ(c.analysis()->filtered, c.correction()->series);
   for (auto stage :
        {ParameterStage::Correction, ParameterStage::Segmentation, ParameterStage::Analysis})
     EXPECT_TRUE(c.upToDate(stage));
 
-  const CorrectionResult* corrected = c.correction();
-  const SegmentationResult* vessel = c.segmentation();
-  const AnalysisResult* analysed = c.analysis();
+  const auto corrected = c.correction();
+  const auto vessel = c.segmentation();
+  const auto analysed = c.analysis();
   CaseParameters p = c.parameters();
   p.vortices.falseAlarmRate = 5e-3;
   c.setParameters(p);
@@ -103,7 +106,7 @@ TEST(Case, ACancelledStageLeavesThePreviousResults) {
   Case c(archStudy(dir));
   const StageCache noCache(std::nullopt);
   c.run(noCache);
-  const AnalysisResult* before = c.analysis();
+  const auto before = c.analysis();
   const double levelBefore = before->vortices.criteria.front().level;
   CaseParameters p = c.parameters();
   p.vortices.seedFraction = 0.5;

@@ -6,6 +6,7 @@
 // (CaseExport.h); the workstation keeps one Case and reruns it as parameters change.
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,16 +38,20 @@ class Case {
   // run replaces them.
   void setParameters(CaseParameters parameters) { parameters_ = std::move(parameters); }
 
-  // Runs every stage up to parameters().lastStage that is out of date, in order. Throws
+  // Runs every stage up to parameters().lastStage that is out of date, in order; `stageDone`
+  // (if any) is called, on the running thread, as each stage's new result is in place. Throws
   // InputError (bad input or parameters) or CancelledError; a stage that throws leaves its
   // previous result (and the later ones) as they were, and the stages before it keep their new
   // results. `warnings` gains what the user should know (encoding check, cache problems).
-  void run(const StageCache& cache, const Progress& progress = {});
+  // Another thread may read a stage's result while a run works on a later stage.
+  void run(const StageCache& cache, const Progress& progress = {},
+           const std::function<void(ParameterStage)>& stageDone = {});
 
-  // The latest results (null before the stage first ran).
-  const CorrectionResult* correction() const { return correction_.get(); }
-  const SegmentationResult* segmentation() const { return segmentation_.get(); }
-  const AnalysisResult* analysis() const { return analysis_.get(); }
+  // The latest results (null before the stage first ran); a holder keeps a result alive after a
+  // run replaced it.
+  std::shared_ptr<const CorrectionResult> correction() const { return correction_; }
+  std::shared_ptr<const SegmentationResult> segmentation() const { return segmentation_; }
+  std::shared_ptr<const AnalysisResult> analysis() const { return analysis_; }
   // Whether a stage's result matches the current parameters and input.
   bool upToDate(ParameterStage stage) const;
 

@@ -1,0 +1,74 @@
+#include "CaseController.h"
+
+#include <QMetaObject>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include "flowlens/core/Error.h"
+
+namespace flowlens::workstation {
+
+CaseController::CaseController(QObject* parent)
+    : QObject(parent), cache_(pipeline::defaultCacheDirectory()) {
+  connect(&watcher_, &QFutureWatcher<QString>::finished, this, [this] {
+    const QString error = watcher_.result();
+    emit finished(error.isEmpty(), error);
+  });
+}
+
+CaseController::~CaseController() {
+  if (watcher_.isRunning()) {
+    progress_.requestCancel();
+    watcher_.waitForFinished();
+  }
+}
+
+void CaseController::open(const QString& input) {
+  if (running()) return;
+  case_ = std::make_unique<pipeline::Case>(input.toStdString(), parameters_);
+  correction_.reset();
+  segmentation_.reset();
+  analysis_.reset();
+}
+
+QString CaseController::input() const {
+  return case_ ? QString::fromStdString(case_->input().string()) : QString();
+}
+
+void CaseController::run() {
+  if (!case_ || running()) return;
+  case_->setParameters(parameters_);
+  progress_ = Progress([this](std::string_view stage, double fraction) {
+    emit progress(QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size())), fraction);
+  });
+  pipeline::Case* c = case_.get();
+  // The worker publishes each stage's result to the GUI thread as it is in place.
+  auto stageDone = [this, c](pipeline::ParameterStage stage) {
+    auto correction = c->correction();
+    auto segmentation = c->segmentation();
+    auto analysis = c->analysis();
+    QMetaObject::invokeMethod(
+        this,
+        [this, stage, correction, segmentation, analysis] {
+          if (stage == pipeline::ParameterStage::Correction) correction_ = correction;
+          if (stage == pipeline::ParameterStage::Segmentation) segmentation_ = segmentation;
+          if (stage == pipeline::ParameterStage::Analysis) analysis_ = analysis;
+          emit stageFinished(static_cast<int>(stage));
+        },
+        Qt::QueuedConnection);
+  };
+  const Progress progress = progress_;
+  watcher_.setFuture(QtConcurrent::run([this, c, progress, stageDone]() -> QString {
+    try {
+      c->run(cache_, progress, stageDone);
+      return {};
+    } catch (const CancelledError& e) {
+      return QString::fromStdString(e.what());
+    } catch (const std::exception& e) {
+      return QString::fromStdString(e.what());
+    }
+  }));
+}
+
+void CaseController::cancel() { progress_.requestCancel(); }
+
+}  // namespace flowlens::workstation

@@ -1,0 +1,57 @@
+#pragma once
+// Runs a pipeline::Case off the GUI thread and hands each stage's result to the GUI thread as it
+// finishes. The GUI never touches the Case while a run is on: it reads the snapshots this
+// controller publishes.
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QString>
+#include <memory>
+
+#include "flowlens/core/Progress.h"
+#include "flowlens/pipeline/Case.h"
+
+namespace flowlens::workstation {
+
+class CaseController : public QObject {
+  Q_OBJECT
+ public:
+  explicit CaseController(QObject* parent = nullptr);
+  ~CaseController() override;
+
+  // A new case (a DICOM folder or an exported study); the previous results are dropped.
+  void open(const QString& input);
+  bool hasCase() const { return case_ != nullptr; }
+  QString input() const;
+  bool running() const { return watcher_.isRunning(); }
+  const pipeline::CaseParameters& parameters() const { return parameters_; }
+  // Takes effect at the next run (a run in progress keeps the parameters it started with).
+  void setParameters(const pipeline::CaseParameters& p) { parameters_ = p; }
+
+  // The results the views show: the latest of each stage (null before it first ran).
+  std::shared_ptr<const pipeline::CorrectionResult> correction() const { return correction_; }
+  std::shared_ptr<const pipeline::SegmentationResult> segmentation() const { return segmentation_; }
+  std::shared_ptr<const pipeline::AnalysisResult> analysis() const { return analysis_; }
+
+ public slots:
+  void run();     // the out-of-date stages, on a worker thread
+  void cancel();  // asks the running stage to stop; finished() follows
+
+ signals:
+  void progress(const QString& stage, double fraction);  // fraction in [0, 1]
+  void stageFinished(int stage);  // a pipeline::ParameterStage; its snapshot is in place
+  // ok: every stage ran; else `message` says why not (cancelled, or the error).
+  void finished(bool ok, const QString& message);
+
+ private:
+  std::unique_ptr<pipeline::Case> case_;
+  pipeline::CaseParameters parameters_;
+  pipeline::StageCache cache_;
+  Progress progress_;
+  QFutureWatcher<QString> watcher_;  // the worker's error text ("" when it ran through)
+  std::shared_ptr<const pipeline::CorrectionResult> correction_;
+  std::shared_ptr<const pipeline::SegmentationResult> segmentation_;
+  std::shared_ptr<const pipeline::AnalysisResult> analysis_;
+};
+
+}  // namespace flowlens::workstation

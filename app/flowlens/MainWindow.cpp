@@ -1,0 +1,299 @@
+#include "MainWindow.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include "ParameterPanel.h"
+#include "SliceView.h"
+#include "View3D.h"
+#include "flowlens/core/Error.h"
+#include "flowlens/pipeline/PhantomCase.h"
+
+namespace flowlens::workstation {
+namespace {
+
+constexpr int kRecentCases = 8;
+constexpr int kCineIntervalMs = 120;
+
+QDockWidget* dock(QMainWindow* window, const QString& title, QWidget* content,
+                  Qt::DockWidgetArea area) {
+  auto* d = new QDockWidget(title, window);
+  d->setObjectName(title);  // saveState() needs names
+  d->setWidget(content);
+  window->addDockWidget(area, d);
+  return d;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle("FlowLens");
+  setAcceptDrops(true);
+  setDockNestingEnabled(true);
+  auto* placeholder = new QWidget;
+  placeholder->setMaximumSize(0, 0);
+  setCentralWidget(placeholder);
+
+  view3d_ = new View3D;
+  dock(this, "3D", view3d_, Qt::LeftDockWidgetArea);
+  const SliceOrientation orientations[] = {SliceOrientation::Axial, SliceOrientation::Coronal,
+                                           SliceOrientation::Sagittal};
+  for (int i = 0; i < 3; ++i) {
+    slices_[i] = new SliceView(orientations[i]);
+    const QString name = QString::fromStdString(sliceOrientationName(orientations[i]));
+    dock(this, name.left(1).toUpper() + name.mid(1), slices_[i],
+         i == 0 ? Qt::LeftDockWidgetArea : Qt::RightDockWidgetArea);
+    connect(slices_[i], &SliceView::cursorPicked, this, &MainWindow::setCursorLps);
+  }
+
+  auto* side = new QWidget;
+  auto* sideLayout = new QVBoxLayout(side);
+  panel_ = new ParameterPanel;
+  sideLayout->addWidget(panel_);
+  auto* runButton = new QPushButton("Run (F5)");
+  runButton->setObjectName("run");
+  runButton->setToolTip(
+      "Run the stages whose parameters changed; the others come from memory or the cache");
+  connect(runButton, &QPushButton::clicked, this, &MainWindow::run);
+  sideLayout->addWidget(runButton);
+  dock(this, "Parameters", side, Qt::RightDockWidgetArea);
+
+  auto* bar = addToolBar("Time");
+  bar->setObjectName("Time");
+  quantity_ = new QComboBox;
+  quantity_->setObjectName("quantity");
+  for (auto q : {SliceQuantity::Magnitude, SliceQuantity::Speed, SliceQuantity::Pcmra,
+                 SliceQuantity::Lambda2, SliceQuantity::ResidualVorticity})
+    quantity_->addItem(quantityName(q), static_cast<int>(q));
+  quantity_->setToolTip("What the slice views show");
+  connect(quantity_, &QComboBox::currentIndexChanged, this, [this] {
+    for (auto* s : slices_)
+      s->setQuantity(static_cast<SliceQuantity>(quantity_->currentData().toInt()));
+  });
+  bar->addWidget(quantity_);
+  auto* play = new QPushButton("Play");
+  play->setCheckable(true);
+  play->setToolTip("Cine playback over the cardiac cycle (Space)");
+  play->setShortcut(Qt::Key_Space);
+  connect(play, &QPushButton::toggled, this,
+          [this](bool on) { on ? cine_.start() : cine_.stop(); });
+  bar->addWidget(play);
+  time_ = new QSlider(Qt::Horizontal);
+  time_->setObjectName("time");
+  time_->setRange(0, 0);
+  time_->setToolTip("Time in the cardiac cycle (Left / Right: previous / next frame)");
+  connect(time_, &QSlider::valueChanged, this, &MainWindow::setFrame);
+  bar->addWidget(time_);
+  timeLabel_ = new QLabel("no case");
+  bar->addWidget(timeLabel_);
+  cine_.setInterval(kCineIntervalMs);
+  connect(&cine_, &QTimer::timeout, this, [this] {
+    time_->setValue(time_->maximum() > 0 ? (time_->value() + 1) % (time_->maximum() + 1) : 0);
+  });
+
+  stageLabel_ = new QLabel;
+  progressBar_ = new QProgressBar;
+  progressBar_->setRange(0, 100);
+  progressBar_->setMaximumWidth(220);
+  progressBar_->hide();
+  cancelButton_ = new QPushButton("Cancel");
+  cancelButton_->setObjectName("cancel");
+  cancelButton_->hide();
+  connect(cancelButton_, &QPushButton::clicked, &controller_, &CaseController::cancel);
+  statusBar()->addPermanentWidget(stageLabel_);
+  statusBar()->addPermanentWidget(progressBar_);
+  statusBar()->addPermanentWidget(cancelButton_);
+
+  connect(&controller_, &CaseController::progress, this, [this](const QString& stage, double f) {
+    stageLabel_->setText(stage);
+    progressBar_->setValue(static_cast<int>(100.0 * f));
+  });
+  connect(&controller_, &CaseController::stageFinished, this, &MainWindow::showResults);
+  connect(&controller_, &CaseController::finished, this, [this](bool ok, const QString& message) {
+    progressBar_->hide();
+    cancelButton_->hide();
+    stageLabel_->clear();
+    statusBar()->showMessage(ok ? "done" : "stopped: " + message);
+  });
+  buildMenus();
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildMenus() {
+  auto* file = menuBar()->addMenu("&File");
+  file->addAction("&Open study folder...", QKeySequence::Open, this,
+                  &MainWindow::chooseStudyFolder);
+  file->addAction("Open the built-in &phantom", QKeySequence("Ctrl+Shift+O"), this,
+                  &MainWindow::openBuiltInPhantom);
+  recentMenu_ = file->addMenu("&Recent cases");
+  refreshRecentMenu();
+  file->addSeparator();
+  file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+  auto* caseMenu = menuBar()->addMenu("&Case");
+  caseMenu->addAction("&Run", QKeySequence(Qt::Key_F5), this, &MainWindow::run);
+  caseMenu->addAction("&Cancel", QKeySequence(Qt::Key_Escape), &controller_,
+                      &CaseController::cancel);
+  caseMenu->addAction("&Next frame", QKeySequence(Qt::Key_Right), this,
+                      [this] { time_->setValue(time_->value() + 1); });
+  caseMenu->addAction("&Previous frame", QKeySequence(Qt::Key_Left), this,
+                      [this] { time_->setValue(time_->value() - 1); });
+  auto* help = menuBar()->addMenu("&Help");
+  help->addAction("&About FlowLens", this, [this] {
+    QMessageBox::about(this, "About FlowLens",
+                       QString("FlowLens %1: a workstation for 4D flow MRI.\nQt %2, OpenGL: %3")
+                           .arg(FLOWLENS_VERSION, qVersion(), view3d_->glDescription()));
+  });
+}
+
+SliceView* MainWindow::sliceView(SliceOrientation orientation) const {
+  for (auto* s : slices_)
+    if (s->orientation() == orientation) return s;
+  return nullptr;
+}
+
+int MainWindow::frame() const { return time_->value(); }
+
+void MainWindow::openCase(const QString& input) {
+  if (controller_.running()) return;
+  controller_.open(input);
+  cursorPlaced_ = false;
+  setWindowTitle("FlowLens - " + input);
+  statusBar()->showMessage("opened " + input + ": Run (F5) to process it");
+  rememberRecent(input);
+  showResults();
+}
+
+void MainWindow::run() {
+  if (!controller_.hasCase() || controller_.running()) return;
+  try {
+    controller_.setParameters(panel_->parameters());
+  } catch (const InputError& e) {
+    statusBar()->showMessage(QString("parameters: ") + e.what());
+    return;
+  }
+  progressBar_->setValue(0);
+  progressBar_->show();
+  cancelButton_->show();
+  controller_.run();
+}
+
+void MainWindow::showResults() {
+  const auto correction = controller_.correction();
+  const auto segmentation = controller_.segmentation();
+  const auto analysis = controller_.analysis();
+  if (correction) {
+    const auto& s = *correction->series;
+    time_->setRange(0, static_cast<int>(s.frameCount()) - 1);
+    if (!cursorPlaced_) {
+      cursor_ = s.geometry.lpsFromIjk(0.5 * Eigen::Vector3d(s.geometry.size[0] - 1,
+                                                            s.geometry.size[1] - 1,
+                                                            s.geometry.size[2] - 1));
+      cursorPlaced_ = true;
+    }
+  }
+  for (auto* v : slices_) {
+    v->setCursorLps(cursor_);
+    v->setResults(correction, segmentation, analysis);
+  }
+  view3d_->setResults(segmentation, analysis);
+  setFrame(time_->value());
+}
+
+void MainWindow::setFrame(int frame) {
+  const auto correction = controller_.correction();
+  for (auto* v : slices_) v->setFrame(frame);
+  view3d_->setFrame(frame);
+  if (correction && frame < static_cast<int>(correction->series->frameCount()))
+    timeLabel_->setText(QString("frame %1, %2 ms")
+                            .arg(frame)
+                            .arg(correction->series->triggerTimesMs[frame], 0, 'f', 0));
+}
+
+void MainWindow::setCursorLps(const Eigen::Vector3d& lps) {
+  cursor_ = lps;
+  for (auto* v : slices_) v->setCursorLps(lps);
+  statusBar()->showMessage(QString("cursor L %1, P %2, S %3 mm")
+                               .arg(lps.x(), 0, 'f', 1)
+                               .arg(lps.y(), 0, 'f', 1)
+                               .arg(lps.z(), 0, 'f', 1));
+}
+
+void MainWindow::chooseStudyFolder() {
+  const QString dir =
+      QFileDialog::getExistingDirectory(this, "Open a DICOM folder or an exported study");
+  if (!dir.isEmpty()) openCase(dir);
+}
+
+void MainWindow::openBuiltInPhantom() {
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/phantom";
+  statusBar()->showMessage("writing the built-in phantom to " + dir + " ...");
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  auto written = QtConcurrent::run(
+      [dir] { pipeline::writePhantomCase(pipeline::PhantomRecipe{}, dir.toStdString()); });
+  while (!written.isFinished()) QApplication::processEvents(QEventLoop::AllEvents, 50);
+  QApplication::restoreOverrideCursor();
+  try {
+    written.waitForFinished();
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(QString("the phantom could not be written: ") + e.what());
+    return;
+  }
+  openCase(dir + "/dicom");
+}
+
+void MainWindow::rememberRecent(const QString& input) {
+  QSettings settings;
+  QStringList recent = settings.value("recent").toStringList();
+  recent.removeAll(input);
+  recent.prepend(input);
+  while (recent.size() > kRecentCases) recent.removeLast();
+  settings.setValue("recent", recent);
+  refreshRecentMenu();
+}
+
+void MainWindow::refreshRecentMenu() {
+  recentMenu_->clear();
+  for (const QString& input : QSettings().value("recent").toStringList())
+    recentMenu_->addAction(input, this, [this, input] { openCase(input); });
+  recentMenu_->setEnabled(!recentMenu_->isEmpty());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  QMainWindow::closeEvent(event);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const auto urls = event->mimeData()->urls();
+  if (!urls.isEmpty() && urls.front().isLocalFile()) openCase(urls.front().toLocalFile());
+}
+
+}  // namespace flowlens::workstation

@@ -1,0 +1,77 @@
+#pragma once
+// The workstation's window: linked views in docks (3D, axial, coronal, sagittal), the parameter
+// panel with Run and Cancel, one cursor and one time for all views, cine playback, and the
+// case's progress in the status bar. It only wires: the work is in modules/ and CaseController.
+
+#include <Eigen/Dense>
+#include <QMainWindow>
+#include <QTimer>
+
+#include "CaseController.h"
+#include "flowlens/core/PatientSlice.h"
+
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSlider;
+
+namespace flowlens::workstation {
+
+class ParameterPanel;
+class SliceView;
+class View3D;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Opens a DICOM folder or an exported study (not yet run).
+  void openCase(const QString& input);
+
+  CaseController& controller() { return controller_; }
+  View3D* view3d() const { return view3d_; }
+  SliceView* sliceView(SliceOrientation orientation) const;
+  ParameterPanel* parameterPanel() const { return panel_; }
+  QSlider* timeSlider() const { return time_; }
+  QProgressBar* progressBar() const { return progressBar_; }
+  int frame() const;
+  const Eigen::Vector3d& cursorLps() const { return cursor_; }
+
+ public slots:
+  void run();
+  void setFrame(int frame);
+  void setCursorLps(const Eigen::Vector3d& lps);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+ private:
+  void buildMenus();
+  void showResults();
+  void rememberRecent(const QString& input);
+  void refreshRecentMenu();
+  void chooseStudyFolder();
+  void openBuiltInPhantom();
+
+  CaseController controller_;
+  View3D* view3d_ = nullptr;
+  SliceView* slices_[3] = {nullptr, nullptr, nullptr};
+  ParameterPanel* panel_ = nullptr;
+  QSlider* time_ = nullptr;
+  QLabel* timeLabel_ = nullptr;
+  QComboBox* quantity_ = nullptr;
+  QProgressBar* progressBar_ = nullptr;
+  QLabel* stageLabel_ = nullptr;
+  QPushButton* cancelButton_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QTimer cine_;
+  Eigen::Vector3d cursor_ = Eigen::Vector3d::Zero();
+  bool cursorPlaced_ = false;
+};
+
+}  // namespace flowlens::workstation

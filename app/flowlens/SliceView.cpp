@@ -1,0 +1,296 @@
+#include "SliceView.h"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace flowlens::workstation {
+namespace {
+
+// The robust range of the finite values: 1st and 99th percentiles.
+std::pair<double, double> robustRange(std::vector<float> values) {
+  values.erase(
+      std::remove_if(values.begin(), values.end(), [](float v) { return !std::isfinite(v); }),
+      values.end());
+  if (values.empty()) return {0.0, 1.0};
+  const auto at = [&](double q) {
+    auto it =
+        values.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(values.size() - 1));
+    std::nth_element(values.begin(), it, values.end());
+    return static_cast<double>(*it);
+  };
+  const double low = at(0.01), high = at(0.99);
+  return {low, high > low ? high : low + 1.0};
+}
+
+// Blue (negative) - white - red (positive).
+QRgb divergingColour(double t) {  // t in [-1, 1]
+  t = std::clamp(t, -1.0, 1.0);
+  const int fade = static_cast<int>(std::lround(255.0 * (1.0 - std::abs(t))));
+  return t < 0 ? qRgb(fade, fade, 255) : qRgb(255, fade, fade);
+}
+
+// A round length for the scale bar, about a fifth of `widthMm`.
+double scaleBarMm(double widthMm) {
+  for (double mm : {100.0, 50.0, 20.0, 10.0, 5.0, 2.0})
+    if (mm <= widthMm / 4.0) return mm;
+  return 1.0;
+}
+
+}  // namespace
+
+QString quantityName(SliceQuantity q) {
+  switch (q) {
+    case SliceQuantity::Magnitude:
+      return "magnitude";
+    case SliceQuantity::Speed:
+      return "|v| (cm/s)";
+    case SliceQuantity::Pcmra:
+      return "PCMRA";
+    case SliceQuantity::Lambda2:
+      return "lambda2 (1/s^2)";
+    case SliceQuantity::ResidualVorticity:
+      return "residual vorticity (1/s)";
+  }
+  return {};
+}
+
+SliceView::SliceView(SliceOrientation orientation, QWidget* parent)
+    : QWidget(parent), orientation_(orientation) {
+  setObjectName(QString::fromStdString(sliceOrientationName(orientation)));
+  setMinimumSize(160, 160);
+  setMouseTracking(false);
+}
+
+void SliceView::setResults(std::shared_ptr<const pipeline::CorrectionResult> correction,
+                           std::shared_ptr<const pipeline::SegmentationResult> segmentation,
+                           std::shared_ptr<const pipeline::AnalysisResult> analysis) {
+  correction_ = std::move(correction);
+  segmentation_ = std::move(segmentation);
+  analysis_ = std::move(analysis);
+  rebuild();
+}
+
+void SliceView::setFrame(int frame) {
+  frame_ = frame;
+  rebuild();
+}
+
+void SliceView::setCursorLps(const Eigen::Vector3d& lps) {
+  cursor_ = lps;
+  rebuild();
+}
+
+void SliceView::setQuantity(SliceQuantity quantity) {
+  quantity_ = quantity;
+  rebuild();
+}
+
+std::vector<float> SliceView::quantityVolume() const {
+  const FlowSeries& s = *correction_->series;
+  const auto f =
+      static_cast<std::size_t>(std::clamp(frame_, 0, static_cast<int>(s.frameCount()) - 1));
+  const std::size_t n = s.geometry.voxelCount();
+  auto criterion = [&](const char* name) -> std::vector<float> {
+    if (analysis_)
+      for (const auto& c : analysis_->vortices.criteria)
+        if (c.name == name) {
+          const auto dense = c.field.dense(f);
+          return {dense.begin(), dense.end()};
+        }
+    return {};
+  };
+  switch (quantity_) {
+    case SliceQuantity::Magnitude:
+      return {s.magnitude[f].begin(), s.magnitude[f].end()};
+    case SliceQuantity::Speed: {
+      std::vector<float> speed(n);
+      const auto& v = s.velocityCmS[f];
+      for (std::size_t i = 0; i < n; ++i)
+        speed[i] = std::sqrt(v[0][i] * v[0][i] + v[1][i] * v[1][i] + v[2][i] * v[2][i]);
+      return speed;
+    }
+    case SliceQuantity::Pcmra:
+      if (segmentation_)
+        return {segmentation_->segmentation.pcmra.begin(), segmentation_->segmentation.pcmra.end()};
+      return {};
+    case SliceQuantity::Lambda2:
+      return criterion("lambda2");
+    case SliceQuantity::ResidualVorticity:
+      return criterion("residual_vorticity");
+  }
+  return {};
+}
+
+void SliceView::rebuild() {
+  image_ = QImage();
+  contour_.clear();
+  contourPixels_ = 0;
+  if (!correction_) {
+    update();
+    return;
+  }
+  const VolumeGeometry& g = correction_->series->geometry;
+  slice_ = slicePlane(g, orientation_, cursor_);
+  const std::vector<float> volume = quantityVolume();
+  if (volume.size() != g.voxelCount()) {
+    update();
+    return;
+  }
+  std::vector<float> values = sampleSlice(g, volume.data(), slice_);
+  // The vessel mask at the pixels (nearest voxel).
+  std::vector<std::uint8_t> inside(values.size(), 0);
+  if (segmentation_) {
+    const auto& mask = segmentation_->segmentation.mask;
+    for (int row = 0; row < slice_.height; ++row)
+      for (int column = 0; column < slice_.width; ++column) {
+        const Eigen::Vector3d x = g.ijkFromLps(slice_.lpsAt(column, row));
+        std::array<int, 3> ijk{};
+        bool ok = true;
+        for (int a = 0; a < 3; ++a) {
+          ijk[a] = static_cast<int>(std::lround(x[a]));
+          ok = ok && ijk[a] >= 0 && ijk[a] < g.size[a];
+        }
+        if (ok && mask[g.linearIndex(ijk[0], ijk[1], ijk[2])]) {
+          inside[static_cast<std::size_t>(row) * slice_.width + column] = 1;
+          ++contourPixels_;
+        }
+      }
+  }
+  // The criteria live in the vessel only (0 outside): shown there, black elsewhere, and their
+  // range is the vessel's.
+  const bool inVesselOnly =
+      quantity_ == SliceQuantity::Lambda2 || quantity_ == SliceQuantity::ResidualVorticity;
+  if (inVesselOnly)
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (!inside[i]) values[i] = std::numeric_limits<float>::quiet_NaN();
+  diverging_ = quantity_ == SliceQuantity::Lambda2;
+  auto [low, high] = robustRange(values);
+  if (diverging_) {
+    const double extreme = std::max(std::abs(low), std::abs(high));
+    low = -extreme;
+    high = extreme;
+  }
+  low_ = low;
+  high_ = high;
+  image_ = QImage(slice_.width, slice_.height, QImage::Format_RGB32);
+  for (int row = 0; row < slice_.height; ++row) {
+    for (int column = 0; column < slice_.width; ++column) {
+      const float v = values[static_cast<std::size_t>(row) * slice_.width + column];
+      QRgb colour = qRgb(0, 0, 0);
+      if (std::isfinite(v)) {
+        if (diverging_) {
+          colour = divergingColour(v / high_);
+        } else {
+          const int grey = static_cast<int>(
+              std::lround(255.0 * std::clamp((v - low_) / (high_ - low_), 0.0, 1.0)));
+          colour = qRgb(grey, grey, grey);
+        }
+      }
+      image_.setPixel(column, row, colour);
+    }
+  }
+  // The contour runs along pixel edges where the mask changes.
+  auto at = [&](int column, int row) {
+    return column >= 0 && row >= 0 && column < slice_.width && row < slice_.height &&
+           inside[static_cast<std::size_t>(row) * slice_.width + column];
+  };
+  for (int row = 0; row <= slice_.height; ++row)
+    for (int column = 0; column <= slice_.width; ++column) {
+      if (at(column, row) != at(column - 1, row))
+        contour_.push_back(QLineF(column - 0.5, row - 0.5, column - 0.5, row + 0.5));
+      if (at(column, row) != at(column, row - 1))
+        contour_.push_back(QLineF(column - 0.5, row - 0.5, column + 0.5, row - 0.5));
+    }
+  update();
+}
+
+QTransform SliceView::sliceToWidget() const {
+  if (image_.isNull()) return {};
+  const double scale =
+      std::min(width() / double(image_.width()), height() / double(image_.height()));
+  const double dx = (width() - scale * image_.width()) / 2.0;
+  const double dy = (height() - scale * image_.height()) / 2.0;
+  // Slice pixel centres are at integer coordinates; the image's pixel (0, 0) spans -0.5 .. 0.5.
+  return QTransform(scale, 0, 0, scale, dx + 0.5 * scale, dy + 0.5 * scale);
+}
+
+QPointF SliceView::widgetPointOf(const Eigen::Vector3d& lps) const {
+  const Eigen::Vector2d p = slice_.pixelOf(lps);
+  return sliceToWidget().map(QPointF(p.x(), p.y()));
+}
+
+void SliceView::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.fillRect(rect(), Qt::black);
+  if (image_.isNull()) {
+    painter.setPen(Qt::gray);
+    painter.drawText(rect(), Qt::AlignCenter,
+                     correction_ ? "no " + quantityName(quantity_) + " yet" : "no case open");
+    return;
+  }
+  const QTransform toWidget = sliceToWidget();
+  painter.save();
+  painter.setTransform(toWidget);
+  painter.drawImage(QRectF(-0.5, -0.5, image_.width(), image_.height()), image_);
+  QPen contourPen(QColor(255, 200, 0));
+  contourPen.setCosmetic(true);
+  contourPen.setWidthF(1.5);
+  painter.setPen(contourPen);
+  painter.drawLines(contour_.data(), static_cast<int>(contour_.size()));
+  painter.restore();
+
+  const QPointF c = widgetPointOf(cursor_);
+  painter.setPen(QPen(QColor(0, 255, 120), 1));
+  painter.drawLine(QPointF(c.x() - 10, c.y()), QPointF(c.x() + 10, c.y()));
+  painter.drawLine(QPointF(c.x(), c.y() - 10), QPointF(c.x(), c.y() + 10));
+
+  // Patient directions at the edges.
+  const auto labels = slice_.edgeLabels();
+  QFont font = painter.font();
+  font.setBold(true);
+  painter.setFont(font);
+  painter.setPen(Qt::white);
+  const QRect r = rect().adjusted(6, 4, -34, -4);  // the colour bar keeps the right 30 pixels
+  painter.drawText(r, Qt::AlignLeft | Qt::AlignVCenter, QString::fromStdString(labels[0]));
+  painter.drawText(r, Qt::AlignRight | Qt::AlignVCenter, QString::fromStdString(labels[1]));
+  painter.drawText(r, Qt::AlignTop | Qt::AlignHCenter, QString::fromStdString(labels[2]));
+  painter.drawText(r, Qt::AlignBottom | Qt::AlignHCenter, QString::fromStdString(labels[3]));
+  painter.drawText(r, Qt::AlignTop | Qt::AlignLeft,
+                   QString::fromStdString(sliceOrientationName(orientation_)) + " · " +
+                       quantityName(quantity_) + " · frame " + QString::number(frame_));
+
+  // Scale bar (bottom left) in mm.
+  const double mmPerWidgetPixel = slice_.pixelMm / toWidget.m11();
+  const double barMm = scaleBarMm(width() * mmPerWidgetPixel);
+  const double barPixels = barMm / mmPerWidgetPixel;
+  const QPointF start(12, height() - 24);
+  painter.setPen(QPen(Qt::white, 2));
+  painter.drawLine(start, start + QPointF(barPixels, 0));
+  painter.drawText(QPointF(start.x(), start.y() - 4), QString::number(barMm) + " mm");
+
+  // Colour bar (right edge) with its range in units.
+  const QRectF bar(width() - 22, 30, 10, height() - 70);
+  for (int y = 0; y < static_cast<int>(bar.height()); ++y) {
+    const double t = 1.0 - y / bar.height();
+    const QColor colour = diverging_ ? QColor(divergingColour(2.0 * t - 1.0))
+                                     : QColor::fromRgbF(float(t), float(t), float(t));
+    painter.setPen(colour);
+    painter.drawLine(QPointF(bar.left(), bar.top() + y), QPointF(bar.right(), bar.top() + y));
+  }
+  painter.setPen(Qt::white);
+  painter.drawText(QRectF(0, bar.top() - 18, width() - 6, 16), Qt::AlignRight,
+                   QString::number(high_, 'g', 3));
+  painter.drawText(QRectF(0, bar.bottom() + 2, width() - 6, 16), Qt::AlignRight,
+                   QString::number(low_, 'g', 3));
+}
+
+void SliceView::mousePressEvent(QMouseEvent* event) {
+  if (image_.isNull() || event->button() != Qt::LeftButton) return;
+  const QPointF p = sliceToWidget().inverted().map(event->position());
+  emit cursorPicked(slice_.lpsAt(p.x(), p.y()));
+}
+
+}  // namespace flowlens::workstation

@@ -1,0 +1,70 @@
+#pragma once
+// One slice view in patient orientation (core/PatientSlice.h): a quantity of the current frame
+// in grey or a diverging colour map with its colour bar in units, the vessel contour, the
+// cursor, the patient directions at the edges and a scale bar in mm. A click moves the cursor.
+
+#include <Eigen/Dense>
+#include <QImage>
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+#include "flowlens/core/PatientSlice.h"
+#include "flowlens/pipeline/StageResults.h"
+
+namespace flowlens::workstation {
+
+enum class SliceQuantity { Magnitude, Speed, Pcmra, Lambda2, ResidualVorticity };
+QString quantityName(SliceQuantity q);  // with its unit, e.g. "|v| (cm/s)"
+
+class SliceView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit SliceView(SliceOrientation orientation, QWidget* parent = nullptr);
+
+  void setResults(std::shared_ptr<const pipeline::CorrectionResult> correction,
+                  std::shared_ptr<const pipeline::SegmentationResult> segmentation,
+                  std::shared_ptr<const pipeline::AnalysisResult> analysis);
+  void setFrame(int frame);
+  void setCursorLps(const Eigen::Vector3d& lps);
+  void setQuantity(SliceQuantity quantity);
+
+  SliceOrientation orientation() const { return orientation_; }
+  const Eigen::Vector3d& cursorLps() const { return cursor_; }
+  SliceQuantity quantity() const { return quantity_; }
+  int frame() const { return frame_; }
+  // Where on the widget a patient position is drawn (for tests and overlays).
+  QPointF widgetPointOf(const Eigen::Vector3d& lps) const;
+  // Pixels of the current slice inside the vessel mask (0 without a segmentation).
+  std::size_t contourPixels() const { return contourPixels_; }
+
+ signals:
+  void cursorPicked(const Eigen::Vector3d& lps);
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  QSize sizeHint() const override { return {320, 320}; }
+
+ private:
+  void rebuild();  // the slice image for the current frame, quantity and cursor
+  // The slice's drawing transform: slice pixels to widget pixels (uniform scale, centred).
+  QTransform sliceToWidget() const;
+  std::vector<float> quantityVolume() const;  // the current frame's values, whole grid
+
+  SliceOrientation orientation_;
+  SliceQuantity quantity_ = SliceQuantity::Magnitude;
+  int frame_ = 0;
+  Eigen::Vector3d cursor_ = Eigen::Vector3d::Zero();
+  std::shared_ptr<const pipeline::CorrectionResult> correction_;
+  std::shared_ptr<const pipeline::SegmentationResult> segmentation_;
+  std::shared_ptr<const pipeline::AnalysisResult> analysis_;
+  PatientSlice slice_;
+  QImage image_;
+  std::vector<QLineF> contour_;  // in slice pixels
+  std::size_t contourPixels_ = 0;
+  double low_ = 0.0, high_ = 1.0;  // the colour bar's range, in the quantity's unit
+  bool diverging_ = false;
+};
+
+}  // namespace flowlens::workstation

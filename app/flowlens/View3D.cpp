@@ -1,0 +1,125 @@
+#include "View3D.h"
+
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QPainter>
+#include <QSurfaceFormat>
+#include <QWheelEvent>
+
+#include "flowlens/pipeline/CaseFiles.h"
+#include "flowlens/render/Palette.h"
+
+namespace flowlens::workstation {
+
+View3D::View3D(QWidget* parent) : QOpenGLWidget(parent) {
+  setObjectName("3d");
+  setMinimumSize(200, 160);
+}
+
+void View3D::requestOpenGlFormat() {
+  QSurfaceFormat format;
+  format.setVersion(4, 5);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  QSurfaceFormat::setDefaultFormat(format);
+}
+
+View3D::~View3D() {
+  makeCurrent();
+  renderer_.reset();
+  doneCurrent();
+}
+
+void View3D::setResults(std::shared_ptr<const pipeline::SegmentationResult> segmentation,
+                        std::shared_ptr<const pipeline::AnalysisResult> analysis) {
+  const bool first = !segmentation_ && segmentation;
+  segmentation_ = std::move(segmentation);
+  analysis_ = std::move(analysis);
+  rebuildScene(first);
+}
+
+void View3D::setFrame(int frame) {
+  frame_ = frame;
+  rebuildScene(false);
+}
+
+void View3D::rebuildScene(bool refit) {
+  scene_ = {};
+  if (segmentation_)
+    scene_.meshes.push_back({"vessel", segmentation_->surface, render::kVesselColour});
+  if (analysis_ && !analysis_->vortices.criteria.empty()) {
+    const auto& primary = analysis_->vortices.criteria.front();
+    const auto f = static_cast<std::size_t>(frame_);
+    if (f < primary.surfaces.size()) {
+      const auto& surface = primary.surfaces[f];
+      for (auto& t : pipeline::surfacesByTrack(surface.mesh, &surface.trackPerPoint))
+        scene_.meshes.push_back({primary.name + " track " + std::to_string(t.track),
+                                 std::move(t.mesh), render::trackColour(t.track)});
+    }
+  }
+  if (refit && !scene_.meshes.empty()) {
+    const auto [low, high] = scene_.bounds();
+    camera_ = render::Camera::fit(render::ViewPreset::Anterior, low, high);
+  }
+  update();
+}
+
+void View3D::initializeGL() {
+  QOpenGLContext* qt = context();
+  context_ = render::wrapHostContext(
+      [this] { makeCurrent(); },
+      [qt](const char* name) { return reinterpret_cast<void*>(qt->getProcAddress(name)); });
+  renderer_ = std::make_unique<render::Renderer>(*context_);
+  description_ = QString::fromStdString(renderer_->glDescription());
+}
+
+void View3D::paintGL() {
+  const qreal ratio = devicePixelRatioF();
+  const int w = static_cast<int>(width() * ratio), h = static_cast<int>(height() * ratio);
+  // The scene's meshes drawn straight into the widget's framebuffer (no read-back).
+  renderer_->drawOpaqueInto(defaultFramebufferObject(), scene_, camera_, w, h,
+                            render::OpaqueStyle::Phong, glm::vec3(0.08f, 0.09f, 0.11f));
+  drawTriad();
+}
+
+// The patient axes as the camera sees them, in the lower left corner.
+void View3D::drawTriad() {
+  QPainter painter(this);
+  painter.setRenderHint(QPainter::Antialiasing);
+  const glm::mat4 view = camera_.view();
+  const QPointF centre(40, height() - 40);
+  const struct {
+    glm::vec3 axis;
+    const char* positive;
+    const char* negative;
+    QColor colour;
+  } axes[] = {{{1, 0, 0}, "L", "R", QColor(230, 90, 90)},
+              {{0, 1, 0}, "P", "A", QColor(90, 200, 90)},
+              {{0, 0, 1}, "S", "I", QColor(100, 140, 255)}};
+  for (const auto& a : axes) {
+    const glm::vec4 d = view * glm::vec4(a.axis, 0.0f);
+    const QPointF tip = centre + QPointF(d.x, -d.y) * 26.0;
+    painter.setPen(QPen(a.colour, 2));
+    painter.drawLine(centre, tip);
+    painter.drawText(centre + QPointF(d.x, -d.y) * 34.0 - QPointF(4, -4), a.positive);
+  }
+  painter.setPen(Qt::white);
+  painter.drawText(QRect(8, 6, width() - 16, 20), Qt::AlignLeft,
+                   segmentation_ ? QString("frame %1").arg(frame_) : QString("no vessel yet"));
+}
+
+void View3D::mousePressEvent(QMouseEvent* event) { lastMouse_ = event->position(); }
+
+void View3D::mouseMoveEvent(QMouseEvent* event) {
+  const QPointF d = event->position() - lastMouse_;
+  lastMouse_ = event->position();
+  camera_.orbit(static_cast<float>(-d.x() * 0.5), static_cast<float>(d.y() * 0.5));
+  update();
+}
+
+void View3D::wheelEvent(QWheelEvent* event) {
+  camera_.zoom(event->angleDelta().y() > 0 ? 1.1f : 1.0f / 1.1f);
+  update();
+}
+
+}  // namespace flowlens::workstation

@@ -1,0 +1,56 @@
+#pragma once
+// The 3D view: the vessel surface and the current frame's vortex surfaces (the primary
+// criterion's, one colour per track), drawn by modules/render on the widget's own context into
+// its framebuffer, with an orientation triad (L, P, S). Drag to orbit, wheel to zoom.
+
+#include <QOpenGLWidget>
+#include <memory>
+
+#include "flowlens/pipeline/StageResults.h"
+#include "flowlens/render/Camera.h"
+#include "flowlens/render/GlContext.h"
+#include "flowlens/render/Renderer.h"
+#include "flowlens/render/Scene.h"
+
+namespace flowlens::workstation {
+
+class View3D : public QOpenGLWidget {
+  Q_OBJECT
+ public:
+  explicit View3D(QWidget* parent = nullptr);
+  ~View3D() override;
+  // The context the renderer needs (OpenGL 4.5 core, depth): call before the QApplication.
+  static void requestOpenGlFormat();
+
+  void setResults(std::shared_ptr<const pipeline::SegmentationResult> segmentation,
+                  std::shared_ptr<const pipeline::AnalysisResult> analysis);
+  void setFrame(int frame);
+  const render::Camera& camera() const { return camera_; }
+  int frame() const { return frame_; }
+  std::size_t meshCount() const { return scene_.meshes.size(); }
+  QString glDescription() const { return description_; }
+
+ protected:
+  void initializeGL() override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  QSize sizeHint() const override { return {480, 400}; }
+
+ private:
+  void rebuildScene(bool refit);
+  void drawTriad();
+
+  std::shared_ptr<const pipeline::SegmentationResult> segmentation_;
+  std::shared_ptr<const pipeline::AnalysisResult> analysis_;
+  int frame_ = 0;
+  render::Scene scene_;
+  render::Camera camera_;
+  std::unique_ptr<render::GlContext> context_;
+  std::unique_ptr<render::Renderer> renderer_;
+  QString description_;
+  QPointF lastMouse_;
+};
+
+}  // namespace flowlens::workstation

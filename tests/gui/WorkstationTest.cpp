@@ -1,0 +1,211 @@
+// The workstation under Xvfb: open a phantom study, run it off the GUI thread, step time, click
+// a slice and follow the cursor in the others, cancel a run, and look at what each view draws.
+// The CLI's numbers for the same study and defaults are the reference for the GUI's.
+
+#include <QApplication>
+#include <QComboBox>
+#include <QProgressBar>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QTest>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "MainWindow.h"
+#include "ParameterPanel.h"
+#include "SliceView.h"
+#include "View3D.h"
+#include "flowlens/pipeline/ParameterSchema.h"
+
+using namespace flowlens;
+using namespace flowlens::workstation;
+
+namespace {
+
+int runCli(const QString& arguments) {
+  return std::system(
+      (QString(FLOWLENS_CLI) + " " + arguments + " > /dev/null 2>&1").toUtf8().constData());
+}
+
+bool waitForRun(CaseController& c, int timeoutMs = 240000) {
+  QSignalSpy finished(&c, &CaseController::finished);
+  return finished.wait(timeoutMs) && finished.front().at(0).toBool();
+}
+
+// Pixels of `image` that differ from `background` by more than a little.
+int pixelsUnlike(const QImage& image, QColor background) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      if (std::abs(c.red() - background.red()) + std::abs(c.green() - background.green()) +
+              std::abs(c.blue() - background.blue()) >
+          30)
+        ++n;
+    }
+  return n;
+}
+
+}  // namespace
+
+class WorkstationTest : public QObject {
+  Q_OBJECT
+ private:
+  QTemporaryDir dir_;
+  QString study_;
+  std::unique_ptr<MainWindow> window_;
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    study_ = dir_.path() + "/phantom";
+    QCOMPARE(runCli("phantom --out " + study_ +
+                    " --size 56x64x18 --spacing 2.5x2.5x2.5 --frames 8 --snr 20 --quiet"),
+             0);
+    window_ = std::make_unique<MainWindow>();
+    window_->resize(1366, 768);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    window_->openCase(study_ + "/dicom");
+    window_->run();
+    QVERIFY(waitForRun(window_->controller()));
+  }
+
+  void theRunFillsEveryView() {
+    auto& c = window_->controller();
+    QVERIFY(c.correction() && c.segmentation() && c.analysis());
+    QCOMPARE(window_->timeSlider()->maximum(), 7);
+    QVERIFY(window_->progressBar()->isHidden());
+    for (auto o :
+         {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal}) {
+      SliceView* v = window_->sliceView(o);
+      const QImage shot = v->grab().toImage();
+      if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS"))
+        shot.save(qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/" + v->objectName() + ".png");
+      QVERIFY2(pixelsUnlike(shot, Qt::black) > shot.width() * shot.height() / 20,
+               qPrintable(QString::fromStdString(sliceOrientationName(o))));
+      QVERIFY2(v->contourPixels() > 0, "the vessel contour crosses the slice through the centre");
+      // The contour is drawn: some pixels carry its yellow.
+      int yellow = 0;
+      for (int y = 0; y < shot.height(); ++y)
+        for (int x = 0; x < shot.width(); ++x) {
+          const QColor p = shot.pixelColor(x, y);
+          if (p.red() > 200 && p.green() > 150 && p.blue() < 80) ++yellow;
+        }
+      QVERIFY(yellow > 10);
+    }
+    View3D* view = window_->view3d();
+    QVERIFY(view->meshCount() >= 1);
+    const QImage frame = view->grabFramebuffer();
+    if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS")) {
+      frame.save(qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/3d.png");
+      window_->grab().save(qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/window.png");
+    }
+    // The vessel covers part of the view, drawn over the dark background.
+    QVERIFY(pixelsUnlike(frame, QColor(20, 23, 28)) > frame.width() * frame.height() / 50);
+  }
+
+  void steppingTimeMovesEveryView() {
+    window_->timeSlider()->setValue(5);
+    QCOMPARE(window_->view3d()->frame(), 5);
+    for (auto o : {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal})
+      QCOMPARE(window_->sliceView(o)->frame(), 5);
+    // The arrow keys step time wherever the focus is not in a text field.
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    window_->view3d()->setFocus();
+    QTest::keyClick(window_->view3d(), Qt::Key_Left);
+    QCOMPARE(window_->frame(), 4);
+    if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS")) {
+      auto* quantity = window_->findChild<QComboBox*>("quantity");
+      quantity->setCurrentIndex(quantity->findText("lambda2 (1/s^2)"));
+      window_->grab().save(qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/window_frame4.png");
+      quantity->setCurrentIndex(0);
+    }
+  }
+
+  void aClickInOneSliceMovesTheOthersCursor() {
+    SliceView* axial = window_->sliceView(SliceOrientation::Axial);
+    SliceView* coronal = window_->sliceView(SliceOrientation::Coronal);
+    const Eigen::Vector3d before = window_->cursorLps();
+    // 15 mm to the patient's left and 10 mm posterior of the cursor, in the axial plane.
+    const Eigen::Vector3d target = before + Eigen::Vector3d(15.0, 10.0, 0.0);
+    QTest::mouseClick(axial, Qt::LeftButton, {}, axial->widgetPointOf(target).toPoint());
+    const Eigen::Vector3d picked = coronal->cursorLps();
+    QVERIFY2((picked - target).norm() < 2.5,
+             "the coronal view's cursor is where the axial click was");
+    QVERIFY(std::abs(picked.z() - before.z()) < 1e-6);  // an axial click keeps S
+    QCOMPARE(window_->sliceView(SliceOrientation::Sagittal)->cursorLps(), picked);
+    // The coronal slice now passes through the new P.
+    const QPointF shown = coronal->widgetPointOf(picked);
+    QVERIFY(coronal->rect().contains(shown.toPoint()));
+  }
+
+  void theGuiGivesTheClisNumbers() {
+    const QString out = dir_.path() + "/cli";
+    QCOMPARE(runCli("process " + study_ + "/dicom --out " + out + " --no-cache --quiet"), 0);
+    std::ifstream in((out + "/metrics.json").toStdString());
+    const auto metrics = nlohmann::json::parse(in);
+    const auto analysis = window_->controller().analysis();
+    const auto& energy = metrics["flow"]["kinetic_energy_mJ_per_frame"];
+    QCOMPARE(energy.size(), analysis->flow.size());
+    for (std::size_t f = 0; f < analysis->flow.size(); ++f)
+      QCOMPARE(analysis->flow[f].kineticEnergyMilliJ, energy[f].get<double>());
+    const auto& lambda2 = analysis->vortices.criteria.front();
+    QCOMPARE(lambda2.level, metrics["vortices"]["lambda2"]["level"].get<double>());
+    QCOMPARE(static_cast<double>(window_->controller().segmentation()->segmentation.voxels),
+             metrics["vessel"]["vessel_voxels"].get<double>());
+  }
+
+  void theParameterPanelIsTheSchema() {
+    ParameterPanel* panel = window_->parameterPanel();
+    for (const auto& s : pipeline::parameterSchema()) {
+      if (s.kind == pipeline::ParameterKind::List || s.kind == pipeline::ParameterKind::Text)
+        continue;
+      QWidget* field = panel->field(s.key);
+      QVERIFY2(field, s.key.c_str());
+      QVERIFY(field->toolTip().contains(QString::fromStdString(s.help)));
+    }
+    auto* closing = qobject_cast<QSpinBox*>(panel->field("segmentation.closing_radius_voxels"));
+    QVERIFY(closing);
+    QCOMPARE(closing->maximum(), 5);  // the schema's range
+    closing->setValue(2);
+    QCOMPARE(panel->parameters().segmentation.closingRadiusVoxels, 2);
+    closing->setValue(1);
+  }
+
+  void cancellingARunKeepsThePreviousResults() {
+    auto& c = window_->controller();
+    const auto before = c.analysis();
+    auto* seed =
+        qobject_cast<QDoubleSpinBox*>(window_->parameterPanel()->field("vortices.seed_fraction"));
+    QVERIFY(seed);
+    seed->setValue(0.4);
+    QSignalSpy finished(&c, &CaseController::finished);
+    QSignalSpy progress(&c, &CaseController::progress);
+    window_->run();
+    QVERIFY(c.running());
+    QVERIFY(progress.wait(60000));  // the analysis has started
+    c.cancel();
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(finished.front().at(0).toBool(), false);
+    QVERIFY(finished.front().at(1).toString().contains("cancel"));
+    QCOMPARE(c.analysis(), before);
+    QVERIFY(window_->progressBar()->isHidden());
+    seed->setValue(0.25);
+  }
+
+  void cleanupTestCase() { window_.reset(); }
+};
+
+int main(int argc, char** argv) {
+  flowlens::workstation::View3D::requestOpenGlFormat();
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("FlowLens-tests");  // keeps the user's settings apart
+  WorkstationTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "WorkstationTest.moc"
