@@ -9,9 +9,9 @@ namespace flowlens::workstation {
 
 CaseController::CaseController(QObject* parent)
     : QObject(parent), cache_(pipeline::defaultCacheDirectory()) {
-  connect(&watcher_, &QFutureWatcher<QString>::finished, this, [this] {
-    const QString error = watcher_.result();
-    emit finished(error.isEmpty(), error);
+  connect(&watcher_, &QFutureWatcher<Outcome>::finished, this, [this] {
+    const Outcome outcome = watcher_.result();
+    emit finished(outcome.error.isEmpty(), outcome.error, outcome.warnings);
   });
 }
 
@@ -49,23 +49,26 @@ void CaseController::run() {
     QMetaObject::invokeMethod(
         this,
         [this, stage, correction, segmentation, analysis] {
-          if (stage == pipeline::ParameterStage::Correction) correction_ = correction;
-          if (stage == pipeline::ParameterStage::Segmentation) segmentation_ = segmentation;
-          if (stage == pipeline::ParameterStage::Analysis) analysis_ = analysis;
+          // A stage's new result makes the later ones' out of date: they are dropped until
+          // their own new results come, so that no view mixes old and new.
+          using Stage = pipeline::ParameterStage;
+          correction_ = correction;
+          segmentation_ = stage == Stage::Correction ? nullptr : segmentation;
+          analysis_ = stage == Stage::Analysis ? analysis : nullptr;
           emit stageFinished(static_cast<int>(stage));
         },
         Qt::QueuedConnection);
   };
   const Progress progress = progress_;
-  watcher_.setFuture(QtConcurrent::run([this, c, progress, stageDone]() -> QString {
+  watcher_.setFuture(QtConcurrent::run([this, c, progress, stageDone]() -> Outcome {
+    Outcome outcome;
     try {
       c->run(cache_, progress, stageDone);
-      return {};
-    } catch (const CancelledError& e) {
-      return QString::fromStdString(e.what());
     } catch (const std::exception& e) {
-      return QString::fromStdString(e.what());
+      outcome.error = QString::fromStdString(e.what());
     }
+    for (const auto& w : c->warnings()) outcome.warnings << QString::fromStdString(w);
+    return outcome;
   }));
 }
 

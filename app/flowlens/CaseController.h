@@ -6,6 +6,7 @@
 #include <QFutureWatcher>
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <memory>
 
 #include "flowlens/core/Progress.h"
@@ -40,15 +41,20 @@ class CaseController : public QObject {
  signals:
   void progress(const QString& stage, double fraction);  // fraction in [0, 1]
   void stageFinished(int stage);  // a pipeline::ParameterStage; its snapshot is in place
-  // ok: every stage ran; else `message` says why not (cancelled, or the error).
-  void finished(bool ok, const QString& message);
+  // ok: every stage ran; else `message` says why not (cancelled, or the error). `warnings`:
+  // what the user should know about the results (the encoding check, the cache).
+  void finished(bool ok, const QString& message, const QStringList& warnings);
 
  private:
   std::unique_ptr<pipeline::Case> case_;
   pipeline::CaseParameters parameters_;
   pipeline::StageCache cache_;
   Progress progress_;
-  QFutureWatcher<QString> watcher_;  // the worker's error text ("" when it ran through)
+  struct Outcome {
+    QString error;  // "" when every stage ran
+    QStringList warnings;
+  };
+  QFutureWatcher<Outcome> watcher_;
   std::shared_ptr<const pipeline::CorrectionResult> correction_;
   std::shared_ptr<const pipeline::SegmentationResult> segmentation_;
   std::shared_ptr<const pipeline::AnalysisResult> analysis_;

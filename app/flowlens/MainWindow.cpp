@@ -127,12 +127,24 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     progressBar_->setValue(static_cast<int>(100.0 * f));
   });
   connect(&controller_, &CaseController::stageFinished, this, &MainWindow::showResults);
-  connect(&controller_, &CaseController::finished, this, [this](bool ok, const QString& message) {
-    progressBar_->hide();
-    cancelButton_->hide();
-    stageLabel_->clear();
-    statusBar()->showMessage(ok ? "done" : "stopped: " + message);
-  });
+  warningLabel_ = new QLabel;
+  warningLabel_->setObjectName("warnings");
+  warningLabel_->setStyleSheet("color: #b00020; font-weight: bold");
+  statusBar()->addPermanentWidget(warningLabel_);
+  connect(&controller_, &CaseController::finished, this,
+          [this](bool ok, const QString& message, const QStringList& warnings) {
+            progressBar_->hide();
+            cancelButton_->hide();
+            stageLabel_->clear();
+            statusBar()->showMessage(ok ? "done" : "stopped: " + message);
+            // Warnings stay in sight (the encoding check may say the velocity axes are wrong).
+            warningLabel_->setText(
+                warnings.isEmpty()
+                    ? QString()
+                    : QString("%1 warning(s): %2").arg(warnings.size()).arg(warnings.front()));
+            warningLabel_->setToolTip(warnings.join("\n"));
+          });
+  connect(&phantomWriter_, &QFutureWatcher<QString>::finished, this, &MainWindow::phantomWritten);
   buildMenus();
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -145,8 +157,8 @@ void MainWindow::buildMenus() {
   auto* file = menuBar()->addMenu("&File");
   file->addAction("&Open study folder...", QKeySequence::Open, this,
                   &MainWindow::chooseStudyFolder);
-  file->addAction("Open the built-in &phantom", QKeySequence("Ctrl+Shift+O"), this,
-                  &MainWindow::openBuiltInPhantom);
+  openPhantomAction_ = file->addAction("Open the built-in &phantom", QKeySequence("Ctrl+Shift+O"),
+                                       this, &MainWindow::openBuiltInPhantom);
   recentMenu_ = file->addMenu("&Recent cases");
   refreshRecentMenu();
   file->addSeparator();
@@ -176,9 +188,13 @@ SliceView* MainWindow::sliceView(SliceOrientation orientation) const {
 int MainWindow::frame() const { return time_->value(); }
 
 void MainWindow::openCase(const QString& input) {
-  if (controller_.running()) return;
+  if (controller_.running()) {
+    statusBar()->showMessage("a run is on: cancel it (Esc) before opening another case");
+    return;
+  }
   controller_.open(input);
   cursorPlaced_ = false;
+  warningLabel_->clear();
   setWindowTitle("FlowLens - " + input);
   statusBar()->showMessage("opened " + input + ": Run (F5) to process it");
   rememberRecent(input);
@@ -247,20 +263,28 @@ void MainWindow::chooseStudyFolder() {
 }
 
 void MainWindow::openBuiltInPhantom() {
+  if (phantomWriter_.isRunning()) return;
   const QString dir = QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/phantom";
   statusBar()->showMessage("writing the built-in phantom to " + dir + " ...");
-  QApplication::setOverrideCursor(Qt::WaitCursor);
-  auto written = QtConcurrent::run(
-      [dir] { pipeline::writePhantomCase(pipeline::PhantomRecipe{}, dir.toStdString()); });
-  while (!written.isFinished()) QApplication::processEvents(QEventLoop::AllEvents, 50);
-  QApplication::restoreOverrideCursor();
-  try {
-    written.waitForFinished();
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(QString("the phantom could not be written: ") + e.what());
+  openPhantomAction_->setEnabled(false);
+  phantomWriter_.setFuture(QtConcurrent::run([dir]() -> QString {
+    try {
+      pipeline::writePhantomCase(pipeline::PhantomRecipe{}, dir.toStdString());
+      return {};
+    } catch (const std::exception& e) {
+      return QString::fromStdString(e.what());
+    }
+  }));
+}
+
+void MainWindow::phantomWritten() {
+  openPhantomAction_->setEnabled(true);
+  const QString error = phantomWriter_.result();
+  if (!error.isEmpty()) {
+    statusBar()->showMessage("the phantom could not be written: " + error);
     return;
   }
-  openCase(dir + "/dicom");
+  openCase(QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/phantom/dicom");
 }
 
 void MainWindow::rememberRecent(const QString& input) {

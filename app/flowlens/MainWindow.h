@@ -4,6 +4,7 @@
 // case's progress in the status bar. It only wires: the work is in modules/ and CaseController.
 
 #include <Eigen/Dense>
+#include <QFutureWatcher>
 #include <QMainWindow>
 #include <QTimer>
 
@@ -57,6 +58,7 @@ class MainWindow : public QMainWindow {
   void refreshRecentMenu();
   void chooseStudyFolder();
   void openBuiltInPhantom();
+  void phantomWritten();
 
   CaseController controller_;
   View3D* view3d_ = nullptr;
@@ -67,6 +69,9 @@ class MainWindow : public QMainWindow {
   QComboBox* quantity_ = nullptr;
   QProgressBar* progressBar_ = nullptr;
   QLabel* stageLabel_ = nullptr;
+  QLabel* warningLabel_ = nullptr;
+  QAction* openPhantomAction_ = nullptr;
+  QFutureWatcher<QString> phantomWriter_;
   QPushButton* cancelButton_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QTimer cine_;

@@ -70,6 +70,7 @@ void SliceView::setResults(std::shared_ptr<const pipeline::CorrectionResult> cor
   correction_ = std::move(correction);
   segmentation_ = std::move(segmentation);
   analysis_ = std::move(analysis);
+  windowValid_ = false;
   rebuild();
 }
 
@@ -85,13 +86,14 @@ void SliceView::setCursorLps(const Eigen::Vector3d& lps) {
 
 void SliceView::setQuantity(SliceQuantity quantity) {
   quantity_ = quantity;
+  windowValid_ = false;
   rebuild();
 }
 
-std::vector<float> SliceView::quantityVolume() const {
+std::vector<float> SliceView::quantityVolume(int frame) const {
   const FlowSeries& s = *correction_->series;
   const auto f =
-      static_cast<std::size_t>(std::clamp(frame_, 0, static_cast<int>(s.frameCount()) - 1));
+      static_cast<std::size_t>(std::clamp(frame, 0, static_cast<int>(s.frameCount()) - 1));
   const std::size_t n = s.geometry.voxelCount();
   auto criterion = [&](const char* name) -> std::vector<float> {
     if (analysis_)
@@ -124,6 +126,23 @@ std::vector<float> SliceView::quantityVolume() const {
   return {};
 }
 
+// The window comes from the whole cycle, not the slice: one grey scale (and colour bar) for
+// every frame and every view. Values sampled on every 7th voxel of every frame (the vessel's
+// voxels for the criteria, which are 0 elsewhere).
+std::vector<float> SliceView::windowSample() const {
+  std::vector<float> sample;
+  const int frames = static_cast<int>(correction_->series->frameCount());
+  const bool inVesselOnly =
+      quantity_ == SliceQuantity::Lambda2 || quantity_ == SliceQuantity::ResidualVorticity;
+  const auto* mask = segmentation_ ? &segmentation_->segmentation.mask : nullptr;
+  for (int f = 0; f < frames; ++f) {
+    const std::vector<float> volume = quantityVolume(f);
+    for (std::size_t v = 0; v < volume.size(); v += 7)
+      if (!inVesselOnly || (mask && (*mask)[v])) sample.push_back(volume[v]);
+  }
+  return sample;
+}
+
 void SliceView::rebuild() {
   image_ = QImage();
   contour_.clear();
@@ -134,7 +153,7 @@ void SliceView::rebuild() {
   }
   const VolumeGeometry& g = correction_->series->geometry;
   slice_ = slicePlane(g, orientation_, cursor_);
-  const std::vector<float> volume = quantityVolume();
+  const std::vector<float> volume = quantityVolume(frame_);
   if (volume.size() != g.voxelCount()) {
     update();
     return;
@@ -167,14 +186,17 @@ void SliceView::rebuild() {
     for (std::size_t i = 0; i < values.size(); ++i)
       if (!inside[i]) values[i] = std::numeric_limits<float>::quiet_NaN();
   diverging_ = quantity_ == SliceQuantity::Lambda2;
-  auto [low, high] = robustRange(values);
-  if (diverging_) {
-    const double extreme = std::max(std::abs(low), std::abs(high));
-    low = -extreme;
-    high = extreme;
+  if (!windowValid_) {
+    auto [low, high] = robustRange(windowSample());
+    if (diverging_) {
+      const double extreme = std::max(std::abs(low), std::abs(high));
+      low = -extreme;
+      high = extreme;
+    }
+    low_ = low;
+    high_ = high;
+    windowValid_ = true;
   }
-  low_ = low;
-  high_ = high;
   image_ = QImage(slice_.width, slice_.height, QImage::Format_RGB32);
   for (int row = 0; row < slice_.height; ++row) {
     for (int column = 0; column < slice_.width; ++column) {

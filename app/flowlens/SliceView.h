@@ -50,7 +50,8 @@ class SliceView : public QWidget {
   void rebuild();  // the slice image for the current frame, quantity and cursor
   // The slice's drawing transform: slice pixels to widget pixels (uniform scale, centred).
   QTransform sliceToWidget() const;
-  std::vector<float> quantityVolume() const;  // the current frame's values, whole grid
+  std::vector<float> quantityVolume(int frame) const;  // a frame's values, whole grid
+  std::vector<float> windowSample() const;             // values over the cycle, for the window
 
   SliceOrientation orientation_;
   SliceQuantity quantity_ = SliceQuantity::Magnitude;
@@ -65,6 +66,7 @@ class SliceView : public QWidget {
   std::size_t contourPixels_ = 0;
   double low_ = 0.0, high_ = 1.0;  // the colour bar's range, in the quantity's unit
   bool diverging_ = false;
+  bool windowValid_ = false;  // low_ and high_ are for the current results and quantity
 };
 
 }  // namespace flowlens::workstation

@@ -66,14 +66,27 @@ void View3D::rebuildScene(bool refit) {
 
 void View3D::initializeGL() {
   QOpenGLContext* qt = context();
-  context_ = render::wrapHostContext(
-      [this] { makeCurrent(); },
-      [qt](const char* name) { return reinterpret_cast<void*>(qt->getProcAddress(name)); });
-  renderer_ = std::make_unique<render::Renderer>(*context_);
-  description_ = QString::fromStdString(renderer_->glDescription());
+  try {
+    context_ = render::wrapHostContext(
+        [this] { makeCurrent(); },
+        [qt](const char* name) { return reinterpret_cast<void*>(qt->getProcAddress(name)); });
+    renderer_ = std::make_unique<render::Renderer>(*context_);
+    description_ = QString::fromStdString(renderer_->glDescription());
+  } catch (const std::exception& e) {
+    // No OpenGL 4.5 core here: the view says so, the rest of the window works.
+    renderer_.reset();
+    error_ = QString("The 3D view needs OpenGL 4.5 core: ") + e.what();
+  }
 }
 
 void View3D::paintGL() {
+  if (!renderer_) {
+    QPainter painter(this);
+    painter.fillRect(rect(), QColor(20, 23, 28));
+    painter.setPen(Qt::white);
+    painter.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap, error_);
+    return;
+  }
   const qreal ratio = devicePixelRatioF();
   const int w = static_cast<int>(width() * ratio), h = static_cast<int>(height() * ratio);
   // The scene's meshes drawn straight into the widget's framebuffer (no read-back).

@@ -50,6 +50,7 @@ class View3D : public QOpenGLWidget {
   std::unique_ptr<render::GlContext> context_;
   std::unique_ptr<render::Renderer> renderer_;
   QString description_;
+  QString error_;  // why there is no renderer
   QPointF lastMouse_;
 };
 

@@ -4,6 +4,7 @@
 
 #include <QApplication>
 #include <QComboBox>
+#include <QLabel>
 #include <QProgressBar>
 #include <QSignalSpy>
 #include <QSlider>
@@ -78,6 +79,8 @@ class WorkstationTest : public QObject {
     QVERIFY(c.correction() && c.segmentation() && c.analysis());
     QCOMPARE(window_->timeSlider()->maximum(), 7);
     QVERIFY(window_->progressBar()->isHidden());
+    // The phantom's encoding is right: no warning in the status bar.
+    QVERIFY(window_->findChild<QLabel*>("warnings")->text().isEmpty());
     for (auto o :
          {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal}) {
       SliceView* v = window_->sliceView(o);
@@ -132,15 +135,20 @@ class WorkstationTest : public QObject {
     const Eigen::Vector3d before = window_->cursorLps();
     // 15 mm to the patient's left and 10 mm posterior of the cursor, in the axial plane.
     const Eigen::Vector3d target = before + Eigen::Vector3d(15.0, 10.0, 0.0);
+    // As radiologists read an axial slice: the patient's left on the screen's right, posterior
+    // at the bottom.
+    QVERIFY(axial->widgetPointOf(target).x() > axial->widgetPointOf(before).x() + 10);
+    QVERIFY(axial->widgetPointOf(target).y() > axial->widgetPointOf(before).y() + 5);
     QTest::mouseClick(axial, Qt::LeftButton, {}, axial->widgetPointOf(target).toPoint());
     const Eigen::Vector3d picked = coronal->cursorLps();
     QVERIFY2((picked - target).norm() < 2.5,
              "the coronal view's cursor is where the axial click was");
     QVERIFY(std::abs(picked.z() - before.z()) < 1e-6);  // an axial click keeps S
     QCOMPARE(window_->sliceView(SliceOrientation::Sagittal)->cursorLps(), picked);
-    // The coronal slice now passes through the new P.
+    // The coronal slice now passes through the new P; superior is up in it.
     const QPointF shown = coronal->widgetPointOf(picked);
     QVERIFY(coronal->rect().contains(shown.toPoint()));
+    QVERIFY(coronal->widgetPointOf(picked + Eigen::Vector3d(0, 0, 20)).y() < shown.y() - 5);
   }
 
   void theGuiGivesTheClisNumbers() {
@@ -184,12 +192,13 @@ class WorkstationTest : public QObject {
     QVERIFY(seed);
     seed->setValue(0.4);
     QSignalSpy finished(&c, &CaseController::finished);
-    QSignalSpy progress(&c, &CaseController::progress);
+    // Cancel from the worker's first progress report: the run is surely on and not finished.
+    const auto cancelling = connect(
+        &c, &CaseController::progress, &c, [&c] { c.cancel(); }, Qt::DirectConnection);
     window_->run();
     QVERIFY(c.running());
-    QVERIFY(progress.wait(60000));  // the analysis has started
-    c.cancel();
     QVERIFY(finished.wait(60000));
+    disconnect(cancelling);
     QCOMPARE(finished.front().at(0).toBool(), false);
     QVERIFY(finished.front().at(1).toString().contains("cancel"));
     QCOMPARE(c.analysis(), before);
@@ -202,8 +211,12 @@ class WorkstationTest : public QObject {
 
 int main(int argc, char** argv) {
   flowlens::workstation::View3D::requestOpenGlFormat();
+  // The user's settings and stage cache stay out of it.
+  QTemporaryDir home;
+  qputenv("XDG_CACHE_HOME", (home.path() + "/cache").toUtf8());
+  qputenv("XDG_CONFIG_HOME", (home.path() + "/config").toUtf8());
   QApplication app(argc, argv);
-  QApplication::setOrganizationName("FlowLens-tests");  // keeps the user's settings apart
+  QApplication::setOrganizationName("FlowLens-tests");
   WorkstationTest test;
   return QTest::qExec(&test, argc, argv);
 }

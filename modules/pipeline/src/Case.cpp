@@ -86,33 +86,71 @@ StageKeys stageKeys(const std::string& inputFingerprint, const CaseParameters& p
 Case::Case(fs::path input, CaseParameters parameters)
     : input_(std::move(input)), parameters_(std::move(parameters)) {}
 
+std::shared_ptr<const CorrectionResult> Case::correction() const {
+  std::lock_guard lock(mutex_);
+  return correction_;
+}
+
+std::shared_ptr<const SegmentationResult> Case::segmentation() const {
+  std::lock_guard lock(mutex_);
+  return segmentation_;
+}
+
+std::shared_ptr<const AnalysisResult> Case::analysis() const {
+  std::lock_guard lock(mutex_);
+  return analysis_;
+}
+
+std::vector<std::string> Case::warnings() const {
+  std::lock_guard lock(mutex_);
+  return warnings_;
+}
+
 StageKeys Case::keys() const { return stageKeys(inputFingerprint(input_), parameters_); }
 
 bool Case::upToDate(ParameterStage stage) const {
   const StageKeys k = keys();
   switch (stage) {
-    case ParameterStage::Correction:
-      return correction_ && correction_->run.key == k.correction;
-    case ParameterStage::Segmentation:
-      return segmentation_ && segmentation_->run.key == k.segmentation;
-    case ParameterStage::Analysis:
-      return analysis_ && analysis_->run.key == k.analysis;
+    case ParameterStage::Correction: {
+      const auto r = correction();
+      return r && r->run.key == k.correction;
+    }
+    case ParameterStage::Segmentation: {
+      const auto r = segmentation();
+      return r && r->run.key == k.segmentation;
+    }
+    case ParameterStage::Analysis: {
+      const auto r = analysis();
+      return r && r->run.key == k.analysis;
+    }
   }
   return false;
 }
 
 void Case::run(const StageCache& cache, const Progress& progress,
                const std::function<void(ParameterStage)>& stageDone) {
-  auto done = [&](ParameterStage stage) {
-    if (stageDone) stageDone(stage);
-  };
   const CaseParameters p = parameters_;
   const StageKeys k = keys();
-  warnings_.clear();
+  {
+    std::lock_guard lock(mutex_);
+    warnings_.clear();
+  }
+  // This thread is the only writer: it reads the members without the lock, and writes them
+  // (and the warnings) under it.
+  auto warn = [&](const std::string& warning) {
+    std::lock_guard lock(mutex_);
+    warnings_.push_back(warning);
+  };
   auto note = [&](const StageRun& run, const std::string& stage) {
-    if (!run.cacheWarning.empty()) warnings_.push_back(run.cacheWarning);
-    if (run.cacheStoreFailed)
-      warnings_.push_back("could not store the " + stage + " stage in the cache");
+    if (!run.cacheWarning.empty()) warn(run.cacheWarning);
+    if (run.cacheStoreFailed) warn("could not store the " + stage + " stage in the cache");
+  };
+  auto publish = [&](auto& member, auto result, ParameterStage stage) {
+    {
+      std::lock_guard lock(mutex_);
+      member = std::move(result);
+    }
+    if (stageDone) stageDone(stage);
   };
   if (!correction_ || correction_->run.key != k.correction) {
     auto result = cachedStage<CorrectionResult>(
@@ -127,11 +165,11 @@ void Case::run(const StageCache& cache, const Progress& progress,
     if (result->encoding.anotherIsBetter) {
       if (p.strictEncodingCheck)
         throw InputError(result->encoding.summary() + " (strict_encoding_check)");
-      warnings_.push_back(result->encoding.summary());
+      warn(result->encoding.summary());
     }
     note(result->run, "correction");
-    correction_ = result;
-    done(ParameterStage::Correction);
+    publish(correction_, std::shared_ptr<const CorrectionResult>(result),
+            ParameterStage::Correction);
   }
   if (p.lastStage == LastStage::Correction) return;
   progress.throwIfCancelled();
@@ -145,8 +183,8 @@ void Case::run(const StageCache& cache, const Progress& progress,
           detail::writeSegmentationFiles(r, grid, dir);
         });
     note(result->run, "segmentation");
-    segmentation_ = result;
-    done(ParameterStage::Segmentation);
+    publish(segmentation_, std::shared_ptr<const SegmentationResult>(result),
+            ParameterStage::Segmentation);
   }
   if (p.lastStage == LastStage::Segmentation) return;
   progress.throwIfCancelled();
@@ -156,8 +194,7 @@ void Case::run(const StageCache& cache, const Progress& progress,
         correction_->series, segmentation_->segmentation.mask, p, progress));
     result->run.key = k.analysis;
     result->run.seconds = secondsSince(start);
-    analysis_ = result;
-    done(ParameterStage::Analysis);
+    publish(analysis_, std::shared_ptr<const AnalysisResult>(result), ParameterStage::Analysis);
   }
 }
 

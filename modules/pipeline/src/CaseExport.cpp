@@ -29,18 +29,49 @@ bool linkFromCache(const std::optional<fs::path>& entry, const std::vector<std::
 
 }  // namespace
 
-nlohmann::json writeCaseFiles(const Case& c, const fs::path& dir, const Progress& progress) {
-  const CaseParameters& p = c.parameters();
-  const std::vector<ParameterStage> ran =
-      p.lastStage == LastStage::Correction ? std::vector{ParameterStage::Correction}
-      : p.lastStage == LastStage::Segmentation
-          ? std::vector{ParameterStage::Correction, ParameterStage::Segmentation}
-          : std::vector{ParameterStage::Correction, ParameterStage::Segmentation,
-                        ParameterStage::Analysis};
-  for (const auto stage : ran)
-    if (!c.upToDate(stage))
-      throw std::logic_error("writeCaseFiles: the " + stageName(stage) + " stage is out of date");
+std::vector<ParameterStage> stagesRun(const CaseParameters& p) {
+  switch (p.lastStage) {
+    case LastStage::Correction:
+      return {ParameterStage::Correction};
+    case LastStage::Segmentation:
+      return {ParameterStage::Correction, ParameterStage::Segmentation};
+    case LastStage::All:
+      break;
+  }
+  return {ParameterStage::Correction, ParameterStage::Segmentation, ParameterStage::Analysis};
+}
 
+void writeStageFiles(const Case& c, ParameterStage stage, const fs::path& dir,
+                     const Progress& progress) {
+  progress.throwIfCancelled();
+  const auto corrected = c.correction();
+  switch (stage) {
+    case ParameterStage::Correction:
+      if (!linkFromCache(corrected->cacheEntry, detail::kCorrectionFiles, dir)) {
+        if (!corrected->report)
+          throw InputError(
+              "the correction's files were removed from the stage cache after the case ran; run "
+              "it again");
+        detail::writeCorrectionFiles(*corrected, dir, progress);
+      }
+      return;
+    case ParameterStage::Segmentation: {
+      const auto vessel = c.segmentation();
+      if (!linkFromCache(vessel->cacheEntry, detail::kSegmentationFiles, dir))
+        detail::writeSegmentationFiles(*vessel, corrected->series->geometry, dir);
+      return;
+    }
+    case ParameterStage::Analysis:
+      detail::writeAnalysisFiles(*c.analysis(), c.parameters(), dir, progress);
+      return;
+  }
+}
+
+nlohmann::json writeCaseSummary(const Case& c, const fs::path& dir) {
+  const CaseParameters& p = c.parameters();
+  for (const auto stage : stagesRun(p))
+    if (!c.upToDate(stage))
+      throw std::logic_error("writeCaseSummary: the " + stageName(stage) + " stage is out of date");
   writeTextFileAtomically(dir / case_files::kParameters, toJson(p).dump(2) + "\n");
   nlohmann::json m = {{"format", "FlowLens case metrics"},
                       {"input", fs::absolute(c.input()).string()},
@@ -52,37 +83,28 @@ nlohmann::json writeCaseFiles(const Case& c, const fs::path& dir, const Progress
                         {"kinetic_energy", "mJ"},
                         {"time", "ms (trigger time), s (stage durations)"},
                         {"positions", "LPS mm"}}}};
-
-  const CorrectionResult& corrected = *c.correction();
-  if (!linkFromCache(corrected.cacheEntry, detail::kCorrectionFiles, dir)) {
-    if (!corrected.report)
-      throw InputError(
-          "the correction's files were removed from the stage cache after the case "
-          "ran; run it again");
-    detail::writeCorrectionFiles(corrected, dir, progress);
-  }
-  m["stages"]["correction"] = stageJson(corrected.run);
-  m["correction"] = {{"unwrap", corrected.reportJson.at("unwrap")},
-                     {"eddy", corrected.reportJson.at("eddy")}};
-  m["encoding_check"] = corrected.encoding.toJson();
-
+  const auto corrected = c.correction();
+  m["stages"]["correction"] = stageJson(corrected->run);
+  m["correction"] = {{"unwrap", corrected->reportJson.at("unwrap")},
+                     {"eddy", corrected->reportJson.at("eddy")}};
+  m["encoding_check"] = corrected->encoding.toJson();
   if (p.lastStage != LastStage::Correction) {
-    progress.throwIfCancelled();
-    const SegmentationResult& vessel = *c.segmentation();
-    if (!linkFromCache(vessel.cacheEntry, detail::kSegmentationFiles, dir))
-      detail::writeSegmentationFiles(vessel, corrected.series->geometry, dir);
-    m["stages"]["segmentation"] = stageJson(vessel.run);
-    m["vessel"] = vessel.reportJson;
+    const auto vessel = c.segmentation();
+    m["stages"]["segmentation"] = stageJson(vessel->run);
+    m["vessel"] = vessel->reportJson;
   }
   if (p.lastStage == LastStage::All) {
-    progress.throwIfCancelled();
-    const AnalysisResult& analysis = *c.analysis();
-    detail::writeAnalysisFiles(analysis, p, dir, progress);
-    m.update(detail::analysisMetrics(analysis, p));
-    m["stages"]["analysis"] = {{"from_cache", false}, {"seconds", analysis.run.seconds}};
+    const auto analysis = c.analysis();
+    m.update(detail::analysisMetrics(*analysis, p));
+    m["stages"]["analysis"] = stageJson(analysis->run);
   }
   writeTextFileAtomically(dir / case_files::kMetrics, m.dump(2) + "\n");
   return m;
+}
+
+nlohmann::json writeCaseFiles(const Case& c, const fs::path& dir, const Progress& progress) {
+  for (const auto stage : stagesRun(c.parameters())) writeStageFiles(c, stage, dir, progress);
+  return writeCaseSummary(c, dir);
 }
 
 }  // namespace flowlens::pipeline

@@ -310,6 +310,8 @@ std::vector<ParameterSpec> correctionParameters() {
     s = cli(s, "eddy-order", "-1..3 (1; -1: none)");
     s.fromCli = [](json& root, const std::string& text) {
       const double order = parseCliNumber("eddy-order", text);
+      if (!(order >= -1.0 && order <= 3.0 && order == std::floor(order)))
+        throw InputError("--eddy-order must be a whole number from -1 (none) to 3, not " + text);
       if (order == -1.0) {
         root["correction"]["eddy"] = nullptr;
       } else {
@@ -365,7 +367,7 @@ std::vector<ParameterSpec> segmentationParameters() {
                            "how the PCMRA threshold is found", FLOWLENS_FIELD(segmentation.method)),
                     "threshold"));
   {
-    ParameterSpec t = number("segmentation.threshold_parameter", s, "", positive(),
+    ParameterSpec t = number("segmentation.threshold_parameter", s, "", nonNegative(),
                              "above-noise: times the PCMRA of noise alone; fraction-of-max: the "
                              "fraction (at most 1); percentile: the percentile (at most 100); "
                              "unused by otsu",
@@ -373,6 +375,8 @@ std::vector<ParameterSpec> segmentationParameters() {
     t.check = [](const CaseParameters& p) -> std::string {
       using segment::ThresholdMethod;
       const double x = p.segmentation.parameter;
+      if (p.segmentation.method == ThresholdMethod::AboveNoise && x <= 0.0)
+        return "must be positive for above-noise";
       if (p.segmentation.method == ThresholdMethod::FractionOfMax && x > 1.0)
         return "must be at most 1 for fraction-of-max";
       if (p.segmentation.method == ThresholdMethod::Percentile && x > 100.0)

@@ -18,9 +18,12 @@ CaseResult processCase(const fs::path& input, const fs::path& outputDirectory,
   // Before any work: an output location that cannot be used is refused at once.
   StagedDirectory out(outputDirectory, keep);
   Case c(input, p);
-  c.run(cache, progress);
+  // Each stage's files go into the output as soon as it is done: a later stage's store may evict
+  // the cache entry an earlier one came from.
+  c.run(cache, progress,
+        [&](ParameterStage stage) { writeStageFiles(c, stage, out.path(), progress); });
   CaseResult result;
-  result.metrics = writeCaseFiles(c, out.path(), progress);
+  result.metrics = writeCaseSummary(c, out.path());
   progress.throwIfCancelled();
   out.commit();
   auto add = [&](const char* name, const StageRun& run) {

@@ -92,6 +92,21 @@ SegmentationResult loadSegmentation(const fs::path& entry, const VolumeGeometry&
   result.surface = io::readVtp(entry / case_files::kVesselSurface).mesh;
   std::ifstream report(entry / "segmentation.json");
   result.reportJson = nlohmann::json::parse(report);
+  // The rest of the Segmentation as the report holds it.
+  const auto& r = result.reportJson;
+  seg.threshold = r.value("threshold_pcmra", 0.0);
+  seg.noiseSigma = r.value("noise_sigma_magnitude_units", 0.0);
+  seg.noiseSource = r.value("noise_source", std::string());
+  seg.coherentFlowOnlyVoxels = r.value("coherent_flow_only_voxels", std::size_t{0});
+  for (const auto& v : r.value("vessels", nlohmann::json::array())) {
+    segment::Vessel vessel;
+    vessel.label = v.value("label", 0);
+    vessel.voxels = v.value("voxels", std::size_t{0});
+    vessel.volumeMl = v.value("volume_ml", 0.0);
+    const auto c = v.value("centroid_lps_mm", std::vector<double>{0, 0, 0});
+    if (c.size() == 3) vessel.centroidLps = Eigen::Vector3d(c[0], c[1], c[2]);
+    seg.vessels.push_back(vessel);
+  }
   return result;
 }
 

@@ -31,6 +31,22 @@ TEST(PatientSlice, ScreenDirectionsAreThoseRadiologistsRead) {
   const auto sagittal = slicePlane(g, SliceOrientation::Sagittal, cursor);
   EXPECT_EQ(sagittal.edgeLabels(), (std::array<std::string, 4>{"A", "P", "S", "I"}));
   EXPECT_GT(sagittal.columnStepLps.y(), 0.0);  // anterior on the left
+  EXPECT_GT(coronal.columnStepLps.x(), 0.0);   // the patient's left on the screen's right
+  EXPECT_LT(sagittal.rowStepLps.z(), 0.0);     // superior up
+  // Each edge's label is the patient direction the screen goes to there.
+  auto direction = [](const Eigen::Vector3d& v) {
+    Eigen::Index axis = 0;
+    v.cwiseAbs().maxCoeff(&axis);
+    const char* names[3][2] = {{"R", "L"}, {"A", "P"}, {"I", "S"}};
+    return std::string(names[axis][v[axis] > 0 ? 1 : 0]);
+  };
+  for (const auto& s : {axial, coronal, sagittal}) {
+    const auto labels = s.edgeLabels();
+    EXPECT_EQ(labels[0], direction(-s.columnStepLps));
+    EXPECT_EQ(labels[1], direction(s.columnStepLps));
+    EXPECT_EQ(labels[2], direction(-s.rowStepLps));
+    EXPECT_EQ(labels[3], direction(s.rowStepLps));
+  }
   for (const auto& s : {axial, coronal, sagittal}) {
     // The plane holds the cursor, and pixels are as large as the smallest spacing.
     const Eigen::Vector2d at = s.pixelOf(cursor);

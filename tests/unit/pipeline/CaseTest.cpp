@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "TestSupport.h"
 #include "flowlens/core/Error.h"
@@ -121,6 +122,49 @@ TEST(Case, ACancelledStageLeavesThePreviousResults) {
   EXPECT_FALSE(c.upToDate(ParameterStage::Analysis));
   c.run(noCache);  // and the next run finishes it
   EXPECT_TRUE(c.upToDate(ParameterStage::Analysis));
+}
+
+TEST(Case, EachParameterBelongsToTheStageThatUsesIt) {
+  // Written out here, not taken from the schema: which stage reads each section.
+  const std::map<std::string, ParameterStage> bySection = {
+      {"import", ParameterStage::Correction},         {"correction", ParameterStage::Correction},
+      {"segmentation", ParameterStage::Segmentation}, {"filter", ParameterStage::Analysis},
+      {"derivatives", ParameterStage::Analysis},      {"vortices", ParameterStage::Analysis},
+      {"quantification", ParameterStage::Analysis}};
+  for (const auto& s : parameterSchema()) {
+    if (s.key == "last_stage") continue;
+    const std::string section = s.key.substr(0, s.key.find('.'));
+    ASSERT_TRUE(bySection.count(section)) << s.key;
+    EXPECT_EQ(s.stage, bySection.at(section)) << s.key;
+  }
+}
+
+TEST(Case, AStageFromTheCacheEqualsTheComputedOne) {
+  test::TempDir dir("case-cache");
+  const auto input = archStudy(dir);
+  const StageCache cache(dir / "cache");
+  Case first(input), second(input);
+  first.run(cache);
+  second.run(cache);
+  EXPECT_FALSE(first.correction()->run.fromCache);
+  EXPECT_TRUE(second.correction()->run.fromCache);
+  EXPECT_TRUE(second.segmentation()->run.fromCache);
+  EXPECT_EQ(
+      test::largestVelocityDifference(*first.correction()->series, *second.correction()->series),
+      0.0);
+  const auto& a = first.segmentation()->segmentation;
+  const auto& b = second.segmentation()->segmentation;
+  EXPECT_EQ(a.mask, b.mask);
+  EXPECT_EQ(a.labels, b.labels);
+  EXPECT_EQ(a.vessels.size(), b.vessels.size());
+  EXPECT_DOUBLE_EQ(a.threshold, b.threshold);
+  EXPECT_EQ(first.segmentation()->surface.triangles.size(),
+            second.segmentation()->surface.triangles.size());
+  // The analysis on the cached stages gives the same numbers.
+  EXPECT_EQ(first.analysis()->vortices.criteria.front().level,
+            second.analysis()->vortices.criteria.front().level);
+  EXPECT_EQ(first.analysis()->flow.back().kineticEnergyMilliJ,
+            second.analysis()->flow.back().kineticEnergyMilliJ);
 }
 
 TEST(Case, EachParameterChangesTheKeysFromItsStageOn) {

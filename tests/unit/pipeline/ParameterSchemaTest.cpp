@@ -66,20 +66,31 @@ TEST(ParameterSchema, EveryRangeIsEnforcedAtItsEdges) {
   for (const auto& s : parameterSchema()) {
     if (!s.range) continue;
     const auto& r = *s.range;
-    const double step =
-        s.kind == ParameterKind::Integer ? 1.0 : 1e-9 * std::max(1.0, std::abs(r.low));
+    // The smallest step that leaves the range at an edge: one for whole numbers.
+    auto stepAt = [&](double edge) {
+      return s.kind == ParameterKind::Integer ? 1.0 : 1e-9 * std::max(1.0, std::abs(edge));
+    };
     for (const auto& [edge, open, outward] :
          {std::tuple{r.low, r.lowOpen, -1.0}, std::tuple{r.high, r.highOpen, 1.0}}) {
       if (!std::isfinite(edge)) continue;
-      const double outside = open ? edge : edge + outward * step;
-      const double inside = open ? edge - outward * step : edge;
+      const double outside = open ? edge : edge + outward * stepAt(edge);
+      const double inside = open ? edge - outward * stepAt(edge) : edge;
       const std::string refused = errorWith(s.key, outside);
       EXPECT_NE(refused.find("'" + s.key + "'"), std::string::npos)
           << s.key << " = " << outside << " accepted";
-      // An inside edge may still fail a condition on another parameter (extent <= seed), but
-      // never its own range.
-      EXPECT_EQ(errorWith(s.key, inside).find(r.text()), std::string::npos)
-          << s.key << " = " << inside << ": " << errorWith(s.key, inside);
+      // An inside edge is accepted, unless a condition across parameters forbids it with the
+      // defaults (seed 0 puts the default extent above it): then the error is that condition's.
+      const std::string accepted = errorWith(s.key, inside);
+      bool fromCondition = false;
+      for (const auto& other : parameterSchema())
+        if (other.check && accepted.find("'" + other.key + "' ") != std::string::npos) {
+          CaseParameters p;
+          s.set(p, inside);
+          fromCondition =
+              other.check(p) != "" && accepted.find(other.check(p)) != std::string::npos;
+        }
+      EXPECT_TRUE(accepted.empty() || fromCondition)
+          << s.key << " = " << inside << ": " << accepted;
       ++checked;
     }
   }
@@ -129,6 +140,10 @@ TEST(ParameterSchema, EveryOptionChangesItsParameter) {
     ASSERT_NO_THROW(p = parametersFromJson(j, "options")) << "--" << s.cliOption << " " << text;
     EXPECT_NE(s.get(p), s.get(defaults))
         << "--" << s.cliOption << " " << text << " changed nothing";
+    // A plain value option sets exactly the value given.
+    if (!s.fromCli && !s.cliFlagValue && s.range) {
+      EXPECT_DOUBLE_EQ(s.get(p).get<double>(), std::stod(text)) << "--" << s.cliOption;
+    }
   }
 }
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -43,19 +44,20 @@ class Case {
   // InputError (bad input or parameters) or CancelledError; a stage that throws leaves its
   // previous result (and the later ones) as they were, and the stages before it keep their new
   // results. `warnings` gains what the user should know (encoding check, cache problems).
-  // Another thread may read a stage's result while a run works on a later stage.
+  // Other threads may read the results and warnings while a run is on; only one run at a time,
+  // and setParameters() not during one.
   void run(const StageCache& cache, const Progress& progress = {},
            const std::function<void(ParameterStage)>& stageDone = {});
 
   // The latest results (null before the stage first ran); a holder keeps a result alive after a
   // run replaced it.
-  std::shared_ptr<const CorrectionResult> correction() const { return correction_; }
-  std::shared_ptr<const SegmentationResult> segmentation() const { return segmentation_; }
-  std::shared_ptr<const AnalysisResult> analysis() const { return analysis_; }
+  std::shared_ptr<const CorrectionResult> correction() const;
+  std::shared_ptr<const SegmentationResult> segmentation() const;
+  std::shared_ptr<const AnalysisResult> analysis() const;
   // Whether a stage's result matches the current parameters and input.
   bool upToDate(ParameterStage stage) const;
 
-  const std::vector<std::string>& warnings() const { return warnings_; }
+  std::vector<std::string> warnings() const;  // of the last run
 
  private:
   StageKeys keys() const;
@@ -66,6 +68,7 @@ class Case {
   std::shared_ptr<const SegmentationResult> segmentation_;
   std::shared_ptr<const AnalysisResult> analysis_;
   std::vector<std::string> warnings_;
+  mutable std::mutex mutex_;  // guards the results and warnings against readers on other threads
 };
 
 }  // namespace flowlens::pipeline

@@ -4,16 +4,25 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "flowlens/core/Progress.h"
 #include "flowlens/pipeline/Case.h"
 
 namespace flowlens::pipeline {
 
-// Writes parameters.json, metrics.json and every stage's files that the case has run (up to
-// its last stage) into `dir`, an existing empty directory (processCase's staged output). The
-// stages must be up to date (Case::upToDate). Stage files that came from the cache are linked
-// from its entry. Returns what metrics.json holds.
+// The stages a case runs with its parameters (up to its last stage), in order.
+std::vector<ParameterStage> stagesRun(const CaseParameters& parameters);
+
+// One stage's files into `dir` (an existing directory: processCase's staged output). Files that
+// came from the stage cache are linked from its entry; write them as soon as the stage is done
+// (Case::run's stageDone), before a later store may evict that entry.
+void writeStageFiles(const Case& c, ParameterStage stage, const std::filesystem::path& dir,
+                     const Progress& progress = {});
+// parameters.json and metrics.json; the stages must be up to date (Case::upToDate). Returns
+// what metrics.json holds.
+nlohmann::json writeCaseSummary(const Case& c, const std::filesystem::path& dir);
+// Every stage's files, then the summary.
 nlohmann::json writeCaseFiles(const Case& c, const std::filesystem::path& dir,
                               const Progress& progress = {});
 

@@ -46,9 +46,11 @@ struct CorrectionResult {
 };
 
 struct SegmentationResult {
-  segment::Segmentation segmentation;  // pcmra, mask, labels (vessels: see reportJson)
-  TriangleMesh surface;                // vessel wall, LPS mm
-  nlohmann::json reportJson;           // segmentation.json
+  // pcmra, mask, labels, vessels, threshold and noise (from the cache: all but methodUsed,
+  // which reportJson's threshold_used says)
+  segment::Segmentation segmentation;
+  TriangleMesh surface;       // vessel wall, LPS mm
+  nlohmann::json reportJson;  // segmentation.json
   std::optional<std::filesystem::path> cacheEntry;
   StageRun run;
 };
