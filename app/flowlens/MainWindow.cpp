@@ -159,6 +159,8 @@ void MainWindow::buildMenus() {
                   &MainWindow::chooseStudyFolder);
   openPhantomAction_ = file->addAction("Open the built-in &phantom", QKeySequence("Ctrl+Shift+O"),
                                        this, &MainWindow::openBuiltInPhantom);
+  file->addAction("Open &session...", QKeySequence("Ctrl+Alt+O"), this, &MainWindow::openSession);
+  file->addAction("&Save session as...", QKeySequence::Save, this, &MainWindow::saveSessionAs);
   recentMenu_ = file->addMenu("&Recent cases");
   refreshRecentMenu();
   file->addSeparator();
@@ -222,6 +224,10 @@ void MainWindow::showResults() {
   if (correction) {
     const auto& s = *correction->series;
     time_->setRange(0, static_cast<int>(s.frameCount()) - 1);
+    if (pendingFrame_ >= 0 && pendingFrame_ <= time_->maximum()) {
+      time_->setValue(pendingFrame_);
+      pendingFrame_ = -1;
+    }
     if (!cursorPlaced_) {
       cursor_ = s.geometry.lpsFromIjk(0.5 * Eigen::Vector3d(s.geometry.size[0] - 1,
                                                             s.geometry.size[1] - 1,
@@ -254,6 +260,74 @@ void MainWindow::setCursorLps(const Eigen::Vector3d& lps) {
                                .arg(lps.x(), 0, 'f', 1)
                                .arg(lps.y(), 0, 'f', 1)
                                .arg(lps.z(), 0, 'f', 1));
+}
+
+pipeline::ReviewSession MainWindow::session() const {
+  pipeline::ReviewSession s;
+  s.input = controller_.input().toStdString();
+  try {
+    s.parameters = panel_->parameters();
+  } catch (const InputError&) {
+    s.parameters = controller_.parameters();  // the panel holds an invalid combination
+  }
+  s.frame = time_->value();
+  s.cursorLps = cursor_;
+  s.sliceQuantity = quantity_->currentText().toStdString();
+  const auto& c = view3d_->camera();
+  s.cameraTargetLps = {c.targetLps.x, c.targetLps.y, c.targetLps.z};
+  s.cameraEyeDirection = {c.eyeDirection.x, c.eyeDirection.y, c.eyeDirection.z};
+  s.cameraUp = {c.up.x, c.up.y, c.up.z};
+  s.cameraDistanceMm = c.distanceMm;
+  s.windowLayout = saveState().toBase64().toStdString();
+  return s;
+}
+
+void MainWindow::restoreSession(const pipeline::ReviewSession& s) {
+  const QString input = QString::fromStdString(s.input);
+  const bool sameCase = controller_.hasCase() && controller_.input() == input;
+  if (!sameCase && !input.isEmpty()) openCase(input);
+  panel_->setParameters(s.parameters);
+  const int q = quantity_->findText(QString::fromStdString(s.sliceQuantity));
+  if (q >= 0) quantity_->setCurrentIndex(q);
+  render::Camera camera;
+  camera.targetLps = glm::vec3(s.cameraTargetLps[0], s.cameraTargetLps[1], s.cameraTargetLps[2]);
+  camera.eyeDirection =
+      glm::vec3(s.cameraEyeDirection[0], s.cameraEyeDirection[1], s.cameraEyeDirection[2]);
+  camera.up = glm::vec3(s.cameraUp[0], s.cameraUp[1], s.cameraUp[2]);
+  camera.distanceMm = static_cast<float>(s.cameraDistanceMm);
+  view3d_->setCamera(camera);
+  restoreState(QByteArray::fromBase64(QByteArray::fromStdString(s.windowLayout)));
+  cursorPlaced_ = true;
+  setCursorLps(s.cursorLps);
+  if (time_->maximum() >= s.frame && controller_.correction()) {
+    time_->setValue(s.frame);
+  } else {
+    pendingFrame_ = s.frame;
+  }
+  if (controller_.hasCase() && (!sameCase || !controller_.analysis())) run();
+}
+
+void MainWindow::saveSessionAs() {
+  const QString file = QFileDialog::getSaveFileName(this, "Save the session", QString(),
+                                                    "FlowLens sessions (*.flowlens.json)");
+  if (file.isEmpty()) return;
+  try {
+    pipeline::writeSession(session(), file.toStdString());
+    statusBar()->showMessage("session saved to " + file);
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(QString("the session could not be saved: ") + e.what());
+  }
+}
+
+void MainWindow::openSession() {
+  const QString file = QFileDialog::getOpenFileName(this, "Open a session", QString(),
+                                                    "FlowLens sessions (*.flowlens.json)");
+  if (file.isEmpty()) return;
+  try {
+    restoreSession(pipeline::readSession(file.toStdString()));
+  } catch (const InputError& e) {
+    statusBar()->showMessage(QString("the session could not be opened: ") + e.what());
+  }
 }
 
 void MainWindow::chooseStudyFolder() {

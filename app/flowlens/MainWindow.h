@@ -10,6 +10,7 @@
 
 #include "CaseController.h"
 #include "flowlens/core/PatientSlice.h"
+#include "flowlens/pipeline/ReviewSession.h"
 
 class QComboBox;
 class QLabel;
@@ -31,6 +32,10 @@ class MainWindow : public QMainWindow {
 
   // Opens a DICOM folder or an exported study (not yet run).
   void openCase(const QString& input);
+  // The review's state, and a saved one brought back (its case opened and run if it is not the
+  // one open, its frame set once the case has one).
+  pipeline::ReviewSession session() const;
+  void restoreSession(const pipeline::ReviewSession& session);
 
   CaseController& controller() { return controller_; }
   View3D* view3d() const { return view3d_; }
@@ -59,6 +64,8 @@ class MainWindow : public QMainWindow {
   void chooseStudyFolder();
   void openBuiltInPhantom();
   void phantomWritten();
+  void saveSessionAs();
+  void openSession();
 
   CaseController controller_;
   View3D* view3d_ = nullptr;
@@ -77,6 +84,7 @@ class MainWindow : public QMainWindow {
   QTimer cine_;
   Eigen::Vector3d cursor_ = Eigen::Vector3d::Zero();
   bool cursorPlaced_ = false;
+  int pendingFrame_ = -1;  // a restored session's frame, set when the case has frames
 };
 
 }  // namespace flowlens::workstation

@@ -38,6 +38,12 @@ void View3D::setResults(std::shared_ptr<const pipeline::SegmentationResult> segm
   rebuildScene(first);
 }
 
+void View3D::setCamera(const render::Camera& camera) {
+  camera_ = camera;
+  cameraGiven_ = true;
+  update();
+}
+
 void View3D::setFrame(int frame) {
   frame_ = frame;
   rebuildScene(false);
@@ -57,7 +63,7 @@ void View3D::rebuildScene(bool refit) {
                                  std::move(t.mesh), render::trackColour(t.track)});
     }
   }
-  if (refit && !scene_.meshes.empty()) {
+  if (refit && !cameraGiven_ && !scene_.meshes.empty()) {
     const auto [low, high] = scene_.bounds();
     camera_ = render::Camera::fit(render::ViewPreset::Anterior, low, high);
   }

@@ -26,6 +26,8 @@ class View3D : public QOpenGLWidget {
                   std::shared_ptr<const pipeline::AnalysisResult> analysis);
   void setFrame(int frame);
   const render::Camera& camera() const { return camera_; }
+  // A camera given (a restored session) is kept when the first vessel arrives.
+  void setCamera(const render::Camera& camera);
   int frame() const { return frame_; }
   std::size_t meshCount() const { return scene_.meshes.size(); }
   QString glDescription() const { return description_; }
@@ -52,6 +54,7 @@ class View3D : public QOpenGLWidget {
   QString description_;
   QString error_;  // why there is no renderer
   QPointF lastMouse_;
+  bool cameraGiven_ = false;
 };
 
 }  // namespace flowlens::workstation

@@ -19,6 +19,7 @@
 #include "SliceView.h"
 #include "View3D.h"
 #include "flowlens/pipeline/ParameterSchema.h"
+#include "flowlens/pipeline/ReviewSession.h"
 
 using namespace flowlens;
 using namespace flowlens::workstation;
@@ -204,6 +205,29 @@ class WorkstationTest : public QObject {
     QCOMPARE(c.analysis(), before);
     QVERIFY(window_->progressBar()->isHidden());
     seed->setValue(0.25);
+  }
+
+  void aSavedSessionComesBack() {
+    const QString file = dir_.path() + "/review.flowlens.json";
+    window_->timeSlider()->setValue(6);
+    window_->setCursorLps(window_->cursorLps() + Eigen::Vector3d(0, 5, -8));
+    auto* quantity = window_->findChild<QComboBox*>("quantity");
+    quantity->setCurrentIndex(quantity->findText("|v| (cm/s)"));
+    const pipeline::ReviewSession saved = window_->session();
+    pipeline::writeSession(saved, file.toStdString());
+    // Change everything, then restore.
+    window_->timeSlider()->setValue(2);
+    window_->setCursorLps(Eigen::Vector3d(0, 0, 0));
+    quantity->setCurrentIndex(0);
+    window_->restoreSession(pipeline::readSession(file.toStdString()));
+    QCOMPARE(window_->frame(), 6);
+    QCOMPARE(window_->cursorLps(), saved.cursorLps);
+    QCOMPARE(quantity->currentText(), QString("|v| (cm/s)"));
+    QCOMPARE(window_->sliceView(SliceOrientation::Coronal)->cursorLps(), saved.cursorLps);
+    const auto now = pipeline::toJson(window_->session());
+    QVERIFY2(now == pipeline::toJson(saved), now.dump().c_str());
+    QVERIFY(!window_->controller().running());  // the same case and results: nothing reruns
+    quantity->setCurrentIndex(0);
   }
 
   void cleanupTestCase() { window_.reset(); }

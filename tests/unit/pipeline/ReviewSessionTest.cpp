@@ -1,0 +1,65 @@
+// A review session survives its file, and a damaged one is refused naming the key.
+
+#include <gtest/gtest.h>
+
+#include "TestSupport.h"
+#include "flowlens/core/Error.h"
+#include "flowlens/pipeline/ReviewSession.h"
+
+using namespace flowlens;
+using namespace flowlens::pipeline;
+
+TEST(ReviewSession, EveryFieldSurvivesTheFile) {
+  test::TempDir dir("session");
+  ReviewSession s;
+  s.input = "/data/case 7/dicom";
+  s.parameters.vortices.seedFraction = 0.3;
+  s.parameters.correction.eddy.reset();
+  s.frame = 11;
+  s.cursorLps = Eigen::Vector3d(1.5, -40.25, 17.0);
+  s.sliceQuantity = "lambda2 (1/s^2)";
+  s.cameraTargetLps = {1, 2, 3};
+  s.cameraEyeDirection = {0, 0, 1};
+  s.cameraUp = {0, 1, 0};
+  s.cameraDistanceMm = 412.5;
+  s.windowLayout = "AAAA/wAAAAD9";
+  writeSession(s, dir / "s.json");
+  const ReviewSession back = readSession(dir / "s.json");
+  EXPECT_EQ(toJson(back), toJson(s));
+  EXPECT_EQ(back.frame, 11);
+  EXPECT_EQ(back.cursorLps, s.cursorLps);
+  EXPECT_FALSE(back.parameters.correction.eddy.has_value());
+  EXPECT_DOUBLE_EQ(back.parameters.vortices.seedFraction, 0.3);
+}
+
+TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
+  auto errorOf = [](nlohmann::json j) {
+    try {
+      sessionFromJson(j, "s.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const nlohmann::json good = toJson(ReviewSession{});
+  EXPECT_EQ(errorOf(good), "");
+  auto j = good;
+  j["version"] = 2;
+  EXPECT_NE(errorOf(j).find("'version'"), std::string::npos);
+  j = good;
+  j.erase("frame");
+  EXPECT_NE(errorOf(j).find("'frame'"), std::string::npos);
+  j = good;
+  j["camera"]["distance_mm"] = -1;
+  EXPECT_NE(errorOf(j).find("camera.distance_mm"), std::string::npos);
+  j = good;
+  j["cursor_lps_mm"] = {1, 2};
+  EXPECT_NE(errorOf(j).find("cursor_lps_mm"), std::string::npos);
+  j = good;
+  j["parameters"]["vortices"]["seed_fraction"] = 2;
+  EXPECT_NE(errorOf(j).find("vortices.seed_fraction"), std::string::npos);
+  j = good;
+  j["extra"] = 1;
+  EXPECT_NE(errorOf(j).find("'extra'"), std::string::npos);
+  EXPECT_THROW(readSession("/nonexistent/session.json"), InputError);
+}
