@@ -6,6 +6,7 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
@@ -23,6 +24,7 @@
 
 #include "ParameterPanel.h"
 #include "SliceView.h"
+#include "StudyBrowser.h"
 #include "View3D.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/pipeline/PhantomCase.h"
@@ -333,9 +335,18 @@ void MainWindow::openSession() {
 void MainWindow::chooseStudyFolder() {
   const QString dir =
       QFileDialog::getExistingDirectory(this, "Open a DICOM folder or an exported study");
-  if (!dir.isEmpty()) openCase(dir);
+  if (dir.isEmpty()) return;
+  // An exported study opens at once; a DICOM folder shows what it holds first.
+  if (QFileInfo::exists(dir + "/study.pvd")) {
+    openCase(dir);
+    return;
+  }
+  auto* browser = new StudyBrowser(this);
+  browser->setAttribute(Qt::WA_DeleteOnClose);
+  connect(browser, &QDialog::accepted, this, [this, browser] { openCase(browser->folder()); });
+  browser->scan(dir);
+  browser->open();
 }
-
 void MainWindow::openBuiltInPhantom() {
   if (phantomWriter_.isRunning()) return;
   const QString dir = QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/phantom";

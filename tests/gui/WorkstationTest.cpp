@@ -4,6 +4,8 @@
 
 #include <QApplication>
 #include <QComboBox>
+#include <QDir>
+#include <QFile>
 #include <QLabel>
 #include <QProgressBar>
 #include <QSignalSpy>
@@ -11,12 +13,14 @@
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTreeWidget>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "MainWindow.h"
 #include "ParameterPanel.h"
 #include "SliceView.h"
+#include "StudyBrowser.h"
 #include "View3D.h"
 #include "flowlens/pipeline/ParameterSchema.h"
 #include "flowlens/pipeline/ReviewSession.h"
@@ -228,6 +232,45 @@ class WorkstationTest : public QObject {
     QVERIFY2(now == pipeline::toJson(saved), now.dump().c_str());
     QVERIFY(!window_->controller().running());  // the same case and results: nothing reruns
     quantity->setCurrentIndex(0);
+  }
+
+  void theStudyBrowserListsWhatTheFolderHolds() {
+    const QString folder = dir_.path() + "/browse";
+    QCOMPARE(runCli("phantom --out " + folder + " --size 24x24x8 --frames 4 --quiet"), 0);
+    // A foreign series beside the study (DCMTK's dcmodify on a copy of one file: a new series
+    // UID, CT), which the study must ignore, saying why.
+    const QString any = QDir(folder + "/dicom").entryInfoList(QDir::Files).value(0).filePath();
+    const QString foreign = folder + "/dicom/foreign.dcm";
+    QVERIFY(QFile::copy(any, foreign));
+    QCOMPARE(
+        std::system(("dcmodify -nb -m \"(0020,000e)=1.2.826.0.1.99.7\" -m \"(0008,0060)=CT\" " +
+                     foreign.toStdString() + " > /dev/null 2>&1")
+                        .c_str()),
+        0);
+    StudyBrowser browser;
+    QSignalSpy scanned(&browser, &StudyBrowser::scanned);
+    browser.scan(folder + "/dicom");
+    QVERIFY(scanned.wait(60000));
+    QVERIFY(browser.canOpen());
+    QTreeWidget* list = browser.seriesList();
+    int used = 0;
+    for (int i = 0; i < list->topLevelItemCount(); ++i)
+      if (list->topLevelItem(i)->text(0) == "used") ++used;
+    QCOMPARE(used, 4);  // magnitude and three velocity series (Siemens conventions)
+    QCOMPARE(list->topLevelItemCount(), 5);
+    bool foreignNamed = false;
+    for (int i = 0; i < list->topLevelItemCount(); ++i)
+      if (list->topLevelItem(i)->text(0) == "ignored")
+        foreignNamed = !list->topLevelItem(i)->text(7).isEmpty();
+    QVERIFY2(foreignNamed, "the ignored series says why");
+    QVERIFY(browser.summary()->text().contains("24 x 24 x 8 voxels"));
+    QVERIFY(browser.summary()->text().contains("4 frames"));
+    StudyBrowser empty;
+    QSignalSpy emptyScanned(&empty, &StudyBrowser::scanned);
+    empty.scan(dir_.path() + "/no-such-folder");
+    QVERIFY(emptyScanned.wait(60000));
+    QVERIFY(!empty.canOpen());
+    QVERIFY(empty.summary()->text().contains("No 4D flow study"));
   }
 
   void cleanupTestCase() { window_.reset(); }
