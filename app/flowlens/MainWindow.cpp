@@ -22,6 +22,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include "CurvesView.h"
 #include "ParameterPanel.h"
 #include "SliceView.h"
 #include "StudyBrowser.h"
@@ -66,6 +67,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(slices_[i], &SliceView::cursorPicked, this, &MainWindow::setCursorLps);
   }
 
+  curves_ = new CurvesView;
+  connect(curves_, &CurvesView::frameHovered, this, [this](int f) { time_->setValue(f); });
+
   auto* side = new QWidget;
   auto* sideLayout = new QVBoxLayout(side);
   panel_ = new ParameterPanel;
@@ -76,7 +80,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       "Run the stages whose parameters changed; the others come from memory or the cache");
   connect(runButton, &QPushButton::clicked, this, &MainWindow::run);
   sideLayout->addWidget(runButton);
-  dock(this, "Parameters", side, Qt::RightDockWidgetArea);
+  // Parameters before a run, curves after it: they share a place, as tabs.
+  QDockWidget* parameters = dock(this, "Parameters", side, Qt::RightDockWidgetArea);
+  tabifyDockWidget(parameters, dock(this, "Curves", curves_, Qt::RightDockWidgetArea));
+  parameters->raise();
 
   auto* bar = addToolBar("Time");
   bar->setObjectName("Time");
@@ -242,6 +249,7 @@ void MainWindow::showResults() {
     v->setResults(correction, segmentation, analysis);
   }
   view3d_->setResults(segmentation, analysis);
+  curves_->setResults(correction, analysis);
   setFrame(time_->value());
 }
 
@@ -249,6 +257,7 @@ void MainWindow::setFrame(int frame) {
   const auto correction = controller_.correction();
   for (auto* v : slices_) v->setFrame(frame);
   view3d_->setFrame(frame);
+  curves_->setFrame(frame);
   if (correction && frame < static_cast<int>(correction->series->frameCount()))
     timeLabel_->setText(QString("frame %1, %2 ms")
                             .arg(frame)

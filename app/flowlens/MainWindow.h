@@ -20,6 +20,7 @@ class QSlider;
 
 namespace flowlens::workstation {
 
+class CurvesView;
 class ParameterPanel;
 class SliceView;
 class View3D;
@@ -39,6 +40,7 @@ class MainWindow : public QMainWindow {
 
   CaseController& controller() { return controller_; }
   View3D* view3d() const { return view3d_; }
+  CurvesView* curves() const { return curves_; }
   SliceView* sliceView(SliceOrientation orientation) const;
   ParameterPanel* parameterPanel() const { return panel_; }
   QSlider* timeSlider() const { return time_; }
@@ -69,6 +71,7 @@ class MainWindow : public QMainWindow {
 
   CaseController controller_;
   View3D* view3d_ = nullptr;
+  CurvesView* curves_ = nullptr;
   SliceView* slices_[3] = {nullptr, nullptr, nullptr};
   ParameterPanel* panel_ = nullptr;
   QSlider* time_ = nullptr;

@@ -7,6 +7,7 @@
 #include <QDir>
 #include <QFile>
 #include <QLabel>
+#include <QLineSeries>
 #include <QProgressBar>
 #include <QSignalSpy>
 #include <QSlider>
@@ -17,6 +18,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "CurvesView.h"
 #include "MainWindow.h"
 #include "ParameterPanel.h"
 #include "SliceView.h"
@@ -113,6 +115,25 @@ class WorkstationTest : public QObject {
     }
     // The vessel covers part of the view, drawn over the dark background.
     QVERIFY(pixelsUnlike(frame, QColor(20, 23, 28)) > frame.width() * frame.height() / 50);
+  }
+
+  void theCurvesAreTheResultsAndHoverMovesTime() {
+    const auto analysis = window_->controller().analysis();
+    const auto& times = window_->controller().correction()->series->triggerTimesMs;
+    QLineSeries* energy = window_->curves()->energy();
+    QCOMPARE(energy->count(), static_cast<int>(analysis->flow.size()));
+    for (int f = 0; f < energy->count(); ++f) {
+      QCOMPARE(energy->at(f).x(), times[static_cast<std::size_t>(f)]);
+      QCOMPARE(energy->at(f).y(), analysis->flow[static_cast<std::size_t>(f)].kineticEnergyMilliJ);
+    }
+    QLineSeries* volume = window_->curves()->vortexVolume();
+    for (int f = 0; f < volume->count(); ++f)
+      QCOMPARE(
+          volume->at(f).y(),
+          analysis->vortices.criteria.front().regions[static_cast<std::size_t>(f)].vortexVolumeMl);
+    // Hovering the curve near frame 3's trigger time moves the time there.
+    emit energy->hovered(QPointF(times[3] + 1.0, energy->at(3).y()), true);
+    QCOMPARE(window_->frame(), 3);
   }
 
   void steppingTimeMovesEveryView() {

@@ -1,0 +1,91 @@
+#include "CurvesView.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QLineSeries>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <algorithm>
+#include <cmath>
+
+namespace flowlens::workstation {
+
+CurvesView::CurvesView(QWidget* parent) : QWidget(parent) {
+  chart_ = new QChart;
+  chart_->legend()->setAlignment(Qt::AlignBottom);
+  energy_ = new QLineSeries;
+  energy_->setName("kinetic energy (mJ)");
+  volume_ = new QLineSeries;
+  volume_->setName("vortex volume (ml)");
+  marker_ = new QLineSeries;
+  marker_->setName("now");
+  marker_->setPen(QPen(Qt::darkGray, 1, Qt::DashLine));
+  for (auto* s : {energy_, volume_, marker_}) chart_->addSeries(s);
+  time_ = new QValueAxis;
+  time_->setTitleText("trigger time (ms)");
+  energyAxis_ = new QValueAxis;
+  energyAxis_->setTitleText("mJ");
+  volumeAxis_ = new QValueAxis;
+  volumeAxis_->setTitleText("ml");
+  chart_->addAxis(time_, Qt::AlignBottom);
+  chart_->addAxis(energyAxis_, Qt::AlignLeft);
+  chart_->addAxis(volumeAxis_, Qt::AlignRight);
+  for (auto* s : {energy_, marker_}) {
+    s->attachAxis(time_);
+    s->attachAxis(energyAxis_);
+  }
+  volume_->attachAxis(time_);
+  volume_->attachAxis(volumeAxis_);
+  for (auto* s : {energy_, volume_}) connect(s, &QLineSeries::hovered, this, &CurvesView::hovered);
+  view_ = new QChartView(chart_);
+  view_->setRenderHint(QPainter::Antialiasing);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(view_);
+}
+
+void CurvesView::setResults(std::shared_ptr<const pipeline::CorrectionResult> correction,
+                            std::shared_ptr<const pipeline::AnalysisResult> analysis) {
+  energy_->clear();
+  volume_->clear();
+  timesMs_.clear();
+  if (!correction || !analysis) {
+    marker_->clear();
+    return;
+  }
+  timesMs_ = correction->series->triggerTimesMs;
+  double energyMax = 0.0, volumeMax = 0.0;
+  const auto* primary =
+      analysis->vortices.criteria.empty() ? nullptr : &analysis->vortices.criteria.front();
+  for (std::size_t f = 0; f < timesMs_.size() && f < analysis->flow.size(); ++f) {
+    const double e = analysis->flow[f].kineticEnergyMilliJ;
+    energy_->append(timesMs_[f], e);
+    energyMax = std::max(energyMax, e);
+    const double v = primary ? primary->regions[f].vortexVolumeMl : 0.0;
+    volume_->append(timesMs_[f], v);
+    volumeMax = std::max(volumeMax, v);
+  }
+  if (primary) volume_->setName(QString::fromStdString(primary->name) + " vortex volume (ml)");
+  time_->setRange(timesMs_.front(), std::max(timesMs_.back(), timesMs_.front() + 1.0));
+  energyAxis_->setRange(0.0, energyMax > 0 ? 1.05 * energyMax : 1.0);
+  volumeAxis_->setRange(0.0, volumeMax > 0 ? 1.05 * volumeMax : 1.0);
+}
+
+void CurvesView::setFrame(int frame) {
+  marker_->clear();
+  if (frame < 0 || frame >= static_cast<int>(timesMs_.size())) return;
+  const double t = timesMs_[static_cast<std::size_t>(frame)];
+  marker_->append(t, energyAxis_->min());
+  marker_->append(t, energyAxis_->max());
+}
+
+void CurvesView::hovered(const QPointF& point, bool state) {
+  if (!state || timesMs_.empty()) return;
+  // The frame whose trigger time is nearest.
+  std::size_t best = 0;
+  for (std::size_t f = 1; f < timesMs_.size(); ++f)
+    if (std::abs(timesMs_[f] - point.x()) < std::abs(timesMs_[best] - point.x())) best = f;
+  emit frameHovered(static_cast<int>(best));
+}
+
+}  // namespace flowlens::workstation
