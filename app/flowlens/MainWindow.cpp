@@ -98,12 +98,23 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       s->setQuantity(static_cast<SliceQuantity>(quantity_->currentData().toInt()));
   });
   bar->addWidget(quantity_);
+  auto* style = new QComboBox;
+  style->setObjectName("style3d");
+  style->addItem("smart transparency", static_cast<int>(View3DStyle::SmartTransparency));
+  style->addItem("opaque", static_cast<int>(View3DStyle::Opaque));
+  style->setToolTip("How the 3D view draws the surfaces (opaque while the camera moves)");
+  connect(style, &QComboBox::currentIndexChanged, this, [this, style] {
+    view3d_->setStyle(static_cast<View3DStyle>(style->currentData().toInt()));
+  });
+  bar->addWidget(style);
   auto* play = new QPushButton("Play");
   play->setCheckable(true);
   play->setToolTip("Cine playback over the cardiac cycle (Space)");
   play->setShortcut(Qt::Key_Space);
-  connect(play, &QPushButton::toggled, this,
-          [this](bool on) { on ? cine_.start() : cine_.stop(); });
+  connect(play, &QPushButton::toggled, this, [this](bool on) {
+    on ? cine_.start() : cine_.stop();
+    view3d_->setPlaying(on);
+  });
   bar->addWidget(play);
   time_ = new QSlider(Qt::Horizontal);
   time_->setObjectName("time");

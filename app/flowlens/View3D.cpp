@@ -95,10 +95,43 @@ void View3D::paintGL() {
   }
   const qreal ratio = devicePixelRatioF();
   const int w = static_cast<int>(width() * ratio), h = static_cast<int>(height() * ratio);
-  // The scene's meshes drawn straight into the widget's framebuffer (no read-back).
-  renderer_->drawOpaqueInto(defaultFramebufferObject(), scene_, camera_, w, h,
-                            render::OpaqueStyle::Phong, glm::vec3(0.08f, 0.09f, 0.11f));
+  const glm::vec3 background(0.08f, 0.09f, 0.11f);
+  QImage transparent;
+  if (style_ == View3DStyle::SmartTransparency && !dragging_ && !playing_ &&
+      !scene_.meshes.empty()) {
+    try {
+      const auto r = renderer_->renderTransparent(scene_, camera_, w, h,
+                                                  render::TransparencyParameters{}, background);
+      transparent =
+          QImage(r.image.pixels.data(), r.image.width, r.image.height, QImage::Format_RGBA8888)
+              .copy();
+      transparent.setDevicePixelRatio(ratio);
+    } catch (const render::RenderError&) {
+      transparent = QImage();  // too many layers for the buffer: opaque instead
+    }
+    makeCurrent();  // the renderer bound its own framebuffer
+  }
+  if (transparent.isNull()) {
+    // The scene's meshes drawn straight into the widget's framebuffer (no read-back).
+    renderer_->drawOpaqueInto(defaultFramebufferObject(), scene_, camera_, w, h,
+                              render::OpaqueStyle::Phong, background);
+    drawn_ = View3DStyle::Opaque;
+  } else {
+    QPainter painter(this);
+    painter.drawImage(QPointF(0, 0), transparent);
+    drawn_ = View3DStyle::SmartTransparency;
+  }
   drawTriad();
+}
+
+void View3D::setPlaying(bool playing) {
+  playing_ = playing;
+  update();
+}
+
+void View3D::setStyle(View3DStyle style) {
+  style_ = style;
+  update();
 }
 
 // The patient axes as the camera sees them, in the lower left corner.
@@ -127,7 +160,15 @@ void View3D::drawTriad() {
                    segmentation_ ? QString("frame %1").arg(frame_) : QString("no vessel yet"));
 }
 
-void View3D::mousePressEvent(QMouseEvent* event) { lastMouse_ = event->position(); }
+void View3D::mousePressEvent(QMouseEvent* event) {
+  lastMouse_ = event->position();
+  dragging_ = true;
+}
+
+void View3D::mouseReleaseEvent(QMouseEvent*) {
+  dragging_ = false;
+  update();  // back to the full style
+}
 
 void View3D::mouseMoveEvent(QMouseEvent* event) {
   const QPointF d = event->position() - lastMouse_;

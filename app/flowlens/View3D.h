@@ -1,7 +1,10 @@
 #pragma once
 // The 3D view: the vessel surface and the current frame's vortex surfaces (the primary
-// criterion's, one colour per track), drawn by modules/render on the widget's own context into
-// its framebuffer, with an orientation triad (L, P, S). Drag to orbit, wheel to zoom.
+// criterion's, one colour per track), drawn by modules/render on the widget's own context, with
+// an orientation triad (L, P, S). Drag to orbit, wheel to zoom. Opaque shading goes straight
+// into the widget's framebuffer; smart transparency (the default at rest) needs its
+// illustration buffer read back, so while the camera moves the view draws opaque and returns
+// to transparency when the mouse is released.
 
 #include <QOpenGLWidget>
 #include <memory>
@@ -13,6 +16,8 @@
 #include "flowlens/render/Scene.h"
 
 namespace flowlens::workstation {
+
+enum class View3DStyle { SmartTransparency, Opaque };
 
 class View3D : public QOpenGLWidget {
   Q_OBJECT
@@ -29,6 +34,13 @@ class View3D : public QOpenGLWidget {
   // A camera given (a restored session) is kept when the first vessel arrives.
   void setCamera(const render::Camera& camera);
   int frame() const { return frame_; }
+  void setStyle(View3DStyle style);
+  // While time plays (cine), the view draws opaque too: smart transparency takes about half a
+  // second a frame on a 2-core CPU.
+  void setPlaying(bool playing);
+  View3DStyle style() const { return style_; }
+  // The style the last frame was drawn in (opaque while dragging, or when transparency failed).
+  View3DStyle drawnStyle() const { return drawn_; }
   std::size_t meshCount() const { return scene_.meshes.size(); }
   QString glDescription() const { return description_; }
 
@@ -37,6 +49,7 @@ class View3D : public QOpenGLWidget {
   void paintGL() override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   QSize sizeHint() const override { return {480, 400}; }
 
@@ -55,6 +68,10 @@ class View3D : public QOpenGLWidget {
   QString error_;  // why there is no renderer
   QPointF lastMouse_;
   bool cameraGiven_ = false;
+  bool dragging_ = false;
+  bool playing_ = false;
+  View3DStyle style_ = View3DStyle::SmartTransparency;
+  View3DStyle drawn_ = View3DStyle::Opaque;
 };
 
 }  // namespace flowlens::workstation

@@ -108,9 +108,22 @@ class WorkstationTest : public QObject {
     }
     View3D* view = window_->view3d();
     QVERIFY(view->meshCount() >= 1);
+    // At rest: smart transparency; its image is not the opaque one.
+    const QImage smart = view->grabFramebuffer();
+    QCOMPARE(view->drawnStyle(), View3DStyle::SmartTransparency);
+    view->setStyle(View3DStyle::Opaque);
     const QImage frame = view->grabFramebuffer();
+    QCOMPARE(view->drawnStyle(), View3DStyle::Opaque);
+    QVERIFY(pixelsUnlike(smart, QColor(20, 23, 28)) > smart.width() * smart.height() / 50);
+    int differing = 0;
+    for (int y = 0; y < frame.height(); ++y)
+      for (int x = 0; x < frame.width(); ++x)
+        if (frame.pixelColor(x, y) != smart.pixelColor(x, y)) ++differing;
+    QVERIFY(differing > frame.width() * frame.height() / 100);
+    view->setStyle(View3DStyle::SmartTransparency);
     if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS")) {
       frame.save(qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/3d.png");
+      smart.save(qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/3d_smart.png");
       window_->grab().save(qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/window.png");
     }
     // The vessel covers part of the view, drawn over the dark background.
