@@ -24,6 +24,7 @@
 
 #include "CurvesView.h"
 #include "ParameterPanel.h"
+#include "ScatterPlot.h"
 #include "SliceView.h"
 #include "StudyBrowser.h"
 #include "View3D.h"
@@ -82,7 +83,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   sideLayout->addWidget(runButton);
   // Parameters before a run, curves after it: they share a place, as tabs.
   QDockWidget* parameters = dock(this, "Parameters", side, Qt::RightDockWidgetArea);
-  tabifyDockWidget(parameters, dock(this, "Curves", curves_, Qt::RightDockWidgetArea));
+  QDockWidget* curvesDock = dock(this, "Curves", curves_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(parameters, curvesDock);
+  scatter_ = new ScatterPlot;
+  tabifyDockWidget(curvesDock, dock(this, "Scatterplot", scatter_, Qt::RightDockWidgetArea));
+  // Brushed voxels light up in the slices.
+  connect(scatter_, &ScatterPlot::brushed, this, [this](const pipeline::DegreeOfInterest& doi) {
+    for (auto* v : slices_) v->setHighlight(doi);
+  });
   parameters->raise();
 
   auto* bar = addToolBar("Time");
@@ -261,6 +269,7 @@ void MainWindow::showResults() {
   }
   view3d_->setResults(segmentation, analysis);
   curves_->setResults(correction, analysis);
+  scatter_->setResults(correction, segmentation, analysis);
   setFrame(time_->value());
 }
 
@@ -269,6 +278,7 @@ void MainWindow::setFrame(int frame) {
   for (auto* v : slices_) v->setFrame(frame);
   view3d_->setFrame(frame);
   curves_->setFrame(frame);
+  scatter_->setFrame(frame);
   if (correction && frame < static_cast<int>(correction->series->frameCount()))
     timeLabel_->setText(QString("frame %1, %2 ms")
                             .arg(frame)

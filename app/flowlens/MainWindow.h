@@ -22,6 +22,7 @@ namespace flowlens::workstation {
 
 class CurvesView;
 class ParameterPanel;
+class ScatterPlot;
 class SliceView;
 class View3D;
 
@@ -41,6 +42,7 @@ class MainWindow : public QMainWindow {
   CaseController& controller() { return controller_; }
   View3D* view3d() const { return view3d_; }
   CurvesView* curves() const { return curves_; }
+  ScatterPlot* scatterPlot() const { return scatter_; }
   SliceView* sliceView(SliceOrientation orientation) const;
   ParameterPanel* parameterPanel() const { return panel_; }
   QSlider* timeSlider() const { return time_; }
@@ -72,6 +74,7 @@ class MainWindow : public QMainWindow {
   CaseController controller_;
   View3D* view3d_ = nullptr;
   CurvesView* curves_ = nullptr;
+  ScatterPlot* scatter_ = nullptr;
   SliceView* slices_[3] = {nullptr, nullptr, nullptr};
   ParameterPanel* panel_ = nullptr;
   QSlider* time_ = nullptr;

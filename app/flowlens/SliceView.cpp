@@ -84,6 +84,11 @@ void SliceView::setCursorLps(const Eigen::Vector3d& lps) {
   rebuild();
 }
 
+void SliceView::setHighlight(const pipeline::DegreeOfInterest& doi) {
+  highlight_ = doi;
+  rebuild();
+}
+
 void SliceView::setQuantity(SliceQuantity quantity) {
   quantity_ = quantity;
   windowValid_ = false;
@@ -160,22 +165,14 @@ void SliceView::rebuild() {
   }
   std::vector<float> values = sampleSlice(g, volume.data(), slice_);
   // The vessel mask at the pixels (nearest voxel).
+  const std::vector<std::int64_t> nearest = nearestVoxels(g, slice_);
   std::vector<std::uint8_t> inside(values.size(), 0);
   if (segmentation_) {
     const auto& mask = segmentation_->segmentation.mask;
-    for (int row = 0; row < slice_.height; ++row)
-      for (int column = 0; column < slice_.width; ++column) {
-        const Eigen::Vector3d x = g.ijkFromLps(slice_.lpsAt(column, row));
-        std::array<int, 3> ijk{};
-        bool ok = true;
-        for (int a = 0; a < 3; ++a) {
-          ijk[a] = static_cast<int>(std::lround(x[a]));
-          ok = ok && ijk[a] >= 0 && ijk[a] < g.size[a];
-        }
-        if (ok && mask[g.linearIndex(ijk[0], ijk[1], ijk[2])]) {
-          inside[static_cast<std::size_t>(row) * slice_.width + column] = 1;
-          ++contourPixels_;
-        }
+    for (std::size_t p = 0; p < nearest.size(); ++p)
+      if (nearest[p] >= 0 && mask[static_cast<std::size_t>(nearest[p])]) {
+        inside[p] = 1;
+        ++contourPixels_;
       }
   }
   // The criteria live in the vessel only (0 outside): shown there, black elsewhere, and their
@@ -212,6 +209,20 @@ void SliceView::rebuild() {
         }
       }
       image_.setPixel(column, row, colour);
+    }
+  }
+  // The degree-of-interest voxels (nearest voxel of each pixel), in the frame they are of.
+  highlightedPixels_ = 0;
+  if (!highlight_.empty() && highlight_.frame == static_cast<std::size_t>(frame_)) {
+    for (std::size_t p = 0; p < nearest.size(); ++p) {
+      if (nearest[p] < 0) continue;
+      const auto v = static_cast<std::uint32_t>(nearest[p]);
+      if (std::binary_search(highlight_.voxels.begin(), highlight_.voxels.end(), v)) {
+        image_.setPixel(static_cast<int>(p % static_cast<std::size_t>(slice_.width)),
+                        static_cast<int>(p / static_cast<std::size_t>(slice_.width)),
+                        qRgb(220, 0, 160));
+        ++highlightedPixels_;
+      }
     }
   }
   // The contour runs along pixel edges where the mask changes.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "flowlens/core/PatientSlice.h"
+#include "flowlens/pipeline/DegreeOfInterest.h"
 #include "flowlens/pipeline/StageResults.h"
 
 namespace flowlens::workstation {
@@ -28,6 +29,9 @@ class SliceView : public QWidget {
   void setFrame(int frame);
   void setCursorLps(const Eigen::Vector3d& lps);
   void setQuantity(SliceQuantity quantity);
+  // The degree-of-interest voxels light up (magenta) in the frame they belong to.
+  void setHighlight(const pipeline::DegreeOfInterest& doi);
+  std::size_t highlightedPixels() const { return highlightedPixels_; }
 
   SliceOrientation orientation() const { return orientation_; }
   const Eigen::Vector3d& cursorLps() const { return cursor_; }
@@ -66,7 +70,9 @@ class SliceView : public QWidget {
   std::size_t contourPixels_ = 0;
   double low_ = 0.0, high_ = 1.0;  // the colour bar's range, in the quantity's unit
   bool diverging_ = false;
-  bool windowValid_ = false;  // low_ and high_ are for the current results and quantity
+  bool windowValid_ = false;
+  pipeline::DegreeOfInterest highlight_;
+  std::size_t highlightedPixels_ = 0;  // low_ and high_ are for the current results and quantity
 };
 
 }  // namespace flowlens::workstation

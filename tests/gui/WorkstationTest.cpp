@@ -21,6 +21,7 @@
 #include "CurvesView.h"
 #include "MainWindow.h"
 #include "ParameterPanel.h"
+#include "ScatterPlot.h"
 #include "SliceView.h"
 #include "StudyBrowser.h"
 #include "View3D.h"
@@ -147,6 +148,43 @@ class WorkstationTest : public QObject {
     // Hovering the curve near frame 3's trigger time moves the time there.
     emit energy->hovered(QPointF(times[3] + 1.0, energy->at(3).y()), true);
     QCOMPARE(window_->frame(), 3);
+  }
+
+  void brushingTheScatterplotFillsTheDegreeOfInterest() {
+    window_->timeSlider()->setValue(2);  // systole
+    ScatterPlot* plot = window_->scatterPlot();
+    plot->setAxes(pipeline::VoxelAttribute::Lambda2, pipeline::VoxelAttribute::Speed);
+    // The truth, counted here from the results themselves: vessel voxels of frame 2 with
+    // lambda2 below -100 1/s^2 and |v| between 20 and 80 cm/s.
+    const auto& c = window_->controller();
+    const auto& series = *c.correction()->series;
+    const auto lambda2 = c.analysis()->vortices.criteria.front().field.dense(2);
+    const auto& mask = c.segmentation()->segmentation.mask;
+    std::size_t expected = 0, first = 0;
+    for (std::size_t v = 0; v < mask.size(); ++v) {
+      if (!mask[v]) continue;
+      const auto& u = series.velocityCmS[2];
+      const double speed = std::sqrt(u[0][v] * u[0][v] + u[1][v] * u[1][v] + u[2][v] * u[2][v]);
+      if (lambda2[v] <= -100.0 && speed >= 20.0 && speed <= 80.0) {
+        if (expected++ == 0) first = v;
+      }
+    }
+    QVERIFY(expected > 0);
+    plot->brush(-1e12, -100.0, 20.0, 80.0);
+    const auto& doi = plot->degreeOfInterest();
+    QCOMPARE(doi.voxels.size(), expected);
+    QCOMPARE(doi.frame, std::size_t{2});
+    QCOMPARE(static_cast<std::size_t>(doi.voxels.front()), first);
+    // The slices light the brushed voxels up: the one through the first brushed voxel shows it.
+    const VolumeGeometry& g = series.geometry;
+    const auto ijk = g.ijkOf(first);
+    window_->setCursorLps(g.lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2])));
+    QVERIFY(window_->sliceView(SliceOrientation::Axial)->highlightedPixels() > 0);
+    // A drag over the whole plot brushes every vessel voxel.
+    QTest::mousePress(plot, Qt::LeftButton, {}, QPoint(45, 35));
+    QTest::mouseMove(plot, QPoint(plot->width() - 5, plot->height() - 25));
+    QTest::mouseRelease(plot, Qt::LeftButton, {}, QPoint(plot->width() - 5, plot->height() - 25));
+    QCOMPARE(plot->degreeOfInterest().voxels.size(), plot->pointCount());
   }
 
   void steppingTimeMovesEveryView() {

@@ -115,4 +115,22 @@ std::vector<float> sampleSlice(const VolumeGeometry& g, const float* values,
   return out;
 }
 
+std::vector<std::int64_t> nearestVoxels(const VolumeGeometry& g, const PatientSlice& slice) {
+  std::vector<std::int64_t> out(static_cast<std::size_t>(slice.width) * slice.height, -1);
+  for (int row = 0; row < slice.height; ++row)
+    for (int column = 0; column < slice.width; ++column) {
+      const Eigen::Vector3d x = g.ijkFromLps(slice.lpsAt(column, row));
+      std::array<int, 3> ijk{};
+      bool inside = true;
+      for (int a = 0; a < 3; ++a) {
+        ijk[a] = static_cast<int>(std::lround(x[a]));
+        inside = inside && ijk[a] >= 0 && ijk[a] < g.size[a];
+      }
+      if (inside)
+        out[static_cast<std::size_t>(row) * slice.width + column] =
+            static_cast<std::int64_t>(g.linearIndex(ijk[0], ijk[1], ijk[2]));
+    }
+  return out;
+}
+
 }  // namespace flowlens

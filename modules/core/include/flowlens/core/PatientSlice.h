@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -44,5 +45,8 @@ PatientSlice slicePlane(const VolumeGeometry& grid, SliceOrientation orientation
 // interpolation; NaN outside the grid.
 std::vector<float> sampleSlice(const VolumeGeometry& grid, const float* values,
                                const PatientSlice& slice);
+
+// The linear index of each pixel's nearest voxel (row by row), -1 outside the grid.
+std::vector<std::int64_t> nearestVoxels(const VolumeGeometry& grid, const PatientSlice& slice);
 
 }  // namespace flowlens

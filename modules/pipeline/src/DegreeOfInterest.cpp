@@ -1,0 +1,89 @@
+#include "flowlens/pipeline/DegreeOfInterest.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace flowlens::pipeline {
+namespace {
+
+const CriterionResult* criterion(const AnalysisResult& a, const std::string& name) {
+  for (const auto& c : a.vortices.criteria)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+std::vector<float> at(const FloatVolume& dense, const std::vector<std::uint32_t>& voxels) {
+  std::vector<float> out(voxels.size());
+  for (std::size_t i = 0; i < voxels.size(); ++i) out[i] = dense[voxels[i]];
+  return out;
+}
+
+}  // namespace
+
+std::string attributeName(VoxelAttribute a) {
+  switch (a) {
+    case VoxelAttribute::Lambda2:
+      return "lambda2 (1/s^2)";
+    case VoxelAttribute::ResidualVorticity:
+      return "residual vorticity (1/s)";
+    case VoxelAttribute::Speed:
+      return "|v| (cm/s)";
+    case VoxelAttribute::VorticityMagnitude:
+      return "|vorticity| (1/s)";
+    case VoxelAttribute::Pcmra:
+      return "PCMRA";
+  }
+  return "";
+}
+
+std::vector<std::uint32_t> vesselVoxels(const SegmentationResult& s) {
+  std::vector<std::uint32_t> out;
+  const auto& mask = s.segmentation.mask;
+  for (std::size_t v = 0; v < mask.size(); ++v)
+    if (mask[v]) out.push_back(static_cast<std::uint32_t>(v));
+  return out;
+}
+
+std::vector<float> voxelAttribute(const CorrectionResult& correction,
+                                  const SegmentationResult& segmentation,
+                                  const AnalysisResult& analysis, VoxelAttribute attribute,
+                                  std::size_t frame, const std::vector<std::uint32_t>& voxels) {
+  switch (attribute) {
+    case VoxelAttribute::Lambda2:
+    case VoxelAttribute::ResidualVorticity: {
+      const auto* c = criterion(
+          analysis, attribute == VoxelAttribute::Lambda2 ? "lambda2" : "residual_vorticity");
+      return c ? at(c->field.dense(frame), voxels) : std::vector<float>{};
+    }
+    case VoxelAttribute::VorticityMagnitude:
+      return at(analysis.vortices.vorticityMagnitude.dense(frame), voxels);
+    case VoxelAttribute::Speed: {
+      const auto& v = correction.series->velocityCmS.at(frame);
+      std::vector<float> out(voxels.size());
+      for (std::size_t i = 0; i < voxels.size(); ++i) {
+        const auto x = voxels[i];
+        out[i] = std::sqrt(v[0][x] * v[0][x] + v[1][x] * v[1][x] + v[2][x] * v[2][x]);
+      }
+      return out;
+    }
+    case VoxelAttribute::Pcmra:
+      return at(segmentation.segmentation.pcmra, voxels);
+  }
+  return {};
+}
+
+DegreeOfInterest brushBox(std::size_t frame, const std::vector<std::uint32_t>& voxels,
+                          const std::vector<float>& x, const std::vector<float>& y, double xLow,
+                          double xHigh, double yLow, double yHigh) {
+  DegreeOfInterest doi;
+  doi.frame = frame;
+  for (std::size_t i = 0; i < voxels.size() && i < x.size() && i < y.size(); ++i) {
+    if (x[i] >= xLow && x[i] <= xHigh && y[i] >= yLow && y[i] <= yHigh) {
+      doi.voxels.push_back(voxels[i]);
+      doi.weights.push_back(1.0f);
+    }
+  }
+  return doi;
+}
+
+}  // namespace flowlens::pipeline
