@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "flowlens/phantom/MrForwardModel.h"
+#include "flowlens/phantom/Phantoms.h"
 #include "flowlens/phantom/VortexTruth.h"
 
 using namespace flowlens;
@@ -121,4 +122,36 @@ TEST(VortexTruth, ScoreCountsRecallPrecisionWithOneVoxelToleranceAndFalseRegions
   EXPECT_EQ(blob.falseRegions, 1u);
   EXPECT_DOUBLE_EQ(blob.precision(), 64.0 / 72.0);
   EXPECT_DOUBLE_EQ(blob.recall(), 1.0);
+}
+
+// Why the curved tube carries a lambda2 "vortex" (docs/methods/vortex-regions.md): for flow
+// u(R, z) along a bend, lambda2 = -(u / R) du/dR, negative wherever the speed rises away from
+// the bend's axis, which no-slip forces along the inner wall.
+TEST(VortexTruth, ABendsLambda2IsMinusUOverRTimesDuDR) {
+  const TorusParams p;
+  const TorusPhantom torus(p);
+  const double phase = 0.1;
+  const double s = TorusPhantom::timeFactor(phase) * p.peakCmS;
+  int inner = 0;
+  for (const double offset : {-8.0, -5.0, -2.0, 1.0, 4.0, 7.0})
+    for (const double z : {-3.0, 0.0, 2.5}) {
+      const double R = p.majorRadiusMm + offset;
+      const double angle = 0.3 + offset;  // anywhere around the bend
+      const Eigen::Vector3d at(R * std::cos(angle), R * std::sin(angle), z);
+      const double d2 = (offset * offset + z * z) / (p.minorRadiusMm * p.minorRadiusMm);
+      if (d2 >= 0.95) continue;
+      const double u = s * (1.0 - d2);                                              // cm/s
+      const double dudR = s * -2.0 * offset / (p.minorRadiusMm * p.minorRadiusMm);  // cm/s per mm
+      const double expected = -100.0 * (u / R) * dudR;  // (cm/s per mm)^2 = 100 / s^2
+      const Eigen::Matrix3d j = trueVelocityGradient(torus, at, phase);
+      const Eigen::Matrix3d sym = 0.5 * (j + j.transpose()), anti = 0.5 * (j - j.transpose());
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(sym * sym + anti * anti);
+      EXPECT_NEAR(eigen.eigenvalues()[1], expected, 1e-3 * (1.0 + std::abs(expected)))
+          << "offset " << offset << " z " << z;
+      if (offset < 0) {
+        EXPECT_LT(eigen.eigenvalues()[1], 0.0);  // the inner half: a lambda2 "vortex"
+        ++inner;
+      }
+    }
+  EXPECT_GE(inner, 6);
 }
