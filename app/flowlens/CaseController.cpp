@@ -1,11 +1,17 @@
 #include "CaseController.h"
 
+#include <QElapsedTimer>
 #include <QMetaObject>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "flowlens/core/Error.h"
 
 namespace flowlens::workstation {
+namespace {
+
+constexpr qint64 kProgressIntervalMs = 50;
+
+}  // namespace
 
 CaseController::CaseController(QObject* parent)
     : QObject(parent), cache_(pipeline::defaultCacheDirectory()) {
@@ -37,7 +43,16 @@ QString CaseController::input() const {
 void CaseController::run() {
   if (!case_ || running()) return;
   case_->setParameters(parameters_);
-  progress_ = Progress([this](std::string_view stage, double fraction) {
+  // At most one report per kProgressIntervalMs (and every change of stage): a flood of queued
+  // reports would keep the GUI thread from anything else.
+  auto lastStage = std::make_shared<std::string>();
+  auto sinceLast = std::make_shared<QElapsedTimer>();
+  progress_ = Progress([this, lastStage, sinceLast](std::string_view stage, double fraction) {
+    if (stage == *lastStage && sinceLast->isValid() && sinceLast->elapsed() < kProgressIntervalMs &&
+        fraction < 1.0)
+      return;
+    *lastStage = std::string(stage);
+    sinceLast->start();
     emit progress(QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size())), fraction);
   });
   pipeline::Case* c = case_.get();

@@ -164,6 +164,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             progressBar_->hide();
             cancelButton_->hide();
             stageLabel_->clear();
+            view3d_->setBusy(false);
             statusBar()->showMessage(ok ? "done" : "stopped: " + message);
             // Warnings stay in sight (the encoding check may say the velocity axes are wrong).
             warningLabel_->setText(
@@ -242,6 +243,7 @@ void MainWindow::run() {
   progressBar_->setValue(0);
   progressBar_->show();
   cancelButton_->show();
+  view3d_->setBusy(true);
   controller_.run();
 }
 

@@ -97,7 +97,7 @@ void View3D::paintGL() {
   const int w = static_cast<int>(width() * ratio), h = static_cast<int>(height() * ratio);
   const glm::vec3 background(0.08f, 0.09f, 0.11f);
   QImage transparent;
-  if (style_ == View3DStyle::SmartTransparency && !dragging_ && !playing_ &&
+  if (style_ == View3DStyle::SmartTransparency && !dragging_ && !playing_ && !busy_ &&
       !scene_.meshes.empty()) {
     try {
       const auto r = renderer_->renderTransparent(scene_, camera_, w, h,
@@ -126,6 +126,11 @@ void View3D::paintGL() {
 
 void View3D::setPlaying(bool playing) {
   playing_ = playing;
+  update();
+}
+
+void View3D::setBusy(bool busy) {
+  busy_ = busy;
   update();
 }
 

@@ -38,6 +38,9 @@ class View3D : public QOpenGLWidget {
   // While time plays (cine), the view draws opaque too: smart transparency takes about half a
   // second a frame on a 2-core CPU.
   void setPlaying(bool playing);
+  // While a run is on, too: on a 2-core CPU a still smart frame competing with the run blocked
+  // the GUI thread for 19 s and tripled the run (bench/gui_responsiveness).
+  void setBusy(bool busy);
   View3DStyle style() const { return style_; }
   // The style the last frame was drawn in (opaque while dragging, or when transparency failed).
   View3DStyle drawnStyle() const { return drawn_; }
@@ -70,6 +73,7 @@ class View3D : public QOpenGLWidget {
   bool cameraGiven_ = false;
   bool dragging_ = false;
   bool playing_ = false;
+  bool busy_ = false;
   View3DStyle style_ = View3DStyle::SmartTransparency;
   View3DStyle drawn_ = View3DStyle::Opaque;
 };

@@ -1,0 +1,99 @@
+// The workstation's responsiveness (issue 13), under Xvfb on llvmpipe: how long the GUI thread
+// is blocked while a run goes on (a 10 ms timer's largest gap), Open to the first slice image,
+// and the 3D view's frame time at 1024 x 768, opaque (while the camera moves) and in smart
+// transparency (at rest). It prints figures; it asserts nothing.
+// Usage: xvfb-run -a -s "-screen 0 1600x1000x24" gui_responsiveness DICOM-DIR
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTimer>
+#include <cstdio>
+
+#include "CaseController.h"
+#include "MainWindow.h"
+#include "View3D.h"
+
+using namespace flowlens::workstation;
+
+namespace {
+
+double millisecondsOf(const QElapsedTimer& t) {
+  return static_cast<double>(t.nsecsElapsed()) / 1e6;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: gui_responsiveness DICOM-DIR (under xvfb-run)\n");
+    return 2;
+  }
+  View3D::requestOpenGlFormat();
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("FlowLens-bench");
+  MainWindow window;
+  window.resize(1366, 900);
+  window.show();
+  QApplication::processEvents();
+
+  // The GUI thread's heartbeat: the largest gap between ticks of a 10 ms timer.
+  QElapsedTimer beat;
+  double largestGapMs = 0.0;
+  QTimer heart;
+  heart.setInterval(10);
+  QObject::connect(&heart, &QTimer::timeout, [&] {
+    largestGapMs = std::max(largestGapMs, millisecondsOf(beat));
+    beat.restart();
+  });
+
+  QElapsedTimer clock;
+  clock.start();
+  double firstImageMs = -1.0;
+  QObject::connect(&window.controller(), &CaseController::stageFinished, [&](int stage) {
+    if (stage == 0 && firstImageMs < 0) {
+      QApplication::processEvents();  // the slices repaint with the corrected study
+      firstImageMs = millisecondsOf(clock);
+    }
+  });
+  QSignalSpy finished(&window.controller(), &CaseController::finished);
+  beat.start();
+  heart.start();
+  window.openCase(argv[1]);
+  window.run();
+  finished.wait(600000);
+  heart.stop();
+  const double runMs = millisecondsOf(clock);
+
+  // The same view in a window of its own at exactly 1024 x 768, on the run's results.
+  View3D standalone;
+  View3D* view = &standalone;
+  view->resize(1024, 768);
+  view->show();
+  view->setResults(window.controller().segmentation(), window.controller().analysis());
+  view->setFrame(window.frame());
+  QApplication::processEvents();
+  auto frameMs = [&](View3DStyle style) {
+    view->setStyle(style);
+    view->grabFramebuffer();  // warm-up
+    QElapsedTimer t;
+    t.start();
+    const int frames = 5;
+    for (int i = 0; i < frames; ++i) view->grabFramebuffer();
+    return millisecondsOf(t) / frames;
+  };
+  const double opaqueMs = frameMs(View3DStyle::Opaque);
+  const double smartMs = frameMs(View3DStyle::SmartTransparency);
+
+  std::printf("workstation responsiveness (%s)\n", qPrintable(view->glDescription()));
+  std::printf("| measure | figure | goal |\n|---|---|---|\n");
+  std::printf("| Open to the first slice image | %.0f ms | < 5000 ms |\n", firstImageMs);
+  std::printf("| whole run (import to analysis) | %.0f ms | |\n", runMs);
+  std::printf("| largest GUI-thread block during the run | %.0f ms | < 100 ms |\n", largestGapMs);
+  std::printf(
+      "| 3D frame, opaque (camera moving), 1024 x 768 | %.0f ms (%.1f frames/s) | > 10 frames/s "
+      "|\n",
+      opaqueMs, 1000.0 / opaqueMs);
+  std::printf("| 3D frame, smart transparency (at rest), 1024 x 768 | %.0f ms | |\n", smartMs);
+  return finished.isEmpty() || !finished.front().at(0).toBool() ? 1 : 0;
+}
