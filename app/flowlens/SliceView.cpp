@@ -42,17 +42,19 @@ double scaleBarMm(double widthMm) {
 }  // namespace
 
 QString quantityName(SliceQuantity q) {
+  // The names (and units) the scatterplot's attributes have, where they are the same quantity.
+  using pipeline::VoxelAttribute;
   switch (q) {
     case SliceQuantity::Magnitude:
       return "magnitude";
     case SliceQuantity::Speed:
-      return "|v| (cm/s)";
+      return QString::fromStdString(pipeline::attributeName(VoxelAttribute::Speed));
     case SliceQuantity::Pcmra:
-      return "PCMRA";
+      return QString::fromStdString(pipeline::attributeName(VoxelAttribute::Pcmra));
     case SliceQuantity::Lambda2:
-      return "lambda2 (1/s^2)";
+      return QString::fromStdString(pipeline::attributeName(VoxelAttribute::Lambda2));
     case SliceQuantity::ResidualVorticity:
-      return "residual vorticity (1/s)";
+      return QString::fromStdString(pipeline::attributeName(VoxelAttribute::ResidualVorticity));
   }
   return {};
 }

@@ -27,8 +27,7 @@ bool linkFromCache(const std::optional<fs::path>& entry, const std::vector<std::
   return true;
 }
 
-}  // namespace
-
+// The stages a case runs with its parameters (up to its last stage), in order.
 std::vector<ParameterStage> stagesRun(const CaseParameters& p) {
   switch (p.lastStage) {
     case LastStage::Correction:
@@ -40,6 +39,8 @@ std::vector<ParameterStage> stagesRun(const CaseParameters& p) {
   }
   return {ParameterStage::Correction, ParameterStage::Segmentation, ParameterStage::Analysis};
 }
+
+}  // namespace
 
 void writeStageFiles(const Case& c, ParameterStage stage, const fs::path& dir,
                      const Progress& progress) {
@@ -100,11 +101,6 @@ nlohmann::json writeCaseSummary(const Case& c, const fs::path& dir) {
   }
   writeTextFileAtomically(dir / case_files::kMetrics, m.dump(2) + "\n");
   return m;
-}
-
-nlohmann::json writeCaseFiles(const Case& c, const fs::path& dir, const Progress& progress) {
-  for (const auto stage : stagesRun(c.parameters())) writeStageFiles(c, stage, dir, progress);
-  return writeCaseSummary(c, dir);
 }
 
 }  // namespace flowlens::pipeline

@@ -4,15 +4,11 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <vector>
 
 #include "flowlens/core/Progress.h"
 #include "flowlens/pipeline/Case.h"
 
 namespace flowlens::pipeline {
-
-// The stages a case runs with its parameters (up to its last stage), in order.
-std::vector<ParameterStage> stagesRun(const CaseParameters& parameters);
 
 // One stage's files into `dir` (an existing directory: processCase's staged output). Files that
 // came from the stage cache are linked from its entry; write them as soon as the stage is done
@@ -22,8 +18,5 @@ void writeStageFiles(const Case& c, ParameterStage stage, const std::filesystem:
 // parameters.json and metrics.json; the stages must be up to date (Case::upToDate). Returns
 // what metrics.json holds.
 nlohmann::json writeCaseSummary(const Case& c, const std::filesystem::path& dir);
-// Every stage's files, then the summary.
-nlohmann::json writeCaseFiles(const Case& c, const std::filesystem::path& dir,
-                              const Progress& progress = {});
 
 }  // namespace flowlens::pipeline

@@ -41,8 +41,6 @@ class ProcessedCase {
   // Reads metrics.json; a case without it (or with a damaged one) has no metrics.
   explicit ProcessedCase(std::filesystem::path dir);
 
-  const std::filesystem::path& directory() const { return dir_; }
-  const nlohmann::json& metrics() const { return metrics_; }
   // metrics.json's vortices.primary_criterion, else "lambda2".
   std::string primaryCriterion() const;
   bool hasVortexSurfaces(const std::string& criterion) const;
