@@ -10,6 +10,7 @@
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/VtpFile.h"
 #include "flowlens/pipeline/CaseFiles.h"
+#include "flowlens/pipeline/PlaneFlow.h"
 #include "flowlens/segment/Isosurface.h"
 
 namespace fs = std::filesystem;
@@ -166,10 +167,8 @@ AnalysisResult computeAnalysis(const std::shared_ptr<const FlowSeries>& correcte
   const FlowSeries& series = *corrected;
   r.flow = analysis::flowMetricsPerFrame(series, &vessel);
   r.rrIntervalMs = rrIntervalMs(series, p.quantification);
-  for (const auto& plane : p.quantification.planes) {
-    analysis::MeasurementPlane m{plane.centreLpsMm, plane.normalLps, plane.radiusMm, &vessel};
-    r.planeFlow.push_back(analysis::flowThroughPlane(series, m, r.rrIntervalMs));
-  }
+  for (const auto& plane : p.quantification.planes)
+    r.planeFlow.push_back(planeFlow(series, vessel, plane, r.rrIntervalMs));
   r.noise.measuredCmS = vesselVelocityNoiseCmS(series, vessel);
   r.noise.floorCmS = series.phaseQuantisationStepCmS() / std::sqrt(12.0);
   if (p.filter.method == FilterMethod::None) {

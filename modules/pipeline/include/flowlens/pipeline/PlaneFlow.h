@@ -1,0 +1,45 @@
+#pragma once
+// Measurement planes as the workstation places them, and the flow through them as the analysis
+// stage measures it (on the corrected velocity, within the vessel, over the case's RR interval),
+// so that a plane drawn in a slice view and the same plane given to `process --plane` give the
+// same numbers.
+
+#include <Eigen/Dense>
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "flowlens/analysis/FlowQuantification.h"
+#include "flowlens/core/FlowSeries.h"
+#include "flowlens/core/PatientSlice.h"
+#include "flowlens/pipeline/CaseParameters.h"
+
+namespace flowlens::pipeline {
+
+// The flow through `plane` on `corrected` within `vessel` (per voxel), as metrics.json reports it.
+analysis::FlowThroughPlane planeFlow(const FlowSeries& corrected,
+                                     const std::vector<std::uint8_t>& vessel,
+                                     const MeasurementPlaneParameters& plane, double rrIntervalMs);
+
+// The plane a line drawn across a vessel in `slice` stands for: it holds the line and the
+// slice's normal (it stands upright on the slice), its centre is the line's midpoint and its
+// radius half the line's length. The normal's sign is not yet chosen (see alongNetFlow). Throws
+// InputError for a line shorter than a pixel.
+MeasurementPlaneParameters planeAcrossLine(const PatientSlice& slice,
+                                           const Eigen::Vector3d& fromLps,
+                                           const Eigen::Vector3d& toLps);
+
+// `plane` with its normal turned, when needed, so that the net flow over the cycle is positive:
+// forward is the way most blood goes, and backward flow is regurgitation.
+MeasurementPlaneParameters alongNetFlow(MeasurementPlaneParameters plane,
+                                        const FlowSeries& corrected,
+                                        const std::vector<std::uint8_t>& vessel,
+                                        double rrIntervalMs);
+
+// Where the plane's disk crosses `slice`'s plane: a segment (LPS mm), or nothing when the disk
+// misses it or lies in it.
+std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> diskTrace(
+    const MeasurementPlaneParameters& plane, const PatientSlice& slice);
+
+}  // namespace flowlens::pipeline

@@ -1,0 +1,61 @@
+#include "flowlens/pipeline/PlaneFlow.h"
+
+#include <cmath>
+
+#include "flowlens/core/Error.h"
+
+namespace flowlens::pipeline {
+namespace {
+
+Eigen::Vector3d sliceNormal(const PatientSlice& slice) {
+  return slice.columnStepLps.cross(slice.rowStepLps).normalized();
+}
+
+}  // namespace
+
+analysis::FlowThroughPlane planeFlow(const FlowSeries& corrected,
+                                     const std::vector<std::uint8_t>& vessel,
+                                     const MeasurementPlaneParameters& plane, double rrIntervalMs) {
+  const analysis::MeasurementPlane m{plane.centreLpsMm, plane.normalLps, plane.radiusMm, &vessel};
+  return analysis::flowThroughPlane(corrected, m, rrIntervalMs);
+}
+
+MeasurementPlaneParameters planeAcrossLine(const PatientSlice& slice,
+                                           const Eigen::Vector3d& fromLps,
+                                           const Eigen::Vector3d& toLps) {
+  const Eigen::Vector3d line = toLps - fromLps;
+  if (line.norm() < slice.pixelMm)
+    throw InputError("a measurement plane needs a line at least one pixel (" +
+                     std::to_string(slice.pixelMm) + " mm) long across the vessel");
+  MeasurementPlaneParameters plane;
+  plane.centreLpsMm = 0.5 * (fromLps + toLps);
+  plane.normalLps = sliceNormal(slice).cross(line).normalized();
+  plane.radiusMm = 0.5 * line.norm();
+  return plane;
+}
+
+MeasurementPlaneParameters alongNetFlow(MeasurementPlaneParameters plane,
+                                        const FlowSeries& corrected,
+                                        const std::vector<std::uint8_t>& vessel,
+                                        double rrIntervalMs) {
+  if (planeFlow(corrected, vessel, plane, rrIntervalMs).strokeVolumeMl < 0.0)
+    plane.normalLps = -plane.normalLps;
+  return plane;
+}
+
+std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> diskTrace(
+    const MeasurementPlaneParameters& plane, const PatientSlice& slice) {
+  const Eigen::Vector3d n = plane.normalLps.normalized(), m = sliceNormal(slice);
+  const Eigen::Vector3d along = n.cross(m);      // the line both planes hold
+  if (along.norm() < 1e-6) return std::nullopt;  // parallel planes
+  const Eigen::Vector3d u = along.normalized();
+  const Eigen::Vector3d w = n.cross(u);  // in the disk, across the line
+  // The line is where c + alpha w meets the slice's plane.
+  const double alpha = m.dot(slice.topLeftLps - plane.centreLpsMm) / m.dot(w);
+  if (std::abs(alpha) >= plane.radiusMm) return std::nullopt;
+  const double halfChord = std::sqrt(plane.radiusMm * plane.radiusMm - alpha * alpha);
+  const Eigen::Vector3d middle = plane.centreLpsMm + alpha * w;
+  return std::make_pair(middle - halfChord * u, middle + halfChord * u);
+}
+
+}  // namespace flowlens::pipeline
