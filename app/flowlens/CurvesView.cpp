@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ChartSupport.h"
+
 namespace flowlens::workstation {
 
 CurvesView::CurvesView(QWidget* parent) : QWidget(parent) {
@@ -17,9 +19,7 @@ CurvesView::CurvesView(QWidget* parent) : QWidget(parent) {
   energy_->setName("kinetic energy (mJ)");
   volume_ = new QLineSeries;
   volume_->setName("vortex volume (ml)");
-  marker_ = new QLineSeries;
-  marker_->setName("now");
-  marker_->setPen(QPen(Qt::darkGray, 1, Qt::DashLine));
+  marker_ = newTimeMarker();
   for (auto* s : {energy_, volume_, marker_}) chart_->addSeries(s);
   time_ = new QValueAxis;
   time_->setTitleText("trigger time (ms)");
@@ -72,20 +72,11 @@ void CurvesView::setResults(std::shared_ptr<const pipeline::CorrectionResult> co
 }
 
 void CurvesView::setFrame(int frame) {
-  marker_->clear();
-  if (frame < 0 || frame >= static_cast<int>(timesMs_.size())) return;
-  const double t = timesMs_[static_cast<std::size_t>(frame)];
-  marker_->append(t, energyAxis_->min());
-  marker_->append(t, energyAxis_->max());
+  placeTimeMarker(*marker_, timesMs_, frame, energyAxis_->min(), energyAxis_->max());
 }
 
 void CurvesView::hovered(const QPointF& point, bool state) {
-  if (!state || timesMs_.empty()) return;
-  // The frame whose trigger time is nearest.
-  std::size_t best = 0;
-  for (std::size_t f = 1; f < timesMs_.size(); ++f)
-    if (std::abs(timesMs_[f] - point.x()) < std::abs(timesMs_[best] - point.x())) best = f;
-  emit frameHovered(static_cast<int>(best));
+  if (state && !timesMs_.empty()) emit frameHovered(nearestFrame(timesMs_, point.x()));
 }
 
 }  // namespace flowlens::workstation

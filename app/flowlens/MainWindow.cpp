@@ -24,6 +24,8 @@
 
 #include "CurvesView.h"
 #include "ParameterPanel.h"
+#include "PlaneFlowView.h"
+#include "PodSpectrumView.h"
 #include "ScatterPlot.h"
 #include "SliceView.h"
 #include "StudyBrowser.h"
@@ -66,6 +68,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     dock(this, name.left(1).toUpper() + name.mid(1), slices_[i],
          i == 0 ? Qt::LeftDockWidgetArea : Qt::RightDockWidgetArea);
     connect(slices_[i], &SliceView::cursorPicked, this, &MainWindow::setCursorLps);
+    connect(slices_[i], &SliceView::lineDrawn, this,
+            [this, view = slices_[i]](const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+              placePlane(view, from, to);
+            });
   }
 
   curves_ = new CurvesView;
@@ -85,8 +91,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   QDockWidget* parameters = dock(this, "Parameters", side, Qt::RightDockWidgetArea);
   QDockWidget* curvesDock = dock(this, "Curves", curves_, Qt::RightDockWidgetArea);
   tabifyDockWidget(parameters, curvesDock);
+  planeFlow_ = new PlaneFlowView;
+  connect(planeFlow_, &PlaneFlowView::frameHovered, this, [this](int f) { time_->setValue(f); });
+  QDockWidget* planeDock = dock(this, "Plane flow", planeFlow_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(curvesDock, planeDock);
+  pod_ = new PodSpectrumView;
+  QDockWidget* podDock = dock(this, "POD spectrum", pod_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(planeDock, podDock);
   scatter_ = new ScatterPlot;
-  tabifyDockWidget(curvesDock, dock(this, "Scatterplot", scatter_, Qt::RightDockWidgetArea));
+  tabifyDockWidget(podDock, dock(this, "Scatterplot", scatter_, Qt::RightDockWidgetArea));
   // Brushed voxels light up in the slices.
   connect(scatter_, &ScatterPlot::brushed, this, [this](const pipeline::DegreeOfInterest& doi) {
     for (auto* v : slices_) v->setHighlight(doi);
@@ -225,6 +238,7 @@ void MainWindow::openCase(const QString& input) {
   }
   controller_.open(input);
   cursorPlaced_ = false;
+  plane_.reset();  // planes are of a case
   warningLabel_->clear();
   setWindowTitle("FlowLens - " + input);
   statusBar()->showMessage("opened " + input + ": Run (F5) to process it");
@@ -271,8 +285,49 @@ void MainWindow::showResults() {
   }
   view3d_->setResults(segmentation, analysis);
   curves_->setResults(correction, analysis);
+  pod_->setResults(analysis);
   scatter_->setResults(correction, segmentation, analysis);
+  showPlane();
   setFrame(time_->value());
+}
+
+void MainWindow::placePlane(const SliceView* view, const Eigen::Vector3d& fromLps,
+                            const Eigen::Vector3d& toLps) {
+  const auto correction = controller_.correction();
+  const auto segmentation = controller_.segmentation();
+  const auto analysis = controller_.analysis();
+  if (!correction || !segmentation || !analysis) {
+    statusBar()->showMessage("a measurement plane needs the vessels and the analysis: Run (F5)");
+    return;
+  }
+  try {
+    auto plane = pipeline::planeAcrossLine(view->slice(), fromLps, toLps);
+    plane.name = "plane1";
+    plane_ = pipeline::alongNetFlow(plane, *correction->series, segmentation->segmentation.mask,
+                                    analysis->rrIntervalMs);
+  } catch (const InputError& e) {
+    statusBar()->showMessage(QString("no plane: ") + e.what());
+    return;
+  }
+  showPlane();
+  planeFlow_->setFrame(time_->value());
+  for (auto* d : findChildren<QDockWidget*>())
+    if (d->widget() == planeFlow_) d->raise();
+}
+
+void MainWindow::showPlane() {
+  for (auto* v : slices_) v->setPlane(plane_);
+  const auto correction = controller_.correction();
+  const auto segmentation = controller_.segmentation();
+  const auto analysis = controller_.analysis();
+  if (!plane_ || !correction || !segmentation || !analysis) {
+    planeFlow_->clear();
+    return;
+  }
+  planeFlow_->setFlow(*plane_,
+                      pipeline::planeFlow(*correction->series, segmentation->segmentation.mask,
+                                          *plane_, analysis->rrIntervalMs),
+                      correction->series->triggerTimesMs);
 }
 
 void MainWindow::setFrame(int frame) {
@@ -280,6 +335,7 @@ void MainWindow::setFrame(int frame) {
   for (auto* v : slices_) v->setFrame(frame);
   view3d_->setFrame(frame);
   curves_->setFrame(frame);
+  planeFlow_->setFrame(frame);
   scatter_->setFrame(frame);
   if (correction && frame < static_cast<int>(correction->series->frameCount()))
     timeLabel_->setText(QString("frame %1, %2 ms")
@@ -307,6 +363,7 @@ pipeline::ReviewSession MainWindow::session() const {
   s.frame = time_->value();
   s.cursorLps = cursor_;
   s.sliceQuantity = quantity_->currentText().toStdString();
+  s.measurementPlane = plane_;
   const auto& c = view3d_->camera();
   s.cameraTargetLps = {c.targetLps.x, c.targetLps.y, c.targetLps.z};
   s.cameraEyeDirection = {c.eyeDirection.x, c.eyeDirection.y, c.eyeDirection.z};
@@ -323,6 +380,8 @@ void MainWindow::restoreSession(const pipeline::ReviewSession& s) {
   panel_->setParameters(s.parameters);
   const int q = quantity_->findText(QString::fromStdString(s.sliceQuantity));
   if (q >= 0) quantity_->setCurrentIndex(q);
+  plane_ = s.measurementPlane;
+  showPlane();
   render::Camera camera;
   camera.targetLps = glm::vec3(s.cameraTargetLps[0], s.cameraTargetLps[1], s.cameraTargetLps[2]);
   camera.eyeDirection =

@@ -7,6 +7,7 @@
 #include <QFutureWatcher>
 #include <QMainWindow>
 #include <QTimer>
+#include <optional>
 
 #include "CaseController.h"
 #include "flowlens/core/PatientSlice.h"
@@ -22,6 +23,8 @@ namespace flowlens::workstation {
 
 class CurvesView;
 class ParameterPanel;
+class PlaneFlowView;
+class PodSpectrumView;
 class ScatterPlot;
 class SliceView;
 class View3D;
@@ -42,6 +45,11 @@ class MainWindow : public QMainWindow {
   CaseController& controller() { return controller_; }
   View3D* view3d() const { return view3d_; }
   CurvesView* curves() const { return curves_; }
+  PlaneFlowView* planeFlow() const { return planeFlow_; }
+  PodSpectrumView* podSpectrum() const { return pod_; }
+  const std::optional<pipeline::MeasurementPlaneParameters>& measurementPlane() const {
+    return plane_;
+  }
   ScatterPlot* scatterPlot() const { return scatter_; }
   SliceView* sliceView(SliceOrientation orientation) const;
   ParameterPanel* parameterPanel() const { return panel_; }
@@ -54,6 +62,9 @@ class MainWindow : public QMainWindow {
   void run();
   void setFrame(int frame);
   void setCursorLps(const Eigen::Vector3d& lps);
+  // Places the measurement plane across a line drawn in `view` (forward along the net flow).
+  void placePlane(const SliceView* view, const Eigen::Vector3d& fromLps,
+                  const Eigen::Vector3d& toLps);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -63,6 +74,7 @@ class MainWindow : public QMainWindow {
  private:
   void buildMenus();
   void showResults();
+  void showPlane();  // in the slices, with its flow curve
   void rememberRecent(const QString& input);
   void refreshRecentMenu();
   void chooseStudyFolder();
@@ -74,6 +86,9 @@ class MainWindow : public QMainWindow {
   CaseController controller_;
   View3D* view3d_ = nullptr;
   CurvesView* curves_ = nullptr;
+  PlaneFlowView* planeFlow_ = nullptr;
+  PodSpectrumView* pod_ = nullptr;
+  std::optional<pipeline::MeasurementPlaneParameters> plane_;
   ScatterPlot* scatter_ = nullptr;
   SliceView* slices_[3] = {nullptr, nullptr, nullptr};
   ParameterPanel* panel_ = nullptr;

@@ -91,6 +91,17 @@ void SliceView::setHighlight(const pipeline::DegreeOfInterest& doi) {
   rebuild();
 }
 
+void SliceView::setPlane(const std::optional<pipeline::MeasurementPlaneParameters>& plane) {
+  plane_ = plane;
+  updatePlaneChord();
+  update();
+}
+
+void SliceView::updatePlaneChord() {
+  planeChord_.reset();
+  if (plane_ && !image_.isNull()) planeChord_ = pipeline::diskTrace(*plane_, slice_);
+}
+
 void SliceView::setQuantity(SliceQuantity quantity) {
   quantity_ = quantity;
   windowValid_ = false;
@@ -239,6 +250,7 @@ void SliceView::rebuild() {
       if (at(column, row) != at(column, row - 1))
         contour_.push_back(QLineF(column - 0.5, row - 0.5, column + 0.5, row - 0.5));
     }
+  updatePlaneChord();
   update();
 }
 
@@ -276,6 +288,16 @@ void SliceView::paintEvent(QPaintEvent*) {
   painter.setPen(contourPen);
   painter.drawLines(contour_.data(), static_cast<int>(contour_.size()));
   painter.restore();
+
+  QPen planePen(QColor(0, 220, 255), 2);
+  painter.setPen(planePen);
+  if (planeChord_)
+    painter.drawLine(widgetPointOf(planeChord_->first), widgetPointOf(planeChord_->second));
+  if (drawing_) {
+    planePen.setStyle(Qt::DashLine);
+    painter.setPen(planePen);
+    painter.drawLine(*drawing_);
+  }
 
   const QPointF c = widgetPointOf(cursor_);
   painter.setPen(QPen(QColor(0, 255, 120), 1));
@@ -322,10 +344,29 @@ void SliceView::paintEvent(QPaintEvent*) {
                    QString::number(low_, 'g', 3));
 }
 
+Eigen::Vector3d SliceView::lpsAtWidget(const QPointF& point) const {
+  const QPointF p = sliceToWidget().inverted().map(point);
+  return slice_.lpsAt(p.x(), p.y());
+}
+
 void SliceView::mousePressEvent(QMouseEvent* event) {
-  if (image_.isNull() || event->button() != Qt::LeftButton) return;
-  const QPointF p = sliceToWidget().inverted().map(event->position());
-  emit cursorPicked(slice_.lpsAt(p.x(), p.y()));
+  if (image_.isNull()) return;
+  if (event->button() == Qt::LeftButton) emit cursorPicked(lpsAtWidget(event->position()));
+  if (event->button() == Qt::RightButton) drawing_ = QLineF(event->position(), event->position());
+}
+
+void SliceView::mouseMoveEvent(QMouseEvent* event) {
+  if (!drawing_) return;
+  drawing_->setP2(event->position());
+  update();
+}
+
+void SliceView::mouseReleaseEvent(QMouseEvent* event) {
+  if (!drawing_ || event->button() != Qt::RightButton) return;
+  const QLineF line = *drawing_;
+  drawing_.reset();
+  update();
+  emit lineDrawn(lpsAtWidget(line.p1()), lpsAtWidget(line.p2()));
 }
 
 }  // namespace flowlens::workstation

@@ -1,16 +1,22 @@
 #pragma once
 // One slice view in patient orientation (core/PatientSlice.h): a quantity of the current frame
 // in grey or a diverging colour map with its colour bar in units, the vessel contour, the
-// cursor, the patient directions at the edges and a scale bar in mm. A click moves the cursor.
+// cursor, the patient directions at the edges and a scale bar in mm. A click moves the cursor;
+// a drag with the right button draws a line across a vessel, which places the measurement plane
+// standing on the slice along that line (pipeline/PlaneFlow.h); the plane's chord shows in every
+// slice it crosses.
 
 #include <Eigen/Dense>
 #include <QImage>
 #include <QWidget>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "flowlens/core/PatientSlice.h"
 #include "flowlens/pipeline/DegreeOfInterest.h"
+#include "flowlens/pipeline/PlaneFlow.h"
 #include "flowlens/pipeline/StageResults.h"
 
 namespace flowlens::workstation {
@@ -32,6 +38,10 @@ class SliceView : public QWidget {
   // The degree-of-interest voxels light up (magenta) in the frame they belong to.
   void setHighlight(const pipeline::DegreeOfInterest& doi);
   std::size_t highlightedPixels() const { return highlightedPixels_; }
+  // The measurement plane, drawn where its disk crosses this slice (none: nullopt).
+  void setPlane(const std::optional<pipeline::MeasurementPlaneParameters>& plane);
+  bool showsPlane() const { return planeChord_.has_value(); }
+  const PatientSlice& slice() const { return slice_; }
 
   SliceOrientation orientation() const { return orientation_; }
   const Eigen::Vector3d& cursorLps() const { return cursor_; }
@@ -44,16 +54,22 @@ class SliceView : public QWidget {
 
  signals:
   void cursorPicked(const Eigen::Vector3d& lps);
+  // A line drawn across the slice (right-button drag), ends in LPS mm.
+  void lineDrawn(const Eigen::Vector3d& fromLps, const Eigen::Vector3d& toLps);
 
  protected:
   void paintEvent(QPaintEvent*) override;
   void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
   QSize sizeHint() const override { return {320, 320}; }
 
  private:
   void rebuild();  // the slice image for the current frame, quantity and cursor
   // The slice's drawing transform: slice pixels to widget pixels (uniform scale, centred).
   QTransform sliceToWidget() const;
+  Eigen::Vector3d lpsAtWidget(const QPointF& point) const;
+  void updatePlaneChord();
   std::vector<float> quantityVolume(int frame) const;  // a frame's values, whole grid
   std::vector<float> windowSample() const;             // values over the cycle, for the window
 
@@ -72,7 +88,11 @@ class SliceView : public QWidget {
   bool diverging_ = false;
   bool windowValid_ = false;
   pipeline::DegreeOfInterest highlight_;
-  std::size_t highlightedPixels_ = 0;  // low_ and high_ are for the current results and quantity
+  std::size_t highlightedPixels_ = 0;
+  std::optional<pipeline::MeasurementPlaneParameters> plane_;
+  std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> planeChord_;  // LPS mm
+  std::optional<QLineF> drawing_;  // the line being drawn, widget pixels  // low_ and high_ are for
+                                   // the current results and quantity
 };
 
 }  // namespace flowlens::workstation

@@ -3,6 +3,7 @@
 // The CLI's numbers for the same study and defaults are the reference for the GUI's.
 
 #include <QApplication>
+#include <QBarSet>
 #include <QComboBox>
 #include <QDir>
 #include <QFile>
@@ -21,6 +22,8 @@
 #include "CurvesView.h"
 #include "MainWindow.h"
 #include "ParameterPanel.h"
+#include "PlaneFlowView.h"
+#include "PodSpectrumView.h"
 #include "ScatterPlot.h"
 #include "SliceView.h"
 #include "StudyBrowser.h"
@@ -228,12 +231,87 @@ class WorkstationTest : public QObject {
     QVERIFY(coronal->widgetPointOf(picked + Eigen::Vector3d(0, 0, 20)).y() < shown.y() - 5);
   }
 
+  void aLineDrawnAcrossTheAortaPlacesAPlaneWithItsFlowCurve() {
+    // A point deep in the lumen where the flow runs along S at peak flow (the ascending or the
+    // descending aorta): a line along L through it in the coronal slice stands for a plane
+    // across that segment.
+    const auto correction = window_->controller().correction();
+    const auto segmentation = window_->controller().segmentation();
+    const FlowSeries& s = *correction->series;
+    const auto& mask = segmentation->segmentation.mask;
+    const auto& g = s.geometry;
+    std::size_t peak = 0;
+    for (std::size_t f = 0; f < window_->controller().analysis()->flow.size(); ++f)
+      if (window_->controller().analysis()->flow[f].kineticEnergyMilliJ >
+          window_->controller().analysis()->flow[peak].kineticEnergyMilliJ)
+        peak = f;
+    double best = 0.0;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (int k = 2; k < g.size[2] - 2; ++k)
+      for (int j = 2; j < g.size[1] - 2; ++j)
+        for (int i = 2; i < g.size[0] - 2; ++i) {
+          bool deep = true;  // the 5x5x5 voxels about it are all in the vessel
+          for (int dk = -2; dk <= 2 && deep; ++dk)
+            for (int dj = -2; dj <= 2 && deep; ++dj)
+              for (int di = -2; di <= 2 && deep; ++di)
+                deep = mask[g.linearIndex(i + di, j + dj, k + dk)] != 0;
+          if (!deep) continue;
+          const std::size_t v = g.linearIndex(i, j, k);
+          const double along = std::abs(s.velocityCmS[peak][2][v]);
+          if (along > best) {
+            best = along;
+            centre = g.lpsFromIjk(Eigen::Vector3d(i, j, k));
+          }
+        }
+    QVERIFY2(best > 20.0, "the phantom's aorta has a segment along S");
+    window_->setCursorLps(centre);
+    SliceView* coronal = window_->sliceView(SliceOrientation::Coronal);
+    const Eigen::Vector3d half(10.0, 0.0, 0.0);
+    const QPoint from = coronal->widgetPointOf(centre - half).toPoint();
+    const QPoint to = coronal->widgetPointOf(centre + half).toPoint();
+    QTest::mousePress(coronal, Qt::RightButton, {}, from);
+    QTest::mouseMove(coronal, to);
+    QTest::mouseRelease(coronal, Qt::RightButton, {}, to);
+    const auto& plane = window_->measurementPlane();
+    QVERIFY(plane.has_value());
+    QVERIFY2(std::abs(plane->normalLps.z()) > 0.999, "a line along L in a coronal slice: normal S");
+    QVERIFY(std::abs(plane->radiusMm - 10.0) < 1.0);  // within a widget pixel of the drawn line
+    QVERIFY((plane->centreLpsMm - centre).norm() < 1.0);
+    // Its chord shows where the disk crosses a slice: the coronal and sagittal slices through its
+    // centre; the axial one is parallel to it.
+    QVERIFY(coronal->showsPlane());
+    QVERIFY(window_->sliceView(SliceOrientation::Sagittal)->showsPlane());
+    QVERIFY(!window_->sliceView(SliceOrientation::Axial)->showsPlane());
+    const QLineSeries* rate = window_->planeFlow()->flowRate();
+    QCOMPARE(rate->count(), static_cast<int>(s.frameCount()));
+    QVERIFY(rate->at(static_cast<int>(peak)).y() > 0.0);  // forward is the way the blood goes
+    QVERIFY(window_->planeFlow()->summary().contains("stroke volume"));
+  }
+
   void theGuiGivesTheClisNumbers() {
     const QString out = dir_.path() + "/cli";
-    QCOMPARE(runCli("process " + study_ + "/dicom --out " + out + " --no-cache --quiet"), 0);
+    const auto& plane = window_->measurementPlane();
+    QVERIFY(plane.has_value());
+    const auto number = [](double x) { return QString::number(x, 'g', 17); };
+    const QString planeOption = "--plane " + number(plane->centreLpsMm.x()) + "," +
+                                number(plane->centreLpsMm.y()) + "," +
+                                number(plane->centreLpsMm.z()) + "," +
+                                number(plane->normalLps.x()) + "," + number(plane->normalLps.y()) +
+                                "," + number(plane->normalLps.z()) + "," + number(plane->radiusMm);
+    QCOMPARE(
+        runCli("process " + study_ + "/dicom --out " + out + " --no-cache --quiet " + planeOption),
+        0);
     std::ifstream in((out + "/metrics.json").toStdString());
     const auto metrics = nlohmann::json::parse(in);
     const auto analysis = window_->controller().analysis();
+    // The plane drawn in the coronal view gives the CLI's numbers for the same plane.
+    const auto& cliPlane = metrics["flow"]["planes"][0];
+    const QLineSeries* rate = window_->planeFlow()->flowRate();
+    QCOMPARE(static_cast<int>(cliPlane["flow_rate_ml_per_s"].size()), rate->count());
+    for (int f = 0; f < rate->count(); ++f)
+      QCOMPARE(rate->at(f).y(), cliPlane["flow_rate_ml_per_s"][f].get<double>());
+    QVERIFY(window_->planeFlow()->summary().contains(
+        QString("stroke volume %1 ml").arg(cliPlane["stroke_volume_ml"].get<double>(), 0, 'f', 1)));
     const auto& energy = metrics["flow"]["kinetic_energy_mJ_per_frame"];
     QCOMPARE(energy.size(), analysis->flow.size());
     for (std::size_t f = 0; f < analysis->flow.size(); ++f)
@@ -259,6 +337,35 @@ class WorkstationTest : public QObject {
     closing->setValue(2);
     QCOMPARE(panel->parameters().segmentation.closingRadiusVoxels, 2);
     closing->setValue(1);
+  }
+
+  void thePodSpectrumShowsTheModesKept() {
+    // The defaults do not filter: the POD filter is chosen in the panel and the analysis reruns.
+    PodSpectrumView* pod = window_->podSpectrum();
+    QVERIFY(!pod->kept());
+    QVERIFY(pod->summary().contains("no POD"));
+    auto* method = qobject_cast<QComboBox*>(window_->parameterPanel()->field("filter.method"));
+    QVERIFY(method);
+    method->setCurrentText("pod");
+    window_->run();
+    QVERIFY(waitForRun(window_->controller()));
+    const auto analysis = window_->controller().analysis();
+    QVERIFY(analysis->filter.pod.has_value());
+    QVERIFY(pod->kept() && pod->dropped());
+    const auto& energy = analysis->filter.pod->energyFraction;
+    QCOMPARE(pod->kept()->count(), static_cast<int>(energy.size()));
+    int keptBars = 0;
+    for (int m = 0; m < pod->kept()->count(); ++m) {
+      if (pod->kept()->at(m) > 0.0) ++keptBars;
+      QCOMPARE(pod->kept()->at(m) + pod->dropped()->at(m), 100.0 * energy[std::size_t(m)]);
+    }
+    QCOMPARE(static_cast<std::size_t>(keptBars), analysis->filter.modesKept);
+    QVERIFY(pod->summary().startsWith(QString::number(analysis->filter.modesKept) + " of " +
+                                      QString::number(energy.size()) + " modes kept"));
+    method->setCurrentText("none");
+    window_->run();
+    QVERIFY(waitForRun(window_->controller()));
+    QVERIFY(!pod->kept());
   }
 
   void cancellingARunKeepsThePreviousResults() {

@@ -141,53 +141,6 @@ std::vector<double> parseCliNumbers(const std::string& option, const std::string
   return values;
 }
 
-// One MeasurementPlaneParameters from its JSON object, item `index` of the list; errors start
-// with the item's path ("[0].normal_lps: ...", see parametersFromJson).
-MeasurementPlaneParameters readPlane(const json& j, std::size_t index) {
-  const std::string where = "[" + std::to_string(index) + "].";
-  if (!j.is_object()) throw InputError("[" + std::to_string(index) + "]: must be an object");
-  MeasurementPlaneParameters plane;
-  plane.name = "plane" + std::to_string(index + 1);
-  auto vector = [&](const char* key, Eigen::Vector3d& v) {
-    if (!j.contains(key)) return;
-    const json& a = j.at(key);
-    if (!a.is_array() || a.size() != 3 || !a[0].is_number() || !a[1].is_number() ||
-        !a[2].is_number())
-      throw InputError(where + key + ": needs 3 numbers (L, P, S)");
-    v = Eigen::Vector3d(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
-    if (!v.allFinite()) throw InputError(where + key + ": needs finite numbers");
-  };
-  for (const auto& [key, value] : j.items()) {
-    if (key != "name" && key != "centre_lps_mm" && key != "normal_lps" && key != "radius_mm")
-      throw InputError(where + key + ": is not a known parameter");
-  }
-  if (j.contains("name")) {
-    if (!j.at("name").is_string()) throw InputError(where + "name: must be text");
-    plane.name = j.at("name").get<std::string>();
-  }
-  vector("centre_lps_mm", plane.centreLpsMm);
-  vector("normal_lps", plane.normalLps);
-  if (j.contains("radius_mm")) {
-    const json& r = j.at("radius_mm");
-    if (!r.is_number() || !(r.get<double>() > 0.0) || !std::isfinite(r.get<double>()))
-      throw InputError(where + "radius_mm: must be a positive number");
-    plane.radiusMm = r.get<double>();
-  }
-  if (!(plane.normalLps.norm() > 1e-9)) throw InputError(where + "normal_lps: must not be zero");
-  // A normal that is already unit length is kept to the bit, so that parameters.json read back
-  // gives the same file (normalising again can change the last digit).
-  if (std::abs(plane.normalLps.norm() - 1.0) > 1e-12) plane.normalLps.normalize();
-  return plane;
-}
-
-json planeJson(const MeasurementPlaneParameters& p) {
-  auto vector = [](const Eigen::Vector3d& v) { return json::array({v[0], v[1], v[2]}); };
-  return {{"name", p.name},
-          {"centre_lps_mm", vector(p.centreLpsMm)},
-          {"normal_lps", vector(p.normalLps)},
-          {"radius_mm", p.radiusMm}};
-}
-
 std::vector<ParameterSpec> importParameters() {
   std::vector<ParameterSpec> out;
   {
@@ -521,13 +474,13 @@ std::vector<ParameterSpec> analysisParameters() {
                            "measurement planes: name, centre_lps_mm, normal_lps, radius_mm");
     s.get = [](const CaseParameters& p) {
       json planes = json::array();
-      for (const auto& plane : p.quantification.planes) planes.push_back(planeJson(plane));
+      for (const auto& plane : p.quantification.planes) planes.push_back(toJson(plane));
       return planes;
     };
     s.set = [](CaseParameters& p, const json& v) {
       p.quantification.planes.clear();
       for (std::size_t i = 0; i < v.size(); ++i)
-        p.quantification.planes.push_back(readPlane(v[i], i));
+        p.quantification.planes.push_back(planeFromJson(v[i], i));
     };
     s = cli(s, "plane", "L,P,S,nL,nP,nS,RADIUS (mm)");
     s.fromCli = [](json& root, const std::string& text) {
@@ -558,6 +511,51 @@ std::vector<ParameterSpec> makeSchema() {
 #undef FLOWLENS_FIELD
 
 }  // namespace
+
+MeasurementPlaneParameters planeFromJson(const json& j, std::size_t index) {
+  const std::string where = "[" + std::to_string(index) + "].";
+  if (!j.is_object()) throw InputError("[" + std::to_string(index) + "]: must be an object");
+  MeasurementPlaneParameters plane;
+  plane.name = "plane" + std::to_string(index + 1);
+  auto vector = [&](const char* key, Eigen::Vector3d& v) {
+    if (!j.contains(key)) return;
+    const json& a = j.at(key);
+    if (!a.is_array() || a.size() != 3 || !a[0].is_number() || !a[1].is_number() ||
+        !a[2].is_number())
+      throw InputError(where + key + ": needs 3 numbers (L, P, S)");
+    v = Eigen::Vector3d(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
+    if (!v.allFinite()) throw InputError(where + key + ": needs finite numbers");
+  };
+  for (const auto& [key, value] : j.items()) {
+    if (key != "name" && key != "centre_lps_mm" && key != "normal_lps" && key != "radius_mm")
+      throw InputError(where + key + ": is not a known parameter");
+  }
+  if (j.contains("name")) {
+    if (!j.at("name").is_string()) throw InputError(where + "name: must be text");
+    plane.name = j.at("name").get<std::string>();
+  }
+  vector("centre_lps_mm", plane.centreLpsMm);
+  vector("normal_lps", plane.normalLps);
+  if (j.contains("radius_mm")) {
+    const json& r = j.at("radius_mm");
+    if (!r.is_number() || !(r.get<double>() > 0.0) || !std::isfinite(r.get<double>()))
+      throw InputError(where + "radius_mm: must be a positive number");
+    plane.radiusMm = r.get<double>();
+  }
+  if (!(plane.normalLps.norm() > 1e-9)) throw InputError(where + "normal_lps: must not be zero");
+  // A normal that is already unit length is kept to the bit, so that parameters.json read back
+  // gives the same file (normalising again can change the last digit).
+  if (std::abs(plane.normalLps.norm() - 1.0) > 1e-12) plane.normalLps.normalize();
+  return plane;
+}
+
+json toJson(const MeasurementPlaneParameters& p) {
+  auto vector = [](const Eigen::Vector3d& v) { return json::array({v[0], v[1], v[2]}); };
+  return {{"name", p.name},
+          {"centre_lps_mm", vector(p.centreLpsMm)},
+          {"normal_lps", vector(p.normalLps)},
+          {"radius_mm", p.radiusMm}};
+}
 
 json::json_pointer pointerOf(const std::string& key) {
   std::string path = "/" + key;

@@ -38,6 +38,8 @@ nlohmann::json toJson(const ReviewSession& s) {
           {"frame", s.frame},
           {"cursor_lps_mm", {c[0], c[1], c[2]}},
           {"slice_quantity", s.sliceQuantity},
+          {"measurement_plane",
+           s.measurementPlane ? toJson(*s.measurementPlane) : nlohmann::json(nullptr)},
           {"camera",
            {{"target_lps_mm", s.cameraTargetLps},
             {"eye_direction_lps", s.cameraEyeDirection},
@@ -70,6 +72,13 @@ ReviewSession sessionFromJson(const nlohmann::json& j, const std::string& source
   s.cursorLps = Eigen::Vector3d(c[0], c[1], c[2]);
   if (!j.at("slice_quantity").is_string()) fail(source, "slice_quantity", "must be text");
   s.sliceQuantity = j.at("slice_quantity").get<std::string>();
+  if (j.contains("measurement_plane") && !j.at("measurement_plane").is_null()) {
+    try {
+      s.measurementPlane = planeFromJson(j.at("measurement_plane"), 0);
+    } catch (const InputError& e) {
+      fail(source, "measurement_plane", e.what());
+    }
+  }
   const auto& camera = j.at("camera");
   if (!camera.is_object()) fail(source, "camera", "must be an object");
   for (const char* key : {"target_lps_mm", "eye_direction_lps", "up_lps", "distance_mm"})

@@ -23,6 +23,7 @@ TEST(ReviewSession, EveryFieldSurvivesTheFile) {
   s.cameraUp = {0, 1, 0};
   s.cameraDistanceMm = 412.5;
   s.windowLayout = "AAAA/wAAAAD9";
+  s.measurementPlane = MeasurementPlaneParameters{"plane1", {3, -20, 41}, {0, 0.6, 0.8}, 12.5};
   writeSession(s, dir / "s.json");
   const ReviewSession back = readSession(dir / "s.json");
   EXPECT_EQ(toJson(back), toJson(s));
@@ -30,6 +31,9 @@ TEST(ReviewSession, EveryFieldSurvivesTheFile) {
   EXPECT_EQ(back.cursorLps, s.cursorLps);
   EXPECT_FALSE(back.parameters.correction.eddy.has_value());
   EXPECT_DOUBLE_EQ(back.parameters.vortices.seedFraction, 0.3);
+  ASSERT_TRUE(back.measurementPlane.has_value());
+  EXPECT_EQ(back.measurementPlane->centreLpsMm, Eigen::Vector3d(3, -20, 41));
+  EXPECT_EQ(back.measurementPlane->radiusMm, 12.5);
 }
 
 TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
@@ -58,6 +62,13 @@ TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
   j = good;
   j["parameters"]["vortices"]["seed_fraction"] = 2;
   EXPECT_NE(errorOf(j).find("vortices.seed_fraction"), std::string::npos);
+  j = good;
+  j["measurement_plane"] = {{"radius_mm", 0}};
+  EXPECT_NE(errorOf(j).find("'measurement_plane'"), std::string::npos);
+  EXPECT_NE(errorOf(j).find("radius_mm"), std::string::npos);
+  j = good;
+  j.erase("measurement_plane");  // sessions written before planes were saved
+  EXPECT_EQ(errorOf(j), "");
   j = good;
   j["extra"] = 1;
   EXPECT_NE(errorOf(j).find("'extra'"), std::string::npos);

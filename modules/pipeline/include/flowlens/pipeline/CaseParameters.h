@@ -102,6 +102,10 @@ nlohmann::json toJson(const CaseParameters& parameters);
 // Parameters from JSON: keys not given keep their defaults; an unknown key, a wrong type or an
 // out-of-range value throws InputError naming the key (`source` names the file).
 CaseParameters parametersFromJson(const nlohmann::json& json, const std::string& source);
+// One measurement plane's JSON form (an item of quantification.planes), and back: errors start
+// with the item's path ("[0].normal_lps: ...").
+nlohmann::json toJson(const MeasurementPlaneParameters& plane);
+MeasurementPlaneParameters planeFromJson(const nlohmann::json& json, std::size_t index);
 // The same JSON of one section, for cache keys.
 nlohmann::json sectionJson(const CaseParameters& parameters, const std::string& section);
 

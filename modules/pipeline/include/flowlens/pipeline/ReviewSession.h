@@ -1,12 +1,14 @@
 #pragma once
 // The state of a review in the workstation, saved and restored as a versioned JSON file: the
-// case, its parameters, the time, the cursor, what the slices show, the 3D camera and the
-// window's layout. Written atomically; reading refuses what it does not know, naming the key.
+// case, its parameters, the time, the cursor, what the slices show, the measurement plane, the
+// 3D camera and the window's layout. Written atomically; reading refuses what it does not know,
+// naming the key.
 
 #include <Eigen/Dense>
 #include <array>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "flowlens/pipeline/CaseParameters.h"
@@ -20,6 +22,8 @@ struct ReviewSession {
   int frame = 0;
   Eigen::Vector3d cursorLps = Eigen::Vector3d::Zero();  // mm
   std::string sliceQuantity = "magnitude";              // the slice views' quantity
+  // The plane drawn in a slice view for the plane flow curve (absent from older sessions).
+  std::optional<MeasurementPlaneParameters> measurementPlane;
   // The 3D camera: target (LPS mm), unit direction to the eye, up, distance (mm).
   std::array<double, 3> cameraTargetLps{0, 0, 0}, cameraEyeDirection{0, -1, 0}, cameraUp{0, 0, 1};
   double cameraDistanceMm = 300.0;
