@@ -67,7 +67,7 @@ flowlens_add_gtest(pipeline_tests
   SOURCES unit/pipeline/CaseParametersTest.cpp unit/pipeline/ParameterSchemaTest.cpp
           unit/pipeline/CaseTest.cpp unit/pipeline/CaseFilesTest.cpp
           unit/pipeline/ReviewSessionTest.cpp unit/pipeline/DegreeOfInterestTest.cpp
-          unit/pipeline/PlaneFlowTest.cpp
+          unit/pipeline/PlaneFlowTest.cpp unit/pipeline/PatientBannerTest.cpp
   DEPS FlowLens::pipeline flowlens_test_support)
 add_dependencies(pipeline_tests flowlens-cli)  # CaseTest writes its phantom with the CLI
 flowlens_add_gtest(render_tests

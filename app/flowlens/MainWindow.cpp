@@ -12,8 +12,10 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSaveFile>
 #include <QSettings>
 #include <QSlider>
 #include <QStandardPaths>
@@ -31,6 +33,7 @@
 #include "StudyBrowser.h"
 #include "View3D.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/pipeline/PatientBanner.h"
 #include "flowlens/pipeline/PhantomCase.h"
 
 namespace flowlens::workstation {
@@ -106,6 +109,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   parameters->raise();
 
+  auto* patient = addToolBar("Patient");
+  patient->setObjectName("Patient");
+  banner_ = new QLabel("no case open");
+  banner_->setObjectName("patientBanner");
+  banner_->setToolTip("Whom and what the case is (View > Anonymise hides it)");
+  patient->addWidget(banner_);
+  addToolBarBreak();
   auto* bar = addToolBar("Time");
   bar->setObjectName("Time");
   quantity_ = new QComboBox;
@@ -189,6 +199,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&phantomWriter_, &QFutureWatcher<QString>::finished, this, &MainWindow::phantomWritten);
   buildMenus();
   QSettings settings;
+  setAnonymised(settings.value("anonymise", false).toBool());
   restoreGeometry(settings.value("window/geometry").toByteArray());
   restoreState(settings.value("window/state").toByteArray());
 }
@@ -205,6 +216,14 @@ void MainWindow::buildMenus() {
   file->addAction("&Save session as...", QKeySequence::Save, this, &MainWindow::saveSessionAs);
   recentMenu_ = file->addMenu("&Recent cases");
   refreshRecentMenu();
+  auto* shots = file->addMenu("Save screens&hot of");
+  shots->addAction("the &window...", QKeySequence("Ctrl+Shift+S"), this,
+                   [this] { saveScreenshot(this); });
+  shots->addAction("the &3D view...", this, [this] { saveScreenshot(view3d_); });
+  for (auto* slice : slices_)
+    shots->addAction(
+        "the " + QString::fromStdString(sliceOrientationName(slice->orientation())) + " view...",
+        this, [this, slice] { saveScreenshot(slice); });
   file->addSeparator();
   file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
   auto* caseMenu = menuBar()->addMenu("&Case");
@@ -215,6 +234,12 @@ void MainWindow::buildMenus() {
                       [this] { time_->setValue(time_->value() + 1); });
   caseMenu->addAction("&Previous frame", QKeySequence(Qt::Key_Left), this,
                       [this] { time_->setValue(time_->value() - 1); });
+  auto* viewMenu = menuBar()->addMenu("&View");
+  anonymiseAction_ = viewMenu->addAction("&Anonymise", QKeySequence("Ctrl+Shift+A"), this,
+                                         [this](bool on) { setAnonymised(on); });
+  anonymiseAction_->setCheckable(true);
+  anonymiseAction_->setToolTip(
+      "Hide the patient's name, ID, dates and the study's folder in the window and screenshots");
   auto* help = menuBar()->addMenu("&Help");
   help->addAction("&About FlowLens", this, [this] {
     QMessageBox::about(this, "About FlowLens",
@@ -240,8 +265,9 @@ void MainWindow::openCase(const QString& input) {
   cursorPlaced_ = false;
   plane_.reset();  // planes are of a case
   warningLabel_->clear();
-  setWindowTitle("FlowLens - " + input);
-  statusBar()->showMessage("opened " + input + ": Run (F5) to process it");
+  showCaseIdentity();
+  statusBar()->showMessage("opened " + (anonymised_ ? QString("the case") : input) +
+                           ": Run (F5) to process it");
   rememberRecent(input);
   showResults();
 }
@@ -284,11 +310,60 @@ void MainWindow::showResults() {
     v->setResults(correction, segmentation, analysis);
   }
   view3d_->setResults(segmentation, analysis);
+  showCaseIdentity();
   curves_->setResults(correction, analysis);
   pod_->setResults(analysis);
   scatter_->setResults(correction, segmentation, analysis);
   showPlane();
   setFrame(time_->value());
+}
+
+void MainWindow::setAnonymised(bool anonymised) {
+  anonymised_ = anonymised;
+  anonymiseAction_->setChecked(anonymised);
+  QSettings().setValue("anonymise", anonymised);
+  showCaseIdentity();
+}
+
+QString MainWindow::patientBanner() const { return banner_->text(); }
+
+void MainWindow::showCaseIdentity() {
+  const auto correction = controller_.correction();
+  if (!controller_.hasCase()) {
+    setWindowTitle("FlowLens");
+    banner_->setText("no case open");
+    return;
+  }
+  setWindowTitle(anonymised_ ? "FlowLens - anonymised case" : "FlowLens - " + controller_.input());
+  banner_->setText(
+      correction ? QString::fromStdString(pipeline::patientBanner(*correction->series, anonymised_))
+      : anonymised_ ? "anonymised"
+                    : "not yet read: Run (F5)");
+}
+
+bool MainWindow::writeScreenshot(QWidget* what, const QString& file) {
+  // QWidget::grab leaves the 3D view's framebuffer out: it is drawn in from grabFramebuffer.
+  QImage image = what == view3d_ ? view3d_->grabFramebuffer() : what->grab().toImage();
+  if (what != view3d_ && what->isAncestorOf(view3d_) && view3d_->isVisible()) {
+    QPainter painter(&image);
+    const QPoint at = view3d_->mapTo(what, QPoint(0, 0));
+    painter.drawImage(QRect(at, view3d_->size()), view3d_->grabFramebuffer());
+  }
+  QSaveFile out(file);
+  if (image.isNull() || !out.open(QIODevice::WriteOnly) || !image.save(&out, "PNG") ||
+      !out.commit()) {
+    statusBar()->showMessage("the screenshot could not be written to " + file + ": " +
+                             out.errorString());
+    return false;
+  }
+  statusBar()->showMessage("screenshot saved to " + file);
+  return true;
+}
+
+void MainWindow::saveScreenshot(QWidget* what) {
+  const QString file =
+      QFileDialog::getSaveFileName(this, "Save a screenshot", QString(), "PNG images (*.png)");
+  if (!file.isEmpty()) writeScreenshot(what, file.endsWith(".png") ? file : file + ".png");
 }
 
 void MainWindow::placePlane(const SliceView* view, const Eigen::Vector3d& fromLps,

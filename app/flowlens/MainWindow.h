@@ -56,6 +56,13 @@ class MainWindow : public QMainWindow {
   QSlider* timeSlider() const { return time_; }
   QProgressBar* progressBar() const { return progressBar_; }
   int frame() const;
+  // Hides who the case is of in the window, its title and screenshots.
+  void setAnonymised(bool anonymised);
+  bool anonymised() const { return anonymised_; }
+  QString patientBanner() const;
+  // A view (or the whole window) as shown, saved as PNG atomically; false with the reason in
+  // the status bar.
+  bool writeScreenshot(QWidget* what, const QString& file);
   const Eigen::Vector3d& cursorLps() const { return cursor_; }
 
  public slots:
@@ -81,6 +88,8 @@ class MainWindow : public QMainWindow {
   void openBuiltInPhantom();
   void phantomWritten();
   void saveSessionAs();
+  void saveScreenshot(QWidget* what);
+  void showCaseIdentity();  // the title and the patient banner
   void openSession();
 
   CaseController controller_;
@@ -98,6 +107,9 @@ class MainWindow : public QMainWindow {
   QProgressBar* progressBar_ = nullptr;
   QLabel* stageLabel_ = nullptr;
   QLabel* warningLabel_ = nullptr;
+  QLabel* banner_ = nullptr;
+  QAction* anonymiseAction_ = nullptr;
+  bool anonymised_ = false;
   QAction* openPhantomAction_ = nullptr;
   QFutureWatcher<QString> phantomWriter_;
   QPushButton* cancelButton_ = nullptr;

@@ -65,7 +65,8 @@ void View3D::rebuildScene(bool refit) {
   }
   if (refit && !cameraGiven_ && !scene_.meshes.empty()) {
     const auto [low, high] = scene_.bounds();
-    camera_ = render::Camera::fit(render::ViewPreset::Anterior, low, high);
+    // From the left: an aorta shows its arch, which from the front hides behind itself.
+    camera_ = render::Camera::fit(render::ViewPreset::Left, low, high);
   }
   update();
 }

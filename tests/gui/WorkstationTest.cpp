@@ -322,6 +322,27 @@ class WorkstationTest : public QObject {
              metrics["vessel"]["vessel_voxels"].get<double>());
   }
 
+  void anonymisingHidesThePatientInTheWindowAndItsScreenshots() {
+    QVERIFY(window_->patientBanner().contains("PHANTOM, FLOWLENS"));  // the phantom's name
+    QVERIFY(window_->patientBanner().contains("ID FLOWLENS-PHANTOM"));
+    window_->setAnonymised(true);
+    for (const QString& shown : {window_->patientBanner(), window_->windowTitle()}) {
+      QVERIFY2(!shown.contains("PHANTOM") && !shown.contains(study_), qPrintable(shown));
+      QVERIFY(shown.contains("anonymised"));
+    }
+    const QString shot = dir_.path() + "/window.png";
+    QVERIFY(window_->writeScreenshot(window_.get(), shot));
+    const QImage image(shot);
+    QCOMPARE(image.size(), window_->size() * window_->devicePixelRatio());
+    const QString shot3d = dir_.path() + "/3d.png";
+    QVERIFY(window_->writeScreenshot(window_->view3d(), shot3d));
+    const QImage image3d(shot3d);
+    QVERIFY(pixelsUnlike(image3d, QColor(20, 23, 28)) > image3d.width() * image3d.height() / 50);
+    QVERIFY(!window_->writeScreenshot(window_->view3d(), dir_.path() + "/no/such/folder.png"));
+    window_->setAnonymised(false);
+    QVERIFY(window_->windowTitle().contains(study_));
+  }
+
   void theParameterPanelIsTheSchema() {
     ParameterPanel* panel = window_->parameterPanel();
     for (const auto& s : pipeline::parameterSchema()) {
