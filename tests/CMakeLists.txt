@@ -68,6 +68,7 @@ flowlens_add_gtest(pipeline_tests
           unit/pipeline/CaseTest.cpp unit/pipeline/CaseFilesTest.cpp
           unit/pipeline/ReviewSessionTest.cpp unit/pipeline/DegreeOfInterestTest.cpp
           unit/pipeline/PlaneFlowTest.cpp unit/pipeline/PatientBannerTest.cpp
+          unit/pipeline/VortexPickingTest.cpp
   DEPS FlowLens::pipeline flowlens_test_support)
 add_dependencies(pipeline_tests flowlens-cli)  # CaseTest writes its phantom with the CLI
 flowlens_add_gtest(render_tests

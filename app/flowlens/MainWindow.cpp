@@ -35,6 +35,7 @@
 #include "flowlens/core/Error.h"
 #include "flowlens/pipeline/PatientBanner.h"
 #include "flowlens/pipeline/PhantomCase.h"
+#include "flowlens/pipeline/VortexPicking.h"
 
 namespace flowlens::workstation {
 namespace {
@@ -103,10 +104,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabifyDockWidget(planeDock, podDock);
   scatter_ = new ScatterPlot;
   tabifyDockWidget(podDock, dock(this, "Scatterplot", scatter_, Qt::RightDockWidgetArea));
-  // Brushed voxels light up in the slices.
+  // Brushed voxels light up in the slices and the 3D view.
   connect(scatter_, &ScatterPlot::brushed, this, [this](const pipeline::DegreeOfInterest& doi) {
-    for (auto* v : slices_) v->setHighlight(doi);
+    selectedTrack_ = 0;
+    brushed_ = doi;
+    const auto correction = controller_.correction();
+    brushedSurface_ = correction
+                          ? pipeline::voxelSetSurface(correction->series->geometry, doi.voxels)
+                          : TriangleMesh{};
+    showSelection();
   });
+  connect(view3d_, &View3D::rayPicked, this, &MainWindow::pickVortex);
   parameters->raise();
 
   auto* patient = addToolBar("Patient");
@@ -291,6 +299,12 @@ void MainWindow::showResults() {
   const auto correction = controller_.correction();
   const auto segmentation = controller_.segmentation();
   const auto analysis = controller_.analysis();
+  if (analysis != shownAnalysis_) {  // tracks and voxels of other results: the selection goes
+    shownAnalysis_ = analysis;
+    selectedTrack_ = 0;
+    brushed_ = {};
+    brushedSurface_ = {};
+  }
   if (correction) {
     const auto& s = *correction->series;
     time_->setRange(0, static_cast<int>(s.frameCount()) - 1);
@@ -316,6 +330,39 @@ void MainWindow::showResults() {
   scatter_->setResults(correction, segmentation, analysis);
   showPlane();
   setFrame(time_->value());
+}
+
+void MainWindow::pickVortex(const Eigen::Vector3d& originLps, const Eigen::Vector3d& directionLps) {
+  const auto correction = controller_.correction();
+  const auto analysis = controller_.analysis();
+  const auto f = static_cast<std::size_t>(frame());
+  if (!correction || !analysis || analysis->vortices.criteria.empty() ||
+      f >= analysis->vortices.criteria.front().regions.size())
+    return;
+  const auto& primary = analysis->vortices.criteria.front();
+  selectedTrack_ = pipeline::pickVortexTrack(correction->series->geometry, primary.regions[f],
+                                             originLps, directionLps);
+  brushed_ = {};
+  brushedSurface_ = {};
+  showSelection();
+  statusBar()->showMessage(selectedTrack_ ? QString("selected %1 vortex track %2")
+                                                .arg(QString::fromStdString(primary.name))
+                                                .arg(selectedTrack_)
+                                          : QString("no vortex there: the selection is cleared"));
+}
+
+void MainWindow::showSelection() {
+  const auto analysis = controller_.analysis();
+  pipeline::DegreeOfInterest shown = brushed_;
+  const auto f = static_cast<std::size_t>(frame());
+  if (selectedTrack_ && analysis && !analysis->vortices.criteria.empty() &&
+      f < analysis->vortices.criteria.front().regions.size())
+    shown =
+        pipeline::trackVoxels(analysis->vortices.criteria.front().regions[f], f, selectedTrack_);
+  for (auto* v : slices_) v->setHighlight(shown);
+  view3d_->setSelectedTrack(selectedTrack_);
+  view3d_->setHighlight(!brushed_.empty() && brushed_.frame == f ? brushedSurface_
+                                                                 : TriangleMesh{});
 }
 
 void MainWindow::setAnonymised(bool anonymised) {
@@ -409,6 +456,7 @@ void MainWindow::setFrame(int frame) {
   const auto correction = controller_.correction();
   for (auto* v : slices_) v->setFrame(frame);
   view3d_->setFrame(frame);
+  showSelection();  // the picked vortex in this frame; brushed voxels in theirs
   curves_->setFrame(frame);
   planeFlow_->setFrame(frame);
   scatter_->setFrame(frame);

@@ -11,6 +11,7 @@
 
 #include "CaseController.h"
 #include "flowlens/core/PatientSlice.h"
+#include "flowlens/pipeline/DegreeOfInterest.h"
 #include "flowlens/pipeline/ReviewSession.h"
 
 class QComboBox;
@@ -64,6 +65,8 @@ class MainWindow : public QMainWindow {
   // the status bar.
   bool writeScreenshot(QWidget* what, const QString& file);
   const Eigen::Vector3d& cursorLps() const { return cursor_; }
+  // The vortex track picked in the 3D view (0: none), which lights up in every view and frame.
+  int selectedTrack() const { return selectedTrack_; }
 
  public slots:
   void run();
@@ -82,6 +85,8 @@ class MainWindow : public QMainWindow {
   void buildMenus();
   void showResults();
   void showPlane();  // in the slices, with its flow curve
+  void pickVortex(const Eigen::Vector3d& originLps, const Eigen::Vector3d& directionLps);
+  void showSelection();  // the picked track's voxels in this frame, or the brushed ones
   void rememberRecent(const QString& input);
   void refreshRecentMenu();
   void chooseStudyFolder();
@@ -98,6 +103,10 @@ class MainWindow : public QMainWindow {
   PlaneFlowView* planeFlow_ = nullptr;
   PodSpectrumView* pod_ = nullptr;
   std::optional<pipeline::MeasurementPlaneParameters> plane_;
+  int selectedTrack_ = 0;
+  pipeline::DegreeOfInterest brushed_;
+  TriangleMesh brushedSurface_;
+  std::shared_ptr<const pipeline::AnalysisResult> shownAnalysis_;  // what the selection is of
   ScatterPlot* scatter_ = nullptr;
   SliceView* slices_[3] = {nullptr, nullptr, nullptr};
   ParameterPanel* panel_ = nullptr;

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "flowlens/render/Palette.h"
+
 namespace flowlens::workstation {
 namespace {
 
@@ -227,13 +229,15 @@ void SliceView::rebuild() {
   // The degree-of-interest voxels (nearest voxel of each pixel), in the frame they are of.
   highlightedPixels_ = 0;
   if (!highlight_.empty() && highlight_.frame == static_cast<std::size_t>(frame_)) {
+    const QRgb selection = qRgb(static_cast<int>(255 * render::kSelectionColour.r),
+                                static_cast<int>(255 * render::kSelectionColour.g),
+                                static_cast<int>(255 * render::kSelectionColour.b));
     for (std::size_t p = 0; p < nearest.size(); ++p) {
       if (nearest[p] < 0) continue;
       const auto v = static_cast<std::uint32_t>(nearest[p]);
       if (std::binary_search(highlight_.voxels.begin(), highlight_.voxels.end(), v)) {
         image_.setPixel(static_cast<int>(p % static_cast<std::size_t>(slice_.width)),
-                        static_cast<int>(p / static_cast<std::size_t>(slice_.width)),
-                        qRgb(220, 0, 160));
+                        static_cast<int>(p / static_cast<std::size_t>(slice_.width)), selection);
         ++highlightedPixels_;
       }
     }

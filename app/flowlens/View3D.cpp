@@ -5,6 +5,7 @@
 #include <QPainter>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
+#include <algorithm>
 
 #include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/render/Palette.h"
@@ -49,6 +50,24 @@ void View3D::setFrame(int frame) {
   rebuildScene(false);
 }
 
+void View3D::setHighlight(TriangleMesh surface) {
+  if (surface.pointsLps.empty() && highlight_.pointsLps.empty()) return;
+  highlight_ = std::move(surface);
+  rebuildScene(false);
+}
+
+void View3D::setSelectedTrack(int track) {
+  if (track == selectedTrack_) return;
+  selectedTrack_ = track;
+  rebuildScene(false);
+}
+
+int View3D::highlightedMeshes() const {
+  return static_cast<int>(std::count_if(
+      scene_.meshes.begin(), scene_.meshes.end(),
+      [](const render::SceneMesh& m) { return m.colour == render::kSelectionColour; }));
+}
+
 void View3D::rebuildScene(bool refit) {
   scene_ = {};
   if (segmentation_)
@@ -59,10 +78,13 @@ void View3D::rebuildScene(bool refit) {
     if (f < primary.surfaces.size()) {
       const auto& surface = primary.surfaces[f];
       for (auto& t : pipeline::surfacesByTrack(surface.mesh, &surface.trackPerPoint))
-        scene_.meshes.push_back({primary.name + " track " + std::to_string(t.track),
-                                 std::move(t.mesh), render::trackColour(t.track)});
+        scene_.meshes.push_back(
+            {primary.name + " track " + std::to_string(t.track), std::move(t.mesh),
+             t.track == selectedTrack_ ? render::kSelectionColour : render::trackColour(t.track)});
     }
   }
+  if (!highlight_.pointsLps.empty())
+    scene_.meshes.push_back({"selection", highlight_, render::kSelectionColour});
   if (refit && !cameraGiven_ && !scene_.meshes.empty()) {
     const auto [low, high] = scene_.bounds();
     // From the left: an aorta shows its arch, which from the front hides behind itself.
@@ -167,13 +189,20 @@ void View3D::drawTriad() {
 }
 
 void View3D::mousePressEvent(QMouseEvent* event) {
-  lastMouse_ = event->position();
+  lastMouse_ = pressedAt_ = event->position();
   dragging_ = true;
 }
 
-void View3D::mouseReleaseEvent(QMouseEvent*) {
+void View3D::mouseReleaseEvent(QMouseEvent* event) {
   dragging_ = false;
   update();  // back to the full style
+  const QPointF p = event->position();
+  if ((p - pressedAt_).manhattanLength() > 3.0) return;  // the camera moved: no pick
+  const glm::vec3 eye = camera_.eyeLps();
+  const glm::vec3 ray =
+      camera_.rayThrough(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                         static_cast<float>(width()), static_cast<float>(height()));
+  emit rayPicked(Eigen::Vector3d(eye.x, eye.y, eye.z), Eigen::Vector3d(ray.x, ray.y, ray.z));
 }
 
 void View3D::mouseMoveEvent(QMouseEvent* event) {

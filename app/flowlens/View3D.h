@@ -1,7 +1,8 @@
 #pragma once
 // The 3D view: the vessel surface and the current frame's vortex surfaces (the primary
 // criterion's, one colour per track), drawn by modules/render on the widget's own context, with
-// an orientation triad (L, P, S). Drag to orbit, wheel to zoom. Opaque shading goes straight
+// an orientation triad (L, P, S), and the selection (a picked vortex or brushed voxels) in
+// magenta. Drag to orbit, wheel to zoom, click to pick a vortex. Opaque shading goes straight
 // into the widget's framebuffer; smart transparency (the default at rest) needs its
 // illustration buffer read back, so while the camera moves the view draws opaque and returns
 // to transparency when the mouse is released.
@@ -30,6 +31,12 @@ class View3D : public QOpenGLWidget {
   void setResults(std::shared_ptr<const pipeline::SegmentationResult> segmentation,
                   std::shared_ptr<const pipeline::AnalysisResult> analysis);
   void setFrame(int frame);
+  // Brushed voxels' surface in the current frame (empty: none), and the picked vortex track
+  // (0: none), both drawn in the selection colour.
+  void setHighlight(TriangleMesh surface);
+  void setSelectedTrack(int track);
+  // Meshes drawn in the selection colour.
+  int highlightedMeshes() const;
   const render::Camera& camera() const { return camera_; }
   // A camera given (a restored session) is kept when the first vessel arrives.
   void setCamera(const render::Camera& camera);
@@ -46,6 +53,10 @@ class View3D : public QOpenGLWidget {
   View3DStyle drawnStyle() const { return drawn_; }
   std::size_t meshCount() const { return scene_.meshes.size(); }
   QString glDescription() const { return description_; }
+
+ signals:
+  // A click that did not move the camera: the ray from the eye through the point (LPS mm).
+  void rayPicked(const Eigen::Vector3d& originLps, const Eigen::Vector3d& directionLps);
 
  protected:
   void initializeGL() override;
@@ -69,7 +80,10 @@ class View3D : public QOpenGLWidget {
   std::unique_ptr<render::Renderer> renderer_;
   QString description_;
   QString error_;  // why there is no renderer
+  TriangleMesh highlight_;
+  int selectedTrack_ = 0;
   QPointF lastMouse_;
+  QPointF pressedAt_;
   bool cameraGiven_ = false;
   bool dragging_ = false;
   bool playing_ = false;

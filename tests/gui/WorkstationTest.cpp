@@ -28,6 +28,7 @@
 #include "SliceView.h"
 #include "StudyBrowser.h"
 #include "View3D.h"
+#include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/pipeline/ParameterSchema.h"
 #include "flowlens/pipeline/ReviewSession.h"
 
@@ -183,11 +184,72 @@ class WorkstationTest : public QObject {
     const auto ijk = g.ijkOf(first);
     window_->setCursorLps(g.lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2])));
     QVERIFY(window_->sliceView(SliceOrientation::Axial)->highlightedPixels() > 0);
+    // And the 3D view draws their surface, in their frame only.
+    QCOMPARE(window_->view3d()->highlightedMeshes(), 1);
+    window_->timeSlider()->setValue(3);
+    QCOMPARE(window_->view3d()->highlightedMeshes(), 0);
+    window_->timeSlider()->setValue(2);
+    QCOMPARE(window_->view3d()->highlightedMeshes(), 1);
     // A drag over the whole plot brushes every vessel voxel.
     QTest::mousePress(plot, Qt::LeftButton, {}, QPoint(45, 35));
     QTest::mouseMove(plot, QPoint(plot->width() - 5, plot->height() - 25));
     QTest::mouseRelease(plot, Qt::LeftButton, {}, QPoint(plot->width() - 5, plot->height() - 25));
     QCOMPARE(plot->degreeOfInterest().voxels.size(), plot->pointCount());
+  }
+
+  void clickingAVortexInThe3DViewSelectsItsTrackEverywhere() {
+    const auto analysis = window_->controller().analysis();
+    const auto& primary = analysis->vortices.criteria.front();
+    std::vector<double> volumes;
+    for (const auto& r : primary.regions) volumes.push_back(r.vortexVolumeMl);
+    const std::size_t f = pipeline::frameOfLargestVortex(volumes);
+    QVERIFY(!primary.regions[f].regions.empty());
+    window_->timeSlider()->setValue(static_cast<int>(f));
+    // The largest region's voxel nearest its centroid, projected as the camera sees it.
+    const auto& region = primary.regions[f].regions.front();
+    const auto& g = window_->controller().correction()->series->geometry;
+    Eigen::Vector3d target = Eigen::Vector3d::Zero();
+    double nearest = 1e30;
+    for (auto v : primary.regions[f].labels.voxels()) {
+      if (primary.regions[f].labels.at(v) != region.label) continue;
+      const auto ijk = g.ijkOf(v);
+      const Eigen::Vector3d p = g.lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2]));
+      if ((p - region.centroidLps).norm() < nearest) {
+        nearest = (p - region.centroidLps).norm();
+        target = p;
+      }
+    }
+    View3D* view = window_->view3d();
+    const auto& camera = view->camera();
+    const float aspect = float(view->width()) / float(view->height());
+    const glm::vec4 clip = camera.projection(aspect, 100.0f) * camera.view() *
+                           glm::vec4(float(target.x()), float(target.y()), float(target.z()), 1);
+    const QPoint at(int(std::lround((clip.x / clip.w + 1) / 2 * view->width())),
+                    int(std::lround((1 - clip.y / clip.w) / 2 * view->height())));
+    QVERIFY(view->rect().contains(at));
+    QTest::mouseClick(view, Qt::LeftButton, {}, at);
+    QCOMPARE(window_->selectedTrack(), region.track);
+    QCOMPARE(view->highlightedMeshes(), 1);  // its surface, in the selection colour
+    window_->setCursorLps(target);
+    for (auto o : {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal})
+      QVERIFY(window_->sliceView(o)->highlightedPixels() > 0);
+    // The selection follows the track through the frames it lives in.
+    for (const auto& track : primary.tracks)
+      if (track.track == region.track)
+        for (int other : track.frames) {
+          window_->timeSlider()->setValue(other);
+          QCOMPARE(view->highlightedMeshes(),
+                   static_cast<int>(
+                       std::count(primary.surfaces[std::size_t(other)].trackPerPoint.begin(),
+                                  primary.surfaces[std::size_t(other)].trackPerPoint.end(),
+                                  float(region.track)) > 0));
+        }
+    // A click beside every vortex clears the selection.
+    window_->timeSlider()->setValue(static_cast<int>(f));
+    QTest::mouseClick(view, Qt::LeftButton, {}, QPoint(3, 3));
+    QCOMPARE(window_->selectedTrack(), 0);
+    QCOMPARE(view->highlightedMeshes(), 0);
+    QCOMPARE(window_->sliceView(SliceOrientation::Axial)->highlightedPixels(), std::size_t{0});
   }
 
   void steppingTimeMovesEveryView() {

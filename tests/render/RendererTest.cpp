@@ -196,3 +196,29 @@ TEST(IllustrationBuffer, OverflowRepeatsTheFillWithRoomForEveryFragment) {
     }
   }
 }
+
+TEST(Camera, TheRayThroughASpheresPixelsPassesThroughIt) {
+  // The rasteriser says where a sphere off the axis lands in a wide image; the ray through
+  // the centre of its pixels must pass through the sphere's centre.
+  const glm::vec3 centre(25.0f, 10.0f, -15.0f);
+  const Scene scene = sphereScene({centre.x, centre.y, centre.z}, 4.0f);
+  Camera camera = Camera::fit(ViewPreset::Anterior, {-40, -40, -40}, {40, 40, 40});
+  camera.orbit(20.0f, 15.0f);
+  const int width = 160, height = 100;
+  const RgbaImage image =
+      test::sharedRenderer().renderOpaque(scene, camera, width, height, OpaqueStyle::Phong);
+  double sx = 0.0, sy = 0.0;
+  int n = 0;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      if (!isBackground(image, x, y)) sx += x + 0.5, sy += y + 0.5, ++n;
+  ASSERT_GT(n, 10);
+  const glm::vec3 ray = camera.rayThrough(static_cast<float>(sx / n), static_cast<float>(sy / n),
+                                          static_cast<float>(width), static_cast<float>(height));
+  EXPECT_NEAR(glm::length(ray), 1.0f, 1e-5f);
+  const glm::vec3 toCentre = centre - camera.eyeLps();
+  const float miss = glm::length(toCentre - glm::dot(toCentre, ray) * ray);
+  EXPECT_LT(miss, 0.5f);  // mm; the sphere's radius is 4 mm
+  // The image's centre looks at the target.
+  EXPECT_LT(glm::length(camera.rayThrough(80, 50, 160, 100) + camera.eyeDirection), 1e-5f);
+}

@@ -63,6 +63,16 @@ void Camera::zoom(float factor) {
 
 glm::mat4 Camera::view() const { return glm::lookAt(eyeLps(), targetLps, up); }
 
+glm::vec3 Camera::rayThrough(float x, float y, float width, float height) const {
+  const glm::vec3 forward = -eyeDirection;
+  const glm::vec3 right = glm::normalize(glm::cross(forward, up));
+  const glm::vec3 trueUp = glm::cross(right, forward);  // as lookAt orthogonalises it
+  const float halfHeight = std::tan(glm::radians(fieldOfViewDeg) / 2.0f);
+  const float ndcX = 2.0f * x / width - 1.0f, ndcY = 1.0f - 2.0f * y / height;
+  return glm::normalize(forward + ndcX * halfHeight * (width / height) * right +
+                        ndcY * halfHeight * trueUp);
+}
+
 glm::mat4 Camera::projection(float aspect, float sceneRadiusMm) const {
   const float nearPlane = std::max(0.01f * distanceMm, distanceMm - 1.5f * sceneRadiusMm);
   const float farPlane = distanceMm + 1.5f * sceneRadiusMm;

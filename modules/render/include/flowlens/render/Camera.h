@@ -31,6 +31,9 @@ struct Camera {
   void zoom(float factor);
 
   glm::vec3 eyeLps() const { return targetLps + eyeDirection * distanceMm; }
+  // The unit direction (LPS) from the eye through the point (x, y) of a width x height image
+  // (x to the right, y down from the top edge, in the image's pixels): what a click picks.
+  glm::vec3 rayThrough(float x, float y, float width, float height) const;
   glm::mat4 view() const;
   // Near and far planes enclose a sphere of `sceneRadiusMm` about the target.
   glm::mat4 projection(float aspect, float sceneRadiusMm) const;
