@@ -72,6 +72,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     dock(this, name.left(1).toUpper() + name.mid(1), slices_[i],
          i == 0 ? Qt::LeftDockWidgetArea : Qt::RightDockWidgetArea);
     connect(slices_[i], &SliceView::cursorPicked, this, &MainWindow::setCursorLps);
+    // One window and level for every slice view (they show the same quantity).
+    connect(slices_[i], &SliceView::windowDragged, this, [this, i](double low, double high) {
+      for (int other = 0; other < 3; ++other)
+        if (other != i) slices_[other]->setWindow(low, high);
+    });
     connect(slices_[i], &SliceView::lineDrawn, this,
             [this, view = slices_[i]](const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
               placePlane(view, from, to);
@@ -137,6 +142,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       s->setQuantity(static_cast<SliceQuantity>(quantity_->currentData().toInt()));
   });
   bar->addWidget(quantity_);
+  auto* overlay = new QComboBox;
+  overlay->setObjectName("overlay");
+  for (auto o : {VelocityOverlay::None, VelocityOverlay::Arrows, VelocityOverlay::ThroughPlane})
+    overlay->addItem(overlayName(o), static_cast<int>(o));
+  overlay->setToolTip(
+      "The corrected velocity over the slices, in the vessel: in-plane arrows or the "
+      "through-plane component in colour");
+  connect(overlay, &QComboBox::currentIndexChanged, this, [this, overlay] {
+    for (auto* s : slices_)
+      s->setOverlay(static_cast<VelocityOverlay>(overlay->currentData().toInt()));
+  });
+  bar->addWidget(overlay);
   auto* style = new QComboBox;
   style->setObjectName("style3d");
   style->addItem("smart transparency", static_cast<int>(View3DStyle::SmartTransparency));

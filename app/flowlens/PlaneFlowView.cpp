@@ -15,6 +15,7 @@ namespace flowlens::workstation {
 PlaneFlowView::PlaneFlowView(QWidget* parent) : QWidget(parent) {
   chart_ = new QChart;
   chart_->legend()->hide();
+  chart_->setMargins(QMargins(2, 2, 2, 2));
   rate_ = new QLineSeries;
   rate_->setName("flow rate (ml/s)");
   rate_->setPointsVisible(true);
@@ -51,6 +52,7 @@ void PlaneFlowView::clear() {
   rate_->clear();
   marker_->clear();
   timesMs_.clear();
+  numbers_->setToolTip({});
   numbers_->setText(
       "No measurement plane: drag with the right mouse button across a vessel in a slice view. "
       "The plane stands on that slice along the line, and forward is the way the net flow goes.");
@@ -71,25 +73,26 @@ void PlaneFlowView::setFlow(const pipeline::MeasurementPlaneParameters& plane,
   time_->setRange(timesMs_.front(), std::max(timesMs_.back(), timesMs_.front() + 1.0));
   const double margin = 0.05 * std::max(high - low, 1.0);
   rateAxis_->setRange(low - margin, high + margin);
+  numbers_->setText(QString("stroke volume %1 ml · forward %2 ml · backward %3 ml · "
+                            "regurgitant fraction %4 % · peak flow %5 ml/s")
+                        .arg(flow.strokeVolumeMl, 0, 'f', 1)
+                        .arg(flow.forwardVolumeMl, 0, 'f', 1)
+                        .arg(flow.backwardVolumeMl, 0, 'f', 1)
+                        .arg(100.0 * flow.regurgitantFraction, 0, 'f', 1)
+                        .arg(flow.peakFlowRateMlS, 0, 'f', 1));
+  // Where the plane is, and how to measure the same plane with the CLI (rounded).
   const auto& c = plane.centreLpsMm;
   const auto& n = plane.normalLps;
-  numbers_->setText(
-      QString("stroke volume %1 ml · forward %2 ml · backward %3 ml · regurgitant fraction "
-              "%4 % · peak flow %5 ml/s\n"
-              "plane: centre L %6, P %7, S %8 mm, normal (%9, %10, %11) LPS, radius %12 mm "
-              "(process --plane %6,%7,%8,%9,%10,%11,%12)")
-          .arg(flow.strokeVolumeMl, 0, 'f', 1)
-          .arg(flow.forwardVolumeMl, 0, 'f', 1)
-          .arg(flow.backwardVolumeMl, 0, 'f', 1)
-          .arg(100.0 * flow.regurgitantFraction, 0, 'f', 1)
-          .arg(flow.peakFlowRateMlS, 0, 'f', 1)
-          .arg(c.x(), 0, 'f', 2)
-          .arg(c.y(), 0, 'f', 2)
-          .arg(c.z(), 0, 'f', 2)
-          .arg(n.x(), 0, 'f', 4)
-          .arg(n.y(), 0, 'f', 4)
-          .arg(n.z(), 0, 'f', 4)
-          .arg(plane.radiusMm, 0, 'f', 2));
+  numbers_->setToolTip(QString("plane: centre L %1, P %2, S %3 mm, normal (%4, %5, %6) LPS, "
+                               "radius %7 mm\nthe same with the CLI: process --plane "
+                               "%1,%2,%3,%4,%5,%6,%7")
+                           .arg(c.x(), 0, 'f', 2)
+                           .arg(c.y(), 0, 'f', 2)
+                           .arg(c.z(), 0, 'f', 2)
+                           .arg(n.x(), 0, 'f', 4)
+                           .arg(n.y(), 0, 'f', 4)
+                           .arg(n.z(), 0, 'f', 4)
+                           .arg(plane.radiusMm, 0, 'f', 2));
 }
 
 void PlaneFlowView::setFrame(int frame) {

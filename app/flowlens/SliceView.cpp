@@ -41,6 +41,22 @@ double scaleBarMm(double widthMm) {
   return 1.0;
 }
 
+// The round speed (1, 2 or 5 times a power of ten) at or above `speed`, cm/s.
+double roundedUp(double speed) {
+  if (!(speed > 0.0)) return 100.0;
+  const double decade = std::pow(10.0, std::floor(std::log10(speed)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * decade >= speed) return m * decade;
+  return 10.0 * decade;
+}
+
+// The patient direction opposite a letter's ("S" -> "I").
+QString oppositeDirection(const std::string& letter) {
+  const std::string pairs = "SIAPLR";
+  const auto i = pairs.find(letter);
+  return i == std::string::npos ? QString() : QString(pairs[i ^ 1]);
+}
+
 }  // namespace
 
 QString quantityName(SliceQuantity q) {
@@ -57,6 +73,18 @@ QString quantityName(SliceQuantity q) {
       return QString::fromStdString(pipeline::attributeName(VoxelAttribute::Lambda2));
     case SliceQuantity::ResidualVorticity:
       return QString::fromStdString(pipeline::attributeName(VoxelAttribute::ResidualVorticity));
+  }
+  return {};
+}
+
+QString overlayName(VelocityOverlay overlay) {
+  switch (overlay) {
+    case VelocityOverlay::None:
+      return "no velocity overlay";
+    case VelocityOverlay::Arrows:
+      return "in-plane velocity arrows";
+    case VelocityOverlay::ThroughPlane:
+      return "through-plane velocity colour";
   }
   return {};
 }
@@ -102,6 +130,35 @@ void SliceView::setPlane(const std::optional<pipeline::MeasurementPlaneParameter
 void SliceView::updatePlaneChord() {
   planeChord_.reset();
   if (plane_ && !image_.isNull()) planeChord_ = pipeline::diskTrace(*plane_, slice_);
+}
+
+// The largest vessel speed over the cycle (the analysis' per-frame peaks), else the VENC.
+double SliceView::cyclePeakSpeedCmS() const {
+  double peak = 0.0;
+  if (analysis_)
+    for (const auto& f : analysis_->flow) peak = std::max(peak, f.peakSpeedCmS);
+  return peak > 0.0 ? peak : vencCmS_;
+}
+
+void SliceView::resizeEvent(QResizeEvent*) {
+  if (overlay_ == VelocityOverlay::Arrows) rebuild();  // the arrows' spacing is on screen
+}
+
+void SliceView::setOverlay(VelocityOverlay overlay) {
+  overlay_ = overlay;
+  rebuild();
+}
+
+void SliceView::setWindow(double low, double high) {
+  low_ = low;
+  high_ = std::max(high, low + 1e-6);
+  windowValid_ = true;
+  rebuild();
+}
+
+void SliceView::resetWindow() {
+  windowValid_ = false;
+  rebuild();
 }
 
 void SliceView::setQuantity(SliceQuantity quantity) {
@@ -242,6 +299,41 @@ void SliceView::rebuild() {
       }
     }
   }
+  // The velocity overlay, in the vessel.
+  arrows_.clear();
+  if (overlay_ != VelocityOverlay::None && segmentation_) {
+    const FlowSeries& s = *correction_->series;
+    const auto f = static_cast<std::size_t>(std::clamp(frame_, 0, int(s.frameCount()) - 1));
+    const auto& v = s.velocityCmS[f];
+    const SliceVelocity velocity =
+        sampleSliceVelocity(g, {v[0].data(), v[1].data(), v[2].data()}, slice_);
+    vencCmS_ = 0.0;
+    for (const auto& axis : s.encoding) vencCmS_ = std::max(vencCmS_, axis.vencCmS);
+    if (vencCmS_ <= 0.0) vencCmS_ = 100.0;  // no VENC known: a round scale
+    // An arrow every 16 screen pixels or so, a cell long at the cycle's peak speed.
+    const double screenPerSlicePixel =
+        std::min(width() / double(slice_.width), height() / double(slice_.height));
+    const int step = std::max(2, static_cast<int>(std::lround(16.0 / screenPerSlicePixel)));
+    arrowCellMm_ = step * slice_.pixelMm;
+    arrowScaleCmS_ = roundedUp(cyclePeakSpeedCmS());
+    for (int row = 0; row < slice_.height; ++row)
+      for (int column = 0; column < slice_.width; ++column) {
+        const std::size_t p = static_cast<std::size_t>(row) * slice_.width + column;
+        if (!inside[p] || std::isnan(velocity.right[p])) continue;
+        if (overlay_ == VelocityOverlay::ThroughPlane) {
+          const QColor under = image_.pixelColor(column, row);
+          const QColor over(divergingColour(-velocity.away[p] / vencCmS_));
+          image_.setPixelColor(
+              column, row,
+              QColor((under.red() + 3 * over.red()) / 4, (under.green() + 3 * over.green()) / 4,
+                     (under.blue() + 3 * over.blue()) / 4));
+        } else if (column % step == step / 2 && row % step == step / 2) {
+          const QPointF half =
+              0.5 * step / arrowScaleCmS_ * QPointF(velocity.right[p], velocity.down[p]);
+          arrows_.push_back(QLineF(QPointF(column, row) - half, QPointF(column, row) + half));
+        }
+      }
+  }
   // The contour runs along pixel edges where the mask changes.
   auto at = [&](int column, int row) {
     return column >= 0 && row >= 0 && column < slice_.width && row < slice_.height &&
@@ -293,6 +385,27 @@ void SliceView::paintEvent(QPaintEvent*) {
   painter.drawLines(contour_.data(), static_cast<int>(contour_.size()));
   painter.restore();
 
+  if (!arrows_.empty()) {
+    // Lime on a dark outline, so that they show on bright lumen and dark tissue alike.
+    std::vector<QLineF> strokes;
+    for (const QLineF& a : arrows_) {
+      const QLineF shaft = toWidget.map(a);
+      strokes.push_back(shaft);
+      if (shaft.length() < 3.0) continue;
+      // The head: two short strokes back from the tip.
+      const QPointF back =
+          (shaft.p1() - shaft.p2()) / shaft.length() * std::min(5.0, shaft.length() / 2);
+      const QPointF across(-back.y() * 0.5, back.x() * 0.5);
+      strokes.emplace_back(shaft.p2(), shaft.p2() + back + across);
+      strokes.emplace_back(shaft.p2(), shaft.p2() + back - across);
+    }
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setPen(QPen(QColor(0, 0, 0, 200), 3.2, Qt::SolidLine, Qt::RoundCap));
+    painter.drawLines(strokes.data(), static_cast<int>(strokes.size()));
+    painter.setPen(QPen(QColor(190, 255, 60), 1.4, Qt::SolidLine, Qt::RoundCap));
+    painter.drawLines(strokes.data(), static_cast<int>(strokes.size()));
+    painter.setRenderHint(QPainter::Antialiasing, false);
+  }
   QPen planePen(QColor(0, 220, 255), 2);
   painter.setPen(planePen);
   if (planeChord_)
@@ -332,6 +445,18 @@ void SliceView::paintEvent(QPaintEvent*) {
   painter.drawLine(start, start + QPointF(barPixels, 0));
   painter.drawText(QPointF(start.x(), start.y() - 4), QString::number(barMm) + " mm");
 
+  // What the overlay's arrows or colours mean.
+  if (overlay_ == VelocityOverlay::Arrows)
+    painter.drawText(QRectF(0, height() - 20, width() - 34, 16), Qt::AlignRight,
+                     QString("arrow %1 mm long = %2 cm/s in plane")
+                         .arg(arrowCellMm_, 0, 'f', 0)
+                         .arg(arrowScaleCmS_, 0, 'f', 0));
+  if (overlay_ == VelocityOverlay::ThroughPlane)
+    painter.drawText(
+        QRectF(0, height() - 20, width() - 34, 16), Qt::AlignRight,
+        QString("red: towards you (%1), blue: away (%2), full at %3 cm/s")
+            .arg(oppositeDirection(slice_.awayLabel()), QString::fromStdString(slice_.awayLabel()))
+            .arg(vencCmS_, 0, 'f', 0));
   // Colour bar (right edge) with its range in units.
   const QRectF bar(width() - 22, 30, 10, height() - 70);
   for (int y = 0; y < static_cast<int>(bar.height()); ++y) {
@@ -355,17 +480,40 @@ Eigen::Vector3d SliceView::lpsAtWidget(const QPointF& point) const {
 
 void SliceView::mousePressEvent(QMouseEvent* event) {
   if (image_.isNull()) return;
-  if (event->button() == Qt::LeftButton) emit cursorPicked(lpsAtWidget(event->position()));
+  const bool shift = event->modifiers().testFlag(Qt::ShiftModifier);
+  if (event->button() == Qt::MiddleButton || (event->button() == Qt::LeftButton && shift))
+    windowing_ = event->position();
+  else if (event->button() == Qt::LeftButton)
+    emit cursorPicked(lpsAtWidget(event->position()));
   if (event->button() == Qt::RightButton) drawing_ = QLineF(event->position(), event->position());
 }
 
 void SliceView::mouseMoveEvent(QMouseEvent* event) {
+  if (windowing_) {
+    // Right widens the window (x2 per 140 pixels), up raises the level (a window per 300).
+    const QPointF d = event->position() - *windowing_;
+    windowing_ = event->position();
+    const double width = (high_ - low_) * std::exp(d.x() * std::log(2.0) / 140.0);
+    const double level = 0.5 * (low_ + high_) - d.y() * (high_ - low_) / 300.0;
+    if (diverging_)
+      setWindow(-0.5 * width, 0.5 * width);  // symmetric about 0
+    else
+      setWindow(level - 0.5 * width, level + 0.5 * width);
+    emit windowDragged(low_, high_);
+    return;
+  }
   if (!drawing_) return;
   drawing_->setP2(event->position());
   update();
 }
 
+void SliceView::mouseDoubleClickEvent(QMouseEvent*) {
+  resetWindow();
+  emit windowDragged(low_, high_);
+}
+
 void SliceView::mouseReleaseEvent(QMouseEvent* event) {
+  windowing_.reset();
   if (!drawing_ || event->button() != Qt::RightButton) return;
   const QLineF line = *drawing_;
   drawing_.reset();

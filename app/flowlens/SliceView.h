@@ -24,6 +24,12 @@ namespace flowlens::workstation {
 enum class SliceQuantity { Magnitude, Speed, Pcmra, Lambda2, ResidualVorticity };
 QString quantityName(SliceQuantity q);  // with its unit, e.g. "|v| (cm/s)"
 
+// The corrected velocity over the image, in the vessel: in-plane arrows (one lattice cell long
+// at the cycle's peak speed, rounded up), or the through-plane component in colour (blue towards
+// the viewer, red away, saturated at the VENC).
+enum class VelocityOverlay { None, Arrows, ThroughPlane };
+QString overlayName(VelocityOverlay overlay);
+
 class SliceView : public QWidget {
   Q_OBJECT
  public:
@@ -35,6 +41,13 @@ class SliceView : public QWidget {
   void setFrame(int frame);
   void setCursorLps(const Eigen::Vector3d& lps);
   void setQuantity(SliceQuantity quantity);
+  void setOverlay(VelocityOverlay overlay);
+  const std::vector<QLineF>& arrows() const { return arrows_; }  // in slice pixels
+  // The grey window (low, high) in the quantity's unit; the diverging maps use +-high. The
+  // same window is set in every slice view (windowDragged).
+  void setWindow(double low, double high);
+  void resetWindow();  // back to the cycle's 1st-99th percentiles
+  std::pair<double, double> window() const { return {low_, high_}; }
   // The degree-of-interest voxels light up (magenta) in the frame they belong to.
   void setHighlight(const pipeline::DegreeOfInterest& doi);
   std::size_t highlightedPixels() const { return highlightedPixels_; }
@@ -56,12 +69,17 @@ class SliceView : public QWidget {
   void cursorPicked(const Eigen::Vector3d& lps);
   // A line drawn across the slice (right-button drag), ends in LPS mm.
   void lineDrawn(const Eigen::Vector3d& fromLps, const Eigen::Vector3d& toLps);
+  // Window and level dragged with the middle button (or Shift and the left one): right widens
+  // the window, up raises the level.
+  void windowDragged(double low, double high);
 
  protected:
   void paintEvent(QPaintEvent*) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
   QSize sizeHint() const override { return {320, 320}; }
 
  private:
@@ -91,8 +109,13 @@ class SliceView : public QWidget {
   std::size_t highlightedPixels_ = 0;
   std::optional<pipeline::MeasurementPlaneParameters> plane_;
   std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> planeChord_;  // LPS mm
-  std::optional<QLineF> drawing_;  // the line being drawn, widget pixels  // low_ and high_ are for
-                                   // the current results and quantity
+  std::optional<QLineF> drawing_;  // the line being drawn, widget pixels
+  VelocityOverlay overlay_ = VelocityOverlay::None;
+  std::vector<QLineF> arrows_;  // shafts, in slice pixels
+  double cyclePeakSpeedCmS() const;
+  double arrowCellMm_ = 0.0, arrowScaleCmS_ = 100.0, vencCmS_ = 0.0;
+  std::optional<QPointF> windowing_;  // where the window drag is, widget pixels  // low_ and high_
+                                      // are for the current results and quantity
 };
 
 }  // namespace flowlens::workstation

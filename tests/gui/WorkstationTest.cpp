@@ -9,6 +9,7 @@
 #include <QFile>
 #include <QLabel>
 #include <QLineSeries>
+#include <QMouseEvent>
 #include <QProgressBar>
 #include <QSignalSpy>
 #include <QSlider>
@@ -348,6 +349,61 @@ class WorkstationTest : public QObject {
     QCOMPARE(rate->count(), static_cast<int>(s.frameCount()));
     QVERIFY(rate->at(static_cast<int>(peak)).y() > 0.0);  // forward is the way the blood goes
     QVERIFY(window_->planeFlow()->summary().contains("stroke volume"));
+  }
+
+  void theVelocityOverlayShowsTheFlowAcrossAndThroughTheSlice() {
+    // Through the plane's centre the aorta runs along S (the plane test's point).
+    const Eigen::Vector3d centre = window_->measurementPlane()->centreLpsMm;
+    window_->setCursorLps(centre);
+    const auto& flow = window_->controller().analysis()->flow;
+    const auto peak = std::max_element(flow.begin(), flow.end(), [](const auto& a, const auto& b) {
+      return a.kineticEnergyMilliJ < b.kineticEnergyMilliJ;
+    });
+    window_->timeSlider()->setValue(static_cast<int>(peak - flow.begin()));
+    auto* overlay = window_->findChild<QComboBox*>("overlay");
+    overlay->setCurrentIndex(overlay->findData(static_cast<int>(VelocityOverlay::Arrows)));
+    // In the coronal slice (right L, down I) the arrows run mostly up or down the screen.
+    const SliceView* coronal = window_->sliceView(SliceOrientation::Coronal);
+    QVERIFY(coronal->arrows().size() > 5);
+    double across = 0.0, along = 0.0;
+    for (const QLineF& a : coronal->arrows()) {
+      across += std::abs(a.dx());
+      along += std::abs(a.dy());
+    }
+    QVERIFY2(along > 2.0 * across, qPrintable(QString("%1 vs %2").arg(along).arg(across)));
+    if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS"))
+      window_->writeScreenshot(window_.get(),
+                               qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/window_arrows.png");
+    // In the axial slice the flow goes through it: its colour is saturated at the centre.
+    overlay->setCurrentIndex(overlay->findData(static_cast<int>(VelocityOverlay::ThroughPlane)));
+    SliceView* axial = window_->sliceView(SliceOrientation::Axial);
+    QVERIFY(axial->arrows().empty());
+    const QImage shot = axial->grab().toImage();
+    const QPoint at = (axial->widgetPointOf(centre) + QPointF(3, 3)).toPoint();
+    const QColor c = shot.pixelColor(at * shot.devicePixelRatio());
+    QVERIFY2(std::abs(c.red() - c.blue()) > 100, qPrintable(c.name()));
+    overlay->setCurrentIndex(0);
+  }
+
+  void windowAndLevelFollowTheMiddleButtonInEveryView() {
+    SliceView* axial = window_->sliceView(SliceOrientation::Axial);
+    const auto [low, high] = axial->window();
+    const QPoint start(axial->width() / 2, axial->height() / 2);
+    QTest::mousePress(axial, Qt::MiddleButton, {}, start);
+    QMouseEvent move(QEvent::MouseMove, start + QPoint(140, 0),
+                     axial->mapToGlobal(start + QPoint(140, 0)), Qt::NoButton, Qt::MiddleButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(axial, &move);
+    QTest::mouseRelease(axial, Qt::MiddleButton, {}, start + QPoint(140, 0));
+    for (auto o :
+         {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal}) {
+      const auto [l, h] = window_->sliceView(o)->window();
+      QVERIFY(std::abs((h - l) - 2.0 * (high - low)) < 1e-6 * (high - low));  // twice as wide
+      QVERIFY(std::abs((h + l) - (high + low)) < 1e-6 * (high - low));        // same level
+    }
+    QTest::mouseDClick(axial, Qt::LeftButton, {}, start);
+    for (auto o : {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal})
+      QCOMPARE(window_->sliceView(o)->window(), std::make_pair(low, high));
   }
 
   void theGuiGivesTheClisNumbers() {

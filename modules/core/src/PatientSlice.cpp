@@ -52,6 +52,44 @@ std::array<std::string, 4> PatientSlice::edgeLabels() const {
   return screenAxes(orientation).labels;
 }
 
+Eigen::Vector3d PatientSlice::awayLps() const {
+  return columnStepLps.cross(rowStepLps).normalized();
+}
+
+std::string PatientSlice::awayLabel() const {
+  switch (orientation) {
+    case SliceOrientation::Axial:
+      return "S";
+    case SliceOrientation::Coronal:
+      return "P";
+    case SliceOrientation::Sagittal:
+      return "R";
+  }
+  return "";
+}
+
+SliceVelocity sampleSliceVelocity(const VolumeGeometry& grid,
+                                  const std::array<const float*, 3>& velocityLps,
+                                  const PatientSlice& slice) {
+  std::array<std::vector<float>, 3> lps;
+  for (int a = 0; a < 3; ++a) lps[a] = sampleSlice(grid, velocityLps[a], slice);
+  const Eigen::Vector3d right = slice.columnStepLps.normalized();
+  const Eigen::Vector3d down = slice.rowStepLps.normalized();
+  const Eigen::Vector3d away = slice.awayLps();
+  SliceVelocity out;
+  const std::size_t n = lps[0].size();
+  out.right.resize(n);
+  out.down.resize(n);
+  out.away.resize(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const Eigen::Vector3d v(lps[0][p], lps[1][p], lps[2][p]);
+    out.right[p] = static_cast<float>(v.dot(right));
+    out.down[p] = static_cast<float>(v.dot(down));
+    out.away[p] = static_cast<float>(v.dot(away));
+  }
+  return out;
+}
+
 PatientSlice slicePlane(const VolumeGeometry& grid, SliceOrientation orientation,
                         const Eigen::Vector3d& cursorLps) {
   const ScreenAxes axes = screenAxes(orientation);

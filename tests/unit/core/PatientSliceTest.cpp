@@ -95,3 +95,35 @@ TEST(PatientSlice, SamplesReproduceALinearFieldInsideTheGrid) {
     EXPECT_GT(outside, 0u) << sliceOrientationName(o);  // the oblique grid leaves corners empty
   }
 }
+
+TEST(PatientSlice, VelocityOnASliceSplitsIntoScreenRightDownAndAway) {
+  // A uniform velocity of (1, 2, 3) cm/s along L, P, S. Each view's screen axes, from its
+  // patient directions: axial right L, down P, away S; coronal right L, down I, away P;
+  // sagittal right P, down I, away R.
+  const VolumeGeometry g = test::obliqueTestGrid();
+  const std::vector<float> l(g.voxelCount(), 1.0f), p(g.voxelCount(), 2.0f),
+      s(g.voxelCount(), 3.0f);
+  const Eigen::Vector3d cursor =
+      g.lpsFromIjk(0.5 * Eigen::Vector3d(g.size[0], g.size[1], g.size[2]));
+  const struct {
+    SliceOrientation orientation;
+    float right, down, away;
+    const char* awayLabel;
+  } views[] = {{SliceOrientation::Axial, 1, 2, 3, "S"},
+               {SliceOrientation::Coronal, 1, -3, 2, "P"},
+               {SliceOrientation::Sagittal, 2, -3, -1, "R"}};
+  for (const auto& view : views) {
+    const auto slice = slicePlane(g, view.orientation, cursor);
+    EXPECT_EQ(slice.awayLabel(), view.awayLabel);
+    const auto v = sampleSliceVelocity(g, {l.data(), p.data(), s.data()}, slice);
+    std::size_t inside = 0;
+    for (std::size_t i = 0; i < v.right.size(); ++i) {
+      if (std::isnan(v.right[i])) continue;
+      ++inside;
+      EXPECT_NEAR(v.right[i], view.right, 1e-4);
+      EXPECT_NEAR(v.down[i], view.down, 1e-4);
+      EXPECT_NEAR(v.away[i], view.away, 1e-4);
+    }
+    EXPECT_GT(inside, v.right.size() / 10) << sliceOrientationName(view.orientation);
+  }
+}

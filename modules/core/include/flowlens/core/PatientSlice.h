@@ -34,6 +34,10 @@ struct PatientSlice {
   // The patient direction at the screen's left, right, top and bottom edges ("R", "L", "A",
   // "P" for axial).
   std::array<std::string, 4> edgeLabels() const;
+  // The unit normal away from the viewer (S for axial, P for coronal, R for sagittal) and its
+  // patient direction's letter.
+  Eigen::Vector3d awayLps() const;
+  std::string awayLabel() const;
 };
 
 // The slice of `orientation` through `cursorLps` that covers the grid's bounding box, with
@@ -45,6 +49,15 @@ PatientSlice slicePlane(const VolumeGeometry& grid, SliceOrientation orientation
 // interpolation; NaN outside the grid.
 std::vector<float> sampleSlice(const VolumeGeometry& grid, const float* values,
                                const PatientSlice& slice);
+
+// The velocity (three LPS component volumes, cm/s) sampled on the slice like sampleSlice, as
+// components along the screen's right, down and away from the viewer (awayLps), cm/s.
+struct SliceVelocity {
+  std::vector<float> right, down, away;
+};
+SliceVelocity sampleSliceVelocity(const VolumeGeometry& grid,
+                                  const std::array<const float*, 3>& velocityLps,
+                                  const PatientSlice& slice);
 
 // The linear index of each pixel's nearest voxel (row by row), -1 outside the grid.
 std::vector<std::int64_t> nearestVoxels(const VolumeGeometry& grid, const PatientSlice& slice);
