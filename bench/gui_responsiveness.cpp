@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   view->setResults(window.controller().segmentation(), window.controller().analysis());
   view->setFrame(window.frame());
   QApplication::processEvents();
-  auto frameMs = [&](View3DStyle style) {
+  auto frameMs = [&](flowlens::render::DisplayStyle style) {
     view->setStyle(style);
     view->grabFramebuffer();  // warm-up
     QElapsedTimer t;
@@ -82,8 +82,8 @@ int main(int argc, char** argv) {
     for (int i = 0; i < frames; ++i) view->grabFramebuffer();
     return millisecondsOf(t) / frames;
   };
-  const double opaqueMs = frameMs(View3DStyle::Opaque);
-  const double smartMs = frameMs(View3DStyle::SmartTransparency);
+  const double opaqueMs = frameMs(flowlens::render::DisplayStyle::Phong);
+  const double smartMs = frameMs(flowlens::render::DisplayStyle::Smart);
 
   std::printf("workstation responsiveness (%s)\n", qPrintable(view->glDescription()));
   std::printf("| measure | figure | goal |\n|---|---|---|\n");

@@ -12,6 +12,7 @@
 #include "flowlens/io/PngFile.h"
 #include "flowlens/io/VtpFile.h"
 #include "flowlens/pipeline/CaseFiles.h"
+#include "flowlens/render/DisplayStyle.h"
 #include "flowlens/render/Palette.h"
 #include "flowlens/render/Renderer.h"
 
@@ -75,23 +76,14 @@ render::Scene loadScene(const CliArgs& args, std::string& described) {
   return scene;
 }
 
-bool isUntransparentStyle(const std::string& style) {
-  return style == "phong" || style == "gooch" || style == "blended";
-}
-
 // A bound on the smoothing iterations of Algorithm 3: far beyond where the result stops changing
 // (docs/rendering.md), and a render that still ends.
 constexpr int kMaxIterations = 1000;
 
 // The transparency parameters; for the styles that do not use them, only their ranges are
 // checked.
-render::TransparencyParameters transparencyFromArgs(const CliArgs& args, const std::string& style) {
+render::TransparencyParameters transparencyFromArgs(const CliArgs& args) {
   render::TransparencyParameters p;
-  try {
-    if (!isUntransparentStyle(style)) p.style = render::parseTransparencyStyle(style);
-  } catch (const render::RenderError& e) {
-    throw UsageError(e.what());
-  }
   p.s = static_cast<float>(args.number("s", p.s, 0, 1));
   p.iterations = args.integer("iterations", p.iterations, 0, kMaxIterations);
   p.lambdaAlpha = static_cast<float>(args.number("lambda-alpha", p.lambdaAlpha, 0, 1));
@@ -123,7 +115,12 @@ int runRender(const std::vector<std::string>& argv) {
   const CliArgs args(argv, commandOptions().at("render"));
   if (args.positional().empty()) throw UsageError("render needs a processed case or .vtp files");
   if (!args.has("out")) throw UsageError("render needs --out FILE.png");
-  const std::string style = args.text("style", "smart");
+  render::DisplayStyle style;
+  try {
+    style = render::parseDisplayStyle(args.text("style", "smart"));
+  } catch (const render::RenderError& e) {
+    throw UsageError(e.what());
+  }
   const auto size =
       args.has("size") ? args.numbers("size", 2, 16, 4096) : std::vector<double>{800, 600};
   const int width = static_cast<int>(size[0]), height = static_cast<int>(size[1]);
@@ -132,7 +129,7 @@ int runRender(const std::vector<std::string>& argv) {
   const auto zoom = static_cast<float>(args.number("zoom", 1.0, 0.01, 100));
   const auto opacity = static_cast<float>(args.number("opacity", 0.4, 0, 1));
   args.integer("frame", 0, 0, 100000);  // checked before any work; used by loadScene
-  const render::TransparencyParameters transparency = transparencyFromArgs(args, style);
+  const render::TransparencyParameters transparency = transparencyFromArgs(args);
   std::vector<ProtectedPath> inputs;
   for (const auto& p : args.positional()) inputs.push_back({p, "input"});
   checkResultFile(args.text("out", ""), inputs, io::kPngSignature);
@@ -153,21 +150,13 @@ int runRender(const std::vector<std::string>& argv) {
 
   auto context = render::createHeadlessContext(kind);
   render::Renderer renderer(*context);
-  render::RgbaImage image;
-  if (style == "phong" || style == "gooch") {
-    image = renderer.renderOpaque(
-        scene, camera, width, height,
-        style == "phong" ? render::OpaqueStyle::Phong : render::OpaqueStyle::Gooch);
-  } else if (style == "blended") {
-    image = renderer.renderAlphaBlended(scene, camera, width, height, opacity);
-  } else {
-    image = renderer.renderTransparent(scene, camera, width, height, transparency).image;
-  }
+  const render::RgbaImage image =
+      render::renderInStyle(renderer, scene, camera, width, height, style, transparency, opacity);
   io::writePng(args.text("out", ""), {image.width, image.height, image.pixels});
   if (!args.has("quiet")) {
     std::cout << "rendered " << described << "(" << scene.meshes.size() << " surfaces) with "
-              << style << " on " << renderer.glDescription() << "\nwrote " << args.text("out", "")
-              << " (" << width << "x" << height << ")\n";
+              << render::displayStyleName(style) << " on " << renderer.glDescription() << "\nwrote "
+              << args.text("out", "") << " (" << width << "x" << height << ")\n";
   }
   return 0;
 }

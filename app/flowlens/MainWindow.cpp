@@ -156,11 +156,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   bar->addWidget(overlay);
   auto* style = new QComboBox;
   style->setObjectName("style3d");
-  style->addItem("smart transparency", static_cast<int>(View3DStyle::SmartTransparency));
-  style->addItem("opaque", static_cast<int>(View3DStyle::Opaque));
-  style->setToolTip("How the 3D view draws the surfaces (opaque while the camera moves)");
+  for (auto s : render::displayStyles())
+    style->addItem(QString::fromStdString(render::displayStyleName(s)), static_cast<int>(s));
+  style->setCurrentIndex(style->findData(static_cast<int>(render::DisplayStyle::Smart)));
+  style->setToolTip(
+      "How the 3D view draws the surfaces: opaque (phong, gooch), plain blending, or a "
+      "transparency style; phong while the camera moves");
   connect(style, &QComboBox::currentIndexChanged, this, [this, style] {
-    view3d_->setStyle(static_cast<View3DStyle>(style->currentData().toInt()));
+    view3d_->setStyle(static_cast<render::DisplayStyle>(style->currentData().toInt()));
   });
   bar->addWidget(style);
   auto* play = new QPushButton("Play");

@@ -11,6 +11,12 @@
 #include "flowlens/render/Palette.h"
 
 namespace flowlens::workstation {
+namespace {
+
+// Plain blending's opacity, as `flowlens-cli render --style blended` has it by default.
+constexpr float kBlendedOpacity = 0.4f;
+
+}  // namespace
 
 View3D::View3D(QWidget* parent) : QOpenGLWidget(parent) {
   setObjectName("3d");
@@ -119,30 +125,31 @@ void View3D::paintGL() {
   const qreal ratio = devicePixelRatioF();
   const int w = static_cast<int>(width() * ratio), h = static_cast<int>(height() * ratio);
   const glm::vec3 background(0.08f, 0.09f, 0.11f);
-  QImage transparent;
-  if (style_ == View3DStyle::SmartTransparency && !dragging_ && !playing_ && !busy_ &&
-      !scene_.meshes.empty()) {
+  const bool still = !dragging_ && !playing_ && !busy_;
+  QImage image;
+  if (still && !render::isOpaque(style_) && !scene_.meshes.empty()) {
     try {
-      const auto r = renderer_->renderTransparent(scene_, camera_, w, h,
-                                                  render::TransparencyParameters{}, background);
-      transparent =
-          QImage(r.image.pixels.data(), r.image.width, r.image.height, QImage::Format_RGBA8888)
-              .copy();
-      transparent.setDevicePixelRatio(ratio);
+      const auto r =
+          render::renderInStyle(*renderer_, scene_, camera_, w, h, style_,
+                                render::TransparencyParameters{}, kBlendedOpacity, background);
+      image = QImage(r.pixels.data(), r.width, r.height, QImage::Format_RGBA8888).copy();
+      image.setDevicePixelRatio(ratio);
     } catch (const render::RenderError&) {
-      transparent = QImage();  // too many layers for the buffer: opaque instead
+      image = QImage();  // too many layers for the buffer: opaque instead
     }
     makeCurrent();  // the renderer bound its own framebuffer
   }
-  if (transparent.isNull()) {
+  if (image.isNull()) {
     // The scene's meshes drawn straight into the widget's framebuffer (no read-back).
+    const bool gooch = still && style_ == render::DisplayStyle::Gooch;
     renderer_->drawOpaqueInto(defaultFramebufferObject(), scene_, camera_, w, h,
-                              render::OpaqueStyle::Phong, background);
-    drawn_ = View3DStyle::Opaque;
+                              gooch ? render::OpaqueStyle::Gooch : render::OpaqueStyle::Phong,
+                              background);
+    drawn_ = gooch ? render::DisplayStyle::Gooch : render::DisplayStyle::Phong;
   } else {
     QPainter painter(this);
-    painter.drawImage(QPointF(0, 0), transparent);
-    drawn_ = View3DStyle::SmartTransparency;
+    painter.drawImage(QPointF(0, 0), image);
+    drawn_ = style_;
   }
   drawTriad();
 }
@@ -157,7 +164,7 @@ void View3D::setBusy(bool busy) {
   update();
 }
 
-void View3D::setStyle(View3DStyle style) {
+void View3D::setStyle(render::DisplayStyle style) {
   style_ = style;
   update();
 }

@@ -12,13 +12,12 @@
 
 #include "flowlens/pipeline/StageResults.h"
 #include "flowlens/render/Camera.h"
+#include "flowlens/render/DisplayStyle.h"
 #include "flowlens/render/GlContext.h"
 #include "flowlens/render/Renderer.h"
 #include "flowlens/render/Scene.h"
 
 namespace flowlens::workstation {
-
-enum class View3DStyle { SmartTransparency, Opaque };
 
 class View3D : public QOpenGLWidget {
   Q_OBJECT
@@ -41,16 +40,18 @@ class View3D : public QOpenGLWidget {
   // A camera given (a restored session) is kept when the first vessel arrives.
   void setCamera(const render::Camera& camera);
   int frame() const { return frame_; }
-  void setStyle(View3DStyle style);
+  // Any of the renderer's styles (render/DisplayStyle.h), to compare them on the case.
+  void setStyle(render::DisplayStyle style);
   // While time plays (cine), the view draws opaque too: smart transparency takes about half a
   // second a frame on a 2-core CPU.
   void setPlaying(bool playing);
   // While a run is on, too: on a 2-core CPU a still smart frame competing with the run blocked
   // the GUI thread for 19 s and tripled the run (bench/gui_responsiveness).
   void setBusy(bool busy);
-  View3DStyle style() const { return style_; }
-  // The style the last frame was drawn in (opaque while dragging, or when transparency failed).
-  View3DStyle drawnStyle() const { return drawn_; }
+  render::DisplayStyle style() const { return style_; }
+  // The style the last frame was drawn in (Phong while the camera moves, or when the chosen
+  // style failed).
+  render::DisplayStyle drawnStyle() const { return drawn_; }
   std::size_t meshCount() const { return scene_.meshes.size(); }
   QString glDescription() const { return description_; }
 
@@ -88,8 +89,8 @@ class View3D : public QOpenGLWidget {
   bool dragging_ = false;
   bool playing_ = false;
   bool busy_ = false;
-  View3DStyle style_ = View3DStyle::SmartTransparency;
-  View3DStyle drawn_ = View3DStyle::Opaque;
+  render::DisplayStyle style_ = render::DisplayStyle::Smart;
+  render::DisplayStyle drawn_ = render::DisplayStyle::Phong;
 };
 
 }  // namespace flowlens::workstation

@@ -116,24 +116,49 @@ class WorkstationTest : public QObject {
     QVERIFY(view->meshCount() >= 1);
     // At rest: smart transparency; its image is not the opaque one.
     const QImage smart = view->grabFramebuffer();
-    QCOMPARE(view->drawnStyle(), View3DStyle::SmartTransparency);
-    view->setStyle(View3DStyle::Opaque);
+    QCOMPARE(view->drawnStyle(), render::DisplayStyle::Smart);
+    view->setStyle(render::DisplayStyle::Phong);
     const QImage frame = view->grabFramebuffer();
-    QCOMPARE(view->drawnStyle(), View3DStyle::Opaque);
+    QCOMPARE(view->drawnStyle(), render::DisplayStyle::Phong);
     QVERIFY(pixelsUnlike(smart, QColor(20, 23, 28)) > smart.width() * smart.height() / 50);
     int differing = 0;
     for (int y = 0; y < frame.height(); ++y)
       for (int x = 0; x < frame.width(); ++x)
         if (frame.pixelColor(x, y) != smart.pixelColor(x, y)) ++differing;
     QVERIFY(differing > frame.width() * frame.height() / 100);
-    view->setStyle(View3DStyle::SmartTransparency);
+    view->setStyle(render::DisplayStyle::Smart);
     if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS")) {
       frame.save(qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/3d.png");
       smart.save(qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/3d_smart.png");
-      window_->grab().save(qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/window.png");
     }
     // The vessel covers part of the view, drawn over the dark background.
     QVERIFY(pixelsUnlike(frame, QColor(20, 23, 28)) > frame.width() * frame.height() / 50);
+    if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS"))
+      window_->writeScreenshot(window_.get(),
+                               qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/window.png");
+  }
+
+  void everyStyleOfTheRendererCanBeComparedInThe3DView() {
+    // Chosen in the toolbar, each style draws the case, and no two draw it alike.
+    View3D* view = window_->view3d();
+    auto* styles = window_->findChild<QComboBox*>("style3d");
+    QCOMPARE(styles->count(), static_cast<int>(render::displayStyles().size()));
+    std::vector<QImage> images;
+    for (int i = 0; i < styles->count(); ++i) {
+      styles->setCurrentIndex(i);
+      const auto style = static_cast<render::DisplayStyle>(styles->itemData(i).toInt());
+      QCOMPARE(view->style(), style);
+      images.push_back(view->grabFramebuffer());
+      QCOMPARE(view->drawnStyle(), style);
+      QVERIFY2(pixelsUnlike(images.back(), QColor(20, 23, 28)) >
+                   images.back().width() * images.back().height() / 50,
+               qPrintable(styles->itemText(i)));
+    }
+    for (std::size_t a = 0; a < images.size(); ++a)
+      for (std::size_t b = a + 1; b < images.size(); ++b)
+        QVERIFY2(images[a] != images[b],
+                 qPrintable(styles->itemText(int(a)) + " and " + styles->itemText(int(b))));
+    styles->setCurrentIndex(styles->findData(static_cast<int>(render::DisplayStyle::Smart)));
   }
 
   void theCurvesAreTheResultsAndHoverMovesTime() {

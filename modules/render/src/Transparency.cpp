@@ -1,14 +1,30 @@
 #include "flowlens/render/Transparency.h"
 
+#include <utility>
+
 #include "flowlens/render/GlContext.h"
 
 namespace flowlens::render {
 
+namespace {
+
+constexpr std::pair<TransparencyStyle, const char*> kStyleNames[] = {
+    {TransparencyStyle::ConstantAlpha, "constant"},
+    {TransparencyStyle::AngleBased, "angle"},
+    {TransparencyStyle::NormalVariation, "normal-variation"},
+    {TransparencyStyle::Smart, "smart"}};
+
+}  // namespace
+
+std::string transparencyStyleName(TransparencyStyle style) {
+  for (const auto& [s, name] : kStyleNames)
+    if (s == style) return name;
+  return "";
+}
+
 TransparencyStyle parseTransparencyStyle(const std::string& name) {
-  if (name == "constant") return TransparencyStyle::ConstantAlpha;
-  if (name == "angle") return TransparencyStyle::AngleBased;
-  if (name == "normal-variation") return TransparencyStyle::NormalVariation;
-  if (name == "smart") return TransparencyStyle::Smart;
+  for (const auto& [s, known] : kStyleNames)
+    if (name == known) return s;
   throw RenderError("unknown transparency style '" + name +
                     "' (known: constant, angle, normal-variation, smart)");
 }

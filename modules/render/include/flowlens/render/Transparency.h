@@ -34,7 +34,8 @@ struct TransparencyParameters {
   float normalVariationGain = 20.0f;
 };
 
-// Parses a style name: "constant", "angle", "normal-variation", "smart"; throws RenderError.
+// A style's name, "constant", "angle", "normal-variation" or "smart", and back (RenderError).
+std::string transparencyStyleName(TransparencyStyle style);
 TransparencyStyle parseTransparencyStyle(const std::string& name);
 
 // Wall-clock seconds of each pass (with a glFinish after each), as in the thesis' Fig. 41.

@@ -1,0 +1,69 @@
+#include "flowlens/render/DisplayStyle.h"
+
+namespace flowlens::render {
+namespace {
+
+TransparencyStyle transparencyOf(DisplayStyle style) {
+  switch (style) {
+    case DisplayStyle::Constant:
+      return TransparencyStyle::ConstantAlpha;
+    case DisplayStyle::Angle:
+      return TransparencyStyle::AngleBased;
+    case DisplayStyle::NormalVariation:
+      return TransparencyStyle::NormalVariation;
+    default:
+      return TransparencyStyle::Smart;
+  }
+}
+
+}  // namespace
+
+std::vector<DisplayStyle> displayStyles() {
+  return {DisplayStyle::Phong,    DisplayStyle::Gooch, DisplayStyle::Blended,
+          DisplayStyle::Constant, DisplayStyle::Angle, DisplayStyle::NormalVariation,
+          DisplayStyle::Smart};
+}
+
+std::string displayStyleName(DisplayStyle style) {
+  switch (style) {
+    case DisplayStyle::Phong:
+      return "phong";
+    case DisplayStyle::Gooch:
+      return "gooch";
+    case DisplayStyle::Blended:
+      return "blended";
+    default:
+      return transparencyStyleName(transparencyOf(style));
+  }
+}
+
+DisplayStyle parseDisplayStyle(const std::string& name) {
+  for (DisplayStyle s : displayStyles())
+    if (displayStyleName(s) == name) return s;
+  std::string known;
+  for (DisplayStyle s : displayStyles()) known += (known.empty() ? "" : ", ") + displayStyleName(s);
+  throw RenderError("unknown style '" + name + "' (known: " + known + ")");
+}
+
+bool isOpaque(DisplayStyle style) {
+  return style == DisplayStyle::Phong || style == DisplayStyle::Gooch;
+}
+
+RgbaImage renderInStyle(Renderer& renderer, const Scene& scene, const Camera& camera, int width,
+                        int height, DisplayStyle style, TransparencyParameters transparency,
+                        float blendedOpacity, const glm::vec3& background) {
+  switch (style) {
+    case DisplayStyle::Phong:
+      return renderer.renderOpaque(scene, camera, width, height, OpaqueStyle::Phong, background);
+    case DisplayStyle::Gooch:
+      return renderer.renderOpaque(scene, camera, width, height, OpaqueStyle::Gooch, background);
+    case DisplayStyle::Blended:
+      return renderer.renderAlphaBlended(scene, camera, width, height, blendedOpacity, background);
+    default:
+      transparency.style = transparencyOf(style);
+      return renderer.renderTransparent(scene, camera, width, height, transparency, background)
+          .image;
+  }
+}
+
+}  // namespace flowlens::render
