@@ -95,3 +95,10 @@ add_test(NAME Workstation.Gui
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_tests>)
 set_tests_properties(Workstation.Gui PROPERTIES LABELS "gui;integration" TIMEOUT 600
                      ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/gui-test-cache;XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/gui-test-config")
+# The same at twice the pixel density (a 4K screen's device pixel ratio), on a screen that holds
+# the 1366 x 768 window at 2732 x 1536 pixels.
+add_test(NAME Workstation.GuiAtDevicePixelRatio2
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 3000x1800x24" $<TARGET_FILE:gui_tests>)
+set_tests_properties(Workstation.GuiAtDevicePixelRatio2 PROPERTIES LABELS "gui;integration"
+                     TIMEOUT 600
+                     ENVIRONMENT "QT_SCALE_FACTOR=2;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/gui-test-cache-dpr2;XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/gui-test-config-dpr2")

@@ -82,6 +82,9 @@ class WorkstationTest : public QObject {
     window_->resize(1366, 768);
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    // Under QT_SCALE_FACTOR=2 (Workstation.GuiAtDevicePixelRatio2) every check runs at a 4K
+    // screen's pixel density.
+    QCOMPARE(window_->devicePixelRatio(), qEnvironmentVariable("QT_SCALE_FACTOR", "1").toDouble());
     window_->openCase(study_ + "/dicom");
     window_->run();
     QVERIFY(waitForRun(window_->controller()));
@@ -120,6 +123,8 @@ class WorkstationTest : public QObject {
     view->setStyle(render::DisplayStyle::Phong);
     const QImage frame = view->grabFramebuffer();
     QCOMPARE(view->drawnStyle(), render::DisplayStyle::Phong);
+    QCOMPARE(frame.size(), view->size() * view->devicePixelRatio());  // every device pixel
+    QCOMPARE(smart.size(), frame.size());
     QVERIFY(pixelsUnlike(smart, QColor(20, 23, 28)) > smart.width() * smart.height() / 50);
     int differing = 0;
     for (int y = 0; y < frame.height(); ++y)
