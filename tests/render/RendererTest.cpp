@@ -131,12 +131,14 @@ TEST(Renderer, ViewPresetsShowThePatientAsNamed) {
             40.0);  // from above, anterior up: left on the left
 }
 
-TEST(IllustrationBuffer, ConcentricCylindersHoldExactlyTheLayersARayCastFinds) {
+namespace {
+
+// The illustration buffer's layers at every pixel against a CPU ray cast of the same scene.
+void checkLayersAgainstRayCast(Renderer& renderer, int w, int h) {
   const Scene scene = concentricCylinders();
   const auto [low, high] = scene.bounds();
   const Camera camera = Camera::fit(ViewPreset::Anterior, low, high);
-  const int w = 120, h = 100;
-  const FragmentLayers layers = test::sharedRenderer().captureFragments(scene, camera, w, h);
+  const FragmentLayers layers = renderer.captureFragments(scene, camera, w, h);
   std::map<std::uint32_t, int> histogram;
   int compared = 0, ambiguous = 0, mismatched = 0;
   double worstDepth = 0.0;
@@ -176,6 +178,19 @@ TEST(IllustrationBuffer, ConcentricCylindersHoldExactlyTheLayersARayCastFinds) {
       EXPECT_TRUE(n == 0 || n == 2 || n == 4) << n << " layers at " << x << ", " << y;
     }
   }
+}
+
+}  // namespace
+
+TEST(IllustrationBuffer, ConcentricCylindersHoldExactlyTheLayersARayCastFinds) {
+  // Also at a pixel count that is not a multiple of 4: the buffers' sizes once were not a
+  // multiple of their 4-byte elements, GL refused to clear them, and lists ran into garbage
+  // (a pixel "with 65535 layers" at 677 x 421).
+  checkLayersAgainstRayCast(test::sharedRenderer(), 120, 100);
+  SCOPED_TRACE("121 x 99, the first frame of a new renderer");
+  const auto context = createHeadlessContext(ContextKind::EglSurfaceless);
+  Renderer fresh(*context);
+  checkLayersAgainstRayCast(fresh, 121, 99);
 }
 
 TEST(IllustrationBuffer, OverflowRepeatsTheFillWithRoomForEveryFragment) {

@@ -33,7 +33,12 @@ class BufferPool {
     auto& b = buffers_[role];
     if (b.name != 0 && b.bytes >= bytes) return b.name;
     if (b.name != 0) gl_.DeleteBuffers(1, &b.name);
-    b.bytes = std::max(bytes, std::min(bytes + bytes / 4, maxBytes_));
+    // Multiples of 16 bytes: glClearNamedBufferData refuses (GL_INVALID_VALUE, clearing
+    // nothing) a buffer whose size is not a multiple of its elements' size, and a head-pointer
+    // buffer of 5 x pixels bytes, uncleared, linked lists into garbage.
+    const auto multipleOf16 = [](std::size_t n) { return (n + 15) / 16 * 16; };
+    b.bytes = std::max(multipleOf16(bytes),
+                       std::min(multipleOf16(bytes + bytes / 4), maxBytes_ / 16 * 16));
     gl_.CreateBuffers(1, &b.name);
     gl_.NamedBufferData(b.name, static_cast<GLsizeiptr>(b.bytes), nullptr, GL_DYNAMIC_COPY);
     return b.name;
