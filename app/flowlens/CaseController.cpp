@@ -4,6 +4,7 @@
 #include <QMetaObject>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include "flowlens/core/BackgroundPriority.h"
 #include "flowlens/core/Error.h"
 
 namespace flowlens::workstation {
@@ -77,6 +78,7 @@ void CaseController::run() {
   const Progress progress = progress_;
   watcher_.setFuture(QtConcurrent::run([this, c, progress, stageDone]() -> Outcome {
     Outcome outcome;
+    lowerThisThreadsPriority();  // the window stays responsive on a 2-core machine
     try {
       c->run(cache_, progress, stageDone);
     } catch (const std::exception& e) {
