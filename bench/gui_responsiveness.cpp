@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSignalSpy>
+#include <QTest>
 #include <QTimer>
 #include <cstdio>
 
@@ -56,14 +57,22 @@ int main(int argc, char** argv) {
       firstImageMs = millisecondsOf(clock);
     }
   });
+  // The run's own blocks end when its last stage is in; the first smart frame at rest that
+  // follows is counted apart.
+  double largestGapInRunMs = 0.0;
+  QObject::connect(&window.controller(), &CaseController::finished,
+                   [&] { largestGapInRunMs = std::max(largestGapMs, millisecondsOf(beat)); });
   QSignalSpy finished(&window.controller(), &CaseController::finished);
   beat.start();
   heart.start();
   window.openCase(argv[1]);
   window.run();
   finished.wait(600000);
-  heart.stop();
   const double runMs = millisecondsOf(clock);
+  largestGapMs = 0.0;
+  QTest::qWait(3000);  // the 3D view returns to smart transparency
+  heart.stop();
+  const double largestGapAfterMs = largestGapMs;
 
   // The same view in a window of its own at exactly 1024 x 768, on the run's results.
   View3D standalone;
@@ -89,7 +98,10 @@ int main(int argc, char** argv) {
   std::printf("| measure | figure | goal |\n|---|---|---|\n");
   std::printf("| Open to the first slice image | %.0f ms | < 5000 ms |\n", firstImageMs);
   std::printf("| whole run (import to analysis) | %.0f ms | |\n", runMs);
-  std::printf("| largest GUI-thread block during the run | %.0f ms | < 100 ms |\n", largestGapMs);
+  std::printf("| largest GUI-thread block while the stages ran | %.0f ms | < 100 ms |\n",
+              largestGapInRunMs);
+  std::printf("| largest GUI-thread block in the 3 s after (first smart frame) | %.0f ms | |\n",
+              largestGapAfterMs);
   std::printf(
       "| 3D frame, opaque (camera moving), 1024 x 768 | %.0f ms (%.1f frames/s) | > 10 frames/s "
       "|\n",

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "flowlens/render/Palette.h"
 
@@ -204,20 +205,54 @@ std::vector<float> SliceView::quantityVolume(int frame) const {
 }
 
 // The window comes from the whole cycle, not the slice: one grey scale (and colour bar) for
-// every frame and every view. Values sampled on every 7th voxel of every frame (the vessel's
-// voxels for the criteria, which are 0 elsewhere).
+// every frame and every view. About 200,000 values sampled evenly over the voxels of every frame
+// (the vessel's voxels for the criteria, which are 0 elsewhere).
 std::vector<float> SliceView::windowSample() const {
   std::vector<float> sample;
   const int frames = static_cast<int>(correction_->series->frameCount());
   const bool inVesselOnly =
       quantity_ == SliceQuantity::Lambda2 || quantity_ == SliceQuantity::ResidualVorticity;
   const auto* mask = segmentation_ ? &segmentation_->segmentation.mask : nullptr;
+  const std::size_t voxels = correction_->series->geometry.voxelCount();
+  const std::size_t stride =
+      std::max<std::size_t>(7, voxels * static_cast<std::size_t>(frames) / 200000);
   for (int f = 0; f < frames; ++f) {
     const std::vector<float> volume = quantityVolume(f);
-    for (std::size_t v = 0; v < volume.size(); v += 7)
+    // Each frame starts elsewhere in the stride, so that together they cover every phase.
+    for (std::size_t v = static_cast<std::size_t>(f) % stride; v < volume.size(); v += stride)
       if (!inVesselOnly || (mask && (*mask)[v])) sample.push_back(volume[v]);
   }
   return sample;
+}
+
+// The three views show the same quantity of the same results: the window of the last one
+// computed is kept for the others.
+std::pair<double, double> SliceView::cycleWindow() const {
+  // Weak pointers keep the results' control blocks, so a later result at a freed one's
+  // address is not taken for it.
+  struct Cached {
+    std::weak_ptr<const pipeline::CorrectionResult> correction;
+    std::weak_ptr<const pipeline::SegmentationResult> segmentation;
+    std::weak_ptr<const pipeline::AnalysisResult> analysis;
+    SliceQuantity quantity = SliceQuantity::Magnitude;
+    std::pair<double, double> window{0.0, 1.0};
+  };
+  const auto same = [](const auto& weak, const auto& shared) {
+    return !weak.owner_before(shared) && !shared.owner_before(weak);
+  };
+  static Cached cached;
+  if (!cached.correction.expired() && same(cached.correction, correction_) &&
+      same(cached.segmentation, segmentation_) && same(cached.analysis, analysis_) &&
+      cached.quantity == quantity_)
+    return cached.window;
+  auto [low, high] = robustRange(windowSample());
+  if (diverging_) {
+    const double extreme = std::max(std::abs(low), std::abs(high));
+    low = -extreme;
+    high = extreme;
+  }
+  cached = {correction_, segmentation_, analysis_, quantity_, {low, high}};
+  return cached.window;
 }
 
 void SliceView::rebuild() {
@@ -256,14 +291,7 @@ void SliceView::rebuild() {
       if (!inside[i]) values[i] = std::numeric_limits<float>::quiet_NaN();
   diverging_ = quantity_ == SliceQuantity::Lambda2;
   if (!windowValid_) {
-    auto [low, high] = robustRange(windowSample());
-    if (diverging_) {
-      const double extreme = std::max(std::abs(low), std::abs(high));
-      low = -extreme;
-      high = extreme;
-    }
-    low_ = low;
-    high_ = high;
+    std::tie(low_, high_) = cycleWindow();
     windowValid_ = true;
   }
   image_ = QImage(slice_.width, slice_.height, QImage::Format_RGB32);

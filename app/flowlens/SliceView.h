@@ -90,6 +90,7 @@ class SliceView : public QWidget {
   void updatePlaneChord();
   std::vector<float> quantityVolume(int frame) const;  // a frame's values, whole grid
   std::vector<float> windowSample() const;             // values over the cycle, for the window
+  std::pair<double, double> cycleWindow() const;       // their 1st-99th percentiles
 
   SliceOrientation orientation_;
   SliceQuantity quantity_ = SliceQuantity::Magnitude;
