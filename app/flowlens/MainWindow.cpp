@@ -182,6 +182,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(time_, &QSlider::valueChanged, this, &MainWindow::setFrame);
   bar->addWidget(time_);
   timeLabel_ = new QLabel("no case");
+  timeLabel_->setMinimumWidth(timeLabel_->fontMetrics().horizontalAdvance("frame 99, 9999 ms"));
   bar->addWidget(timeLabel_);
   cine_.setInterval(kCineIntervalMs);
   connect(&cine_, &QTimer::timeout, this, [this] {

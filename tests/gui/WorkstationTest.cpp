@@ -264,6 +264,13 @@ class WorkstationTest : public QObject {
     window_->setCursorLps(target);
     for (auto o : {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal})
       QVERIFY(window_->sliceView(o)->highlightedPixels() > 0);
+    if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS")) {
+      auto* quantity = window_->findChild<QComboBox*>("quantity");
+      quantity->setCurrentIndex(quantity->findText("lambda2 (1/s^2)"));
+      window_->writeScreenshot(window_.get(), qEnvironmentVariable("FLOWLENS_GUI_SHOTS") +
+                                                  "/window_selected_vortex.png");
+      quantity->setCurrentIndex(0);
+    }
     // The selection follows the track through the frames it lives in.
     for (const auto& track : primary.tracks)
       if (track.track == region.track)
@@ -294,12 +301,6 @@ class WorkstationTest : public QObject {
     window_->view3d()->setFocus();
     QTest::keyClick(window_->view3d(), Qt::Key_Left);
     QCOMPARE(window_->frame(), 4);
-    if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS")) {
-      auto* quantity = window_->findChild<QComboBox*>("quantity");
-      quantity->setCurrentIndex(quantity->findText("lambda2 (1/s^2)"));
-      window_->grab().save(qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/window_frame4.png");
-      quantity->setCurrentIndex(0);
-    }
   }
 
   void aClickInOneSliceMovesTheOthersCursor() {
