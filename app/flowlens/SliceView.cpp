@@ -124,8 +124,7 @@ void SliceView::setHighlight(const pipeline::DegreeOfInterest& doi) {
 
 void SliceView::setPlane(const std::optional<pipeline::MeasurementPlaneParameters>& plane) {
   plane_ = plane;
-  updatePlaneChord();
-  update();
+  rebuild();
 }
 
 void SliceView::updatePlaneChord() {
@@ -256,6 +255,17 @@ std::pair<double, double> SliceView::cycleWindow() const {
 }
 
 void SliceView::rebuild() {
+  dirty_ = true;
+  update();
+}
+
+void SliceView::ensureBuilt() const {
+  // Building is what the const accessors see, not a change of the view's state.
+  if (dirty_) const_cast<SliceView*>(this)->build();
+}
+
+void SliceView::build() {
+  dirty_ = false;
   image_ = QImage();
   contour_.clear();
   contourPixels_ = 0;
@@ -389,11 +399,13 @@ QTransform SliceView::sliceToWidget() const {
 }
 
 QPointF SliceView::widgetPointOf(const Eigen::Vector3d& lps) const {
+  ensureBuilt();
   const Eigen::Vector2d p = slice_.pixelOf(lps);
   return sliceToWidget().map(QPointF(p.x(), p.y()));
 }
 
 void SliceView::paintEvent(QPaintEvent*) {
+  ensureBuilt();
   QPainter painter(this);
   painter.fillRect(rect(), Qt::black);
   if (image_.isNull()) {
@@ -507,6 +519,7 @@ Eigen::Vector3d SliceView::lpsAtWidget(const QPointF& point) const {
 }
 
 void SliceView::mousePressEvent(QMouseEvent* event) {
+  ensureBuilt();
   if (image_.isNull()) return;
   const bool shift = event->modifiers().testFlag(Qt::ShiftModifier);
   if (event->button() == Qt::MiddleButton || (event->button() == Qt::LeftButton && shift))
@@ -517,6 +530,7 @@ void SliceView::mousePressEvent(QMouseEvent* event) {
 }
 
 void SliceView::mouseMoveEvent(QMouseEvent* event) {
+  ensureBuilt();
   if (windowing_) {
     // Right widens the window (x2 per 140 pixels), up raises the level (a window per 300).
     const QPointF d = event->position() - *windowing_;
@@ -537,10 +551,12 @@ void SliceView::mouseMoveEvent(QMouseEvent* event) {
 
 void SliceView::mouseDoubleClickEvent(QMouseEvent*) {
   resetWindow();
+  ensureBuilt();  // the automatic window, for the other views
   emit windowDragged(low_, high_);
 }
 
 void SliceView::mouseReleaseEvent(QMouseEvent* event) {
+  ensureBuilt();
   windowing_.reset();
   if (!drawing_ || event->button() != Qt::RightButton) return;
   const QLineF line = *drawing_;

@@ -42,19 +42,34 @@ class SliceView : public QWidget {
   void setCursorLps(const Eigen::Vector3d& lps);
   void setQuantity(SliceQuantity quantity);
   void setOverlay(VelocityOverlay overlay);
-  const std::vector<QLineF>& arrows() const { return arrows_; }  // in slice pixels
+  const std::vector<QLineF>& arrows() const {  // in slice pixels
+    ensureBuilt();
+    return arrows_;
+  }
   // The grey window (low, high) in the quantity's unit; the diverging maps use +-high. The
   // same window is set in every slice view (windowDragged).
   void setWindow(double low, double high);
   void resetWindow();  // back to the cycle's 1st-99th percentiles
-  std::pair<double, double> window() const { return {low_, high_}; }
+  std::pair<double, double> window() const {
+    ensureBuilt();
+    return {low_, high_};
+  }
   // The degree-of-interest voxels light up (magenta) in the frame they belong to.
   void setHighlight(const pipeline::DegreeOfInterest& doi);
-  std::size_t highlightedPixels() const { return highlightedPixels_; }
+  std::size_t highlightedPixels() const {
+    ensureBuilt();
+    return highlightedPixels_;
+  }
   // The measurement plane, drawn where its disk crosses this slice (none: nullopt).
   void setPlane(const std::optional<pipeline::MeasurementPlaneParameters>& plane);
-  bool showsPlane() const { return planeChord_.has_value(); }
-  const PatientSlice& slice() const { return slice_; }
+  bool showsPlane() const {
+    ensureBuilt();
+    return planeChord_.has_value();
+  }
+  const PatientSlice& slice() const {
+    ensureBuilt();
+    return slice_;
+  }
 
   SliceOrientation orientation() const { return orientation_; }
   const Eigen::Vector3d& cursorLps() const { return cursor_; }
@@ -63,7 +78,10 @@ class SliceView : public QWidget {
   // Where on the widget a patient position is drawn (for tests and overlays).
   QPointF widgetPointOf(const Eigen::Vector3d& lps) const;
   // Pixels of the current slice inside the vessel mask (0 without a segmentation).
-  std::size_t contourPixels() const { return contourPixels_; }
+  std::size_t contourPixels() const {
+    ensureBuilt();
+    return contourPixels_;
+  }
 
  signals:
   void cursorPicked(const Eigen::Vector3d& lps);
@@ -83,7 +101,13 @@ class SliceView : public QWidget {
   QSize sizeHint() const override { return {320, 320}; }
 
  private:
-  void rebuild();  // the slice image for the current frame, quantity and cursor
+  // The slice image for the current frame, quantity and cursor is built once, when it is next
+  // drawn or asked about, however many settings changed before (a stage's results change
+  // four of them at once).
+  void rebuild();
+  void build();
+  void ensureBuilt() const;
+  bool dirty_ = true;
   // The slice's drawing transform: slice pixels to widget pixels (uniform scale, centred).
   QTransform sliceToWidget() const;
   Eigen::Vector3d lpsAtWidget(const QPointF& point) const;
