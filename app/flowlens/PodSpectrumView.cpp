@@ -27,8 +27,11 @@ PodSpectrumView::PodSpectrumView(QWidget* parent) : QWidget(parent) {
 }
 
 void PodSpectrumView::setResults(std::shared_ptr<const pipeline::AnalysisResult> analysis) {
-  chart_->removeAllSeries();
-  for (auto* axis : chart_->axes()) chart_->removeAxis(axis);
+  chart_->removeAllSeries();  // deletes them
+  for (auto* axis : chart_->axes()) {
+    chart_->removeAxis(axis);  // gives it back to us
+    delete axis;
+  }
   kept_ = dropped_ = nullptr;
   if (!analysis || !analysis->filter.pod) {
     numbers_->setText(analysis ? "This run's filter computed no POD (filter.method is not pod or "
