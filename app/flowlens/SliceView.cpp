@@ -167,19 +167,27 @@ void SliceView::setQuantity(SliceQuantity quantity) {
   rebuild();
 }
 
+// The criterion the quantity is (lambda2 or residual vorticity), when the analysis has it.
+const pipeline::CriterionResult* SliceView::criterion() const {
+  const char* name = quantity_ == SliceQuantity::Lambda2             ? "lambda2"
+                     : quantity_ == SliceQuantity::ResidualVorticity ? "residual_vorticity"
+                                                                     : nullptr;
+  if (analysis_ && name)
+    for (const auto& c : analysis_->vortices.criteria)
+      if (c.name == name) return &c;
+  return nullptr;
+}
+
 std::vector<float> SliceView::quantityVolume(int frame) const {
   const FlowSeries& s = *correction_->series;
   const auto f =
       static_cast<std::size_t>(std::clamp(frame, 0, static_cast<int>(s.frameCount()) - 1));
   const std::size_t n = s.geometry.voxelCount();
-  auto criterion = [&](const char* name) -> std::vector<float> {
-    if (analysis_)
-      for (const auto& c : analysis_->vortices.criteria)
-        if (c.name == name) {
-          const auto dense = c.field.dense(f);
-          return {dense.begin(), dense.end()};
-        }
-    return {};
+  auto criterionVolume = [&]() -> std::vector<float> {
+    const auto* c = criterion();
+    if (!c) return {};
+    const auto dense = c->field.dense(f);
+    return {dense.begin(), dense.end()};
   };
   switch (quantity_) {
     case SliceQuantity::Magnitude:
@@ -196,30 +204,52 @@ std::vector<float> SliceView::quantityVolume(int frame) const {
         return {segmentation_->segmentation.pcmra.begin(), segmentation_->segmentation.pcmra.end()};
       return {};
     case SliceQuantity::Lambda2:
-      return criterion("lambda2");
     case SliceQuantity::ResidualVorticity:
-      return criterion("residual_vorticity");
+      return criterionVolume();
   }
   return {};
 }
 
 // The window comes from the whole cycle, not the slice: one grey scale (and colour bar) for
 // every frame and every view. About 200,000 values sampled evenly over the voxels of every frame
-// (the vessel's voxels for the criteria, which are 0 elsewhere).
+// (PCMRA has one volume; the criteria are sampled over the vessel's voxels, 0 elsewhere), read
+// in place: no frame is copied.
 std::vector<float> SliceView::windowSample() const {
+  const FlowSeries& s = *correction_->series;
+  const std::size_t frames = s.frameCount();
+  constexpr std::size_t kSamples = 200000;
   std::vector<float> sample;
-  const int frames = static_cast<int>(correction_->series->frameCount());
-  const bool inVesselOnly =
-      quantity_ == SliceQuantity::Lambda2 || quantity_ == SliceQuantity::ResidualVorticity;
-  const auto* mask = segmentation_ ? &segmentation_->segmentation.mask : nullptr;
-  const std::size_t voxels = correction_->series->geometry.voxelCount();
-  const std::size_t stride =
-      std::max<std::size_t>(7, voxels * static_cast<std::size_t>(frames) / 200000);
-  for (int f = 0; f < frames; ++f) {
-    const std::vector<float> volume = quantityVolume(f);
-    // Each frame starts elsewhere in the stride, so that together they cover every phase.
-    for (std::size_t v = static_cast<std::size_t>(f) % stride; v < volume.size(); v += stride)
-      if (!inVesselOnly || (mask && (*mask)[v])) sample.push_back(volume[v]);
+  sample.reserve(kSamples + frames);
+  // Every stride-th of `count` values in each of `sets` sets, each set starting elsewhere in the
+  // stride so that together they cover every phase.
+  const auto take = [&](std::size_t sets, std::size_t count, const auto& valueAt) {
+    const std::size_t stride = std::max<std::size_t>(1, count * sets / kSamples);
+    for (std::size_t f = 0; f < sets; ++f)
+      for (std::size_t i = f % stride; i < count; i += stride) sample.push_back(valueAt(f, i));
+  };
+  const std::size_t voxels = s.geometry.voxelCount();
+  switch (quantity_) {
+    case SliceQuantity::Magnitude:
+      take(frames, voxels, [&](std::size_t f, std::size_t v) { return s.magnitude[f][v]; });
+      break;
+    case SliceQuantity::Speed:
+      take(frames, voxels, [&](std::size_t f, std::size_t v) {
+        const auto& u = s.velocityCmS[f];
+        return std::sqrt(u[0][v] * u[0][v] + u[1][v] * u[1][v] + u[2][v] * u[2][v]);
+      });
+      break;
+    case SliceQuantity::Pcmra:
+      if (segmentation_)
+        take(1, voxels,
+             [&](std::size_t, std::size_t v) { return segmentation_->segmentation.pcmra[v]; });
+      break;
+    case SliceQuantity::Lambda2:
+    case SliceQuantity::ResidualVorticity:
+      if (const auto* c = criterion()) {
+        take(c->field.frameCount(), c->field.values(0).size(),
+             [&](std::size_t f, std::size_t i) { return c->field.values(f)[i]; });
+      }
+      break;
   }
   return sample;
 }

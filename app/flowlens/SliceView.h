@@ -113,6 +113,7 @@ class SliceView : public QWidget {
   Eigen::Vector3d lpsAtWidget(const QPointF& point) const;
   void updatePlaneChord();
   std::vector<float> quantityVolume(int frame) const;  // a frame's values, whole grid
+  const pipeline::CriterionResult* criterion() const;  // the quantity's, if it is one
   std::vector<float> windowSample() const;             // values over the cycle, for the window
   std::pair<double, double> cycleWindow() const;       // their 1st-99th percentiles
 
