@@ -270,11 +270,30 @@ void MainWindow::buildMenus() {
   anonymiseAction_->setToolTip(
       "Hide the patient's name, ID, dates and the study's folder in the window and screenshots");
   auto* help = menuBar()->addMenu("&Help");
+  help->addAction("&Mouse and keys", QKeySequence::HelpContents, this,
+                  [this] { QMessageBox::information(this, "Mouse and keys", mouseAndKeysHelp()); });
   help->addAction("&About FlowLens", this, [this] {
     QMessageBox::about(this, "About FlowLens",
                        QString("FlowLens %1: a workstation for 4D flow MRI.\nQt %2, OpenGL: %3")
                            .arg(FLOWLENS_VERSION, qVersion(), view3d_->glDescription()));
   });
+}
+
+// The gestures, which no menu shows, and the menus' shortcuts, read from the actions themselves.
+QString MainWindow::mouseAndKeysHelp() const {
+  QString text =
+      "Slice views: click moves the cursor; drag with the right button across a vessel places "
+      "the measurement plane; drag with the middle button (or Shift and the left button) sets "
+      "window (right: wider) and level (up: higher); double-click resets the window.\n"
+      "3D view: drag orbits, the wheel zooms, a click picks a vortex (a click beside every "
+      "vortex clears the selection).\nScatterplot: drag a box to brush voxels.\n"
+      "Curves and plots: hovering a point moves the time.\n\n";
+  for (QMenu* menu : menuBar()->findChildren<QMenu*>())
+    for (QAction* action : menu->actions())
+      if (!action->shortcut().isEmpty())
+        text += action->shortcut().toString(QKeySequence::NativeText) + "\t" +
+                QString(action->text()).remove('&').remove("...") + "\n";
+  return text + "Space\tPlay / stop the cine";
 }
 
 SliceView* MainWindow::sliceView(SliceOrientation orientation) const {

@@ -61,6 +61,8 @@ class MainWindow : public QMainWindow {
   void setAnonymised(bool anonymised);
   bool anonymised() const { return anonymised_; }
   QString patientBanner() const;
+  // What the mouse does in each view and every shortcut (Help > Mouse and keys).
+  QString mouseAndKeysHelp() const;
   // A view (or the whole window) as shown, saved as PNG atomically; false with the reason in
   // the status bar.
   bool writeScreenshot(QWidget* what, const QString& file);

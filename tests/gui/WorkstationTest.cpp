@@ -492,6 +492,14 @@ class WorkstationTest : public QObject {
     QVERIFY(window_->windowTitle().contains(study_));
   }
 
+  void theHelpListsTheGesturesAndEveryShortcut() {
+    const QString help = window_->mouseAndKeysHelp();
+    for (const char* gesture : {"right button", "middle button", "picks a vortex", "brush"})
+      QVERIFY2(help.contains(gesture), gesture);
+    for (const char* key : {"F5", "Ctrl+S", "Ctrl+Shift+A", "Ctrl+Shift+S", "Esc"})
+      QVERIFY2(help.contains(key), key);
+  }
+
   void theParameterPanelIsTheSchema() {
     ParameterPanel* panel = window_->parameterPanel();
     for (const auto& s : pipeline::parameterSchema()) {
