@@ -6,6 +6,7 @@
 
 #include "flowlens/core/BackgroundPriority.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/pipeline/CaseExport.h"
 
 namespace flowlens::workstation {
 namespace {
@@ -20,12 +21,17 @@ CaseController::CaseController(QObject* parent)
     const Outcome outcome = watcher_.result();
     emit finished(outcome.error.isEmpty(), outcome.error, outcome.warnings);
   });
+  connect(&exportWatcher_, &QFutureWatcher<QString>::finished, this, [this] {
+    const QString error = exportWatcher_.result();
+    emit exported(error.isEmpty(), error.isEmpty() ? exportDirectory_ : error);
+  });
 }
 
 CaseController::~CaseController() {
-  if (watcher_.isRunning()) {
+  if (running()) {
     progress_.requestCancel();
     watcher_.waitForFinished();
+    exportWatcher_.waitForFinished();
   }
 }
 
@@ -41,14 +47,12 @@ QString CaseController::input() const {
   return case_ ? QString::fromStdString(case_->input().string()) : QString();
 }
 
-void CaseController::run() {
-  if (!case_ || running()) return;
-  case_->setParameters(parameters_);
+Progress CaseController::throttledProgress() {
   // At most one report per kProgressIntervalMs (and every change of stage): a flood of queued
   // reports would keep the GUI thread from anything else.
   auto lastStage = std::make_shared<std::string>();
   auto sinceLast = std::make_shared<QElapsedTimer>();
-  progress_ = Progress([this, lastStage, sinceLast](std::string_view stage, double fraction) {
+  return Progress([this, lastStage, sinceLast](std::string_view stage, double fraction) {
     if (stage == *lastStage && sinceLast->isValid() && sinceLast->elapsed() < kProgressIntervalMs &&
         fraction < 1.0)
       return;
@@ -56,6 +60,34 @@ void CaseController::run() {
     sinceLast->start();
     emit progress(QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size())), fraction);
   });
+}
+
+void CaseController::exportCase(const QString& directory) {
+  if (!case_ || running()) return;
+  if (!analysis_) {
+    emit exported(false, "run the case (F5) before exporting it");
+    return;
+  }
+  exportDirectory_ = directory;
+  progress_ = throttledProgress();
+  const Progress progress = progress_;
+  const pipeline::Case* c = case_.get();
+  exportWatcher_.setFuture(
+      QtConcurrent::run([c, progress, out = directory.toStdString()]() -> QString {
+        lowerThisThreadsPriority();
+        try {
+          pipeline::exportCase(*c, out, progress);
+          return {};
+        } catch (const std::exception& e) {
+          return QString::fromStdString(e.what());
+        }
+      }));
+}
+
+void CaseController::run() {
+  if (!case_ || running()) return;
+  case_->setParameters(parameters_);
+  progress_ = throttledProgress();
   pipeline::Case* c = case_.get();
   // The worker publishes each stage's result to the GUI thread as it is in place.
   auto stageDone = [this, c](pipeline::ParameterStage stage) {

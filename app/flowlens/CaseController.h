@@ -24,7 +24,8 @@ class CaseController : public QObject {
   void open(const QString& input);
   bool hasCase() const { return case_ != nullptr; }
   QString input() const;
-  bool running() const { return watcher_.isRunning(); }
+  // A run or an export is on: the Case is the worker's until it ends.
+  bool running() const { return watcher_.isRunning() || exportWatcher_.isRunning(); }
   const pipeline::CaseParameters& parameters() const { return parameters_; }
   // Takes effect at the next run (a run in progress keeps the parameters it started with).
   void setParameters(const pipeline::CaseParameters& p) { parameters_ = p; }
@@ -36,7 +37,10 @@ class CaseController : public QObject {
 
  public slots:
   void run();     // the out-of-date stages, on a worker thread
-  void cancel();  // asks the running stage to stop; finished() follows
+  void cancel();  // asks the running stage (or export) to stop; finished() (exported()) follows
+  // Every case file of the last run into a new folder, as `flowlens-cli process --out` writes
+  // them (pipeline::exportCase), on a worker thread; exported() follows.
+  void exportCase(const QString& directory);
 
  signals:
   void progress(const QString& stage, double fraction);  // fraction in [0, 1]
@@ -44,8 +48,13 @@ class CaseController : public QObject {
   // ok: every stage ran; else `message` says why not (cancelled, or the error). `warnings`:
   // what the user should know about the results (the encoding check, the cache).
   void finished(bool ok, const QString& message, const QStringList& warnings);
+  // ok: the folder is complete; else `message` says why not, and nothing was left behind.
+  void exported(bool ok, const QString& message);
 
  private:
+  // Progress reports to the GUI thread, at most one per kProgressIntervalMs.
+  Progress throttledProgress();
+
   std::unique_ptr<pipeline::Case> case_;
   pipeline::CaseParameters parameters_;
   pipeline::StageCache cache_;
@@ -55,6 +64,8 @@ class CaseController : public QObject {
     QStringList warnings;
   };
   QFutureWatcher<Outcome> watcher_;
+  QFutureWatcher<QString> exportWatcher_;  // the export's error ("" when it worked)
+  QString exportDirectory_;
   std::shared_ptr<const pipeline::CorrectionResult> correction_;
   std::shared_ptr<const pipeline::SegmentationResult> segmentation_;
   std::shared_ptr<const pipeline::AnalysisResult> analysis_;

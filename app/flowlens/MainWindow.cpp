@@ -225,6 +225,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                     : QString("%1 warning(s): %2").arg(warnings.size()).arg(warnings.front()));
             warningLabel_->setToolTip(warnings.join("\n"));
           });
+  connect(&controller_, &CaseController::exported, this, [this](bool ok, const QString& message) {
+    stageLabel_->clear();
+    progressBar_->hide();
+    statusBar()->showMessage(ok ? "exported the case files to " + message
+                                : "the case files were not exported: " + message);
+  });
   connect(&phantomWriter_, &QFutureWatcher<QString>::finished, this, &MainWindow::phantomWritten);
   buildMenus();
   QSettings settings;
@@ -245,6 +251,8 @@ void MainWindow::buildMenus() {
   file->addAction("&Save session as...", QKeySequence::Save, this, &MainWindow::saveSessionAs);
   recentMenu_ = file->addMenu("&Recent cases");
   refreshRecentMenu();
+  file->addAction("&Export the case files...", QKeySequence("Ctrl+E"), this,
+                  &MainWindow::exportCaseFiles);
   auto* shots = file->addMenu("Save screens&hot of");
   shots->addAction("the &window...", QKeySequence("Ctrl+Shift+S"), this,
                    [this] { saveScreenshot(this); });
@@ -445,6 +453,15 @@ bool MainWindow::writeScreenshot(QWidget* what, const QString& file) {
   }
   statusBar()->showMessage("screenshot saved to " + file);
   return true;
+}
+
+void MainWindow::exportCaseFiles() {
+  if (controller_.running()) return;
+  const QString dir = QFileDialog::getSaveFileName(
+      this, "Export the case files into a new folder (as flowlens-cli process --out)");
+  if (dir.isEmpty()) return;
+  statusBar()->showMessage("exporting the case files to " + dir + " ...");
+  controller_.exportCase(dir);
 }
 
 void MainWindow::saveScreenshot(QWidget* what) {

@@ -96,6 +96,7 @@ class MainWindow : public QMainWindow {
   void phantomWritten();
   void saveSessionAs();
   void saveScreenshot(QWidget* what);
+  void exportCaseFiles();
   void showCaseIdentity();  // the title and the patient banner
   void openSession();
 

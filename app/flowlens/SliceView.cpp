@@ -270,9 +270,14 @@ std::pair<double, double> SliceView::cycleWindow() const {
     return !weak.owner_before(shared) && !shared.owner_before(weak);
   };
   static Cached cached;
+  // Only the results the quantity comes from count: a new segmentation does not change the
+  // magnitude's window.
+  const bool fromSegmentation = quantity_ == SliceQuantity::Pcmra;
+  const bool fromAnalysis =
+      quantity_ == SliceQuantity::Lambda2 || quantity_ == SliceQuantity::ResidualVorticity;
   if (!cached.correction.expired() && same(cached.correction, correction_) &&
-      same(cached.segmentation, segmentation_) && same(cached.analysis, analysis_) &&
-      cached.quantity == quantity_)
+      (!fromSegmentation || same(cached.segmentation, segmentation_)) &&
+      (!fromAnalysis || same(cached.analysis, analysis_)) && cached.quantity == quantity_)
     return cached.window;
   auto [low, high] = robustRange(windowSample());
   if (diverging_) {

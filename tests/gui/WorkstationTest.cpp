@@ -6,7 +6,9 @@
 #include <QBarSet>
 #include <QComboBox>
 #include <QDir>
+#include <QDirIterator>
 #include <QFile>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLineSeries>
 #include <QMouseEvent>
@@ -467,6 +469,40 @@ class WorkstationTest : public QObject {
       QCOMPARE(analysis->flow[f].kineticEnergyMilliJ, energy[f].get<double>());
     const auto& lambda2 = analysis->vortices.criteria.front();
     QCOMPARE(lambda2.level, metrics["vortices"]["lambda2"]["level"].get<double>());
+    // The GUI's own export (File > Export the case files) is the CLI's output: the same files,
+    // and the same metrics.json but for the times, the stages' cache use and the CLI's plane.
+    auto& controller = window_->controller();
+    QSignalSpy exported(&controller, &CaseController::exported);
+    const QString gui = dir_.path() + "/gui-export";
+    controller.exportCase(gui);
+    QVERIFY(exported.wait(120000));
+    QVERIFY2(exported.front().at(0).toBool(), qPrintable(exported.front().at(1).toString()));
+    const auto filesIn = [](const QString& root) {
+      QStringList files;
+      QDirIterator it(root, QDir::Files, QDirIterator::Subdirectories);
+      while (it.hasNext()) files << QDir(root).relativeFilePath(it.next());
+      files.sort();
+      return files;
+    };
+    QCOMPARE(filesIn(gui), filesIn(out));
+    std::ifstream guiIn((gui + "/metrics.json").toStdString());
+    auto guiMetrics = nlohmann::json::parse(guiIn);
+    auto cliMetrics = metrics;
+    for (auto* m : {&guiMetrics, &cliMetrics}) {
+      m->erase("stages");
+      for (const char* step : {"unwrap", "eddy"}) (*m)["correction"][step].erase("seconds");
+      (*m)["flow"].erase("planes");
+    }
+    QVERIFY2(guiMetrics == cliMetrics,
+             nlohmann::json::diff(cliMetrics, guiMetrics).dump().substr(0, 2000).c_str());
+    // Never into the input: refused, naming why, nothing written.
+    exported.clear();
+    controller.exportCase(study_ + "/dicom/export");
+    QVERIFY(exported.wait(60000));
+    QCOMPARE(exported.front().at(0).toBool(), false);
+    QVERIFY2(exported.front().at(1).toString().contains("input"),
+             qPrintable(exported.front().at(1).toString()));
+    QVERIFY(!QFileInfo::exists(study_ + "/dicom/export"));
     QCOMPARE(static_cast<double>(window_->controller().segmentation()->segmentation.voxels),
              metrics["vessel"]["vessel_voxels"].get<double>());
   }

@@ -103,4 +103,14 @@ nlohmann::json writeCaseSummary(const Case& c, const fs::path& dir) {
   return m;
 }
 
+nlohmann::json exportCase(const Case& c, const fs::path& out, const Progress& progress) {
+  StagedDirectory staged(out, {{c.input(), "input"}});
+  for (const auto stage : stagesRun(c.parameters()))
+    writeStageFiles(c, stage, staged.path(), progress);
+  nlohmann::json metrics = writeCaseSummary(c, staged.path());
+  progress.throwIfCancelled();
+  staged.commit();
+  return metrics;
+}
+
 }  // namespace flowlens::pipeline

@@ -19,4 +19,13 @@ void writeStageFiles(const Case& c, ParameterStage stage, const std::filesystem:
 // what metrics.json holds.
 nlohmann::json writeCaseSummary(const Case& c, const std::filesystem::path& dir);
 
+// Every case file of a Case that has run (its stages up to date) into a new result directory
+// `out`, as `process --out` writes it: staged beside it and renamed into place when complete,
+// and refused (InputError) where `process` would refuse it (the input inside it, a folder not
+// written by FlowLens, ...). Stage files linked from a cache entry that was evicted since are
+// written again from memory when they can be, else the export fails naming them. Returns what
+// metrics.json holds.
+nlohmann::json exportCase(const Case& c, const std::filesystem::path& out,
+                          const Progress& progress = {});
+
 }  // namespace flowlens::pipeline
