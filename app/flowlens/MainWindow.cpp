@@ -218,6 +218,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             stageLabel_->clear();
             view3d_->setBusy(false);
             statusBar()->showMessage(ok ? "done" : "stopped: " + message);
+            restoreSelection();
             // Warnings stay in sight (the encoding check may say the velocity axes are wrong).
             warningLabel_->setText(
                 warnings.isEmpty()
@@ -371,6 +372,7 @@ void MainWindow::showResults() {
     v->setCursorLps(cursor_);
     v->setResults(correction, segmentation, analysis);
   }
+  view3d_->setCursorLps(cursor_);
   view3d_->setResults(segmentation, analysis);
   showCaseIdentity();
   curves_->setResults(correction, analysis);
@@ -526,6 +528,7 @@ void MainWindow::setFrame(int frame) {
 void MainWindow::setCursorLps(const Eigen::Vector3d& lps) {
   cursor_ = lps;
   for (auto* v : slices_) v->setCursorLps(lps);
+  view3d_->setCursorLps(lps);
   statusBar()->showMessage(QString("cursor L %1, P %2, S %3 mm")
                                .arg(lps.x(), 0, 'f', 1)
                                .arg(lps.y(), 0, 'f', 1)
@@ -544,6 +547,8 @@ pipeline::ReviewSession MainWindow::session() const {
   s.cursorLps = cursor_;
   s.sliceQuantity = quantity_->currentText().toStdString();
   s.measurementPlane = plane_;
+  s.selectedTrack = selectedTrack_;
+  if (!brushed_.empty()) s.brush = scatter_->lastBrush();
   const auto& c = view3d_->camera();
   s.cameraTargetLps = {c.targetLps.x, c.targetLps.y, c.targetLps.z};
   s.cameraEyeDirection = {c.eyeDirection.x, c.eyeDirection.y, c.eyeDirection.z};
@@ -562,6 +567,7 @@ void MainWindow::restoreSession(const pipeline::ReviewSession& s) {
   if (q >= 0) quantity_->setCurrentIndex(q);
   plane_ = s.measurementPlane;
   showPlane();
+  pendingSelection_ = s;  // brushed or picked again once the results are in
   render::Camera camera;
   camera.targetLps = glm::vec3(s.cameraTargetLps[0], s.cameraTargetLps[1], s.cameraTargetLps[2]);
   camera.eyeDirection =
@@ -577,7 +583,27 @@ void MainWindow::restoreSession(const pipeline::ReviewSession& s) {
   } else {
     pendingFrame_ = s.frame;
   }
-  if (controller_.hasCase() && (!sameCase || !controller_.analysis())) run();
+  if (controller_.hasCase() && (!sameCase || !controller_.analysis()))
+    run();
+  else
+    restoreSelection();
+}
+
+void MainWindow::restoreSelection() {
+  if (!pendingSelection_ || !controller_.analysis()) return;
+  const pipeline::ReviewSession s = *pendingSelection_;
+  pendingSelection_.reset();
+  if (s.brush) {
+    // The scatterplot brushes the frame it shows.
+    const int frame = time_->value();
+    time_->setValue(static_cast<int>(s.brush->frame));
+    scatter_->setAxes(s.brush->x, s.brush->y);
+    scatter_->brush(s.brush->xLow, s.brush->xHigh, s.brush->yLow, s.brush->yHigh);
+    time_->setValue(frame);
+  } else if (s.selectedTrack) {
+    selectedTrack_ = s.selectedTrack;
+    showSelection();
+  }
 }
 
 void MainWindow::saveSessionAs() {

@@ -88,7 +88,8 @@ class MainWindow : public QMainWindow {
   void showResults();
   void showPlane();  // in the slices, with its flow curve
   void pickVortex(const Eigen::Vector3d& originLps, const Eigen::Vector3d& directionLps);
-  void showSelection();  // the picked track's voxels in this frame, or the brushed ones
+  void showSelection();     // the picked track's voxels in this frame, or the brushed ones
+  void restoreSelection();  // a restored session's, once its analysis is in
   void rememberRecent(const QString& input);
   void refreshRecentMenu();
   void chooseStudyFolder();
@@ -129,7 +130,9 @@ class MainWindow : public QMainWindow {
   QTimer cine_;
   Eigen::Vector3d cursor_ = Eigen::Vector3d::Zero();
   bool cursorPlaced_ = false;
-  int pendingFrame_ = -1;  // a restored session's frame, set when the case has frames
+  int pendingFrame_ = -1;
+  std::optional<pipeline::ReviewSession>
+      pendingSelection_;  // a restored session's frame, set when the case has frames
 };
 
 }  // namespace flowlens::workstation

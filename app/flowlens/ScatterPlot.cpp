@@ -105,6 +105,13 @@ QPointF ScatterPlot::dataOf(const QPointF& p) const {
 void ScatterPlot::brush(double xLow, double xHigh, double yLow, double yHigh) {
   doi_ = pipeline::brushBox(static_cast<std::size_t>(frame_), voxels_, x_, y_, xLow, xHigh, yLow,
                             yHigh);
+  lastBrush_ = pipeline::BrushedBox{static_cast<std::size_t>(frame_),
+                                    static_cast<VoxelAttribute>(xChoice_->currentData().toInt()),
+                                    static_cast<VoxelAttribute>(yChoice_->currentData().toInt()),
+                                    xLow,
+                                    xHigh,
+                                    yLow,
+                                    yHigh};
   update();
   emit brushed(doi_);
 }

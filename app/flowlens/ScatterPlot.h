@@ -5,6 +5,7 @@
 
 #include <QWidget>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "flowlens/pipeline/DegreeOfInterest.h"
@@ -28,6 +29,8 @@ class ScatterPlot : public QWidget {
   // Where a data point is drawn on the widget (for tests).
   QPointF widgetPointOf(double x, double y) const;
   const pipeline::DegreeOfInterest& degreeOfInterest() const { return doi_; }
+  // How the current set was brushed (for sessions); none before the first brush.
+  const std::optional<pipeline::BrushedBox>& lastBrush() const { return lastBrush_; }
   std::size_t pointCount() const { return voxels_.size(); }
 
  signals:
@@ -54,6 +57,7 @@ class ScatterPlot : public QWidget {
   std::vector<float> x_, y_;
   double xLow_ = 0, xHigh_ = 1, yLow_ = 0, yHigh_ = 1;
   pipeline::DegreeOfInterest doi_;
+  std::optional<pipeline::BrushedBox> lastBrush_;
   QPointF dragStart_, dragNow_;
   bool dragging_ = false;
 };

@@ -492,7 +492,9 @@ void SliceView::paintEvent(QPaintEvent*) {
   }
 
   const QPointF c = widgetPointOf(cursor_);
-  painter.setPen(QPen(QColor(0, 255, 120), 1));
+  painter.setPen(QPen(
+      QColor::fromRgbF(render::kCursorColour.r, render::kCursorColour.g, render::kCursorColour.b),
+      1));
   painter.drawLine(QPointF(c.x() - 10, c.y()), QPointF(c.x() + 10, c.y()));
   painter.drawLine(QPointF(c.x(), c.y() - 10), QPointF(c.x(), c.y() + 10));
 

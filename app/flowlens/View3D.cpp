@@ -9,6 +9,7 @@
 
 #include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/render/Palette.h"
+#include "flowlens/render/Shapes.h"
 
 namespace flowlens::workstation {
 namespace {
@@ -62,6 +63,11 @@ void View3D::setHighlight(TriangleMesh surface) {
   rebuildScene(false);
 }
 
+void View3D::setCursorLps(const Eigen::Vector3d& lps) {
+  cursor_ = lps;
+  rebuildScene(false);
+}
+
 void View3D::setSelectedTrack(int track) {
   if (track == selectedTrack_) return;
   selectedTrack_ = track;
@@ -91,6 +97,13 @@ void View3D::rebuildScene(bool refit) {
   }
   if (!highlight_.pointsLps.empty())
     scene_.meshes.push_back({"selection", highlight_, render::kSelectionColour});
+  if (cursor_ && !scene_.meshes.empty()) {
+    // About 1.5 % of the scene's size, so that it shows whatever the zoom of a whole case.
+    const auto [low, high] = scene_.bounds();
+    const float radius = std::max(1.0f, 0.015f * glm::length(high - low));
+    scene_.meshes.push_back(
+        {"cursor", render::sphere(cursor_->cast<float>(), radius, 16, 8), render::kCursorColour});
+  }
   if (refit && !cameraGiven_ && !scene_.meshes.empty()) {
     const auto [low, high] = scene_.bounds();
     // From the left: an aorta shows its arch, which from the front hides behind itself.

@@ -9,6 +9,7 @@
 
 #include <QOpenGLWidget>
 #include <memory>
+#include <optional>
 
 #include "flowlens/pipeline/StageResults.h"
 #include "flowlens/render/Camera.h"
@@ -34,6 +35,9 @@ class View3D : public QOpenGLWidget {
   // (0: none), both drawn in the selection colour.
   void setHighlight(TriangleMesh surface);
   void setSelectedTrack(int track);
+  // The shared cursor (LPS mm), drawn as a small green ball (the slices' cursor colour).
+  void setCursorLps(const Eigen::Vector3d& lps);
+  const std::optional<Eigen::Vector3d>& cursorLps() const { return cursor_; }
   // Meshes drawn in the selection colour.
   int highlightedMeshes() const;
   const render::Camera& camera() const { return camera_; }
@@ -83,6 +87,7 @@ class View3D : public QOpenGLWidget {
   QString error_;  // why there is no renderer
   TriangleMesh highlight_;
   int selectedTrack_ = 0;
+  std::optional<Eigen::Vector3d> cursor_;
   QPointF lastMouse_;
   QPointF pressedAt_;
   bool cameraGiven_ = false;

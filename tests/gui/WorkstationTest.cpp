@@ -321,6 +321,7 @@ class WorkstationTest : public QObject {
              "the coronal view's cursor is where the axial click was");
     QVERIFY(std::abs(picked.z() - before.z()) < 1e-6);  // an axial click keeps S
     QCOMPARE(window_->sliceView(SliceOrientation::Sagittal)->cursorLps(), picked);
+    QCOMPARE(window_->view3d()->cursorLps().value(), picked);  // and the 3D cursor
     // The coronal slice now passes through the new P; superior is up in it.
     const QPointF shown = coronal->widgetPointOf(picked);
     QVERIFY(coronal->rect().contains(shown.toPoint()));
@@ -610,13 +611,22 @@ class WorkstationTest : public QObject {
     window_->setCursorLps(window_->cursorLps() + Eigen::Vector3d(0, 5, -8));
     auto* quantity = window_->findChild<QComboBox*>("quantity");
     quantity->setCurrentIndex(quantity->findText("|v| (cm/s)"));
+    ScatterPlot* plot = window_->scatterPlot();
+    plot->setAxes(pipeline::VoxelAttribute::Lambda2, pipeline::VoxelAttribute::Speed);
+    plot->brush(-1e12, 0.0, 0.0, 1e12);  // lambda2 <= 0 in frame 6
+    const auto brushed = plot->degreeOfInterest().voxels;
+    QVERIFY(!brushed.empty() && brushed.size() < plot->pointCount());
     const pipeline::ReviewSession saved = window_->session();
+    QVERIFY(saved.brush.has_value());
     pipeline::writeSession(saved, file.toStdString());
     // Change everything, then restore.
     window_->timeSlider()->setValue(2);
     window_->setCursorLps(Eigen::Vector3d(0, 0, 0));
     quantity->setCurrentIndex(0);
+    plot->brush(0.0, 0.0, 0.0, 0.0);
     window_->restoreSession(pipeline::readSession(file.toStdString()));
+    QCOMPARE(plot->degreeOfInterest().voxels, brushed);  // the selection, brushed again
+    QCOMPARE(plot->degreeOfInterest().frame, std::size_t{6});
     QCOMPARE(window_->frame(), 6);
     QCOMPARE(window_->cursorLps(), saved.cursorLps);
     QCOMPARE(quantity->currentText(), QString("|v| (cm/s)"));

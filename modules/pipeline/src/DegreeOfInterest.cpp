@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "flowlens/core/Error.h"
+
 namespace flowlens::pipeline {
 namespace {
 
@@ -34,6 +36,13 @@ std::string attributeName(VoxelAttribute a) {
       return "PCMRA";
   }
   return "";
+}
+
+VoxelAttribute parseAttributeName(const std::string& name) {
+  for (auto a : {VoxelAttribute::Lambda2, VoxelAttribute::ResidualVorticity, VoxelAttribute::Speed,
+                 VoxelAttribute::VorticityMagnitude, VoxelAttribute::Pcmra})
+    if (attributeName(a) == name) return a;
+  throw InputError("'" + name + "' is not a voxel attribute");
 }
 
 std::vector<std::uint32_t> vesselVoxels(const SegmentationResult& s) {

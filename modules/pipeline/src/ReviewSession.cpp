@@ -27,6 +27,44 @@ std::array<double, 3> vector3(const nlohmann::json& j, const char* key, const st
   return out;
 }
 
+nlohmann::json selectionJson(const ReviewSession& s) {
+  nlohmann::json brush = nullptr;
+  if (s.brush)
+    brush = {{"frame", s.brush->frame},
+             {"x_attribute", attributeName(s.brush->x)},
+             {"y_attribute", attributeName(s.brush->y)},
+             {"x_range", {s.brush->xLow, s.brush->xHigh}},
+             {"y_range", {s.brush->yLow, s.brush->yHigh}}};
+  return {{"vortex_track", s.selectedTrack}, {"brush", brush}};
+}
+
+void readSelection(const nlohmann::json& j, const std::string& source, ReviewSession& s) {
+  if (!j.is_object() || !j.contains("vortex_track") || !j.at("vortex_track").is_number_integer() ||
+      j.at("vortex_track").get<long long>() < 0 || j.at("vortex_track").get<long long>() > 1000000)
+    fail(source, "selection.vortex_track", "must be a track number (0: none)");
+  s.selectedTrack = j.at("vortex_track").get<int>();
+  if (!j.contains("brush") || j.at("brush").is_null()) return;
+  const auto& b = j.at("brush");
+  try {
+    BrushedBox box;
+    box.frame = b.at("frame").get<std::size_t>();
+    box.x = parseAttributeName(b.at("x_attribute").get<std::string>());
+    box.y = parseAttributeName(b.at("y_attribute").get<std::string>());
+    const auto xr = b.at("x_range").get<std::array<double, 2>>();
+    const auto yr = b.at("y_range").get<std::array<double, 2>>();
+    box.xLow = xr[0];
+    box.xHigh = xr[1];
+    box.yLow = yr[0];
+    box.yHigh = yr[1];
+    s.brush = box;
+  } catch (const nlohmann::json::exception&) {
+    fail(source, "selection.brush",
+         "needs frame, x_attribute, y_attribute, x_range and y_range (two numbers each)");
+  } catch (const InputError& e) {
+    fail(source, "selection.brush", e.what());
+  }
+}
+
 }  // namespace
 
 nlohmann::json toJson(const ReviewSession& s) {
@@ -40,6 +78,7 @@ nlohmann::json toJson(const ReviewSession& s) {
           {"slice_quantity", s.sliceQuantity},
           {"measurement_plane",
            s.measurementPlane ? toJson(*s.measurementPlane) : nlohmann::json(nullptr)},
+          {"selection", selectionJson(s)},
           {"camera",
            {{"target_lps_mm", s.cameraTargetLps},
             {"eye_direction_lps", s.cameraEyeDirection},
@@ -72,6 +111,7 @@ ReviewSession sessionFromJson(const nlohmann::json& j, const std::string& source
   s.cursorLps = Eigen::Vector3d(c[0], c[1], c[2]);
   if (!j.at("slice_quantity").is_string()) fail(source, "slice_quantity", "must be text");
   s.sliceQuantity = j.at("slice_quantity").get<std::string>();
+  if (j.contains("selection")) readSelection(j.at("selection"), source, s);
   if (j.contains("measurement_plane") && !j.at("measurement_plane").is_null()) {
     try {
       s.measurementPlane = planeFromJson(j.at("measurement_plane"), 0);

@@ -24,6 +24,8 @@ TEST(ReviewSession, EveryFieldSurvivesTheFile) {
   s.cameraDistanceMm = 412.5;
   s.windowLayout = "AAAA/wAAAAD9";
   s.measurementPlane = MeasurementPlaneParameters{"plane1", {3, -20, 41}, {0, 0.6, 0.8}, 12.5};
+  s.selectedTrack = 3;
+  s.brush = BrushedBox{4, VoxelAttribute::Lambda2, VoxelAttribute::Speed, -1e4, -100, 20, 80};
   writeSession(s, dir / "s.json");
   const ReviewSession back = readSession(dir / "s.json");
   EXPECT_EQ(toJson(back), toJson(s));
@@ -34,6 +36,10 @@ TEST(ReviewSession, EveryFieldSurvivesTheFile) {
   ASSERT_TRUE(back.measurementPlane.has_value());
   EXPECT_EQ(back.measurementPlane->centreLpsMm, Eigen::Vector3d(3, -20, 41));
   EXPECT_EQ(back.measurementPlane->radiusMm, 12.5);
+  EXPECT_EQ(back.selectedTrack, 3);
+  ASSERT_TRUE(back.brush.has_value());
+  EXPECT_EQ(back.brush->y, VoxelAttribute::Speed);
+  EXPECT_EQ(back.brush->xHigh, -100);
 }
 
 TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
@@ -67,8 +73,15 @@ TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
   EXPECT_NE(errorOf(j).find("'measurement_plane'"), std::string::npos);
   EXPECT_NE(errorOf(j).find("radius_mm"), std::string::npos);
   j = good;
-  j.erase("measurement_plane");  // sessions written before planes were saved
+  j.erase("measurement_plane");  // sessions written before planes and selections were saved
+  j.erase("selection");
   EXPECT_EQ(errorOf(j), "");
+  j = good;
+  j["selection"]["brush"] = {{"frame", 1}, {"x_attribute", "nonsense"}};
+  EXPECT_NE(errorOf(j).find("selection.brush"), std::string::npos);
+  j = good;
+  j["selection"]["vortex_track"] = -2;
+  EXPECT_NE(errorOf(j).find("selection.vortex_track"), std::string::npos);
   j = good;
   j["extra"] = 1;
   EXPECT_NE(errorOf(j).find("'extra'"), std::string::npos);

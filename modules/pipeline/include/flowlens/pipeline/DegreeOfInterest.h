@@ -20,7 +20,16 @@ struct DegreeOfInterest {
 
 // Per-voxel attributes a scatterplot can show, in the vessel.
 enum class VoxelAttribute { Lambda2, ResidualVorticity, Speed, VorticityMagnitude, Pcmra };
-std::string attributeName(VoxelAttribute attribute);  // with its unit, e.g. "|v| (cm/s)"
+std::string attributeName(VoxelAttribute attribute);         // with its unit, e.g. "|v| (cm/s)"
+VoxelAttribute parseAttributeName(const std::string& name);  // throws InputError
+
+// How a set was brushed, so that it can be brushed again (a session): the frame, the two
+// attributes and the box, in their units.
+struct BrushedBox {
+  std::size_t frame = 0;
+  VoxelAttribute x = VoxelAttribute::Lambda2, y = VoxelAttribute::Speed;
+  double xLow = 0.0, xHigh = 0.0, yLow = 0.0, yHigh = 0.0;
+};
 
 // The vessel's voxels, ascending.
 std::vector<std::uint32_t> vesselVoxels(const SegmentationResult& segmentation);

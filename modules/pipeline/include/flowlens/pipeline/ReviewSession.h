@@ -1,8 +1,8 @@
 #pragma once
 // The state of a review in the workstation, saved and restored as a versioned JSON file: the
 // case, its parameters, the time, the cursor, what the slices show, the measurement plane, the
-// 3D camera and the window's layout. Written atomically; reading refuses what it does not know,
-// naming the key.
+// selection, the 3D camera and the window's layout. Written atomically; reading refuses what it
+// does not know, naming the key.
 
 #include <Eigen/Dense>
 #include <array>
@@ -12,6 +12,7 @@
 #include <string>
 
 #include "flowlens/pipeline/CaseParameters.h"
+#include "flowlens/pipeline/DegreeOfInterest.h"
 
 namespace flowlens::pipeline {
 
@@ -24,6 +25,10 @@ struct ReviewSession {
   std::string sliceQuantity = "magnitude";              // the slice views' quantity
   // The plane drawn in a slice view for the plane flow curve (absent from older sessions).
   std::optional<MeasurementPlaneParameters> measurementPlane;
+  // The selection (absent from older sessions): the vortex track picked in 3D (0: none), or the
+  // box brushed in the scatterplot, brushed again on the results when they are in.
+  int selectedTrack = 0;
+  std::optional<BrushedBox> brush;
   // The 3D camera: target (LPS mm), unit direction to the eye, up, distance (mm).
   std::array<double, 3> cameraTargetLps{0, 0, 0}, cameraEyeDirection{0, -1, 0}, cameraUp{0, 0, 1};
   double cameraDistanceMm = 300.0;

@@ -1,7 +1,7 @@
 #pragma once
 // The colours FlowLens draws a case in, the same in every view and in the CLI's images: the
 // vessel a pale blue, each vortex track its own warm, saturated colour, apart from the vessel,
-// and what the user selected (a picked vortex, brushed voxels) magenta.
+// what the user selected (a picked vortex, brushed voxels) magenta, the cursor green.
 
 #include <array>
 #include <glm/vec3.hpp>
@@ -11,6 +11,7 @@ namespace flowlens::render {
 inline constexpr glm::vec3 kVesselColour{0.62f, 0.72f, 0.86f};
 
 inline constexpr glm::vec3 kSelectionColour{0.86f, 0.0f, 0.63f};
+inline constexpr glm::vec3 kCursorColour{0.0f, 1.0f, 0.47f};  // the cursor, in every view
 
 inline constexpr std::array<glm::vec3, 6> kTrackColours = {
     glm::vec3{0.90f, 0.30f, 0.15f}, glm::vec3{0.95f, 0.65f, 0.10f}, glm::vec3{0.75f, 0.15f, 0.45f},
