@@ -320,7 +320,8 @@ void MainWindow::openCase(const QString& input) {
   }
   controller_.open(input);
   cursorPlaced_ = false;
-  plane_.reset();  // planes are of a case
+  plane_.reset();  // planes and selections are of a case
+  pendingSelection_.reset();
   warningLabel_->clear();
   showCaseIdentity();
   statusBar()->showMessage("opened " + (anonymised_ ? QString("the case") : input) +
