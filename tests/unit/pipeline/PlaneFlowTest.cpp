@@ -51,7 +51,11 @@ TEST(PlaneFlow, TheFlowThroughADiskOfUniformFlowIsVTimesItsArea) {
   const PatientSlice coronal = slicePlane(s.geometry, SliceOrientation::Coronal, {0, 0, 0});
   const auto drawn = planeAcrossLine(coronal, {-8, 0, 0}, {8, 0, 0});
   const auto plane = alongNetFlow(drawn, s, vessel, 400.0);
-  EXPECT_NEAR(plane.normalLps.z(), -1.0, 1e-12);  // turned to where the blood goes
+  EXPECT_NEAR(plane.normalLps.z(), -1.0, 1e-12);  // along where the blood goes
+  // Drawn the other way, the line's plane faces up, against the flow, and is turned round.
+  const auto against = planeAcrossLine(coronal, {8, 0, 0}, {-8, 0, 0});
+  ASSERT_NEAR(against.normalLps.z(), 1.0, 1e-12);
+  EXPECT_NEAR(alongNetFlow(against, s, vessel, 400.0).normalLps.z(), -1.0, 1e-12);
   const auto flow = planeFlow(s, vessel, plane, 400.0);
   const double expectedMlS = 50.0 * kPi * 8.0 * 8.0 * 0.01;  // 1 cm/s over 1 mm^2 = 0.01 ml/s
   ASSERT_EQ(flow.flowRateMlS.size(), 4u);
