@@ -127,7 +127,8 @@ int runRender(const std::vector<std::string>& argv) {
   const auto azimuth = static_cast<float>(args.number("azimuth", 0.0, -360, 360));
   const auto elevation = static_cast<float>(args.number("elevation", 0.0, -90, 90));
   const auto zoom = static_cast<float>(args.number("zoom", 1.0, 0.01, 100));
-  const auto opacity = static_cast<float>(args.number("opacity", 0.4, 0, 1));
+  const auto opacity =
+      static_cast<float>(args.number("opacity", render::kDefaultBlendedOpacity, 0, 1));
   args.integer("frame", 0, 0, 100000);  // checked before any work; used by loadScene
   const render::TransparencyParameters transparency = transparencyFromArgs(args);
   std::vector<ProtectedPath> inputs;

@@ -12,12 +12,6 @@
 #include "flowlens/render/Shapes.h"
 
 namespace flowlens::workstation {
-namespace {
-
-// Plain blending's opacity, as `flowlens-cli render --style blended` has it by default.
-constexpr float kBlendedOpacity = 0.4f;
-
-}  // namespace
 
 View3D::View3D(QWidget* parent) : QOpenGLWidget(parent) {
   setObjectName("3d");
@@ -142,9 +136,9 @@ void View3D::paintGL() {
   QImage image;
   if (still && !render::isOpaque(style_) && !scene_.meshes.empty()) {
     try {
-      const auto r =
-          render::renderInStyle(*renderer_, scene_, camera_, w, h, style_,
-                                render::TransparencyParameters{}, kBlendedOpacity, background);
+      const auto r = render::renderInStyle(*renderer_, scene_, camera_, w, h, style_,
+                                           render::TransparencyParameters{},
+                                           render::kDefaultBlendedOpacity, background);
       image = QImage(r.pixels.data(), r.width, r.height, QImage::Format_RGBA8888).copy();
       image.setDevicePixelRatio(ratio);
     } catch (const render::RenderError&) {

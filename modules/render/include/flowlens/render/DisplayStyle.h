@@ -13,6 +13,9 @@ namespace flowlens::render {
 
 enum class DisplayStyle { Phong, Gooch, Blended, Constant, Angle, NormalVariation, Smart };
 
+// Plain blending's opacity unless the user gives another (`render --opacity`).
+inline constexpr float kDefaultBlendedOpacity = 0.4f;
+
 std::vector<DisplayStyle> displayStyles();  // in the order above
 // "phong", "gooch", "blended", then the transparency styles' names; and back (RenderError
 // naming the known ones).
