@@ -79,7 +79,8 @@ int main(int argc, char** argv) {
   View3D* view = &standalone;
   view->resize(1024, 768);
   view->show();
-  view->setResults(window.controller().segmentation(), window.controller().analysis());
+  view->setResults(window.controller().correction(), window.controller().segmentation(),
+                   window.controller().analysis());
   view->setFrame(window.frame());
   QApplication::processEvents();
   auto frameMs = [&](flowlens::render::DisplayStyle style) {

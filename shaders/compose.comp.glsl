@@ -3,19 +3,15 @@
 // after the profile (Eq. 22 or 23) is applied to beta and gamma; the remaining transmittance is
 // multiplied by (1 - a_i), not by (1 - alpha_i) as printed, so that a halo (gamma = 1) lets the
 // layers behind show. Fragment colour: the mesh colour lit by a headlight.
-#include "fragment_layout.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 uniform int imageWidth;
 uniform int imageHeight;
 uniform int profile;  // 0 none, 1 Eq. 22, 2 Eq. 23
 uniform float profileP;
 uniform vec3 background;
-layout(std430, binding = 3) readonly buffer Sorted { Fragment sorted[]; };
-layout(std430, binding = 4) readonly buffer PixelFirst { uint pixelFirst[]; };
-layout(std430, binding = 5) readonly buffer PixelCount { uint pixelCount[]; };
-layout(std430, binding = 7) readonly buffer Fields { vec4 fields[]; };
-layout(std430, binding = 10) readonly buffer MeshColours { vec4 meshColours[]; };
-layout(std430, binding = 11) writeonly buffer Colours { vec4 colours[]; };
+#include "buffers_layers.glsl"
+#include "buffers_transparency.glsl"
+#include "buffers_image.glsl"
 
 float shapeProfile(float u) {
   if (profile == 1) return (exp(-profileP * (1.0 - u) * (1.0 - u)) - exp(-profileP)) / (1.0 - exp(-profileP));

@@ -2,15 +2,11 @@
 // Neighbour search (thesis Algorithm 2): for every fragment and each of the four adjacent pixels,
 // the best candidate there, kept only if the fragment is also that candidate's best (ties
 // broken by buffer index, so the result is symmetric and deterministic).
-#include "fragment_layout.glsl"
-#include "continuity.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 uniform int imageWidth;
 uniform int imageHeight;
-layout(std430, binding = 3) readonly buffer Sorted { Fragment sorted[]; };
-layout(std430, binding = 4) readonly buffer PixelFirst { uint pixelFirst[]; };
-layout(std430, binding = 5) readonly buffer PixelCount { uint pixelCount[]; };
-layout(std430, binding = 6) writeonly buffer Neighbours { uvec4 neighbours[]; };
+#include "buffers_layers.glsl"
+#include "continuity.glsl"
 
 const ivec2 DIRECTIONS[4] = ivec2[4](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1));
 

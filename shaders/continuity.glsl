@@ -1,5 +1,5 @@
 // The continuity measure of thesis Eq. 12-15 between fragments of adjacent pixels (included by
-// text after fragment_layout.glsl). offset = pixel of j minus pixel of i (column, row).
+// text after buffers_layers.glsl). offset = pixel of j minus pixel of i (column, row).
 // Differences from the printed equations: eps_z takes the absolute value (it is a distance), and
 // the measure is symmetrised, (eps(i, j) + eps(j, i)) / 2, so that "mutual best" links are
 // symmetric by construction. w_uv = 0: the surfaces carry no texture coordinates.

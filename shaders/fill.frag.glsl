@@ -2,7 +2,6 @@
 // Illustration buffer, fill (thesis Algorithm 1): every fragment of every surface is appended to
 // its pixel's linked list. The counter keeps counting past the capacity, so the caller sees how
 // much room a repeat of the frame needs.
-#include "fragment_layout.glsl"
 in vec3 viewPosition;
 in vec3 viewNormal;
 flat in uint component;
@@ -10,9 +9,7 @@ uniform uint meshId;
 uniform int imageWidth;
 uniform int imageHeight;
 uniform uint capacity;
-layout(std430, binding = 0) buffer Counters { uint fragmentCount; uint sortedCount; uint deepest; };
-layout(std430, binding = 1) buffer Heads { uint heads[]; };
-layout(std430, binding = 2) buffer Fragments { Fragment fragments[]; };
+#include "buffers_fill.glsl"
 
 void main() {
   // Derivatives first: every invocation of the quad must reach them.

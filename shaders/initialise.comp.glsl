@@ -3,7 +3,6 @@
 // the style (Eq. 16 or 17 for smart transparency), beta = gamma = 0, then the boundary
 // conditions from the neighbour links and layer indices. flags: bit 0, 1, 2 set while alpha,
 // beta, gamma are free (b = 1); a cleared bit fixes the value during the solve.
-#include "fragment_layout.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 uniform int imageWidth;
 uniform int imageHeight;
@@ -11,12 +10,8 @@ uniform int style;      // 0 constant alpha, 1 angle based, 2 normal variation, 
 uniform int alphaInit;  // smart: 0 Eq. 16 (constant s), 1 Eq. 17 (layer adaptive)
 uniform float s;
 uniform float normalVariationGain;
-layout(std430, binding = 3) readonly buffer Sorted { Fragment sorted[]; };
-layout(std430, binding = 4) readonly buffer PixelFirst { uint pixelFirst[]; };
-layout(std430, binding = 5) readonly buffer PixelCount { uint pixelCount[]; };
-layout(std430, binding = 6) readonly buffer Neighbours { uvec4 neighbours[]; };
-layout(std430, binding = 7) writeonly buffer Fields { vec4 fields[]; };
-layout(std430, binding = 9) writeonly buffer Flags { uint flags[]; };
+#include "buffers_layers.glsl"
+#include "buffers_transparency.glsl"
 
 const ivec2 DIRECTIONS[4] = ivec2[4](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1));
 

@@ -2,28 +2,25 @@
 // One iteration of the transparency diffusion (thesis 8.2.4), per fragment: alpha by Eq. 20
 // with the Laplacian taken as the mean over the linked neighbours minus the value (stable for
 // lambda_alpha <= 1), beta and gamma by the max-propagation of Eq. 21. Fixed values stay.
-#include "fragment_layout.glsl"
 layout(local_size_x = 64) in;
 uniform uint fragmentTotal;
 uniform float lambdaAlpha;
 uniform float lambdaBeta;
 uniform float lambdaGamma;
-layout(std430, binding = 6) readonly buffer Neighbours { uvec4 neighbours[]; };
-layout(std430, binding = 7) readonly buffer FieldsIn { vec4 fieldsIn[]; };
-layout(std430, binding = 8) writeonly buffer FieldsOut { vec4 fieldsOut[]; };
-layout(std430, binding = 9) readonly buffer Flags { uint flags[]; };
+#include "buffers_layers.glsl"
+#include "buffers_transparency.glsl"
 
 void main() {
   uint a = gl_GlobalInvocationID.x;
   if (a >= fragmentTotal) return;
-  vec4 f = fieldsIn[a];
+  vec4 f = fields[a];
   uvec4 nb = neighbours[a];
   uint free = flags[a];
   float sumAlpha = 0.0, maxBeta = 0.0, maxGamma = 0.0;
   int m = 0;
   for (int d = 0; d < 4; ++d) {
     if (nb[d] == END) continue;
-    vec4 g = fieldsIn[nb[d]];
+    vec4 g = fields[nb[d]];
     sumAlpha += g.x - f.x;
     maxBeta = max(maxBeta, g.y);
     maxGamma = max(maxGamma, g.z);
@@ -35,5 +32,5 @@ void main() {
     if ((free & 2u) != 0u) out_.y = max(f.y, maxBeta - lambdaBeta);
     if ((free & 4u) != 0u) out_.z = max(f.z, maxGamma - lambdaGamma);
   }
-  fieldsOut[a] = out_;
+  fieldsNext[a] = out_;
 }

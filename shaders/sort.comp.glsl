@@ -2,17 +2,12 @@
 // Illustration buffer, sort and compaction: each pixel's list is sorted front to back (depth,
 // then mesh and triangle, so equal depths come out the same every run) and copied into one
 // contiguous range of the sorted buffer: pixelFirst / pixelCount address it.
-#include "fragment_layout.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 const int MAX_LAYERS = 128;
 uniform int imageWidth;
 uniform int imageHeight;
-layout(std430, binding = 0) buffer Counters { uint fragmentCount; uint sortedCount; uint deepest; };
-layout(std430, binding = 1) buffer Heads { uint heads[]; };
-layout(std430, binding = 2) buffer Fragments { Fragment fragments[]; };
-layout(std430, binding = 3) buffer Sorted { Fragment sorted[]; };
-layout(std430, binding = 4) buffer PixelFirst { uint pixelFirst[]; };
-layout(std430, binding = 5) buffer PixelCount { uint pixelCount[]; };
+#include "buffers_fill.glsl"
+#include "buffers_layers.glsl"
 
 bool before(uint a, uint b) {
   float da = fragments[a].normalDepth.w, db = fragments[b].normalDepth.w;

@@ -34,7 +34,7 @@ flowlens_add_gtest(analysis_tests
   SOURCES unit/analysis/VortexCriteriaTest.cpp unit/analysis/PodTest.cpp
           unit/analysis/FlowQuantificationTest.cpp unit/analysis/VortexRegionsTest.cpp
           unit/analysis/PodVersusGaussianTest.cpp unit/analysis/VortexCoreLinesTest.cpp
-          unit/analysis/CriterionNoiseTest.cpp
+          unit/analysis/CriterionNoiseTest.cpp unit/analysis/SurfaceFlowTest.cpp
   DEPS FlowLens::analysis flowlens_test_support)
 flowlens_add_gtest(segment_tests
   SOURCES unit/segment/SegmentationTest.cpp unit/segment/IsosurfaceTest.cpp
@@ -73,7 +73,8 @@ flowlens_add_gtest(pipeline_tests
   DEPS FlowLens::pipeline flowlens_test_support)
 add_dependencies(pipeline_tests flowlens-cli)  # CaseTest writes its phantom with the CLI
 flowlens_add_gtest(render_tests
-  SOURCES render/RendererTest.cpp render/TransparencyTest.cpp render/RenderTestSupport.cpp
+  SOURCES render/RendererTest.cpp render/TransparencyTest.cpp render/RenderTestSupport.cpp render/FillReferenceTest.cpp
+          render/LicTest.cpp
   DEPS FlowLens::render)
 flowlens_add_gtest(render_regression_tests
   SOURCES render/RenderRegressionTest.cpp render/ImageComparison.cpp render/RenderTestSupport.cpp

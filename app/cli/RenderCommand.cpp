@@ -1,15 +1,18 @@
 // flowlens-cli render: a processed case (vessel surface and the vortex surfaces of one frame, of
 // the case's primary criterion unless --criterion says) or any .vtp surfaces to a PNG, headless,
-// in one of the transparency styles.
+// in one of the renderer's styles; the flow texture (lic) also reads the case's velocity.
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
 #include "CliArgs.h"
 #include "Commands.h"
+#include "flowlens/analysis/SurfaceFlow.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/OutputSafety.h"
 #include "flowlens/io/PngFile.h"
+#include "flowlens/io/StudyExport.h"
 #include "flowlens/io/VtpFile.h"
 #include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/render/DisplayStyle.h"
@@ -26,12 +29,21 @@ std::string criterionToShow(const CliArgs& args, const pipeline::ProcessedCase& 
   return args.has("criterion") ? args.text("criterion", "") : c.primaryCriterion();
 }
 
-render::Scene loadScene(const CliArgs& args, std::string& described) {
+// The scene, and for the flow texture the case and frame its surfaces come from.
+struct LoadedScene {
   render::Scene scene;
+  std::vector<fs::path> cases;
+  std::size_t frame = 0;
+};
+
+LoadedScene loadScene(const CliArgs& args, std::string& described) {
+  LoadedScene loaded;
+  render::Scene& scene = loaded.scene;
   for (const auto& input : args.positional()) {
     const fs::path path(input);
     if (pipeline::ProcessedCase::isCase(path)) {
       const pipeline::ProcessedCase processed(path);
+      loaded.cases.push_back(path);
       scene.meshes.push_back({"vessel", processed.vesselSurface(), render::kVesselColour});
       const std::string criterion = criterionToShow(args, processed);
       if (args.has("no-vortices")) continue;
@@ -44,6 +56,7 @@ render::Scene loadScene(const CliArgs& args, std::string& described) {
       const std::size_t frame = args.has("frame")
                                     ? static_cast<std::size_t>(args.integer("frame", 0, 0, 100000))
                                     : processed.frameOfLargestVortex(criterion);
+      loaded.frame = frame;
       pipeline::ProcessedCase::FrameSurfaces surfaces;
       try {
         surfaces = processed.vortexSurfaces(criterion, frame);
@@ -73,7 +86,53 @@ render::Scene loadScene(const CliArgs& args, std::string& described) {
     if (m.mesh.normals.size() != m.mesh.pointsLps.size())
       throw InputError("surface '" + m.name + "' has no per-point normals");
   }
-  return scene;
+  if (args.has("frame") && loaded.cases.empty()) loaded.frame = args.integer("frame", 0, 0, 100000);
+  return loaded;
+}
+
+// The flow texture's parameters, checked before any work.
+render::LicParameters licFromArgs(const CliArgs& args) {
+  render::LicParameters p;
+  p.spotSizePixels = static_cast<float>(args.number("spot-size", p.spotSizePixels, 1, 64));
+  p.iterations = args.integer("lic-iterations", p.iterations, 0, 100000);
+  p.contrast = static_cast<float>(args.number("contrast", p.contrast, 0.1, 20));
+  p.silhouetteStrength = static_cast<float>(args.number("silhouette", p.silhouetteStrength, 0, 2));
+  const std::string colour = args.text("lic-colour", "speed");
+  if (colour != "speed" && colour != "mesh") throw UsageError("--lic-colour must be speed or mesh");
+  p.colouring = colour == "speed" ? render::LicColouring::Scalar : render::LicColouring::Mesh;
+  return p;
+}
+
+// Each surface's velocity for the flow texture (the vessel's a wall inset inside the lumen) at
+// the scene's frame, and its speed as the colour scalar; the colour range from --speed-range,
+// else 0 to the 99th percentile of the speeds.
+void addSurfaceVelocity(const CliArgs& args, LoadedScene& loaded, render::LicParameters& lic) {
+  if (loaded.cases.size() != 1)
+    throw UsageError("--style lic needs one processed case (its corrected velocity)");
+  const FlowSeries series = io::importExportedStudy(loaded.cases.front());
+  if (loaded.frame >= series.frameCount())
+    throw UsageError("--frame: the case has " + std::to_string(series.frameCount()) + " frames");
+  const double inset = args.number("wall-inset", series.geometry.spacingMm.minCoeff(), 0, 50);
+  std::vector<float> speeds;
+  for (auto& m : loaded.scene.meshes) {
+    const auto velocity = analysis::surfaceVelocity(series, m.mesh, double(loaded.frame),
+                                                    m.name == "vessel" ? inset : 0.0);
+    m.vectorsLps.clear();
+    for (const auto& v : velocity) m.vectorsLps.emplace_back(v[0], v[1], v[2]);
+    m.scalars = analysis::magnitudes(velocity);
+    speeds.insert(speeds.end(), m.scalars.begin(), m.scalars.end());
+  }
+  if (args.has("speed-range")) {
+    const auto range = args.numbers("speed-range", 2, 0, 10000);
+    if (!(range[1] > range[0])) throw UsageError("--speed-range: LOW must be below HIGH");
+    lic.scalarLow = static_cast<float>(range[0]);
+    lic.scalarHigh = static_cast<float>(range[1]);
+  } else if (!speeds.empty()) {
+    auto at = speeds.begin() + static_cast<std::ptrdiff_t>(0.99 * double(speeds.size() - 1));
+    std::nth_element(speeds.begin(), at, speeds.end());
+    lic.scalarLow = 0.0f;
+    lic.scalarHigh = std::max(*at, 1e-3f);
+  }
 }
 
 // A bound on the smoothing iterations of Algorithm 3: far beyond where the result stops changing
@@ -130,7 +189,10 @@ int runRender(const std::vector<std::string>& argv) {
   const auto opacity =
       static_cast<float>(args.number("opacity", render::kDefaultBlendedOpacity, 0, 1));
   args.integer("frame", 0, 0, 100000);  // checked before any work; used by loadScene
-  const render::TransparencyParameters transparency = transparencyFromArgs(args);
+  render::StyleParameters parameters;
+  parameters.transparency = transparencyFromArgs(args);
+  parameters.blendedOpacity = opacity;
+  parameters.lic = licFromArgs(args);
   std::vector<ProtectedPath> inputs;
   for (const auto& p : args.positional()) inputs.push_back({p, "input"});
   checkResultFile(args.text("out", ""), inputs, io::kPngSignature);
@@ -143,7 +205,9 @@ int runRender(const std::vector<std::string>& argv) {
     throw UsageError(e.what());
   }
   std::string described;
-  const render::Scene scene = loadScene(args, described);
+  LoadedScene loaded = loadScene(args, described);
+  if (style == render::DisplayStyle::Lic) addSurfaceVelocity(args, loaded, parameters.lic);
+  const render::Scene& scene = loaded.scene;
   const auto [low, high] = scene.bounds();
   render::Camera camera = render::Camera::fit(view, low, high);
   camera.orbit(azimuth, elevation);
@@ -151,8 +215,11 @@ int runRender(const std::vector<std::string>& argv) {
 
   auto context = render::createHeadlessContext(kind);
   render::Renderer renderer(*context);
+  // The flow texture's gaps show the background: black gives its streaks the most contrast.
+  const glm::vec3 background =
+      style == render::DisplayStyle::Lic ? glm::vec3(0.0f) : glm::vec3(1.0f);
   const render::RgbaImage image =
-      render::renderInStyle(renderer, scene, camera, width, height, style, transparency, opacity);
+      render::renderInStyle(renderer, scene, camera, width, height, style, parameters, background);
   io::writePng(args.text("out", ""), {image.width, image.height, image.pixels});
   if (!args.has("quiet")) {
     std::cout << "rendered " << described << "(" << scene.meshes.size() << " surfaces) with "

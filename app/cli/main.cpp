@@ -49,16 +49,22 @@ commands:
   parameters [--quiet]
       lists every process parameter: its key in parameters.json, type, unit, default, valid
       values, the stage it reruns from and its option (docs/parameters.md)
-  render INPUT... --out FILE.png [--style smart|constant|angle|normal-variation|blended|phong|gooch]
+  render INPUT... --out FILE.png
+          [--style smart|constant|angle|normal-variation|blended|phong|gooch|lic]
           [--view anterior|posterior|left|right|superior|inferior] [--azimuth 0] [--elevation 0]
           (degrees) [--zoom 1] [--size 800x600] [--frame N]
           [--criterion residual_vorticity|lambda2] [--no-vortices] [--context egl|osmesa]
           [--s 0.5] [--iterations 20] [--lambda-alpha 1] [--lambda-beta 0.05] [--lambda-gamma 0.1]
           [--profile none|exponential|power] [--p 1] [--alpha-init adaptive|constant]
-          [--opacity 0.4 (blended)] [--quiet]
+          [--opacity 0.4 (blended)]
+          [--spot-size 4 (pixels)] [--lic-iterations 200] [--contrast 3] [--silhouette 1]
+          [--lic-colour speed|mesh] [--speed-range LOW,HIGH (cm/s)] [--wall-inset MM (lic)]
+          [--quiet]
       INPUT is a processed case (its vessel surface and the vortex surfaces of frame N, default
       the frame with the largest vortex volume, of the case's primary criterion, lambda2
-      confirmed by residual vorticity, unless --criterion says) or .vtp files; writes a PNG
+      confirmed by residual vorticity, unless --criterion says) or .vtp files; writes a PNG.
+      lic (one processed case) textures each surface along the corrected velocity of that
+      frame, the vessel's sampled --wall-inset inside the lumen (default one voxel)
 )";
 
 std::string usage() {

@@ -374,7 +374,7 @@ void MainWindow::showResults() {
     v->setResults(correction, segmentation, analysis);
   }
   view3d_->setCursorLps(cursor_);
-  view3d_->setResults(segmentation, analysis);
+  view3d_->setResults(correction, segmentation, analysis);
   showCaseIdentity();
   curves_->setResults(correction, analysis);
   pod_->setResults(analysis);

@@ -4,9 +4,11 @@
 #include <QOpenGLContext>
 #include <QPainter>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QWheelEvent>
 #include <algorithm>
 
+#include "flowlens/analysis/SurfaceFlow.h"
 #include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/render/Palette.h"
 #include "flowlens/render/Shapes.h"
@@ -32,9 +34,11 @@ View3D::~View3D() {
   doneCurrent();
 }
 
-void View3D::setResults(std::shared_ptr<const pipeline::SegmentationResult> segmentation,
+void View3D::setResults(std::shared_ptr<const pipeline::CorrectionResult> correction,
+                        std::shared_ptr<const pipeline::SegmentationResult> segmentation,
                         std::shared_ptr<const pipeline::AnalysisResult> analysis) {
   const bool first = !segmentation_ && segmentation;
+  correction_ = std::move(correction);
   segmentation_ = std::move(segmentation);
   analysis_ = std::move(analysis);
   rebuildScene(first);
@@ -98,12 +102,64 @@ void View3D::rebuildScene(bool refit) {
     scene_.meshes.push_back(
         {"cursor", render::sphere(cursor_->cast<float>(), radius, 16, 8), render::kCursorColour});
   }
+  if (style_ == render::DisplayStyle::Lic) addSurfaceVelocity();
   if (refit && !cameraGiven_ && !scene_.meshes.empty()) {
     const auto [low, high] = scene_.bounds();
     // From the left: an aorta shows its arch, which from the front hides behind itself.
     camera_ = render::Camera::fit(render::ViewPreset::Left, low, high);
   }
   update();
+}
+
+void View3D::addSurfaceVelocity() {
+  if (!correction_ || !correction_->series) return;
+  const FlowSeries& series = *correction_->series;
+  if (static_cast<std::size_t>(frame_) >= series.frameCount()) return;
+  // The vessel's velocity one voxel inside the lumen, as `render --style lic` samples it.
+  const double inset = series.geometry.spacingMm.minCoeff();
+  std::vector<float> speeds;
+  for (auto& m : scene_.meshes) {
+    const auto v =
+        analysis::surfaceVelocity(series, m.mesh, frame_, m.name == "vessel" ? inset : 0.0);
+    for (const auto& x : v) m.vectorsLps.emplace_back(x[0], x[1], x[2]);
+    m.scalars = analysis::magnitudes(v);
+    speeds.insert(speeds.end(), m.scalars.begin(), m.scalars.end());
+  }
+  if (speeds.empty()) return;
+  auto at = speeds.begin() + static_cast<std::ptrdiff_t>(0.99 * double(speeds.size() - 1));
+  std::nth_element(speeds.begin(), at, speeds.end());
+  licSpeedHigh_ = std::max(*at, 1e-3f);
+}
+
+QImage View3D::renderNonOpaque(int width, int height, const glm::vec3& background) {
+  render::StyleParameters p;
+  if (style_ == render::DisplayStyle::Lic) {
+    p.lic.colouring = render::LicColouring::Scalar;
+    p.lic.scalarHigh = licSpeedHigh_;
+    const auto frames = correction_ && correction_->series ? correction_->series->frameCount() : 1;
+    p.lic.noisePhase = static_cast<float>(frame_ % std::max<std::size_t>(frames, 1)) /
+                       static_cast<float>(std::max<std::size_t>(frames, 1));
+    p.lic.iterations = kLicStepIterations;
+    p.continueLic = true;
+  }
+  try {
+    QImage image;
+    if (style_ == render::DisplayStyle::Lic) {
+      const auto r =
+          renderer_->renderLic(scene_, camera_, width, height, p.lic, background, false, true);
+      licIterations_ = r.iterationsDone;
+      image = QImage(r.image.pixels.data(), width, height, QImage::Format_RGBA8888).copy();
+      if (!playing_ && licIterations_ < kLicStillIterations)
+        QTimer::singleShot(0, this, [this] { update(); });
+    } else {
+      const auto r =
+          render::renderInStyle(*renderer_, scene_, camera_, width, height, style_, p, background);
+      image = QImage(r.pixels.data(), r.width, r.height, QImage::Format_RGBA8888).copy();
+    }
+    return image;
+  } catch (const render::RenderError&) {
+    return {};  // too many layers for the buffer: opaque instead
+  }
 }
 
 void View3D::initializeGL() {
@@ -132,18 +188,12 @@ void View3D::paintGL() {
   const qreal ratio = devicePixelRatioF();
   const int w = static_cast<int>(width() * ratio), h = static_cast<int>(height() * ratio);
   const glm::vec3 background(0.08f, 0.09f, 0.11f);
-  const bool still = !dragging_ && !playing_ && !busy_;
+  const bool animating = playing_ && style_ == render::DisplayStyle::Lic;
+  const bool still = !dragging_ && !busy_ && (!playing_ || animating);
   QImage image;
   if (still && !render::isOpaque(style_) && !scene_.meshes.empty()) {
-    try {
-      const auto r = render::renderInStyle(*renderer_, scene_, camera_, w, h, style_,
-                                           render::TransparencyParameters{},
-                                           render::kDefaultBlendedOpacity, background);
-      image = QImage(r.pixels.data(), r.width, r.height, QImage::Format_RGBA8888).copy();
-      image.setDevicePixelRatio(ratio);
-    } catch (const render::RenderError&) {
-      image = QImage();  // too many layers for the buffer: opaque instead
-    }
+    image = renderNonOpaque(w, h, background);
+    image.setDevicePixelRatio(ratio);
     makeCurrent();  // the renderer bound its own framebuffer
   }
   if (image.isNull()) {
@@ -173,7 +223,7 @@ void View3D::setBusy(bool busy) {
 
 void View3D::setStyle(render::DisplayStyle style) {
   style_ = style;
-  update();
+  rebuildScene(false);  // the flow texture needs the surfaces' velocity
 }
 
 // The patient axes as the camera sees them, in the lower left corner.

@@ -28,7 +28,9 @@ class View3D : public QOpenGLWidget {
   // The context the renderer needs (OpenGL 4.5 core, depth): call before the QApplication.
   static void requestOpenGlFormat();
 
-  void setResults(std::shared_ptr<const pipeline::SegmentationResult> segmentation,
+  // The corrected velocity drives the flow texture (style lic).
+  void setResults(std::shared_ptr<const pipeline::CorrectionResult> correction,
+                  std::shared_ptr<const pipeline::SegmentationResult> segmentation,
                   std::shared_ptr<const pipeline::AnalysisResult> analysis);
   void setFrame(int frame);
   // Brushed voxels' surface in the current frame (empty: none), and the picked vortex track
@@ -46,8 +48,9 @@ class View3D : public QOpenGLWidget {
   int frame() const { return frame_; }
   // Any of the renderer's styles (render/DisplayStyle.h), to compare them on the case.
   void setStyle(render::DisplayStyle style);
-  // While time plays (cine), the view draws opaque too: smart transparency takes about half a
-  // second a frame on a 2-core CPU.
+  // While time plays (cine), the view draws opaque too (smart transparency takes about half a
+  // second a frame on a 2-core CPU), except the flow texture, which then animates: a few
+  // diffusion steps per frame carried over from the last.
   void setPlaying(bool playing);
   // While a run is on, too: on a 2-core CPU a still smart frame competing with the run blocked
   // the GUI thread for 19 s and tripled the run (bench/gui_responsiveness).
@@ -74,8 +77,15 @@ class View3D : public QOpenGLWidget {
 
  private:
   void rebuildScene(bool refit);
+  // The flow texture's vectors and speeds on every mesh, for the current frame.
+  void addSurfaceVelocity();
+  // The still frame in a style other than Phong and Gooch; null when it failed. The flow
+  // texture refines itself: each call carries on from the last, and asks for another paint
+  // until it has kLicStillIterations.
+  QImage renderNonOpaque(int width, int height, const glm::vec3& background);
   void drawTriad();
 
+  std::shared_ptr<const pipeline::CorrectionResult> correction_;
   std::shared_ptr<const pipeline::SegmentationResult> segmentation_;
   std::shared_ptr<const pipeline::AnalysisResult> analysis_;
   int frame_ = 0;
@@ -96,6 +106,11 @@ class View3D : public QOpenGLWidget {
   bool busy_ = false;
   render::DisplayStyle style_ = render::DisplayStyle::Smart;
   render::DisplayStyle drawn_ = render::DisplayStyle::Phong;
+  // The flow texture: diffusion steps per paint, and where a still view stops refining.
+  static constexpr int kLicStepIterations = 20;
+  static constexpr int kLicStillIterations = 300;
+  float licSpeedHigh_ = 1.0f;  // cm/s: the colour map's top, the 99th percentile of the speeds
+  int licIterations_ = 0;      // of the texture on screen
 };
 
 }  // namespace flowlens::workstation

@@ -2,5 +2,5 @@ flowlens_add_module(analysis
   SOURCES src/VelocityGradient.cpp src/VortexCriteria.cpp src/ResidualVorticity.cpp
           src/ProperOrthogonalDecomposition.cpp src/FlowQuantification.cpp
           src/SeparableFilter.cpp src/GaussianSmoothing.cpp src/FlowMetrics.cpp src/VortexRegions.cpp
-          src/VortexCoreLines.cpp src/EncodingCheck.cpp src/CriterionNoise.cpp
+          src/VortexCoreLines.cpp src/EncodingCheck.cpp src/CriterionNoise.cpp src/SurfaceFlow.cpp
   PUBLIC_DEPS core nlohmann_json::nlohmann_json)

@@ -4,7 +4,7 @@ find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 flowlens_add_module(render
   SOURCES src/GlContext.cpp src/GlFunctions.cpp src/ShaderProgram.cpp src/GpuScene.cpp
           src/Camera.cpp src/Renderer.cpp src/Shapes.cpp src/Scene.cpp src/Transparency.cpp src/IllustrationBuffer.cpp
-          src/TransparencyReference.cpp src/DisplayStyle.cpp
+          src/TransparencyReference.cpp src/DisplayStyle.cpp src/Lic.cpp src/LicTexture.cpp
   PUBLIC_DEPS core
   PRIVATE_DEPS OpenGL::EGL ${CMAKE_DL_LIBS})
 target_include_directories(flowlens_render PRIVATE ${OSMESA_INCLUDE_DIR})

@@ -10,22 +10,6 @@ namespace {
 
 constexpr double kMlSPerCmSMm2 = 0.01;  // (cm/s) * mm^2 = (cm/s) * 0.01 cm^2 = 0.01 cm^3/s
 
-// Trilinear interpolation of one volume at a continuous voxel index; 0 outside the grid.
-double interpolate(const VolumeGeometry& g, const FloatVolume& f, const Eigen::Vector3d& ijk) {
-  const int i0 = static_cast<int>(std::floor(ijk[0])), j0 = static_cast<int>(std::floor(ijk[1])),
-            k0 = static_cast<int>(std::floor(ijk[2]));
-  const double fx = ijk[0] - i0, fy = ijk[1] - j0, fz = ijk[2] - k0;
-  double sum = 0.0;
-  for (int c = 0; c < 8; ++c) {
-    const int i = i0 + (c & 1), j = j0 + ((c >> 1) & 1), k = k0 + ((c >> 2) & 1);
-    if (i < 0 || j < 0 || k < 0 || i >= g.size[0] || j >= g.size[1] || k >= g.size[2]) continue;
-    const double w =
-        ((c & 1) ? fx : 1 - fx) * (((c >> 1) & 1) ? fy : 1 - fy) * (((c >> 2) & 1) ? fz : 1 - fz);
-    sum += w * f[g.linearIndex(i, j, k)];
-  }
-  return sum;
-}
-
 }  // namespace
 
 FlowThroughPlane flowThroughPlane(const FlowSeries& s, const MeasurementPlane& plane,
@@ -65,7 +49,7 @@ FlowThroughPlane flowThroughPlane(const FlowSeries& s, const MeasurementPlane& p
     double flux = 0.0;
     for (const auto& ijk : points) {
       double vn = 0.0;
-      for (int c = 0; c < 3; ++c) vn += n[c] * interpolate(g, s.velocityCmS[f][c], ijk);
+      for (int c = 0; c < 3; ++c) vn += n[c] * sampleTrilinear(g, s.velocityCmS[f][c].data(), ijk);
       flux += vn * area;
     }
     out.flowRateMlS.push_back(flux * kMlSPerCmSMm2);

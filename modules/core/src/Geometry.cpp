@@ -1,5 +1,6 @@
 #include "flowlens/core/Geometry.h"
 
+#include <cmath>
 #include <numbers>
 
 namespace flowlens {
@@ -33,6 +34,21 @@ Eigen::Matrix3d rotationFromLpsAnglesDeg(double aboutL, double aboutP, double ab
   const Eigen::Matrix3d rp = Eigen::AngleAxisd(aboutP * toRad, Eigen::Vector3d::UnitY()).matrix();
   const Eigen::Matrix3d rs = Eigen::AngleAxisd(aboutS * toRad, Eigen::Vector3d::UnitZ()).matrix();
   return rs * rp * rl;
+}
+
+double sampleTrilinear(const VolumeGeometry& g, const float* f, const Eigen::Vector3d& ijk) {
+  const int i0 = static_cast<int>(std::floor(ijk[0])), j0 = static_cast<int>(std::floor(ijk[1])),
+            k0 = static_cast<int>(std::floor(ijk[2]));
+  const double fx = ijk[0] - i0, fy = ijk[1] - j0, fz = ijk[2] - k0;
+  double sum = 0.0;
+  for (int c = 0; c < 8; ++c) {
+    const int i = i0 + (c & 1), j = j0 + ((c >> 1) & 1), k = k0 + ((c >> 2) & 1);
+    if (i < 0 || j < 0 || k < 0 || i >= g.size[0] || j >= g.size[1] || k >= g.size[2]) continue;
+    const double w =
+        ((c & 1) ? fx : 1 - fx) * (((c >> 1) & 1) ? fy : 1 - fy) * (((c >> 2) & 1) ? fz : 1 - fz);
+    sum += w * f[g.linearIndex(i, j, k)];
+  }
+  return sum;
 }
 
 }  // namespace flowlens

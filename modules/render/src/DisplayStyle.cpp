@@ -21,7 +21,7 @@ TransparencyStyle transparencyOf(DisplayStyle style) {
 std::vector<DisplayStyle> displayStyles() {
   return {DisplayStyle::Phong,    DisplayStyle::Gooch, DisplayStyle::Blended,
           DisplayStyle::Constant, DisplayStyle::Angle, DisplayStyle::NormalVariation,
-          DisplayStyle::Smart};
+          DisplayStyle::Smart,    DisplayStyle::Lic};
 }
 
 std::string displayStyleName(DisplayStyle style) {
@@ -32,6 +32,8 @@ std::string displayStyleName(DisplayStyle style) {
       return "gooch";
     case DisplayStyle::Blended:
       return "blended";
+    case DisplayStyle::Lic:
+      return "lic";
     default:
       return transparencyStyleName(transparencyOf(style));
   }
@@ -50,16 +52,23 @@ bool isOpaque(DisplayStyle style) {
 }
 
 RgbaImage renderInStyle(Renderer& renderer, const Scene& scene, const Camera& camera, int width,
-                        int height, DisplayStyle style, TransparencyParameters transparency,
-                        float blendedOpacity, const glm::vec3& background) {
+                        int height, DisplayStyle style, const StyleParameters& parameters,
+                        const glm::vec3& background) {
   switch (style) {
     case DisplayStyle::Phong:
       return renderer.renderOpaque(scene, camera, width, height, OpaqueStyle::Phong, background);
     case DisplayStyle::Gooch:
       return renderer.renderOpaque(scene, camera, width, height, OpaqueStyle::Gooch, background);
     case DisplayStyle::Blended:
-      return renderer.renderAlphaBlended(scene, camera, width, height, blendedOpacity, background);
+      return renderer.renderAlphaBlended(scene, camera, width, height, parameters.blendedOpacity,
+                                         background);
+    case DisplayStyle::Lic:
+      return renderer
+          .renderLic(scene, camera, width, height, parameters.lic, background, false,
+                     parameters.continueLic)
+          .image;
     default:
+      TransparencyParameters transparency = parameters.transparency;
       transparency.style = transparencyOf(style);
       return renderer.renderTransparent(scene, camera, width, height, transparency, background)
           .image;

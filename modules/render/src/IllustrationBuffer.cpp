@@ -1,7 +1,9 @@
 #include "IllustrationBuffer.h"
 
 #include <algorithm>
-#include <chrono>
+
+#include "BufferBindings.h"
+#include "PassTimer.h"
 
 namespace flowlens::render::detail {
 namespace {
@@ -17,22 +19,6 @@ static_assert(sizeof(GpuFragment) == 48);
 
 constexpr std::uint32_t kEnd = 0xFFFFFFFFu;
 constexpr std::uint32_t kMaxLayers = 128;  // sort.comp.glsl's MAX_LAYERS
-
-class PassTimer {
- public:
-  PassTimer(const GlFunctions& gl, double& into) : gl_(gl), into_(into) {}
-  ~PassTimer() {
-    gl_.Finish();
-    into_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  const GlFunctions& gl_;
-  double& into_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
-
-GLuint groups(int n) { return static_cast<GLuint>((n + 7) / 8); }
 
 }  // namespace
 
@@ -54,13 +40,14 @@ IllustrationBuffer::IllustrationBuffer(const GlFunctions& gl, const Illustration
       height_(height),
       limitFragments_(storageLimitBytes / sizeof(GpuFragment)) {}
 
-void IllustrationBuffer::bindCommon() const {
-  gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counters_);
-  gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, heads_);
-  gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, unsorted_);
-  gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, sorted_);
-  gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, first_);
-  gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, count_);
+void IllustrationBuffer::bindLayers() const {
+  bind(gl_, Binding::Counters, counters_);
+  bind(gl_, Binding::Heads, heads_);
+  bind(gl_, Binding::Unsorted, unsorted_);
+  bind(gl_, Binding::Sorted, sorted_);
+  bind(gl_, Binding::PixelFirst, first_);
+  bind(gl_, Binding::PixelCount, count_);
+  bind(gl_, Binding::Neighbours, neighbours_);
 }
 
 int IllustrationBuffer::build(const Scene& scene, const GpuScene& meshes, const Camera& camera,
@@ -98,7 +85,7 @@ int IllustrationBuffer::build(const Scene& scene, const GpuScene& meshes, const 
     fill.set("imageWidth", width_);
     fill.set("imageHeight", height_);
     fill.set("capacity", static_cast<unsigned>(capacity_));
-    bindCommon();
+    bindLayers();
     for (std::size_t m = 0; m < meshes.size(); ++m) {
       fill.set("meshId", static_cast<unsigned>(m));
       meshes.draw(m);
@@ -121,8 +108,8 @@ int IllustrationBuffer::build(const Scene& scene, const GpuScene& meshes, const 
   sort.use();
   sort.set("imageWidth", width_);
   sort.set("imageHeight", height_);
-  bindCommon();
-  gl_.DispatchCompute(groups(width_), groups(height_), 1);
+  bindLayers();
+  gl_.DispatchCompute(pixelGroups(width_), pixelGroups(height_), 1);
   gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
   gl_.GetNamedBufferSubData(counters_, 0, sizeof counts, counts);
   if (counts[2] > kMaxLayers)
@@ -143,9 +130,8 @@ void IllustrationBuffer::connect(float sceneRadius, const TransparencyParameters
   c.set("sceneRadius", sceneRadius);
   c.set("weightDepth", p.weightDepth);
   c.set("weightNormal", p.weightNormal);
-  bindCommon();
-  gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, neighbours_);
-  gl_.DispatchCompute(groups(width_), groups(height_), 1);
+  bindLayers();
+  gl_.DispatchCompute(pixelGroups(width_), pixelGroups(height_), 1);
   gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
 }
 
@@ -163,11 +149,10 @@ void IllustrationBuffer::initialiseAndSolve(const TransparencyParameters& p, Pas
     init.set("alphaInit", p.alphaInitialisation == AlphaInitialisation::LayerAdaptive ? 1 : 0);
     init.set("s", p.s);
     init.set("normalVariationGain", p.normalVariationGain);
-    bindCommon();
-    gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, neighbours_);
-    gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, fields_[0]);
-    gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 9, flags_);
-    gl_.DispatchCompute(groups(width_), groups(height_), 1);
+    bindLayers();
+    bind(gl_, Binding::Fields, fields_[0]);
+    bind(gl_, Binding::Flags, flags_);
+    gl_.DispatchCompute(pixelGroups(width_), pixelGroups(height_), 1);
     gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     currentFields_ = 0;
   }
@@ -179,11 +164,10 @@ void IllustrationBuffer::initialiseAndSolve(const TransparencyParameters& p, Pas
   solve.set("lambdaAlpha", p.lambdaAlpha);
   solve.set("lambdaBeta", p.lambdaBeta);
   solve.set("lambdaGamma", p.lambdaGamma);
-  gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, neighbours_);
-  gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 9, flags_);
+  bind(gl_, Binding::Flags, flags_);
   for (int k = 0; k < p.iterations; ++k) {
-    gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, fields_[currentFields_]);
-    gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, fields_[1 - currentFields_]);
+    bind(gl_, Binding::Fields, fields_[currentFields_]);
+    bind(gl_, Binding::FieldsNext, fields_[1 - currentFields_]);
     gl_.DispatchCompute(static_cast<GLuint>((total_ + 63) / 64), 1, 1);
     gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     currentFields_ = 1 - currentFields_;
@@ -208,11 +192,11 @@ std::vector<glm::vec3> IllustrationBuffer::compose(const TransparencyParameters&
   c.set("profile", static_cast<int>(p.profile));
   c.set("profileP", p.p);
   c.set("background", background);
-  bindCommon();
-  gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, fields_[currentFields_]);
-  gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 10, meshColours_);
-  gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 11, colours_);
-  gl_.DispatchCompute(groups(width_), groups(height_), 1);
+  bindLayers();
+  bind(gl_, Binding::Fields, fields_[currentFields_]);
+  bind(gl_, Binding::MeshColours, meshColours_);
+  bind(gl_, Binding::Colours, colours_);
+  gl_.DispatchCompute(pixelGroups(width_), pixelGroups(height_), 1);
   gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
   std::vector<glm::vec4> out(pixels);
   gl_.GetNamedBufferSubData(colours_, 0, static_cast<GLsizeiptr>(pixels * sizeof(glm::vec4)),

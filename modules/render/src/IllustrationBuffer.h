@@ -36,10 +36,15 @@ class IllustrationBuffer {
   std::vector<glm::vec3> readFields() const;
   std::size_t fragmentCount() const { return total_; }
   std::size_t capacity() const { return capacity_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // Binds the fragment lists, the sorted layers and the links (for passes of other techniques
+  // on the same buffer), and the latest transparency fields.
+  void bindLayers() const;
+  GLuint fields() const { return fields_[currentFields_]; }
 
  private:
   GLuint makeBuffer(const std::string& role, std::size_t bytes) { return pool_.get(role, bytes); }
-  void bindCommon() const;
   const GlFunctions& gl_;
   const IllustrationPrograms& programs_;
   BufferPool& pool_;

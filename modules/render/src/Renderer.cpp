@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <string_view>
 
 #include "GlFunctions.h"
 #include "GpuScene.h"
 #include "IllustrationBuffer.h"
+#include "LicTexture.h"
 #include "ShaderProgram.h"
 
 namespace flowlens::render {
@@ -17,11 +20,14 @@ struct Renderer::Impl {
         opaque(gl,
                {{GL_VERTEX_SHADER, "mesh.vert.glsl"}, {GL_FRAGMENT_SHADER, "opaque.frag.glsl"}}),
         illustration(gl),
-        pool(gl, [this] {
-          GLint64 bytes = 0;
-          gl.GetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &bytes);
-          return static_cast<std::size_t>(bytes);
-        }()) {}
+        licPrograms(gl),
+        pool(gl,
+             [this] {
+               GLint64 bytes = 0;
+               gl.GetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &bytes);
+               return static_cast<std::size_t>(bytes);
+             }()),
+        lic(gl, licPrograms, pool) {}
   RgbaImage drawShaded(const Scene& scene, const Camera& camera, int width, int height,
                        OpaqueStyle style, const glm::vec3& background, float opacity);
   // Draws into the framebuffer bound now.
@@ -31,7 +37,11 @@ struct Renderer::Impl {
   detail::GlFunctions gl;
   detail::ShaderProgram opaque;
   detail::IllustrationPrograms illustration;
+  detail::LicPrograms licPrograms;
   detail::BufferPool pool;  // storage reused between frames
+  detail::LicTexture lic;
+  std::uint64_t framesBuilt = 0;      // illustration-buffer frames, which share the pool
+  std::unique_ptr<LicFrame> lastLic;  // what a continued renderLic carries on from
 };
 
 namespace {
@@ -53,7 +63,6 @@ RgbaImage toImage(const std::vector<glm::vec3>& colour, int width, int height) {
 }  // namespace
 
 Renderer::Renderer(GlContext& context) : impl_(std::make_unique<Impl>(context)) {}
-Renderer::~Renderer() = default;
 
 std::string Renderer::glDescription() const {
   const auto text = [&](GLenum e) {
@@ -135,7 +144,7 @@ void Renderer::drawOpaqueInto(unsigned framebuffer, const Scene& scene, const Ca
 // target, the meshes and the buffer.
 struct Renderer::Frame {
   Frame(Impl& impl, const Scene& scene, int width, int height, std::size_t storageLimit)
-      : current((impl.context.makeCurrent(), true)),
+      : current((impl.context.makeCurrent(), ++impl.framesBuilt, true)),
         target(impl.gl, width, height),
         meshes(impl.gl, scene),
         buffer(impl.gl, impl.illustration, impl.pool, width, height, storageLimit) {
@@ -185,5 +194,103 @@ TransparentRendering Renderer::renderTransparent(const Scene& scene, const Camer
   }
   return out;
 }
+
+namespace {
+
+template <typename T>
+void hashBytes(std::size_t& h, const std::vector<T>& v) {
+  const std::string_view bytes(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  h = h * 1000003u ^ std::hash<std::string_view>{}(bytes);
+}
+
+std::size_t surfacesHash(const Scene& scene) {
+  std::size_t h = scene.meshes.size();
+  for (const auto& m : scene.meshes) {
+    hashBytes(h, m.mesh.pointsLps);
+    hashBytes(h, m.mesh.normals);
+    hashBytes(h, m.mesh.triangles);
+  }
+  return h;
+}
+
+std::size_t fieldsHash(const Scene& scene) {
+  std::size_t h = 0;
+  for (const auto& m : scene.meshes) {
+    hashBytes(h, m.vectorsLps);
+    hashBytes(h, m.scalars);
+  }
+  return h;
+}
+
+}  // namespace
+
+// The frame a continued renderLic carries on from, and what it was drawn with.
+struct Renderer::LicFrame {
+  std::unique_ptr<Frame> frame;
+  std::uint64_t frameNumber = 0;  // Impl::framesBuilt when it was built
+  std::size_t surfaces = 0, fields = 0;
+  detail::LicView view;
+  float noisePhase = 0.0f;
+  int iterationsDone = 0;
+};
+
+LicRendering Renderer::renderLic(const Scene& scene, const Camera& camera, int width, int height,
+                                 const LicParameters& parameters, const glm::vec3& background,
+                                 bool readBack, bool continueLastFrame) {
+  checkLicParameters(parameters);
+  Impl& impl = *impl_;
+  const detail::LicView view = detail::licView(scene, camera, width, height);
+  const std::size_t surfaces = surfacesHash(scene), fields = fieldsHash(scene);
+  LicRendering out;
+  auto& last = impl.lastLic;
+  out.continued = continueLastFrame && last && last->frameNumber == impl.framesBuilt &&
+                  last->surfaces == surfaces && last->view == view;
+  // The smart-transparency fields give beta, the distance to the silhouettes (Eq. 37).
+  const TransparencyParameters silhouettes;
+  if (out.continued) {
+    impl.context.makeCurrent();
+    if (last->fields != fields) {
+      impl.lic.uploadSurfaces(scene);
+      impl.lic.computeFlow(last->frame->buffer, view, out.times);
+    }
+    if (last->noisePhase != parameters.noisePhase)
+      impl.lic.seedNoise(last->frame->buffer, view, parameters, parameters.noiseRenewal, out.times);
+  } else {
+    last.reset();
+    auto frame = std::make_unique<Frame>(impl, scene, width, height, maxStorageBlockBytes());
+    frame->buffer.build(scene, frame->meshes, camera, 0, out.times);
+    frame->buffer.connect(boundingRadius(scene), silhouettes, out.times);
+    frame->buffer.initialiseAndSolve(silhouettes, out.times);
+    impl.lic.uploadSurfaces(scene);
+    impl.lic.computeFlow(frame->buffer, view, out.times);
+    impl.lic.seedNoise(frame->buffer, view, parameters, 1.0f, out.times);
+    last = std::make_unique<LicFrame>();
+    last->frame = std::move(frame);
+    last->frameNumber = impl.framesBuilt;
+    last->surfaces = surfaces;
+    last->view = view;
+  }
+  last->fields = fields;
+  last->noisePhase = parameters.noisePhase;
+  const auto& buffer = last->frame->buffer;
+  impl.lic.diffuse(buffer, parameters.iterations, parameters.timeStep, out.times);
+  last->iterationsDone += parameters.iterations;
+  std::vector<glm::vec3> meshColours;
+  for (const auto& m : scene.meshes) meshColours.push_back(m.colour);
+  out.colour = impl.lic.compose(buffer, parameters, silhouettes.lambdaBeta, meshColours, background,
+                                out.times);
+  out.image = toImage(out.colour, width, height);
+  out.fragmentCount = buffer.fragmentCount();
+  out.iterationsDone = last->iterationsDone;
+  if (readBack) {
+    out.layers = buffer.readLayers();
+    out.neighbours = buffer.readNeighbours();
+    out.fragments = impl.lic.read(buffer);
+  }
+  return out;
+}
+
+// Here, where Frame and LicFrame are complete.
+Renderer::~Renderer() = default;
 
 }  // namespace flowlens::render

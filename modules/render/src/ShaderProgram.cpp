@@ -1,25 +1,41 @@
 #include "ShaderProgram.h"
 
 #include <glm/gtc/type_ptr.hpp>
+#include <set>
 #include <sstream>
 
+#include "BufferBindings.h"
 #include "flowlens/render/GlContext.h"
 
 namespace flowlens::render::detail {
 namespace {
 
-std::string withIncludes(std::string_view name) {
+// `#include "file.glsl"` lines replaced by the file (recursively, each file once); the binding
+// names of BufferBindings.h defined after `#version`.
+void appendWithIncludes(std::string_view name, std::set<std::string, std::less<>>& included,
+                        std::string& out) {
+  if (!included.insert(std::string(name)).second) return;
   std::istringstream in{std::string(embeddedShader(name))};
-  std::string out, line;
+  std::string line;
   while (std::getline(in, line)) {
-    const auto at = line.find("#include \"");
-    if (at == 0) {
+    if (line.rfind("#include \"", 0) == 0) {
       const auto end = line.find('"', 10);
-      out += std::string(embeddedShader(line.substr(10, end - 10))) + "\n";
-    } else {
-      out += line + "\n";
+      appendWithIncludes(line.substr(10, end - 10), included, out);
+      continue;
+    }
+    out += line + "\n";
+    if (line.rfind("#version", 0) == 0) {
+      for (const auto& b : kBindingNames)
+        out += "#define BINDING_" + std::string(b.name) + " " +
+               std::to_string(static_cast<GLuint>(b.binding)) + "\n";
     }
   }
+}
+
+std::string withIncludes(std::string_view name) {
+  std::set<std::string, std::less<>> included;
+  std::string out;
+  appendWithIncludes(name, included, out);
   return out;
 }
 

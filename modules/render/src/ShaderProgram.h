@@ -1,6 +1,7 @@
 #pragma once
 // Internal: GLSL programs built from the embedded shaders, with `#include "file.glsl"` resolved
-// from the same table (one level, enough for shared struct layouts).
+// from the same table (nested, each file once) and the buffer bindings of BufferBindings.h
+// defined as BINDING_<NAME>.
 
 #include <glm/glm.hpp>
 #include <string>

@@ -37,6 +37,10 @@ struct VolumeGeometry {
   std::pair<Eigen::Vector3d, Eigen::Vector3d> boundingBoxLps() const;
 };
 
+// A volume (i fastest, grid.voxelCount() values) at a continuous voxel index, by trilinear
+// interpolation; corners outside the grid count as 0.
+double sampleTrilinear(const VolumeGeometry& grid, const float* values, const Eigen::Vector3d& ijk);
+
 // A rotation from Euler angles in degrees about the L, P and S axes (applied in that order).
 Eigen::Matrix3d rotationFromLpsAnglesDeg(double aboutL, double aboutP, double aboutS);
 

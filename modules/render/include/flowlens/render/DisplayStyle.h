@@ -1,8 +1,8 @@
 #pragma once
 // Every way the renderer can draw a scene, under one name each, for the views that let the user
 // compare them (the workstation's 3D view, `flowlens-cli render --style`): opaque Phong and
-// Gooch shading, plain alpha blending, and the four transparency styles on the illustration
-// buffer (constant, angle-based, normal-variation and smart).
+// Gooch shading, plain alpha blending, the four transparency styles on the illustration
+// buffer (constant, angle-based, normal-variation and smart) and the dense flow texture (LIC).
 
 #include <string>
 #include <vector>
@@ -11,13 +11,13 @@
 
 namespace flowlens::render {
 
-enum class DisplayStyle { Phong, Gooch, Blended, Constant, Angle, NormalVariation, Smart };
+enum class DisplayStyle { Phong, Gooch, Blended, Constant, Angle, NormalVariation, Smart, Lic };
 
 // Plain blending's opacity unless the user gives another (`render --opacity`).
 inline constexpr float kDefaultBlendedOpacity = 0.4f;
 
 std::vector<DisplayStyle> displayStyles();  // in the order above
-// "phong", "gooch", "blended", then the transparency styles' names; and back (RenderError
+// "phong", "gooch", "blended", the transparency styles' names, "lic"; and back (RenderError
 // naming the known ones).
 std::string displayStyleName(DisplayStyle style);
 DisplayStyle parseDisplayStyle(const std::string& name);
@@ -25,10 +25,17 @@ DisplayStyle parseDisplayStyle(const std::string& name);
 // Phong and Gooch can be drawn straight into a framebuffer; the others need the image back.
 bool isOpaque(DisplayStyle style);
 
-// Draws `scene` in `style`: `transparency` for the buffer's styles (its style is replaced by
-// `style`'s), `blendedOpacity` for plain blending. Throws RenderError as the renderer does.
+// What the styles other than Phong and Gooch are drawn with.
+struct StyleParameters {
+  TransparencyParameters transparency;  // the buffer's styles (its style is replaced by theirs)
+  float blendedOpacity = kDefaultBlendedOpacity;
+  LicParameters lic;
+  bool continueLic = false;  // Renderer::renderLic's continueLastFrame
+};
+
+// Draws `scene` in `style`. Throws RenderError as the renderer does.
 RgbaImage renderInStyle(Renderer& renderer, const Scene& scene, const Camera& camera, int width,
-                        int height, DisplayStyle style, TransparencyParameters transparency,
-                        float blendedOpacity, const glm::vec3& background = glm::vec3(1.0f));
+                        int height, DisplayStyle style, const StyleParameters& parameters,
+                        const glm::vec3& background = glm::vec3(1.0f));
 
 }  // namespace flowlens::render

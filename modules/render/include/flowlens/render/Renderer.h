@@ -1,7 +1,8 @@
 #pragma once
 // The FlowLens renderer on one OpenGL 4.5 core context: opaque shading, the illustration buffer
 // of thesis chapter 7 (every surface fragment of every pixel, sorted, linked to its surface
-// neighbours) and the transparency styles of chapter 8 on it.
+// neighbours), and on it the transparency styles of chapter 8 and the flow texture of
+// chapter 9.
 
 #include <cstdint>
 #include <memory>
@@ -9,34 +10,15 @@
 #include <vector>
 
 #include "flowlens/render/Camera.h"
+#include "flowlens/render/FragmentLayers.h"
 #include "flowlens/render/GlContext.h"
+#include "flowlens/render/Lic.h"
 #include "flowlens/render/Scene.h"
 #include "flowlens/render/Transparency.h"
 
 namespace flowlens::render {
 
 enum class OpaqueStyle { Phong, Gooch };
-
-// One surface fragment as the illustration buffer holds it.
-struct Fragment {
-  float depthMm = 0.0f;           // view-space depth (distance along the view axis), mm
-  glm::vec3 normalView{0.0f};     // unit normal in view space (as interpolated, not flipped)
-  glm::vec2 depthGradient{0.0f};  // d depth / d column, d depth / d row (rows down), mm/pixel
-  float facing = 0.0f;            // |n . v|, v the unit direction to the eye
-  std::uint32_t mesh = 0;         // index into Scene::meshes
-  std::uint32_t component = 0;    // connected component, numbered over all meshes
-  std::uint32_t primitive = 0;    // triangle index within the mesh
-};
-
-// The sorted illustration buffer read back: the fragments of pixel p = y * width + x (row 0 at
-// the top) are fragments[first[p]] .. fragments[first[p] + count[p] - 1], front to back.
-struct FragmentLayers {
-  int width = 0, height = 0;
-  std::vector<std::uint32_t> first, count;
-  std::vector<Fragment> fragments;
-  int fillPasses = 0;            // 2 when the first fill overflowed and the frame was repeated
-  std::size_t capacityUsed = 0;  // fragments the buffer had room for in the last pass
-};
 
 // A transparent rendering: the image, its colours before 8-bit rounding, and, when asked for,
 // the buffer behind it (fragments, links, and alpha, beta, gamma after the diffusion).
@@ -92,9 +74,22 @@ class Renderer {
                                          const glm::vec3& background = glm::vec3(1.0f),
                                          bool readBack = false);
 
+  // The dense flow texture (thesis chapter 9, Lic.h) on every layer, following each mesh's
+  // vectorsLps. With `continueLastFrame`, when the last renderLic drew the same surfaces
+  // (points, normals, triangles) from the same camera at the same size and no other buffer
+  // frame ran since, the texture carries on: the vectors and scalars are read again, fresh
+  // noise is mixed in by noiseRenewal when the noise phase changed, and `iterations` more steps
+  // refine it (progressive refinement, animation over the cycle). Otherwise it starts from the
+  // noise. Throws RenderError as renderTransparent does, and for parameters out of range.
+  LicRendering renderLic(const Scene& scene, const Camera& camera, int width, int height,
+                         const LicParameters& parameters,
+                         const glm::vec3& background = glm::vec3(1.0f), bool readBack = false,
+                         bool continueLastFrame = false);
+
  private:
   struct Impl;
   struct Frame;
+  struct LicFrame;
   std::unique_ptr<Impl> impl_;
 };
 

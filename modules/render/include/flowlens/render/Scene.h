@@ -1,10 +1,11 @@
 #pragma once
-// What the renderer draws: triangle meshes in LPS mm with a colour each, and the RGBA image it
-// returns.
+// What the renderer draws: triangle meshes in LPS mm with a colour each and, for the flow
+// texture, a vector and a scalar per vertex; and the RGBA image it returns.
 
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "flowlens/core/TriangleMesh.h"
@@ -12,9 +13,16 @@
 namespace flowlens::render {
 
 struct SceneMesh {
+  SceneMesh() = default;
+  SceneMesh(std::string meshName, TriangleMesh triangles, const glm::vec3& meshColour)
+      : name(std::move(meshName)), mesh(std::move(triangles)), colour(meshColour) {}
   std::string name;                    // for messages ("vessel", "lambda2 vortices")
   TriangleMesh mesh;                   // LPS mm, per-vertex unit normals
   glm::vec3 colour{0.8f, 0.8f, 0.8f};  // linear RGB 0..1
+  // Optional, one per point: the vector field the LIC texture follows (LPS, any unit: only its
+  // direction along the surface counts) and the scalar it can be coloured by (e.g. cm/s).
+  std::vector<glm::vec3> vectorsLps;
+  std::vector<float> scalars;
 };
 
 struct Scene {

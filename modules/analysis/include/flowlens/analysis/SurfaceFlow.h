@@ -1,0 +1,33 @@
+#pragma once
+// The blood velocity along a surface, for the flow texture (thesis chapter 9) on vessel walls,
+// vortex surfaces or any other triangle mesh of the study, and a distance along the surface to
+// colour it by.
+
+#include <Eigen/Dense>
+#include <cstdint>
+#include <vector>
+
+#include "flowlens/core/FlowSeries.h"
+#include "flowlens/core/TriangleMesh.h"
+
+namespace flowlens::analysis {
+
+// At each vertex of `mesh`, the velocity at the point `insetMm` inside the surface (against
+// the outward normal: for a vessel wall, into the lumen, past the slow layer and the partial
+// volume at the wall; 0 for a surface inside the flow), trilinear in space and linear in time
+// at the continuous frame index `frame` (cyclic: frame 0 follows the last; frames equally
+// spaced), with its component along the normal removed. cm/s, LPS; zero outside the grid.
+// Throws InputError for a frame outside [0, frames) or a negative inset.
+std::vector<Eigen::Vector3f> surfaceVelocity(const FlowSeries& series, const TriangleMesh& mesh,
+                                             double frame, double insetMm);
+
+// The length of each vector, e.g. the speed for colouring.
+std::vector<float> magnitudes(const std::vector<Eigen::Vector3f>& vectors);
+
+// The shortest distance along the mesh's edges from the nearest of `seeds` (vertex indices) to
+// each vertex, mm; +infinity where no edge path reaches. An upper bound of the geodesic
+// distance that approaches it as the mesh is refined.
+std::vector<float> edgeDistanceMm(const TriangleMesh& mesh,
+                                  const std::vector<std::uint32_t>& seeds);
+
+}  // namespace flowlens::analysis

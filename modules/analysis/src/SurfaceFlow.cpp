@@ -1,0 +1,79 @@
+#include "flowlens/analysis/SurfaceFlow.h"
+
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include "flowlens/core/Error.h"
+#include "flowlens/core/Geometry.h"
+
+namespace flowlens::analysis {
+
+std::vector<Eigen::Vector3f> surfaceVelocity(const FlowSeries& series, const TriangleMesh& mesh,
+                                             double frame, double insetMm) {
+  const auto frames = static_cast<double>(series.frameCount());
+  if (!(frame >= 0.0 && frame < frames))
+    throw InputError("surface velocity: frame " + std::to_string(frame) + " is outside 0 to " +
+                     std::to_string(series.frameCount()));
+  if (!(insetMm >= 0.0)) throw InputError("surface velocity: the inset must not be negative");
+  if (mesh.normals.size() != mesh.pointsLps.size())
+    throw InputError("surface velocity: the mesh needs one normal per point");
+  const std::size_t before = static_cast<std::size_t>(std::floor(frame));
+  const std::size_t after = (before + 1) % series.frameCount();
+  const double towardsAfter = frame - static_cast<double>(before);
+  const auto& g = series.geometry;
+  std::vector<Eigen::Vector3f> out(mesh.pointsLps.size());
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    const Eigen::Vector3d n = mesh.normals[v].cast<double>().normalized();
+    const Eigen::Vector3d ijk = g.ijkFromLps(mesh.pointsLps[v].cast<double>() - insetMm * n);
+    Eigen::Vector3d velocity;
+    for (int c = 0; c < 3; ++c)
+      velocity[c] =
+          (1.0 - towardsAfter) * sampleTrilinear(g, series.velocityCmS[before][c].data(), ijk) +
+          towardsAfter * sampleTrilinear(g, series.velocityCmS[after][c].data(), ijk);
+    out[v] = (velocity - n * n.dot(velocity)).cast<float>();
+  }
+  return out;
+}
+
+std::vector<float> magnitudes(const std::vector<Eigen::Vector3f>& vectors) {
+  std::vector<float> out;
+  out.reserve(vectors.size());
+  for (const auto& v : vectors) out.push_back(v.norm());
+  return out;
+}
+
+std::vector<float> edgeDistanceMm(const TriangleMesh& mesh,
+                                  const std::vector<std::uint32_t>& seeds) {
+  const std::size_t n = mesh.pointsLps.size();
+  std::vector<std::vector<std::uint32_t>> neighbours(n);
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      neighbours[t[k]].push_back(t[(k + 1) % 3]);
+      neighbours[t[(k + 1) % 3]].push_back(t[k]);
+    }
+  std::vector<float> distance(n, std::numeric_limits<float>::infinity());
+  using Entry = std::pair<float, std::uint32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  for (auto s : seeds) {
+    if (s >= n)
+      throw InputError("edge distance: seed vertex " + std::to_string(s) + " past the mesh");
+    distance[s] = 0.0f;
+    open.emplace(0.0f, s);
+  }
+  while (!open.empty()) {
+    const auto [d, v] = open.top();
+    open.pop();
+    if (d > distance[v]) continue;
+    for (auto w : neighbours[v]) {
+      const float through = d + (mesh.pointsLps[w] - mesh.pointsLps[v]).norm();
+      if (through < distance[w]) {
+        distance[w] = through;
+        open.emplace(through, w);
+      }
+    }
+  }
+  return distance;
+}
+
+}  // namespace flowlens::analysis

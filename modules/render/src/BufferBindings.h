@@ -1,0 +1,66 @@
+#pragma once
+// Internal: the storage-buffer binding of every illustration-buffer and LIC buffer, in one table.
+// ShaderProgram defines BINDING_<NAME> from it in every shader, and shaders/buffers_*.glsl
+// declare each buffer once with its binding and layout, in groups that a pass includes as it
+// needs them (Mesa counts every declared block against the 16 a stage may have); C++ binds
+// through bind() below.
+
+#include <cstdint>
+
+#include "GlFunctions.h"
+
+namespace flowlens::render::detail {
+
+enum class Binding : GLuint {
+  Counters,          // fragment count, sorted count, deepest list
+  Heads,             // per pixel: the first fragment of its fill list
+  Unsorted,          // fragments as filled
+  Sorted,            // fragments sorted front to back, per pixel contiguous
+  PixelFirst,        // per pixel: its first sorted fragment
+  PixelCount,        // per pixel: its number of layers
+  Neighbours,        // per sorted fragment: the linked fragment left, right, up, down
+  Fields,            // per sorted fragment: transparency alpha, beta, gamma
+  FieldsNext,        // the next iteration's fields
+  Flags,             // per sorted fragment: which fields are free
+  MeshColours,       // per mesh: RGBA
+  Colours,           // per pixel: the composed colour
+  LicState,          // per sorted fragment: rho, flux g, flux h, initial noise
+  LicFlow,           // per sorted fragment: unit screen flow (x, y), colour scalar, layer count
+  SurfaceVertices,   // every mesh's vertices: LPS position (xyz), scalar (w)
+  SurfaceVectors,    // every mesh's vertices: the vector field (LPS)
+  SurfaceTriangles,  // every mesh's triangles: three vertex indices into SurfaceVertices
+  SurfaceMeshes,     // per mesh: its first triangle in SurfaceTriangles
+  Partials,          // per work group of a reduction: partial sums
+};
+
+struct BindingName {
+  Binding binding;
+  const char* name;  // BINDING_<name> in GLSL
+};
+inline constexpr BindingName kBindingNames[] = {
+    {Binding::Counters, "COUNTERS"},
+    {Binding::Heads, "HEADS"},
+    {Binding::Unsorted, "UNSORTED"},
+    {Binding::Sorted, "SORTED"},
+    {Binding::PixelFirst, "PIXEL_FIRST"},
+    {Binding::PixelCount, "PIXEL_COUNT"},
+    {Binding::Neighbours, "NEIGHBOURS"},
+    {Binding::Fields, "FIELDS"},
+    {Binding::FieldsNext, "FIELDS_NEXT"},
+    {Binding::Flags, "FLAGS"},
+    {Binding::MeshColours, "MESH_COLOURS"},
+    {Binding::Colours, "COLOURS"},
+    {Binding::LicState, "LIC_STATE"},
+    {Binding::LicFlow, "LIC_FLOW"},
+    {Binding::SurfaceVertices, "SURFACE_VERTICES"},
+    {Binding::SurfaceVectors, "SURFACE_VECTORS"},
+    {Binding::SurfaceTriangles, "SURFACE_TRIANGLES"},
+    {Binding::SurfaceMeshes, "SURFACE_MESHES"},
+    {Binding::Partials, "PARTIALS"},
+};
+
+inline void bind(const GlFunctions& gl, Binding binding, GLuint buffer) {
+  gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, static_cast<GLuint>(binding), buffer);
+}
+
+}  // namespace flowlens::render::detail

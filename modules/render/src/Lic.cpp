@@ -1,0 +1,36 @@
+#include "flowlens/render/Lic.h"
+
+#include "flowlens/render/GlContext.h"
+
+namespace flowlens::render {
+
+void checkLicParameters(const LicParameters& p) {
+  const auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw RenderError("LIC parameter out of range: " + what);
+  };
+  require(p.spotSizePixels >= 1.0f && p.spotSizePixels <= 64.0f,
+          "spot size must be 1 to 64 pixels");
+  require(p.iterations >= 0 && p.iterations <= 100000, "iterations must be 0 to 100000");
+  // Explicit Euler on the central-difference operator is stable below dt = 1 with |u| = 1.
+  require(p.timeStep > 0.0f && p.timeStep <= 1.0f, "time step must be in (0, 1]");
+  require(p.contrast > 0.0f, "contrast r must be positive");
+  require(p.silhouetteStrength >= 0.0f && p.silhouetteStrength <= 2.0f,
+          "silhouette strength k1 must be 0 to 2");
+  require(p.silhouetteFalloff > 0.0f, "silhouette fall-off k2 must be positive");
+  require(
+      p.densityOffset > -1.0f && p.densityOffset < kMaxDensityLowering && p.densityPerLayer >= 0.0f,
+      "density offset k3 must be in (-1, 0.9) and k4 not negative");
+  require(p.noisePhase >= 0.0f && p.noisePhase < 1.0f, "noise phase must be in [0, 1)");
+  require(p.noiseRenewal > 0.0f && p.noiseRenewal <= 1.0f, "noise renewal must be in (0, 1]");
+  require(p.scalarHigh > p.scalarLow, "the colour range's high end must be above its low end");
+}
+
+std::string licColouringName(LicColouring c) { return c == LicColouring::Mesh ? "mesh" : "scalar"; }
+
+LicColouring parseLicColouring(const std::string& name) {
+  if (name == "mesh") return LicColouring::Mesh;
+  if (name == "scalar") return LicColouring::Scalar;
+  throw RenderError("unknown LIC colouring '" + name + "' (known: mesh, scalar)");
+}
+
+}  // namespace flowlens::render

@@ -1,0 +1,222 @@
+#include "LicTexture.h"
+
+#include <cmath>
+
+#include "BufferBindings.h"
+#include "PassTimer.h"
+#include "flowlens/render/GlContext.h"
+
+namespace flowlens::render::detail {
+namespace {
+
+GLuint fragmentGroups(std::size_t n, std::size_t size) {
+  return static_cast<GLuint>((n + size - 1) / size);
+}
+
+template <typename T>
+void upload(const GlFunctions& gl, GLuint buffer, const std::vector<T>& data) {
+  if (!data.empty())
+    gl.NamedBufferSubData(buffer, 0, static_cast<GLsizeiptr>(data.size() * sizeof(T)), data.data());
+}
+
+}  // namespace
+
+LicPrograms::LicPrograms(const GlFunctions& gl)
+    : flow(gl, {{GL_COMPUTE_SHADER, "lic_flow.comp.glsl"}}),
+      noise(gl, {{GL_COMPUTE_SHADER, "lic_noise.comp.glsl"}}),
+      flux(gl, {{GL_COMPUTE_SHADER, "lic_flux.comp.glsl"}}),
+      update(gl, {{GL_COMPUTE_SHADER, "lic_update.comp.glsl"}}),
+      contrast(gl, {{GL_COMPUTE_SHADER, "lic_contrast.comp.glsl"}}),
+      compose(gl, {{GL_COMPUTE_SHADER, "lic_compose.comp.glsl"}}) {}
+
+LicView licView(const Scene& scene, const Camera& camera, int width, int height) {
+  return {camera.view(),
+          camera.projection(float(width) / float(height), scene.radiusAround(camera.targetLps)),
+          width, height};
+}
+
+void LicTexture::uploadSurfaces(const Scene& scene) {
+  std::vector<glm::vec4> vertices, vectors;
+  std::vector<std::uint32_t> triangles, firstTriangle;
+  for (const auto& m : scene.meshes) {
+    const std::size_t points = m.mesh.pointsLps.size();
+    if (!m.vectorsLps.empty() && m.vectorsLps.size() != points)
+      throw RenderError("mesh '" + m.name + "' has " + std::to_string(m.vectorsLps.size()) +
+                        " vectors for " + std::to_string(points) + " points");
+    if (!m.scalars.empty() && m.scalars.size() != points)
+      throw RenderError("mesh '" + m.name + "' has " + std::to_string(m.scalars.size()) +
+                        " scalars for " + std::to_string(points) + " points");
+    const auto base = static_cast<std::uint32_t>(vertices.size());
+    firstTriangle.push_back(static_cast<std::uint32_t>(triangles.size() / 3));
+    for (std::size_t i = 0; i < points; ++i) {
+      const auto& q = m.mesh.pointsLps[i];
+      vertices.emplace_back(q[0], q[1], q[2], m.scalars.empty() ? 0.0f : m.scalars[i]);
+      vectors.emplace_back(m.vectorsLps.empty() ? glm::vec3(0.0f) : m.vectorsLps[i], 0.0f);
+    }
+    for (const auto& t : m.mesh.triangles)
+      for (auto i : t) triangles.push_back(base + i);
+  }
+  vertices_ = pool_.get("surfaceVertices", vertices.size() * sizeof(glm::vec4));
+  vectors_ = pool_.get("surfaceVectors", vectors.size() * sizeof(glm::vec4));
+  triangles_ = pool_.get("surfaceTriangles", triangles.size() * sizeof(std::uint32_t));
+  meshes_ = pool_.get("surfaceMeshes", firstTriangle.size() * sizeof(std::uint32_t));
+  upload(gl_, vertices_, vertices);
+  upload(gl_, vectors_, vectors);
+  upload(gl_, triangles_, triangles);
+  upload(gl_, meshes_, firstTriangle);
+}
+
+void LicTexture::bindSurfaces() const {
+  bind(gl_, Binding::SurfaceVertices, vertices_);
+  bind(gl_, Binding::SurfaceVectors, vectors_);
+  bind(gl_, Binding::SurfaceTriangles, triangles_);
+  bind(gl_, Binding::SurfaceMeshes, meshes_);
+  bind(gl_, Binding::LicState, pool_.get("licState", 0));
+  bind(gl_, Binding::LicFlow, pool_.get("licFlow", 0));
+}
+
+void LicTexture::computeFlow(const IllustrationBuffer& buffer, const LicView& view,
+                             PassTimes& times) {
+  PassTimer timer(gl_, times.connect);
+  const std::size_t n = buffer.fragmentCount();
+  pool_.get("licState", n * sizeof(glm::vec4));
+  pool_.get("licFlow", n * sizeof(glm::vec4));
+  const auto& s = programs_.flow;
+  s.use();
+  s.set("imageWidth", view.width);
+  s.set("imageHeight", view.height);
+  s.set("projectionMatrix", view.projection);
+  s.set("inverseProjection", glm::inverse(view.projection));
+  s.set("viewMatrix", view.view);
+  s.set("inverseView", glm::inverse(view.view));
+  buffer.bindLayers();
+  bindSurfaces();
+  gl_.DispatchCompute(pixelGroups(view.width), pixelGroups(view.height), 1);
+  gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+}
+
+void LicTexture::seedNoise(const IllustrationBuffer& buffer, const LicView& view,
+                           const LicParameters& p, float renewal, PassTimes& times) {
+  PassTimer timer(gl_, times.connect);
+  const auto& s = programs_.noise;
+  s.use();
+  s.set("imageWidth", view.width);
+  s.set("imageHeight", view.height);
+  s.set("projectionMatrix", view.projection);
+  s.set("inverseProjection", glm::inverse(view.projection));
+  s.set("inverseView", glm::inverse(view.view));
+  s.set("spotSize", p.spotSizePixels);
+  s.set("noisePhase", p.noisePhase);
+  s.set("densityOffset", p.densityOffset);
+  s.set("densityPerLayer", p.densityPerLayer);
+  s.set("maxLowering", kMaxDensityLowering);
+  s.set("renewal", renewal);
+  buffer.bindLayers();
+  bindSurfaces();
+  gl_.DispatchCompute(pixelGroups(view.width), pixelGroups(view.height), 1);
+  gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+}
+
+void LicTexture::diffuse(const IllustrationBuffer& buffer, int iterations, float timeStep,
+                         PassTimes& times) {
+  PassTimer timer(gl_, times.solve);
+  const std::size_t n = buffer.fragmentCount();
+  const auto total = static_cast<unsigned>(n);
+  buffer.bindLayers();
+  bindSurfaces();
+  for (int k = 0; k < iterations; ++k) {
+    programs_.flux.use();
+    programs_.flux.set("fragmentTotal", total);
+    gl_.DispatchCompute(fragmentGroups(n, 64), 1, 1);
+    gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    programs_.update.use();
+    programs_.update.set("fragmentTotal", total);
+    programs_.update.set("timeStep", timeStep);
+    gl_.DispatchCompute(fragmentGroups(n, 64), 1, 1);
+    gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  }
+}
+
+float LicTexture::contrastScale(const IllustrationBuffer& buffer) {
+  const std::size_t n = buffer.fragmentCount();
+  const GLuint groups = fragmentGroups(n, 256);
+  const GLuint partials = pool_.get("licPartials", std::max<GLuint>(groups, 1) * sizeof(glm::vec4));
+  const auto& s = programs_.contrast;
+  s.use();
+  s.set("fragmentTotal", static_cast<unsigned>(n));
+  bindSurfaces();
+  bind(gl_, Binding::Partials, partials);
+  gl_.DispatchCompute(groups, 1, 1);
+  gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+  std::vector<glm::vec4> sums(groups);
+  if (groups > 0)
+    gl_.GetNamedBufferSubData(partials, 0, static_cast<GLsizeiptr>(groups * sizeof(glm::vec4)),
+                              sums.data());
+  double rho = 0.0, noise = 0.0;
+  for (const auto& g : sums) {
+    rho += g.x;
+    noise += g.y;
+  }
+  return rho > 0.0 ? static_cast<float>(std::sqrt(noise / rho)) : 1.0f;
+}
+
+std::vector<glm::vec3> LicTexture::compose(const IllustrationBuffer& buffer, const LicParameters& p,
+                                           float lambdaBeta,
+                                           const std::vector<glm::vec3>& meshColours,
+                                           const glm::vec3& background, PassTimes& times) {
+  PassTimer timer(gl_, times.compose);
+  const float scale = contrastScale(buffer);
+  const std::size_t pixels = std::size_t(buffer.width()) * buffer.height();
+  std::vector<glm::vec4> colours(std::max<std::size_t>(meshColours.size(), 1), glm::vec4(1.0f));
+  for (std::size_t m = 0; m < meshColours.size(); ++m) colours[m] = glm::vec4(meshColours[m], 1);
+  const GLuint meshColourBuffer = pool_.get("meshColours", colours.size() * sizeof(glm::vec4));
+  upload(gl_, meshColourBuffer, colours);
+  const GLuint out = pool_.get("colours", pixels * sizeof(glm::vec4));
+  const auto& s = programs_.compose;
+  s.use();
+  s.set("imageWidth", buffer.width());
+  s.set("imageHeight", buffer.height());
+  s.set("contrastScale", scale);
+  s.set("contrast", p.contrast);
+  s.set("silhouetteStrength", p.silhouetteStrength);
+  s.set("silhouetteFalloff", p.silhouetteFalloff);
+  s.set("lambdaBeta", lambdaBeta);
+  s.set("colourByScalar", p.colouring == LicColouring::Scalar ? 1 : 0);
+  s.set("scalarLow", p.scalarLow);
+  s.set("scalarHigh", p.scalarHigh);
+  s.set("background", background);
+  buffer.bindLayers();
+  bindSurfaces();
+  bind(gl_, Binding::Fields, buffer.fields());
+  bind(gl_, Binding::MeshColours, meshColourBuffer);
+  bind(gl_, Binding::Colours, out);
+  gl_.DispatchCompute(pixelGroups(buffer.width()), pixelGroups(buffer.height()), 1);
+  gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+  std::vector<glm::vec4> rgba(pixels);
+  gl_.GetNamedBufferSubData(out, 0, static_cast<GLsizeiptr>(pixels * sizeof(glm::vec4)),
+                            rgba.data());
+  std::vector<glm::vec3> rgb(pixels);
+  for (std::size_t i = 0; i < pixels; ++i) rgb[i] = glm::vec3(rgba[i]);
+  return rgb;
+}
+
+LicFragments LicTexture::read(const IllustrationBuffer& buffer) const {
+  const std::size_t n = buffer.fragmentCount();
+  std::vector<glm::vec4> state(n), flow(n);
+  if (n > 0) {
+    gl_.GetNamedBufferSubData(pool_.get("licState", 0), 0,
+                              static_cast<GLsizeiptr>(n * sizeof(glm::vec4)), state.data());
+    gl_.GetNamedBufferSubData(pool_.get("licFlow", 0), 0,
+                              static_cast<GLsizeiptr>(n * sizeof(glm::vec4)), flow.data());
+  }
+  LicFragments out;
+  for (std::size_t i = 0; i < n; ++i) {
+    out.rho.push_back(state[i].x);
+    out.initialNoise.push_back(state[i].w);
+    out.flow.emplace_back(flow[i].x, flow[i].y);
+    out.scalar.push_back(flow[i].z);
+  }
+  return out;
+}
+
+}  // namespace flowlens::render::detail
