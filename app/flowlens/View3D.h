@@ -60,6 +60,10 @@ class View3D : public QOpenGLWidget {
   // style failed).
   render::DisplayStyle drawnStyle() const { return drawn_; }
   std::size_t meshCount() const { return scene_.meshes.size(); }
+  // The diffusion steps of the flow texture on screen (style lic), and where a still view's
+  // refinement stops.
+  int licIterations() const { return licIterations_; }
+  static constexpr int licStillIterations() { return kLicStillIterations; }
   QString glDescription() const { return description_; }
 
  signals:

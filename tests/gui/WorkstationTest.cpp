@@ -168,6 +168,25 @@ class WorkstationTest : public QObject {
     styles->setCurrentIndex(styles->findData(static_cast<int>(render::DisplayStyle::Smart)));
   }
 
+  void theFlowTextureRefinesWhileStillAndAnimatesWhilePlaying() {
+    View3D* view = window_->view3d();
+    auto* styles = window_->findChild<QComboBox*>("style3d");
+    styles->setCurrentIndex(styles->findData(static_cast<int>(render::DisplayStyle::Lic)));
+    const QImage first = view->grabFramebuffer();
+    QCOMPARE(view->drawnStyle(), render::DisplayStyle::Lic);
+    const int afterFirst = view->licIterations();
+    // Each paint carries the texture on until the still's number of steps.
+    QTRY_COMPARE_WITH_TIMEOUT(view->licIterations() >= View3D::licStillIterations(), true, 60000);
+    QVERIFY(afterFirst < View3D::licStillIterations());
+    QVERIFY(view->grabFramebuffer() != first);
+    // Playing: the texture is still drawn (not the opaque stand-in), frame after frame.
+    view->setPlaying(true);
+    view->grabFramebuffer();
+    QCOMPARE(view->drawnStyle(), render::DisplayStyle::Lic);
+    view->setPlaying(false);
+    styles->setCurrentIndex(styles->findData(static_cast<int>(render::DisplayStyle::Smart)));
+  }
+
   void theCurvesAreTheResultsAndHoverMovesTime() {
     const auto analysis = window_->controller().analysis();
     const auto& times = window_->controller().correction()->series->triggerTimesMs;

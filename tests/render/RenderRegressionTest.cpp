@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "ImageComparison.h"
 #include "RenderTestSupport.h"
 #include "TestSupport.h"
@@ -15,13 +17,24 @@ using namespace flowlens::render;
 namespace {
 
 const char* kStyles[] = {"phong", "gooch", "blended", "constant", "angle", "normal-variation",
-                         "smart"};
+                         "smart", "lic"};
 
 RgbaImage renderStyle(const Scene& scene, const Camera& camera, const std::string& style) {
   auto& r = render::test::sharedRenderer();
   if (style == "phong") return r.renderOpaque(scene, camera, 160, 120, OpaqueStyle::Phong);
   if (style == "gooch") return r.renderOpaque(scene, camera, 160, 120, OpaqueStyle::Gooch);
   if (style == "blended") return r.renderAlphaBlended(scene, camera, 160, 120, 0.4f);
+  if (style == "lic") {
+    // Two layers with a helical field, on black as the CLI draws it.
+    Scene helical = scene;
+    for (auto& m : helical.meshes)
+      for (const auto& p : m.mesh.pointsLps)
+        m.vectorsLps.push_back(glm::vec3(-p[1], p[0], 0.0f) / std::hypot(p[0], p[1]) +
+                               glm::vec3(0, 0, 0.5f));
+    LicParameters p;
+    p.iterations = 100;
+    return r.renderLic(helical, camera, 160, 120, p, glm::vec3(0.0f)).image;
+  }
   TransparencyParameters p;
   p.style = parseTransparencyStyle(style);
   return r.renderTransparent(scene, camera, 160, 120, p).image;

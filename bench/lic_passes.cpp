@@ -1,0 +1,99 @@
+// The dense flow texture (LIC, thesis chapter 9): time per diffusion iteration per million
+// fragments next to the smart-transparency solve on the same buffer, an animated texture
+// carried over between frames, and the print stills, headless.
+// Usage: lic_passes [egl|osmesa]
+//   The scene: two open concentric cylinders around a sphere (the render tests' scene) with a
+//   helical field.
+
+#include <chrono>
+#include <cstdio>
+
+#include "flowlens/render/Renderer.h"
+#include "flowlens/render/Shapes.h"
+
+using namespace flowlens;
+using namespace flowlens::render;
+
+namespace {
+
+Scene helicalScene() {
+  Scene s = concentricCylinders(96, 8);
+  s.meshes.push_back({"sphere", sphere({0, 0, 10}, 12.0f), {0.2f, 0.6f, 0.3f}});
+  for (auto& m : s.meshes)
+    for (const auto& p : m.mesh.pointsLps)
+      m.vectorsLps.push_back(glm::vec3(-p[1], p[0], 0.0f) / std::max(1.0f, std::hypot(p[0], p[1])) +
+                             glm::vec3(0, 0, 0.6f));
+  return s;
+}
+
+template <typename F>
+double seconds(F&& f) {
+  const auto start = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const ContextKind kind = argc > 1 ? parseContextKind(argv[1]) : ContextKind::EglSurfaceless;
+  const Scene scene = helicalScene();
+  auto context = createHeadlessContext(kind);
+  Renderer renderer(*context);
+  const auto [low, high] = scene.bounds();
+  Camera camera = Camera::fit(ViewPreset::Anterior, low, high);
+  camera.orbit(30.0f, 20.0f);
+  std::printf("%s; scene: two open cylinders and a sphere, helical field\n",
+              renderer.glDescription().c_str());
+  std::printf("%6s %10s %12s %14s %14s %14s\n", "size", "fragments", "lic ms/iter", "lic ms/iter/M",
+              "smart ms/iter", "smart ms/it/M");
+  for (int size : {256, 512, 1024}) {
+    LicParameters lic;
+    lic.iterations = 100;
+    const auto l = renderer.renderLic(scene, camera, size, size, lic);
+    TransparencyParameters smart;
+    smart.iterations = 100;
+    const auto t = renderer.renderTransparent(scene, camera, size, size, smart);
+    const double million = double(l.fragmentCount) / 1e6;
+    const double licMs = 1000.0 * l.times.solve / lic.iterations;
+    const double smartMs = 1000.0 * t.times.solve / smart.iterations;
+    std::printf("%6d %10zu %12.2f %14.2f %14.2f %14.2f\n", size, l.fragmentCount, licMs,
+                licMs / million, smartMs, smartMs / million);
+  }
+  // Animation at 512 x 512: the camera still, the noise phase moving through the cycle, 20
+  // iterations per frame carried over from the last.
+  LicParameters step;
+  step.iterations = 20;
+  renderer.renderLic(scene, camera, 512, 512, step);
+  const int frames = 20;
+  const double animated = seconds([&] {
+    for (int f = 0; f < frames; ++f) {
+      step.noisePhase = float(f) / float(frames);
+      renderer.renderLic(scene, camera, 512, 512, step, glm::vec3(1.0f), false, true);
+    }
+  });
+  std::printf("animated 512 x 512, 20 iterations per frame carried over: %.1f frames/s (goal 10)\n",
+              frames / animated);
+  // A new view each frame: fill, sort, connect and the noise again, then 20 iterations.
+  const double moving = seconds([&] {
+    for (int f = 0; f < 5; ++f) {
+      Camera c = camera;
+      c.orbit(2.0f * float(f), 0.0f);
+      renderer.renderLic(scene, c, 512, 512, step);
+    }
+  });
+  std::printf("512 x 512 with the camera moving (a new buffer per frame): %.1f frames/s\n",
+              5 / moving);
+  for (auto [w, h, iterations] : {std::tuple{800, 600, 500}, std::tuple{1024, 1024, 1200}}) {
+    LicParameters still;
+    still.iterations = iterations;
+    LicRendering r;
+    const double s = seconds([&] { r = renderer.renderLic(scene, camera, w, h, still); });
+    std::printf("still %d x %d, %d iterations: %.1f s (%zu fragments)%s\n", w, h, iterations, s,
+                r.fragmentCount, w == 1024 ? " (goal: under 60 s)" : "");
+  }
+  std::printf(
+      "thesis: 800 x 600 with 500 iterations and 1024 x 1024 with 1200 for print; Laramee et al.\n"
+      "(image-space surface LIC, 2003 hardware): about 20 frames/s on 250,000 polygons\n");
+  return 0;
+}
