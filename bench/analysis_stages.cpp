@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "DemoStudy.h"
+#include "WallClock.h"
 #include "flowlens/analysis/GaussianSmoothing.h"
 #include "flowlens/analysis/ProperOrthogonalDecomposition.h"
 #include "flowlens/analysis/VortexCriteria.h"
@@ -19,14 +20,9 @@
 
 using namespace flowlens;
 
-namespace {
+using flowlens::bench::seconds;
 
-template <typename F>
-double seconds(F&& f) {
-  const auto start = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+namespace {
 
 void row(const char* stage, double s, const std::string& note = "") {
   std::printf("%-46s %8.3f  %s\n", stage, s, note.c_str());

@@ -8,11 +8,14 @@
 #include <chrono>
 #include <cstdio>
 
+#include "WallClock.h"
 #include "flowlens/render/Renderer.h"
 #include "flowlens/render/Shapes.h"
 
 using namespace flowlens;
 using namespace flowlens::render;
+
+using flowlens::bench::seconds;
 
 namespace {
 
@@ -24,13 +27,6 @@ Scene helicalScene() {
       m.vectorsLps.push_back(glm::vec3(-p[1], p[0], 0.0f) / std::max(1.0f, std::hypot(p[0], p[1])) +
                              glm::vec3(0, 0, 0.6f));
   return s;
-}
-
-template <typename F>
-double seconds(F&& f) {
-  const auto start = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace

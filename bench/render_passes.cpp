@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "WallClock.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/VtpFile.h"
 #include "flowlens/render/Renderer.h"
@@ -16,6 +17,8 @@
 
 using namespace flowlens;
 using namespace flowlens::render;
+
+using flowlens::bench::seconds;
 
 namespace {
 
@@ -33,13 +36,6 @@ Scene caseScene(const std::filesystem::path& dir) {
   s.meshes.push_back(
       {"vortices", io::readVtp(dir / entries.at(4).relativeFile).mesh, {0.9f, 0.3f, 0.15f}});
   return s;
-}
-
-template <typename F>
-double seconds(F&& f) {
-  const auto start = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace

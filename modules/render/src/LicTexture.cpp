@@ -19,6 +19,16 @@ void upload(const GlFunctions& gl, GLuint buffer, const std::vector<T>& data) {
     gl.NamedBufferSubData(buffer, 0, static_cast<GLsizeiptr>(data.size() * sizeof(T)), data.data());
 }
 
+// Makes `program` current with the uniforms of lic_common.glsl and the view's inverse.
+void useWithView(const ShaderProgram& program, const LicView& view) {
+  program.use();
+  program.set("imageWidth", view.width);
+  program.set("imageHeight", view.height);
+  program.set("projectionMatrix", view.projection);
+  program.set("inverseProjection", glm::inverse(view.projection));
+  program.set("inverseView", glm::inverse(view.view));
+}
+
 }  // namespace
 
 LicPrograms::LicPrograms(const GlFunctions& gl)
@@ -82,13 +92,8 @@ void LicTexture::computeFlow(const IllustrationBuffer& buffer, const LicView& vi
   pool_.get("licState", n * sizeof(glm::vec4));
   pool_.get("licFlow", n * sizeof(glm::vec4));
   const auto& s = programs_.flow;
-  s.use();
-  s.set("imageWidth", view.width);
-  s.set("imageHeight", view.height);
-  s.set("projectionMatrix", view.projection);
-  s.set("inverseProjection", glm::inverse(view.projection));
+  useWithView(s, view);
   s.set("viewMatrix", view.view);
-  s.set("inverseView", glm::inverse(view.view));
   buffer.bindLayers();
   bindSurfaces();
   gl_.DispatchCompute(pixelGroups(view.width), pixelGroups(view.height), 1);
@@ -99,12 +104,7 @@ void LicTexture::seedNoise(const IllustrationBuffer& buffer, const LicView& view
                            const LicParameters& p, float renewal, PassTimes& times) {
   PassTimer timer(gl_, times.connect);
   const auto& s = programs_.noise;
-  s.use();
-  s.set("imageWidth", view.width);
-  s.set("imageHeight", view.height);
-  s.set("projectionMatrix", view.projection);
-  s.set("inverseProjection", glm::inverse(view.projection));
-  s.set("inverseView", glm::inverse(view.view));
+  useWithView(s, view);
   s.set("spotSize", p.spotSizePixels);
   s.set("noisePhase", p.noisePhase);
   s.set("densityOffset", p.densityOffset);
