@@ -112,7 +112,7 @@ void addSurfaceVelocity(const CliArgs& args, LoadedScene& loaded, render::LicPar
   const FlowSeries series = io::importExportedStudy(loaded.cases.front());
   if (loaded.frame >= series.frameCount())
     throw UsageError("--frame: the case has " + std::to_string(series.frameCount()) + " frames");
-  const double inset = args.number("wall-inset", series.geometry.spacingMm.minCoeff(), 0, 50);
+  const double inset = args.number("wall-inset", analysis::defaultWallInsetMm(series), 0, 50);
   std::vector<float> speeds;
   for (auto& m : loaded.scene.meshes) {
     const auto velocity = analysis::surfaceVelocity(series, m.mesh, double(loaded.frame),
@@ -128,10 +128,8 @@ void addSurfaceVelocity(const CliArgs& args, LoadedScene& loaded, render::LicPar
     lic.scalarLow = static_cast<float>(range[0]);
     lic.scalarHigh = static_cast<float>(range[1]);
   } else if (!speeds.empty()) {
-    auto at = speeds.begin() + static_cast<std::ptrdiff_t>(0.99 * double(speeds.size() - 1));
-    std::nth_element(speeds.begin(), at, speeds.end());
     lic.scalarLow = 0.0f;
-    lic.scalarHigh = std::max(*at, 1e-3f);
+    lic.scalarHigh = analysis::speedColourTop(std::move(speeds));
   }
 }
 

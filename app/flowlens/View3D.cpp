@@ -115,8 +115,8 @@ void View3D::addSurfaceVelocity() {
   if (!correction_ || !correction_->series) return;
   const FlowSeries& series = *correction_->series;
   if (static_cast<std::size_t>(frame_) >= series.frameCount()) return;
-  // The vessel's velocity one voxel inside the lumen, as `render --style lic` samples it.
-  const double inset = series.geometry.spacingMm.minCoeff();
+  // The vessel's velocity inside the lumen, as `render --style lic` samples it.
+  const double inset = analysis::defaultWallInsetMm(series);
   std::vector<float> speeds;
   for (auto& m : scene_.meshes) {
     const auto v =
@@ -125,10 +125,7 @@ void View3D::addSurfaceVelocity() {
     m.scalars = analysis::magnitudes(v);
     speeds.insert(speeds.end(), m.scalars.begin(), m.scalars.end());
   }
-  if (speeds.empty()) return;
-  auto at = speeds.begin() + static_cast<std::ptrdiff_t>(0.99 * double(speeds.size() - 1));
-  std::nth_element(speeds.begin(), at, speeds.end());
-  licSpeedHigh_ = std::max(*at, 1e-3f);
+  if (!speeds.empty()) licSpeedHigh_ = analysis::speedColourTop(std::move(speeds));
 }
 
 QImage View3D::renderNonOpaque(int width, int height, const glm::vec3& background) {

@@ -1,5 +1,6 @@
 #include "flowlens/analysis/SurfaceFlow.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -41,6 +42,15 @@ std::vector<float> magnitudes(const std::vector<Eigen::Vector3f>& vectors) {
   out.reserve(vectors.size());
   for (const auto& v : vectors) out.push_back(v.norm());
   return out;
+}
+
+double defaultWallInsetMm(const FlowSeries& series) { return series.geometry.spacingMm.minCoeff(); }
+
+float speedColourTop(std::vector<float> speeds) {
+  if (speeds.empty()) return 1e-3f;
+  auto at = speeds.begin() + static_cast<std::ptrdiff_t>(0.99 * double(speeds.size() - 1));
+  std::nth_element(speeds.begin(), at, speeds.end());
+  return std::max(*at, 1e-3f);
 }
 
 std::vector<float> edgeDistanceMm(const TriangleMesh& mesh,

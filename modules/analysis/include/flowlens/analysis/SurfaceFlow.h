@@ -24,6 +24,12 @@ std::vector<Eigen::Vector3f> surfaceVelocity(const FlowSeries& series, const Tri
 // The length of each vector, e.g. the speed for colouring.
 std::vector<float> magnitudes(const std::vector<Eigen::Vector3f>& vectors);
 
+// Where the CLI and the workstation sample a vessel wall's velocity: one voxel (the grid's
+// smallest spacing) inside, mm.
+double defaultWallInsetMm(const FlowSeries& series);
+// The top of the speed colour range: the 99th percentile of `speeds` (at least 1e-3; cm/s).
+float speedColourTop(std::vector<float> speeds);
+
 // The shortest distance along the mesh's edges from the nearest of `seeds` (vertex indices) to
 // each vertex, mm; +infinity where no edge path reaches. An upper bound of the geodesic
 // distance that approaches it as the mesh is refined.
