@@ -60,8 +60,13 @@ int main(int argc, char** argv) {
   // The run's own blocks end when its last stage is in; the first smart frame at rest that
   // follows is counted apart.
   double largestGapInRunMs = 0.0;
-  QObject::connect(&window.controller(), &CaseController::finished,
-                   [&] { largestGapInRunMs = std::max(largestGapMs, millisecondsOf(beat)); });
+  // The count starts again here, not when the wait below returns: the frame the results
+  // bring is drawn before that, and belongs to the figure after the run.
+  QObject::connect(&window.controller(), &CaseController::finished, [&] {
+    largestGapInRunMs = std::max(largestGapMs, millisecondsOf(beat));
+    largestGapMs = 0.0;
+    beat.restart();
+  });
   QSignalSpy finished(&window.controller(), &CaseController::finished);
   beat.start();
   heart.start();
@@ -69,7 +74,6 @@ int main(int argc, char** argv) {
   window.run();
   finished.wait(600000);
   const double runMs = millisecondsOf(clock);
-  largestGapMs = 0.0;
   QTest::qWait(3000);  // the 3D view returns to smart transparency
   heart.stop();
   const double largestGapAfterMs = largestGapMs;

@@ -62,14 +62,23 @@ int main(int argc, char** argv) {
   step.iterations = 20;
   renderer.renderLic(scene, camera, 512, 512, step);
   const int frames = 20;
+  PassTimes passes;
   const double animated = seconds([&] {
     for (int f = 0; f < frames; ++f) {
       step.noisePhase = float(f) / float(frames);
-      renderer.renderLic(scene, camera, 512, 512, step, glm::vec3(1.0f), false, true);
+      const auto t =
+          renderer.renderLic(scene, camera, 512, 512, step, glm::vec3(1.0f), false, true).times;
+      passes.connect += t.connect;
+      passes.solve += t.solve;
+      passes.compose += t.compose;
     }
   });
   std::printf("animated 512 x 512, 20 iterations per frame carried over: %.1f frames/s (goal 10)\n",
               frames / animated);
+  const auto perFrameMs = [&](double total) { return 1000.0 * total / frames; };
+  std::printf("  per frame: noise %.1f ms, 20 iterations %.1f ms, compose %.1f ms, rest %.1f ms\n",
+              perFrameMs(passes.connect), perFrameMs(passes.solve), perFrameMs(passes.compose),
+              perFrameMs(animated - passes.connect - passes.solve - passes.compose));
   // A new view each frame: fill, sort, connect and the noise again, then 20 iterations.
   const double moving = seconds([&] {
     for (int f = 0; f < 5; ++f) {
