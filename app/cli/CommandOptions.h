@@ -40,11 +40,11 @@ inline const std::map<std::string, CommandOptions>& commandOptions() {
         with({"quiet", "no-cache"}, schemaFlags)}},
       {"parameters", {{}, {"quiet"}}},
       {"render",
-       {{"out",          "style",       "view",           "azimuth",  "elevation",  "zoom",
-         "size",         "frame",       "criterion",      "context",  "s",          "iterations",
-         "lambda-alpha", "lambda-beta", "lambda-gamma",   "profile",  "p",          "alpha-init",
-         "opacity",      "spot-size",   "lic-iterations", "contrast", "silhouette", "lic-colour",
-         "speed-range",  "wall-inset"},
+       {{"out",          "style",         "view",           "azimuth",  "elevation",  "zoom",
+         "size",         "frame",         "criterion",      "context",  "s",          "iterations",
+         "lambda-alpha", "lambda-beta",   "lambda-gamma",   "profile",  "p",          "alpha-init",
+         "opacity",      "spot-size",     "lic-iterations", "contrast", "silhouette", "lic-colour",
+         "colour-range", "distance-from", "wall-inset"},
         {"no-vortices", "quiet"}}},
   };
   return table;

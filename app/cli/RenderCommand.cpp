@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include "CliArgs.h"
 #include "Commands.h"
+#include "flowlens/analysis/SurfaceColour.h"
 #include "flowlens/analysis/SurfaceFlow.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/OutputSafety.h"
@@ -90,6 +93,21 @@ LoadedScene loadScene(const CliArgs& args, std::string& described) {
   return loaded;
 }
 
+// --lic-colour's scalar (none for mesh).
+std::optional<analysis::SurfaceColouring> licScalarFromArgs(const CliArgs& args) {
+  const std::string name = args.text("lic-colour", "speed");
+  if (name == "mesh") return std::nullopt;
+  analysis::SurfaceColouring colouring;
+  try {
+    colouring = analysis::parseSurfaceColouring(name);
+  } catch (const InputError&) {
+    throw UsageError("--lic-colour must be speed, peak-time, distance or mesh");
+  }
+  if (colouring == analysis::SurfaceColouring::Distance && !args.has("distance-from"))
+    throw UsageError("--lic-colour distance needs --distance-from L,P,S (mm)");
+  return colouring;
+}
+
 // The flow texture's parameters, checked before any work.
 render::LicParameters licFromArgs(const CliArgs& args) {
   render::LicParameters p;
@@ -97,40 +115,53 @@ render::LicParameters licFromArgs(const CliArgs& args) {
   p.iterations = args.integer("lic-iterations", p.iterations, 0, 100000);
   p.contrast = static_cast<float>(args.number("contrast", p.contrast, 0.1, 20));
   p.silhouetteStrength = static_cast<float>(args.number("silhouette", p.silhouetteStrength, 0, 2));
-  const std::string colour = args.text("lic-colour", "speed");
-  if (colour != "speed" && colour != "mesh") throw UsageError("--lic-colour must be speed or mesh");
-  p.colouring = colour == "speed" ? render::LicColouring::Scalar : render::LicColouring::Mesh;
+  p.colouring = licScalarFromArgs(args) ? render::LicColouring::Scalar : render::LicColouring::Mesh;
   return p;
 }
 
 // Each surface's velocity for the flow texture (the vessel's a wall inset inside the lumen) at
-// the scene's frame, and its speed as the colour scalar; the colour range from --speed-range,
-// else 0 to the 99th percentile of the speeds.
-void addSurfaceVelocity(const CliArgs& args, LoadedScene& loaded, render::LicParameters& lic) {
+// the scene's frame, and the --lic-colour scalar; the colour range from --colour-range, else
+// analysis::defaultColourRange. Returns what the colours mean, for the user.
+std::string addSurfaceVelocity(const CliArgs& args, LoadedScene& loaded,
+                               render::LicParameters& lic) {
   if (loaded.cases.size() != 1)
     throw UsageError("--style lic needs one processed case (its corrected velocity)");
+  const auto colouring = licScalarFromArgs(args);
+  Eigen::Vector3f from = Eigen::Vector3f::Zero();
+  if (args.has("distance-from")) {
+    const auto lps = args.numbers("distance-from", 3, -1e6, 1e6);
+    from = Eigen::Vector3d(lps[0], lps[1], lps[2]).cast<float>();
+  }
   const FlowSeries series = io::importExportedStudy(loaded.cases.front());
   if (loaded.frame >= series.frameCount())
     throw UsageError("--frame: the case has " + std::to_string(series.frameCount()) + " frames");
   const double inset = args.number("wall-inset", analysis::defaultWallInsetMm(series), 0, 50);
-  std::vector<float> speeds;
+  std::vector<float> values;
   for (auto& m : loaded.scene.meshes) {
-    const auto velocity = analysis::surfaceVelocity(series, m.mesh, double(loaded.frame),
-                                                    m.name == "vessel" ? inset : 0.0);
+    const double meshInset = m.name == "vessel" ? inset : 0.0;
+    const auto velocity =
+        analysis::surfaceVelocity(series, m.mesh, double(loaded.frame), meshInset);
     m.vectorsLps.clear();
     for (const auto& v : velocity) m.vectorsLps.emplace_back(v[0], v[1], v[2]);
-    m.scalars = analysis::magnitudes(velocity);
-    speeds.insert(speeds.end(), m.scalars.begin(), m.scalars.end());
+    if (!colouring) continue;
+    m.scalars =
+        analysis::surfaceColourValues(*colouring, series, m.mesh, meshInset, velocity, from);
+    values.insert(values.end(), m.scalars.begin(), m.scalars.end());
   }
-  if (args.has("speed-range")) {
-    const auto range = args.numbers("speed-range", 2, 0, 10000);
-    if (!(range[1] > range[0])) throw UsageError("--speed-range: LOW must be below HIGH");
+  if (!colouring) return "mesh colours";
+  std::tie(lic.scalarLow, lic.scalarHigh) =
+      analysis::defaultColourRange(*colouring, std::move(values), series);
+  if (args.has("colour-range")) {
+    const auto range = args.numbers("colour-range", 2, -1e6, 1e6);
+    if (!(range[1] > range[0])) throw UsageError("--colour-range: LOW must be below HIGH");
     lic.scalarLow = static_cast<float>(range[0]);
     lic.scalarHigh = static_cast<float>(range[1]);
-  } else if (!speeds.empty()) {
-    lic.scalarLow = 0.0f;
-    lic.scalarHigh = analysis::speedColourTop(std::move(speeds));
   }
+  std::ostringstream meaning;
+  meaning << analysis::surfaceColouringName(*colouring) << " from " << lic.scalarLow
+          << " (blue) to " << lic.scalarHigh << " (red) "
+          << analysis::surfaceColouringUnit(*colouring);
+  return meaning.str();
 }
 
 // A bound on the smoothing iterations of Algorithm 3: far beyond where the result stops changing
@@ -204,7 +235,9 @@ int runRender(const std::vector<std::string>& argv) {
   }
   std::string described;
   LoadedScene loaded = loadScene(args, described);
-  if (style == render::DisplayStyle::Lic) addSurfaceVelocity(args, loaded, parameters.lic);
+  std::string colours;
+  if (style == render::DisplayStyle::Lic)
+    colours = addSurfaceVelocity(args, loaded, parameters.lic);
   const render::Scene& scene = loaded.scene;
   const auto [low, high] = scene.bounds();
   render::Camera camera = render::Camera::fit(view, low, high);
@@ -223,6 +256,7 @@ int runRender(const std::vector<std::string>& argv) {
     std::cout << "rendered " << described << "(" << scene.meshes.size() << " surfaces) with "
               << render::displayStyleName(style) << " on " << renderer.glDescription() << "\nwrote "
               << args.text("out", "") << " (" << width << "x" << height << ")\n";
+    if (!colours.empty()) std::cout << "colours: " << colours << "\n";
   }
   return 0;
 }

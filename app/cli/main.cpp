@@ -58,7 +58,8 @@ commands:
           [--profile none|exponential|power] [--p 1] [--alpha-init adaptive|constant]
           [--opacity 0.4 (blended)]
           [--spot-size 4 (pixels)] [--lic-iterations 200] [--contrast 3] [--silhouette 1]
-          [--lic-colour speed|mesh] [--speed-range LOW,HIGH (cm/s)] [--wall-inset MM (lic)]
+          [--lic-colour speed|peak-time|distance|mesh] [--colour-range LOW,HIGH (cm/s, ms, mm)]
+          [--distance-from L,P,S (mm)] [--wall-inset MM (lic)]
           [--quiet]
       INPUT is a processed case (its vessel surface and the vortex surfaces of frame N, default
       the frame with the largest vortex volume, of the case's primary criterion, lambda2

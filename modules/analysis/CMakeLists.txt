@@ -3,4 +3,5 @@ flowlens_add_module(analysis
           src/ProperOrthogonalDecomposition.cpp src/FlowQuantification.cpp
           src/SeparableFilter.cpp src/GaussianSmoothing.cpp src/FlowMetrics.cpp src/VortexRegions.cpp
           src/VortexCoreLines.cpp src/EncodingCheck.cpp src/CriterionNoise.cpp src/SurfaceFlow.cpp
+          src/SurfaceColour.cpp
   PUBLIC_DEPS core nlohmann_json::nlohmann_json)

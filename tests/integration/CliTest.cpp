@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -209,4 +210,70 @@ TEST(Cli, RenderWritesAPngOfAnySurfaceAndRefusesBadInput) {
   EXPECT_EQ(
       cli("render " + (dir / "text.vtp").string() + " --out " + (dir / "t.png").string(), &log), 1);
   EXPECT_NE(log.find("text.vtp"), std::string::npos) << log;
+}
+
+namespace {
+
+// How much bluer than red the non-black pixels of columns [from, to) of `png` are, on average.
+double blueOverRed(const fs::path& png, int from, int to) {
+  const auto image = io::readPng(png);
+  double sum = 0.0;
+  int lit = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = from; x < to; ++x) {
+      const auto* p = &image.rgba[4 * (std::size_t(y) * image.width + x)];
+      if (p[0] + p[1] + p[2] < 30) continue;  // the black background
+      sum += double(p[2]) - double(p[0]);
+      ++lit;
+    }
+  return lit > 0 ? sum / lit : 0.0;
+}
+
+}  // namespace
+
+TEST(Cli, TheFlowTextureIsColouredByPeakTimeOrDistanceInTheirUnits) {
+  test::TempDir dir("cli-lic-colour");
+  std::string log;
+  ASSERT_EQ(cli("phantom --out " + (dir / "case").string() +
+                    " --size 64x80x16 --spacing 2x2x2 --frames 8 --rr-interval 800 --quiet",
+                &log),
+            0)
+      << log;
+  ASSERT_EQ(cli("process " + (dir / "case" / "dicom").string() + " --out " +
+                    (dir / "out").string() + " --no-cache --quiet",
+                &log),
+            0)
+      << log;
+  const std::string render = "render " + (dir / "out").string() +
+                             " --style lic --view left --size 160x120 --lic-iterations 20 --out ";
+  // The colour scale spans the phantom's cardiac cycle: 8 frames over its 800 ms RR interval.
+  ASSERT_EQ(cli(render + (dir / "t.png").string() + " --lic-colour peak-time", &log), 0) << log;
+  EXPECT_NE(log.find("colours: peak-time from 0 (blue) to 800 (red) ms"), std::string::npos) << log;
+  // From the vessel's most anterior and most posterior points: seen from the left, anterior
+  // is on the image's left, so each end is blue on its own side and red on the other.
+  const TriangleMesh vessel = io::readVtp(dir / "out" / "vessel_surface.vtp").mesh;
+  ASSERT_FALSE(vessel.pointsLps.empty());
+  const auto byP = [](const Eigen::Vector3f& a, const Eigen::Vector3f& b) { return a[1] < b[1]; };
+  const auto anterior = *std::min_element(vessel.pointsLps.begin(), vessel.pointsLps.end(), byP);
+  const auto posterior = *std::max_element(vessel.pointsLps.begin(), vessel.pointsLps.end(), byP);
+  const auto lps = [](const Eigen::Vector3f& p) {
+    return std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(p[2]);
+  };
+  for (const auto& [name, from] : {std::pair{"a.png", anterior}, std::pair{"p.png", posterior}}) {
+    ASSERT_EQ(
+        cli(render + (dir / name).string() + " --lic-colour distance --distance-from " + lps(from),
+            &log),
+        0)
+        << log;
+    EXPECT_NE(log.find("colours: distance from 0 (blue) to "), std::string::npos) << log;
+    EXPECT_NE(log.find(" (red) mm"), std::string::npos) << log;
+  }
+  EXPECT_GT(blueOverRed(dir / "a.png", 0, 80), blueOverRed(dir / "a.png", 80, 160) + 20.0);
+  EXPECT_GT(blueOverRed(dir / "p.png", 80, 160), blueOverRed(dir / "p.png", 0, 80) + 20.0);
+  // Bad colour options are usage errors, before any work.
+  EXPECT_EQ(cli(render + (dir / "x.png").string() + " --lic-colour distance", &log), 2);
+  EXPECT_NE(log.find("--distance-from"), std::string::npos) << log;
+  EXPECT_EQ(cli(render + (dir / "x.png").string() + " --lic-colour hue", &log), 2);
+  EXPECT_EQ(cli(render + (dir / "x.png").string() + " --colour-range 9,1", &log), 2);
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
 }

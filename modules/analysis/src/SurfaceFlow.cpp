@@ -53,6 +53,49 @@ float speedColourTop(std::vector<float> speeds) {
   return std::max(*at, 1e-3f);
 }
 
+double cycleLengthMs(const FlowSeries& series) {
+  const auto& t = series.triggerTimesMs;
+  if (t.size() < 2) return 0.0;
+  return (t.back() - t.front()) * double(t.size()) / double(t.size() - 1);
+}
+
+std::vector<float> peakSpeedTimeMs(const FlowSeries& series, const TriangleMesh& mesh,
+                                   double insetMm) {
+  const std::size_t frames = series.frameCount();
+  if (frames == 0) throw InputError("peak speed time: the series has no frames");
+  std::vector<std::vector<float>> speed;  // [frame][vertex]
+  for (std::size_t f = 0; f < frames; ++f)
+    speed.push_back(magnitudes(surfaceVelocity(series, mesh, double(f), insetMm)));
+  const double first = series.triggerTimesMs.front();
+  const double cycle = cycleLengthMs(series);
+  const double spacing = cycle / double(frames);
+  std::vector<float> out(mesh.pointsLps.size());
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    std::size_t peak = 0;
+    for (std::size_t f = 1; f < frames; ++f)
+      if (speed[f][v] > speed[peak][v]) peak = f;
+    double offset = 0.0;  // frames from `peak`, from the parabola's vertex
+    if (frames >= 3) {
+      const double before = speed[(peak + frames - 1) % frames][v], at = speed[peak][v],
+                   after = speed[(peak + 1) % frames][v];
+      const double curvature = before - 2.0 * at + after;
+      if (curvature < 0.0) offset = std::clamp(0.5 * (before - after) / curvature, -0.5, 0.5);
+    }
+    const double sinceFirst = std::fmod((double(peak) + offset) * spacing + cycle, cycle);
+    out[v] = static_cast<float>(first + (cycle > 0.0 ? sinceFirst : 0.0));
+  }
+  return out;
+}
+
+std::uint32_t nearestVertex(const TriangleMesh& mesh, const Eigen::Vector3f& lps) {
+  if (mesh.pointsLps.empty()) throw InputError("nearest vertex: the mesh has no points");
+  std::uint32_t best = 0;
+  for (std::uint32_t v = 1; v < mesh.pointsLps.size(); ++v)
+    if ((mesh.pointsLps[v] - lps).squaredNorm() < (mesh.pointsLps[best] - lps).squaredNorm())
+      best = v;
+  return best;
+}
+
 std::vector<float> edgeDistanceMm(const TriangleMesh& mesh,
                                   const std::vector<std::uint32_t>& seeds) {
   const std::size_t n = mesh.pointsLps.size();

@@ -30,6 +30,18 @@ double defaultWallInsetMm(const FlowSeries& series);
 // The top of the speed colour range: the 99th percentile of `speeds` (at least 1e-3; cm/s).
 float speedColourTop(std::vector<float> speeds);
 
+// At each vertex, when in the cycle the speed of surfaceVelocity(series, mesh, frame, insetMm)
+// peaks: the arrival of the systolic wave, whose delay along a vessel is the pulse wave's. A
+// trigger time, ms after the R wave: the largest frame's, moved between frames by the parabola
+// through it and its two neighbours (cyclic), within [first trigger time, that + cycleLengthMs).
+std::vector<float> peakSpeedTimeMs(const FlowSeries& series, const TriangleMesh& mesh,
+                                   double insetMm);
+// The cardiac cycle the frames cover: frames x their mean spacing, ms (0 for one frame).
+double cycleLengthMs(const FlowSeries& series);
+
+// The vertex of `mesh` nearest to `lps` (mm). Throws InputError for a mesh without points.
+std::uint32_t nearestVertex(const TriangleMesh& mesh, const Eigen::Vector3f& lps);
+
 // The shortest distance along the mesh's edges from the nearest of `seeds` (vertex indices) to
 // each vertex, mm; +infinity where no edge path reaches. An upper bound of the geodesic
 // distance that approaches it as the mesh is refined.

@@ -1,0 +1,40 @@
+#pragma once
+// What a surface's flow texture (thesis 9.1.5) is coloured by, the value at each vertex and the
+// colour range a view starts from; the CLI's `render --style lic` and the workstation share them.
+
+#include <Eigen/Dense>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "flowlens/core/FlowSeries.h"
+#include "flowlens/core/TriangleMesh.h"
+
+namespace flowlens::analysis {
+
+enum class SurfaceColouring {
+  Speed,          // the surface speed of the frame shown, cm/s
+  PeakSpeedTime,  // when in the cycle the surface speed peaks, ms (trigger time)
+  Distance,       // the distance along the surface from a point, mm
+};
+
+// "speed", "peak-time", "distance"; InputError for another name.
+SurfaceColouring parseSurfaceColouring(const std::string& name);
+std::string surfaceColouringName(SurfaceColouring colouring);
+std::string surfaceColouringUnit(SurfaceColouring colouring);  // "cm/s", "ms", "mm"
+
+// The value at each vertex of `mesh`: the length of `velocity` (its surfaceVelocity at the frame
+// shown), peakSpeedTimeMs at `insetMm`, or edgeDistanceMm from the vertex nearest `fromLps`
+// (+infinity on pieces of the mesh no edge path reaches).
+std::vector<float> surfaceColourValues(SurfaceColouring colouring, const FlowSeries& series,
+                                       const TriangleMesh& mesh, double insetMm,
+                                       const std::vector<Eigen::Vector3f>& velocity,
+                                       const Eigen::Vector3f& fromLps);
+
+// The range the colour map spans over `values` (every surface's): speed from 0 to
+// speedColourTop, a peak time over the whole cycle from the first trigger time, a distance from
+// 0 to the farthest vertex reached (at least 1 mm).
+std::pair<float, float> defaultColourRange(SurfaceColouring colouring, std::vector<float> values,
+                                           const FlowSeries& series);
+
+}  // namespace flowlens::analysis
