@@ -96,7 +96,10 @@ LoadedScene loadScene(const CliArgs& args, std::string& described) {
 // --lic-colour's scalar (none for mesh).
 std::optional<analysis::SurfaceColouring> licScalarFromArgs(const CliArgs& args) {
   const std::string name = args.text("lic-colour", "speed");
-  if (name == "mesh") return std::nullopt;
+  if (name == "mesh") {
+    if (args.has("colour-range")) throw UsageError("--colour-range: mesh colours have no scale");
+    return std::nullopt;
+  }
   analysis::SurfaceColouring colouring;
   try {
     colouring = analysis::parseSurfaceColouring(name);

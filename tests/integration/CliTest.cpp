@@ -275,5 +275,7 @@ TEST(Cli, TheFlowTextureIsColouredByPeakTimeOrDistanceInTheirUnits) {
   EXPECT_NE(log.find("--distance-from"), std::string::npos) << log;
   EXPECT_EQ(cli(render + (dir / "x.png").string() + " --lic-colour hue", &log), 2);
   EXPECT_EQ(cli(render + (dir / "x.png").string() + " --colour-range 9,1", &log), 2);
+  EXPECT_EQ(cli(render + (dir / "x.png").string() + " --lic-colour mesh --colour-range 0,9", &log),
+            2);
   EXPECT_FALSE(fs::exists(dir / "x.png"));
 }
