@@ -8,9 +8,9 @@
 #include <chrono>
 #include <cstdio>
 
+#include "BenchScene.h"
 #include "WallClock.h"
 #include "flowlens/render/Renderer.h"
-#include "flowlens/render/Shapes.h"
 
 using namespace flowlens;
 using namespace flowlens::render;
@@ -20,8 +20,7 @@ using flowlens::bench::seconds;
 namespace {
 
 Scene helicalScene() {
-  Scene s = concentricCylinders(96, 8);
-  s.meshes.push_back({"sphere", sphere({0, 0, 10}, 12.0f), {0.2f, 0.6f, 0.3f}});
+  Scene s = bench::cylindersAroundSphere();
   for (auto& m : s.meshes)
     for (const auto& p : m.mesh.pointsLps)
       m.vectorsLps.push_back(glm::vec3(-p[1], p[0], 0.0f) / std::max(1.0f, std::hypot(p[0], p[1])) +

@@ -9,11 +9,11 @@
 #include <filesystem>
 #include <string>
 
+#include "BenchScene.h"
 #include "WallClock.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/VtpFile.h"
 #include "flowlens/render/Renderer.h"
-#include "flowlens/render/Shapes.h"
 
 using namespace flowlens;
 using namespace flowlens::render;
@@ -21,12 +21,6 @@ using namespace flowlens::render;
 using flowlens::bench::seconds;
 
 namespace {
-
-Scene testScene() {
-  Scene s = concentricCylinders(96, 8);
-  s.meshes.push_back({"sphere", sphere({0, 0, 10}, 12.0f), {0.2f, 0.6f, 0.3f}});
-  return s;
-}
 
 Scene caseScene(const std::filesystem::path& dir) {
   Scene s;
@@ -42,7 +36,7 @@ Scene caseScene(const std::filesystem::path& dir) {
 
 int main(int argc, char** argv) {
   const ContextKind kind = argc > 1 ? parseContextKind(argv[1]) : ContextKind::EglSurfaceless;
-  const Scene scene = argc > 2 ? caseScene(argv[2]) : testScene();
+  const Scene scene = argc > 2 ? caseScene(argv[2]) : bench::cylindersAroundSphere();
   auto context = createHeadlessContext(kind);
   Renderer renderer(*context);
   std::printf("%s; scene: %s\n", renderer.glDescription().c_str(),

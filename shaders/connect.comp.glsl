@@ -8,8 +8,6 @@ uniform int imageHeight;
 #include "buffers_layers.glsl"
 #include "continuity.glsl"
 
-const ivec2 DIRECTIONS[4] = ivec2[4](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1));
-
 bool better(float e, uint index, float bestE, uint bestIndex) {
   return e < bestE || (e == bestE && index < bestIndex);
 }

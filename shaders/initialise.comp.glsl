@@ -13,8 +13,6 @@ uniform float normalVariationGain;
 #include "buffers_layers.glsl"
 #include "buffers_transparency.glsl"
 
-const ivec2 DIRECTIONS[4] = ivec2[4](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1));
-
 void main() {
   ivec2 xy = ivec2(gl_GlobalInvocationID.xy);
   if (xy.x >= imageWidth || xy.y >= imageHeight) return;

@@ -5,8 +5,6 @@ uniform int imageHeight;
 uniform mat4 projectionMatrix;
 uniform mat4 inverseProjection;
 
-const ivec2 DIRECTIONS[4] = ivec2[4](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1));
-
 // The view-space direction through the centre of pixel (column, row), row 0 at the top, scaled
 // to z = -1 so that depth times it is the point at that depth.
 vec3 rayAt(vec2 pixel) {
