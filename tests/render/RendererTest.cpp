@@ -54,6 +54,27 @@ TEST(Renderer, EglAndOsMesaContextsGiveTheSameImage) {
   EXPECT_EQ(c.pixels, a.pixels);
 }
 
+TEST(Renderer, ARendererKeepsWorkingWhenAnotherInTheProcessEnds) {
+  // One EGL display serves the process: a context ending once terminated it under the others,
+  // and a renderer's queries ran on whichever context another renderer had left current.
+  const Scene scene = sphereScene({10, -5, 3}, 30.0f);
+  const auto [low, high] = scene.bounds();
+  const Camera camera = Camera::fit(ViewPreset::Anterior, low, high);
+  auto kept = createHeadlessContext(ContextKind::EglSurfaceless);
+  Renderer keptRenderer(*kept);
+  const RgbaImage before = keptRenderer.renderOpaque(scene, camera, 64, 48, OpaqueStyle::Phong);
+  const std::size_t blockBytes = keptRenderer.maxStorageBlockBytes();
+  EXPECT_GT(blockBytes, 0u);
+  {
+    auto other = createHeadlessContext(ContextKind::EglSurfaceless);
+    Renderer otherRenderer(*other);
+    otherRenderer.renderOpaque(scene, camera, 32, 32, OpaqueStyle::Gooch);
+  }
+  EXPECT_EQ(keptRenderer.maxStorageBlockBytes(), blockBytes);
+  EXPECT_EQ(keptRenderer.renderOpaque(scene, camera, 64, 48, OpaqueStyle::Phong).pixels,
+            before.pixels);
+}
+
 TEST(Renderer, OpaqueSphereCoversItsAnalyticSilhouette) {
   const float radius = 30.0f;
   const Scene scene = sphereScene({0, 0, 0}, radius);

@@ -5,22 +5,46 @@
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 
+#include <mutex>
 #include <string>
 #include <vector>
 
 namespace flowlens::render {
 namespace {
 
-class EglContext final : public GlContext {
+// A use of the process's EGL surfaceless display, initialised while any context uses it:
+// eglInitialize does not count its callers, and one eglTerminate ends every context on the
+// display, so a renderer ending took the contexts of the others in the process with it.
+class SurfacelessDisplay {
  public:
-  EglContext() {
+  SurfacelessDisplay() {
+    std::lock_guard lock(mutex_);
     auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
         eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (!getPlatformDisplay) throw RenderError("EGL lacks eglGetPlatformDisplayEXT");
     display_ = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     EGLint major = 0, minor = 0;
-    if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, &major, &minor))
+    if (display_ == EGL_NO_DISPLAY || (users_ == 0 && !eglInitialize(display_, &major, &minor)))
       throw RenderError("cannot initialise the EGL surfaceless display (Mesa's EGL needed)");
+    ++users_;
+  }
+  ~SurfacelessDisplay() {
+    std::lock_guard lock(mutex_);
+    if (--users_ == 0) eglTerminate(display_);
+  }
+  SurfacelessDisplay(const SurfacelessDisplay&) = delete;
+  SurfacelessDisplay& operator=(const SurfacelessDisplay&) = delete;
+  EGLDisplay get() const { return display_; }
+
+ private:
+  static inline std::mutex mutex_;
+  static inline int users_ = 0;
+  EGLDisplay display_ = EGL_NO_DISPLAY;
+};
+
+class EglContext final : public GlContext {
+ public:
+  EglContext() : display_(surfaceless_.get()) {
     // The surfaceless platform offers pbuffer configurations; we render to an FBO anyway.
     const EGLint attributes[] = {EGL_RED_SIZE,
                                  8,
@@ -55,7 +79,6 @@ class EglContext final : public GlContext {
   ~EglContext() override {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
-    eglTerminate(display_);
   }
   void makeCurrent() override {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
@@ -66,7 +89,8 @@ class EglContext final : public GlContext {
   }
 
  private:
-  EGLDisplay display_ = EGL_NO_DISPLAY;
+  SurfacelessDisplay surfaceless_;  // first: the display outlives the context
+  EGLDisplay display_;
   EGLContext context_ = EGL_NO_CONTEXT;
 };
 

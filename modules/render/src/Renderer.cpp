@@ -64,7 +64,11 @@ RgbaImage toImage(const std::vector<glm::vec3>& colour, int width, int height) {
 
 Renderer::Renderer(GlContext& context) : impl_(std::make_unique<Impl>(context)) {}
 
+// Every query makes the renderer's own context current first: another renderer in the process
+// (the workstation's view beside a headless one, a test's fresh renderer) may have left its
+// own current, or none.
 std::string Renderer::glDescription() const {
+  impl_->context.makeCurrent();
   const auto text = [&](GLenum e) {
     const GLubyte* s = impl_->gl.GetString(e);
     return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
@@ -73,6 +77,7 @@ std::string Renderer::glDescription() const {
 }
 
 std::size_t Renderer::maxStorageBlockBytes() const {
+  impl_->context.makeCurrent();
   GLint64 bytes = 0;
   impl_->gl.GetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &bytes);
   return static_cast<std::size_t>(bytes);
