@@ -141,14 +141,13 @@ std::string addSurfaceVelocity(const CliArgs& args, LoadedScene& loaded,
   const double inset = args.number("wall-inset", analysis::defaultWallInsetMm(series), 0, 50);
   std::vector<float> values;
   for (auto& m : loaded.scene.meshes) {
-    const double meshInset = m.name == "vessel" ? inset : 0.0;
-    const auto velocity =
-        analysis::surfaceVelocity(series, m.mesh, double(loaded.frame), meshInset);
+    const auto t = analysis::surfaceTexturing(
+        series, m.mesh, double(loaded.frame), m.name == "vessel" ? inset : 0.0,
+        colouring.value_or(analysis::SurfaceColouring::Speed), from);
     m.vectorsLps.clear();
-    for (const auto& v : velocity) m.vectorsLps.emplace_back(v[0], v[1], v[2]);
+    for (const auto& v : t.velocityCmS) m.vectorsLps.emplace_back(v[0], v[1], v[2]);
     if (!colouring) continue;
-    m.scalars =
-        analysis::surfaceColourValues(*colouring, series, m.mesh, meshInset, velocity, from);
+    m.scalars = t.colourValues;
     values.insert(values.end(), m.scalars.begin(), m.scalars.end());
   }
   if (!colouring) return "mesh colours";

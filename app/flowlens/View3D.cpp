@@ -8,6 +8,7 @@
 #include <QWheelEvent>
 #include <algorithm>
 
+#include "flowlens/analysis/SurfaceColour.h"
 #include "flowlens/analysis/SurfaceFlow.h"
 #include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/render/Palette.h"
@@ -119,13 +120,17 @@ void View3D::addSurfaceVelocity() {
   const double inset = analysis::defaultWallInsetMm(series);
   std::vector<float> speeds;
   for (auto& m : scene_.meshes) {
-    const auto v =
-        analysis::surfaceVelocity(series, m.mesh, frame_, m.name == "vessel" ? inset : 0.0);
-    for (const auto& x : v) m.vectorsLps.emplace_back(x[0], x[1], x[2]);
-    m.scalars = analysis::magnitudes(v);
+    const auto t =
+        analysis::surfaceTexturing(series, m.mesh, frame_, m.name == "vessel" ? inset : 0.0,
+                                   analysis::SurfaceColouring::Speed);
+    for (const auto& v : t.velocityCmS) m.vectorsLps.emplace_back(v[0], v[1], v[2]);
+    m.scalars = t.colourValues;
     speeds.insert(speeds.end(), m.scalars.begin(), m.scalars.end());
   }
-  if (!speeds.empty()) licSpeedHigh_ = analysis::speedColourTop(std::move(speeds));
+  if (!speeds.empty())
+    licSpeedHigh_ =
+        analysis::defaultColourRange(analysis::SurfaceColouring::Speed, std::move(speeds), series)
+            .second;
 }
 
 QImage View3D::renderNonOpaque(int width, int height, const glm::vec3& background) {

@@ -40,27 +40,35 @@ std::string surfaceColouringName(SurfaceColouring colouring) { return namesOf(co
 
 std::string surfaceColouringUnit(SurfaceColouring colouring) { return namesOf(colouring).unit; }
 
-std::vector<float> surfaceColourValues(SurfaceColouring colouring, const FlowSeries& series,
-                                       const TriangleMesh& mesh, double insetMm,
-                                       const std::vector<Eigen::Vector3f>& velocity,
-                                       const Eigen::Vector3f& fromLps) {
+SurfaceTexturing surfaceTexturing(const FlowSeries& series, const TriangleMesh& mesh, double frame,
+                                  double insetMm, SurfaceColouring colouring,
+                                  const Eigen::Vector3f& fromLps) {
+  SurfaceTexturing out;
+  out.velocityCmS = surfaceVelocity(series, mesh, frame, insetMm);
   switch (colouring) {
     case SurfaceColouring::Speed:
-      return magnitudes(velocity);
+      for (const auto& v : out.velocityCmS) out.colourValues.push_back(v.norm());
+      break;
     case SurfaceColouring::PeakSpeedTime:
-      return peakSpeedTimeMs(series, mesh, insetMm);
+      out.colourValues = peakSpeedTimeMs(series, mesh, insetMm);
+      break;
     case SurfaceColouring::Distance:
-      if (mesh.pointsLps.empty()) return {};
-      return edgeDistanceMm(mesh, {nearestVertex(mesh, fromLps)});
+      if (!mesh.pointsLps.empty())
+        out.colourValues = edgeDistanceMm(mesh, {nearestVertex(mesh, fromLps)});
+      break;
   }
-  return {};
+  return out;
 }
 
 std::pair<float, float> defaultColourRange(SurfaceColouring colouring, std::vector<float> values,
                                            const FlowSeries& series) {
   switch (colouring) {
-    case SurfaceColouring::Speed:
-      return {0.0f, speedColourTop(std::move(values))};
+    case SurfaceColouring::Speed: {
+      if (values.empty()) return {0.0f, 1e-3f};
+      auto at = values.begin() + static_cast<std::ptrdiff_t>(0.99 * double(values.size() - 1));
+      std::nth_element(values.begin(), at, values.end());
+      return {0.0f, std::max(*at, 1e-3f)};
+    }
     case SurfaceColouring::PeakSpeedTime: {
       const double first = series.triggerTimesMs.empty() ? 0.0 : series.triggerTimesMs.front();
       return {static_cast<float>(first),

@@ -37,21 +37,7 @@ std::vector<Eigen::Vector3f> surfaceVelocity(const FlowSeries& series, const Tri
   return out;
 }
 
-std::vector<float> magnitudes(const std::vector<Eigen::Vector3f>& vectors) {
-  std::vector<float> out;
-  out.reserve(vectors.size());
-  for (const auto& v : vectors) out.push_back(v.norm());
-  return out;
-}
-
 double defaultWallInsetMm(const FlowSeries& series) { return series.geometry.spacingMm.minCoeff(); }
-
-float speedColourTop(std::vector<float> speeds) {
-  if (speeds.empty()) return 1e-3f;
-  auto at = speeds.begin() + static_cast<std::ptrdiff_t>(0.99 * double(speeds.size() - 1));
-  std::nth_element(speeds.begin(), at, speeds.end());
-  return std::max(*at, 1e-3f);
-}
 
 double cycleLengthMs(const FlowSeries& series) {
   const auto& t = series.triggerTimesMs;
@@ -64,8 +50,11 @@ std::vector<float> peakSpeedTimeMs(const FlowSeries& series, const TriangleMesh&
   const std::size_t frames = series.frameCount();
   if (frames == 0) throw InputError("peak speed time: the series has no frames");
   std::vector<std::vector<float>> speed;  // [frame][vertex]
-  for (std::size_t f = 0; f < frames; ++f)
-    speed.push_back(magnitudes(surfaceVelocity(series, mesh, double(f), insetMm)));
+  for (std::size_t f = 0; f < frames; ++f) {
+    speed.emplace_back();
+    for (const auto& v : surfaceVelocity(series, mesh, double(f), insetMm))
+      speed.back().push_back(v.norm());
+  }
   const double first = series.triggerTimesMs.front();
   const double cycle = cycleLengthMs(series);
   const double spacing = cycle / double(frames);

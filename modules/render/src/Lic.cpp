@@ -25,12 +25,4 @@ void checkLicParameters(const LicParameters& p) {
   require(p.scalarHigh > p.scalarLow, "the colour range's high end must be above its low end");
 }
 
-std::string licColouringName(LicColouring c) { return c == LicColouring::Mesh ? "mesh" : "scalar"; }
-
-LicColouring parseLicColouring(const std::string& name) {
-  if (name == "mesh") return LicColouring::Mesh;
-  if (name == "scalar") return LicColouring::Scalar;
-  throw RenderError("unknown LIC colouring '" + name + "' (known: mesh, scalar)");
-}
-
 }  // namespace flowlens::render

@@ -61,7 +61,9 @@ TEST(SurfaceFlow, SamplesInsideAlongTheNormalAndKeepsTheTangentialPart) {
   const auto tangential = analysis::surfaceVelocity(s, m, 0.0, 0.0);
   EXPECT_NEAR(tangential[0][2], 0.0, 1e-6);
   EXPECT_NEAR(tangential[0][1], 2.0, 1e-5);
-  EXPECT_NEAR(analysis::magnitudes(tangential)[0], 2.0, 1e-5);
+  const auto speed =
+      analysis::surfaceTexturing(s, m, 0.0, 0.0, analysis::SurfaceColouring::Speed).colourValues;
+  EXPECT_NEAR(speed[0], 2.0, 1e-5);
 }
 
 TEST(SurfaceFlow, InterpolatesLinearlyInTimeAndWrapsAroundTheCycle) {

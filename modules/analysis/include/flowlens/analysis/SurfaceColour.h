@@ -23,17 +23,21 @@ SurfaceColouring parseSurfaceColouring(const std::string& name);
 std::string surfaceColouringName(SurfaceColouring colouring);
 std::string surfaceColouringUnit(SurfaceColouring colouring);  // "cm/s", "ms", "mm"
 
-// The value at each vertex of `mesh`: the length of `velocity` (its surfaceVelocity at the frame
-// shown), peakSpeedTimeMs at `insetMm`, or edgeDistanceMm from the vertex nearest `fromLps`
+// What the flow texture of one surface needs at its vertices: the velocity of the frame shown
+// (surfaceVelocity at `frame`, `insetMm` inside) and what `colouring` shows: that velocity's
+// length, peakSpeedTimeMs at `insetMm`, or edgeDistanceMm from the vertex nearest `fromLps`
 // (+infinity on pieces of the mesh no edge path reaches).
-std::vector<float> surfaceColourValues(SurfaceColouring colouring, const FlowSeries& series,
-                                       const TriangleMesh& mesh, double insetMm,
-                                       const std::vector<Eigen::Vector3f>& velocity,
-                                       const Eigen::Vector3f& fromLps);
+struct SurfaceTexturing {
+  std::vector<Eigen::Vector3f> velocityCmS;
+  std::vector<float> colourValues;
+};
+SurfaceTexturing surfaceTexturing(const FlowSeries& series, const TriangleMesh& mesh, double frame,
+                                  double insetMm, SurfaceColouring colouring,
+                                  const Eigen::Vector3f& fromLps = Eigen::Vector3f::Zero());
 
-// The range the colour map spans over `values` (every surface's): speed from 0 to
-// speedColourTop, a peak time over the whole cycle from the first trigger time, a distance from
-// 0 to the farthest vertex reached (at least 1 mm).
+// The range the colour map spans over `values` (every surface's): speed from 0 to its
+// 99th percentile (at least 1e-3 cm/s), a peak time over the whole cycle from the first trigger
+// time, a distance from 0 to the farthest vertex reached (at least 1 mm).
 std::pair<float, float> defaultColourRange(SurfaceColouring colouring, std::vector<float> values,
                                            const FlowSeries& series);
 

@@ -21,14 +21,9 @@ namespace flowlens::analysis {
 std::vector<Eigen::Vector3f> surfaceVelocity(const FlowSeries& series, const TriangleMesh& mesh,
                                              double frame, double insetMm);
 
-// The length of each vector, e.g. the speed for colouring.
-std::vector<float> magnitudes(const std::vector<Eigen::Vector3f>& vectors);
-
 // Where the CLI and the workstation sample a vessel wall's velocity: one voxel (the grid's
 // smallest spacing) inside, mm.
 double defaultWallInsetMm(const FlowSeries& series);
-// The top of the speed colour range: the 99th percentile of `speeds` (at least 1e-3; cm/s).
-float speedColourTop(std::vector<float> speeds);
 
 // At each vertex, when in the cycle the speed of surfaceVelocity(series, mesh, frame, insetMm)
 // peaks: the arrival of the systolic wave, whose delay along a vessel is the pulse wave's. A

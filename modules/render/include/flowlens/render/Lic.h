@@ -43,10 +43,6 @@ struct LicParameters {
 // Throws RenderError naming the first parameter out of range.
 void checkLicParameters(const LicParameters& p);
 
-// "mesh" or "scalar", and back (RenderError naming the known ones).
-std::string licColouringName(LicColouring c);
-LicColouring parseLicColouring(const std::string& name);
-
 // Per sorted fragment of a LIC rendering, for tests and references: the diffused intensity and
 // the noise it started from, the unit screen flow it followed (columns, rows down; zero where
 // the field has no tangential part) and the interpolated colour scalar.
