@@ -2,16 +2,25 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <string_view>
 
 #include "GlFunctions.h"
 #include "GpuScene.h"
 #include "IllustrationBuffer.h"
 #include "LicTexture.h"
 #include "ShaderProgram.h"
+#include "flowlens/core/ContentHash.h"
 
 namespace flowlens::render {
+namespace {
+
+// The largest storage block the context allows, bytes: the illustration buffer's limit.
+std::size_t storageBlockBytes(const detail::GlFunctions& gl) {
+  GLint64 bytes = 0;
+  gl.GetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &bytes);
+  return static_cast<std::size_t>(bytes);
+}
+
+}  // namespace
 
 struct Renderer::Impl {
   explicit Impl(GlContext& c)
@@ -21,12 +30,7 @@ struct Renderer::Impl {
                {{GL_VERTEX_SHADER, "mesh.vert.glsl"}, {GL_FRAGMENT_SHADER, "opaque.frag.glsl"}}),
         illustration(gl),
         licPrograms(gl),
-        pool(gl,
-             [this] {
-               GLint64 bytes = 0;
-               gl.GetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &bytes);
-               return static_cast<std::size_t>(bytes);
-             }()),
+        pool(gl, storageBlockBytes(gl)),
         lic(gl, licPrograms, pool) {}
   RgbaImage drawShaded(const Scene& scene, const Camera& camera, int width, int height,
                        OpaqueStyle style, const glm::vec3& background, float opacity);
@@ -78,9 +82,7 @@ std::string Renderer::glDescription() const {
 
 std::size_t Renderer::maxStorageBlockBytes() const {
   impl_->context.makeCurrent();
-  GLint64 bytes = 0;
-  impl_->gl.GetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &bytes);
-  return static_cast<std::size_t>(bytes);
+  return storageBlockBytes(impl_->gl);
 }
 
 RgbaImage Renderer::renderOpaque(const Scene& scene, const Camera& camera, int width, int height,
@@ -202,29 +204,32 @@ TransparentRendering Renderer::renderTransparent(const Scene& scene, const Camer
 
 namespace {
 
+// What a continued renderLic compares with the last frame's: the surfaces' geometry, and the
+// per-vertex vectors and scalars on them.
 template <typename T>
-void hashBytes(std::size_t& h, const std::vector<T>& v) {
-  const std::string_view bytes(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-  h = h * 1000003u ^ std::hash<std::string_view>{}(bytes);
+void addVector(ContentHash& h, const std::vector<T>& v) {
+  const std::uint64_t count = v.size();
+  h.add(&count, sizeof count);
+  h.add(v.data(), v.size() * sizeof(T));
 }
 
-std::size_t surfacesHash(const Scene& scene) {
-  std::size_t h = scene.meshes.size();
+std::uint64_t surfacesHash(const Scene& scene) {
+  ContentHash h;
   for (const auto& m : scene.meshes) {
-    hashBytes(h, m.mesh.pointsLps);
-    hashBytes(h, m.mesh.normals);
-    hashBytes(h, m.mesh.triangles);
+    addVector(h, m.mesh.pointsLps);
+    addVector(h, m.mesh.normals);
+    addVector(h, m.mesh.triangles);
   }
-  return h;
+  return h.value();
 }
 
-std::size_t fieldsHash(const Scene& scene) {
-  std::size_t h = 0;
+std::uint64_t fieldsHash(const Scene& scene) {
+  ContentHash h;
   for (const auto& m : scene.meshes) {
-    hashBytes(h, m.vectorsLps);
-    hashBytes(h, m.scalars);
+    addVector(h, m.vectorsLps);
+    addVector(h, m.scalars);
   }
-  return h;
+  return h.value();
 }
 
 }  // namespace
@@ -233,7 +238,7 @@ std::size_t fieldsHash(const Scene& scene) {
 struct Renderer::LicFrame {
   std::unique_ptr<Frame> frame;
   std::uint64_t frameNumber = 0;  // Impl::framesBuilt when it was built
-  std::size_t surfaces = 0, fields = 0;
+  std::uint64_t surfaces = 0, fields = 0;
   detail::LicView view;
   float noisePhase = 0.0f;
   int iterationsDone = 0;
@@ -245,7 +250,7 @@ LicRendering Renderer::renderLic(const Scene& scene, const Camera& camera, int w
   checkLicParameters(parameters);
   Impl& impl = *impl_;
   const detail::LicView view = detail::licView(scene, camera, width, height);
-  const std::size_t surfaces = surfacesHash(scene), fields = fieldsHash(scene);
+  const std::uint64_t surfaces = surfacesHash(scene), fields = fieldsHash(scene);
   LicRendering out;
   auto& last = impl.lastLic;
   out.continued = continueLastFrame && last && last->frameNumber == impl.framesBuilt &&
