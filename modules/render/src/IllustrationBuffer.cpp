@@ -168,7 +168,7 @@ void IllustrationBuffer::initialiseAndSolve(const TransparencyParameters& p, Pas
   for (int k = 0; k < p.iterations; ++k) {
     bind(gl_, Binding::Fields, fields_[currentFields_]);
     bind(gl_, Binding::FieldsNext, fields_[1 - currentFields_]);
-    gl_.DispatchCompute(static_cast<GLuint>((total_ + 63) / 64), 1, 1);
+    gl_.DispatchCompute(fragmentGroups(total_, 64), 1, 1);
     gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     currentFields_ = 1 - currentFields_;
   }

@@ -9,10 +9,6 @@
 namespace flowlens::render::detail {
 namespace {
 
-GLuint fragmentGroups(std::size_t n, std::size_t size) {
-  return static_cast<GLuint>((n + size - 1) / size);
-}
-
 template <typename T>
 void upload(const GlFunctions& gl, GLuint buffer, const std::vector<T>& data) {
   if (!data.empty())

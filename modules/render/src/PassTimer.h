@@ -1,8 +1,9 @@
 #pragma once
 // Internal: wall-clock timing of a GPU pass (a glFinish when the scope ends, so the time is the
-// pass's own), and the 8 x 8 work-group count of a per-pixel dispatch.
+// pass's own), and the work-group counts of per-pixel (8 x 8) and per-fragment dispatches.
 
 #include <chrono>
+#include <cstddef>
 
 #include "GlFunctions.h"
 
@@ -25,5 +26,9 @@ class PassTimer {
 };
 
 inline GLuint pixelGroups(int n) { return static_cast<GLuint>((n + 7) / 8); }
+// The work groups of `size` invocations that a per-fragment dispatch over n fragments needs.
+inline GLuint fragmentGroups(std::size_t n, std::size_t size) {
+  return static_cast<GLuint>((n + size - 1) / size);
+}
 
 }  // namespace flowlens::render::detail
