@@ -1,7 +1,8 @@
 // The workstation's responsiveness (issue 13), under Xvfb on llvmpipe: how long the GUI thread
 // is blocked while a run goes on (a 10 ms timer's largest gap), Open to the first slice image,
-// and the 3D view's frame time at 1024 x 768, opaque (while the camera moves) and in smart
-// transparency (at rest). It prints figures; it asserts nothing.
+// and the 3D view at 1024 x 768: the opaque frame time (while the camera moves), and at rest the
+// time smart transparency's image takes to arrive from the background renderer after a camera
+// change, with the GUI thread's largest block meanwhile. It prints figures; it asserts nothing.
 // Usage: xvfb-run -a -s "-screen 0 1600x1000x24" gui_responsiveness DICOM-DIR
 
 #include <QApplication>
@@ -87,17 +88,33 @@ int main(int argc, char** argv) {
                    window.controller().analysis());
   view->setFrame(window.frame());
   QApplication::processEvents();
-  auto frameMs = [&](flowlens::render::DisplayStyle style) {
-    view->setStyle(style);
+  const double opaqueMs = [&] {
+    view->setStyle(flowlens::render::DisplayStyle::Phong);
     view->grabFramebuffer();  // warm-up
     QElapsedTimer t;
     t.start();
     const int frames = 5;
     for (int i = 0; i < frames; ++i) view->grabFramebuffer();
     return millisecondsOf(t) / frames;
-  };
-  const double opaqueMs = frameMs(flowlens::render::DisplayStyle::Phong);
-  const double smartMs = frameMs(flowlens::render::DisplayStyle::Smart);
+  }();
+  view->setStyle(flowlens::render::DisplayStyle::Smart);
+  view->grabCurrentFrame();  // warm-up
+  const int turns = 5;
+  double smartMs = 0.0;
+  largestGapMs = 0.0;
+  beat.restart();
+  heart.start();
+  for (int i = 0; i < turns; ++i) {
+    flowlens::render::Camera turned = view->camera();
+    turned.orbit(5.0f, 0.0f);
+    QElapsedTimer t;
+    t.start();
+    view->setCamera(turned);
+    view->grabCurrentFrame();
+    smartMs += millisecondsOf(t) / turns;
+  }
+  heart.stop();
+  const double largestGapSmartMs = largestGapMs;
 
   std::printf("workstation responsiveness (%s)\n", qPrintable(view->glDescription()));
   std::printf("| measure | figure | goal |\n|---|---|---|\n");
@@ -105,12 +122,16 @@ int main(int argc, char** argv) {
   std::printf("| whole run (import to analysis) | %.0f ms | |\n", runMs);
   std::printf("| largest GUI-thread block while the stages ran | %.0f ms | < 100 ms |\n",
               largestGapInRunMs);
-  std::printf("| largest GUI-thread block in the 3 s after (first smart frame) | %.0f ms | |\n",
-              largestGapAfterMs);
+  std::printf(
+      "| largest GUI-thread block in the 3 s after (first smart frame) | %.0f ms | < 100 ms |\n",
+      largestGapAfterMs);
   std::printf(
       "| 3D frame, opaque (camera moving), 1024 x 768 | %.0f ms (%.1f frames/s) | > 10 frames/s "
       "|\n",
       opaqueMs, 1000.0 / opaqueMs);
-  std::printf("| 3D frame, smart transparency (at rest), 1024 x 768 | %.0f ms | |\n", smartMs);
+  std::printf(
+      "| 3D, smart transparency (at rest): camera change to its image, 1024 x 768 | %.0f ms | |\n",
+      smartMs);
+  std::printf("| largest GUI-thread block meanwhile | %.0f ms | < 100 ms |\n", largestGapSmartMs);
   return finished.isEmpty() || !finished.front().at(0).toBool() ? 1 : 0;
 }

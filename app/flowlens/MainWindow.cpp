@@ -440,12 +440,13 @@ void MainWindow::showCaseIdentity() {
 }
 
 bool MainWindow::writeScreenshot(QWidget* what, const QString& file) {
-  // QWidget::grab leaves the 3D view's framebuffer out: it is drawn in from grabFramebuffer.
-  QImage image = what == view3d_ ? view3d_->grabFramebuffer() : what->grab().toImage();
+  // QWidget::grab leaves the 3D view's framebuffer out: it is drawn in, in its full style (the
+  // transparent image once the background renderer has it, not the stand-in).
+  QImage image = what == view3d_ ? view3d_->grabCurrentFrame() : what->grab().toImage();
   if (what != view3d_ && what->isAncestorOf(view3d_) && view3d_->isVisible()) {
     QPainter painter(&image);
     const QPoint at = view3d_->mapTo(what, QPoint(0, 0));
-    painter.drawImage(QRect(at, view3d_->size()), view3d_->grabFramebuffer());
+    painter.drawImage(QRect(at, view3d_->size()), view3d_->grabCurrentFrame());
   }
   QSaveFile out(file);
   if (image.isNull() || !out.open(QIODevice::WriteOnly) || !image.save(&out, "PNG") ||

@@ -1,5 +1,7 @@
 #include "View3D.h"
 
+#include <QElapsedTimer>
+#include <QEventLoop>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QPainter>
@@ -16,6 +18,10 @@
 
 namespace flowlens::workstation {
 
+namespace {
+const glm::vec3 kBackground(0.08f, 0.09f, 0.11f);
+}  // namespace
+
 View3D::View3D(QWidget* parent) : QOpenGLWidget(parent) {
   setObjectName("3d");
   setMinimumSize(200, 160);
@@ -30,6 +36,7 @@ void View3D::requestOpenGlFormat() {
 }
 
 View3D::~View3D() {
+  background_.reset();  // its running job finishes first; what it posts back is dropped with us
   makeCurrent();
   renderer_.reset();
   doneCurrent();
@@ -48,6 +55,11 @@ void View3D::setResults(std::shared_ptr<const pipeline::CorrectionResult> correc
 void View3D::setCamera(const render::Camera& camera) {
   camera_ = camera;
   cameraGiven_ = true;
+  cameraChanged();
+}
+
+void View3D::cameraChanged() {
+  ++viewVersion_;
   update();
 }
 
@@ -75,51 +87,54 @@ void View3D::setSelectedTrack(int track) {
 
 int View3D::highlightedMeshes() const {
   return static_cast<int>(std::count_if(
-      scene_.meshes.begin(), scene_.meshes.end(),
+      scene_->meshes.begin(), scene_->meshes.end(),
       [](const render::SceneMesh& m) { return m.colour == render::kSelectionColour; }));
 }
 
 void View3D::rebuildScene(bool refit) {
-  scene_ = {};
+  render::Scene scene;
   if (segmentation_)
-    scene_.meshes.push_back({"vessel", segmentation_->surface, render::kVesselColour});
+    scene.meshes.push_back({"vessel", segmentation_->surface, render::kVesselColour});
   if (analysis_ && !analysis_->vortices.criteria.empty()) {
     const auto& primary = analysis_->vortices.criteria.front();
     const auto f = static_cast<std::size_t>(frame_);
     if (f < primary.surfaces.size()) {
       const auto& surface = primary.surfaces[f];
       for (auto& t : pipeline::surfacesByTrack(surface.mesh, &surface.trackPerPoint))
-        scene_.meshes.push_back(
+        scene.meshes.push_back(
             {primary.name + " track " + std::to_string(t.track), std::move(t.mesh),
              t.track == selectedTrack_ ? render::kSelectionColour : render::trackColour(t.track)});
     }
   }
   if (!highlight_.pointsLps.empty())
-    scene_.meshes.push_back({"selection", highlight_, render::kSelectionColour});
-  if (cursor_ && !scene_.meshes.empty()) {
+    scene.meshes.push_back({"selection", highlight_, render::kSelectionColour});
+  if (cursor_ && !scene.meshes.empty()) {
     // About 1.5 % of the scene's size, so that it shows whatever the zoom of a whole case.
-    const auto [low, high] = scene_.bounds();
+    const auto [low, high] = scene.bounds();
     const float radius = std::max(1.0f, 0.015f * glm::length(high - low));
-    scene_.meshes.push_back(
+    scene.meshes.push_back(
         {"cursor", render::sphere(cursor_->cast<float>(), radius, 16, 8), render::kCursorColour});
   }
-  if (style_ == render::DisplayStyle::Lic) addSurfaceVelocity();
-  if (refit && !cameraGiven_ && !scene_.meshes.empty()) {
-    const auto [low, high] = scene_.bounds();
+  if (style_ == render::DisplayStyle::Lic) addSurfaceVelocity(scene);
+  if (refit && !cameraGiven_ && !scene.meshes.empty()) {
+    const auto [low, high] = scene.bounds();
     // From the left: an aorta shows its arch, which from the front hides behind itself.
     camera_ = render::Camera::fit(render::ViewPreset::Left, low, high);
+    ++viewVersion_;
   }
+  scene_ = std::make_shared<const render::Scene>(std::move(scene));
+  ++contentVersion_;
   update();
 }
 
-void View3D::addSurfaceVelocity() {
+void View3D::addSurfaceVelocity(render::Scene& scene) {
   if (!correction_ || !correction_->series) return;
   const FlowSeries& series = *correction_->series;
   if (static_cast<std::size_t>(frame_) >= series.frameCount()) return;
   // The vessel's velocity inside the lumen, as `render --style lic` samples it.
   const double inset = analysis::defaultWallInsetMm(series);
   std::vector<float> speeds;
-  for (auto& m : scene_.meshes) {
+  for (auto& m : scene.meshes) {
     const auto t =
         analysis::surfaceTexturing(series, m.mesh, frame_, m.name == "vessel" ? inset : 0.0,
                                    analysis::SurfaceColouring::Speed);
@@ -133,35 +148,73 @@ void View3D::addSurfaceVelocity() {
             .second;
 }
 
-QImage View3D::renderNonOpaque(int width, int height, const glm::vec3& background) {
+void View3D::requestStillFrame(int width, int height) {
+  const StillKey key{viewVersion_, contentVersion_, width, height};
+  if (requested_ == key) return;
+  requested_ = key;
+  submitStillJob(key);
+}
+
+void View3D::submitStillJob(const StillKey& key) {
   render::StyleParameters p;
-  if (style_ == render::DisplayStyle::Lic) {
+  const render::DisplayStyle style = style_;
+  if (style == render::DisplayStyle::Lic) {
     p.lic.colouring = render::LicColouring::Scalar;
     p.lic.scalarHigh = licSpeedHigh_;
     const auto frames = correction_ && correction_->series ? correction_->series->frameCount() : 1;
     p.lic.noisePhase = static_cast<float>(frame_ % std::max<std::size_t>(frames, 1)) /
                        static_cast<float>(std::max<std::size_t>(frames, 1));
     p.lic.iterations = kLicStepIterations;
-    p.continueLic = true;
   }
-  try {
-    QImage image;
-    if (style_ == render::DisplayStyle::Lic) {
-      const auto r =
-          renderer_->renderLic(scene_, camera_, width, height, p.lic, background, false, true);
-      licIterations_ = r.iterationsDone;
-      image = QImage(r.image.pixels.data(), width, height, QImage::Format_RGBA8888).copy();
-      if (!playing_ && licIterations_ < kLicStillIterations)
-        QTimer::singleShot(0, this, [this] { update(); });
-    } else {
-      const auto r =
-          render::renderInStyle(*renderer_, scene_, camera_, width, height, style_, p, background);
-      image = QImage(r.pixels.data(), r.width, r.height, QImage::Format_RGBA8888).copy();
+  const std::uint64_t job = ++jobsSubmitted_;
+  background_->submit([this, key, job, style, p, scene = scene_,
+                       camera = camera_](render::Renderer& renderer) {
+    StillFrame frame{key, job, {}, 0};
+    try {
+      if (style == render::DisplayStyle::Lic) {
+        const auto r = renderer.renderLic(*scene, camera, key.width, key.height, p.lic, kBackground,
+                                          false, true);
+        frame.licIterations = r.iterationsDone;
+        frame.image =
+            QImage(r.image.pixels.data(), key.width, key.height, QImage::Format_RGBA8888).copy();
+      } else {
+        const auto r = render::renderInStyle(renderer, *scene, camera, key.width, key.height, style,
+                                             p, kBackground);
+        frame.image = QImage(r.pixels.data(), r.width, r.height, QImage::Format_RGBA8888).copy();
+      }
+    } catch (const std::exception&) {
+      // Too many layers for the buffer (RenderError), or no memory for it: the stand-in stays.
     }
-    return image;
-  } catch (const render::RenderError&) {
-    return {};  // too many layers for the buffer: opaque instead
+    // Queued to the GUI thread; dropped if the view is gone by then.
+    QMetaObject::invokeMethod(
+        this, [this, frame = std::move(frame)]() mutable { takeStillFrame(std::move(frame)); },
+        Qt::QueuedConnection);
+  });
+}
+
+void View3D::takeStillFrame(StillFrame frame) {
+  lastJobArrived_ = frame.job;
+  if (frame.key.view != viewVersion_) return;  // the camera or the style moved on
+  still_ = std::move(frame);
+  if (style_ == render::DisplayStyle::Lic) licIterations_ = still_.licIterations;
+  update();
+  emit stillFrameArrived();
+}
+
+bool View3D::stillFramePending() const { return requested_ && !(still_.key == *requested_); }
+
+QImage View3D::grabCurrentFrame(int timeoutMs) {
+  QImage image = grabFramebuffer();
+  QElapsedTimer clock;
+  clock.start();
+  while (stillFramePending() && clock.elapsed() < timeoutMs) {
+    QEventLoop wait;
+    connect(this, &View3D::stillFrameArrived, &wait, &QEventLoop::quit);
+    QTimer::singleShot(100, &wait, &QEventLoop::quit);
+    wait.exec();
+    if (!stillFramePending()) image = grabFramebuffer();
   }
+  return image;
 }
 
 void View3D::initializeGL() {
@@ -172,6 +225,17 @@ void View3D::initializeGL() {
         [qt](const char* name) { return reinterpret_cast<void*>(qt->getProcAddress(name)); });
     renderer_ = std::make_unique<render::Renderer>(*context_);
     description_ = QString::fromStdString(renderer_->glDescription());
+    background_ = std::make_unique<render::BackgroundRenderer>([this](const std::string& why) {
+      QMetaObject::invokeMethod(
+          this,
+          [this, why = QString::fromStdString(why)] {
+            background_.reset();
+            description_ += "; the transparent styles are unavailable: " + why;
+            setToolTip(description_);
+            update();
+          },
+          Qt::QueuedConnection);
+    });
   } catch (const std::exception& e) {
     // No OpenGL 4.5 core here: the view says so, the rest of the window works.
     renderer_.reset();
@@ -189,23 +253,27 @@ void View3D::paintGL() {
   }
   const qreal ratio = devicePixelRatioF();
   const int w = static_cast<int>(width() * ratio), h = static_cast<int>(height() * ratio);
-  const glm::vec3 background(0.08f, 0.09f, 0.11f);
   const bool animating = playing_ && style_ == render::DisplayStyle::Lic;
   const bool still = !dragging_ && !busy_ && (!playing_ || animating);
   QImage image;
-  if (still && !render::isOpaque(style_) && !scene_.meshes.empty()) {
-    image = renderNonOpaque(w, h, background);
-    image.setDevicePixelRatio(ratio);
-    makeCurrent();  // the renderer bound its own framebuffer
+  if (still && !render::isOpaque(style_) && !scene_->meshes.empty() && background_) {
+    requestStillFrame(w, h);
+    const StillKey& shown = still_.key;
+    if (shown.view == viewVersion_ && shown.width == w && shown.height == h) image = still_.image;
+    // A still flow texture refines itself, a step of iterations after another.
+    const bool refining = style_ == render::DisplayStyle::Lic && !playing_ && !image.isNull() &&
+                          shown.content == contentVersion_ && licIterations_ < kLicStillIterations;
+    if (refining && lastJobArrived_ == jobsSubmitted_) submitStillJob(shown);
   }
   if (image.isNull()) {
     // The scene's meshes drawn straight into the widget's framebuffer (no read-back).
     const bool gooch = still && style_ == render::DisplayStyle::Gooch;
-    renderer_->drawOpaqueInto(defaultFramebufferObject(), scene_, camera_, w, h,
+    renderer_->drawOpaqueInto(defaultFramebufferObject(), *scene_, camera_, w, h,
                               gooch ? render::OpaqueStyle::Gooch : render::OpaqueStyle::Phong,
-                              background);
+                              kBackground);
     drawn_ = gooch ? render::DisplayStyle::Gooch : render::DisplayStyle::Phong;
   } else {
+    image.setDevicePixelRatio(ratio);
     QPainter painter(this);
     painter.drawImage(QPointF(0, 0), image);
     drawn_ = style_;
@@ -225,6 +293,7 @@ void View3D::setBusy(bool busy) {
 
 void View3D::setStyle(render::DisplayStyle style) {
   style_ = style;
+  ++viewVersion_;
   rebuildScene(false);  // the flow texture needs the surfaces' velocity
 }
 
@@ -275,12 +344,12 @@ void View3D::mouseMoveEvent(QMouseEvent* event) {
   const QPointF d = event->position() - lastMouse_;
   lastMouse_ = event->position();
   camera_.orbit(static_cast<float>(-d.x() * 0.5), static_cast<float>(d.y() * 0.5));
-  update();
+  cameraChanged();
 }
 
 void View3D::wheelEvent(QWheelEvent* event) {
   camera_.zoom(event->angleDelta().y() > 0 ? 1.1f : 1.0f / 1.1f);
-  update();
+  cameraChanged();
 }
 
 }  // namespace flowlens::workstation

@@ -3,15 +3,19 @@
 // criterion's, one colour per track), drawn by modules/render on the widget's own context, with
 // an orientation triad (L, P, S), and the selection (a picked vortex or brushed voxels) in
 // magenta. Drag to orbit, wheel to zoom, click to pick a vortex. Opaque shading goes straight
-// into the widget's framebuffer; smart transparency (the default at rest) needs its
-// illustration buffer read back, so while the camera moves the view draws opaque and returns
-// to transparency when the mouse is released.
+// into the widget's framebuffer. The other styles (smart transparency, the default at rest, and
+// the flow texture) take tenths of a second a frame on a 2-core CPU, so a renderer on a thread
+// of its own draws them (render/BackgroundRenderer.h): until its image of the current camera
+// arrives the view shows the opaque stand-in, and while only the scene changed (time, cursor,
+// selection) it keeps the last image up until the new one is in. While the camera moves the
+// view draws opaque and returns to the style when the mouse is released.
 
 #include <QOpenGLWidget>
 #include <memory>
 #include <optional>
 
 #include "flowlens/pipeline/StageResults.h"
+#include "flowlens/render/BackgroundRenderer.h"
 #include "flowlens/render/Camera.h"
 #include "flowlens/render/DisplayStyle.h"
 #include "flowlens/render/GlContext.h"
@@ -52,14 +56,19 @@ class View3D : public QOpenGLWidget {
   // second a frame on a 2-core CPU), except the flow texture, which then animates: a few
   // diffusion steps per frame carried over from the last.
   void setPlaying(bool playing);
-  // While a run is on, too: on a 2-core CPU a still smart frame competing with the run blocked
-  // the GUI thread for 19 s and tripled the run (bench/gui_responsiveness).
+  // While a run is on, too: on a 2-core CPU a still smart frame competing with the run for the
+  // cores tripled the run (bench/gui_responsiveness).
   void setBusy(bool busy);
   render::DisplayStyle style() const { return style_; }
   // The style the last frame was drawn in (Phong while the camera moves, or when the chosen
   // style failed).
   render::DisplayStyle drawnStyle() const { return drawn_; }
-  std::size_t meshCount() const { return scene_.meshes.size(); }
+  std::size_t meshCount() const { return scene_->meshes.size(); }
+  // The background renderer is making the image of the current view and scene.
+  bool stillFramePending() const;
+  // The view as it is once the background renderer's image of it is in (the stand-in after
+  // `timeoutMs`): screenshots and tests.
+  QImage grabCurrentFrame(int timeoutMs = 60000);
   // The diffusion steps of the flow texture on screen (style lic), and where a still view's
   // refinement stops.
   int licIterations() const { return licIterations_; }
@@ -69,6 +78,8 @@ class View3D : public QOpenGLWidget {
  signals:
   // A click that did not move the camera: the ray from the eye through the point (LPS mm).
   void rayPicked(const Eigen::Vector3d& originLps, const Eigen::Vector3d& directionLps);
+  // An image from the background renderer is in (and on screen at the next paint).
+  void stillFrameArrived();
 
  protected:
   void initializeGL() override;
@@ -80,25 +91,50 @@ class View3D : public QOpenGLWidget {
   QSize sizeHint() const override { return {480, 400}; }
 
  private:
+  // What a background image was drawn from: it fits the view while `view` is current, and
+  // shows the current scene while `content` is too.
+  struct StillKey {
+    std::uint64_t view = 0, content = 0;
+    int width = 0, height = 0;
+    bool operator==(const StillKey&) const = default;
+  };
+  struct StillFrame {
+    StillKey key;
+    std::uint64_t job = 0;
+    QImage image;  // null: the style failed (too many layers), the stand-in stays
+    int licIterations = 0;
+  };
+
   void rebuildScene(bool refit);
-  // The flow texture's vectors and speeds on every mesh, for the current frame.
-  void addSurfaceVelocity();
-  // The still frame in a style other than Phong and Gooch; null when it failed. The flow
-  // texture refines itself: each call carries on from the last, and asks for another paint
-  // until it has kLicStillIterations.
-  QImage renderNonOpaque(int width, int height, const glm::vec3& background);
+  // The flow texture's vectors and speeds on every mesh of `scene`, for the current frame.
+  void addSurfaceVelocity(render::Scene& scene);
+  void cameraChanged();
+  // Asks the background renderer for the current view and scene, unless it was asked already.
+  void requestStillFrame(int width, int height);
+  // Gives it the job: the scene as it is now, in the current style. The flow texture carries
+  // on from the renderer's last frame when that drew the same surfaces (progressive refinement,
+  // animation).
+  void submitStillJob(const StillKey& key);
+  void takeStillFrame(StillFrame frame);
   void drawTriad();
 
   std::shared_ptr<const pipeline::CorrectionResult> correction_;
   std::shared_ptr<const pipeline::SegmentationResult> segmentation_;
   std::shared_ptr<const pipeline::AnalysisResult> analysis_;
   int frame_ = 0;
-  render::Scene scene_;
+  std::shared_ptr<const render::Scene> scene_ = std::make_shared<render::Scene>();
   render::Camera camera_;
   std::unique_ptr<render::GlContext> context_;
-  std::unique_ptr<render::Renderer> renderer_;
+  std::unique_ptr<render::Renderer> renderer_;  // the opaque shading, on the widget's context
   QString description_;
   QString error_;  // why there is no renderer
+  // The slow styles' renderer; null when it could not start (the view then stays opaque).
+  std::unique_ptr<render::BackgroundRenderer> background_;
+  std::uint64_t viewVersion_ = 0;      // camera and style
+  std::uint64_t contentVersion_ = 0;   // the scene
+  std::optional<StillKey> requested_;  // the newest key asked for
+  std::uint64_t jobsSubmitted_ = 0, lastJobArrived_ = 0;
+  StillFrame still_;  // the newest image that fits the view
   TriangleMesh highlight_;
   int selectedTrack_ = 0;
   std::optional<Eigen::Vector3d> cursor_;

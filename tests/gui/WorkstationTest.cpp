@@ -120,7 +120,7 @@ class WorkstationTest : public QObject {
     View3D* view = window_->view3d();
     QVERIFY(view->meshCount() >= 1);
     // At rest: smart transparency; its image is not the opaque one.
-    const QImage smart = view->grabFramebuffer();
+    const QImage smart = view->grabCurrentFrame();
     QCOMPARE(view->drawnStyle(), render::DisplayStyle::Smart);
     view->setStyle(render::DisplayStyle::Phong);
     const QImage frame = view->grabFramebuffer();
@@ -155,7 +155,7 @@ class WorkstationTest : public QObject {
       styles->setCurrentIndex(i);
       const auto style = static_cast<render::DisplayStyle>(styles->itemData(i).toInt());
       QCOMPARE(view->style(), style);
-      images.push_back(view->grabFramebuffer());
+      images.push_back(view->grabCurrentFrame());
       QCOMPARE(view->drawnStyle(), style);
       QVERIFY2(pixelsUnlike(images.back(), QColor(20, 23, 28)) >
                    images.back().width() * images.back().height() / 50,
@@ -168,11 +168,48 @@ class WorkstationTest : public QObject {
     styles->setCurrentIndex(styles->findData(static_cast<int>(render::DisplayStyle::Smart)));
   }
 
+  void theTransparentImageIsMadeOffTheGuiThread() {
+    // The paint after a camera move cannot have the new image (it is made on the background
+    // renderer's thread and queued back), so it draws the opaque stand-in; the image follows
+    // without anything else happening.
+    View3D* view = window_->view3d();
+    QCOMPARE(view->style(), render::DisplayStyle::Smart);
+    const render::Camera original = view->camera();
+    const QImage before = view->grabCurrentFrame();
+    QCOMPARE(view->drawnStyle(), render::DisplayStyle::Smart);
+    render::Camera turned = original;
+    turned.orbit(40.0f, 0.0f);
+    QSignalSpy arrived(view, &View3D::stillFrameArrived);
+    view->setCamera(turned);
+    view->grabFramebuffer();
+    QCOMPARE(view->drawnStyle(), render::DisplayStyle::Phong);
+    QVERIFY(view->stillFramePending());
+    QVERIFY(arrived.wait(60000));
+    const QImage turnedImage = view->grabFramebuffer();
+    QCOMPARE(view->drawnStyle(), render::DisplayStyle::Smart);
+    QVERIFY(!view->stillFramePending());
+    QVERIFY(turnedImage != before);
+    // When only the scene changes (time), the last image stays up until the new one is in: no
+    // flash of the stand-in while stepping through the cycle.
+    const int frame = window_->frame();
+    window_->timeSlider()->setValue(frame == 0 ? 1 : frame - 1);
+    const QImage stepping = view->grabFramebuffer();
+    QCOMPARE(view->drawnStyle(), render::DisplayStyle::Smart);
+    QVERIFY(view->stillFramePending());
+    const int label = static_cast<int>(30 * view->devicePixelRatio());
+    const QRect belowTheFrameLabel(0, label, stepping.width(), stepping.height() - label);
+    QCOMPARE(stepping.copy(belowTheFrameLabel), turnedImage.copy(belowTheFrameLabel));
+    window_->timeSlider()->setValue(frame);
+    view->setCamera(original);
+    view->grabCurrentFrame();
+    QVERIFY(!view->stillFramePending());
+  }
+
   void theFlowTextureRefinesWhileStillAndAnimatesWhilePlaying() {
     View3D* view = window_->view3d();
     auto* styles = window_->findChild<QComboBox*>("style3d");
     styles->setCurrentIndex(styles->findData(static_cast<int>(render::DisplayStyle::Lic)));
-    const QImage first = view->grabFramebuffer();
+    const QImage first = view->grabCurrentFrame();
     QCOMPARE(view->drawnStyle(), render::DisplayStyle::Lic);
     const int afterFirst = view->licIterations();
     // Each paint carries the texture on until the still's number of steps.
