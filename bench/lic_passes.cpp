@@ -56,25 +56,31 @@ int main(int argc, char** argv) {
                 licMs / million, smartMs, smartMs / million);
   }
   // Animation at 512 x 512: the camera still, the noise phase moving through the cycle, 20
-  // iterations per frame carried over from the last.
+  // iterations per frame carried over from the last. Three cycles of 20 frames, each timed: the
+  // frame rate on this shared 2-core VM varies by a fifth from one to the next.
   LicParameters step;
   step.iterations = 20;
   renderer.renderLic(scene, camera, 512, 512, step);
-  const int frames = 20;
+  const int frames = 20, cycles = 3;
   PassTimes passes;
-  const double animated = seconds([&] {
-    for (int f = 0; f < frames; ++f) {
-      step.noisePhase = float(f) / float(frames);
-      const auto t =
-          renderer.renderLic(scene, camera, 512, 512, step, glm::vec3(1.0f), false, true).times;
-      passes.connect += t.connect;
-      passes.solve += t.solve;
-      passes.compose += t.compose;
-    }
-  });
-  std::printf("animated 512 x 512, 20 iterations per frame carried over: %.1f frames/s (goal 10)\n",
-              frames / animated);
-  const auto perFrameMs = [&](double total) { return 1000.0 * total / frames; };
+  double animated = 0.0;
+  std::printf("animated 512 x 512, 20 iterations per frame carried over, frames/s per cycle:");
+  for (int cycle = 0; cycle < cycles; ++cycle) {
+    const double cycleSeconds = seconds([&] {
+      for (int f = 0; f < frames; ++f) {
+        step.noisePhase = float(f) / float(frames);
+        const auto t =
+            renderer.renderLic(scene, camera, 512, 512, step, glm::vec3(1.0f), false, true).times;
+        passes.connect += t.connect;
+        passes.solve += t.solve;
+        passes.compose += t.compose;
+      }
+    });
+    animated += cycleSeconds;
+    std::printf(" %.1f", frames / cycleSeconds);
+  }
+  std::printf(" (goal 10)\n");
+  const auto perFrameMs = [&](double total) { return 1000.0 * total / (frames * cycles); };
   std::printf("  per frame: noise %.1f ms, 20 iterations %.1f ms, compose %.1f ms, rest %.1f ms\n",
               perFrameMs(passes.connect), perFrameMs(passes.solve), perFrameMs(passes.compose),
               perFrameMs(animated - passes.connect - passes.solve - passes.compose));

@@ -34,11 +34,11 @@ void main() {
   float transmittance = 1.0;
   vec3 c = vec3(0.0);
   for (uint a = first; a < first + count; ++a) {
-    float rho = contrastScale * licState[a].x;
+    float rho = contrastScale * licRho[a];
     float distance = max(0.0, 1.0 - fields[a].y) / lambdaBeta;
     rho += silhouetteStrength * exp(-silhouetteFalloff * distance * distance);
     float alpha = clamp(contrast * 0.5 * rho + 0.5, 0.0, 1.0);
-    vec3 base = colourByScalar != 0 ? colourMap(licFlow[a].z) : meshColours[sorted[a].mesh].rgb;
+    vec3 base = colourByScalar != 0 ? colourMap(licScalar[a]) : meshColours[sorted[a].mesh].rgb;
     c += transmittance * alpha * base * (0.3 + 0.7 * sorted[a].facing);
     transmittance *= 1.0 - alpha;
   }

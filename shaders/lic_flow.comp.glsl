@@ -55,6 +55,7 @@ void main() {
     for (int k = 0; k < 4; ++k)
       if (nb[k] != END) outward -= vec2(DIRECTIONS[k]);
     if (dot(outward, outward) > 0.0) u -= outward * dot(u, outward) / dot(outward, outward);
-    licFlow[a] = vec4(u, scalar, float(count));
+    licDirection[a] = u;
+    licScalar[a] = scalar;
   }
 }

@@ -11,10 +11,10 @@ void main() {
   uint a = gl_GlobalInvocationID.x;
   if (a >= fragmentTotal) return;
   uvec4 nb = neighbours[a];
-  float self = licState[a].x;
+  float self = licRho[a];
   float r[4];
-  for (int k = 0; k < 4; ++k) r[k] = nb[k] != END ? licState[nb[k]].x : self;
+  for (int k = 0; k < 4; ++k) r[k] = nb[k] != END ? licRho[nb[k]] : self;
   vec2 gradient = 0.5 * vec2(r[1] - r[0], r[3] - r[2]);
-  vec2 u = licFlow[a].xy;
-  licState[a].yz = u * dot(u, gradient);
+  vec2 u = licDirection[a];
+  licFlux[a] = packHalf2x16(u * dot(u, gradient));
 }

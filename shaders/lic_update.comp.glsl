@@ -12,9 +12,9 @@ void main() {
   uint a = gl_GlobalInvocationID.x;
   if (a >= fragmentTotal) return;
   uvec4 nb = neighbours[a];
-  vec2 own = licState[a].yz;
+  vec2 own = unpackHalf2x16(licFlux[a]);
   vec2 f[4];
-  for (int k = 0; k < 4; ++k) f[k] = nb[k] != END ? licState[nb[k]].yz : -own;
+  for (int k = 0; k < 4; ++k) f[k] = nb[k] != END ? unpackHalf2x16(licFlux[nb[k]]) : -own;
   float divergence = 0.5 * (f[1].x - f[0].x) + 0.5 * (f[3].y - f[2].y);
-  licState[a].x += timeStep * divergence;
+  licRho[a] += timeStep * divergence;
 }

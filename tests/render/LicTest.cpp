@@ -427,6 +427,44 @@ TEST(Lic, AContinuedFrameRefinesTheSameTextureAndANewCameraStartsAgain) {
   EXPECT_EQ(restarted.iterationsDone, 50);
 }
 
+TEST(Lic, AContinuedFrameSamplesTheNoiseAgainForANewSpotSizeOrPhase) {
+  // Carrying on keeps where each fragment samples the noise while the spot size and the density
+  // stay; a new spot size must place it again, a new phase sample it again.
+  const Field uniform = [](const glm::vec3&) { return glm::vec3(1.0f, 0.0f, 0.0f); };
+  const Scene scene = withField(plane(kPlaneHalf, 41), uniform);
+  auto& renderer = test::sharedRenderer();
+  const Camera camera = planeCamera();
+  auto texture = [](float spot, float phase) {
+    LicParameters p = plainTexture(5);
+    p.spotSizePixels = spot;
+    p.noisePhase = phase;
+    return p;
+  };
+  // The initial noise per pixel (one layer here; the buffer's fragment order varies per frame).
+  const auto perPixel = [](const LicRendering& r) {
+    std::vector<float> noise(r.layers.first.size(), 0.0f);
+    for (std::size_t p = 0; p < noise.size(); ++p)
+      if (r.layers.count[p] > 0) noise[p] = r.fragments.initialNoise[r.layers.first[p]];
+    return noise;
+  };
+  const auto fresh = [&](float spot, float phase) {
+    return perPixel(renderer.renderLic(scene, camera, 96, 96, texture(spot, phase), kBlack, true));
+  };
+  const auto bigSpots = fresh(8.0f, 0.25f), smallSpotsLater = fresh(3.0f, 0.5f);
+  renderer.renderLic(scene, camera, 96, 96, texture(8.0f, 0.25f), kBlack);
+  const auto continued =
+      renderer.renderLic(scene, camera, 96, 96, texture(3.0f, 0.5f), kBlack, true, true);
+  ASSERT_TRUE(continued.continued);
+  const auto continuedNoise = perPixel(continued);
+  double largest = 0.0, fromTheOldSpots = 0.0;
+  for (std::size_t p = 0; p < smallSpotsLater.size(); ++p) {
+    largest = std::max(largest, double(std::abs(continuedNoise[p] - smallSpotsLater[p])));
+    fromTheOldSpots = std::max(fromTheOldSpots, double(std::abs(bigSpots[p] - smallSpotsLater[p])));
+  }
+  EXPECT_LT(largest, 1e-6);
+  EXPECT_GT(fromTheOldSpots, 0.5);  // the two noises differ: the check above can fail
+}
+
 TEST(Lic, RejectsParametersOutOfRangeAndVectorsThatDoNotMatchThePoints) {
   LicParameters p;
   p.timeStep = 1.5f;

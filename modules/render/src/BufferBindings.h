@@ -24,8 +24,13 @@ enum class Binding : GLuint {
   Flags,             // per sorted fragment: which fields are free
   MeshColours,       // per mesh: RGBA
   Colours,           // per pixel: the composed colour
-  LicState,          // per sorted fragment: rho, flux g, flux h, initial noise
-  LicFlow,           // per sorted fragment: unit screen flow (x, y), colour scalar, layer count
+  LicRho,            // per sorted fragment: the texture rho
+  LicFlux,           // per sorted fragment: the flux (g, h), two halves
+  LicInitialNoise,   // per sorted fragment: the noise rho^0
+  LicDirection,      // per sorted fragment: the unit screen flow (x, y)
+  LicScalar,         // per sorted fragment: the colour scalar
+  LicNoisePoint,     // per sorted fragment: where the noise is sampled, the octaves' weight
+  LicNoiseLowering,  // per sorted fragment: the noise's lowering at its pixel
   SurfaceVertices,   // every mesh's vertices: LPS position (xyz), scalar (w)
   SurfaceVectors,    // every mesh's vertices: the vector field (LPS)
   SurfaceTriangles,  // every mesh's triangles: three vertex indices into SurfaceVertices
@@ -50,8 +55,13 @@ inline constexpr BindingName kBindingNames[] = {
     {Binding::Flags, "FLAGS"},
     {Binding::MeshColours, "MESH_COLOURS"},
     {Binding::Colours, "COLOURS"},
-    {Binding::LicState, "LIC_STATE"},
-    {Binding::LicFlow, "LIC_FLOW"},
+    {Binding::LicRho, "LIC_RHO"},
+    {Binding::LicFlux, "LIC_FLUX"},
+    {Binding::LicInitialNoise, "LIC_INITIAL_NOISE"},
+    {Binding::LicDirection, "LIC_DIRECTION"},
+    {Binding::LicScalar, "LIC_SCALAR"},
+    {Binding::LicNoisePoint, "LIC_NOISE_POINT"},
+    {Binding::LicNoiseLowering, "LIC_NOISE_LOWERING"},
     {Binding::SurfaceVertices, "SURFACE_VERTICES"},
     {Binding::SurfaceVectors, "SURFACE_VECTORS"},
     {Binding::SurfaceTriangles, "SURFACE_TRIANGLES"},

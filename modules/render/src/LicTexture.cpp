@@ -25,10 +25,30 @@ void useWithView(const ShaderProgram& program, const LicView& view) {
   program.set("inverseView", glm::inverse(view.view));
 }
 
+// The flow texture's per-fragment buffers (shaders/buffers_lic.glsl), by pool name.
+struct PerFragmentBuffer {
+  Binding binding;
+  const char* name;
+  std::size_t bytes;  // per fragment
+};
+constexpr PerFragmentBuffer kPerFragment[] = {
+    {Binding::LicRho, "licRho", sizeof(float)},
+    {Binding::LicFlux, "licFlux", sizeof(std::uint32_t)},
+    {Binding::LicInitialNoise, "licInitialNoise", sizeof(float)},
+    {Binding::LicDirection, "licDirection", sizeof(glm::vec2)},
+    {Binding::LicScalar, "licScalar", sizeof(float)},
+    {Binding::LicNoisePoint, "licNoisePoint", sizeof(glm::vec4)},
+    {Binding::LicNoiseLowering, "licNoiseLowering", sizeof(float)},
+};
+
+// Fragments per work group of lic_contrast.comp.glsl: 64 invocations of 16 fragments each.
+constexpr std::size_t kContrastFragmentsPerGroup = 64 * 16;
+
 }  // namespace
 
 LicPrograms::LicPrograms(const GlFunctions& gl)
     : flow(gl, {{GL_COMPUTE_SHADER, "lic_flow.comp.glsl"}}),
+      noisePoints(gl, {{GL_COMPUTE_SHADER, "lic_noise_points.comp.glsl"}}),
       noise(gl, {{GL_COMPUTE_SHADER, "lic_noise.comp.glsl"}}),
       flux(gl, {{GL_COMPUTE_SHADER, "lic_flux.comp.glsl"}}),
       update(gl, {{GL_COMPUTE_SHADER, "lic_update.comp.glsl"}}),
@@ -77,16 +97,14 @@ void LicTexture::bindSurfaces() const {
   bind(gl_, Binding::SurfaceVectors, vectors_);
   bind(gl_, Binding::SurfaceTriangles, triangles_);
   bind(gl_, Binding::SurfaceMeshes, meshes_);
-  bind(gl_, Binding::LicState, pool_.get("licState", 0));
-  bind(gl_, Binding::LicFlow, pool_.get("licFlow", 0));
+  for (const auto& b : kPerFragment) bind(gl_, b.binding, pool_.get(b.name, 0));
 }
 
 void LicTexture::computeFlow(const IllustrationBuffer& buffer, const LicView& view,
                              PassTimes& times) {
   PassTimer timer(gl_, times.connect);
   const std::size_t n = buffer.fragmentCount();
-  pool_.get("licState", n * sizeof(glm::vec4));
-  pool_.get("licFlow", n * sizeof(glm::vec4));
+  for (const auto& b : kPerFragment) pool_.get(b.name, n * b.bytes);
   const auto& s = programs_.flow;
   useWithView(s, view);
   s.set("viewMatrix", view.view);
@@ -96,20 +114,32 @@ void LicTexture::computeFlow(const IllustrationBuffer& buffer, const LicView& vi
   gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
 }
 
-void LicTexture::seedNoise(const IllustrationBuffer& buffer, const LicView& view,
-                           const LicParameters& p, float renewal, PassTimes& times) {
+void LicTexture::placeNoise(const IllustrationBuffer& buffer, const LicView& view,
+                            const LicParameters& p, PassTimes& times) {
   PassTimer timer(gl_, times.connect);
-  const auto& s = programs_.noise;
+  const auto& s = programs_.noisePoints;
   useWithView(s, view);
   s.set("spotSize", p.spotSizePixels);
-  s.set("noisePhase", p.noisePhase);
   s.set("densityOffset", p.densityOffset);
   s.set("densityPerLayer", p.densityPerLayer);
   s.set("maxLowering", kMaxDensityLowering);
-  s.set("renewal", renewal);
   buffer.bindLayers();
   bindSurfaces();
   gl_.DispatchCompute(pixelGroups(view.width), pixelGroups(view.height), 1);
+  gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+}
+
+void LicTexture::seedNoise(const IllustrationBuffer& buffer, const LicParameters& p, float renewal,
+                           PassTimes& times) {
+  PassTimer timer(gl_, times.connect);
+  const std::size_t n = buffer.fragmentCount();
+  const auto& s = programs_.noise;
+  s.use();
+  s.set("fragmentTotal", static_cast<unsigned>(n));
+  s.set("noisePhase", p.noisePhase);
+  s.set("renewal", renewal);
+  bindSurfaces();
+  gl_.DispatchCompute(fragmentGroups(n, 64), 1, 1);
   gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
 }
 
@@ -135,7 +165,7 @@ void LicTexture::diffuse(const IllustrationBuffer& buffer, int iterations, float
 
 float LicTexture::contrastScale(const IllustrationBuffer& buffer) {
   const std::size_t n = buffer.fragmentCount();
-  const GLuint groups = fragmentGroups(n, 256);
+  const GLuint groups = fragmentGroups(n, kContrastFragmentsPerGroup);
   const GLuint partials = pool_.get("licPartials", std::max<GLuint>(groups, 1) * sizeof(glm::vec4));
   const auto& s = programs_.contrast;
   s.use();
@@ -198,20 +228,17 @@ std::vector<glm::vec3> LicTexture::compose(const IllustrationBuffer& buffer, con
 
 LicFragments LicTexture::read(const IllustrationBuffer& buffer) const {
   const std::size_t n = buffer.fragmentCount();
-  std::vector<glm::vec4> state(n), flow(n);
-  if (n > 0) {
-    gl_.GetNamedBufferSubData(pool_.get("licState", 0), 0,
-                              static_cast<GLsizeiptr>(n * sizeof(glm::vec4)), state.data());
-    gl_.GetNamedBufferSubData(pool_.get("licFlow", 0), 0,
-                              static_cast<GLsizeiptr>(n * sizeof(glm::vec4)), flow.data());
-  }
-  LicFragments out;
-  for (std::size_t i = 0; i < n; ++i) {
-    out.rho.push_back(state[i].x);
-    out.initialNoise.push_back(state[i].w);
-    out.flow.emplace_back(flow[i].x, flow[i].y);
-    out.scalar.push_back(flow[i].z);
-  }
+  LicFragments out{std::vector<float>(n), std::vector<float>(n), std::vector<glm::vec2>(n),
+                   std::vector<float>(n)};
+  const auto fetch = [&](const char* name, auto& values) {
+    if (n > 0)
+      gl_.GetNamedBufferSubData(pool_.get(name, 0), 0,
+                                static_cast<GLsizeiptr>(n * sizeof(values.front())), values.data());
+  };
+  fetch("licRho", out.rho);
+  fetch("licInitialNoise", out.initialNoise);
+  fetch("licDirection", out.flow);
+  fetch("licScalar", out.scalar);
   return out;
 }
 

@@ -17,7 +17,7 @@ namespace flowlens::render::detail {
 
 struct LicPrograms {
   explicit LicPrograms(const GlFunctions& gl);
-  ShaderProgram flow, noise, flux, update, contrast, compose;
+  ShaderProgram flow, noisePoints, noise, flux, update, contrast, compose;
 };
 
 // The camera's matrices for one image size, as the passes need them.
@@ -37,9 +37,13 @@ class LicTexture {
   // mesh's vectors or scalars are neither absent nor one per point).
   void uploadSurfaces(const Scene& scene);
   void computeFlow(const IllustrationBuffer& buffer, const LicView& view, PassTimes& times);
-  // renewal 1: rho = the noise; below 1, the noise is mixed into rho by that weight.
-  void seedNoise(const IllustrationBuffer& buffer, const LicView& view, const LicParameters& p,
-                 float renewal, PassTimes& times);
+  // Where each fragment samples the noise, from the view and p's spot size and density.
+  void placeNoise(const IllustrationBuffer& buffer, const LicView& view, const LicParameters& p,
+                  PassTimes& times);
+  // The noise at p's phase. renewal 1: rho = the noise; below 1, the noise is mixed into rho by
+  // that weight.
+  void seedNoise(const IllustrationBuffer& buffer, const LicParameters& p, float renewal,
+                 PassTimes& times);
   void diffuse(const IllustrationBuffer& buffer, int iterations, float timeStep, PassTimes& times);
   std::vector<glm::vec3> compose(const IllustrationBuffer& buffer, const LicParameters& p,
                                  float lambdaBeta, const std::vector<glm::vec3>& meshColours,

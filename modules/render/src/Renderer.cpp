@@ -241,8 +241,16 @@ struct Renderer::LicFrame {
   std::uint64_t surfaces = 0, fields = 0;
   detail::LicView view;
   float noisePhase = 0.0f;
+  // What placed the noise: the spot size and the density's offset and slope.
+  glm::vec3 noisePlacement{0.0f};
   int iterationsDone = 0;
 };
+
+namespace {
+glm::vec3 noisePlacement(const LicParameters& p) {
+  return {p.spotSizePixels, p.densityOffset, p.densityPerLayer};
+}
+}  // namespace
 
 LicRendering Renderer::renderLic(const Scene& scene, const Camera& camera, int width, int height,
                                  const LicParameters& parameters, const glm::vec3& background,
@@ -263,8 +271,10 @@ LicRendering Renderer::renderLic(const Scene& scene, const Camera& camera, int w
       impl.lic.uploadSurfaces(scene);
       impl.lic.computeFlow(last->frame->buffer, view, out.times);
     }
-    if (last->noisePhase != parameters.noisePhase)
-      impl.lic.seedNoise(last->frame->buffer, view, parameters, parameters.noiseRenewal, out.times);
+    const bool placed = last->noisePlacement == noisePlacement(parameters);
+    if (!placed) impl.lic.placeNoise(last->frame->buffer, view, parameters, out.times);
+    if (!placed || last->noisePhase != parameters.noisePhase)
+      impl.lic.seedNoise(last->frame->buffer, parameters, parameters.noiseRenewal, out.times);
   } else {
     last.reset();
     auto frame = std::make_unique<Frame>(impl, scene, width, height, maxStorageBlockBytes());
@@ -273,7 +283,8 @@ LicRendering Renderer::renderLic(const Scene& scene, const Camera& camera, int w
     frame->buffer.initialiseAndSolve(silhouettes, out.times);
     impl.lic.uploadSurfaces(scene);
     impl.lic.computeFlow(frame->buffer, view, out.times);
-    impl.lic.seedNoise(frame->buffer, view, parameters, 1.0f, out.times);
+    impl.lic.placeNoise(frame->buffer, view, parameters, out.times);
+    impl.lic.seedNoise(frame->buffer, parameters, 1.0f, out.times);
     last = std::make_unique<LicFrame>();
     last->frame = std::move(frame);
     last->frameNumber = impl.framesBuilt;
@@ -282,6 +293,7 @@ LicRendering Renderer::renderLic(const Scene& scene, const Camera& camera, int w
   }
   last->fields = fields;
   last->noisePhase = parameters.noisePhase;
+  last->noisePlacement = noisePlacement(parameters);
   const auto& buffer = last->frame->buffer;
   impl.lic.diffuse(buffer, parameters.iterations, parameters.timeStep, out.times);
   last->iterationsDone += parameters.iterations;
