@@ -10,11 +10,13 @@ uniform int imageWidth;
 uniform int imageHeight;
 uniform uint capacity;
 #include "buffers_fill.glsl"
+#include "cutaways.glsl"
 
 void main() {
   // Derivatives first: every invocation of the quad must reach them.
   float depth = -viewPosition.z;
   vec2 gradient = vec2(dFdx(depth), -dFdy(depth));  // rows run down, GL's y up
+  if (cutAway()) return;
   uint index = atomicAdd(fragmentCount, 1u);
   if (index >= capacity) return;
   int x = int(gl_FragCoord.x);

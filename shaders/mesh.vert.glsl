@@ -7,12 +7,14 @@ layout(location = 2) in uint componentId;
 uniform mat4 viewMatrix;
 uniform mat4 projectionMatrix;
 out vec3 viewPosition;
+out vec3 lpsPosition;  // for the cutaways
 out vec3 viewNormal;
 flat out uint component;
 
 void main() {
   vec4 v = viewMatrix * vec4(positionLps, 1.0);
   viewPosition = v.xyz;
+  lpsPosition = positionLps;
   viewNormal = mat3(viewMatrix) * normalLps;
   component = componentId;
   gl_Position = projectionMatrix * v;

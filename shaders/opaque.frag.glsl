@@ -6,8 +6,10 @@ uniform vec3 baseColour;
 uniform int style;
 uniform float opacity;  // 1 for opaque rendering; below 1 for plain (unsorted) alpha blending
 out vec4 colour;
+#include "cutaways.glsl"
 
 void main() {
+  if (cutAway()) discard;
   vec3 n = normalize(viewNormal);
   vec3 v = normalize(-viewPosition);
   if (dot(n, v) < 0.0) n = -n;

@@ -74,7 +74,7 @@ flowlens_add_gtest(pipeline_tests
 add_dependencies(pipeline_tests flowlens-cli)  # CaseTest writes its phantom with the CLI
 flowlens_add_gtest(render_tests
   SOURCES render/RendererTest.cpp render/TransparencyTest.cpp render/RenderTestSupport.cpp render/FillReferenceTest.cpp
-          render/LicTest.cpp render/BackgroundRendererTest.cpp
+          render/LicTest.cpp render/BackgroundRendererTest.cpp render/CutawayTest.cpp
   DEPS FlowLens::render)
 flowlens_add_gtest(render_regression_tests
   SOURCES render/RenderRegressionTest.cpp render/ImageComparison.cpp render/RenderTestSupport.cpp

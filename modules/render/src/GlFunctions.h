@@ -71,6 +71,7 @@ namespace flowlens::render::detail {
   X(PFNGLUNIFORM2IPROC, Uniform2i)                                       \
   X(PFNGLUNIFORM3FPROC, Uniform3f)                                       \
   X(PFNGLUNIFORM4FPROC, Uniform4f)                                       \
+  X(PFNGLUNIFORM4FVPROC, Uniform4fv)                                     \
   X(PFNGLUNIFORMMATRIX3FVPROC, UniformMatrix3fv)                         \
   X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                         \
   X(PFNGLDRAWELEMENTSPROC, DrawElements)                                 \

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "BufferBindings.h"
+#include "Cutaways.h"
 #include "PassTimer.h"
 
 namespace flowlens::render::detail {
@@ -86,8 +87,10 @@ int IllustrationBuffer::build(const Scene& scene, const GpuScene& meshes, const 
     fill.set("imageHeight", height_);
     fill.set("capacity", static_cast<unsigned>(capacity_));
     bindLayers();
+    setCutaways(fill, scene);
     for (std::size_t m = 0; m < meshes.size(); ++m) {
       fill.set("meshId", static_cast<unsigned>(m));
+      setMeshCuttable(fill, scene.meshes[m]);
       meshes.draw(m);
     }
     gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "Cutaways.h"
 #include "GlFunctions.h"
 #include "GpuScene.h"
 #include "IllustrationBuffer.h"
@@ -131,8 +132,10 @@ void Renderer::Impl::drawBound(const Scene& scene, const Camera& camera, int wid
              camera.projection(float(width) / float(height), scene.radiusAround(camera.targetLps)));
   opaque.set("style", style == OpaqueStyle::Phong ? 0 : 1);
   opaque.set("opacity", opacity);
+  detail::setCutaways(opaque, scene);
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     opaque.set("baseColour", scene.meshes[m].colour);
+    detail::setMeshCuttable(opaque, scene.meshes[m]);
     meshes.draw(m);
   }
   gl.Finish();
@@ -219,7 +222,9 @@ std::uint64_t surfacesHash(const Scene& scene) {
     addVector(h, m.mesh.pointsLps);
     addVector(h, m.mesh.normals);
     addVector(h, m.mesh.triangles);
+    h.add(&m.cuttable, sizeof m.cuttable);
   }
+  addVector(h, scene.cutaways);
   return h.value();
 }
 

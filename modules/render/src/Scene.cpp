@@ -26,6 +26,28 @@ float Scene::radiusAround(const glm::vec3& point) const {
   return 0.5f * glm::length(high - low) + glm::length(0.5f * (low + high) - point);
 }
 
+namespace {
+constexpr std::pair<CutShape, const char*> kCutShapeNames[] = {{CutShape::Sphere, "sphere"},
+                                                               {CutShape::Cuboid, "cuboid"},
+                                                               {CutShape::Cylinder, "cylinder"},
+                                                               {CutShape::HalfSpace, "half-space"}};
+}  // namespace
+
+std::string cutShapeName(CutShape shape) {
+  for (const auto& [s, name] : kCutShapeNames)
+    if (s == shape) return name;
+  return "?";
+}
+
+CutShape parseCutShape(const std::string& name) {
+  std::string known;
+  for (const auto& [s, n] : kCutShapeNames) {
+    if (name == n) return s;
+    known += std::string(known.empty() ? "" : ", ") + n;
+  }
+  throw RenderError("unknown cutaway shape '" + name + "' (known: " + known + ")");
+}
+
 float boundingRadius(const Scene& scene) {
   const auto [low, high] = scene.bounds();
   return std::max(0.5f * glm::length(high - low), 1e-3f);

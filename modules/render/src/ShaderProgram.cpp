@@ -6,6 +6,7 @@
 
 #include "BufferBindings.h"
 #include "flowlens/render/GlContext.h"
+#include "flowlens/render/Scene.h"
 
 namespace flowlens::render::detail {
 namespace {
@@ -25,6 +26,7 @@ void appendWithIncludes(std::string_view name, std::set<std::string, std::less<>
     }
     out += line + "\n";
     if (line.rfind("#version", 0) == 0) {
+      out += "#define MAX_CUTAWAYS " + std::to_string(kMaxCutaways) + "\n";
       for (const auto& b : kBindingNames)
         out += "#define BINDING_" + std::string(b.name) + " " +
                std::to_string(static_cast<GLuint>(b.binding)) + "\n";
@@ -90,6 +92,12 @@ void ShaderProgram::set(const char* name, const glm::vec3& v) const {
 }
 void ShaderProgram::set(const char* name, const glm::mat4& m) const {
   gl_.UniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(m));
+}
+
+void ShaderProgram::set(const char* name, const std::vector<glm::vec4>& values) const {
+  if (!values.empty())
+    gl_.Uniform4fv(location(name), static_cast<GLsizei>(values.size()),
+                   glm::value_ptr(values.front()));
 }
 
 }  // namespace flowlens::render::detail

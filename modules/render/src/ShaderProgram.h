@@ -1,7 +1,7 @@
 #pragma once
 // Internal: GLSL programs built from the embedded shaders, with `#include "file.glsl"` resolved
 // from the same table (nested, each file once) and the buffer bindings of BufferBindings.h
-// defined as BINDING_<NAME>.
+// defined as BINDING_<NAME>, and MAX_CUTAWAYS as kMaxCutaways (Scene.h).
 
 #include <glm/glm.hpp>
 #include <string>
@@ -29,6 +29,7 @@ class ShaderProgram {
   void set(const char* name, float value) const;
   void set(const char* name, const glm::vec3& value) const;
   void set(const char* name, const glm::mat4& value) const;
+  void set(const char* name, const std::vector<glm::vec4>& values) const;  // a vec4 array
 
  private:
   GLint location(const char* name) const;

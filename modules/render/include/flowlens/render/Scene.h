@@ -1,6 +1,7 @@
 #pragma once
 // What the renderer draws: triangle meshes in LPS mm with a colour each and, for the flow
-// texture, a vector and a scalar per vertex; and the RGBA image it returns.
+// texture, a vector and a scalar per vertex; the cutaways that remove part of them from the
+// picture; and the RGBA image it returns.
 
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -23,10 +24,35 @@ struct SceneMesh {
   // direction along the surface counts) and the scalar it can be coloured by (e.g. cm/s).
   std::vector<glm::vec3> vectorsLps;
   std::vector<float> scalars;
+  // The scene's cutaways remove this mesh's inside (false: what a cutaway is meant to reveal,
+  // e.g. a vortex behind the vessel wall).
+  bool cuttable = true;
 };
+
+// A region left out of the picture (thesis chapter 3's cutaway primitives; a clip box or plane):
+// every style draws nothing of a cuttable mesh inside it.
+enum class CutShape { Sphere, Cuboid, Cylinder, HalfSpace };
+// "sphere", "cuboid", "cylinder", "half-space"; and back (RenderError naming the known ones).
+std::string cutShapeName(CutShape shape);
+CutShape parseCutShape(const std::string& name);
+
+struct Cutaway {
+  CutShape shape = CutShape::Sphere;
+  glm::vec3 centreLps{0.0f};
+  // The primitive's axes in LPS, unit and orthogonal (columns): a cuboid's edges; a cylinder's
+  // axis is the third; a half-space removes what lies on the third's side of the centre.
+  glm::mat3 axesLps{1.0f};
+  // mm: a sphere's radius is x; a cuboid's half sizes along the axes are x, y, z; a cylinder's
+  // radius is x and its half length z; a half-space has none.
+  glm::vec3 halfSizeMm{10.0f};
+};
+
+// The most cutaways one scene may hold (the shaders' uniform arrays are this long).
+inline constexpr int kMaxCutaways = 16;
 
 struct Scene {
   std::vector<SceneMesh> meshes;
+  std::vector<Cutaway> cutaways;
   // Bounding box of every point (LPS mm); a unit box at the origin when empty.
   std::pair<glm::vec3, glm::vec3> bounds() const;
   // The radius of a sphere about `point` that holds the whole scene (the camera's near and far

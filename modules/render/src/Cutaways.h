@@ -1,0 +1,16 @@
+#pragma once
+// Internal: the scene's cutaways as shaders/cutaways.glsl reads them.
+
+#include "ShaderProgram.h"
+#include "flowlens/render/Scene.h"
+
+namespace flowlens::render::detail {
+
+// Sets cutawayCount and cutaways on `program` (in use). Throws RenderError naming the cutaway
+// when there are more than kMaxCutaways, or one's axes are not unit and orthogonal, or a size is
+// not positive.
+void setCutaways(const ShaderProgram& program, const Scene& scene);
+// Per mesh, before it is drawn.
+void setMeshCuttable(const ShaderProgram& program, const SceneMesh& mesh);
+
+}  // namespace flowlens::render::detail
