@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
-#include <sstream>
 
 #include "CliArgs.h"
 #include "Commands.h"
@@ -159,11 +158,7 @@ std::string addSurfaceVelocity(const CliArgs& args, LoadedScene& loaded,
     lic.scalarLow = static_cast<float>(range[0]);
     lic.scalarHigh = static_cast<float>(range[1]);
   }
-  std::ostringstream meaning;
-  meaning << analysis::surfaceColouringName(*colouring) << " from " << lic.scalarLow
-          << " (blue) to " << lic.scalarHigh << " (red) "
-          << analysis::surfaceColouringUnit(*colouring);
-  return meaning.str();
+  return analysis::colourLegend(*colouring, {lic.scalarLow, lic.scalarHigh});
 }
 
 // A bound on the smoothing iterations of Algorithm 3: far beyond where the result stops changing

@@ -162,10 +162,27 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   style->setToolTip(
       "How the 3D view draws the surfaces: opaque (phong, gooch), plain blending, or a "
       "transparency style; phong while the camera moves");
-  connect(style, &QComboBox::currentIndexChanged, this, [this, style] {
-    view3d_->setStyle(static_cast<render::DisplayStyle>(style->currentData().toInt()));
+  auto* colouring = new QComboBox;
+  colouring->setObjectName("flowColouring");
+  for (auto c : {analysis::SurfaceColouring::Speed, analysis::SurfaceColouring::PeakSpeedTime,
+                 analysis::SurfaceColouring::Distance})
+    colouring->addItem(QString::fromStdString(analysis::surfaceColouringName(c)),
+                       static_cast<int>(c));
+  colouring->setToolTip(
+      "What colours the flow texture (style lic): the surface speed of the frame (cm/s), when "
+      "in the cycle it peaks (ms), or the distance along each surface from the cursor (mm)");
+  colouring->setEnabled(false);
+  connect(colouring, &QComboBox::currentIndexChanged, this, [this, colouring] {
+    view3d_->setFlowColouring(
+        static_cast<analysis::SurfaceColouring>(colouring->currentData().toInt()));
+  });
+  connect(style, &QComboBox::currentIndexChanged, this, [this, style, colouring] {
+    const auto chosen = static_cast<render::DisplayStyle>(style->currentData().toInt());
+    view3d_->setStyle(chosen);
+    colouring->setEnabled(chosen == render::DisplayStyle::Lic);
   });
   bar->addWidget(style);
+  bar->addWidget(colouring);
   auto* play = new QPushButton("Play");
   play->setCheckable(true);
   play->setToolTip("Cine playback over the cardiac cycle (Space)");

@@ -9,6 +9,7 @@
 #include <QTimer>
 #include <QWheelEvent>
 #include <algorithm>
+#include <tuple>
 
 #include "flowlens/analysis/SurfaceColour.h"
 #include "flowlens/analysis/SurfaceFlow.h"
@@ -133,19 +134,20 @@ void View3D::addSurfaceVelocity(render::Scene& scene) {
   if (static_cast<std::size_t>(frame_) >= series.frameCount()) return;
   // The vessel's velocity inside the lumen, as `render --style lic` samples it.
   const double inset = analysis::defaultWallInsetMm(series);
-  std::vector<float> speeds;
+  // Distance from the cursor, or from the middle of the scene before there is one.
+  const auto [low, high] = scene.bounds();
+  const glm::vec3 middle = 0.5f * (low + high);
+  const Eigen::Vector3f from =
+      cursor_ ? cursor_->cast<float>() : Eigen::Vector3f(middle.x, middle.y, middle.z);
+  std::vector<float> values;
   for (auto& m : scene.meshes) {
-    const auto t =
-        analysis::surfaceTexturing(series, m.mesh, frame_, m.name == "vessel" ? inset : 0.0,
-                                   analysis::SurfaceColouring::Speed);
+    const auto t = analysis::surfaceTexturing(series, m.mesh, frame_,
+                                              m.name == "vessel" ? inset : 0.0, colouring_, from);
     for (const auto& v : t.velocityCmS) m.vectorsLps.emplace_back(v[0], v[1], v[2]);
     m.scalars = t.colourValues;
-    speeds.insert(speeds.end(), m.scalars.begin(), m.scalars.end());
+    values.insert(values.end(), m.scalars.begin(), m.scalars.end());
   }
-  if (!speeds.empty())
-    licSpeedHigh_ =
-        analysis::defaultColourRange(analysis::SurfaceColouring::Speed, std::move(speeds), series)
-            .second;
+  colourRange_ = analysis::defaultColourRange(colouring_, std::move(values), series);
 }
 
 void View3D::requestStillFrame(int width, int height) {
@@ -160,7 +162,7 @@ void View3D::submitStillJob(const StillKey& key) {
   const render::DisplayStyle style = style_;
   if (style == render::DisplayStyle::Lic) {
     p.lic.colouring = render::LicColouring::Scalar;
-    p.lic.scalarHigh = licSpeedHigh_;
+    std::tie(p.lic.scalarLow, p.lic.scalarHigh) = colourRange_;
     const auto frames = correction_ && correction_->series ? correction_->series->frameCount() : 1;
     p.lic.noisePhase = static_cast<float>(frame_ % std::max<std::size_t>(frames, 1)) /
                        static_cast<float>(std::max<std::size_t>(frames, 1));
@@ -291,6 +293,18 @@ void View3D::setBusy(bool busy) {
   update();
 }
 
+void View3D::setFlowColouring(analysis::SurfaceColouring colouring) {
+  if (colouring == colouring_) return;
+  colouring_ = colouring;
+  ++viewVersion_;  // another picture: the last one is no stand-in for it
+  rebuildScene(false);
+}
+
+QString View3D::colourLegend() const {
+  if (style_ != render::DisplayStyle::Lic || !correction_) return {};
+  return QString::fromStdString(analysis::colourLegend(colouring_, colourRange_));
+}
+
 void View3D::setStyle(render::DisplayStyle style) {
   style_ = style;
   ++viewVersion_;
@@ -319,6 +333,7 @@ void View3D::drawTriad() {
     painter.drawText(centre + QPointF(d.x, -d.y) * 34.0 - QPointF(4, -4), a.positive);
   }
   painter.setPen(Qt::white);
+  painter.drawText(QRect(8, height() - 26, width() - 16, 20), Qt::AlignRight, colourLegend());
   painter.drawText(QRect(8, 6, width() - 16, 20), Qt::AlignLeft,
                    segmentation_ ? QString("frame %1").arg(frame_) : QString("no vessel yet"));
 }

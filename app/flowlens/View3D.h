@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 
+#include "flowlens/analysis/SurfaceColour.h"
 #include "flowlens/pipeline/StageResults.h"
 #include "flowlens/render/BackgroundRenderer.h"
 #include "flowlens/render/Camera.h"
@@ -52,6 +53,13 @@ class View3D : public QOpenGLWidget {
   int frame() const { return frame_; }
   // Any of the renderer's styles (render/DisplayStyle.h), to compare them on the case.
   void setStyle(render::DisplayStyle style);
+  // What colours the flow texture: the surface speed of the frame, when in the cycle it peaks,
+  // or the distance along each surface from the cursor (analysis/SurfaceColour.h).
+  void setFlowColouring(analysis::SurfaceColouring colouring);
+  analysis::SurfaceColouring flowColouring() const { return colouring_; }
+  // What the flow texture's colours mean ("speed from 0 (blue) to 87 (red) cm/s"), drawn in
+  // the view's lower right corner; empty in the other styles.
+  QString colourLegend() const;
   // While time plays (cine), the view draws opaque too (smart transparency takes about half a
   // second a frame on a 2-core CPU), except the flow texture, which then animates: a few
   // diffusion steps per frame carried over from the last.
@@ -106,7 +114,8 @@ class View3D : public QOpenGLWidget {
   };
 
   void rebuildScene(bool refit);
-  // The flow texture's vectors and speeds on every mesh of `scene`, for the current frame.
+  // The flow texture's vectors and colour values on every mesh of `scene`, for the current
+  // frame.
   void addSurfaceVelocity(render::Scene& scene);
   void cameraChanged();
   // Asks the background renderer for the current view and scene, unless it was asked already.
@@ -149,8 +158,9 @@ class View3D : public QOpenGLWidget {
   // The flow texture: diffusion steps per paint, and where a still view stops refining.
   static constexpr int kLicStepIterations = 20;
   static constexpr int kLicStillIterations = 300;
-  float licSpeedHigh_ = 1.0f;  // cm/s: the colour map's top, the 99th percentile of the speeds
-  int licIterations_ = 0;      // of the texture on screen
+  analysis::SurfaceColouring colouring_ = analysis::SurfaceColouring::Speed;
+  std::pair<float, float> colourRange_{0.0f, 1.0f};  // in the colouring's unit
+  int licIterations_ = 0;                            // of the texture on screen
 };
 
 }  // namespace flowlens::workstation

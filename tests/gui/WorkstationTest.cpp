@@ -224,6 +224,64 @@ class WorkstationTest : public QObject {
     styles->setCurrentIndex(styles->findData(static_cast<int>(render::DisplayStyle::Smart)));
   }
 
+  void theFlowTextureIsColouredBySpeedPeakTimeOrDistanceFromTheCursor() {
+    View3D* view = window_->view3d();
+    auto* styles = window_->findChild<QComboBox*>("style3d");
+    auto* colouring = window_->findChild<QComboBox*>("flowColouring");
+    QVERIFY(!colouring->isEnabled());  // only the flow texture has a colour scale
+    QVERIFY(view->colourLegend().isEmpty());
+    styles->setCurrentIndex(styles->findData(static_cast<int>(render::DisplayStyle::Lic)));
+    QVERIFY(colouring->isEnabled());
+    QVERIFY(view->colourLegend().startsWith("speed from 0 (blue) to "));
+    QVERIFY(view->colourLegend().endsWith(" (red) cm/s"));
+    const QImage speed = view->grabCurrentFrame();
+    // The phantom's 8 frames over its 1000 ms RR interval, from trigger time 0.
+    colouring->setCurrentIndex(
+        colouring->findData(static_cast<int>(analysis::SurfaceColouring::PeakSpeedTime)));
+    QCOMPARE(view->flowColouring(), analysis::SurfaceColouring::PeakSpeedTime);
+    QCOMPARE(view->colourLegend(), QString("peak-time from 0 (blue) to 1000 (red) ms"));
+    const QImage peak = view->grabCurrentFrame();
+    QCOMPARE(view->drawnStyle(), render::DisplayStyle::Lic);
+    QVERIFY(peak != speed);
+    colouring->setCurrentIndex(
+        colouring->findData(static_cast<int>(analysis::SurfaceColouring::Distance)));
+    QVERIFY(view->colourLegend().startsWith("distance from 0 (blue) to "));
+    QVERIFY(view->colourLegend().endsWith(" (red) mm"));
+    // The distance is the cursor's: moved 20 mm, the colours move with it, over much more of
+    // the picture than the cursor's ball that moves in every colouring.
+    const auto pixelsChangedByMovingTheCursor = [&] {
+      const Eigen::Vector3d cursor = *view->cursorLps();
+      const QImage before = view->grabCurrentFrame();
+      view->setCursorLps(cursor + Eigen::Vector3d(0.0, 0.0, 20.0));
+      const QImage after = view->grabCurrentFrame();
+      view->setCursorLps(cursor);
+      // Where the colour map's hue moved (red against blue), not the texture's brightness,
+      // which the refinement changes.
+      const auto redness = [](const QColor& c) {
+        return c.red() + c.blue() > 40 ? double(c.red()) / (c.red() + c.blue()) : -1.0;
+      };
+      int changed = 0;
+      for (int y = 0; y < before.height(); ++y)
+        for (int x = 0; x < before.width(); ++x) {
+          const double r0 = redness(before.pixelColor(x, y)), r1 = redness(after.pixelColor(x, y));
+          if (r0 >= 0.0 && r1 >= 0.0 && std::abs(r0 - r1) > 0.2) ++changed;
+        }
+      return changed;
+    };
+    const int byDistance = pixelsChangedByMovingTheCursor();
+    colouring->setCurrentIndex(
+        colouring->findData(static_cast<int>(analysis::SurfaceColouring::Speed)));
+    const int bySpeed = pixelsChangedByMovingTheCursor();
+    QVERIFY2(
+        byDistance > 3 * bySpeed + 100,
+        qPrintable(
+            QString("%1 pixels changed by distance, %2 by speed").arg(byDistance).arg(bySpeed)));
+    colouring->setCurrentIndex(
+        colouring->findData(static_cast<int>(analysis::SurfaceColouring::Speed)));
+    styles->setCurrentIndex(styles->findData(static_cast<int>(render::DisplayStyle::Smart)));
+    QVERIFY(!colouring->isEnabled());
+  }
+
   void theCurvesAreTheResultsAndHoverMovesTime() {
     const auto analysis = window_->controller().analysis();
     const auto& times = window_->controller().correction()->series->triggerTimesMs;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "flowlens/analysis/SurfaceFlow.h"
@@ -82,6 +83,13 @@ std::pair<float, float> defaultColourRange(SurfaceColouring colouring, std::vect
     }
   }
   return {0.0f, 1.0f};
+}
+
+std::string colourLegend(SurfaceColouring colouring, std::pair<float, float> range) {
+  std::ostringstream legend;
+  legend << surfaceColouringName(colouring) << " from " << range.first << " (blue) to "
+         << range.second << " (red) " << surfaceColouringUnit(colouring);
+  return legend.str();
 }
 
 }  // namespace flowlens::analysis

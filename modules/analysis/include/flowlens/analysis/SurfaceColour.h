@@ -41,4 +41,7 @@ SurfaceTexturing surfaceTexturing(const FlowSeries& series, const TriangleMesh& 
 std::pair<float, float> defaultColourRange(SurfaceColouring colouring, std::vector<float> values,
                                            const FlowSeries& series);
 
+// What the colours mean, for the user: "speed from 0 (blue) to 87.5 (red) cm/s".
+std::string colourLegend(SurfaceColouring colouring, std::pair<float, float> range);
+
 }  // namespace flowlens::analysis
