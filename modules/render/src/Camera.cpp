@@ -4,19 +4,21 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "flowlens/core/NameTable.h"
 #include "flowlens/render/GlContext.h"
 
 namespace flowlens::render {
 
+namespace {
+constexpr std::pair<ViewPreset, const char*> kViewNames[] = {
+    {ViewPreset::Anterior, "anterior"}, {ViewPreset::Posterior, "posterior"},
+    {ViewPreset::Left, "left"},         {ViewPreset::Right, "right"},
+    {ViewPreset::Superior, "superior"}, {ViewPreset::Inferior, "inferior"}};
+}  // namespace
+
 ViewPreset parseViewPreset(const std::string& name) {
-  if (name == "anterior") return ViewPreset::Anterior;
-  if (name == "posterior") return ViewPreset::Posterior;
-  if (name == "left") return ViewPreset::Left;
-  if (name == "right") return ViewPreset::Right;
-  if (name == "superior") return ViewPreset::Superior;
-  if (name == "inferior") return ViewPreset::Inferior;
-  throw RenderError("unknown view '" + name +
-                    "' (known: anterior, posterior, left, right, superior, inferior)");
+  if (const auto view = parseIn(kViewNames, name)) return *view;
+  throw RenderError("unknown view '" + name + "' (known: " + namesIn(kViewNames) + ")");
 }
 
 Camera Camera::fit(ViewPreset preset, const glm::vec3& low, const glm::vec3& high) {

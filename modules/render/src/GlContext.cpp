@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "flowlens/core/NameTable.h"
+
 namespace flowlens::render {
 namespace {
 
@@ -171,9 +173,11 @@ class HostContext final : public GlContext {
 }  // namespace
 
 ContextKind parseContextKind(const std::string& name) {
-  if (name == "egl") return ContextKind::EglSurfaceless;
-  if (name == "osmesa") return ContextKind::OsMesa;
-  throw RenderError("unknown OpenGL context kind '" + name + "' (known: egl, osmesa)");
+  constexpr std::pair<ContextKind, const char*> kKindNames[] = {
+      {ContextKind::EglSurfaceless, "egl"}, {ContextKind::OsMesa, "osmesa"}};
+  if (const auto kind = parseIn(kKindNames, name)) return *kind;
+  throw RenderError("unknown OpenGL context kind '" + name + "' (known: " + namesIn(kKindNames) +
+                    ")");
 }
 
 std::unique_ptr<GlContext> createHeadlessContext(ContextKind kind) {

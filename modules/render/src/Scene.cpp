@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "flowlens/core/NameTable.h"
 #include "flowlens/render/Renderer.h"
 
 namespace flowlens::render {
@@ -33,19 +34,12 @@ constexpr std::pair<CutShape, const char*> kCutShapeNames[] = {{CutShape::Sphere
                                                                {CutShape::HalfSpace, "half-space"}};
 }  // namespace
 
-std::string cutShapeName(CutShape shape) {
-  for (const auto& [s, name] : kCutShapeNames)
-    if (s == shape) return name;
-  return "?";
-}
+std::string cutShapeName(CutShape shape) { return nameIn(kCutShapeNames, shape); }
 
 CutShape parseCutShape(const std::string& name) {
-  std::string known;
-  for (const auto& [s, n] : kCutShapeNames) {
-    if (name == n) return s;
-    known += std::string(known.empty() ? "" : ", ") + n;
-  }
-  throw RenderError("unknown cutaway shape '" + name + "' (known: " + known + ")");
+  if (const auto shape = parseIn(kCutShapeNames, name)) return *shape;
+  throw RenderError("unknown cutaway shape '" + name + "' (known: " + namesIn(kCutShapeNames) +
+                    ")");
 }
 
 float boundingRadius(const Scene& scene) {

@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "flowlens/core/NameTable.h"
 #include "flowlens/render/GlContext.h"
 
 namespace flowlens::render {
@@ -16,17 +17,12 @@ constexpr std::pair<TransparencyStyle, const char*> kStyleNames[] = {
 
 }  // namespace
 
-std::string transparencyStyleName(TransparencyStyle style) {
-  for (const auto& [s, name] : kStyleNames)
-    if (s == style) return name;
-  return "";
-}
+std::string transparencyStyleName(TransparencyStyle style) { return nameIn(kStyleNames, style); }
 
 TransparencyStyle parseTransparencyStyle(const std::string& name) {
-  for (const auto& [s, known] : kStyleNames)
-    if (name == known) return s;
-  throw RenderError("unknown transparency style '" + name +
-                    "' (known: constant, angle, normal-variation, smart)");
+  if (const auto style = parseIn(kStyleNames, name)) return *style;
+  throw RenderError("unknown transparency style '" + name + "' (known: " + namesIn(kStyleNames) +
+                    ")");
 }
 
 }  // namespace flowlens::render
