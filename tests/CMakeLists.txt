@@ -72,6 +72,9 @@ flowlens_add_gtest(pipeline_tests
           unit/pipeline/VortexPickingTest.cpp
   DEPS FlowLens::pipeline flowlens_test_support)
 add_dependencies(pipeline_tests flowlens-cli)  # CaseTest writes its phantom with the CLI
+flowlens_add_gtest(cutaway_tests
+  SOURCES unit/cutaway/AnnealingTest.cpp
+  DEPS FlowLens::cutaway)
 flowlens_add_gtest(render_tests
   SOURCES render/RendererTest.cpp render/TransparencyTest.cpp render/RenderTestSupport.cpp render/FillReferenceTest.cpp
           render/LicTest.cpp render/BackgroundRendererTest.cpp render/CutawayTest.cpp

@@ -215,7 +215,7 @@ TEST(Cutaway, BadCutawaysAreNamed) {
   EXPECT_EQ(message(scene), "cutaway 1 (cylinder): its sizes must be positive mm");
   scene.cutaways.assign(kMaxCutaways + 1, oneOfEachShape()[0]);
   EXPECT_EQ(message(scene), "the scene has 17 cutaways; at most 16 can be drawn");
-  EXPECT_THROW(parseCutShape("cone"), RenderError);
+  EXPECT_THROW(parseCutShape("cone"), InputError);
   for (auto shape : {CutShape::Sphere, CutShape::Cuboid, CutShape::Cylinder, CutShape::HalfSpace})
     EXPECT_EQ(parseCutShape(cutShapeName(shape)), shape);
 }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "flowlens/core/NameTable.h"
 #include "flowlens/render/Renderer.h"
 
 namespace flowlens::render {
@@ -25,21 +24,6 @@ std::pair<glm::vec3, glm::vec3> Scene::bounds() const {
 float Scene::radiusAround(const glm::vec3& point) const {
   const auto [low, high] = bounds();
   return 0.5f * glm::length(high - low) + glm::length(0.5f * (low + high) - point);
-}
-
-namespace {
-constexpr std::pair<CutShape, const char*> kCutShapeNames[] = {{CutShape::Sphere, "sphere"},
-                                                               {CutShape::Cuboid, "cuboid"},
-                                                               {CutShape::Cylinder, "cylinder"},
-                                                               {CutShape::HalfSpace, "half-space"}};
-}  // namespace
-
-std::string cutShapeName(CutShape shape) { return nameIn(kCutShapeNames, shape); }
-
-CutShape parseCutShape(const std::string& name) {
-  if (const auto shape = parseIn(kCutShapeNames, name)) return *shape;
-  throw RenderError("unknown cutaway shape '" + name + "' (known: " + namesIn(kCutShapeNames) +
-                    ")");
 }
 
 float boundingRadius(const Scene& scene) {

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "flowlens/core/CutShape.h"
 #include "flowlens/core/TriangleMesh.h"
 
 namespace flowlens::render {
@@ -31,11 +32,6 @@ struct SceneMesh {
 
 // A region left out of the picture (thesis chapter 3's cutaway primitives; a clip box or plane):
 // every style draws nothing of a cuttable mesh inside it.
-enum class CutShape { Sphere, Cuboid, Cylinder, HalfSpace };
-// "sphere", "cuboid", "cylinder", "half-space"; and back (RenderError naming the known ones).
-std::string cutShapeName(CutShape shape);
-CutShape parseCutShape(const std::string& name);
-
 struct Cutaway {
   CutShape shape = CutShape::Sphere;
   glm::vec3 centreLps{0.0f};

@@ -1,0 +1,59 @@
+#pragma once
+// Placing cutaways by simulated annealing (thesis 3.2) and following camera or time changes by
+// hill climbing (3.3), on any objective: the optimiser knows nothing of rendering.
+
+#include <cstdint>
+#include <functional>
+
+#include "flowlens/core/Progress.h"
+#include "flowlens/cutaway/CutConfiguration.h"
+
+namespace flowlens::cutaway {
+
+// f of a configuration, higher is better: Eq. 1, the rendered degree-of-interest term less
+// volumePenalty.
+using CutObjective = std::function<double(const CutConfiguration&)>;
+
+// Eq. 1's penalty: beta times the primitives' volume in cells.
+double volumePenalty(const CutConfiguration& configuration, const CutGrid& grid, double beta);
+
+// Table 2 of the thesis, but for the heating factor and the cap on evaluations, which it does
+// not give.
+struct AnnealingParameters {
+  int heatingSteps = 100;            // S_H: moves per temperature while heating
+  double heatedAcceptance = 0.8;     // heating stops once this share of moves is accepted
+  double heatingFactor = 2.0;        // the temperature's rise per heating round
+  int thermalisingSteps = 100;       // S_T: moves at the heated temperature before cooling
+  int successesToCool = 75;          // S_S: accepted moves that end a temperature
+  int maxStepsPerTemperature = 750;  // S_max (about 10 S_S)
+  double cooling = 0.9;              // m_T
+  int frozenAfter = 3;               // temperatures in a row short of S_S successes
+  long maxMoves = 200000;  // moves tried at most: a bound on the work, whatever the objective
+  std::uint64_t seed = 1;  // the same seed gives the same placement
+};
+
+struct AnnealingResult {
+  CutConfiguration best;
+  double bestValue = 0.0;
+  long evaluations = 0;  // distinct configurations evaluated (each once: values are kept)
+  int temperatures = 0;  // cooling steps until frozen
+};
+
+// From `start`, every move a random neighbour (CutConfiguration.h), accepted with the Metropolis
+// probability min(1, exp((f_new - f) / T)) for a maximisation (the thesis prints the inequality
+// the other way round). Reports progress by temperature; throws CancelledError when asked.
+AnnealingResult anneal(const CutConfiguration& start, const CutGrid& grid,
+                       const CutObjective& objective, const AnnealingParameters& parameters,
+                       const Progress& progress = {});
+
+// One step of hill climbing: every neighbour of `current` evaluated (at most 12 per primitive),
+// and the best taken when it beats `currentValue`; otherwise `current` stays.
+struct ClimbStep {
+  CutConfiguration configuration;
+  double value = 0.0;
+  bool moved = false;
+};
+ClimbStep hillClimbStep(const CutConfiguration& current, double currentValue, const CutGrid& grid,
+                        const CutObjective& objective);
+
+}  // namespace flowlens::cutaway

@@ -1,0 +1,148 @@
+#include "flowlens/cutaway/Annealing.h"
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+
+namespace flowlens::cutaway {
+namespace {
+
+// Each distinct configuration is evaluated once: annealing comes back to the same ones often,
+// and an evaluation is a rendering.
+class RememberedObjective {
+ public:
+  explicit RememberedObjective(const CutObjective& objective) : objective_(objective) {}
+  double operator()(const CutConfiguration& c) {
+    const auto key = keyOf(c);
+    if (const auto found = values_.find(key); found != values_.end()) return found->second;
+    const double value = objective_(c);
+    values_.emplace(key, value);
+    return value;
+  }
+  long evaluations() const { return static_cast<long>(values_.size()); }
+
+ private:
+  static std::vector<int> keyOf(const CutConfiguration& c) {
+    std::vector<int> key;
+    for (const auto& p : c) {
+      key.push_back(static_cast<int>(p.shape));
+      key.insert(key.end(), p.low.begin(), p.low.end());
+      key.insert(key.end(), p.high.begin(), p.high.end());
+    }
+    return key;
+  }
+  const CutObjective& objective_;
+  std::map<std::vector<int>, double> values_;
+};
+
+class Annealer {
+ public:
+  Annealer(const CutConfiguration& start, const CutGrid& grid, const CutObjective& objective,
+           const AnnealingParameters& p)
+      : grid_(grid), f_(objective), p_(p), random_(p.seed), current_(start) {
+    value_ = f_(current_);
+    best_ = {current_, value_, 0, 0};
+  }
+
+  // One Metropolis step at temperature t: true when a move that changes f was accepted.
+  bool step(double t) {
+    ++moves_;
+    const auto candidates = neighbours(current_, grid_);
+    if (candidates.empty()) return false;
+    std::uniform_int_distribution<std::size_t> pick(0, candidates.size() - 1);
+    const CutConfiguration& next = candidates[pick(random_)];
+    const double value = f_(next);
+    const double gain = value - value_;
+    lastWorsening_ = gain < 0.0 ? -gain : 0.0;
+    if (gain < 0.0 &&
+        std::uniform_real_distribution<double>(0.0, 1.0)(random_) >= std::exp(gain / t))
+      return false;
+    current_ = next;
+    value_ = value;
+    if (value_ > best_.bestValue) {
+      best_.best = current_;
+      best_.bestValue = value_;
+    }
+    return gain != 0.0;
+  }
+
+  // Heating (3.2): a temperature that accepts most moves, from the mean worsening of S_H moves.
+  double heat() {
+    double worsening = 0.0;
+    int worse = 0;
+    for (int i = 0; i < p_.heatingSteps; ++i) {
+      step(std::numeric_limits<double>::infinity());
+      if (lastWorsening_ > 0.0) worsening += lastWorsening_, ++worse;
+    }
+    double t = worse > 0 ? -(worsening / worse) / std::log(p_.heatedAcceptance) : 1.0;
+    while (!exhausted()) {
+      int accepted = 0;
+      for (int i = 0; i < p_.heatingSteps; ++i) {
+        const CutConfiguration before = current_;
+        step(t);
+        if (!(current_ == before)) ++accepted;
+      }
+      if (accepted >= p_.heatedAcceptance * p_.heatingSteps) break;
+      t *= p_.heatingFactor;
+    }
+    return t;
+  }
+
+  AnnealingResult run(const Progress& progress) {
+    double t = heat();
+    for (int i = 0; i < p_.thermalisingSteps && !exhausted(); ++i) step(t);
+    int frozen = 0;
+    while (frozen < p_.frozenAfter && !exhausted()) {
+      progress.throwIfCancelled();
+      int successes = 0;
+      for (int s = 0; s < p_.maxStepsPerTemperature && successes < p_.successesToCool; ++s)
+        if (step(t)) ++successes;
+      frozen = successes < p_.successesToCool ? frozen + 1 : 0;
+      t *= p_.cooling;
+      ++best_.temperatures;
+      progress.report("cutaway annealing", double(frozen) / p_.frozenAfter);
+    }
+    best_.evaluations = f_.evaluations();
+    return best_;
+  }
+
+ private:
+  bool exhausted() const { return moves_ >= p_.maxMoves; }
+
+  const CutGrid& grid_;
+  RememberedObjective f_;
+  const AnnealingParameters& p_;
+  std::mt19937_64 random_;
+  CutConfiguration current_;
+  double value_ = 0.0;
+  double lastWorsening_ = 0.0;
+  AnnealingResult best_;
+  long moves_ = 0;
+};
+
+}  // namespace
+
+double volumePenalty(const CutConfiguration& configuration, const CutGrid& grid, double beta) {
+  double cells = 0.0;
+  for (const auto& p : configuration) cells += volumeInCells(p, grid);
+  return beta * cells;
+}
+
+AnnealingResult anneal(const CutConfiguration& start, const CutGrid& grid,
+                       const CutObjective& objective, const AnnealingParameters& parameters,
+                       const Progress& progress) {
+  return Annealer(start, grid, objective, parameters).run(progress);
+}
+
+ClimbStep hillClimbStep(const CutConfiguration& current, double currentValue, const CutGrid& grid,
+                        const CutObjective& objective) {
+  ClimbStep out{current, currentValue, false};
+  for (const auto& next : neighbours(current, grid)) {
+    const double value = objective(next);
+    if (value > out.value) out = {next, value, true};
+  }
+  return out;
+}
+
+}  // namespace flowlens::cutaway

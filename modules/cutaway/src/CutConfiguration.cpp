@@ -1,0 +1,101 @@
+#include "flowlens/cutaway/CutConfiguration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "flowlens/core/Error.h"
+
+namespace flowlens::cutaway {
+
+std::string describe(const CutConfiguration& configuration) {
+  std::ostringstream out;
+  for (std::size_t i = 0; i < configuration.size(); ++i) {
+    const auto& p = configuration[i];
+    out << (i ? "; " : "") << cutShapeName(p.shape);
+    for (int a = 0; a < 3; ++a)
+      out << (a ? "x" : " ") << "[" << p.low[a] << "," << p.high[a] << ")";
+  }
+  return out.str();
+}
+
+std::vector<CutConfiguration> neighbours(const CutConfiguration& configuration,
+                                         const CutGrid& grid) {
+  std::vector<CutConfiguration> out;
+  for (std::size_t i = 0; i < configuration.size(); ++i)
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side = 0; side < 2; ++side)
+        for (int step : {-1, 1}) {
+          CutConfiguration moved = configuration;
+          GridPrimitive& p = moved[i];
+          int& face = side == 0 ? p.low[axis] : p.high[axis];
+          face += step;
+          if (p.low[axis] < 0 || p.high[axis] > grid.cells || p.low[axis] >= p.high[axis]) continue;
+          out.push_back(std::move(moved));
+        }
+  return out;
+}
+
+CutGrid refined(const CutGrid& grid, int factor) {
+  CutGrid out = grid;
+  out.cells = grid.cells * factor;
+  return out;
+}
+
+CutConfiguration refined(const CutConfiguration& configuration, int factor) {
+  CutConfiguration out = configuration;
+  for (auto& p : out)
+    for (int a = 0; a < 3; ++a) {
+      p.low[a] *= factor;
+      p.high[a] *= factor;
+    }
+  return out;
+}
+
+PlacedPrimitive place(const GridPrimitive& primitive, const CutGrid& grid) {
+  const Eigen::Vector3d cell = grid.cellMm();
+  Eigen::Vector3d low, high;
+  for (int a = 0; a < 3; ++a) {
+    low[a] = grid.lowLps[a] + primitive.low[a] * cell[a];
+    high[a] = grid.lowLps[a] + primitive.high[a] * cell[a];
+  }
+  PlacedPrimitive placed;
+  placed.shape = primitive.shape;
+  placed.centreLps = 0.5 * (low + high);
+  const Eigen::Vector3d half = 0.5 * (high - low);
+  switch (primitive.shape) {
+    case CutShape::Sphere:
+      placed.halfSizeMm = Eigen::Vector3d::Constant(half.minCoeff());
+      break;
+    case CutShape::Cylinder:
+      placed.halfSizeMm = {std::min(half.x(), half.y()), std::min(half.x(), half.y()), half.z()};
+      break;
+    default:
+      placed.halfSizeMm = half;
+  }
+  return placed;
+}
+
+double volumeInCells(const GridPrimitive& primitive, const CutGrid& grid) {
+  const PlacedPrimitive p = place(primitive, grid);
+  const Eigen::Vector3d h = p.halfSizeMm;
+  double mm3 = 0.0;
+  switch (p.shape) {
+    case CutShape::Cuboid:
+      mm3 = 8.0 * h.prod();
+      break;
+    case CutShape::Sphere:
+      mm3 = 4.0 / 3.0 * std::numbers::pi * h.x() * h.x() * h.x();
+      break;
+    case CutShape::Cylinder:
+      mm3 = std::numbers::pi * h.x() * h.x() * 2.0 * h.z();
+      break;
+    case CutShape::HalfSpace:
+      throw InputError("a cutaway configuration holds cuboids, spheres and cylinders, not " +
+                       cutShapeName(p.shape));
+  }
+  return mm3 / grid.cellMm().prod();
+}
+
+}  // namespace flowlens::cutaway

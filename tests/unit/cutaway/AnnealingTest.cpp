@@ -1,0 +1,181 @@
+// The cutaway optimiser on objectives with known optima: the move set, the placed primitives,
+// annealing against the test's own exhaustive search, reproducibility, cancellation, and hill
+// climbing that follows a moving optimum one step at a time.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "flowlens/core/Error.h"
+#include "flowlens/cutaway/Annealing.h"
+
+using namespace flowlens;
+using namespace flowlens::cutaway;
+
+namespace {
+
+constexpr int kCells = 6;
+constexpr double kBeta = 0.001;
+
+CutGrid unitCells(int cells = kCells) {
+  CutGrid g;
+  g.lowLps = {-30.0, -30.0, -30.0};
+  g.highLps = {-30.0 + 2.0 * cells, -30.0 + 2.0 * cells, -30.0 + 2.0 * cells};  // 2 mm cells
+  g.cells = cells;
+  return g;
+}
+
+// A weight per cell: +1 in a target box, +0.8 in a smaller decoy far from it, -0.5 elsewhere;
+// a cuboid's value is the sum over the cells it covers, less Eq. 1's volume penalty. The best
+// cuboid is the target box.
+struct Box {
+  std::array<int, 3> low, high;
+  bool holds(int i, int j, int k) const {
+    return i >= low[0] && i < high[0] && j >= low[1] && j < high[1] && k >= low[2] && k < high[2];
+  }
+};
+
+double cellWeight(const Box& target, int i, int j, int k) {
+  const Box decoy{{4, 0, 3}, {6, 2, 6}};
+  if (target.holds(i, j, k)) return 1.0;
+  if (decoy.holds(i, j, k)) return 0.8;
+  return -0.5;
+}
+
+double covered(const Box& target, const std::array<int, 3>& low, const std::array<int, 3>& high) {
+  double sum = 0.0;
+  for (int i = low[0]; i < high[0]; ++i)
+    for (int j = low[1]; j < high[1]; ++j)
+      for (int k = low[2]; k < high[2]; ++k) sum += cellWeight(target, i, j, k);
+  return sum;
+}
+
+CutObjective cuboidObjective(const Box& target, const CutGrid& grid) {
+  return [target, grid](const CutConfiguration& c) {
+    return covered(target, c[0].low, c[0].high) - volumePenalty(c, grid, kBeta);
+  };
+}
+
+// The test's own exhaustive search over every cuboid of the grid.
+double exhaustiveBest(const Box& target, int cells) {
+  double best = -1e300;
+  for (int x0 = 0; x0 < cells; ++x0)
+    for (int x1 = x0 + 1; x1 <= cells; ++x1)
+      for (int y0 = 0; y0 < cells; ++y0)
+        for (int y1 = y0 + 1; y1 <= cells; ++y1)
+          for (int z0 = 0; z0 < cells; ++z0)
+            for (int z1 = z0 + 1; z1 <= cells; ++z1) {
+              const double cellCount = double(x1 - x0) * (y1 - y0) * (z1 - z0);
+              best =
+                  std::max(best, covered(target, {x0, y0, z0}, {x1, y1, z1}) - kBeta * cellCount);
+            }
+  return best;
+}
+
+int facesApart(const CutConfiguration& a, const CutConfiguration& b) {
+  int steps = 0;
+  for (std::size_t p = 0; p < a.size(); ++p)
+    for (int axis = 0; axis < 3; ++axis)
+      steps +=
+          std::abs(a[p].low[axis] - b[p].low[axis]) + std::abs(a[p].high[axis] - b[p].high[axis]);
+  return steps;
+}
+
+}  // namespace
+
+TEST(CutConfiguration, AMoveShiftsOneFaceByOneCellAndKeepsTheBoxOnTheGrid) {
+  const CutGrid grid = unitCells();
+  const CutConfiguration inside{{CutShape::Cuboid, {1, 2, 1}, {3, 4, 4}}};
+  const auto moves = neighbours(inside, grid);
+  EXPECT_EQ(moves.size(), 12u);
+  for (const auto& m : moves) EXPECT_EQ(facesApart(m, inside), 1) << describe(m);
+  // A one-cell box in the corner can only grow: one face per axis.
+  EXPECT_EQ(neighbours({{CutShape::Sphere, {0, 0, 0}, {1, 1, 1}}}, grid).size(), 3u);
+  // Two primitives: each moves on its own.
+  CutConfiguration two = inside;
+  two.push_back({CutShape::Cylinder, {0, 0, 0}, {kCells, kCells, kCells}});
+  EXPECT_EQ(neighbours(two, grid).size(), 12u + 6u);
+}
+
+TEST(CutConfiguration, PrimitivesAreInscribedInTheirBoxes) {
+  const CutGrid grid = unitCells();  // 2 mm cells from -30 mm
+  const auto ball = place({CutShape::Sphere, {0, 1, 2}, {4, 3, 5}}, grid);
+  EXPECT_TRUE(ball.centreLps.isApprox(Eigen::Vector3d(-26.0, -26.0, -23.0)));
+  EXPECT_DOUBLE_EQ(ball.halfSizeMm.x(), 2.0);  // the box's smallest half size
+  const auto drum = place({CutShape::Cylinder, {0, 0, 0}, {2, 4, 6}}, grid);
+  EXPECT_DOUBLE_EQ(drum.halfSizeMm.x(), 2.0);  // radius: the smaller of L and P
+  EXPECT_DOUBLE_EQ(drum.halfSizeMm.z(), 6.0);  // half length along S
+  EXPECT_NEAR(volumeInCells({CutShape::Cylinder, {0, 0, 0}, {2, 4, 6}}, grid),
+              std::numbers::pi * 1.0 * 6.0, 1e-12);
+  EXPECT_NEAR(volumeInCells({CutShape::Sphere, {0, 0, 0}, {2, 2, 2}}, grid),
+              4.0 / 3.0 * std::numbers::pi, 1e-12);
+  EXPECT_DOUBLE_EQ(volumeInCells({CutShape::Cuboid, {1, 1, 1}, {3, 4, 5}}, grid), 24.0);
+  // A finer grid holds the same boxes.
+  const GridPrimitive box{CutShape::Cuboid, {1, 2, 3}, {4, 5, 6}};
+  const auto fine = place(refined(CutConfiguration{box}, 3)[0], refined(grid, 3));
+  EXPECT_TRUE(fine.centreLps.isApprox(place(box, grid).centreLps));
+  EXPECT_TRUE(fine.halfSizeMm.isApprox(place(box, grid).halfSizeMm));
+  EXPECT_THROW(volumeInCells({CutShape::HalfSpace, {0, 0, 0}, {1, 1, 1}}, grid), InputError);
+}
+
+TEST(Annealing, ReachesTheExhaustiveOptimumIn95PercentOfSeededRuns) {
+  const CutGrid grid = unitCells();
+  const Box target{{1, 2, 0}, {4, 5, 3}};
+  const double optimum = exhaustiveBest(target, kCells);
+  ASSERT_NEAR(optimum, 27.0 - kBeta * 27.0, 1e-12);  // the target box itself
+  const CutConfiguration start{{CutShape::Cuboid, {5, 5, 5}, {6, 6, 6}}};
+  int reached = 0;
+  long evaluations = 0;
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+    AnnealingParameters p;
+    p.seed = seed;
+    const auto r = anneal(start, grid, cuboidObjective(target, grid), p);
+    if (std::abs(r.bestValue - optimum) < 1e-9) ++reached;
+    EXPECT_NEAR(r.bestValue, cuboidObjective(target, grid)(r.best), 1e-12);
+    evaluations += r.evaluations;
+  }
+  EXPECT_GE(reached, 48) << "of 50";
+  // Far fewer distinct evaluations than the 9261 cuboids of an exhaustive search (a random
+  // walk that keeps the best it met would reach the optimum too, by visiting nearly all).
+  EXPECT_LT(evaluations / 50, 9261 / 4);
+}
+
+TEST(Annealing, TheSameSeedGivesTheSamePlacementAndCancelStopsIt) {
+  const CutGrid grid = unitCells();
+  const Box target{{0, 0, 0}, {3, 3, 3}};
+  const CutConfiguration start{{CutShape::Cuboid, {5, 5, 5}, {6, 6, 6}}};
+  AnnealingParameters p;
+  p.seed = 7;
+  const auto a = anneal(start, grid, cuboidObjective(target, grid), p);
+  const auto b = anneal(start, grid, cuboidObjective(target, grid), p);
+  EXPECT_EQ(a.best, b.best);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+  Progress cancelled;
+  cancelled.requestCancel();
+  EXPECT_THROW(anneal(start, grid, cuboidObjective(target, grid), p, cancelled), CancelledError);
+}
+
+TEST(HillClimbing, FollowsAMovingOptimumOneStepAtATime) {
+  const CutGrid grid = unitCells(10);
+  Box target{{1, 2, 2}, {4, 6, 5}};
+  CutConfiguration current{{CutShape::Cuboid, target.low, target.high}};
+  double value = cuboidObjective(target, grid)(current);
+  // The optimum slides along L one cell every third frame, as a slowly turning camera would
+  // move it, then stops.
+  for (int frame = 0; frame < 30; ++frame) {
+    if (frame % 3 == 0 && target.high[0] < 10) {
+      ++target.low[0];
+      ++target.high[0];
+    }
+    const auto f = cuboidObjective(target, grid);
+    const auto step = hillClimbStep(current, f(current), grid, f);
+    EXPECT_LE(facesApart(step.configuration, current), 1);
+    EXPECT_EQ(step.moved, facesApart(step.configuration, current) == 1);
+    current = step.configuration;
+    value = step.value;
+  }
+  EXPECT_EQ(current[0].low, target.low);
+  EXPECT_EQ(current[0].high, target.high);
+  EXPECT_NEAR(value, cuboidObjective(target, grid)(current), 1e-12);
+}
