@@ -5,7 +5,7 @@ flowlens_add_module(render
   SOURCES src/GlContext.cpp src/GlFunctions.cpp src/ShaderProgram.cpp src/GpuScene.cpp
           src/Camera.cpp src/Renderer.cpp src/Shapes.cpp src/Scene.cpp src/Transparency.cpp src/IllustrationBuffer.cpp
           src/TransparencyReference.cpp src/DisplayStyle.cpp src/Lic.cpp src/LicTexture.cpp
-          src/BackgroundRenderer.cpp src/Cutaways.cpp
+          src/BackgroundRenderer.cpp src/Cutaways.cpp src/CutawayObjective.cpp
   PUBLIC_DEPS core
   PRIVATE_DEPS OpenGL::EGL ${CMAKE_DL_LIBS})
 target_include_directories(flowlens_render PRIVATE ${OSMESA_INCLUDE_DIR})

@@ -61,7 +61,7 @@ LicView licView(const Scene& scene, const Camera& camera, int width, int height)
           width, height};
 }
 
-void LicTexture::uploadSurfaces(const Scene& scene) {
+void LicTexture::uploadSurfaces(const Scene& scene, bool interest) {
   std::vector<glm::vec4> vertices, vectors;
   std::vector<std::uint32_t> triangles, firstTriangle;
   for (const auto& m : scene.meshes) {
@@ -69,14 +69,16 @@ void LicTexture::uploadSurfaces(const Scene& scene) {
     if (!m.vectorsLps.empty() && m.vectorsLps.size() != points)
       throw RenderError("mesh '" + m.name + "' has " + std::to_string(m.vectorsLps.size()) +
                         " vectors for " + std::to_string(points) + " points");
-    if (!m.scalars.empty() && m.scalars.size() != points)
-      throw RenderError("mesh '" + m.name + "' has " + std::to_string(m.scalars.size()) +
-                        " scalars for " + std::to_string(points) + " points");
+    const std::vector<float>& scalars = interest ? m.interest : m.scalars;
+    if (!scalars.empty() && scalars.size() != points)
+      throw RenderError("mesh '" + m.name + "' has " + std::to_string(scalars.size()) +
+                        (interest ? " interest values" : " scalars") + " for " +
+                        std::to_string(points) + " points");
     const auto base = static_cast<std::uint32_t>(vertices.size());
     firstTriangle.push_back(static_cast<std::uint32_t>(triangles.size() / 3));
     for (std::size_t i = 0; i < points; ++i) {
       const auto& q = m.mesh.pointsLps[i];
-      vertices.emplace_back(q[0], q[1], q[2], m.scalars.empty() ? 0.0f : m.scalars[i]);
+      vertices.emplace_back(q[0], q[1], q[2], scalars.empty() ? 0.0f : scalars[i]);
       vectors.emplace_back(m.vectorsLps.empty() ? glm::vec3(0.0f) : m.vectorsLps[i], 0.0f);
     }
     for (const auto& t : m.mesh.triangles)

@@ -35,7 +35,8 @@ class LicTexture {
 
   // Every mesh's points, scalars, vectors and triangles into storage buffers (RenderError when a
   // mesh's vectors or scalars are neither absent nor one per point).
-  void uploadSurfaces(const Scene& scene);
+  // `interest`: each mesh's interest in place of its scalars (the cutaway objective).
+  void uploadSurfaces(const Scene& scene, bool interest = false);
   void computeFlow(const IllustrationBuffer& buffer, const LicView& view, PassTimes& times);
   // Where each fragment samples the noise, from the view and p's spot size and density.
   void placeNoise(const IllustrationBuffer& buffer, const LicView& view, const LicParameters& p,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "CutawayObjective.h"
 #include "Cutaways.h"
 #include "GlFunctions.h"
 #include "GpuScene.h"
@@ -32,7 +33,8 @@ struct Renderer::Impl {
         illustration(gl),
         licPrograms(gl),
         pool(gl, storageBlockBytes(gl)),
-        lic(gl, licPrograms, pool) {}
+        lic(gl, licPrograms, pool),
+        objective(gl) {}
   RgbaImage drawShaded(const Scene& scene, const Camera& camera, int width, int height,
                        OpaqueStyle style, const glm::vec3& background, float opacity);
   // Draws into the framebuffer bound now.
@@ -45,6 +47,7 @@ struct Renderer::Impl {
   detail::LicPrograms licPrograms;
   detail::BufferPool pool;  // storage reused between frames
   detail::LicTexture lic;
+  detail::ObjectivePrograms objective;
   std::uint64_t framesBuilt = 0;      // illustration-buffer frames, which share the pool
   std::unique_ptr<LicFrame> lastLic;  // what a continued renderLic carries on from
 };
@@ -319,5 +322,18 @@ LicRendering Renderer::renderLic(const Scene& scene, const Camera& camera, int w
 
 // Here, where Frame and LicFrame are complete.
 Renderer::~Renderer() = default;
+
+double Renderer::cutawayObjective(const Scene& scene, const Camera& camera, int width, int height,
+                                  const ObjectiveParameters& parameters) {
+  Impl& impl = *impl_;
+  Frame frame(impl, scene, width, height, maxStorageBlockBytes());
+  PassTimes times;
+  frame.buffer.build(scene, frame.meshes, camera, 0, times);
+  frame.buffer.connect(boundingRadius(scene), parameters.transparency, times);
+  frame.buffer.initialiseAndSolve(parameters.transparency, times);
+  impl.lic.uploadSurfaces(scene, true);
+  impl.lic.computeFlow(frame.buffer, detail::licView(scene, camera, width, height), times);
+  return detail::objectiveImageTerm(impl.gl, impl.objective, impl.pool, frame.buffer, parameters);
+}
 
 }  // namespace flowlens::render

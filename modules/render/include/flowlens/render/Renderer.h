@@ -35,6 +35,13 @@ struct TransparentRendering {
 // The radius r of the scene's bounding sphere (mm), which normalises eps_z (Eq. 12).
 float boundingRadius(const Scene& scene);
 
+// What the cutaway objective (thesis Eq. 1) is rendered with.
+struct ObjectiveParameters {
+  TransparencyParameters transparency;  // the style and parameters the user sees the scene in
+  bool opaque = false;                  // the nearest surface alone, fully opaque, instead
+  float positiveWeight = 1.0f;          // alpha of Eq. 1 (Table 2)
+};
+
 class Renderer {
  public:
   // Loads the GL functions through `context` (which must stay alive) and builds the shaders.
@@ -85,6 +92,15 @@ class Renderer {
                          const LicParameters& parameters,
                          const glm::vec3& background = glm::vec3(1.0f), bool readBack = false,
                          bool continueLastFrame = false);
+
+  // The image term of the cutaway objective (thesis Eq. 1 and 3.4.1): the scene, through its
+  // cutaways, with each mesh's per-vertex `interest`, composited front to back with the
+  // transparency's opacity (or the nearest surface alone when opaque), summed on the GPU:
+  // (1/pixels) times the sum over pixels of positiveWeight A_pos - A_neg, where A_pos and A_neg
+  // are the composited positive and negative interest. One float is read back. Throws
+  // RenderError as renderTransparent does.
+  double cutawayObjective(const Scene& scene, const Camera& camera, int width, int height,
+                          const ObjectiveParameters& parameters);
 
  private:
   struct Impl;

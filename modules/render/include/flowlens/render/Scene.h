@@ -25,6 +25,9 @@ struct SceneMesh {
   // direction along the surface counts) and the scalar it can be coloured by (e.g. cm/s).
   std::vector<glm::vec3> vectorsLps;
   std::vector<float> scalars;
+  // Optional, one per point: the degree of interest the cutaway objective weighs the surface by
+  // (positive: wanted in view; negative: in the way; 0: neither).
+  std::vector<float> interest;
   // The scene's cutaways remove this mesh's inside (false: what a cutaway is meant to reveal,
   // e.g. a vortex behind the vessel wall).
   bool cuttable = true;

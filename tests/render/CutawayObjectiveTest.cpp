@@ -1,0 +1,89 @@
+// The cutaway objective's image term (thesis Eq. 1) against the test's own computation from a
+// CPU ray cast of the same scene: opaque, and with constant-alpha transparency whose opacity
+// the test knows, through a cutaway, with an interest that varies over a surface.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "RenderTestSupport.h"
+#include "flowlens/render/Shapes.h"
+
+using namespace flowlens;
+using namespace flowlens::render;
+
+namespace {
+
+constexpr int kWidth = 96, kHeight = 80;
+constexpr float kWeight = 1.5f;  // Eq. 1's alpha, not 1, so that a swapped sign shows
+
+// A wall (sphere of 30 mm, interest -(1 + z / 60): more in the way above) around a core (sphere
+// of 10 mm, interest +1, not cuttable).
+Scene wallAroundCore() {
+  Scene s;
+  s.meshes.push_back({"wall", sphere({0, 0, 0}, 30.0f, 96, 48), {0.8f, 0.2f, 0.2f}});
+  s.meshes.push_back({"core", sphere({2, 0, 1}, 10.0f, 48, 24), {0.2f, 0.2f, 0.8f}});
+  for (const auto& p : s.meshes[0].mesh.pointsLps)
+    s.meshes[0].interest.push_back(-(1.0f + p[2] / 60.0f));
+  s.meshes[1].interest.assign(s.meshes[1].mesh.pointsLps.size(), 1.0f);
+  s.meshes[1].cuttable = false;
+  return s;
+}
+
+float interestAt(std::uint32_t mesh, const glm::vec3& p) {
+  return mesh == 0 ? -(1.0f + p.z / 60.0f) : 1.0f;
+}
+
+// The test's Eq. 1 image term: per pixel, the ray cast's layers less those the (spherical)
+// cutaway removes, composited with opacity `alpha` (1: opaque, the nearest layer alone).
+double expectedTerm(const Scene& scene, const Camera& camera, float alpha) {
+  double sum = 0.0;
+  const glm::vec3 eye = camera.eyeLps();
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const auto hits = test::castRay(scene, camera, kWidth, kHeight, x, y);
+      const glm::vec3 ray = camera.rayThrough(x + 0.5f, y + 0.5f, kWidth, kHeight);
+      const float cosine = glm::dot(ray, glm::normalize(camera.targetLps - eye));
+      double transmittance = 1.0, pixel = 0.0;
+      for (const auto& hit : hits.hits) {
+        const glm::vec3 p = eye + ray * (hit.depthMm / cosine);
+        if (scene.meshes[hit.mesh].cuttable && !scene.cutaways.empty()) {
+          const Cutaway& c = scene.cutaways.front();
+          if (glm::length(p - c.centreLps) < c.halfSizeMm.x) continue;
+        }
+        const double i = interestAt(hit.mesh, p);
+        pixel += transmittance * alpha * (kWeight * std::max(i, 0.0) - std::max(-i, 0.0));
+        transmittance *= 1.0 - alpha;
+      }
+      sum += pixel;
+    }
+  return sum / (double(kWidth) * kHeight);
+}
+
+}  // namespace
+
+TEST(CutawayObjective, EqualsTheRayCastsTermOpaqueAndTransparentWithAndWithoutACut) {
+  auto& renderer = test::sharedRenderer();
+  Scene scene = wallAroundCore();
+  const auto [low, high] = scene.bounds();
+  const Camera camera = Camera::fit(ViewPreset::Anterior, low, high);
+  ObjectiveParameters opaque;
+  opaque.opaque = true;
+  opaque.positiveWeight = kWeight;
+  ObjectiveParameters constant;
+  constant.transparency.style = TransparencyStyle::ConstantAlpha;
+  constant.transparency.s = 0.4f;
+  constant.positiveWeight = kWeight;
+  for (bool cut : {false, true}) {
+    SCOPED_TRACE(cut ? "with a cut" : "whole");
+    scene.cutaways.clear();
+    if (cut) scene.cutaways.push_back({CutShape::Sphere, {0, -25, 4}, glm::mat3(1.0f), {18, 0, 0}});
+    for (const auto& [parameters, alpha] : {std::pair{opaque, 1.0f}, std::pair{constant, 0.4f}}) {
+      SCOPED_TRACE(alpha == 1.0f ? "opaque" : "constant alpha 0.4");
+      // Measured: equal to 5 digits (the rasteriser samples at the pixel centres the ray cast
+      // uses; the interest is linear on each triangle).
+      EXPECT_NEAR(renderer.cutawayObjective(scene, camera, kWidth, kHeight, parameters),
+                  expectedTerm(scene, camera, alpha), 1e-3);
+    }
+  }
+}
