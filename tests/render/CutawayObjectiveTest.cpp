@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "RenderTestSupport.h"
+#include "flowlens/cutaway/Annealing.h"
 #include "flowlens/render/Shapes.h"
 
 using namespace flowlens;
@@ -17,12 +19,12 @@ namespace {
 constexpr int kWidth = 96, kHeight = 80;
 constexpr float kWeight = 1.5f;  // Eq. 1's alpha, not 1, so that a swapped sign shows
 
-// A wall (sphere of 30 mm, interest -(1 + z / 60): more in the way above) around a core (sphere
-// of 10 mm, interest +1, not cuttable).
-Scene wallAroundCore() {
+// A wall (sphere of 30 mm, interest -(1 + z / 60): more in the way above) around a core (a
+// sphere, interest +1, not cuttable).
+Scene wallAroundCore(float coreRadius = 10.0f) {
   Scene s;
   s.meshes.push_back({"wall", sphere({0, 0, 0}, 30.0f, 96, 48), {0.8f, 0.2f, 0.2f}});
-  s.meshes.push_back({"core", sphere({2, 0, 1}, 10.0f, 48, 24), {0.2f, 0.2f, 0.8f}});
+  s.meshes.push_back({"core", sphere({2, 0, 1}, coreRadius, 48, 24), {0.2f, 0.2f, 0.8f}});
   for (const auto& p : s.meshes[0].mesh.pointsLps)
     s.meshes[0].interest.push_back(-(1.0f + p[2] / 60.0f));
   s.meshes[1].interest.assign(s.meshes[1].mesh.pointsLps.size(), 1.0f);
@@ -86,4 +88,60 @@ TEST(CutawayObjective, EqualsTheRayCastsTermOpaqueAndTransparentWithAndWithoutAC
                   expectedTerm(scene, camera, alpha), 1e-3);
     }
   }
+}
+
+TEST(CutawayObjective, AnnealingOnTheRenderedObjectiveFindsTheExhaustiveOptimum) {
+  // Issue 15's search on a grid small enough for CI: one cuboid, n = 4 (1000 boxes), at 48 x 40,
+  // Table 2's defaults; the exhaustive optimum from the test's own loop. Opaque, so that the core
+  // is hidden until a cut opens the wall (smart transparency shows it well enough already that
+  // no cut of a 15 mm cell pays its volume here).
+  auto& renderer = test::sharedRenderer();
+  const Scene scene = wallAroundCore(16.0f);
+  const auto [low, high] = scene.bounds();
+  Camera camera = Camera::fit(ViewPreset::Anterior, low, high);
+  camera.orbit(20.0f, 10.0f);
+  camera.zoom(1.5f);
+  cutaway::CutGrid grid;
+  grid.lowLps = Eigen::Vector3d(low.x, low.y, low.z);
+  grid.highLps = Eigen::Vector3d(high.x, high.y, high.z);
+  grid.cells = 4;
+  const double beta = 0.001;
+  ObjectiveParameters opaque;
+  opaque.opaque = true;
+  std::map<std::array<int, 6>, double> rendered;  // each box rendered once, for every run
+  const cutaway::CutObjective f = [&](const cutaway::CutConfiguration& c) {
+    const std::array<int, 6> key{c[0].low[0],  c[0].low[1],  c[0].low[2],
+                                 c[0].high[0], c[0].high[1], c[0].high[2]};
+    if (const auto found = rendered.find(key); found != rendered.end()) return found->second;
+    Scene cut = scene;
+    const auto placed = cutaway::place(c[0], grid);
+    const Eigen::Vector3f centre = placed.centreLps.cast<float>(),
+                          half = placed.halfSizeMm.cast<float>();
+    cut.cutaways.push_back({placed.shape,
+                            {centre.x(), centre.y(), centre.z()},
+                            glm::mat3(1.0f),
+                            {half.x(), half.y(), half.z()}});
+    const double v = renderer.cutawayObjective(cut, camera, 48, 40, opaque) -
+                     cutaway::volumePenalty(c, grid, beta);
+    rendered.emplace(key, v);
+    return v;
+  };
+  double optimum = -1e300;
+  for (int x0 = 0; x0 < 4; ++x0)
+    for (int x1 = x0 + 1; x1 <= 4; ++x1)
+      for (int y0 = 0; y0 < 4; ++y0)
+        for (int y1 = y0 + 1; y1 <= 4; ++y1)
+          for (int z0 = 0; z0 < 4; ++z0)
+            for (int z1 = z0 + 1; z1 <= 4; ++z1)
+              optimum = std::max(optimum, f({{CutShape::Cuboid, {x0, y0, z0}, {x1, y1, z1}}}));
+  const double uncut = renderer.cutawayObjective(scene, camera, 48, 40, opaque);
+  EXPECT_GT(optimum, uncut + 0.01);  // a cut pays: the search has something to find
+  int reached = 0;
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+    cutaway::AnnealingParameters p;
+    p.seed = seed;
+    const auto r = cutaway::anneal({{CutShape::Cuboid, {0, 0, 0}, {1, 1, 1}}}, grid, f, p);
+    if (r.bestValue >= optimum - 1e-12) ++reached;
+  }
+  EXPECT_GE(reached, 48) << "of 50";
 }

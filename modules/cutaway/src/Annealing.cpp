@@ -124,9 +124,9 @@ class Annealer {
 }  // namespace
 
 double volumePenalty(const CutConfiguration& configuration, const CutGrid& grid, double beta) {
-  double cells = 0.0;
-  for (const auto& p : configuration) cells += volumeInCells(p, grid);
-  return beta * cells;
+  double mm3 = 0.0;
+  for (const auto& p : configuration) mm3 += volumeMm3(p, grid);
+  return beta * 1000.0 * mm3 / (grid.highLps - grid.lowLps).prod();
 }
 
 AnnealingResult anneal(const CutConfiguration& start, const CutGrid& grid,

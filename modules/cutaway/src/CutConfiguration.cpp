@@ -77,7 +77,7 @@ PlacedPrimitive place(const GridPrimitive& primitive, const CutGrid& grid) {
   return placed;
 }
 
-double volumeInCells(const GridPrimitive& primitive, const CutGrid& grid) {
+double volumeMm3(const GridPrimitive& primitive, const CutGrid& grid) {
   const PlacedPrimitive p = place(primitive, grid);
   const Eigen::Vector3d h = p.halfSizeMm;
   double mm3 = 0.0;
@@ -95,7 +95,7 @@ double volumeInCells(const GridPrimitive& primitive, const CutGrid& grid) {
       throw InputError("a cutaway configuration holds cuboids, spheres and cylinders, not " +
                        cutShapeName(p.shape));
   }
-  return mm3 / grid.cellMm().prod();
+  return mm3;
 }
 
 }  // namespace flowlens::cutaway

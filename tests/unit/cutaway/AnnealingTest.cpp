@@ -66,9 +66,9 @@ double exhaustiveBest(const Box& target, int cells) {
         for (int y1 = y0 + 1; y1 <= cells; ++y1)
           for (int z0 = 0; z0 < cells; ++z0)
             for (int z1 = z0 + 1; z1 <= cells; ++z1) {
-              const double cellCount = double(x1 - x0) * (y1 - y0) * (z1 - z0);
-              best =
-                  std::max(best, covered(target, {x0, y0, z0}, {x1, y1, z1}) - kBeta * cellCount);
+              // Eq. 1's V: thousandths of the grid's box.
+              const double v = 1000.0 * (x1 - x0) * (y1 - y0) * (z1 - z0) / (cells * cells * cells);
+              best = std::max(best, covered(target, {x0, y0, z0}, {x1, y1, z1}) - kBeta * v);
             }
   return best;
 }
@@ -106,24 +106,29 @@ TEST(CutConfiguration, PrimitivesAreInscribedInTheirBoxes) {
   const auto drum = place({CutShape::Cylinder, {0, 0, 0}, {2, 4, 6}}, grid);
   EXPECT_DOUBLE_EQ(drum.halfSizeMm.x(), 2.0);  // radius: the smaller of L and P
   EXPECT_DOUBLE_EQ(drum.halfSizeMm.z(), 6.0);  // half length along S
-  EXPECT_NEAR(volumeInCells({CutShape::Cylinder, {0, 0, 0}, {2, 4, 6}}, grid),
-              std::numbers::pi * 1.0 * 6.0, 1e-12);
-  EXPECT_NEAR(volumeInCells({CutShape::Sphere, {0, 0, 0}, {2, 2, 2}}, grid),
-              4.0 / 3.0 * std::numbers::pi, 1e-12);
-  EXPECT_DOUBLE_EQ(volumeInCells({CutShape::Cuboid, {1, 1, 1}, {3, 4, 5}}, grid), 24.0);
+  // 2 mm cells: 8 mm^3 each.
+  EXPECT_NEAR(volumeMm3({CutShape::Cylinder, {0, 0, 0}, {2, 4, 6}}, grid),
+              8.0 * std::numbers::pi * 1.0 * 6.0, 1e-9);
+  EXPECT_NEAR(volumeMm3({CutShape::Sphere, {0, 0, 0}, {2, 2, 2}}, grid),
+              8.0 * 4.0 / 3.0 * std::numbers::pi, 1e-9);
+  EXPECT_DOUBLE_EQ(volumeMm3({CutShape::Cuboid, {1, 1, 1}, {3, 4, 5}}, grid), 8.0 * 24.0);
+  // Eq. 1's penalty in thousandths of the grid's box, the same on a finer grid.
+  const CutConfiguration half{{CutShape::Cuboid, {0, 0, 0}, {3, 6, 6}}};
+  EXPECT_DOUBLE_EQ(volumePenalty(half, grid, 0.001), 0.5);
+  EXPECT_DOUBLE_EQ(volumePenalty(refined(half, 4), refined(grid, 4), 0.001), 0.5);
   // A finer grid holds the same boxes.
   const GridPrimitive box{CutShape::Cuboid, {1, 2, 3}, {4, 5, 6}};
   const auto fine = place(refined(CutConfiguration{box}, 3)[0], refined(grid, 3));
   EXPECT_TRUE(fine.centreLps.isApprox(place(box, grid).centreLps));
   EXPECT_TRUE(fine.halfSizeMm.isApprox(place(box, grid).halfSizeMm));
-  EXPECT_THROW(volumeInCells({CutShape::HalfSpace, {0, 0, 0}, {1, 1, 1}}, grid), InputError);
+  EXPECT_THROW(volumeMm3({CutShape::HalfSpace, {0, 0, 0}, {1, 1, 1}}, grid), InputError);
 }
 
 TEST(Annealing, ReachesTheExhaustiveOptimumIn95PercentOfSeededRuns) {
   const CutGrid grid = unitCells();
   const Box target{{1, 2, 0}, {4, 5, 3}};
   const double optimum = exhaustiveBest(target, kCells);
-  ASSERT_NEAR(optimum, 27.0 - kBeta * 27.0, 1e-12);  // the target box itself
+  ASSERT_NEAR(optimum, 27.0 - kBeta * 1000.0 * 27.0 / 216.0, 1e-12);  // the target box itself
   const CutConfiguration start{{CutShape::Cuboid, {5, 5, 5}, {6, 6, 6}}};
   int reached = 0;
   long evaluations = 0;

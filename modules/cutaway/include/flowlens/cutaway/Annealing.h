@@ -14,7 +14,8 @@ namespace flowlens::cutaway {
 // volumePenalty.
 using CutObjective = std::function<double(const CutConfiguration&)>;
 
-// Eq. 1's penalty: beta times the primitives' volume in cells.
+// Eq. 1's penalty: beta times V(P), the primitives' volume in thousandths of the grid's box (the
+// cells of Table 2's n = 10 grid), so that it stays when the grid is refined.
 double volumePenalty(const CutConfiguration& configuration, const CutGrid& grid, double beta);
 
 // Table 2 of the thesis, but for the heating factor and the cap on evaluations, which it does

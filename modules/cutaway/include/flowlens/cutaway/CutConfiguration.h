@@ -52,8 +52,8 @@ struct PlacedPrimitive {
 };
 PlacedPrimitive place(const GridPrimitive& primitive, const CutGrid& grid);
 
-// The placed primitive's own volume in cells (a sphere's and a cylinder's are less than their
-// box's): V(P) of Eq. 1, summed over the primitives.
-double volumeInCells(const GridPrimitive& primitive, const CutGrid& grid);
+// The placed primitive's own volume, mm^3 (a sphere's and a cylinder's are less than their
+// box's).
+double volumeMm3(const GridPrimitive& primitive, const CutGrid& grid);
 
 }  // namespace flowlens::cutaway
