@@ -9,6 +9,7 @@
 
 #include "CliArgs.h"
 #include "Commands.h"
+#include "RenderCutaways.h"
 #include "flowlens/analysis/SurfaceColour.h"
 #include "flowlens/analysis/SurfaceFlow.h"
 #include "flowlens/core/Error.h"
@@ -222,6 +223,7 @@ int runRender(const std::vector<std::string>& argv) {
   std::vector<ProtectedPath> inputs;
   for (const auto& p : args.positional()) inputs.push_back({p, "input"});
   checkResultFile(args.text("out", ""), inputs, io::kPngSignature);
+  checkCutawayOptions(args, inputs);
   render::ViewPreset view;
   render::ContextKind kind;
   try {
@@ -235,7 +237,7 @@ int runRender(const std::vector<std::string>& argv) {
   std::string colours;
   if (style == render::DisplayStyle::Lic)
     colours = addSurfaceVelocity(args, loaded, parameters.lic);
-  const render::Scene& scene = loaded.scene;
+  render::Scene& scene = loaded.scene;
   const auto [low, high] = scene.bounds();
   render::Camera camera = render::Camera::fit(view, low, high);
   camera.orbit(azimuth, elevation);
@@ -243,6 +245,8 @@ int runRender(const std::vector<std::string>& argv) {
 
   auto context = render::createHeadlessContext(kind);
   render::Renderer renderer(*context);
+  const std::string cutaways =
+      applyCutaways(args, renderer, scene, camera, style, parameters, width, height);
   // The flow texture's gaps show the background: black gives its streaks the most contrast.
   const glm::vec3 background =
       style == render::DisplayStyle::Lic ? glm::vec3(0.0f) : glm::vec3(1.0f);
@@ -254,6 +258,7 @@ int runRender(const std::vector<std::string>& argv) {
               << render::displayStyleName(style) << " on " << renderer.glDescription() << "\nwrote "
               << args.text("out", "") << " (" << width << "x" << height << ")\n";
     if (!colours.empty()) std::cout << "colours: " << colours << "\n";
+    if (!cutaways.empty()) std::cout << cutaways << "\n";
   }
   return 0;
 }

@@ -60,12 +60,17 @@ commands:
           [--spot-size 4 (pixels)] [--lic-iterations 200] [--contrast 3] [--silhouette 1]
           [--lic-colour speed|peak-time|distance|mesh] [--colour-range LOW,HIGH (cm/s, ms, mm)]
           [--distance-from L,P,S (mm)] [--wall-inset MM (lic)]
+          [--cutaway auto|FILE.json] [--cutaway-shapes cuboid[,sphere,cylinder...]]
+          [--cutaway-grid 10 (cells per axis)] [--cutaway-size 128 (pixels)] [--seed 1]
           [--quiet]
       INPUT is a processed case (its vessel surface and the vortex surfaces of frame N, default
       the frame with the largest vortex volume, of the case's primary criterion, lambda2
       confirmed by residual vorticity, unless --criterion says) or .vtp files; writes a PNG.
       lic (one processed case) textures each surface along the corrected velocity of that
       frame, the vessel's sampled --wall-inset inside the lumen (default one voxel)
+      --cutaway auto cuts the vessel where it hides the vortices: --cutaway-shapes placed by
+      simulated annealing on a --cutaway-grid over the scene, written to FILE.cutaways.json next
+      to the PNG; --cutaway FILE.json draws those again (docs/cutaways.md)
 )";
 
 std::string usage() {

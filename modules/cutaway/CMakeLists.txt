@@ -1,3 +1,4 @@
 flowlens_add_module(cutaway
-  SOURCES src/CutConfiguration.cpp src/Annealing.cpp
-  PUBLIC_DEPS core)
+  SOURCES src/CutConfiguration.cpp src/Annealing.cpp src/CutawayFile.cpp
+  PUBLIC_DEPS core
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -279,3 +279,80 @@ TEST(Cli, TheFlowTextureIsColouredByPeakTimeOrDistanceInTheirUnits) {
             2);
   EXPECT_FALSE(fs::exists(dir / "x.png"));
 }
+
+TEST(Cli, AnAutomaticCutawayUncoversTheVortexAndIsReusedFromItsFile) {
+  test::TempDir dir("cli-cutaway");
+  std::string log;
+  ASSERT_EQ(cli("phantom --out " + (dir / "case").string() +
+                    " --size 64x80x16 --spacing 2x2x2 --frames 8 --quiet",
+                &log),
+            0)
+      << log;
+  ASSERT_EQ(cli("process " + (dir / "case" / "dicom").string() + " --out " +
+                    (dir / "out").string() + " --no-cache --quiet",
+                &log),
+            0)
+      << log;
+  const std::string render =
+      "render " + (dir / "out").string() + " --style phong --view left --size 160x120 --out ";
+  ASSERT_EQ(cli(render + (dir / "cut.png").string() +
+                    " --cutaway auto --cutaway-grid 6 --cutaway-size 48",
+                &log),
+            0)
+      << log;
+  const auto file = dir / "cut.cutaways.json";
+  EXPECT_NE(log.find("cutaways: cuboid ["), std::string::npos) << log;
+  EXPECT_NE(log.find("wrote " + file.string()), std::string::npos) << log;
+  std::ifstream in(file);
+  const auto json = nlohmann::json::parse(in);
+  EXPECT_EQ(json["format"], "flowlens-cutaways");
+  ASSERT_EQ(json["primitives"].size(), 1u);
+  EXPECT_EQ(json["primitives"][0]["shape"], "cuboid");
+  // The vortex pixels: where the picture differs from the same one without the vortices.
+  const auto vortexPixels = [&](const std::string& with, const std::string& without) {
+    const auto a = io::readPng(dir / with), b = io::readPng(dir / without);
+    int n = 0;
+    for (std::size_t p = 0; p + 3 < a.rgba.size(); p += 4)
+      if (std::abs(int(a.rgba[p]) - b.rgba[p]) + std::abs(int(a.rgba[p + 2]) - b.rgba[p + 2]) > 30)
+        ++n;
+    return n;
+  };
+  const std::string reuse = " --cutaway " + file.string();
+  ASSERT_EQ(cli(render + (dir / "again.png").string() + reuse + " --quiet"), 0);
+  ASSERT_EQ(cli(render + (dir / "cut_wall.png").string() + reuse + " --no-vortices --quiet"), 0);
+  ASSERT_EQ(cli(render + (dir / "whole.png").string() + " --quiet"), 0);
+  ASSERT_EQ(cli(render + (dir / "whole_wall.png").string() + " --no-vortices --quiet"), 0);
+  EXPECT_EQ(io::readPng(dir / "again.png").rgba, io::readPng(dir / "cut.png").rgba);
+  const int hidden = vortexPixels("whole.png", "whole_wall.png");
+  const int shown = vortexPixels("cut.png", "cut_wall.png");
+  EXPECT_GT(shown, hidden + 50) << shown << " vortex pixels with the cut, " << hidden << " without";
+  // A file written by hand: a sphere through the vessel's middle.
+  const auto [low, high] = [&] {
+    const auto vessel = io::readVtp(dir / "out" / "vessel_surface.vtp").mesh;
+    Eigen::Vector3f lo = vessel.pointsLps.front(), hi = lo;
+    for (const auto& p : vessel.pointsLps) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    return std::pair{lo, hi};
+  }();
+  const Eigen::Vector3f middle = 0.5f * (low + high);
+  std::ofstream(dir / "mine.json")
+      << "{\"primitives\": [{\"shape\": \"sphere\", \"centre_lps_mm\": [" << middle.x() << ", "
+      << middle.y() << ", " << middle.z() << "], \"half_size_mm\": [20, 20, 20]}]}";
+  ASSERT_EQ(cli(render + (dir / "mine.png").string() + " --cutaway " + (dir / "mine.json").string(),
+                &log),
+            0)
+      << log;
+  EXPECT_NE(io::readPng(dir / "mine.png").rgba, io::readPng(dir / "whole.png").rgba);
+  // Bad files and options are named.
+  std::ofstream(dir / "bad.json") << "{\"primitives\": [{\"shape\": \"cone\"}]}";
+  EXPECT_EQ(
+      cli(render + (dir / "x.png").string() + " --cutaway " + (dir / "bad.json").string(), &log),
+      1);
+  EXPECT_NE(log.find((dir / "bad.json").string() + ", primitive 1: unknown cutaway shape 'cone'"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(cli(render + (dir / "x.png").string() + " --cutaway-grid 4", &log), 2);
+  EXPECT_NE(log.find("--cutaway-grid needs --cutaway auto"), std::string::npos) << log;
+  EXPECT_EQ(cli(render + (dir / "x.png").string() + " --cutaway auto --cutaway-shapes cone", &log),
+            2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
+}
