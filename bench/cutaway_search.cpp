@@ -96,15 +96,8 @@ int main(int argc, char** argv) {
   double optimum = -1e300;
   cutaway::CutConfiguration best;
   const double exhaustiveSeconds = bench::seconds([&] {
-    for (int x0 = 0; x0 < cells; ++x0)
-      for (int x1 = x0 + 1; x1 <= cells; ++x1)
-        for (int y0 = 0; y0 < cells; ++y0)
-          for (int y1 = y0 + 1; y1 <= cells; ++y1)
-            for (int z0 = 0; z0 < cells; ++z0)
-              for (int z1 = z0 + 1; z1 <= cells; ++z1) {
-                const cutaway::CutConfiguration c{{CutShape::Cuboid, {x0, y0, z0}, {x1, y1, z1}}};
-                if (const double v = f(c); v > optimum) optimum = v, best = c;
-              }
+    for (const auto& box : cutaway::everyBox(CutShape::Cuboid, grid))
+      if (const double v = f({box}); v > optimum) optimum = v, best = {box};
   });
   std::printf(
       "exhaustive, one cuboid, n = %d, %d x %d: %zu evaluations in %.1f s; best %s, f = "
@@ -125,6 +118,6 @@ int main(int argc, char** argv) {
       "annealing (Table 2 defaults): optimum reached in %d of %d seeded runs; %.0f "
       "distinct evaluations per run, about %.1f s per run at the rate above (thesis, n = "
       "10: SA 158 s on average against 3388 s exhaustive)\n",
-      reached, runs, double(evaluations) / runs, perEvaluation * evaluations / runs);
+      reached, runs, double(evaluations) / runs, perEvaluation * double(evaluations) / runs);
   return 0;
 }

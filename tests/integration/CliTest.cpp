@@ -229,21 +229,24 @@ double blueOverRed(const fs::path& png, int from, int to) {
   return lit > 0 ? sum / lit : 0.0;
 }
 
+// A small arch phantom (64 x 80 x 16, 2 mm, 8 frames; `phantomOptions` added) written to
+// dir/case and processed into dir/out.
+bool processSmallArch(const test::TempDir& dir, const std::string& phantomOptions,
+                      std::string& log) {
+  return cli("phantom --out " + (dir / "case").string() +
+                 " --size 64x80x16 --spacing 2x2x2 --frames 8 --quiet" + phantomOptions,
+             &log) == 0 &&
+         cli("process " + (dir / "case" / "dicom").string() + " --out " + (dir / "out").string() +
+                 " --no-cache --quiet",
+             &log) == 0;
+}
+
 }  // namespace
 
 TEST(Cli, TheFlowTextureIsColouredByPeakTimeOrDistanceInTheirUnits) {
   test::TempDir dir("cli-lic-colour");
   std::string log;
-  ASSERT_EQ(cli("phantom --out " + (dir / "case").string() +
-                    " --size 64x80x16 --spacing 2x2x2 --frames 8 --rr-interval 800 --quiet",
-                &log),
-            0)
-      << log;
-  ASSERT_EQ(cli("process " + (dir / "case" / "dicom").string() + " --out " +
-                    (dir / "out").string() + " --no-cache --quiet",
-                &log),
-            0)
-      << log;
+  ASSERT_TRUE(processSmallArch(dir, " --rr-interval 800", log)) << log;
   const std::string render = "render " + (dir / "out").string() +
                              " --style lic --view left --size 160x120 --lic-iterations 20 --out ";
   // The colour scale spans the phantom's cardiac cycle: 8 frames over its 800 ms RR interval.
@@ -283,16 +286,7 @@ TEST(Cli, TheFlowTextureIsColouredByPeakTimeOrDistanceInTheirUnits) {
 TEST(Cli, AnAutomaticCutawayUncoversTheVortexAndIsReusedFromItsFile) {
   test::TempDir dir("cli-cutaway");
   std::string log;
-  ASSERT_EQ(cli("phantom --out " + (dir / "case").string() +
-                    " --size 64x80x16 --spacing 2x2x2 --frames 8 --quiet",
-                &log),
-            0)
-      << log;
-  ASSERT_EQ(cli("process " + (dir / "case" / "dicom").string() + " --out " +
-                    (dir / "out").string() + " --no-cache --quiet",
-                &log),
-            0)
-      << log;
+  ASSERT_TRUE(processSmallArch(dir, "", log)) << log;
   const std::string render =
       "render " + (dir / "out").string() + " --style phong --view left --size 160x120 --out ";
   ASSERT_EQ(cli(render + (dir / "cut.png").string() +

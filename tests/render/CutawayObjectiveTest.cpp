@@ -44,7 +44,7 @@ double expectedTerm(const Scene& scene, const Camera& camera, float alpha) {
   for (int y = 0; y < kHeight; ++y)
     for (int x = 0; x < kWidth; ++x) {
       const auto hits = test::castRay(scene, camera, kWidth, kHeight, x, y);
-      const glm::vec3 ray = camera.rayThrough(x + 0.5f, y + 0.5f, kWidth, kHeight);
+      const glm::vec3 ray = camera.rayThrough(float(x) + 0.5f, float(y) + 0.5f, kWidth, kHeight);
       const float cosine = glm::dot(ray, glm::normalize(camera.targetLps - eye));
       double transmittance = 1.0, pixel = 0.0;
       for (const auto& hit : hits.hits) {

@@ -64,7 +64,7 @@ Expected expectedLayers(const Scene& scene, const Camera& camera, int x, int y) 
   Expected e;
   e.ambiguous = hits.ambiguous;
   const glm::vec3 eye = camera.eyeLps();
-  const glm::vec3 ray = camera.rayThrough(x + 0.5f, y + 0.5f, kWidth, kHeight);
+  const glm::vec3 ray = camera.rayThrough(float(x) + 0.5f, float(y) + 0.5f, kWidth, kHeight);
   const float alongView = glm::dot(ray, glm::normalize(camera.targetLps - eye));
   for (const auto& hit : hits.hits) {
     const float t = hit.depthMm / alongView;

@@ -37,6 +37,18 @@ std::vector<CutConfiguration> neighbours(const CutConfiguration& configuration,
   return out;
 }
 
+std::vector<GridPrimitive> everyBox(CutShape shape, const CutGrid& grid) {
+  // The intervals [low, high) of one axis.
+  std::vector<std::pair<int, int>> spans;
+  for (int low = 0; low < grid.cells; ++low)
+    for (int high = low + 1; high <= grid.cells; ++high) spans.emplace_back(low, high);
+  std::vector<GridPrimitive> boxes;
+  for (const auto& [x0, x1] : spans)
+    for (const auto& [y0, y1] : spans)
+      for (const auto& [z0, z1] : spans) boxes.push_back({shape, {x0, y0, z0}, {x1, y1, z1}});
+  return boxes;
+}
+
 CutGrid refined(const CutGrid& grid, int factor) {
   CutGrid out = grid;
   out.cells = grid.cells * factor;

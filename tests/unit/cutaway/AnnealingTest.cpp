@@ -96,6 +96,10 @@ TEST(CutConfiguration, AMoveShiftsOneFaceByOneCellAndKeepsTheBoxOnTheGrid) {
   CutConfiguration two = inside;
   two.push_back({CutShape::Cylinder, {0, 0, 0}, {kCells, kCells, kCells}});
   EXPECT_EQ(neighbours(two, grid).size(), 12u + 6u);
+  // Every box once: 21 intervals [low, high) per axis on 6 cells.
+  const auto boxes = everyBox(CutShape::Sphere, grid);
+  EXPECT_EQ(boxes.size(), 21u * 21u * 21u);
+  for (std::size_t b = 1; b < boxes.size(); ++b) EXPECT_FALSE(boxes[b] == boxes[b - 1]);
 }
 
 TEST(CutConfiguration, PrimitivesAreInscribedInTheirBoxes) {

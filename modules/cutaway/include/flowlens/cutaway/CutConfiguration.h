@@ -37,6 +37,10 @@ std::string describe(const CutConfiguration& configuration);
 std::vector<CutConfiguration> neighbours(const CutConfiguration& configuration,
                                          const CutGrid& grid);
 
+// Every box of the grid as one primitive of `shape`: the exhaustive search's configurations
+// ((n (n + 1) / 2)^3 of them).
+std::vector<GridPrimitive> everyBox(CutShape shape, const CutGrid& grid);
+
 // The same boxes on a grid `factor` times finer (for hill climbing after a camera or time
 // change, 3.3).
 CutGrid refined(const CutGrid& grid, int factor);
