@@ -72,11 +72,25 @@ std::string applyCutaways(const CliArgs& args, render::Renderer& renderer, rende
     mesh.cuttable = m == 0;
     mesh.interest.assign(mesh.mesh.pointsLps.size(), m == 0 ? -1.0f : 1.0f);
   }
+  const int across = args.integer("cutaway-size", 128, 16, 1024);
+  const int objectiveWidth = across, objectiveHeight = std::max(16, across * height / width);
+  render::ObjectiveParameters objective;
+  objective.opaque = render::isOpaque(style);
+  if (style != render::DisplayStyle::Lic && style != render::DisplayStyle::Blended &&
+      !objective.opaque)
+    objective.transparency = parameters.transparency;
+  const auto imageTerm = [&](const render::Scene& s) {
+    return renderer.cutawayObjective(s, camera, objectiveWidth, objectiveHeight, objective);
+  };
+  const double uncut = imageTerm(scene);
   const std::string given = args.text("cutaway", "");
   if (given != "auto") {
     const auto file = cutaway::readCutawayFile(given);
     for (const auto& p : file.primitives) scene.cutaways.push_back(toRender(p));
-    return "cutaways: " + std::to_string(file.primitives.size()) + " from " + given;
+    std::ostringstream line;
+    line << "cutaways: " << file.primitives.size() << " from " << given
+         << "; the objective's image term " << imageTerm(scene) << " (" << uncut << " without)";
+    return line.str();
   }
   if (scene.meshes.size() < 2)
     throw UsageError(
@@ -87,17 +101,8 @@ std::string applyCutaways(const CliArgs& args, render::Renderer& renderer, rende
   grid.lowLps = {low.x, low.y, low.z};
   grid.highLps = {high.x, high.y, high.z};
   grid.cells = args.integer("cutaway-grid", 10, 2, 40);
-  const int across = args.integer("cutaway-size", 128, 16, 1024);
-  const int objectiveWidth = across, objectiveHeight = std::max(16, across * height / width);
-  render::ObjectiveParameters objective;
-  objective.opaque = render::isOpaque(style);
-  if (style != render::DisplayStyle::Lic && style != render::DisplayStyle::Blended &&
-      !objective.opaque)
-    objective.transparency = parameters.transparency;
   const cutaway::CutObjective f = [&](const cutaway::CutConfiguration& c) {
-    return renderer.cutawayObjective(withCutaways(scene, c, grid), camera, objectiveWidth,
-                                     objectiveHeight, objective) -
-           cutaway::volumePenalty(c, grid, kBeta);
+    return imageTerm(withCutaways(scene, c, grid)) - cutaway::volumePenalty(c, grid, kBeta);
   };
   // Each primitive starts as the cell at the middle of the grid.
   const int mid = grid.cells / 2;
@@ -107,17 +112,26 @@ std::string applyCutaways(const CliArgs& args, render::Renderer& renderer, rende
   cutaway::AnnealingParameters p;
   p.seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, 1000000000));
   const auto found = cutaway::anneal(start, grid, f, p, makeProgressLine(args.has("quiet")));
+  // Every configuration cuts something, so the best may still be worse than no cut at all
+  // (the style shows the vortices well enough): then none is drawn.
+  const bool pays = found.bestValue > uncut;
   cutaway::CutawayFile file;
-  for (const auto& g : found.best) file.primitives.push_back(cutaway::place(g, grid));
+  if (pays)
+    for (const auto& g : found.best) file.primitives.push_back(cutaway::place(g, grid));
   file.search =
       cutaway::CutawayFile::Search{grid, found.best, found.bestValue, found.evaluations, p.seed};
   for (const auto& placed : file.primitives) scene.cutaways.push_back(toRender(placed));
   const fs::path written = cutawayFileFor(args.text("out", ""));
   cutaway::writeCutawayFile(written, file);
   std::ostringstream line;
-  line << "cutaways: " << cutaway::describe(found.best) << " on a " << grid.cells
-       << "-cell grid, objective " << found.bestValue << " after " << found.evaluations
-       << " evaluations; wrote " << written.string();
+  line << "cutaways: ";
+  if (pays)
+    line << cutaway::describe(found.best) << " on a " << grid.cells << "-cell grid, objective "
+         << found.bestValue << " (" << uncut << " without)";
+  else
+    line << "none: the best, " << cutaway::describe(found.best) << ", scores " << found.bestValue
+         << ", below the " << uncut << " of the whole picture";
+  line << " after " << found.evaluations << " evaluations; wrote " << written.string();
   return line.str();
 }
 

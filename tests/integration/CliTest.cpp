@@ -336,6 +336,21 @@ TEST(Cli, AnAutomaticCutawayUncoversTheVortexAndIsReusedFromItsFile) {
             0)
       << log;
   EXPECT_NE(io::readPng(dir / "mine.png").rgba, io::readPng(dir / "whole.png").rgba);
+  EXPECT_NE(log.find("the objective's image term"), std::string::npos) << log;
+  // Nothing to gain: the wanted surface (the second) stands in front of the one in the way,
+  // which it hides, so every cut only costs its volume and none is drawn.
+  io::writeVtp(dir / "behind.vtp", render::sphere({0, 0, 0}, 3.0f));
+  io::writeVtp(dir / "front.vtp", render::sphere({0, -40, 0}, 10.0f));
+  const std::string pair = "render " + (dir / "behind.vtp").string() + " " +
+                           (dir / "front.vtp").string() + " --style phong --size 96x96 --out ";
+  ASSERT_EQ(cli(pair + (dir / "pair_cut.png").string() + " --cutaway auto --cutaway-grid 2", &log),
+            0)
+      << log;
+  EXPECT_NE(log.find("cutaways: none: the best"), std::string::npos) << log;
+  ASSERT_EQ(cli(pair + (dir / "pair.png").string() + " --quiet"), 0);
+  EXPECT_EQ(io::readPng(dir / "pair_cut.png").rgba, io::readPng(dir / "pair.png").rgba);
+  std::ifstream pairFile(dir / "pair_cut.cutaways.json");
+  EXPECT_TRUE(nlohmann::json::parse(pairFile)["primitives"].empty());
   // Bad files and options are named.
   std::ofstream(dir / "bad.json") << "{\"primitives\": [{\"shape\": \"cone\"}]}";
   EXPECT_EQ(
