@@ -145,3 +145,38 @@ TEST(CutawayObjective, AnnealingOnTheRenderedObjectiveFindsTheExhaustiveOptimum)
   }
   EXPECT_GE(reached, 48) << "of 50";
 }
+
+TEST(CutawayObjective, TransparencyNeedsASmallerCut) {
+  // Thesis Fig. 10: seen through smart transparency the core is partly visible already, so the
+  // best cut removes less than when the wall is opaque. Only the core has an interest here (+1;
+  // the wall 0), as in the thesis' figure. Exhaustive over one cuboid, n = 4.
+  auto& renderer = test::sharedRenderer();
+  Scene scene = wallAroundCore(16.0f);
+  scene.meshes[0].interest.assign(scene.meshes[0].mesh.pointsLps.size(), 0.0f);
+  const auto [low, high] = scene.bounds();
+  Camera camera = Camera::fit(ViewPreset::Anterior, low, high);
+  camera.orbit(20.0f, 10.0f);
+  camera.zoom(1.5f);
+  cutaway::CutGrid grid;
+  grid.lowLps = Eigen::Vector3d(low.x, low.y, low.z);
+  grid.highLps = Eigen::Vector3d(high.x, high.y, high.z);
+  grid.cells = 4;
+  const auto bestVolume = [&](const ObjectiveParameters& parameters) {
+    double best = -1e300, volume = 0.0;
+    for (const auto& box : cutaway::everyBox(CutShape::Cuboid, grid)) {
+      Scene cut = scene;
+      const auto placed = cutaway::place(box, grid);
+      const Eigen::Vector3f c = placed.centreLps.cast<float>(), h = placed.halfSizeMm.cast<float>();
+      cut.cutaways.push_back(
+          {placed.shape, {c.x(), c.y(), c.z()}, glm::mat3(1.0f), {h.x(), h.y(), h.z()}});
+      const double v = renderer.cutawayObjective(cut, camera, 48, 40, parameters) -
+                       cutaway::volumePenalty({box}, grid, 0.001);
+      if (v > best) best = v, volume = cutaway::volumeMm3(box, grid);
+    }
+    return volume;
+  };
+  ObjectiveParameters opaque;
+  opaque.opaque = true;
+  const double opaqueVolume = bestVolume(opaque), smartVolume = bestVolume(ObjectiveParameters{});
+  EXPECT_LT(smartVolume, opaqueVolume);  // measured: 3,375 against 13,500 mm^3
+}
