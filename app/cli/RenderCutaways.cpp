@@ -82,10 +82,14 @@ std::string applyCutaways(const CliArgs& args, render::Renderer& renderer, rende
   const auto imageTerm = [&](const render::Scene& s) {
     return renderer.cutawayObjective(s, camera, objectiveWidth, objectiveHeight, objective);
   };
-  const double uncut = imageTerm(scene);
   const std::string given = args.text("cutaway", "");
   if (given != "auto") {
     const auto file = cutaway::readCutawayFile(given);
+    if (file.primitives.size() > static_cast<std::size_t>(render::kMaxCutaways))
+      throw InputError(given + ": " + std::to_string(file.primitives.size()) +
+                       " primitives; at most " + std::to_string(render::kMaxCutaways) +
+                       " can be drawn");
+    const double uncut = imageTerm(scene);
     for (const auto& p : file.primitives) scene.cutaways.push_back(toRender(p));
     std::ostringstream line;
     line << "cutaways: " << file.primitives.size() << " from " << given
@@ -101,6 +105,13 @@ std::string applyCutaways(const CliArgs& args, render::Renderer& renderer, rende
   grid.lowLps = {low.x, low.y, low.z};
   grid.highLps = {high.x, high.y, high.z};
   grid.cells = args.integer("cutaway-grid", 10, 2, 40);
+  // A flat scene (one plane) still needs a box to place cuts in.
+  for (int axis = 0; axis < 3; ++axis)
+    if (!(grid.highLps[axis] - grid.lowLps[axis] > 1.0)) {
+      grid.lowLps[axis] -= 0.5;
+      grid.highLps[axis] += 0.5;
+    }
+  const double uncut = imageTerm(scene);
   const cutaway::CutObjective f = [&](const cutaway::CutConfiguration& c) {
     return imageTerm(withCutaways(scene, c, grid)) - cutaway::volumePenalty(c, grid, kBeta);
   };

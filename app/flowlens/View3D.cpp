@@ -36,10 +36,16 @@ void View3D::requestOpenGlFormat() {
   QSurfaceFormat::setDefaultFormat(format);
 }
 
-View3D::~View3D() {
+View3D::~View3D() { releaseGl(); }
+
+void View3D::releaseGl() {
   background_.reset();  // its running job finishes first; what it posts back is dropped with us
+  requested_.reset();
+  still_ = {};
+  if (!renderer_) return;
   makeCurrent();
-  renderer_.reset();
+  renderer_.reset();  // while the context it was made on is current and its wrapper alive
+  context_.reset();
   doneCurrent();
 }
 
@@ -203,7 +209,15 @@ void View3D::takeStillFrame(StillFrame frame) {
   emit stillFrameArrived();
 }
 
-bool View3D::stillFramePending() const { return requested_ && !(still_.key == *requested_); }
+bool View3D::wantsStillFrame() const {
+  const bool animating = playing_ && style_ == render::DisplayStyle::Lic;
+  const bool still = !dragging_ && !busy_ && (!playing_ || animating);
+  return still && !render::isOpaque(style_) && !scene_->meshes.empty() && background_;
+}
+
+bool View3D::stillFramePending() const {
+  return wantsStillFrame() && requested_ && !(still_.key == *requested_);
+}
 
 QImage View3D::grabCurrentFrame(int timeoutMs) {
   QImage image = grabFramebuffer();
@@ -221,6 +235,9 @@ QImage View3D::grabCurrentFrame(int timeoutMs) {
 
 void View3D::initializeGL() {
   QOpenGLContext* qt = context();
+  // Qt makes a new context when the widget moves to another window (the dock floated or
+  // docked again), and calls this again: the old renderer must go with the old context.
+  connect(qt, &QOpenGLContext::aboutToBeDestroyed, this, &View3D::releaseGl, Qt::UniqueConnection);
   try {
     context_ = render::wrapHostContext(
         [this] { makeCurrent(); },
@@ -232,6 +249,7 @@ void View3D::initializeGL() {
           this,
           [this, why = QString::fromStdString(why)] {
             background_.reset();
+            requested_.reset();
             description_ += "; the transparent styles are unavailable: " + why;
             setToolTip(description_);
             update();
@@ -255,10 +273,9 @@ void View3D::paintGL() {
   }
   const qreal ratio = devicePixelRatioF();
   const int w = static_cast<int>(width() * ratio), h = static_cast<int>(height() * ratio);
-  const bool animating = playing_ && style_ == render::DisplayStyle::Lic;
-  const bool still = !dragging_ && !busy_ && (!playing_ || animating);
+  const bool still = !dragging_ && !busy_;
   QImage image;
-  if (still && !render::isOpaque(style_) && !scene_->meshes.empty() && background_) {
+  if (wantsStillFrame()) {
     requestStillFrame(w, h);
     const StillKey& shown = still_.key;
     if (shown.view == viewVersion_ && shown.width == w && shown.height == h) image = still_.image;

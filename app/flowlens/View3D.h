@@ -113,6 +113,11 @@ class View3D : public QOpenGLWidget {
     int licIterations = 0;
   };
 
+  // The renderers go, with the context they were made on (also when Qt replaces it).
+  void releaseGl();
+  // The style needs the background renderer's image now: at rest, not opaque, something to
+  // draw, and a background renderer.
+  bool wantsStillFrame() const;
   void rebuildScene(bool refit);
   // The flow texture's vectors and colour values on every mesh of `scene`, for the current
   // frame.

@@ -7,6 +7,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDirIterator>
+#include <QDockWidget>
 #include <QFile>
 #include <QFileInfo>
 #include <QLabel>
@@ -200,9 +201,35 @@ class WorkstationTest : public QObject {
     const QRect belowTheFrameLabel(0, label, stepping.width(), stepping.height() - label);
     QCOMPARE(stepping.copy(belowTheFrameLabel), turnedImage.copy(belowTheFrameLabel));
     window_->timeSlider()->setValue(frame);
+    // A style that needs no image ends the wait for one at once (screenshots do not hang).
+    view->setCamera(turned);
+    view->grabFramebuffer();
+    QVERIFY(view->stillFramePending());
+    view->setStyle(render::DisplayStyle::Phong);
+    QVERIFY(!view->stillFramePending());
+    view->setStyle(render::DisplayStyle::Smart);
     view->setCamera(original);
     view->grabCurrentFrame();
     QVERIFY(!view->stillFramePending());
+    // Floated out of the window and docked again, the 3D view gets a new OpenGL context from Qt
+    // and its renderers are made again on it: it still draws, in its style.
+    auto* dock = qobject_cast<QDockWidget*>(view->parentWidget());
+    QVERIFY(dock);
+    dock->setFloating(true);
+    QVERIFY(QTest::qWaitForWindowExposed(dock));
+    QImage floating = view->grabCurrentFrame();
+    QCOMPARE(view->drawnStyle(), render::DisplayStyle::Smart);
+    QVERIFY(pixelsUnlike(floating, QColor(20, 23, 28)) > floating.width() * floating.height() / 50);
+    dock->setFloating(false);
+    QTest::qWait(50);
+    const QImage docked = view->grabCurrentFrame();
+    QCOMPARE(view->drawnStyle(), render::DisplayStyle::Smart);
+    QVERIFY(pixelsUnlike(docked, QColor(20, 23, 28)) > docked.width() * docked.height() / 50);
+    // The opaque shading is the widget's own renderer, made again on the new context.
+    view->setStyle(render::DisplayStyle::Phong);
+    const QImage phong = view->grabFramebuffer();
+    QVERIFY(pixelsUnlike(phong, QColor(20, 23, 28)) > phong.width() * phong.height() / 50);
+    view->setStyle(render::DisplayStyle::Smart);
   }
 
   void theFlowTextureRefinesWhileStillAndAnimatesWhilePlaying() {

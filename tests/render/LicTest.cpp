@@ -419,6 +419,13 @@ TEST(Lic, AContinuedFrameRefinesTheSameTextureAndANewCameraStartsAgain) {
   for (std::size_t i = 0; i < once.colour.size(); ++i)
     largest = std::max(largest, double(glm::length(once.colour[i] - second.colour[i])));
   EXPECT_LT(largest, 1e-3);  // 50 + 50 steps are 100 steps
+  // New vectors on the same surface (the next frame's velocity): the texture carries on, and
+  // its count of steps starts again for the new field.
+  const Field uniform = [](const glm::vec3&) { return glm::vec3(1.0f, 0.0f, 0.0f); };
+  const auto nextField = renderer.renderLic(withField(plane(kPlaneHalf, 41), uniform), camera, 128,
+                                            128, plainTexture(20), kBlack, false, true);
+  EXPECT_TRUE(nextField.continued);
+  EXPECT_EQ(nextField.iterationsDone, 20);
   Camera turned = camera;
   turned.orbit(5.0f, 0.0f);
   const auto restarted =

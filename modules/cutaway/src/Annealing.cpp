@@ -5,6 +5,8 @@
 #include <map>
 #include <random>
 
+#include "flowlens/core/Error.h"
+
 namespace flowlens::cutaway {
 namespace {
 
@@ -16,7 +18,9 @@ class RememberedObjective {
   double operator()(const CutConfiguration& c) {
     const auto key = keyOf(c);
     if (const auto found = values_.find(key); found != values_.end()) return found->second;
-    const double value = objective_(c);
+    // A value that is not a number ranks below every other, so that the search moves on.
+    double value = objective_(c);
+    if (!std::isfinite(value)) value = -std::numeric_limits<double>::infinity();
     values_.emplace(key, value);
     return value;
   }
@@ -53,8 +57,10 @@ class Annealer {
     std::uniform_int_distribution<std::size_t> pick(0, candidates.size() - 1);
     const CutConfiguration& next = candidates[pick(random_)];
     const double value = f_(next);
-    const double gain = value - value_;
-    lastWorsening_ = gain < 0.0 ? -gain : 0.0;
+    // Between two values that are not numbers the move is free (so that the search can leave
+    // them), and no success.
+    const double gain = value == value_ ? 0.0 : value - value_;
+    lastWorsening_ = gain < 0.0 && std::isfinite(gain) ? -gain : 0.0;
     if (gain < 0.0 &&
         std::uniform_real_distribution<double>(0.0, 1.0)(random_) >= std::exp(gain / t))
       return false;
@@ -68,7 +74,7 @@ class Annealer {
   }
 
   // Heating (3.2): a temperature that accepts most moves, from the mean worsening of S_H moves.
-  double heat() {
+  double heat(const Progress& progress) {
     double worsening = 0.0;
     int worse = 0;
     for (int i = 0; i < p_.heatingSteps; ++i) {
@@ -77,6 +83,7 @@ class Annealer {
     }
     double t = worse > 0 ? -(worsening / worse) / std::log(p_.heatedAcceptance) : 1.0;
     while (!exhausted()) {
+      progress.throwIfCancelled();
       int accepted = 0;
       for (int i = 0; i < p_.heatingSteps; ++i) {
         const CutConfiguration before = current_;
@@ -90,7 +97,9 @@ class Annealer {
   }
 
   AnnealingResult run(const Progress& progress) {
-    double t = heat();
+    best_.evaluations = f_.evaluations();
+    if (neighbours(current_, grid_).empty()) return best_;  // nowhere to move
+    double t = heat(progress);
     for (int i = 0; i < p_.thermalisingSteps && !exhausted(); ++i) step(t);
     int frozen = 0;
     while (frozen < p_.frozenAfter && !exhausted()) {
@@ -126,7 +135,9 @@ class Annealer {
 double volumePenalty(const CutConfiguration& configuration, const CutGrid& grid, double beta) {
   double mm3 = 0.0;
   for (const auto& p : configuration) mm3 += volumeMm3(p, grid);
-  return beta * 1000.0 * mm3 / (grid.highLps - grid.lowLps).prod();
+  const double box = (grid.highLps - grid.lowLps).prod();
+  if (!(box > 0.0)) throw InputError("the cutaway grid's box has no volume (a flat scene?)");
+  return beta * 1000.0 * mm3 / box;
 }
 
 AnnealingResult anneal(const CutConfiguration& start, const CutGrid& grid,

@@ -1,5 +1,6 @@
 #include "flowlens/cutaway/CutawayFile.h"
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -16,12 +17,14 @@ Json vector3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()
 Json cells(const std::array<int, 3>& v) { return Json::array({v[0], v[1], v[2]}); }
 
 Eigen::Vector3d readVector3(const Json& object, const char* key, const std::string& where) {
+  // mm within a float's reach: the renderer draws in single precision.
+  const std::string wrong = where + ": '" + key + "' must be three numbers of at most 1e7 mm";
   if (!object.contains(key) || !object[key].is_array() || object[key].size() != 3)
-    throw InputError(where + ": '" + key + "' must be three numbers");
+    throw InputError(wrong);
   Eigen::Vector3d v;
   for (int a = 0; a < 3; ++a) {
-    if (!object[key][a].is_number())
-      throw InputError(where + ": '" + key + "' must be three numbers");
+    if (!object[key][a].is_number() || !(std::abs(object[key][a].get<double>()) <= 1e7))
+      throw InputError(wrong);
     v[a] = object[key][a].get<double>();
   }
   return v;
@@ -67,8 +70,8 @@ CutawayFile readCutawayFile(const std::filesystem::path& file) {
   Json json;
   try {
     json = Json::parse(in);
-  } catch (const Json::parse_error& e) {
-    throw InputError(file.string() + ": not JSON (" + e.what() + ")");
+  } catch (const Json::exception& e) {  // a syntax error, or a number no double holds
+    throw InputError(file.string() + ": not JSON that can be read (" + e.what() + ")");
   }
   if (!json.is_object() || !json.contains("primitives") || !json["primitives"].is_array())
     throw InputError(file.string() + ": needs a 'primitives' array");
@@ -88,8 +91,8 @@ CutawayFile readCutawayFile(const std::filesystem::path& file) {
       throw InputError(where + ": a cutaway file holds cuboids, spheres and cylinders");
     placed.centreLps = readVector3(p, "centre_lps_mm", where);
     placed.halfSizeMm = readVector3(p, "half_size_mm", where);
-    if (!(placed.halfSizeMm.minCoeff() > 0.0))
-      throw InputError(where + ": 'half_size_mm' must be positive");
+    if (!(placed.halfSizeMm.minCoeff() >= 1e-3))
+      throw InputError(where + ": 'half_size_mm' must be at least 0.001 mm");
     out.primitives.push_back(placed);
   }
   return out;

@@ -52,7 +52,12 @@ void BackgroundRenderer::run(ContextKind kind,
       job = std::move(*pending_);
       pending_.reset();
     }
-    job(*renderer);
+    try {
+      job(*renderer);
+    } catch (const std::exception&) {
+      // A job catches its own errors; one that escapes (no memory to hand the image back)
+      // must not end the program: the caller keeps its stand-in.
+    }
   }
   renderer.reset();  // while its context still exists
 }

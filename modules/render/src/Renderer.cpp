@@ -278,6 +278,7 @@ LicRendering Renderer::renderLic(const Scene& scene, const Camera& camera, int w
     if (last->fields != fields) {
       impl.lic.uploadSurfaces(scene);
       impl.lic.computeFlow(last->frame->buffer, view, out.times);
+      last->iterationsDone = 0;  // the new field's streaks start here
     }
     const bool placed = last->noisePlacement == noisePlacement(parameters);
     if (!placed) impl.lic.placeNoise(last->frame->buffer, view, parameters, out.times);

@@ -5,10 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "flowlens/core/Error.h"
 #include "flowlens/cutaway/Annealing.h"
+#include "flowlens/cutaway/CutawayFile.h"
 
 using namespace flowlens;
 using namespace flowlens::cutaway;
@@ -187,4 +190,69 @@ TEST(HillClimbing, FollowsAMovingOptimumOneStepAtATime) {
   EXPECT_EQ(current[0].low, target.low);
   EXPECT_EQ(current[0].high, target.high);
   EXPECT_NEAR(value, cuboidObjective(target, grid)(current), 1e-12);
+}
+
+TEST(Annealing, EndsOnObjectivesThatAreNotNumbersAndOnGridsWithoutMoves) {
+  const CutGrid grid = unitCells();
+  const Box target{{1, 2, 0}, {4, 5, 3}};
+  // Not a number wherever the box touches the grid's low L face: the search must rank those
+  // below every other and still find the target.
+  const CutObjective holes = [&](const CutConfiguration& c) {
+    return c[0].low[0] == 0 ? std::nan("") : cuboidObjective(target, grid)(c);
+  };
+  const auto r = anneal({{CutShape::Cuboid, {0, 0, 0}, {1, 1, 1}}}, grid, holes, {});
+  EXPECT_TRUE(std::isfinite(r.bestValue));
+  EXPECT_NEAR(r.bestValue, exhaustiveBest(target, kCells), 1e-9);
+  EXPECT_LT(r.evaluations, 9261);
+  // A one-cell grid: no move at all, so the start is the answer, evaluated once.
+  const auto stuck = anneal({{CutShape::Cuboid, {0, 0, 0}, {1, 1, 1}}}, unitCells(1),
+                            cuboidObjective(target, unitCells(1)), {});
+  EXPECT_EQ(stuck.evaluations, 1);
+  // A flat box cannot weigh a volume.
+  CutGrid flat = grid;
+  flat.highLps.z() = flat.lowLps.z();
+  EXPECT_THROW(volumePenalty({{CutShape::Cuboid, {0, 0, 0}, {1, 1, 1}}}, flat, 0.001), InputError);
+}
+
+TEST(CutawayFile, ReadsWhatItWritesAndNamesWhatIsWrongInAFileWrittenByHand) {
+  const auto dir = std::filesystem::temp_directory_path() / "flowlens-cutaway-file";
+  std::filesystem::create_directories(dir);
+  const CutGrid grid = unitCells();
+  const GridPrimitive box{CutShape::Cylinder, {1, 2, 3}, {4, 5, 6}};
+  CutawayFile written;
+  written.primitives = {place(box, grid)};
+  written.search = CutawayFile::Search{grid, {box}, 0.25, 321, 7};
+  writeCutawayFile(dir / "c.json", written);
+  std::ifstream in(dir / "c.json");
+  std::string start(kCutawayFileSignature.size(), ' ');
+  in.read(start.data(), static_cast<std::streamsize>(start.size()));
+  EXPECT_EQ(start, kCutawayFileSignature);
+  const auto read = readCutawayFile(dir / "c.json");
+  ASSERT_EQ(read.primitives.size(), 1u);
+  EXPECT_EQ(read.primitives[0].shape, CutShape::Cylinder);
+  EXPECT_TRUE(read.primitives[0].centreLps.isApprox(written.primitives[0].centreLps));
+  EXPECT_TRUE(read.primitives[0].halfSizeMm.isApprox(written.primitives[0].halfSizeMm));
+  const auto message = [&](const std::string& text) {
+    std::ofstream(dir / "bad.json") << text;
+    try {
+      readCutawayFile(dir / "bad.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string file = (dir / "bad.json").string();
+  EXPECT_NE(message("{\"primitives\": [{\"shape\": \"cuboid\", \"centre_lps_mm\": [1e400, 0, 0]}]}")
+                .find(file + ": not JSON that can be read"),
+            std::string::npos);
+  EXPECT_EQ(message("{\"primitives\": [{\"shape\": \"sphere\", \"centre_lps_mm\": [0, \"a\", 0], "
+                    "\"half_size_mm\": [1, 1, 1]}]}"),
+            file + ", primitive 1: 'centre_lps_mm' must be three numbers of at most 1e7 mm");
+  EXPECT_EQ(message("{\"primitives\": [{\"shape\": \"sphere\", \"centre_lps_mm\": [0, 0, 0], "
+                    "\"half_size_mm\": [1e-9, 1, 1]}]}"),
+            file + ", primitive 1: 'half_size_mm' must be at least 0.001 mm");
+  EXPECT_EQ(message("{\"primitives\": [{\"shape\": \"half-space\"}]}"),
+            file + ", primitive 1: a cutaway file holds cuboids, spheres and cylinders");
+  EXPECT_EQ(message("[]"), file + ": needs a 'primitives' array");
+  std::filesystem::remove_all(dir);
 }

@@ -22,7 +22,8 @@ namespace flowlens::render {
 class BackgroundRenderer {
  public:
   // Runs on the renderer's thread and hands its result back by itself (e.g. queued to the
-  // GUI); it catches its own errors (a RenderError for too many layers, say).
+  // GUI); it catches its own errors (a RenderError for too many layers, say). One that escapes
+  // is dropped with its result.
   using Job = std::function<void(Renderer& renderer)>;
   // `unavailable` is called once, on the renderer's thread, with why, when no context or
   // renderer could be made there; jobs given after that are dropped.

@@ -59,7 +59,8 @@ struct LicRendering {
   std::vector<NeighbourLinks> neighbours;
   LicFragments fragments;
   std::size_t fragmentCount = 0;
-  int iterationsDone = 0;  // since the noise was seeded (more than asked when continued)
+  // Since the noise was seeded or the vectors last changed (more than asked when continued).
+  int iterationsDone = 0;
   bool continued = false;  // the previous frame's texture was carried over
   PassTimes times;         // `solve` holds the diffusion (flux and update passes)
 };
