@@ -18,6 +18,7 @@ void ContentHash::mixWord(std::uint64_t word) {
 }
 
 void ContentHash::add(const void* data, std::size_t bytes) {
+  if (bytes == 0) return;  // an empty vector's data() may be null, which memcpy may not take
   const auto* p = static_cast<const unsigned char*>(data);
   length_ += bytes;
   while (bytes > 0 && tailBytes_ > 0 && tailBytes_ < 8) {
