@@ -36,7 +36,11 @@ void View3D::requestOpenGlFormat() {
   QSurfaceFormat::setDefaultFormat(format);
 }
 
-View3D::~View3D() { releaseGl(); }
+View3D::~View3D() {
+  // QOpenGLWidget's destructor destroys the context after ours has run: no call back into us.
+  if (QOpenGLContext* qt = context()) disconnect(qt, nullptr, this, nullptr);
+  releaseGl();
+}
 
 void View3D::releaseGl() {
   background_.reset();  // its running job finishes first; what it posts back is dropped with us
