@@ -62,6 +62,33 @@ double expectedTerm(const Scene& scene, const Camera& camera, float alpha) {
   return sum / (double(kWidth) * kHeight);
 }
 
+// The searches' case: the wall around a core of 16 mm, seen a little from the side and near,
+// with a 4-cell grid over the scene's box.
+struct SearchCase {
+  Scene scene = wallAroundCore(16.0f);
+  Camera camera;
+  cutaway::CutGrid grid;
+  SearchCase() {
+    const auto [low, high] = scene.bounds();
+    camera = Camera::fit(ViewPreset::Anterior, low, high);
+    camera.orbit(20.0f, 10.0f);
+    camera.zoom(1.5f);
+    grid.lowLps = Eigen::Vector3d(low.x, low.y, low.z);
+    grid.highLps = Eigen::Vector3d(high.x, high.y, high.z);
+    grid.cells = 4;
+  }
+  // Eq. 1 for one grid box at 48 x 40, beta = 0.001.
+  double objective(const cutaway::GridPrimitive& box, const ObjectiveParameters& parameters) const {
+    Scene cut = scene;
+    const auto placed = cutaway::place(box, grid);
+    const Eigen::Vector3f c = placed.centreLps.cast<float>(), h = placed.halfSizeMm.cast<float>();
+    cut.cutaways.push_back(
+        {placed.shape, {c.x(), c.y(), c.z()}, glm::mat3(1.0f), {h.x(), h.y(), h.z()}});
+    return test::sharedRenderer().cutawayObjective(cut, camera, 48, 40, parameters) -
+           cutaway::volumePenalty({box}, grid, 0.001);
+  }
+};
+
 }  // namespace
 
 TEST(CutawayObjective, EqualsTheRayCastsTermOpaqueAndTransparentWithAndWithoutACut) {
@@ -95,17 +122,7 @@ TEST(CutawayObjective, AnnealingOnTheRenderedObjectiveFindsTheExhaustiveOptimum)
   // Table 2's defaults; the exhaustive optimum from the test's own loop. Opaque, so that the core
   // is hidden until a cut opens the wall (smart transparency shows it well enough already that
   // no cut of a 15 mm cell pays its volume here).
-  auto& renderer = test::sharedRenderer();
-  const Scene scene = wallAroundCore(16.0f);
-  const auto [low, high] = scene.bounds();
-  Camera camera = Camera::fit(ViewPreset::Anterior, low, high);
-  camera.orbit(20.0f, 10.0f);
-  camera.zoom(1.5f);
-  cutaway::CutGrid grid;
-  grid.lowLps = Eigen::Vector3d(low.x, low.y, low.z);
-  grid.highLps = Eigen::Vector3d(high.x, high.y, high.z);
-  grid.cells = 4;
-  const double beta = 0.001;
+  const SearchCase search;
   ObjectiveParameters opaque;
   opaque.opaque = true;
   std::map<std::array<int, 6>, double> rendered;  // each box rendered once, for every run
@@ -113,16 +130,7 @@ TEST(CutawayObjective, AnnealingOnTheRenderedObjectiveFindsTheExhaustiveOptimum)
     const std::array<int, 6> key{c[0].low[0],  c[0].low[1],  c[0].low[2],
                                  c[0].high[0], c[0].high[1], c[0].high[2]};
     if (const auto found = rendered.find(key); found != rendered.end()) return found->second;
-    Scene cut = scene;
-    const auto placed = cutaway::place(c[0], grid);
-    const Eigen::Vector3f centre = placed.centreLps.cast<float>(),
-                          half = placed.halfSizeMm.cast<float>();
-    cut.cutaways.push_back({placed.shape,
-                            {centre.x(), centre.y(), centre.z()},
-                            glm::mat3(1.0f),
-                            {half.x(), half.y(), half.z()}});
-    const double v = renderer.cutawayObjective(cut, camera, 48, 40, opaque) -
-                     cutaway::volumePenalty(c, grid, beta);
+    const double v = search.objective(c[0], opaque);
     rendered.emplace(key, v);
     return v;
   };
@@ -134,13 +142,14 @@ TEST(CutawayObjective, AnnealingOnTheRenderedObjectiveFindsTheExhaustiveOptimum)
           for (int z0 = 0; z0 < 4; ++z0)
             for (int z1 = z0 + 1; z1 <= 4; ++z1)
               optimum = std::max(optimum, f({{CutShape::Cuboid, {x0, y0, z0}, {x1, y1, z1}}}));
-  const double uncut = renderer.cutawayObjective(scene, camera, 48, 40, opaque);
+  const double uncut =
+      test::sharedRenderer().cutawayObjective(search.scene, search.camera, 48, 40, opaque);
   EXPECT_GT(optimum, uncut + 0.01);  // a cut pays: the search has something to find
   int reached = 0;
   for (std::uint64_t seed = 1; seed <= 50; ++seed) {
     cutaway::AnnealingParameters p;
     p.seed = seed;
-    const auto r = cutaway::anneal({{CutShape::Cuboid, {0, 0, 0}, {1, 1, 1}}}, grid, f, p);
+    const auto r = cutaway::anneal({{CutShape::Cuboid, {0, 0, 0}, {1, 1, 1}}}, search.grid, f, p);
     if (r.bestValue >= optimum - 1e-12) ++reached;
   }
   EXPECT_GE(reached, 48) << "of 50";
@@ -150,29 +159,14 @@ TEST(CutawayObjective, TransparencyNeedsASmallerCut) {
   // Thesis Fig. 10: seen through smart transparency the core is partly visible already, so the
   // best cut removes less than when the wall is opaque. Only the core has an interest here (+1;
   // the wall 0), as in the thesis' figure. Exhaustive over one cuboid, n = 4.
-  auto& renderer = test::sharedRenderer();
-  Scene scene = wallAroundCore(16.0f);
-  scene.meshes[0].interest.assign(scene.meshes[0].mesh.pointsLps.size(), 0.0f);
-  const auto [low, high] = scene.bounds();
-  Camera camera = Camera::fit(ViewPreset::Anterior, low, high);
-  camera.orbit(20.0f, 10.0f);
-  camera.zoom(1.5f);
-  cutaway::CutGrid grid;
-  grid.lowLps = Eigen::Vector3d(low.x, low.y, low.z);
-  grid.highLps = Eigen::Vector3d(high.x, high.y, high.z);
-  grid.cells = 4;
+  SearchCase search;
+  auto& wall = search.scene.meshes[0];
+  wall.interest.assign(wall.mesh.pointsLps.size(), 0.0f);
   const auto bestVolume = [&](const ObjectiveParameters& parameters) {
     double best = -1e300, volume = 0.0;
-    for (const auto& box : cutaway::everyBox(CutShape::Cuboid, grid)) {
-      Scene cut = scene;
-      const auto placed = cutaway::place(box, grid);
-      const Eigen::Vector3f c = placed.centreLps.cast<float>(), h = placed.halfSizeMm.cast<float>();
-      cut.cutaways.push_back(
-          {placed.shape, {c.x(), c.y(), c.z()}, glm::mat3(1.0f), {h.x(), h.y(), h.z()}});
-      const double v = renderer.cutawayObjective(cut, camera, 48, 40, parameters) -
-                       cutaway::volumePenalty({box}, grid, 0.001);
-      if (v > best) best = v, volume = cutaway::volumeMm3(box, grid);
-    }
+    for (const auto& box : cutaway::everyBox(CutShape::Cuboid, search.grid))
+      if (const double v = search.objective(box, parameters); v > best)
+        best = v, volume = cutaway::volumeMm3(box, search.grid);
     return volume;
   };
   ObjectiveParameters opaque;
