@@ -25,6 +25,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "CurvesView.h"
+#include "CutawayPanel.h"
 #include "ParameterPanel.h"
 #include "PlaneFlowView.h"
 #include "PodSpectrumView.h"
@@ -108,7 +109,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   QDockWidget* podDock = dock(this, "POD spectrum", pod_, Qt::RightDockWidgetArea);
   tabifyDockWidget(planeDock, podDock);
   scatter_ = new ScatterPlot;
-  tabifyDockWidget(podDock, dock(this, "Scatterplot", scatter_, Qt::RightDockWidgetArea));
+  QDockWidget* scatterDock = dock(this, "Scatterplot", scatter_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(podDock, scatterDock);
+  cutaways_ = new CutawayPanel(view3d_);
+  tabifyDockWidget(scatterDock, dock(this, "Cutaways", cutaways_, Qt::RightDockWidgetArea));
   // Brushed voxels light up in the slices and the 3D view.
   connect(scatter_, &ScatterPlot::brushed, this, [this](const pipeline::DegreeOfInterest& doi) {
     selectedTrack_ = 0;
@@ -337,8 +341,9 @@ void MainWindow::openCase(const QString& input) {
   }
   controller_.open(input);
   cursorPlaced_ = false;
-  plane_.reset();  // planes and selections are of a case
+  plane_.reset();  // planes, selections and cuts are of a case
   pendingSelection_.reset();
+  cutaways_->clear();
   warningLabel_->clear();
   showCaseIdentity();
   statusBar()->showMessage("opened " + (anonymised_ ? QString("the case") : input) +

@@ -23,6 +23,7 @@ class QSlider;
 namespace flowlens::workstation {
 
 class CurvesView;
+class CutawayPanel;
 class ParameterPanel;
 class PlaneFlowView;
 class PodSpectrumView;
@@ -52,6 +53,7 @@ class MainWindow : public QMainWindow {
     return plane_;
   }
   ScatterPlot* scatterPlot() const { return scatter_; }
+  CutawayPanel* cutawayPanel() const { return cutaways_; }
   SliceView* sliceView(SliceOrientation orientation) const;
   ParameterPanel* parameterPanel() const { return panel_; }
   QSlider* timeSlider() const { return time_; }
@@ -112,6 +114,7 @@ class MainWindow : public QMainWindow {
   TriangleMesh brushedSurface_;
   std::shared_ptr<const pipeline::AnalysisResult> shownAnalysis_;  // what the selection is of
   ScatterPlot* scatter_ = nullptr;
+  CutawayPanel* cutaways_ = nullptr;
   SliceView* slices_[3] = {nullptr, nullptr, nullptr};
   ParameterPanel* panel_ = nullptr;
   QSlider* time_ = nullptr;

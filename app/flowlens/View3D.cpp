@@ -14,6 +14,7 @@
 #include "flowlens/analysis/SurfaceColour.h"
 #include "flowlens/analysis/SurfaceFlow.h"
 #include "flowlens/pipeline/CaseFiles.h"
+#include "flowlens/render/CutawaySearch.h"
 #include "flowlens/render/Palette.h"
 #include "flowlens/render/Shapes.h"
 
@@ -72,6 +73,16 @@ void View3D::setCamera(const render::Camera& camera) {
 void View3D::cameraChanged() {
   ++viewVersion_;
   update();
+  emit viewChanged();
+}
+
+void View3D::setCutaways(std::vector<render::Cutaway> cutaways) {
+  cutaways_ = std::move(cutaways);
+  auto scene = std::make_shared<render::Scene>(*scene_);
+  scene->cutaways = cutaways_;
+  scene_ = std::move(scene);
+  ++contentVersion_;
+  update();
 }
 
 void View3D::setFrame(int frame) {
@@ -119,13 +130,20 @@ void View3D::rebuildScene(bool refit) {
   }
   if (!highlight_.pointsLps.empty())
     scene.meshes.push_back({"selection", highlight_, render::kSelectionColour});
+  std::vector<std::size_t> selected, vortices;
+  for (std::size_t m = segmentation_ ? 1 : 0; m < scene.meshes.size(); ++m)
+    (scene.meshes[m].colour == render::kSelectionColour ? selected : vortices).push_back(m);
+  render::markInterestByRole(scene, selected.empty() ? vortices : selected);
   if (cursor_ && !scene.meshes.empty()) {
     // About 1.5 % of the scene's size, so that it shows whatever the zoom of a whole case.
     const auto [low, high] = scene.bounds();
     const float radius = std::max(1.0f, 0.015f * glm::length(high - low));
     scene.meshes.push_back(
         {"cursor", render::sphere(cursor_->cast<float>(), radius, 16, 8), render::kCursorColour});
+    scene.meshes.back().cuttable = false;
+    scene.meshes.back().interest.assign(scene.meshes.back().mesh.pointsLps.size(), 0.0f);
   }
+  scene.cutaways = cutaways_;
   if (style_ == render::DisplayStyle::Lic) addSurfaceVelocity(scene);
   if (refit && !cameraGiven_ && !scene.meshes.empty()) {
     const auto [low, high] = scene.bounds();
@@ -136,6 +154,7 @@ void View3D::rebuildScene(bool refit) {
   scene_ = std::make_shared<const render::Scene>(std::move(scene));
   ++contentVersion_;
   update();
+  emit viewChanged();
 }
 
 void View3D::addSurfaceVelocity(render::Scene& scene) {

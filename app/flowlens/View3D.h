@@ -42,6 +42,14 @@ class View3D : public QOpenGLWidget {
   // (0: none), both drawn in the selection colour.
   void setHighlight(TriangleMesh surface);
   void setSelectedTrack(int track);
+  // Cutaways (render/Scene.h) through the surfaces that can be cut: the vessel, and the
+  // vortices that are not of interest (docs/cutaways.md).
+  void setCutaways(std::vector<render::Cutaway> cutaways);
+  const std::vector<render::Cutaway>& cutaways() const { return cutaways_; }
+  // The scene as drawn, with each mesh's degree of interest for the cutaway objective: the
+  // selection (brushed voxels or the picked track) when there is one, else every vortex, is
+  // wanted; the vessel is in the way.
+  std::shared_ptr<const render::Scene> scene() const { return scene_; }
   // The shared cursor (LPS mm), drawn as a small green ball (the slices' cursor colour).
   void setCursorLps(const Eigen::Vector3d& lps);
   const std::optional<Eigen::Vector3d>& cursorLps() const { return cursor_; }
@@ -88,6 +96,9 @@ class View3D : public QOpenGLWidget {
   void rayPicked(const Eigen::Vector3d& originLps, const Eigen::Vector3d& directionLps);
   // An image from the background renderer is in (and on screen at the next paint).
   void stillFrameArrived();
+  // The camera moved, or the scene changed for another reason than its cutaways (time,
+  // selection, results): what automatic cutaways follow.
+  void viewChanged();
 
  protected:
   void initializeGL() override;
@@ -149,6 +160,7 @@ class View3D : public QOpenGLWidget {
   std::optional<StillKey> requested_;  // the newest key asked for
   std::uint64_t jobsSubmitted_ = 0, lastJobArrived_ = 0;
   StillFrame still_;  // the newest image that fits the view
+  std::vector<render::Cutaway> cutaways_;
   TriangleMesh highlight_;
   int selectedTrack_ = 0;
   std::optional<Eigen::Vector3d> cursor_;

@@ -6,7 +6,8 @@ flowlens_add_module(render
           src/Camera.cpp src/Renderer.cpp src/Shapes.cpp src/Scene.cpp src/Transparency.cpp src/IllustrationBuffer.cpp
           src/TransparencyReference.cpp src/DisplayStyle.cpp src/Lic.cpp src/LicTexture.cpp
           src/BackgroundRenderer.cpp src/Cutaways.cpp src/CutawayObjective.cpp
-  PUBLIC_DEPS core
+          src/CutawaySearch.cpp
+  PUBLIC_DEPS core cutaway
   PRIVATE_DEPS OpenGL::EGL ${CMAKE_DL_LIBS})
 target_include_directories(flowlens_render PRIVATE ${OSMESA_INCLUDE_DIR})
 include(EmbedShaders)

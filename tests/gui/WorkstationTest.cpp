@@ -4,6 +4,7 @@
 
 #include <QApplication>
 #include <QBarSet>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QDirIterator>
@@ -14,6 +15,7 @@
 #include <QLineSeries>
 #include <QMouseEvent>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
@@ -24,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "CurvesView.h"
+#include "CutawayPanel.h"
 #include "MainWindow.h"
 #include "ParameterPanel.h"
 #include "PlaneFlowView.h"
@@ -61,6 +64,17 @@ int pixelsUnlike(const QImage& image, QColor background) {
               std::abs(c.blue() - background.blue()) >
           30)
         ++n;
+    }
+  return n;
+}
+
+// Pixels of `image` in the selection's magenta (render::kSelectionColour, shaded).
+int selectionPixels(const QImage& image) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      if (c.red() > 60 && c.green() < 0.35 * c.red() && c.blue() > 0.45 * c.red()) ++n;
     }
   return n;
 }
@@ -369,6 +383,70 @@ class WorkstationTest : public QObject {
     QTest::mouseMove(plot, QPoint(plot->width() - 5, plot->height() - 25));
     QTest::mouseRelease(plot, Qt::LeftButton, {}, QPoint(plot->width() - 5, plot->height() - 25));
     QCOMPARE(plot->degreeOfInterest().voxels.size(), plot->pointCount());
+  }
+
+  void findPlacesACutawayThatUncoversTheBrushedVortex() {
+    // Phong, zoomed onto the arch: the vessel wall hides most of the brushed vortex voxels
+    // (lambda2 below -100 1/s^2) unless cut.
+    View3D* view = window_->view3d();
+    auto* styles = window_->findChild<QComboBox*>("style3d");
+    styles->setCurrentIndex(styles->findData(static_cast<int>(render::DisplayStyle::Phong)));
+    window_->timeSlider()->setValue(2);
+    window_->scatterPlot()->setAxes(pipeline::VoxelAttribute::Lambda2,
+                                    pipeline::VoxelAttribute::Speed);
+    window_->scatterPlot()->brush(-1e12, -100.0, 0.0, 1e12);
+    QCOMPARE(view->highlightedMeshes(), 1);
+    const render::Camera original = view->camera();
+    render::Camera zoomed = original;
+    zoomed.zoom(1.6f);
+    view->setCamera(zoomed);
+    const int hiddenSelection = selectionPixels(view->grabCurrentFrame());
+
+    CutawayPanel* panel = window_->cutawayPanel();
+    panel->gridChoice()->setValue(6);
+    QSignalSpy finished(panel, &CutawayPanel::searchFinished);
+    // Cancel stops a search at once and leaves no cut.
+    panel->find();
+    QVERIFY(panel->searching() && !panel->findButton()->isEnabled());
+    panel->cancel();
+    QVERIFY(finished.wait(20000));
+    QCOMPARE(finished.takeFirst().at(0).toBool(), false);
+    QVERIFY(view->cutaways().empty());
+    // Find: a cut that pays, drawn, uncovering the selection.
+    panel->find();
+    QVERIFY(finished.wait(300000));
+    QVERIFY2(finished.front().at(0).toBool(), qPrintable(panel->status()));
+    QVERIFY2(!view->cutaways().empty(), qPrintable(panel->status()));
+    QCOMPARE(panel->findChild<QProgressBar*>()->value(), 100);
+    const int uncovered = selectionPixels(view->grabCurrentFrame());
+    QVERIFY2(uncovered > hiddenSelection + 50,
+             qPrintable(QString("%1 selection pixels with the cut, %2 without; %3")
+                            .arg(uncovered)
+                            .arg(hiddenSelection)
+                            .arg(panel->status())));
+    // Off, the whole vessel again; on, the same cut.
+    const auto cut = view->cutaways();
+    panel->automaticChoice()->setChecked(false);
+    QVERIFY(view->cutaways().empty());
+    QCOMPARE(selectionPixels(view->grabCurrentFrame()), hiddenSelection);
+    panel->automaticChoice()->setChecked(true);
+    QCOMPARE(view->cutaways().size(), cut.size());
+    QCOMPARE(view->cutaways().front().centreLps, cut.front().centreLps);
+    // Turning the camera by 30 degrees: hill climbing follows (6 steps moved, on 2026-12-22), and
+    // the selection stays uncovered.
+    for (int turn = 0; turn < 6; ++turn) {
+      render::Camera c = view->camera();
+      c.orbit(5.0f, 0.0f);
+      view->setCamera(c);
+      QTest::qWait(400);
+    }
+    QTest::qWait(1000);
+    QVERIFY2(selectionPixels(view->grabCurrentFrame()) > hiddenSelection + 50,
+             qPrintable(QString("after %1 follow steps").arg(panel->followSteps())));
+    view->setCamera(original);
+    panel->clear();
+    QVERIFY(view->cutaways().empty());
+    styles->setCurrentIndex(styles->findData(static_cast<int>(render::DisplayStyle::Smart)));
   }
 
   void clickingAVortexInThe3DViewSelectsItsTrackEverywhere() {

@@ -1,5 +1,6 @@
 #include "flowlens/cutaway/Annealing.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -102,15 +103,20 @@ class Annealer {
     double t = heat(progress);
     for (int i = 0; i < p_.thermalisingSteps && !exhausted(); ++i) step(t);
     int frozen = 0;
+    double done = 0.0;
     while (frozen < p_.frozenAfter && !exhausted()) {
       progress.throwIfCancelled();
-      int successes = 0;
-      for (int s = 0; s < p_.maxStepsPerTemperature && successes < p_.successesToCool; ++s)
+      int successes = 0, steps = 0;
+      for (; steps < p_.maxStepsPerTemperature && successes < p_.successesToCool; ++steps)
         if (step(t)) ++successes;
       frozen = successes < p_.successesToCool ? frozen + 1 : 0;
       t *= p_.cooling;
       ++best_.temperatures;
-      progress.report("cutaway annealing", double(frozen) / p_.frozenAfter);
+      // How many temperatures are left is not known: the share of moves that no longer succeed
+      // grows towards freezing, and the frozen temperatures end it; never backwards.
+      const double failing = 1.0 - double(successes) / std::max(steps, 1);
+      done = std::max(done, 0.9 * failing + 0.1 * double(frozen) / p_.frozenAfter);
+      progress.report("cutaway annealing", done);
     }
     best_.evaluations = f_.evaluations();
     return best_;

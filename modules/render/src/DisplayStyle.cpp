@@ -51,6 +51,14 @@ bool isOpaque(DisplayStyle style) {
   return style == DisplayStyle::Phong || style == DisplayStyle::Gooch;
 }
 
+ObjectiveParameters objectiveParametersFor(DisplayStyle style, const StyleParameters& parameters) {
+  ObjectiveParameters objective;
+  objective.opaque = isOpaque(style);
+  objective.transparency = parameters.transparency;
+  objective.transparency.style = transparencyOf(style);
+  return objective;
+}
+
 RgbaImage renderInStyle(Renderer& renderer, const Scene& scene, const Camera& camera, int width,
                         int height, DisplayStyle style, const StyleParameters& parameters,
                         const glm::vec3& background) {

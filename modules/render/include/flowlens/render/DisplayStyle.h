@@ -33,6 +33,11 @@ struct StyleParameters {
   bool continueLic = false;  // Renderer::renderLic's continueLastFrame
 };
 
+// What the cutaway objective is rendered with for a picture in `style`: the nearest surface
+// for Phong and Gooch, else the illustration buffer with the style's transparency (smart
+// transparency's for plain blending and the flow texture, which it stands in for).
+ObjectiveParameters objectiveParametersFor(DisplayStyle style, const StyleParameters& parameters);
+
 // Draws `scene` in `style`. Throws RenderError as the renderer does.
 RgbaImage renderInStyle(Renderer& renderer, const Scene& scene, const Camera& camera, int width,
                         int height, DisplayStyle style, const StyleParameters& parameters,

@@ -1,0 +1,228 @@
+#include "CutawayPanel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <cmath>
+
+#include "View3D.h"
+#include "flowlens/core/Error.h"
+#include "flowlens/render/CutawaySearch.h"
+#include "flowlens/render/DisplayStyle.h"
+
+namespace flowlens::workstation {
+namespace {
+
+// The objective as the view shows the scene now, without the cut being placed.
+render::CutawayView objectiveView(const View3D& view) {
+  render::CutawayView v;
+  v.scene = *view.scene();
+  v.scene.cutaways.clear();
+  v.camera = view.camera();
+  v.parameters = render::objectiveParametersFor(view.style(), {});
+  v.width = render::kDefaultObjectiveWidth;
+  v.height = std::max(16, static_cast<int>(std::lround(double(v.width) * view.height() /
+                                                       std::max(1, view.width()))));
+  return v;
+}
+
+}  // namespace
+
+CutawayPanel::CutawayPanel(View3D* view, QWidget* parent) : QWidget(parent), view_(view) {
+  setObjectName("cutaways");
+  auto* form = new QFormLayout(this);
+  automatic_ = new QCheckBox("Automatic cutaway");
+  automatic_->setObjectName("automaticCutaway");
+  automatic_->setChecked(true);
+  automatic_->setToolTip(
+      "Show the cut Find placed, and move it with the camera and time (hill climbing); off: "
+      "the whole vessel");
+  form->addRow(automatic_);
+  shape_ = new QComboBox;
+  shape_->setObjectName("cutawayShape");
+  for (CutShape s : {CutShape::Cuboid, CutShape::Sphere, CutShape::Cylinder})
+    shape_->addItem(QString::fromStdString(cutShapeName(s)), static_cast<int>(s));
+  count_ = new QSpinBox;
+  count_->setRange(1, 4);
+  count_->setToolTip("How many primitives Find places");
+  auto* shapes = new QHBoxLayout;
+  shapes->addWidget(count_);
+  shapes->addWidget(shape_);
+  form->addRow("Primitives", shapes);
+  grid_ = new QSpinBox;
+  grid_->setObjectName("cutawayGrid");
+  grid_->setRange(2, 40);
+  grid_->setValue(render::kDefaultCutawayGridCells);
+  grid_->setToolTip(
+      "Cells per axis of the grid the primitives' faces lie on, over the scene's box (thesis "
+      "Table 2: 10); finer finds tighter cuts, slower");
+  form->addRow("Grid (cells)", grid_);
+  findButton_ = new QPushButton("Find");
+  findButton_->setObjectName("findCutaway");
+  findButton_->setToolTip(
+      "Place the primitives where they show most of what is of interest (the brushed voxels or "
+      "the picked vortex, else every vortex) through the least of the vessel: simulated "
+      "annealing on the view as it is now");
+  connect(findButton_, &QPushButton::clicked, this, &CutawayPanel::find);
+  cancelButton_ = new QPushButton("Cancel");
+  cancelButton_->setObjectName("cancelCutaway");
+  cancelButton_->setEnabled(false);
+  connect(cancelButton_, &QPushButton::clicked, this, &CutawayPanel::cancel);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(findButton_);
+  buttons->addWidget(cancelButton_);
+  form->addRow(buttons);
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 100);
+  progress_->setValue(0);
+  form->addRow(progress_);
+  status_ = new QLabel("No cut yet: Find places one");
+  status_->setWordWrap(true);
+  form->addRow(status_);
+
+  connect(automatic_, &QCheckBox::toggled, this, [this] {
+    show();
+    follow();
+  });
+  connect(view_, &View3D::viewChanged, this, &CutawayPanel::follow);
+  searcher_ = std::make_unique<render::BackgroundRenderer>([this](const std::string& why) {
+    QMetaObject::invokeMethod(
+        this,
+        [this, why = QString::fromStdString(why)] {
+          searcher_.reset();
+          findButton_->setEnabled(false);
+          status_->setText("Cutaways are unavailable: " + why);
+        },
+        Qt::QueuedConnection);
+  });
+}
+
+CutawayPanel::~CutawayPanel() {
+  searchProgress_.requestCancel();  // a running search stops at its next evaluation
+  searcher_.reset();
+}
+
+QString CutawayPanel::status() const { return status_->text(); }
+
+void CutawayPanel::find() {
+  if (!view_) return;
+  if (searching_ || !searcher_ || view_->meshCount() < 2) {
+    if (!searching_ && view_->meshCount() < 2)
+      status_->setText("Nothing to reveal: run the analysis, and pick or brush a vortex");
+    return;
+  }
+  searching_ = true;
+  findButton_->setEnabled(false);
+  cancelButton_->setEnabled(true);
+  progress_->setValue(0);
+  status_->setText("Finding a cut…");
+  searchProgress_ = flowlens::Progress([this](std::string_view, double fraction) {
+    QMetaObject::invokeMethod(
+        this, [this, fraction] { progress_->setValue(static_cast<int>(100.0 * fraction)); },
+        Qt::QueuedConnection);
+  });
+  const std::vector<CutShape> shapes(static_cast<std::size_t>(count_->value()),
+                                     static_cast<CutShape>(shape_->currentData().toInt()));
+  const int cells = grid_->value();
+  searcher_->submit([this, view = objectiveView(*view_), shapes, cells,
+                     progress = searchProgress_](render::Renderer& renderer) {
+    QElapsedTimer clock;
+    clock.start();
+    QString message;
+    std::optional<render::FoundCutaways> found;
+    try {
+      found = render::findCutaways(renderer, view, shapes, cells, {}, progress);
+    } catch (const CancelledError&) {
+      message = "cancelled";
+    } catch (const std::exception& e) {
+      message = e.what();
+    }
+    const double seconds = clock.elapsed() / 1000.0;
+    QMetaObject::invokeMethod(
+        this,
+        [this, found, message, seconds] {
+          if (!found) return searchEnded(false, "No cut: " + message);
+          ++generation_;
+          followSteps_ = 0;
+          const auto& s = found->search;
+          QString text;
+          if (found->pays()) {
+            placement_ = Placement{cutaway::refined(found->grid, render::kFollowRefinement),
+                                   cutaway::refined(s.best, render::kFollowRefinement)};
+            text = QString::fromStdString(cutaway::describe(s.best)) +
+                   QString(" on a %1-cell grid: objective %2 (%3 without)")
+                       .arg(found->grid.cells)
+                       .arg(s.bestValue, 0, 'g', 4)
+                       .arg(found->uncutImageTerm, 0, 'g', 4);
+          } else {
+            placement_.reset();
+            text = QString("No cut pays: the best scores %1, below the %2 of the whole view")
+                       .arg(s.bestValue, 0, 'g', 4)
+                       .arg(found->uncutImageTerm, 0, 'g', 4);
+          }
+          text += QString("; %1 evaluations in %2 s").arg(s.evaluations).arg(seconds, 0, 'f', 1);
+          show();
+          searchEnded(true, text);
+        },
+        Qt::QueuedConnection);
+  });
+}
+
+void CutawayPanel::searchEnded(bool ok, const QString& message) {
+  searching_ = false;
+  findButton_->setEnabled(searcher_ != nullptr);
+  cancelButton_->setEnabled(false);
+  progress_->setValue(ok ? 100 : 0);
+  status_->setText(message);
+  emit searchFinished(ok, message);
+}
+
+void CutawayPanel::cancel() { searchProgress_.requestCancel(); }
+
+void CutawayPanel::clear() {
+  cancel();
+  placement_.reset();
+  ++generation_;
+  show();
+  status_->setText("No cut yet: Find places one");
+}
+
+void CutawayPanel::show() {
+  if (!view_) return;
+  std::vector<render::Cutaway> cuts;
+  if (placement_ && automatic_->isChecked())
+    for (const auto& p : placement_->configuration)
+      cuts.push_back(render::toRenderCutaway(cutaway::place(p, placement_->grid)));
+  view_->setCutaways(std::move(cuts));
+}
+
+void CutawayPanel::follow() {
+  if (!view_ || !placement_ || !automatic_->isChecked() || searching_ || !searcher_) return;
+  // The renderer's newest job replaces one not yet started: the step is for the newest view.
+  searcher_->submit([this, view = objectiveView(*view_), placement = *placement_,
+                     generation = generation_](render::Renderer& renderer) {
+    std::optional<cutaway::ClimbStep> step;
+    try {
+      step = render::followCutaways(renderer, view, placement.grid, placement.configuration);
+    } catch (const std::exception&) {
+      return;  // the cut stays where it is
+    }
+    QMetaObject::invokeMethod(
+        this,
+        [this, step = *step, generation] {
+          if (generation != generation_ || !step.moved || !placement_) return;
+          placement_->configuration = step.configuration;
+          ++followSteps_;
+          show();
+        },
+        Qt::QueuedConnection);
+  });
+}
+
+}  // namespace flowlens::workstation

@@ -1,0 +1,83 @@
+#pragma once
+// Automatic cutaways in the workstation (docs/cutaways.md): Find places the chosen primitives
+// by simulated annealing on the 3D view's rendered objective (render/CutawaySearch.h), with
+// progress and Cancel, on a renderer thread of its own; while automatic cutaways are on, each
+// camera or time change then moves them by one hill-climbing step on a grid twice as fine.
+// The degree of interest is the 3D view's: the brushed voxels or the picked vortex when there
+// are some, else every vortex.
+
+#include <QPointer>
+#include <QWidget>
+#include <memory>
+#include <optional>
+
+#include "flowlens/core/Progress.h"
+#include "flowlens/cutaway/CutConfiguration.h"
+#include "flowlens/render/BackgroundRenderer.h"
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+
+namespace flowlens::workstation {
+
+class View3D;
+
+class CutawayPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit CutawayPanel(View3D* view, QWidget* parent = nullptr);
+  ~CutawayPanel() override;
+
+  QCheckBox* automaticChoice() const { return automatic_; }
+  QSpinBox* gridChoice() const { return grid_; }
+  QComboBox* shapeChoice() const { return shape_; }
+  QPushButton* findButton() const { return findButton_; }
+  bool searching() const { return searching_; }
+  // Hill-climbing steps that moved the cut since the last Find.
+  int followSteps() const { return followSteps_; }
+  // What the last search found or why it found nothing.
+  QString status() const;
+
+ public slots:
+  void find();
+  void cancel();
+  // A new case: the last search's cut no longer applies.
+  void clear();
+
+ signals:
+  // ok: a cut was found (and is drawn while automatic cutaways are on), or none pays; else
+  // `message` says why not (cancelled, or the error).
+  void searchFinished(bool ok, const QString& message);
+
+ private:
+  struct Placement {
+    cutaway::CutGrid grid;  // the follow grid
+    cutaway::CutConfiguration configuration;
+  };
+  void follow();
+  void show();  // the placement on the view, or none
+  void searchEnded(bool ok, const QString& message);
+
+  QPointer<View3D> view_;  // the window's, which may go first when it closes
+  QCheckBox* automatic_ = nullptr;
+  QComboBox* shape_ = nullptr;
+  QSpinBox* count_ = nullptr;
+  QSpinBox* grid_ = nullptr;
+  QPushButton* findButton_ = nullptr;
+  QPushButton* cancelButton_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QLabel* status_ = nullptr;
+  std::optional<Placement> placement_;
+  std::uint64_t generation_ = 0;  // of the placement: a step from an older one is dropped
+  int followSteps_ = 0;
+  bool searching_ = false;
+  flowlens::Progress searchProgress_;
+  // Last: it goes first, its running job finishing while the rest is still here.
+  std::unique_ptr<render::BackgroundRenderer> searcher_;
+};
+
+}  // namespace flowlens::workstation

@@ -1,0 +1,80 @@
+#pragma once
+// Automatic cutaways on a rendered scene (docs/cutaways.md): the optimiser of modules/cutaway
+// run on Eq. 1 as this renderer draws it. `flowlens-cli render --cutaway auto` and the
+// workstation's Find and follow both go through here.
+
+#include <vector>
+
+#include "flowlens/core/Progress.h"
+#include "flowlens/cutaway/Annealing.h"
+#include "flowlens/render/Camera.h"
+#include "flowlens/render/Renderer.h"
+#include "flowlens/render/Scene.h"
+
+namespace flowlens::render {
+
+// Table 2's beta: the weight of the primitives' volume against the picture.
+inline constexpr double kCutawayVolumeWeight = 0.001;
+// Table 2's grid (n cells per axis), and the objective image's width in pixels (its height
+// follows the view's aspect): what a search uses unless the user says otherwise.
+inline constexpr int kDefaultCutawayGridCells = 10;
+inline constexpr int kDefaultObjectiveWidth = 128;
+
+// The degree of interest by role (docs/cutaways.md): the vessel (mesh 0) is in the way (-1)
+// and can be cut; the meshes in `wanted` are what to see (+1) and stay whole; any other mesh
+// is neither (0) and can be cut. Sets every mesh's interest and cuttable.
+void markInterestByRole(Scene& scene, const std::vector<std::size_t>& wanted);
+
+// The grid the primitives' boxes lie on, `cells` per axis: the box of the wanted meshes (those
+// with positive interest) grown on every side by its largest extent, within the scene's
+// bounding box (the whole box when nothing is wanted). An axis along which the scene is flat
+// gets 1 mm, so that a box still has a volume.
+cutaway::CutGrid cutGridOver(const Scene& scene, int cells);
+
+// A placed primitive as the renderer draws it (axis-aligned, a cylinder along S).
+Cutaway toRenderCutaway(const cutaway::PlacedPrimitive& primitive);
+// `scene` with the configuration's primitives added to its cutaways.
+Scene withCutaways(const Scene& scene, const cutaway::CutConfiguration& configuration,
+                   const cutaway::CutGrid& grid);
+
+// Eq. 1 for one view: the scene (with its interest) through `camera`, rendered at
+// width x height with `parameters`.
+struct CutawayView {
+  Scene scene;
+  Camera camera;
+  ObjectiveParameters parameters;
+  int width = 128, height = 128;
+};
+// The image term of the view with the configuration's primitives (none: the whole picture).
+double imageTerm(Renderer& renderer, const CutawayView& view,
+                 const cutaway::CutConfiguration& configuration, const cutaway::CutGrid& grid);
+// f of Eq. 1: the image term less the volume penalty.
+cutaway::CutObjective cutawayObjectiveOf(Renderer& renderer, const CutawayView& view,
+                                         const cutaway::CutGrid& grid);
+
+// What annealing found, and whether it beats drawing no cutaway: every configuration cuts
+// something, so its best may still lose to the whole picture (then none should be drawn).
+struct FoundCutaways {
+  cutaway::CutGrid grid;
+  cutaway::AnnealingResult search;
+  double uncutImageTerm = 0.0;
+  bool pays() const { return search.bestValue > uncutImageTerm; }
+};
+// Annealing of `shapes` on a `cells` grid over the view's scene, each primitive starting as
+// the middle cell. Progress and cancellation as cutaway::anneal's.
+FoundCutaways findCutaways(Renderer& renderer, const CutawayView& view,
+                           const std::vector<CutShape>& shapes, int cells,
+                           const cutaway::AnnealingParameters& parameters,
+                           const Progress& progress = {});
+
+// The grid hill climbing follows a found configuration on after a camera or time change
+// (thesis 3.3): the search's grid twice as fine.
+inline constexpr int kFollowRefinement = 2;
+
+// One step of hill climbing for the view as it is now (new camera or frame): `current` on
+// `grid`, each neighbour rendered once.
+cutaway::ClimbStep followCutaways(Renderer& renderer, const CutawayView& view,
+                                  const cutaway::CutGrid& grid,
+                                  const cutaway::CutConfiguration& current);
+
+}  // namespace flowlens::render

@@ -1,0 +1,98 @@
+#include "flowlens/render/CutawaySearch.h"
+
+#include <algorithm>
+
+namespace flowlens::render {
+
+void markInterestByRole(Scene& scene, const std::vector<std::size_t>& wanted) {
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+    SceneMesh& mesh = scene.meshes[m];
+    const bool isWanted = std::find(wanted.begin(), wanted.end(), m) != wanted.end();
+    mesh.cuttable = !isWanted;
+    mesh.interest.assign(mesh.mesh.pointsLps.size(), isWanted ? 1.0f : m == 0 ? -1.0f : 0.0f);
+  }
+}
+
+cutaway::CutGrid cutGridOver(const Scene& scene, int cells) {
+  const auto [low, high] = scene.bounds();
+  cutaway::CutGrid grid;
+  grid.lowLps = {low.x, low.y, low.z};
+  grid.highLps = {high.x, high.y, high.z};
+  grid.cells = cells;
+  Scene wanted;
+  for (const auto& m : scene.meshes)
+    if (std::any_of(m.interest.begin(), m.interest.end(), [](float i) { return i > 0.0f; }))
+      wanted.meshes.push_back({m.name, m.mesh, m.colour});
+  if (!wanted.meshes.empty()) {
+    // Where a cut helps: around what is wanted, as far again on every side as it is large,
+    // so that the wall in front of it from any side lies in the box.
+    const auto [wantedLow, wantedHigh] = wanted.bounds();
+    const Eigen::Vector3d from(wantedLow.x, wantedLow.y, wantedLow.z);
+    const Eigen::Vector3d to(wantedHigh.x, wantedHigh.y, wantedHigh.z);
+    const double grow = (to - from).maxCoeff();
+    grid.lowLps = grid.lowLps.cwiseMax((from.array() - grow).matrix());
+    grid.highLps = grid.highLps.cwiseMin((to.array() + grow).matrix());
+  }
+  for (int axis = 0; axis < 3; ++axis)
+    if (!(grid.highLps[axis] - grid.lowLps[axis] > 1.0)) {
+      grid.lowLps[axis] -= 0.5;
+      grid.highLps[axis] += 0.5;
+    }
+  return grid;
+}
+
+Cutaway toRenderCutaway(const cutaway::PlacedPrimitive& primitive) {
+  const Eigen::Vector3f c = primitive.centreLps.cast<float>();
+  const Eigen::Vector3f h = primitive.halfSizeMm.cast<float>();
+  return {primitive.shape, {c.x(), c.y(), c.z()}, glm::mat3(1.0f), {h.x(), h.y(), h.z()}};
+}
+
+Scene withCutaways(const Scene& scene, const cutaway::CutConfiguration& configuration,
+                   const cutaway::CutGrid& grid) {
+  Scene cut = scene;
+  for (const auto& p : configuration) cut.cutaways.push_back(toRenderCutaway(place(p, grid)));
+  return cut;
+}
+
+double imageTerm(Renderer& renderer, const CutawayView& view,
+                 const cutaway::CutConfiguration& configuration, const cutaway::CutGrid& grid) {
+  return renderer.cutawayObjective(withCutaways(view.scene, configuration, grid), view.camera,
+                                   view.width, view.height, view.parameters);
+}
+
+cutaway::CutObjective cutawayObjectiveOf(Renderer& renderer, const CutawayView& view,
+                                         const cutaway::CutGrid& grid) {
+  return [&renderer, &view, grid](const cutaway::CutConfiguration& c) {
+    return imageTerm(renderer, view, c, grid) -
+           cutaway::volumePenalty(c, grid, kCutawayVolumeWeight);
+  };
+}
+
+FoundCutaways findCutaways(Renderer& renderer, const CutawayView& view,
+                           const std::vector<CutShape>& shapes, int cells,
+                           const cutaway::AnnealingParameters& parameters,
+                           const Progress& progress) {
+  FoundCutaways found;
+  found.grid = cutGridOver(view.scene, cells);
+  found.uncutImageTerm = imageTerm(renderer, view, {}, found.grid);
+  const int mid = cells / 2;
+  cutaway::CutConfiguration start;
+  for (CutShape s : shapes) start.push_back({s, {mid, mid, mid}, {mid + 1, mid + 1, mid + 1}});
+  const auto f = cutawayObjectiveOf(renderer, view, found.grid);
+  // An evaluation is a rendering: a cancel waits for one, not for a whole temperature.
+  const cutaway::CutObjective cancellable = [&](const cutaway::CutConfiguration& c) {
+    progress.throwIfCancelled();
+    return f(c);
+  };
+  found.search = cutaway::anneal(start, found.grid, cancellable, parameters, progress);
+  return found;
+}
+
+cutaway::ClimbStep followCutaways(Renderer& renderer, const CutawayView& view,
+                                  const cutaway::CutGrid& grid,
+                                  const cutaway::CutConfiguration& current) {
+  const auto f = cutawayObjectiveOf(renderer, view, grid);
+  return cutaway::hillClimbStep(current, f(current), grid, f);
+}
+
+}  // namespace flowlens::render
