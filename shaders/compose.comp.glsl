@@ -9,6 +9,7 @@ uniform vec3 background;
 #include "buffers_transparency.glsl"
 #include "buffers_image.glsl"
 #include "composite_alpha.glsl"
+#include "cut_line.glsl"
 
 void main() {
   ivec2 xy = ivec2(gl_GlobalInvocationID.xy);
@@ -19,7 +20,8 @@ void main() {
   vec3 c = vec3(0.0);
   for (uint a = first; a < first + count; ++a) {
     float ahat = compositeAlpha(fields[a].xyz);
-    vec3 ci = meshColours[sorted[a].mesh].rgb * (0.3 + 0.7 * sorted[a].facing);
+    vec3 base = sorted[a].cutLine != 0u ? CUT_LINE_COLOUR : meshColours[sorted[a].mesh].rgb;
+    vec3 ci = base * (0.3 + 0.7 * sorted[a].facing);
     c += transmittance * ahat * ci;
     transmittance *= 1.0 - ahat;
   }

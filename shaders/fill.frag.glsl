@@ -29,6 +29,6 @@ void main() {
   fragments[index].mesh = meshId;
   fragments[index].component = component;
   fragments[index].primitive = uint(gl_PrimitiveID);
-  fragments[index].unused = 0u;
+  fragments[index].cutLine = onCutLine() ? 1u : 0u;
   fragments[index].next = atomicExchange(heads[pixel], index);
 }

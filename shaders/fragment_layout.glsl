@@ -8,6 +8,6 @@ struct Fragment {
   uint component;      // connected component over all meshes (links never cross them)
   uint primitive;      // the triangle, for a deterministic order of equal depths
   uint next;           // fill: the next fragment of the pixel's list; END for the last
-  uint unused;
+  uint cutLine;        // 1: on a cut line (cutaways.glsl), drawn in CUT_LINE_COLOUR
 };
 const uint END = 0xFFFFFFFFu;

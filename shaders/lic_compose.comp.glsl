@@ -19,6 +19,7 @@ uniform vec3 background;
 #include "buffers_transparency.glsl"
 #include "buffers_image.glsl"
 #include "buffers_lic.glsl"
+#include "cut_line.glsl"
 
 vec3 colourMap(float value) {
   float t = clamp((value - scalarLow) / max(scalarHigh - scalarLow, 1e-30), 0.0, 1.0);
@@ -38,7 +39,9 @@ void main() {
     float distance = max(0.0, 1.0 - fields[a].y) / lambdaBeta;
     rho += silhouetteStrength * exp(-silhouetteFalloff * distance * distance);
     float alpha = clamp(contrast * 0.5 * rho + 0.5, 0.0, 1.0);
-    vec3 base = colourByScalar != 0 ? colourMap(licScalar[a]) : meshColours[sorted[a].mesh].rgb;
+    vec3 base = sorted[a].cutLine != 0u    ? CUT_LINE_COLOUR
+                : colourByScalar != 0       ? colourMap(licScalar[a])
+                                            : meshColours[sorted[a].mesh].rgb;
     c += transmittance * alpha * base * (0.3 + 0.7 * sorted[a].facing);
     transmittance *= 1.0 - alpha;
   }

@@ -13,16 +13,17 @@ void main() {
   vec3 n = normalize(viewNormal);
   vec3 v = normalize(-viewPosition);
   if (dot(n, v) < 0.0) n = -n;
+  vec3 base = onCutLine() ? CUT_LINE_COLOUR : baseColour;
   vec3 h = v;  // headlight: light direction = view direction
   float specular = pow(max(dot(n, h), 0.0), 40.0);
   if (style == 0) {
     float diffuse = max(dot(n, v), 0.0);
-    colour = vec4(baseColour * (0.15 + 0.85 * diffuse) + vec3(0.25 * specular), opacity);
+    colour = vec4(base * (0.15 + 0.85 * diffuse) + vec3(0.25 * specular), opacity);
   } else {
     // Gooch et al. 1998: blend from a cool to a warm tone by the facing towards a light above
     // and to the left of the viewer; silhouettes stay readable without dark shadows.
-    vec3 cool = vec3(0.0, 0.0, 0.45) + 0.25 * baseColour;
-    vec3 warm = vec3(0.45, 0.45, 0.0) + 0.6 * baseColour;
+    vec3 cool = vec3(0.0, 0.0, 0.45) + 0.25 * base;
+    vec3 warm = vec3(0.45, 0.45, 0.0) + 0.6 * base;
     vec3 light = normalize(vec3(-0.4, 0.6, 0.7));
     float t = 0.5 * (1.0 + dot(n, light));
     colour = vec4(mix(cool, warm, t) + vec3(0.2 * specular), opacity);

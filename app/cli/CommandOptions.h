@@ -71,7 +71,8 @@ inline const std::map<std::string, CommandOptions>& commandOptions() {
          "cutaway-shapes",
          "cutaway-grid",
          "cutaway-size",
-         "seed"},
+         "seed",
+         "cut-lines"},
         {"no-vortices", "quiet"}}},
   };
   return table;

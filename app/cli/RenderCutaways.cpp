@@ -36,10 +36,12 @@ fs::path cutawayFileFor(const fs::path& image) {
 
 void checkCutawayOptions(const CliArgs& args, const std::vector<ProtectedPath>& inputs) {
   if (!args.has("cutaway")) {
+    if (args.has("cut-lines")) throw UsageError("--cut-lines needs --cutaway");
     for (const char* o : {"cutaway-shapes", "cutaway-grid", "cutaway-size", "seed"})
       if (args.has(o)) throw UsageError(std::string("--") + o + " needs --cutaway auto");
     return;
   }
+  args.number("cut-lines", 0.0, 0.0, 20.0);
   if (args.text("cutaway", "") != "auto") return;  // a file: read when it is applied
   shapesFromArgs(args);
   args.integer("cutaway-grid", render::kDefaultCutawayGridCells, 2, 40);
@@ -52,6 +54,7 @@ std::string applyCutaways(const CliArgs& args, render::Renderer& renderer, rende
                           const render::Camera& camera, render::DisplayStyle style,
                           const render::StyleParameters& parameters, int width, int height) {
   if (!args.has("cutaway")) return {};
+  scene.cutLineWidthMm = static_cast<float>(args.number("cut-lines", 0.0, 0.0, 20.0));
   // The rule of docs/cutaways.md: the vessel is in the way, the vortices are what to see.
   std::vector<std::size_t> vortices;
   for (std::size_t m = 1; m < scene.meshes.size(); ++m) vortices.push_back(m);

@@ -44,6 +44,13 @@ CutawayPanel::CutawayPanel(View3D* view, QWidget* parent) : QWidget(parent), vie
       "Show the cut Find placed, and move it with the camera and time (hill climbing); off: "
       "the whole vessel");
   form->addRow(automatic_);
+  cutLines_ = new QCheckBox("Cut lines");
+  cutLines_->setObjectName("cutLines");
+  cutLines_->setChecked(true);
+  cutLines_->setToolTip(QString("Outline where the cut meets the vessel, %1 mm wide, in amber")
+                            .arg(double(render::kDefaultCutLineWidthMm)));
+  connect(cutLines_, &QCheckBox::toggled, this, &CutawayPanel::show);
+  form->addRow(cutLines_);
   shape_ = new QComboBox;
   shape_->setObjectName("cutawayShape");
   for (CutShape s : {CutShape::Cuboid, CutShape::Sphere, CutShape::Cylinder})
@@ -143,7 +150,7 @@ void CutawayPanel::find() {
     } catch (const std::exception& e) {
       message = e.what();
     }
-    const double seconds = clock.elapsed() / 1000.0;
+    const double seconds = static_cast<double>(clock.elapsed()) / 1000.0;
     QMetaObject::invokeMethod(
         this,
         [this, found, message, seconds] {
@@ -199,7 +206,8 @@ void CutawayPanel::show() {
   if (placement_ && automatic_->isChecked())
     for (const auto& p : placement_->configuration)
       cuts.push_back(render::toRenderCutaway(cutaway::place(p, placement_->grid)));
-  view_->setCutaways(std::move(cuts));
+  view_->setCutaways(std::move(cuts),
+                     cutLines_->isChecked() ? render::kDefaultCutLineWidthMm : 0.0f);
 }
 
 void CutawayPanel::follow() {

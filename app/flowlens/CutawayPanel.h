@@ -33,6 +33,7 @@ class CutawayPanel : public QWidget {
   ~CutawayPanel() override;
 
   QCheckBox* automaticChoice() const { return automatic_; }
+  QCheckBox* cutLinesChoice() const { return cutLines_; }
   QSpinBox* gridChoice() const { return grid_; }
   QComboBox* shapeChoice() const { return shape_; }
   QPushButton* findButton() const { return findButton_; }
@@ -64,6 +65,7 @@ class CutawayPanel : public QWidget {
 
   QPointer<View3D> view_;  // the window's, which may go first when it closes
   QCheckBox* automatic_ = nullptr;
+  QCheckBox* cutLines_ = nullptr;
   QComboBox* shape_ = nullptr;
   QSpinBox* count_ = nullptr;
   QSpinBox* grid_ = nullptr;

@@ -76,10 +76,12 @@ void View3D::cameraChanged() {
   emit viewChanged();
 }
 
-void View3D::setCutaways(std::vector<render::Cutaway> cutaways) {
+void View3D::setCutaways(std::vector<render::Cutaway> cutaways, float cutLineWidthMm) {
   cutaways_ = std::move(cutaways);
+  cutLineWidthMm_ = cutLineWidthMm;
   auto scene = std::make_shared<render::Scene>(*scene_);
   scene->cutaways = cutaways_;
+  scene->cutLineWidthMm = cutLineWidthMm_;
   scene_ = std::move(scene);
   ++contentVersion_;
   update();
@@ -144,6 +146,7 @@ void View3D::rebuildScene(bool refit) {
     scene.meshes.back().interest.assign(scene.meshes.back().mesh.pointsLps.size(), 0.0f);
   }
   scene.cutaways = cutaways_;
+  scene.cutLineWidthMm = cutLineWidthMm_;
   if (style_ == render::DisplayStyle::Lic) addSurfaceVelocity(scene);
   if (refit && !cameraGiven_ && !scene.meshes.empty()) {
     const auto [low, high] = scene.bounds();

@@ -44,7 +44,8 @@ class View3D : public QOpenGLWidget {
   void setSelectedTrack(int track);
   // Cutaways (render/Scene.h) through the surfaces that can be cut: the vessel, and the
   // vortices that are not of interest (docs/cutaways.md).
-  void setCutaways(std::vector<render::Cutaway> cutaways);
+  // `cutLineWidthMm`: the cut lines' (0: none).
+  void setCutaways(std::vector<render::Cutaway> cutaways, float cutLineWidthMm);
   const std::vector<render::Cutaway>& cutaways() const { return cutaways_; }
   // The scene as drawn, with each mesh's degree of interest for the cutaway objective: the
   // selection (brushed voxels or the picked track) when there is one, else every vortex, is
@@ -161,6 +162,7 @@ class View3D : public QOpenGLWidget {
   std::uint64_t jobsSubmitted_ = 0, lastJobArrived_ = 0;
   StillFrame still_;  // the newest image that fits the view
   std::vector<render::Cutaway> cutaways_;
+  float cutLineWidthMm_ = 0.0f;
   TriangleMesh highlight_;
   int selectedTrack_ = 0;
   std::optional<Eigen::Vector3d> cursor_;

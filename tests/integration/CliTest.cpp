@@ -363,5 +363,20 @@ TEST(Cli, AnAutomaticCutawayUncoversTheVortexAndIsReusedFromItsFile) {
   EXPECT_NE(log.find("--cutaway-grid needs --cutaway auto"), std::string::npos) << log;
   EXPECT_EQ(cli(render + (dir / "x.png").string() + " --cutaway auto --cutaway-shapes cone", &log),
             2);
+  EXPECT_EQ(cli(render + (dir / "x.png").string() + " --cut-lines 2", &log), 2);
+  EXPECT_NE(log.find("--cut-lines needs --cutaway"), std::string::npos) << log;
   EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
+  // Cut lines: amber pixels (render/Scene.h) along the cut, none without them.
+  ASSERT_EQ(cli(render + (dir / "lines.png").string() + reuse + " --cut-lines 2 --quiet"), 0);
+  const auto amberPixels = [&](const std::string& name) {
+    const auto image = io::readPng(dir / name);
+    int n = 0;
+    for (std::size_t p = 0; p + 3 < image.rgba.size(); p += 4) {
+      const int r = image.rgba[p], g = image.rgba[p + 1], b = image.rgba[p + 2];
+      if (r > 80 && g > r / 2 && g < r * 9 / 10 && b < r / 3) ++n;
+    }
+    return n;
+  };
+  EXPECT_GT(amberPixels("lines.png"), 30);
+  EXPECT_EQ(amberPixels("again.png"), 0);
 }

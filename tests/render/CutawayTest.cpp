@@ -219,3 +219,62 @@ TEST(Cutaway, BadCutawaysAreNamed) {
   for (auto shape : {CutShape::Sphere, CutShape::Cuboid, CutShape::Cylinder, CutShape::HalfSpace})
     EXPECT_EQ(parseCutShape(cutShapeName(shape)), shape);
 }
+
+// Cut lines: a wall fragment kept by every cut but inside one grown by the line's width is on
+// the cut line, in the buffer's layers exactly, and drawn amber in opaque shading.
+TEST(Cutaway, CutLinesMarkTheWallJustOutsideEachCut) {
+  auto& renderer = test::sharedRenderer();
+  constexpr float kLineMm = 2.0f;
+  const auto amber = [](const RgbaImage& image, int x, int y) {
+    const auto* p = image.at(x, y);
+    return p[0] > 80 && p[1] > 0.5 * p[0] && p[1] < 0.9 * p[0] && p[2] < 0.35 * p[0];
+  };
+  for (const Cutaway& c : oneOfEachShape()) {
+    SCOPED_TRACE(cutShapeName(c.shape));
+    Scene scene = wallAroundCore();
+    scene.cutaways = {c};
+    scene.cutLineWidthMm = kLineMm;
+    Cutaway grown = c;
+    grown.halfSizeMm += glm::vec3(kLineMm);
+    if (c.shape == CutShape::HalfSpace) grown.centreLps -= kLineMm * c.axesLps[2];
+    const Camera camera = frontCamera(scene);
+    const FragmentLayers layers = renderer.captureFragments(scene, camera, kWidth, kHeight);
+    const RgbaImage image =
+        renderer.renderOpaque(scene, camera, kWidth, kHeight, OpaqueStyle::Phong);
+    const RgbaImage plain = [&] {
+      Scene without = scene;
+      without.cutLineWidthMm = 0.0f;
+      return renderer.renderOpaque(without, camera, kWidth, kHeight, OpaqueStyle::Phong);
+    }();
+    const glm::vec3 eye = camera.eyeLps();
+    int onLine = 0, wrong = 0, compared = 0, amberFront = 0, amberAgree = 0, amberPlain = 0;
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x) {
+        const Expected e = expectedLayers(scene, camera, x, y);
+        if (e.ambiguous) continue;
+        const std::size_t p = std::size_t(y) * kWidth + x;
+        if (e.depthsMm.size() != layers.count[p]) continue;  // the layers test's business
+        const glm::vec3 ray = camera.rayThrough(float(x) + 0.5f, float(y) + 0.5f, kWidth, kHeight);
+        const float alongView = glm::dot(ray, glm::normalize(camera.targetLps - eye));
+        for (std::size_t k = 0; k < e.depthsMm.size(); ++k) {
+          const glm::vec3 at = eye + ray * (e.depthsMm[k] / alongView);
+          // Too near the grown boundary to tell.
+          if (inside(grown, at + 0.05f * ray) != inside(grown, at - 0.05f * ray)) continue;
+          const bool expected = e.meshes[k] == 0 && inside(grown, at);
+          const bool got = layers.fragments[layers.first[p] + k].onCutLine;
+          ++compared;
+          if (expected) ++onLine;
+          if (expected != got) ++wrong;
+          if (k == 0) {
+            ++amberFront;
+            if (expected == amber(image, x, y)) ++amberAgree;
+            if (amber(plain, x, y)) ++amberPlain;
+          }
+        }
+      }
+    EXPECT_GT(onLine, 40);
+    EXPECT_LE(wrong, compared / 500);
+    EXPECT_GE(amberAgree, amberFront * 99 / 100);
+    EXPECT_EQ(amberPlain, 0);  // no lines without a width
+  }
+}

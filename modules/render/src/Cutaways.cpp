@@ -41,6 +41,9 @@ void setCutaways(const ShaderProgram& program, const Scene& scene) {
     packed.emplace_back(c.centreLps, static_cast<float>(c.shape));
     for (int a = 0; a < 3; ++a) packed.emplace_back(c.axesLps[a], c.halfSizeMm[a]);
   }
+  if (!(scene.cutLineWidthMm >= 0.0f) || !std::isfinite(scene.cutLineWidthMm))
+    throw RenderError("the cut lines' width must be 0 or more mm");
+  program.set("cutLineWidthMm", scene.cutLineWidthMm);
   program.set("cutawayCount", static_cast<int>(scene.cutaways.size()));
   program.set("cutaways", packed);
 }

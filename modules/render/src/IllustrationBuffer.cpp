@@ -14,7 +14,7 @@ struct GpuFragment {
   float normalDepth[4];
   float depthGradient[2];
   float facing;
-  std::uint32_t mesh, component, primitive, next, unused;
+  std::uint32_t mesh, component, primitive, next, cutLine;
 };
 static_assert(sizeof(GpuFragment) == 48);
 
@@ -232,7 +232,8 @@ FragmentLayers IllustrationBuffer::readLayers() const {
                         g.facing,
                         g.mesh,
                         g.component,
-                        g.primitive};
+                        g.primitive,
+                        g.cutLine != 0};
   }
   return out;
 }

@@ -17,6 +17,7 @@ struct Fragment {
   std::uint32_t mesh = 0;         // index into Scene::meshes
   std::uint32_t component = 0;    // connected component, numbered over all meshes
   std::uint32_t primitive = 0;    // triangle index within the mesh
+  bool onCutLine = false;         // within the scene's cut line width outside a cutaway
 };
 
 // The sorted illustration buffer read back: the fragments of pixel p = y * width + x (row 0 at

@@ -52,12 +52,18 @@ inline constexpr int kMaxCutaways = 16;
 struct Scene {
   std::vector<SceneMesh> meshes;
   std::vector<Cutaway> cutaways;
+  // Where a cutaway meets a cuttable surface, a band this wide (mm) just outside it is drawn as
+  // the cut line, in amber (shaders/cut_line.glsl); 0: no cut lines.
+  float cutLineWidthMm = 0.0f;
   // Bounding box of every point (LPS mm); a unit box at the origin when empty.
   std::pair<glm::vec3, glm::vec3> bounds() const;
   // The radius of a sphere about `point` that holds the whole scene (the camera's near and far
   // planes enclose it), mm.
   float radiusAround(const glm::vec3& point) const;
 };
+
+// The cut lines' width where the user asks for them without saying how wide, mm.
+inline constexpr float kDefaultCutLineWidthMm = 1.5f;
 
 // 8-bit RGBA, row 0 at the top of the image.
 struct RgbaImage {
