@@ -19,11 +19,15 @@
 namespace flowlens::workstation {
 namespace {
 
-// The objective as the view shows the scene now, without the cut being placed.
-render::CutawayView objectiveView(const View3D& view) {
+// A manual primitive's half size when it is added, mm.
+constexpr float kManualHalfSizeMm = 10.0f;
+
+// The objective as the view shows the scene now, with the user's own cuts but not the ones
+// being placed.
+render::CutawayView objectiveView(const View3D& view, const std::vector<render::Cutaway>& manual) {
   render::CutawayView v;
   v.scene = *view.scene();
-  v.scene.cutaways.clear();
+  v.scene.cutaways = manual;
   v.camera = view.camera();
   v.parameters = render::objectiveParametersFor(view.style(), {});
   v.width = render::kDefaultObjectiveWidth;
@@ -85,6 +89,19 @@ CutawayPanel::CutawayPanel(View3D* view, QWidget* parent) : QWidget(parent), vie
   buttons->addWidget(findButton_);
   buttons->addWidget(cancelButton_);
   form->addRow(buttons);
+  addButton_ = new QPushButton("Add at cursor");
+  addButton_->setObjectName("addCutaway");
+  addButton_->setToolTip(
+      "A primitive of the chosen shape at the cursor: drag its centre handle in the 3D view to "
+      "move it, its rim handle to scale it");
+  connect(addButton_, &QPushButton::clicked, this, &CutawayPanel::addManual);
+  removeButton_ = new QPushButton("Remove mine");
+  removeButton_->setToolTip("Remove the primitives added by hand");
+  connect(removeButton_, &QPushButton::clicked, this, &CutawayPanel::removeManual);
+  auto* manualButtons = new QHBoxLayout;
+  manualButtons->addWidget(addButton_);
+  manualButtons->addWidget(removeButton_);
+  form->addRow(manualButtons);
   progress_ = new QProgressBar;
   progress_->setRange(0, 100);
   progress_->setValue(0);
@@ -98,6 +115,11 @@ CutawayPanel::CutawayPanel(View3D* view, QWidget* parent) : QWidget(parent), vie
     follow();
   });
   connect(view_, &View3D::viewChanged, this, &CutawayPanel::follow);
+  connect(view_, &View3D::cutawayEdited, this,
+          [this](std::size_t index, const render::Cutaway& cutaway) {
+            if (index >= shownAutomatic_ && index - shownAutomatic_ < manual_.size())
+              manual_[index - shownAutomatic_] = cutaway;
+          });
   searcher_ = std::make_unique<render::BackgroundRenderer>([this](const std::string& why) {
     QMetaObject::invokeMethod(
         this,
@@ -137,7 +159,7 @@ void CutawayPanel::find() {
   const std::vector<CutShape> shapes(static_cast<std::size_t>(count_->value()),
                                      static_cast<CutShape>(shape_->currentData().toInt()));
   const int cells = grid_->value();
-  searcher_->submit([this, view = objectiveView(*view_), shapes, cells,
+  searcher_->submit([this, view = objectiveView(*view_, manual_), shapes, cells,
                      progress = searchProgress_](render::Renderer& renderer) {
     QElapsedTimer clock;
     clock.start();
@@ -192,9 +214,30 @@ void CutawayPanel::searchEnded(bool ok, const QString& message) {
 
 void CutawayPanel::cancel() { searchProgress_.requestCancel(); }
 
+void CutawayPanel::addManual() {
+  // Room is kept for the most primitives Find places.
+  if (!view_ || manual_.size() + static_cast<std::size_t>(count_->maximum()) >=
+                    static_cast<std::size_t>(render::kMaxCutaways))
+    return;
+  const auto [low, high] = view_->scene()->bounds();
+  const glm::vec3 at = view_->cursorLps() ? glm::vec3(view_->cursorLps()->cast<float>().x(),
+                                                      view_->cursorLps()->cast<float>().y(),
+                                                      view_->cursorLps()->cast<float>().z())
+                                          : 0.5f * (low + high);
+  manual_.push_back({static_cast<CutShape>(shape_->currentData().toInt()), at, glm::mat3(1.0f),
+                     glm::vec3(kManualHalfSizeMm)});
+  show();
+}
+
+void CutawayPanel::removeManual() {
+  manual_.clear();
+  show();
+}
+
 void CutawayPanel::clear() {
   cancel();
   placement_.reset();
+  manual_.clear();
   ++generation_;
   show();
   status_->setText("No cut yet: Find places one");
@@ -206,14 +249,17 @@ void CutawayPanel::show() {
   if (placement_ && automatic_->isChecked())
     for (const auto& p : placement_->configuration)
       cuts.push_back(render::toRenderCutaway(cutaway::place(p, placement_->grid)));
+  shownAutomatic_ = cuts.size();
+  cuts.insert(cuts.end(), manual_.begin(), manual_.end());
   view_->setCutaways(std::move(cuts),
-                     cutLines_->isChecked() ? render::kDefaultCutLineWidthMm : 0.0f);
+                     cutLines_->isChecked() ? render::kDefaultCutLineWidthMm : 0.0f,
+                     shownAutomatic_);
 }
 
 void CutawayPanel::follow() {
   if (!view_ || !placement_ || !automatic_->isChecked() || searching_ || !searcher_) return;
   // The renderer's newest job replaces one not yet started: the step is for the newest view.
-  searcher_->submit([this, view = objectiveView(*view_), placement = *placement_,
+  searcher_->submit([this, view = objectiveView(*view_, manual_), placement = *placement_,
                      generation = generation_](render::Renderer& renderer) {
     std::optional<cutaway::ClimbStep> step;
     try {

@@ -4,7 +4,8 @@
 // progress and Cancel, on a renderer thread of its own; while automatic cutaways are on, each
 // camera or time change then moves them by one hill-climbing step on a grid twice as fine.
 // The degree of interest is the 3D view's: the brushed voxels or the picked vortex when there
-// are some, else every vortex.
+// are some, else every vortex. Manual primitives, added at the cursor, are moved and scaled
+// with their handles in the 3D view; Find places its primitives on top of them.
 
 #include <QPointer>
 #include <QWidget>
@@ -37,6 +38,8 @@ class CutawayPanel : public QWidget {
   QSpinBox* gridChoice() const { return grid_; }
   QComboBox* shapeChoice() const { return shape_; }
   QPushButton* findButton() const { return findButton_; }
+  // The user's own primitives, as drawn (after the automatic ones in the view's list).
+  const std::vector<render::Cutaway>& manualCutaways() const { return manual_; }
   bool searching() const { return searching_; }
   // Hill-climbing steps that moved the cut since the last Find.
   int followSteps() const { return followSteps_; }
@@ -46,6 +49,10 @@ class CutawayPanel : public QWidget {
  public slots:
   void find();
   void cancel();
+  // A manual primitive of the chosen shape at the shared cursor (the scene's middle before
+  // there is one), 10 mm across half; and all of them removed.
+  void addManual();
+  void removeManual();
   // A new case: the last search's cut no longer applies.
   void clear();
 
@@ -71,10 +78,14 @@ class CutawayPanel : public QWidget {
   QSpinBox* grid_ = nullptr;
   QPushButton* findButton_ = nullptr;
   QPushButton* cancelButton_ = nullptr;
+  QPushButton* addButton_ = nullptr;
+  QPushButton* removeButton_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QLabel* status_ = nullptr;
   std::optional<Placement> placement_;
-  std::uint64_t generation_ = 0;  // of the placement: a step from an older one is dropped
+  std::vector<render::Cutaway> manual_;
+  std::size_t shownAutomatic_ = 0;  // how many automatic primitives lead the view's list
+  std::uint64_t generation_ = 0;    // of the placement: a step from an older one is dropped
   int followSteps_ = 0;
   bool searching_ = false;
   flowlens::Progress searchProgress_;

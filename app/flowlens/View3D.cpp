@@ -76,9 +76,21 @@ void View3D::cameraChanged() {
   emit viewChanged();
 }
 
-void View3D::setCutaways(std::vector<render::Cutaway> cutaways, float cutLineWidthMm) {
+void View3D::setCutaways(std::vector<render::Cutaway> cutaways, float cutLineWidthMm,
+                         std::size_t editableFrom) {
   cutaways_ = std::move(cutaways);
   cutLineWidthMm_ = cutLineWidthMm;
+  editableFrom_ = editableFrom;
+  handleDrag_.reset();
+  applyCutaways();
+}
+
+render::CutawayHandles View3D::handlesOf(std::size_t index) const {
+  return render::handlesOf(cutaways_.at(index), camera_, static_cast<float>(width()),
+                           static_cast<float>(height()));
+}
+
+void View3D::applyCutaways() {
   auto scene = std::make_shared<render::Scene>(*scene_);
   scene->cutaways = cutaways_;
   scene->cutLineWidthMm = cutLineWidthMm_;
@@ -324,6 +336,23 @@ void View3D::paintGL() {
     drawn_ = style_;
   }
   drawTriad();
+  drawHandles();
+}
+
+// A disc at each editable cutaway's centre (move) and a square on its rim (scale).
+void View3D::drawHandles() {
+  if (editableFrom_ >= cutaways_.size()) return;
+  QPainter painter(this);
+  painter.setRenderHint(QPainter::Antialiasing);
+  for (std::size_t i = editableFrom_; i < cutaways_.size(); ++i) {
+    const auto h = handlesOf(i);
+    const QPointF move(h.move.x, h.move.y), rim(h.resize.x, h.resize.y);
+    painter.setPen(QPen(QColor(255, 184, 0), 1.5));  // the cut lines' amber
+    painter.drawLine(move, rim);
+    painter.setBrush(QColor(255, 255, 255));
+    painter.drawEllipse(move, 6.0, 6.0);
+    painter.drawRect(QRectF(rim - QPointF(5, 5), QSizeF(10, 10)));
+  }
 }
 
 void View3D::setPlaying(bool playing) {
@@ -384,11 +413,24 @@ void View3D::drawTriad() {
 void View3D::mousePressEvent(QMouseEvent* event) {
   lastMouse_ = pressedAt_ = event->position();
   dragging_ = true;
+  const glm::vec2 at(event->position().x(), event->position().y());
+  constexpr float kGrabPixels = 8.0f;
+  for (std::size_t i = editableFrom_; i < cutaways_.size(); ++i) {
+    const auto h = handlesOf(i);
+    if (glm::length(at - h.move) < kGrabPixels || glm::length(at - h.resize) < kGrabPixels) {
+      handleDrag_ = HandleDrag{i, cutaways_[i], glm::length(at - h.resize) < kGrabPixels};
+      return;
+    }
+  }
 }
 
 void View3D::mouseReleaseEvent(QMouseEvent* event) {
   dragging_ = false;
   update();  // back to the full style
+  if (handleDrag_) {
+    handleDrag_.reset();
+    return;
+  }
   const QPointF p = event->position();
   if ((p - pressedAt_).manhattanLength() > 3.0) return;  // the camera moved: no pick
   const glm::vec3 eye = camera_.eyeLps();
@@ -399,6 +441,17 @@ void View3D::mouseReleaseEvent(QMouseEvent* event) {
 }
 
 void View3D::mouseMoveEvent(QMouseEvent* event) {
+  if (handleDrag_) {
+    const float w = static_cast<float>(width()), h = static_cast<float>(height());
+    const glm::vec2 from(pressedAt_.x(), pressedAt_.y()),
+        to(event->position().x(), event->position().y());
+    const auto& d = *handleDrag_;
+    cutaways_[d.index] = d.resize ? render::resizedInImage(d.start, camera_, w, h, to)
+                                  : render::movedInImage(d.start, camera_, h, from, to);
+    applyCutaways();
+    emit cutawayEdited(d.index, cutaways_[d.index]);
+    return;
+  }
   const QPointF d = event->position() - lastMouse_;
   lastMouse_ = event->position();
   camera_.orbit(static_cast<float>(-d.x() * 0.5), static_cast<float>(d.y() * 0.5));

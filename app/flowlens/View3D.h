@@ -18,6 +18,7 @@
 #include "flowlens/pipeline/StageResults.h"
 #include "flowlens/render/BackgroundRenderer.h"
 #include "flowlens/render/Camera.h"
+#include "flowlens/render/CutawayEditing.h"
 #include "flowlens/render/DisplayStyle.h"
 #include "flowlens/render/GlContext.h"
 #include "flowlens/render/Renderer.h"
@@ -44,8 +45,13 @@ class View3D : public QOpenGLWidget {
   void setSelectedTrack(int track);
   // Cutaways (render/Scene.h) through the surfaces that can be cut: the vessel, and the
   // vortices that are not of interest (docs/cutaways.md).
-  // `cutLineWidthMm`: the cut lines' (0: none).
-  void setCutaways(std::vector<render::Cutaway> cutaways, float cutLineWidthMm);
+  // `cutLineWidthMm`: the cut lines' (0: none). Those from `editableFrom` on have handles:
+  // drag the one at the centre to move the cutaway in the image's plane, the one on its rim
+  // to scale it (render/CutawayEditing.h).
+  void setCutaways(std::vector<render::Cutaway> cutaways, float cutLineWidthMm,
+                   std::size_t editableFrom = SIZE_MAX);
+  // Where cutaway `index`'s handles are on the widget (logical pixels).
+  render::CutawayHandles handlesOf(std::size_t index) const;
   const std::vector<render::Cutaway>& cutaways() const { return cutaways_; }
   // The scene as drawn, with each mesh's degree of interest for the cutaway objective: the
   // selection (brushed voxels or the picked track) when there is one, else every vortex, is
@@ -100,6 +106,8 @@ class View3D : public QOpenGLWidget {
   // The camera moved, or the scene changed for another reason than its cutaways (time,
   // selection, results): what automatic cutaways follow.
   void viewChanged();
+  // The user dragged a handle of cutaway `index`; it is drawn so already.
+  void cutawayEdited(std::size_t index, const flowlens::render::Cutaway& cutaway);
 
  protected:
   void initializeGL() override;
@@ -143,6 +151,8 @@ class View3D : public QOpenGLWidget {
   void submitStillJob(const StillKey& key);
   void takeStillFrame(StillFrame frame);
   void drawTriad();
+  void drawHandles();
+  void applyCutaways();  // cutaways_ into the scene shown
 
   std::shared_ptr<const pipeline::CorrectionResult> correction_;
   std::shared_ptr<const pipeline::SegmentationResult> segmentation_;
@@ -163,6 +173,14 @@ class View3D : public QOpenGLWidget {
   StillFrame still_;  // the newest image that fits the view
   std::vector<render::Cutaway> cutaways_;
   float cutLineWidthMm_ = 0.0f;
+  std::size_t editableFrom_ = SIZE_MAX;
+  // A handle being dragged: which cutaway, as it was at the press, and whether it scales.
+  struct HandleDrag {
+    std::size_t index = 0;
+    render::Cutaway start;
+    bool resize = false;
+  };
+  std::optional<HandleDrag> handleDrag_;
   TriangleMesh highlight_;
   int selectedTrack_ = 0;
   std::optional<Eigen::Vector3d> cursor_;

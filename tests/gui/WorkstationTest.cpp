@@ -449,6 +449,49 @@ class WorkstationTest : public QObject {
     styles->setCurrentIndex(styles->findData(static_cast<int>(render::DisplayStyle::Smart)));
   }
 
+  void aPrimitiveAddedByHandMovesAndScalesWithItsHandles() {
+    View3D* view = window_->view3d();
+    CutawayPanel* panel = window_->cutawayPanel();
+    const auto [low, high] = view->scene()->bounds();
+    const glm::vec3 middle = 0.5f * (low + high);
+    window_->setCursorLps(Eigen::Vector3d(middle.x, middle.y, middle.z));
+    const QImage whole = view->grabCurrentFrame();
+    const glm::vec3 looking = view->camera().eyeDirection;
+    panel->shapeChoice()->setCurrentIndex(panel->shapeChoice()->findText("sphere"));
+    panel->addManual();
+    QCOMPARE(view->cutaways().size(), std::size_t{1});
+    QCOMPARE(view->cutaways().front().shape, CutShape::Sphere);
+    QVERIFY(glm::length(view->cutaways().front().centreLps - middle) < 0.1f);
+    // Dragging the centre handle 50 pixels right and 20 up moves the sphere under the mouse.
+    const auto h = view->handlesOf(0);
+    const QPoint from(qRound(h.move.x), qRound(h.move.y)), to = from + QPoint(50, -20);
+    QTest::mousePress(view, Qt::LeftButton, {}, from);
+    QTest::mouseMove(view, from + QPoint(25, -10));
+    QTest::mouseMove(view, to);
+    QTest::mouseRelease(view, Qt::LeftButton, {}, to);
+    const render::Cutaway moved = view->cutaways().front();
+    const glm::vec2 landed =
+        view->camera().imagePointOf(moved.centreLps, float(view->width()), float(view->height()));
+    QVERIFY2(glm::length(landed - glm::vec2(to.x(), to.y())) < 1.5f,
+             qPrintable(QString("landed at %1, %2").arg(landed.x).arg(landed.y)));
+    QCOMPARE(panel->manualCutaways().front().centreLps, moved.centreLps);
+    // Its rim handle dragged twice as far from the centre doubles it.
+    const auto h2 = view->handlesOf(0);
+    const QPoint rim(qRound(h2.resize.x), qRound(h2.resize.y));
+    const QPoint farther(qRound(h2.move.x + 2.0f * (h2.resize.x - h2.move.x)), rim.y());
+    QTest::mousePress(view, Qt::LeftButton, {}, rim);
+    QTest::mouseMove(view, farther);
+    QTest::mouseRelease(view, Qt::LeftButton, {}, farther);
+    QVERIFY2(std::abs(view->cutaways().front().halfSizeMm.x - 2.0f * moved.halfSizeMm.x) <
+                 0.1f * moved.halfSizeMm.x,
+             qPrintable(QString::number(view->cutaways().front().halfSizeMm.x)));
+    QCOMPARE(view->camera().eyeDirection, looking);  // the drags did not orbit the camera
+    // It cuts the picture, and Remove takes it away again.
+    QVERIFY(view->grabCurrentFrame() != whole);
+    panel->removeManual();
+    QVERIFY(view->cutaways().empty());
+  }
+
   void clickingAVortexInThe3DViewSelectsItsTrackEverywhere() {
     const auto analysis = window_->controller().analysis();
     const auto& primary = analysis->vortices.criteria.front();

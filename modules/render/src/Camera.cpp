@@ -65,10 +65,30 @@ void Camera::zoom(float factor) {
 
 glm::mat4 Camera::view() const { return glm::lookAt(eyeLps(), targetLps, up); }
 
+glm::vec3 Camera::imageRight() const { return glm::normalize(glm::cross(-eyeDirection, up)); }
+
+glm::vec3 Camera::imageUp() const {
+  return glm::cross(imageRight(), -eyeDirection);  // as lookAt orthogonalises it
+}
+
+glm::vec2 Camera::imagePointOf(const glm::vec3& lps, float width, float height) const {
+  const glm::vec3 d = lps - eyeLps();
+  const float depth = glm::dot(d, -eyeDirection);
+  const float halfHeight = std::tan(glm::radians(fieldOfViewDeg) / 2.0f) * depth;
+  const float ndcX = glm::dot(d, imageRight()) / (halfHeight * (width / height));
+  const float ndcY = glm::dot(d, imageUp()) / halfHeight;
+  return {0.5f * (ndcX + 1.0f) * width, 0.5f * (1.0f - ndcY) * height};
+}
+
+float Camera::mmPerPixelAt(const glm::vec3& lps, float height) const {
+  const float depth = glm::dot(lps - eyeLps(), -eyeDirection);
+  return 2.0f * std::tan(glm::radians(fieldOfViewDeg) / 2.0f) * depth / height;
+}
+
 glm::vec3 Camera::rayThrough(float x, float y, float width, float height) const {
   const glm::vec3 forward = -eyeDirection;
-  const glm::vec3 right = glm::normalize(glm::cross(forward, up));
-  const glm::vec3 trueUp = glm::cross(right, forward);  // as lookAt orthogonalises it
+  const glm::vec3 right = imageRight();
+  const glm::vec3 trueUp = imageUp();
   const float halfHeight = std::tan(glm::radians(fieldOfViewDeg) / 2.0f);
   const float ndcX = 2.0f * x / width - 1.0f, ndcY = 1.0f - 2.0f * y / height;
   return glm::normalize(forward + ndcX * halfHeight * (width / height) * right +

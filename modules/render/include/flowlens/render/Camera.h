@@ -34,6 +34,13 @@ struct Camera {
   // The unit direction (LPS) from the eye through the point (x, y) of a width x height image
   // (x to the right, y down from the top edge, in the image's pixels): what a click picks.
   glm::vec3 rayThrough(float x, float y, float width, float height) const;
+  // Where a point in front of the eye lands in such an image (rayThrough's inverse), and the
+  // image's axes in LPS: right, and up (the orthogonalised `up`).
+  glm::vec2 imagePointOf(const glm::vec3& lps, float width, float height) const;
+  glm::vec3 imageRight() const;
+  glm::vec3 imageUp() const;
+  // The length in mm of one pixel of a `height`-pixel image at the depth of `lps`.
+  float mmPerPixelAt(const glm::vec3& lps, float height) const;
   glm::mat4 view() const;
   // Near and far planes enclose a sphere of `sceneRadiusMm` about the target.
   glm::mat4 projection(float aspect, float sceneRadiusMm) const;
