@@ -13,6 +13,7 @@
 #include "BenchScene.h"
 #include "WallClock.h"
 #include "flowlens/cutaway/Annealing.h"
+#include "flowlens/render/CutawaySearch.h"
 #include "flowlens/render/Renderer.h"
 
 using namespace flowlens;
@@ -25,22 +26,6 @@ render::Scene sceneWithInterest() {
     const bool vortex = m.name == "sphere";
     m.interest.assign(m.mesh.pointsLps.size(), vortex ? 1.0f : -1.0f);
     m.cuttable = !vortex;
-  }
-  return s;
-}
-
-render::Scene withCut(const render::Scene& scene, const cutaway::CutConfiguration& c,
-                      const cutaway::CutGrid& grid) {
-  render::Scene s = scene;
-  for (const auto& p : c) {
-    const auto placed = cutaway::place(p, grid);
-    s.cutaways.push_back(
-        {placed.shape,
-         glm::vec3(placed.centreLps.cast<float>().x(), placed.centreLps.cast<float>().y(),
-                   placed.centreLps.cast<float>().z()),
-         glm::mat3(1.0f),
-         glm::vec3(placed.halfSizeMm.cast<float>().x(), placed.halfSizeMm.cast<float>().y(),
-                   placed.halfSizeMm.cast<float>().z())});
   }
   return s;
 }
@@ -64,7 +49,6 @@ int main(int argc, char** argv) {
                  high.z * Eigen::Vector3d::UnitZ();
   grid.cells = cells;
   const render::ObjectiveParameters parameters;  // smart transparency, alpha = 1
-  const double beta = 0.001;                     // Table 2
   std::printf("%s; scene: two open cylinders (interest -1) around a sphere (+1)\n",
               renderer.glDescription().c_str());
   for (int s : {128, 256}) {
@@ -73,7 +57,7 @@ int main(int argc, char** argv) {
       for (int i = 0; i < evaluations; ++i) {
         const cutaway::CutConfiguration c{
             {CutShape::Cuboid, {i % cells, 0, 0}, {cells, cells, cells - i % 2}}};
-        renderer.cutawayObjective(withCut(scene, c, grid), camera, s, s, parameters);
+        renderer.cutawayObjective(render::withCutaways(scene, c, grid), camera, s, s, parameters);
       }
     });
     std::printf(
@@ -87,9 +71,9 @@ int main(int argc, char** argv) {
     const std::array<int, 6> key{c[0].low[0],  c[0].low[1],  c[0].low[2],
                                  c[0].high[0], c[0].high[1], c[0].high[2]};
     if (const auto found = values.find(key); found != values.end()) return found->second;
-    const double v =
-        renderer.cutawayObjective(withCut(scene, c, grid), camera, size, size, parameters) -
-        cutaway::volumePenalty(c, grid, beta);
+    const double v = renderer.cutawayObjective(render::withCutaways(scene, c, grid), camera, size,
+                                               size, parameters) -
+                     cutaway::volumePenalty(c, grid, render::kCutawayVolumeWeight);
     values.emplace(key, v);
     return v;
   };
