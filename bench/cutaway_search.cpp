@@ -4,11 +4,18 @@
 // of one cuboid against the exhaustive search on a grid of n cells per axis, over seeded runs.
 // Prints figures; asserts nothing.
 // Usage: cutaway_search [n (default 6; the thesis' case is 10)] [runs (default 20)] [size (128)]
+//        [values file: the exhaustive search's values, kept there and read back by a later run
+//         with the same n and size, so that annealing's variants can be compared in seconds]
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "BenchScene.h"
 #include "WallClock.h"
@@ -77,31 +84,81 @@ int main(int argc, char** argv) {
     values.emplace(key, v);
     return v;
   };
+  const auto boxes = cutaway::everyBox(CutShape::Cuboid, grid);
+  double exhaustiveSeconds = 0.0;
+  const std::string kept = argc > 4 ? argv[4] : "";
+  if (!kept.empty() && std::filesystem::exists(kept)) {
+    std::ifstream in(kept, std::ios::binary);
+    std::vector<double> stored(boxes.size() + 1);
+    in.read(reinterpret_cast<char*>(stored.data()),
+            static_cast<std::streamsize>(stored.size() * sizeof(double)));
+    if (!in || in.peek() != EOF) {
+      std::fprintf(stderr, "%s: not the values of n = %d\n", kept.c_str(), cells);
+      return 1;
+    }
+    exhaustiveSeconds = stored[0];
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      const auto& b = boxes[i];
+      values.emplace(
+          std::array<int, 6>{b.low[0], b.low[1], b.low[2], b.high[0], b.high[1], b.high[2]},
+          stored[i + 1]);
+    }
+    std::printf("values read from %s (the exhaustive search's time is the run's that wrote it)\n",
+                kept.c_str());
+  } else {
+    exhaustiveSeconds = bench::seconds([&] {
+      for (const auto& box : boxes) f({box});
+    });
+    if (!kept.empty()) {
+      std::vector<double> stored{exhaustiveSeconds};
+      for (const auto& box : boxes) stored.push_back(f({box}));
+      const std::string partial = kept + ".partial";
+      std::ofstream(partial, std::ios::binary)
+          .write(reinterpret_cast<const char*>(stored.data()),
+                 static_cast<std::streamsize>(stored.size() * sizeof(double)));
+      std::filesystem::rename(partial, kept);
+    }
+  }
   double optimum = -1e300;
   cutaway::CutConfiguration best;
-  const double exhaustiveSeconds = bench::seconds([&] {
-    for (const auto& box : cutaway::everyBox(CutShape::Cuboid, grid))
-      if (const double v = f({box}); v > optimum) optimum = v, best = {box};
-  });
+  for (const auto& box : boxes)
+    if (const double v = f({box}); v > optimum) optimum = v, best = {box};
   std::printf(
       "exhaustive, one cuboid, n = %d, %d x %d: %zu evaluations in %.1f s; best %s, f = "
       "%.5f\n",
       cells, size, size, values.size(), exhaustiveSeconds, cutaway::describe(best).c_str(),
       optimum);
-  int reached = 0;
-  long evaluations = 0;
-  for (int r = 0; r < runs; ++r) {
-    cutaway::AnnealingParameters p;
-    p.seed = static_cast<std::uint64_t>(r + 1);
-    const auto result = cutaway::anneal({{CutShape::Cuboid, {0, 0, 0}, {1, 1, 1}}}, grid, f, p);
-    if (result.bestValue >= optimum - 1e-9) ++reached;
-    evaluations += result.evaluations;
-  }
   const double perEvaluation = exhaustiveSeconds / double(values.size());
-  std::printf(
-      "annealing (Table 2 defaults): optimum reached in %d of %d seeded runs; %.0f "
-      "distinct evaluations per run, about %.1f s per run at the rate above (thesis, n = "
-      "10: SA 158 s on average against 3388 s exhaustive)\n",
-      reached, runs, double(evaluations) / runs, perEvaluation * double(evaluations) / runs);
+  // Table 2 as the thesis runs it, with our final climb, and with a slower cooling.
+  const struct {
+    const char* name;
+    bool finalClimb;
+    double cooling;
+  } variants[] = {{"Table 2, stopping when frozen as the thesis", false, 0.9},
+                  {"Table 2 with the final climb (the default)", true, 0.9},
+                  {"cooling 0.98 instead of 0.9, with the final climb", true, 0.98}};
+  for (const auto& variant : variants) {
+    int reached = 0;
+    long evaluations = 0;
+    double gap = 0.0, worstGap = 0.0;
+    for (int r = 0; r < runs; ++r) {
+      cutaway::AnnealingParameters p;
+      p.seed = static_cast<std::uint64_t>(r + 1);
+      p.finalClimb = variant.finalClimb;
+      p.cooling = variant.cooling;
+      const auto result = cutaway::anneal({{CutShape::Cuboid, {0, 0, 0}, {1, 1, 1}}}, grid, f, p);
+      if (result.bestValue >= optimum - 1e-9) ++reached;
+      evaluations += result.evaluations;
+      gap += optimum - result.bestValue;
+      worstGap = std::max(worstGap, optimum - result.bestValue);
+    }
+    std::printf(
+        "annealing (%s): optimum reached in %d of %d seeded runs; %.0f "
+        "distinct evaluations per run, about %.1f s per run at the rate above (thesis, n = "
+        "10: SA 158 s on average against 3388 s exhaustive); the runs' best below the optimum "
+        "by %.5f on average, %.5f at worst\n",
+        variant.name, reached, runs, double(evaluations) / runs,
+        perEvaluation * double(evaluations) / runs, gap / runs, worstGap);
+  }
   return 0;
 }

@@ -118,6 +118,17 @@ class Annealer {
       done = std::max(done, 0.9 * failing + 0.1 * double(frozen) / p_.frozenAfter);
       progress.report("cutaway annealing", done);
     }
+    // Our addition (the thesis stops once frozen): climbing from the best found until no
+    // neighbour is better ends on the local optimum that annealing stopped near.
+    while (p_.finalClimb && !exhausted()) {
+      progress.throwIfCancelled();
+      const auto climb = hillClimbStep(best_.best, best_.bestValue, grid_,
+                                       [this](const CutConfiguration& c) { return f_(c); });
+      if (!climb.moved) break;
+      moves_ += static_cast<long>(neighbours(best_.best, grid_).size());
+      best_.best = climb.configuration;
+      best_.bestValue = climb.value;
+    }
     best_.evaluations = f_.evaluations();
     return best_;
   }

@@ -19,7 +19,7 @@ using CutObjective = std::function<double(const CutConfiguration&)>;
 double volumePenalty(const CutConfiguration& configuration, const CutGrid& grid, double beta);
 
 // Table 2 of the thesis, but for the heating factor and the cap on evaluations, which it does
-// not give.
+// not give, and the final climb, which it does not do.
 struct AnnealingParameters {
   int heatingSteps = 100;            // S_H: moves per temperature while heating
   double heatedAcceptance = 0.8;     // heating stops once this share of moves is accepted
@@ -30,6 +30,8 @@ struct AnnealingParameters {
   double cooling = 0.9;              // m_T
   int frozenAfter = 3;               // temperatures in a row short of S_S successes
   long maxMoves = 200000;  // moves tried at most: a bound on the work, whatever the objective
+  // Once frozen, climb from the best found until no neighbour is better (our addition).
+  bool finalClimb = true;
   std::uint64_t seed = 1;  // the same seed gives the same placement
 };
 
