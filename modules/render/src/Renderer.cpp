@@ -331,7 +331,8 @@ double Renderer::cutawayObjective(const Scene& scene, const Camera& camera, int 
   PassTimes times;
   frame.buffer.build(scene, frame.meshes, camera, 0, times);
   frame.buffer.connect(boundingRadius(scene), parameters.transparency, times);
-  frame.buffer.initialiseAndSolve(parameters.transparency, times);
+  // Opaque, only the nearest layer counts, at full opacity: the transparency is not needed.
+  if (!parameters.opaque) frame.buffer.initialiseAndSolve(parameters.transparency, times);
   impl.lic.uploadSurfaces(scene, true);
   impl.lic.computeFlow(frame.buffer, detail::licView(scene, camera, width, height), times);
   return detail::objectiveImageTerm(impl.gl, impl.objective, impl.pool, frame.buffer, parameters);
