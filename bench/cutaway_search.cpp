@@ -129,14 +129,15 @@ int main(int argc, char** argv) {
       cells, size, size, values.size(), exhaustiveSeconds, cutaway::describe(best).c_str(),
       optimum);
   const double perEvaluation = exhaustiveSeconds / double(values.size());
-  // Table 2 as the thesis runs it, with our final climb, and with a slower cooling.
+  // Table 2 as the thesis runs it, with our final climb, and our defaults (a slower cooling).
   const struct {
     const char* name;
     bool finalClimb;
     double cooling;
   } variants[] = {{"Table 2, stopping when frozen as the thesis", false, 0.9},
-                  {"Table 2 with the final climb (the default)", true, 0.9},
-                  {"cooling 0.98 instead of 0.9, with the final climb", true, 0.98}};
+                  {"Table 2 with the final climb", true, 0.9},
+                  {"the defaults: cooling 0.985, the final climb", true,
+                   cutaway::AnnealingParameters{}.cooling}};
   for (const auto& variant : variants) {
     int reached = 0;
     long evaluations = 0;

@@ -21,6 +21,9 @@ namespace {
 
 // A manual primitive's half size when it is added, mm.
 constexpr float kManualHalfSizeMm = 10.0f;
+// Find's grid unless the user sets another: Table 2's 10 cells take minutes here (about 15,000
+// renderings), 6 cells 20 to 70 s.
+constexpr int kFindGridCells = 6;
 
 // The objective as the view shows the scene now, with the user's own cuts but not the ones
 // being placed.
@@ -69,10 +72,10 @@ CutawayPanel::CutawayPanel(View3D* view, QWidget* parent) : QWidget(parent), vie
   grid_ = new QSpinBox;
   grid_->setObjectName("cutawayGrid");
   grid_->setRange(2, 40);
-  grid_->setValue(render::kDefaultCutawayGridCells);
+  grid_->setValue(kFindGridCells);
   grid_->setToolTip(
-      "Cells per axis of the grid the primitives' faces lie on, over the scene's box (thesis "
-      "Table 2: 10); finer finds tighter cuts, slower");
+      "Cells per axis of the grid the primitives' faces lie on, around what is of interest "
+      "(thesis Table 2: 10, which takes minutes); finer finds tighter cuts, slower");
   form->addRow("Grid (cells)", grid_);
   findButton_ = new QPushButton("Find");
   findButton_->setObjectName("findCutaway");

@@ -432,7 +432,7 @@ class WorkstationTest : public QObject {
     panel->automaticChoice()->setChecked(true);
     QCOMPARE(view->cutaways().size(), cut.size());
     QCOMPARE(view->cutaways().front().centreLps, cut.front().centreLps);
-    // Turning the camera by 30 degrees: hill climbing follows (6 steps moved, on 2026-12-22), and
+    // Turning the camera by 30 degrees: hill climbing follows (5 steps moved, on 2026-12-22), and
     // the selection stays uncovered.
     for (int turn = 0; turn < 6; ++turn) {
       render::Camera c = view->camera();

@@ -18,8 +18,10 @@ using CutObjective = std::function<double(const CutConfiguration&)>;
 // cells of Table 2's n = 10 grid), so that it stays when the grid is refined.
 double volumePenalty(const CutConfiguration& configuration, const CutGrid& grid, double beta);
 
-// Table 2 of the thesis, but for the heating factor and the cap on evaluations, which it does
-// not give, and the final climb, which it does not do.
+// Table 2 of the thesis, but for the cooling, the heating factor and the cap on evaluations,
+// which it does not give, and the final climb, which it does not do. The cooling is slower
+// than Table 2's 0.9: on bench/cutaway_search's scene (n = 8, 50 runs) 0.9 reached the
+// exhaustive optimum in 19 runs, 0.985 in 48, at 4 times the evaluations (docs/cutaways.md).
 struct AnnealingParameters {
   int heatingSteps = 100;            // S_H: moves per temperature while heating
   double heatedAcceptance = 0.8;     // heating stops once this share of moves is accepted
@@ -27,7 +29,7 @@ struct AnnealingParameters {
   int thermalisingSteps = 100;       // S_T: moves at the heated temperature before cooling
   int successesToCool = 75;          // S_S: accepted moves that end a temperature
   int maxStepsPerTemperature = 750;  // S_max (about 10 S_S)
-  double cooling = 0.9;              // m_T
+  double cooling = 0.985;            // m_T (Table 2: 0.9)
   int frozenAfter = 3;               // temperatures in a row short of S_S successes
   long maxMoves = 200000;  // moves tried at most: a bound on the work, whatever the objective
   // Once frozen, climb from the best found until no neighbour is better (our addition).
