@@ -72,7 +72,8 @@ inline const std::map<std::string, CommandOptions>& commandOptions() {
          "cutaway-grid",
          "cutaway-size",
          "seed",
-         "cut-lines"},
+         "cut-lines",
+         "cutaway-wanted"},
         {"no-vortices", "quiet"}}},
   };
   return table;

@@ -37,11 +37,20 @@ fs::path cutawayFileFor(const fs::path& image) {
 void checkCutawayOptions(const CliArgs& args, const std::vector<ProtectedPath>& inputs) {
   if (!args.has("cutaway")) {
     if (args.has("cut-lines")) throw UsageError("--cut-lines needs --cutaway");
+    if (args.has("cutaway-wanted")) throw UsageError("--cutaway-wanted needs --cutaway");
     for (const char* o : {"cutaway-shapes", "cutaway-grid", "cutaway-size", "seed"})
       if (args.has(o)) throw UsageError(std::string("--") + o + " needs --cutaway auto");
     return;
   }
   args.number("cut-lines", 0.0, 0.0, 20.0);
+  if (args.has("cutaway-wanted")) {
+    if (args.text("style", "smart") != "lic" || args.text("lic-colour", "speed") == "mesh")
+      throw UsageError(
+          "--cutaway-wanted needs --style lic with a --lic-colour other than mesh (its values "
+          "are the flow texture's colour)");
+    const auto range = args.numbers("cutaway-wanted", 2, -1e6, 1e6);
+    if (!(range[1] >= range[0])) throw UsageError("--cutaway-wanted: LOW must not be above HIGH");
+  }
   if (args.text("cutaway", "") != "auto") return;  // a file: read when it is applied
   shapesFromArgs(args);
   args.integer("cutaway-grid", render::kDefaultCutawayGridCells, 2, 40);
@@ -59,6 +68,10 @@ std::string applyCutaways(const CliArgs& args, render::Renderer& renderer, rende
   std::vector<std::size_t> vortices;
   for (std::size_t m = 1; m < scene.meshes.size(); ++m) vortices.push_back(m);
   render::markInterestByRole(scene, vortices);
+  if (args.has("cutaway-wanted")) {
+    const auto range = args.numbers("cutaway-wanted", 2, -1e6, 1e6);
+    render::markInterestInRange(scene, static_cast<float>(range[0]), static_cast<float>(range[1]));
+  }
   const int across = args.integer("cutaway-size", render::kDefaultObjectiveWidth, 16, 1024);
   const render::CutawayView view{scene, camera, render::objectiveParametersFor(style, parameters),
                                  across, std::max(16, across * height / width)};

@@ -62,7 +62,7 @@ commands:
           [--distance-from L,P,S (mm)] [--wall-inset MM (lic)]
           [--cutaway auto|FILE.json] [--cutaway-shapes cuboid[,sphere,cylinder...]]
           [--cutaway-grid 10 (cells per axis)] [--cutaway-size 128 (pixels)] [--seed 1]
-          [--cut-lines MM (width; default none)]
+          [--cut-lines MM (width; default none)] [--cutaway-wanted LOW,HIGH (lic colour values)]
           [--quiet]
       INPUT is a processed case (its vessel surface and the vortex surfaces of frame N, default
       the frame with the largest vortex volume, of the case's primary criterion, lambda2

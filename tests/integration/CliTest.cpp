@@ -379,4 +379,22 @@ TEST(Cli, AnAutomaticCutawayUncoversTheVortexAndIsReusedFromItsFile) {
   };
   EXPECT_GT(amberPixels("lines.png"), 30);
   EXPECT_EQ(amberPixels("again.png"), 0);
+  // A scalar rule: with every speed wanted the whole wall is wanted, so the uncut picture's
+  // image term turns positive (it is negative with the wall in the way).
+  EXPECT_EQ(cli(render + (dir / "x.png").string() + " --cutaway-wanted 0,1000", &log), 2);
+  EXPECT_NE(log.find("--cutaway-wanted needs --cutaway"), std::string::npos) << log;
+  EXPECT_EQ(
+      cli(render + (dir / "x.png").string() + " --cutaway auto --cutaway-wanted 0,1000", &log), 2);
+  EXPECT_NE(log.find("--cutaway-wanted needs --style lic"), std::string::npos) << log;
+  const std::string lic = "render " + (dir / "out").string() +
+                          " --style lic --lic-iterations 5 --view left --size 96x72 --out " +
+                          (dir / "wanted.png").string() + " --cutaway " + file.string();
+  const auto uncutTerm = [&](const std::string& extra) {
+    EXPECT_EQ(cli(lic + extra, &log), 0) << log;
+    const auto at = log.find(" without)");
+    const auto open = log.rfind('(', at);
+    return at == std::string::npos ? 0.0 : std::stod(log.substr(open + 1, at - open - 1));
+  };
+  EXPECT_LT(uncutTerm(""), 0.0) << log;
+  EXPECT_GT(uncutTerm(" --cutaway-wanted 0,10000"), 0.0) << log;
 }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "RenderTestSupport.h"
@@ -44,6 +45,32 @@ glm::vec2 eyeDirection(const Camera& camera) {
 }
 
 }  // namespace
+
+TEST(CutawaySearch, InterestComesFromRolesAndFromAScalarRange) {
+  Scene s;
+  s.meshes.push_back({"vessel", sphere({0, 0, 0}, 30.0f, 16, 8), {0.8f, 0.2f, 0.2f}});
+  s.meshes.push_back({"vortex 1", sphere({0, 0, 0}, 5.0f, 8, 4), {0.2f, 0.2f, 0.8f}});
+  s.meshes.push_back({"vortex 2", sphere({10, 0, 0}, 5.0f, 8, 4), {0.2f, 0.8f, 0.2f}});
+  markInterestByRole(s, {2});
+  const auto all = [](const SceneMesh& m, float value) {
+    return std::all_of(m.interest.begin(), m.interest.end(), [&](float i) { return i == value; }) &&
+           m.interest.size() == m.mesh.pointsLps.size();
+  };
+  EXPECT_TRUE(all(s.meshes[0], -1.0f) && s.meshes[0].cuttable);  // in the way
+  EXPECT_TRUE(all(s.meshes[1], 0.0f) && s.meshes[1].cuttable);   // neither
+  EXPECT_TRUE(all(s.meshes[2], 1.0f) && !s.meshes[2].cuttable);  // wanted, whole
+  // The grid lies around what is wanted (vortex 2, 10 mm across), grown by its size on every
+  // side, within the scene's box.
+  const auto grid = cutGridOver(s, 10);
+  EXPECT_TRUE(grid.lowLps.isApprox(Eigen::Vector3d(-5, -15, -15), 0.05)) << grid.lowLps;
+  EXPECT_TRUE(grid.highLps.isApprox(Eigen::Vector3d(25, 15, 15), 0.05)) << grid.highLps;
+  // The vessel's scalar (here its S coordinate) in [10, 40]: its top is wanted too.
+  for (const auto& p : s.meshes[0].mesh.pointsLps) s.meshes[0].scalars.push_back(p[2]);
+  markInterestInRange(s, 10.0f, 40.0f);
+  for (std::size_t v = 0; v < s.meshes[0].mesh.pointsLps.size(); ++v)
+    EXPECT_EQ(s.meshes[0].interest[v], s.meshes[0].mesh.pointsLps[v][2] >= 10.0f ? 1.0f : -1.0f);
+  EXPECT_TRUE(all(s.meshes[1], 0.0f));  // no scalars: unchanged
+}
 
 TEST(CutawaySearch, HillClimbingFollowsASlowlyTurningCameraOneCellAFrame) {
   auto& renderer = test::sharedRenderer();

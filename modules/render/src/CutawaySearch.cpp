@@ -13,6 +13,12 @@ void markInterestByRole(Scene& scene, const std::vector<std::size_t>& wanted) {
   }
 }
 
+void markInterestInRange(Scene& scene, float low, float high) {
+  for (SceneMesh& mesh : scene.meshes)
+    for (std::size_t v = 0; v < mesh.scalars.size() && v < mesh.interest.size(); ++v)
+      if (mesh.scalars[v] >= low && mesh.scalars[v] <= high) mesh.interest[v] = 1.0f;
+}
+
 cutaway::CutGrid cutGridOver(const Scene& scene, int cells) {
   const auto [low, high] = scene.bounds();
   cutaway::CutGrid grid;

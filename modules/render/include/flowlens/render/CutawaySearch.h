@@ -24,6 +24,10 @@ inline constexpr int kDefaultObjectiveWidth = 128;
 // and can be cut; the meshes in `wanted` are what to see (+1) and stay whole; any other mesh
 // is neither (0) and can be cut. Sets every mesh's interest and cuttable.
 void markInterestByRole(Scene& scene, const std::vector<std::size_t>& wanted);
+// A rule over a scalar: every vertex whose `scalars` value lies in [low, high] is wanted (+1),
+// on any mesh that has scalars (e.g. the flow texture's speed on the vessel wall); the other
+// vertices keep their interest. Call after markInterestByRole.
+void markInterestInRange(Scene& scene, float low, float high);
 
 // The grid the primitives' boxes lie on, `cells` per axis: the box of the wanted meshes (those
 // with positive interest) grown on every side by its largest extent, within the scene's
