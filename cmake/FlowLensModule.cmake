@@ -26,7 +26,8 @@ function(flowlens_add_module name)
 endfunction()
 
 # Fails the configure step on a forbidden edge: Qt in any module, or a module that depends on one
-# that must stay below it (render and cutaway only on core; nothing in modules on pipeline).
+# that must stay below it (render on core and cutaway only, cutaway on core only: the optimiser
+# knows nothing of OpenGL; nothing in modules on pipeline).
 function(flowlens_check_module_dependencies)
   get_property(modules GLOBAL PROPERTY FLOWLENS_MODULES)
   foreach(m IN LISTS modules)
@@ -41,6 +42,9 @@ function(flowlens_check_module_dependencies)
       endif()
       if(m MATCHES "^(render|cutaway)$" AND d MATCHES "^(dicom|phantom|preprocess|segment|analysis|pipeline)$")
         message(FATAL_ERROR "module ${m} must depend on core only, not on ${d}")
+      endif()
+      if(m STREQUAL "cutaway" AND d STREQUAL "render")
+        message(FATAL_ERROR "module cutaway must not depend on render: the optimiser stays free of OpenGL")
       endif()
       if(d STREQUAL "pipeline" AND NOT m STREQUAL "pipeline")
         message(FATAL_ERROR "module ${m} must not depend on pipeline")
