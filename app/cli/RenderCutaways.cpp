@@ -1,5 +1,6 @@
 #include "RenderCutaways.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "ProgressLine.h"
@@ -92,10 +93,13 @@ std::string applyCutaways(const CliArgs& args, render::Renderer& renderer, rende
          << "; the objective's image term " << term() << " (" << uncut << " without)";
     return line.str();
   }
-  if (scene.meshes.size() < 2)
+  const bool wanted = std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const auto& m) {
+    return std::any_of(m.interest.begin(), m.interest.end(), [](float i) { return i > 0.0f; });
+  });
+  if (!wanted)
     throw UsageError(
-        "--cutaway auto needs something to reveal: vortex surfaces, or a second "
-        ".vtp surface inside the first");
+        "--cutaway auto needs something to reveal: vortex surfaces, a second .vtp surface "
+        "inside the first, or --cutaway-wanted points");
   cutaway::AnnealingParameters p;
   p.seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, 1000000000));
   const auto found =

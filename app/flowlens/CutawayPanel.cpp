@@ -9,6 +9,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
+#include <algorithm>
 #include <cmath>
 
 #include "View3D.h"
@@ -143,10 +144,13 @@ CutawayPanel::~CutawayPanel() {
 QString CutawayPanel::status() const { return status_->text(); }
 
 void CutawayPanel::find() {
-  if (!view_) return;
-  if (searching_ || !searcher_ || view_->meshCount() < 2) {
-    if (!searching_ && view_->meshCount() < 2)
-      status_->setText("Nothing to reveal: run the analysis, and pick or brush a vortex");
+  if (!view_ || searching_ || !searcher_) return;
+  const auto& meshes = view_->scene()->meshes;
+  const bool wanted = std::any_of(meshes.begin(), meshes.end(), [](const render::SceneMesh& m) {
+    return std::any_of(m.interest.begin(), m.interest.end(), [](float i) { return i > 0.0f; });
+  });
+  if (!wanted) {
+    status_->setText("Nothing to reveal: run the analysis, and pick or brush a vortex");
     return;
   }
   searching_ = true;
@@ -163,7 +167,8 @@ void CutawayPanel::find() {
                                      static_cast<CutShape>(shape_->currentData().toInt()));
   const int cells = grid_->value();
   searcher_->submit([this, view = objectiveView(*view_, manual_), shapes, cells,
-                     progress = searchProgress_](render::Renderer& renderer) {
+                     progress = searchProgress_,
+                     generation = generation_](render::Renderer& renderer) {
     QElapsedTimer clock;
     clock.start();
     QString message;
@@ -178,7 +183,9 @@ void CutawayPanel::find() {
     const double seconds = static_cast<double>(clock.elapsed()) / 1000.0;
     QMetaObject::invokeMethod(
         this,
-        [this, found, message, seconds] {
+        [this, found, message, seconds, generation] {
+          if (generation != generation_)  // a new case since (clear())
+            return searchEnded(false, "No cut yet: Find places one");
           if (!found) return searchEnded(false, "No cut: " + message);
           ++generation_;
           followSteps_ = 0;
@@ -201,6 +208,7 @@ void CutawayPanel::find() {
           text += QString("; %1 evaluations in %2 s").arg(s.evaluations).arg(seconds, 0, 'f', 1);
           show();
           searchEnded(true, text);
+          follow();  // the camera or the time may have moved during the search
         },
         Qt::QueuedConnection);
   });
@@ -263,7 +271,8 @@ void CutawayPanel::follow() {
   if (!view_ || !placement_ || !automatic_->isChecked() || searching_ || !searcher_) return;
   // The renderer's newest job replaces one not yet started: the step is for the newest view.
   searcher_->submit([this, view = objectiveView(*view_, manual_), placement = *placement_,
-                     generation = generation_](render::Renderer& renderer) {
+                     generation = generation_,
+                     revision = placementRevision_](render::Renderer& renderer) {
     std::optional<cutaway::ClimbStep> step;
     try {
       step = render::followCutaways(renderer, view, placement.grid, placement.configuration);
@@ -272,8 +281,12 @@ void CutawayPanel::follow() {
     }
     QMetaObject::invokeMethod(
         this,
-        [this, step = *step, generation] {
-          if (generation != generation_ || !step.moved || !placement_) return;
+        [this, step = *step, generation, revision] {
+          // A step from a placement that has moved on since would undo that move.
+          if (generation != generation_ || revision != placementRevision_ || !step.moved ||
+              !placement_)
+            return;
+          ++placementRevision_;
           placement_->configuration = step.configuration;
           ++followSteps_;
           show();

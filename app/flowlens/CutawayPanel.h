@@ -85,7 +85,8 @@ class CutawayPanel : public QWidget {
   std::optional<Placement> placement_;
   std::vector<render::Cutaway> manual_;
   std::size_t shownAutomatic_ = 0;  // how many automatic primitives lead the view's list
-  std::uint64_t generation_ = 0;    // of the placement: a step from an older one is dropped
+  std::uint64_t generation_ = 0;    // of the case's search: a result from an older one is dropped
+  std::uint64_t placementRevision_ = 0;  // steps applied: a step from an older one is dropped
   int followSteps_ = 0;
   bool searching_ = false;
   flowlens::Progress searchProgress_;

@@ -81,13 +81,19 @@ void View3D::setCutaways(std::vector<render::Cutaway> cutaways, float cutLineWid
   cutaways_ = std::move(cutaways);
   cutLineWidthMm_ = cutLineWidthMm;
   editableFrom_ = editableFrom;
-  handleDrag_.reset();
+  // A follow step or a search may land mid-drag: the drag goes on while its cutaway is there.
+  if (handleDrag_ && (handleDrag_->index < editableFrom_ || handleDrag_->index >= cutaways_.size()))
+    handleDrag_.reset();
   applyCutaways();
 }
 
 render::CutawayHandles View3D::handlesOf(std::size_t index) const {
   return render::handlesOf(cutaways_.at(index), camera_, static_cast<float>(width()),
                            static_cast<float>(height()));
+}
+
+bool View3D::inFrontOfEye(const render::Cutaway& cutaway) const {
+  return glm::dot(cutaway.centreLps - camera_.eyeLps(), -camera_.eyeDirection) > 0.0f;
 }
 
 void View3D::applyCutaways() {
@@ -345,6 +351,7 @@ void View3D::drawHandles() {
   QPainter painter(this);
   painter.setRenderHint(QPainter::Antialiasing);
   for (std::size_t i = editableFrom_; i < cutaways_.size(); ++i) {
+    if (!inFrontOfEye(cutaways_[i])) continue;
     const auto h = handlesOf(i);
     const QPointF move(h.move.x, h.move.y), rim(h.resize.x, h.resize.y);
     painter.setPen(QPen(QColor(255, 184, 0), 1.5));  // the cut lines' amber
@@ -416,6 +423,7 @@ void View3D::mousePressEvent(QMouseEvent* event) {
   const glm::vec2 at(event->position().x(), event->position().y());
   constexpr float kGrabPixels = 8.0f;
   for (std::size_t i = editableFrom_; i < cutaways_.size(); ++i) {
+    if (!inFrontOfEye(cutaways_[i])) continue;
     const auto h = handlesOf(i);
     if (glm::length(at - h.move) < kGrabPixels || glm::length(at - h.resize) < kGrabPixels) {
       handleDrag_ = HandleDrag{i, cutaways_[i], glm::length(at - h.resize) < kGrabPixels};
@@ -442,6 +450,7 @@ void View3D::mouseReleaseEvent(QMouseEvent* event) {
 
 void View3D::mouseMoveEvent(QMouseEvent* event) {
   if (handleDrag_) {
+    lastMouse_ = event->position();
     const float w = static_cast<float>(width()), h = static_cast<float>(height());
     const glm::vec2 from(pressedAt_.x(), pressedAt_.y()),
         to(event->position().x(), event->position().y());

@@ -153,6 +153,8 @@ class View3D : public QOpenGLWidget {
   void drawTriad();
   void drawHandles();
   void applyCutaways();  // cutaways_ into the scene shown
+  // Its handles can be drawn and grabbed only then (zoomed inside the scene, it may be behind).
+  bool inFrontOfEye(const render::Cutaway& cutaway) const;
 
   std::shared_ptr<const pipeline::CorrectionResult> correction_;
   std::shared_ptr<const pipeline::SegmentationResult> segmentation_;

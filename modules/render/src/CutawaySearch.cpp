@@ -1,6 +1,7 @@
 #include "flowlens/render/CutawaySearch.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace flowlens::render {
 
@@ -25,16 +26,18 @@ cutaway::CutGrid cutGridOver(const Scene& scene, int cells) {
   grid.lowLps = {low.x, low.y, low.z};
   grid.highLps = {high.x, high.y, high.z};
   grid.cells = cells;
-  Scene wanted;
+  // The box of the wanted points.
+  Eigen::Vector3d from = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d to = -from;
   for (const auto& m : scene.meshes)
-    if (std::any_of(m.interest.begin(), m.interest.end(), [](float i) { return i > 0.0f; }))
-      wanted.meshes.push_back({m.name, m.mesh, m.colour});
-  if (!wanted.meshes.empty()) {
+    for (std::size_t v = 0; v < m.interest.size() && v < m.mesh.pointsLps.size(); ++v)
+      if (m.interest[v] > 0.0f) {
+        from = from.cwiseMin(m.mesh.pointsLps[v].cast<double>());
+        to = to.cwiseMax(m.mesh.pointsLps[v].cast<double>());
+      }
+  if (from.x() <= to.x()) {
     // Where a cut helps: around what is wanted, as far again on every side as it is large,
     // so that the wall in front of it from any side lies in the box.
-    const auto [wantedLow, wantedHigh] = wanted.bounds();
-    const Eigen::Vector3d from(wantedLow.x, wantedLow.y, wantedLow.z);
-    const Eigen::Vector3d to(wantedHigh.x, wantedHigh.y, wantedHigh.z);
     const double grow = (to - from).maxCoeff();
     grid.lowLps = grid.lowLps.cwiseMax((from.array() - grow).matrix());
     grid.highLps = grid.highLps.cwiseMin((to.array() + grow).matrix());

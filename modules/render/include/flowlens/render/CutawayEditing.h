@@ -1,7 +1,7 @@
 #pragma once
 // Editing a cutaway in the image with two handles (the workstation's manual cutaways): the one
-// at its centre moves it in the plane through the centre parallel to the image; the one on its
-// rim, right of the centre in the image, scales it.
+// at its centre moves it in the plane through the centre parallel to the image; the other, its
+// first half size (a sphere's or cylinder's radius) right of the centre in the image, scales it.
 
 #include <glm/glm.hpp>
 

@@ -52,7 +52,8 @@ struct CutawayView {
 // The image term of the view with the configuration's primitives (none: the whole picture).
 double imageTerm(Renderer& renderer, const CutawayView& view,
                  const cutaway::CutConfiguration& configuration, const cutaway::CutGrid& grid);
-// f of Eq. 1: the image term less the volume penalty.
+// f of Eq. 1: the image term less the volume penalty. It refers to `renderer` and `view`, which
+// must outlive it.
 cutaway::CutObjective cutawayObjectiveOf(Renderer& renderer, const CutawayView& view,
                                          const cutaway::CutGrid& grid);
 

@@ -53,7 +53,8 @@ struct Scene {
   std::vector<SceneMesh> meshes;
   std::vector<Cutaway> cutaways;
   // Where a cutaway meets a cuttable surface, a band this wide (mm) just outside it is drawn as
-  // the cut line, in amber (shaders/cut_line.glsl); 0: no cut lines.
+  // the cut line, in amber (shaders/cut_line.glsl); 0: no cut lines. A cutaway that passes
+  // within the width of a surface without cutting it marks it too.
   float cutLineWidthMm = 0.0f;
   // Bounding box of every point (LPS mm); a unit box at the origin when empty.
   std::pair<glm::vec3, glm::vec3> bounds() const;
