@@ -29,7 +29,7 @@ void markInterestByRole(Scene& scene, const std::vector<std::size_t>& wanted);
 // vertices keep their interest. Call after markInterestByRole.
 void markInterestInRange(Scene& scene, float low, float high);
 
-// The grid the primitives' boxes lie on, `cells` per axis: the box of the wanted meshes (those
+// The grid the primitives' boxes lie on, `cells` per axis: the box of the wanted points (those
 // with positive interest) grown on every side by its largest extent, within the scene's
 // bounding box (the whole box when nothing is wanted). An axis along which the scene is flat
 // gets 1 mm, so that a box still has a volume.
