@@ -1,6 +1,5 @@
 #include "RenderCutaways.h"
 
-#include <algorithm>
 #include <sstream>
 
 #include "ProgressLine.h"
@@ -93,10 +92,7 @@ std::string applyCutaways(const CliArgs& args, render::Renderer& renderer, rende
          << "; the objective's image term " << term() << " (" << uncut << " without)";
     return line.str();
   }
-  const bool wanted = std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const auto& m) {
-    return std::any_of(m.interest.begin(), m.interest.end(), [](float i) { return i > 0.0f; });
-  });
-  if (!wanted)
+  if (!render::hasWantedPoints(scene))
     throw UsageError(
         "--cutaway auto needs something to reveal: vortex surfaces, a second .vtp surface "
         "inside the first, or --cutaway-wanted points");

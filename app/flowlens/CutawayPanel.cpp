@@ -145,11 +145,7 @@ QString CutawayPanel::status() const { return status_->text(); }
 
 void CutawayPanel::find() {
   if (!view_ || searching_ || !searcher_) return;
-  const auto& meshes = view_->scene()->meshes;
-  const bool wanted = std::any_of(meshes.begin(), meshes.end(), [](const render::SceneMesh& m) {
-    return std::any_of(m.interest.begin(), m.interest.end(), [](float i) { return i > 0.0f; });
-  });
-  if (!wanted) {
+  if (!render::hasWantedPoints(*view_->scene())) {
     status_->setText("Nothing to reveal: run the analysis, and pick or brush a vortex");
     return;
   }

@@ -20,6 +20,12 @@ void markInterestInRange(Scene& scene, float low, float high) {
       if (mesh.scalars[v] >= low && mesh.scalars[v] <= high) mesh.interest[v] = 1.0f;
 }
 
+bool hasWantedPoints(const Scene& scene) {
+  return std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const SceneMesh& m) {
+    return std::any_of(m.interest.begin(), m.interest.end(), [](float i) { return i > 0.0f; });
+  });
+}
+
 cutaway::CutGrid cutGridOver(const Scene& scene, int cells) {
   const auto [low, high] = scene.bounds();
   cutaway::CutGrid grid;

@@ -28,6 +28,8 @@ void markInterestByRole(Scene& scene, const std::vector<std::size_t>& wanted);
 // on any mesh that has scalars (e.g. the flow texture's speed on the vessel wall); the other
 // vertices keep their interest. Call after markInterestByRole.
 void markInterestInRange(Scene& scene, float low, float high);
+// Some point has positive interest: there is something for a cut to reveal.
+bool hasWantedPoints(const Scene& scene);
 
 // The grid the primitives' boxes lie on, `cells` per axis: the box of the wanted points (those
 // with positive interest) grown on every side by its largest extent, within the scene's
