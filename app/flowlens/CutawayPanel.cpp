@@ -227,10 +227,9 @@ void CutawayPanel::addManual() {
                     static_cast<std::size_t>(render::kMaxCutaways))
     return;
   const auto [low, high] = view_->scene()->bounds();
-  const glm::vec3 at = view_->cursorLps() ? glm::vec3(view_->cursorLps()->cast<float>().x(),
-                                                      view_->cursorLps()->cast<float>().y(),
-                                                      view_->cursorLps()->cast<float>().z())
-                                          : 0.5f * (low + high);
+  const auto& cursor = view_->cursorLps();
+  const glm::vec3 at =
+      cursor ? glm::vec3(cursor->x(), cursor->y(), cursor->z()) : 0.5f * (low + high);
   manual_.push_back({static_cast<CutShape>(shape_->currentData().toInt()), at, glm::mat3(1.0f),
                      glm::vec3(kManualHalfSizeMm)});
   show();

@@ -425,8 +425,9 @@ void View3D::mousePressEvent(QMouseEvent* event) {
   for (std::size_t i = editableFrom_; i < cutaways_.size(); ++i) {
     if (!inFrontOfEye(cutaways_[i])) continue;
     const auto h = handlesOf(i);
-    if (glm::length(at - h.move) < kGrabPixels || glm::length(at - h.resize) < kGrabPixels) {
-      handleDrag_ = HandleDrag{i, cutaways_[i], glm::length(at - h.resize) < kGrabPixels};
+    const bool onRim = glm::length(at - h.resize) < kGrabPixels;
+    if (onRim || glm::length(at - h.move) < kGrabPixels) {
+      handleDrag_ = HandleDrag{i, cutaways_[i], onRim};
       return;
     }
   }
