@@ -129,15 +129,22 @@ int main(int argc, char** argv) {
       cells, size, size, values.size(), exhaustiveSeconds, cutaway::describe(best).c_str(),
       optimum);
   const double perEvaluation = exhaustiveSeconds / double(values.size());
-  // Table 2 as the thesis runs it, with our final climb, and our defaults (a slower cooling).
+  const cutaway::AnnealingParameters kDefaults;
+  // Table 2 as the thesis runs it (one chain heated to an acceptance of 0.8, stopping when
+  // frozen), one chain of our heating and cooling with the final climb, and our defaults (four
+  // such chains).
   const struct {
     const char* name;
+    int chains;
     bool finalClimb;
+    double heatedAcceptance;
     double cooling;
-  } variants[] = {{"Table 2, stopping when frozen as the thesis", false, 0.9},
-                  {"Table 2 with the final climb", true, 0.9},
-                  {"the defaults: cooling 0.985, the final climb", true,
-                   cutaway::AnnealingParameters{}.cooling}};
+  } variants[] = {
+      {"Table 2, one chain stopping when frozen as the thesis", 1, false, 0.8, 0.9},
+      {"one chain of the defaults", 1, true, kDefaults.heatedAcceptance, kDefaults.cooling},
+      {"the defaults: 4 chains heated to an acceptance of 0.5, cooling at 0.99, the "
+       "final climb",
+       kDefaults.chains, true, kDefaults.heatedAcceptance, kDefaults.cooling}};
   for (const auto& variant : variants) {
     int reached = 0;
     long evaluations = 0;
@@ -145,6 +152,8 @@ int main(int argc, char** argv) {
     for (int r = 0; r < runs; ++r) {
       cutaway::AnnealingParameters p;
       p.seed = static_cast<std::uint64_t>(r + 1);
+      p.chains = variant.chains;
+      p.heatedAcceptance = variant.heatedAcceptance;
       p.finalClimb = variant.finalClimb;
       p.cooling = variant.cooling;
       const auto result = cutaway::anneal({{CutShape::Cuboid, {0, 0, 0}, {1, 1, 1}}}, grid, f, p);

@@ -22,8 +22,8 @@ namespace {
 
 // A manual primitive's half size when it is added, mm.
 constexpr float kManualHalfSizeMm = 10.0f;
-// Find's grid unless the user sets another: Table 2's 10 cells take minutes here (about 15,000
-// renderings), 6 cells 20 to 70 s.
+// Find's grid unless the user sets another: Table 2's 10 cells take minutes here (about 26,000
+// renderings), 6 cells about 80 s (docs/cutaways.md).
 constexpr int kFindGridCells = 6;
 
 // The objective as the view shows the scene now, with the user's own cuts but not the ones

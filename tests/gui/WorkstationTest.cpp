@@ -419,6 +419,8 @@ class WorkstationTest : public QObject {
     QVERIFY2(!view->cutaways().empty(), qPrintable(panel->status()));
     QCOMPARE(panel->findChild<QProgressBar*>()->value(), 100);
     const int uncovered = selectionPixels(view->grabCurrentFrame());
+    qInfo("Find: %d selection pixels with the cut, %d without; %s", uncovered, hiddenSelection,
+          qPrintable(panel->status()));
     QVERIFY2(uncovered > hiddenSelection + 50,
              qPrintable(QString("%1 selection pixels with the cut, %2 without; %3")
                             .arg(uncovered)

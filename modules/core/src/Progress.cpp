@@ -10,6 +10,16 @@ void Progress::report(std::string_view stage, double fraction) const {
   }
 }
 
+Progress Progress::part(double from, double to) const {
+  Progress out;
+  out.cancelled_ = cancelled_;
+  if (callback_)
+    out.callback_ = [callback = callback_, from, to](std::string_view stage, double fraction) {
+      callback(stage, from + (to - from) * fraction);
+    };
+  return out;
+}
+
 void Progress::throwIfCancelled() const {
   if (cancelRequested()) {
     throw CancelledError();

@@ -43,9 +43,16 @@ class RememberedObjective {
 
 class Annealer {
  public:
-  Annealer(const CutConfiguration& start, const CutGrid& grid, const CutObjective& objective,
-           const AnnealingParameters& p)
-      : grid_(grid), f_(objective), p_(p), random_(p.seed), current_(start) {
+  // One chain of `chains`: its own random stream from the seed, the values shared with the
+  // others, and at most `maxMoves` moves.
+  Annealer(const CutConfiguration& start, const CutGrid& grid, RememberedObjective& objective,
+           const AnnealingParameters& p, int chain, long maxMoves)
+      : grid_(grid),
+        f_(objective),
+        p_(p),
+        random_(randomStream(p.seed, chain)),
+        maxMoves_(maxMoves),
+        current_(start) {
     value_ = f_(current_);
     best_ = {current_, value_, 0, 0};
   }
@@ -97,8 +104,8 @@ class Annealer {
     return t;
   }
 
+  // `progress` from 0 to 1 over this chain.
   AnnealingResult run(const Progress& progress) {
-    best_.evaluations = f_.evaluations();
     if (neighbours(current_, grid_).empty()) return best_;  // nowhere to move
     double t = heat(progress);
     for (int i = 0; i < p_.thermalisingSteps && !exhausted(); ++i) step(t);
@@ -129,17 +136,24 @@ class Annealer {
       best_.best = climb.configuration;
       best_.bestValue = climb.value;
     }
-    best_.evaluations = f_.evaluations();
     return best_;
   }
 
+  long moves() const { return moves_; }
+
  private:
-  bool exhausted() const { return moves_ >= p_.maxMoves; }
+  static std::mt19937_64 randomStream(std::uint64_t seed, int chain) {
+    std::seed_seq sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                           static_cast<std::uint32_t>(chain)};
+    return std::mt19937_64(sequence);
+  }
+  bool exhausted() const { return moves_ >= maxMoves_; }
 
   const CutGrid& grid_;
-  RememberedObjective f_;
+  RememberedObjective& f_;
   const AnnealingParameters& p_;
   std::mt19937_64 random_;
+  long maxMoves_;
   CutConfiguration current_;
   double value_ = 0.0;
   double lastWorsening_ = 0.0;
@@ -160,7 +174,20 @@ double volumePenalty(const CutConfiguration& configuration, const CutGrid& grid,
 AnnealingResult anneal(const CutConfiguration& start, const CutGrid& grid,
                        const CutObjective& objective, const AnnealingParameters& parameters,
                        const Progress& progress) {
-  return Annealer(start, grid, objective, parameters).run(progress);
+  if (parameters.chains < 1) throw InputError("annealing needs at least one chain");
+  RememberedObjective f(objective);
+  AnnealingResult best;
+  long moves = 0;
+  for (int chain = 0; chain < parameters.chains && moves < parameters.maxMoves; ++chain) {
+    const Progress chainProgress =
+        progress.part(double(chain) / parameters.chains, double(chain + 1) / parameters.chains);
+    Annealer annealer(start, grid, f, parameters, chain, parameters.maxMoves - moves);
+    const AnnealingResult found = annealer.run(chainProgress);
+    moves += annealer.moves();
+    if (chain == 0 || found.bestValue > best.bestValue) best = found;
+  }
+  best.evaluations = f.evaluations();
+  return best;
 }
 
 ClimbStep hillClimbStep(const CutConfiguration& current, double currentValue, const CutGrid& grid,

@@ -35,3 +35,18 @@ TEST(Progress, CancellationIsSharedBetweenCopies) {
   copy.requestCancel();
   EXPECT_THROW(p.throwIfCancelled(), flowlens::CancelledError);
 }
+
+TEST(Progress, APartMapsOntoItsShareOfTheWholeAndSharesTheCancel) {
+  double last = -1.0;
+  flowlens::Progress whole([&](std::string_view, double f) { last = f; });
+  const flowlens::Progress third = whole.part(0.5, 0.75);
+  third.report("stage", 0.0);
+  EXPECT_DOUBLE_EQ(last, 0.5);
+  third.report("stage", 0.5);
+  EXPECT_DOUBLE_EQ(last, 0.625);
+  third.report("stage", 2.0);  // clamped before it is mapped
+  EXPECT_DOUBLE_EQ(last, 0.75);
+  whole.requestCancel();
+  EXPECT_THROW(third.throwIfCancelled(), flowlens::CancelledError);
+  EXPECT_NO_THROW(flowlens::Progress().part(0.0, 1.0).report("no callback", 0.5));
+}

@@ -148,10 +148,12 @@ TEST(Annealing, ReachesTheExhaustiveOptimumIn95PercentOfSeededRuns) {
     evaluations += r.evaluations;
   }
   EXPECT_GE(reached, 48) << "of 50";
-  // Fewer distinct evaluations than the 9261 cuboids of an exhaustive search (a random walk
-  // that keeps the best it met would reach the optimum too, by visiting nearly all): about
-  // 3640 at the default cooling, 1150 at Table 2's.
-  EXPECT_LT(evaluations / 50, 9261 / 2);
+  // Far fewer distinct evaluations than the 9261 cuboids of an exhaustive search (a random walk
+  // that keeps the best it met would reach the optimum too, by visiting nearly all): a blind
+  // draw of as many distinct boxes would find the target in at most 60 % of the runs. About
+  // 5000 with the defaults' four chains, 1150 with one chain of Table 2; the share falls as the
+  // grid grows (16 % at n = 10, docs/cutaways.md).
+  EXPECT_LT(evaluations / 50, 9261 * 6 / 10);
 }
 
 TEST(Annealing, TheSameSeedGivesTheSamePlacementAndCancelStopsIt) {

@@ -19,6 +19,9 @@ class Progress {
   explicit Progress(Callback callback) : callback_(std::move(callback)) {}
 
   void report(std::string_view stage, double fraction) const;
+  // The same flag, with this operation's [0,1] mapped onto [from, to] of this one: a part of a
+  // longer operation.
+  Progress part(double from, double to) const;
   void requestCancel() const { cancelled_->store(true); }
   bool cancelRequested() const { return cancelled_->load(); }
   void throwIfCancelled() const;

@@ -18,20 +18,24 @@ using CutObjective = std::function<double(const CutConfiguration&)>;
 // cells of Table 2's n = 10 grid), so that it stays when the grid is refined.
 double volumePenalty(const CutConfiguration& configuration, const CutGrid& grid, double beta);
 
-// Table 2 of the thesis, but for the cooling, the heating factor and the cap on evaluations,
-// which it does not give, and the final climb, which it does not do. The cooling is slower
-// than Table 2's 0.9: on bench/cutaway_search's scene (n = 8, 50 runs) 0.9 reached the
-// exhaustive optimum in 19 runs, 0.985 in 48, at 4 times the evaluations (docs/cutaways.md).
+// Table 2 of the thesis but for our additions, measured on bench/cutaway_search's scene (one
+// cuboid, n = 10, 128^2; docs/cutaways.md): there one chain of Table 2 found the exhaustive
+// optimum in 7 of 50 runs, four chains cooling at 0.99 from a heated acceptance of 0.5 in 198 of
+// 200, at about 10 times the evaluations (16 % of the exhaustive search's). The thesis gives no
+// heating factor and no cap on evaluations, and has neither chains nor the final climb.
 struct AnnealingParameters {
   int heatingSteps = 100;            // S_H: moves per temperature while heating
-  double heatedAcceptance = 0.8;     // heating stops once this share of moves is accepted
+  double heatedAcceptance = 0.5;     // heating stops once this share is accepted (thesis: 0.8)
   double heatingFactor = 2.0;        // the temperature's rise per heating round
   int thermalisingSteps = 100;       // S_T: moves at the heated temperature before cooling
   int successesToCool = 75;          // S_S: accepted moves that end a temperature
   int maxStepsPerTemperature = 750;  // S_max (about 10 S_S)
-  double cooling = 0.985;            // m_T (Table 2: 0.9)
+  double cooling = 0.99;             // m_T (Table 2: 0.9)
   int frozenAfter = 3;               // temperatures in a row short of S_S successes
-  long maxMoves = 200000;  // moves tried at most: a bound on the work, whatever the objective
+  // Independent chains from the start, each with its own random stream, sharing the values:
+  // the best of them is the result (our addition).
+  int chains = 4;
+  long maxMoves = 600000;  // moves tried at most, all chains: a bound on the work
   // Once frozen, climb from the best found until no neighbour is better (our addition).
   bool finalClimb = true;
   std::uint64_t seed = 1;  // the same seed gives the same placement
