@@ -8,12 +8,12 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config git clang-format
   # libraries the modules link
   libdcmtk-dev libcharls-dev libopenjp2-7-dev zlib1g-dev libeigen3-dev libglm-dev libfftw3-dev
-  nlohmann-json3-dev libvtk9-dev libinsighttoolkit5-dev libgdcm-tools
+  nlohmann-json3-dev libvtk9-dev libinsighttoolkit5-dev libgdcm-tools libboost-dev
   # rendering and the workstation (later stages)
   libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev libgl-dev qt6-base-dev libqt6opengl6-dev qt6-charts-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
-  dcmtk dcm2niix dicom3tools python3-pydicom python3-numpy python3-skimage
+  dcmtk dcm2niix dicom3tools python3-pydicom python3-numpy python3-skimage python3-scipy
   xvfb xauth time
 )
 

@@ -50,6 +50,7 @@ flowlens_add_gtest(peer_tests
 flowlens_add_gtest(cli_tests
   SOURCES integration/CliTest.cpp integration/ProcessPipelineTest.cpp
           integration/SafetyTest.cpp integration/CliDocsTest.cpp integration/EncodingCheckTest.cpp
+          integration/CohortTest.cpp
   DEPS flowlens_test_support FlowLens::analysis FlowLens::io FlowLens::render FlowLens::pipeline
   LABEL integration)
 target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/app/cli)
@@ -69,7 +70,8 @@ flowlens_add_gtest(pipeline_tests
           unit/pipeline/CaseTest.cpp unit/pipeline/CaseFilesTest.cpp
           unit/pipeline/ReviewSessionTest.cpp unit/pipeline/DegreeOfInterestTest.cpp
           unit/pipeline/PlaneFlowTest.cpp unit/pipeline/PatientBannerTest.cpp
-          unit/pipeline/VortexPickingTest.cpp
+          unit/pipeline/VortexPickingTest.cpp unit/pipeline/StatisticsTest.cpp
+          unit/pipeline/CohortManifestTest.cpp
   DEPS FlowLens::pipeline flowlens_test_support)
 add_dependencies(pipeline_tests flowlens-cli)  # CaseTest writes its phantom with the CLI
 flowlens_add_gtest(cutaway_tests

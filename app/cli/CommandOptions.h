@@ -39,6 +39,7 @@ inline const std::map<std::string, CommandOptions>& commandOptions() {
        {with(with(importValues, {"out", "params", "cache", "cache-max-gb"}), schemaValues),
         with({"quiet", "no-cache"}, schemaFlags)}},
       {"parameters", {{}, {"quiet"}}},
+      {"cohort", {{"out", "jobs", "params", "cache"}, {"quiet", "no-cache", "tables-only"}}},
       {"render",
        {{"out",
          "style",

@@ -13,5 +13,6 @@ int runImport(const std::vector<std::string>& args);
 int runProcess(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runParameters(const std::vector<std::string>& args);
+int runCohort(const std::vector<std::string>& args);
 
 }  // namespace flowlens::cli

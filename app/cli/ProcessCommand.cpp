@@ -3,7 +3,6 @@
 // given on the command line; all of them are written to OUT/parameters.json.
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "Commands.h"
@@ -17,26 +16,6 @@ namespace fs = std::filesystem;
 
 namespace flowlens::cli {
 namespace {
-
-nlohmann::json readParameterFile(const std::string& file) {
-  std::error_code ec;
-  // A FIFO or device would block the read or never end it.
-  if (!fs::is_regular_file(file, ec))
-    throw InputError("parameter file " + file +
-                     (fs::exists(file, ec) ? " is not a regular file" : " does not exist"));
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot read parameter file " + file);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file + " is not valid JSON: " + e.what());
-  }
-  if (!j.is_object())
-    throw InputError("parameter file " + file + " must hold a JSON object, not " +
-                     std::string(j.type_name()));
-  return j;
-}
 
 // The command-line options as changes to the parameter JSON, so that one validation covers both;
 // in the schema's order, so that e.g. --eddy-order -1 comes before --no-robust.
@@ -58,8 +37,8 @@ int runProcess(const std::vector<std::string>& argv) {
   if (args.positional().size() != 1)
     throw UsageError("process needs one input (DICOM directory or imported study)");
   if (!args.has("out")) throw UsageError("process needs --out DIR");
-  nlohmann::json j =
-      args.has("params") ? readParameterFile(args.text("params", "")) : nlohmann::json::object();
+  nlohmann::json j = args.has("params") ? pipeline::readParameterFile(args.text("params", ""))
+                                        : nlohmann::json::object();
   applyOptions(args, j);
   pipeline::CaseParameters parameters;
   try {

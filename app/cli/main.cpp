@@ -49,6 +49,13 @@ commands:
   parameters [--quiet]
       lists every process parameter: its key in parameters.json, type, unit, default, valid
       values, the stage it reruns from and its option (docs/parameters.md)
+  cohort MANIFEST.csv --out DIR [--jobs 1] [--params FILE] [--cache DIR | --no-cache]
+          [--tables-only] [--quiet]
+      processes every case of the manifest (columns case_id, path, group, and parameter keys
+      for per-case overrides), --jobs at a time, reusing cases already done with the same
+      input and parameters; writes DIR/cases.csv, DIR/comparison.csv (every pair of groups:
+      Welch t-test and Mann-Whitney U, Holm-corrected), DIR/failures.csv (docs/cohorts.md);
+      exit 1 when a case failed (the others are still done and in the tables)
   render INPUT... --out FILE.png
           [--style smart|constant|angle|normal-variation|blended|phong|gooch|lic]
           [--view anterior|posterior|left|right|superior|inferior] [--azimuth 0] [--elevation 0]
@@ -97,6 +104,7 @@ int main(int argc, char** argv) {
     if (command == "process") return flowlens::cli::runProcess(args);
     if (command == "render") return flowlens::cli::runRender(args);
     if (command == "parameters") return flowlens::cli::runParameters(args);
+    if (command == "cohort") return flowlens::cli::runCohort(args);
     throw flowlens::cli::UsageError("unknown command '" + command + "'");
   } catch (const flowlens::cli::UsageError& e) {
     std::cerr << "flowlens-cli: " << e.what() << "\n\n" << usage();

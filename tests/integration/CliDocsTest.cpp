@@ -10,6 +10,7 @@
 
 #include "CommandOptions.h"
 #include "TestSupport.h"
+#include "flowlens/pipeline/CohortMetrics.h"
 
 namespace {
 
@@ -95,4 +96,14 @@ TEST(CliDocs, ParametersDocIsTheSchemasTable) {
   EXPECT_EQ(text.substr(text.size() - table.size()), table)
       << "docs/parameters.md must end with the output of `flowlens-cli parameters`";
   EXPECT_NE(table.find("`vortices.false_alarm_rate`"), std::string::npos);
+}
+
+TEST(CliDocs, CohortsDocListsEveryCohortMetricAsTheCodeDescribesIt) {
+  const std::string doc =
+      flowlens::test::readFile(std::string(FLOWLENS_SOURCE_DIR) + "/docs/cohorts.md");
+  for (const auto& line : flowlens::pipeline::caseMetricDescriptions()) {
+    const auto colon = line.find(": ");
+    const std::string row = "| `" + line.substr(0, colon) + "` | " + line.substr(colon + 2) + " |";
+    EXPECT_NE(doc.find(row), std::string::npos) << "docs/cohorts.md has no row " << row;
+  }
 }

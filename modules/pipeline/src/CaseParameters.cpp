@@ -4,6 +4,8 @@
 #include "flowlens/pipeline/CaseParameters.h"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "EnumNames.h"
@@ -145,6 +147,27 @@ CaseParameters parametersFromJson(const nlohmann::json& j, const std::string& so
     if (!problem.empty()) fail(source, s.key, problem);
   }
   return p;
+}
+
+nlohmann::json readParameterFile(const std::string& file) {
+  std::error_code ec;
+  // A FIFO or device would block the read or never end it.
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw InputError(
+        "parameter file " + file +
+        (std::filesystem::exists(file, ec) ? " is not a regular file" : " does not exist"));
+  std::ifstream in(file);
+  if (!in) throw InputError("cannot read parameter file " + file);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file + " is not valid JSON: " + e.what());
+  }
+  if (!j.is_object())
+    throw InputError("parameter file " + file + " must hold a JSON object, not " +
+                     std::string(j.type_name()));
+  return j;
 }
 
 }  // namespace flowlens::pipeline

@@ -102,6 +102,9 @@ nlohmann::json toJson(const CaseParameters& parameters);
 // Parameters from JSON: keys not given keep their defaults; an unknown key, a wrong type or an
 // out-of-range value throws InputError naming the key (`source` names the file).
 CaseParameters parametersFromJson(const nlohmann::json& json, const std::string& source);
+// A parameter file's JSON object (not yet checked: parametersFromJson does that); InputError
+// when it is not a regular file, not JSON or not an object.
+nlohmann::json readParameterFile(const std::string& file);
 // One measurement plane's JSON form (an item of quantification.planes), and back: errors start
 // with the item's path ("[0].normal_lps: ...").
 nlohmann::json toJson(const MeasurementPlaneParameters& plane);

@@ -1,0 +1,279 @@
+#include "flowlens/pipeline/Cohort.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <condition_variable>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include "CsvTable.h"
+#include "flowlens/core/AtomicOutput.h"
+#include "flowlens/core/Error.h"
+#include "flowlens/core/OutputSafety.h"
+#include "flowlens/pipeline/Case.h"
+#include "flowlens/pipeline/Statistics.h"
+
+namespace fs = std::filesystem;
+
+namespace flowlens::pipeline {
+namespace {
+
+nlohmann::json readJsonFile(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+// What a case's log says went wrong: its process' error line ("flowlens-cli: error: ..."),
+// else its last line.
+std::string errorInLog(const fs::path& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (line.rfind("flowlens-cli: ", 0) == 0 && line.find("warning") == std::string::npos)
+      return line.substr(14);
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+void addNumber(detail::CsvTable& table, double v) {
+  if (std::isfinite(v))
+    table.add(v);
+  else
+    table.add(std::string());
+}
+
+// The groups in the order they first appear in the manifest.
+std::vector<std::string> groupsOf(const CohortManifest& manifest) {
+  std::vector<std::string> groups;
+  for (const auto& c : manifest.cases)
+    if (std::find(groups.begin(), groups.end(), c.group) == groups.end()) groups.push_back(c.group);
+  return groups;
+}
+
+void writeComparison(const CohortLayout& layout, const std::vector<std::string>& groups,
+                     const std::vector<std::string>& metricNames,
+                     const std::vector<std::pair<std::string, std::vector<CaseMetric>>>& done) {
+  struct Row {
+    std::string metric, a, b;
+    Summary sa, sb;
+    TestResult welch, mw;
+  };
+  std::vector<Row> rows;
+  const auto values = [&](const std::string& group, std::size_t metric) {
+    std::vector<double> v;
+    for (const auto& [g, metrics] : done)
+      if (g == group) v.push_back(metrics[metric].value);
+    return v;
+  };
+  for (std::size_t i = 0; i < groups.size(); ++i)
+    for (std::size_t j = i + 1; j < groups.size(); ++j)
+      for (std::size_t m = 0; m < metricNames.size(); ++m) {
+        const auto a = values(groups[i], m), b = values(groups[j], m);
+        rows.push_back({metricNames[m], groups[i], groups[j], summarise(a), summarise(b),
+                        welchTTest(a, b), mannWhitneyU(a, b)});
+      }
+  std::vector<double> welchP, mwP;
+  for (const auto& r : rows) welchP.push_back(r.welch.p), mwP.push_back(r.mw.p);
+  const auto welchHolm = holmAdjusted(welchP), mwHolm = holmAdjusted(mwP);
+  detail::CsvTable table({"metric",
+                          "group_a",
+                          "group_b",
+                          "n_a",
+                          "n_b",
+                          "mean_a",
+                          "sd_a",
+                          "median_a",
+                          "q1_a",
+                          "q3_a",
+                          "mean_b",
+                          "sd_b",
+                          "median_b",
+                          "q1_b",
+                          "q3_b",
+                          "welch_t",
+                          "welch_df",
+                          "welch_p",
+                          "welch_p_holm",
+                          "mann_whitney_u",
+                          "mann_whitney_p",
+                          "mann_whitney_p_holm",
+                          "mann_whitney_method"});
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Row& r = rows[k];
+    table.newRow();
+    table.add(r.metric);
+    table.add(r.a);
+    table.add(r.b);
+    table.add(static_cast<long long>(r.sa.n));
+    table.add(static_cast<long long>(r.sb.n));
+    for (const Summary* s : {&r.sa, &r.sb})
+      for (double v : {s->mean, s->sd, s->median, s->q1, s->q3}) addNumber(table, v);
+    for (double v : {r.welch.statistic, r.welch.df, r.welch.p, welchHolm[k], r.mw.statistic, r.mw.p,
+                     mwHolm[k]})
+      addNumber(table, v);
+    table.add(r.mw.method);
+  }
+  table.write(layout.comparisonTable());
+}
+
+}  // namespace
+
+void prepareCohortFolder(const CohortLayout& layout, const CohortManifest& manifest) {
+  const fs::path& root = layout.root;
+  std::error_code ec;
+  if (fs::is_symlink(root, ec))
+    throw InputError("cohort folder " + root.string() + " is a symbolic link");
+  if (fs::exists(root, ec)) {
+    if (!fs::is_directory(root, ec))
+      throw InputError("cohort folder " + root.string() + " exists and is not a folder");
+    if (!fs::is_empty(root, ec) && !fs::exists(root / kCohortMarkerFile, ec))
+      throw InputError("cohort folder " + root.string() +
+                       " is not empty and was not written by flowlens-cli cohort: nothing is "
+                       "written there");
+  }
+  requireApart({root, "cohort folder"}, {manifest.file, "the manifest"});
+  for (const auto& c : manifest.cases)
+    requireApart({root, "cohort folder"}, {c.input, "the input of case " + c.id});
+  for (const char* sub : {"cases", "parameters", "logs"}) {
+    fs::create_directories(root / sub, ec);
+    if (ec) throw InputError("cannot create " + (root / sub).string() + ": " + ec.message());
+  }
+  writeTextFileAtomically(root / kCohortMarkerFile, "FlowLens cohort folder\n");
+}
+
+std::vector<std::vector<std::string>> writeCaseJobs(
+    const CohortLayout& layout, const CohortManifest& manifest,
+    const nlohmann::json& cohortParameters, const std::vector<std::string>& extraArguments) {
+  std::vector<std::vector<std::string>> jobs;
+  for (const auto& c : manifest.cases) {
+    const fs::path parameters = layout.parametersFile(c.id);
+    writeTextFileAtomically(parameters, caseParameters(cohortParameters, c).dump(2) + "\n");
+    std::vector<std::string> job{
+        "process",  c.input.string(),    "--out",  layout.caseDirectory(c.id).string(),
+        "--params", parameters.string(), "--quiet"};
+    job.insert(job.end(), extraArguments.begin(), extraArguments.end());
+    jobs.push_back(std::move(job));
+  }
+  return jobs;
+}
+
+bool caseIsDone(const CohortLayout& layout, const CohortCase& c) {
+  try {
+    const fs::path metrics = layout.caseDirectory(c.id) / "metrics.json";
+    if (!fs::is_regular_file(metrics)) return false;
+    const auto parameters = parametersFromJson(readJsonFile(layout.parametersFile(c.id)),
+                                               layout.parametersFile(c.id).string());
+    const std::string expected = stageKeys(inputFingerprint(c.input), parameters).analysis;
+    return readJsonFile(metrics).at("stages").at("analysis").at("cache_key") == expected;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::vector<CaseRun> runCohortCases(const CohortLayout& layout, const CohortManifest& manifest,
+                                    const std::vector<std::vector<std::string>>& jobs,
+                                    int parallelJobs, const CaseRunner& runCase,
+                                    const Progress& progress) {
+  const std::size_t n = manifest.cases.size();
+  std::vector<CaseRun> runs(n, CaseRun::Reused);
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!caseIsDone(layout, manifest.cases[i])) todo.push_back(i);
+  std::mutex mutex;
+  std::condition_variable finished;
+  std::size_t next = 0, ended = 0;
+  const auto work = [&] {
+    for (;;) {
+      std::size_t i;
+      {
+        std::lock_guard lock(mutex);
+        if (next == todo.size() || progress.cancelRequested()) return;
+        i = todo[next++];
+      }
+      const CohortCase& c = manifest.cases[i];
+      std::string error;
+      try {
+        error = runCase(jobs[i], layout.logFile(c.id));
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+      // A call that says it succeeded but left no matching result failed too.
+      const bool ok = error.empty() && caseIsDone(layout, c);
+      std::lock_guard lock(mutex);
+      runs[i] = ok ? CaseRun::Processed : CaseRun::Failed;
+      ++ended;
+      finished.notify_one();
+    }
+  };
+  std::vector<std::thread> workers;
+  const std::size_t count = std::min<std::size_t>(std::max(parallelJobs, 1), todo.size());
+  for (std::size_t w = 0; w < count; ++w) workers.emplace_back(work);
+  {
+    std::unique_lock lock(mutex);
+    for (std::size_t reported = 0; reported < todo.size();) {
+      finished.wait(lock, [&] { return ended > reported || progress.cancelRequested(); });
+      if (progress.cancelRequested()) break;
+      reported = ended;
+      lock.unlock();
+      progress.report("cohort cases", double(reported) / double(todo.size()));
+      lock.lock();
+    }
+  }
+  for (auto& w : workers) w.join();
+  progress.throwIfCancelled();
+  return runs;
+}
+
+CohortTables writeCohortTables(const CohortLayout& layout, const CohortManifest& manifest) {
+  std::vector<std::pair<std::string, std::vector<CaseMetric>>> done;  // group, metrics
+  std::vector<const CohortCase*> doneCases, failedCases;
+  std::vector<std::string> names;
+  for (const auto& c : manifest.cases) {
+    if (!caseIsDone(layout, c)) {
+      failedCases.push_back(&c);
+      continue;
+    }
+    auto metrics = caseMetrics(readJsonFile(layout.caseDirectory(c.id) / "metrics.json"));
+    for (const auto& m : metrics)
+      if (std::find(names.begin(), names.end(), m.name) == names.end()) names.push_back(m.name);
+    done.emplace_back(c.group, std::move(metrics));
+    doneCases.push_back(&c);
+  }
+  // Every case on every column, in the same order (a plane one case lacks is empty there).
+  for (auto& [group, metrics] : done) {
+    std::vector<CaseMetric> aligned;
+    for (const auto& name : names) {
+      const auto found = std::find_if(metrics.begin(), metrics.end(),
+                                      [&](const CaseMetric& m) { return m.name == name; });
+      aligned.push_back({name, found == metrics.end() ? std::nan("") : found->value});
+    }
+    metrics = std::move(aligned);
+  }
+  std::vector<std::string> header{"case_id", "group"};
+  header.insert(header.end(), names.begin(), names.end());
+  detail::CsvTable cases(header);
+  for (std::size_t k = 0; k < done.size(); ++k) {
+    cases.newRow();
+    cases.add(doneCases[k]->id);
+    cases.add(doneCases[k]->group);
+    for (const auto& m : done[k].second) addNumber(cases, m.value);
+  }
+  cases.write(layout.caseTable());
+  detail::CsvTable failures({"case_id", "group", "input", "error"});
+  for (const CohortCase* c : failedCases) {
+    failures.newRow();
+    failures.add(c->id);
+    failures.add(c->group);
+    failures.add(c->input.string());
+    const std::string error = errorInLog(layout.logFile(c->id));
+    failures.add(error.empty() ? std::string("not processed") : error);
+  }
+  failures.write(layout.failureTable());
+  writeComparison(layout, groupsOf(manifest), names, done);
+  return {int(done.size()), int(failedCases.size())};
+}
+
+}  // namespace flowlens::pipeline

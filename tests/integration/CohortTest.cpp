@@ -1,0 +1,167 @@
+// flowlens-cli cohort end to end (issue 16): ten phantom cases in two groups that differ only in
+// the peak velocity the phantom was written with (90 against 130 cm/s; every case its own noise
+// seed), one broken case, a per-case override. The truth is the planted difference: peak speed
+// must differ between the groups, the velocity noise (set by VENC and SNR alone) must not. SciPy
+// recomputes every test from cases.csv. A run killed halfway and started again reuses the cases
+// it finished.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "TestSupport.h"
+
+namespace fs = std::filesystem;
+using namespace flowlens;
+
+namespace {
+
+using Table = std::vector<std::map<std::string, std::string>>;
+
+// A CSV without quoted cells (what the cohort writes for these cases).
+Table readCsv(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::vector<std::string> header;
+  Table rows;
+  const auto split = [](const std::string& text) {
+    std::vector<std::string> cells;
+    std::stringstream s(text);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    if (!text.empty() && text.back() == ',') cells.push_back("");
+    return cells;
+  };
+  if (std::getline(in, line)) header = split(line);
+  while (std::getline(in, line)) {
+    const auto cells = split(line);
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::map<std::string, std::string> comparisonOf(const Table& t, const std::string& metric) {
+  for (const auto& r : t)
+    if (r.at("metric") == metric) return r;
+  ADD_FAILURE() << "no comparison of " << metric;
+  return {};
+}
+
+constexpr int kPerGroup = 5;
+
+// The cohort of the test: the studies, the broken case and the manifest.
+fs::path writeCohort(const test::TempDir& dir) {
+  std::ofstream manifest(dir / "manifest.csv");
+  manifest << "case_id,path,group,vortices.seed_fraction\n";
+  for (int i = 0; i < 2 * kPerGroup; ++i) {
+    const bool fast = i % 2 == 1;
+    const std::string id = (fast ? "fast" : "slow") + std::to_string(i / 2 + 1);
+    EXPECT_EQ(test::runCli("phantom --out " + (dir / id).string() +
+                           " --size 96x72x13 --spacing 3.4x3.4x4.4 --frames 10 --quiet"
+                           " --peak-velocity " +
+                           (fast ? "130" : "90") + " --seed " + std::to_string(i + 1)),
+              0);
+    manifest << id << "," << id << "/dicom," << (fast ? "fast" : "slow")
+             << (id == "slow2" ? ",0.45" : ",") << "\n";
+  }
+  fs::create_directories(dir / "broken");
+  std::ofstream(dir / "broken" / "image.dcm") << "not a DICOM file";
+  manifest << "broken,broken,slow,\n";
+  return dir / "manifest.csv";
+}
+
+}  // namespace
+
+TEST(Cohort, FindsThePlantedDifferenceListsTheBrokenCaseAndResumesAfterAKill) {
+  test::TempDir dir("cohort");
+  const fs::path manifest = writeCohort(dir);
+  const fs::path out = dir / "out";
+  std::string output;
+  // One bad case: the cohort completes, exit 1, the failure listed with its error.
+  EXPECT_EQ(test::runCli("cohort " + manifest.string() + " --out " + out.string() +
+                             " --jobs 2 --no-cache --quiet",
+                         &output),
+            1)
+      << output;
+  const Table failures = readCsv(out / "failures.csv");
+  ASSERT_EQ(failures.size(), 1u) << output;
+  EXPECT_EQ(failures[0].at("case_id"), "broken");
+  EXPECT_NE(failures[0].at("error").find("no phase-contrast velocity images"), std::string::npos)
+      << failures[0].at("error");
+  const Table cases = readCsv(out / "cases.csv");
+  ASSERT_EQ(cases.size(), std::size_t(2 * kPerGroup)) << output;
+  for (const auto& c : cases) {
+    // Each case's peak speed at about the speed it was written with: the largest of many
+    // noisy voxels lies a few noise sigmas (4.4 cm/s) above it.
+    const double written = c.at("group") == "fast" ? 130.0 : 90.0;
+    const double peak = std::stod(c.at("peak_speed_cm_per_s"));
+    EXPECT_GT(peak, written - 5.0) << c.at("case_id");
+    EXPECT_LT(peak, written + 25.0) << c.at("case_id");
+  }
+  // The override reached its case, and only it.
+  EXPECT_NE(test::readFile(out / "cases/slow2/parameters.json").find("\"seed_fraction\": 0.45"),
+            std::string::npos);
+  EXPECT_EQ(test::readFile(out / "cases/slow1/parameters.json").find("\"seed_fraction\": 0.45"),
+            std::string::npos);
+  // The planted difference is found by both tests; the unchanged noise level differs by neither.
+  const Table comparison = readCsv(out / "comparison.csv");
+  const auto speed = comparisonOf(comparison, "peak_speed_cm_per_s");
+  EXPECT_LT(std::stod(speed.at("welch_p_holm")), 0.05);
+  // 5 against 5, fully apart: U's smallest two-sided p, 2 / C(10, 5) (too large to survive
+  // Holm over all metrics; docs/cohorts.md).
+  EXPECT_NEAR(std::stod(speed.at("mann_whitney_p")), 2.0 / 252.0, 1e-12);
+  EXPECT_EQ(speed.at("mann_whitney_method"), "exact distribution of U");
+  const auto noise = comparisonOf(comparison, "velocity_noise_cm_per_s");
+  EXPECT_GT(std::stod(noise.at("welch_p")), 0.05);
+  EXPECT_GT(std::stod(noise.at("mann_whitney_p")), 0.05);
+  // Every figure as SciPy computes it from cases.csv.
+  EXPECT_EQ(
+      test::runCommand("/usr/bin/python3 " FLOWLENS_TEST_SCRIPTS "/check_cohort_statistics.py " +
+                           out.string() + " 2>&1",
+                       &output),
+      0)
+      << output;
+
+  // Killed halfway (the whole process group, as a scheduler would), then run again: the
+  // finished cases are reused as they are, the rest processed, the tables the same.
+  const fs::path again = dir / "again";
+  test::runCommand("setsid " FLOWLENS_CLI " cohort " + manifest.string() + " --out " +
+                   again.string() + " --jobs 1 --no-cache --quiet > /dev/null 2>&1 & echo $! > " +
+                   (dir / "pid").string());
+  const std::string pid =
+      test::readFile(dir / "pid").substr(0, test::readFile(dir / "pid").find('\n'));
+  std::map<std::string, fs::file_time_type> finished;
+  for (int wait = 0; wait < 600 && finished.size() < 3; ++wait) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    finished.clear();
+    for (const auto& c : cases) {
+      const fs::path m = again / "cases" / c.at("case_id") / "metrics.json";
+      std::error_code ec;
+      if (fs::exists(m, ec)) finished[c.at("case_id")] = fs::last_write_time(m, ec);
+    }
+  }
+  ASSERT_GE(finished.size(), 3u);
+  ASSERT_EQ(::kill(-std::stoi(pid), SIGKILL), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ASSERT_LT(finished.size(), cases.size()) << "the run ended before it was killed";
+  EXPECT_EQ(test::runCli("cohort " + manifest.string() + " --out " + again.string() +
+                             " --jobs 2 --no-cache --quiet",
+                         &output),
+            1);
+  int reused = 0;
+  for (const auto& [id, time] : finished) {
+    EXPECT_NE(output.find(id + ": reused"), std::string::npos) << id << "\n" << output;
+    EXPECT_EQ(fs::last_write_time(again / "cases" / id / "metrics.json"), time) << id;
+    ++reused;
+  }
+  EXPECT_NE(output.find("processed"), std::string::npos) << output;
+  EXPECT_EQ(test::readFile(again / "cases.csv"), test::readFile(out / "cases.csv"));
+  EXPECT_EQ(test::readFile(again / "comparison.csv"), test::readFile(out / "comparison.csv"));
+  std::cout << reused << " cases reused after the kill\n";
+}
