@@ -40,6 +40,8 @@ inline const std::map<std::string, CommandOptions>& commandOptions() {
         with({"quiet", "no-cache"}, schemaFlags)}},
       {"parameters", {{}, {"quiet"}}},
       {"cohort", {{"out", "jobs", "params", "cache"}, {"quiet", "no-cache", "tables-only"}}},
+      {"regress",
+       {{"baseline", "params", "tolerances", "junit", "cache"}, {"update-baseline", "quiet"}}},
       {"render",
        {{"out",
          "style",

@@ -14,5 +14,6 @@ int runProcess(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runParameters(const std::vector<std::string>& args);
 int runCohort(const std::vector<std::string>& args);
+int runRegress(const std::vector<std::string>& args);
 
 }  // namespace flowlens::cli

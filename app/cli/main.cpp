@@ -56,6 +56,12 @@ commands:
       input and parameters; writes DIR/cases.csv, DIR/comparison.csv (every pair of groups:
       Welch t-test and Mann-Whitney U, Holm-corrected), DIR/failures.csv (docs/cohorts.md);
       exit 1 when a case failed (the others are still done and in the tables)
+  regress CASE --baseline DIR [--update-baseline] [--params FILE] [--tolerances FILE]
+          [--junit FILE.xml] [--cache DIR] [--quiet]
+      processes CASE with the baseline's parameters (or --params) and compares it with the
+      baseline: input files, parameters, every metric within its tolerance, the vessel mask and
+      the velocity field (docs/regression.md); exit 0 when all hold, 1 otherwise;
+      --update-baseline writes the baseline instead
   render INPUT... --out FILE.png
           [--style smart|constant|angle|normal-variation|blended|phong|gooch|lic]
           [--view anterior|posterior|left|right|superior|inferior] [--azimuth 0] [--elevation 0]
@@ -105,6 +111,7 @@ int main(int argc, char** argv) {
     if (command == "render") return flowlens::cli::runRender(args);
     if (command == "parameters") return flowlens::cli::runParameters(args);
     if (command == "cohort") return flowlens::cli::runCohort(args);
+    if (command == "regress") return flowlens::cli::runRegress(args);
     throw flowlens::cli::UsageError("unknown command '" + command + "'");
   } catch (const flowlens::cli::UsageError& e) {
     std::cerr << "flowlens-cli: " << e.what() << "\n\n" << usage();

@@ -26,8 +26,8 @@ nlohmann::json vesselsJson(const std::vector<segment::Vessel>& vessels) {
 
 }  // namespace
 
-const std::vector<std::string> kSegmentationFiles = {"segmentation.vti", case_files::kVesselSurface,
-                                                     "segmentation.json"};
+const std::vector<std::string> kSegmentationFiles = {
+    case_files::kSegmentation, case_files::kVesselSurface, "segmentation.json"};
 
 SegmentationResult computeSegmentation(const FlowSeries& corrected, const CaseParameters& p,
                                        const Progress& progress) {
@@ -63,7 +63,7 @@ void writeSegmentationFiles(const SegmentationResult& result, const VolumeGeomet
   FloatVolume labels(seg.labels.size());
   std::transform(seg.labels.begin(), seg.labels.end(), labels.begin(),
                  [](std::int32_t l) { return static_cast<float>(l); });
-  io::writeVti(dir / "segmentation.vti", grid,
+  io::writeVti(dir / case_files::kSegmentation, grid,
                {{"pcmra", {seg.pcmra}, {}, {}},
                 {"vessel_mask", {}, seg.mask, {}},
                 {"vessel_label", {labels}, {}, {}}});
@@ -72,10 +72,10 @@ void writeSegmentationFiles(const SegmentationResult& result, const VolumeGeomet
 }
 
 SegmentationResult loadSegmentation(const fs::path& entry, const VolumeGeometry& grid) {
-  const auto vti = io::readVti(entry / "segmentation.vti");
+  const auto vti = io::readVti(entry / case_files::kSegmentation);
   if (vti.geometry.size != grid.size)
     throw InputError("cached segmentation does not match the study grid: " +
-                     (entry / "segmentation.vti").string());
+                     (entry / case_files::kSegmentation).string());
   SegmentationResult result;
   auto& seg = result.segmentation;
   const auto& pcmra = vti.array("pcmra").at(0);

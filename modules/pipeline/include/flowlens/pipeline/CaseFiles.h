@@ -15,6 +15,8 @@ namespace case_files {
 inline constexpr const char* kParameters = "parameters.json";
 inline constexpr const char* kMetrics = "metrics.json";
 inline constexpr const char* kVesselSurface = "vessel_surface.vtp";
+inline constexpr const char* kSegmentation =
+    "segmentation.vti";  // pcmra, vessel_mask, vessel_label
 // "vortices_<stem>.pvd": the series of a criterion's vortex surfaces (or "core_lines").
 std::string vortexSeries(const std::string& stem);
 // "vortices/<stem>_frame_NNN.vtp": one frame of it.
