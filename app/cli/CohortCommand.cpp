@@ -16,6 +16,7 @@
 #include "CliArgs.h"
 #include "Commands.h"
 #include "ProgressLine.h"
+#include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/pipeline/CaseParameters.h"
 #include "flowlens/pipeline/Cohort.h"
@@ -73,7 +74,7 @@ int runCohort(const std::vector<std::string>& argv) {
   if (!args.has("out")) throw UsageError("cohort needs --out DIR");
   const int jobs = args.integer("jobs", 1, 1, 64);
   const auto manifest = pipeline::readCohortManifest(args.positional()[0]);
-  const pipeline::CohortLayout layout{args.text("out", "")};
+  const pipeline::CohortLayout layout{fs::absolute(args.text("out", ""))};
   pipeline::prepareCohortFolder(layout, manifest);
   if (!args.has("tables-only")) {
     const nlohmann::json parameters = args.has("params")
@@ -83,6 +84,17 @@ int runCohort(const std::vector<std::string>& argv) {
     if (args.has("no-cache")) cacheOptions = {"--no-cache"};
     if (args.has("cache")) cacheOptions = {"--cache", args.text("cache", "")};
     const auto caseJobs = pipeline::writeCaseJobs(layout, manifest, parameters, cacheOptions);
+    if (args.has("emit")) {
+      if (args.text("emit", "") != "snakemake")
+        throw UsageError("--emit takes snakemake, not " + args.text("emit", ""));
+      const fs::path snakefile = layout.root / pipeline::kSnakefile;
+      writeTextFileAtomically(snakefile,
+                              pipeline::snakemakeWorkflow(layout, manifest, caseJobs,
+                                                          fs::read_symlink("/proc/self/exe")));
+      std::cout << "workflow: " << snakefile.string() << " (run: snakemake --snakefile "
+                << snakefile.string() << " --cores " << jobs << ")\n";
+      return 0;
+    }
     const auto runs = pipeline::runCohortCases(layout, manifest, caseJobs, jobs, runSelf,
                                                makeProgressLine(args.has("quiet")));
     for (std::size_t i = 0; i < runs.size(); ++i)

@@ -50,12 +50,13 @@ commands:
       lists every process parameter: its key in parameters.json, type, unit, default, valid
       values, the stage it reruns from and its option (docs/parameters.md)
   cohort MANIFEST.csv --out DIR [--jobs 1] [--params FILE] [--cache DIR | --no-cache]
-          [--tables-only] [--quiet]
+          [--tables-only] [--emit snakemake] [--quiet]
       processes every case of the manifest (columns case_id, path, group, and parameter keys
       for per-case overrides), --jobs at a time, reusing cases already done with the same
       input and parameters; writes DIR/cases.csv, DIR/comparison.csv (every pair of groups:
       Welch t-test and Mann-Whitney U, Holm-corrected), DIR/failures.csv (docs/cohorts.md);
-      exit 1 when a case failed (the others are still done and in the tables)
+      exit 1 when a case failed (the others are still done and in the tables);
+      --emit snakemake writes DIR/Snakefile to run the same with snakemake instead
   regress CASE --baseline DIR [--update-baseline] [--params FILE] [--tolerances FILE]
           [--junit FILE.xml] [--cache DIR] [--quiet]
       processes CASE with the baseline's parameters (or --params) and compares it with the

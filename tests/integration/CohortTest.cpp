@@ -53,10 +53,8 @@ std::map<std::string, std::string> comparisonOf(const Table& t, const std::strin
   return {};
 }
 
-constexpr int kPerGroup = 5;
-
-// The cohort of the test: the studies, the broken case and the manifest.
-fs::path writeCohort(const test::TempDir& dir) {
+// The cohort of a test, kPerGroup cases a group: the studies, the broken case and the manifest.
+fs::path writeCohort(const test::TempDir& dir, int kPerGroup) {
   std::ofstream manifest(dir / "manifest.csv");
   manifest << "case_id,path,group,vortices.seed_fraction\n";
   for (int i = 0; i < 2 * kPerGroup; ++i) {
@@ -80,7 +78,8 @@ fs::path writeCohort(const test::TempDir& dir) {
 
 TEST(Cohort, FindsThePlantedDifferenceListsTheBrokenCaseAndResumesAfterAKill) {
   test::TempDir dir("cohort");
-  const fs::path manifest = writeCohort(dir);
+  constexpr int kPerGroup = 5;
+  const fs::path manifest = writeCohort(dir, kPerGroup);
   const fs::path out = dir / "out";
   std::string output;
   // One bad case: the cohort completes, exit 1, the failure listed with its error.
@@ -164,4 +163,36 @@ TEST(Cohort, FindsThePlantedDifferenceListsTheBrokenCaseAndResumesAfterAKill) {
   EXPECT_EQ(test::readFile(again / "cases.csv"), test::readFile(out / "cases.csv"));
   EXPECT_EQ(test::readFile(again / "comparison.csv"), test::readFile(out / "comparison.csv"));
   std::cout << reused << " cases reused after the kill\n";
+}
+
+// The same cohort as a snakemake workflow (Debian's snakemake, two cores) gives byte-identical
+// tables to the built-in runner's, the broken case listed the same way.
+TEST(Cohort, TheEmittedSnakemakeWorkflowWritesTheSameTables) {
+  ASSERT_TRUE(test::toolAvailable("snakemake")) << "snakemake (.ci/install-deps.sh installs it)";
+  test::TempDir dir("cohort-snakemake");
+  const fs::path manifest = writeCohort(dir, 2);
+  std::string output;
+  EXPECT_EQ(test::runCli("cohort " + manifest.string() + " --out " + (dir / "builtin").string() +
+                             " --jobs 2 --no-cache --quiet",
+                         &output),
+            1)
+      << output;
+  ASSERT_EQ(test::runCli("cohort " + manifest.string() + " --out " + (dir / "workflow").string() +
+                             " --emit snakemake --no-cache",
+                         &output),
+            0)
+      << output;
+  EXPECT_FALSE(fs::exists(dir / "workflow" / "cases.csv"));  // emitted, not run
+  ASSERT_EQ(test::runCommand("cd " + (dir / "workflow").string() +
+                                 " && snakemake --snakefile Snakefile --cores 2 --quiet 2>&1",
+                             &output),
+            0)
+      << output;
+  for (const char* table : {"cases.csv", "comparison.csv", "failures.csv"}) {
+    const std::string builtin = test::readFile(dir / "builtin" / table);
+    EXPECT_FALSE(builtin.empty()) << table;
+    EXPECT_EQ(test::readFile(dir / "workflow" / table), builtin) << table;
+  }
+  EXPECT_NE(test::readFile(dir / "workflow" / "failures.csv").find("broken,slow"),
+            std::string::npos);
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <fstream>
+#include <iterator>
 #include <mutex>
 #include <thread>
 
@@ -150,7 +151,10 @@ std::vector<std::vector<std::string>> writeCaseJobs(
   std::vector<std::vector<std::string>> jobs;
   for (const auto& c : manifest.cases) {
     const fs::path parameters = layout.parametersFile(c.id);
-    writeTextFileAtomically(parameters, caseParameters(cohortParameters, c).dump(2) + "\n");
+    const std::string text = caseParameters(cohortParameters, c).dump(2) + "\n";
+    std::ifstream earlier(parameters);
+    const std::string before{std::istreambuf_iterator<char>(earlier), {}};
+    if (before != text) writeTextFileAtomically(parameters, text);
     std::vector<std::string> job{
         "process",  c.input.string(),    "--out",  layout.caseDirectory(c.id).string(),
         "--params", parameters.string(), "--quiet"};
@@ -225,6 +229,46 @@ std::vector<CaseRun> runCohortCases(const CohortLayout& layout, const CohortMani
   for (auto& w : workers) w.join();
   progress.throwIfCancelled();
   return runs;
+}
+
+std::string snakemakeWorkflow(const CohortLayout& layout, const CohortManifest& manifest,
+                              const std::vector<std::vector<std::string>>& jobs,
+                              const fs::path& program) {
+  // JSON strings and lists are Python literals: the paths need no quoting of our own.
+  nlohmann::json byCase = nlohmann::json::object();
+  for (std::size_t i = 0; i < manifest.cases.size(); ++i) byCase[manifest.cases[i].id] = jobs[i];
+  const auto quoted = [](const fs::path& p) { return nlohmann::json(p.string()).dump(); };
+  const std::string root = fs::absolute(layout.root).string();
+  std::string s =
+      R"(# Written by flowlens-cli cohort --emit snakemake (docs/cohorts.md): one job per case,
+# each one `flowlens-cli process` call; a failing case makes its log too, and the last rule
+# lists it in failures.csv. Run: snakemake --snakefile )" +
+      root + "/" + kSnakefile + R"( --cores N
+import shlex
+
+)";
+  s += "FLOWLENS = " + quoted(program) + "\n";
+  s += "MANIFEST = " + quoted(fs::absolute(manifest.file)) + "\n";
+  s += "COHORT = " + quoted(root) + "\n";
+  s += "CASES = " + byCase.dump() + "\n";
+  s += R"(
+rule all:
+    input: COHORT + "/cases.csv"
+
+rule case:
+    input: COHORT + "/parameters/{case}.json"
+    output: COHORT + "/logs/{case}.log"
+    params: command=lambda w: shlex.join([FLOWLENS] + CASES[w.case])
+    shell: "{params.command} > {output} 2>&1 || true"
+
+rule tables:
+    input: expand(COHORT + "/logs/{case}.log", case=CASES)
+    output: COHORT + "/cases.csv", COHORT + "/comparison.csv", COHORT + "/failures.csv"
+    params: command=shlex.join([FLOWLENS, "cohort", MANIFEST, "--out", COHORT, "--tables-only", "--quiet"])
+    # exit 1: the tables are written and a case failed (in failures.csv)
+    shell: "{params.command} || test $? -eq 1"
+)";
+  return s;
 }
 
 CohortTables writeCohortTables(const CohortLayout& layout, const CohortManifest& manifest) {

@@ -39,7 +39,8 @@ struct CohortLayout {
 void prepareCohortFolder(const CohortLayout& layout, const CohortManifest& manifest);
 
 // Writes each case's parameters file (the cohort's parameters with the case's overrides),
-// atomically, and returns the `process` call of each case: the arguments after the program,
+// atomically and only when its content changes (a workflow engine goes by modification times),
+// and returns the `process` call of each case: the arguments after the program,
 // `extraArguments` (e.g. the cache options) last.
 std::vector<std::vector<std::string>> writeCaseJobs(const CohortLayout& layout,
                                                     const CohortManifest& manifest,
@@ -60,6 +61,14 @@ std::vector<CaseRun> runCohortCases(const CohortLayout& layout, const CohortMani
                                     const std::vector<std::vector<std::string>>& jobs,
                                     int parallelJobs, const CaseRunner& runCase,
                                     const Progress& progress = {});
+
+// The same cohort as a snakemake workflow (docs/cohorts.md): a rule per case that makes its log
+// by the case's `process` call (`program` with `jobs`), a failing case included, and a final
+// rule that writes the tables with `program cohort MANIFEST --out DIR --tables-only`.
+std::string snakemakeWorkflow(const CohortLayout& layout, const CohortManifest& manifest,
+                              const std::vector<std::vector<std::string>>& jobs,
+                              const std::filesystem::path& program);
+inline constexpr const char* kSnakefile = "Snakefile";
 
 // Reads what the folder holds (and nothing else: the aggregation step of a workflow engine
 // calls it too) and writes cases.csv (the done cases' metrics), failures.csv (the others, with
