@@ -3,57 +3,22 @@
 // docs/cohorts.md). A separate process per case keeps one case's failure, even a crash, from
 // touching the others.
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 
 #include "CliArgs.h"
 #include "Commands.h"
 #include "ProgressLine.h"
+#include "SelfProcess.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/pipeline/CaseParameters.h"
 #include "flowlens/pipeline/Cohort.h"
 
-extern char** environ;
-
 namespace fs = std::filesystem;
 
 namespace flowlens::cli {
 namespace {
-
-// Runs this program with `arguments`, its output and errors into `logFile`: "" when it exits
-// with 0, else its exit status and the last line it wrote.
-std::string runSelf(const std::vector<std::string>& arguments, const fs::path& logFile) {
-  std::vector<std::string> argv{"flowlens-cli"};
-  argv.insert(argv.end(), arguments.begin(), arguments.end());
-  std::vector<char*> pointers;
-  for (auto& a : argv) pointers.push_back(a.data());
-  pointers.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, logFile.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  pid_t pid = 0;
-  const int failed =
-      posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, pointers.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (failed) return std::string("could not start flowlens-cli process: ") + std::strerror(failed);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return "lost the flowlens-cli process of this case";
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
-  return WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
-                           : "killed by signal " + std::to_string(WTERMSIG(status));
-}
 
 const char* runName(pipeline::CaseRun run) {
   switch (run) {

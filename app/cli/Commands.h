@@ -15,5 +15,6 @@ int runRender(const std::vector<std::string>& args);
 int runParameters(const std::vector<std::string>& args);
 int runCohort(const std::vector<std::string>& args);
 int runRegress(const std::vector<std::string>& args);
+int runReport(const std::vector<std::string>& args);
 
 }  // namespace flowlens::cli

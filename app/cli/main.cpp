@@ -57,6 +57,10 @@ commands:
       Welch t-test and Mann-Whitney U, Holm-corrected), DIR/failures.csv (docs/cohorts.md);
       exit 1 when a case failed (the others are still done and in the tables);
       --emit snakemake writes DIR/Snakefile to run the same with snakemake instead
+  report CASE --out FILE.html [--anonymise] [--no-renders] [--quiet]
+      writes one self-contained HTML report of a processed case: study and acquisition,
+      corrections, quality control, segmentation, flow, vortex burden, renders, parameters
+      (docs/reports.md)
   regress CASE --baseline DIR [--update-baseline] [--params FILE] [--tolerances FILE]
           [--junit FILE.xml] [--cache DIR] [--quiet]
       processes CASE with the baseline's parameters (or --params) and compares it with the
@@ -113,6 +117,7 @@ int main(int argc, char** argv) {
     if (command == "parameters") return flowlens::cli::runParameters(args);
     if (command == "cohort") return flowlens::cli::runCohort(args);
     if (command == "regress") return flowlens::cli::runRegress(args);
+    if (command == "report") return flowlens::cli::runReport(args);
     throw flowlens::cli::UsageError("unknown command '" + command + "'");
   } catch (const flowlens::cli::UsageError& e) {
     std::cerr << "flowlens-cli: " << e.what() << "\n\n" << usage();

@@ -1,0 +1,97 @@
+// flowlens-cli report: one processed case as a self-contained HTML report
+// (pipeline/CaseReport.h, docs/reports.md). The renders are made by this program's own `render`
+// command, so that they are exactly what a user would get from it.
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "CliArgs.h"
+#include "Commands.h"
+#include "SelfProcess.h"
+#include "flowlens/core/AtomicOutput.h"
+#include "flowlens/core/Error.h"
+#include "flowlens/pipeline/CaseFiles.h"
+#include "flowlens/pipeline/CaseReport.h"
+
+namespace fs = std::filesystem;
+
+namespace flowlens::cli {
+namespace {
+
+struct RenderSpec {
+  const char* title;
+  const char* caption;
+  std::vector<std::string> options;
+};
+
+// The report's renders: smart transparency, the flow texture, and an automatic cutaway (on a
+// small grid, so that the report takes seconds).
+const std::vector<RenderSpec>& reportRenders() {
+  static const std::vector<RenderSpec> renders{
+      {"Smart transparency",
+       "The vessel wall and the vortex surfaces of the frame with the largest vortex, seen from "
+       "the patient's left (thesis chapter 8).",
+       {"--style", "smart", "--view", "left"}},
+      {"Flow texture",
+       "Line integral convolution of the corrected velocity on the vessel wall and the vortex "
+       "surfaces, coloured by speed (thesis chapter 9).",
+       {"--style", "lic", "--view", "left", "--lic-iterations", "300"}},
+      {"Automatic cutaway",
+       "Opaque shading with a cuboid placed by simulated annealing where cutting the wall "
+       "uncovers enough of the vortices to pay for its volume, its edge drawn in amber; no cut "
+       "where none pays (thesis chapter 3).",
+       {"--style", "phong", "--view", "left", "--cutaway", "auto", "--cutaway-grid", "4",
+        "--cutaway-size", "64", "--cut-lines", "1.5"}},
+  };
+  return renders;
+}
+
+std::string readBytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+}  // namespace
+
+int runReport(const std::vector<std::string>& argv) {
+  const CliArgs args(argv, commandOptions().at("report"));
+  if (args.positional().size() != 1) throw UsageError("report needs one processed case");
+  if (!args.has("out")) throw UsageError("report needs --out FILE.html");
+  const fs::path input = args.positional()[0];
+  const fs::path out = args.text("out", "");
+  if (!pipeline::ProcessedCase::isCase(input))
+    throw InputError(input.string() + " is not a processed case (flowlens-cli process writes one)");
+  checkResultFile(out, {{input, "the case"}}, "<!DOCTYPE html>");
+  std::vector<pipeline::ReportImage> images;
+  if (!args.has("no-renders")) {
+    const fs::path scratch =
+        fs::temp_directory_path() / ("flowlens-report-" + std::to_string(::getpid()));
+    fs::create_directories(scratch);
+    for (std::size_t i = 0; i < reportRenders().size(); ++i) {
+      const auto& r = reportRenders()[i];
+      const fs::path png = scratch / ("render" + std::to_string(i) + ".png");
+      std::vector<std::string> call{"render", input.string(), "--out",  png.string(),
+                                    "--size", "640x480",      "--quiet"};
+      call.insert(call.end(), r.options.begin(), r.options.end());
+      if (!args.has("quiet")) std::cerr << "report: rendering " << r.title << "\n";
+      const std::string error = runSelf(call, scratch / "render.log");
+      if (error.empty())
+        images.push_back({r.title, r.caption, readBytes(png)});
+      else
+        std::cerr << "flowlens-cli: warning: the " << r.title << " render failed (" << error
+                  << "); the report goes without it\n";
+    }
+    std::error_code ignored;
+    fs::remove_all(scratch, ignored);
+  }
+  pipeline::ReportOptions options;
+  options.anonymise = args.has("anonymise");
+  writeTextFileAtomically(out, pipeline::caseReportHtml(input, images, options));
+  std::cout << "report: " << out.string() << " (" << images.size() << " renders)\n";
+  return 0;
+}
+
+}  // namespace flowlens::cli

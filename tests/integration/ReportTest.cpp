@@ -1,0 +1,128 @@
+// flowlens-cli report end to end (issue 16): a processed phantom case with two measurement
+// planes becomes one self-contained HTML page that headless Chromium (Debian's package) loads
+// and draws. What the report states is checked against what the phantom was written with (VENC,
+// phases, grid), not against our own numbers; --anonymise leaves out every identifier.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+
+#include "TestSupport.h"
+#include "flowlens/io/PngFile.h"
+
+namespace fs = std::filesystem;
+using namespace flowlens;
+
+namespace {
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// Chromium headless as the environment's notes ask: no sandbox (root), no GPU, no network.
+std::string chromium(const test::TempDir& dir, const std::string& arguments) {
+  return "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic "
+         "--no-first-run --disable-background-networking --disable-component-update "
+         "--disable-sync --user-data-dir=" +
+         (dir / "profile").string() + " " + arguments;
+}
+
+}  // namespace
+
+TEST(Report, IsOneSelfContainedPageThatChromiumDrawsAndAnonymises) {
+  ASSERT_TRUE(test::toolAvailable("chromium")) << "chromium (.ci/install-deps.sh installs it)";
+  test::TempDir dir("report");
+  std::string output;
+  ASSERT_EQ(test::runCli("phantom --out " + (dir / "case").string() +
+                         " --size 96x72x13 --spacing 3.4x3.4x4.4 --frames 10 --venc 160 --quiet"),
+            0);
+  // The arch's ascending and descending legs (Phantoms.h: centre 4,-12,20, arch radius 35 mm),
+  // the normals along the flow.
+  std::ofstream(dir / "planes.json") << R"({"quantification": {"planes": [
+      {"name": "ascending", "centre_lps_mm": [4, -47, 20], "normal_lps": [0, 0, 1], "radius_mm": 14},
+      {"name": "descending", "centre_lps_mm": [4, 23, 20], "normal_lps": [0, 0, -1], "radius_mm": 14}
+    ]}})";
+  ASSERT_EQ(test::runCli("process " + (dir / "case" / "dicom").string() + " --out " +
+                             (dir / "processed").string() + " --params " +
+                             (dir / "planes.json").string() + " --no-cache --quiet",
+                         &output),
+            0)
+      << output;
+  const fs::path html = dir / "report.html";
+  ASSERT_EQ(test::runCli(
+                "report " + (dir / "processed").string() + " --out " + html.string() + " --quiet",
+                &output),
+            0)
+      << output;
+  EXPECT_NE(output.find("(3 renders)"), std::string::npos) << output;
+  const std::string page = test::readFile(html);
+  // Self-contained: nothing to fetch, the renders inline.
+  EXPECT_EQ(count(page, "src=\"http"), 0u);
+  EXPECT_EQ(count(page, "<link"), 0u);
+  EXPECT_EQ(count(page, "src=\"data:image/png;base64,"), 3u);
+  // What the phantom was written with.
+  EXPECT_NE(page.find("<th>VENC per encoding axis</th><td>160, 160, 160 cm/s</td>"),
+            std::string::npos);
+  EXPECT_NE(page.find("<th>Cardiac phases</th><td>10</td>"), std::string::npos);
+  EXPECT_NE(page.find("<th>Reconstructed voxel size</th><td>3.40 x 3.40 x 4.40 mm</td>"),
+            std::string::npos);
+  EXPECT_NE(page.find("<th>Temporal resolution (reconstructed)</th><td>100.0 ms</td>"),
+            std::string::npos);
+  // 28 mm across each plane over 3.4 mm voxels.
+  EXPECT_NE(page.find("<th>Voxels across the vessel at ascending</th><td>8.2</td>"),
+            std::string::npos);
+  // The phantom's tube has no branch: what goes up comes down. Its flow conservation is
+  // reported within 10 %.
+  const std::regex bias("relative bias (-?[0-9.]+) %");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(page, m, bias));
+  EXPECT_LT(std::abs(std::stod(m[1])), 10.0) << m[0];
+  for (const char* section : {"Corrections applied", "Quality control", "Segmentation", "Flow",
+                              "Vortex burden", "Renders", "Parameters and software"})
+    EXPECT_NE(page.find(std::string("<h2>") + section), std::string::npos) << section;
+  EXPECT_NE(page.find("PHANTOM^FLOWLENS"), std::string::npos);
+
+  // Chromium loads it and draws it: the DOM holds the sections and the three images, and the
+  // screenshot shows text and pictures (not a blank or an error page).
+  ASSERT_EQ(test::runCommand(chromium(dir, "--dump-dom file://" + html.string()) + " 2>/dev/null",
+                             &output),
+            0);
+  EXPECT_EQ(count(output, "<h2>"), count(page, "<h2>"));
+  EXPECT_EQ(count(output, "<img "), 3u);
+  EXPECT_EQ(count(output, "<svg "), count(page, "<svg "));
+  const fs::path shot = dir / "report.png";
+  ASSERT_EQ(test::runCommand(chromium(dir, "--window-size=1100,3000 --screenshot=" + shot.string() +
+                                               " file://" + html.string()) +
+                                 " 2>&1",
+                             &output),
+            0)
+      << output;
+  const auto png = io::readPng(shot);
+  std::size_t dark = 0, coloured = 0;
+  for (std::size_t p = 0; p + 3 < png.rgba.size(); p += 4) {
+    const int r = png.rgba[p], g = png.rgba[p + 1], b = png.rgba[p + 2];
+    dark += r + g + b < 200;
+    coloured += std::max({r, g, b}) - std::min({r, g, b}) > 60;
+  }
+  const double pixels = double(png.width) * png.height;
+  EXPECT_GT(double(dark) / pixels, 0.01) << "text and the flow texture's black background";
+  EXPECT_GT(double(coloured) / pixels, 0.001) << "plots and renders in colour";
+
+  // Anonymised: no name, ID, birth or study date, UID or input path.
+  ASSERT_EQ(test::runCli("report " + (dir / "processed").string() + " --out " + html.string() +
+                             " --anonymise --no-renders --quiet",
+                         &output),
+            0)
+      << output;
+  const std::string anonymous = test::readFile(html);
+  for (const char* identifier : {"PHANTOM^FLOWLENS", "FLOWLENS-PHANTOM", "19700101", "1.2.276."})
+    EXPECT_EQ(anonymous.find(identifier), std::string::npos) << identifier;
+  EXPECT_EQ(anonymous.find((dir / "case").string()), std::string::npos);
+  EXPECT_EQ(count(anonymous, "<img "), 0u);
+  // A folder that is not a processed case is named.
+  EXPECT_EQ(test::runCli("report " + dir.path().string() + " --out " + html.string(), &output), 1);
+  EXPECT_NE(output.find("is not a processed case"), std::string::npos) << output;
+}
