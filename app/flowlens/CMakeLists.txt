@@ -3,7 +3,7 @@
 find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGLWidgets Concurrent Charts)
 set(CMAKE_AUTOMOC ON)
 add_library(flowlens_workstation STATIC
-  CaseController.cpp ChartSupport.cpp CurvesView.cpp CutawayPanel.cpp MainWindow.cpp ParameterPanel.cpp
+  CaseController.cpp ChartSupport.cpp CohortView.cpp CurvesView.cpp CutawayPanel.cpp MainWindow.cpp ParameterPanel.cpp
   PlaneFlowView.cpp PodSpectrumView.cpp ScatterPlot.cpp SliceView.cpp StudyBrowser.cpp View3D.cpp)
 target_include_directories(flowlens_workstation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(flowlens_workstation PRIVATE ${FLOWLENS_WARNINGS})

@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include <QApplication>
+#include <QBuffer>
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDockWidget>
@@ -24,6 +25,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include "CohortView.h"
 #include "CurvesView.h"
 #include "CutawayPanel.h"
 #include "ParameterPanel.h"
@@ -33,7 +35,9 @@
 #include "SliceView.h"
 #include "StudyBrowser.h"
 #include "View3D.h"
+#include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/pipeline/CaseReport.h"
 #include "flowlens/pipeline/PatientBanner.h"
 #include "flowlens/pipeline/PhantomCase.h"
 #include "flowlens/pipeline/VortexPicking.h"
@@ -250,6 +254,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&controller_, &CaseController::exported, this, [this](bool ok, const QString& message) {
     stageLabel_->clear();
     progressBar_->hide();
+    if (pendingReport_) return writeReport(ok, message);
     statusBar()->showMessage(ok ? "exported the case files to " + message
                                 : "the case files were not exported: " + message);
   });
@@ -275,6 +280,9 @@ void MainWindow::buildMenus() {
   refreshRecentMenu();
   file->addAction("&Export the case files...", QKeySequence("Ctrl+E"), this,
                   &MainWindow::exportCaseFiles);
+  file->addAction("Export the &report...", QKeySequence("Ctrl+R"), this,
+                  &MainWindow::chooseReportFile);
+  file->addAction("Open a &cohort folder...", this, &MainWindow::chooseCohortFolder);
   auto* shots = file->addMenu("Save screens&hot of");
   shots->addAction("the &window...", QKeySequence("Ctrl+Shift+S"), this,
                    [this] { saveScreenshot(this); });
@@ -489,6 +497,66 @@ void MainWindow::exportCaseFiles() {
   if (dir.isEmpty()) return;
   statusBar()->showMessage("exporting the case files to " + dir + " ...");
   controller_.exportCase(dir);
+}
+
+void MainWindow::chooseReportFile() {
+  const QString file = QFileDialog::getSaveFileName(this, "Export the case report", QString(),
+                                                    "HTML pages (*.html)");
+  if (!file.isEmpty()) exportReport(file.endsWith(".html") ? file : file + ".html");
+}
+
+void MainWindow::exportReport(const QString& htmlFile) {
+  if (controller_.running() || pendingReport_) return;
+  QByteArray png;
+  QBuffer buffer(&png);
+  buffer.open(QIODevice::WriteOnly);
+  view3d_->grabCurrentFrame().save(&buffer, "PNG");
+  pendingReport_ = PendingReport{htmlFile, png, std::make_unique<QTemporaryDir>()};
+  statusBar()->showMessage("making the report " + htmlFile + " ...");
+  controller_.exportCase(pendingReport_->scratch->path() + "/case");
+}
+
+void MainWindow::writeReport(bool exported, const QString& message) {
+  const PendingReport report = std::move(*pendingReport_);
+  pendingReport_.reset();
+  QString error = exported ? QString() : message;
+  if (exported) {
+    try {
+      pipeline::ReportOptions options;
+      options.anonymise = anonymised_;
+      const std::vector<pipeline::ReportImage> images{
+          {"3D view", "As shown in the workstation when the report was made.",
+           report.png.toStdString()}};
+      writeTextFileAtomically(report.file.toStdString(),
+                              pipeline::caseReportHtml(message.toStdString(), images, options));
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }
+  statusBar()->showMessage(error.isEmpty() ? "report saved to " + report.file
+                                           : "the report was not made: " + error);
+  emit reportExported(error.isEmpty(), error.isEmpty() ? report.file : error);
+}
+
+void MainWindow::chooseCohortFolder() {
+  const QString folder = QFileDialog::getExistingDirectory(
+      this, "Open a cohort folder (written by flowlens-cli cohort)");
+  if (!folder.isEmpty()) openCohort(folder);
+}
+
+CohortView* MainWindow::openCohort(const QString& folder) {
+  try {
+    auto* view = new CohortView(folder.toStdString(), this);
+    view->setWindowFlag(Qt::Window);
+    view->setAttribute(Qt::WA_DeleteOnClose);
+    connect(view, &CohortView::openCaseRequested, this, &MainWindow::openCase);
+    view->resize(900, 700);
+    view->show();
+    return view;
+  } catch (const std::exception& e) {
+    statusBar()->showMessage("not a cohort folder: " + QString(e.what()));
+    return nullptr;
+  }
 }
 
 void MainWindow::saveScreenshot(QWidget* what) {

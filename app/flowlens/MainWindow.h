@@ -6,7 +6,9 @@
 #include <Eigen/Dense>
 #include <QFutureWatcher>
 #include <QMainWindow>
+#include <QTemporaryDir>
 #include <QTimer>
+#include <memory>
 #include <optional>
 
 #include "CaseController.h"
@@ -22,6 +24,7 @@ class QSlider;
 
 namespace flowlens::workstation {
 
+class CohortView;
 class CurvesView;
 class CutawayPanel;
 class ParameterPanel;
@@ -39,6 +42,13 @@ class MainWindow : public QMainWindow {
 
   // Opens a DICOM folder or an exported study (not yet run).
   void openCase(const QString& input);
+  // A cohort folder's tables in a window of their own (nullptr, with why in the status bar, when
+  // the folder holds none); a double click on a case opens it here.
+  CohortView* openCohort(const QString& folder);
+  // The case report (docs/reports.md) of the case as run, with the 3D view as shown, into
+  // `htmlFile`: the case files are exported to a scratch folder off the GUI thread first;
+  // reportExported() follows.
+  void exportReport(const QString& htmlFile);
   // The review's state, and a saved one brought back (its case opened and run if it is not the
   // one open, its frame set once the case has one).
   pipeline::ReviewSession session() const;
@@ -80,6 +90,9 @@ class MainWindow : public QMainWindow {
   void placePlane(const SliceView* view, const Eigen::Vector3d& fromLps,
                   const Eigen::Vector3d& toLps);
 
+ signals:
+  void reportExported(bool ok, const QString& message);  // the file, or what went wrong
+
  protected:
   void closeEvent(QCloseEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
@@ -100,6 +113,9 @@ class MainWindow : public QMainWindow {
   void saveSessionAs();
   void saveScreenshot(QWidget* what);
   void exportCaseFiles();
+  void chooseReportFile();
+  void chooseCohortFolder();
+  void writeReport(bool exported, const QString& message);
   void showCaseIdentity();  // the title and the patient banner
   void openSession();
 
@@ -131,6 +147,13 @@ class MainWindow : public QMainWindow {
   QPushButton* cancelButton_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QTimer cine_;
+  // A report being made: its file, the 3D view's image, the scratch folder of the case files.
+  struct PendingReport {
+    QString file;
+    QByteArray png;
+    std::unique_ptr<QTemporaryDir> scratch;
+  };
+  std::optional<PendingReport> pendingReport_;
   Eigen::Vector3d cursor_ = Eigen::Vector3d::Zero();
   bool cursorPlaced_ = false;
   int pendingFrame_ = -1;

@@ -4,6 +4,8 @@
 
 #include <QApplication>
 #include <QBarSet>
+#include <QBoxPlotSeries>
+#include <QChart>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
@@ -19,12 +21,14 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTreeWidget>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "CohortView.h"
 #include "CurvesView.h"
 #include "CutawayPanel.h"
 #include "MainWindow.h"
@@ -772,6 +776,25 @@ class WorkstationTest : public QObject {
              metrics["vessel"]["vessel_voxels"].get<double>());
   }
 
+  void theReportIsExportedWithTheViewAsShown() {
+    const QString file = dir_.path() + "/report.html";
+    QSignalSpy exported(window_.get(), &MainWindow::reportExported);
+    window_->exportReport(file);
+    QVERIFY(exported.wait(120000));
+    QVERIFY2(exported.front().at(0).toBool(), qPrintable(exported.front().at(1).toString()));
+    QFile f(file);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QString page = QString::fromUtf8(f.readAll());
+    // The same page as flowlens-cli report: its sections, the patient (Anonymise is off), the
+    // phantom's grid, and the 3D view inline.
+    for (const char* section : {"<h2>Quality control", "<h2>Flow", "<h2>Parameters and software"})
+      QVERIFY2(page.contains(section), section);
+    QVERIFY(page.contains("<th>Reconstructed voxel size</th><td>2.50 x 2.50 x 2.50 mm</td>"));
+    QVERIFY(page.contains("PHANTOM^FLOWLENS"));
+    QCOMPARE(page.count("src=\"data:image/png;base64,"), 1);
+    QVERIFY(page.contains("<b>3D view.</b>"));
+  }
+
   void anonymisingHidesThePatientInTheWindowAndItsScreenshots() {
     QVERIFY(window_->patientBanner().contains("PHANTOM, FLOWLENS"));  // the phantom's name
     QVERIFY(window_->patientBanner().contains("ID FLOWLENS-PHANTOM"));
@@ -938,6 +961,42 @@ class WorkstationTest : public QObject {
     QVERIFY(emptyScanned.wait(60000));
     QVERIFY(!empty.canOpen());
     QVERIFY(empty.summary()->text().contains("No 4D flow study"));
+  }
+
+  // Last: a double click opens another case in the window.
+  void aCohortFolderShowsItsTableAndTestsAndOpensACase() {
+    const QString cohort = dir_.path() + "/cohort";
+    QString manifest = "case_id,path,group\n";
+    for (int i = 1; i <= 4; ++i) {
+      const QString id = (i % 2 ? "slow" : "fast") + QString::number(i);
+      QCOMPARE(runCli("phantom --out " + dir_.path() + "/" + id +
+                      " --size 56x64x18 --spacing 2.5x2.5x2.5 --frames 8 --quiet --seed " +
+                      QString::number(i) + " --peak-velocity " + (i % 2 ? "90" : "130")),
+               0);
+      manifest += id + "," + dir_.path() + "/" + id + "/dicom," + (i % 2 ? "slow" : "fast") + "\n";
+    }
+    QFile m(dir_.path() + "/manifest.csv");
+    QVERIFY(m.open(QIODevice::WriteOnly));
+    m.write(manifest.toUtf8());
+    m.close();
+    QCOMPARE(runCli("cohort " + m.fileName() + " --out " + cohort + " --jobs 2 --no-cache --quiet"),
+             0);
+    QVERIFY(!window_->openCohort(dir_.path()));  // not a cohort folder: refused
+    CohortView* view = window_->openCohort(cohort);
+    QVERIFY(view);
+    QCOMPARE(view->table()->rowCount(), 4);
+    QCOMPARE(view->table()->horizontalHeaderItem(0)->text(), QString("case_id"));
+    view->metricChoice()->setCurrentText("peak_speed_cm_per_s");
+    const auto series = view->chart()->series();
+    QCOMPARE(series.size(), 1);
+    QCOMPARE(static_cast<QBoxPlotSeries*>(series.front())->count(), 2);  // a box per group
+    QVERIFY2(view->tests().startsWith("slow vs fast: Welch p "), qPrintable(view->tests()));
+    // A double click on a row opens that case's result.
+    QSignalSpy requested(view, &CohortView::openCaseRequested);
+    emit view->table()->cellDoubleClicked(2, 0);
+    QCOMPARE(requested.size(), 1);
+    QCOMPARE(window_->controller().input(), cohort + "/cases/slow3");
+    view->close();
   }
 
   void cleanupTestCase() { window_.reset(); }

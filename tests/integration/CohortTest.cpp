@@ -56,7 +56,7 @@ std::map<std::string, std::string> comparisonOf(const Table& t, const std::strin
 // The cohort of a test, kPerGroup cases a group: the studies, the broken case and the manifest.
 fs::path writeCohort(const test::TempDir& dir, int kPerGroup) {
   std::ofstream manifest(dir / "manifest.csv");
-  manifest << "case_id,path,group,vortices.seed_fraction\n";
+  manifest << "case_id,path,group,vortices.seed_fraction,pair\n";
   for (int i = 0; i < 2 * kPerGroup; ++i) {
     const bool fast = i % 2 == 1;
     const std::string id = (fast ? "fast" : "slow") + std::to_string(i / 2 + 1);
@@ -65,12 +65,13 @@ fs::path writeCohort(const test::TempDir& dir, int kPerGroup) {
                            " --peak-velocity " +
                            (fast ? "130" : "90") + " --seed " + std::to_string(i + 1)),
               0);
+    // Subject n is scanned once slow and once fast: a pair for the agreement table.
     manifest << id << "," << id << "/dicom," << (fast ? "fast" : "slow")
-             << (id == "slow2" ? ",0.45" : ",") << "\n";
+             << (id == "slow2" ? ",0.45," : ",,") << "subject" << i / 2 + 1 << "\n";
   }
   fs::create_directories(dir / "broken");
   std::ofstream(dir / "broken" / "image.dcm") << "not a DICOM file";
-  manifest << "broken,broken,slow,\n";
+  manifest << "broken,broken,slow,,\n";
   return dir / "manifest.csv";
 }
 
@@ -119,6 +120,41 @@ TEST(Cohort, FindsThePlantedDifferenceListsTheBrokenCaseAndResumesAfterAKill) {
   const auto noise = comparisonOf(comparison, "velocity_noise_cm_per_s");
   EXPECT_GT(std::stod(noise.at("welch_p")), 0.05);
   EXPECT_GT(std::stod(noise.at("mann_whitney_p")), 0.05);
+  // The agreement of the pairs: the bias is the mean of fast - slow over the subjects.
+  double bias = 0.0;
+  for (int n = 1; n <= kPerGroup; ++n) {
+    const auto peakOf = [&](const std::string& id) {
+      for (const auto& c : cases)
+        if (c.at("case_id") == id) return std::stod(c.at("peak_speed_cm_per_s"));
+      return std::nan("");
+    };
+    bias += (peakOf("fast" + std::to_string(n)) - peakOf("slow" + std::to_string(n))) / kPerGroup;
+  }
+  bool agreementFound = false;
+  for (const auto& r : readCsv(out / "agreement.csv"))
+    if (r.at("metric") == "peak_speed_cm_per_s") {
+      agreementFound = true;
+      EXPECT_EQ(r.at("pairs"), std::to_string(kPerGroup));
+      EXPECT_NEAR(std::stod(r.at("bias_b_minus_a")), bias, 1e-9);
+      EXPECT_LT(std::stod(r.at("icc_2_1")), 0.2) << "40 cm/s apart: no absolute agreement";
+    }
+  EXPECT_TRUE(agreementFound);
+  // The cohort report: the failure, a box plot per metric, three curves, Bland-Altman plots;
+  // Chromium loads it.
+  const std::string report = test::readFile(out / "report.html");
+  EXPECT_NE(report.find("<td>broken</td>"), std::string::npos);
+  std::string dom;
+  ASSERT_EQ(
+      test::runCommand(test::headlessChromium(
+                           dir / "profile", "--dump-dom file://" + (out / "report.html").string()) +
+                           " 2>/dev/null",
+                       &dom),
+      0);
+  const std::size_t metrics = cases.front().size() - 2;
+  std::size_t plots = 0;
+  for (auto at = dom.find("<svg "); at != std::string::npos; at = dom.find("<svg ", at + 1))
+    ++plots;
+  EXPECT_EQ(plots, metrics + 3 + metrics) << "box plots, curves, Bland-Altman plots";
   // Every figure as SciPy computes it from cases.csv.
   EXPECT_EQ(
       test::runCommand("/usr/bin/python3 " FLOWLENS_TEST_SCRIPTS "/check_cohort_statistics.py " +
@@ -188,7 +224,8 @@ TEST(Cohort, TheEmittedSnakemakeWorkflowWritesTheSameTables) {
                              &output),
             0)
       << output;
-  for (const char* table : {"cases.csv", "comparison.csv", "failures.csv"}) {
+  for (const char* table :
+       {"cases.csv", "comparison.csv", "failures.csv", "agreement.csv", "report.html"}) {
     const std::string builtin = test::readFile(dir / "builtin" / table);
     EXPECT_FALSE(builtin.empty()) << table;
     EXPECT_EQ(test::readFile(dir / "workflow" / table), builtin) << table;

@@ -22,14 +22,6 @@ std::size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 
-// Chromium headless as the environment's notes ask: no sandbox (root), no GPU, no network.
-std::string chromium(const test::TempDir& dir, const std::string& arguments) {
-  return "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic "
-         "--no-first-run --disable-background-networking --disable-component-update "
-         "--disable-sync --user-data-dir=" +
-         (dir / "profile").string() + " " + arguments;
-}
-
 }  // namespace
 
 TEST(Report, IsOneSelfContainedPageThatChromiumDrawsAndAnonymises) {
@@ -87,15 +79,18 @@ TEST(Report, IsOneSelfContainedPageThatChromiumDrawsAndAnonymises) {
 
   // Chromium loads it and draws it: the DOM holds the sections and the three images, and the
   // screenshot shows text and pictures (not a blank or an error page).
-  ASSERT_EQ(test::runCommand(chromium(dir, "--dump-dom file://" + html.string()) + " 2>/dev/null",
-                             &output),
+  ASSERT_EQ(test::runCommand(
+                test::headlessChromium(dir / "profile", "--dump-dom file://" + html.string()) +
+                    " 2>/dev/null",
+                &output),
             0);
   EXPECT_EQ(count(output, "<h2>"), count(page, "<h2>"));
   EXPECT_EQ(count(output, "<img "), 3u);
   EXPECT_EQ(count(output, "<svg "), count(page, "<svg "));
   const fs::path shot = dir / "report.png";
-  ASSERT_EQ(test::runCommand(chromium(dir, "--window-size=1100,3000 --screenshot=" + shot.string() +
-                                               " file://" + html.string()) +
+  ASSERT_EQ(test::runCommand(test::headlessChromium(
+                                 dir / "profile", "--window-size=1100,3000 --screenshot=" +
+                                                      shot.string() + " file://" + html.string()) +
                                  " 2>&1",
                              &output),
             0)

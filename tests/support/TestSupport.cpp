@@ -120,4 +120,11 @@ bool toolAvailable(const std::string& tool) {
   return runCommand("command -v " + tool + " >/dev/null") == 0;
 }
 
+std::string headlessChromium(const std::filesystem::path& profile, const std::string& arguments) {
+  return "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic "
+         "--no-first-run --disable-background-networking --disable-component-update "
+         "--disable-sync --user-data-dir=" +
+         profile.string() + " " + arguments;
+}
+
 }  // namespace flowlens::test

@@ -64,5 +64,8 @@ int runCli(const std::string& arguments, std::string* output = nullptr);
 // Runs a shell command; returns its exit status and puts stdout+stderr into `output`.
 int runCommand(const std::string& command, std::string* output = nullptr);
 bool toolAvailable(const std::string& tool);
+// The command line of Debian's Chromium, headless, as this environment runs it: no sandbox
+// (root), no GPU, no network, a fresh profile in `profile`; `arguments` follow.
+std::string headlessChromium(const std::filesystem::path& profile, const std::string& arguments);
 
 }  // namespace flowlens::test

@@ -9,11 +9,13 @@
 #include <mutex>
 #include <thread>
 
+#include "CohortData.h"
 #include "CsvTable.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/OutputSafety.h"
 #include "flowlens/pipeline/Case.h"
+#include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/pipeline/Statistics.h"
 
 namespace fs = std::filesystem;
@@ -54,31 +56,28 @@ std::vector<std::string> groupsOf(const CohortManifest& manifest) {
   return groups;
 }
 
-void writeComparison(const CohortLayout& layout, const std::vector<std::string>& groups,
-                     const std::vector<std::string>& metricNames,
-                     const std::vector<std::pair<std::string, std::vector<CaseMetric>>>& done) {
-  struct Row {
-    std::string metric, a, b;
-    Summary sa, sb;
-    TestResult welch, mw;
-  };
-  std::vector<Row> rows;
-  const auto values = [&](const std::string& group, std::size_t metric) {
-    std::vector<double> v;
-    for (const auto& [g, metrics] : done)
-      if (g == group) v.push_back(metrics[metric].value);
-    return v;
-  };
+std::vector<detail::ComparisonRow> comparisonRows(const detail::CohortData& data) {
+  std::vector<detail::ComparisonRow> rows;
+  const auto& groups = data.groups;
   for (std::size_t i = 0; i < groups.size(); ++i)
     for (std::size_t j = i + 1; j < groups.size(); ++j)
-      for (std::size_t m = 0; m < metricNames.size(); ++m) {
-        const auto a = values(groups[i], m), b = values(groups[j], m);
-        rows.push_back({metricNames[m], groups[i], groups[j], summarise(a), summarise(b),
+      for (std::size_t m = 0; m < data.metricNames.size(); ++m) {
+        const auto a = detail::groupValues(data, groups[i], m);
+        const auto b = detail::groupValues(data, groups[j], m);
+        rows.push_back({data.metricNames[m], groups[i], groups[j], summarise(a), summarise(b),
                         welchTTest(a, b), mannWhitneyU(a, b)});
       }
   std::vector<double> welchP, mwP;
   for (const auto& r : rows) welchP.push_back(r.welch.p), mwP.push_back(r.mw.p);
   const auto welchHolm = holmAdjusted(welchP), mwHolm = holmAdjusted(mwP);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    rows[k].welchHolm = welchHolm[k];
+    rows[k].mwHolm = mwHolm[k];
+  }
+  return rows;
+}
+
+void writeComparison(const CohortLayout& layout, const std::vector<detail::ComparisonRow>& rows) {
   detail::CsvTable table({"metric",
                           "group_a",
                           "group_b",
@@ -103,7 +102,7 @@ void writeComparison(const CohortLayout& layout, const std::vector<std::string>&
                           "mann_whitney_p_holm",
                           "mann_whitney_method"});
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    const Row& r = rows[k];
+    const auto& r = rows[k];
     table.newRow();
     table.add(r.metric);
     table.add(r.a);
@@ -112,8 +111,8 @@ void writeComparison(const CohortLayout& layout, const std::vector<std::string>&
     table.add(static_cast<long long>(r.sb.n));
     for (const Summary* s : {&r.sa, &r.sb})
       for (double v : {s->mean, s->sd, s->median, s->q1, s->q3}) addNumber(table, v);
-    for (double v : {r.welch.statistic, r.welch.df, r.welch.p, welchHolm[k], r.mw.statistic, r.mw.p,
-                     mwHolm[k]})
+    for (double v :
+         {r.welch.statistic, r.welch.df, r.welch.p, r.welchHolm, r.mw.statistic, r.mw.p, r.mwHolm})
       addNumber(table, v);
     table.add(r.mw.method);
   }
@@ -263,7 +262,8 @@ rule case:
 
 rule tables:
     input: expand(COHORT + "/logs/{case}.log", case=CASES)
-    output: COHORT + "/cases.csv", COHORT + "/comparison.csv", COHORT + "/failures.csv"
+    output: COHORT + "/cases.csv", COHORT + "/comparison.csv", COHORT + "/failures.csv",
+            COHORT + "/agreement.csv", COHORT + "/report.html"
     params: command=shlex.join([FLOWLENS, "cohort", MANIFEST, "--out", COHORT, "--tables-only", "--quiet"])
     # exit 1: the tables are written and a case failed (in failures.csv)
     shell: "{params.command} || test $? -eq 1"
@@ -272,52 +272,63 @@ rule tables:
 }
 
 CohortTables writeCohortTables(const CohortLayout& layout, const CohortManifest& manifest) {
-  std::vector<std::pair<std::string, std::vector<CaseMetric>>> done;  // group, metrics
-  std::vector<const CohortCase*> doneCases, failedCases;
-  std::vector<std::string> names;
+  detail::CohortData data;
+  data.groups = groupsOf(manifest);
   for (const auto& c : manifest.cases) {
     if (!caseIsDone(layout, c)) {
-      failedCases.push_back(&c);
+      data.failed.push_back(&c);
+      const std::string error = errorInLog(layout.logFile(c.id));
+      data.failureErrors.push_back(error.empty() ? std::string("not processed") : error);
       continue;
     }
-    auto metrics = caseMetrics(readJsonFile(layout.caseDirectory(c.id) / "metrics.json"));
-    for (const auto& m : metrics)
-      if (std::find(names.begin(), names.end(), m.name) == names.end()) names.push_back(m.name);
-    done.emplace_back(c.group, std::move(metrics));
-    doneCases.push_back(&c);
+    detail::DoneCase d{&c, {}, readJsonFile(layout.caseDirectory(c.id) / case_files::kMetrics), {}};
+    d.metrics = caseMetrics(d.metricsJson);
+    try {
+      for (const auto& t :
+           readJsonFile(layout.caseDirectory(c.id) / "study.json").at("trigger_times_ms"))
+        d.triggerTimesMs.push_back(t.get<double>());
+    } catch (const std::exception&) {
+    }
+    for (const auto& m : d.metrics)
+      if (std::find(data.metricNames.begin(), data.metricNames.end(), m.name) ==
+          data.metricNames.end())
+        data.metricNames.push_back(m.name);
+    data.done.push_back(std::move(d));
   }
   // Every case on every column, in the same order (a plane one case lacks is empty there).
-  for (auto& [group, metrics] : done) {
+  for (auto& d : data.done) {
     std::vector<CaseMetric> aligned;
-    for (const auto& name : names) {
-      const auto found = std::find_if(metrics.begin(), metrics.end(),
+    for (const auto& name : data.metricNames) {
+      const auto found = std::find_if(d.metrics.begin(), d.metrics.end(),
                                       [&](const CaseMetric& m) { return m.name == name; });
-      aligned.push_back({name, found == metrics.end() ? std::nan("") : found->value});
+      aligned.push_back({name, found == d.metrics.end() ? std::nan("") : found->value});
     }
-    metrics = std::move(aligned);
+    d.metrics = std::move(aligned);
   }
   std::vector<std::string> header{"case_id", "group"};
-  header.insert(header.end(), names.begin(), names.end());
+  header.insert(header.end(), data.metricNames.begin(), data.metricNames.end());
   detail::CsvTable cases(header);
-  for (std::size_t k = 0; k < done.size(); ++k) {
+  for (const auto& d : data.done) {
     cases.newRow();
-    cases.add(doneCases[k]->id);
-    cases.add(doneCases[k]->group);
-    for (const auto& m : done[k].second) addNumber(cases, m.value);
+    cases.add(d.c->id);
+    cases.add(d.c->group);
+    for (const auto& m : d.metrics) addNumber(cases, m.value);
   }
   cases.write(layout.caseTable());
   detail::CsvTable failures({"case_id", "group", "input", "error"});
-  for (const CohortCase* c : failedCases) {
+  for (std::size_t k = 0; k < data.failed.size(); ++k) {
     failures.newRow();
-    failures.add(c->id);
-    failures.add(c->group);
-    failures.add(c->input.string());
-    const std::string error = errorInLog(layout.logFile(c->id));
-    failures.add(error.empty() ? std::string("not processed") : error);
+    failures.add(data.failed[k]->id);
+    failures.add(data.failed[k]->group);
+    failures.add(data.failed[k]->input.string());
+    failures.add(data.failureErrors[k]);
   }
   failures.write(layout.failureTable());
-  writeComparison(layout, groupsOf(manifest), names, done);
-  return {int(done.size()), int(failedCases.size())};
+  data.comparison = comparisonRows(data);
+  writeComparison(layout, data.comparison);
+  detail::writeAgreement(layout, data);
+  writeTextFileAtomically(layout.report(), detail::cohortReportHtml(manifest, data));
+  return {int(data.done.size()), int(data.failed.size())};
 }
 
 }  // namespace flowlens::pipeline

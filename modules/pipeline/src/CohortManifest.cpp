@@ -5,56 +5,13 @@
 #include <sstream>
 
 #include "flowlens/core/Error.h"
+#include "flowlens/pipeline/CsvFile.h"
 #include "flowlens/pipeline/ParameterSchema.h"
 
 namespace fs = std::filesystem;
 
 namespace flowlens::pipeline {
 namespace {
-
-// One CSV record (RFC 4180: quoted fields may hold commas, doubled quotes and line breaks);
-// false at the end of the input.
-bool readRecord(std::istream& in, std::vector<std::string>& cells, int& line,
-                const std::string& where) {
-  cells.clear();
-  std::string cell;
-  bool quoted = false, any = false;
-  const int startLine = line + 1;
-  for (int c; (c = in.get()) != EOF;) {
-    any = true;
-    if (quoted) {
-      if (c == '"') {
-        if (in.peek() == '"') {
-          cell += '"';
-          in.get();
-        } else {
-          quoted = false;
-        }
-      } else {
-        if (c == '\n') ++line;
-        cell += static_cast<char>(c);
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      cells.push_back(cell);
-      cell.clear();
-    } else if (c == '\n') {
-      ++line;
-      if (!cell.empty() && cell.back() == '\r') cell.pop_back();
-      cells.push_back(cell);
-      return true;
-    } else {
-      cell += static_cast<char>(c);
-    }
-  }
-  if (quoted)
-    throw InputError(where + " line " + std::to_string(startLine) + ": a quote is never closed");
-  if (!any) return false;
-  ++line;
-  cells.push_back(cell);
-  return true;
-}
 
 bool isPlainName(const std::string& id) {
   if (id.empty() || id == "." || id == "..") return false;
@@ -86,9 +43,9 @@ CohortManifest readCohortManifest(const fs::path& file) {
   const std::string where = "cohort manifest " + file.string();
   int line = 0;
   std::vector<std::string> header, cells;
-  if (!readRecord(in, header, line, where)) throw InputError(where + " is empty");
+  if (!readCsvRecord(in, header, line, where)) throw InputError(where + " is empty");
   if (!header.empty() && header[0].rfind("\xEF\xBB\xBF", 0) == 0) header[0].erase(0, 3);  // BOM
-  int idColumn = -1, pathColumn = -1, groupColumn = -1;
+  int idColumn = -1, pathColumn = -1, groupColumn = -1, pairColumn = -1;
   for (std::size_t c = 0; c < header.size(); ++c) {
     const std::string& name = header[c];
     if (name == "case_id")
@@ -97,12 +54,14 @@ CohortManifest readCohortManifest(const fs::path& file) {
       pathColumn = int(c);
     else if (name == "group")
       groupColumn = int(c);
+    else if (name == "pair")
+      pairColumn = int(c);
     else {
       try {
         parameterSpec(name);
       } catch (const std::logic_error&) {
         throw InputError(where + " line 1, column " + std::to_string(c + 1) + " \"" + name +
-                         "\": neither case_id, path, group nor a parameter key "
+                         "\": neither case_id, path, group, pair nor a parameter key "
                          "(flowlens-cli parameters lists them)");
       }
     }
@@ -110,9 +69,9 @@ CohortManifest readCohortManifest(const fs::path& file) {
   for (const auto& [column, name] :
        {std::pair{idColumn, "case_id"}, {pathColumn, "path"}, {groupColumn, "group"}})
     if (column < 0) throw InputError(where + " line 1: no column \"" + name + "\"");
-  CohortManifest manifest{file, {}};
+  CohortManifest manifest{fs::absolute(file), {}};
   std::set<std::string> ids;
-  while (readRecord(in, cells, line, where)) {
+  while (readCsvRecord(in, cells, line, where)) {
     if (cells.size() == 1 && cells[0].empty()) continue;  // a blank line
     const std::string at = where + " line " + std::to_string(line);
     if (cells.size() != header.size())
@@ -123,6 +82,7 @@ CohortManifest readCohortManifest(const fs::path& file) {
     c.input = cells[std::size_t(pathColumn)];
     c.group = cells[std::size_t(groupColumn)];
     c.line = line;
+    if (pairColumn >= 0) c.pair = cells[std::size_t(pairColumn)];
     if (!isPlainName(c.id))
       throw InputError(at + ": case_id \"" + c.id +
                        "\" must be a plain name (letters, digits, '.', '_', '-')");
@@ -131,7 +91,8 @@ CohortManifest readCohortManifest(const fs::path& file) {
     if (c.group.empty()) throw InputError(at + ": case " + c.id + " has no group");
     if (c.input.is_relative()) c.input = fs::absolute(file).parent_path() / c.input;
     for (std::size_t k = 0; k < header.size(); ++k)
-      if (int(k) != idColumn && int(k) != pathColumn && int(k) != groupColumn && !cells[k].empty())
+      if (int(k) != idColumn && int(k) != pathColumn && int(k) != groupColumn &&
+          int(k) != pairColumn && !cells[k].empty())
         c.overrides[header[k]] = cellValue(cells[k]);
     manifest.cases.push_back(std::move(c));
   }

@@ -143,6 +143,49 @@ TestResult mannWhitneyU(const std::vector<double>& aIn, const std::vector<double
   return r;
 }
 
+BlandAltman blandAltman(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> differences;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+    if (std::isfinite(a[i]) && std::isfinite(b[i])) differences.push_back(b[i] - a[i]);
+  BlandAltman out;
+  out.pairs = differences.size();
+  if (differences.size() < 2) return {out.pairs, kNaN, kNaN, kNaN, kNaN};
+  out.bias = mean(differences);
+  out.sdDifference = std::sqrt(sampleVariance(differences));
+  out.lowerLimit = out.bias - 1.96 * out.sdDifference;
+  out.upperLimit = out.bias + 1.96 * out.sdDifference;
+  return out;
+}
+
+double iccAbsoluteAgreement(const std::vector<std::vector<double>>& ratings) {
+  std::vector<std::vector<double>> x;
+  for (const auto& row : ratings)
+    if (!row.empty() &&
+        std::all_of(row.begin(), row.end(), [](double v) { return std::isfinite(v); }))
+      x.push_back(row);
+  if (x.size() < 2 || x[0].size() < 2) return kNaN;
+  const double n = double(x.size()), k = double(x[0].size());
+  double grand = 0.0;
+  for (const auto& row : x) grand += std::accumulate(row.begin(), row.end(), 0.0);
+  grand /= n * k;
+  double rows = 0.0, columns = 0.0, total = 0.0;
+  for (const auto& row : x) {
+    const double m = mean(row) - grand;
+    rows += k * m * m;
+    for (double v : row) total += (v - grand) * (v - grand);
+  }
+  for (std::size_t j = 0; j < x[0].size(); ++j) {
+    double m = 0.0;
+    for (const auto& row : x) m += row[j];
+    m = m / n - grand;
+    columns += n * m * m;
+  }
+  const double msRows = rows / (n - 1.0), msColumns = columns / (k - 1.0);
+  const double msError = (total - rows - columns) / ((n - 1.0) * (k - 1.0));
+  const double denominator = msRows + (k - 1.0) * msError + k * (msColumns - msError) / n;
+  return denominator > 0.0 ? (msRows - msError) / denominator : kNaN;
+}
+
 std::vector<double> holmAdjusted(const std::vector<double>& p) {
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < p.size(); ++i)

@@ -58,9 +58,10 @@ TEST(CohortManifest, NamesTheLineAndColumnOfWhatIsWrong) {
   test::TempDir dir("manifest");
   EXPECT_NE(errorOf(dir, "case_id,path\nc1,x\n").find("line 1: no column \"group\""),
             std::string::npos);
-  EXPECT_NE(errorOf(dir, "case_id,path,group,speed\nc1,x,a,1\n")
-                .find("line 1, column 4 \"speed\": neither case_id, path, group nor a parameter"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf(dir, "case_id,path,group,speed\nc1,x,a,1\n")
+          .find("line 1, column 4 \"speed\": neither case_id, path, group, pair nor a parameter"),
+      std::string::npos);
   EXPECT_NE(errorOf(dir, "case_id,path,group\nc1,x,a\nc2,y\n").find("line 3: 2 cells for 3"),
             std::string::npos);
   EXPECT_NE(

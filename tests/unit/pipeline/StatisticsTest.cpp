@@ -1,6 +1,7 @@
 // The cohort statistics against SciPy 1.10 (scipy.stats.ttest_ind with equal_var=False,
-// mannwhitneyu with method='exact' and method='asymptotic'), numpy.percentile and Holm's
-// procedure worked by hand. The expected numbers were printed by SciPy, not by this code.
+// mannwhitneyu with method='exact' and method='asymptotic'), numpy.percentile, Holm's procedure
+// and Bland-Altman limits worked by hand, and the ICC against Shrout and Fleiss (1979), Table 2.
+// The expected numbers come from those sources, not from this code.
 
 #include <gtest/gtest.h>
 
@@ -63,4 +64,25 @@ TEST(Statistics, HolmAdjustsStepDownAndKeepsTheOrder) {
   EXPECT_NEAR(adjusted[1], 0.09, 1e-12);  // 2 x 0.04 = 0.08, raised to the one before
   EXPECT_TRUE(std::isnan(adjusted[3]));
   EXPECT_NEAR(adjusted[4], 0.5, 1e-12);
+}
+
+TEST(Statistics, BlandAltmanLimitsFromTheDifferences) {
+  // Differences b - a: 1, -1, 2, 0 (mean 0.5, SD sqrt(5/3)); the pair with NaN is left out.
+  const BlandAltman ba = blandAltman({10, 12, 9, 11, NAN}, {11, 11, 11, 11, 3});
+  EXPECT_EQ(ba.pairs, 4u);
+  EXPECT_NEAR(ba.bias, 0.5, 1e-12);
+  EXPECT_NEAR(ba.sdDifference, std::sqrt(5.0 / 3.0), 1e-12);
+  EXPECT_NEAR(ba.lowerLimit, 0.5 - 1.96 * std::sqrt(5.0 / 3.0), 1e-12);
+  EXPECT_NEAR(ba.upperLimit, 0.5 + 1.96 * std::sqrt(5.0 / 3.0), 1e-12);
+}
+
+TEST(Statistics, IccMatchesShroutAndFleissTable2) {
+  // Six targets rated by four judges; the paper gives ICC(2,1) = 0.29.
+  const std::vector<std::vector<double>> ratings{{9, 2, 5, 8}, {6, 1, 3, 2},  {8, 4, 6, 8},
+                                                 {7, 1, 2, 6}, {10, 5, 6, 9}, {6, 2, 4, 7}};
+  EXPECT_NEAR(iccAbsoluteAgreement(ratings), 0.29, 0.005);
+  // Perfect agreement is 1; a constant offset between two raters lowers absolute agreement.
+  EXPECT_NEAR(iccAbsoluteAgreement({{1, 1}, {2, 2}, {3, 3}}), 1.0, 1e-12);
+  EXPECT_LT(iccAbsoluteAgreement({{1, 2}, {2, 3}, {3, 4}}), 0.8);
+  EXPECT_TRUE(std::isnan(iccAbsoluteAgreement({{1, 2}})));
 }

@@ -32,6 +32,8 @@ struct CohortLayout {
   std::filesystem::path caseTable() const { return root / "cases.csv"; }
   std::filesystem::path comparisonTable() const { return root / "comparison.csv"; }
   std::filesystem::path failureTable() const { return root / "failures.csv"; }
+  std::filesystem::path agreementTable() const { return root / "agreement.csv"; }
+  std::filesystem::path report() const { return root / "report.html"; }
 };
 
 // Makes the folder (and its marker) or checks that it is a cohort folder; refuses (InputError)
@@ -72,8 +74,8 @@ inline constexpr const char* kSnakefile = "Snakefile";
 
 // Reads what the folder holds (and nothing else: the aggregation step of a workflow engine
 // calls it too) and writes cases.csv (the done cases' metrics), failures.csv (the others, with
-// the error their log gives) and comparison.csv (every pair of groups, every metric), each
-// atomically. Returns the number of failed cases.
+// the error their log gives), comparison.csv (every pair of groups, every metric),
+// agreement.csv (paired cases) and report.html, each atomically.
 struct CohortTables {
   int done = 0;
   int failed = 0;

@@ -1,6 +1,7 @@
 #pragma once
 // A cohort's manifest (docs/cohorts.md): a CSV with a header row, one case per row. The columns
-// case_id, path and group are required; any other column is a process parameter's key (as in
+// case_id, path and group are required, pair is optional; any other column is a process
+// parameter's key (as in
 // parameters.json, e.g. "vortices.seed_fraction") whose non-empty cells override that parameter
 // for the row's case.
 
@@ -15,12 +16,13 @@ struct CohortCase {
   std::string id;               // letters, digits, '.', '_' and '-': a directory name
   std::filesystem::path input;  // absolute: a relative path is taken from the manifest's folder
   std::string group;
+  std::string pair;  // optional: cases of one subject (or scan) in different groups share it
   nlohmann::json overrides = nlohmann::json::object();  // parameter key -> value
   int line = 0;                                         // in the manifest, from 1
 };
 
 struct CohortManifest {
-  std::filesystem::path file;
+  std::filesystem::path file;  // absolute
   std::vector<CohortCase> cases;
 };
 

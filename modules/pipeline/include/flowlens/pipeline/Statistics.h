@@ -31,6 +31,20 @@ TestResult welchTTest(const std::vector<double>& a, const std::vector<double>& b
 // approximation with the tie correction and a continuity correction of 0.5.
 TestResult mannWhitneyU(const std::vector<double>& a, const std::vector<double>& b);
 
+// Agreement of paired measurements (a method comparison, or scan and rescan): the Bland-Altman
+// bias (mean of b - a), the SD of the differences and the 95 % limits of agreement
+// (bias +- 1.96 SD). Pairs with a value that is not finite are left out.
+struct BlandAltman {
+  std::size_t pairs = 0;
+  double bias = 0.0, sdDifference = 0.0, lowerLimit = 0.0, upperLimit = 0.0;
+};
+BlandAltman blandAltman(const std::vector<double>& a, const std::vector<double>& b);
+
+// The intraclass correlation ICC(2,1) of Shrout and Fleiss (ICC(A,1) of McGraw and Wong): two-way
+// random effects, absolute agreement, single measurements. ratings[target][rater]; targets with a
+// value that is not finite are left out; NaN with fewer than 2 targets or no variation.
+double iccAbsoluteAgreement(const std::vector<std::vector<double>>& ratings);
+
 // Holm's step-down adjustment of a family of p-values (NaN stays NaN and is not counted).
 std::vector<double> holmAdjusted(const std::vector<double>& p);
 
