@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 
+#include "JsonFile.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/pipeline/SvgPlot.h"
@@ -21,16 +22,6 @@ namespace flowlens::pipeline {
 namespace {
 
 constexpr const char* kStudyFile = "study.json";
-
-Json readCaseJson(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError("the case report needs " + file.string() + ", which cannot be read");
-  try {
-    return Json::parse(in);
-  } catch (const Json::exception& e) {
-    throw InputError(file.string() + " is not valid JSON: " + e.what());
-  }
-}
 
 // The value at a JSON pointer, or null.
 Json at(const Json& j, const std::string& pointer) {
@@ -294,9 +285,9 @@ void resultSections(Html& h, const Json& m, const Json& study) {
 
 std::string caseReportHtml(const fs::path& caseDirectory, const std::vector<ReportImage>& images,
                            const ReportOptions& options) {
-  const Json study = readCaseJson(caseDirectory / kStudyFile);
-  const Json metrics = readCaseJson(caseDirectory / case_files::kMetrics);
-  const Json parameters = readCaseJson(caseDirectory / case_files::kParameters);
+  const Json study = detail::readJsonFile(caseDirectory / kStudyFile);
+  const Json metrics = detail::readJsonFile(caseDirectory / case_files::kMetrics);
+  const Json parameters = detail::readJsonFile(caseDirectory / case_files::kParameters);
   Html h;
   studySection(h, study, metrics, options.anonymise);
   correctionSection(h, metrics);

@@ -11,6 +11,7 @@
 
 #include "CohortData.h"
 #include "CsvTable.h"
+#include "JsonFile.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/OutputSafety.h"
@@ -22,11 +23,6 @@ namespace fs = std::filesystem;
 
 namespace flowlens::pipeline {
 namespace {
-
-nlohmann::json readJsonFile(const fs::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
-}
 
 // What a case's log says went wrong: its process' error line ("flowlens-cli: error: ..."),
 // else its last line.
@@ -167,10 +163,10 @@ bool caseIsDone(const CohortLayout& layout, const CohortCase& c) {
   try {
     const fs::path metrics = layout.caseDirectory(c.id) / "metrics.json";
     if (!fs::is_regular_file(metrics)) return false;
-    const auto parameters = parametersFromJson(readJsonFile(layout.parametersFile(c.id)),
+    const auto parameters = parametersFromJson(detail::readJsonFile(layout.parametersFile(c.id)),
                                                layout.parametersFile(c.id).string());
     const std::string expected = stageKeys(inputFingerprint(c.input), parameters).analysis;
-    return readJsonFile(metrics).at("stages").at("analysis").at("cache_key") == expected;
+    return detail::readJsonFile(metrics).at("stages").at("analysis").at("cache_key") == expected;
   } catch (const std::exception&) {
     return false;
   }
@@ -281,11 +277,12 @@ CohortTables writeCohortTables(const CohortLayout& layout, const CohortManifest&
       data.failureErrors.push_back(error.empty() ? std::string("not processed") : error);
       continue;
     }
-    detail::DoneCase d{&c, {}, readJsonFile(layout.caseDirectory(c.id) / case_files::kMetrics), {}};
+    detail::DoneCase d{
+        &c, {}, detail::readJsonFile(layout.caseDirectory(c.id) / case_files::kMetrics), {}};
     d.metrics = caseMetrics(d.metricsJson);
     try {
       for (const auto& t :
-           readJsonFile(layout.caseDirectory(c.id) / "study.json").at("trigger_times_ms"))
+           detail::readJsonFile(layout.caseDirectory(c.id) / "study.json").at("trigger_times_ms"))
         d.triggerTimesMs.push_back(t.get<double>());
     } catch (const std::exception&) {
     }

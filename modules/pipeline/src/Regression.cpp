@@ -5,12 +5,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "JsonFile.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/ContentHash.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/io/VtiFile.h"
 #include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/pipeline/CohortMetrics.h"
+#include "flowlens/pipeline/SvgPlot.h"  // htmlEscaped: the same five characters as XML needs
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
@@ -19,16 +21,6 @@ namespace flowlens::pipeline {
 namespace {
 
 constexpr const char* kFormat = "FlowLens regression baseline";
-
-Json readJson(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot read " + file.string());
-  try {
-    return Json::parse(in);
-  } catch (const Json::exception& e) {
-    throw InputError(file.string() + " is not valid JSON: " + e.what());
-  }
-}
 
 std::string fileHash(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -211,33 +203,10 @@ std::vector<RegressionCheck> compareFields(const BaselineLayout& baseline, const
   return out;
 }
 
-std::string xmlEscaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 RegressionTolerances readTolerances(const fs::path& file) {
-  const Json j = readJson(file);
+  const Json j = detail::readJsonFile(file);
   RegressionTolerances t;
   const std::string where = "tolerance file " + file.string();
   const auto tolerance = [&](const Json& v, const std::string& key) {
@@ -289,7 +258,7 @@ Json toJson(const RegressionTolerances& t) {
 }
 
 void writeBaseline(const fs::path& baseline, const fs::path& input, const fs::path& result) {
-  const Json metrics = readJson(result / case_files::kMetrics);
+  const Json metrics = detail::readJsonFile(result / case_files::kMetrics);
   const std::size_t frame = peakEnergyFrame(metrics);
   StagedDirectory out(baseline, {{input, "the input"}, {result, "the result"}});
   const BaselineLayout layout{out.path()};
@@ -318,21 +287,21 @@ Json baselineParameters(const fs::path& baseline) {
     throw InputError(baseline.string() +
                      " holds no baseline (no baseline.json): make one with "
                      "--update-baseline");
-  return readJson(layout.caseFile(case_files::kParameters));
+  return detail::readJsonFile(layout.caseFile(case_files::kParameters));
 }
 
 std::vector<RegressionCheck> compareWithBaseline(const fs::path& baseline, const fs::path& input,
                                                  const fs::path& result,
                                                  const RegressionTolerances& tolerances) {
   const BaselineLayout layout{baseline};
-  const Json description = readJson(layout.description());
+  const Json description = detail::readJsonFile(layout.description());
   if (description.value("format", "") != kFormat)
     throw InputError(layout.description().string() + " is not a FlowLens regression baseline");
   std::vector<RegressionCheck> checks{compareInput(description, input)};
-  checks.push_back(compareParameters(readJson(layout.caseFile(case_files::kParameters)),
-                                     readJson(result / case_files::kParameters)));
-  for (auto& c : compareMetrics(readJson(layout.caseFile(case_files::kMetrics)),
-                                readJson(result / case_files::kMetrics), tolerances))
+  checks.push_back(compareParameters(detail::readJsonFile(layout.caseFile(case_files::kParameters)),
+                                     detail::readJsonFile(result / case_files::kParameters)));
+  for (auto& c : compareMetrics(detail::readJsonFile(layout.caseFile(case_files::kMetrics)),
+                                detail::readJsonFile(result / case_files::kMetrics), tolerances))
     checks.push_back(std::move(c));
   for (auto& c :
        compareFields(layout, result, description.value("peak_energy_frame", 0u), tolerances))
@@ -347,17 +316,17 @@ std::string junitXml(const std::vector<RegressionCheck>& checks, const std::stri
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<testsuites tests=\"" << checks.size() << "\" failures=\"" << failures << "\">\n"
-    << "  <testsuite name=\"" << xmlEscaped(suite) << "\" tests=\"" << checks.size()
+    << "  <testsuite name=\"" << htmlEscaped(suite) << "\" tests=\"" << checks.size()
     << "\" failures=\"" << failures << "\" errors=\"0\" skipped=\"0\" time=\"" << seconds
     << "\">\n";
   for (const auto& c : checks) {
     x << "    <testcase classname=\"flowlens.regress." << c.kind << "\" name=\""
-      << xmlEscaped(c.name) << "\" time=\"0\">";
+      << htmlEscaped(c.name) << "\" time=\"0\">";
     if (c.passed)
-      x << "<system-out>" << xmlEscaped(c.message) << "</system-out>";
+      x << "<system-out>" << htmlEscaped(c.message) << "</system-out>";
     else
-      x << "<failure message=\"" << xmlEscaped(c.message) << "\" type=\"" << c.kind << "\">"
-        << xmlEscaped(c.name + ": " + c.message) << "</failure>";
+      x << "<failure message=\"" << htmlEscaped(c.message) << "\" type=\"" << c.kind << "\">"
+        << htmlEscaped(c.name + ": " + c.message) << "</failure>";
     x << "</testcase>\n";
   }
   x << "  </testsuite>\n</testsuites>\n";
