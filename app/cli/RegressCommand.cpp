@@ -10,6 +10,7 @@
 #include "CliArgs.h"
 #include "Commands.h"
 #include "ProgressLine.h"
+#include "SelfProcess.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/pipeline/ProcessCase.h"
@@ -20,11 +21,18 @@ namespace fs = std::filesystem;
 namespace flowlens::cli {
 namespace {
 
-// A scratch folder for the run's result, removed whatever happens.
+// The render a baseline keeps and a run is compared with (docs/regression.md): this program's
+// own `render`, opaque so that the picture does not depend on the transparency's diffusion.
+const std::vector<std::string> kRegressionRender{"--style", "phong",   "--view", "left",
+                                                 "--size",  "320x240", "--quiet"};
+
+// A scratch folder for the run's result and render, removed whatever happens.
 class ScratchFolder {
  public:
   ScratchFolder()
-      : path_(fs::temp_directory_path() / ("flowlens-regress-" + std::to_string(::getpid()))) {}
+      : path_(fs::temp_directory_path() / ("flowlens-regress-" + std::to_string(::getpid()))) {
+    fs::create_directories(path_);
+  }
   ~ScratchFolder() {
     std::error_code ignored;
     fs::remove_all(path_, ignored);
@@ -63,14 +71,21 @@ int runRegress(const std::vector<std::string>& argv) {
       args.has("cache") ? std::optional<fs::path>(args.text("cache", "")) : std::nullopt);
   const auto start = std::chrono::steady_clock::now();
   const ScratchFolder scratch;
-  pipeline::processCase(input, scratch.path(), caseParameters, cache,
-                        makeProgressLine(args.has("quiet")));
+  const fs::path result = scratch.path() / "case", image = scratch.path() / "render.png";
+  pipeline::processCase(input, result, caseParameters, cache, makeProgressLine(args.has("quiet")));
+  std::vector<std::string> render{"render", result.string(), "--out", image.string()};
+  render.insert(render.end(), kRegressionRender.begin(), kRegressionRender.end());
+  const std::string renderError = runSelf(render, scratch.path() / "render.log");
+  if (!renderError.empty())
+    std::cerr << "flowlens-cli: warning: the case could not be rendered (" << renderError
+              << "): no image " << (update ? "in the baseline" : "to compare") << "\n";
+  const auto rendered = renderError.empty() ? std::optional<fs::path>(image) : std::nullopt;
   if (update) {
-    pipeline::writeBaseline(baseline, input, scratch.path());
+    pipeline::writeBaseline(baseline, input, result, rendered);
     std::cout << "baseline written: " << baseline.string() << "\n";
     return 0;
   }
-  const auto checks = pipeline::compareWithBaseline(baseline, input, scratch.path(), tolerances);
+  const auto checks = pipeline::compareWithBaseline(baseline, input, result, rendered, tolerances);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << pipeline::regressionSummary(checks);

@@ -64,8 +64,8 @@ commands:
   regress CASE --baseline DIR [--update-baseline] [--params FILE] [--tolerances FILE]
           [--junit FILE.xml] [--cache DIR] [--quiet]
       processes CASE with the baseline's parameters (or --params) and compares it with the
-      baseline: input files, parameters, every metric within its tolerance, the vessel mask and
-      the velocity field (docs/regression.md); exit 0 when all hold, 1 otherwise;
+      baseline: input files, parameters, every metric within its tolerance, the vessel mask,
+      the velocity field and a render (docs/regression.md); exit 0 when all hold, 1 otherwise;
       --update-baseline writes the baseline instead
   render INPUT... --out FILE.png
           [--style smart|constant|angle|normal-variation|blended|phong|gooch|lic]

@@ -1,13 +1,15 @@
 // flowlens-cli regress end to end (issue 16): a baseline made from a phantom case passes
 // unchanged, and fails, naming what changed with both values, when a parameter changes or when
-// one voxel of one velocity image inside the vessel is changed with pydicom; the JUnit report is
-// read by Python's XML parser; --update-baseline accepts the change.
+// one voxel of one velocity image inside the vessel is changed with pydicom, or when its render
+// differs by the documented image metric; the JUnit report is read by Python's XML parser;
+// --update-baseline accepts the change.
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "TestSupport.h"
+#include "flowlens/io/PngFile.h"
 #include "flowlens/io/VtiFile.h"
 
 namespace fs = std::filesystem;
@@ -60,9 +62,25 @@ TEST(Regress, PassesUnchangedAndNamesAChangedParameterOrVoxel) {
       regress(input + " --baseline " + baseline.string() + " --junit " + junit.string(), &output),
       0)
       << output;
-  EXPECT_NE(output.find("16 of 16 checks passed"), std::string::npos) << output;
+  EXPECT_NE(output.find("17 of 17 checks passed"), std::string::npos) << output;
+  ASSERT_TRUE(fs::exists(baseline / "render.png"));
   const std::string checkJunit = "/usr/bin/python3 " FLOWLENS_TEST_SCRIPTS "/check_junit.py ";
   EXPECT_EQ(test::runCommand(checkJunit + junit.string() + " 0 2>&1", &output), 0) << output;
+
+  // The baseline's render with a black band across a tenth of it: the image check fails with
+  // the documented metric's figures, and only it.
+  {
+    auto png = io::readPng(baseline / "render.png");
+    for (int y = png.height / 2; y < png.height / 2 + png.height / 10; ++y)
+      for (int x = 0; x < png.width; ++x)
+        for (int c = 0; c < 3; ++c) png.rgba[4 * (std::size_t(y) * png.width + x) + c] = 0;
+    const auto original = test::readFile(baseline / "render.png");
+    io::writePng(baseline / "render.png", png);
+    EXPECT_EQ(regress(input + " --baseline " + baseline.string(), &output), 1);
+    EXPECT_NE(output.find("FAIL image render: "), std::string::npos) << output;
+    EXPECT_NE(output.find("16 of 17 checks passed"), std::string::npos) << output;
+    std::ofstream(baseline / "render.png", std::ios::binary) << original;
+  }
 
   // A parameter changed: the parameter and the metrics it moves are named with both values.
   std::ofstream(dir / "changed.json") << R"({"vortices": {"seed_fraction": 0.45}})";

@@ -5,29 +5,12 @@
 #include <filesystem>
 #include <sstream>
 
+#include "flowlens/io/ImageDifference.h"
 #include "flowlens/io/PngFile.h"
 
 namespace fs = std::filesystem;
 
 namespace flowlens::render::test {
-
-ImageDifference compareImages(const RgbaImage& a, const RgbaImage& b) {
-  ImageDifference out;
-  if (a.width != b.width || a.height != b.height) return {1.0, 255.0};
-  const std::size_t pixels = std::size_t(a.width) * a.height;
-  std::size_t over = 0;
-  double sum = 0.0;
-  for (std::size_t i = 0; i < pixels; ++i) {
-    int d = 0;
-    for (int c = 0; c < 3; ++c)
-      d = std::max(d, std::abs(int(a.pixels[4 * i + c]) - int(b.pixels[4 * i + c])));
-    over += d > 24;
-    sum += d;
-  }
-  out.fractionOver = double(over) / double(pixels);
-  out.meanDifference = sum / double(pixels);
-  return out;
-}
 
 std::string checkAgainstBaseline(const std::string& name, const RgbaImage& produced) {
   const fs::path baseline = fs::path(FLOWLENS_RENDER_BASELINES) / (name + ".png");
@@ -39,8 +22,7 @@ std::string checkAgainstBaseline(const std::string& name, const RgbaImage& produ
   }
   if (!fs::exists(baseline)) return "no baseline " + baseline.string();
   const auto stored = io::readPng(baseline);
-  const RgbaImage expected{stored.width, stored.height, stored.rgba};
-  const auto d = compareImages(produced, expected);
+  const auto d = io::imageDifference(png, stored);
   if (d.matches()) return "";
   const fs::path failures(FLOWLENS_RENDER_FAILURES);
   fs::create_directories(failures);

@@ -9,6 +9,7 @@
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/ContentHash.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/io/ImageDifference.h"
 #include "flowlens/io/VtiFile.h"
 #include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/pipeline/CohortMetrics.h"
@@ -257,7 +258,8 @@ Json toJson(const RegressionTolerances& t) {
           {"max_velocity_difference_cm_per_s", t.maxVelocityDifferenceCmS}};
 }
 
-void writeBaseline(const fs::path& baseline, const fs::path& input, const fs::path& result) {
+void writeBaseline(const fs::path& baseline, const fs::path& input, const fs::path& result,
+                   const std::optional<fs::path>& image) {
   const Json metrics = detail::readJsonFile(result / case_files::kMetrics);
   const std::size_t frame = peakEnergyFrame(metrics);
   StagedDirectory out(baseline, {{input, "the input"}, {result, "the result"}});
@@ -274,6 +276,7 @@ void writeBaseline(const fs::path& baseline, const fs::path& input, const fs::pa
                          {"input_files", inputHashes(input)},
                          {"peak_energy_frame", frame}};
   writeTextFileAtomically(layout.description(), description.dump(2) + "\n");
+  if (image) fs::copy_file(*image, layout.image());
   const BaselineLayout earlier{baseline};
   std::error_code ec;
   if (fs::is_regular_file(earlier.tolerances(), ec))
@@ -292,6 +295,7 @@ Json baselineParameters(const fs::path& baseline) {
 
 std::vector<RegressionCheck> compareWithBaseline(const fs::path& baseline, const fs::path& input,
                                                  const fs::path& result,
+                                                 const std::optional<fs::path>& image,
                                                  const RegressionTolerances& tolerances) {
   const BaselineLayout layout{baseline};
   const Json description = detail::readJsonFile(layout.description());
@@ -306,6 +310,19 @@ std::vector<RegressionCheck> compareWithBaseline(const fs::path& baseline, const
   for (auto& c :
        compareFields(layout, result, description.value("peak_energy_frame", 0u), tolerances))
     checks.push_back(std::move(c));
+  if (fs::exists(layout.image())) {
+    RegressionCheck c{"image", "render", false, "no render of the new run to compare"};
+    if (image) {
+      const auto d = io::imageDifference(io::readPng(*image), io::readPng(layout.image()));
+      c.passed = d.matches();
+      c.message = number(100.0 * d.fractionOver) + " % of the pixels differ by more than " +
+                  std::to_string(io::ImageDifference::kPixelThreshold) + " (at most " +
+                  number(100.0 * io::ImageDifference::kMaxFractionOver) + " %), mean difference " +
+                  number(d.meanDifference) + " (at most " +
+                  number(io::ImageDifference::kMaxMeanDifference) + ")";
+    }
+    checks.push_back(c);
+  }
   return checks;
 }
 

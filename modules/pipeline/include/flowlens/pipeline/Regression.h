@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,7 @@ RegressionTolerances readTolerances(const std::filesystem::path& file);
 nlohmann::json toJson(const RegressionTolerances& tolerances);
 
 struct RegressionCheck {
-  std::string kind;  // "input", "parameters", "metric", "field"
+  std::string kind;  // "input", "parameters", "metric", "field", "image"
   std::string name;  // e.g. "peak_speed_cm_per_s", "vessel mask"
   bool passed = true;
   std::string message;  // what was compared, with both values
@@ -46,6 +47,8 @@ struct BaselineLayout {
   std::filesystem::path description() const { return root / "baseline.json"; }
   // The team's own tolerances, kept with the baseline (optional; docs/regression.md).
   std::filesystem::path tolerances() const { return root / "tolerances.json"; }
+  // A render of the case (optional: written when one could be made).
+  std::filesystem::path image() const { return root / "render.png"; }
   std::filesystem::path caseFile(const std::string& name) const { return root / "case" / name; }
 };
 
@@ -53,16 +56,20 @@ struct BaselineLayout {
 // replacing an earlier baseline (never another folder: StagedDirectory's rules) but keeping its
 // tolerances.json.
 void writeBaseline(const std::filesystem::path& baseline, const std::filesystem::path& input,
-                   const std::filesystem::path& result);
+                   const std::filesystem::path& result,
+                   const std::optional<std::filesystem::path>& image);
 
 // The parameters a baseline was made with (its parameters.json); InputError when `baseline`
 // holds no baseline.
 nlohmann::json baselineParameters(const std::filesystem::path& baseline);
 
-// Compares `result` (a process output of `input`) with the baseline.
+// Compares `result` (a process output of `input`) with the baseline, and `image` (the same
+// render of it) with the baseline's image by io::imageDifference when the baseline has one
+// (no image then fails that check).
 std::vector<RegressionCheck> compareWithBaseline(const std::filesystem::path& baseline,
                                                  const std::filesystem::path& input,
                                                  const std::filesystem::path& result,
+                                                 const std::optional<std::filesystem::path>& image,
                                                  const RegressionTolerances& tolerances);
 
 // A JUnit XML report (one testsuite, a testcase per check, a failure element for each that
