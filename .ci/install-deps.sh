@@ -14,7 +14,7 @@ packages=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   dcmtk dcm2niix dicom3tools python3-pydicom python3-numpy python3-skimage python3-scipy
-  snakemake chromium
+  snakemake chromium poppler-utils
   xvfb xauth time
 )
 

@@ -41,7 +41,7 @@ inline const std::map<std::string, CommandOptions>& commandOptions() {
       {"parameters", {{}, {"quiet"}}},
       {"cohort",
        {{"out", "jobs", "params", "cache", "emit"}, {"quiet", "no-cache", "tables-only"}}},
-      {"report", {{"out"}, {"anonymise", "no-renders", "quiet"}}},
+      {"report", {{"out", "pdf"}, {"anonymise", "no-renders", "quiet"}}},
       {"regress",
        {{"baseline", "params", "tolerances", "junit", "cache"}, {"update-baseline", "quiet"}}},
       {"render",

@@ -54,6 +54,33 @@ std::string readBytes(const fs::path& file) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+// The page printed to PDF by headless Chromium (Debian's chromium): a browser engine draws the
+// SVG plots and the styles as a reader's browser would. Written atomically; InputError when
+// Chromium is missing or fails.
+void printToPdf(const fs::path& html, const fs::path& pdf,
+                const std::vector<ProtectedPath>& inputs) {
+  checkResultFile(pdf, inputs, "%PDF");
+  const fs::path scratch =
+      fs::temp_directory_path() / ("flowlens-report-pdf-" + std::to_string(::getpid()));
+  fs::create_directories(scratch);
+  const fs::path printed = scratch / "report.pdf";
+  const std::string error =
+      runProgram("chromium",
+                 {"--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                  "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                  "--user-data-dir=" + (scratch / "profile").string(), "--no-pdf-header-footer",
+                  "--print-to-pdf=" + printed.string(), "file://" + html.string()},
+                 scratch / "chromium.log");
+  const bool ok = error.empty() && fs::exists(printed);
+  if (ok)
+    writeFileAtomically(pdf, [&](const fs::path& temporary) { fs::copy_file(printed, temporary); });
+  std::error_code ignored;
+  fs::remove_all(scratch, ignored);
+  if (!ok)
+    throw InputError("the PDF needs headless Chromium (the Debian package chromium), which " +
+                     (error.empty() ? std::string("wrote no PDF") : "failed: " + error));
+}
+
 }  // namespace
 
 int runReport(const std::vector<std::string>& argv) {
@@ -91,6 +118,11 @@ int runReport(const std::vector<std::string>& argv) {
   options.anonymise = args.has("anonymise");
   writeTextFileAtomically(out, pipeline::caseReportHtml(input, images, options));
   std::cout << "report: " << out.string() << " (" << images.size() << " renders)\n";
+  if (args.has("pdf")) {
+    const fs::path pdf = args.text("pdf", "");
+    printToPdf(fs::absolute(out), pdf, {{input, "the case"}, {out, "the HTML report"}});
+    std::cout << "report: " << pdf.string() << "\n";
+  }
   return 0;
 }
 

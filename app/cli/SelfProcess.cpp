@@ -12,9 +12,13 @@ extern char** environ;
 
 namespace flowlens::cli {
 
-std::string runSelf(const std::vector<std::string>& arguments,
-                    const std::filesystem::path& logFile) {
-  std::vector<std::string> argv{"flowlens-cli"};
+namespace {
+
+// `path`: an executable's path, or a name to look up on PATH when `searchPath`.
+std::string spawnAndWait(const std::string& path, bool searchPath, const std::string& name,
+                         const std::vector<std::string>& arguments,
+                         const std::filesystem::path& logFile) {
+  std::vector<std::string> argv{name};
   argv.insert(argv.end(), arguments.begin(), arguments.end());
   std::vector<char*> pointers;
   for (auto& a : argv) pointers.push_back(a.data());
@@ -27,15 +31,28 @@ std::string runSelf(const std::vector<std::string>& arguments,
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   pid_t pid = 0;
   const int failed =
-      posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, pointers.data(), environ);
+      searchPath ? posix_spawnp(&pid, path.c_str(), &actions, nullptr, pointers.data(), environ)
+                 : posix_spawn(&pid, path.c_str(), &actions, nullptr, pointers.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (failed) return std::string("could not start flowlens-cli process: ") + std::strerror(failed);
+  if (failed) return "could not start " + name + ": " + std::string(std::strerror(failed));
   int status = 0;
   while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return "lost the flowlens-cli process of this case";
+    if (errno != EINTR) return "lost the " + name + " process";
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
   return WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
                            : "killed by signal " + std::to_string(WTERMSIG(status));
+}
+
+}  // namespace
+
+std::string runSelf(const std::vector<std::string>& arguments,
+                    const std::filesystem::path& logFile) {
+  return spawnAndWait("/proc/self/exe", false, "flowlens-cli", arguments, logFile);
+}
+
+std::string runProgram(const std::string& program, const std::vector<std::string>& arguments,
+                       const std::filesystem::path& logFile) {
+  return spawnAndWait(program, true, program, arguments, logFile);
 }
 
 }  // namespace flowlens::cli

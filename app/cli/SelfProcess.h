@@ -1,6 +1,6 @@
 #pragma once
-// Running this program again, as a child process: the cohort's case jobs and the report's
-// renders go through the same commands a user types.
+// Child processes: this program again (the cohort's case jobs and the report's renders go
+// through the same commands a user types), or another program found on PATH.
 
 #include <filesystem>
 #include <string>
@@ -12,5 +12,8 @@ namespace flowlens::cli {
 // with 0, else its exit status (or the signal that ended it).
 std::string runSelf(const std::vector<std::string>& arguments,
                     const std::filesystem::path& logFile);
+// The same for `program` (looked up on PATH; its arguments[0] is `program`).
+std::string runProgram(const std::string& program, const std::vector<std::string>& arguments,
+                       const std::filesystem::path& logFile);
 
 }  // namespace flowlens::cli

@@ -57,10 +57,10 @@ commands:
       Welch t-test and Mann-Whitney U, Holm-corrected), DIR/failures.csv (docs/cohorts.md);
       exit 1 when a case failed (the others are still done and in the tables);
       --emit snakemake writes DIR/Snakefile to run the same with snakemake instead
-  report CASE --out FILE.html [--anonymise] [--no-renders] [--quiet]
+  report CASE --out FILE.html [--pdf FILE.pdf] [--anonymise] [--no-renders] [--quiet]
       writes one self-contained HTML report of a processed case: study and acquisition,
       corrections, quality control, segmentation, flow, vortex burden, renders, parameters
-      (docs/reports.md)
+      (docs/reports.md); --pdf prints it to PDF too (headless Chromium)
   regress CASE --baseline DIR [--update-baseline] [--params FILE] [--tolerances FILE]
           [--junit FILE.xml] [--cache DIR] [--quiet]
       processes CASE with the baseline's parameters (or --params) and compares it with the

@@ -1,7 +1,8 @@
 // flowlens-cli report end to end (issue 16): a processed phantom case with two measurement
 // planes becomes one self-contained HTML page that headless Chromium (Debian's package) loads
-// and draws. What the report states is checked against what the phantom was written with (VENC,
-// phases, grid), not against our own numbers; --anonymise leaves out every identifier.
+// and draws, and a PDF that poppler's pdftoppm reads. What the report states is checked against
+// what the phantom was written with (VENC, phases, grid), not against our own numbers; --anonymise
+// leaves out every identifier.
 
 #include <gtest/gtest.h>
 
@@ -105,6 +106,35 @@ TEST(Report, IsOneSelfContainedPageThatChromiumDrawsAndAnonymises) {
   const double pixels = double(png.width) * png.height;
   EXPECT_GT(double(dark) / pixels, 0.01) << "text and the flow texture's black background";
   EXPECT_GT(double(coloured) / pixels, 0.001) << "plots and renders in colour";
+
+  // The same page printed to PDF by Chromium, and read back by poppler's pdftoppm: pages that
+  // hold text and pictures.
+  ASSERT_TRUE(test::toolAvailable("pdftoppm")) << "pdftoppm (.ci/install-deps.sh installs it)";
+  const fs::path pdf = dir / "report.pdf";
+  ASSERT_EQ(test::runCli("report " + (dir / "processed").string() + " --out " + html.string() +
+                             " --pdf " + pdf.string() + " --quiet",
+                         &output),
+            0)
+      << output;
+  EXPECT_EQ(test::readFile(pdf).substr(0, 5), "%PDF-");
+  ASSERT_EQ(
+      test::runCommand(
+          "pdftoppm -r 40 -png " + pdf.string() + " " + (dir / "page").string() + " 2>&1", &output),
+      0)
+      << output;
+  int pages = 0;
+  double darkest = 1.0;
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    if (e.path().filename().string().rfind("page-", 0) == 0) {
+      ++pages;
+      const auto printed = io::readPng(e.path());
+      std::size_t inked = 0;
+      for (std::size_t p = 0; p + 3 < printed.rgba.size(); p += 4)
+        inked += printed.rgba[p] + printed.rgba[p + 1] + printed.rgba[p + 2] < 300;
+      darkest = std::min(darkest, 1.0 - double(inked) / (double(printed.width) * printed.height));
+    }
+  EXPECT_GE(pages, 3) << "the sections, plots and renders do not fit on fewer";
+  EXPECT_LT(darkest, 0.99) << "some page holds ink";
 
   // Anonymised: no name, ID, birth or study date, UID or input path.
   ASSERT_EQ(test::runCli("report " + (dir / "processed").string() + " --out " + html.string() +
