@@ -85,7 +85,9 @@ std::string svgLinePlot(const PlotAxes& axes, const std::vector<PlotSeries>& ser
          htmlEscaped(axes.title) + "</text>";
   if (!std::isfinite(x0) || !std::isfinite(y0))
     return svg + "<text x=\"70\" y=\"120\">no values</text></svg>";
-  y0 = std::min(y0, 0.0);  // the zero line shows, as flow and volumes are read against it
+  if (axes.yFromZero) y0 = std::min(y0, 0.0);  // flows and volumes are read against zero
+  const double margin = axes.yFromZero ? 0.0 : 0.05 * (y1 - y0);
+  y0 -= margin, y1 += margin;
   if (x1 == x0) x1 = x0 + 1.0;
   if (y1 == y0) y1 = y0 + 1.0;
   const double w = kWidth - kLeft - kRight, h = kHeight - kTop - kBottom;
@@ -193,6 +195,7 @@ std::string svgBoxPlot(const PlotAxes& axes, const std::vector<PlotGroup>& group
     series.push_back({"", std::vector<double>(v.size(), x), v, {}, {}, true, colour});
   }
   for (const auto& g : groups) frame.xNames.push_back(g.name);
+  frame.yFromZero = false;  // groups are compared with each other, not with zero
   // Room on either side of the outer boxes.
   series.push_back({"", {-0.6, double(groups.size()) - 0.4}, {NAN, NAN}, {}, {}, true});
   return svgLinePlot(frame, series);

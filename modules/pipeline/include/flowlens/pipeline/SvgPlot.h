@@ -21,6 +21,7 @@ struct PlotAxes {
   std::string yLabel;
   std::vector<std::pair<std::string, double>> levels = {};  // dashed horizontal lines, labelled
   std::vector<std::string> xNames = {};  // when set: the x ticks are 0, 1, ... with these names
+  bool yFromZero = true;  // the y axis includes 0 (flows, volumes); false: fitted to the values
 };
 
 std::string svgLinePlot(const PlotAxes& axes, const std::vector<PlotSeries>& series);
