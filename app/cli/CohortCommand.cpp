@@ -47,7 +47,9 @@ int runCohort(const std::vector<std::string>& argv) {
                                           : nlohmann::json::object();
     std::vector<std::string> cacheOptions;
     if (args.has("no-cache")) cacheOptions = {"--no-cache"};
-    if (args.has("cache")) cacheOptions = {"--cache", args.text("cache", "")};
+    // Absolute: a workflow engine runs the jobs from another folder.
+    if (args.has("cache"))
+      cacheOptions = {"--cache", fs::absolute(args.text("cache", "")).string()};
     const auto caseJobs = pipeline::writeCaseJobs(layout, manifest, parameters, cacheOptions);
     if (args.has("emit")) {
       if (args.text("emit", "") != "snakemake")

@@ -1,8 +1,6 @@
 // flowlens-cli regress: one case processed and compared with its baseline
 // (pipeline/Regression.h, docs/regression.md); exit 0 when every check holds, 1 otherwise.
 
-#include <unistd.h>
-
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -10,6 +8,7 @@
 #include "CliArgs.h"
 #include "Commands.h"
 #include "ProgressLine.h"
+#include "ScratchFolder.h"
 #include "SelfProcess.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
@@ -25,23 +24,6 @@ namespace {
 // own `render`, opaque so that the picture does not depend on the transparency's diffusion.
 const std::vector<std::string> kRegressionRender{"--style", "phong",   "--view", "left",
                                                  "--size",  "320x240", "--quiet"};
-
-// A scratch folder for the run's result and render, removed whatever happens.
-class ScratchFolder {
- public:
-  ScratchFolder()
-      : path_(fs::temp_directory_path() / ("flowlens-regress-" + std::to_string(::getpid()))) {
-    fs::create_directories(path_);
-  }
-  ~ScratchFolder() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 }  // namespace
 
@@ -70,7 +52,7 @@ int runRegress(const std::vector<std::string>& argv) {
   const pipeline::StageCache cache(
       args.has("cache") ? std::optional<fs::path>(args.text("cache", "")) : std::nullopt);
   const auto start = std::chrono::steady_clock::now();
-  const ScratchFolder scratch;
+  const ScratchFolder scratch("regress");
   const fs::path result = scratch.path() / "case", image = scratch.path() / "render.png";
   pipeline::processCase(input, result, caseParameters, cache, makeProgressLine(args.has("quiet")));
   std::vector<std::string> render{"render", result.string(), "--out", image.string()};
@@ -91,6 +73,13 @@ int runRegress(const std::vector<std::string>& argv) {
   std::cout << pipeline::regressionSummary(checks);
   if (args.has("junit")) {
     const fs::path junit = args.text("junit", "");
+    // Inside the input it would make the baseline stale; inside the baseline, change it.
+    for (const auto& [kept, role] : {std::pair{input, "the input"}, {baseline, "the baseline"}}) {
+      const auto relative = resolvedPath(junit).lexically_relative(resolvedPath(kept));
+      if (!relative.empty() && *relative.begin() != "..")
+        throw InputError("--junit " + junit.string() + " lies inside " + role + " (" +
+                         kept.string() + "): write it elsewhere");
+    }
     checkResultFile(junit, {{input, "the input"}, {baseline, "the baseline"}}, "<?xml");
     writeTextFileAtomically(junit, pipeline::junitXml(checks, input.filename().string(), seconds));
     std::cout << "JUnit report: " << junit.string() << "\n";

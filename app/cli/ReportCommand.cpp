@@ -2,14 +2,15 @@
 // (pipeline/CaseReport.h, docs/reports.md). The renders are made by this program's own `render`
 // command, so that they are exactly what a user would get from it.
 
-#include <unistd.h>
-
+#include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "CliArgs.h"
 #include "Commands.h"
+#include "ScratchFolder.h"
 #include "SelfProcess.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
@@ -54,29 +55,42 @@ std::string readBytes(const fs::path& file) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+// file:///... with every byte but unreserved characters and '/' percent-encoded (a '#', '?' or
+// '%' in a path would otherwise change the URL).
+std::string fileUrl(const fs::path& file) {
+  std::string url = "file://";
+  for (unsigned char c : file.string()) {
+    if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
+      url += static_cast<char>(c);
+    } else {
+      char escaped[4];
+      std::snprintf(escaped, sizeof escaped, "%%%02X", c);
+      url += escaped;
+    }
+  }
+  return url;
+}
+
 // The page printed to PDF by headless Chromium (Debian's chromium): a browser engine draws the
 // SVG plots and the styles as a reader's browser would. Written atomically; InputError when
 // Chromium is missing or fails.
 void printToPdf(const fs::path& html, const fs::path& pdf,
                 const std::vector<ProtectedPath>& inputs) {
   checkResultFile(pdf, inputs, "%PDF");
-  const fs::path scratch =
-      fs::temp_directory_path() / ("flowlens-report-pdf-" + std::to_string(::getpid()));
-  fs::create_directories(scratch);
+  const ScratchFolder scratchFolder("report-pdf");
+  const fs::path& scratch = scratchFolder.path();
   const fs::path printed = scratch / "report.pdf";
   const std::string error =
       runProgram("chromium",
                  {"--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                   "--disable-background-networking", "--disable-component-update", "--disable-sync",
                   "--user-data-dir=" + (scratch / "profile").string(), "--no-pdf-header-footer",
-                  "--print-to-pdf=" + printed.string(), "file://" + html.string()},
+                  "--print-to-pdf=" + printed.string(), fileUrl(html)},
                  scratch / "chromium.log");
   const bool ok = error.empty() && fs::exists(printed);
   if (ok)
     writeFileAtomically(pdf, [&](const fs::path& temporary) { fs::copy_file(printed, temporary); });
-  std::error_code ignored;
-  fs::remove_all(scratch, ignored);
-  if (!ok)
+  else
     throw InputError("the PDF needs headless Chromium (the Debian package chromium), which " +
                      (error.empty() ? std::string("wrote no PDF") : "failed: " + error));
 }
@@ -94,9 +108,8 @@ int runReport(const std::vector<std::string>& argv) {
   checkResultFile(out, {{input, "the case"}}, "<!DOCTYPE html>");
   std::vector<pipeline::ReportImage> images;
   if (!args.has("no-renders")) {
-    const fs::path scratch =
-        fs::temp_directory_path() / ("flowlens-report-" + std::to_string(::getpid()));
-    fs::create_directories(scratch);
+    const ScratchFolder scratchFolder("report");
+    const fs::path& scratch = scratchFolder.path();
     for (std::size_t i = 0; i < reportRenders().size(); ++i) {
       const auto& r = reportRenders()[i];
       const fs::path png = scratch / ("render" + std::to_string(i) + ".png");
@@ -111,8 +124,6 @@ int runReport(const std::vector<std::string>& argv) {
         std::cerr << "flowlens-cli: warning: the " << r.title << " render failed (" << error
                   << "); the report goes without it\n";
     }
-    std::error_code ignored;
-    fs::remove_all(scratch, ignored);
   }
   pipeline::ReportOptions options;
   options.anonymise = args.has("anonymise");

@@ -10,6 +10,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include "flowlens/pipeline/Cohort.h"
@@ -80,9 +81,15 @@ void CohortView::showMetric(int metricColumn) {
     if (std::find(groups.begin(), groups.end(), row[1]) == groups.end()) groups.push_back(row[1]);
   for (const auto& g : groups) {
     std::vector<double> values;
-    for (const auto& row : cases_.rows)
-      if (row[1] == g && !row[std::size_t(metricColumn)].empty())
-        values.push_back(std::stod(row[std::size_t(metricColumn)]));
+    for (const auto& row : cases_.rows) {
+      // The tables' own form (a decimal point), whatever the desktop's locale; a cell that is
+      // no number (empty: a value the case lacks) is left out.
+      const std::string& cell = row[std::size_t(metricColumn)];
+      double v = 0.0;
+      const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+      if (row[1] == g && !cell.empty() && error == std::errc() && end == cell.data() + cell.size())
+        values.push_back(v);
+    }
     if (values.empty()) continue;
     std::sort(values.begin(), values.end());
     const pipeline::Summary s = pipeline::summarise(values);

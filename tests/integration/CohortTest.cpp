@@ -213,23 +213,31 @@ TEST(Cohort, TheEmittedSnakemakeWorkflowWritesTheSameTables) {
                          &output),
             1)
       << output;
-  ASSERT_EQ(test::runCli("cohort " + manifest.string() + " --out " + (dir / "workflow").string() +
-                             " --emit snakemake --no-cache",
+  // Snakemake reads braces as wildcards: such a folder is refused, by name.
+  EXPECT_EQ(test::runCli("cohort " + manifest.string() + " --out '" + (dir / "work{1}").string() +
+                             "' --emit snakemake --no-cache",
+                         &output),
+            1);
+  EXPECT_NE(output.find("holds a brace"), std::string::npos) << output;
+  // A folder whose name holds a space and a quote: the Snakefile must quote them.
+  const fs::path workflow = dir / "work flow's";
+  ASSERT_EQ(test::runCli("cohort " + manifest.string() + " --out \"" + workflow.string() +
+                             "\" --emit snakemake --no-cache",
                          &output),
             0)
       << output;
-  EXPECT_FALSE(fs::exists(dir / "workflow" / "cases.csv"));  // emitted, not run
-  ASSERT_EQ(test::runCommand("cd " + (dir / "workflow").string() +
-                                 " && snakemake --snakefile Snakefile --cores 2 --quiet 2>&1",
+  EXPECT_FALSE(fs::exists(workflow / "cases.csv"));  // emitted, not run
+  ASSERT_EQ(test::runCommand("cd \"" + workflow.string() +
+                                 "\" && snakemake --snakefile Snakefile --cores 2 --quiet 2>&1",
                              &output),
             0)
       << output;
-  for (const char* table :
-       {"cases.csv", "comparison.csv", "failures.csv", "agreement.csv", "report.html"}) {
+  for (const char* table : {"cases.csv", "comparison.csv", "failures.csv", "agreement.csv"}) {
     const std::string builtin = test::readFile(dir / "builtin" / table);
     EXPECT_FALSE(builtin.empty()) << table;
-    EXPECT_EQ(test::readFile(dir / "workflow" / table), builtin) << table;
+    EXPECT_EQ(test::readFile(workflow / table), builtin) << table;
   }
-  EXPECT_NE(test::readFile(dir / "workflow" / "failures.csv").find("broken,slow"),
-            std::string::npos);
+  EXPECT_TRUE(fs::exists(workflow / "report.html"));
+  EXPECT_TRUE(fs::exists(workflow / "logs" / "slow1.log"));
+  EXPECT_NE(test::readFile(workflow / "failures.csv").find("broken,slow"), std::string::npos);
 }

@@ -51,12 +51,22 @@ TEST(Regress, PassesUnchangedAndNamesAChangedParameterOrVoxel) {
   // No baseline yet: refused, with how to make one.
   EXPECT_EQ(regress(input + " --baseline " + baseline.string(), &output), 1);
   EXPECT_NE(output.find("holds no baseline"), std::string::npos) << output;
+  // A folder FlowLens wrote that is not a baseline (here the phantom's) is never replaced.
+  EXPECT_EQ(
+      regress(input + " --baseline " + (dir / "case").string() + " --update-baseline", &output), 1);
+  EXPECT_NE(output.find("is not a regression baseline"), std::string::npos) << output;
+  EXPECT_TRUE(fs::exists(dir / "case" / "phantom.json"));
   ASSERT_EQ(regress(input + " --baseline " + baseline.string() + " --update-baseline", &output), 0)
       << output;
   EXPECT_NE(test::readFile(baseline / "baseline.json").find("S12_F000_Z000.dcm"),
             std::string::npos);
 
   // Unchanged: every check holds; a valid JUnit report with no failure.
+  // --junit inside the input would make the baseline stale on the next run: refused.
+  EXPECT_EQ(
+      regress(input + " --baseline " + baseline.string() + " --junit " + input + "/r.xml", &output),
+      1);
+  EXPECT_NE(output.find("lies inside the input"), std::string::npos) << output;
   const fs::path junit = dir / "report.xml";
   EXPECT_EQ(
       regress(input + " --baseline " + baseline.string() + " --junit " + junit.string(), &output),

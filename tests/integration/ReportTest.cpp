@@ -143,7 +143,14 @@ TEST(Report, IsOneSelfContainedPageThatChromiumDrawsAndAnonymises) {
             0)
       << output;
   const std::string anonymous = test::readFile(html);
-  for (const char* identifier : {"PHANTOM^FLOWLENS", "FLOWLENS-PHANTOM", "19700101", "1.2.276."})
+  const std::string study = test::readFile(dir / "processed" / "study.json");
+  const auto dateAt = study.find("\"study_date\": \"");
+  ASSERT_NE(dateAt, std::string::npos);
+  const std::string studyDate = study.substr(dateAt + 15, 8);
+  EXPECT_NE(page.find(studyDate), std::string::npos);
+  for (const std::string& identifier :
+       {std::string("PHANTOM^FLOWLENS"), std::string("FLOWLENS-PHANTOM"), std::string("19700101"),
+        std::string("1.2.276."), studyDate})
     EXPECT_EQ(anonymous.find(identifier), std::string::npos) << identifier;
   EXPECT_EQ(anonymous.find((dir / "case").string()), std::string::npos);
   EXPECT_EQ(count(anonymous, "<img "), 0u);

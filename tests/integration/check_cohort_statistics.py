@@ -1,11 +1,16 @@
 #!/usr/bin/python3
-"""Recomputes a cohort's comparison.csv from its cases.csv with SciPy (a peer, not our code):
-Welch's t-test (ttest_ind, equal_var=False) and the Mann-Whitney U test (mannwhitneyu, exact or
-asymptotic with continuity correction, as the row says), and Holm's adjustment by hand.
+"""Recomputes a cohort's comparison.csv from its cases.csv with SciPy and numpy (peers, not our
+code): each group's mean, SD, median and quartiles; Welch's t-test (ttest_ind, equal_var=False:
+t, p; the Welch-Satterthwaite df by hand); the Mann-Whitney U test (mannwhitneyu, exact when no
+value ties and each group has at most 20, else asymptotic with continuity correction: the rule
+docs/cohorts.md states, applied here, not read from the row); Holm's adjustment by hand.
 Usage: check_cohort_statistics.py COHORT_DIR. Exit 0 when every figure agrees, 1 otherwise."""
 import csv
 import math
+import statistics
 import sys
+
+import numpy
 
 from scipy import stats
 
@@ -40,13 +45,33 @@ def main(folder):
         b = [v for v in values[r["group_b"]] if not math.isnan(v)]
         t = stats.ttest_ind(a, b, equal_var=False) if len(a) > 1 and len(b) > 1 else None
         tp = float(t.pvalue) if t is not None else math.nan
-        exact = r["mann_whitney_method"] == "exact distribution of U"
+        # The method by the documented rule (no ties, at most 20 a group), not by the row.
+        exact = len(set(a + b)) == len(a + b) and len(a) <= 20 and len(b) <= 20
+        if a and b and (r["mann_whitney_method"] == "exact distribution of U") != exact:
+            bad.append(f"{r['metric']}: method {r['mann_whitney_method']!r}, exact should be {exact}")
         u = stats.mannwhitneyu(a, b, method="exact" if exact else "asymptotic",
                                use_continuity=True)
         up = float(u.pvalue) if not r["mann_whitney_method"].startswith("not computed") \
             else math.nan
         welch_p.append(tp)
         mw_p.append(up)
+        summaries = []
+        for side, v in (("a", a), ("b", b)):
+            sv = sorted(v)
+            summaries += [(f"mean_{side}", statistics.fmean(v) if v else math.nan),
+                          (f"sd_{side}", statistics.stdev(v) if len(v) > 1 else math.nan),
+                          (f"median_{side}", float(numpy.percentile(sv, 50)) if v else math.nan),
+                          (f"q1_{side}", float(numpy.percentile(sv, 25)) if v else math.nan),
+                          (f"q3_{side}", float(numpy.percentile(sv, 75)) if v else math.nan)]
+        for name, theirs in summaries:
+            if not close(number(r[name]), theirs):
+                bad.append(f"{r['metric']} {name}: ours {r[name]}, Python {theirs}")
+        if t is not None and math.isfinite(tp):
+            ea, eb = statistics.variance(a) / len(a), statistics.variance(b) / len(b)
+            df = (ea + eb) ** 2 / (ea ** 2 / (len(a) - 1) + eb ** 2 / (len(b) - 1))
+            for name, theirs in (("welch_t", float(t.statistic)), ("welch_df", df)):
+                if not close(number(r[name]), theirs):
+                    bad.append(f"{r['metric']} {name}: ours {r[name]}, SciPy/by hand {theirs}")
         for name, ours, theirs in (("welch_p", number(r["welch_p"]), tp),
                                    ("mann_whitney_p", number(r["mann_whitney_p"]), up),
                                    ("mann_whitney_u", number(r["mann_whitney_u"]),

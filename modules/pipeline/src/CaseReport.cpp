@@ -30,7 +30,7 @@ Json at(const Json& j, const std::string& pointer) {
 }
 
 std::string number(const Json& v, int digits = 1) {
-  if (!v.is_number()) return "not available";
+  if (!v.is_number() || !std::isfinite(v.get<double>())) return "not available";
   char text[48];
   std::snprintf(text, sizeof text, "%.*f", digits, v.get<double>());
   return text;
@@ -167,11 +167,13 @@ void correctionSection(Html& h, const Json& m) {
             " voxel components changed over all frames");
   const Json eddy = at(m, "/correction/eddy");
   if (eddy.is_object())
-    h.row("Eddy currents",
-          "background polynomial of order " + text(eddy.value("order", Json())) +
-              " fitted to the static tissue (" +
-              number(Json(100.0 * at(eddy, "/static_mask/fraction_of_fov").get<double>()), 1) +
-              " % of the field of view) and subtracted");
+    h.row(
+        "Eddy currents",
+        "background polynomial of order " + text(eddy.value("order", Json())) +
+            " fitted to the static tissue (" +
+            number(Json(100.0 * detail::numberOr(at(eddy, "/static_mask"), "fraction_of_fov", NAN)),
+                   1) +
+            " % of the field of view) and subtracted");
   else
     h.row("Eddy currents", "not corrected");
   h.row("Noise filter", text(at(m, "/filter/method")));
@@ -209,7 +211,7 @@ void qualitySection(Html& h, const Json& m, const Json& study, const Json& param
   // where it is measured.
   for (const auto& p : at(parameters, "/quantification/planes"))
     if (p.contains("radius_mm") && spacing.is_array() && spacing.size() == 3)
-      h.row("Voxels across the vessel at " + p.value("name", std::string("?")),
+      h.row("Voxels across the vessel at " + detail::textOr(p, "name", "?"),
             number(Json(2.0 * p["radius_mm"].get<double>() /
                         std::min(spacing[0].get<double>(), spacing[1].get<double>())),
                    1));
@@ -221,9 +223,9 @@ void qualitySection(Html& h, const Json& m, const Json& study, const Json& param
   // against the descending aorta and the branches).
   double others = 0.0;
   for (std::size_t i = 1; i < planes.size(); ++i)
-    others += planes[i].value("stroke_volume_ml", 0.0);
-  const double first = planes[0].value("stroke_volume_ml", 0.0);
-  h.row("Flow conservation: other planes against " + planes[0].value("name", std::string("?")),
+    others += detail::numberOr(planes[i], "stroke_volume_ml", 0.0);
+  const double first = detail::numberOr(planes[0], "stroke_volume_ml", 0.0);
+  h.row("Flow conservation: other planes against " + detail::textOr(planes[0], "name", "?"),
         number(Json(others), 1) + " ml against " + number(Json(first), 1) + " ml, relative bias " +
             (first != 0.0 ? number(Json(100.0 * (others - first) / std::abs(first)), 1) + " %"
                           : std::string("not defined")));
@@ -243,12 +245,12 @@ void resultSections(Html& h, const Json& m, const Json& study) {
                                " cm/s (largest speed in the vessel over the cycle)");
   std::vector<PlotSeries> flow;
   for (const auto& p : at(m, "/flow/planes")) {
-    const std::string name = p.value("name", std::string("?"));
+    const std::string name = detail::textOr(p, "name", "?");
     h.row("Plane " + name,
           "stroke volume " + number(p.value("stroke_volume_ml", Json()), 1) + " ml, peak flow " +
               number(p.value("peak_flow_rate_ml_per_s", Json()), 1) +
               " ml/s, regurgitant fraction " +
-              number(Json(100.0 * p.value("regurgitant_fraction", 0.0)), 1) + " %");
+              number(Json(100.0 * detail::numberOr(p, "regurgitant_fraction", 0.0)), 1) + " %");
     flow.push_back({name, times, numbers(p.value("flow_rate_ml_per_s", Json()))});
   }
   if (!flow.empty())
@@ -263,7 +265,7 @@ void resultSections(Html& h, const Json& m, const Json& study) {
     const auto volume = numbers(v["vortex_volume_ml_per_frame"]);
     double longest = 0.0;
     for (const auto& t : v.value("tracks", Json::array()))
-      longest = std::max(longest, t.value("persistence_fraction", 0.0));
+      longest = std::max(longest, detail::numberOr(t, "persistence_fraction", 0.0));
     h.row(criterion,
           "level " + number(v.value("level", Json()), 1) + " " + text(v.value("unit", Json())) +
               " (" + text(v.value("level_rule", Json())) + "); " +

@@ -93,6 +93,7 @@ void writeComparison(const CohortLayout& layout, const std::vector<detail::Compa
                           "welch_df",
                           "welch_p",
                           "welch_p_holm",
+                          "welch_method",
                           "mann_whitney_u",
                           "mann_whitney_p",
                           "mann_whitney_p_holm",
@@ -107,9 +108,9 @@ void writeComparison(const CohortLayout& layout, const std::vector<detail::Compa
     table.add(static_cast<long long>(r.sb.n));
     for (const Summary* s : {&r.sa, &r.sb})
       for (double v : {s->mean, s->sd, s->median, s->q1, s->q3}) addNumber(table, v);
-    for (double v :
-         {r.welch.statistic, r.welch.df, r.welch.p, r.welchHolm, r.mw.statistic, r.mw.p, r.mwHolm})
-      addNumber(table, v);
+    for (double v : {r.welch.statistic, r.welch.df, r.welch.p, r.welchHolm}) addNumber(table, v);
+    table.add(r.welch.method);
+    for (double v : {r.mw.statistic, r.mw.p, r.mwHolm}) addNumber(table, v);
     table.add(r.mw.method);
   }
   table.write(layout.comparisonTable());
@@ -189,7 +190,10 @@ std::vector<CaseRun> runCohortCases(const CohortLayout& layout, const CohortMani
       std::size_t i;
       {
         std::lock_guard lock(mutex);
-        if (next == todo.size() || progress.cancelRequested()) return;
+        if (next == todo.size() || progress.cancelRequested()) {
+          finished.notify_all();  // the reporting loop may be waiting for a cancel
+          return;
+        }
         i = todo[next++];
       }
       const CohortCase& c = manifest.cases[i];
@@ -199,6 +203,10 @@ std::vector<CaseRun> runCohortCases(const CohortLayout& layout, const CohortMani
       } catch (const std::exception& e) {
         error = e.what();
       }
+      // The call's own end goes into the log too: a crash writes no error line of its own.
+      if (!error.empty())
+        std::ofstream(layout.logFile(c.id), std::ios::app)
+            << "flowlens-cli: error: the case's process call ended with " << error << "\n";
       // A call that says it succeeded but left no matching result failed too.
       const bool ok = error.empty() && caseIsDone(layout, c);
       std::lock_guard lock(mutex);
@@ -229,11 +237,17 @@ std::vector<CaseRun> runCohortCases(const CohortLayout& layout, const CohortMani
 std::string snakemakeWorkflow(const CohortLayout& layout, const CohortManifest& manifest,
                               const std::vector<std::vector<std::string>>& jobs,
                               const fs::path& program) {
-  // JSON strings and lists are Python literals: the paths need no quoting of our own.
+  // JSON strings and lists are Python literals. The shell commands are quoted by shlex and
+  // {output:q}. Snakemake reads braces in file patterns as wildcards (escaping them does not
+  // hold in every rule), so a folder with braces is refused.
   nlohmann::json byCase = nlohmann::json::object();
   for (std::size_t i = 0; i < manifest.cases.size(); ++i) byCase[manifest.cases[i].id] = jobs[i];
   const auto quoted = [](const fs::path& p) { return nlohmann::json(p.string()).dump(); };
   const std::string root = fs::absolute(layout.root).string();
+  if (root.find_first_of("{}") != std::string::npos)
+    throw InputError("the cohort folder " + root +
+                     " holds a brace, which snakemake reads as a wildcard: choose another for "
+                     "--emit snakemake");
   std::string s =
       R"(# Written by flowlens-cli cohort --emit snakemake (docs/cohorts.md): one job per case,
 # each one `flowlens-cli process` call; a failing case makes its log too, and the last rule
@@ -254,7 +268,7 @@ rule case:
     input: COHORT + "/parameters/{case}.json"
     output: COHORT + "/logs/{case}.log"
     params: command=lambda w: shlex.join([FLOWLENS] + CASES[w.case])
-    shell: "{params.command} > {output} 2>&1 || true"
+    shell: "{params.command} > {output:q} 2>&1 || true"
 
 rule tables:
     input: expand(COHORT + "/logs/{case}.log", case=CASES)

@@ -1,5 +1,6 @@
 #include "flowlens/pipeline/CohortManifest.h"
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -48,6 +49,9 @@ CohortManifest readCohortManifest(const fs::path& file) {
   int idColumn = -1, pathColumn = -1, groupColumn = -1, pairColumn = -1;
   for (std::size_t c = 0; c < header.size(); ++c) {
     const std::string& name = header[c];
+    if (std::count(header.begin(), header.end(), name) > 1)
+      throw InputError(where + " line 1, column " + std::to_string(c + 1) + " \"" + name +
+                       "\": the column appears twice");
     if (name == "case_id")
       idColumn = int(c);
     else if (name == "path")
@@ -71,6 +75,7 @@ CohortManifest readCohortManifest(const fs::path& file) {
     if (column < 0) throw InputError(where + " line 1: no column \"" + name + "\"");
   CohortManifest manifest{fs::absolute(file), {}};
   std::set<std::string> ids;
+  std::set<std::pair<std::string, std::string>> pairs;  // (pair, group): one case each
   while (readCsvRecord(in, cells, line, where)) {
     if (cells.size() == 1 && cells[0].empty()) continue;  // a blank line
     const std::string at = where + " line " + std::to_string(line);
@@ -89,6 +94,8 @@ CohortManifest readCohortManifest(const fs::path& file) {
     if (!ids.insert(c.id).second) throw InputError(at + ": case_id " + c.id + " appears twice");
     if (c.input.empty()) throw InputError(at + ": case " + c.id + " has no path");
     if (c.group.empty()) throw InputError(at + ": case " + c.id + " has no group");
+    if (!c.pair.empty() && !pairs.insert({c.pair, c.group}).second)
+      throw InputError(at + ": pair " + c.pair + " has two cases in group " + c.group);
     if (c.input.is_relative()) c.input = fs::absolute(file).parent_path() / c.input;
     for (std::size_t k = 0; k < header.size(); ++k)
       if (int(k) != idColumn && int(k) != pathColumn && int(k) != groupColumn &&

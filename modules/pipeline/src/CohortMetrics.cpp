@@ -6,6 +6,8 @@
 #include <limits>
 #include <numeric>
 
+#include "JsonFile.h"
+
 namespace flowlens::pipeline {
 namespace {
 
@@ -75,7 +77,7 @@ const std::vector<Definition>& caseDefinitions() {
          if (vortexPointer(m).empty() || !m.contains(p)) return kNaN;
          double longest = 0.0;
          for (const auto& t : m[p])
-           longest = std::max(longest, t.value("persistence_fraction", 0.0));
+           longest = std::max(longest, detail::numberOr(t, "persistence_fraction", 0.0));
          return longest;
        }},
       {"velocity_noise_cm_per_s", "velocity noise measured in the static tissue",
@@ -120,7 +122,7 @@ std::vector<CaseMetric> caseMetrics(const Json& metrics) {
     for (const auto& plane : metrics[planes])
       for (const auto& d : kPlaneMetrics) {
         const Json v = plane.value(d.key, Json());
-        out.push_back({"plane_" + plane.value("name", std::string("?")) + "_" + d.suffix,
+        out.push_back({"plane_" + detail::textOr(plane, "name", "?") + "_" + d.suffix,
                        v.is_number() ? v.get<double>() : kNaN});
       }
   return out;

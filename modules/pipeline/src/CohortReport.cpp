@@ -87,17 +87,24 @@ std::vector<double> onCycle(const DoneCase& d, const std::string& pointer) {
   std::vector<double> v;
   if (d.metricsJson.contains(p))
     for (const auto& x : d.metricsJson[p]) v.push_back(x.is_number() ? x.get<double>() : NAN);
-  const double rr = d.metricsJson.value(Json::json_pointer("/flow/rr_interval_ms"), 0.0);
+  const Json::json_pointer rrAt("/flow/rr_interval_ms");
+  const double rr = d.metricsJson.contains(rrAt) && d.metricsJson[rrAt].is_number()
+                        ? d.metricsJson[rrAt].get<double>()
+                        : 0.0;
   std::vector<double> out(kCycleSamples, NAN);
   if (v.empty() || d.triggerTimesMs.size() != v.size() || !(rr > 0.0)) return out;
+  const auto& times = d.triggerTimesMs;
+  const std::size_t n = v.size();
   for (int s = 0; s < kCycleSamples; ++s) {
     const double t = rr * s / kCycleSamples;
-    std::size_t k = 0;
-    while (k + 1 < v.size() && d.triggerTimesMs[k + 1] <= t) ++k;
-    const double t0 = d.triggerTimesMs[k];
-    const double t1 = k + 1 < v.size() ? d.triggerTimesMs[k + 1] : d.triggerTimesMs[0] + rr;
-    const double next = k + 1 < v.size() ? v[k + 1] : v[0];
-    out[std::size_t(s)] = t1 > t0 ? v[k] + (t - t0) / (t1 - t0) * (next - v[k]) : v[k];
+    // The frames on either side of t, across the end of the cycle where needed.
+    double t0 = times[n - 1] - rr, v0 = v[n - 1], t1 = times[0], v1 = v[0];
+    for (std::size_t k = 0; k < n && times[k] <= t; ++k) {
+      t0 = times[k], v0 = v[k];
+      t1 = k + 1 < n ? times[k + 1] : times[0] + rr;
+      v1 = k + 1 < n ? v[k + 1] : v[0];
+    }
+    out[std::size_t(s)] = t1 > t0 ? v0 + (t - t0) / (t1 - t0) * (v1 - v0) : v0;
   }
   return out;
 }

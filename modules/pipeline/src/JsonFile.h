@@ -19,4 +19,18 @@ inline nlohmann::json readJsonFile(const std::filesystem::path& file) {
   }
 }
 
+// object[key] when it is a number (a string), else `fallback`: metrics.json writes NaN as null,
+// and nlohmann's value() throws on a null it cannot convert.
+inline double numberOr(const nlohmann::json& object, const char* key, double fallback) {
+  return object.is_object() && object.contains(key) && object[key].is_number()
+             ? object[key].get<double>()
+             : fallback;
+}
+inline std::string textOr(const nlohmann::json& object, const char* key,
+                          const std::string& fallback) {
+  return object.is_object() && object.contains(key) && object[key].is_string()
+             ? object[key].get<std::string>()
+             : fallback;
+}
+
 }  // namespace flowlens::pipeline::detail

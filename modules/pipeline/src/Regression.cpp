@@ -180,6 +180,13 @@ std::vector<RegressionCheck> compareFields(const BaselineLayout& baseline, const
                      "); baseline " + std::to_string(inA) + " voxels, now " + std::to_string(inB)});
   const auto vThen = io::readVti(baseline.caseFile(frameFile(frame))).array("velocity");
   const auto vNow = io::readVti(result / frameFile(frame)).array("velocity");
+  for (const auto* v : {&vThen, &vNow})
+    if (v->size() != 3 || (*v)[0].size() != a.size()) {
+      out.push_back({"field", "velocity", false,
+                     "the velocity of frame " + std::to_string(frame) +
+                         " is not a 3-component field on the mask's grid"});
+      return out;
+    }
   double sum = 0.0, largest = 0.0;
   std::size_t voxels = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -262,6 +269,20 @@ void writeBaseline(const fs::path& baseline, const fs::path& input, const fs::pa
                    const std::optional<fs::path>& image) {
   const Json metrics = detail::readJsonFile(result / case_files::kMetrics);
   const std::size_t frame = peakEnergyFrame(metrics);
+  // Only a baseline is replaced: a case result or a cohort folder carries FlowLens' marker too.
+  std::error_code ec;
+  if (fs::exists(baseline, ec) && fs::is_directory(baseline, ec) && !fs::is_empty(baseline, ec)) {
+    const BaselineLayout earlier{baseline};
+    bool isBaseline = false;
+    try {
+      isBaseline = detail::readJsonFile(earlier.description()).value("format", "") == kFormat;
+    } catch (const std::exception&) {
+    }
+    if (!isBaseline)
+      throw InputError(baseline.string() +
+                       " is not a regression baseline (no baseline.json): "
+                       "it is not replaced; give a new or empty folder");
+  }
   StagedDirectory out(baseline, {{input, "the input"}, {result, "the result"}});
   const BaselineLayout layout{out.path()};
   for (const std::string& name :
@@ -278,7 +299,6 @@ void writeBaseline(const fs::path& baseline, const fs::path& input, const fs::pa
   writeTextFileAtomically(layout.description(), description.dump(2) + "\n");
   if (image) fs::copy_file(*image, layout.image());
   const BaselineLayout earlier{baseline};
-  std::error_code ec;
   if (fs::is_regular_file(earlier.tolerances(), ec))
     fs::copy_file(earlier.tolerances(), layout.tolerances());
   out.commit();

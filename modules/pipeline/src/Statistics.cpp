@@ -91,6 +91,11 @@ TestResult welchTTest(const std::vector<double>& aIn, const std::vector<double>&
   }
   r.statistic = (mean(a) - mean(b)) / std::sqrt(ea + eb);
   r.df = (ea + eb) * (ea + eb) / (ea * ea / double(a.size() - 1) + eb * eb / double(b.size() - 1));
+  if (!std::isfinite(r.statistic) || !(r.df > 0.0) || !std::isfinite(r.df)) {
+    r.method = "not computed: the variances are out of the floating-point range";
+    r.statistic = r.df = kNaN;
+    return r;
+  }
   const boost::math::students_t t(r.df);
   r.p = 2.0 * boost::math::cdf(boost::math::complement(t, std::abs(r.statistic)));
   return r;

@@ -29,7 +29,9 @@ std::vector<double> ticks(double low, double high) {
       break;
     }
   std::vector<double> out;
-  for (double t = std::ceil(low / step) * step; t <= high + 1e-9 * span; t += step)
+  // At most a dozen: beyond 2^53 adding the step may not change t.
+  for (double t = std::ceil(low / step) * step; t <= high + 1e-9 * span && out.size() < 12;
+       t += step)
     out.push_back(std::abs(t) < 1e-12 * span ? 0.0 : t);
   return out;
 }

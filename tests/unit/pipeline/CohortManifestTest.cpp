@@ -76,6 +76,12 @@ TEST(CohortManifest, NamesTheLineAndColumnOfWhatIsWrong) {
   EXPECT_NE(errorOf(dir, "case_id,path,group\nc1,\"x,a\n").find("line 2: a quote is never closed"),
             std::string::npos);
   EXPECT_NE(errorOf(dir, "case_id,path,group\n").find("lists no case"), std::string::npos);
+  EXPECT_NE(errorOf(dir, "case_id,path,group,group\nc1,x,a,b\n")
+                .find("column 3 \"group\": the column appears twice"),
+            std::string::npos);
+  EXPECT_NE(errorOf(dir, "case_id,path,group,pair\nc1,x,a,s1\nc2,y,a,s1\n")
+                .find("line 3: pair s1 has two cases in group a"),
+            std::string::npos);
   EXPECT_NE(errorOf(dir, "").find("is empty"), std::string::npos);
   EXPECT_THROW(readCohortManifest(dir / "missing.csv"), InputError);
 }
