@@ -10,6 +10,12 @@ namespace fs = std::filesystem;
 
 namespace flowlens::io {
 
+std::string frameFile(const std::string& folder, std::size_t frame) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/frame_%03zu.vti", frame);
+  return folder + name;
+}
+
 void writeFrameCollection(const fs::path& directory, const std::string& pvdName,
                           const std::string& folder, const VolumeGeometry& geometry,
                           const std::vector<double>& times,
@@ -18,11 +24,7 @@ void writeFrameCollection(const fs::path& directory, const std::string& pvdName,
   fs::create_directories(directory / folder);
   const std::size_t frames = times.size();
   std::vector<PvdEntry> entries(frames);
-  for (std::size_t f = 0; f < frames; ++f) {
-    char name[32];
-    std::snprintf(name, sizeof name, "/frame_%03zu.vti", f);
-    entries[f] = {times[f], folder + name};
-  }
+  for (std::size_t f = 0; f < frames; ++f) entries[f] = {times[f], frameFile(folder, f)};
   const std::size_t batch = 2 * defaultThreadCount();
   for (std::size_t begin = 0; begin < frames; begin += batch) {
     progress.throwIfCancelled();

@@ -20,7 +20,7 @@ void writeStudyFiles(const FlowSeries& series, const fs::path& directory, const 
                      const ExportExtras& extras) {
   series.checkConsistent();
   writeFrameCollection(
-      directory, "study.pvd", "frames", series.geometry, series.triggerTimesMs,
+      directory, "study.pvd", kStudyFramesFolder, series.geometry, series.triggerTimesMs,
       [&](std::size_t f) {
         const auto& v = series.velocityCmS[f];
         std::vector<VolumeArray> arrays = {{"velocity", {v[0], v[1], v[2]}, {}, {}},

@@ -21,8 +21,6 @@ using Json = nlohmann::json;
 namespace flowlens::pipeline {
 namespace {
 
-constexpr const char* kStudyFile = "study.json";
-
 // The value at a JSON pointer, or null.
 Json at(const Json& j, const std::string& pointer) {
   const Json::json_pointer p(pointer);
@@ -102,15 +100,6 @@ class Html {
   std::string html_;
   bool inTable_ = false;
 };
-
-void flatten(const Json& j, const std::string& key,
-             std::vector<std::pair<std::string, Json>>& out) {
-  if (j.is_object() && !j.empty()) {
-    for (const auto& [k, v] : j.items()) flatten(v, key.empty() ? k : key + "." + k, out);
-  } else {
-    out.emplace_back(key, j);
-  }
-}
 
 std::string todayUtc() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -287,7 +276,7 @@ void resultSections(Html& h, const Json& m, const Json& study) {
 
 std::string caseReportHtml(const fs::path& caseDirectory, const std::vector<ReportImage>& images,
                            const ReportOptions& options) {
-  const Json study = detail::readJsonFile(caseDirectory / kStudyFile);
+  const Json study = detail::readJsonFile(caseDirectory / case_files::kStudy);
   const Json metrics = detail::readJsonFile(caseDirectory / case_files::kMetrics);
   const Json parameters = detail::readJsonFile(caseDirectory / case_files::kParameters);
   Html h;
@@ -305,9 +294,7 @@ std::string caseReportHtml(const fs::path& caseDirectory, const std::vector<Repo
   h.heading("Parameters and software");
   h.row("Software", std::string("FlowLens ") + FLOWLENS_VERSION);
   h.row("Reproduce", "flowlens-cli process INPUT --params parameters.json (this case's file)");
-  std::vector<std::pair<std::string, Json>> flat;
-  flatten(parameters, "", flat);
-  for (const auto& [key, value] : flat) h.row(key, value.dump());
+  for (const auto& [key, value] : detail::flattenedJson(parameters)) h.row(key, value.dump());
   const std::string title = std::string("FlowLens case report") +
                             (options.anonymise ? "" : ": " + text(at(study, "/patient/name")));
   return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" +

@@ -295,8 +295,8 @@ CohortTables writeCohortTables(const CohortLayout& layout, const CohortManifest&
         &c, {}, detail::readJsonFile(layout.caseDirectory(c.id) / case_files::kMetrics), {}};
     d.metrics = caseMetrics(d.metricsJson);
     try {
-      for (const auto& t :
-           detail::readJsonFile(layout.caseDirectory(c.id) / "study.json").at("trigger_times_ms"))
+      for (const auto& t : detail::readJsonFile(layout.caseDirectory(c.id) / case_files::kStudy)
+                               .at("trigger_times_ms"))
         d.triggerTimesMs.push_back(t.get<double>());
     } catch (const std::exception&) {
     }

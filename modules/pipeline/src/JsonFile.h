@@ -4,6 +4,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "flowlens/core/Error.h"
 
@@ -31,6 +34,17 @@ inline std::string textOr(const nlohmann::json& object, const char* key,
   return object.is_object() && object.contains(key) && object[key].is_string()
              ? object[key].get<std::string>()
              : fallback;
+}
+
+// Every leaf of a JSON object by its dotted key ("vortices.seed_fraction"), in key order; an
+// empty object is a leaf.
+inline std::vector<std::pair<std::string, nlohmann::json>> flattenedJson(
+    const nlohmann::json& j, const std::string& key = "") {
+  if (!j.is_object() || j.empty()) return {{key, j}};
+  std::vector<std::pair<std::string, nlohmann::json>> out;
+  for (const auto& [k, v] : j.items())
+    for (auto& leaf : flattenedJson(v, key.empty() ? k : key + "." + k)) out.push_back(leaf);
+  return out;
 }
 
 }  // namespace flowlens::pipeline::detail

@@ -6,6 +6,7 @@
 
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/OutputSafety.h"
+#include "flowlens/io/FrameCollection.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/StudyJson.h"
 #include "flowlens/io/VtiFile.h"
@@ -33,8 +34,7 @@ void writeGroundTruth(const phantom::SimulatedAcquisition& acq, const fs::path& 
                 {"background_velocity", {b[0], b[1], b[2]}, {}}});
   std::vector<io::PvdEntry> entries;
   for (std::size_t f = 0; f < acq.triggerTimesMs.size(); ++f) {
-    char name[40];
-    std::snprintf(name, sizeof name, "frames/frame_%03zu.vti", f);
+    const std::string name = io::frameFile("frames", f);
     const auto& v = acq.trueVelocityCmS[f];
     io::writeVti(dir / name, acq.geometry, {{"velocity_true", {v[0], v[1], v[2]}, {}}});
     entries.push_back({acq.triggerTimesMs[f], name});

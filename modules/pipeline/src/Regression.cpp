@@ -9,7 +9,10 @@
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/ContentHash.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/core/InputFiles.h"
+#include "flowlens/io/FrameCollection.h"
 #include "flowlens/io/ImageDifference.h"
+#include "flowlens/io/StudyExport.h"
 #include "flowlens/io/VtiFile.h"
 #include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/pipeline/CohortMetrics.h"
@@ -23,28 +26,13 @@ namespace {
 
 constexpr const char* kFormat = "FlowLens regression baseline";
 
-std::string fileHash(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("cannot read input file " + file.string());
-  ContentHash hash;
-  std::vector<char> buffer(1 << 16);
-  while (in.read(buffer.data(), std::streamsize(buffer.size())) || in.gcount() > 0)
-    hash.add(buffer.data(), static_cast<std::size_t>(in.gcount()));
-  return hash.hex();
-}
-
-// Every regular file of the input (or the input itself), by path relative to it: its content.
+// Every input file (listInputFiles: the walk every reader of an input makes), by path relative
+// to the input: its content hash.
 Json inputHashes(const fs::path& input) {
   Json out = Json::object();
-  std::error_code ec;
-  if (fs::is_regular_file(input, ec)) {
-    out[input.filename().string()] = fileHash(input);
-    return out;
-  }
-  if (!fs::is_directory(input, ec)) throw InputError("input " + input.string() + " does not exist");
-  for (const auto& e : fs::recursive_directory_iterator(input, ec))
-    if (e.is_regular_file(ec))
-      out[fs::relative(e.path(), input).generic_string()] = fileHash(e.path());
+  const fs::path root = fs::is_directory(input) ? input : input.parent_path();
+  for (const auto& file : listInputFiles(input).files)
+    out[fs::relative(file, root).generic_string()] = fileContentHash(file);
   return out;
 }
 
@@ -55,25 +43,14 @@ std::size_t peakEnergyFrame(const Json& metrics) {
   return static_cast<std::size_t>(std::max_element(e.begin(), e.end()) - e.begin());
 }
 
-std::string frameFile(std::size_t frame) {
-  char name[32];
-  std::snprintf(name, sizeof name, "frames/frame_%03zu.vti", frame);
-  return name;
-}
+// The velocity frame a baseline keeps, as the case folder (an exported study) names it.
+std::string frameFile(std::size_t frame) { return io::frameFile(io::kStudyFramesFolder, frame); }
 
 std::string number(double v) {
   std::ostringstream s;
   s.precision(10);
   s << v;
   return s.str();
-}
-
-void flatten(const Json& j, const std::string& key, std::map<std::string, Json>& out) {
-  if (j.is_object() && !j.empty()) {
-    for (const auto& [k, v] : j.items()) flatten(v, key.empty() ? k : key + "." + k, out);
-  } else {
-    out[key] = j;
-  }
 }
 
 RegressionCheck compareInput(const Json& description, const fs::path& input) {
@@ -108,8 +85,8 @@ RegressionCheck compareInput(const Json& description, const fs::path& input) {
 
 RegressionCheck compareParameters(const Json& then, const Json& now) {
   std::map<std::string, Json> a, b;
-  flatten(then, "", a);
-  flatten(now, "", b);
+  for (auto& [key, value] : detail::flattenedJson(then)) a[key] = value;
+  for (auto& [key, value] : detail::flattenedJson(now)) b[key] = value;
   std::vector<std::string> differences;
   for (const auto& [key, value] : a)
     if (!b.count(key) || b[key] != value)

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "flowlens/pipeline/Statistics.h"
+
 namespace flowlens::pipeline {
 namespace {
 
@@ -171,14 +173,9 @@ std::string svgBoxPlot(const PlotAxes& axes, const std::vector<PlotGroup>& group
     std::vector<double> v;
     for (double x : groups[g].values)
       if (std::isfinite(x)) v.push_back(x);
-    std::sort(v.begin(), v.end());
     if (v.empty()) continue;
-    const auto q = [&](double f) {
-      const double at = f * double(v.size() - 1);
-      const auto i = static_cast<std::size_t>(at);
-      return i + 1 < v.size() ? v[i] + (at - double(i)) * (v[i + 1] - v[i]) : v[i];
-    };
-    const double q1 = q(0.25), q3 = q(0.75), median = q(0.5), reach = 1.5 * (q3 - q1);
+    const Summary s = summarise(v);
+    const double q1 = s.q1, q3 = s.q3, median = s.median, reach = 1.5 * (q3 - q1);
     double lowWhisker = median, highWhisker = median;
     for (double x : v) {
       if (x >= q1 - reach) lowWhisker = std::min(lowWhisker, x);

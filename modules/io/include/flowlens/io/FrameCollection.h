@@ -12,6 +12,9 @@
 
 namespace flowlens::io {
 
+// "FOLDER/frame_NNN.vti": one frame's file, relative to the .pvd.
+std::string frameFile(const std::string& folder, std::size_t frame);
+
 // Writes the frames (a few in parallel; `arraysOf(f)` is called from worker threads) and then
 // the .pvd into `directory`, each file atomically. Reports `stage` progress and honours
 // cancellation between batches.

@@ -14,6 +14,9 @@
 
 namespace flowlens::io {
 
+// The folder of an exported study's frames, beside study.pvd (frameFile names each).
+inline constexpr const char* kStudyFramesFolder = "frames";
+
 // What a stage adds to an exported study: more point arrays per frame, and more files written
 // into the (staging) directory before it is committed.
 struct ExportExtras {

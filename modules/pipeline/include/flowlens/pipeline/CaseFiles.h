@@ -14,6 +14,7 @@ namespace flowlens::pipeline {
 namespace case_files {
 inline constexpr const char* kParameters = "parameters.json";
 inline constexpr const char* kMetrics = "metrics.json";
+inline constexpr const char* kStudy = "study.json";  // the study's metadata (io/StudyJson.h)
 inline constexpr const char* kVesselSurface = "vessel_surface.vtp";
 inline constexpr const char* kSegmentation =
     "segmentation.vti";  // pcmra, vessel_mask, vessel_label
