@@ -156,6 +156,47 @@ TEST(Annealing, ReachesTheExhaustiveOptimumIn95PercentOfSeededRuns) {
   EXPECT_LT(evaluations / 50, 9261 * 6 / 10);
 }
 
+TEST(Annealing, MoreChainsFindTheOptimumMoreOftenAndShareTheirValues) {
+  // The decoy scene made rugged: a fixed pseudo-random term per box (FNV-1a of its faces) adds
+  // local optima, and Table 2's fast cooling from the thesis' heating stops on some of them.
+  const CutGrid grid = unitCells();
+  const Box target{{1, 2, 0}, {4, 5, 3}};
+  const auto smooth = cuboidObjective(target, grid);
+  constexpr double kAmplitude = 100.0;  // one chain then misses in 6 of 50 runs (2026-12-22)
+  const CutObjective rugged = [&](const CutConfiguration& c) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (int a = 0; a < 3; ++a)
+      for (int v : {c[0].low[a], c[0].high[a]}) h = (h ^ std::uint64_t(v)) * 1099511628211ull;
+    return smooth(c) + kAmplitude * double(h >> 11) / double(1ull << 53);
+  };
+  double optimum = -1e300;
+  for (const auto& box : everyBox(CutShape::Cuboid, grid))
+    optimum = std::max(optimum, rugged({box}));
+  const CutConfiguration start{{CutShape::Cuboid, {5, 5, 5}, {6, 6, 6}}};
+  const auto reached = [&](int chains, long& evaluations) {
+    int hits = 0;
+    evaluations = 0;
+    for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+      AnnealingParameters p;
+      p.seed = seed;
+      p.chains = chains;
+      p.cooling = 0.9;
+      p.heatedAcceptance = 0.8;
+      p.finalClimb = false;
+      const auto r = anneal(start, grid, rugged, p);
+      hits += std::abs(r.bestValue - optimum) < 1e-9;
+      evaluations += r.evaluations;
+    }
+    return hits;
+  };
+  long one = 0, four = 0;
+  const int byOne = reached(1, one), byFour = reached(4, four);
+  EXPECT_LT(byOne, 50);  // the case is hard enough for one chain to miss
+  EXPECT_GT(byFour, byOne);
+  // The chains share their values: fewer distinct evaluations than four separate runs.
+  EXPECT_LT(four, 4 * one);
+}
+
 TEST(Annealing, TheSameSeedGivesTheSamePlacementAndCancelStopsIt) {
   const CutGrid grid = unitCells();
   const Box target{{0, 0, 0}, {3, 3, 3}};
