@@ -2,6 +2,7 @@
 // (pipeline/CaseReport.h, docs/reports.md). The renders are made by this program's own `render`
 // command, so that they are exactly what a user would get from it.
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
@@ -118,17 +119,22 @@ int runReport(const std::vector<std::string>& argv) {
       call.insert(call.end(), r.options.begin(), r.options.end());
       if (!args.has("quiet")) std::cerr << "report: rendering " << r.title << "\n";
       const std::string error = runSelf(call, scratch / "render.log");
-      if (error.empty())
+      if (error.empty()) {
         images.push_back({r.title, r.caption, readBytes(png)});
-      else
-        std::cerr << "flowlens-cli: warning: the " << r.title << " render failed (" << error
-                  << "); the report goes without it\n";
+      } else {
+        // Said in the page too (e.g. a case without vortex surfaces has nothing to cut away for).
+        images.push_back({r.title, "Not made: " + error + ".", ""});
+        std::cerr << "flowlens-cli: warning: the " << r.title << " render was not made (" << error
+                  << ")\n";
+      }
     }
   }
   pipeline::ReportOptions options;
   options.anonymise = args.has("anonymise");
   writeTextFileAtomically(out, pipeline::caseReportHtml(input, images, options));
-  std::cout << "report: " << out.string() << " (" << images.size() << " renders)\n";
+  const auto made = std::count_if(images.begin(), images.end(),
+                                  [](const pipeline::ReportImage& i) { return !i.png.empty(); });
+  std::cout << "report: " << out.string() << " (" << made << " renders)\n";
   if (args.has("pdf")) {
     const fs::path pdf = args.text("pdf", "");
     printToPdf(fs::absolute(out), pdf, {{input, "the case"}, {out, "the HTML report"}});

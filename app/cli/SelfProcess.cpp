@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 
 extern char** environ;
 
@@ -39,8 +40,13 @@ std::string spawnAndWait(const std::string& path, bool searchPath, const std::st
   while (waitpid(pid, &status, 0) < 0)
     if (errno != EINTR) return "lost the " + name + " process";
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
-  return WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
-                           : "killed by signal " + std::to_string(WTERMSIG(status));
+  std::string why = WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
+                                      : "killed by signal " + std::to_string(WTERMSIG(status));
+  // The program's own first message, when it wrote one ("flowlens-cli: ...").
+  std::ifstream log(logFile);
+  for (std::string line; std::getline(log, line);)
+    if (line.rfind(name + ": ", 0) == 0) return why + ": " + line.substr(name.size() + 2);
+  return why;
 }
 
 }  // namespace

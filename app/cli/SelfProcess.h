@@ -9,7 +9,7 @@
 namespace flowlens::cli {
 
 // Runs flowlens-cli with `arguments`, its output and errors into `logFile`: "" when it exits
-// with 0, else its exit status (or the signal that ended it).
+// with 0, else its exit status (or the signal that ended it) and its first message.
 std::string runSelf(const std::vector<std::string>& arguments,
                     const std::filesystem::path& logFile);
 // The same for `program` (looked up on PATH; its arguments[0] is `program`).

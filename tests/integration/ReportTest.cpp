@@ -154,6 +154,28 @@ TEST(Report, IsOneSelfContainedPageThatChromiumDrawsAndAnonymises) {
     EXPECT_EQ(anonymous.find(identifier), std::string::npos) << identifier;
   EXPECT_EQ(anonymous.find((dir / "case").string()), std::string::npos);
   EXPECT_EQ(count(anonymous, "<img "), 0u);
+  // A case without vortices (a Womersley tube): nothing for a cutaway to reveal; the page says
+  // so in place of that picture and keeps the other two.
+  ASSERT_EQ(
+      test::runCli("phantom --out " + (dir / "tube").string() +
+                   " --shape tube-womersley --size 48x40x24 --spacing 2x2x2 --frames 8 --quiet"),
+      0);
+  ASSERT_EQ(test::runCli("process " + (dir / "tube" / "dicom").string() + " --out " +
+                             (dir / "tube-processed").string() + " --no-cache --quiet",
+                         &output),
+            0)
+      << output;
+  ASSERT_EQ(test::runCli("report " + (dir / "tube-processed").string() + " --out " +
+                             (dir / "tube.html").string() + " --quiet",
+                         &output),
+            0)
+      << output;
+  const std::string tube = test::readFile(dir / "tube.html");
+  EXPECT_NE(tube.find("<b>Automatic cutaway.</b> Not made: exit 2: --cutaway auto needs something "
+                      "to reveal"),
+            std::string::npos);
+  EXPECT_EQ(count(tube, "src=\"data:image/png;base64,"), 2u);
+
   // A folder that is not a processed case is named.
   EXPECT_EQ(test::runCli("report " + dir.path().string() + " --out " + html.string(), &output), 1);
   EXPECT_NE(output.find("is not a processed case"), std::string::npos) << output;

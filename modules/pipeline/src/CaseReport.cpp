@@ -287,9 +287,12 @@ std::string caseReportHtml(const fs::path& caseDirectory, const std::vector<Repo
   if (!images.empty()) {
     h.heading("Renders");
     for (const auto& image : images)
-      h.raw("<figure><img alt=\"" + htmlEscaped(image.title) + "\" src=\"data:image/png;base64," +
-            base64(image.png) + "\"><figcaption><b>" + htmlEscaped(image.title) + ".</b> " +
-            htmlEscaped(image.caption) + "</figcaption></figure>");
+      if (image.png.empty())
+        h.raw("<p><b>" + htmlEscaped(image.title) + ".</b> " + htmlEscaped(image.caption) + "</p>");
+      else
+        h.raw("<figure><img alt=\"" + htmlEscaped(image.title) + "\" src=\"data:image/png;base64," +
+              base64(image.png) + "\"><figcaption><b>" + htmlEscaped(image.title) + ".</b> " +
+              htmlEscaped(image.caption) + "</figcaption></figure>");
   }
   h.heading("Parameters and software");
   h.row("Software", std::string("FlowLens ") + FLOWLENS_VERSION);

@@ -45,6 +45,10 @@ TriangleMesh contourAbove(const VolumeGeometry& g, const FloatVolume& values, do
   contour->SetValue(0, level);
   contour->ComputeNormalsOff();
   contour->ComputeScalarsOff();
+  // Nothing at this level (no vortex in a frame): VTK's smoothing and decimation would complain
+  // on stderr about an empty input.
+  contour->Update();
+  if (contour->GetOutput()->GetNumberOfPoints() == 0) return {};
   vtkAlgorithmOutput* current = contour->GetOutputPort();
   vtkNew<vtkWindowedSincPolyDataFilter> smooth;
   if (options.smoothingIterations > 0) {

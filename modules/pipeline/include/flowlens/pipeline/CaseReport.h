@@ -13,7 +13,7 @@ namespace flowlens::pipeline {
 struct ReportImage {
   std::string title;
   std::string caption;
-  std::string png;  // the file's bytes
+  std::string png;  // the file's bytes; empty: not made, and the caption says why
 };
 
 struct ReportOptions {
