@@ -58,28 +58,41 @@ int main(int argc, char** argv) {
   const render::ObjectiveParameters parameters;  // smart transparency, alpha = 1
   std::printf("%s; scene: two open cylinders (interest -1) around a sphere (+1)\n",
               renderer.glDescription().c_str());
+  // Evaluations as a search makes them (the layers prepared once per view), beside a whole
+  // rendering per evaluation (Renderer::cutawayObjective), after a few to warm the shaders.
   for (int s : {128, 256}) {
-    const int evaluations = 30;
-    const double seconds = bench::seconds([&] {
-      for (int i = 0; i < evaluations; ++i) {
-        const cutaway::CutConfiguration c{
-            {CutShape::Cuboid, {i % cells, 0, 0}, {cells, cells, cells - i % 2}}};
-        renderer.cutawayObjective(render::withCutaways(scene, c, grid), camera, s, s, parameters);
-      }
+    auto prepared = renderer.prepareCutawayObjective(scene, camera, s, s, parameters);
+    const auto box = [&](int i) {
+      return cutaway::CutConfiguration{
+          {CutShape::Cuboid, {i % cells, 0, 0}, {cells, cells, cells - i % 2}}};
+    };
+    const auto rate = [&](const auto& evaluate) {
+      for (int i = 0; i < 10; ++i) evaluate(box(i));
+      const int evaluations = s == 128 ? 300 : 100;
+      return evaluations / bench::seconds([&] {
+               for (int i = 0; i < evaluations; ++i) evaluate(box(i));
+             });
+    };
+    const double searched = rate([&](const cutaway::CutConfiguration& c) {
+      return prepared.imageTerm(render::placedCutaways(c, grid));
+    });
+    const double whole = rate([&](const cutaway::CutConfiguration& c) {
+      return renderer.cutawayObjective(render::withCutaways(scene, c, grid), camera, s, s,
+                                       parameters);
     });
     std::printf(
-        "objective at %d x %d: %.1f evaluations/s (goal at 128^2: 150; thesis: about "
-        "150/s on a 2010 GPU)\n",
-        s, s, evaluations / seconds);
+        "objective at %d x %d: %.1f evaluations/s as the search makes them, %.1f as whole "
+        "renderings (goal at 128^2: 150; thesis: about 150/s on a 2010 GPU)\n",
+        s, s, searched, whole);
   }
   // Every cuboid once: the exhaustive optimum, and the values annealing then looks up.
   std::map<std::array<int, 6>, double> values;
+  auto prepared = renderer.prepareCutawayObjective(scene, camera, size, size, parameters);
   const auto f = [&](const cutaway::CutConfiguration& c) {
     const std::array<int, 6> key{c[0].low[0],  c[0].low[1],  c[0].low[2],
                                  c[0].high[0], c[0].high[1], c[0].high[2]};
     if (const auto found = values.find(key); found != values.end()) return found->second;
-    const double v = renderer.cutawayObjective(render::withCutaways(scene, c, grid), camera, size,
-                                               size, parameters) -
+    const double v = prepared.imageTerm(render::placedCutaways(c, grid)) -
                      cutaway::volumePenalty(c, grid, render::kCutawayVolumeWeight);
     values.emplace(key, v);
     return v;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -37,7 +38,7 @@ float interestAt(std::uint32_t mesh, const glm::vec3& p) {
 }
 
 // The test's Eq. 1 image term: per pixel, the ray cast's layers less those the (spherical)
-// cutaway removes, composited with opacity `alpha` (1: opaque, the nearest layer alone).
+// cutaways remove, composited with opacity `alpha` (1: opaque, the nearest layer alone).
 double expectedTerm(const Scene& scene, const Camera& camera, float alpha) {
   double sum = 0.0;
   const glm::vec3 eye = camera.eyeLps();
@@ -49,10 +50,12 @@ double expectedTerm(const Scene& scene, const Camera& camera, float alpha) {
       double transmittance = 1.0, pixel = 0.0;
       for (const auto& hit : hits.hits) {
         const glm::vec3 p = eye + ray * (hit.depthMm / cosine);
-        if (scene.meshes[hit.mesh].cuttable && !scene.cutaways.empty()) {
-          const Cutaway& c = scene.cutaways.front();
-          if (glm::length(p - c.centreLps) < c.halfSizeMm.x) continue;
-        }
+        const auto removes = [&](const Cutaway& c) {
+          return glm::length(p - c.centreLps) < c.halfSizeMm.x;
+        };
+        if (scene.meshes[hit.mesh].cuttable &&
+            std::any_of(scene.cutaways.begin(), scene.cutaways.end(), removes))
+          continue;
         const double i = interestAt(hit.mesh, p);
         pixel += transmittance * alpha * (kWeight * std::max(i, 0.0) - std::max(-i, 0.0));
         transmittance *= 1.0 - alpha;
@@ -114,6 +117,52 @@ TEST(CutawayObjective, EqualsTheRayCastsTermOpaqueAndTransparentWithAndWithoutAC
       EXPECT_NEAR(renderer.cutawayObjective(scene, camera, kWidth, kHeight, parameters),
                   expectedTerm(scene, camera, alpha), 1e-3);
     }
+  }
+}
+
+// A search's evaluations (PreparedObjective): the layers through the scene's own cut are made
+// once, each evaluation's cuts are removed from them, in any order, while other frames of the
+// same renderer reuse its storage in between.
+TEST(CutawayObjective, APreparedViewGivesEverySetOfCutsTheRayCastsTermInAnyOrder) {
+  auto& renderer = test::sharedRenderer();
+  Scene scene = wallAroundCore();
+  scene.cutaways.push_back({CutShape::Sphere, {0, -28, -14}, glm::mat3(1.0f), {9, 0, 0}});
+  const auto [low, high] = scene.bounds();
+  const Camera camera = Camera::fit(ViewPreset::Anterior, low, high);
+  ObjectiveParameters constant;
+  constant.transparency.style = TransparencyStyle::ConstantAlpha;
+  constant.transparency.s = 0.4f;
+  constant.positiveWeight = kWeight;
+  const ObjectiveParameters smart;  // the defaults: smart transparency
+  auto prepared = renderer.prepareCutawayObjective(scene, camera, kWidth, kHeight, constant);
+  auto preparedSmart = renderer.prepareCutawayObjective(scene, camera, kWidth, kHeight, smart);
+  const Cutaway big{CutShape::Sphere, {0, -25, 4}, glm::mat3(1.0f), {18, 0, 0}};
+  const Cutaway small{CutShape::Sphere, {6, -28, 12}, glm::mat3(1.0f), {7, 0, 0}};
+  // Another frame between evaluations: more layers, a larger image, the flow texture's passes.
+  Scene other = wallAroundCore(20.0f);
+  other.meshes.push_back({"outer", sphere({0, 0, 0}, 40.0f, 64, 32), {0.5f, 0.5f, 0.5f}});
+  LicParameters lic;
+  lic.iterations = 2;
+  std::map<int, double> terms, smartTerms;
+  const std::vector<std::vector<Cutaway>> sets = {{big}, {small}, {}, {big, small}, {small}};
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    SCOPED_TRACE("set " + std::to_string(k));
+    const double term = prepared.imageTerm(sets[k]);
+    const double smartTerm = preparedSmart.imageTerm(sets[k]);
+    renderer.renderLic(other, camera, 2 * kWidth, 2 * kHeight, lic);
+    Scene expected = scene;
+    expected.cutaways.insert(expected.cutaways.end(), sets[k].begin(), sets[k].end());
+    EXPECT_NEAR(term, expectedTerm(expected, camera, 0.4f), 1e-3);
+    // Smart transparency has no ray-cast reference here: the same cuts give the same term
+    // whatever came before (set 4 repeats set 1 after larger and smaller cuts).
+    if (k == 4) EXPECT_NEAR(smartTerm, smartTerms.at(1), 1e-9);
+    terms[static_cast<int>(k)] = term;
+    smartTerms[static_cast<int>(k)] = smartTerm;
+  }
+  // Each cut changes the terms well past the tolerances, so the comparisons tell them apart.
+  for (int k : {0, 1}) {
+    EXPECT_GT(std::abs(terms.at(k) - terms.at(2)), 2e-3);
+    EXPECT_GT(std::abs(smartTerms.at(k) - smartTerms.at(2)), 1e-4);
   }
 }
 

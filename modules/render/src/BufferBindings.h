@@ -36,6 +36,11 @@ enum class Binding : GLuint {
   SurfaceTriangles,  // every mesh's triangles: three vertex indices into SurfaceVertices
   SurfaceMeshes,     // per mesh: its first triangle in SurfaceTriangles
   Partials,          // per work group of a reduction: partial sums
+  UncutFragments,    // the cutaway objective's captured layers: sorted fragments
+  UncutFirst,        // ... per pixel: its first captured fragment
+  UncutCount,        // ... per pixel: its number of captured layers
+  UncutInterest,     // ... per captured fragment: its interest
+  MeshCuttable,      // per mesh: 1 where a cutaway may cut it
 };
 
 struct BindingName {
@@ -67,6 +72,11 @@ inline constexpr BindingName kBindingNames[] = {
     {Binding::SurfaceTriangles, "SURFACE_TRIANGLES"},
     {Binding::SurfaceMeshes, "SURFACE_MESHES"},
     {Binding::Partials, "PARTIALS"},
+    {Binding::UncutFragments, "UNCUT_FRAGMENTS"},
+    {Binding::UncutFirst, "UNCUT_FIRST"},
+    {Binding::UncutCount, "UNCUT_COUNT"},
+    {Binding::UncutInterest, "UNCUT_INTEREST"},
+    {Binding::MeshCuttable, "MESH_CUTTABLE"},
 };
 
 inline void bind(const GlFunctions& gl, Binding binding, GLuint buffer) {

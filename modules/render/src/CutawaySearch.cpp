@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 
 namespace flowlens::render {
 
@@ -62,25 +63,41 @@ Cutaway toRenderCutaway(const cutaway::PlacedPrimitive& primitive) {
   return {primitive.shape, {c.x(), c.y(), c.z()}, glm::mat3(1.0f), {h.x(), h.y(), h.z()}};
 }
 
+std::vector<Cutaway> placedCutaways(const cutaway::CutConfiguration& configuration,
+                                    const cutaway::CutGrid& grid) {
+  std::vector<Cutaway> out;
+  for (const auto& p : configuration) out.push_back(toRenderCutaway(place(p, grid)));
+  return out;
+}
+
 Scene withCutaways(const Scene& scene, const cutaway::CutConfiguration& configuration,
                    const cutaway::CutGrid& grid) {
   Scene cut = scene;
-  for (const auto& p : configuration) cut.cutaways.push_back(toRenderCutaway(place(p, grid)));
+  for (const auto& c : placedCutaways(configuration, grid)) cut.cutaways.push_back(c);
   return cut;
 }
 
-double imageTerm(Renderer& renderer, const CutawayView& view,
-                 const cutaway::CutConfiguration& configuration, const cutaway::CutGrid& grid) {
-  return renderer.cutawayObjective(withCutaways(view.scene, configuration, grid), view.camera,
-                                   view.width, view.height, view.parameters);
+namespace {
+
+using SharedObjective = std::shared_ptr<PreparedObjective>;
+
+SharedObjective prepare(Renderer& renderer, const CutawayView& view) {
+  return std::make_shared<PreparedObjective>(renderer.prepareCutawayObjective(
+      view.scene, view.camera, view.width, view.height, view.parameters));
 }
+
+cutaway::CutObjective objectiveOf(SharedObjective prepared, const cutaway::CutGrid& grid) {
+  return [prepared, grid](const cutaway::CutConfiguration& c) {
+    return prepared->imageTerm(placedCutaways(c, grid)) -
+           cutaway::volumePenalty(c, grid, kCutawayVolumeWeight);
+  };
+}
+
+}  // namespace
 
 cutaway::CutObjective cutawayObjectiveOf(Renderer& renderer, const CutawayView& view,
                                          const cutaway::CutGrid& grid) {
-  return [&renderer, &view, grid](const cutaway::CutConfiguration& c) {
-    return imageTerm(renderer, view, c, grid) -
-           cutaway::volumePenalty(c, grid, kCutawayVolumeWeight);
-  };
+  return objectiveOf(prepare(renderer, view), grid);
 }
 
 FoundCutaways findCutaways(Renderer& renderer, const CutawayView& view,
@@ -89,11 +106,12 @@ FoundCutaways findCutaways(Renderer& renderer, const CutawayView& view,
                            const Progress& progress) {
   FoundCutaways found;
   found.grid = cutGridOver(view.scene, cells);
-  found.uncutImageTerm = imageTerm(renderer, view, {}, found.grid);
+  const SharedObjective prepared = prepare(renderer, view);
+  found.uncutImageTerm = prepared->imageTerm({});
   const int mid = cells / 2;
   cutaway::CutConfiguration start;
   for (CutShape s : shapes) start.push_back({s, {mid, mid, mid}, {mid + 1, mid + 1, mid + 1}});
-  const auto f = cutawayObjectiveOf(renderer, view, found.grid);
+  const auto f = objectiveOf(prepared, found.grid);
   // An evaluation is a rendering: a cancel waits for one, not for a whole temperature.
   const cutaway::CutObjective cancellable = [&](const cutaway::CutConfiguration& c) {
     progress.throwIfCancelled();

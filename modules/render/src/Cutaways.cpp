@@ -30,22 +30,26 @@ void check(const Cutaway& c, std::size_t index) {
 
 }  // namespace
 
-void setCutaways(const ShaderProgram& program, const Scene& scene) {
-  if (scene.cutaways.size() > static_cast<std::size_t>(kMaxCutaways))
-    throw RenderError("the scene has " + std::to_string(scene.cutaways.size()) +
-                      " cutaways; at most " + std::to_string(kMaxCutaways) + " can be drawn");
+void setCutawayShapes(const ShaderProgram& program, const std::vector<Cutaway>& cutaways) {
+  if (cutaways.size() > static_cast<std::size_t>(kMaxCutaways))
+    throw RenderError("the scene has " + std::to_string(cutaways.size()) + " cutaways; at most " +
+                      std::to_string(kMaxCutaways) + " can be drawn");
   std::vector<glm::vec4> packed;
-  for (std::size_t i = 0; i < scene.cutaways.size(); ++i) {
-    const Cutaway& c = scene.cutaways[i];
+  for (std::size_t i = 0; i < cutaways.size(); ++i) {
+    const Cutaway& c = cutaways[i];
     check(c, i);
     packed.emplace_back(c.centreLps, static_cast<float>(c.shape));
     for (int a = 0; a < 3; ++a) packed.emplace_back(c.axesLps[a], c.halfSizeMm[a]);
   }
+  program.set("cutawayCount", static_cast<int>(cutaways.size()));
+  program.set("cutaways", packed);
+}
+
+void setCutaways(const ShaderProgram& program, const Scene& scene) {
+  setCutawayShapes(program, scene.cutaways);
   if (!(scene.cutLineWidthMm >= 0.0f) || !std::isfinite(scene.cutLineWidthMm))
     throw RenderError("the cut lines' width must be 0 or more mm");
   program.set("cutLineWidthMm", scene.cutLineWidthMm);
-  program.set("cutawayCount", static_cast<int>(scene.cutaways.size()));
-  program.set("cutaways", packed);
 }
 
 void setMeshCuttable(const ShaderProgram& program, const SceneMesh& mesh) {

@@ -41,6 +41,7 @@ namespace flowlens::render::detail {
   X(PFNGLNAMEDBUFFERSUBDATAPROC, NamedBufferSubData)                     \
   X(PFNGLGETNAMEDBUFFERSUBDATAPROC, GetNamedBufferSubData)               \
   X(PFNGLCLEARNAMEDBUFFERDATAPROC, ClearNamedBufferData)                 \
+  X(PFNGLCOPYNAMEDBUFFERSUBDATAPROC, CopyNamedBufferSubData)             \
   X(PFNGLBINDBUFFERBASEPROC, BindBufferBase)                             \
   X(PFNGLCREATEVERTEXARRAYSPROC, CreateVertexArrays)                     \
   X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                     \

@@ -16,7 +16,7 @@ struct GpuFragment {
   float facing;
   std::uint32_t mesh, component, primitive, next, cutLine;
 };
-static_assert(sizeof(GpuFragment) == 48);
+static_assert(sizeof(GpuFragment) == kFragmentBytes);
 
 constexpr std::uint32_t kEnd = 0xFFFFFFFFu;
 constexpr std::uint32_t kMaxLayers = 128;  // sort.comp.glsl's MAX_LAYERS
@@ -120,6 +120,15 @@ int IllustrationBuffer::build(const Scene& scene, const GpuScene& meshes, const 
                       " surface layers; the illustration buffer sorts at most " +
                       std::to_string(kMaxLayers));
   return passes;
+}
+
+void IllustrationBuffer::reserveLayers(std::size_t fragments) {
+  const std::size_t pixels = std::size_t(width_) * height_;
+  total_ = capacity_ = fragments;
+  first_ = makeBuffer("first", pixels * sizeof(std::uint32_t));
+  count_ = makeBuffer("count", pixels * sizeof(std::uint32_t));
+  sorted_ = makeBuffer("sorted", total_ * sizeof(GpuFragment));
+  neighbours_ = makeBuffer("neighbours", total_ * 4 * sizeof(std::uint32_t));
 }
 
 void IllustrationBuffer::connect(float sceneRadius, const TransparencyParameters& p,

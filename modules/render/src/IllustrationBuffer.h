@@ -12,6 +12,9 @@
 
 namespace flowlens::render::detail {
 
+// One stored fragment, bytes (shaders/fragment_layout.glsl in std430).
+inline constexpr std::size_t kFragmentBytes = 48;
+
 struct IllustrationPrograms {
   explicit IllustrationPrograms(const GlFunctions& gl);
   ShaderProgram fill, sort, connect, initialise, solve, compose;
@@ -25,6 +28,9 @@ class IllustrationBuffer {
   // Fill and sort; `times` gets clear, fill and sort. Returns the number of fill passes.
   int build(const Scene& scene, const GpuScene& meshes, const Camera& camera,
             std::size_t initialCapacity, PassTimes& times);
+  // Instead of build(), for layers that another pass writes (the cutaway objective's removal):
+  // room for `fragments` sorted fragments, their links and the per-pixel ranges.
+  void reserveLayers(std::size_t fragments);
   void connect(float sceneRadius, const TransparencyParameters& p, PassTimes& times);
   void initialiseAndSolve(const TransparencyParameters& p, PassTimes& times);
   std::vector<glm::vec3> compose(const TransparencyParameters& p,
@@ -42,6 +48,9 @@ class IllustrationBuffer {
   // on the same buffer), and the latest transparency fields.
   void bindLayers() const;
   GLuint fields() const { return fields_[currentFields_]; }
+  GLuint sortedFragments() const { return sorted_; }
+  GLuint pixelFirst() const { return first_; }
+  GLuint pixelCount() const { return count_; }
 
  private:
   GLuint makeBuffer(const std::string& role, std::size_t bytes) { return pool_.get(role, bytes); }

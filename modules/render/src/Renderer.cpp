@@ -324,18 +324,62 @@ LicRendering Renderer::renderLic(const Scene& scene, const Camera& camera, int w
 // Here, where Frame and LicFrame are complete.
 Renderer::~Renderer() = default;
 
-double Renderer::cutawayObjective(const Scene& scene, const Camera& camera, int width, int height,
-                                  const ObjectiveParameters& parameters) {
+struct PreparedObjective::Impl {
+  Renderer::Impl& renderer;
+  int width, height;
+  ObjectiveParameters parameters;
+  float sceneRadius;
+  detail::LicView view;
+  std::unique_ptr<detail::CapturedLayers> layers;
+};
+
+PreparedObjective::PreparedObjective(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+PreparedObjective::~PreparedObjective() {
+  if (impl_) impl_->renderer.context.makeCurrent();  // the captured buffers are the context's
+}
+PreparedObjective::PreparedObjective(PreparedObjective&&) noexcept = default;
+PreparedObjective& PreparedObjective::operator=(PreparedObjective&&) noexcept = default;
+
+PreparedObjective Renderer::prepareCutawayObjective(const Scene& scene, const Camera& camera,
+                                                    int width, int height,
+                                                    const ObjectiveParameters& parameters) {
   Impl& impl = *impl_;
+  auto prepared = std::make_unique<PreparedObjective::Impl>(
+      PreparedObjective::Impl{impl, width, height, parameters, boundingRadius(scene),
+                              detail::licView(scene, camera, width, height), nullptr});
   Frame frame(impl, scene, width, height, maxStorageBlockBytes());
   PassTimes times;
   frame.buffer.build(scene, frame.meshes, camera, 0, times);
-  frame.buffer.connect(boundingRadius(scene), parameters.transparency, times);
-  // Opaque, only the nearest layer counts, at full opacity: the transparency is not needed.
-  if (!parameters.opaque) frame.buffer.initialiseAndSolve(parameters.transparency, times);
+  frame.buffer.connect(prepared->sceneRadius, parameters.transparency, times);
   impl.lic.uploadSurfaces(scene, true);
-  impl.lic.computeFlow(frame.buffer, detail::licView(scene, camera, width, height), times);
-  return detail::objectiveImageTerm(impl.gl, impl.objective, impl.pool, frame.buffer, parameters);
+  impl.lic.computeFlow(frame.buffer, prepared->view, times);  // the interest, per fragment
+  prepared->layers =
+      std::make_unique<detail::CapturedLayers>(impl.gl, impl.pool, frame.buffer, scene);
+  return PreparedObjective(std::move(prepared));
+}
+
+double PreparedObjective::imageTerm(const std::vector<Cutaway>& cutaways) {
+  Impl& p = *impl_;
+  Renderer::Impl& r = p.renderer;
+  r.context.makeCurrent();
+  ++r.framesBuilt;
+  detail::IllustrationBuffer buffer(r.gl, r.illustration, r.pool, p.width, p.height,
+                                    storageBlockBytes(r.gl));
+  p.layers->removeInto(r.objective, r.pool, buffer, cutaways, p.view);
+  PassTimes times;
+  buffer.connect(p.sceneRadius, p.parameters.transparency, times);
+  // Opaque, only the nearest layer counts, at full opacity: the transparency is not needed.
+  if (!p.parameters.opaque) buffer.initialiseAndSolve(p.parameters.transparency, times);
+  return detail::objectiveImageTerm(r.gl, r.objective, r.pool, buffer, p.parameters);
+}
+
+double Renderer::cutawayObjective(const Scene& scene, const Camera& camera, int width, int height,
+                                  const ObjectiveParameters& parameters) {
+  // Through the evaluations' own path: the layers uncut, then the scene's cutaways removed.
+  Scene uncut = scene;
+  uncut.cutaways.clear();
+  return prepareCutawayObjective(uncut, camera, width, height, parameters)
+      .imageTerm(scene.cutaways);
 }
 
 }  // namespace flowlens::render

@@ -39,6 +39,9 @@ cutaway::CutGrid cutGridOver(const Scene& scene, int cells);
 
 // A placed primitive as the renderer draws it (axis-aligned, a cylinder along S).
 Cutaway toRenderCutaway(const cutaway::PlacedPrimitive& primitive);
+// The configuration's primitives as the renderer draws them.
+std::vector<Cutaway> placedCutaways(const cutaway::CutConfiguration& configuration,
+                                    const cutaway::CutGrid& grid);
 // `scene` with the configuration's primitives added to its cutaways.
 Scene withCutaways(const Scene& scene, const cutaway::CutConfiguration& configuration,
                    const cutaway::CutGrid& grid);
@@ -51,11 +54,8 @@ struct CutawayView {
   ObjectiveParameters parameters;
   int width = 128, height = 128;
 };
-// The image term of the view with the configuration's primitives (none: the whole picture).
-double imageTerm(Renderer& renderer, const CutawayView& view,
-                 const cutaway::CutConfiguration& configuration, const cutaway::CutGrid& grid);
-// f of Eq. 1: the image term less the volume penalty. It refers to `renderer` and `view`, which
-// must outlive it.
+// f of Eq. 1: the image term less the volume penalty, on the view's layers prepared once
+// (PreparedObjective). It refers to `renderer`, which must outlive it; the view is read now.
 cutaway::CutObjective cutawayObjectiveOf(Renderer& renderer, const CutawayView& view,
                                          const cutaway::CutGrid& grid);
 

@@ -42,6 +42,29 @@ struct ObjectiveParameters {
   float positiveWeight = 1.0f;          // alpha of Eq. 1 (Table 2)
 };
 
+class Renderer;
+
+// The cutaway objective of one scene, camera and image size for many sets of cutaways, as a
+// search evaluates it: the surfaces' layers through the scene's own cutaways and each
+// fragment's interest are made once, and an evaluation removes from them what its cutaways cut
+// and solves the transparency again. Made by Renderer::prepareCutawayObjective; it must not
+// outlive that renderer.
+class PreparedObjective {
+ public:
+  ~PreparedObjective();
+  PreparedObjective(PreparedObjective&&) noexcept;
+  PreparedObjective& operator=(PreparedObjective&&) noexcept;
+  // Renderer::cutawayObjective of the scene with `cutaways` added to its own. Throws RenderError
+  // for a cutaway out of range or more than kMaxCutaways of them.
+  double imageTerm(const std::vector<Cutaway>& cutaways);
+
+ private:
+  friend class Renderer;
+  struct Impl;
+  explicit PreparedObjective(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
 class Renderer {
  public:
   // Loads the GL functions through `context` (which must stay alive) and builds the shaders.
@@ -101,8 +124,12 @@ class Renderer {
   // RenderError as renderTransparent does.
   double cutawayObjective(const Scene& scene, const Camera& camera, int width, int height,
                           const ObjectiveParameters& parameters);
+  // The same for many sets of cutaways at a fraction of the cost each (see PreparedObjective).
+  PreparedObjective prepareCutawayObjective(const Scene& scene, const Camera& camera, int width,
+                                            int height, const ObjectiveParameters& parameters);
 
  private:
+  friend class PreparedObjective;
   struct Impl;
   struct Frame;
   struct LicFrame;
