@@ -11,6 +11,7 @@
 #include "RenderTestSupport.h"
 #include "flowlens/cutaway/Annealing.h"
 #include "flowlens/render/Shapes.h"
+#include "flowlens/render/TransparencyReference.h"
 
 using namespace flowlens;
 using namespace flowlens::render;
@@ -164,6 +165,52 @@ TEST(CutawayObjective, APreparedViewGivesEverySetOfCutsTheRayCastsTermInAnyOrder
     EXPECT_GT(std::abs(terms.at(k) - terms.at(2)), 2e-3);
     EXPECT_GT(std::abs(smartTerms.at(k) - smartTerms.at(2)), 1e-4);
   }
+}
+
+// Smart transparency, where the links and the diffusion give each layer its opacity: a prepared
+// view's term for a set of cuts against the CPU reference (render/TransparencyReference.h)
+// over the layers the fill leaves with the same cuts, the interest (wall -1, core +1)
+// composited front to back with the reference's opacities.
+TEST(CutawayObjective, APreparedViewInSmartTransparencyEqualsTheCpuReference) {
+  auto& renderer = test::sharedRenderer();
+  Scene scene = wallAroundCore();
+  scene.meshes[0].interest.assign(scene.meshes[0].mesh.pointsLps.size(), -1.0f);
+  const auto [low, high] = scene.bounds();
+  Camera camera = Camera::fit(ViewPreset::Anterior, low, high);
+  camera.orbit(15.0f, 10.0f);
+  ObjectiveParameters smart;
+  smart.positiveWeight = kWeight;
+  auto prepared = renderer.prepareCutawayObjective(scene, camera, kWidth, kHeight, smart);
+  const float c = std::cos(0.5f), s = std::sin(0.5f);  // a cuboid turned about S
+  const Cutaway sphereCut{CutShape::Sphere, {0, -25, 4}, glm::mat3(1.0f), {18, 0, 0}};
+  const Cutaway turnedBox{
+      CutShape::Cuboid, {8, -24, -6}, glm::mat3(c, s, 0, -s, c, 0, 0, 0, 1), {9, 12, 7}};
+  const std::vector<glm::vec3> colours(2, glm::vec3(1.0f));
+  std::vector<double> terms;
+  for (const std::vector<Cutaway>& cuts :
+       {std::vector<Cutaway>{}, {sphereCut}, {turnedBox}, {sphereCut, turnedBox}}) {
+    SCOPED_TRACE(std::to_string(cuts.size()) + " cuts");
+    Scene cut = scene;
+    cut.cutaways = cuts;
+    const auto layers = renderer.captureFragments(cut, camera, kWidth, kHeight);
+    const auto links = referenceNeighbours(layers, boundingRadius(scene), smart.transparency);
+    const auto cpu =
+        referenceTransparency(layers, links, smart.transparency, colours, glm::vec3(0.0f));
+    double expected = 0.0;
+    for (std::size_t pixel = 0; pixel < layers.first.size(); ++pixel) {
+      double transmittance = 1.0;
+      for (auto a = layers.first[pixel]; a < layers.first[pixel] + layers.count[pixel]; ++a) {
+        const double weight = transmittance * cpu.opacity[a];
+        expected += layers.fragments[a].mesh == 1 ? kWeight * weight : -weight;
+        transmittance *= 1.0 - cpu.opacity[a];
+      }
+    }
+    expected /= double(kWidth) * kHeight;
+    terms.push_back(prepared.imageTerm(cuts));
+    EXPECT_NEAR(terms.back(), expected, 1e-3);
+  }
+  // Each set of cuts changes the term well past the tolerance.
+  for (std::size_t k = 1; k < terms.size(); ++k) EXPECT_GT(std::abs(terms[k] - terms[0]), 5e-3);
 }
 
 TEST(CutawayObjective, AnnealingOnTheRenderedObjectiveFindsTheExhaustiveOptimum) {

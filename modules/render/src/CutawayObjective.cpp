@@ -32,6 +32,7 @@ ObjectivePrograms::ObjectivePrograms(const GlFunctions& gl)
 CapturedLayers::CapturedLayers(const GlFunctions& gl, BufferPool& pool,
                                const IllustrationBuffer& buffer, const Scene& scene)
     : gl_(gl), fragments_(buffer.fragmentCount()) {
+  gl.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // the copies read what shaders wrote
   const std::size_t pixelBytes = std::size_t(buffer.width()) * buffer.height() * 4;
   sorted_ = copyOf(gl, buffer.sortedFragments(), fragments_ * kFragmentBytes);
   first_ = copyOf(gl, buffer.pixelFirst(), pixelBytes);

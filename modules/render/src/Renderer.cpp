@@ -326,6 +326,7 @@ Renderer::~Renderer() = default;
 
 struct PreparedObjective::Impl {
   Renderer::Impl& renderer;
+  std::size_t ownCutaways;  // the scene's, cut by the fill
   int width, height;
   ObjectiveParameters parameters;
   float sceneRadius;
@@ -338,15 +339,14 @@ PreparedObjective::~PreparedObjective() {
   if (impl_) impl_->renderer.context.makeCurrent();  // the captured buffers are the context's
 }
 PreparedObjective::PreparedObjective(PreparedObjective&&) noexcept = default;
-PreparedObjective& PreparedObjective::operator=(PreparedObjective&&) noexcept = default;
 
 PreparedObjective Renderer::prepareCutawayObjective(const Scene& scene, const Camera& camera,
                                                     int width, int height,
                                                     const ObjectiveParameters& parameters) {
   Impl& impl = *impl_;
-  auto prepared = std::make_unique<PreparedObjective::Impl>(
-      PreparedObjective::Impl{impl, width, height, parameters, boundingRadius(scene),
-                              detail::licView(scene, camera, width, height), nullptr});
+  auto prepared = std::make_unique<PreparedObjective::Impl>(PreparedObjective::Impl{
+      impl, scene.cutaways.size(), width, height, parameters, boundingRadius(scene),
+      detail::licView(scene, camera, width, height), nullptr});
   Frame frame(impl, scene, width, height, maxStorageBlockBytes());
   PassTimes times;
   frame.buffer.build(scene, frame.meshes, camera, 0, times);
@@ -360,6 +360,10 @@ PreparedObjective Renderer::prepareCutawayObjective(const Scene& scene, const Ca
 
 double PreparedObjective::imageTerm(const std::vector<Cutaway>& cutaways) {
   Impl& p = *impl_;
+  if (p.ownCutaways + cutaways.size() > static_cast<std::size_t>(kMaxCutaways))
+    throw RenderError("the scene's " + std::to_string(p.ownCutaways) + " cutaways and " +
+                      std::to_string(cutaways.size()) + " more: at most " +
+                      std::to_string(kMaxCutaways) + " can be drawn");
   Renderer::Impl& r = p.renderer;
   r.context.makeCurrent();
   ++r.framesBuilt;
@@ -375,11 +379,7 @@ double PreparedObjective::imageTerm(const std::vector<Cutaway>& cutaways) {
 
 double Renderer::cutawayObjective(const Scene& scene, const Camera& camera, int width, int height,
                                   const ObjectiveParameters& parameters) {
-  // Through the evaluations' own path: the layers uncut, then the scene's cutaways removed.
-  Scene uncut = scene;
-  uncut.cutaways.clear();
-  return prepareCutawayObjective(uncut, camera, width, height, parameters)
-      .imageTerm(scene.cutaways);
+  return prepareCutawayObjective(scene, camera, width, height, parameters).imageTerm({});
 }
 
 }  // namespace flowlens::render

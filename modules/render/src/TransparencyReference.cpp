@@ -143,6 +143,7 @@ ReferenceTransparency referenceTransparency(const FragmentLayers& l,
   }
   ReferenceTransparency result;
   result.fields = fields;
+  result.opacity.resize(n);
   result.colour.resize(l.first.size());
   for (std::size_t pixel = 0; pixel < l.first.size(); ++pixel) {
     float transmittance = 1.0f;
@@ -151,6 +152,7 @@ ReferenceTransparency referenceTransparency(const FragmentLayers& l,
       const glm::vec3 f = fields[a];
       const float beta = shapeProfile(f.y, p), gamma = shapeProfile(f.z, p);
       const float ahat = (1 - gamma) * (f.x + (1 - f.x) * beta);
+      result.opacity[a] = ahat;
       const Fragment& fragment = l.fragments[a];
       const glm::vec3 ci = meshColours.at(fragment.mesh) * (0.3f + 0.7f * fragment.facing);
       c += transmittance * ahat * ci;

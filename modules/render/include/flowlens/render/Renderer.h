@@ -53,9 +53,10 @@ class PreparedObjective {
  public:
   ~PreparedObjective();
   PreparedObjective(PreparedObjective&&) noexcept;
-  PreparedObjective& operator=(PreparedObjective&&) noexcept;
+  // Not assignable: the buffers it holds must be released with its renderer's context current.
+  PreparedObjective& operator=(PreparedObjective&&) = delete;
   // Renderer::cutawayObjective of the scene with `cutaways` added to its own. Throws RenderError
-  // for a cutaway out of range or more than kMaxCutaways of them.
+  // for a cutaway out of range or more than kMaxCutaways with the scene's own.
   double imageTerm(const std::vector<Cutaway>& cutaways);
 
  private:

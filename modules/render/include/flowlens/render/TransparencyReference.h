@@ -15,6 +15,7 @@ std::vector<NeighbourLinks> referenceNeighbours(const FragmentLayers& layers, fl
 
 struct ReferenceTransparency {
   std::vector<glm::vec3> fields;  // per fragment: alpha, beta, gamma after the diffusion
+  std::vector<float> opacity;     // per fragment: the opacity it composites with
   std::vector<glm::vec3> colour;  // per pixel
 };
 
