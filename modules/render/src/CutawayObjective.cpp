@@ -55,11 +55,7 @@ void CapturedLayers::removeInto(const ObjectivePrograms& programs, BufferPool& p
                                 const LicView& view) const {
   buffer.reserveLayers(fragments_);
   const auto& r = programs.remove;
-  r.use();
-  r.set("imageWidth", view.width);
-  r.set("imageHeight", view.height);
-  r.set("inverseProjection", glm::inverse(view.projection));
-  r.set("inverseView", glm::inverse(view.view));
+  useWithView(r, view);
   setCutawayShapes(r, cutaways);
   buffer.bindLayers();
   bind(gl_, Binding::LicScalar, pool.get(kInterestRole, fragments_ * 4));

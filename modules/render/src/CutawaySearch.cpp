@@ -73,7 +73,8 @@ std::vector<Cutaway> placedCutaways(const cutaway::CutConfiguration& configurati
 Scene withCutaways(const Scene& scene, const cutaway::CutConfiguration& configuration,
                    const cutaway::CutGrid& grid) {
   Scene cut = scene;
-  for (const auto& c : placedCutaways(configuration, grid)) cut.cutaways.push_back(c);
+  const auto placed = placedCutaways(configuration, grid);
+  cut.cutaways.insert(cut.cutaways.end(), placed.begin(), placed.end());
   return cut;
 }
 

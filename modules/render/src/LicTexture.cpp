@@ -15,16 +15,6 @@ void upload(const GlFunctions& gl, GLuint buffer, const std::vector<T>& data) {
     gl.NamedBufferSubData(buffer, 0, static_cast<GLsizeiptr>(data.size() * sizeof(T)), data.data());
 }
 
-// Makes `program` current with the uniforms of lic_common.glsl and the view's inverse.
-void useWithView(const ShaderProgram& program, const LicView& view) {
-  program.use();
-  program.set("imageWidth", view.width);
-  program.set("imageHeight", view.height);
-  program.set("projectionMatrix", view.projection);
-  program.set("inverseProjection", glm::inverse(view.projection));
-  program.set("inverseView", glm::inverse(view.view));
-}
-
 // The flow texture's per-fragment buffers (shaders/buffers_lic.glsl), by pool name.
 struct PerFragmentBuffer {
   Binding binding;
@@ -54,6 +44,15 @@ LicPrograms::LicPrograms(const GlFunctions& gl)
       update(gl, {{GL_COMPUTE_SHADER, "lic_update.comp.glsl"}}),
       contrast(gl, {{GL_COMPUTE_SHADER, "lic_contrast.comp.glsl"}}),
       compose(gl, {{GL_COMPUTE_SHADER, "lic_compose.comp.glsl"}}) {}
+
+void useWithView(const ShaderProgram& program, const LicView& view) {
+  program.use();
+  program.set("imageWidth", view.width);
+  program.set("imageHeight", view.height);
+  program.set("projectionMatrix", view.projection);
+  program.set("inverseProjection", glm::inverse(view.projection));
+  program.set("inverseView", glm::inverse(view.view));
+}
 
 LicView licView(const Scene& scene, const Camera& camera, int width, int height) {
   return {camera.view(),

@@ -27,6 +27,8 @@ struct LicView {
   bool operator==(const LicView&) const = default;
 };
 LicView licView(const Scene& scene, const Camera& camera, int width, int height);
+// Makes `program` current with the uniforms of lic_common.glsl and the view's inverse.
+void useWithView(const ShaderProgram& program, const LicView& view);
 
 class LicTexture {
  public:
