@@ -1,7 +1,8 @@
 // Automatic cutaways (issue 15, thesis chapter 3) on the render benchmarks' scene, the sphere
 // (interest +1, not cuttable) inside the two cylinders (interest -1), seen in smart
-// transparency: objective evaluations per second at 128^2 and 256^2, then simulated annealing
-// of one cuboid against the exhaustive search on a grid of n cells per axis, over seeded runs.
+// transparency: objective evaluations per second at 128^2 and 256^2 (and without the diffusion),
+// then simulated annealing of one cuboid against the exhaustive search on a grid of n cells per
+// axis, over seeded runs.
 // Prints figures; asserts nothing.
 // Usage: cutaway_search [n (default 6; the thesis' case is 10)] [runs (default 20)] [size (128)]
 //        [values file: the exhaustive search's values, kept there and read back by a later run
@@ -80,10 +81,24 @@ int main(int argc, char** argv) {
       return renderer.cutawayObjective(render::withCutaways(scene, c, grid), camera, s, s,
                                        parameters);
     });
+    // Without the diffusion: the opaque styles (Phong and Gooch, render::isOpaque) count the
+    // nearest layer only; constant alpha composites every layer at alpha = s.
+    const auto lighterStyle = [&](bool opaque, render::TransparencyStyle transparency) {
+      render::ObjectiveParameters lighter = parameters;
+      lighter.opaque = opaque;
+      lighter.transparency.style = transparency;
+      auto p = renderer.prepareCutawayObjective(scene, camera, s, s, lighter);
+      return rate([&](const cutaway::CutConfiguration& c) {
+        return p.imageTerm(render::placedCutaways(c, grid));
+      });
+    };
+    const double constantAlpha = lighterStyle(false, render::TransparencyStyle::ConstantAlpha);
+    const double opaque = lighterStyle(true, render::TransparencyStyle::Smart);
     std::printf(
         "objective at %d x %d: %.1f evaluations/s as the search makes them, %.1f as whole "
-        "renderings (goal at 128^2: 150; thesis: about 150/s on a 2010 GPU)\n",
-        s, s, searched, whole);
+        "renderings; as the search makes them in constant alpha %.1f, opaque %.1f (goal at "
+        "128^2: 150; thesis: about 150/s on a 2010 GPU)\n",
+        s, s, searched, whole, constantAlpha, opaque);
   }
   // Every cuboid once: the exhaustive optimum, and the values annealing then looks up.
   std::map<std::array<int, 6>, double> values;

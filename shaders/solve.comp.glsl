@@ -1,7 +1,8 @@
 #version 450 core
 // One iteration of the transparency diffusion (thesis 8.2.4), per fragment: alpha by Eq. 20
 // with the Laplacian taken as the mean over the linked neighbours minus the value (stable for
-// lambda_alpha <= 1), beta and gamma by the max-propagation of Eq. 21. Fixed values stay.
+// lambda_alpha <= 1), beta and gamma by the max-propagation of Eq. 21. Fixed values stay. It reads
+// through buffer textures and writes fieldsNext.
 layout(local_size_x = 64) in;
 uniform uint fragmentTotal;
 uniform float lambdaAlpha;
@@ -9,18 +10,19 @@ uniform float lambdaBeta;
 uniform float lambdaGamma;
 #include "buffers_layers.glsl"
 #include "buffers_transparency.glsl"
+#include "textures_transparency.glsl"
 
 void main() {
   uint a = gl_GlobalInvocationID.x;
   if (a >= fragmentTotal) return;
-  vec4 f = fields[a];
-  uvec4 nb = neighbours[a];
-  uint free = flags[a];
+  vec4 f = texelFetch(fieldTexels, int(a));
+  uvec4 nb = texelFetch(neighbourTexels, int(a));
+  uint free = texelFetch(flagTexels, int(a)).x;
   float sumAlpha = 0.0, maxBeta = 0.0, maxGamma = 0.0;
   int m = 0;
   for (int d = 0; d < 4; ++d) {
     if (nb[d] == END) continue;
-    vec4 g = fields[nb[d]];
+    vec4 g = texelFetch(fieldTexels, int(nb[d]));
     sumAlpha += g.x - f.x;
     maxBeta = max(maxBeta, g.y);
     maxGamma = max(maxGamma, g.z);

@@ -79,6 +79,24 @@ inline constexpr BindingName kBindingNames[] = {
     {Binding::MeshCuttable, "MESH_CUTTABLE"},
 };
 
+// The texture unit of every storage buffer that a pass reads as a buffer texture
+// (BufferTexture.h); ShaderProgram defines TEXTURE_<NAME> from it.
+enum class TextureUnit : GLuint {
+  Fields,      // the transparency fields of the current iteration
+  Neighbours,  // the links, as Binding::Neighbours
+  Flags,       // which fields are free, as Binding::Flags
+};
+
+struct TextureUnitName {
+  TextureUnit unit;
+  const char* name;  // TEXTURE_<name> in GLSL
+};
+inline constexpr TextureUnitName kTextureUnitNames[] = {
+    {TextureUnit::Fields, "FIELDS"},
+    {TextureUnit::Neighbours, "NEIGHBOURS"},
+    {TextureUnit::Flags, "FLAGS"},
+};
+
 inline void bind(const GlFunctions& gl, Binding binding, GLuint buffer) {
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, static_cast<GLuint>(binding), buffer);
 }

@@ -78,7 +78,11 @@ namespace flowlens::render::detail {
   X(PFNGLDRAWELEMENTSPROC, DrawElements)                                 \
   X(PFNGLDRAWARRAYSPROC, DrawArrays)                                     \
   X(PFNGLDISPATCHCOMPUTEPROC, DispatchCompute)                           \
-  X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)
+  X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)                               \
+  X(PFNGLCREATETEXTURESPROC, CreateTextures)                             \
+  X(PFNGLDELETETEXTURESPROC, DeleteTextures)                             \
+  X(PFNGLTEXTUREBUFFERRANGEPROC, TextureBufferRange)                     \
+  X(PFNGLBINDTEXTUREUNITPROC, BindTextureUnit)
 
 // The loaded table; `gl.Clear(...)` etc. Throws RenderError naming a missing function.
 struct GlFunctions {

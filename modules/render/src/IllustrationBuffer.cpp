@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "BufferBindings.h"
+#include "BufferTexture.h"
 #include "Cutaways.h"
 #include "PassTimer.h"
 
@@ -176,12 +177,18 @@ void IllustrationBuffer::initialiseAndSolve(const TransparencyParameters& p, Pas
   solve.set("lambdaAlpha", p.lambdaAlpha);
   solve.set("lambdaBeta", p.lambdaBeta);
   solve.set("lambdaGamma", p.lambdaGamma);
-  bind(gl_, Binding::Flags, flags_);
+  const BufferTexture fields[2] = {{gl_, fields_[0], GL_RGBA32F, 16, total_},
+                                   {gl_, fields_[1], GL_RGBA32F, 16, total_}};
+  const BufferTexture links(gl_, neighbours_, GL_RGBA32UI, 16, total_);
+  const BufferTexture free(gl_, flags_, GL_R32UI, 4, total_);
+  links.bindTo(TextureUnit::Neighbours);
+  free.bindTo(TextureUnit::Flags);
+  gl_.MemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);  // the links and initial fields, as written
   for (int k = 0; k < p.iterations; ++k) {
-    bind(gl_, Binding::Fields, fields_[currentFields_]);
+    fields[currentFields_].bindTo(TextureUnit::Fields);
     bind(gl_, Binding::FieldsNext, fields_[1 - currentFields_]);
     gl_.DispatchCompute(fragmentGroups(total_, 64), 1, 1);
-    gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
     currentFields_ = 1 - currentFields_;
   }
 }

@@ -12,7 +12,7 @@ namespace flowlens::render::detail {
 namespace {
 
 // `#include "file.glsl"` lines replaced by the file (recursively, each file once); the binding
-// names of BufferBindings.h defined after `#version`.
+// and texture unit names of BufferBindings.h defined after `#version`.
 void appendWithIncludes(std::string_view name, std::set<std::string, std::less<>>& included,
                         std::string& out) {
   if (!included.insert(std::string(name)).second) return;
@@ -30,6 +30,9 @@ void appendWithIncludes(std::string_view name, std::set<std::string, std::less<>
       for (const auto& b : kBindingNames)
         out += "#define BINDING_" + std::string(b.name) + " " +
                std::to_string(static_cast<GLuint>(b.binding)) + "\n";
+      for (const auto& t : kTextureUnitNames)
+        out += "#define TEXTURE_" + std::string(t.name) + " " +
+               std::to_string(static_cast<GLuint>(t.unit)) + "\n";
     }
   }
 }

@@ -1,0 +1,45 @@
+#pragma once
+// Internal: the first `texels` texels of a storage buffer as a buffer texture, for a pass that
+// reads the buffer at many scattered places. llvmpipe reads a storage buffer one bounds-checked
+// component of one invocation at a time, and a texel fetch takes the whole texel: the
+// transparency's diffusion steps, which gather four neighbours' fields per fragment, run about
+// 1.2 times as fast that way (docs/cutaways.md, Speed). Bound to a unit of BufferBindings.h's
+// TextureUnit; the texture is deleted with the object, the buffer stays.
+
+#include <algorithm>
+#include <cstddef>
+#include <string>
+
+#include "BufferBindings.h"
+#include "GlFunctions.h"
+#include "flowlens/render/GlContext.h"
+
+namespace flowlens::render::detail {
+
+class BufferTexture {
+ public:
+  // `format`: GL_RGBA32F, GL_RGBA32UI or GL_R32UI, whose texel is `texelBytes` long.
+  BufferTexture(const GlFunctions& gl, GLuint buffer, GLenum format, std::size_t texelBytes,
+                std::size_t texels)
+      : gl_(gl) {
+    GLint most = 0;
+    gl.GetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &most);
+    if (texels > static_cast<std::size_t>(most))
+      throw RenderError("a buffer texture of " + std::to_string(texels) +
+                        " fragments: this OpenGL takes at most " + std::to_string(most));
+    gl.CreateTextures(GL_TEXTURE_BUFFER, 1, &texture_);
+    gl.TextureBufferRange(texture_, format, buffer, 0,
+                          static_cast<GLsizeiptr>(std::max<std::size_t>(texels, 1) * texelBytes));
+  }
+  ~BufferTexture() { gl_.DeleteTextures(1, &texture_); }
+  BufferTexture(const BufferTexture&) = delete;
+  BufferTexture& operator=(const BufferTexture&) = delete;
+
+  void bindTo(TextureUnit unit) const { gl_.BindTextureUnit(static_cast<GLuint>(unit), texture_); }
+
+ private:
+  const GlFunctions& gl_;
+  GLuint texture_ = 0;
+};
+
+}  // namespace flowlens::render::detail
