@@ -11,3 +11,8 @@ struct Fragment {
   uint cutLine;        // 1: on a cut line (cutaways.glsl), drawn in CUT_LINE_COLOUR
 };
 const uint END = 0xFFFFFFFFu;
+// The same fragment from the three RGBA32UI texels of a buffer texture over these 48 bytes.
+Fragment fragmentFromTexels(uvec4 t0, uvec4 t1, uvec4 t2) {
+  return Fragment(uintBitsToFloat(t0), uintBitsToFloat(t1.xy), uintBitsToFloat(t1.z), t1.w, t2.x,
+                  t2.y, t2.z, t2.w);
+}

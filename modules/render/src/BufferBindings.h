@@ -82,6 +82,7 @@ inline constexpr BindingName kBindingNames[] = {
 // The texture unit of every storage buffer that a pass reads as a buffer texture
 // (BufferTexture.h); ShaderProgram defines TEXTURE_<NAME> from it.
 enum class TextureUnit : GLuint {
+  Sorted,      // the sorted fragments, as Binding::Sorted (three RGBA32UI texels each)
   Fields,      // the transparency fields of the current iteration
   Neighbours,  // the links, as Binding::Neighbours
   Flags,       // which fields are free, as Binding::Flags
@@ -92,6 +93,7 @@ struct TextureUnitName {
   const char* name;  // TEXTURE_<name> in GLSL
 };
 inline constexpr TextureUnitName kTextureUnitNames[] = {
+    {TextureUnit::Sorted, "SORTED"},
     {TextureUnit::Fields, "FIELDS"},
     {TextureUnit::Neighbours, "NEIGHBOURS"},
     {TextureUnit::Flags, "FLAGS"},

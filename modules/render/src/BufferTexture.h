@@ -2,8 +2,9 @@
 // Internal: the first `texels` texels of a storage buffer as a buffer texture, for a pass that
 // reads the buffer at many scattered places. llvmpipe reads a storage buffer one bounds-checked
 // component of one invocation at a time, and a texel fetch takes the whole texel: the
-// transparency's diffusion steps, which gather four neighbours' fields per fragment, run about
-// 1.2 times as fast that way (docs/cutaways.md, Speed). Bound to a unit of BufferBindings.h's
+// transparency's diffusion steps, which gather four neighbours' fields per fragment, and the
+// linking, which compares fragments of adjacent pixels, are faster that way (docs/cutaways.md,
+// Speed). Bound to a unit of BufferBindings.h's
 // TextureUnit; the texture is deleted with the object, the buffer stays.
 
 #include <algorithm>
@@ -26,7 +27,8 @@ class BufferTexture {
     gl.GetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &most);
     if (texels > static_cast<std::size_t>(most))
       throw RenderError("a buffer texture of " + std::to_string(texels) +
-                        " fragments: this OpenGL takes at most " + std::to_string(most));
+                        " texels: this OpenGL takes at most " + std::to_string(most) +
+                        " (GL_MAX_TEXTURE_BUFFER_SIZE)");
     gl.CreateTextures(GL_TEXTURE_BUFFER, 1, &texture_);
     gl.TextureBufferRange(texture_, format, buffer, 0,
                           static_cast<GLsizeiptr>(std::max<std::size_t>(texels, 1) * texelBytes));

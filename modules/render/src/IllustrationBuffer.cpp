@@ -138,6 +138,11 @@ void IllustrationBuffer::connect(float sceneRadius, const TransparencyParameters
   neighbours_ = makeBuffer("neighbours", total_ * 4 * sizeof(std::uint32_t));
   const auto& c = programs_.connect;
   c.use();
+  static_assert(kFragmentBytes % 16 == 0, "textures_layers.glsl reads RGBA32UI texels");
+  const BufferTexture fragments(gl_, sorted_, GL_RGBA32UI, 16, kFragmentBytes / 16 * total_);
+  fragments.bindTo(TextureUnit::Sorted);
+  gl_.MemoryBarrier(
+      GL_TEXTURE_FETCH_BARRIER_BIT);  // the fragments as the sort or removal left them
   c.set("imageWidth", width_);
   c.set("imageHeight", height_);
   c.set("sceneRadius", sceneRadius);
