@@ -1,8 +1,9 @@
 #version 450 core
 // Pointwise and local initialisation of the transparency fields (thesis 8.2.2, 8.2.3): alpha by
 // the style (Eq. 16 or 17 for smart transparency), beta = gamma = 0, then the boundary
-// conditions from the neighbour links and layer indices. flags: bit 0, 1, 2 set while alpha,
-// beta, gamma are free (b = 1); a cleared bit fixes the value during the solve.
+// conditions from the neighbour links and layer indices. The free bits (w of the fields, as a
+// whole number): bit 0, 1, 2 set while alpha, beta, gamma are free (b = 1); a cleared bit fixes
+// the value during the solve.
 layout(local_size_x = 8, local_size_y = 8) in;
 uniform int imageWidth;
 uniform int imageHeight;
@@ -54,7 +55,6 @@ void main() {
         }
       }
     }
-    fields[a] = vec4(alpha, beta, gamma, 0.0);
-    flags[a] = free;
+    fields[a] = vec4(alpha, beta, gamma, float(free));
   }
 }

@@ -1,8 +1,8 @@
 #version 450 core
 // One iteration of the transparency diffusion (thesis 8.2.4), per fragment: alpha by Eq. 20
 // with the Laplacian taken as the mean over the linked neighbours minus the value (stable for
-// lambda_alpha <= 1), beta and gamma by the max-propagation of Eq. 21. Fixed values stay. It reads
-// through buffer textures and writes fieldsNext.
+// lambda_alpha <= 1), beta and gamma by the max-propagation of Eq. 21. Fixed values stay, and so
+// do the free bits in w. It reads through buffer textures and writes fieldsNext.
 layout(local_size_x = 64) in;
 uniform uint fragmentTotal;
 uniform float lambdaAlpha;
@@ -17,7 +17,7 @@ void main() {
   if (a >= fragmentTotal) return;
   vec4 f = texelFetch(fieldTexels, int(a));
   uvec4 nb = texelFetch(neighbourTexels, int(a));
-  uint free = texelFetch(flagTexels, int(a)).x;
+  uint free = uint(f.w);
   float sumAlpha = 0.0, maxBeta = 0.0, maxGamma = 0.0;
   int m = 0;
   for (int d = 0; d < 4; ++d) {

@@ -19,9 +19,8 @@ enum class Binding : GLuint {
   PixelFirst,        // per pixel: its first sorted fragment
   PixelCount,        // per pixel: its number of layers
   Neighbours,        // per sorted fragment: the linked fragment left, right, up, down
-  Fields,            // per sorted fragment: transparency alpha, beta, gamma
+  Fields,            // per sorted fragment: transparency alpha, beta, gamma, which are free
   FieldsNext,        // the next iteration's fields
-  Flags,             // per sorted fragment: which fields are free
   MeshColours,       // per mesh: RGBA
   Colours,           // per pixel: the composed colour
   LicRho,            // per sorted fragment: the texture rho
@@ -57,7 +56,6 @@ inline constexpr BindingName kBindingNames[] = {
     {Binding::Neighbours, "NEIGHBOURS"},
     {Binding::Fields, "FIELDS"},
     {Binding::FieldsNext, "FIELDS_NEXT"},
-    {Binding::Flags, "FLAGS"},
     {Binding::MeshColours, "MESH_COLOURS"},
     {Binding::Colours, "COLOURS"},
     {Binding::LicRho, "LIC_RHO"},
@@ -85,7 +83,6 @@ enum class TextureUnit : GLuint {
   Sorted,      // the sorted fragments, as Binding::Sorted (three RGBA32UI texels each)
   Fields,      // the transparency fields of the current iteration
   Neighbours,  // the links, as Binding::Neighbours
-  Flags,       // which fields are free, as Binding::Flags
 };
 
 struct TextureUnitName {
@@ -96,7 +93,6 @@ inline constexpr TextureUnitName kTextureUnitNames[] = {
     {TextureUnit::Sorted, "SORTED"},
     {TextureUnit::Fields, "FIELDS"},
     {TextureUnit::Neighbours, "NEIGHBOURS"},
-    {TextureUnit::Flags, "FLAGS"},
 };
 
 inline void bind(const GlFunctions& gl, Binding binding, GLuint buffer) {

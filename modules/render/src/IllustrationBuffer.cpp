@@ -158,7 +158,6 @@ void IllustrationBuffer::initialiseAndSolve(const TransparencyParameters& p, Pas
     PassTimer timer(gl_, times.connect);  // the thesis counts initial and boundary conditions here
     fields_[0] = makeBuffer("fields0", total_ * 4 * sizeof(float));
     fields_[1] = makeBuffer("fields1", total_ * 4 * sizeof(float));
-    flags_ = makeBuffer("flags", total_ * sizeof(std::uint32_t));
     const auto& init = programs_.initialise;
     init.use();
     init.set("imageWidth", width_);
@@ -169,7 +168,6 @@ void IllustrationBuffer::initialiseAndSolve(const TransparencyParameters& p, Pas
     init.set("normalVariationGain", p.normalVariationGain);
     bindLayers();
     bind(gl_, Binding::Fields, fields_[0]);
-    bind(gl_, Binding::Flags, flags_);
     gl_.DispatchCompute(pixelGroups(width_), pixelGroups(height_), 1);
     gl_.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     currentFields_ = 0;
@@ -185,9 +183,7 @@ void IllustrationBuffer::initialiseAndSolve(const TransparencyParameters& p, Pas
   const BufferTexture fields[2] = {{gl_, fields_[0], GL_RGBA32F, 16, total_},
                                    {gl_, fields_[1], GL_RGBA32F, 16, total_}};
   const BufferTexture links(gl_, neighbours_, GL_RGBA32UI, 16, total_);
-  const BufferTexture free(gl_, flags_, GL_R32UI, 4, total_);
   links.bindTo(TextureUnit::Neighbours);
-  free.bindTo(TextureUnit::Flags);
   gl_.MemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);  // the links and initial fields, as written
   for (int k = 0; k < p.iterations; ++k) {
     fields[currentFields_].bindTo(TextureUnit::Fields);

@@ -61,7 +61,7 @@ class IllustrationBuffer {
   std::size_t limitFragments_;
   std::size_t total_ = 0, capacity_ = 0;
   GLuint counters_ = 0, heads_ = 0, unsorted_ = 0, sorted_ = 0, first_ = 0, count_ = 0;
-  GLuint neighbours_ = 0, fields_[2] = {0, 0}, flags_ = 0, meshColours_ = 0, colours_ = 0;
+  GLuint neighbours_ = 0, fields_[2] = {0, 0}, meshColours_ = 0, colours_ = 0;
   int currentFields_ = 0;  // which of fields_ holds the latest values
 };
 
