@@ -42,11 +42,13 @@ enum class Binding : GLuint {
   MeshCuttable,      // per mesh: 1 where a cutaway may cut it
 };
 
-struct BindingName {
-  Binding binding;
-  const char* name;  // BINDING_<name> in GLSL
+// A binding or texture unit and the name GLSL knows it by.
+template <class Slot>
+struct GlslName {
+  Slot slot;
+  const char* name;  // BINDING_<name> or TEXTURE_<name>
 };
-inline constexpr BindingName kBindingNames[] = {
+inline constexpr GlslName<Binding> kBindingNames[] = {
     {Binding::Counters, "COUNTERS"},
     {Binding::Heads, "HEADS"},
     {Binding::Unsorted, "UNSORTED"},
@@ -85,11 +87,7 @@ enum class TextureUnit : GLuint {
   Neighbours,  // the links, as Binding::Neighbours
 };
 
-struct TextureUnitName {
-  TextureUnit unit;
-  const char* name;  // TEXTURE_<name> in GLSL
-};
-inline constexpr TextureUnitName kTextureUnitNames[] = {
+inline constexpr GlslName<TextureUnit> kTextureUnitNames[] = {
     {TextureUnit::Sorted, "SORTED"},
     {TextureUnit::Fields, "FIELDS"},
     {TextureUnit::Neighbours, "NEIGHBOURS"},

@@ -11,6 +11,12 @@
 namespace flowlens::render::detail {
 namespace {
 
+template <class Slot, std::size_t n>
+void appendDefines(const std::string& prefix, const GlslName<Slot> (&names)[n], std::string& out) {
+  for (const auto& g : names)
+    out += "#define " + prefix + g.name + " " + std::to_string(static_cast<GLuint>(g.slot)) + "\n";
+}
+
 // `#include "file.glsl"` lines replaced by the file (recursively, each file once); the binding
 // and texture unit names of BufferBindings.h defined after `#version`.
 void appendWithIncludes(std::string_view name, std::set<std::string, std::less<>>& included,
@@ -27,12 +33,8 @@ void appendWithIncludes(std::string_view name, std::set<std::string, std::less<>
     out += line + "\n";
     if (line.rfind("#version", 0) == 0) {
       out += "#define MAX_CUTAWAYS " + std::to_string(kMaxCutaways) + "\n";
-      for (const auto& b : kBindingNames)
-        out += "#define BINDING_" + std::string(b.name) + " " +
-               std::to_string(static_cast<GLuint>(b.binding)) + "\n";
-      for (const auto& t : kTextureUnitNames)
-        out += "#define TEXTURE_" + std::string(t.name) + " " +
-               std::to_string(static_cast<GLuint>(t.unit)) + "\n";
+      appendDefines("BINDING_", kBindingNames, out);
+      appendDefines("TEXTURE_", kTextureUnitNames, out);
     }
   }
 }
