@@ -17,15 +17,21 @@
 
 namespace flowlens::render::detail {
 
+// The most texels a buffer texture may have here (GL_MAX_TEXTURE_BUFFER_SIZE).
+inline std::size_t maxBufferTextureTexels(const GlFunctions& gl) {
+  GLint most = 0;
+  gl.GetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &most);
+  return static_cast<std::size_t>(std::max(most, 0));
+}
+
 class BufferTexture {
  public:
-  // `format`: GL_RGBA32F, GL_RGBA32UI or GL_R32UI, whose texel is `texelBytes` long.
+  // `format`: GL_RGBA32F or GL_RGBA32UI, whose texel is `texelBytes` long.
   BufferTexture(const GlFunctions& gl, GLuint buffer, GLenum format, std::size_t texelBytes,
                 std::size_t texels)
       : gl_(gl) {
-    GLint most = 0;
-    gl.GetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &most);
-    if (texels > static_cast<std::size_t>(most))
+    const std::size_t most = maxBufferTextureTexels(gl);
+    if (texels > most)
       throw RenderError("a buffer texture of " + std::to_string(texels) +
                         " texels: this OpenGL takes at most " + std::to_string(most) +
                         " (GL_MAX_TEXTURE_BUFFER_SIZE)");

@@ -18,6 +18,9 @@ struct GpuFragment {
   std::uint32_t mesh, component, primitive, next, cutLine;
 };
 static_assert(sizeof(GpuFragment) == kFragmentBytes);
+// textures_layers.glsl reads a fragment as this many RGBA32UI texels.
+constexpr std::size_t kTexelsPerFragment = kFragmentBytes / 16;
+static_assert(kFragmentBytes % 16 == 0);
 
 constexpr std::uint32_t kEnd = 0xFFFFFFFFu;
 constexpr std::uint32_t kMaxLayers = 128;  // sort.comp.glsl's MAX_LAYERS
@@ -40,7 +43,8 @@ IllustrationBuffer::IllustrationBuffer(const GlFunctions& gl, const Illustration
       pool_(pool),
       width_(width),
       height_(height),
-      limitFragments_(storageLimitBytes / sizeof(GpuFragment)) {}
+      limitFragments_(std::min(storageLimitBytes / sizeof(GpuFragment),
+                               maxBufferTextureTexels(gl) / kTexelsPerFragment)) {}
 
 void IllustrationBuffer::bindLayers() const {
   bind(gl_, Binding::Counters, counters_);
@@ -102,7 +106,7 @@ int IllustrationBuffer::build(const Scene& scene, const GpuScene& meshes, const 
     if (counts[0] > limitFragments_)
       throw RenderError("the illustration buffer needs " + std::to_string(counts[0]) +
                         " fragments, more than the " + std::to_string(limitFragments_) +
-                        " one storage block holds: render a smaller image");
+                        " one storage block and one buffer texture hold: render a smaller image");
     capacity_ = counts[0];
   }
   total_ = counts[0];
@@ -138,8 +142,7 @@ void IllustrationBuffer::connect(float sceneRadius, const TransparencyParameters
   neighbours_ = makeBuffer("neighbours", total_ * 4 * sizeof(std::uint32_t));
   const auto& c = programs_.connect;
   c.use();
-  static_assert(kFragmentBytes % 16 == 0, "textures_layers.glsl reads RGBA32UI texels");
-  const BufferTexture fragments(gl_, sorted_, GL_RGBA32UI, 16, kFragmentBytes / 16 * total_);
+  const BufferTexture fragments(gl_, sorted_, GL_RGBA32UI, 16, kTexelsPerFragment * total_);
   fragments.bindTo(TextureUnit::Sorted);
   gl_.MemoryBarrier(
       GL_TEXTURE_FETCH_BARRIER_BIT);  // the fragments as the sort or removal left them
