@@ -103,6 +103,7 @@ TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
                 &log),
             0)
       << log;
+  EXPECT_EQ(log.find("vessel mask covers"), std::string::npos) << log;  // the arch is a vessel
   for (const char* f :
        {"parameters.json", "metrics.json", "study.pvd", "correction.json", "static_mask.vti",
         "segmentation.vti", "segmentation.json", "vessel_surface.vtp", "analysis.pvd",
@@ -386,4 +387,31 @@ TEST(ProcessPipelineWithoutAir, SegmentationAndStrokeVolumeNeedNoAir) {
   const double strokeVolume =
       readJson(out / "metrics.json")["flow"]["planes"][0]["stroke_volume_ml"].get<double>();
   EXPECT_NEAR(strokeVolume, trueStroke, 0.05 * trueStroke);
+}
+
+// A study with flow in every voxel and no background (the independent pydicom writer's
+// convention study: an analytic field everywhere, no air, no static tissue): the threshold
+// keeps the whole volume, which no vessel fills, and process says so instead of reporting a
+// 100 % "vessel" with no wall as if it were one.
+TEST(ProcessPipelineWithoutBackground, AMaskOfTheWholeVolumeIsWarnedAbout) {
+  test::TempDir dir("no_background");
+  std::string log;
+  ASSERT_EQ(test::runCommand("/usr/bin/python3 " + std::string(FLOWLENS_TEST_SCRIPTS) +
+                                 "/vendor_studies/make_vendor_study.py --style philips-vector "
+                                 "--out " +
+                                 (dir / "study").string(),
+                             &log),
+            0)
+      << log;
+  ASSERT_EQ(
+      cli("process " + (dir / "study" / "dicom").string() + " --out " + (dir / "out").string() +
+              " --eddy-order -1 --last-stage segmentation --no-cache --quiet",
+          &log),
+      0)
+      << log;
+  EXPECT_NE(log.find("warning: segmentation: the vessel mask covers 100 % of the volume"),
+            std::string::npos)
+      << log;
+  const auto report = readJson(dir / "out" / "segmentation.json");
+  EXPECT_EQ(report["vessel_voxels"].get<std::size_t>(), std::size_t{24 * 20 * 6}) << report;
 }

@@ -182,6 +182,9 @@ void Case::run(const StageCache& cache, const Progress& progress,
         [&](const SegmentationResult& r, const fs::path& dir) {
           detail::writeSegmentationFiles(r, grid, dir);
         });
+    if (const std::string coverage = detail::segmentationCoverageWarning(*result);
+        !coverage.empty())
+      warn(coverage);
     note(result->run, "segmentation");
     publish(segmentation_, std::shared_ptr<const SegmentationResult>(result),
             ParameterStage::Segmentation);

@@ -1,5 +1,7 @@
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "Stages.h"
 #include "flowlens/core/AtomicOutput.h"
@@ -55,6 +57,27 @@ SegmentationResult computeSegmentation(const FlowSeries& corrected, const CasePa
       {"surface_frame", "LPS mm"}};
   progress.report("vessel surface", 1.0);
   return result;
+}
+
+// A vessel fills a few per cent of a 4D flow acquisition, a tight crop perhaps a third; more than
+// half means the threshold found no background (a field with flow everywhere, a magnitude
+// without air or static tissue), and the mask has no wall to draw.
+constexpr double kMostVesselFraction = 0.5;
+
+std::string segmentationCoverageWarning(const SegmentationResult& result) {
+  const auto& s = result.segmentation;
+  if (s.mask.empty()) return {};
+  const double fraction = double(s.voxels) / double(s.mask.size());
+  if (fraction <= kMostVesselFraction) return {};
+  std::ostringstream w;
+  w << "segmentation: the vessel mask covers " << std::lround(100.0 * fraction)
+    << " % of the volume (" << s.voxels << " of " << s.mask.size()
+    << " voxels), more than a vessel can: the threshold found no background, so the vessel "
+       "surface ("
+    << result.surface.triangles.size()
+    << " triangles), the vortex regions and the flows are not to be trusted; check the "
+       "magnitude series and --threshold";
+  return w.str();
 }
 
 void writeSegmentationFiles(const SegmentationResult& result, const VolumeGeometry& grid,

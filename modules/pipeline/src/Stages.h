@@ -32,6 +32,9 @@ void writeSegmentationFiles(const SegmentationResult& result, const VolumeGeomet
                             const std::filesystem::path& dir);
 SegmentationResult loadSegmentation(const std::filesystem::path& entry, const VolumeGeometry& grid);
 extern const std::vector<std::string> kSegmentationFiles;
+// The warning for a vessel mask that covers more of the volume than a vessel can
+// (kMostVesselFraction), naming the share and what to check; empty otherwise.
+std::string segmentationCoverageWarning(const SegmentationResult& result);
 
 // Filter, derivatives, vortex regions, flow quantification. Not cached: it is the stage whose
 // parameters change most. `corrected` is shared with the result when no filter runs.
