@@ -89,6 +89,14 @@ LoadedScene loadScene(const CliArgs& args, std::string& described) {
     if (m.mesh.normals.size() != m.mesh.pointsLps.size())
       throw InputError("surface '" + m.name + "' has no per-point normals");
   }
+  // An empty picture would look like a render that worked (a case whose vessel mask fills the
+  // volume has no wall: process warns about it).
+  if (std::all_of(scene.meshes.begin(), scene.meshes.end(),
+                  [](const render::SceneMesh& m) { return m.mesh.triangles.empty(); })) {
+    std::string names;
+    for (const auto& m : scene.meshes) names += (names.empty() ? "'" : ", '") + m.name + "'";
+    throw InputError("nothing to draw: " + names + " has no triangles");
+  }
   if (args.has("frame") && loaded.cases.empty()) loaded.frame = args.integer("frame", 0, 0, 100000);
   return loaded;
 }

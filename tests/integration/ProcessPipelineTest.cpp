@@ -392,7 +392,7 @@ TEST(ProcessPipelineWithoutAir, SegmentationAndStrokeVolumeNeedNoAir) {
 // A study with flow in every voxel and no background (the independent pydicom writer's
 // convention study: an analytic field everywhere, no air, no static tissue): the threshold
 // keeps the whole volume, which no vessel fills, and process says so instead of reporting a
-// 100 % "vessel" with no wall as if it were one.
+// 100 % "vessel" with no wall as if it were one; render refuses the empty scene.
 TEST(ProcessPipelineWithoutBackground, AMaskOfTheWholeVolumeIsWarnedAbout) {
   test::TempDir dir("no_background");
   std::string log;
@@ -414,4 +414,11 @@ TEST(ProcessPipelineWithoutBackground, AMaskOfTheWholeVolumeIsWarnedAbout) {
       << log;
   const auto report = readJson(dir / "out" / "segmentation.json");
   EXPECT_EQ(report["vessel_voxels"].get<std::size_t>(), std::size_t{24 * 20 * 6}) << report;
+  // Such a mask has no wall: render says there is nothing to draw rather than write a blank
+  // picture.
+  EXPECT_EQ(cli("render " + (dir / "out").string() + " --out " + (dir / "out.png").string(), &log),
+            1)
+      << log;
+  EXPECT_NE(log.find("nothing to draw: 'vessel' has no triangles"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(dir / "out.png"));
 }
