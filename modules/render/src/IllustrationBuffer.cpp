@@ -19,8 +19,8 @@ struct GpuFragment {
 };
 static_assert(sizeof(GpuFragment) == kFragmentBytes);
 // textures_layers.glsl reads a fragment as this many RGBA32UI texels.
-constexpr std::size_t kTexelsPerFragment = kFragmentBytes / 16;
-static_assert(kFragmentBytes % 16 == 0);
+constexpr std::size_t kTexelsPerFragment = kFragmentBytes / kTexelBytes;
+static_assert(kFragmentBytes % kTexelBytes == 0);
 
 constexpr std::uint32_t kEnd = 0xFFFFFFFFu;
 constexpr std::uint32_t kMaxLayers = 128;  // sort.comp.glsl's MAX_LAYERS
@@ -142,10 +142,10 @@ void IllustrationBuffer::connect(float sceneRadius, const TransparencyParameters
   neighbours_ = makeBuffer("neighbours", total_ * 4 * sizeof(std::uint32_t));
   const auto& c = programs_.connect;
   c.use();
-  const BufferTexture fragments(gl_, sorted_, GL_RGBA32UI, 16, kTexelsPerFragment * total_);
+  const BufferTexture fragments(gl_, sorted_, GL_RGBA32UI, kTexelsPerFragment * total_);
   fragments.bindTo(TextureUnit::Sorted);
-  gl_.MemoryBarrier(
-      GL_TEXTURE_FETCH_BARRIER_BIT);  // the fragments as the sort or removal left them
+  // The fragments as the sort or the cutaway objective's removal left them.
+  gl_.MemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   c.set("imageWidth", width_);
   c.set("imageHeight", height_);
   c.set("sceneRadius", sceneRadius);
@@ -183,9 +183,9 @@ void IllustrationBuffer::initialiseAndSolve(const TransparencyParameters& p, Pas
   solve.set("lambdaAlpha", p.lambdaAlpha);
   solve.set("lambdaBeta", p.lambdaBeta);
   solve.set("lambdaGamma", p.lambdaGamma);
-  const BufferTexture fields[2] = {{gl_, fields_[0], GL_RGBA32F, 16, total_},
-                                   {gl_, fields_[1], GL_RGBA32F, 16, total_}};
-  const BufferTexture links(gl_, neighbours_, GL_RGBA32UI, 16, total_);
+  const BufferTexture fields[2] = {{gl_, fields_[0], GL_RGBA32F, total_},
+                                   {gl_, fields_[1], GL_RGBA32F, total_}};
+  const BufferTexture links(gl_, neighbours_, GL_RGBA32UI, total_);
   links.bindTo(TextureUnit::Neighbours);
   gl_.MemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);  // the links and initial fields, as written
   for (int k = 0; k < p.iterations; ++k) {
