@@ -2,9 +2,12 @@
 // `flowlens-cli phantom` and `flowlens-cli process` (defaults plus any options given) and scores
 // each frame's vortex regions against the phantom's analytic truth (tests/support/
 // VortexCaseScore.h): voxel recall, precision (one-voxel tolerance), false regions per frame,
-// and false regions in the frames where the truth has none. The defaults were chosen on the
-// "tuning" cases only; "held-out" is every other case of the grid (docs/methods/vortex-regions.md).
-// Usage: vortex_detection_score CLI WORKDIR [tuning|held-out|all] [PROCESS-OPTIONS...]
+// and false regions in the frames where the truth has none. Two rounds chose the defaults
+// (docs/methods/vortex-regions.md, section 5): the first on the "tuning" cases, reported on
+// "held-out", every other case of the grid; the second on "all" of those, reported on
+// "held-out-2" (another noise seed and obliquity, never run before its defaults were fixed).
+// Usage: vortex_detection_score CLI WORKDIR [tuning|held-out|all|held-out-2|PHANTOM]
+//        [PROCESS-OPTIONS...]   (a phantom's name: every case of that phantom in "all").
 
 #include <algorithm>
 #include <cstdio>
@@ -15,6 +18,7 @@
 #include <vector>
 
 #include "VortexCaseScore.h"
+#include "flowlens/phantom/Phantoms.h"
 
 namespace fs = std::filesystem;
 using flowlens::test::VortexCase;
@@ -22,6 +26,10 @@ using flowlens::test::VortexCase;
 namespace {
 
 constexpr const char* kOblique = "20,0,10";
+constexpr const char* kSecondOblique = "-15,25,5";
+constexpr const char* kShapes[] = {
+    "aneurysm", "aneurysm-transient", "tube-swirl", "tube-swirl-pair", "aorta",
+    "torus",    "tube-womersley",     "stenosis"};
 
 std::vector<VortexCase> tuningCases() {
   return {{"aneurysm", 10.0},      {"aneurysm", 20.0},
@@ -34,8 +42,7 @@ std::vector<VortexCase> tuningCases() {
 std::vector<VortexCase> heldOutCases() {
   const auto tuning = tuningCases();
   std::vector<VortexCase> out;
-  for (const char* shape : {"aneurysm", "aneurysm-transient", "tube-swirl", "tube-swirl-pair",
-                            "aorta", "torus", "tube-womersley", "stenosis"})
+  for (const char* shape : kShapes)
     for (const double snr : {10.0, 20.0, 5.0, 30.0, 0.0})
       for (const char* tilt : {"0,0,0", kOblique}) {
         const VortexCase c{shape, snr, tilt};
@@ -47,19 +54,36 @@ std::vector<VortexCase> heldOutCases() {
   return out;
 }
 
+// The second round's held-out cases: the goals' SNRs on the axial grid and a new obliquity, and
+// the noiseless copy on the latter, all with another noise seed.
+std::vector<VortexCase> secondHeldOutCases() {
+  std::vector<VortexCase> out;
+  for (const char* shape : kShapes) {
+    for (const double snr : {10.0, 20.0})
+      for (const char* tilt : {"0,0,0", kSecondOblique}) out.push_back({shape, snr, tilt, 2});
+    out.push_back({shape, 0.0, kSecondOblique, 2});
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::cerr << "usage: vortex_detection_score CLI WORKDIR [tuning|held-out|all] "
-                 "[PROCESS-OPTIONS...]\n";
+    std::cerr
+        << "usage: vortex_detection_score CLI WORKDIR [tuning|held-out|all|held-out-2|PHANTOM] "
+           "[PROCESS-OPTIONS...]\n";
     return 2;
   }
   const std::string cli = argv[1];
   const fs::path work = argv[2];
   const std::string set = argc > 3 ? argv[3] : "tuning";
-  if (set != "tuning" && set != "held-out" && set != "all") {
-    std::cerr << "vortex_detection_score: the set is tuning, held-out or all, not " << set << "\n";
+  const auto shapes = flowlens::phantom::phantomNames();
+  const bool onePhantom = std::find(shapes.begin(), shapes.end(), set) != shapes.end();
+  if (set != "tuning" && set != "held-out" && set != "all" && set != "held-out-2" && !onePhantom) {
+    std::cerr << "vortex_detection_score: the set is tuning, held-out, all, held-out-2 or a "
+                 "phantom's name, not "
+              << set << "\n";
     return 2;
   }
   std::string options;  // process options beyond the defaults
@@ -75,34 +99,40 @@ int main(int argc, char** argv) {
   fs::create_directories(work);
   std::ofstream(marker) << "written by bench/vortex_detection_score\n";
   std::vector<VortexCase> cases;
-  if (set != "held-out") cases = tuningCases();
-  if (set != "tuning") {
+  if (set == "held-out-2") cases = secondHeldOutCases();
+  if (set != "held-out" && set != "held-out-2") cases = tuningCases();
+  if (set != "tuning" && set != "held-out-2") {
     const auto more = heldOutCases();
     cases.insert(cases.end(), more.begin(), more.end());
   }
+  if (onePhantom)
+    cases.erase(std::remove_if(cases.begin(), cases.end(),
+                               [&](const VortexCase& c) { return c.shape != set; }),
+                cases.end());
   std::printf(
-      "%s cases: 64x80x24 voxels of 2 mm, 16 frames, VENC 150, peak 100 cm/s; oblique = tilt "
-      "%s deg; truth lambda2 < 0.2 of the cycle's extreme; process defaults%s%s\n",
-      set.c_str(), kOblique, options.empty() ? "" : " with", options.c_str());
-  std::printf("%-20s %5s %-8s %-19s %9s %7s %9s %11s %21s\n", "phantom", "SNR", "grid", "criterion",
+      "%s cases: 64x80x24 voxels of 2 mm, 16 frames, VENC 150, peak 100 cm/s; grid axial or its "
+      "tilt about L,P,S in deg; noise seed 1 (held-out-2: 2); truth lambda2 < 0.2 of the cycle's "
+      "extreme; process defaults%s%s\n",
+      set.c_str(), options.empty() ? "" : " with", options.c_str());
+  std::printf("%-20s %5s %-9s %-19s %9s %7s %9s %11s %21s\n", "phantom", "SNR", "grid", "criterion",
               "in vessel", "recall", "precision", "false/frame", "false in vortex-free");
   for (const auto& c : cases) {
     const fs::path dir = work / flowlens::test::vortexCaseName(c);
     fs::remove_all(dir);  // this case's earlier run
-    const char* grid = c.tiltDeg == "0,0,0" ? "axial" : "oblique";
+    const std::string grid = c.tiltDeg == "0,0,0" ? "axial" : c.tiltDeg;
     std::string log;
     if (flowlens::test::runVortexCase(cli, c, dir, options, &log) != 0) {
       std::replace(log.begin(), log.end(), '\n', ' ');
-      std::printf("%-20s %5.0f %-8s (phantom or process failed: %s)\n", c.shape.c_str(), c.snr,
-                  grid, log.substr(0, 200).c_str());
+      std::printf("%-20s %5.0f %-9s (phantom or process failed: %s)\n", c.shape.c_str(), c.snr,
+                  grid.c_str(), log.substr(0, 200).c_str());
       continue;
     }
     const auto score = flowlens::test::scoreVortexCase(dir);
     for (const auto& [criterion, s] : score.criteria)
-      std::printf("%-20s %5.0f %-8s %-19s %9.3f %7.3f %9.3f %11.2f %11zu in %2zu frames\n",
-                  c.shape.c_str(), c.snr, grid, criterion.c_str(), score.trueInVesselFraction,
-                  s.total.recall(), s.total.precision(), s.falseRegionsPerFrame(),
-                  s.falseRegionsInFreeFrames, s.freeFrames);
+      std::printf("%-20s %5.0f %-9s %-19s %9.3f %7.3f %9.3f %11.2f %11zu in %2zu frames\n",
+                  c.shape.c_str(), c.snr, grid.c_str(), criterion.c_str(),
+                  score.trueInVesselFraction, s.total.recall(), s.total.precision(),
+                  s.falseRegionsPerFrame(), s.falseRegionsInFreeFrames, s.freeFrames);
     std::fflush(stdout);
   }
   return 0;

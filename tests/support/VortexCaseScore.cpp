@@ -14,16 +14,18 @@ namespace flowlens::test {
 
 std::string vortexCaseName(const VortexCase& c) {
   return c.shape + "_snr" + std::to_string(static_cast<int>(c.snr)) +
-         (c.tiltDeg == "0,0,0" ? "" : "_tilt" + c.tiltDeg);
+         (c.tiltDeg == "0,0,0" ? "" : "_tilt" + c.tiltDeg) +
+         (c.seed == 1 ? "" : "_seed" + std::to_string(c.seed));
 }
 
 int runVortexCase(const std::string& cli, const VortexCase& c, const fs::path& dir,
                   const std::string& options, std::string* log) {
-  const std::string phantom =
-      cli + " phantom --out " + (dir / "case").string() + " --shape " + c.shape +
-      " --size 64x80x24 --spacing 2x2x2 --frames 16 --venc 150"
-      " --peak-velocity 100 --snr " +
-      std::to_string(c.snr) + " --tilt-deg " + c.tiltDeg + " --eddy-order 1 --quiet";
+  const std::string phantom = cli + " phantom --out " + (dir / "case").string() + " --shape " +
+                              c.shape +
+                              " --size 64x80x24 --spacing 2x2x2 --frames 16 --venc 150"
+                              " --peak-velocity 100 --snr " +
+                              std::to_string(c.snr) + " --tilt-deg " + c.tiltDeg + " --seed " +
+                              std::to_string(c.seed) + " --eddy-order 1 --quiet";
   if (const int rc = runCommand(phantom, log); rc != 0) return rc;
   return runCommand(cli + " process " + (dir / "case" / "dicom").string() + " --out " +
                         (dir / "out").string() + " --no-cache --eddy-order 1 --quiet " + options,
@@ -60,6 +62,9 @@ CaseScore scoreVortexCase(const fs::path& dir, double truthFraction) {
   if (trueVoxels)
     out.trueInVesselFraction = static_cast<double>(trueInVessel) / static_cast<double>(trueVoxels);
   for (const std::string criterion : {"lambda2", "residual_vorticity"}) {
+    const auto& names = frames.front().names;
+    if (std::find(names.begin(), names.end(), criterion + "_vortex") == names.end())
+      continue;  // not computed (--no-residual-vorticity)
     auto& c = out.criteria[criterion];
     for (std::size_t f = 0; f < frames.size(); ++f) {
       const auto& values = frames[f].array(criterion + "_vortex")[0];

@@ -18,8 +18,9 @@ struct VortexCase {
   std::string shape;
   double snr = 10.0;              // 0: noiseless
   std::string tiltDeg = "0,0,0";  // the grid's rotation about L, P, S (oblique slabs)
+  int seed = 1;                   // the phantom's noise and background
 };
-// A case's folder name, e.g. "tube-swirl_snr10_tilt20,0,10".
+// A case's folder name, e.g. "tube-swirl_snr10_tilt20,0,10" (and "_seed2" for another seed).
 std::string vortexCaseName(const VortexCase& c);
 
 // Writes the phantom (dir/case) and processes it (dir/out) with the defaults and `options`.
