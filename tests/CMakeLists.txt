@@ -71,8 +71,10 @@ flowlens_add_gtest(pipeline_tests
           unit/pipeline/ReviewSessionTest.cpp unit/pipeline/DegreeOfInterestTest.cpp
           unit/pipeline/PlaneFlowTest.cpp unit/pipeline/PatientBannerTest.cpp
           unit/pipeline/VortexPickingTest.cpp unit/pipeline/StatisticsTest.cpp
-          unit/pipeline/CohortManifestTest.cpp
+          unit/pipeline/CohortManifestTest.cpp unit/pipeline/VortexDetectionTest.cpp
   DEPS FlowLens::pipeline flowlens_test_support)
+# VortexDetectionTest reaches the stage itself (an internal header).
+target_include_directories(pipeline_tests PRIVATE ${CMAKE_SOURCE_DIR}/modules/pipeline/src)
 add_dependencies(pipeline_tests flowlens-cli)  # CaseTest writes its phantom with the CLI
 flowlens_add_gtest(cutaway_tests
   SOURCES unit/cutaway/AnnealingTest.cpp

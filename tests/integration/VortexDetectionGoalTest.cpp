@@ -1,9 +1,10 @@
 // Issue 12's goals with the defaults of `process`, on a CI-sized subset of the vortex score's
-// held-out cases (none was used to choose the defaults; bench/vortex_detection_score prints the
-// full table): for the primary criterion, lambda2 confirmed by residual vorticity, recall and
-// precision at least 0.8
-// at SNR 10 and 20 and no region in a frame where the truth has none; on noiseless data
-// precision at least 0.95. The truth is the phantom's analytic lambda2 (phantom/VortexTruth.h).
+// cases (bench/vortex_detection_score prints the full table): for the primary criterion, lambda2
+// confirmed by residual vorticity, recall and precision at least 0.8 at SNR 10 and 20 and no
+// region in a frame where the truth has none; on noiseless data precision at least 0.95. The
+// truth is the phantom's analytic lambda2 (phantom/VortexTruth.h). Each test says which round of
+// the defaults' choice (docs/methods/vortex-regions.md, section 5) held its case out: round 1's
+// held-out cases chose round 2's defaults, so those tests now guard what round 2 fixed.
 
 #include <gtest/gtest.h>
 
@@ -15,6 +16,7 @@ using flowlens::test::VortexCase;
 namespace {
 
 constexpr const char* kOblique = "20,0,10";
+constexpr const char* kSecondOblique = "-15,25,5";
 constexpr const char* kPrimary = "lambda2";
 
 flowlens::test::CriterionScore scoreOf(const VortexCase& c) {
@@ -33,6 +35,7 @@ flowlens::test::CriterionScore scoreOf(const VortexCase& c) {
 
 }  // namespace
 
+// Held out in round 1.
 TEST(VortexDetectionGoal, TwoCloseOppositeSwirlsOnAnObliqueGridAtSnr10) {
   const auto s = scoreOf({"tube-swirl-pair", 10.0, kOblique});
   EXPECT_GE(s.total.recall(), 0.8);
@@ -40,6 +43,7 @@ TEST(VortexDetectionGoal, TwoCloseOppositeSwirlsOnAnObliqueGridAtSnr10) {
   EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);
 }
 
+// Held out in round 1.
 TEST(VortexDetectionGoal, TransientSacVortexOnAnObliqueGridAtSnr20) {
   const auto s = scoreOf({"aneurysm-transient", 20.0, kOblique});
   EXPECT_GE(s.total.recall(), 0.8);
@@ -47,14 +51,32 @@ TEST(VortexDetectionGoal, TransientSacVortexOnAnObliqueGridAtSnr20) {
   EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);
 }
 
+// Held out in round 1.
 TEST(VortexDetectionGoal, ShearWithoutVortexGivesNoRegionAtSnr10) {
   const auto s = scoreOf({"tube-womersley", 10.0, kOblique});
   EXPECT_EQ(s.total.trueVoxels, 0u);  // the truth: no vortex at all
   EXPECT_EQ(s.falseRegions, 0u);
 }
 
+// Held out in round 1.
 TEST(VortexDetectionGoal, NoiselessArchIsPrecise) {
   const auto s = scoreOf({"aorta", 0.0, kOblique});
   EXPECT_GE(s.total.precision(), 0.95);
   EXPECT_GE(s.total.recall(), 0.8);
+}
+
+// Round 2's choice: residual vorticity over three frames (round 1 found recall 0 here).
+TEST(VortexDetectionGoal, StenosisJetVortexAtSnr10) {
+  const auto s = scoreOf({"stenosis", 10.0});
+  EXPECT_GE(s.total.recall(), 0.8);
+  EXPECT_GE(s.total.precision(), 0.8);
+  EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);
+}
+
+// Round 2's choice: the tube leaves the axial grid's field of view, where residual vorticity's
+// regions are not looked for in the noisy border layers.
+TEST(VortexDetectionGoal, ShearWithoutVortexLeavingTheFieldOfViewGivesNoRegionAtSnr20) {
+  const auto s = scoreOf({"tube-womersley", 20.0});
+  EXPECT_EQ(s.total.trueVoxels, 0u);
+  EXPECT_EQ(s.falseRegions, 0u);
 }

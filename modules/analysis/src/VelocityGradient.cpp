@@ -1,5 +1,6 @@
 #include "flowlens/analysis/VelocityGradient.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "SeparableFilter.h"
@@ -18,6 +19,20 @@ int gradientReachVoxels(const GradientOptions& options) {
              : 1;
 }
 namespace {
+
+// The noise gain (root sum of squared weights) of `kernel` (half-width r) applied at `distance`
+// voxels from a clamped border, as convolveAlongAxis does: the taps past the border all fall on
+// the edge voxel.
+double clampedKernelGain(const std::vector<double>& kernel, int distance) {
+  const int r = static_cast<int>(kernel.size() / 2);
+  std::vector<double> weight(static_cast<std::size_t>(distance + r + 1), 0.0);
+  for (int t = -r; t <= r; ++t)
+    weight[static_cast<std::size_t>(std::max(distance + t, 0))] +=
+        kernel[static_cast<std::size_t>(t + r)];
+  double sum = 0.0;
+  for (double w : weight) sum += w * w;
+  return std::sqrt(sum);
+}
 
 // cm/s per mm is 10 per second.
 constexpr double kPerSecondFromCmSPerMm = 10.0;
@@ -51,6 +66,22 @@ void centralDifference(const VolumeGeometry& g, const FloatVolume& f, int axis,
 }
 
 }  // namespace
+
+int noisyBorderLayers(const GradientOptions& options, double tolerance) {
+  if (options.method == DerivativeMethod::CentralDifference) return 1;
+  const auto [smooth, derivative] = detail::gaussianKernels(options.sigmaVoxels);
+  const int reach = gaussianKernelRadiusVoxels(options.sigmaVoxels);
+  int layers = 0;
+  for (int d = 0; d < reach; ++d) {
+    // A gradient entry is the derivative along one axis and smoothing along the other two; at
+    // one border only one of them is near it.
+    const double raised =
+        std::max(clampedKernelGain(derivative, d) / clampedKernelGain(derivative, reach),
+                 clampedKernelGain(smooth, d) / clampedKernelGain(smooth, reach));
+    if (raised > tolerance) layers = d + 1;
+  }
+  return layers;
+}
 
 Eigen::Matrix3d GradientField::at(std::size_t voxel) const {
   Eigen::Matrix3d j;

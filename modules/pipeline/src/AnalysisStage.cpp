@@ -181,6 +181,7 @@ AnalysisResult computeAnalysis(const std::shared_ptr<const FlowSeries>& correcte
   }
   r.noise.fraction = r.filter.noiseFraction;
   r.noise.smoothingSigmaVoxels = r.filter.smoothingSigmaVoxels;
+  r.noise.independentFrames = !r.filter.pod.has_value();
   r.vortices = detectVortices(*r.filtered, vessel, r.noise, p, progress);
   for (auto& c : r.vortices.criteria) c.surfaces = vortexSurfaces(*r.filtered, c, progress);
   return r;

@@ -454,6 +454,11 @@ std::vector<ParameterSpec> analysisParameters() {
                              "compute residual vorticity (it confirms lambda2's regions)",
                              FLOWLENS_FIELD(vortices.residualVorticity)),
                      "no-residual-vorticity", false));
+  out.push_back(flag(boolean("vortices.residual_vorticity_time_average", a,
+                             "residual vorticity of the gradient averaged over each frame and its "
+                             "two neighbours (1/4, 1/2, 1/4)",
+                             FLOWLENS_FIELD(vortices.residualVorticityTimeAverage)),
+                     "residual-vorticity-per-frame", false));
   out.push_back(flag(boolean("vortices.core_lines", a, "vortex core lines (parallel vectors)",
                              FLOWLENS_FIELD(vortices.coreLines)),
                      "core-lines", true));

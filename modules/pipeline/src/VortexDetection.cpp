@@ -1,6 +1,7 @@
 #include "VortexDetection.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -12,6 +13,47 @@
 
 namespace flowlens::pipeline::detail {
 namespace {
+
+// Residual vorticity's gradient is averaged over frames f - 1, f, f + 1 with these weights: a
+// vortex that lasts a few frames keeps most of its strength while the noise falls to
+// sqrt(sum w^2) = 0.61 of a frame's.
+constexpr std::array<float, 3> kTimeWeights = {0.25f, 0.5f, 0.25f};
+
+double timeAverageNoiseFraction() {
+  double sum = 0.0;
+  for (float w : kTimeWeights) sum += double(w) * w;
+  return std::sqrt(sum);
+}
+
+analysis::GradientField timeAverage(const analysis::GradientField& before,
+                                    const analysis::GradientField& now,
+                                    const analysis::GradientField& after) {
+  analysis::GradientField out;
+  for (std::size_t c = 0; c < out.components.size(); ++c) {
+    out.components[c].resize(now.components[c].size());
+    for (std::size_t i = 0; i < out.components[c].size(); ++i)
+      out.components[c][i] = kTimeWeights[0] * before.components[c][i] +
+                             kTimeWeights[1] * now.components[c][i] +
+                             kTimeWeights[2] * after.components[c][i];
+  }
+  return out;
+}
+
+// The vessel less the grid's border layers where the derivative's noise is raised above the
+// level's assumption (analysis::noisyBorderLayers): a vessel leaving the field of view there
+// gave residual vorticity false regions that confirmed lambda2's.
+std::vector<std::uint8_t> awayFromGridBorder(const VolumeGeometry& g,
+                                             const std::vector<std::uint8_t>& vessel, int layers) {
+  std::vector<std::uint8_t> out = vessel;
+  for (int k = 0; k < g.size[2]; ++k)
+    for (int j = 0; j < g.size[1]; ++j)
+      for (int i = 0; i < g.size[0]; ++i) {
+        const int fromBorder =
+            std::min({i, j, k, g.size[0] - 1 - i, g.size[1] - 1 - j, g.size[2] - 1 - k});
+        if (fromBorder < layers) out[g.linearIndex(i, j, k)] = 0;
+      }
+  return out;
+}
 
 // Which regions of a frame to keep (frame index, the frame's regions, region index).
 using KeepRegion =
@@ -113,6 +155,7 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
   out[0].name = "lambda2";
   out[0].unit = "1/s^2";
   out[0].side = analysis::VortexSide::Below;
+  out[0].gradient = "each frame's";
   if (v.residualVorticity) {
     out[1].name = "residual_vorticity";
     out[1].unit = "1/s";
@@ -128,30 +171,53 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
       v.falseAlarmRate,
       // At least 20 draws beyond the level.
       std::max<std::size_t>(40000, static_cast<std::size_t>(std::ceil(20.0 / v.falseAlarmRate))));
-  const double rvNoiseLevel = null.residualVorticityPer1CmS * sigma;
+  const bool averageInTime = v.residualVorticity && v.residualVorticityTimeAverage &&
+                             s.frameCount() >= kTimeWeights.size();
+  // The average's noise: independent frames' add in quadrature, else (after POD) a weighted mean
+  // is at most as noisy as its noisiest frame.
+  const double rvNoiseFraction =
+      averageInTime && noise.independentFrames ? timeAverageNoiseFraction() : 1.0;
+  const double rvNoiseLevel = null.residualVorticityPer1CmS * sigma * rvNoiseFraction;
   // The lowest level residual vorticity's regions can use (an absolute one may be lower).
   const double rvLowestLevel =
       std::min(rvNoiseLevel, v.residualVorticityLevel1PerS.value_or(rvNoiseLevel));
   const VesselBox box(s.geometry, vessel, p.derivatives);
   const auto* inBox = &box.vessel();
-  for (std::size_t f = 0; f < s.frameCount(); ++f) {
+  const std::size_t frames = s.frameCount();
+  const auto gradientOf = [&](std::size_t f) {
+    return box.gradient(s.velocityCmS[f % frames], p.derivatives);
+  };
+  // Frames f - 1, f and f + 1 (the cycle periodic) while the time average needs them.
+  analysis::GradientField previous, current = gradientOf(0), next;
+  if (averageInTime) previous = gradientOf(frames - 1);
+  for (std::size_t f = 0; f < frames; ++f) {
     progress.throwIfCancelled();
-    progress.report("vortex criteria",
-                    static_cast<double>(f) / static_cast<double>(s.frameCount()));
-    const auto gradient = box.gradient(s.velocityCmS[f], p.derivatives);
-    out[0].field.addFrame(box.uncrop(analysis::lambda2Field(gradient, inBox)));
-    result.q.addFrame(box.uncrop(analysis::qField(gradient, inBox)));
-    const FloatVolume vorticity = analysis::vorticityMagnitudeField(gradient, inBox);
+    progress.report("vortex criteria", static_cast<double>(f) / static_cast<double>(frames));
+    if (averageInTime) next = gradientOf(f + 1);
+    out[0].field.addFrame(box.uncrop(analysis::lambda2Field(current, inBox)));
+    result.q.addFrame(box.uncrop(analysis::qField(current, inBox)));
+    const FloatVolume vorticity = analysis::vorticityMagnitudeField(current, inBox);
     if (v.residualVorticity) {
+      const analysis::GradientField averaged =
+          averageInTime ? timeAverage(previous, current, next) : analysis::GradientField{};
+      const auto& forRv = averageInTime ? averaged : current;
       // Residual vorticity never exceeds |vorticity| (it is the largest |n . curl v| less a
       // non-negative strain term), so where |vorticity| stays below RV's noise level it cannot
       // reach the level: left at 0 there, which saves most of its cost in diastole.
+      const FloatVolume rvVorticity =
+          averageInTime ? analysis::vorticityMagnitudeField(forRv, inBox) : vorticity;
       std::vector<std::uint8_t> canPass(inBox->size());
       for (std::size_t i = 0; i < canPass.size(); ++i)
-        canPass[i] = (*inBox)[i] && vorticity[i] > rvLowestLevel;
-      out[1].field.addFrame(box.uncrop(analysis::residualVorticityField(gradient, &canPass)));
+        canPass[i] = (*inBox)[i] && rvVorticity[i] > rvLowestLevel;
+      out[1].field.addFrame(box.uncrop(analysis::residualVorticityField(forRv, &canPass)));
     }
     result.vorticityMagnitude.addFrame(box.uncrop(vorticity));
+    if (averageInTime) {
+      previous = std::move(current);
+      current = std::move(next);
+    } else if (f + 1 < frames) {
+      current = gradientOf(f + 1);
+    }
   }
   progress.report("vortex criteria", 1.0);
   // lambda2's regions have the shape of the truth's own criterion, but lambda2 is not robust to
@@ -159,8 +225,12 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
   // a lambda2 region counts only if it overlaps a residual-vorticity region.
   std::optional<Confirmation> byResidualVorticity;
   if (v.residualVorticity) {
-    findRegions(out[1], s.geometry, vessel, v.residualVorticityLevel1PerS, rvNoiseLevel, v,
-                std::nullopt);
+    out[1].gradient =
+        averageInTime ? "averaged over frames f - 1, f, f + 1 (1/4, 1/2, 1/4)" : "each frame's";
+    out[1].borderLayersLeftOut = analysis::noisyBorderLayers(p.derivatives);
+    findRegions(out[1], s.geometry,
+                awayFromGridBorder(s.geometry, vessel, out[1].borderLayersLeftOut),
+                v.residualVorticityLevel1PerS, rvNoiseLevel, v, std::nullopt);
     byResidualVorticity = Confirmation{out[1].name, &out[1].regions};
   }
   findRegions(out[0], s.geometry, vessel, v.lambda2Level1PerS2,
@@ -208,6 +278,8 @@ nlohmann::json CriterionResult::summary() const {
           {"level", level},
           {"seed_level", seedLevel},
           {"confirmed_by", confirmedBy.empty() ? nlohmann::json() : nlohmann::json(confirmedBy)},
+          {"gradient", gradient},
+          {"grid_border_layers_left_out", borderLayersLeftOut},
           {"level_rule", levelRule},
           {"vortex_volume_ml_per_frame", volume},
           {"regions_per_frame", count},

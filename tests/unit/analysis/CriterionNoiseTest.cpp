@@ -111,3 +111,48 @@ TEST(CriterionNoise, RefusesARateItCannotEstimate) {
   EXPECT_THROW(criterionNullLevels({1, 1, 1}, 0.0), InputError);
   EXPECT_THROW(criterionNullLevels({1, 1, 1}, 1e-5, 40000), InputError);
 }
+
+// The grid's border layers where the gradient is noisier than inside, measured on white noise
+// through velocityGradient itself (not the kernel arithmetic noisyBorderLayers uses): the layers
+// it names are more than 10 % noisier than the interior, the next one is not.
+TEST(CriterionNoise, TheNoisyBorderLayersAreThoseWhereWhiteNoiseGivesAWiderGradient) {
+  for (const auto& options : {GradientOptions{DerivativeMethod::GaussianDerivative, 1.0},
+                              GradientOptions{DerivativeMethod::GaussianDerivative, 1.5},
+                              GradientOptions{DerivativeMethod::CentralDifference, 1.0}}) {
+    VolumeGeometry g;
+    g.size = {16, 48, 48};  // the border along the first axis; the others give many samples
+    std::mt19937 random(7);
+    std::normal_distribution<float> normal(0.0f, 1.0f);
+    // Per layer along axis 0 (by distance to the nearer border): the variance of every entry.
+    std::vector<std::array<double, 9>> variance(8, std::array<double, 9>{});
+    std::vector<double> samples(8, 0.0);
+    for (int draw = 0; draw < 6; ++draw) {
+      std::array<FloatVolume, 3> velocity;
+      for (auto& c : velocity) {
+        c.resize(g.voxelCount());
+        for (auto& x : c) x = normal(random);
+      }
+      const auto field = velocityGradient(g, velocity, options);
+      const int margin = gradientReachVoxels(options);  // away from the other axes' borders
+      for (int k = margin; k < g.size[2] - margin; ++k)
+        for (int j = margin; j < g.size[1] - margin; ++j)
+          for (int i = 0; i < g.size[0]; ++i) {
+            const int layer = std::min(i, g.size[0] - 1 - i);
+            const std::size_t v = g.linearIndex(i, j, k);
+            for (int e = 0; e < 9; ++e)
+              variance[layer][e] += double(field.components[e][v]) * field.components[e][v];
+            samples[layer] += 1.0;
+          }
+    }
+    const auto widest = [&](int layer) {
+      double most = 0.0;
+      for (int e = 0; e < 9; ++e) most = std::max(most, variance[layer][e] / samples[layer]);
+      return std::sqrt(most);
+    };
+    const double interior = widest(7);
+    const int layers = noisyBorderLayers(options);
+    for (int layer = 0; layer < layers; ++layer)
+      EXPECT_GT(widest(layer), 1.1 * interior) << "layer " << layer;
+    EXPECT_LT(widest(layers), 1.1 * interior) << "layer " << layers;
+  }
+}

@@ -72,6 +72,8 @@ struct VelocityNoise {
   double floorCmS = 0.0;     // the phase quantisation's, sqrt(1/12) of a step
   double fraction = 1.0;     // what the filter leaves of white noise (FilterOutcome)
   double smoothingSigmaVoxels = 0.0;
+  // Whether the frames' noise is independent (not after POD, whose modes span all frames).
+  bool independentFrames = true;
   double inDataCmS() const { return std::max(measuredCmS, floorCmS) * fraction; }
 };
 
@@ -90,11 +92,13 @@ struct CriterionResult {
   // The level velocity noise alone passes at the false-alarm rate; `level` is it unless an
   // absolute level was given.
   double noiseLevel = 0.0;
-  double strongest = 0.0;   // the strongest region's extreme at the noise level (0: none)
-  double level = 0.0;       // a region's voxels pass it
-  double seedLevel = 0.0;   // and its extreme passes this one
-  std::string levelRule;    // "noise", "fractions of the strongest" or "absolute"
-  std::string confirmedBy;  // what else a region must pass ("" = nothing)
+  double strongest = 0.0;       // the strongest region's extreme at the noise level (0: none)
+  double level = 0.0;           // a region's voxels pass it
+  double seedLevel = 0.0;       // and its extreme passes this one
+  std::string levelRule;        // "noise", "fractions of the strongest" or "absolute"
+  std::string confirmedBy;      // what else a region must pass ("" = nothing)
+  std::string gradient;         // the gradient the criterion is computed on
+  int borderLayersLeftOut = 0;  // grid border layers where its regions are not looked for
   std::vector<analysis::FrameVortexRegions> regions;  // per frame
   std::vector<analysis::VortexTrack> tracks;
   std::vector<VortexSurface> surfaces;  // per frame
