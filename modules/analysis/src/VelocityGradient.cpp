@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "SeparableFilter.h"
 #include "flowlens/core/Error.h"
@@ -20,15 +21,21 @@ int gradientReachVoxels(const GradientOptions& options) {
 }
 namespace {
 
-// The noise gain (root sum of squared weights) of `kernel` (half-width r) applied at `distance`
-// voxels from a clamped border, as convolveAlongAxis does: the taps past the border all fall on
-// the edge voxel.
-double clampedKernelGain(const std::vector<double>& kernel, int distance) {
-  const int r = static_cast<int>(kernel.size() / 2);
-  std::vector<double> weight(static_cast<std::size_t>(distance + r + 1), 0.0);
-  for (int t = -r; t <= r; ++t)
-    weight[static_cast<std::size_t>(std::max(distance + t, 0))] +=
-        kernel[static_cast<std::size_t>(t + r)];
+// The noise gain (root sum of squared weights) of `kernels` applied one after the other, the last
+// one at `distance` voxels from a clamped border, as convolveAlongAxis does: the taps past the
+// border all fall on the edge voxel.
+double clampedGain(const std::vector<const std::vector<double>*>& kernels, int distance) {
+  std::vector<double> weight(static_cast<std::size_t>(distance) + 1, 0.0);
+  weight[static_cast<std::size_t>(distance)] = 1.0;  // the output voxel
+  for (auto k = kernels.rbegin(); k != kernels.rend(); ++k) {
+    const int r = static_cast<int>((*k)->size() / 2);
+    std::vector<double> before(weight.size() + static_cast<std::size_t>(r), 0.0);
+    for (std::size_t p = 0; p < weight.size(); ++p)
+      for (int t = -r; t <= r; ++t)
+        before[static_cast<std::size_t>(std::max(static_cast<int>(p) + t, 0))] +=
+            weight[p] * (**k)[static_cast<std::size_t>(t + r)];
+    weight = std::move(before);
+  }
   double sum = 0.0;
   for (double w : weight) sum += w * w;
   return std::sqrt(sum);
@@ -67,19 +74,36 @@ void centralDifference(const VolumeGeometry& g, const FloatVolume& f, int axis,
 
 }  // namespace
 
-int noisyBorderLayers(const GradientOptions& options, double tolerance) {
-  if (options.method == DerivativeMethod::CentralDifference) return 1;
-  const auto [smooth, derivative] = detail::gaussianKernels(options.sigmaVoxels);
-  const int reach = gaussianKernelRadiusVoxels(options.sigmaVoxels);
+int noisyBorderLayers(const GradientOptions& options, double smoothingSigmaVoxels,
+                      double tolerance) {
+  // The smoothing of the data (GaussianSmoothing, also clamped) before the derivative.
+  std::vector<double> smoothing;
+  int reach = 0;
+  if (smoothingSigmaVoxels > 0.0) {
+    smoothing = detail::gaussianKernels(smoothingSigmaVoxels).first;
+    reach += gaussianKernelRadiusVoxels(smoothingSigmaVoxels);
+  }
+  std::vector<double> along, across;  // the derivative's kernels along and across its axis
+  if (options.method == DerivativeMethod::GaussianDerivative) {
+    std::tie(across, along) = detail::gaussianKernels(options.sigmaVoxels);
+    reach += gaussianKernelRadiusVoxels(options.sigmaVoxels);
+  }
+  const auto gain = [&](const std::vector<double>& last, int distance) {
+    std::vector<const std::vector<double>*> kernels;
+    if (!smoothing.empty()) kernels.push_back(&smoothing);
+    if (!last.empty()) kernels.push_back(&last);
+    return kernels.empty() ? 1.0 : clampedGain(kernels, distance);
+  };
   int layers = 0;
   for (int d = 0; d < reach; ++d) {
     // A gradient entry is the derivative along one axis and smoothing along the other two; at
     // one border only one of them is near it.
-    const double raised =
-        std::max(clampedKernelGain(derivative, d) / clampedKernelGain(derivative, reach),
-                 clampedKernelGain(smooth, d) / clampedKernelGain(smooth, reach));
+    const double raised = std::max(gain(along, d) / gain(along, reach + 1),
+                                   gain(across, d) / gain(across, reach + 1));
     if (raised > tolerance) layers = d + 1;
   }
+  // Central differences are one-sided in the edge layer, twice as noisy there.
+  if (options.method == DerivativeMethod::CentralDifference) layers = std::max(layers, 1);
   return layers;
 }
 

@@ -181,7 +181,9 @@ AnalysisResult computeAnalysis(const std::shared_ptr<const FlowSeries>& correcte
   }
   r.noise.fraction = r.filter.noiseFraction;
   r.noise.smoothingSigmaVoxels = r.filter.smoothingSigmaVoxels;
-  r.noise.independentFrames = !r.filter.pod.has_value();
+  // POD's modes span all frames; the Gaussian filter (even when POD chose its sigma) smooths each
+  // frame on its own.
+  r.noise.independentFrames = p.filter.method != FilterMethod::Pod;
   r.vortices = detectVortices(*r.filtered, vessel, r.noise, p, progress);
   for (auto& c : r.vortices.criteria) c.surfaces = vortexSurfaces(*r.filtered, c, progress);
   return r;

@@ -41,16 +41,21 @@ analysis::GradientField timeAverage(const analysis::GradientField& before,
 
 // The vessel less the grid's border layers where the derivative's noise is raised above the
 // level's assumption (analysis::noisyBorderLayers): a vessel leaving the field of view there
-// gave residual vorticity false regions that confirmed lambda2's.
+// gave residual vorticity false regions that confirmed lambda2's. Only along axes of more than
+// kBorderAxisFactor times the layers, so that a thin slab keeps its middle.
+constexpr int kBorderAxisFactor = 4;
+
 std::vector<std::uint8_t> awayFromGridBorder(const VolumeGeometry& g,
                                              const std::vector<std::uint8_t>& vessel, int layers) {
+  std::array<int, 3> along{};
+  for (int a = 0; a < 3; ++a) along[a] = g.size[a] > kBorderAxisFactor * layers ? layers : 0;
   std::vector<std::uint8_t> out = vessel;
   for (int k = 0; k < g.size[2]; ++k)
     for (int j = 0; j < g.size[1]; ++j)
       for (int i = 0; i < g.size[0]; ++i) {
-        const int fromBorder =
-            std::min({i, j, k, g.size[0] - 1 - i, g.size[1] - 1 - j, g.size[2] - 1 - k});
-        if (fromBorder < layers) out[g.linearIndex(i, j, k)] = 0;
+        const int idx[3] = {i, j, k};
+        for (int a = 0; a < 3; ++a)
+          if (std::min(idx[a], g.size[a] - 1 - idx[a]) < along[a]) out[g.linearIndex(i, j, k)] = 0;
       }
   return out;
 }
@@ -188,7 +193,8 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
     return box.gradient(s.velocityCmS[f % frames], p.derivatives);
   };
   // Frames f - 1, f and f + 1 (the cycle periodic) while the time average needs them.
-  analysis::GradientField previous, current = gradientOf(0), next;
+  analysis::GradientField previous, current = frames ? gradientOf(0) : analysis::GradientField{},
+                                    next;
   if (averageInTime) previous = gradientOf(frames - 1);
   for (std::size_t f = 0; f < frames; ++f) {
     progress.throwIfCancelled();
@@ -227,7 +233,8 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
   if (v.residualVorticity) {
     out[1].gradient =
         averageInTime ? "averaged over frames f - 1, f, f + 1 (1/4, 1/2, 1/4)" : "each frame's";
-    out[1].borderLayersLeftOut = analysis::noisyBorderLayers(p.derivatives);
+    out[1].borderLayersLeftOut =
+        analysis::noisyBorderLayers(p.derivatives, noise.smoothingSigmaVoxels);
     findRegions(out[1], s.geometry,
                 awayFromGridBorder(s.geometry, vessel, out[1].borderLayersLeftOut),
                 v.residualVorticityLevel1PerS, rvNoiseLevel, v, std::nullopt);

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "flowlens/analysis/CriterionNoise.h"
+#include "flowlens/analysis/GaussianSmoothing.h"
 #include "flowlens/analysis/VortexCriteria.h"
 #include "flowlens/core/Error.h"
 
@@ -113,27 +114,37 @@ TEST(CriterionNoise, RefusesARateItCannotEstimate) {
 }
 
 // The grid's border layers where the gradient is noisier than inside, measured on white noise
-// through velocityGradient itself (not the kernel arithmetic noisyBorderLayers uses): the layers
-// it names are more than 10 % noisier than the interior, the next one is not.
+// through gaussianSmooth and velocityGradient themselves (not the kernel arithmetic
+// noisyBorderLayers uses): the layers it names are more than 10 % noisier than the interior, the
+// next one is not.
 TEST(CriterionNoise, TheNoisyBorderLayersAreThoseWhereWhiteNoiseGivesAWiderGradient) {
-  for (const auto& options : {GradientOptions{DerivativeMethod::GaussianDerivative, 1.0},
-                              GradientOptions{DerivativeMethod::GaussianDerivative, 1.5},
-                              GradientOptions{DerivativeMethod::CentralDifference, 1.0}}) {
-    VolumeGeometry g;
+  struct Filters {
+    GradientOptions derivative;
+    double smoothingSigmaVoxels = 0.0;
+  };
+  for (const auto& [options, smoothing] :
+       {Filters{{DerivativeMethod::GaussianDerivative, 1.0}},
+        Filters{{DerivativeMethod::GaussianDerivative, 1.5}},
+        Filters{{DerivativeMethod::GaussianDerivative, 1.0}, 1.2},  // 3 layers, not 2
+        Filters{{DerivativeMethod::CentralDifference, 1.0}}}) {
+    FlowSeries noise;
+    VolumeGeometry& g = noise.geometry;
     g.size = {16, 48, 48};  // the border along the first axis; the others give many samples
+    noise.triggerTimesMs = {0.0};
+    noise.allocate(g, 1);
     std::mt19937 random(7);
     std::normal_distribution<float> normal(0.0f, 1.0f);
     // Per layer along axis 0 (by distance to the nearer border): the variance of every entry.
     std::vector<std::array<double, 9>> variance(8, std::array<double, 9>{});
     std::vector<double> samples(8, 0.0);
     for (int draw = 0; draw < 6; ++draw) {
-      std::array<FloatVolume, 3> velocity;
-      for (auto& c : velocity) {
-        c.resize(g.voxelCount());
+      for (auto& c : noise.velocityCmS[0])
         for (auto& x : c) x = normal(random);
-      }
-      const auto field = velocityGradient(g, velocity, options);
-      const int margin = gradientReachVoxels(options);  // away from the other axes' borders
+      const FlowSeries input = smoothing > 0.0 ? gaussianSmooth(noise, smoothing) : noise;
+      const auto field = velocityGradient(g, input.velocityCmS[0], options);
+      // Away from the other axes' borders.
+      const int margin = gradientReachVoxels(options) +
+                         (smoothing > 0.0 ? gaussianKernelRadiusVoxels(smoothing) : 0);
       for (int k = margin; k < g.size[2] - margin; ++k)
         for (int j = margin; j < g.size[1] - margin; ++j)
           for (int i = 0; i < g.size[0]; ++i) {
@@ -150,7 +161,7 @@ TEST(CriterionNoise, TheNoisyBorderLayersAreThoseWhereWhiteNoiseGivesAWiderGradi
       return std::sqrt(most);
     };
     const double interior = widest(7);
-    const int layers = noisyBorderLayers(options);
+    const int layers = noisyBorderLayers(options, smoothing);
     for (int layer = 0; layer < layers; ++layer)
       EXPECT_GT(widest(layer), 1.1 * interior) << "layer " << layer;
     EXPECT_LT(widest(layers), 1.1 * interior) << "layer " << layers;

@@ -15,9 +15,8 @@ using namespace flowlens::pipeline;
 
 namespace {
 
-constexpr int kSize = 24;  // voxels along each axis, 2 mm
 constexpr int kFrames = 8;
-constexpr double kOmega = 50.0;     // 1/s, in frame 0 only
+constexpr double kOmega = 50.0;     // 1/s, in the rotating frames
 constexpr double kRadiusMm = 11.0;  // the vessel: a cylinder along S through the whole grid
 
 struct RotationCase {
@@ -25,96 +24,130 @@ struct RotationCase {
   std::vector<std::uint8_t> vessel;
 };
 
-RotationCase rotationInFrameZero() {
+// A rotation about S in `rotating` frames (none in the others) on a grid of 2 mm voxels centred
+// on 0, inside the cylinder, or everywhere with `wholeGrid` (the vessel then fills the grid).
+RotationCase rotation(const std::vector<int>& rotating, int frames = kFrames,
+                      std::array<int, 3> size = {24, 24, 24}, bool wholeGrid = false) {
   RotationCase c;
   VolumeGeometry g;
-  g.size = {kSize, kSize, kSize};
+  g.size = size;
   g.spacingMm = Eigen::Vector3d::Constant(2.0);
-  g.originLps = Eigen::Vector3d::Constant(-(kSize - 1));  // centred on 0
-  c.series.allocate(g, kFrames);
-  for (int f = 0; f < kFrames; ++f) c.series.triggerTimesMs[f] = 50.0 * f;
+  for (int a = 0; a < 3; ++a) g.originLps[a] = -(size[a] - 1);
+  c.series.allocate(g, static_cast<std::size_t>(frames));
+  for (int f = 0; f < frames; ++f) c.series.triggerTimesMs[f] = 50.0 * f;
   c.vessel.assign(g.voxelCount(), 0);
-  for (int k = 0; k < kSize; ++k)
-    for (int j = 0; j < kSize; ++j)
-      for (int i = 0; i < kSize; ++i) {
+  for (int k = 0; k < size[2]; ++k)
+    for (int j = 0; j < size[1]; ++j)
+      for (int i = 0; i < size[0]; ++i) {
         const Eigen::Vector3d x = g.lpsFromIjk(Eigen::Vector3d(i, j, k));
-        if (std::hypot(x.x(), x.y()) > kRadiusMm) continue;
+        if (!wholeGrid && std::hypot(x.x(), x.y()) > kRadiusMm) continue;
         const std::size_t v = g.linearIndex(i, j, k);
         c.vessel[v] = 1;
-        // v = Omega e_S x r, r in mm, 0.1 cm per mm.
-        c.series.velocityCmS[0][0][v] = static_cast<float>(-kOmega * x.y() * 0.1);
-        c.series.velocityCmS[0][1][v] = static_cast<float>(kOmega * x.x() * 0.1);
+        for (int f : rotating) {  // v = Omega e_S x r, r in mm, 0.1 cm per mm
+          c.series.velocityCmS[f][0][v] = static_cast<float>(-kOmega * x.y() * 0.1);
+          c.series.velocityCmS[f][1][v] = static_cast<float>(kOmega * x.x() * 0.1);
+        }
       }
   return c;
 }
 
-VelocityNoise smallNoise(bool independentFrames) {
-  VelocityNoise n;
-  n.measuredCmS = 1.0;
-  n.independentFrames = independentFrames;
-  return n;
-}
-
-// The residual vorticity on the axis, in the middle slice, per frame.
-std::vector<double> residualVorticityOnAxis(const VortexDetection& d, const VolumeGeometry& g) {
-  const std::size_t axis = g.linearIndex(kSize / 2, kSize / 2, kSize / 2);
-  std::vector<double> out;
-  for (int f = 0; f < kFrames; ++f) out.push_back(d.criteria.at(1).field.dense(f)[axis]);
-  return out;
-}
-
-VortexDetection detect(const RotationCase& c, bool timeAverage, bool independentFrames = true) {
+VortexDetection detect(const RotationCase& c, bool timeAverage, double noiseCmS = 1.0,
+                       bool independentFrames = true) {
   CaseParameters p;
   p.vortices.residualVorticityTimeAverage = timeAverage;
-  return detail::detectVortices(c.series, c.vessel, smallNoise(independentFrames), p, Progress());
+  VelocityNoise noise;
+  noise.measuredCmS = noiseCmS;
+  noise.independentFrames = independentFrames;
+  return detail::detectVortices(c.series, c.vessel, noise, p, Progress());
+}
+
+// The residual vorticity in the middle voxel (on the axis), per frame.
+std::vector<double> residualVorticityOnAxis(const VortexDetection& d, const RotationCase& c) {
+  const auto& g = c.series.geometry;
+  const std::size_t axis = g.linearIndex(g.size[0] / 2, g.size[1] / 2, g.size[2] / 2);
+  std::vector<double> out;
+  for (std::size_t f = 0; f < c.series.frameCount(); ++f)
+    out.push_back(d.criteria.at(1).field.dense(f)[axis]);
+  return out;
 }
 
 }  // namespace
 
 TEST(VortexDetection, PerFrameResidualVorticityOfARotationIsTwiceItsAngularVelocity) {
-  const auto c = rotationInFrameZero();
-  const auto rv = residualVorticityOnAxis(detect(c, false), c.series.geometry);
+  const auto c = rotation({0});
+  const auto rv = residualVorticityOnAxis(detect(c, false), c);
   EXPECT_NEAR(rv[0], 2.0 * kOmega, 1e-3 * kOmega);
   for (int f = 1; f < kFrames; ++f) EXPECT_NEAR(rv[f], 0.0, 1e-6) << "frame " << f;
 }
 
 TEST(VortexDetection, TimeAveragedResidualVorticityWeighsTheNeighboursAQuarterAcrossTheCycleEnd) {
-  const auto c = rotationInFrameZero();
-  const auto d = detect(c, true);
-  const auto rv = residualVorticityOnAxis(d, c.series.geometry);
+  const auto first = rotation({0});
+  const auto d = detect(first, true);
+  auto rv = residualVorticityOnAxis(d, first);
   EXPECT_NEAR(rv[0], 0.5 * 2.0 * kOmega, 1e-3 * kOmega);
   EXPECT_NEAR(rv[1], 0.25 * 2.0 * kOmega, 1e-3 * kOmega);
-  EXPECT_NEAR(rv[kFrames - 1], 0.25 * 2.0 * kOmega, 1e-3 * kOmega);  // the periodic wrap
+  EXPECT_NEAR(rv[kFrames - 1], 0.25 * 2.0 * kOmega, 1e-3 * kOmega);  // the wrap at the end
   for (int f = 2; f < kFrames - 1; ++f) EXPECT_NEAR(rv[f], 0.0, 1e-6) << "frame " << f;
   EXPECT_NE(d.criteria.at(1).summary()["gradient"].get<std::string>(), "each frame's");
+  const auto last = rotation({kFrames - 1});
+  rv = residualVorticityOnAxis(detect(last, true), last);
+  EXPECT_NEAR(rv[0], 0.25 * 2.0 * kOmega, 1e-3 * kOmega);  // the wrap at the start
+  EXPECT_NEAR(rv[kFrames - 2], 0.25 * 2.0 * kOmega, 1e-3 * kOmega);
+  EXPECT_NEAR(rv[1], 0.0, 1e-6);
+}
+
+TEST(VortexDetection, WithFewerThanThreeFramesResidualVorticityIsPerFrame) {
+  const auto c = rotation({0}, 2);
+  const auto rv = residualVorticityOnAxis(detect(c, true), c);
+  EXPECT_NEAR(rv[0], 2.0 * kOmega, 1e-3 * kOmega);
+  EXPECT_NEAR(rv[1], 0.0, 1e-6);
 }
 
 TEST(VortexDetection, TheAverageOfIndependentFramesHasSqrtSixQuartersOfTheirNoiseLevel) {
-  const auto c = rotationInFrameZero();
+  const auto c = rotation({0});
   const double perFrame = detect(c, false).criteria.at(1).noiseLevel;
   EXPECT_GT(perFrame, 0.0);
   EXPECT_NEAR(detect(c, true).criteria.at(1).noiseLevel / perFrame, std::sqrt(6.0) / 4.0, 1e-9);
   // After POD the frames' noise is not independent: the level is not lowered.
-  EXPECT_NEAR(detect(c, true, false).criteria.at(1).noiseLevel / perFrame, 1.0, 1e-9);
+  EXPECT_NEAR(detect(c, true, 1.0, false).criteria.at(1).noiseLevel / perFrame, 1.0, 1e-9);
+  // Noise that puts the per-frame level at 30 1/s: frame 1's averaged residual vorticity (25 1/s)
+  // lies between it and the averaged level (18.4): it may pass, so it is computed (the shortcut
+  // that leaves RV at 0 where |vorticity| cannot reach the level uses the averaged level).
+  const double noise = 30.0 / perFrame;
+  const auto d = detect(c, true, noise);
+  EXPECT_NEAR(residualVorticityOnAxis(d, c)[1], 0.25 * 2.0 * kOmega, 1e-3 * kOmega);
 }
 
 TEST(VortexDetection, ResidualVorticityRegionsStayOffTheGridsNoisyBorderLayers) {
-  const auto c = rotationInFrameZero();
+  const auto c = rotation({0}, kFrames, {24, 24, 24}, true);  // the whole grid turns
   const auto d = detect(c, false);
+  const auto& g = c.series.geometry;
   const int layers = analysis::noisyBorderLayers(CaseParameters().derivatives);
   ASSERT_EQ(layers, 2);  // Gaussian sigma 1 voxel (analysis tests measure it on noise)
   EXPECT_EQ(d.criteria.at(1).summary()["grid_border_layers_left_out"].get<int>(), layers);
-  const auto slicesOf = [&](const analysis::RegionLabels& labels) {
-    std::vector<int> count(kSize, 0);
-    for (std::size_t v : labels.voxels()) ++count[static_cast<std::size_t>(v / (kSize * kSize))];
-    return count;
-  };
-  const auto rv = slicesOf(d.criteria.at(1).regions[0].labels);
-  const auto lambda2 = slicesOf(d.criteria.at(0).regions[0].labels);
-  for (int k = 0; k < kSize; ++k) {
-    const bool border = k < layers || k >= kSize - layers;
-    EXPECT_EQ(rv[k] == 0, border) << "slice " << k;
-    // lambda2 gives the extent: its region, confirmed inside, reaches the border.
-    EXPECT_GT(lambda2[k], 0) << "slice " << k;
-  }
+  const auto rv = d.criteria.at(1).regions[0].labels.mask(g.voxelCount());
+  const auto lambda2 = d.criteria.at(0).regions[0].labels.mask(g.voxelCount());
+  std::size_t lambda2OnBorder = 0;
+  for (int k = 0; k < g.size[2]; ++k)
+    for (int j = 0; j < g.size[1]; ++j)
+      for (int i = 0; i < g.size[0]; ++i) {
+        const int fromBorder =
+            std::min({i, j, k, g.size[0] - 1 - i, g.size[1] - 1 - j, g.size[2] - 1 - k});
+        const std::size_t v = g.linearIndex(i, j, k);
+        EXPECT_EQ(rv[v] != 0, fromBorder >= layers) << i << " " << j << " " << k;
+        lambda2OnBorder += fromBorder == 0 && lambda2[v];
+      }
+  // lambda2 gives the extent: its region, confirmed inside, reaches the border.
+  EXPECT_GT(lambda2OnBorder, 0u);
+}
+
+TEST(VortexDetection, AThinSlabKeepsItsBorderSlices) {
+  // 6 slices are no more than 4 times the 2 layers: along S nothing is left out.
+  const auto c = rotation({0}, kFrames, {24, 24, 6}, true);
+  const auto d = detect(c, false);
+  const auto& g = c.series.geometry;
+  const auto rv = d.criteria.at(1).regions[0].labels.mask(g.voxelCount());
+  EXPECT_NE(rv[g.linearIndex(12, 12, 0)], 0);
+  EXPECT_NE(rv[g.linearIndex(12, 12, 5)], 0);
+  EXPECT_EQ(rv[g.linearIndex(0, 12, 3)], 0);  // the in-plane borders still are
 }

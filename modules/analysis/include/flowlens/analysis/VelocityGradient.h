@@ -34,10 +34,12 @@ int gaussianKernelRadiusVoxels(double sigmaVoxels);
 int gradientReachVoxels(const GradientOptions& options);
 
 // How many voxel layers along the grid's border have a gradient noise more than `tolerance` times
-// the interior's (white velocity noise): the kernel's reach past the border repeats the edge
-// voxel (Gaussian sigma 1 voxel: 2 layers, up to 1.4x; central differences: 1 layer, where the
-// one-sided difference is 2x as noisy).
-int noisyBorderLayers(const GradientOptions& options, double tolerance = 1.1);
+// the interior's (white velocity noise, after a Gaussian smoothing of `smoothingSigmaVoxels` when
+// positive): the kernels' reach past the border repeats the edge voxel (Gaussian sigma 1 voxel:
+// 2 layers, up to 1.4x; central differences: at least 1 layer, where the one-sided difference is
+// 2x as noisy).
+int noisyBorderLayers(const GradientOptions& options, double smoothingSigmaVoxels = 0.0,
+                      double tolerance = 1.1);
 
 // `velocity` holds the L, P, S components of one frame (cm/s). `mask` (optional, per voxel):
 // central differences never reach across its border. Throws InputError on a bad sigma.

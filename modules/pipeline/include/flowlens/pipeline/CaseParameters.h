@@ -52,7 +52,7 @@ struct VortexParameters {
   double extentFraction = 0.1;
   bool residualVorticity = true;  // compute the 3D residual vorticity field (fast method)
   // Residual vorticity of the gradient averaged over each frame and its two neighbours (weights
-  // 1/4, 1/2, 1/4, the cycle periodic): a third less noise for what lasts a few frames.
+  // 1/4, 1/2, 1/4, the cycle periodic): 0.61 of a frame's noise for what lasts a few frames.
   bool residualVorticityTimeAverage = true;
   bool coreLines = false;  // vortex core lines (parallel vectors), per frame
   // Residual vorticity regions: RV > level, 1/s (absolute when set, else from the noise).
