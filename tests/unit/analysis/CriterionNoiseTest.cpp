@@ -123,7 +123,8 @@ TEST(CriterionNoise, TheNoisyBorderLayersAreThoseWhereWhiteNoiseGivesAWiderGradi
     double smoothingSigmaVoxels = 0.0;
   };
   for (const auto& [options, smoothing] :
-       {Filters{{DerivativeMethod::GaussianDerivative, 1.0}},
+       {Filters{{DerivativeMethod::GaussianDerivative, 0.7}},  // the smoothing across: 1 layer
+        Filters{{DerivativeMethod::GaussianDerivative, 1.0}},
         Filters{{DerivativeMethod::GaussianDerivative, 1.5}},
         Filters{{DerivativeMethod::GaussianDerivative, 1.0}, 1.2},  // 3 layers, not 2
         Filters{{DerivativeMethod::CentralDifference, 1.0}}}) {
