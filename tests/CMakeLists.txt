@@ -59,7 +59,7 @@ add_dependencies(cli_tests flowlens-cli)
 add_dependencies(peer_tests flowlens-cli)
 flowlens_add_gtest(preprocess_tests
   SOURCES unit/preprocess/UnwrapTest.cpp unit/preprocess/EddyCurrentTest.cpp
-          unit/preprocess/CorrectionGoalTest.cpp
+          unit/preprocess/CorrectionGoalTest.cpp unit/preprocess/FrameNoiseCorrelationTest.cpp
   DEPS FlowLens::preprocess flowlens_test_support)
 flowlens_add_gtest(vortex_goal_tests
   SOURCES integration/VortexDetectionGoalTest.cpp
@@ -72,8 +72,9 @@ flowlens_add_gtest(pipeline_tests
           unit/pipeline/PlaneFlowTest.cpp unit/pipeline/PatientBannerTest.cpp
           unit/pipeline/VortexPickingTest.cpp unit/pipeline/StatisticsTest.cpp
           unit/pipeline/CohortManifestTest.cpp unit/pipeline/VortexDetectionTest.cpp
+          unit/pipeline/VelocityNoiseTest.cpp
   DEPS FlowLens::pipeline flowlens_test_support)
-# VortexDetectionTest reaches the stage itself (an internal header).
+# VortexDetectionTest and VelocityNoiseTest reach the stage's internals (internal headers).
 target_include_directories(pipeline_tests PRIVATE ${CMAKE_SOURCE_DIR}/modules/pipeline/src)
 add_dependencies(pipeline_tests flowlens-cli)  # CaseTest writes its phantom with the CLI
 flowlens_add_gtest(cutaway_tests

@@ -169,8 +169,7 @@ AnalysisResult computeAnalysis(const std::shared_ptr<const FlowSeries>& correcte
   r.rrIntervalMs = rrIntervalMs(series, p.quantification);
   for (const auto& plane : p.quantification.planes)
     r.planeFlow.push_back(planeFlow(series, vessel, plane, r.rrIntervalMs));
-  r.noise.measuredCmS = vesselVelocityNoiseCmS(series, vessel);
-  r.noise.floorCmS = series.phaseQuantisationStepCmS() / std::sqrt(12.0);
+  r.noise = measureVelocityNoise(series, vessel);
   if (p.filter.method == FilterMethod::None) {
     r.filtered = corrected;  // no copy of the study
     r.filter = noFilter(series.frameCount());
@@ -195,7 +194,11 @@ nlohmann::json analysisMetrics(const AnalysisResult& r, const CaseParameters& p)
   metrics["velocity_noise"] = {{"measured_cm_per_s", r.noise.measuredCmS},
                                {"floor_cm_per_s", r.noise.floorCmS},
                                {"left_by_filter_fraction", r.noise.fraction},
-                               {"in_filtered_data_cm_per_s", r.noise.inDataCmS()}};
+                               {"in_filtered_data_cm_per_s", r.noise.inDataCmS()},
+                               {"frame_to_frame_correlation",
+                                {{"lag_1", r.noise.frameCorrelation.lag1},
+                                 {"lag_2", r.noise.frameCorrelation.lag2},
+                                 {"tissue_voxels", r.noise.frameCorrelation.voxels}}}};
   if (!r.vortices.coreLines.empty())
     metrics["vortices"]["core_lines"] = coreLinesSummary(r.vortices.coreLines);
   for (const auto& c : r.vortices.criteria) metrics["vortices"][c.name] = c.summary();

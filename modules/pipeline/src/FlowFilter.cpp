@@ -9,16 +9,44 @@
 
 namespace flowlens::pipeline::detail {
 
-double vesselVelocityNoiseCmS(const FlowSeries& s, const std::vector<std::uint8_t>& vessel) {
+namespace {
+
+// Voxels within `gap` voxels (26-neighbourhood steps) of the vessel.
+std::vector<std::uint8_t> nearVessel(const VolumeGeometry& g,
+                                     const std::vector<std::uint8_t>& vessel, int gap) {
+  std::vector<std::uint8_t> out(vessel.size(), 0);
+  for (int k = 0; k < g.size[2]; ++k)
+    for (int j = 0; j < g.size[1]; ++j)
+      for (int i = 0; i < g.size[0]; ++i) {
+        if (!vessel[g.linearIndex(i, j, k)]) continue;
+        for (int c = std::max(k - gap, 0); c <= std::min(k + gap, g.size[2] - 1); ++c)
+          for (int b = std::max(j - gap, 0); b <= std::min(j + gap, g.size[1] - 1); ++b)
+            for (int a = std::max(i - gap, 0); a <= std::min(i + gap, g.size[0] - 1); ++a)
+              out[g.linearIndex(a, b, c)] = 1;
+      }
+  return out;
+}
+
+}  // namespace
+
+VelocityNoise measureVelocityNoise(const FlowSeries& s, const std::vector<std::uint8_t>& vessel) {
+  VelocityNoise out;
+  out.floorCmS = s.phaseQuantisationStepCmS() / std::sqrt(12.0);
   const auto stats = preprocess::magnitudeStatistics(s);
-  if (stats.noiseSigma <= 0.0) return 0.0;
+  if (stats.noiseSigma <= 0.0) return out;
   std::vector<float> magnitude;
   for (std::size_t v = 0; v < vessel.size(); ++v)
     if (vessel[v]) magnitude.push_back(stats.mean[v]);
-  if (magnitude.empty()) return 0.0;
-  const auto middle = magnitude.begin() + static_cast<std::ptrdiff_t>(magnitude.size() / 2);
-  std::nth_element(magnitude.begin(), middle, magnitude.end());
-  return preprocess::velocityNoiseCmS(s, stats.noiseSigma, *middle);
+  if (!magnitude.empty()) {
+    const auto middle = magnitude.begin() + static_cast<std::ptrdiff_t>(magnitude.size() / 2);
+    std::nth_element(magnitude.begin(), middle, magnitude.end());
+    out.measuredCmS = preprocess::velocityNoiseCmS(s, stats.noiseSigma, *middle);
+  }
+  std::vector<std::uint8_t> tissue = nearVessel(s.geometry, vessel, kTissueGapVoxels);
+  for (std::size_t v = 0; v < tissue.size(); ++v)
+    tissue[v] = !tissue[v] && stats.mean[v] > kTissueSnr * stats.noiseSigma;
+  out.frameCorrelation = preprocess::frameNoiseCorrelation(s, tissue);
+  return out;
 }
 
 FilterOutcome noFilter(std::size_t frames) {

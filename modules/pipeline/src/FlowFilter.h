@@ -10,14 +10,20 @@
 
 namespace flowlens::pipeline::detail {
 
-// The velocity noise (cm/s per component) in the vessel: preprocess::velocityNoiseCmS at the
-// median time-averaged magnitude in the vessel. 0 when the noise could not be measured.
-double vesselVelocityNoiseCmS(const FlowSeries& series, const std::vector<std::uint8_t>& vessel);
+// The velocity noise before any filter: in the vessel (cm/s per component,
+// preprocess::velocityNoiseCmS at the median time-averaged magnitude in the vessel; 0 when the
+// noise could not be measured), its floor (the phase quantisation's), and how alike neighbouring
+// frames' noise is in static tissue (voxels at least kTissueGapVoxels from the vessel whose
+// magnitude is kTissueSnr times the noise, where phase noise is Gaussian).
+constexpr int kTissueGapVoxels = 3;
+constexpr double kTissueSnr = 5.0;
+VelocityNoise measureVelocityNoise(const FlowSeries& series,
+                                   const std::vector<std::uint8_t>& vessel);
 
 // What no filter leaves: the data as it is.
 FilterOutcome noFilter(std::size_t frames);
 
-// Filters `series` in place; `velocityNoiseCmS` is vesselVelocityNoiseCmS (0: not measured).
+// Filters `series` in place; `velocityNoiseCmS` is measureVelocityNoise's (0: not measured).
 // Gaussian smoothing makes a second copy of the study while it runs, and matching it to POD's
 // change a third.
 FilterOutcome filterFlow(FlowSeries& series, const std::vector<std::uint8_t>& vessel,

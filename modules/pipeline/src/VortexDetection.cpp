@@ -19,10 +19,19 @@ namespace {
 // sqrt(sum w^2) = 0.61 of a frame's.
 constexpr std::array<float, 3> kTimeWeights = {0.25f, 0.5f, 0.25f};
 
-double timeAverageNoiseFraction() {
-  double sum = 0.0;
-  for (float w : kTimeWeights) sum += double(w) * w;
-  return std::sqrt(sum);
+// What the average leaves of the frames' noise: sqrt(sum w^2) = 0.61 for independent frames,
+// more where neighbouring frames' noise is alike (lags 1 and 2, negative ones counted as 0), at
+// most all of it (a weighted mean with weights summing to 1 is at most as noisy as its noisiest
+// frame; after POD the frames' noise is not independent, and that bound is used).
+double timeAverageNoiseFraction(const VelocityNoise& noise) {
+  if (!noise.independentFrames) return 1.0;
+  const auto& w = kTimeWeights;
+  const double lag1 = std::max(0.0, noise.frameCorrelation.lag1);
+  const double lag2 = std::max(0.0, noise.frameCorrelation.lag2);
+  double variance =
+      2.0 * lag1 * (double(w[0]) * w[1] + double(w[1]) * w[2]) + 2.0 * lag2 * double(w[0]) * w[2];
+  for (float x : w) variance += double(x) * x;
+  return std::sqrt(std::min(1.0, variance));
 }
 
 analysis::GradientField timeAverage(const analysis::GradientField& before,
@@ -178,10 +187,7 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
       std::max<std::size_t>(40000, static_cast<std::size_t>(std::ceil(20.0 / v.falseAlarmRate))));
   const bool averageInTime = v.residualVorticity && v.residualVorticityTimeAverage &&
                              s.frameCount() >= kTimeWeights.size();
-  // The average's noise: independent frames' add in quadrature, else (after POD) a weighted mean
-  // is at most as noisy as its noisiest frame.
-  const double rvNoiseFraction =
-      averageInTime && noise.independentFrames ? timeAverageNoiseFraction() : 1.0;
+  const double rvNoiseFraction = averageInTime ? timeAverageNoiseFraction(noise) : 1.0;
   const double rvNoiseLevel = null.residualVorticityPer1CmS * sigma * rvNoiseFraction;
   // The lowest level residual vorticity's regions can use (an absolute one may be lower).
   const double rvLowestLevel =

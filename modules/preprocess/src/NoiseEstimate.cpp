@@ -38,6 +38,35 @@ double velocityNoiseCmS(const FlowSeries& s, double noiseSigma, double magnitude
   return std::sqrt(2.0) * std::sqrt(venc2) * noiseSigma / (std::numbers::pi * magnitude);
 }
 
+FrameNoiseCorrelation frameNoiseCorrelation(const FlowSeries& s,
+                                            const std::vector<std::uint8_t>& voxels) {
+  FrameNoiseCorrelation out;
+  const std::size_t frames = s.frameCount();
+  const auto count = static_cast<std::size_t>(std::count(voxels.begin(), voxels.end(), 1));
+  if (frames < 3 || count < kMinCorrelationVoxels) return out;
+  double power = 0.0, lag1 = 0.0, lag2 = 0.0;
+  std::vector<double> d(frames);
+  for (std::size_t v = 0; v < voxels.size(); ++v) {
+    if (!voxels[v]) continue;
+    for (int c = 0; c < 3; ++c) {
+      double mean = 0.0;
+      for (std::size_t t = 0; t < frames; ++t) mean += s.velocityCmS[t][c][v];
+      mean /= static_cast<double>(frames);
+      for (std::size_t t = 0; t < frames; ++t) d[t] = s.velocityCmS[t][c][v] - mean;
+      for (std::size_t t = 0; t < frames; ++t) {
+        power += d[t] * d[t];
+        lag1 += d[t] * d[(t + 1) % frames];
+        lag2 += d[t] * d[(t + 2) % frames];
+      }
+    }
+  }
+  if (power <= 0.0) return out;
+  out.lag1 = lag1 / power;
+  out.lag2 = lag2 / power;
+  out.voxels = count;
+  return out;
+}
+
 MagnitudeStatistics magnitudeStatistics(const FlowSeries& s) {
   const std::size_t n = s.geometry.voxelCount();
   const auto frames = static_cast<double>(s.frameCount());

@@ -52,12 +52,13 @@ RotationCase rotation(const std::vector<int>& rotating, int frames = kFrames,
 }
 
 VortexDetection detect(const RotationCase& c, bool timeAverage, double noiseCmS = 1.0,
-                       bool independentFrames = true) {
+                       bool independentFrames = true, double lag1 = 0.0, double lag2 = 0.0) {
   CaseParameters p;
   p.vortices.residualVorticityTimeAverage = timeAverage;
   VelocityNoise noise;
   noise.measuredCmS = noiseCmS;
   noise.independentFrames = independentFrames;
+  noise.frameCorrelation = {lag1, lag2, 1000};
   return detail::detectVortices(c.series, c.vessel, noise, p, Progress());
 }
 
@@ -116,6 +117,19 @@ TEST(VortexDetection, TheAverageOfIndependentFramesHasSqrtSixQuartersOfTheirNois
   const double noise = 30.0 / perFrame;
   const auto d = detect(c, true, noise);
   EXPECT_NEAR(residualVorticityOnAxis(d, c)[1], 0.25 * 2.0 * kOmega, 1e-3 * kOmega);
+}
+
+// Var(sum w_t n_t) = sigma^2 (sum w^2 + 2 rho_1 (w0 w1 + w1 w2) + 2 rho_2 w0 w2).
+TEST(VortexDetection, FramesWithAlikeNoiseLowerTheAveragesLevelLess) {
+  const auto c = rotation({0});
+  const double perFrame = detect(c, false).criteria.at(1).noiseLevel;
+  const auto ratio = [&](double lag1, double lag2) {
+    return detect(c, true, 1.0, true, lag1, lag2).criteria.at(1).noiseLevel / perFrame;
+  };
+  EXPECT_NEAR(ratio(0.5, 0.0), std::sqrt(6.0 / 16.0 + 0.5 * 0.5), 1e-9);
+  EXPECT_NEAR(ratio(0.5, 0.25), std::sqrt(6.0 / 16.0 + 0.5 * 0.5 + 0.25 / 8.0), 1e-9);
+  EXPECT_NEAR(ratio(1.0, 1.0), 1.0, 1e-9);                       // the same noise in every frame
+  EXPECT_NEAR(ratio(-0.07, -0.07), std::sqrt(6.0) / 4.0, 1e-9);  // the mean's share: as 0
 }
 
 TEST(VortexDetection, ResidualVorticityRegionsStayOffTheGridsNoisyBorderLayers) {

@@ -21,6 +21,7 @@
 #include "flowlens/core/TriangleMesh.h"
 #include "flowlens/pipeline/MaskedField.h"
 #include "flowlens/preprocess/CorrectionPipeline.h"
+#include "flowlens/preprocess/NoiseEstimate.h"
 #include "flowlens/segment/VesselSegmentation.h"
 
 namespace flowlens::pipeline {
@@ -72,7 +73,9 @@ struct VelocityNoise {
   double floorCmS = 0.0;     // the phase quantisation's, sqrt(1/12) of a step
   double fraction = 1.0;     // what the filter leaves of white noise (FilterOutcome)
   double smoothingSigmaVoxels = 0.0;
-  // Whether the frames' noise is independent (not after POD, whose modes span all frames).
+  // How alike neighbouring frames' noise is, measured in static tissue before the filter, and
+  // whether the filter kept frames apart (not POD, whose modes span all frames).
+  preprocess::FrameNoiseCorrelation frameCorrelation;
   bool independentFrames = true;
   double inDataCmS() const { return std::max(measuredCmS, floorCmS) * fraction; }
 };

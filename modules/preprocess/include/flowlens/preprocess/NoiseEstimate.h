@@ -2,6 +2,7 @@
 // What the magnitude says about noise: per-voxel temporal statistics and the noise level of the
 // complex images, estimated from voxels that contain only noise.
 
+#include <cstdint>
 #include <vector>
 
 #include "flowlens/core/FlowSeries.h"
@@ -39,5 +40,18 @@ MagnitudeStatistics magnitudeStatistics(const FlowSeries& series);
 // / (pi magnitude), VENC the RMS over the encoding axes, sigma the complex images' noise (the
 // phase difference of two images, each with phase noise sigma / magnitude).
 double velocityNoiseCmS(const FlowSeries& series, double noiseSigma, double magnitude);
+
+// How alike the velocity noise of neighbouring frames is: the correlation at lags 1 and 2 (the
+// cycle periodic), pooled over `voxels` and the three components after each voxel's temporal
+// mean is taken away. Independent frames give about -1 / frames (the mean's share); a scanner
+// that shares k-space lines between frames (view sharing) or interpolates in time gives up to 1.
+// Not measured (`voxels` 0, lags 0) with fewer than 3 frames or kMinCorrelationVoxels voxels.
+struct FrameNoiseCorrelation {
+  double lag1 = 0.0, lag2 = 0.0;
+  std::size_t voxels = 0;
+};
+constexpr std::size_t kMinCorrelationVoxels = 100;
+FrameNoiseCorrelation frameNoiseCorrelation(const FlowSeries& series,
+                                            const std::vector<std::uint8_t>& voxels);
 
 }  // namespace flowlens::preprocess
