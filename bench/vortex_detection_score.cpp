@@ -5,8 +5,9 @@
 // and false regions in the frames where the truth has none. Two rounds chose the defaults
 // (docs/methods/vortex-regions.md, section 5): the first on the "tuning" cases, reported on
 // "held-out", every other case of the grid; the second on "all" of those, reported on
-// "held-out-2" (another noise seed and obliquity, never run before its defaults were fixed).
-// Usage: vortex_detection_score CLI WORKDIR [tuning|held-out|all|held-out-2|PHANTOM]
+// "held-out-2" (another noise seed and obliquity, never run before its defaults were fixed); the
+// third on all of those, reported on "held-out-3" (a third seed and obliquity).
+// Usage: vortex_detection_score CLI WORKDIR [tuning|held-out|all|held-out-2|held-out-3|PHANTOM]
 //        [PROCESS-OPTIONS...]   (a phantom's name: every case of that phantom in "all").
 
 #include <algorithm>
@@ -26,7 +27,6 @@ using flowlens::test::VortexCase;
 namespace {
 
 constexpr const char* kOblique = "20,0,10";
-constexpr const char* kSecondOblique = "-15,25,5";
 constexpr const char* kShapes[] = {
     "aneurysm", "aneurysm-transient", "tube-swirl", "tube-swirl-pair", "aorta",
     "torus",    "tube-womersley",     "stenosis"};
@@ -54,14 +54,15 @@ std::vector<VortexCase> heldOutCases() {
   return out;
 }
 
-// The second round's held-out cases: the goals' SNRs on the axial grid and a new obliquity, and
-// the noiseless copy on the latter, all with another noise seed.
-std::vector<VortexCase> secondHeldOutCases() {
+// A later round's held-out cases: the goals' SNRs on the axial grid and a new obliquity, and the
+// noiseless copy on the latter, all with a new noise seed. Round 2: tilt -15,25,5, seed 2;
+// round 3: tilt 10,-20,25, seed 3.
+std::vector<VortexCase> laterHeldOutCases(const char* tilt, int seed) {
   std::vector<VortexCase> out;
   for (const char* shape : kShapes) {
     for (const double snr : {10.0, 20.0})
-      for (const char* tilt : {"0,0,0", kSecondOblique}) out.push_back({shape, snr, tilt, 2});
-    out.push_back({shape, 0.0, kSecondOblique, 2});
+      for (const char* t : {"0,0,0", tilt}) out.push_back({shape, snr, t, seed});
+    out.push_back({shape, 0.0, tilt, seed});
   }
   return out;
 }
@@ -70,9 +71,9 @@ std::vector<VortexCase> secondHeldOutCases() {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::cerr
-        << "usage: vortex_detection_score CLI WORKDIR [tuning|held-out|all|held-out-2|PHANTOM] "
-           "[PROCESS-OPTIONS...]\n";
+    std::cerr << "usage: vortex_detection_score CLI WORKDIR "
+                 "[tuning|held-out|all|held-out-2|held-out-3|PHANTOM] "
+                 "[PROCESS-OPTIONS...]\n";
     return 2;
   }
   const std::string cli = argv[1];
@@ -80,9 +81,10 @@ int main(int argc, char** argv) {
   const std::string set = argc > 3 ? argv[3] : "tuning";
   const auto shapes = flowlens::phantom::phantomNames();
   const bool onePhantom = std::find(shapes.begin(), shapes.end(), set) != shapes.end();
-  if (set != "tuning" && set != "held-out" && set != "all" && set != "held-out-2" && !onePhantom) {
-    std::cerr << "vortex_detection_score: the set is tuning, held-out, all, held-out-2 or a "
-                 "phantom's name, not "
+  const bool later = set == "held-out-2" || set == "held-out-3";
+  if (set != "tuning" && set != "held-out" && set != "all" && !later && !onePhantom) {
+    std::cerr << "vortex_detection_score: the set is tuning, held-out, all, held-out-2, "
+                 "held-out-3 or a phantom's name, not "
               << set << "\n";
     return 2;
   }
@@ -99,9 +101,10 @@ int main(int argc, char** argv) {
   fs::create_directories(work);
   std::ofstream(marker) << "written by bench/vortex_detection_score\n";
   std::vector<VortexCase> cases;
-  if (set == "held-out-2") cases = secondHeldOutCases();
-  if (set != "held-out" && set != "held-out-2") cases = tuningCases();
-  if (set != "tuning" && set != "held-out-2") {
+  if (set == "held-out-2") cases = laterHeldOutCases("-15,25,5", 2);
+  if (set == "held-out-3") cases = laterHeldOutCases("10,-20,25", 3);
+  if (set != "held-out" && !later) cases = tuningCases();
+  if (set != "tuning" && !later) {
     const auto more = heldOutCases();
     cases.insert(cases.end(), more.begin(), more.end());
   }
@@ -111,7 +114,8 @@ int main(int argc, char** argv) {
                 cases.end());
   std::printf(
       "%s cases: 64x80x24 voxels of 2 mm, 16 frames, VENC 150, peak 100 cm/s; grid axial or its "
-      "tilt about L,P,S in deg; noise seed 1 (held-out-2: 2); truth lambda2 < 0.2 of the cycle's "
+      "tilt about L,P,S in deg; noise seed 1 (held-out-2: 2, held-out-3: 3); truth lambda2 < 0.2 "
+      "of the cycle's "
       "extreme; process defaults%s%s\n",
       set.c_str(), options.empty() ? "" : " with", options.c_str());
   std::printf("%-20s %5s %-9s %-19s %9s %7s %9s %11s %21s\n", "phantom", "SNR", "grid", "criterion",

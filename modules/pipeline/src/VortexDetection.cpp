@@ -97,11 +97,25 @@ void regionsAt(CriterionResult& c, const VolumeGeometry& g, const std::vector<st
   c.tracks = analysis::trackVortexRegions(c.regions, true);
 }
 
-// Another criterion's regions (per frame), one of which a region must overlap to count.
+// Where another criterion is strong, per frame: the voxels of its regions past its seed level
+// (a region's core, where it has to reach to count). A region must hold one of them to count.
 struct Confirmation {
   std::string name;
-  const std::vector<analysis::FrameVortexRegions>* regions = nullptr;
+  std::vector<std::vector<std::uint8_t>> core;  // per frame, per voxel
 };
+
+Confirmation coresOf(const CriterionResult& c) {
+  Confirmation out{c.name, {}};
+  for (std::size_t f = 0; f < c.regions.size(); ++f) {
+    const FloatVolume values = c.field.dense(f);
+    std::vector<std::uint8_t> core(values.size(), 0);
+    for (std::size_t v : c.regions[f].labels.voxels())
+      core[v] =
+          c.side == analysis::VortexSide::Below ? values[v] < c.seedLevel : values[v] > c.seedLevel;
+    out.core.push_back(std::move(core));
+  }
+  return out;
+}
 
 // The level: an absolute one when given. Else the noise level, raised where that is higher to
 // fractions of the strongest region's extreme over the cycle (on lambda2's scale, 1/s^2; for
@@ -121,13 +135,15 @@ void findRegions(CriterionResult& c, const VolumeGeometry& g,
                              std::size_t r) {
     if (!confirmation) return true;
     const auto label = static_cast<std::int32_t>(r + 1);
-    const auto& other = (*confirmation->regions)[f].labels;
+    const auto& core = confirmation->core[f];
     for (std::size_t k = 0; k < frame.labels.voxels().size(); ++k)
-      if (frame.labels.labels()[k] == label && other.at(frame.labels.voxels()[k]) > 0) return true;
+      if (frame.labels.labels()[k] == label && core[frame.labels.voxels()[k]]) return true;
     return false;
   };
   c.noiseLevel = noiseLevel;
-  c.confirmedBy = confirmation ? "overlaps a " + confirmation->name + " region" : "";
+  c.confirmedBy = confirmation
+                      ? "holds a voxel of a " + confirmation->name + " region past its seed level"
+                      : "";
   if (absolute) {
     c.levelRule = "absolute";
     c.seedLevel = *absolute;
@@ -234,7 +250,9 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
   progress.report("vortex criteria", 1.0);
   // lambda2's regions have the shape of the truth's own criterion, but lambda2 is not robust to
   // shear (noise on a shear layer gives it false regions): where residual vorticity is computed,
-  // a lambda2 region counts only if it overlaps a residual-vorticity region.
+  // a lambda2 region counts only if it holds a residual-vorticity region's core (past its seed
+  // level: the three-frame average spreads a region's edge into neighbouring frames and past
+  // the vortex, its core much less).
   std::optional<Confirmation> byResidualVorticity;
   if (v.residualVorticity) {
     out[1].gradient =
@@ -244,7 +262,7 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
     findRegions(out[1], s.geometry,
                 awayFromGridBorder(s.geometry, vessel, out[1].borderLayersLeftOut),
                 v.residualVorticityLevel1PerS, rvNoiseLevel, v, std::nullopt);
-    byResidualVorticity = Confirmation{out[1].name, &out[1].regions};
+    byResidualVorticity = coresOf(out[1]);
   }
   findRegions(out[0], s.geometry, vessel, v.lambda2Level1PerS2,
               null.lambda2Per1CmS2 * sigma * sigma, v, byResidualVorticity);
