@@ -16,7 +16,7 @@ using flowlens::test::VortexCase;
 namespace {
 
 constexpr const char* kOblique = "20,0,10";
-constexpr const char* kSecondOblique = "-15,25,5";
+constexpr const char* kThirdOblique = "10,-20,25";
 constexpr const char* kPrimary = "lambda2";
 
 flowlens::test::CriterionScore scoreOf(const VortexCase& c) {
@@ -79,4 +79,12 @@ TEST(VortexDetectionGoal, ShearWithoutVortexLeavingTheFieldOfViewGivesNoRegionAt
   const auto s = scoreOf({"tube-womersley", 20.0});
   EXPECT_EQ(s.total.trueVoxels, 0u);
   EXPECT_EQ(s.falseRegions, 0u);
+}
+
+// Held out in round 3 (its noise seed and obliquity were never run before round 3's defaults).
+TEST(VortexDetectionGoal, StenosisJetVortexOnAnUnseenObliqueGridAtSnr10) {
+  const auto s = scoreOf({"stenosis", 10.0, kThirdOblique, 3});
+  EXPECT_GE(s.total.recall(), 0.8);
+  EXPECT_GE(s.total.precision(), 0.8);
+  EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);
 }
