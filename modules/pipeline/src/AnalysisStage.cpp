@@ -169,7 +169,9 @@ AnalysisResult computeAnalysis(const std::shared_ptr<const FlowSeries>& correcte
   r.rrIntervalMs = rrIntervalMs(series, p.quantification);
   for (const auto& plane : p.quantification.planes)
     r.planeFlow.push_back(planeFlow(series, vessel, plane, r.rrIntervalMs));
-  r.noise = measureVelocityNoise(series, vessel);
+  r.noise = measureVelocityNoise(
+      series, vessel,
+      p.correction.eddy ? p.correction.eddy->mask : preprocess::StaticMaskOptions{});
   if (p.filter.method == FilterMethod::None) {
     r.filtered = corrected;  // no copy of the study
     r.filter = noFilter(series.frameCount());

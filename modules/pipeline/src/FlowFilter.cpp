@@ -5,31 +5,13 @@
 #include <numbers>
 
 #include "flowlens/analysis/GaussianSmoothing.h"
+#include "flowlens/preprocess/EddyCurrentCorrection.h"
 #include "flowlens/preprocess/NoiseEstimate.h"
 
 namespace flowlens::pipeline::detail {
 
-namespace {
-
-// Voxels within `gap` voxels (26-neighbourhood steps) of the vessel.
-std::vector<std::uint8_t> nearVessel(const VolumeGeometry& g,
-                                     const std::vector<std::uint8_t>& vessel, int gap) {
-  std::vector<std::uint8_t> out(vessel.size(), 0);
-  for (int k = 0; k < g.size[2]; ++k)
-    for (int j = 0; j < g.size[1]; ++j)
-      for (int i = 0; i < g.size[0]; ++i) {
-        if (!vessel[g.linearIndex(i, j, k)]) continue;
-        for (int c = std::max(k - gap, 0); c <= std::min(k + gap, g.size[2] - 1); ++c)
-          for (int b = std::max(j - gap, 0); b <= std::min(j + gap, g.size[1] - 1); ++b)
-            for (int a = std::max(i - gap, 0); a <= std::min(i + gap, g.size[0] - 1); ++a)
-              out[g.linearIndex(a, b, c)] = 1;
-      }
-  return out;
-}
-
-}  // namespace
-
-VelocityNoise measureVelocityNoise(const FlowSeries& s, const std::vector<std::uint8_t>& vessel) {
+VelocityNoise measureVelocityNoise(const FlowSeries& s, const std::vector<std::uint8_t>& vessel,
+                                   const preprocess::StaticMaskOptions& staticTissue) {
   VelocityNoise out;
   out.floorCmS = s.phaseQuantisationStepCmS() / std::sqrt(12.0);
   const auto stats = preprocess::magnitudeStatistics(s);
@@ -42,9 +24,8 @@ VelocityNoise measureVelocityNoise(const FlowSeries& s, const std::vector<std::u
     std::nth_element(magnitude.begin(), middle, magnitude.end());
     out.measuredCmS = preprocess::velocityNoiseCmS(s, stats.noiseSigma, *middle);
   }
-  std::vector<std::uint8_t> tissue = nearVessel(s.geometry, vessel, kTissueGapVoxels);
-  for (std::size_t v = 0; v < tissue.size(); ++v)
-    tissue[v] = !tissue[v] && stats.mean[v] > kTissueSnr * stats.noiseSigma;
+  std::vector<std::uint8_t> tissue = preprocess::staticTissueMask(s, staticTissue);
+  for (std::size_t v = 0; v < tissue.size(); ++v) tissue[v] = tissue[v] && !vessel[v];
   out.frameCorrelation = preprocess::frameNoiseCorrelation(s, tissue);
   return out;
 }

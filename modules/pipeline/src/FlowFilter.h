@@ -7,18 +7,18 @@
 #include "flowlens/core/Progress.h"
 #include "flowlens/pipeline/CaseParameters.h"
 #include "flowlens/pipeline/StageResults.h"
+#include "flowlens/preprocess/EddyCurrentCorrection.h"
 
 namespace flowlens::pipeline::detail {
 
 // The velocity noise before any filter: in the vessel (cm/s per component,
 // preprocess::velocityNoiseCmS at the median time-averaged magnitude in the vessel; 0 when the
 // noise could not be measured), its floor (the phase quantisation's), and how alike neighbouring
-// frames' noise is in static tissue (voxels at least kTissueGapVoxels from the vessel whose
-// magnitude is kTissueSnr times the noise, where phase noise is Gaussian).
-constexpr int kTissueGapVoxels = 3;
-constexpr double kTissueSnr = 5.0;
+// frames' noise is in the static tissue outside the vessel (preprocess::staticTissueMask with
+// `staticTissue`, the eddy-current fit's rule: signal, quiet, away from flow).
 VelocityNoise measureVelocityNoise(const FlowSeries& series,
-                                   const std::vector<std::uint8_t>& vessel);
+                                   const std::vector<std::uint8_t>& vessel,
+                                   const preprocess::StaticMaskOptions& staticTissue);
 
 // What no filter leaves: the data as it is.
 FilterOutcome noFilter(std::size_t frames);

@@ -1,7 +1,8 @@
 // The velocity noise the vortex levels use, measured before the filter: the frames' noise
 // correlation comes from static tissue away from the vessel, not from the flow in and next to it.
 // The study: bright tissue (magnitude 100, Gaussian magnitude noise 1, so the noise is measured
-// from the tissue's spread over time) with white velocity noise, a vessel with a pulsatile flow
+// from the tissue's spread over time) with the white velocity noise that SNR gives at VENC 150
+// (sqrt 2 VENC / (pi SNR) = 0.675 cm/s), a vessel with a pulsatile flow
 // (neighbouring frames alike), and a rim of slower pulsatile flow just outside the vessel mask,
 // as partial volume and a segmentation's edge leave.
 
@@ -18,6 +19,7 @@ namespace {
 
 constexpr std::size_t kFrames = 20;
 constexpr double kPi = 3.14159265358979323846;
+const float kVelocityNoiseCmS = static_cast<float>(std::sqrt(2.0) * 150.0 / (kPi * 100.0));
 
 struct Study {
   FlowSeries series;
@@ -46,7 +48,8 @@ Study pulsatileVesselInTissue() {
           s.magnitude[t][v] = 100.0f + normal(random);
           const double wave = std::sin(2.0 * kPi * static_cast<double>(t) / kFrames);
           for (int c = 0; c < 3; ++c)
-            s.velocityCmS[t][c][v] = 2.0f * normal(random) + (c == 2 ? float(flow * wave) : 0.0f);
+            s.velocityCmS[t][c][v] =
+                kVelocityNoiseCmS * normal(random) + (c == 2 ? float(flow * wave) : 0.0f);
         }
       }
   return st;
@@ -56,7 +59,7 @@ Study pulsatileVesselInTissue() {
 
 TEST(VelocityNoise, FrameCorrelationIsMeasuredInTissueAwayFromTheVessel) {
   const auto st = pulsatileVesselInTissue();
-  const auto noise = pipeline::detail::measureVelocityNoise(st.series, st.vessel);
+  const auto noise = pipeline::detail::measureVelocityNoise(st.series, st.vessel, {});
   EXPECT_GT(noise.measuredCmS, 0.0);
   EXPECT_GT(noise.frameCorrelation.voxels, 10000u);
   // White noise: only the mean's share, -1 / (frames - 1); the vessel's or the rim's pulsatile
