@@ -8,7 +8,7 @@
 // "held-out-2" (another noise seed and obliquity, never run before its defaults were fixed); the
 // third on all of those, reported on "held-out-3" (a third seed and obliquity).
 // Usage: vortex_detection_score CLI WORKDIR [tuning|held-out|all|held-out-2|held-out-3|PHANTOM]
-//        [PROCESS-OPTIONS...]   (a phantom's name: every case of that phantom in "all").
+//        [PROCESS-OPTIONS...]   (one of the score's phantoms: its cases in "all").
 
 #include <algorithm>
 #include <cstdio>
@@ -19,7 +19,6 @@
 #include <vector>
 
 #include "VortexCaseScore.h"
-#include "flowlens/phantom/Phantoms.h"
 
 namespace fs = std::filesystem;
 using flowlens::test::VortexCase;
@@ -79,8 +78,8 @@ int main(int argc, char** argv) {
   const std::string cli = argv[1];
   const fs::path work = argv[2];
   const std::string set = argc > 3 ? argv[3] : "tuning";
-  const auto shapes = flowlens::phantom::phantomNames();
-  const bool onePhantom = std::find(shapes.begin(), shapes.end(), set) != shapes.end();
+  const bool onePhantom =
+      std::find(std::begin(kShapes), std::end(kShapes), set) != std::end(kShapes);
   const bool later = set == "held-out-2" || set == "held-out-3";
   if (set != "tuning" && set != "held-out" && set != "all" && !later && !onePhantom) {
     std::cerr << "vortex_detection_score: the set is tuning, held-out, all, held-out-2, "

@@ -15,8 +15,7 @@ namespace flowlens::pipeline::detail {
 namespace {
 
 // Residual vorticity's gradient is averaged over frames f - 1, f, f + 1 with these weights: a
-// vortex that lasts a few frames keeps most of its strength while the noise falls to
-// sqrt(sum w^2) = 0.61 of a frame's.
+// vortex that lasts a few frames keeps most of its strength while the noise falls.
 constexpr std::array<float, 3> kTimeWeights = {0.25f, 0.5f, 0.25f};
 
 // What the average leaves of the frames' noise: sqrt(sum w^2) = 0.61 for independent frames,
@@ -232,8 +231,9 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
       // Residual vorticity never exceeds |vorticity| (it is the largest |n . curl v| less a
       // non-negative strain term), so where |vorticity| stays below RV's noise level it cannot
       // reach the level: left at 0 there, which saves most of its cost in diastole.
-      const FloatVolume rvVorticity =
-          averageInTime ? analysis::vorticityMagnitudeField(forRv, inBox) : vorticity;
+      const FloatVolume averagedVorticity =
+          averageInTime ? analysis::vorticityMagnitudeField(forRv, inBox) : FloatVolume{};
+      const auto& rvVorticity = averageInTime ? averagedVorticity : vorticity;
       std::vector<std::uint8_t> canPass(inBox->size());
       for (std::size_t i = 0; i < canPass.size(); ++i)
         canPass[i] = (*inBox)[i] && rvVorticity[i] > rvLowestLevel;
