@@ -13,7 +13,7 @@ packages=(
   libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev libgl-dev qt6-base-dev libqt6opengl6-dev qt6-charts-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
-  dcmtk dcm2niix dicom3tools python3-pydicom python3-numpy python3-skimage python3-scipy
+  dcmtk dcm2niix dicom3tools python3-pydicom python3-numpy python3-skimage python3-scipy python3-vtk9
   snakemake chromium poppler-utils
   xvfb xauth time
 )

@@ -65,6 +65,7 @@ flowlens_add_gtest(vortex_goal_tests
   SOURCES integration/VortexDetectionGoalTest.cpp
   DEPS flowlens_vortex_case_score
   LABEL integration)
+target_compile_definitions(vortex_goal_tests PRIVATE FLOWLENS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 flowlens_add_gtest(pipeline_tests
   SOURCES unit/pipeline/CaseParametersTest.cpp unit/pipeline/ParameterSchemaTest.cpp
           unit/pipeline/CaseTest.cpp unit/pipeline/CaseFilesTest.cpp

@@ -8,6 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <sstream>
+#include <string>
+
 #include "TestSupport.h"
 #include "VortexCaseScore.h"
 
@@ -87,4 +91,34 @@ TEST(VortexDetectionGoal, StenosisJetVortexOnAnUnseenObliqueGridAtSnr10) {
   EXPECT_GE(s.total.recall(), 0.8);
   EXPECT_GE(s.total.precision(), 0.8);
   EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);
+}
+
+// The independent pydicom writer's study (bench/independent_vortex_study.py: a Lamb-Oseen swirl
+// in an oblique tube, its truth computed in numpy, no FlowLens code) at SNR 10 in the Philips
+// convention. Round 3's rule came from it: confirming by any voxel of a residual-vorticity region
+// took lambda2's precision from 0.767 to 0.665, with a shear region beside the swirl.
+TEST(VortexDetectionGoal, IndependentStudysSwirlIsNotJoinedByAShearRegion) {
+  flowlens::test::TempDir dir("vortex-independent");
+  std::string log;
+  ASSERT_EQ(flowlens::test::runCommand(std::string("/usr/bin/python3 ") + FLOWLENS_SOURCE_DIR +
+                                           "/bench/independent_vortex_study.py " + FLOWLENS_CLI +
+                                           " " + (dir.path() / "work").string() +
+                                           " --snr 10 --style philips-vector",
+                                       &log),
+            0)
+      << log;
+  double recall = 0.0, precision = 0.0, perFrame = 0.0;
+  int freeRegions = -1, freeFrames = 0, fields = 0;
+  std::istringstream lines(log);
+  for (std::string l; fields != 5 && std::getline(lines, l);)
+    fields =
+        std::sscanf(l.c_str(), "lambda2 recall %lf precision %lf false regions/frame %lf, %d in %d",
+                    &recall, &precision, &perFrame, &freeRegions, &freeFrames);
+  ASSERT_EQ(fields, 5) << log;
+  std::cout << "[ score    ] independent philips-vector SNR 10: recall " << recall << ", precision "
+            << precision << ", false regions per frame " << perFrame << "\n";
+  EXPECT_GE(recall, 0.8);
+  EXPECT_GE(precision, 0.75);  // 0.767 with round 3's rule (the small core's one-voxel tolerance)
+  EXPECT_EQ(perFrame, 0.0);
+  EXPECT_EQ(freeRegions, 0);
 }
