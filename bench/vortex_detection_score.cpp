@@ -6,9 +6,12 @@
 // (docs/methods/vortex-regions.md, section 5): the first on the "tuning" cases, reported on
 // "held-out", every other case of the grid; the second on "all" of those, reported on
 // "held-out-2" (another noise seed and obliquity, never run before its defaults were fixed); the
-// third on all of those, reported on "held-out-3" (a third seed and obliquity).
-// Usage: vortex_detection_score CLI WORKDIR [tuning|held-out|all|held-out-2|held-out-3|PHANTOM]
-//        [PROCESS-OPTIONS...]   (one of the score's phantoms: its cases in "all").
+// third on all of those, reported on "held-out-3" (a third seed and obliquity); the fourth (the
+// segmentation's growth along flow that follows the vessel) on all of those, reported on
+// "held-out-4".
+// Usage: vortex_detection_score CLI WORKDIR [SET|PHANTOM|SET:PHANTOM] [PROCESS-OPTIONS...]
+//        SET: tuning (default), held-out, all, held-out-2, held-out-3 or held-out-4; PHANTOM: one
+//        of the score's phantoms, its cases in SET ("all" when no set is named).
 
 #include <algorithm>
 #include <cstdio>
@@ -55,7 +58,7 @@ std::vector<VortexCase> heldOutCases() {
 
 // A later round's held-out cases: the goals' SNRs on the axial grid and a new obliquity, and the
 // noiseless copy on the latter, all with a new noise seed. Round 2: tilt -15,25,5, seed 2;
-// round 3: tilt 10,-20,25, seed 3.
+// round 3: tilt 10,-20,25, seed 3; round 4: tilt 25,-10,-20, seed 4.
 std::vector<VortexCase> laterHeldOutCases(const char* tilt, int seed) {
   std::vector<VortexCase> out;
   for (const char* shape : kShapes) {
@@ -71,20 +74,30 @@ std::vector<VortexCase> laterHeldOutCases(const char* tilt, int seed) {
 int main(int argc, char** argv) {
   if (argc < 3) {
     std::cerr << "usage: vortex_detection_score CLI WORKDIR "
-                 "[tuning|held-out|all|held-out-2|held-out-3|PHANTOM] "
+                 "[SET|PHANTOM|SET:PHANTOM] "
                  "[PROCESS-OPTIONS...]\n";
     return 2;
   }
   const std::string cli = argv[1];
   const fs::path work = argv[2];
-  const std::string set = argc > 3 ? argv[3] : "tuning";
-  const bool onePhantom =
-      std::find(std::begin(kShapes), std::end(kShapes), set) != std::end(kShapes);
-  const bool later = set == "held-out-2" || set == "held-out-3";
-  if (set != "tuning" && set != "held-out" && set != "all" && !later && !onePhantom) {
+  const std::string choice = argc > 3 ? argv[3] : "tuning";
+  const auto isPhantom = [](const std::string& name) {
+    return std::find(std::begin(kShapes), std::end(kShapes), name) != std::end(kShapes);
+  };
+  const auto colon = choice.find(':');
+  const std::string phantom = colon != std::string::npos ? choice.substr(colon + 1)
+                              : isPhantom(choice)        ? choice
+                                                         : "";
+  const std::string set = colon != std::string::npos ? choice.substr(0, colon)
+                          : phantom.empty()          ? choice
+                                                     : "all";
+  const bool onePhantom = !phantom.empty();
+  const bool later = set == "held-out-2" || set == "held-out-3" || set == "held-out-4";
+  if ((set != "tuning" && set != "held-out" && set != "all" && !later) ||
+      (onePhantom && !isPhantom(phantom))) {
     std::cerr << "vortex_detection_score: the set is tuning, held-out, all, held-out-2, "
-                 "held-out-3 or a phantom's name, not "
-              << set << "\n";
+                 "held-out-3 or held-out-4, optionally with :PHANTOM, or a phantom's name, not "
+              << choice << "\n";
     return 2;
   }
   std::string options;  // process options beyond the defaults
@@ -102,6 +115,7 @@ int main(int argc, char** argv) {
   std::vector<VortexCase> cases;
   if (set == "held-out-2") cases = laterHeldOutCases("-15,25,5", 2);
   if (set == "held-out-3") cases = laterHeldOutCases("10,-20,25", 3);
+  if (set == "held-out-4") cases = laterHeldOutCases("25,-10,-20", 4);
   if (set != "held-out" && !later) cases = tuningCases();
   if (set != "tuning" && !later) {
     const auto more = heldOutCases();
@@ -109,14 +123,15 @@ int main(int argc, char** argv) {
   }
   if (onePhantom)
     cases.erase(std::remove_if(cases.begin(), cases.end(),
-                               [&](const VortexCase& c) { return c.shape != set; }),
+                               [&](const VortexCase& c) { return c.shape != phantom; }),
                 cases.end());
   std::printf(
       "%s cases: 64x80x24 voxels of 2 mm, 16 frames, VENC 150, peak 100 cm/s; grid axial or its "
-      "tilt about L,P,S in deg; noise seed 1 (held-out-2: 2, held-out-3: 3); truth lambda2 < 0.2 "
+      "tilt about L,P,S in deg; noise seed 1 (held-out-2: 2, held-out-3: 3, held-out-4: 4); truth "
+      "lambda2 < 0.2 "
       "of the cycle's "
       "extreme; process defaults%s%s\n",
-      set.c_str(), options.empty() ? "" : " with", options.c_str());
+      choice.c_str(), options.empty() ? "" : " with", options.c_str());
   std::printf("%-20s %5s %-9s %-19s %9s %7s %9s %11s %21s\n", "phantom", "SNR", "grid", "criterion",
               "in vessel", "recall", "precision", "false/frame", "false in vortex-free");
   for (const auto& c : cases) {

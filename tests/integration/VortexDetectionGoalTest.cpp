@@ -20,6 +20,7 @@ using flowlens::test::VortexCase;
 namespace {
 
 constexpr const char* kOblique = "20,0,10";
+constexpr const char* kSecondOblique = "-15,25,5";
 constexpr const char* kThirdOblique = "10,-20,25";
 constexpr const char* kPrimary = "lambda2";
 
@@ -50,6 +51,15 @@ TEST(VortexDetectionGoal, TwoCloseOppositeSwirlsOnAnObliqueGridAtSnr10) {
 // Held out in round 1.
 TEST(VortexDetectionGoal, TransientSacVortexOnAnObliqueGridAtSnr20) {
   const auto s = scoreOf({"aneurysm-transient", 20.0, kOblique});
+  EXPECT_GE(s.total.recall(), 0.8);
+  EXPECT_GE(s.total.precision(), 0.8);
+  EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);
+}
+
+// Held out in round 2; round 4 (the segmentation's growth along flow that follows the vessel)
+// came from it: before, the segmentation lost the sac's rim and recall was 0.67.
+TEST(VortexDetectionGoal, TransientSacVortexOnAnObliqueGridAtSnr10) {
+  const auto s = scoreOf({"aneurysm-transient", 10.0, kSecondOblique, 2});
   EXPECT_GE(s.total.recall(), 0.8);
   EXPECT_GE(s.total.precision(), 0.8);
   EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);

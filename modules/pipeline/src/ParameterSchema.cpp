@@ -340,8 +340,9 @@ std::vector<ParameterSpec> segmentationParameters() {
   }
   {
     ParameterSpec g = number("segmentation.coherent_flow_factor", s, "", nonNegative(),
-                             "the vessel grows into neighbours whose mean velocity is this many "
-                             "of its noise; 0: off, else at least 2.5",
+                             "the vessel grows into neighbours whose velocity follows the "
+                             "vessel's beside them by this many noise sigmas; 0: off, else at "
+                             "least 2.5",
                              FLOWLENS_FIELD(segmentation.coherentFlowFactor));
     g.check = [](const CaseParameters& p) -> std::string {
       const double f = p.segmentation.coherentFlowFactor;

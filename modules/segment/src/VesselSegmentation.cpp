@@ -12,66 +12,85 @@
 namespace flowlens::segment {
 namespace {
 
-// The time-averaged velocity of each voxel and its length in units of its own noise (sigma_v /
-// sqrt(frames), at least the phase quantisation's); 0 where the length is below twice the
-// acceptable background offset or the voxel has no signal.
-struct MeanFlow {
-  std::vector<Eigen::Vector3f> meanCmS;
-  std::vector<float> sigmas;
-};
-
-MeanFlow meanFlow(const FlowSeries& s, const preprocess::MagnitudeStatistics& m) {
-  MeanFlow out{std::vector<Eigen::Vector3f>(s.geometry.voxelCount(), Eigen::Vector3f::Zero()),
-               std::vector<float>(s.geometry.voxelCount(), 0.0f)};
-  const double frames = static_cast<double>(s.frameCount());
+// Each voxel's velocity noise per component and frame (cm/s): sigma_v from the magnitude noise
+// and the voxel's time-averaged magnitude, at least the phase quantisation's; 0 without signal.
+std::vector<float> velocityNoise(const FlowSeries& s, const preprocess::MagnitudeStatistics& m) {
+  std::vector<float> out(s.geometry.voxelCount(), 0.0f);
   const double floorCmS = s.phaseQuantisationStepCmS() / std::sqrt(12.0);
-  const double offsetFloorCmS = 2.0 * preprocess::kAcceptableBackgroundOffsetCmS;
-  parallelFor(0, out.sigmas.size(), [&](std::size_t v) {
-    if (m.mean[v] <= 0.0f) return;
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (std::size_t t = 0; t < s.frameCount(); ++t)
-      for (int c = 0; c < 3; ++c) mean[c] += s.velocityCmS[t][c][v];
-    mean /= frames;
-    out.meanCmS[v] = mean.cast<float>();
-    const double sigma =
-        std::max(preprocess::velocityNoiseCmS(s, m.noiseSigma, m.mean[v]), floorCmS) /
-        std::sqrt(frames);
-    if (mean.norm() > offsetFloorCmS) out.sigmas[v] = static_cast<float>(mean.norm() / sigma);
+  parallelFor(0, out.size(), [&](std::size_t v) {
+    if (m.mean[v] > 0.0f)
+      out[v] = static_cast<float>(
+          std::max(preprocess::velocityNoiseCmS(s, m.noiseSigma, m.mean[v]), floorCmS));
   });
   return out;
 }
 
-// Grows `mask` by up to three voxel layers into neighbouring voxels with signal whose mean flow
-// passes `factor` sigmas and points within 60 degrees of the mean flow of their neighbours already
-// in the mask: a sac's slow flow is smooth, noise points anywhere.
-void growAlongCoherentFlow(const VolumeGeometry& g, const MeanFlow& flow,
+// Whether voxel (i, j, k)'s velocity follows, frame by frame, the mean velocity T(t) of the
+// vessel voxels in the 5 x 5 x 5 box around it: S = sum_t v(t) . T(t) against its noise. For a
+// voxel of static tissue v(t) is noise independent of T, so z = S / (sigma_v |T|) is a standard
+// normal whatever T is (|T| = sqrt(sum_t |T(t)|^2)); slow flow that moves with its neighbours
+// over the cycle gives z ~ |v| sqrt(frames) / sigma_v even when it flows for a few frames only
+// (a transient recirculation, whose mean over the cycle is near 0). The projection's RMS over
+// the cycle, S / (|T| sqrt(frames)), must also pass twice the acceptable background offset: a
+// residual offset would otherwise pass on noiseless data.
+bool followsTheVessel(const FlowSeries& s, const std::vector<float>& noiseCmS,
+                      const std::vector<std::uint8_t>& mask, int i, int j, int k, double factor) {
+  constexpr int kReach = 2;
+  const VolumeGeometry& g = s.geometry;
+  const auto v = g.linearIndex(i, j, k);
+  std::vector<std::size_t> box;
+  for (int c = std::max(0, k - kReach); c <= std::min(g.size[2] - 1, k + kReach); ++c)
+    for (int b = std::max(0, j - kReach); b <= std::min(g.size[1] - 1, j + kReach); ++b)
+      for (int a = std::max(0, i - kReach); a <= std::min(g.size[0] - 1, i + kReach); ++a)
+        if (const auto w = g.linearIndex(a, b, c); mask[w]) box.push_back(w);
+  double along = 0.0, templateSquared = 0.0;
+  for (std::size_t t = 0; t < s.frameCount(); ++t)
+    for (int axis = 0; axis < 3; ++axis) {
+      const auto& component = s.velocityCmS[t][axis];
+      double mean = 0.0;
+      for (const auto w : box) mean += component[w];
+      mean /= static_cast<double>(box.size());
+      along += component[v] * mean;
+      templateSquared += mean * mean;
+    }
+  if (templateSquared <= 0.0) return false;
+  const double projectionCmS = along / std::sqrt(templateSquared);
+  const double frames = static_cast<double>(s.frameCount());
+  return projectionCmS > factor * noiseCmS[v] &&
+         projectionCmS > 2.0 * preprocess::kAcceptableBackgroundOffsetCmS * std::sqrt(frames);
+}
+
+// Grows `mask` by up to three voxel layers into neighbouring voxels with signal whose velocity
+// follows that of the vessel beside them (followsTheVessel, z past `factor`): a sac's slow or
+// transient flow, which the PCMRA threshold misses; noise does not follow its neighbours.
+void growAlongCoherentFlow(const FlowSeries& s, const std::vector<float>& noiseCmS,
                            const std::vector<std::uint8_t>& signal, double factor,
                            std::vector<std::uint8_t>& mask) {
   // At most kGrowthLayers layers: a sac's slow rim or core is a few voxels thick, while chains of
   // noise voxels that happen to agree could otherwise creep into tissue.
   constexpr int kGrowthLayers = 3;
+  const VolumeGeometry& g = s.geometry;
   for (int layer = 0; layer < kGrowthLayers; ++layer) {
-    std::vector<std::size_t> added;
-    for (int k = 0; k < g.size[2]; ++k)
+    std::vector<std::uint8_t> added(mask.size(), 0);
+    parallelFor(0, static_cast<std::size_t>(g.size[2]), [&](std::size_t kk) {
+      const int k = static_cast<int>(kk);
       for (int j = 0; j < g.size[1]; ++j)
         for (int i = 0; i < g.size[0]; ++i) {
           const auto v = g.linearIndex(i, j, k);
-          if (mask[v] || !signal[v] || flow.sigmas[v] <= factor) continue;
-          Eigen::Vector3f around = Eigen::Vector3f::Zero();
-          for (int dk = -1; dk <= 1; ++dk)
-            for (int dj = -1; dj <= 1; ++dj)
-              for (int di = -1; di <= 1; ++di) {
+          if (mask[v] || !signal[v]) continue;
+          bool touches = false;
+          for (int dk = -1; dk <= 1 && !touches; ++dk)
+            for (int dj = -1; dj <= 1 && !touches; ++dj)
+              for (int di = -1; di <= 1 && !touches; ++di) {
                 const int a = i + di, b = j + dj, c = k + dk;
-                if (a < 0 || b < 0 || c < 0 || a >= g.size[0] || b >= g.size[1] || c >= g.size[2])
-                  continue;
-                const auto w = g.linearIndex(a, b, c);
-                if (mask[w]) around += flow.meanCmS[w];
+                touches = a >= 0 && b >= 0 && c >= 0 && a < g.size[0] && b < g.size[1] &&
+                          c < g.size[2] && mask[g.linearIndex(a, b, c)];
               }
-          const Eigen::Vector3f& own = flow.meanCmS[v];
-          if (around.dot(own) > 0.5f * around.norm() * own.norm()) added.push_back(v);
+          if (touches && followsTheVessel(s, noiseCmS, mask, i, j, k, factor)) added[v] = 1;
         }
-    for (const auto v : added) mask[v] = 1;
-    if (added.empty()) break;
+    });
+    if (std::count(added.begin(), added.end(), 1) == 0) break;
+    for (std::size_t v = 0; v < mask.size(); ++v) mask[v] |= added[v];
   }
 }
 
@@ -150,7 +169,6 @@ Segmentation segmentVessels(const FlowSeries& s, const SegmentationOptions& o) {
     out.threshold = threshold(candidates, out.methodUsed, o.parameter);
   }
   out.mask.resize(out.pcmra.size());
-  const MeanFlow flow = meanFlow(s, m);
   std::vector<std::uint8_t> signal(out.mask.size()), bright(out.mask.size());
   for (std::size_t v = 0; v < out.mask.size(); ++v) {
     signal[v] = m.mean[v] > signalFloor;
@@ -158,7 +176,7 @@ Segmentation segmentVessels(const FlowSeries& s, const SegmentationOptions& o) {
     out.mask[v] = signal[v] && bright[v];
   }
   if (o.coherentFlowFactor > 0.0)
-    growAlongCoherentFlow(s.geometry, flow, signal, o.coherentFlowFactor, out.mask);
+    growAlongCoherentFlow(s, velocityNoise(s, m), signal, o.coherentFlowFactor, out.mask);
   for (std::size_t v = 0; v < out.mask.size(); ++v)
     out.coherentFlowOnlyVoxels += out.mask[v] && !bright[v];
   if (std::count(out.mask.begin(), out.mask.end(), 1) == 0) {

@@ -33,7 +33,7 @@ Study pulsatileVesselInTissue() {
   s.geometry.spacingMm = Eigen::Vector3d::Constant(2.0);
   s.allocate(s.geometry, kFrames);
   for (auto& axis : s.encoding) axis.vencCmS = 150.0;
-  for (std::size_t t = 0; t < kFrames; ++t) s.triggerTimesMs[t] = 40.0 * t;
+  for (std::size_t t = 0; t < kFrames; ++t) s.triggerTimesMs[t] = 40.0 * static_cast<double>(t);
   std::mt19937 random(11);
   std::normal_distribution<float> normal(0.0f, 1.0f);
   st.vessel.assign(s.geometry.voxelCount(), 0);

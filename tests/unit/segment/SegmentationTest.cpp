@@ -37,9 +37,10 @@ std::vector<std::uint8_t> trueLumen(const phantom::SimulatedAcquisition& acq) {
 }  // namespace
 
 // Goal: Dice >= 0.90 against the true lumen at SNR 15, surface within one voxel of the true wall.
-// Reached with the default (PCMRA above 1.4 x its noise level): Dice 0.92, mean distance
-// 0.81 mm at 2 mm voxels. Otsu reaches only 0.74 here: the Poiseuille profile makes blood at the
-// wall as slow as the phase noise of static tissue, and Otsu splits between the class means.
+// Reached with the default (PCMRA above 1.4 x its noise level, grown along flow that follows the
+// vessel): Dice 0.965, mean distance 0.39 mm at 2 mm voxels. Otsu reaches only 0.74 here: the
+// Poiseuille profile makes blood at the wall as slow as the phase noise of static tissue, and Otsu
+// splits between the class means.
 TEST(Segmentation, PcmraAboveNoiseFindsTheLumenAndTheSurfaceLiesOnTheWall) {
   const auto spec = aortaSpec();
   const auto acq = test::simulateSmallStudy(spec);
@@ -105,4 +106,42 @@ TEST(Segmentation, ThresholdsAndMorphologyDoWhatTheySay) {
   EXPECT_EQ(labels[g.linearIndex(12, 9, 1)], 2);
   EXPECT_EQ(labels[g.linearIndex(4, 4, 4)], 0);  // the hole
   EXPECT_EQ(segment::dice(mask, mask), 1.0);
+}
+
+// A recirculation that flows for a few frames only has a mean velocity near 0 and a PCMRA near
+// the threshold at SNR 10: the sac's rim was lost (round 2's held-out case, docs/methods/
+// vortex-regions.md section 5). Growing along flow that follows the vessel frame by frame keeps
+// it; static tissue's noise does not follow the vessel, so the mask stays in the lumen. Growth
+// by the cycle's mean velocity (before 2026-12-23): 0.71 of the lumen, 3.3 % of the mask outside
+// it; now 0.82 and 3.6 % (no growth: 0.63 and 1.9 %).
+TEST(Segmentation, ATransientSacsSlowFlowIsGrownIntoAndStaticTissueIsNot) {
+  test::SmallStudySpec spec;
+  spec.shape = "aneurysm-transient";
+  spec.size = {64, 80, 24};
+  spec.spacingMm = {2.0, 2.0, 2.0};
+  spec.tiltDeg = {-15.0, 25.0, 5.0};
+  spec.frames = 16;
+  spec.peakCmS = 100.0;
+  spec.snr = 10.0;
+  spec.seed = 2;
+  const auto acq = test::simulateSmallStudy(spec);
+  const FlowSeries s = phantom::measuredSeries(acq);
+  const auto lumen = trueLumen(acq);
+  const auto coverage = [&](const segment::Segmentation& seg) {
+    std::size_t inside = 0, outside = 0;
+    for (std::size_t v = 0; v < lumen.size(); ++v) (lumen[v] ? inside : outside) += seg.mask[v];
+    return std::pair{static_cast<double>(inside) /
+                         static_cast<double>(std::count(lumen.begin(), lumen.end(), 1)),
+                     static_cast<double>(outside) / static_cast<double>(seg.voxels)};
+  };
+  segment::SegmentationOptions noGrowth;
+  noGrowth.coherentFlowFactor = 0.0;
+  const auto [lumenWithout, outsideWithout] = coverage(segment::segmentVessels(s, noGrowth));
+  const auto grown = segment::segmentVessels(s);
+  const auto [lumenKept, outsideShare] = coverage(grown);
+  std::cout << "[ score    ] lumen in the mask " << lumenKept << " (without growth " << lumenWithout
+            << "), mask outside the lumen " << outsideShare << " (without " << outsideWithout
+            << "), grown voxels " << grown.coherentFlowOnlyVoxels << "\n";
+  EXPECT_GE(lumenKept, 0.80);
+  EXPECT_LE(outsideShare, 0.05);
 }

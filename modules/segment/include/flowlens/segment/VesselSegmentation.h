@@ -35,12 +35,13 @@ struct SegmentationOptions {
   ThresholdMethod method = ThresholdMethod::AboveNoise;
   double parameter = 1.4;  // AboveNoise: factor; FractionOfMax: fraction; Percentile: 0..100
   // Coherent flow: the PCMRA vessel grows, by up to three voxel layers, into neighbours with
-  // signal whose time-averaged velocity vector is longer than this many of its own noise
-  // standard deviations (per component, sigma_v / sqrt of the frames, sigma_v from the magnitude
-  // noise and the voxel's magnitude, at least the phase quantisation's) and than twice the
-  // acceptable background offset (0.6 cm/s), and points within 60 degrees of the mean flow of
-  // its neighbours already in the vessel (noise points anywhere): slow flow that keeps its
-  // direction, a recirculating sac, which the PCMRA threshold misses. 0 = off.
+  // signal whose velocity follows, frame by frame, the mean velocity T(t) of the vessel voxels
+  // within two voxels: sum_t v(t) . T(t) / |T| (|T| over all frames and components) past this
+  // many of the voxel's velocity noise sigma_v (per component and frame, from the magnitude noise
+  // and the voxel's magnitude, at least the phase quantisation's) and past twice the acceptable
+  // background offset (0.6 cm/s) times sqrt(frames). Static tissue's noise is independent of T,
+  // so there the statistic is a standard normal; a sac's slow or transient flow, which the PCMRA
+  // threshold misses, passes. 0 = off.
   double coherentFlowFactor = 3.5;
   // Every connected vessel (26-connectivity) at least this large is kept, each with its own
   // label; smaller pieces are dropped as noise.
