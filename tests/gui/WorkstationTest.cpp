@@ -889,7 +889,7 @@ class WorkstationTest : public QObject {
     QVERIFY(finished.front().at(1).toString().contains("cancel"));
     QCOMPARE(c.analysis(), before);
     QVERIFY(window_->progressBar()->isHidden());
-    seed->setValue(0.25);
+    seed->setValue(0.3);  // the default again
   }
 
   void aSavedSessionComesBack() {

@@ -98,7 +98,7 @@ TEST(Regress, PassesUnchangedAndNamesAChangedParameterOrVoxel) {
                         (dir / "changed.json").string() + " --junit " + junit.string(),
                     &output),
             1);
-  EXPECT_NE(output.find("FAIL parameters parameters: vortices.seed_fraction: baseline 0.25, now "
+  EXPECT_NE(output.find("FAIL parameters parameters: vortices.seed_fraction: baseline 0.3, now "
                         "0.45"),
             std::string::npos)
       << output;

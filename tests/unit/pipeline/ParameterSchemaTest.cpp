@@ -98,7 +98,7 @@ TEST(ParameterSchema, EveryRangeIsEnforcedAtItsEdges) {
 }
 
 TEST(ParameterSchema, ConditionsOnOtherParametersAreChecked) {
-  EXPECT_NE(errorWith("vortices.extent_fraction", 0.3).find("seed_fraction"), std::string::npos);
+  EXPECT_NE(errorWith("vortices.extent_fraction", 0.35).find("seed_fraction"), std::string::npos);
   json j = {{"segmentation", {{"threshold", "fraction-of-max"}, {"threshold_parameter", 1.5}}}};
   EXPECT_THROW(parametersFromJson(j, "test"), InputError);
   j["segmentation"]["threshold_parameter"] = 0.4;

@@ -13,7 +13,7 @@ TEST(ReviewSession, EveryFieldSurvivesTheFile) {
   test::TempDir dir("session");
   ReviewSession s;
   s.input = "/data/case 7/dicom";
-  s.parameters.vortices.seedFraction = 0.3;
+  s.parameters.vortices.seedFraction = 0.35;
   s.parameters.correction.eddy.reset();
   s.frame = 11;
   s.cursorLps = Eigen::Vector3d(1.5, -40.25, 17.0);
@@ -32,7 +32,7 @@ TEST(ReviewSession, EveryFieldSurvivesTheFile) {
   EXPECT_EQ(back.frame, 11);
   EXPECT_EQ(back.cursorLps, s.cursorLps);
   EXPECT_FALSE(back.parameters.correction.eddy.has_value());
-  EXPECT_DOUBLE_EQ(back.parameters.vortices.seedFraction, 0.3);
+  EXPECT_DOUBLE_EQ(back.parameters.vortices.seedFraction, 0.35);
   ASSERT_TRUE(back.measurementPlane.has_value());
   EXPECT_EQ(back.measurementPlane->centreLpsMm, Eigen::Vector3d(3, -20, 41));
   EXPECT_EQ(back.measurementPlane->radiusMm, 12.5);

@@ -45,10 +45,11 @@ struct VortexParameters {
   double falseAlarmRate = 1e-3;
   // ... raised, where that is higher, to fractions of the strongest region's extreme over the
   // cycle, on lambda2's scale (residual vorticity: their square roots): a region must reach
-  // `seedFraction` somewhere (a little above the phantoms' truth rule of 0.2,
-  // phantom/VortexTruth.h: noise inflates measured maxima) and extends down to `extentFraction`
-  // (hysteresis). 0 and 0: the noise level alone.
-  double seedFraction = 0.25;
+  // `seedFraction` somewhere (above the phantoms' truth rule of 0.2, phantom/VortexTruth.h:
+  // noise inflates measured maxima, and a vortex in the frame where it forms or fades reaches
+  // just under 0.2 of the extreme; docs/methods/vortex-regions.md, section 5) and extends down to
+  // `extentFraction` (hysteresis). 0 and 0: the noise level alone.
+  double seedFraction = 0.3;
   double extentFraction = 0.1;
   bool residualVorticity = true;  // compute the 3D residual vorticity field (fast method)
   // Residual vorticity of the gradient averaged over each frame and its two neighbours (weights
