@@ -320,14 +320,18 @@ TEST(Cli, AnAutomaticCutawayUncoversTheVortexAndIsReusedFromItsFile) {
   const int hidden = vortexPixels("whole.png", "whole_wall.png");
   const int shown = vortexPixels("cut.png", "cut_wall.png");
   EXPECT_GT(shown, hidden + 50) << shown << " vortex pixels with the cut, " << hidden << " without";
-  // A file written by hand: a sphere through the vessel's middle.
-  const auto [low, high] = [&] {
+  // A file written by hand: a sphere about the vessel wall's point nearest the middle of its
+  // bounding box (the middle itself lies under the arch, in no vessel).
+  const Eigen::Vector3f middle = [&] {
     const auto vessel = io::readVtp(dir / "out" / "vessel_surface.vtp").mesh;
     Eigen::Vector3f lo = vessel.pointsLps.front(), hi = lo;
     for (const auto& p : vessel.pointsLps) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    return std::pair{lo, hi};
+    const Eigen::Vector3f box = 0.5f * (lo + hi);
+    Eigen::Vector3f nearest = vessel.pointsLps.front();
+    for (const auto& p : vessel.pointsLps)
+      if ((p - box).squaredNorm() < (nearest - box).squaredNorm()) nearest = p;
+    return nearest;
   }();
-  const Eigen::Vector3f middle = 0.5f * (low + high);
   std::ofstream(dir / "mine.json")
       << "{\"primitives\": [{\"shape\": \"sphere\", \"centre_lps_mm\": [" << middle.x() << ", "
       << middle.y() << ", " << middle.z() << "], \"half_size_mm\": [20, 20, 20]}]}";

@@ -93,13 +93,13 @@ TEST(Regress, PassesUnchangedAndNamesAChangedParameterOrVoxel) {
   }
 
   // A parameter changed: the parameter and the metrics it moves are named with both values.
-  std::ofstream(dir / "changed.json") << R"({"vortices": {"seed_fraction": 0.45}})";
+  std::ofstream(dir / "changed.json") << R"({"vortices": {"extent_fraction": 0.2}})";
   EXPECT_EQ(regress(input + " --baseline " + baseline.string() + " --params " +
                         (dir / "changed.json").string() + " --junit " + junit.string(),
                     &output),
             1);
-  EXPECT_NE(output.find("FAIL parameters parameters: vortices.seed_fraction: baseline 0.3, now "
-                        "0.45"),
+  EXPECT_NE(output.find("FAIL parameters parameters: vortices.extent_fraction: baseline 0.1, now "
+                        "0.2"),
             std::string::npos)
       << output;
   EXPECT_NE(output.find("FAIL metric vortex_volume_mean_ml: baseline "), std::string::npos)

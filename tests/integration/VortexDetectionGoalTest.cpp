@@ -128,7 +128,8 @@ TEST(VortexDetectionGoal, IndependentStudysSwirlIsNotJoinedByAShearRegion) {
   std::cout << "[ score    ] independent philips-vector SNR 10: recall " << recall << ", precision "
             << precision << ", false regions per frame " << perFrame << "\n";
   EXPECT_GE(recall, 0.8);
-  EXPECT_GE(precision, 0.75);  // 0.767 with round 3's rule (the small core's one-voxel tolerance)
+  // 0.753 with round 5's defaults, 0.767 with round 3's (the small core's one-voxel tolerance)
+  EXPECT_GE(precision, 0.75);
   EXPECT_EQ(perFrame, 0.0);
   EXPECT_EQ(freeRegions, 0);
 }
