@@ -145,3 +145,28 @@ TEST(Segmentation, ATransientSacsSlowFlowIsGrownIntoAndStaticTissueIsNot) {
   EXPECT_GE(lumenKept, 0.80);
   EXPECT_LE(outsideShare, 0.05);
 }
+
+// Noiseless data leave sigma_v at the phase quantisation's floor, so a residual background
+// offset in static tissue would follow the vessel by hundreds of sigmas wherever it points along
+// its flow: the projection must also pass twice the acceptable offset (1.2 cm/s RMS). Here an
+// uncorrected constant offset of 0.5 cm/s per component lies under the tissue.
+TEST(Segmentation, AResidualOffsetInNoiselessTissueIsNotGrownInto) {
+  test::SmallStudySpec spec;
+  spec.shape = "aneurysm-transient";
+  spec.size = {64, 80, 24};
+  spec.spacingMm = {2.0, 2.0, 2.0};
+  spec.frames = 16;
+  spec.peakCmS = 100.0;
+  spec.eddyOrder = 0;
+  spec.eddyAmplitudeCmS = 0.5;
+  const auto acq = test::simulateSmallStudy(spec);
+  const FlowSeries s = phantom::measuredSeries(acq);
+  const auto lumen = trueLumen(acq);
+  const auto seg = segment::segmentVessels(s);
+  std::size_t outside = 0;
+  for (std::size_t v = 0; v < lumen.size(); ++v) outside += seg.mask[v] && !lumen[v];
+  std::cout << "[ score    ] mask outside the lumen " << outside << " of " << seg.voxels
+            << " voxels, Dice " << segment::dice(seg.mask, lumen) << "\n";
+  EXPECT_LE(static_cast<double>(outside), 0.05 * static_cast<double>(seg.voxels));
+  EXPECT_GE(segment::dice(seg.mask, lumen), 0.9);
+}
