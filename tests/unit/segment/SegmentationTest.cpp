@@ -26,6 +26,18 @@ test::SmallStudySpec aortaSpec() {
   return spec;
 }
 
+// The vortex score's transient sac (bench/vortex_detection_score): 2 mm voxels, 16 frames,
+// noiseless unless set.
+test::SmallStudySpec transientSacSpec() {
+  test::SmallStudySpec spec;
+  spec.shape = "aneurysm-transient";
+  spec.size = {64, 80, 24};
+  spec.spacingMm = {2.0, 2.0, 2.0};
+  spec.frames = 16;
+  spec.peakCmS = 100.0;
+  return spec;
+}
+
 std::vector<std::uint8_t> trueLumen(const phantom::SimulatedAcquisition& acq) {
   std::vector<std::uint8_t> lumen(acq.tissueClass.size());
   for (std::size_t v = 0; v < lumen.size(); ++v) {
@@ -115,13 +127,8 @@ TEST(Segmentation, ThresholdsAndMorphologyDoWhatTheySay) {
 // by the cycle's mean velocity (before 2026-12-23): 0.71 of the lumen, 3.3 % of the mask outside
 // it; now 0.82 and 3.6 % (no growth: 0.63 and 1.9 %).
 TEST(Segmentation, ATransientSacsSlowFlowIsGrownIntoAndStaticTissueIsNot) {
-  test::SmallStudySpec spec;
-  spec.shape = "aneurysm-transient";
-  spec.size = {64, 80, 24};
-  spec.spacingMm = {2.0, 2.0, 2.0};
+  auto spec = transientSacSpec();
   spec.tiltDeg = {-15.0, 25.0, 5.0};
-  spec.frames = 16;
-  spec.peakCmS = 100.0;
   spec.snr = 10.0;
   spec.seed = 2;
   const auto acq = test::simulateSmallStudy(spec);
@@ -151,12 +158,7 @@ TEST(Segmentation, ATransientSacsSlowFlowIsGrownIntoAndStaticTissueIsNot) {
 // its flow: the projection must also pass twice the acceptable offset (1.2 cm/s RMS). Here an
 // uncorrected constant offset of 0.5 cm/s per component lies under the tissue.
 TEST(Segmentation, AResidualOffsetInNoiselessTissueIsNotGrownInto) {
-  test::SmallStudySpec spec;
-  spec.shape = "aneurysm-transient";
-  spec.size = {64, 80, 24};
-  spec.spacingMm = {2.0, 2.0, 2.0};
-  spec.frames = 16;
-  spec.peakCmS = 100.0;
+  auto spec = transientSacSpec();
   spec.eddyOrder = 0;
   spec.eddyAmplitudeCmS = 0.5;
   const auto acq = test::simulateSmallStudy(spec);
