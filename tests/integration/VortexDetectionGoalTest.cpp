@@ -65,6 +65,16 @@ TEST(VortexDetectionGoal, TransientSacVortexOnAnObliqueGridAtSnr10) {
   EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);
 }
 
+// Held out in round 2; round 5 (the seed fraction 0.3) came from it: with 0.25 a region stayed in
+// the frame right after systole, where the fading vortex's true lambda2 is just under the truth's
+// 0.2 of the extreme.
+TEST(VortexDetectionGoal, ArchsFadingVortexAfterSystoleIsNoRegionAtSnr10) {
+  const auto s = scoreOf({"aorta", 10.0, "0,0,0", 2});
+  EXPECT_GE(s.total.recall(), 0.8);
+  EXPECT_GE(s.total.precision(), 0.8);
+  EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);
+}
+
 // Held out in round 1.
 TEST(VortexDetectionGoal, ShearWithoutVortexGivesNoRegionAtSnr10) {
   const auto s = scoreOf({"tube-womersley", 10.0, kOblique});
