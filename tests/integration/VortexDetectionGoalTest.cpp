@@ -38,31 +38,32 @@ flowlens::test::CriterionScore scoreOf(const VortexCase& c) {
   return s;
 }
 
-}  // namespace
-
-// Held out in round 1.
-TEST(VortexDetectionGoal, TwoCloseOppositeSwirlsOnAnObliqueGridAtSnr10) {
-  const auto s = scoreOf({"tube-swirl-pair", 10.0, kOblique});
+// The goals at SNR 10 and 20: recall and precision at least 0.8, no region in a vortex-free frame.
+void expectTheGoals(const flowlens::test::CriterionScore& s) {
   EXPECT_GE(s.total.recall(), 0.8);
   EXPECT_GE(s.total.precision(), 0.8);
   EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);
 }
 
+}  // namespace
+
+// Held out in round 1.
+TEST(VortexDetectionGoal, TwoCloseOppositeSwirlsOnAnObliqueGridAtSnr10) {
+  const auto s = scoreOf({"tube-swirl-pair", 10.0, kOblique});
+  expectTheGoals(s);
+}
+
 // Held out in round 1.
 TEST(VortexDetectionGoal, TransientSacVortexOnAnObliqueGridAtSnr20) {
   const auto s = scoreOf({"aneurysm-transient", 20.0, kOblique});
-  EXPECT_GE(s.total.recall(), 0.8);
-  EXPECT_GE(s.total.precision(), 0.8);
-  EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);
+  expectTheGoals(s);
 }
 
 // Held out in round 2; round 4 (the segmentation's growth along flow that follows the vessel)
 // came from it: before, the segmentation lost the sac's rim and recall was 0.67.
 TEST(VortexDetectionGoal, TransientSacVortexOnAnObliqueGridAtSnr10) {
   const auto s = scoreOf({"aneurysm-transient", 10.0, kSecondOblique, 2});
-  EXPECT_GE(s.total.recall(), 0.8);
-  EXPECT_GE(s.total.precision(), 0.8);
-  EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);
+  expectTheGoals(s);
 }
 
 // Held out in round 2; round 5 (the seed fraction 0.3) came from it: with 0.25 a region stayed in
@@ -70,9 +71,7 @@ TEST(VortexDetectionGoal, TransientSacVortexOnAnObliqueGridAtSnr10) {
 // 0.2 of the extreme.
 TEST(VortexDetectionGoal, ArchsFadingVortexAfterSystoleIsNoRegionAtSnr10) {
   const auto s = scoreOf({"aorta", 10.0, "0,0,0", 2});
-  EXPECT_GE(s.total.recall(), 0.8);
-  EXPECT_GE(s.total.precision(), 0.8);
-  EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);
+  expectTheGoals(s);
 }
 
 // Held out in round 1.
@@ -92,9 +91,7 @@ TEST(VortexDetectionGoal, NoiselessArchIsPrecise) {
 // Round 2's choice: residual vorticity over three frames (round 1 found recall 0 here).
 TEST(VortexDetectionGoal, StenosisJetVortexAtSnr10) {
   const auto s = scoreOf({"stenosis", 10.0});
-  EXPECT_GE(s.total.recall(), 0.8);
-  EXPECT_GE(s.total.precision(), 0.8);
-  EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);
+  expectTheGoals(s);
 }
 
 // Round 2's choice: the tube leaves the axial grid's field of view, where residual vorticity's
@@ -108,9 +105,7 @@ TEST(VortexDetectionGoal, ShearWithoutVortexLeavingTheFieldOfViewGivesNoRegionAt
 // Held out in round 3 (its noise seed and obliquity were never run before round 3's defaults).
 TEST(VortexDetectionGoal, StenosisJetVortexOnAnUnseenObliqueGridAtSnr10) {
   const auto s = scoreOf({"stenosis", 10.0, kThirdOblique, 3});
-  EXPECT_GE(s.total.recall(), 0.8);
-  EXPECT_GE(s.total.precision(), 0.8);
-  EXPECT_EQ(s.falseRegionsInFreeFrames, 0u);
+  expectTheGoals(s);
 }
 
 // The independent pydicom writer's study (bench/independent_vortex_study.py: a Lamb-Oseen swirl
