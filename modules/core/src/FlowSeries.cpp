@@ -1,6 +1,7 @@
 #include "flowlens/core/FlowSeries.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "flowlens/core/ParallelFor.h"
@@ -36,6 +37,10 @@ double FlowSeries::phaseQuantisationStepCmS() const {
   double smallestVenc = 1e300;
   for (const auto& axis : encoding) smallestVenc = std::min(smallestVenc, axis.vencCmS);
   return smallestVenc / 2048.0;
+}
+
+double FlowSeries::phaseQuantisationNoiseCmS() const {
+  return phaseQuantisationStepCmS() / std::sqrt(12.0);
 }
 
 void FlowSeries::checkConsistent() const {

@@ -13,7 +13,7 @@ namespace flowlens::pipeline::detail {
 VelocityNoise measureVelocityNoise(const FlowSeries& s, const std::vector<std::uint8_t>& vessel,
                                    const preprocess::StaticMaskOptions& staticTissue) {
   VelocityNoise out;
-  out.floorCmS = s.phaseQuantisationStepCmS() / std::sqrt(12.0);
+  out.floorCmS = s.phaseQuantisationNoiseCmS();
   const auto stats = preprocess::magnitudeStatistics(s);
   if (stats.noiseSigma <= 0.0) return out;
   std::vector<float> magnitude;

@@ -16,7 +16,7 @@ namespace {
 // and the voxel's time-averaged magnitude, at least the phase quantisation's; 0 without signal.
 std::vector<float> velocityNoise(const FlowSeries& s, const preprocess::MagnitudeStatistics& m) {
   std::vector<float> out(s.geometry.voxelCount(), 0.0f);
-  const double floorCmS = s.phaseQuantisationStepCmS() / std::sqrt(12.0);
+  const double floorCmS = s.phaseQuantisationNoiseCmS();
   parallelFor(0, out.size(), [&](std::size_t v) {
     if (m.mean[v] > 0.0f)
       out[v] = static_cast<float>(

@@ -71,6 +71,8 @@ struct FlowSeries {
   // values), cm/s: the least velocity uncertainty any study has, the noise floor of a noiseless
   // one.
   double phaseQuantisationStepCmS() const;
+  // That step's rounding noise, step / sqrt(12) (cm/s, RMS): the velocity noise floor.
+  double phaseQuantisationNoiseCmS() const;
 };
 
 }  // namespace flowlens
