@@ -8,9 +8,11 @@
 // "held-out-2" (another noise seed and obliquity, never run before its defaults were fixed); the
 // third on all of those, reported on "held-out-3" (a third seed and obliquity); the fourth (the
 // segmentation's growth along flow that follows the vessel) on all of those, reported on
-// "held-out-4"; the fifth (the seed fraction 0.3) on all of those, reported on "held-out-5".
+// "held-out-4"; the fifth (the seed fraction 0.3) on all of those, reported on "held-out-5"; the
+// sixth (the derivative's sigma 1.25 voxels and the regions' minimum volume 0.2 ml) on all of
+// those, reported on "held-out-6".
 // Usage: vortex_detection_score CLI WORKDIR [SET|PHANTOM|SET:PHANTOM] [PROCESS-OPTIONS...]
-//        SET: tuning (default), held-out, all, held-out-2, held-out-3, held-out-4 or held-out-5;
+//        SET: tuning (default), held-out, all, held-out-2 ... held-out-6;
 //        PHANTOM: one of the score's phantoms, its cases in SET ("all" when no set is named).
 
 #include <algorithm>
@@ -59,7 +61,7 @@ std::vector<VortexCase> heldOutCases() {
 // A later round's held-out cases: the goals' SNRs on the axial grid and a new obliquity, and the
 // noiseless copy on the latter, all with a new noise seed. Round 2: tilt -15,25,5, seed 2;
 // round 3: tilt 10,-20,25, seed 3; round 4: tilt 25,-10,-20, seed 4; round 5: tilt -20,-15,15,
-// seed 5.
+// seed 5; round 6: tilt 15,20,-25, seed 6.
 std::vector<VortexCase> laterHeldOutCases(const char* tilt, int seed) {
   std::vector<VortexCase> out;
   for (const char* shape : kShapes) {
@@ -93,12 +95,13 @@ int main(int argc, char** argv) {
                           : phantom.empty()          ? choice
                                                      : "all";
   const bool onePhantom = !phantom.empty();
-  const bool later =
-      set == "held-out-2" || set == "held-out-3" || set == "held-out-4" || set == "held-out-5";
+  const bool later = set == "held-out-2" || set == "held-out-3" || set == "held-out-4" ||
+                     set == "held-out-5" || set == "held-out-6";
   if ((set != "tuning" && set != "held-out" && set != "all" && !later) ||
       (onePhantom && !isPhantom(phantom))) {
     std::cerr << "vortex_detection_score: the set is tuning, held-out, all, held-out-2, "
-                 "held-out-3, held-out-4 or held-out-5, optionally with :PHANTOM, or a phantom's "
+                 "held-out-3, held-out-4, held-out-5 or held-out-6, optionally with :PHANTOM, or a "
+                 "phantom's "
                  "name, not "
               << choice << "\n";
     return 2;
@@ -120,6 +123,7 @@ int main(int argc, char** argv) {
   if (set == "held-out-3") cases = laterHeldOutCases("10,-20,25", 3);
   if (set == "held-out-4") cases = laterHeldOutCases("25,-10,-20", 4);
   if (set == "held-out-5") cases = laterHeldOutCases("-20,-15,15", 5);
+  if (set == "held-out-6") cases = laterHeldOutCases("15,20,-25", 6);
   if (set != "held-out" && !later) cases = tuningCases();
   if (set != "tuning" && !later) {
     const auto more = heldOutCases();
@@ -132,7 +136,7 @@ int main(int argc, char** argv) {
   std::printf(
       "%s cases: 64x80x24 voxels of 2 mm, 16 frames, VENC 150, peak 100 cm/s; grid axial or its "
       "tilt about L,P,S in deg; noise seed 1 (held-out-2: 2, held-out-3: 3, held-out-4: 4, "
-      "held-out-5: 5); truth "
+      "held-out-5: 5, held-out-6: 6); truth "
       "lambda2 < 0.2 "
       "of the cycle's "
       "extreme; process defaults%s%s\n",
