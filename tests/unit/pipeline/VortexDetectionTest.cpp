@@ -17,7 +17,8 @@ namespace {
 
 constexpr int kFrames = 8;
 constexpr double kOmega = 50.0;     // 1/s, in the rotating frames
-constexpr double kRadiusMm = 11.0;  // the vessel: a cylinder along S through the whole grid
+constexpr double kRadiusMm = 13.0;  // the vessel: a cylinder along S through the whole grid, its
+                                    // wall beyond the derivative kernels' reach from the axis
 
 struct RotationCase {
   FlowSeries series;

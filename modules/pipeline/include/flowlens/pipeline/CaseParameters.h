@@ -59,8 +59,9 @@ struct VortexParameters {
   // Residual vorticity regions: RV > level, 1/s (absolute when set, else from the noise).
   std::optional<double> residualVorticityLevel1PerS;
   // Connected regions smaller than this are dropped as noise (ml, so that the rule does not
-  // depend on the voxel size; at least one voxel is always kept).
-  double minRegionVolumeMl = 0.1;
+  // depend on the voxel size; at least one voxel is always kept). Noise's blobs grow with the
+  // derivative kernel's volume: 0.2 ml is round 1's 0.1 ml times 1.25^3 for the derivative's sigma.
+  double minRegionVolumeMl = 0.2;
 };
 
 struct MeasurementPlaneParameters {
@@ -87,9 +88,11 @@ struct CaseParameters {
   segment::SegmentationOptions segmentation;
   segment::SurfaceOptions surface;
   FilterParameters filter;
-  // Gaussian derivatives (sigma 1 voxel) by default: at clinical SNR central differences leave
-  // lambda2 speckled (docs/methods/vortex-regions.md).
-  analysis::GradientOptions derivatives = {analysis::DerivativeMethod::GaussianDerivative, 1.0};
+  // Gaussian derivatives by default: at clinical SNR central differences leave lambda2 speckled.
+  // Sigma 1.25 voxels (issue 12's round 6; was 1): at SNR 10 sigma 1 leaves lambda2's noise past
+  // the extent level in a fifth of a weak, wall-hugging vortex (the torus' bend); a wider kernel
+  // widens small cores (docs/methods/vortex-regions.md, section 5).
+  analysis::GradientOptions derivatives = {analysis::DerivativeMethod::GaussianDerivative, 1.25};
   VortexParameters vortices;
   QuantificationParameters quantification;
   LastStage lastStage = LastStage::All;
