@@ -110,6 +110,14 @@ TEST(VortexDetectionGoal, CurvedTubesBendAtSnr10) {
   expectTheGoals(s);
 }
 
+// Held out in round 2; round 6's minimum region volume (0.2 ml) came from it: the wider kernel
+// (sigma 1.25 voxels) makes wider noise blobs, and with 0.1 ml two of them counted here.
+TEST(VortexDetectionGoal, ShearWithoutVortexGivesNoRegionOfTheWiderKernelsNoiseAtSnr20) {
+  const auto s = scoreOf({"tube-womersley", 20.0, kSecondOblique, 2});
+  EXPECT_EQ(s.total.trueVoxels, 0u);
+  EXPECT_EQ(s.falseRegions, 0u);
+}
+
 // Held out in round 3 (its noise seed and obliquity were never run before round 3's defaults).
 TEST(VortexDetectionGoal, StenosisJetVortexOnAnUnseenObliqueGridAtSnr10) {
   const auto s = scoreOf({"stenosis", 10.0, kThirdOblique, 3});
