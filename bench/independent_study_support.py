@@ -4,6 +4,8 @@ bench/independent_two_vessel_study.py): the noisy study written by the independe
 `flowlens-cli process`, the truth (lambda2 of the analytic gradient) and the score. None of it
 shares code with FlowLens' phantoms, forward model, writer or score.
 """
+import argparse
+import json
 import math
 import os
 import shutil
@@ -116,6 +118,36 @@ def read_frames(out):
     folder = os.path.join(out, "analysis")
     return [read_vti(os.path.join(folder, f)) for f in sorted(os.listdir(folder))
             if f.endswith(".vti")]
+
+
+def run_study(marker_name, default_style, default_seed, write_study, velocity, orientation):
+    """The command line CLI WORKDIR [--snr 12] [--style] [--seed]: writes the study with
+    write_study(folder, style, snr, seed), processes it with the defaults, and returns the
+    arguments, the analysis frames (read_frames) and the truth on their grid (true_vortex)."""
+    p = argparse.ArgumentParser()
+    p.add_argument("cli")
+    p.add_argument("work")
+    p.add_argument("--snr", type=float, default=12.0)
+    p.add_argument("--style", default=default_style)
+    p.add_argument("--seed", type=int, default=default_seed)
+    a = p.parse_args()
+    prepare_workdir(a.work, marker_name)
+    study = os.path.join(a.work, "study")
+    write_study(study, a.style, a.snr, a.seed)
+    out = os.path.join(a.work, "out")
+    process(a.cli, study, out)
+    truth_json = json.load(open(os.path.join(study, "truth.json")))
+    geometry = writer.Geometry(truth_json["size_ijk"], truth_json["spacing_mm_ijk"], orientation,
+                               truth_json["tilt_deg"])
+    data = read_frames(out)
+    rel = data[0][1] - geometry.centre
+    truth = true_vortex(velocity, rel, [t / writer.RR_MS for t in truth_json["trigger_times_ms"]])
+    return a, data, rel, truth
+
+
+def detections(data, criterion):
+    """Per frame, the voxels of `criterion`'s vortex regions (criterion_vortex)."""
+    return np.array([d[0][criterion + "_vortex"] > 0.5 for d in data])
 
 
 def print_score(criterion, det, truth):

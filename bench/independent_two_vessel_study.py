@@ -21,15 +21,12 @@ Field (LPS, mm, cm/s, from the slab's centre):
 Prints the primary criterion's (lambda2) and residual vorticity's score, lambda2's per frame, and
 the detected voxels inside the vortex-free vessel B.
 """
-import argparse
-import json
 import math
-import os
 
 import numpy as np
 
-from independent_study_support import (print_score, prepare_workdir, process, read_frames,
-                                       true_vortex, write_noisy_study, writer)
+from independent_study_support import (detections, print_score, run_study, write_noisy_study,
+                                       writer)
 
 FRAMES = 14
 ORIENTATION = "coronal"
@@ -108,31 +105,14 @@ def write_study(out, style, snr, seed):
 
 
 def main():
-    p = argparse.ArgumentParser()
-    p.add_argument("cli")
-    p.add_argument("work")
-    p.add_argument("--snr", type=float, default=12.0)
-    p.add_argument("--style", default="enhanced-standard")
-    p.add_argument("--seed", type=int, default=7)
-    a = p.parse_args()
-    prepare_workdir(a.work, ".independent_two_vessel_study")
-    study = os.path.join(a.work, "study")
-    write_study(study, a.style, a.snr, a.seed)
-    out = os.path.join(a.work, "out")
-    process(a.cli, study, out)
-    truth_json = json.load(open(os.path.join(study, "truth.json")))
-    geometry = writer.Geometry(truth_json["size_ijk"], truth_json["spacing_mm_ijk"], ORIENTATION,
-                               truth_json["tilt_deg"])
-    data = read_frames(out)
-    rel = data[0][1] - geometry.centre
-    truth = true_vortex(analytic_velocity, rel,
-                        [t / writer.RR_MS for t in truth_json["trigger_times_ms"]])
+    a, data, rel, truth = run_study(".independent_two_vessel_study", "enhanced-standard", 7,
+                                    write_study, analytic_velocity, ORIENTATION)
     _, in_b = lumens(rel)
     print("independent two-vessel study: %s style, SNR %.0f, swirl phase 0.2-0.45 in vessel A, "
           "%d true vortex voxel-frames (%d in vessel B)"
           % (a.style, a.snr, truth.sum(), (truth & in_b).sum()))
     for criterion in ("lambda2", "residual_vorticity"):
-        det = np.array([d[0][criterion + "_vortex"] > 0.5 for d in data])
+        det = detections(data, criterion)
         near = print_score(criterion, det, truth)
         print("  detected voxel-frames inside vortex-free vessel B: %d" % (det & in_b[None]).sum())
         if criterion == "lambda2":

@@ -13,15 +13,12 @@ Prints recall, precision (one-voxel tolerance), false regions per frame and in v
 for the primary criterion (lambda2) and residual vorticity. Needs Debian's numpy, scipy, pydicom
 and python3-vtk9.
 """
-import argparse
-import json
 import math
-import os
 
 import numpy as np
 
-from independent_study_support import (print_score, prepare_workdir, process, read_frames,
-                                       true_vortex, write_noisy_study, writer)
+from independent_study_support import (detections, print_score, run_study, write_noisy_study,
+                                       writer)
 
 VENC = 200.0
 RADIUS = 9.0                                     # mm
@@ -80,29 +77,12 @@ def write_study(out, style, snr, seed):
 
 
 def main():
-    p = argparse.ArgumentParser()
-    p.add_argument("cli")
-    p.add_argument("work")
-    p.add_argument("--snr", type=float, default=12.0)
-    p.add_argument("--style", default="siemens-inplane")
-    p.add_argument("--seed", type=int, default=3)
-    a = p.parse_args()
-    prepare_workdir(a.work, ".independent_vortex_study")
-    study = os.path.join(a.work, "study")
-    write_study(study, a.style, a.snr, a.seed)
-    out = os.path.join(a.work, "out")
-    process(a.cli, study, out)
-    truth_json = json.load(open(os.path.join(study, "truth.json")))
-    geometry = writer.Geometry(truth_json["size_ijk"], truth_json["spacing_mm_ijk"], "sagittal",
-                               truth_json["tilt_deg"])
-    data = read_frames(out)
-    rel = data[0][1] - geometry.centre
-    truth = true_vortex(analytic_velocity, rel,
-                        [t / writer.RR_MS for t in truth_json["trigger_times_ms"]])
+    a, data, _, truth = run_study(".independent_vortex_study", "siemens-inplane", 3, write_study,
+                                  analytic_velocity, "sagittal")
     print("independent study: %s style, SNR %.0f, oblique tube, Lamb-Oseen swirl phase 0.15-0.5, "
           "%d true vortex voxel-frames" % (a.style, a.snr, truth.sum()))
     for criterion in ("lambda2", "residual_vorticity"):
-        print_score(criterion, np.array([d[0][criterion + "_vortex"] > 0.5 for d in data]), truth)
+        print_score(criterion, detections(data, criterion), truth)
 
 
 if __name__ == "__main__":
