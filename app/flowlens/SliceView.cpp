@@ -136,7 +136,7 @@ void SliceView::updatePlaneChord() {
 double SliceView::cyclePeakSpeedCmS() const {
   double peak = 0.0;
   if (analysis_)
-    for (const auto& f : analysis_->flow) peak = std::max(peak, f.peakSpeedCmS);
+    for (const auto& f : analysis_->flow) peak = std::max(peak, f.peakVelocityCmS);
   return peak > 0.0 ? peak : vencCmS_;
 }
 

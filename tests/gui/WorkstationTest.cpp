@@ -986,7 +986,7 @@ class WorkstationTest : public QObject {
     QVERIFY(view);
     QCOMPARE(view->table()->rowCount(), 4);
     QCOMPARE(view->table()->horizontalHeaderItem(0)->text(), QString("case_id"));
-    view->metricChoice()->setCurrentText("peak_speed_cm_per_s");
+    view->metricChoice()->setCurrentText("peak_velocity_cm_per_s");
     const auto series = view->chart()->series();
     QCOMPARE(series.size(), 1);
     QCOMPARE(static_cast<QBoxPlotSeries*>(series.front())->count(), 2);  // a box per group

@@ -100,7 +100,7 @@ TEST(Cohort, FindsThePlantedDifferenceListsTheBrokenCaseAndResumesAfterAKill) {
     // Each case's peak speed at about the speed it was written with: the largest of many
     // noisy voxels lies a few noise sigmas (4.4 cm/s) above it.
     const double written = c.at("group") == "fast" ? 130.0 : 90.0;
-    const double peak = std::stod(c.at("peak_speed_cm_per_s"));
+    const double peak = std::stod(c.at("peak_velocity_cm_per_s"));
     EXPECT_GT(peak, written - 5.0) << c.at("case_id");
     EXPECT_LT(peak, written + 25.0) << c.at("case_id");
   }
@@ -111,7 +111,7 @@ TEST(Cohort, FindsThePlantedDifferenceListsTheBrokenCaseAndResumesAfterAKill) {
             std::string::npos);
   // The planted difference is found by both tests; the unchanged noise level differs by neither.
   const Table comparison = readCsv(out / "comparison.csv");
-  const auto speed = comparisonOf(comparison, "peak_speed_cm_per_s");
+  const auto speed = comparisonOf(comparison, "peak_velocity_cm_per_s");
   EXPECT_LT(std::stod(speed.at("welch_p_holm")), 0.05);
   // 5 against 5, fully apart: U's smallest two-sided p, 2 / C(10, 5) (too large to survive
   // Holm over all metrics; docs/cohorts.md).
@@ -125,14 +125,14 @@ TEST(Cohort, FindsThePlantedDifferenceListsTheBrokenCaseAndResumesAfterAKill) {
   for (int n = 1; n <= kPerGroup; ++n) {
     const auto peakOf = [&](const std::string& id) {
       for (const auto& c : cases)
-        if (c.at("case_id") == id) return std::stod(c.at("peak_speed_cm_per_s"));
+        if (c.at("case_id") == id) return std::stod(c.at("peak_velocity_cm_per_s"));
       return std::nan("");
     };
     bias += (peakOf("fast" + std::to_string(n)) - peakOf("slow" + std::to_string(n))) / kPerGroup;
   }
   bool agreementFound = false;
   for (const auto& r : readCsv(out / "agreement.csv"))
-    if (r.at("metric") == "peak_speed_cm_per_s") {
+    if (r.at("metric") == "peak_velocity_cm_per_s") {
       agreementFound = true;
       EXPECT_EQ(r.at("pairs"), std::to_string(kPerGroup));
       EXPECT_NEAR(std::stod(r.at("bias_b_minus_a")), bias, 1e-9);

@@ -130,7 +130,7 @@ TEST(Regress, PassesUnchangedAndNamesAChangedParameterOrVoxel) {
             std::string::npos)
       << output;
   // Meant: the baseline is made again (keeping the team's tolerances), and then holds.
-  std::ofstream(baseline / "tolerances.json") << R"({"per_metric": {"peak_speed_cm_per_s":
+  std::ofstream(baseline / "tolerances.json") << R"({"per_metric": {"peak_velocity_cm_per_s":
       {"absolute": 0.5}}})";
   ASSERT_EQ(regress(input + " --baseline " + baseline.string() + " --update-baseline", &output), 0);
   EXPECT_TRUE(fs::exists(baseline / "tolerances.json"));

@@ -1,7 +1,10 @@
 #include "flowlens/analysis/FlowQuantification.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
+#include <map>
 
 #include "flowlens/core/Error.h"
 
@@ -9,6 +12,33 @@ namespace flowlens::analysis {
 namespace {
 
 constexpr double kMlSPerCmSMm2 = 0.01;  // (cm/s) * mm^2 = (cm/s) * 0.01 cm^2 = 0.01 cm^3/s
+constexpr int kSamplesPerVoxel = 4;     // the disk's grid step is min(spacing) / 4
+constexpr int kPeakPatchPoints = 3;     // of the 5 points of a plus-shaped patch
+
+// The peak of the through-plane velocities `vn` at the disk's points (grid index (a, b) each)
+// by the plus-patch rule of FlowThroughPlane::peakThroughPlaneVelocityCmS.
+double patchPeak(const std::vector<std::array<int, 2>>& at, const std::vector<double>& vn) {
+  std::map<std::array<int, 2>, double> byIndex;
+  for (std::size_t p = 0; p < at.size(); ++p) byIndex[at[p]] = vn[p];
+  double peak = 0.0;
+  for (std::size_t p = 0; p < at.size(); ++p) {
+    std::array<double, 5> patch{};
+    int n = 0;
+    patch[n++] = vn[p];
+    for (const auto& d : {std::array<int, 2>{kSamplesPerVoxel, 0},
+                          {-kSamplesPerVoxel, 0},
+                          {0, kSamplesPerVoxel},
+                          {0, -kSamplesPerVoxel}}) {
+      const auto it = byIndex.find({at[p][0] + d[0], at[p][1] + d[1]});
+      if (it != byIndex.end()) patch[n++] = it->second;
+    }
+    if (n < kPeakPatchPoints) continue;
+    std::nth_element(patch.begin(), patch.begin() + (kPeakPatchPoints - 1), patch.begin() + n,
+                     std::greater<double>());
+    peak = std::max(peak, patch[kPeakPatchPoints - 1]);
+  }
+  return peak;
+}
 
 }  // namespace
 
@@ -25,10 +55,11 @@ FlowThroughPlane flowThroughPlane(const FlowSeries& s, const MeasurementPlane& p
   const Eigen::Vector3d helper =
       std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   const Eigen::Vector3d e1 = n.cross(helper).normalized(), e2 = n.cross(e1);
-  const double step = g.spacingMm.minCoeff() / 4.0;
+  const double step = g.spacingMm.minCoeff() / kSamplesPerVoxel;
   const double area = step * step;
   // The sample points of the disk (and, with a mask, those whose nearest voxel is in it).
   std::vector<Eigen::Vector3d> points;
+  std::vector<std::array<int, 2>> gridIndex;
   const int half = static_cast<int>(std::ceil(plane.radiusMm / step));
   for (int a = -half; a <= half; ++a) {
     for (int b = -half; b <= half; ++b) {
@@ -42,26 +73,50 @@ FlowThroughPlane flowThroughPlane(const FlowSeries& s, const MeasurementPlane& p
           continue;
       }
       points.push_back(ijk);
+      gridIndex.push_back({a, b});
     }
   }
+  // Along the given normal first; turned to the net flow's sense below.
   FlowThroughPlane out;
+  out.lumenAreaMm2 = static_cast<double>(points.size()) * area;
+  std::vector<std::vector<double>> through(s.frameCount(), std::vector<double>(points.size()));
+  std::vector<double> speedFluxMlS(s.frameCount(), 0.0);  // integral of |v| over the disk
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
     double flux = 0.0;
-    for (const auto& ijk : points) {
-      double vn = 0.0;
-      for (int c = 0; c < 3; ++c) vn += n[c] * sampleTrilinear(g, s.velocityCmS[f][c].data(), ijk);
-      flux += vn * area;
+    for (std::size_t p = 0; p < points.size(); ++p) {
+      Eigen::Vector3d v;
+      for (int c = 0; c < 3; ++c) v[c] = sampleTrilinear(g, s.velocityCmS[f][c].data(), points[p]);
+      through[f][p] = n.dot(v);
+      flux += through[f][p] * area;
+      speedFluxMlS[f] += v.norm() * area * kMlSPerCmSMm2;
     }
     out.flowRateMlS.push_back(flux * kMlSPerCmSMm2);
-    out.peakFlowRateMlS = std::max(out.peakFlowRateMlS, std::abs(out.flowRateMlS.back()));
   }
   // Each frame stands for the time until the next trigger (the last until the end of the RR).
+  std::vector<double> durationS(s.frameCount());
+  double net = 0.0, gross = 0.0;
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
     const double next =
         f + 1 < s.frameCount() ? s.triggerTimesMs[f + 1] : rrIntervalMs + s.triggerTimesMs[0];
-    const double volume = out.flowRateMlS[f] * (next - s.triggerTimesMs[f]) / 1000.0;
+    durationS[f] = (next - s.triggerTimesMs[f]) / 1000.0;
+    net += out.flowRateMlS[f] * durationS[f];
+    gross += speedFluxMlS[f] * durationS[f];
+  }
+  out.netFlowShare = gross > 0.0 ? std::abs(net) / gross : 0.0;
+  out.forwardAlongGivenNormal = net >= 0.0;
+  const double sense = out.forwardAlongGivenNormal ? 1.0 : -1.0;
+  out.forwardDirectionLps = sense * n;
+  for (std::size_t f = 0; f < s.frameCount(); ++f) {
+    double& rate = out.flowRateMlS[f];
+    rate *= sense;
+    for (double& vn : through[f]) vn *= sense;
+    const double volume = rate * durationS[f];
     out.strokeVolumeMl += volume;
     (volume >= 0.0 ? out.forwardVolumeMl : out.backwardVolumeMl) += std::abs(volume);
+    out.peakFlowRateMlS = std::max(out.peakFlowRateMlS, rate);
+    out.peakThroughPlaneVelocityCmSPerFrame.push_back(patchPeak(gridIndex, through[f]));
+    out.peakThroughPlaneVelocityCmS =
+        std::max(out.peakThroughPlaneVelocityCmS, out.peakThroughPlaneVelocityCmSPerFrame.back());
   }
   out.regurgitantFraction =
       out.forwardVolumeMl > 0.0 ? out.backwardVolumeMl / out.forwardVolumeMl : 0.0;

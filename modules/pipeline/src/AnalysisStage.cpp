@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "CsvTable.h"
 #include "FlowFilter.h"
@@ -210,21 +212,39 @@ nlohmann::json analysisMetrics(const AnalysisResult& r, const CaseParameters& p)
   nlohmann::json planesJson = nlohmann::json::array();
   for (std::size_t i = 0; i < r.planeFlow.size(); ++i) {
     const auto& flow = r.planeFlow[i];
-    planesJson.push_back({{"name", p.quantification.planes[i].name},
-                          {"stroke_volume_ml", flow.strokeVolumeMl},
-                          {"forward_volume_ml", flow.forwardVolumeMl},
-                          {"backward_volume_ml", flow.backwardVolumeMl},
-                          {"regurgitant_fraction", flow.regurgitantFraction},
-                          {"peak_flow_rate_ml_per_s", flow.peakFlowRateMlS},
-                          {"flow_rate_ml_per_s", flow.flowRateMlS}});
+    const auto& d = flow.forwardDirectionLps;
+    planesJson.push_back(
+        {{"name", p.quantification.planes[i].name},
+         {"forward_direction_lps", {d[0], d[1], d[2]}},
+         {"forward_along_given_normal", flow.forwardAlongGivenNormal},
+         {"net_flow_share", flow.netFlowShare},
+         {"lumen_area_mm2", flow.lumenAreaMm2},
+         {"warning",
+          flow.netFlowNearZero() ? nlohmann::json(planeFlowWarning(flow)) : nlohmann::json()},
+         {"stroke_volume_ml", flow.strokeVolumeMl},
+         {"forward_volume_ml", flow.forwardVolumeMl},
+         {"backward_volume_ml", flow.backwardVolumeMl},
+         {"regurgitant_fraction", flow.regurgitantFraction},
+         {"peak_flow_rate_ml_per_s", flow.peakFlowRateMlS},
+         {"peak_through_plane_velocity_cm_per_s", flow.peakThroughPlaneVelocityCmS},
+         {"peak_through_plane_velocity_cm_per_s_per_frame",
+          flow.peakThroughPlaneVelocityCmSPerFrame},
+         {"flow_rate_ml_per_s", flow.flowRateMlS}});
   }
-  std::vector<double> energy, peak;
+  std::vector<double> energy, peak, maxVoxel;
   for (const auto& f : r.flow) {
     energy.push_back(f.kineticEnergyMilliJ);
-    peak.push_back(f.peakSpeedCmS);
+    peak.push_back(f.peakVelocityCmS);
+    maxVoxel.push_back(f.maxVoxelSpeedCmS);
   }
+  const auto peakFrame = static_cast<std::size_t>(
+      std::distance(peak.begin(), std::max_element(peak.begin(), peak.end())));
   metrics["flow"] = {{"kinetic_energy_mJ_per_frame", energy},
-                     {"peak_speed_cm_per_s_per_frame", peak},
+                     {"peak_velocity_cm_per_s", peak.empty() ? 0.0 : peak[peakFrame]},
+                     {"peak_velocity_frame", peakFrame},
+                     {"peak_velocity_rule", analysis::kPeakVelocityRule},
+                     {"peak_velocity_cm_per_s_per_frame", peak},
+                     {"max_voxel_speed_cm_per_s_per_frame", maxVoxel},
                      {"rr_interval_ms", r.rrIntervalMs},
                      {"planes", planesJson}};
   return metrics;
@@ -265,7 +285,8 @@ void writeAnalysisFiles(const AnalysisResult& r, const CaseParameters& p, const 
   std::vector<std::string> header = {"frame",
                                      "trigger_time_ms",
                                      "kinetic_energy_mJ",
-                                     "peak_speed_cm_per_s",
+                                     "peak_velocity_cm_per_s",
+                                     "max_voxel_speed_cm_per_s",
                                      "speed_p99_cm_per_s",
                                      "mean_speed_cm_per_s",
                                      "filter_change_cm_per_s"};
@@ -281,7 +302,8 @@ void writeAnalysisFiles(const AnalysisResult& r, const CaseParameters& p, const 
     curves.add(static_cast<long long>(f));
     curves.add(filtered.triggerTimesMs[f]);
     curves.add(r.flow[f].kineticEnergyMilliJ);
-    curves.add(r.flow[f].peakSpeedCmS);
+    curves.add(r.flow[f].peakVelocityCmS);
+    curves.add(r.flow[f].maxVoxelSpeedCmS);
     curves.add(r.flow[f].speedPercentile99CmS);
     curves.add(r.flow[f].meanSpeedCmS);
     curves.add(r.filter.changePerFrameCmS[f]);

@@ -7,6 +7,7 @@
 #include "Stages.h"
 #include "flowlens/analysis/EncodingCheck.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/pipeline/PlaneFlow.h"
 
 namespace fs = std::filesystem;
 
@@ -167,6 +168,9 @@ void Case::run(const StageCache& cache, const Progress& progress,
         throw InputError(result->encoding.summary() + " (strict_encoding_check)");
       warn(result->encoding.summary());
     }
+    if (const std::string skipped = detail::eddyNotAppliedWarning(result->reportJson);
+        !skipped.empty())
+      warn(skipped);
     note(result->run, "correction");
     publish(correction_, std::shared_ptr<const CorrectionResult>(result),
             ParameterStage::Correction);
@@ -197,6 +201,10 @@ void Case::run(const StageCache& cache, const Progress& progress,
         correction_->series, segmentation_->segmentation.mask, p, progress));
     result->run.key = k.analysis;
     result->run.seconds = secondsSince(start);
+    for (std::size_t i = 0; i < result->planeFlow.size(); ++i)
+      if (result->planeFlow[i].netFlowNearZero())
+        warn("plane " + p.quantification.planes[i].name + ": " +
+             planeFlowWarning(result->planeFlow[i]));
     publish(analysis_, std::shared_ptr<const AnalysisResult>(result), ParameterStage::Analysis);
   }
 }

@@ -8,11 +8,13 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <numeric>
 
 #include "JsonFile.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/pipeline/CaseFiles.h"
+#include "flowlens/pipeline/PatientBanner.h"
 #include "flowlens/pipeline/SvgPlot.h"
 
 namespace fs = std::filesystem;
@@ -108,22 +110,36 @@ std::string todayUtc() {
   return text;
 }
 
-void studySection(Html& h, const Json& study, const Json& metrics, bool anonymise) {
+// A row only for a value the study has: a reader is not shown empty or raw fields.
+void rowIfKnown(Html& h, const std::string& label, const std::string& value) {
+  if (!value.empty()) h.row(label, value);
+}
+
+std::string textOrEmpty(const Json& v) { return v.is_string() ? v.get<std::string>() : ""; }
+
+void studySection(Html& h, const Json& study, const Json& metrics, const Json& parameters,
+                  bool anonymise) {
   h.heading("Patient and study");
   if (anonymise) {
     h.row("Patient", "anonymised");
   } else {
-    h.row("Patient name", text(at(study, "/patient/name")));
-    h.row("Patient ID", text(at(study, "/patient/id")));
-    h.row("Birth date", text(at(study, "/patient/birth_date")));
-    h.row("Study date", text(at(study, "/study/study_date")));
-    h.row("Study instance UID", text(at(study, "/study/study_instance_uid")));
-    h.row("Input", text(at(metrics, "/input")));
+    rowIfKnown(h, "Patient name", personName(textOrEmpty(at(study, "/patient/name"))));
+    rowIfKnown(h, "Patient ID", textOrEmpty(at(study, "/patient/id")));
+    rowIfKnown(h, "Birth date", isoDate(textOrEmpty(at(study, "/patient/birth_date"))));
+    rowIfKnown(h, "Study date", isoDate(textOrEmpty(at(study, "/study/study_date"))));
+    rowIfKnown(h, "Study instance UID", textOrEmpty(at(study, "/study/study_instance_uid")));
+    rowIfKnown(h, "Input", textOrEmpty(at(metrics, "/input")));
   }
-  h.row("Sex", text(at(study, "/patient/sex")));
-  h.row("Study", text(at(study, "/study/description")));
-  h.row("Scanner", text(at(study, "/study/manufacturer")) + ", " + text(at(study, "/study/model")) +
-                       ", " + number(at(study, "/study/field_strength_t")) + " T");
+  rowIfKnown(h, "Sex", sexInWords(textOrEmpty(at(study, "/patient/sex"))));
+  rowIfKnown(h, "Study", textOrEmpty(at(study, "/study/description")));
+  std::string scanner = textOrEmpty(at(study, "/study/manufacturer"));
+  for (const std::string part : {textOrEmpty(at(study, "/study/model")),
+                                 at(study, "/study/field_strength_t").is_number() &&
+                                         at(study, "/study/field_strength_t").get<double>() > 0.0
+                                     ? number(at(study, "/study/field_strength_t")) + " T"
+                                     : std::string()})
+    if (!part.empty()) scanner += (scanner.empty() ? "" : ", ") + part;
+  rowIfKnown(h, "Scanner", scanner);
   h.heading("Acquisition");
   const Json size = at(study, "/geometry/size_ijk"), spacing = at(study, "/geometry/spacing_mm");
   if (size.is_array() && size.size() == 3 && spacing.is_array() && spacing.size() == 3) {
@@ -139,7 +155,13 @@ void studySection(Html& h, const Json& study, const Json& metrics, bool anonymis
   if (times.size() > 1)
     h.row("Temporal resolution (reconstructed)",
           number(Json((times.back() - times.front()) / double(times.size() - 1))) + " ms");
-  h.row("RR interval", number(at(metrics, "/flow/rr_interval_ms"), 0) + " ms");
+  const Json rr = at(metrics, "/flow/rr_interval_ms");
+  const std::string rrSource = at(parameters, "/quantification/rr_interval_ms").is_number()
+                                   ? " (as given)"
+                                   : " (estimated: last trigger time plus one frame step)";
+  h.row("RR interval", number(rr, 0) + " ms" + rrSource);
+  if (rr.is_number() && rr.get<double>() > 0.0)
+    h.row("Heart rate", number(Json(60000.0 / rr.get<double>()), 0) + " beats/min" + rrSource);
   std::string venc;
   for (const auto& e : at(study, "/encoding"))
     venc += (venc.empty() ? "" : ", ") + number(e.value("venc_cm_per_s", Json()), 0);
@@ -155,7 +177,10 @@ void correctionSection(Html& h, const Json& m) {
             number(Json(std::accumulate(changed.begin(), changed.end(), 0.0)), 0) +
             " voxel components changed over all frames");
   const Json eddy = at(m, "/correction/eddy");
-  if (eddy.is_object())
+  if (eddy.is_object() && !eddy.value("applied", true))
+    h.row("Eddy currents",
+          "NOT CORRECTED: " + eddy.value("reason", std::string("no reason given")));
+  else if (eddy.is_object())
     h.row(
         "Eddy currents",
         "background polynomial of order " + text(eddy.value("order", Json())) +
@@ -168,16 +193,22 @@ void correctionSection(Html& h, const Json& m) {
   h.row("Noise filter", text(at(m, "/filter/method")));
 }
 
-void qualitySection(Html& h, const Json& m, const Json& study, const Json& parameters) {
+void qualitySection(Html& h, const Json& m, const Json& study) {
   h.heading("Quality control");
   const auto changed = numbers(at(m, "/correction/unwrap/changed_voxel_components_per_frame"));
   h.row("Voxels unwrapped", number(Json(std::accumulate(changed.begin(), changed.end(), 0.0)), 0) +
                                 " voxel components");
-  h.row("Background fit",
-        "order " + text(at(m, "/correction/eddy/order")) + ", residual RMS L " +
-            number(at(m, "/correction/eddy/residual_rms_cm_per_s/L"), 2) + ", P " +
-            number(at(m, "/correction/eddy/residual_rms_cm_per_s/P"), 2) + ", S " +
-            number(at(m, "/correction/eddy/residual_rms_cm_per_s/S"), 2) + " cm/s");
+  if (!at(m, "/correction/eddy/applied").is_boolean() ||
+      at(m, "/correction/eddy/applied").get<bool>())
+    h.row("Background fit",
+          "order " + text(at(m, "/correction/eddy/order")) + ", residual RMS L " +
+              number(at(m, "/correction/eddy/residual_rms_cm_per_s/L"), 2) + ", P " +
+              number(at(m, "/correction/eddy/residual_rms_cm_per_s/P"), 2) + ", S " +
+              number(at(m, "/correction/eddy/residual_rms_cm_per_s/S"), 2) + " cm/s");
+  else
+    h.row("Background fit",
+          "none: no background (eddy-current) correction was applied, so "
+          "flow volumes may carry a background offset");
   const Json noise = at(m, "/velocity_noise/measured_cm_per_s");
   h.row("Velocity noise (static tissue)", number(noise, 2) + " cm/s");
   const Json venc = at(study, "/encoding/0/venc_cm_per_s");
@@ -196,14 +227,15 @@ void qualitySection(Html& h, const Json& m, const Json& study, const Json& param
     h.row("Flow conservation between planes", "not measured: fewer than two planes");
     return;
   }
-  // The planes' disc diameters over the in-plane voxel size: how many voxels span the vessel
-  // where it is measured.
-  for (const auto& p : at(parameters, "/quantification/planes"))
-    if (p.contains("radius_mm") && spacing.is_array() && spacing.size() == 3)
+  // The lumen's equivalent diameter in the plane over the in-plane voxel size: how many voxels
+  // span the vessel where it is measured.
+  for (const auto& p : planes)
+    if (p.contains("lumen_area_mm2") && spacing.is_array() && spacing.size() == 3)
       h.row("Voxels across the vessel at " + detail::textOr(p, "name", "?"),
-            number(Json(2.0 * p["radius_mm"].get<double>() /
+            number(Json(2.0 * std::sqrt(p["lumen_area_mm2"].get<double>() / std::numbers::pi) /
                         std::min(spacing[0].get<double>(), spacing[1].get<double>())),
-                   1));
+                   1) +
+                " (lumen of " + number(p["lumen_area_mm2"], 0) + " mm^2 in the plane)");
   if (planes.size() < 2) {
     h.row("Flow conservation between planes", "not measured: fewer than two planes");
     return;
@@ -228,24 +260,40 @@ void resultSections(Html& h, const Json& m, const Json& study) {
           number(v.value("volume_ml", Json()), 1) + " ml");
   const auto times = numbers(at(study, "/trigger_times_ms"));
   h.heading("Flow");
-  const auto peak = numbers(at(m, "/flow/peak_speed_cm_per_s_per_frame"));
+  const auto peak = numbers(at(m, "/flow/peak_velocity_cm_per_s_per_frame"));
+  const Json peakFrame = at(m, "/flow/peak_velocity_frame");
   if (!peak.empty())
-    h.row("Peak velocity", number(Json(*std::max_element(peak.begin(), peak.end())), 1) +
-                               " cm/s (largest speed in the vessel over the cycle)");
+    h.row("Peak velocity",
+          number(at(m, "/flow/peak_velocity_cm_per_s"), 1) + " cm/s" +
+              (peakFrame.is_number_unsigned() && peakFrame.get<std::size_t>() < times.size()
+                   ? " at " + number(Json(times[peakFrame.get<std::size_t>()]), 0) + " ms"
+                   : std::string()) +
+              " (the largest speed that 4 neighbouring voxels of the vessel reach)");
+  const Json rr = at(m, "/flow/rr_interval_ms");
   std::vector<PlotSeries> flow;
   for (const auto& p : at(m, "/flow/planes")) {
     const std::string name = detail::textOr(p, "name", "?");
-    h.row("Plane " + name,
-          "stroke volume " + number(p.value("stroke_volume_ml", Json()), 1) + " ml, peak flow " +
-              number(p.value("peak_flow_rate_ml_per_s", Json()), 1) +
-              " ml/s, regurgitant fraction " +
-              number(Json(100.0 * detail::numberOr(p, "regurgitant_fraction", 0.0)), 1) + " %");
+    const Json stroke = p.value("stroke_volume_ml", Json());
+    std::string values =
+        "stroke volume " + number(stroke, 1) + " ml (forward " +
+        number(p.value("forward_volume_ml", Json()), 1) + " ml, backward " +
+        number(p.value("backward_volume_ml", Json()), 1) + " ml), regurgitant fraction " +
+        number(Json(100.0 * detail::numberOr(p, "regurgitant_fraction", 0.0)), 1) +
+        " %, peak flow " + number(p.value("peak_flow_rate_ml_per_s", Json()), 1) +
+        " ml/s, peak through-plane velocity " +
+        number(p.value("peak_through_plane_velocity_cm_per_s", Json()), 1) + " cm/s";
+    if (stroke.is_number() && rr.is_number() && rr.get<double>() > 0.0)
+      values += ", net flow per minute " +
+                number(Json(stroke.get<double>() * 60.0 / rr.get<double>()), 2) + " l/min";
+    h.row("Plane " + name, values);
+    if (p.value("warning", Json()).is_string())
+      h.row("Warning, plane " + name, p["warning"].get<std::string>());
     flow.push_back({name, times, numbers(p.value("flow_rate_ml_per_s", Json()))});
   }
   if (!flow.empty())
     h.raw(svgLinePlot({"Flow rate through the planes", "trigger time (ms)", "flow (ml/s)"}, flow));
-  h.raw(svgLinePlot({"Peak speed in the vessel", "trigger time (ms)", "speed (cm/s)"},
-                    {{"peak speed", times, peak}}));
+  h.raw(svgLinePlot({"Peak velocity in the vessel", "trigger time (ms)", "speed (cm/s)"},
+                    {{"peak velocity", times, peak}}));
   h.heading("Vortex burden", "research");
   std::vector<PlotSeries> burden;
   const Json vortices = at(m, "/vortices");
@@ -280,9 +328,9 @@ std::string caseReportHtml(const fs::path& caseDirectory, const std::vector<Repo
   const Json metrics = detail::readJsonFile(caseDirectory / case_files::kMetrics);
   const Json parameters = detail::readJsonFile(caseDirectory / case_files::kParameters);
   Html h;
-  studySection(h, study, metrics, options.anonymise);
+  studySection(h, study, metrics, parameters, options.anonymise);
   correctionSection(h, metrics);
-  qualitySection(h, metrics, study, parameters);
+  qualitySection(h, metrics, study);
   resultSections(h, metrics, study);
   if (!images.empty()) {
     h.heading("Renders");
@@ -307,7 +355,8 @@ std::string caseReportHtml(const fs::path& caseDirectory, const std::vector<Repo
          "border-bottom:1px solid #ddd;vertical-align:top}th{font-weight:normal;color:#555}"
          "h2{border-bottom:2px solid #246;margin-top:1.5em}.research{font-size:60%;color:#a40;"
          "border:1px solid #a40;padding:0 4px;vertical-align:middle}"
-         "figure{display:inline-block;margin:0.5em}img{max-width:27em;border:1px solid #ccc}"
+         "figure{display:inline-block;margin:0.5em;break-inside:avoid}svg,table{break-inside:avoid}"
+         "img{max-width:27em;border:1px solid #ccc}h2{break-after:avoid}"
          ".plot text{font-size:11px}.plot-title{font-weight:bold}</style></head>\n<body>\n<h1>" +
          htmlEscaped(title) + "</h1>\n<p>Made " + todayUtc() +
          " from a processed case. Values marked research are not for clinical decisions. "

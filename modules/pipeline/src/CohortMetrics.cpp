@@ -52,8 +52,9 @@ const std::vector<Definition>& caseDefinitions() {
   static const std::vector<Definition> definitions{
       {"vessel_volume_ml", "volume of the segmented vessels",
        [](const Json& m) { return at(m, "/vessel/vessel_volume_ml"); }},
-      {"peak_speed_cm_per_s", "largest speed in the vessel over the cycle",
-       [](const Json& m) { return largest(series(m, "/flow/peak_speed_cm_per_s_per_frame")); }},
+      {"peak_velocity_cm_per_s",
+       "peak velocity in the vessel over the cycle (a speed at least 4 neighbouring voxels reach)",
+       [](const Json& m) { return largest(series(m, "/flow/peak_velocity_cm_per_s_per_frame")); }},
       {"kinetic_energy_peak_mJ", "largest kinetic energy in the vessel over the cycle",
        [](const Json& m) { return largest(series(m, "/flow/kinetic_energy_mJ_per_frame")); }},
       {"kinetic_energy_mean_mJ", "kinetic energy in the vessel, averaged over the cycle",
@@ -105,7 +106,11 @@ struct PlaneDefinition {
 };
 constexpr PlaneDefinition kPlaneMetrics[] = {
     {"stroke_volume_ml", "stroke_volume_ml", "net volume through the plane over one cycle"},
-    {"peak_flow_rate_ml_per_s", "peak_flow_rate_ml_per_s", "largest flow rate through the plane"},
+    {"forward_volume_ml", "forward_volume_ml", "volume through the plane in the forward frames"},
+    {"backward_volume_ml", "backward_volume_ml", "volume back through the plane"},
+    {"peak_flow_rate_ml_per_s", "peak_flow_rate_ml_per_s", "largest forward flow rate"},
+    {"peak_through_plane_velocity_cm_per_s", "peak_through_plane_velocity_cm_per_s",
+     "peak forward velocity through the plane"},
     {"regurgitant_fraction", "regurgitant_fraction", "backward over forward volume"},
 };
 

@@ -205,8 +205,8 @@ std::string cohortReportHtml(const CohortManifest& manifest, const CohortData& d
     h += svgBoxPlot({data.metricNames[m], "group", data.metricNames[m]}, groups) + "\n";
   }
   h += "<h2>Curves over the cardiac cycle</h2>\n";
-  h += curvePlot(data, "Peak speed in the vessel", "speed (cm/s)",
-                 "/flow/peak_speed_cm_per_s_per_frame") +
+  h += curvePlot(data, "Peak velocity in the vessel", "speed (cm/s)",
+                 "/flow/peak_velocity_cm_per_s_per_frame") +
        "\n";
   h += curvePlot(data, "Kinetic energy in the vessel (research)", "energy (mJ)",
                  "/flow/kinetic_energy_mJ_per_frame") +

@@ -34,7 +34,7 @@ nlohmann::json correctionReport(const CaseParameters& p, const preprocess::Corre
                         {"changed_voxel_components_per_frame", report.unwrap.changedPerFrame},
                         {"seconds", report.unwrapSeconds}}}};
   if (!report.eddy) {
-    j["eddy"] = nullptr;
+    j["eddy"] = {{"applied", false}, {"reason", report.eddyNotAppliedReason}};
     return j;
   }
   const auto& fit = *report.eddy;
@@ -48,6 +48,7 @@ nlohmann::json correctionReport(const CaseParameters& p, const preprocess::Corre
                      {"static_voxels", b.voxels},
                      {"step_sigmas", b.stepSigmas}});
   j["eddy"] = {
+      {"applied", true},
       {"order", fit.order},
       {"model", "v_b = sum_n c_n x^a y^b z^c, x = (p - centre) / half_extent per LPS axis"},
       {"normalisation",
@@ -103,7 +104,7 @@ CorrectionResult computeCorrection(const fs::path& input, const CaseParameters& 
   series.provenance.notes.push_back(
       "corrected: unwrap " + preprocess::methodName(p.correction.unwrap.method) +
       (report.eddy ? ", eddy currents order " + std::to_string(report.eddy->order)
-                   : ", no eddy-current correction"));
+                   : ", no eddy-current correction (" + report.eddyNotAppliedReason + ")"));
   CorrectionResult result;
   result.reportJson = correctionReport(p, report, series);
   result.report = std::move(report);
@@ -123,6 +124,16 @@ void writeCorrectionFiles(const CorrectionResult& result, const fs::path& dir,
   io::writeStudyFiles(*result.series, dir, progress, extras);
   if (report.eddy) writeStaticMask(dir / "static_mask.vti", *result.series, *report.eddy);
   writeTextFileAtomically(dir / "correction.json", result.reportJson.dump(2) + "\n");
+}
+
+std::string eddyNotAppliedWarning(const nlohmann::json& report) {
+  const nlohmann::json eddy = report.value("eddy", nlohmann::json());
+  const bool asked = report.contains("parameters") && report["parameters"].contains("eddy") &&
+                     report["parameters"]["eddy"].is_object();
+  if (!asked || !eddy.is_object() || eddy.value("applied", true)) return "";
+  return "no eddy-current (background) correction was applied: " +
+         eddy.value("reason", std::string("no reason given")) +
+         " (correction.require_eddy_fit or --strict-eddy refuses such a study)";
 }
 
 CorrectionResult loadCorrection(const fs::path& entry) {

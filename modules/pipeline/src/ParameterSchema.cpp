@@ -287,6 +287,12 @@ std::vector<ParameterSpec> correctionParameters() {
     };
     out.push_back(s);
   }
+  out.push_back(boolean("correction.require_eddy_fit", c,
+                        "refuse the study (exit 1) when it has too little static tissue for the "
+                        "eddy-current fit (QA use); otherwise the run goes on without background "
+                        "correction and every output says so",
+                        FLOWLENS_FIELD(correction.requireEddyFit)));
+  out.back() = flag(out.back(), "strict-eddy", true);
   const std::string mask = "correction.eddy.static_mask.";
   out.push_back(number(mask + "magnitude_fraction", c, "", highOpen(0.0, 1.0),
                        "static tissue has a mean magnitude above this fraction of its 99th "

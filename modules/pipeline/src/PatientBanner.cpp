@@ -8,19 +8,6 @@
 namespace flowlens::pipeline {
 namespace {
 
-// A DICOM person name (family^given^middle^prefix^suffix) as "FAMILY, GIVEN MIDDLE".
-std::string personName(const std::string& dicomName) {
-  std::vector<std::string> parts;
-  std::stringstream in(dicomName.substr(0, dicomName.find('=')));  // the alphabetic form only
-  for (std::string part; std::getline(in, part, '^');) parts.push_back(part);
-  std::string out = parts.empty() ? std::string() : parts[0];
-  std::string given;
-  for (std::size_t i = 1; i < parts.size() && i < 3; ++i)
-    if (!parts[i].empty()) given += (given.empty() ? "" : " ") + parts[i];
-  if (!given.empty()) out += (out.empty() ? "" : ", ") + given;
-  return out;
-}
-
 std::string scanner(const StudyInfo& study) {
   std::string out = study.manufacturer;
   if (!study.modelName.empty()) out += (out.empty() ? "" : " ") + study.modelName;
@@ -41,6 +28,25 @@ std::string isoDate(const std::string& d) {
   return digits ? d.substr(0, 4) + "-" + d.substr(4, 2) + "-" + d.substr(6, 2) : d;
 }
 
+std::string personName(const std::string& dicomName) {
+  std::vector<std::string> parts;
+  std::stringstream in(dicomName.substr(0, dicomName.find('=')));  // the alphabetic form only
+  for (std::string part; std::getline(in, part, '^');) parts.push_back(part);
+  std::string out = parts.empty() ? std::string() : parts[0];
+  std::string given;
+  for (std::size_t i = 1; i < parts.size() && i < 3; ++i)
+    if (!parts[i].empty()) given += (given.empty() ? "" : " ") + parts[i];
+  if (!given.empty()) out += (out.empty() ? "" : ", ") + given;
+  return out;
+}
+
+std::string sexInWords(const std::string& dicomSex) {
+  if (dicomSex == "F") return "female";
+  if (dicomSex == "M") return "male";
+  if (dicomSex == "O") return "other";
+  return "";
+}
+
 std::string patientBanner(const FlowSeries& series, bool anonymised) {
   std::vector<std::string> fields;
   const auto add = [&](const std::string& prefix, const std::string& value) {
@@ -53,7 +59,7 @@ std::string patientBanner(const FlowSeries& series, bool anonymised) {
     add("", personName(p.name));
     add("ID ", p.id);
     add("born ", isoDate(p.birthDate));
-    add("", p.sex);
+    add("", sexInWords(p.sex));
     std::string study = isoDate(series.study.studyDate);
     if (!series.study.studyDescription.empty())
       study += (study.empty() ? "" : " ") + series.study.studyDescription;

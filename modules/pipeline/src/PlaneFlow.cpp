@@ -20,6 +20,13 @@ analysis::FlowThroughPlane planeFlow(const FlowSeries& corrected,
   return analysis::flowThroughPlane(corrected, m, rrIntervalMs);
 }
 
+std::string planeFlowWarning(const analysis::FlowThroughPlane& flow) {
+  const int percent = static_cast<int>(std::lround(100.0 * flow.netFlowShare));
+  return "the net flow through it is only " + std::to_string(percent) +
+         " % of the blood's flow there: it may lie along the vessel or across vessels of "
+         "opposite flow, so its forward direction and regurgitant fraction are uncertain";
+}
+
 MeasurementPlaneParameters planeAcrossLine(const PatientSlice& slice,
                                            const Eigen::Vector3d& fromLps,
                                            const Eigen::Vector3d& toLps) {
@@ -38,7 +45,7 @@ MeasurementPlaneParameters alongNetFlow(MeasurementPlaneParameters plane,
                                         const FlowSeries& corrected,
                                         const std::vector<std::uint8_t>& vessel,
                                         double rrIntervalMs) {
-  if (planeFlow(corrected, vessel, plane, rrIntervalMs).strokeVolumeMl < 0.0)
+  if (!planeFlow(corrected, vessel, plane, rrIntervalMs).forwardAlongGivenNormal)
     plane.normalLps = -plane.normalLps;
   return plane;
 }

@@ -52,6 +52,10 @@ SegmentationResult computeSegmentation(const FlowSeries& corrected, const CasePa
       {"vessel_voxels", seg.voxels},
       {"vessel_volume_ml", static_cast<double>(seg.voxels) * voxelMl},
       {"coherent_flow_only_voxels", seg.coherentFlowOnlyVoxels},
+      {"removed_voxels",
+       {{"air_level_magnitude", seg.cleanUp.airLevelVoxels},
+        {"field_of_view_edge", seg.cleanUp.edgeVoxels},
+        {"specks", seg.cleanUp.speckVoxels}}},
       {"vessels", vesselsJson(seg.vessels)},
       {"surface_triangles", result.surface.triangles.size()},
       {"surface_frame", "LPS mm"}};
@@ -121,6 +125,10 @@ SegmentationResult loadSegmentation(const fs::path& entry, const VolumeGeometry&
   seg.noiseSigma = r.value("noise_sigma_magnitude_units", 0.0);
   seg.noiseSource = r.value("noise_source", std::string());
   seg.coherentFlowOnlyVoxels = r.value("coherent_flow_only_voxels", std::size_t{0});
+  const auto removed = r.value("removed_voxels", nlohmann::json::object());
+  seg.cleanUp.airLevelVoxels = removed.value("air_level_magnitude", std::size_t{0});
+  seg.cleanUp.edgeVoxels = removed.value("field_of_view_edge", std::size_t{0});
+  seg.cleanUp.speckVoxels = removed.value("specks", std::size_t{0});
   for (const auto& v : r.value("vessels", nlohmann::json::array())) {
     segment::Vessel vessel;
     vessel.label = v.value("label", 0);

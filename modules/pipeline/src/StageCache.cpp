@@ -18,7 +18,8 @@ namespace flowlens::pipeline {
 namespace {
 
 // Bump when the files a stage stores change meaning. 2: entries carry a manifest.
-constexpr int kCacheFormat = 2;
+constexpr int kCacheFormat =
+    3;  // 3: the eddy report says whether it was applied; the mask clean-up
 constexpr const char* kManifestFile = "manifest.json";
 
 // Entry names are "<stage>-<16 hex digits>"; nothing else in the cache directory is touched.

@@ -23,6 +23,9 @@ void writeCorrectionFiles(const CorrectionResult& result, const std::filesystem:
                           const Progress& progress);
 CorrectionResult loadCorrection(const std::filesystem::path& entry);
 extern const std::vector<std::string> kCorrectionFiles;
+// The warning for a study whose eddy-current fit was asked for but refused (correction.json's
+// eddy.applied false with its reason); empty otherwise.
+std::string eddyNotAppliedWarning(const nlohmann::json& correctionReport);
 
 // PCMRA segmentation, the vessels and the vessel surface.
 SegmentationResult computeSegmentation(const FlowSeries& corrected, const CaseParameters& p,

@@ -172,15 +172,15 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
   percent.precision(1);
   percent << std::fixed << 100.0 * fit.staticFraction;
   if (voxels.size() < kVoxelsPerCoefficient * terms) {
-    throw InputError("eddy-current fit of order " + std::to_string(o.order) +
-                     " refused: the static "
-                     "tissue mask has " +
-                     std::to_string(voxels.size()) + " voxels (" + percent.str() +
-                     " % of the field of view), fewer than " +
-                     std::to_string(kVoxelsPerCoefficient) + " per coefficient (" +
-                     std::to_string(terms) +
-                     " coefficients); use a lower "
-                     "--eddy-order or relax the static-tissue thresholds");
+    throw EddyFitRefused("eddy-current fit of order " + std::to_string(o.order) +
+                         " refused: the static "
+                         "tissue mask has " +
+                         std::to_string(voxels.size()) + " voxels (" + percent.str() +
+                         " % of the field of view), fewer than " +
+                         std::to_string(kVoxelsPerCoefficient) + " per coefficient (" +
+                         std::to_string(terms) +
+                         " coefficients); use a lower "
+                         "--eddy-order or relax the static-tissue thresholds");
   }
 
   // Design matrix over the static voxels and their time-averaged velocity (double).
@@ -216,13 +216,13 @@ EddyFit fitEddyCurrents(const FlowSeries& s, const EddyOptions& o, const Progres
     meanVariance[r] = std::max(spread / 3.0 / std::max(frames - 1.0, 1.0), quantisationVariance);
   });
   if (!determines(a, Eigen::VectorXd::Ones(static_cast<Eigen::Index>(n)))) {
-    throw InputError("eddy-current fit of order " + std::to_string(o.order) +
-                     " refused: the static "
-                     "tissue (" +
-                     percent.str() +
-                     " % of the field of view) does not spread far enough "
-                     "to determine all " +
-                     std::to_string(terms) + " coefficients; use a lower --eddy-order");
+    throw EddyFitRefused("eddy-current fit of order " + std::to_string(o.order) +
+                         " refused: the static "
+                         "tissue (" +
+                         percent.str() +
+                         " % of the field of view) does not spread far enough "
+                         "to determine all " +
+                         std::to_string(terms) + " coefficients; use a lower --eddy-order");
   }
 
   progress.throwIfCancelled();

@@ -41,10 +41,10 @@ std::vector<std::uint8_t> fromItk(const Image* image, std::size_t n) {
 
 std::vector<std::int32_t> labelComponents(const VolumeGeometry& g,
                                           const std::vector<std::uint8_t>& mask,
-                                          std::size_t minVoxels) {
+                                          std::size_t minVoxels, bool fullyConnected) {
   auto components = itk::ConnectedComponentImageFilter<MaskImage, LabelImage>::New();
   components->SetInput(toItk(g, mask));
-  components->FullyConnectedOn();  // 26-connectivity
+  components->SetFullyConnected(fullyConnected);  // 26- or 6-connectivity
   auto relabel =
       itk::RelabelComponentImageFilter<LabelImage, LabelImage>::New();  // by size, largest = 1
   relabel->SetInput(components->GetOutput());

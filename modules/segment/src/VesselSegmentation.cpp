@@ -1,6 +1,7 @@
 #include "flowlens/segment/VesselSegmentation.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -94,32 +95,6 @@ void growAlongCoherentFlow(const FlowSeries& s, const std::vector<float>& noiseC
   }
 }
 
-void fillLabels(const VolumeGeometry& g, const std::vector<std::uint8_t>& filled,
-                std::vector<std::int32_t>& labels) {
-  // Holes are enclosed, so sweeping until no voxel changes reaches all of them.
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (int k = 0; k < g.size[2]; ++k)
-      for (int j = 0; j < g.size[1]; ++j)
-        for (int i = 0; i < g.size[0]; ++i) {
-          const auto v = g.linearIndex(i, j, k);
-          if (!filled[v] || labels[v] > 0) continue;
-          for (int a = 0; a < 3 && labels[v] == 0; ++a)
-            for (int d : {-1, 1}) {
-              std::array<int, 3> n = {i, j, k};
-              n[a] += d;
-              if (n[a] < 0 || n[a] >= g.size[a]) continue;
-              const auto w = labels[g.linearIndex(n[0], n[1], n[2])];
-              if (w > 0) {
-                labels[v] = w;
-                changed = true;
-                break;
-              }
-            }
-        }
-  }
-}
-
 std::vector<Vessel> describeVessels(const VolumeGeometry& g,
                                     const std::vector<std::int32_t>& labels) {
   std::vector<Vessel> out;
@@ -137,6 +112,52 @@ std::vector<Vessel> describeVessels(const VolumeGeometry& g,
     out[l].volumeMl = static_cast<double>(out[l].voxels) * g.spacingMm.prod() / 1000.0;
     if (out[l].voxels) out[l].centroidLps /= static_cast<double>(out[l].voxels);
   }
+  return out;
+}
+
+// A border voxel is kept only where the vessel runs out of the field of view: its neighbour one
+// step inward along each axis it borders is vessel too. A lone layer of voxels along the edge
+// (partial volume, air or fold-over beside the border) is not.
+std::size_t dropEdgeVoxels(const VolumeGeometry& g, std::vector<std::uint8_t>& mask) {
+  std::vector<std::size_t> drop;
+  for (int k = 0; k < g.size[2]; ++k)
+    for (int j = 0; j < g.size[1]; ++j)
+      for (int i = 0; i < g.size[0]; ++i) {
+        const auto v = g.linearIndex(i, j, k);
+        if (!mask[v]) continue;
+        const std::array<int, 3> at = {i, j, k};
+        for (int a = 0; a < 3; ++a) {
+          if (g.size[a] < 3 || (at[a] != 0 && at[a] != g.size[a] - 1)) continue;
+          std::array<int, 3> in = at;
+          in[a] += at[a] == 0 ? 1 : -1;
+          if (!mask[g.linearIndex(in[0], in[1], in[2])]) {
+            drop.push_back(v);
+            break;
+          }
+        }
+      }
+  for (const auto v : drop) mask[v] = 0;
+  return drop.size();
+}
+
+// The clean-up after morphology and hole filling (MaskCleanUp), in its order: air, edge,
+// specks. Closing and hole filling may take in voxels without signal; what is then left
+// attached by an edge or a corner only, or cut off, is dropped as a speck.
+MaskCleanUp cleanUpMask(const VolumeGeometry& g, const std::vector<std::uint8_t>& signal,
+                        std::size_t minVesselVoxels, std::vector<std::uint8_t>& mask) {
+  MaskCleanUp out;
+  for (std::size_t v = 0; v < mask.size(); ++v)
+    if (mask[v] && !signal[v]) {
+      mask[v] = 0;
+      ++out.airLevelVoxels;
+    }
+  out.edgeVoxels = dropEdgeVoxels(g, mask);
+  const auto faceConnected = detail::labelComponents(g, mask, minVesselVoxels, false);
+  for (std::size_t v = 0; v < mask.size(); ++v)
+    if (mask[v] && faceConnected[v] == 0) {
+      mask[v] = 0;
+      ++out.speckVoxels;
+    }
   return out;
 }
 
@@ -187,16 +208,17 @@ Segmentation segmentVessels(const FlowSeries& s, const SegmentationOptions& o) {
   if (o.sliceHoleMaxAreaMm2 > 0.0)
     out.mask = detail::fillSmallSliceHoles(s.geometry, out.mask, o.sliceHoleMaxAreaMm2);
   const double voxelMl = s.geometry.spacingMm.prod() / 1000.0;
-  out.labels = detail::labelComponents(
-      s.geometry, out.mask,
-      static_cast<std::size_t>(std::max(1.0, std::ceil(o.minVesselVolumeMl / voxelMl))));
+  const auto minVesselVoxels =
+      static_cast<std::size_t>(std::max(1.0, std::ceil(o.minVesselVolumeMl / voxelMl)));
+  out.labels = detail::labelComponents(s.geometry, out.mask, minVesselVoxels);
   for (std::size_t v = 0; v < out.mask.size(); ++v) out.mask[v] = out.labels[v] > 0;
-  if (o.fillHoles) {
-    // A hole is filled with the label of the vessel around it (any labelled neighbour: the
-    // vessels do not touch).
-    const auto filled = detail::fillHoles(s.geometry, out.mask);
-    fillLabels(s.geometry, filled, out.labels);
-    out.mask = filled;
+  if (o.fillHoles) out.mask = detail::fillHoles(s.geometry, out.mask);
+  out.cleanUp = cleanUpMask(s.geometry, signal, minVesselVoxels, out.mask);
+  // The vessels again: the clean-up may have cut one below the size limit or in two.
+  out.labels = detail::labelComponents(s.geometry, out.mask, minVesselVoxels);
+  for (std::size_t v = 0; v < out.mask.size(); ++v) {
+    out.cleanUp.speckVoxels += out.mask[v] && out.labels[v] == 0;
+    out.mask[v] = out.labels[v] > 0;
   }
   if (std::count(out.mask.begin(), out.mask.end(), 1) == 0)
     throw InputError("no vessel reaches the minimum volume of " +

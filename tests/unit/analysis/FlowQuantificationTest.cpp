@@ -126,13 +126,15 @@ TEST(FlowThroughPlane, BackflowKeepsItsSignAndGivesTheRegurgitantFraction) {
   const phantom::WomersleyTubePhantom tube(params);
   const double rr = 1000.0;
   std::vector<double> truth;
-  double forward = 0.0, backward = 0.0, peak = 0.0;
+  double forward = 0.0, backward = 0.0, peak = 0.0, peakVelocity = 0.0;
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
     const double phase = static_cast<double>(f) / static_cast<double>(s.frameCount());
     double integral = 0.0;  // of u x dx, cm/s, u at the centre of a ring of width 1/2000
     for (int r = 0; r < 2000; ++r) {
       const double x = (r + 0.5) / 2000.0;
-      integral += tube.velocityCmS({x * params.radiusMm, 0.0, 0.0}, phase).z() * x / 2000.0;
+      const double u = tube.velocityCmS({x * params.radiusMm, 0.0, 0.0}, phase).z();
+      integral += u * x / 2000.0;
+      peakVelocity = std::max(peakVelocity, u);
     }
     truth.push_back(2.0 * std::numbers::pi * params.radiusMm * params.radiusMm * integral * 0.01);
     peak = std::max(peak, std::abs(truth.back()));
@@ -159,4 +161,46 @@ TEST(FlowThroughPlane, BackflowKeepsItsSignAndGivesTheRegurgitantFraction) {
   EXPECT_NEAR(result.backwardVolumeMl, backward, 0.05 * forward);
   EXPECT_NEAR(result.regurgitantFraction, regurgitant, 0.02);
   EXPECT_NEAR(result.strokeVolumeMl, forward - backward, 0.05 * forward);
+
+  // Forward is the net flow's way: the same plane with its normal reversed gives the same
+  // numbers, and the peak through-plane velocity is the forward one, near the profile's peak.
+  const auto reversed = analysis::flowThroughPlane(
+      s, {centre, -Eigen::Vector3d::UnitZ(), params.radiusMm + 3.0, &lumen}, rr);
+  EXPECT_TRUE(result.forwardAlongGivenNormal);
+  EXPECT_FALSE(reversed.forwardAlongGivenNormal);
+  EXPECT_NEAR(reversed.forwardDirectionLps.z(), 1.0, 1e-12);
+  EXPECT_NEAR(reversed.strokeVolumeMl, result.strokeVolumeMl, 1e-9);
+  EXPECT_NEAR(reversed.forwardVolumeMl, result.forwardVolumeMl, 1e-9);
+  EXPECT_NEAR(reversed.backwardVolumeMl, result.backwardVolumeMl, 1e-9);
+  EXPECT_NEAR(reversed.regurgitantFraction, result.regurgitantFraction, 1e-12);
+  EXPECT_NEAR(reversed.peakFlowRateMlS, result.peakFlowRateMlS, 1e-9);
+  EXPECT_NEAR(result.peakFlowRateMlS, peak, 0.05 * peak);
+  EXPECT_NEAR(reversed.peakThroughPlaneVelocityCmS, result.peakThroughPlaneVelocityCmS, 1e-9);
+  EXPECT_NEAR(result.peakThroughPlaneVelocityCmS, peakVelocity, 0.1 * peakVelocity);
+  EXPECT_FALSE(result.netFlowNearZero());
+}
+
+// A plane along the vessel sees no net flow: its forward direction is not to be trusted, and
+// it says so.
+TEST(FlowThroughPlane, APlaneAlongTheVesselWarnsOfNoNetFlow) {
+  test::SmallStudySpec spec;
+  spec.shape = "tube-womersley";
+  spec.size = {36, 64, 14};
+  spec.spacingMm = {2.0, 2.0, 2.2};
+  spec.frames = 10;
+  spec.snr = 20.0;
+  const auto acq = test::simulateSmallStudy(spec);
+  const FlowSeries s = phantom::measuredSeries(acq);
+  const auto& g = acq.geometry;
+  const Eigen::Vector3d centre = g.lpsFromIjk(
+      Eigen::Vector3d(0.5 * (g.size[0] - 1), 0.5 * (g.size[1] - 1), 0.5 * (g.size[2] - 1)));
+  std::vector<std::uint8_t> lumen(acq.tissueClass.size());
+  for (std::size_t v = 0; v < lumen.size(); ++v)
+    lumen[v] = acq.tissueClass[v] == static_cast<std::uint8_t>(phantom::TissueClass::Blood);
+  const auto along =
+      analysis::flowThroughPlane(s, {centre, Eigen::Vector3d::UnitX(), 12.0, &lumen}, 1000.0);
+  EXPECT_TRUE(along.netFlowNearZero()) << along.netFlowShare;
+  const auto across =
+      analysis::flowThroughPlane(s, {centre, Eigen::Vector3d::UnitZ(), 12.0, &lumen}, 1000.0);
+  EXPECT_FALSE(across.netFlowNearZero()) << across.netFlowShare;
 }

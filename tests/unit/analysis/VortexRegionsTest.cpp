@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "flowlens/analysis/FlowMetrics.h"
@@ -101,7 +102,7 @@ TEST(VortexRegions, TracksFollowOverlapAndCloseTheCardiacCycle) {
   EXPECT_EQ(trackVortexRegions(open, false).size(), 3u);
 }
 
-TEST(FlowMetrics, KineticEnergyAndPeakSpeedOfAKnownField) {
+TEST(FlowMetrics, KineticEnergyAndSpeedsOfAKnownField) {
   FlowSeries s;
   s.allocate(grid({10, 8, 6}, {2.0, 1.5, 3.0}), 2);
   // Frame 0: 100 cm/s along L in a block of 4 x 4 x 2 voxels (= 0.288 ml); frame 1: (30, 40, 0)
@@ -124,10 +125,36 @@ TEST(FlowMetrics, KineticEnergyAndPeakSpeedOfAKnownField) {
   const double volumeMl = 32 * 2.0 * 1.5 * 3.0 / 1000.0;
   // (1/2) 1.06 g/ml x 0.288 ml x 1e4 cm^2/s^2 = 1526.4 erg = 0.15264 mJ.
   EXPECT_NEAR(m[0].kineticEnergyMilliJ, 0.5 * 1.06 * volumeMl * 1e4 * 1e-4, 1e-9);
-  EXPECT_NEAR(m[0].peakSpeedCmS, 100.0, 1e-9);
-  EXPECT_NEAR(m[1].peakSpeedCmS, 90.0, 1e-9);
+  EXPECT_NEAR(m[0].maxVoxelSpeedCmS, 100.0, 1e-9);
+  EXPECT_NEAR(m[1].maxVoxelSpeedCmS, 90.0, 1e-9);
+  EXPECT_NEAR(m[0].peakVelocityCmS, 100.0, 1e-9);
+  // The one hot voxel is the raw maximum but not the peak velocity: its neighbours move at 50.
+  EXPECT_NEAR(m[1].peakVelocityCmS, 50.0, 1e-9);
   EXPECT_NEAR(m[1].speedPercentile99CmS, 50.0, 1e-9);  // 31 of 32 voxels move at 50
   EXPECT_NEAR(m[1].meanSpeedCmS, (31 * 50.0 + 90.0) / 32, 1e-9);
   const std::vector<std::uint8_t> empty(s.geometry.voxelCount(), 0);
   EXPECT_THROW(flowMetricsPerFrame(s, &empty), InputError);
+}
+
+// The peak velocity is the largest speed that 4 voxels of one voxel's face neighbourhood reach:
+// 3 fast voxels in a row cannot set it, 4 in a plus can; voxels outside the mask do not count.
+TEST(FlowMetrics, PeakVelocityNeedsFourVoxelsOfOneFaceNeighbourhood) {
+  VolumeGeometry g;
+  g.size = {9, 9, 9};
+  std::vector<float> speed(g.voxelCount(), 20.0f);
+  std::vector<std::uint8_t> mask(g.voxelCount(), 1);
+  for (int i = 3; i <= 5; ++i) speed[g.linearIndex(i, 4, 4)] = 200.0f;  // a row of 3
+  EXPECT_NEAR(neighbourhoodPeak(g, speed, &mask), 20.0, 1e-9);
+  speed[g.linearIndex(4, 5, 4)] = 150.0f;  // the centre of the row now has 3 fast neighbours
+  EXPECT_NEAR(neighbourhoodPeak(g, speed, &mask), 150.0, 1e-9);
+  mask[g.linearIndex(4, 5, 4)] = 0;  // outside the vessel it does not count
+  EXPECT_NEAR(neighbourhoodPeak(g, speed, &mask), 20.0, 1e-9);
+  // A smooth peak is kept: a paraboloid of 100 at the centre, falling 1 % per voxel^2.
+  for (std::size_t v = 0; v < speed.size(); ++v) {
+    const auto ijk = g.ijkOf(v);
+    const double r2 = std::pow(ijk[0] - 4, 2) + std::pow(ijk[1] - 4, 2) + std::pow(ijk[2] - 4, 2);
+    speed[v] = static_cast<float>(100.0 * (1.0 - 0.01 * r2));
+  }
+  std::fill(mask.begin(), mask.end(), 1);
+  EXPECT_NEAR(neighbourhoodPeak(g, speed, &mask), 99.0, 1e-4);  // 4th of 100, 99 x 6
 }

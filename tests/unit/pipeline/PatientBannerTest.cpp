@@ -25,7 +25,7 @@ FlowSeries studyOf(const std::string& name) {
 
 TEST(PatientBanner, ShowsWhomAndWhatInReadableForm) {
   EXPECT_EQ(patientBanner(studyOf("DOE^JANE^MARIE^DR"), false),
-            "DOE, JANE MARIE · ID PID-4711 · born 1970-01-31 · F · study 2026-12-01 Aorta 4D "
+            "DOE, JANE MARIE · ID PID-4711 · born 1970-01-31 · female · study 2026-12-01 Aorta 4D "
             "flow · SIEMENS Skyra 3 T");
   // Ideographic and phonetic forms after '=' are not shown; missing fields are left out.
   FlowSeries bare;

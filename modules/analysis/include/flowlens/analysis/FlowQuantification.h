@@ -1,6 +1,6 @@
 #pragma once
 // Flow through a plane: flow rate (ml/s) per frame, stroke volume, forward and backward volume
-// (ml) and the regurgitant fraction over the cycle.
+// (ml), the regurgitant fraction over the cycle and the peak through-plane velocity (cm/s).
 
 #include <cstdint>
 #include <vector>
@@ -9,8 +9,9 @@
 
 namespace flowlens::analysis {
 
-// A measurement plane: a disk with centre and unit normal in LPS (mm); flow along the normal is
-// positive. `mask` (optional, per voxel) limits it to the lumen (nearest voxel).
+// A measurement plane: a disk with centre and unit normal in LPS (mm). The normal's sign does
+// not matter: forward is the way the net flow over the cycle goes. `mask` (optional, per voxel)
+// limits it to the lumen (nearest voxel).
 struct MeasurementPlane {
   Eigen::Vector3d centreLps = Eigen::Vector3d::Zero();
   Eigen::Vector3d normalLps = Eigen::Vector3d::UnitZ();
@@ -18,13 +19,32 @@ struct MeasurementPlane {
   const std::vector<std::uint8_t>* mask = nullptr;
 };
 
+// Below this net flow share (FlowThroughPlane::netFlowShare) a plane's forward direction is not
+// to be trusted: it lies along the vessel or across vessels of opposite flow. A plane square to
+// a vessel with a regurgitant fraction of 80 % still gives 0.11.
+constexpr double kNetFlowWarningFraction = 0.1;
+
 struct FlowThroughPlane {
-  std::vector<double> flowRateMlS;   // per frame, ml/s
-  double strokeVolumeMl = 0.0;       // net volume over one RR interval, ml
-  double forwardVolumeMl = 0.0;      // over the frames of positive flow, ml
-  double backwardVolumeMl = 0.0;     // over the frames of negative flow, ml (>= 0)
-  double regurgitantFraction = 0.0;  // backward / forward volume (0 without forward flow)
-  double peakFlowRateMlS = 0.0;      // largest |flow rate|
+  // Everything below is in the forward sense: along forwardDirectionLps.
+  Eigen::Vector3d forwardDirectionLps = Eigen::Vector3d::UnitZ();
+  bool forwardAlongGivenNormal = true;  // false: the given normal pointed upstream
+  std::vector<double> flowRateMlS;      // per frame, ml/s (negative: backward)
+  double lumenAreaMm2 = 0.0;            // of the disk's points in the mask (all without one)
+  double strokeVolumeMl = 0.0;          // net volume over one RR interval, ml (>= 0)
+  double forwardVolumeMl = 0.0;         // over the frames of forward flow, ml
+  double backwardVolumeMl = 0.0;        // over the frames of backward flow, ml (>= 0)
+  double regurgitantFraction = 0.0;     // backward / forward volume (0 without forward flow)
+  double peakFlowRateMlS = 0.0;         // largest forward flow rate (0 when never forward)
+  // The largest forward through-plane velocity that at least 3 of a plus-shaped patch of 5
+  // points one voxel apart in the lumen reach (the in-plane form of FlowMetrics.h's rule), per
+  // frame and over the cycle, cm/s.
+  std::vector<double> peakThroughPlaneVelocityCmSPerFrame;
+  double peakThroughPlaneVelocityCmS = 0.0;
+  // |integral of v . n| / integral of |v| over the disk's points and the cycle: 1 when all the
+  // blood there crosses square to the plane one way, cos(angle) when it crosses obliquely, near
+  // 0 when it flows along the plane or opposite flows cancel; 0 without flow.
+  double netFlowShare = 0.0;
+  bool netFlowNearZero() const { return netFlowShare < kNetFlowWarningFraction; }
 };
 
 // Integrates v . n over the disk on a square grid of step min(spacing) / 4, with trilinear

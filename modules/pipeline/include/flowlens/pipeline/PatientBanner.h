@@ -9,11 +9,17 @@
 
 namespace flowlens::pipeline {
 
-// e.g. "DOE, JANE · ID 12345 · born 1970-01-31 · F · study 2026-12-01 Aorta 4D flow · SIEMENS
+// e.g. "DOE, JANE · ID 12345 · born 1970-01-31 · female · study 2026-12-01 Aorta 4D flow · SIEMENS
 // Skyra 3 T"; fields the study lacks are left out. Anonymised: "anonymised · SIEMENS Skyra 3 T".
 std::string patientBanner(const FlowSeries& series, bool anonymised);
 
 // A DICOM date (YYYYMMDD) as YYYY-MM-DD; anything else as it is.
 std::string isoDate(const std::string& dicomDate);
+
+// A DICOM person name (family^given^middle^prefix^suffix) as "FAMILY, GIVEN MIDDLE".
+std::string personName(const std::string& dicomName);
+
+// A DICOM patient sex (M, F, O) in words; empty for an unknown or empty one.
+std::string sexInWords(const std::string& dicomSex);
 
 }  // namespace flowlens::pipeline

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -22,6 +23,10 @@ analysis::FlowThroughPlane planeFlow(const FlowSeries& corrected,
                                      const std::vector<std::uint8_t>& vessel,
                                      const MeasurementPlaneParameters& plane, double rrIntervalMs);
 
+// What a reader is told when the plane's net flow is near zero (flow.netFlowNearZero()): its
+// forward direction and regurgitant fraction are not to be trusted.
+std::string planeFlowWarning(const analysis::FlowThroughPlane& flow);
+
 // The plane a line drawn across a vessel in `slice` stands for: it holds the line and the
 // slice's normal (it stands upright on the slice), its centre is the line's midpoint and its
 // radius half the line's length. The normal's sign is not yet chosen (see alongNetFlow). Throws
@@ -30,8 +35,9 @@ MeasurementPlaneParameters planeAcrossLine(const PatientSlice& slice,
                                            const Eigen::Vector3d& fromLps,
                                            const Eigen::Vector3d& toLps);
 
-// `plane` with its normal turned, when needed, so that the net flow over the cycle is positive:
-// forward is the way most blood goes, and backward flow is regurgitation.
+// `plane` with its normal turned, when needed, so that it points the way the net flow over the
+// cycle goes (the flow itself is measured in that sense whatever the normal: FlowQuantification.h);
+// the workstation draws the plane's normal that way.
 MeasurementPlaneParameters alongNetFlow(MeasurementPlaneParameters plane,
                                         const FlowSeries& corrected,
                                         const std::vector<std::uint8_t>& vessel,

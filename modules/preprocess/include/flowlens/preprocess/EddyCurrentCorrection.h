@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "flowlens/core/Error.h"
 #include "flowlens/core/FlowSeries.h"
 #include "flowlens/core/Polynomial3.h"
 #include "flowlens/core/Progress.h"
@@ -78,7 +79,13 @@ struct EddyFit {
   Eigen::Vector3d backgroundAt(const Eigen::Vector3d& lps) const;
 };
 
-// Fits the background. Throws InputError when the static mask is too small or too badly spread
+// The fit cannot be made on this study (too little static tissue, or too badly spread).
+class EddyFitRefused : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+// Fits the background. Throws EddyFitRefused when the static mask is too small or too badly spread
 // for the order (fewer than 50 voxels per coefficient, or an ill-conditioned fit), saying how
 // much of the field of view is static and suggesting a lower order.
 EddyFit fitEddyCurrents(const FlowSeries& series, const EddyOptions& options,

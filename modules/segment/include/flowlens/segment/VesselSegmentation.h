@@ -60,6 +60,13 @@ struct Vessel {
   Eigen::Vector3d centroidLps = Eigen::Vector3d::Zero();  // mm
 };
 
+// What the last clean-up of the mask removed, so that it holds only blood (voxels, in order).
+struct MaskCleanUp {
+  std::size_t airLevelVoxels = 0;  // time-averaged magnitude at the air's noise level or below
+  std::size_t edgeVoxels = 0;      // on the grid's border with no vessel voxel inward of them
+  std::size_t speckVoxels = 0;     // in face-connected pieces below the minimum vessel volume
+};
+
 struct Segmentation {
   FloatVolume pcmra;
   double threshold = 0.0;
@@ -71,21 +78,24 @@ struct Segmentation {
   std::vector<Vessel> vessels;       // by decreasing size
   std::size_t voxels = 0;
   std::size_t coherentFlowOnlyVoxels = 0;  // candidates the PCMRA threshold alone would miss
+  MaskCleanUp cleanUp;
 };
 
 // PCMRA threshold or coherent flow, closing, the vessels above the size limit, hole filling
-// (ITK). Throws InputError when nothing is selected.
+// (ITK), then the clean-up (MaskCleanUp): no voxel without signal, none on the grid's border
+// unless the vessel runs out of the field of view there, no speck. Throws InputError when
+// nothing is selected.
 Segmentation segmentVessels(const FlowSeries& series, const SegmentationOptions& options = {});
 
 // Dice coefficient 2 |A and B| / (|A| + |B|) of two masks of equal size.
 double dice(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b);
 
 namespace detail {
-// 26-connected components of at least `minVoxels`, labelled 1, 2, ... by decreasing size; 0
-// elsewhere.
+// Connected components (26-connected, or face-connected only) of at least `minVoxels`,
+// labelled 1, 2, ... by decreasing size; 0 elsewhere.
 std::vector<std::int32_t> labelComponents(const VolumeGeometry& g,
                                           const std::vector<std::uint8_t>& mask,
-                                          std::size_t minVoxels);
+                                          std::size_t minVoxels, bool fullyConnected = true);
 std::vector<std::uint8_t> fillHoles(const VolumeGeometry& g, const std::vector<std::uint8_t>& mask);
 // Holes of at most `maxAreaMm2` in the 2D slices along each grid axis (background pieces,
 // 4-connected, that do not reach the slice's edge), filled.
