@@ -241,3 +241,46 @@ TEST(Cohort, TheEmittedSnakemakeWorkflowWritesTheSameTables) {
   EXPECT_TRUE(fs::exists(workflow / "logs" / "slow1.log"));
   EXPECT_NE(test::readFile(workflow / "failures.csv").find("broken,slow"), std::string::npos);
 }
+
+// Issue 33's cohort: 4 + 4 small studies (64 x 48 x 20 voxels, 10 frames, VENC 150, SNR 20)
+// whose written peak speeds differ by 40 cm/s. The peak velocity of each case reads what it
+// was written with (within 10 %), the difference is found after Holm; with the same peak in
+// both groups, none is.
+TEST(Cohort, FourAgainstFourSmallStudiesFindAPlanted40CmSDifferenceAndNoneWhenEqual) {
+  for (const bool planted : {true, false}) {
+    test::TempDir dir(planted ? "cohort-planted" : "cohort-equal");
+    std::ofstream manifest(dir / "manifest.csv");
+    manifest << "case_id,path,group\n";
+    std::map<std::string, double> written;
+    for (int i = 0; i < 8; ++i) {
+      const bool b = i % 2 == 1;
+      const std::string id = std::string(b ? "b" : "a") + std::to_string(i / 2 + 1);
+      written[id] = planted && b ? 104.0 : 64.0;
+      ASSERT_EQ(test::runCli("phantom --out " + (dir / id).string() +
+                             " --size 64x48x20 --frames 10 --venc 150 --snr 20 --quiet"
+                             " --peak-velocity " +
+                             std::to_string(written[id]) + " --seed " + std::to_string(i + 11)),
+                0);
+      manifest << id << "," << id << "/dicom," << (b ? "b" : "a") << "\n";
+    }
+    manifest.close();
+    std::string output;
+    ASSERT_EQ(test::runCli("cohort " + (dir / "manifest.csv").string() + " --out " +
+                               (dir / "out").string() + " --jobs 2 --no-cache --quiet",
+                           &output),
+              0)
+        << output;
+    for (const auto& c : readCsv(dir / "out" / "cases.csv")) {
+      const double truth = written.at(c.at("case_id"));
+      EXPECT_NEAR(std::stod(c.at("peak_velocity_cm_per_s")), truth, 0.1 * truth) << c.at("case_id");
+    }
+    const auto speed =
+        comparisonOf(readCsv(dir / "out" / "comparison.csv"), "peak_velocity_cm_per_s");
+    std::cout << "[ score    ] " << (planted ? "40 cm/s apart" : "equal") << ": Welch p (Holm) "
+              << speed.at("welch_p_holm") << "\n";
+    if (planted)
+      EXPECT_LT(std::stod(speed.at("welch_p_holm")), 0.05);
+    else
+      EXPECT_GT(std::stod(speed.at("welch_p")), 0.05);
+  }
+}
