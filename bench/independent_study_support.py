@@ -1,8 +1,10 @@
 """What the independent vortex studies share (bench/independent_vortex_study.py,
-bench/independent_two_vessel_study.py): the noisy study written by the independent pydicom writer
-(tests/integration/vendor_studies/make_vendor_study.py) from an analytic field, the run of
-`flowlens-cli process`, the truth (lambda2 of the analytic gradient) and the score. None of it
-shares code with FlowLens' phantoms, forward model, writer or score.
+bench/independent_two_vessel_study.py; with a truth and a score per vortex,
+bench/independent_strong_weak_study.py and bench/independent_small_vessel_study.py): the noisy
+study written by the independent pydicom writer (tests/integration/vendor_studies/
+make_vendor_study.py) from an analytic field, the run of `flowlens-cli process`, the truth
+(lambda2 of the analytic gradient) and the score. None of it shares code with FlowLens'
+phantoms, forward model, writer or score.
 """
 import argparse
 import json
@@ -120,14 +122,16 @@ def read_frames(out):
             if f.endswith(".vti")]
 
 
-def run_study(marker_name, default_style, default_seed, write_study, velocity, orientation):
-    """The command line CLI WORKDIR [--snr 12] [--style] [--seed]: writes the study with
+def write_and_process(marker_name, default_style, default_seed, write_study, orientation,
+                      default_snr=12.0):
+    """The command line CLI WORKDIR [--snr] [--style] [--seed]: writes the study with
     write_study(folder, style, snr, seed), processes it with the defaults, and returns the
-    arguments, the analysis frames (read_frames) and the truth on their grid (true_vortex)."""
+    arguments, the analysis frames (read_frames), their positions from the slab's centre (mm)
+    and the phases (trigger time / RR) of the frames."""
     p = argparse.ArgumentParser()
     p.add_argument("cli")
     p.add_argument("work")
-    p.add_argument("--snr", type=float, default=12.0)
+    p.add_argument("--snr", type=float, default=default_snr)
     p.add_argument("--style", default=default_style)
     p.add_argument("--seed", type=int, default=default_seed)
     a = p.parse_args()
@@ -141,7 +145,16 @@ def run_study(marker_name, default_style, default_seed, write_study, velocity, o
                                truth_json["tilt_deg"])
     data = read_frames(out)
     rel = data[0][1] - geometry.centre
-    truth = true_vortex(velocity, rel, [t / writer.RR_MS for t in truth_json["trigger_times_ms"]])
+    return a, data, rel, [t / writer.RR_MS for t in truth_json["trigger_times_ms"]]
+
+
+def run_study(marker_name, default_style, default_seed, write_study, velocity, orientation):
+    """The command line CLI WORKDIR [--snr 12] [--style] [--seed]: writes the study with
+    write_study(folder, style, snr, seed), processes it with the defaults, and returns the
+    arguments, the analysis frames (read_frames) and the truth on their grid (true_vortex)."""
+    a, data, rel, phases = write_and_process(marker_name, default_style, default_seed,
+                                             write_study, orientation)
+    truth = true_vortex(velocity, rel, phases)
     return a, data, rel, truth
 
 
@@ -167,3 +180,150 @@ def print_score(criterion, det, truth):
     print("%-20s recall %.3f precision %.3f false regions/frame %.2f, %d in %d vortex-free frames"
           % (criterion, recall, precision, false_regions / len(det), free_false, free))
     return near
+
+
+# ----------------------------------------------------------------------------- per vortex, events
+# The studies of several vortices (bench/independent_strong_weak_study.py,
+# bench/independent_small_vessel_study.py) score each vortex against its own truth: a region
+# rule relative to the strongest vortex must not set the truth of the weaker ones.
+EVENT_VOXELS = 5  # a (frame, vortex) is an event when its core holds at least this many voxels
+
+
+def true_vortex_cores(velocity_alone, count, rel, phases, fraction=0.2):
+    """Per vortex n (0 .. count - 1), the truth of that vortex alone: velocity_alone(n) is the
+    analytic field (rel, phase) -> (cm/s, lumen) with only vortex n added to the vortex-free
+    flow (whose lambda2 is 0: axial flow u(r) is a pure shear). Its core in a frame is where
+    that field's lambda2 is below `fraction` of its own most negative value over the cycle, in
+    the lumen. Returns cores [vortex][frame][k][j][i] (bool) and each vortex's extreme (1/s^2)."""
+    _, lumen = velocity_alone(0)(rel, 0.0)
+    cores, extremes = [], []
+    for n in range(count):
+        l2 = np.array([np.where(lumen, true_lambda2(velocity_alone(n), rel, p), 0.0)
+                       for p in phases])
+        extremes.append(l2.min())
+        cores.append(l2 < fraction * l2.min())
+    return np.array(cores), np.array(extremes)
+
+
+def voxel_volume_ml(lps):
+    """The volume (ml) of one voxel of the grid whose voxel positions (LPS mm, [k][j][i]) are lps."""
+    edges = np.array([lps[0, 0, 1] - lps[0, 0, 0], lps[0, 1, 0] - lps[0, 0, 0],
+                      lps[1, 0, 0] - lps[0, 0, 0]])
+    return abs(np.linalg.det(edges)) / 1000.0
+
+
+def events_of(cores):
+    """events[vortex][frame]: the vortex's core in that frame holds at least EVENT_VOXELS voxels."""
+    return cores.reshape(cores.shape[0], cores.shape[1], -1).sum(-1) >= EVENT_VOXELS
+
+
+def print_truth_summary(cores, extremes, names, voxel_ml):
+    """Per vortex: its extreme lambda2, relative to the strongest, its events' frames and its
+    largest core (voxels, ml)."""
+    events = events_of(cores)
+    strongest = extremes.min()
+    for n, name in enumerate(names):
+        sizes = cores[n].reshape(cores.shape[1], -1).sum(-1)
+        print("  truth %-18s lambda2 extreme %9.0f 1/s^2 (%.3f of the strongest), events in "
+              "frames %s, core voxels per frame %s, largest %.3f ml"
+              % (name, extremes[n], extremes[n] / strongest,
+                 ",".join(str(f) for f in np.nonzero(events[n])[0]) or "none",
+                 "/".join(str(int(x)) for x in sizes), sizes.max() * voxel_ml))
+    free = ~events.any(0)
+    print("  truth: %d events in %d frames; %d frames without an event (%s), of which %d hold no "
+          "core voxel at all" % (events.sum(), len(free), free.sum(),
+                                 ",".join(str(f) for f in np.nonzero(free)[0]),
+                                 (~cores.any(0).reshape(len(free), -1).any(-1)).sum()))
+
+
+def event_score(det, cores):
+    """The per-vortex score of detections det [frame][k][j][i] (bool) against cores
+    [vortex][frame][k][j][i] (true_vortex_cores). An event (events_of) is found when a detected
+    voxel lies within one voxel (26-neighbourhood) of its core in that frame; core recall:
+    detected voxels of the events' cores / those core voxels; precision: detected voxels within
+    one voxel of any vortex's core (events or not) / detected voxels; false regions: 26-connected
+    detected regions with no voxel within one voxel of any core, per frame and in the frames
+    without an event."""
+    events = events_of(cores)
+    n_vortices, n_frames = events.shape
+    found = np.zeros_like(events)
+    hit = np.zeros(n_vortices)
+    total = np.zeros(n_vortices)
+    for n in range(n_vortices):
+        for f in range(n_frames):
+            if events[n, f]:
+                near = ndimage.binary_dilation(cores[n, f], structure=TOLERANCE)
+                found[n, f] = (det[f] & near).any()
+                hit[n] += (det[f] & cores[n, f]).sum()
+                total[n] += cores[n, f].sum()
+    any_core = cores.any(0)
+    near_any = np.array([ndimage.binary_dilation(c, structure=TOLERANCE) for c in any_core])
+    false_per_frame = np.zeros(n_frames, int)
+    for f in range(n_frames):
+        labels, count = ndimage.label(det[f], structure=TOLERANCE)
+        if count:
+            touching = np.unique(labels[near_any[f] & (labels > 0)])
+            false_per_frame[f] = count - len(touching)
+    free = ~events.any(0)
+    return {
+        "events": int(events.sum()), "found": int(found.sum()),
+        "core_recall": hit.sum() / max(1.0, total.sum()),
+        "precision": (det & near_any).sum() / det.sum() if det.sum() else 1.0,
+        "detected_voxels": int(det.sum()),
+        "false_per_frame": false_per_frame.sum() / n_frames,
+        "false_free": int(false_per_frame[free].sum()), "free_frames": int(free.sum()),
+        "per_vortex": [(int(events[n].sum()), int(found[n].sum()), hit[n] / max(1.0, total[n]))
+                       for n in range(n_vortices)],
+        "found_matrix": found, "events_matrix": events, "false_matrix": false_per_frame,
+    }
+
+
+def print_event_table(scores, names):
+    """scores: [(criterion, event_score)]. A table of every criterion's score, then per vortex."""
+    print("| criterion | events found | core recall | precision | false regions / frame | "
+          "false regions in event-free frames |")
+    print("|---|---|---|---|---|---|")
+    for criterion, s in scores:
+        print("| %s | %d / %d (%.2f) | %.3f | %.3f | %.2f | %d in %d |"
+              % (criterion, s["found"], s["events"], s["found"] / max(1, s["events"]),
+                 s["core_recall"], s["precision"], s["false_per_frame"], s["false_free"],
+                 s["free_frames"]))
+    print()
+    print("| criterion | vortex | events found | core recall |")
+    print("|---|---|---|---|")
+    for criterion, s in scores:
+        for name, (events, found, recall) in zip(names, s["per_vortex"]):
+            print("| %s | %s | %d / %d | %.3f |" % (criterion, name, found, events, recall))
+
+
+def print_event_frames(criterion, det, cores, score, names):
+    """Per frame: each vortex's core voxels (* where it is an event that was found, - where it is
+    an event that was missed), detected voxels, of them within one voxel of a core, false regions."""
+    near_any = np.array([ndimage.binary_dilation(c, structure=TOLERANCE) for c in cores.any(0)])
+    print("  %s per frame: core voxels per vortex (%s; * found event, - missed event), detected "
+          "voxels, within a voxel of a core, false regions" % (criterion, ", ".join(names)))
+    for f in range(det.shape[0]):
+        marks = []
+        for n in range(cores.shape[0]):
+            c = int(cores[n, f].sum())
+            mark = ("*" if score["found_matrix"][n, f] else "-") if score["events_matrix"][n, f] \
+                else " "
+            marks.append("%4d%s" % (c, mark))
+        print("  frame %2d: %s  detected %4d, near %4d, false %d"
+              % (f, " ".join(marks), det[f].sum(), (det[f] & near_any[f]).sum(),
+                 score["false_matrix"][f]))
+
+
+def print_measured_extremes(data, cores, names, criterion="lambda2"):
+    """FlowLens' own `criterion` array (docs/outputs.md) near each vortex: its most negative value
+    within one voxel of that vortex's cores over the cycle, against the cycle's most negative
+    value anywhere; what a rule relative to the strongest region sees."""
+    values = np.array([d[0][criterion] for d in data])
+    overall = values.min()
+    parts = []
+    for n, name in enumerate(names):
+        near = np.array([ndimage.binary_dilation(c, structure=TOLERANCE) for c in cores[n]])
+        extreme = values[near].min() if near.any() else 0.0
+        parts.append("%s %.0f (%.3f)" % (name, extreme, extreme / overall if overall < 0 else 0.0))
+    print("  measured %s extreme near each vortex's cores (of the cycle's %.0f): %s"
+          % (criterion, overall, ", ".join(parts)))

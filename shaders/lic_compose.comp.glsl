@@ -13,6 +13,10 @@ uniform float silhouetteFalloff;    // k2
 uniform float lambdaBeta;           // the beta field's fall-off per pixel
 uniform int colourByScalar;
 uniform float scalarLow;
+// The diverging map's three colours (render/Annotations.h, kScalar*Colour).
+uniform vec3 scalarLowColour;
+uniform vec3 scalarMiddleColour;
+uniform vec3 scalarHighColour;
 uniform float scalarHigh;
 uniform vec3 background;
 #include "buffers_layers.glsl"
@@ -23,8 +27,8 @@ uniform vec3 background;
 
 vec3 colourMap(float value) {
   float t = clamp((value - scalarLow) / max(scalarHigh - scalarLow, 1e-30), 0.0, 1.0);
-  vec3 low = vec3(0.23, 0.30, 0.75), middle = vec3(0.87, 0.87, 0.87), high = vec3(0.71, 0.02, 0.15);
-  return t < 0.5 ? mix(low, middle, 2.0 * t) : mix(middle, high, 2.0 * t - 1.0);
+  return t < 0.5 ? mix(scalarLowColour, scalarMiddleColour, 2.0 * t)
+                 : mix(scalarMiddleColour, scalarHighColour, 2.0 * t - 1.0);
 }
 
 void main() {

@@ -86,6 +86,7 @@ flowlens_add_gtest(render_tests
   SOURCES render/RendererTest.cpp render/TransparencyTest.cpp render/RenderTestSupport.cpp render/FillReferenceTest.cpp
           render/LicTest.cpp render/BackgroundRendererTest.cpp render/CutawayTest.cpp
           render/CutawayObjectiveTest.cpp render/CutawaySearchTest.cpp render/CutawayEditingTest.cpp
+          render/AnnotationsTest.cpp
   DEPS FlowLens::render FlowLens::cutaway)
 flowlens_add_gtest(render_regression_tests
   SOURCES render/RenderRegressionTest.cpp render/ImageComparison.cpp render/RenderTestSupport.cpp

@@ -79,7 +79,7 @@ inline const std::map<std::string, CommandOptions>& commandOptions() {
          "seed",
          "cut-lines",
          "cutaway-wanted"},
-        {"no-vortices", "quiet"}}},
+        {"no-vortices", "annotate", "quiet"}}},
   };
   return table;
 }

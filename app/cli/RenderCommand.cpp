@@ -3,6 +3,7 @@
 // in one of the renderer's styles; the flow texture (lic) also reads the case's velocity.
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -18,6 +19,7 @@
 #include "flowlens/io/StudyExport.h"
 #include "flowlens/io/VtpFile.h"
 #include "flowlens/pipeline/CaseFiles.h"
+#include "flowlens/render/Annotations.h"
 #include "flowlens/render/DisplayStyle.h"
 #include "flowlens/render/Palette.h"
 #include "flowlens/render/Renderer.h"
@@ -37,6 +39,7 @@ struct LoadedScene {
   render::Scene scene;
   std::vector<fs::path> cases;
   std::size_t frame = 0;
+  std::optional<double> triggerTimeMs;  // of `frame`, when the scene comes from a case
 };
 
 LoadedScene loadScene(const CliArgs& args, std::string& described) {
@@ -67,6 +70,7 @@ LoadedScene loadScene(const CliArgs& args, std::string& described) {
         if (!args.has("frame")) throw;
         throw UsageError(std::string("--frame: ") + e.what());
       }
+      loaded.triggerTimeMs = surfaces.triggerTimeMs;
       for (auto& t : surfaces.tracks)
         scene.meshes.push_back({criterion + " track " + std::to_string(t.track), std::move(t.mesh),
                                 render::trackColour(t.track)});
@@ -133,8 +137,8 @@ render::LicParameters licFromArgs(const CliArgs& args) {
 // Each surface's velocity for the flow texture (the vessel's a wall inset inside the lumen) at
 // the scene's frame, and the --lic-colour scalar; the colour range from --colour-range, else
 // analysis::defaultColourRange. Returns what the colours mean, for the user.
-std::string addSurfaceVelocity(const CliArgs& args, LoadedScene& loaded,
-                               render::LicParameters& lic) {
+std::string addSurfaceVelocity(const CliArgs& args, LoadedScene& loaded, render::LicParameters& lic,
+                               std::optional<render::ColourLegend>& legend) {
   if (loaded.cases.size() != 1)
     throw UsageError("--style lic needs one processed case (its corrected velocity)");
   const auto colouring = licScalarFromArgs(args);
@@ -146,6 +150,7 @@ std::string addSurfaceVelocity(const CliArgs& args, LoadedScene& loaded,
   const FlowSeries series = io::importExportedStudy(loaded.cases.front());
   if (loaded.frame >= series.frameCount())
     throw UsageError("--frame: the case has " + std::to_string(series.frameCount()) + " frames");
+  loaded.triggerTimeMs = series.triggerTimesMs[loaded.frame];
   const double inset = args.number("wall-inset", analysis::defaultWallInsetMm(series), 0, 50);
   std::vector<float> values;
   for (auto& m : loaded.scene.meshes) {
@@ -167,6 +172,8 @@ std::string addSurfaceVelocity(const CliArgs& args, LoadedScene& loaded,
     lic.scalarLow = static_cast<float>(range[0]);
     lic.scalarHigh = static_cast<float>(range[1]);
   }
+  legend = render::ColourLegend{lic.scalarLow, lic.scalarHigh,
+                                analysis::surfaceColouringUnit(*colouring)};
   return analysis::colourLegend(*colouring, {lic.scalarLow, lic.scalarHigh});
 }
 
@@ -243,8 +250,13 @@ int runRender(const std::vector<std::string>& argv) {
   std::string described;
   LoadedScene loaded = loadScene(args, described);
   std::string colours;
+  render::ImageAnnotations annotations;
   if (style == render::DisplayStyle::Lic)
-    colours = addSurfaceVelocity(args, loaded, parameters.lic);
+    colours = addSurfaceVelocity(args, loaded, parameters.lic, annotations.legend);
+  if (loaded.triggerTimeMs)
+    annotations.timeLabel = "frame " + std::to_string(loaded.frame) + " \u00b7 " +
+                            std::to_string(static_cast<long>(std::lround(*loaded.triggerTimeMs))) +
+                            " ms";
   render::Scene& scene = loaded.scene;
   const auto [low, high] = scene.bounds();
   render::Camera camera = render::Camera::fit(view, low, high);
@@ -258,8 +270,9 @@ int runRender(const std::vector<std::string>& argv) {
   // The flow texture's gaps show the background: black gives its streaks the most contrast.
   const glm::vec3 background =
       style == render::DisplayStyle::Lic ? glm::vec3(0.0f) : glm::vec3(1.0f);
-  const render::RgbaImage image =
+  render::RgbaImage image =
       render::renderInStyle(renderer, scene, camera, width, height, style, parameters, background);
+  if (args.has("annotate")) render::annotateImage(image, camera, annotations, background);
   io::writePng(args.text("out", ""), {image.width, image.height, image.pixels});
   if (!args.has("quiet")) {
     std::cout << "rendered " << described << "(" << scene.meshes.size() << " surfaces) with "

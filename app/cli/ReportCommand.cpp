@@ -11,10 +11,12 @@
 
 #include "CliArgs.h"
 #include "Commands.h"
+#include "RenderCutaways.h"
 #include "ScratchFolder.h"
 #include "SelfProcess.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/cutaway/CutawayFile.h"
 #include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/pipeline/CaseReport.h"
 
@@ -114,13 +116,18 @@ int runReport(const std::vector<std::string>& argv) {
     for (std::size_t i = 0; i < reportRenders().size(); ++i) {
       const auto& r = reportRenders()[i];
       const fs::path png = scratch / ("render" + std::to_string(i) + ".png");
-      std::vector<std::string> call{"render", input.string(), "--out",  png.string(),
-                                    "--size", "640x480",      "--quiet"};
+      std::vector<std::string> call{"render", input.string(), "--out",      png.string(),
+                                    "--size", "640x480",      "--annotate", "--quiet"};
       call.insert(call.end(), r.options.begin(), r.options.end());
       if (!args.has("quiet")) std::cerr << "report: rendering " << r.title << "\n";
       const std::string error = runSelf(call, scratch / "render.log");
       if (error.empty()) {
-        images.push_back({r.title, r.caption, readBytes(png)});
+        std::string caption = r.caption;
+        // An automatic cutaway that found no cut worth its volume leaves the wall whole: said.
+        if (const fs::path cuts = cutawayFileFor(png);
+            fs::exists(cuts) && cutaway::readCutawayFile(cuts).primitives.empty())
+          caption += " Here no cut paid for itself: the wall is drawn whole.";
+        images.push_back({r.title, caption, readBytes(png)});
       } else {
         // Said in the page too (e.g. a case without vortex surfaces has nothing to cut away for).
         images.push_back({r.title, "Not made: " + error + ".", ""});

@@ -51,6 +51,7 @@ void CurvesView::setResults(std::shared_ptr<const pipeline::CorrectionResult> co
   timesMs_.clear();
   if (!correction || !analysis) {
     marker_->clear();
+    chart_->setTitle({});
     return;
   }
   timesMs_ = correction->series->triggerTimesMs;
@@ -66,6 +67,16 @@ void CurvesView::setResults(std::shared_ptr<const pipeline::CorrectionResult> co
     volumeMax = std::max(volumeMax, v);
   }
   if (primary) volume_->setName(QString::fromStdString(primary->name) + " vortex volume (ml)");
+  // The number a clinician reads first (docs/methods/clinical-numbers.md).
+  const auto peak = std::max_element(
+      analysis->flow.begin(), analysis->flow.end(),
+      [](const auto& a, const auto& b) { return a.peakVelocityCmS < b.peakVelocityCmS; });
+  if (peak != analysis->flow.end()) {
+    const auto frame = static_cast<std::size_t>(peak - analysis->flow.begin());
+    chart_->setTitle(QString("peak velocity %1 cm/s at %2 ms")
+                         .arg(peak->peakVelocityCmS, 0, 'f', 1)
+                         .arg(frame < timesMs_.size() ? timesMs_[frame] : 0.0, 0, 'f', 0));
+  }
   time_->setRange(timesMs_.front(), std::max(timesMs_.back(), timesMs_.front() + 1.0));
   energyAxis_->setRange(0.0, energyMax > 0 ? 1.05 * energyMax : 1.0);
   volumeAxis_->setRange(0.0, volumeMax > 0 ? 1.05 * volumeMax : 1.0);

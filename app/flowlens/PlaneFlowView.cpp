@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "ChartSupport.h"
+#include "flowlens/pipeline/PlaneFlow.h"
 
 namespace flowlens::workstation {
 
@@ -73,13 +74,18 @@ void PlaneFlowView::setFlow(const pipeline::MeasurementPlaneParameters& plane,
   time_->setRange(timesMs_.front(), std::max(timesMs_.back(), timesMs_.front() + 1.0));
   const double margin = 0.05 * std::max(high - low, 1.0);
   rateAxis_->setRange(low - margin, high + margin);
-  numbers_->setText(QString("stroke volume %1 ml · forward %2 ml · backward %3 ml · "
-                            "regurgitant fraction %4 % · peak flow %5 ml/s")
-                        .arg(flow.strokeVolumeMl, 0, 'f', 1)
-                        .arg(flow.forwardVolumeMl, 0, 'f', 1)
-                        .arg(flow.backwardVolumeMl, 0, 'f', 1)
-                        .arg(100.0 * flow.regurgitantFraction, 0, 'f', 1)
-                        .arg(flow.peakFlowRateMlS, 0, 'f', 1));
+  numbers_->setText(
+      QString("stroke volume %1 ml · forward %2 ml · backward %3 ml · "
+              "regurgitant fraction %4 % · peak flow %5 ml/s · peak velocity %6 cm/s%7")
+          .arg(flow.strokeVolumeMl, 0, 'f', 1)
+          .arg(flow.forwardVolumeMl, 0, 'f', 1)
+          .arg(flow.backwardVolumeMl, 0, 'f', 1)
+          .arg(100.0 * flow.regurgitantFraction, 0, 'f', 1)
+          .arg(flow.peakFlowRateMlS, 0, 'f', 1)
+          .arg(flow.peakThroughPlaneVelocityCmS, 0, 'f', 1)
+          .arg(flow.netFlowNearZero()
+                   ? "\nwarning: " + QString::fromStdString(pipeline::planeFlowWarning(flow))
+                   : QString()));
   // Where the plane is, and how to measure the same plane with the CLI (rounded).
   const auto& c = plane.centreLpsMm;
   const auto& n = plane.normalLps;

@@ -30,7 +30,8 @@ class IndependentLumenStudy : public ::testing::TestWithParam<LumenCase> {};
 
 }  // namespace
 
-// A curved vessel leaving the field of view, air around the body (random phase), noise:
+// A curved vessel whose two legs leave the field of view side by side through air (random
+// phase), noise:
 // peak velocity within 10 % of the true peak speed in the lumen, and no more than 1 % of the
 // mask outside the true lumen grown by one voxel.
 TEST_P(IndependentLumenStudy, PeakVelocityAndMaskMatchTheWritersTruth) {
@@ -56,6 +57,9 @@ TEST_P(IndependentLumenStudy, PeakVelocityAndMaskMatchTheWritersTruth) {
   const double truth = score.at("true_peak_cm_per_s").get<double>();
   EXPECT_NEAR(score.at("reported_peak_cm_per_s").get<double>(), truth, 0.1 * truth);
   EXPECT_LE(score.at("outside_grown_lumen_fraction").get<double>(), 0.01);
+  // The air between the two legs where they leave the field of view (random phase: up to
+  // 0.85 VENC) is not lumen; a mask built by shape alone took 8-26 such voxels.
+  EXPECT_EQ(score.at("mask_air_voxels").get<int>(), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Snr10And20, IndependentLumenStudy,

@@ -11,6 +11,7 @@
 
 #include "TestSupport.h"
 #include "flowlens/io/PngFile.h"
+#include "flowlens/phantom/Phantoms.h"
 
 namespace fs = std::filesystem;
 using namespace flowlens;
@@ -64,9 +65,12 @@ TEST(Report, IsOneSelfContainedPageThatChromiumDrawsAndAnonymises) {
             std::string::npos);
   EXPECT_NE(page.find("<th>Temporal resolution (reconstructed)</th><td>100.0 ms</td>"),
             std::string::npos);
-  // 28 mm across each plane over 3.4 mm voxels.
-  EXPECT_NE(page.find("<th>Voxels across the vessel at ascending</th><td>8.2</td>"),
-            std::string::npos);
+  // The lumen across each plane: the phantom's tube (radius 11 mm) over 3.4 mm voxels, 6.5
+  // voxels, within a voxel (the mask's wall layer is partial volume).
+  const std::regex across("<th>Voxels across the vessel at ascending</th><td>([0-9.]+) \\(lumen");
+  std::smatch a;
+  ASSERT_TRUE(std::regex_search(page, a, across));
+  EXPECT_NEAR(std::stod(a[1]), 22.0 / 3.4, 1.0) << a[0];
   // The phantom's tube has no branch: what goes up comes down. Its flow conservation is
   // reported within 10 %.
   const std::regex bias("relative bias (-?[0-9.]+) %");
@@ -76,7 +80,30 @@ TEST(Report, IsOneSelfContainedPageThatChromiumDrawsAndAnonymises) {
   for (const char* section : {"Corrections applied", "Quality control", "Segmentation", "Flow",
                               "Vortex burden", "Renders", "Parameters and software"})
     EXPECT_NE(page.find(std::string("<h2>") + section), std::string::npos) << section;
-  EXPECT_NE(page.find("PHANTOM^FLOWLENS"), std::string::npos);
+  // Names for people: no DICOM '^' anywhere, the name as FAMILY, GIVEN.
+  EXPECT_NE(page.find("<th>Patient name</th><td>PHANTOM, FLOWLENS</td>"), std::string::npos);
+  EXPECT_EQ(page.find("PHANTOM^"), std::string::npos);
+  // The first numbers against what the phantom was written with: peak speed 120 cm/s, and per
+  // plane the analytic Poiseuille stroke volume v_peak pi R^2 / 2 x the waveform's mean x RR.
+  const std::regex peak("<th>Peak velocity</th><td>([0-9.]+) cm/s");
+  std::smatch pm;
+  ASSERT_TRUE(std::regex_search(page, pm, peak));
+  EXPECT_NEAR(std::stod(pm[1]), 120.0, 12.0) << pm[0];
+  double waveformMean = 0.0;
+  for (int f = 0; f < 10; ++f) waveformMean += phantom::systolicWaveform(f / 10.0) / 10.0;
+  const double trueStrokeMl = 0.5 * 120.0 * waveformMean * 3.14159265358979 * 11.0 * 11.0 * 0.01;
+  for (const char* plane : {"ascending", "descending"}) {
+    const std::regex row(std::string("<th>Plane ") + plane +
+                         "</th><td>stroke volume ([0-9.]+) ml \\(forward ([0-9.]+) ml, backward "
+                         "([0-9.]+) ml\\), regurgitant fraction ([0-9.]+) %");
+    std::smatch r;
+    ASSERT_TRUE(std::regex_search(page, r, row)) << plane;
+    EXPECT_NEAR(std::stod(r[1]), trueStrokeMl, 0.1 * trueStrokeMl) << r[0];
+    EXPECT_NEAR(std::stod(r[2]) - std::stod(r[3]), std::stod(r[1]), 0.15) << r[0];
+    EXPECT_LT(std::stod(r[4]), 3.0) << r[0];
+  }
+  // Where the planes lie: each plane's disk in the coronal and the sagittal projection.
+  EXPECT_EQ(count(page, "<polygon "), 4u);
 
   // Chromium loads it and draws it: the DOM holds the sections and the three images, and the
   // screenshot shows text and pictures (not a blank or an error page).
@@ -147,10 +174,13 @@ TEST(Report, IsOneSelfContainedPageThatChromiumDrawsAndAnonymises) {
   const auto dateAt = study.find("\"study_date\": \"");
   ASSERT_NE(dateAt, std::string::npos);
   const std::string studyDate = study.substr(dateAt + 15, 8);
-  EXPECT_NE(page.find(studyDate), std::string::npos);
+  // Dates for people: YYYY-MM-DD.
+  const std::string isoStudyDate =
+      studyDate.substr(0, 4) + "-" + studyDate.substr(4, 2) + "-" + studyDate.substr(6, 2);
+  EXPECT_NE(page.find("<th>Study date</th><td>" + isoStudyDate + "</td>"), std::string::npos);
   for (const std::string& identifier :
-       {std::string("PHANTOM^FLOWLENS"), std::string("FLOWLENS-PHANTOM"), std::string("19700101"),
-        std::string("1.2.276."), studyDate})
+       {std::string("PHANTOM"), std::string("FLOWLENS-PHANTOM"), std::string("19700101"),
+        std::string("1970-01-01"), std::string("1.2.276."), studyDate, isoStudyDate})
     EXPECT_EQ(anonymous.find(identifier), std::string::npos) << identifier;
   EXPECT_EQ(anonymous.find((dir / "case").string()), std::string::npos);
   EXPECT_EQ(count(anonymous, "<img "), 0u);

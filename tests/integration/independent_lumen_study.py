@@ -1,7 +1,11 @@
 #!/usr/bin/python3
-"""An independently written lumen study: a curved vessel (an arch with two straight legs) that
-leaves the field of view, in a body that does not fill the grid, with air (magnitude 0, random
-phase) at the grid's edge right beside the place where the vessel leaves it. It is written as
+"""An independently written lumen study: a curved vessel (an arch whose two legs come together
+below it) in a body that does not fill the grid. The legs leave the body and run bare, side by
+side, through air to the grid's inferior face: there the lumen borders air (magnitude 0, random
+phase) directly, with no tissue sheath (as the tubing of a flow phantom does where it leaves its
+bath, or a vessel at a tight crop at the body's surface), and the two lumens are 3 mm (1 to 2
+voxels) of air apart. A one- or two-voxel notch of air between two lumen parts at the grid's
+edge is what a mask closed or hole-filled by shape alone takes in. It is written as
 DICOM by the independent pydicom writer (vendor_studies/make_vendor_study.py) with the complex
 noise of bench/independent_study_support.write_noisy_study, and scored from FlowLens' results
 (`segmentation.vti` vessel_mask, `metrics.json` peak speed) against a truth computed here from
@@ -37,6 +41,7 @@ import sys
 
 import numpy as np
 from scipy import ndimage
+from scipy.spatial import cKDTree
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "bench"))
@@ -47,8 +52,9 @@ PEAK = 96.0                     # cm/s, centreline speed at peak systole
 DIASTOLE = 0.15                 # of PEAK
 SYSTOLE_PHASE, SYSTOLE_WIDTH = 0.25, 0.08
 RADIUS = 7.0                    # mm, lumen
-ARCH_RADIUS = 32.0              # mm, centreline of the arch
-SHEATH = 3.0                    # mm of tissue around the legs below the body's ellipsoid
+ARCH_RADIUS = 24.0              # mm, centreline of the arch
+LEG_GAP = 3.0                   # mm of air between the two lumens where the legs leave the grid
+CONVERGE = 34.0                 # mm (along -W) over which the legs come together below the arch
 BLOOD, TISSUE = 1200.0, 700.0   # magnitude (noise sigma is 1000 / SNR)
 SIZE, SPACING = "64x48x20", "2.0x2.0x2.5"
 ORIENTATION, TILT = "coronal", "10,-8,12"
@@ -64,9 +70,10 @@ def _unit(v):
 U = _unit([1.0, 0.18, 0.22])
 W = _unit(np.array([-0.15, 0.12, 1.0]) - np.dot([-0.15, 0.12, 1.0], U) * U)
 N = np.cross(U, W)
-ARCH_CENTRE = np.array([0.0, 0.0, -8.0])       # mm from the slab's centre (writer.Geometry.centre)
-BODY_CENTRE = ARCH_CENTRE + 10.0 * W
-BODY_SEMI_AXES = (58.0, 38.0, 30.0)             # along U, W, N
+ARCH_CENTRE = np.array([0.0, 8.0, 4.0])        # mm from the slab's centre (writer.Geometry.centre)
+BODY_CENTRE = ARCH_CENTRE + 4.0 * W
+BODY_SEMI_AXES = (50.0, 38.0, 30.0)             # along U, W, N
+LEG_HALF = RADIUS + 0.5 * LEG_GAP               # centreline offset (along U) of each leg at the exit
 
 
 def waveform(phase):
@@ -74,22 +81,66 @@ def waveform(phase):
     return DIASTOLE + (1.0 - DIASTOLE) * math.exp(-((phase - SYSTOLE_PHASE) / SYSTOLE_WIDTH) ** 2)
 
 
+def _leg_offset(b):
+    """|a| of a leg's centreline at b <= 0 in the arch plane: ARCH_RADIUS at b = 0, coming in
+    smoothly (zero slope at both ends) to LEG_HALF at b = -CONVERGE, then straight."""
+    s = np.clip(-b / CONVERGE, 0.0, 1.0)
+    return LEG_HALF + (ARCH_RADIUS - LEG_HALF) * 0.5 * (1.0 + np.cos(math.pi * s))
+
+
+def _centreline_polyline(step=0.05, leg_length=200.0):
+    """The centreline in the arch plane (a, b), in the direction of flow: up the leg at a > 0,
+    over the half circle of radius ARCH_RADIUS (b >= 0), down the leg at a < 0."""
+    b_leg = np.linspace(-leg_length, 0.0, int(round(leg_length / step)) + 1)
+    right = np.column_stack([_leg_offset(b_leg), b_leg])
+    phi = np.linspace(0.0, math.pi, int(round(math.pi * ARCH_RADIUS / step)) + 1)[1:-1]
+    arch = np.column_stack([ARCH_RADIUS * np.cos(phi), ARCH_RADIUS * np.sin(phi)])
+    left = np.column_stack([-_leg_offset(b_leg[::-1]), b_leg[::-1]])
+    return np.vstack([right, arch, left])
+
+
+CURVE = _centreline_polyline()
+_SEG = np.diff(CURVE, axis=0)
+_SEG_LEN2 = (_SEG ** 2).sum(1)
+_TREE = cKDTree(CURVE)
+
+
+_CACHE = {}
+
+
 def centreline(rel):
-    """Distance (mm) to the centreline and the unit flow direction (LPS) at rel[..., 3] (mm from
-    the slab's centre). The centreline: a half circle of radius ARCH_RADIUS over the top (b >= 0
-    in the arch plane), continued by two straight legs along -W; blood goes up the leg at
-    a = +R, over the arch, down the leg at a = -R."""
+    """Cached per position array (the writer asks for the same positions every frame).
+    Distance (mm) to the centreline and the unit flow direction (LPS) at rel[..., 3] (mm from
+    the slab's centre). The centreline is planar (the arch plane U, W through ARCH_CENTRE), so
+    the distance is hypot(in-plane distance to the curve, offset along N); the in-plane
+    distance is that to the nearest segment of the polyline CURVE (0.05 mm steps)."""
+    key = (rel.shape, hash(np.ascontiguousarray(rel).tobytes()))
+    if key not in _CACHE:
+        _CACHE.clear()
+        _CACHE[key] = _centreline(rel)
+    return _CACHE[key]
+
+
+def _centreline(rel):
     p = rel - ARCH_CENTRE
-    a, b, n = p @ U, p @ W, p @ N
-    rho = np.hypot(a, b)
-    phi = np.arctan2(b, a)
-    d_arch = np.hypot(rho - ARCH_RADIUS, n)
-    t_arch = -np.sin(phi)[..., None] * U + np.cos(phi)[..., None] * W
-    right = a >= 0
-    d_leg = np.hypot(a - np.where(right, ARCH_RADIUS, -ARCH_RADIUS), n)
-    t_leg = np.where(right[..., None], W, -W)
-    upper = b >= 0
-    return np.where(upper, d_arch, d_leg), np.where(upper[..., None], t_arch, t_leg), b
+    ab = np.stack([p @ U, p @ W], -1)
+    n = p @ N
+    flat = ab.reshape(-1, 2)
+    _, near = _TREE.query(flat)
+    best_d2 = np.full(len(flat), np.inf)
+    best_t = np.zeros((len(flat), 2))
+    for seg in (near - 1, near):
+        seg = np.clip(seg, 0, len(_SEG) - 1)
+        rel_seg = flat - CURVE[seg]
+        f = np.clip((rel_seg * _SEG[seg]).sum(1) / _SEG_LEN2[seg], 0.0, 1.0)
+        d2 = ((rel_seg - f[:, None] * _SEG[seg]) ** 2).sum(1)
+        better = d2 < best_d2
+        best_d2 = np.where(better, d2, best_d2)
+        best_t = np.where(better[:, None], _SEG[seg] / np.sqrt(_SEG_LEN2[seg])[:, None], best_t)
+    d = np.hypot(np.sqrt(best_d2).reshape(ab.shape[:-1]), n)
+    t2 = best_t.reshape(ab.shape)
+    t = t2[..., :1] * U + t2[..., 1:] * W
+    return d, t, ab[..., 1]
 
 
 def analytic_velocity(rel, phase):
@@ -101,11 +152,9 @@ def analytic_velocity(rel, phase):
 
 
 def body_of(rel):
-    """Static tissue: an ellipsoid around the arch, and a thin sheath round the legs below it."""
+    """Static tissue: an ellipsoid around the arch. Below it the legs run bare through air."""
     p = rel - BODY_CENTRE
-    e = sum((p @ axis / s) ** 2 for axis, s in zip((U, W, N), BODY_SEMI_AXES)) <= 1.0
-    d, _, _ = centreline(rel)
-    return e | (d <= RADIUS + SHEATH)
+    return sum((p @ axis / s) ** 2 for axis, s in zip((U, W, N), BODY_SEMI_AXES)) <= 1.0
 
 
 def magnitude_of(rel, lumen):
@@ -190,15 +239,19 @@ def write(a):
                   "(0 air, 1 tissue, 2 blood); k along slice_normal from the origin, j along column "
                   "(image rows), i along row (image columns)",
         "vessel": {
-            "description": "half circle of centreline radius %g mm over the top, two straight legs along -W "
-                           "that leave the grid; lumen: centreline distance <= %g mm; speed PEAK*waveform*"
-                           "(1-(d/R)^2) along the centreline; waveform %g + %g*exp(-((phase-%g)/%g)^2)"
-                           % (ARCH_RADIUS, RADIUS, DIASTOLE, 1 - DIASTOLE, SYSTOLE_PHASE, SYSTOLE_WIDTH),
+            "description": "a planar centreline in the arch plane (U, W through arch_centre): a half circle of "
+                           "radius %g mm over the top, two legs that come in smoothly over %g mm below it to run "
+                           "parallel, their lumens %g mm apart, and leave the grid; lumen: centreline distance "
+                           "<= %g mm; speed PEAK*waveform*(1-(d/R)^2) along the centreline; waveform %g + "
+                           "%g*exp(-((phase-%g)/%g)^2)"
+                           % (ARCH_RADIUS, CONVERGE, LEG_GAP, RADIUS, DIASTOLE, 1 - DIASTOLE, SYSTOLE_PHASE,
+                              SYSTOLE_WIDTH),
             "arch_centre_lps_mm": [float(x) for x in g.centre + ARCH_CENTRE],
             "arch_plane_u_lps": [float(x) for x in U], "arch_plane_w_lps": [float(x) for x in W],
-            "body": "ellipsoid centred %s LPS mm, semi-axes %s mm along U, W, U x W; a %g mm tissue sheath "
-                    "round the lumen everywhere; air elsewhere"
-                    % ([round(float(x), 3) for x in g.centre + BODY_CENTRE], list(BODY_SEMI_AXES), SHEATH),
+            "leg_centreline_offset_mm": LEG_HALF, "leg_gap_mm": LEG_GAP,
+            "body": "ellipsoid centred %s LPS mm, semi-axes %s mm along U, W, U x W; air elsewhere: the legs "
+                    "leave it and run bare (lumen next to air) to the grid's edge"
+                    % ([round(float(x), 3) for x in g.centre + BODY_CENTRE], list(BODY_SEMI_AXES)),
         },
     }
     with open(os.path.join(out, "truth_lumen.json"), "w") as fh:

@@ -12,6 +12,7 @@
 #include <numeric>
 
 #include "JsonFile.h"
+#include "PlanesPicture.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/pipeline/PatientBanner.h"
@@ -235,7 +236,7 @@ void qualitySection(Html& h, const Json& m, const Json& study) {
             number(Json(2.0 * std::sqrt(p["lumen_area_mm2"].get<double>() / std::numbers::pi) /
                         std::min(spacing[0].get<double>(), spacing[1].get<double>())),
                    1) +
-                " (lumen of " + number(p["lumen_area_mm2"], 0) + " mm^2 in the plane)");
+                " (lumen of " + number(p["lumen_area_mm2"], 0) + " mm\u00b2 in the plane)");
   if (planes.size() < 2) {
     h.row("Flow conservation between planes", "not measured: fewer than two planes");
     return;
@@ -252,7 +253,8 @@ void qualitySection(Html& h, const Json& m, const Json& study) {
                           : std::string("not defined")));
 }
 
-void resultSections(Html& h, const Json& m, const Json& study) {
+void resultSections(Html& h, const Json& m, const Json& study, const Json& parameters,
+                    const fs::path& caseDirectory) {
   h.heading("Segmentation");
   h.row("Vessel volume", number(at(m, "/vessel/vessel_volume_ml"), 1) + " ml");
   for (const auto& v : at(m, "/vessel/vessels"))
@@ -290,8 +292,18 @@ void resultSections(Html& h, const Json& m, const Json& study) {
       h.row("Warning, plane " + name, p["warning"].get<std::string>());
     flow.push_back({name, times, numbers(p.value("flow_rate_ml_per_s", Json()))});
   }
-  if (!flow.empty())
+  if (!flow.empty()) {
     h.raw(svgLinePlot({"Flow rate through the planes", "trigger time (ms)", "flow (ml/s)"}, flow));
+    if (fs::exists(caseDirectory / case_files::kSegmentation)) {
+      h.paragraph(
+          "Where the planes lie: the vessel's shadow (blue), each plane's disk (red) and "
+          "an arrow along its forward direction, the way the net flow goes.");
+      h.raw("<div class=\"planes\">" +
+            detail::planesPictureSvg(io::readVti(caseDirectory / case_files::kSegmentation),
+                                     at(m, "/flow/planes"), parameters) +
+            "</div>");
+    }
+  }
   h.raw(svgLinePlot({"Peak velocity in the vessel", "trigger time (ms)", "speed (cm/s)"},
                     {{"peak velocity", times, peak}}));
   h.heading("Vortex burden", "research");
@@ -331,7 +343,7 @@ std::string caseReportHtml(const fs::path& caseDirectory, const std::vector<Repo
   studySection(h, study, metrics, parameters, options.anonymise);
   correctionSection(h, metrics);
   qualitySection(h, metrics, study);
-  resultSections(h, metrics, study);
+  resultSections(h, metrics, study, parameters, caseDirectory);
   if (!images.empty()) {
     h.heading("Renders");
     for (const auto& image : images)
@@ -346,8 +358,9 @@ std::string caseReportHtml(const fs::path& caseDirectory, const std::vector<Repo
   h.row("Software", std::string("FlowLens ") + FLOWLENS_VERSION);
   h.row("Reproduce", "flowlens-cli process INPUT --params parameters.json (this case's file)");
   for (const auto& [key, value] : detail::flattenedJson(parameters)) h.row(key, value.dump());
-  const std::string title = std::string("FlowLens case report") +
-                            (options.anonymise ? "" : ": " + text(at(study, "/patient/name")));
+  const std::string name = personName(textOrEmpty(at(study, "/patient/name")));
+  const std::string title =
+      std::string("FlowLens case report") + (options.anonymise || name.empty() ? "" : ": " + name);
   return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" +
          htmlEscaped(title) +
          "</title><style>body{font-family:sans-serif;max-width:60em;margin:2em auto;color:#222}"

@@ -4,6 +4,7 @@
 
 #include "BufferBindings.h"
 #include "PassTimer.h"
+#include "flowlens/render/Annotations.h"
 #include "flowlens/render/GlContext.h"
 
 namespace flowlens::render::detail {
@@ -211,6 +212,9 @@ std::vector<glm::vec3> LicTexture::compose(const IllustrationBuffer& buffer, con
   s.set("colourByScalar", p.colouring == LicColouring::Scalar ? 1 : 0);
   s.set("scalarLow", p.scalarLow);
   s.set("scalarHigh", p.scalarHigh);
+  s.set("scalarLowColour", kScalarLowColour);
+  s.set("scalarMiddleColour", kScalarMiddleColour);
+  s.set("scalarHighColour", kScalarHighColour);
   s.set("background", background);
   buffer.bindLayers();
   bindSurfaces();
