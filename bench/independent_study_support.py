@@ -206,7 +206,7 @@ def true_vortex_cores(velocity_alone, count, rel, phases, fraction=0.2):
 
 
 def voxel_volume_ml(lps):
-    """The volume (ml) of one voxel of the grid whose voxel positions (LPS mm, [k][j][i]) are lps."""
+    """The volume (ml) of one voxel of the grid of voxel positions lps (LPS mm, [k][j][i])."""
     edges = np.array([lps[0, 0, 1] - lps[0, 0, 0], lps[0, 1, 0] - lps[0, 0, 0],
                       lps[1, 0, 0] - lps[0, 0, 0]])
     return abs(np.linalg.det(edges)) / 1000.0
@@ -298,7 +298,7 @@ def print_event_table(scores, names):
 
 def print_event_frames(criterion, det, cores, score, names):
     """Per frame: each vortex's core voxels (* where it is an event that was found, - where it is
-    an event that was missed), detected voxels, of them within one voxel of a core, false regions."""
+    an event that was missed), detected voxels, those within one voxel of a core, false regions."""
     near_any = np.array([ndimage.binary_dilation(c, structure=TOLERANCE) for c in cores.any(0)])
     print("  %s per frame: core voxels per vortex (%s; * found event, - missed event), detected "
           "voxels, within a voxel of a core, false regions" % (criterion, ", ".join(names)))

@@ -790,7 +790,7 @@ class WorkstationTest : public QObject {
     for (const char* section : {"<h2>Quality control", "<h2>Flow", "<h2>Parameters and software"})
       QVERIFY2(page.contains(section), section);
     QVERIFY(page.contains("<th>Reconstructed voxel size</th><td>2.50 x 2.50 x 2.50 mm</td>"));
-    QVERIFY(page.contains("PHANTOM^FLOWLENS"));
+    QVERIFY(page.contains("PHANTOM, FLOWLENS"));
     QCOMPARE(page.count("src=\"data:image/png;base64,"), 1);
     QVERIFY(page.contains("<b>3D view.</b>"));
   }
