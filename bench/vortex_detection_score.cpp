@@ -10,9 +10,11 @@
 // segmentation's growth along flow that follows the vessel) on all of those, reported on
 // "held-out-4"; the fifth (the seed fraction 0.3) on all of those, reported on "held-out-5"; the
 // sixth (the derivative's sigma 1.25 voxels and the regions' minimum volume 0.2 ml) on all of
-// those, reported on "held-out-6".
+// those, reported on "held-out-6"; the seventh (issue 33: levels per vortex track, regions in
+// voxels, residual vorticity's window in ms) on held-out-6 and the independent strong/weak and
+// small-vessel studies, reported on "held-out-7".
 // Usage: vortex_detection_score CLI WORKDIR [SET|PHANTOM|SET:PHANTOM] [PROCESS-OPTIONS...]
-//        SET: tuning (default), held-out, all, held-out-2 ... held-out-6;
+//        SET: tuning (default), held-out, all, held-out-2 ... held-out-7;
 //        PHANTOM: one of the score's phantoms, its cases in SET ("all" when no set is named).
 
 #include <algorithm>
@@ -61,7 +63,7 @@ std::vector<VortexCase> heldOutCases() {
 // A later round's held-out cases: the goals' SNRs on the axial grid and a new obliquity, and the
 // noiseless copy on the latter, all with a new noise seed. Round 2: tilt -15,25,5, seed 2;
 // round 3: tilt 10,-20,25, seed 3; round 4: tilt 25,-10,-20, seed 4; round 5: tilt -20,-15,15,
-// seed 5; round 6: tilt 15,20,-25, seed 6.
+// seed 5; round 6: tilt 15,20,-25, seed 6; round 7 (issue 33): tilt -25,10,20, seed 7.
 std::vector<VortexCase> laterHeldOutCases(const char* tilt, int seed) {
   std::vector<VortexCase> out;
   for (const char* shape : kShapes) {
@@ -96,11 +98,13 @@ int main(int argc, char** argv) {
                                                      : "all";
   const bool onePhantom = !phantom.empty();
   const bool later = set == "held-out-2" || set == "held-out-3" || set == "held-out-4" ||
-                     set == "held-out-5" || set == "held-out-6";
+                     set == "held-out-5" || set == "held-out-6" || set == "held-out-7";
   if ((set != "tuning" && set != "held-out" && set != "all" && !later) ||
       (onePhantom && !isPhantom(phantom))) {
     std::cerr << "vortex_detection_score: the set is tuning, held-out, all, held-out-2, "
-                 "held-out-3, held-out-4, held-out-5 or held-out-6, optionally with :PHANTOM, or a "
+                 "held-out-3, held-out-4, held-out-5, held-out-6 or held-out-7, optionally with "
+                 ":PHANTOM, "
+                 "or a "
                  "phantom's "
                  "name, not "
               << choice << "\n";
@@ -124,6 +128,7 @@ int main(int argc, char** argv) {
   if (set == "held-out-4") cases = laterHeldOutCases("25,-10,-20", 4);
   if (set == "held-out-5") cases = laterHeldOutCases("-20,-15,15", 5);
   if (set == "held-out-6") cases = laterHeldOutCases("15,20,-25", 6);
+  if (set == "held-out-7") cases = laterHeldOutCases("-25,10,20", 7);
   if (set != "held-out" && !later) cases = tuningCases();
   if (set != "tuning" && !later) {
     const auto more = heldOutCases();
@@ -136,7 +141,7 @@ int main(int argc, char** argv) {
   std::printf(
       "%s cases: 64x80x24 voxels of 2 mm, 16 frames, VENC 150, peak 100 cm/s; grid axial or its "
       "tilt about L,P,S in deg; noise seed 1 (held-out-2: 2, held-out-3: 3, held-out-4: 4, "
-      "held-out-5: 5, held-out-6: 6); truth "
+      "held-out-5: 5, held-out-6: 6, held-out-7: 7); truth "
       "lambda2 < 0.2 "
       "of the cycle's "
       "extreme; process defaults%s%s\n",
