@@ -36,10 +36,7 @@ import math
 
 import numpy as np
 
-from independent_study_support import (detections, event_score, print_event_frames,
-                                       print_event_table, print_measured_extremes,
-                                       print_truth_summary, true_vortex_cores,
-                                       voxel_volume_ml, write_and_process, write_noisy_study,
+from independent_study_support import (score_per_vortex, write_and_process, write_noisy_study,
                                        writer)
 
 FRAMES = 16
@@ -117,19 +114,10 @@ def write_study(out, style, snr, seed):
 def main():
     a, data, rel, phases = write_and_process(".independent_strong_weak_study", "ge-scale", 11,
                                              write_study, ORIENTATION, default_snr=10.0)
-    cores, extremes = true_vortex_cores(velocity_alone, len(VORTICES), rel, phases)
     print("independent strong/weak study: %s style, SNR %g, seed %d, one oblique vessel (R 10 mm, "
           "2.2 mm voxels), a strong swirl (phase 0.09-0.52) and a weak one (0.36-0.78), %d frames"
           % (a.style, a.snr, a.seed, FRAMES))
-    print_truth_summary(cores, extremes, NAMES, voxel_volume_ml(data[0][1]))
-    print_measured_extremes(data, cores, NAMES)
-    scores = []
-    for criterion in ("lambda2", "residual_vorticity"):
-        det = detections(data, criterion)
-        scores.append((criterion, event_score(det, cores)))
-        if criterion == "lambda2":
-            print_event_frames(criterion, det, cores, scores[-1][1], NAMES)
-    print_event_table(scores, NAMES)
+    score_per_vortex(data, velocity_alone, len(VORTICES), rel, phases, NAMES)
 
 
 if __name__ == "__main__":

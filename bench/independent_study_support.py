@@ -327,3 +327,18 @@ def print_measured_extremes(data, cores, names, criterion="lambda2"):
         parts.append("%s %.0f (%.3f)" % (name, extreme, extreme / overall if overall < 0 else 0.0))
     print("  measured %s extreme near each vortex's cores (of the cycle's %.0f): %s"
           % (criterion, overall, ", ".join(parts)))
+
+
+def score_per_vortex(data, velocity_alone, vortex_count, rel, phases, names):
+    """What both per-vortex studies print after their headline: the truth per vortex, FlowLens'
+    measured lambda2 extremes near the cores, the per-frame listing for lambda2 and the table."""
+    cores, extremes = true_vortex_cores(velocity_alone, vortex_count, rel, phases)
+    print_truth_summary(cores, extremes, names, voxel_volume_ml(data[0][1]))
+    print_measured_extremes(data, cores, names)
+    scores = []
+    for criterion in ("lambda2", "residual_vorticity"):
+        det = detections(data, criterion)
+        scores.append((criterion, event_score(det, cores)))
+        if criterion == "lambda2":
+            print_event_frames(criterion, det, cores, scores[-1][1], names)
+    print_event_table(scores, names)

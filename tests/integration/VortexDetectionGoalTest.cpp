@@ -156,3 +156,66 @@ TEST(VortexDetectionGoal, IndependentStudysSwirlIsNotJoinedByAShearRegion) {
   EXPECT_EQ(perFrame, 0.0);
   EXPECT_EQ(freeRegions, 0);
 }
+
+namespace {
+
+struct EventScore {
+  double events = 0.0, core = 0.0, precision = 0.0;
+  int freeFrameRegions = -1;
+};
+
+// The lambda2 row of an independent per-vortex study's table (bench/independent_study_support.py:
+// "| lambda2 | 9 / 10 (0.90) | 0.976 | 0.948 | 0.00 | 0 in 7 |").
+EventScore runEventStudy(const std::string& script, const std::string& options) {
+  flowlens::test::TempDir dir("vortex-events");
+  std::string log;
+  EXPECT_EQ(flowlens::test::runCommand(std::string("/usr/bin/python3 ") + FLOWLENS_SOURCE_DIR +
+                                           "/bench/" + script + " " + FLOWLENS_CLI + " " +
+                                           (dir.path() / "work").string() + " " + options,
+                                       &log),
+            0)
+      << log;
+  EventScore s;
+  int found = 0, events = 0, freeFrames = 0;
+  double perFrame = 0.0;
+  std::istringstream lines(log);
+  for (std::string l; std::getline(lines, l);)
+    if (std::sscanf(l.c_str(), "| lambda2 | %d / %d (%*f) | %lf | %lf | %lf | %d in %d |", &found,
+                    &events, &s.core, &s.precision, &perFrame, &s.freeFrameRegions,
+                    &freeFrames) == 7)
+      break;
+  EXPECT_GT(events, 0) << log;
+  s.events = events > 0 ? double(found) / events : 0.0;
+  std::cout << "[ score    ] " << script << " " << options << ": events " << found << " / "
+            << events << ", core " << s.core << ", precision " << s.precision << ", "
+            << s.freeFrameRegions << " regions in " << freeFrames << " frames without a vortex\n";
+  return s;
+}
+
+void expectTheEventGoals(const EventScore& s) {
+  EXPECT_GE(s.events, 0.8);
+  EXPECT_GE(s.core, 0.8);
+  EXPECT_GE(s.precision, 0.8);
+  EXPECT_EQ(s.freeFrameRegions, 0);
+}
+
+}  // namespace
+
+// Issue 33 (round 7): the seed and extent fractions are of each vortex track's own strongest
+// extreme, not of the cycle's. Independently written studies (per-vortex truth: lambda2 below
+// 0.2 of each vortex's own extreme; an event is a frame where a vortex core holds 5 voxels or
+// more). A weak swirl (0.17 of the strong one's lambda2) in another phase and place of the same
+// vessel: with round 6's rule 0 of its 5 events were found (5 of 10 in all).
+TEST(VortexDetectionGoal, AWeakVortexBesideAStrongOneIsFoundAtSnr10And20) {
+  for (const char* snr : {"10", "20"})
+    expectTheEventGoals(
+        runEventStudy("independent_strong_weak_study.py", std::string("--snr ") + snr));
+}
+
+// Vessels of 6 and 7 mm radius at 1.4-1.5 mm voxels, a vortex in each: regions are at least
+// 26 voxels (round 6's 0.2 ml held 59-68 such voxels, and 3 of 9 events were found).
+TEST(VortexDetectionGoal, VorticesInSmallVesselsAreFoundAtSnr10And20) {
+  for (const char* snr : {"10", "20"})
+    expectTheEventGoals(
+        runEventStudy("independent_small_vessel_study.py", std::string("--snr ") + snr));
+}

@@ -129,11 +129,12 @@ void writeRegionTable(const FlowSeries& s, const std::vector<CriterionResult>& c
               "centroid_L_mm", "centroid_P_mm", "centroid_S_mm"});
   for (const auto& c : criteria) {
     for (std::size_t f = 0; f < c.regions.size(); ++f) {
-      for (const auto& r : c.regions[f].regions) {
+      for (std::size_t i = 0; i < c.regions[f].regions.size(); ++i) {
+        const auto& r = c.regions[f].regions[i];
         t.newRow();
         t.add(c.name);
         t.add(c.levelRule);
-        t.add(c.level);
+        t.add(c.regionLevels[f][i].extent);
         t.add(static_cast<long long>(f));
         t.add(s.triggerTimesMs[f]);
         t.add(static_cast<long long>(r.label));
@@ -187,7 +188,7 @@ AnalysisResult computeAnalysis(const std::shared_ptr<const FlowSeries>& correcte
   // POD's modes span all frames; the Gaussian filter (even when POD chose its sigma) smooths each
   // frame on its own.
   r.noise.independentFrames = p.filter.method != FilterMethod::Pod;
-  r.vortices = detectVortices(*r.filtered, vessel, r.noise, p, progress);
+  r.vortices = detectVortices(*r.filtered, vessel, r.noise, p, r.rrIntervalMs, progress);
   for (auto& c : r.vortices.criteria) c.surfaces = vortexSurfaces(*r.filtered, c, progress);
   return r;
 }

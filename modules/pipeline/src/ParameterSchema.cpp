@@ -442,8 +442,9 @@ std::vector<ParameterSpec> analysisParameters() {
                            FLOWLENS_FIELD(vortices.falseAlarmRate)),
                     "false-alarm-rate"));
   out.push_back(cli(number("vortices.seed_fraction", a, "", highOpen(0.0, 1.0),
-                           "a region must reach this fraction of the cycle's strongest extreme "
-                           "(lambda2's scale; residual vorticity: its square root)",
+                           "a region must reach this fraction of the strongest extreme of its "
+                           "track over the cycle (lambda2's scale; residual vorticity: its "
+                           "square root)",
                            FLOWLENS_FIELD(vortices.seedFraction)),
                     "seed-fraction"));
   {
@@ -457,15 +458,20 @@ std::vector<ParameterSpec> analysisParameters() {
     };
     out.push_back(cli(e, "extent-fraction"));
   }
+  out.push_back(number("vortices.weakest_track_fraction", a, "", highOpen(0.0, 1.0),
+                       "a vortex track must reach this fraction of the cycle's strongest extreme "
+                       "(lambda2's scale; residual vorticity: its square root)",
+                       FLOWLENS_FIELD(vortices.weakestTrackFraction)));
   out.push_back(flag(boolean("vortices.residual_vorticity", a,
                              "compute residual vorticity (it confirms lambda2's regions)",
                              FLOWLENS_FIELD(vortices.residualVorticity)),
                      "no-residual-vorticity", false));
-  out.push_back(flag(boolean("vortices.residual_vorticity_time_average", a,
-                             "residual vorticity of the gradient averaged over each frame and its "
-                             "two neighbours (1/4, 1/2, 1/4)",
-                             FLOWLENS_FIELD(vortices.residualVorticityTimeAverage)),
-                     "residual-vorticity-per-frame", false));
+  out.push_back(cli(number("vortices.residual_vorticity_time_window_ms", a, "ms", nonNegative(),
+                           "residual vorticity of the gradient averaged over each frame and its "
+                           "two neighbours (1/4, 1/2, 1/4) when the neighbours lie within this "
+                           "window of each other in every frame; else, and at 0, per frame",
+                           FLOWLENS_FIELD(vortices.residualVorticityTimeWindowMs)),
+                    "residual-vorticity-window"));
   out.push_back(flag(boolean("vortices.core_lines", a, "vortex core lines (parallel vectors)",
                              FLOWLENS_FIELD(vortices.coreLines)),
                      "core-lines", true));
@@ -473,9 +479,10 @@ std::vector<ParameterSpec> analysisParameters() {
                                "from the noise",
                                "a fixed residual-vorticity level: a vortex where it is above",
                                FLOWLENS_FIELD(vortices.residualVorticityLevel1PerS)));
-  out.push_back(number("vortices.min_region_volume_ml", a, "ml", nonNegative(),
-                       "smaller connected regions are dropped as noise (one voxel always stays)",
-                       FLOWLENS_FIELD(vortices.minRegionVolumeMl)));
+  out.push_back(integer("vortices.min_region_voxels", a, "voxels", closed(1, 100000),
+                        "connected regions of fewer voxels are dropped as noise (noise's blobs "
+                        "are as large as the derivative kernel, set in voxels)",
+                        FLOWLENS_FIELD(vortices.minRegionVoxels)));
   out.push_back(cli(
       optionalNumber("quantification.rr_interval_ms", a, "ms", positive(),
                      "the last trigger time plus one mean frame step",

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <map>
 
 #include "VesselBox.h"
 #include "flowlens/analysis/CriterionNoise.h"
@@ -72,30 +73,6 @@ std::vector<std::uint8_t> awayFromGridBorder(const VolumeGeometry& g,
 using KeepRegion =
     std::function<bool(std::size_t, const analysis::FrameVortexRegions&, std::size_t)>;
 
-// The regions past `level` in every frame, those that `keep` accepts (all without it), and
-// their tracks.
-void regionsAt(CriterionResult& c, const VolumeGeometry& g, const std::vector<std::uint8_t>& vessel,
-               double level, std::size_t minVoxels, const KeepRegion& keep) {
-  c.level = level;
-  c.regions.clear();
-  for (std::size_t f = 0; f < c.field.frameCount(); ++f) {
-    const FloatVolume values = c.field.dense(f);
-    auto frame = analysis::vortexRegions(g, values, vessel, level, c.side, minVoxels);
-    std::vector<bool> kept(frame.regions.size(), true);
-    for (std::size_t r = 0; keep && r < kept.size(); ++r) kept[r] = keep(f, frame, r);
-    if (std::find(kept.begin(), kept.end(), false) != kept.end()) {
-      // Again inside the kept regions only, so that labels and volumes stay consistent.
-      std::vector<std::uint8_t> inKept(vessel.size(), 0);
-      for (std::size_t k = 0; k < frame.labels.voxels().size(); ++k)
-        inKept[frame.labels.voxels()[k]] =
-            kept[static_cast<std::size_t>(frame.labels.labels()[k] - 1)];
-      frame = analysis::vortexRegions(g, values, inKept, level, c.side, minVoxels);
-    }
-    c.regions.push_back(std::move(frame));
-  }
-  c.tracks = analysis::trackVortexRegions(c.regions, true);
-}
-
 // Where another criterion is strong, per frame: the voxels of its regions past its seed level
 // (a region's core, where it has to reach to count). A region must hold one of them to count.
 struct Confirmation {
@@ -108,25 +85,79 @@ Confirmation coresOf(const CriterionResult& c) {
   for (std::size_t f = 0; f < c.regions.size(); ++f) {
     const FloatVolume values = c.field.dense(f);
     std::vector<std::uint8_t> core(values.size(), 0);
-    for (std::size_t v : c.regions[f].labels.voxels())
-      core[v] =
-          c.side == analysis::VortexSide::Below ? values[v] < c.seedLevel : values[v] > c.seedLevel;
+    const auto& labels = c.regions[f].labels;
+    for (std::size_t k = 0; k < labels.voxels().size(); ++k) {
+      const std::size_t v = labels.voxels()[k];
+      const double seed = c.regionLevels[f][static_cast<std::size_t>(labels.labels()[k] - 1)].seed;
+      core[v] = c.side == analysis::VortexSide::Below ? values[v] < seed : values[v] > seed;
+    }
     out.core.push_back(std::move(core));
   }
   return out;
 }
 
+// The regions of `frame` (at `level`, within `mask`) that `keep` accepts (all without it).
+analysis::FrameVortexRegions keptRegions(const VolumeGeometry& g, const FloatVolume& values,
+                                         const std::vector<std::uint8_t>& mask, double level,
+                                         analysis::VortexSide side, std::size_t minVoxels,
+                                         std::size_t f, const KeepRegion& keep) {
+  auto frame = analysis::vortexRegions(g, values, mask, level, side, minVoxels);
+  std::vector<bool> kept(frame.regions.size(), true);
+  for (std::size_t r = 0; keep && r < kept.size(); ++r) kept[r] = keep(f, frame, r);
+  if (std::find(kept.begin(), kept.end(), false) == kept.end()) return frame;
+  // Again inside the kept regions only, so that labels and volumes stay consistent.
+  std::vector<std::uint8_t> inKept(mask.size(), 0);
+  for (std::size_t k = 0; k < frame.labels.voxels().size(); ++k)
+    inKept[frame.labels.voxels()[k]] = kept[static_cast<std::size_t>(frame.labels.labels()[k] - 1)];
+  return analysis::vortexRegions(g, values, inKept, level, side, minVoxels);
+}
+
+// For each voxel of `regions`, the label of the core (a region of `cores`, inside them) it is
+// nearest to, in 26-connected steps through the regions' voxels; 0 elsewhere.
+std::vector<int> nearestCore(const VolumeGeometry& g, const analysis::FrameVortexRegions& regions,
+                             const analysis::FrameVortexRegions& cores) {
+  std::vector<int> out(g.voxelCount(), 0);
+  std::vector<std::uint8_t> inRegion(g.voxelCount(), 0);
+  for (const std::size_t v : regions.labels.voxels()) inRegion[v] = 1;
+  std::vector<std::size_t> front;
+  for (std::size_t k = 0; k < cores.labels.voxels().size(); ++k) {
+    out[cores.labels.voxels()[k]] = cores.labels.labels()[k];
+    front.push_back(cores.labels.voxels()[k]);
+  }
+  while (!front.empty()) {  // breadth first: each ring of voxels one step further out
+    std::vector<std::size_t> next;
+    for (const std::size_t v : front) {
+      const auto [i, j, k] = g.ijkOf(v);
+      for (int dk = -1; dk <= 1; ++dk)
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di) {
+            const int a = i + di, b = j + dj, c = k + dk;
+            if (a < 0 || b < 0 || c < 0 || a >= g.size[0] || b >= g.size[1] || c >= g.size[2])
+              continue;
+            const std::size_t w = g.linearIndex(a, b, c);
+            if (!inRegion[w] || out[w] != 0) continue;
+            out[w] = out[v];
+            next.push_back(w);
+          }
+    }
+    front = std::move(next);
+  }
+  return out;
+}
+
 // The level: an absolute one when given. Else the noise level, raised where that is higher to
-// fractions of the strongest region's extreme over the cycle (on lambda2's scale, 1/s^2; for
+// fractions of the strongest extreme of the region's own track over the cycle (the regions at
+// the noise level, linked by overlap from frame to frame; on lambda2's scale, 1/s^2; for
 // residual vorticity, linear in the gradient, their square roots): a region must reach
-// `seedFraction` of it somewhere and extends down to `extentFraction` of it. With a
-// confirmation, only the regions it confirms count, the strongest among them.
+// `seedFraction` of it somewhere and extends down to `extentFraction` of it, and the track must
+// reach `weakestTrackFraction` of the cycle's strongest. With a confirmation, only the regions
+// it confirms count. Each kept region's levels are in
+// c.regionLevels.
 void findRegions(CriterionResult& c, const VolumeGeometry& g,
                  const std::vector<std::uint8_t>& vessel, std::optional<double> absolute,
                  double noiseLevel, const VortexParameters& v,
                  const std::optional<Confirmation>& confirmation) {
-  const auto minVoxels = static_cast<std::size_t>(
-      std::max(1.0, std::ceil(v.minRegionVolumeMl * 1000.0 / g.spacingMm.prod())));
+  const auto minVoxels = static_cast<std::size_t>(std::max(1, v.minRegionVoxels));
   const auto beyond = [&](double value, double limit) {
     return c.side == analysis::VortexSide::Below ? value < limit : value > limit;
   };
@@ -143,40 +174,115 @@ void findRegions(CriterionResult& c, const VolumeGeometry& g,
   c.confirmedBy = confirmation
                       ? "holds a voxel of a " + confirmation->name + " region past its seed level"
                       : "";
-  if (absolute) {
-    c.levelRule = "absolute";
-    c.seedLevel = *absolute;
-    regionsAt(c, g, vessel, *absolute, minVoxels, confirmed);
-    return;
-  }
-  c.levelRule = "noise";
-  c.seedLevel = noiseLevel;
-  regionsAt(c, g, vessel, noiseLevel, minVoxels, confirmed);
-  for (const auto& frame : c.regions)
-    for (const auto& r : frame.regions)
-      c.strongest = c.side == analysis::VortexSide::Below ? std::min(c.strongest, r.extremeValue)
-                                                          : std::max(c.strongest, r.extremeValue);
-  const auto ofStrongest = [&](double fraction) {
+  const auto everyRegionAt = [&](double level, double seed) {
+    c.regionLevels.clear();
+    for (const auto& frame : c.regions)
+      c.regionLevels.push_back(std::vector<RegionLevels>(frame.regions.size(), {level, seed}));
+  };
+  const double level = absolute.value_or(noiseLevel);
+  c.levelRule = absolute ? "absolute" : "noise";
+  c.level = c.seedLevel = level;
+  c.regions.clear();
+  for (std::size_t f = 0; f < c.field.frameCount(); ++f)
+    c.regions.push_back(
+        keptRegions(g, c.field.dense(f), vessel, level, c.side, minVoxels, f, confirmed));
+  c.tracks = analysis::trackVortexRegions(c.regions, true);
+  everyRegionAt(level, level);
+  if (absolute) return;
+  const auto ofStrongest = [&](double fraction, double strongest) {
     const double scaled =
-        (c.side == analysis::VortexSide::Below ? fraction : std::sqrt(fraction)) * c.strongest;
+        (c.side == analysis::VortexSide::Below ? fraction : std::sqrt(fraction)) * strongest;
     return std::abs(scaled) > std::abs(noiseLevel) ? scaled : noiseLevel;
   };
-  const double extent = ofStrongest(v.extentFraction), seed = ofStrongest(v.seedFraction);
-  if (extent != noiseLevel || seed != noiseLevel) {
-    c.levelRule = "fractions of the strongest";
-    c.seedLevel = seed;
-    regionsAt(c, g, vessel, extent, minVoxels,
-              [&](std::size_t f, const analysis::FrameVortexRegions& frame, std::size_t r) {
-                return beyond(frame.regions[r].extremeValue, seed) && confirmed(f, frame, r);
-              });
+  for (const auto& frame : c.regions)
+    for (const auto& r : frame.regions)
+      if (beyond(r.extremeValue, c.strongest)) c.strongest = r.extremeValue;
+  if (!(v.seedFraction > 0.0 || v.extentFraction > 0.0)) return;
+  // Each region's cores: its voxels past the extent fraction of its own extreme. Two vortices
+  // that the noise level joins into one region are two cores; the cores are tracked over the
+  // cycle, and a track's strongest extreme sets its regions' levels.
+  std::vector<analysis::FrameVortexRegions> cores;
+  for (std::size_t f = 0; f < c.regions.size(); ++f) {
+    const FloatVolume values = c.field.dense(f);
+    const auto& frame = c.regions[f];
+    std::vector<std::uint8_t> inCore(vessel.size(), 0);
+    for (std::size_t k = 0; k < frame.labels.voxels().size(); ++k) {
+      const auto& r = frame.regions[static_cast<std::size_t>(frame.labels.labels()[k] - 1)];
+      inCore[frame.labels.voxels()[k]] =
+          beyond(values[frame.labels.voxels()[k]], ofStrongest(v.extentFraction, r.extremeValue));
+    }
+    cores.push_back(analysis::vortexRegions(g, values, inCore, noiseLevel, c.side, 1));
   }
+  analysis::trackVortexRegions(cores, true);
+  std::map<int, double> strongestOfTrack;
+  for (const auto& frame : cores)
+    for (const auto& r : frame.regions) {
+      auto& strongest = strongestOfTrack[r.track];
+      if (beyond(r.extremeValue, strongest)) strongest = r.extremeValue;
+    }
+  c.levelRule = "fractions of its track's strongest";
+  std::vector<analysis::FrameVortexRegions> kept;
+  std::vector<std::vector<RegionLevels>> keptLevels;
+  for (std::size_t f = 0; f < c.regions.size(); ++f) {
+    const FloatVolume values = c.field.dense(f);
+    // Every voxel of a region belongs to its nearest core; it is kept past the extent level of
+    // that core's track, when the core's extreme passes the track's seed level.
+    const std::vector<int> coreAt = nearestCore(g, c.regions[f], cores[f]);
+    std::vector<std::uint8_t> inside(vessel.size(), 0);
+    std::vector<int> trackAt(vessel.size(), 0);
+    for (const std::size_t voxel : c.regions[f].labels.voxels()) {
+      if (coreAt[voxel] == 0) continue;
+      const auto& core = cores[f].regions[static_cast<std::size_t>(coreAt[voxel] - 1)];
+      const double strongest = strongestOfTrack.at(core.track);
+      trackAt[voxel] = core.track;
+      inside[voxel] = beyond(strongest, ofStrongest(v.weakestTrackFraction, c.strongest)) &&
+                      beyond(core.extremeValue, ofStrongest(v.seedFraction, strongest)) &&
+                      beyond(values[voxel], ofStrongest(v.extentFraction, strongest));
+    }
+    // Pieces the extent level splits off must reach the seed level and be confirmed too.
+    const auto trackOf = [&](const analysis::FrameVortexRegions& pieces, std::size_t r) {
+      for (std::size_t k = 0; k < pieces.labels.voxels().size(); ++k)
+        if (pieces.labels.labels()[k] == static_cast<std::int32_t>(r + 1))
+          return trackAt[pieces.labels.voxels()[k]];
+      return 0;
+    };
+    auto pieces = keptRegions(
+        g, values, inside, noiseLevel, c.side, minVoxels, f,
+        [&](std::size_t frameIndex, const analysis::FrameVortexRegions& p, std::size_t r) {
+          const double strongest = strongestOfTrack.at(trackOf(p, r));
+          return beyond(p.regions[r].extremeValue, ofStrongest(v.seedFraction, strongest)) &&
+                 confirmed(frameIndex, p, r);
+        });
+    std::vector<RegionLevels> levels;
+    for (std::size_t r = 0; r < pieces.regions.size(); ++r) {
+      const double strongest = strongestOfTrack.at(trackOf(pieces, r));
+      levels.push_back(
+          {ofStrongest(v.extentFraction, strongest), ofStrongest(v.seedFraction, strongest)});
+    }
+    kept.push_back(std::move(pieces));
+    keptLevels.push_back(std::move(levels));
+  }
+  c.regions = std::move(kept);
+  c.regionLevels = std::move(keptLevels);
+  c.tracks = analysis::trackVortexRegions(c.regions, true);
 }
 
 }  // namespace
 
+double threeFrameSpanMs(const std::vector<double>& t, double rrIntervalMs) {
+  const std::size_t n = t.size();
+  double widest = 0.0;
+  for (std::size_t f = 0; f < n; ++f) {
+    const double before = f > 0 ? t[f - 1] : t[n - 1] - rrIntervalMs;
+    const double after = f + 1 < n ? t[f + 1] : t[0] + rrIntervalMs;
+    widest = std::max(widest, after - before);
+  }
+  return widest;
+}
+
 VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8_t>& vessel,
                                const VelocityNoise& noise, const CaseParameters& p,
-                               const Progress& progress) {
+                               double rrIntervalMs, const Progress& progress) {
   const auto& v = p.vortices;
   VortexDetection result;
   auto& out = result.criteria;
@@ -200,8 +306,11 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
       v.falseAlarmRate,
       // At least 20 draws beyond the level.
       std::max<std::size_t>(40000, static_cast<std::size_t>(std::ceil(20.0 / v.falseAlarmRate))));
-  const bool averageInTime = v.residualVorticity && v.residualVorticityTimeAverage &&
-                             s.frameCount() >= kTimeWeights.size();
+  const double spanMs = s.frameCount() >= kTimeWeights.size()
+                            ? threeFrameSpanMs(s.triggerTimesMs, rrIntervalMs)
+                            : 0.0;
+  const bool averageInTime = v.residualVorticity && s.frameCount() >= kTimeWeights.size() &&
+                             spanMs <= v.residualVorticityTimeWindowMs;
   const double rvNoiseFraction = averageInTime ? timeAverageNoiseFraction(noise) : 1.0;
   const double rvNoiseLevel = null.residualVorticityPer1CmS * sigma * rvNoiseFraction;
   // The lowest level residual vorticity's regions can use (an absolute one may be lower).
@@ -255,8 +364,16 @@ VortexDetection detectVortices(const FlowSeries& s, const std::vector<std::uint8
   // the vortex, its core much less).
   std::optional<Confirmation> byResidualVorticity;
   if (v.residualVorticity) {
+    const std::string span = std::to_string(static_cast<long>(std::lround(spanMs)));
+    const std::string window =
+        std::to_string(static_cast<long>(std::lround(v.residualVorticityTimeWindowMs)));
     out[1].gradient =
-        averageInTime ? "averaged over frames f - 1, f, f + 1 (1/4, 1/2, 1/4)" : "each frame's";
+        averageInTime ? "averaged over frames f - 1, f, f + 1 (1/4, 1/2, 1/4), spanning at most " +
+                            span + " ms"
+        : s.frameCount() < kTimeWeights.size()
+            ? std::string("each frame's (fewer than three frames)")
+            : "each frame's (three frames span up to " + span + " ms, more than the " + window +
+                  " ms window)";
     out[1].borderLayersLeftOut =
         analysis::noisyBorderLayers(p.derivatives, noise.smoothingSigmaVoxels);
     findRegions(out[1], s.geometry,

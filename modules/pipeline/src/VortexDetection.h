@@ -11,9 +11,13 @@
 namespace flowlens::pipeline::detail {
 
 // lambda2 always, residual vorticity and core lines when asked, on the filtered velocity inside
-// the vessel.
+// the vessel; `rrIntervalMs` closes the cycle for residual vorticity's time window.
 VortexDetection detectVortices(const FlowSeries& filtered, const std::vector<std::uint8_t>& vessel,
                                const VelocityNoise& noise, const CaseParameters& p,
-                               const Progress& progress);
+                               double rrIntervalMs, const Progress& progress);
+
+// The longest time from a frame's previous to its next frame's trigger (ms), the cycle closed
+// by the RR interval: what a three-frame average spans.
+double threeFrameSpanMs(const std::vector<double>& triggerTimesMs, double rrIntervalMs);
 
 }  // namespace flowlens::pipeline::detail

@@ -1,8 +1,8 @@
 // The vortex detection stage on analytic flows: residual vorticity of the gradient averaged over
-// three frames (weights 1/4, 1/2, 1/4, the cycle periodic) and its noise level, and its regions
-// kept off the grid's noisy border layers. A solid-body rotation about the S axis at Omega 1/s
-// has vorticity 2 Omega and residual vorticity 2 Omega, and its gradient is linear, so the
-// Gaussian derivative reproduces it exactly away from the vessel wall.
+// three frames (weights 1/4, 1/2, 1/4, the cycle periodic) where they lie within the window, and
+// its noise level, and its regions kept off the grid's noisy border layers. A solid-body rotation
+// about the S axis at Omega 1/s has vorticity 2 Omega and residual vorticity 2 Omega, and its
+// gradient is linear, so the Gaussian derivative reproduces it exactly away from the vessel wall.
 
 #include <gtest/gtest.h>
 
@@ -55,12 +55,13 @@ RotationCase rotation(const std::vector<int>& rotating, int frames = kFrames,
 VortexDetection detect(const RotationCase& c, bool timeAverage, double noiseCmS = 1.0,
                        bool independentFrames = true, double lag1 = 0.0, double lag2 = 0.0) {
   CaseParameters p;
-  p.vortices.residualVorticityTimeAverage = timeAverage;
+  p.vortices.residualVorticityTimeWindowMs = timeAverage ? 1e9 : 0.0;
   VelocityNoise noise;
   noise.measuredCmS = noiseCmS;
   noise.independentFrames = independentFrames;
   noise.frameCorrelation = {lag1, lag2, 1000};
-  return detail::detectVortices(c.series, c.vessel, noise, p, Progress());
+  const double rrMs = 50.0 * static_cast<double>(c.series.frameCount());
+  return detail::detectVortices(c.series, c.vessel, noise, p, rrMs, Progress());
 }
 
 // The residual vorticity in the middle voxel (on the axis), per frame.
@@ -165,4 +166,39 @@ TEST(VortexDetection, AThinSlabKeepsItsBorderSlices) {
   EXPECT_NE(rv[g.linearIndex(12, 12, 0)], 0);
   EXPECT_NE(rv[g.linearIndex(12, 12, 5)], 0);
   EXPECT_EQ(rv[g.linearIndex(0, 12, 3)], 0);  // the in-plane borders still are
+}
+
+// The three-frame average only where its frames lie within the window (130 ms by default): a
+// rotation whose rate follows the cycle, Omega(t) = Omega (1 + sin 2 pi t / RR) / 2 over an RR of
+// 1000 ms, is exact per frame at 6 and 12 frames (their three frames span 333 and 167 ms), where
+// the average would be off by up to a quarter and 7 %.
+TEST(VortexDetection, FramesFurtherApartThanTheWindowAreComputedPerFrame) {
+  for (const int frames : {6, 12}) {
+    RotationCase c = rotation({}, frames);
+    const double rrMs = 1000.0;
+    std::vector<double> omega;
+    const auto& g = c.series.geometry;
+    for (int f = 0; f < frames; ++f) {
+      c.series.triggerTimesMs[static_cast<std::size_t>(f)] = rrMs * f / frames;
+      omega.push_back(0.5 * kOmega * (1.0 + std::sin(2.0 * 3.14159265358979 * f / frames)));
+      for (std::size_t v = 0; v < g.voxelCount(); ++v) {
+        if (!c.vessel[v]) continue;
+        const auto ijk = g.ijkOf(v);
+        const Eigen::Vector3d x = g.lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2]));
+        c.series.velocityCmS[f][0][v] = static_cast<float>(-omega.back() * x.y() * 0.1);
+        c.series.velocityCmS[f][1][v] = static_cast<float>(omega.back() * x.x() * 0.1);
+      }
+    }
+    VelocityNoise noise;
+    noise.measuredCmS = 1e-3;
+    const auto d =
+        detail::detectVortices(c.series, c.vessel, noise, CaseParameters{}, rrMs, Progress());
+    const auto rv = residualVorticityOnAxis(d, c);
+    for (int f = 0; f < frames; ++f)
+      EXPECT_NEAR(rv[f], 2.0 * omega[f], 0.01 * 2.0 * omega[f] + 1e-6)
+          << frames << " frames, frame " << f;
+    EXPECT_NE(d.criteria.at(1).gradient.find("each frame's"), std::string::npos);
+  }
+  EXPECT_NEAR(detail::threeFrameSpanMs({0, 100, 200, 300}, 400.0), 200.0, 1e-12);
+  EXPECT_NEAR(detail::threeFrameSpanMs({0, 100, 300}, 400.0), 300.0, 1e-12);  // 300 -> 400 + 0
 }

@@ -43,25 +43,37 @@ struct VortexParameters {
   // the derivative (docs/methods/vortex-regions.md).
   std::optional<double> lambda2Level1PerS2;
   double falseAlarmRate = 1e-3;
-  // ... raised, where that is higher, to fractions of the strongest region's extreme over the
-  // cycle, on lambda2's scale (residual vorticity: their square roots): a region must reach
-  // `seedFraction` somewhere (above the phantoms' truth rule of 0.2, phantom/VortexTruth.h:
-  // noise inflates measured maxima, and a vortex in the frame where it forms or fades reaches
-  // just under 0.2 of the extreme; docs/methods/vortex-regions.md, section 5) and extends down to
-  // `extentFraction` (hysteresis). 0 and 0: the noise level alone.
+  // ... raised, where that is higher, to fractions of the strongest extreme of the region's own
+  // track over the cycle (the regions at the noise level linked by overlap from frame to frame),
+  // on lambda2's scale (residual vorticity: their square roots): a region must reach
+  // `seedFraction` of it somewhere and extends down to `extentFraction` of it (hysteresis).
+  // Per track, so that a weak vortex is not dropped because a stronger one exists elsewhere or
+  // at another time, while a vortex forming or fading is still judged against its own peak
+  // (above the phantoms' truth rule of 0.2: noise inflates measured maxima, and a vortex in the
+  // frame where it forms or fades reaches just under 0.2 of its extreme;
+  // docs/methods/vortex-regions.md, section 5). 0 and 0: the noise level alone.
   double seedFraction = 0.3;
   double extentFraction = 0.1;
+  // ... and a track whose strongest extreme stays below this fraction of the cycle's strongest
+  // is not a vortex: on noiseless data numerical shear, at SNR 20 noise, makes such tracks of
+  // 0.000-0.008 (held-out-6), while the independent studies' weak swirl reaches 0.14.
+  double weakestTrackFraction = 0.05;
   bool residualVorticity = true;  // compute the 3D residual vorticity field (fast method)
   // Residual vorticity of the gradient averaged over each frame and its two neighbours (weights
-  // 1/4, 1/2, 1/4, the cycle periodic): 0.61 of a frame's noise for what lasts a few frames.
-  bool residualVorticityTimeAverage = true;
+  // 1/4, 1/2, 1/4, the cycle periodic; 0.61 of a frame's noise) when the two neighbours' trigger
+  // times lie within this window (ms) of each other, in every frame: a longer average would blur
+  // a vortex's timing and strength (a cycle-long sine at 6 frames loses a quarter of its peak).
+  // Studies of fewer, wider-spaced frames are computed per frame; 0: always per frame.
+  double residualVorticityTimeWindowMs = 130.0;
   bool coreLines = false;  // vortex core lines (parallel vectors), per frame
   // Residual vorticity regions: RV > level, 1/s (absolute when set, else from the noise).
   std::optional<double> residualVorticityLevel1PerS;
-  // Connected regions smaller than this are dropped as noise (ml, so that the rule does not
-  // depend on the voxel size; at least one voxel is always kept). Noise's blobs grow with the
-  // derivative kernel's volume: 0.2 ml is round 1's 0.1 ml times 1.25^3 for the derivative's sigma.
-  double minRegionVolumeMl = 0.2;
+  // Connected regions of fewer voxels than this are dropped as noise. In voxels, since noise's
+  // blobs are as large as the derivative kernel, which is set in voxels: 26 voxels is what round
+  // 6's 0.2 ml came to on the phantoms' 2 mm grid (0.1 ml times 1.25^3 for the derivative's
+  // sigma; 0.2 ml / 8 mm^3 rounded up in floating point), and a vortex in a small vessel at
+  // 1.2-1.5 mm voxels is not dropped by a volume of millilitres.
+  int minRegionVoxels = 26;
 };
 
 struct MeasurementPlaneParameters {

@@ -87,6 +87,12 @@ struct VortexSurface {
   std::vector<float> trackPerPoint;
 };
 
+// The levels that made a vortex region: its voxels pass `extent`, its extreme `seed`.
+struct RegionLevels {
+  double extent = 0.0;
+  double seed = 0.0;
+};
+
 struct CriterionResult {
   std::string name;  // "lambda2" or "residual_vorticity"
   std::string unit;  // "1/s^2" or "1/s"
@@ -95,14 +101,18 @@ struct CriterionResult {
   // The level velocity noise alone passes at the false-alarm rate; `level` is it unless an
   // absolute level was given.
   double noiseLevel = 0.0;
-  double strongest = 0.0;       // the strongest region's extreme at the noise level (0: none)
-  double level = 0.0;           // a region's voxels pass it
-  double seedLevel = 0.0;       // and its extreme passes this one
-  std::string levelRule;        // "noise", "fractions of the strongest" or "absolute"
+  double strongest = 0.0;  // the strongest region's extreme at the noise level (0: none)
+  // The regions at the noise (or absolute) level that the tracks were formed from pass `level`
+  // and `seedLevel`; with "fractions of its track's strongest" each kept region has its own
+  // (regionLevels).
+  double level = 0.0;
+  double seedLevel = 0.0;
+  std::string levelRule;        // "noise", "fractions of its track's strongest" or "absolute"
   std::string confirmedBy;      // what else a region must pass ("" = nothing)
   std::string gradient;         // the gradient the criterion is computed on
   int borderLayersLeftOut = 0;  // grid border layers where its regions are not looked for
-  std::vector<analysis::FrameVortexRegions> regions;  // per frame
+  std::vector<analysis::FrameVortexRegions> regions;    // per frame
+  std::vector<std::vector<RegionLevels>> regionLevels;  // per frame and region (label - 1)
   std::vector<analysis::VortexTrack> tracks;
   std::vector<VortexSurface> surfaces;  // per frame
   nlohmann::json summary() const;       // its part of metrics.json
