@@ -302,7 +302,8 @@ TEST_F(ProcessPipeline, TheCacheSkipsUnchangedEarlyStagesAndRedoesChangedOnes) {
     EXPECT_EQ(readAll(*dir_ / "c1" / f), readAll(*dir_ / "c2" / f)) << f;
   const auto m1 = readJson(*dir_ / "c1" / "metrics.json");
   const auto m2 = readJson(*dir_ / "c2" / "metrics.json");
-  EXPECT_NE(m1["vortices"]["lambda2"]["level"], m2["vortices"]["lambda2"]["level"]);
+  EXPECT_NE(m1["vortices"]["lambda2"]["vortex_volume_ml_per_frame"],
+            m2["vortices"]["lambda2"]["vortex_volume_ml_per_frame"]);
   EXPECT_EQ(m1["vessel"], m2["vessel"]);
   // A segmentation parameter: correction cached, segmentation redone.
   ASSERT_EQ(cli(base + (*dir_ / "c3").string() + " --threshold otsu", &log), 0) << log;

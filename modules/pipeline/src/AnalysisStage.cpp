@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <map>
 
 #include "CsvTable.h"
 #include "FlowFilter.h"
@@ -47,6 +48,14 @@ std::vector<float> trackPerPoint(const VolumeGeometry& g, const TriangleMesh& me
   return out;
 }
 
+void appendMesh(TriangleMesh& to, const TriangleMesh& from) {
+  const auto offset = static_cast<std::uint32_t>(to.pointsLps.size());
+  to.pointsLps.insert(to.pointsLps.end(), from.pointsLps.begin(), from.pointsLps.end());
+  to.normals.insert(to.normals.end(), from.normals.begin(), from.normals.end());
+  for (auto t : from.triangles)
+    to.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+}
+
 // Each frame's isosurface at the level around the kept regions only (not the ones below the
 // size limit), with the track of each point.
 std::vector<VortexSurface> vortexSurfaces(const FlowSeries& s, const CriterionResult& c,
@@ -57,9 +66,20 @@ std::vector<VortexSurface> vortexSurfaces(const FlowSeries& s, const CriterionRe
     progress.report("vortex surfaces",
                     static_cast<double>(f) / static_cast<double>(s.frameCount()));
     if (c.regions[f].regions.empty()) continue;
-    const std::vector<std::uint8_t> kept = c.regions[f].labels.mask(s.geometry.voxelCount());
-    out[f].mesh = segment::isosurface(s.geometry, c.field.dense(f), c.level,
-                                      c.side == analysis::VortexSide::Below, &kept);
+    // One isosurface per level that made regions (a track's regions share theirs), around
+    // those regions only.
+    const FloatVolume values = c.field.dense(f);
+    const auto& frame = c.regions[f];
+    std::map<double, std::vector<std::uint8_t>> regionsAtLevel;
+    for (std::size_t k = 0; k < frame.labels.voxels().size(); ++k) {
+      const auto region = static_cast<std::size_t>(frame.labels.labels()[k] - 1);
+      auto& mask = regionsAtLevel[c.regionLevels[f][region].extent];
+      if (mask.empty()) mask.assign(s.geometry.voxelCount(), 0);
+      mask[frame.labels.voxels()[k]] = 1;
+    }
+    for (const auto& [level, mask] : regionsAtLevel)
+      appendMesh(out[f].mesh, segment::isosurface(s.geometry, values, level,
+                                                  c.side == analysis::VortexSide::Below, &mask));
     out[f].trackPerPoint = trackPerPoint(s.geometry, out[f].mesh, c.regions[f]);
   }
   return out;
