@@ -81,9 +81,10 @@ int runProcess(const std::vector<std::string>& argv) {
       if (!v.contains("level")) continue;  // core lines have no level
       double largest = 0.0;
       for (double x : v["vortex_volume_ml_per_frame"]) largest = std::max(largest, x);
-      std::cout << name << " vortices: level " << v["level"].get<double>() << " "
-                << v["unit"].get<std::string>() << ", " << v["tracks"].size()
-                << " tracks, largest vortex volume " << largest << " ml\n";
+      std::cout << name << " vortices: noise level " << v["noise_level"].get<double>() << " "
+                << v["unit"].get<std::string>() << " (" << v["level_rule"].get<std::string>()
+                << "), " << v["tracks"].size() << " tracks, largest vortex volume " << largest
+                << " ml\n";
     }
   }
   std::cout << "results: " << out.string() << " (metrics.json, parameters.json)\n";

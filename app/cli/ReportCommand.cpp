@@ -124,9 +124,12 @@ int runReport(const std::vector<std::string>& argv) {
       if (error.empty()) {
         std::string caption = r.caption;
         // An automatic cutaway that found no cut worth its volume leaves the wall whole: said.
-        if (const fs::path cuts = cutawayFileFor(png);
-            fs::exists(cuts) && cutaway::readCutawayFile(cuts).primitives.empty())
-          caption += " Here no cut paid for itself: the wall is drawn whole.";
+        if (const fs::path cuts = cutawayFileFor(png); fs::exists(cuts)) try {
+            if (cutaway::readCutawayFile(cuts).primitives.empty())
+              caption += " Here no cut paid for itself: the wall is drawn whole.";
+          } catch (const InputError&) {
+            // The picture stands; only its caption cannot say whether a cut was made.
+          }
         images.push_back({r.title, caption, readBytes(png)});
       } else {
         // Said in the page too (e.g. a case without vortex surfaces has nothing to cut away for).

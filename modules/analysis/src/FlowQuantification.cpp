@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 
 #include "flowlens/core/Error.h"
@@ -15,13 +16,15 @@ constexpr double kMlSPerCmSMm2 = 0.01;  // (cm/s) * mm^2 = (cm/s) * 0.01 cm^2 = 
 constexpr int kSamplesPerVoxel = 4;     // the disk's grid step is min(spacing) / 4
 constexpr int kPeakPatchPoints = 3;     // of the 5 points of a plus-shaped patch
 
-// The peak of the through-plane velocities `vn` at the disk's points (grid index (a, b) each)
-// by the plus-patch rule of FlowThroughPlane::peakThroughPlaneVelocityCmS.
+// The peak of the through-plane velocities `vn` at the disk's points (grid index (a, b) each;
+// each point's nearest voxel's value, so that one voxel sets at most the points nearest to it)
+// by the plus-patch rule of FlowThroughPlane::peakThroughPlaneVelocityCmS. NaN: off the grid.
 double patchPeak(const std::vector<std::array<int, 2>>& at, const std::vector<double>& vn) {
   std::map<std::array<int, 2>, double> byIndex;
   for (std::size_t p = 0; p < at.size(); ++p) byIndex[at[p]] = vn[p];
   double peak = 0.0;
   for (std::size_t p = 0; p < at.size(); ++p) {
+    if (std::isnan(vn[p])) continue;
     std::array<double, 5> patch{};
     int n = 0;
     patch[n++] = vn[p];
@@ -30,7 +33,7 @@ double patchPeak(const std::vector<std::array<int, 2>>& at, const std::vector<do
                           {0, kSamplesPerVoxel},
                           {0, -kSamplesPerVoxel}}) {
       const auto it = byIndex.find({at[p][0] + d[0], at[p][1] + d[1]});
-      if (it != byIndex.end()) patch[n++] = it->second;
+      if (it != byIndex.end() && !std::isnan(it->second)) patch[n++] = it->second;
     }
     if (n < kPeakPatchPoints) continue;
     std::nth_element(patch.begin(), patch.begin() + (kPeakPatchPoints - 1), patch.begin() + n,
@@ -60,26 +63,29 @@ FlowThroughPlane flowThroughPlane(const FlowSeries& s, const MeasurementPlane& p
   // The sample points of the disk (and, with a mask, those whose nearest voxel is in it).
   std::vector<Eigen::Vector3d> points;
   std::vector<std::array<int, 2>> gridIndex;
+  std::vector<std::size_t> nearestVoxel;  // of each point: the peak reads voxels, not blends
   const int half = static_cast<int>(std::ceil(plane.radiusMm / step));
   for (int a = -half; a <= half; ++a) {
     for (int b = -half; b <= half; ++b) {
       if (std::hypot(a * step, b * step) > plane.radiusMm) continue;
       const Eigen::Vector3d ijk = g.ijkFromLps(plane.centreLps + a * step * e1 + b * step * e2);
-      if (plane.mask) {
-        const long i = std::lround(ijk[0]), j = std::lround(ijk[1]), k = std::lround(ijk[2]);
-        if (i < 0 || j < 0 || k < 0 || i >= g.size[0] || j >= g.size[1] || k >= g.size[2]) continue;
-        if (!(*plane.mask)[g.linearIndex(static_cast<int>(i), static_cast<int>(j),
-                                         static_cast<int>(k))])
-          continue;
-      }
+      const long i = std::lround(ijk[0]), j = std::lround(ijk[1]), k = std::lround(ijk[2]);
+      const bool onGrid =
+          i >= 0 && j >= 0 && k >= 0 && i < g.size[0] && j < g.size[1] && k < g.size[2];
+      const std::size_t voxel =
+          onGrid ? g.linearIndex(static_cast<int>(i), static_cast<int>(j), static_cast<int>(k)) : 0;
+      if (plane.mask && (!onGrid || !(*plane.mask)[voxel])) continue;
       points.push_back(ijk);
       gridIndex.push_back({a, b});
+      nearestVoxel.push_back(onGrid ? voxel : std::numeric_limits<std::size_t>::max());
     }
   }
   // Along the given normal first; turned to the net flow's sense below.
   FlowThroughPlane out;
   out.lumenAreaMm2 = static_cast<double>(points.size()) * area;
   std::vector<std::vector<double>> through(s.frameCount(), std::vector<double>(points.size()));
+  // The nearest voxel's through-plane velocity (NaN off the grid), for the peak.
+  std::vector<std::vector<double>> throughVoxel = through;
   std::vector<double> speedFluxMlS(s.frameCount(), 0.0);  // integral of |v| over the disk
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
     double flux = 0.0;
@@ -87,6 +93,12 @@ FlowThroughPlane flowThroughPlane(const FlowSeries& s, const MeasurementPlane& p
       Eigen::Vector3d v;
       for (int c = 0; c < 3; ++c) v[c] = sampleTrilinear(g, s.velocityCmS[f][c].data(), points[p]);
       through[f][p] = n.dot(v);
+      const std::size_t voxel = nearestVoxel[p];
+      throughVoxel[f][p] =
+          voxel < g.voxelCount()
+              ? n.dot(Eigen::Vector3d(s.velocityCmS[f][0][voxel], s.velocityCmS[f][1][voxel],
+                                      s.velocityCmS[f][2][voxel]))
+              : std::nan("");
       flux += through[f][p] * area;
       speedFluxMlS[f] += v.norm() * area * kMlSPerCmSMm2;
     }
@@ -109,12 +121,12 @@ FlowThroughPlane flowThroughPlane(const FlowSeries& s, const MeasurementPlane& p
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
     double& rate = out.flowRateMlS[f];
     rate *= sense;
-    for (double& vn : through[f]) vn *= sense;
+    for (double& vn : throughVoxel[f]) vn *= sense;
     const double volume = rate * durationS[f];
     out.strokeVolumeMl += volume;
     (volume >= 0.0 ? out.forwardVolumeMl : out.backwardVolumeMl) += std::abs(volume);
     out.peakFlowRateMlS = std::max(out.peakFlowRateMlS, rate);
-    out.peakThroughPlaneVelocityCmSPerFrame.push_back(patchPeak(gridIndex, through[f]));
+    out.peakThroughPlaneVelocityCmSPerFrame.push_back(patchPeak(gridIndex, throughVoxel[f]));
     out.peakThroughPlaneVelocityCmS =
         std::max(out.peakThroughPlaneVelocityCmS, out.peakThroughPlaneVelocityCmSPerFrame.back());
   }

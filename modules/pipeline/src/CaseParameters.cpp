@@ -18,7 +18,23 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kFormat = "FlowLens process parameters";
-constexpr int kVersion = 1;
+// 2: vortices.min_region_voxels and residual_vorticity_time_window_ms replace version 1's
+// min_region_volume_ml and residual_vorticity_time_average (issue 33); version 1 files are read.
+constexpr int kVersion = 2;
+
+// A version 1 file in version 2's keys: the time average's switch becomes the window (off: 0,
+// on: the default); the minimum region volume in ml has no exact voxel count without the study's
+// grid, so the default voxel count replaces it.
+json fromVersion1(json j) {
+  if (!j.contains("vortices") || !j["vortices"].is_object()) return j;
+  auto& v = j["vortices"];
+  if (v.contains("residual_vorticity_time_average")) {
+    if (v["residual_vorticity_time_average"] == false) v["residual_vorticity_time_window_ms"] = 0.0;
+    v.erase("residual_vorticity_time_average");
+  }
+  v.erase("min_region_volume_ml");
+  return j;
+}
 
 [[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& why) {
   throw InputError(source + ": parameter '" + key + "' " + why);
@@ -105,12 +121,13 @@ nlohmann::json sectionJson(const CaseParameters& p, const std::string& section) 
   return j.at(section);
 }
 
-CaseParameters parametersFromJson(const nlohmann::json& j, const std::string& source) {
-  if (!j.is_object()) throw InputError(source + ": the parameters must be a JSON object");
-  if (j.contains("format") && j.at("format") != kFormat)
+CaseParameters parametersFromJson(const nlohmann::json& given, const std::string& source) {
+  if (!given.is_object()) throw InputError(source + ": the parameters must be a JSON object");
+  if (given.contains("format") && given.at("format") != kFormat)
     fail(source, "format", std::string("must be \"") + kFormat + "\"");
-  if (j.contains("version") && j.at("version") != kVersion)
-    fail(source, "version", "must be " + std::to_string(kVersion));
+  if (given.contains("version") && given.at("version") != kVersion && given.at("version") != 1)
+    fail(source, "version", "must be 1 or " + std::to_string(kVersion));
+  const json j = given.value("version", kVersion) == 1 ? fromVersion1(given) : given;
   checkKnownKeys(j, "", source);
   CaseParameters p;
   for (const auto& s : parameterSchema()) {

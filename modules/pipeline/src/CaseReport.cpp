@@ -180,7 +180,8 @@ void correctionSection(Html& h, const Json& m) {
   const Json eddy = at(m, "/correction/eddy");
   if (eddy.is_object() && !eddy.value("applied", true))
     h.row("Eddy currents",
-          "NOT CORRECTED: " + eddy.value("reason", std::string("no reason given")));
+          std::string(eddy.value("requested", true) ? "NOT CORRECTED: " : "not corrected: ") +
+              eddy.value("reason", std::string("no reason given")));
   else if (eddy.is_object())
     h.row(
         "Eddy currents",
@@ -316,9 +317,9 @@ void resultSections(Html& h, const Json& m, const Json& study, const Json& param
     for (const auto& t : v.value("tracks", Json::array()))
       longest = std::max(longest, detail::numberOr(t, "persistence_fraction", 0.0));
     h.row(criterion,
-          "level " + number(v.value("level", Json()), 1) + " " + text(v.value("unit", Json())) +
-              " (" + text(v.value("level_rule", Json())) + "); " +
-              std::to_string(v.value("tracks", Json::array()).size()) +
+          "noise level " + number(v.value("noise_level", Json()), 1) + " " +
+              text(v.value("unit", Json())) + " (regions: " + text(v.value("level_rule", Json())) +
+              "); " + std::to_string(v.value("tracks", Json::array()).size()) +
               " tracked vortices; largest volume " +
               number(Json(volume.empty() ? 0.0 : *std::max_element(volume.begin(), volume.end())),
                      2) +

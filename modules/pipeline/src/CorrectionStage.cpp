@@ -34,7 +34,9 @@ nlohmann::json correctionReport(const CaseParameters& p, const preprocess::Corre
                         {"changed_voxel_components_per_frame", report.unwrap.changedPerFrame},
                         {"seconds", report.unwrapSeconds}}}};
   if (!report.eddy) {
-    j["eddy"] = {{"applied", false}, {"reason", report.eddyNotAppliedReason}};
+    j["eddy"] = {{"applied", false},
+                 {"requested", options.eddy.has_value()},
+                 {"reason", report.eddyNotAppliedReason}};
     return j;
   }
   const auto& fit = *report.eddy;
@@ -49,6 +51,7 @@ nlohmann::json correctionReport(const CaseParameters& p, const preprocess::Corre
                      {"step_sigmas", b.stepSigmas}});
   j["eddy"] = {
       {"applied", true},
+      {"requested", true},
       {"order", fit.order},
       {"model", "v_b = sum_n c_n x^a y^b z^c, x = (p - centre) / half_extent per LPS axis"},
       {"normalisation",
@@ -128,9 +131,8 @@ void writeCorrectionFiles(const CorrectionResult& result, const fs::path& dir,
 
 std::string eddyNotAppliedWarning(const nlohmann::json& report) {
   const nlohmann::json eddy = report.value("eddy", nlohmann::json());
-  const bool asked = report.contains("parameters") && report["parameters"].contains("eddy") &&
-                     report["parameters"]["eddy"].is_object();
-  if (!asked || !eddy.is_object() || eddy.value("applied", true)) return "";
+  if (!eddy.is_object() || eddy.value("applied", true) || !eddy.value("requested", false))
+    return "";
   return "no eddy-current (background) correction was applied: " +
          eddy.value("reason", std::string("no reason given")) +
          " (correction.require_eddy_fit or --strict-eddy refuses such a study)";

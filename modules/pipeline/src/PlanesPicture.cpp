@@ -92,7 +92,8 @@ std::string viewSvg(const View& view, const std::vector<Eigen::Vector3d>& vessel
            number(px(tx)) + "\" y2=\"" + number(py(ty)) +
            "\" stroke=\"#b5000f\" stroke-width=\"2\"/><circle cx=\"" + number(px(tx)) + "\" cy=\"" +
            number(py(ty)) + "\" r=\"3\" fill=\"#b5000f\"/>";
-    // Labels of planes side by side in this view step down so that they do not overlap.
+    // Each plane's label one line lower than the one before, so that planes side by side in
+    // this view do not write over each other.
     svg += "<text x=\"" + number(px(cx) + 6) + "\" y=\"" + number(py(cy) - 6 + 13.0 * double(i)) +
            "\" fill=\"#b5000f\">" + htmlEscaped(planes[i].value("name", std::string("?"))) +
            "</text>";

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 
 #include "VesselBox.h"
@@ -239,12 +240,20 @@ void findRegions(CriterionResult& c, const VolumeGeometry& g,
                       beyond(core.extremeValue, ofStrongest(v.seedFraction, strongest)) &&
                       beyond(values[voxel], ofStrongest(v.extentFraction, strongest));
     }
-    // Pieces the extent level splits off must reach the seed level and be confirmed too.
+    // Pieces the extent level splits off must reach the seed level and be confirmed too. A
+    // piece of two tracks' voxels takes the track of its strongest voxel.
     const auto trackOf = [&](const analysis::FrameVortexRegions& pieces, std::size_t r) {
-      for (std::size_t k = 0; k < pieces.labels.voxels().size(); ++k)
-        if (pieces.labels.labels()[k] == static_cast<std::int32_t>(r + 1))
-          return trackAt[pieces.labels.voxels()[k]];
-      return 0;
+      int track = 0;
+      double strongest = 0.0;
+      for (std::size_t k = 0; k < pieces.labels.voxels().size(); ++k) {
+        const std::size_t voxel = pieces.labels.voxels()[k];
+        if (pieces.labels.labels()[k] == static_cast<std::int32_t>(r + 1) &&
+            (track == 0 || beyond(values[voxel], strongest))) {
+          track = trackAt[voxel];
+          strongest = values[voxel];
+        }
+      }
+      return track;
     };
     auto pieces = keptRegions(
         g, values, inside, noiseLevel, c.side, minVoxels, f,
@@ -271,6 +280,9 @@ void findRegions(CriterionResult& c, const VolumeGeometry& g,
 
 double threeFrameSpanMs(const std::vector<double>& t, double rrIntervalMs) {
   const std::size_t n = t.size();
+  // An RR interval that does not close the cycle after the last trigger cannot time the wrap.
+  if (n == 0 || !(rrIntervalMs > t.back() - t.front()))
+    return std::numeric_limits<double>::infinity();
   double widest = 0.0;
   for (std::size_t f = 0; f < n; ++f) {
     const double before = f > 0 ? t[f - 1] : t[n - 1] - rrIntervalMs;

@@ -17,7 +17,8 @@ VortexDetection detectVortices(const FlowSeries& filtered, const std::vector<std
                                double rrIntervalMs, const Progress& progress);
 
 // The longest time from a frame's previous to its next frame's trigger (ms), the cycle closed
-// by the RR interval: what a three-frame average spans.
+// by the RR interval: what a three-frame average spans (infinite when the RR interval is not
+// longer than the triggers' range).
 double threeFrameSpanMs(const std::vector<double>& triggerTimesMs, double rrIntervalMs);
 
 }  // namespace flowlens::pipeline::detail

@@ -61,10 +61,13 @@ class Canvas {
   int text(int x, int y, const std::string& s, glm::vec3 colour) {
     int cx = x;
     for (std::size_t i = 0; i < s.size(); ++i) {
-      // "·" (U+00B7, two bytes in UTF-8) as a centred dot.
-      if (static_cast<unsigned char>(s[i]) == 0xC2 && i + 1 < s.size() &&
-          static_cast<unsigned char>(s[i + 1]) == 0xB7) {
-        ++i;
+      // A two-byte UTF-8 character of U+0080-U+00BF takes one cell; "·" (U+00B7) is drawn as a
+      // centred dot, the others as blanks.
+      if (static_cast<unsigned char>(s[i]) == 0xC2 && i + 1 < s.size()) {
+        if (static_cast<unsigned char>(s[++i]) != 0xB7) {
+          cx += kGlyphWidth;
+          continue;
+        }
         for (int dy = 0; dy < kScale; ++dy)
           for (int dx = 0; dx < kScale; ++dx)
             pixel(cx + 2 * kScale + dx, y + 3 * kScale + dy, colour);

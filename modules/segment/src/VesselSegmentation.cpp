@@ -214,12 +214,9 @@ Segmentation segmentVessels(const FlowSeries& s, const SegmentationOptions& o) {
   for (std::size_t v = 0; v < out.mask.size(); ++v) out.mask[v] = out.labels[v] > 0;
   if (o.fillHoles) out.mask = detail::fillHoles(s.geometry, out.mask);
   out.cleanUp = cleanUpMask(s.geometry, signal, minVesselVoxels, out.mask);
-  // The vessels again: the clean-up may have cut one below the size limit or in two.
+  // The vessels again: the clean-up may have cut one in two (each piece is at least the size
+  // limit: smaller face-connected pieces went as specks).
   out.labels = detail::labelComponents(s.geometry, out.mask, minVesselVoxels);
-  for (std::size_t v = 0; v < out.mask.size(); ++v) {
-    out.cleanUp.speckVoxels += out.mask[v] && out.labels[v] == 0;
-    out.mask[v] = out.labels[v] > 0;
-  }
   if (std::count(out.mask.begin(), out.mask.end(), 1) == 0)
     throw InputError("no vessel reaches the minimum volume of " +
                      std::to_string(o.minVesselVolumeMl) + " ml");

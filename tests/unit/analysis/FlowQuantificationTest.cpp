@@ -204,3 +204,28 @@ TEST(FlowThroughPlane, APlaneAlongTheVesselWarnsOfNoNetFlow) {
       analysis::flowThroughPlane(s, {centre, Eigen::Vector3d::UnitZ(), 12.0, &lumen}, 1000.0);
   EXPECT_FALSE(across.netFlowNearZero()) << across.netFlowShare;
 }
+
+// One voxel cannot set the peak through-plane velocity: uniform 10 cm/s through a disk square
+// to it, one voxel at its centre at 500 cm/s.
+TEST(FlowThroughPlane, OneFastVoxelDoesNotSetThePeakThroughPlaneVelocity) {
+  VolumeGeometry g;
+  g.size = {21, 21, 21};
+  g.originLps = {-10, -10, -10};
+  FlowSeries s;
+  s.allocate(g, 1);
+  s.triggerTimesMs = {0.0};
+  std::fill(s.velocityCmS[0][2].begin(), s.velocityCmS[0][2].end(), 10.0f);
+  s.velocityCmS[0][2][g.linearIndex(10, 10, 10)] = 500.0f;
+  const auto r = analysis::flowThroughPlane(s, {{0, 0, 0}, {0, 0, 1}, 6.0}, 1000.0);
+  EXPECT_NEAR(r.peakThroughPlaneVelocityCmS, 10.0, 1e-4);
+  // Two fast voxels side by side still do not (3 of 5 points must reach it); a plus of five does.
+  s.velocityCmS[0][2][g.linearIndex(11, 10, 10)] = 500.0f;
+  EXPECT_NEAR(analysis::flowThroughPlane(s, {{0, 0, 0}, {0, 0, 1}, 6.0}, 1000.0)
+                  .peakThroughPlaneVelocityCmS,
+              10.0, 1e-4);
+  for (const auto [i, j] : {std::pair{9, 10}, {10, 11}, {10, 9}})
+    s.velocityCmS[0][2][g.linearIndex(i, j, 10)] = 500.0f;
+  EXPECT_NEAR(analysis::flowThroughPlane(s, {{0, 0, 0}, {0, 0, 1}, 6.0}, 1000.0)
+                  .peakThroughPlaneVelocityCmS,
+              500.0, 1e-3);
+}

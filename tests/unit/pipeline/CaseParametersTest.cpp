@@ -71,7 +71,7 @@ TEST(CaseParameters, UnknownKeysWrongTypesAndOutOfRangeValuesNameTheKey) {
   EXPECT_NE(errorOf({{"quantification", {{"planes", {{{"normal_lps", {0, 0, 0}}}}}}}})
                 .find("quantification.planes[0].normal_lps"),
             std::string::npos);
-  EXPECT_NE(errorOf({{"version", 2}}).find("p.json"), std::string::npos);
+  EXPECT_NE(errorOf({{"version", 3}}).find("p.json"), std::string::npos);
   EXPECT_NE(errorOf({{"filter", 3}}).find("'filter' must be an object"), std::string::npos);
 }
 
@@ -151,4 +151,25 @@ TEST(CaseParameters, WholeNumbersMustBeWholeAndInRange) {
   j["filter"]["pod_modes"] = "count";
   j["filter"]["pod_mode_count"] = 3.0;  // a whole number written as a float is fine
   EXPECT_EQ(parametersFromJson(j, "test").filter.podModeCount, 3);
+}
+
+// A version 1 parameters.json (before issue 33) is still read: its time average's switch
+// becomes the window (off: 0 ms), its minimum region volume in ml gives way to the default voxel
+// count; anything else of it stands.
+TEST(CaseParameters, AVersionOneFileIsReadInVersionTwosKeys) {
+  const nlohmann::json v1 = {{"format", "FlowLens process parameters"},
+                             {"version", 1},
+                             {"vortices",
+                              {{"residual_vorticity_time_average", false},
+                               {"min_region_volume_ml", 0.3},
+                               {"seed_fraction", 0.4}}}};
+  const CaseParameters p = parametersFromJson(v1, "old.json");
+  EXPECT_EQ(p.vortices.residualVorticityTimeWindowMs, 0.0);
+  EXPECT_EQ(p.vortices.minRegionVoxels, CaseParameters{}.vortices.minRegionVoxels);
+  EXPECT_EQ(p.vortices.seedFraction, 0.4);
+  EXPECT_EQ(toJson(p).at("version"), 2);
+  // Version 2 knows neither old key.
+  nlohmann::json v2 = v1;
+  v2["version"] = 2;
+  EXPECT_THROW(parametersFromJson(v2, "new.json"), InputError);
 }

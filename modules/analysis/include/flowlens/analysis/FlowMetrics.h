@@ -11,7 +11,7 @@ namespace flowlens::analysis {
 // Density of blood, g/ml, the usual value in 4D flow kinetic-energy studies.
 constexpr double kBloodDensityGPerMl = 1.06;
 
-// Peak velocity (docs/methods/peak-velocity.md): the largest speed that at least this many
+// Peak velocity (docs/methods/clinical-numbers.md): the largest speed that at least this many
 // voxels of one voxel's face neighbourhood (the voxel and its six face neighbours, those in
 // the mask) all reach, i.e. the largest such neighbourhood's 4th-largest speed. Fewer voxels
 // than this, however fast (noise, an air voxel, a speck), cannot set it.

@@ -36,8 +36,8 @@ struct FlowThroughPlane {
   double regurgitantFraction = 0.0;     // backward / forward volume (0 without forward flow)
   double peakFlowRateMlS = 0.0;         // largest forward flow rate (0 when never forward)
   // The largest forward through-plane velocity that at least 3 of a plus-shaped patch of 5
-  // points one voxel apart in the lumen reach (the in-plane form of FlowMetrics.h's rule), per
-  // frame and over the cycle, cm/s.
+  // points one voxel apart in the lumen reach, each point reading its nearest voxel (the
+  // in-plane form of FlowMetrics.h's rule), per frame and over the cycle, cm/s.
   std::vector<double> peakThroughPlaneVelocityCmSPerFrame;
   double peakThroughPlaneVelocityCmS = 0.0;
   // |integral of v . n| / integral of |v| over the disk's points and the cycle: 1 when all the

@@ -70,9 +70,10 @@ struct VortexParameters {
   std::optional<double> residualVorticityLevel1PerS;
   // Connected regions of fewer voxels than this are dropped as noise. In voxels, since noise's
   // blobs are as large as the derivative kernel, which is set in voxels: 26 voxels is what round
-  // 6's 0.2 ml came to on the phantoms' 2 mm grid (0.1 ml times 1.25^3 for the derivative's
-  // sigma; 0.2 ml / 8 mm^3 rounded up in floating point), and a vortex in a small vessel at
-  // 1.2-1.5 mm voxels is not dropped by a volume of millilitres.
+  // 6's 0.2 ml (0.1 ml times 1.25^3 for the derivative's sigma) came to on the phantoms' oblique
+  // 2 mm grids, whose slice spacing imports a hair under 2 mm (0.2 ml over 7.9999999998 mm^3
+  // rounds up to 26; 25 on the axial grid), and a vortex in a small vessel at 1.2-1.5 mm voxels
+  // is not dropped by a volume of millilitres.
   int minRegionVoxels = 26;
 };
 

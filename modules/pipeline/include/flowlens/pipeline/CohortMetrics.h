@@ -9,7 +9,7 @@
 namespace flowlens::pipeline {
 
 struct CaseMetric {
-  std::string name;    // e.g. "peak_speed_cm_per_s", "plane_ao_stroke_volume_ml"
+  std::string name;    // e.g. "peak_velocity_cm_per_s", "plane_ao_stroke_volume_ml"
   double value = 0.0;  // NaN where the case has no such value (e.g. no eddy-current fit)
 };
 

@@ -36,7 +36,7 @@ nlohmann::json toJson(const RegressionTolerances& tolerances);
 
 struct RegressionCheck {
   std::string kind;  // "input", "parameters", "metric", "field", "image"
-  std::string name;  // e.g. "peak_speed_cm_per_s", "vessel mask"
+  std::string name;  // e.g. "peak_velocity_cm_per_s", "vessel mask"
   bool passed = true;
   std::string message;  // what was compared, with both values
 };

@@ -28,8 +28,8 @@ struct ImageAnnotations {
   std::optional<ColourLegend> legend;
 };
 
-// The scale bar's length: the largest of 1, 2, 5 x 10^n mm that spans at most a fifth of the
-// image's width at `mmPerPixel`.
+// The scale bar's length: the largest of 1, 2, 5 x 10^n mm (n >= 0) that spans at most a fifth
+// of the image's width at `mmPerPixel`; 1 mm when even that is wider.
 double scaleBarMm(double mmPerPixel, int width);
 
 // Draws the triad (bottom left), the scale bar (bottom right), the time (top left) and the
