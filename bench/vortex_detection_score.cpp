@@ -14,7 +14,8 @@
 // voxels, residual vorticity's window in ms) on held-out-6 and the independent strong/weak and
 // small-vessel studies, reported on "held-out-7".
 // Usage: vortex_detection_score CLI WORKDIR [SET|PHANTOM|SET:PHANTOM] [PROCESS-OPTIONS...]
-//        SET: tuning (default), held-out, all, held-out-2 ... held-out-7;
+//        SET: tuning (default), held-out, all, held-out-2 ... held-out-7, per-vortex (issue 33's
+//        phantoms whose truth is per vortex; the last column counts events found);
 //        PHANTOM: one of the score's phantoms, its cases in SET ("all" when no set is named).
 
 #include <algorithm>
@@ -64,6 +65,17 @@ std::vector<VortexCase> heldOutCases() {
 // noiseless copy on the latter, all with a new noise seed. Round 2: tilt -15,25,5, seed 2;
 // round 3: tilt 10,-20,25, seed 3; round 4: tilt 25,-10,-20, seed 4; round 5: tilt -20,-15,15,
 // seed 5; round 6: tilt 15,20,-25, seed 6; round 7 (issue 33): tilt -25,10,20, seed 7.
+// Issue 33's phantoms whose truth is per vortex (a weak swirl after a strong one; a 7 mm tube at
+// 1.4 mm voxels): the goals' SNRs and noiseless, axial and oblique.
+std::vector<VortexCase> perVortexCases() {
+  std::vector<VortexCase> out;
+  for (const auto& [shape, spacing] :
+       {std::pair<const char*, double>{"tube-swirl-weak", 2.0}, {"tube-swirl-small", 1.4}})
+    for (const double snr : {10.0, 20.0, 0.0})
+      for (const char* tilt : {"0,0,0", kOblique}) out.push_back({shape, snr, tilt, 1, spacing});
+  return out;
+}
+
 std::vector<VortexCase> laterHeldOutCases(const char* tilt, int seed) {
   std::vector<VortexCase> out;
   for (const char* shape : kShapes) {
@@ -98,12 +110,13 @@ int main(int argc, char** argv) {
                                                      : "all";
   const bool onePhantom = !phantom.empty();
   const bool later = set == "held-out-2" || set == "held-out-3" || set == "held-out-4" ||
-                     set == "held-out-5" || set == "held-out-6" || set == "held-out-7";
+                     set == "held-out-5" || set == "held-out-6" || set == "held-out-7" ||
+                     set == "per-vortex";
   if ((set != "tuning" && set != "held-out" && set != "all" && !later) ||
       (onePhantom && !isPhantom(phantom))) {
     std::cerr << "vortex_detection_score: the set is tuning, held-out, all, held-out-2, "
-                 "held-out-3, held-out-4, held-out-5, held-out-6 or held-out-7, optionally with "
-                 ":PHANTOM, "
+                 "held-out-3, held-out-4, held-out-5, held-out-6, held-out-7 or per-vortex, "
+                 "optionally with :PHANTOM, "
                  "or a "
                  "phantom's "
                  "name, not "
@@ -129,6 +142,7 @@ int main(int argc, char** argv) {
   if (set == "held-out-5") cases = laterHeldOutCases("-20,-15,15", 5);
   if (set == "held-out-6") cases = laterHeldOutCases("15,20,-25", 6);
   if (set == "held-out-7") cases = laterHeldOutCases("-25,10,20", 7);
+  if (set == "per-vortex") cases = perVortexCases();
   if (set != "held-out" && !later) cases = tuningCases();
   if (set != "tuning" && !later) {
     const auto more = heldOutCases();
@@ -146,8 +160,9 @@ int main(int argc, char** argv) {
       "of the cycle's "
       "extreme; process defaults%s%s\n",
       choice.c_str(), options.empty() ? "" : " with", options.c_str());
-  std::printf("%-20s %5s %-9s %-19s %9s %7s %9s %11s %21s\n", "phantom", "SNR", "grid", "criterion",
-              "in vessel", "recall", "precision", "false/frame", "false in vortex-free");
+  std::printf("%-20s %5s %-9s %-19s %9s %7s %9s %11s %21s %7s\n", "phantom", "SNR", "grid",
+              "criterion", "in vessel", "recall", "precision", "false/frame",
+              "false in vortex-free", "events");
   for (const auto& c : cases) {
     const fs::path dir = work / flowlens::test::vortexCaseName(c);
     fs::remove_all(dir);  // this case's earlier run
@@ -161,10 +176,11 @@ int main(int argc, char** argv) {
     }
     const auto score = flowlens::test::scoreVortexCase(dir);
     for (const auto& [criterion, s] : score.criteria)
-      std::printf("%-20s %5.0f %-9s %-19s %9.3f %7.3f %9.3f %11.2f %11zu in %2zu frames\n",
+      std::printf("%-20s %5.0f %-9s %-19s %9.3f %7.3f %9.3f %11.2f %11zu in %2zu frames %3zu/%zu\n",
                   c.shape.c_str(), c.snr, grid.c_str(), criterion.c_str(),
                   score.trueInVesselFraction, s.total.recall(), s.total.precision(),
-                  s.falseRegionsPerFrame(), s.falseRegionsInFreeFrames, s.freeFrames);
+                  s.falseRegionsPerFrame(), s.falseRegionsInFreeFrames, s.freeFrames, s.eventsFound,
+                  s.events);
     std::fflush(stdout);
   }
   return 0;

@@ -23,7 +23,7 @@ commands:
   phantom --out DIR [--style siemens|ge|philips|enhanced] [--variant usual|NAME]
           [--shape aorta|aorta-plug|aorta-jet|aorta-vein|aneurysm|aneurysm-transient|torus|
                    tube-womersley|stenosis|tube-swirl|
-                   tube-swirl-pair]
+                   tube-swirl-pair|tube-swirl-weak|tube-swirl-small]
           [--size 192x144x26] [--spacing 1.7x1.7x2.2 (mm)] [--frames 20]
           [--orientation sagittal|coronal|axial] [--tilt-deg 0,0,0 (about L,P,S)]
           [--venc 150 (cm/s)] [--peak-velocity 120 (cm/s)] [--snr 15 (0: noiseless)]

@@ -118,9 +118,23 @@ double SwirlTubePhantom::swirlAt(double zMm, double phase) const {
   double sum = 0.0;
   for (std::size_t i = 0; i < p_.segments.size(); ++i) {
     const double along = (zMm - swirlCentreMm(i, phase)) / p_.envelopeMm;
-    sum += p_.segments[i].sense * swirlStrength(i, phase) * std::exp(-0.5 * along * along);
+    sum += p_.segments[i].sense * p_.segments[i].amplitude * swirlStrength(i, phase) *
+           std::exp(-0.5 * along * along);
   }
   return sum;
+}
+
+std::vector<std::unique_ptr<FlowPhantom>> SwirlTubePhantom::vortexComponents() const {
+  std::vector<std::unique_ptr<FlowPhantom>> out;
+  if (!p_.truthPerSwirl) return out;
+  for (const auto& segment : p_.segments) {
+    SwirlTubeParams one = p_;
+    one.segments = {segment};
+    auto component = std::make_unique<SwirlTubePhantom>(one, name_);
+    component->setCentre(centreLps());
+    out.push_back(std::move(component));
+  }
+  return out;
 }
 
 bool SwirlTubePhantom::insideLumen(const Eigen::Vector3d& lps) const {

@@ -79,6 +79,15 @@ std::vector<std::vector<std::uint8_t>> trueVortexMasks(const FlowPhantom& phanto
   return masks;
 }
 
+std::vector<std::vector<std::vector<std::uint8_t>>> trueVortexMasksPerVortex(
+    const FlowPhantom& phantom, const VolumeGeometry& g, std::size_t frames, double fraction) {
+  const auto components = phantom.vortexComponents();
+  if (components.empty()) return {trueVortexMasks(phantom, g, frames, fraction)};
+  std::vector<std::vector<std::vector<std::uint8_t>>> out;
+  for (const auto& c : components) out.push_back(trueVortexMasks(*c, g, frames, fraction));
+  return out;
+}
+
 VortexDetectionScore scoreVortexDetection(const VolumeGeometry& g,
                                           const std::vector<std::uint8_t>& truth,
                                           const std::vector<std::uint8_t>& detected) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace flowlens::phantom {
 
@@ -23,6 +24,10 @@ class FlowPhantom {
   virtual bool insideLumen(const Eigen::Vector3d& lps) const = 0;
   // Largest speed the field reaches over the cycle, cm/s (to choose VENC for a wrap ratio).
   virtual double peakSpeedCmS() const = 0;
+  // For a phantom whose truth is per vortex (each judged against its own strength, not the
+  // cycle's strongest: phantom/VortexTruth.h), one phantom per vortex, each with only that
+  // vortex; empty: the truth is the cycle's.
+  virtual std::vector<std::unique_ptr<FlowPhantom>> vortexComponents() const { return {}; }
 
   // The static body: an ellipsoid with semi-axes `bodySemiAxesMm` about the centre.
   TissueClass classify(const Eigen::Vector3d& lps) const;

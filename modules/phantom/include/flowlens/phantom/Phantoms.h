@@ -170,6 +170,7 @@ struct SwirlSegment {
   double sense = 1.0;  // +1: counter-clockwise seen from S, -1: clockwise
   double onPhase = 0.1, offPhase = 0.45;
   double startMm = -20.0, endMm = 20.0;
+  double amplitude = 1.0;  // of the swirl speed (lambda2 goes with its square)
 };
 struct SwirlTubeParams {
   double radiusMm = 10.0;
@@ -177,6 +178,7 @@ struct SwirlTubeParams {
   double swirlRatio = 0.5;  // peak swirl speed / peak axial speed
   double envelopeMm = 8.0;
   std::vector<SwirlSegment> segments = {SwirlSegment{}};
+  bool truthPerSwirl = false;  // each segment's swirl is a vortex of its own (vortexComponents)
 };
 
 // peakSpeedCmS samples each segment's centre: right for segments apart or of opposite sense.
@@ -188,6 +190,7 @@ class SwirlTubePhantom final : public FlowPhantom {
   Eigen::Vector3d velocityCmS(const Eigen::Vector3d& lps, double phase) const override;
   bool insideLumen(const Eigen::Vector3d& lps) const override;
   double peakSpeedCmS() const override;
+  std::vector<std::unique_ptr<FlowPhantom>> vortexComponents() const override;
   // A segment's strength in [0, 1] and its centre along the tube (mm) at a phase.
   double swirlStrength(std::size_t segment, double phase) const;
   double swirlCentreMm(std::size_t segment, double phase) const;

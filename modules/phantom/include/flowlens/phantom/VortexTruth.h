@@ -27,6 +27,12 @@ std::vector<std::vector<std::uint8_t>> trueVortexMasks(const FlowPhantom& phanto
                                                        const VolumeGeometry& grid,
                                                        std::size_t frames, double fraction);
 
+// The truth per vortex (FlowPhantom::vortexComponents): per vortex and frame, the lumen voxels
+// whose lambda2 of that vortex alone lies below `fraction` of its own cycle's most negative;
+// for a phantom without components, one vortex: trueVortexMasks.
+std::vector<std::vector<std::vector<std::uint8_t>>> trueVortexMasksPerVortex(
+    const FlowPhantom& phantom, const VolumeGeometry& grid, std::size_t frames, double fraction);
+
 struct VortexDetectionScore {
   std::size_t trueVoxels = 0;
   std::size_t detectedVoxels = 0;
