@@ -4,10 +4,10 @@
 namespace flowlens::phantom {
 
 std::vector<std::string> phantomNames() {
-  return {"aorta",    "aorta-plug",         "aorta-jet",      "aorta-vein",
-          "aneurysm", "aneurysm-transient", "torus",          "tube-womersley",
-          "stenosis", "tube-swirl",         "tube-swirl-pair",
-          "tube-swirl-weak", "tube-swirl-small"};
+  return {"aorta",           "aorta-plug",         "aorta-jet",       "aorta-vein",
+          "aneurysm",        "aneurysm-transient", "torus",           "tube-womersley",
+          "stenosis",        "tube-swirl",         "tube-swirl-pair", "tube-swirl-weak",
+          "tube-swirl-small"};
 }
 
 std::unique_ptr<FlowPhantom> makePhantom(const std::string& name, double peakSpeedCmS) {
