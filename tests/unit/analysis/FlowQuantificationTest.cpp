@@ -22,6 +22,19 @@ struct Case {
 
 class AortaFlow : public ::testing::TestWithParam<Case> {};
 
+// The phantom's true lumen.
+std::vector<std::uint8_t> bloodOf(const phantom::SimulatedAcquisition& acq) {
+  std::vector<std::uint8_t> lumen(acq.tissueClass.size());
+  for (std::size_t v = 0; v < lumen.size(); ++v)
+    lumen[v] = acq.tissueClass[v] == static_cast<std::uint8_t>(phantom::TissueClass::Blood);
+  return lumen;
+}
+
+Eigen::Vector3d gridCentre(const VolumeGeometry& g) {
+  return g.lpsFromIjk(
+      Eigen::Vector3d(0.5 * (g.size[0] - 1), 0.5 * (g.size[1] - 1), 0.5 * (g.size[2] - 1)));
+}
+
 }  // namespace
 
 // Poiseuille flow through a tube of radius R: Q = v_peak w(t) pi R^2 / 2 (the swirl carries no
@@ -41,10 +54,7 @@ TEST_P(AortaFlow, ConservedAlongTheVesselAndMatchesTheAnalyticStrokeVolume) {
   const Eigen::Vector3d centre(4.0, -12.0, 20.0);  // the test studies' phantom centre
   const double archCentreS = 0.5 * (p.legLengthMm - p.archRadiusMm);
 
-  std::vector<std::uint8_t> lumen(acq.tissueClass.size());
-  for (std::size_t v = 0; v < lumen.size(); ++v) {
-    lumen[v] = acq.tissueClass[v] == static_cast<std::uint8_t>(phantom::TissueClass::Blood);
-  }
+  const std::vector<std::uint8_t> lumen = bloodOf(acq);
   const double rr = 1000.0;
   std::vector<double> truth;
   double trueStroke = 0.0;
@@ -142,12 +152,9 @@ TEST(FlowThroughPlane, BackflowKeepsItsSignAndGivesTheRegurgitantFraction) {
     (volume >= 0.0 ? forward : backward) += std::abs(volume);
   }
   ASSERT_GT(backward, 0.05 * forward) << "the phantom has too little backflow to test";
-  std::vector<std::uint8_t> lumen(acq.tissueClass.size());
-  for (std::size_t v = 0; v < lumen.size(); ++v)
-    lumen[v] = acq.tissueClass[v] == static_cast<std::uint8_t>(phantom::TissueClass::Blood);
+  const std::vector<std::uint8_t> lumen = bloodOf(acq);
   const auto& g = acq.geometry;
-  const Eigen::Vector3d centre = g.lpsFromIjk(
-      Eigen::Vector3d(0.5 * (g.size[0] - 1), 0.5 * (g.size[1] - 1), 0.5 * (g.size[2] - 1)));
+  const Eigen::Vector3d centre = gridCentre(g);
   const auto result = analysis::flowThroughPlane(
       s, {centre, Eigen::Vector3d::UnitZ(), params.radiusMm + 3.0, &lumen}, rr);
   for (std::size_t f = 0; f < truth.size(); ++f)
@@ -192,11 +199,8 @@ TEST(FlowThroughPlane, APlaneAlongTheVesselWarnsOfNoNetFlow) {
   const auto acq = test::simulateSmallStudy(spec);
   const FlowSeries s = phantom::measuredSeries(acq);
   const auto& g = acq.geometry;
-  const Eigen::Vector3d centre = g.lpsFromIjk(
-      Eigen::Vector3d(0.5 * (g.size[0] - 1), 0.5 * (g.size[1] - 1), 0.5 * (g.size[2] - 1)));
-  std::vector<std::uint8_t> lumen(acq.tissueClass.size());
-  for (std::size_t v = 0; v < lumen.size(); ++v)
-    lumen[v] = acq.tissueClass[v] == static_cast<std::uint8_t>(phantom::TissueClass::Blood);
+  const Eigen::Vector3d centre = gridCentre(g);
+  const std::vector<std::uint8_t> lumen = bloodOf(acq);
   const auto along =
       analysis::flowThroughPlane(s, {centre, Eigen::Vector3d::UnitX(), 12.0, &lumen}, 1000.0);
   EXPECT_TRUE(along.netFlowNearZero()) << along.netFlowShare;
