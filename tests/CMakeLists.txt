@@ -51,7 +51,7 @@ flowlens_add_gtest(cli_tests
   SOURCES integration/CliTest.cpp integration/ProcessPipelineTest.cpp
           integration/SafetyTest.cpp integration/CliDocsTest.cpp integration/EncodingCheckTest.cpp
           integration/CohortTest.cpp integration/RegressTest.cpp integration/ReportTest.cpp
-          integration/ClinicalNumbersTest.cpp
+          integration/ClinicalNumbersTest.cpp integration/CharacterSetTest.cpp
   DEPS flowlens_test_support FlowLens::analysis FlowLens::io FlowLens::render FlowLens::pipeline
   LABEL integration)
 target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/app/cli)

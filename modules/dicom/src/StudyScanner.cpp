@@ -11,6 +11,7 @@
 #include "DcmtkCodecs.h"
 #include "DicomAttributes.h"
 #include "DicomPreScan.h"
+#include "TextDecoding.h"
 #include "VendorRecognition.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/InputFiles.h"
@@ -35,6 +36,7 @@ constexpr Uint32 kMaxHeaderValueLength = 4096;
 struct ParsedFile {
   bool isDicom = false;
   std::string warning;
+  std::string textNote;  // header text that could not be decoded (TextDecoder::problem)
   std::vector<fs::path> referencedFiles;  // from a DICOMDIR
   SeriesSummary series;
   StudyInfo study;
@@ -147,23 +149,25 @@ ParsedFile parseFile(const fs::path& file) {
     return out;
   }
   SeriesSummary& s = out.series;
+  TextDecoder forPeople(ds);
   s.studyInstanceUid = text(ds, DCM_StudyInstanceUID);
   s.seriesInstanceUid = text(ds, DCM_SeriesInstanceUID);
   s.frameOfReferenceUid = text(ds, DCM_FrameOfReferenceUID);
   s.seriesNumber = static_cast<int>(number(ds, DCM_SeriesNumber).value_or(0.0));
-  s.description = text(ds, DCM_SeriesDescription);
+  s.description = forPeople(ds, DCM_SeriesDescription);
   s.modality = text(ds, DCM_Modality);
-  s.manufacturer = text(ds, DCM_Manufacturer);
+  s.manufacturer = forPeople(ds, DCM_Manufacturer);
   s.acquisitionNumber = text(ds, DCM_AcquisitionNumber);
   s.seriesTime = text(ds, DCM_SeriesTime);
-  out.patient = {text(ds, DCM_PatientName), text(ds, DCM_PatientID), text(ds, DCM_PatientBirthDate),
-                 text(ds, DCM_PatientSex)};
+  out.patient = {forPeople(ds, DCM_PatientName, true), forPeople(ds, DCM_PatientID),
+                 text(ds, DCM_PatientBirthDate), text(ds, DCM_PatientSex)};
   out.study.studyInstanceUid = s.studyInstanceUid;
   out.study.studyDate = text(ds, DCM_StudyDate);
-  out.study.studyDescription = text(ds, DCM_StudyDescription);
+  out.study.studyDescription = forPeople(ds, DCM_StudyDescription);
   out.study.frameOfReferenceUid = s.frameOfReferenceUid;
   out.study.manufacturer = s.manufacturer;
-  out.study.modelName = text(ds, DCM_ManufacturerModelName);
+  out.study.modelName = forPeople(ds, DCM_ManufacturerModelName);
+  out.textNote = forPeople.problem();
   out.study.fieldStrengthT = number(ds, DCM_MagneticFieldStrength).value_or(0.0);
 
   if (s.modality != "MR") {
@@ -290,9 +294,9 @@ ScanResult scanDirectory(const fs::path& root, const Progress& progress) {
     ++s.fileCount;
     if (s.vendorStyle.empty()) s.vendorStyle = p.recognition.vendorStyle;
     if (s.vencSource.empty()) s.vencSource = p.recognition.vencSource;
-    if (const std::string& n = p.recognition.note;
-        !n.empty() && std::find(s.notes.begin(), s.notes.end(), n) == s.notes.end())
-      s.notes.push_back(n);
+    for (const std::string& n : {p.recognition.note, p.textNote})
+      if (!n.empty() && std::find(s.notes.begin(), s.notes.end(), n) == s.notes.end())
+        s.notes.push_back(n);
     if (!p.recognition.ignoredReason.empty()) {
       if (s.ignoredReason.empty()) s.ignoredReason = p.recognition.ignoredReason;
       continue;

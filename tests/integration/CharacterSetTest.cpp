@@ -1,0 +1,83 @@
+// Header text in every Specific Character Set a hospital export uses (issue 34, item 1): a
+// study written by the independent pydicom writer, its patient name and study description
+// rewritten by pydicom in another character set (tests/integration/recode_text.py), imported:
+// study.json and `info --json` parse, and hold what pydicom decodes from the same files.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "TestSupport.h"
+
+namespace fs = std::filesystem;
+using namespace flowlens;
+using Json = nlohmann::json;
+
+namespace {
+
+struct CharacterSetCase {
+  const char* label;
+  const char* charset;
+  const char* name;
+  const char* description;
+  const char* declared;  // another set written into the files; "" = the one encoded in
+};
+
+class CharacterSets : public ::testing::TestWithParam<CharacterSetCase> {};
+
+const std::string kPython = "/usr/bin/python3 " + std::string(FLOWLENS_TEST_SCRIPTS);
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+}  // namespace
+
+TEST_P(CharacterSets, TextReadsAsPydicomDecodesItAndEveryJsonParses) {
+  const auto& c = GetParam();
+  test::TempDir dir("charset");
+  std::string output;
+  ASSERT_EQ(test::runCommand(kPython +
+                                 "/vendor_studies/make_vendor_study.py --style "
+                                 "siemens-inplane --size 12x10x4 --frames 2 --out " +
+                                 (dir / "study").string(),
+                             &output),
+            0)
+      << output;
+  ASSERT_EQ(
+      test::runCommand(kPython + "/recode_text.py " + (dir / "study" / "dicom").string() + " " +
+                           quoted(c.charset) + " " + quoted(c.name) + " " + quoted(c.description) +
+                           (*c.declared ? " --declare " + quoted(c.declared) : "") + " 2>/dev/null",
+                       &output),
+      0)
+      << output;
+  const Json expected = Json::parse(output.substr(output.find('{')));
+  ASSERT_EQ(test::runCli("import " + (dir / "study" / "dicom").string() + " --out " +
+                             (dir / "imported").string() + " --quiet",
+                         &output),
+            0)
+      << output;
+  const Json study = Json::parse(test::readFile(dir / "imported" / "study.json"));
+  EXPECT_EQ(study["patient"]["name"], expected["name"]);
+  EXPECT_EQ(study["study"]["description"], expected["description"]);
+  ASSERT_EQ(test::runCli("info " + (dir / "study" / "dicom").string() + " --json", &output), 0)
+      << output;
+  EXPECT_NO_THROW((void)Json::parse(output.substr(output.find('{')))) << output;
+  // What could not be decoded is said.
+  const std::string notes = study["provenance"].dump();
+  if (*c.declared)
+    EXPECT_NE(notes.find("not valid in Specific Character Set"), std::string::npos) << notes;
+  else
+    EXPECT_EQ(notes.find("Specific Character Set"), std::string::npos) << notes;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    HospitalExports, CharacterSets,
+    ::testing::Values(
+        CharacterSetCase{"latin1", "ISO_IR 100", "Müller^Jürgen", "Aorta Fluß", ""},
+        CharacterSetCase{"utf8", "ISO_IR 192", "Müller^Jürgen", "Ärzte 心臓", ""},
+        // PS3.5 H.3.1's example: the alphabetic, ideographic and phonetic groups.
+        CharacterSetCase{"japanese", "\\ISO 2022 IR 87", "Yamada^Tarou=山田^太郎=やまだ^たろう",
+                         "心臓 4D", ""},
+        // Latin-1 bytes declared as UTF-8: what cannot be decoded is U+FFFD, as pydicom reads it.
+        CharacterSetCase{"wrongly_declared", "ISO_IR 100", "Müller^Jürgen", "Aorta Fluß",
+                         "ISO_IR 192"}),
+    [](const auto& info) { return std::string(info.param.label); });
