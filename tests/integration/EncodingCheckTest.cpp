@@ -98,3 +98,27 @@ TEST(EncodingCheck, ProcessReportsItInMetricsAndStrictModeRefuses) {
   EXPECT_EQ(test::runCli(base + (dir / "strict").string() + " --strict-encoding", &log), 1) << log;
   EXPECT_FALSE(fs::exists(dir / "strict"));
 }
+
+// Two velocity series on one encoding direction (issue 34, item 3): a study of the independent
+// writer whose A/P series is relabelled F/H by pydicom. The refusal names both series on that
+// direction with their codes, and what to do.
+TEST(EncodingCheck, TwoSeriesOnOneDirectionAreBothNamedWithTheirCodes) {
+  test::TempDir dir("encoding-collision");
+  std::string log;
+  ASSERT_EQ(test::runCommand("/usr/bin/python3 " + std::string(FLOWLENS_TEST_SCRIPTS) +
+                                 "/vendor_studies/make_vendor_study.py --style siemens-inplane "
+                                 "--size 12x10x4 --frames 2 --out " +
+                                 (dir / "study").string(),
+                             &log),
+            0)
+      << log;
+  alter(dir / "study" / "dicom", "relabel ap fh");
+  EXPECT_EQ(test::runCli("info " + (dir / "study" / "dicom").string(), &log), 1) << log;
+  EXPECT_NE(log.find("found 2"), std::string::npos) << log;
+  EXPECT_NE(log.find("in 2 series: "), std::string::npos) << log;
+  std::size_t named = 0;
+  for (auto at = log.find("(code "); at != std::string::npos; at = log.find("(code ", at + 1))
+    ++named;
+  EXPECT_EQ(named, 3u) << log;  // the colliding two and the third direction's series
+  EXPECT_NE(log.find("--permute"), std::string::npos) << log;
+}

@@ -250,9 +250,28 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
   if (directions.size() != 3) {
     std::string message = "expected 3 velocity-encoding directions in study " + studyUid +
                           ", found " + std::to_string(directions.size()) + ":";
+    bool collision = false;
     for (std::size_t d = 0; d < directions.size(); ++d) {
-      message += "\n  - " + vecText(directions[d]) + " in " + seriesLabel(velocity[d].images[0]);
+      // Every series on the direction, with the code its headers name it by.
+      std::map<std::size_t, std::set<std::string>> codes;
+      for (const std::size_t i : velocity[d].images)
+        codes[scan.images[i].seriesIndex].insert(scan.images[i].encodingLabel);
+      message += "\n  - " + vecText(directions[d]) + " in " +
+                 (codes.size() > 1 ? std::to_string(codes.size()) + " series: " : "");
+      bool first = true;
+      for (const auto& [series, labels] : codes) {
+        std::string named;
+        for (const auto& l : labels) named += (named.empty() ? "" : ", ") + l;
+        message += (first ? "" : "; ") + scan.series[series].label() + " (code " +
+                   (named.empty() ? std::string("none") : named) + ")";
+        first = false;
+      }
+      collision = collision || codes.size() > 1;
     }
+    if (collision)
+      message +=
+          "\n  series that share a direction collide: move the series that does not belong out "
+          "of the folder, or correct the axis mapping with --permute / --flip";
     // The series that would have been the missing component are usually among these.
     for (const auto& series : scan.series)
       if (series.studyInstanceUid == studyUid && series.imageCount == 0 &&
