@@ -9,6 +9,7 @@
 #include "ImportOptionsFromArgs.h"
 #include "ProgressLine.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/io/StudyJson.h"
 #include "flowlens/pipeline/StudyScan.h"
 
 namespace flowlens::cli {
@@ -55,7 +56,7 @@ int runInfo(const std::vector<std::string>& argv) {
   const auto& check = report.encoding;
   const bool refused = error.empty() && check.anotherIsBetter && args.has("strict-encoding");
   if (args.has("json")) {
-    std::cout << report.toJson().dump(2) << "\n";
+    std::cout << io::jsonText(report.toJson()) << "\n";
     return error.empty() && !refused ? 0 : 1;
   }
 

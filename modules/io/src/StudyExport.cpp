@@ -31,7 +31,7 @@ void writeStudyFiles(const FlowSeries& series, const fs::path& directory, const 
         return arrays;
       },
       progress, "writing frames");
-  writeTextFileAtomically(directory / "study.json", studyToJson(series).dump(2) + "\n");
+  writeTextFileAtomically(directory / "study.json", jsonText(studyToJson(series)) + "\n");
   if (extras.writeFiles) extras.writeFiles(directory);
 }
 

@@ -7,6 +7,10 @@ nlohmann::json vec(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
 
 }  // namespace
 
+std::string jsonText(const nlohmann::json& json) {
+  return json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 nlohmann::json geometryToJson(const VolumeGeometry& g) {
   nlohmann::json direction = nlohmann::json::array();
   for (int c = 0; c < 3; ++c) {

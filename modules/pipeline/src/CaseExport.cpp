@@ -5,6 +5,7 @@
 #include "Stages.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/io/StudyJson.h"
 #include "flowlens/pipeline/CaseFiles.h"
 
 namespace fs = std::filesystem;
@@ -99,7 +100,7 @@ nlohmann::json writeCaseSummary(const Case& c, const fs::path& dir) {
     m.update(detail::analysisMetrics(*analysis, p));
     m["stages"]["analysis"] = stageJson(analysis->run);
   }
-  writeTextFileAtomically(dir / case_files::kMetrics, m.dump(2) + "\n");
+  writeTextFileAtomically(dir / case_files::kMetrics, io::jsonText(m) + "\n");
   return m;
 }
 

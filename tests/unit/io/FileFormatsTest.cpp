@@ -10,6 +10,7 @@
 #include "flowlens/io/PngFile.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/StudyExport.h"
+#include "flowlens/io/StudyJson.h"
 #include "flowlens/io/VtiFile.h"
 #include "flowlens/io/VtpFile.h"
 
@@ -156,4 +157,13 @@ TEST(Vti, OtherFlavoursGoThroughVtkAndTruncatedFilesAreRefused) {
   const auto text = test::readFile(dir / "full.vti");
   std::ofstream(dir / "cut.vti", std::ios::binary) << text.substr(0, text.size() - 100);
   EXPECT_THROW(io::readVti(dir / "cut.vti"), InputError);
+}
+
+// Header text that no character set decoded (here a Latin-1 byte) cannot make an output invalid:
+// its bad bytes become U+FFFD, and the text parses as JSON.
+TEST(StudyJson, TextThatIsNotUtf8IsWrittenWithReplacementCharacters) {
+  const nlohmann::json j = {{"name", std::string("M\xFCller")}};
+  EXPECT_THROW((void)j.dump(), nlohmann::json::type_error);
+  const std::string text = io::jsonText(j);
+  EXPECT_EQ(nlohmann::json::parse(text)["name"], "M\xEF\xBF\xBDller");
 }

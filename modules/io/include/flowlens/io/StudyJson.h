@@ -9,6 +9,10 @@
 namespace flowlens::io {
 
 nlohmann::json geometryToJson(const VolumeGeometry& g);
+// JSON text (indented by 2) in which a string that is not valid UTF-8 (header text no
+// character set could decode, a path) has its bad bytes replaced by U+FFFD instead of throwing:
+// what the outputs that carry header text are written with.
+std::string jsonText(const nlohmann::json& json);
 // Everything about a study except its pixel data. Patient fields go under "patient" only.
 nlohmann::json studyToJson(const FlowSeries& series);
 
