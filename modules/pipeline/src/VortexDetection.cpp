@@ -146,24 +146,119 @@ std::vector<int> nearestCore(const VolumeGeometry& g, const analysis::FrameVorte
   return out;
 }
 
+// Whether a value is on the vortex side of a level, and a fraction of an extreme as a level
+// (on lambda2's scale; residual vorticity, linear in the gradient: its square root), never
+// below the noise level.
+struct LevelRule {
+  analysis::VortexSide side;
+  double noiseLevel;
+  bool beyond(double value, double limit) const {
+    return side == analysis::VortexSide::Below ? value < limit : value > limit;
+  }
+  double ofStrongest(double fraction, double strongest) const {
+    const double scaled =
+        (side == analysis::VortexSide::Below ? fraction : std::sqrt(fraction)) * strongest;
+    return std::abs(scaled) > std::abs(noiseLevel) ? scaled : noiseLevel;
+  }
+};
+
+// c.regions (at the noise level, tracked) cut down to the fractions of each core track's
+// strongest extreme (VortexParameters: seed, extent, weakest track), their levels in
+// c.regionLevels: each region's cores are its voxels past the extent fraction of its own
+// extreme (two vortices that the noise level joins into one region are two cores), the cores
+// are tracked over the cycle, and every voxel of a region belongs to its nearest core's track.
+void keepByTrackLevels(CriterionResult& c, const VolumeGeometry& g, const LevelRule& rule,
+                       const VortexParameters& v, std::size_t minVoxels,
+                       const KeepRegion& confirmed) {
+  const auto voxelCount = g.voxelCount();
+  std::vector<analysis::FrameVortexRegions> cores;
+  for (std::size_t f = 0; f < c.regions.size(); ++f) {
+    const FloatVolume values = c.field.dense(f);
+    const auto& frame = c.regions[f];
+    std::vector<std::uint8_t> inCore(voxelCount, 0);
+    for (std::size_t k = 0; k < frame.labels.voxels().size(); ++k) {
+      const auto& r = frame.regions[static_cast<std::size_t>(frame.labels.labels()[k] - 1)];
+      inCore[frame.labels.voxels()[k]] = rule.beyond(
+          values[frame.labels.voxels()[k]], rule.ofStrongest(v.extentFraction, r.extremeValue));
+    }
+    cores.push_back(analysis::vortexRegions(g, values, inCore, rule.noiseLevel, c.side, 1));
+  }
+  analysis::trackVortexRegions(cores, true);
+  std::map<int, double> strongestOfTrack;
+  for (const auto& frame : cores)
+    for (const auto& r : frame.regions) {
+      auto& strongest = strongestOfTrack[r.track];
+      if (rule.beyond(r.extremeValue, strongest)) strongest = r.extremeValue;
+    }
+  const auto levelsOfTrack = [&](int track) {
+    const double strongest = strongestOfTrack.at(track);
+    return RegionLevels{rule.ofStrongest(v.extentFraction, strongest),
+                        rule.ofStrongest(v.seedFraction, strongest)};
+  };
+  c.levelRule = "fractions of its track's strongest";
+  std::vector<analysis::FrameVortexRegions> kept;
+  std::vector<std::vector<RegionLevels>> keptLevels;
+  for (std::size_t f = 0; f < c.regions.size(); ++f) {
+    const FloatVolume values = c.field.dense(f);
+    // A voxel is kept past its core track's extent level, when the core's extreme passes the
+    // track's seed level and the track reaches the weakest track's fraction of the cycle's.
+    const std::vector<int> coreAt = nearestCore(g, c.regions[f], cores[f]);
+    std::vector<std::uint8_t> inside(voxelCount, 0);
+    std::vector<int> trackAt(voxelCount, 0);
+    for (const std::size_t voxel : c.regions[f].labels.voxels()) {
+      if (coreAt[voxel] == 0) continue;
+      const auto& core = cores[f].regions[static_cast<std::size_t>(coreAt[voxel] - 1)];
+      const RegionLevels levels = levelsOfTrack(core.track);
+      trackAt[voxel] = core.track;
+      inside[voxel] = rule.beyond(strongestOfTrack.at(core.track),
+                                  rule.ofStrongest(v.weakestTrackFraction, c.strongest)) &&
+                      rule.beyond(core.extremeValue, levels.seed) &&
+                      rule.beyond(values[voxel], levels.extent);
+    }
+    // Pieces the extent level splits off must reach the seed level and be confirmed too. A
+    // piece of two tracks' voxels takes the track of its strongest voxel.
+    const auto trackOf = [&](const analysis::FrameVortexRegions& pieces, std::size_t r) {
+      int track = 0;
+      double strongest = 0.0;
+      for (std::size_t k = 0; k < pieces.labels.voxels().size(); ++k) {
+        const std::size_t voxel = pieces.labels.voxels()[k];
+        if (pieces.labels.labels()[k] == static_cast<std::int32_t>(r + 1) &&
+            (track == 0 || rule.beyond(values[voxel], strongest))) {
+          track = trackAt[voxel];
+          strongest = values[voxel];
+        }
+      }
+      return track;
+    };
+    auto pieces = keptRegions(
+        g, values, inside, rule.noiseLevel, c.side, minVoxels, f,
+        [&](std::size_t frameIndex, const analysis::FrameVortexRegions& p, std::size_t r) {
+          return rule.beyond(p.regions[r].extremeValue, levelsOfTrack(trackOf(p, r)).seed) &&
+                 confirmed(frameIndex, p, r);
+        });
+    std::vector<RegionLevels> levels;
+    for (std::size_t r = 0; r < pieces.regions.size(); ++r)
+      levels.push_back(levelsOfTrack(trackOf(pieces, r)));
+    kept.push_back(std::move(pieces));
+    keptLevels.push_back(std::move(levels));
+  }
+  c.regions = std::move(kept);
+  c.regionLevels = std::move(keptLevels);
+  c.tracks = analysis::trackVortexRegions(c.regions, true);
+}
+
 // The level: an absolute one when given. Else the noise level, raised where that is higher to
-// fractions of the strongest extreme of the region's own track over the cycle (the regions at
-// the noise level, linked by overlap from frame to frame; on lambda2's scale, 1/s^2; for
-// residual vorticity, linear in the gradient, their square roots): a region must reach
-// `seedFraction` of it somewhere and extends down to `extentFraction` of it, and the track must
-// reach `weakestTrackFraction` of the cycle's strongest. With a confirmation, only the regions
-// it confirms count. Each kept region's levels are in
+// fractions of the strongest extreme of the region's own track (keepByTrackLevels). With a
+// confirmation, only the regions it confirms count. Each kept region's levels are in
 // c.regionLevels.
 void findRegions(CriterionResult& c, const VolumeGeometry& g,
                  const std::vector<std::uint8_t>& vessel, std::optional<double> absolute,
                  double noiseLevel, const VortexParameters& v,
                  const std::optional<Confirmation>& confirmation) {
   const auto minVoxels = static_cast<std::size_t>(std::max(1, v.minRegionVoxels));
-  const auto beyond = [&](double value, double limit) {
-    return c.side == analysis::VortexSide::Below ? value < limit : value > limit;
-  };
-  const auto confirmed = [&](std::size_t f, const analysis::FrameVortexRegions& frame,
-                             std::size_t r) {
+  const LevelRule rule{c.side, noiseLevel};
+  const KeepRegion confirmed = [&](std::size_t f, const analysis::FrameVortexRegions& frame,
+                                   std::size_t r) {
     if (!confirmation) return true;
     const auto label = static_cast<std::int32_t>(r + 1);
     const auto& core = confirmation->core[f];
@@ -175,105 +270,23 @@ void findRegions(CriterionResult& c, const VolumeGeometry& g,
   c.confirmedBy = confirmation
                       ? "holds a voxel of a " + confirmation->name + " region past its seed level"
                       : "";
-  const auto everyRegionAt = [&](double level, double seed) {
-    c.regionLevels.clear();
-    for (const auto& frame : c.regions)
-      c.regionLevels.push_back(std::vector<RegionLevels>(frame.regions.size(), {level, seed}));
-  };
   const double level = absolute.value_or(noiseLevel);
   c.levelRule = absolute ? "absolute" : "noise";
   c.level = c.seedLevel = level;
   c.regions.clear();
-  for (std::size_t f = 0; f < c.field.frameCount(); ++f)
+  c.regionLevels.clear();
+  for (std::size_t f = 0; f < c.field.frameCount(); ++f) {
     c.regions.push_back(
         keptRegions(g, c.field.dense(f), vessel, level, c.side, minVoxels, f, confirmed));
+    c.regionLevels.emplace_back(c.regions.back().regions.size(), RegionLevels{level, level});
+  }
   c.tracks = analysis::trackVortexRegions(c.regions, true);
-  everyRegionAt(level, level);
   if (absolute) return;
-  const auto ofStrongest = [&](double fraction, double strongest) {
-    const double scaled =
-        (c.side == analysis::VortexSide::Below ? fraction : std::sqrt(fraction)) * strongest;
-    return std::abs(scaled) > std::abs(noiseLevel) ? scaled : noiseLevel;
-  };
   for (const auto& frame : c.regions)
     for (const auto& r : frame.regions)
-      if (beyond(r.extremeValue, c.strongest)) c.strongest = r.extremeValue;
-  if (!(v.seedFraction > 0.0 || v.extentFraction > 0.0)) return;
-  // Each region's cores: its voxels past the extent fraction of its own extreme. Two vortices
-  // that the noise level joins into one region are two cores; the cores are tracked over the
-  // cycle, and a track's strongest extreme sets its regions' levels.
-  std::vector<analysis::FrameVortexRegions> cores;
-  for (std::size_t f = 0; f < c.regions.size(); ++f) {
-    const FloatVolume values = c.field.dense(f);
-    const auto& frame = c.regions[f];
-    std::vector<std::uint8_t> inCore(vessel.size(), 0);
-    for (std::size_t k = 0; k < frame.labels.voxels().size(); ++k) {
-      const auto& r = frame.regions[static_cast<std::size_t>(frame.labels.labels()[k] - 1)];
-      inCore[frame.labels.voxels()[k]] =
-          beyond(values[frame.labels.voxels()[k]], ofStrongest(v.extentFraction, r.extremeValue));
-    }
-    cores.push_back(analysis::vortexRegions(g, values, inCore, noiseLevel, c.side, 1));
-  }
-  analysis::trackVortexRegions(cores, true);
-  std::map<int, double> strongestOfTrack;
-  for (const auto& frame : cores)
-    for (const auto& r : frame.regions) {
-      auto& strongest = strongestOfTrack[r.track];
-      if (beyond(r.extremeValue, strongest)) strongest = r.extremeValue;
-    }
-  c.levelRule = "fractions of its track's strongest";
-  std::vector<analysis::FrameVortexRegions> kept;
-  std::vector<std::vector<RegionLevels>> keptLevels;
-  for (std::size_t f = 0; f < c.regions.size(); ++f) {
-    const FloatVolume values = c.field.dense(f);
-    // Every voxel of a region belongs to its nearest core; it is kept past the extent level of
-    // that core's track, when the core's extreme passes the track's seed level.
-    const std::vector<int> coreAt = nearestCore(g, c.regions[f], cores[f]);
-    std::vector<std::uint8_t> inside(vessel.size(), 0);
-    std::vector<int> trackAt(vessel.size(), 0);
-    for (const std::size_t voxel : c.regions[f].labels.voxels()) {
-      if (coreAt[voxel] == 0) continue;
-      const auto& core = cores[f].regions[static_cast<std::size_t>(coreAt[voxel] - 1)];
-      const double strongest = strongestOfTrack.at(core.track);
-      trackAt[voxel] = core.track;
-      inside[voxel] = beyond(strongest, ofStrongest(v.weakestTrackFraction, c.strongest)) &&
-                      beyond(core.extremeValue, ofStrongest(v.seedFraction, strongest)) &&
-                      beyond(values[voxel], ofStrongest(v.extentFraction, strongest));
-    }
-    // Pieces the extent level splits off must reach the seed level and be confirmed too. A
-    // piece of two tracks' voxels takes the track of its strongest voxel.
-    const auto trackOf = [&](const analysis::FrameVortexRegions& pieces, std::size_t r) {
-      int track = 0;
-      double strongest = 0.0;
-      for (std::size_t k = 0; k < pieces.labels.voxels().size(); ++k) {
-        const std::size_t voxel = pieces.labels.voxels()[k];
-        if (pieces.labels.labels()[k] == static_cast<std::int32_t>(r + 1) &&
-            (track == 0 || beyond(values[voxel], strongest))) {
-          track = trackAt[voxel];
-          strongest = values[voxel];
-        }
-      }
-      return track;
-    };
-    auto pieces = keptRegions(
-        g, values, inside, noiseLevel, c.side, minVoxels, f,
-        [&](std::size_t frameIndex, const analysis::FrameVortexRegions& p, std::size_t r) {
-          const double strongest = strongestOfTrack.at(trackOf(p, r));
-          return beyond(p.regions[r].extremeValue, ofStrongest(v.seedFraction, strongest)) &&
-                 confirmed(frameIndex, p, r);
-        });
-    std::vector<RegionLevels> levels;
-    for (std::size_t r = 0; r < pieces.regions.size(); ++r) {
-      const double strongest = strongestOfTrack.at(trackOf(pieces, r));
-      levels.push_back(
-          {ofStrongest(v.extentFraction, strongest), ofStrongest(v.seedFraction, strongest)});
-    }
-    kept.push_back(std::move(pieces));
-    keptLevels.push_back(std::move(levels));
-  }
-  c.regions = std::move(kept);
-  c.regionLevels = std::move(keptLevels);
-  c.tracks = analysis::trackVortexRegions(c.regions, true);
+      if (rule.beyond(r.extremeValue, c.strongest)) c.strongest = r.extremeValue;
+  if (v.seedFraction > 0.0 || v.extentFraction > 0.0)
+    keepByTrackLevels(c, g, rule, v, minVoxels, confirmed);
 }
 
 }  // namespace
