@@ -32,23 +32,20 @@ Eigen::Vector3d vec(const nlohmann::json& j) {
   return Eigen::Vector3d(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
 }
 
-}  // namespace
-
-TEST_P(VendorConventions, ImportsToTheAnalyticTruth) {
-  const VendorCase& c = GetParam();
-  test::TempDir dir("vendor-" + c.name);
+// Writes a study with the independent writer into `dir` (its DICOM files in dir/dicom).
+void writeIndependentStudy(const fs::path& dir, const std::string& generatorArgs) {
   std::string log;
   ASSERT_EQ(test::runCommand("/usr/bin/python3 " + std::string(FLOWLENS_TEST_SCRIPTS) +
-                                 "/vendor_studies/make_vendor_study.py --out " +
-                                 dir.path().string() + " " + c.generatorArgs,
+                                 "/vendor_studies/make_vendor_study.py --out " + dir.string() +
+                                 " " + generatorArgs,
                              &log),
             0)
       << log;
-  const auto truth = nlohmann::json::parse(test::readFile(dir / "truth.json"));
-  dicom::ImportOptions options;
-  options.vencOverrideCmS = c.vencOverride;
-  const FlowSeries s = dicom::importFlowStudy(dir / "dicom", options, {});
+}
 
+// The imported series against the writer's truth.json and truth_velocity.f32 in `dir`.
+void expectMatchesTruth(const FlowSeries& s, const fs::path& dir) {
+  const auto truth = nlohmann::json::parse(test::readFile(dir / "truth.json"));
   const auto& g = s.geometry;
   const auto size = truth["size_ijk"];
   ASSERT_EQ(g.size[0], size[0].get<int>());
@@ -81,6 +78,18 @@ TEST_P(VendorConventions, ImportsToTheAnalyticTruth) {
         worst = std::max(worst, std::abs(double(s.velocityCmS[f][comp][v]) - expected));
       }
   EXPECT_LE(worst, bound) << "largest velocity error, cm/s";
+}
+
+}  // namespace
+
+TEST_P(VendorConventions, ImportsToTheAnalyticTruth) {
+  const VendorCase& c = GetParam();
+  test::TempDir dir("vendor-" + c.name);
+  writeIndependentStudy(dir.path(), c.generatorArgs);
+  dicom::ImportOptions options;
+  options.vencOverrideCmS = c.vencOverride;
+  const FlowSeries s = dicom::importFlowStudy(dir / "dicom", options, {});
+  expectMatchesTruth(s, dir.path());
 
   std::string notes;
   for (const auto& n : s.provenance.notes) notes += n + "\n";
@@ -153,4 +162,80 @@ INSTANTIATE_TEST_SUITE_P(
                    "--orientation axial --tilt-deg=20,10,30",
                    {},
                    ""}),
+    [](const auto& testInfo) { return testInfo.param.name; });
+
+// A PACS that receives a study over the network (implicit VR little endian, the default transfer
+// syntax) often stores it so: every element loses its VR, private sequences such as Siemens'
+// per-frame (0021,xxFE) and Philips' (2005,xx0F) then arrive as bytes, and an archive that
+// re-encodes such files in explicit VR labels those elements UN. Each way, every style must import
+// to the same truth as the files the writer made.
+class PacsStored : public ::testing::TestWithParam<VendorCase> {};
+
+TEST_P(PacsStored, ImplicitVrAndUnElementsImportToTheAnalyticTruth) {
+  const VendorCase& c = GetParam();
+  test::TempDir dir("pacs-" + c.name);
+  writeIndependentStudy(dir.path(), c.generatorArgs);
+  dicom::ImportOptions options;
+  options.vencOverrideCmS = c.vencOverride;
+  // Where each direction and VENC came from must not change either (Philips' (2005,xx0F) gives
+  // the same directions as PC Velocity, and only the notes tell which one was read).
+  const FlowSeries asWritten = dicom::importFlowStudy(dir / "dicom", options, {});
+  struct Conversion {
+    const char* name;
+    const char* command;  // FILE and OUT are appended; "{}" between two commands
+  };
+  const Conversion conversions[] = {
+      {"dcmconv +ti (implicit VR)", "dcmconv +ti"},
+      {"gdcmconv -M (implicit VR)", "gdcmconv -M"},
+      {"implicit VR, then dcmconv +te (private elements UN)", "dcmconv +ti {} dcmconv +te"},
+  };
+  for (const auto& conversion : conversions) {
+    SCOPED_TRACE(conversion.name);
+    const std::string command = conversion.command;
+    const auto then = command.find(" {} ");
+    const fs::path out = dir / ("converted-" + std::to_string(&conversion - conversions));
+    fs::create_directories(out);
+    for (const auto& e : fs::directory_iterator(dir / "dicom")) {
+      const fs::path target = out / e.path().filename();
+      std::string log;
+      if (then == std::string::npos) {
+        ASSERT_TRUE(test::toolAvailable(command.substr(0, command.find(' '))));
+        ASSERT_EQ(test::runCommand(command + " " + e.path().string() + " " + target.string(), &log),
+                  0)
+            << log;
+      } else {
+        const fs::path middle = target.string() + ".implicit";
+        ASSERT_EQ(test::runCommand(command.substr(0, then) + " " + e.path().string() + " " +
+                                       middle.string() + " && " + command.substr(then + 4) + " " +
+                                       middle.string() + " " + target.string() + " && rm " +
+                                       middle.string(),
+                                   &log),
+                  0)
+            << log;
+      }
+    }
+    const FlowSeries s = dicom::importFlowStudy(out, options, {});
+    expectMatchesTruth(s, dir.path());
+    EXPECT_EQ(s.provenance.notes, asWritten.provenance.notes);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    IndependentWriter, PacsStored,
+    ::testing::Values(
+        VendorCase{"siemens_xa_enhanced", "--style siemens-xa-enhanced --tilt-deg=7,-6,9", {}, ""},
+        VendorCase{"siemens_xa_single_object",
+                   "--style siemens-xa-enhanced --variant single-object --orientation coronal",
+                   {},
+                   ""},
+        VendorCase{"siemens_private_string",
+                   "--style siemens-inplane --variant private-string --frames 2",
+                   {},
+                   ""},
+        VendorCase{"philips_negative_pc_velocity",
+                   "--style philips-vector --variant negative-pc-velocity --frames 2 "
+                   "--tilt-deg=5,10,0",
+                   {},
+                   ""},
+        VendorCase{"ge", "--style ge-scale --frames 2 --tilt-deg=8,-5,12", {}, ""}),
     [](const auto& testInfo) { return testInfo.param.name; });

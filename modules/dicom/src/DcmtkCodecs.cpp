@@ -7,9 +7,11 @@
 
 #include <mutex>
 
+#include "PrivateDictionary.h"
+
 namespace flowlens::dicom::detail {
 
-void registerDcmtkCodecs() {
+void prepareDcmtk() {
   static std::once_flag once;
   std::call_once(once, [] {
     // FlowLens reports every file it skips, and why, itself; DCMTK's own log would print a line
@@ -18,6 +20,7 @@ void registerDcmtkCodecs() {
     DJDecoderRegistration::registerCodecs();
     DJLSDecoderRegistration::registerCodecs();
     DcmRLEDecoderRegistration::registerCodecs();
+    registerPrivateDictionary();
   });
 }
 

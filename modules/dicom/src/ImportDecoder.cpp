@@ -167,7 +167,7 @@ void decodeFile(const fs::path& file, const std::vector<PlaneTarget>& targets,
 
 FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan,
                         const ImportOptions& options, const Progress& progress) {
-  detail::registerDcmtkCodecs();
+  detail::prepareDcmtk();
   FlowSeries out;
   const std::size_t frames = plan.triggerTimesMs.size();
   // The plan fills every plane of every frame: no need to zero the memory first.

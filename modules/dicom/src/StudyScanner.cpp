@@ -240,7 +240,7 @@ ParsedFile parseFile(const fs::path& file) {
 
 ScanResult scanDirectory(const fs::path& root, const Progress& progress) {
   InputFileList list = listInputFiles(root);
-  registerDcmtkCodecs();
+  prepareDcmtk();
   ScanResult result;
   result.root = root;
   result.warnings = std::move(list.warnings);
