@@ -81,3 +81,37 @@ INSTANTIATE_TEST_SUITE_P(
         CharacterSetCase{"wrongly_declared", "ISO_IR 100", "Müller^Jürgen", "Aorta Fluß",
                          "ISO_IR 192"}),
     [](const auto& info) { return std::string(info.param.label); });
+
+// Header text comes only from elements with a string VR and of bounded length (issue 34, item 4):
+// a description whose VR a damaged file made OB reads as absent, not as its bytes printed as
+// numbers, and a patient name of 100,000 characters is not read (nor does it slow the scan down).
+TEST(HeaderText, OnlyStringElementsOfBoundedLengthAreRead) {
+  test::TempDir dir("header-text");
+  std::string output;
+  ASSERT_EQ(test::runCommand(kPython +
+                                 "/vendor_studies/make_vendor_study.py --style "
+                                 "siemens-inplane --size 12x10x4 --frames 2 --out " +
+                                 (dir / "study").string(),
+                             &output),
+            0)
+      << output;
+  const std::string damage =
+      "import glob, pydicom\n"
+      "for f in glob.glob(\"" +
+      (dir / "study" / "dicom").string() +
+      "/*.dcm\"):\n"
+      "    ds = pydicom.dcmread(f)\n"
+      "    del ds.StudyDescription\n"
+      "    ds.add_new(0x00081030, \"OB\", b\"Aorta\")\n"
+      "    ds.PatientName = \"A\" * 100000\n"
+      "    ds.save_as(f)\n";
+  ASSERT_EQ(test::runCommand("/usr/bin/python3 -c " + quoted(damage), &output), 0) << output;
+  ASSERT_EQ(test::runCli("import " + (dir / "study" / "dicom").string() + " --out " +
+                             (dir / "imported").string() + " --quiet",
+                         &output),
+            0)
+      << output;
+  const Json study = Json::parse(test::readFile(dir / "imported" / "study.json"));
+  EXPECT_EQ(study["study"].value("description", ""), "");
+  EXPECT_EQ(study["patient"].value("name", "").size(), 0u) << "the 100,000-character name was read";
+}

@@ -71,12 +71,8 @@ DcmElement* findPrivate(DcmItem& item, Uint16 group, const char* creator, Uint8 
     if (key.getGroup() < group) continue;
     if (key.getGroup() > group || key.getElement() > 0x00FF) break;
     if (key.getElement() < 0x0010) continue;
-    OFString existing;
-    auto* element = dynamic_cast<DcmElement*>(object);
-    if (element == nullptr || element->getOFString(existing, 0).bad() ||
-        strncasecmp(existing.c_str(), creator, std::strlen(creator)) != 0) {
-      continue;
-    }
+    const auto existing = stringValue(dynamic_cast<DcmElement*>(object), 0);
+    if (!existing || strncasecmp(existing->c_str(), creator, std::strlen(creator)) != 0) continue;
     DcmElement* value = nullptr;
     const Uint16 block = key.getElement();
     if (item.findAndGetElement(DcmTagKey(group, static_cast<Uint16>((block << 8) | elementLow)),
@@ -99,10 +95,10 @@ std::optional<double> anyNumberOf(DcmElement* element, unsigned long pos) {
     case EVR_SH:
     case EVR_ST:
     case EVR_LT: {
-      OFString s;
-      if (element->getOFString(s, pos).bad()) return std::nullopt;
+      const auto s = stringValue(element, static_cast<long>(pos));
+      if (!s) return std::nullopt;
       try {
-        return std::stod(s.c_str());
+        return std::stod(*s);
       } catch (...) {
         return std::nullopt;
       }
@@ -157,36 +153,39 @@ std::optional<double> number(DcmItem& item, const DcmTagKey& key, unsigned long 
   return numberOf(element, pos);
 }
 
-std::string text(DcmItem& item, const DcmTagKey& key, long pos) {
-  if (pos < 0) {
-    // The whole value as stored: DCMTK's getOFStringArray assembles it value by value, each found
-    // by a scan from the start, which takes minutes on a crafted element of 100,000 values.
-    DcmElement* element = nullptr;
-    char* raw = nullptr;
-    if (item.findAndGetElement(key, element).good() && element != nullptr && element->isaString() &&
-        element->getString(raw).good() && raw != nullptr) {
-      // Each value without its padding (spaces, and the NUL of UIDs), as DCMTK normalises them.
-      const std::string stored(raw, strnlen(raw, element->getLength()));
-      std::string value;
-      std::size_t start = 0;
-      while (true) {
-        const std::size_t end = std::min(stored.find('\\', start), stored.size());
-        const std::size_t first = stored.find_first_not_of(' ', start);
-        const std::size_t last = stored.find_last_not_of(' ', end == 0 ? 0 : end - 1);
-        if (first < end && last != std::string::npos && last >= first)
-          value.append(stored, first, last - first + 1);
-        if (end == stored.size()) break;
-        value += '\\';
-        start = end + 1;
-      }
-      return value;
-    }
+std::optional<std::string> stringValue(DcmElement* element, long pos) {
+  if (element == nullptr || !element->isaString() || element->getLength() > kMaxTextBytes)
+    return std::nullopt;
+  if (pos >= 0) {
+    OFString value;
+    if (element->getOFString(value, static_cast<unsigned long>(pos)).bad()) return std::nullopt;
+    return std::string(value.c_str());
   }
-  OFString value;
-  const OFCondition status =
-      pos < 0 ? item.findAndGetOFStringArray(key, value)
-              : item.findAndGetOFString(key, value, static_cast<unsigned long>(pos));
-  return status.good() ? std::string(value.c_str()) : std::string();
+  // The whole value as stored: DCMTK's getOFStringArray assembles it value by value, each found
+  // by a scan from the start.
+  char* raw = nullptr;
+  if (element->getString(raw).bad() || raw == nullptr) return std::string();
+  // Each value without its padding (spaces, and the NUL of UIDs), as DCMTK normalises them.
+  const std::string stored(raw, strnlen(raw, element->getLength()));
+  std::string value;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = std::min(stored.find('\\', start), stored.size());
+    const std::size_t first = stored.find_first_not_of(' ', start);
+    const std::size_t last = stored.find_last_not_of(' ', end == 0 ? 0 : end - 1);
+    if (first < end && last != std::string::npos && last >= first)
+      value.append(stored, first, last - first + 1);
+    if (end == stored.size()) break;
+    value += '\\';
+    start = end + 1;
+  }
+  return value;
+}
+
+std::string text(DcmItem& item, const DcmTagKey& key, long pos) {
+  DcmElement* element = nullptr;
+  if (item.findAndGetElement(key, element).bad()) return std::string();
+  return stringValue(element, pos).value_or(std::string());
 }
 
 std::optional<Eigen::Vector3d> vector3(DcmItem& item, const DcmTagKey& key, unsigned long first) {

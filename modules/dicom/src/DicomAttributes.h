@@ -28,10 +28,18 @@ DcmTag reservePrivateTag(DcmItem& item, Uint16 group, const char* creator, Uint8
 DcmElement* findPrivate(DcmItem& item, Uint16 group, const char* creator, Uint8 elementLow);
 
 // Numeric value `pos` of an element whatever its VR (DS, IS, FL, FD, SS, US, SL, UL; UN read as
-// the VR the caller expects is not guessed: returns nullopt).
+// the VR the caller expects is not guessed: returns nullopt). Text numbers are read as stringValue
+// reads them.
 std::optional<double> numberOf(DcmElement* element, unsigned long pos = 0);
 std::optional<double> number(DcmItem& item, const DcmTagKey& key, unsigned long pos = 0);
-std::string text(DcmItem& item, const DcmTagKey& key, long pos = -1);  // -1: whole value
+// Header text is read only from elements with a string VR and a value of at most kMaxTextBytes
+// (no field FlowLens reads is longer): anything else, such as an element whose VR a damaged file
+// turned into OB, reads as absent, so a crafted value never costs more than that to read.
+constexpr Uint32 kMaxTextBytes = 4096;
+// Value `pos` of a string element (-1: the whole value, each value without its padding), or
+// nullopt when the element is missing, not a string or too long.
+std::optional<std::string> stringValue(DcmElement* element, long pos = -1);
+std::string text(DcmItem& item, const DcmTagKey& key, long pos = -1);  // "" when stringValue is not
 std::optional<Eigen::Vector3d> vector3(DcmItem& item, const DcmTagKey& key,
                                        unsigned long first = 0);
 

@@ -55,12 +55,12 @@ std::vector<fs::path> referencedFiles(DcmDataset& ds, const fs::path& dicomdir,
     return files;
   }
   for (unsigned long i = 0; i < records->card(); ++i) {
-    OFString parts;
-    if (records->getItem(i)->findAndGetOFStringArray(DCM_ReferencedFileID, parts).good()) {
+    const std::string parts = text(*records->getItem(i), DCM_ReferencedFileID);
+    if (!parts.empty()) {
       fs::path p = dicomdir.parent_path();
       std::string part;
       bool inside = true;
-      for (char c : std::string(parts.c_str()) + "\\") {
+      for (char c : parts + "\\") {
         if (c == '\\') {
           inside = inside && part != ".." && part != "." && part.find('/') == std::string::npos;
           if (!part.empty()) p /= part;
@@ -72,8 +72,8 @@ std::vector<fs::path> referencedFiles(DcmDataset& ds, const fs::path& dicomdir,
       if (inside) {
         files.push_back(p);
       } else {
-        warning = "DICOMDIR " + dicomdir.string() + " lists '" + parts.c_str() +
-                  "', outside its folder: skipped";
+        warning =
+            "DICOMDIR " + dicomdir.string() + " lists '" + parts + "', outside its folder: skipped";
       }
     }
   }

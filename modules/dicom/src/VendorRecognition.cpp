@@ -100,9 +100,9 @@ FileRecognition recogniseSiemens(DcmDataset& ds, const ImageRecord& base,
                                                            {0x0021, "SIEMENS MR SD"}};
   for (const auto& [group, creator] : privateStrings) {
     if (flow) break;
-    DcmElement* e = findPrivate(ds, group, creator, group == 0x0051 ? 0x14 : 0x29);
-    OFString value;
-    if (e && e->getOFString(value, 0).good()) flow = parseSiemensFlowCode(value.c_str());
+    const auto value =
+        stringValue(findPrivate(ds, group, creator, group == 0x0051 ? 0x14 : 0x29), 0);
+    if (value) flow = parseSiemensFlowCode(*value);
     if (flow) out.vencSource = group == 0x0051 ? "Siemens (0051,xx14)" : "Siemens (0021,xx29)";
   }
   const auto direction =
@@ -182,9 +182,8 @@ enum class PhilipsRole { Velocity, Magnitude, Other };
 
 PhilipsRole philipsRole(DcmDataset& ds, const std::vector<std::string>& imageType,
                         const double (&pcVelocity)[3]) {
-  DcmElement* typeFlag = findPrivate(ds, 0x2005, "Philips MR Imaging DD 001", 0x11);
-  OFString value;
-  const std::string mr = typeFlag && typeFlag->getOFString(value, 0).good() ? value.c_str() : "";
+  const std::string mr =
+      stringValue(findPrivate(ds, 0x2005, "Philips MR Imaging DD 001", 0x11), 0).value_or("");
   const bool velocityMap =
       std::find(imageType.begin(), imageType.end(), "VELOCITY MAP") != imageType.end();
   if (velocityMap || mr == "P") return PhilipsRole::Velocity;
@@ -295,10 +294,9 @@ bool siemensXaEncoding(DcmItem* frame, ImageRecord& r) {
       dynamic_cast<DcmSequenceOfItems*>(findPrivate(*frame, 0x0021, "SIEMENS MR SDI", 0xFE));
   if (sequence == nullptr || sequence->card() == 0) return false;
   DcmItem& item = *sequence->getItem(0);
-  OFString value;
-  DcmElement* code = findPrivate(item, 0x0021, "SIEMENS MR SDI", 0x29);
-  if (code == nullptr || code->getOFString(value, 0).bad()) return false;
-  const auto flow = parseSiemensFlowCode(value.c_str());
+  const auto code = stringValue(findPrivate(item, 0x0021, "SIEMENS MR SDI", 0x29), 0);
+  if (!code) return false;
+  const auto flow = parseSiemensFlowCode(*code);
   const auto direction =
       flow ? siemensEncodingDirection(flow->code, r.rowDirection, r.columnDirection) : std::nullopt;
   if (!direction) return false;

@@ -1,14 +1,33 @@
 #include "flowlens/io/StudyJson.h"
 
+#include <cmath>
+
 namespace flowlens::io {
 namespace {
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
 
+// Replaces every NaN or infinite number below `value` by null and collects its JSON pointer.
+void nullNonFinite(nlohmann::json& value, const nlohmann::json::json_pointer& at,
+                   std::vector<std::string>& paths) {
+  if (value.is_number_float() && !std::isfinite(value.get<double>())) {
+    value = nullptr;
+    paths.push_back(at.to_string());
+  } else if (value.is_object()) {
+    for (auto& [key, member] : value.items()) nullNonFinite(member, at / key, paths);
+  } else if (value.is_array()) {
+    for (std::size_t i = 0; i < value.size(); ++i) nullNonFinite(value[i], at / i, paths);
+  }
+}
+
 }  // namespace
 
 std::string jsonText(const nlohmann::json& json) {
-  return json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+  nlohmann::json out = json;
+  std::vector<std::string> paths;
+  nullNonFinite(out, {}, paths);
+  if (!paths.empty() && out.is_object()) out[kNonFiniteNumbersKey] = paths;
+  return out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 nlohmann::json geometryToJson(const VolumeGeometry& g) {

@@ -3,6 +3,7 @@
 #include "Stages.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/io/StudyExport.h"
+#include "flowlens/io/StudyJson.h"
 #include "flowlens/io/VtiFile.h"
 
 namespace fs = std::filesystem;
@@ -126,7 +127,7 @@ void writeCorrectionFiles(const CorrectionResult& result, const fs::path& dir,
   };
   io::writeStudyFiles(*result.series, dir, progress, extras);
   if (report.eddy) writeStaticMask(dir / "static_mask.vti", *result.series, *report.eddy);
-  writeTextFileAtomically(dir / "correction.json", result.reportJson.dump(2) + "\n");
+  writeTextFileAtomically(dir / "correction.json", io::jsonText(result.reportJson) + "\n");
 }
 
 std::string eddyNotAppliedWarning(const nlohmann::json& report) {

@@ -115,8 +115,9 @@ WrittenPhantom writePhantomCase(const PhantomRecipe& r, const fs::path& dir,
       dicom::writePhantomStudy(acquisition, writeOptions, staged.path() / "dicom", progress);
   written.geometry = params.geometry;
   writeGroundTruth(acquisition, staged.path() / "truth");
-  writeTextFileAtomically(staged.path() / "phantom.json",
-                          description(r, params, acquisition, written.dicomFiles).dump(2) + "\n");
+  writeTextFileAtomically(
+      staged.path() / "phantom.json",
+      io::jsonText(description(r, params, acquisition, written.dicomFiles)) + "\n");
   staged.commit();
   return written;
 }

@@ -13,6 +13,7 @@
 #include "flowlens/io/FrameCollection.h"
 #include "flowlens/io/ImageDifference.h"
 #include "flowlens/io/StudyExport.h"
+#include "flowlens/io/StudyJson.h"
 #include "flowlens/io/VtiFile.h"
 #include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/pipeline/CohortMetrics.h"
@@ -273,7 +274,7 @@ void writeBaseline(const fs::path& baseline, const fs::path& input, const fs::pa
                          {"input", fs::absolute(input).string()},
                          {"input_files", inputHashes(input)},
                          {"peak_energy_frame", frame}};
-  writeTextFileAtomically(layout.description(), description.dump(2) + "\n");
+  writeTextFileAtomically(layout.description(), io::jsonText(description) + "\n");
   if (image) fs::copy_file(*image, layout.image());
   const BaselineLayout earlier{baseline};
   if (fs::is_regular_file(earlier.tolerances(), ec))

@@ -6,6 +6,7 @@
 #include "Stages.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/io/StudyJson.h"
 #include "flowlens/io/VtiFile.h"
 #include "flowlens/io/VtpFile.h"
 #include "flowlens/pipeline/CaseFiles.h"
@@ -95,7 +96,7 @@ void writeSegmentationFiles(const SegmentationResult& result, const VolumeGeomet
                 {"vessel_mask", {}, seg.mask, {}},
                 {"vessel_label", {labels}, {}, {}}});
   io::writeVtp(dir / case_files::kVesselSurface, result.surface);
-  writeTextFileAtomically(dir / "segmentation.json", result.reportJson.dump(2) + "\n");
+  writeTextFileAtomically(dir / "segmentation.json", io::jsonText(result.reportJson) + "\n");
 }
 
 SegmentationResult loadSegmentation(const fs::path& entry, const VolumeGeometry& grid) {

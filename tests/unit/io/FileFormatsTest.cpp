@@ -167,3 +167,20 @@ TEST(StudyJson, TextThatIsNotUtf8IsWrittenWithReplacementCharacters) {
   const std::string text = io::jsonText(j);
   EXPECT_EQ(nlohmann::json::parse(text)["name"], "M\xEF\xBF\xBDller");
 }
+
+// JSON has no NaN or infinity: such a number is written as null, and where it was is listed, so a
+// reader can tell a value that could not be computed from one that was never there.
+TEST(StudyJson, NonFiniteNumbersAreWrittenAsNullAndListed) {
+  const nlohmann::json j = {{"venc_cm_per_s", std::numeric_limits<double>::infinity()},
+                            {"frames", {{{"mean", 1.5}}, {{"mean", std::nan("")}}}},
+                            {"count", 3}};
+  const auto parsed = nlohmann::json::parse(io::jsonText(j));
+  EXPECT_TRUE(parsed["venc_cm_per_s"].is_null());
+  EXPECT_TRUE(parsed["frames"][1]["mean"].is_null());
+  EXPECT_EQ(parsed["frames"][0]["mean"], 1.5);
+  EXPECT_EQ(parsed["count"], 3);
+  EXPECT_EQ(parsed[io::kNonFiniteNumbersKey],
+            nlohmann::json::array({"/frames/1/mean", "/venc_cm_per_s"}));
+  EXPECT_FALSE(
+      nlohmann::json::parse(io::jsonText({{"a", 1.0}})).contains(io::kNonFiniteNumbersKey));
+}

@@ -9,10 +9,12 @@
 namespace flowlens::io {
 
 nlohmann::json geometryToJson(const VolumeGeometry& g);
-// JSON text (indented by 2) in which a string that is not valid UTF-8 (header text no
-// character set could decode, a path) has its bad bytes replaced by U+FFFD instead of throwing:
-// what the outputs that carry header text are written with.
+// JSON text (indented by 2) that any JSON reader accepts, what every JSON output is written with:
+// a string that is not valid UTF-8 (header text no character set could decode, a path) has its
+// bad bytes replaced by U+FFFD instead of throwing, and a NaN or infinite number (JSON has none)
+// is written as null, with its JSON pointer listed under kNonFiniteNumbersKey of the top object.
 std::string jsonText(const nlohmann::json& json);
+inline constexpr const char* kNonFiniteNumbersKey = "non_finite_numbers_written_as_null";
 // Everything about a study except its pixel data. Patient fields go under "patient" only.
 nlohmann::json studyToJson(const FlowSeries& series);
 
