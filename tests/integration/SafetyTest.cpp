@@ -276,10 +276,29 @@ TEST(Safety, ParameterFilesThatAreNotObjectsAreBadInput) {
     EXPECT_EQ(o.code, 1) << text << "\n" << o.output;
     EXPECT_NE(o.output.find((dir / "p.json").string()), std::string::npos) << o.output;
   }
-  const Outcome o = cli("process " + q(input) + " --quiet --no-cache --out " + q(dir / "out") +
-                        " --params " + q(dir / "folder.json"));
+  Outcome o = cli("process " + q(input) + " --quiet --no-cache --out " + q(dir / "out") +
+                  " --params " + q(dir / "folder.json"));
   EXPECT_EQ(o.code, 1) << o.output;
   EXPECT_NE(o.output.find("folder.json is not a regular file"), std::string::npos) << o.output;
+  // nlohmann's parser ends the text at a NUL byte: "{}" and zeros must not read as "{}".
+  std::ofstream(dir / "zeros.json") << "{}" << std::string(1000, '\0');
+  // An 80 MB sparse file is not a parameter file.
+  std::ofstream(dir / "sparse.json") << "{}";
+  fs::resize_file(dir / "sparse.json", 80 << 20);
+  std::ofstream(dir / "overflow.json") << R"({"segmentation": {"threshold_parameter": 1e400}})";
+  for (const auto& [file, message] : std::vector<std::pair<std::string, std::string>>{
+           {"zeros.json", "is not JSON text: a NUL byte at offset 2"},
+           {"sparse.json", "holds 83886080 bytes, more than the 1048576"},
+           {"overflow.json",
+            "number overflow parsing '1e400' (at or after key "
+            "'threshold_parameter')"}}) {
+    o = cli("process " + q(input) + " --quiet --no-cache --out " + q(dir / "out") + " --params " +
+            q(dir / file));
+    EXPECT_EQ(o.code, 1) << file << "\n" << o.output;
+    EXPECT_NE(o.output.find("parameter file " + (dir / file).string()), std::string::npos)
+        << o.output;
+    EXPECT_NE(o.output.find(message), std::string::npos) << o.output;
+  }
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 

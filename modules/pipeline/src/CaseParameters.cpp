@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "EnumNames.h"
+#include "JsonFile.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/pipeline/ParameterSchema.h"
 
@@ -167,20 +168,8 @@ CaseParameters parametersFromJson(const nlohmann::json& given, const std::string
 }
 
 nlohmann::json readParameterFile(const std::string& file) {
-  std::error_code ec;
-  // A FIFO or device would block the read or never end it.
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw InputError(
-        "parameter file " + file +
-        (std::filesystem::exists(file, ec) ? " is not a regular file" : " does not exist"));
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot read parameter file " + file);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file + " is not valid JSON: " + e.what());
-  }
+  // A parameter file is a few kilobytes; 1 MiB leaves room for any formatting.
+  const nlohmann::json j = detail::readJsonFile(file, 1 << 20, "parameter file");
   if (!j.is_object())
     throw InputError("parameter file " + file + " must hold a JSON object, not " +
                      std::string(j.type_name()));

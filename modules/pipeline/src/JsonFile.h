@@ -1,6 +1,7 @@
 #pragma once
 // Internal: a JSON file read whole; InputError naming the file when it cannot be read or parsed.
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -12,13 +13,39 @@
 
 namespace flowlens::pipeline::detail {
 
-inline nlohmann::json readJsonFile(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot read " + file.string());
+// A regular file of at most `maxBytes` (a FIFO or device would block the read or never end it,
+// and an 80 MB parameter file is not one), without NUL bytes: nlohmann's parser takes a NUL for
+// the end of the text, so "{}" followed by megabytes of zeros would read as an empty object.
+// `kind` ("parameter file") starts each message when given.
+inline nlohmann::json readJsonFile(const std::filesystem::path& file,
+                                   std::uintmax_t maxBytes = std::uintmax_t{256} << 20,
+                                   const std::string& kind = "") {
+  const std::string name = (kind.empty() ? "" : kind + " ") + file.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw InputError(
+        name + (std::filesystem::exists(file, ec) ? " is not a regular file" : " does not exist"));
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec || size > maxBytes)
+    throw InputError(name + " holds " + std::to_string(size) + " bytes, more than the " +
+                     std::to_string(maxBytes) + " a JSON file of this kind may");
+  std::ifstream in(file, std::ios::binary);
+  std::string text(size, '\0');
+  if (!in || !in.read(text.data(), static_cast<std::streamsize>(size)))
+    throw InputError("cannot read " + name);
+  if (const auto nul = text.find('\0'); nul != std::string::npos)
+    throw InputError(name + " is not JSON text: a NUL byte at offset " + std::to_string(nul));
+  // The last key read, for errors such as a number out of range, which give no position.
+  std::string lastKey;
+  const auto trackKeys = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    if (event == nlohmann::json::parse_event_t::key) lastKey = parsed.get<std::string>();
+    return true;
+  };
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(text, trackKeys);
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(file.string() + " is not valid JSON: " + e.what());
+    throw InputError(name + " is not valid JSON: " + e.what() +
+                     (lastKey.empty() ? "" : " (at or after key '" + lastKey + "')"));
   }
 }
 
