@@ -17,7 +17,7 @@ namespace flowlens::cli {
 dicom::ImportOptions importOptionsFromArgs(const CliArgs& args) {
   dicom::ImportOptions options;
   if (args.has("venc")) {
-    options.vencOverrideCmS = args.numbers("venc", 3, 0.1, 10000, true);
+    options.vencOverrideCmS = args.numbers("venc", 3, dicom::kMinVencCmS, dicom::kMaxVencCmS, true);
   }
   if (args.has("flip")) {
     std::string list = args.text("flip", "");

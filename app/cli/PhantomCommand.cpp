@@ -43,7 +43,7 @@ int runPhantom(const std::vector<std::string>& argv) {
   } catch (const InputError& e) {
     throw UsageError(std::string("--") + e.what());
   }
-  r.vencCmS = args.number("venc", r.vencCmS, 0.1, 10000);
+  r.vencCmS = args.number("venc", r.vencCmS, dicom::kMinVencCmS, dicom::kMaxVencCmS);
   r.peakVelocityCmS = args.number("peak-velocity", r.peakVelocityCmS, 0, 10000);
   r.eddyOrder = args.integer("eddy-order", r.eddyOrder, -1, 3);
   r.eddyAmplitudeCmS = args.number("eddy-amplitude", r.eddyAmplitudeCmS, 0, 1000);

@@ -153,6 +153,33 @@ std::optional<double> number(DcmItem& item, const DcmTagKey& key, unsigned long 
   return numberOf(element, pos);
 }
 
+std::string elementName(const DcmTagKey& key) {
+  return std::string(DcmTag(key).getTagName()) + " " + key.toString().c_str();
+}
+
+std::optional<double> presentNumber(DcmElement* element, const std::filesystem::path& file,
+                                    const std::string& name, unsigned long pos) {
+  if (element == nullptr || element->getLength() == 0) return std::nullopt;
+  if (const auto v = numberOf(element, pos)) return v;
+  std::string shown = "(binary)";
+  if (element->isaString()) {
+    shown = stringValue(element, static_cast<long>(pos)).value_or("(too long)");
+  } else if (OFString binary; element->ident() != EVR_OB && element->ident() != EVR_OW &&
+                              element->ident() != EVR_UN &&
+                              element->getOFString(binary, pos).good()) {
+    shown = binary.c_str();  // one FD, FL, SS, US, SL or UL value
+  }
+  if (shown.size() > 40) shown = shown.substr(0, 40) + "...";
+  throw InputError(file.string() + ": " + name + " is '" + shown + "', not a number");
+}
+
+std::optional<double> presentNumber(DcmItem& item, const DcmTagKey& key,
+                                    const std::filesystem::path& file, unsigned long pos) {
+  DcmElement* element = nullptr;
+  if (item.findAndGetElement(key, element).bad()) return std::nullopt;
+  return presentNumber(element, file, elementName(key), pos);
+}
+
 std::optional<std::string> stringValue(DcmElement* element, long pos) {
   if (element == nullptr || !element->isaString() || element->getLength() > kMaxTextBytes)
     return std::nullopt;

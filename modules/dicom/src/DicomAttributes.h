@@ -4,6 +4,7 @@
 #include <dcmtk/dcmdata/dctk.h>
 
 #include <Eigen/Dense>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +33,15 @@ DcmElement* findPrivate(DcmItem& item, Uint16 group, const char* creator, Uint8 
 // reads them.
 std::optional<double> numberOf(DcmElement* element, unsigned long pos = 0);
 std::optional<double> number(DcmItem& item, const DcmTagKey& key, unsigned long pos = 0);
+// A number that may be absent (nullopt) but, when its element is present and not empty, must be a
+// finite number: else an InputError "FILE: NAME is 'VALUE', not a number". Where a present value
+// that does not read must not pass for a missing one (a NaN Rescale Slope read as 1).
+std::optional<double> presentNumber(DcmElement* element, const std::filesystem::path& file,
+                                    const std::string& name, unsigned long pos = 0);
+std::optional<double> presentNumber(DcmItem& item, const DcmTagKey& key,
+                                    const std::filesystem::path& file, unsigned long pos = 0);
+// "RescaleSlope (0028,1053)": an element's name for messages.
+std::string elementName(const DcmTagKey& key);
 // Header text is read only from elements with a string VR and a value of at most kMaxTextBytes
 // (no field FlowLens reads is longer): anything else, such as an element whose VR a damaged file
 // turned into OB, reads as absent, so a crafted value never costs more than that to read.

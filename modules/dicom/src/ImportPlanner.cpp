@@ -13,10 +13,13 @@
 namespace flowlens::dicom {
 namespace {
 
+// Two decimals, or the exponent form for values no real image has (1e308 would be 300 digits).
 std::string mm(double v) {
   std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(2);
+  if (std::abs(v) < 1e7) {
+    s.setf(std::ios::fixed);
+    s.precision(2);
+  }
   s << v;
   return s.str();
 }
@@ -51,13 +54,19 @@ class Problems {
   std::set<std::string> seen_;
 };
 
+// No MR pixel is a decimetre wide, and no scanner bore puts a slice a kilometre from isocentre.
+constexpr double kMaxPixelSpacingMm = 100.0;
+constexpr double kMaxPositionMm = 1e6;
+
 // Why an image's geometry cannot be that of a real acquisition ("" when it can).
 std::string implausibleGeometry(const ImageRecord& r) {
-  if (!(r.rowSpacingMm > 0 && r.columnSpacingMm > 0 && std::isfinite(r.rowSpacingMm) &&
-        std::isfinite(r.columnSpacingMm)))
-    return "PixelSpacing " + mm(r.rowSpacingMm) + "\\" + mm(r.columnSpacingMm) +
-           " mm is not a positive spacing";
-  if (!r.positionLps.allFinite()) return "ImagePositionPatient is not finite";
+  if (!(r.rowSpacingMm > 0 && r.columnSpacingMm > 0 && r.rowSpacingMm <= kMaxPixelSpacingMm &&
+        r.columnSpacingMm <= kMaxPixelSpacingMm))
+    return "PixelSpacing (0028,0030) " + mm(r.rowSpacingMm) + "\\" + mm(r.columnSpacingMm) +
+           " mm is not a plausible spacing (above 0, at most " + mm(kMaxPixelSpacingMm) + " mm)";
+  if (!r.positionLps.allFinite() || r.positionLps.cwiseAbs().maxCoeff() > kMaxPositionMm)
+    return "ImagePositionPatient (0020,0032) " + vecText(r.positionLps) +
+           " is not a plausible position";
   if (!r.rowDirection.allFinite() || !r.columnDirection.allFinite() ||
       std::abs(r.rowDirection.dot(r.columnDirection)) > 1e-3)
     return "ImageOrientationPatient " + vecText(r.rowDirection) + vecText(r.columnDirection) +
@@ -482,14 +491,19 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
       if (first.vencCmS && std::abs(*first.vencCmS - v) > 1e-6) {
         plan.notes.push_back("VENC of axis " + std::to_string(e + 1) + " overridden: headers say " +
                              mm(*first.vencCmS) + " cm/s, using " + mm(v) + " cm/s");
+      } else if (!first.vencProblem.empty()) {
+        plan.notes.push_back("VENC of axis " + std::to_string(e + 1) + ": " + first.vencProblem +
+                             "; using " + mm(v) + " cm/s as given");
       }
       axis.vencCmS = v;
     } else if (first.vencCmS) {
       axis.vencCmS = *first.vencCmS;
     } else {
-      problems.add("VENC unknown for " + seriesLabel(components[e + 1].images[0]) +
-                   " (no vendor VENC tag found; anonymisers often strip them): give it with "
-                   "--venc <cm/s>");
+      problems.add("VENC unknown for " + seriesLabel(components[e + 1].images[0]) + " (" +
+                   (first.vencProblem.empty()
+                        ? "no vendor VENC tag found; anonymisers often strip them"
+                        : first.vencProblem) +
+                   "): give it with --venc <cm/s>");
     }
   }
   problems.throwIfAny("cannot assemble the 4D flow study from " + scan.root.string() + ":");

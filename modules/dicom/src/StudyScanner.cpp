@@ -119,6 +119,27 @@ OFCondition loadHeaders(DcmFileFormat& format, const fs::path& file, const FileB
   return status;
 }
 
+// The image-plane elements of a classic image that are missing or do not read as numbers, each
+// named with what it holds ("" when all read).
+std::string unreadablePlaneElements(DcmDataset& ds) {
+  const std::pair<DcmTagKey, unsigned long> elements[] = {
+      {DCM_ImagePositionPatient, 3}, {DCM_ImageOrientationPatient, 6}, {DCM_PixelSpacing, 2}};
+  std::string out;
+  for (const auto& [key, count] : elements) {
+    std::string problem;
+    if (!ds.tagExistsWithValue(key)) {
+      problem = " missing";
+    } else {
+      for (unsigned long i = 0; i < count && problem.empty(); ++i)
+        if (!number(ds, key, i))
+          problem = " is '" + text(ds, key).substr(0, 60) + "', not " + std::to_string(count) +
+                    " numbers";
+    }
+    if (!problem.empty()) out += (out.empty() ? "" : "; ") + elementName(key) + problem;
+  }
+  return out;
+}
+
 ParsedFile parseFile(const fs::path& file) {
   ParsedFile out;
   const FileBytes bytes(file);
@@ -214,17 +235,15 @@ ParsedFile parseFile(const fs::path& file) {
     out.recognition = recogniseEnhanced(ds, base);
     return out;
   }
+  if (const std::string unreadable = unreadablePlaneElements(ds); !unreadable.empty()) {
+    out.recognition.ignoredReason = unreadable;
+    return out;
+  }
   const auto ipp = vector3(ds, DCM_ImagePositionPatient);
   const auto row = vector3(ds, DCM_ImageOrientationPatient, 0);
   const auto col = vector3(ds, DCM_ImageOrientationPatient, 3);
   const auto spacingRow = number(ds, DCM_PixelSpacing, 0);
   const auto spacingCol = number(ds, DCM_PixelSpacing, 1);
-  if (!ipp || !row || !col || !spacingRow || !spacingCol) {
-    out.recognition.ignoredReason =
-        "no ImagePositionPatient / ImageOrientationPatient / "
-        "PixelSpacing";
-    return out;
-  }
   base.positionLps = *ipp;
   base.rowDirection = row->normalized();
   base.columnDirection = col->normalized();

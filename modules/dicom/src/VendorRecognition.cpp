@@ -8,6 +8,7 @@
 
 #include "DicomAttributes.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/dicom/FlowImporter.h"
 #include "flowlens/dicom/SiemensEncoding.h"
 
 namespace flowlens::dicom::detail {
@@ -33,11 +34,44 @@ std::vector<std::string> splitValues(const std::string& multi) {
   return out;
 }
 
-// Rescale Slope/Intercept of a classic image (identity when absent).
-void readRescale(DcmItem& item, PixelMapping& m) {
-  m.slope = number(item, DCM_RescaleSlope).value_or(1.0);
-  m.intercept = number(item, DCM_RescaleIntercept).value_or(0.0);
-  if (m.slope == 0.0) m.slope = 1.0;
+// Bounds on a linear map from stored values: a slope of 0 loses the image, and beyond these no
+// 16-bit value maps to a velocity or signal any scanner writes.
+constexpr double kMaxMappingSlope = 1e4;
+constexpr double kMaxMappingIntercept = 1e8;
+
+// A slope and intercept (Rescale or Real World Value) of `item`, the identity where absent. A value
+// that is present but not a number, a slope of 0, or one beyond the bounds above is refused naming
+// the file and element: read as the identity it would give wrong velocities without a word.
+void readLinearMapping(DcmItem& item, const DcmTagKey& slopeKey, const DcmTagKey& interceptKey,
+                       const ImageRecord& r, PixelMapping& m) {
+  const auto slope = presentNumber(item, slopeKey, r.file);
+  const auto intercept = presentNumber(item, interceptKey, r.file);
+  if (slope && (*slope == 0.0 || std::abs(*slope) > kMaxMappingSlope))
+    throw InputError(r.file.string() + ": " + elementName(slopeKey) + " of " + formatDs(*slope) +
+                     " cannot map stored values (it must be non-zero and within +/-" +
+                     formatDs(kMaxMappingSlope) + ")");
+  if (intercept && std::abs(*intercept) > kMaxMappingIntercept)
+    throw InputError(r.file.string() + ": " + elementName(interceptKey) + " of " +
+                     formatDs(*intercept) + " is beyond +/-" + formatDs(kMaxMappingIntercept));
+  m.slope = slope.value_or(1.0);
+  m.intercept = intercept.value_or(0.0);
+}
+
+// Rescale Slope/Intercept of a classic image or a Pixel Value Transformation.
+void readRescale(DcmItem& item, ImageRecord& r) {
+  readLinearMapping(item, DCM_RescaleSlope, DCM_RescaleIntercept, r, r.mapping);
+}
+
+// A VENC a header gives, in cm/s, from `source`: used within kMinVencCmS..kMaxVencCmS; else
+// noted in vencProblem, so that the import names it (and --venc can replace it).
+void setHeaderVenc(ImageRecord& r, double cmS, const std::string& source) {
+  if (cmS >= kMinVencCmS && cmS <= kMaxVencCmS) {
+    r.vencCmS = cmS;
+    return;
+  }
+  r.vencCmS.reset();
+  r.vencProblem = "the header's VENC, " + formatDs(cmS) + " cm/s from " + source + ", is outside " +
+                  formatDs(kMinVencCmS) + "-" + formatDs(kMaxVencCmS) + " cm/s";
 }
 
 // Siemens phase images hold phase as a fraction of VENC: centred on 0 when the rescale
@@ -77,7 +111,7 @@ FileRecognition recogniseSiemens(DcmDataset& ds, const ImageRecord& base,
   const bool velocity = flavour == "P" || std::find(imageType.begin(), imageType.end(),
                                                     "VELOCITY") != imageType.end();
   ImageRecord r = base;
-  readRescale(ds, r.mapping);
+  readRescale(ds, r);
   if (!velocity) {
     if (flavour != "M") {
       out.ignoredReason = "ImageType " + text(ds, DCM_ImageType) +
@@ -113,7 +147,7 @@ FileRecognition recogniseSiemens(DcmDataset& ds, const ImageRecord& base,
                         "' has no _v<VENC><in|rl|ap|fh> code, nor (0051,xx14) or (0021,xx29))";
     return out;
   }
-  r.vencCmS = flow->vencCmS;
+  setHeaderVenc(r, flow->vencCmS, out.vencSource);
   r.encodingLabel = flow->code;
   r.encodingDirectionLps = *direction;
   out.images.push_back(r);
@@ -124,7 +158,7 @@ FileRecognition recogniseGe(DcmDataset& ds, const ImageRecord& base, int vasColl
   FileRecognition out;
   out.vendorStyle = "ge";
   ImageRecord r = base;
-  readRescale(ds, r.mapping);
+  readRescale(ds, r);
   r.encodingLabel = "vas_collapse " + std::to_string(vasCollapse);
   // 8-11 are 2-5 for "oblique" acquisitions; what they mean is not verified on real data.
   if (vasCollapse >= 8 && vasCollapse <= 11)
@@ -161,10 +195,11 @@ FileRecognition recogniseGe(DcmDataset& ds, const ImageRecord& base, int vasColl
   // The stored value is phase x Velocity Encode Scale, and the scale is VENC / pi: the pixel is
   // the velocity in mm/s already.
   r.mapping.unit = PixelMapping::Unit::MmPerS;
-  const auto vencMmS = numberOf(findPrivate(ds, 0x0019, "GEMS_ACQU_01", 0xCC));
-  if (vencMmS && *vencMmS > 0) {
-    r.vencCmS = *vencMmS / 10.0;
+  const auto vencMmS = presentNumber(findPrivate(ds, 0x0019, "GEMS_ACQU_01", 0xCC), r.file,
+                                     "GE VelocityEncoding (0019,xxCC)");
+  if (vencMmS) {
     out.vencSource = "GE VelocityEncoding (0019,xxCC), mm/s";
+    setHeaderVenc(r, *vencMmS / 10.0, out.vencSource);
   }
   const auto scale = numberOf(findPrivate(ds, 0x0019, "GEMS_ACQU_01", 0xE2));
   if (scale && vencMmS && *vencMmS > 0 &&
@@ -203,7 +238,7 @@ FileRecognition recognisePhilips(DcmDataset& ds, const ImageRecord& base,
   DcmElement* pcVelocity = findPrivate(ds, 0x2001, "Philips Imaging DD 001", 0x1A);
   for (unsigned long i = 0; i < 3; ++i) v[i] = numberOf(pcVelocity, i).value_or(0.0);
   ImageRecord r = base;
-  readRescale(ds, r.mapping);
+  readRescale(ds, r);
   const PhilipsRole role = philipsRole(ds, imageType, v);
   if (role == PhilipsRole::Magnitude) {
     r.role = ImageRole::Magnitude;
@@ -268,8 +303,8 @@ FileRecognition recognisePhilips(DcmDataset& ds, const ImageRecord& base,
   }
   const double venc = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
   if (venc > 0) {
-    r.vencCmS = venc;
     out.vencSource = "Philips PCVelocity (2001,xx1A)";
+    setHeaderVenc(r, venc, out.vencSource);
   }
   r.mapping.unit = PixelMapping::Unit::CmPerS;
   out.images.push_back(r);
@@ -302,7 +337,10 @@ bool siemensXaEncoding(DcmItem* frame, ImageRecord& r) {
   if (!direction) return false;
   r.encodingDirectionLps = *direction;
   r.encodingLabel = flow->code;
-  r.vencCmS = numberOf(findPrivate(item, 0x0021, "SIEMENS MR SDI", 0x34)).value_or(flow->vencCmS);
+  const auto flowVenc = presentNumber(findPrivate(item, 0x0021, "SIEMENS MR SDI", 0x34), r.file,
+                                      "Siemens FlowVENC (0021,xx34)");
+  setHeaderVenc(r, flowVenc.value_or(flow->vencCmS),
+                flowVenc ? "Siemens FlowVENC (0021,xx34)" : "Siemens (0021,xx29)");
   siemensPhaseMapping(r.mapping, r.bitsStored);
   return true;
 }
@@ -377,7 +415,7 @@ FileRecognition recogniseEnhanced(DcmDataset& ds, const ImageRecord& base) {
     const std::string component =
         type ? text(*type, DCM_ComplexImageComponent) : text(ds, DCM_ComplexImageComponent);
     if (DcmItem* pvt = macro(frame, shared, DCM_PixelValueTransformationSequence)) {
-      readRescale(*pvt, r.mapping);
+      readRescale(*pvt, r);
     }
     if (component == "MAGNITUDE") {
       r.role = ImageRole::Magnitude;
@@ -411,16 +449,16 @@ FileRecognition recogniseEnhanced(DcmDataset& ds, const ImageRecord& base) {
     }
     r.encodingDirectionLps = direction->normalized();
     r.encodingLabel = "MR Velocity Encoding";
-    const auto vmin = number(*encoding, DCM_VelocityEncodingMinimumValue);
-    const auto vmax = number(*encoding, DCM_VelocityEncodingMaximumValue);
-    if (vmax && *vmax > 0) {
-      if (vmin && std::abs(*vmin + *vmax) > 1e-3 * *vmax) {
+    const auto vmin = presentNumber(*encoding, DCM_VelocityEncodingMinimumValue, r.file);
+    const auto vmax = presentNumber(*encoding, DCM_VelocityEncodingMaximumValue, r.file);
+    if (vmax) {
+      if (vmin && std::abs(*vmin + *vmax) > 1e-3 * std::abs(*vmax)) {
         throw InputError(base.file.string() + " " + where + ": asymmetric velocity encoding (min " +
                          std::to_string(*vmin) + ", max " + std::to_string(*vmax) +
                          " cm/s) is not supported");
       }
-      r.vencCmS = *vmax;
       out.vencSource = "Velocity Encoding Maximum Value (0018,9217)";
+      setHeaderVenc(r, *vmax, out.vencSource);
     }
     // Real World Value Mapping in cm/s wins; else a rescale typed as cm/s; else fraction of VENC.
     DcmItem* rwv = macro(frame, shared, DCM_RealWorldValueMappingSequence);
@@ -430,8 +468,7 @@ FileRecognition recogniseEnhanced(DcmDataset& ds, const ImageRecord& base) {
             ? text(*macro(frame, shared, DCM_PixelValueTransformationSequence), DCM_RescaleType)
             : "");
     if (units && lower(text(*units, DCM_CodeValue)) == "cm/s") {
-      r.mapping.slope = number(*rwv, DCM_RealWorldValueSlope).value_or(1.0);
-      r.mapping.intercept = number(*rwv, DCM_RealWorldValueIntercept).value_or(0.0);
+      readLinearMapping(*rwv, DCM_RealWorldValueSlope, DCM_RealWorldValueIntercept, r, r.mapping);
       r.mapping.unit = PixelMapping::Unit::CmPerS;
     } else if (rescaleType == "cm/s") {
       r.mapping.unit = PixelMapping::Unit::CmPerS;

@@ -5,6 +5,7 @@
 #include <dcmtk/dcmdata/dctk.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 
 #include "TestSupport.h"
@@ -50,6 +51,25 @@ std::function<void(DcmDataset&)> setString(const DcmTagKey& key, const char* val
 void stripPrivateTags(DcmDataset& ds) {
   for (unsigned long i = ds.card(); i-- > 0;)
     if (ds.getElement(i)->getTag().isPrivate()) delete ds.remove(i);
+}
+
+// Sets an element wherever it is nested (per frame, shared, or at the top), as FD.
+std::function<void(DcmDataset&)> setNestedFloat64(const DcmTagKey& key, Float64 value) {
+  return [=](DcmDataset& ds) {
+    DcmStack stack;
+    while (ds.search(key, stack, ESM_afterStackTop, OFTrue).good())
+      static_cast<DcmElement*>(stack.top())->putFloat64(value);
+  };
+}
+
+// Sets private element (group, xxLL) in whatever block it sits, as SS.
+std::function<void(DcmDataset&)> setPrivateSint16(Uint16 group, Uint8 elementLow, Sint16 value) {
+  return [=](DcmDataset& ds) {
+    for (Uint16 block = 0x10; block <= 0xFF; ++block) {
+      const DcmTagKey key(group, static_cast<Uint16>(block << 8 | elementLow));
+      if (ds.tagExists(key)) ds.putAndInsertSint16(DcmTag(key, EVR_SS), value);
+    }
+  };
 }
 
 std::function<void(DcmDataset&)> all(std::vector<std::function<void(DcmDataset&)>> edits) {
@@ -136,7 +156,24 @@ INSTANTIATE_TEST_SUITE_P(
                   removeTag(DCM_TriggerTime), Outcome::Error, "frame"},
         FieldCase{"siemens_position_missing", VendorStyle::Siemens, "S13",
                   removeTag(DCM_ImagePositionPatient), Outcome::Error,
-                  "no ImagePositionPatient / ImageOrientationPatient / PixelSpacing"},
+                  "ImagePositionPatient (0020,0032) missing"},
+        // A value that is present but unusable is named with what it holds, never taken for a
+        // missing one (a NaN slope read as 1 gave wrong velocities without a word).
+        FieldCase{"siemens_position_nan", VendorStyle::Siemens, "S13",
+                  setString(DCM_ImagePositionPatient, "NaN\\1\\2"), Outcome::Error,
+                  "ImagePositionPatient (0020,0032) is 'NaN\\1\\2', not 3 numbers"},
+        FieldCase{"siemens_pixel_spacing_huge", VendorStyle::Siemens, "S1",
+                  setString(DCM_PixelSpacing, "1e308\\1e308"), Outcome::Error,
+                  "PixelSpacing (0028,0030) 1e+308\\1e+308 mm is not a plausible spacing"},
+        FieldCase{"siemens_rescale_slope_nan", VendorStyle::Siemens, "S11",
+                  setString(DCM_RescaleSlope, "NaN"), Outcome::Error,
+                  "RescaleSlope (0028,1053) is 'NaN', not a number"},
+        FieldCase{"siemens_rescale_slope_huge", VendorStyle::Siemens, "S12",
+                  setString(DCM_RescaleSlope, "1e308"), Outcome::Error,
+                  "RescaleSlope (0028,1053) of 1e+308 cannot map stored values"},
+        FieldCase{"siemens_rescale_slope_zero", VendorStyle::Siemens, "S12",
+                  setString(DCM_RescaleSlope, "0"), Outcome::Error,
+                  "RescaleSlope (0028,1053) of 0 cannot map stored values"},
         // GE: pixels are mm/s; the scale and VENC only check and bound it.
         FieldCase{"ge_scale_missing", VendorStyle::GE, "S1", removePrivate(0x0019, 0xE2),
                   Outcome::Same, ""},
@@ -156,6 +193,17 @@ INSTANTIATE_TEST_SUITE_P(
                   removePrivate(0x0019, 0xCC),
                   Outcome::Same,
                   "",
+                  {150.0}},
+        FieldCase{"ge_venc_zero", VendorStyle::GE, "S1", setPrivateSint16(0x0019, 0xCC, 0),
+                  Outcome::Error,
+                  "the header's VENC, 0 cm/s from GE VelocityEncoding (0019,xxCC), mm/s, is "
+                  "outside 0.1-10000 cm/s"},
+        FieldCase{"ge_venc_negative_given",
+                  VendorStyle::GE,
+                  "S1",
+                  setPrivateSint16(0x0019, 0xCC, -1500),
+                  Outcome::Note,
+                  "the header's VENC, -150 cm/s from GE",
                   {150.0}},
         FieldCase{"ge_anonymised", VendorStyle::GE, "S1", stripPrivateTags, Outcome::Error,
                   "no phase-contrast markers"},
@@ -188,6 +236,15 @@ INSTANTIATE_TEST_SUITE_P(
                           ->remove(static_cast<DcmObject*>(stack.top()));
                   },
                   Outcome::Error, "VENC unknown"},
+        FieldCase{
+            "enhanced_venc_huge", VendorStyle::Enhanced, "EMR",
+            all({setNestedFloat64(DCM_VelocityEncodingMaximumValue, 1e308),
+                 setNestedFloat64(DCM_VelocityEncodingMinimumValue, -1e308)}),
+            Outcome::Error,
+            "the header's VENC, 1e+308 cm/s from Velocity Encoding Maximum Value (0018,9217)"},
+        FieldCase{"enhanced_real_world_slope_nan", VendorStyle::Enhanced, "EMR",
+                  setNestedFloat64(DCM_RealWorldValueSlope, std::nan("")), Outcome::Error,
+                  "RealWorldValueSlope (0040,9225) is 'nan', not a number"},
         FieldCase{"enhanced_anonymised", VendorStyle::Enhanced, "EMR", stripPrivateTags,
                   Outcome::Same, ""}),
     [](const auto& testInfo) { return testInfo.param.name; });

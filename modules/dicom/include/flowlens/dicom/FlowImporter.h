@@ -11,9 +11,14 @@
 
 namespace flowlens::dicom {
 
+// The VENC a header or an override may give, in cm/s: a header value outside it (0, negative,
+// 1e308) is refused naming the element, never used.
+inline constexpr double kMinVencCmS = 0.1;
+inline constexpr double kMaxVencCmS = 10000.0;
+
 struct ImportOptions {
   // VENC in cm/s for every encoding axis (one value) or per axis in L, P, S order; replaces
-  // the headers' value (which anonymisers may have removed).
+  // the headers' value (which anonymisers may have removed); within kMinVencCmS..kMaxVencCmS.
   std::vector<double> vencOverrideCmS;
   // Reorder the components after conversion to LPS: new component a (L, P, S) is the converted
   // component permute[a] (the encoding-direction check names the one the data prefers).

@@ -42,6 +42,7 @@ struct ImageRecord {
   std::optional<double> triggerTimeMs;
   Eigen::Vector3d encodingDirectionLps = Eigen::Vector3d::Zero();  // velocity only
   std::optional<double> vencCmS;
+  std::string vencProblem;    // a header VENC that could not be used, and why (vencCmS then empty)
   std::string encodingLabel;  // as the headers name it: "rl", "vas_collapse 3", "M", ...
   PixelMapping mapping;
   // Where native little-endian pixel data starts in the file (0: unknown, decode with DCMTK).
