@@ -17,7 +17,7 @@ target_link_libraries(flowlens_vortex_case_score PUBLIC flowlens_test_support Fl
 flowlens_add_gtest(core_tests
   SOURCES unit/core/GeometryTest.cpp unit/core/AtomicOutputTest.cpp unit/core/ParallelForTest.cpp
           unit/core/Polynomial3Test.cpp unit/core/InputSafetyTest.cpp unit/core/PatientSliceTest.cpp
-          unit/core/BackgroundPriorityTest.cpp
+          unit/core/BackgroundPriorityTest.cpp unit/core/TerminalTextTest.cpp
   DEPS FlowLens::core flowlens_test_support)
 flowlens_add_gtest(phantom_tests
   SOURCES unit/phantom/PhantomFieldTest.cpp unit/phantom/ForwardModelTest.cpp

@@ -4,11 +4,13 @@
 #include <cctype>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "Commands.h"
 #include "ImportOptionsFromArgs.h"
 #include "ProgressLine.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/core/TerminalText.h"
 #include "flowlens/io/StudyJson.h"
 #include "flowlens/pipeline/StudyScan.h"
 
@@ -60,45 +62,48 @@ int runInfo(const std::vector<std::string>& argv) {
     return error.empty() && !refused ? 0 : 1;
   }
 
-  std::cout << "Input: " << scan.root.string() << " (" << scan.filesSeen << " files)\n";
-  for (const auto& w : scan.warnings) std::cout << "warning: " << w << "\n";
-  std::cout << "Series:\n";
+  // Header text and file names reach the terminal only through terminalText.
+  std::ostringstream out;
+  out << "Input: " << scan.root.string() << " (" << scan.filesSeen << " files)\n";
+  for (const auto& w : scan.warnings) out << "warning: " << w << "\n";
+  out << "Series:\n";
   for (std::size_t s = 0; s < scan.series.size(); ++s) {
     const auto& x = scan.series[s];
-    std::cout << "  " << (used.count(s) ? "[used]    " : "[ignored] ") << x.label() << ", "
-              << x.fileCount << " files";
-    if (!x.vendorStyle.empty()) std::cout << ", " << x.vendorStyle << " conventions";
-    if (x.magnitudeImages) std::cout << ", " << x.magnitudeImages << " magnitude images";
-    if (x.velocityImages) std::cout << ", " << x.velocityImages << " velocity images";
-    if (x.velocityImages && !x.vencSource.empty()) std::cout << ", VENC from " << x.vencSource;
-    if (!x.ignoredReason.empty() && !used.count(s))
-      std::cout << "\n      reason: " << x.ignoredReason;
-    std::cout << "\n";
+    out << "  " << (used.count(s) ? "[used]    " : "[ignored] ") << x.label() << ", " << x.fileCount
+        << " files";
+    if (!x.vendorStyle.empty()) out << ", " << x.vendorStyle << " conventions";
+    if (x.magnitudeImages) out << ", " << x.magnitudeImages << " magnitude images";
+    if (x.velocityImages) out << ", " << x.velocityImages << " velocity images";
+    if (x.velocityImages && !x.vencSource.empty()) out << ", VENC from " << x.vencSource;
+    if (!x.ignoredReason.empty() && !used.count(s)) out << "\n      reason: " << x.ignoredReason;
+    out << "\n";
   }
   if (!error.empty()) {
-    std::cout << "No 4D flow study could be assembled:\n" << error << "\n";
+    out << "No 4D flow study could be assembled:\n" << error << "\n";
+    std::cout << terminalText(out.str());
     return 1;
   }
   const auto& plan = *report.plan;
   const auto& g = plan.geometry;
-  std::cout << std::fixed << std::setprecision(3);
-  std::cout << "4D flow study (" << plan.vendorStyle << " conventions):\n"
-            << "  grid: " << g.size[0] << " x " << g.size[1] << " x " << g.size[2] << " voxels, "
-            << plan.triggerTimesMs.size() << " frames\n"
-            << "  spacing (mm): " << g.spacingMm.transpose() << "\n"
-            << "  origin (mm, LPS): " << g.originLps.transpose() << "\n"
-            << "  voxel axes (LPS): i " << g.direction.col(0).transpose() << " | j "
-            << g.direction.col(1).transpose() << " | k " << g.direction.col(2).transpose() << "\n"
-            << "  trigger times (ms): " << plan.triggerTimesMs.front() << " to "
-            << plan.triggerTimesMs.back() << "\n";
+  out << std::fixed << std::setprecision(3);
+  out << "4D flow study (" << plan.vendorStyle << " conventions):\n"
+      << "  grid: " << g.size[0] << " x " << g.size[1] << " x " << g.size[2] << " voxels, "
+      << plan.triggerTimesMs.size() << " frames\n"
+      << "  spacing (mm): " << g.spacingMm.transpose() << "\n"
+      << "  origin (mm, LPS): " << g.originLps.transpose() << "\n"
+      << "  voxel axes (LPS): i " << g.direction.col(0).transpose() << " | j "
+      << g.direction.col(1).transpose() << " | k " << g.direction.col(2).transpose() << "\n"
+      << "  trigger times (ms): " << plan.triggerTimesMs.front() << " to "
+      << plan.triggerTimesMs.back() << "\n";
   for (int e = 0; e < 3; ++e) {
-    std::cout << "  encoding " << e + 1 << ": direction (LPS) "
-              << plan.encoding[e].directionLps.transpose() << ", VENC " << plan.encoding[e].vencCmS
-              << " cm/s\n";
+    out << "  encoding " << e + 1 << ": direction (LPS) "
+        << plan.encoding[e].directionLps.transpose() << ", VENC " << plan.encoding[e].vencCmS
+        << " cm/s\n";
   }
-  std::cout << "  patient: " << scan.patient.name << " (" << scan.patient.id << ")\n";
-  for (const auto& n : plan.notes) std::cout << "  note: " << n << "\n";
-  std::cout << "  " << check.summary() << "\n";
+  out << "  patient: " << scan.patient.name << " (" << scan.patient.id << ")\n";
+  for (const auto& n : plan.notes) out << "  note: " << n << "\n";
+  out << "  " << check.summary() << "\n";
+  std::cout << terminalText(out.str());
   if (refused) {
     std::cerr << "flowlens-cli: error: another encoding mapping fits the data clearly better "
                  "(--strict-encoding)\n";

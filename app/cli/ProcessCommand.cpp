@@ -9,6 +9,7 @@
 #include "ImportOptionsFromArgs.h"
 #include "ProgressLine.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/core/TerminalText.h"
 #include "flowlens/pipeline/ParameterSchema.h"
 #include "flowlens/pipeline/ProcessCase.h"
 
@@ -67,7 +68,8 @@ int runProcess(const std::vector<std::string>& argv) {
   const fs::path out = args.text("out", "");
   const auto result = pipeline::processCase(args.positional()[0], out, parameters, cache, progress);
 
-  for (const auto& w : result.warnings) std::cerr << "flowlens-cli: warning: " << w << "\n";
+  for (const auto& w : result.warnings)
+    std::cerr << "flowlens-cli: warning: " << terminalText(w) << "\n";
   for (const auto& s : result.stages) {
     std::cout << s.name << ": " << (s.fromCache ? "from cache" : "computed") << ", " << s.seconds
               << " s\n";

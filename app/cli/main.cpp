@@ -11,6 +11,7 @@
 #include "CliArgs.h"
 #include "Commands.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/core/TerminalText.h"
 #include "flowlens/pipeline/ParameterSchema.h"
 #include "flowlens/render/GlContext.h"
 
@@ -121,17 +122,17 @@ int main(int argc, char** argv) {
     if (command == "report") return flowlens::cli::runReport(args);
     throw flowlens::cli::UsageError("unknown command '" + command + "'");
   } catch (const flowlens::cli::UsageError& e) {
-    std::cerr << "flowlens-cli: " << e.what() << "\n\n" << usage();
+    std::cerr << "flowlens-cli: " << flowlens::terminalText(e.what()) << "\n\n" << usage();
     return 2;
   } catch (const flowlens::InputError& e) {
-    std::cerr << "flowlens-cli: error: " << e.what() << "\n";
+    std::cerr << "flowlens-cli: error: " << flowlens::terminalText(e.what()) << "\n";
     return 1;
   } catch (const flowlens::CancelledError& e) {
     std::cerr << "flowlens-cli: " << e.what() << "\n";
     return 130;
   } catch (const std::filesystem::filesystem_error& e) {
     // A file or directory the run needed could not be read or written; what() names it.
-    std::cerr << "flowlens-cli: error: " << e.what() << "\n";
+    std::cerr << "flowlens-cli: error: " << flowlens::terminalText(e.what()) << "\n";
     return 1;
   } catch (const std::bad_alloc&) {
     std::cerr << "flowlens-cli: error: the input needs more memory than this machine has\n";
@@ -140,7 +141,7 @@ int main(int argc, char** argv) {
     std::cerr << "flowlens-cli: rendering failed: " << e.what() << "\n";
     return 3;
   } catch (const std::exception& e) {
-    std::cerr << "flowlens-cli: internal error: " << e.what() << "\n";
+    std::cerr << "flowlens-cli: internal error: " << flowlens::terminalText(e.what()) << "\n";
     return 3;
   }
 }

@@ -115,3 +115,47 @@ TEST(HeaderText, OnlyStringElementsOfBoundedLengthAreRead) {
   EXPECT_EQ(study["study"].value("description", ""), "");
   EXPECT_EQ(study["patient"].value("name", "").size(), 0u) << "the 100,000-character name was read";
 }
+
+// What `info` prints for people (not --json) is valid UTF-8 without terminal controls, whatever
+// bytes the headers hold: here a Specific Character Set with a Latin-1 byte and a patient name with
+// ISO 2022 escapes under a set that has none (each once went to the terminal raw).
+TEST(HeaderText, InfoPrintsValidUtf8WithoutTerminalControls) {
+  test::TempDir dir("terminal-text");
+  std::string output;
+  ASSERT_EQ(test::runCommand(kPython +
+                                 "/vendor_studies/make_vendor_study.py --style "
+                                 "siemens-inplane --size 12x10x4 --frames 2 --out " +
+                                 (dir / "study").string(),
+                             &output),
+            0)
+      << output;
+  const std::string damage =
+      "import glob, pydicom\n"
+      "for f in glob.glob(\"" +
+      (dir / "study" / "dicom").string() +
+      "/*.dcm\"):\n"
+      "    ds = pydicom.dcmread(f)\n"
+      // pydicom refuses such bytes: placeholders of the same length are swapped in the file.
+      "    ds.SpecificCharacterSet = \"ISO_IR 1Z0\"\n"
+      "    ds.PatientName = \"Yamada#$B;3ED#(B^@31m\"\n"
+      "    ds.save_as(f)\n"
+      "    data = open(f, \"rb\").read().replace(b\"ISO_IR 1Z0\", b\"ISO_IR 1\\xa60\")\n"
+      "    data = data.replace(b\"Yamada#$B;3ED#(B^@31m\", "
+      "b\"Yamada\\x1b$B;3ED\\x1b(B^\\x9b31m\")\n"
+      "    open(f, \"wb\").write(data)\n";
+  ASSERT_EQ(test::runCommand("/usr/bin/python3 -c " + quoted(damage), &output), 0) << output;
+  const fs::path printed = dir / "printed.txt";
+  test::runCommand(std::string(FLOWLENS_CLI) + " info " + (dir / "study" / "dicom").string() +
+                       " > " + printed.string() + " 2>&1",
+                   &output);
+  // Python decides what valid UTF-8 is; no ESC (0x1B) or C1 control (U+0080-U+009F) may remain.
+  EXPECT_EQ(test::runCommand("/usr/bin/python3 -c " +
+                                 quoted("import sys, re; t = open(sys.argv[1], \"rb\").read()"
+                                        ".decode(\"utf-8\"); sys.exit(1 if re.search("
+                                        "\"[\\x1b\\x80-\\x9f]\", t) else 0)") +
+                                 " " + printed.string(),
+                             &output),
+            0)
+      << output << test::readFile(printed);
+  EXPECT_NE(test::readFile(printed).find("Yamada"), std::string::npos);
+}

@@ -202,9 +202,8 @@ std::size_t chooseMagnitudeSeries(const ScanResult& scan,
   throw InputError(message);
 }
 
-}  // namespace
-
-ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
+// The plan; InputError with every problem found when the study cannot be assembled.
+ImportPlan assemblePlan(ScanResult& scan, const ImportOptions& options) {
   const auto seriesLabel = [&](std::size_t image) {
     return scan.series[scan.images[image].seriesIndex].label();
   };
@@ -537,6 +536,24 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
     }
   }
   return plan;
+}
+
+}  // namespace
+
+ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
+  try {
+    return assemblePlan(scan, options);
+  } catch (const InputError& e) {
+    // A file the scan skipped (damaged, truncated) often is the missing frame the error names.
+    if (scan.warnings.empty()) throw;
+    constexpr std::size_t kListed = 10;
+    std::string message = std::string(e.what()) + "\nfiles the scan skipped:";
+    for (std::size_t i = 0; i < std::min(kListed, scan.warnings.size()); ++i)
+      message += "\n  - " + scan.warnings[i];
+    if (scan.warnings.size() > kListed)
+      message += "\n  - and " + std::to_string(scan.warnings.size() - kListed) + " more";
+    throw InputError(message);
+  }
 }
 
 }  // namespace flowlens::dicom

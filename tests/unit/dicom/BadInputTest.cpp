@@ -79,6 +79,10 @@ TEST_F(BadInput, TruncatedFilesAreSkippedWithAWarningThatNamesThem) {
   const std::string message = importError(dir.path());
   EXPECT_TRUE(contains(message, "missing frame in series 11")) << message;
   EXPECT_TRUE(contains(message, "missing frame in series 13")) << message;
+  // The import's own error says which files were skipped: they are the missing frames.
+  const std::string skipped = message.substr(message.find("files the scan skipped:"));
+  EXPECT_TRUE(contains(skipped, "S11_F001_Z002.dcm")) << message;
+  EXPECT_TRUE(contains(skipped, "S13_F003_Z000.dcm")) << message;
 }
 
 TEST_F(BadInput, NonPhaseContrastSeriesAreIgnoredWithTheirReason) {
