@@ -224,11 +224,7 @@ FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan,
   }
   out.provenance.source = fs::absolute(scan.root).string();
   out.provenance.vendorStyle = plan.vendorStyle;
-  std::vector<std::size_t> used = {plan.magnitudeSeries, plan.velocitySeries[0],
-                                   plan.velocitySeries[1], plan.velocitySeries[2]};
-  std::sort(used.begin(), used.end());
-  used.erase(std::unique(used.begin(), used.end()), used.end());
-  for (std::size_t s : used) {
+  for (std::size_t s : seriesUsedBy(scan, plan)) {
     out.provenance.seriesInstanceUids.push_back(scan.series[s].seriesInstanceUid);
     out.provenance.seriesDescriptions.push_back(scan.series[s].description);
     out.provenance.fileCount += scan.series[s].fileCount;

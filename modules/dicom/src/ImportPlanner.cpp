@@ -556,4 +556,11 @@ ImportPlan planImport(ScanResult& scan, const ImportOptions& options) {
   }
 }
 
+std::vector<std::size_t> seriesUsedBy(const ScanResult& scan, const ImportPlan& plan) {
+  std::set<std::size_t> used;
+  for (const auto& component : plan.placement)
+    for (std::size_t image : component) used.insert(scan.images[image].seriesIndex);
+  return {used.begin(), used.end()};
+}
+
 }  // namespace flowlens::dicom

@@ -34,8 +34,7 @@ StudyScanReport scanStudy(const std::filesystem::path& dir, const dicom::ImportO
     r.error = e.what();
     return r;
   }
-  r.usedSeries = {r.plan->magnitudeSeries, r.plan->velocitySeries[0], r.plan->velocitySeries[1],
-                  r.plan->velocitySeries[2]};
+  for (std::size_t s : dicom::seriesUsedBy(r.scan, *r.plan)) r.usedSeries.insert(s);
   // The encoding-direction check needs the velocities: decode them.
   try {
     r.encoding = analysis::checkEncoding(dicom::decodeImport(r.scan, *r.plan, options, progress));

@@ -242,3 +242,27 @@ TEST_F(BadInput, SecondMagnitudeSeriesIsResolvedByItsAcquisitionOrByTheUser) {
   options.magnitudeSeriesNumber = 12;  // a velocity series
   EXPECT_TRUE(contains(importError(dir.path(), options), "--magnitude-series 12 is not"));
 }
+
+// A file whose Series Instance UID alone is damaged still takes its place (same series number,
+// direction and position): its series counts as used, and so do its file and UID in the
+// provenance, rather than being listed as ignored without a reason.
+TEST_F(BadInput, AFileWithADamagedSeriesUidIsCountedAsUsed) {
+  write();
+  const fs::path file = dir / "S11_F002_Z001.dcm";
+  DcmFileFormat format;
+  ASSERT_TRUE(format.loadFile(file.c_str()).good());
+  ASSERT_TRUE(format.loadAllDataIntoMemory().good());
+  format.getDataset()->putAndInsertString(DCM_SeriesInstanceUID, "1.2.3.4.5.6.7.8.9");
+  ASSERT_TRUE(format.saveFile(file.c_str(), EXS_LittleEndianExplicit).good());
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++files;
+  auto scan = dicom::scanDirectory(dir.path());
+  const auto plan = dicom::planImport(scan, {});
+  const auto used = dicom::seriesUsedBy(scan, plan);
+  EXPECT_EQ(used.size(), 5u);  // magnitude, three velocity series, and the damaged file's
+  const FlowSeries s = dicom::decodeImport(scan, plan, {});
+  EXPECT_EQ(s.provenance.fileCount, files);
+  EXPECT_NE(std::find(s.provenance.seriesInstanceUids.begin(),
+                      s.provenance.seriesInstanceUids.end(), "1.2.3.4.5.6.7.8.9"),
+            s.provenance.seriesInstanceUids.end());
+}

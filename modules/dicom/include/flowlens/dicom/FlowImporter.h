@@ -51,6 +51,11 @@ struct ImportPlan {
 // PC-MRI sets. Series not used are added to the scan's summaries with their reason.
 ImportPlan planImport(ScanResult& scan, const ImportOptions& options);
 
+// Every series (index into scan.series, ascending) an image of the plan comes from: a file whose
+// Series Instance UID alone differs (a damaged byte) still takes its place by series number,
+// direction and position, and its series is then used too.
+std::vector<std::size_t> seriesUsedBy(const ScanResult& scan, const ImportPlan& plan);
+
 // Decodes the planned images and converts them to cm/s along L, P, S.
 FlowSeries decodeImport(const ScanResult& scan, const ImportPlan& plan,
                         const ImportOptions& options, const Progress& progress = {});
