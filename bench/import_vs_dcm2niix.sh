@@ -18,31 +18,11 @@ trap 'rm -rf "$work"' EXIT
 "$cli" phantom --out "$work/case" --style "$style" --quiet >/dev/null
 dicom="$work/case/dicom"
 files=$(find "$dicom" -type f | wc -l)
-cat "$dicom"/* >/dev/null  # warm the page cache for both tools alike
-
-measure() {  # prints "seconds kilobytes" of one run of the command
-  /usr/bin/time -f "%e %M" -o "$work/time" "$@" >/dev/null 2>&1
-  cat "$work/time"
-}
-median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
-
-for tool in flowlens dcm2niix; do
-  : >"$work/$tool.t"; : >"$work/$tool.m"
-  for _ in $(seq "$runs"); do
-    rm -rf "$work/out"; mkdir -p "$work/out"
-    if [ "$tool" = flowlens ]; then
-      read -r t m < <(measure "$cli" import "$dicom" --out "$work/out/study" --quiet)
-    else
-      read -r t m < <(measure dcm2niix -z n -b n -o "$work/out" "$dicom")
-    fi
-    echo "$t" >>"$work/$tool.t"; echo "$m" >>"$work/$tool.m"
-  done
-done
+source "$(dirname "$0")/import_timing.sh"
+read -r ours_t ours_m peer_t peer_m < <(compare_import_tools "$cli" "$dicom" "$runs" "$work")
 
 # Decoded data: 4 float32 volumes (magnitude, 3 velocity components) per frame.
 decoded_mb=$(awk 'BEGIN {printf "%.1f", 192*144*26*20*4*4/1e6}')
-ours_t=$(median <"$work/flowlens.t"); ours_m=$(median <"$work/flowlens.m")
-peer_t=$(median <"$work/dcm2niix.t"); peer_m=$(median <"$work/dcm2niix.m")
 echo "import benchmark: $style style, $files files, 192x144x26 voxels x 20 frames, median of $runs runs"
 printf "%-34s %10s %14s\n" "tool" "wall (s)" "peak RSS (MB)"
 printf "%-34s %10s %14.1f\n" "flowlens-cli import (.vti output)" "$ours_t" "$(awk "BEGIN{print $ours_m/1024}")"

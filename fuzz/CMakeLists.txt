@@ -17,7 +17,8 @@ function(flowlens_add_fuzzer name)
   target_link_libraries(${name} PRIVATE ${deps})
 endfunction()
 
-flowlens_add_fuzzer(fuzz_dicom_file FuzzDicomFile.cpp FlowLens::dicom DCMTK::oflog)
+flowlens_add_fuzzer(fuzz_dicom_file FuzzDicomFile.cpp DicomMutations.cpp FlowLens::dicom DCMTK::dcmdata
+                    DCMTK::oflog)
 flowlens_add_fuzzer(fuzz_vtp_file FuzzVtpFile.cpp FlowLens::io VTK::CommonCore)
 # Debian's ITK 5.2 headers refuse clang ("Unsupported compiler" in itk_compiler_detection.h), so
 # flowlens_pipeline (which links segment, i.e. ITK) cannot be built here: compile the one pipeline
