@@ -24,20 +24,39 @@ double median(std::vector<double> values) {
   return *mid;
 }
 
-// The brightest PCMRA voxels of the whole grid.
-std::vector<std::uint8_t> brightVoxels(const FlowSeries& s) {
+// What one pass over the study gives, per voxel of the grid: the PCMRA (speed x magnitude summed
+// over frames) and the time-averaged velocity (L, P, S).
+struct StudyAverages {
+  std::vector<float> pcmra;
+  std::array<FloatVolume, 3> meanVelocity;
+};
+
+StudyAverages averagesOf(const FlowSeries& s) {
   const std::size_t n = s.geometry.voxelCount();
   const std::size_t plane = static_cast<std::size_t>(s.geometry.size[0]) * s.geometry.size[1];
-  std::vector<float> pcmra(n, 0.0f);
-  // One slice per task and the frames streamed through it: the pass reads the whole study.
+  StudyAverages out;
+  out.pcmra.assign(n, 0.0f);
+  for (auto& c : out.meanVelocity) c.assign(n, 0.0f);
+  const auto frames = static_cast<float>(s.frameCount());
+  // One slice per task and the frames streamed through it: the pass reads the whole study once.
   parallelFor(0, static_cast<std::size_t>(s.geometry.size[2]), [&](std::size_t k) {
     for (std::size_t f = 0; f < s.frameCount(); ++f) {
       const auto& u = s.velocityCmS[f];
-      for (std::size_t v = k * plane; v < (k + 1) * plane; ++v)
-        pcmra[v] += std::sqrt(u[0][v] * u[0][v] + u[1][v] * u[1][v] + u[2][v] * u[2][v]) *
-                    s.magnitude[f][v];
+      for (std::size_t v = k * plane; v < (k + 1) * plane; ++v) {
+        out.pcmra[v] += std::sqrt(u[0][v] * u[0][v] + u[1][v] * u[1][v] + u[2][v] * u[2][v]) *
+                        s.magnitude[f][v];
+        for (int c = 0; c < 3; ++c) out.meanVelocity[c][v] += u[c][v];
+      }
     }
+    for (int c = 0; c < 3; ++c)
+      for (std::size_t v = k * plane; v < (k + 1) * plane; ++v) out.meanVelocity[c][v] /= frames;
   });
+  return out;
+}
+
+// The brightest PCMRA voxels of the whole grid.
+std::vector<std::uint8_t> brightVoxels(const std::vector<float>& pcmra) {
+  const std::size_t n = pcmra.size();
   std::vector<float> sorted = pcmra;
   const auto cut =
       sorted.begin() + static_cast<std::ptrdiff_t>((1.0 - kLumenFraction) * static_cast<double>(n));
@@ -74,30 +93,22 @@ Box boxAround(const VolumeGeometry& g, const std::vector<std::uint8_t>& mask, in
 }
 
 // The time-averaged velocity inside the box, as a one-frame series on the box's own grid.
-FlowSeries meanVelocityIn(const FlowSeries& s, const Box& box) {
-  const auto& g = s.geometry;
+FlowSeries meanVelocityIn(const VolumeGeometry& g, const std::array<FloatVolume, 3>& mean,
+                          const Box& box) {
   VolumeGeometry crop = g;
   crop.size = {box.size(0), box.size(1), box.size(2)};
   crop.originLps = g.originLps + g.direction * Eigen::Vector3d(box.low[0] * g.spacingMm[0],
                                                                box.low[1] * g.spacingMm[1],
                                                                box.low[2] * g.spacingMm[2]);
-  FlowSeries mean;
-  mean.allocate(crop, 1);
-  const auto frames = static_cast<float>(s.frameCount());
-  parallelFor(0, static_cast<std::size_t>(crop.size[2]), [&](std::size_t kk) {
-    const int k = static_cast<int>(kk);
+  FlowSeries out;
+  out.allocate(crop, 1, false);
+  for (int k = 0; k < crop.size[2]; ++k)
     for (int j = 0; j < crop.size[1]; ++j)
       for (int c = 0; c < 3; ++c) {
-        float* to = &mean.velocityCmS[0][c][crop.linearIndex(0, j, k)];
-        const std::size_t from = g.linearIndex(box.low[0], j + box.low[1], k + box.low[2]);
-        for (std::size_t f = 0; f < s.frameCount(); ++f) {
-          const float* row = &s.velocityCmS[f][c][from];
-          for (int i = 0; i < crop.size[0]; ++i) to[i] += row[i];
-        }
-        for (int i = 0; i < crop.size[0]; ++i) to[i] /= frames;
+        const float* from = &mean[c][g.linearIndex(box.low[0], j + box.low[1], k + box.low[2])];
+        std::copy(from, from + crop.size[0], &out.velocityCmS[0][c][crop.linearIndex(0, j, k)]);
       }
-  });
-  return mean;
+  return out;
 }
 
 // The bright voxels deep inside the bright region: every voxel within kErosionVoxels along each
@@ -118,15 +129,15 @@ std::vector<std::uint8_t> deepVoxels(const VolumeGeometry& g,
   return deep;
 }
 
-// The voxels of `mask` as indices into the box's own grid.
-std::vector<std::size_t> voxelsInBox(const VolumeGeometry& g, const std::vector<std::uint8_t>& mask,
-                                     const Box& box, const VolumeGeometry& crop) {
-  std::vector<std::size_t> inside;
+// The voxels of `mask` as (i, j, k) in the box's own grid.
+std::vector<std::array<int, 3>> voxelsInBox(const VolumeGeometry& g,
+                                            const std::vector<std::uint8_t>& mask, const Box& box) {
+  std::vector<std::array<int, 3>> inside;
   for (int k = box.low[2]; k < box.high[2]; ++k)
     for (int j = box.low[1]; j < box.high[1]; ++j)
       for (int i = box.low[0]; i < box.high[0]; ++i)
         if (mask[g.linearIndex(i, j, k)])
-          inside.push_back(crop.linearIndex(i - box.low[0], j - box.low[1], k - box.low[2]));
+          inside.push_back({i - box.low[0], j - box.low[1], k - box.low[2]});
   return inside;
 }
 
@@ -171,22 +182,24 @@ EncodingCheck checkEncoding(const FlowSeries& s) {
   // the whole grid would cost a third of the study's memory and time again for an answer that
   // only the lumen gives. The box is the deep voxels' since stray bright noise voxels would
   // stretch it over the whole grid.
-  const std::vector<std::uint8_t> deep = deepVoxels(s.geometry, brightVoxels(s));
+  const StudyAverages averages = averagesOf(s);
+  const std::vector<std::uint8_t> deep = deepVoxels(s.geometry, brightVoxels(averages.pcmra));
   const Box box = boxAround(
       s.geometry, deep, static_cast<int>(std::ceil(3 * kSmoothingSigmaVoxels)) + kErosionVoxels);
-  const FlowSeries mean = meanVelocityIn(s, box);
-  const auto inside = voxelsInBox(s.geometry, deep, box, mean.geometry);
+  const FlowSeries mean = meanVelocityIn(s.geometry, averages.meanVelocity, box);
+  const auto inside = voxelsInBox(s.geometry, deep, box);
   check.lumenVoxels = inside.size();
   check.decidable = inside.size() >= kMinLumenVoxels;
   if (!check.decidable) return check;
-  // Smoothed (the score must see the mapping, not the noise), then differenced: J(i, j) =
-  // d v_i / d x_j.
+  // Smoothed (the score must see the mapping, not the noise), then differenced at the lumen
+  // voxels only: J(i, j) = d v_i / d x_j.
   const FlowSeries smooth = gaussianSmooth(mean, kSmoothingSigmaVoxels);
-  const GradientField gradient = velocityGradient(mean.geometry, smooth.velocityCmS[0]);
   std::vector<Eigen::Matrix3d> jacobians;
   std::vector<double> norms;
-  for (std::size_t v : inside) {
-    jacobians.push_back(gradient.at(v));
+  jacobians.reserve(inside.size());
+  norms.reserve(inside.size());
+  for (const auto& ijk : inside) {
+    jacobians.push_back(centralDifferenceGradientAt(mean.geometry, smooth.velocityCmS[0], ijk));
     norms.push_back(jacobians.back().norm());
   }
   const double scale = std::max(median(norms), 1e-12);

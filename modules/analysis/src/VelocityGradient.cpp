@@ -44,6 +44,13 @@ double clampedGain(const std::vector<const std::vector<double>*>& kernels, int d
 // cm/s per mm is 10 per second.
 constexpr double kPerSecondFromCmSPerMm = 10.0;
 
+// Patient axes: the derivative along voxel axis a (per step) is J d_a spacing_a, so
+// J = G (D diag(spacing))^-1 with G's columns the per-step derivatives; this is that inverse, in
+// 1/s per (cm/s per step).
+Eigen::Matrix3d perStepToPatient(const VolumeGeometry& g) {
+  return (g.direction * g.spacingMm.asDiagonal()).inverse() * kPerSecondFromCmSPerMm;
+}
+
 // Derivative of one scalar volume along voxel axis `axis` by central differences (per voxel step),
 // one-sided at the border of the grid or of the mask.
 void centralDifference(const VolumeGeometry& g, const FloatVolume& f, int axis,
@@ -115,6 +122,24 @@ Eigen::Matrix3d GradientField::at(std::size_t voxel) const {
   return j;
 }
 
+Eigen::Matrix3d centralDifferenceGradientAt(const VolumeGeometry& g,
+                                            const std::array<FloatVolume, 3>& velocity,
+                                            const std::array<int, 3>& ijk) {
+  const std::array<std::size_t, 3> stride = {1, static_cast<std::size_t>(g.size[0]),
+                                             static_cast<std::size_t>(g.size[0]) * g.size[1]};
+  const std::size_t v = g.linearIndex(ijk[0], ijk[1], ijk[2]);
+  Eigen::Matrix3d perStep;
+  for (int a = 0; a < 3; ++a) {
+    // As centralDifference without a mask: one-sided at the grid's border.
+    const bool hasLow = ijk[a] > 0, hasHigh = ijk[a] + 1 < g.size[a];
+    const std::size_t low = hasLow ? v - stride[a] : v, high = hasHigh ? v + stride[a] : v;
+    const float steps = hasLow && hasHigh ? 2.0f : 1.0f;
+    for (int c = 0; c < 3; ++c)
+      perStep(c, a) = hasLow || hasHigh ? (velocity[c][high] - velocity[c][low]) / steps : 0.0f;
+  }
+  return perStep * perStepToPatient(g);
+}
+
 GradientField velocityGradient(const VolumeGeometry& g, const std::array<FloatVolume, 3>& velocity,
                                const GradientOptions& options,
                                const std::vector<std::uint8_t>* mask) {
@@ -143,10 +168,7 @@ GradientField velocityGradient(const VolumeGeometry& g, const std::array<FloatVo
       detail::convolveAlongAxis(g, tmpB, d, kernels.first, out);
     }
   }
-  // Patient axes: the derivative along voxel axis a (per step) is J d_a spacing_a, so
-  // J = G (D diag(spacing))^-1 with G's columns the per-step derivatives.
-  const Eigen::Matrix3d toPatient =
-      (g.direction * g.spacingMm.asDiagonal()).inverse() * kPerSecondFromCmSPerMm;
+  const Eigen::Matrix3d toPatient = perStepToPatient(g);
   GradientField field;
   for (auto& component : field.components) component.resize(n);
   parallelFor(0, n, [&](std::size_t v) {

@@ -41,6 +41,12 @@ int gradientReachVoxels(const GradientOptions& options);
 int noisyBorderLayers(const GradientOptions& options, double smoothingSigmaVoxels = 0.0,
                       double tolerance = 1.1);
 
+// J at one voxel by central differences (one-sided at the grid's border), as velocityGradient's
+// CentralDifference without a mask gives it there, without computing the whole field.
+Eigen::Matrix3d centralDifferenceGradientAt(const VolumeGeometry& grid,
+                                            const std::array<FloatVolume, 3>& velocity,
+                                            const std::array<int, 3>& ijk);
+
 // `velocity` holds the L, P, S components of one frame (cm/s). `mask` (optional, per voxel):
 // central differences never reach across its border. Throws InputError on a bad sigma.
 GradientField velocityGradient(const VolumeGeometry& grid,

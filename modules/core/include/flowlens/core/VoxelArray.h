@@ -7,9 +7,9 @@
 
 namespace flowlens {
 
-// Memory for voxel arrays: blocks of 2 MiB or more are 2 MiB aligned and their whole huge pages
-// marked for transparent huge pages (where the kernel offers them), which cuts the page faults of
-// first touch several-fold. Release with the same byte count.
+// Memory for voxel arrays: blocks of 2 MiB or more are mapped on their own (so that
+// prefaultVoxelMemory can map their pages in at once), smaller ones come from malloc. Release
+// with the same byte count.
 void* allocateVoxelMemory(std::size_t bytes);
 void releaseVoxelMemory(void* p, std::size_t bytes) noexcept;
 // Maps in a block's pages in one call instead of one page fault each on first touch (a fault is
