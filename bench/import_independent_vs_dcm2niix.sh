@@ -25,8 +25,8 @@ source "$here/import_timing.sh"
 size=192x144x26
 frames=20
 decoded_mb=$(awk "BEGIN {printf \"%.1f\", 192*144*26*$frames*4*4/1e6}")  # 4 float32 volumes/frame
-mb() { awk "BEGIN {printf \"%.0f\", $1/1024}"; }
-ratio() { awk "BEGIN {printf \"%.2f\", $1/$2}"; }
+mb() { [ "$1" = n/a ] && echo n/a || awk "BEGIN {printf \"%.0f\", $1/1024}"; }
+ratio() { [ "$2" = n/a ] && echo n/a || awk "BEGIN {printf \"%.2f\", $1/$2}"; }
 
 echo "import of independent-writer studies ($size voxels x $frames frames, decoded float32" \
   "$decoded_mb MB), median of $runs runs; ratio = flowlens / dcm2niix wall time"

@@ -1,10 +1,11 @@
 # Shared by the import benchmarks (source it): one flowlens-cli import and one dcm2niix run on the
 # same folder, repeated, as median wall time and median peak RSS.
-# compare_import_tools CLI DICOM_DIR RUNS WORK: prints "ours_s ours_kb peer_s peer_kb".
+# compare_import_tools CLI DICOM_DIR RUNS WORK: prints "ours_s ours_kb peer_s peer_kb", the peer's
+# as "n/a n/a" when dcm2niix writes no image (Debian's cannot decode JPEG-LS, for one).
 
 import_run_once() {  # prints "seconds kilobytes" of one run of the command
-  /usr/bin/time -f "%e %M" -o "$IMPORT_WORK/time" "$@" >/dev/null 2>&1
-  cat "$IMPORT_WORK/time"
+  /usr/bin/time -f "%e %M" -o "$IMPORT_WORK/time" "$@" >/dev/null 2>&1 || true
+  tail -n 1 "$IMPORT_WORK/time"  # after "Command exited with non-zero status N", if any
 }
 
 import_median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
@@ -26,6 +27,7 @@ compare_import_tools() {
       echo "$t" >>"$IMPORT_WORK/$tool.t"; echo "$m" >>"$IMPORT_WORK/$tool.m"
     done
   done
-  echo "$(import_median <"$IMPORT_WORK/flowlens.t") $(import_median <"$IMPORT_WORK/flowlens.m")" \
-    "$(import_median <"$IMPORT_WORK/dcm2niix.t") $(import_median <"$IMPORT_WORK/dcm2niix.m")"
+  local peer="$(import_median <"$IMPORT_WORK/dcm2niix.t") $(import_median <"$IMPORT_WORK/dcm2niix.m")"
+  ls "$IMPORT_WORK/out"/*.nii >/dev/null 2>&1 || peer="n/a n/a"
+  echo "$(import_median <"$IMPORT_WORK/flowlens.t") $(import_median <"$IMPORT_WORK/flowlens.m") $peer"
 }
