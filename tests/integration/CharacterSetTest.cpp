@@ -29,6 +29,23 @@ const std::string kPython = "/usr/bin/python3 " + std::string(FLOWLENS_TEST_SCRI
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
+// A small study by the independent writer in dir/study/dicom, each file then edited by pydicom:
+// `edit` is Python run for every file with `ds` read from path `f` (it saves what it changes).
+void writeEditedStudy(const fs::path& dir, const std::string& edit) {
+  std::string output;
+  ASSERT_EQ(test::runCommand(kPython +
+                                 "/vendor_studies/make_vendor_study.py --style "
+                                 "siemens-inplane --size 12x10x4 --frames 2 --out " +
+                                 (dir / "study").string(),
+                             &output),
+            0)
+      << output;
+  const std::string script = "import glob, pydicom\nfor f in glob.glob(\"" +
+                             (dir / "study" / "dicom").string() +
+                             "/*.dcm\"):\n    ds = pydicom.dcmread(f)\n" + edit;
+  ASSERT_EQ(test::runCommand("/usr/bin/python3 -c " + quoted(script), &output), 0) << output;
+}
+
 }  // namespace
 
 TEST_P(CharacterSets, TextReadsAsPydicomDecodesItAndEveryJsonParses) {
@@ -87,25 +104,12 @@ INSTANTIATE_TEST_SUITE_P(
 // numbers, and a patient name of 100,000 characters is not read (nor does it slow the scan down).
 TEST(HeaderText, OnlyStringElementsOfBoundedLengthAreRead) {
   test::TempDir dir("header-text");
+  ASSERT_NO_FATAL_FAILURE(writeEditedStudy(dir.path(),
+                                           "    del ds.StudyDescription\n"
+                                           "    ds.add_new(0x00081030, \"OB\", b\"Aorta\")\n"
+                                           "    ds.PatientName = \"A\" * 100000\n"
+                                           "    ds.save_as(f)\n"));
   std::string output;
-  ASSERT_EQ(test::runCommand(kPython +
-                                 "/vendor_studies/make_vendor_study.py --style "
-                                 "siemens-inplane --size 12x10x4 --frames 2 --out " +
-                                 (dir / "study").string(),
-                             &output),
-            0)
-      << output;
-  const std::string damage =
-      "import glob, pydicom\n"
-      "for f in glob.glob(\"" +
-      (dir / "study" / "dicom").string() +
-      "/*.dcm\"):\n"
-      "    ds = pydicom.dcmread(f)\n"
-      "    del ds.StudyDescription\n"
-      "    ds.add_new(0x00081030, \"OB\", b\"Aorta\")\n"
-      "    ds.PatientName = \"A\" * 100000\n"
-      "    ds.save_as(f)\n";
-  ASSERT_EQ(test::runCommand("/usr/bin/python3 -c " + quoted(damage), &output), 0) << output;
   ASSERT_EQ(test::runCli("import " + (dir / "study" / "dicom").string() + " --out " +
                              (dir / "imported").string() + " --quiet",
                          &output),
@@ -121,29 +125,17 @@ TEST(HeaderText, OnlyStringElementsOfBoundedLengthAreRead) {
 // ISO 2022 escapes under a set that has none (each once went to the terminal raw).
 TEST(HeaderText, InfoPrintsValidUtf8WithoutTerminalControls) {
   test::TempDir dir("terminal-text");
-  std::string output;
-  ASSERT_EQ(test::runCommand(kPython +
-                                 "/vendor_studies/make_vendor_study.py --style "
-                                 "siemens-inplane --size 12x10x4 --frames 2 --out " +
-                                 (dir / "study").string(),
-                             &output),
-            0)
-      << output;
-  const std::string damage =
-      "import glob, pydicom\n"
-      "for f in glob.glob(\"" +
-      (dir / "study" / "dicom").string() +
-      "/*.dcm\"):\n"
-      "    ds = pydicom.dcmread(f)\n"
-      // pydicom refuses such bytes: placeholders of the same length are swapped in the file.
+  // pydicom refuses such bytes: placeholders of the same length are swapped in the file.
+  ASSERT_NO_FATAL_FAILURE(writeEditedStudy(
+      dir.path(),
       "    ds.SpecificCharacterSet = \"ISO_IR 1Z0\"\n"
       "    ds.PatientName = \"Yamada#$B;3ED#(B^@31m\"\n"
       "    ds.save_as(f)\n"
       "    data = open(f, \"rb\").read().replace(b\"ISO_IR 1Z0\", b\"ISO_IR 1\\xa60\")\n"
       "    data = data.replace(b\"Yamada#$B;3ED#(B^@31m\", "
       "b\"Yamada\\x1b$B;3ED\\x1b(B^\\x9b31m\")\n"
-      "    open(f, \"wb\").write(data)\n";
-  ASSERT_EQ(test::runCommand("/usr/bin/python3 -c " + quoted(damage), &output), 0) << output;
+      "    open(f, \"wb\").write(data)\n"));
+  std::string output;
   const fs::path printed = dir / "printed.txt";
   test::runCommand(std::string(FLOWLENS_CLI) + " info " + (dir / "study" / "dicom").string() +
                        " > " + printed.string() + " 2>&1",

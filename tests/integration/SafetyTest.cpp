@@ -379,7 +379,8 @@ TEST(Safety, ImplausibleGeometryIsRefusedOrNoted) {
   const fs::path input = writeStudy(dir);
   // dcmodify (DCMTK's tool, not our writer) edits copies of the study.
   const std::vector<std::tuple<std::string, std::string, int, std::string>> cases = {
-      {"zero", "(0028,0030)=0\\0", 1, "PixelSpacing 0.00\\0.00 mm is not a positive spacing"},
+      {"zero", "(0028,0030)=0\\0", 1,
+       "PixelSpacing (0028,0030) 0.00\\0.00 mm is not a plausible spacing"},
       {"nan", "(0028,0030)=NaN\\NaN", 1, "PixelSpacing"},
       {"negative", "(0018,0088)=-3", 0, "SpacingBetweenSlices -3.00 mm in"},
   };

@@ -80,15 +80,20 @@ void expectMatchesTruth(const FlowSeries& s, const fs::path& dir) {
   EXPECT_LE(worst, bound) << "largest velocity error, cm/s";
 }
 
+// The case's import options (its VENC override).
+dicom::ImportOptions optionsFor(const VendorCase& c) {
+  dicom::ImportOptions options;
+  options.vencOverrideCmS = c.vencOverride;
+  return options;
+}
+
 }  // namespace
 
 TEST_P(VendorConventions, ImportsToTheAnalyticTruth) {
   const VendorCase& c = GetParam();
   test::TempDir dir("vendor-" + c.name);
   writeIndependentStudy(dir.path(), c.generatorArgs);
-  dicom::ImportOptions options;
-  options.vencOverrideCmS = c.vencOverride;
-  const FlowSeries s = dicom::importFlowStudy(dir / "dicom", options, {});
+  const FlowSeries s = dicom::importFlowStudy(dir / "dicom", optionsFor(c), {});
   expectMatchesTruth(s, dir.path());
 
   std::string notes;
@@ -175,8 +180,7 @@ TEST_P(PacsStored, ImplicitVrAndUnElementsImportToTheAnalyticTruth) {
   const VendorCase& c = GetParam();
   test::TempDir dir("pacs-" + c.name);
   writeIndependentStudy(dir.path(), c.generatorArgs);
-  dicom::ImportOptions options;
-  options.vencOverrideCmS = c.vencOverride;
+  const dicom::ImportOptions options = optionsFor(c);
   // Where each direction and VENC came from must not change either (Philips' (2005,xx0F) gives
   // the same directions as PC Velocity, and only the notes tell which one was read).
   const FlowSeries asWritten = dicom::importFlowStudy(dir / "dicom", options, {});
