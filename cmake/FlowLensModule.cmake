@@ -60,12 +60,16 @@ function(flowlens_check_module_dependencies)
   endforeach()
 endfunction()
 
-# flowlens_add_gtest(NAME SOURCES ... DEPS ... [LABEL unit|integration|peers])
-# One CTest label per executable (default unit): `ctest -L unit` runs the fast tests only.
+# flowlens_add_gtest(NAME SOURCES ... DEPS ... [LABEL unit|integration|peers|goal|slow])
+# The one CTest label of every test of the executable (default unit); docs/TESTING.md says what
+# each holds: `ctest -L unit` runs the fast in-process tests only.
 function(flowlens_add_gtest name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;DEPS" ${ARGN})
   if(NOT ARG_LABEL)
     set(ARG_LABEL unit)
+  endif()
+  if(NOT ARG_LABEL MATCHES "^(unit|integration|peers|goal|slow)$")
+    message(FATAL_ERROR "${name}: unknown test label '${ARG_LABEL}'")
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE ${FLOWLENS_WARNINGS})

@@ -28,7 +28,7 @@ flowlens_add_gtest(io_tests
   DEPS FlowLens::io flowlens_test_support)
 flowlens_add_gtest(dicom_tests
   SOURCES unit/dicom/RoundTripTest.cpp unit/dicom/BadInputTest.cpp
-          unit/dicom/CancellationAndDicomdirTest.cpp unit/dicom/HeaderFieldsTest.cpp
+          unit/dicom/CancellationTest.cpp unit/dicom/HeaderFieldsTest.cpp
   DEPS FlowLens::dicom flowlens_test_support DCMTK::dcmdata)
 flowlens_add_gtest(analysis_tests
   SOURCES unit/analysis/VortexCriteriaTest.cpp unit/analysis/PodTest.cpp
@@ -43,15 +43,18 @@ flowlens_add_gtest(residual_vorticity_tests
   SOURCES unit/analysis/ResidualVorticityAgreementTest.cpp
   DEPS FlowLens::analysis
   LABEL slow)
+# Checked against a peer tool or data it wrote (dcm2niix, pydicom, dciodvfy, DCMTK's and GDCM's
+# converters, the independent pydicom writer).
 flowlens_add_gtest(peer_tests
   SOURCES integration/PeerToolsTest.cpp integration/VendorConventionsTest.cpp
+          integration/DicomdirTest.cpp integration/CharacterSetTest.cpp
   DEPS FlowLens::dicom flowlens_test_support
   LABEL peers)
 flowlens_add_gtest(cli_tests
   SOURCES integration/CliTest.cpp integration/ProcessPipelineTest.cpp
           integration/SafetyTest.cpp integration/CliDocsTest.cpp integration/EncodingCheckTest.cpp
           integration/CohortTest.cpp integration/RegressTest.cpp integration/ReportTest.cpp
-          integration/ClinicalNumbersTest.cpp integration/CharacterSetTest.cpp
+          integration/CaseTest.cpp
   DEPS flowlens_test_support FlowLens::analysis FlowLens::io FlowLens::render FlowLens::pipeline
   LABEL integration)
 target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/app/cli)
@@ -60,16 +63,20 @@ add_dependencies(cli_tests flowlens-cli)
 add_dependencies(peer_tests flowlens-cli)
 flowlens_add_gtest(preprocess_tests
   SOURCES unit/preprocess/UnwrapTest.cpp unit/preprocess/EddyCurrentTest.cpp
-          unit/preprocess/CorrectionGoalTest.cpp unit/preprocess/FrameNoiseCorrelationTest.cpp
+          unit/preprocess/FrameNoiseCorrelationTest.cpp
   DEPS FlowLens::preprocess flowlens_test_support)
-flowlens_add_gtest(vortex_goal_tests
-  SOURCES integration/VortexDetectionGoalTest.cpp
-  DEPS flowlens_vortex_case_score
-  LABEL integration)
-target_compile_definitions(vortex_goal_tests PRIVATE FLOWLENS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The accuracy goals of the issues, on phantoms and independent studies: vortex detection (issue
+# 12, 33), phase unwrapping and eddy-current correction, the clinical numbers (issue 33).
+flowlens_add_gtest(goal_tests
+  SOURCES goal/VortexDetectionGoalTest.cpp goal/CorrectionGoalTest.cpp goal/ClinicalNumbersTest.cpp
+  DEPS flowlens_vortex_case_score FlowLens::preprocess FlowLens::phantom
+  LABEL goal)
+target_compile_definitions(goal_tests PRIVATE FLOWLENS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_include_directories(goal_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/preprocess)
+add_dependencies(goal_tests flowlens-cli)
 flowlens_add_gtest(pipeline_tests
   SOURCES unit/pipeline/CaseParametersTest.cpp unit/pipeline/ParameterSchemaTest.cpp
-          unit/pipeline/CaseTest.cpp unit/pipeline/CaseFilesTest.cpp
+          unit/pipeline/CaseFilesTest.cpp
           unit/pipeline/ReviewSessionTest.cpp unit/pipeline/DegreeOfInterestTest.cpp
           unit/pipeline/PlaneFlowTest.cpp unit/pipeline/PatientBannerTest.cpp
           unit/pipeline/VortexPickingTest.cpp unit/pipeline/StatisticsTest.cpp
@@ -78,7 +85,6 @@ flowlens_add_gtest(pipeline_tests
   DEPS FlowLens::pipeline flowlens_test_support)
 # VortexDetectionTest and VelocityNoiseTest reach the stage's internals (internal headers).
 target_include_directories(pipeline_tests PRIVATE ${CMAKE_SOURCE_DIR}/modules/pipeline/src)
-add_dependencies(pipeline_tests flowlens-cli)  # CaseTest writes its phantom with the CLI
 flowlens_add_gtest(cutaway_tests
   SOURCES unit/cutaway/AnnealingTest.cpp
   DEPS FlowLens::cutaway)
