@@ -23,9 +23,11 @@ flowlens_add_gtest(phantom_tests
   SOURCES unit/phantom/PhantomFieldTest.cpp unit/phantom/ForwardModelTest.cpp
           unit/phantom/VortexTruthTest.cpp
   DEPS FlowLens::phantom flowlens_test_support)
+# The .vti files we write are checked with VTK's own reader.
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 flowlens_add_gtest(io_tests
   SOURCES unit/io/FileFormatsTest.cpp
-  DEPS FlowLens::io flowlens_test_support)
+  DEPS FlowLens::io flowlens_test_support VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 flowlens_add_gtest(dicom_tests
   SOURCES unit/dicom/RoundTripTest.cpp unit/dicom/BadInputTest.cpp
           unit/dicom/CancellationTest.cpp unit/dicom/HeaderFieldsTest.cpp

@@ -2,6 +2,14 @@
 // (meshes and polylines) and PNG, each written and read back.
 
 #include <gtest/gtest.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkSignedCharArray.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLImageDataReader.h>
 
 #include <fstream>
 
@@ -183,4 +191,69 @@ TEST(StudyJson, NonFiniteNumbersAreWrittenAsNullAndListed) {
             nlohmann::json::array({"/frames/1/mean", "/venc_cm_per_s"}));
   EXPECT_FALSE(
       nlohmann::json::parse(io::jsonText({{"a", 1.0}})).contains(io::kNonFiniteNumbersKey));
+}
+
+// What writeVti writes is what VTK's own XML reader (the reader ParaView uses) reads: geometry,
+// direction, and every array with its type, components and values, interleaved as VTK expects.
+TEST(Vti, VtksOwnReaderReadsWhatWeWrite) {
+  test::TempDir dir("vti-vtk");
+  VolumeGeometry g;
+  g.size = {6, 5, 4};
+  g.spacingMm = {1.7, 1.9, 2.2};
+  g.originLps = {-12.5, 30.25, 7.0};
+  g.direction = rotationFromLpsAnglesDeg(15, -40, 70);
+  const std::size_t n = g.voxelCount();
+  std::vector<float> a(n), b(n), c(n), scalar(n);
+  std::vector<std::uint8_t> mask(n);
+  std::vector<std::int8_t> w0(n), w1(n), w2(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = 0.5f * static_cast<float>(i);
+    b[i] = -1.0f * static_cast<float>(i) + 0.25f;
+    c[i] = 1e-7f * static_cast<float>(i);
+    scalar[i] = static_cast<float>(i % 7) - 3.0f;
+    mask[i] = static_cast<std::uint8_t>(i % 3);
+    w0[i] = static_cast<std::int8_t>(static_cast<int>(i % 5) - 2);
+    w1[i] = static_cast<std::int8_t>(-static_cast<int>(i % 4));
+    w2[i] = 1;
+  }
+  io::writeVti(dir / "x.vti", g,
+               {{"velocity", {a, b, c}},
+                {"magnitude", {scalar}},
+                {"mask", {}, mask},
+                {"wrap_count", {}, {}, {w0, w1, w2}}});
+  vtkNew<vtkXMLImageDataReader> reader;
+  reader->SetFileName((dir / "x.vti").c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 6);
+  EXPECT_EQ(dims[1], 5);
+  EXPECT_EQ(dims[2], 4);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(image->GetSpacing()[i], g.spacingMm[i]);
+    EXPECT_DOUBLE_EQ(image->GetOrigin()[i], g.originLps[i]);
+    for (int j = 0; j < 3; ++j)
+      EXPECT_DOUBLE_EQ(image->GetDirectionMatrix()->GetElement(i, j), g.direction(i, j));
+  }
+  vtkPointData* pd = image->GetPointData();
+  auto* velocity = vtkFloatArray::SafeDownCast(pd->GetArray("velocity"));
+  auto* magnitude = vtkFloatArray::SafeDownCast(pd->GetArray("magnitude"));
+  auto* maskArray = vtkUnsignedCharArray::SafeDownCast(pd->GetArray("mask"));
+  auto* wraps = vtkSignedCharArray::SafeDownCast(pd->GetArray("wrap_count"));
+  ASSERT_TRUE(velocity && magnitude && maskArray && wraps);
+  ASSERT_EQ(velocity->GetNumberOfComponents(), 3);
+  ASSERT_EQ(wraps->GetNumberOfComponents(), 3);
+  ASSERT_EQ(velocity->GetNumberOfTuples(), static_cast<vtkIdType>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto t = static_cast<vtkIdType>(i);
+    EXPECT_EQ(velocity->GetTypedComponent(t, 0), a[i]);
+    EXPECT_EQ(velocity->GetTypedComponent(t, 1), b[i]);
+    EXPECT_EQ(velocity->GetTypedComponent(t, 2), c[i]);
+    EXPECT_EQ(magnitude->GetValue(t), scalar[i]);
+    EXPECT_EQ(maskArray->GetValue(t), mask[i]);
+    EXPECT_EQ(wraps->GetTypedComponent(t, 0), w0[i]);
+    EXPECT_EQ(wraps->GetTypedComponent(t, 1), w1[i]);
+    EXPECT_EQ(wraps->GetTypedComponent(t, 2), w2[i]);
+  }
 }
