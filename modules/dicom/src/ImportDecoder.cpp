@@ -2,10 +2,13 @@
 // -> cm/s along L, P, S.
 
 #include <dcmtk/dcmdata/dctk.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <bit>
-#include <fstream>
+#include <cerrno>
 #include <map>
 
 #include "DcmtkCodecs.h"
@@ -66,28 +69,59 @@ void decodePlane(const Raw* raw, const ImageRecord& r, const PlaneTarget& t, std
   }
 }
 
+// The index of the plane an image is in its file's pixel data, after checking that the pixel data
+// (`available` values) holds it.
+std::size_t planeIndex(const ImageRecord& r, std::size_t planeSize, std::size_t available,
+                       const fs::path& file) {
+  const std::size_t frame = r.frameInFile < 0 ? 0 : static_cast<std::size_t>(r.frameInFile);
+  if ((frame + 1) * planeSize > available) {
+    throw InputError(file.string() + ": pixel data ends before frame " + std::to_string(frame + 1) +
+                     " (truncated file)");
+  }
+  return frame;
+}
+
+// One plane of stored values (8 or 16 bits, as the image says) into its target.
+void decodeTarget(const void* plane, const ImageRecord& r, const PlaneTarget& t,
+                  std::size_t planeSize) {
+  if (r.bitsAllocated == 16) {
+    decodePlane(static_cast<const Uint16*>(plane), r, t, planeSize);
+  } else {
+    decodePlane(static_cast<const Uint8*>(plane), r, t, planeSize);
+  }
+}
+
 void decodeTargets(const void* data, std::size_t available, const fs::path& file,
                    const std::vector<PlaneTarget>& targets, const ScanResult& scan) {
   const ImageRecord& first = scan.images[targets[0].image];
   const std::size_t planeSize = static_cast<std::size_t>(first.rows) * first.columns;
+  const std::size_t bytesPerValue = static_cast<std::size_t>(first.bitsAllocated / 8);
   for (const PlaneTarget& t : targets) {
     const ImageRecord& r = scan.images[t.image];
-    const std::size_t frame = r.frameInFile < 0 ? 0 : static_cast<std::size_t>(r.frameInFile);
-    if ((frame + 1) * planeSize > available) {
-      throw InputError(file.string() + ": pixel data ends before frame " +
-                       std::to_string(frame + 1) + " (truncated file)");
-    }
-    if (r.bitsAllocated == 16) {
-      decodePlane(static_cast<const Uint16*>(data) + frame * planeSize, r, t, planeSize);
-    } else {
-      decodePlane(static_cast<const Uint8*>(data) + frame * planeSize, r, t, planeSize);
-    }
+    const std::size_t frame = planeIndex(r, planeSize, available, file);
+    decodeTarget(static_cast<const char*>(data) + frame * planeSize * bytesPerValue, r, t,
+                 planeSize);
   }
 }
 
+// Reads `size` bytes at `offset` of `fd`; false when the file is shorter or cannot be read.
+bool readAt(int fd, void* to, std::size_t size, std::uint64_t offset) {
+  auto* p = static_cast<char*>(to);
+  while (size > 0) {
+    const ssize_t got = ::pread(fd, p, size, static_cast<off_t>(offset));
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) return false;
+    p += got;
+    size -= static_cast<std::size_t>(got);
+    offset += static_cast<std::uint64_t>(got);
+  }
+  return true;
+}
+
 // Reads native pixel data straight from the file at the offset the scan noted, after checking
-// that the bytes before it are the Pixel Data element header with the expected length. Returns
-// false (nothing decoded) when they are not, so the caller falls back to DCMTK.
+// that the bytes before it are the Pixel Data element header with the expected length, one plane
+// at a time (a multi-frame object's 115 MB of pixels are never in memory at once). Returns false
+// when the header does not match or a read fails, so the caller decodes the file with DCMTK.
 bool decodeDirect(const fs::path& file, const std::vector<PlaneTarget>& targets,
                   const ScanResult& scan) {
   if constexpr (std::endian::native != std::endian::little) return false;
@@ -96,22 +130,37 @@ bool decodeDirect(const fs::path& file, const std::vector<PlaneTarget>& targets,
     return false;
   const std::size_t header = first.explicitVr ? 12 : 8;
   if (first.pixelDataOffset < header) return false;
-  std::ifstream in(file, std::ios::binary);
-  const std::uint64_t length = fs::file_size(file) - first.pixelDataOffset;
-  thread_local std::vector<char> buffer;
-  buffer.resize(header + length + 1);
-  in.seekg(static_cast<std::streamoff>(first.pixelDataOffset - header));
-  in.read(buffer.data(), static_cast<std::streamsize>(header + length));
-  if (!in) return false;
-  const auto* h = reinterpret_cast<const unsigned char*>(buffer.data());
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat status {};
+  if (::fstat(fd, &status) != 0 ||
+      static_cast<std::uint64_t>(status.st_size) < first.pixelDataOffset)
+    return false;
+  const std::uint64_t length = static_cast<std::uint64_t>(status.st_size) - first.pixelDataOffset;
+  unsigned char h[12];
+  if (!readAt(fd, h, header, first.pixelDataOffset - header)) return false;
   const bool tagMatches = h[0] == 0xE0 && h[1] == 0x7F && h[2] == 0x10 && h[3] == 0x00;
   const bool vrMatches = !first.explicitVr || (h[4] == 'O' && (h[5] == 'W' || h[5] == 'B'));
   const unsigned char* len = h + header - 4;
   const std::uint64_t stored =
       len[0] | (len[1] << 8) | (len[2] << 16) | (std::uint64_t{len[3]} << 24);
   if (!tagMatches || !vrMatches || stored != length) return false;
-  // Little-endian words on a little-endian host: the bytes are the values.
-  decodeTargets(buffer.data() + header, length / (first.bitsAllocated / 8), file, targets, scan);
+  const std::size_t planeSize = static_cast<std::size_t>(first.rows) * first.columns;
+  const std::size_t bytesPerValue = static_cast<std::size_t>(first.bitsAllocated / 8);
+  thread_local std::vector<char> plane;
+  plane.resize(planeSize * bytesPerValue);
+  for (const PlaneTarget& t : targets) {
+    const ImageRecord& r = scan.images[t.image];
+    const std::size_t frame = planeIndex(r, planeSize, length / bytesPerValue, file);
+    // Little-endian words on a little-endian host: the bytes are the values.
+    if (!readAt(fd, plane.data(), plane.size(), first.pixelDataOffset + frame * plane.size()))
+      return false;
+    decodeTarget(plane.data(), r, t, planeSize);
+  }
   return true;
 }
 
