@@ -29,9 +29,8 @@ const std::string kPython = "/usr/bin/python3 " + std::string(FLOWLENS_TEST_SCRI
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
-// A small study by the independent writer in dir/study/dicom, each file then edited by pydicom:
-// `edit` is Python run for every file with `ds` read from path `f` (it saves what it changes).
-void writeEditedStudy(const fs::path& dir, const std::string& edit) {
+// A small study by the independent writer in dir/study/dicom.
+void writeStudy(const fs::path& dir) {
   std::string output;
   ASSERT_EQ(test::runCommand(kPython +
                                  "/vendor_studies/make_vendor_study.py --style "
@@ -40,6 +39,13 @@ void writeEditedStudy(const fs::path& dir, const std::string& edit) {
                              &output),
             0)
       << output;
+}
+
+// writeStudy, each file then edited by pydicom: `edit` is Python run for every file with `ds`
+// read from path `f` (it saves what it changes).
+void writeEditedStudy(const fs::path& dir, const std::string& edit) {
+  ASSERT_NO_FATAL_FAILURE(writeStudy(dir));
+  std::string output;
   const std::string script = "import glob, pydicom\nfor f in glob.glob(\"" +
                              (dir / "study" / "dicom").string() +
                              "/*.dcm\"):\n    ds = pydicom.dcmread(f)\n" + edit;
@@ -51,14 +57,8 @@ void writeEditedStudy(const fs::path& dir, const std::string& edit) {
 TEST_P(CharacterSets, TextReadsAsPydicomDecodesItAndEveryJsonParses) {
   const auto& c = GetParam();
   test::TempDir dir("charset");
+  ASSERT_NO_FATAL_FAILURE(writeStudy(dir.path()));
   std::string output;
-  ASSERT_EQ(test::runCommand(kPython +
-                                 "/vendor_studies/make_vendor_study.py --style "
-                                 "siemens-inplane --size 12x10x4 --frames 2 --out " +
-                                 (dir / "study").string(),
-                             &output),
-            0)
-      << output;
   ASSERT_EQ(
       test::runCommand(kPython + "/recode_text.py " + (dir / "study" / "dicom").string() + " " +
                            quoted(c.charset) + " " + quoted(c.name) + " " + quoted(c.description) +

@@ -24,13 +24,24 @@
 
 using namespace flowlens;
 
-TEST(Vti, GeometryIncludingDirectionAndArraysSurviveARoundTrip) {
-  test::TempDir dir("vti");
+namespace {
+
+// A small oblique grid: every geometry field differs from the defaults and the direction matrix is
+// not symmetric, so a transposed or dropped field shows.
+VolumeGeometry obliqueGrid(const std::array<int, 3>& size) {
   VolumeGeometry g;
-  g.size = {5, 4, 3};
+  g.size = size;
   g.spacingMm = {1.7, 1.9, 2.2};
   g.originLps = {-12.5, 30.25, 7.0};
   g.direction = rotationFromLpsAnglesDeg(15, -40, 70);
+  return g;
+}
+
+}  // namespace
+
+TEST(Vti, GeometryIncludingDirectionAndArraysSurviveARoundTrip) {
+  test::TempDir dir("vti");
+  const VolumeGeometry g = obliqueGrid({5, 4, 3});
   std::vector<float> a(g.voxelCount()), b(g.voxelCount()), c(g.voxelCount());
   std::vector<std::uint8_t> mask(g.voxelCount());
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -197,11 +208,7 @@ TEST(StudyJson, NonFiniteNumbersAreWrittenAsNullAndListed) {
 // direction, and every array with its type, components and values, interleaved as VTK expects.
 TEST(Vti, VtksOwnReaderReadsWhatWeWrite) {
   test::TempDir dir("vti-vtk");
-  VolumeGeometry g;
-  g.size = {6, 5, 4};
-  g.spacingMm = {1.7, 1.9, 2.2};
-  g.originLps = {-12.5, 30.25, 7.0};
-  g.direction = rotationFromLpsAnglesDeg(15, -40, 70);
+  const VolumeGeometry g = obliqueGrid({6, 5, 4});
   const std::size_t n = g.voxelCount();
   std::vector<float> a(n), b(n), c(n), scalar(n);
   std::vector<std::uint8_t> mask(n);
