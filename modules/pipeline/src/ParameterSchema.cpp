@@ -9,9 +9,16 @@
 
 #include "EnumNames.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/dicom/FlowImporter.h"
 
 namespace flowlens::pipeline {
 namespace {
+
+std::string formatNumber(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
 
 using nlohmann::json;
 using Kind = ParameterKind;
@@ -146,13 +153,18 @@ std::vector<ParameterSpec> importParameters() {
   {
     ParameterSpec s = base("import.venc_override_cm_s", Kind::List, Stage::Correction, "cm/s",
                            "VENC used instead of the headers': none, one for all axes, or one "
-                           "per axis L, P, S (--venc)");
+                           "per axis L, P, S, each " +
+                               formatNumber(dicom::kMinVencCmS) + "-" +
+                               formatNumber(dicom::kMaxVencCmS) + " (--venc)");
     s.get = [](const CaseParameters& p) { return json(p.import.vencOverrideCmS); };
     s.set = [](CaseParameters& p, const json& v) {
       std::vector<double> venc;
       for (const auto& x : v) {
-        if (!x.is_number() || !(x.get<double>() > 0.0) || !std::isfinite(x.get<double>()))
-          throw InputError("needs positive numbers");
+        // The range --venc and the headers are held to (FlowImporter.h).
+        if (!x.is_number() || !(x.get<double>() >= dicom::kMinVencCmS) ||
+            !(x.get<double>() <= dicom::kMaxVencCmS))
+          throw InputError("needs numbers from " + formatNumber(dicom::kMinVencCmS) + " to " +
+                           formatNumber(dicom::kMaxVencCmS) + " cm/s");
         venc.push_back(x.get<double>());
       }
       if (venc.size() == 2 || venc.size() > 3) throw InputError("needs 0, 1 or 3 values");
@@ -584,12 +596,6 @@ json::json_pointer pointerOf(const std::string& key) {
 }
 
 namespace {
-
-std::string formatNumber(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 std::string defaultText(const ParameterSpec& s) {
   const json v = s.get(CaseParameters{});

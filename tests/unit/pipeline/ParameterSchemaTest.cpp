@@ -108,6 +108,11 @@ TEST(ParameterSchema, ConditionsOnOtherParametersAreChecked) {
             std::string::npos);
   EXPECT_NE(errorWith("import.venc_override_cm_s", json::array({100.0, 120.0})).find("0, 1 or 3"),
             std::string::npos);
+  // The range --venc takes: a parameter file cannot give a VENC the command line refuses.
+  for (double venc : {0.05, 20000.0})
+    EXPECT_NE(errorWith("import.venc_override_cm_s", json::array({venc})).find("0.1 to 10000 cm/s"),
+              std::string::npos)
+        << venc;
 }
 
 TEST(ParameterSchema, EveryOptionChangesItsParameter) {
