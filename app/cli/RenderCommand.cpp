@@ -126,10 +126,14 @@ std::optional<analysis::SurfaceColouring> licScalarFromArgs(const CliArgs& args)
 // The flow texture's parameters, checked before any work.
 render::LicParameters licFromArgs(const CliArgs& args) {
   render::LicParameters p;
-  p.spotSizePixels = static_cast<float>(args.number("spot-size", p.spotSizePixels, 1, 64));
-  p.iterations = args.integer("lic-iterations", p.iterations, 0, 100000);
-  p.contrast = static_cast<float>(args.number("contrast", p.contrast, 0.1, 20));
-  p.silhouetteStrength = static_cast<float>(args.number("silhouette", p.silhouetteStrength, 0, 2));
+  const auto number = [&](const char* option, float value, const render::LicRange& range) {
+    return static_cast<float>(args.number(option, value, range.low, range.high));
+  };
+  p.spotSizePixels = number("spot-size", p.spotSizePixels, render::kSpotSizePixelsRange);
+  p.iterations = args.integer("lic-iterations", p.iterations, 0, render::kMaxLicIterations);
+  p.contrast = number("contrast", p.contrast, render::kContrastRange);
+  p.silhouetteStrength =
+      number("silhouette", p.silhouetteStrength, render::kSilhouetteStrengthRange);
   p.colouring = licScalarFromArgs(args) ? render::LicColouring::Scalar : render::LicColouring::Mesh;
   return p;
 }

@@ -476,6 +476,24 @@ TEST(Lic, RejectsParametersOutOfRangeAndVectorsThatDoNotMatchThePoints) {
   LicParameters p;
   p.timeStep = 1.5f;
   EXPECT_THROW(checkLicParameters(p), RenderError);
+  // The ends of the ranges the command line offers (one definition, Lic.h) pass, and just
+  // beyond them the library refuses too, naming the range.
+  for (float contrast : {kContrastRange.low, kContrastRange.high}) {
+    p = LicParameters{};
+    p.contrast = contrast;
+    EXPECT_NO_THROW(checkLicParameters(p)) << contrast;
+  }
+  p.contrast = 0.05f;
+  try {
+    checkLicParameters(p);
+    FAIL() << "expected a RenderError";
+  } catch (const RenderError& e) {
+    EXPECT_NE(std::string(e.what()).find("contrast r must be 0.1 to 20"), std::string::npos)
+        << e.what();
+  }
+  p = LicParameters{};
+  p.spotSizePixels = kSpotSizePixelsRange.high + 1.0f;
+  EXPECT_THROW(checkLicParameters(p), RenderError);
   Scene scene = withField(plane(10, 5), [](const glm::vec3&) { return glm::vec3(1, 0, 0); });
   scene.meshes[0].vectorsLps.pop_back();
   const Camera camera = Camera::fit(ViewPreset::Superior, {-10, -10, 0}, {10, 10, 0});

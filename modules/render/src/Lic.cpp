@@ -1,5 +1,7 @@
 #include "flowlens/render/Lic.h"
 
+#include <sstream>
+
 #include "flowlens/render/GlContext.h"
 
 namespace flowlens::render {
@@ -8,14 +10,20 @@ void checkLicParameters(const LicParameters& p) {
   const auto require = [](bool ok, const std::string& what) {
     if (!ok) throw RenderError("LIC parameter out of range: " + what);
   };
-  require(p.spotSizePixels >= 1.0f && p.spotSizePixels <= 64.0f,
-          "spot size must be 1 to 64 pixels");
-  require(p.iterations >= 0 && p.iterations <= 100000, "iterations must be 0 to 100000");
+  const auto range = [](const LicRange& r) {
+    std::ostringstream text;
+    text << r.low << " to " << r.high;  // "0.1 to 20"
+    return text.str();
+  };
+  require(kSpotSizePixelsRange.contains(p.spotSizePixels),
+          "spot size must be " + range(kSpotSizePixelsRange) + " pixels");
+  require(p.iterations >= 0 && p.iterations <= kMaxLicIterations,
+          "iterations must be 0 to " + std::to_string(kMaxLicIterations));
   // Explicit Euler on the central-difference operator is stable below dt = 1 with |u| = 1.
   require(p.timeStep > 0.0f && p.timeStep <= 1.0f, "time step must be in (0, 1]");
-  require(p.contrast > 0.0f, "contrast r must be positive");
-  require(p.silhouetteStrength >= 0.0f && p.silhouetteStrength <= 2.0f,
-          "silhouette strength k1 must be 0 to 2");
+  require(kContrastRange.contains(p.contrast), "contrast r must be " + range(kContrastRange));
+  require(kSilhouetteStrengthRange.contains(p.silhouetteStrength),
+          "silhouette strength k1 must be " + range(kSilhouetteStrengthRange));
   require(p.silhouetteFalloff > 0.0f, "silhouette fall-off k2 must be positive");
   require(
       p.densityOffset > -1.0f && p.densityOffset < kMaxDensityLowering && p.densityPerLayer >= 0.0f,

@@ -21,6 +21,17 @@ enum class LicColouring { Mesh, Scalar };
 // Eq. 38 lowers the noise by at most this much, however many layers a pixel has.
 inline constexpr float kMaxDensityLowering = 0.9f;
 
+// The ranges of the parameters a user sets (the command line's options), the one place both
+// checkLicParameters and the options take them from.
+struct LicRange {
+  float low, high;
+  bool contains(float x) const { return x >= low && x <= high; }
+};
+inline constexpr LicRange kSpotSizePixelsRange{1.0f, 64.0f};
+inline constexpr int kMaxLicIterations = 100000;
+inline constexpr LicRange kContrastRange{0.1f, 20.0f};
+inline constexpr LicRange kSilhouetteStrengthRange{0.0f, 2.0f};
+
 struct LicParameters {
   float spotSizePixels = 4.0f;      // Algorithm 4: the noise spots' diameter on the screen, pixels
   int iterations = 200;             // diffusion steps (interactive: tens; stills: hundreds)
