@@ -11,7 +11,7 @@
 #include <cerrno>
 #include <map>
 
-#include "DcmtkCodecs.h"
+#include "DcmtkSetup.h"
 #include "DicomAttributes.h"
 #include "Jpeg2000.h"
 #include "flowlens/core/EncodingTransform.h"

@@ -8,7 +8,7 @@
 #include <mutex>
 #include <set>
 
-#include "DcmtkCodecs.h"
+#include "DcmtkSetup.h"
 #include "DicomAttributes.h"
 #include "DicomPreScan.h"
 #include "TextDecoding.h"

@@ -13,10 +13,6 @@ class DcmTagKey;
 
 namespace flowlens::dicom::detail {
 
-// `text` with every byte sequence that is not UTF-8 replaced by U+FFFD; `replaced` says whether
-// any was.
-std::string validUtf8(const std::string& text, bool* replaced = nullptr);
-
 class TextDecoder {
  public:
   explicit TextDecoder(DcmItem& dataset);

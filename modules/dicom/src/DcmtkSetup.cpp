@@ -1,4 +1,4 @@
-#include "DcmtkCodecs.h"
+#include "DcmtkSetup.h"
 
 #include <dcmtk/dcmdata/dcrledrg.h>
 #include <dcmtk/dcmjpeg/djdecode.h>
