@@ -25,38 +25,72 @@ function(flowlens_add_module name)
   set_property(GLOBAL PROPERTY FLOWLENS_MODULE_DEPS_${name} "${ARG_PUBLIC_DEPS};${ARG_PRIVATE_DEPS}")
 endfunction()
 
-# Fails the configure step on a forbidden edge: Qt in any module, or a module that depends on one
-# that must stay below it (render on core and cutaway only, cutaway on core only: the optimiser
-# knows nothing of OpenGL; nothing in modules on pipeline).
+# The modules' layers, lowest first: a module may depend on (and include) modules of lower
+# layers only, so the case (pipeline) knows nothing of review, reports, cohorts or QA, and the
+# methods know nothing of the case. docs/ARCHITECTURE.md draws the same picture.
+set(FLOWLENS_MODULE_LAYERS
+  core
+  phantom,io,preprocess,cutaway
+  analysis,segment,dicom,render
+  pipeline
+  review
+  report
+  cohort,qa)
+
+# Fails the configure step on a forbidden edge: Qt in any module, a dependency or #include of a
+# module of the same or a higher layer, and the special rules (core on Eigen, Threads and JSON
+# only; render on core and cutaway only, cutaway on core only: the optimiser knows nothing of
+# OpenGL).
 function(flowlens_check_module_dependencies)
+  set(index 0)
+  foreach(members ${FLOWLENS_MODULE_LAYERS})
+    string(REPLACE "," ";" members "${members}")
+    foreach(m IN LISTS members)
+      set(layer_of_${m} ${index})
+    endforeach()
+    math(EXPR index "${index} + 1")
+  endforeach()
   get_property(modules GLOBAL PROPERTY FLOWLENS_MODULES)
   foreach(m IN LISTS modules)
+    if(NOT DEFINED layer_of_${m})
+      message(FATAL_ERROR "module ${m} has no layer in FLOWLENS_MODULE_LAYERS")
+    endif()
     get_property(deps GLOBAL PROPERTY FLOWLENS_MODULE_DEPS_${m})
     list(REMOVE_ITEM deps "")
     foreach(d IN LISTS deps)
+      string(REGEX REPLACE "^FlowLens::" "" d "${d}")
       if(d MATCHES "^Qt")
         message(FATAL_ERROR "module ${m} links ${d}: Qt belongs in app/ only")
       endif()
       if(m STREQUAL "core" AND NOT d MATCHES "^(Eigen3|Threads|nlohmann)")
         message(FATAL_ERROR "module core must not depend on ${d}")
       endif()
-      if(m MATCHES "^(render|cutaway)$" AND d MATCHES "^(dicom|phantom|preprocess|segment|analysis|pipeline)$")
+      if(m MATCHES "^(render|cutaway)$" AND DEFINED layer_of_${d} AND NOT d MATCHES "^(core|cutaway)$")
         message(FATAL_ERROR "module ${m} must depend on core only, not on ${d}")
       endif()
       if(m STREQUAL "cutaway" AND d STREQUAL "render")
         message(FATAL_ERROR "module cutaway must not depend on render: the optimiser stays free of OpenGL")
       endif()
-      if(d STREQUAL "pipeline" AND NOT m STREQUAL "pipeline")
-        message(FATAL_ERROR "module ${m} must not depend on pipeline")
+      if(DEFINED layer_of_${d} AND NOT layer_of_${d} LESS layer_of_${m})
+        message(FATAL_ERROR "module ${m} must not depend on ${d}: ${d} is not in a lower layer")
       endif()
     endforeach()
   endforeach()
-  file(GLOB_RECURSE module_sources ${PROJECT_SOURCE_DIR}/modules/*.h ${PROJECT_SOURCE_DIR}/modules/*.cpp)
-  foreach(f IN LISTS module_sources)
-    file(STRINGS ${f} qt_includes REGEX "#include *[<\"]Q[A-Za-z]")
-    if(qt_includes)
-      message(FATAL_ERROR "${f} includes a Qt header: Qt belongs in app/ only")
-    endif()
+  foreach(m IN LISTS modules)
+    file(GLOB_RECURSE module_sources ${PROJECT_SOURCE_DIR}/modules/${m}/*.h ${PROJECT_SOURCE_DIR}/modules/${m}/*.cpp)
+    foreach(f IN LISTS module_sources)
+      file(STRINGS ${f} qt_includes REGEX "#include *[<\"]Q[A-Za-z]")
+      if(qt_includes)
+        message(FATAL_ERROR "${f} includes a Qt header: Qt belongs in app/ only")
+      endif()
+      file(STRINGS ${f} includes REGEX "#include \"flowlens/[a-z]+/")
+      foreach(line IN LISTS includes)
+        string(REGEX REPLACE ".*#include \"flowlens/([a-z]+)/.*" "\\1" d "${line}")
+        if(NOT d STREQUAL m AND NOT layer_of_${d} LESS layer_of_${m})
+          message(FATAL_ERROR "${f} includes flowlens/${d}: module ${m} may include lower layers only")
+        endif()
+      endforeach()
+    endforeach()
   endforeach()
 endfunction()
 

@@ -29,4 +29,5 @@ flowlens_add_fuzzer(fuzz_parameters FuzzParameters.cpp
                     nlohmann_json::nlohmann_json)
 target_include_directories(fuzz_parameters PRIVATE
   $<TARGET_PROPERTY:flowlens_pipeline,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:flowlens_io,INTERFACE_INCLUDE_DIRECTORIES>
   $<TARGET_PROPERTY:flowlens_segment,INTERFACE_INCLUDE_DIRECTORIES>)

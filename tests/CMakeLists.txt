@@ -37,6 +37,8 @@ flowlens_add_gtest(analysis_tests
           unit/analysis/FlowQuantificationTest.cpp unit/analysis/VortexRegionsTest.cpp
           unit/analysis/PodVersusGaussianTest.cpp unit/analysis/VortexCoreLinesTest.cpp
           unit/analysis/CriterionNoiseTest.cpp unit/analysis/SurfaceFlowTest.cpp
+          unit/analysis/StatisticsTest.cpp unit/analysis/VortexDetectionTest.cpp
+          unit/analysis/VelocityNoiseTest.cpp
   DEPS FlowLens::analysis flowlens_test_support)
 flowlens_add_gtest(segment_tests
   SOURCES unit/segment/SegmentationTest.cpp unit/segment/IsosurfaceTest.cpp
@@ -58,6 +60,7 @@ flowlens_add_gtest(cli_tests
           integration/CohortTest.cpp integration/RegressTest.cpp integration/ReportTest.cpp
           integration/CaseTest.cpp
   DEPS flowlens_test_support FlowLens::analysis FlowLens::io FlowLens::render FlowLens::pipeline
+       FlowLens::cohort FlowLens::qa FlowLens::report
   LABEL integration)
 target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/app/cli)
 target_compile_definitions(cli_tests PRIVATE FLOWLENS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -78,15 +81,17 @@ target_include_directories(goal_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/p
 add_dependencies(goal_tests flowlens-cli)
 flowlens_add_gtest(pipeline_tests
   SOURCES unit/pipeline/CaseParametersTest.cpp unit/pipeline/ParameterSchemaTest.cpp
-          unit/pipeline/CaseFilesTest.cpp
-          unit/pipeline/ReviewSessionTest.cpp unit/pipeline/DegreeOfInterestTest.cpp
-          unit/pipeline/PlaneFlowTest.cpp unit/pipeline/PatientBannerTest.cpp
-          unit/pipeline/VortexPickingTest.cpp unit/pipeline/StatisticsTest.cpp
-          unit/pipeline/CohortManifestTest.cpp unit/pipeline/VortexDetectionTest.cpp
-          unit/pipeline/VelocityNoiseTest.cpp
+          unit/pipeline/CaseFilesTest.cpp unit/pipeline/PlaneFlowTest.cpp
   DEPS FlowLens::pipeline flowlens_test_support)
-# VortexDetectionTest and VelocityNoiseTest reach the stage's internals (internal headers).
-target_include_directories(pipeline_tests PRIVATE ${CMAKE_SOURCE_DIR}/modules/pipeline/src)
+# The review layer without a display (no Qt): the session, picking, brushing, the banner.
+flowlens_add_gtest(review_tests
+  SOURCES unit/review/ReviewSessionTest.cpp unit/review/DegreeOfInterestTest.cpp
+          unit/review/PatientBannerTest.cpp unit/review/VortexPickingTest.cpp
+          unit/review/EditHistoryTest.cpp
+  DEPS FlowLens::review flowlens_test_support)
+flowlens_add_gtest(cohort_tests
+  SOURCES unit/cohort/CohortManifestTest.cpp
+  DEPS FlowLens::cohort flowlens_test_support)
 flowlens_add_gtest(cutaway_tests
   SOURCES unit/cutaway/AnnealingTest.cpp
   DEPS FlowLens::cutaway)

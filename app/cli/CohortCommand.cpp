@@ -10,21 +10,21 @@
 #include "Commands.h"
 #include "ProgressLine.h"
 #include "SelfProcess.h"
+#include "flowlens/cohort/Cohort.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/pipeline/CaseParameters.h"
-#include "flowlens/pipeline/Cohort.h"
 
 namespace fs = std::filesystem;
 
 namespace flowlens::cli {
 namespace {
 
-const char* runName(pipeline::CaseRun run) {
+const char* runName(cohort::CaseRun run) {
   switch (run) {
-    case pipeline::CaseRun::Reused:
+    case cohort::CaseRun::Reused:
       return "reused";
-    case pipeline::CaseRun::Processed:
+    case cohort::CaseRun::Processed:
       return "processed";
     default:
       return "failed";
@@ -38,9 +38,9 @@ int runCohort(const std::vector<std::string>& argv) {
   if (args.positional().size() != 1) throw UsageError("cohort needs one manifest (CSV)");
   if (!args.has("out")) throw UsageError("cohort needs --out DIR");
   const int jobs = args.integer("jobs", 1, 1, 64);
-  const auto manifest = pipeline::readCohortManifest(args.positional()[0]);
-  const pipeline::CohortLayout layout{fs::absolute(args.text("out", ""))};
-  pipeline::prepareCohortFolder(layout, manifest);
+  const auto manifest = cohort::readCohortManifest(args.positional()[0]);
+  const cohort::CohortLayout layout{fs::absolute(args.text("out", ""))};
+  cohort::prepareCohortFolder(layout, manifest);
   if (!args.has("tables-only")) {
     const nlohmann::json parameters = args.has("params")
                                           ? pipeline::readParameterFile(args.text("params", ""))
@@ -50,31 +50,31 @@ int runCohort(const std::vector<std::string>& argv) {
     // Absolute: a workflow engine runs the jobs from another folder.
     if (args.has("cache"))
       cacheOptions = {"--cache", fs::absolute(args.text("cache", "")).string()};
-    const auto caseJobs = pipeline::writeCaseJobs(layout, manifest, parameters, cacheOptions);
+    const auto caseJobs = cohort::writeCaseJobs(layout, manifest, parameters, cacheOptions);
     if (args.has("emit")) {
       if (args.text("emit", "") != "snakemake")
         throw UsageError("--emit takes snakemake, not " + args.text("emit", ""));
-      const fs::path snakefile = layout.root / pipeline::kSnakefile;
+      const fs::path snakefile = layout.root / cohort::kSnakefile;
       writeTextFileAtomically(snakefile,
-                              pipeline::snakemakeWorkflow(layout, manifest, caseJobs,
-                                                          fs::read_symlink("/proc/self/exe")));
+                              cohort::snakemakeWorkflow(layout, manifest, caseJobs,
+                                                        fs::read_symlink("/proc/self/exe")));
       std::cout << "workflow: " << snakefile.string() << " (run: snakemake --snakefile "
                 << snakefile.string() << " --cores " << jobs << ")\n";
       return 0;
     }
-    const auto runs = pipeline::runCohortCases(layout, manifest, caseJobs, jobs, runSelf,
-                                               makeProgressLine(args.has("quiet")));
+    const auto runs = cohort::runCohortCases(layout, manifest, caseJobs, jobs, runSelf,
+                                             makeProgressLine(args.has("quiet")));
     for (std::size_t i = 0; i < runs.size(); ++i)
       std::cout << manifest.cases[i].id << ": " << runName(runs[i]) << "\n";
   }
-  const auto tables = pipeline::writeCohortTables(layout, manifest);
+  const auto tables = cohort::writeCohortTables(layout, manifest);
   std::cout << tables.done << " of " << manifest.cases.size() << " cases done";
   if (tables.failed)
     std::cout << ", " << tables.failed << " failed (" << layout.failureTable().string() << ")";
   std::cout << "\ntables: " << layout.caseTable().string() << ", "
             << layout.comparisonTable().string() << "\n";
   for (const auto& c : manifest.cases)
-    if (!pipeline::caseIsDone(layout, c))
+    if (!cohort::caseIsDone(layout, c))
       std::cerr << "flowlens-cli: case " << c.id << " (" << c.input.string() << ") failed: see "
                 << layout.logFile(c.id).string() << "\n";
   return tables.failed ? 1 : 0;

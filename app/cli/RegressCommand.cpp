@@ -1,5 +1,5 @@
 // flowlens-cli regress: one case processed and compared with its baseline
-// (pipeline/Regression.h, docs/regression.md); exit 0 when every check holds, 1 otherwise.
+// (qa/Regression.h, docs/regression.md); exit 0 when every check holds, 1 otherwise.
 
 #include <chrono>
 #include <filesystem>
@@ -9,21 +9,40 @@
 #include "Commands.h"
 #include "ProgressLine.h"
 #include "ScratchFolder.h"
-#include "SelfProcess.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/io/PngFile.h"
 #include "flowlens/pipeline/ProcessCase.h"
-#include "flowlens/pipeline/Regression.h"
+#include "flowlens/qa/Regression.h"
+#include "flowlens/review/CaseRender.h"
 
 namespace fs = std::filesystem;
 
 namespace flowlens::cli {
 namespace {
 
-// The render a baseline keeps and a run is compared with (docs/regression.md): this program's
-// own `render`, opaque so that the picture does not depend on the transparency's diffusion.
-const std::vector<std::string> kRegressionRender{"--style", "phong",   "--view", "left",
-                                                 "--size",  "320x240", "--quiet"};
+// The render a baseline keeps and a run is compared with (docs/regression.md): the case as
+// `render --style phong --view left --size 320x240` draws it, opaque so that the picture does
+// not depend on the transparency's diffusion. Returns why it could not be made ("" when made).
+std::string renderForRegression(const fs::path& processed, const fs::path& png) {
+  review::CaseView view;
+  view.style = render::DisplayStyle::Phong;
+  view.view = render::ViewPreset::Left;
+  view.width = 320;
+  view.height = 240;
+  view.annotate = false;
+  try {
+    auto context = render::createHeadlessContext();
+    render::Renderer renderer(*context);
+    const auto made = review::renderCase(renderer, pipeline::ProcessedCase(processed), view);
+    io::writePng(png, {made.image.width, made.image.height, made.image.pixels});
+    return "";
+  } catch (const CancelledError&) {
+    throw;
+  } catch (const Error& e) {
+    return e.what();
+  }
+}
 
 }  // namespace
 
@@ -34,20 +53,20 @@ int runRegress(const std::vector<std::string>& argv) {
   const fs::path input = args.positional()[0];
   const fs::path baseline = args.text("baseline", "");
   const bool update = args.has("update-baseline");
-  const pipeline::BaselineLayout layout{baseline};
+  const qa::BaselineLayout layout{baseline};
   // The baseline's parameters, unless --params gives others (or there is no baseline yet).
   nlohmann::json parameters = nlohmann::json::object();
   if (args.has("params"))
     parameters = pipeline::readParameterFile(args.text("params", ""));
   else if (!update || fs::exists(layout.description()))
-    parameters = pipeline::baselineParameters(baseline);
+    parameters = qa::baselineParameters(baseline);
   const auto caseParameters = pipeline::parametersFromJson(
       parameters, args.has("params") ? args.text("params", "") : layout.root.string());
-  pipeline::RegressionTolerances tolerances;
+  qa::RegressionTolerances tolerances;
   if (args.has("tolerances"))
-    tolerances = pipeline::readTolerances(args.text("tolerances", ""));
+    tolerances = qa::readTolerances(args.text("tolerances", ""));
   else if (fs::exists(layout.tolerances()))
-    tolerances = pipeline::readTolerances(layout.tolerances());
+    tolerances = qa::readTolerances(layout.tolerances());
   // No cache unless asked: a regression run tests the software, all of it.
   const pipeline::StageCache cache(
       args.has("cache") ? std::optional<fs::path>(args.text("cache", "")) : std::nullopt);
@@ -55,22 +74,20 @@ int runRegress(const std::vector<std::string>& argv) {
   const ScratchFolder scratch("regress");
   const fs::path result = scratch.path() / "case", image = scratch.path() / "render.png";
   pipeline::processCase(input, result, caseParameters, cache, makeProgressLine(args.has("quiet")));
-  std::vector<std::string> render{"render", result.string(), "--out", image.string()};
-  render.insert(render.end(), kRegressionRender.begin(), kRegressionRender.end());
-  const std::string renderError = runSelf(render, scratch.path() / "render.log");
+  const std::string renderError = renderForRegression(result, image);
   if (!renderError.empty())
     std::cerr << "flowlens-cli: warning: the case could not be rendered (" << renderError
               << "): no image " << (update ? "in the baseline" : "to compare") << "\n";
   const auto rendered = renderError.empty() ? std::optional<fs::path>(image) : std::nullopt;
   if (update) {
-    pipeline::writeBaseline(baseline, input, result, rendered);
+    qa::writeBaseline(baseline, input, result, rendered);
     std::cout << "baseline written: " << baseline.string() << "\n";
     return 0;
   }
-  const auto checks = pipeline::compareWithBaseline(baseline, input, result, rendered, tolerances);
+  const auto checks = qa::compareWithBaseline(baseline, input, result, rendered, tolerances);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << pipeline::regressionSummary(checks);
+  std::cout << qa::regressionSummary(checks);
   if (args.has("junit")) {
     const fs::path junit = args.text("junit", "");
     // Inside the input it would make the baseline stale; inside the baseline, change it.
@@ -81,11 +98,11 @@ int runRegress(const std::vector<std::string>& argv) {
                          kept.string() + "): write it elsewhere");
     }
     checkResultFile(junit, {{input, "the input"}, {baseline, "the baseline"}}, "<?xml");
-    writeTextFileAtomically(junit, pipeline::junitXml(checks, input.filename().string(), seconds));
+    writeTextFileAtomically(junit, qa::junitXml(checks, input.filename().string(), seconds));
     std::cout << "JUnit report: " << junit.string() << "\n";
   }
   const bool passed = std::all_of(checks.begin(), checks.end(),
-                                  [](const pipeline::RegressionCheck& c) { return c.passed; });
+                                  [](const qa::RegressionCheck& c) { return c.passed; });
   return passed ? 0 : 1;
 }
 

@@ -23,6 +23,7 @@
 #include "flowlens/render/DisplayStyle.h"
 #include "flowlens/render/Palette.h"
 #include "flowlens/render/Renderer.h"
+#include "flowlens/review/CaseScene.h"
 
 namespace fs = std::filesystem;
 
@@ -50,39 +51,41 @@ LoadedScene loadScene(const CliArgs& args, std::string& described) {
     if (pipeline::ProcessedCase::isCase(path)) {
       const pipeline::ProcessedCase processed(path);
       loaded.cases.push_back(path);
-      scene.meshes.push_back({"vessel", processed.vesselSurface(), render::kVesselColour});
       const std::string criterion = criterionToShow(args, processed);
-      if (args.has("no-vortices")) continue;
-      if (!processed.hasVortexSurfaces(criterion)) {
-        if (args.has("criterion"))
-          throw InputError(path.string() + " has no " + criterion + " vortex surfaces (" +
-                           pipeline::case_files::vortexSeries(criterion) + ")");
-        continue;
-      }
-      const std::size_t frame = args.has("frame")
+      if (args.has("criterion") && !processed.hasVortexSurfaces(criterion))
+        throw InputError(path.string() + " has no " + criterion + " vortex surfaces (" +
+                         pipeline::case_files::vortexSeries(criterion) + ")");
+      const bool vortices = !args.has("no-vortices") && processed.hasVortexSurfaces(criterion);
+      const std::size_t frame = !vortices ? 0
+                                : args.has("frame")
                                     ? static_cast<std::size_t>(args.integer("frame", 0, 0, 100000))
                                     : processed.frameOfLargestVortex(criterion);
-      loaded.frame = frame;
-      pipeline::ProcessedCase::FrameSurfaces surfaces;
+      review::CaseFrameScene shown;
       try {
-        surfaces = processed.vortexSurfaces(criterion, frame);
+        if (vortices) shown = review::caseScene(processed, criterion, frame);
       } catch (const InputError& e) {
         if (!args.has("frame")) throw;
         throw UsageError(std::string("--frame: ") + e.what());
       }
-      loaded.triggerTimeMs = surfaces.triggerTimeMs;
-      for (auto& t : surfaces.tracks)
-        scene.meshes.push_back({criterion + " track " + std::to_string(t.track), std::move(t.mesh),
-                                render::trackColour(t.track)});
+      if (!vortices) {
+        const TriangleMesh vessel = processed.vesselSurface();
+        shown.scene = review::caseScene(&vessel, {}, criterion);
+      }
+      for (auto& m : shown.scene.meshes) scene.meshes.push_back(std::move(m));
+      if (!vortices) continue;
+      loaded.frame = frame;
+      loaded.triggerTimeMs = shown.triggerTimeMs;
       described += path.string() + " (vessel and " + criterion + " vortices of frame " +
-                   std::to_string(frame) + ", " + std::to_string(surfaces.triggerTimeMs) + " ms) ";
+                   std::to_string(frame) + ", " + std::to_string(shown.triggerTimeMs) + " ms) ";
     } else if (path.extension() == ".vtp") {
       auto vtp = io::readVtp(path);
       // The first surface given is drawn as the vessel, the others as tracks.
-      const auto colour = scene.meshes.empty()
-                              ? render::kVesselColour
-                              : render::trackColour(static_cast<int>(scene.meshes.size()) + 1);
-      scene.meshes.push_back({path.filename().string(), std::move(vtp.mesh), colour});
+      const bool vessel = scene.meshes.empty();
+      scene.meshes.push_back({path.filename().string(), std::move(vtp.mesh),
+                              vessel
+                                  ? render::kVesselColour
+                                  : render::trackColour(static_cast<int>(scene.meshes.size()) + 1),
+                              vessel ? render::MeshRole::Vessel : render::MeshRole::Vortex});
       described += path.string() + " ";
     } else {
       throw InputError(input +
@@ -156,20 +159,10 @@ std::string addSurfaceVelocity(const CliArgs& args, LoadedScene& loaded, render:
     throw UsageError("--frame: the case has " + std::to_string(series.frameCount()) + " frames");
   loaded.triggerTimeMs = series.triggerTimesMs[loaded.frame];
   const double inset = args.number("wall-inset", analysis::defaultWallInsetMm(series), 0, 50);
-  std::vector<float> values;
-  for (auto& m : loaded.scene.meshes) {
-    const auto t = analysis::surfaceTexturing(
-        series, m.mesh, double(loaded.frame), m.name == "vessel" ? inset : 0.0,
-        colouring.value_or(analysis::SurfaceColouring::Speed), from);
-    m.vectorsLps.clear();
-    for (const auto& v : t.velocityCmS) m.vectorsLps.emplace_back(v[0], v[1], v[2]);
-    if (!colouring) continue;
-    m.scalars = t.colourValues;
-    values.insert(values.end(), m.scalars.begin(), m.scalars.end());
-  }
+  const auto defaultRange =
+      review::addSurfaceVelocity(loaded.scene, series, loaded.frame, inset, colouring, from);
   if (!colouring) return "mesh colours";
-  std::tie(lic.scalarLow, lic.scalarHigh) =
-      analysis::defaultColourRange(*colouring, std::move(values), series);
+  std::tie(lic.scalarLow, lic.scalarHigh) = *defaultRange;
   if (args.has("colour-range")) {
     const auto range = args.numbers("colour-range", 2, -1e6, 1e6);
     if (!(range[1] > range[0])) throw UsageError("--colour-range: LOW must be below HIGH");

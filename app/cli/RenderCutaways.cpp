@@ -6,6 +6,7 @@
 #include "flowlens/core/Error.h"
 #include "flowlens/cutaway/CutawayFile.h"
 #include "flowlens/render/CutawaySearch.h"
+#include "flowlens/review/CaseRender.h"
 
 namespace fs = std::filesystem;
 
@@ -64,26 +65,23 @@ std::string applyCutaways(const CliArgs& args, render::Renderer& renderer, rende
                           const render::StyleParameters& parameters, int width, int height) {
   if (!args.has("cutaway")) return {};
   scene.cutLineWidthMm = static_cast<float>(args.number("cut-lines", 0.0, 0.0, 20.0));
-  // The rule of docs/cutaways.md: the vessel is in the way, the vortices are what to see.
-  std::vector<std::size_t> vortices;
-  for (std::size_t m = 1; m < scene.meshes.size(); ++m) vortices.push_back(m);
-  render::markInterestByRole(scene, vortices);
+  review::markCaseInterest(scene);
   if (args.has("cutaway-wanted")) {
     const auto range = args.numbers("cutaway-wanted", 2, -1e6, 1e6);
     render::markInterestInRange(scene, static_cast<float>(range[0]), static_cast<float>(range[1]));
   }
   const int across = args.integer("cutaway-size", render::kDefaultObjectiveWidth, 16, 1024);
-  const render::CutawayView view{scene, camera, render::objectiveParametersFor(style, parameters),
-                                 across, std::max(16, across * height / width)};
   const std::string given = args.text("cutaway", "");
   if (given != "auto") {
+    const render::ObjectiveParameters objective = render::objectiveParametersFor(style, parameters);
+    const int objectiveHeight = std::max(16, across * height / width);
     const auto file = cutaway::readCutawayFile(given);
     if (file.primitives.size() > static_cast<std::size_t>(render::kMaxCutaways))
       throw InputError(given + ": " + std::to_string(file.primitives.size()) +
                        " primitives; at most " + std::to_string(render::kMaxCutaways) +
                        " can be drawn");
     const auto term = [&] {
-      return renderer.cutawayObjective(scene, camera, view.width, view.height, view.parameters);
+      return renderer.cutawayObjective(scene, camera, across, objectiveHeight, objective);
     };
     const double uncut = term();
     for (const auto& p : file.primitives) scene.cutaways.push_back(render::toRenderCutaway(p));
@@ -96,32 +94,17 @@ std::string applyCutaways(const CliArgs& args, render::Renderer& renderer, rende
     throw UsageError(
         "--cutaway auto needs something to reveal: vortex surfaces, a second .vtp surface "
         "inside the first, or --cutaway-wanted points");
-  cutaway::AnnealingParameters p;
-  p.seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, 1000000000));
+  review::AutomaticCutaway search;
+  search.gridCells = args.integer("cutaway-grid", render::kDefaultCutawayGridCells, 2, 40);
+  search.objectiveWidth = across;
+  search.shapes = shapesFromArgs(args);
+  search.seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, 1000000000));
   const auto found =
-      render::findCutaways(renderer, view, shapesFromArgs(args),
-                           args.integer("cutaway-grid", render::kDefaultCutawayGridCells, 2, 40), p,
-                           makeProgressLine(args.has("quiet")));
-  const auto& best = found.search;
-  cutaway::CutawayFile file;
-  if (found.pays())
-    for (const auto& g : best.best) file.primitives.push_back(cutaway::place(g, found.grid));
-  file.search =
-      cutaway::CutawayFile::Search{found.grid, best.best, best.bestValue, best.evaluations, p.seed};
-  for (const auto& placed : file.primitives)
-    scene.cutaways.push_back(render::toRenderCutaway(placed));
+      review::openAutomaticCutaway(renderer, scene, camera, style, parameters, width, height,
+                                   search, makeProgressLine(args.has("quiet")));
   const fs::path written = cutawayFileFor(args.text("out", ""));
-  cutaway::writeCutawayFile(written, file);
-  std::ostringstream line;
-  line << "cutaways: ";
-  if (found.pays())
-    line << cutaway::describe(best.best) << " on a " << found.grid.cells << "-cell grid, objective "
-         << best.bestValue << " (" << found.uncutImageTerm << " without)";
-  else
-    line << "none: the best, " << cutaway::describe(best.best) << ", scores " << best.bestValue
-         << ", below the " << found.uncutImageTerm << " of the whole picture";
-  line << " after " << best.evaluations << " evaluations; wrote " << written.string();
-  return line.str();
+  cutaway::writeCutawayFile(written, found.file);
+  return "cutaways: " + found.summary + "; wrote " + written.string();
 }
 
 }  // namespace flowlens::cli

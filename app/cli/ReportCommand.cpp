@@ -1,6 +1,6 @@
 // flowlens-cli report: one processed case as a self-contained HTML report
-// (pipeline/CaseReport.h, docs/reports.md). The renders are made by this program's own `render`
-// command, so that they are exactly what a user would get from it.
+// (report/CaseReport.h, docs/reports.md) with the renders of report/CaseReportRenders.h, made
+// in-process from the pieces `render` uses.
 
 #include <algorithm>
 #include <cctype>
@@ -11,52 +11,19 @@
 
 #include "CliArgs.h"
 #include "Commands.h"
-#include "RenderCutaways.h"
+#include "ProgressLine.h"
 #include "ScratchFolder.h"
 #include "SelfProcess.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
-#include "flowlens/cutaway/CutawayFile.h"
 #include "flowlens/pipeline/CaseFiles.h"
-#include "flowlens/pipeline/CaseReport.h"
+#include "flowlens/report/CaseReport.h"
+#include "flowlens/report/CaseReportRenders.h"
 
 namespace fs = std::filesystem;
 
 namespace flowlens::cli {
 namespace {
-
-struct RenderSpec {
-  const char* title;
-  const char* caption;
-  std::vector<std::string> options;
-};
-
-// The report's renders: smart transparency, the flow texture, and an automatic cutaway (on a
-// small grid, so that the report takes seconds).
-const std::vector<RenderSpec>& reportRenders() {
-  static const std::vector<RenderSpec> renders{
-      {"Smart transparency",
-       "The vessel wall and the vortex surfaces of the frame with the largest vortex, seen from "
-       "the patient's left (thesis chapter 8).",
-       {"--style", "smart", "--view", "left"}},
-      {"Flow texture",
-       "Line integral convolution of the corrected velocity on the vessel wall and the vortex "
-       "surfaces, coloured by speed (thesis chapter 9).",
-       {"--style", "lic", "--view", "left", "--lic-iterations", "300"}},
-      {"Automatic cutaway",
-       "Opaque shading with a cuboid placed by simulated annealing where cutting the wall "
-       "uncovers enough of the vortices to pay for its volume, its edge drawn in amber; no cut "
-       "where none pays (thesis chapter 3).",
-       {"--style", "phong", "--view", "left", "--cutaway", "auto", "--cutaway-grid", "4",
-        "--cutaway-size", "64", "--cut-lines", "1.5"}},
-  };
-  return renders;
-}
-
-std::string readBytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 // file:///... with every byte but unreserved characters and '/' percent-encoded (a '#', '?' or
 // '%' in a path would otherwise change the URL).
@@ -109,41 +76,20 @@ int runReport(const std::vector<std::string>& argv) {
   if (!pipeline::ProcessedCase::isCase(input))
     throw InputError(input.string() + " is not a processed case (flowlens-cli process writes one)");
   checkResultFile(out, {{input, "the case"}}, "<!DOCTYPE html>");
-  std::vector<pipeline::ReportImage> images;
+  std::vector<report::ReportImage> images;
   if (!args.has("no-renders")) {
-    const ScratchFolder scratchFolder("report");
-    const fs::path& scratch = scratchFolder.path();
-    for (std::size_t i = 0; i < reportRenders().size(); ++i) {
-      const auto& r = reportRenders()[i];
-      const fs::path png = scratch / ("render" + std::to_string(i) + ".png");
-      std::vector<std::string> call{"render", input.string(), "--out",      png.string(),
-                                    "--size", "640x480",      "--annotate", "--quiet"};
-      call.insert(call.end(), r.options.begin(), r.options.end());
-      if (!args.has("quiet")) std::cerr << "report: rendering " << r.title << "\n";
-      const std::string error = runSelf(call, scratch / "render.log");
-      if (error.empty()) {
-        std::string caption = r.caption;
-        // An automatic cutaway that found no cut worth its volume leaves the wall whole: said.
-        if (const fs::path cuts = cutawayFileFor(png); fs::exists(cuts)) try {
-            if (cutaway::readCutawayFile(cuts).primitives.empty())
-              caption += " Here no cut paid for itself: the wall is drawn whole.";
-          } catch (const InputError&) {
-            // The picture stands; only its caption cannot say whether a cut was made.
-          }
-        images.push_back({r.title, caption, readBytes(png)});
-      } else {
-        // Said in the page too (e.g. a case without vortex surfaces has nothing to cut away for).
-        images.push_back({r.title, "Not made: " + error + ".", ""});
-        std::cerr << "flowlens-cli: warning: the " << r.title << " render was not made (" << error
-                  << ")\n";
-      }
-    }
+    images = report::caseReportRenders(input, render::ContextKind::EglSurfaceless,
+                                       makeProgressLine(args.has("quiet")));
+    for (const auto& image : images)
+      if (image.png.empty())
+        std::cerr << "flowlens-cli: warning: the " << image.title << " render was not made ("
+                  << image.caption << ")\n";
   }
-  pipeline::ReportOptions options;
+  report::ReportOptions options;
   options.anonymise = args.has("anonymise");
-  writeTextFileAtomically(out, pipeline::caseReportHtml(input, images, options));
+  writeTextFileAtomically(out, report::caseReportHtml(input, images, options));
   const auto made = std::count_if(images.begin(), images.end(),
-                                  [](const pipeline::ReportImage& i) { return !i.png.empty(); });
+                                  [](const report::ReportImage& i) { return !i.png.empty(); });
   std::cout << "report: " << out.string() << " (" << made << " renders)\n";
   if (args.has("pdf")) {
     const fs::path pdf = args.text("pdf", "");

@@ -7,7 +7,8 @@ add_library(flowlens_workstation STATIC
   PlaneFlowView.cpp PodSpectrumView.cpp ScatterPlot.cpp SliceView.cpp StudyBrowser.cpp View3D.cpp)
 target_include_directories(flowlens_workstation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(flowlens_workstation PRIVATE ${FLOWLENS_WARNINGS})
-target_link_libraries(flowlens_workstation PUBLIC FlowLens::pipeline FlowLens::render
+target_link_libraries(flowlens_workstation PUBLIC FlowLens::pipeline FlowLens::review FlowLens::report
+                      FlowLens::cohort FlowLens::render
                       Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Charts)
 add_executable(flowlens main.cpp)
 target_compile_options(flowlens PRIVATE ${FLOWLENS_WARNINGS})

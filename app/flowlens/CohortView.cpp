@@ -13,8 +13,8 @@
 #include <charconv>
 #include <cmath>
 
-#include "flowlens/pipeline/Cohort.h"
-#include "flowlens/pipeline/Statistics.h"
+#include "flowlens/analysis/Statistics.h"
+#include "flowlens/cohort/Cohort.h"
 
 namespace flowlens::workstation {
 namespace {
@@ -22,7 +22,7 @@ namespace {
 // The first two columns of cases.csv are case_id and group; the metrics follow.
 constexpr int kFirstMetricColumn = 2;
 
-int column(const pipeline::CsvContents& t, const std::string& name) {
+int column(const io::CsvContents& t, const std::string& name) {
   const auto at = std::find(t.header.begin(), t.header.end(), name);
   return at == t.header.end() ? -1 : int(at - t.header.begin());
 }
@@ -31,9 +31,9 @@ int column(const pipeline::CsvContents& t, const std::string& name) {
 
 CohortView::CohortView(const std::filesystem::path& folder, QWidget* parent)
     : QWidget(parent), folder_(folder) {
-  const pipeline::CohortLayout layout{folder};
-  cases_ = pipeline::readCsvFile(layout.caseTable());
-  comparison_ = pipeline::readCsvFile(layout.comparisonTable());
+  const cohort::CohortLayout layout{folder};
+  cases_ = io::readCsvFile(layout.caseTable());
+  comparison_ = io::readCsvFile(layout.comparisonTable());
   setWindowTitle("Cohort " + QString::fromStdString(folder.string()));
   table_ = new QTableWidget(int(cases_.rows.size()), int(cases_.header.size()));
   for (std::size_t c = 0; c < cases_.header.size(); ++c)
@@ -92,7 +92,7 @@ void CohortView::showMetric(int metricColumn) {
     }
     if (values.empty()) continue;
     std::sort(values.begin(), values.end());
-    const pipeline::Summary s = pipeline::summarise(values);
+    const analysis::Summary s = analysis::summarise(values);
     auto* box = new QBoxSet(QString::fromStdString(g) + " (n " + QString::number(s.n) + ")");
     box->setValue(QBoxSet::LowerExtreme, values.front());
     box->setValue(QBoxSet::LowerQuartile, s.q1);

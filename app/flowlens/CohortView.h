@@ -6,7 +6,7 @@
 #include <QWidget>
 #include <filesystem>
 
-#include "flowlens/pipeline/CsvFile.h"
+#include "flowlens/io/CsvFile.h"
 
 class QBoxPlotSeries;
 class QChart;
@@ -35,7 +35,7 @@ class CohortView : public QWidget {
   void showMetric(int column);
 
   std::filesystem::path folder_;
-  pipeline::CsvContents cases_, comparison_;
+  io::CsvContents cases_, comparison_;
   QTableWidget* table_ = nullptr;
   QComboBox* metric_ = nullptr;
   QChart* chart_ = nullptr;

@@ -56,8 +56,7 @@ void CurvesView::setResults(std::shared_ptr<const pipeline::CorrectionResult> co
   }
   timesMs_ = correction->series->triggerTimesMs;
   double energyMax = 0.0, volumeMax = 0.0;
-  const auto* primary =
-      analysis->vortices.criteria.empty() ? nullptr : &analysis->vortices.criteria.front();
+  const auto* primary = analysis->vortices.primary();
   for (std::size_t f = 0; f < timesMs_.size() && f < analysis->flow.size(); ++f) {
     const double e = analysis->flow[f].kineticEnergyMilliJ;
     energy_->append(timesMs_[f], e);
@@ -66,7 +65,7 @@ void CurvesView::setResults(std::shared_ptr<const pipeline::CorrectionResult> co
     volume_->append(timesMs_[f], v);
     volumeMax = std::max(volumeMax, v);
   }
-  if (primary) volume_->setName(QString::fromStdString(primary->name) + " vortex volume (ml)");
+  if (primary) volume_->setName(QString::fromStdString(primary->name()) + " vortex volume (ml)");
   // The number a clinician reads first (docs/methods/clinical-numbers.md).
   const auto peak = std::max_element(
       analysis->flow.begin(), analysis->flow.end(),

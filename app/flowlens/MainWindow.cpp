@@ -17,6 +17,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSaveFile>
+#include <QScopedValueRollback>
 #include <QSettings>
 #include <QSlider>
 #include <QStandardPaths>
@@ -37,10 +38,11 @@
 #include "View3D.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
-#include "flowlens/pipeline/CaseReport.h"
-#include "flowlens/pipeline/PatientBanner.h"
 #include "flowlens/pipeline/PhantomCase.h"
-#include "flowlens/pipeline/VortexPicking.h"
+#include "flowlens/report/CaseReport.h"
+#include "flowlens/report/CaseReportRenders.h"
+#include "flowlens/review/PatientBanner.h"
+#include "flowlens/review/VortexPicking.h"
 
 namespace flowlens::workstation {
 namespace {
@@ -76,7 +78,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     const QString name = QString::fromStdString(sliceOrientationName(orientations[i]));
     dock(this, name.left(1).toUpper() + name.mid(1), slices_[i],
          i == 0 ? Qt::LeftDockWidgetArea : Qt::RightDockWidgetArea);
-    connect(slices_[i], &SliceView::cursorPicked, this, &MainWindow::setCursorLps);
+    connect(slices_[i], &SliceView::cursorPicked, this,
+            [this](const Eigen::Vector3d& lps) { applyEdit(review::moveCursor(lps)); });
     // One window and level for every slice view (they show the same quantity).
     connect(slices_[i], &SliceView::windowDragged, this, [this, i](double low, double high) {
       for (int other = 0; other < 3; ++other)
@@ -118,13 +121,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   cutaways_ = new CutawayPanel(view3d_);
   tabifyDockWidget(scatterDock, dock(this, "Cutaways", cutaways_, Qt::RightDockWidgetArea));
   // Brushed voxels light up in the slices and the 3D view.
-  connect(scatter_, &ScatterPlot::brushed, this, [this](const pipeline::DegreeOfInterest& doi) {
+  connect(scatter_, &ScatterPlot::brushed, this, [this](const review::DegreeOfInterest& doi) {
+    if (!showingEdit_) recordEdit(review::brushBox(scatter_->lastBrush()));
+    brushBox_ = scatter_->lastBrush();
     selectedTrack_ = 0;
     brushed_ = doi;
     const auto correction = controller_.correction();
-    brushedSurface_ = correction
-                          ? pipeline::voxelSetSurface(correction->series->geometry, doi.voxels)
-                          : TriangleMesh{};
+    brushedSurface_ = correction ? review::voxelSetSurface(correction->series->geometry, doi.voxels)
+                                 : TriangleMesh{};
     showSelection();
   });
   connect(view3d_, &View3D::rayPicked, this, &MainWindow::pickVortex);
@@ -259,6 +263,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                                 : "the case files were not exported: " + message);
   });
   connect(&phantomWriter_, &QFutureWatcher<QString>::finished, this, &MainWindow::phantomWritten);
+  connect(&reportRenderer_, &QFutureWatcher<RenderedReport>::finished, this,
+          &MainWindow::reportRendered);
   buildMenus();
   QSettings settings;
   setAnonymised(settings.value("anonymise", false).toBool());
@@ -293,6 +299,10 @@ void MainWindow::buildMenus() {
         this, [this, slice] { saveScreenshot(slice); });
   file->addSeparator();
   file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+  auto* editMenu = menuBar()->addMenu("&Edit");
+  undoAction_ = editMenu->addAction("&Undo", QKeySequence::Undo, this, &MainWindow::undo);
+  redoAction_ = editMenu->addAction("&Redo", QKeySequence::Redo, this, &MainWindow::redo);
+  updateEditActions();
   auto* caseMenu = menuBar()->addMenu("&Case");
   caseMenu->addAction("&Run", QKeySequence(Qt::Key_F5), this, &MainWindow::run);
   caseMenu->addAction("&Cancel", QKeySequence(Qt::Key_Escape), &controller_,
@@ -350,8 +360,10 @@ void MainWindow::openCase(const QString& input) {
   }
   controller_.open(input);
   cursorPlaced_ = false;
-  plane_.reset();  // planes, selections and cuts are of a case
+  plane_.reset();  // planes, selections, cuts and their history are of a case
   pendingSelection_.reset();
+  history_.clear();
+  updateEditActions();
   cutaways_->clear();
   warningLabel_->clear();
   showCaseIdentity();
@@ -380,9 +392,12 @@ void MainWindow::showResults() {
   const auto correction = controller_.correction();
   const auto segmentation = controller_.segmentation();
   const auto analysis = controller_.analysis();
-  if (analysis != shownAnalysis_) {  // tracks and voxels of other results: the selection goes
-    shownAnalysis_ = analysis;
+  if (analysis != shownAnalysis_) {  // tracks and voxels of other results: the selection goes,
+    shownAnalysis_ = analysis;       // and the edits' history, whose selections were of them
     selectedTrack_ = 0;
+    brushBox_.reset();
+    history_.clear();
+    updateEditActions();
     brushed_ = {};
     brushedSurface_ = {};
   }
@@ -418,29 +433,23 @@ void MainWindow::pickVortex(const Eigen::Vector3d& originLps, const Eigen::Vecto
   const auto correction = controller_.correction();
   const auto analysis = controller_.analysis();
   const auto f = static_cast<std::size_t>(frame());
-  if (!correction || !analysis || analysis->vortices.criteria.empty() ||
-      f >= analysis->vortices.criteria.front().regions.size())
-    return;
-  const auto& primary = analysis->vortices.criteria.front();
-  selectedTrack_ = pipeline::pickVortexTrack(correction->series->geometry, primary.regions[f],
-                                             originLps, directionLps);
-  brushed_ = {};
-  brushedSurface_ = {};
-  showSelection();
+  const auto* primary = analysis ? analysis->vortices.primary() : nullptr;
+  if (!correction || !primary || f >= primary->regions.size()) return;
+  applyEdit(review::selectTrack(review::pickVortexTrack(
+      correction->series->geometry, primary->regions[f], originLps, directionLps)));
   statusBar()->showMessage(selectedTrack_ ? QString("selected %1 vortex track %2")
-                                                .arg(QString::fromStdString(primary.name))
+                                                .arg(QString::fromStdString(primary->name()))
                                                 .arg(selectedTrack_)
                                           : QString("no vortex there: the selection is cleared"));
 }
 
 void MainWindow::showSelection() {
   const auto analysis = controller_.analysis();
-  pipeline::DegreeOfInterest shown = brushed_;
+  review::DegreeOfInterest shown = brushed_;
   const auto f = static_cast<std::size_t>(frame());
-  if (selectedTrack_ && analysis && !analysis->vortices.criteria.empty() &&
-      f < analysis->vortices.criteria.front().regions.size())
-    shown =
-        pipeline::trackVoxels(analysis->vortices.criteria.front().regions[f], f, selectedTrack_);
+  const auto* primary = analysis ? analysis->vortices.primary() : nullptr;
+  if (selectedTrack_ && primary && f < primary->regions.size())
+    shown = review::trackVoxels(primary->regions[f], f, selectedTrack_);
   for (auto* v : slices_) v->setHighlight(shown);
   view3d_->setSelectedTrack(selectedTrack_);
   view3d_->setHighlight(!brushed_.empty() && brushed_.frame == f ? brushedSurface_
@@ -465,7 +474,7 @@ void MainWindow::showCaseIdentity() {
   }
   setWindowTitle(anonymised_ ? "FlowLens - anonymised case" : "FlowLens - " + controller_.input());
   banner_->setText(
-      correction ? QString::fromStdString(pipeline::patientBanner(*correction->series, anonymised_))
+      correction ? QString::fromStdString(review::patientBanner(*correction->series, anonymised_))
       : anonymised_ ? "anonymised"
                     : "not yet read: Run (F5)");
 }
@@ -506,36 +515,57 @@ void MainWindow::chooseReportFile() {
 }
 
 void MainWindow::exportReport(const QString& htmlFile) {
-  if (controller_.running() || pendingReport_) return;
+  if (controller_.running() || pendingReport_) return;  // one report at a time
   QByteArray png;
   QBuffer buffer(&png);
   buffer.open(QIODevice::WriteOnly);
   view3d_->grabCurrentFrame().save(&buffer, "PNG");
-  pendingReport_ = PendingReport{htmlFile, png, std::make_unique<QTemporaryDir>()};
+  pendingReport_ = PendingReport{htmlFile, png, std::make_unique<QTemporaryDir>(), {}};
   statusBar()->showMessage("making the report " + htmlFile + " ...");
   controller_.exportCase(pendingReport_->scratch->path() + "/case");
 }
 
 void MainWindow::writeReport(bool exported, const QString& message) {
-  const PendingReport report = std::move(*pendingReport_);
-  pendingReport_.reset();
-  QString error = exported ? QString() : message;
-  if (exported) {
+  if (!exported) return finishReport(message);
+  pendingReport_->caseDirectory = message;
+  // The report's own pictures, as flowlens-cli report makes them, off the GUI thread.
+  statusBar()->showMessage("making the report: rendering its pictures ...");
+  const std::string caseDirectory = message.toStdString();
+  reportRenderer_.setFuture(QtConcurrent::run([caseDirectory]() -> RenderedReport {
     try {
-      pipeline::ReportOptions options;
-      options.anonymise = anonymised_;
-      const std::vector<pipeline::ReportImage> images{
-          {"3D view", "As shown in the workstation when the report was made.",
-           report.png.toStdString()}};
-      writeTextFileAtomically(report.file.toStdString(),
-                              pipeline::caseReportHtml(message.toStdString(), images, options));
+      return {report::caseReportRenders(caseDirectory, render::ContextKind::EglSurfaceless), {}};
     } catch (const std::exception& e) {
-      error = e.what();
+      return {{}, QString::fromStdString(e.what())};
     }
+  }));
+}
+
+void MainWindow::reportRendered() {
+  const RenderedReport rendered = reportRenderer_.result();
+  if (!rendered.error.isEmpty()) return finishReport(rendered.error);
+  std::vector<report::ReportImage> images{{"3D view",
+                                           "As shown in the workstation when the report was made.",
+                                           pendingReport_->png.toStdString()}};
+  images.insert(images.end(), rendered.images.begin(), rendered.images.end());
+  QString error;
+  try {
+    report::ReportOptions options;
+    options.anonymise = anonymised_;
+    writeTextFileAtomically(
+        pendingReport_->file.toStdString(),
+        report::caseReportHtml(pendingReport_->caseDirectory.toStdString(), images, options));
+  } catch (const std::exception& e) {
+    error = e.what();
   }
-  statusBar()->showMessage(error.isEmpty() ? "report saved to " + report.file
+  finishReport(error);
+}
+
+void MainWindow::finishReport(const QString& error) {
+  const QString file = pendingReport_->file;
+  pendingReport_.reset();
+  statusBar()->showMessage(error.isEmpty() ? "report saved to " + file
                                            : "the report was not made: " + error);
-  emit reportExported(error.isEmpty(), error.isEmpty() ? report.file : error);
+  emit reportExported(error.isEmpty(), error.isEmpty() ? file : error);
 }
 
 void MainWindow::chooseCohortFolder() {
@@ -577,16 +607,65 @@ void MainWindow::placePlane(const SliceView* view, const Eigen::Vector3d& fromLp
   try {
     auto plane = pipeline::planeAcrossLine(view->slice(), fromLps, toLps);
     plane.name = "plane1";
-    plane_ = pipeline::alongNetFlow(plane, *correction->series, segmentation->segmentation.mask,
-                                    analysis->rrIntervalMs);
+    applyEdit(review::placePlane(pipeline::alongNetFlow(
+        plane, *correction->series, segmentation->segmentation.mask, analysis->rrIntervalMs)));
   } catch (const InputError& e) {
     statusBar()->showMessage(QString("no plane: ") + e.what());
     return;
   }
-  showPlane();
   planeFlow_->setFrame(time_->value());
   for (auto* d : findChildren<QDockWidget*>())
     if (d->widget() == planeFlow_) d->raise();
+}
+
+void MainWindow::recordEdit(const review::Edit& edit) {
+  review::ReviewSession s = session();
+  history_.apply(s, edit);
+  updateEditActions();
+}
+
+void MainWindow::applyEdit(const review::Edit& edit) {
+  review::ReviewSession s = session();
+  history_.apply(s, edit);
+  showEdited(s);
+}
+
+void MainWindow::undo() {
+  review::ReviewSession s = session();
+  history_.undo(s);
+  showEdited(s);
+}
+
+void MainWindow::redo() {
+  review::ReviewSession s = session();
+  history_.redo(s);
+  showEdited(s);
+}
+
+void MainWindow::showEdited(const review::ReviewSession& s) {
+  const QScopedValueRollback<bool> showing(showingEdit_, true);
+  if (s.cursorLps != cursor_) setCursorLps(s.cursorLps);
+  plane_ = s.measurementPlane;
+  showPlane();
+  if (s.brush) {
+    pendingSelection_ = s;  // the scatterplot brushes the box again (restoreSelection)
+    restoreSelection();
+  } else {
+    brushBox_.reset();
+    brushed_ = {};
+    brushedSurface_ = {};
+    selectedTrack_ = s.selectedTrack;
+    showSelection();
+  }
+  updateEditActions();
+}
+
+void MainWindow::updateEditActions() {
+  if (!undoAction_) return;  // before the menus are built
+  undoAction_->setEnabled(history_.canUndo());
+  redoAction_->setEnabled(history_.canRedo());
+  undoAction_->setText("&Undo " + QString::fromStdString(history_.undoName()));
+  redoAction_->setText("&Redo " + QString::fromStdString(history_.redoName()));
 }
 
 void MainWindow::showPlane() {
@@ -628,8 +707,8 @@ void MainWindow::setCursorLps(const Eigen::Vector3d& lps) {
                                .arg(lps.z(), 0, 'f', 1));
 }
 
-pipeline::ReviewSession MainWindow::session() const {
-  pipeline::ReviewSession s;
+review::ReviewSession MainWindow::session() const {
+  review::ReviewSession s;
   s.input = controller_.input().toStdString();
   try {
     s.parameters = panel_->parameters();
@@ -641,7 +720,7 @@ pipeline::ReviewSession MainWindow::session() const {
   s.sliceQuantity = quantity_->currentText().toStdString();
   s.measurementPlane = plane_;
   s.selectedTrack = selectedTrack_;
-  if (!brushed_.empty()) s.brush = scatter_->lastBrush();
+  if (!brushed_.empty()) s.brush = brushBox_;
   const auto& c = view3d_->camera();
   s.cameraTargetLps = {c.targetLps.x, c.targetLps.y, c.targetLps.z};
   s.cameraEyeDirection = {c.eyeDirection.x, c.eyeDirection.y, c.eyeDirection.z};
@@ -651,10 +730,12 @@ pipeline::ReviewSession MainWindow::session() const {
   return s;
 }
 
-void MainWindow::restoreSession(const pipeline::ReviewSession& s) {
+void MainWindow::restoreSession(const review::ReviewSession& s) {
   const QString input = QString::fromStdString(s.input);
   const bool sameCase = controller_.hasCase() && controller_.input() == input;
   if (!sameCase && !input.isEmpty()) openCase(input);
+  history_.clear();  // a restored session starts a history of its own
+  updateEditActions();
   panel_->setParameters(s.parameters);
   const int q = quantity_->findText(QString::fromStdString(s.sliceQuantity));
   if (q >= 0) quantity_->setCurrentIndex(q);
@@ -684,7 +765,7 @@ void MainWindow::restoreSession(const pipeline::ReviewSession& s) {
 
 void MainWindow::restoreSelection() {
   if (!pendingSelection_ || !controller_.analysis()) return;
-  const pipeline::ReviewSession s = *pendingSelection_;
+  const review::ReviewSession s = *pendingSelection_;
   pendingSelection_.reset();
   if (s.brush) {
     // The scatterplot brushes the frame it shows.
@@ -704,7 +785,7 @@ void MainWindow::saveSessionAs() {
                                                     "FlowLens sessions (*.flowlens.json)");
   if (file.isEmpty()) return;
   try {
-    pipeline::writeSession(session(), file.toStdString());
+    review::writeSession(session(), file.toStdString());
     statusBar()->showMessage("session saved to " + file);
   } catch (const std::exception& e) {
     statusBar()->showMessage(QString("the session could not be saved: ") + e.what());
@@ -716,7 +797,7 @@ void MainWindow::openSession() {
                                                     "FlowLens sessions (*.flowlens.json)");
   if (file.isEmpty()) return;
   try {
-    restoreSession(pipeline::readSession(file.toStdString()));
+    restoreSession(review::readSession(file.toStdString()));
   } catch (const InputError& e) {
     statusBar()->showMessage(QString("the session could not be opened: ") + e.what());
   }

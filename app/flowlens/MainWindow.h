@@ -13,8 +13,10 @@
 
 #include "CaseController.h"
 #include "flowlens/core/PatientSlice.h"
-#include "flowlens/pipeline/DegreeOfInterest.h"
-#include "flowlens/pipeline/ReviewSession.h"
+#include "flowlens/report/CaseReport.h"
+#include "flowlens/review/DegreeOfInterest.h"
+#include "flowlens/review/EditHistory.h"
+#include "flowlens/review/ReviewSession.h"
 
 class QComboBox;
 class QLabel;
@@ -51,8 +53,8 @@ class MainWindow : public QMainWindow {
   void exportReport(const QString& htmlFile);
   // The review's state, and a saved one brought back (its case opened and run if it is not the
   // one open, its frame set once the case has one).
-  pipeline::ReviewSession session() const;
-  void restoreSession(const pipeline::ReviewSession& session);
+  review::ReviewSession session() const;
+  void restoreSession(const review::ReviewSession& session);
 
   CaseController& controller() { return controller_; }
   View3D* view3d() const { return view3d_; }
@@ -83,6 +85,9 @@ class MainWindow : public QMainWindow {
   int selectedTrack() const { return selectedTrack_; }
 
  public slots:
+  // Edit > Undo and Redo of the cursor, the measurement plane and the selection.
+  void undo();
+  void redo();
   void run();
   void setFrame(int frame);
   void setCursorLps(const Eigen::Vector3d& lps);
@@ -115,8 +120,17 @@ class MainWindow : public QMainWindow {
   void exportCaseFiles();
   void chooseReportFile();
   void chooseCohortFolder();
+  // Edits of the review state go through the undo history (review/EditHistory.h): applyEdit
+  // records and shows one, recordEdit records one a widget has already shown, showEdited shows
+  // the history's fields (cursor, plane, selection) of a state.
+  void applyEdit(const review::Edit& edit);
+  void recordEdit(const review::Edit& edit);
+  void showEdited(const review::ReviewSession& state);
+  void updateEditActions();
   void writeReport(bool exported, const QString& message);
-  void showCaseIdentity();  // the title and the patient banner
+  void reportRendered();
+  void finishReport(const QString& error);  // "" when written
+  void showCaseIdentity();                  // the title and the patient banner
   void openSession();
 
   CaseController controller_;
@@ -126,7 +140,12 @@ class MainWindow : public QMainWindow {
   PodSpectrumView* pod_ = nullptr;
   std::optional<pipeline::MeasurementPlaneParameters> plane_;
   int selectedTrack_ = 0;
-  pipeline::DegreeOfInterest brushed_;
+  std::optional<review::BrushedBox> brushBox_;  // the box brushed_ came from
+  review::DegreeOfInterest brushed_;
+  review::EditHistory history_;
+  bool showingEdit_ = false;  // showEdited is putting a state on the widgets: nothing to record
+  QAction* undoAction_ = nullptr;
+  QAction* redoAction_ = nullptr;
   TriangleMesh brushedSurface_;
   std::shared_ptr<const pipeline::AnalysisResult> shownAnalysis_;  // what the selection is of
   ScatterPlot* scatter_ = nullptr;
@@ -147,17 +166,25 @@ class MainWindow : public QMainWindow {
   QPushButton* cancelButton_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QTimer cine_;
-  // A report being made: its file, the 3D view's image, the scratch folder of the case files.
+  // A report being made: its file, the 3D view's image, the scratch folder of the case files and
+  // the case exported there.
   struct PendingReport {
     QString file;
     QByteArray png;
     std::unique_ptr<QTemporaryDir> scratch;
+    QString caseDirectory;
   };
   std::optional<PendingReport> pendingReport_;
+  // The report's pictures (report/CaseReportRenders.h), or why none could be made.
+  struct RenderedReport {
+    std::vector<report::ReportImage> images;
+    QString error;
+  };
+  QFutureWatcher<RenderedReport> reportRenderer_;
   Eigen::Vector3d cursor_ = Eigen::Vector3d::Zero();
   bool cursorPlaced_ = false;
   int pendingFrame_ = -1;
-  std::optional<pipeline::ReviewSession>
+  std::optional<review::ReviewSession>
       pendingSelection_;  // a restored session's frame, set when the case has frames
 };
 

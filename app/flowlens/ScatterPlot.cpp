@@ -11,7 +11,7 @@
 namespace flowlens::workstation {
 namespace {
 
-using pipeline::VoxelAttribute;
+using review::VoxelAttribute;
 
 constexpr VoxelAttribute kAttributes[] = {
     VoxelAttribute::Lambda2, VoxelAttribute::ResidualVorticity, VoxelAttribute::Speed,
@@ -33,8 +33,8 @@ ScatterPlot::ScatterPlot(QWidget* parent) : QWidget(parent) {
   xChoice_ = new QComboBox;
   yChoice_ = new QComboBox;
   for (auto a : kAttributes) {
-    xChoice_->addItem(QString::fromStdString(pipeline::attributeName(a)), static_cast<int>(a));
-    yChoice_->addItem(QString::fromStdString(pipeline::attributeName(a)), static_cast<int>(a));
+    xChoice_->addItem(QString::fromStdString(review::attributeName(a)), static_cast<int>(a));
+    yChoice_->addItem(QString::fromStdString(review::attributeName(a)), static_cast<int>(a));
   }
   yChoice_->setCurrentIndex(2);  // lambda2 against |v|
   xChoice_->setToolTip("horizontal axis");
@@ -73,14 +73,14 @@ void ScatterPlot::refresh() {
   y_.clear();
   if (correction_ && segmentation_ && analysis_ &&
       frame_ < static_cast<int>(correction_->series->frameCount())) {
-    voxels_ = pipeline::vesselVoxels(*segmentation_);
+    voxels_ = review::vesselVoxels(*segmentation_);
     const auto f = static_cast<std::size_t>(frame_);
-    x_ = pipeline::voxelAttribute(*correction_, *segmentation_, *analysis_,
-                                  static_cast<VoxelAttribute>(xChoice_->currentData().toInt()), f,
-                                  voxels_);
-    y_ = pipeline::voxelAttribute(*correction_, *segmentation_, *analysis_,
-                                  static_cast<VoxelAttribute>(yChoice_->currentData().toInt()), f,
-                                  voxels_);
+    x_ = review::voxelAttribute(*correction_, *segmentation_, *analysis_,
+                                static_cast<VoxelAttribute>(xChoice_->currentData().toInt()), f,
+                                voxels_);
+    y_ = review::voxelAttribute(*correction_, *segmentation_, *analysis_,
+                                static_cast<VoxelAttribute>(yChoice_->currentData().toInt()), f,
+                                voxels_);
     if (x_.size() != voxels_.size() || y_.size() != voxels_.size()) voxels_.clear();
   }
   std::tie(xLow_, xHigh_) = range(x_);
@@ -103,15 +103,15 @@ QPointF ScatterPlot::dataOf(const QPointF& p) const {
 }
 
 void ScatterPlot::brush(double xLow, double xHigh, double yLow, double yHigh) {
-  doi_ = pipeline::brushBox(static_cast<std::size_t>(frame_), voxels_, x_, y_, xLow, xHigh, yLow,
-                            yHigh);
-  lastBrush_ = pipeline::BrushedBox{static_cast<std::size_t>(frame_),
-                                    static_cast<VoxelAttribute>(xChoice_->currentData().toInt()),
-                                    static_cast<VoxelAttribute>(yChoice_->currentData().toInt()),
-                                    xLow,
-                                    xHigh,
-                                    yLow,
-                                    yHigh};
+  doi_ =
+      review::brushBox(static_cast<std::size_t>(frame_), voxels_, x_, y_, xLow, xHigh, yLow, yHigh);
+  lastBrush_ = review::BrushedBox{static_cast<std::size_t>(frame_),
+                                  static_cast<VoxelAttribute>(xChoice_->currentData().toInt()),
+                                  static_cast<VoxelAttribute>(yChoice_->currentData().toInt()),
+                                  xLow,
+                                  xHigh,
+                                  yLow,
+                                  yHigh};
   update();
   emit brushed(doi_);
 }

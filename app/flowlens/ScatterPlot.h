@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "flowlens/pipeline/DegreeOfInterest.h"
+#include "flowlens/review/DegreeOfInterest.h"
 
 class QComboBox;
 
@@ -23,18 +23,18 @@ class ScatterPlot : public QWidget {
                   std::shared_ptr<const pipeline::SegmentationResult> segmentation,
                   std::shared_ptr<const pipeline::AnalysisResult> analysis);
   void setFrame(int frame);
-  void setAxes(pipeline::VoxelAttribute x, pipeline::VoxelAttribute y);
+  void setAxes(review::VoxelAttribute x, review::VoxelAttribute y);
   // Brushes the box given in the attributes' units (what a mouse drag does).
   void brush(double xLow, double xHigh, double yLow, double yHigh);
   // Where a data point is drawn on the widget (for tests).
   QPointF widgetPointOf(double x, double y) const;
-  const pipeline::DegreeOfInterest& degreeOfInterest() const { return doi_; }
+  const review::DegreeOfInterest& degreeOfInterest() const { return doi_; }
   // How the current set was brushed (for sessions); none before the first brush.
-  const std::optional<pipeline::BrushedBox>& lastBrush() const { return lastBrush_; }
+  const std::optional<review::BrushedBox>& lastBrush() const { return lastBrush_; }
   std::size_t pointCount() const { return voxels_.size(); }
 
  signals:
-  void brushed(const flowlens::pipeline::DegreeOfInterest& doi);
+  void brushed(const review::DegreeOfInterest& doi);
 
  protected:
   void paintEvent(QPaintEvent*) override;
@@ -56,8 +56,8 @@ class ScatterPlot : public QWidget {
   std::vector<std::uint32_t> voxels_;
   std::vector<float> x_, y_;
   double xLow_ = 0, xHigh_ = 1, yLow_ = 0, yHigh_ = 1;
-  pipeline::DegreeOfInterest doi_;
-  std::optional<pipeline::BrushedBox> lastBrush_;
+  review::DegreeOfInterest doi_;
+  std::optional<review::BrushedBox> lastBrush_;
   QPointF dragStart_, dragNow_;
   bool dragging_ = false;
 };

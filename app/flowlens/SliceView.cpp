@@ -62,18 +62,18 @@ QString oppositeDirection(const std::string& letter) {
 
 QString quantityName(SliceQuantity q) {
   // The names (and units) the scatterplot's attributes have, where they are the same quantity.
-  using pipeline::VoxelAttribute;
+  using review::VoxelAttribute;
   switch (q) {
     case SliceQuantity::Magnitude:
       return "magnitude";
     case SliceQuantity::Speed:
-      return QString::fromStdString(pipeline::attributeName(VoxelAttribute::Speed));
+      return QString::fromStdString(review::attributeName(VoxelAttribute::Speed));
     case SliceQuantity::Pcmra:
-      return QString::fromStdString(pipeline::attributeName(VoxelAttribute::Pcmra));
+      return QString::fromStdString(review::attributeName(VoxelAttribute::Pcmra));
     case SliceQuantity::Lambda2:
-      return QString::fromStdString(pipeline::attributeName(VoxelAttribute::Lambda2));
+      return QString::fromStdString(review::attributeName(VoxelAttribute::Lambda2));
     case SliceQuantity::ResidualVorticity:
-      return QString::fromStdString(pipeline::attributeName(VoxelAttribute::ResidualVorticity));
+      return QString::fromStdString(review::attributeName(VoxelAttribute::ResidualVorticity));
   }
   return {};
 }
@@ -117,7 +117,7 @@ void SliceView::setCursorLps(const Eigen::Vector3d& lps) {
   rebuild();
 }
 
-void SliceView::setHighlight(const pipeline::DegreeOfInterest& doi) {
+void SliceView::setHighlight(const review::DegreeOfInterest& doi) {
   highlight_ = doi;
   rebuild();
 }
@@ -168,13 +168,12 @@ void SliceView::setQuantity(SliceQuantity quantity) {
 }
 
 // The criterion the quantity is (lambda2 or residual vorticity), when the analysis has it.
-const pipeline::CriterionResult* SliceView::criterion() const {
-  const char* name = quantity_ == SliceQuantity::Lambda2             ? "lambda2"
-                     : quantity_ == SliceQuantity::ResidualVorticity ? "residual_vorticity"
-                                                                     : nullptr;
-  if (analysis_ && name)
-    for (const auto& c : analysis_->vortices.criteria)
-      if (c.name == name) return &c;
+const analysis::CriterionResult* SliceView::criterion() const {
+  if (!analysis_) return nullptr;
+  if (quantity_ == SliceQuantity::Lambda2)
+    return analysis_->vortices.find(analysis::Criterion::Lambda2);
+  if (quantity_ == SliceQuantity::ResidualVorticity)
+    return analysis_->vortices.find(analysis::Criterion::ResidualVorticity);
   return nullptr;
 }
 

@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "flowlens/core/PatientSlice.h"
-#include "flowlens/pipeline/DegreeOfInterest.h"
 #include "flowlens/pipeline/PlaneFlow.h"
 #include "flowlens/pipeline/StageResults.h"
+#include "flowlens/review/DegreeOfInterest.h"
 
 namespace flowlens::workstation {
 
@@ -55,7 +55,7 @@ class SliceView : public QWidget {
     return {low_, high_};
   }
   // The degree-of-interest voxels light up (magenta) in the frame they belong to.
-  void setHighlight(const pipeline::DegreeOfInterest& doi);
+  void setHighlight(const review::DegreeOfInterest& doi);
   std::size_t highlightedPixels() const {
     ensureBuilt();
     return highlightedPixels_;
@@ -113,7 +113,7 @@ class SliceView : public QWidget {
   Eigen::Vector3d lpsAtWidget(const QPointF& point) const;
   void updatePlaneChord();
   std::vector<float> quantityVolume(int frame) const;  // a frame's values, whole grid
-  const pipeline::CriterionResult* criterion() const;  // the quantity's, if it is one
+  const analysis::CriterionResult* criterion() const;  // the quantity's, if it is one
   std::vector<float> windowSample() const;             // values over the cycle, for the window
   std::pair<double, double> cycleWindow() const;       // their 1st-99th percentiles
 
@@ -131,7 +131,7 @@ class SliceView : public QWidget {
   double low_ = 0.0, high_ = 1.0;  // the colour bar's range, in the quantity's unit
   bool diverging_ = false;
   bool windowValid_ = false;
-  pipeline::DegreeOfInterest highlight_;
+  review::DegreeOfInterest highlight_;
   std::size_t highlightedPixels_ = 0;
   std::optional<pipeline::MeasurementPlaneParameters> plane_;
   std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> planeChord_;  // LPS mm

@@ -17,6 +17,7 @@
 #include "flowlens/render/CutawaySearch.h"
 #include "flowlens/render/Palette.h"
 #include "flowlens/render/Shapes.h"
+#include "flowlens/review/CaseScene.h"
 
 namespace flowlens::workstation {
 
@@ -134,32 +135,28 @@ int View3D::highlightedMeshes() const {
 }
 
 void View3D::rebuildScene(bool refit) {
-  render::Scene scene;
-  if (segmentation_)
-    scene.meshes.push_back({"vessel", segmentation_->surface, render::kVesselColour});
-  if (analysis_ && !analysis_->vortices.criteria.empty()) {
-    const auto& primary = analysis_->vortices.criteria.front();
-    const auto f = static_cast<std::size_t>(frame_);
-    if (f < primary.surfaces.size()) {
-      const auto& surface = primary.surfaces[f];
-      for (auto& t : pipeline::surfacesByTrack(surface.mesh, &surface.trackPerPoint))
-        scene.meshes.push_back(
-            {primary.name + " track " + std::to_string(t.track), std::move(t.mesh),
-             t.track == selectedTrack_ ? render::kSelectionColour : render::trackColour(t.track)});
-    }
+  std::vector<pipeline::TrackSurface> tracks;
+  const auto* primary = analysis_ ? analysis_->vortices.primary() : nullptr;
+  const auto f = static_cast<std::size_t>(frame_);
+  if (primary && f < primary->surfaces.size()) {
+    const auto& surface = primary->surfaces[f];
+    tracks = pipeline::surfacesByTrack(surface.mesh, &surface.trackPerPoint);
   }
+  render::Scene scene =
+      review::caseScene(segmentation_ ? &segmentation_->surface : nullptr, std::move(tracks),
+                        analysis::criterionName(analysis::kPrimaryCriterion), selectedTrack_);
   if (!highlight_.pointsLps.empty())
-    scene.meshes.push_back({"selection", highlight_, render::kSelectionColour});
-  std::vector<std::size_t> selected, vortices;
-  for (std::size_t m = segmentation_ ? 1 : 0; m < scene.meshes.size(); ++m)
-    (scene.meshes[m].colour == render::kSelectionColour ? selected : vortices).push_back(m);
-  render::markInterestByRole(scene, selected.empty() ? vortices : selected);
+    scene.meshes.push_back(
+        {"selection", highlight_, render::kSelectionColour, render::MeshRole::Selection});
+  const auto selected = review::meshesOfRole(scene, render::MeshRole::Selection);
+  render::markInterestByRole(
+      scene, selected.empty() ? review::meshesOfRole(scene, render::MeshRole::Vortex) : selected);
   if (cursor_ && !scene.meshes.empty()) {
     // About 1.5 % of the scene's size, so that it shows whatever the zoom of a whole case.
     const auto [low, high] = scene.bounds();
     const float radius = std::max(1.0f, 0.015f * glm::length(high - low));
-    scene.meshes.push_back(
-        {"cursor", render::sphere(cursor_->cast<float>(), radius, 16, 8), render::kCursorColour});
+    scene.meshes.push_back({"cursor", render::sphere(cursor_->cast<float>(), radius, 16, 8),
+                            render::kCursorColour, render::MeshRole::Marker});
     scene.meshes.back().cuttable = false;
     scene.meshes.back().interest.assign(scene.meshes.back().mesh.pointsLps.size(), 0.0f);
   }
@@ -182,22 +179,15 @@ void View3D::addSurfaceVelocity(render::Scene& scene) {
   if (!correction_ || !correction_->series) return;
   const FlowSeries& series = *correction_->series;
   if (static_cast<std::size_t>(frame_) >= series.frameCount()) return;
-  // The vessel's velocity inside the lumen, as `render --style lic` samples it.
-  const double inset = analysis::defaultWallInsetMm(series);
   // Distance from the cursor, or from the middle of the scene before there is one.
   const auto [low, high] = scene.bounds();
   const glm::vec3 middle = 0.5f * (low + high);
   const Eigen::Vector3f from =
       cursor_ ? cursor_->cast<float>() : Eigen::Vector3f(middle.x, middle.y, middle.z);
-  std::vector<float> values;
-  for (auto& m : scene.meshes) {
-    const auto t = analysis::surfaceTexturing(series, m.mesh, frame_,
-                                              m.name == "vessel" ? inset : 0.0, colouring_, from);
-    for (const auto& v : t.velocityCmS) m.vectorsLps.emplace_back(v[0], v[1], v[2]);
-    m.scalars = t.colourValues;
-    values.insert(values.end(), m.scalars.begin(), m.scalars.end());
-  }
-  colourRange_ = analysis::defaultColourRange(colouring_, std::move(values), series);
+  // The vessel's velocity inside the lumen, as `render --style lic` samples it.
+  colourRange_ =
+      *review::addSurfaceVelocity(scene, series, static_cast<std::size_t>(frame_),
+                                  analysis::defaultWallInsetMm(series), colouring_, from);
 }
 
 void View3D::requestStillFrame(int width, int height) {

@@ -3,5 +3,6 @@ flowlens_add_module(analysis
           src/ProperOrthogonalDecomposition.cpp src/FlowQuantification.cpp
           src/SeparableFilter.cpp src/GaussianSmoothing.cpp src/FlowMetrics.cpp src/VortexRegions.cpp
           src/VortexCoreLines.cpp src/EncodingCheck.cpp src/CriterionNoise.cpp src/SurfaceFlow.cpp
-          src/SurfaceColour.cpp
-  PUBLIC_DEPS core nlohmann_json::nlohmann_json)
+          src/SurfaceColour.cpp src/Statistics.cpp src/MaskedField.cpp src/VesselBox.cpp
+          src/FlowFilter.cpp src/VortexDetection.cpp src/Criterion.cpp
+  PUBLIC_DEPS core preprocess nlohmann_json::nlohmann_json)

@@ -41,7 +41,7 @@
 #include "View3D.h"
 #include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/pipeline/ParameterSchema.h"
-#include "flowlens/pipeline/ReviewSession.h"
+#include "flowlens/review/ReviewSession.h"
 
 using namespace flowlens;
 using namespace flowlens::workstation;
@@ -349,7 +349,7 @@ class WorkstationTest : public QObject {
   void brushingTheScatterplotFillsTheDegreeOfInterest() {
     window_->timeSlider()->setValue(2);  // systole
     ScatterPlot* plot = window_->scatterPlot();
-    plot->setAxes(pipeline::VoxelAttribute::Lambda2, pipeline::VoxelAttribute::Speed);
+    plot->setAxes(review::VoxelAttribute::Lambda2, review::VoxelAttribute::Speed);
     // The truth, counted here from the results themselves: vessel voxels of frame 2 with
     // lambda2 below -100 1/s^2 and |v| between 20 and 80 cm/s.
     const auto& c = window_->controller();
@@ -396,8 +396,7 @@ class WorkstationTest : public QObject {
     auto* styles = window_->findChild<QComboBox*>("style3d");
     styles->setCurrentIndex(styles->findData(static_cast<int>(render::DisplayStyle::Phong)));
     window_->timeSlider()->setValue(2);
-    window_->scatterPlot()->setAxes(pipeline::VoxelAttribute::Lambda2,
-                                    pipeline::VoxelAttribute::Speed);
+    window_->scatterPlot()->setAxes(review::VoxelAttribute::Lambda2, review::VoxelAttribute::Speed);
     window_->scatterPlot()->brush(-1e12, -100.0, 0.0, 1e12);
     QCOMPARE(view->highlightedMeshes(), 1);
     const render::Camera original = view->camera();
@@ -558,6 +557,14 @@ class WorkstationTest : public QObject {
     QCOMPARE(window_->selectedTrack(), 0);
     QCOMPARE(view->highlightedMeshes(), 0);
     QCOMPARE(window_->sliceView(SliceOrientation::Axial)->highlightedPixels(), std::size_t{0});
+    // Undo brings the picked track back, in the 3D view and the slices; Redo clears it again.
+    window_->undo();
+    QCOMPARE(window_->selectedTrack(), region.track);
+    QCOMPARE(view->highlightedMeshes(), 1);
+    QVERIFY(window_->sliceView(SliceOrientation::Axial)->highlightedPixels() > 0);
+    window_->redo();
+    QCOMPARE(window_->selectedTrack(), 0);
+    QCOMPARE(view->highlightedMeshes(), 0);
   }
 
   void steppingTimeMovesEveryView() {
@@ -651,6 +658,17 @@ class WorkstationTest : public QObject {
     QCOMPARE(rate->count(), static_cast<int>(s.frameCount()));
     QVERIFY(rate->at(static_cast<int>(peak)).y() > 0.0);  // forward is the way the blood goes
     QVERIFY(window_->planeFlow()->summary().contains("stroke volume"));
+    // Edit > Undo takes the plane away (and its flow), Redo brings the same plane back.
+    const pipeline::MeasurementPlaneParameters placed = *plane;
+    window_->undo();
+    QVERIFY(!window_->measurementPlane());
+    QVERIFY(!coronal->showsPlane());
+    QCOMPARE(window_->planeFlow()->flowRate()->count(), 0);
+    window_->redo();
+    QVERIFY(window_->measurementPlane());
+    QVERIFY((window_->measurementPlane()->centreLpsMm - placed.centreLpsMm).norm() < 1e-12);
+    QVERIFY(coronal->showsPlane());
+    QCOMPARE(window_->planeFlow()->flowRate()->count(), static_cast<int>(s.frameCount()));
   }
 
   void theVelocityOverlayShowsTheFlowAcrossAndThroughTheSlice() {
@@ -786,13 +804,15 @@ class WorkstationTest : public QObject {
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QString page = QString::fromUtf8(f.readAll());
     // The same page as flowlens-cli report: its sections, the patient (Anonymise is off), the
-    // phantom's grid, and the 3D view inline.
+    // phantom's grid, the 3D view inline and the report's three renders.
     for (const char* section : {"<h2>Quality control", "<h2>Flow", "<h2>Parameters and software"})
       QVERIFY2(page.contains(section), section);
     QVERIFY(page.contains("<th>Reconstructed voxel size</th><td>2.50 x 2.50 x 2.50 mm</td>"));
     QVERIFY(page.contains("PHANTOM, FLOWLENS"));
-    QCOMPARE(page.count("src=\"data:image/png;base64,"), 1);
-    QVERIFY(page.contains("<b>3D view.</b>"));
+    QCOMPARE(page.count("src=\"data:image/png;base64,"), 4);
+    for (const char* title : {"<b>3D view.</b>", "<b>Smart transparency.</b>",
+                              "<b>Flow texture.</b>", "<b>Automatic cutaway.</b>"})
+      QVERIFY2(page.contains(title), title);
   }
 
   void anonymisingHidesThePatientInTheWindowAndItsScreenshots() {
@@ -899,27 +919,27 @@ class WorkstationTest : public QObject {
     auto* quantity = window_->findChild<QComboBox*>("quantity");
     quantity->setCurrentIndex(quantity->findText("|v| (cm/s)"));
     ScatterPlot* plot = window_->scatterPlot();
-    plot->setAxes(pipeline::VoxelAttribute::Lambda2, pipeline::VoxelAttribute::Speed);
+    plot->setAxes(review::VoxelAttribute::Lambda2, review::VoxelAttribute::Speed);
     plot->brush(-1e12, 0.0, 0.0, 1e12);  // lambda2 <= 0 in frame 6
     const auto brushed = plot->degreeOfInterest().voxels;
     QVERIFY(!brushed.empty() && brushed.size() < plot->pointCount());
-    const pipeline::ReviewSession saved = window_->session();
+    const review::ReviewSession saved = window_->session();
     QVERIFY(saved.brush.has_value());
-    pipeline::writeSession(saved, file.toStdString());
+    review::writeSession(saved, file.toStdString());
     // Change everything, then restore.
     window_->timeSlider()->setValue(2);
     window_->setCursorLps(Eigen::Vector3d(0, 0, 0));
     quantity->setCurrentIndex(0);
     plot->brush(0.0, 0.0, 0.0, 0.0);
-    window_->restoreSession(pipeline::readSession(file.toStdString()));
+    window_->restoreSession(review::readSession(file.toStdString()));
     QCOMPARE(plot->degreeOfInterest().voxels, brushed);  // the selection, brushed again
     QCOMPARE(plot->degreeOfInterest().frame, std::size_t{6});
     QCOMPARE(window_->frame(), 6);
     QCOMPARE(window_->cursorLps(), saved.cursorLps);
     QCOMPARE(quantity->currentText(), QString("|v| (cm/s)"));
     QCOMPARE(window_->sliceView(SliceOrientation::Coronal)->cursorLps(), saved.cursorLps);
-    const auto now = pipeline::toJson(window_->session());
-    QVERIFY2(now == pipeline::toJson(saved), now.dump().c_str());
+    const auto now = review::toJson(window_->session());
+    QVERIFY2(now == review::toJson(saved), now.dump().c_str());
     QVERIFY(!window_->controller().running());  // the same case and results: nothing reruns
     quantity->setCurrentIndex(0);
   }

@@ -71,7 +71,7 @@ TEST(Case, RunsInMemoryAndRerunsOnlyTheStagesThatChanged) {
   EXPECT_FALSE(c.segmentation()->surface.triangles.empty());
   EXPECT_EQ(c.analysis()->flow.size(), 8u);
   ASSERT_FALSE(c.analysis()->vortices.criteria.empty());
-  EXPECT_EQ(c.analysis()->vortices.criteria.front().name, "lambda2");
+  EXPECT_EQ(c.analysis()->vortices.criteria.front().name(), "lambda2");
   // No filter: the derivatives were taken of the corrected study itself, not of a copy.
   EXPECT_EQ(c.analysis()->filtered, c.correction()->series);
   for (auto stage :

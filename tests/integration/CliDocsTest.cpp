@@ -10,7 +10,7 @@
 
 #include "CommandOptions.h"
 #include "TestSupport.h"
-#include "flowlens/pipeline/CohortMetrics.h"
+#include "flowlens/pipeline/CaseMetrics.h"
 
 namespace {
 

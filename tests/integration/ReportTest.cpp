@@ -201,7 +201,7 @@ TEST(Report, IsOneSelfContainedPageThatChromiumDrawsAndAnonymises) {
             0)
       << output;
   const std::string tube = test::readFile(dir / "tube.html");
-  EXPECT_NE(tube.find("<b>Automatic cutaway.</b> Not made: exit 2: --cutaway auto needs something "
+  EXPECT_NE(tube.find("<b>Automatic cutaway.</b> Not made: an automatic cutaway needs something "
                       "to reveal"),
             std::string::npos);
   EXPECT_EQ(count(tube, "src=\"data:image/png;base64,"), 2u);

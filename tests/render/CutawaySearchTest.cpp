@@ -20,7 +20,8 @@ namespace {
 // wanted.
 Scene wallAroundCore() {
   Scene s;
-  s.meshes.push_back({"wall", sphere({0, 0, 0}, 30.0f, 64, 32), {0.8f, 0.2f, 0.2f}});
+  s.meshes.push_back(
+      {"wall", sphere({0, 0, 0}, 30.0f, 64, 32), {0.8f, 0.2f, 0.2f}, MeshRole::Vessel});
   s.meshes.push_back({"core", sphere({0, 0, 0}, 12.0f, 32, 16), {0.2f, 0.2f, 0.8f}});
   markInterestByRole(s, {1});
   return s;
@@ -48,7 +49,8 @@ glm::vec2 eyeDirection(const Camera& camera) {
 
 TEST(CutawaySearch, InterestComesFromRolesAndFromAScalarRange) {
   Scene s;
-  s.meshes.push_back({"vessel", sphere({0, 0, 0}, 30.0f, 16, 8), {0.8f, 0.2f, 0.2f}});
+  s.meshes.push_back(
+      {"vessel", sphere({0, 0, 0}, 30.0f, 16, 8), {0.8f, 0.2f, 0.2f}, MeshRole::Vessel});
   s.meshes.push_back({"vortex 1", sphere({0, 0, 0}, 5.0f, 8, 4), {0.2f, 0.2f, 0.8f}});
   s.meshes.push_back({"vortex 2", sphere({10, 0, 0}, 5.0f, 8, 4), {0.2f, 0.8f, 0.2f}});
   markInterestByRole(s, {2});

@@ -14,10 +14,10 @@
 
 namespace flowlens::io {
 
-void writePng(const std::filesystem::path& file, const PngImage& image) {
+std::string encodePng(const PngImage& image) {
   const std::size_t row = 4 * static_cast<std::size_t>(image.width);
   if (image.width < 1 || image.height < 1 || image.rgba.size() != row * image.height)
-    throw std::logic_error("writePng: pixel data does not match the image size");
+    throw std::logic_error("encodePng: pixel data does not match the image size");
   vtkNew<vtkImageData> data;
   data->SetDimensions(image.width, image.height, 1);
   data->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
@@ -26,14 +26,19 @@ void writePng(const std::filesystem::path& file, const PngImage& image) {
   for (int y = 0; y < image.height; ++y)
     std::memcpy(out + row * static_cast<std::size_t>(image.height - 1 - y),
                 image.rgba.data() + row * static_cast<std::size_t>(y), row);
-  writeFileAtomically(file, [&](const std::filesystem::path& temp) {
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetFileName(temp.c_str());
-    writer->SetInputData(data);
-    writer->Write();
-    if (writer->GetErrorCode() != 0 || !std::filesystem::exists(temp))
-      throw InputError("cannot write " + file.string());
-  });
+  vtkNew<vtkPNGWriter> writer;
+  writer->WriteToMemoryOn();
+  writer->SetInputData(data);
+  writer->Write();
+  vtkUnsignedCharArray* bytes = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || bytes == nullptr || bytes->GetNumberOfValues() == 0)
+    throw std::runtime_error("encodePng: VTK's PNG writer failed");
+  return {reinterpret_cast<const char*>(bytes->GetPointer(0)),
+          static_cast<std::size_t>(bytes->GetNumberOfValues())};
+}
+
+void writePng(const std::filesystem::path& file, const PngImage& image) {
+  writeTextFileAtomically(file, encodePng(image));
 }
 
 PngImage readPng(const std::filesystem::path& file) {

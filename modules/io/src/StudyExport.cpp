@@ -20,7 +20,7 @@ void writeStudyFiles(const FlowSeries& series, const fs::path& directory, const 
                      const ExportExtras& extras) {
   series.checkConsistent();
   writeFrameCollection(
-      directory, "study.pvd", kStudyFramesFolder, series.geometry, series.triggerTimesMs,
+      directory, kStudySeriesFile, kStudyFramesFolder, series.geometry, series.triggerTimesMs,
       [&](std::size_t f) {
         const auto& v = series.velocityCmS[f];
         std::vector<VolumeArray> arrays = {{"velocity", {v[0], v[1], v[2]}, {}, {}},
@@ -31,7 +31,7 @@ void writeStudyFiles(const FlowSeries& series, const fs::path& directory, const 
         return arrays;
       },
       progress, "writing frames");
-  writeTextFileAtomically(directory / "study.json", jsonText(studyToJson(series)) + "\n");
+  writeTextFileAtomically(directory / kStudyJsonFile, jsonText(studyToJson(series)) + "\n");
   if (extras.writeFiles) extras.writeFiles(directory);
 }
 
@@ -45,9 +45,9 @@ void exportStudy(const FlowSeries& series, const fs::path& outputDirectory,
 }
 
 FlowSeries importExportedStudy(const fs::path& directory) {
-  const auto entries = readPvd(directory / "study.pvd");
+  const auto entries = readPvd(directory / kStudySeriesFile);
   if (entries.empty()) {
-    throw InputError("no frames listed in " + (directory / "study.pvd").string());
+    throw InputError("no frames listed in " + (directory / kStudySeriesFile).string());
   }
   FlowSeries s;
   {
@@ -70,7 +70,7 @@ FlowSeries importExportedStudy(const fs::path& directory) {
     std::copy(magnitude.begin(), magnitude.end(), s.magnitude[f].begin());
     s.triggerTimesMs[f] = entries[f].time;
   });
-  std::ifstream json(directory / "study.json");
+  std::ifstream json(directory / kStudyJsonFile);
   if (json) {
     const auto j = nlohmann::json::parse(json);
     for (int e = 0; e < 3; ++e) {

@@ -3,12 +3,12 @@
 #include <iterator>
 #include <map>
 
-#include "CsvTable.h"
-#include "FlowFilter.h"
 #include "Stages.h"
-#include "VortexDetection.h"
+#include "flowlens/analysis/FlowFilter.h"
 #include "flowlens/analysis/FlowMetrics.h"
 #include "flowlens/analysis/FlowQuantification.h"
+#include "flowlens/analysis/VortexDetection.h"
+#include "flowlens/io/CsvTable.h"
 #include "flowlens/io/FrameCollection.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/VtpFile.h"
@@ -58,9 +58,10 @@ void appendMesh(TriangleMesh& to, const TriangleMesh& from) {
 
 // Each frame's isosurface at the level around the kept regions only (not the ones below the
 // size limit), with the track of each point.
-std::vector<VortexSurface> vortexSurfaces(const FlowSeries& s, const CriterionResult& c,
-                                          const Progress& progress) {
-  std::vector<VortexSurface> out(s.frameCount());
+std::vector<analysis::VortexSurface> vortexSurfaces(const FlowSeries& s,
+                                                    const analysis::CriterionResult& c,
+                                                    const Progress& progress) {
+  std::vector<analysis::VortexSurface> out(s.frameCount());
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
     progress.throwIfCancelled();
     progress.report("vortex surfaces",
@@ -79,21 +80,22 @@ std::vector<VortexSurface> vortexSurfaces(const FlowSeries& s, const CriterionRe
     }
     for (const auto& [level, mask] : regionsAtLevel)
       appendMesh(out[f].mesh, segment::isosurface(s.geometry, values, level,
-                                                  c.side == analysis::VortexSide::Below, &mask));
+                                                  c.side() == analysis::VortexSide::Below, &mask));
     out[f].trackPerPoint = trackPerPoint(s.geometry, out[f].mesh, c.regions[f]);
   }
   return out;
 }
 
-void writeVortexSurfaces(const FlowSeries& s, const CriterionResult& c, const fs::path& out) {
+void writeVortexSurfaces(const FlowSeries& s, const analysis::CriterionResult& c,
+                         const fs::path& out) {
   std::vector<io::PvdEntry> entries;
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
-    const std::string file = case_files::vortexFrameFile(c.name, f);
+    const std::string file = case_files::vortexFrameFile(c.name(), f);
     fs::create_directories((out / file).parent_path());
     io::writeVtp(out / file, c.surfaces[f].mesh, {{"track", c.surfaces[f].trackPerPoint}});
     entries.push_back({s.triggerTimesMs[f], file});
   }
-  io::writePvd(out / case_files::vortexSeries(c.name), entries);
+  io::writePvd(out / case_files::vortexSeries(c.name()), entries);
 }
 
 // vortices/core_lines_frame_NNN.vtp and their .pvd.
@@ -127,7 +129,7 @@ nlohmann::json coreLinesSummary(const std::vector<PolylineSet>& lines) {
 }
 
 void writeSpectrum(const analysis::Pod& pod, std::size_t kept, const fs::path& file) {
-  CsvTable t(
+  io::CsvTable t(
       {"mode", "singular_value_cm_per_s", "energy_fraction", "cumulative_energy_fraction", "kept"});
   double cumulative = 0.0;
   for (std::size_t m = 0; m < pod.singularValues.size(); ++m) {
@@ -142,17 +144,17 @@ void writeSpectrum(const analysis::Pod& pod, std::size_t kept, const fs::path& f
   t.write(file);
 }
 
-void writeRegionTable(const FlowSeries& s, const std::vector<CriterionResult>& criteria,
+void writeRegionTable(const FlowSeries& s, const std::vector<analysis::CriterionResult>& criteria,
                       const fs::path& file) {
-  CsvTable t({"criterion", "level_rule", "level", "frame", "trigger_time_ms", "region", "track",
-              "voxels", "volume_ml", "mean_value", "extreme_value", "extreme_over_noise_level",
-              "centroid_L_mm", "centroid_P_mm", "centroid_S_mm"});
+  io::CsvTable t({"criterion", "level_rule", "level", "frame", "trigger_time_ms", "region", "track",
+                  "voxels", "volume_ml", "mean_value", "extreme_value", "extreme_over_noise_level",
+                  "centroid_L_mm", "centroid_P_mm", "centroid_S_mm"});
   for (const auto& c : criteria) {
     for (std::size_t f = 0; f < c.regions.size(); ++f) {
       for (std::size_t i = 0; i < c.regions[f].regions.size(); ++i) {
         const auto& r = c.regions[f].regions[i];
         t.newRow();
-        t.add(c.name);
+        t.add(c.name());
         t.add(c.levelRule);
         t.add(c.regionLevels[f][i].extent);
         t.add(static_cast<long long>(f));
@@ -192,23 +194,24 @@ AnalysisResult computeAnalysis(const std::shared_ptr<const FlowSeries>& correcte
   r.rrIntervalMs = rrIntervalMs(series, p.quantification);
   for (const auto& plane : p.quantification.planes)
     r.planeFlow.push_back(planeFlow(series, vessel, plane, r.rrIntervalMs));
-  r.noise = measureVelocityNoise(
+  r.noise = analysis::measureVelocityNoise(
       series, vessel,
       p.correction.eddy ? p.correction.eddy->mask : preprocess::StaticMaskOptions{});
-  if (p.filter.method == FilterMethod::None) {
+  if (p.filter.method == analysis::FilterMethod::None) {
     r.filtered = corrected;  // no copy of the study
-    r.filter = noFilter(series.frameCount());
+    r.filter = analysis::noFilter(series.frameCount());
   } else {
     auto filtered = std::make_shared<FlowSeries>(series);
-    r.filter = filterFlow(*filtered, vessel, r.noise.measuredCmS, p.filter, progress);
+    r.filter = analysis::filterFlow(*filtered, vessel, r.noise.measuredCmS, p.filter, progress);
     r.filtered = std::move(filtered);
   }
   r.noise.fraction = r.filter.noiseFraction;
   r.noise.smoothingSigmaVoxels = r.filter.smoothingSigmaVoxels;
   // POD's modes span all frames; the Gaussian filter (even when POD chose its sigma) smooths each
   // frame on its own.
-  r.noise.independentFrames = p.filter.method != FilterMethod::Pod;
-  r.vortices = detectVortices(*r.filtered, vessel, r.noise, p, r.rrIntervalMs, progress);
+  r.noise.independentFrames = p.filter.method != analysis::FilterMethod::Pod;
+  r.vortices = analysis::detectVortices(*r.filtered, vessel, r.noise, p.vortices, p.derivatives,
+                                        r.rrIntervalMs, progress);
   for (auto& c : r.vortices.criteria) c.surfaces = vortexSurfaces(*r.filtered, c, progress);
   return r;
 }
@@ -226,10 +229,10 @@ nlohmann::json analysisMetrics(const AnalysisResult& r, const CaseParameters& p)
                                  {"tissue_voxels", r.noise.frameCorrelation.voxels}}}};
   if (!r.vortices.coreLines.empty())
     metrics["vortices"]["core_lines"] = coreLinesSummary(r.vortices.coreLines);
-  for (const auto& c : r.vortices.criteria) metrics["vortices"][c.name] = c.summary();
+  for (const auto& c : r.vortices.criteria) metrics["vortices"][c.name()] = c.summary();
   // The criterion the defaults are chosen for and that views show first: lambda2, its regions
   // confirmed by residual vorticity when that is computed (docs/methods/vortex-regions.md).
-  metrics["vortices"]["primary_criterion"] = r.vortices.criteria.front().name;
+  metrics["vortices"]["primary_criterion"] = analysis::criterionName(analysis::kPrimaryCriterion);
   nlohmann::json planesJson = nlohmann::json::array();
   for (std::size_t i = 0; i < r.planeFlow.size(); ++i) {
     const auto& flow = r.planeFlow[i];
@@ -275,25 +278,27 @@ void writeAnalysisFiles(const AnalysisResult& r, const CaseParameters& p, const 
                         const Progress& progress) {
   const FlowSeries& filtered = *r.filtered;
   const auto& criteria = r.vortices.criteria;
-  if (r.filter.pod) writeSpectrum(*r.filter.pod, r.filter.modesKept, out / "pod_spectrum.csv");
+  if (r.filter.pod)
+    writeSpectrum(*r.filter.pod, r.filter.modesKept, out / case_files::kPodSpectrum);
   if (!r.vortices.coreLines.empty()) writeCoreLines(filtered, r.vortices.coreLines, out);
   for (const auto& c : criteria) writeVortexSurfaces(filtered, c, out);
-  writeRegionTable(filtered, criteria, out / "vortex_regions.csv");
+  writeRegionTable(filtered, criteria, out / case_files::kVortexRegions);
 
   io::writeFrameCollection(
-      out, "analysis.pvd", "analysis", filtered.geometry, filtered.triggerTimesMs,
+      out, case_files::kAnalysisSeries, case_files::kAnalysisFrames, filtered.geometry,
+      filtered.triggerTimesMs,
       [&](std::size_t f) {
         const auto& v = filtered.velocityCmS[f];
         std::vector<io::VolumeArray> arrays = {{"velocity_filtered", {v[0], v[1], v[2]}, {}, {}}};
         for (const auto& c : criteria) {
           auto dense = std::make_shared<const FloatVolume>(c.field.dense(f));
-          arrays.push_back({c.name, {*dense}, {}, {}, dense});
+          arrays.push_back({c.name(), {*dense}, {}, {}, dense});
           // 1 in the frame's vortex regions (those kept: past the level, large enough).
           auto regions = std::make_shared<const std::vector<std::uint8_t>>(
               c.regions[f].labels.mask(filtered.geometry.voxelCount()));
-          arrays.push_back({c.name + "_vortex", {}, *regions, {}, regions});
+          arrays.push_back({c.name() + "_vortex", {}, *regions, {}, regions});
         }
-        const std::pair<const char*, const MaskedField*> others[] = {
+        const std::pair<const char*, const analysis::MaskedField*> others[] = {
             {"q", &r.vortices.q}, {"vorticity_magnitude", &r.vortices.vorticityMagnitude}};
         for (const auto& [name, field] : others) {
           auto dense = std::make_shared<const FloatVolume>(field->dense(f));
@@ -312,12 +317,12 @@ void writeAnalysisFiles(const AnalysisResult& r, const CaseParameters& p, const 
                                      "mean_speed_cm_per_s",
                                      "filter_change_cm_per_s"};
   for (const auto& c : criteria) {
-    header.push_back(c.name + "_vortex_volume_ml");
-    header.push_back(c.name + "_regions");
+    header.push_back(c.name() + "_vortex_volume_ml");
+    header.push_back(c.name() + "_regions");
   }
   for (const auto& plane : p.quantification.planes)
     header.push_back(plane.name + "_flow_rate_ml_per_s");
-  CsvTable curves(header);
+  io::CsvTable curves(header);
   for (std::size_t f = 0; f < filtered.frameCount(); ++f) {
     curves.newRow();
     curves.add(static_cast<long long>(f));
@@ -334,7 +339,7 @@ void writeAnalysisFiles(const AnalysisResult& r, const CaseParameters& p, const 
     }
     for (const auto& plane : r.planeFlow) curves.add(plane.flowRateMlS[f]);
   }
-  curves.write(out / "curves.csv");
+  curves.write(out / case_files::kCurves);
 }
 
 }  // namespace flowlens::pipeline::detail

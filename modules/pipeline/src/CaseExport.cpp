@@ -75,16 +75,18 @@ nlohmann::json writeCaseSummary(const Case& c, const fs::path& dir) {
     if (!c.upToDate(stage))
       throw std::logic_error("writeCaseSummary: the " + stageName(stage) + " stage is out of date");
   writeTextFileAtomically(dir / case_files::kParameters, toJson(p).dump(2) + "\n");
-  nlohmann::json m = {{"format", "FlowLens case metrics"},
-                      {"input", fs::absolute(c.input()).string()},
-                      {"units",
-                       {{"velocity", "cm/s along patient L, P, S"},
-                        {"lambda2", "1/s^2"},
-                        {"residual_vorticity", "1/s"},
-                        {"volume", "ml"},
-                        {"kinetic_energy", "mJ"},
-                        {"time", "ms (trigger time), s (stage durations)"},
-                        {"positions", "LPS mm"}}}};
+  nlohmann::json m = {
+      {"format", "FlowLens case metrics"},
+      {"input", fs::absolute(c.input()).string()},
+      {"units",
+       {{"velocity", "cm/s along patient L, P, S"},
+        {criterionName(analysis::Criterion::Lambda2), criterionUnit(analysis::Criterion::Lambda2)},
+        {criterionName(analysis::Criterion::ResidualVorticity),
+         criterionUnit(analysis::Criterion::ResidualVorticity)},
+        {"volume", "ml"},
+        {"kinetic_energy", "mJ"},
+        {"time", "ms (trigger time), s (stage durations)"},
+        {"positions", "LPS mm"}}}};
   const auto corrected = c.correction();
   m["stages"]["correction"] = stageJson(corrected->run);
   m["correction"] = {{"unwrap", corrected->reportJson.at("unwrap")},

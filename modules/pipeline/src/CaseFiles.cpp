@@ -4,6 +4,7 @@
 #include <fstream>
 #include <map>
 
+#include "flowlens/analysis/Criterion.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/VtpFile.h"
@@ -63,7 +64,7 @@ std::string ProcessedCase::primaryCriterion() const {
   if (v != metrics_.end() && v->contains("primary_criterion") &&
       (*v)["primary_criterion"].is_string())
     return (*v)["primary_criterion"].get<std::string>();
-  return "lambda2";
+  return analysis::criterionName(analysis::kPrimaryCriterion);
 }
 
 bool ProcessedCase::hasVortexSurfaces(const std::string& criterion) const {

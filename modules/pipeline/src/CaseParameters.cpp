@@ -9,8 +9,8 @@
 #include <limits>
 
 #include "EnumNames.h"
-#include "JsonFile.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/io/JsonFile.h"
 #include "flowlens/pipeline/ParameterSchema.h"
 
 namespace flowlens::pipeline {
@@ -93,14 +93,11 @@ std::string kindProblem(const ParameterSpec& s, const json& v) {
 
 }  // namespace
 
-std::string filterMethodName(FilterMethod method) {
-  return detail::nameOf(detail::kFilterNames, method);
-}
 std::string lastStageName(LastStage stage) { return detail::nameOf(detail::kStageNames, stage); }
 LastStage parseLastStage(const std::string& name) {
   return detail::parseName(detail::kStageNames, name, "last stage");
 }
-FilterMethod parseFilterMethod(const std::string& name) {
+analysis::FilterMethod parseFilterMethod(const std::string& name) {
   return detail::parseName(detail::kFilterNames, name, "filter method");
 }
 
@@ -169,7 +166,7 @@ CaseParameters parametersFromJson(const nlohmann::json& given, const std::string
 
 nlohmann::json readParameterFile(const std::string& file) {
   // A parameter file is a few kilobytes; 1 MiB leaves room for any formatting.
-  const nlohmann::json j = detail::readJsonFile(file, 1 << 20, "parameter file");
+  const nlohmann::json j = io::readJsonFile(file, 1 << 20, "parameter file");
   if (!j.is_object())
     throw InputError("parameter file " + file + " must hold a JSON object, not " +
                      std::string(j.type_name()));

@@ -5,6 +5,7 @@
 #include "flowlens/io/StudyExport.h"
 #include "flowlens/io/StudyJson.h"
 #include "flowlens/io/VtiFile.h"
+#include "flowlens/pipeline/CaseFiles.h"
 
 namespace fs = std::filesystem;
 
@@ -13,7 +14,7 @@ namespace {
 
 FlowSeries loadInput(const fs::path& input, const dicom::ImportOptions& options,
                      const Progress& progress) {
-  if (fs::exists(input / "study.pvd")) {
+  if (fs::exists(input / case_files::kStudySeries)) {
     FlowSeries s = io::importExportedStudy(input);
     s.provenance.source = fs::absolute(input).string();
     return s;
@@ -98,8 +99,9 @@ void writeStaticMask(const fs::path& file, const FlowSeries& series,
 
 }  // namespace
 
-const std::vector<std::string> kCorrectionFiles = {"study.pvd", "study.json", "frames",
-                                                   "correction.json", "static_mask.vti"};
+const std::vector<std::string> kCorrectionFiles = {
+    case_files::kStudySeries, case_files::kStudy, case_files::kStudyFrames, case_files::kCorrection,
+    case_files::kStaticMask};
 
 CorrectionResult computeCorrection(const fs::path& input, const CaseParameters& p,
                                    const Progress& progress) {
@@ -126,8 +128,8 @@ void writeCorrectionFiles(const CorrectionResult& result, const fs::path& dir,
     return std::vector<io::VolumeArray>{{"wrap_count", {}, {}, {n[0], n[1], n[2]}}};
   };
   io::writeStudyFiles(*result.series, dir, progress, extras);
-  if (report.eddy) writeStaticMask(dir / "static_mask.vti", *result.series, *report.eddy);
-  writeTextFileAtomically(dir / "correction.json", io::jsonText(result.reportJson) + "\n");
+  if (report.eddy) writeStaticMask(dir / case_files::kStaticMask, *result.series, *report.eddy);
+  writeTextFileAtomically(dir / case_files::kCorrection, io::jsonText(result.reportJson) + "\n");
 }
 
 std::string eddyNotAppliedWarning(const nlohmann::json& report) {
@@ -142,7 +144,7 @@ std::string eddyNotAppliedWarning(const nlohmann::json& report) {
 CorrectionResult loadCorrection(const fs::path& entry) {
   CorrectionResult result;
   FlowSeries series = io::importExportedStudy(entry);
-  std::ifstream report(entry / "correction.json");
+  std::ifstream report(entry / case_files::kCorrection);
   result.reportJson = nlohmann::json::parse(report);
   series.provenance.source = result.reportJson.value("input", std::string());
   result.series = std::make_shared<const FlowSeries>(std::move(series));

@@ -30,10 +30,18 @@ inline const Names<segment::ThresholdMethod> kThresholdNames = {
     {segment::ThresholdMethod::Otsu, "otsu"},
     {segment::ThresholdMethod::FractionOfMax, "fraction-of-max"},
     {segment::ThresholdMethod::Percentile, "percentile"}};
-inline const Names<FilterMethod> kFilterNames = {
-    {FilterMethod::None, "none"}, {FilterMethod::Pod, "pod"}, {FilterMethod::Gaussian, "gaussian"}};
-inline const Names<PodModeRule> kModeRuleNames = {
-    {PodModeRule::Noise, "noise"}, {PodModeRule::Energy, "energy"}, {PodModeRule::Count, "count"}};
+// The filters' names are analysis' own.
+inline const Names<analysis::FilterMethod> kFilterNames = [] {
+  Names<analysis::FilterMethod> names;
+  for (const auto m : {analysis::FilterMethod::None, analysis::FilterMethod::Pod,
+                       analysis::FilterMethod::Gaussian})
+    names.emplace_back(m, analysis::filterMethodName(m));
+  return names;
+}();
+inline const Names<analysis::PodModeRule> kModeRuleNames = {
+    {analysis::PodModeRule::Noise, "noise"},
+    {analysis::PodModeRule::Energy, "energy"},
+    {analysis::PodModeRule::Count, "count"}};
 inline const Names<analysis::DerivativeMethod> kDerivativeNames = {
     {analysis::DerivativeMethod::GaussianDerivative, "gaussian-derivative"},
     {analysis::DerivativeMethod::CentralDifference, "central-difference"}};

@@ -30,7 +30,7 @@ nlohmann::json vesselsJson(const std::vector<segment::Vessel>& vessels) {
 }  // namespace
 
 const std::vector<std::string> kSegmentationFiles = {
-    case_files::kSegmentation, case_files::kVesselSurface, "segmentation.json"};
+    case_files::kSegmentation, case_files::kVesselSurface, case_files::kSegmentationReport};
 
 SegmentationResult computeSegmentation(const FlowSeries& corrected, const CaseParameters& p,
                                        const Progress& progress) {
@@ -96,7 +96,8 @@ void writeSegmentationFiles(const SegmentationResult& result, const VolumeGeomet
                 {"vessel_mask", {}, seg.mask, {}},
                 {"vessel_label", {labels}, {}, {}}});
   io::writeVtp(dir / case_files::kVesselSurface, result.surface);
-  writeTextFileAtomically(dir / "segmentation.json", io::jsonText(result.reportJson) + "\n");
+  writeTextFileAtomically(dir / case_files::kSegmentationReport,
+                          io::jsonText(result.reportJson) + "\n");
 }
 
 SegmentationResult loadSegmentation(const fs::path& entry, const VolumeGeometry& grid) {
@@ -118,7 +119,7 @@ SegmentationResult loadSegmentation(const fs::path& entry, const VolumeGeometry&
   }
   seg.voxels = static_cast<std::size_t>(std::count(seg.mask.begin(), seg.mask.end(), 1));
   result.surface = io::readVtp(entry / case_files::kVesselSurface).mesh;
-  std::ifstream report(entry / "segmentation.json");
+  std::ifstream report(entry / case_files::kSegmentationReport);
   result.reportJson = nlohmann::json::parse(report);
   // The rest of the Segmentation as the report holds it.
   const auto& r = result.reportJson;

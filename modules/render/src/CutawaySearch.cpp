@@ -11,7 +11,9 @@ void markInterestByRole(Scene& scene, const std::vector<std::size_t>& wanted) {
     SceneMesh& mesh = scene.meshes[m];
     const bool isWanted = std::find(wanted.begin(), wanted.end(), m) != wanted.end();
     mesh.cuttable = !isWanted;
-    mesh.interest.assign(mesh.mesh.pointsLps.size(), isWanted ? 1.0f : m == 0 ? -1.0f : 0.0f);
+    mesh.interest.assign(mesh.mesh.pointsLps.size(), isWanted                        ? 1.0f
+                                                     : mesh.role == MeshRole::Vessel ? -1.0f
+                                                                                     : 0.0f);
   }
 }
 

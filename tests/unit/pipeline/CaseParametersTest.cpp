@@ -36,8 +36,8 @@ TEST(CaseParameters, EveryValueSurvivesTheJsonRoundTrip) {
   p.segmentation.method = segment::ThresholdMethod::Percentile;
   p.segmentation.parameter = 97.0;
   p.surface.decimation = 0.3;
-  p.filter.method = FilterMethod::Gaussian;
-  p.filter.podModes = PodModeRule::Count;
+  p.filter.method = analysis::FilterMethod::Gaussian;
+  p.filter.podModes = analysis::PodModeRule::Count;
   p.filter.podModeCount = 4;
   p.derivatives.method = analysis::DerivativeMethod::GaussianDerivative;
   p.vortices.lambda2Level1PerS2 = -250.0;

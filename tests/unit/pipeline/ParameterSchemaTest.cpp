@@ -164,9 +164,9 @@ TEST(ParameterSchema, OptionsThatDoMoreThanSetOneKey) {
   ASSERT_TRUE(plain.correction.eddy.has_value());
   EXPECT_FALSE(plain.correction.eddy->robust);
   EXPECT_FALSE(parse({{"eddy-order", "-1"}, {"no-robust", ""}}).correction.eddy.has_value());
-  EXPECT_EQ(parse({{"pod-modes", "4"}}).filter.podModes, PodModeRule::Count);
+  EXPECT_EQ(parse({{"pod-modes", "4"}}).filter.podModes, analysis::PodModeRule::Count);
   EXPECT_EQ(parse({{"pod-modes", "4"}}).filter.podModeCount, 4);
-  EXPECT_EQ(parse({{"pod-energy", "0.8"}}).filter.podModes, PodModeRule::Energy);
+  EXPECT_EQ(parse({{"pod-energy", "0.8"}}).filter.podModes, analysis::PodModeRule::Energy);
   const auto planes = parse({{"plane", "1,2,3,0,0,2,12"}}).quantification.planes;
   ASSERT_EQ(planes.size(), 1u);
   EXPECT_DOUBLE_EQ(planes[0].normalLps.z(), 1.0);

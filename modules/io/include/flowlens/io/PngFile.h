@@ -16,6 +16,8 @@ struct PngImage {
 // The first 8 bytes of every PNG file.
 inline const std::string kPngSignature = "\x89PNG\r\n\x1a\n";
 
+// The PNG file's bytes; std::logic_error on a size mismatch.
+std::string encodePng(const PngImage& image);
 // Writes atomically; throws InputError when it cannot, std::logic_error on a size mismatch.
 void writePng(const std::filesystem::path& file, const PngImage& image);
 // Reads any 8-bit PNG as RGBA (grey and RGB expanded, alpha 255 when absent); throws InputError.

@@ -16,6 +16,8 @@ namespace flowlens::io {
 
 // The folder of an exported study's frames, beside study.pvd (frameFile names each).
 inline constexpr const char* kStudyFramesFolder = "frames";
+inline constexpr const char* kStudySeriesFile = "study.pvd";  // the frames, for ParaView
+inline constexpr const char* kStudyJsonFile = "study.json";   // the metadata (StudyJson.h)
 
 // What a stage adds to an exported study: more point arrays per frame, and more files written
 // into the (staging) directory before it is committed.

@@ -8,13 +8,24 @@
 #include <vector>
 
 #include "flowlens/core/TriangleMesh.h"
+#include "flowlens/io/StudyExport.h"
 
 namespace flowlens::pipeline {
 
 namespace case_files {
 inline constexpr const char* kParameters = "parameters.json";
 inline constexpr const char* kMetrics = "metrics.json";
-inline constexpr const char* kStudy = "study.json";  // the study's metadata (io/StudyJson.h)
+inline constexpr const char* kStudy = io::kStudyJsonFile;  // the study's metadata
+inline constexpr const char* kStudySeries = io::kStudySeriesFile;
+inline constexpr const char* kStudyFrames = io::kStudyFramesFolder;
+inline constexpr const char* kCorrection = "correction.json";
+inline constexpr const char* kStaticMask = "static_mask.vti";
+inline constexpr const char* kSegmentationReport = "segmentation.json";
+inline constexpr const char* kCurves = "curves.csv";
+inline constexpr const char* kVortexRegions = "vortex_regions.csv";
+inline constexpr const char* kPodSpectrum = "pod_spectrum.csv";
+inline constexpr const char* kAnalysisSeries = "analysis.pvd";  // the criteria's fields per frame
+inline constexpr const char* kAnalysisFrames = "analysis";
 inline constexpr const char* kVesselSurface = "vessel_surface.vtp";
 inline constexpr const char* kSegmentation =
     "segmentation.vti";  // pcmra, vessel_mask, vessel_label
@@ -43,8 +54,9 @@ class ProcessedCase {
   static bool isCase(const std::filesystem::path& dir);
   // Reads metrics.json; a case without it (or with a damaged one) has no metrics.
   explicit ProcessedCase(std::filesystem::path dir);
+  const std::filesystem::path& directory() const { return dir_; }
 
-  // metrics.json's vortices.primary_criterion, else "lambda2".
+  // metrics.json's vortices.primary_criterion, else analysis::kPrimaryCriterion's.
   std::string primaryCriterion() const;
   bool hasVortexSurfaces(const std::string& criterion) const;
   // The frame whose vortex volume of `criterion` is largest (metrics.json; 0 without it).

@@ -20,7 +20,7 @@ inline constexpr double kCutawayVolumeWeight = 0.001;
 inline constexpr int kDefaultCutawayGridCells = 10;
 inline constexpr int kDefaultObjectiveWidth = 128;
 
-// The degree of interest by role (docs/cutaways.md): the vessel (mesh 0) is in the way (-1)
+// The degree of interest by role (docs/cutaways.md): a vessel (MeshRole) is in the way (-1)
 // and can be cut; the meshes in `wanted` are what to see (+1) and stay whole; any other mesh
 // is neither (0) and can be cut. Sets every mesh's interest and cuttable.
 void markInterestByRole(Scene& scene, const std::vector<std::size_t>& wanted);

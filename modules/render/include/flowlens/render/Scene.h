@@ -14,13 +14,20 @@
 
 namespace flowlens::render {
 
+// What a mesh is, for the rules that depend on it: the flow texture samples a vessel wall's
+// velocity inside the lumen, an automatic cutaway opens the vessel to show vortices or a
+// selection, a marker (the cursor) is never cut.
+enum class MeshRole { Vessel, Vortex, Selection, Marker, Other };
+
 struct SceneMesh {
   SceneMesh() = default;
-  SceneMesh(std::string meshName, TriangleMesh triangles, const glm::vec3& meshColour)
-      : name(std::move(meshName)), mesh(std::move(triangles)), colour(meshColour) {}
-  std::string name;                    // for messages ("vessel", "lambda2 vortices")
+  SceneMesh(std::string meshName, TriangleMesh triangles, const glm::vec3& meshColour,
+            MeshRole meshRole = MeshRole::Other)
+      : name(std::move(meshName)), mesh(std::move(triangles)), colour(meshColour), role(meshRole) {}
+  std::string name;                    // for messages ("vessel", "lambda2 track 1")
   TriangleMesh mesh;                   // LPS mm, per-vertex unit normals
   glm::vec3 colour{0.8f, 0.8f, 0.8f};  // linear RGB 0..1
+  MeshRole role = MeshRole::Other;
   // Optional, one per point: the vector field the LIC texture follows (LPS, any unit: only its
   // direction along the surface counts) and the scalar it can be coloured by (e.g. cm/s).
   std::vector<glm::vec3> vectorsLps;

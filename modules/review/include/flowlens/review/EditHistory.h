@@ -1,0 +1,62 @@
+#pragma once
+// Undo and redo of a review, without Qt: each edit a reader makes to the review state
+// (ReviewSession: the cursor, the frame, the slices' quantity, the measurement plane, the
+// selection) is a command that knows the fields it changes, so undoing it restores exactly those
+// and leaves the rest (a camera turned since, the parameters) as they are. Edits of one kind in a
+// row that merge (the cursor dragged, the frame scrubbed) are one step.
+
+#include <Eigen/Dense>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flowlens/review/ReviewSession.h"
+
+namespace flowlens::review {
+
+// One edit: its name for the menu ("move the cursor"), and what it does to a state. `merges`:
+// another edit of the same name right after it joins it in one step.
+struct Edit {
+  std::string name;
+  std::function<void(ReviewSession&)> apply;
+  // Puts back, on a state the edit was applied to, what the edit changed in `before`.
+  std::function<void(ReviewSession& state, const ReviewSession& before)> restore;
+  bool merges = false;
+};
+
+// The edits of the workstation.
+Edit moveCursor(const Eigen::Vector3d& lps);
+Edit showFrame(int frame);
+Edit showQuantity(const std::string& quantity);
+// A plane drawn across the vessel, or none (cleared).
+Edit placePlane(const std::optional<pipeline::MeasurementPlaneParameters>& plane);
+// A vortex track picked in 3D (0: none): the brushed box is cleared, as the window shows one
+// selection at a time.
+Edit selectTrack(int track);
+// A box brushed in the scatterplot (nullopt: cleared): the picked track is cleared.
+Edit brushBox(const std::optional<BrushedBox>& box);
+
+class EditHistory {
+ public:
+  // Applies `edit` to `state` and records it; the redo list is dropped.
+  void apply(ReviewSession& state, const Edit& edit);
+  bool canUndo() const { return !done_.empty(); }
+  bool canRedo() const { return !undone_.empty(); }
+  std::string undoName() const;  // "" when there is nothing to undo
+  std::string redoName() const;
+  // The last edit undone on `state` (its fields as they were before it), or the last undone
+  // edit made again; no-ops when there is none.
+  void undo(ReviewSession& state);
+  void redo(ReviewSession& state);
+  void clear();  // a new case or a restored session starts a new history
+
+ private:
+  struct Step {
+    Edit edit;             // the last of a merged run, applied again by redo
+    ReviewSession before;  // the state before the first of the run
+  };
+  std::vector<Step> done_, undone_;
+};
+
+}  // namespace flowlens::review

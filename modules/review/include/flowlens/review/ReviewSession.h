@@ -1,0 +1,44 @@
+#pragma once
+// The state of a review in the workstation, saved and restored as a versioned JSON file: the
+// case, its parameters, the time, the cursor, what the slices show, the measurement plane, the
+// selection, the 3D camera and the window's layout. Written atomically; reading refuses what it
+// does not know, naming the key.
+
+#include <Eigen/Dense>
+#include <array>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "flowlens/pipeline/CaseParameters.h"
+#include "flowlens/review/DegreeOfInterest.h"
+
+namespace flowlens::review {
+
+struct ReviewSession {
+  static constexpr int kVersion = 1;
+  std::string input;  // the DICOM folder or exported study
+  pipeline::CaseParameters parameters;
+  int frame = 0;
+  Eigen::Vector3d cursorLps = Eigen::Vector3d::Zero();  // mm
+  std::string sliceQuantity = "magnitude";              // the slice views' quantity
+  // The plane drawn in a slice view for the plane flow curve (absent from older sessions).
+  std::optional<pipeline::MeasurementPlaneParameters> measurementPlane;
+  // The selection (absent from older sessions): the vortex track picked in 3D (0: none), or the
+  // box brushed in the scatterplot, brushed again on the results when they are in.
+  int selectedTrack = 0;
+  std::optional<BrushedBox> brush;
+  // The 3D camera: target (LPS mm), unit direction to the eye, up, distance (mm).
+  std::array<double, 3> cameraTargetLps{0, 0, 0}, cameraEyeDirection{0, -1, 0}, cameraUp{0, 0, 1};
+  double cameraDistanceMm = 300.0;
+  std::string windowLayout;  // the window's dock layout, as its toolkit saves it (base64)
+};
+
+nlohmann::json toJson(const ReviewSession& session);
+ReviewSession sessionFromJson(const nlohmann::json& json, const std::string& source);
+
+void writeSession(const ReviewSession& session, const std::filesystem::path& file);
+ReviewSession readSession(const std::filesystem::path& file);  // throws InputError
+
+}  // namespace flowlens::review

@@ -1,0 +1,94 @@
+#include "flowlens/review/EditHistory.h"
+
+namespace flowlens::review {
+namespace {
+
+// An edit of one field of the state.
+template <typename T>
+Edit fieldEdit(std::string name, T ReviewSession::*field, T value, bool merges) {
+  return {std::move(name), [field, value](ReviewSession& s) { s.*field = value; },
+          [field](ReviewSession& s, const ReviewSession& before) { s.*field = before.*field; },
+          merges};
+}
+
+// The selection is one of a picked track and a brushed box: an edit of either sets both.
+Edit selectionEdit(std::string name, int track, const std::optional<BrushedBox>& box) {
+  return {std::move(name),
+          [track, box](ReviewSession& s) {
+            s.selectedTrack = track;
+            s.brush = box;
+          },
+          [](ReviewSession& s, const ReviewSession& before) {
+            s.selectedTrack = before.selectedTrack;
+            s.brush = before.brush;
+          },
+          false};
+}
+
+}  // namespace
+
+Edit moveCursor(const Eigen::Vector3d& lps) {
+  return fieldEdit("move the cursor", &ReviewSession::cursorLps, Eigen::Vector3d(lps), true);
+}
+
+Edit showFrame(int frame) {
+  return fieldEdit("change the frame", &ReviewSession::frame, frame, true);
+}
+
+Edit showQuantity(const std::string& quantity) {
+  return fieldEdit("show " + quantity, &ReviewSession::sliceQuantity, quantity, false);
+}
+
+Edit placePlane(const std::optional<pipeline::MeasurementPlaneParameters>& plane) {
+  return fieldEdit(plane ? "place the plane" : "clear the plane", &ReviewSession::measurementPlane,
+                   plane, false);
+}
+
+Edit selectTrack(int track) {
+  return selectionEdit(track ? "select a vortex" : "clear the selection", track, std::nullopt);
+}
+
+Edit brushBox(const std::optional<BrushedBox>& box) {
+  return selectionEdit(box ? "brush a box" : "clear the selection", 0, box);
+}
+
+void EditHistory::apply(ReviewSession& state, const Edit& edit) {
+  undone_.clear();
+  if (edit.merges && !done_.empty() && done_.back().edit.merges &&
+      done_.back().edit.name == edit.name) {
+    done_.back().edit = edit;  // the run keeps the state before its first edit
+  } else {
+    done_.push_back({edit, state});
+  }
+  edit.apply(state);
+}
+
+std::string EditHistory::undoName() const { return done_.empty() ? "" : done_.back().edit.name; }
+
+std::string EditHistory::redoName() const {
+  return undone_.empty() ? "" : undone_.back().edit.name;
+}
+
+void EditHistory::undo(ReviewSession& state) {
+  if (done_.empty()) return;
+  Step step = std::move(done_.back());
+  done_.pop_back();
+  step.edit.restore(state, step.before);
+  undone_.push_back(std::move(step));
+}
+
+void EditHistory::redo(ReviewSession& state) {
+  if (undone_.empty()) return;
+  Step step = std::move(undone_.back());
+  undone_.pop_back();
+  step.before = state;
+  step.edit.apply(state);
+  done_.push_back(std::move(step));
+}
+
+void EditHistory::clear() {
+  done_.clear();
+  undone_.clear();
+}
+
+}  // namespace flowlens::review

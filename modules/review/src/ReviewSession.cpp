@@ -1,0 +1,153 @@
+#include "flowlens/review/ReviewSession.h"
+
+#include <cmath>
+#include <fstream>
+
+#include "flowlens/core/AtomicOutput.h"
+#include "flowlens/core/Error.h"
+
+namespace flowlens::review {
+namespace {
+
+constexpr const char* kFormat = "FlowLens review session";
+
+[[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& why) {
+  throw InputError(source + ": session key '" + key + "' " + why);
+}
+
+std::array<double, 3> vector3(const nlohmann::json& j, const char* key, const std::string& source) {
+  const auto& v = j.at(key);
+  if (!v.is_array() || v.size() != 3) fail(source, key, "needs 3 numbers");
+  std::array<double, 3> out{};
+  for (int a = 0; a < 3; ++a) {
+    if (!v[a].is_number() || !std::isfinite(v[a].get<double>()))
+      fail(source, key, "needs finite numbers");
+    out[a] = v[a].get<double>();
+  }
+  return out;
+}
+
+nlohmann::json selectionJson(const ReviewSession& s) {
+  nlohmann::json brush = nullptr;
+  if (s.brush)
+    brush = {{"frame", s.brush->frame},
+             {"x_attribute", attributeName(s.brush->x)},
+             {"y_attribute", attributeName(s.brush->y)},
+             {"x_range", {s.brush->xLow, s.brush->xHigh}},
+             {"y_range", {s.brush->yLow, s.brush->yHigh}}};
+  return {{"vortex_track", s.selectedTrack}, {"brush", brush}};
+}
+
+void readSelection(const nlohmann::json& j, const std::string& source, ReviewSession& s) {
+  if (!j.is_object() || !j.contains("vortex_track") || !j.at("vortex_track").is_number_integer() ||
+      j.at("vortex_track").get<long long>() < 0 || j.at("vortex_track").get<long long>() > 1000000)
+    fail(source, "selection.vortex_track", "must be a track number (0: none)");
+  s.selectedTrack = j.at("vortex_track").get<int>();
+  if (!j.contains("brush") || j.at("brush").is_null()) return;
+  const auto& b = j.at("brush");
+  try {
+    BrushedBox box;
+    box.frame = b.at("frame").get<std::size_t>();
+    box.x = parseAttributeName(b.at("x_attribute").get<std::string>());
+    box.y = parseAttributeName(b.at("y_attribute").get<std::string>());
+    const auto xr = b.at("x_range").get<std::array<double, 2>>();
+    const auto yr = b.at("y_range").get<std::array<double, 2>>();
+    box.xLow = xr[0];
+    box.xHigh = xr[1];
+    box.yLow = yr[0];
+    box.yHigh = yr[1];
+    s.brush = box;
+  } catch (const nlohmann::json::exception&) {
+    fail(source, "selection.brush",
+         "needs frame, x_attribute, y_attribute, x_range and y_range (two numbers each)");
+  } catch (const InputError& e) {
+    fail(source, "selection.brush", e.what());
+  }
+}
+
+}  // namespace
+
+nlohmann::json toJson(const ReviewSession& s) {
+  const auto& c = s.cursorLps;
+  return {{"format", kFormat},
+          {"version", ReviewSession::kVersion},
+          {"input", s.input},
+          {"parameters", toJson(s.parameters)},
+          {"frame", s.frame},
+          {"cursor_lps_mm", {c[0], c[1], c[2]}},
+          {"slice_quantity", s.sliceQuantity},
+          {"measurement_plane",
+           s.measurementPlane ? toJson(*s.measurementPlane) : nlohmann::json(nullptr)},
+          {"selection", selectionJson(s)},
+          {"camera",
+           {{"target_lps_mm", s.cameraTargetLps},
+            {"eye_direction_lps", s.cameraEyeDirection},
+            {"up_lps", s.cameraUp},
+            {"distance_mm", s.cameraDistanceMm}}},
+          {"window_layout", s.windowLayout}};
+}
+
+ReviewSession sessionFromJson(const nlohmann::json& j, const std::string& source) {
+  if (!j.is_object()) throw InputError(source + ": a session must be a JSON object");
+  if (j.value("format", std::string()) != kFormat)
+    fail(source, "format", std::string("must be \"") + kFormat + "\"");
+  if (j.value("version", 0) != ReviewSession::kVersion)
+    fail(source, "version", "must be " + std::to_string(ReviewSession::kVersion));
+  for (const char* key : {"input", "parameters", "frame", "cursor_lps_mm", "slice_quantity",
+                          "camera", "window_layout"})
+    if (!j.contains(key)) fail(source, key, "is missing");
+  for (const auto& [key, value] : j.items())
+    if (key != "format" && key != "version" && !toJson(ReviewSession{}).contains(key))
+      fail(source, key, "is not a session key");
+  ReviewSession s;
+  if (!j.at("input").is_string()) fail(source, "input", "must be text");
+  s.input = j.at("input").get<std::string>();
+  s.parameters = pipeline::parametersFromJson(j.at("parameters"), source + " (parameters)");
+  if (!j.at("frame").is_number_integer() || j.at("frame").get<long long>() < 0 ||
+      j.at("frame").get<long long>() > 100000)
+    fail(source, "frame", "must be a frame number");
+  s.frame = j.at("frame").get<int>();
+  const auto c = vector3(j, "cursor_lps_mm", source);
+  s.cursorLps = Eigen::Vector3d(c[0], c[1], c[2]);
+  if (!j.at("slice_quantity").is_string()) fail(source, "slice_quantity", "must be text");
+  s.sliceQuantity = j.at("slice_quantity").get<std::string>();
+  if (j.contains("selection")) readSelection(j.at("selection"), source, s);
+  if (j.contains("measurement_plane") && !j.at("measurement_plane").is_null()) {
+    try {
+      s.measurementPlane = pipeline::planeFromJson(j.at("measurement_plane"), 0);
+    } catch (const InputError& e) {
+      fail(source, "measurement_plane", e.what());
+    }
+  }
+  const auto& camera = j.at("camera");
+  if (!camera.is_object()) fail(source, "camera", "must be an object");
+  for (const char* key : {"target_lps_mm", "eye_direction_lps", "up_lps", "distance_mm"})
+    if (!camera.contains(key)) fail(source, std::string("camera.") + key, "is missing");
+  s.cameraTargetLps = vector3(camera, "target_lps_mm", source);
+  s.cameraEyeDirection = vector3(camera, "eye_direction_lps", source);
+  s.cameraUp = vector3(camera, "up_lps", source);
+  const auto& distance = camera.at("distance_mm");
+  if (!distance.is_number() || !(distance.get<double>() > 0.0) ||
+      !std::isfinite(distance.get<double>()))
+    fail(source, "camera.distance_mm", "must be a positive number");
+  s.cameraDistanceMm = distance.get<double>();
+  if (!j.at("window_layout").is_string()) fail(source, "window_layout", "must be text");
+  s.windowLayout = j.at("window_layout").get<std::string>();
+  return s;
+}
+
+void writeSession(const ReviewSession& session, const std::filesystem::path& file) {
+  writeTextFileAtomically(file, toJson(session).dump(2) + "\n");
+}
+
+ReviewSession readSession(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw InputError("session " + file.string() + " is not a readable file");
+  std::ifstream in(file);
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded()) throw InputError("session " + file.string() + " is not valid JSON");
+  return sessionFromJson(j, file.string());
+}
+
+}  // namespace flowlens::review

@@ -1,0 +1,90 @@
+// A review session survives its file, and a damaged one is refused naming the key.
+
+#include <gtest/gtest.h>
+
+#include "TestSupport.h"
+#include "flowlens/core/Error.h"
+#include "flowlens/review/ReviewSession.h"
+
+using namespace flowlens;
+using namespace flowlens::pipeline;
+using namespace flowlens::review;
+
+TEST(ReviewSession, EveryFieldSurvivesTheFile) {
+  test::TempDir dir("session");
+  ReviewSession s;
+  s.input = "/data/case 7/dicom";
+  s.parameters.vortices.seedFraction = 0.35;
+  s.parameters.correction.eddy.reset();
+  s.frame = 11;
+  s.cursorLps = Eigen::Vector3d(1.5, -40.25, 17.0);
+  s.sliceQuantity = "lambda2 (1/s^2)";
+  s.cameraTargetLps = {1, 2, 3};
+  s.cameraEyeDirection = {0, 0, 1};
+  s.cameraUp = {0, 1, 0};
+  s.cameraDistanceMm = 412.5;
+  s.windowLayout = "AAAA/wAAAAD9";
+  s.measurementPlane = MeasurementPlaneParameters{"plane1", {3, -20, 41}, {0, 0.6, 0.8}, 12.5};
+  s.selectedTrack = 3;
+  s.brush = BrushedBox{4, VoxelAttribute::Lambda2, VoxelAttribute::Speed, -1e4, -100, 20, 80};
+  writeSession(s, dir / "s.json");
+  const ReviewSession back = readSession(dir / "s.json");
+  EXPECT_EQ(toJson(back), toJson(s));
+  EXPECT_EQ(back.frame, 11);
+  EXPECT_EQ(back.cursorLps, s.cursorLps);
+  EXPECT_FALSE(back.parameters.correction.eddy.has_value());
+  EXPECT_DOUBLE_EQ(back.parameters.vortices.seedFraction, 0.35);
+  ASSERT_TRUE(back.measurementPlane.has_value());
+  EXPECT_EQ(back.measurementPlane->centreLpsMm, Eigen::Vector3d(3, -20, 41));
+  EXPECT_EQ(back.measurementPlane->radiusMm, 12.5);
+  EXPECT_EQ(back.selectedTrack, 3);
+  ASSERT_TRUE(back.brush.has_value());
+  EXPECT_EQ(back.brush->y, VoxelAttribute::Speed);
+  EXPECT_EQ(back.brush->xHigh, -100);
+}
+
+TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
+  auto errorOf = [](nlohmann::json j) {
+    try {
+      sessionFromJson(j, "s.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const nlohmann::json good = toJson(ReviewSession{});
+  EXPECT_EQ(errorOf(good), "");
+  auto j = good;
+  j["version"] = 2;
+  EXPECT_NE(errorOf(j).find("'version'"), std::string::npos);
+  j = good;
+  j.erase("frame");
+  EXPECT_NE(errorOf(j).find("'frame'"), std::string::npos);
+  j = good;
+  j["camera"]["distance_mm"] = -1;
+  EXPECT_NE(errorOf(j).find("camera.distance_mm"), std::string::npos);
+  j = good;
+  j["cursor_lps_mm"] = {1, 2};
+  EXPECT_NE(errorOf(j).find("cursor_lps_mm"), std::string::npos);
+  j = good;
+  j["parameters"]["vortices"]["seed_fraction"] = 2;
+  EXPECT_NE(errorOf(j).find("vortices.seed_fraction"), std::string::npos);
+  j = good;
+  j["measurement_plane"] = {{"radius_mm", 0}};
+  EXPECT_NE(errorOf(j).find("'measurement_plane'"), std::string::npos);
+  EXPECT_NE(errorOf(j).find("radius_mm"), std::string::npos);
+  j = good;
+  j.erase("measurement_plane");  // sessions written before planes and selections were saved
+  j.erase("selection");
+  EXPECT_EQ(errorOf(j), "");
+  j = good;
+  j["selection"]["brush"] = {{"frame", 1}, {"x_attribute", "nonsense"}};
+  EXPECT_NE(errorOf(j).find("selection.brush"), std::string::npos);
+  j = good;
+  j["selection"]["vortex_track"] = -2;
+  EXPECT_NE(errorOf(j).find("selection.vortex_track"), std::string::npos);
+  j = good;
+  j["extra"] = 1;
+  EXPECT_NE(errorOf(j).find("'extra'"), std::string::npos);
+  EXPECT_THROW(readSession("/nonexistent/session.json"), InputError);
+}
