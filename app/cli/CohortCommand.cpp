@@ -1,5 +1,5 @@
 // flowlens-cli cohort: every case of a manifest processed by its own `flowlens-cli process`
-// call (this program again), --jobs at a time, then the cohort's tables (pipeline/Cohort.h,
+// call (this program again), --jobs at a time, then the cohort's tables (cohort/Cohort.h,
 // docs/cohorts.md). A separate process per case keeps one case's failure, even a crash, from
 // touching the others.
 

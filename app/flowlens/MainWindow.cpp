@@ -123,8 +123,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // Brushed voxels light up in the slices and the 3D view.
   connect(scatter_, &ScatterPlot::brushed, this, [this](const review::DegreeOfInterest& doi) {
     if (!showingEdit_) recordEdit(review::brushBox(scatter_->lastBrush()));
-    brushBox_ = scatter_->lastBrush();
-    selectedTrack_ = 0;
+    state_.brush = scatter_->lastBrush();
+    state_.selectedTrack = 0;
     brushed_ = doi;
     const auto correction = controller_.correction();
     brushedSurface_ = correction ? review::voxelSetSurface(correction->series->geometry, doi.voxels)
@@ -360,7 +360,7 @@ void MainWindow::openCase(const QString& input) {
   }
   controller_.open(input);
   cursorPlaced_ = false;
-  plane_.reset();  // planes, selections, cuts and their history are of a case
+  state_.measurementPlane.reset();  // planes, selections, cuts and their history are of a case
   pendingSelection_.reset();
   history_.clear();
   updateEditActions();
@@ -394,8 +394,8 @@ void MainWindow::showResults() {
   const auto analysis = controller_.analysis();
   if (analysis != shownAnalysis_) {  // tracks and voxels of other results: the selection goes,
     shownAnalysis_ = analysis;       // and the edits' history, whose selections were of them
-    selectedTrack_ = 0;
-    brushBox_.reset();
+    state_.selectedTrack = 0;
+    state_.brush.reset();
     history_.clear();
     updateEditActions();
     brushed_ = {};
@@ -409,17 +409,17 @@ void MainWindow::showResults() {
       pendingFrame_ = -1;
     }
     if (!cursorPlaced_) {
-      cursor_ = s.geometry.lpsFromIjk(0.5 * Eigen::Vector3d(s.geometry.size[0] - 1,
-                                                            s.geometry.size[1] - 1,
-                                                            s.geometry.size[2] - 1));
+      state_.cursorLps = s.geometry.lpsFromIjk(0.5 * Eigen::Vector3d(s.geometry.size[0] - 1,
+                                                                     s.geometry.size[1] - 1,
+                                                                     s.geometry.size[2] - 1));
       cursorPlaced_ = true;
     }
   }
   for (auto* v : slices_) {
-    v->setCursorLps(cursor_);
+    v->setCursorLps(state_.cursorLps);
     v->setResults(correction, segmentation, analysis);
   }
-  view3d_->setCursorLps(cursor_);
+  view3d_->setCursorLps(state_.cursorLps);
   view3d_->setResults(correction, segmentation, analysis);
   showCaseIdentity();
   curves_->setResults(correction, analysis);
@@ -437,10 +437,11 @@ void MainWindow::pickVortex(const Eigen::Vector3d& originLps, const Eigen::Vecto
   if (!correction || !primary || f >= primary->regions.size()) return;
   applyEdit(review::selectTrack(review::pickVortexTrack(
       correction->series->geometry, primary->regions[f], originLps, directionLps)));
-  statusBar()->showMessage(selectedTrack_ ? QString("selected %1 vortex track %2")
-                                                .arg(QString::fromStdString(primary->name()))
-                                                .arg(selectedTrack_)
-                                          : QString("no vortex there: the selection is cleared"));
+  statusBar()->showMessage(state_.selectedTrack
+                               ? QString("selected %1 vortex track %2")
+                                     .arg(QString::fromStdString(primary->name()))
+                                     .arg(state_.selectedTrack)
+                               : QString("no vortex there: the selection is cleared"));
 }
 
 void MainWindow::showSelection() {
@@ -448,10 +449,10 @@ void MainWindow::showSelection() {
   review::DegreeOfInterest shown = brushed_;
   const auto f = static_cast<std::size_t>(frame());
   const auto* primary = analysis ? analysis->vortices.primary() : nullptr;
-  if (selectedTrack_ && primary && f < primary->regions.size())
-    shown = review::trackVoxels(primary->regions[f], f, selectedTrack_);
+  if (state_.selectedTrack && primary && f < primary->regions.size())
+    shown = review::trackVoxels(primary->regions[f], f, state_.selectedTrack);
   for (auto* v : slices_) v->setHighlight(shown);
-  view3d_->setSelectedTrack(selectedTrack_);
+  view3d_->setSelectedTrack(state_.selectedTrack);
   view3d_->setHighlight(!brushed_.empty() && brushed_.frame == f ? brushedSurface_
                                                                  : TriangleMesh{});
 }
@@ -644,17 +645,17 @@ void MainWindow::redo() {
 
 void MainWindow::showEdited(const review::ReviewSession& s) {
   const QScopedValueRollback<bool> showing(showingEdit_, true);
-  if (s.cursorLps != cursor_) setCursorLps(s.cursorLps);
-  plane_ = s.measurementPlane;
+  if (s.cursorLps != state_.cursorLps) setCursorLps(s.cursorLps);
+  state_.measurementPlane = s.measurementPlane;
   showPlane();
   if (s.brush) {
     pendingSelection_ = s;  // the scatterplot brushes the box again (restoreSelection)
     restoreSelection();
   } else {
-    brushBox_.reset();
+    state_.brush.reset();
     brushed_ = {};
     brushedSurface_ = {};
-    selectedTrack_ = s.selectedTrack;
+    state_.selectedTrack = s.selectedTrack;
     showSelection();
   }
   updateEditActions();
@@ -669,17 +670,17 @@ void MainWindow::updateEditActions() {
 }
 
 void MainWindow::showPlane() {
-  for (auto* v : slices_) v->setPlane(plane_);
+  for (auto* v : slices_) v->setPlane(state_.measurementPlane);
   const auto correction = controller_.correction();
   const auto segmentation = controller_.segmentation();
   const auto analysis = controller_.analysis();
-  if (!plane_ || !correction || !segmentation || !analysis) {
+  if (!state_.measurementPlane || !correction || !segmentation || !analysis) {
     planeFlow_->clear();
     return;
   }
-  planeFlow_->setFlow(*plane_,
+  planeFlow_->setFlow(*state_.measurementPlane,
                       pipeline::planeFlow(*correction->series, segmentation->segmentation.mask,
-                                          *plane_, analysis->rrIntervalMs),
+                                          *state_.measurementPlane, analysis->rrIntervalMs),
                       correction->series->triggerTimesMs);
 }
 
@@ -698,7 +699,7 @@ void MainWindow::setFrame(int frame) {
 }
 
 void MainWindow::setCursorLps(const Eigen::Vector3d& lps) {
-  cursor_ = lps;
+  state_.cursorLps = lps;
   for (auto* v : slices_) v->setCursorLps(lps);
   view3d_->setCursorLps(lps);
   statusBar()->showMessage(QString("cursor L %1, P %2, S %3 mm")
@@ -708,7 +709,7 @@ void MainWindow::setCursorLps(const Eigen::Vector3d& lps) {
 }
 
 review::ReviewSession MainWindow::session() const {
-  review::ReviewSession s;
+  review::ReviewSession s = state_;  // the cursor, the plane, the selection
   s.input = controller_.input().toStdString();
   try {
     s.parameters = panel_->parameters();
@@ -716,11 +717,8 @@ review::ReviewSession MainWindow::session() const {
     s.parameters = controller_.parameters();  // the panel holds an invalid combination
   }
   s.frame = time_->value();
-  s.cursorLps = cursor_;
   s.sliceQuantity = quantity_->currentText().toStdString();
-  s.measurementPlane = plane_;
-  s.selectedTrack = selectedTrack_;
-  if (!brushed_.empty()) s.brush = brushBox_;
+  if (brushed_.empty()) s.brush.reset();  // a box that caught no voxel selects nothing
   const auto& c = view3d_->camera();
   s.cameraTargetLps = {c.targetLps.x, c.targetLps.y, c.targetLps.z};
   s.cameraEyeDirection = {c.eyeDirection.x, c.eyeDirection.y, c.eyeDirection.z};
@@ -739,7 +737,7 @@ void MainWindow::restoreSession(const review::ReviewSession& s) {
   panel_->setParameters(s.parameters);
   const int q = quantity_->findText(QString::fromStdString(s.sliceQuantity));
   if (q >= 0) quantity_->setCurrentIndex(q);
-  plane_ = s.measurementPlane;
+  state_.measurementPlane = s.measurementPlane;
   showPlane();
   pendingSelection_ = s;  // brushed or picked again once the results are in
   render::Camera camera;
@@ -765,6 +763,8 @@ void MainWindow::restoreSession(const review::ReviewSession& s) {
 
 void MainWindow::restoreSelection() {
   if (!pendingSelection_ || !controller_.analysis()) return;
+  // A selection put back (from a session or the history) is not a new edit.
+  const QScopedValueRollback<bool> showing(showingEdit_, true);
   const review::ReviewSession s = *pendingSelection_;
   pendingSelection_.reset();
   if (s.brush) {
@@ -775,7 +775,7 @@ void MainWindow::restoreSelection() {
     scatter_->brush(s.brush->xLow, s.brush->xHigh, s.brush->yLow, s.brush->yHigh);
     time_->setValue(frame);
   } else if (s.selectedTrack) {
-    selectedTrack_ = s.selectedTrack;
+    state_.selectedTrack = s.selectedTrack;
     showSelection();
   }
 }

@@ -62,7 +62,7 @@ class MainWindow : public QMainWindow {
   PlaneFlowView* planeFlow() const { return planeFlow_; }
   PodSpectrumView* podSpectrum() const { return pod_; }
   const std::optional<pipeline::MeasurementPlaneParameters>& measurementPlane() const {
-    return plane_;
+    return state_.measurementPlane;
   }
   ScatterPlot* scatterPlot() const { return scatter_; }
   CutawayPanel* cutawayPanel() const { return cutaways_; }
@@ -80,9 +80,9 @@ class MainWindow : public QMainWindow {
   // A view (or the whole window) as shown, saved as PNG atomically; false with the reason in
   // the status bar.
   bool writeScreenshot(QWidget* what, const QString& file);
-  const Eigen::Vector3d& cursorLps() const { return cursor_; }
+  const Eigen::Vector3d& cursorLps() const { return state_.cursorLps; }
   // The vortex track picked in the 3D view (0: none), which lights up in every view and frame.
-  int selectedTrack() const { return selectedTrack_; }
+  int selectedTrack() const { return state_.selectedTrack; }
 
  public slots:
   // Edit > Undo and Redo of the cursor, the measurement plane and the selection.
@@ -138,12 +138,13 @@ class MainWindow : public QMainWindow {
   CurvesView* curves_ = nullptr;
   PlaneFlowView* planeFlow_ = nullptr;
   PodSpectrumView* pod_ = nullptr;
-  std::optional<pipeline::MeasurementPlaneParameters> plane_;
-  int selectedTrack_ = 0;
-  std::optional<review::BrushedBox> brushBox_;  // the box brushed_ came from
+  // What the reader's edits set (review/EditHistory.h): the cursor (LPS mm), the measurement
+  // plane and the selection (a picked track, or the box brushed_ came from). session() adds what
+  // the widgets hold (parameters, frame, quantity, camera, layout).
+  review::ReviewSession state_;
   review::DegreeOfInterest brushed_;
   review::EditHistory history_;
-  bool showingEdit_ = false;  // showEdited is putting a state on the widgets: nothing to record
+  bool showingEdit_ = false;  // a state is being put on the widgets: nothing to record
   QAction* undoAction_ = nullptr;
   QAction* redoAction_ = nullptr;
   TriangleMesh brushedSurface_;
@@ -181,7 +182,6 @@ class MainWindow : public QMainWindow {
     QString error;
   };
   QFutureWatcher<RenderedReport> reportRenderer_;
-  Eigen::Vector3d cursor_ = Eigen::Vector3d::Zero();
   bool cursorPlaced_ = false;
   int pendingFrame_ = -1;
   std::optional<review::ReviewSession>

@@ -1,7 +1,7 @@
 #pragma once
 // A scatterplot of two per-voxel attributes over the vessel's voxels of the current frame.
 // Dragging a box brushes the voxels inside it: they become the degree-of-interest set
-// (pipeline/DegreeOfInterest.h), which the slice views light up.
+// (review/DegreeOfInterest.h), which the slice views light up.
 
 #include <QWidget>
 #include <memory>

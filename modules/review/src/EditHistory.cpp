@@ -31,14 +31,6 @@ Edit moveCursor(const Eigen::Vector3d& lps) {
   return fieldEdit("move the cursor", &ReviewSession::cursorLps, Eigen::Vector3d(lps), true);
 }
 
-Edit showFrame(int frame) {
-  return fieldEdit("change the frame", &ReviewSession::frame, frame, true);
-}
-
-Edit showQuantity(const std::string& quantity) {
-  return fieldEdit("show " + quantity, &ReviewSession::sliceQuantity, quantity, false);
-}
-
 Edit placePlane(const std::optional<pipeline::MeasurementPlaneParameters>& plane) {
   return fieldEdit(plane ? "place the plane" : "clear the plane", &ReviewSession::measurementPlane,
                    plane, false);

@@ -24,10 +24,12 @@ TEST(EditHistory, UndoRestoresOnlyWhatTheEditChanged) {
   EXPECT_EQ(h.undoName(), "place the plane");
   s.cameraDistanceMm = 123.0;  // the camera turned afterwards: not an edit of the history
   s.frame = 5;
+  s.cursorLps = {7, 8, 9};
   h.undo(s);
   EXPECT_FALSE(s.measurementPlane);
   EXPECT_EQ(s.cameraDistanceMm, 123.0);
   EXPECT_EQ(s.frame, 5);
+  EXPECT_EQ(s.cursorLps, Eigen::Vector3d(7, 8, 9));
   EXPECT_FALSE(h.canUndo());
   EXPECT_EQ(h.redoName(), "place the plane");
   h.redo(s);
@@ -43,12 +45,13 @@ TEST(EditHistory, ADraggedCursorIsOneStepAndOtherEditsAreTheirOwn) {
   h.apply(s, moveCursor({4, 5, 6}));
   h.apply(s, moveCursor({7, 8, 9}));
   h.apply(s, moveCursor({10, 11, 12}));
-  h.apply(s, showFrame(3));
+  h.apply(s, placePlane(plane()));
   h.apply(s, moveCursor({0, 0, 0}));
   h.undo(s);  // the last cursor move alone
   EXPECT_EQ(s.cursorLps, Eigen::Vector3d(10, 11, 12));
-  h.undo(s);  // the frame
-  EXPECT_EQ(s.frame, 0);
+  ASSERT_TRUE(s.measurementPlane);
+  h.undo(s);  // the plane
+  EXPECT_FALSE(s.measurementPlane);
   h.undo(s);  // the whole drag
   EXPECT_EQ(s.cursorLps, Eigen::Vector3d(1, 2, 3));
   EXPECT_FALSE(h.canUndo());
@@ -67,12 +70,11 @@ TEST(EditHistory, OneSelectionAtATimeAndANewEditDropsTheRedoList) {
   h.undo(s);
   EXPECT_EQ(s.selectedTrack, 3);
   EXPECT_FALSE(s.brush);
-  h.apply(s, showQuantity("|v| (cm/s)"));
+  h.apply(s, placePlane(std::nullopt));
   EXPECT_FALSE(h.canRedo());
-  EXPECT_EQ(s.sliceQuantity, "|v| (cm/s)");
+  EXPECT_EQ(h.undoName(), "clear the plane");
   h.undo(s);
   h.undo(s);
-  EXPECT_EQ(s.sliceQuantity, "magnitude");
   EXPECT_EQ(s.selectedTrack, 0);
   h.undo(s);  // nothing left: no change
   EXPECT_EQ(s.selectedTrack, 0);

@@ -1,5 +1,5 @@
 #pragma once
-// Internal: the box around the vessel, widened by the derivative's reach, where the vortex
+// The box around the vessel, widened by the derivative's reach, where the vortex
 // criteria are computed (on the demo study a fifth of the grid). Velocity outside the vessel is
 // taken as 0 (the no-slip wall: the Gaussian derivative reaches a few voxels past the mask, and
 // there air's random phase, up to a VENC, or any other junk would enter the criteria), so the

@@ -1,5 +1,5 @@
 #pragma once
-// Internal: a small CSV table (header row, numeric or text cells) written atomically.
+// A small CSV table (header row, numeric or text cells) written atomically.
 
 #include <filesystem>
 #include <string>

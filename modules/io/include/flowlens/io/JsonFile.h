@@ -1,5 +1,5 @@
 #pragma once
-// Internal: a JSON file read whole; InputError naming the file when it cannot be read or parsed.
+// A JSON file read whole; InputError naming the file when it cannot be read or parsed.
 
 #include <cstdint>
 #include <filesystem>

@@ -1,9 +1,10 @@
 #pragma once
 // Undo and redo of a review, without Qt: each edit a reader makes to the review state
-// (ReviewSession: the cursor, the frame, the slices' quantity, the measurement plane, the
-// selection) is a command that knows the fields it changes, so undoing it restores exactly those
-// and leaves the rest (a camera turned since, the parameters) as they are. Edits of one kind in a
-// row that merge (the cursor dragged, the frame scrubbed) are one step.
+// (ReviewSession: the cursor, the measurement plane, the selection) is a command that knows the
+// fields it changes, so undoing it restores exactly those and leaves the rest as they are. Where
+// the reader looks (the frame, the slices' quantity, the camera) is navigation, not an edit: it
+// is saved with the session but not undone. Edits of one kind in a row that merge (cursor
+// clicks) are one step.
 
 #include <Eigen/Dense>
 #include <functional>
@@ -27,8 +28,6 @@ struct Edit {
 
 // The edits of the workstation.
 Edit moveCursor(const Eigen::Vector3d& lps);
-Edit showFrame(int frame);
-Edit showQuantity(const std::string& quantity);
 // A plane drawn across the vessel, or none (cleared).
 Edit placePlane(const std::optional<pipeline::MeasurementPlaneParameters>& plane);
 // A vortex track picked in 3D (0: none): the brushed box is cleared, as the window shows one
