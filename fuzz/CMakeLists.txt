@@ -21,10 +21,12 @@ flowlens_add_fuzzer(fuzz_dicom_file FuzzDicomFile.cpp DicomMutations.cpp FlowLen
                     DCMTK::oflog)
 flowlens_add_fuzzer(fuzz_vtp_file FuzzVtpFile.cpp FlowLens::io VTK::CommonCore)
 # Debian's ITK 5.2 headers refuse clang ("Unsupported compiler" in itk_compiler_detection.h), so
-# flowlens_pipeline (which links segment, i.e. ITK) cannot be built here: compile the one pipeline
-# source under test directly, with the headers it needs, and link only the modules it calls.
+# flowlens_pipeline (which links segment, i.e. ITK) cannot be built here: compile the pipeline
+# sources under test (the parameters and the schema they are checked by) directly, with the
+# headers they need, and link only the modules they call.
 flowlens_add_fuzzer(fuzz_parameters FuzzParameters.cpp
                     ${PROJECT_SOURCE_DIR}/modules/pipeline/src/CaseParameters.cpp
+                    ${PROJECT_SOURCE_DIR}/modules/pipeline/src/ParameterSchema.cpp
                     FlowLens::preprocess FlowLens::dicom FlowLens::analysis
                     nlohmann_json::nlohmann_json)
 target_include_directories(fuzz_parameters PRIVATE
