@@ -25,7 +25,7 @@ void nullNonFinite(nlohmann::json& value, const nlohmann::json::json_pointer& at
 std::string jsonText(const nlohmann::json& json) {
   nlohmann::json out = json;
   std::vector<std::string> paths;
-  nullNonFinite(out, {}, paths);
+  nullNonFinite(out, nlohmann::json::json_pointer(), paths);
   if (!paths.empty() && out.is_object()) out[kNonFiniteNumbersKey] = paths;
   return out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
