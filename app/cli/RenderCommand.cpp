@@ -3,7 +3,6 @@
 // in one of the renderer's styles; the flow texture (lic) also reads the case's velocity.
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -23,6 +22,7 @@
 #include "flowlens/render/DisplayStyle.h"
 #include "flowlens/render/Palette.h"
 #include "flowlens/render/Renderer.h"
+#include "flowlens/review/CaseRender.h"
 #include "flowlens/review/CaseScene.h"
 
 namespace fs = std::filesystem;
@@ -251,9 +251,7 @@ int runRender(const std::vector<std::string>& argv) {
   if (style == render::DisplayStyle::Lic)
     colours = addSurfaceVelocity(args, loaded, parameters.lic, annotations.legend);
   if (loaded.triggerTimeMs)
-    annotations.timeLabel = "frame " + std::to_string(loaded.frame) + " \u00b7 " +
-                            std::to_string(static_cast<long>(std::lround(*loaded.triggerTimeMs))) +
-                            " ms";
+    annotations.timeLabel = review::frameTimeLabel(loaded.frame, *loaded.triggerTimeMs);
   render::Scene& scene = loaded.scene;
   const auto [low, high] = scene.bounds();
   render::Camera camera = render::Camera::fit(view, low, high);
@@ -264,9 +262,7 @@ int runRender(const std::vector<std::string>& argv) {
   render::Renderer renderer(*context);
   const std::string cutaways =
       applyCutaways(args, renderer, scene, camera, style, parameters, width, height);
-  // The flow texture's gaps show the background: black gives its streaks the most contrast.
-  const glm::vec3 background =
-      style == render::DisplayStyle::Lic ? glm::vec3(0.0f) : glm::vec3(1.0f);
+  const glm::vec3 background = review::backgroundFor(style);
   render::RgbaImage image =
       render::renderInStyle(renderer, scene, camera, width, height, style, parameters, background);
   if (args.has("annotate")) render::annotateImage(image, camera, annotations, background);
