@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config git clang-format
   # libraries the modules link
   libdcmtk-dev libcharls-dev libopenjp2-7-dev zlib1g-dev libeigen3-dev libglm-dev libfftw3-dev
-  nlohmann-json3-dev libvtk9-dev libinsighttoolkit5-dev libgdcm-tools libboost-dev
+  nlohmann-json3-dev libvtk9-dev libinsighttoolkit5-dev libgdcm-tools libboost-dev libcli11-dev
   # rendering and the workstation (later stages)
   libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev libgl-dev qt6-base-dev libqt6opengl6-dev qt6-charts-dev
   # tests and benchmarks

@@ -18,6 +18,7 @@ flowlens_add_gtest(core_tests
   SOURCES unit/core/GeometryTest.cpp unit/core/AtomicOutputTest.cpp unit/core/ParallelForTest.cpp
           unit/core/Polynomial3Test.cpp unit/core/InputSafetyTest.cpp unit/core/PatientSliceTest.cpp
           unit/core/BackgroundPriorityTest.cpp unit/core/TerminalTextTest.cpp
+          unit/core/OptionSpecTest.cpp
   DEPS FlowLens::core flowlens_test_support)
 flowlens_add_gtest(phantom_tests
   SOURCES unit/phantom/PhantomFieldTest.cpp unit/phantom/ForwardModelTest.cpp
@@ -62,7 +63,7 @@ flowlens_add_gtest(cli_tests
   DEPS flowlens_test_support FlowLens::analysis FlowLens::io FlowLens::render FlowLens::pipeline
        FlowLens::cohort FlowLens::qa FlowLens::report
   LABEL integration)
-target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/app/cli)
+target_link_libraries(cli_tests PRIVATE flowlens_cli_commands)
 target_compile_definitions(cli_tests PRIVATE FLOWLENS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_tests flowlens-cli)
 add_dependencies(peer_tests flowlens-cli)
@@ -89,6 +90,10 @@ flowlens_add_gtest(review_tests
           unit/review/PatientBannerTest.cpp unit/review/VortexPickingTest.cpp
           unit/review/EditHistoryTest.cpp
   DEPS FlowLens::review flowlens_test_support)
+# The command table and its parser (app/cli/CommandLine.h), in-process.
+flowlens_add_gtest(command_line_tests
+  SOURCES unit/cli/CommandLineTest.cpp
+  DEPS flowlens_cli_commands FlowLens::dicom FlowLens::pipeline FlowLens::render FlowLens::review)
 flowlens_add_gtest(cohort_tests
   SOURCES unit/cohort/CohortManifestTest.cpp
   DEPS FlowLens::cohort flowlens_test_support)

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <iostream>
 
-#include "CliArgs.h"
 #include "Commands.h"
 #include "ProgressLine.h"
 #include "SelfProcess.h"
@@ -33,27 +32,22 @@ const char* runName(cohort::CaseRun run) {
 
 }  // namespace
 
-int runCohort(const std::vector<std::string>& argv) {
-  const CliArgs args(argv, commandOptions().at("cohort"));
-  if (args.positional().size() != 1) throw UsageError("cohort needs one manifest (CSV)");
-  if (!args.has("out")) throw UsageError("cohort needs --out DIR");
-  const int jobs = args.integer("jobs", 1, 1, 64);
-  const auto manifest = cohort::readCohortManifest(args.positional()[0]);
-  const cohort::CohortLayout layout{fs::absolute(args.text("out", ""))};
+int runCohort(const CommandLine& line) {
+  const OptionValues& args = line.options;
+  const int jobs = args.integer("jobs");
+  const auto manifest = cohort::readCohortManifest(line.operands[0]);
+  const cohort::CohortLayout layout{fs::absolute(args.text("out"))};
   cohort::prepareCohortFolder(layout, manifest);
   if (!args.has("tables-only")) {
     const nlohmann::json parameters = args.has("params")
-                                          ? pipeline::readParameterFile(args.text("params", ""))
+                                          ? pipeline::readParameterFile(args.text("params"))
                                           : nlohmann::json::object();
     std::vector<std::string> cacheOptions;
     if (args.has("no-cache")) cacheOptions = {"--no-cache"};
     // Absolute: a workflow engine runs the jobs from another folder.
-    if (args.has("cache"))
-      cacheOptions = {"--cache", fs::absolute(args.text("cache", "")).string()};
+    if (args.has("cache")) cacheOptions = {"--cache", fs::absolute(args.text("cache")).string()};
     const auto caseJobs = cohort::writeCaseJobs(layout, manifest, parameters, cacheOptions);
-    if (args.has("emit")) {
-      if (args.text("emit", "") != "snakemake")
-        throw UsageError("--emit takes snakemake, not " + args.text("emit", ""));
+    if (args.has("emit")) {  // snakemake, the one workflow engine it writes for
       const fs::path snakefile = layout.root / cohort::kSnakefile;
       writeTextFileAtomically(snakefile,
                               cohort::snakemakeWorkflow(layout, manifest, caseJobs,

@@ -4,23 +4,21 @@
 #include <iostream>
 
 #include "Commands.h"
-#include "ImportOptionsFromArgs.h"
 #include "ProgressLine.h"
 #include "flowlens/analysis/EncodingCheck.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/OutputSafety.h"
+#include "flowlens/dicom/ImportCommandOptions.h"
 #include "flowlens/io/StudyExport.h"
 
 namespace fs = std::filesystem;
 
 namespace flowlens::cli {
 
-int runImport(const std::vector<std::string>& argv) {
-  const CliArgs args(argv, commandOptions().at("import"));
-  if (args.positional().size() != 1) throw UsageError("import needs one input directory");
-  if (!args.has("out")) throw UsageError("import needs --out DIR");
-  const auto options = importOptionsFromArgs(args);
-  const fs::path input = args.positional()[0], out = args.text("out", "");
+int runImport(const CommandLine& line) {
+  const OptionValues& args = line.options;
+  const auto options = dicom::importOptionsFrom(args);
+  const fs::path input = line.operands[0], out = args.text("out");
   checkResultDirectory(out, {{input, "input"}});  // before the import, not after it
   const Progress progress = makeProgressLine(args.has("quiet"));
   FlowSeries series = dicom::importFlowStudy(input, options, progress);
@@ -32,8 +30,8 @@ int runImport(const std::vector<std::string>& argv) {
   const auto& g = series.geometry;
   std::cout << "imported " << g.size[0] << "x" << g.size[1] << "x" << g.size[2] << " voxels x "
             << series.frameCount() << " frames (" << series.provenance.vendorStyle
-            << " conventions, " << series.provenance.fileCount << " files) to "
-            << args.text("out", "") << "/study.pvd\n";
+            << " conventions, " << series.provenance.fileCount << " files) to " << args.text("out")
+            << "/study.pvd\n";
   for (const auto& n : series.provenance.notes) std::cout << "note: " << n << "\n";
   return 0;
 }

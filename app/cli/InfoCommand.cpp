@@ -1,57 +1,23 @@
 // flowlens-cli info: what was found below a directory and what it was recognised as.
 
-#include <algorithm>
-#include <cctype>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
 #include "Commands.h"
-#include "ImportOptionsFromArgs.h"
 #include "ProgressLine.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/TerminalText.h"
+#include "flowlens/dicom/ImportCommandOptions.h"
 #include "flowlens/io/StudyJson.h"
 #include "flowlens/pipeline/StudyScan.h"
 
 namespace flowlens::cli {
 
-dicom::ImportOptions importOptionsFromArgs(const CliArgs& args) {
-  dicom::ImportOptions options;
-  if (args.has("venc")) {
-    options.vencOverrideCmS = args.numbers("venc", 3, dicom::kMinVencCmS, dicom::kMaxVencCmS, true);
-  }
-  if (args.has("flip")) {
-    std::string list = args.text("flip", "");
-    for (char c : list) {
-      if (c == ',') continue;
-      const std::string axes = "LPS";
-      const auto pos = axes.find(static_cast<char>(std::toupper(static_cast<unsigned char>(c))));
-      if (pos == std::string::npos) throw UsageError("--flip takes L, P and/or S, e.g. --flip L,S");
-      options.flip[pos] = true;
-    }
-  }
-  if (args.has("permute")) {
-    std::string list = args.text("permute", "");
-    std::string letters;
-    for (char c : list)
-      if (c != ',') letters += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    const std::string axes = "LPS";
-    if (letters.size() != 3 || !std::is_permutation(letters.begin(), letters.end(), axes.begin()))
-      throw UsageError("--permute takes L, P and S in a new order, e.g. --permute S,P,L");
-    for (int a = 0; a < 3; ++a) options.permute[a] = static_cast<int>(axes.find(letters[a]));
-  }
-  options.studyInstanceUid = args.text("study", "");
-  options.magnitudeSeriesNumber = args.integer("magnitude-series", 0, 0, 1000000);
-  return options;
-}
-
-int runInfo(const std::vector<std::string>& argv) {
-  const CliArgs args(argv, commandOptions().at("info"));
-  if (args.positional().size() != 1) throw UsageError("info needs one input directory");
-  const auto options = importOptionsFromArgs(args);
+int runInfo(const CommandLine& line) {
+  const OptionValues& args = line.options;
   const pipeline::StudyScanReport report =
-      pipeline::scanStudy(args.positional()[0], options, makeProgressLine(true));
+      pipeline::scanStudy(line.operands[0], dicom::importOptionsFrom(args), makeProgressLine(true));
   const auto& scan = report.scan;
   const auto& used = report.usedSeries;
   const auto& error = report.error;

@@ -6,10 +6,10 @@
 #include <iostream>
 
 #include "Commands.h"
-#include "ImportOptionsFromArgs.h"
 #include "ProgressLine.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/TerminalText.h"
+#include "flowlens/dicom/ImportCommandOptions.h"
 #include "flowlens/pipeline/ParameterSchema.h"
 #include "flowlens/pipeline/ProcessCase.h"
 
@@ -20,11 +20,11 @@ namespace {
 
 // The command-line options as changes to the parameter JSON, so that one validation covers both;
 // in the schema's order, so that e.g. --eddy-order -1 comes before --no-robust.
-void applyOptions(const CliArgs& args, nlohmann::json& j) {
+void applyOptions(const OptionValues& args, nlohmann::json& j) {
   for (const auto& spec : pipeline::parameterSchema()) {
     if (spec.cliOption.empty() || !args.has(spec.cliOption)) continue;
     try {
-      pipeline::applyCliOption(spec.cliOption, args.text(spec.cliOption, ""), j);
+      pipeline::applyCliOption(spec.cliOption, args.text(spec.cliOption), j);
     } catch (const InputError& e) {
       throw UsageError(e.what());
     }
@@ -33,23 +33,20 @@ void applyOptions(const CliArgs& args, nlohmann::json& j) {
 
 }  // namespace
 
-int runProcess(const std::vector<std::string>& argv) {
-  const CliArgs args(argv, commandOptions().at("process"));
-  if (args.positional().size() != 1)
-    throw UsageError("process needs one input (DICOM directory or imported study)");
-  if (!args.has("out")) throw UsageError("process needs --out DIR");
-  nlohmann::json j = args.has("params") ? pipeline::readParameterFile(args.text("params", ""))
+int runProcess(const CommandLine& line) {
+  const OptionValues& args = line.options;
+  nlohmann::json j = args.has("params") ? pipeline::readParameterFile(args.text("params"))
                                         : nlohmann::json::object();
   applyOptions(args, j);
   pipeline::CaseParameters parameters;
   try {
-    parameters = pipeline::parametersFromJson(
-        j, args.has("params") ? args.text("params", "") : "command line");
+    parameters =
+        pipeline::parametersFromJson(j, args.has("params") ? args.text("params") : "command line");
   } catch (const InputError& e) {
     if (args.has("params")) throw;
     throw UsageError(e.what());  // only options were given: it is the command line's fault
   }
-  const auto importOptions = importOptionsFromArgs(args);
+  const auto importOptions = dicom::importOptionsFrom(args);
   if (args.has("venc")) parameters.import.vencOverrideCmS = importOptions.vencOverrideCmS;
   if (args.has("flip")) parameters.import.flip = importOptions.flip;
   if (args.has("permute")) parameters.import.permute = importOptions.permute;
@@ -59,14 +56,14 @@ int runProcess(const std::vector<std::string>& argv) {
 
   std::optional<fs::path> cacheDirectory;
   if (!args.has("no-cache"))
-    cacheDirectory = args.has("cache") ? std::optional<fs::path>(args.text("cache", ""))
+    cacheDirectory = args.has("cache") ? std::optional<fs::path>(args.text("cache"))
                                        : pipeline::defaultCacheDirectory();
-  const double maxGb = args.number("cache-max-gb", 8.0, 0.0, 1e6);
+  const double maxGb = args.number("cache-max-gb");
   const pipeline::StageCache cache(cacheDirectory,
                                    static_cast<std::uintmax_t>(maxGb * 1024 * 1024 * 1024));
   const Progress progress = makeProgressLine(args.has("quiet"));
-  const fs::path out = args.text("out", "");
-  const auto result = pipeline::processCase(args.positional()[0], out, parameters, cache, progress);
+  const fs::path out = args.text("out");
+  const auto result = pipeline::processCase(line.operands[0], out, parameters, cache, progress);
 
   for (const auto& w : result.warnings)
     std::cerr << "flowlens-cli: warning: " << terminalText(w) << "\n";
@@ -93,9 +90,7 @@ int runProcess(const std::vector<std::string>& argv) {
   return 0;
 }
 
-int runParameters(const std::vector<std::string>& argv) {
-  const CliArgs args(argv, commandOptions().at("parameters"));
-  if (!args.positional().empty()) throw UsageError("parameters takes no arguments");
+int runParameters(const CommandLine&) {
   std::cout << pipeline::parameterTableMarkdown();
   return 0;
 }

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <iostream>
 
-#include "CliArgs.h"
 #include "Commands.h"
 #include "ProgressLine.h"
 #include "ScratchFolder.h"
@@ -46,30 +45,28 @@ std::string renderForRegression(const fs::path& processed, const fs::path& png) 
 
 }  // namespace
 
-int runRegress(const std::vector<std::string>& argv) {
-  const CliArgs args(argv, commandOptions().at("regress"));
-  if (args.positional().size() != 1) throw UsageError("regress needs one case (DICOM directory)");
-  if (!args.has("baseline")) throw UsageError("regress needs --baseline DIR");
-  const fs::path input = args.positional()[0];
-  const fs::path baseline = args.text("baseline", "");
+int runRegress(const CommandLine& line) {
+  const OptionValues& args = line.options;
+  const fs::path input = line.operands[0];
+  const fs::path baseline = args.text("baseline");
   const bool update = args.has("update-baseline");
   const qa::BaselineLayout layout{baseline};
   // The baseline's parameters, unless --params gives others (or there is no baseline yet).
   nlohmann::json parameters = nlohmann::json::object();
   if (args.has("params"))
-    parameters = pipeline::readParameterFile(args.text("params", ""));
+    parameters = pipeline::readParameterFile(args.text("params"));
   else if (!update || fs::exists(layout.description()))
     parameters = qa::baselineParameters(baseline);
   const auto caseParameters = pipeline::parametersFromJson(
-      parameters, args.has("params") ? args.text("params", "") : layout.root.string());
+      parameters, args.has("params") ? args.text("params") : layout.root.string());
   qa::RegressionTolerances tolerances;
   if (args.has("tolerances"))
-    tolerances = qa::readTolerances(args.text("tolerances", ""));
+    tolerances = qa::readTolerances(args.text("tolerances"));
   else if (fs::exists(layout.tolerances()))
     tolerances = qa::readTolerances(layout.tolerances());
   // No cache unless asked: a regression run tests the software, all of it.
-  const pipeline::StageCache cache(
-      args.has("cache") ? std::optional<fs::path>(args.text("cache", "")) : std::nullopt);
+  const pipeline::StageCache cache(args.has("cache") ? std::optional<fs::path>(args.text("cache"))
+                                                     : std::nullopt);
   const auto start = std::chrono::steady_clock::now();
   const ScratchFolder scratch("regress");
   const fs::path result = scratch.path() / "case", image = scratch.path() / "render.png";
@@ -89,7 +86,7 @@ int runRegress(const std::vector<std::string>& argv) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << qa::regressionSummary(checks);
   if (args.has("junit")) {
-    const fs::path junit = args.text("junit", "");
+    const fs::path junit = args.text("junit");
     // Inside the input it would make the baseline stale; inside the baseline, change it.
     for (const auto& [kept, role] : {std::pair{input, "the input"}, {baseline, "the baseline"}}) {
       const auto relative = resolvedPath(junit).lexically_relative(resolvedPath(kept));

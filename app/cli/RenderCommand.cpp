@@ -7,7 +7,6 @@
 #include <iostream>
 #include <optional>
 
-#include "CliArgs.h"
 #include "Commands.h"
 #include "RenderCutaways.h"
 #include "flowlens/analysis/SurfaceColour.h"
@@ -21,8 +20,10 @@
 #include "flowlens/render/Annotations.h"
 #include "flowlens/render/DisplayStyle.h"
 #include "flowlens/render/Palette.h"
+#include "flowlens/render/RenderOptions.h"
 #include "flowlens/render/Renderer.h"
 #include "flowlens/review/CaseRender.h"
+#include "flowlens/review/CaseRenderOptions.h"
 #include "flowlens/review/CaseScene.h"
 
 namespace fs = std::filesystem;
@@ -31,8 +32,8 @@ namespace flowlens::cli {
 namespace {
 
 // --criterion, else the case's primary criterion.
-std::string criterionToShow(const CliArgs& args, const pipeline::ProcessedCase& c) {
-  return args.has("criterion") ? args.text("criterion", "") : c.primaryCriterion();
+std::string criterionToShow(const OptionValues& args, const pipeline::ProcessedCase& c) {
+  return args.has("criterion") ? args.text("criterion") : c.primaryCriterion();
 }
 
 // The scene, and for the flow texture the case and frame its surfaces come from.
@@ -43,10 +44,11 @@ struct LoadedScene {
   std::optional<double> triggerTimeMs;  // of `frame`, when the scene comes from a case
 };
 
-LoadedScene loadScene(const CliArgs& args, std::string& described) {
+LoadedScene loadScene(const CommandLine& line, std::string& described) {
+  const OptionValues& args = line.options;
   LoadedScene loaded;
   render::Scene& scene = loaded.scene;
-  for (const auto& input : args.positional()) {
+  for (const auto& input : line.operands) {
     const fs::path path(input);
     if (pipeline::ProcessedCase::isCase(path)) {
       const pipeline::ProcessedCase processed(path);
@@ -58,7 +60,7 @@ LoadedScene loadScene(const CliArgs& args, std::string& described) {
       const bool vortices = !args.has("no-vortices") && processed.hasVortexSurfaces(criterion);
       const std::size_t frame = !vortices ? 0
                                 : args.has("frame")
-                                    ? static_cast<std::size_t>(args.integer("frame", 0, 0, 100000))
+                                    ? static_cast<std::size_t>(args.integer("frame"))
                                     : processed.frameOfLargestVortex(criterion);
       review::CaseFrameScene shown;
       try {
@@ -104,68 +106,49 @@ LoadedScene loadScene(const CliArgs& args, std::string& described) {
     for (const auto& m : scene.meshes) names += (names.empty() ? "'" : ", '") + m.name + "'";
     throw InputError("nothing to draw: " + names + " has no triangles");
   }
-  if (args.has("frame") && loaded.cases.empty()) loaded.frame = args.integer("frame", 0, 0, 100000);
+  if (args.has("frame") && loaded.cases.empty()) loaded.frame = args.integer("frame");
   return loaded;
 }
 
 // --lic-colour's scalar (none for mesh).
-std::optional<analysis::SurfaceColouring> licScalarFromArgs(const CliArgs& args) {
-  const std::string name = args.text("lic-colour", "speed");
-  if (name == "mesh") {
+std::optional<analysis::SurfaceColouring> licScalarFromArgs(const OptionValues& args) {
+  const std::string name = args.text("lic-colour");
+  if (name == review::kMeshColours) {
     if (args.has("colour-range")) throw UsageError("--colour-range: mesh colours have no scale");
     return std::nullopt;
   }
-  analysis::SurfaceColouring colouring;
-  try {
-    colouring = analysis::parseSurfaceColouring(name);
-  } catch (const InputError&) {
-    throw UsageError("--lic-colour must be speed, peak-time, distance or mesh");
-  }
+  const auto colouring = analysis::parseSurfaceColouring(name);  // one of the option's choices
   if (colouring == analysis::SurfaceColouring::Distance && !args.has("distance-from"))
     throw UsageError("--lic-colour distance needs --distance-from L,P,S (mm)");
   return colouring;
 }
 
-// The flow texture's parameters, checked before any work.
-render::LicParameters licFromArgs(const CliArgs& args) {
-  render::LicParameters p;
-  const auto number = [&](const char* option, float value, const render::LicRange& range) {
-    return static_cast<float>(args.number(option, value, range.low, range.high));
-  };
-  p.spotSizePixels = number("spot-size", p.spotSizePixels, render::kSpotSizePixelsRange);
-  p.iterations = args.integer("lic-iterations", p.iterations, 0, render::kMaxLicIterations);
-  p.contrast = number("contrast", p.contrast, render::kContrastRange);
-  p.silhouetteStrength =
-      number("silhouette", p.silhouetteStrength, render::kSilhouetteStrengthRange);
-  p.colouring = licScalarFromArgs(args) ? render::LicColouring::Scalar : render::LicColouring::Mesh;
-  return p;
-}
-
 // Each surface's velocity for the flow texture (the vessel's a wall inset inside the lumen) at
 // the scene's frame, and the --lic-colour scalar; the colour range from --colour-range, else
 // analysis::defaultColourRange. Returns what the colours mean, for the user.
-std::string addSurfaceVelocity(const CliArgs& args, LoadedScene& loaded, render::LicParameters& lic,
+std::string addSurfaceVelocity(const OptionValues& args, LoadedScene& loaded,
+                               render::LicParameters& lic,
                                std::optional<render::ColourLegend>& legend) {
   if (loaded.cases.size() != 1)
     throw UsageError("--style lic needs one processed case (its corrected velocity)");
   const auto colouring = licScalarFromArgs(args);
   Eigen::Vector3f from = Eigen::Vector3f::Zero();
   if (args.has("distance-from")) {
-    const auto lps = args.numbers("distance-from", 3, -1e6, 1e6);
+    const auto lps = args.numbers("distance-from");
     from = Eigen::Vector3d(lps[0], lps[1], lps[2]).cast<float>();
   }
   const FlowSeries series = io::importExportedStudy(loaded.cases.front());
   if (loaded.frame >= series.frameCount())
     throw UsageError("--frame: the case has " + std::to_string(series.frameCount()) + " frames");
   loaded.triggerTimeMs = series.triggerTimesMs[loaded.frame];
-  const double inset = args.number("wall-inset", analysis::defaultWallInsetMm(series), 0, 50);
+  const double inset =
+      args.has("wall-inset") ? args.number("wall-inset") : analysis::defaultWallInsetMm(series);
   const auto defaultRange =
       review::addSurfaceVelocity(loaded.scene, series, loaded.frame, inset, colouring, from);
   if (!colouring) return "mesh colours";
   std::tie(lic.scalarLow, lic.scalarHigh) = *defaultRange;
   if (args.has("colour-range")) {
-    const auto range = args.numbers("colour-range", 2, -1e6, 1e6);
-    if (!(range[1] > range[0])) throw UsageError("--colour-range: LOW must be below HIGH");
+    const auto range = args.numbers("colour-range");
     lic.scalarLow = static_cast<float>(range[0]);
     lic.scalarHigh = static_cast<float>(range[1]);
   }
@@ -174,78 +157,22 @@ std::string addSurfaceVelocity(const CliArgs& args, LoadedScene& loaded, render:
   return analysis::colourLegend(*colouring, {lic.scalarLow, lic.scalarHigh});
 }
 
-// A bound on the smoothing iterations of Algorithm 3: far beyond where the result stops changing
-// (docs/rendering.md), and a render that still ends.
-constexpr int kMaxIterations = 1000;
-
-// The transparency parameters; for the styles that do not use them, only their ranges are
-// checked.
-render::TransparencyParameters transparencyFromArgs(const CliArgs& args) {
-  render::TransparencyParameters p;
-  p.s = static_cast<float>(args.number("s", p.s, 0, 1));
-  p.iterations = args.integer("iterations", p.iterations, 0, kMaxIterations);
-  p.lambdaAlpha = static_cast<float>(args.number("lambda-alpha", p.lambdaAlpha, 0, 1));
-  p.lambdaBeta = static_cast<float>(args.number("lambda-beta", p.lambdaBeta, 0, 1));
-  p.lambdaGamma = static_cast<float>(args.number("lambda-gamma", p.lambdaGamma, 0, 1));
-  p.p = static_cast<float>(args.number("p", p.p, 0.01, 100));
-  const std::string profile = args.text("profile", "none");
-  if (profile == "none")
-    p.profile = render::ProfileFunction::None;
-  else if (profile == "exponential")
-    p.profile = render::ProfileFunction::Exponential;
-  else if (profile == "power")
-    p.profile = render::ProfileFunction::Power;
-  else
-    throw UsageError("--profile must be none, exponential or power");
-  const std::string init = args.text("alpha-init", "adaptive");
-  if (init == "adaptive")
-    p.alphaInitialisation = render::AlphaInitialisation::LayerAdaptive;
-  else if (init == "constant")
-    p.alphaInitialisation = render::AlphaInitialisation::Constant;
-  else
-    throw UsageError("--alpha-init must be adaptive (Eq. 17) or constant (Eq. 16)");
-  return p;
-}
-
 }  // namespace
 
-int runRender(const std::vector<std::string>& argv) {
-  const CliArgs args(argv, commandOptions().at("render"));
-  if (args.positional().empty()) throw UsageError("render needs a processed case or .vtp files");
-  if (!args.has("out")) throw UsageError("render needs --out FILE.png");
-  render::DisplayStyle style;
-  try {
-    style = render::parseDisplayStyle(args.text("style", "smart"));
-  } catch (const render::RenderError& e) {
-    throw UsageError(e.what());
-  }
-  const auto size =
-      args.has("size") ? args.numbers("size", 2, 16, 4096) : std::vector<double>{800, 600};
-  const int width = static_cast<int>(size[0]), height = static_cast<int>(size[1]);
-  const auto azimuth = static_cast<float>(args.number("azimuth", 0.0, -360, 360));
-  const auto elevation = static_cast<float>(args.number("elevation", 0.0, -90, 90));
-  const auto zoom = static_cast<float>(args.number("zoom", 1.0, 0.01, 100));
-  const auto opacity =
-      static_cast<float>(args.number("opacity", render::kDefaultBlendedOpacity, 0, 1));
-  args.integer("frame", 0, 0, 100000);  // checked before any work; used by loadScene
-  render::StyleParameters parameters;
-  parameters.transparency = transparencyFromArgs(args);
-  parameters.blendedOpacity = opacity;
-  parameters.lic = licFromArgs(args);
+int runRender(const CommandLine& line) {
+  const OptionValues& args = line.options;
+  const render::PictureSetup picture = render::pictureFromOptions(args);
+  const render::DisplayStyle style = picture.style;
+  const int width = picture.width, height = picture.height;
+  render::StyleParameters parameters = render::styleParametersFromOptions(args);
+  parameters.lic.colouring =
+      licScalarFromArgs(args) ? render::LicColouring::Scalar : render::LicColouring::Mesh;
   std::vector<ProtectedPath> inputs;
-  for (const auto& p : args.positional()) inputs.push_back({p, "input"});
-  checkResultFile(args.text("out", ""), inputs, io::kPngSignature);
+  for (const auto& p : line.operands) inputs.push_back({p, "input"});
+  checkResultFile(args.text("out"), inputs, io::kPngSignature);
   checkCutawayOptions(args, inputs);
-  render::ViewPreset view;
-  render::ContextKind kind;
-  try {
-    view = render::parseViewPreset(args.text("view", "anterior"));
-    kind = render::parseContextKind(args.text("context", "egl"));
-  } catch (const render::RenderError& e) {
-    throw UsageError(e.what());
-  }
   std::string described;
-  LoadedScene loaded = loadScene(args, described);
+  LoadedScene loaded = loadScene(line, described);
   std::string colours;
   render::ImageAnnotations annotations;
   if (style == render::DisplayStyle::Lic)
@@ -254,11 +181,11 @@ int runRender(const std::vector<std::string>& argv) {
     annotations.timeLabel = review::frameTimeLabel(loaded.frame, *loaded.triggerTimeMs);
   render::Scene& scene = loaded.scene;
   const auto [low, high] = scene.bounds();
-  render::Camera camera = render::Camera::fit(view, low, high);
-  camera.orbit(azimuth, elevation);
-  camera.zoom(zoom);
+  render::Camera camera = render::Camera::fit(picture.view, low, high);
+  camera.orbit(picture.azimuthDeg, picture.elevationDeg);
+  camera.zoom(picture.zoom);
 
-  auto context = render::createHeadlessContext(kind);
+  auto context = render::createHeadlessContext(picture.context);
   render::Renderer renderer(*context);
   const std::string cutaways =
       applyCutaways(args, renderer, scene, camera, style, parameters, width, height);
@@ -266,11 +193,11 @@ int runRender(const std::vector<std::string>& argv) {
   render::RgbaImage image =
       render::renderInStyle(renderer, scene, camera, width, height, style, parameters, background);
   if (args.has("annotate")) render::annotateImage(image, camera, annotations, background);
-  io::writePng(args.text("out", ""), {image.width, image.height, image.pixels});
+  io::writePng(args.text("out"), {image.width, image.height, image.pixels});
   if (!args.has("quiet")) {
     std::cout << "rendered " << described << "(" << scene.meshes.size() << " surfaces) with "
               << render::displayStyleName(style) << " on " << renderer.glDescription() << "\nwrote "
-              << args.text("out", "") << " (" << width << "x" << height << ")\n";
+              << args.text("out") << " (" << width << "x" << height << ")\n";
     if (!colours.empty()) std::cout << "colours: " << colours << "\n";
     if (!cutaways.empty()) std::cout << cutaways << "\n";
   }

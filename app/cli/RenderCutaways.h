@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "CliArgs.h"
+#include "CommandLine.h"
 #include "flowlens/core/OutputSafety.h"
 #include "flowlens/render/DisplayStyle.h"
 #include "flowlens/render/Renderer.h"
@@ -18,13 +18,14 @@ std::filesystem::path cutawayFileFor(const std::filesystem::path& image);
 
 // Checks the --cutaway options and where their file goes, before any work (UsageError,
 // InputError).
-void checkCutawayOptions(const CliArgs& args, const std::vector<ProtectedPath>& inputs);
+void checkCutawayOptions(const OptionValues& args, const std::vector<ProtectedPath>& inputs);
 
 // With --cutaway: marks the vessel (the first surface) cuttable and in the way and the others
 // (the vortices) wanted, then sets scene.cutaways, found or read. Returns a line for the user
 // (empty without --cutaway).
-std::string applyCutaways(const CliArgs& args, render::Renderer& renderer, render::Scene& scene,
-                          const render::Camera& camera, render::DisplayStyle style,
-                          const render::StyleParameters& parameters, int width, int height);
+std::string applyCutaways(const OptionValues& args, render::Renderer& renderer,
+                          render::Scene& scene, const render::Camera& camera,
+                          render::DisplayStyle style, const render::StyleParameters& parameters,
+                          int width, int height);
 
 }  // namespace flowlens::cli

@@ -9,7 +9,6 @@
 #include <fstream>
 #include <iostream>
 
-#include "CliArgs.h"
 #include "Commands.h"
 #include "ProgressLine.h"
 #include "ScratchFolder.h"
@@ -67,12 +66,10 @@ void printToPdf(const fs::path& html, const fs::path& pdf,
 
 }  // namespace
 
-int runReport(const std::vector<std::string>& argv) {
-  const CliArgs args(argv, commandOptions().at("report"));
-  if (args.positional().size() != 1) throw UsageError("report needs one processed case");
-  if (!args.has("out")) throw UsageError("report needs --out FILE.html");
-  const fs::path input = args.positional()[0];
-  const fs::path out = args.text("out", "");
+int runReport(const CommandLine& line) {
+  const OptionValues& args = line.options;
+  const fs::path input = line.operands[0];
+  const fs::path out = args.text("out");
   if (!pipeline::ProcessedCase::isCase(input))
     throw InputError(input.string() + " is not a processed case (flowlens-cli process writes one)");
   checkResultFile(out, {{input, "the case"}}, "<!DOCTYPE html>");
@@ -92,7 +89,7 @@ int runReport(const std::vector<std::string>& argv) {
                                   [](const report::ReportImage& i) { return !i.png.empty(); });
   std::cout << "report: " << out.string() << " (" << made << " renders)\n";
   if (args.has("pdf")) {
-    const fs::path pdf = args.text("pdf", "");
+    const fs::path pdf = args.text("pdf");
     printToPdf(fs::absolute(out), pdf, {{input, "the case"}, {out, "the HTML report"}});
     std::cout << "report: " << pdf.string() << "\n";
   }

@@ -72,7 +72,7 @@ CutawayPanel::CutawayPanel(View3D* view, QWidget* parent) : QWidget(parent), vie
   form->addRow("Primitives", shapes);
   grid_ = new QSpinBox;
   grid_->setObjectName("cutawayGrid");
-  grid_->setRange(2, 40);
+  grid_->setRange(render::kMinCutawayGridCells, render::kMaxCutawayGridCells);
   grid_->setValue(kFindGridCells);
   grid_->setToolTip(
       "Cells per axis of the grid the primitives' faces lie on, around what is of interest "

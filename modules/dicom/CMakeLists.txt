@@ -6,6 +6,6 @@ flowlens_add_module(dicom
           src/EnhancedMrWriter.cpp src/DcmtkSetup.cpp src/VendorRecognition.cpp
           src/StudyScanner.cpp src/ImportPlanner.cpp src/ImportDecoder.cpp
           src/DicomPreScan.cpp src/SiemensEncoding.cpp src/Jpeg2000.cpp src/TextDecoding.cpp
-          src/PrivateDictionary.cpp
+          src/PrivateDictionary.cpp src/ImportCommandOptions.cpp
   PUBLIC_DEPS core phantom
   PRIVATE_DEPS DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls DCMTK::ofstd openjp2 ZLIB::ZLIB)

@@ -6,7 +6,7 @@ flowlens_add_module(render
           src/Camera.cpp src/Renderer.cpp src/Shapes.cpp src/Scene.cpp src/Transparency.cpp src/IllustrationBuffer.cpp
           src/TransparencyReference.cpp src/DisplayStyle.cpp src/Lic.cpp src/LicTexture.cpp
           src/BackgroundRenderer.cpp src/Cutaways.cpp src/CutawayObjective.cpp
-          src/CutawaySearch.cpp src/CutawayEditing.cpp src/Annotations.cpp
+          src/CutawaySearch.cpp src/CutawayEditing.cpp src/Annotations.cpp src/RenderOptions.cpp
   PUBLIC_DEPS core cutaway
   PRIVATE_DEPS OpenGL::EGL ${CMAKE_DL_LIBS})
 target_include_directories(flowlens_render PRIVATE ${OSMESA_INCLUDE_DIR})

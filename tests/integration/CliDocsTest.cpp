@@ -1,5 +1,7 @@
-// docs/cli.md and the usage text list exactly the options each command accepts (the parser's
-// table, app/cli/CommandOptions.h).
+// docs/cli.md and the usage text say what each command accepts, as the command table
+// (app/cli/CommandLine.h) parses it: every command's section holds its option table (names,
+// defaults, units, valid values), mentions no option the command refuses, and the usage lists
+// exactly the accepted options.
 
 #include <gtest/gtest.h>
 
@@ -8,7 +10,7 @@
 #include <set>
 #include <sstream>
 
-#include "CommandOptions.h"
+#include "CommandLine.h"
 #include "TestSupport.h"
 #include "flowlens/pipeline/CaseMetrics.h"
 
@@ -22,14 +24,14 @@ std::set<std::string> optionsIn(const std::string& text) {
   return found;
 }
 
-std::set<std::string> accepted(const flowlens::cli::CommandOptions& o) {
-  std::set<std::string> all = o.values;
-  all.insert(o.flags.begin(), o.flags.end());
+std::set<std::string> accepted(const flowlens::cli::CommandSpec& command) {
+  std::set<std::string> all;
+  for (const auto& o : flowlens::cli::acceptedOptions(command)) all.insert(o.name);
   return all;
 }
 
-// The text of each "## `command`" section of docs/cli.md; "" holds what precedes the first
-// section (options said there apply to every command).
+// The text of each "## `command`" section of docs/cli.md, without headings and comments; ""
+// holds what precedes the first section (options said there apply to every command).
 std::map<std::string, std::string> docSections() {
   std::ifstream in(std::string(FLOWLENS_SOURCE_DIR) + "/docs/cli.md");
   EXPECT_TRUE(in.good());
@@ -44,7 +46,7 @@ std::map<std::string, std::string> docSections() {
       inCommand = true;
     } else if (line.rfind("## ", 0) == 0) {
       inCommand = false;  // a section about all commands (exit codes, ...): no options listed
-    } else if (line.rfind("#", 0) != 0 && inCommand) {
+    } else if (line.rfind("#", 0) != 0 && line.rfind("<!--", 0) != 0 && inCommand) {
       sections[current] += line + "\n";
     }
   }
@@ -69,20 +71,44 @@ std::map<std::string, std::string> usageBlocks() {
 
 }  // namespace
 
-TEST(CliDocs, DocsAndUsageListExactlyTheAcceptedOptions) {
+TEST(CliDocs, EachCommandsSectionHoldsItsOptionTable) {
   const auto sections = docSections();
-  const auto common = optionsIn(sections.count("") ? sections.at("") : "");
-  const auto usage = usageBlocks();
-  for (const auto& [command, options] : flowlens::cli::commandOptions()) {
-    ASSERT_TRUE(sections.count(command)) << "docs/cli.md has no section for " << command;
-    auto documented = optionsIn(sections.at(command));
-    documented.insert(common.begin(), common.end());
-    EXPECT_EQ(documented, accepted(options)) << "docs/cli.md, section `" << command << "`";
-    ASSERT_TRUE(usage.count(command)) << "the usage text has no block for " << command;
-    EXPECT_EQ(optionsIn(usage.at(command)), accepted(options)) << "usage of " << command;
+  for (const auto& command : flowlens::cli::commands()) {
+    ASSERT_TRUE(sections.count(command.name)) << "docs/cli.md has no section for " << command.name;
+    const std::string table = flowlens::cli::commandOptionsMarkdown(command);
+    EXPECT_NE(sections.at(command.name).find(table), std::string::npos)
+        << "docs/cli.md, section `" << command.name << "`, must hold the table of `flowlens-cli "
+        << "help " << command.name << " --markdown` (python3 docs/refresh_cli_tables.py):\n"
+        << table;
   }
-  EXPECT_EQ(sections.size(), flowlens::cli::commandOptions().size() + 1)
+  EXPECT_EQ(sections.size(), flowlens::cli::commands().size() + 1)
       << "docs/cli.md documents a command the CLI does not have";
+}
+
+TEST(CliDocs, DocsMentionOnlyAcceptedOptionsAndTheUsageListsThemAll) {
+  const auto sections = docSections();
+  const auto usage = usageBlocks();
+  std::set<std::string> acceptedBySome;
+  for (const auto& command : flowlens::cli::commands()) {
+    const auto options = accepted(command);
+    acceptedBySome.insert(options.begin(), options.end());
+    ASSERT_TRUE(sections.count(command.name)) << command.name;
+    for (const auto& o : optionsIn(sections.at(command.name)))
+      EXPECT_TRUE(options.count(o) || o == "help")  // every command takes --help (main.cpp)
+          << "docs/cli.md, section `" << command.name << "` names --" << o << ", which "
+          << command.name << " does not accept";
+    ASSERT_TRUE(usage.count(command.name)) << "the usage text has no block for " << command.name;
+    EXPECT_EQ(optionsIn(usage.at(command.name)), options) << "usage of " << command.name;
+  }
+  for (const auto& o : optionsIn(sections.count("") ? sections.at("") : ""))
+    EXPECT_TRUE(acceptedBySome.count(o))
+        << "docs/cli.md's preamble names --" << o << ", which no command accepts";
+}
+
+TEST(CliDocs, HelpMarkdownPrintsTheTable) {
+  std::string printed;
+  ASSERT_EQ(flowlens::test::runCli("help render --markdown", &printed), 0);
+  EXPECT_EQ(printed, flowlens::cli::commandOptionsMarkdown(flowlens::cli::commandSpec("render")));
 }
 
 TEST(CliDocs, ParametersDocIsTheSchemasTable) {

@@ -31,6 +31,12 @@ const ColouringNames& namesOf(SurfaceColouring colouring) {
 
 }  // namespace
 
+std::vector<SurfaceColouring> surfaceColourings() {
+  std::vector<SurfaceColouring> all;
+  for (const auto& c : kColourings) all.push_back(c.colouring);
+  return all;
+}
+
 SurfaceColouring parseSurfaceColouring(const std::string& name) {
   for (const auto& c : kColourings)
     if (c.name == name) return c.colouring;

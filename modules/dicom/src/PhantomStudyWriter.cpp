@@ -311,6 +311,12 @@ const char* manufacturerOf(VendorStyle style) {
 
 }  // namespace
 
+std::vector<std::string> variantNames() {
+  std::vector<std::string> names;
+  for (const auto& v : kVariants) names.emplace_back(v.name);
+  return names;
+}
+
 std::string variantName(StudyVariant variant) {
   for (const auto& v : kVariants)
     if (v.variant == variant) return v.name;

@@ -5,6 +5,14 @@
 
 namespace flowlens::dicom {
 
+std::vector<std::string> styleNames() {
+  std::vector<std::string> names;
+  for (auto s :
+       {VendorStyle::Siemens, VendorStyle::GE, VendorStyle::Philips, VendorStyle::Enhanced})
+    names.push_back(styleName(s));
+  return names;
+}
+
 std::string styleName(VendorStyle style) {
   switch (style) {
     case VendorStyle::Siemens:

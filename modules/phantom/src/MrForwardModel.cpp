@@ -51,6 +51,8 @@ VolumeGeometry centredGrid(const std::array<int, 3>& size, const Eigen::Vector3d
   return g;
 }
 
+std::vector<std::string> standardOrientationNames() { return {"sagittal", "coronal", "axial"}; }
+
 Eigen::Matrix3d standardOrientation(const std::string& name) {
   Eigen::Matrix3d m;
   if (name == "axial") {

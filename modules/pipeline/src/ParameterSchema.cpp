@@ -679,20 +679,6 @@ const ParameterSpec& parameterSpec(const std::string& key) {
   throw std::logic_error("no parameter " + key);
 }
 
-std::vector<std::string> cliValueOptions() {
-  std::vector<std::string> out;
-  for (const auto& s : parameterSchema())
-    if (!s.cliOption.empty() && !s.cliFlagValue) out.push_back(s.cliOption);
-  return out;
-}
-
-std::vector<std::string> cliFlagOptions() {
-  std::vector<std::string> out;
-  for (const auto& s : parameterSchema())
-    if (!s.cliOption.empty() && s.cliFlagValue) out.push_back(s.cliOption);
-  return out;
-}
-
 void applyCliOption(const std::string& option, const std::string& text, json& root) {
   for (const auto& s : parameterSchema()) {
     if (s.cliOption != option) continue;
@@ -713,28 +699,30 @@ void applyCliOption(const std::string& option, const std::string& text, json& ro
   throw std::logic_error("no parameter has the option --" + option);
 }
 
-std::string cliUsage(std::size_t indent, std::size_t width) {
-  std::string text, line;
+std::vector<OptionSpec> parameterCommandOptions() {
+  std::vector<OptionSpec> options;
   for (const auto& s : parameterSchema()) {
     if (s.cliOption.empty()) continue;
-    std::string token = "[--" + s.cliOption;
-    if (!s.cliFlagValue) {
-      std::string hint = s.cliHint;
-      if (hint.empty() && s.kind == Kind::Choice) {
-        for (std::size_t i = 0; i < s.choices.size(); ++i) hint += (i ? "|" : "") + s.choices[i];
-      } else if (hint.empty()) {
-        hint = defaultText(s) + (s.unit.empty() ? "" : " (" + s.unit + ")");
-      }
-      token += " " + hint;
+    if (s.cliFlagValue) {
+      options.push_back(flagOption(s.cliOption, s.help));
+      continue;
     }
-    token += "]";
-    if (!line.empty() && indent + line.size() + 1 + token.size() > width) {
-      text += line + "\n" + std::string(indent, ' ');
-      line.clear();
+    std::string hint = s.cliHint;
+    if (hint.empty() && s.kind == Kind::Choice) {
+      for (std::size_t i = 0; i < s.choices.size(); ++i) hint += (i ? "|" : "") + s.choices[i];
+    } else if (hint.empty()) {
+      hint = defaultText(s);
     }
-    line += (line.empty() ? "" : " ") + token;
+    OptionSpec option = textOption(s.cliOption, hint, s.help);
+    if (s.cliHint.empty()) option.unit = s.unit;  // a hint says its unit itself
+    // The text's kind now; its range with the whole parameter set (parametersFromJson).
+    option.check = [name = s.cliOption](const std::string& text) {
+      json scratch = json::object();
+      applyCliOption(name, text, scratch);
+    };
+    options.push_back(std::move(option));
   }
-  return text + line;
+  return options;
 }
 
 std::string parameterTableMarkdown() {

@@ -21,6 +21,8 @@ ViewPreset parseViewPreset(const std::string& name) {
   throw RenderError("unknown view '" + name + "' (known: " + namesIn(kViewNames) + ")");
 }
 
+std::vector<std::string> viewPresetNames() { return nameListIn(kViewNames); }
+
 Camera Camera::fit(ViewPreset preset, const glm::vec3& low, const glm::vec3& high) {
   Camera c;
   const glm::vec3 L(1, 0, 0), P(0, 1, 0), S(0, 0, 1);

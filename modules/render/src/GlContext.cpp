@@ -172,9 +172,14 @@ class HostContext final : public GlContext {
 
 }  // namespace
 
+namespace {
+constexpr std::pair<ContextKind, const char*> kKindNames[] = {{ContextKind::EglSurfaceless, "egl"},
+                                                              {ContextKind::OsMesa, "osmesa"}};
+}  // namespace
+
+std::vector<std::string> contextKindNames() { return nameListIn(kKindNames); }
+
 ContextKind parseContextKind(const std::string& name) {
-  constexpr std::pair<ContextKind, const char*> kKindNames[] = {
-      {ContextKind::EglSurfaceless, "egl"}, {ContextKind::OsMesa, "osmesa"}};
   if (const auto kind = parseIn(kKindNames, name)) return *kind;
   throw RenderError("unknown OpenGL context kind '" + name + "' (known: " + namesIn(kKindNames) +
                     ")");

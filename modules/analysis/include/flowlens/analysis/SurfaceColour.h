@@ -18,6 +18,7 @@ enum class SurfaceColouring {
   Distance,       // the distance along the surface from a point, mm
 };
 
+std::vector<SurfaceColouring> surfaceColourings();  // in the order above
 // "speed", "peak-time", "distance"; InputError for another name.
 SurfaceColouring parseSurfaceColouring(const std::string& name);
 std::string surfaceColouringName(SurfaceColouring colouring);

@@ -3,13 +3,15 @@
 // formats and messages need:
 //   constexpr std::pair<Shape, const char*> kShapeNames[] = {{Shape::Ball, "ball"}, ...};
 //   nameIn(kShapeNames, Shape::Ball) == "ball"; parseIn(kShapeNames, "ball") == Shape::Ball;
-//   namesIn(kShapeNames) == "ball, box" (for the error that says what is known).
+//   namesIn(kShapeNames) == "ball, box" (for the error that says what is known);
+//   nameListIn(kShapeNames) == {"ball", "box"} (for an option's choices).
 
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 namespace flowlens {
 
@@ -31,6 +33,13 @@ template <typename E, std::size_t N>
 std::string namesIn(const std::pair<E, const char*> (&table)[N]) {
   std::string names;
   for (const auto& entry : table) names += (names.empty() ? "" : ", ") + std::string(entry.second);
+  return names;
+}
+
+template <typename E, std::size_t N>
+std::vector<std::string> nameListIn(const std::pair<E, const char*> (&table)[N]) {
+  std::vector<std::string> names;
+  for (const auto& entry : table) names.emplace_back(entry.second);
   return names;
 }
 

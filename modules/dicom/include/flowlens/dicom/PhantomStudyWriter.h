@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "flowlens/core/Progress.h"
 #include "flowlens/dicom/VendorStyle.h"
@@ -28,6 +29,7 @@ enum class StudyVariant {
 std::string variantName(StudyVariant variant);
 // Parses a variant name for a style; throws InputError naming the style's variants.
 StudyVariant parseVariant(const std::string& name, VendorStyle style);
+std::vector<std::string> variantNames();  // every style's, "usual" first
 
 struct StudyWriteOptions {
   VendorStyle style = VendorStyle::Siemens;

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "flowlens/core/FlowSeries.h"
 
@@ -14,6 +15,7 @@ enum class VendorStyle { Siemens, GE, Philips, Enhanced };
 std::string styleName(VendorStyle style);  // "siemens", "ge", "philips", "enhanced"
 // Parses a style name; throws InputError listing the known names.
 VendorStyle parseStyle(const std::string& name);
+std::vector<std::string> styleNames();  // in the enum's order
 
 // The velocity-encoding axes (unit vectors, LPS) that a scanner of this style uses for images on
 // `grid`: GE and Philips encode along the patient axes L, P, S; Siemens along the image axes its

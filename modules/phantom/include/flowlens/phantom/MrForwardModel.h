@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "flowlens/core/FlowSeries.h"
 #include "flowlens/core/Progress.h"
@@ -66,6 +67,7 @@ VolumeGeometry centredGrid(const std::array<int, 3>& size, const Eigen::Vector3d
 // along L, columns along P, slices towards S), "coronal" (L, towards I, towards P) and
 // "sagittal" (P, towards I, towards R). Throws InputError for another name.
 Eigen::Matrix3d standardOrientation(const std::string& name);
+std::vector<std::string> standardOrientationNames();  // "sagittal", "coronal", "axial"
 
 // The ellipsoid used as the static body: 90 % of the grid's LPS bounding box across (air around
 // it), or, with `fillFieldOfView`, twice the box (tissue everywhere: no air to measure noise in).

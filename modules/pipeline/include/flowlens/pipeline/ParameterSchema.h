@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "flowlens/core/OptionSpec.h"
 #include "flowlens/pipeline/CaseParameters.h"
 
 namespace flowlens::pipeline {
@@ -74,15 +75,13 @@ bool hasValue(const ParameterSpec& spec, const CaseParameters& p);
 // The JSON pointer of a key: "vortices.seed_fraction" -> /vortices/seed_fraction.
 nlohmann::json::json_pointer pointerOf(const std::string& key);
 
-// The options of `process` that the schema makes, as the parser's value options and flags.
-std::vector<std::string> cliValueOptions();
-std::vector<std::string> cliFlagOptions();
+// The options of `process` that the schema makes, in its order: flags, and value options whose
+// text is checked for the parameter's kind (its range is checked with the whole parameter set).
+// The usage shows a value as `cliHint`, else the choices, else the default.
+std::vector<OptionSpec> parameterCommandOptions();
 // Applies one `process` option's text (empty for a flag) to the parameter JSON `root`; throws
 // InputError naming the option when the text is not a value of the parameter's kind.
 void applyCliOption(const std::string& option, const std::string& text, nlohmann::json& root);
-// "[--unwrap auto|laplacian4d|temporal|none] [--temporal-weight 2] ...", wrapped to `width`
-// columns, each line after the first indented by `indent` spaces.
-std::string cliUsage(std::size_t indent, std::size_t width);
 // Every parameter as a Markdown table (key, type, unit, default, range, stage, option, help).
 std::string parameterTableMarkdown();
 

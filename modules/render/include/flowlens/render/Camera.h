@@ -5,6 +5,7 @@
 #include <array>
 #include <glm/glm.hpp>
 #include <string>
+#include <vector>
 
 namespace flowlens::render {
 
@@ -12,6 +13,7 @@ enum class ViewPreset { Anterior, Posterior, Left, Right, Superior, Inferior };
 
 // "anterior", "posterior", "left", "right", "superior", "inferior"; throws RenderError.
 ViewPreset parseViewPreset(const std::string& name);
+std::vector<std::string> viewPresetNames();  // "anterior", ... in the enum's order
 
 struct Camera {
   glm::vec3 targetLps{0.0f};

@@ -19,6 +19,8 @@ inline constexpr double kCutawayVolumeWeight = 0.001;
 // follows the view's aspect): what a search uses unless the user says otherwise.
 inline constexpr int kDefaultCutawayGridCells = 10;
 inline constexpr int kDefaultObjectiveWidth = 128;
+// The grids a user may ask for: coarser cannot place a cut, finer takes hours.
+inline constexpr int kMinCutawayGridCells = 2, kMaxCutawayGridCells = 40;
 
 // The degree of interest by role (docs/cutaways.md): a vessel (MeshRole) is in the way (-1)
 // and can be cut; the meshes in `wanted` are what to see (+1) and stay whole; any other mesh

@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "flowlens/core/Error.h"
 
@@ -20,6 +21,7 @@ enum class ContextKind { EglSurfaceless, OsMesa };
 
 // "egl" or "osmesa"; throws RenderError otherwise.
 ContextKind parseContextKind(const std::string& name);
+std::vector<std::string> contextKindNames();  // "egl", "osmesa"
 
 class GlContext {
  public:
