@@ -42,6 +42,7 @@
 #include "flowlens/report/CaseReport.h"
 #include "flowlens/report/CaseReportRenders.h"
 #include "flowlens/review/PatientBanner.h"
+#include "flowlens/review/PlanePlacement.h"
 #include "flowlens/review/VortexPicking.h"
 
 namespace flowlens::workstation {
@@ -394,8 +395,7 @@ void MainWindow::showResults() {
   const auto analysis = controller_.analysis();
   if (analysis != shownAnalysis_) {  // tracks and voxels of other results: the selection goes,
     shownAnalysis_ = analysis;       // and the edits' history, whose selections were of them
-    state_.selectedTrack = 0;
-    state_.brush.reset();
+    review::forgetSelection(state_);
     history_.clear();
     updateEditActions();
     brushed_ = {};
@@ -409,9 +409,7 @@ void MainWindow::showResults() {
       pendingFrame_ = -1;
     }
     if (!cursorPlaced_) {
-      state_.cursorLps = s.geometry.lpsFromIjk(0.5 * Eigen::Vector3d(s.geometry.size[0] - 1,
-                                                                     s.geometry.size[1] - 1,
-                                                                     s.geometry.size[2] - 1));
+      state_.cursorLps = review::startingCursorLps(s.geometry);
       cursorPlaced_ = true;
     }
   }
@@ -606,10 +604,9 @@ void MainWindow::placePlane(const SliceView* view, const Eigen::Vector3d& fromLp
     return;
   }
   try {
-    auto plane = pipeline::planeAcrossLine(view->slice(), fromLps, toLps);
-    plane.name = "plane1";
-    applyEdit(review::placePlane(pipeline::alongNetFlow(
-        plane, *correction->series, segmentation->segmentation.mask, analysis->rrIntervalMs)));
+    applyEdit(review::placePlane(
+        review::planeDrawnAcross(view->slice(), fromLps, toLps, *correction->series,
+                                 segmentation->segmentation.mask, analysis->rrIntervalMs)));
   } catch (const InputError& e) {
     statusBar()->showMessage(QString("no plane: ") + e.what());
     return;
@@ -719,11 +716,7 @@ review::ReviewSession MainWindow::session() const {
   s.frame = time_->value();
   s.sliceQuantity = quantity_->currentText().toStdString();
   if (brushed_.empty()) s.brush.reset();  // a box that caught no voxel selects nothing
-  const auto& c = view3d_->camera();
-  s.cameraTargetLps = {c.targetLps.x, c.targetLps.y, c.targetLps.z};
-  s.cameraEyeDirection = {c.eyeDirection.x, c.eyeDirection.y, c.eyeDirection.z};
-  s.cameraUp = {c.up.x, c.up.y, c.up.z};
-  s.cameraDistanceMm = c.distanceMm;
+  review::keepCamera(s, view3d_->camera());
   s.windowLayout = saveState().toBase64().toStdString();
   return s;
 }
@@ -740,13 +733,7 @@ void MainWindow::restoreSession(const review::ReviewSession& s) {
   state_.measurementPlane = s.measurementPlane;
   showPlane();
   pendingSelection_ = s;  // brushed or picked again once the results are in
-  render::Camera camera;
-  camera.targetLps = glm::vec3(s.cameraTargetLps[0], s.cameraTargetLps[1], s.cameraTargetLps[2]);
-  camera.eyeDirection =
-      glm::vec3(s.cameraEyeDirection[0], s.cameraEyeDirection[1], s.cameraEyeDirection[2]);
-  camera.up = glm::vec3(s.cameraUp[0], s.cameraUp[1], s.cameraUp[2]);
-  camera.distanceMm = static_cast<float>(s.cameraDistanceMm);
-  view3d_->setCamera(camera);
+  view3d_->setCamera(review::sessionCamera(s));
   restoreState(QByteArray::fromBase64(QByteArray::fromStdString(s.windowLayout)));
   cursorPlaced_ = true;
   setCursorLps(s.cursorLps);

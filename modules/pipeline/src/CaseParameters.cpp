@@ -93,6 +93,8 @@ std::string kindProblem(const ParameterSpec& s, const json& v) {
 
 }  // namespace
 
+std::string defaultPlaneName(std::size_t index) { return "plane" + std::to_string(index + 1); }
+
 std::string lastStageName(LastStage stage) { return detail::nameOf(detail::kStageNames, stage); }
 LastStage parseLastStage(const std::string& name) {
   return detail::parseName(detail::kStageNames, name, "last stage");

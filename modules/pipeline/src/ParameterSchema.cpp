@@ -517,7 +517,7 @@ std::vector<ParameterSpec> analysisParameters() {
     s.fromCli = [](json& root, const std::string& text) {
       const auto v = parseCliNumbers("plane", text);
       if (v.size() != 7) throw InputError("--plane needs 7 numbers: L,P,S,nL,nP,nS,RADIUS");
-      root["quantification"]["planes"] = json::array({{{"name", "plane1"},
+      root["quantification"]["planes"] = json::array({{{"name", defaultPlaneName(0)},
                                                        {"centre_lps_mm", {v[0], v[1], v[2]}},
                                                        {"normal_lps", {v[3], v[4], v[5]}},
                                                        {"radius_mm", v[6]}}});
@@ -547,7 +547,7 @@ MeasurementPlaneParameters planeFromJson(const json& j, std::size_t index) {
   const std::string where = "[" + std::to_string(index) + "].";
   if (!j.is_object()) throw InputError("[" + std::to_string(index) + "]: must be an object");
   MeasurementPlaneParameters plane;
-  plane.name = "plane" + std::to_string(index + 1);
+  plane.name = defaultPlaneName(index);
   auto vector = [&](const char* key, Eigen::Vector3d& v) {
     if (!j.contains(key)) return;
     const json& a = j.at(key);

@@ -150,4 +150,31 @@ ReviewSession readSession(const std::filesystem::path& file) {
   return sessionFromJson(j, file.string());
 }
 
+render::Camera sessionCamera(const ReviewSession& s) {
+  render::Camera camera;
+  camera.targetLps = glm::vec3(s.cameraTargetLps[0], s.cameraTargetLps[1], s.cameraTargetLps[2]);
+  camera.eyeDirection =
+      glm::vec3(s.cameraEyeDirection[0], s.cameraEyeDirection[1], s.cameraEyeDirection[2]);
+  camera.up = glm::vec3(s.cameraUp[0], s.cameraUp[1], s.cameraUp[2]);
+  camera.distanceMm = static_cast<float>(s.cameraDistanceMm);
+  return camera;
+}
+
+void keepCamera(ReviewSession& s, const render::Camera& c) {
+  s.cameraTargetLps = {c.targetLps.x, c.targetLps.y, c.targetLps.z};
+  s.cameraEyeDirection = {c.eyeDirection.x, c.eyeDirection.y, c.eyeDirection.z};
+  s.cameraUp = {c.up.x, c.up.y, c.up.z};
+  s.cameraDistanceMm = c.distanceMm;
+}
+
+Eigen::Vector3d startingCursorLps(const VolumeGeometry& grid) {
+  return grid.lpsFromIjk(0.5 *
+                         Eigen::Vector3d(grid.size[0] - 1, grid.size[1] - 1, grid.size[2] - 1));
+}
+
+void forgetSelection(ReviewSession& session) {
+  session.selectedTrack = 0;
+  session.brush.reset();
+}
+
 }  // namespace flowlens::review

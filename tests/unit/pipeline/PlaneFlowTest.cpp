@@ -81,3 +81,8 @@ TEST(PlaneFlow, ADiskCrossesAnotherSliceAlongAChord) {
   EXPECT_FALSE(diskTrace(plane, slicePlane(s.geometry, SliceOrientation::Coronal, {0, 12, 0})));
   EXPECT_FALSE(diskTrace(plane, slicePlane(s.geometry, SliceOrientation::Axial, {0, 0, 0})));
 }
+
+TEST(PlaneFlow, PlanesWithoutANameAreNumberedFromOne) {
+  EXPECT_EQ(defaultPlaneName(0), "plane1");
+  EXPECT_EQ(defaultPlaneName(2), "plane3");
+}

@@ -88,3 +88,37 @@ TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
   EXPECT_NE(errorOf(j).find("'extra'"), std::string::npos);
   EXPECT_THROW(readSession("/nonexistent/session.json"), InputError);
 }
+
+TEST(ReviewSession, KeepsTheCameraAndStartsTheCursorAtTheVolumesCentre) {
+  render::Camera camera;
+  camera.targetLps = glm::vec3(4, -5, 6);
+  camera.eyeDirection = glm::vec3(0, 0.6f, 0.8f);
+  camera.up = glm::vec3(1, 0, 0);
+  camera.distanceMm = 250.0f;
+  ReviewSession s;
+  keepCamera(s, camera);
+  EXPECT_EQ(s.cameraTargetLps, (std::array<double, 3>{4, -5, 6}));
+  EXPECT_EQ(s.cameraDistanceMm, 250.0);
+  const render::Camera back = sessionCamera(s);
+  EXPECT_EQ(back.targetLps, camera.targetLps);
+  EXPECT_EQ(back.eyeDirection, camera.eyeDirection);
+  EXPECT_EQ(back.up, camera.up);
+  EXPECT_EQ(back.distanceMm, camera.distanceMm);
+
+  // An oblique grid: its centre is the middle of its voxel centres' bounding box.
+  VolumeGeometry g;
+  g.size = {10, 21, 6};
+  g.spacingMm = {1.5, 2.0, 3.0};
+  g.originLps = {-30, 12, 40};
+  g.direction = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const auto [low, high] = g.boundingBoxLps();
+  EXPECT_TRUE(startingCursorLps(g).isApprox(0.5 * (low + high), 1e-12));
+
+  s.selectedTrack = 2;
+  s.brush = BrushedBox{1, VoxelAttribute::Lambda2, VoxelAttribute::Speed, -1, 0, 0, 1};
+  s.frame = 5;
+  forgetSelection(s);
+  EXPECT_EQ(s.selectedTrack, 0);
+  EXPECT_FALSE(s.brush.has_value());
+  EXPECT_EQ(s.frame, 5);  // where the reader looks stays
+}

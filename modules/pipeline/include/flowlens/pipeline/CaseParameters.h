@@ -20,11 +20,14 @@
 namespace flowlens::pipeline {
 
 struct MeasurementPlaneParameters {
-  std::string name;
+  std::string name;  // defaultPlaneName(index) unless the user names it
   Eigen::Vector3d centreLpsMm = Eigen::Vector3d::Zero();
   Eigen::Vector3d normalLps = Eigen::Vector3d::UnitZ();
   double radiusMm = 20.0;
 };
+
+// "plane1", "plane2", ...: the name of the plane at `index` (from 0) that has none.
+std::string defaultPlaneName(std::size_t index);
 
 struct QuantificationParameters {
   // RR interval for stroke volumes; unset = last trigger time plus one mean frame step.

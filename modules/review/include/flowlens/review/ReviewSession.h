@@ -11,7 +11,9 @@
 #include <optional>
 #include <string>
 
+#include "flowlens/core/Geometry.h"
 #include "flowlens/pipeline/CaseParameters.h"
+#include "flowlens/render/Camera.h"
 #include "flowlens/review/DegreeOfInterest.h"
 
 namespace flowlens::review {
@@ -34,6 +36,17 @@ struct ReviewSession {
   double cameraDistanceMm = 300.0;
   std::string windowLayout;  // the window's dock layout, as its toolkit saves it (base64)
 };
+
+// The 3D camera a session keeps, and back.
+render::Camera sessionCamera(const ReviewSession& session);
+void keepCamera(ReviewSession& session, const render::Camera& camera);
+
+// Where the cursor starts on a case no session placed it on: the centre of the volume.
+Eigen::Vector3d startingCursorLps(const VolumeGeometry& grid);
+
+// What a new analysis of the case makes of a review: its tracks and voxels are of other results,
+// so the selection (picked track, brushed box) goes.
+void forgetSelection(ReviewSession& session);
 
 nlohmann::json toJson(const ReviewSession& session);
 ReviewSession sessionFromJson(const nlohmann::json& json, const std::string& source);
