@@ -89,6 +89,7 @@ flowlens_add_gtest(review_tests
   SOURCES unit/review/ReviewSessionTest.cpp unit/review/DegreeOfInterestTest.cpp
           unit/review/PatientBannerTest.cpp unit/review/VortexPickingTest.cpp
           unit/review/EditHistoryTest.cpp unit/review/PlanePlacementTest.cpp
+          unit/review/SliceQuantityTest.cpp
   DEPS FlowLens::review flowlens_test_support)
 # The command table and its parser (app/cli/CommandLine.h), in-process.
 flowlens_add_gtest(command_line_tests
@@ -120,7 +121,8 @@ find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(gui_tests gui/WorkstationTest.cpp)
 set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(gui_tests PRIVATE flowlens_workstation Qt6::Test)
-target_compile_definitions(gui_tests PRIVATE FLOWLENS_CLI="$<TARGET_FILE:flowlens-cli>")
+target_compile_definitions(gui_tests PRIVATE FLOWLENS_CLI="$<TARGET_FILE:flowlens-cli>"
+                           FLOWLENS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(gui_tests flowlens-cli)
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME Workstation.Gui

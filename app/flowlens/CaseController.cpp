@@ -3,6 +3,7 @@
 #include <QElapsedTimer>
 #include <QMetaObject>
 #include <QtConcurrent/QtConcurrentRun>
+#include <utility>
 
 #include "flowlens/core/BackgroundPriority.h"
 #include "flowlens/core/Error.h"
@@ -21,6 +22,12 @@ CaseController::CaseController(QObject* parent)
     const Outcome outcome = watcher_.result();
     emit finished(outcome.error.isEmpty(), outcome.error, outcome.warnings);
   });
+  connect(&importWatcher_, &QFutureWatcher<QString>::finished, this, [this] {
+    const QString error = importWatcher_.result();
+    if (case_) imported_ = case_->imported();
+    emit imported(error.isEmpty(), error);
+    if (std::exchange(runWhenImported_, false)) run();
+  });
   connect(&exportWatcher_, &QFutureWatcher<QString>::finished, this, [this] {
     const QString error = exportWatcher_.result();
     emit exported(error.isEmpty(), error.isEmpty() ? exportDirectory_ : error);
@@ -32,15 +39,34 @@ CaseController::~CaseController() {
     progress_.requestCancel();
     watcher_.waitForFinished();
     exportWatcher_.waitForFinished();
+    importWatcher_.waitForFinished();
   }
 }
 
 void CaseController::open(const QString& input) {
   if (running()) return;
   case_ = std::make_unique<pipeline::Case>(input.toStdString(), parameters_);
+  imported_.reset();
   correction_.reset();
   segmentation_.reset();
   analysis_.reset();
+  runWhenImported_ = false;
+  progress_ = throttledProgress();
+  const Progress progress = progress_;
+  pipeline::Case* c = case_.get();
+  importWatcher_.setFuture(QtConcurrent::run([c, progress]() -> QString {
+    lowerThisThreadsPriority();
+    try {
+      c->importStudy(progress);
+      return {};
+    } catch (const std::exception& e) {
+      return QString::fromStdString(e.what());
+    }
+  }));
+}
+
+std::shared_ptr<const FlowSeries> CaseController::study() const {
+  return correction_ ? correction_->series : imported_;
 }
 
 QString CaseController::input() const {
@@ -85,6 +111,10 @@ void CaseController::exportCase(const QString& directory) {
 }
 
 void CaseController::run() {
+  if (importing()) {
+    runWhenImported_ = true;
+    return;
+  }
   if (!case_ || running()) return;
   case_->setParameters(parameters_);
   progress_ = throttledProgress();
@@ -101,6 +131,7 @@ void CaseController::run() {
           // their own new results come, so that no view mixes old and new.
           using Stage = pipeline::ParameterStage;
           correction_ = correction;
+          if (correction_) imported_.reset();  // the corrected study replaces it
           segmentation_ = stage == Stage::Correction ? nullptr : segmentation;
           analysis_ = stage == Stage::Analysis ? analysis : nullptr;
           emit stageFinished(static_cast<int>(stage));

@@ -140,16 +140,30 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   banner_ = new QLabel("no case open");
   banner_->setObjectName("patientBanner");
   banner_->setToolTip("Whom and what the case is (View > Anonymise hides it)");
-  patient->addWidget(banner_);
+  // Beside the banner, in sight whatever the status bar says: why a run stopped, what the
+  // results' warnings are (the whole text in the tooltip).
+  warningLabel_ = new QLabel;
+  warningLabel_->setObjectName("warnings");
+  warningLabel_->setStyleSheet("color: #b00020; font-weight: bold");
+  warningLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  auto* identity = new QWidget;
+  identity->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+  auto* identityLayout = new QHBoxLayout(identity);
+  identityLayout->setContentsMargins(0, 0, 0, 0);
+  identityLayout->setSpacing(16);
+  identityLayout->addWidget(banner_);
+  identityLayout->addWidget(warningLabel_, 1);
+  patient->addWidget(identity);
   addToolBarBreak();
   auto* bar = addToolBar("Time");
   bar->setObjectName("Time");
   quantity_ = new QComboBox;
   quantity_->setObjectName("quantity");
-  for (auto q : {SliceQuantity::Magnitude, SliceQuantity::Speed, SliceQuantity::Pcmra,
-                 SliceQuantity::Lambda2, SliceQuantity::ResidualVorticity})
-    quantity_->addItem(quantityName(q), static_cast<int>(q));
-  quantity_->setToolTip("What the slice views show");
+  for (auto q : review::sliceQuantities()) quantity_->addItem(quantityName(q), static_cast<int>(q));
+  quantity_->setToolTip(
+      "What the slice views show: the study's images as soon as it is read (magnitude, velocity "
+      "components, speed, each encoding's phase, where aliasing shows as a jump from +pi to "
+      "-pi), then what the analysis adds");
   connect(quantity_, &QComboBox::currentIndexChanged, this, [this] {
     for (auto* s : slices_)
       s->setQuantity(static_cast<SliceQuantity>(quantity_->currentData().toInt()));
@@ -237,10 +251,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     progressBar_->setValue(static_cast<int>(100.0 * f));
   });
   connect(&controller_, &CaseController::stageFinished, this, &MainWindow::showResults);
-  warningLabel_ = new QLabel;
-  warningLabel_->setObjectName("warnings");
-  warningLabel_->setStyleSheet("color: #b00020; font-weight: bold");
-  statusBar()->addPermanentWidget(warningLabel_);
+  connect(&controller_, &CaseController::imported, this, &MainWindow::studyRead);
   connect(&controller_, &CaseController::finished, this,
           [this](bool ok, const QString& message, const QStringList& warnings) {
             progressBar_->hide();
@@ -249,12 +260,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             view3d_->setBusy(false);
             statusBar()->showMessage(ok ? "done" : "stopped: " + message);
             restoreSelection();
-            // Warnings stay in sight (the encoding check may say the velocity axes are wrong).
+            // Warnings stay in sight (the encoding check may say the velocity axes are wrong),
+            // and so does why a run stopped: the images stay on screen without the analysis.
+            QStringList shown = warnings;
+            if (!ok) shown.prepend("the analysis stopped: " + message);
             warningLabel_->setText(
-                warnings.isEmpty()
-                    ? QString()
-                    : QString("%1 warning(s): %2").arg(warnings.size()).arg(warnings.front()));
-            warningLabel_->setToolTip(warnings.join("\n"));
+                shown.isEmpty() ? QString()
+                : ok            ? QString("%1 warning(s): %2").arg(shown.size()).arg(shown.front())
+                                : shown.front());
+            warningLabel_->setToolTip(shown.join("\n"));
           });
   connect(&controller_, &CaseController::exported, this, [this](bool ok, const QString& message) {
     stageLabel_->clear();
@@ -360,6 +374,9 @@ void MainWindow::openCase(const QString& input) {
     return;
   }
   controller_.open(input);
+  progressBar_->setValue(0);
+  progressBar_->show();
+  cancelButton_->show();
   cursorPlaced_ = false;
   state_.measurementPlane.reset();  // planes, selections, cuts and their history are of a case
   pendingSelection_.reset();
@@ -368,14 +385,30 @@ void MainWindow::openCase(const QString& input) {
   cutaways_->clear();
   warningLabel_->clear();
   showCaseIdentity();
-  statusBar()->showMessage("opened " + (anonymised_ ? QString("the case") : input) +
-                           ": Run (F5) to process it");
+  statusBar()->showMessage("reading " + (anonymised_ ? QString("the case") : input));
   rememberRecent(input);
   showResults();
 }
 
+void MainWindow::studyRead(bool ok, const QString& message) {
+  if (!controller_.running()) {
+    progressBar_->hide();
+    cancelButton_->hide();
+    stageLabel_->clear();
+  }
+  if (!ok) {
+    statusBar()->showMessage("the study could not be read");
+    warningLabel_->setText("the study could not be read: " + message);
+    warningLabel_->setToolTip(message);
+    return;
+  }
+  statusBar()->showMessage("read " + (anonymised_ ? QString("the case") : controller_.input()) +
+                           ": Run (F5) to process it");
+  showResults();
+}
+
 void MainWindow::run() {
-  if (!controller_.hasCase() || controller_.running()) return;
+  if (!controller_.hasCase() || (controller_.running() && !controller_.importing())) return;
   try {
     controller_.setParameters(panel_->parameters());
   } catch (const InputError& e) {
@@ -401,8 +434,8 @@ void MainWindow::showResults() {
     brushed_ = {};
     brushedSurface_ = {};
   }
-  if (correction) {
-    const auto& s = *correction->series;
+  if (const auto study = controller_.study()) {
+    const auto& s = *study;
     time_->setRange(0, static_cast<int>(s.frameCount()) - 1);
     if (pendingFrame_ >= 0 && pendingFrame_ <= time_->maximum()) {
       time_->setValue(pendingFrame_);
@@ -415,6 +448,7 @@ void MainWindow::showResults() {
   }
   for (auto* v : slices_) {
     v->setCursorLps(state_.cursorLps);
+    v->setImported(correction ? nullptr : controller_.study());
     v->setResults(correction, segmentation, analysis);
   }
   view3d_->setCursorLps(state_.cursorLps);
@@ -465,17 +499,16 @@ void MainWindow::setAnonymised(bool anonymised) {
 QString MainWindow::patientBanner() const { return banner_->text(); }
 
 void MainWindow::showCaseIdentity() {
-  const auto correction = controller_.correction();
   if (!controller_.hasCase()) {
     setWindowTitle("FlowLens");
     banner_->setText("no case open");
     return;
   }
   setWindowTitle(anonymised_ ? "FlowLens - anonymised case" : "FlowLens - " + controller_.input());
-  banner_->setText(
-      correction ? QString::fromStdString(review::patientBanner(*correction->series, anonymised_))
-      : anonymised_ ? "anonymised"
-                    : "not yet read: Run (F5)");
+  const auto study = controller_.study();
+  banner_->setText(study ? QString::fromStdString(review::patientBanner(*study, anonymised_))
+                   : anonymised_ ? "anonymised"
+                                 : "being read");
 }
 
 bool MainWindow::writeScreenshot(QWidget* what, const QString& file) {
@@ -682,17 +715,16 @@ void MainWindow::showPlane() {
 }
 
 void MainWindow::setFrame(int frame) {
-  const auto correction = controller_.correction();
+  const auto study = controller_.study();
   for (auto* v : slices_) v->setFrame(frame);
   view3d_->setFrame(frame);
   showSelection();  // the picked vortex in this frame; brushed voxels in theirs
   curves_->setFrame(frame);
   planeFlow_->setFrame(frame);
   scatter_->setFrame(frame);
-  if (correction && frame < static_cast<int>(correction->series->frameCount()))
-    timeLabel_->setText(QString("frame %1, %2 ms")
-                            .arg(frame)
-                            .arg(correction->series->triggerTimesMs[frame], 0, 'f', 0));
+  if (study && frame < static_cast<int>(study->frameCount()))
+    timeLabel_->setText(
+        QString("frame %1, %2 ms").arg(frame).arg(study->triggerTimesMs[frame], 0, 'f', 0));
 }
 
 void MainWindow::setCursorLps(const Eigen::Vector3d& lps) {

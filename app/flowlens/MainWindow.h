@@ -44,6 +44,8 @@ class MainWindow : public QMainWindow {
 
   // Opens a DICOM folder or an exported study (not yet run).
   void openCase(const QString& input);
+  // The study opened is read (its images show) or could not be (the reason stays in sight).
+  void studyRead(bool ok, const QString& message);
   // A cohort folder's tables in a window of their own (nullptr, with why in the status bar, when
   // the folder holds none); a double click on a case opens it here.
   CohortView* openCohort(const QString& folder);

@@ -13,21 +13,6 @@ namespace flowlens::workstation {
 namespace {
 
 // The robust range of the finite values: 1st and 99th percentiles.
-std::pair<double, double> robustRange(std::vector<float> values) {
-  values.erase(
-      std::remove_if(values.begin(), values.end(), [](float v) { return !std::isfinite(v); }),
-      values.end());
-  if (values.empty()) return {0.0, 1.0};
-  const auto at = [&](double q) {
-    auto it =
-        values.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(values.size() - 1));
-    std::nth_element(values.begin(), it, values.end());
-    return static_cast<double>(*it);
-  };
-  const double low = at(0.01), high = at(0.99);
-  return {low, high > low ? high : low + 1.0};
-}
-
 // Blue (negative) - white - red (positive).
 QRgb divergingColour(double t) {  // t in [-1, 1]
   t = std::clamp(t, -1.0, 1.0);
@@ -61,21 +46,7 @@ QString oppositeDirection(const std::string& letter) {
 }  // namespace
 
 QString quantityName(SliceQuantity q) {
-  // The names (and units) the scatterplot's attributes have, where they are the same quantity.
-  using review::VoxelAttribute;
-  switch (q) {
-    case SliceQuantity::Magnitude:
-      return "magnitude";
-    case SliceQuantity::Speed:
-      return QString::fromStdString(review::attributeName(VoxelAttribute::Speed));
-    case SliceQuantity::Pcmra:
-      return QString::fromStdString(review::attributeName(VoxelAttribute::Pcmra));
-    case SliceQuantity::Lambda2:
-      return QString::fromStdString(review::attributeName(VoxelAttribute::Lambda2));
-    case SliceQuantity::ResidualVorticity:
-      return QString::fromStdString(review::attributeName(VoxelAttribute::ResidualVorticity));
-  }
-  return {};
+  return QString::fromStdString(review::sliceQuantityName(q));
 }
 
 QString overlayName(VelocityOverlay overlay) {
@@ -95,6 +66,21 @@ SliceView::SliceView(SliceOrientation orientation, QWidget* parent)
   setObjectName(QString::fromStdString(sliceOrientationName(orientation)));
   setMinimumSize(160, 160);
   setMouseTracking(false);
+}
+
+void SliceView::setImported(std::shared_ptr<const FlowSeries> imported) {
+  imported_ = std::move(imported);
+  windowValid_ = false;
+  rebuild();
+}
+
+std::shared_ptr<const FlowSeries> SliceView::study() const {
+  return correction_ ? correction_->series : imported_;
+}
+
+review::SliceSources SliceView::sources() const {
+  return {study().get(), segmentation_ ? &segmentation_->segmentation : nullptr,
+          analysis_ ? &analysis_->vortices : nullptr};
 }
 
 void SliceView::setResults(std::shared_ptr<const pipeline::CorrectionResult> correction,
@@ -167,99 +153,13 @@ void SliceView::setQuantity(SliceQuantity quantity) {
   rebuild();
 }
 
-// The criterion the quantity is (lambda2 or residual vorticity), when the analysis has it.
-const analysis::CriterionResult* SliceView::criterion() const {
-  if (!analysis_) return nullptr;
-  if (quantity_ == SliceQuantity::Lambda2)
-    return analysis_->vortices.find(analysis::Criterion::Lambda2);
-  if (quantity_ == SliceQuantity::ResidualVorticity)
-    return analysis_->vortices.find(analysis::Criterion::ResidualVorticity);
-  return nullptr;
-}
-
-std::vector<float> SliceView::quantityVolume(int frame) const {
-  const FlowSeries& s = *correction_->series;
-  const auto f =
-      static_cast<std::size_t>(std::clamp(frame, 0, static_cast<int>(s.frameCount()) - 1));
-  const std::size_t n = s.geometry.voxelCount();
-  auto criterionVolume = [&]() -> std::vector<float> {
-    const auto* c = criterion();
-    if (!c) return {};
-    const auto dense = c->field.dense(f);
-    return {dense.begin(), dense.end()};
-  };
-  switch (quantity_) {
-    case SliceQuantity::Magnitude:
-      return {s.magnitude[f].begin(), s.magnitude[f].end()};
-    case SliceQuantity::Speed: {
-      std::vector<float> speed(n);
-      const auto& v = s.velocityCmS[f];
-      for (std::size_t i = 0; i < n; ++i)
-        speed[i] = std::sqrt(v[0][i] * v[0][i] + v[1][i] * v[1][i] + v[2][i] * v[2][i]);
-      return speed;
-    }
-    case SliceQuantity::Pcmra:
-      if (segmentation_)
-        return {segmentation_->segmentation.pcmra.begin(), segmentation_->segmentation.pcmra.end()};
-      return {};
-    case SliceQuantity::Lambda2:
-    case SliceQuantity::ResidualVorticity:
-      return criterionVolume();
-  }
-  return {};
-}
-
-// The window comes from the whole cycle, not the slice: one grey scale (and colour bar) for
-// every frame and every view. About 200,000 values sampled evenly over the voxels of every frame
-// (PCMRA has one volume; the criteria are sampled over the vessel's voxels, 0 elsewhere), read
-// in place: no frame is copied.
-std::vector<float> SliceView::windowSample() const {
-  const FlowSeries& s = *correction_->series;
-  const std::size_t frames = s.frameCount();
-  constexpr std::size_t kSamples = 200000;
-  std::vector<float> sample;
-  sample.reserve(kSamples + frames);
-  // Every stride-th of `count` values in each of `sets` sets, each set starting elsewhere in the
-  // stride so that together they cover every phase.
-  const auto take = [&](std::size_t sets, std::size_t count, const auto& valueAt) {
-    const std::size_t stride = std::max<std::size_t>(1, count * sets / kSamples);
-    for (std::size_t f = 0; f < sets; ++f)
-      for (std::size_t i = f % stride; i < count; i += stride) sample.push_back(valueAt(f, i));
-  };
-  const std::size_t voxels = s.geometry.voxelCount();
-  switch (quantity_) {
-    case SliceQuantity::Magnitude:
-      take(frames, voxels, [&](std::size_t f, std::size_t v) { return s.magnitude[f][v]; });
-      break;
-    case SliceQuantity::Speed:
-      take(frames, voxels, [&](std::size_t f, std::size_t v) {
-        const auto& u = s.velocityCmS[f];
-        return std::sqrt(u[0][v] * u[0][v] + u[1][v] * u[1][v] + u[2][v] * u[2][v]);
-      });
-      break;
-    case SliceQuantity::Pcmra:
-      if (segmentation_)
-        take(1, voxels,
-             [&](std::size_t, std::size_t v) { return segmentation_->segmentation.pcmra[v]; });
-      break;
-    case SliceQuantity::Lambda2:
-    case SliceQuantity::ResidualVorticity:
-      if (const auto* c = criterion()) {
-        take(c->field.frameCount(), c->field.values(0).size(),
-             [&](std::size_t f, std::size_t i) { return c->field.values(f)[i]; });
-      }
-      break;
-  }
-  return sample;
-}
-
 // The three views show the same quantity of the same results: the window of the last one
 // computed is kept for the others.
 std::pair<double, double> SliceView::cycleWindow() const {
   // Weak pointers keep the results' control blocks, so a later result at a freed one's
   // address is not taken for it.
   struct Cached {
-    std::weak_ptr<const pipeline::CorrectionResult> correction;
+    std::weak_ptr<const FlowSeries> study;
     std::weak_ptr<const pipeline::SegmentationResult> segmentation;
     std::weak_ptr<const pipeline::AnalysisResult> analysis;
     SliceQuantity quantity = SliceQuantity::Magnitude;
@@ -269,22 +169,15 @@ std::pair<double, double> SliceView::cycleWindow() const {
     return !weak.owner_before(shared) && !shared.owner_before(weak);
   };
   static Cached cached;
-  // Only the results the quantity comes from count: a new segmentation does not change the
-  // magnitude's window.
-  const bool fromSegmentation = quantity_ == SliceQuantity::Pcmra;
-  const bool fromAnalysis =
-      quantity_ == SliceQuantity::Lambda2 || quantity_ == SliceQuantity::ResidualVorticity;
-  if (!cached.correction.expired() && same(cached.correction, correction_) &&
-      (!fromSegmentation || same(cached.segmentation, segmentation_)) &&
-      (!fromAnalysis || same(cached.analysis, analysis_)) && cached.quantity == quantity_)
+  const auto shown = study();
+  // The velocity windows follow the segmentation (the vessel sets them); the criteria the
+  // analysis.
+  if (!cached.study.expired() && same(cached.study, shown) &&
+      same(cached.segmentation, segmentation_) && same(cached.analysis, analysis_) &&
+      cached.quantity == quantity_)
     return cached.window;
-  auto [low, high] = robustRange(windowSample());
-  if (diverging_) {
-    const double extreme = std::max(std::abs(low), std::abs(high));
-    low = -extreme;
-    high = extreme;
-  }
-  cached = {correction_, segmentation_, analysis_, quantity_, {low, high}};
+  cached = {shown, segmentation_, analysis_, quantity_,
+            review::defaultWindow(quantity_, sources())};
   return cached.window;
 }
 
@@ -303,13 +196,15 @@ void SliceView::build() {
   image_ = QImage();
   contour_.clear();
   contourPixels_ = 0;
-  if (!correction_) {
+  const auto shown = study();
+  if (!shown) {
     update();
     return;
   }
-  const VolumeGeometry& g = correction_->series->geometry;
+  const VolumeGeometry& g = shown->geometry;
   slice_ = slicePlane(g, orientation_, cursor_);
-  const std::vector<float> volume = quantityVolume(frame_);
+  const std::vector<float> volume =
+      review::quantityFrame(quantity_, sources(), static_cast<std::size_t>(std::max(frame_, 0)));
   if (volume.size() != g.voxelCount()) {
     update();
     return;
@@ -328,12 +223,10 @@ void SliceView::build() {
   }
   // The criteria live in the vessel only (0 outside): shown there, black elsewhere, and their
   // range is the vessel's.
-  const bool inVesselOnly =
-      quantity_ == SliceQuantity::Lambda2 || quantity_ == SliceQuantity::ResidualVorticity;
-  if (inVesselOnly)
+  if (review::inVesselOnly(quantity_))
     for (std::size_t i = 0; i < values.size(); ++i)
       if (!inside[i]) values[i] = std::numeric_limits<float>::quiet_NaN();
-  diverging_ = quantity_ == SliceQuantity::Lambda2;
+  diverging_ = review::isSigned(quantity_);
   if (!windowValid_) {
     std::tie(low_, high_) = cycleWindow();
     windowValid_ = true;
@@ -374,7 +267,7 @@ void SliceView::build() {
   // The velocity overlay, in the vessel.
   arrows_.clear();
   if (overlay_ != VelocityOverlay::None && segmentation_) {
-    const FlowSeries& s = *correction_->series;
+    const FlowSeries& s = *shown;
     const auto f = static_cast<std::size_t>(std::clamp(frame_, 0, int(s.frameCount()) - 1));
     const auto& v = s.velocityCmS[f];
     const SliceVelocity velocity =
@@ -445,7 +338,7 @@ void SliceView::paintEvent(QPaintEvent*) {
   if (image_.isNull()) {
     painter.setPen(Qt::gray);
     painter.drawText(rect(), Qt::AlignCenter,
-                     correction_ ? "no " + quantityName(quantity_) + " yet" : "no case open");
+                     study() ? "no " + quantityName(quantity_) + " yet" : "no case open");
     return;
   }
   const QTransform toWidget = sliceToWidget();

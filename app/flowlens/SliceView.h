@@ -18,11 +18,12 @@
 #include "flowlens/pipeline/PlaneFlow.h"
 #include "flowlens/pipeline/StageResults.h"
 #include "flowlens/review/DegreeOfInterest.h"
+#include "flowlens/review/SliceQuantity.h"
 
 namespace flowlens::workstation {
 
-enum class SliceQuantity { Magnitude, Speed, Pcmra, Lambda2, ResidualVorticity };
-QString quantityName(SliceQuantity q);  // with its unit, e.g. "|v| (cm/s)"
+using review::SliceQuantity;
+QString quantityName(SliceQuantity q);  // review::sliceQuantityName, e.g. "|v| (cm/s)"
 
 // The corrected velocity over the image, in the vessel: in-plane arrows (one lattice cell long
 // at the cycle's peak speed, rounded up), or the through-plane component in colour (blue towards
@@ -35,6 +36,8 @@ class SliceView : public QWidget {
  public:
   explicit SliceView(SliceOrientation orientation, QWidget* parent = nullptr);
 
+  // The study as imported, shown until the correction's study replaces it.
+  void setImported(std::shared_ptr<const FlowSeries> imported);
   void setResults(std::shared_ptr<const pipeline::CorrectionResult> correction,
                   std::shared_ptr<const pipeline::SegmentationResult> segmentation,
                   std::shared_ptr<const pipeline::AnalysisResult> analysis);
@@ -112,15 +115,16 @@ class SliceView : public QWidget {
   QTransform sliceToWidget() const;
   Eigen::Vector3d lpsAtWidget(const QPointF& point) const;
   void updatePlaneChord();
-  std::vector<float> quantityVolume(int frame) const;  // a frame's values, whole grid
-  const analysis::CriterionResult* criterion() const;  // the quantity's, if it is one
-  std::vector<float> windowSample() const;             // values over the cycle, for the window
-  std::pair<double, double> cycleWindow() const;       // their 1st-99th percentiles
+  // The corrected study once there is one, else the imported one (null: no case).
+  std::shared_ptr<const FlowSeries> study() const;
+  review::SliceSources sources() const;
+  std::pair<double, double> cycleWindow() const;  // review::defaultWindow, kept per study
 
   SliceOrientation orientation_;
   SliceQuantity quantity_ = SliceQuantity::Magnitude;
   int frame_ = 0;
   Eigen::Vector3d cursor_ = Eigen::Vector3d::Zero();
+  std::shared_ptr<const FlowSeries> imported_;
   std::shared_ptr<const pipeline::CorrectionResult> correction_;
   std::shared_ptr<const pipeline::SegmentationResult> segmentation_;
   std::shared_ptr<const pipeline::AnalysisResult> analysis_;

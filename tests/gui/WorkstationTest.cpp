@@ -11,6 +11,8 @@
 #include <QDir>
 #include <QDirIterator>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QLabel>
@@ -888,6 +890,67 @@ class WorkstationTest : public QObject {
     window_->run();
     QVERIFY(waitForRun(window_->controller()));
     QVERIFY(!pod->kept());
+  }
+
+  // Open shows the images at once, before any stage ran, on a study our writer did not write
+  // (the pydicom writer of tests/integration/vendor_studies), and a run that fails leaves them
+  // on screen with its reason.
+  void anIndependentStudysImagesShowOnOpenAndStayWhenTheAnalysisFails() {
+    const QString out = dir_.path() + "/independent";
+    const QString writer =
+        QString(FLOWLENS_SOURCE_DIR) + "/tests/integration/vendor_studies/make_vendor_study.py";
+    QCOMPARE(std::system(("/usr/bin/python3 " + writer + " --style enhanced-standard --out " + out +
+                          " --size 48x40x16 --frames 8 > /dev/null 2>&1")
+                             .toUtf8()
+                             .constData()),
+             0);
+    MainWindow reader;
+    reader.resize(1280, 720);
+    reader.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&reader));
+    auto& c = reader.controller();
+    QSignalSpy read(&c, &CaseController::imported);
+    QElapsedTimer clock;
+    clock.start();
+    reader.openCase(out + "/dicom");
+    QVERIFY(read.wait(60000));
+    QVERIFY2(read.front().at(0).toBool(), qPrintable(read.front().at(1).toString()));
+    qInfo("the images showed %lld ms after Open", static_cast<long long>(clock.elapsed()));
+    QVERIFY(!c.correction());  // nothing has been analysed
+    QVERIFY2(!reader.patientBanner().contains("being read"), qPrintable(reader.patientBanner()));
+    auto* quantity = reader.findChild<QComboBox*>("quantity");
+    for (const QString name :
+         {"magnitude", "v_L (cm/s)", "v_S (cm/s)", "|v| (cm/s)", "phase 1 (rad)"}) {
+      const int index = quantity->findText(name);
+      QVERIFY2(index >= 0, qPrintable(name));
+      quantity->setCurrentIndex(index);
+      for (auto o :
+           {SliceOrientation::Sagittal, SliceOrientation::Coronal, SliceOrientation::Axial}) {
+        const QImage shot = reader.sliceView(o)->grab().toImage();
+        QVERIFY2(pixelsUnlike(shot, Qt::black) > shot.width() * shot.height() / 10,
+                 qPrintable(name + " " + QString::fromStdString(sliceOrientationName(o))));
+      }
+    }
+    quantity->setCurrentIndex(quantity->findText("v_S (cm/s)"));
+    if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS"))
+      reader.writeScreenshot(&reader, qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/opened.png");
+    // No vessel is this large: the segmentation fails, and the images stay with the reason.
+    auto* smallest = qobject_cast<QDoubleSpinBox*>(
+        reader.parameterPanel()->field("segmentation.min_vessel_volume_ml"));
+    QVERIFY(smallest);
+    smallest->setValue(1e5);
+    QSignalSpy finished(&c, &CaseController::finished);
+    reader.run();
+    QVERIFY(finished.wait(120000));
+    QCOMPARE(finished.front().at(0).toBool(), false);
+    const QString reason = reader.findChild<QLabel*>("warnings")->text();
+    QVERIFY2(reason.contains("the analysis stopped") && reason.contains("minimum volume"),
+             qPrintable(reason));
+    const QImage after = reader.sliceView(SliceOrientation::Sagittal)->grab().toImage();
+    QVERIFY(pixelsUnlike(after, Qt::black) > after.width() * after.height() / 10);
+    if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS"))
+      reader.writeScreenshot(&reader,
+                             qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/analysis_failed.png");
   }
 
   void cancellingARunKeepsThePreviousResults() {

@@ -194,3 +194,40 @@ TEST(Case, EachParameterChangesTheKeysFromItsStageOn) {
   p.lastStage = LastStage::Segmentation;
   EXPECT_EQ(stageKeys("0123456789abcdef", p).analysis, base.analysis);
 }
+
+TEST(Case, TheImportedStudyIsThereBeforeAnyStageAndTheCorrectionStartsFromIt) {
+  test::TempDir dir("case-import");
+  const auto input = archStudy(dir);
+  const StageCache noCache(std::nullopt);
+  CaseParameters p;
+  p.lastStage = LastStage::Correction;
+  Case viewed(input, p);
+  const auto study = viewed.importStudy();
+  ASSERT_TRUE(study);
+  EXPECT_EQ(study->frameCount(), 8u);
+  EXPECT_EQ(study->geometry.size, (std::array<int, 3>{48, 56, 14}));
+  EXPECT_EQ(viewed.importStudy(), study) << "read once per import options";
+  EXPECT_EQ(viewed.imported(), study);
+  EXPECT_FALSE(viewed.correction()) << "importing runs no stage";
+  viewed.run(noCache);
+  EXPECT_FALSE(viewed.imported()) << "the corrected study replaces the imported one";
+
+  // The same correction as a case that reads its input itself.
+  Case direct(input, p);
+  direct.run(noCache);
+  const FlowSeries& a = *viewed.correction()->series;
+  const FlowSeries& b = *direct.correction()->series;
+  for (std::size_t f = 0; f < a.frameCount(); ++f) {
+    EXPECT_EQ(a.magnitude[f], b.magnitude[f]) << "frame " << f;
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(a.velocityCmS[f][c], b.velocityCmS[f][c]) << f;
+  }
+  // The study itself was not changed by the correction that started from it.
+  EXPECT_NE(study->velocityCmS, a.velocityCmS) << "the correction changes the velocities";
+
+  // Other import options read the input again.
+  p.import.flip = {true, false, false};
+  viewed.setParameters(p);
+  const auto flipped = viewed.importStudy();
+  ASSERT_NE(flipped, study);
+  EXPECT_EQ(flipped->velocityCmS[0][0][100], -study->velocityCmS[0][0][100]);
+}

@@ -102,6 +102,21 @@ std::shared_ptr<const AnalysisResult> Case::analysis() const {
   return analysis_;
 }
 
+std::shared_ptr<const FlowSeries> Case::importStudy(const Progress& progress) {
+  const dicom::ImportOptions options = parameters_.import;
+  if (const auto kept = imported(); kept && importedWith_ == options) return kept;
+  auto study = std::make_shared<const FlowSeries>(detail::importInput(input_, options, progress));
+  std::lock_guard lock(mutex_);
+  imported_ = study;
+  importedWith_ = options;
+  return study;
+}
+
+std::shared_ptr<const FlowSeries> Case::imported() const {
+  std::lock_guard lock(mutex_);
+  return imported_;
+}
+
 std::vector<std::string> Case::warnings() const {
   std::lock_guard lock(mutex_);
   return warnings_;
@@ -157,7 +172,14 @@ void Case::run(const StageCache& cache, const Progress& progress,
     auto result = cachedStage<CorrectionResult>(
         "correction", k.correction, cache, detail::kCorrectionFiles,
         [](const fs::path& entry) { return detail::loadCorrection(entry); },
-        [&] { return detail::computeCorrection(input_, p, progress); },
+        [&] {
+          // A study importStudy read with these options is corrected as it is (a copy: the
+          // imported one stays on screen until the corrected one replaces it).
+          const auto study = imported();
+          return study && importedWith_ == p.import
+                     ? detail::computeCorrection(*study, p, progress)
+                     : detail::computeCorrection(input_, p, progress);
+        },
         [&](const CorrectionResult& r, const fs::path& dir) {
           detail::writeCorrectionFiles(r, dir, progress);
         });
@@ -172,6 +194,10 @@ void Case::run(const StageCache& cache, const Progress& progress,
         !skipped.empty())
       warn(skipped);
     note(result->run, "correction");
+    {
+      std::lock_guard lock(mutex_);
+      imported_.reset();  // the corrected study holds all it had
+    }
     publish(correction_, std::shared_ptr<const CorrectionResult>(result),
             ParameterStage::Correction);
   }

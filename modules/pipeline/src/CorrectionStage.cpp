@@ -12,16 +12,6 @@ namespace fs = std::filesystem;
 namespace flowlens::pipeline::detail {
 namespace {
 
-FlowSeries loadInput(const fs::path& input, const dicom::ImportOptions& options,
-                     const Progress& progress) {
-  if (fs::exists(input / case_files::kStudySeries)) {
-    FlowSeries s = io::importExportedStudy(input);
-    s.provenance.source = fs::absolute(input).string();
-    return s;
-  }
-  return dicom::importFlowStudy(input, options, progress);
-}
-
 nlohmann::json correctionReport(const CaseParameters& p, const preprocess::CorrectionReport& report,
                                 const FlowSeries& series) {
   const auto& options = p.correction;
@@ -103,9 +93,23 @@ const std::vector<std::string> kCorrectionFiles = {
     case_files::kStudySeries, case_files::kStudy, case_files::kStudyFrames, case_files::kCorrection,
     case_files::kStaticMask};
 
+FlowSeries importInput(const fs::path& input, const dicom::ImportOptions& options,
+                       const Progress& progress) {
+  if (fs::exists(input / case_files::kStudySeries)) {
+    FlowSeries s = io::importExportedStudy(input);
+    s.provenance.source = fs::absolute(input).string();
+    return s;
+  }
+  return dicom::importFlowStudy(input, options, progress);
+}
+
 CorrectionResult computeCorrection(const fs::path& input, const CaseParameters& p,
                                    const Progress& progress) {
-  FlowSeries series = loadInput(input, p.import, progress);
+  return computeCorrection(importInput(input, p.import, progress), p, progress);
+}
+
+CorrectionResult computeCorrection(FlowSeries series, const CaseParameters& p,
+                                   const Progress& progress) {
   auto report = preprocess::correctStudy(series, p.correction, progress);
   series.provenance.notes.push_back(
       "corrected: unwrap " + preprocess::methodName(p.correction.unwrap.method) +

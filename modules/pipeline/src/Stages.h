@@ -15,7 +15,12 @@
 namespace flowlens::pipeline::detail {
 
 // Import (a DICOM directory or an exported study) and correction.
+FlowSeries importInput(const std::filesystem::path& input, const dicom::ImportOptions& options,
+                       const Progress& progress);
 CorrectionResult computeCorrection(const std::filesystem::path& input, const CaseParameters& p,
+                                   const Progress& progress);
+// The correction of a study already imported with p.import.
+CorrectionResult computeCorrection(FlowSeries imported, const CaseParameters& p,
                                    const Progress& progress);
 // study.pvd, study.json, frames/ (velocity, magnitude, wrap_count), correction.json,
 // static_mask.vti (with an eddy fit). Needs `report` (a computed result).

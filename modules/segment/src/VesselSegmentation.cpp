@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "flowlens/core/Error.h"
+#include "flowlens/core/NumberText.h"
 #include "flowlens/core/ParallelFor.h"
 #include "flowlens/preprocess/EddyCurrentCorrection.h"
 #include "flowlens/preprocess/NoiseEstimate.h"
@@ -219,7 +220,7 @@ Segmentation segmentVessels(const FlowSeries& s, const SegmentationOptions& o) {
   out.labels = detail::labelComponents(s.geometry, out.mask, minVesselVoxels);
   if (std::count(out.mask.begin(), out.mask.end(), 1) == 0)
     throw InputError("no vessel reaches the minimum volume of " +
-                     std::to_string(o.minVesselVolumeMl) + " ml");
+                     shortestNumberText(o.minVesselVolumeMl) + " ml");
   out.vessels = describeVessels(s.geometry, out.labels);
   out.voxels = static_cast<std::size_t>(std::count(out.mask.begin(), out.mask.end(), 1));
   return out;

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "flowlens/core/NumberText.h"
+
 namespace flowlens {
 
 enum class OptionType {
@@ -40,8 +42,8 @@ struct OptionSpec {
   std::function<void(const std::string&)> check;
 };
 
-// Builders that keep the tables short. A default given as a number is written the shortest way
-// that reads back as the same float ("0.05", "1e+06").
+// Builders that keep the tables short. A default given as a number is written as
+// shortestNumberText writes it.
 OptionSpec flagOption(std::string name, std::string meaning);
 OptionSpec numberOption(std::string name, std::string valueName, double defaultValue, double low,
                         double high, std::string unit, std::string meaning);
@@ -52,8 +54,6 @@ OptionSpec choiceOption(std::string name, std::vector<std::string> choices,
 OptionSpec textOption(std::string name, std::string valueName, std::string meaning);
 // No default value: when the option is absent, `rule` applies ("" : the option is off).
 OptionSpec withoutDefault(OptionSpec spec, std::string rule = "");
-
-std::string shortestNumberText(double value);
 
 // Checks a value's text against the spec; throws InputError that names --name and says what is
 // allowed.

@@ -29,6 +29,8 @@ struct ImportOptions {
   std::string studyInstanceUid;
   // Which magnitude series to use (its SeriesNumber) when several fit; 0: chosen automatically.
   int magnitudeSeriesNumber = 0;
+
+  bool operator==(const ImportOptions&) const = default;
 };
 
 // How the images map onto the 4D grid: found before any pixel is decoded.

@@ -49,6 +49,15 @@ class Case {
   void run(const StageCache& cache, const Progress& progress = {},
            const std::function<void(ParameterStage)>& stageDone = {});
 
+  // The study as read from the input, before any correction: what the workstation shows as soon
+  // as a case is opened, while (or whether or not) the stages run. Reads the input once per
+  // import options and keeps the study until the correction stage has its own result, which
+  // then starts from it instead of reading the input again. Throws InputError or
+  // CancelledError; not during a run.
+  std::shared_ptr<const FlowSeries> importStudy(const Progress& progress = {});
+  // The last study importStudy read (null before, or once the correction took it over).
+  std::shared_ptr<const FlowSeries> imported() const;
+
   // The latest results (null before the stage first ran); a holder keeps a result alive after a
   // run replaced it.
   std::shared_ptr<const CorrectionResult> correction() const;
@@ -64,6 +73,8 @@ class Case {
 
   std::filesystem::path input_;
   CaseParameters parameters_;
+  std::shared_ptr<const FlowSeries> imported_;
+  dicom::ImportOptions importedWith_;  // the import options imported_ was read with
   std::shared_ptr<const CorrectionResult> correction_;
   std::shared_ptr<const SegmentationResult> segmentation_;
   std::shared_ptr<const AnalysisResult> analysis_;

@@ -1,0 +1,66 @@
+#pragma once
+// What a slice view can show, from whatever the case has so far: the study as imported (at once,
+// before any stage ran) or corrected, its segmentation and its analysis. Each quantity has one
+// name with its unit (the session keeps it), a colour map (grey, or a map symmetric about 0 for
+// signed quantities) and a default window in its unit.
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "flowlens/analysis/VortexDetection.h"
+#include "flowlens/core/FlowSeries.h"
+#include "flowlens/segment/VesselSegmentation.h"
+
+namespace flowlens::review {
+
+enum class SliceQuantity {
+  Magnitude,
+  VelocityL,  // the velocity's components along L, P and S, cm/s
+  VelocityP,
+  VelocityS,
+  Speed,
+  // The phase each encoding measured, pi (v . d_e) / VENC_e wrapped into [-pi, pi) (rad): on
+  // the imported study the scanner's phase image; aliasing shows as a jump from +pi to -pi.
+  Phase1,
+  Phase2,
+  Phase3,
+  Pcmra,
+  Lambda2,
+  ResidualVorticity,
+};
+
+std::vector<SliceQuantity> sliceQuantities();  // in the order above
+// "magnitude", "v_L (cm/s)", "|v| (cm/s)", "phase 1 (rad)", "PCMRA", "lambda2 (1/s^2)", ...:
+// the voxel attributes' names (DegreeOfInterest.h) where they are the same quantity.
+std::string sliceQuantityName(SliceQuantity quantity);
+std::optional<SliceQuantity> sliceQuantityNamed(const std::string& name);
+
+// Blue below 0, red above, white at 0: the velocity components, the phases and lambda2.
+bool isSigned(SliceQuantity quantity);
+// Defined in the vessel only (0 elsewhere): the vortex criteria.
+bool inVesselOnly(SliceQuantity quantity);
+
+// What the views have of a case, as far as it has got (null: not yet).
+struct SliceSources {
+  const FlowSeries* study =
+      nullptr;  // the corrected study once the correction ran, else as imported
+  const segment::Segmentation* segmentation = nullptr;
+  const analysis::VortexDetection* vortices = nullptr;
+};
+bool isAvailable(SliceQuantity quantity, const SliceSources& sources);
+
+// The quantity over the whole grid at `frame` (clamped to the study's frames); empty when it is
+// not available.
+std::vector<float> quantityFrame(SliceQuantity quantity, const SliceSources& sources,
+                                 std::size_t frame);
+
+// The window a view opens with, in the quantity's unit, over the whole cycle: the phases
+// [-pi, pi]; the speed 0 to its 99th percentile, and the velocity components +-the 99th
+// percentile of |v_a|, over the vessel's voxels, or before a segmentation over the bright
+// voxels (magnitude at or above its 80th percentile), not over the air, whose noise
+// velocities would set it; the others their 1st to 99th percentiles (lambda2 symmetric about 0).
+std::pair<double, double> defaultWindow(SliceQuantity quantity, const SliceSources& sources);
+
+}  // namespace flowlens::review
