@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QBuffer>
 #include <QCloseEvent>
@@ -23,6 +24,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -210,14 +212,23 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   bar->addWidget(style);
   bar->addWidget(colouring);
-  auto* play = new QPushButton("Play");
-  play->setCheckable(true);
-  play->setToolTip("Cine playback over the cardiac cycle (Space)");
-  play->setShortcut(Qt::Key_Space);
-  connect(play, &QPushButton::toggled, this, [this](bool on) {
+  // An action of the window, so that Space plays wherever the focus is (but in a text field).
+  playAction_ = new QAction("Play", this);
+  playAction_->setObjectName("play");
+  playAction_->setCheckable(true);
+  playAction_->setShortcut(Qt::Key_Space);
+  playAction_->setToolTip("Cine playback over the cardiac cycle (Space)");
+  connect(playAction_, &QAction::toggled, this, [this](bool on) {
     on ? cine_.start() : cine_.stop();
     view3d_->setPlaying(on);
+    playAction_->setText(on ? "Pause" : "Play");
   });
+  addAction(playAction_);
+  auto* play = new QToolButton;
+  play->setObjectName("playButton");
+  play->setDefaultAction(playAction_);
+  play->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  play->setMinimumWidth(play->fontMetrics().horizontalAdvance("Pause") + 24);
   bar->addWidget(play);
   time_ = new QSlider(Qt::Horizontal);
   time_->setObjectName("time");
@@ -228,6 +239,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   timeLabel_ = new QLabel("no case");
   timeLabel_->setMinimumWidth(timeLabel_->fontMetrics().horizontalAdvance("frame 99, 9999 ms"));
   bar->addWidget(timeLabel_);
+  // What the voxel under the cursor holds, in this frame (review::valuesAtCursor).
+  addToolBarBreak();
+  auto* readoutBar = addToolBar("Cursor");
+  readoutBar->setObjectName("Cursor");
+  readout_ = new QLabel;
+  readout_->setObjectName("readout");
+  readout_->setToolTip("The voxel under the cursor and what it holds in this frame");
+  readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  // However long the line, it never widens the window (it is clipped; the tooltip has it all).
+  readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  auto* readoutRow = new QWidget;  // a toolbar gives room only to a widget that asks for it
+  readoutRow->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+  auto* readoutLayout = new QHBoxLayout(readoutRow);
+  readoutLayout->setContentsMargins(4, 0, 4, 0);
+  readoutLayout->addWidget(readout_);
+  readoutBar->addWidget(readoutRow);
   cine_.setInterval(kCineIntervalMs);
   connect(&cine_, &QTimer::timeout, this, [this] {
     time_->setValue(time_->maximum() > 0 ? (time_->value() + 1) % (time_->maximum() + 1) : 0);
@@ -332,6 +359,10 @@ void MainWindow::buildMenus() {
   anonymiseAction_->setCheckable(true);
   anonymiseAction_->setToolTip(
       "Hide the patient's name, ID, dates and the study's folder in the window and screenshots");
+  viewMenu->addAction(playAction_);
+  viewMenu->addAction("&Reset the slices' zoom", QKeySequence("Ctrl+0"), this, [this] {
+    for (auto* v : slices_) v->resetView();
+  });
   auto* help = menuBar()->addMenu("&Help");
   help->addAction("&Mouse and keys", QKeySequence::HelpContents, this,
                   [this] { QMessageBox::information(this, "Mouse and keys", mouseAndKeysHelp()); });
@@ -345,9 +376,12 @@ void MainWindow::buildMenus() {
 // The gestures, which no menu shows, and the menus' shortcuts, read from the actions themselves.
 QString MainWindow::mouseAndKeysHelp() const {
   QString text =
-      "Slice views: click moves the cursor; drag with the right button across a vessel places "
-      "the measurement plane; drag with the middle button (or Shift and the left button) sets "
-      "window (right: wider) and level (up: higher); double-click resets the window.\n"
+      "Slice views: click moves the cursor; the wheel moves it to the next slice (forward: away "
+      "from you) or the previous one; Ctrl and the wheel zoom about the mouse, Ctrl and a drag "
+      "pan; drag with the right button across a vessel places the measurement plane; drag with "
+      "the middle button (or Shift and the left button) sets window (right: wider) and level "
+      "(up: higher); double-click resets the window. The bar under the toolbar reads out the "
+      "cursor's voxel.\n"
       "3D view: drag orbits, the wheel zooms, a click picks a vortex (a click beside every "
       "vortex clears the selection); a cutaway added by hand: drag the disc at its centre to "
       "move it, the square on its rim to scale it.\nScatterplot: drag a box to brush voxels.\n"
@@ -357,7 +391,7 @@ QString MainWindow::mouseAndKeysHelp() const {
       if (!action->shortcut().isEmpty())
         text += action->shortcut().toString(QKeySequence::NativeText) + "\t" +
                 QString(action->text()).remove('&').remove("...") + "\n";
-  return text + "Space\tPlay / stop the cine";
+  return text;
 }
 
 SliceView* MainWindow::sliceView(SliceOrientation orientation) const {
@@ -722,6 +756,7 @@ void MainWindow::setFrame(int frame) {
   curves_->setFrame(frame);
   planeFlow_->setFrame(frame);
   scatter_->setFrame(frame);
+  showReadout();
   if (study && frame < static_cast<int>(study->frameCount()))
     timeLabel_->setText(
         QString("frame %1, %2 ms").arg(frame).arg(study->triggerTimesMs[frame], 0, 'f', 0));
@@ -731,10 +766,29 @@ void MainWindow::setCursorLps(const Eigen::Vector3d& lps) {
   state_.cursorLps = lps;
   for (auto* v : slices_) v->setCursorLps(lps);
   view3d_->setCursorLps(lps);
-  statusBar()->showMessage(QString("cursor L %1, P %2, S %3 mm")
-                               .arg(lps.x(), 0, 'f', 1)
-                               .arg(lps.y(), 0, 'f', 1)
-                               .arg(lps.z(), 0, 'f', 1));
+  showReadout();
+}
+
+QString MainWindow::readoutText() const { return readout_->text(); }
+
+void MainWindow::showReadout() {
+  const auto& lps = state_.cursorLps;
+  QString text = QString("cursor L %1, P %2, S %3 mm")
+                     .arg(lps.x(), 0, 'f', 1)
+                     .arg(lps.y(), 0, 'f', 1)
+                     .arg(lps.z(), 0, 'f', 1);
+  const auto study = controller_.study();
+  if (study) {
+    const auto segmentation = controller_.segmentation();
+    const auto analysis = controller_.analysis();
+    const review::SliceSources sources{study.get(),
+                                       segmentation ? &segmentation->segmentation : nullptr,
+                                       analysis ? &analysis->vortices : nullptr};
+    text += " · " + QString::fromStdString(review::readoutText(review::valuesAtCursor(
+                        sources, lps, static_cast<std::size_t>(std::max(frame(), 0)))));
+  }
+  readout_->setText(text);
+  readout_->setToolTip(text);
 }
 
 review::ReviewSession MainWindow::session() const {

@@ -46,6 +46,10 @@ class MainWindow : public QMainWindow {
   void openCase(const QString& input);
   // The study opened is read (its images show) or could not be (the reason stays in sight).
   void studyRead(bool ok, const QString& message);
+  // The cursor's voxel and its values, in the cursor bar.
+  void showReadout();
+  QString readoutText() const;
+  QAction* playAction() const { return playAction_; }
   // A cohort folder's tables in a window of their own (nullptr, with why in the status bar, when
   // the folder holds none); a double click on a case opens it here.
   CohortView* openCohort(const QString& folder);
@@ -157,6 +161,8 @@ class MainWindow : public QMainWindow {
   ParameterPanel* panel_ = nullptr;
   QSlider* time_ = nullptr;
   QLabel* timeLabel_ = nullptr;
+  QLabel* readout_ = nullptr;
+  QAction* playAction_ = nullptr;
   QComboBox* quantity_ = nullptr;
   QProgressBar* progressBar_ = nullptr;
   QLabel* stageLabel_ = nullptr;

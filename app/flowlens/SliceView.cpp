@@ -2,6 +2,7 @@
 
 #include <QMouseEvent>
 #include <QPainter>
+#include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,6 +12,9 @@
 
 namespace flowlens::workstation {
 namespace {
+
+// Ctrl and the wheel: this much closer per notch, from the fitted slice to 16 times closer.
+constexpr double kZoomPerNotch = 1.25, kMinZoom = 1.0, kMaxZoom = 16.0;
 
 // The robust range of the finite values: 1st and 99th percentiles.
 // Blue (negative) - white - red (positive).
@@ -277,7 +281,7 @@ void SliceView::build() {
     if (vencCmS_ <= 0.0) vencCmS_ = 100.0;  // no VENC known: a round scale
     // An arrow every 16 screen pixels or so, a cell long at the cycle's peak speed.
     const double screenPerSlicePixel =
-        std::min(width() / double(slice_.width), height() / double(slice_.height));
+        zoom_ * std::min(width() / double(slice_.width), height() / double(slice_.height));
     const int step = std::max(2, static_cast<int>(std::lround(16.0 / screenPerSlicePixel)));
     arrowCellMm_ = step * slice_.pixelMm;
     arrowScaleCmS_ = roundedUp(cyclePeakSpeedCmS());
@@ -318,9 +322,9 @@ void SliceView::build() {
 QTransform SliceView::sliceToWidget() const {
   if (image_.isNull()) return {};
   const double scale =
-      std::min(width() / double(image_.width()), height() / double(image_.height()));
-  const double dx = (width() - scale * image_.width()) / 2.0;
-  const double dy = (height() - scale * image_.height()) / 2.0;
+      zoom_ * std::min(width() / double(image_.width()), height() / double(image_.height()));
+  const double dx = (width() - scale * image_.width()) / 2.0 + pan_.x();
+  const double dy = (height() - scale * image_.height()) / 2.0 + pan_.y();
   // Slice pixel centres are at integer coordinates; the image's pixel (0, 0) spans -0.5 .. 0.5.
   return QTransform(scale, 0, 0, scale, dx + 0.5 * scale, dy + 0.5 * scale);
 }
@@ -451,8 +455,11 @@ void SliceView::mousePressEvent(QMouseEvent* event) {
   ensureBuilt();
   if (image_.isNull()) return;
   const bool shift = event->modifiers().testFlag(Qt::ShiftModifier);
+  const bool control = event->modifiers().testFlag(Qt::ControlModifier);
   if (event->button() == Qt::MiddleButton || (event->button() == Qt::LeftButton && shift))
     windowing_ = event->position();
+  else if (event->button() == Qt::LeftButton && control)
+    panning_ = event->position();
   else if (event->button() == Qt::LeftButton)
     emit cursorPicked(lpsAtWidget(event->position()));
   if (event->button() == Qt::RightButton) drawing_ = QLineF(event->position(), event->position());
@@ -460,6 +467,12 @@ void SliceView::mousePressEvent(QMouseEvent* event) {
 
 void SliceView::mouseMoveEvent(QMouseEvent* event) {
   ensureBuilt();
+  if (panning_) {
+    pan_ += event->position() - *panning_;
+    panning_ = event->position();
+    update();
+    return;
+  }
   if (windowing_) {
     // Right widens the window (x2 per 140 pixels), up raises the level (a window per 300).
     const QPointF d = event->position() - *windowing_;
@@ -484,9 +497,41 @@ void SliceView::mouseDoubleClickEvent(QMouseEvent*) {
   emit windowDragged(low_, high_);
 }
 
+void SliceView::setZoom(double zoom, const QPointF& about) {
+  ensureBuilt();
+  if (image_.isNull()) return;
+  // The slice point under `about` stays there.
+  const QPointF at = sliceToWidget().inverted().map(about);
+  zoom_ = std::clamp(zoom, kMinZoom, kMaxZoom);
+  pan_ = QPointF();
+  pan_ = about - sliceToWidget().map(at);
+  rebuild();  // the arrows' spacing is on screen
+}
+
+void SliceView::resetView() {
+  zoom_ = 1.0;
+  pan_ = QPointF();
+  rebuild();
+}
+
+void SliceView::wheelEvent(QWheelEvent* event) {
+  ensureBuilt();
+  if (image_.isNull()) return;
+  const double notches = event->angleDelta().y() / 120.0;
+  if (event->modifiers().testFlag(Qt::ControlModifier)) {
+    setZoom(zoom_ * std::pow(kZoomPerNotch, notches), event->position());
+  } else {
+    // Forward: the next slice away from the viewer, one voxel (the slice's pixel) further.
+    const int steps = static_cast<int>(std::lround(notches));
+    if (steps != 0) emit cursorPicked(cursor_ + steps * slice_.pixelMm * slice_.awayLps());
+  }
+  event->accept();
+}
+
 void SliceView::mouseReleaseEvent(QMouseEvent* event) {
   ensureBuilt();
   windowing_.reset();
+  panning_.reset();
   if (!drawing_ || event->button() != Qt::RightButton) return;
   const QLineF line = *drawing_;
   drawing_.reset();

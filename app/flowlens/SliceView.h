@@ -2,9 +2,10 @@
 // One slice view in patient orientation (core/PatientSlice.h): a quantity of the current frame
 // in grey or a diverging colour map with its colour bar in units, the vessel contour, the
 // cursor, the patient directions at the edges and a scale bar in mm. A click moves the cursor;
-// a drag with the right button draws a line across a vessel, which places the measurement plane
-// standing on the slice along that line (pipeline/PlaneFlow.h); the plane's chord shows in every
-// slice it crosses.
+// the wheel moves it to the next or previous slice; Ctrl and the wheel zoom about the mouse,
+// Ctrl and a drag pan; a drag with the right button draws a line across a vessel, which places
+// the measurement plane standing on the slice along that line (pipeline/PlaneFlow.h); the
+// plane's chord shows in every slice it crosses.
 
 #include <Eigen/Dense>
 #include <QImage>
@@ -74,6 +75,11 @@ class SliceView : public QWidget {
     return slice_;
   }
 
+  // Zoom (1: the slice fits the view) and pan (widget pixels) of the picture.
+  double zoom() const { return zoom_; }
+  void setZoom(double zoom, const QPointF& aboutWidgetPoint);
+  void resetView();  // fitted again, unpanned
+
   SliceOrientation orientation() const { return orientation_; }
   const Eigen::Vector3d& cursorLps() const { return cursor_; }
   SliceQuantity quantity() const { return quantity_; }
@@ -100,6 +106,7 @@ class SliceView : public QWidget {
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
   QSize sizeHint() const override { return {320, 320}; }
 
@@ -144,6 +151,9 @@ class SliceView : public QWidget {
   std::vector<QLineF> arrows_;  // shafts, in slice pixels
   double cyclePeakSpeedCmS() const;
   double arrowCellMm_ = 0.0, arrowScaleCmS_ = 100.0, vencCmS_ = 0.0;
+  double zoom_ = 1.0;
+  QPointF pan_;
+  std::optional<QPointF> panning_;    // where the pan drag is, widget pixels
   std::optional<QPointF> windowing_;  // where the window drag is, widget pixels  // low_ and high_
                                       // are for the current results and quantity
 };

@@ -27,6 +27,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTreeWidget>
+#include <QWheelEvent>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -890,6 +892,69 @@ class WorkstationTest : public QObject {
     window_->run();
     QVERIFY(waitForRun(window_->controller()));
     QVERIFY(!pod->kept());
+  }
+
+  // The cursor's voxel is read out; the wheel steps through slices, Ctrl and the wheel zoom
+  // about the mouse, Ctrl+0 fits again; Space plays and pauses wherever the focus is.
+  void theReadingToolsReadOutScrollZoomAndPlay() {
+    auto& c = window_->controller();
+    const auto study = c.study();
+    QVERIFY(study && c.analysis());
+    const VolumeGeometry& g = study->geometry;
+    const std::array<int, 3> voxel{g.size[0] / 2, g.size[1] / 3, g.size[2] / 2};
+    window_->setCursorLps(g.lpsFromIjk(Eigen::Vector3d(voxel[0], voxel[1], voxel[2])));
+    const std::size_t index =
+        (static_cast<std::size_t>(voxel[2]) * g.size[1] + voxel[1]) * g.size[0] + voxel[0];
+    const int f = window_->timeSlider()->value();
+    char magnitude[32], vL[32];
+    std::snprintf(magnitude, sizeof magnitude, "magnitude %.3g",
+                  static_cast<double>(study->magnitude[f][index]));
+    std::snprintf(vL, sizeof vL, "v_L %.3g cm/s",
+                  static_cast<double>(study->velocityCmS[f][0][index]));
+    const QString readout = window_->readoutText();
+    QVERIFY2(
+        readout.contains(QString("voxel %1, %2, %3").arg(voxel[0]).arg(voxel[1]).arg(voxel[2])),
+        qPrintable(readout));
+    QVERIFY2(readout.contains(magnitude) && readout.contains(vL), qPrintable(readout));
+    QVERIFY2(readout.contains("lambda2") && readout.contains("1/s^2"), qPrintable(readout));
+
+    SliceView* axial = window_->sliceView(SliceOrientation::Axial);
+    const Eigen::Vector3d before = window_->cursorLps();
+    const QPointF centre(axial->width() / 2.0, axial->height() / 2.0);
+    const auto wheel = [&](int delta, Qt::KeyboardModifiers modifiers) {
+      QWheelEvent event(centre, axial->mapToGlobal(centre), QPoint(), QPoint(0, delta),
+                        Qt::NoButton, modifiers, Qt::NoScrollPhase, false);
+      QApplication::sendEvent(axial, &event);
+    };
+    wheel(120, Qt::NoModifier);
+    const Eigen::Vector3d step = window_->cursorLps() - before;
+    QVERIFY2(step.isApprox(axial->slice().pixelMm * axial->slice().awayLps(), 1e-9),
+             "one notch forward: one voxel away from the viewer (towards S on an axial slice)");
+    wheel(-120, Qt::NoModifier);
+    QVERIFY(window_->cursorLps().isApprox(before, 1e-9));
+    const Eigen::Vector3d underMouse =
+        axial->slice().lpsAt(axial->slice().pixelOf(window_->cursorLps()).x(),
+                             axial->slice().pixelOf(window_->cursorLps()).y());
+    const QPointF cursorOnScreen = axial->widgetPointOf(underMouse);
+    wheel(240, Qt::ControlModifier);
+    QCOMPARE(axial->zoom(), 1.25 * 1.25);
+    const QPointF cursorAfter = axial->widgetPointOf(underMouse);
+    // The point under the mouse stays; the cursor, elsewhere, moves away from it.
+    QVERIFY(QLineF(cursorAfter, centre).length() >=
+            1.5 * QLineF(cursorOnScreen, centre).length() - 1.0);
+    QTest::keyClick(window_.get(), Qt::Key_0, Qt::ControlModifier);
+    QCOMPARE(axial->zoom(), 1.0);
+
+    window_->timeSlider()->setFocus();
+    const int frameBefore = window_->timeSlider()->value();
+    QTest::keyClick(window_.get(), Qt::Key_Space);
+    QVERIFY(window_->playAction()->isChecked());
+    QCOMPARE(window_->playAction()->text(), QString("Pause"));
+    QTRY_VERIFY_WITH_TIMEOUT(window_->timeSlider()->value() != frameBefore, 5000);
+    QTest::keyClick(window_.get(), Qt::Key_Space);
+    QVERIFY(!window_->playAction()->isChecked());
+    QCOMPARE(window_->playAction()->text(), QString("Play"));
+    window_->timeSlider()->setValue(frameBefore);
   }
 
   // Open shows the images at once, before any stage ran, on a study our writer did not write

@@ -1,5 +1,7 @@
 #include "flowlens/analysis/MaskedField.h"
 
+#include <algorithm>
+
 namespace flowlens::analysis {
 
 MaskedField::MaskedField(const std::vector<std::uint8_t>& mask) : gridVoxels_(mask.size()) {
@@ -26,6 +28,13 @@ std::vector<std::uint8_t> MaskedField::atVoxels(const std::vector<std::uint8_t>&
   std::vector<std::uint8_t> out(voxels_->size());
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = other[(*voxels_)[i]];
   return out;
+}
+
+float MaskedField::at(std::size_t frame, std::size_t voxel) const {
+  if (!voxels_) return 0.0f;
+  const auto it = std::lower_bound(voxels_->begin(), voxels_->end(), voxel);
+  if (it == voxels_->end() || *it != voxel) return 0.0f;
+  return values_[frame][static_cast<std::size_t>(it - voxels_->begin())];
 }
 
 }  // namespace flowlens::analysis

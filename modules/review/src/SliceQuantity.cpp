@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "flowlens/review/DegreeOfInterest.h"
@@ -185,6 +186,62 @@ std::vector<float> quantityFrame(SliceQuantity q, const SliceSources& s, std::si
   std::vector<float> values(n);
   for (std::size_t v = 0; v < n; ++v) values[v] = studyValue(q, study, f, v);
   return values;
+}
+
+double quantityAt(SliceQuantity q, const SliceSources& s, std::size_t frame, std::size_t voxel) {
+  if (!isAvailable(q, s) || voxel >= s.study->geometry.voxelCount()) return 0.0;
+  const std::size_t f = std::min(frame, s.study->frameCount() - 1);
+  switch (sourceOf(q)) {
+    case Source::Segmentation:
+      return s.segmentation->pcmra[voxel];
+    case Source::Analysis:
+      return criterionOf(q, s)->field.at(f, voxel);
+    case Source::Study:
+      break;
+  }
+  return studyValue(q, *s.study, f, voxel);
+}
+
+CursorValues valuesAtCursor(const SliceSources& s, const Eigen::Vector3d& cursorLps,
+                            std::size_t frame) {
+  CursorValues out;
+  if (!s.study) return out;
+  const VolumeGeometry& g = s.study->geometry;
+  const Eigen::Vector3d ijk = g.ijkFromLps(cursorLps);
+  std::array<int, 3> voxel{};
+  for (int a = 0; a < 3; ++a) {
+    voxel[a] = static_cast<int>(std::lround(ijk[a]));
+    if (voxel[a] < 0 || voxel[a] >= g.size[a]) return out;  // outside the grid
+  }
+  out.voxel = voxel;
+  const std::size_t index =
+      (static_cast<std::size_t>(voxel[2]) * g.size[1] + voxel[1]) * g.size[0] + voxel[0];
+  for (auto q : sliceQuantities())
+    if (isAvailable(q, s)) out.values.emplace_back(q, quantityAt(q, s, frame, index));
+  return out;
+}
+
+std::string readoutText(const CursorValues& values) {
+  if (!values.voxel) return "outside the volume";
+  const auto& v = *values.voxel;
+  std::string text =
+      "voxel " + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]);
+  for (const auto& [q, value] : values.values) {
+    char number[32];
+    std::snprintf(number, sizeof number, "%.3g", value);
+    // "v_L (cm/s)" reads "v_L 12.3 cm/s"; a name without a unit is followed by the number.
+    const std::string name = sliceQuantityName(q);
+    const auto open = name.find(" (");
+    text += " · ";
+    text += name.substr(0, open);
+    text += ' ';
+    text += number;
+    if (open != std::string::npos) {
+      text += ' ';
+      text.append(name, open + 2, name.size() - open - 3);
+    }
+  }
+  return text;
 }
 
 std::pair<double, double> defaultWindow(SliceQuantity q, const SliceSources& s) {

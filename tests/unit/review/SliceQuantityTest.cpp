@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "flowlens/review/SliceQuantity.h"
@@ -91,4 +92,31 @@ TEST(SliceQuantity, VelocityWindowsComeFromTheBodyOrTheVesselNotFromTheAir) {
   EXPECT_LE(defaultWindow(SliceQuantity::Speed, sources).second, 40.0);
   EXPECT_EQ(defaultWindow(SliceQuantity::Phase1, sources), std::make_pair(-kPi, kPi));
   EXPECT_TRUE(isAvailable(SliceQuantity::Pcmra, sources));
+}
+
+TEST(SliceQuantity, TheReadoutIsTheVoxelUnderTheCursor) {
+  FlowSeries s = study();
+  s.geometry.originLps = {-10, 20, 5};
+  s.geometry.spacingMm = {2, 2, 3};
+  const std::size_t v = (2 * 10 + 3) * 10 + 4;  // voxel (4, 3, 2)
+  s.velocityCmS[2][0][v] = 12.5f;
+  s.velocityCmS[2][2][v] = -25.0f;  // half the VENC along S, away from it
+  const SliceSources sources{&s, nullptr, nullptr};
+  // Within half a voxel of its centre.
+  const Eigen::Vector3d lps = s.geometry.lpsFromIjk({4.4, 2.6, 2.2});
+  const CursorValues at = valuesAtCursor(sources, lps, 2);
+  ASSERT_TRUE(at.voxel);
+  EXPECT_EQ(*at.voxel, (std::array<int, 3>{4, 3, 2}));
+  std::map<SliceQuantity, double> value(at.values.begin(), at.values.end());
+  EXPECT_EQ(value.size(), 8u) << "the study's eight quantities, nothing of later stages";
+  EXPECT_DOUBLE_EQ(value[SliceQuantity::VelocityL], 12.5);
+  EXPECT_DOUBLE_EQ(value[SliceQuantity::VelocityS], -25.0);
+  EXPECT_NEAR(value[SliceQuantity::Phase3], -0.5 * kPi, 1e-6);
+  EXPECT_DOUBLE_EQ(value[SliceQuantity::Magnitude], 100.0);
+  const std::string text = readoutText(at);
+  EXPECT_NE(text.find("voxel 4, 3, 2"), std::string::npos) << text;
+  EXPECT_NE(text.find("v_L 12.5 cm/s"), std::string::npos) << text;
+  EXPECT_NE(text.find("phase 3 -1.57 rad"), std::string::npos) << text;
+  EXPECT_FALSE(valuesAtCursor(sources, s.geometry.lpsFromIjk({-0.6, 0, 0}), 2).voxel);
+  EXPECT_EQ(readoutText(valuesAtCursor(sources, {1e4, 0, 0}, 0)), "outside the volume");
 }

@@ -23,6 +23,8 @@ class MaskedField {
   FloatVolume dense(std::size_t frame) const;
   // The frame's values at the mask's voxels, in ascending voxel order.
   const FloatVolume& values(std::size_t frame) const { return values_[frame]; }
+  // The value at one voxel of the grid (0 outside the mask).
+  float at(std::size_t frame, std::size_t voxel) const;
   // `other` (a mask on the whole grid) at this field's voxels, in the order of values().
   std::vector<std::uint8_t> atVoxels(const std::vector<std::uint8_t>& other) const;
 

@@ -4,6 +4,8 @@
 // name with its unit (the session keeps it), a colour map (grey, or a map symmetric about 0 for
 // signed quantities) and a default window in its unit.
 
+#include <Eigen/Dense>
+#include <array>
 #include <optional>
 #include <string>
 #include <utility>
@@ -55,6 +57,21 @@ bool isAvailable(SliceQuantity quantity, const SliceSources& sources);
 // not available.
 std::vector<float> quantityFrame(SliceQuantity quantity, const SliceSources& sources,
                                  std::size_t frame);
+
+// The quantity at one voxel (index into the grid) of `frame`; 0 when it is not available.
+double quantityAt(SliceQuantity quantity, const SliceSources& sources, std::size_t frame,
+                  std::size_t voxel);
+
+// What the voxel under the cursor holds: its (i, j, k), or nothing outside the grid, and the
+// value of every quantity available there.
+struct CursorValues {
+  std::optional<std::array<int, 3>> voxel;
+  std::vector<std::pair<SliceQuantity, double>> values;
+};
+CursorValues valuesAtCursor(const SliceSources& sources, const Eigen::Vector3d& cursorLps,
+                            std::size_t frame);
+// One line for the reader: "voxel 12, 30, 7 · magnitude 812 · v_L 12.3 cm/s · ...".
+std::string readoutText(const CursorValues& values);
 
 // The window a view opens with, in the quantity's unit, over the whole cycle: the phases
 // [-pi, pi]; the speed 0 to its 99th percentile, and the velocity components +-the 99th
