@@ -43,6 +43,7 @@ flowlens_add_gtest(analysis_tests
   DEPS FlowLens::analysis flowlens_test_support)
 flowlens_add_gtest(segment_tests
   SOURCES unit/segment/SegmentationTest.cpp unit/segment/IsosurfaceTest.cpp
+          unit/segment/VesselSurfaceTest.cpp
   DEPS FlowLens::segment flowlens_test_support)
 flowlens_add_gtest(residual_vorticity_tests
   SOURCES unit/analysis/ResidualVorticityAgreementTest.cpp

@@ -1,7 +1,7 @@
 flowlens_add_module(analysis
   SOURCES src/VelocityGradient.cpp src/VortexCriteria.cpp src/ResidualVorticity.cpp
           src/ProperOrthogonalDecomposition.cpp src/FlowQuantification.cpp
-          src/SeparableFilter.cpp src/GaussianSmoothing.cpp src/FlowMetrics.cpp src/VortexRegions.cpp
+          src/GaussianSmoothing.cpp src/FlowMetrics.cpp src/VortexRegions.cpp
           src/VortexCoreLines.cpp src/EncodingCheck.cpp src/CriterionNoise.cpp src/SurfaceFlow.cpp
           src/SurfaceColour.cpp src/Statistics.cpp src/MaskedField.cpp src/VesselBox.cpp
           src/FlowFilter.cpp src/VortexDetection.cpp src/Criterion.cpp

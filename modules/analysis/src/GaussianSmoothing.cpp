@@ -4,28 +4,18 @@
 #include <cmath>
 #include <string>
 
-#include "SeparableFilter.h"
 #include "flowlens/analysis/ProperOrthogonalDecomposition.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/core/SeparableFilter.h"
 
 namespace flowlens::analysis {
 
 FlowSeries gaussianSmooth(const FlowSeries& series, double sigmaVoxels) {
   if (!(sigmaVoxels > 0.0 && sigmaVoxels <= 10.0))
     throw InputError("Gaussian smoothing sigma must be in (0, 10] voxels");
-  const auto& g = series.geometry;
-  const auto kernel = detail::gaussianKernels(sigmaVoxels).first;
   FlowSeries out = series;
-  FloatVolume tmp(g.voxelCount());
-  for (auto& frame : out.velocityCmS) {
-    for (auto& component : frame) {
-      // x into tmp, y back into the component, z into tmp, then swap.
-      detail::convolveAlongAxis(g, component, 0, kernel, tmp);
-      detail::convolveAlongAxis(g, tmp, 1, kernel, component);
-      detail::convolveAlongAxis(g, component, 2, kernel, tmp);
-      component.swap(tmp);
-    }
-  }
+  for (auto& frame : out.velocityCmS)
+    for (auto& component : frame) gaussianBlur(series.geometry, component, sigmaVoxels);
   out.provenance.notes.push_back("Gaussian smoothing, sigma " + std::to_string(sigmaVoxels) +
                                  " voxels");
   return out;

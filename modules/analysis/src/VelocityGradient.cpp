@@ -4,15 +4,11 @@
 #include <cmath>
 #include <tuple>
 
-#include "SeparableFilter.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/ParallelFor.h"
+#include "flowlens/core/SeparableFilter.h"
 
 namespace flowlens::analysis {
-
-int gaussianKernelRadiusVoxels(double sigmaVoxels) {
-  return static_cast<int>(std::ceil(3.0 * sigmaVoxels));
-}
 
 int gradientReachVoxels(const GradientOptions& options) {
   return options.method == DerivativeMethod::GaussianDerivative
@@ -87,12 +83,12 @@ int noisyBorderLayers(const GradientOptions& options, double smoothingSigmaVoxel
   std::vector<double> smoothing;
   int reach = 0;
   if (smoothingSigmaVoxels > 0.0) {
-    smoothing = detail::gaussianKernels(smoothingSigmaVoxels).first;
+    smoothing = gaussianKernels(smoothingSigmaVoxels).first;
     reach += gaussianKernelRadiusVoxels(smoothingSigmaVoxels);
   }
   std::vector<double> along, across;  // the derivative's kernels along and across its axis
   if (options.method == DerivativeMethod::GaussianDerivative) {
-    std::tie(across, along) = detail::gaussianKernels(options.sigmaVoxels);
+    std::tie(across, along) = gaussianKernels(options.sigmaVoxels);
     reach += gaussianKernelRadiusVoxels(options.sigmaVoxels);
   }
   const auto gain = [&](const std::vector<double>& last, int distance) {
@@ -151,7 +147,7 @@ GradientField velocityGradient(const VolumeGeometry& g, const std::array<FloatVo
   // Derivatives per voxel step along the voxel axes: voxelDerivative[c][a].
   std::array<std::array<FloatVolume, 3>, 3> voxelDerivative;
   FloatVolume tmpA(n), tmpB(n);
-  const auto kernels = gaussian ? detail::gaussianKernels(options.sigmaVoxels)
+  const auto kernels = gaussian ? gaussianKernels(options.sigmaVoxels)
                                 : std::pair<std::vector<double>, std::vector<double>>{};
   for (int c = 0; c < 3; ++c) {
     for (int a = 0; a < 3; ++a) {
@@ -163,9 +159,9 @@ GradientField velocityGradient(const VolumeGeometry& g, const std::array<FloatVo
       }
       // Derivative along a, smoothing along the other two axes.
       const int b = (a + 1) % 3, d = (a + 2) % 3;
-      detail::convolveAlongAxis(g, velocity[c], a, kernels.second, tmpA);
-      detail::convolveAlongAxis(g, tmpA, b, kernels.first, tmpB);
-      detail::convolveAlongAxis(g, tmpB, d, kernels.first, out);
+      convolveAlongAxis(g, velocity[c], a, kernels.second, tmpA);
+      convolveAlongAxis(g, tmpA, b, kernels.first, tmpB);
+      convolveAlongAxis(g, tmpB, d, kernels.first, out);
     }
   }
   const Eigen::Matrix3d toPatient = perStepToPatient(g);

@@ -388,6 +388,10 @@ std::vector<ParameterSpec> segmentationParameters() {
   out.push_back(number("segmentation.surface.decimation", s, "", closed(0.0, 0.95),
                        "fraction of the surface's triangles removed",
                        FLOWLENS_FIELD(surface.decimation)));
+  out.push_back(number("segmentation.surface.mask_smoothing_voxels", s, "voxels", closed(0.0, 3.0),
+                       "sigma of the Gaussian over the vessel mask before its wall is contoured "
+                       "(0: none; docs/methods/vessel-surface.md)",
+                       FLOWLENS_FIELD(surface.maskSmoothingVoxels)));
   return out;
 }
 

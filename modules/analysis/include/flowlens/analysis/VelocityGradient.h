@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "flowlens/core/FlowSeries.h"
+#include "flowlens/core/SeparableFilter.h"  // gaussianKernelRadiusVoxels
 
 namespace flowlens::analysis {
 
@@ -27,8 +28,6 @@ struct GradientField {
   Eigen::Matrix3d at(std::size_t voxel) const;
 };
 
-// The half-width of the Gaussian kernels of `sigmaVoxels` (truncated at 3 sigma), in voxels.
-int gaussianKernelRadiusVoxels(double sigmaVoxels);
 // How far the derivative reaches on each side, in voxels: 1 for central differences, the
 // Gaussian kernels' half-width otherwise.
 int gradientReachVoxels(const GradientOptions& options);

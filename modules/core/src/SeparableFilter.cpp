@@ -1,13 +1,12 @@
-#include "SeparableFilter.h"
+#include "flowlens/core/SeparableFilter.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
-#include "flowlens/analysis/VelocityGradient.h"
 #include "flowlens/core/ParallelFor.h"
 
-namespace flowlens::analysis::detail {
+namespace flowlens {
 
 void convolveAlongAxis(const VolumeGeometry& g, const FloatVolume& in, int axis,
                        const std::vector<double>& kernel, FloatVolume& out) {
@@ -52,4 +51,18 @@ std::pair<std::vector<double>, std::vector<double>> gaussianKernels(double sigma
   return {g, d};
 }
 
-}  // namespace flowlens::analysis::detail
+int gaussianKernelRadiusVoxels(double sigmaVoxels) {
+  return static_cast<int>(std::ceil(3.0 * sigmaVoxels));
+}
+
+void gaussianBlur(const VolumeGeometry& g, FloatVolume& volume, double sigmaVoxels) {
+  const auto kernel = gaussianKernels(sigmaVoxels).first;
+  FloatVolume tmp(g.voxelCount());
+  // x into tmp, y back into the volume, z into tmp, then swap.
+  convolveAlongAxis(g, volume, 0, kernel, tmp);
+  convolveAlongAxis(g, tmp, 1, kernel, volume);
+  convolveAlongAxis(g, volume, 2, kernel, tmp);
+  volume.swap(tmp);
+}
+
+}  // namespace flowlens

@@ -1,6 +1,7 @@
 #pragma once
-// Internal: 1D convolution along one voxel axis and Gaussian kernels, shared by the Gaussian
-// derivatives and the Gaussian smoothing.
+// 1D convolution along one voxel axis and Gaussian kernels, for the Gaussian derivatives and
+// smoothing of the velocity (analysis) and the smoothing of a mask before its surface is
+// contoured (segment).
 
 #include <utility>
 #include <vector>
@@ -8,15 +9,21 @@
 #include "flowlens/core/Geometry.h"
 #include "flowlens/core/VoxelArray.h"
 
-namespace flowlens::analysis::detail {
+namespace flowlens {
 
 // out = in correlated with `kernel` (half-width r = size / 2, offsets -r..r) along `axis`,
 // borders clamped (the edge value repeats).
 void convolveAlongAxis(const VolumeGeometry& g, const FloatVolume& in, int axis,
                        const std::vector<double>& kernel, FloatVolume& out);
 
+// The half-width of the Gaussian kernels of `sigmaVoxels` (truncated at 3 sigma), in voxels.
+int gaussianKernelRadiusVoxels(double sigmaVoxels);
+
 // Gaussian (sum 1) and Gaussian-derivative (first moment 1, so that it reproduces the slope of a
 // linear function exactly) kernels of standard deviation `sigma` voxels, truncated at 3 sigma.
 std::pair<std::vector<double>, std::vector<double>> gaussianKernels(double sigma);
 
-}  // namespace flowlens::analysis::detail
+// `volume` convolved with a 3D Gaussian of `sigmaVoxels` along each voxel axis, in place.
+void gaussianBlur(const VolumeGeometry& g, FloatVolume& volume, double sigmaVoxels);
+
+}  // namespace flowlens
