@@ -77,8 +77,7 @@ WallError measureTube(const SurfaceOptions& options, bool specks = false) {
   }
   e.vertices = angles.size();
   std::sort(angles.begin(), angles.end());
-  if (!angles.empty())
-    e.normalAngle95Deg = angles[(angles.size() - 1) * 95 / 100];
+  if (!angles.empty()) e.normalAngle95Deg = angles[(angles.size() - 1) * 95 / 100];
   return e;
 }
 
