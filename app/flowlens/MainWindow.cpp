@@ -543,6 +543,9 @@ void MainWindow::showCaseIdentity() {
   banner_->setText(study ? QString::fromStdString(review::patientBanner(*study, anonymised_))
                    : anonymised_ ? "anonymised"
                                  : "being read");
+  // The toolbar keeps the width the banner had when it was laid out ("being read"): ask for
+  // the whole text again.
+  banner_->setMinimumWidth(banner_->sizeHint().width());
 }
 
 bool MainWindow::writeScreenshot(QWidget* what, const QString& file) {

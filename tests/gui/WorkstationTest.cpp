@@ -983,6 +983,9 @@ class WorkstationTest : public QObject {
     qInfo("the images showed %lld ms after Open", static_cast<long long>(clock.elapsed()));
     QVERIFY(!c.correction());  // nothing has been analysed
     QVERIFY2(!reader.patientBanner().contains("being read"), qPrintable(reader.patientBanner()));
+    const auto* banner = reader.findChild<QLabel*>("patientBanner");
+    QTRY_VERIFY2(banner->width() >= banner->fontMetrics().horizontalAdvance(banner->text()),
+                 "the whole banner is in sight, not the width of 'being read'");
     auto* quantity = reader.findChild<QComboBox*>("quantity");
     for (const QString name :
          {"magnitude", "v_L (cm/s)", "v_S (cm/s)", "|v| (cm/s)", "phase 1 (rad)"}) {
