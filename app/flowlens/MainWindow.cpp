@@ -784,9 +784,8 @@ void MainWindow::showReadout() {
   if (study) {
     const auto segmentation = controller_.segmentation();
     const auto analysis = controller_.analysis();
-    const review::SliceSources sources{study.get(),
-                                       segmentation ? &segmentation->segmentation : nullptr,
-                                       analysis ? &analysis->vortices : nullptr};
+    const review::SliceSources sources =
+        review::sliceSources(study.get(), segmentation.get(), analysis.get());
     text += " · " + QString::fromStdString(review::readoutText(review::valuesAtCursor(
                         sources, lps, static_cast<std::size_t>(std::max(frame(), 0)))));
   }

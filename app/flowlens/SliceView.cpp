@@ -83,8 +83,7 @@ std::shared_ptr<const FlowSeries> SliceView::study() const {
 }
 
 review::SliceSources SliceView::sources() const {
-  return {study().get(), segmentation_ ? &segmentation_->segmentation : nullptr,
-          analysis_ ? &analysis_->vortices : nullptr};
+  return review::sliceSources(study().get(), segmentation_.get(), analysis_.get());
 }
 
 void SliceView::setResults(std::shared_ptr<const pipeline::CorrectionResult> correction,

@@ -155,6 +155,12 @@ bool isSigned(SliceQuantity q) {
 
 bool inVesselOnly(SliceQuantity q) { return sourceOf(q) == Source::Analysis; }
 
+SliceSources sliceSources(const FlowSeries* study, const pipeline::SegmentationResult* segmentation,
+                          const pipeline::AnalysisResult* analysis) {
+  return {study, segmentation ? &segmentation->segmentation : nullptr,
+          analysis ? &analysis->vortices : nullptr};
+}
+
 bool isAvailable(SliceQuantity q, const SliceSources& s) {
   if (!s.study) return false;
   switch (sourceOf(q)) {

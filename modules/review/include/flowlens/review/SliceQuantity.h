@@ -13,6 +13,7 @@
 
 #include "flowlens/analysis/VortexDetection.h"
 #include "flowlens/core/FlowSeries.h"
+#include "flowlens/pipeline/StageResults.h"
 #include "flowlens/segment/VesselSegmentation.h"
 
 namespace flowlens::review {
@@ -51,6 +52,9 @@ struct SliceSources {
   const segment::Segmentation* segmentation = nullptr;
   const analysis::VortexDetection* vortices = nullptr;
 };
+// The sources of a case's latest results (any may be null).
+SliceSources sliceSources(const FlowSeries* study, const pipeline::SegmentationResult* segmentation,
+                          const pipeline::AnalysisResult* analysis);
 bool isAvailable(SliceQuantity quantity, const SliceSources& sources);
 
 // The quantity over the whole grid at `frame` (clamped to the study's frames); empty when it is
