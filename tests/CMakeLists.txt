@@ -90,8 +90,8 @@ flowlens_add_gtest(review_tests
   SOURCES unit/review/ReviewSessionTest.cpp unit/review/DegreeOfInterestTest.cpp
           unit/review/PatientBannerTest.cpp unit/review/VortexPickingTest.cpp
           unit/review/EditHistoryTest.cpp unit/review/PlanePlacementTest.cpp
-          unit/review/SliceQuantityTest.cpp
-  DEPS FlowLens::review flowlens_test_support)
+          unit/review/SliceQuantityTest.cpp unit/review/CrossSectionTest.cpp
+  DEPS FlowLens::review FlowLens::phantom flowlens_test_support)
 # The command table and its parser (app/cli/CommandLine.h), in-process.
 flowlens_add_gtest(command_line_tests
   SOURCES unit/cli/CommandLineTest.cpp

@@ -93,6 +93,21 @@ TEST(Case, RunsInMemoryAndRerunsOnlyTheStagesThatChanged) {
   EXPECT_NE(c.analysis(), analysed);
   EXPECT_TRUE(c.upToDate(ParameterStage::Analysis));
 
+  // A measurement plane is measured on the results as they are: adding or moving one runs no
+  // stage again, and its flow follows it.
+  const auto analysedOnce = c.analysis();
+  EXPECT_TRUE(c.planeFlows().empty());
+  p.quantification.planes.push_back({"moved", {0, 0, 0}, {0, 0, 1}, 15.0, {}});
+  c.setParameters(p);
+  EXPECT_TRUE(c.upToDate(ParameterStage::Analysis));
+  ASSERT_EQ(c.planeFlows().size(), 1u);
+  const double before = c.planeFlows()[0].lumenAreaMm2;
+  p.quantification.planes[0].radiusMm = 5.0;
+  c.setParameters(p);
+  c.run(noCache);
+  EXPECT_EQ(c.analysis(), analysedOnce);
+  EXPECT_LT(c.planeFlows()[0].lumenAreaMm2, before);
+
   p.segmentation.closingRadiusVoxels = 0;
   c.setParameters(p);
   EXPECT_FALSE(c.upToDate(ParameterStage::Segmentation));

@@ -45,6 +45,25 @@ double patchPeak(const std::vector<std::array<int, 2>>& at, const std::vector<do
 
 }  // namespace
 
+PlaneAxes planeAxes(const Eigen::Vector3d& n) {
+  const Eigen::Vector3d helper =
+      std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d u = n.cross(helper).normalized();
+  return {u, n.cross(u)};
+}
+
+bool insideContour(const std::vector<Eigen::Vector2d>& contour, const Eigen::Vector2d& p) {
+  bool inside = false;
+  for (std::size_t i = 0, j = contour.size() - 1; i < contour.size(); j = i++) {
+    const Eigen::Vector2d& a = contour[i];
+    const Eigen::Vector2d& b = contour[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+      inside = !inside;
+  }
+  return inside;
+}
+
 FlowThroughPlane flowThroughPlane(const FlowSeries& s, const MeasurementPlane& plane,
                                   double rrIntervalMs) {
   if (!(plane.radiusMm > 0.0) || plane.normalLps.norm() < 1e-9) {
@@ -55,12 +74,11 @@ FlowThroughPlane flowThroughPlane(const FlowSeries& s, const MeasurementPlane& p
   }
   const auto& g = s.geometry;
   const Eigen::Vector3d n = plane.normalLps.normalized();
-  const Eigen::Vector3d helper =
-      std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d e1 = n.cross(helper).normalized(), e2 = n.cross(e1);
+  const auto [e1, e2] = planeAxes(n);
+  const bool byContour = plane.lumenContourMm && plane.lumenContourMm->size() >= 3;
   const double step = g.spacingMm.minCoeff() / kSamplesPerVoxel;
   const double area = step * step;
-  // The sample points of the disk (and, with a mask, those whose nearest voxel is in it).
+  // The sample points of the disk in the lumen.
   std::vector<Eigen::Vector3d> points;
   std::vector<std::array<int, 2>> gridIndex;
   std::vector<std::size_t> nearestVoxel;  // of each point: the peak reads voxels, not blends
@@ -74,7 +92,9 @@ FlowThroughPlane flowThroughPlane(const FlowSeries& s, const MeasurementPlane& p
           i >= 0 && j >= 0 && k >= 0 && i < g.size[0] && j < g.size[1] && k < g.size[2];
       const std::size_t voxel =
           onGrid ? g.linearIndex(static_cast<int>(i), static_cast<int>(j), static_cast<int>(k)) : 0;
-      if (plane.mask && (!onGrid || !(*plane.mask)[voxel])) continue;
+      if (byContour ? !insideContour(*plane.lumenContourMm, Eigen::Vector2d(a * step, b * step))
+                    : plane.mask && (!onGrid || !(*plane.mask)[voxel]))
+        continue;
       points.push_back(ijk);
       gridIndex.push_back({a, b});
       nearestVoxel.push_back(onGrid ? voxel : std::numeric_limits<std::size_t>::max());

@@ -192,8 +192,6 @@ AnalysisResult computeAnalysis(const std::shared_ptr<const FlowSeries>& correcte
   const FlowSeries& series = *corrected;
   r.flow = analysis::flowMetricsPerFrame(series, &vessel);
   r.rrIntervalMs = rrIntervalMs(series, p.quantification);
-  for (const auto& plane : p.quantification.planes)
-    r.planeFlow.push_back(planeFlow(series, vessel, plane, r.rrIntervalMs));
   r.noise = analysis::measureVelocityNoise(
       series, vessel,
       p.correction.eddy ? p.correction.eddy->mask : preprocess::StaticMaskOptions{});
@@ -216,7 +214,8 @@ AnalysisResult computeAnalysis(const std::shared_ptr<const FlowSeries>& correcte
   return r;
 }
 
-nlohmann::json analysisMetrics(const AnalysisResult& r, const CaseParameters& p) {
+nlohmann::json analysisMetrics(const AnalysisResult& r, const CaseParameters& p,
+                               const std::vector<analysis::FlowThroughPlane>& planeFlows) {
   nlohmann::json metrics;
   metrics["filter"] = r.filter.report;
   metrics["velocity_noise"] = {{"measured_cm_per_s", r.noise.measuredCmS},
@@ -234,8 +233,8 @@ nlohmann::json analysisMetrics(const AnalysisResult& r, const CaseParameters& p)
   // confirmed by residual vorticity when that is computed (docs/methods/vortex-regions.md).
   metrics["vortices"]["primary_criterion"] = analysis::criterionName(analysis::kPrimaryCriterion);
   nlohmann::json planesJson = nlohmann::json::array();
-  for (std::size_t i = 0; i < r.planeFlow.size(); ++i) {
-    const auto& flow = r.planeFlow[i];
+  for (std::size_t i = 0; i < planeFlows.size(); ++i) {
+    const auto& flow = planeFlows[i];
     const auto& d = flow.forwardDirectionLps;
     planesJson.push_back(
         {{"name", p.quantification.planes[i].name},
@@ -274,8 +273,9 @@ nlohmann::json analysisMetrics(const AnalysisResult& r, const CaseParameters& p)
   return metrics;
 }
 
-void writeAnalysisFiles(const AnalysisResult& r, const CaseParameters& p, const fs::path& out,
-                        const Progress& progress) {
+void writeAnalysisFiles(const AnalysisResult& r, const CaseParameters& p,
+                        const std::vector<analysis::FlowThroughPlane>& planeFlows,
+                        const fs::path& out, const Progress& progress) {
   const FlowSeries& filtered = *r.filtered;
   const auto& criteria = r.vortices.criteria;
   if (r.filter.pod)
@@ -337,7 +337,7 @@ void writeAnalysisFiles(const AnalysisResult& r, const CaseParameters& p, const 
       curves.add(c.regions[f].vortexVolumeMl);
       curves.add(static_cast<long long>(c.regions[f].regions.size()));
     }
-    for (const auto& plane : r.planeFlow) curves.add(plane.flowRateMlS[f]);
+    for (const auto& plane : planeFlows) curves.add(plane.flowRateMlS[f]);
   }
   curves.write(out / case_files::kCurves);
 }

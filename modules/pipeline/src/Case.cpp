@@ -22,8 +22,10 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 nlohmann::json stageParameters(const CaseParameters& p, ParameterStage stage) {
   nlohmann::json values = nlohmann::json::object();
   for (const auto& s : parameterSchema()) {
-    // last_stage says which stages run, not what they compute.
-    if (s.stage != stage || s.key == "last_stage" || !hasValue(s, p)) continue;
+    // last_stage says which stages run, not what they compute; the planes are measured on the
+    // stages' results when asked (Case::planeFlows), so moving one runs nothing again.
+    if (s.stage != stage || s.key == "last_stage" || s.key == kPlanesKey || !hasValue(s, p))
+      continue;
     values[s.key] = s.get(p);
   }
   return values;
@@ -227,12 +229,24 @@ void Case::run(const StageCache& cache, const Progress& progress,
         correction_->series, segmentation_->segmentation.mask, p, progress));
     result->run.key = k.analysis;
     result->run.seconds = secondsSince(start);
-    for (std::size_t i = 0; i < result->planeFlow.size(); ++i)
-      if (result->planeFlow[i].netFlowNearZero())
-        warn("plane " + p.quantification.planes[i].name + ": " +
-             planeFlowWarning(result->planeFlow[i]));
     publish(analysis_, std::shared_ptr<const AnalysisResult>(result), ParameterStage::Analysis);
   }
+  const auto flows = planeFlows();
+  for (std::size_t i = 0; i < flows.size(); ++i)
+    if (flows[i].netFlowNearZero())
+      warn("plane " + p.quantification.planes[i].name + ": " + planeFlowWarning(flows[i]));
+}
+
+std::vector<analysis::FlowThroughPlane> Case::planeFlows() const {
+  const auto corrected = correction();
+  const auto vessel = segmentation();
+  const auto analysed = analysis();
+  std::vector<analysis::FlowThroughPlane> flows;
+  if (!corrected || !vessel || !analysed) return flows;
+  for (const auto& plane : parameters_.quantification.planes)
+    flows.push_back(
+        planeFlow(*corrected->series, vessel->segmentation.mask, plane, analysed->rrIntervalMs));
+  return flows;
 }
 
 }  // namespace flowlens::pipeline

@@ -64,7 +64,7 @@ void writeStageFiles(const Case& c, ParameterStage stage, const fs::path& dir,
       return;
     }
     case ParameterStage::Analysis:
-      detail::writeAnalysisFiles(*c.analysis(), c.parameters(), dir, progress);
+      detail::writeAnalysisFiles(*c.analysis(), c.parameters(), c.planeFlows(), dir, progress);
       return;
   }
 }
@@ -99,7 +99,7 @@ nlohmann::json writeCaseSummary(const Case& c, const fs::path& dir) {
   }
   if (p.lastStage == LastStage::All) {
     const auto analysis = c.analysis();
-    m.update(detail::analysisMetrics(*analysis, p));
+    m.update(detail::analysisMetrics(*analysis, p, c.planeFlows()));
     m["stages"]["analysis"] = stageJson(analysis->run);
   }
   writeTextFileAtomically(dir / case_files::kMetrics, io::jsonText(m) + "\n");

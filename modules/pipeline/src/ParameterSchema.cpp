@@ -505,8 +505,10 @@ std::vector<ParameterSpec> analysisParameters() {
                      "RR interval for stroke volumes", FLOWLENS_FIELD(quantification.rrIntervalMs)),
       "rr-interval", "MS"));
   {
-    ParameterSpec s = base("quantification.planes", Kind::List, a, "mm",
-                           "measurement planes: name, centre_lps_mm, normal_lps, radius_mm");
+    ParameterSpec s =
+        base(kPlanesKey, Kind::List, a, "mm",
+             "measurement planes: name, centre_lps_mm, normal_lps, radius_mm and, optionally, "
+             "lumen_contour_mm (the lumen's outline on the plane)");
     s.get = [](const CaseParameters& p) {
       json planes = json::array();
       for (const auto& plane : p.quantification.planes) planes.push_back(toJson(plane));
@@ -562,7 +564,8 @@ MeasurementPlaneParameters planeFromJson(const json& j, std::size_t index) {
     if (!v.allFinite()) throw InputError(where + key + ": needs finite numbers");
   };
   for (const auto& [key, value] : j.items()) {
-    if (key != "name" && key != "centre_lps_mm" && key != "normal_lps" && key != "radius_mm")
+    if (key != "name" && key != "centre_lps_mm" && key != "normal_lps" && key != "radius_mm" &&
+        key != "lumen_contour_mm")
       throw InputError(where + key + ": is not a known parameter");
   }
   if (j.contains("name")) {
@@ -577,6 +580,18 @@ MeasurementPlaneParameters planeFromJson(const json& j, std::size_t index) {
       throw InputError(where + "radius_mm: must be a positive number");
     plane.radiusMm = r.get<double>();
   }
+  if (j.contains("lumen_contour_mm")) {
+    const json& c = j.at("lumen_contour_mm");
+    const std::string why = where + "lumen_contour_mm: needs 3 or more points [u, v] (mm)";
+    if (!c.is_array() || c.size() < 3) throw InputError(why);
+    for (const json& point : c) {
+      if (!point.is_array() || point.size() != 2 || !point[0].is_number() || !point[1].is_number())
+        throw InputError(why);
+      plane.lumenContourMm.emplace_back(point[0].get<double>(), point[1].get<double>());
+      if (!plane.lumenContourMm.back().allFinite())
+        throw InputError(where + "lumen_contour_mm: needs finite numbers");
+    }
+  }
   if (!(plane.normalLps.norm() > 1e-9)) throw InputError(where + "normal_lps: must not be zero");
   // A normal that is already unit length is kept to the bit, so that parameters.json read back
   // gives the same file (normalising again can change the last digit).
@@ -586,10 +601,16 @@ MeasurementPlaneParameters planeFromJson(const json& j, std::size_t index) {
 
 json toJson(const MeasurementPlaneParameters& p) {
   auto vector = [](const Eigen::Vector3d& v) { return json::array({v[0], v[1], v[2]}); };
-  return {{"name", p.name},
-          {"centre_lps_mm", vector(p.centreLpsMm)},
-          {"normal_lps", vector(p.normalLps)},
-          {"radius_mm", p.radiusMm}};
+  json plane = {{"name", p.name},
+                {"centre_lps_mm", vector(p.centreLpsMm)},
+                {"normal_lps", vector(p.normalLps)},
+                {"radius_mm", p.radiusMm}};
+  if (!p.lumenContourMm.empty()) {
+    json contour = json::array();
+    for (const auto& point : p.lumenContourMm) contour.push_back({point.x(), point.y()});
+    plane["lumen_contour_mm"] = contour;
+  }
+  return plane;
 }
 
 json::json_pointer pointerOf(const std::string& key) {

@@ -16,7 +16,8 @@ Eigen::Vector3d sliceNormal(const PatientSlice& slice) {
 analysis::FlowThroughPlane planeFlow(const FlowSeries& corrected,
                                      const std::vector<std::uint8_t>& vessel,
                                      const MeasurementPlaneParameters& plane, double rrIntervalMs) {
-  const analysis::MeasurementPlane m{plane.centreLpsMm, plane.normalLps, plane.radiusMm, &vessel};
+  const analysis::MeasurementPlane m{plane.centreLpsMm, plane.normalLps, plane.radiusMm, &vessel,
+                                     &plane.lumenContourMm};
   return analysis::flowThroughPlane(corrected, m, rrIntervalMs);
 }
 
@@ -45,8 +46,11 @@ MeasurementPlaneParameters alongNetFlow(MeasurementPlaneParameters plane,
                                         const FlowSeries& corrected,
                                         const std::vector<std::uint8_t>& vessel,
                                         double rrIntervalMs) {
-  if (!planeFlow(corrected, vessel, plane, rrIntervalMs).forwardAlongGivenNormal)
+  if (!planeFlow(corrected, vessel, plane, rrIntervalMs).forwardAlongGivenNormal) {
     plane.normalLps = -plane.normalLps;
+    // The turned plane's u axis is the old one reversed (analysis::planeAxes), v stays.
+    for (auto& point : plane.lumenContourMm) point.x() = -point.x();
+  }
   return plane;
 }
 

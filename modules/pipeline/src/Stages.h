@@ -44,16 +44,18 @@ extern const std::vector<std::string> kSegmentationFiles;
 // (kMostVesselFraction), naming the share and what to check; empty otherwise.
 std::string segmentationCoverageWarning(const SegmentationResult& result);
 
-// Filter, derivatives, vortex regions, flow quantification. Not cached: it is the stage whose
+// Filter, derivatives, vortex regions, flow in the vessel. Not cached: it is the stage whose
 // parameters change most. `corrected` is shared with the result when no filter runs.
 AnalysisResult computeAnalysis(const std::shared_ptr<const FlowSeries>& corrected,
                                const std::vector<std::uint8_t>& vessel, const CaseParameters& p,
                                const Progress& progress);
 // analysis.pvd + analysis/, vortices_*.pvd + vortices/, pod_spectrum.csv, curves.csv,
-// vortex_regions.csv.
+// vortex_regions.csv. `planeFlows`: Case::planeFlows, one per p.quantification.planes.
 void writeAnalysisFiles(const AnalysisResult& result, const CaseParameters& p,
+                        const std::vector<analysis::FlowThroughPlane>& planeFlows,
                         const std::filesystem::path& dir, const Progress& progress);
-// The analysis' part of metrics.json.
-nlohmann::json analysisMetrics(const AnalysisResult& result, const CaseParameters& p);
+// The analysis' part of metrics.json (the planes' flow included).
+nlohmann::json analysisMetrics(const AnalysisResult& result, const CaseParameters& p,
+                               const std::vector<analysis::FlowThroughPlane>& planeFlows);
 
 }  // namespace flowlens::pipeline::detail

@@ -44,12 +44,16 @@ TEST(CaseParameters, EveryValueSurvivesTheJsonRoundTrip) {
   p.vortices.residualVorticity = false;
   p.quantification.rrIntervalMs = 900.0;
   p.quantification.planes.push_back({"ascending", {1, 2, 3}, {0, 0, 1}, 15.0});
+  p.quantification.planes.push_back(
+      {"traced", {1, 2, 3}, {0, 0, 1}, 15.0, {{0, 0}, {4, 0}, {0, 3}}});
   p.lastStage = LastStage::Segmentation;
   const nlohmann::json j = toJson(p);
   const CaseParameters back = parametersFromJson(j, "test");
   EXPECT_EQ(toJson(back), j);
   EXPECT_EQ(back.filter.podModeCount, 4);
   EXPECT_EQ(back.quantification.planes.at(0).name, "ascending");
+  EXPECT_EQ(back.quantification.planes.at(1).lumenContourMm,
+            p.quantification.planes[1].lumenContourMm);
   // No eddy correction is spelled null, and survives too.
   p.correction.eddy.reset();
   EXPECT_FALSE(parametersFromJson(toJson(p), "test").correction.eddy.has_value());
@@ -67,6 +71,9 @@ TEST(CaseParameters, UnknownKeysWrongTypesAndOutOfRangeValuesNameTheKey) {
   EXPECT_NE(errorOf({{"vortices", {{"lambda2_level_1_per_s2", 5.0}}}}).find("must be negative"),
             std::string::npos);
   EXPECT_NE(errorOf({{"segmentation", {{"threshold", "magic"}}}}).find("segmentation.threshold"),
+            std::string::npos);
+  EXPECT_NE(errorOf({{"quantification", {{"planes", {{{"lumen_contour_mm", {{0, 0}, {1, 0}}}}}}}}})
+                .find("'quantification.planes[0].lumen_contour_mm' needs 3 or more points"),
             std::string::npos);
   EXPECT_NE(errorOf({{"quantification", {{"planes", {{{"normal_lps", {0, 0, 0}}}}}}}})
                 .find("quantification.planes[0].normal_lps"),

@@ -86,3 +86,26 @@ TEST(PlaneFlow, PlanesWithoutANameAreNumberedFromOne) {
   EXPECT_EQ(defaultPlaneName(0), "plane1");
   EXPECT_EQ(defaultPlaneName(2), "plane3");
 }
+
+TEST(PlaneFlow, ADrawnLumenContourLimitsTheFlowToTheAreaItEncloses) {
+  const FlowSeries s = uniformFlow({0, 0, 50});
+  const std::vector<std::uint8_t> vessel(s.geometry.voxelCount(), 1);
+  MeasurementPlaneParameters plane;
+  plane.normalLps = {0, 0, 1};
+  plane.radiusMm = 12.0;
+  // A square of 10 mm sides about the centre, in the plane's own axes: its 100 mm^2 carry the
+  // flow, not the disk's 452 mm^2; a contour is the lumen even where the mask says otherwise.
+  plane.lumenContourMm = {{-5, -5}, {5, -5}, {5, 5}, {-5, 5}};
+  const auto square = planeFlow(s, vessel, plane, 400.0);
+  EXPECT_NEAR(square.lumenAreaMm2, 100.0, 6.0);
+  EXPECT_NEAR(square.flowRateMlS[0], 50.0 * 100.0 * 0.01, 0.06 * 50.0);
+  const std::vector<std::uint8_t> none(s.geometry.voxelCount(), 0);
+  EXPECT_NEAR(planeFlow(s, none, plane, 400.0).flowRateMlS[0], square.flowRateMlS[0], 1e-9);
+  // A triangle of half the square (u >= v) carries half of it: the axes are the plane's, and
+  // the same ones wherever the contour is read (planeAxes).
+  plane.lumenContourMm = {{-5, -5}, {5, -5}, {5, 5}};
+  EXPECT_NEAR(planeFlow(s, vessel, plane, 400.0).lumenAreaMm2, 50.0, 4.0);
+  const auto axes = analysis::planeAxes(plane.normalLps);
+  EXPECT_NEAR(axes.u.cross(axes.v).dot(plane.normalLps), 1.0, 1e-12);
+  EXPECT_NEAR(axes.u.dot(axes.v), 0.0, 1e-12);
+}

@@ -2,6 +2,7 @@
 // Flow through a plane: flow rate (ml/s) per frame, stroke volume, forward and backward volume
 // (ml), the regurgitant fraction over the cycle and the peak through-plane velocity (cm/s).
 
+#include <Eigen/Dense>
 #include <cstdint>
 #include <vector>
 
@@ -9,14 +10,28 @@
 
 namespace flowlens::analysis {
 
+// The in-plane axes (u, v) of a plane with unit normal n: orthonormal, u x v = n, and fixed by n
+// alone (u is n x L, or n x P when n is within 26 degrees of L), so that a contour given in them
+// means the same wherever it is read. In-plane coordinates (mm) are along u and v from the
+// plane's centre.
+struct PlaneAxes {
+  Eigen::Vector3d u, v;
+};
+PlaneAxes planeAxes(const Eigen::Vector3d& unitNormalLps);
+
+// Whether in-plane point `p` (mm) lies inside the closed polygon `contour` (even-odd rule).
+bool insideContour(const std::vector<Eigen::Vector2d>& contour, const Eigen::Vector2d& p);
+
 // A measurement plane: a disk with centre and unit normal in LPS (mm). The normal's sign does
-// not matter: forward is the way the net flow over the cycle goes. `mask` (optional, per voxel)
-// limits it to the lumen (nearest voxel).
+// not matter: forward is the way the net flow over the cycle goes. The lumen on it is the
+// polygon `lumenContourMm` (in-plane coordinates, planeAxes) when it has 3 points or more; else
+// `mask` (optional, per voxel: nearest voxel); else the whole disk.
 struct MeasurementPlane {
   Eigen::Vector3d centreLps = Eigen::Vector3d::Zero();
   Eigen::Vector3d normalLps = Eigen::Vector3d::UnitZ();
   double radiusMm = 20.0;
   const std::vector<std::uint8_t>* mask = nullptr;
+  const std::vector<Eigen::Vector2d>* lumenContourMm = nullptr;
 };
 
 // Below this net flow share (FlowThroughPlane::netFlowShare) a plane's forward direction is not
@@ -29,7 +44,7 @@ struct FlowThroughPlane {
   Eigen::Vector3d forwardDirectionLps = Eigen::Vector3d::UnitZ();
   bool forwardAlongGivenNormal = true;  // false: the given normal pointed upstream
   std::vector<double> flowRateMlS;      // per frame, ml/s (negative: backward)
-  double lumenAreaMm2 = 0.0;            // of the disk's points in the mask (all without one)
+  double lumenAreaMm2 = 0.0;            // of the disk's points in the lumen
   double strokeVolumeMl = 0.0;          // net volume over one RR interval, ml (>= 0)
   double forwardVolumeMl = 0.0;         // over the frames of forward flow, ml
   double backwardVolumeMl = 0.0;        // over the frames of backward flow, ml (>= 0)

@@ -65,6 +65,10 @@ class Case {
   std::shared_ptr<const AnalysisResult> analysis() const;
   // Whether a stage's result matches the current parameters and input.
   bool upToDate(ParameterStage stage) const;
+  // The flow through each of parameters().quantification.planes, measured now on the latest
+  // results (empty before the analysis ran). The planes are not part of any stage's key: they
+  // can be moved, added or removed without running a stage again.
+  std::vector<analysis::FlowThroughPlane> planeFlows() const;
 
   std::vector<std::string> warnings() const;  // of the last run
 

@@ -24,6 +24,10 @@ struct MeasurementPlaneParameters {
   Eigen::Vector3d centreLpsMm = Eigen::Vector3d::Zero();
   Eigen::Vector3d normalLps = Eigen::Vector3d::UnitZ();
   double radiusMm = 20.0;
+  // The lumen's outline on the plane, in its in-plane coordinates (analysis::planeAxes, mm from
+  // the centre): the lumen the flow is measured over. Empty: the vessel segmentation. The axes
+  // follow the normal: a normal turned round reverses u (the contour's first coordinate).
+  std::vector<Eigen::Vector2d> lumenContourMm;
 };
 
 // "plane1", "plane2", ...: the name of the plane at `index` (from 0) that has none.

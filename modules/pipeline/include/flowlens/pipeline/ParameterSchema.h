@@ -34,6 +34,10 @@ struct ParameterRange {
   std::string text() const;  // "(0, 1]", "0 or more", "negative", ...
 };
 
+// The measurement planes' key. Its stage is the analysis (they are measured on its results), but
+// no stage's result depends on them: they are left out of the stage keys (Case::planeFlows).
+inline constexpr const char* kPlanesKey = "quantification.planes";
+
 struct ParameterSpec {
   std::string key;  // path in parameters.json, e.g. "vortices.seed_fraction"
   ParameterKind kind = ParameterKind::Number;

@@ -64,8 +64,7 @@ struct AnalysisResult {
   analysis::VelocityNoise noise;
   analysis::VortexDetection vortices;
   // On the corrected (unfiltered) velocity: flow and energy do not depend on the filter.
-  std::vector<analysis::FrameFlowMetrics> flow;       // per frame, in the vessel
-  std::vector<analysis::FlowThroughPlane> planeFlow;  // per measurement plane
+  std::vector<analysis::FrameFlowMetrics> flow;  // per frame, in the vessel
   double rrIntervalMs = 0.0;
   StageRun run;
 };

@@ -1,0 +1,77 @@
+#pragma once
+// A measurement plane seen face on: the reformatted (oblique) slice of a volume on the plane,
+// the lumen's outline on it found from the vessel segmentation, and the plane a reader asks for
+// with "perpendicular to the vessel here". In-plane coordinates are mm along the plane's axes
+// (analysis::planeAxes) from its centre, the frame the lumen contour is stored in.
+
+#include <Eigen/Dense>
+#include <cstdint>
+#include <vector>
+
+#include "flowlens/analysis/FlowQuantification.h"
+#include "flowlens/core/FlowSeries.h"
+#include "flowlens/core/Geometry.h"
+#include "flowlens/pipeline/CaseParameters.h"
+
+namespace flowlens::review {
+
+// A square of the plane about its centre, sampled on `sizePixels` x `sizePixels` points
+// `pixelMm` apart. Pixel (column, row) 0, 0 is the top left: columns run along u, rows against
+// v (v points up on screen).
+struct CrossSectionGrid {
+  Eigen::Vector3d centreLps = Eigen::Vector3d::Zero();
+  analysis::PlaneAxes axes{Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()};
+  double pixelMm = 1.0;
+  int sizePixels = 0;
+
+  Eigen::Vector2d inPlaneAtPixel(double column, double row) const;
+  Eigen::Vector2d pixelAt(const Eigen::Vector2d& inPlaneMm) const;  // (column, row)
+  Eigen::Vector3d lpsAt(const Eigen::Vector2d& inPlaneMm) const;
+};
+
+// The grid a cross-section view shows: the plane's disk with a margin (1.5 radii either side of
+// the centre), at half the study's finest spacing.
+CrossSectionGrid crossSectionGrid(const pipeline::MeasurementPlaneParameters& plane,
+                                  const VolumeGeometry& study);
+
+// A volume (one value per voxel of `study`) on the grid's pixels, row after row, by trilinear
+// interpolation; NaN where the point lies outside the volume.
+std::vector<float> sampleOnGrid(const CrossSectionGrid& grid, const VolumeGeometry& study,
+                                const float* values);
+// The velocity along the plane's normal (cm/s) in `frame` on the grid's pixels (NaN outside).
+std::vector<float> throughPlaneVelocityOnGrid(const CrossSectionGrid& grid, const FlowSeries& study,
+                                              std::size_t frame, const Eigen::Vector3d& normalLps);
+
+// The lumen's outline on the plane: along `points` rays from the centre (evenly turned, the first
+// along u), where the vessel mask (trilinear, its 0.5 level) is first left, but not beyond the
+// plane's radius. A star-shaped outline: a branch behind the lumen's wall is not followed. Throws
+// InputError when the plane's centre is not in the vessel.
+constexpr int kLumenContourPoints = 48;
+std::vector<Eigen::Vector2d> lumenContour(const pipeline::MeasurementPlaneParameters& plane,
+                                          const VolumeGeometry& study,
+                                          const std::vector<std::uint8_t>& vessel,
+                                          int points = kLumenContourPoints);
+
+// The plane across the vessel at `cursorLps`: its normal the main axis of the blood's velocity
+// (the principal direction of v v^T summed over the vessel's voxels within kVesselAxisRadiusMm
+// over every frame, so that flow reversal does not cancel it), centred on the lumen's outline
+// (once re-aimed from there), its disk a little larger than the lumen, its lumen contour found
+// (lumenContour), and its normal along the net flow. Throws InputError when the cursor is not in
+// the vessel or the vessel has no flow there.
+constexpr double kVesselAxisRadiusMm = 8.0;
+pipeline::MeasurementPlaneParameters planePerpendicularToVessel(
+    const Eigen::Vector3d& cursorLps, const FlowSeries& corrected,
+    const std::vector<std::uint8_t>& vessel, double rrIntervalMs);
+
+// `plane` turned about its centre by the rotation that takes `fromLps` to `toLps` seen from the
+// centre about the axis `axisLps` (a slice's normal: a handle dragged in a slice view), with its
+// lumen contour found again on the new plane (none, so that the vessel mask is the lumen, when
+// the centre is not in the vessel).
+pipeline::MeasurementPlaneParameters planeTurned(const pipeline::MeasurementPlaneParameters& plane,
+                                                 const Eigen::Vector3d& axisLps,
+                                                 const Eigen::Vector3d& fromLps,
+                                                 const Eigen::Vector3d& toLps,
+                                                 const VolumeGeometry& study,
+                                                 const std::vector<std::uint8_t>& vessel);
+
+}  // namespace flowlens::review
