@@ -3,8 +3,10 @@
 find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGLWidgets Concurrent Charts)
 set(CMAKE_AUTOMOC ON)
 add_library(flowlens_workstation STATIC
-  CaseController.cpp ChartSupport.cpp CohortView.cpp CurvesView.cpp CutawayPanel.cpp MainWindow.cpp ParameterPanel.cpp
-  PlaneFlowView.cpp PodSpectrumView.cpp ScatterPlot.cpp SliceView.cpp StudyBrowser.cpp View3D.cpp)
+  CaseController.cpp ChartSupport.cpp CohortView.cpp CurvesView.cpp CutawayPanel.cpp MainWindow.cpp
+  MainWindowPlanes.cpp ParameterPanel.cpp
+  CrossSectionView.cpp PlaneFlowView.cpp PodSpectrumView.cpp ScatterPlot.cpp SliceView.cpp
+  SlicePainting.cpp StudyBrowser.cpp View3D.cpp)
 target_include_directories(flowlens_workstation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(flowlens_workstation PRIVATE ${FLOWLENS_WARNINGS})
 target_link_libraries(flowlens_workstation PUBLIC FlowLens::pipeline FlowLens::review FlowLens::report

@@ -88,12 +88,15 @@ Progress CaseController::throttledProgress() {
   });
 }
 
-void CaseController::exportCase(const QString& directory) {
+void CaseController::exportCase(const QString& directory,
+                                const std::vector<pipeline::MeasurementPlaneParameters>& planes) {
   if (!case_ || running()) return;
   if (!analysis_) {
     emit exported(false, "run the case (F5) before exporting it");
     return;
   }
+  parameters_.quantification.planes = planes;
+  case_->setPlanes(planes);  // no stage depends on them: nothing runs again
   exportDirectory_ = directory;
   progress_ = throttledProgress();
   const Progress progress = progress_;

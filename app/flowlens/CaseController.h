@@ -48,8 +48,10 @@ class CaseController : public QObject {
   void run();     // the out-of-date stages, on a worker thread (after the import, if it is on)
   void cancel();  // asks the running stage (or export) to stop; finished() (exported()) follows
   // Every case file of the last run into a new folder, as `flowlens-cli process --out` writes
-  // them (pipeline::exportCase), on a worker thread; exported() follows.
-  void exportCase(const QString& directory);
+  // them (pipeline::exportCase), on a worker thread, with the flow through `planes` (the
+  // review's: they become the case's quantification.planes); exported() follows.
+  void exportCase(const QString& directory,
+                  const std::vector<pipeline::MeasurementPlaneParameters>& planes);
 
  signals:
   void progress(const QString& stage, double fraction);  // fraction in [0, 1]

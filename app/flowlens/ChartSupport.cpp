@@ -21,6 +21,12 @@ void placeTimeMarker(QLineSeries& marker, const std::vector<double>& triggerTime
   marker.append(t, high);
 }
 
+void setRoundRange(QValueAxis& axis, double low, double high) {
+  axis.setRange(low, high > low ? high : low + 1.0);
+  axis.applyNiceNumbers();
+  axis.setLabelFormat("%g");
+}
+
 QLineSeries* newTimeMarker() {
   auto* marker = new QLineSeries;
   marker->setName("now");

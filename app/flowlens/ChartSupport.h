@@ -3,6 +3,7 @@
 // marker at the current time.
 
 #include <QLineSeries>
+#include <QValueAxis>
 #include <vector>
 
 namespace flowlens::workstation {
@@ -15,5 +16,9 @@ void placeTimeMarker(QLineSeries& marker, const std::vector<double>& triggerTime
                      double low, double high);
 
 QLineSeries* newTimeMarker();
+
+// The axis over at least [low, high], widened to round ends with round ticks (1, 2 or 5 times a
+// power of ten apart) that read without needless decimals (125, not 125.0).
+void setRoundRange(QValueAxis& axis, double low, double high);
 
 }  // namespace flowlens::workstation

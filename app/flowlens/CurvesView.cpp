@@ -76,9 +76,9 @@ void CurvesView::setResults(std::shared_ptr<const pipeline::CorrectionResult> co
                          .arg(peak->peakVelocityCmS, 0, 'f', 1)
                          .arg(frame < timesMs_.size() ? timesMs_[frame] : 0.0, 0, 'f', 0));
   }
-  time_->setRange(timesMs_.front(), std::max(timesMs_.back(), timesMs_.front() + 1.0));
-  energyAxis_->setRange(0.0, energyMax > 0 ? 1.05 * energyMax : 1.0);
-  volumeAxis_->setRange(0.0, volumeMax > 0 ? 1.05 * volumeMax : 1.0);
+  setRoundRange(*time_, timesMs_.front(), timesMs_.back());
+  setRoundRange(*energyAxis_, 0.0, energyMax > 0 ? energyMax : 1.0);
+  setRoundRange(*volumeAxis_, 0.0, volumeMax > 0 ? volumeMax : 1.0);
 }
 
 void CurvesView::setFrame(int frame) {

@@ -29,6 +29,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "CohortView.h"
+#include "CrossSectionView.h"
 #include "CurvesView.h"
 #include "CutawayPanel.h"
 #include "ParameterPanel.h"
@@ -113,8 +114,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabifyDockWidget(parameters, curvesDock);
   planeFlow_ = new PlaneFlowView;
   connect(planeFlow_, &PlaneFlowView::frameHovered, this, [this](int f) { time_->setValue(f); });
-  QDockWidget* planeDock = dock(this, "Plane flow", planeFlow_, Qt::RightDockWidgetArea);
+  QDockWidget* planeDock = dock(this, "Planes", planeFlow_, Qt::RightDockWidgetArea);
   tabifyDockWidget(curvesDock, planeDock);
+  crossSection_ = new CrossSectionView;
+  tabifyDockWidget(planeDock, dock(this, "Cross-section", crossSection_, Qt::RightDockWidgetArea));
+  connectPlaneViews();
   pod_ = new PodSpectrumView;
   QDockWidget* podDock = dock(this, "POD spectrum", pod_, Qt::RightDockWidgetArea);
   tabifyDockWidget(planeDock, podDock);
@@ -330,6 +334,7 @@ void MainWindow::buildMenus() {
                   &MainWindow::exportCaseFiles);
   file->addAction("Export the &report...", QKeySequence("Ctrl+R"), this,
                   &MainWindow::chooseReportFile);
+  file->addAction("Export the planes' &table (CSV)...", this, &MainWindow::choosePlaneTableFile);
   file->addAction("Open a &cohort folder...", this, &MainWindow::chooseCohortFolder);
   auto* shots = file->addMenu("Save screens&hot of");
   shots->addAction("the &window...", QKeySequence("Ctrl+Shift+S"), this,
@@ -349,6 +354,8 @@ void MainWindow::buildMenus() {
   caseMenu->addAction("&Run", QKeySequence(Qt::Key_F5), this, &MainWindow::run);
   caseMenu->addAction("&Cancel", QKeySequence(Qt::Key_Escape), &controller_,
                       &CaseController::cancel);
+  caseMenu->addAction("Plane &perpendicular to the vessel at the cursor", QKeySequence(Qt::Key_P),
+                      this, &MainWindow::placePerpendicularPlane);
   caseMenu->addAction("&Next frame", QKeySequence(Qt::Key_Right), this,
                       [this] { time_->setValue(time_->value() + 1); });
   caseMenu->addAction("&Previous frame", QKeySequence(Qt::Key_Left), this,
@@ -363,6 +370,8 @@ void MainWindow::buildMenus() {
   viewMenu->addAction("&Reset the slices' zoom", QKeySequence("Ctrl+0"), this, [this] {
     for (auto* v : slices_) v->resetView();
   });
+  auto* panels = viewMenu->addMenu("&Panels");  // each panel shown or hidden
+  for (QDockWidget* d : findChildren<QDockWidget*>()) panels->addAction(d->toggleViewAction());
   auto* help = menuBar()->addMenu("&Help");
   help->addAction("&Mouse and keys", QKeySequence::HelpContents, this,
                   [this] { QMessageBox::information(this, "Mouse and keys", mouseAndKeysHelp()); });
@@ -412,7 +421,8 @@ void MainWindow::openCase(const QString& input) {
   progressBar_->show();
   cancelButton_->show();
   cursorPlaced_ = false;
-  state_.measurementPlane.reset();  // planes, selections, cuts and their history are of a case
+  state_.planes.clear();  // planes, selections, cuts and their history are of a case
+  state_.selectedPlane = -1;
   pendingSelection_.reset();
   history_.clear();
   updateEditActions();
@@ -444,7 +454,9 @@ void MainWindow::studyRead(bool ok, const QString& message) {
 void MainWindow::run() {
   if (!controller_.hasCase() || (controller_.running() && !controller_.importing())) return;
   try {
-    controller_.setParameters(panel_->parameters());
+    pipeline::CaseParameters p = panel_->parameters();
+    p.quantification.planes = state_.planes;  // measured on the results (Case::planeFlows)
+    controller_.setParameters(p);
   } catch (const InputError& e) {
     statusBar()->showMessage(QString("parameters: ") + e.what());
     return;
@@ -491,7 +503,8 @@ void MainWindow::showResults() {
   curves_->setResults(correction, analysis);
   pod_->setResults(analysis);
   scatter_->setResults(correction, segmentation, analysis);
-  showPlane();
+  crossSection_->setStudy(controller_.study());
+  showPlanes();
   setFrame(time_->value());
 }
 
@@ -574,7 +587,7 @@ void MainWindow::exportCaseFiles() {
       this, "Export the case files into a new folder (as flowlens-cli process --out)");
   if (dir.isEmpty()) return;
   statusBar()->showMessage("exporting the case files to " + dir + " ...");
-  controller_.exportCase(dir);
+  controller_.exportCase(dir, state_.planes);
 }
 
 void MainWindow::chooseReportFile() {
@@ -591,7 +604,7 @@ void MainWindow::exportReport(const QString& htmlFile) {
   view3d_->grabCurrentFrame().save(&buffer, "PNG");
   pendingReport_ = PendingReport{htmlFile, png, std::make_unique<QTemporaryDir>(), {}};
   statusBar()->showMessage("making the report " + htmlFile + " ...");
-  controller_.exportCase(pendingReport_->scratch->path() + "/case");
+  controller_.exportCase(pendingReport_->scratch->path() + "/case", state_.planes);
 }
 
 void MainWindow::writeReport(bool exported, const QString& message) {
@@ -664,28 +677,6 @@ void MainWindow::saveScreenshot(QWidget* what) {
   if (!file.isEmpty()) writeScreenshot(what, file.endsWith(".png") ? file : file + ".png");
 }
 
-void MainWindow::placePlane(const SliceView* view, const Eigen::Vector3d& fromLps,
-                            const Eigen::Vector3d& toLps) {
-  const auto correction = controller_.correction();
-  const auto segmentation = controller_.segmentation();
-  const auto analysis = controller_.analysis();
-  if (!correction || !segmentation || !analysis) {
-    statusBar()->showMessage("a measurement plane needs the vessels and the analysis: Run (F5)");
-    return;
-  }
-  try {
-    applyEdit(review::placePlane(
-        review::planeDrawnAcross(view->slice(), fromLps, toLps, *correction->series,
-                                 segmentation->segmentation.mask, analysis->rrIntervalMs)));
-  } catch (const InputError& e) {
-    statusBar()->showMessage(QString("no plane: ") + e.what());
-    return;
-  }
-  planeFlow_->setFrame(time_->value());
-  for (auto* d : findChildren<QDockWidget*>())
-    if (d->widget() == planeFlow_) d->raise();
-}
-
 void MainWindow::recordEdit(const review::Edit& edit) {
   review::ReviewSession s = session();
   history_.apply(s, edit);
@@ -713,8 +704,9 @@ void MainWindow::redo() {
 void MainWindow::showEdited(const review::ReviewSession& s) {
   const QScopedValueRollback<bool> showing(showingEdit_, true);
   if (s.cursorLps != state_.cursorLps) setCursorLps(s.cursorLps);
-  state_.measurementPlane = s.measurementPlane;
-  showPlane();
+  state_.planes = s.planes;
+  state_.selectedPlane = s.selectedPlane;
+  showPlanes();
   if (s.brush) {
     pendingSelection_ = s;  // the scatterplot brushes the box again (restoreSelection)
     restoreSelection();
@@ -736,21 +728,6 @@ void MainWindow::updateEditActions() {
   redoAction_->setText("&Redo " + QString::fromStdString(history_.redoName()));
 }
 
-void MainWindow::showPlane() {
-  for (auto* v : slices_) v->setPlane(state_.measurementPlane);
-  const auto correction = controller_.correction();
-  const auto segmentation = controller_.segmentation();
-  const auto analysis = controller_.analysis();
-  if (!state_.measurementPlane || !correction || !segmentation || !analysis) {
-    planeFlow_->clear();
-    return;
-  }
-  planeFlow_->setFlow(*state_.measurementPlane,
-                      pipeline::planeFlow(*correction->series, segmentation->segmentation.mask,
-                                          *state_.measurementPlane, analysis->rrIntervalMs),
-                      correction->series->triggerTimesMs);
-}
-
 void MainWindow::setFrame(int frame) {
   const auto study = controller_.study();
   for (auto* v : slices_) v->setFrame(frame);
@@ -758,6 +735,7 @@ void MainWindow::setFrame(int frame) {
   showSelection();  // the picked vortex in this frame; brushed voxels in theirs
   curves_->setFrame(frame);
   planeFlow_->setFrame(frame);
+  crossSection_->setFrame(frame);
   scatter_->setFrame(frame);
   showReadout();
   if (study && frame < static_cast<int>(study->frameCount()))
@@ -818,8 +796,9 @@ void MainWindow::restoreSession(const review::ReviewSession& s) {
   panel_->setParameters(s.parameters);
   const int q = quantity_->findText(QString::fromStdString(s.sliceQuantity));
   if (q >= 0) quantity_->setCurrentIndex(q);
-  state_.measurementPlane = s.measurementPlane;
-  showPlane();
+  state_.planes = s.planes;
+  state_.selectedPlane = s.selectedPlane;
+  showPlanes();
   pendingSelection_ = s;  // brushed or picked again once the results are in
   view3d_->setCamera(review::sessionCamera(s));
   restoreState(QByteArray::fromBase64(QByteArray::fromStdString(s.windowLayout)));

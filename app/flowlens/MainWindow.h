@@ -27,6 +27,7 @@ class QSlider;
 namespace flowlens::workstation {
 
 class CohortView;
+class CrossSectionView;
 class CurvesView;
 class CutawayPanel;
 class ParameterPanel;
@@ -66,10 +67,12 @@ class MainWindow : public QMainWindow {
   View3D* view3d() const { return view3d_; }
   CurvesView* curves() const { return curves_; }
   PlaneFlowView* planeFlow() const { return planeFlow_; }
+  CrossSectionView* crossSection() const { return crossSection_; }
   PodSpectrumView* podSpectrum() const { return pod_; }
-  const std::optional<pipeline::MeasurementPlaneParameters>& measurementPlane() const {
-    return state_.measurementPlane;
-  }
+  // The review's measurement planes and the one selected (-1: none).
+  const std::vector<pipeline::MeasurementPlaneParameters>& planes() const { return state_.planes; }
+  int selectedPlane() const { return state_.selectedPlane; }
+  void selectPlane(int index);
   ScatterPlot* scatterPlot() const { return scatter_; }
   CutawayPanel* cutawayPanel() const { return cutaways_; }
   SliceView* sliceView(SliceOrientation orientation) const;
@@ -97,9 +100,13 @@ class MainWindow : public QMainWindow {
   void run();
   void setFrame(int frame);
   void setCursorLps(const Eigen::Vector3d& lps);
-  // Places the measurement plane across a line drawn in `view` (forward along the net flow).
+  // Adds a measurement plane across a line drawn in `view` (forward along the net flow).
   void placePlane(const SliceView* view, const Eigen::Vector3d& fromLps,
                   const Eigen::Vector3d& toLps);
+  // Adds the plane perpendicular to the vessel at the cursor (review/CrossSection.h).
+  void placePerpendicularPlane();
+  // The planes' table and curves as CSV (review/PlaneTable.h): `file` and its _curves beside it.
+  bool exportPlaneTable(const QString& file);
 
  signals:
   void reportExported(bool ok, const QString& message);  // the file, or what went wrong
@@ -112,7 +119,16 @@ class MainWindow : public QMainWindow {
  private:
   void buildMenus();
   void showResults();
-  void showPlane();  // in the slices, with its flow curve
+  // The planes in the slices, the table and curves, and the selected one in the cross-section.
+  void showPlanes();
+  void connectPlaneViews();
+  void editPlane(int index, const pipeline::MeasurementPlaneParameters& plane,
+                 const std::string& how);
+  void renamePlane(int index, const QString& name);
+  void turnPlane(int index, const Eigen::Vector3d& axisLps, const Eigen::Vector3d& fromLps,
+                 const Eigen::Vector3d& toLps);
+  void outlinePlane(int index);
+  void choosePlaneTableFile();
   void pickVortex(const Eigen::Vector3d& originLps, const Eigen::Vector3d& directionLps);
   void showSelection();     // the picked track's voxels in this frame, or the brushed ones
   void restoreSelection();  // a restored session's, once its analysis is in
@@ -143,9 +159,10 @@ class MainWindow : public QMainWindow {
   View3D* view3d_ = nullptr;
   CurvesView* curves_ = nullptr;
   PlaneFlowView* planeFlow_ = nullptr;
+  CrossSectionView* crossSection_ = nullptr;
   PodSpectrumView* pod_ = nullptr;
   // What the reader's edits set (review/EditHistory.h): the cursor (LPS mm), the measurement
-  // plane and the selection (a picked track, or the box brushed_ came from). session() adds what
+  // planes and the selection (a picked track, or the box brushed_ came from). session() adds what
   // the widgets hold (parameters, frame, quantity, camera, layout).
   review::ReviewSession state_;
   review::DegreeOfInterest brushed_;

@@ -1,11 +1,12 @@
 #pragma once
-// The flow through the measurement plane over the cardiac cycle (Qt Charts): flow rate (ml/s)
-// per frame with a marker at the current time, and the stroke volume, forward and backward
-// volumes, regurgitant fraction and peak flow rate beside it. Hovering the curve moves the time.
-// The plane is drawn with the right mouse button in a slice view.
+// The measurement planes (Qt Charts and a table): one row per plane with its stroke volume,
+// forward and backward volumes, regurgitant fraction and peak velocity and flow, each plane's
+// flow rate (ml/s) over the cardiac cycle in its own colour with a marker at the current time,
+// and the selected plane's numbers beside the chart. A plane's name is edited in its row;
+// hovering a curve moves the time. Planes are placed from a slice view (a right-button line, or
+// "perpendicular to the vessel" at the cursor) and edited in the cross-section view.
 
 #include <QWidget>
-#include <optional>
 #include <vector>
 
 #include "flowlens/analysis/FlowQuantification.h"
@@ -15,6 +16,8 @@ QT_BEGIN_NAMESPACE
 class QChart;
 class QLabel;
 class QLineSeries;
+class QPushButton;
+class QTableWidget;
 class QValueAxis;
 QT_END_NAMESPACE
 
@@ -25,25 +28,46 @@ class PlaneFlowView : public QWidget {
  public:
   explicit PlaneFlowView(QWidget* parent = nullptr);
 
-  // No plane, or no results for it: the view says how to place one.
+  // No planes, or no results to measure them on: the view says how to place one.
   void clear();
-  void setFlow(const pipeline::MeasurementPlaneParameters& plane,
-               const analysis::FlowThroughPlane& flow, const std::vector<double>& triggerTimesMs);
+  // `flows[i]` is the flow through `planes[i]`; `selected` is the plane the numbers are of (-1:
+  // none).
+  void setPlanes(const std::vector<pipeline::MeasurementPlaneParameters>& planes,
+                 const std::vector<analysis::FlowThroughPlane>& flows,
+                 const std::vector<double>& triggerTimesMs, int selected);
   void setFrame(int frame);
-  QLineSeries* flowRate() const { return rate_; }
-  QString summary() const;  // the numbers beside the curve
+  QLineSeries* flowRate() const;  // the selected plane's curve (empty without one)
+  QString summary() const;        // the selected plane's numbers
+  QTableWidget* table() const { return table_; }
 
  signals:
   void frameHovered(int frame);
+  void planeSelected(int index);
+  void planeRenamed(int index, const QString& name);
+  void perpendicularRequested();
+  void removeRequested(int index);
+  void exportRequested();
 
  private:
+  void showNumbers(const pipeline::MeasurementPlaneParameters& plane,
+                   const analysis::FlowThroughPlane& flow);
+
   QChart* chart_ = nullptr;
-  QLineSeries* rate_ = nullptr;
+  std::vector<QLineSeries*> rates_;  // one per plane
+  QLineSeries* empty_ = nullptr;     // what flowRate() gives without a selected plane
   QLineSeries* marker_ = nullptr;
   QValueAxis* time_ = nullptr;
   QValueAxis* rateAxis_ = nullptr;
+  QTableWidget* table_ = nullptr;
   QLabel* numbers_ = nullptr;
+  QPushButton* remove_ = nullptr;
+  QPushButton* export_ = nullptr;
   std::vector<double> timesMs_;
+  int selected_ = -1;
+  bool filling_ = false;  // the table is being filled: its changes are not the user's
 };
+
+// The colour of the plane at `index` in every view (chart, table, slices, cross-section).
+QColor planeColour(int index);
 
 }  // namespace flowlens::workstation

@@ -10,6 +10,8 @@
 #include <QValueAxis>
 #include <algorithm>
 
+#include "ChartSupport.h"
+
 namespace flowlens::workstation {
 
 PodSpectrumView::PodSpectrumView(QWidget* parent) : QWidget(parent) {
@@ -65,7 +67,7 @@ void PodSpectrumView::setResults(std::shared_ptr<const pipeline::AnalysisResult>
   auto* energyAxis = new QValueAxis;
   energyAxis->setTitleText(pod.meanSubtracted ? "share of the fluctuation energy (%)"
                                               : "share of the energy (%)");
-  energyAxis->setRange(0.0, highest > 0 ? 1.05 * highest : 1.0);
+  setRoundRange(*energyAxis, 0.0, highest > 0 ? highest : 1.0);
   chart_->addAxis(modeAxis, Qt::AlignBottom);
   chart_->addAxis(energyAxis, Qt::AlignLeft);
   series->attachAxis(modeAxis);

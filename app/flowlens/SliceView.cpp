@@ -8,6 +8,8 @@
 #include <limits>
 #include <tuple>
 
+#include "PlaneFlowView.h"
+#include "SlicePainting.h"
 #include "flowlens/render/Palette.h"
 
 namespace flowlens::workstation {
@@ -15,21 +17,7 @@ namespace {
 
 // Ctrl and the wheel: this much closer per notch, from the fitted slice to 16 times closer.
 constexpr double kZoomPerNotch = 1.25, kMinZoom = 1.0, kMaxZoom = 16.0;
-
-// The robust range of the finite values: 1st and 99th percentiles.
-// Blue (negative) - white - red (positive).
-QRgb divergingColour(double t) {  // t in [-1, 1]
-  t = std::clamp(t, -1.0, 1.0);
-  const int fade = static_cast<int>(std::lround(255.0 * (1.0 - std::abs(t))));
-  return t < 0 ? qRgb(fade, fade, 255) : qRgb(255, fade, fade);
-}
-
-// A round length for the scale bar, about a fifth of `widthMm`.
-double scaleBarMm(double widthMm) {
-  for (double mm : {100.0, 50.0, 20.0, 10.0, 5.0, 2.0})
-    if (mm <= widthMm / 4.0) return mm;
-  return 1.0;
-}
+constexpr double kPlaneHandlePixels = 8.0;  // how near a press must be to a plane's handle
 
 // The round speed (1, 2 or 5 times a power of ten) at or above `speed`, cm/s.
 double roundedUp(double speed) {
@@ -38,13 +26,6 @@ double roundedUp(double speed) {
   for (double m : {1.0, 2.0, 5.0, 10.0})
     if (m * decade >= speed) return m * decade;
   return 10.0 * decade;
-}
-
-// The patient direction opposite a letter's ("S" -> "I").
-QString oppositeDirection(const std::string& letter) {
-  const std::string pairs = "SIAPLR";
-  const auto i = pairs.find(letter);
-  return i == std::string::npos ? QString() : QString(pairs[i ^ 1]);
 }
 
 }  // namespace
@@ -111,14 +92,23 @@ void SliceView::setHighlight(const review::DegreeOfInterest& doi) {
   rebuild();
 }
 
-void SliceView::setPlane(const std::optional<pipeline::MeasurementPlaneParameters>& plane) {
-  plane_ = plane;
+void SliceView::setPlanes(const std::vector<pipeline::MeasurementPlaneParameters>& planes,
+                          int selected) {
+  planes_ = planes;
+  selectedPlane_ = selected;
   rebuild();
 }
 
-void SliceView::updatePlaneChord() {
-  planeChord_.reset();
-  if (plane_ && !image_.isNull()) planeChord_ = pipeline::diskTrace(*plane_, slice_);
+void SliceView::updatePlaneChords() {
+  planeChords_.clear();
+  selectedChord_.reset();
+  if (image_.isNull()) return;
+  for (std::size_t i = 0; i < planes_.size(); ++i) {
+    const auto chord = pipeline::diskTrace(planes_[i], slice_);
+    if (!chord) continue;
+    planeChords_.push_back({static_cast<int>(i), chord->first, chord->second});
+    if (static_cast<int>(i) == selectedPlane_) selectedChord_ = chord;
+  }
 }
 
 // The largest vessel speed over the cycle (the analysis' per-frame peaks), else the VENC.
@@ -314,7 +304,7 @@ void SliceView::build() {
       if (at(column, row) != at(column, row - 1))
         contour_.push_back(QLineF(column - 0.5, row - 0.5, column + 0.5, row - 0.5));
     }
-  updatePlaneChord();
+  updatePlaneChords();
   update();
 }
 
@@ -376,13 +366,28 @@ void SliceView::paintEvent(QPaintEvent*) {
     painter.drawLines(strokes.data(), static_cast<int>(strokes.size()));
     painter.setRenderHint(QPainter::Antialiasing, false);
   }
-  QPen planePen(QColor(0, 220, 255), 2);
-  painter.setPen(planePen);
-  if (planeChord_)
-    painter.drawLine(widgetPointOf(planeChord_->first), widgetPointOf(planeChord_->second));
+  for (const Chord& chord : planeChords_) {
+    const bool selected = chord.plane == selectedPlane_;
+    painter.setPen(QPen(planeColour(chord.plane), selected ? 2.5 : 1.5));
+    QPointF from = widgetPointOf(chord.from), to = widgetPointOf(chord.to);
+    if (selected && turning_) {  // the chord follows the handle while it is dragged
+      const QPointF centre = 0.5 * (from + to);
+      const QLineF arm(centre, turning_->p2());
+      const double half = 0.5 * QLineF(from, to).length();
+      const QPointF unit = (arm.p2() - arm.p1()) / std::max(arm.length(), 1e-9);
+      from = centre - half * unit;
+      to = centre + half * unit;
+    }
+    painter.drawLine(from, to);
+    if (!selected) continue;
+    painter.setBrush(planeColour(chord.plane));
+    painter.setPen(QPen(Qt::black, 1));
+    for (const QPointF& end : {from, to})
+      painter.drawEllipse(end, kPlaneHandlePixels * 0.6, kPlaneHandlePixels * 0.6);
+    painter.setBrush(Qt::NoBrush);
+  }
   if (drawing_) {
-    planePen.setStyle(Qt::DashLine);
-    painter.setPen(planePen);
+    painter.setPen(QPen(planeColour(static_cast<int>(planes_.size())), 2, Qt::DashLine));
     painter.drawLine(*drawing_);
   }
 
@@ -459,6 +464,8 @@ void SliceView::mousePressEvent(QMouseEvent* event) {
     windowing_ = event->position();
   else if (event->button() == Qt::LeftButton && control)
     panning_ = event->position();
+  else if (event->button() == Qt::LeftButton && onPlaneHandle(event->position()))
+    turning_ = QLineF(event->position(), event->position());
   else if (event->button() == Qt::LeftButton)
     emit cursorPicked(lpsAtWidget(event->position()));
   if (event->button() == Qt::RightButton) drawing_ = QLineF(event->position(), event->position());
@@ -485,9 +492,23 @@ void SliceView::mouseMoveEvent(QMouseEvent* event) {
     emit windowDragged(low_, high_);
     return;
   }
+  if (turning_) {
+    turning_->setP2(event->position());
+    update();
+    return;
+  }
   if (!drawing_) return;
   drawing_->setP2(event->position());
   update();
+}
+
+bool SliceView::onPlaneHandle(const QPointF& point) const {
+  if (!selectedChord_) return false;
+  for (const auto& end : {selectedChord_->first, selectedChord_->second}) {
+    const QPointF d = widgetPointOf(end) - point;
+    if (std::hypot(d.x(), d.y()) <= kPlaneHandlePixels) return true;
+  }
+  return false;
 }
 
 void SliceView::mouseDoubleClickEvent(QMouseEvent*) {
@@ -531,6 +552,15 @@ void SliceView::mouseReleaseEvent(QMouseEvent* event) {
   ensureBuilt();
   windowing_.reset();
   panning_.reset();
+  if (turning_ && event->button() == Qt::LeftButton) {
+    const QLineF drag = *turning_;
+    turning_.reset();
+    update();
+    if (drag.length() >= 1.0)
+      emit planeHandleDragged(selectedPlane_, slice_.awayLps(), lpsAtWidget(drag.p1()),
+                              lpsAtWidget(drag.p2()));
+    return;
+  }
   if (!drawing_ || event->button() != Qt::RightButton) return;
   const QLineF line = *drawing_;
   drawing_.reset();

@@ -4,8 +4,10 @@
 // cursor, the patient directions at the edges and a scale bar in mm. A click moves the cursor;
 // the wheel moves it to the next or previous slice; Ctrl and the wheel zoom about the mouse,
 // Ctrl and a drag pan; a drag with the right button draws a line across a vessel, which places
-// the measurement plane standing on the slice along that line (pipeline/PlaneFlow.h); the
-// plane's chord shows in every slice it crosses.
+// a measurement plane standing on the slice along that line (pipeline/PlaneFlow.h). Each plane's
+// chord shows, in its colour, in every slice it crosses; the selected plane's has a handle at
+// each end: dragging one turns the plane about its centre and the slice's normal (it tilts in
+// one view, turns in another).
 
 #include <Eigen/Dense>
 #include <QImage>
@@ -64,11 +66,18 @@ class SliceView : public QWidget {
     ensureBuilt();
     return highlightedPixels_;
   }
-  // The measurement plane, drawn where its disk crosses this slice (none: nullopt).
-  void setPlane(const std::optional<pipeline::MeasurementPlaneParameters>& plane);
+  // The measurement planes, each drawn where its disk crosses this slice; `selected` (-1: none)
+  // gets the handles.
+  void setPlanes(const std::vector<pipeline::MeasurementPlaneParameters>& planes, int selected);
+  // Whether the selected plane (else any plane) crosses this slice.
   bool showsPlane() const {
     ensureBuilt();
-    return planeChord_.has_value();
+    return selectedChord_.has_value() || !planeChords_.empty();
+  }
+  // The selected plane's chord ends, where its handles are (LPS mm).
+  std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> selectedChord() const {
+    ensureBuilt();
+    return selectedChord_;
   }
   const PatientSlice& slice() const {
     ensureBuilt();
@@ -99,6 +108,10 @@ class SliceView : public QWidget {
   // Window and level dragged with the middle button (or Shift and the left one): right widens
   // the window, up raises the level.
   void windowDragged(double low, double high);
+  // The selected plane's handle dragged from `fromLps` to `toLps` (LPS mm, in this slice): the
+  // plane turns about its centre and `axisLps`, this slice's normal.
+  void planeHandleDragged(int plane, const Eigen::Vector3d& axisLps, const Eigen::Vector3d& fromLps,
+                          const Eigen::Vector3d& toLps);
 
  protected:
   void paintEvent(QPaintEvent*) override;
@@ -121,7 +134,8 @@ class SliceView : public QWidget {
   // The slice's drawing transform: slice pixels to widget pixels (uniform scale, centred).
   QTransform sliceToWidget() const;
   Eigen::Vector3d lpsAtWidget(const QPointF& point) const;
-  void updatePlaneChord();
+  bool onPlaneHandle(const QPointF& widgetPoint) const;  // the selected plane's handles
+  void updatePlaneChords();
   // The corrected study once there is one, else the imported one (null: no case).
   std::shared_ptr<const FlowSeries> study() const;
   review::SliceSources sources() const;
@@ -144,9 +158,17 @@ class SliceView : public QWidget {
   bool windowValid_ = false;
   review::DegreeOfInterest highlight_;
   std::size_t highlightedPixels_ = 0;
-  std::optional<pipeline::MeasurementPlaneParameters> plane_;
-  std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> planeChord_;  // LPS mm
+  std::vector<pipeline::MeasurementPlaneParameters> planes_;
+  int selectedPlane_ = -1;
+  struct Chord {
+    int plane;
+    Eigen::Vector3d from, to;  // LPS mm
+  };
+  std::vector<Chord> planeChords_;
+  std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> selectedChord_;
   std::optional<QLineF> drawing_;  // the line being drawn, widget pixels
+  // The selected plane's handle being dragged: where the drag started and is (widget pixels).
+  std::optional<QLineF> turning_;
   VelocityOverlay overlay_ = VelocityOverlay::None;
   std::vector<QLineF> arrows_;  // shafts, in slice pixels
   double cyclePeakSpeedCmS() const;

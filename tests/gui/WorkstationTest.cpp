@@ -28,11 +28,14 @@
 #include <QTest>
 #include <QTreeWidget>
 #include <QWheelEvent>
+#include <array>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "CohortView.h"
+#include "CrossSectionView.h"
 #include "CurvesView.h"
 #include "CutawayPanel.h"
 #include "MainWindow.h"
@@ -43,8 +46,10 @@
 #include "SliceView.h"
 #include "StudyBrowser.h"
 #include "View3D.h"
+#include "flowlens/phantom/Phantoms.h"
 #include "flowlens/pipeline/CaseFiles.h"
 #include "flowlens/pipeline/ParameterSchema.h"
+#include "flowlens/pipeline/PlaneFlow.h"
 #include "flowlens/review/ReviewSession.h"
 
 using namespace flowlens;
@@ -55,6 +60,11 @@ namespace {
 int runCli(const QString& arguments) {
   return std::system(
       (QString(FLOWLENS_CLI) + " " + arguments + " > /dev/null 2>&1").toUtf8().constData());
+}
+
+QString readText(const QString& file) {
+  QFile f(file);
+  return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
 }
 
 bool waitForRun(CaseController& c, int timeoutMs = 240000) {
@@ -648,8 +658,10 @@ class WorkstationTest : public QObject {
     QTest::mousePress(coronal, Qt::RightButton, {}, from);
     QTest::mouseMove(coronal, to);
     QTest::mouseRelease(coronal, Qt::RightButton, {}, to);
-    const auto& plane = window_->measurementPlane();
-    QVERIFY(plane.has_value());
+    QCOMPARE(window_->planes().size(), std::size_t{1});
+    QCOMPARE(window_->selectedPlane(), 0);
+    const auto plane = std::optional(window_->planes()[0]);
+    QCOMPARE(plane->name, std::string("plane1"));
     QVERIFY2(std::abs(plane->normalLps.z()) > 0.999, "a line along L in a coronal slice: normal S");
     QVERIFY(std::abs(plane->radiusMm - 10.0) < 1.0);  // within a widget pixel of the drawn line
     QVERIFY((plane->centreLpsMm - centre).norm() < 1.0);
@@ -665,19 +677,19 @@ class WorkstationTest : public QObject {
     // Edit > Undo takes the plane away (and its flow), Redo brings the same plane back.
     const pipeline::MeasurementPlaneParameters placed = *plane;
     window_->undo();
-    QVERIFY(!window_->measurementPlane());
+    QVERIFY(window_->planes().empty());
     QVERIFY(!coronal->showsPlane());
     QCOMPARE(window_->planeFlow()->flowRate()->count(), 0);
     window_->redo();
-    QVERIFY(window_->measurementPlane());
-    QVERIFY((window_->measurementPlane()->centreLpsMm - placed.centreLpsMm).norm() < 1e-12);
+    QCOMPARE(window_->planes().size(), std::size_t{1});
+    QVERIFY((window_->planes()[0].centreLpsMm - placed.centreLpsMm).norm() < 1e-12);
     QVERIFY(coronal->showsPlane());
     QCOMPARE(window_->planeFlow()->flowRate()->count(), static_cast<int>(s.frameCount()));
   }
 
   void theVelocityOverlayShowsTheFlowAcrossAndThroughTheSlice() {
     // Through the plane's centre the aorta runs along S (the plane test's point).
-    const Eigen::Vector3d centre = window_->measurementPlane()->centreLpsMm;
+    const Eigen::Vector3d centre = window_->planes().at(0).centreLpsMm;
     window_->setCursorLps(centre);
     const auto& flow = window_->controller().analysis()->flow;
     const auto peak = std::max_element(flow.begin(), flow.end(), [](const auto& a, const auto& b) {
@@ -732,8 +744,8 @@ class WorkstationTest : public QObject {
 
   void theGuiGivesTheClisNumbers() {
     const QString out = dir_.path() + "/cli";
-    const auto& plane = window_->measurementPlane();
-    QVERIFY(plane.has_value());
+    QVERIFY(!window_->planes().empty());
+    const auto plane = std::optional(window_->planes()[0]);
     const auto number = [](double x) { return QString::number(x, 'g', 17); };
     const QString planeOption = "--plane " + number(plane->centreLpsMm.x()) + "," +
                                 number(plane->centreLpsMm.y()) + "," +
@@ -761,11 +773,12 @@ class WorkstationTest : public QObject {
     const auto& lambda2 = analysis->vortices.criteria.front();
     QCOMPARE(lambda2.level, metrics["vortices"]["lambda2"]["level"].get<double>());
     // The GUI's own export (File > Export the case files) is the CLI's output: the same files,
-    // and the same metrics.json but for the times, the stages' cache use and the CLI's plane.
+    // and the same metrics.json but for the times and the stages' cache use; the plane drawn is
+    // the CLI's plane, with the same numbers.
     auto& controller = window_->controller();
     QSignalSpy exported(&controller, &CaseController::exported);
     const QString gui = dir_.path() + "/gui-export";
-    controller.exportCase(gui);
+    controller.exportCase(gui, window_->planes());
     QVERIFY(exported.wait(120000));
     QVERIFY2(exported.front().at(0).toBool(), qPrintable(exported.front().at(1).toString()));
     const auto filesIn = [](const QString& root) {
@@ -782,13 +795,12 @@ class WorkstationTest : public QObject {
     for (auto* m : {&guiMetrics, &cliMetrics}) {
       m->erase("stages");
       for (const char* step : {"unwrap", "eddy"}) (*m)["correction"][step].erase("seconds");
-      (*m)["flow"].erase("planes");
     }
     QVERIFY2(guiMetrics == cliMetrics,
              nlohmann::json::diff(cliMetrics, guiMetrics).dump().substr(0, 2000).c_str());
     // Never into the input: refused, naming why, nothing written.
     exported.clear();
-    controller.exportCase(study_ + "/dicom/export");
+    controller.exportCase(study_ + "/dicom/export", {});
     QVERIFY(exported.wait(60000));
     QCOMPARE(exported.front().at(0).toBool(), false);
     QVERIFY2(exported.front().at(1).toString().contains("input"),
@@ -796,6 +808,125 @@ class WorkstationTest : public QObject {
     QVERIFY(!QFileInfo::exists(study_ + "/dicom/export"));
     QCOMPARE(static_cast<double>(window_->controller().segmentation()->segmentation.voxels),
              metrics["vessel"]["vessel_voxels"].get<double>());
+  }
+
+  void aPlaneSquareToTheObliqueArchMeasuresItsTrueFlowAndItsContourIsEdited() {
+    // The arch's middle, 45 degrees round from the ascending leg, where the aorta runs along P
+    // and S at once: the phantom's geometry (phantom.json's centre, phantom/Phantoms.h).
+    std::ifstream in((study_ + "/phantom.json").toStdString());
+    const auto recipe = nlohmann::json::parse(in);
+    const auto c = recipe["centre_lps_mm"].get<std::array<double, 3>>();
+    const phantom::AorticArchParams arch;
+    const double r = arch.archRadiusMm, diagonal = std::cos(std::numbers::pi / 4);
+    const Eigen::Vector3d oblique(c[0], c[1] - r * diagonal,
+                                  c[2] + 0.5 * (arch.legLengthMm - r) + r * diagonal);
+    const Eigen::Vector3d tangent = Eigen::Vector3d(0, 1, 1).normalized();
+    // The reader clicks 3 mm off the centreline and presses P.
+    window_->setCursorLps(oblique + Eigen::Vector3d(3, 0, 0));
+    const std::size_t before = window_->planes().size();
+    QTest::keyClick(window_.get(), Qt::Key_P);
+    QCOMPARE(window_->planes().size(), before + 1);
+    const int index = window_->selectedPlane();
+    QCOMPARE(index, static_cast<int>(before));
+    const auto square = window_->planes()[before];
+    QVERIFY2(std::abs(square.normalLps.dot(tangent)) > std::cos(5.0 * std::numbers::pi / 180),
+             "square to the vessel");
+    QVERIFY((square.centreLpsMm - oblique).norm() < 1.5);
+    QVERIFY(square.lumenContourMm.size() >= 3);
+    // Its stroke volume against the phantom's: Poiseuille, Q = v_peak w(t) pi R^2 / 2.
+    const auto analysis = window_->controller().analysis();
+    const auto& times = window_->controller().correction()->series->triggerTimesMs;
+    const double rr = analysis->rrIntervalMs;
+    double truth = 0.0;
+    for (std::size_t f = 0; f < times.size(); ++f) {
+      const double next = f + 1 < times.size() ? times[f + 1] : rr + times[0];
+      truth += 0.5 * recipe.value("peak_velocity_cm_per_s", 120.0) *
+               phantom::systolicWaveform(times[f] / rr) * std::numbers::pi * arch.tubeRadiusMm *
+               arch.tubeRadiusMm * 0.01 * (next - times[f]) / 1000.0;
+    }
+    QTableWidget* table = window_->planeFlow()->table();
+    QCOMPARE(table->rowCount(), static_cast<int>(before) + 1);
+    QCOMPARE(table->item(index, 0)->text(), QString::fromStdString(square.name));
+    const double stroke = table->item(index, 1)->text().toDouble();
+    std::printf(
+        "[ score    ] plane square to the oblique arch: stroke volume %.1f ml (truth %.1f)\n",
+        stroke, truth);
+    QVERIFY2(std::abs(stroke - truth) < 0.05 * truth, qPrintable(QString::number(stroke)));
+    // The cross-section shows it face on, with its lumen's outline.
+    CrossSectionView* section = window_->crossSection();
+    QVERIFY(!section->image().isNull());
+    QCOMPARE(section->contour().size(), square.lumenContourMm.size());
+    // A point of the outline dragged 5 mm outwards: the lumen grows, one edit; Undo puts the
+    // outline back exactly.
+    const Eigen::Vector2d point = square.lumenContourMm[0];
+    const QPoint from = section->widgetPointOf(point).toPoint();
+    const QPoint to = section->widgetPointOf(point + 5.0 * point.normalized()).toPoint();
+    QTest::mousePress(section, Qt::LeftButton, {}, from);
+    QMouseEvent move(QEvent::MouseMove, to, section->mapToGlobal(to), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(section, &move);
+    QTest::mouseRelease(section, Qt::LeftButton, {}, to);
+    const auto edited = window_->planes()[before];
+    QVERIFY((edited.lumenContourMm[0] - square.lumenContourMm[0]).norm() > 3.0);
+    QCOMPARE(edited.lumenContourMm[1], square.lumenContourMm[1]);
+    const auto flows = [this] {
+      return pipeline::planeFlows(window_->planes(), window_->controller().correction().get(),
+                                  window_->controller().segmentation().get(),
+                                  window_->controller().analysis().get());
+    };
+    QVERIFY(flows()[before].lumenAreaMm2 >
+            pipeline::planeFlow(*window_->controller().correction()->series,
+                                window_->controller().segmentation()->segmentation.mask, square, rr)
+                .lumenAreaMm2);
+    window_->undo();
+    QCOMPARE(window_->planes()[before].lumenContourMm, square.lumenContourMm);
+    QCOMPARE(section->contour(), square.lumenContourMm);
+    window_->redo();
+    QCOMPARE(window_->planes()[before].lumenContourMm, edited.lumenContourMm);
+    window_->undo();
+    // The plane's handle in the sagittal view (the arch's own plane) turns it: 20 degrees about
+    // L, then Undo.
+    SliceView* sagittal = window_->sliceView(SliceOrientation::Sagittal);
+    window_->setCursorLps(square.centreLpsMm);
+    const auto chord = sagittal->selectedChord();
+    QVERIFY(chord.has_value());
+    const Eigen::Vector3d arm = chord->second - square.centreLpsMm;
+    const Eigen::Vector3d turnedArm =
+        Eigen::AngleAxisd(20.0 * std::numbers::pi / 180, Eigen::Vector3d::UnitX()) * arm;
+    const QPoint handle = sagittal->widgetPointOf(chord->second).toPoint();
+    const QPoint dragged = sagittal->widgetPointOf(square.centreLpsMm + turnedArm).toPoint();
+    QTest::mousePress(sagittal, Qt::LeftButton, {}, handle);
+    QMouseEvent turn(QEvent::MouseMove, dragged, sagittal->mapToGlobal(dragged), Qt::NoButton,
+                     Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(sagittal, &turn);
+    QTest::mouseRelease(sagittal, Qt::LeftButton, {}, dragged);
+    const double turnedDegrees =
+        std::acos(
+            std::clamp(window_->planes()[before].normalLps.dot(square.normalLps), -1.0, 1.0)) *
+        180 / std::numbers::pi;
+    QVERIFY2(std::abs(turnedDegrees - 20.0) < 3.0, qPrintable(QString::number(turnedDegrees)));
+    QCOMPARE(window_->cursorLps(), square.centreLpsMm);  // a handle's drag is not a click
+    window_->undo();
+    QCOMPARE(window_->planes()[before].normalLps, square.normalLps);
+    // The table and curves as CSV, with the plane's numbers.
+    const QString csv = dir_.path() + "/planes.csv";
+    QVERIFY(window_->exportPlaneTable(csv));
+    QVERIFY(readText(csv).contains(QString::fromStdString(square.name) + ","));
+    QVERIFY(readText(dir_.path() + "/planes_curves.csv")
+                .startsWith("frame,trigger_time_ms,plane1_flow_rate_ml_per_s"));
+    if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS")) {  // at 1280 x 720, each panel raised
+      const QSize size = window_->size();
+      window_->resize(1280, 720);
+      for (auto* d : window_->findChildren<QDockWidget*>()) {
+        if (d->windowTitle() != "Planes" && d->windowTitle() != "Cross-section") continue;
+        d->raise();
+        QTest::qWait(100);
+        window_->writeScreenshot(window_.get(), qEnvironmentVariable("FLOWLENS_GUI_SHOTS") +
+                                                    "/window_" + d->windowTitle().toLower() +
+                                                    ".png");
+      }
+      window_->resize(size);
+    }
   }
 
   void theReportIsExportedWithTheViewAsShown() {
@@ -817,6 +948,14 @@ class WorkstationTest : public QObject {
     for (const char* title : {"<b>3D view.</b>", "<b>Smart transparency.</b>",
                               "<b>Flow texture.</b>", "<b>Automatic cutaway.</b>"})
       QVERIFY2(page.contains(title), title);
+    // Every plane of the review is in it, with the numbers the table shows.
+    QTableWidget* table = window_->planeFlow()->table();
+    QVERIFY(table->rowCount() >= 2);
+    for (int row = 0; row < table->rowCount(); ++row) {
+      const QString line = "<th>Plane " + table->item(row, 0)->text() + "</th><td>stroke volume " +
+                           table->item(row, 1)->text() + " ml";
+      QVERIFY2(page.contains(line), qPrintable(line));
+    }
   }
 
   void anonymisingHidesThePatientInTheWindowAndItsScreenshots() {
@@ -1057,7 +1196,10 @@ class WorkstationTest : public QObject {
     const review::ReviewSession saved = window_->session();
     QVERIFY(saved.brush.has_value());
     review::writeSession(saved, file.toStdString());
+    QVERIFY(saved.planes.size() >= 2);
+    QVERIFY(!saved.planes.back().lumenContourMm.empty());
     // Change everything, then restore.
+    while (!window_->planes().empty()) emit window_->planeFlow()->removeRequested(0);
     window_->timeSlider()->setValue(2);
     window_->setCursorLps(Eigen::Vector3d(0, 0, 0));
     quantity->setCurrentIndex(0);
@@ -1069,6 +1211,10 @@ class WorkstationTest : public QObject {
     QCOMPARE(window_->cursorLps(), saved.cursorLps);
     QCOMPARE(quantity->currentText(), QString("|v| (cm/s)"));
     QCOMPARE(window_->sliceView(SliceOrientation::Coronal)->cursorLps(), saved.cursorLps);
+    QCOMPARE(window_->planes().size(), saved.planes.size());
+    QCOMPARE(window_->planes().back().lumenContourMm, saved.planes.back().lumenContourMm);
+    QCOMPARE(window_->selectedPlane(), saved.selectedPlane);
+    QCOMPARE(window_->planeFlow()->table()->rowCount(), static_cast<int>(saved.planes.size()));
     const auto now = review::toJson(window_->session());
     QVERIFY2(now == review::toJson(saved), now.dump().c_str());
     QVERIFY(!window_->controller().running());  // the same case and results: nothing reruns

@@ -238,15 +238,8 @@ void Case::run(const StageCache& cache, const Progress& progress,
 }
 
 std::vector<analysis::FlowThroughPlane> Case::planeFlows() const {
-  const auto corrected = correction();
-  const auto vessel = segmentation();
-  const auto analysed = analysis();
-  std::vector<analysis::FlowThroughPlane> flows;
-  if (!corrected || !vessel || !analysed) return flows;
-  for (const auto& plane : parameters_.quantification.planes)
-    flows.push_back(
-        planeFlow(*corrected->series, vessel->segmentation.mask, plane, analysed->rrIntervalMs));
-  return flows;
+  return pipeline::planeFlows(parameters_.quantification.planes, correction().get(),
+                              segmentation().get(), analysis().get());
 }
 
 }  // namespace flowlens::pipeline

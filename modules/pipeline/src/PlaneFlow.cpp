@@ -21,6 +21,17 @@ analysis::FlowThroughPlane planeFlow(const FlowSeries& corrected,
   return analysis::flowThroughPlane(corrected, m, rrIntervalMs);
 }
 
+std::vector<analysis::FlowThroughPlane> planeFlows(
+    const std::vector<MeasurementPlaneParameters>& planes, const CorrectionResult* correction,
+    const SegmentationResult* segmentation, const AnalysisResult* analysis) {
+  std::vector<analysis::FlowThroughPlane> flows;
+  if (!correction || !segmentation || !analysis) return flows;
+  for (const auto& plane : planes)
+    flows.push_back(planeFlow(*correction->series, segmentation->segmentation.mask, plane,
+                              analysis->rrIntervalMs));
+  return flows;
+}
+
 std::string planeFlowWarning(const analysis::FlowThroughPlane& flow) {
   const int percent = static_cast<int>(std::lround(100.0 * flow.netFlowShare));
   return "the net flow through it is only " + std::to_string(percent) +

@@ -1,6 +1,8 @@
 #include "flowlens/review/CrossSection.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -14,33 +16,58 @@ namespace {
 constexpr double kGridRadii = 1.5;           // the cross-section's half width, in disk radii
 constexpr double kLumenSearchRadiusMm = 40;  // how far "perpendicular here" looks for the wall
 
-// The mask's value (0 or 1 per voxel) between voxels, by trilinear interpolation; 0 outside.
-double maskAt(const VolumeGeometry& g, const std::vector<std::uint8_t>& mask,
-              const Eigen::Vector3d& lps) {
-  const Eigen::Vector3d ijk = g.ijkFromLps(lps);
-  const int i0 = static_cast<int>(std::floor(ijk[0])), j0 = static_cast<int>(std::floor(ijk[1])),
-            k0 = static_cast<int>(std::floor(ijk[2]));
-  const double fx = ijk[0] - i0, fy = ijk[1] - j0, fz = ijk[2] - k0;
-  double sum = 0.0;
-  for (int c = 0; c < 8; ++c) {
-    const int i = i0 + (c & 1), j = j0 + ((c >> 1) & 1), k = k0 + ((c >> 2) & 1);
-    if (i < 0 || j < 0 || k < 0 || i >= g.size[0] || j >= g.size[1] || k >= g.size[2]) continue;
-    if (!mask[g.linearIndex(i, j, k)]) continue;
-    sum +=
-        ((c & 1) ? fx : 1 - fx) * (((c >> 1) & 1) ? fy : 1 - fy) * (((c >> 2) & 1) ? fz : 1 - fz);
-  }
-  return sum;
-}
-
-bool inVessel(const VolumeGeometry& g, const std::vector<std::uint8_t>& mask,
-              const Eigen::Vector3d& lps) {
-  return maskAt(g, mask, lps) >= 0.5;
-}
-
 std::string positionText(const Eigen::Vector3d& lps) {
   char text[96];
   std::snprintf(text, sizeof text, "L %.1f, P %.1f, S %.1f mm", lps.x(), lps.y(), lps.z());
   return text;
+}
+
+// The mask as 0 and 1, to be read between voxels.
+FloatVolume indicatorOf(const std::vector<std::uint8_t>& vessel) {
+  return FloatVolume(vessel.begin(), vessel.end());
+}
+
+// Whether `lps` is in the vessel: `wall` (0..1, trilinear) is 0.5 or more there.
+bool inVessel(const VolumeGeometry& g, const FloatVolume& wall, const Eigen::Vector3d& lps) {
+  return sampleTrilinear(g, wall.data(), g.ijkFromLps(lps)) >= 0.5;
+}
+
+// The outline along rays from the plane's centre where `wall` (0..1, trilinear) falls below 0.5.
+std::vector<Eigen::Vector2d> outlineOn(const pipeline::MeasurementPlaneParameters& plane,
+                                       const VolumeGeometry& g, const FloatVolume& wall,
+                                       int points) {
+  auto valueAt = [&](const Eigen::Vector3d& lps) {
+    return sampleTrilinear(g, wall.data(), g.ijkFromLps(lps));
+  };
+  if (!inVessel(g, wall, plane.centreLpsMm))
+    throw InputError("the plane's centre (" + positionText(plane.centreLpsMm) +
+                     ") is not in the vessel: no lumen to outline");
+  const auto axes = analysis::planeAxes(plane.normalLps.normalized());
+  const double step = 0.25 * g.spacingMm.minCoeff();
+  std::vector<Eigen::Vector2d> contour;
+  for (int p = 0; p < points; ++p) {
+    const double angle = 2.0 * std::numbers::pi * p / points;
+    const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
+    const Eigen::Vector3d along = direction.x() * axes.u + direction.y() * axes.v;
+    double radius = plane.radiusMm, previous = valueAt(plane.centreLpsMm);
+    for (double t = step; t <= plane.radiusMm; t += step) {
+      const double value = valueAt(plane.centreLpsMm + t * along);
+      if (value < 0.5) {  // the wall lies between t - step and t, where the value crosses 0.5
+        radius = t - step + step * (previous - 0.5) / (previous - value);
+        break;
+      }
+      previous = value;
+    }
+    contour.push_back(radius * direction);
+  }
+  std::vector<Eigen::Vector2d> smoothed(contour.size());
+  for (std::size_t p = 0; p < contour.size(); ++p) {
+    const auto& before = contour[(p + contour.size() - 1) % contour.size()];
+    const auto& after = contour[(p + 1) % contour.size()];
+    const double radius = 0.25 * (before.norm() + 2.0 * contour[p].norm() + after.norm());
+    smoothed[p] = radius * contour[p].normalized();
+  }
+  return smoothed;
 }
 
 // The main axis of the blood's velocity about `at` (see planePerpendicularToVessel).
@@ -85,6 +112,18 @@ Eigen::Vector2d centroidOf(const std::vector<Eigen::Vector2d>& polygon) {
 }
 
 }  // namespace
+
+std::string directionLabel(const Eigen::Vector3d& lps) {
+  const Eigen::Vector3d unit = lps.normalized();
+  std::array<int, 3> order{0, 1, 2};
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return std::abs(unit[a]) > std::abs(unit[b]); });
+  const char* letters[3][2] = {{"L", "R"}, {"P", "A"}, {"S", "I"}};
+  std::string label;
+  for (const int axis : order)
+    if (std::abs(unit[axis]) >= 0.25) label += letters[axis][unit[axis] < 0 ? 1 : 0];
+  return label;
+}
 
 Eigen::Vector2d CrossSectionGrid::inPlaneAtPixel(double column, double row) const {
   const double middle = 0.5 * (sizePixels - 1);
@@ -141,38 +180,15 @@ std::vector<float> throughPlaneVelocityOnGrid(const CrossSectionGrid& grid, cons
 std::vector<Eigen::Vector2d> lumenContour(const pipeline::MeasurementPlaneParameters& plane,
                                           const VolumeGeometry& study,
                                           const std::vector<std::uint8_t>& vessel, int points) {
-  if (!inVessel(study, vessel, plane.centreLpsMm))
-    throw InputError("the plane's centre (" + positionText(plane.centreLpsMm) +
-                     ") is not in the vessel: no lumen to outline");
-  const auto axes = analysis::planeAxes(plane.normalLps.normalized());
-  const double step = 0.25 * study.spacingMm.minCoeff();
-  std::vector<Eigen::Vector2d> contour;
-  for (int p = 0; p < points; ++p) {
-    const double angle = 2.0 * std::numbers::pi * p / points;
-    const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
-    auto valueAt = [&](double t) {
-      return maskAt(study, vessel,
-                    plane.centreLpsMm + t * (direction.x() * axes.u + direction.y() * axes.v));
-    };
-    double radius = plane.radiusMm, previous = valueAt(0.0);
-    for (double t = step; t <= plane.radiusMm; t += step) {
-      const double value = valueAt(t);
-      if (value < 0.5) {  // the wall lies between t - step and t, where the mask crosses 0.5
-        radius = t - step + step * (previous - 0.5) / (previous - value);
-        break;
-      }
-      previous = value;
-    }
-    contour.push_back(radius * direction);
-  }
-  return contour;
+  return outlineOn(plane, study, indicatorOf(vessel), points);
 }
 
 pipeline::MeasurementPlaneParameters planePerpendicularToVessel(
     const Eigen::Vector3d& cursorLps, const FlowSeries& corrected,
     const std::vector<std::uint8_t>& vessel, double rrIntervalMs) {
   const auto& g = corrected.geometry;
-  if (!inVessel(g, vessel, cursorLps))
+  const FloatVolume wall = indicatorOf(vessel);
+  if (!inVessel(g, wall, cursorLps))
     throw InputError("the cursor (" + positionText(cursorLps) +
                      ") is not in the vessel: click in the lumen first");
   pipeline::MeasurementPlaneParameters plane;
@@ -181,14 +197,14 @@ pipeline::MeasurementPlaneParameters planePerpendicularToVessel(
   // Aimed from the cursor, then again from the middle of the lumen it found.
   for (int pass = 0; pass < 2; ++pass) {
     plane.normalLps = vesselAxisAt(plane.centreLpsMm, corrected, vessel);
-    const auto contour = lumenContour(plane, g, vessel);
+    const auto contour = outlineOn(plane, g, wall, kLumenContourPoints);
     const auto axes = analysis::planeAxes(plane.normalLps);
     const Eigen::Vector2d middle = centroidOf(contour);
     const Eigen::Vector3d centred = plane.centreLpsMm + middle.x() * axes.u + middle.y() * axes.v;
-    if (inVessel(g, vessel, centred)) plane.centreLpsMm = centred;
+    if (inVessel(g, wall, centred)) plane.centreLpsMm = centred;
   }
   plane.radiusMm = kLumenSearchRadiusMm;
-  plane.lumenContourMm = lumenContour(plane, g, vessel);
+  plane.lumenContourMm = outlineOn(plane, g, wall, kLumenContourPoints);
   double widest = 0.0;
   for (const auto& point : plane.lumenContourMm) widest = std::max(widest, point.norm());
   plane.radiusMm = widest + g.spacingMm.maxCoeff();

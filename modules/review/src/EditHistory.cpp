@@ -25,15 +25,43 @@ Edit selectionEdit(std::string name, int track, const std::optional<BrushedBox>&
           false};
 }
 
+// An edit of the plane list (and the selected plane, which follows it).
+Edit planesEdit(std::string name, std::function<void(ReviewSession&)> change) {
+  return {std::move(name), std::move(change),
+          [](ReviewSession& s, const ReviewSession& before) {
+            s.planes = before.planes;
+            s.selectedPlane = before.selectedPlane;
+          },
+          false};
+}
+
 }  // namespace
 
 Edit moveCursor(const Eigen::Vector3d& lps) {
   return fieldEdit("move the cursor", &ReviewSession::cursorLps, Eigen::Vector3d(lps), true);
 }
 
-Edit placePlane(const std::optional<pipeline::MeasurementPlaneParameters>& plane) {
-  return fieldEdit(plane ? "place the plane" : "clear the plane", &ReviewSession::measurementPlane,
-                   plane, false);
+Edit addPlane(const pipeline::MeasurementPlaneParameters& plane) {
+  return planesEdit("add " + plane.name, [plane](ReviewSession& s) {
+    s.planes.push_back(plane);
+    s.selectedPlane = static_cast<int>(s.planes.size()) - 1;
+  });
+}
+
+Edit changePlane(std::size_t index, const pipeline::MeasurementPlaneParameters& plane,
+                 const std::string& how) {
+  return planesEdit(how + " " + plane.name, [index, plane](ReviewSession& s) {
+    if (index < s.planes.size()) s.planes[index] = plane;
+  });
+}
+
+Edit removePlane(std::size_t index) {
+  return planesEdit("remove a plane", [index](ReviewSession& s) {
+    if (index >= s.planes.size()) return;
+    s.planes.erase(s.planes.begin() + static_cast<std::ptrdiff_t>(index));
+    if (s.selectedPlane >= static_cast<int>(s.planes.size()))
+      s.selectedPlane = static_cast<int>(s.planes.size()) - 1;
+  });
 }
 
 Edit selectTrack(int track) {

@@ -65,6 +65,43 @@ void readSelection(const nlohmann::json& j, const std::string& source, ReviewSes
   }
 }
 
+nlohmann::json planesJson(const std::vector<pipeline::MeasurementPlaneParameters>& planes) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& plane : planes) out.push_back(toJson(plane));
+  return out;
+}
+
+void readPlanes(const nlohmann::json& j, const std::string& source, ReviewSession& s) {
+  if (j.contains("measurement_plane") && !j.at("measurement_plane").is_null()) {  // version 1
+    try {
+      s.planes.push_back(pipeline::planeFromJson(j.at("measurement_plane"), 0));
+    } catch (const InputError& e) {
+      fail(source, "measurement_plane", e.what());
+    }
+    s.selectedPlane = 0;
+  }
+  if (j.contains("planes")) {
+    if (!j.at("planes").is_array()) fail(source, "planes", "must be a list of planes");
+    for (std::size_t i = 0; i < j.at("planes").size(); ++i) {
+      try {
+        s.planes.push_back(pipeline::planeFromJson(j.at("planes")[i], i));
+      } catch (const InputError& e) {
+        fail(source, "planes", e.what());
+      }
+    }
+  }
+  if (j.contains("selected_plane")) {
+    const auto& selected = j.at("selected_plane");
+    if (!selected.is_number_integer() || selected.get<long long>() < -1 ||
+        selected.get<long long>() >= static_cast<long long>(s.planes.size()))
+      fail(source, "selected_plane", "must be a plane's index (from 0) or -1");
+    s.selectedPlane = selected.get<int>();
+  }
+  auto& carried = s.parameters.quantification.planes;
+  s.planes.insert(s.planes.end(), carried.begin(), carried.end());
+  carried.clear();
+}
+
 }  // namespace
 
 nlohmann::json toJson(const ReviewSession& s) {
@@ -76,8 +113,8 @@ nlohmann::json toJson(const ReviewSession& s) {
           {"frame", s.frame},
           {"cursor_lps_mm", {c[0], c[1], c[2]}},
           {"slice_quantity", s.sliceQuantity},
-          {"measurement_plane",
-           s.measurementPlane ? toJson(*s.measurementPlane) : nlohmann::json(nullptr)},
+          {"planes", planesJson(s.planes)},
+          {"selected_plane", s.selectedPlane},
           {"selection", selectionJson(s)},
           {"camera",
            {{"target_lps_mm", s.cameraTargetLps},
@@ -91,13 +128,16 @@ ReviewSession sessionFromJson(const nlohmann::json& j, const std::string& source
   if (!j.is_object()) throw InputError(source + ": a session must be a JSON object");
   if (j.value("format", std::string()) != kFormat)
     fail(source, "format", std::string("must be \"") + kFormat + "\"");
-  if (j.value("version", 0) != ReviewSession::kVersion)
-    fail(source, "version", "must be " + std::to_string(ReviewSession::kVersion));
+  const int version = j.value("version", 0);
+  if (version != 1 && version != ReviewSession::kVersion)
+    fail(source, "version", "must be 1 or " + std::to_string(ReviewSession::kVersion));
   for (const char* key : {"input", "parameters", "frame", "cursor_lps_mm", "slice_quantity",
                           "camera", "window_layout"})
     if (!j.contains(key)) fail(source, key, "is missing");
+  const std::string oldPlaneKey = version == 1 ? "measurement_plane" : "";
   for (const auto& [key, value] : j.items())
-    if (key != "format" && key != "version" && !toJson(ReviewSession{}).contains(key))
+    if (key != "format" && key != "version" && key != oldPlaneKey &&
+        !toJson(ReviewSession{}).contains(key))
       fail(source, key, "is not a session key");
   ReviewSession s;
   if (!j.at("input").is_string()) fail(source, "input", "must be text");
@@ -112,13 +152,7 @@ ReviewSession sessionFromJson(const nlohmann::json& j, const std::string& source
   if (!j.at("slice_quantity").is_string()) fail(source, "slice_quantity", "must be text");
   s.sliceQuantity = j.at("slice_quantity").get<std::string>();
   if (j.contains("selection")) readSelection(j.at("selection"), source, s);
-  if (j.contains("measurement_plane") && !j.at("measurement_plane").is_null()) {
-    try {
-      s.measurementPlane = pipeline::planeFromJson(j.at("measurement_plane"), 0);
-    } catch (const InputError& e) {
-      fail(source, "measurement_plane", e.what());
-    }
-  }
+  readPlanes(j, source, s);
   const auto& camera = j.at("camera");
   if (!camera.is_object()) fail(source, "camera", "must be an object");
   for (const char* key : {"target_lps_mm", "eye_direction_lps", "up_lps", "distance_mm"})

@@ -117,6 +117,13 @@ TEST(CrossSection, TheReformatSamplesTheVolumeOnThePlane) {
       review::sampleOnGrid(review::crossSectionGrid(plane, g), g, lCoordinate.data())[0]));
 }
 
+TEST(CrossSection, AnObliqueDirectionIsNamedByItsLargestPatientDirections) {
+  EXPECT_EQ(review::directionLabel({0, 0, 1}), "S");
+  EXPECT_EQ(review::directionLabel({0, -0.8, 0.6}), "AS");
+  EXPECT_EQ(review::directionLabel({-0.1, 0.6, -0.8}), "IP");  // L's 0.1: under a quarter
+  EXPECT_EQ(review::directionLabel({-2, 0, 0}), "R");
+}
+
 TEST(CrossSection, APlanePerpendicularToTheObliqueArchMeasuresItsTrueFlow) {
   for (const double snr : {0.0, 15.0}) {
     const ArchStudy study = archStudy(snr);

@@ -11,7 +11,7 @@ using namespace flowlens::review;
 
 namespace {
 
-MeasurementPlaneParameters plane() { return {"plane1", {3, -20, 41}, {0, 0.6, 0.8}, 12.5}; }
+MeasurementPlaneParameters plane() { return {"plane1", {3, -20, 41}, {0, 0.6, 0.8}, 12.5, {}}; }
 
 }  // namespace
 
@@ -19,22 +19,24 @@ TEST(EditHistory, UndoRestoresOnlyWhatTheEditChanged) {
   ReviewSession s;
   EditHistory h;
   EXPECT_FALSE(h.canUndo());
-  h.apply(s, placePlane(plane()));
-  ASSERT_TRUE(s.measurementPlane);
-  EXPECT_EQ(h.undoName(), "place the plane");
+  h.apply(s, addPlane(plane()));
+  ASSERT_EQ(s.planes.size(), 1u);
+  EXPECT_EQ(s.selectedPlane, 0);
+  EXPECT_EQ(h.undoName(), "add plane1");
   s.cameraDistanceMm = 123.0;  // the camera turned afterwards: not an edit of the history
   s.frame = 5;
   s.cursorLps = {7, 8, 9};
   h.undo(s);
-  EXPECT_FALSE(s.measurementPlane);
+  EXPECT_TRUE(s.planes.empty());
+  EXPECT_EQ(s.selectedPlane, -1);
   EXPECT_EQ(s.cameraDistanceMm, 123.0);
   EXPECT_EQ(s.frame, 5);
   EXPECT_EQ(s.cursorLps, Eigen::Vector3d(7, 8, 9));
   EXPECT_FALSE(h.canUndo());
-  EXPECT_EQ(h.redoName(), "place the plane");
+  EXPECT_EQ(h.redoName(), "add plane1");
   h.redo(s);
-  ASSERT_TRUE(s.measurementPlane);
-  EXPECT_EQ(s.measurementPlane->centreLpsMm, plane().centreLpsMm);
+  ASSERT_EQ(s.planes.size(), 1u);
+  EXPECT_EQ(s.planes[0].centreLpsMm, plane().centreLpsMm);
   EXPECT_FALSE(h.canRedo());
 }
 
@@ -45,13 +47,13 @@ TEST(EditHistory, ADraggedCursorIsOneStepAndOtherEditsAreTheirOwn) {
   h.apply(s, moveCursor({4, 5, 6}));
   h.apply(s, moveCursor({7, 8, 9}));
   h.apply(s, moveCursor({10, 11, 12}));
-  h.apply(s, placePlane(plane()));
+  h.apply(s, addPlane(plane()));
   h.apply(s, moveCursor({0, 0, 0}));
   h.undo(s);  // the last cursor move alone
   EXPECT_EQ(s.cursorLps, Eigen::Vector3d(10, 11, 12));
-  ASSERT_TRUE(s.measurementPlane);
+  ASSERT_EQ(s.planes.size(), 1u);
   h.undo(s);  // the plane
-  EXPECT_FALSE(s.measurementPlane);
+  EXPECT_TRUE(s.planes.empty());
   h.undo(s);  // the whole drag
   EXPECT_EQ(s.cursorLps, Eigen::Vector3d(1, 2, 3));
   EXPECT_FALSE(h.canUndo());
@@ -70,14 +72,51 @@ TEST(EditHistory, OneSelectionAtATimeAndANewEditDropsTheRedoList) {
   h.undo(s);
   EXPECT_EQ(s.selectedTrack, 3);
   EXPECT_FALSE(s.brush);
-  h.apply(s, placePlane(std::nullopt));
+  h.apply(s, addPlane(plane()));
   EXPECT_FALSE(h.canRedo());
-  EXPECT_EQ(h.undoName(), "clear the plane");
+  EXPECT_EQ(h.undoName(), "add plane1");
   h.undo(s);
   h.undo(s);
   EXPECT_EQ(s.selectedTrack, 0);
   h.undo(s);  // nothing left: no change
   EXPECT_EQ(s.selectedTrack, 0);
   h.clear();
+  EXPECT_FALSE(h.canRedo());
+}
+
+TEST(EditHistory, EachPlaneEditIsUndoneAndRedoneWithTheSelectedPlane) {
+  ReviewSession s;
+  EditHistory h;
+  MeasurementPlaneParameters second = plane();
+  second.name = "plane2";
+  h.apply(s, addPlane(plane()));
+  h.apply(s, addPlane(second));
+  EXPECT_EQ(s.selectedPlane, 1);
+  // Its lumen contour dragged: the plane changes, the others and the selection stay.
+  MeasurementPlaneParameters traced = second;
+  traced.lumenContourMm = {{0, 0}, {4, 0}, {4, 4}};
+  h.apply(s, changePlane(1, traced, "edit the lumen of"));
+  EXPECT_EQ(h.undoName(), "edit the lumen of plane2");
+  EXPECT_EQ(s.planes[1].lumenContourMm.size(), 3u);
+  MeasurementPlaneParameters renamed = s.planes[0];
+  renamed.name = "ascending aorta";
+  h.apply(s, changePlane(0, renamed, "rename"));
+  h.apply(s, removePlane(1));
+  ASSERT_EQ(s.planes.size(), 1u);
+  EXPECT_EQ(s.selectedPlane, 0);  // the last plane left
+  h.undo(s);                      // the removal
+  ASSERT_EQ(s.planes.size(), 2u);
+  EXPECT_EQ(s.selectedPlane, 1);
+  EXPECT_EQ(s.planes[1].lumenContourMm.size(), 3u);
+  h.undo(s);  // the name
+  EXPECT_EQ(s.planes[0].name, "plane1");
+  h.undo(s);  // the contour
+  EXPECT_TRUE(s.planes[1].lumenContourMm.empty());
+  h.redo(s);
+  h.redo(s);
+  EXPECT_EQ(s.planes[0].name, "ascending aorta");
+  EXPECT_EQ(s.planes[1].lumenContourMm.size(), 3u);
+  h.redo(s);
+  EXPECT_EQ(s.planes.size(), 1u);
   EXPECT_FALSE(h.canRedo());
 }

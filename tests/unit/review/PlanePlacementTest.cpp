@@ -1,5 +1,5 @@
-// A plane a reader draws across a vessel faces the way the blood goes and is named as the
-// case's first plane.
+// A plane a reader draws across a vessel faces the way the blood goes, and a new plane gets the
+// first free name.
 
 #include <gtest/gtest.h>
 
@@ -20,11 +20,23 @@ TEST(PlanePlacement, ALineDrawnAgainstTheFlowGivesAPlaneFacingDownstream) {
   const std::vector<std::uint8_t> vessel(g.voxelCount(), 1);
   const PatientSlice coronal = slicePlane(g, SliceOrientation::Coronal, {0, 0, 0});
   // From +L to -L: the line's own normal is +S, against the flow.
-  const auto plane = review::planeDrawnAcross(coronal, {5, 0, 1}, {-5, 0, 1}, s, vessel, 200.0);
-  EXPECT_EQ(plane.name, "plane1");
+  const auto plane =
+      review::planeDrawnAcross(coronal, {5, 0, 1}, {-5, 0, 1}, s, vessel, 200.0, "ascending");
+  EXPECT_EQ(plane.name, "ascending");
   EXPECT_NEAR(plane.normalLps.z(), -1.0, 1e-12);
   EXPECT_NEAR(plane.radiusMm, 5.0, 1e-12);
   EXPECT_TRUE(plane.centreLpsMm.isApprox(Eigen::Vector3d(0, 0, 1)));
-  EXPECT_THROW(review::planeDrawnAcross(coronal, {0, 0, 0}, {0.1, 0, 0}, s, vessel, 200.0),
-               InputError);
+  EXPECT_THROW(
+      review::planeDrawnAcross(coronal, {0, 0, 0}, {0.1, 0, 0}, s, vessel, 200.0, "too short"),
+      InputError);
+}
+
+TEST(PlanePlacement, ANewPlaneGetsTheFirstNameNoPlaneHas) {
+  std::vector<pipeline::MeasurementPlaneParameters> planes;
+  EXPECT_EQ(review::unusedPlaneName(planes), "plane1");
+  planes.push_back({"plane1", {0, 0, 0}, {0, 0, 1}, 10.0, {}});
+  planes.push_back({"plane3", {0, 0, 0}, {0, 0, 1}, 10.0, {}});
+  EXPECT_EQ(review::unusedPlaneName(planes), "plane2");
+  planes.push_back({"plane2", {0, 0, 0}, {0, 0, 1}, 10.0, {}});
+  EXPECT_EQ(review::unusedPlaneName(planes), "plane4");
 }

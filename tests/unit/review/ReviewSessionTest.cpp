@@ -24,7 +24,9 @@ TEST(ReviewSession, EveryFieldSurvivesTheFile) {
   s.cameraUp = {0, 1, 0};
   s.cameraDistanceMm = 412.5;
   s.windowLayout = "AAAA/wAAAAD9";
-  s.measurementPlane = MeasurementPlaneParameters{"plane1", {3, -20, 41}, {0, 0.6, 0.8}, 12.5};
+  s.planes = {{"plane1", {3, -20, 41}, {0, 0.6, 0.8}, 12.5, {}},
+              {"aortic valve", {0, 1, 2}, {1, 0, 0}, 15.0, {{0, 0}, {5, 0}, {5, 4}, {-1, 3}}}};
+  s.selectedPlane = 1;
   s.selectedTrack = 3;
   s.brush = BrushedBox{4, VoxelAttribute::Lambda2, VoxelAttribute::Speed, -1e4, -100, 20, 80};
   writeSession(s, dir / "s.json");
@@ -34,9 +36,12 @@ TEST(ReviewSession, EveryFieldSurvivesTheFile) {
   EXPECT_EQ(back.cursorLps, s.cursorLps);
   EXPECT_FALSE(back.parameters.correction.eddy.has_value());
   EXPECT_DOUBLE_EQ(back.parameters.vortices.seedFraction, 0.35);
-  ASSERT_TRUE(back.measurementPlane.has_value());
-  EXPECT_EQ(back.measurementPlane->centreLpsMm, Eigen::Vector3d(3, -20, 41));
-  EXPECT_EQ(back.measurementPlane->radiusMm, 12.5);
+  ASSERT_EQ(back.planes.size(), 2u);
+  EXPECT_EQ(back.planes[0].centreLpsMm, Eigen::Vector3d(3, -20, 41));
+  EXPECT_EQ(back.planes[0].radiusMm, 12.5);
+  EXPECT_EQ(back.planes[1].name, "aortic valve");
+  EXPECT_EQ(back.planes[1].lumenContourMm, s.planes[1].lumenContourMm);
+  EXPECT_EQ(back.selectedPlane, 1);
   EXPECT_EQ(back.selectedTrack, 3);
   ASSERT_TRUE(back.brush.has_value());
   EXPECT_EQ(back.brush->y, VoxelAttribute::Speed);
@@ -55,7 +60,7 @@ TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
   const nlohmann::json good = toJson(ReviewSession{});
   EXPECT_EQ(errorOf(good), "");
   auto j = good;
-  j["version"] = 2;
+  j["version"] = 3;
   EXPECT_NE(errorOf(j).find("'version'"), std::string::npos);
   j = good;
   j.erase("frame");
@@ -70,11 +75,18 @@ TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
   j["parameters"]["vortices"]["seed_fraction"] = 2;
   EXPECT_NE(errorOf(j).find("vortices.seed_fraction"), std::string::npos);
   j = good;
-  j["measurement_plane"] = {{"radius_mm", 0}};
-  EXPECT_NE(errorOf(j).find("'measurement_plane'"), std::string::npos);
+  j["planes"] = {{{"radius_mm", 0}}};
+  EXPECT_NE(errorOf(j).find("'planes'"), std::string::npos);
   EXPECT_NE(errorOf(j).find("radius_mm"), std::string::npos);
   j = good;
-  j.erase("measurement_plane");  // sessions written before planes and selections were saved
+  j["selected_plane"] = 0;  // there is no plane 0
+  EXPECT_NE(errorOf(j).find("'selected_plane'"), std::string::npos);
+  j = good;
+  j["measurement_plane"] = nullptr;  // version 1's key, in a version 2 file
+  EXPECT_NE(errorOf(j).find("'measurement_plane'"), std::string::npos);
+  j = good;
+  j.erase("planes");  // sessions written before planes and selections were saved
+  j.erase("selected_plane");
   j.erase("selection");
   EXPECT_EQ(errorOf(j), "");
   j = good;
@@ -87,6 +99,24 @@ TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
   j["extra"] = 1;
   EXPECT_NE(errorOf(j).find("'extra'"), std::string::npos);
   EXPECT_THROW(readSession("/nonexistent/session.json"), InputError);
+}
+
+TEST(ReviewSession, AVersionOneSessionsPlaneAndAParameterFilesPlanesBecomeTheReviewsPlanes) {
+  nlohmann::json j = toJson(ReviewSession{});
+  j["version"] = 1;
+  j.erase("planes");
+  j.erase("selected_plane");
+  j["measurement_plane"] = {{"name", "plane1"},
+                            {"centre_lps_mm", {1, 2, 3}},
+                            {"normal_lps", {0, 0, 1}},
+                            {"radius_mm", 9}};
+  j["parameters"]["quantification"]["planes"] = {{{"name", "from the file"}, {"radius_mm", 7}}};
+  const ReviewSession s = sessionFromJson(j, "old.json");
+  ASSERT_EQ(s.planes.size(), 2u);
+  EXPECT_EQ(s.planes[0].centreLpsMm, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(s.planes[1].name, "from the file");
+  EXPECT_EQ(s.selectedPlane, 0);
+  EXPECT_TRUE(s.parameters.quantification.planes.empty());  // one list: the review's
 }
 
 TEST(ReviewSession, KeepsTheCameraAndStartsTheCursorAtTheVolumesCentre) {

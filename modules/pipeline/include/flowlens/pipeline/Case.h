@@ -38,6 +38,10 @@ class Case {
   // Stages whose result no longer matches become out of date; results stay readable until a
   // run replaces them.
   void setParameters(CaseParameters parameters) { parameters_ = std::move(parameters); }
+  // The measurement planes alone: no stage goes out of date (planeFlows). Not during a run.
+  void setPlanes(std::vector<MeasurementPlaneParameters> planes) {
+    parameters_.quantification.planes = std::move(planes);
+  }
 
   // Runs every stage up to parameters().lastStage that is out of date, in order; `stageDone`
   // (if any) is called, on the running thread, as each stage's new result is in place. Throws

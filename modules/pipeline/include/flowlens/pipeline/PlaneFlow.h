@@ -15,6 +15,7 @@
 #include "flowlens/core/FlowSeries.h"
 #include "flowlens/core/PatientSlice.h"
 #include "flowlens/pipeline/CaseParameters.h"
+#include "flowlens/pipeline/StageResults.h"
 
 namespace flowlens::pipeline {
 
@@ -22,6 +23,11 @@ namespace flowlens::pipeline {
 analysis::FlowThroughPlane planeFlow(const FlowSeries& corrected,
                                      const std::vector<std::uint8_t>& vessel,
                                      const MeasurementPlaneParameters& plane, double rrIntervalMs);
+
+// The flow through each plane on a case's results (empty while any of them is missing).
+std::vector<analysis::FlowThroughPlane> planeFlows(
+    const std::vector<MeasurementPlaneParameters>& planes, const CorrectionResult* correction,
+    const SegmentationResult* segmentation, const AnalysisResult* analysis);
 
 // What a reader is told when the plane's net flow is near zero (flow.netFlowNearZero()): its
 // forward direction and regurgitant fraction are not to be trusted.

@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "flowlens/analysis/FlowQuantification.h"
@@ -29,6 +30,11 @@ struct CrossSectionGrid {
   Eigen::Vector3d lpsAt(const Eigen::Vector2d& inPlaneMm) const;
 };
 
+// The patient directions a vector points along, the largest first, for an oblique view's edges:
+// the letter (L/R, P/A, S/I) of each component of at least a quarter of its length ("S" for
+// (0, 0, 1), "AS" for (0, -0.8, 0.6)).
+std::string directionLabel(const Eigen::Vector3d& lps);
+
 // The grid a cross-section view shows: the plane's disk with a margin (1.5 radii either side of
 // the centre), at half the study's finest spacing.
 CrossSectionGrid crossSectionGrid(const pipeline::MeasurementPlaneParameters& plane,
@@ -43,10 +49,14 @@ std::vector<float> throughPlaneVelocityOnGrid(const CrossSectionGrid& grid, cons
                                               std::size_t frame, const Eigen::Vector3d& normalLps);
 
 // The lumen's outline on the plane: along `points` rays from the centre (evenly turned, the first
-// along u), where the vessel mask (trilinear, its 0.5 level) is first left, but not beyond the
-// plane's radius. A star-shaped outline: a branch behind the lumen's wall is not followed. Throws
-// InputError when the plane's centre is not in the vessel.
-constexpr int kLumenContourPoints = 48;
+// along u), where the vessel wall is first crossed, but not beyond the plane's radius. The wall
+// is where the vessel mask (0 and 1, trilinear) falls below 0.5: halfway between a lumen voxel
+// and its neighbour outside, so the area is unbiased. The radii are then smoothed round the
+// outline ([1 2 1] / 4), which takes off the voxels' staircase and leaves a circle as it is (a
+// Gaussian blur of the mask, as the 3D surface has, would shrink it: 3 % of the area of an
+// 11 mm tube at 2 mm voxels). A star-shaped outline: a branch behind the lumen's wall is not
+// followed. Throws InputError when the plane's centre is not in the vessel.
+constexpr int kLumenContourPoints = 32;
 std::vector<Eigen::Vector2d> lumenContour(const pipeline::MeasurementPlaneParameters& plane,
                                           const VolumeGeometry& study,
                                           const std::vector<std::uint8_t>& vessel,

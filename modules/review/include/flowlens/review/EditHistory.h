@@ -28,8 +28,13 @@ struct Edit {
 
 // The edits of the workstation.
 Edit moveCursor(const Eigen::Vector3d& lps);
-// A plane drawn across the vessel, or none (cleared).
-Edit placePlane(const std::optional<pipeline::MeasurementPlaneParameters>& plane);
+// The measurement planes: one added (and selected), one changed ("tilt", "edit the lumen of",
+// "rename": the menu reads "tilt plane2"), one removed. Undo puts back the list and which plane
+// was selected.
+Edit addPlane(const pipeline::MeasurementPlaneParameters& plane);
+Edit changePlane(std::size_t index, const pipeline::MeasurementPlaneParameters& plane,
+                 const std::string& how);
+Edit removePlane(std::size_t index);
 // A vortex track picked in 3D (0: none): the brushed box is cleared, as the window shows one
 // selection at a time.
 Edit selectTrack(int track);

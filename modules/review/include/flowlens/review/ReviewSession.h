@@ -1,8 +1,8 @@
 #pragma once
 // The state of a review in the workstation, saved and restored as a versioned JSON file: the
-// case, its parameters, the time, the cursor, what the slices show, the measurement plane, the
+// case, its parameters, the time, the cursor, what the slices show, the measurement planes, the
 // selection, the 3D camera and the window's layout. Written atomically; reading refuses what it
-// does not know, naming the key.
+// does not know, naming the key. Version 1 files (one plane, "measurement_plane") still read.
 
 #include <Eigen/Dense>
 #include <array>
@@ -19,14 +19,17 @@
 namespace flowlens::review {
 
 struct ReviewSession {
-  static constexpr int kVersion = 1;
+  static constexpr int kVersion = 2;
   std::string input;  // the DICOM folder or exported study
   pipeline::CaseParameters parameters;
   int frame = 0;
   Eigen::Vector3d cursorLps = Eigen::Vector3d::Zero();  // mm
   std::string sliceQuantity = "magnitude";              // the slice views' quantity
-  // The plane drawn in a slice view for the plane flow curve (absent from older sessions).
-  std::optional<pipeline::MeasurementPlaneParameters> measurementPlane;
+  // The measurement planes the reader placed, each with its name and lumen contour, and the one
+  // the cross-section view shows (-1: none). The workstation measures these: planes in a
+  // session's parameters (quantification.planes) join them when it is read, after them.
+  std::vector<pipeline::MeasurementPlaneParameters> planes;
+  int selectedPlane = -1;
   // The selection (absent from older sessions): the vortex track picked in 3D (0: none), or the
   // box brushed in the scatterplot, brushed again on the results when they are in.
   int selectedTrack = 0;

@@ -1,0 +1,187 @@
+// The main window's measurement planes: placing them (a line in a slice, or square to the vessel
+// at the cursor), editing them (turned by a handle, renamed, their lumen contour dragged or found
+// again, removed), showing them in the slices, the table and the cross-section, and the table's
+// CSV. Every change is an edit of the review (review/EditHistory.h), so Edit > Undo takes it back.
+
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QSlider>
+#include <QStatusBar>
+
+#include "CrossSectionView.h"
+#include "MainWindow.h"
+#include "PlaneFlowView.h"
+#include "SliceView.h"
+#include "flowlens/core/Error.h"
+#include "flowlens/pipeline/PlaneFlow.h"
+#include "flowlens/review/CrossSection.h"
+#include "flowlens/review/PlanePlacement.h"
+#include "flowlens/review/PlaneTable.h"
+
+namespace flowlens::workstation {
+
+void MainWindow::connectPlaneViews() {
+  connect(planeFlow_, &PlaneFlowView::planeSelected, this, &MainWindow::selectPlane);
+  connect(planeFlow_, &PlaneFlowView::planeRenamed, this, &MainWindow::renamePlane);
+  connect(planeFlow_, &PlaneFlowView::removeRequested, this,
+          [this](int index) { applyEdit(review::removePlane(static_cast<std::size_t>(index))); });
+  connect(planeFlow_, &PlaneFlowView::perpendicularRequested, this,
+          &MainWindow::placePerpendicularPlane);
+  connect(planeFlow_, &PlaneFlowView::exportRequested, this, &MainWindow::choosePlaneTableFile);
+  connect(crossSection_, &CrossSectionView::contourEdited, this,
+          [this](int index, const std::vector<Eigen::Vector2d>& contour) {
+            if (index < 0 || index >= static_cast<int>(state_.planes.size())) return;
+            auto plane = state_.planes[static_cast<std::size_t>(index)];
+            plane.lumenContourMm = contour;
+            editPlane(index, plane, "edit the lumen of");
+          });
+  connect(crossSection_, &CrossSectionView::outlineRequested, this, &MainWindow::outlinePlane);
+  for (auto* slice : slices_)
+    connect(slice, &SliceView::planeHandleDragged, this, &MainWindow::turnPlane);
+}
+
+void MainWindow::selectPlane(int index) {
+  if (index < -1 || index >= static_cast<int>(state_.planes.size())) return;
+  state_.selectedPlane = index;  // where the reader looks: not an edit
+  showPlanes();
+}
+
+void MainWindow::placePlane(const SliceView* view, const Eigen::Vector3d& fromLps,
+                            const Eigen::Vector3d& toLps) {
+  const auto correction = controller_.correction();
+  const auto segmentation = controller_.segmentation();
+  const auto analysis = controller_.analysis();
+  if (!correction || !segmentation || !analysis) {
+    statusBar()->showMessage("a measurement plane needs the vessels and the analysis: Run (F5)");
+    return;
+  }
+  try {
+    applyEdit(review::addPlane(review::planeDrawnAcross(
+        view->slice(), fromLps, toLps, *correction->series, segmentation->segmentation.mask,
+        analysis->rrIntervalMs, review::unusedPlaneName(state_.planes))));
+  } catch (const InputError& e) {
+    statusBar()->showMessage(QString("no plane: ") + e.what());
+    return;
+  }
+  for (auto* d : findChildren<QDockWidget*>())
+    if (d->widget() == planeFlow_) d->raise();
+}
+
+void MainWindow::placePerpendicularPlane() {
+  const auto correction = controller_.correction();
+  const auto segmentation = controller_.segmentation();
+  const auto analysis = controller_.analysis();
+  if (!correction || !segmentation || !analysis) {
+    statusBar()->showMessage("a measurement plane needs the vessels and the analysis: Run (F5)");
+    return;
+  }
+  try {
+    auto plane =
+        review::planePerpendicularToVessel(state_.cursorLps, *correction->series,
+                                           segmentation->segmentation.mask, analysis->rrIntervalMs);
+    plane.name = review::unusedPlaneName(state_.planes);
+    applyEdit(review::addPlane(plane));
+    statusBar()->showMessage(QString("%1: square to the vessel at the cursor, its lumen outlined "
+                                     "(drag the outline's points in the cross-section to edit it)")
+                                 .arg(QString::fromStdString(plane.name)));
+  } catch (const InputError& e) {
+    statusBar()->showMessage(QString("no plane: ") + e.what());
+    return;
+  }
+  for (auto* d : findChildren<QDockWidget*>())
+    if (d->widget() == crossSection_) d->raise();
+}
+
+void MainWindow::editPlane(int index, const pipeline::MeasurementPlaneParameters& plane,
+                           const std::string& how) {
+  if (index < 0 || index >= static_cast<int>(state_.planes.size())) return;
+  applyEdit(review::changePlane(static_cast<std::size_t>(index), plane, how));
+}
+
+void MainWindow::renamePlane(int index, const QString& name) {
+  if (index < 0 || index >= static_cast<int>(state_.planes.size())) return;
+  for (std::size_t i = 0; i < state_.planes.size(); ++i)
+    if (static_cast<int>(i) != index && state_.planes[i].name == name.toStdString()) {
+      statusBar()->showMessage("another plane is called " + name + ": each name is one plane's");
+      showPlanes();  // the table shows the old name again
+      return;
+    }
+  auto plane = state_.planes[static_cast<std::size_t>(index)];
+  plane.name = name.toStdString();
+  editPlane(index, plane, "rename");
+}
+
+void MainWindow::turnPlane(int index, const Eigen::Vector3d& axisLps,
+                           const Eigen::Vector3d& fromLps, const Eigen::Vector3d& toLps) {
+  const auto segmentation = controller_.segmentation();
+  const auto study = controller_.study();
+  if (!segmentation || !study || index < 0 || index >= static_cast<int>(state_.planes.size()))
+    return;
+  editPlane(index,
+            review::planeTurned(state_.planes[static_cast<std::size_t>(index)], axisLps, fromLps,
+                                toLps, study->geometry, segmentation->segmentation.mask),
+            "turn");
+}
+
+void MainWindow::outlinePlane(int index) {
+  const auto segmentation = controller_.segmentation();
+  const auto study = controller_.study();
+  if (!segmentation || !study || index < 0 || index >= static_cast<int>(state_.planes.size()))
+    return;
+  auto plane = state_.planes[static_cast<std::size_t>(index)];
+  try {
+    plane.lumenContourMm =
+        review::lumenContour(plane, study->geometry, segmentation->segmentation.mask);
+  } catch (const InputError& e) {
+    statusBar()->showMessage(QString("no outline: ") + e.what());
+    return;
+  }
+  editPlane(index, plane, "outline the lumen of");
+}
+
+void MainWindow::showPlanes() {
+  const int selected = state_.selectedPlane;
+  for (auto* v : slices_) v->setPlanes(state_.planes, selected);
+  const auto correction = controller_.correction();
+  const auto flows =
+      pipeline::planeFlows(state_.planes, correction.get(), controller_.segmentation().get(),
+                           controller_.analysis().get());
+  planeFlow_->setPlanes(state_.planes, flows,
+                        correction ? correction->series->triggerTimesMs : std::vector<double>{},
+                        selected);
+  planeFlow_->setFrame(time_->value());
+  crossSection_->setPlane(selected >= 0
+                              ? std::optional(state_.planes[static_cast<std::size_t>(selected)])
+                              : std::nullopt,
+                          selected);
+}
+
+void MainWindow::choosePlaneTableFile() {
+  const QString file = QFileDialog::getSaveFileName(this, "Export the planes' table", QString(),
+                                                    "CSV tables (*.csv)");
+  if (!file.isEmpty()) exportPlaneTable(file.endsWith(".csv") ? file : file + ".csv");
+}
+
+bool MainWindow::exportPlaneTable(const QString& file) {
+  const auto correction = controller_.correction();
+  const auto flows =
+      pipeline::planeFlows(state_.planes, correction.get(), controller_.segmentation().get(),
+                           controller_.analysis().get());
+  if (state_.planes.empty() || flows.size() != state_.planes.size()) {
+    statusBar()->showMessage("no planes measured: place one on a case that has run");
+    return false;
+  }
+  try {
+    review::writePlaneTable(state_.planes, flows, file.toStdString());
+    const auto curves = review::curvesFileBeside(file.toStdString());
+    review::writePlaneCurves(state_.planes, flows, correction->series->triggerTimesMs, curves);
+    statusBar()->showMessage("the planes' table is in " + file + ", their curves in " +
+                             QString::fromStdString(curves.string()));
+    return true;
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(QString("the table was not written: ") + e.what());
+    return false;
+  }
+}
+
+}  // namespace flowlens::workstation

@@ -1,0 +1,24 @@
+#pragma once
+// The measurement planes' table as a reader exports it: one CSV row per plane (where it is and
+// what flows through it) and one CSV of the curves (each plane's flow rate and peak velocity per
+// frame). Units are in the column names; both files are written atomically.
+
+#include <filesystem>
+#include <vector>
+
+#include "flowlens/analysis/FlowQuantification.h"
+#include "flowlens/pipeline/CaseParameters.h"
+
+namespace flowlens::review {
+
+// `flows[i]` is the flow through `planes[i]`; `triggerTimesMs` the study's frames.
+void writePlaneTable(const std::vector<pipeline::MeasurementPlaneParameters>& planes,
+                     const std::vector<analysis::FlowThroughPlane>& flows,
+                     const std::filesystem::path& file);
+void writePlaneCurves(const std::vector<pipeline::MeasurementPlaneParameters>& planes,
+                      const std::vector<analysis::FlowThroughPlane>& flows,
+                      const std::vector<double>& triggerTimesMs, const std::filesystem::path& file);
+// Where the curves go beside a table file: "planes.csv" -> "planes_curves.csv".
+std::filesystem::path curvesFileBeside(const std::filesystem::path& tableFile);
+
+}  // namespace flowlens::review

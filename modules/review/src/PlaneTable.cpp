@@ -1,0 +1,78 @@
+#include "flowlens/review/PlaneTable.h"
+
+#include <stdexcept>
+
+#include "flowlens/io/CsvTable.h"
+
+namespace flowlens::review {
+namespace {
+
+void checkMatched(const std::vector<pipeline::MeasurementPlaneParameters>& planes,
+                  const std::vector<analysis::FlowThroughPlane>& flows) {
+  if (planes.size() != flows.size())
+    throw std::logic_error("plane table: one flow per plane is needed");
+}
+
+}  // namespace
+
+void writePlaneTable(const std::vector<pipeline::MeasurementPlaneParameters>& planes,
+                     const std::vector<analysis::FlowThroughPlane>& flows,
+                     const std::filesystem::path& file) {
+  checkMatched(planes, flows);
+  io::CsvTable table({"plane", "centre_l_mm", "centre_p_mm", "centre_s_mm", "forward_direction_l",
+                      "forward_direction_p", "forward_direction_s", "radius_mm", "lumen",
+                      "lumen_area_mm2", "stroke_volume_ml", "forward_volume_ml",
+                      "backward_volume_ml", "regurgitant_fraction_percent",
+                      "peak_flow_rate_ml_per_s", "peak_through_plane_velocity_cm_per_s",
+                      "net_flow_share"});
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    const auto& plane = planes[i];
+    const auto& flow = flows[i];
+    table.newRow();
+    table.add(plane.name);
+    for (int a = 0; a < 3; ++a) table.add(plane.centreLpsMm[a]);
+    for (int a = 0; a < 3; ++a) table.add(flow.forwardDirectionLps[a]);
+    table.add(plane.radiusMm);
+    table.add(std::string(plane.lumenContourMm.empty() ? "vessel mask" : "contour"));
+    table.add(flow.lumenAreaMm2);
+    table.add(flow.strokeVolumeMl);
+    table.add(flow.forwardVolumeMl);
+    table.add(flow.backwardVolumeMl);
+    table.add(100.0 * flow.regurgitantFraction);
+    table.add(flow.peakFlowRateMlS);
+    table.add(flow.peakThroughPlaneVelocityCmS);
+    table.add(flow.netFlowShare);
+  }
+  table.write(file);
+}
+
+void writePlaneCurves(const std::vector<pipeline::MeasurementPlaneParameters>& planes,
+                      const std::vector<analysis::FlowThroughPlane>& flows,
+                      const std::vector<double>& triggerTimesMs,
+                      const std::filesystem::path& file) {
+  checkMatched(planes, flows);
+  std::vector<std::string> header = {"frame", "trigger_time_ms"};
+  for (const auto& plane : planes) {
+    header.push_back(plane.name + "_flow_rate_ml_per_s");
+    header.push_back(plane.name + "_peak_through_plane_velocity_cm_per_s");
+  }
+  io::CsvTable curves(header);
+  for (std::size_t f = 0; f < triggerTimesMs.size(); ++f) {
+    curves.newRow();
+    curves.add(static_cast<long long>(f));
+    curves.add(triggerTimesMs[f]);
+    for (const auto& flow : flows) {
+      curves.add(flow.flowRateMlS.at(f));
+      curves.add(flow.peakThroughPlaneVelocityCmSPerFrame.at(f));
+    }
+  }
+  curves.write(file);
+}
+
+std::filesystem::path curvesFileBeside(const std::filesystem::path& tableFile) {
+  std::filesystem::path curves = tableFile;
+  curves.replace_filename(tableFile.stem().string() + "_curves" + tableFile.extension().string());
+  return curves;
+}
+
+}  // namespace flowlens::review
