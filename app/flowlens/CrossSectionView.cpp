@@ -16,7 +16,8 @@
 namespace flowlens::workstation {
 namespace {
 
-constexpr double kHandlePixels = 7.0;  // how near a press must be to a contour point
+constexpr double kHandlePixels = 7.0;      // how near a press must be to a contour point
+constexpr double kDotSpacingPixels = 9.0;  // the outline's points are dotted from this apart
 constexpr double kZoomPerNotch = 1.25, kMaxZoom = 8.0;
 // The layout: the quantity's bar at the top, a line of text, and the side margins (labels and
 // the colour bar), widget pixels.
@@ -57,7 +58,7 @@ CrossSectionView::CrossSectionView(QWidget* parent) : QWidget(parent) {
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addLayout(bar);
   layout->addStretch(1);
-  setMinimumSize(220, 220);
+  setMinimumSize(200, 150);  // a 720-line screen leaves the tabbed panels about that much
   rebuild();
 }
 
@@ -175,10 +176,17 @@ void CrossSectionView::paintEvent(QPaintEvent*) {
     painter.drawPolygon(outline);
     painter.setPen(QPen(colour, 1.8));
     painter.drawPolygon(outline);
-    painter.setBrush(colour);
-    painter.setPen(QPen(Qt::black, 1));
-    for (const QPointF& p : outline) painter.drawEllipse(p, 2.5, 2.5);
-    painter.setBrush(Qt::NoBrush);
+    // A dot on each point once they are far enough apart to be told apart (zoom in to see
+    // them on a small picture; a press near the outline finds its nearest point either way).
+    double perimeter = 0.0;
+    for (int i = 0; i < outline.size(); ++i)
+      perimeter += QLineF(outline[i], outline[(i + 1) % outline.size()]).length();
+    if (perimeter / outline.size() >= kDotSpacingPixels) {
+      painter.setBrush(colour);
+      painter.setPen(Qt::NoPen);
+      for (const QPointF& p : outline) painter.drawEllipse(p, 2.2, 2.2);
+      painter.setBrush(Qt::NoBrush);
+    }
   }
   painter.restore();
   // The patient directions at the edges (outside the picture), a scale bar and the colour bar.
@@ -200,7 +208,7 @@ void CrossSectionView::paintEvent(QPaintEvent*) {
   painter.drawText(
       QPointF(0.5 * width() - 0.5 * metrics.horizontalAdvance(down), height() - kLabelPixels - 2),
       down);
-  const double barMm = scaleBarMm(width() / mmToWidget);
+  const double barMm = scaleBarMm(std::max(r.width(), 0.5 * width()) / mmToWidget);
   const double barPixels = barMm * mmToWidget;
   painter.drawLine(QPointF(8, height() - 6), QPointF(8 + barPixels, height() - 6));
   painter.drawText(QPointF(8, height() - 9), QString("%1 mm").arg(barMm));

@@ -19,6 +19,7 @@
 #include <QPushButton>
 #include <QSaveFile>
 #include <QScopedValueRollback>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
 #include <QStandardPaths>
@@ -61,6 +62,16 @@ QDockWidget* dock(QMainWindow* window, const QString& title, QWidget* content,
   d->setWidget(content);
   window->addDockWidget(area, d);
   return d;
+}
+
+// A panel of the tabbed group beside the slices: it scrolls when the dock is smaller than it
+// needs, so that the panels' minimum sizes do not make the window taller than a 720-line screen.
+QDockWidget* panelDock(QMainWindow* window, const QString& title, QWidget* content) {
+  auto* scroll = new QScrollArea;
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(content);
+  return dock(window, title, scroll, Qt::RightDockWidgetArea);
 }
 
 }  // namespace
@@ -110,23 +121,23 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   sideLayout->addWidget(runButton);
   // Parameters before a run, curves after it: they share a place, as tabs.
   QDockWidget* parameters = dock(this, "Parameters", side, Qt::RightDockWidgetArea);
-  QDockWidget* curvesDock = dock(this, "Curves", curves_, Qt::RightDockWidgetArea);
+  QDockWidget* curvesDock = panelDock(this, "Curves", curves_);
   tabifyDockWidget(parameters, curvesDock);
   planeFlow_ = new PlaneFlowView;
   connect(planeFlow_, &PlaneFlowView::frameHovered, this, [this](int f) { time_->setValue(f); });
-  QDockWidget* planeDock = dock(this, "Planes", planeFlow_, Qt::RightDockWidgetArea);
+  QDockWidget* planeDock = panelDock(this, "Planes", planeFlow_);
   tabifyDockWidget(curvesDock, planeDock);
   crossSection_ = new CrossSectionView;
-  tabifyDockWidget(planeDock, dock(this, "Cross-section", crossSection_, Qt::RightDockWidgetArea));
+  tabifyDockWidget(planeDock, panelDock(this, "Cross-section", crossSection_));
   connectPlaneViews();
   pod_ = new PodSpectrumView;
-  QDockWidget* podDock = dock(this, "POD spectrum", pod_, Qt::RightDockWidgetArea);
+  QDockWidget* podDock = panelDock(this, "POD spectrum", pod_);
   tabifyDockWidget(planeDock, podDock);
   scatter_ = new ScatterPlot;
-  QDockWidget* scatterDock = dock(this, "Scatterplot", scatter_, Qt::RightDockWidgetArea);
+  QDockWidget* scatterDock = panelDock(this, "Scatterplot", scatter_);
   tabifyDockWidget(podDock, scatterDock);
   cutaways_ = new CutawayPanel(view3d_);
-  tabifyDockWidget(scatterDock, dock(this, "Cutaways", cutaways_, Qt::RightDockWidgetArea));
+  tabifyDockWidget(scatterDock, panelDock(this, "Cutaways", cutaways_));
   // Brushed voxels light up in the slices and the 3D view.
   connect(scatter_, &ScatterPlot::brushed, this, [this](const review::DegreeOfInterest& doi) {
     if (!showingEdit_) recordEdit(review::brushBox(scatter_->lastBrush()));

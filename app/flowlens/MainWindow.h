@@ -122,6 +122,7 @@ class MainWindow : public QMainWindow {
   // The planes in the slices, the table and curves, and the selected one in the cross-section.
   void showPlanes();
   void connectPlaneViews();
+  void raisePanelOf(QWidget* content);  // the dock tab that holds it comes to the front
   void editPlane(int index, const pipeline::MeasurementPlaneParameters& plane,
                  const std::string& how);
   void renamePlane(int index, const QString& name);

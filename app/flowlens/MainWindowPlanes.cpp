@@ -40,6 +40,11 @@ void MainWindow::connectPlaneViews() {
     connect(slice, &SliceView::planeHandleDragged, this, &MainWindow::turnPlane);
 }
 
+void MainWindow::raisePanelOf(QWidget* content) {
+  for (auto* d : findChildren<QDockWidget*>())
+    if (d->isAncestorOf(content)) d->raise();
+}
+
 void MainWindow::selectPlane(int index) {
   if (index < -1 || index >= static_cast<int>(state_.planes.size())) return;
   state_.selectedPlane = index;  // where the reader looks: not an edit
@@ -63,8 +68,7 @@ void MainWindow::placePlane(const SliceView* view, const Eigen::Vector3d& fromLp
     statusBar()->showMessage(QString("no plane: ") + e.what());
     return;
   }
-  for (auto* d : findChildren<QDockWidget*>())
-    if (d->widget() == planeFlow_) d->raise();
+  raisePanelOf(planeFlow_);
 }
 
 void MainWindow::placePerpendicularPlane() {
@@ -88,8 +92,7 @@ void MainWindow::placePerpendicularPlane() {
     statusBar()->showMessage(QString("no plane: ") + e.what());
     return;
   }
-  for (auto* d : findChildren<QDockWidget*>())
-    if (d->widget() == crossSection_) d->raise();
+  raisePanelOf(crossSection_);
 }
 
 void MainWindow::editPlane(int index, const pipeline::MeasurementPlaneParameters& plane,

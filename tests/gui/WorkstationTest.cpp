@@ -824,6 +824,8 @@ class WorkstationTest : public QObject {
     // The reader clicks 3 mm off the centreline and presses P.
     window_->setCursorLps(oblique + Eigen::Vector3d(3, 0, 0));
     const std::size_t before = window_->planes().size();
+    window_->activateWindow();  // P is a window shortcut
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
     QTest::keyClick(window_.get(), Qt::Key_P);
     QCOMPARE(window_->planes().size(), before + 1);
     const int index = window_->selectedPlane();
@@ -914,19 +916,22 @@ class WorkstationTest : public QObject {
     QVERIFY(readText(csv).contains(QString::fromStdString(square.name) + ","));
     QVERIFY(readText(dir_.path() + "/planes_curves.csv")
                 .startsWith("frame,trigger_time_ms,plane1_flow_rate_ml_per_s"));
-    if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS")) {  // at 1280 x 720, each panel raised
-      const QSize size = window_->size();
-      window_->resize(1280, 720);
-      for (auto* d : window_->findChildren<QDockWidget*>()) {
-        if (d->windowTitle() != "Planes" && d->windowTitle() != "Cross-section") continue;
-        d->raise();
-        QTest::qWait(100);
-        window_->writeScreenshot(window_.get(), qEnvironmentVariable("FLOWLENS_GUI_SHOTS") +
-                                                    "/window_" + d->windowTitle().toLower() +
-                                                    ".png");
-      }
-      window_->resize(size);
+    // At 1280 x 720 (a laptop's screen) the window fits: the panels scroll instead of holding
+    // it taller. The shots are of each new panel raised, at that size.
+    const QSize size = window_->size();
+    window_->resize(1280, 720);
+    QTest::qWait(50);
+    QCOMPARE(window_->height(), 720);
+    for (auto* d : window_->findChildren<QDockWidget*>()) {
+      if (!qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS") ||
+          (d->windowTitle() != "Planes" && d->windowTitle() != "Cross-section"))
+        continue;
+      d->raise();
+      QTest::qWait(100);
+      window_->writeScreenshot(window_.get(), qEnvironmentVariable("FLOWLENS_GUI_SHOTS") +
+                                                  "/window_" + d->windowTitle().toLower() + ".png");
     }
+    window_->resize(size);
   }
 
   void theReportIsExportedWithTheViewAsShown() {

@@ -13,7 +13,7 @@
 namespace flowlens::review {
 namespace {
 
-constexpr double kGridRadii = 1.5;           // the cross-section's half width, in disk radii
+constexpr double kGridRadii = 1.25;          // the cross-section's half width, in disk radii
 constexpr double kLumenSearchRadiusMm = 40;  // how far "perpendicular here" looks for the wall
 
 std::string positionText(const Eigen::Vector3d& lps) {

@@ -95,7 +95,7 @@ TEST(CrossSection, TheReformatSamplesTheVolumeOnThePlane) {
   plane.radiusMm = 6.0;
   const auto grid = review::crossSectionGrid(plane, g);
   EXPECT_NEAR(grid.pixelMm, 0.6, 1e-12);  // half the finest spacing (1.2 mm)
-  EXPECT_GE(grid.sizePixels * grid.pixelMm, 2 * 1.5 * plane.radiusMm);
+  EXPECT_GE(grid.sizePixels * grid.pixelMm, 2 * 1.25 * plane.radiusMm);
   // A field linear in L is read back exactly (trilinear interpolation of a linear field), and
   // the pixel's position lies in the plane.
   const auto values = review::sampleOnGrid(grid, g, lCoordinate.data());

@@ -35,7 +35,7 @@ struct CrossSectionGrid {
 // (0, 0, 1), "AS" for (0, -0.8, 0.6)).
 std::string directionLabel(const Eigen::Vector3d& lps);
 
-// The grid a cross-section view shows: the plane's disk with a margin (1.5 radii either side of
+// The grid a cross-section view shows: the plane's disk with a margin (1.25 radii either side of
 // the centre), at half the study's finest spacing.
 CrossSectionGrid crossSectionGrid(const pipeline::MeasurementPlaneParameters& plane,
                                   const VolumeGeometry& study);
