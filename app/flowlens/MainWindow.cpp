@@ -111,6 +111,23 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   auto* side = new QWidget;
   auto* sideLayout = new QVBoxLayout(side);
+  // Shown when a case opens with the parameters edited for the one before: kept, unless reset.
+  keptParameters_ = new QWidget;
+  keptParameters_->setObjectName("keptParameters");
+  auto* keptLayout = new QHBoxLayout(keptParameters_);
+  keptLayout->setContentsMargins(0, 0, 0, 0);
+  auto* keptText = new QLabel("The parameters edited for the previous case are kept.");
+  keptText->setWordWrap(true);
+  keptLayout->addWidget(keptText, 1);
+  auto* reset = new QPushButton("Reset to the defaults");
+  reset->setObjectName("resetParameters");
+  connect(reset, &QPushButton::clicked, this, [this] {
+    panel_->setParameters(pipeline::CaseParameters{});
+    keptParameters_->hide();
+  });
+  keptLayout->addWidget(reset);
+  keptParameters_->hide();
+  sideLayout->addWidget(keptParameters_);
   panel_ = new ParameterPanel;
   sideLayout->addWidget(panel_);
   auto* runButton = new QPushButton("Run (F5)");
@@ -427,7 +444,16 @@ void MainWindow::openCase(const QString& input) {
     statusBar()->showMessage("a run is on: cancel it (Esc) before opening another case");
     return;
   }
+  bool edited = false;
+  try {
+    edited = pipeline::toJson(panel_->parameters()) != pipeline::toJson(pipeline::CaseParameters{});
+  } catch (const InputError&) {
+    edited = true;  // an invalid combination is an edit too
+  }
+  keptParameters_->setVisible(edited && controller_.hasCase());
   controller_.open(input);
+  timeLabel_->clear();  // the frame and its time are of the case opened
+  time_->setValue(0);
   progressBar_->setValue(0);
   progressBar_->show();
   cancelButton_->show();
@@ -805,6 +831,7 @@ void MainWindow::restoreSession(const review::ReviewSession& s) {
   history_.clear();  // a restored session starts a history of its own
   updateEditActions();
   panel_->setParameters(s.parameters);
+  keptParameters_->hide();  // the session brings its own
   const int q = quantity_->findText(QString::fromStdString(s.sliceQuantity));
   if (q >= 0) quantity_->setCurrentIndex(q);
   state_.planes = s.planes;
@@ -848,12 +875,19 @@ void MainWindow::restoreSelection() {
 void MainWindow::saveSessionAs() {
   const QString file = QFileDialog::getSaveFileName(this, "Save the session", QString(),
                                                     "FlowLens sessions (*.flowlens.json)");
-  if (file.isEmpty()) return;
+  if (!file.isEmpty()) writeSessionFile(file);
+}
+
+bool MainWindow::writeSessionFile(const QString& chosen) {
+  const QString file =
+      QString::fromStdString(review::sessionFileName(chosen.toStdString()).string());
   try {
     review::writeSession(session(), file.toStdString());
     statusBar()->showMessage("session saved to " + file);
+    return true;
   } catch (const std::exception& e) {
     statusBar()->showMessage(QString("the session could not be saved: ") + e.what());
+    return false;
   }
 }
 
@@ -926,6 +960,17 @@ void MainWindow::refreshRecentMenu() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (controller_.running()) {  // quitting would throw the run's work away: ask first
+    QMessageBox question(QMessageBox::Question, "Quit FlowLens",
+                         "A run is on. Quit, and lose what it has not finished?",
+                         QMessageBox::NoButton, this);
+    question.setObjectName("quitDuringRun");
+    QPushButton* quit = question.addButton("Quit", QMessageBox::DestructiveRole);
+    question.addButton("Keep running", QMessageBox::RejectRole);
+    question.exec();
+    if (question.clickedButton() != quit) return event->ignore();
+    controller_.cancel();
+  }
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
   settings.setValue("window/state", saveState());

@@ -62,6 +62,9 @@ class MainWindow : public QMainWindow {
   // one open, its frame set once the case has one).
   review::ReviewSession session() const;
   void restoreSession(const review::ReviewSession& session);
+  // The session into `file`, with ".flowlens.json" added when its name lacks it (the Open
+  // dialog lists only those); false with the reason in the status bar.
+  bool writeSessionFile(const QString& file);
 
   CaseController& controller() { return controller_; }
   View3D* view3d() const { return view3d_; }
@@ -186,6 +189,7 @@ class MainWindow : public QMainWindow {
   QLabel* stageLabel_ = nullptr;
   QLabel* warningLabel_ = nullptr;
   QLabel* banner_ = nullptr;
+  QWidget* keptParameters_ = nullptr;  // the notice that edited parameters were kept on open
   QAction* anonymiseAction_ = nullptr;
   bool anonymised_ = false;
   QAction* openPhantomAction_ = nullptr;

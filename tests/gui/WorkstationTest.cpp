@@ -17,6 +17,7 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QLineSeries>
+#include <QMessageBox>
 #include <QMouseEvent>
 #include <QProgressBar>
 #include <QPushButton>
@@ -26,6 +27,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QTreeWidget>
 #include <QWheelEvent>
 #include <array>
@@ -1163,11 +1165,27 @@ class WorkstationTest : public QObject {
     if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS"))
       reader.writeScreenshot(&reader,
                              qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/analysis_failed.png");
+    // Opening a case with edited parameters keeps them and says so, with a way back to the
+    // defaults.
+    auto* kept = reader.findChild<QWidget*>("keptParameters");
+    QVERIFY(kept && kept->isHidden());
+    QSignalSpy readAgain(&c, &CaseController::imported);
+    reader.openCase(out + "/dicom");
+    QVERIFY(kept->isVisible());
+    QCOMPARE(smallest->value(), 1e5);
+    QVERIFY(readAgain.wait(60000));
+    QTest::mouseClick(reader.findChild<QPushButton*>("resetParameters"), Qt::LeftButton);
+    QCOMPARE(smallest->value(), pipeline::CaseParameters{}.segmentation.minVesselVolumeMl);
+    QVERIFY(kept->isHidden());
   }
 
   void cancellingARunKeepsThePreviousResults() {
     auto& c = window_->controller();
     const auto before = c.analysis();
+    const auto planes = window_->planes();
+    QVERIFY(!planes.empty());
+    const int track = window_->selectedTrack();
+    const render::Camera camera = window_->view3d()->camera();
     auto* seed =
         qobject_cast<QDoubleSpinBox*>(window_->parameterPanel()->field("vortices.seed_fraction"));
     QVERIFY(seed);
@@ -1184,7 +1202,42 @@ class WorkstationTest : public QObject {
     QVERIFY(finished.front().at(1).toString().contains("cancel"));
     QCOMPARE(c.analysis(), before);
     QVERIFY(window_->progressBar()->isHidden());
+    // The review is as it was: its planes, the picked track and the camera.
+    QCOMPARE(window_->planes().size(), planes.size());
+    QCOMPARE(window_->planes().back().lumenContourMm, planes.back().lumenContourMm);
+    QCOMPARE(window_->selectedTrack(), track);
+    QCOMPARE(window_->view3d()->camera().distanceMm, camera.distanceMm);
+    QCOMPARE(window_->view3d()->camera().eyeDirection, camera.eyeDirection);
     seed->setValue(0.3);  // the default again
+  }
+
+  void quittingDuringARunAsksFirst() {
+    auto& c = window_->controller();
+    auto* seed =
+        qobject_cast<QDoubleSpinBox*>(window_->parameterPanel()->field("vortices.seed_fraction"));
+    seed->setValue(0.4);  // a run with something to do
+    QSignalSpy finished(&c, &CaseController::finished);
+    window_->run();
+    QVERIFY(c.running());
+    // The question comes up; "Keep running" keeps the window and the run.
+    QString asked;
+    QTimer::singleShot(100, [&asked] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+        asked = box->text();
+        for (QAbstractButton* b : box->buttons())
+          if (b->text() == "Keep running") b->click();
+      }
+    });
+    QVERIFY(!window_->close());
+    QVERIFY2(asked.contains("A run is on"), qPrintable(asked));
+    QVERIFY(window_->isVisible());
+    c.cancel();
+    QVERIFY(finished.wait(60000));
+    seed->setValue(0.3);
+    // Without a run, it closes without asking (and shows again for the tests after this one).
+    QVERIFY(window_->close());
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
   }
 
   void aSavedSessionComesBack() {
@@ -1200,7 +1253,9 @@ class WorkstationTest : public QObject {
     QVERIFY(!brushed.empty() && brushed.size() < plot->pointCount());
     const review::ReviewSession saved = window_->session();
     QVERIFY(saved.brush.has_value());
-    review::writeSession(saved, file.toStdString());
+    // Saved under a name without the extension, it gets it (the Open dialog lists only those).
+    QVERIFY(window_->writeSessionFile(dir_.path() + "/review"));
+    QVERIFY(QFileInfo::exists(file));
     QVERIFY(saved.planes.size() >= 2);
     QVERIFY(!saved.planes.back().lumenContourMm.empty());
     // Change everything, then restore.

@@ -170,6 +170,18 @@ ReviewSession sessionFromJson(const nlohmann::json& j, const std::string& source
   return s;
 }
 
+std::filesystem::path sessionFileName(const std::filesystem::path& file) {
+  const std::string name = file.filename().string();
+  const std::string extension = kSessionExtension;
+  if (name.size() > extension.size() &&
+      name.compare(name.size() - extension.size(), extension.size(), extension) == 0)
+    return file;
+  std::filesystem::path named = file;
+  const std::string stem = file.extension() == ".json" ? file.stem().string() : name;
+  named.replace_filename(stem + extension);
+  return named;
+}
+
 void writeSession(const ReviewSession& session, const std::filesystem::path& file) {
   writeTextFileAtomically(file, toJson(session).dump(2) + "\n");
 }

@@ -119,6 +119,14 @@ TEST(ReviewSession, AVersionOneSessionsPlaneAndAParameterFilesPlanesBecomeTheRev
   EXPECT_TRUE(s.parameters.quantification.planes.empty());  // one list: the review's
 }
 
+TEST(ReviewSession, ASessionFileGetsItsExtensionWhenItsNameLacksIt) {
+  EXPECT_EQ(sessionFileName("/data/review"), "/data/review.flowlens.json");
+  EXPECT_EQ(sessionFileName("/data/review.json"), "/data/review.flowlens.json");
+  EXPECT_EQ(sessionFileName("/data/review.flowlens.json"), "/data/review.flowlens.json");
+  EXPECT_EQ(sessionFileName("case 7.v2"), "case 7.v2.flowlens.json");
+  EXPECT_EQ(sessionFileName("/data/.flowlens.json"), "/data/.flowlens.json.flowlens.json");
+}
+
 TEST(ReviewSession, KeepsTheCameraAndStartsTheCursorAtTheVolumesCentre) {
   render::Camera camera;
   camera.targetLps = glm::vec3(4, -5, 6);

@@ -54,6 +54,11 @@ void forgetSelection(ReviewSession& session);
 nlohmann::json toJson(const ReviewSession& session);
 ReviewSession sessionFromJson(const nlohmann::json& json, const std::string& source);
 
+// Sessions end in ".flowlens.json" (what the Open dialog lists): `file` with it added when the
+// name lacks it ("review" -> "review.flowlens.json", "review.json" -> "review.flowlens.json").
+inline constexpr const char* kSessionExtension = ".flowlens.json";
+std::filesystem::path sessionFileName(const std::filesystem::path& file);
+
 void writeSession(const ReviewSession& session, const std::filesystem::path& file);
 ReviewSession readSession(const std::filesystem::path& file);  // throws InputError
 
