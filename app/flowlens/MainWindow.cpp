@@ -203,18 +203,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       s->setQuantity(static_cast<SliceQuantity>(quantity_->currentData().toInt()));
   });
   bar->addWidget(quantity_);
-  auto* overlay = new QComboBox;
-  overlay->setObjectName("overlay");
+  overlay_ = new QComboBox;
+  overlay_->setObjectName("overlay");
   for (auto o : {VelocityOverlay::None, VelocityOverlay::Arrows, VelocityOverlay::ThroughPlane})
-    overlay->addItem(overlayName(o), static_cast<int>(o));
-  overlay->setToolTip(
+    overlay_->addItem(overlayName(o), static_cast<int>(o));
+  overlay_->setToolTip(
       "The corrected velocity over the slices, in the vessel: in-plane arrows or the "
       "through-plane component in colour");
-  connect(overlay, &QComboBox::currentIndexChanged, this, [this, overlay] {
+  connect(overlay_, &QComboBox::currentIndexChanged, this, [this] {
     for (auto* s : slices_)
-      s->setOverlay(static_cast<VelocityOverlay>(overlay->currentData().toInt()));
+      s->setOverlay(static_cast<VelocityOverlay>(overlay_->currentData().toInt()));
   });
-  bar->addWidget(overlay);
+  bar->addWidget(overlay_);
   auto* style = new QComboBox;
   style->setObjectName("style3d");
   for (auto s : render::displayStyles())
@@ -818,6 +818,9 @@ review::ReviewSession MainWindow::session() const {
   }
   s.frame = time_->value();
   s.sliceQuantity = quantity_->currentText().toStdString();
+  s.sliceOverlay = overlay_->currentIndex() > 0 ? overlay_->currentText().toStdString() : "";
+  const auto [low, high] = slices_[0]->window();  // one window for every slice view
+  s.sliceWindow = std::array<double, 2>{low, high};
   if (brushed_.empty()) s.brush.reset();  // a box that caught no voxel selects nothing
   review::keepCamera(s, view3d_->camera());
   s.windowLayout = saveState().toBase64().toStdString();
@@ -834,6 +837,8 @@ void MainWindow::restoreSession(const review::ReviewSession& s) {
   keptParameters_->hide();  // the session brings its own
   const int q = quantity_->findText(QString::fromStdString(s.sliceQuantity));
   if (q >= 0) quantity_->setCurrentIndex(q);
+  const int o = overlay_->findText(QString::fromStdString(s.sliceOverlay));
+  overlay_->setCurrentIndex(std::max(o, 0));
   state_.planes = s.planes;
   state_.selectedPlane = s.selectedPlane;
   showPlanes();
@@ -859,6 +864,8 @@ void MainWindow::restoreSelection() {
   const QScopedValueRollback<bool> showing(showingEdit_, true);
   const review::ReviewSession s = *pendingSelection_;
   pendingSelection_.reset();
+  if (s.sliceWindow)  // the window is of the results, which are in now
+    for (auto* v : slices_) v->setWindow((*s.sliceWindow)[0], (*s.sliceWindow)[1]);
   if (s.brush) {
     // The scatterplot brushes the frame it shows.
     const int frame = time_->value();

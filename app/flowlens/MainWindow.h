@@ -185,6 +185,7 @@ class MainWindow : public QMainWindow {
   QLabel* readout_ = nullptr;
   QAction* playAction_ = nullptr;
   QComboBox* quantity_ = nullptr;
+  QComboBox* overlay_ = nullptr;
   QProgressBar* progressBar_ = nullptr;
   QLabel* stageLabel_ = nullptr;
   QLabel* warningLabel_ = nullptr;

@@ -54,6 +54,7 @@ SliceView::SliceView(SliceOrientation orientation, QWidget* parent)
 }
 
 void SliceView::setImported(std::shared_ptr<const FlowSeries> imported) {
+  if (imported == imported_) return;  // the window the reader set stays
   imported_ = std::move(imported);
   windowValid_ = false;
   rebuild();
@@ -70,10 +71,12 @@ review::SliceSources SliceView::sources() const {
 void SliceView::setResults(std::shared_ptr<const pipeline::CorrectionResult> correction,
                            std::shared_ptr<const pipeline::SegmentationResult> segmentation,
                            std::shared_ptr<const pipeline::AnalysisResult> analysis) {
+  // New results get the automatic window; the same ones again keep the window the reader set.
+  if (correction != correction_ || segmentation != segmentation_ || analysis != analysis_)
+    windowValid_ = false;
   correction_ = std::move(correction);
   segmentation_ = std::move(segmentation);
   analysis_ = std::move(analysis);
-  windowValid_ = false;
   rebuild();
 }
 

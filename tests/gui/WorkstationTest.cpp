@@ -1246,6 +1246,10 @@ class WorkstationTest : public QObject {
     window_->setCursorLps(window_->cursorLps() + Eigen::Vector3d(0, 5, -8));
     auto* quantity = window_->findChild<QComboBox*>("quantity");
     quantity->setCurrentIndex(quantity->findText("|v| (cm/s)"));
+    auto* overlay = window_->findChild<QComboBox*>("overlay");
+    overlay->setCurrentIndex(1);
+    window_->sliceView(SliceOrientation::Axial)->setWindow(5.0, 77.0);
+    emit window_->sliceView(SliceOrientation::Axial)->windowDragged(5.0, 77.0);
     ScatterPlot* plot = window_->scatterPlot();
     plot->setAxes(review::VoxelAttribute::Lambda2, review::VoxelAttribute::Speed);
     plot->brush(-1e12, 0.0, 0.0, 1e12);  // lambda2 <= 0 in frame 6
@@ -1263,6 +1267,7 @@ class WorkstationTest : public QObject {
     window_->timeSlider()->setValue(2);
     window_->setCursorLps(Eigen::Vector3d(0, 0, 0));
     quantity->setCurrentIndex(0);
+    overlay->setCurrentIndex(0);
     plot->brush(0.0, 0.0, 0.0, 0.0);
     window_->restoreSession(review::readSession(file.toStdString()));
     QCOMPARE(plot->degreeOfInterest().voxels, brushed);  // the selection, brushed again
@@ -1270,6 +1275,9 @@ class WorkstationTest : public QObject {
     QCOMPARE(window_->frame(), 6);
     QCOMPARE(window_->cursorLps(), saved.cursorLps);
     QCOMPARE(quantity->currentText(), QString("|v| (cm/s)"));
+    QCOMPARE(overlay->currentIndex(), 1);
+    for (auto o : {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal})
+      QCOMPARE(window_->sliceView(o)->window(), std::make_pair(5.0, 77.0));
     QCOMPARE(window_->sliceView(SliceOrientation::Coronal)->cursorLps(), saved.cursorLps);
     QCOMPARE(window_->planes().size(), saved.planes.size());
     QCOMPARE(window_->planes().back().lumenContourMm, saved.planes.back().lumenContourMm);
@@ -1279,6 +1287,7 @@ class WorkstationTest : public QObject {
     QVERIFY2(now == review::toJson(saved), now.dump().c_str());
     QVERIFY(!window_->controller().running());  // the same case and results: nothing reruns
     quantity->setCurrentIndex(0);
+    overlay->setCurrentIndex(0);
   }
 
   void theStudyBrowserListsWhatTheFolderHolds() {

@@ -106,22 +106,25 @@ void readPlanes(const nlohmann::json& j, const std::string& source, ReviewSessio
 
 nlohmann::json toJson(const ReviewSession& s) {
   const auto& c = s.cursorLps;
-  return {{"format", kFormat},
-          {"version", ReviewSession::kVersion},
-          {"input", s.input},
-          {"parameters", toJson(s.parameters)},
-          {"frame", s.frame},
-          {"cursor_lps_mm", {c[0], c[1], c[2]}},
-          {"slice_quantity", s.sliceQuantity},
-          {"planes", planesJson(s.planes)},
-          {"selected_plane", s.selectedPlane},
-          {"selection", selectionJson(s)},
-          {"camera",
-           {{"target_lps_mm", s.cameraTargetLps},
-            {"eye_direction_lps", s.cameraEyeDirection},
-            {"up_lps", s.cameraUp},
-            {"distance_mm", s.cameraDistanceMm}}},
-          {"window_layout", s.windowLayout}};
+  return {
+      {"format", kFormat},
+      {"version", ReviewSession::kVersion},
+      {"input", s.input},
+      {"parameters", toJson(s.parameters)},
+      {"frame", s.frame},
+      {"cursor_lps_mm", {c[0], c[1], c[2]}},
+      {"slice_quantity", s.sliceQuantity},
+      {"slice_overlay", s.sliceOverlay},
+      {"slice_window", s.sliceWindow ? nlohmann::json(*s.sliceWindow) : nlohmann::json(nullptr)},
+      {"planes", planesJson(s.planes)},
+      {"selected_plane", s.selectedPlane},
+      {"selection", selectionJson(s)},
+      {"camera",
+       {{"target_lps_mm", s.cameraTargetLps},
+        {"eye_direction_lps", s.cameraEyeDirection},
+        {"up_lps", s.cameraUp},
+        {"distance_mm", s.cameraDistanceMm}}},
+      {"window_layout", s.windowLayout}};
 }
 
 ReviewSession sessionFromJson(const nlohmann::json& j, const std::string& source) {
@@ -151,6 +154,18 @@ ReviewSession sessionFromJson(const nlohmann::json& j, const std::string& source
   s.cursorLps = Eigen::Vector3d(c[0], c[1], c[2]);
   if (!j.at("slice_quantity").is_string()) fail(source, "slice_quantity", "must be text");
   s.sliceQuantity = j.at("slice_quantity").get<std::string>();
+  if (j.contains("slice_overlay")) {  // absent from sessions before it was saved
+    if (!j.at("slice_overlay").is_string()) fail(source, "slice_overlay", "must be text");
+    s.sliceOverlay = j.at("slice_overlay").get<std::string>();
+  }
+  if (j.contains("slice_window") && !j.at("slice_window").is_null()) {
+    const auto& w = j.at("slice_window");
+    if (!w.is_array() || w.size() != 2 || !w[0].is_number() || !w[1].is_number() ||
+        !std::isfinite(w[0].get<double>()) || !std::isfinite(w[1].get<double>()) ||
+        !(w[1].get<double>() > w[0].get<double>()))
+      fail(source, "slice_window", "must be [low, high] with low below high, or null");
+    s.sliceWindow = std::array<double, 2>{w[0].get<double>(), w[1].get<double>()};
+  }
   if (j.contains("selection")) readSelection(j.at("selection"), source, s);
   readPlanes(j, source, s);
   const auto& camera = j.at("camera");

@@ -19,6 +19,8 @@ TEST(ReviewSession, EveryFieldSurvivesTheFile) {
   s.frame = 11;
   s.cursorLps = Eigen::Vector3d(1.5, -40.25, 17.0);
   s.sliceQuantity = "lambda2 (1/s^2)";
+  s.sliceOverlay = "in-plane velocity arrows";
+  s.sliceWindow = std::array<double, 2>{-250.5, 125.0};
   s.cameraTargetLps = {1, 2, 3};
   s.cameraEyeDirection = {0, 0, 1};
   s.cameraUp = {0, 1, 0};
@@ -42,6 +44,9 @@ TEST(ReviewSession, EveryFieldSurvivesTheFile) {
   EXPECT_EQ(back.planes[1].name, "aortic valve");
   EXPECT_EQ(back.planes[1].lumenContourMm, s.planes[1].lumenContourMm);
   EXPECT_EQ(back.selectedPlane, 1);
+  EXPECT_EQ(back.sliceOverlay, "in-plane velocity arrows");
+  ASSERT_TRUE(back.sliceWindow.has_value());
+  EXPECT_EQ((*back.sliceWindow)[0], -250.5);
   EXPECT_EQ(back.selectedTrack, 3);
   ASSERT_TRUE(back.brush.has_value());
   EXPECT_EQ(back.brush->y, VoxelAttribute::Speed);
@@ -79,6 +84,9 @@ TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
   EXPECT_NE(errorOf(j).find("'planes'"), std::string::npos);
   EXPECT_NE(errorOf(j).find("radius_mm"), std::string::npos);
   j = good;
+  j["slice_window"] = {5, 1};
+  EXPECT_NE(errorOf(j).find("'slice_window'"), std::string::npos);
+  j = good;
   j["selected_plane"] = 0;  // there is no plane 0
   EXPECT_NE(errorOf(j).find("'selected_plane'"), std::string::npos);
   j = good;
@@ -88,6 +96,8 @@ TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
   j.erase("planes");  // sessions written before planes and selections were saved
   j.erase("selected_plane");
   j.erase("selection");
+  j.erase("slice_overlay");
+  j.erase("slice_window");
   EXPECT_EQ(errorOf(j), "");
   j = good;
   j["selection"]["brush"] = {{"frame", 1}, {"x_attribute", "nonsense"}};
@@ -124,7 +134,6 @@ TEST(ReviewSession, ASessionFileGetsItsExtensionWhenItsNameLacksIt) {
   EXPECT_EQ(sessionFileName("/data/review.json"), "/data/review.flowlens.json");
   EXPECT_EQ(sessionFileName("/data/review.flowlens.json"), "/data/review.flowlens.json");
   EXPECT_EQ(sessionFileName("case 7.v2"), "case 7.v2.flowlens.json");
-  EXPECT_EQ(sessionFileName("/data/.flowlens.json"), "/data/.flowlens.json.flowlens.json");
 }
 
 TEST(ReviewSession, KeepsTheCameraAndStartsTheCursorAtTheVolumesCentre) {

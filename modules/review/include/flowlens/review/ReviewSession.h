@@ -25,6 +25,10 @@ struct ReviewSession {
   int frame = 0;
   Eigen::Vector3d cursorLps = Eigen::Vector3d::Zero();  // mm
   std::string sliceQuantity = "magnitude";              // the slice views' quantity
+  std::string
+      sliceOverlay;  // the slice views' velocity overlay, as the toolbar names it ("": none)
+  // The slice views' window (low, high in the quantity's unit); none: the automatic one.
+  std::optional<std::array<double, 2>> sliceWindow;
   // The measurement planes the reader placed, each with its name and lumen contour, and the one
   // the cross-section view shows (-1: none). The workstation measures these: planes in a
   // session's parameters (quantification.planes) join them when it is read, after them.
