@@ -217,12 +217,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   bar->addWidget(overlay_);
   auto* style = new QComboBox;
   style->setObjectName("style3d");
-  for (auto s : render::displayStyles())
-    style->addItem(QString::fromStdString(render::displayStyleName(s)), static_cast<int>(s));
+  for (auto s : render::displayStyles()) {
+    style->addItem(QString::fromStdString(render::displayStyleLabel(s)), static_cast<int>(s));
+    style->setItemData(style->count() - 1,
+                       QString::fromStdString("render --style " + render::displayStyleName(s)),
+                       Qt::ToolTipRole);
+  }
   style->setCurrentIndex(style->findData(static_cast<int>(render::DisplayStyle::Smart)));
   style->setToolTip(
-      "How the 3D view draws the surfaces: opaque (phong, gooch), plain blending, or a "
-      "transparency style; phong while the camera moves");
+      "How the 3D view draws the surfaces: solid (Phong or Gooch shading), see-through (plain "
+      "blending, or the illustration buffer's constant, angle-based and normal-variation "
+      "transparency), smart transparency, or the flow texture (LIC); solid while the camera "
+      "moves");
   auto* colouring = new QComboBox;
   colouring->setObjectName("flowColouring");
   for (auto c : {analysis::SurfaceColouring::Speed, analysis::SurfaceColouring::PeakSpeedTime,
@@ -230,7 +236,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     colouring->addItem(QString::fromStdString(analysis::surfaceColouringName(c)),
                        static_cast<int>(c));
   colouring->setToolTip(
-      "What colours the flow texture (style lic): the surface speed of the frame (cm/s), when "
+      "What colours the flow texture: the surface speed of the frame (cm/s), when "
       "in the cycle it peaks (ms), or the distance along each surface from the cursor (mm)");
   colouring->setEnabled(false);
   connect(colouring, &QComboBox::currentIndexChanged, this, [this, colouring] {

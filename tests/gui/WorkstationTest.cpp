@@ -21,6 +21,7 @@
 #include <QMouseEvent>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSet>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
@@ -185,6 +186,18 @@ class WorkstationTest : public QObject {
     View3D* view = window_->view3d();
     auto* styles = window_->findChild<QComboBox*>("style3d");
     QCOMPARE(styles->count(), static_cast<int>(render::displayStyles().size()));
+    // The menu says what a reader calls each style; the technical name is in its tooltip.
+    QSet<QString> labels;
+    for (int i = 0; i < styles->count(); ++i) {
+      const auto s = static_cast<render::DisplayStyle>(styles->itemData(i).toInt());
+      labels.insert(styles->itemText(i));
+      QVERIFY(styles->itemText(i) != QString::fromStdString(render::displayStyleName(s)));
+      QVERIFY(styles->itemData(i, Qt::ToolTipRole)
+                  .toString()
+                  .endsWith("--style " + QString::fromStdString(render::displayStyleName(s))));
+    }
+    QCOMPARE(labels.size(), styles->count());
+    QVERIFY(styles->findText("smart transparency") >= 0 && styles->findText("flow texture") >= 0);
     std::vector<QImage> images;
     for (int i = 0; i < styles->count(); ++i) {
       styles->setCurrentIndex(i);

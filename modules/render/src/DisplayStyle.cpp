@@ -39,6 +39,28 @@ std::string displayStyleName(DisplayStyle style) {
   }
 }
 
+std::string displayStyleLabel(DisplayStyle style) {
+  switch (style) {
+    case DisplayStyle::Phong:
+      return "solid, shaded";
+    case DisplayStyle::Gooch:
+      return "solid, warm and cool";
+    case DisplayStyle::Blended:
+      return "see-through, even";
+    case DisplayStyle::Constant:
+      return "see-through, layered";
+    case DisplayStyle::Angle:
+      return "see-through, edges stronger";
+    case DisplayStyle::NormalVariation:
+      return "see-through, folds stronger";
+    case DisplayStyle::Smart:
+      return "smart transparency";
+    case DisplayStyle::Lic:
+      return "flow texture";
+  }
+  return displayStyleName(style);
+}
+
 DisplayStyle parseDisplayStyle(const std::string& name) {
   for (DisplayStyle s : displayStyles())
     if (displayStyleName(s) == name) return s;

@@ -21,6 +21,9 @@ std::vector<DisplayStyle> displayStyles();  // in the order above
 // naming the known ones).
 std::string displayStyleName(DisplayStyle style);
 DisplayStyle parseDisplayStyle(const std::string& name);
+// What a reader calls the style ("smart transparency", "flow texture", "solid, shaded"), for
+// menus; displayStyleName is the technical name (tooltips, the CLI).
+std::string displayStyleLabel(DisplayStyle style);
 
 // Phong and Gooch can be drawn straight into a framebuffer; the others need the image back.
 bool isOpaque(DisplayStyle style);
