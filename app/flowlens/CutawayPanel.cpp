@@ -47,10 +47,12 @@ CutawayPanel::CutawayPanel(View3D* view, QWidget* parent) : QWidget(parent), vie
   auto* form = new QFormLayout(this);
   automatic_ = new QCheckBox("Automatic cutaway");
   automatic_->setObjectName("automaticCutaway");
-  automatic_->setChecked(true);
+  // Nothing to show before Find has placed a cut: off and greyed out until then.
+  automatic_->setChecked(false);
+  automatic_->setEnabled(false);
   automatic_->setToolTip(
       "Show the cut Find placed, and move it with the camera and time (hill climbing); off: "
-      "the whole vessel");
+      "the whole vessel. Find places a cut first.");
   form->addRow(automatic_);
   cutLines_ = new QCheckBox("Cut lines");
   cutLines_->setObjectName("cutLines");
@@ -190,13 +192,20 @@ void CutawayPanel::find() {
           if (found->pays()) {
             placement_ = Placement{cutaway::refined(found->grid, render::kFollowRefinement),
                                    cutaway::refined(s.best, render::kFollowRefinement)};
-            text = QString::fromStdString(cutaway::describe(s.best)) +
-                   QString(" on a %1-cell grid: objective %2 (%3 without)")
-                       .arg(found->grid.cells)
-                       .arg(s.bestValue, 0, 'g', 4)
-                       .arg(found->uncutImageTerm, 0, 'g', 4);
+            text = "Opened " +
+                   QString::fromStdString(cutaway::describeInWords(s.best, found->grid)) +
+                   QString(
+                       ". The view's score (higher: more of what is of interest in sight, "
+                       "less vessel cut) rose from %1 to %2 (a %3-cell grid)")
+                       .arg(found->uncutImageTerm, 0, 'g', 3)
+                       .arg(s.bestValue, 0, 'g', 3)
+                       .arg(found->grid.cells);
+            automatic_->setEnabled(true);
+            automatic_->setChecked(true);
           } else {
             placement_.reset();
+            automatic_->setChecked(false);
+            automatic_->setEnabled(false);
             text = QString("No cut pays: the best scores %1, below the %2 of the whole view")
                        .arg(s.bestValue, 0, 'g', 4)
                        .arg(found->uncutImageTerm, 0, 'g', 4);
@@ -245,6 +254,8 @@ void CutawayPanel::clear() {
   placement_.reset();
   manual_.clear();
   ++generation_;
+  automatic_->setChecked(false);
+  automatic_->setEnabled(false);
   show();
   status_->setText("No cut yet: Find places one");
 }

@@ -435,6 +435,8 @@ class WorkstationTest : public QObject {
     const int hiddenSelection = selectionPixels(view->grabCurrentFrame());
 
     CutawayPanel* panel = window_->cutawayPanel();
+    // Before Find there is no cut: "Automatic cutaway" is neither ticked nor available.
+    QVERIFY(!panel->automaticChoice()->isChecked() && !panel->automaticChoice()->isEnabled());
     panel->gridChoice()->setValue(6);
     QSignalSpy finished(panel, &CutawayPanel::searchFinished);
     // Cancel stops a search at once and leaves no cut.
@@ -450,6 +452,11 @@ class WorkstationTest : public QObject {
     QVERIFY2(finished.front().at(0).toBool(), qPrintable(panel->status()));
     QVERIFY2(!view->cutaways().empty(), qPrintable(panel->status()));
     QCOMPARE(panel->findChild<QProgressBar*>()->value(), 100);
+    QVERIFY(panel->automaticChoice()->isChecked() && panel->automaticChoice()->isEnabled());
+    // It says what it opened in mm and patient directions, not in grid cells.
+    QVERIFY2(panel->status().startsWith("Opened a ") && panel->status().contains(" mm") &&
+                 !panel->status().contains("["),
+             qPrintable(panel->status()));
     const int uncovered = selectionPixels(view->grabCurrentFrame());
     qInfo("Find: %d selection pixels with the cut, %d without; %s", uncovered, hiddenSelection,
           qPrintable(panel->status()));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <sstream>
 
@@ -18,6 +19,36 @@ std::string describe(const CutConfiguration& configuration) {
       out << (a ? "x" : " ") << "[" << p.low[a] << "," << p.high[a] << ")";
   }
   return out.str();
+}
+
+std::string describeInWords(const CutConfiguration& configuration, const CutGrid& grid) {
+  auto mm = [](double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.0f", value);
+    return std::string(text);
+  };
+  std::string words;
+  for (std::size_t i = 0; i < configuration.size(); ++i) {
+    const PlacedPrimitive p = place(configuration[i], grid);
+    const Eigen::Vector3d size = 2.0 * p.halfSizeMm;
+    words += i ? " and " : "";
+    switch (p.shape) {
+      case CutShape::Cuboid:
+        words += "a box " + mm(size.x()) + " x " + mm(size.y()) + " x " + mm(size.z()) +
+                 " mm (L x P x S)";
+        break;
+      case CutShape::Sphere:
+        words += "a ball of " + mm(p.halfSizeMm.x()) + " mm radius";
+        break;
+      case CutShape::Cylinder:
+        words += "a cylinder along S of " + mm(p.halfSizeMm.x()) + " mm radius and " +
+                 mm(size.z()) + " mm long";
+        break;
+    }
+    words += " about L " + mm(p.centreLps.x()) + ", P " + mm(p.centreLps.y()) + ", S " +
+             mm(p.centreLps.z()) + " mm";
+  }
+  return words;
 }
 
 std::vector<CutConfiguration> neighbours(const CutConfiguration& configuration,

@@ -105,6 +105,17 @@ TEST(CutConfiguration, AMoveShiftsOneFaceByOneCellAndKeepsTheBoxOnTheGrid) {
   for (std::size_t b = 1; b < boxes.size(); ++b) EXPECT_FALSE(boxes[b] == boxes[b - 1]);
 }
 
+TEST(CutConfiguration, WhatACutOpensIsSaidInMillimetresAndPatientDirections) {
+  const CutGrid grid = unitCells();  // 2 mm cells from -30 mm
+  const CutConfiguration cuts{{CutShape::Cuboid, {0, 1, 2}, {4, 3, 5}},
+                              {CutShape::Sphere, {0, 0, 0}, {2, 2, 2}},
+                              {CutShape::Cylinder, {0, 0, 0}, {2, 4, 6}}};
+  EXPECT_EQ(describeInWords(cuts, grid),
+            "a box 8 x 4 x 6 mm (L x P x S) about L -26, P -26, S -23 mm and "
+            "a ball of 2 mm radius about L -28, P -28, S -28 mm and "
+            "a cylinder along S of 2 mm radius and 12 mm long about L -28, P -26, S -24 mm");
+}
+
 TEST(CutConfiguration, PrimitivesAreInscribedInTheirBoxes) {
   const CutGrid grid = unitCells();  // 2 mm cells from -30 mm
   const auto ball = place({CutShape::Sphere, {0, 1, 2}, {4, 3, 5}}, grid);

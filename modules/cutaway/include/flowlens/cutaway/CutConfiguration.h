@@ -56,6 +56,11 @@ struct PlacedPrimitive {
 };
 PlacedPrimitive place(const GridPrimitive& primitive, const CutGrid& grid);
 
+// What the cuts open, in words a reader follows: "a box 24 x 12 x 36 mm (L x P x S) about
+// L 3, P -20, S 41 mm", "a ball of 10 mm radius about ...", "a cylinder along S of 8 mm radius
+// and 30 mm long about ...", joined by "and".
+std::string describeInWords(const CutConfiguration& configuration, const CutGrid& grid);
+
 // The placed primitive's own volume, mm^3 (a sphere's and a cylinder's are less than their
 // box's).
 double volumeMm3(const GridPrimitive& primitive, const CutGrid& grid);
