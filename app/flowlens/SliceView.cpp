@@ -222,7 +222,11 @@ void SliceView::build() {
   if (review::inVesselOnly(quantity_))
     for (std::size_t i = 0; i < values.size(); ++i)
       if (!inside[i]) values[i] = std::numeric_limits<float>::quiet_NaN();
-  diverging_ = review::isSigned(quantity_);
+  // A signed quantity gets the diverging map, unless the through-plane overlay needs it: then
+  // the quantity is grey (-high black, +high white), so that each colour map has one meaning
+  // and its own bar.
+  signed_ = review::isSigned(quantity_);
+  diverging_ = signed_ && overlay_ != VelocityOverlay::ThroughPlane;
   if (!windowValid_) {
     std::tie(low_, high_) = cycleWindow();
     windowValid_ = true;
@@ -236,8 +240,9 @@ void SliceView::build() {
         if (diverging_) {
           colour = divergingColour(v / high_);
         } else {
+          const double low = signed_ ? -high_ : low_;
           const int grey = static_cast<int>(
-              std::lround(255.0 * std::clamp((v - low_) / (high_ - low_), 0.0, 1.0)));
+              std::lround(255.0 * std::clamp((v - low) / (high_ - low), 0.0, 1.0)));
           colour = qRgb(grey, grey, grey);
         }
       }
@@ -407,7 +412,9 @@ void SliceView::paintEvent(QPaintEvent*) {
   font.setBold(true);
   painter.setFont(font);
   painter.setPen(Qt::white);
-  const QRect r = rect().adjusted(6, 4, -34, -4);  // the colour bar keeps the right 30 pixels
+  // The colour bars keep the right 30 pixels (44 with the overlay's).
+  const bool overlayBar = overlay_ == VelocityOverlay::ThroughPlane;
+  const QRect r = rect().adjusted(6, 4, overlayBar ? -48 : -34, -4);
   painter.drawText(r, Qt::AlignLeft | Qt::AlignVCenter, QString::fromStdString(labels[0]));
   painter.drawText(r, Qt::AlignRight | Qt::AlignVCenter, QString::fromStdString(labels[1]));
   painter.drawText(r, Qt::AlignTop | Qt::AlignHCenter, QString::fromStdString(labels[2]));
@@ -425,18 +432,24 @@ void SliceView::paintEvent(QPaintEvent*) {
   painter.drawLine(start, start + QPointF(barPixels, 0));
   painter.drawText(QPointF(start.x(), start.y() - 4), QString::number(barMm) + " mm");
 
-  // What the overlay's arrows or colours mean.
+  // What the overlay's arrows or colours mean, right of the bottom direction letter (elided
+  // where the view is too narrow; the whole of it is the view's tooltip).
+  QString legend;
   if (overlay_ == VelocityOverlay::Arrows)
-    painter.drawText(QRectF(0, height() - 20, width() - 34, 16), Qt::AlignRight,
-                     QString("arrow %1 mm long = %2 cm/s in plane")
-                         .arg(arrowCellMm_, 0, 'f', 0)
-                         .arg(arrowScaleCmS_, 0, 'f', 0));
-  if (overlay_ == VelocityOverlay::ThroughPlane)
-    painter.drawText(
-        QRectF(0, height() - 20, width() - 34, 16), Qt::AlignRight,
-        QString("red: towards you (%1), blue: away (%2), full at %3 cm/s")
-            .arg(oppositeDirection(slice_.awayLabel()), QString::fromStdString(slice_.awayLabel()))
-            .arg(vencCmS_, 0, 'f', 0));
+    legend = QString("arrow %1 mm = %2 cm/s in plane")
+                 .arg(arrowCellMm_, 0, 'f', 0)
+                 .arg(arrowScaleCmS_, 0, 'f', 0);
+  if (overlayBar)
+    legend =
+        QString("red: towards you (%1), blue: away (%2)")
+            .arg(oppositeDirection(slice_.awayLabel()), QString::fromStdString(slice_.awayLabel()));
+  setToolTip(legend);
+  if (!legend.isEmpty()) {
+    const QFontMetrics metrics(painter.font());
+    const double from = 0.5 * width() + 14.0, to = r.right();
+    painter.drawText(QRectF(from, height() - 20, to - from, 16), Qt::AlignRight,
+                     metrics.elidedText(legend, Qt::ElideRight, static_cast<int>(to - from)));
+  }
   // Colour bar (right edge) with its range in units.
   const QRectF bar(width() - 22, 30, 10, height() - 70);
   for (int y = 0; y < static_cast<int>(bar.height()); ++y) {
@@ -450,7 +463,23 @@ void SliceView::paintEvent(QPaintEvent*) {
   painter.drawText(QRectF(0, bar.top() - 18, width() - 6, 16), Qt::AlignRight,
                    QString::number(high_, 'g', 3));
   painter.drawText(QRectF(0, bar.bottom() + 2, width() - 6, 16), Qt::AlignRight,
-                   QString::number(low_, 'g', 3));
+                   QString::number(signed_ ? -high_ : low_, 'g', 3));
+  if (!overlayBar) return;
+  // The through-plane overlay's own bar, left of the quantity's: towards the viewer at the top,
+  // full at the VENC; its unit between them.
+  const QRectF through(bar.left() - 14, bar.top(), 8, bar.height());
+  for (int y = 0; y < static_cast<int>(through.height()); ++y) {
+    painter.setPen(QColor(divergingColour(1.0 - 2.0 * y / through.height())));
+    painter.drawLine(QPointF(through.left(), through.top() + y),
+                     QPointF(through.right(), through.top() + y));
+  }
+  painter.setPen(Qt::white);
+  const QRectF beside(0, through.top(), through.left() - 3, through.height());
+  painter.drawText(beside, Qt::AlignRight | Qt::AlignTop, QString("+%1").arg(vencCmS_, 0, 'f', 0));
+  painter.drawText(beside, Qt::AlignRight | Qt::AlignBottom,
+                   QString("-%1").arg(vencCmS_, 0, 'f', 0));
+  painter.drawText(beside.translated(0, painter.fontMetrics().height()),
+                   Qt::AlignRight | Qt::AlignTop, "cm/s");
 }
 
 Eigen::Vector3d SliceView::lpsAtWidget(const QPointF& point) const {

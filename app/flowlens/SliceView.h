@@ -60,6 +60,12 @@ class SliceView : public QWidget {
     ensureBuilt();
     return {low_, high_};
   }
+  // The quantity is drawn in the diverging colours (a signed one without the through-plane
+  // overlay, which then has them), else in grey.
+  bool quantityInColour() const {
+    ensureBuilt();
+    return diverging_;
+  }
   // The degree-of-interest voxels light up (magenta) in the frame they belong to.
   void setHighlight(const review::DegreeOfInterest& doi);
   std::size_t highlightedPixels() const {
@@ -154,7 +160,8 @@ class SliceView : public QWidget {
   std::vector<QLineF> contour_;  // in slice pixels
   std::size_t contourPixels_ = 0;
   double low_ = 0.0, high_ = 1.0;  // the colour bar's range, in the quantity's unit
-  bool diverging_ = false;
+  bool diverging_ = false;         // the quantity in the diverging map (else grey)
+  bool signed_ = false;            // the quantity is signed: its window is +-high
   bool windowValid_ = false;
   review::DegreeOfInterest highlight_;
   std::size_t highlightedPixels_ = 0;

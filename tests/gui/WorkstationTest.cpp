@@ -740,7 +740,23 @@ class WorkstationTest : public QObject {
     const QPoint at = (axial->widgetPointOf(centre) + QPointF(3, 3)).toPoint();
     const QColor c = shot.pixelColor(at * shot.devicePixelRatio());
     QVERIFY2(std::abs(c.red() - c.blue()) > 100, qPrintable(c.name()));
+    // One colour map, one meaning: a signed quantity (v_S) is in colour alone, and turns grey
+    // under the through-plane overlay, which has its own bar.
+    auto* quantity = window_->findChild<QComboBox*>("quantity");
+    quantity->setCurrentIndex(quantity->findText("v_S (cm/s)"));
+    QVERIFY(!axial->quantityInColour());
     overlay->setCurrentIndex(0);
+    QVERIFY(axial->quantityInColour());
+    if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS")) {
+      overlay->setCurrentIndex(overlay->findData(static_cast<int>(VelocityOverlay::ThroughPlane)));
+      window_->resize(1280, 720);
+      QTest::qWait(50);
+      window_->writeScreenshot(window_.get(), qEnvironmentVariable("FLOWLENS_GUI_SHOTS") +
+                                                  "/window_through_plane_1280.png");
+      window_->resize(1366, 768);
+      overlay->setCurrentIndex(0);
+    }
+    quantity->setCurrentIndex(0);
   }
 
   void windowAndLevelFollowTheMiddleButtonInEveryView() {
