@@ -425,7 +425,8 @@ QString MainWindow::mouseAndKeysHelp() const {
       "the middle button (or Shift and the left button) sets window (right: wider) and level "
       "(up: higher); double-click resets the window. The bar under the toolbar reads out the "
       "cursor's voxel.\n"
-      "3D view: drag orbits, the wheel zooms, a click picks a vortex (a click beside every "
+      "3D view: drag orbits, the wheel zooms, Ctrl and a drag (or the middle button) pan, a "
+      "click picks a vortex (a click beside every "
       "vortex clears the selection); a cutaway added by hand: drag the disc at its centre to "
       "move it, the square on its rim to scale it.\nScatterplot: drag a box to brush voxels.\n"
       "Curves and plots: hovering a point moves the time.\n\n";

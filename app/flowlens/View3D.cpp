@@ -454,7 +454,11 @@ void View3D::mouseMoveEvent(QMouseEvent* event) {
   }
   const QPointF d = event->position() - lastMouse_;
   lastMouse_ = event->position();
-  camera_.orbit(static_cast<float>(-d.x() * 0.5), static_cast<float>(d.y() * 0.5));
+  // Ctrl and a drag (or the middle button) pan, as in the slices; a plain drag orbits.
+  if (event->modifiers().testFlag(Qt::ControlModifier) || event->buttons() & Qt::MiddleButton)
+    camera_.pan(static_cast<float>(d.x()), static_cast<float>(d.y()), static_cast<float>(height()));
+  else
+    camera_.orbit(static_cast<float>(-d.x() * 0.5), static_cast<float>(d.y() * 0.5));
   cameraChanged();
 }
 

@@ -1126,6 +1126,25 @@ class WorkstationTest : public QObject {
             1.5 * QLineF(cursorOnScreen, centre).length() - 1.0);
     QTest::keyClick(window_.get(), Qt::Key_0, Qt::ControlModifier);
     QCOMPARE(axial->zoom(), 1.0);
+    // Ctrl and a drag pan the 3D view too: what is at the target's depth follows the mouse.
+    View3D* view = window_->view3d();
+    const render::Camera unpanned = view->camera();
+    const auto w = static_cast<float>(view->width()), h = static_cast<float>(view->height());
+    const glm::vec2 targetBefore = unpanned.imagePointOf(unpanned.targetLps, w, h);
+    const QPoint grab(view->width() / 2, view->height() / 2), drop = grab + QPoint(40, -20);
+    QTest::mousePress(view, Qt::LeftButton, Qt::ControlModifier, grab);
+    QMouseEvent pan(QEvent::MouseMove, drop, view->mapToGlobal(drop), Qt::NoButton, Qt::LeftButton,
+                    Qt::ControlModifier);
+    QApplication::sendEvent(view, &pan);
+    QTest::mouseRelease(view, Qt::LeftButton, Qt::ControlModifier, drop);
+    const glm::vec2 targetAfter = view->camera().imagePointOf(unpanned.targetLps, w, h);
+    QVERIFY2(std::abs(targetAfter.x - targetBefore.x - 40.0f) < 1.0f &&
+                 std::abs(targetAfter.y - targetBefore.y + 20.0f) < 1.0f,
+             qPrintable(QString("%1, %2")
+                            .arg(targetAfter.x - targetBefore.x)
+                            .arg(targetAfter.y - targetBefore.y)));
+    QCOMPARE(view->camera().eyeDirection, unpanned.eyeDirection);
+    view->setCamera(unpanned);
 
     window_->timeSlider()->setFocus();
     const int frameBefore = window_->timeSlider()->value();

@@ -33,6 +33,18 @@ TEST(CutawayEditing, APointLandsWhereTheRayThroughItsPixelGoes) {
   EXPECT_NEAR(centre.y, 240.0f, 1e-3f);
 }
 
+TEST(CutawayEditing, PanningMovesThePointAtTheTargetsDepthWithTheMouse) {
+  Camera camera = turnedCamera();
+  const glm::vec3 atTarget = camera.targetLps;
+  const glm::vec2 before = camera.imagePointOf(atTarget, 640, 480);
+  const glm::vec3 direction = camera.eyeDirection;
+  camera.pan(30.0f, -12.0f, 480);
+  const glm::vec2 after = camera.imagePointOf(atTarget, 640, 480);
+  EXPECT_NEAR(after.x - before.x, 30.0f, 0.05f);
+  EXPECT_NEAR(after.y - before.y, -12.0f, 0.05f);
+  EXPECT_EQ(camera.eyeDirection, direction);  // a pan does not turn the view
+}
+
 TEST(CutawayEditing, DraggingTheHandlesMovesAndScalesTheCutawayWithTheImage) {
   const Camera camera = turnedCamera();
   const Cutaway ball{CutShape::Sphere, {10, -5, 20}, glm::mat3(1.0f), {8, 8, 8}};

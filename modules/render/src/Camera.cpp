@@ -65,6 +65,11 @@ void Camera::zoom(float factor) {
   if (factor > 0.0f) distanceMm /= factor;
 }
 
+void Camera::pan(float dxPixels, float dyPixels, float height) {
+  const float mm = mmPerPixelAt(targetLps, height);
+  targetLps += mm * (-dxPixels * imageRight() + dyPixels * imageUp());
+}
+
 glm::mat4 Camera::view() const { return glm::lookAt(eyeLps(), targetLps, up); }
 
 glm::vec3 Camera::imageRight() const { return glm::normalize(glm::cross(-eyeDirection, up)); }

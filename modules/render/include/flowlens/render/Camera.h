@@ -31,6 +31,9 @@ struct Camera {
   // (degrees), keeping the target; zoom divides the distance.
   void orbit(float azimuthDeg, float elevationDeg);
   void zoom(float factor);
+  // Moves the target (and the eye with it) so that what is at the target's depth follows a drag
+  // of (dx, dy) pixels (right, down) on a `height`-pixel image: the scene moves with the mouse.
+  void pan(float dxPixels, float dyPixels, float height);
 
   glm::vec3 eyeLps() const { return targetLps + eyeDirection * distanceMm; }
   // The unit direction (LPS) from the eye through the point (x, y) of a width x height image
