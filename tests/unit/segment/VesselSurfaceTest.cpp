@@ -115,3 +115,77 @@ TEST(VesselSurface, AnObliqueTubesWallLiesAtItsRadiusWithRadialNormals) {
   // The staircase the smoothing removes is there without it.
   EXPECT_GT(before.normalAngle95Deg, after.normalAngle95Deg);
 }
+
+// A saccular aneurysm (the aneurysm phantom's shape, phantom/Phantoms.h: a tube of 6 mm radius
+// along S with a ball of 12 mm radius centred 14 mm to its P side) on the oblique anisotropic
+// grid, its truth the union's signed distance: the wall must lie on the tube or the ball with
+// their normals, but for the neck, where the two meet in a crease that smoothing rounds off.
+TEST(VesselSurface, AnAneurysmsWallLiesOnItsTubeAndBallButForTheRoundedNeck) {
+  const VolumeGeometry g = test::obliqueTestGrid();
+  const Eigen::Vector3d centre =
+      g.lpsFromIjk(Eigen::Vector3d(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) / 2);
+  const double tubeMm = 6.0, ballMm = 12.0;
+  const Eigen::Vector3d ballCentre = centre + Eigen::Vector3d(0.0, 14.0, 0.0);
+  struct Nearest {
+    double distanceMm;  // signed: negative inside
+    Eigen::Vector3d normal;
+    bool nearNeck;  // within the smoothing's reach of both surfaces
+  };
+  // The mask's Gaussian (SurfaceOptions::maskSmoothingVoxels) rounds a crease over about two of
+  // its sigmas: two voxels of the coarsest spacing.
+  const double neckMm = 2.0 * SurfaceOptions{}.maskSmoothingVoxels * g.spacingMm.maxCoeff();
+  const auto truth = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d radial(p.x() - centre.x(), p.y() - centre.y(), 0.0);
+    const double toTube = radial.norm() - tubeMm, toBall = (p - ballCentre).norm() - ballMm;
+    const bool tube = toTube < toBall;
+    return Nearest{std::min(toTube, toBall),
+                   tube ? Eigen::Vector3d(radial.normalized())
+                        : Eigen::Vector3d((p - ballCentre).normalized()),
+                   std::abs(toTube) < neckMm && std::abs(toBall) < neckMm};
+  };
+  std::vector<std::uint8_t> mask(g.voxelCount(), 0);
+  for (std::size_t v = 0; v < mask.size(); ++v) {
+    const auto ijk = g.ijkOf(v);
+    mask[v] = truth(g.lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2]))).distanceMm <= 0.0;
+  }
+  const TriangleMesh mesh = vesselSurface(g, mask, SurfaceOptions{});
+  std::vector<double> distances, angles, anglesAwayFromNeck;
+  double worstAwayFromNeck = 0.0;
+  std::size_t neck = 0;
+  for (std::size_t v = 0; v < mesh.pointsLps.size(); ++v) {
+    const Eigen::Vector3d p = mesh.pointsLps[v].cast<double>();
+    const Eigen::Vector3d ijk = g.ijkFromLps(p);
+    bool nearBorder = false;
+    for (int a = 0; a < 3; ++a) nearBorder = nearBorder || ijk[a] < 4 || ijk[a] > g.size[a] - 5;
+    if (nearBorder) continue;
+    const Nearest n = truth(p);
+    distances.push_back(std::abs(n.distanceMm));
+    const double cosine =
+        std::clamp(mesh.normals[v].cast<double>().normalized().dot(n.normal), -1.0, 1.0);
+    angles.push_back(std::acos(cosine) * kDegrees);
+    if (n.nearNeck) {
+      ++neck;
+    } else {
+      worstAwayFromNeck = std::max(worstAwayFromNeck, std::abs(n.distanceMm));
+      anglesAwayFromNeck.push_back(angles.back());
+    }
+  }
+  ASSERT_GT(distances.size(), 500u);
+  std::sort(distances.begin(), distances.end());
+  std::sort(angles.begin(), angles.end());
+  std::sort(anglesAwayFromNeck.begin(), anglesAwayFromNeck.end());
+  const double distance95 = distances[(distances.size() - 1) * 95 / 100];
+  const double angle95 = angles[(angles.size() - 1) * 95 / 100];
+  const double angle95AwayFromNeck = anglesAwayFromNeck[(anglesAwayFromNeck.size() - 1) * 95 / 100];
+  std::cout << "aneurysm (tube R " << tubeMm << " mm, sac R " << ballMm << " mm): 95 % of "
+            << distances.size() << " wall vertices within " << distance95
+            << " mm of the true wall, worst away from the neck " << worstAwayFromNeck
+            << " mm, worst " << distances.back() << " mm (the neck, " << neck << " vertices within "
+            << neckMm << " mm of both surfaces); 95 % of normals within " << angle95 << " deg, "
+            << angle95AwayFromNeck << " deg away from the neck\n";
+  const double halfVoxelMm = 0.5 * g.spacingMm.minCoeff();
+  EXPECT_LT(distance95, halfVoxelMm);
+  EXPECT_LT(worstAwayFromNeck, halfVoxelMm);
+  EXPECT_LT(angle95AwayFromNeck, 10.0);
+  EXPECT_GT(angle95, angle95AwayFromNeck);  // the crease is where the normals turn
+}
