@@ -122,13 +122,28 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   auto* reset = new QPushButton("Reset to the defaults");
   reset->setObjectName("resetParameters");
   connect(reset, &QPushButton::clicked, this, [this] {
-    panel_->setParameters(pipeline::CaseParameters{});
+    applyEdit(review::changeParameters(shownParameters_, pipeline::CaseParameters{}));
     keptParameters_->hide();
   });
   keptLayout->addWidget(reset);
   keptParameters_->hide();
   sideLayout->addWidget(keptParameters_);
   panel_ = new ParameterPanel;
+  // Each change of a field is an edit: Undo sets it back.
+  connect(panel_, &ParameterPanel::changed, this, [this] {
+    if (showingEdit_) return;  // the panel is being set, not edited
+    pipeline::CaseParameters now;
+    try {
+      now = panel_->parameters();
+    } catch (const InputError&) {
+      return;  // not valid together yet: the panel says why
+    }
+    review::ReviewSession before = session();
+    before.parameters = shownParameters_;
+    history_.apply(before, review::changeParameters(shownParameters_, now));
+    shownParameters_ = now;
+    updateEditActions();
+  });
   sideLayout->addWidget(panel_);
   auto* runButton = new QPushButton("Run (F5)");
   runButton->setObjectName("run");
@@ -382,7 +397,9 @@ void MainWindow::buildMenus() {
   file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
   auto* editMenu = menuBar()->addMenu("&Edit");
   undoAction_ = editMenu->addAction("&Undo", QKeySequence::Undo, this, &MainWindow::undo);
+  undoAction_->setObjectName("undo");
   redoAction_ = editMenu->addAction("&Redo", QKeySequence::Redo, this, &MainWindow::redo);
+  redoAction_->setObjectName("redo");
   updateEditActions();
   auto* caseMenu = menuBar()->addMenu("&Case");
   caseMenu->addAction("&Run", QKeySequence(Qt::Key_F5), this, &MainWindow::run);
@@ -748,6 +765,8 @@ void MainWindow::redo() {
 void MainWindow::showEdited(const review::ReviewSession& s) {
   const QScopedValueRollback<bool> showing(showingEdit_, true);
   if (s.cursorLps != state_.cursorLps) setCursorLps(s.cursorLps);
+  if (pipeline::toJson(s.parameters) != pipeline::toJson(shownParameters_))
+    showParameters(s.parameters);
   state_.planes = s.planes;
   state_.selectedPlane = s.selectedPlane;
   showPlanes();
@@ -762,6 +781,12 @@ void MainWindow::showEdited(const review::ReviewSession& s) {
     showSelection();
   }
   updateEditActions();
+}
+
+void MainWindow::showParameters(const pipeline::CaseParameters& parameters) {
+  const QScopedValueRollback<bool> showing(showingEdit_, true);
+  panel_->setParameters(parameters);
+  shownParameters_ = parameters;
 }
 
 void MainWindow::updateEditActions() {
@@ -840,7 +865,7 @@ void MainWindow::restoreSession(const review::ReviewSession& s) {
   if (!sameCase && !input.isEmpty()) openCase(input);
   history_.clear();  // a restored session starts a history of its own
   updateEditActions();
-  panel_->setParameters(s.parameters);
+  showParameters(s.parameters);
   keptParameters_->hide();  // the session brings its own
   const int q = quantity_->findText(QString::fromStdString(s.sliceQuantity));
   if (q >= 0) quantity_->setCurrentIndex(q);

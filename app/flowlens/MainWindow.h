@@ -153,6 +153,8 @@ class MainWindow : public QMainWindow {
   void recordEdit(const review::Edit& edit);
   void showEdited(const review::ReviewSession& state);
   void updateEditActions();
+  // The panel set to `parameters` (not an edit); shownParameters_ follows.
+  void showParameters(const pipeline::CaseParameters& parameters);
   void writeReport(bool exported, const QString& message);
   void reportRendered();
   void finishReport(const QString& error);  // "" when written
@@ -172,6 +174,7 @@ class MainWindow : public QMainWindow {
   review::DegreeOfInterest brushed_;
   review::EditHistory history_;
   bool showingEdit_ = false;  // a state is being put on the widgets: nothing to record
+  pipeline::CaseParameters shownParameters_;  // the panel's, as of the last edit or set
   QAction* undoAction_ = nullptr;
   QAction* redoAction_ = nullptr;
   TriangleMesh brushedSurface_;

@@ -1234,6 +1234,24 @@ class WorkstationTest : public QObject {
     QVERIFY(kept->isHidden());
   }
 
+  void aParameterSetInThePanelIsUndoneAndRedone() {
+    auto* seed =
+        qobject_cast<QDoubleSpinBox*>(window_->parameterPanel()->field("vortices.seed_fraction"));
+    const double before = seed->value();
+    seed->setValue(before + 0.05);
+    seed->setValue(before + 0.1);  // stepping on: one step
+    auto* undo = window_->findChild<QAction*>("undo");
+    QVERIFY(undo && undo->isEnabled());
+    QCOMPARE(undo->text(), QString("&Undo set vortices.seed_fraction"));
+    window_->undo();
+    QCOMPARE(seed->value(), before);
+    QCOMPARE(window_->session().parameters.vortices.seedFraction, before);
+    window_->redo();
+    QCOMPARE(seed->value(), before + 0.1);
+    window_->undo();
+    QCOMPARE(seed->value(), before);
+  }
+
   void cancellingARunKeepsThePreviousResults() {
     auto& c = window_->controller();
     const auto before = c.analysis();

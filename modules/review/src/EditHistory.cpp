@@ -1,5 +1,8 @@
 #include "flowlens/review/EditHistory.h"
 
+#include <algorithm>
+#include <set>
+
 namespace flowlens::review {
 namespace {
 
@@ -62,6 +65,21 @@ Edit removePlane(std::size_t index) {
     if (s.selectedPlane >= static_cast<int>(s.planes.size()))
       s.selectedPlane = static_cast<int>(s.planes.size()) - 1;
   });
+}
+
+Edit changeParameters(const pipeline::CaseParameters& before,
+                      const pipeline::CaseParameters& after) {
+  // The keys (dotted paths of parameters.json's leaves) whose values differ.
+  const nlohmann::json changes = nlohmann::json::diff(toJson(before), toJson(after));
+  std::set<std::string> keys;
+  for (const auto& change : changes) {
+    std::string key = change.value("path", "");
+    std::replace(key.begin(), key.end(), '/', '.');
+    keys.insert(key.empty() ? key : key.substr(1));
+  }
+  const std::string name =
+      keys.size() == 1 ? "set " + *keys.begin() : std::string("set the parameters");
+  return fieldEdit(name, &ReviewSession::parameters, after, keys.size() == 1);
 }
 
 Edit selectTrack(int track) {

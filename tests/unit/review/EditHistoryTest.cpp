@@ -120,3 +120,34 @@ TEST(EditHistory, EachPlaneEditIsUndoneAndRedoneWithTheSelectedPlane) {
   EXPECT_EQ(s.planes.size(), 1u);
   EXPECT_FALSE(h.canRedo());
 }
+
+TEST(EditHistory, AParameterSetIsOneStepPerParameterAndUndoPutsItBack) {
+  ReviewSession s;
+  EditHistory h;
+  const pipeline::CaseParameters defaults = s.parameters;
+  pipeline::CaseParameters stepped = defaults;
+  stepped.vortices.seedFraction = 0.35;
+  h.apply(s, changeParameters(defaults, stepped));
+  EXPECT_EQ(h.undoName(), "set vortices.seed_fraction");
+  pipeline::CaseParameters further = stepped;
+  further.vortices.seedFraction = 0.4;
+  h.apply(s, changeParameters(stepped, further));  // the spin box stepped again: one step
+  pipeline::CaseParameters closing = further;
+  closing.segmentation.closingRadiusVoxels = 0;
+  h.apply(s, changeParameters(further, closing));
+  EXPECT_EQ(h.undoName(), "set segmentation.closing_radius_voxels");
+  h.undo(s);
+  EXPECT_EQ(s.parameters.segmentation.closingRadiusVoxels,
+            defaults.segmentation.closingRadiusVoxels);
+  EXPECT_DOUBLE_EQ(s.parameters.vortices.seedFraction, 0.4);
+  h.undo(s);  // both steps of the seed fraction at once
+  EXPECT_DOUBLE_EQ(s.parameters.vortices.seedFraction, defaults.vortices.seedFraction);
+  EXPECT_FALSE(h.canUndo());
+  h.redo(s);
+  EXPECT_DOUBLE_EQ(s.parameters.vortices.seedFraction, 0.4);
+  // Several at once (a preset) are one step with a general name.
+  pipeline::CaseParameters both = defaults;
+  both.vortices.seedFraction = 0.2;
+  both.segmentation.closingRadiusVoxels = 3;
+  EXPECT_EQ(changeParameters(defaults, both).name, "set the parameters");
+}

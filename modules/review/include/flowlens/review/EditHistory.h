@@ -35,6 +35,11 @@ Edit addPlane(const pipeline::MeasurementPlaneParameters& plane);
 Edit changePlane(std::size_t index, const pipeline::MeasurementPlaneParameters& plane,
                  const std::string& how);
 Edit removePlane(std::size_t index);
+// The parameters set from `before` to `after` in the panel: "set vortices.seed_fraction" when
+// one parameter changed (a run of changes to the same one is one step, as a spin box steps),
+// "set the parameters" when several did.
+Edit changeParameters(const pipeline::CaseParameters& before,
+                      const pipeline::CaseParameters& after);
 // A vortex track picked in 3D (0: none): the brushed box is cleared, as the window shows one
 // selection at a time.
 Edit selectTrack(int track);
