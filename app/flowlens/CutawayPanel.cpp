@@ -249,6 +249,29 @@ void CutawayPanel::removeManual() {
   show();
 }
 
+review::SessionCutaways CutawayPanel::sessionCutaways() const {
+  review::SessionCutaways c;
+  c.manual = manual_;
+  if (placement_)
+    c.found = review::SessionCutaways::Found{placement_->grid, placement_->configuration};
+  c.automatic = automatic_->isChecked();
+  return c;
+}
+
+void CutawayPanel::restore(const review::SessionCutaways& c) {
+  cancel();
+  ++generation_;  // a search still on belongs to the state before
+  manual_ = c.manual;
+  placement_.reset();
+  if (c.found) placement_ = Placement{c.found->grid, c.found->configuration};
+  automatic_->setEnabled(placement_.has_value());
+  automatic_->setChecked(placement_ && c.automatic);
+  status_->setText(placement_ ? "Restored: " + QString::fromStdString(cutaway::describeInWords(
+                                                   placement_->configuration, placement_->grid))
+                              : QString("No cut yet: Find places one"));
+  show();
+}
+
 void CutawayPanel::clear() {
   cancel();
   placement_.reset();

@@ -15,6 +15,7 @@
 #include "flowlens/core/Progress.h"
 #include "flowlens/cutaway/CutConfiguration.h"
 #include "flowlens/render/BackgroundRenderer.h"
+#include "flowlens/review/SessionCutaways.h"
 
 class QCheckBox;
 class QComboBox;
@@ -45,6 +46,9 @@ class CutawayPanel : public QWidget {
   int followSteps() const { return followSteps_; }
   // What the last search found or why it found nothing.
   QString status() const;
+  // The cuts as a session keeps them, and back (a restored found cut is shown as Find left it).
+  review::SessionCutaways sessionCutaways() const;
+  void restore(const review::SessionCutaways& cutaways);
 
  public slots:
   void find();

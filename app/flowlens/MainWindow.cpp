@@ -485,6 +485,7 @@ void MainWindow::openCase(const QString& input) {
   state_.planes.clear();  // planes, selections, cuts and their history are of a case
   state_.selectedPlane = -1;
   pendingSelection_.reset();
+  restoringCutaways_ = false;
   history_.clear();
   updateEditActions();
   cutaways_->clear();
@@ -854,6 +855,7 @@ review::ReviewSession MainWindow::session() const {
   const auto [low, high] = slices_[0]->window();  // one window for every slice view
   s.sliceWindow = std::array<double, 2>{low, high};
   if (brushed_.empty()) s.brush.reset();  // a box that caught no voxel selects nothing
+  s.cutaways = cutaways_->sessionCutaways();
   review::keepCamera(s, view3d_->camera());
   s.windowLayout = saveState().toBase64().toStdString();
   return s;
@@ -875,6 +877,7 @@ void MainWindow::restoreSession(const review::ReviewSession& s) {
   state_.selectedPlane = s.selectedPlane;
   showPlanes();
   pendingSelection_ = s;  // brushed or picked again once the results are in
+  restoringCutaways_ = true;
   view3d_->setCamera(review::sessionCamera(s));
   restoreState(QByteArray::fromBase64(QByteArray::fromStdString(s.windowLayout)));
   cursorPlaced_ = true;
@@ -898,6 +901,10 @@ void MainWindow::restoreSelection() {
   pendingSelection_.reset();
   if (s.sliceWindow)  // the window is of the results, which are in now
     for (auto* v : slices_) v->setWindow((*s.sliceWindow)[0], (*s.sliceWindow)[1]);
+  if (restoringCutaways_) {  // a session's (the history's edits hold none)
+    cutaways_->restore(s.cutaways);
+    restoringCutaways_ = false;
+  }
   if (s.brush) {
     // The scatterplot brushes the frame it shows.
     const int frame = time_->value();

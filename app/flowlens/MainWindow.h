@@ -218,6 +218,7 @@ class MainWindow : public QMainWindow {
   QFutureWatcher<RenderedReport> reportRenderer_;
   bool cursorPlaced_ = false;
   int pendingFrame_ = -1;
+  bool restoringCutaways_ = false;  // the pending selection's session brings its cutaways
   std::optional<review::ReviewSession>
       pendingSelection_;  // a restored session's frame, set when the case has frames
 };

@@ -1328,8 +1328,22 @@ class WorkstationTest : public QObject {
     plot->brush(-1e12, 0.0, 0.0, 1e12);  // lambda2 <= 0 in frame 6
     const auto brushed = plot->degreeOfInterest().voxels;
     QVERIFY(!brushed.empty() && brushed.size() < plot->pointCount());
+    // A found cut (half the scene's box, as Find could leave it) and one of the reader's.
+    CutawayPanel* cuts = window_->cutawayPanel();
+    const auto [low, high] = window_->view3d()->scene()->bounds();
+    review::SessionCutaways found;
+    found.found = review::SessionCutaways::Found{
+        {Eigen::Vector3d(low.x, low.y, low.z), Eigen::Vector3d(high.x, high.y, high.z), 6},
+        {{CutShape::Cuboid, {0, 0, 0}, {3, 6, 6}}}};
+    found.automatic = true;
+    cuts->restore(found);
+    QVERIFY(cuts->automaticChoice()->isEnabled() && cuts->automaticChoice()->isChecked());
+    cuts->addManual();
+    const std::size_t cutsShown = window_->view3d()->cutaways().size();
+    QCOMPARE(cutsShown, std::size_t{2});
     const review::ReviewSession saved = window_->session();
     QVERIFY(saved.brush.has_value());
+    QVERIFY(saved.cutaways.found.has_value() && saved.cutaways.manual.size() == 1);
     // Saved under a name without the extension, it gets it (the Open dialog lists only those).
     QVERIFY(window_->writeSessionFile(dir_.path() + "/review"));
     QVERIFY(QFileInfo::exists(file));
@@ -1337,6 +1351,9 @@ class WorkstationTest : public QObject {
     QVERIFY(!saved.planes.back().lumenContourMm.empty());
     // Change everything, then restore.
     while (!window_->planes().empty()) emit window_->planeFlow()->removeRequested(0);
+    cuts->removeManual();
+    cuts->clear();
+    QVERIFY(window_->view3d()->cutaways().empty());
     window_->timeSlider()->setValue(2);
     window_->setCursorLps(Eigen::Vector3d(0, 0, 0));
     quantity->setCurrentIndex(0);
@@ -1356,11 +1373,16 @@ class WorkstationTest : public QObject {
     QCOMPARE(window_->planes().back().lumenContourMm, saved.planes.back().lumenContourMm);
     QCOMPARE(window_->selectedPlane(), saved.selectedPlane);
     QCOMPARE(window_->planeFlow()->table()->rowCount(), static_cast<int>(saved.planes.size()));
+    QCOMPARE(cuts->manualCutaways().size(), std::size_t{1});
+    QCOMPARE(window_->view3d()->cutaways().size(), cutsShown);  // the found cut and the reader's
+    QVERIFY(cuts->automaticChoice()->isChecked());
     const auto now = review::toJson(window_->session());
     QVERIFY2(now == review::toJson(saved), now.dump().c_str());
     QVERIFY(!window_->controller().running());  // the same case and results: nothing reruns
     quantity->setCurrentIndex(0);
     overlay->setCurrentIndex(0);
+    cuts->removeManual();
+    cuts->clear();
   }
 
   void theStudyBrowserListsWhatTheFolderHolds() {

@@ -119,6 +119,7 @@ nlohmann::json toJson(const ReviewSession& s) {
       {"planes", planesJson(s.planes)},
       {"selected_plane", s.selectedPlane},
       {"selection", selectionJson(s)},
+      {"cutaways", toJson(s.cutaways)},
       {"camera",
        {{"target_lps_mm", s.cameraTargetLps},
         {"eye_direction_lps", s.cameraEyeDirection},
@@ -168,6 +169,13 @@ ReviewSession sessionFromJson(const nlohmann::json& j, const std::string& source
   }
   if (j.contains("selection")) readSelection(j.at("selection"), source, s);
   readPlanes(j, source, s);
+  if (j.contains("cutaways")) {
+    try {
+      s.cutaways = sessionCutawaysFromJson(j.at("cutaways"));
+    } catch (const InputError& e) {
+      fail(source, "cutaways", e.what());
+    }
+  }
   const auto& camera = j.at("camera");
   if (!camera.is_object()) fail(source, "camera", "must be an object");
   for (const char* key : {"target_lps_mm", "eye_direction_lps", "up_lps", "distance_mm"})

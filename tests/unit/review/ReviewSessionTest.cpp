@@ -31,6 +31,18 @@ TEST(ReviewSession, EveryFieldSurvivesTheFile) {
   s.selectedPlane = 1;
   s.selectedTrack = 3;
   s.brush = BrushedBox{4, VoxelAttribute::Lambda2, VoxelAttribute::Speed, -1e4, -100, 20, 80};
+  render::Cutaway ball;
+  ball.shape = CutShape::Cylinder;
+  ball.centreLps = glm::vec3(1.5f, -2.0f, 30.25f);
+  ball.axesLps = glm::mat3(glm::vec3(0, 1, 0), glm::vec3(-1, 0, 0), glm::vec3(0, 0, 1));
+  ball.halfSizeMm = glm::vec3(8.0f, 8.0f, 20.0f);
+  s.cutaways.manual = {ball};
+  cutaway::CutGrid grid;
+  grid.lowLps = {-40, -30, -20};
+  grid.highLps = {40, 50, 60};
+  grid.cells = 12;
+  s.cutaways.found = SessionCutaways::Found{grid, {{CutShape::Cuboid, {1, 2, 3}, {4, 5, 12}}}};
+  s.cutaways.automatic = true;
   writeSession(s, dir / "s.json");
   const ReviewSession back = readSession(dir / "s.json");
   EXPECT_EQ(toJson(back), toJson(s));
@@ -51,6 +63,14 @@ TEST(ReviewSession, EveryFieldSurvivesTheFile) {
   ASSERT_TRUE(back.brush.has_value());
   EXPECT_EQ(back.brush->y, VoxelAttribute::Speed);
   EXPECT_EQ(back.brush->xHigh, -100);
+  ASSERT_EQ(back.cutaways.manual.size(), 1u);
+  EXPECT_EQ(back.cutaways.manual[0].shape, CutShape::Cylinder);
+  EXPECT_EQ(back.cutaways.manual[0].axesLps, ball.axesLps);
+  EXPECT_EQ(back.cutaways.manual[0].centreLps, ball.centreLps);
+  ASSERT_TRUE(back.cutaways.found.has_value());
+  EXPECT_EQ(back.cutaways.found->grid.cells, 12);
+  EXPECT_EQ(back.cutaways.found->configuration, s.cutaways.found->configuration);
+  EXPECT_TRUE(back.cutaways.automatic);
 }
 
 TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
@@ -84,6 +104,15 @@ TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
   EXPECT_NE(errorOf(j).find("'planes'"), std::string::npos);
   EXPECT_NE(errorOf(j).find("radius_mm"), std::string::npos);
   j = good;
+  j["cutaways"]["manual"] = {{{"shape", "pyramid"}}};
+  EXPECT_NE(errorOf(j).find("cutaways.manual[0].shape"), std::string::npos) << errorOf(j);
+  j = good;
+  j["cutaways"]["found"] = {
+      {"grid", {{"low_lps_mm", {0, 0, 0}}, {"high_lps_mm", {1, 1, 1}}, {"cells", 4}}},
+      {"primitives", {{{"shape", "cuboid"}, {"low_cells", {0, 0, 3}}, {"high_cells", {1, 1, 9}}}}}};
+  EXPECT_NE(errorOf(j).find("cutaways.found.primitives[0].low_cells"), std::string::npos)
+      << errorOf(j);
+  j = good;
   j["slice_window"] = {5, 1};
   EXPECT_NE(errorOf(j).find("'slice_window'"), std::string::npos);
   j = good;
@@ -98,6 +127,7 @@ TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
   j.erase("selection");
   j.erase("slice_overlay");
   j.erase("slice_window");
+  j.erase("cutaways");
   EXPECT_EQ(errorOf(j), "");
   j = good;
   j["selection"]["brush"] = {{"frame", 1}, {"x_attribute", "nonsense"}};

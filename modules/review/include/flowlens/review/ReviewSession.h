@@ -15,6 +15,7 @@
 #include "flowlens/pipeline/CaseParameters.h"
 #include "flowlens/render/Camera.h"
 #include "flowlens/review/DegreeOfInterest.h"
+#include "flowlens/review/SessionCutaways.h"
 
 namespace flowlens::review {
 
@@ -38,6 +39,7 @@ struct ReviewSession {
   // box brushed in the scatterplot, brushed again on the results when they are in.
   int selectedTrack = 0;
   std::optional<BrushedBox> brush;
+  SessionCutaways cutaways;  // absent from older sessions
   // The 3D camera: target (LPS mm), unit direction to the eye, up, distance (mm).
   std::array<double, 3> cameraTargetLps{0, 0, 0}, cameraEyeDirection{0, -1, 0}, cameraUp{0, 0, 1};
   double cameraDistanceMm = 300.0;
