@@ -126,6 +126,13 @@ class MainWindow : public QMainWindow {
   void showPlanes();
   void connectPlaneViews();
   void raisePanelOf(QWidget* content);  // the dock tab that holds it comes to the front
+  struct PlaneResults {
+    std::shared_ptr<const pipeline::CorrectionResult> correction;
+    std::shared_ptr<const pipeline::SegmentationResult> segmentation;
+    std::shared_ptr<const pipeline::AnalysisResult> analysis;
+  };
+  // The results a new plane is placed on, or none (the status bar then says to run the case).
+  std::optional<PlaneResults> planeResults();
   void editPlane(int index, const pipeline::MeasurementPlaneParameters& plane,
                  const std::string& how);
   void renamePlane(int index, const QString& name);

@@ -51,19 +51,21 @@ void MainWindow::selectPlane(int index) {
   showPlanes();
 }
 
+std::optional<MainWindow::PlaneResults> MainWindow::planeResults() {
+  PlaneResults r{controller_.correction(), controller_.segmentation(), controller_.analysis()};
+  if (r.correction && r.segmentation && r.analysis) return r;
+  statusBar()->showMessage("a measurement plane needs the vessels and the analysis: Run (F5)");
+  return std::nullopt;
+}
+
 void MainWindow::placePlane(const SliceView* view, const Eigen::Vector3d& fromLps,
                             const Eigen::Vector3d& toLps) {
-  const auto correction = controller_.correction();
-  const auto segmentation = controller_.segmentation();
-  const auto analysis = controller_.analysis();
-  if (!correction || !segmentation || !analysis) {
-    statusBar()->showMessage("a measurement plane needs the vessels and the analysis: Run (F5)");
-    return;
-  }
+  const auto r = planeResults();
+  if (!r) return;
   try {
     applyEdit(review::addPlane(review::planeDrawnAcross(
-        view->slice(), fromLps, toLps, *correction->series, segmentation->segmentation.mask,
-        analysis->rrIntervalMs, review::unusedPlaneName(state_.planes))));
+        view->slice(), fromLps, toLps, *r->correction->series, r->segmentation->segmentation.mask,
+        r->analysis->rrIntervalMs, review::unusedPlaneName(state_.planes))));
   } catch (const InputError& e) {
     statusBar()->showMessage(QString("no plane: ") + e.what());
     return;
@@ -72,17 +74,12 @@ void MainWindow::placePlane(const SliceView* view, const Eigen::Vector3d& fromLp
 }
 
 void MainWindow::placePerpendicularPlane() {
-  const auto correction = controller_.correction();
-  const auto segmentation = controller_.segmentation();
-  const auto analysis = controller_.analysis();
-  if (!correction || !segmentation || !analysis) {
-    statusBar()->showMessage("a measurement plane needs the vessels and the analysis: Run (F5)");
-    return;
-  }
+  const auto r = planeResults();
+  if (!r) return;
   try {
-    auto plane =
-        review::planePerpendicularToVessel(state_.cursorLps, *correction->series,
-                                           segmentation->segmentation.mask, analysis->rrIntervalMs);
+    auto plane = review::planePerpendicularToVessel(state_.cursorLps, *r->correction->series,
+                                                    r->segmentation->segmentation.mask,
+                                                    r->analysis->rrIntervalMs);
     plane.name = review::unusedPlaneName(state_.planes);
     applyEdit(review::addPlane(plane));
     statusBar()->showMessage(QString("%1: square to the vessel at the cursor, its lumen outlined "

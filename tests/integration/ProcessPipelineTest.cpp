@@ -29,18 +29,6 @@ int cli(const std::string& arguments, std::string* output = nullptr) {
   return test::runCli(arguments, output);
 }
 
-std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(readAll(p));
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::istringstream cellStream(line);
-    for (std::string cell; std::getline(cellStream, cell, ',');) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
 // The ascending leg of the arch phantom: the CLI centres it at (4, -12, 20) LPS; the leg runs
 // along S at P = centre - 35 mm (docs/phantoms.md), tube radius 11 mm.
 const char* kAscendingPlane = "4,-47,20,0,0,1,14";
@@ -167,7 +155,7 @@ TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
   EXPECT_EQ(metrics["filter"]["pod"]["modes_kept"].get<int>(), 1) << metrics["filter"];
 
   // curves.csv: one row per frame, and its vortex volume is the sum of vortex_regions.csv.
-  const auto curves = readCsv(out / "curves.csv");
+  const auto curves = test::readCsvRows(out / "curves.csv");
   ASSERT_EQ(curves.size(), 13u);
   const auto& header = curves[0];
   const auto column = [&](const std::string& name) {
@@ -176,7 +164,7 @@ TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
   ASSERT_LT(column("lambda2_vortex_volume_ml"), header.size());
   ASSERT_LT(column("plane1_flow_rate_ml_per_s"), header.size());
   std::vector<double> regionVolume(12, 0.0);
-  const auto regionRows = readCsv(out / "vortex_regions.csv");
+  const auto regionRows = test::readCsvRows(out / "vortex_regions.csv");
   const auto& regionHeader = regionRows[0];
   const auto regionColumn = [&](const std::string& name) {
     const auto at = std::find(regionHeader.begin(), regionHeader.end(), name);

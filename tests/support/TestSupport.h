@@ -58,6 +58,8 @@ double largestVelocityDifference(const FlowSeries& a, const FlowSeries& b);
 
 // The whole content of a file (empty when it cannot be read).
 std::string readFile(const std::filesystem::path& file);
+// A CSV file without quoted cells as rows of cells, the header first (empty when unreadable).
+std::vector<std::vector<std::string>> readCsvRows(const std::filesystem::path& file);
 // Runs flowlens-cli (FLOWLENS_CLI) with the arguments; exit status, and its output in `output`.
 int runCli(const std::string& arguments, std::string* output = nullptr);
 

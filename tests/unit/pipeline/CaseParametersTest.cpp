@@ -43,7 +43,7 @@ TEST(CaseParameters, EveryValueSurvivesTheJsonRoundTrip) {
   p.vortices.lambda2Level1PerS2 = -250.0;
   p.vortices.residualVorticity = false;
   p.quantification.rrIntervalMs = 900.0;
-  p.quantification.planes.push_back({"ascending", {1, 2, 3}, {0, 0, 1}, 15.0});
+  p.quantification.planes.push_back({"ascending", {1, 2, 3}, {0, 0, 1}, 15.0, {}});
   p.quantification.planes.push_back(
       {"traced", {1, 2, 3}, {0, 0, 1}, 15.0, {{0, 0}, {4, 0}, {0, 3}}});
   p.lastStage = LastStage::Segmentation;
@@ -133,7 +133,7 @@ TEST(StageCache, StoresFindsAndEvictsTheLeastRecentlyUsed) {
 TEST(CaseParameters, WrittenParametersReadBackToTheSameFile) {
   // Found by fuzz/FuzzParameters.cpp: a unit normal normalised again changed its last digit.
   CaseParameters p;
-  p.quantification.planes.push_back({"oblique", {1, 2, 3}, {0, 2, 1}, 15.0});
+  p.quantification.planes.push_back({"oblique", {1, 2, 3}, {0, 2, 1}, 15.0, {}});
   const auto first = toJson(parametersFromJson(toJson(p), "test"));
   const auto second = toJson(parametersFromJson(first, "test"));
   EXPECT_EQ(first.dump(), second.dump());

@@ -3,28 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include <sstream>
-
 #include "TestSupport.h"
 #include "flowlens/review/PlaneTable.h"
 
 using namespace flowlens;
-
-namespace {
-
-std::vector<std::vector<std::string>> csvRows(const std::filesystem::path& file) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream text(test::readFile(file));
-  for (std::string line; std::getline(text, line);) {
-    std::vector<std::string> cells;
-    std::istringstream cellText(line);
-    for (std::string cell; std::getline(cellText, cell, ',');) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
-}  // namespace
 
 TEST(PlaneTable, EachPlaneIsARowAndEachFrameACurvePoint) {
   test::TempDir dir("plane-table");
@@ -44,7 +26,7 @@ TEST(PlaneTable, EachPlaneIsARowAndEachFrameACurvePoint) {
   review::writePlaneCurves(planes, flows, {0.0, 40.5}, review::curvesFileBeside(table));
   EXPECT_EQ(review::curvesFileBeside(table), dir / "planes_curves.csv");
 
-  const auto rows = csvRows(table);
+  const auto rows = test::readCsvRows(table);
   ASSERT_EQ(rows.size(), 3u);
   const auto& header = rows[0];
   auto column = [&](const std::string& name) {
@@ -57,7 +39,7 @@ TEST(PlaneTable, EachPlaneIsARowAndEachFrameACurvePoint) {
   EXPECT_EQ(rows[2][column("centre_s_mm")], "6");
   EXPECT_EQ(rows[2][column("lumen")], "contour");
 
-  const auto curves = csvRows(dir / "planes_curves.csv");
+  const auto curves = test::readCsvRows(dir / "planes_curves.csv");
   ASSERT_EQ(curves.size(), 3u);  // the header and 2 frames
   EXPECT_EQ(curves[0][2], "ascending_flow_rate_ml_per_s");
   EXPECT_EQ(curves[2][1], "40.5");
