@@ -19,6 +19,14 @@ namespace {
 constexpr double kRadiusMm = 6.0;
 constexpr double kDegrees = 180.0 / 3.14159265358979323846;
 
+// Within 4 voxels of the grid's faces, where the wall is capped.
+bool nearGridFace(const VolumeGeometry& g, const Eigen::Vector3d& lps) {
+  const Eigen::Vector3d ijk = g.ijkFromLps(lps);
+  for (int a = 0; a < 3; ++a)
+    if (ijk[a] < 4 || ijk[a] > g.size[a] - 5) return true;
+  return false;
+}
+
 struct WallError {
   double worstRadiusErrorMm = 0.0;
   double normalAngle95Deg = 0.0;  // 95 % of the vertices are within this angle of radial
@@ -64,11 +72,7 @@ WallError measureTube(const SurfaceOptions& options, bool specks = false) {
   std::vector<double> angles;
   for (std::size_t v = 0; v < mesh.pointsLps.size(); ++v) {
     const Eigen::Vector3d p = mesh.pointsLps[v].cast<double>();
-    // The wall, not the caps where the tube leaves the grid.
-    const Eigen::Vector3d ijk = g.ijkFromLps(p);
-    bool nearBorder = false;
-    for (int a = 0; a < 3; ++a) nearBorder = nearBorder || ijk[a] < 4 || ijk[a] > g.size[a] - 5;
-    if (nearBorder) continue;
+    if (nearGridFace(g, p)) continue;  // the wall, not the caps where the tube leaves the grid
     const Eigen::Vector3d r = radial(p);
     e.worstRadiusErrorMm = std::max(e.worstRadiusErrorMm, std::abs(r.norm() - kRadiusMm));
     const double cosine =
@@ -154,10 +158,7 @@ TEST(VesselSurface, AnAneurysmsWallLiesOnItsTubeAndBallButForTheRoundedNeck) {
   std::size_t neck = 0;
   for (std::size_t v = 0; v < mesh.pointsLps.size(); ++v) {
     const Eigen::Vector3d p = mesh.pointsLps[v].cast<double>();
-    const Eigen::Vector3d ijk = g.ijkFromLps(p);
-    bool nearBorder = false;
-    for (int a = 0; a < 3; ++a) nearBorder = nearBorder || ijk[a] < 4 || ijk[a] > g.size[a] - 5;
-    if (nearBorder) continue;
+    if (nearGridFace(g, p)) continue;
     const Nearest n = truth(p);
     distances.push_back(std::abs(n.distanceMm));
     const double cosine =
