@@ -11,6 +11,7 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -218,6 +219,31 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       s->setQuantity(static_cast<SliceQuantity>(quantity_->currentData().toInt()));
   });
   bar->addWidget(quantity_);
+  // Window presets of the quantity shown (review::windowPresets), for every slice view.
+  auto* presets = new QToolButton;
+  presets->setObjectName("windowPresets");
+  presets->setText("Window");
+  presets->setToolTip("Window and level presets of the quantity the slices show");
+  presets->setPopupMode(QToolButton::InstantPopup);
+  auto* presetMenu = new QMenu(presets);
+  presets->setMenu(presetMenu);
+  connect(presetMenu, &QMenu::aboutToShow, this, [this, presetMenu] {
+    presetMenu->clear();
+    const auto study = controller_.study();
+    const auto segmentation = controller_.segmentation();
+    const auto analysis = controller_.analysis();
+    const auto sources = review::sliceSources(study.get(), segmentation.get(), analysis.get());
+    const auto quantity = static_cast<SliceQuantity>(quantity_->currentData().toInt());
+    for (const auto& p : review::windowPresets(quantity, sources))
+      presetMenu->addAction(QString("%1 (%2 to %3)")
+                                .arg(QString::fromStdString(p.name))
+                                .arg(p.low, 0, 'g', 3)
+                                .arg(p.high, 0, 'g', 3),
+                            this, [this, p] {
+                              for (auto* v : slices_) v->setWindow(p.low, p.high);
+                            });
+  });
+  bar->addWidget(presets);
   overlay_ = new QComboBox;
   overlay_->setObjectName("overlay");
   for (auto o : {VelocityOverlay::None, VelocityOverlay::Arrows, VelocityOverlay::ThroughPlane})

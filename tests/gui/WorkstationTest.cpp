@@ -17,6 +17,7 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QLineSeries>
+#include <QMenu>
 #include <QMessageBox>
 #include <QMouseEvent>
 #include <QProgressBar>
@@ -29,6 +30,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QToolButton>
 #include <QTreeWidget>
 #include <QWheelEvent>
 #include <array>
@@ -778,6 +780,19 @@ class WorkstationTest : public QObject {
     QTest::mouseDClick(axial, Qt::LeftButton, {}, start);
     for (auto o : {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal})
       QCOMPARE(window_->sliceView(o)->window(), std::make_pair(low, high));
+    // A preset from the Window menu sets every view: |v| from 0 to the VENC.
+    auto* quantity = window_->findChild<QComboBox*>("quantity");
+    quantity->setCurrentIndex(quantity->findText("|v| (cm/s)"));
+    QMenu* presets = window_->findChild<QToolButton*>("windowPresets")->menu();
+    emit presets->aboutToShow();
+    QAction* venc = nullptr;
+    for (QAction* a : presets->actions())
+      if (a->text().startsWith("the VENC")) venc = a;
+    QVERIFY(venc);
+    venc->trigger();
+    for (auto o : {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal})
+      QCOMPARE(window_->sliceView(o)->window(), std::make_pair(0.0, 150.0));  // the phantom's VENC
+    quantity->setCurrentIndex(0);
   }
 
   void theGuiGivesTheClisNumbers() {

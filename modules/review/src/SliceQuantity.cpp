@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "flowlens/review/DegreeOfInterest.h"
@@ -286,6 +287,39 @@ std::pair<double, double> defaultWindow(SliceQuantity q, const SliceSources& s) 
     return {-extreme, extreme};
   }
   return {low, high > low ? high : low + 1.0};
+}
+
+std::vector<WindowPreset> windowPresets(SliceQuantity q, const SliceSources& s) {
+  const auto [low, high] = defaultWindow(q, s);
+  std::vector<WindowPreset> presets{{"automatic", low, high}};
+  if (!isAvailable(q, s) || q == Q::Phase1 || q == Q::Phase2 || q == Q::Phase3) return presets;
+  const bool velocity =
+      q == Q::Speed || q == Q::VelocityL || q == Q::VelocityP || q == Q::VelocityS;
+  if (velocity) {
+    double venc = 0.0;
+    for (const auto& axis : s.study->encoding) venc = std::max(venc, axis.vencCmS);
+    if (venc > 0.0)
+      for (const auto& [name, fraction] :
+           {std::pair<const char*, double>{"the VENC", 1.0}, {"half the VENC", 0.5}})
+        presets.push_back({name, q == Q::Speed ? 0.0 : -fraction * venc, fraction * venc});
+    return presets;
+  }
+  const std::size_t frames = s.study->frameCount();
+  double smallest = std::numeric_limits<double>::infinity(), largest = -smallest;
+  for (std::size_t f = 0; f < frames; ++f)
+    for (float v : quantityFrame(q, s, f))
+      if (std::isfinite(v)) {
+        smallest = std::min(smallest, static_cast<double>(v));
+        largest = std::max(largest, static_cast<double>(v));
+      }
+  if (!(largest > smallest)) return presets;
+  if (isSigned(q)) {
+    const double extreme = std::max(std::abs(smallest), std::abs(largest));
+    presets.push_back({"full range", -extreme, extreme});
+  } else {
+    presets.push_back({"full range", smallest, largest});
+  }
+  return presets;
 }
 
 }  // namespace flowlens::review

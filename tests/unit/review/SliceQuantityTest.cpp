@@ -120,3 +120,24 @@ TEST(SliceQuantity, TheReadoutIsTheVoxelUnderTheCursor) {
   EXPECT_FALSE(valuesAtCursor(sources, s.geometry.lpsFromIjk({-0.6, 0, 0}), 2).voxel);
   EXPECT_EQ(readoutText(valuesAtCursor(sources, {1e4, 0, 0}, 0)), "outside the volume");
 }
+
+TEST(SliceQuantity, EachQuantityOffersItsWindowPresetsTheAutomaticOneFirst) {
+  const FlowSeries s = study();
+  const SliceSources sources{&s, nullptr, nullptr};
+  const auto speed = windowPresets(SliceQuantity::Speed, sources);
+  ASSERT_EQ(speed.size(), 3u);
+  EXPECT_EQ(speed[0].name, "automatic");
+  EXPECT_EQ(std::pair(speed[0].low, speed[0].high), defaultWindow(SliceQuantity::Speed, sources));
+  EXPECT_EQ(speed[1].name, "the VENC");  // the largest of the encodings' (100 cm/s)
+  EXPECT_EQ(std::pair(speed[1].low, speed[1].high), std::pair(0.0, 100.0));
+  const auto component = windowPresets(SliceQuantity::VelocityL, sources);
+  EXPECT_EQ(std::pair(component[2].low, component[2].high), std::pair(-50.0, 50.0));
+  // The magnitude's full range: air at 1, body at 100.
+  const auto magnitude = windowPresets(SliceQuantity::Magnitude, sources);
+  ASSERT_EQ(magnitude.size(), 2u);
+  EXPECT_EQ(magnitude[1].name, "full range");
+  EXPECT_EQ(std::pair(magnitude[1].low, magnitude[1].high), std::pair(1.0, 100.0));
+  // A phase has only its own window; a quantity not there yet only the placeholder.
+  EXPECT_EQ(windowPresets(SliceQuantity::Phase1, sources).size(), 1u);
+  EXPECT_EQ(windowPresets(SliceQuantity::Lambda2, sources).size(), 1u);
+}

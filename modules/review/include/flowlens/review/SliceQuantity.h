@@ -84,4 +84,14 @@ std::string readoutText(const CursorValues& values);
 // velocities would set it; the others their 1st to 99th percentiles (lambda2 symmetric about 0).
 std::pair<double, double> defaultWindow(SliceQuantity quantity, const SliceSources& sources);
 
+// The windows a reader picks from for a quantity (low, high in its unit): "automatic"
+// (defaultWindow) first; for the speed and the velocity components "the VENC" and "half the
+// VENC" (0 to it, or +- it) when the study has one; for the others but the phases "full range"
+// (the cycle's smallest to largest value; symmetric about 0 for a signed one).
+struct WindowPreset {
+  std::string name;
+  double low = 0.0, high = 1.0;
+};
+std::vector<WindowPreset> windowPresets(SliceQuantity quantity, const SliceSources& sources);
+
 }  // namespace flowlens::review
