@@ -12,6 +12,7 @@
 #include "MainWindow.h"
 #include "PlaneFlowView.h"
 #include "SliceView.h"
+#include "View3D.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/pipeline/PlaneFlow.h"
 #include "flowlens/review/CrossSection.h"
@@ -142,6 +143,7 @@ void MainWindow::outlinePlane(int index) {
 void MainWindow::showPlanes() {
   const int selected = state_.selectedPlane;
   for (auto* v : slices_) v->setPlanes(state_.planes, selected);
+  view3d_->setPlanes(state_.planes, selected);
   const auto correction = controller_.correction();
   const auto flows =
       pipeline::planeFlows(state_.planes, correction.get(), controller_.segmentation().get(),

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <tuple>
 
+#include "PlaneFlowView.h"
 #include "flowlens/analysis/SurfaceColour.h"
 #include "flowlens/analysis/SurfaceFlow.h"
 #include "flowlens/pipeline/CaseFiles.h"
@@ -18,6 +19,7 @@
 #include "flowlens/render/Palette.h"
 #include "flowlens/render/Shapes.h"
 #include "flowlens/review/CaseScene.h"
+#include "flowlens/review/CrossSection.h"
 
 namespace flowlens::workstation {
 
@@ -332,6 +334,7 @@ void View3D::paintGL() {
     drawn_ = style_;
   }
   drawTriad();
+  drawPlanes();
   drawHandles();
 }
 
@@ -378,6 +381,45 @@ void View3D::setStyle(render::DisplayStyle style) {
   style_ = style;
   ++viewVersion_;
   rebuildScene(false);  // the flow texture needs the surfaces' velocity
+}
+
+void View3D::setPlanes(const std::vector<pipeline::MeasurementPlaneParameters>& planes,
+                       int selected) {
+  planes_ = planes;
+  selectedPlane_ = selected;
+  update();
+}
+
+std::vector<QPolygonF> View3D::planeOutlines() const {
+  std::vector<QPolygonF> outlines;
+  const auto w = static_cast<float>(width()), h = static_cast<float>(height());
+  for (const auto& plane : planes_) {
+    QPolygonF outline;
+    for (const auto& p : review::planeOutlineLps(plane)) {
+      const glm::vec2 at = camera_.imagePointOf(glm::vec3(p.x(), p.y(), p.z()), w, h);
+      outline << QPointF(at.x, at.y);
+    }
+    outlines.push_back(outline);
+  }
+  return outlines;
+}
+
+// The planes over the picture (not hidden by the surfaces: a reader looks for them).
+void View3D::drawPlanes() {
+  if (planes_.empty()) return;
+  QPainter painter(this);
+  painter.setRenderHint(QPainter::Antialiasing);
+  const auto outlines = planeOutlines();
+  for (std::size_t i = 0; i < outlines.size(); ++i) {
+    const bool selected = static_cast<int>(i) == selectedPlane_;
+    painter.setPen(QPen(QColor(0, 0, 0, 160), selected ? 4.5 : 3.0));
+    painter.drawPolygon(outlines[i]);
+    painter.setPen(QPen(planeColour(static_cast<int>(i)), selected ? 2.5 : 1.5));
+    painter.drawPolygon(outlines[i]);
+    if (selected && !outlines[i].isEmpty())
+      painter.drawText(outlines[i].boundingRect().topRight() + QPointF(4, 0),
+                       QString::fromStdString(planes_[i].name));
+  }
 }
 
 // The patient axes as the camera sees them, in the lower left corner.

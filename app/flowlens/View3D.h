@@ -11,10 +11,13 @@
 // view draws opaque and returns to the style when the mouse is released.
 
 #include <QOpenGLWidget>
+#include <QPolygonF>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "flowlens/analysis/SurfaceColour.h"
+#include "flowlens/pipeline/CaseParameters.h"
 #include "flowlens/pipeline/StageResults.h"
 #include "flowlens/render/BackgroundRenderer.h"
 #include "flowlens/render/Camera.h"
@@ -57,6 +60,11 @@ class View3D : public QOpenGLWidget {
   // selection (brushed voxels or the picked track) when there is one, else every vortex, is
   // wanted; the vessel is in the way.
   std::shared_ptr<const render::Scene> scene() const { return scene_; }
+  // The measurement planes, each outlined (its lumen contour, else its disk) in its colour over
+  // the picture, the selected one thicker and named.
+  void setPlanes(const std::vector<pipeline::MeasurementPlaneParameters>& planes, int selected);
+  // Where each plane's outline is on the widget (logical pixels), for tests.
+  std::vector<QPolygonF> planeOutlines() const;
   // The shared cursor (LPS mm), drawn as a small green ball (the slices' cursor colour).
   void setCursorLps(const Eigen::Vector3d& lps);
   const std::optional<Eigen::Vector3d>& cursorLps() const { return cursor_; }
@@ -151,6 +159,7 @@ class View3D : public QOpenGLWidget {
   void submitStillJob(const StillKey& key);
   void takeStillFrame(StillFrame frame);
   void drawTriad();
+  void drawPlanes();
   void drawHandles();
   void applyCutaways();  // cutaways_ into the scene shown
   // Its handles can be drawn and grabbed only then (zoomed inside the scene, it may be behind).
@@ -185,6 +194,8 @@ class View3D : public QOpenGLWidget {
   std::optional<HandleDrag> handleDrag_;
   TriangleMesh highlight_;
   int selectedTrack_ = 0;
+  std::vector<pipeline::MeasurementPlaneParameters> planes_;
+  int selectedPlane_ = -1;
   std::optional<Eigen::Vector3d> cursor_;
   QPointF lastMouse_;
   QPointF pressedAt_;

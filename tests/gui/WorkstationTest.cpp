@@ -907,6 +907,15 @@ class WorkstationTest : public QObject {
         "[ score    ] plane square to the oblique arch: stroke volume %.1f ml (truth %.1f)\n",
         stroke, truth);
     QVERIFY2(std::abs(stroke - truth) < 0.05 * truth, qPrintable(QString::number(stroke)));
+    // The 3D view outlines every plane; this one's outline is round its centre on the screen.
+    View3D* view = window_->view3d();
+    const auto outlines = view->planeOutlines();
+    QCOMPARE(outlines.size(), window_->planes().size());
+    const glm::vec2 centreOnScreen = view->camera().imagePointOf(
+        glm::vec3(square.centreLpsMm.x(), square.centreLpsMm.y(), square.centreLpsMm.z()),
+        float(view->width()), float(view->height()));
+    QVERIFY(outlines[before].boundingRect().contains(QPointF(centreOnScreen.x, centreOnScreen.y)));
+    QCOMPARE(static_cast<std::size_t>(outlines[before].size()), square.lumenContourMm.size());
     // The cross-section shows it face on, with its lumen's outline.
     CrossSectionView* section = window_->crossSection();
     QVERIFY(!section->image().isNull());

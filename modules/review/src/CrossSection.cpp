@@ -125,6 +125,21 @@ std::string directionLabel(const Eigen::Vector3d& lps) {
   return label;
 }
 
+std::vector<Eigen::Vector3d> planeOutlineLps(const pipeline::MeasurementPlaneParameters& plane,
+                                             int rimPoints) {
+  const auto axes = analysis::planeAxes(plane.normalLps.normalized());
+  std::vector<Eigen::Vector2d> outline = plane.lumenContourMm;
+  if (outline.empty())
+    for (int p = 0; p < rimPoints; ++p) {
+      const double angle = 2.0 * std::numbers::pi * p / rimPoints;
+      outline.emplace_back(plane.radiusMm * std::cos(angle), plane.radiusMm * std::sin(angle));
+    }
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& p : outline)
+    points.push_back(plane.centreLpsMm + p.x() * axes.u + p.y() * axes.v);
+  return points;
+}
+
 Eigen::Vector2d CrossSectionGrid::inPlaneAtPixel(double column, double row) const {
   const double middle = 0.5 * (sizePixels - 1);
   return {(column - middle) * pixelMm, (middle - row) * pixelMm};

@@ -117,6 +117,25 @@ TEST(CrossSection, TheReformatSamplesTheVolumeOnThePlane) {
       review::sampleOnGrid(review::crossSectionGrid(plane, g), g, lCoordinate.data())[0]));
 }
 
+TEST(CrossSection, APlanesOutlineInThePatientIsItsContourOrItsRim) {
+  pipeline::MeasurementPlaneParameters plane;
+  plane.centreLpsMm = {10, -20, 30};
+  plane.normalLps = Eigen::Vector3d(0, 0.6, 0.8);
+  plane.radiusMm = 7.0;
+  const auto rim = review::planeOutlineLps(plane, 12);
+  ASSERT_EQ(rim.size(), 12u);
+  for (const auto& p : rim) {
+    EXPECT_NEAR((p - plane.centreLpsMm).dot(plane.normalLps), 0.0, 1e-9);
+    EXPECT_NEAR((p - plane.centreLpsMm).norm(), 7.0, 1e-9);
+  }
+  // A contour point (3, 4) lies 3 mm along u and 4 along v from the centre.
+  plane.lumenContourMm = {{3, 4}, {-2, 0}, {0, -5}};
+  const auto axes = analysis::planeAxes(plane.normalLps);
+  const auto outline = review::planeOutlineLps(plane);
+  ASSERT_EQ(outline.size(), 3u);
+  EXPECT_TRUE(outline[0].isApprox(plane.centreLpsMm + 3 * axes.u + 4 * axes.v));
+}
+
 TEST(CrossSection, AnObliqueDirectionIsNamedByItsLargestPatientDirections) {
   EXPECT_EQ(review::directionLabel({0, 0, 1}), "S");
   EXPECT_EQ(review::directionLabel({0, -0.8, 0.6}), "AS");

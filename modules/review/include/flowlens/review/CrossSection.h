@@ -35,6 +35,11 @@ struct CrossSectionGrid {
 // (0, 0, 1), "AS" for (0, -0.8, 0.6)).
 std::string directionLabel(const Eigen::Vector3d& lps);
 
+// Where a plane's lumen is in the patient (LPS mm), for drawing it in 3D: its contour's points,
+// or, without one, `rimPoints` points round its disk.
+std::vector<Eigen::Vector3d> planeOutlineLps(const pipeline::MeasurementPlaneParameters& plane,
+                                             int rimPoints = 48);
+
 // The grid a cross-section view shows: the plane's disk with a margin (1.25 radii either side of
 // the centre), at half the study's finest spacing.
 CrossSectionGrid crossSectionGrid(const pipeline::MeasurementPlaneParameters& plane,
