@@ -12,6 +12,7 @@
 
 #include "PlaneFlowView.h"
 #include "SlicePainting.h"
+#include "flowlens/review/SliceQuantity.h"
 
 namespace flowlens::workstation {
 namespace {
@@ -22,17 +23,6 @@ constexpr double kZoomPerNotch = 1.25, kMaxZoom = 8.0;
 // The layout: the quantity's bar at the top, a line of text, and the side margins (labels and
 // the colour bar), widget pixels.
 constexpr double kBarPixels = 34.0, kLabelPixels = 16.0, kSidePixels = 64.0;
-
-// The 1st and 99th percentiles of the finite values (0, 1 when there are none).
-std::pair<double, double> robustRange(std::vector<float> values) {
-  values.erase(
-      std::remove_if(values.begin(), values.end(), [](float v) { return !std::isfinite(v); }),
-      values.end());
-  if (values.empty()) return {0.0, 1.0};
-  std::sort(values.begin(), values.end());
-  const double low = values[values.size() / 100], high = values[values.size() * 99 / 100];
-  return {low, std::max(high, low + 1e-6)};
-}
 
 }  // namespace
 
@@ -101,7 +91,8 @@ void CrossSectionView::rebuild() {
     const std::vector<float> values =
         velocity ? review::throughPlaneVelocityOnGrid(grid_, *study_, frame, plane_->normalLps)
                  : review::sampleOnGrid(grid_, study_->geometry, study_->magnitude[frame].data());
-    const auto [low, high] = velocity ? std::pair{-vencCmS_, vencCmS_} : robustRange(values);
+    const auto [low, high] =
+        velocity ? std::pair{-vencCmS_, vencCmS_} : review::percentileWindow(values);
     image_ = QImage(grid_.sizePixels, grid_.sizePixels, QImage::Format_RGB32);
     for (int row = 0; row < grid_.sizePixels; ++row)
       for (int column = 0; column < grid_.sizePixels; ++column) {

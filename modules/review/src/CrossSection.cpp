@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 #include "flowlens/core/Error.h"
@@ -154,6 +153,16 @@ Eigen::Vector3d CrossSectionGrid::lpsAt(const Eigen::Vector2d& p) const {
   return centreLps + p.x() * axes.u + p.y() * axes.v;
 }
 
+PatientSlice CrossSectionGrid::slice() const {
+  PatientSlice s;
+  s.width = s.height = sizePixels;
+  s.pixelMm = pixelMm;
+  s.topLeftLps = lpsAt(inPlaneAtPixel(0, 0));
+  s.columnStepLps = pixelMm * axes.u;  // columns along u, rows down: against v
+  s.rowStepLps = -pixelMm * axes.v;
+  return s;
+}
+
 CrossSectionGrid crossSectionGrid(const pipeline::MeasurementPlaneParameters& plane,
                                   const VolumeGeometry& study) {
   CrossSectionGrid grid;
@@ -166,18 +175,7 @@ CrossSectionGrid crossSectionGrid(const pipeline::MeasurementPlaneParameters& pl
 
 std::vector<float> sampleOnGrid(const CrossSectionGrid& grid, const VolumeGeometry& study,
                                 const float* values) {
-  std::vector<float> out(static_cast<std::size_t>(grid.sizePixels) * grid.sizePixels);
-  for (int row = 0; row < grid.sizePixels; ++row)
-    for (int column = 0; column < grid.sizePixels; ++column) {
-      const Eigen::Vector3d ijk = study.ijkFromLps(grid.lpsAt(grid.inPlaneAtPixel(column, row)));
-      bool inside = true;
-      for (int a = 0; a < 3; ++a)
-        inside = inside && ijk[a] >= -0.5 && ijk[a] <= study.size[a] - 0.5;
-      out[static_cast<std::size_t>(row) * grid.sizePixels + column] =
-          inside ? static_cast<float>(sampleTrilinear(study, values, ijk))
-                 : std::numeric_limits<float>::quiet_NaN();
-    }
-  return out;
+  return sampleSlice(study, values, grid.slice());
 }
 
 std::vector<float> throughPlaneVelocityOnGrid(const CrossSectionGrid& grid, const FlowSeries& s,

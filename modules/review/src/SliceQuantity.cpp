@@ -280,12 +280,17 @@ std::pair<double, double> defaultWindow(SliceQuantity q, const SliceSources& s) 
         field.frameCount(), inVessel,
         [&](std::size_t f, std::size_t i) { return field.values(f)[i]; }, all);
   }
-  std::vector<float> copy = sample;
-  double low = percentile(sample, 0.01), high = percentile(copy, 0.99);
+  const auto [low, high] = percentileWindow(std::move(sample));
   if (isSigned(q)) {
     const double extreme = std::max({std::abs(low), std::abs(high), 1e-12});
     return {-extreme, extreme};
   }
+  return {low, high};
+}
+
+std::pair<double, double> percentileWindow(std::vector<float> values) {
+  std::vector<float> copy = values;
+  const double low = percentile(values, 0.01), high = percentile(copy, 0.99);
   return {low, high > low ? high : low + 1.0};
 }
 

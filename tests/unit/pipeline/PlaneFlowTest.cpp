@@ -109,3 +109,26 @@ TEST(PlaneFlow, ADrawnLumenContourLimitsTheFlowToTheAreaItEncloses) {
   EXPECT_NEAR(axes.u.cross(axes.v).dot(plane.normalLps), 1.0, 1e-12);
   EXPECT_NEAR(axes.u.dot(axes.v), 0.0, 1e-12);
 }
+
+TEST(PlaneFlow, TurningAPlaneRoundToTheFlowKeepsItsContourWhereItWas) {
+  // Flow along S only where P > 0: a contour over P 2..8 mm carries it, one over P -8..-2 none.
+  FlowSeries s = uniformFlow({0, 0, 0});
+  for (auto& frame : s.velocityCmS)
+    for (std::size_t v = 0; v < s.geometry.voxelCount(); ++v) {
+      const auto ijk = s.geometry.ijkOf(v);
+      if (s.geometry.lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2])).y() > 0.0)
+        frame[2][v] = 40.0f;
+    }
+  const std::vector<std::uint8_t> vessel(s.geometry.voxelCount(), 1);
+  MeasurementPlaneParameters upstream;
+  upstream.normalLps = {0, 0, -1};  // against the flow: alongNetFlow turns it round
+  upstream.radiusMm = 12.0;
+  // On this normal's axes u is -P: the contour's u of -8..-2 is P 2..8.
+  ASSERT_TRUE(analysis::planeAxes(upstream.normalLps).u.isApprox(Eigen::Vector3d(0, -1, 0)));
+  upstream.lumenContourMm = {{-8, -3}, {-2, -3}, {-2, 3}, {-8, 3}};
+  const double through = planeFlow(s, vessel, upstream, 400.0).flowRateMlS[0];
+  ASSERT_GT(through, 0.5 * 40.0 * 36.0 * 0.01);
+  const auto turned = alongNetFlow(upstream, s, vessel, 400.0);
+  EXPECT_NEAR(turned.normalLps.z(), 1.0, 1e-12);
+  EXPECT_NEAR(planeFlow(s, vessel, turned, 400.0).flowRateMlS[0], through, 1e-9);
+}

@@ -12,6 +12,7 @@
 #include "flowlens/analysis/FlowQuantification.h"
 #include "flowlens/core/FlowSeries.h"
 #include "flowlens/core/Geometry.h"
+#include "flowlens/core/PatientSlice.h"
 #include "flowlens/pipeline/CaseParameters.h"
 
 namespace flowlens::review {
@@ -28,6 +29,8 @@ struct CrossSectionGrid {
   Eigen::Vector2d inPlaneAtPixel(double column, double row) const;
   Eigen::Vector2d pixelAt(const Eigen::Vector2d& inPlaneMm) const;  // (column, row)
   Eigen::Vector3d lpsAt(const Eigen::Vector2d& inPlaneMm) const;
+  // The same pixels as a PatientSlice, for core's slice sampling.
+  PatientSlice slice() const;
 };
 
 // The patient directions a vector points along, the largest first, for an oblique view's edges:
@@ -45,8 +48,8 @@ std::vector<Eigen::Vector3d> planeOutlineLps(const pipeline::MeasurementPlanePar
 CrossSectionGrid crossSectionGrid(const pipeline::MeasurementPlaneParameters& plane,
                                   const VolumeGeometry& study);
 
-// A volume (one value per voxel of `study`) on the grid's pixels, row after row, by trilinear
-// interpolation; NaN where the point lies outside the volume.
+// A volume (one value per voxel of `study`) on the grid's pixels, row after row, as core's
+// sampleSlice reads a slice (trilinear; NaN outside the volume).
 std::vector<float> sampleOnGrid(const CrossSectionGrid& grid, const VolumeGeometry& study,
                                 const float* values);
 // The velocity along the plane's normal (cm/s) in `frame` on the grid's pixels (NaN outside).

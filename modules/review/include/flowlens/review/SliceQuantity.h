@@ -83,6 +83,9 @@ std::string readoutText(const CursorValues& values);
 // voxels (magnitude at or above its 80th percentile), not over the air, whose noise
 // velocities would set it; the others their 1st to 99th percentiles (lambda2 symmetric about 0).
 std::pair<double, double> defaultWindow(SliceQuantity quantity, const SliceSources& sources);
+// The 1st to 99th percentile of the finite values (low to low + 1 when they are all alike; 0 to
+// 1 when there are none): the grey window of an image without a window of its own.
+std::pair<double, double> percentileWindow(std::vector<float> values);
 
 // The windows a reader picks from for a quantity (low, high in its unit): "automatic"
 // (defaultWindow) first; for the speed and the velocity components "the VENC" and "half the
