@@ -201,3 +201,54 @@ TEST(CrossSection, TurningAPlaneByItsHandleTurnsItsNormalAndFindsItsLumenAgain) 
   EXPECT_NEAR(polygonArea(turned.lumenContourMm) / polygonArea(square.lumenContourMm),
               1.0 / std::cos(std::numbers::pi / 6), 0.08);
 }
+
+// A phantom the defaults were not chosen on: the Womersley tube, whose flow reverses near the
+// wall late in the cycle, on a grid tilted against the patient's axes. "Perpendicular" must
+// still stand square to the tube (v v^T does not cancel reversed flow) and the forward and
+// backward volumes must be the analytic ones (the flow rate integrated from the phantom's own
+// profile, as FlowQuantificationTest does).
+TEST(CrossSection, APlanePerpendicularToATiltedGridsWomersleyTubeMeasuresItsBackflow) {
+  test::SmallStudySpec spec;
+  spec.shape = "tube-womersley";
+  spec.size = {36, 64, 14};
+  spec.spacingMm = {2.0, 2.0, 2.2};
+  spec.tiltDeg = {20.0, 10.0, 0.0};
+  spec.frames = 20;
+  spec.peakCmS = 100.0;
+  spec.snr = 15.0;
+  const auto acq = test::simulateSmallStudy(spec);
+  const FlowSeries s = phantom::measuredSeries(acq);
+  phantom::WomersleyParams params;
+  params.peakAxialCmS = spec.peakCmS;
+  const phantom::WomersleyTubePhantom tube(params);
+  const double rr = 1000.0;
+  double forward = 0.0, backward = 0.0;
+  for (std::size_t f = 0; f < s.frameCount(); ++f) {
+    const double phase = static_cast<double>(f) / static_cast<double>(s.frameCount());
+    double integral = 0.0;
+    for (int r = 0; r < 2000; ++r) {
+      const double x = (r + 0.5) / 2000.0;
+      integral += tube.velocityCmS({x * params.radiusMm, 0.0, 0.0}, phase).z() * x / 2000.0;
+    }
+    const double volume = 2.0 * std::numbers::pi * params.radiusMm * params.radiusMm * integral *
+                          0.01 * rr / static_cast<double>(s.frameCount()) / 1000.0;
+    (volume >= 0.0 ? forward : backward) += std::abs(volume);
+  }
+  const auto& g = acq.geometry;
+  const Eigen::Vector3d centre =
+      g.lpsFromIjk(Eigen::Vector3d(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) / 2);
+  const std::vector<std::uint8_t> lumen = bloodOf(acq);
+  const auto plane =
+      review::planePerpendicularToVessel(centre + Eigen::Vector3d(3, 0, 0), s, lumen, rr);
+  const auto flow = pipeline::planeFlow(s, lumen, plane, rr);
+  std::cout << "[ score    ] tilted Womersley tube: normal "
+            << degreesBetween(plane.normalLps, Eigen::Vector3d::UnitZ()) << " deg off S, forward "
+            << flow.forwardVolumeMl << " ml (truth " << forward << "), backward "
+            << flow.backwardVolumeMl << " ml (truth " << backward << "), regurgitant fraction "
+            << flow.regurgitantFraction << " (truth " << backward / forward << ")\n";
+  EXPECT_LT(degreesBetween(plane.normalLps, Eigen::Vector3d::UnitZ()), 5.0);
+  EXPECT_GT(plane.normalLps.z(), 0.0);  // along the net flow
+  EXPECT_NEAR(flow.forwardVolumeMl, forward, 0.05 * forward);
+  EXPECT_NEAR(flow.backwardVolumeMl, backward, 0.05 * forward);
+  EXPECT_NEAR(flow.regurgitantFraction, backward / forward, 0.03);
+}
