@@ -172,7 +172,7 @@ void CrossSectionView::paintEvent(QPaintEvent*) {
     double perimeter = 0.0;
     for (int i = 0; i < outline.size(); ++i)
       perimeter += QLineF(outline[i], outline[(i + 1) % outline.size()]).length();
-    if (perimeter / outline.size() >= kDotSpacingPixels) {
+    if (perimeter / static_cast<double>(outline.size()) >= kDotSpacingPixels) {
       painter.setBrush(colour);
       painter.setPen(Qt::NoPen);
       for (const QPointF& p : outline) painter.drawEllipse(p, 2.2, 2.2);

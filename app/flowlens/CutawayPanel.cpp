@@ -122,9 +122,12 @@ CutawayPanel::CutawayPanel(View3D* view, QWidget* parent) : QWidget(parent), vie
   });
   connect(view_, &View3D::viewChanged, this, &CutawayPanel::follow);
   connect(view_, &View3D::cutawayEdited, this,
-          [this](std::size_t index, const render::Cutaway& cutaway) {
-            if (index >= shownAutomatic_ && index - shownAutomatic_ < manual_.size())
-              manual_[index - shownAutomatic_] = cutaway;
+          [this](std::size_t index, const render::Cutaway& cutaway, bool resized) {
+            if (index < shownAutomatic_ || index - shownAutomatic_ >= manual_.size()) return;
+            const review::SessionCutaways before = sessionCutaways();
+            manual_[index - shownAutomatic_] = cutaway;
+            emit edited(before, review::changeManualCutaways(
+                                    manual_, resized ? "scale a cutaway" : "move a cutaway"));
           });
   searcher_ = std::make_unique<render::BackgroundRenderer>([this](const std::string& why) {
     QMetaObject::invokeMethod(
@@ -187,6 +190,7 @@ void CutawayPanel::find() {
           if (!found) return searchEnded(false, "No cut: " + message);
           ++generation_;
           followSteps_ = 0;
+          const review::SessionCutaways before = sessionCutaways();
           const auto& s = found->search;
           QString text;
           if (found->pays()) {
@@ -212,6 +216,8 @@ void CutawayPanel::find() {
           }
           text += QString("; %1 evaluations in %2 s").arg(s.evaluations).arg(seconds, 0, 'f', 1);
           show();
+          emit edited(before,
+                      review::placeFoundCutaway(sessionCutaways().found, automatic_->isChecked()));
           searchEnded(true, text);
           follow();  // the camera or the time may have moved during the search
         },
@@ -239,14 +245,20 @@ void CutawayPanel::addManual() {
   const auto& cursor = view_->cursorLps();
   const glm::vec3 at =
       cursor ? glm::vec3(cursor->x(), cursor->y(), cursor->z()) : 0.5f * (low + high);
+  const review::SessionCutaways before = sessionCutaways();
   manual_.push_back({static_cast<CutShape>(shape_->currentData().toInt()), at, glm::mat3(1.0f),
                      glm::vec3(kManualHalfSizeMm)});
   show();
+  emit edited(before, review::changeManualCutaways(
+                          manual_, "add a " + shape_->currentText().toStdString() + " cutaway"));
 }
 
 void CutawayPanel::removeManual() {
+  if (manual_.empty()) return;
+  const review::SessionCutaways before = sessionCutaways();
   manual_.clear();
   show();
+  emit edited(before, review::changeManualCutaways(manual_, "remove the cutaways"));
 }
 
 review::SessionCutaways CutawayPanel::sessionCutaways() const {

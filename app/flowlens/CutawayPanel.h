@@ -5,7 +5,9 @@
 // camera or time change then moves them by one hill-climbing step on a grid twice as fine.
 // The degree of interest is the 3D view's: the brushed voxels or the picked vortex when there
 // are some, else every vortex. Manual primitives, added at the cursor, are moved and scaled
-// with their handles in the 3D view; Find places its primitives on top of them.
+// with their handles in the 3D view; Find places its primitives on top of them. Each change the
+// reader makes is announced as an edit (edited()) for the window's undo history; restore() puts
+// a state back without one.
 
 #include <QPointer>
 #include <QWidget>
@@ -15,6 +17,7 @@
 #include "flowlens/core/Progress.h"
 #include "flowlens/cutaway/CutConfiguration.h"
 #include "flowlens/render/BackgroundRenderer.h"
+#include "flowlens/review/EditHistory.h"
 #include "flowlens/review/SessionCutaways.h"
 
 class QCheckBox;
@@ -64,6 +67,9 @@ class CutawayPanel : public QWidget {
   // ok: a cut was found (and is drawn while automatic cutaways are on), or none pays; else
   // `message` says why not (cancelled, or the error).
   void searchFinished(bool ok, const QString& message);
+  // The reader changed the cutaways (a primitive added, moved, scaled or removed, or Find's
+  // cut placed): `edit` makes the change on a review whose cutaways were `before`, for Undo.
+  void edited(const flowlens::review::SessionCutaways& before, const flowlens::review::Edit& edit);
 
  private:
   struct Placement {

@@ -141,9 +141,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     }
     review::ReviewSession before = session();
     before.parameters = shownParameters_;
-    history_.apply(before, review::changeParameters(shownParameters_, now));
+    recordEdit(before, review::changeParameters(shownParameters_, now));
     shownParameters_ = now;
-    updateEditActions();
   });
   sideLayout->addWidget(panel_);
   auto* runButton = new QPushButton("Run (F5)");
@@ -171,9 +170,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabifyDockWidget(podDock, scatterDock);
   cutaways_ = new CutawayPanel(view3d_);
   tabifyDockWidget(scatterDock, panelDock(this, "Cutaways", cutaways_));
+  connect(cutaways_, &CutawayPanel::edited, this,
+          [this](const review::SessionCutaways& before, const review::Edit& edit) {
+            review::ReviewSession s = session();
+            s.cutaways = before;
+            recordEdit(s, edit);
+          });
   // Brushed voxels light up in the slices and the 3D view.
   connect(scatter_, &ScatterPlot::brushed, this, [this](const review::DegreeOfInterest& doi) {
-    if (!showingEdit_) recordEdit(review::brushBox(scatter_->lastBrush()));
+    if (!showingEdit_) recordEdit(session(), review::brushBox(scatter_->lastBrush()));
     state_.brush = scatter_->lastBrush();
     state_.selectedTrack = 0;
     brushed_ = doi;
@@ -765,9 +770,8 @@ void MainWindow::saveScreenshot(QWidget* what) {
   if (!file.isEmpty()) writeScreenshot(what, file.endsWith(".png") ? file : file + ".png");
 }
 
-void MainWindow::recordEdit(const review::Edit& edit) {
-  review::ReviewSession s = session();
-  history_.apply(s, edit);
+void MainWindow::recordEdit(review::ReviewSession before, const review::Edit& edit) {
+  history_.apply(before, edit);
   updateEditActions();
 }
 
@@ -797,6 +801,8 @@ void MainWindow::showEdited(const review::ReviewSession& s) {
   state_.planes = s.planes;
   state_.selectedPlane = s.selectedPlane;
   showPlanes();
+  if (review::toJson(s.cutaways) != review::toJson(cutaways_->sessionCutaways()))
+    cutaways_->restore(s.cutaways);
   if (s.brush) {
     pendingSelection_ = s;  // the scatterplot brushes the box again (restoreSelection)
     restoreSelection();
@@ -902,6 +908,8 @@ void MainWindow::restoreSession(const review::ReviewSession& s) {
   state_.planes = s.planes;
   state_.selectedPlane = s.selectedPlane;
   showPlanes();
+  if (review::toJson(s.cutaways) != review::toJson(cutaways_->sessionCutaways()))
+    cutaways_->restore(s.cutaways);
   pendingSelection_ = s;  // brushed or picked again once the results are in
   restoringCutaways_ = true;
   view3d_->setCamera(review::sessionCamera(s));

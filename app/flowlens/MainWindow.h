@@ -97,7 +97,7 @@ class MainWindow : public QMainWindow {
   int selectedTrack() const { return state_.selectedTrack; }
 
  public slots:
-  // Edit > Undo and Redo of the cursor, the measurement plane and the selection.
+  // Edit > Undo and Redo: cursor, planes, parameters, selection and cutaways.
   void undo();
   void redo();
   void run();
@@ -154,10 +154,11 @@ class MainWindow : public QMainWindow {
   void chooseReportFile();
   void chooseCohortFolder();
   // Edits of the review state go through the undo history (review/EditHistory.h): applyEdit
-  // records and shows one, recordEdit records one a widget has already shown, showEdited shows
-  // the history's fields (cursor, plane, selection) of a state.
+  // records and shows one, recordEdit records one a widget has already shown (made on the
+  // review as it was `before`), showEdited shows the history's fields (cursor, planes,
+  // parameters, selection, cutaways) of a state.
   void applyEdit(const review::Edit& edit);
-  void recordEdit(const review::Edit& edit);
+  void recordEdit(review::ReviewSession before, const review::Edit& edit);
   void showEdited(const review::ReviewSession& state);
   void updateEditActions();
   // The panel set to `parameters` (not an edit); shownParameters_ follows.

@@ -469,7 +469,12 @@ void View3D::mouseReleaseEvent(QMouseEvent* event) {
   dragging_ = false;
   update();  // back to the full style
   if (handleDrag_) {
+    const HandleDrag drag = *handleDrag_;
     handleDrag_.reset();
+    if (drag.index < cutaways_.size() &&
+        (cutaways_[drag.index].centreLps != drag.start.centreLps ||
+         cutaways_[drag.index].halfSizeMm != drag.start.halfSizeMm))
+      emit cutawayEdited(drag.index, cutaways_[drag.index], drag.resize);
     return;
   }
   const QPointF p = event->position();
@@ -491,7 +496,6 @@ void View3D::mouseMoveEvent(QMouseEvent* event) {
     cutaways_[d.index] = d.resize ? render::resizedInImage(d.start, camera_, w, h, to)
                                   : render::movedInImage(d.start, camera_, h, from, to);
     applyCutaways();
-    emit cutawayEdited(d.index, cutaways_[d.index]);
     return;
   }
   const QPointF d = event->position() - lastMouse_;

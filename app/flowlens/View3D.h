@@ -114,8 +114,9 @@ class View3D : public QOpenGLWidget {
   // The camera moved, or the scene changed for another reason than its cutaways (time,
   // selection, results): what automatic cutaways follow.
   void viewChanged();
-  // The user dragged a handle of cutaway `index`; it is drawn so already.
-  void cutawayEdited(std::size_t index, const flowlens::render::Cutaway& cutaway);
+  // The user dragged a handle of cutaway `index` and let go (`resized`: its rim handle, else its
+  // centre); it is drawn so already.
+  void cutawayEdited(std::size_t index, const flowlens::render::Cutaway& cutaway, bool resized);
 
  protected:
   void initializeGL() override;

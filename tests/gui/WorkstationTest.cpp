@@ -475,6 +475,15 @@ class WorkstationTest : public QObject {
     panel->automaticChoice()->setChecked(true);
     QCOMPARE(view->cutaways().size(), cut.size());
     QCOMPARE(view->cutaways().front().centreLps, cut.front().centreLps);
+    // Find is one step of Edit > Undo: undone, no cut and nothing to tick; redone, the same cut.
+    QAction* undo = window_->findChild<QAction*>("undo");
+    QCOMPARE(undo->text(), QString("&Undo find a cutaway"));
+    undo->trigger();
+    QVERIFY(view->cutaways().empty() && !panel->automaticChoice()->isEnabled());
+    window_->findChild<QAction*>("redo")->trigger();
+    QVERIFY(panel->automaticChoice()->isChecked());
+    QCOMPARE(view->cutaways().size(), cut.size());
+    QCOMPARE(view->cutaways().front().centreLps, cut.front().centreLps);
     // Turning the camera by 30 degrees: hill climbing follows (5 steps moved, on 2026-12-22), and
     // the selection stays uncovered.
     for (int turn = 0; turn < 6; ++turn) {
@@ -531,6 +540,27 @@ class WorkstationTest : public QObject {
     QCOMPARE(view->camera().eyeDirection, looking);  // the drags did not orbit the camera
     // It cuts the picture, and Remove takes it away again.
     QVERIFY(view->grabCurrentFrame() != whole);
+    panel->removeManual();
+    QVERIFY(view->cutaways().empty());
+    // Each of these is a step of Edit > Undo: the removal, the scaling, the move, the adding.
+    QAction* undo = window_->findChild<QAction*>("undo");
+    QAction* redo = window_->findChild<QAction*>("redo");
+    QCOMPARE(undo->text(), QString("&Undo remove the cutaways"));
+    undo->trigger();
+    QCOMPARE(view->cutaways().size(), std::size_t{1});
+    QCOMPARE(undo->text(), QString("&Undo scale a cutaway"));
+    undo->trigger();
+    QCOMPARE(view->cutaways().front().halfSizeMm, moved.halfSizeMm);
+    QCOMPARE(undo->text(), QString("&Undo move a cutaway"));
+    undo->trigger();
+    QVERIFY(glm::length(view->cutaways().front().centreLps - middle) < 0.1f);
+    QCOMPARE(panel->manualCutaways().front().centreLps, view->cutaways().front().centreLps);
+    QCOMPARE(undo->text(), QString("&Undo add a sphere cutaway"));
+    undo->trigger();
+    QVERIFY(view->cutaways().empty() && panel->manualCutaways().empty());
+    redo->trigger();
+    redo->trigger();
+    QCOMPARE(view->cutaways().front().centreLps, moved.centreLps);
     panel->removeManual();
     QVERIFY(view->cutaways().empty());
   }

@@ -90,6 +90,27 @@ Edit brushBox(const std::optional<BrushedBox>& box) {
   return selectionEdit(box ? "brush a box" : "clear the selection", 0, box);
 }
 
+Edit changeManualCutaways(const std::vector<render::Cutaway>& manual, const std::string& how) {
+  return {how, [manual](ReviewSession& s) { s.cutaways.manual = manual; },
+          [](ReviewSession& s, const ReviewSession& before) {
+            s.cutaways.manual = before.cutaways.manual;
+          },
+          false};
+}
+
+Edit placeFoundCutaway(const std::optional<SessionCutaways::Found>& found, bool shown) {
+  return {found ? "find a cutaway" : "find no cutaway",
+          [found, shown](ReviewSession& s) {
+            s.cutaways.found = found;
+            s.cutaways.automatic = found && shown;
+          },
+          [](ReviewSession& s, const ReviewSession& before) {
+            s.cutaways.found = before.cutaways.found;
+            s.cutaways.automatic = before.cutaways.automatic;
+          },
+          false};
+}
+
 void EditHistory::apply(ReviewSession& state, const Edit& edit) {
   undone_.clear();
   if (edit.merges && !done_.empty() && done_.back().edit.merges &&

@@ -151,3 +151,45 @@ TEST(EditHistory, AParameterSetIsOneStepPerParameterAndUndoPutsItBack) {
   both.segmentation.closingRadiusVoxels = 3;
   EXPECT_EQ(changeParameters(defaults, both).name, "set the parameters");
 }
+
+TEST(EditHistory, CutawayPrimitivesAreUndoneWithoutTouchingTheFoundCut) {
+  ReviewSession s;
+  EditHistory h;
+  const render::Cutaway sphere{CutShape::Sphere, {1, 2, 3}, glm::mat3(1.0f), glm::vec3(10.0f)};
+  h.apply(s, changeManualCutaways({sphere}, "add a sphere cutaway"));
+  render::Cutaway moved = sphere;
+  moved.centreLps = {6, 2, 3};
+  h.apply(s, changeManualCutaways({moved}, "move a cutaway"));
+  // Find places a cut; the camera then moves it (follow steps are not edits).
+  SessionCutaways::Found found{
+      cutaway::CutGrid{Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(60.0), 6},
+      {{CutShape::Cuboid, {1, 1, 1}, {3, 4, 4}}}};
+  h.apply(s, placeFoundCutaway(found, true));
+  EXPECT_EQ(h.undoName(), "find a cutaway");
+  EXPECT_TRUE(s.cutaways.automatic);
+  s.cutaways.found->configuration.front().high[0] = 5;
+  h.undo(s);  // the Find: no cut, none shown
+  EXPECT_FALSE(s.cutaways.found.has_value());
+  EXPECT_FALSE(s.cutaways.automatic);
+  ASSERT_EQ(s.cutaways.manual.size(), 1u);
+  EXPECT_EQ(s.cutaways.manual.front().centreLps, moved.centreLps);
+  h.redo(s);
+  ASSERT_TRUE(s.cutaways.found.has_value());
+  EXPECT_EQ(s.cutaways.found->configuration.front().high[0], 3);  // as Find placed it
+  s.cutaways.found->configuration.front().high[0] = 5;            // followed again
+  h.undo(s);
+  h.undo(s);  // the move: the primitive back where it was added
+  ASSERT_EQ(s.cutaways.manual.size(), 1u);
+  EXPECT_EQ(s.cutaways.manual.front().centreLps, sphere.centreLps);
+  EXPECT_EQ(h.undoName(), "add a sphere cutaway");
+  h.undo(s);
+  EXPECT_TRUE(s.cutaways.manual.empty());
+  // Undoing a manual edit after a Find leaves the found cut where following put it.
+  h.apply(s, placeFoundCutaway(found, true));
+  h.apply(s, changeManualCutaways({sphere}, "add a sphere cutaway"));
+  s.cutaways.found->configuration.front().high[0] = 5;
+  h.undo(s);
+  EXPECT_TRUE(s.cutaways.manual.empty());
+  EXPECT_EQ(s.cutaways.found->configuration.front().high[0], 5);
+  EXPECT_TRUE(s.cutaways.automatic);
+}

@@ -1,10 +1,10 @@
 #pragma once
 // Undo and redo of a review, without Qt: each edit a reader makes to the review state
-// (ReviewSession: the cursor, the measurement plane, the selection) is a command that knows the
-// fields it changes, so undoing it restores exactly those and leaves the rest as they are. Where
-// the reader looks (the frame, the slices' quantity, the camera) is navigation, not an edit: it
-// is saved with the session but not undone. Edits of one kind in a row that merge (cursor
-// clicks) are one step.
+// (ReviewSession: the cursor, the planes, the parameters, the selection, the cutaways) is a command
+// that knows the fields it changes, so undoing it restores exactly those and leaves the rest as
+// they are. Where the reader looks (the frame, the slices' quantity, the camera) is navigation, not
+// an edit: it is saved with the session but not undone. Edits of one kind in a row that merge
+// (cursor clicks) are one step.
 
 #include <Eigen/Dense>
 #include <functional>
@@ -45,6 +45,13 @@ Edit changeParameters(const pipeline::CaseParameters& before,
 Edit selectTrack(int track);
 // A box brushed in the scatterplot (nullopt: cleared): the picked track is cleared.
 Edit brushBox(const std::optional<BrushedBox>& box);
+// The reader's own cutaway primitives set to `manual`; `how` names it for the menu ("add a
+// sphere cutaway", "move a cutaway"). Undo puts back the primitives alone: Find's cut, which
+// follows the camera meanwhile, is left where it is.
+Edit changeManualCutaways(const std::vector<render::Cutaway>& manual, const std::string& how);
+// The cut a Find placed (nullopt: none paid) and whether it is shown. Undo puts back the cut
+// before the Find.
+Edit placeFoundCutaway(const std::optional<SessionCutaways::Found>& found, bool shown);
 
 class EditHistory {
  public:
