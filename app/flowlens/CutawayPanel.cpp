@@ -167,7 +167,9 @@ void CutawayPanel::find() {
   const std::vector<CutShape> shapes(static_cast<std::size_t>(count_->value()),
                                      static_cast<CutShape>(shape_->currentData().toInt()));
   const int cells = grid_->value();
-  searcher_->submit([this, view = objectiveView(*view_, manual_), shapes, cells,
+  // What the degree of interest is (the view's: the selection when there is one).
+  const QString wanted = view_->highlightedMeshes() > 0 ? "the selection" : "the vortices' surface";
+  searcher_->submit([this, view = objectiveView(*view_, manual_), shapes, cells, wanted,
                      progress = searchProgress_,
                      generation = generation_](render::Renderer& renderer) {
     QElapsedTimer clock;
@@ -184,7 +186,7 @@ void CutawayPanel::find() {
     const double seconds = static_cast<double>(clock.elapsed()) / 1000.0;
     QMetaObject::invokeMethod(
         this,
-        [this, found, message, seconds, generation] {
+        [this, found, message, seconds, generation, wanted] {
           if (generation != generation_)  // a new case since (clear())
             return searchEnded(false, "No cut yet: Find places one");
           if (!found) return searchEnded(false, "No cut: " + message);
@@ -199,8 +201,12 @@ void CutawayPanel::find() {
             text = "Opened " +
                    QString::fromStdString(cutaway::describeInWords(s.best, found->grid)) +
                    QString(
-                       ". The view's score (higher: more of what is of interest in sight, "
-                       "less vessel cut) rose from %1 to %2 (a %3-cell grid)")
+                       ": now %2 % of %1 is in plain sight (%3 % uncut). The "
+                       "view's score (higher: more of it in sight, less vessel cut) rose from "
+                       "%4 to %5 (a %6-cell grid)")
+                       .arg(wanted)
+                       .arg(100.0 * found->unobstructedCut, 0, 'f', 0)
+                       .arg(100.0 * found->unobstructedUncut, 0, 'f', 0)
                        .arg(found->uncutImageTerm, 0, 'g', 3)
                        .arg(s.bestValue, 0, 'g', 3)
                        .arg(found->grid.cells);

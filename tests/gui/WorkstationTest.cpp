@@ -459,6 +459,13 @@ class WorkstationTest : public QObject {
     QVERIFY2(panel->status().startsWith("Opened a ") && panel->status().contains(" mm") &&
                  !panel->status().contains("["),
              qPrintable(panel->status()));
+    // And how much of the selection it opened to sight, against none uncut.
+    const QRegularExpression share(
+        "now (\\d+) % of the selection is in plain sight \\((\\d+) % uncut\\)");
+    const auto shares = share.match(panel->status());
+    QVERIFY2(shares.hasMatch(), qPrintable(panel->status()));
+    QVERIFY2(shares.captured(1).toInt() > shares.captured(2).toInt() + 20,
+             qPrintable(panel->status()));
     const int uncovered = selectionPixels(view->grabCurrentFrame());
     qInfo("Find: %d selection pixels with the cut, %d without; %s", uncovered, hiddenSelection,
           qPrintable(panel->status()));

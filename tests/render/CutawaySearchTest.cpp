@@ -88,6 +88,9 @@ TEST(CutawaySearch, HillClimbingFollowsASlowlyTurningCameraOneCellAFrame) {
   const cutaway::CutGrid grid = cutaway::refined(found.grid, kFollowRefinement);
   const cutaway::CutConfiguration first = cutaway::refined(found.search.best, kFollowRefinement);
   EXPECT_GT(glm::dot(cutDirection(first, grid), eyeDirection(view.camera)), 0.9f);
+  // The core, hidden by the wall, is in plain sight through the cut.
+  EXPECT_EQ(found.unobstructedUncut, 0.0);
+  EXPECT_GT(found.unobstructedCut, 0.9);
 
   cutaway::CutConfiguration current = first;
   int framesMoved = 0;
@@ -106,4 +109,22 @@ TEST(CutawaySearch, HillClimbingFollowsASlowlyTurningCameraOneCellAFrame) {
   EXPECT_LT(glm::dot(cutDirection(first, grid), eyeDirection(view.camera)), 0.3f);
   EXPECT_GT(f(current), f(first) + 0.01)
       << cutaway::describe(current) << " against " << cutaway::describe(first);
+}
+
+TEST(CutawaySearch, TheUnobstructedShareIsThePartOfTheWantedCoreACutOpens) {
+  auto& renderer = test::sharedRenderer();
+  CutawayView view{wallAroundCore(), {}, {}, 96, 96};
+  const auto [low, high] = view.scene.bounds();
+  view.camera = Camera::fit(ViewPreset::Anterior, low, high);
+  ASSERT_LT(view.camera.eyeDirection.y, -0.99f);      // the eye on the anterior (-P) side
+  EXPECT_EQ(unobstructedShare(renderer, view), 0.0);  // the wall hides all of the core
+  // The wall's front half cut away: all of the core in sight.
+  view.scene.cutaways = {{CutShape::Cuboid, {0, -20, 0}, glm::mat3(1.0f), {40, 20, 40}}};
+  EXPECT_GT(unobstructedShare(renderer, view), 0.99);
+  // Only its right-hand (x < 0) quarter: half of the core.
+  view.scene.cutaways = {{CutShape::Cuboid, {-20, -20, 0}, glm::mat3(1.0f), {20, 20, 40}}};
+  EXPECT_NEAR(unobstructedShare(renderer, view), 0.5, 0.05);
+  // Nothing wanted: nothing to see.
+  for (auto& mesh : view.scene.meshes) mesh.interest.assign(mesh.interest.size(), 0.0f);
+  EXPECT_EQ(unobstructedShare(renderer, view), 0.0);
 }

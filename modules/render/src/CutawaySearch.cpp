@@ -103,6 +103,35 @@ cutaway::CutObjective cutawayObjectiveOf(Renderer& renderer, const CutawayView& 
   return objectiveOf(prepare(renderer, view), grid);
 }
 
+double unobstructedShare(const FragmentLayers& layers, const Scene& scene) {
+  // Whether each mesh's triangles are wanted, worked out once.
+  std::vector<std::vector<bool>> wanted(scene.meshes.size());
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+    const SceneMesh& mesh = scene.meshes[m];
+    if (mesh.interest.size() != mesh.mesh.pointsLps.size()) continue;
+    for (const auto& t : mesh.mesh.triangles)
+      wanted[m].push_back(mesh.interest[t[0]] + mesh.interest[t[1]] + mesh.interest[t[2]] > 0.0f);
+  }
+  const auto isWanted = [&](const Fragment& f) {
+    return f.mesh < wanted.size() && f.primitive < wanted[f.mesh].size() &&
+           wanted[f.mesh][f.primitive];
+  };
+  std::size_t drawn = 0, inFront = 0;
+  for (std::size_t p = 0; p < layers.count.size(); ++p) {
+    const auto first = layers.fragments.begin() + layers.first[p];
+    const auto last = first + layers.count[p];
+    if (std::none_of(first, last, isWanted)) continue;
+    ++drawn;
+    if (isWanted(*first)) ++inFront;
+  }
+  return drawn ? static_cast<double>(inFront) / static_cast<double>(drawn) : 0.0;
+}
+
+double unobstructedShare(Renderer& renderer, const CutawayView& view) {
+  return unobstructedShare(
+      renderer.captureFragments(view.scene, view.camera, view.width, view.height), view.scene);
+}
+
 FoundCutaways findCutaways(Renderer& renderer, const CutawayView& view,
                            const std::vector<CutShape>& shapes, int cells,
                            const cutaway::AnnealingParameters& parameters,
@@ -121,6 +150,10 @@ FoundCutaways findCutaways(Renderer& renderer, const CutawayView& view,
     return f(c);
   };
   found.search = cutaway::anneal(start, found.grid, cancellable, parameters, progress);
+  found.unobstructedUncut = unobstructedShare(renderer, view);
+  CutawayView cut = view;
+  cut.scene = withCutaways(view.scene, found.search.best, found.grid);
+  found.unobstructedCut = unobstructedShare(renderer, cut);
   return found;
 }
 

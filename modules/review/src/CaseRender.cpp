@@ -38,7 +38,9 @@ FoundCutaway openAutomaticCutaway(render::Renderer& renderer, render::Scene& sce
   std::ostringstream line;
   if (found.pays())
     line << cutaway::describe(best.best) << " on a " << found.grid.cells << "-cell grid, objective "
-         << best.bestValue << " (" << found.uncutImageTerm << " without)";
+         << best.bestValue << " (" << found.uncutImageTerm << " without); what is wanted is in "
+         << "plain sight in " << std::lround(100.0 * found.unobstructedCut) << " % of its pixels ("
+         << std::lround(100.0 * found.unobstructedUncut) << " % uncut)";
   else
     line << "none: the best, " << cutaway::describe(best.best) << ", scores " << best.bestValue
          << ", below the " << found.uncutImageTerm << " of the whole picture";

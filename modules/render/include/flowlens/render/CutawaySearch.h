@@ -61,12 +61,22 @@ struct CutawayView {
 cutaway::CutObjective cutawayObjectiveOf(Renderer& renderer, const CutawayView& view,
                                          const cutaway::CutGrid& grid);
 
+// How much of what is wanted is in plain sight: of the pixels where a wanted surface (a
+// triangle whose corners' mean interest is positive) is drawn, the share in which it is the
+// nearest surface, nothing drawn in front of it. 0 when nothing wanted is drawn. From the
+// illustration buffer of the scene with its cutaways (Renderer::captureFragments).
+double unobstructedShare(const FragmentLayers& layers, const Scene& scene);
+// The same for a view, rendered at its size.
+double unobstructedShare(Renderer& renderer, const CutawayView& view);
+
 // What annealing found, and whether it beats drawing no cutaway: every configuration cuts
 // something, so its best may still lose to the whole picture (then none should be drawn).
+// The wanted surfaces' unobstructedShare without the cut and with the best one, for the reader.
 struct FoundCutaways {
   cutaway::CutGrid grid;
   cutaway::AnnealingResult search;
   double uncutImageTerm = 0.0;
+  double unobstructedUncut = 0.0, unobstructedCut = 0.0;
   bool pays() const { return search.bestValue > uncutImageTerm; }
 };
 // Annealing of `shapes` on a `cells` grid over the view's scene, each primitive starting as
