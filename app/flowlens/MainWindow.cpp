@@ -96,11 +96,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
          i == 0 ? Qt::LeftDockWidgetArea : Qt::RightDockWidgetArea);
     connect(slices_[i], &SliceView::cursorPicked, this,
             [this](const Eigen::Vector3d& lps) { applyEdit(review::moveCursor(lps)); });
-    // One window and level for every slice view (they show the same quantity).
+    // Each view's own window and level, unless the reader links them.
     connect(slices_[i], &SliceView::windowDragged, this, [this, i](double low, double high) {
+      if (!linkWindows_->isChecked()) return;
       for (int other = 0; other < 3; ++other)
         if (other != i) slices_[other]->setWindow(low, high);
     });
+    connect(slices_[i], &SliceView::windowMenuRequested, this,
+            [this, view = slices_[i]](const QPoint& at) {
+              QMenu menu;
+              addWindowPresets(&menu, {view});
+              menu.exec(at);
+            });
     connect(slices_[i], &SliceView::lineDrawn, this,
             [this, view = slices_[i]](const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
               placePlane(view, from, to);
@@ -224,29 +231,24 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       s->setQuantity(static_cast<SliceQuantity>(quantity_->currentData().toInt()));
   });
   bar->addWidget(quantity_);
-  // Window presets of the quantity shown (review::windowPresets), for every slice view.
+  // Window presets of the quantity shown (review::windowPresets), for every slice view; a
+  // right click in one view offers them for that view alone.
   auto* presets = new QToolButton;
   presets->setObjectName("windowPresets");
   presets->setText("Window");
-  presets->setToolTip("Window and level presets of the quantity the slices show");
+  presets->setToolTip(
+      "Window and level presets of the quantity the slices show, for every view (right-click a "
+      "view for its own)");
   presets->setPopupMode(QToolButton::InstantPopup);
   auto* presetMenu = new QMenu(presets);
   presets->setMenu(presetMenu);
+  linkWindows_ = new QAction("Same window in every view", this);
+  linkWindows_->setObjectName("linkWindows");
+  linkWindows_->setCheckable(true);
+  linkWindows_->setToolTip("A window dragged in one slice view is set in the others");
   connect(presetMenu, &QMenu::aboutToShow, this, [this, presetMenu] {
     presetMenu->clear();
-    const auto study = controller_.study();
-    const auto segmentation = controller_.segmentation();
-    const auto analysis = controller_.analysis();
-    const auto sources = review::sliceSources(study.get(), segmentation.get(), analysis.get());
-    const auto quantity = static_cast<SliceQuantity>(quantity_->currentData().toInt());
-    for (const auto& p : review::windowPresets(quantity, sources))
-      presetMenu->addAction(QString("%1 (%2 to %3)")
-                                .arg(QString::fromStdString(p.name))
-                                .arg(p.low, 0, 'g', 3)
-                                .arg(p.high, 0, 'g', 3),
-                            this, [this, p] {
-                              for (auto* v : slices_) v->setWindow(p.low, p.high);
-                            });
+    addWindowPresets(presetMenu, {std::begin(slices_), std::end(slices_)});
   });
   bar->addWidget(presets);
   overlay_ = new QComboBox;
@@ -770,6 +772,24 @@ void MainWindow::saveScreenshot(QWidget* what) {
   if (!file.isEmpty()) writeScreenshot(what, file.endsWith(".png") ? file : file + ".png");
 }
 
+void MainWindow::addWindowPresets(QMenu* menu, const std::vector<SliceView*>& views) {
+  const auto study = controller_.study();
+  const auto segmentation = controller_.segmentation();
+  const auto analysis = controller_.analysis();
+  const auto sources = review::sliceSources(study.get(), segmentation.get(), analysis.get());
+  const auto quantity = static_cast<SliceQuantity>(quantity_->currentData().toInt());
+  for (const auto& p : review::windowPresets(quantity, sources))
+    menu->addAction(QString("%1 (%2 to %3)")
+                        .arg(QString::fromStdString(p.name))
+                        .arg(p.low, 0, 'g', 3)
+                        .arg(p.high, 0, 'g', 3),
+                    this, [views, p] {
+                      for (auto* v : views) v->setWindow(p.low, p.high);
+                    });
+  menu->addSeparator();
+  menu->addAction(linkWindows_);
+}
+
 void MainWindow::recordEdit(review::ReviewSession before, const review::Edit& edit) {
   history_.apply(before, edit);
   updateEditActions();
@@ -884,8 +904,11 @@ review::ReviewSession MainWindow::session() const {
   s.frame = time_->value();
   s.sliceQuantity = quantity_->currentText().toStdString();
   s.sliceOverlay = overlay_->currentIndex() > 0 ? overlay_->currentText().toStdString() : "";
-  const auto [low, high] = slices_[0]->window();  // one window for every slice view
-  s.sliceWindow = std::array<double, 2>{low, high};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto [low, high] = slices_[i]->window();
+    s.sliceWindows[i] = std::array<double, 2>{low, high};
+  }
+  s.linkedSliceWindows = linkWindows_->isChecked();
   if (brushed_.empty()) s.brush.reset();  // a box that caught no voxel selects nothing
   s.cutaways = cutaways_->sessionCutaways();
   review::keepCamera(s, view3d_->camera());
@@ -901,6 +924,7 @@ void MainWindow::restoreSession(const review::ReviewSession& s) {
   updateEditActions();
   showParameters(s.parameters);
   keptParameters_->hide();  // the session brings its own
+  linkWindows_->setChecked(s.linkedSliceWindows);
   const int q = quantity_->findText(QString::fromStdString(s.sliceQuantity));
   if (q >= 0) quantity_->setCurrentIndex(q);
   const int o = overlay_->findText(QString::fromStdString(s.sliceOverlay));
@@ -933,8 +957,8 @@ void MainWindow::restoreSelection() {
   const QScopedValueRollback<bool> showing(showingEdit_, true);
   const review::ReviewSession s = *pendingSelection_;
   pendingSelection_.reset();
-  if (s.sliceWindow)  // the window is of the results, which are in now
-    for (auto* v : slices_) v->setWindow((*s.sliceWindow)[0], (*s.sliceWindow)[1]);
+  for (std::size_t i = 0; i < 3; ++i)  // the windows are of the results, which are in now
+    if (const auto& w = s.sliceWindows[i]) slices_[i]->setWindow((*w)[0], (*w)[1]);
   if (restoringCutaways_) {  // a session's (the history's edits hold none)
     cutaways_->restore(s.cutaways);
     restoringCutaways_ = false;

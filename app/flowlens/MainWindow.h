@@ -20,6 +20,7 @@
 
 class QComboBox;
 class QLabel;
+class QMenu;
 class QProgressBar;
 class QPushButton;
 class QSlider;
@@ -161,6 +162,8 @@ class MainWindow : public QMainWindow {
   void recordEdit(review::ReviewSession before, const review::Edit& edit);
   void showEdited(const review::ReviewSession& state);
   void updateEditActions();
+  // The window presets of the slices' quantity, each setting `views`, and the link toggle.
+  void addWindowPresets(QMenu* menu, const std::vector<SliceView*>& views);
   // The panel set to `parameters` (not an edit); shownParameters_ follows.
   void showParameters(const pipeline::CaseParameters& parameters);
   void writeReport(bool exported, const QString& message);
@@ -184,6 +187,7 @@ class MainWindow : public QMainWindow {
   bool showingEdit_ = false;  // a state is being put on the widgets: nothing to record
   pipeline::CaseParameters shownParameters_;  // the panel's, as of the last edit or set
   QAction* undoAction_ = nullptr;
+  QAction* linkWindows_ = nullptr;  // one window for the three slice views
   QAction* redoAction_ = nullptr;
   TriangleMesh brushedSurface_;
   std::shared_ptr<const pipeline::AnalysisResult> shownAnalysis_;  // what the selection is of

@@ -18,6 +18,7 @@ namespace {
 // Ctrl and the wheel: this much closer per notch, from the fitted slice to 16 times closer.
 constexpr double kZoomPerNotch = 1.25, kMinZoom = 1.0, kMaxZoom = 16.0;
 constexpr double kPlaneHandlePixels = 8.0;  // how near a press must be to a plane's handle
+constexpr double kClickPixels = 3.0;        // a right press and release nearer than this is a click
 
 // The round speed (1, 2 or 5 times a power of ten) at or above `speed`, cm/s.
 double roundedUp(double speed) {
@@ -545,7 +546,7 @@ bool SliceView::onPlaneHandle(const QPointF& point) const {
 
 void SliceView::mouseDoubleClickEvent(QMouseEvent*) {
   resetWindow();
-  ensureBuilt();  // the automatic window, for the other views
+  ensureBuilt();  // the automatic window, for linked views
   emit windowDragged(low_, high_);
 }
 
@@ -597,7 +598,10 @@ void SliceView::mouseReleaseEvent(QMouseEvent* event) {
   const QLineF line = *drawing_;
   drawing_.reset();
   update();
-  emit lineDrawn(lpsAtWidget(line.p1()), lpsAtWidget(line.p2()));
+  if (line.length() < kClickPixels)  // a click, not a line: the view's window menu
+    emit windowMenuRequested(mapToGlobal(line.p1().toPoint()));
+  else
+    emit lineDrawn(lpsAtWidget(line.p1()), lpsAtWidget(line.p2()));
 }
 
 }  // namespace flowlens::workstation

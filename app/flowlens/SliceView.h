@@ -52,8 +52,8 @@ class SliceView : public QWidget {
     ensureBuilt();
     return arrows_;
   }
-  // The grey window (low, high) in the quantity's unit; the diverging maps use +-high. The
-  // same window is set in every slice view (windowDragged).
+  // The grey window (low, high) in the quantity's unit; the diverging maps use +-high. Each
+  // view has its own; the window links them when the reader asks (windowDragged).
   void setWindow(double low, double high);
   void resetWindow();  // back to the cycle's 1st-99th percentiles
   std::pair<double, double> window() const {
@@ -114,6 +114,8 @@ class SliceView : public QWidget {
   // Window and level dragged with the middle button (or Shift and the left one): right widens
   // the window, up raises the level.
   void windowDragged(double low, double high);
+  // A right click that drew no line: the menu of this view's window (presets) at `globalPos`.
+  void windowMenuRequested(const QPoint& globalPos);
   // The selected plane's handle dragged from `fromLps` to `toLps` (LPS mm, in this slice): the
   // plane turns about its centre and `axisLps`, this slice's normal.
   void planeHandleDragged(int plane, const Eigen::Vector3d& axisLps, const Eigen::Vector3d& fromLps,

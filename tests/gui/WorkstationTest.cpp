@@ -798,27 +798,60 @@ class WorkstationTest : public QObject {
     quantity->setCurrentIndex(0);
   }
 
-  void windowAndLevelFollowTheMiddleButtonInEveryView() {
+  void windowAndLevelAreEachViewsOwnUnlessLinked() {
     SliceView* axial = window_->sliceView(SliceOrientation::Axial);
+    SliceView* coronal = window_->sliceView(SliceOrientation::Coronal);
+    SliceView* sagittal = window_->sliceView(SliceOrientation::Sagittal);
     const auto [low, high] = axial->window();
-    const QPoint start(axial->width() / 2, axial->height() / 2);
-    QTest::mousePress(axial, Qt::MiddleButton, {}, start);
-    QMouseEvent move(QEvent::MouseMove, start + QPoint(140, 0),
-                     axial->mapToGlobal(start + QPoint(140, 0)), Qt::NoButton, Qt::MiddleButton,
-                     Qt::NoModifier);
-    QApplication::sendEvent(axial, &move);
-    QTest::mouseRelease(axial, Qt::MiddleButton, {}, start + QPoint(140, 0));
-    for (auto o :
-         {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal}) {
-      const auto [l, h] = window_->sliceView(o)->window();
-      QVERIFY(std::abs((h - l) - 2.0 * (high - low)) < 1e-6 * (high - low));  // twice as wide
-      QVERIFY(std::abs((h + l) - (high + low)) < 1e-6 * (high - low));        // same level
-    }
-    QTest::mouseDClick(axial, Qt::LeftButton, {}, start);
-    for (auto o : {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal})
-      QCOMPARE(window_->sliceView(o)->window(), std::make_pair(low, high));
-    // A preset from the Window menu sets every view: |v| from 0 to the VENC.
+    const auto coronalWindow = coronal->window();
+    const auto dragWindow = [](SliceView* view) {
+      const QPoint start(view->width() / 2, view->height() / 2);
+      QTest::mousePress(view, Qt::MiddleButton, {}, start);
+      QMouseEvent move(QEvent::MouseMove, start + QPoint(140, 0),
+                       view->mapToGlobal(start + QPoint(140, 0)), Qt::NoButton, Qt::MiddleButton,
+                       Qt::NoModifier);
+      QApplication::sendEvent(view, &move);
+      QTest::mouseRelease(view, Qt::MiddleButton, {}, start + QPoint(140, 0));
+    };
+    const auto twiceAsWide = [&](SliceView* view) {
+      const auto [l, h] = view->window();
+      return std::abs((h - l) - 2.0 * (high - low)) < 1e-6 * (high - low) &&  // twice as wide
+             std::abs((h + l) - (high + low)) < 1e-6 * (high - low);          // same level
+    };
+    // The middle button drags the window of the view it is in, and only that one's.
+    dragWindow(axial);
+    QVERIFY(twiceAsWide(axial));
+    QCOMPARE(coronal->window(), coronalWindow);
+    QTest::mouseDClick(axial, Qt::LeftButton, {}, QPoint(axial->width() / 2, axial->height() / 2));
+    QCOMPARE(axial->window(), std::make_pair(low, high));  // the automatic window again
+    // A right click in a view opens that view's presets: |v| from 0 to the VENC in coronal.
     auto* quantity = window_->findChild<QComboBox*>("quantity");
+    quantity->setCurrentIndex(quantity->findText("|v| (cm/s)"));
+    const auto speedWindow = axial->window();
+    QString offered;
+    QTimer::singleShot(300, [&offered] {
+      auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+      if (!menu) return;
+      for (QAction* a : menu->actions()) {
+        offered += a->text() + "; ";
+        if (a->text().startsWith("the VENC")) a->trigger();
+      }
+      menu->close();
+    });
+    const QPoint middle(coronal->width() / 2, coronal->height() / 2);
+    QTest::mousePress(coronal, Qt::RightButton, {}, middle);
+    QTest::mouseRelease(coronal, Qt::RightButton, {}, middle);
+    QVERIFY2(offered.contains("Same window in every view"), qPrintable(offered));
+    QCOMPARE(coronal->window(), std::make_pair(0.0, 150.0));  // the phantom's VENC
+    QCOMPARE(axial->window(), speedWindow);
+    // Linked, a drag in one sets all three.
+    window_->findChild<QAction*>("linkWindows")->setChecked(true);
+    quantity->setCurrentIndex(0);
+    dragWindow(axial);
+    QVERIFY(twiceAsWide(coronal) && twiceAsWide(sagittal));
+    window_->findChild<QAction*>("linkWindows")->setChecked(false);
+    QTest::mouseDClick(axial, Qt::LeftButton, {}, QPoint(axial->width() / 2, axial->height() / 2));
+    // The toolbar's Window menu sets every view: |v| from 0 to the VENC.
     quantity->setCurrentIndex(quantity->findText("|v| (cm/s)"));
     QMenu* presets = window_->findChild<QToolButton*>("windowPresets")->menu();
     emit presets->aboutToShow();
@@ -828,7 +861,7 @@ class WorkstationTest : public QObject {
     QVERIFY(venc);
     venc->trigger();
     for (auto o : {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal})
-      QCOMPARE(window_->sliceView(o)->window(), std::make_pair(0.0, 150.0));  // the phantom's VENC
+      QCOMPARE(window_->sliceView(o)->window(), std::make_pair(0.0, 150.0));
     quantity->setCurrentIndex(0);
   }
 
@@ -1382,8 +1415,9 @@ class WorkstationTest : public QObject {
     quantity->setCurrentIndex(quantity->findText("|v| (cm/s)"));
     auto* overlay = window_->findChild<QComboBox*>("overlay");
     overlay->setCurrentIndex(1);
-    window_->sliceView(SliceOrientation::Axial)->setWindow(5.0, 77.0);
-    emit window_->sliceView(SliceOrientation::Axial)->windowDragged(5.0, 77.0);
+    window_->sliceView(SliceOrientation::Axial)->setWindow(5.0, 77.0);  // each view its own
+    window_->sliceView(SliceOrientation::Coronal)->setWindow(10.0, 90.0);
+    const auto sagittalWindow = window_->sliceView(SliceOrientation::Sagittal)->window();
     ScatterPlot* plot = window_->scatterPlot();
     plot->setAxes(review::VoxelAttribute::Lambda2, review::VoxelAttribute::Speed);
     plot->brush(-1e12, 0.0, 0.0, 1e12);  // lambda2 <= 0 in frame 6
@@ -1427,8 +1461,9 @@ class WorkstationTest : public QObject {
     QCOMPARE(window_->cursorLps(), saved.cursorLps);
     QCOMPARE(quantity->currentText(), QString("|v| (cm/s)"));
     QCOMPARE(overlay->currentIndex(), 1);
-    for (auto o : {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal})
-      QCOMPARE(window_->sliceView(o)->window(), std::make_pair(5.0, 77.0));
+    QCOMPARE(window_->sliceView(SliceOrientation::Axial)->window(), std::make_pair(5.0, 77.0));
+    QCOMPARE(window_->sliceView(SliceOrientation::Coronal)->window(), std::make_pair(10.0, 90.0));
+    QCOMPARE(window_->sliceView(SliceOrientation::Sagittal)->window(), sagittalWindow);
     QCOMPARE(window_->sliceView(SliceOrientation::Coronal)->cursorLps(), saved.cursorLps);
     QCOMPARE(window_->planes().size(), saved.planes.size());
     QCOMPARE(window_->planes().back().lumenContourMm, saved.planes.back().lumenContourMm);

@@ -5,6 +5,7 @@
 
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/core/PatientSlice.h"
 
 namespace flowlens::review {
 namespace {
@@ -102,30 +103,77 @@ void readPlanes(const nlohmann::json& j, const std::string& source, ReviewSessio
   carried.clear();
 }
 
+constexpr SliceOrientation kSliceOrientations[] = {
+    SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal};
+
+nlohmann::json sliceWindowsJson(const ReviewSession& s) {
+  nlohmann::json windows = nlohmann::json::object();
+  for (std::size_t i = 0; i < 3; ++i)
+    windows[sliceOrientationName(kSliceOrientations[i])] =
+        s.sliceWindows[i] ? nlohmann::json(*s.sliceWindows[i]) : nlohmann::json(nullptr);
+  return windows;
+}
+
+// A window as a session holds it: [low, high] with low below high, or null (automatic).
+std::optional<std::array<double, 2>> sliceWindowFromJson(const nlohmann::json& w,
+                                                         const std::string& source,
+                                                         const std::string& key) {
+  if (w.is_null()) return std::nullopt;
+  if (!w.is_array() || w.size() != 2 || !w[0].is_number() || !w[1].is_number() ||
+      !std::isfinite(w[0].get<double>()) || !std::isfinite(w[1].get<double>()) ||
+      !(w[1].get<double>() > w[0].get<double>()))
+    fail(source, key, "must be [low, high] with low below high, or null");
+  return std::array<double, 2>{w[0].get<double>(), w[1].get<double>()};
+}
+
+void readSliceWindows(const nlohmann::json& j, int version, const std::string& source,
+                      ReviewSession& s) {
+  if (version == 2 && j.contains("slice_window")) {  // one window for the three views
+    const auto window = sliceWindowFromJson(j.at("slice_window"), source, "slice_window");
+    s.sliceWindows.fill(window);
+    s.linkedSliceWindows = true;
+  }
+  if (j.contains("slice_windows")) {
+    const auto& w = j.at("slice_windows");
+    if (!w.is_object()) fail(source, "slice_windows", "must be an object");
+    for (const auto& [key, value] : w.items()) {
+      std::size_t i = 0;
+      while (i < 3 && sliceOrientationName(kSliceOrientations[i]) != key) ++i;
+      if (i == 3) fail(source, "slice_windows." + key, "is not a slice view");
+      s.sliceWindows[i] = sliceWindowFromJson(value, source, "slice_windows." + key);
+    }
+  }
+  if (j.contains("linked_slice_windows")) {
+    if (!j.at("linked_slice_windows").is_boolean())
+      fail(source, "linked_slice_windows", "must be true or false");
+    s.linkedSliceWindows = j.at("linked_slice_windows").get<bool>();
+  }
+}
+
 }  // namespace
 
 nlohmann::json toJson(const ReviewSession& s) {
   const auto& c = s.cursorLps;
-  return {
-      {"format", kFormat},
-      {"version", ReviewSession::kVersion},
-      {"input", s.input},
-      {"parameters", toJson(s.parameters)},
-      {"frame", s.frame},
-      {"cursor_lps_mm", {c[0], c[1], c[2]}},
-      {"slice_quantity", s.sliceQuantity},
-      {"slice_overlay", s.sliceOverlay},
-      {"slice_window", s.sliceWindow ? nlohmann::json(*s.sliceWindow) : nlohmann::json(nullptr)},
-      {"planes", planesJson(s.planes)},
-      {"selected_plane", s.selectedPlane},
-      {"selection", selectionJson(s)},
-      {"cutaways", toJson(s.cutaways)},
-      {"camera",
-       {{"target_lps_mm", s.cameraTargetLps},
-        {"eye_direction_lps", s.cameraEyeDirection},
-        {"up_lps", s.cameraUp},
-        {"distance_mm", s.cameraDistanceMm}}},
-      {"window_layout", s.windowLayout}};
+  return {{"format", kFormat},
+          {"version", ReviewSession::kVersion},
+          {"input", s.input},
+          {"parameters", toJson(s.parameters)},
+          {"frame", s.frame},
+          {"cursor_lps_mm", {c[0], c[1], c[2]}},
+          {"slice_quantity", s.sliceQuantity},
+          {"slice_overlay", s.sliceOverlay},
+          {"slice_windows", sliceWindowsJson(s)},
+          {"linked_slice_windows", s.linkedSliceWindows},
+          {"planes", planesJson(s.planes)},
+          {"selected_plane", s.selectedPlane},
+          {"selection", selectionJson(s)},
+          {"cutaways", toJson(s.cutaways)},
+          {"camera",
+           {{"target_lps_mm", s.cameraTargetLps},
+            {"eye_direction_lps", s.cameraEyeDirection},
+            {"up_lps", s.cameraUp},
+            {"distance_mm", s.cameraDistanceMm}}},
+          {"window_layout", s.windowLayout}};
 }
 
 ReviewSession sessionFromJson(const nlohmann::json& j, const std::string& source) {
@@ -133,14 +181,17 @@ ReviewSession sessionFromJson(const nlohmann::json& j, const std::string& source
   if (j.value("format", std::string()) != kFormat)
     fail(source, "format", std::string("must be \"") + kFormat + "\"");
   const int version = j.value("version", 0);
-  if (version != 1 && version != ReviewSession::kVersion)
-    fail(source, "version", "must be 1 or " + std::to_string(ReviewSession::kVersion));
+  if (version < 1 || version > ReviewSession::kVersion)
+    fail(source, "version", "must be 1 to " + std::to_string(ReviewSession::kVersion));
   for (const char* key : {"input", "parameters", "frame", "cursor_lps_mm", "slice_quantity",
                           "camera", "window_layout"})
     if (!j.contains(key)) fail(source, key, "is missing");
-  const std::string oldPlaneKey = version == 1 ? "measurement_plane" : "";
+  // The keys of older versions that this one holds otherwise.
+  const std::string oldKey = version == 1   ? "measurement_plane"
+                             : version == 2 ? "slice_window"
+                                            : "";
   for (const auto& [key, value] : j.items())
-    if (key != "format" && key != "version" && key != oldPlaneKey &&
+    if (key != "format" && key != "version" && key != oldKey &&
         !toJson(ReviewSession{}).contains(key))
       fail(source, key, "is not a session key");
   ReviewSession s;
@@ -159,14 +210,7 @@ ReviewSession sessionFromJson(const nlohmann::json& j, const std::string& source
     if (!j.at("slice_overlay").is_string()) fail(source, "slice_overlay", "must be text");
     s.sliceOverlay = j.at("slice_overlay").get<std::string>();
   }
-  if (j.contains("slice_window") && !j.at("slice_window").is_null()) {
-    const auto& w = j.at("slice_window");
-    if (!w.is_array() || w.size() != 2 || !w[0].is_number() || !w[1].is_number() ||
-        !std::isfinite(w[0].get<double>()) || !std::isfinite(w[1].get<double>()) ||
-        !(w[1].get<double>() > w[0].get<double>()))
-      fail(source, "slice_window", "must be [low, high] with low below high, or null");
-    s.sliceWindow = std::array<double, 2>{w[0].get<double>(), w[1].get<double>()};
-  }
+  readSliceWindows(j, version, source, s);
   if (j.contains("selection")) readSelection(j.at("selection"), source, s);
   readPlanes(j, source, s);
   if (j.contains("cutaways")) {

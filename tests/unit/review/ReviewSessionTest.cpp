@@ -20,7 +20,9 @@ TEST(ReviewSession, EveryFieldSurvivesTheFile) {
   s.cursorLps = Eigen::Vector3d(1.5, -40.25, 17.0);
   s.sliceQuantity = "lambda2 (1/s^2)";
   s.sliceOverlay = "in-plane velocity arrows";
-  s.sliceWindow = std::array<double, 2>{-250.5, 125.0};
+  s.sliceWindows[0] = std::array<double, 2>{-250.5, 125.0};
+  s.sliceWindows[2] = std::array<double, 2>{0.0, 75.0};
+  s.linkedSliceWindows = true;
   s.cameraTargetLps = {1, 2, 3};
   s.cameraEyeDirection = {0, 0, 1};
   s.cameraUp = {0, 1, 0};
@@ -57,8 +59,11 @@ TEST(ReviewSession, EveryFieldSurvivesTheFile) {
   EXPECT_EQ(back.planes[1].lumenContourMm, s.planes[1].lumenContourMm);
   EXPECT_EQ(back.selectedPlane, 1);
   EXPECT_EQ(back.sliceOverlay, "in-plane velocity arrows");
-  ASSERT_TRUE(back.sliceWindow.has_value());
-  EXPECT_EQ((*back.sliceWindow)[0], -250.5);
+  ASSERT_TRUE(back.sliceWindows[0].has_value());
+  EXPECT_EQ((*back.sliceWindows[0])[0], -250.5);
+  EXPECT_FALSE(back.sliceWindows[1].has_value());  // the coronal view's automatic window
+  EXPECT_EQ((*back.sliceWindows[2])[1], 75.0);
+  EXPECT_TRUE(back.linkedSliceWindows);
   EXPECT_EQ(back.selectedTrack, 3);
   ASSERT_TRUE(back.brush.has_value());
   EXPECT_EQ(back.brush->y, VoxelAttribute::Speed);
@@ -85,7 +90,7 @@ TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
   const nlohmann::json good = toJson(ReviewSession{});
   EXPECT_EQ(errorOf(good), "");
   auto j = good;
-  j["version"] = 3;
+  j["version"] = 4;
   EXPECT_NE(errorOf(j).find("'version'"), std::string::npos);
   j = good;
   j.erase("frame");
@@ -113,20 +118,27 @@ TEST(ReviewSession, ADamagedSessionNamesWhatIsWrong) {
   EXPECT_NE(errorOf(j).find("cutaways.found.primitives[0].low_cells"), std::string::npos)
       << errorOf(j);
   j = good;
-  j["slice_window"] = {5, 1};
+  j["slice_windows"]["coronal"] = {5, 1};
+  EXPECT_NE(errorOf(j).find("'slice_windows.coronal'"), std::string::npos) << errorOf(j);
+  j = good;
+  j["slice_windows"]["oblique"] = {1, 5};
+  EXPECT_NE(errorOf(j).find("'slice_windows.oblique'"), std::string::npos) << errorOf(j);
+  j = good;
+  j["slice_window"] = {1, 5};  // version 2's key, in a version 3 file
   EXPECT_NE(errorOf(j).find("'slice_window'"), std::string::npos);
   j = good;
   j["selected_plane"] = 0;  // there is no plane 0
   EXPECT_NE(errorOf(j).find("'selected_plane'"), std::string::npos);
   j = good;
-  j["measurement_plane"] = nullptr;  // version 1's key, in a version 2 file
+  j["measurement_plane"] = nullptr;  // version 1's key, in a version 3 file
   EXPECT_NE(errorOf(j).find("'measurement_plane'"), std::string::npos);
   j = good;
   j.erase("planes");  // sessions written before planes and selections were saved
   j.erase("selected_plane");
   j.erase("selection");
   j.erase("slice_overlay");
-  j.erase("slice_window");
+  j.erase("slice_windows");
+  j.erase("linked_slice_windows");
   j.erase("cutaways");
   EXPECT_EQ(errorOf(j), "");
   j = good;
@@ -157,6 +169,22 @@ TEST(ReviewSession, AVersionOneSessionsPlaneAndAParameterFilesPlanesBecomeTheRev
   EXPECT_EQ(s.planes[1].name, "from the file");
   EXPECT_EQ(s.selectedPlane, 0);
   EXPECT_TRUE(s.parameters.quantification.planes.empty());  // one list: the review's
+}
+
+TEST(ReviewSession, AVersionTwoSessionsOneWindowIsEveryViewsLinked) {
+  nlohmann::json j = toJson(ReviewSession{});
+  j["version"] = 2;
+  j.erase("slice_windows");
+  j.erase("linked_slice_windows");
+  j["slice_window"] = {-30, 90};
+  const ReviewSession s = sessionFromJson(j, "v2.json");
+  for (const auto& window : s.sliceWindows) {
+    ASSERT_TRUE(window.has_value());
+    EXPECT_EQ(*window, (std::array<double, 2>{-30, 90}));
+  }
+  EXPECT_TRUE(s.linkedSliceWindows);
+  j["slice_window"] = {9, 1};
+  EXPECT_THROW(sessionFromJson(j, "v2.json"), InputError);
 }
 
 TEST(ReviewSession, ASessionFileGetsItsExtensionWhenItsNameLacksIt) {

@@ -2,7 +2,8 @@
 // The state of a review in the workstation, saved and restored as a versioned JSON file: the
 // case, its parameters, the time, the cursor, what the slices show, the measurement planes, the
 // selection, the 3D camera and the window's layout. Written atomically; reading refuses what it
-// does not know, naming the key. Version 1 files (one plane, "measurement_plane") still read.
+// does not know, naming the key. Version 1 files (one plane, "measurement_plane") and version 2
+// ones (one window for the three slice views, "slice_window") still read.
 
 #include <Eigen/Dense>
 #include <array>
@@ -20,7 +21,7 @@
 namespace flowlens::review {
 
 struct ReviewSession {
-  static constexpr int kVersion = 2;
+  static constexpr int kVersion = 3;
   std::string input;  // the DICOM folder or exported study
   pipeline::CaseParameters parameters;
   int frame = 0;
@@ -28,8 +29,11 @@ struct ReviewSession {
   std::string sliceQuantity = "magnitude";              // the slice views' quantity
   std::string
       sliceOverlay;  // the slice views' velocity overlay, as the toolbar names it ("": none)
-  // The slice views' window (low, high in the quantity's unit); none: the automatic one.
-  std::optional<std::array<double, 2>> sliceWindow;
+  // Each slice view's window (low, high in the quantity's unit), by SliceOrientation (axial,
+  // coronal, sagittal); none: the automatic one. Linked: a window dragged in one view is set in
+  // the others.
+  std::array<std::optional<std::array<double, 2>>, 3> sliceWindows;
+  bool linkedSliceWindows = false;
   // The measurement planes the reader placed, each with its name and lumen contour, and the one
   // the cross-section view shows (-1: none). The workstation measures these: planes in a
   // session's parameters (quantification.planes) join them when it is read, after them.
