@@ -457,8 +457,11 @@ void MainWindow::buildMenus() {
   auto* panels = viewMenu->addMenu("&Panels");  // each panel shown or hidden
   for (QDockWidget* d : findChildren<QDockWidget*>()) panels->addAction(d->toggleViewAction());
   auto* help = menuBar()->addMenu("&Help");
-  help->addAction("&Mouse and keys", QKeySequence::HelpContents, this,
-                  [this] { QMessageBox::information(this, "Mouse and keys", mouseAndKeysHelp()); });
+  help->addAction("&Mouse", QKeySequence::HelpContents, this,
+                  [this] { QMessageBox::information(this, "Mouse", mouseHelp()); });
+  help->addAction("&Keyboard shortcuts", this, [this] {
+    QMessageBox::information(this, "Keyboard shortcuts", keyboardShortcutsHelp());
+  });
   help->addAction("&About FlowLens", this, [this] {
     QMessageBox::about(this, "About FlowLens",
                        QString("FlowLens %1: a workstation for 4D flow MRI.\nQt %2, OpenGL: %3")
@@ -466,25 +469,31 @@ void MainWindow::buildMenus() {
   });
 }
 
-// The gestures, which no menu shows, and the menus' shortcuts, read from the actions themselves.
-QString MainWindow::mouseAndKeysHelp() const {
-  QString text =
-      "Slice views: click moves the cursor; the wheel moves it to the next slice (forward: away "
-      "from you) or the previous one; Ctrl and the wheel zoom about the mouse, Ctrl and a drag "
-      "pan; drag with the right button across a vessel places the measurement plane; drag with "
-      "the middle button (or Shift and the left button) sets window (right: wider) and level "
-      "(up: higher); double-click resets the window. The bar under the toolbar reads out the "
-      "cursor's voxel.\n"
-      "3D view: drag orbits, the wheel zooms, Ctrl and a drag (or the middle button) pan, a "
-      "click picks a vortex (a click beside every "
-      "vortex clears the selection); a cutaway added by hand: drag the disc at its centre to "
-      "move it, the square on its rim to scale it.\nScatterplot: drag a box to brush voxels.\n"
-      "Curves and plots: hovering a point moves the time.\n\n";
-  for (QMenu* menu : menuBar()->findChildren<QMenu*>())
+QString MainWindow::mouseHelp() const {
+  return "Slice views: click moves the cursor; the wheel moves it to the next slice (forward: away "
+         "from you) or the previous one; Ctrl and the wheel zoom about the mouse, Ctrl and a drag "
+         "pan; drag with the right button across a vessel places a measurement plane, and a right "
+         "click offers the view's window presets; drag with the middle button (or Shift and the "
+         "left button) sets the view's window (right: wider) and level (up: higher); double-click "
+         "resets it. The bar under the toolbar reads out the cursor's voxel.\n"
+         "3D view: drag orbits, the wheel zooms, Ctrl and a drag (or the middle button) pan, a "
+         "click picks a vortex (a click beside every "
+         "vortex clears the selection); a cutaway added by hand: drag the disc at its centre to "
+         "move it, the square on its rim to scale it.\nScatterplot: drag a box to brush voxels.\n"
+         "Curves and plots: hovering a point moves the time.\n";
+}
+
+// Read from the actions themselves, menu by menu, so that it cannot miss or misname one.
+QString MainWindow::keyboardShortcutsHelp() const {
+  QString text;
+  for (QMenu* menu : menuBar()->findChildren<QMenu*>()) {
+    QString keys;
     for (QAction* action : menu->actions())
       if (!action->shortcut().isEmpty())
-        text += action->shortcut().toString(QKeySequence::NativeText) + "\t" +
+        keys += "  " + action->shortcut().toString(QKeySequence::NativeText) + "\t" +
                 QString(action->text()).remove('&').remove("...") + "\n";
+    if (!keys.isEmpty()) text += QString(menu->title()).remove('&') + "\n" + keys;
+  }
   return text;
 }
 

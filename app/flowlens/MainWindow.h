@@ -88,8 +88,10 @@ class MainWindow : public QMainWindow {
   void setAnonymised(bool anonymised);
   bool anonymised() const { return anonymised_; }
   QString patientBanner() const;
-  // What the mouse does in each view and every shortcut (Help > Mouse and keys).
-  QString mouseAndKeysHelp() const;
+  // What the mouse does in each view (Help > Mouse), and every shortcut under its menu's name
+  // (Help > Keyboard shortcuts).
+  QString mouseHelp() const;
+  QString keyboardShortcutsHelp() const;
   // A view (or the whole window) as shown, saved as PNG atomically; false with the reason in
   // the status bar.
   bool writeScreenshot(QWidget* what, const QString& file);

@@ -1117,11 +1117,15 @@ class WorkstationTest : public QObject {
   }
 
   void theHelpListsTheGesturesAndEveryShortcut() {
-    const QString help = window_->mouseAndKeysHelp();
-    for (const char* gesture : {"right button", "middle button", "picks a vortex", "brush"})
-      QVERIFY2(help.contains(gesture), gesture);
-    for (const char* key : {"F5", "Ctrl+S", "Ctrl+Shift+A", "Ctrl+Shift+S", "Esc"})
-      QVERIFY2(help.contains(key), key);
+    const QString mouse = window_->mouseHelp();
+    for (const char* gesture :
+         {"right button", "right click", "middle button", "picks a vortex", "brush"})
+      QVERIFY2(mouse.contains(gesture), gesture);
+    const QString keys = window_->keyboardShortcutsHelp();
+    for (const char* key :
+         {"F5", "Ctrl+S", "Ctrl+Shift+A", "Ctrl+Shift+S", "Esc", "Space", "P\t", "Ctrl+Z"})
+      QVERIFY2(keys.contains(key), key);
+    QVERIFY2(keys.contains("\nEdit\n") && keys.contains("Undo"), qPrintable(keys));
   }
 
   void theParameterPanelIsTheSchema() {
