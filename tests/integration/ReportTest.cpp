@@ -6,8 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
+#include <sstream>
+#include <vector>
 
 #include "TestSupport.h"
 #include "flowlens/io/PngFile.h"
@@ -37,7 +40,9 @@ TEST(Report, IsOneSelfContainedPageThatChromiumDrawsAndAnonymises) {
   // the normals along the flow.
   std::ofstream(dir / "planes.json") << R"({"quantification": {"planes": [
       {"name": "ascending", "centre_lps_mm": [4, -47, 20], "normal_lps": [0, 0, 1], "radius_mm": 14},
-      {"name": "descending", "centre_lps_mm": [4, 23, 20], "normal_lps": [0, 0, -1], "radius_mm": 14}
+      {"name": "descending", "centre_lps_mm": [4, 23, 20], "normal_lps": [0, 0, -1], "radius_mm": 14,
+       "lumen_contour_mm": [[13, 0], [9.19, 9.19], [0, 13], [-9.19, 9.19], [-13, 0],
+                            [-9.19, -9.19], [0, -13], [9.19, -9.19]]}
     ]}})";
   ASSERT_EQ(test::runCli("process " + (dir / "case" / "dicom").string() + " --out " +
                              (dir / "processed").string() + " --params " +
@@ -103,7 +108,25 @@ TEST(Report, IsOneSelfContainedPageThatChromiumDrawsAndAnonymises) {
     EXPECT_LT(std::stod(r[4]), 3.0) << r[0];
   }
   // Where the planes lie: each plane's disk in the coronal and the sagittal projection.
+  // The ascending plane as its disk (48 points), the descending one as its outline: an octagon
+  // 13 mm from the centre to each corner (outside the 11 mm tube, so its flow is the tube's),
+  // 26 mm across in both projections at the picture's 2 px per mm.
   EXPECT_EQ(count(page, "<polygon "), 4u);
+  std::vector<std::size_t> pointCounts;
+  const std::regex polygon("<polygon points=\"([^\"]*)\"");
+  for (auto it = std::sregex_iterator(page.begin(), page.end(), polygon);
+       it != std::sregex_iterator(); ++it) {
+    std::istringstream points((*it)[1].str());
+    std::vector<double> xs;
+    for (std::string point; points >> point;) xs.push_back(std::stod(point));
+    pointCounts.push_back(xs.size());
+    if (xs.size() == 8) {
+      EXPECT_NEAR(*std::max_element(xs.begin(), xs.end()) - *std::min_element(xs.begin(), xs.end()),
+                  52.0, 0.5);
+    }
+  }
+  std::sort(pointCounts.begin(), pointCounts.end());
+  EXPECT_EQ(pointCounts, (std::vector<std::size_t>{8, 8, 48, 48}));
 
   // Chromium loads it and draws it: the DOM holds the sections and the three images, and the
   // screenshot shows text and pictures (not a blank or an error page).

@@ -296,8 +296,9 @@ void resultSections(Html& h, const Json& m, const Json& study, const Json& param
     h.raw(svgLinePlot({"Flow rate through the planes", "trigger time (ms)", "flow (ml/s)"}, flow));
     if (fs::exists(caseDirectory / pipeline::case_files::kSegmentation)) {
       h.paragraph(
-          "Where the planes lie: the vessel's shadow (blue), each plane's disk (red) and "
-          "an arrow along its forward direction, the way the net flow goes.");
+          "Where the planes lie: the vessel's shadow (blue), each plane's lumen outline (red; "
+          "its disk when it has none) and an arrow along its forward direction, the way the net "
+          "flow goes.");
       h.raw(
           "<div class=\"planes\">" +
           report::planesPictureSvg(io::readVti(caseDirectory / pipeline::case_files::kSegmentation),

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "flowlens/analysis/FlowQuantification.h"
 #include "flowlens/report/SvgPlot.h"
 
 namespace flowlens::report {
@@ -50,10 +51,17 @@ std::string viewSvg(const View& view, const std::vector<Eigen::Vector3d>& vessel
     x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
   }
   constexpr double kTitleWidthPx = 260.0;  // the title's room at the plots' 11 px font
-  const double width =
-      std::max(kTitleWidthPx, (x1 - x0 + 2 * cellMm) * kPixelsPerMm + 2 * kMarginPx);
-  const double height = (y1 - y0 + 2 * cellMm) * kPixelsPerMm + 2 * kMarginPx + 16;
   const auto px = [&](double x) { return (x - x0 + cellMm) * kPixelsPerMm + kMarginPx; };
+  // Wide enough for the title and for each plane's name written right of its centre.
+  constexpr double kLabelCharPx = 7.0;  // an upper bound of a character's width at 11 px
+  double width = std::max(kTitleWidthPx, (x1 - x0 + 2 * cellMm) * kPixelsPerMm + 2 * kMarginPx);
+  for (std::size_t i = 0; i < planes.size() && i < planeParameters.size(); ++i) {
+    const auto [cx, cy] =
+        page(vectorOf(planeParameters[i].value("centre_lps_mm", nlohmann::json())));
+    const auto name = planes[i].value("name", std::string("?"));
+    width = std::max(width, px(cx) + 6 + kLabelCharPx * static_cast<double>(name.size()) + 4);
+  }
+  const double height = (y1 - y0 + 2 * cellMm) * kPixelsPerMm + 2 * kMarginPx + 16;
   const auto py = [&](double y) { return (y - y0 + cellMm) * kPixelsPerMm + kMarginPx + 16; };
   std::string svg = "<svg class=\"plot\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
                     number(width) + "\" height=\"" + number(height) + "\">";
@@ -76,14 +84,26 @@ std::string viewSvg(const View& view, const std::vector<Eigen::Vector3d>& vessel
     const Eigen::Vector3d forward =
         vectorOf(planes[i].value("forward_direction_lps", nlohmann::json()));
     if (forward.norm() < 0.5 || !(radius > 0.0)) continue;
-    const Eigen::Vector3d helper =
-        std::abs(forward.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-    const Eigen::Vector3d e1 = forward.cross(helper).normalized(), e2 = forward.cross(e1);
     std::string points;
-    for (int k = 0; k < 48; ++k) {
-      const double a = 2.0 * std::numbers::pi * k / 48.0;
-      const auto [x, y] = page(centre + radius * (std::cos(a) * e1 + std::sin(a) * e2));
+    const auto addPoint = [&](const Eigen::Vector3d& lps) {
+      const auto [x, y] = page(lps);
       points += number(px(x)) + "," + number(py(y)) + " ";
+    };
+    // The lumen's outline when the plane has one (on the axes of its own normal), else its disk.
+    const Eigen::Vector3d normal =
+        vectorOf(planeParameters[i].value("normal_lps", nlohmann::json())).normalized();
+    const nlohmann::json contour =
+        planeParameters[i].value("lumen_contour_mm", nlohmann::json::array());
+    if (contour.is_array() && contour.size() >= 3 && normal.allFinite()) {
+      const analysis::PlaneAxes axes = analysis::planeAxes(normal);
+      for (const auto& uv : contour)
+        addPoint(centre + uv.at(0).get<double>() * axes.u + uv.at(1).get<double>() * axes.v);
+    } else {
+      const analysis::PlaneAxes axes = analysis::planeAxes(forward.normalized());
+      for (int k = 0; k < 48; ++k) {
+        const double a = 2.0 * std::numbers::pi * k / 48.0;
+        addPoint(centre + radius * (std::cos(a) * axes.u + std::sin(a) * axes.v));
+      }
     }
     svg +=
         "<polygon points=\"" + points + "\" fill=\"none\" stroke=\"#b5000f\" stroke-width=\"2\"/>";
