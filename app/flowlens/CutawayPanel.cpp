@@ -45,22 +45,33 @@ render::CutawayView objectiveView(const View3D& view, const std::vector<render::
 CutawayPanel::CutawayPanel(View3D* view, QWidget* parent) : QWidget(parent), view_(view) {
   setObjectName("cutaways");
   auto* form = new QFormLayout(this);
-  automatic_ = new QCheckBox("Automatic cutaway");
-  automatic_->setObjectName("automaticCutaway");
-  // Nothing to show before Find has placed a cut: off and greyed out until then.
-  automatic_->setChecked(false);
-  automatic_->setEnabled(false);
-  automatic_->setToolTip(
-      "Show the cut Find placed, and move it with the camera and time (hill climbing); off: "
-      "the whole vessel. Find places a cut first.");
-  form->addRow(automatic_);
-  cutLines_ = new QCheckBox("Cut lines");
-  cutLines_->setObjectName("cutLines");
-  cutLines_->setChecked(true);
-  cutLines_->setToolTip(QString("Outline where the cut meets the vessel, %1 mm wide, in amber")
-                            .arg(double(render::kDefaultCutLineWidthMm)));
-  connect(cutLines_, &QCheckBox::toggled, this, &CutawayPanel::show);
-  form->addRow(cutLines_);
+  // What the last Find opened comes first: on a small screen it is what the reader looks for.
+  status_ = new QLabel("No cut yet: Find places one");
+  status_->setObjectName("cutawayStatus");
+  status_->setWordWrap(true);
+  status_->setToolTip(
+      "The score is the cutaway objective (thesis Eq. 1): higher when more of what is of "
+      "interest is in sight and less of the vessel is cut");
+  form->addRow(status_);
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 100);
+  progress_->setValue(0);
+  form->addRow(progress_);
+  findButton_ = new QPushButton("Find");
+  findButton_->setObjectName("findCutaway");
+  findButton_->setToolTip(
+      "Place the primitives where they show most of what is of interest (the brushed voxels or "
+      "the picked vortex, else every vortex) through the least of the vessel: simulated "
+      "annealing on the view as it is now");
+  connect(findButton_, &QPushButton::clicked, this, &CutawayPanel::find);
+  cancelButton_ = new QPushButton("Cancel");
+  cancelButton_->setObjectName("cancelCutaway");
+  cancelButton_->setEnabled(false);
+  connect(cancelButton_, &QPushButton::clicked, this, &CutawayPanel::cancel);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(findButton_);
+  buttons->addWidget(cancelButton_);
+  form->addRow(buttons);
   shape_ = new QComboBox;
   shape_->setObjectName("cutawayShape");
   for (CutShape s : {CutShape::Cuboid, CutShape::Sphere, CutShape::Cylinder})
@@ -80,21 +91,22 @@ CutawayPanel::CutawayPanel(View3D* view, QWidget* parent) : QWidget(parent), vie
       "Cells per axis of the grid the primitives' faces lie on, around what is of interest "
       "(thesis Table 2: 10, which takes minutes); finer finds tighter cuts, slower");
   form->addRow("Grid (cells)", grid_);
-  findButton_ = new QPushButton("Find");
-  findButton_->setObjectName("findCutaway");
-  findButton_->setToolTip(
-      "Place the primitives where they show most of what is of interest (the brushed voxels or "
-      "the picked vortex, else every vortex) through the least of the vessel: simulated "
-      "annealing on the view as it is now");
-  connect(findButton_, &QPushButton::clicked, this, &CutawayPanel::find);
-  cancelButton_ = new QPushButton("Cancel");
-  cancelButton_->setObjectName("cancelCutaway");
-  cancelButton_->setEnabled(false);
-  connect(cancelButton_, &QPushButton::clicked, this, &CutawayPanel::cancel);
-  auto* buttons = new QHBoxLayout;
-  buttons->addWidget(findButton_);
-  buttons->addWidget(cancelButton_);
-  form->addRow(buttons);
+  automatic_ = new QCheckBox("Automatic cutaway");
+  automatic_->setObjectName("automaticCutaway");
+  // Nothing to show before Find has placed a cut: off and greyed out until then.
+  automatic_->setChecked(false);
+  automatic_->setEnabled(false);
+  automatic_->setToolTip(
+      "Show the cut Find placed, and move it with the camera and time (hill climbing); off: "
+      "the whole vessel. Find places a cut first.");
+  form->addRow(automatic_);
+  cutLines_ = new QCheckBox("Cut lines");
+  cutLines_->setObjectName("cutLines");
+  cutLines_->setChecked(true);
+  cutLines_->setToolTip(QString("Outline where the cut meets the vessel, %1 mm wide, in amber")
+                            .arg(double(render::kDefaultCutLineWidthMm)));
+  connect(cutLines_, &QCheckBox::toggled, this, &CutawayPanel::show);
+  form->addRow(cutLines_);
   addButton_ = new QPushButton("Add at cursor");
   addButton_->setObjectName("addCutaway");
   addButton_->setToolTip(
@@ -108,13 +120,6 @@ CutawayPanel::CutawayPanel(View3D* view, QWidget* parent) : QWidget(parent), vie
   manualButtons->addWidget(addButton_);
   manualButtons->addWidget(removeButton_);
   form->addRow(manualButtons);
-  progress_ = new QProgressBar;
-  progress_->setRange(0, 100);
-  progress_->setValue(0);
-  form->addRow(progress_);
-  status_ = new QLabel("No cut yet: Find places one");
-  status_->setWordWrap(true);
-  form->addRow(status_);
 
   connect(automatic_, &QCheckBox::toggled, this, [this] {
     show();
@@ -201,9 +206,8 @@ void CutawayPanel::find() {
             text = "Opened " +
                    QString::fromStdString(cutaway::describeInWords(s.best, found->grid)) +
                    QString(
-                       ": now %2 % of %1 is in plain sight (%3 % uncut). The "
-                       "view's score (higher: more of it in sight, less vessel cut) rose from "
-                       "%4 to %5 (a %6-cell grid)")
+                       ": now %2 % of %1 is in plain sight (%3 % uncut); score %4 to %5 "
+                       "on a %6-cell grid")
                        .arg(wanted)
                        .arg(100.0 * found->unobstructedCut, 0, 'f', 0)
                        .arg(100.0 * found->unobstructedUncut, 0, 'f', 0)
@@ -221,6 +225,8 @@ void CutawayPanel::find() {
                        .arg(found->uncutImageTerm, 0, 'g', 4);
           }
           text += QString("; %1 evaluations in %2 s").arg(s.evaluations).arg(seconds, 0, 'f', 1);
+          lastFind_ = placement_;
+          lastFindWords_ = text;
           show();
           emit edited(before,
                       review::placeFoundCutaway(sessionCutaways().found, automatic_->isChecked()));
@@ -284,15 +290,22 @@ void CutawayPanel::restore(const review::SessionCutaways& c) {
   if (c.found) placement_ = Placement{c.found->grid, c.found->configuration};
   automatic_->setEnabled(placement_.has_value());
   automatic_->setChecked(placement_ && c.automatic);
-  status_->setText(placement_ ? "Restored: " + QString::fromStdString(cutaway::describeInWords(
-                                                   placement_->configuration, placement_->grid))
-                              : QString("No cut yet: Find places one"));
+  const bool lastFound = placement_ && lastFind_ &&
+                         lastFind_->configuration == placement_->configuration &&
+                         lastFind_->grid.cells == placement_->grid.cells &&
+                         lastFind_->grid.lowLps == placement_->grid.lowLps &&
+                         lastFind_->grid.highLps == placement_->grid.highLps;
+  status_->setText(lastFound    ? lastFindWords_  // Find's cut again (Redo): its words
+                   : placement_ ? "Restored: " + QString::fromStdString(cutaway::describeInWords(
+                                                     placement_->configuration, placement_->grid))
+                                : QString("No cut yet: Find places one"));
   show();
 }
 
 void CutawayPanel::clear() {
   cancel();
   placement_.reset();
+  lastFind_.reset();
   manual_.clear();
   ++generation_;
   automatic_->setChecked(false);

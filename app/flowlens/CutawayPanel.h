@@ -93,6 +93,9 @@ class CutawayPanel : public QWidget {
   QProgressBar* progress_ = nullptr;
   QLabel* status_ = nullptr;
   std::optional<Placement> placement_;
+  // What the last Find placed (as it placed it) and said, said again when Redo brings it back.
+  std::optional<Placement> lastFind_;
+  QString lastFindWords_;
   std::vector<render::Cutaway> manual_;
   std::size_t shownAutomatic_ = 0;  // how many automatic primitives lead the view's list
   std::uint64_t generation_ = 0;    // of the case's search: a result from an older one is dropped

@@ -482,13 +482,16 @@ class WorkstationTest : public QObject {
     panel->automaticChoice()->setChecked(true);
     QCOMPARE(view->cutaways().size(), cut.size());
     QCOMPARE(view->cutaways().front().centreLps, cut.front().centreLps);
-    // Find is one step of Edit > Undo: undone, no cut and nothing to tick; redone, the same cut.
+    // Find is one step of Edit > Undo: undone, no cut and nothing to tick; redone, the same cut
+    // and Find's words.
     QAction* undo = window_->findChild<QAction*>("undo");
     QCOMPARE(undo->text(), QString("&Undo find a cutaway"));
+    const QString findWords = panel->status();
     undo->trigger();
     QVERIFY(view->cutaways().empty() && !panel->automaticChoice()->isEnabled());
     window_->findChild<QAction*>("redo")->trigger();
     QVERIFY(panel->automaticChoice()->isChecked());
+    QCOMPARE(panel->status(), findWords);
     QCOMPARE(view->cutaways().size(), cut.size());
     QCOMPARE(view->cutaways().front().centreLps, cut.front().centreLps);
     // Turning the camera by 30 degrees: hill climbing follows (5 steps moved, on 2026-12-22), and
@@ -502,6 +505,16 @@ class WorkstationTest : public QObject {
     QTest::qWait(1000);
     QVERIFY2(selectionPixels(view->grabCurrentFrame()) > hiddenSelection + 50,
              qPrintable(QString("after %1 follow steps").arg(panel->followSteps())));
+    if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS")) {  // the panel's words at 1280 x 720
+      const QSize size = window_->size();
+      window_->resize(1280, 720);
+      for (auto* d : window_->findChildren<QDockWidget*>())
+        if (d->windowTitle() == "Cutaways") d->raise();
+      QTest::qWait(300);
+      window_->writeScreenshot(window_.get(),
+                               qEnvironmentVariable("FLOWLENS_GUI_SHOTS") + "/window_cutaways.png");
+      window_->resize(size);
+    }
     view->setCamera(original);
     panel->clear();
     QVERIFY(view->cutaways().empty());
