@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "TestSupport.h"
 #include "flowlens/io/PngFile.h"
@@ -297,6 +298,12 @@ TEST(Cli, AnAutomaticCutawayUncoversTheVortexAndIsReusedFromItsFile) {
   const auto file = dir / "cut.cutaways.json";
   EXPECT_NE(log.find("cutaways: cuboid ["), std::string::npos) << log;
   EXPECT_NE(log.find("wrote " + file.string()), std::string::npos) << log;
+  // It says how much of the vortices the cut brought into plain sight, more than uncut.
+  std::smatch share;
+  ASSERT_TRUE(std::regex_search(
+      log, share, std::regex("plain sight in ([0-9]+) % of its pixels \\(([0-9]+) % uncut\\)")))
+      << log;
+  EXPECT_GT(std::stoi(share[1]), std::stoi(share[2])) << share[0];
   std::ifstream in(file);
   const auto json = nlohmann::json::parse(in);
   EXPECT_EQ(json["format"], "flowlens-cutaways");
