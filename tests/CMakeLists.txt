@@ -39,8 +39,8 @@ flowlens_add_gtest(analysis_tests
           unit/analysis/PodVersusGaussianTest.cpp unit/analysis/VortexCoreLinesTest.cpp
           unit/analysis/CriterionNoiseTest.cpp unit/analysis/SurfaceFlowTest.cpp
           unit/analysis/StatisticsTest.cpp unit/analysis/VortexDetectionTest.cpp
-          unit/analysis/VelocityNoiseTest.cpp
-  DEPS FlowLens::analysis flowlens_test_support)
+          unit/analysis/VelocityNoiseTest.cpp unit/analysis/ParticleTracesTest.cpp
+  DEPS FlowLens::analysis FlowLens::phantom flowlens_test_support)
 flowlens_add_gtest(segment_tests
   SOURCES unit/segment/SegmentationTest.cpp unit/segment/IsosurfaceTest.cpp
           unit/segment/VesselSurfaceTest.cpp

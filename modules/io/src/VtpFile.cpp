@@ -257,6 +257,19 @@ void checkPointArray(const std::filesystem::path& file, vtkDataArray* data, vtkI
                      std::to_string(points) + " points");
 }
 
+void addPointScalars(vtkPolyData& poly, const std::vector<MeshScalars>& pointScalars) {
+  const vtkIdType n = poly.GetNumberOfPoints();
+  for (const auto& s : pointScalars) {
+    if (s.values.size() != static_cast<std::size_t>(n))
+      throw std::logic_error("writing a .vtp: point array " + s.name + " has the wrong length");
+    vtkNew<vtkFloatArray> data;
+    data->SetName(s.name.c_str());
+    data->SetNumberOfTuples(n);
+    for (vtkIdType p = 0; p < n; ++p) data->SetValue(p, s.values[static_cast<std::size_t>(p)]);
+    poly.GetPointData()->AddArray(data);
+  }
+}
+
 }  // namespace
 
 void writeVtp(const std::filesystem::path& file, const TriangleMesh& mesh,
@@ -288,19 +301,12 @@ void writeVtp(const std::filesystem::path& file, const TriangleMesh& mesh,
     }
     poly->GetPointData()->SetNormals(normals);
   }
-  for (const auto& s : pointScalars) {
-    if (s.values.size() != mesh.pointsLps.size())
-      throw std::logic_error("writeVtp: point array " + s.name + " has the wrong length");
-    vtkNew<vtkFloatArray> data;
-    data->SetName(s.name.c_str());
-    data->SetNumberOfTuples(n);
-    for (vtkIdType p = 0; p < n; ++p) data->SetValue(p, s.values[static_cast<std::size_t>(p)]);
-    poly->GetPointData()->AddArray(data);
-  }
+  addPointScalars(*poly, pointScalars);
   writePolyData(file, poly);
 }
 
-void writePolylinesVtp(const std::filesystem::path& file, const PolylineSet& set) {
+void writePolylinesVtp(const std::filesystem::path& file, const PolylineSet& set,
+                       const std::vector<MeshScalars>& pointScalars) {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToFloat();
   for (const auto& p : set.pointsLps) points->InsertNextPoint(p[0], p[1], p[2]);
@@ -312,6 +318,7 @@ void writePolylinesVtp(const std::filesystem::path& file, const PolylineSet& set
   vtkNew<vtkPolyData> poly;
   poly->SetPoints(points);
   poly->SetLines(lines);
+  addPointScalars(*poly, pointScalars);
   writePolyData(file, poly);
 }
 

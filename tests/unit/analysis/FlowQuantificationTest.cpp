@@ -227,7 +227,7 @@ TEST(FlowThroughPlane, OneFastVoxelDoesNotSetThePeakThroughPlaneVelocity) {
   EXPECT_NEAR(analysis::flowThroughPlane(s, {{0, 0, 0}, {0, 0, 1}, 6.0}, 1000.0)
                   .peakThroughPlaneVelocityCmS,
               10.0, 1e-4);
-  for (const auto [i, j] : {std::pair{9, 10}, {10, 11}, {10, 9}})
+  for (const auto& [i, j] : {std::pair{9, 10}, {10, 11}, {10, 9}})
     s.velocityCmS[0][2][g.linearIndex(i, j, 10)] = 500.0f;
   EXPECT_NEAR(analysis::flowThroughPlane(s, {{0, 0, 0}, {0, 0, 1}, 6.0}, 1000.0)
                   .peakThroughPlaneVelocityCmS,

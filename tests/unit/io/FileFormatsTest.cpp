@@ -7,9 +7,11 @@
 #include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPolyData.h>
 #include <vtkSignedCharArray.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLImageDataReader.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <fstream>
 
@@ -136,6 +138,26 @@ TEST(Vtp, PolylinesSurviveARoundTrip) {
   EXPECT_EQ(back.lines, lines.lines);
   io::writePolylinesVtp(dir / "empty.vtp", PolylineSet{});
   EXPECT_TRUE(io::readPolylinesVtp(dir / "empty.vtp").lines.empty());
+}
+
+TEST(Vtp, PolylinesCarryTheirPointArraysForVtksReader) {
+  test::TempDir dir("vtp-traces");
+  PolylineSet lines;
+  lines.pointsLps = {{0, 0, 0}, {1, 2, 3}, {4, 5, 6}};
+  lines.lines = {{0, 1, 2}};
+  io::writePolylinesVtp(dir / "t.vtp", lines, {{"time_ms", {0, 5, 10}}, {"seed", {2, 2, 2}}});
+  vtkNew<vtkXMLPolyDataReader> reader;  // what ParaView reads it with
+  reader->SetFileName((dir / "t.vtp").c_str());
+  reader->Update();
+  vtkPolyData* poly = reader->GetOutput();
+  ASSERT_EQ(poly->GetNumberOfPoints(), 3);
+  EXPECT_EQ(poly->GetNumberOfLines(), 1);
+  vtkDataArray* time = poly->GetPointData()->GetArray("time_ms");
+  ASSERT_NE(time, nullptr);
+  EXPECT_EQ(time->GetComponent(2, 0), 10.0);
+  ASSERT_NE(poly->GetPointData()->GetArray("seed"), nullptr);
+  EXPECT_THROW(io::writePolylinesVtp(dir / "bad.vtp", lines, {{"x", {1}}}), std::logic_error);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad.vtp"));
 }
 
 TEST(Png, PixelsSurviveARoundTripTopRowFirst) {

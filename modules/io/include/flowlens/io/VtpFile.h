@@ -23,8 +23,11 @@ struct MeshScalars {
 void writeVtp(const std::filesystem::path& file, const TriangleMesh& mesh,
               const std::vector<MeshScalars>& pointScalars = {});
 
-// Writes polylines (LPS mm) as VTK lines, atomically; an empty set gives a valid file.
-void writePolylinesVtp(const std::filesystem::path& file, const PolylineSet& lines);
+// Writes polylines (LPS mm) as VTK lines with the point scalars (e.g. a trace's time_ms),
+// atomically; an empty set gives a valid file. std::logic_error when a scalar array has the
+// wrong length.
+void writePolylinesVtp(const std::filesystem::path& file, const PolylineSet& lines,
+                       const std::vector<MeshScalars>& pointScalars = {});
 
 // Reads the lines of a .vtp (as written by writePolylinesVtp); throws InputError.
 PolylineSet readPolylinesVtp(const std::filesystem::path& file);
