@@ -196,6 +196,10 @@ TEST(Case, EachParameterChangesTheKeysFromItsStageOn) {
     s.set(p, value);
     if (s.key == "vortices.extent_fraction") p.vortices.seedFraction = 0.9;
     const StageKeys k = stageKeys("0123456789abcdef", p);
+    if (s.key.rfind(kPathlinesKeyPrefix, 0) == 0) {  // traced on the results, like the planes
+      EXPECT_EQ(k.analysis, base.analysis) << s.key;
+      continue;
+    }
     const bool fromCorrection = s.stage == ParameterStage::Correction;
     const bool fromSegmentation = fromCorrection || s.stage == ParameterStage::Segmentation;
     EXPECT_EQ(k.correction != base.correction, fromCorrection) << s.key;

@@ -246,10 +246,35 @@ std::vector<ParticleTrace> streamlines(const VelocityField& field, std::size_t f
   return traces;
 }
 
+std::vector<PathlineSeed> planeSeeds(const MeasurementPlane& plane,
+                                     const PlanePathlineParameters& parameters, double firstFrameMs,
+                                     const VelocityField& field) {
+  std::vector<PathlineSeed> seeds;
+  if (!(parameters.seedSpacingMm > 0.0) || parameters.releases < 1) return seeds;
+  const PlaneAxes axes = planeAxes(plane.normalLps.normalized());
+  const double h = parameters.seedSpacingMm;
+  const int n = static_cast<int>(std::floor(plane.radiusMm / h));
+  std::vector<Eigen::Vector3d> points;
+  for (int a = -n; a <= n; ++a)
+    for (int b = -n; b <= n; ++b) {
+      const Eigen::Vector2d uv(a * h, b * h);
+      if (uv.norm() > plane.radiusMm) continue;
+      if (plane.lumenContourMm && plane.lumenContourMm->size() >= 3 &&
+          !insideContour(*plane.lumenContourMm, uv))
+        continue;
+      const Eigen::Vector3d p = plane.centreLps + uv.x() * axes.u + uv.y() * axes.v;
+      if (field.inLumen(p)) points.push_back(p);
+    }
+  for (int r = 0; r < parameters.releases; ++r)
+    for (const auto& p : points)
+      seeds.push_back({p, firstFrameMs + r * field.periodMs() / parameters.releases});
+  return seeds;
+}
+
 TracePolylines tracePolylines(const std::vector<ParticleTrace>& traces) {
   TracePolylines out;
   for (const auto& trace : traces) {
-    if (trace.pointsLps.empty()) continue;
+    if (trace.pointsLps.size() < 2) continue;  // a line needs two points
     std::vector<std::uint32_t> line;
     for (std::size_t i = 0; i < trace.pointsLps.size(); ++i) {
       line.push_back(static_cast<std::uint32_t>(out.lines.pointsLps.size()));

@@ -23,8 +23,10 @@ nlohmann::json stageParameters(const CaseParameters& p, ParameterStage stage) {
   nlohmann::json values = nlohmann::json::object();
   for (const auto& s : parameterSchema()) {
     // last_stage says which stages run, not what they compute; the planes are measured on the
-    // stages' results when asked (Case::planeFlows), so moving one runs nothing again.
-    if (s.stage != stage || s.key == "last_stage" || s.key == kPlanesKey || !hasValue(s, p))
+    // stages' results when asked (Case::planeFlows), so moving one runs nothing again; so are
+    // their pathlines.
+    if (s.stage != stage || s.key == "last_stage" || s.key == kPlanesKey ||
+        s.key.rfind(kPathlinesKeyPrefix, 0) == 0 || !hasValue(s, p))
       continue;
     values[s.key] = s.get(p);
   }
@@ -240,6 +242,10 @@ void Case::run(const StageCache& cache, const Progress& progress,
 std::vector<analysis::FlowThroughPlane> Case::planeFlows() const {
   return pipeline::planeFlows(parameters_.quantification.planes, correction().get(),
                               segmentation().get(), analysis().get());
+}
+
+std::vector<analysis::ParticleTrace> Case::planePathlines(const Progress& progress) const {
+  return pipeline::planePathlines(parameters_, segmentation().get(), analysis().get(), progress);
 }
 
 }  // namespace flowlens::pipeline

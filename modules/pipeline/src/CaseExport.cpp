@@ -6,6 +6,7 @@
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/io/StudyJson.h"
+#include "flowlens/io/VtpFile.h"
 #include "flowlens/pipeline/CaseFiles.h"
 
 namespace fs = std::filesystem;
@@ -41,6 +42,16 @@ std::vector<ParameterStage> stagesRun(const CaseParameters& p) {
   return {ParameterStage::Correction, ParameterStage::Segmentation, ParameterStage::Analysis};
 }
 
+// The planes' pathlines as polylines with their time (ms), speed (cm/s) and seed per point;
+// nothing without planes or with pathlines off.
+void writePathlines(const std::vector<analysis::ParticleTrace>& traces, const fs::path& dir) {
+  if (traces.empty()) return;
+  const analysis::TracePolylines lines = analysis::tracePolylines(traces);
+  io::writePolylinesVtp(
+      dir / case_files::kPathlines, lines.lines,
+      {{"time_ms", lines.timesMs}, {"speed_cm_per_s", lines.speedsCmS}, {"seed", lines.seeds}});
+}
+
 }  // namespace
 
 void writeStageFiles(const Case& c, ParameterStage stage, const fs::path& dir,
@@ -64,7 +75,9 @@ void writeStageFiles(const Case& c, ParameterStage stage, const fs::path& dir,
       return;
     }
     case ParameterStage::Analysis:
-      detail::writeAnalysisFiles(*c.analysis(), c.parameters(), c.planeFlows(), dir, progress);
+      detail::writeAnalysisFiles(*c.analysis(), c.parameters(), c.planeFlows(), dir,
+                                 progress.part(0.0, 0.9));
+      writePathlines(c.planePathlines(progress.part(0.9, 1.0)), dir);
       return;
   }
 }

@@ -530,6 +530,17 @@ std::vector<ParameterSpec> analysisParameters() {
     };
     out.push_back(s);
   }
+  out.push_back(number(std::string(kPathlinesKeyPrefix) + "seed_spacing_mm", a, "mm",
+                       closed(0.0, 50.0),
+                       "pathlines from each measurement plane: seeds this far apart on its lumen "
+                       "(0: none; docs/methods/particle-traces.md)",
+                       FLOWLENS_FIELD(quantification.pathlines.seedSpacingMm)));
+  out.push_back(integer(std::string(kPathlinesKeyPrefix) + "releases", a, "", closed(1, 50),
+                        "how often each plane's seeds are released, evenly over the cycle",
+                        FLOWLENS_FIELD(quantification.pathlines.releases)));
+  out.push_back(number(std::string(kPathlinesKeyPrefix) + "step_ms", a, "ms", closed(0.1, 100.0),
+                       "the pathlines' Runge-Kutta time step",
+                       FLOWLENS_FIELD(quantification.pathlines.tracing.stepMs)));
   return out;
 }
 

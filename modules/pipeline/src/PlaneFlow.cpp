@@ -32,6 +32,25 @@ std::vector<analysis::FlowThroughPlane> planeFlows(
   return flows;
 }
 
+std::vector<analysis::ParticleTrace> planePathlines(const CaseParameters& p,
+                                                    const SegmentationResult* segmentation,
+                                                    const AnalysisResult* analysis,
+                                                    const Progress& progress) {
+  if (!segmentation || !analysis || !(p.quantification.pathlines.seedSpacingMm > 0.0)) return {};
+  const FlowSeries& filtered = *analysis->filtered;
+  const auto& vessel = segmentation->segmentation.mask;
+  const analysis::VelocityField field(filtered, analysis->rrIntervalMs, &vessel);
+  std::vector<analysis::PathlineSeed> seeds;
+  for (const auto& plane : p.quantification.planes) {
+    const analysis::MeasurementPlane m{plane.centreLpsMm, plane.normalLps, plane.radiusMm, &vessel,
+                                       &plane.lumenContourMm};
+    const auto these =
+        analysis::planeSeeds(m, p.quantification.pathlines, filtered.triggerTimesMs.front(), field);
+    seeds.insert(seeds.end(), these.begin(), these.end());
+  }
+  return analysis::pathlines(field, seeds, p.quantification.pathlines.tracing, progress);
+}
+
 std::string planeFlowWarning(const analysis::FlowThroughPlane& flow) {
   const int percent = static_cast<int>(std::lround(100.0 * flow.netFlowShare));
   return "the net flow through it is only " + std::to_string(percent) +

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "flowlens/analysis/FlowQuantification.h"
 #include "flowlens/core/FlowSeries.h"
 #include "flowlens/core/Polylines.h"
 #include "flowlens/core/Progress.h"
@@ -92,8 +93,20 @@ std::vector<ParticleTrace> streamlines(const VelocityField& field, std::size_t f
                                        const StreamlineParameters& parameters,
                                        const Progress& progress = {});
 
-// The traces as polylines (empty traces left out) and their point arrays, in the order
-// time_ms, speed_cm_per_s, seed.
+// Pathlines from a measurement plane: seeds on a square lattice `seedSpacingMm` apart on the
+// plane's axes (planeAxes), within its radius and its lumen outline when it has one, where the
+// field has lumen; each released `releases` times, evenly over the cycle from the first frame.
+struct PlanePathlineParameters {
+  double seedSpacingMm = 2.0;  // 0: no pathlines
+  int releases = 5;
+  PathlineParameters tracing;
+};
+std::vector<PathlineSeed> planeSeeds(const MeasurementPlane& plane,
+                                     const PlanePathlineParameters& parameters, double firstFrameMs,
+                                     const VelocityField& field);
+
+// The traces as polylines (those of fewer than two points left out) and their point arrays, in the
+// order time_ms, speed_cm_per_s, seed.
 struct TracePolylines {
   PolylineSet lines;
   std::vector<float> timesMs, speedsCmS, seeds;

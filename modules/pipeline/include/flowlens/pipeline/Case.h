@@ -73,6 +73,8 @@ class Case {
   // results (empty before the analysis ran). The planes are not part of any stage's key: they
   // can be moved, added or removed without running a stage again.
   std::vector<analysis::FlowThroughPlane> planeFlows() const;
+  // The planes' pathlines (quantification.pathlines), traced now on the latest results.
+  std::vector<analysis::ParticleTrace> planePathlines(const Progress& progress = {}) const;
 
   std::vector<std::string> warnings() const;  // of the last run
 

@@ -27,6 +27,7 @@ inline constexpr const char* kPodSpectrum = "pod_spectrum.csv";
 inline constexpr const char* kAnalysisSeries = "analysis.pvd";  // the criteria's fields per frame
 inline constexpr const char* kAnalysisFrames = "analysis";
 inline constexpr const char* kVesselSurface = "vessel_surface.vtp";
+inline constexpr const char* kPathlines = "pathlines.vtp";  // from the measurement planes
 inline constexpr const char* kSegmentation =
     "segmentation.vti";  // pcmra, vessel_mask, vessel_label
 // "vortices_<stem>.pvd": the series of a criterion's vortex surfaces (or "core_lines").

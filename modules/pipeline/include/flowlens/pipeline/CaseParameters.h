@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "flowlens/analysis/FlowFilter.h"
+#include "flowlens/analysis/ParticleTraces.h"
 #include "flowlens/analysis/VelocityGradient.h"
 #include "flowlens/analysis/VortexDetection.h"
 #include "flowlens/dicom/FlowImporter.h"
@@ -37,6 +38,8 @@ struct QuantificationParameters {
   // RR interval for stroke volumes; unset = last trigger time plus one mean frame step.
   std::optional<double> rrIntervalMs;
   std::vector<MeasurementPlaneParameters> planes;
+  // Pathlines released from each plane (written as pathlines.vtp; docs/methods/particle-traces.md).
+  analysis::PlanePathlineParameters pathlines;
 };
 
 enum class LastStage { Correction, Segmentation, All };

@@ -12,8 +12,10 @@
 #include <vector>
 
 #include "flowlens/analysis/FlowQuantification.h"
+#include "flowlens/analysis/ParticleTraces.h"
 #include "flowlens/core/FlowSeries.h"
 #include "flowlens/core/PatientSlice.h"
+#include "flowlens/core/Progress.h"
 #include "flowlens/pipeline/CaseParameters.h"
 #include "flowlens/pipeline/StageResults.h"
 
@@ -28,6 +30,14 @@ analysis::FlowThroughPlane planeFlow(const FlowSeries& corrected,
 std::vector<analysis::FlowThroughPlane> planeFlows(
     const std::vector<MeasurementPlaneParameters>& planes, const CorrectionResult* correction,
     const SegmentationResult* segmentation, const AnalysisResult* analysis);
+
+// Pathlines released from each of `p`'s planes (quantification.pathlines) through the analysis'
+// filtered velocity within the vessel, for one RR interval each: empty while a result is missing,
+// without planes or with a seed spacing of 0. Cancellable.
+std::vector<analysis::ParticleTrace> planePathlines(const CaseParameters& p,
+                                                    const SegmentationResult* segmentation,
+                                                    const AnalysisResult* analysis,
+                                                    const Progress& progress = {});
 
 // What a reader is told when the plane's net flow is near zero (flow.netFlowNearZero()): its
 // forward direction and regurgitant fraction are not to be trusted.

@@ -1,0 +1,94 @@
+// Pathlines from measurement planes on the CLI's arch phantom: released on each plane's lumen
+// over the cycle, they stay inside the phantom's analytic tube and carry the blood from the
+// ascending leg over the arch; `process` writes them as pathlines.vtp, and moving their seed
+// spacing runs no stage again.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "TestSupport.h"
+#include "flowlens/io/VtpFile.h"
+#include "flowlens/phantom/Phantoms.h"
+#include "flowlens/pipeline/Case.h"
+
+using namespace flowlens;
+using namespace flowlens::pipeline;
+
+TEST(Pathlines, FromThePlanesStayInTheArchAndCarryTheBloodOverIt) {
+  test::TempDir dir("pathlines");
+  std::string log;
+  ASSERT_EQ(test::runCli("phantom --out " + (dir / "case").string() +
+                             " --size 96x72x13 --spacing 3.4x3.4x4.4 --frames 10 --venc 160 "
+                             "--quiet",
+                         &log),
+            0)
+      << log;
+  // The arch as the phantom was written (Phantoms.h's defaults about phantom.json's centre):
+  // the ascending leg at P = centre - 35 mm, the descending one at P = centre + 35 mm.
+  const auto written = nlohmann::json::parse(std::ifstream(dir / "case" / "phantom.json"));
+  const auto c = written.at("centre_lps_mm");
+  const Eigen::Vector3d centre(c[0].get<double>(), c[1].get<double>(), c[2].get<double>());
+  phantom::AorticArchPhantom arch;
+  arch.setCentre(centre);
+  const double wallMm = arch.params().tubeRadiusMm;
+
+  Case theCase(dir / "case" / "dicom");
+  CaseParameters p;
+  p.quantification.planes = {{"ascending", centre + Eigen::Vector3d(0, -35, 0), {0, 0, 1}, 14, {}}};
+  theCase.setParameters(p);
+  theCase.run(StageCache(std::nullopt));
+  const auto traces = theCase.planePathlines();
+  // Seeds 2 mm apart on the tube's 11 mm lumen (about 95 of them), released 5 times.
+  ASSERT_GT(traces.size(), 5u * 60u);
+  EXPECT_EQ(traces.size() % 5u, 0u);
+  std::size_t overTheArch = 0;
+  double farthestOutsideMm = 0.0;
+  for (const auto& trace : traces) {
+    ASSERT_FALSE(trace.pointsLps.empty());
+    const Eigen::Vector3d& seed = trace.pointsLps.front();
+    EXPECT_NEAR(seed.z(), centre.z(), 1e-9);  // released on the plane
+    EXPECT_LE((seed - p.quantification.planes[0].centreLpsMm).norm(), 14.0);
+    // A cycle long, unless it met the wall first.
+    const double followedMs = trace.timesMs.back() - trace.timesMs.front();
+    if (trace.end == analysis::TraceEnd::Duration)
+      EXPECT_NEAR(followedMs, 1000.0, 1e-6);
+    else
+      EXPECT_EQ(trace.end, analysis::TraceEnd::Wall);
+    for (const auto& point : trace.pointsLps)
+      farthestOutsideMm =
+          std::max(farthestOutsideMm, arch.closestCentrelinePoint(point).distanceMm - wallMm);
+    // Over the top and into the descending leg's half of the arch.
+    overTheArch += trace.pointsLps.back().y() > centre.y() + 10.0;
+  }
+  std::printf("pathlines: %zu, %zu of them over the arch; farthest %.2f mm outside the wall\n",
+              traces.size(), overTheArch, farthestOutsideMm);
+  // They stop at the segmentation's wall, which takes in the partial-volume voxels of the true
+  // one: within a voxel (the largest spacing) of the true wall (3.0 mm on 2026-12-25).
+  EXPECT_LT(farthestOutsideMm, 4.4);
+  EXPECT_GT(overTheArch, traces.size() / 10);
+
+  // Their parameters are no stage's: a new spacing traces again without running anything.
+  const auto analysed = theCase.analysis();
+  p.quantification.pathlines.seedSpacingMm = 4.0;
+  theCase.setParameters(p);
+  EXPECT_TRUE(theCase.upToDate(ParameterStage::Analysis));
+  EXPECT_LT(theCase.planePathlines().size(), traces.size() / 2);
+  EXPECT_EQ(theCase.analysis(), analysed);
+
+  // `process` writes them, one polyline per trace of two points or more.
+  std::ofstream(dir / "planes.json")
+      << nlohmann::json{{"quantification", {{"planes", {toJson(p.quantification.planes[0])}}}}}
+             .dump();
+  ASSERT_EQ(test::runCli("process " + (dir / "case" / "dicom").string() + " --out " +
+                             (dir / "out").string() + " --params " +
+                             (dir / "planes.json").string() + " --no-cache --quiet",
+                         &log),
+            0)
+      << log;
+  const PolylineSet lines = io::readPolylinesVtp(dir / "out" / "pathlines.vtp");
+  std::size_t drawn = 0;
+  for (const auto& trace : traces) drawn += trace.pointsLps.size() >= 2;
+  EXPECT_EQ(lines.lines.size(), drawn);
+}
