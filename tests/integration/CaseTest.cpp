@@ -196,7 +196,7 @@ TEST(Case, EachParameterChangesTheKeysFromItsStageOn) {
     s.set(p, value);
     if (s.key == "vortices.extent_fraction") p.vortices.seedFraction = 0.9;
     const StageKeys k = stageKeys("0123456789abcdef", p);
-    if (s.key.rfind(kPathlinesKeyPrefix, 0) == 0) {  // traced on the results, like the planes
+    if (measuredOnResults(s.key)) {  // the pathlines and checks: on the results, like the planes
       EXPECT_EQ(k.analysis, base.analysis) << s.key;
       continue;
     }

@@ -1,7 +1,7 @@
 // Pathlines from measurement planes on the CLI's arch phantom: released on each plane's lumen
 // over the cycle, they stay inside the phantom's analytic tube and carry the blood from the
 // ascending leg over the arch; `process` writes them as pathlines.vtp, and moving their seed
-// spacing runs no stage again.
+// spacing runs no stage again. A flow balance that loses flow is flagged on the way.
 
 #include <gtest/gtest.h>
 
@@ -77,10 +77,19 @@ TEST(Pathlines, FromThePlanesStayInTheArchAndCarryTheBloodOverIt) {
   EXPECT_LT(theCase.planePathlines().size(), traces.size() / 2);
   EXPECT_EQ(theCase.analysis(), analysed);
 
-  // `process` writes them, one polyline per trace of two points or more.
-  std::ofstream(dir / "planes.json")
-      << nlohmann::json{{"quantification", {{"planes", {toJson(p.quantification.planes[0])}}}}}
-             .dump();
+  // `process` writes them, one polyline per trace of two points or more. With a second plane
+  // that takes in only the middle of the same lumen (radius 5 of 11 mm), a balance of the two
+  // loses most of the flow: the CLI and metrics.json flag it.
+  MeasurementPlaneParameters middle = p.quantification.planes[0];
+  middle.name = "middle";
+  middle.radiusMm = 5.0;
+  const nlohmann::json leakCheck = {
+      {"name", "leak"}, {"inlets", {"ascending"}}, {"outlets", {"middle"}}};
+  std::ofstream(dir / "planes.json") << nlohmann::json{
+      {"quantification",
+       {{"planes", {toJson(p.quantification.planes[0]), toJson(middle)}},
+        {"consistency",
+         {{"checks", {leakCheck}}}}}}}.dump();
   ASSERT_EQ(test::runCli("process " + (dir / "case" / "dicom").string() + " --out " +
                              (dir / "out").string() + " --params " +
                              (dir / "planes.json").string() + " --no-cache --quiet",
@@ -90,5 +99,10 @@ TEST(Pathlines, FromThePlanesStayInTheArchAndCarryTheBloodOverIt) {
   const PolylineSet lines = io::readPolylinesVtp(dir / "out" / "pathlines.vtp");
   std::size_t drawn = 0;
   for (const auto& trace : traces) drawn += trace.pointsLps.size() >= 2;
-  EXPECT_EQ(lines.lines.size(), drawn);
+  EXPECT_GT(lines.lines.size(), drawn);  // the ascending plane's and the middle one's
+  EXPECT_NE(log.find("flow consistency 'leak'"), std::string::npos) << log;
+  const auto metrics = nlohmann::json::parse(std::ifstream(dir / "out" / "metrics.json"));
+  const auto& leak = metrics.at("flow").at("consistency").at(0);
+  EXPECT_TRUE(leak.at("flagged").get<bool>());
+  EXPECT_LT(leak.at("relative_bias").get<double>(), -0.5);
 }

@@ -82,6 +82,9 @@ TEST(Report, IsOneSelfContainedPageThatChromiumDrawsAndAnonymises) {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(page, m, bias));
   EXPECT_LT(std::abs(std::stod(m[1])), 10.0) << m[0];
+  EXPECT_NE(page.find("<th>Flow consistency: the first plane against the others</th>"),
+            std::string::npos);
+  EXPECT_EQ(page.find("Warning: flow consistency"), std::string::npos);
   for (const char* section : {"Corrections applied", "Quality control", "Segmentation", "Flow",
                               "Vortex burden", "Renders", "Parameters and software"})
     EXPECT_NE(page.find(std::string("<h2>") + section), std::string::npos) << section;

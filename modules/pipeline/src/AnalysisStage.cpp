@@ -270,6 +270,22 @@ nlohmann::json analysisMetrics(const AnalysisResult& r, const CaseParameters& p,
                      {"max_voxel_speed_cm_per_s_per_frame", maxVoxel},
                      {"rr_interval_ms", r.rrIntervalMs},
                      {"planes", planesJson}};
+  nlohmann::json consistency = nlohmann::json::array();
+  const double limit = p.quantification.consistencyWarningFraction;
+  for (const auto& c : planeConsistency(p, planeFlows))
+    consistency.push_back(
+        {{"name", c.check.name},
+         {"inlets", c.check.inlets},
+         {"outlets", c.check.outlets},
+         {"inlet_ml", c.inletMl},
+         {"outlets_ml", c.outletsMl},
+         {"relative_bias", c.relativeBias},
+         {"flagged", c.flagged},
+         {"warning", c.flagged ? nlohmann::json(consistencyWarning(c, limit)) : nlohmann::json()}});
+  metrics["flow"]["consistency"] = consistency;
+  metrics["flow"]["consistency_warning_fraction"] = limit;
+  const auto qpQs = planeQpQs(p, planeFlows);
+  metrics["flow"]["qp_qs"] = qpQs ? nlohmann::json(*qpQs) : nlohmann::json();
   return metrics;
 }
 

@@ -24,9 +24,8 @@ nlohmann::json stageParameters(const CaseParameters& p, ParameterStage stage) {
   for (const auto& s : parameterSchema()) {
     // last_stage says which stages run, not what they compute; the planes are measured on the
     // stages' results when asked (Case::planeFlows), so moving one runs nothing again; so are
-    // their pathlines.
-    if (s.stage != stage || s.key == "last_stage" || s.key == kPlanesKey ||
-        s.key.rfind(kPathlinesKeyPrefix, 0) == 0 || !hasValue(s, p))
+    // their pathlines and consistency checks.
+    if (s.stage != stage || s.key == "last_stage" || measuredOnResults(s.key) || !hasValue(s, p))
       continue;
     values[s.key] = s.get(p);
   }
@@ -237,6 +236,8 @@ void Case::run(const StageCache& cache, const Progress& progress,
   for (std::size_t i = 0; i < flows.size(); ++i)
     if (flows[i].netFlowNearZero())
       warn("plane " + p.quantification.planes[i].name + ": " + planeFlowWarning(flows[i]));
+  for (const auto& check : planeConsistency(p, flows))
+    if (check.flagged) warn(consistencyWarning(check, p.quantification.consistencyWarningFraction));
 }
 
 std::vector<analysis::FlowThroughPlane> Case::planeFlows() const {

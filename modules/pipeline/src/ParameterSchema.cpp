@@ -38,6 +38,31 @@ ParameterRange nonNegative() { return {0.0, kInf, false, true}; }
 #define FLOWLENS_FIELD(member) \
   [](auto& p) -> auto& { return p.member; }
 
+// One of quantification.consistency.checks: {"name", "inlets": [...], "outlets": [...]}.
+analysis::ConsistencyCheck consistencyCheckFromJson(const json& j, std::size_t index) {
+  const std::string where = "[" + std::to_string(index) + "].";
+  if (!j.is_object()) throw InputError("[" + std::to_string(index) + "]: must be an object");
+  for (const auto& [key, value] : j.items())
+    if (key != "name" && key != "inlets" && key != "outlets")
+      throw InputError(where + key + ": is not a known parameter");
+  analysis::ConsistencyCheck check;
+  check.name = "check " + std::to_string(index + 1);
+  if (j.contains("name")) {
+    if (!j.at("name").is_string()) throw InputError(where + "name: must be text");
+    check.name = j.at("name").get<std::string>();
+  }
+  for (const auto& [key, names] :
+       {std::pair{"inlets", &check.inlets}, std::pair{"outlets", &check.outlets}}) {
+    const std::string why = where + key + ": needs one plane name or more";
+    if (!j.contains(key) || !j.at(key).is_array() || j.at(key).empty()) throw InputError(why);
+    for (const json& name : j.at(key)) {
+      if (!name.is_string()) throw InputError(why);
+      names->push_back(name.get<std::string>());
+    }
+  }
+  return check;
+}
+
 ParameterSpec base(std::string key, Kind kind, Stage stage, std::string unit, std::string help) {
   ParameterSpec s;
   s.key = std::move(key);
@@ -530,17 +555,49 @@ std::vector<ParameterSpec> analysisParameters() {
     };
     out.push_back(s);
   }
-  out.push_back(number(std::string(kPathlinesKeyPrefix) + "seed_spacing_mm", a, "mm",
-                       closed(0.0, 50.0),
+  const std::string pathlines = "quantification.pathlines.";
+  out.push_back(number(pathlines + "seed_spacing_mm", a, "mm", closed(0.0, 50.0),
                        "pathlines from each measurement plane: seeds this far apart on its lumen "
                        "(0: none; docs/methods/particle-traces.md)",
                        FLOWLENS_FIELD(quantification.pathlines.seedSpacingMm)));
-  out.push_back(integer(std::string(kPathlinesKeyPrefix) + "releases", a, "", closed(1, 50),
+  out.push_back(integer(pathlines + "releases", a, "", closed(1, 50),
                         "how often each plane's seeds are released, evenly over the cycle",
                         FLOWLENS_FIELD(quantification.pathlines.releases)));
-  out.push_back(number(std::string(kPathlinesKeyPrefix) + "step_ms", a, "ms", closed(0.1, 100.0),
+  out.push_back(number(pathlines + "step_ms", a, "ms", closed(0.1, 100.0),
                        "the pathlines' Runge-Kutta time step",
                        FLOWLENS_FIELD(quantification.pathlines.tracing.stepMs)));
+  {
+    ParameterSpec s =
+        base("quantification.consistency.checks", Kind::List, a, "",
+             "flow balances between planes: name, inlets and outlets (plane names); the net volume "
+             "in must equal the volume out (none: the first plane against the others)");
+    s.get = [](const CaseParameters& p) {
+      json checks = json::array();
+      for (const auto& c : p.quantification.consistencyChecks)
+        checks.push_back({{"name", c.name}, {"inlets", c.inlets}, {"outlets", c.outlets}});
+      return checks;
+    };
+    s.set = [](CaseParameters& p, const json& v) {
+      p.quantification.consistencyChecks.clear();
+      for (std::size_t i = 0; i < v.size(); ++i)
+        p.quantification.consistencyChecks.push_back(consistencyCheckFromJson(v[i], i));
+    };
+    s.check = [](const CaseParameters& p) -> std::string {
+      for (const auto& c : p.quantification.consistencyChecks)
+        for (const auto* names : {&c.inlets, &c.outlets})
+          for (const auto& name : *names)
+            if (std::none_of(p.quantification.planes.begin(), p.quantification.planes.end(),
+                             [&](const auto& plane) { return plane.name == name; }))
+              return "check '" + c.name + "' names plane '" + name +
+                     "', which is not among quantification.planes";
+      return "";
+    };
+    out.push_back(s);
+  }
+  out.push_back(number("quantification.consistency.warning_fraction", a, "", closed(0.0, 1.0),
+                       "a consistency check is flagged when its bias (out less in, over in, either "
+                       "sign) exceeds this",
+                       FLOWLENS_FIELD(quantification.consistencyWarningFraction)));
   return out;
 }
 
@@ -559,6 +616,11 @@ std::vector<ParameterSpec> makeSchema() {
 #undef FLOWLENS_FIELD
 
 }  // namespace
+
+bool measuredOnResults(const std::string& key) {
+  return key == kPlanesKey || key.rfind("quantification.pathlines.", 0) == 0 ||
+         key.rfind("quantification.consistency.", 0) == 0;
+}
 
 MeasurementPlaneParameters planeFromJson(const json& j, std::size_t index) {
   const std::string where = "[" + std::to_string(index) + "].";

@@ -1,6 +1,7 @@
 #include "flowlens/pipeline/PlaneFlow.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "flowlens/core/Error.h"
 
@@ -49,6 +50,43 @@ std::vector<analysis::ParticleTrace> planePathlines(const CaseParameters& p,
     seeds.insert(seeds.end(), these.begin(), these.end());
   }
   return analysis::pathlines(field, seeds, p.quantification.pathlines.tracing, progress);
+}
+
+namespace {
+
+std::vector<analysis::PlaneVolume> planeVolumes(
+    const CaseParameters& p, const std::vector<analysis::FlowThroughPlane>& flows) {
+  std::vector<analysis::PlaneVolume> volumes;
+  for (std::size_t i = 0; i < flows.size() && i < p.quantification.planes.size(); ++i)
+    volumes.emplace_back(p.quantification.planes[i].name, flows[i].strokeVolumeMl);
+  return volumes;
+}
+
+}  // namespace
+
+std::vector<analysis::ConsistencyResult> planeConsistency(
+    const CaseParameters& p, const std::vector<analysis::FlowThroughPlane>& flows) {
+  try {
+    return analysis::checkConsistency(planeVolumes(p, flows), p.quantification.consistencyChecks,
+                                      p.quantification.consistencyWarningFraction);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("quantification.consistency.checks: ") + e.what());
+  }
+}
+
+std::optional<double> planeQpQs(const CaseParameters& p,
+                                const std::vector<analysis::FlowThroughPlane>& flows) {
+  return analysis::qpQs(planeVolumes(p, flows));
+}
+
+std::string consistencyWarning(const analysis::ConsistencyResult& r, double warningFraction) {
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "flow consistency '%s': %.1f ml out against %.1f ml in, a bias of %+.1f %%, "
+                "beyond the %.0f %% allowed (quantification.consistency.warning_fraction)",
+                r.check.name.c_str(), r.outletsMl, r.inletMl, 100.0 * r.relativeBias,
+                100.0 * warningFraction);
+  return text;
 }
 
 std::string planeFlowWarning(const analysis::FlowThroughPlane& flow) {

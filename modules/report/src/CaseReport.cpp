@@ -237,20 +237,27 @@ void qualitySection(Html& h, const Json& m, const Json& study) {
                         std::min(spacing[0].get<double>(), spacing[1].get<double>())),
                    1) +
                 " (lumen of " + number(p["lumen_area_mm2"], 0) + " mm\u00b2 in the plane)");
-  if (planes.size() < 2) {
+  // The consistency checks as metrics.json has them (the first plane against the others unless
+  // the parameters define balances), and Qp/Qs when planes are named for it.
+  const Json checks = at(m, "/flow/consistency");
+  if (!checks.is_array() || checks.empty())
     h.row("Flow conservation between planes", "not measured: fewer than two planes");
-    return;
+  for (const auto& c : checks.is_array() ? checks : Json::array()) {
+    const auto names = [](const Json& list) {
+      std::string joined;
+      for (const auto& n : list) joined += (joined.empty() ? "" : ", ") + n.get<std::string>();
+      return joined;
+    };
+    std::string value = number(c.value("outlets_ml", Json()), 1) + " ml out (" +
+                        names(c.value("outlets", Json::array())) + ") against " +
+                        number(c.value("inlet_ml", Json()), 1) + " ml in (" +
+                        names(c.value("inlets", Json::array())) + "), relative bias " +
+                        number(Json(100.0 * io::numberOr(c, "relative_bias", 0.0)), 1) + " %";
+    if (c.value("flagged", false)) value += ". Warning: " + io::textOr(c, "warning", "");
+    h.row("Flow consistency: " + io::textOr(c, "name", "?"), value);
   }
-  // The first plane's net volume against the others' together (e.g. the ascending aorta
-  // against the descending aorta and the branches).
-  double others = 0.0;
-  for (std::size_t i = 1; i < planes.size(); ++i)
-    others += io::numberOr(planes[i], "stroke_volume_ml", 0.0);
-  const double first = io::numberOr(planes[0], "stroke_volume_ml", 0.0);
-  h.row("Flow conservation: other planes against " + io::textOr(planes[0], "name", "?"),
-        number(Json(others), 1) + " ml against " + number(Json(first), 1) + " ml, relative bias " +
-            (first != 0.0 ? number(Json(100.0 * (others - first) / std::abs(first)), 1) + " %"
-                          : std::string("not defined")));
+  const Json qpQs = at(m, "/flow/qp_qs");
+  if (qpQs.is_number()) h.row("Qp/Qs", number(qpQs, 2));
 }
 
 void resultSections(Html& h, const Json& m, const Json& study, const Json& parameters,

@@ -78,6 +78,19 @@ TEST(CaseParameters, UnknownKeysWrongTypesAndOutOfRangeValuesNameTheKey) {
   EXPECT_NE(errorOf({{"quantification", {{"planes", {{{"normal_lps", {0, 0, 0}}}}}}}})
                 .find("quantification.planes[0].normal_lps"),
             std::string::npos);
+  // A consistency check must name planes there are, and inlets and outlets both.
+  const nlohmann::json plane = {
+      {"name", "AAo"}, {"centre_lps_mm", {0, 0, 0}}, {"normal_lps", {0, 0, 1}}, {"radius_mm", 10}};
+  const nlohmann::json typo = {
+      {"quantification",
+       {{"planes", {plane}},
+        {"consistency",
+         {{"checks", {{{"name", "arch"}, {"inlets", {"AAo"}}, {"outlets", {"DAo"}}}}}}}}}};
+  EXPECT_NE(errorOf(typo).find("names plane 'DAo'"), std::string::npos) << errorOf(typo);
+  EXPECT_NE(errorOf({{"quantification", {{"consistency", {{"checks", {{{"inlets", {"a"}}}}}}}}}})
+                .find("'quantification.consistency.checks[0].outlets' needs one plane name"),
+            std::string::npos)
+      << errorOf({{"quantification", {{"consistency", {{"checks", {{{"inlets", {"a"}}}}}}}}}});
   EXPECT_NE(errorOf({{"version", 3}}).find("p.json"), std::string::npos);
   EXPECT_NE(errorOf({{"filter", 3}}).find("'filter' must be an object"), std::string::npos);
 }

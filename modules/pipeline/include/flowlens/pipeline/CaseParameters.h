@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "flowlens/analysis/FlowConsistency.h"
 #include "flowlens/analysis/FlowFilter.h"
 #include "flowlens/analysis/ParticleTraces.h"
 #include "flowlens/analysis/VelocityGradient.h"
@@ -40,6 +41,9 @@ struct QuantificationParameters {
   std::vector<MeasurementPlaneParameters> planes;
   // Pathlines released from each plane (written as pathlines.vtp; docs/methods/particle-traces.md).
   analysis::PlanePathlineParameters pathlines;
+  // Internal consistency of the planes' flows (none given: the first plane against the others).
+  std::vector<analysis::ConsistencyCheck> consistencyChecks;
+  double consistencyWarningFraction = analysis::kConsistencyWarningFraction;
 };
 
 enum class LastStage { Correction, Segmentation, All };

@@ -37,9 +37,10 @@ struct ParameterRange {
 // The measurement planes' key. Its stage is the analysis (they are measured on its results), but
 // no stage's result depends on them: they are left out of the stage keys (Case::planeFlows).
 inline constexpr const char* kPlanesKey = "quantification.planes";
-// The planes' pathlines' keys begin so: traced from the results when the case files are written,
-// left out of the stage keys like the planes.
-inline constexpr const char* kPathlinesKeyPrefix = "quantification.pathlines.";
+// Whether a key is one of what is measured on the results when asked, and so in no stage's key:
+// the planes, their pathlines (quantification.pathlines.*) and their consistency checks
+// (quantification.consistency.*).
+bool measuredOnResults(const std::string& key);
 
 struct ParameterSpec {
   std::string key;  // path in parameters.json, e.g. "vortices.seed_fraction"

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "flowlens/analysis/FlowConsistency.h"
 #include "flowlens/analysis/FlowQuantification.h"
 #include "flowlens/analysis/ParticleTraces.h"
 #include "flowlens/core/FlowSeries.h"
@@ -38,6 +39,16 @@ std::vector<analysis::ParticleTrace> planePathlines(const CaseParameters& p,
                                                     const SegmentationResult* segmentation,
                                                     const AnalysisResult* analysis,
                                                     const Progress& progress = {});
+
+// The consistency checks of `p` (quantification.consistency) on the planes' stroke volumes,
+// `flows` one per p.quantification.planes; InputError when a check names no plane.
+std::vector<analysis::ConsistencyResult> planeConsistency(
+    const CaseParameters& p, const std::vector<analysis::FlowThroughPlane>& flows);
+// Qp/Qs from planes named for it (analysis::qpQs), when there are.
+std::optional<double> planeQpQs(const CaseParameters& p,
+                                const std::vector<analysis::FlowThroughPlane>& flows);
+// What a reader is told about a check flagged at `warningFraction`.
+std::string consistencyWarning(const analysis::ConsistencyResult& result, double warningFraction);
 
 // What a reader is told when the plane's net flow is near zero (flow.netFlowNearZero()): its
 // forward direction and regurgitant fraction are not to be trusted.
