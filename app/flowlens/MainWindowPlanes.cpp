@@ -152,6 +152,8 @@ void MainWindow::showPlanes() {
                         correction ? correction->series->triggerTimesMs : std::vector<double>{},
                         selected);
   planeFlow_->setFrame(time_->value());
+  planeFlow_->setConsistency(
+      QString::fromStdString(review::planeConsistencyText(shownParameters_, state_.planes, flows)));
   crossSection_->setPlane(selected >= 0
                               ? std::optional(state_.planes[static_cast<std::size_t>(selected)])
                               : std::nullopt,

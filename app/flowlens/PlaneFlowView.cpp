@@ -141,8 +141,24 @@ PlaneFlowView::PlaneFlowView(QWidget* parent) : QWidget(parent) {
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(split, 1);
   layout->addWidget(numbers_);
+  consistency_ = new QLabel;
+  consistency_->setObjectName("planeConsistency");
+  consistency_->setWordWrap(true);
+  consistency_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  consistency_->setToolTip(
+      "Flow consistency: what flows in through a balance's inlet planes against what flows out "
+      "through its outlets (quantification.consistency; by default the first plane against the "
+      "others), and Qp/Qs when planes are named for it");
+  topLayout->addWidget(consistency_);  // under the table it balances, in sight without scrolling
   clear();
 }
+
+void PlaneFlowView::setConsistency(const QString& text) {
+  consistency_->setText(text.isEmpty() ? QString() : "Flow consistency · " + text);
+  consistency_->setVisible(!text.isEmpty());
+}
+
+QString PlaneFlowView::consistency() const { return consistency_->text(); }
 
 void PlaneFlowView::clear() { setPlanes({}, {}, {}, -1); }
 

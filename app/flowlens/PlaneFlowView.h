@@ -36,6 +36,9 @@ class PlaneFlowView : public QWidget {
                  const std::vector<analysis::FlowThroughPlane>& flows,
                  const std::vector<double>& triggerTimesMs, int selected);
   void setFrame(int frame);
+  // The planes' flow consistency and Qp/Qs in words (review::planeConsistencyText); "": none.
+  void setConsistency(const QString& text);
+  QString consistency() const;
   QLineSeries* flowRate() const;  // the selected plane's curve (empty without one)
   QString summary() const;        // the selected plane's numbers
   QTableWidget* table() const { return table_; }
@@ -60,6 +63,7 @@ class PlaneFlowView : public QWidget {
   QValueAxis* rateAxis_ = nullptr;
   QTableWidget* table_ = nullptr;
   QLabel* numbers_ = nullptr;
+  QLabel* consistency_ = nullptr;
   QPushButton* remove_ = nullptr;
   QPushButton* export_ = nullptr;
   std::vector<double> timesMs_;

@@ -1061,6 +1061,12 @@ class WorkstationTest : public QObject {
     QVERIFY(readText(csv).contains(QString::fromStdString(square.name) + ","));
     QVERIFY(readText(dir_.path() + "/planes_curves.csv")
                 .startsWith("frame,trigger_time_ms,plane1_flow_rate_ml_per_s"));
+    // Two planes of one arch: the first against the other, in the panel's words.
+    const QString consistency = window_->planeFlow()->consistency();
+    qInfo("%s", qPrintable(consistency));
+    QVERIFY2(consistency.contains("the first plane against the others: ") &&
+                 consistency.contains(" ml out against ") && consistency.contains(" % ("),
+             qPrintable(consistency));
     // At 1280 x 720 (a laptop's screen) the window fits: the panels scroll instead of holding
     // it taller. The shots are of each new panel raised, at that size.
     const QSize size = window_->size();

@@ -1,8 +1,11 @@
 #include "flowlens/review/PlaneTable.h"
 
+#include <cstdio>
 #include <stdexcept>
 
+#include "flowlens/core/Error.h"
 #include "flowlens/io/CsvTable.h"
+#include "flowlens/pipeline/PlaneFlow.h"
 
 namespace flowlens::review {
 namespace {
@@ -73,6 +76,34 @@ std::filesystem::path curvesFileBeside(const std::filesystem::path& tableFile) {
   std::filesystem::path curves = tableFile;
   curves.replace_filename(tableFile.stem().string() + "_curves" + tableFile.extension().string());
   return curves;
+}
+
+std::string planeConsistencyText(const pipeline::CaseParameters& parameters,
+                                 const std::vector<pipeline::MeasurementPlaneParameters>& planes,
+                                 const std::vector<analysis::FlowThroughPlane>& flows) {
+  pipeline::CaseParameters p = parameters;
+  p.quantification.planes = planes;
+  const double limit = p.quantification.consistencyWarningFraction;
+  std::string text;
+  try {
+    for (const auto& c : pipeline::planeConsistency(p, flows)) {
+      char line[512];
+      std::snprintf(line, sizeof line, "%s: %.1f ml out against %.1f ml in, %+.1f %% (%s %.0f %%)",
+                    c.check.name.c_str(), c.outletsMl, c.inletMl, 100.0 * c.relativeBias,
+                    c.flagged ? "beyond" : "within", 100.0 * limit);
+      if (!text.empty()) text += '\n';
+      text += line;
+    }
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  if (const auto qpQs = pipeline::planeQpQs(p, flows)) {
+    char line[64];
+    std::snprintf(line, sizeof line, "Qp/Qs %.2f", *qpQs);
+    if (!text.empty()) text += '\n';
+    text += line;
+  }
+  return text;
 }
 
 }  // namespace flowlens::review

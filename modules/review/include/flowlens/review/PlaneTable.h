@@ -4,6 +4,7 @@
 // frame). Units are in the column names; both files are written atomically.
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "flowlens/analysis/FlowQuantification.h"
@@ -20,5 +21,13 @@ void writePlaneCurves(const std::vector<pipeline::MeasurementPlaneParameters>& p
                       const std::vector<double>& triggerTimesMs, const std::filesystem::path& file);
 // Where the curves go beside a table file: "planes.csv" -> "planes_curves.csv".
 std::filesystem::path curvesFileBeside(const std::filesystem::path& tableFile);
+
+// The planes' flow consistency for the reader, one line per balance and one for Qp/Qs:
+// "the first plane against the others: 52.9 ml out against 54.3 ml in, -2.6 % (within 10 %)".
+// `parameters` holds the checks (pipeline::planeConsistency); its planes are replaced by
+// `planes`. A check naming a plane there is not gives a line saying so. "" with no balance.
+std::string planeConsistencyText(const pipeline::CaseParameters& parameters,
+                                 const std::vector<pipeline::MeasurementPlaneParameters>& planes,
+                                 const std::vector<analysis::FlowThroughPlane>& flows);
 
 }  // namespace flowlens::review
