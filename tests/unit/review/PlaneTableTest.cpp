@@ -48,3 +48,19 @@ TEST(PlaneTable, EachPlaneIsARowAndEachFrameACurvePoint) {
   flows.pop_back();
   EXPECT_THROW(review::writePlaneTable(planes, flows, table), std::logic_error);
 }
+
+TEST(PlaneTable, TheConsistencyIsSaidInWordsWithQpQs) {
+  std::vector<pipeline::MeasurementPlaneParameters> planes = {
+      {"AAo", {0, 0, 0}, {0, 0, 1}, 15.0, {}}, {"MPA", {0, 40, 0}, {0, 0, 1}, 15.0, {}}};
+  std::vector<analysis::FlowThroughPlane> flows(2);
+  flows[0].strokeVolumeMl = 80.0;
+  flows[1].strokeVolumeMl = 100.0;
+  const pipeline::CaseParameters defaults;
+  EXPECT_EQ(review::planeConsistencyText(defaults, planes, flows),
+            "the first plane against the others: 100.0 ml out against 80.0 ml in, +25.0 % "
+            "(beyond 10 %)\nQp/Qs 1.25");
+  pipeline::CaseParameters named = defaults;
+  named.quantification.consistencyChecks = {{"shunt", {"AAo"}, {"Ductus"}}};
+  EXPECT_NE(review::planeConsistencyText(named, planes, flows).find("'Ductus'"), std::string::npos);
+  EXPECT_EQ(review::planeConsistencyText(defaults, {planes[0]}, {flows[0]}), "");
+}
