@@ -1,7 +1,6 @@
-// Segmentation, POD and the vortex stage on the demo-size aorta (192 x 144 x 26, 20 frames,
-// SNR 15). Writes the vessel's snapshot matrix (3L x N, float64, column-major) for the numpy
-// SVD comparison in pod_vs_numpy.sh.
-// Usage: analysis_stages [snapshots.f64]
+// Segmentation, POD, the vortex stage and pathlines on the demo-size aorta (192 x 144 x 26, 20
+// frames, SNR 15). Writes the vessel's snapshot matrix (3L x N, float64, column-major) for the
+// numpy SVD comparison in pod_vs_numpy.sh. Usage: analysis_stages [snapshots.f64]
 
 #include <chrono>
 #include <cstdio>
@@ -11,6 +10,7 @@
 #include "DemoStudy.h"
 #include "WallClock.h"
 #include "flowlens/analysis/GaussianSmoothing.h"
+#include "flowlens/analysis/ParticleTraces.h"
 #include "flowlens/analysis/ProperOrthogonalDecomposition.h"
 #include "flowlens/analysis/VortexCriteria.h"
 #include "flowlens/core/ParallelFor.h"
@@ -84,6 +84,29 @@ int main(int argc, char** argv) {
       std::to_string(vesselVoxels / lambda2Time) + " voxels/s");
   row("residual vorticity (fast) in the vessel", rvTime,
       std::to_string(vesselVoxels / rvTime) + " voxels/s");
+  // Pathlines over one cycle from every 20th vessel voxel (about 700 seeds), released at the
+  // first frame: the work is seeds x steps x 4 velocity reads, whatever the grid.
+  std::vector<analysis::PathlineSeed> seeds;
+  for (std::size_t i = 0, n = 0; i < seg.mask.size(); ++i)
+    if (seg.mask[i] && n++ % 20 == 0) {
+      const auto ijk = s.geometry.ijkOf(i);
+      seeds.push_back({s.geometry.lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2])), 0.0});
+    }
+  const double rrMs = s.triggerTimesMs.back() + s.triggerTimesMs[1] - s.triggerTimesMs[0];
+  for (auto interpolation :
+       {analysis::SpatialInterpolation::Cubic, analysis::SpatialInterpolation::Trilinear}) {
+    const analysis::VelocityField field(filtered, rrMs, &seg.mask, interpolation);
+    std::size_t points = 0;
+    t = seconds([&] {
+      for (const auto& trace : analysis::pathlines(field, seeds, {}))
+        points += trace.pointsLps.size();
+    });
+    row(interpolation == analysis::SpatialInterpolation::Cubic ? "pathlines, one cycle (tricubic)"
+                                                               : "pathlines, one cycle (trilinear)",
+        t,
+        std::to_string(seeds.size()) + " seeds, " + std::to_string(points) + " points, " +
+            std::to_string(static_cast<double>(points) / t) + " points/s");
+  }
   std::printf("POD singular values (cm/s): %.6g %.6g %.6g %.6g (first 4, vessel)\n",
               pod.singularValues[0], pod.singularValues[1], pod.singularValues[2],
               pod.singularValues[3]);
