@@ -42,7 +42,28 @@ struct LoadedScene {
   std::vector<fs::path> cases;
   std::size_t frame = 0;
   std::optional<double> triggerTimeMs;  // of `frame`, when the scene comes from a case
+  std::optional<render::ColourLegend> pathlineLegend;  // with --pathlines
 };
+
+// Radius of the pathlines' tubes, mm: thin beside a vessel, still a few pixels in a whole view.
+constexpr float kPathlineTubeRadiusMm = 0.6f;
+
+// A case's pathlines as tubes, their colour legend kept for the picture.
+void addCasePathlines(const fs::path& caseDir, LoadedScene& loaded) {
+  const fs::path file = caseDir / pipeline::case_files::kPathlines;
+  if (!fs::exists(file))
+    throw InputError(caseDir.string() + " has no " + pipeline::case_files::kPathlines +
+                     ": process it with measurement planes (quantification.planes)");
+  std::vector<io::MeshScalars> arrays;
+  const PolylineSet lines = io::readPolylinesVtp(file, &arrays);
+  const auto speeds = std::find_if(arrays.begin(), arrays.end(), [](const io::MeshScalars& a) {
+    return a.name == "speed_cm_per_s";
+  });
+  if (speeds == arrays.end())
+    throw InputError(file.string() + ": has no point array speed_cm_per_s");
+  loaded.pathlineLegend =
+      review::addPathlines(loaded.scene, lines, speeds->values, kPathlineTubeRadiusMm);
+}
 
 LoadedScene loadScene(const CommandLine& line, std::string& described) {
   const OptionValues& args = line.options;
@@ -74,6 +95,7 @@ LoadedScene loadScene(const CommandLine& line, std::string& described) {
         shown.scene = review::caseScene(&vessel, {}, criterion);
       }
       for (auto& m : shown.scene.meshes) scene.meshes.push_back(std::move(m));
+      if (args.has("pathlines")) addCasePathlines(path, loaded);
       if (!vortices) continue;
       loaded.frame = frame;
       loaded.triggerTimeMs = shown.triggerTimeMs;
@@ -107,6 +129,8 @@ LoadedScene loadScene(const CommandLine& line, std::string& described) {
     throw InputError("nothing to draw: " + names + " has no triangles");
   }
   if (args.has("frame") && loaded.cases.empty()) loaded.frame = args.integer("frame");
+  if (args.has("pathlines") && loaded.cases.empty())
+    throw UsageError("--pathlines needs a processed case");
   return loaded;
 }
 
@@ -171,12 +195,16 @@ int runRender(const CommandLine& line) {
   for (const auto& p : line.operands) inputs.push_back({p, "input"});
   checkResultFile(args.text("out"), inputs, io::kPngSignature);
   checkCutawayOptions(args, inputs);
+  // One colour legend per picture: the flow texture's or the pathlines'.
+  if (args.has("pathlines") && style == render::DisplayStyle::Lic)
+    throw UsageError("--pathlines: not with --style lic (both colour by a scale of their own)");
   std::string described;
   LoadedScene loaded = loadScene(line, described);
   std::string colours;
   render::ImageAnnotations annotations;
   if (style == render::DisplayStyle::Lic)
     colours = addSurfaceVelocity(args, loaded, parameters.lic, annotations.legend);
+  if (loaded.pathlineLegend) annotations.legend = loaded.pathlineLegend;
   if (loaded.triggerTimeMs)
     annotations.timeLabel = review::frameTimeLabel(loaded.frame, *loaded.triggerTimeMs);
   render::Scene& scene = loaded.scene;

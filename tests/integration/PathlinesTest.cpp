@@ -1,7 +1,8 @@
 // Pathlines from measurement planes on the CLI's arch phantom: released on each plane's lumen
 // over the cycle, they stay inside the phantom's analytic tube and carry the blood from the
 // ascending leg over the arch; `process` writes them as pathlines.vtp, and moving their seed
-// spacing runs no stage again. A flow balance that loses flow is flagged on the way.
+// spacing runs no stage again. A flow balance that loses flow is flagged on the way; `render
+// --pathlines` draws them.
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "TestSupport.h"
+#include "flowlens/io/PngFile.h"
 #include "flowlens/io/VtpFile.h"
 #include "flowlens/phantom/Phantoms.h"
 #include "flowlens/pipeline/Case.h"
@@ -105,4 +107,29 @@ TEST(Pathlines, FromThePlanesStayInTheArchAndCarryTheBloodOverIt) {
   const auto& leak = metrics.at("flow").at("consistency").at(0);
   EXPECT_TRUE(leak.at("flagged").get<bool>());
   EXPECT_LT(leak.at("relative_bias").get<double>(), -0.5);
+
+  // `render --pathlines` draws them as tubes in the speed colours, inside the smart transparent
+  // vessel, with their legend: a picture unlike the one without them.
+  const std::string render = "render " + (dir / "out").string() +
+                             " --style smart --view left --size 160x120 --annotate --out ";
+  ASSERT_EQ(test::runCli(render + (dir / "with.png").string() + " --pathlines", &log), 0) << log;
+  ASSERT_EQ(test::runCli(render + (dir / "without.png").string(), &log), 0) << log;
+  const auto with = io::readPng(dir / "with.png"), without = io::readPng(dir / "without.png");
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < with.rgba.size(); i += 4)
+    changed += std::abs(int(with.rgba[i]) - int(without.rgba[i])) > 40;
+  EXPECT_GT(changed, 200u);
+  EXPECT_EQ(test::runCli(render + (dir / "x.png").string() + " --pathlines --style lic", &log), 2);
+  EXPECT_NE(log.find("--pathlines: not with --style lic"), std::string::npos) << log;
+  // A case processed without planes has none to draw: said so, nothing written.
+  ASSERT_EQ(test::runCli("process " + (dir / "case" / "dicom").string() + " --out " +
+                             (dir / "plain").string() + " --no-cache --quiet",
+                         &log),
+            0);
+  EXPECT_EQ(test::runCli("render " + (dir / "plain").string() + " --pathlines --out " +
+                             (dir / "none.png").string(),
+                         &log),
+            1);
+  EXPECT_NE(log.find("has no pathlines.vtp"), std::string::npos) << log;
+  EXPECT_FALSE(std::filesystem::exists(dir / "none.png"));
 }

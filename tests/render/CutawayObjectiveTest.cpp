@@ -156,7 +156,9 @@ TEST(CutawayObjective, APreparedViewGivesEverySetOfCutsTheRayCastsTermInAnyOrder
     EXPECT_NEAR(term, expectedTerm(expected, camera, 0.4f), 1e-3);
     // Smart transparency has no ray-cast reference here: the same cuts give the same term
     // whatever came before (set 4 repeats set 1 after larger and smaller cuts).
-    if (k == 4) EXPECT_NEAR(smartTerm, smartTerms.at(1), 1e-9);
+    if (k == 4) {
+      EXPECT_NEAR(smartTerm, smartTerms.at(1), 1e-9);
+    }
     terms[static_cast<int>(k)] = term;
     smartTerms[static_cast<int>(k)] = smartTerm;
   }

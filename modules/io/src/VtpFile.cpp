@@ -270,6 +270,22 @@ void addPointScalars(vtkPolyData& poly, const std::vector<MeshScalars>& pointSca
   }
 }
 
+// The one-component point arrays but the normals.
+std::vector<MeshScalars> pointScalarsOf(const std::filesystem::path& file, vtkPolyData& poly) {
+  std::vector<MeshScalars> out;
+  vtkPointData* pd = poly.GetPointData();
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a) {
+    vtkDataArray* data = pd->GetArray(a);
+    if (!data || data == pd->GetNormals() || data->GetNumberOfComponents() != 1) continue;
+    checkPointArray(file, data, poly.GetNumberOfPoints());
+    MeshScalars s{data->GetName() ? data->GetName() : "", {}};
+    for (vtkIdType p = 0; p < data->GetNumberOfTuples(); ++p)
+      s.values.push_back(static_cast<float>(data->GetComponent(p, 0)));
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
 }  // namespace
 
 void writeVtp(const std::filesystem::path& file, const TriangleMesh& mesh,
@@ -322,8 +338,10 @@ void writePolylinesVtp(const std::filesystem::path& file, const PolylineSet& set
   writePolyData(file, poly);
 }
 
-PolylineSet readPolylinesVtp(const std::filesystem::path& file) {
+PolylineSet readPolylinesVtp(const std::filesystem::path& file,
+                             std::vector<MeshScalars>* pointScalars) {
   const auto poly = readPolyData(file);
+  if (pointScalars) *pointScalars = pointScalarsOf(file, *poly);
   PolylineSet out;
   for (vtkIdType p = 0; p < poly->GetNumberOfPoints(); ++p) {
     double x[3];
@@ -378,15 +396,7 @@ VtpContents readVtp(const std::filesystem::path& file) {
                                     static_cast<float>(v[2]));
     }
   }
-  for (int a = 0; a < pd->GetNumberOfArrays(); ++a) {
-    vtkDataArray* data = pd->GetArray(a);
-    if (!data || data == pd->GetNormals() || data->GetNumberOfComponents() != 1) continue;
-    checkPointArray(file, data, points);
-    MeshScalars s{data->GetName() ? data->GetName() : "", {}};
-    for (vtkIdType p = 0; p < data->GetNumberOfTuples(); ++p)
-      s.values.push_back(static_cast<float>(data->GetComponent(p, 0)));
-    out.pointScalars.push_back(std::move(s));
-  }
+  out.pointScalars = pointScalarsOf(file, *poly);
   return out;
 }
 

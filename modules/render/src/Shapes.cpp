@@ -1,5 +1,6 @@
 #include "flowlens/render/Shapes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -45,6 +46,34 @@ TriangleMesh openCylinder(const Eigen::Vector3f& centre, const Eigen::Vector3f& 
     }
   }
   addGridTriangles(m, segments, rings, true);
+  return m;
+}
+
+TriangleMesh tubeAlong(const std::vector<Eigen::Vector3f>& pointsIn, float radius, int sides) {
+  std::vector<Eigen::Vector3f> points;
+  for (const auto& p : pointsIn)
+    if (points.empty() || (p - points.back()).norm() > 1e-4f) points.push_back(p);
+  TriangleMesh m;
+  if (points.size() < 2 || sides < 3) return m;
+  const std::size_t n = points.size();
+  Eigen::Vector3f u = Eigen::Vector3f::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f tangent =
+        (points[std::min(i + 1, n - 1)] - points[i == 0 ? 0 : i - 1]).normalized();
+    // The last ring's side, turned square to this tangent: the tube does not twist.
+    u -= u.dot(tangent) * tangent;
+    if (u.norm() < 1e-3f) u = perpendiculars(tangent).first;
+    u.normalize();
+    const Eigen::Vector3f v = tangent.cross(u);
+    for (int s = 0; s < sides; ++s) {
+      const float angle =
+          2.0f * std::numbers::pi_v<float> * static_cast<float>(s) / static_cast<float>(sides);
+      const Eigen::Vector3f radial = std::cos(angle) * u + std::sin(angle) * v;
+      m.pointsLps.push_back(points[i] + radius * radial);
+      m.normals.push_back(radial);
+    }
+  }
+  addGridTriangles(m, sides, static_cast<int>(n) - 1, true);
   return m;
 }
 

@@ -47,6 +47,9 @@ std::vector<OptionSpec> caseSceneOptions() {
                                   "", "whose vortex surfaces are drawn"),
                      "the case's primary criterion"),
       flagOption("no-vortices", "draws the vessel only"),
+      flagOption("pathlines",
+                 "adds the case's pathlines (pathlines.vtp, from its measurement planes) as "
+                 "tubes coloured by speed; not with `--style lic`"),
       flagOption(
           "annotate",
           "draws the orientation triad, scale bar, frame time and colour bar into the image"),

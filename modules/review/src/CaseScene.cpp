@@ -1,6 +1,11 @@
 #include "flowlens/review/CaseScene.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "flowlens/core/Error.h"
 #include "flowlens/render/Palette.h"
+#include "flowlens/render/Shapes.h"
 
 namespace flowlens::review {
 
@@ -58,6 +63,62 @@ std::optional<std::pair<float, float>> addSurfaceVelocity(
   }
   if (!colouring) return std::nullopt;
   return analysis::defaultColourRange(*colouring, std::move(values), series);
+}
+
+render::ColourLegend addPathlines(render::Scene& scene, const PolylineSet& lines,
+                                  const std::vector<float>& speedsCmS, float radiusMm) {
+  if (speedsCmS.size() != lines.pointsLps.size())
+    throw InputError("pathlines: " + std::to_string(speedsCmS.size()) + " speeds for " +
+                     std::to_string(lines.pointsLps.size()) + " points");
+  std::vector<float> sorted = speedsCmS;
+  std::sort(sorted.begin(), sorted.end());
+  // The 99th percentile, so that one fast point does not wash out the rest (1 cm/s at least).
+  const float high =
+      sorted.empty()
+          ? 1.0f
+          : std::max(
+                1.0f,
+                sorted[static_cast<std::size_t>(0.99 * static_cast<double>(sorted.size() - 1))]);
+  const auto binOf = [&](float speed) {
+    return std::clamp(static_cast<int>(speed / high * kPathlineColourBins), 0,
+                      kPathlineColourBins - 1);
+  };
+  std::vector<TriangleMesh> bins(kPathlineColourBins);
+  const auto append = [](TriangleMesh& to, const TriangleMesh& piece) {
+    const auto offset = static_cast<std::uint32_t>(to.pointsLps.size());
+    to.pointsLps.insert(to.pointsLps.end(), piece.pointsLps.begin(), piece.pointsLps.end());
+    to.normals.insert(to.normals.end(), piece.normals.begin(), piece.normals.end());
+    for (auto t : piece.triangles)
+      to.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  };
+  const std::size_t every = (lines.lines.size() + kMaxPathlineTubes - 1) / kMaxPathlineTubes;
+  for (std::size_t l = 0; l < lines.lines.size(); l += std::max<std::size_t>(every, 1)) {
+    const auto& line = lines.lines[l];
+    // Runs of segments in one colour step (a segment's step: its ends' mean speed).
+    std::size_t start = 0;
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+      const auto stepOf = [&](std::size_t segment) {
+        return binOf(0.5f * (speedsCmS[line[segment]] + speedsCmS[line[segment + 1]]));
+      };
+      if (i + 2 < line.size() && stepOf(i + 1) == stepOf(i)) continue;
+      std::vector<Eigen::Vector3f> run;
+      for (std::size_t k = start; k <= i + 1; ++k) run.push_back(lines.pointsLps[line[k]]);
+      append(bins[static_cast<std::size_t>(stepOf(i))], render::tubeAlong(run, radiusMm));
+      start = i + 1;
+    }
+  }
+  for (int b = 0; b < kPathlineColourBins; ++b) {
+    if (bins[static_cast<std::size_t>(b)].triangles.empty()) continue;
+    const float low = high * static_cast<float>(b) / kPathlineColourBins;
+    const float top = high * static_cast<float>(b + 1) / kPathlineColourBins;
+    scene.meshes.push_back(
+        {"pathlines " + std::to_string(std::lround(low)) + "-" + std::to_string(std::lround(top)) +
+             " cm/s",
+         std::move(bins[static_cast<std::size_t>(b)]),
+         render::scalarColour((static_cast<float>(b) + 0.5f) / kPathlineColourBins),
+         render::MeshRole::Other});
+  }
+  return {0.0f, high, "cm/s"};
 }
 
 }  // namespace flowlens::review

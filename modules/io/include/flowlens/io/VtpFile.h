@@ -29,8 +29,10 @@ void writeVtp(const std::filesystem::path& file, const TriangleMesh& mesh,
 void writePolylinesVtp(const std::filesystem::path& file, const PolylineSet& lines,
                        const std::vector<MeshScalars>& pointScalars = {});
 
-// Reads the lines of a .vtp (as written by writePolylinesVtp); throws InputError.
-PolylineSet readPolylinesVtp(const std::filesystem::path& file);
+// Reads the lines of a .vtp (as written by writePolylinesVtp), and its point scalars when asked;
+// throws InputError.
+PolylineSet readPolylinesVtp(const std::filesystem::path& file,
+                             std::vector<MeshScalars>* pointScalars = nullptr);
 
 struct VtpContents {
   TriangleMesh mesh;

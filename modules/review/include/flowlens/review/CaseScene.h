@@ -11,7 +11,9 @@
 
 #include "flowlens/analysis/SurfaceColour.h"
 #include "flowlens/core/FlowSeries.h"
+#include "flowlens/core/Polylines.h"
 #include "flowlens/pipeline/CaseFiles.h"
+#include "flowlens/render/Annotations.h"
 #include "flowlens/render/Scene.h"
 
 namespace flowlens::review {
@@ -32,6 +34,18 @@ struct CaseFrameScene {
 };
 CaseFrameScene caseScene(const pipeline::ProcessedCase& processed, const std::string& criterion,
                          std::size_t frame);
+
+// Pathlines (or any polylines with a speed per point, cm/s) added as tubes of `radiusMm`,
+// coloured by speed from 0 to the 99th percentile of `speedsCmS` in kPathlineColourBins steps of
+// the flow texture's colour map (render::scalarColour): one mesh per step, each tube cut where
+// its speed crosses into another step. Cutaways, smart transparency and the flow texture apply
+// to them as to any surface. At most kMaxPathlineTubes lines are drawn, evenly chosen: each adds
+// two layers where it crosses a pixel, and the illustration buffer holds 128. Returns the legend
+// of their colours.
+inline constexpr int kPathlineColourBins = 8;
+inline constexpr std::size_t kMaxPathlineTubes = 100;
+render::ColourLegend addPathlines(render::Scene& scene, const PolylineSet& lines,
+                                  const std::vector<float>& speedsCmS, float radiusMm);
 
 // The indices of the meshes of `role`.
 std::vector<std::size_t> meshesOfRole(const render::Scene& scene, render::MeshRole role);
