@@ -833,7 +833,9 @@ std::string parameterTableMarkdown() {
       valid += (valid.empty() ? "" : "; ") + std::string("null: ") + s.nullMeaning;
     std::string option = s.cliOption.empty() ? "" : "`--" + s.cliOption + "`";
     out += "| `" + s.key + "` | " + kindText(s) + " | " + s.unit + " | " + defaultText(s) + " | " +
-           valid + " | " + stageName(s.stage) + " | " + option + " | " + s.help + " |\n";
+           valid + " | " +
+           (measuredOnResults(s.key) ? "nothing (measured on the results)" : stageName(s.stage)) +
+           " | " + option + " | " + s.help + " |\n";
   }
   return out;
 }
