@@ -45,9 +45,6 @@ struct LoadedScene {
   std::optional<render::ColourLegend> pathlineLegend;  // with --pathlines
 };
 
-// Radius of the pathlines' tubes, mm: thin beside a vessel, still a few pixels in a whole view.
-constexpr float kPathlineTubeRadiusMm = 0.6f;
-
 // A case's pathlines as tubes, their colour legend kept for the picture.
 void addCasePathlines(const fs::path& caseDir, LoadedScene& loaded) {
   const fs::path file = caseDir / pipeline::case_files::kPathlines;
@@ -62,7 +59,7 @@ void addCasePathlines(const fs::path& caseDir, LoadedScene& loaded) {
   if (speeds == arrays.end())
     throw InputError(file.string() + ": has no point array speed_cm_per_s");
   loaded.pathlineLegend =
-      review::addPathlines(loaded.scene, lines, speeds->values, kPathlineTubeRadiusMm);
+      review::addPathlines(loaded.scene, lines, speeds->values, review::kPathlineTubeRadiusMm);
 }
 
 LoadedScene loadScene(const CommandLine& line, std::string& described) {

@@ -391,6 +391,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                                 : "the case files were not exported: " + message);
   });
   connect(&phantomWriter_, &QFutureWatcher<QString>::finished, this, &MainWindow::phantomWritten);
+  connect(&pathlineTracer_, &QFutureWatcher<analysis::TracePolylines>::finished, this, [this] {
+    if (!pathlinesAction_->isChecked()) return;
+    analysis::TracePolylines traced = pathlineTracer_.result();
+    statusBar()->showMessage(
+        QString("%1 pathlines from the planes").arg(traced.lines.lines.size()));
+    view3d_->setPathlines(std::move(traced.lines), std::move(traced.speedsCmS));
+  });
   connect(&reportRenderer_, &QFutureWatcher<RenderedReport>::finished, this,
           &MainWindow::reportRendered);
   buildMenus();
@@ -451,6 +458,13 @@ void MainWindow::buildMenus() {
   anonymiseAction_->setToolTip(
       "Hide the patient's name, ID, dates and the study's folder in the window and screenshots");
   viewMenu->addAction(playAction_);
+  pathlinesAction_ =
+      viewMenu->addAction("Path&lines from the planes", this, [this] { tracePathlines(); });
+  pathlinesAction_->setObjectName("pathlines");
+  pathlinesAction_->setCheckable(true);
+  pathlinesAction_->setToolTip(
+      "Draw the blood's paths over one cycle from each measurement plane in the 3D view, "
+      "coloured by speed (quantification.pathlines; docs/methods/particle-traces.md)");
   viewMenu->addAction("&Reset the slices' zoom", QKeySequence("Ctrl+0"), this, [this] {
     for (auto* v : slices_) v->resetView();
   });

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "CaseController.h"
+#include "flowlens/analysis/ParticleTraces.h"
 #include "flowlens/core/PatientSlice.h"
 #include "flowlens/report/CaseReport.h"
 #include "flowlens/review/DegreeOfInterest.h"
@@ -127,6 +128,9 @@ class MainWindow : public QMainWindow {
   void showResults();
   // The planes in the slices, the table and curves, and the selected one in the cross-section.
   void showPlanes();
+  // The planes' pathlines (pipeline::planePathlines on the latest results) traced off the GUI
+  // thread and drawn in the 3D view while View > Pathlines is on; cleared when it is off.
+  void tracePathlines();
   void connectPlaneViews();
   void raisePanelOf(QWidget* content);  // the dock tab that holds it comes to the front
   struct PlaneResults {
@@ -230,6 +234,8 @@ class MainWindow : public QMainWindow {
     QString error;
   };
   QFutureWatcher<RenderedReport> reportRenderer_;
+  QAction* pathlinesAction_ = nullptr;
+  QFutureWatcher<analysis::TracePolylines> pathlineTracer_;  // a newer trace replaces an older
   bool cursorPlaced_ = false;
   int pendingFrame_ = -1;
   bool restoringCutaways_ = false;  // the pending selection's session brings its cutaways

@@ -7,12 +7,14 @@
 #include <QFileDialog>
 #include <QSlider>
 #include <QStatusBar>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include "CrossSectionView.h"
 #include "MainWindow.h"
 #include "PlaneFlowView.h"
 #include "SliceView.h"
 #include "View3D.h"
+#include "flowlens/core/BackgroundPriority.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/pipeline/PlaneFlow.h"
 #include "flowlens/review/CrossSection.h"
@@ -152,12 +154,32 @@ void MainWindow::showPlanes() {
                         correction ? correction->series->triggerTimesMs : std::vector<double>{},
                         selected);
   planeFlow_->setFrame(time_->value());
+  tracePathlines();  // the planes or the results they are traced on changed
   planeFlow_->setConsistency(
       QString::fromStdString(review::planeConsistencyText(shownParameters_, state_.planes, flows)));
   crossSection_->setPlane(selected >= 0
                               ? std::optional(state_.planes[static_cast<std::size_t>(selected)])
                               : std::nullopt,
                           selected);
+}
+
+void MainWindow::tracePathlines() {
+  if (!pathlinesAction_) return;  // before the menus are built
+  const auto segmentation = controller_.segmentation();
+  const auto analysis = controller_.analysis();
+  if (!pathlinesAction_->isChecked() || !segmentation || !analysis || state_.planes.empty()) {
+    view3d_->setPathlines({}, {});
+    if (pathlinesAction_->isChecked())
+      statusBar()->showMessage("pathlines: place a measurement plane on the results first");
+    return;
+  }
+  pipeline::CaseParameters p = shownParameters_;
+  p.quantification.planes = state_.planes;  // the review's planes, as the export measures them
+  pathlineTracer_.setFuture(QtConcurrent::run([p, segmentation, analysis] {
+    lowerThisThreadsPriority();
+    return analysis::tracePolylines(
+        pipeline::planePathlines(p, segmentation.get(), analysis.get()));
+  }));
 }
 
 void MainWindow::choosePlaneTableFile() {

@@ -119,6 +119,14 @@ void View3D::setHighlight(TriangleMesh surface) {
   rebuildScene(false);
 }
 
+void View3D::setPathlines(PolylineSet lines, std::vector<float> speedsCmS) {
+  if (lines.lines.empty() && pathlines_.lines.empty()) return;
+  pathlines_ = std::move(lines);
+  pathlineSpeeds_ = std::move(speedsCmS);
+  if (pathlines_.lines.empty()) pathlineLegend_.reset();
+  rebuildScene(false);
+}
+
 void View3D::setCursorLps(const Eigen::Vector3d& lps) {
   cursor_ = lps;
   rebuildScene(false);
@@ -150,6 +158,9 @@ void View3D::rebuildScene(bool refit) {
   if (!highlight_.pointsLps.empty())
     scene.meshes.push_back(
         {"selection", highlight_, render::kSelectionColour, render::MeshRole::Selection});
+  if (!pathlines_.lines.empty())
+    pathlineLegend_ =
+        review::addPathlines(scene, pathlines_, pathlineSpeeds_, review::kPathlineTubeRadiusMm);
   const auto selected = review::meshesOfRole(scene, render::MeshRole::Selection);
   render::markInterestByRole(
       scene, selected.empty() ? review::meshesOfRole(scene, render::MeshRole::Vortex) : selected);
@@ -373,8 +384,16 @@ void View3D::setFlowColouring(analysis::SurfaceColouring colouring) {
 }
 
 QString View3D::colourLegend() const {
-  if (style_ != render::DisplayStyle::Lic || !correction_) return {};
-  return QString::fromStdString(analysis::colourLegend(colouring_, colourRange_));
+  QString legend;
+  if (style_ == render::DisplayStyle::Lic && correction_)
+    legend = QString::fromStdString(analysis::colourLegend(colouring_, colourRange_));
+  if (pathlineLegend_)
+    legend += QString("%1pathlines: speed %2 (blue) to %3 %4 (red)")
+                  .arg(legend.isEmpty() ? "" : " · ")
+                  .arg(double(pathlineLegend_->low), 0, 'f', 0)
+                  .arg(double(pathlineLegend_->high), 0, 'f', 0)
+                  .arg(QString::fromStdString(pathlineLegend_->unit));
+  return legend;
 }
 
 void View3D::setStyle(render::DisplayStyle style) {

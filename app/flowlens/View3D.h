@@ -17,8 +17,10 @@
 #include <vector>
 
 #include "flowlens/analysis/SurfaceColour.h"
+#include "flowlens/core/Polylines.h"
 #include "flowlens/pipeline/CaseParameters.h"
 #include "flowlens/pipeline/StageResults.h"
+#include "flowlens/render/Annotations.h"
 #include "flowlens/render/BackgroundRenderer.h"
 #include "flowlens/render/Camera.h"
 #include "flowlens/render/CutawayEditing.h"
@@ -65,6 +67,10 @@ class View3D : public QOpenGLWidget {
   void setPlanes(const std::vector<pipeline::MeasurementPlaneParameters>& planes, int selected);
   // Where each plane's outline is on the widget (logical pixels), for tests.
   std::vector<QPolygonF> planeOutlines() const;
+  // Pathlines drawn as tubes coloured by speed (review::addPathlines; `speedsCmS` one per
+  // point), their legend beside the flow texture's; empty lines: none.
+  void setPathlines(PolylineSet lines, std::vector<float> speedsCmS);
+  bool hasPathlines() const { return !pathlines_.lines.empty(); }
   // The shared cursor (LPS mm), drawn as a small green ball (the slices' cursor colour).
   void setCursorLps(const Eigen::Vector3d& lps);
   const std::optional<Eigen::Vector3d>& cursorLps() const { return cursor_; }
@@ -194,6 +200,9 @@ class View3D : public QOpenGLWidget {
   };
   std::optional<HandleDrag> handleDrag_;
   TriangleMesh highlight_;
+  PolylineSet pathlines_;
+  std::vector<float> pathlineSpeeds_;
+  std::optional<render::ColourLegend> pathlineLegend_;  // of the pathlines drawn
   int selectedTrack_ = 0;
   std::vector<pipeline::MeasurementPlaneParameters> planes_;
   int selectedPlane_ = -1;

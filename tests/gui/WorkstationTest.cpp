@@ -1067,6 +1067,26 @@ class WorkstationTest : public QObject {
     QVERIFY2(consistency.contains("the first plane against the others: ") &&
                  consistency.contains(" ml out against ") && consistency.contains(" % ("),
              qPrintable(consistency));
+    // View > Pathlines draws the planes' pathlines in 3D, traced off the GUI thread, coloured by
+    // speed with their legend; off, they are gone.
+    QAction* pathlines = window_->findChild<QAction*>("pathlines");
+    QVERIFY(!pathlines->isChecked());
+    pathlines->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(window_->view3d()->hasPathlines(), 60000);
+    const auto pathlineMeshes = [this] {
+      int n = 0;
+      for (const auto& m : window_->view3d()->scene()->meshes)
+        n += m.name.rfind("pathlines ", 0) == 0;
+      return n;
+    };
+    QVERIFY(pathlineMeshes() >= 2);  // more than one speed step
+    QVERIFY2(window_->view3d()->colourLegend().contains("pathlines: speed 0 (blue) to "),
+             qPrintable(window_->view3d()->colourLegend()));
+    if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS"))
+      window_->view3d()->grabCurrentFrame().save(qEnvironmentVariable("FLOWLENS_GUI_SHOTS") +
+                                                 "/3d_pathlines.png");
+    pathlines->trigger();
+    QVERIFY(!window_->view3d()->hasPathlines() && pathlineMeshes() == 0);
     // At 1280 x 720 (a laptop's screen) the window fits: the panels scroll instead of holding
     // it taller. The shots are of each new panel raised, at that size.
     const QSize size = window_->size();

@@ -43,6 +43,7 @@ CaseFrameScene caseScene(const pipeline::ProcessedCase& processed, const std::st
 // two layers where it crosses a pixel, and the illustration buffer holds 128. Returns the legend
 // of their colours.
 inline constexpr int kPathlineColourBins = 8;
+inline constexpr float kPathlineTubeRadiusMm = 0.6f;  // thin beside a vessel, a few pixels whole
 inline constexpr std::size_t kMaxPathlineTubes = 100;
 render::ColourLegend addPathlines(render::Scene& scene, const PolylineSet& lines,
                                   const std::vector<float>& speedsCmS, float radiusMm);
