@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <sstream>
 
@@ -96,6 +97,22 @@ int runCommand(const std::string& command, std::string* output) {
   const int status = ::pclose(pipe);
   if (output) *output = captured;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+WomersleyFlow womersleyFlowAt(const phantom::WomersleyTubePhantom& tube, double radiusMm,
+                              double phase) {
+  constexpr int kRings = 2000;
+  WomersleyFlow out;
+  double integral = 0.0;  // of u x dx, cm/s, u at the middle of each ring
+  for (int r = 0; r < kRings; ++r) {
+    const double x = (r + 0.5) / kRings;
+    const double u = tube.velocityCmS({x * radiusMm, 0.0, 0.0}, phase).z();
+    integral += u * x / kRings;
+    out.peakVelocityCmS = std::max(out.peakVelocityCmS, u);
+  }
+  // 2 pi R^2 integral, cm/s x mm^2 = 0.01 ml/s.
+  out.flowRateMlS = 2.0 * std::numbers::pi * radiusMm * radiusMm * integral * 0.01;
+  return out;
 }
 
 VolumeGeometry obliqueTestGrid() {

@@ -7,6 +7,7 @@
 #include "flowlens/core/FlowSeries.h"
 #include "flowlens/dicom/PhantomStudyWriter.h"
 #include "flowlens/phantom/MrForwardModel.h"
+#include "flowlens/phantom/Phantoms.h"
 
 namespace flowlens::test {
 
@@ -48,6 +49,15 @@ phantom::SimulatedAcquisition writeSmallStudy(const SmallStudySpec& spec,
 // Copies every file of `from` into `to` under meaningless names in a shuffled order of creation.
 void copyShuffledRenamed(const std::filesystem::path& from, const std::filesystem::path& to,
                          unsigned seed);
+
+// The Womersley tube's analytic flow at `phase`, from its own profile (a midpoint sum of
+// u(x) x dx over 2000 rings, not our plane integration): the flow rate through its section (ml/s)
+// and the largest axial speed across it (cm/s).
+struct WomersleyFlow {
+  double flowRateMlS = 0.0, peakVelocityCmS = 0.0;
+};
+WomersleyFlow womersleyFlowAt(const phantom::WomersleyTubePhantom& tube, double radiusMm,
+                              double phase);
 
 // An oblique, anisotropic grid of 40 x 36 x 30 voxels (1.2 x 1.5 x 1.8 mm) centred at LPS
 // (-20, 10, 5) mm, for tests of geometry-aware algorithms.

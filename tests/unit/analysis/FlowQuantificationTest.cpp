@@ -139,14 +139,9 @@ TEST(FlowThroughPlane, BackflowKeepsItsSignAndGivesTheRegurgitantFraction) {
   double forward = 0.0, backward = 0.0, peak = 0.0, peakVelocity = 0.0;
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
     const double phase = static_cast<double>(f) / static_cast<double>(s.frameCount());
-    double integral = 0.0;  // of u x dx, cm/s, u at the centre of a ring of width 1/2000
-    for (int r = 0; r < 2000; ++r) {
-      const double x = (r + 0.5) / 2000.0;
-      const double u = tube.velocityCmS({x * params.radiusMm, 0.0, 0.0}, phase).z();
-      integral += u * x / 2000.0;
-      peakVelocity = std::max(peakVelocity, u);
-    }
-    truth.push_back(2.0 * std::numbers::pi * params.radiusMm * params.radiusMm * integral * 0.01);
+    const test::WomersleyFlow flow = test::womersleyFlowAt(tube, params.radiusMm, phase);
+    peakVelocity = std::max(peakVelocity, flow.peakVelocityCmS);
+    truth.push_back(flow.flowRateMlS);
     peak = std::max(peak, std::abs(truth.back()));
     const double volume = truth.back() * rr / static_cast<double>(s.frameCount()) / 1000.0;
     (volume >= 0.0 ? forward : backward) += std::abs(volume);

@@ -225,13 +225,8 @@ TEST(CrossSection, APlanePerpendicularToATiltedGridsWomersleyTubeMeasuresItsBack
   double forward = 0.0, backward = 0.0;
   for (std::size_t f = 0; f < s.frameCount(); ++f) {
     const double phase = static_cast<double>(f) / static_cast<double>(s.frameCount());
-    double integral = 0.0;
-    for (int r = 0; r < 2000; ++r) {
-      const double x = (r + 0.5) / 2000.0;
-      integral += tube.velocityCmS({x * params.radiusMm, 0.0, 0.0}, phase).z() * x / 2000.0;
-    }
-    const double volume = 2.0 * std::numbers::pi * params.radiusMm * params.radiusMm * integral *
-                          0.01 * rr / static_cast<double>(s.frameCount()) / 1000.0;
+    const double volume = test::womersleyFlowAt(tube, params.radiusMm, phase).flowRateMlS * rr /
+                          static_cast<double>(s.frameCount()) / 1000.0;
     (volume >= 0.0 ? forward : backward) += std::abs(volume);
   }
   const auto& g = acq.geometry;
