@@ -221,6 +221,25 @@ TEST(Pathlines, WomersleyFlowCarriesEachParticleByItsRadiusMeanSpeedAndNoneLeave
   EXPECT_GT(traced, 100u);
 }
 
+TEST(Pathlines, APathlineRunningIntoTheWallStopsThere) {
+  // Uniform flow along L (10 cm/s, 0.1 mm/ms) through a ball of lumen 12 mm across the radius:
+  // from the centre the particle reaches the wall after about 120 ms and must stop there.
+  const VolumeGeometry grid = obliqueGrid(31, 2.0);
+  const FlowSeries series = sampled(
+      grid, 4, [](const Eigen::Vector3d&, double) { return Eigen::Vector3d(10.0, 0.0, 0.0); });
+  std::vector<std::uint8_t> ball(grid.voxelCount());
+  for (std::size_t i = 0; i < ball.size(); ++i) {
+    const auto ijk = grid.ijkOf(i);
+    ball[i] = grid.lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2])).norm() <= 12.0;
+  }
+  const VelocityField field(series, kRrMs, &ball);
+  const auto trace = pathlines(field, {{Eigen::Vector3d::Zero(), 0.0}}, {}).front();
+  EXPECT_EQ(trace.end, TraceEnd::Wall);
+  EXPECT_NEAR(trace.pointsLps.back().x(), 12.0, 2.0);  // the mask's edge, within a voxel
+  EXPECT_NEAR(trace.timesMs.back(), 120.0, 20.0);
+  for (const auto& point : trace.pointsLps) EXPECT_LE(point.norm(), 13.0);
+}
+
 TEST(Streamlines, KeepToTheStreamSurfacesOfASteadyHelixAndStopAtTheWall) {
   // A steady helix: a Lamb-Oseen swirl about S (core 12 mm, 30 cm/s at most) and an axial jet
   // (20 cm/s on the axis, falling off over 20 mm). Its stream surfaces are the cylinders about

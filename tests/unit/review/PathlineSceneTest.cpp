@@ -29,8 +29,11 @@ TEST(PathlineTubes, RingsLieAtTheRadiusSquareToTheLineAndDoNotTwist) {
         EXPECT_NEAR(tube.normals[v].x(), 0.0f, 1e-5f);
       }
     }
-  // The first side keeps its direction along the straight part (parallel transport).
+  // The first side keeps its direction along the straight part, and through the bend in the
+  // L-S plane it stays in that plane (parallel transport: the tube does not twist about P).
   EXPECT_LT((tube.normals[0] - tube.normals[6]).norm(), 1e-5f);
+  for (std::size_t ring = 0; ring < centres.size(); ++ring)
+    EXPECT_NEAR(tube.normals[ring * 6].y(), 0.0f, 1e-5f) << "ring " << ring;
   EXPECT_TRUE(render::tubeAlong({{1, 2, 3}, {1, 2, 3}}, 1.0f).triangles.empty());
 }
 
