@@ -85,11 +85,15 @@ TEST(Pathlines, FromThePlanesStayInTheArchAndCarryTheBloodOverIt) {
   MeasurementPlaneParameters middle = p.quantification.planes[0];
   middle.name = "middle";
   middle.radiusMm = 5.0;
+  // And a plane beside the arch, in no vessel: it is said to trace nothing.
+  MeasurementPlaneParameters beside = p.quantification.planes[0];
+  beside.name = "beside";
+  beside.centreLpsMm += Eigen::Vector3d(0, 35, 0);  // between the legs
   const nlohmann::json leakCheck = {
       {"name", "leak"}, {"inlets", {"ascending"}}, {"outlets", {"middle"}}};
   std::ofstream(dir / "planes.json") << nlohmann::json{
       {"quantification",
-       {{"planes", {toJson(p.quantification.planes[0]), toJson(middle)}},
+       {{"planes", {toJson(p.quantification.planes[0]), toJson(middle), toJson(beside)}},
         {"consistency",
          {{"checks", {leakCheck}}}}}}}.dump();
   ASSERT_EQ(test::runCli("process " + (dir / "case" / "dicom").string() + " --out " +
@@ -103,6 +107,9 @@ TEST(Pathlines, FromThePlanesStayInTheArchAndCarryTheBloodOverIt) {
   for (const auto& trace : traces) drawn += trace.pointsLps.size() >= 2;
   EXPECT_GT(lines.lines.size(), drawn);  // the ascending plane's and the middle one's
   EXPECT_NE(log.find("flow consistency 'leak'"), std::string::npos) << log;
+  EXPECT_NE(log.find("plane beside: no pathline seed lies in the vessel"), std::string::npos)
+      << log;
+  EXPECT_EQ(log.find("plane middle: no pathline seed"), std::string::npos) << log;
   const auto metrics = nlohmann::json::parse(std::ifstream(dir / "out" / "metrics.json"));
   const auto& leak = metrics.at("flow").at("consistency").at(0);
   EXPECT_TRUE(leak.at("flagged").get<bool>());

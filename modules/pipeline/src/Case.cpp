@@ -236,6 +236,9 @@ void Case::run(const StageCache& cache, const Progress& progress,
   for (std::size_t i = 0; i < flows.size(); ++i)
     if (flows[i].netFlowNearZero())
       warn("plane " + p.quantification.planes[i].name + ": " + planeFlowWarning(flows[i]));
+  for (const auto& name : planesWithoutPathlineSeeds(p, segmentation_.get(), analysis_.get()))
+    warn("plane " + name +
+         ": no pathline seed lies in the vessel on it, so none is traced from it");
   for (const auto& check : planeConsistency(p, flows))
     if (check.flagged) warn(consistencyWarning(check, p.quantification.consistencyWarningFraction));
 }

@@ -33,23 +33,56 @@ std::vector<analysis::FlowThroughPlane> planeFlows(
   return flows;
 }
 
+namespace {
+
+// Each plane's pathline seeds, in the order of p.quantification.planes (an empty list for a plane
+// with none in the vessel), on the analysis' filtered velocity.
+std::vector<std::vector<analysis::PathlineSeed>> seedsPerPlane(
+    const CaseParameters& p, const analysis::VelocityField& field, const FlowSeries& filtered,
+    const std::vector<std::uint8_t>& vessel) {
+  std::vector<std::vector<analysis::PathlineSeed>> seeds;
+  for (const auto& plane : p.quantification.planes) {
+    const analysis::MeasurementPlane m{plane.centreLpsMm, plane.normalLps, plane.radiusMm, &vessel,
+                                       &plane.lumenContourMm};
+    seeds.push_back(analysis::planeSeeds(m, p.quantification.pathlines,
+                                         filtered.triggerTimesMs.front(), field));
+  }
+  return seeds;
+}
+
+bool tracesPathlines(const CaseParameters& p, const SegmentationResult* segmentation,
+                     const AnalysisResult* analysis) {
+  return segmentation && analysis && p.quantification.pathlines.seedSpacingMm > 0.0;
+}
+
+}  // namespace
+
 std::vector<analysis::ParticleTrace> planePathlines(const CaseParameters& p,
                                                     const SegmentationResult* segmentation,
                                                     const AnalysisResult* analysis,
                                                     const Progress& progress) {
-  if (!segmentation || !analysis || !(p.quantification.pathlines.seedSpacingMm > 0.0)) return {};
+  if (!tracesPathlines(p, segmentation, analysis)) return {};
   const FlowSeries& filtered = *analysis->filtered;
   const auto& vessel = segmentation->segmentation.mask;
   const analysis::VelocityField field(filtered, analysis->rrIntervalMs, &vessel);
   std::vector<analysis::PathlineSeed> seeds;
-  for (const auto& plane : p.quantification.planes) {
-    const analysis::MeasurementPlane m{plane.centreLpsMm, plane.normalLps, plane.radiusMm, &vessel,
-                                       &plane.lumenContourMm};
-    const auto these =
-        analysis::planeSeeds(m, p.quantification.pathlines, filtered.triggerTimesMs.front(), field);
+  for (const auto& these : seedsPerPlane(p, field, filtered, vessel))
     seeds.insert(seeds.end(), these.begin(), these.end());
-  }
   return analysis::pathlines(field, seeds, p.quantification.pathlines.tracing, progress);
+}
+
+std::vector<std::string> planesWithoutPathlineSeeds(const CaseParameters& p,
+                                                    const SegmentationResult* segmentation,
+                                                    const AnalysisResult* analysis) {
+  if (!tracesPathlines(p, segmentation, analysis)) return {};
+  const FlowSeries& filtered = *analysis->filtered;
+  const auto& vessel = segmentation->segmentation.mask;
+  const analysis::VelocityField field(filtered, analysis->rrIntervalMs, &vessel);
+  const auto seeds = seedsPerPlane(p, field, filtered, vessel);
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+    if (seeds[i].empty()) names.push_back(p.quantification.planes[i].name);
+  return names;
 }
 
 namespace {

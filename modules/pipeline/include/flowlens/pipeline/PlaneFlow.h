@@ -40,6 +40,12 @@ std::vector<analysis::ParticleTrace> planePathlines(const CaseParameters& p,
                                                     const AnalysisResult* analysis,
                                                     const Progress& progress = {});
 
+// The planes of `p` on which no pathline seed lies in the vessel (named), so that none is traced
+// from them; empty without results or with pathlines off.
+std::vector<std::string> planesWithoutPathlineSeeds(const CaseParameters& p,
+                                                    const SegmentationResult* segmentation,
+                                                    const AnalysisResult* analysis);
+
 // The consistency checks of `p` (quantification.consistency) on the planes' stroke volumes,
 // `flows` one per p.quantification.planes; InputError when a check names no plane.
 std::vector<analysis::ConsistencyResult> planeConsistency(
