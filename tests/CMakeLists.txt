@@ -41,7 +41,7 @@ flowlens_add_gtest(analysis_tests
           unit/analysis/StatisticsTest.cpp unit/analysis/VortexDetectionTest.cpp
           unit/analysis/VelocityNoiseTest.cpp unit/analysis/ParticleTracesTest.cpp
           unit/analysis/FlowConsistencyTest.cpp unit/analysis/WallShearStressTest.cpp
-          unit/analysis/PulseWaveVelocityTest.cpp
+          unit/analysis/PulseWaveVelocityTest.cpp unit/analysis/RelativePressureTest.cpp
   DEPS FlowLens::analysis FlowLens::phantom FlowLens::segment flowlens_test_support)
 flowlens_add_gtest(segment_tests
   SOURCES unit/segment/SegmentationTest.cpp unit/segment/IsosurfaceTest.cpp
