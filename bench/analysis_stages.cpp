@@ -1,7 +1,7 @@
-// Segmentation, POD, the vortex stage, pathlines and wall shear stress on the demo-size aorta (192
-// x 144 x 26, 20 frames, SNR 15). Writes the vessel's snapshot matrix (3L x N, float64,
-// column-major) for the numpy SVD comparison in pod_vs_numpy.sh. Usage: analysis_stages
-// [snapshots.f64]
+// Segmentation, POD, the vortex stage, pathlines, wall shear stress and relative pressure on the
+// demo-size aorta (192 x 144 x 26, 20 frames, SNR 15). Writes the vessel's snapshot matrix
+// (3L x N, float64, column-major) for the numpy SVD comparison in pod_vs_numpy.sh. Usage:
+// analysis_stages [snapshots.f64]
 
 #include <chrono>
 #include <cstdio>
@@ -13,8 +13,10 @@
 #include "flowlens/analysis/GaussianSmoothing.h"
 #include "flowlens/analysis/ParticleTraces.h"
 #include "flowlens/analysis/ProperOrthogonalDecomposition.h"
+#include "flowlens/analysis/RelativePressure.h"
 #include "flowlens/analysis/VortexCriteria.h"
 #include "flowlens/analysis/WallShearStress.h"
+#include "flowlens/analysis/WorkEnergyPressure.h"
 #include "flowlens/core/ParallelFor.h"
 #include "flowlens/phantom/GroundTruth.h"
 #include "flowlens/segment/VesselSegmentation.h"
@@ -131,6 +133,23 @@ int main(int argc, char** argv) {
   row("wall shear stress, TAWSS and OSI, all frames", t,
       std::to_string(surface.pointsLps.size()) + " vertices, " + std::to_string(vertexFrames / t) +
           " vertex-frames/s");
+  // The relative pressure field, every frame: a conjugate-gradient solve over the vessel's
+  // voxels per frame, each from the last frame's solution.
+  t = seconds([&] { analysis::relativePressure(filtered, seg.mask, rrMs); });
+  row("relative pressure field (PPE), all frames", t,
+      std::to_string(vesselVoxels / t) + " vessel voxel-frames/s");
+  // The work-energy drop along the ascending leg (30 mm of it, between two planes).
+  {
+    const Eigen::Vector3d leg(4.0, -12.0 - 35.0, 20.0);
+    const analysis::MeasurementPlane low{
+        leg + Eigen::Vector3d(0, 0, -17.5), {0, 0, 1}, 16.0, &seg.mask, nullptr};
+    const analysis::MeasurementPlane high{
+        leg + Eigen::Vector3d(0, 0, 12.5), {0, 0, 1}, 16.0, &seg.mask, nullptr};
+    analysis::WorkEnergyDrop drop;
+    t = seconds([&] { drop = analysis::workEnergyDrop(filtered, seg.mask, low, high, rrMs); });
+    row("pressure drop between two planes (work-energy)", t,
+        std::to_string(drop.regionVolumeMl) + " ml between them, all frames");
+  }
   std::printf("POD singular values (cm/s): %.6g %.6g %.6g %.6g (first 4, vessel)\n",
               pod.singularValues[0], pod.singularValues[1], pod.singularValues[2],
               pod.singularValues[3]);

@@ -63,7 +63,7 @@ flowlens_add_gtest(cli_tests
           integration/SafetyTest.cpp integration/CliDocsTest.cpp integration/EncodingCheckTest.cpp
           integration/CohortTest.cpp integration/RegressTest.cpp integration/ReportTest.cpp
           integration/CaseTest.cpp integration/PathlinesTest.cpp integration/WallShearTest.cpp
-          integration/PulseWaveTest.cpp
+          integration/PulseWaveTest.cpp integration/PressureTest.cpp
   DEPS flowlens_test_support FlowLens::analysis FlowLens::io FlowLens::render FlowLens::pipeline
        FlowLens::phantom
        FlowLens::cohort FlowLens::qa FlowLens::report

@@ -48,6 +48,7 @@
 #include "flowlens/report/CaseReportRenders.h"
 #include "flowlens/review/PatientBanner.h"
 #include "flowlens/review/PlanePlacement.h"
+#include "flowlens/review/PlaneTable.h"
 #include "flowlens/review/VortexPicking.h"
 
 namespace flowlens::workstation {
@@ -403,8 +404,20 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
           &QFutureWatcher<std::shared_ptr<const analysis::WallShear>>::finished, this, [this] {
             // Only the latest results' (an older computation may finish after a newer started).
             if (wallShearOf_ == controller_.analysis() &&
-                wallShearParameters_ == shownParameters_.quantification.wallShear)
+                wallShearInputs_ == pipeline::wallShearInputs(shownParameters_))
               view3d_->setWallShear(wallShearComputer_.result());
+          });
+  connect(&pressureComputer_,
+          &QFutureWatcher<std::pair<int, std::vector<pipeline::PressureDrop>>>::finished, this,
+          [this] {
+            const auto [request, drops] = pressureComputer_.result();
+            if (request != pressureRequest_) return;  // the planes moved since
+            const auto correction = controller_.correction();
+            const std::string text = review::pressureDropText(
+                drops, correction ? correction->series->triggerTimesMs : std::vector<double>{});
+            if (text.empty()) return;
+            planeFlow_->setConsistency(planesSummary_ + (planesSummary_.isEmpty() ? "" : "\n") +
+                                       QString::fromStdString(text));
           });
   connect(&reportRenderer_, &QFutureWatcher<RenderedReport>::finished, this,
           &MainWindow::reportRendered);

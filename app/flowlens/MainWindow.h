@@ -14,6 +14,7 @@
 #include "CaseController.h"
 #include "flowlens/analysis/ParticleTraces.h"
 #include "flowlens/core/PatientSlice.h"
+#include "flowlens/pipeline/CasePressure.h"
 #include "flowlens/report/CaseReport.h"
 #include "flowlens/review/DegreeOfInterest.h"
 #include "flowlens/review/EditHistory.h"
@@ -134,6 +135,7 @@ class MainWindow : public QMainWindow {
   // The vessel wall's shear stress on new results (pipeline::caseWallShear), computed off the
   // GUI thread for the flow texture's wall shear colourings.
   void computeWallShear();
+  void computePressureDrops();
   void connectPlaneViews();
   void raisePanelOf(QWidget* content);  // the dock tab that holds it comes to the front
   struct PlaneResults {
@@ -241,7 +243,12 @@ class MainWindow : public QMainWindow {
   QFutureWatcher<analysis::TracePolylines> pathlineTracer_;  // a newer trace replaces an older
   QFutureWatcher<std::shared_ptr<const analysis::WallShear>> wallShearComputer_;
   std::shared_ptr<const pipeline::AnalysisResult> wallShearOf_;  // what it was computed on
-  analysis::WallShearParameters wallShearParameters_;            // and with
+  pipeline::WallShearInputs wallShearInputs_;                    // and with
+  // The pressure drops between the planes (measured off the GUI thread as the planes change) and
+  // the planes' summary they are shown under; a newer request's number supersedes older ones.
+  QFutureWatcher<std::pair<int, std::vector<pipeline::PressureDrop>>> pressureComputer_;
+  int pressureRequest_ = 0;
+  QString planesSummary_;
   bool cursorPlaced_ = false;
   int pendingFrame_ = -1;
   bool restoringCutaways_ = false;  // the pending selection's session brings its cutaways

@@ -171,7 +171,9 @@ void MainWindow::showPlanes() {
                                 series.triggerTimesMs, analysis ? analysis->rrIntervalMs : 0.0));
     if (!wave.empty()) consistency += (consistency.empty() ? "" : "\n") + wave;
   }
-  planeFlow_->setConsistency(QString::fromStdString(consistency));
+  planesSummary_ = QString::fromStdString(consistency);
+  planeFlow_->setConsistency(planesSummary_);
+  computePressureDrops();
   crossSection_->setPlane(selected >= 0
                               ? std::optional(state_.planes[static_cast<std::size_t>(selected)])
                               : std::nullopt,
@@ -201,15 +203,28 @@ void MainWindow::computeWallShear() {
   const auto segmentation = controller_.segmentation();
   const auto analysis = controller_.analysis();
   const pipeline::CaseParameters p = shownParameters_;
-  if (analysis == wallShearOf_ && p.quantification.wallShear == wallShearParameters_) return;
+  if (analysis == wallShearOf_ && pipeline::wallShearInputs(p) == wallShearInputs_) return;
   wallShearOf_ = analysis;
-  wallShearParameters_ = p.quantification.wallShear;
+  wallShearInputs_ = pipeline::wallShearInputs(p);
   view3d_->setWallShear(nullptr);
   if (!segmentation || !analysis) return;
   wallShearComputer_.setFuture(QtConcurrent::run([p, segmentation, analysis] {
     lowerThisThreadsPriority();
     return std::make_shared<const analysis::WallShear>(
         pipeline::caseWallShear(p, segmentation.get(), analysis.get()));
+  }));
+}
+
+void MainWindow::computePressureDrops() {
+  const int request = ++pressureRequest_;
+  const auto segmentation = controller_.segmentation();
+  const auto analysis = controller_.analysis();
+  if (!segmentation || !analysis || state_.planes.size() < 2) return;
+  pipeline::CaseParameters p = shownParameters_;
+  p.quantification.planes = state_.planes;  // the review's planes, as the export measures them
+  pressureComputer_.setFuture(QtConcurrent::run([p, segmentation, analysis, request] {
+    lowerThisThreadsPriority();
+    return std::pair(request, pipeline::pressureDrops(p, segmentation.get(), analysis.get()));
   }));
 }
 

@@ -1113,6 +1113,15 @@ class WorkstationTest : public QObject {
     // there is no transit to time, and the panel says so instead of a speed of noise.
     QVERIFY2(consistency.contains("\npulse wave velocity not measured: no speed from 0 to 25 m/s"),
              qPrintable(consistency));
+    // The pressure drop between the two, measured off the GUI thread, joins them: a number in
+    // mmHg with its time, or why there is none.
+    QTRY_VERIFY_WITH_TIMEOUT(window_->planeFlow()->consistency().contains("\npressure drop "),
+                             60000);
+    const QString withPressure = window_->planeFlow()->consistency();
+    qInfo("%s", qPrintable(withPressure));
+    QVERIFY2(withPressure.startsWith(consistency) &&
+                 (withPressure.contains(" mmHg at ") || withPressure.contains(" not measured: ")),
+             qPrintable(withPressure));
     // View > Pathlines draws the planes' pathlines in 3D, traced off the GUI thread, coloured by
     // speed with their legend; off, they are gone.
     QAction* pathlines = window_->findChild<QAction*>("pathlines");

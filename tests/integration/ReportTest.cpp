@@ -95,9 +95,15 @@ TEST(Report, IsOneSelfContainedPageThatChromiumDrawsAndAnonymises) {
     EXPECT_GT(std::stod(w[1]), 1.5 * std::stod(w[3])) << w[0];
     EXPECT_NEAR(std::stod(w[2]), 200.0, 100.0) << w[0];
   }
+  // The pressure drop from the first plane to the second over the arch, with its time.
+  const std::regex drop(
+      "<th>Pressure drop, ascending to descending</th><td>peak (-?[0-9.]+) mmHg at ([0-9]+) ms");
+  std::smatch d;
+  ASSERT_TRUE(std::regex_search(page, d, drop));
+  EXPECT_LT(std::abs(std::stod(d[1])), 20.0) << d[0];
   for (const char* section :
        {"Corrections applied", "Quality control", "Segmentation", "Flow", "Wall shear stress",
-        "Vortex burden", "Renders", "Parameters and software"})
+        "Relative pressure", "Vortex burden", "Renders", "Parameters and software"})
     EXPECT_NE(page.find(std::string("<h2>") + section), std::string::npos) << section;
   // Names for people: no DICOM '^' anywhere, the name as FAMILY, GIVEN.
   EXPECT_NE(page.find("<th>Patient name</th><td>PHANTOM, FLOWLENS</td>"), std::string::npos);

@@ -89,7 +89,7 @@ ArchWallShear archWallShear(const test::TempDir& dir, const std::string& phantom
     if (!w.allFinite()) continue;
     measured.push_back(w.norm());
     truth.push_back(
-        analyticWallShearPa(arch, x, phase, p.quantification.wallShear.viscosityMPaS).norm());
+        analyticWallShearPa(arch, x, phase, p.quantification.blood.viscosityMPaS).norm());
   }
   out.error = median(measured) / median(truth) - 1.0;
   out.wallRadiusMm = median(radii);
@@ -122,7 +122,7 @@ TEST(WallShear, OnTheArchPhantomsScanAgainstItsAnalyticWallShearAtThePeakFrame) 
 
   // Twice the viscosity, twice the wall shear, and no stage runs again.
   CaseParameters thicker = a.parameters;
-  thicker.quantification.wallShear.viscosityMPaS *= 2.0;
+  thicker.quantification.blood.viscosityMPaS *= 2.0;
   a.theCase->setParameters(thicker);
   for (const auto stage :
        {ParameterStage::Correction, ParameterStage::Segmentation, ParameterStage::Analysis})

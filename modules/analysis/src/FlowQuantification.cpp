@@ -64,24 +64,16 @@ bool insideContour(const std::vector<Eigen::Vector2d>& contour, const Eigen::Vec
   return inside;
 }
 
-FlowThroughPlane flowThroughPlane(const FlowSeries& s, const MeasurementPlane& plane,
-                                  double rrIntervalMs) {
+PlaneSamples planeSamples(const VolumeGeometry& g, const MeasurementPlane& plane) {
   if (!(plane.radiusMm > 0.0) || plane.normalLps.norm() < 1e-9) {
     throw InputError("measurement plane needs a positive radius and a non-zero normal");
   }
-  if (s.frameCount() == 0 || !(rrIntervalMs > s.triggerTimesMs.back())) {
-    throw InputError("RR interval must be longer than the last trigger time");
-  }
-  const auto& g = s.geometry;
   const Eigen::Vector3d n = plane.normalLps.normalized();
   const auto [e1, e2] = planeAxes(n);
   const bool byContour = plane.lumenContourMm && plane.lumenContourMm->size() >= 3;
   const double step = g.spacingMm.minCoeff() / kSamplesPerVoxel;
-  const double area = step * step;
-  // The sample points of the disk in the lumen.
-  std::vector<Eigen::Vector3d> points;
-  std::vector<std::array<int, 2>> gridIndex;
-  std::vector<std::size_t> nearestVoxel;  // of each point: the peak reads voxels, not blends
+  PlaneSamples out;
+  out.areaPerPointMm2 = step * step;
   const int half = static_cast<int>(std::ceil(plane.radiusMm / step));
   for (int a = -half; a <= half; ++a) {
     for (int b = -half; b <= half; ++b) {
@@ -95,11 +87,26 @@ FlowThroughPlane flowThroughPlane(const FlowSeries& s, const MeasurementPlane& p
       if (byContour ? !insideContour(*plane.lumenContourMm, Eigen::Vector2d(a * step, b * step))
                     : plane.mask && (!onGrid || !(*plane.mask)[voxel]))
         continue;
-      points.push_back(ijk);
-      gridIndex.push_back({a, b});
-      nearestVoxel.push_back(onGrid ? voxel : std::numeric_limits<std::size_t>::max());
+      out.ijk.push_back(ijk);
+      out.gridIndex.push_back({a, b});
+      out.nearestVoxel.push_back(onGrid ? voxel : std::numeric_limits<std::size_t>::max());
     }
   }
+  return out;
+}
+
+FlowThroughPlane flowThroughPlane(const FlowSeries& s, const MeasurementPlane& plane,
+                                  double rrIntervalMs) {
+  const PlaneSamples samples = planeSamples(s.geometry, plane);
+  if (s.frameCount() == 0 || !(rrIntervalMs > s.triggerTimesMs.back())) {
+    throw InputError("RR interval must be longer than the last trigger time");
+  }
+  const auto& g = s.geometry;
+  const Eigen::Vector3d n = plane.normalLps.normalized();
+  const double area = samples.areaPerPointMm2;
+  const auto& points = samples.ijk;
+  const auto& gridIndex = samples.gridIndex;
+  const auto& nearestVoxel = samples.nearestVoxel;  // the peak reads voxels, not blends
   // Along the given normal first; turned to the net flow's sense below.
   FlowThroughPlane out;
   out.lumenAreaMm2 = static_cast<double>(points.size()) * area;

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "PeriodicFrames.h"
 #include "flowlens/analysis/VelocityGradient.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/Geometry.h"
@@ -95,17 +96,15 @@ double secondDifference(const VolumeGeometry& g, const std::vector<std::uint8_t>
 std::vector<Eigen::Vector3d> pressureGradient(const FlowSeries& series,
                                               const std::vector<std::uint8_t>& lumen,
                                               const LumenNumbering& numbering, std::size_t f,
-                                              double rrIntervalMs, const PressureParameters& p) {
+                                              double rrIntervalMs, const BloodProperties& blood) {
   const VolumeGeometry& g = series.geometry;
-  const std::size_t frames = series.frameCount();
-  const std::size_t before = (f + frames - 1) % frames, after = (f + 1) % frames;
-  double dtMs = series.triggerTimesMs[after] - series.triggerTimesMs[before];
-  if (after < before) dtMs += rrIntervalMs;  // across the cycle's end
+  const auto around = detail::frameNeighbours(series.triggerTimesMs, rrIntervalMs, f);
+  const double dtMs = around.spanMs;
   const auto& u = series.velocityCmS[f];
-  const auto& uBefore = series.velocityCmS[before];
-  const auto& uAfter = series.velocityCmS[after];
+  const auto& uBefore = series.velocityCmS[around.before];
+  const auto& uAfter = series.velocityCmS[around.after];
   const GradientField jacobian = velocityGradient(g, u, {}, &lumen);  // 1/s
-  const double viscosityPaS = p.viscosityMPaS * kPaSPerMPaS;
+  const double viscosityPaS = blood.viscosityMPaS * kPaSPerMPaS;
   // (cm/s) / mm^2 = 1e4 1/(m s).
   const double laplacianToSi = kMPerSPerCmS / (kMPerMm * kMPerMm);
   std::vector<Eigen::Vector3d> out(numbering.voxelOf.size());
@@ -120,7 +119,7 @@ std::vector<Eigen::Vector3d> pressureGradient(const FlowSeries& series,
       laplacian[c] = sum * laplacianToSi;
     }
     const Eigen::Vector3d convective = jacobian.at(v) * velocity;  // m/s^2
-    out[n] = -p.densityKgM3 * (dudt + convective) + viscosityPaS * laplacian;
+    out[n] = -blood.densityKgM3 * (dudt + convective) + viscosityPaS * laplacian;
   }
   return out;
 }
@@ -187,7 +186,7 @@ void removePieceMeans(const LumenNumbering& numbering, Eigen::VectorXd& pressure
 }  // namespace
 
 RelativePressure relativePressure(const FlowSeries& series, const std::vector<std::uint8_t>& lumen,
-                                  double rrIntervalMs, const PressureParameters& parameters,
+                                  double rrIntervalMs, const BloodProperties& blood,
                                   const Progress& progress) {
   const VolumeGeometry& g = series.geometry;
   if (lumen.size() != g.voxelCount())
@@ -201,6 +200,9 @@ RelativePressure relativePressure(const FlowSeries& series, const std::vector<st
     throw InputError("relative pressure: the RR interval " + std::to_string(rrIntervalMs) +
                      " ms is not past the last trigger time " +
                      std::to_string(series.triggerTimesMs.back()) + " ms");
+  if (!(blood.densityKgM3 > 0.0) || !(blood.viscosityMPaS >= 0.0))
+    throw InputError(
+        "relative pressure: blood's density must be positive, its viscosity not negative");
   const LumenNumbering numbering = numberLumen(g, lumen);
   RelativePressure out{MaskedField(lumen), numbering.pieceOf};
   if (numbering.voxelOf.empty()) {
@@ -217,7 +219,7 @@ RelativePressure relativePressure(const FlowSeries& series, const std::vector<st
     progress.throwIfCancelled();
     progress.report("relative pressure", double(f) / double(frames));
     const Eigen::VectorXd b = edgeRightHandSide(
-        g, numbering, pressureGradient(series, lumen, numbering, f, rrIntervalMs, parameters));
+        g, numbering, pressureGradient(series, lumen, numbering, f, rrIntervalMs, blood));
     pressure = solver.solveWithGuess(b, pressure);  // the previous frame's is a close guess
     removePieceMeans(numbering, pressure);
     for (std::size_t i = 0; i < numbering.voxelOf.size(); ++i)
@@ -241,22 +243,10 @@ std::int32_t lumenPieceAt(const VolumeGeometry& grid, const RelativePressure& pr
 
 double pressureAtPa(const VolumeGeometry& grid, const RelativePressure& pressure, std::size_t frame,
                     std::int32_t piece, const Eigen::Vector3d& lps) {
-  const Eigen::Vector3d ijk = grid.ijkFromLps(lps);
-  const Eigen::Vector3d base = ijk.array().floor();
+  const TrilinearCorners cell = trilinearCorners(grid, grid.ijkFromLps(lps));
   double sum = 0.0, weights = 0.0;
-  for (int corner = 0; corner < 8; ++corner) {
-    std::array<int, 3> c{};
-    double w = 1.0;
-    for (int a = 0; a < 3; ++a) {
-      const int up = (corner >> a) & 1;
-      c[a] = int(base[a]) + up;
-      const double t = ijk[a] - base[a];
-      w *= up ? t : 1.0 - t;
-    }
-    if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] >= grid.size[0] || c[1] >= grid.size[1] ||
-        c[2] >= grid.size[2] || w <= 0.0)
-      continue;
-    const std::size_t v = grid.linearIndex(c[0], c[1], c[2]);
+  for (int c = 0; c < cell.count; ++c) {
+    const auto [v, w] = cell.corners[std::size_t(c)];
     if (pressure.pieceOf[v] != piece) continue;
     sum += w * pressure.pressurePa.at(frame, v);
     weights += w;

@@ -182,10 +182,11 @@ std::vector<Eigen::Vector3d> wallSlopes(const FlowSeries& series,
 }
 
 void checkInputs(const FlowSeries& series, const TriangleMesh& wall,
-                 const std::vector<std::uint8_t>& lumen, const WallShearParameters& parameters) {
+                 const std::vector<std::uint8_t>& lumen, const WallShearParameters& parameters,
+                 const BloodProperties& blood) {
   if (wall.normals.size() != wall.pointsLps.size())
     throw InputError("wall shear stress: the wall needs one normal per point");
-  if (!(parameters.viscosityMPaS > 0.0))
+  if (!(blood.viscosityMPaS > 0.0))
     throw InputError("wall shear stress: the viscosity must be positive");
   if (!(parameters.profileDepthVoxels >= 0.75))
     throw InputError("wall shear stress: the profile must reach at least 0.75 voxel deep");
@@ -196,14 +197,12 @@ void checkInputs(const FlowSeries& series, const TriangleMesh& wall,
 }
 
 // [frame][vertex] of `frames`, Pa.
-std::vector<std::vector<Eigen::Vector3f>> wallShearOfFrames(const FlowSeries& series,
-                                                            const TriangleMesh& wall,
-                                                            const std::vector<std::uint8_t>& lumen,
-                                                            const std::vector<std::size_t>& frames,
-                                                            const WallShearParameters& parameters,
-                                                            const Progress& progress) {
-  checkInputs(series, wall, lumen, parameters);
-  const double toPa = parameters.viscosityMPaS * kPaPerMPaSTimesSlope;
+std::vector<std::vector<Eigen::Vector3f>> wallShearOfFrames(
+    const FlowSeries& series, const TriangleMesh& wall, const std::vector<std::uint8_t>& lumen,
+    const std::vector<std::size_t>& frames, const WallShearParameters& parameters,
+    const BloodProperties& blood, const Progress& progress) {
+  checkInputs(series, wall, lumen, parameters, blood);
+  const double toPa = blood.viscosityMPaS * kPaPerMPaSTimesSlope;
   std::vector<std::vector<Eigen::Vector3f>> out(
       frames.size(), std::vector<Eigen::Vector3f>(wall.pointsLps.size()));
   constexpr std::size_t kChunk = 2048;  // vertices between progress reports
@@ -226,21 +225,22 @@ std::vector<std::vector<Eigen::Vector3f>> wallShearOfFrames(const FlowSeries& se
 std::vector<Eigen::Vector3f> wallShearStressPa(const FlowSeries& series, const TriangleMesh& wall,
                                                const std::vector<std::uint8_t>& lumen,
                                                std::size_t frame,
-                                               const WallShearParameters& parameters) {
+                                               const WallShearParameters& parameters,
+                                               const BloodProperties& blood) {
   if (frame >= series.frameCount())
     throw InputError("wall shear stress: frame " + std::to_string(frame) + " is outside 0 to " +
                      std::to_string(series.frameCount()));
-  return wallShearOfFrames(series, wall, lumen, {frame}, parameters, {}).front();
+  return wallShearOfFrames(series, wall, lumen, {frame}, parameters, blood, {}).front();
 }
 
 WallShear wallShear(const FlowSeries& series, const TriangleMesh& wall,
                     const std::vector<std::uint8_t>& lumen, const WallShearParameters& parameters,
-                    const Progress& progress) {
+                    const BloodProperties& blood, const Progress& progress) {
   WallShear out;
   const std::size_t frames = series.frameCount();
   std::vector<std::size_t> all(frames);
   for (std::size_t f = 0; f < frames; ++f) all[f] = f;
-  out.perFramePa = wallShearOfFrames(series, wall, lumen, all, parameters, progress);
+  out.perFramePa = wallShearOfFrames(series, wall, lumen, all, parameters, blood, progress);
   const std::size_t vertices = wall.pointsLps.size();
   out.timeAveragedPa.assign(vertices, kNaN);
   out.oscillatoryShearIndex.assign(vertices, kNaN);

@@ -36,18 +36,25 @@ Eigen::Matrix3d rotationFromLpsAnglesDeg(double aboutL, double aboutP, double ab
   return rs * rp * rl;
 }
 
-double sampleTrilinear(const VolumeGeometry& g, const float* f, const Eigen::Vector3d& ijk) {
+TrilinearCorners trilinearCorners(const VolumeGeometry& g, const Eigen::Vector3d& ijk) {
   const int i0 = static_cast<int>(std::floor(ijk[0])), j0 = static_cast<int>(std::floor(ijk[1])),
             k0 = static_cast<int>(std::floor(ijk[2]));
   const double fx = ijk[0] - i0, fy = ijk[1] - j0, fz = ijk[2] - k0;
-  double sum = 0.0;
+  TrilinearCorners out;
   for (int c = 0; c < 8; ++c) {
     const int i = i0 + (c & 1), j = j0 + ((c >> 1) & 1), k = k0 + ((c >> 2) & 1);
     if (i < 0 || j < 0 || k < 0 || i >= g.size[0] || j >= g.size[1] || k >= g.size[2]) continue;
     const double w =
         ((c & 1) ? fx : 1 - fx) * (((c >> 1) & 1) ? fy : 1 - fy) * (((c >> 2) & 1) ? fz : 1 - fz);
-    sum += w * f[g.linearIndex(i, j, k)];
+    if (w > 0.0) out.corners[std::size_t(out.count++)] = {g.linearIndex(i, j, k), w};
   }
+  return out;
+}
+
+double sampleTrilinear(const VolumeGeometry& g, const float* f, const Eigen::Vector3d& ijk) {
+  const TrilinearCorners cell = trilinearCorners(g, ijk);
+  double sum = 0.0;
+  for (int c = 0; c < cell.count; ++c) sum += cell.corners[c].weight * f[cell.corners[c].voxel];
   return sum;
 }
 

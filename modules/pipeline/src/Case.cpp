@@ -7,6 +7,7 @@
 #include "Stages.h"
 #include "flowlens/analysis/EncodingCheck.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/pipeline/CasePressure.h"
 #include "flowlens/pipeline/CaseWallShear.h"
 #include "flowlens/pipeline/PlaneFlow.h"
 
@@ -253,21 +254,42 @@ std::vector<analysis::ParticleTrace> Case::planePathlines(const Progress& progre
   return pipeline::planePathlines(parameters_, segmentation().get(), analysis().get(), progress);
 }
 
-std::shared_ptr<const analysis::WallShear> Case::wallShear(const Progress& progress) const {
+template <class Value, class Parameters, class Compute>
+std::shared_ptr<const Value> Case::memoized(Memo<Value, Parameters>& memo,
+                                            const Parameters& parameters,
+                                            const Compute& compute) const {
   const auto vessel = segmentation();
   const auto flow = analysis();
-  const auto& parameters = parameters_.quantification.wallShear;
   {
     std::lock_guard lock(mutex_);
-    if (wallShear_.value && wallShear_.segmentation == vessel && wallShear_.analysis == flow &&
-        wallShear_.parameters == parameters)
-      return wallShear_.value;
+    if (memo.value && memo.segmentation == vessel && memo.analysis == flow &&
+        memo.parameters == parameters)
+      return memo.value;
   }
-  auto value = std::make_shared<const analysis::WallShear>(
-      caseWallShear(parameters_, vessel.get(), flow.get(), progress));
+  std::shared_ptr<const Value> value = compute(vessel.get(), flow.get());
   std::lock_guard lock(mutex_);
-  wallShear_ = {vessel, flow, parameters, value};
+  memo = {vessel, flow, parameters, value};
   return value;
+}
+
+std::shared_ptr<const analysis::WallShear> Case::wallShear(const Progress& progress) const {
+  return memoized(wallShear_, wallShearInputs(parameters_),
+                  [&](const SegmentationResult* vessel, const AnalysisResult* flow) {
+                    return std::make_shared<const analysis::WallShear>(
+                        caseWallShear(parameters_, vessel, flow, progress));
+                  });
+}
+
+std::shared_ptr<const analysis::RelativePressure> Case::relativePressure(
+    const Progress& progress) const {
+  return memoized(
+      relativePressure_, parameters_.quantification.blood,
+      [&](const SegmentationResult* vessel,
+          const AnalysisResult* flow) -> std::shared_ptr<const analysis::RelativePressure> {
+        auto field = caseRelativePressure(parameters_, vessel, flow, progress);
+        if (!field) return nullptr;
+        return std::make_shared<const analysis::RelativePressure>(std::move(*field));
+      });
 }
 
 }  // namespace flowlens::pipeline

@@ -5,10 +5,12 @@
 #include "Stages.h"
 #include "flowlens/core/AtomicOutput.h"
 #include "flowlens/core/Error.h"
+#include "flowlens/io/FrameCollection.h"
 #include "flowlens/io/PvdFile.h"
 #include "flowlens/io/StudyJson.h"
 #include "flowlens/io/VtpFile.h"
 #include "flowlens/pipeline/CaseFiles.h"
+#include "flowlens/pipeline/CasePressure.h"
 #include "flowlens/pipeline/CasePulseWave.h"
 #include "flowlens/pipeline/CaseWallShear.h"
 #include "flowlens/pipeline/PlaneFlow.h"
@@ -96,6 +98,21 @@ void writeWallShear(const analysis::WallShear& shear, const TriangleMesh& wall,
                 {"oscillatory_shear_index", shear.oscillatoryShearIndex}});
 }
 
+void writePressure(const Case& c, const fs::path& dir, const Progress& progress) {
+  const auto field = c.relativePressure(progress.part(0.0, 0.8));
+  const FlowSeries& filtered = *c.analysis()->filtered;
+  const auto reference = pressureReference(c.parameters(), filtered.geometry, *field);
+  io::writeFrameCollection(
+      dir, case_files::kPressureSeries, case_files::kPressureFrames, filtered.geometry,
+      filtered.triggerTimesMs,
+      [&](std::size_t f) {
+        auto values = std::make_shared<const FloatVolume>(
+            relativePressureMmHg(filtered.geometry, *field, reference, f));
+        return std::vector<io::VolumeArray>{{"relative_pressure_mmHg", {*values}, {}, {}, values}};
+      },
+      progress.part(0.8, 1.0), "writing relative pressure");
+}
+
 }  // namespace
 
 void writeStageFiles(const Case& c, ParameterStage stage, const fs::path& dir,
@@ -125,8 +142,9 @@ void writeStageFiles(const Case& c, ParameterStage stage, const fs::path& dir,
                        planeStreamlines(c.parameters(), c.segmentation().get(), c.analysis().get(),
                                         progress.part(0.93, 0.95)),
                        c.analysis()->filtered->triggerTimesMs, dir);
-      writeWallShear(*c.wallShear(progress.part(0.95, 1.0)), c.segmentation()->surface,
+      writeWallShear(*c.wallShear(progress.part(0.95, 0.97)), c.segmentation()->surface,
                      c.analysis()->filtered->triggerTimesMs, dir);
+      writePressure(c, dir, progress.part(0.97, 1.0));
       return;
   }
 }
@@ -147,6 +165,7 @@ nlohmann::json writeCaseSummary(const Case& c, const fs::path& dir) {
          criterionUnit(analysis::Criterion::ResidualVorticity)},
         {"volume", "ml"},
         {"wall_shear_stress", "Pa"},
+        {"pressure", "mmHg (relative)"},
         {"pulse_wave_velocity", "m/s"},
         {"kinetic_energy", "mJ"},
         {"time", "ms (trigger time), s (stage durations)"},
@@ -171,6 +190,10 @@ nlohmann::json writeCaseSummary(const Case& c, const fs::path& dir) {
       m["wall_shear_stress"] =
           wallShearJson(p, wallShearRegions(p, c.segmentation()->surface, *shear),
                         analysis->filtered->triggerTimesMs);
+    m["relative_pressure"] =
+        pressureJson(p, pressureReference(p, analysis->filtered->geometry, *c.relativePressure()),
+                     pressureDrops(p, c.segmentation().get(), analysis.get()),
+                     analysis->filtered->triggerTimesMs);
     m["stages"]["analysis"] = stageJson(analysis->run);
   }
   writeTextFileAtomically(dir / case_files::kMetrics, io::jsonText(m) + "\n");

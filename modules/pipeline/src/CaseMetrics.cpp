@@ -96,6 +96,18 @@ const std::vector<Definition>& caseDefinitions() {
        [](const Json& m) {
          return at(m, "/pulse_wave_velocity/velocity_m_per_s/cross_correlation");
        }},
+      {"pressure_drop_peak_mmHg",
+       "largest peak pressure drop from one plane to the next (work-energy balance)",
+       [](const Json& m) {
+         const Json::json_pointer p("/relative_pressure/drops");
+         if (!m.contains(p) || !m[p].is_array()) return kNaN;
+         double largestDrop = kNaN;
+         for (const auto& d : m[p]) {
+           const double v = io::numberOr(d, "peak_drop_mmHg", kNaN);
+           if (std::isfinite(v) && !(v <= largestDrop)) largestDrop = v;  // replaces the NaN
+         }
+         return largestDrop;
+       }},
       {"velocity_noise_cm_per_s", "velocity noise measured in the static tissue",
        [](const Json& m) { return at(m, "/velocity_noise/measured_cm_per_s"); }},
       {"eddy_residual_rms_cm_per_s",

@@ -45,7 +45,8 @@ analysis::WallShear caseWallShear(const CaseParameters& p, const SegmentationRes
                                   const AnalysisResult* analysis, const Progress& progress) {
   if (!segmentation || !analysis) return {};
   return analysis::wallShear(*analysis->filtered, segmentation->surface,
-                             segmentation->segmentation.mask, p.quantification.wallShear, progress);
+                             segmentation->segmentation.mask, p.quantification.wallShear,
+                             p.quantification.blood, progress);
 }
 
 std::vector<WallShearRegion> wallShearRegions(const CaseParameters& p, const TriangleMesh& wall,
@@ -86,7 +87,7 @@ nlohmann::json wallShearJson(const CaseParameters& p, const std::vector<WallShea
          {"time_averaged_median_pa", io::numberOrNull(r.timeAveragedMedianPa)},
          {"oscillatory_shear_index_median", io::numberOrNull(r.oscillatoryIndexMedian)}});
   }
-  return {{"viscosity_mPa_s", p.quantification.wallShear.viscosityMPaS},
+  return {{"viscosity_mPa_s", p.quantification.blood.viscosityMPaS},
           {"profile_depth_voxels", p.quantification.wallShear.profileDepthVoxels},
           {"plane_band_mm", p.quantification.wallShearBandMm},
           {"regions", list}};

@@ -598,10 +598,14 @@ std::vector<ParameterSpec> analysisParameters() {
                        "a consistency check is flagged when its bias (out less in, over in, either "
                        "sign) exceeds this",
                        FLOWLENS_FIELD(quantification.consistencyWarningFraction)));
+  out.push_back(number("quantification.blood.viscosity_mPa_s", a, "mPa s", closed(0.5, 20.0),
+                       "blood's dynamic viscosity, for the wall shear stress and the relative "
+                       "pressure",
+                       FLOWLENS_FIELD(quantification.blood.viscosityMPaS)));
+  out.push_back(number("quantification.blood.density_kg_per_m3", a, "kg/m^3", closed(900.0, 1200.0),
+                       "blood's density, for the relative pressure",
+                       FLOWLENS_FIELD(quantification.blood.densityKgM3)));
   const std::string wall = "quantification.wall_shear.";
-  out.push_back(number(wall + "viscosity_mPa_s", a, "mPa s", closed(0.5, 20.0),
-                       "blood's dynamic viscosity, for the wall shear stress",
-                       FLOWLENS_FIELD(quantification.wallShear.viscosityMPaS)));
   out.push_back(number(wall + "profile_depth_voxels", a, "voxels", closed(0.75, 10.0),
                        "how deep into the lumen the wall's velocity profile is fitted "
                        "(docs/methods/wall-shear-stress.md)",
@@ -636,7 +640,8 @@ std::vector<ParameterSpec> makeSchema() {
 bool measuredOnResults(const std::string& key) {
   return key == kPlanesKey || key.rfind("quantification.pathlines.", 0) == 0 ||
          key.rfind("quantification.consistency.", 0) == 0 ||
-         key.rfind("quantification.wall_shear.", 0) == 0;
+         key.rfind("quantification.wall_shear.", 0) == 0 ||
+         key.rfind("quantification.blood.", 0) == 0;
 }
 
 MeasurementPlaneParameters planeFromJson(const json& j, std::size_t index) {

@@ -17,9 +17,12 @@ Eigen::Vector3d sliceNormal(const PatientSlice& slice) {
 analysis::FlowThroughPlane planeFlow(const FlowSeries& corrected,
                                      const std::vector<std::uint8_t>& vessel,
                                      const MeasurementPlaneParameters& plane, double rrIntervalMs) {
-  const analysis::MeasurementPlane m{plane.centreLpsMm, plane.normalLps, plane.radiusMm, &vessel,
-                                     &plane.lumenContourMm};
-  return analysis::flowThroughPlane(corrected, m, rrIntervalMs);
+  return analysis::flowThroughPlane(corrected, measurementPlane(plane, vessel), rrIntervalMs);
+}
+
+analysis::MeasurementPlane measurementPlane(const MeasurementPlaneParameters& plane,
+                                            const std::vector<std::uint8_t>& vessel) {
+  return {plane.centreLpsMm, plane.normalLps, plane.radiusMm, &vessel, &plane.lumenContourMm};
 }
 
 std::vector<analysis::FlowThroughPlane> planeFlows(
@@ -42,9 +45,8 @@ std::vector<std::vector<analysis::PathlineSeed>> seedsPerPlane(
     const std::vector<std::uint8_t>& vessel) {
   std::vector<std::vector<analysis::PathlineSeed>> seeds;
   for (const auto& plane : p.quantification.planes) {
-    const analysis::MeasurementPlane m{plane.centreLpsMm, plane.normalLps, plane.radiusMm, &vessel,
-                                       &plane.lumenContourMm};
-    seeds.push_back(analysis::planeSeeds(m, p.quantification.pathlines,
+    seeds.push_back(analysis::planeSeeds(measurementPlane(plane, vessel),
+                                         p.quantification.pathlines,
                                          filtered.triggerTimesMs.front(), field));
   }
   return seeds;

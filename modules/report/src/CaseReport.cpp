@@ -317,6 +317,38 @@ void wallShearSection(Html& h, const Json& m, const std::vector<double>& times) 
                       curves));
 }
 
+// The pressure drop from each plane to the next (metrics.json's relative_pressure), and its curve
+// over the cycle.
+void pressureSection(Html& h, const Json& m, const std::vector<double>& times) {
+  const Json pressure = at(m, "/relative_pressure");
+  if (!pressure.is_object() || pressure.value("drops", Json::array()).empty()) return;
+  h.heading("Relative pressure", "research");
+  h.paragraph(
+      "The pressure drop the measured flow needs between consecutive planes, from the "
+      "work-energy balance of the blood between them (density " +
+      number(pressure.value("density_kg_per_m3", Json()), 0) + " kg/m^3, viscosity " +
+      number(pressure.value("viscosity_mPa_s", Json()), 1) +
+      " mPa s). Positive where the pressure falls downstream; not measured in frames of little "
+      "flow. Not a catheter reading: compare cases scanned alike "
+      "(docs/methods/relative-pressure.md).");
+  std::vector<PlotSeries> curves;
+  for (const auto& d : pressure["drops"]) {
+    const std::string name = io::textOr(d, "from", "?") + " to " + io::textOr(d, "to", "?");
+    if (d.value("not_measured", Json()).is_string()) {
+      h.row("Pressure drop, " + name, "not measured: " + d["not_measured"].get<std::string>());
+      continue;
+    }
+    const Json peakTime = d.value("peak_time_ms", Json());
+    h.row("Pressure drop, " + name,
+          "peak " + number(d.value("peak_drop_mmHg", Json()), 1) + " mmHg" +
+              (peakTime.is_number() ? " at " + number(peakTime, 0) + " ms" : std::string()));
+    curves.push_back({name, times, numbers(d.value("drop_mmHg_per_frame", Json()))});
+  }
+  if (!curves.empty())
+    h.raw(
+        svgLinePlot({"Pressure drop between planes", "trigger time (ms)", "drop (mmHg)"}, curves));
+}
+
 void resultSections(Html& h, const Json& m, const Json& study, const Json& parameters,
                     const fs::path& caseDirectory) {
   h.heading("Segmentation");
@@ -374,6 +406,7 @@ void resultSections(Html& h, const Json& m, const Json& study, const Json& param
   h.raw(svgLinePlot({"Peak velocity in the vessel", "trigger time (ms)", "speed (cm/s)"},
                     {{"peak velocity", times, peak}}));
   wallShearSection(h, m, times);
+  pressureSection(h, m, times);
   h.heading("Vortex burden", "research");
   std::vector<PlotSeries> burden;
   const Json vortices = at(m, "/vortices");

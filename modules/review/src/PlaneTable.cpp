@@ -130,4 +130,26 @@ std::string pulseWaveText(const pipeline::PulseWave& wave) {
          " mm of centreline from " + wave.planes.front() + " to " + wave.planes.back();
 }
 
+std::string pressureDropText(const std::vector<pipeline::PressureDrop>& drops,
+                             const std::vector<double>& triggerTimesMs) {
+  std::string text;
+  for (const auto& drop : drops) {
+    if (!text.empty()) text += '\n';
+    const std::string between = "pressure drop " + drop.from + " to " + drop.to;
+    if (!drop.notMeasured.empty()) {
+      text += between + " not measured: " + drop.notMeasured;
+      continue;
+    }
+    if (!std::isfinite(drop.peakMmHg)) {
+      text += between + " not measured: too little flow in every frame";
+      continue;
+    }
+    char line[64];
+    std::snprintf(line, sizeof line, " %.1f mmHg at %.0f ms (work-energy)", drop.peakMmHg,
+                  drop.peakFrame < triggerTimesMs.size() ? triggerTimesMs[drop.peakFrame] : 0.0);
+    text += between + line;
+  }
+  return text;
+}
+
 }  // namespace flowlens::review

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "flowlens/analysis/RelativePressure.h"
+#include "flowlens/analysis/WorkEnergyPressure.h"
 #include "flowlens/core/Error.h"
 
 using namespace flowlens;
@@ -164,4 +165,117 @@ TEST(RelativePressureTest, RefusesWhatItCannotMeasure) {
   t.series.velocityCmS.resize(2);
   t.series.magnitude.resize(2);
   EXPECT_THROW(analysis::relativePressure(t.series, t.lumen, kCycleMs), InputError);
+}
+
+namespace {
+
+// Planes square to the tube at +-15 mm along it, reading the lumen by the mask.
+std::pair<analysis::MeasurementPlane, analysis::MeasurementPlane> planesAcross(const TubeStudy& t) {
+  analysis::MeasurementPlane inlet{t.centre - 15.0 * t.axis, t.axis, 14.0, &t.lumen, nullptr};
+  analysis::MeasurementPlane outlet{t.centre + 15.0 * t.axis, -t.axis, 14.0, &t.lumen, nullptr};
+  return {inlet, outlet};
+}
+
+}  // namespace
+
+TEST(WorkEnergyPressureTest, PoiseuilleFlowGivesTheViscousDrop) {
+  const double peakCmS = 100.0;
+  TubeStudy t;
+  t = obliqueTube([&](const Eigen::Vector3d& d, double) {
+    const double r = (d - d.dot(t.axis) * t.axis).norm();
+    return Eigen::Vector3d(peakCmS * (1.0 - r * r / (kRadiusMm * kRadiusMm)) * t.axis);
+  });
+  const auto [inlet, outlet] = planesAcross(t);
+  const auto drop = analysis::workEnergyDrop(t.series, t.lumen, inlet, outlet, kCycleMs);
+  const double expectedPa = 4.0 * analysis::kBloodViscosityMPaS * 1e-3 * peakCmS * 1e-2 /
+                            (kRadiusMm * kRadiusMm * 1e-6) * 30e-3;
+  ASSERT_EQ(drop.dropPaPerFrame.size(), kFrames);
+  EXPECT_NEAR(drop.dropPaPerFrame[4], expectedPa, 0.1 * expectedPa);
+  // The tube between the planes: pi R^2 x 30 mm.
+  EXPECT_NEAR(drop.regionVolumeMl, kPi * kRadiusMm * kRadiusMm * 30.0 * 1e-3, 0.5);
+}
+
+TEST(WorkEnergyPressureTest, AcceleratingFlowGivesTheUnsteadyDrop) {
+  // Plug flow that never reverses: U = U0 (1.5 + sin(omega t)), so dp/dz = -rho dU/dt.
+  const double amplitudeCmS = 40.0, omega = 2.0 * kPi / (kCycleMs * 1e-3);
+  TubeStudy t;
+  t = obliqueTube([&](const Eigen::Vector3d&, double timeMs) {
+    return Eigen::Vector3d(amplitudeCmS * (1.5 + std::sin(omega * timeMs * 1e-3)) * t.axis);
+  });
+  const auto [inlet, outlet] = planesAcross(t);
+  const auto drop = analysis::workEnergyDrop(t.series, t.lumen, inlet, outlet, kCycleMs);
+  const double dt = kCycleMs * 1e-3 / kFrames;
+  for (const std::size_t frame : {0u, 3u, 10u}) {
+    const double timeS = kCycleMs * 1e-3 * double(frame) / kFrames;
+    const double u = amplitudeCmS * 1e-2 * (1.5 + std::sin(omega * timeS));
+    // dE/dt from frames 2 dt apart: rho V (u(t + dt)^2 - u(t - dt)^2) / (4 dt); per flow u A.
+    const auto uAt = [&](double s) { return amplitudeCmS * 1e-2 * (1.5 + std::sin(omega * s)); };
+    const double seen =
+        (uAt(timeS + dt) * uAt(timeS + dt) - uAt(timeS - dt) * uAt(timeS - dt)) / (4.0 * dt * u);
+    const double expectedPa = analysis::kBloodDensityKgM3 * seen * 30e-3;
+    EXPECT_NEAR(drop.dropPaPerFrame[frame], expectedPa, 0.05 * std::abs(expectedPa) + 1.0)
+        << "frame " << frame;
+  }
+  EXPECT_NEAR(drop.dropPaPerFrame[0],
+              analysis::kBloodDensityKgM3 * amplitudeCmS * 1e-2 * omega * 30e-3,
+              0.06 * analysis::kBloodDensityKgM3 * amplitudeCmS * 1e-2 * omega * 30e-3);
+}
+
+TEST(WorkEnergyPressureTest, NeedsTheVesselToJoinThePlanes) {
+  TubeStudy t;
+  t = obliqueTube([&](const Eigen::Vector3d&, double) { return Eigen::Vector3d(20.0 * t.axis); });
+  const VolumeGeometry& g = t.series.geometry;
+  for (std::size_t v = 0; v < g.voxelCount(); ++v) {
+    const auto ijk = g.ijkOf(v);
+    if (std::abs((g.lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2])) - t.centre).dot(t.axis)) <
+        3.0)
+      t.lumen[v] = 0;
+  }
+  const auto [inlet, outlet] = planesAcross(t);
+  try {
+    analysis::workEnergyDrop(t.series, t.lumen, inlet, outlet, kCycleMs);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("does not join"), std::string::npos) << e.what();
+  }
+}
+
+TEST(WorkEnergyPressureTest, RefusesARegionBloodCouldLeaveOtherwiseThanThroughThePlanes) {
+  TubeStudy t;
+  t = obliqueTube([&](const Eigen::Vector3d&, double) { return Eigen::Vector3d(20.0 * t.axis); });
+  const auto message = [&](const analysis::MeasurementPlane& inlet,
+                           const analysis::MeasurementPlane& outlet) {
+    try {
+      analysis::workEnergyDrop(t.series, t.lumen, inlet, outlet, kCycleMs);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  auto [inlet, outlet] = planesAcross(t);
+  // A disk narrower than the lumen: the fill passes round it.
+  analysis::MeasurementPlane narrow = outlet;
+  narrow.radiusMm = 6.0;
+  EXPECT_NE(message(inlet, narrow).find("passes round the second plane's disk"), std::string::npos)
+      << message(inlet, narrow);
+  analysis::MeasurementPlane narrowInlet = inlet;
+  narrowInlet.radiusMm = 6.0;
+  EXPECT_NE(message(narrowInlet, outlet).find("passes round the first plane's disk"),
+            std::string::npos)
+      << message(narrowInlet, outlet);
+  // A second plane where the tube's axis is 2 voxels from the grid's face: the tube (radius 10
+  // mm) leaves the field of view before it.
+  analysis::MeasurementPlane outside = outlet;
+  const VolumeGeometry& g = t.series.geometry;
+  const auto nearFace = [&](double along) {
+    const Eigen::Vector3d ijk = g.ijkFromLps(t.centre + along * t.axis);
+    for (int a = 0; a < 3; ++a)
+      if (ijk[a] < 2.0 || ijk[a] > g.size[a] - 3.0) return true;
+    return false;
+  };
+  double along = 15.0;
+  while (!nearFace(along)) along += 0.5;
+  outside.centreLps = t.centre + along * t.axis;
+  EXPECT_NE(message(inlet, outside).find("leaves the field of view"), std::string::npos)
+      << message(inlet, outside);
 }

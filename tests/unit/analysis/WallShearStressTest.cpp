@@ -306,7 +306,7 @@ TEST(WallShearStress, RefusesWhatItCannotMeasure) {
   const TubeStudy t = obliqueTube(2.5, 1, poiseuille(100.0), 0.0);
   EXPECT_THROW(analysis::wallShearStressPa(t.series, t.wall, t.lumen, 1), InputError);
   EXPECT_THROW(analysis::wallShearStressPa(t.series, t.wall, {1, 0, 1}, 0), InputError);
-  analysis::WallShearParameters p;
-  p.viscosityMPaS = 0.0;
-  EXPECT_THROW(analysis::wallShearStressPa(t.series, t.wall, t.lumen, 0, p), InputError);
+  analysis::BloodProperties water;
+  water.viscosityMPaS = 0.0;
+  EXPECT_THROW(analysis::wallShearStressPa(t.series, t.wall, t.lumen, 0, {}, water), InputError);
 }

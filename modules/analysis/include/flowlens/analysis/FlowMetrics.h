@@ -4,12 +4,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "flowlens/analysis/BloodProperties.h"
 #include "flowlens/core/FlowSeries.h"
 
 namespace flowlens::analysis {
 
-// Density of blood, g/ml, the usual value in 4D flow kinetic-energy studies.
-constexpr double kBloodDensityGPerMl = 1.06;
+// Density of blood, g/ml (kg/m^3 / 1000), the usual value in 4D flow kinetic-energy studies. The
+// analysis stage's kinetic energy takes this one, not quantification.blood's (which the
+// pressure, measured on the results, takes).
+constexpr double kBloodDensityGPerMl = kBloodDensityKgM3 / 1000.0;
 
 // Peak velocity (docs/methods/clinical-numbers.md): the largest speed that at least this many
 // voxels of one voxel's face neighbourhood (the voxel and its six face neighbours, those in

@@ -3,6 +3,7 @@
 // (ml), the regurgitant fraction over the cycle and the peak through-plane velocity (cm/s).
 
 #include <Eigen/Dense>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -38,6 +39,16 @@ struct MeasurementPlane {
 // to be trusted: it lies along the vessel or across vessels of opposite flow. A plane square to
 // a vessel with a regurgitant fraction of 80 % still gives 0.11.
 constexpr double kNetFlowWarningFraction = 0.1;
+
+// The points a plane's flow is integrated over: its lumen's points on a square grid of the disk,
+// of step min(spacing) / 4, each standing for step^2 of area.
+struct PlaneSamples {
+  std::vector<Eigen::Vector3d> ijk;           // continuous voxel index of each point
+  std::vector<std::array<int, 2>> gridIndex;  // its place on the disk's grid (u, v steps)
+  std::vector<std::size_t> nearestVoxel;      // SIZE_MAX off the grid
+  double areaPerPointMm2 = 0.0;
+};
+PlaneSamples planeSamples(const VolumeGeometry& grid, const MeasurementPlane& plane);
 
 struct FlowThroughPlane {
   // Everything below is in the forward sense: along forwardDirectionLps.

@@ -10,21 +10,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "flowlens/analysis/BloodProperties.h"
 #include "flowlens/analysis/MaskedField.h"
-#include "flowlens/analysis/WallShearStress.h"  // kBloodViscosityMPaS
 #include "flowlens/core/FlowSeries.h"
 #include "flowlens/core/Progress.h"
 
 namespace flowlens::analysis {
 
-inline constexpr double kBloodDensityKgM3 = 1060.0;
 inline constexpr double kPaPerMmHg = 133.322387415;
-
-struct PressureParameters {
-  double densityKgM3 = kBloodDensityKgM3;
-  double viscosityMPaS = kBloodViscosityMPaS;
-  bool operator==(const PressureParameters&) const = default;
-};
 
 // Each frame's relative pressure at the voxels of `lumen` (one byte per voxel), Pa, each
 // 6-connected piece of the lumen with mean 0. The time derivative is the central difference of
@@ -37,7 +30,7 @@ struct RelativePressure {
   std::vector<std::int32_t> pieceOf;  // per voxel: its piece of the lumen, -1 outside it
 };
 RelativePressure relativePressure(const FlowSeries& series, const std::vector<std::uint8_t>& lumen,
-                                  double rrIntervalMs, const PressureParameters& parameters = {},
+                                  double rrIntervalMs, const BloodProperties& blood = {},
                                   const Progress& progress = {});
 
 // The piece of the lumen at a position (LPS mm): its nearest voxel's; -1 outside the lumen.

@@ -9,17 +9,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "flowlens/analysis/BloodProperties.h"
 #include "flowlens/core/FlowSeries.h"
 #include "flowlens/core/Progress.h"
 #include "flowlens/core/TriangleMesh.h"
 
 namespace flowlens::analysis {
 
-// Blood's dynamic viscosity, mPa s (whole blood at high shear, haematocrit about 0.45).
-inline constexpr double kBloodViscosityMPaS = 3.5;
-
 struct WallShearParameters {
-  double viscosityMPaS = kBloodViscosityMPaS;
   // How deep into the lumen the velocity profile is fitted, in the grid's smallest voxel spacing:
   // u(d) = a d + b d^2 (d: depth from the wall, no slip at d = 0) is fitted to the tangential
   // velocity of the lumen's voxels up to this depth along the inward normal (and a voxel and a
@@ -35,16 +32,17 @@ struct WallShearParameters {
 };
 
 // At each vertex of `wall` (its normals pointing out of the lumen), the wall shear stress of one
-// frame: viscosity times the slope at the wall of the fitted profile, a vector tangent to the wall
-// along the near-wall flow, Pa, LPS. NaN where there is no profile to fit: within a voxel and a
-// half of the grid's faces (where the wall is capped), or with fewer than 3 samples in the grid
-// and the lumen (`lumen`, one byte per voxel, stops the profile where it leaves the vessel; null:
-// the profile goes to its full depth). Throws InputError for a frame out of range, a mesh without
-// a normal per point or parameters out of range.
+// frame: blood's viscosity times the slope at the wall of the fitted profile, a vector tangent to
+// the wall along the near-wall flow, Pa, LPS. NaN where there is no profile to fit: within a voxel
+// and a half of the grid's faces (where the wall is capped), or with fewer than 3 samples in the
+// grid and the lumen (`lumen`, one byte per voxel, stops the profile where it leaves the vessel;
+// null: the profile goes to its full depth). Throws InputError for a frame out of range, a mesh
+// without a normal per point or parameters out of range.
 std::vector<Eigen::Vector3f> wallShearStressPa(const FlowSeries& series, const TriangleMesh& wall,
                                                const std::vector<std::uint8_t>& lumen,
                                                std::size_t frame,
-                                               const WallShearParameters& parameters = {});
+                                               const WallShearParameters& parameters = {},
+                                               const BloodProperties& blood = {});
 
 // The wall shear stress of every frame and its cycle summaries at each vertex (NaN where any
 // frame has none). The frames must cover one cycle evenly (as a 4D flow scan's do).
@@ -57,6 +55,7 @@ struct WallShear {
 };
 WallShear wallShear(const FlowSeries& series, const TriangleMesh& wall,
                     const std::vector<std::uint8_t>& lumen,
-                    const WallShearParameters& parameters = {}, const Progress& progress = {});
+                    const WallShearParameters& parameters = {}, const BloodProperties& blood = {},
+                    const Progress& progress = {});
 
 }  // namespace flowlens::analysis

@@ -41,6 +41,19 @@ struct VolumeGeometry {
 // interpolation; corners outside the grid count as 0.
 double sampleTrilinear(const VolumeGeometry& grid, const float* values, const Eigen::Vector3d& ijk);
 
+// The corners of a continuous voxel index's cell on the grid with their trilinear weights
+// (those off the grid or of weight 0 left out): for a sample that reads only some voxels (those
+// of a mask) and renormalises the weights.
+struct TrilinearCorner {
+  std::size_t voxel;
+  double weight;
+};
+struct TrilinearCorners {
+  std::array<TrilinearCorner, 8> corners;
+  int count = 0;
+};
+TrilinearCorners trilinearCorners(const VolumeGeometry& grid, const Eigen::Vector3d& ijk);
+
 // A rotation from Euler angles in degrees about the L, P and S axes (applied in that order).
 Eigen::Matrix3d rotationFromLpsAnglesDeg(double aboutL, double aboutP, double aboutS);
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "flowlens/analysis/RelativePressure.h"
 #include "flowlens/core/Progress.h"
 #include "flowlens/pipeline/CaseParameters.h"
 #include "flowlens/pipeline/ParameterSchema.h"
@@ -78,6 +79,10 @@ class Case {
   // The wall shear stress (quantification.wall_shear) on the latest results, computed once for
   // them and these parameters (no frames before the analysis ran). Not during a run.
   std::shared_ptr<const analysis::WallShear> wallShear(const Progress& progress = {}) const;
+  // The relative pressure in the vessel (quantification.blood) on the latest results, computed
+  // once for them and these parameters (null before the analysis ran). Not during a run.
+  std::shared_ptr<const analysis::RelativePressure> relativePressure(
+      const Progress& progress = {}) const;
 
   std::vector<std::string> warnings() const;  // of the last run
 
@@ -92,13 +97,20 @@ class Case {
   std::shared_ptr<const SegmentationResult> segmentation_;
   std::shared_ptr<const AnalysisResult> analysis_;
   std::vector<std::string> warnings_;
-  struct WallShearMemo {
+  // A quantity measured on the latest results, kept while they and its parameters stay the same.
+  template <class Value, class Parameters>
+  struct Memo {
     std::shared_ptr<const SegmentationResult> segmentation;
     std::shared_ptr<const AnalysisResult> analysis;
-    analysis::WallShearParameters parameters;
-    std::shared_ptr<const analysis::WallShear> value;
+    Parameters parameters;
+    std::shared_ptr<const Value> value;
   };
-  mutable WallShearMemo wallShear_;  // guarded by mutex_
+  template <class Value, class Parameters, class Compute>
+  std::shared_ptr<const Value> memoized(Memo<Value, Parameters>& memo, const Parameters& parameters,
+                                        const Compute& compute) const;
+  // guarded by mutex_
+  mutable Memo<analysis::WallShear, WallShearInputs> wallShear_;
+  mutable Memo<analysis::RelativePressure, analysis::BloodProperties> relativePressure_;
   mutable std::mutex mutex_;  // guards the results and warnings against readers on other threads
 };
 

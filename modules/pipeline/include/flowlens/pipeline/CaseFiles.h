@@ -36,6 +36,10 @@ std::string streamlineFrameFile(std::size_t frame);
 // The vessel wall's shear stress per frame: the series, and "wall_shear_stress/frame_NNN.vtp".
 inline constexpr const char* kWallShearSeries = "wall_shear_stress.pvd";
 std::string wallShearFrameFile(std::size_t frame);
+// The relative pressure in the vessel per frame (mmHg): the series, and
+// "relative_pressure/frame_NNN.vti".
+inline constexpr const char* kPressureSeries = "relative_pressure.pvd";
+inline constexpr const char* kPressureFrames = "relative_pressure";
 inline constexpr const char* kSegmentation =
     "segmentation.vti";  // pcmra, vessel_mask, vessel_label
 // "vortices_<stem>.pvd": the series of a criterion's vortex surfaces (or "core_lines").

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "flowlens/analysis/FlowConsistency.h"
@@ -45,6 +46,8 @@ struct QuantificationParameters {
   // Internal consistency of the planes' flows (none given: the first plane against the others).
   std::vector<analysis::ConsistencyCheck> consistencyChecks;
   double consistencyWarningFraction = analysis::kConsistencyWarningFraction;
+  // What the wall shear stress and the relative pressure take blood to be.
+  analysis::BloodProperties blood;
   // The vessel wall's shear stress (wall_shear_stress.pvd; docs/methods/wall-shear-stress.md),
   // summarised over the whole wall and over the wall within wallShearBandMm of each plane.
   analysis::WallShearParameters wallShear;
@@ -73,6 +76,12 @@ struct CaseParameters {
     return c;
   }
 };
+
+// What a case's wall shear stress depends on beside its results.
+using WallShearInputs = std::pair<analysis::WallShearParameters, analysis::BloodProperties>;
+inline WallShearInputs wallShearInputs(const CaseParameters& p) {
+  return {p.quantification.wallShear, p.quantification.blood};
+}
 
 // The JSON form, with every value spelled out (units in the key names).
 nlohmann::json toJson(const CaseParameters& parameters);

@@ -22,6 +22,11 @@
 
 namespace flowlens::pipeline {
 
+// The plane as the analysis measures on it: its lumen the contour when it has one, else `vessel`
+// (per voxel), which must outlive it.
+analysis::MeasurementPlane measurementPlane(const MeasurementPlaneParameters& plane,
+                                            const std::vector<std::uint8_t>& vessel);
+
 // The flow through `plane` on `corrected` within `vessel` (per voxel), as metrics.json reports it.
 analysis::FlowThroughPlane planeFlow(const FlowSeries& corrected,
                                      const std::vector<std::uint8_t>& vessel,

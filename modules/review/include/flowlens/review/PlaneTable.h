@@ -9,6 +9,7 @@
 
 #include "flowlens/analysis/FlowQuantification.h"
 #include "flowlens/pipeline/CaseParameters.h"
+#include "flowlens/pipeline/CasePressure.h"
 #include "flowlens/pipeline/CasePulseWave.h"
 
 namespace flowlens::review {
@@ -35,5 +36,11 @@ std::string planeConsistencyText(const pipeline::CaseParameters& parameters,
 // (cross-correlation; time to foot 4.8, to upstroke 5.0) over 190 mm of centreline from
 // ascending to descending"; "" with fewer than two planes, else why it was not measured.
 std::string pulseWaveText(const pipeline::PulseWave& wave);
+
+// The pressure drop from each plane to the next for the reader, one line each: "pressure drop
+// upstream to throat 2.7 mmHg at 200 ms (work-energy)", or why it was not measured; "" without
+// drops. `triggerTimesMs` the frames the drops are per.
+std::string pressureDropText(const std::vector<pipeline::PressureDrop>& drops,
+                             const std::vector<double>& triggerTimesMs);
 
 }  // namespace flowlens::review
