@@ -149,7 +149,9 @@ PlaneFlowView::PlaneFlowView(QWidget* parent) : QWidget(parent) {
       "Flow consistency: what flows in through a balance's inlet planes against what flows out "
       "through its outlets (quantification.consistency; by default the first plane against the "
       "others), and Qp/Qs when planes are named for it");
-  topLayout->addWidget(consistency_);  // under the table it balances, in sight without scrolling
+  // Below the curves, outside the split: the lines it gains as measurements arrive (the pulse
+  // wave, the pressure drops) stay in sight whatever the split.
+  layout->addWidget(consistency_);
   clear();
 }
 

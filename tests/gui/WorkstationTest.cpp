@@ -1118,6 +1118,10 @@ class WorkstationTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(window_->planeFlow()->consistency().contains("\npressure drop "),
                              60000);
     const QString withPressure = window_->planeFlow()->consistency();
+    QTest::qWait(100);  // the panel's layout takes the longer text
+    if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS"))
+      window_->planeFlow()->grab().toImage().save(qEnvironmentVariable("FLOWLENS_GUI_SHOTS") +
+                                                  "/planes_panel_pressure.png");
     qInfo("%s", qPrintable(withPressure));
     QVERIFY2(withPressure.startsWith(consistency) &&
                  (withPressure.contains(" mmHg at ") || withPressure.contains(" not measured: ")),

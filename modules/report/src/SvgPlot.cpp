@@ -10,7 +10,7 @@
 namespace flowlens::report {
 namespace {
 
-constexpr double kWidth = 560, kHeight = 260, kLeft = 64, kRight = 150, kTop = 28, kBottom = 44;
+constexpr double kWidth = 600, kHeight = 260, kLeft = 64, kRight = 190, kTop = 28, kBottom = 44;
 const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 
 std::string fixed(double v, int digits = 1) {
