@@ -6,5 +6,5 @@ flowlens_add_module(analysis
           src/SurfaceColour.cpp src/Statistics.cpp src/MaskedField.cpp src/VesselBox.cpp
           src/FlowFilter.cpp src/VortexDetection.cpp src/Criterion.cpp src/ParticleTraces.cpp
           src/FlowConsistency.cpp src/WallShearStress.cpp src/PulseWaveVelocity.cpp
-          src/RelativePressure.cpp src/WorkEnergyPressure.cpp
+          src/RelativePressure.cpp src/WorkEnergyPressure.cpp src/LumenPotential.cpp
   PUBLIC_DEPS core preprocess nlohmann_json::nlohmann_json)

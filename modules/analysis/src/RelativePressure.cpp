@@ -1,12 +1,11 @@
 #include "flowlens/analysis/RelativePressure.h"
 
-#include <Eigen/IterativeLinearSolvers>
-#include <Eigen/Sparse>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <string>
 
+#include "LumenPotential.h"
 #include "PeriodicFrames.h"
 #include "flowlens/analysis/VelocityGradient.h"
 #include "flowlens/core/Error.h"
@@ -20,59 +19,6 @@ constexpr double kMPerSPerCmS = 1e-2;
 constexpr double kMPerMm = 1e-3;
 constexpr double kSPerMs = 1e-3;
 constexpr double kPaSPerMPaS = 1e-3;
-// The solver stops when the residual is this share of the right-hand side's norm: far below the
-// measured field's noise (the pressure differences it finds move by less than 0.01 %).
-constexpr double kSolverTolerance = 1e-7;
-
-// The lumen's voxels numbered as unknowns, and each one's 6-connected piece.
-struct LumenNumbering {
-  std::vector<std::int64_t> unknownOf;  // per voxel, -1 outside the lumen
-  std::vector<std::size_t> voxelOf;     // per unknown
-  std::vector<std::int32_t> pieceOf;    // per voxel, -1 outside the lumen
-  std::int32_t pieces = 0;
-};
-
-std::array<std::ptrdiff_t, 3> axisStrides(const VolumeGeometry& g) {
-  return {1, g.size[0], std::ptrdiff_t(g.size[0]) * g.size[1]};
-}
-
-// The neighbour of `voxel` one step along `axis` in `sense` (+1 or -1), or -1 off the grid.
-std::ptrdiff_t neighbour(const VolumeGeometry& g, std::size_t voxel, int axis, int sense) {
-  const auto ijk = g.ijkOf(voxel);
-  const int n = ijk[axis] + sense;
-  if (n < 0 || n >= g.size[axis]) return -1;
-  return std::ptrdiff_t(voxel) + sense * axisStrides(g)[axis];
-}
-
-LumenNumbering numberLumen(const VolumeGeometry& g, const std::vector<std::uint8_t>& lumen) {
-  LumenNumbering out;
-  out.unknownOf.assign(lumen.size(), -1);
-  out.pieceOf.assign(lumen.size(), -1);
-  for (std::size_t v = 0; v < lumen.size(); ++v)
-    if (lumen[v]) {
-      out.unknownOf[v] = std::int64_t(out.voxelOf.size());
-      out.voxelOf.push_back(v);
-    }
-  std::vector<std::size_t> stack;
-  for (const std::size_t seed : out.voxelOf) {
-    if (out.pieceOf[seed] >= 0) continue;
-    out.pieceOf[seed] = out.pieces;
-    stack.assign(1, seed);
-    while (!stack.empty()) {
-      const std::size_t v = stack.back();
-      stack.pop_back();
-      for (int axis = 0; axis < 3; ++axis)
-        for (const int sense : {-1, 1}) {
-          const std::ptrdiff_t n = neighbour(g, v, axis, sense);
-          if (n < 0 || !lumen[std::size_t(n)] || out.pieceOf[std::size_t(n)] >= 0) continue;
-          out.pieceOf[std::size_t(n)] = out.pieces;
-          stack.push_back(std::size_t(n));
-        }
-    }
-    ++out.pieces;
-  }
-  return out;
-}
 
 // d^2 u / dx_axis^2 of one velocity component at a lumen voxel, (cm/s) / mm^2: central where
 // both neighbours are in the lumen, one-sided (three voxels into the lumen) at its wall, 0 where
@@ -80,13 +26,14 @@ LumenNumbering numberLumen(const VolumeGeometry& g, const std::vector<std::uint8
 double secondDifference(const VolumeGeometry& g, const std::vector<std::uint8_t>& lumen,
                         const FloatVolume& u, std::size_t v, int axis) {
   const auto inLumen = [&](std::ptrdiff_t n) { return n >= 0 && lumen[std::size_t(n)]; };
-  const std::ptrdiff_t minus = neighbour(g, v, axis, -1), plus = neighbour(g, v, axis, 1);
+  const std::ptrdiff_t minus = detail::neighbour(g, v, axis, -1),
+                       plus = detail::neighbour(g, v, axis, 1);
   const double h2 = g.spacingMm[axis] * g.spacingMm[axis];
   if (inLumen(minus) && inLumen(plus)) return (u[minus] - 2.0 * u[v] + u[plus]) / h2;
   for (const int sense : {1, -1}) {
-    const std::ptrdiff_t one = neighbour(g, v, axis, sense);
+    const std::ptrdiff_t one = detail::neighbour(g, v, axis, sense);
     if (!inLumen(one)) continue;
-    const std::ptrdiff_t two = neighbour(g, std::size_t(one), axis, sense);
+    const std::ptrdiff_t two = detail::neighbour(g, std::size_t(one), axis, sense);
     if (inLumen(two)) return (u[v] - 2.0 * u[one] + u[two]) / h2;
   }
   return 0.0;
@@ -95,8 +42,9 @@ double secondDifference(const VolumeGeometry& g, const std::vector<std::uint8_t>
 // The momentum balance's pressure gradient at each lumen voxel of frame f, Pa/m, LPS.
 std::vector<Eigen::Vector3d> pressureGradient(const FlowSeries& series,
                                               const std::vector<std::uint8_t>& lumen,
-                                              const LumenNumbering& numbering, std::size_t f,
-                                              double rrIntervalMs, const BloodProperties& blood) {
+                                              const detail::LumenNumbering& numbering,
+                                              std::size_t f, double rrIntervalMs,
+                                              const BloodProperties& blood) {
   const VolumeGeometry& g = series.geometry;
   const auto around = detail::frameNeighbours(series.triggerTimesMs, rrIntervalMs, f);
   const double dtMs = around.spanMs;
@@ -124,65 +72,6 @@ std::vector<Eigen::Vector3d> pressureGradient(const FlowSeries& series,
   return out;
 }
 
-// The least-squares system over the lumen's edges: for each pair of 6-neighbours i, j in the
-// lumen, p_j - p_i should equal the mean gradient of the two dotted with the edge (weight
-// 1 / |edge|^2). Its normal equations are the pressure Poisson equation with the wall's Neumann
-// condition (no edge leaves the lumen). The matrix depends on the lumen only.
-Eigen::SparseMatrix<double> edgeLaplacian(const VolumeGeometry& g,
-                                          const LumenNumbering& numbering) {
-  std::vector<Eigen::Triplet<double>> entries;
-  for (std::size_t i = 0; i < numbering.voxelOf.size(); ++i) {
-    const std::size_t v = numbering.voxelOf[i];
-    for (int axis = 0; axis < 3; ++axis) {
-      const std::ptrdiff_t n = neighbour(g, v, axis, 1);
-      if (n < 0 || numbering.unknownOf[std::size_t(n)] < 0) continue;
-      const auto j = std::size_t(numbering.unknownOf[std::size_t(n)]);
-      const double edgeM = g.spacingMm[axis] * kMPerMm, w = 1.0 / (edgeM * edgeM);
-      entries.emplace_back(i, i, w);
-      entries.emplace_back(j, j, w);
-      entries.emplace_back(i, j, -w);
-      entries.emplace_back(j, i, -w);
-    }
-  }
-  const auto size = Eigen::Index(numbering.voxelOf.size());
-  Eigen::SparseMatrix<double> a(size, size);
-  a.setFromTriplets(entries.begin(), entries.end());
-  return a;
-}
-
-Eigen::VectorXd edgeRightHandSide(const VolumeGeometry& g, const LumenNumbering& numbering,
-                                  const std::vector<Eigen::Vector3d>& gradientPaPerM) {
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(Eigen::Index(numbering.voxelOf.size()));
-  for (std::size_t i = 0; i < numbering.voxelOf.size(); ++i) {
-    const std::size_t v = numbering.voxelOf[i];
-    for (int axis = 0; axis < 3; ++axis) {
-      const std::ptrdiff_t n = neighbour(g, v, axis, 1);
-      if (n < 0 || numbering.unknownOf[std::size_t(n)] < 0) continue;
-      const auto j = std::size_t(numbering.unknownOf[std::size_t(n)]);
-      const double edgeM = g.spacingMm[axis] * kMPerMm, w = 1.0 / (edgeM * edgeM);
-      const Eigen::Vector3d edge = g.direction.col(axis) * edgeM;
-      const double drop = 0.5 * (gradientPaPerM[i] + gradientPaPerM[j]).dot(edge);  // p_j - p_i
-      b[Eigen::Index(i)] -= w * drop;
-      b[Eigen::Index(j)] += w * drop;
-    }
-  }
-  return b;
-}
-
-void removePieceMeans(const LumenNumbering& numbering, Eigen::VectorXd& pressure) {
-  std::vector<double> sum(std::size_t(numbering.pieces), 0.0);
-  std::vector<std::size_t> count(std::size_t(numbering.pieces), 0);
-  for (std::size_t i = 0; i < numbering.voxelOf.size(); ++i) {
-    const auto piece = std::size_t(numbering.pieceOf[numbering.voxelOf[i]]);
-    sum[piece] += pressure[Eigen::Index(i)];
-    ++count[piece];
-  }
-  for (std::size_t i = 0; i < numbering.voxelOf.size(); ++i) {
-    const auto piece = std::size_t(numbering.pieceOf[numbering.voxelOf[i]]);
-    pressure[Eigen::Index(i)] -= sum[piece] / double(count[piece]);
-  }
-}
-
 }  // namespace
 
 RelativePressure relativePressure(const FlowSeries& series, const std::vector<std::uint8_t>& lumen,
@@ -203,25 +92,23 @@ RelativePressure relativePressure(const FlowSeries& series, const std::vector<st
   if (!(blood.densityKgM3 > 0.0) || !(blood.viscosityMPaS >= 0.0))
     throw InputError(
         "relative pressure: blood's density must be positive, its viscosity not negative");
-  const LumenNumbering numbering = numberLumen(g, lumen);
+  const detail::LumenNumbering numbering = detail::numberLumen(g, lumen);
   RelativePressure out{MaskedField(lumen), numbering.pieceOf};
   if (numbering.voxelOf.empty()) {
     for (std::size_t f = 0; f < frames; ++f) out.pressurePa.addFrame(FloatVolume(lumen.size()));
     return out;
   }
-  const Eigen::SparseMatrix<double> a = edgeLaplacian(g, numbering);
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
-  solver.setTolerance(kSolverTolerance);
-  solver.compute(a);
-  Eigen::VectorXd pressure = Eigen::VectorXd::Zero(a.rows());
+  detail::LumenPotential potential(g, numbering);
+  Eigen::VectorXd pressure;
   FloatVolume dense(lumen.size(), 0.0f);
   for (std::size_t f = 0; f < frames; ++f) {
     progress.throwIfCancelled();
     progress.report("relative pressure", double(f) / double(frames));
-    const Eigen::VectorXd b = edgeRightHandSide(
-        g, numbering, pressureGradient(series, lumen, numbering, f, rrIntervalMs, blood));
-    pressure = solver.solveWithGuess(b, pressure);  // the previous frame's is a close guess
-    removePieceMeans(numbering, pressure);
+    // Pa/mm, so that the potential is in Pa; the previous frame's is a close guess.
+    std::vector<Eigen::Vector3d> gradient =
+        pressureGradient(series, lumen, numbering, f, rrIntervalMs, blood);
+    for (auto& perMm : gradient) perMm *= kMPerMm;
+    pressure = potential.solve(gradient, pressure);
     for (std::size_t i = 0; i < numbering.voxelOf.size(); ++i)
       dense[numbering.voxelOf[i]] = float(pressure[Eigen::Index(i)]);
     out.pressurePa.addFrame(dense);
