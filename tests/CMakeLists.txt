@@ -96,6 +96,7 @@ flowlens_add_gtest(review_tests
           unit/review/EditHistoryTest.cpp unit/review/PlanePlacementTest.cpp
           unit/review/SliceQuantityTest.cpp unit/review/CrossSectionTest.cpp
           unit/review/PlaneTableTest.cpp unit/review/PathlineSceneTest.cpp
+          unit/review/PathlineParticlesTest.cpp
   DEPS FlowLens::review FlowLens::phantom flowlens_test_support)
 # The command table and its parser (app/cli/CommandLine.h), in-process.
 flowlens_add_gtest(command_line_tests

@@ -25,6 +25,7 @@
 #include "flowlens/review/CaseRender.h"
 #include "flowlens/review/CaseRenderOptions.h"
 #include "flowlens/review/CaseScene.h"
+#include "flowlens/review/PathlineParticles.h"
 
 namespace fs = std::filesystem;
 
@@ -45,8 +46,10 @@ struct LoadedScene {
   std::optional<render::ColourLegend> pathlineLegend;  // with --pathlines
 };
 
-// A case's pathlines as tubes, their colour legend kept for the picture.
-void addCasePathlines(const fs::path& caseDir, LoadedScene& loaded) {
+// A case's pathlines as tubes, their colour legend kept for the picture; with
+// --particle-tail-ms, each one's particle at the frame's time with its tail.
+void addCasePathlines(const fs::path& caseDir, const OptionValues& args, std::size_t frame,
+                      LoadedScene& loaded) {
   const fs::path file = caseDir / pipeline::case_files::kPathlines;
   if (!fs::exists(file))
     throw InputError(caseDir.string() + " has no " + pipeline::case_files::kPathlines +
@@ -58,8 +61,27 @@ void addCasePathlines(const fs::path& caseDir, LoadedScene& loaded) {
   });
   if (speeds == arrays.end())
     throw InputError(file.string() + ": has no point array speed_cm_per_s");
-  loaded.pathlineLegend =
-      review::addPathlines(loaded.scene, lines, speeds->values, review::kPathlineTubeRadiusMm);
+  if (!args.has("particle-tail-ms")) {
+    loaded.pathlineLegend =
+        review::addPathlines(loaded.scene, lines, speeds->values, review::kPathlineTubeRadiusMm);
+    return;
+  }
+  const auto array = [&](const char* name) {
+    const auto it = std::find_if(arrays.begin(), arrays.end(),
+                                 [&](const io::MeshScalars& a) { return a.name == name; });
+    if (it == arrays.end()) throw InputError(file.string() + ": has no point array " + name);
+    return it->values;
+  };
+  analysis::TracePolylines traces{lines, array("time_ms"), speeds->values, array("seed")};
+  const pipeline::ProcessedCase processed(caseDir);
+  const auto times = processed.triggerTimesMs();
+  if (frame >= times.size())
+    throw UsageError("--frame: the case has " + std::to_string(times.size()) + " frames");
+  const auto particles = review::particleTails(
+      traces, times[frame], args.number("particle-tail-ms"), processed.rrIntervalMs());
+  // Coloured on the whole pathlines' scale, so that stills of different frames compare.
+  loaded.pathlineLegend = review::addPathlines(loaded.scene, particles.lines, particles.speedsCmS,
+                                               review::kPathlineTubeRadiusMm, &speeds->values);
 }
 
 LoadedScene loadScene(const CommandLine& line, std::string& described) {
@@ -92,7 +114,7 @@ LoadedScene loadScene(const CommandLine& line, std::string& described) {
         shown.scene = review::caseScene(&vessel, {}, criterion);
       }
       for (auto& m : shown.scene.meshes) scene.meshes.push_back(std::move(m));
-      if (args.has("pathlines")) addCasePathlines(path, loaded);
+      if (args.has("pathlines")) addCasePathlines(path, args, frame, loaded);
       loaded.frame = frame;
       if (!vortices) continue;
       loaded.triggerTimeMs = shown.triggerTimeMs;
@@ -126,6 +148,8 @@ LoadedScene loadScene(const CommandLine& line, std::string& described) {
     throw InputError("nothing to draw: " + names + " has no triangles");
   }
   if (args.has("frame") && loaded.cases.empty()) loaded.frame = args.integer("frame");
+  if (args.has("particle-tail-ms") && !args.has("pathlines"))
+    throw UsageError("--particle-tail-ms needs --pathlines");
   if (args.has("pathlines") && loaded.cases.empty())
     throw UsageError("--pathlines needs a processed case");
   return loaded;

@@ -395,10 +395,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&phantomWriter_, &QFutureWatcher<QString>::finished, this, &MainWindow::phantomWritten);
   connect(&pathlineTracer_, &QFutureWatcher<analysis::TracePolylines>::finished, this, [this] {
     if (!pathlinesAction_->isChecked()) return;
-    analysis::TracePolylines traced = pathlineTracer_.result();
+    tracedPathlines_ = pathlineTracer_.result();
     statusBar()->showMessage(
-        QString("%1 pathlines from the planes").arg(traced.lines.lines.size()));
-    view3d_->setPathlines(std::move(traced.lines), std::move(traced.speedsCmS));
+        QString("%1 pathlines from the planes").arg(tracedPathlines_.lines.lines.size()));
+    showPathlines();
   });
   connect(&wallShearComputer_,
           &QFutureWatcher<std::shared_ptr<const analysis::WallShear>>::finished, this, [this] {
@@ -486,6 +486,13 @@ void MainWindow::buildMenus() {
   pathlinesAction_->setToolTip(
       "Draw the blood's paths over one cycle from each measurement plane in the 3D view, "
       "coloured by speed (quantification.pathlines; docs/methods/particle-traces.md)");
+  particlesAction_ =
+      viewMenu->addAction("Pathlines as moving &particles", this, [this] { showPathlines(); });
+  particlesAction_->setObjectName("pathlineParticles");
+  particlesAction_->setCheckable(true);
+  particlesAction_->setToolTip(
+      "Draw each pathline as its particle at the frame's time with a short tail (30 ms), so that "
+      "Play animates the blood's motion");
   viewMenu->addAction("&Reset the slices' zoom", QKeySequence("Ctrl+0"), this, [this] {
     for (auto* v : slices_) v->resetView();
   });
@@ -900,6 +907,7 @@ void MainWindow::setFrame(int frame) {
   for (auto* v : slices_) v->setFrame(frame);
   view3d_->setFrame(frame);
   showSelection();  // the picked vortex in this frame; brushed voxels in theirs
+  if (particlesAction_ && particlesAction_->isChecked()) showPathlines();
   curves_->setFrame(frame);
   planeFlow_->setFrame(frame);
   crossSection_->setFrame(frame);

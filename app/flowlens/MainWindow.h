@@ -135,6 +135,8 @@ class MainWindow : public QMainWindow {
   // The vessel wall's shear stress on new results (pipeline::caseWallShear), computed off the
   // GUI thread for the flow texture's wall shear colourings.
   void computeWallShear();
+  // The traced pathlines in the 3D view: whole, or as particles at the frame's time.
+  void showPathlines();
   void computePressureDrops();
   void connectPlaneViews();
   void raisePanelOf(QWidget* content);  // the dock tab that holds it comes to the front
@@ -241,6 +243,8 @@ class MainWindow : public QMainWindow {
   QFutureWatcher<RenderedReport> reportRenderer_;
   QAction* pathlinesAction_ = nullptr;
   QFutureWatcher<analysis::TracePolylines> pathlineTracer_;  // a newer trace replaces an older
+  analysis::TracePolylines tracedPathlines_;                 // the latest trace's
+  QAction* particlesAction_ = nullptr;
   QFutureWatcher<std::shared_ptr<const analysis::WallShear>> wallShearComputer_;
   std::shared_ptr<const pipeline::AnalysisResult> wallShearOf_;  // what it was computed on
   pipeline::WallShearInputs wallShearInputs_;                    // and with

@@ -22,6 +22,7 @@
 #include "flowlens/pipeline/CaseWallShear.h"
 #include "flowlens/pipeline/PlaneFlow.h"
 #include "flowlens/review/CrossSection.h"
+#include "flowlens/review/PathlineParticles.h"
 #include "flowlens/review/PlanePlacement.h"
 #include "flowlens/review/PlaneTable.h"
 
@@ -197,6 +198,22 @@ void MainWindow::tracePathlines() {
     return analysis::tracePolylines(
         pipeline::planePathlines(p, segmentation.get(), analysis.get()));
   }));
+}
+
+void MainWindow::showPathlines() {
+  if (!pathlinesAction_->isChecked()) return;
+  const auto analysis = controller_.analysis();
+  const int f = frame();
+  if (!particlesAction_->isChecked() || !analysis || f < 0 ||
+      f >= static_cast<int>(analysis->filtered->frameCount())) {
+    view3d_->setPathlines(tracedPathlines_.lines, tracedPathlines_.speedsCmS);
+    return;
+  }
+  auto particles = review::particleTails(
+      tracedPathlines_, analysis->filtered->triggerTimesMs[static_cast<std::size_t>(f)],
+      review::kParticleTailMs, analysis->rrIntervalMs);
+  view3d_->setPathlines(std::move(particles.lines), std::move(particles.speedsCmS),
+                        &tracedPathlines_.speedsCmS);
 }
 
 void MainWindow::computeWallShear() {

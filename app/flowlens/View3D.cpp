@@ -119,10 +119,12 @@ void View3D::setHighlight(TriangleMesh surface) {
   rebuildScene(false);
 }
 
-void View3D::setPathlines(PolylineSet lines, std::vector<float> speedsCmS) {
+void View3D::setPathlines(PolylineSet lines, std::vector<float> speedsCmS,
+                          const std::vector<float>* scaleSpeedsCmS) {
   if (lines.lines.empty() && pathlines_.lines.empty()) return;
   pathlines_ = std::move(lines);
   pathlineSpeeds_ = std::move(speedsCmS);
+  pathlineScaleSpeeds_ = scaleSpeedsCmS ? *scaleSpeedsCmS : std::vector<float>{};
   if (pathlines_.lines.empty()) pathlineLegend_.reset();
   rebuildScene(false);
 }
@@ -165,7 +167,8 @@ void View3D::rebuildScene(bool refit) {
         {"selection", highlight_, render::kSelectionColour, render::MeshRole::Selection});
   if (!pathlines_.lines.empty())
     pathlineLegend_ =
-        review::addPathlines(scene, pathlines_, pathlineSpeeds_, review::kPathlineTubeRadiusMm);
+        review::addPathlines(scene, pathlines_, pathlineSpeeds_, review::kPathlineTubeRadiusMm,
+                             pathlineScaleSpeeds_.empty() ? nullptr : &pathlineScaleSpeeds_);
   const auto selected = review::meshesOfRole(scene, render::MeshRole::Selection);
   render::markInterestByRole(
       scene, selected.empty() ? review::meshesOfRole(scene, render::MeshRole::Vortex) : selected);

@@ -69,8 +69,10 @@ class View3D : public QOpenGLWidget {
   // Where each plane's outline is on the widget (logical pixels), for tests.
   std::vector<QPolygonF> planeOutlines() const;
   // Pathlines drawn as tubes coloured by speed (review::addPathlines; `speedsCmS` one per
-  // point), their legend beside the flow texture's; empty lines: none.
-  void setPathlines(PolylineSet lines, std::vector<float> speedsCmS);
+  // point), their legend beside the flow texture's; empty lines: none. `scaleSpeedsCmS` (if
+  // given) sets the colour scale: the whole pathlines' speeds when these are their particles.
+  void setPathlines(PolylineSet lines, std::vector<float> speedsCmS,
+                    const std::vector<float>* scaleSpeedsCmS = nullptr);
   bool hasPathlines() const { return !pathlines_.lines.empty(); }
   // The shared cursor (LPS mm), drawn as a small green ball (the slices' cursor colour).
   void setCursorLps(const Eigen::Vector3d& lps);
@@ -209,6 +211,7 @@ class View3D : public QOpenGLWidget {
   TriangleMesh highlight_;
   PolylineSet pathlines_;
   std::vector<float> pathlineSpeeds_;
+  std::vector<float> pathlineScaleSpeeds_;              // empty: pathlineSpeeds_ set the scale
   std::optional<render::ColourLegend> pathlineLegend_;  // of the pathlines drawn
   int selectedTrack_ = 0;
   std::vector<pipeline::MeasurementPlaneParameters> planes_;

@@ -1144,6 +1144,39 @@ class WorkstationTest : public QObject {
     if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS"))
       window_->view3d()->grabCurrentFrame().save(qEnvironmentVariable("FLOWLENS_GUI_SHOTS") +
                                                  "/3d_pathlines.png");
+    // View > Pathlines as moving particles: each pathline's particle at the frame's time with its
+    // short tail, fewer triangles than the whole lines, moving as the frame steps; off, the
+    // whole lines again.
+    const auto pathlineTriangles = [this] {
+      std::size_t n = 0;
+      for (const auto& m : window_->view3d()->scene()->meshes)
+        if (m.name.rfind("pathlines ", 0) == 0) n += m.mesh.triangles.size();
+      return n;
+    };
+    const std::size_t whole = pathlineTriangles();
+    const auto tubeCentroid = [this] {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      std::size_t n = 0;
+      for (const auto& m : window_->view3d()->scene()->meshes)
+        if (m.name.rfind("pathlines ", 0) == 0)
+          for (const auto& p : m.mesh.pointsLps) sum += p.cast<double>(), ++n;
+      return Eigen::Vector3d(sum / double(std::max<std::size_t>(n, 1)));
+    };
+    QAction* particles = window_->findChild<QAction*>("pathlineParticles");
+    QVERIFY(particles && !particles->isChecked());
+    window_->timeSlider()->setValue(1);
+    particles->trigger();
+    const std::size_t atFrame1 = pathlineTriangles();
+    const Eigen::Vector3d where1 = tubeCentroid();
+    QVERIFY2(atFrame1 > 0 && atFrame1 < whole / 2,
+             qPrintable(QString("%1 of %2").arg(atFrame1).arg(whole)));
+    window_->timeSlider()->setValue(2);
+    QVERIFY2((tubeCentroid() - where1).norm() > 1.0, "the particles moved between frames");
+    if (qEnvironmentVariableIsSet("FLOWLENS_GUI_SHOTS"))
+      window_->view3d()->grabCurrentFrame().save(qEnvironmentVariable("FLOWLENS_GUI_SHOTS") +
+                                                 "/3d_pathline_particles.png");
+    particles->trigger();
+    QCOMPARE(pathlineTriangles(), whole);
     pathlines->trigger();
     QVERIFY(!window_->view3d()->hasPathlines() && pathlineMeshes() == 0);
     // At 1280 x 720 (a laptop's screen) the window fits: the panels scroll instead of holding

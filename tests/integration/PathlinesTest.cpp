@@ -160,6 +160,30 @@ TEST(Pathlines, FromThePlanesStayInTheArchAndCarryTheBloodOverIt) {
   for (std::size_t i = 0; i < with.rgba.size(); i += 4)
     changed += std::abs(int(with.rgba[i]) - int(without.rgba[i])) > 40;
   EXPECT_GT(changed, 200u);
+  // --particle-tail-ms: stills of the particles, fewer tube pixels than the whole lines, moving
+  // from one frame to the next.
+  const auto pixelsChangedFrom = [&](const io::PngImage& image) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4)
+      n += std::abs(int(image.rgba[i]) - int(without.rgba[i])) > 40;
+    return n;
+  };
+  for (const char* frame : {"2", "3"})
+    ASSERT_EQ(test::runCli(render + (dir / (std::string("particles_") + frame + ".png")).string() +
+                               " --pathlines --particle-tail-ms 30 --frame " + frame,
+                           &log),
+              0)
+        << log;
+  const auto particles2 = io::readPng(dir / "particles_2.png");
+  const auto particles3 = io::readPng(dir / "particles_3.png");
+  EXPECT_GT(pixelsChangedFrom(particles2), 20u);
+  EXPECT_LT(pixelsChangedFrom(particles2), changed);
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < particles2.rgba.size(); i += 4)
+    moved += std::abs(int(particles2.rgba[i]) - int(particles3.rgba[i])) > 40;
+  EXPECT_GT(moved, 10u);
+  EXPECT_EQ(test::runCli(render + (dir / "x.png").string() + " --particle-tail-ms 30", &log), 2);
+  EXPECT_NE(log.find("--particle-tail-ms needs --pathlines"), std::string::npos) << log;
   EXPECT_EQ(test::runCli(render + (dir / "x.png").string() + " --pathlines --style lic", &log), 2);
   EXPECT_NE(log.find("--pathlines: not with --style lic"), std::string::npos) << log;
   // A case processed without planes has none to draw: said so, nothing written.

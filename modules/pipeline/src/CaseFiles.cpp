@@ -73,6 +73,20 @@ ProcessedCase::ProcessedCase(fs::path dir)
   if (!m.is_discarded() && m.is_object()) metrics_ = std::move(m);
 }
 
+std::vector<double> ProcessedCase::triggerTimesMs() const {
+  std::vector<double> out;
+  for (const auto& entry : io::readPvd(dir_ / case_files::kAnalysisSeries))
+    out.push_back(entry.time);
+  return out;
+}
+
+double ProcessedCase::rrIntervalMs() const {
+  const nlohmann::json::json_pointer at("/flow/rr_interval_ms");
+  if (!metrics_.contains(at) || !metrics_[at].is_number())
+    throw InputError((dir_ / case_files::kMetrics).string() + ": no flow.rr_interval_ms");
+  return metrics_[at].get<double>();
+}
+
 std::string ProcessedCase::primaryCriterion() const {
   const auto v = metrics_.find("vortices");
   if (v != metrics_.end() && v->contains("primary_criterion") &&

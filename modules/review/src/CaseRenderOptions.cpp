@@ -50,6 +50,11 @@ std::vector<OptionSpec> caseSceneOptions() {
       flagOption("pathlines",
                  "adds the case's pathlines (pathlines.vtp, from its measurement planes) as "
                  "tubes coloured by speed; not with `--style lic`"),
+      withoutDefault(numberOption("particle-tail-ms", "MS", 0, 1, 1000, "ms",
+                                  "`--pathlines`: each pathline's particle at the frame's time "
+                                  "with a tail this long (the workstation's animation: 30), a "
+                                  "still of the animation"),
+                     "the whole pathlines"),
       flagOption(
           "annotate",
           "draws the orientation triad, scale bar, frame time and colour bar into the image"),

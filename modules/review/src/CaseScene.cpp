@@ -96,11 +96,12 @@ std::optional<std::pair<float, float>> addSurfaceVelocity(
 }
 
 render::ColourLegend addPathlines(render::Scene& scene, const PolylineSet& lines,
-                                  const std::vector<float>& speedsCmS, float radiusMm) {
+                                  const std::vector<float>& speedsCmS, float radiusMm,
+                                  const std::vector<float>* scaleSpeedsCmS) {
   if (speedsCmS.size() != lines.pointsLps.size())
     throw InputError("pathlines: " + std::to_string(speedsCmS.size()) + " speeds for " +
                      std::to_string(lines.pointsLps.size()) + " points");
-  std::vector<float> sorted = speedsCmS;
+  std::vector<float> sorted = scaleSpeedsCmS ? *scaleSpeedsCmS : speedsCmS;
   std::sort(sorted.begin(), sorted.end());
   // The 99th percentile, so that one fast point does not wash out the rest (1 cm/s at least).
   const float high =

@@ -76,6 +76,10 @@ class ProcessedCase {
   std::size_t frameOfLargestVortex(const std::string& criterion) const;
 
   TriangleMesh vesselSurface() const;  // throws InputError
+  // The frames' trigger times (analysis.pvd's) and the RR interval (metrics.json's), ms; throw
+  // InputError for a case without them.
+  std::vector<double> triggerTimesMs() const;
+  double rrIntervalMs() const;
   // The wall shear stress `process` wrote on the vessel surface (wall_shear_stress.pvd, and TAWSS
   // and OSI on vessel_surface.vtp); no frames when the case has none (processed before it was
   // measured). Throws InputError for damaged files.

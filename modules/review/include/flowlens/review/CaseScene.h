@@ -42,12 +42,14 @@ CaseFrameScene caseScene(const pipeline::ProcessedCase& processed, const std::st
 // its speed crosses into another step. Cutaways, smart transparency and the flow texture apply
 // to them as to any surface. At most kMaxPathlineTubes lines are drawn, evenly chosen: each adds
 // two layers where it crosses a pixel, and the illustration buffer holds 128. Returns the legend
-// of their colours.
+// of their colours. `scaleSpeedsCmS` (if given) sets the scale instead: the whole pathlines'
+// speeds, for a part of them (particles with tails) coloured alike in every frame.
 inline constexpr int kPathlineColourBins = 8;
 inline constexpr float kPathlineTubeRadiusMm = 0.6f;  // thin beside a vessel, a few pixels whole
 inline constexpr std::size_t kMaxPathlineTubes = 100;
 render::ColourLegend addPathlines(render::Scene& scene, const PolylineSet& lines,
-                                  const std::vector<float>& speedsCmS, float radiusMm);
+                                  const std::vector<float>& speedsCmS, float radiusMm,
+                                  const std::vector<float>* scaleSpeedsCmS = nullptr);
 
 // The indices of the meshes of `role`.
 std::vector<std::size_t> meshesOfRole(const render::Scene& scene, render::MeshRole role);
