@@ -396,8 +396,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&pathlineTracer_, &QFutureWatcher<analysis::TracePolylines>::finished, this, [this] {
     if (!pathlinesAction_->isChecked()) return;
     tracedPathlines_ = pathlineTracer_.result();
-    statusBar()->showMessage(
-        QString("%1 pathlines from the planes").arg(tracedPathlines_.lines.lines.size()));
+    statusBar()->showMessage(QString("%1 pathlines from the %2")
+                                 .arg(tracedPathlines_.lines.lines.size())
+                                 .arg(fromSelectionAction_->isChecked() ? "selection" : "planes"));
     showPathlines();
   });
   connect(&wallShearComputer_,
@@ -486,6 +487,17 @@ void MainWindow::buildMenus() {
   pathlinesAction_->setToolTip(
       "Draw the blood's paths over one cycle from each measurement plane in the 3D view, "
       "coloured by speed (quantification.pathlines; docs/methods/particle-traces.md)");
+  fromSelectionAction_ = viewMenu->addAction("Pathlines from the &selection", this, [this] {
+    // Choosing it shows pathlines; leaving it goes back to the planes'.
+    if (fromSelectionAction_->isChecked()) pathlinesAction_->setChecked(true);
+    tracePathlines();
+  });
+  fromSelectionAction_->setObjectName("pathlinesFromSelection");
+  fromSelectionAction_->setCheckable(true);
+  fromSelectionAction_->setToolTip(
+      "Release the pathlines from the picked vortex or the brushed voxels of the frame shown "
+      "(nothing selected: from the whole vessel) instead of the planes; choose it again to "
+      "release them from a new selection or frame");
   particlesAction_ =
       viewMenu->addAction("Pathlines as moving &particles", this, [this] { showPathlines(); });
   particlesAction_->setObjectName("pathlineParticles");
@@ -670,13 +682,18 @@ void MainWindow::pickVortex(const Eigen::Vector3d& originLps, const Eigen::Vecto
                                : QString("no vortex there: the selection is cleared"));
 }
 
-void MainWindow::showSelection() {
+review::DegreeOfInterest MainWindow::selectionShown() const {
   const auto analysis = controller_.analysis();
-  review::DegreeOfInterest shown = brushed_;
   const auto f = static_cast<std::size_t>(frame());
   const auto* primary = analysis ? analysis->vortices.primary() : nullptr;
   if (state_.selectedTrack && primary && f < primary->regions.size())
-    shown = review::trackVoxels(primary->regions[f], f, state_.selectedTrack);
+    return review::trackVoxels(primary->regions[f], f, state_.selectedTrack);
+  return brushed_;
+}
+
+void MainWindow::showSelection() {
+  const auto f = static_cast<std::size_t>(frame());
+  const review::DegreeOfInterest shown = selectionShown();
   for (auto* v : slices_) v->setHighlight(shown);
   view3d_->setSelectedTrack(state_.selectedTrack);
   view3d_->setHighlight(!brushed_.empty() && brushed_.frame == f ? brushedSurface_

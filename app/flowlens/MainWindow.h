@@ -155,8 +155,9 @@ class MainWindow : public QMainWindow {
   void outlinePlane(int index);
   void choosePlaneTableFile();
   void pickVortex(const Eigen::Vector3d& originLps, const Eigen::Vector3d& directionLps);
-  void showSelection();     // the picked track's voxels in this frame, or the brushed ones
-  void restoreSelection();  // a restored session's, once its analysis is in
+  void showSelection();  // the picked track's voxels in this frame, or the brushed ones
+  review::DegreeOfInterest selectionShown() const;  // what showSelection shows
+  void restoreSelection();                          // a restored session's, once its analysis is in
   void rememberRecent(const QString& input);
   void refreshRecentMenu();
   void chooseStudyFolder();
@@ -245,6 +246,7 @@ class MainWindow : public QMainWindow {
   QFutureWatcher<analysis::TracePolylines> pathlineTracer_;  // a newer trace replaces an older
   analysis::TracePolylines tracedPathlines_;                 // the latest trace's
   QAction* particlesAction_ = nullptr;
+  QAction* fromSelectionAction_ = nullptr;
   QFutureWatcher<std::shared_ptr<const analysis::WallShear>> wallShearComputer_;
   std::shared_ptr<const pipeline::AnalysisResult> wallShearOf_;  // what it was computed on
   pipeline::WallShearInputs wallShearInputs_;                    // and with

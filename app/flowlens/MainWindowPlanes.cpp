@@ -185,7 +185,9 @@ void MainWindow::tracePathlines() {
   if (!pathlinesAction_) return;  // before the menus are built
   const auto segmentation = controller_.segmentation();
   const auto analysis = controller_.analysis();
-  if (!pathlinesAction_->isChecked() || !segmentation || !analysis || state_.planes.empty()) {
+  const bool fromSelection = fromSelectionAction_ && fromSelectionAction_->isChecked();
+  if (!pathlinesAction_->isChecked() || !segmentation || !analysis ||
+      (state_.planes.empty() && !fromSelection)) {
     view3d_->setPathlines({}, {});
     if (pathlinesAction_->isChecked())
       statusBar()->showMessage("pathlines: place a measurement plane on the results first");
@@ -193,6 +195,17 @@ void MainWindow::tracePathlines() {
   }
   pipeline::CaseParameters p = shownParameters_;
   p.quantification.planes = state_.planes;  // the review's planes, as the export measures them
+  if (fromSelection) {
+    const auto f = static_cast<std::size_t>(std::max(frame(), 0));
+    auto voxels = selectionShown().voxels;  // empty: the whole vessel
+    pathlineTracer_.setFuture(
+        QtConcurrent::run([p, segmentation, analysis, voxels = std::move(voxels), f] {
+          lowerThisThreadsPriority();
+          return analysis::tracePolylines(
+              pipeline::regionPathlines(p, segmentation.get(), analysis.get(), voxels, f));
+        }));
+    return;
+  }
   pathlineTracer_.setFuture(QtConcurrent::run([p, segmentation, analysis] {
     lowerThisThreadsPriority();
     return analysis::tracePolylines(

@@ -26,6 +26,7 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -1177,6 +1178,19 @@ class WorkstationTest : public QObject {
                                                  "/3d_pathline_particles.png");
     particles->trigger();
     QCOMPARE(pathlineTriangles(), whole);
+    // View > Pathlines from the selection: released from the selected voxels of the frame shown
+    // (here none: the whole vessel), traced off the GUI thread; leaving it, the planes' again.
+    QAction* fromSelection = window_->findChild<QAction*>("pathlinesFromSelection");
+    QVERIFY(fromSelection && !fromSelection->isChecked());
+    fromSelection->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(
+        window_->statusBar()->currentMessage().contains("pathlines from the selection"), 60000);
+    qInfo("%s", qPrintable(window_->statusBar()->currentMessage()));
+    QVERIFY(window_->view3d()->hasPathlines() && pathlineTriangles() != whole);
+    fromSelection->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(
+        window_->statusBar()->currentMessage().contains("pathlines from the planes"), 60000);
+    QTRY_COMPARE_WITH_TIMEOUT(pathlineTriangles(), whole, 10000);
     pathlines->trigger();
     QVERIFY(!window_->view3d()->hasPathlines() && pathlineMeshes() == 0);
     // At 1280 x 720 (a laptop's screen) the window fits: the panels scroll instead of holding

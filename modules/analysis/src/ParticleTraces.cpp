@@ -271,6 +271,22 @@ std::vector<PathlineSeed> planeSeeds(const MeasurementPlane& plane,
   return seeds;
 }
 
+std::vector<PathlineSeed> regionSeeds(const std::vector<std::uint32_t>& voxels, double spacingMm,
+                                      double timeMs, const VelocityField& field) {
+  const VolumeGeometry& g = field.grid();
+  std::array<int, 3> every{};
+  for (int a = 0; a < 3; ++a)
+    every[a] = std::max(1, static_cast<int>(std::lround(spacingMm / g.spacingMm[a])));
+  std::vector<PathlineSeed> seeds;
+  for (const std::uint32_t v : voxels) {
+    const auto ijk = g.ijkOf(v);
+    if (ijk[0] % every[0] || ijk[1] % every[1] || ijk[2] % every[2]) continue;
+    const Eigen::Vector3d p = g.lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2]));
+    if (field.inLumen(p)) seeds.push_back({p, timeMs});
+  }
+  return seeds;
+}
+
 TracePolylines tracePolylines(const std::vector<ParticleTrace>& traces) {
   TracePolylines out;
   for (const auto& trace : traces) {

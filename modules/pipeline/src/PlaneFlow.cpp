@@ -73,6 +73,25 @@ std::vector<analysis::ParticleTrace> planePathlines(const CaseParameters& p,
   return analysis::pathlines(field, seeds, p.quantification.pathlines.tracing, progress);
 }
 
+std::vector<analysis::ParticleTrace> regionPathlines(const CaseParameters& p,
+                                                     const SegmentationResult* segmentation,
+                                                     const AnalysisResult* analysis,
+                                                     std::vector<std::uint32_t> voxels,
+                                                     std::size_t frame, const Progress& progress) {
+  if (!tracesPathlines(p, segmentation, analysis)) return {};
+  const FlowSeries& filtered = *analysis->filtered;
+  if (frame >= filtered.frameCount()) return {};
+  const auto& vessel = segmentation->segmentation.mask;
+  if (voxels.empty())
+    for (std::size_t v = 0; v < vessel.size(); ++v)
+      if (vessel[v]) voxels.push_back(static_cast<std::uint32_t>(v));
+  const analysis::VelocityField field(filtered, analysis->rrIntervalMs, &vessel);
+  return analysis::pathlines(field,
+                             analysis::regionSeeds(voxels, p.quantification.pathlines.seedSpacingMm,
+                                                   filtered.triggerTimesMs[frame], field),
+                             p.quantification.pathlines.tracing, progress);
+}
+
 std::vector<std::vector<analysis::ParticleTrace>> planeStreamlines(
     const CaseParameters& p, const SegmentationResult* segmentation, const AnalysisResult* analysis,
     const Progress& progress) {

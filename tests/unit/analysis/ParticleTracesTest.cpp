@@ -293,3 +293,40 @@ TEST(Streamlines, StopWhereTheFlowStandsStillAndTracesBecomePolylines) {
   EXPECT_EQ(lines.speedsCmS.size(), lines.lines.pointsLps.size());
   EXPECT_EQ(lines.seeds.front(), 0.0f);
 }
+
+TEST(RegionSeeds, EveryNthVoxelOfTheRegionInTheLumenReleasedAtItsTime) {
+  // A ball of radius 6 mm in a 20 mm cube of 1 x 1 x 2 mm voxels; the region its voxels. Seeds
+  // 2 mm apart: every 2nd voxel along i and j, every one along k, all in the lumen.
+  FlowSeries s;
+  s.geometry.size = {20, 20, 10};
+  s.geometry.spacingMm = {1.0, 1.0, 2.0};
+  s.allocate(s.geometry, 3);
+  s.triggerTimesMs = {0.0, 100.0, 200.0};
+  std::vector<std::uint8_t> lumen(s.geometry.voxelCount(), 0);
+  std::vector<std::uint32_t> region;
+  const Eigen::Vector3d centre(9.5, 9.5, 9.0);
+  for (std::size_t v = 0; v < lumen.size(); ++v) {
+    const auto ijk = s.geometry.ijkOf(v);
+    if ((s.geometry.lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2])) - centre).norm() <= 6.0) {
+      lumen[v] = 1;
+      region.push_back(static_cast<std::uint32_t>(v));
+    }
+  }
+  const analysis::VelocityField field(s, 300.0, &lumen);
+  const auto seeds = analysis::regionSeeds(region, 2.0, 100.0, field);
+  std::size_t expected = 0;
+  for (const std::uint32_t v : region) {
+    const auto ijk = s.geometry.ijkOf(v);
+    const Eigen::Vector3d p = s.geometry.lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2]));
+    expected += ijk[0] % 2 == 0 && ijk[1] % 2 == 0 && field.inLumen(p);
+  }
+  ASSERT_GT(expected, 50u);
+  EXPECT_EQ(seeds.size(), expected);
+  for (const auto& seed : seeds) {
+    EXPECT_EQ(seed.timeMs, 100.0);
+    EXPECT_TRUE(field.inLumen(seed.lps));
+    const Eigen::Vector3d ijk = s.geometry.ijkFromLps(seed.lps);
+    EXPECT_NEAR(std::fmod(ijk[0], 2.0), 0.0, 1e-9);
+    EXPECT_NEAR(std::fmod(ijk[1], 2.0), 0.0, 1e-9);
+  }
+}

@@ -105,6 +105,13 @@ std::vector<PathlineSeed> planeSeeds(const MeasurementPlane& plane,
                                      const PlanePathlineParameters& parameters, double firstFrameMs,
                                      const VelocityField& field);
 
+// Pathlines from a region of the grid (brushed voxels, a vortex, the whole lumen): a seed at every
+// voxel of `voxels` (linear indices) on a lattice about `spacingMm` apart (every n-th voxel along
+// each axis, n the spacing over the axis' voxel size, at least 1), where the field has lumen, all
+// released at `timeMs`.
+std::vector<PathlineSeed> regionSeeds(const std::vector<std::uint32_t>& voxels, double spacingMm,
+                                      double timeMs, const VelocityField& field);
+
 // The traces as polylines (those of fewer than two points left out) and their point arrays, in the
 // order time_ms, speed_cm_per_s, seed.
 struct TracePolylines {

@@ -45,6 +45,15 @@ std::vector<analysis::ParticleTrace> planePathlines(const CaseParameters& p,
                                                     const AnalysisResult* analysis,
                                                     const Progress& progress = {});
 
+// Pathlines released at `frame`'s trigger time from the voxels of a region (`voxels`, linear
+// indices: brushed voxels, a vortex's; empty: the whole vessel) on the planes' seed spacing
+// (quantification.pathlines; analysis::regionSeeds), for one RR interval each, through the
+// analysis' filtered velocity within the vessel: empty while a result is missing or with a seed
+// spacing of 0. Cancellable.
+std::vector<analysis::ParticleTrace> regionPathlines(
+    const CaseParameters& p, const SegmentationResult* segmentation, const AnalysisResult* analysis,
+    std::vector<std::uint32_t> voxels, std::size_t frame, const Progress& progress = {});
+
 // Streamlines of each frame through the pathlines' seeds on the planes (their lattice, once:
 // quantification.pathlines.seed_spacing_mm), both ways, in the analysis' filtered velocity
 // within the vessel: [frame][trace]; empty where planePathlines is. Cancellable.
