@@ -54,26 +54,30 @@ LumenNumbering numberLumen(const VolumeGeometry& g, const std::vector<std::uint8
 
 namespace {
 
-// The least-squares system over the lumen's edges: for each pair of 6-neighbours i, j in the
-// lumen, p_j - p_i should equal the mean gradient of the two dotted with the edge (weight
-// 1 / |edge|^2). Its normal equations are the pressure Poisson equation with the wall's Neumann
-// condition (no edge leaves the lumen). The matrix depends on the lumen only.
+// Calls visit(i, j, axis) for each pair of 6-neighbouring unknowns, j one step along `axis`.
+template <class Visit>
+void forEachEdge(const VolumeGeometry& g, const LumenNumbering& numbering, const Visit& visit) {
+  for (std::size_t i = 0; i < numbering.voxelOf.size(); ++i)
+    for (int axis = 0; axis < 3; ++axis) {
+      const std::ptrdiff_t n = neighbour(g, numbering.voxelOf[i], axis, 1);
+      if (n < 0 || numbering.unknownOf[std::size_t(n)] < 0) continue;
+      visit(i, std::size_t(numbering.unknownOf[std::size_t(n)]), axis);
+    }
+}
+
+// The least-squares system over the lumen's edges (LumenPotential.h): phi_j - phi_i should
+// equal the field's mean at the two dotted with the edge, weight 1 / |edge|^2. The matrix depends
+// on the lumen only.
 Eigen::SparseMatrix<double> edgeLaplacian(const VolumeGeometry& g,
                                           const LumenNumbering& numbering) {
   std::vector<Eigen::Triplet<double>> entries;
-  for (std::size_t i = 0; i < numbering.voxelOf.size(); ++i) {
-    const std::size_t v = numbering.voxelOf[i];
-    for (int axis = 0; axis < 3; ++axis) {
-      const std::ptrdiff_t n = neighbour(g, v, axis, 1);
-      if (n < 0 || numbering.unknownOf[std::size_t(n)] < 0) continue;
-      const auto j = std::size_t(numbering.unknownOf[std::size_t(n)]);
-      const double edgeMm = g.spacingMm[axis], w = 1.0 / (edgeMm * edgeMm);
-      entries.emplace_back(i, i, w);
-      entries.emplace_back(j, j, w);
-      entries.emplace_back(i, j, -w);
-      entries.emplace_back(j, i, -w);
-    }
-  }
+  forEachEdge(g, numbering, [&](std::size_t i, std::size_t j, int axis) {
+    const double w = 1.0 / (g.spacingMm[axis] * g.spacingMm[axis]);
+    entries.emplace_back(i, i, w);
+    entries.emplace_back(j, j, w);
+    entries.emplace_back(i, j, -w);
+    entries.emplace_back(j, i, -w);
+  });
   const auto size = Eigen::Index(numbering.voxelOf.size());
   Eigen::SparseMatrix<double> a(size, size);
   a.setFromTriplets(entries.begin(), entries.end());
@@ -83,19 +87,13 @@ Eigen::SparseMatrix<double> edgeLaplacian(const VolumeGeometry& g,
 Eigen::VectorXd edgeRightHandSide(const VolumeGeometry& g, const LumenNumbering& numbering,
                                   const std::vector<Eigen::Vector3d>& field) {
   Eigen::VectorXd b = Eigen::VectorXd::Zero(Eigen::Index(numbering.voxelOf.size()));
-  for (std::size_t i = 0; i < numbering.voxelOf.size(); ++i) {
-    const std::size_t v = numbering.voxelOf[i];
-    for (int axis = 0; axis < 3; ++axis) {
-      const std::ptrdiff_t n = neighbour(g, v, axis, 1);
-      if (n < 0 || numbering.unknownOf[std::size_t(n)] < 0) continue;
-      const auto j = std::size_t(numbering.unknownOf[std::size_t(n)]);
-      const double edgeMm = g.spacingMm[axis], w = 1.0 / (edgeMm * edgeMm);
-      const Eigen::Vector3d edge = g.direction.col(axis) * edgeMm;
-      const double drop = 0.5 * (field[i] + field[j]).dot(edge);  // phi_j - phi_i
-      b[Eigen::Index(i)] -= w * drop;
-      b[Eigen::Index(j)] += w * drop;
-    }
-  }
+  forEachEdge(g, numbering, [&](std::size_t i, std::size_t j, int axis) {
+    const double edgeMm = g.spacingMm[axis], w = 1.0 / (edgeMm * edgeMm);
+    const Eigen::Vector3d edge = g.direction.col(axis) * edgeMm;
+    const double drop = 0.5 * (field[i] + field[j]).dot(edge);  // phi_j - phi_i
+    b[Eigen::Index(i)] -= w * drop;
+    b[Eigen::Index(j)] += w * drop;
+  });
   return b;
 }
 

@@ -7,6 +7,7 @@
 
 #include "LumenPotential.h"
 #include "PeriodicFrames.h"
+#include "SiUnits.h"
 #include "flowlens/analysis/VelocityGradient.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/Geometry.h"
@@ -14,11 +15,7 @@
 namespace flowlens::analysis {
 namespace {
 
-// Unit conversions to SI of the study's cm/s, mm and ms.
-constexpr double kMPerSPerCmS = 1e-2;
-constexpr double kMPerMm = 1e-3;
-constexpr double kSPerMs = 1e-3;
-constexpr double kPaSPerMPaS = 1e-3;
+using namespace detail;  // SiUnits.h
 
 // d^2 u / dx_axis^2 of one velocity component at a lumen voxel, (cm/s) / mm^2: central where
 // both neighbours are in the lumen, one-sided (three voxels into the lumen) at its wall, 0 where

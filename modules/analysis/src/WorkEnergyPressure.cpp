@@ -7,6 +7,7 @@
 #include <string>
 
 #include "PeriodicFrames.h"
+#include "SiUnits.h"
 #include "flowlens/analysis/VelocityGradient.h"
 #include "flowlens/core/Error.h"
 #include "flowlens/core/Geometry.h"
@@ -14,11 +15,7 @@
 namespace flowlens::analysis {
 namespace {
 
-constexpr double kMPerSPerCmS = 1e-2;
-constexpr double kM2PerMm2 = 1e-6;
-constexpr double kM3PerMm3 = 1e-9;
-constexpr double kMlPerMm3 = 1e-3;
-constexpr double kPaSPerMPaS = 1e-3;
+using namespace detail;  // SiUnits.h
 
 // A plane's disk, with its normal turned so that the region between the planes lies on the
 // side it points away from (the outlet) or towards (the inlet).
