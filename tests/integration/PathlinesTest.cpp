@@ -31,9 +31,7 @@ TEST(Pathlines, FromThePlanesStayInTheArchAndCarryTheBloodOverIt) {
       << log;
   // The arch as the phantom was written (Phantoms.h's defaults about phantom.json's centre):
   // the ascending leg at P = centre - 35 mm, the descending one at P = centre + 35 mm.
-  const auto written = nlohmann::json::parse(std::ifstream(dir / "case" / "phantom.json"));
-  const auto c = written.at("centre_lps_mm");
-  const Eigen::Vector3d centre(c[0].get<double>(), c[1].get<double>(), c[2].get<double>());
+  const Eigen::Vector3d centre = test::writtenPhantomCentre(dir / "case");
   phantom::AorticArchPhantom arch;
   arch.setCentre(centre);
   const double wallMm = arch.params().tubeRadiusMm;

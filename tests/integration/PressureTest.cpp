@@ -94,10 +94,10 @@ TEST(Pressure, AcrossTheStenosisWithinFifteenPercentOfThePhantomsBalance) {
       test::runCli("phantom --out " + (dir / "case").string() + " --shape stenosis --quiet", &log),
       0)
       << log;
-  const auto written = nlohmann::json::parse(std::ifstream(dir / "case" / "phantom.json"));
-  const auto c = written.at("centre_lps_mm");
-  const Eigen::Vector3d centre(c[0].get<double>(), c[1].get<double>(), c[2].get<double>());
-  const double peak = written.at("peak_speed_cm_per_s").get<double>();
+  const Eigen::Vector3d centre = test::writtenPhantomCentre(dir / "case");
+  const double peak = nlohmann::json::parse(std::ifstream(dir / "case" / "phantom.json"))
+                          .at("peak_speed_cm_per_s")
+                          .get<double>();
   // Planes 25 mm either side of the throat (the stenosis reaches 15 mm) and at the throat.
   const auto plane = [&](const char* name, double z) {
     const Eigen::Vector3d at = centre + Eigen::Vector3d(0, 0, z);

@@ -29,9 +29,7 @@ TEST(PulseWave, AlongTheArchWithinTenPercentByEachMethod) {
       << log;
   // The arch about phantom.json's centre (Phantoms.h's defaults): the legs at P = centre -+ 35
   // mm, the arch's top 22.5 + 35 mm above the centre; planes 40 mm below the arch's start.
-  const auto written = nlohmann::json::parse(std::ifstream(dir / "case" / "phantom.json"));
-  const auto c = written.at("centre_lps_mm");
-  const Eigen::Vector3d centre(c[0].get<double>(), c[1].get<double>(), c[2].get<double>());
+  const Eigen::Vector3d centre = test::writtenPhantomCentre(dir / "case");
   const phantom::AorticArchParams arch;
   const double start = 0.5 * (arch.legLengthMm - arch.archRadiusMm);  // above the centre
   const auto plane = [&](const char* name, const Eigen::Vector3d& at, const Eigen::Vector3d& n) {

@@ -65,10 +65,8 @@ ArchWallShear archWallShear(const test::TempDir& dir, const std::string& phantom
                    &log),
       0)
       << log;
-  const auto written = nlohmann::json::parse(std::ifstream(dir / "case" / "phantom.json"));
-  const auto c = written.at("centre_lps_mm");
   phantom::AorticArchPhantom arch;
-  arch.setCentre({c[0].get<double>(), c[1].get<double>(), c[2].get<double>()});
+  arch.setCentre(test::writtenPhantomCentre(dir / "case"));
   ArchWallShear out;
   out.theCase = std::make_unique<Case>(dir / "case" / "dicom");
   CaseParameters& p = out.parameters;

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -140,6 +141,12 @@ std::vector<std::vector<std::string>> readCsvRows(const std::filesystem::path& f
     rows.push_back(cells);
   }
   return rows;
+}
+
+Eigen::Vector3d writtenPhantomCentre(const std::filesystem::path& caseDir) {
+  const auto written = nlohmann::json::parse(std::ifstream(caseDir / "phantom.json"));
+  const auto c = written.at("centre_lps_mm");
+  return {c[0].get<double>(), c[1].get<double>(), c[2].get<double>()};
 }
 
 int runCli(const std::string& arguments, std::string* output) {

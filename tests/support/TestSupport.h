@@ -73,6 +73,10 @@ std::vector<std::vector<std::string>> readCsvRows(const std::filesystem::path& f
 // Runs flowlens-cli (FLOWLENS_CLI) with the arguments; exit status, and its output in `output`.
 int runCli(const std::string& arguments, std::string* output = nullptr);
 
+// The centre (LPS mm) a `flowlens-cli phantom --out DIR` case was written about (DIR's
+// phantom.json), which the phantoms' geometry is relative to (phantom/Phantoms.h).
+Eigen::Vector3d writtenPhantomCentre(const std::filesystem::path& caseDir);
+
 // Runs a shell command; returns its exit status and puts stdout+stderr into `output`.
 int runCommand(const std::string& command, std::string* output = nullptr);
 bool toolAvailable(const std::string& tool);
