@@ -73,7 +73,7 @@ TEST(Regress, PassesUnchangedAndNamesAChangedParameterOrVoxel) {
       0)
       << output;
   // One check per case metric (pipeline/CaseMetrics.cpp) and the others of docs/regression.md.
-  EXPECT_NE(output.find("21 of 21 checks passed"), std::string::npos) << output;
+  EXPECT_NE(output.find("22 of 22 checks passed"), std::string::npos) << output;
   ASSERT_TRUE(fs::exists(baseline / "render.png"));
   const std::string checkJunit = "/usr/bin/python3 " FLOWLENS_TEST_SCRIPTS "/check_junit.py ";
   EXPECT_EQ(test::runCommand(checkJunit + junit.string() + " 0 2>&1", &output), 0) << output;
@@ -89,7 +89,7 @@ TEST(Regress, PassesUnchangedAndNamesAChangedParameterOrVoxel) {
     io::writePng(baseline / "render.png", png);
     EXPECT_EQ(regress(input + " --baseline " + baseline.string(), &output), 1);
     EXPECT_NE(output.find("FAIL image render: "), std::string::npos) << output;
-    EXPECT_NE(output.find("20 of 21 checks passed"), std::string::npos) << output;
+    EXPECT_NE(output.find("21 of 22 checks passed"), std::string::npos) << output;
     std::ofstream(baseline / "render.png", std::ios::binary) << original;
   }
 

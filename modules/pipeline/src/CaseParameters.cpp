@@ -20,8 +20,10 @@ using nlohmann::json;
 
 constexpr const char* kFormat = "FlowLens process parameters";
 // 2: vortices.min_region_voxels and residual_vorticity_time_window_ms replace version 1's
-// min_region_volume_ml and residual_vorticity_time_average (issue 33); version 1 files are read.
-constexpr int kVersion = 2;
+// min_region_volume_ml and residual_vorticity_time_average (issue 33). 3: blood's viscosity is
+// quantification.blood's, not quantification.wall_shear's (the relative pressure shares it).
+// Version 1 and 2 files are read.
+constexpr int kVersion = 3;
 
 // A version 1 file in version 2's keys: the time average's switch becomes the window (off: 0,
 // on: the default); the minimum region volume in ml has no exact voxel count without the study's
@@ -34,6 +36,18 @@ json fromVersion1(json j) {
     v.erase("residual_vorticity_time_average");
   }
   v.erase("min_region_volume_ml");
+  return j;
+}
+
+// A version 2 file in version 3's keys.
+json fromVersion2(json j) {
+  if (!j.contains("quantification") || !j["quantification"].is_object()) return j;
+  auto& q = j["quantification"];
+  if (q.contains("wall_shear") && q["wall_shear"].is_object() &&
+      q["wall_shear"].contains("viscosity_mPa_s")) {
+    q["blood"]["viscosity_mPa_s"] = q["wall_shear"]["viscosity_mPa_s"];
+    q["wall_shear"].erase("viscosity_mPa_s");
+  }
   return j;
 }
 
@@ -125,9 +139,12 @@ CaseParameters parametersFromJson(const nlohmann::json& given, const std::string
   if (!given.is_object()) throw InputError(source + ": the parameters must be a JSON object");
   if (given.contains("format") && given.at("format") != kFormat)
     fail(source, "format", std::string("must be \"") + kFormat + "\"");
-  if (given.contains("version") && given.at("version") != kVersion && given.at("version") != 1)
-    fail(source, "version", "must be 1 or " + std::to_string(kVersion));
-  const json j = given.value("version", kVersion) == 1 ? fromVersion1(given) : given;
+  const json version = given.value("version", json(kVersion));
+  if (version != 1 && version != 2 && version != kVersion)
+    fail(source, "version", "must be 1, 2 or " + std::to_string(kVersion));
+  const json j = version == 1   ? fromVersion2(fromVersion1(given))
+                 : version == 2 ? fromVersion2(given)
+                                : given;
   checkKnownKeys(j, "", source);
   CaseParameters p;
   for (const auto& s : parameterSchema()) {

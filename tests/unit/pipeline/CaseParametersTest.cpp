@@ -91,7 +91,7 @@ TEST(CaseParameters, UnknownKeysWrongTypesAndOutOfRangeValuesNameTheKey) {
                 .find("'quantification.consistency.checks[0].outlets' needs one plane name"),
             std::string::npos)
       << errorOf({{"quantification", {{"consistency", {{"checks", {{{"inlets", {"a"}}}}}}}}}});
-  EXPECT_NE(errorOf({{"version", 3}}).find("p.json"), std::string::npos);
+  EXPECT_NE(errorOf({{"version", 4}}).find("p.json"), std::string::npos);
   EXPECT_NE(errorOf({{"filter", 3}}).find("'filter' must be an object"), std::string::npos);
 }
 
@@ -176,7 +176,7 @@ TEST(CaseParameters, WholeNumbersMustBeWholeAndInRange) {
 // A version 1 parameters.json (before issue 33) is still read: its time average's switch
 // becomes the window (off: 0 ms), its minimum region volume in ml gives way to the default voxel
 // count; anything else of it stands.
-TEST(CaseParameters, AVersionOneFileIsReadInVersionTwosKeys) {
+TEST(CaseParameters, AVersionOneFileIsReadInTodaysKeys) {
   const nlohmann::json v1 = {{"format", "FlowLens process parameters"},
                              {"version", 1},
                              {"vortices",
@@ -187,9 +187,24 @@ TEST(CaseParameters, AVersionOneFileIsReadInVersionTwosKeys) {
   EXPECT_EQ(p.vortices.residualVorticityTimeWindowMs, 0.0);
   EXPECT_EQ(p.vortices.minRegionVoxels, CaseParameters{}.vortices.minRegionVoxels);
   EXPECT_EQ(p.vortices.seedFraction, 0.4);
-  EXPECT_EQ(toJson(p).at("version"), 2);
+  EXPECT_EQ(toJson(p).at("version"), 3);
   // Version 2 knows neither old key.
   nlohmann::json v2 = v1;
   v2["version"] = 2;
+  EXPECT_THROW(parametersFromJson(v2, "new.json"), InputError);
+}
+
+// A version 2 parameters.json (before the relative pressure) is still read: its wall shear's
+// viscosity is blood's; version 3 knows that key no more.
+TEST(CaseParameters, AVersionTwoFilesViscosityIsBloods) {
+  nlohmann::json v2 = {{"format", "FlowLens process parameters"},
+                       {"version", 2},
+                       {"quantification",
+                        {{"wall_shear", {{"viscosity_mPa_s", 4.5}, {"profile_depth_voxels", 3}}}}}};
+  const CaseParameters p = parametersFromJson(v2, "old.json");
+  EXPECT_EQ(p.quantification.blood.viscosityMPaS, 4.5);
+  EXPECT_EQ(p.quantification.wallShear.profileDepthVoxels, 3.0);
+  EXPECT_EQ(toJson(p).at("quantification").at("blood").at("viscosity_mPa_s"), 4.5);
+  v2["version"] = 3;
   EXPECT_THROW(parametersFromJson(v2, "new.json"), InputError);
 }
