@@ -109,13 +109,7 @@ TEST(Pressure, AcrossTheStenosisWithinFifteenPercentOfThePhantomsBalance) {
   const nlohmann::json planes = {
       {"quantification",
        {{"planes", {plane("upstream", -25), plane("throat", 0), plane("downstream", 25)}}}}};
-  std::ofstream(dir / "planes.json") << planes.dump();
-  ASSERT_EQ(test::runCli("process " + (dir / "case" / "dicom").string() + " --out " +
-                             (dir / "out").string() + " --params " +
-                             (dir / "planes.json").string() + " --no-cache --quiet",
-                         &log),
-            0)
-      << log;
+  ASSERT_EQ(test::processWithParameters(dir / "case", dir / "out", planes.dump(), &log), 0) << log;
   const auto metrics = nlohmann::json::parse(std::ifstream(dir / "out" / "metrics.json"));
   const auto& pressure = metrics.at("relative_pressure");
   ASSERT_EQ(pressure.at("drops").size(), 2u) << pressure.dump();

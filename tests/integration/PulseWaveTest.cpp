@@ -46,13 +46,7 @@ TEST(PulseWave, AlongTheArchWithinTenPercentByEachMethod) {
           plane("top", centre + Eigen::Vector3d(0, 0, start + arch.archRadiusMm), {0, 1, 0}),
           plane("descending", centre + Eigen::Vector3d(0, arch.archRadiusMm, start - 40),
                 {0, 0, -1})}}}}};
-  std::ofstream(dir / "planes.json") << planes.dump();
-  ASSERT_EQ(test::runCli("process " + (dir / "case" / "dicom").string() + " --out " +
-                             (dir / "out").string() + " --params " +
-                             (dir / "planes.json").string() + " --no-cache --quiet",
-                         &log),
-            0)
-      << log;
+  ASSERT_EQ(test::processWithParameters(dir / "case", dir / "out", planes.dump(), &log), 0) << log;
   const auto metrics = nlohmann::json::parse(std::ifstream(dir / "out" / "metrics.json"));
   const auto& wave = metrics.at("pulse_wave_velocity");
   ASSERT_TRUE(wave.at("not_measured").is_null()) << wave.dump();

@@ -149,6 +149,15 @@ Eigen::Vector3d writtenPhantomCentre(const std::filesystem::path& caseDir) {
   return {c[0].get<double>(), c[1].get<double>(), c[2].get<double>()};
 }
 
+int processWithParameters(const std::filesystem::path& caseDir, const std::filesystem::path& out,
+                          const std::string& parametersJson, std::string* output) {
+  const std::filesystem::path file = out.string() + "_parameters.json";
+  std::ofstream(file) << parametersJson;
+  return runCli("process " + (caseDir / "dicom").string() + " --out " + out.string() +
+                    " --params " + file.string() + " --no-cache --quiet",
+                output);
+}
+
 int runCli(const std::string& arguments, std::string* output) {
   return runCommand(std::string(FLOWLENS_CLI) + " " + arguments, output);
 }

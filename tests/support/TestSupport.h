@@ -77,6 +77,12 @@ int runCli(const std::string& arguments, std::string* output = nullptr);
 // phantom.json), which the phantoms' geometry is relative to (phantom/Phantoms.h).
 Eigen::Vector3d writtenPhantomCentre(const std::filesystem::path& caseDir);
 
+// `process CASE/dicom --out CASE/../OUT --params FILE --no-cache --quiet` of a phantom case
+// written by `flowlens-cli phantom --out CASE`, with `parameters` written to FILE (beside OUT):
+// the exit status, and its output in `output`.
+int processWithParameters(const std::filesystem::path& caseDir, const std::filesystem::path& out,
+                          const std::string& parametersJson, std::string* output = nullptr);
+
 // Runs a shell command; returns its exit status and puts stdout+stderr into `output`.
 int runCommand(const std::string& command, std::string* output = nullptr);
 bool toolAvailable(const std::string& tool);

@@ -281,7 +281,7 @@ std::vector<PathlineSeed> regionSeeds(const std::vector<std::uint32_t>& voxels, 
   for (const std::uint32_t v : voxels) {
     const auto ijk = g.ijkOf(v);
     if (ijk[0] % every[0] || ijk[1] % every[1] || ijk[2] % every[2]) continue;
-    const Eigen::Vector3d p = g.lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2]));
+    const Eigen::Vector3d p = g.lpsOfVoxel(v);
     if (field.inLumen(p)) seeds.push_back({p, timeMs});
   }
   return seeds;

@@ -36,11 +36,6 @@ Disk diskOf(const MeasurementPlane& plane) {
   return {plane.centreLps, plane.normalLps.normalized(), plane.radiusMm};
 }
 
-Eigen::Vector3d voxelLps(const VolumeGeometry& g, std::size_t v) {
-  const auto ijk = g.ijkOf(v);
-  return g.lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2]));
-}
-
 struct Region {
   std::vector<std::size_t> voxels;
   // The signed distance to the outlet's disk of a region voxel next to it (its side of it).
@@ -68,7 +63,7 @@ std::optional<Region> regionFrom(const VolumeGeometry& g, const std::vector<std:
   std::vector<std::size_t> stack;
   for (std::size_t v = 0; v < lumen.size(); ++v) {
     if (!lumen[v]) continue;
-    const Eigen::Vector3d x = voxelLps(g, v);
+    const Eigen::Vector3d x = g.lpsOfVoxel(v);
     const double s = side * inlet.signedDistance(x);
     if (s > 0.0 && s <= slabMm && (x - inlet.centre).norm() <= inlet.radiusMm + slabMm) {
       seen[v] = 1;
@@ -86,7 +81,7 @@ std::optional<Region> regionFrom(const VolumeGeometry& g, const std::vector<std:
     region.voxels.push_back(v);
     if (onGridFace(g, v)) region.open = "the vessel between them leaves the field of view";
     const auto ijk = g.ijkOf(v);
-    const Eigen::Vector3d x = voxelLps(g, v);
+    const Eigen::Vector3d x = g.lpsOfVoxel(v);
     for (int axis = 0; axis < 3; ++axis)
       for (const int sense : {-1, 1}) {
         const int to = ijk[axis] + sense;
@@ -95,7 +90,7 @@ std::optional<Region> regionFrom(const VolumeGeometry& g, const std::vector<std:
         if (!lumen[n]) continue;
         // Crossings first, also towards voxels already reached: a fill that passed round a disk
         // meets it from the wrong side there.
-        const Eigen::Vector3d y = voxelLps(g, n);
+        const Eigen::Vector3d y = g.lpsOfVoxel(n);
         if (inlet.crossedBy(x, y)) {
           if (side * inlet.signedDistance(x) <= 0.0)
             region.open =

@@ -13,11 +13,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-Eigen::Vector3d voxelLps(const VolumeGeometry& g, std::size_t v) {
-  const auto ijk = g.ijkOf(v);
-  return g.lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2]));
-}
-
 }  // namespace
 
 std::optional<analysis::RelativePressure> caseRelativePressure(
@@ -40,7 +35,7 @@ std::optional<PressureReference> pressureReference(const CaseParameters& p, cons
   double nearest = std::numeric_limits<double>::infinity();
   for (std::size_t v = 0; v < field.pieceOf.size(); ++v) {
     if (field.pieceOf[v] < 0) continue;
-    const Eigen::Vector3d d = voxelLps(g, v) - plane.centreLpsMm;
+    const Eigen::Vector3d d = g.lpsOfVoxel(v) - plane.centreLpsMm;
     const double along = d.dot(n);
     if (std::abs(along) > halfVoxel || (d - along * n).norm() > plane.radiusMm) continue;
     voxels.push_back(v);
@@ -54,7 +49,7 @@ std::optional<PressureReference> pressureReference(const CaseParameters& p, cons
   std::size_t count = 0;
   for (const std::size_t v : voxels)
     if (field.pieceOf[v] == piece) {
-      sum += voxelLps(g, v);
+      sum += g.lpsOfVoxel(v);
       ++count;
     }
   Eigen::Vector3d point = sum / double(count);
@@ -63,9 +58,9 @@ std::optional<PressureReference> pressureReference(const CaseParameters& p, cons
     double best = std::numeric_limits<double>::infinity();
     const Eigen::Vector3d centroid = point;
     for (const std::size_t v : voxels)
-      if (field.pieceOf[v] == piece && (voxelLps(g, v) - centroid).norm() < best) {
-        best = (voxelLps(g, v) - centroid).norm();
-        point = voxelLps(g, v);
+      if (field.pieceOf[v] == piece && (g.lpsOfVoxel(v) - centroid).norm() < best) {
+        best = (g.lpsOfVoxel(v) - centroid).norm();
+        point = g.lpsOfVoxel(v);
       }
   }
   return PressureReference{plane.name, point, piece};

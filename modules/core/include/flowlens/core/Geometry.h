@@ -31,6 +31,11 @@ struct VolumeGeometry {
   }
   // Position (mm, LPS) of a continuous voxel index.
   Eigen::Vector3d lpsFromIjk(const Eigen::Vector3d& ijk) const;
+  // Position (mm, LPS) of the centre of the voxel at a linear index.
+  Eigen::Vector3d lpsOfVoxel(std::size_t index) const {
+    const auto ijk = ijkOf(index);
+    return lpsFromIjk(Eigen::Vector3d(ijk[0], ijk[1], ijk[2]));
+  }
   // Continuous voxel index of a position (mm, LPS).
   Eigen::Vector3d ijkFromLps(const Eigen::Vector3d& lps) const;
   // Axis-aligned bounding box in LPS of the voxel centres: {lowest corner, highest corner}.
