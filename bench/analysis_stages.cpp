@@ -1,7 +1,7 @@
-// Segmentation, POD, the vortex stage, pathlines, wall shear stress and relative pressure on the
-// demo-size aorta (192 x 144 x 26, 20 frames, SNR 15). Writes the vessel's snapshot matrix
-// (3L x N, float64, column-major) for the numpy SVD comparison in pod_vs_numpy.sh. Usage:
-// analysis_stages [snapshots.f64]
+// Segmentation, POD, the divergence-free filter, the vortex stage, pathlines, wall shear stress and
+// relative pressure on the demo-size aorta (192 x 144 x 26, 20 frames, SNR 15). Writes the vessel's
+// snapshot matrix (3L x N, float64, column-major) for the numpy SVD comparison in pod_vs_numpy.sh.
+// Usage: analysis_stages [snapshots.f64]
 
 #include <chrono>
 #include <cstdio>
@@ -10,6 +10,7 @@
 
 #include "DemoStudy.h"
 #include "WallClock.h"
+#include "flowlens/analysis/DivergenceFreeProjection.h"
 #include "flowlens/analysis/GaussianSmoothing.h"
 #include "flowlens/analysis/ParticleTraces.h"
 #include "flowlens/analysis/ProperOrthogonalDecomposition.h"
@@ -71,6 +72,16 @@ int main(int argc, char** argv) {
   t = seconds([&] { matched = analysis::gaussianSmoothMatchedTo(s, change, &seg.mask); });
   row("Gaussian smoothing matched to that change(t)", t,
       "sigma " + std::to_string(matched.sigmaVoxels) + " voxels");
+  {
+    FlowSeries projected = s;
+    std::vector<std::uint8_t> signal;
+    t = seconds([&] { signal = analysis::signalVoxels(s, seg.mask); });
+    const double signalTime = t;
+    t = seconds([&] { analysis::projectDivergenceFree(projected, signal, seg.mask); });
+    row("divergence-free projection, all frames", t,
+        std::to_string(analysis::kProjectionPasses) + " passes of a DCT solve per frame; " +
+            "its signal mask " + std::to_string(signalTime) + " s");
+  }
   double gradientTime = 0.0, lambda2Time = 0.0, rvTime = 0.0;
   for (int f = 0; f < frames; ++f) {
     analysis::GradientField g;

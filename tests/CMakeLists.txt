@@ -42,6 +42,7 @@ flowlens_add_gtest(analysis_tests
           unit/analysis/VelocityNoiseTest.cpp unit/analysis/ParticleTracesTest.cpp
           unit/analysis/FlowConsistencyTest.cpp unit/analysis/WallShearStressTest.cpp
           unit/analysis/PulseWaveVelocityTest.cpp unit/analysis/RelativePressureTest.cpp
+          unit/analysis/DivergenceFreeProjectionTest.cpp
   DEPS FlowLens::analysis FlowLens::phantom FlowLens::segment flowlens_test_support)
 flowlens_add_gtest(segment_tests
   SOURCES unit/segment/SegmentationTest.cpp unit/segment/IsosurfaceTest.cpp
@@ -74,7 +75,7 @@ add_dependencies(cli_tests flowlens-cli)
 add_dependencies(peer_tests flowlens-cli)
 flowlens_add_gtest(preprocess_tests
   SOURCES unit/preprocess/UnwrapTest.cpp unit/preprocess/EddyCurrentTest.cpp
-          unit/preprocess/FrameNoiseCorrelationTest.cpp
+          unit/preprocess/FrameNoiseCorrelationTest.cpp unit/preprocess/NeumannPoissonTest.cpp
   DEPS FlowLens::preprocess flowlens_test_support)
 # The accuracy goals of the issues, on phantoms and independent studies: vortex detection (issue
 # 12, 33), phase unwrapping and eddy-current correction, the clinical numbers (issue 33).

@@ -7,4 +7,5 @@ flowlens_add_module(analysis
           src/FlowFilter.cpp src/VortexDetection.cpp src/Criterion.cpp src/ParticleTraces.cpp
           src/FlowConsistency.cpp src/WallShearStress.cpp src/PulseWaveVelocity.cpp
           src/RelativePressure.cpp src/WorkEnergyPressure.cpp src/LumenPotential.cpp
+          src/DivergenceFreeProjection.cpp
   PUBLIC_DEPS core preprocess nlohmann_json::nlohmann_json)

@@ -275,6 +275,43 @@ TEST_F(ProcessPipeline, FullRunWritesEveryResultAndItAgreesWithTheTruth) {
   EXPECT_EQ(readAll(again / "parameters.json"), readAll(out / "parameters.json"));
 }
 
+// The divergence-free filter through `process`: its analysis frames' velocity (velocity_filtered)
+// is closer to the phantom's true velocity in the true lumen than that of a run without a filter.
+TEST_F(ProcessPipeline, TheDivergenceFreeFilterBringsTheVelocityCloserToTheTruth) {
+  const auto truthStatic = io::readVti(*dir_ / "case" / "truth" / "static.vti");
+  const auto& lumen = truthStatic.array("lumen_mask")[0];
+  const auto truth = io::readPvd(*dir_ / "case" / "truth" / "truth.pvd");
+  auto errorOf = [&](const std::string& filter) {
+    const fs::path out = *dir_ / ("filter_" + filter);
+    std::string log;
+    EXPECT_EQ(cli("process " + casePath().string() + " --out " + out.string() + " --filter " +
+                      filter + " --no-cache --quiet",
+                  &log),
+              0)
+        << log;
+    EXPECT_EQ(readJson(out / "metrics.json")["filter"]["method"], filter);
+    const auto frames = io::readPvd(out / "analysis.pvd");
+    EXPECT_EQ(frames.size(), truth.size());
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t f = 0; f < frames.size() && f < truth.size(); ++f) {
+      const auto measured = io::readVti(out / frames[f].relativeFile).array("velocity_filtered");
+      const auto trueV =
+          io::readVti(*dir_ / "case" / "truth" / truth[f].relativeFile).array("velocity_true");
+      for (std::size_t v = 0; v < lumen.size(); ++v) {
+        if (lumen[v] == 0.0f) continue;
+        for (int c = 0; c < 3; ++c) sum += std::pow(double(measured[c][v]) - trueV[c][v], 2);
+        ++n;
+      }
+    }
+    return std::sqrt(sum / double(std::max<std::size_t>(n, 1)));
+  };
+  const double none = errorOf("none"), projected = errorOf("divergence-free");
+  std::cout << "velocity error in the true lumen: no filter " << none << " cm/s, divergence-free "
+            << projected << " cm/s\n";
+  EXPECT_LT(projected, 0.97 * none);  // measured 2026-12-25: 7.80 -> 7.47 cm/s
+}
+
 TEST_F(ProcessPipeline, TheCacheSkipsUnchangedEarlyStagesAndRedoesChangedOnes) {
   const fs::path cache = *dir_ / "cache";
   const std::string base = "process " + casePath().string() + " --cache " + cache.string() +

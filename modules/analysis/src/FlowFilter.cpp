@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "flowlens/analysis/DivergenceFreeProjection.h"
 #include "flowlens/analysis/GaussianSmoothing.h"
 #include "flowlens/preprocess/EddyCurrentCorrection.h"
 #include "flowlens/preprocess/NoiseEstimate.h"
@@ -16,6 +17,8 @@ std::string filterMethodName(FilterMethod method) {
       return "pod";
     case FilterMethod::Gaussian:
       return "gaussian";
+    case FilterMethod::DivergenceFree:
+      return "divergence-free";
     case FilterMethod::None:
       break;
   }
@@ -55,6 +58,18 @@ FilterOutcome filterFlow(FlowSeries& s, const std::vector<std::uint8_t>& vessel,
   FilterOutcome out;
   out.report = {{"method", filterMethodName(f.method)}};
   progress.report("filtering", 0.0);
+  if (f.method == FilterMethod::DivergenceFree) {
+    const FlowSeries original = s;
+    const auto signal = analysis::signalVoxels(s, vessel);
+    projectDivergenceFree(s, signal, vessel, progress.part(0.0, 0.95));
+    out.changePerFrameCmS = analysis::changePerFrame(original, s, &vessel);
+    // The criteria's noise levels stay those of the unfiltered data: the projection leaves the
+    // rotational part of the noise, which the criteria respond to most, as it is.
+    out.report["signal_voxels"] = std::count(signal.begin(), signal.end(), 1);
+    out.report["total_change_cm_per_s"] = analysis::totalChange(out.changePerFrameCmS);
+    progress.report("filtering", 1.0);
+    return out;
+  }
   const bool needPod = f.method == FilterMethod::Pod || !f.gaussianSigmaVoxels;
   if (needPod) {
     analysis::PodOptions options;

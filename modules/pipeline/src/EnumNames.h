@@ -34,7 +34,7 @@ inline const Names<segment::ThresholdMethod> kThresholdNames = {
 inline const Names<analysis::FilterMethod> kFilterNames = [] {
   Names<analysis::FilterMethod> names;
   for (const auto m : {analysis::FilterMethod::None, analysis::FilterMethod::Pod,
-                       analysis::FilterMethod::Gaussian})
+                       analysis::FilterMethod::Gaussian, analysis::FilterMethod::DivergenceFree})
     names.emplace_back(m, analysis::filterMethodName(m));
   return names;
 }();

@@ -424,7 +424,8 @@ std::vector<ParameterSpec> analysisParameters() {
   const Stage a = Stage::Analysis;
   std::vector<ParameterSpec> out;
   out.push_back(cli(choice("filter.method", a, detail::kFilterNames,
-                           "noise filter before the derivatives: none, pod or gaussian",
+                           "noise filter before the derivatives: none, pod, gaussian or "
+                           "divergence-free (docs/methods/divergence-free-filter.md)",
                            FLOWLENS_FIELD(filter.method)),
                     "filter"));
   out.push_back(boolean("filter.pod_in_vessel_only", a,

@@ -3,34 +3,16 @@
 // inverting L on lap(phi) - L(phi_w) gives phi - phi_w = 2 pi n up to a constant.
 //
 // L is the discrete Laplacian with mirrored (Neumann) borders in x, y, z and a periodic time
-// axis weighted by ts / 2 per neighbour. It is diagonal in the basis of a DCT-II on the spatial
-// axes and a real DFT (FFTW's R2HC) in time, with eigenvalues
-//   sum_axes (2 cos(pi k / N) - 2) + ts (cos(2 pi k_t / N_t) - 1),
-// so one forward transform, a division and one inverse transform solve it exactly.
-
-#include <fftw3.h>
+// axis weighted by ts / 2 per neighbour, inverted exactly (solveNeumannPoissonInPlace).
 
 #include <cmath>
-#include <mutex>
 #include <numbers>
 
 #include "flowlens/core/ParallelFor.h"
+#include "flowlens/preprocess/NeumannPoisson.h"
 #include "flowlens/preprocess/PhaseUnwrapping.h"
 
 namespace flowlens::preprocess::detail {
-namespace {
-
-std::mutex& plannerMutex() {
-  static std::mutex m;  // FFTW's planner is not thread-safe
-  return m;
-}
-
-void initialiseFftwThreads() {
-  static std::once_flag once;
-  std::call_once(once, [] { fftwf_init_threads(); });
-}
-
-}  // namespace
 
 void laplacianUnwrap(const Component4D& c, double temporalWeight) {
   const auto& g = *c.grid;
@@ -102,45 +84,8 @@ void laplacianUnwrap(const Component4D& c, double temporalWeight) {
     });
   }
 
-  initialiseFftwThreads();
-  const int dims[4] = {nt, nz, ny, nx};
-  const fftwf_r2r_kind forwardKinds[4] = {FFTW_R2HC, FFTW_REDFT10, FFTW_REDFT10, FFTW_REDFT10};
-  const fftwf_r2r_kind inverseKinds[4] = {FFTW_HC2R, FFTW_REDFT01, FFTW_REDFT01, FFTW_REDFT01};
-  fftwf_plan forward, inverse;
-  {
-    std::lock_guard lock(plannerMutex());
-    fftwf_plan_with_nthreads(static_cast<int>(defaultThreadCount()));
-    forward = fftwf_plan_r2r(4, dims, rhs.data(), rhs.data(), forwardKinds, FFTW_ESTIMATE);
-    inverse = fftwf_plan_r2r(4, dims, rhs.data(), rhs.data(), inverseKinds, FFTW_ESTIMATE);
-  }
-  fftwf_execute(forward);
-  // Divide by the eigenvalues (the constant mode is undetermined: set to zero) and normalise
-  // FFTW's unscaled transforms (2N per DCT axis, N for the real DFT).
-  const double norm = 1.0 / (static_cast<double>(nt) * 2.0 * nz * 2.0 * ny * 2.0 * nx);
-  std::vector<double> ex(nx), ey(ny), ez(nz), et(nt);
-  for (int k = 0; k < nx; ++k) ex[k] = 2.0 * std::cos(kPi * k / nx) - 2.0;
-  for (int k = 0; k < ny; ++k) ey[k] = 2.0 * std::cos(kPi * k / ny) - 2.0;
-  for (int k = 0; k < nz; ++k) ez[k] = 2.0 * std::cos(kPi * k / nz) - 2.0;
-  for (int k = 0; k < nt; ++k) {
-    const int frequency = k <= nt / 2 ? k : nt - k;  // halfcomplex layout
-    et[k] = nt > 1 ? temporalWeight * (std::cos(2.0 * kPi * frequency / nt) - 1.0) : 0.0;
-  }
-  parallelFor(0, static_cast<std::size_t>(nt) * nz, [&](std::size_t tz) {
-    const std::size_t t = tz / nz, z = tz % nz;
-    for (int y = 0; y < ny; ++y) {
-      float* row = rhs.data() + ((t * nz + z) * ny + y) * nx;
-      for (int x = 0; x < nx; ++x) {
-        const double eigenvalue = ex[x] + ey[y] + ez[z] + et[t];
-        row[x] = eigenvalue < -1e-12 ? static_cast<float>(row[x] / eigenvalue * norm) : 0.0f;
-      }
-    }
-  });
-  fftwf_execute(inverse);
-  {
-    std::lock_guard lock(plannerMutex());
-    fftwf_destroy_plan(forward);
-    fftwf_destroy_plan(inverse);
-  }
+  // The time axis' weight is per neighbour: ts / 2.
+  solveNeumannPoissonInPlace(rhs.data(), {{nx, ny, nz}, {1.0, 1.0, 1.0}, nt, 0.5 * temporalWeight});
   auto& n = *c.n;
   parallelFor(0, total, [&](std::size_t i) {
     n[i] = static_cast<std::int8_t>(n[i] + std::lround(rhs[i] / (2.0 * kPi)));

@@ -1,6 +1,7 @@
 #pragma once
 // The noise filter before derivatives: POD (thesis 4.3), Gaussian smoothing (sigma
-// given, or matched to POD's change(t)), or none.
+// given, or matched to POD's change(t)), the divergence-free projection
+// (DivergenceFreeProjection.h), or none.
 
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -15,10 +16,11 @@
 
 namespace flowlens::analysis {
 
-enum class FilterMethod { Pod, Gaussian, None };
+enum class FilterMethod { Pod, Gaussian, DivergenceFree, None };
 enum class PodModeRule { Noise, Energy, Count };
 
-std::string filterMethodName(FilterMethod method);  // "none", "pod", "gaussian"
+// "none", "pod", "gaussian", "divergence-free"
+std::string filterMethodName(FilterMethod method);
 
 struct FilterParameters {
   // None by default: on phantoms with transient vortices POD's temporal mean carries a vortex
@@ -73,8 +75,8 @@ VelocityNoise measureVelocityNoise(const FlowSeries& series,
 FilterOutcome noFilter(std::size_t frames);
 
 // Filters `series` in place; `velocityNoiseCmS` is measureVelocityNoise's (0: not measured).
-// Gaussian smoothing makes a second copy of the study while it runs, and matching it to POD's
-// change a third.
+// Gaussian smoothing and the divergence-free projection make a second copy of the study while
+// they run, and matching the Gaussian to POD's change a third.
 FilterOutcome filterFlow(FlowSeries& series, const std::vector<std::uint8_t>& vessel,
                          double velocityNoiseCmS, const FilterParameters& parameters,
                          const Progress& progress);
