@@ -50,10 +50,13 @@ struct LoadedScene {
 // --particle-tail-ms, each one's particle at the frame's time with its tail.
 void addCasePathlines(const fs::path& caseDir, const OptionValues& args, std::size_t frame,
                       LoadedScene& loaded) {
-  const fs::path file = caseDir / pipeline::case_files::kPathlines;
+  const bool fromLumen = args.text("pathlines-from") == "lumen";
+  const fs::path file = caseDir / (fromLumen ? pipeline::case_files::kLumenPathlines
+                                             : pipeline::case_files::kPathlines);
   if (!fs::exists(file))
-    throw InputError(caseDir.string() + " has no " + pipeline::case_files::kPathlines +
-                     ": process it with measurement planes (quantification.planes)");
+    throw InputError(caseDir.string() + " has no " + file.filename().string() + ": process it " +
+                     (fromLumen ? "with quantification.pathlines.lumen_seed_spacing_mm above 0"
+                                : "with measurement planes (quantification.planes)"));
   std::vector<io::MeshScalars> arrays;
   const PolylineSet lines = io::readPolylinesVtp(file, &arrays);
   const auto speeds = std::find_if(arrays.begin(), arrays.end(), [](const io::MeshScalars& a) {
@@ -148,6 +151,8 @@ LoadedScene loadScene(const CommandLine& line, std::string& described) {
     throw InputError("nothing to draw: " + names + " has no triangles");
   }
   if (args.has("frame") && loaded.cases.empty()) loaded.frame = args.integer("frame");
+  if (args.has("pathlines-from") && !args.has("pathlines"))
+    throw UsageError("--pathlines-from needs --pathlines");
   if (args.has("particle-tail-ms") && !args.has("pathlines"))
     throw UsageError("--particle-tail-ms needs --pathlines");
   if (args.has("pathlines") && loaded.cases.empty())

@@ -13,6 +13,7 @@
 #include "TestSupport.h"
 #include "flowlens/io/PngFile.h"
 #include "flowlens/io/PvdFile.h"
+#include "flowlens/io/VtiFile.h"
 #include "flowlens/io/VtpFile.h"
 #include "flowlens/phantom/Phantoms.h"
 #include "flowlens/pipeline/Case.h"
@@ -195,4 +196,109 @@ TEST(Pathlines, FromThePlanesStayInTheArchAndCarryTheBloodOverIt) {
             1);
   EXPECT_NE(log.find("has no pathlines.vtp"), std::string::npos) << log;
   EXPECT_FALSE(std::filesystem::exists(dir / "none.png"));
+}
+
+// Pathlines from the whole vessel (quantification.pathlines.lumen_seed_spacing_mm): released
+// together in peak systole unless told when, from seeds over the whole arch, inside its tube;
+// `render --pathlines --pathlines-from lumen` draws them.
+TEST(Pathlines, FromTheWholeVesselLeaveTogetherInPeakSystoleFromAllOverTheArch) {
+  test::TempDir dir("lumen_pathlines");
+  std::string log;
+  constexpr int kFrames = 10;
+  ASSERT_EQ(test::runCli("phantom --out " + (dir / "case").string() +
+                             " --size 96x72x13 --spacing 3.4x3.4x4.4 --frames " +
+                             std::to_string(kFrames) + " --venc 160 --quiet",
+                         &log),
+            0)
+      << log;
+  const Eigen::Vector3d centre = test::writtenPhantomCentre(dir / "case");
+  phantom::AorticArchPhantom arch;
+  arch.setCentre(centre);
+  // Peak systole by the phantom's own waveform: the arch's velocity is one field times it.
+  int peakFrame = 0;
+  for (int f = 1; f < kFrames; ++f)
+    if (phantom::systolicWaveform(double(f) / kFrames) >
+        phantom::systolicWaveform(double(peakFrame) / kFrames))
+      peakFrame = f;
+  const double frameMs = 1000.0 / kFrames;  // the phantom's RR interval over its frames
+
+  const auto processWith = [&](const std::string& name, const nlohmann::json& pathlines) {
+    std::ofstream(dir / (name + ".json"))
+        << nlohmann::json{{"quantification", {{"pathlines", pathlines}}}}.dump();
+    return test::runCli("process " + (dir / "case" / "dicom").string() + " --out " +
+                            (dir / name).string() + " --params " +
+                            (dir / (name + ".json")).string() + " --no-cache --quiet",
+                        &log);
+  };
+  ASSERT_EQ(processWith("systole", {{"lumen_seed_spacing_mm", 7.0}}), 0) << log;
+  EXPECT_FALSE(std::filesystem::exists(dir / "systole" / "pathlines.vtp"));  // no planes
+  std::vector<io::MeshScalars> arrays;
+  const PolylineSet lines = io::readPolylinesVtp(dir / "systole" / "pathlines_lumen.vtp", &arrays);
+  const auto array = [&](const char* name) {
+    for (const auto& a : arrays)
+      if (a.name == name) return a.values;
+    ADD_FAILURE() << "no point array " << name;
+    return std::vector<float>{};
+  };
+  const auto times = array("time_ms");
+  ASSERT_EQ(times.size(), lines.pointsLps.size());
+  ASSERT_GT(lines.lines.size(), 50u);
+  // Every point in a voxel of the segmented vessel or in a cell that touches one (the tracer stops
+  // at the wall, where trilinear weights of vessel voxels run out).
+  const auto segmentation = io::readVti(dir / "systole" / "segmentation.vti");
+  const VolumeGeometry& grid = segmentation.geometry;
+  const auto& vessel = segmentation.array("vessel_mask")[0];
+  const auto nearVessel = [&](const Eigen::Vector3d& lps) {
+    const Eigen::Vector3d ijk = grid.ijkFromLps(lps);
+    const auto cell = trilinearCorners(grid, ijk);
+    for (int c = 0; c < cell.count; ++c)
+      if (vessel[cell.corners[static_cast<std::size_t>(c)].voxel] != 0.0f) return true;
+    return false;
+  };
+  std::size_t ascending = 0, descending = 0, top = 0, pointsOutside = 0;
+  for (const auto& line : lines.lines) {
+    ASSERT_FALSE(line.empty());
+    EXPECT_NEAR(times[line.front()], peakFrame * frameMs, 0.01);
+    const Eigen::Vector3d seed = lines.pointsLps[line.front()].cast<double>() - centre;
+    ascending += seed.y() < -20.0;
+    descending += seed.y() > 20.0;
+    top += seed.z() > 25.0;
+    for (const auto i : line) pointsOutside += !nearVessel(lines.pointsLps[i].cast<double>());
+  }
+  std::printf(
+      "lumen pathlines: %zu, seeds in the ascending leg %zu, descending %zu, over the "
+      "top %zu; points outside the vessel %zu of %zu\n",
+      lines.lines.size(), ascending, descending, top, pointsOutside, lines.pointsLps.size());
+  EXPECT_GT(ascending, 10u);
+  EXPECT_GT(descending, 10u);
+  EXPECT_GT(top, 10u);
+  EXPECT_EQ(pointsOutside, 0u);
+
+  // Released when told; a time beyond the RR interval is refused, naming the parameter.
+  ASSERT_EQ(processWith("late", {{"lumen_seed_spacing_mm", 7.0}, {"lumen_release_ms", 450.0}}), 0)
+      << log;
+  const PolylineSet late = io::readPolylinesVtp(dir / "late" / "pathlines_lumen.vtp", &arrays);
+  const auto lateTimes = array("time_ms");
+  for (const auto& line : late.lines) ASSERT_NEAR(lateTimes[line.front()], 450.0, 0.01);
+  EXPECT_EQ(processWith("beyond", {{"lumen_seed_spacing_mm", 7.0}, {"lumen_release_ms", 1000.0}}),
+            1);
+  EXPECT_NE(log.find("quantification.pathlines.lumen_release_ms"), std::string::npos) << log;
+
+  // Drawn by `render`, and asked for where there are none: said so.
+  const std::string render =
+      "render " + (dir / "systole").string() + " --style smart --view left --size 160x120 --out ";
+  ASSERT_EQ(test::runCli(
+                render + (dir / "with.png").string() + " --pathlines --pathlines-from lumen", &log),
+            0)
+      << log;
+  ASSERT_EQ(test::runCli(render + (dir / "without.png").string(), &log), 0) << log;
+  const auto with = io::readPng(dir / "with.png"), without = io::readPng(dir / "without.png");
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < with.rgba.size(); i += 4)
+    changed += std::abs(int(with.rgba[i]) - int(without.rgba[i])) > 40;
+  EXPECT_GT(changed, 200u);
+  EXPECT_EQ(test::runCli(render + (dir / "x.png").string() + " --pathlines-from lumen", &log), 2);
+  EXPECT_NE(log.find("--pathlines-from needs --pathlines"), std::string::npos) << log;
+  EXPECT_EQ(test::runCli(render + (dir / "x.png").string() + " --pathlines", &log), 1);
+  EXPECT_NE(log.find("has no pathlines.vtp"), std::string::npos) << log;
 }

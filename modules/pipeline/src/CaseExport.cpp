@@ -138,10 +138,14 @@ void writeStageFiles(const Case& c, ParameterStage stage, const fs::path& dir,
     case ParameterStage::Analysis:
       detail::writeAnalysisFiles(*c.analysis(), c.parameters(), c.planeFlows(), dir,
                                  progress.part(0.0, 0.9));
-      writePlaneTraces(c.planePathlines(progress.part(0.9, 0.93)),
+      writePlaneTraces(c.planePathlines(progress.part(0.9, 0.92)),
                        planeStreamlines(c.parameters(), c.segmentation().get(), c.analysis().get(),
-                                        progress.part(0.93, 0.95)),
+                                        progress.part(0.92, 0.94)),
                        c.analysis()->filtered->triggerTimesMs, dir);
+      if (const auto lumen = lumenPathlines(c.parameters(), c.segmentation().get(),
+                                            c.analysis().get(), progress.part(0.94, 0.95));
+          !lumen.empty())
+        writeTraces(lumen, dir / case_files::kLumenPathlines);
       writeWallShear(*c.wallShear(progress.part(0.95, 0.97)), c.segmentation()->surface,
                      c.analysis()->filtered->triggerTimesMs, dir);
       writePressure(c, dir, progress.part(0.97, 1.0));

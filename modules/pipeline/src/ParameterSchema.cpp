@@ -567,6 +567,14 @@ std::vector<ParameterSpec> analysisParameters() {
   out.push_back(number(pathlines + "step_ms", a, "ms", closed(0.1, 100.0),
                        "the pathlines' Runge-Kutta time step",
                        FLOWLENS_FIELD(quantification.pathlines.tracing.stepMs)));
+  out.push_back(number(pathlines + "lumen_seed_spacing_mm", a, "mm", closed(0.0, 50.0),
+                       "pathlines from the whole vessel, released at one time: seeds this far "
+                       "apart (0: none; written as pathlines_lumen.vtp)",
+                       FLOWLENS_FIELD(quantification.lumenSeedSpacingMm)));
+  out.push_back(optionalNumber(pathlines + "lumen_release_ms", a, "ms", closed(0.0, 1e5),
+                               "the frame of the vessel's highest mean speed",
+                               "when the vessel's pathlines are released (trigger time)",
+                               FLOWLENS_FIELD(quantification.lumenReleaseMs)));
   {
     ParameterSpec s =
         base("quantification.consistency.checks", Kind::List, a, "",

@@ -1,5 +1,6 @@
 #include "flowlens/pipeline/PlaneFlow.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -73,6 +74,25 @@ std::vector<analysis::ParticleTrace> planePathlines(const CaseParameters& p,
   return analysis::pathlines(field, seeds, p.quantification.pathlines.tracing, progress);
 }
 
+namespace {
+
+// Pathlines released at `timeMs` from `voxels` (empty: the whole vessel) on a lattice `spacingMm`
+// apart, through the analysis' filtered velocity within the vessel.
+std::vector<analysis::ParticleTrace> voxelPathlines(
+    const CaseParameters& p, const SegmentationResult& segmentation, const AnalysisResult& analysis,
+    std::vector<std::uint32_t> voxels, double spacingMm, double timeMs, const Progress& progress) {
+  const FlowSeries& filtered = *analysis.filtered;
+  const auto& vessel = segmentation.segmentation.mask;
+  if (voxels.empty())
+    for (std::size_t v = 0; v < vessel.size(); ++v)
+      if (vessel[v]) voxels.push_back(static_cast<std::uint32_t>(v));
+  const analysis::VelocityField field(filtered, analysis.rrIntervalMs, &vessel);
+  return analysis::pathlines(field, analysis::regionSeeds(voxels, spacingMm, timeMs, field),
+                             p.quantification.pathlines.tracing, progress);
+}
+
+}  // namespace
+
 std::vector<analysis::ParticleTrace> regionPathlines(const CaseParameters& p,
                                                      const SegmentationResult* segmentation,
                                                      const AnalysisResult* analysis,
@@ -81,15 +101,36 @@ std::vector<analysis::ParticleTrace> regionPathlines(const CaseParameters& p,
   if (!tracesPathlines(p, segmentation, analysis)) return {};
   const FlowSeries& filtered = *analysis->filtered;
   if (frame >= filtered.frameCount()) return {};
-  const auto& vessel = segmentation->segmentation.mask;
-  if (voxels.empty())
-    for (std::size_t v = 0; v < vessel.size(); ++v)
-      if (vessel[v]) voxels.push_back(static_cast<std::uint32_t>(v));
-  const analysis::VelocityField field(filtered, analysis->rrIntervalMs, &vessel);
-  return analysis::pathlines(field,
-                             analysis::regionSeeds(voxels, p.quantification.pathlines.seedSpacingMm,
-                                                   filtered.triggerTimesMs[frame], field),
-                             p.quantification.pathlines.tracing, progress);
+  return voxelPathlines(p, *segmentation, *analysis, std::move(voxels),
+                        p.quantification.pathlines.seedSpacingMm, filtered.triggerTimesMs[frame],
+                        progress);
+}
+
+std::optional<double> lumenReleaseMs(const CaseParameters& p, const AnalysisResult* analysis) {
+  if (!analysis || !(p.quantification.lumenSeedSpacingMm > 0.0)) return std::nullopt;
+  if (const auto& given = p.quantification.lumenReleaseMs) {
+    if (*given >= analysis->rrIntervalMs)
+      throw InputError("quantification.pathlines.lumen_release_ms: " + std::to_string(*given) +
+                       " ms is not within the RR interval of " +
+                       std::to_string(analysis->rrIntervalMs) + " ms");
+    return *given;
+  }
+  const auto fastest = std::max_element(
+      analysis->flow.begin(), analysis->flow.end(),
+      [](const auto& a, const auto& b) { return a.meanSpeedCmS < b.meanSpeedCmS; });
+  if (fastest == analysis->flow.end()) return std::nullopt;
+  return analysis->filtered
+      ->triggerTimesMs[static_cast<std::size_t>(fastest - analysis->flow.begin())];
+}
+
+std::vector<analysis::ParticleTrace> lumenPathlines(const CaseParameters& p,
+                                                    const SegmentationResult* segmentation,
+                                                    const AnalysisResult* analysis,
+                                                    const Progress& progress) {
+  const auto release = lumenReleaseMs(p, analysis);
+  if (!segmentation || !release) return {};
+  return voxelPathlines(p, *segmentation, *analysis, {}, p.quantification.lumenSeedSpacingMm,
+                        *release, progress);
 }
 
 std::vector<std::vector<analysis::ParticleTrace>> planeStreamlines(

@@ -50,6 +50,10 @@ std::vector<OptionSpec> caseSceneOptions() {
       flagOption("pathlines",
                  "adds the case's pathlines (pathlines.vtp, from its measurement planes) as "
                  "tubes coloured by speed; not with `--style lic`"),
+      choiceOption("pathlines-from", {"planes", "lumen"}, "planes",
+                   "`--pathlines`: those from the measurement planes (pathlines.vtp) or from the "
+                   "whole vessel (pathlines_lumen.vtp, "
+                   "quantification.pathlines.lumen_seed_spacing_mm)"),
       withoutDefault(numberOption("particle-tail-ms", "MS", 0, 1, 1000, "ms",
                                   "`--pathlines`: each pathline's particle at the frame's time "
                                   "with a tail this long (the workstation's animation: 30), a "

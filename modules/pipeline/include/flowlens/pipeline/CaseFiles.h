@@ -29,6 +29,7 @@ inline constexpr const char* kAnalysisSeries = "analysis.pvd";  // the criteria'
 inline constexpr const char* kAnalysisFrames = "analysis";
 inline constexpr const char* kVesselSurface = "vessel_surface.vtp";
 inline constexpr const char* kPathlines = "pathlines.vtp";  // from the measurement planes
+inline constexpr const char* kLumenPathlines = "pathlines_lumen.vtp";  // from the whole vessel
 // Each frame's streamlines through the same seeds: the series, and
 // "streamlines/streamlines_NNN.vtp".
 inline constexpr const char* kStreamlineSeries = "streamlines.pvd";

@@ -43,6 +43,11 @@ struct QuantificationParameters {
   std::vector<MeasurementPlaneParameters> planes;
   // Pathlines released from each plane (written as pathlines.vtp; docs/methods/particle-traces.md).
   analysis::PlanePathlineParameters pathlines;
+  // Pathlines released from the whole vessel at one time (pathlines_lumen.vtp), traced like the
+  // planes' (pathlines.tracing): seeds lumenSeedSpacingMm apart (0: none), released at
+  // lumenReleaseMs (unset: the trigger time of the frame of the vessel's highest mean speed).
+  double lumenSeedSpacingMm = 0.0;
+  std::optional<double> lumenReleaseMs;
   // Internal consistency of the planes' flows (none given: the first plane against the others).
   std::vector<analysis::ConsistencyCheck> consistencyChecks;
   double consistencyWarningFraction = analysis::kConsistencyWarningFraction;

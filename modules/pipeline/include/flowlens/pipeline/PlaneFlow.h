@@ -54,6 +54,18 @@ std::vector<analysis::ParticleTrace> regionPathlines(
     const CaseParameters& p, const SegmentationResult* segmentation, const AnalysisResult* analysis,
     std::vector<std::uint32_t> voxels, std::size_t frame, const Progress& progress = {});
 
+// When the vessel's pathlines are released (quantification.pathlines.lumen_release_ms, unset:
+// the trigger time of the frame of the vessel's highest mean speed); none without the analysis or
+// with lumen_seed_spacing_mm 0. InputError for a time beyond the RR interval.
+std::optional<double> lumenReleaseMs(const CaseParameters& p, const AnalysisResult* analysis);
+// Pathlines released then from the whole vessel, seeds lumen_seed_spacing_mm apart
+// (analysis::regionSeeds), for one RR interval each, through the analysis' filtered velocity
+// within the vessel: empty while a result is missing or with that spacing 0. Cancellable.
+std::vector<analysis::ParticleTrace> lumenPathlines(const CaseParameters& p,
+                                                    const SegmentationResult* segmentation,
+                                                    const AnalysisResult* analysis,
+                                                    const Progress& progress = {});
+
 // Streamlines of each frame through the pathlines' seeds on the planes (their lattice, once:
 // quantification.pathlines.seed_spacing_mm), both ways, in the analysis' filtered velocity
 // within the vessel: [frame][trace]; empty where planePathlines is. Cancellable.
