@@ -52,6 +52,7 @@ add_subdirectory(modules/review)
 add_subdirectory(modules/report)
 add_subdirectory(modules/cohort)
 add_subdirectory(modules/qa)
+add_subdirectory(modules/pacs)
 add_subdirectory(app/cli)
 add_subdirectory(app/flowlens)
 

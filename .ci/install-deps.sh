@@ -15,6 +15,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   dcmtk dcm2niix dicom3tools python3-pydicom python3-numpy python3-skimage python3-scipy python3-vtk9
   snakemake chromium poppler-utils
+  # a real PACS for the PACS client's tests (started on loopback by the tests)
+  orthanc orthanc-dicomweb curl
   xvfb xauth time
 )
 

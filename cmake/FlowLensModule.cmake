@@ -35,7 +35,7 @@ set(FLOWLENS_MODULE_LAYERS
   pipeline
   review
   report
-  cohort,qa)
+  cohort,qa,pacs)
 
 # Fails the configure step on a forbidden edge: Qt in any module, a dependency or #include of a
 # module of the same or a higher layer, and the special rules (core on Eigen, Threads and JSON

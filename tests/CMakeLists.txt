@@ -144,3 +144,12 @@ add_test(NAME Workstation.GuiAtDevicePixelRatio2
 set_tests_properties(Workstation.GuiAtDevicePixelRatio2 PROPERTIES LABELS "gui;integration"
                      TIMEOUT 600
                      ENVIRONMENT "QT_SCALE_FACTOR=2;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/gui-test-cache-dpr2;XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/gui-test-config-dpr2")
+# The PACS client against a real Orthanc started on loopback (tests/support/OrthancServer).
+add_library(flowlens_orthanc_server STATIC support/OrthancServer.cpp)
+target_include_directories(flowlens_orthanc_server PUBLIC support)
+target_link_libraries(flowlens_orthanc_server PUBLIC flowlens_test_support
+                      nlohmann_json::nlohmann_json)
+flowlens_add_gtest(pacs_tests
+  SOURCES integration/PacsTest.cpp
+  DEPS flowlens_orthanc_server
+  LABEL peers)

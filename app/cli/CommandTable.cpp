@@ -3,6 +3,7 @@
 
 #include "CommandLine.h"
 #include "flowlens/dicom/ImportCommandOptions.h"
+#include "flowlens/pacs/PacsCommandOptions.h"
 #include "flowlens/pipeline/PhantomOptions.h"
 #include "flowlens/render/RenderOptions.h"
 #include "flowlens/review/CaseRenderOptions.h"
@@ -155,6 +156,18 @@ std::vector<CommandSpec> makeCommands() {
         withoutDefault(textOption("cache", "DIR", "a stage cache"),
                        "none: a regression run tests all of the software"),
         quiet()}});
+  table.push_back(
+      {"pacs",
+       "VERB",
+       1,
+       1,
+       {},
+       "the PACS client over DICOM networking (docs/pacs.md): `echo` (C-ECHO), `find` (C-FIND of "
+       "studies by the query options, one line each with its Study Instance UID, or of a study's "
+       "series with --level series) and `get` (C-GET of --study into --out, which appears only "
+       "when every image arrived); exit 4 when the PACS cannot be reached, refuses, or a "
+       "retrieve is partial",
+       joined({pacs::pacsCommandOptions(), {quiet()}})});
   table.push_back(
       {"render",
        "INPUT...",

@@ -16,6 +16,7 @@ int runParameters(const CommandLine& line);
 int runCohort(const CommandLine& line);
 int runRegress(const CommandLine& line);
 int runReport(const CommandLine& line);
+int runPacs(const CommandLine& line);
 int runHelp(const CommandLine& line);
 
 }  // namespace flowlens::cli

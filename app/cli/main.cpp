@@ -1,6 +1,7 @@
 // flowlens-cli: the headless FlowLens product. Exit codes: 0 success, 1 bad or incomplete input
 // (or an output location that cannot be used), 2 bad command line, 3 internal error or no
-// OpenGL 4.5 context, 130 cancelled.
+// OpenGL 4.5 context, 4 a PACS that cannot be reached or refuses, or a partial retrieve, 130
+// cancelled.
 
 #include <filesystem>
 #include <iostream>
@@ -29,6 +30,7 @@ Run commandFunction(const std::string& command) {
   if (command == "cohort") return runCohort;
   if (command == "regress") return runRegress;
   if (command == "report") return runReport;
+  if (command == "pacs") return runPacs;
   if (command == "help") return runHelp;
   throw UsageError("unknown command '" + command + "'");
 }
@@ -68,6 +70,9 @@ int main(int argc, char** argv) {
   } catch (const flowlens::InputError& e) {
     std::cerr << "flowlens-cli: error: " << flowlens::terminalText(e.what()) << "\n";
     return 1;
+  } catch (const flowlens::NetworkError& e) {
+    std::cerr << "flowlens-cli: error: " << flowlens::terminalText(e.what()) << "\n";
+    return 4;
   } catch (const flowlens::CancelledError& e) {
     std::cerr << "flowlens-cli: " << e.what() << "\n";
     return 130;

@@ -20,6 +20,13 @@ class InputError : public Error {
   using Error::Error;
 };
 
+// A PACS (or another network peer) could not be reached, refused the association or a request,
+// or a retrieve was only partly done. The CLI maps it to exit code 4.
+class NetworkError : public Error {
+ public:
+  using Error::Error;
+};
+
 // Thrown from a long operation when its cancellation flag was raised.
 class CancelledError : public Error {
  public:

@@ -1,0 +1,90 @@
+#include "Association.h"
+
+#include <dcmtk/dcmnet/diutil.h>
+#include <dcmtk/oflog/oflog.h>
+
+#include <mutex>
+
+#include "flowlens/core/Error.h"
+
+namespace flowlens::pacs::detail {
+namespace {
+
+void silenceDcmtkLog() {
+  static std::once_flag once;
+  std::call_once(once, [] { OFLog::getLogger("dcmtk").setLogLevel(OFLogger::OFF_LOG_LEVEL); });
+}
+
+// What a failed connection or negotiation means to the user.
+std::string connectionProblem(const PacsPeer& peer, const OFCondition& condition) {
+  const std::string text = condition.text();
+  if (condition == DUL_ASSOCIATIONREJECTED)
+    return "it refused the association; check the called AE title '" + peer.calledAet +
+           "' and that the PACS knows ours, '" + peer.callingAet + "'";
+  if (text.find("Connection refused") != std::string::npos)
+    return "nothing listens there (connection refused); check the host and port";
+  if (text.find("timed out") != std::string::npos || text.find("Timeout") != std::string::npos ||
+      text.find("timeout") != std::string::npos || text.find("in progress") != std::string::npos)
+    return "no answer within " + std::to_string(peer.timeoutSeconds) +
+           " s; check the host, the port and the network";
+  if (text.find("Name or service not known") != std::string::npos ||
+      text.find("Unknown host") != std::string::npos ||
+      text.find("unknown host") != std::string::npos)
+    return "an unknown host name";
+  return "not reached (" + text + ")";
+}
+
+}  // namespace
+
+std::vector<std::string> uncompressedTransferSyntaxes() {
+  return {UID_LittleEndianExplicitTransferSyntax, UID_LittleEndianImplicitTransferSyntax};
+}
+
+Association::Association(const PacsPeer& peer, const std::vector<PresentationContext>& contexts)
+    : peer_(peer) {
+  checkPeer(peer);
+  silenceDcmtkLog();
+  setAETitle(peer.callingAet.c_str());
+  setPeerHostName(peer.host.c_str());
+  setPeerPort(static_cast<Uint16>(peer.port));
+  setPeerAETitle(peer.calledAet.c_str());
+  setConnectionTimeout(peer.timeoutSeconds);
+  setACSETimeout(static_cast<Uint32>(peer.timeoutSeconds));
+  setDIMSETimeout(static_cast<Uint32>(peer.timeoutSeconds));
+  setDIMSEBlockingMode(DIMSE_NONBLOCKING);
+  for (const auto& c : contexts) {
+    OFList<OFString> syntaxes;
+    for (const auto& s : c.transferSyntaxes) syntaxes.push_back(s.c_str());
+    addPresentationContext(c.abstractSyntax.c_str(), syntaxes, c.role);
+  }
+  OFCondition condition = initNetwork();
+  if (condition.bad())
+    throw NetworkError("cannot set up DICOM networking: " + std::string(condition.text()));
+  condition = negotiateAssociation();
+  if (condition.bad())
+    throw NetworkError("the PACS " + describe(peer) + ": " + connectionProblem(peer, condition));
+}
+
+Association::~Association() {
+  if (isConnected()) releaseAssociation();
+}
+
+T_ASC_PresentationContextID Association::contextFor(const std::string& abstractSyntax,
+                                                    const char* service) {
+  const T_ASC_PresentationContextID id = findAnyPresentationContextID(abstractSyntax.c_str(), "");
+  if (id == 0)
+    throw NetworkError("the PACS " + describe(peer_) + " does not offer " + service +
+                       " to us (no presentation context accepted for " + abstractSyntax + ")");
+  return id;
+}
+
+void Association::fail(const char* service, const OFCondition& condition) const {
+  if (condition == DUL_PEERABORTEDASSOCIATION)
+    throw NetworkError(std::string(service) + " to " + describe(peer_) +
+                       ": the PACS aborted the association; check that it allows our AE title '" +
+                       peer_.callingAet + "' to use " + service);
+  throw NetworkError(std::string(service) + " to " + describe(peer_) +
+                     " failed: " + condition.text());
+}
+
+}  // namespace flowlens::pacs::detail

@@ -1,0 +1,148 @@
+// The PACS client against a real PACS: Debian's Orthanc on 127.0.0.1 (tests/support/
+// OrthancServer), a phantom study sent into it by DCMTK's storescu, then found, echoed and
+// retrieved by `flowlens-cli pacs`; the retrieved files compared with the sent ones by pydicom.
+// Faults: a wrong called AE title, a closed port, a PACS that never answers, an AE title the
+// PACS does not know, a folder that is not ours.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "OrthancServer.h"
+#include "TestSupport.h"
+
+namespace fs = std::filesystem;
+using namespace flowlens;
+
+namespace {
+
+// The files of a folder, the result marker left out.
+std::vector<std::string> fileNames(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename() != ".flowlens-output") out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+TEST(Pacs, EchoFindAndGetAStudyFromOrthancWithIdenticalPixelData) {
+  test::TempDir dir("pacs");
+  std::string log;
+  ASSERT_EQ(test::runCli("phantom --out " + (dir / "case").string() +
+                             " --size 24x20x6 --spacing 3x3x4 --frames 3 --quiet",
+                         &log),
+            0)
+      << log;
+  std::size_t sent = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "case" / "dicom"))
+    sent += e.is_regular_file();
+  ASSERT_GT(sent, 20u);
+  // The patient's name in Latin-1 (ISO_IR 100), as a German hospital's export has it, set by
+  // pydicom: the PACS answers in its own character set, and we print UTF-8.
+  ASSERT_EQ(test::runCommand("/usr/bin/python3 -c \"import pydicom, pathlib, sys\n"
+                             "for f in pathlib.Path(sys.argv[1]).rglob('*'):\n"
+                             "  if f.is_file():\n"
+                             "    d = pydicom.dcmread(f); d.SpecificCharacterSet = 'ISO_IR 100'\n"
+                             "    d.PatientName = 'M\u00fcller^J\u00fcrgen'; d.save_as(f)\" " +
+                                 (dir / "case" / "dicom").string(),
+                             &log),
+            0)
+      << log;
+  const test::OrthancServer orthanc(dir / "orthanc", "ORTHANC",
+                                    {{"flowlens", "FLOWLENS", test::freeLoopbackPort()}});
+  const std::string port = std::to_string(orthanc.dicomPort());
+  ASSERT_EQ(test::runCommand("storescu -aec ORTHANC -aet STORESCU +sd +r 127.0.0.1 " + port + " " +
+                                 (dir / "case" / "dicom").string(),
+                             &log),
+            0)
+      << log;
+  const std::string pacs = "pacs --port " + port + " --called-aet ORTHANC ";
+
+  ASSERT_EQ(test::runCli(pacs + "echo", &log), 0) << log;
+  EXPECT_NE(log.find("ORTHANC at 127.0.0.1:" + port + " answered"), std::string::npos) << log;
+
+  // One study, as Orthanc's REST API lists it, with every image.
+  ASSERT_EQ(test::runCli(pacs + "find --json --quiet", &log), 0) << log;
+  const auto studies = nlohmann::json::parse(log);
+  ASSERT_EQ(studies.size(), 1u) << log;
+  const std::string uid = studies[0]["study_instance_uid"];
+  const auto orthancStudies = nlohmann::json::parse(orthanc.rest("studies?expand"));
+  ASSERT_EQ(orthancStudies.size(), 1u);
+  EXPECT_EQ(orthancStudies[0]["MainDicomTags"]["StudyInstanceUID"], uid);
+  EXPECT_EQ(studies[0]["instances"], sent);
+  EXPECT_EQ(studies[0]["modalities"], "MR");
+  EXPECT_EQ(studies[0]["patient_name"], "M\u00fcller^J\u00fcrgen");
+  // Query keys narrow it: a patient ID that is not there finds nothing, a date range around the
+  // study's date finds it.
+  ASSERT_EQ(test::runCli(pacs + "find --json --patient-id NOBODY", &log), 0) << log;
+  EXPECT_TRUE(nlohmann::json::parse(log).empty()) << log;
+  const std::string date = studies[0]["study_date"];
+  ASSERT_EQ(test::runCli(pacs + "find --json --study-date " + date + "-", &log), 0) << log;
+  EXPECT_EQ(nlohmann::json::parse(log).size(), 1u) << log;
+  EXPECT_EQ(test::runCli(pacs + "find --study-date 2026-12-25", &log), 2);
+  EXPECT_NE(log.find("study date"), std::string::npos) << log;
+  // Its series, each with its images.
+  ASSERT_EQ(test::runCli(pacs + "find --json --level series --study " + uid, &log), 0) << log;
+  const auto series = nlohmann::json::parse(log);
+  std::size_t inSeries = 0;
+  for (const auto& s : series) inSeries += s["instances"].get<std::size_t>();
+  EXPECT_GE(series.size(), 2u);
+  EXPECT_EQ(inSeries, sent);
+
+  // C-GET: every file, under names of our own, pixel data identical to what was sent (pydicom).
+  ASSERT_EQ(
+      test::runCli(pacs + "get --quiet --study " + uid + " --out " + (dir / "got").string(), &log),
+      0)
+      << log;
+  const auto names = fileNames(dir / "got");
+  ASSERT_EQ(names.size(), sent);
+  EXPECT_EQ(names.front(), "image_00001.dcm");
+  ASSERT_EQ(test::runCommand("/usr/bin/python3 " + std::string(FLOWLENS_TEST_SCRIPTS) +
+                                 "/compare_pixel_data.py " + (dir / "case" / "dicom").string() +
+                                 " " + (dir / "got").string(),
+                             &log),
+            0)
+      << log;
+  // And the retrieved study imports.
+  EXPECT_EQ(test::runCli("info " + (dir / "got").string() + " --quiet", &log), 0) << log;
+  // A folder that is not a FlowLens result is never replaced.
+  fs::create_directories(dir / "mine");
+  std::ofstream(dir / "mine" / "notes.txt") << "keep";
+  EXPECT_EQ(
+      test::runCli(pacs + "get --quiet --study " + uid + " --out " + (dir / "mine").string(), &log),
+      1);
+  EXPECT_TRUE(fs::exists(dir / "mine" / "notes.txt"));
+
+  // Faults, each a clear message and exit 4, within the timeout.
+  EXPECT_EQ(test::runCli("pacs echo --port " + port + " --called-aet WRONG", &log), 4);
+  EXPECT_NE(log.find("it refused the association"), std::string::npos) << log;
+  EXPECT_NE(log.find("'WRONG'"), std::string::npos) << log;
+  const std::string closed = std::to_string(test::freeLoopbackPort());
+  EXPECT_EQ(test::runCli("pacs echo --port " + closed + " --called-aet ORTHANC", &log), 4);
+  EXPECT_NE(log.find("nothing listens"), std::string::npos) << log;
+  // A PACS that takes the connection and never answers: given up after the timeout.
+  const test::SilentPeer silent;
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(test::runCli("pacs echo --port " + std::to_string(silent.port()) +
+                             " --called-aet ORTHANC --timeout 2",
+                         &log),
+            4);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_NE(log.find("no answer within 2 s"), std::string::npos) << log;
+  EXPECT_GE(seconds, 1.5) << log;
+  EXPECT_LT(seconds, 6.0) << log;
+  // An AE title the PACS does not know may not query it.
+  EXPECT_EQ(test::runCli(pacs + "find --aet STRANGER", &log), 4);
+  EXPECT_NE(log.find("allows our AE title 'STRANGER' to use C-FIND"), std::string::npos) << log;
+  EXPECT_EQ(test::runCli("pacs get --study " + uid + " --called-aet ORTHANC", &log), 2);
+  EXPECT_NE(log.find("--out"), std::string::npos) << log;
+  EXPECT_EQ(test::runCli("pacs ping --called-aet ORTHANC", &log), 2);
+  EXPECT_EQ(
+      test::runCli("pacs echo --port " + port + " --called-aet ORTHANC --aet BAD\\\\AET", &log), 2);
+}
