@@ -21,6 +21,18 @@
 using namespace flowlens;
 using namespace flowlens::pipeline;
 
+namespace {
+
+// The pixels whose red differs by more than 40 between two images of one size.
+std::size_t pixelsDiffering(const io::PngImage& a, const io::PngImage& b) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); i += 4)
+    n += std::abs(int(a.rgba[i]) - int(b.rgba[i])) > 40;
+  return n;
+}
+
+}  // namespace
+
 TEST(Pathlines, FromThePlanesStayInTheArchAndCarryTheBloodOverIt) {
   test::TempDir dir("pathlines");
   std::string log;
@@ -155,18 +167,10 @@ TEST(Pathlines, FromThePlanesStayInTheArchAndCarryTheBloodOverIt) {
   ASSERT_EQ(test::runCli(render + (dir / "with.png").string() + " --pathlines", &log), 0) << log;
   ASSERT_EQ(test::runCli(render + (dir / "without.png").string(), &log), 0) << log;
   const auto with = io::readPng(dir / "with.png"), without = io::readPng(dir / "without.png");
-  std::size_t changed = 0;
-  for (std::size_t i = 0; i < with.rgba.size(); i += 4)
-    changed += std::abs(int(with.rgba[i]) - int(without.rgba[i])) > 40;
+  const std::size_t changed = pixelsDiffering(with, without);
   EXPECT_GT(changed, 200u);
   // --particle-tail-ms: stills of the particles, fewer tube pixels than the whole lines, moving
   // from one frame to the next.
-  const auto pixelsChangedFrom = [&](const io::PngImage& image) {
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < image.rgba.size(); i += 4)
-      n += std::abs(int(image.rgba[i]) - int(without.rgba[i])) > 40;
-    return n;
-  };
   for (const char* frame : {"2", "3"})
     ASSERT_EQ(test::runCli(render + (dir / (std::string("particles_") + frame + ".png")).string() +
                                " --pathlines --particle-tail-ms 30 --frame " + frame,
@@ -175,12 +179,9 @@ TEST(Pathlines, FromThePlanesStayInTheArchAndCarryTheBloodOverIt) {
         << log;
   const auto particles2 = io::readPng(dir / "particles_2.png");
   const auto particles3 = io::readPng(dir / "particles_3.png");
-  EXPECT_GT(pixelsChangedFrom(particles2), 20u);
-  EXPECT_LT(pixelsChangedFrom(particles2), changed);
-  std::size_t moved = 0;
-  for (std::size_t i = 0; i < particles2.rgba.size(); i += 4)
-    moved += std::abs(int(particles2.rgba[i]) - int(particles3.rgba[i])) > 40;
-  EXPECT_GT(moved, 10u);
+  EXPECT_GT(pixelsDiffering(particles2, without), 20u);
+  EXPECT_LT(pixelsDiffering(particles2, without), changed);
+  EXPECT_GT(pixelsDiffering(particles2, particles3), 10u);
   EXPECT_EQ(test::runCli(render + (dir / "x.png").string() + " --particle-tail-ms 30", &log), 2);
   EXPECT_NE(log.find("--particle-tail-ms needs --pathlines"), std::string::npos) << log;
   EXPECT_EQ(test::runCli(render + (dir / "x.png").string() + " --pathlines --style lic", &log), 2);
@@ -292,11 +293,7 @@ TEST(Pathlines, FromTheWholeVesselLeaveTogetherInPeakSystoleFromAllOverTheArch) 
             0)
       << log;
   ASSERT_EQ(test::runCli(render + (dir / "without.png").string(), &log), 0) << log;
-  const auto with = io::readPng(dir / "with.png"), without = io::readPng(dir / "without.png");
-  std::size_t changed = 0;
-  for (std::size_t i = 0; i < with.rgba.size(); i += 4)
-    changed += std::abs(int(with.rgba[i]) - int(without.rgba[i])) > 40;
-  EXPECT_GT(changed, 200u);
+  EXPECT_GT(pixelsDiffering(io::readPng(dir / "with.png"), io::readPng(dir / "without.png")), 200u);
   EXPECT_EQ(test::runCli(render + (dir / "x.png").string() + " --pathlines-from lumen", &log), 2);
   EXPECT_NE(log.find("--pathlines-from needs --pathlines"), std::string::npos) << log;
   EXPECT_EQ(test::runCli(render + (dir / "x.png").string() + " --pathlines", &log), 1);
