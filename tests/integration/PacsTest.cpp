@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "OrthancServer.h"
 #include "TestSupport.h"
@@ -145,4 +147,60 @@ TEST(Pacs, EchoFindAndGetAStudyFromOrthancWithIdenticalPixelData) {
   EXPECT_EQ(test::runCli("pacs ping --called-aet ORTHANC", &log), 2);
   EXPECT_EQ(
       test::runCli("pacs echo --port " + port + " --called-aet ORTHANC --aet BAD\\\\AET", &log), 2);
+}
+
+// An association that breaks off mid-transfer (the PACS killed while it sends): the retrieve is
+// reported as partial with what arrived, exit 4, and neither the folder nor its staging copy is
+// left behind.
+TEST(Pacs, ARetrieveCutOffMidTransferIsPartialAndLeavesNothing) {
+  test::TempDir dir("pacs_cut");
+  std::string log;
+  ASSERT_EQ(test::runCli("phantom --out " + (dir / "case").string() +
+                             " --size 32x24x15 --spacing 3x3x4 --frames 10 --quiet",
+                         &log),
+            0)
+      << log;
+  test::OrthancServer orthanc(dir / "orthanc", "ORTHANC",
+                              {{"flowlens", "FLOWLENS", test::freeLoopbackPort()}});
+  const std::string port = std::to_string(orthanc.dicomPort());
+  ASSERT_EQ(test::runCommand("TCP_NODELAY=1 storescu -aec ORTHANC -aet STORESCU +sd +r "
+                             "127.0.0.1 " +
+                                 port + " " + (dir / "case" / "dicom").string(),
+                             &log),
+            0)
+      << log;
+  const std::string pacs = "pacs --port " + port + " --called-aet ORTHANC ";
+  ASSERT_EQ(test::runCli(pacs + "find --json", &log), 0) << log;
+  const std::string uid = nlohmann::json::parse(log)[0]["study_instance_uid"];
+
+  int status = -1;
+  std::string getLog;
+  std::thread get([&] {
+    status = test::runCli(
+        pacs + "get --quiet --timeout 5 --study " + uid + " --out " + (dir / "got").string(),
+        &getLog);
+  });
+  // Once some images are in the staging folder, the PACS goes away.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  bool cut = false;
+  while (!cut && std::chrono::steady_clock::now() < deadline) {
+    for (const auto& e : fs::directory_iterator(dir.path()))
+      if (e.path().filename().string().rfind("got.partial", 0) == 0 &&
+          std::distance(fs::directory_iterator(e.path()), fs::directory_iterator{}) > 20) {
+        orthanc.killNow();
+        cut = true;
+        break;
+      }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  get.join();
+  ASSERT_TRUE(cut) << "the retrieve ended before it could be cut: " << getLog;
+  std::cout << getLog;
+  EXPECT_EQ(status, 4) << getLog;
+  EXPECT_NE(getLog.find("partial"), std::string::npos) << getLog;
+  EXPECT_NE(getLog.find("image(s) arrived"), std::string::npos) << getLog;
+  EXPECT_FALSE(fs::exists(dir / "got"));
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    EXPECT_EQ(e.path().filename().string().rfind("got", 0), std::string::npos)
+        << e.path() << " was left behind";
 }

@@ -99,6 +99,9 @@ OrthancServer::OrthancServer(const fs::path& dir, std::string aet,
   std::ofstream(dir_ / "orthanc.json") << configuration.dump(2);
   pid_ = ::fork();
   if (pid_ == 0) {
+    // Nagle's algorithm off, as a PACS should run (docs/pacs.md): Debian's DCMTK, which Orthanc
+    // links, leaves it on otherwise and every image then waits for a delayed ACK.
+    ::setenv("TCP_NODELAY", "1", 1);
     const std::string logFile = "--logfile=" + (dir_ / "orthanc.log").string();
     const std::string config = (dir_ / "orthanc.json").string();
     ::execl(kOrthanc, kOrthanc, logFile.c_str(), config.c_str(), static_cast<char*>(nullptr));
@@ -127,6 +130,14 @@ OrthancServer::~OrthancServer() {
     ::kill(pid_, SIGKILL);
     ::waitpid(pid_, &status, 0);
   }
+}
+
+void OrthancServer::killNow() {
+  if (pid_ <= 0) return;
+  ::kill(pid_, SIGKILL);
+  int status = 0;
+  ::waitpid(pid_, &status, 0);
+  pid_ = -1;
 }
 
 std::string OrthancServer::rest(const std::string& path) const {

@@ -30,6 +30,8 @@ class OrthancServer {
   int httpPort() const { return httpPort_; }
   // The body of GET http://127.0.0.1:httpPort/PATH (curl); empty when it fails.
   std::string rest(const std::string& path) const;
+  // Kills it at once (SIGKILL), as a crash or a pulled cable would end its associations.
+  void killNow();
 
  private:
   std::filesystem::path dir_;

@@ -3,6 +3,7 @@
 #include <dcmtk/dcmnet/diutil.h>
 #include <dcmtk/oflog/oflog.h>
 
+#include <cstdlib>
 #include <mutex>
 
 #include "flowlens/core/Error.h"
@@ -10,9 +11,16 @@
 namespace flowlens::pacs::detail {
 namespace {
 
-void silenceDcmtkLog() {
+// Once per process: DCMTK's log off, and Nagle's algorithm off on DICOM connections. Debian's
+// DCMTK leaves it on unless the environment says TCP_NODELAY=1; with the peer's delayed ACK each
+// small message (a C-STORE response, a C-FIND match) then waits about 40 ms, which made a C-GET
+// of 72 images take 6.4 s instead of 0.2 s. A TCP_NODELAY the user set is kept.
+void prepareDcmtkNetwork() {
   static std::once_flag once;
-  std::call_once(once, [] { OFLog::getLogger("dcmtk").setLogLevel(OFLogger::OFF_LOG_LEVEL); });
+  std::call_once(once, [] {
+    OFLog::getLogger("dcmtk").setLogLevel(OFLogger::OFF_LOG_LEVEL);
+    ::setenv("TCP_NODELAY", "1", 0);
+  });
 }
 
 // What a failed connection or negotiation means to the user.
@@ -43,7 +51,7 @@ std::vector<std::string> uncompressedTransferSyntaxes() {
 Association::Association(const PacsPeer& peer, const std::vector<PresentationContext>& contexts)
     : peer_(peer) {
   checkPeer(peer);
-  silenceDcmtkLog();
+  prepareDcmtkNetwork();
   setAETitle(peer.callingAet.c_str());
   setPeerHostName(peer.host.c_str());
   setPeerPort(static_cast<Uint16>(peer.port));
