@@ -164,8 +164,9 @@ std::vector<CommandSpec> makeCommands() {
        {},
        "the PACS client over DICOM networking (docs/pacs.md): `echo` (C-ECHO), `find` (C-FIND of "
        "studies by the query options, one line each with its Study Instance UID, or of a study's "
-       "series with --level series) and `get` (C-GET of --study into --out, which appears only "
-       "when every image arrived); exit 4 when the PACS cannot be reached, refuses, or a "
+       "series with --level series), `get` (C-GET of --study into --out, which appears only "
+       "when every image arrived) and `move` (the same by C-MOVE to our own storage SCP on "
+       "--move-port); exit 4 when the PACS cannot be reached, refuses, or a "
        "retrieve is partial",
        joined({pacs::pacsCommandOptions(), {quiet()}})});
   table.push_back(

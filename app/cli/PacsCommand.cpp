@@ -1,4 +1,4 @@
-// flowlens-cli pacs echo|find|get: the PACS client (modules/pacs, docs/pacs.md).
+// flowlens-cli pacs echo|find|get|move: the PACS client (modules/pacs, docs/pacs.md).
 
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -69,8 +69,8 @@ int runFind(const OptionValues& options, const pacs::PacsPeer& peer) {
 int runPacs(const CommandLine& line) {
   const OptionValues& options = line.options;
   const std::string& verb = line.operands.front();
-  if (verb != "echo" && verb != "find" && verb != "get")
-    throw UsageError("pacs: unknown verb '" + verb + "' (echo, find or get)");
+  if (verb != "echo" && verb != "find" && verb != "get" && verb != "move")
+    throw UsageError("pacs: unknown verb '" + verb + "' (echo, find, get or move)");
   if (!options.has("called-aet")) throw UsageError("pacs needs --called-aet (the PACS' AE title)");
   pacs::PacsPeer peer;
   try {
@@ -85,10 +85,12 @@ int runPacs(const CommandLine& line) {
   }
   if (verb == "find") return runFind(options, peer);
   if (!options.has("study") || !options.has("out"))
-    throw UsageError("pacs get needs --study UID and --out DIR");
+    throw UsageError("pacs " + verb + " needs --study UID and --out DIR");
   const std::string out = options.text("out");
-  const auto summary =
-      pacs::getStudy(peer, options.text("study"), out, makeProgressLine(options.has("quiet")));
+  const auto progress = makeProgressLine(options.has("quiet"));
+  const auto summary = verb == "get" ? pacs::getStudy(peer, options.text("study"), out, progress)
+                                     : pacs::moveStudy(peer, options.text("study"), out,
+                                                       pacs::receiverFrom(options), progress);
   std::cout << "retrieved " << summary.images << " images (" << summary.bytes / 1024 << " KiB) of "
             << options.text("study") << " from " << pacs::describe(peer) << " into " << out << "\n";
   return 0;

@@ -55,8 +55,9 @@ TEST(Pacs, EchoFindAndGetAStudyFromOrthancWithIdenticalPixelData) {
                              &log),
             0)
       << log;
+  const int receiverPort = test::freeLoopbackPort();  // our storage SCP for C-MOVE
   const test::OrthancServer orthanc(dir / "orthanc", "ORTHANC",
-                                    {{"flowlens", "FLOWLENS", test::freeLoopbackPort()}});
+                                    {{"flowlens", "FLOWLENS", receiverPort}});
   const std::string port = std::to_string(orthanc.dicomPort());
   ASSERT_EQ(test::runCommand("storescu -aec ORTHANC -aet STORESCU +sd +r 127.0.0.1 " + port + " " +
                                  (dir / "case" / "dicom").string(),
@@ -112,6 +113,29 @@ TEST(Pacs, EchoFindAndGetAStudyFromOrthancWithIdenticalPixelData) {
       << log;
   // And the retrieved study imports.
   EXPECT_EQ(test::runCli("info " + (dir / "got").string() + " --quiet", &log), 0) << log;
+  // C-MOVE to our own storage SCP: the same files.
+  const std::string move = pacs + "move --quiet --study " + uid + " --move-port " +
+                           std::to_string(receiverPort) + " --out ";
+  ASSERT_EQ(test::runCli(move + (dir / "moved").string(), &log), 0) << log;
+  EXPECT_EQ(fileNames(dir / "moved").size(), sent);
+  ASSERT_EQ(test::runCommand("/usr/bin/python3 " + std::string(FLOWLENS_TEST_SCRIPTS) +
+                                 "/compare_pixel_data.py " + (dir / "case" / "dicom").string() +
+                                 " " + (dir / "moved").string(),
+                             &log),
+            0)
+      << log;
+  // A peer not allowed cannot store into our SCP: with only another AE title allowed, Orthanc's
+  // sub-operations are refused, the move is partial and nothing is written.
+  EXPECT_EQ(test::runCli(move + (dir / "refused").string() + " --allow-aet SOMEONE", &log), 4);
+  EXPECT_NE(log.find("refused 1 association(s)"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(dir / "refused"));
+  // Nor from an address not allowed (Orthanc connects from 127.0.0.1).
+  EXPECT_EQ(test::runCli(move + (dir / "refused").string() + " --allow-host 10.0.0.7", &log), 4);
+  EXPECT_FALSE(fs::exists(dir / "refused"));
+  // Nor beyond the size allowed (the study holds about 180 KiB).
+  EXPECT_EQ(test::runCli(move + (dir / "refused").string() + " --max-mb 0.05", &log), 4);
+  EXPECT_NE(log.find("size limit"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(dir / "refused"));
   // A folder that is not a FlowLens result is never replaced.
   fs::create_directories(dir / "mine");
   std::ofstream(dir / "mine" / "notes.txt") << "keep";

@@ -3,6 +3,7 @@
 #include <dcmtk/dcmnet/diutil.h>
 #include <dcmtk/oflog/oflog.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 
@@ -46,6 +47,37 @@ std::string connectionProblem(const PacsPeer& peer, const OFCondition& condition
 
 std::vector<std::string> uncompressedTransferSyntaxes() {
   return {UID_LittleEndianExplicitTransferSyntax, UID_LittleEndianImplicitTransferSyntax};
+}
+
+std::vector<std::string> storageClasses() {
+  return {UID_MRImageStorage,
+          UID_EnhancedMRImageStorage,
+          UID_EnhancedMRColorImageStorage,
+          UID_MRSpectroscopyStorage,
+          UID_RawDataStorage,
+          UID_SecondaryCaptureImageStorage,
+          UID_MultiframeTrueColorSecondaryCaptureImageStorage,
+          UID_SegmentationStorage,
+          UID_EncapsulatedPDFStorage,
+          UID_BasicTextSRStorage,
+          UID_EnhancedSRStorage,
+          UID_ComprehensiveSRStorage,
+          UID_CTImageStorage};
+}
+
+std::vector<std::string> storageTransferSyntaxes() {
+  auto out = uncompressedTransferSyntaxes();
+  for (const char* s : {UID_JPEGProcess14SV1TransferSyntax, UID_JPEGLSLosslessTransferSyntax,
+                        UID_RLELosslessTransferSyntax, UID_JPEG2000LosslessOnlyTransferSyntax,
+                        UID_DeflatedExplicitVRLittleEndianTransferSyntax})
+    out.emplace_back(s);
+  return out;
+}
+
+std::string statusText(Uint16 status) {
+  char text[8];
+  std::snprintf(text, sizeof text, "0x%04x", status);
+  return text;
 }
 
 Association::Association(const PacsPeer& peer, const std::vector<PresentationContext>& contexts)

@@ -19,6 +19,13 @@ struct PresentationContext {
 
 // The uncompressed transfer syntaxes every SCP takes: explicit VR little endian first.
 std::vector<std::string> uncompressedTransferSyntaxes();
+// The storage classes of a 4D flow study and of FlowLens' results, which a PACS may send us
+// (C-GET's and C-MOVE's sub-operations), and the transfer syntaxes we take them in: uncompressed
+// first, then the lossless compressed ones FlowLens imports.
+std::vector<std::string> storageClasses();
+std::vector<std::string> storageTransferSyntaxes();
+// "0xb000", for messages.
+std::string statusText(Uint16 status);
 
 class Association : public DcmSCU {
  public:

@@ -1,9 +1,12 @@
 #include "flowlens/pacs/PacsCommandOptions.h"
 
+#include <algorithm>
+
 namespace flowlens::pacs {
 
 std::vector<OptionSpec> pacsCommandOptions() {
   const PacsPeer d;
+  const ReceiverOptions r;
   return {
       withoutDefault(textOption("host", "HOST", "the PACS' host name or address"), d.host),
       integerOption("port", "PORT", d.port, 1, 65535, "", "the PACS' DICOM port"),
@@ -28,6 +31,17 @@ std::vector<OptionSpec> pacsCommandOptions() {
                                 "series")),
       withoutDefault(textOption("out", "DIR", "`get`: the study's folder, written atomically")),
       flagOption("json", "`find`: prints the matches as JSON"),
+      integerOption("move-port", "PORT", r.port, 1, 65535, "",
+                    "`move`: the port of our storage SCP, which the PACS sends the images to (it "
+                    "must know our AE title at this host and port)"),
+      withoutDefault(
+          textOption("allow-aet", "AET,...", "`move`: the AE titles allowed to store into our SCP"),
+          "the PACS' --called-aet only"),
+      withoutDefault(textOption("allow-host", "ADDRESS,...",
+                                "`move`: the addresses allowed to connect to our SCP"),
+                     "127.0.0.1 only"),
+      numberOption("max-mb", "MB", double(r.maxBytes >> 20), 0.01, 1e7, "MiB",
+                   "`move`: the study's size beyond which our SCP refuses images"),
   };
 }
 
@@ -40,6 +54,31 @@ PacsPeer peerFrom(const OptionValues& v) {
   peer.timeoutSeconds = v.integer("timeout");
   checkPeer(peer);
   return peer;
+}
+
+namespace {
+
+// "A,B,C" as its non-empty parts.
+std::vector<std::string> commaList(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    if (end > start) out.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+ReceiverOptions receiverFrom(const OptionValues& v) {
+  ReceiverOptions r;
+  r.port = v.integer("move-port");
+  if (v.has("allow-aet")) r.allowedAets = commaList(v.text("allow-aet"));
+  if (v.has("allow-host")) r.allowedHosts = commaList(v.text("allow-host"));
+  r.maxBytes = static_cast<std::size_t>(v.number("max-mb") * 1024.0 * 1024.0);
+  return r;
 }
 
 StudyQuery studyQueryFrom(const OptionValues& v) {

@@ -20,46 +20,11 @@ using detail::PresentationContext;
 
 const char* const kGetModel = UID_GETStudyRootQueryRetrieveInformationModel;
 
-// The objects a 4D flow study and FlowLens' own results hold, which the PACS may send us back
-// (C-GET's storage sub-operations, for which we propose the SCP role).
-const char* const kStorageClasses[] = {
-    UID_MRImageStorage,
-    UID_EnhancedMRImageStorage,
-    UID_EnhancedMRColorImageStorage,
-    UID_MRSpectroscopyStorage,
-    UID_RawDataStorage,
-    UID_SecondaryCaptureImageStorage,
-    UID_MultiframeTrueColorSecondaryCaptureImageStorage,
-    UID_SegmentationStorage,
-    UID_EncapsulatedPDFStorage,
-    UID_BasicTextSRStorage,
-    UID_EnhancedSRStorage,
-    UID_ComprehensiveSRStorage,
-    UID_CTImageStorage,
-};
-
-// Uncompressed first (what a PACS that transcodes will send), then the lossless compressed
-// syntaxes FlowLens imports, so that a study stored compressed can arrive as it is.
-std::vector<std::string> storageTransferSyntaxes() {
-  auto out = detail::uncompressedTransferSyntaxes();
-  for (const char* s : {UID_JPEGProcess14SV1TransferSyntax, UID_JPEGLSLosslessTransferSyntax,
-                        UID_RLELosslessTransferSyntax, UID_JPEG2000LosslessOnlyTransferSyntax,
-                        UID_DeflatedExplicitVRLittleEndianTransferSyntax})
-    out.emplace_back(s);
-  return out;
-}
-
 std::vector<PresentationContext> getContexts() {
   std::vector<PresentationContext> contexts{{kGetModel, detail::uncompressedTransferSyntaxes()}};
-  for (const char* c : kStorageClasses)
-    contexts.push_back({c, storageTransferSyntaxes(), ASC_SC_ROLE_SCP});
+  for (const auto& c : detail::storageClasses())
+    contexts.push_back({c, detail::storageTransferSyntaxes(), ASC_SC_ROLE_SCP});
   return contexts;
-}
-
-std::string hex(Uint16 status) {
-  char text[8];
-  std::snprintf(text, sizeof text, "%04x", status);
-  return text;
 }
 
 // An SCU whose C-GET stores each image in `folder` under a name of its own, counts them and
@@ -152,7 +117,7 @@ RetrieveSummary getStudy(const PacsPeer& peer, const std::string& studyInstanceU
                        " broke off (" + condition.text() + "): partial, " + arrived + nothing);
   if (scu.lastStatus != STATUS_Success || scu.failed > 0 || scu.warnings > 0)
     throw NetworkError("C-GET of study " + studyInstanceUid + " from " + describe(peer) +
-                       " was partial (final status 0x" + hex(scu.lastStatus) + ", " +
+                       " was partial (final status " + detail::statusText(scu.lastStatus) + ", " +
                        std::to_string(scu.failed) + " failed, " + std::to_string(scu.warnings) +
                        " with warnings): " + arrived + nothing);
   if (scu.stored == 0)

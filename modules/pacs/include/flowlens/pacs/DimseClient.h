@@ -62,4 +62,24 @@ struct RetrieveSummary {
 RetrieveSummary getStudy(const PacsPeer& peer, const std::string& studyInstanceUid,
                          const std::filesystem::path& out, const Progress& progress = {});
 
+// Our storage SCP for C-MOVE: the PACS connects back to it to send the images.
+struct ReceiverOptions {
+  int port = 11112;
+  // The AE titles allowed to store (empty: the PACS' own called AE title only).
+  std::vector<std::string> allowedAets;
+  // The addresses allowed to connect (empty: 127.0.0.1 only). DCMTK 3.6.7's SCP listens on
+  // every interface; a connection from another address is refused at the association.
+  std::vector<std::string> allowedHosts;
+  std::size_t maxBytes = std::size_t(8) << 30;  // the study's size beyond which images are refused
+};
+
+// C-MOVE of every instance of a study to our own storage SCP (ReceiverOptions; the PACS must know
+// our AE title with this host and port), written as getStudy writes (names of our own, staged,
+// partial: NetworkError and nothing written). The SCP refuses associations from AE titles and
+// addresses not allowed, images beyond maxBytes, and drops an association idle for the peer's
+// timeout.
+RetrieveSummary moveStudy(const PacsPeer& peer, const std::string& studyInstanceUid,
+                          const std::filesystem::path& out, const ReceiverOptions& receiver,
+                          const Progress& progress = {});
+
 }  // namespace flowlens::pacs

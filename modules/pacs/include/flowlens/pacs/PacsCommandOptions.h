@@ -13,6 +13,8 @@ namespace flowlens::pacs {
 std::vector<OptionSpec> pacsCommandOptions();
 // InputError naming the option for a bad AE title, host or port.
 PacsPeer peerFrom(const OptionValues& values);
+// `move`'s storage SCP.
+ReceiverOptions receiverFrom(const OptionValues& values);
 // InputError naming the option for a malformed date or UID.
 StudyQuery studyQueryFrom(const OptionValues& values);
 
