@@ -71,10 +71,14 @@ int runPacs(const CommandLine& line) {
   const std::string& verb = line.operands.front();
   if (verb != "echo" && verb != "find" && verb != "get" && verb != "move")
     throw UsageError("pacs: unknown verb '" + verb + "' (echo, find, get or move)");
-  if (!options.has("called-aet")) throw UsageError("pacs needs --called-aet (the PACS' AE title)");
-  pacs::PacsPeer peer;
+  // A settings file or profile that cannot be used is bad input (exit 1); a bad value on the
+  // command line or a missing --called-aet is a bad command line (exit 2).
+  const pacs::PacsSettings settings = pacs::pacsSettingsFrom(options);
+  const pacs::PacsPeer& peer = settings.peer;
+  if (peer.calledAet.empty())
+    throw UsageError("pacs needs --called-aet (the PACS' AE title) or a --profile that has it");
   try {
-    peer = pacs::peerFrom(options);
+    pacs::checkPeer(peer);
   } catch (const InputError& e) {
     throw UsageError(e.what());
   }
@@ -90,7 +94,7 @@ int runPacs(const CommandLine& line) {
   const auto progress = makeProgressLine(options.has("quiet"));
   const auto summary = verb == "get" ? pacs::getStudy(peer, options.text("study"), out, progress)
                                      : pacs::moveStudy(peer, options.text("study"), out,
-                                                       pacs::receiverFrom(options), progress);
+                                                       settings.receiver, progress);
   std::cout << "retrieved " << summary.images << " images (" << summary.bytes / 1024 << " KiB) of "
             << options.text("study") << " from " << pacs::describe(peer) << " into " << out << "\n";
   return 0;

@@ -4,4 +4,4 @@ flowlens_add_module(pacs
           src/StudyMove.cpp
           src/PacsCommandOptions.cpp
   PUBLIC_DEPS core
-  PRIVATE_DEPS DCMTK::dcmnet DCMTK::dcmdata DCMTK::ofstd)
+  PRIVATE_DEPS DCMTK::dcmnet DCMTK::dcmdata DCMTK::ofstd nlohmann_json::nlohmann_json)

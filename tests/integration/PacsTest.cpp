@@ -69,6 +69,20 @@ TEST(Pacs, EchoFindAndGetAStudyFromOrthancWithIdenticalPixelData) {
   ASSERT_EQ(test::runCli(pacs + "echo", &log), 0) << log;
   EXPECT_NE(log.find("ORTHANC at 127.0.0.1:" + port + " answered"), std::string::npos) << log;
 
+  // The PACS from a profile of a settings file; an option given overrides the profile's value.
+  std::ofstream(dir / "pacs.json") << nlohmann::json{
+      {"profiles",
+       {{"test", {{"port", orthanc.dicomPort()}, {"called_aet", "ORTHANC"}, {"timeout_s", 5}}},
+        {"other",
+         {{"host", "pacs.example"}}}}}}.dump();
+  const std::string profile = " --pacs-settings " + (dir / "pacs.json").string() + " --profile ";
+  ASSERT_EQ(test::runCli("pacs echo" + profile + "test", &log), 0) << log;
+  EXPECT_EQ(test::runCli("pacs echo" + profile + "test --called-aet WRONG", &log), 4);
+  EXPECT_EQ(test::runCli("pacs echo" + profile + "nope", &log), 1);
+  EXPECT_NE(log.find("has no profile 'nope' (it has: other, test)"), std::string::npos) << log;
+  EXPECT_EQ(test::runCli("pacs echo" + profile + "other", &log), 2);  // no called AE title
+  EXPECT_NE(log.find("--called-aet"), std::string::npos) << log;
+
   // One study, as Orthanc's REST API lists it, with every image.
   ASSERT_EQ(test::runCli(pacs + "find --json --quiet", &log), 0) << log;
   const auto studies = nlohmann::json::parse(log);

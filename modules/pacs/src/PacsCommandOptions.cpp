@@ -1,6 +1,13 @@
 #include "flowlens/pacs/PacsCommandOptions.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "flowlens/core/Error.h"
+
+namespace fs = std::filesystem;
 
 namespace flowlens::pacs {
 
@@ -10,7 +17,8 @@ std::vector<OptionSpec> pacsCommandOptions() {
   return {
       withoutDefault(textOption("host", "HOST", "the PACS' host name or address"), d.host),
       integerOption("port", "PORT", d.port, 1, 65535, "", "the PACS' DICOM port"),
-      withoutDefault(textOption("called-aet", "AET", "the PACS' AE title"), "required"),
+      withoutDefault(textOption("called-aet", "AET", "the PACS' AE title"),
+                     "the profile's; required without one"),
       withoutDefault(textOption("aet", "AET", "our AE title, which the PACS must know"),
                      d.callingAet),
       integerOption("timeout", "S", d.timeoutSeconds, 1, 3600, "s",
@@ -40,20 +48,15 @@ std::vector<OptionSpec> pacsCommandOptions() {
       withoutDefault(textOption("allow-host", "ADDRESS,...",
                                 "`move`: the addresses allowed to connect to our SCP"),
                      "127.0.0.1 only"),
+      withoutDefault(textOption("profile", "NAME",
+                                "the PACS (and `move`'s SCP) as the settings file's profile "
+                                "NAME has it; the options above override it"),
+                     "none: the options alone"),
+      withoutDefault(textOption("pacs-settings", "FILE", "the settings file of the profiles"),
+                     "$XDG_CONFIG_HOME/flowlens/pacs.json, else ~/.config/flowlens/pacs.json"),
       numberOption("max-mb", "MB", double(r.maxBytes >> 20), 0.01, 1e7, "MiB",
                    "`move`: the study's size beyond which our SCP refuses images"),
   };
-}
-
-PacsPeer peerFrom(const OptionValues& v) {
-  PacsPeer peer;
-  peer.host = v.has("host") ? v.text("host") : peer.host;
-  peer.port = v.integer("port");
-  if (v.has("called-aet")) peer.calledAet = v.text("called-aet");
-  if (v.has("aet")) peer.callingAet = v.text("aet");
-  peer.timeoutSeconds = v.integer("timeout");
-  checkPeer(peer);
-  return peer;
 }
 
 namespace {
@@ -72,13 +75,90 @@ std::vector<std::string> commaList(const std::string& text) {
 
 }  // namespace
 
-ReceiverOptions receiverFrom(const OptionValues& v) {
-  ReceiverOptions r;
-  r.port = v.integer("move-port");
-  if (v.has("allow-aet")) r.allowedAets = commaList(v.text("allow-aet"));
-  if (v.has("allow-host")) r.allowedHosts = commaList(v.text("allow-host"));
-  r.maxBytes = static_cast<std::size_t>(v.number("max-mb") * 1024.0 * 1024.0);
-  return r;
+fs::path defaultPacsSettingsFile() {
+  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg)
+    return fs::path(xdg) / "flowlens" / "pacs.json";
+  const char* home = std::getenv("HOME");
+  return fs::path(home && *home ? home : ".") / ".config" / "flowlens" / "pacs.json";
+}
+
+namespace {
+
+// The profile `name` of the settings file, applied to `s`.
+void applyProfile(const fs::path& file, const std::string& name, PacsSettings& s) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot read the PACS settings file");
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string() + ": not JSON (" + e.what() + ")");
+  }
+  const auto profiles = root.find("profiles");
+  if (profiles == root.end() || !profiles->is_object())
+    throw InputError(file.string() + ": has no \"profiles\" object");
+  const auto profile = profiles->find(name);
+  if (profile == profiles->end() || !profile->is_object()) {
+    std::string known;
+    for (const auto& [key, value] : profiles->items()) known += (known.empty() ? "" : ", ") + key;
+    throw InputError(file.string() + ": has no profile '" + name +
+                     "' (it has: " + (known.empty() ? "none" : known) + ")");
+  }
+  const auto where = [&](const char* key) {
+    return file.string() + ": profile '" + name + "': " + key;
+  };
+  try {
+    for (const auto& [key, value] : profile->items()) {
+      if (key == "host")
+        s.peer.host = value.get<std::string>();
+      else if (key == "port")
+        s.peer.port = value.get<int>();
+      else if (key == "called_aet")
+        s.peer.calledAet = value.get<std::string>();
+      else if (key == "aet")
+        s.peer.callingAet = value.get<std::string>();
+      else if (key == "timeout_s")
+        s.peer.timeoutSeconds = value.get<int>();
+      else if (key == "move_port")
+        s.receiver.port = value.get<int>();
+      else if (key == "allow_aet")
+        s.receiver.allowedAets = value.get<std::vector<std::string>>();
+      else if (key == "allow_host")
+        s.receiver.allowedHosts = value.get<std::vector<std::string>>();
+      else if (key == "max_mb")
+        s.receiver.maxBytes = static_cast<std::size_t>(value.get<double>() * 1024.0 * 1024.0);
+      else
+        throw InputError(where(key.c_str()) +
+                         " is not a setting (host, port, called_aet, aet, timeout_s, move_port, "
+                         "allow_aet, allow_host, max_mb)");
+    }
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(file.string() + ": profile '" + name +
+                     "': a value of the wrong type (numbers for port, timeout_s, move_port and "
+                     "max_mb, text for host and AE titles, lists of text for allow_aet and "
+                     "allow_host)");
+  }
+}
+
+}  // namespace
+
+PacsSettings pacsSettingsFrom(const OptionValues& v) {
+  PacsSettings s;
+  if (v.has("profile"))
+    applyProfile(
+        v.has("pacs-settings") ? fs::path(v.text("pacs-settings")) : defaultPacsSettingsFile(),
+        v.text("profile"), s);
+  if (v.has("host")) s.peer.host = v.text("host");
+  if (v.has("port")) s.peer.port = v.integer("port");
+  if (v.has("called-aet")) s.peer.calledAet = v.text("called-aet");
+  if (v.has("aet")) s.peer.callingAet = v.text("aet");
+  if (v.has("timeout")) s.peer.timeoutSeconds = v.integer("timeout");
+  if (v.has("move-port")) s.receiver.port = v.integer("move-port");
+  if (v.has("allow-aet")) s.receiver.allowedAets = commaList(v.text("allow-aet"));
+  if (v.has("allow-host")) s.receiver.allowedHosts = commaList(v.text("allow-host"));
+  if (v.has("max-mb"))
+    s.receiver.maxBytes = static_cast<std::size_t>(v.number("max-mb") * 1024.0 * 1024.0);
+  return s;
 }
 
 StudyQuery studyQueryFrom(const OptionValues& v) {

@@ -11,10 +11,19 @@
 namespace flowlens::pacs {
 
 std::vector<OptionSpec> pacsCommandOptions();
-// InputError naming the option for a bad AE title, host or port.
-PacsPeer peerFrom(const OptionValues& values);
-// `move`'s storage SCP.
-ReceiverOptions receiverFrom(const OptionValues& values);
+
+// The PACS and our storage SCP: a --profile's from the settings file (--pacs-settings, default
+// $XDG_CONFIG_HOME/flowlens/pacs.json, else ~/.config/flowlens/pacs.json; docs/pacs.md), then
+// each option given on the command line over it. InputError naming the file for one that cannot
+// be read or parsed, a profile it does not hold (listing those it does) or a bad value in it;
+// the peer is not checked here (checkPeer).
+struct PacsSettings {
+  PacsPeer peer;
+  ReceiverOptions receiver;
+};
+PacsSettings pacsSettingsFrom(const OptionValues& values);
+// Where the settings file is looked for when --pacs-settings is not given.
+std::filesystem::path defaultPacsSettingsFile();
 // InputError naming the option for a malformed date or UID.
 StudyQuery studyQueryFrom(const OptionValues& values);
 
