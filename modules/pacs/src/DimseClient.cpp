@@ -3,6 +3,7 @@
 #include <dcmtk/dcmdata/dcdeftag.h>
 #include <dcmtk/dcmdata/dcuid.h>
 
+#include <initializer_list>
 #include <memory>
 
 #include "Association.h"
@@ -117,34 +118,67 @@ void checkQuery(const StudyQuery& q) {
                        "' holds a character other than digits and dots");
 }
 
+namespace {
+
+// Each returned text field of a match and its tag, which the query asks for (with the value to
+// match, or empty: return it).
+template <typename Match>
+struct TextKey {
+  std::string Match::*field;
+  DcmTagKey tag;
+};
+const TextKey<StudyMatch> kStudyText[] = {{&StudyMatch::studyInstanceUid, DCM_StudyInstanceUID},
+                                          {&StudyMatch::patientId, DCM_PatientID},
+                                          {&StudyMatch::patientName, DCM_PatientName},
+                                          {&StudyMatch::studyDate, DCM_StudyDate},
+                                          {&StudyMatch::studyTime, DCM_StudyTime},
+                                          {&StudyMatch::modalities, DCM_ModalitiesInStudy},
+                                          {&StudyMatch::studyDescription, DCM_StudyDescription},
+                                          {&StudyMatch::accessionNumber, DCM_AccessionNumber}};
+const TextKey<SeriesMatch> kSeriesText[] = {
+    {&SeriesMatch::seriesInstanceUid, DCM_SeriesInstanceUID},
+    {&SeriesMatch::modality, DCM_Modality},
+    {&SeriesMatch::seriesDescription, DCM_SeriesDescription},
+    {&SeriesMatch::seriesNumber, DCM_SeriesNumber}};
+
+// The query's keys: the level, `values` (a match's fields to match, empty: any) for `textKeys`,
+// and the count tags to return.
+template <typename Match, std::size_t N>
+void putKeys(DcmDataset& keys, const char* level, const Match& values,
+             const TextKey<Match> (&textKeys)[N], std::initializer_list<DcmTagKey> counts) {
+  keys.putAndInsertString(DCM_QueryRetrieveLevel, level);
+  for (const auto& k : textKeys) keys.putAndInsertString(k.tag, (values.*k.field).c_str());
+  for (const auto& tag : counts) keys.putAndInsertString(tag, "");
+}
+
+template <typename Match, std::size_t N>
+Match readMatch(DcmItem& d, const TextKey<Match> (&textKeys)[N]) {
+  Match m;
+  for (const auto& k : textKeys) m.*k.field = text(d, k.tag);
+  return m;
+}
+
+}  // namespace
+
 std::vector<StudyMatch> findStudies(const PacsPeer& peer, const StudyQuery& q) {
   checkQuery(q);
+  StudyMatch values;
+  values.studyInstanceUid = q.studyInstanceUid;
+  values.patientId = q.patientId;
+  values.patientName = q.patientName;
+  values.studyDate = q.studyDate;
+  values.modalities = q.modality;
+  values.studyDescription = q.studyDescription;
+  values.accessionNumber = q.accessionNumber;
   DcmDataset keys;
-  keys.putAndInsertString(DCM_QueryRetrieveLevel, "STUDY");
   if (!isAscii(q.patientName) || !isAscii(q.studyDescription))
     keys.putAndInsertString(DCM_SpecificCharacterSet, "ISO_IR 192");
-  keys.putAndInsertString(DCM_StudyInstanceUID, q.studyInstanceUid.c_str());
-  keys.putAndInsertString(DCM_PatientID, q.patientId.c_str());
-  keys.putAndInsertString(DCM_PatientName, q.patientName.c_str());
-  keys.putAndInsertString(DCM_StudyDate, q.studyDate.c_str());
-  keys.putAndInsertString(DCM_StudyTime, "");
-  keys.putAndInsertString(DCM_ModalitiesInStudy, q.modality.c_str());
-  keys.putAndInsertString(DCM_StudyDescription, q.studyDescription.c_str());
-  keys.putAndInsertString(DCM_AccessionNumber, q.accessionNumber.c_str());
-  keys.putAndInsertString(DCM_NumberOfStudyRelatedSeries, "");
-  keys.putAndInsertString(DCM_NumberOfStudyRelatedInstances, "");
+  putKeys(keys, "STUDY", values, kStudyText,
+          {DCM_NumberOfStudyRelatedSeries, DCM_NumberOfStudyRelatedInstances});
   Association association(peer, {{kFindModel, detail::uncompressedTransferSyntaxes()}});
   std::vector<StudyMatch> out;
   for (const auto& d : find(association, keys)) {
-    StudyMatch m;
-    m.studyInstanceUid = text(*d, DCM_StudyInstanceUID);
-    m.patientId = text(*d, DCM_PatientID);
-    m.patientName = text(*d, DCM_PatientName);
-    m.studyDate = text(*d, DCM_StudyDate);
-    m.studyTime = text(*d, DCM_StudyTime);
-    m.studyDescription = text(*d, DCM_StudyDescription);
-    m.accessionNumber = text(*d, DCM_AccessionNumber);
-    m.modalities = text(*d, DCM_ModalitiesInStudy);
+    StudyMatch m = readMatch(*d, kStudyText);
     m.seriesCount = count(*d, DCM_NumberOfStudyRelatedSeries);
     m.instanceCount = count(*d, DCM_NumberOfStudyRelatedInstances);
     out.push_back(std::move(m));
@@ -158,21 +192,12 @@ std::vector<SeriesMatch> findSeries(const PacsPeer& peer, const std::string& stu
   checkQuery(q);
   if (studyInstanceUid.empty()) throw InputError("a series query needs the study instance UID");
   DcmDataset keys;
-  keys.putAndInsertString(DCM_QueryRetrieveLevel, "SERIES");
   keys.putAndInsertString(DCM_StudyInstanceUID, studyInstanceUid.c_str());
-  keys.putAndInsertString(DCM_SeriesInstanceUID, "");
-  keys.putAndInsertString(DCM_Modality, "");
-  keys.putAndInsertString(DCM_SeriesDescription, "");
-  keys.putAndInsertString(DCM_SeriesNumber, "");
-  keys.putAndInsertString(DCM_NumberOfSeriesRelatedInstances, "");
+  putKeys(keys, "SERIES", SeriesMatch{}, kSeriesText, {DCM_NumberOfSeriesRelatedInstances});
   Association association(peer, {{kFindModel, detail::uncompressedTransferSyntaxes()}});
   std::vector<SeriesMatch> out;
   for (const auto& d : find(association, keys)) {
-    SeriesMatch m;
-    m.seriesInstanceUid = text(*d, DCM_SeriesInstanceUID);
-    m.modality = text(*d, DCM_Modality);
-    m.seriesDescription = text(*d, DCM_SeriesDescription);
-    m.seriesNumber = text(*d, DCM_SeriesNumber);
+    SeriesMatch m = readMatch(*d, kSeriesText);
     m.instanceCount = count(*d, DCM_NumberOfSeriesRelatedInstances);
     out.push_back(std::move(m));
   }
