@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -187,10 +188,11 @@ TEST(Pacs, EchoFindAndGetAStudyFromOrthancWithIdenticalPixelData) {
       test::runCli("pacs echo --port " + port + " --called-aet ORTHANC --aet BAD\\\\AET", &log), 2);
 }
 
-// An association that breaks off mid-transfer (the PACS killed while it sends): the retrieve is
-// reported as partial with what arrived, exit 4, and neither the folder nor its staging copy is
-// left behind.
-TEST(Pacs, ARetrieveCutOffMidTransferIsPartialAndLeavesNothing) {
+// A retrieve the user cancels (Ctrl-C) mid-transfer, by C-GET and by C-MOVE: exit 130, nothing
+// left. An association that breaks off mid-transfer (the PACS killed while it sends): the
+// retrieve is reported as partial with what arrived, exit 4, and neither the folder nor its
+// staging copy is left behind.
+TEST(Pacs, ARetrieveCancelledOrCutOffMidTransferLeavesNothing) {
   test::TempDir dir("pacs_cut");
   std::string log;
   ASSERT_EQ(test::runCli("phantom --out " + (dir / "case").string() +
@@ -198,8 +200,8 @@ TEST(Pacs, ARetrieveCutOffMidTransferIsPartialAndLeavesNothing) {
                          &log),
             0)
       << log;
-  test::OrthancServer orthanc(dir / "orthanc", "ORTHANC",
-                              {{"flowlens", "FLOWLENS", test::freeLoopbackPort()}});
+  const int receiverPort = test::freeLoopbackPort();
+  test::OrthancServer orthanc(dir / "orthanc", "ORTHANC", {{"flowlens", "FLOWLENS", receiverPort}});
   const std::string port = std::to_string(orthanc.dicomPort());
   ASSERT_EQ(test::runCommand("TCP_NODELAY=1 storescu -aec ORTHANC -aet STORESCU +sd +r "
                              "127.0.0.1 " +
@@ -210,6 +212,32 @@ TEST(Pacs, ARetrieveCutOffMidTransferIsPartialAndLeavesNothing) {
   const std::string pacs = "pacs --port " + port + " --called-aet ORTHANC ";
   ASSERT_EQ(test::runCli(pacs + "find --json", &log), 0) << log;
   const std::string uid = nlohmann::json::parse(log)[0]["study_instance_uid"];
+
+  // Ctrl-C once some images are in the staging folder: exit 130, nothing left behind.
+  const auto stagingImages = [&](const std::string& prefix) {
+    for (const auto& e : fs::directory_iterator(dir.path()))
+      if (e.path().filename().string().rfind(prefix + ".partial", 0) == 0)
+        return std::distance(fs::directory_iterator(e.path()), fs::directory_iterator{});
+    return std::ptrdiff_t{0};
+  };
+  for (const std::string verb : {"get", "move"}) {
+    const fs::path pidFile = dir / (verb + ".pid");
+    int cancelled = -1;
+    std::thread run([&] {
+      cancelled =
+          test::runCommand("sh -c 'echo $$ > " + pidFile.string() + "; exec " + FLOWLENS_CLI + " " +
+                           pacs + verb + " --quiet --study " + uid + " --move-port " +
+                           std::to_string(receiverPort) + " --out " + (dir / verb).string() + "'");
+    });
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (stagingImages(verb) <= 20 && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    ::kill(std::stoi(test::readFile(pidFile)), SIGINT);
+    run.join();
+    EXPECT_EQ(cancelled, 130) << verb;
+    EXPECT_FALSE(fs::exists(dir / verb)) << verb;
+    EXPECT_EQ(stagingImages(verb), 0) << verb << ": the staging folder was left";
+  }
 
   int status = -1;
   std::string getLog;

@@ -30,8 +30,9 @@ const char* const kMoveModel = UID_MOVEStudyRootQueryRetrieveInformationModel;
 // no more than maxBytes in all; listen() returns once stop() was called.
 class Receiver final : public DcmSCP {
  public:
-  Receiver(const PacsPeer& peer, const ReceiverOptions& options, fs::path folder)
-      : options_(options), folder_(std::move(folder)) {
+  Receiver(const PacsPeer& peer, const ReceiverOptions& options, fs::path folder,
+           const Progress& progress)
+      : options_(options), folder_(std::move(folder)), progress_(progress) {
     if (options_.allowedAets.empty()) options_.allowedAets = {peer.calledAet};
     if (options_.allowedHosts.empty()) options_.allowedHosts = {"127.0.0.1"};
     DcmSCPConfig& c = getConfig();
@@ -84,6 +85,9 @@ class Receiver final : public DcmSCP {
                                     const DcmPresentationContextInfo& context) override {
     if (message->CommandField != DIMSE_C_STORE_RQ)
       return DcmSCP::handleIncomingCommand(message, context);
+    // Cancelled: the association is aborted, so the PACS' sub-operations fail and the C-MOVE
+    // ends.
+    if (progress_.cancelRequested()) return DIMSE_ILLEGALASSOCIATION;
     T_DIMSE_C_StoreRQ& request = message->msg.CStoreRQ;
     char name[32];
     std::snprintf(name, sizeof name, "image_%05zu.dcm", stored_ + 1);
@@ -108,6 +112,7 @@ class Receiver final : public DcmSCP {
  private:
   ReceiverOptions options_;
   fs::path folder_;
+  const Progress& progress_;
   std::atomic<bool> stop_{false};
   std::atomic<std::size_t> stored_{0}, bytes_{0}, refused_{0};
   std::atomic<bool> overflowed_{false};
@@ -126,7 +131,7 @@ RetrieveSummary moveStudy(const PacsPeer& peer, const std::string& studyInstance
     throw InputError("the receiver's port " + std::to_string(options.port) + " is not in 1-65535");
   StagedDirectory staged(out);
   Association association(peer, {{kMoveModel, detail::uncompressedTransferSyntaxes()}});
-  Receiver receiver(peer, options, staged.path());
+  Receiver receiver(peer, options, staged.path(), progress);
   OFCondition listening = EC_Normal;
   std::thread listener([&] { listening = receiver.listen(); });
   DcmDataset keys;
@@ -152,6 +157,7 @@ RetrieveSummary moveStudy(const PacsPeer& peer, const std::string& studyInstance
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   receiver.stop();
   listener.join();
+  progress.throwIfCancelled();
   const std::string arrived = std::to_string(receiver.stored()) + " image(s) arrived";
   const std::string nothing = "; nothing was written to " + out.string();
   if (listening.bad() && receiver.stored() == 0 && completed == 0 && failed == 0)
