@@ -147,6 +147,18 @@ TEST(Pacs, EchoFindAndGetAStudyFromOrthancWithIdenticalPixelData) {
   // Nor from an address not allowed (Orthanc connects from 127.0.0.1).
   EXPECT_EQ(test::runCli(move + (dir / "refused").string() + " --allow-host 10.0.0.7", &log), 4);
   EXPECT_FALSE(fs::exists(dir / "refused"));
+  // A port for our SCP that is taken: said before anything is asked of the PACS.
+  {
+    const test::SilentPeer taken;
+    EXPECT_EQ(
+        test::runCli(pacs + "move --quiet --study " + uid + " --move-port " +
+                         std::to_string(taken.port()) + " --out " + (dir / "refused").string(),
+                     &log),
+        4);
+    EXPECT_NE(log.find("cannot listen on port " + std::to_string(taken.port())), std::string::npos)
+        << log;
+    EXPECT_FALSE(fs::exists(dir / "refused"));
+  }
   // Nor beyond the size allowed (the study holds about 180 KiB).
   EXPECT_EQ(test::runCli(move + (dir / "refused").string() + " --max-mb 0.05", &log), 4);
   EXPECT_NE(log.find("size limit"), std::string::npos) << log;

@@ -132,8 +132,12 @@ RetrieveSummary moveStudy(const PacsPeer& peer, const std::string& studyInstance
   StagedDirectory staged(out);
   Association association(peer, {{kMoveModel, detail::uncompressedTransferSyntaxes()}});
   Receiver receiver(peer, options, staged.path(), progress);
-  OFCondition listening = EC_Normal;
-  std::thread listener([&] { listening = receiver.listen(); });
+  // The port first, so that one in use is said before the PACS is asked to send.
+  if (const OFCondition open = receiver.openListenPort(); open.bad())
+    throw NetworkError("our storage SCP cannot listen on port " + std::to_string(options.port) +
+                       " (" + open.text() + "): choose another --move-port, one the PACS " +
+                       describe(peer) + " knows for our AE title '" + peer.callingAet + "'");
+  std::thread listener([&] { receiver.acceptAssociations(); });
   DcmDataset keys;
   keys.putAndInsertString(DCM_QueryRetrieveLevel, "STUDY");
   keys.putAndInsertString(DCM_StudyInstanceUID, studyInstanceUid.c_str());
@@ -160,9 +164,6 @@ RetrieveSummary moveStudy(const PacsPeer& peer, const std::string& studyInstance
   progress.throwIfCancelled();
   const std::string arrived = std::to_string(receiver.stored()) + " image(s) arrived";
   const std::string nothing = "; nothing was written to " + out.string();
-  if (listening.bad() && receiver.stored() == 0 && completed == 0 && failed == 0)
-    throw NetworkError("our storage SCP could not listen on port " + std::to_string(options.port) +
-                       " (" + listening.text() + ")");
   if (condition.bad())
     throw NetworkError("C-MOVE of study " + studyInstanceUid + " from " + describe(peer) +
                        " broke off (" + condition.text() + "): partial, " + arrived + nothing);
