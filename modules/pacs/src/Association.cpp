@@ -1,5 +1,6 @@
 #include "Association.h"
 
+#include <dcmtk/dcmdata/dcdeftag.h>
 #include <dcmtk/dcmnet/diutil.h>
 #include <dcmtk/oflog/oflog.h>
 
@@ -8,6 +9,7 @@
 #include <mutex>
 
 #include "flowlens/core/Error.h"
+#include "flowlens/pacs/DimseClient.h"
 
 namespace flowlens::pacs::detail {
 namespace {
@@ -78,6 +80,36 @@ std::string statusText(Uint16 status) {
   char text[8];
   std::snprintf(text, sizeof text, "0x%04x", status);
   return text;
+}
+
+void checkStudyUid(const std::string& uid, const char* what) {
+  StudyQuery q;
+  q.studyInstanceUid = uid;
+  checkQuery(q);
+  if (uid.empty()) throw InputError(std::string(what) + " needs the study instance UID");
+}
+
+void putStudyRetrieveKeys(DcmDataset& keys, const std::string& uid) {
+  keys.putAndInsertString(DCM_QueryRetrieveLevel, "STUDY");
+  keys.putAndInsertString(DCM_StudyInstanceUID, uid.c_str());
+}
+
+void requireComplete(const char* service, const PacsPeer& peer, const std::string& uid,
+                     const std::filesystem::path& out, const RetrieveOutcome& o,
+                     const std::string& why) {
+  const std::string what = std::string(service) + " of study " + uid + " from " + describe(peer);
+  const std::string arrived = std::to_string(o.stored) + " image(s) arrived";
+  const std::string nothing = "; nothing was written to " + out.string();
+  if (o.condition.bad())
+    throw NetworkError(what + " broke off (" + o.condition.text() + "): partial, " + arrived + why +
+                       nothing);
+  if (o.status != STATUS_Success || o.failed > 0 || o.warnings > 0 || !o.allArrived)
+    throw NetworkError(what + " was partial (final status " + statusText(o.status) + ", " +
+                       std::to_string(o.completed) + " done, " + std::to_string(o.failed) +
+                       " failed, " + std::to_string(o.warnings) + " with warnings): " + arrived +
+                       why + nothing);
+  if (o.stored == 0)
+    throw InputError("the PACS " + describe(peer) + " holds no images of study " + uid);
 }
 
 Association::Association(const PacsPeer& peer, const std::vector<PresentationContext>& contexts)

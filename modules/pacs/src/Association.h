@@ -4,6 +4,7 @@
 
 #include <dcmtk/dcmnet/scu.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,26 @@ std::vector<std::string> storageClasses();
 std::vector<std::string> storageTransferSyntaxes();
 // "0xb000", for messages.
 std::string statusText(Uint16 status);
+
+// InputError for a study instance UID that is empty or malformed; `what` needs it ("a retrieve").
+void checkStudyUid(const std::string& uid, const char* what);
+// The identifier of a retrieve of one whole study.
+void putStudyRetrieveKeys(DcmDataset& keys, const std::string& uid);
+
+// How a C-GET or a C-MOVE ended.
+struct RetrieveOutcome {
+  OFCondition condition;                         // of the exchange with the PACS
+  Uint16 status = 0;                             // the PACS' final status
+  long completed = 0, failed = 0, warnings = 0;  // its sub-operations
+  std::size_t stored = 0;                        // images we wrote
+  bool allArrived = true;                        // as many as the PACS says it sent
+};
+// Returns when the retrieve of `uid` into `out` is complete. Otherwise NetworkError saying it is
+// partial, what arrived, `why` and that nothing was written; InputError when the PACS holds no
+// image of the study.
+void requireComplete(const char* service, const PacsPeer& peer, const std::string& uid,
+                     const std::filesystem::path& out, const RetrieveOutcome& outcome,
+                     const std::string& why = "");
 
 class Association : public DcmSCU {
  public:

@@ -187,10 +187,7 @@ std::vector<StudyMatch> findStudies(const PacsPeer& peer, const StudyQuery& q) {
 }
 
 std::vector<SeriesMatch> findSeries(const PacsPeer& peer, const std::string& studyInstanceUid) {
-  StudyQuery q;
-  q.studyInstanceUid = studyInstanceUid;
-  checkQuery(q);
-  if (studyInstanceUid.empty()) throw InputError("a series query needs the study instance UID");
+  detail::checkStudyUid(studyInstanceUid, "a series query");
   DcmDataset keys;
   keys.putAndInsertString(DCM_StudyInstanceUID, studyInstanceUid.c_str());
   putKeys(keys, "SERIES", SeriesMatch{}, kSeriesText, {DCM_NumberOfSeriesRelatedInstances});

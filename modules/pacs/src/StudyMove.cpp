@@ -123,10 +123,7 @@ class Receiver final : public DcmSCP {
 RetrieveSummary moveStudy(const PacsPeer& peer, const std::string& studyInstanceUid,
                           const fs::path& out, const ReceiverOptions& options,
                           const Progress& progress) {
-  StudyQuery q;
-  q.studyInstanceUid = studyInstanceUid;
-  checkQuery(q);
-  if (studyInstanceUid.empty()) throw InputError("a retrieve needs the study instance UID");
+  detail::checkStudyUid(studyInstanceUid, "a retrieve");
   if (options.port < 1 || options.port > 65535)
     throw InputError("the receiver's port " + std::to_string(options.port) + " is not in 1-65535");
   StagedDirectory staged(out);
@@ -139,8 +136,7 @@ RetrieveSummary moveStudy(const PacsPeer& peer, const std::string& studyInstance
                        describe(peer) + " knows for our AE title '" + peer.callingAet + "'");
   std::thread listener([&] { receiver.acceptAssociations(); });
   DcmDataset keys;
-  keys.putAndInsertString(DCM_QueryRetrieveLevel, "STUDY");
-  keys.putAndInsertString(DCM_StudyInstanceUID, studyInstanceUid.c_str());
+  detail::putStudyRetrieveKeys(keys, studyInstanceUid);
   progress.report("retrieving", 0.0);
   OFList<RetrieveResponse*> responses;
   const OFCondition condition = association.sendMOVERequest(
@@ -162,29 +158,18 @@ RetrieveSummary moveStudy(const PacsPeer& peer, const std::string& studyInstance
   receiver.stop();
   listener.join();
   progress.throwIfCancelled();
-  const std::string arrived = std::to_string(receiver.stored()) + " image(s) arrived";
-  const std::string nothing = "; nothing was written to " + out.string();
-  if (condition.bad())
-    throw NetworkError("C-MOVE of study " + studyInstanceUid + " from " + describe(peer) +
-                       " broke off (" + condition.text() + "): partial, " + arrived + nothing);
   std::string why;
   if (receiver.refused() > 0)
     why = "; our storage SCP refused " + std::to_string(receiver.refused()) +
           " association(s) from an AE title or address not allowed";
   if (receiver.overflowed()) why += "; images beyond the receiver's size limit were refused";
-  if (status != STATUS_Success || failed > 0 || warnings > 0 ||
-      receiver.stored() != static_cast<std::size_t>(completed))
-    throw NetworkError("C-MOVE of study " + studyInstanceUid + " from " + describe(peer) +
-                       " was partial (final status " + detail::statusText(status) + ", " +
-                       std::to_string(completed) + " done, " + std::to_string(failed) +
-                       " failed): " + arrived + why + nothing +
-                       (completed == 0 && failed > 0
-                            ? " (does the PACS know our AE title '" + peer.callingAet +
-                                  "' at this host and port " + std::to_string(options.port) + "?)"
-                            : ""));
-  if (receiver.stored() == 0)
-    throw InputError("the PACS " + describe(peer) + " holds no images of study " +
-                     studyInstanceUid);
+  if (completed == 0 && failed > 0)
+    why += "; does the PACS know our AE title '" + peer.callingAet + "' at this host and port " +
+           std::to_string(options.port) + "?";
+  detail::requireComplete("C-MOVE", peer, studyInstanceUid, out,
+                          {condition, status, completed, failed, warnings, receiver.stored(),
+                           receiver.stored() == static_cast<std::size_t>(completed)},
+                          why);
   progress.report("retrieving", 1.0);
   staged.commit();
   return {receiver.stored(), receiver.bytes()};

@@ -94,15 +94,11 @@ class GetScu final : public Association {
 
 RetrieveSummary getStudy(const PacsPeer& peer, const std::string& studyInstanceUid,
                          const fs::path& out, const Progress& progress) {
-  StudyQuery q;
-  q.studyInstanceUid = studyInstanceUid;
-  checkQuery(q);
-  if (studyInstanceUid.empty()) throw InputError("a retrieve needs the study instance UID");
+  detail::checkStudyUid(studyInstanceUid, "a retrieve");
   StagedDirectory staged(out);
   GetScu scu(peer, staged.path(), progress);
   DcmDataset keys;
-  keys.putAndInsertString(DCM_QueryRetrieveLevel, "STUDY");
-  keys.putAndInsertString(DCM_StudyInstanceUID, studyInstanceUid.c_str());
+  detail::putStudyRetrieveKeys(keys, studyInstanceUid);
   progress.report("retrieving", 0.0);
   const OFCondition condition =
       scu.sendCGETRequest(scu.contextFor(kGetModel, "C-GET"), &keys, nullptr);
@@ -110,19 +106,9 @@ RetrieveSummary getStudy(const PacsPeer& peer, const std::string& studyInstanceU
     scu.abortAssociation();
     throw CancelledError();
   }
-  const std::string arrived = std::to_string(scu.stored) + " image(s) arrived";
-  const std::string nothing = "; nothing was written to " + out.string();
-  if (condition.bad())
-    throw NetworkError("C-GET of study " + studyInstanceUid + " from " + describe(peer) +
-                       " broke off (" + condition.text() + "): partial, " + arrived + nothing);
-  if (scu.lastStatus != STATUS_Success || scu.failed > 0 || scu.warnings > 0)
-    throw NetworkError("C-GET of study " + studyInstanceUid + " from " + describe(peer) +
-                       " was partial (final status " + detail::statusText(scu.lastStatus) + ", " +
-                       std::to_string(scu.failed) + " failed, " + std::to_string(scu.warnings) +
-                       " with warnings): " + arrived + nothing);
-  if (scu.stored == 0)
-    throw InputError("the PACS " + describe(peer) + " holds no images of study " +
-                     studyInstanceUid);
+  detail::requireComplete(
+      "C-GET", peer, studyInstanceUid, out,
+      {condition, scu.lastStatus, scu.completed, scu.failed, scu.warnings, scu.stored});
   progress.report("retrieving", 1.0);
   staged.commit();
   return {scu.stored, scu.bytes};
